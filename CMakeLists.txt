@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.22)
+project(sketchmimic VERSION 0.1.0 LANGUAGES C CXX)
+
+option(SKETCHMIMIC_BUILD_EDITOR "Build the ImGui editor (needs GLFW, OpenGL, OSMesa)" ON)
+option(SKETCHMIMIC_BUILD_TESTS "Build the tests" ON)
+option(SKETCHMIMIC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, KDL)" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Release keeps our own assert()s (cheap, and they guard invariants); Eigen's
+# internal bounds checks are switched off for speed.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3")
+add_compile_definitions($<$<CONFIG:Release>:EIGEN_NO_DEBUG>)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+find_package(urdfdom REQUIRED)
+find_package(console_bridge QUIET)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 QUIET)
+find_package(Threads REQUIRED)
+
+# ---------------------------------------------------------------------------
+# Core library: no UI dependency anywhere under src/.
+file(GLOB_RECURSE SKETCHMIMIC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER SKETCHMIMIC_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+add_library(sketchmimic_core STATIC ${SKETCHMIMIC_CORE_SOURCES})
+target_include_directories(sketchmimic_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(sketchmimic_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(sketchmimic_core
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE PkgConfig::IPOPT PkgConfig::TINYXML2 ${urdfdom_LIBRARIES} console_bridge assimp::assimp
+          nlohmann_json::nlohmann_json)
+target_compile_options(sketchmimic_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_compile_definitions(sketchmimic_core PUBLIC SKETCHMIMIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Headless command-line tool.
+file(GLOB SKETCHMIMIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(sketchmimic ${SKETCHMIMIC_CLI_SOURCES})
+target_link_libraries(sketchmimic PRIVATE sketchmimic_core nlohmann_json::nlohmann_json)
+target_compile_options(sketchmimic PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+if(SKETCHMIMIC_BUILD_EDITOR)
+  add_subdirectory(ui)
+endif()
+
+if(SKETCHMIMIC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(SKETCHMIMIC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,18 @@
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+# KDL is the reference the robot benchmarks compare against (same binary, same run).
+add_executable(sketchmimic_bench
+  robot_bench.cpp
+  ${CMAKE_SOURCE_DIR}/tests/support/kdl_reference.cpp)
+target_include_directories(sketchmimic_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(sketchmimic_bench SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(sketchmimic_bench PRIVATE sketchmimic_core benchmark::benchmark ${orocos_kdl_LIBRARIES}
+                      ${urdfdom_LIBRARIES})
+
+# `ninja bench` (or `cmake --build build --target bench`) builds and runs every benchmark.
+add_custom_target(bench
+  COMMAND $<TARGET_FILE:sketchmimic_bench> --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+  DEPENDS sketchmimic_bench
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  USES_TERMINAL)

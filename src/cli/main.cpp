@@ -1,0 +1,47 @@
+// sketchmimic: the headless command-line tool (links the core library only).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+namespace sketchmimic::cli {
+
+int ReportError(const Status& status) {
+  std::string message = status.message();
+  for (char& c : message) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::cerr << "sketchmimic: " << message << "\n";
+  switch (status.code()) {
+    case StatusCode::kOk: return kExitOk;
+    case StatusCode::kInvalidInput:
+    case StatusCode::kNotFound:
+    case StatusCode::kIoError:
+    case StatusCode::kUnsupported: return kExitBadInput;
+    default: return kExitFailure;
+  }
+}
+
+}  // namespace sketchmimic::cli
+
+int main(int argc, char** argv) {
+  using namespace sketchmimic::cli;
+  CLI::App app{"sketchmimic: turn a timed sketch into a dynamically feasible robot trajectory"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "sketchmimic 0.1.0");
+  int exit_code = kExitOk;
+  RegisterRobotCommands(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "sketchmimic: " << e.what() << " (see --help)\n";
+    return kExitBadInput;
+  }
+  return exit_code;
+}

@@ -1,0 +1,15 @@
+#include "core/progress.hpp"
+
+namespace sketchmimic {
+
+const char* SolveStageName(SolveStage stage) {
+  switch (stage) {
+    case SolveStage::kInitialization: return "initialization";
+    case SolveStage::kGeometric: return "geometric";
+    case SolveStage::kTiming: return "timing";
+    case SolveStage::kVerification: return "verification";
+  }
+  return "unknown";
+}
+
+}  // namespace sketchmimic

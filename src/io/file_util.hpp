@@ -1,0 +1,27 @@
+// Reading and atomically writing whole files, with errors that name the file.
+#pragma once
+
+#include <string>
+
+#include "core/status.hpp"
+
+namespace sketchmimic {
+
+/// Reads a whole file. Fails with kNotFound / kIoError naming the path.
+/// Files larger than max_bytes are refused (kInvalidInput) rather than read.
+Expected<std::string> ReadFile(const std::string& path, size_t max_bytes = size_t(1) << 30);
+
+/// Writes a file atomically: the content goes to a temporary file in the same
+/// folder, is flushed to disk, and is renamed over the target. A reader never
+/// sees a half-written file and a failed write leaves the old file intact.
+Status WriteFileAtomic(const std::string& path, const std::string& content);
+
+/// Directory part of a path ("." if none).
+std::string DirectoryOf(const std::string& path);
+
+/// Path of `relative` interpreted relative to directory `base` (unchanged if absolute).
+std::string JoinPath(const std::string& base, const std::string& relative);
+
+bool FileExists(const std::string& path);
+
+}  // namespace sketchmimic

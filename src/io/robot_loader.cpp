@@ -1,0 +1,521 @@
+#include "io/robot_loader.hpp"
+
+#include <console_bridge/console.h>
+#include <Eigen/Eigenvalues>
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <urdf_parser/urdf_parser.h>
+
+#include "io/file_util.hpp"
+
+namespace sketchmimic {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string FormatNumber(double value) {
+  std::ostringstream os;
+  os.precision(10);
+  os << value;
+  return os.str();
+}
+
+// Collects what urdfdom reports through console_bridge while it parses.
+class CapturingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      if (!errors.empty()) errors += "; ";
+      errors += text;
+    }
+  }
+  std::string errors;
+};
+
+std::mutex& UrdfdomMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+Transform ToTransform(const urdf::Pose& pose) {
+  Transform t;
+  const Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+  t.rotation = quat.normalized().toRotationMatrix();
+  t.translation = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return t;
+}
+
+bool PoseFinite(const urdf::Pose& pose) {
+  return std::isfinite(pose.position.x) && std::isfinite(pose.position.y) && std::isfinite(pose.position.z) &&
+         std::isfinite(pose.rotation.x) && std::isfinite(pose.rotation.y) && std::isfinite(pose.rotation.z) &&
+         std::isfinite(pose.rotation.w);
+}
+
+// Document order and line numbers of elements, from a first tinyxml2 pass.
+struct XmlIndex {
+  std::map<std::string, int> joint_order;
+  std::map<std::string, int> joint_line;
+  std::map<std::string, int> link_line;
+};
+
+// A readable description of a tinyxml2 error, e.g. "mismatched closing tag (element <link>)".
+std::string DescribeXmlError(const tinyxml2::XMLDocument& doc) {
+  std::string what;
+  switch (doc.ErrorID()) {
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = "mismatched closing tag"; break;
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = "malformed or unclosed element"; break;
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "malformed attribute"; break;
+    case tinyxml2::XML_ERROR_PARSING_TEXT: what = "malformed text"; break;
+    case tinyxml2::XML_ERROR_PARSING_CDATA: what = "malformed CDATA"; break;
+    case tinyxml2::XML_ERROR_PARSING_COMMENT: what = "unterminated comment"; break;
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION: what = "malformed declaration"; break;
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: what = "unknown markup"; break;
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: what = "no XML content"; break;
+    case tinyxml2::XML_ERROR_PARSING: what = "malformed XML"; break;
+    default: what = doc.ErrorName(); break;
+  }
+  // tinyxml2's own text ends with the element it was in, e.g. "XMLElement name=link".
+  const std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
+  const size_t name = full.find("name=");
+  if (name != std::string::npos) what += " (element <" + full.substr(name + 5) + ">)";
+  return what;
+}
+
+Expected<XmlIndex> IndexXml(const std::string& xml, const std::string& source_name) {
+  tinyxml2::XMLDocument doc;
+  if (xml.find_first_not_of(" \t\r\n") == std::string::npos) return InvalidInput(source_name + ": file is empty");
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    return InvalidInput(source_name + ":" + std::to_string(doc.ErrorLineNum()) + ": XML error: " + DescribeXmlError(doc));
+  }
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return InvalidInput(source_name + ": no <robot> element (is this a URDF file?)");
+  XmlIndex index;
+  int order = 0;
+  std::set<std::string> seen_links, seen_joints;
+  for (const tinyxml2::XMLElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    const char* name = e->Attribute("name");
+    if (tag == "joint") {
+      if (!name) return InvalidInput(source_name + ":" + std::to_string(e->GetLineNum()) + ": <joint> has no name");
+      if (!seen_joints.insert(name).second) {
+        return InvalidInput(source_name + ":" + std::to_string(e->GetLineNum()) + ": duplicate joint name '" + name + "'");
+      }
+      index.joint_order[name] = order++;
+      index.joint_line[name] = e->GetLineNum();
+    } else if (tag == "link") {
+      if (!name) return InvalidInput(source_name + ":" + std::to_string(e->GetLineNum()) + ": <link> has no name");
+      if (!seen_links.insert(name).second) {
+        return InvalidInput(source_name + ":" + std::to_string(e->GetLineNum()) + ": duplicate link name '" + name + "'");
+      }
+      index.link_line[name] = e->GetLineNum();
+    }
+  }
+  if (seen_links.empty()) return InvalidInput(source_name + ": the robot has no <link>");
+  return index;
+}
+
+std::string Where(const std::string& source_name, const std::map<std::string, int>& lines, const std::string& name) {
+  const auto it = lines.find(name);
+  return it == lines.end() ? source_name : source_name + ":" + std::to_string(it->second);
+}
+
+Expected<Geometry> ConvertGeometry(const urdf::GeometrySharedPtr& geometry, const urdf::Pose& origin,
+                                   const std::string& base_dir, const std::string& where) {
+  if (!geometry) return InvalidInput(where + ": geometry missing");
+  if (!PoseFinite(origin)) return InvalidInput(where + ": geometry origin is not finite");
+  Geometry out;
+  out.link_from_geometry = ToTransform(origin);
+  switch (geometry->type) {
+    case urdf::Geometry::MESH: {
+      const auto* mesh = static_cast<const urdf::Mesh*>(geometry.get());
+      out.kind = Geometry::Kind::kMesh;
+      out.mesh_uri = mesh->filename;
+      out.mesh_path = ResolveMeshUri(mesh->filename, base_dir);
+      out.mesh_scale = Eigen::Vector3d(mesh->scale.x, mesh->scale.y, mesh->scale.z);
+      if (!out.mesh_scale.allFinite()) return InvalidInput(where + ": mesh scale is not finite");
+      break;
+    }
+    case urdf::Geometry::BOX: {
+      const auto* box = static_cast<const urdf::Box*>(geometry.get());
+      out.kind = Geometry::Kind::kBox;
+      out.box_size = Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z);
+      if (!out.box_size.allFinite() || (out.box_size.array() < 0.0).any()) {
+        return InvalidInput(where + ": box size must be finite and non-negative");
+      }
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto* cyl = static_cast<const urdf::Cylinder*>(geometry.get());
+      out.kind = Geometry::Kind::kCylinder;
+      out.radius = cyl->radius;
+      out.length = cyl->length;
+      if (!std::isfinite(out.radius) || !std::isfinite(out.length) || out.radius < 0.0 || out.length < 0.0) {
+        return InvalidInput(where + ": cylinder radius and length must be finite and non-negative");
+      }
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto* sphere = static_cast<const urdf::Sphere*>(geometry.get());
+      out.kind = Geometry::Kind::kSphere;
+      out.radius = sphere->radius;
+      if (!std::isfinite(out.radius) || out.radius < 0.0) {
+        return InvalidInput(where + ": sphere radius must be finite and non-negative");
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+Status ConvertInertial(const urdf::Inertial& inertial, const std::string& where, MassProperties& out) {
+  const double values[] = {inertial.mass, inertial.ixx, inertial.ixy, inertial.ixz,
+                           inertial.iyy, inertial.iyz, inertial.izz};
+  for (double v : values) {
+    if (!std::isfinite(v)) return InvalidInput(where + ": inertial has a non-finite value");
+  }
+  if (!PoseFinite(inertial.origin)) return InvalidInput(where + ": inertial origin is not finite");
+  if (inertial.mass < 0.0) return InvalidInput(where + ": mass " + FormatNumber(inertial.mass) + " must be >= 0");
+  Eigen::Matrix3d inertia;
+  inertia << inertial.ixx, inertial.ixy, inertial.ixz, inertial.ixy, inertial.iyy, inertial.iyz, inertial.ixz,
+      inertial.iyz, inertial.izz;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+  const double scale = std::max(1e-12, inertia.cwiseAbs().maxCoeff());
+  if (eig.eigenvalues().minCoeff() < -1e-9 * scale) {
+    return InvalidInput(where + ": inertia tensor is not positive semi-definite (smallest eigenvalue " +
+                        FormatNumber(eig.eigenvalues().minCoeff()) + ")");
+  }
+  const Transform frame = ToTransform(inertial.origin);
+  out.mass = inertial.mass;
+  out.com = frame.translation;
+  out.inertia_com = frame.rotation * inertia * frame.rotation.transpose();
+  return Status::Ok();
+}
+
+}  // namespace
+
+std::string SidecarLimitsPath(const std::string& urdf_path) {
+  fs::path p(urdf_path);
+  p.replace_extension(".limits.json");
+  return p.string();
+}
+
+std::string ResolveMeshUri(const std::string& uri, const std::string& base_dir) {
+  std::error_code ec;
+  const auto exists = [&ec](const fs::path& p) { return fs::is_regular_file(p, ec); };
+  if (uri.rfind("file://", 0) == 0) {
+    const fs::path p(uri.substr(7));
+    return exists(p) ? p.string() : std::string();
+  }
+  if (uri.rfind("package://", 0) == 0) {
+    const std::string rest = uri.substr(10);
+    const size_t slash = rest.find('/');
+    if (slash == std::string::npos) return {};
+    const std::string package = rest.substr(0, slash);
+    const std::string inside = rest.substr(slash + 1);
+    fs::path dir = fs::absolute(base_dir, ec);
+    for (int depth = 0; depth < 12 && !dir.empty(); ++depth) {
+      if (exists(dir / package / inside)) return (dir / package / inside).lexically_normal().string();
+      if (dir.filename() == package && exists(dir / inside)) return (dir / inside).lexically_normal().string();
+      if (exists(dir / inside)) return (dir / inside).lexically_normal().string();
+      if (!dir.has_parent_path() || dir.parent_path() == dir) break;
+      dir = dir.parent_path();
+    }
+    return {};
+  }
+  const fs::path p = fs::path(uri).is_absolute() ? fs::path(uri) : fs::path(base_dir) / uri;
+  return exists(p) ? p.lexically_normal().string() : std::string();
+}
+
+Expected<RobotModel> ParseUrdf(const std::string& xml, const std::string& source_name, const std::string& base_dir) {
+  auto index_or = IndexXml(xml, source_name);
+  if (!index_or.ok()) return index_or.status();
+  const XmlIndex& index = *index_or;
+
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  std::string urdf_errors;
+  {
+    std::lock_guard<std::mutex> lock(UrdfdomMutex());
+    CapturingOutputHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    try {
+      urdf_model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      handler.errors += e.what();
+      urdf_model.reset();
+    }
+    console_bridge::noOutputHandler();
+    urdf_errors = handler.errors;
+  }
+  if (!urdf_model) {
+    if (urdf_errors.empty()) urdf_errors = "the URDF is not valid";
+    return InvalidInput(source_name + ": " + urdf_errors);
+  }
+  if (!urdf_model->getRoot()) return InvalidInput(source_name + ": the URDF has no root link");
+
+  RobotModel model;
+  model.name = urdf_model->getName();
+  model.bodies.emplace_back();  // root body
+
+  // Depth-first traversal from the root; children in document order so that
+  // the dof order follows the file for serial chains and stays stable for trees.
+  struct Pending {
+    urdf::LinkConstSharedPtr link;
+    int parent_link;
+    int joint;
+  };
+  std::vector<Pending> stack;
+  stack.push_back({urdf_model->getRoot(), -1, -1});
+  while (!stack.empty()) {
+    const Pending item = stack.back();
+    stack.pop_back();
+    const urdf::Link& ulink = *item.link;
+    const std::string link_where = Where(source_name, index.link_line, ulink.name);
+    Link link;
+    link.name = ulink.name;
+    link.parent_joint = item.joint;
+    const int link_index = static_cast<int>(model.links.size());
+    if (item.joint >= 0) {
+      Joint& joint = model.joints[item.joint];
+      joint.child_link = link_index;
+      const Link& parent = model.links[item.parent_link];
+      const Transform body_from_joint = parent.body_from_link * joint.parent_from_joint;
+      if (joint.type == JointType::kFixed) {
+        link.body = parent.body;
+        link.body_from_link = body_from_joint;
+      } else {
+        Body body;
+        body.parent = parent.body;
+        body.joint = item.joint;
+        body.type = joint.type;
+        body.parent_from_joint = body_from_joint;
+        body.axis = joint.axis;
+        joint.dof = static_cast<int>(model.bodies.size()) - 1;
+        link.body = static_cast<int>(model.bodies.size());
+        model.bodies.push_back(body);
+      }
+    }
+    if (ulink.inertial) {
+      SM_RETURN_IF_ERROR(ConvertInertial(*ulink.inertial, link_where + ": link '" + ulink.name + "'", link.mass_properties));
+      link.has_inertial = true;
+    }
+    for (const auto& visual : ulink.visual_array) {
+      if (!visual) continue;
+      auto geometry = ConvertGeometry(visual->geometry, visual->origin, base_dir,
+                                      link_where + ": visual of link '" + ulink.name + "'");
+      if (!geometry.ok()) return geometry.status();
+      if (visual->material && visual->material->color.a > 0.0) {
+        const urdf::Color& c = visual->material->color;
+        geometry->rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
+        if (!geometry->rgba->allFinite()) geometry->rgba.reset();
+      }
+      link.visuals.push_back(*geometry);
+    }
+    for (const auto& collision : ulink.collision_array) {
+      if (!collision) continue;
+      auto geometry = ConvertGeometry(collision->geometry, collision->origin, base_dir,
+                                      link_where + ": collision of link '" + ulink.name + "'");
+      if (!geometry.ok()) return geometry.status();
+      link.collisions.push_back(*geometry);
+    }
+    for (const Geometry& g : link.visuals) {
+      if (g.kind == Geometry::Kind::kMesh && g.mesh_path.empty()) {
+        model.warnings.push_back("mesh '" + g.mesh_uri + "' of link '" + ulink.name + "' not found");
+      }
+    }
+    model.links.push_back(std::move(link));
+
+    // Children, pushed in reverse document order so the first is visited first.
+    std::vector<urdf::JointSharedPtr> child_joints = ulink.child_joints;
+    std::sort(child_joints.begin(), child_joints.end(), [&index](const auto& a, const auto& b) {
+      const auto ia = index.joint_order.find(a->name), ib = index.joint_order.find(b->name);
+      const int oa = ia == index.joint_order.end() ? 0 : ia->second;
+      const int ob = ib == index.joint_order.end() ? 0 : ib->second;
+      return oa > ob;
+    });
+    for (const auto& ujoint : child_joints) {
+      const std::string where = Where(source_name, index.joint_line, ujoint->name) + ": joint '" + ujoint->name + "'";
+      Joint joint;
+      joint.name = ujoint->name;
+      joint.parent_link = link_index;
+      if (!PoseFinite(ujoint->parent_to_joint_origin_transform)) return InvalidInput(where + ": origin is not finite");
+      joint.parent_from_joint = ToTransform(ujoint->parent_to_joint_origin_transform);
+      switch (ujoint->type) {
+        case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
+        case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
+        case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
+        case urdf::Joint::FIXED: joint.type = JointType::kFixed; break;
+        case urdf::Joint::FLOATING: return Unsupported(where + ": floating joints are not supported");
+        case urdf::Joint::PLANAR: return Unsupported(where + ": planar joints are not supported");
+        default: return Unsupported(where + ": unknown joint type");
+      }
+      if (ujoint->mimic && joint.type != JointType::kFixed) {
+        return Unsupported(where + ": mimic joints are not supported");
+      }
+      if (joint.type != JointType::kFixed) {
+        const Eigen::Vector3d axis(ujoint->axis.x, ujoint->axis.y, ujoint->axis.z);
+        if (!axis.allFinite() || axis.norm() < 1e-9) {
+          return InvalidInput(where + ": axis must be a finite non-zero vector");
+        }
+        joint.axis = axis.normalized();
+        DofLimits limits;
+        if (ujoint->limits) {
+          const urdf::JointLimits& l = *ujoint->limits;
+          if (joint.type != JointType::kContinuous) {
+            if (!std::isfinite(l.lower) || !std::isfinite(l.upper)) {
+              return InvalidInput(where + ": position limits must be finite");
+            }
+            if (l.lower > l.upper) {
+              return InvalidInput(where + ": lower limit " + FormatNumber(l.lower) + " is above upper limit " +
+                                  FormatNumber(l.upper));
+            }
+            limits.lower = l.lower;
+            limits.upper = l.upper;
+          }
+          if (std::isnan(l.velocity) || l.velocity <= 0.0) {
+            return InvalidInput(where + ": velocity limit " + FormatNumber(l.velocity) + " must be > 0");
+          }
+          limits.velocity = l.velocity;
+          if (std::isnan(l.effort) || l.effort < 0.0) {
+            return InvalidInput(where + ": effort limit " + FormatNumber(l.effort) + " must be > 0");
+          }
+          // Effort 0 is validated after loading (allowed only without inertials).
+          limits.effort = l.effort;
+        } else {
+          return InvalidInput(where + ": no <limit> with velocity and effort");
+        }
+        model.limits.push_back(limits);
+      }
+      model.joints.push_back(joint);
+      stack.push_back({ujoint->child_link_name.empty() ? nullptr : urdf_model->getLink(ujoint->child_link_name),
+                       link_index, static_cast<int>(model.joints.size()) - 1});
+      if (!stack.back().link) return InvalidInput(where + ": child link '" + ujoint->child_link_name + "' not found");
+    }
+  }
+  if (model.links.size() != urdf_model->links_.size()) {
+    return InvalidInput(source_name + ": " + std::to_string(urdf_model->links_.size() - model.links.size()) +
+                        " link(s) are not connected to the root link '" + urdf_model->getRoot()->name + "'");
+  }
+  // Dofs were numbered by body creation order, which is the order limits were
+  // pushed in only for a serial chain; re-order limits by dof.
+  {
+    std::vector<DofLimits> by_dof(model.limits.size());
+    int k = 0;
+    std::vector<int> dof_of_push;
+    for (const Joint& j : model.joints) {
+      if (j.dof >= 0) dof_of_push.push_back(j.dof);
+    }
+    for (const DofLimits& l : model.limits) by_dof[dof_of_push[k++]] = l;
+    model.limits = by_dof;
+  }
+  model.FinalizeBodies();
+  if (model.has_inertials) {
+    for (int i = 0; i < model.nq(); ++i) {
+      if (!(model.limits[i].effort > 0.0)) {
+        const std::string& name = model.DofName(i);
+        return InvalidInput(Where(source_name, index.joint_line, name) + ": joint '" + name + "': effort limit " +
+                            FormatNumber(model.limits[i].effort) + " must be > 0");
+      }
+    }
+  } else {
+    model.warnings.push_back("the robot has no inertials: torque limits are unavailable and not enforced");
+  }
+  return model;
+}
+
+Status ApplyLimitsJson(RobotModel& model, const std::string& json_text, const std::string& source_name) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string what = e.what();
+    const size_t pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    return InvalidInput(source_name + ": " + what);
+  }
+  if (!doc.is_object()) return InvalidInput(source_name + ": expected a JSON object at the top level");
+  RobotModel updated = model;
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    const std::string& key = it.key();
+    if (key == "gravity") {
+      const auto& g = it.value();
+      if (!g.is_array() || g.size() != 3 || !std::all_of(g.begin(), g.end(), [](const auto& x) { return x.is_number(); })) {
+        return InvalidInput(source_name + ": \"gravity\" must be an array of 3 numbers");
+      }
+      const Eigen::Vector3d gravity(g[0].get<double>(), g[1].get<double>(), g[2].get<double>());
+      if (!gravity.allFinite()) return InvalidInput(source_name + ": \"gravity\" must be finite");
+      updated.gravity = gravity;
+    } else if (key == "acceleration" || key == "velocity" || key == "effort") {
+      if (!it.value().is_object()) {
+        return InvalidInput(source_name + ": \"" + key + "\" must be an object mapping joint names to numbers");
+      }
+      for (auto j = it.value().begin(); j != it.value().end(); ++j) {
+        const auto joint = updated.FindJoint(j.key());
+        if (!joint) return InvalidInput(source_name + ": " + key + ": unknown joint '" + j.key() + "'");
+        const int dof = updated.joints[*joint].dof;
+        if (dof < 0) return InvalidInput(source_name + ": " + key + ": joint '" + j.key() + "' is fixed");
+        if (!j.value().is_number()) {
+          return InvalidInput(source_name + ": " + key + " limit of joint '" + j.key() + "' must be a number, got " +
+                              j.value().dump());
+        }
+        const double value = j.value().get<double>();
+        if (!std::isfinite(value) || value <= 0.0) {
+          return InvalidInput(source_name + ": " + key + " limit " + FormatNumber(value) + " of joint '" + j.key() +
+                              "' must be a finite number > 0");
+        }
+        DofLimits& l = updated.limits[dof];
+        (key == "acceleration" ? l.acceleration : key == "velocity" ? l.velocity : l.effort) = value;
+      }
+    } else if (key.rfind("_", 0) == 0 || key == "comment" || key == "source" || key == "notes") {
+      // Free-form documentation keys.
+    } else {
+      return InvalidInput(source_name + ": unknown key \"" + key +
+                          "\" (expected gravity, acceleration, velocity, effort)");
+    }
+  }
+  for (int i = 0; i < updated.nq(); ++i) {
+    if (!std::isfinite(updated.limits[i].acceleration)) {
+      return InvalidInput(source_name + ": acceleration limit of joint '" + updated.DofName(i) + "' is missing");
+    }
+  }
+  updated.limits_path = source_name;
+  updated.FinalizeBodies();
+  model = std::move(updated);
+  return Status::Ok();
+}
+
+Status ApplyLimitsFile(RobotModel& model, const std::string& path) {
+  auto text = ReadFile(path, size_t(16) << 20);
+  if (!text.ok()) return text.status();
+  return ApplyLimitsJson(model, *text, path);
+}
+
+Expected<std::shared_ptr<const RobotModel>> LoadRobot(const std::string& urdf_path, const RobotLoadOptions& options) {
+  auto text = ReadFile(urdf_path, size_t(256) << 20);
+  if (!text.ok()) return text.status();
+  auto model = ParseUrdf(*text, urdf_path, DirectoryOf(urdf_path));
+  if (!model.ok()) return model.status();
+  model->source_path = urdf_path;
+  std::string limits_path = options.limits_path;
+  if (limits_path.empty() && options.use_sidecar) {
+    const std::string sidecar = SidecarLimitsPath(urdf_path);
+    if (FileExists(sidecar)) limits_path = sidecar;
+  }
+  if (!limits_path.empty()) {
+    SM_RETURN_IF_ERROR(ApplyLimitsFile(*model, limits_path));
+  } else if (model->nq() > 0) {
+    model->warnings.push_back("no limits file (" + SidecarLimitsPath(urdf_path) +
+                              "): acceleration limits are missing, so trajectories cannot be planned");
+  }
+  return std::shared_ptr<const RobotModel>(std::make_shared<RobotModel>(std::move(model).value()));
+}
+
+}  // namespace sketchmimic

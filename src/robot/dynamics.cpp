@@ -1,0 +1,286 @@
+#include "robot/dynamics.hpp"
+
+#include <string>
+
+namespace sketchmimic {
+
+namespace internal {
+void JointTransforms(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q);
+}  // namespace internal
+
+namespace {
+
+using Eigen::Vector3d;
+
+Status CheckSize(const char* what, Eigen::Index size, int nq) {
+  if (size == nq) return Status::Ok();
+  return InvalidInput(std::string(what) + " has size " + std::to_string(size) + ", expected nq = " + std::to_string(nq));
+}
+
+Status CheckData(const RobotModel& model, const RobotData& data) {
+  if (data.nq != model.nq() || data.num_bodies != static_cast<int>(model.bodies.size())) {
+    return InvalidInput("RobotData was made for a different robot");
+  }
+  return Status::Ok();
+}
+
+// Spatial inertia times a motion vector (w, v), in body coordinates.
+inline void ApplyInertia(const Body& body, const Vector3d& w, const Vector3d& v, Vector3d& n, Vector3d& f) {
+  const double m = body.mass_properties.mass;
+  n.noalias() = body.inertia_origin * w;
+  n += body.mass_com.cross(v);
+  f = m * v - body.mass_com.cross(w);
+}
+
+// Recursive Newton-Euler over prepared joint transforms (data.parent_from_body).
+// qd and qdd may be null (zero). base_acceleration is the linear acceleration
+// given to the root: -gravity includes gravity, zero excludes it.
+void Rnea(const RobotModel& model, RobotData& data, const double* qd, const double* qdd,
+          const Vector3d& base_acceleration, Eigen::Ref<Eigen::VectorXd> tau) {
+  const int nb = data.num_bodies;
+  data.w[0].setZero();
+  data.v[0].setZero();
+  data.dw[0].setZero();
+  data.dv[0] = base_acceleration;
+  for (int i = 1; i < nb; ++i) {
+    const Body& body = model.bodies[i];
+    const int p = body.parent;
+    const Transform& x = data.parent_from_body[i];
+    const auto rt = x.rotation.transpose();
+    const double qdi = qd ? qd[i - 1] : 0.0;
+    const double qddi = qdd ? qdd[i - 1] : 0.0;
+    const Vector3d& wp = data.w[p];
+    Vector3d& w = data.w[i];
+    Vector3d& v = data.v[i];
+    Vector3d& dw = data.dw[i];
+    Vector3d& dv = data.dv[i];
+    w.noalias() = rt * wp;
+    v.noalias() = rt * (data.v[p] + wp.cross(x.translation));
+    dw.noalias() = rt * data.dw[p];
+    dv.noalias() = rt * (data.dv[p] + data.dw[p].cross(x.translation));
+    if (body.type == JointType::kPrismatic) {
+      const Vector3d sv = body.axis * qdi;
+      v += sv;
+      dv += body.axis * qddi + w.cross(sv);
+    } else {
+      const Vector3d sw = body.axis * qdi;
+      w += sw;
+      dw += body.axis * qddi + w.cross(sw);
+      dv += v.cross(sw);
+    }
+    // f = I a + v x* (I v)
+    Vector3d hn, hf;
+    ApplyInertia(body, w, v, hn, hf);
+    ApplyInertia(body, dw, dv, data.n[i], data.f[i]);
+    data.n[i] += w.cross(hn) + v.cross(hf);
+    data.f[i] += w.cross(hf);
+  }
+  for (int i = nb - 1; i >= 1; --i) {
+    const Body& body = model.bodies[i];
+    tau[i - 1] = body.type == JointType::kPrismatic ? body.axis.dot(data.f[i]) : body.axis.dot(data.n[i]);
+    const int p = body.parent;
+    if (p > 0) {
+      const Transform& x = data.parent_from_body[i];
+      const Vector3d fp = x.rotation * data.f[i];
+      data.n[p] += x.rotation * data.n[i] + x.translation.cross(fp);
+      data.f[p] += fp;
+    }
+  }
+}
+
+}  // namespace
+
+Status InverseDynamics(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd,
+                       Eigen::Ref<Eigen::VectorXd> tau) {
+  SM_RETURN_IF_ERROR(CheckData(model, data));
+  SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("qd", qd.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("qdd", qdd.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("tau", tau.size(), model.nq()));
+  internal::JointTransforms(model, data, q);
+  Rnea(model, data, qd.data(), qdd.data(), -model.gravity, tau);
+  return Status::Ok();
+}
+
+Status CoriolisForces(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> coriolis) {
+  SM_RETURN_IF_ERROR(CheckData(model, data));
+  SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("qd", qd.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("coriolis", coriolis.size(), model.nq()));
+  internal::JointTransforms(model, data, q);
+  Rnea(model, data, qd.data(), nullptr, Vector3d::Zero(), coriolis);
+  return Status::Ok();
+}
+
+Status GravityForces(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     Eigen::Ref<Eigen::VectorXd> gravity) {
+  SM_RETURN_IF_ERROR(CheckData(model, data));
+  SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("gravity", gravity.size(), model.nq()));
+  internal::JointTransforms(model, data, q);
+  Rnea(model, data, nullptr, nullptr, -model.gravity, gravity);
+  return Status::Ok();
+}
+
+Status MassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                  Eigen::Ref<Eigen::MatrixXd> mass_matrix) {
+  SM_RETURN_IF_ERROR(CheckData(model, data));
+  SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
+  if (mass_matrix.rows() != model.nq() || mass_matrix.cols() != model.nq()) {
+    return InvalidInput("mass matrix is " + std::to_string(mass_matrix.rows()) + "x" +
+                        std::to_string(mass_matrix.cols()) + ", expected nq x nq = " + std::to_string(model.nq()));
+  }
+  internal::JointTransforms(model, data, q);
+  const int nb = data.num_bodies;
+  // Spatial inertias in body coordinates, (w, v) ordering.
+  for (int i = 1; i < nb; ++i) {
+    const Body& body = model.bodies[i];
+    Matrix6d& ic = data.composite_inertia[i];
+    Eigen::Matrix3d mc;
+    const Vector3d& h = body.mass_com;
+    mc << 0.0, -h.z(), h.y(), h.z(), 0.0, -h.x(), -h.y(), h.x(), 0.0;
+    ic.topLeftCorner<3, 3>() = body.inertia_origin;
+    ic.topRightCorner<3, 3>() = mc;
+    ic.bottomLeftCorner<3, 3>() = mc.transpose();
+    ic.bottomRightCorner<3, 3>() = body.mass_properties.mass * Eigen::Matrix3d::Identity();
+  }
+  // Motion transform from parent to child coordinates for body i.
+  const auto motion_transform = [&data](int i) {
+    const Transform& x = data.parent_from_body[i];
+    const Eigen::Matrix3d rt = x.rotation.transpose();
+    Eigen::Matrix3d t;
+    const Vector3d& p = x.translation;
+    t << 0.0, -p.z(), p.y(), p.z(), 0.0, -p.x(), -p.y(), p.x(), 0.0;
+    Matrix6d m = Matrix6d::Zero();
+    m.topLeftCorner<3, 3>() = rt;
+    m.bottomLeftCorner<3, 3>() = -rt * t;
+    m.bottomRightCorner<3, 3>() = rt;
+    return m;
+  };
+  const auto motion_subspace = [&model](int i) {
+    Eigen::Matrix<double, 6, 1> s = Eigen::Matrix<double, 6, 1>::Zero();
+    const Body& body = model.bodies[i];
+    if (body.type == JointType::kPrismatic) {
+      s.tail<3>() = body.axis;
+    } else {
+      s.head<3>() = body.axis;
+    }
+    return s;
+  };
+  mass_matrix.setZero();
+  for (int i = nb - 1; i >= 1; --i) {
+    const int p = model.bodies[i].parent;
+    const Matrix6d x = motion_transform(i);
+    if (p > 0) data.composite_inertia[p].noalias() += x.transpose() * data.composite_inertia[i] * x;
+    Eigen::Matrix<double, 6, 1> force = data.composite_inertia[i] * motion_subspace(i);
+    mass_matrix(i - 1, i - 1) = motion_subspace(i).dot(force);
+    for (int j = i; model.bodies[j].parent > 0;) {
+      force = motion_transform(j).transpose() * force;
+      j = model.bodies[j].parent;
+      const double mij = motion_subspace(j).dot(force);
+      mass_matrix(i - 1, j - 1) = mij;
+      mass_matrix(j - 1, i - 1) = mij;
+    }
+  }
+  return Status::Ok();
+}
+
+Status PathDynamics(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                    const Eigen::Ref<const Eigen::VectorXd>& dq_ds, const Eigen::Ref<const Eigen::VectorXd>& d2q_ds2,
+                    Eigen::Ref<Eigen::VectorXd> a, Eigen::Ref<Eigen::VectorXd> b, Eigen::Ref<Eigen::VectorXd> c) {
+  SM_RETURN_IF_ERROR(CheckData(model, data));
+  SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("dq_ds", dq_ds.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("d2q_ds2", d2q_ds2.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("a", a.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("b", b.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("c", c.size(), model.nq()));
+  internal::JointTransforms(model, data, q);
+  // Three accelerations share one velocity pass with velocity q':
+  //   b: velocity q', acceleration q'', no gravity  -> M q'' + C(q, q')
+  //   a: zero velocity, acceleration q', no gravity -> M q'
+  //   c: zero velocity and acceleration, gravity     -> G(q)
+  // For a and c the velocity product terms vanish, so they are plain
+  // accelerations propagated without the velocity-dependent terms.
+  const int nb = data.num_bodies;
+  data.w[0].setZero();
+  data.v[0].setZero();
+  data.dw[0].setZero();
+  data.dv[0].setZero();
+  data.dw2[0].setZero();
+  data.dv2[0].setZero();
+  const Vector3d g0 = -model.gravity;
+  for (int i = 1; i < nb; ++i) {
+    const Body& body = model.bodies[i];
+    const int p = body.parent;
+    const Transform& x = data.parent_from_body[i];
+    const auto rt = x.rotation.transpose();
+    const double qdi = dq_ds[i - 1];
+    const double qddi = d2q_ds2[i - 1];
+    const Vector3d& wp = data.w[p];
+    Vector3d& w = data.w[i];
+    Vector3d& v = data.v[i];
+    w.noalias() = rt * wp;
+    v.noalias() = rt * (data.v[p] + wp.cross(x.translation));
+    data.dw[i].noalias() = rt * data.dw[p];
+    data.dv[i].noalias() = rt * (data.dv[p] + data.dw[p].cross(x.translation));
+    data.dw2[i].noalias() = rt * data.dw2[p];
+    data.dv2[i].noalias() = rt * (data.dv2[p] + data.dw2[p].cross(x.translation));
+    if (body.type == JointType::kPrismatic) {
+      const Vector3d sv = body.axis * qdi;
+      v += sv;
+      data.dv[i] += body.axis * qddi + w.cross(sv);
+      data.dv2[i] += sv;
+    } else {
+      const Vector3d sw = body.axis * qdi;
+      w += sw;
+      data.dw[i] += body.axis * qddi + w.cross(sw);
+      data.dv[i] += v.cross(sw);
+      data.dw2[i] += sw;
+    }
+    Vector3d hn, hf;
+    ApplyInertia(body, w, v, hn, hf);
+    ApplyInertia(body, data.dw[i], data.dv[i], data.n[i], data.f[i]);
+    data.n[i] += w.cross(hn) + v.cross(hf);
+    data.f[i] += w.cross(hf);
+    ApplyInertia(body, data.dw2[i], data.dv2[i], data.n2[i], data.f2[i]);
+  }
+  // Gravity seen in each body frame is a pure linear acceleration: propagate
+  // it (kept in n3 for the moment), then turn it into forces in (n3, f3).
+  std::vector<Vector3d>& gacc = data.n3;
+  gacc[0] = g0;
+  for (int i = 1; i < nb; ++i) {
+    gacc[i].noalias() = data.parent_from_body[i].rotation.transpose() * gacc[model.bodies[i].parent];
+  }
+  for (int i = 1; i < nb; ++i) {
+    const Body& body = model.bodies[i];
+    const Vector3d acc = gacc[i];
+    data.f3[i] = body.mass_properties.mass * acc;
+    gacc[i] = body.mass_com.cross(acc);  // n3 now holds the moment
+  }
+  for (int i = nb - 1; i >= 1; --i) {
+    const Body& body = model.bodies[i];
+    const bool prismatic = body.type == JointType::kPrismatic;
+    b[i - 1] = prismatic ? body.axis.dot(data.f[i]) : body.axis.dot(data.n[i]);
+    a[i - 1] = prismatic ? body.axis.dot(data.f2[i]) : body.axis.dot(data.n2[i]);
+    c[i - 1] = prismatic ? body.axis.dot(data.f3[i]) : body.axis.dot(data.n3[i]);
+    const int p = body.parent;
+    if (p > 0) {
+      const Transform& x = data.parent_from_body[i];
+      const Vector3d fp = x.rotation * data.f[i];
+      data.n[p] += x.rotation * data.n[i] + x.translation.cross(fp);
+      data.f[p] += fp;
+      const Vector3d fp2 = x.rotation * data.f2[i];
+      data.n2[p] += x.rotation * data.n2[i] + x.translation.cross(fp2);
+      data.f2[p] += fp2;
+      const Vector3d fp3 = x.rotation * data.f3[i];
+      data.n3[p] += x.rotation * data.n3[i] + x.translation.cross(fp3);
+      data.f3[p] += fp3;
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,125 @@
+#include "robot/kinematics.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace sketchmimic {
+
+namespace internal {
+
+// Rotation by angle about a unit axis (Rodrigues' formula).
+inline Eigen::Matrix3d AxisRotation(const Eigen::Vector3d& axis, double angle) {
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  const double t = 1.0 - c;
+  const double x = axis.x(), y = axis.y(), z = axis.z();
+  Eigen::Matrix3d r;
+  r << t * x * x + c, t * x * y - s * z, t * x * z + s * y,
+       t * x * y + s * z, t * y * y + c, t * y * z - s * x,
+       t * x * z - s * y, t * y * z + s * x, t * z * z + c;
+  return r;
+}
+
+// Fills data.parent_from_body for configuration q. Sizes already checked.
+void JointTransforms(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  for (int i = 1; i < data.num_bodies; ++i) {
+    const Body& body = model.bodies[i];
+    Transform& x = data.parent_from_body[i];
+    const double qi = q[i - 1];
+    if (body.type == JointType::kPrismatic) {
+      x.rotation = body.parent_from_joint.rotation;
+      x.translation = body.parent_from_joint.translation + body.parent_from_joint.rotation * (body.axis * qi);
+    } else if (body.axis_index >= 0) {
+      // Axis along a coordinate axis: R_placement * Rot(e_k, +-q) only mixes two columns.
+      const double c = std::cos(qi);
+      const double s = body.axis_sign * std::sin(qi);
+      const int k = body.axis_index, a = (k + 1) % 3, b = (k + 2) % 3;
+      const Eigen::Matrix3d& rp = body.parent_from_joint.rotation;
+      x.rotation.col(k) = rp.col(k);
+      x.rotation.col(a) = c * rp.col(a) + s * rp.col(b);
+      x.rotation.col(b) = c * rp.col(b) - s * rp.col(a);
+      x.translation = body.parent_from_joint.translation;
+    } else {
+      x.rotation.noalias() = body.parent_from_joint.rotation * AxisRotation(body.axis, qi);
+      x.translation = body.parent_from_joint.translation;
+    }
+  }
+}
+
+}  // namespace internal
+
+namespace {
+
+Status CheckConfiguration(const RobotModel& model, const RobotData& data,
+                          const Eigen::Ref<const Eigen::VectorXd>& q, const char* what) {
+  if (data.nq != model.nq() || data.num_bodies != static_cast<int>(model.bodies.size())) {
+    return InvalidInput("RobotData was made for a different robot (nq " + std::to_string(data.nq) +
+                        ", model nq " + std::to_string(model.nq()) + ")");
+  }
+  if (q.size() != model.nq()) {
+    return InvalidInput(std::string(what) + " has size " + std::to_string(q.size()) + ", expected nq = " +
+                        std::to_string(model.nq()));
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status ValidatePoint(const RobotModel& model, const RobotPoint& point) {
+  if (point.link < 0 || point.link >= static_cast<int>(model.links.size())) {
+    return InvalidInput("link index " + std::to_string(point.link) + " is out of range (robot has " +
+                        std::to_string(model.links.size()) + " links)");
+  }
+  if (!point.offset.allFinite()) return InvalidInput("point offset on link '" + model.links[point.link].name + "' is not finite");
+  return Status::Ok();
+}
+
+Status ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  SM_RETURN_IF_ERROR(CheckConfiguration(model, data, q, "q"));
+  internal::JointTransforms(model, data, q);
+  data.world_from_body[0] = Transform::Identity();
+  for (int i = 1; i < data.num_bodies; ++i) {
+    const Transform& parent = data.world_from_body[model.bodies[i].parent];
+    const Transform& local = data.parent_from_body[i];
+    Transform& out = data.world_from_body[i];
+    out.rotation.noalias() = parent.rotation * local.rotation;
+    out.translation = parent.rotation * local.translation + parent.translation;
+  }
+  return Status::Ok();
+}
+
+Transform LinkPose(const RobotModel& model, const RobotData& data, int link) {
+  assert(link >= 0 && link < static_cast<int>(model.links.size()));
+  const Link& l = model.links[link];
+  return data.world_from_body[l.body] * l.body_from_link;
+}
+
+Eigen::Vector3d PointPosition(const RobotModel& model, const RobotData& data, const RobotPoint& point) {
+  assert(point.link >= 0 && point.link < static_cast<int>(model.links.size()));
+  const Link& l = model.links[point.link];
+  return data.world_from_body[l.body] * (l.body_from_link * point.offset);
+}
+
+Status PointJacobian(const RobotModel& model, const RobotData& data, const RobotPoint& point,
+                     Eigen::Ref<Eigen::Matrix3Xd> jacobian) {
+  SM_RETURN_IF_ERROR(ValidatePoint(model, point));
+  if (jacobian.cols() != model.nq()) {
+    return InvalidInput("jacobian has " + std::to_string(jacobian.cols()) + " columns, expected nq = " +
+                        std::to_string(model.nq()));
+  }
+  jacobian.setZero();
+  const Eigen::Vector3d p = PointPosition(model, data, point);
+  for (int b = model.links[point.link].body; b > 0; b = model.bodies[b].parent) {
+    const Body& body = model.bodies[b];
+    const Transform& pose = data.world_from_body[b];
+    const Eigen::Vector3d axis = pose.rotation * body.axis;
+    if (body.type == JointType::kPrismatic) {
+      jacobian.col(b - 1) = axis;
+    } else {
+      jacobian.col(b - 1) = axis.cross(p - pose.translation);
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,38 @@
+// Forward kinematics and point Jacobians (free functions on a constant model
+// and a per-thread RobotData workspace).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/status.hpp"
+#include "robot/robot_data.hpp"
+#include "robot/robot_model.hpp"
+
+namespace sketchmimic {
+
+/// A point fixed on a link: the link index and its position in the link frame.
+struct RobotPoint {
+  int link = 0;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+};
+
+/// Computes the pose of every body for configuration q (size nq).
+/// Results land in data.parent_from_body and data.world_from_body.
+Status ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// Pose of a link in the root frame. Requires ForwardKinematics first.
+Transform LinkPose(const RobotModel& model, const RobotData& data, int link);
+
+/// Root-frame position of a point on a link. Requires ForwardKinematics first.
+Eigen::Vector3d PointPosition(const RobotModel& model, const RobotData& data, const RobotPoint& point);
+
+/// The 3 x nq Jacobian d(position)/dq of a point on a link, in the root frame.
+/// Columns of dofs that do not move the point are zero. Requires
+/// ForwardKinematics first. `jacobian` must be 3 x nq.
+Status PointJacobian(const RobotModel& model, const RobotData& data, const RobotPoint& point,
+                     Eigen::Ref<Eigen::Matrix3Xd> jacobian);
+
+/// Checks that a point refers to an existing link and has a finite offset.
+Status ValidatePoint(const RobotModel& model, const RobotPoint& point);
+
+}  // namespace sketchmimic

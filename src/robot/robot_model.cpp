@@ -1,0 +1,135 @@
+#include "robot/robot_model.hpp"
+
+#include <cmath>
+
+namespace sketchmimic {
+
+namespace {
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return m;
+}
+
+}  // namespace
+
+const char* JointTypeName(JointType type) {
+  switch (type) {
+    case JointType::kRevolute: return "revolute";
+    case JointType::kContinuous: return "continuous";
+    case JointType::kPrismatic: return "prismatic";
+    case JointType::kFixed: return "fixed";
+  }
+  return "unknown";
+}
+
+Eigen::Matrix3d MassProperties::InertiaAboutOrigin() const {
+  const Eigen::Matrix3d c = Skew(com);
+  return inertia_com + mass * c * c.transpose();
+}
+
+MassProperties MassProperties::Combine(const MassProperties& a, const MassProperties& b) {
+  MassProperties out;
+  out.mass = a.mass + b.mass;
+  if (out.mass <= 0.0) return out;
+  out.com = (a.mass * a.com + b.mass * b.com) / out.mass;
+  const auto shifted = [&out](const MassProperties& p) {
+    const Eigen::Matrix3d d = Skew(p.com - out.com);
+    return Eigen::Matrix3d(p.inertia_com + p.mass * d * d.transpose());
+  };
+  out.inertia_com = shifted(a) + shifted(b);
+  return out;
+}
+
+MassProperties MassProperties::Transformed(const Transform& parent_from_this) const {
+  MassProperties out;
+  out.mass = mass;
+  out.com = parent_from_this * com;
+  out.inertia_com = parent_from_this.rotation * inertia_com * parent_from_this.rotation.transpose();
+  return out;
+}
+
+std::vector<std::string> RobotModel::DofNames() const {
+  std::vector<std::string> names;
+  names.reserve(nq());
+  for (int i = 0; i < nq(); ++i) names.push_back(DofName(i));
+  return names;
+}
+
+std::optional<int> RobotModel::FindLink(const std::string& link_name) const {
+  for (int i = 0; i < static_cast<int>(links.size()); ++i) {
+    if (links[i].name == link_name) return i;
+  }
+  return std::nullopt;
+}
+
+std::optional<int> RobotModel::FindJoint(const std::string& joint_name) const {
+  for (int i = 0; i < static_cast<int>(joints.size()); ++i) {
+    if (joints[i].name == joint_name) return i;
+  }
+  return std::nullopt;
+}
+
+std::optional<int> RobotModel::FindDof(const std::string& joint_name) const {
+  const auto joint = FindJoint(joint_name);
+  if (!joint || joints[*joint].dof < 0) return std::nullopt;
+  return joints[*joint].dof;
+}
+
+double RobotModel::TotalMass() const {
+  double mass = 0.0;
+  for (const Link& link : links) mass += link.has_inertial ? link.mass_properties.mass : 0.0;
+  return mass;
+}
+
+Eigen::VectorXd RobotModel::LowerLimits() const {
+  Eigen::VectorXd v(nq());
+  for (int i = 0; i < nq(); ++i) v[i] = limits[i].lower;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::UpperLimits() const {
+  Eigen::VectorXd v(nq());
+  for (int i = 0; i < nq(); ++i) v[i] = limits[i].upper;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::NeutralConfiguration() const {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(nq());
+  for (int i = 0; i < nq(); ++i) {
+    const DofLimits& l = limits[i];
+    if (l.lower > 0.0 || l.upper < 0.0) q[i] = 0.5 * (l.lower + l.upper);
+  }
+  return q;
+}
+
+void RobotModel::FinalizeBodies() {
+  for (Body& body : bodies) body.mass_properties = MassProperties();
+  for (const Link& link : links) {
+    if (!link.has_inertial || link.mass_properties.mass <= 0.0) continue;
+    Body& body = bodies[link.body];
+    body.mass_properties =
+        MassProperties::Combine(body.mass_properties, link.mass_properties.Transformed(link.body_from_link));
+  }
+  has_inertials = false;
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    Body& body = bodies[i];
+    body.inertia_origin = body.mass_properties.InertiaAboutOrigin();
+    body.mass_com = body.mass_properties.mass * body.mass_properties.com;
+    if (i > 0 && body.mass_properties.mass > 0.0) has_inertials = true;
+    body.axis_index = -1;
+    for (int k = 0; k < 3; ++k) {
+      if (body.axis[(k + 1) % 3] == 0.0 && body.axis[(k + 2) % 3] == 0.0) {
+        body.axis_index = k;
+        body.axis_sign = body.axis[k] > 0.0 ? 1.0 : -1.0;
+      }
+    }
+  }
+  has_acceleration_limits = nq() > 0;
+  for (const DofLimits& l : limits) {
+    if (!std::isfinite(l.acceleration)) has_acceleration_limits = false;
+  }
+}
+
+}  // namespace sketchmimic

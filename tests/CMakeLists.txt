@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+find_package(orocos_kdl REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE SKETCHMIMIC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB SKETCHMIMIC_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+list(FILTER SKETCHMIMIC_TEST_SOURCES EXCLUDE REGEX "/ui/")
+
+add_library(sketchmimic_test_support STATIC ${SKETCHMIMIC_TEST_SUPPORT})
+target_include_directories(sketchmimic_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(sketchmimic_test_support SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(sketchmimic_test_support PUBLIC sketchmimic_core GTest::gtest GTest::gmock
+                      ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
+target_compile_definitions(sketchmimic_test_support PUBLIC SKETCHMIMIC_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+
+add_executable(sketchmimic_tests ${SKETCHMIMIC_TEST_SOURCES})
+target_link_libraries(sketchmimic_tests PRIVATE sketchmimic_test_support GTest::gmock_main)
+add_dependencies(sketchmimic_tests sketchmimic)
+gtest_discover_tests(sketchmimic_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
