@@ -1,0 +1,81 @@
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+
+#include "platform/platform.hpp"
+
+namespace sketchmimic::ui {
+
+namespace {
+
+std::string g_glfw_error;
+
+void OnGlfwError(int code, const char* description) { g_glfw_error = description ? description : "GLFW error"; }
+
+void* GlfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+
+class GlfwPlatform : public Platform {
+ public:
+  explicit GlfwPlatform(GLFWwindow* window) : window_(window) {}
+  ~GlfwPlatform() override {
+    ShutdownImGui();
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+  GlProcLoader proc_loader() const override { return &GlfwProc; }
+  bool ShouldClose() const override { return glfwWindowShouldClose(window_); }
+  void RequestClose() override { glfwSetWindowShouldClose(window_, 1); }
+  void PollEvents() override { glfwPollEvents(); }
+  void InitImGui() override {
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    imgui_initialized_ = true;
+  }
+  void ShutdownImGui() override {
+    if (imgui_initialized_) ImGui_ImplGlfw_Shutdown();
+    imgui_initialized_ = false;
+  }
+  void NewImGuiFrame() override { ImGui_ImplGlfw_NewFrame(); }
+  void SwapBuffers() override { glfwSwapBuffers(window_); }
+  int framebuffer_width() const override {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    return w;
+  }
+  int framebuffer_height() const override {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    return h;
+  }
+  bool headless() const override { return false; }
+  void SetTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
+
+ private:
+  GLFWwindow* window_;
+  bool imgui_initialized_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Platform> CreateGlfwPlatform(int width, int height, const std::string& title, std::string& error) {
+  glfwSetErrorCallback(OnGlfwError);
+  if (!glfwInit()) {
+    error = "cannot open a window: " + (g_glfw_error.empty() ? std::string("no display") : g_glfw_error);
+    return nullptr;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window) {
+    error = "cannot create an OpenGL 3.3 window: " + g_glfw_error;
+    glfwTerminate();
+    return nullptr;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  return std::make_unique<GlfwPlatform>(window);
+}
+
+}  // namespace sketchmimic::ui

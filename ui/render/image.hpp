@@ -1,0 +1,14 @@
+// PNG output for screenshots (stb_image_write), written atomically.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/status.hpp"
+
+namespace sketchmimic::ui {
+
+/// Writes RGBA pixels (top row first) as a PNG file.
+Status WritePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgba);
+
+}  // namespace sketchmimic::ui
