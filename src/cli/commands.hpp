@@ -19,5 +19,6 @@ inline constexpr int kExitBadInput = 2;  ///< Bad input or usage.
 int ReportError(const Status& status);
 
 void RegisterRobotCommands(CLI::App& app, int& exit_code);
+void RegisterSolveCommands(CLI::App& app, int& exit_code);
 
 }  // namespace sketchmimic::cli

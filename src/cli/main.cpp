@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "sketchmimic 0.1.0");
   int exit_code = kExitOk;
   RegisterRobotCommands(app, exit_code);
+  RegisterSolveCommands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -122,4 +122,35 @@ Status PointJacobian(const RobotModel& model, const RobotData& data, const Robot
   return Status::Ok();
 }
 
+Status PointHessianContraction(const RobotModel& model, const RobotData& data, const RobotPoint& point,
+                               const Eigen::Vector3d& r, Eigen::Ref<Eigen::MatrixXd> out) {
+  SM_RETURN_IF_ERROR(ValidatePoint(model, point));
+  const int n = model.nq();
+  if (out.rows() != n || out.cols() != n) return InvalidInput("Hessian contraction output must be nq x nq");
+  out.setZero();
+  const Eigen::Vector3d p = PointPosition(model, data, point);
+  // Chain of bodies from the point's body to the root, and their axes and columns.
+  int chain[256];
+  int len = 0;
+  for (int b = model.links[point.link].body; b > 0 && len < 256; b = model.bodies[b].parent) chain[len++] = b;
+  Eigen::Vector3d axis[256], col[256];
+  for (int k = 0; k < len; ++k) {
+    const int b = chain[k];
+    const Transform& pose = data.world_from_body[b];
+    axis[k] = pose.rotation * model.bodies[b].axis;
+    col[k] = model.bodies[b].type == JointType::kPrismatic ? axis[k] : Eigen::Vector3d(axis[k].cross(p - pose.translation));
+  }
+  // chain[k] is deeper than chain[k + 1]: for i at or above j (index ki >= kj).
+  for (int kj = 0; kj < len; ++kj) {
+    for (int ki = kj; ki < len; ++ki) {
+      if (model.bodies[chain[ki]].type == JointType::kPrismatic) continue;
+      const double v = r.dot(axis[ki].cross(col[kj]));
+      const int i = chain[ki] - 1, j = chain[kj] - 1;
+      out(i, j) += v;
+      if (i != j) out(j, i) += v;
+    }
+  }
+  return Status::Ok();
+}
+
 }  // namespace sketchmimic

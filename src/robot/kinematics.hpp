@@ -32,6 +32,14 @@ Eigen::Vector3d PointPosition(const RobotModel& model, const RobotData& data, co
 Status PointJacobian(const RobotModel& model, const RobotData& data, const RobotPoint& point,
                      Eigen::Ref<Eigen::Matrix3Xd> jacobian);
 
+/// Contraction of the point's position Hessian with a vector r:
+/// out(i, j) = sum_c r_c d2p_c / dq_i dq_j (nq x nq, symmetric). Uses
+/// d(col_j)/dq_i = a_i x col_j for a revolute joint i at or before j on the
+/// chain (0 for prismatic i), where col_j is column j of the point Jacobian.
+/// Requires ForwardKinematics first.
+Status PointHessianContraction(const RobotModel& model, const RobotData& data, const RobotPoint& point,
+                               const Eigen::Vector3d& r, Eigen::Ref<Eigen::MatrixXd> out);
+
 /// Checks that a point refers to an existing link and has a finite offset.
 Status ValidatePoint(const RobotModel& model, const RobotPoint& point);
 

@@ -1,0 +1,80 @@
+// Stage 1: fit a clamped cubic B-spline joint path to the sketch (paper eq. 5)
+//
+//   min_P  f_g(P) + alpha f_c(P)   s.t.  q_min <= P_i <= q_max
+//
+// f_g = sum_i w_i sum_k W_k ||FK_k(p(s_i)) - x_k(s_i)||^2 over collocation
+// points s_i (trapezoid weights w_i summing to 1, so f_g approximates the
+// integral of eq. 3), and f_c = integral_0^1 ||p''(s)||^2 ds computed exactly.
+// The box constraints on control points keep the whole path within the joint
+// limits (convex-hull property).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/progress.hpp"
+#include "core/status.hpp"
+#include "robot/kinematics.hpp"
+#include "sketch/parameterization.hpp"
+#include "spline/bspline.hpp"
+#include "spline/knots.hpp"
+
+namespace sketchmimic {
+
+enum class HessianMode {
+  kExact,          ///< Exact Hessian: J^T J plus the residual-weighted second derivatives of FK.
+  kGaussNewton,    ///< J^T J only (plus the exact smoothing term).
+  kLimitedMemory,  ///< Ipopt's L-BFGS.
+};
+
+struct GeometricOptions {
+  double alpha = 0.0;              ///< Smoothing weight.
+  int control_points = 16;
+  int collocation_points = 0;      ///< 0: max(100, 8 * control_points).
+  KnotOptions knots;
+  bool curvature_knots = true;     ///< false: uniform knots.
+  int ik_seeds = 4;                ///< Initial paths tried (neutral pose + seeded random poses).
+  unsigned seed = 1;               ///< Random seed for the re-seeds.
+  HessianMode hessian = HessianMode::kExact;
+  int max_iterations = 200;
+  double tolerance = 1e-9;         ///< Relative to the initial objective.
+};
+
+/// One mimicked point: which sketch of the parameterization it follows.
+struct PathTarget {
+  RobotPoint point;
+  int sketch = 0;
+};
+
+struct GeometricResult {
+  JointPath path;
+  double objective = 0.0;          ///< f_g + alpha f_c at the solution.
+  double geometric_error = 0.0;    ///< f_g (m^2, weighted).
+  double smoothness = 0.0;         ///< f_c.
+  double initial_geometric_error = 0.0;
+  int iterations = 0;
+  double init_ms = 0.0;            ///< Knots and IK-seeded initial path.
+  double solve_ms = 0.0;           ///< Ipopt.
+  std::string solver_status;
+};
+
+/// Initial control points (paper IV-B): p_1 = IK(seed, x(0)),
+/// p_i = IK(p_{i-1}, x(argmax N_i)), for several seeds; keeps the path
+/// closest to the sketch.
+Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const std::vector<PathTarget>& targets,
+                                               const SketchParameterization& sketch, const BSplineBasis& basis,
+                                               int num_seeds, unsigned seed);
+
+/// Runs stage 1. With `warm_start` (a path with the same number of control
+/// points, e.g. the previous result when only alpha changed), its knots and
+/// control points are the starting point and no IK is run.
+Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<PathTarget>& targets,
+                                  const SketchParameterization& sketch, const GeometricOptions& options,
+                                  const JointPath* warm_start = nullptr, const ProgressCallback& progress = {},
+                                  const StopToken& stop = {});
+
+/// f_g of a path at uniform collocation points (for metrics and seeds).
+double GeometricError(const RobotModel& model, RobotData& data, const std::vector<PathTarget>& targets,
+                      const SketchParameterization& sketch, const JointPath& path, int samples);
+
+}  // namespace sketchmimic

@@ -1,0 +1,35 @@
+#include "io/report_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "io/file_util.hpp"
+
+namespace sketchmimic {
+
+std::string FormatReportJson(const SolveMetrics& m, const std::string& status, const std::string& extra_json) {
+  nlohmann::json doc;
+  doc["status"] = status;
+  doc["geometric_mse"] = m.geometric_mse;
+  doc["temporal_mse"] = m.temporal_mse;
+  doc["duration"] = m.duration;
+  doc["sketch_duration"] = m.sketch_duration;
+  doc["feasible"] = m.feasible;
+  doc["max_ratio"] = {{"velocity", m.ratios.velocity},
+                      {"acceleration", m.ratios.acceleration},
+                      {"torque", m.torque_checked ? nlohmann::json(m.ratios.torque) : nlohmann::json(nullptr)}};
+  doc["solve_ms"] = {{"geometric", m.geometric_ms}, {"timing", m.timing_ms}, {"total", m.total_ms}};
+  doc["iterations"] = {{"geometric", m.geometric_iterations}, {"timing", m.timing_iterations}};
+  doc["timing_refinements"] = m.timing_refinements;
+  doc["torque_checked"] = m.torque_checked;
+  if (!extra_json.empty()) {
+    const nlohmann::json extra = nlohmann::json::parse(extra_json, nullptr, false);
+    if (extra.is_object()) doc.update(extra);
+  }
+  return doc.dump(2) + "\n";
+}
+
+Status WriteReportJson(const std::string& path, const SolveMetrics& metrics, const std::string& status) {
+  return WriteFileAtomic(path, FormatReportJson(metrics, status));
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,218 @@
+#include "io/trajectory_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "io/csv.hpp"
+#include "io/file_util.hpp"
+#include "robot/dynamics.hpp"
+
+namespace sketchmimic {
+
+namespace {
+
+std::string Num(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.10g", v);
+  return buffer;
+}
+
+}  // namespace
+
+Expected<SampledTrajectory> SampleTrajectory(const RobotModel& model, const Trajectory& trajectory, double rate_hz) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz) || rate_hz > 1e5) {
+    return InvalidInput("sample rate " + Num(rate_hz) + " Hz must be in (0, 100000]");
+  }
+  const double duration = trajectory.duration();
+  if (!(duration > 0.0) || !std::isfinite(duration)) return InvalidInput("trajectory has no duration");
+  const long steps = static_cast<long>(std::floor(duration * rate_hz + 1e-9));
+  if (steps > 50'000'000) return InvalidInput("trajectory would have too many samples at " + Num(rate_hz) + " Hz");
+  std::vector<double> times;
+  for (long k = 0; k <= steps; ++k) times.push_back(k / rate_hz);
+  if (duration - times.back() > 1e-9) times.push_back(duration);
+  SampledTrajectory out;
+  out.joint_names = model.DofNames();
+  out.t = times;
+  const int n = model.nq(), m = static_cast<int>(times.size());
+  out.q.resize(m, n);
+  out.qd.resize(m, n);
+  out.qdd.resize(m, n);
+  if (model.has_inertials) out.tau.resize(m, n);
+  RobotData data(model);
+  Eigen::VectorXd tau(n);
+  for (int k = 0; k < m; ++k) {
+    const TrajectoryPoint p = trajectory.At(times[k]);
+    out.q.row(k) = p.q.transpose();
+    out.qd.row(k) = p.qd.transpose();
+    out.qdd.row(k) = p.qdd.transpose();
+    if (model.has_inertials) {
+      SM_RETURN_IF_ERROR(InverseDynamics(model, data, p.q, p.qd, p.qdd, tau));
+      out.tau.row(k) = tau.transpose();
+    }
+  }
+  return out;
+}
+
+Expected<TrajectoryFormat> ParseTrajectoryFormat(const std::string& name) {
+  if (name == "csv") return TrajectoryFormat::kCsv;
+  if (name == "json") return TrajectoryFormat::kJson;
+  if (name == "ros") return TrajectoryFormat::kRos;
+  return InvalidInput("unknown trajectory format '" + name + "' (expected csv, json or ros)");
+}
+
+std::string FormatTrajectoryCsv(const SampledTrajectory& tr) {
+  std::string out;
+  for (const std::string& note : tr.header_notes) out += "# " + note + "\n";
+  out += "t";
+  for (const auto& j : tr.joint_names) out += "," + j;
+  for (const auto& j : tr.joint_names) out += ",qd_" + j;
+  for (const auto& j : tr.joint_names) out += ",qdd_" + j;
+  if (tr.tau.size() > 0) {
+    for (const auto& j : tr.joint_names) out += ",tau_" + j;
+  }
+  out += "\n";
+  const int n = static_cast<int>(tr.joint_names.size());
+  for (int k = 0; k < tr.samples(); ++k) {
+    out += Num(tr.t[k]);
+    for (const Eigen::MatrixXd* m : {&tr.q, &tr.qd, &tr.qdd, &tr.tau}) {
+      if (m->size() == 0) continue;
+      for (int j = 0; j < n; ++j) out += "," + Num((*m)(k, j));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string FormatTrajectoryJson(const SampledTrajectory& tr) {
+  nlohmann::json doc;
+  doc["joint_names"] = tr.joint_names;
+  if (!tr.header_notes.empty()) doc["notes"] = tr.header_notes;
+  nlohmann::json points = nlohmann::json::array();
+  const int n = static_cast<int>(tr.joint_names.size());
+  for (int k = 0; k < tr.samples(); ++k) {
+    nlohmann::json p;
+    p["time_from_start"] = tr.t[k];
+    const auto row = [n, k](const Eigen::MatrixXd& m) {
+      std::vector<double> v(n);
+      for (int j = 0; j < n; ++j) v[j] = m(k, j);
+      return v;
+    };
+    p["positions"] = row(tr.q);
+    p["velocities"] = row(tr.qd);
+    p["accelerations"] = row(tr.qdd);
+    if (tr.tau.size() > 0) p["effort"] = row(tr.tau);
+    points.push_back(std::move(p));
+  }
+  doc["points"] = std::move(points);
+  return doc.dump(1) + "\n";
+}
+
+std::string FormatTrajectoryRosYaml(const SampledTrajectory& tr) {
+  std::string out = "# trajectory_msgs/JointTrajectory\n";
+  for (const std::string& note : tr.header_notes) out += "# " + note + "\n";
+  out += "header:\n  stamp: {secs: 0, nsecs: 0}\n  frame_id: ''\njoint_names: [";
+  for (size_t j = 0; j < tr.joint_names.size(); ++j) out += (j ? ", " : "") + std::string("'") + tr.joint_names[j] + "'";
+  out += "]\npoints:\n";
+  const int n = static_cast<int>(tr.joint_names.size());
+  const auto list = [n](const Eigen::MatrixXd& m, int k) {
+    std::string s = "[";
+    for (int j = 0; j < n; ++j) s += (j ? ", " : "") + Num(m(k, j));
+    return s + "]";
+  };
+  for (int k = 0; k < tr.samples(); ++k) {
+    const double t = tr.t[k];
+    long secs = static_cast<long>(std::floor(t));
+    long nsecs = std::lround((t - secs) * 1e9);
+    if (nsecs >= 1000000000L) {
+      ++secs;
+      nsecs -= 1000000000L;
+    }
+    out += "  - positions: " + list(tr.q, k) + "\n";
+    out += "    velocities: " + list(tr.qd, k) + "\n";
+    out += "    accelerations: " + list(tr.qdd, k) + "\n";
+    out += "    effort: " + (tr.tau.size() > 0 ? list(tr.tau, k) : std::string("[]")) + "\n";
+    out += "    time_from_start: {secs: " + std::to_string(secs) + ", nsecs: " + std::to_string(nsecs) + "}\n";
+  }
+  return out;
+}
+
+Status WriteTrajectory(const std::string& path, const SampledTrajectory& trajectory, TrajectoryFormat format) {
+  switch (format) {
+    case TrajectoryFormat::kCsv: return WriteFileAtomic(path, FormatTrajectoryCsv(trajectory));
+    case TrajectoryFormat::kJson: return WriteFileAtomic(path, FormatTrajectoryJson(trajectory));
+    case TrajectoryFormat::kRos: return WriteFileAtomic(path, FormatTrajectoryRosYaml(trajectory));
+  }
+  return Internal("unknown format");
+}
+
+Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const std::string& source,
+                                               const RobotModel& model, const Eigen::VectorXd& hold) {
+  auto table = ParseCsv(text, source);
+  if (!table.ok()) return table.status();
+  const std::string where = source + ":" + std::to_string(table->header_line);
+  const auto& header = table->header;
+  if (header.empty() || header[0] != "t") return InvalidInput(where + ": the first column must be 't'");
+  const int n = model.nq();
+  // Column of each dof for each quantity (-1 if absent).
+  std::vector<int> col_q(n, -1), col_qd(n, -1), col_qdd(n, -1), col_tau(n, -1);
+  for (int c = 1; c < static_cast<int>(header.size()); ++c) {
+    std::string name = header[c];
+    std::vector<int>* target = &col_q;
+    for (const auto& [prefix, vec] : {std::pair<const char*, std::vector<int>*>{"qdd_", &col_qdd},
+                                      {"qd_", &col_qd}, {"tau_", &col_tau}}) {
+      if (name.rfind(prefix, 0) == 0 && !model.FindDof(name)) {
+        name = name.substr(std::string(prefix).size());
+        target = vec;
+        break;
+      }
+    }
+    const auto dof = model.FindDof(name);
+    if (!dof) {
+      return InvalidInput(where + ": column '" + header[c] + "' names no movable joint of robot '" + model.name + "'");
+    }
+    (*target)[*dof] = c;
+  }
+  bool any = false;
+  for (int j = 0; j < n; ++j) {
+    if (col_q[j] >= 0) {
+      any = true;
+      if (col_qd[j] < 0 || col_qdd[j] < 0) {
+        return InvalidInput(where + ": joint '" + model.DofName(j) + "' needs qd_ and qdd_ columns too");
+      }
+    }
+  }
+  if (!any) return InvalidInput(where + ": no joint position columns");
+  SampledTrajectory tr;
+  tr.joint_names = model.DofNames();
+  const int m = static_cast<int>(table->rows.size());
+  if (m < 1) return InvalidInput(source + ": no samples");
+  tr.q.resize(m, n);
+  tr.qd.setZero(m, n);
+  tr.qdd.setZero(m, n);
+  for (int k = 0; k < m; ++k) {
+    const CsvRow& row = table->rows[k];
+    const double t = row.values[0];
+    if (k > 0 && !(t > tr.t.back())) {
+      return InvalidInput(source + ":" + std::to_string(row.line) + ": time must increase (t = " + Num(t) +
+                          " after " + Num(tr.t.back()) + ")");
+    }
+    tr.t.push_back(t);
+    for (int j = 0; j < n; ++j) {
+      tr.q(k, j) = col_q[j] >= 0 ? row.values[col_q[j]] : hold[j];
+      if (col_qd[j] >= 0) tr.qd(k, j) = row.values[col_qd[j]];
+      if (col_qdd[j] >= 0) tr.qdd(k, j) = row.values[col_qdd[j]];
+    }
+  }
+  return tr;
+}
+
+Expected<SampledTrajectory> ReadTrajectoryCsv(const std::string& path, const RobotModel& model,
+                                              const Eigen::VectorXd& hold) {
+  auto text = ReadFile(path);
+  if (!text.ok()) return text.status();
+  return ParseTrajectoryCsv(*text, path, model, hold);
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,97 @@
+#include "sketch/sketch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "io/csv.hpp"
+#include "io/file_util.hpp"
+
+namespace sketchmimic {
+
+double Sketch::Length() const {
+  double length = 0.0;
+  for (size_t i = 1; i < x.size(); ++i) length += (x[i] - x[i - 1]).norm();
+  return length;
+}
+
+Eigen::Vector3d Sketch::PositionAt(double time) const {
+  if (t.empty()) return Eigen::Vector3d::Zero();
+  if (time <= t.front()) return x.front();
+  if (time >= t.back()) return x.back();
+  const size_t hi = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
+  const size_t lo = hi - 1;
+  const double w = (time - t[lo]) / (t[hi] - t[lo]);
+  return (1.0 - w) * x[lo] + w * x[hi];
+}
+
+Status ValidateSketch(const Sketch& sketch, const std::vector<int>* lines) {
+  const std::string src = sketch.source.empty() ? std::string("sketch") : sketch.source;
+  const auto where = [&](size_t i) {
+    if (lines && i < lines->size()) return src + ":" + std::to_string((*lines)[i]) + ":";
+    return src + ": sample " + std::to_string(i + 1) + ":";
+  };
+  if (sketch.t.size() != sketch.x.size()) return InvalidInput(src + ": times and positions differ in number");
+  if (sketch.t.size() < 2) {
+    return InvalidInput(src + ": a sketch needs at least 2 samples, got " + std::to_string(sketch.t.size()));
+  }
+  for (size_t i = 0; i < sketch.t.size(); ++i) {
+    if (!std::isfinite(sketch.t[i])) return InvalidInput(where(i) + " time is not finite");
+    if (!sketch.x[i].allFinite()) return InvalidInput(where(i) + " position is not finite");
+    if (i > 0 && !(sketch.t[i] > sketch.t[i - 1])) {
+      char buffer[160];
+      std::snprintf(buffer, sizeof(buffer), " time must increase, but t = %.9g follows t = %.9g", sketch.t[i],
+                    sketch.t[i - 1]);
+      return InvalidInput(where(i) + buffer);
+    }
+  }
+  if (!(sketch.Length() > 1e-12)) return InvalidInput(src + ": the stroke has zero length (all samples at one point)");
+  return Status::Ok();
+}
+
+Expected<Sketch> ParseSketchCsv(const std::string& text, const std::string& source) {
+  auto table = ParseCsv(text, source);
+  if (!table.ok()) return table.status();
+  int ct = -1, cx = -1, cy = -1, cz = -1;
+  for (int c = 0; c < static_cast<int>(table->header.size()); ++c) {
+    const std::string& h = table->header[c];
+    if (h == "t") ct = c;
+    if (h == "x") cx = c;
+    if (h == "y") cy = c;
+    if (h == "z") cz = c;
+  }
+  if (ct < 0 || cx < 0 || cy < 0 || cz < 0) {
+    return InvalidInput(source + ":" + std::to_string(table->header_line) +
+                        ": header must name the columns t,x,y,z (got '" + table->header_text + "')");
+  }
+  Sketch sketch;
+  sketch.source = source;
+  std::vector<int> lines;
+  for (const CsvRow& row : table->rows) {
+    sketch.t.push_back(row.values[ct]);
+    sketch.x.emplace_back(row.values[cx], row.values[cy], row.values[cz]);
+    lines.push_back(row.line);
+  }
+  SM_RETURN_IF_ERROR(ValidateSketch(sketch, &lines));
+  return sketch;
+}
+
+Expected<Sketch> ReadSketchCsv(const std::string& path) {
+  auto text = ReadFile(path);
+  if (!text.ok()) return text.status();
+  return ParseSketchCsv(*text, path);
+}
+
+std::string FormatSketchCsv(const Sketch& sketch) {
+  std::string out = "t,x,y,z\n";
+  char buffer[128];
+  for (size_t i = 0; i < sketch.size(); ++i) {
+    std::snprintf(buffer, sizeof(buffer), "%.9g,%.9g,%.9g,%.9g\n", sketch.t[i], sketch.x[i].x(), sketch.x[i].y(),
+                  sketch.x[i].z());
+    out += buffer;
+  }
+  return out;
+}
+
+}  // namespace sketchmimic

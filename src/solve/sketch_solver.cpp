@@ -1,0 +1,172 @@
+#include "solve/sketch_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace sketchmimic {
+
+namespace {
+
+double Ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+bool SameGeometryExceptAlpha(const GeometricOptions& a, const GeometricOptions& b) {
+  return a.control_points == b.control_points && a.collocation_points == b.collocation_points &&
+         a.knots.epsilon == b.knots.epsilon && a.knots.step == b.knots.step && a.knots.samples == b.knots.samples &&
+         a.curvature_knots == b.curvature_knots && a.ik_seeds == b.ik_seeds && a.seed == b.seed &&
+         a.hessian == b.hessian && a.max_iterations == b.max_iterations && a.tolerance == b.tolerance;
+}
+
+bool SameTimingExceptWeights(const TimingOptions& a, const TimingOptions& b) {
+  return a.segments == b.segments && a.torque_limits == b.torque_limits && a.max_refinements == b.max_refinements &&
+         a.check_rate_hz == b.check_rate_hz && a.feasibility_tolerance == b.feasibility_tolerance &&
+         a.max_iterations == b.max_iterations && a.time_optimal_solver == b.time_optimal_solver &&
+         a.temporal_solver == b.temporal_solver;
+}
+
+}  // namespace
+
+SketchTiming MakeSketchTiming(const SketchParameterization& param, int segments) {
+  SketchTiming timing;
+  timing.duration = param.duration();
+  timing.normalized.resize(segments + 1);
+  timing.initial_speed.resize(segments + 1);
+  const double h = 1.0 / segments;
+  for (int i = 0; i <= segments; ++i) {
+    const double s = i * h;
+    timing.normalized[i] = param.TimeAt(s) / param.duration();
+    const double dt_ds = param.AverageTimeDerivative(s, 2.0 * h);
+    timing.initial_speed[i] = dt_ds > 0.0 ? 1.0 / dt_ds : 1.0 / param.duration();
+  }
+  timing.normalized.front() = 0.0;
+  timing.normalized.back() = 1.0;
+  return timing;
+}
+
+SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<PathTarget>& targets,
+                            const SketchParameterization& param, const Trajectory& trajectory, bool check_torque,
+                            double tolerance) {
+  SolveMetrics m;
+  RobotData data(model);
+  double weight_sum = 0.0;
+  for (const PathTarget& t : targets) weight_sum += param.weights()[t.sketch];
+  m.geometric_mse = GeometricError(model, data, targets, param, trajectory.path, 1001) / std::max(weight_sum, 1e-300);
+  const int samples = 1001;
+  std::vector<double> normalized(samples);
+  for (int i = 0; i < samples; ++i) normalized[i] = param.TimeAt(static_cast<double>(i) / (samples - 1)) / param.duration();
+  m.temporal_mse = RelativeTemporalError(trajectory.scaling, normalized);
+  m.duration = trajectory.duration();
+  m.sketch_duration = param.duration();
+  m.torque_checked = check_torque && model.has_inertials;
+  const FeasibilityReport report = CheckTrajectory(model, trajectory, 1000.0, m.torque_checked);
+  m.ratios = report.ratios;
+  m.feasible = report.Feasible(tolerance);
+  return m;
+}
+
+SketchSolver::SketchSolver(std::shared_ptr<const RobotModel> model, std::vector<SketchTarget> targets,
+                           SketchParameterization param)
+    : model_(std::move(model)), targets_(std::move(targets)), param_(std::move(param)) {
+  for (size_t k = 0; k < targets_.size(); ++k) path_targets_.push_back(PathTarget{targets_[k].point, static_cast<int>(k)});
+}
+
+Expected<std::unique_ptr<SketchSolver>> SketchSolver::Create(std::shared_ptr<const RobotModel> model,
+                                                             std::vector<SketchTarget> targets) {
+  if (!model) return InvalidInput("no robot model");
+  if (targets.empty()) return InvalidInput("no sketch to follow");
+  std::vector<const Sketch*> sketches;
+  std::vector<double> weights;
+  for (const SketchTarget& t : targets) {
+    SM_RETURN_IF_ERROR(ValidatePoint(*model, t.point));
+    sketches.push_back(&t.sketch);
+    weights.push_back(t.weight);
+  }
+  auto param = SketchParameterization::Create(sketches, weights);
+  if (!param.ok()) return param.status();
+  return std::unique_ptr<SketchSolver>(new SketchSolver(std::move(model), std::move(targets), std::move(param).value()));
+}
+
+void SketchSolver::Reset() {
+  last_geometric_.reset();
+  last_timing_.reset();
+  geometric_.reset();
+  timing_solver_.reset();
+}
+
+Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const ProgressCallback& progress,
+                                          const StopToken& stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!model_->has_acceleration_limits) {
+    return InvalidInput("robot '" + model_->name + "' has no acceleration limits (write " +
+                        (model_->source_path.empty() ? std::string("NAME.limits.json") : model_->source_path) +
+                        "'s limits sidecar NAME.limits.json, or pass --limits)");
+  }
+  const bool reuse_path = geometric_ && last_geometric_ && SameGeometryExceptAlpha(*last_geometric_, options.geometric) &&
+                          last_geometric_->alpha == options.geometric.alpha;
+  const bool warm_path = geometric_ && last_geometric_ && SameGeometryExceptAlpha(*last_geometric_, options.geometric);
+  const bool reuse_timing = reuse_path && timing_solver_ && last_timing_ &&
+                            SameTimingExceptWeights(*last_timing_, options.timing);
+  double geometric_ms = 0.0;
+  int geometric_iterations = 0;
+  if (!reuse_path) {
+    if (progress) progress(ProgressReport{SolveStage::kInitialization, 0, 0.0, 0.0});
+    const auto tg = std::chrono::steady_clock::now();
+    auto fitted = FitPath(*model_, path_targets_, param_, options.geometric, warm_path ? &geometric_->path : nullptr,
+                          progress, stop);
+    if (!fitted.ok()) return fitted.status();
+    geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
+    last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
+    geometric_ms = Ms(tg);
+    geometric_iterations = geometric_->iterations;
+    timing_solver_.reset();
+  }
+  if (!reuse_timing) {
+    const int segments = options.timing.segments > 0
+                             ? options.timing.segments
+                             : DefaultTimingSegments(param_.duration(), geometric_->path.basis.num_control_points());
+    auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, segments), options.timing);
+    if (!solver.ok()) return solver.status();
+    timing_solver_ = std::move(solver).value();
+    last_timing_ = std::make_unique<TimingOptions>(options.timing);
+  }
+  const auto tt = std::chrono::steady_clock::now();
+  auto timing = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
+  if (!timing.ok()) return timing.status();
+  const double timing_ms = Ms(tt);
+  auto result = Finish(options, geometric_->path, *timing);
+  if (!result.ok()) return result;
+  SolveMetrics& m = result->metrics;
+  m.geometric_ms = geometric_ms;
+  m.timing_ms = timing_ms;
+  m.total_ms = Ms(t0);
+  m.geometric_iterations = geometric_iterations;
+  m.timing_iterations = timing->iterations;
+  m.timing_refinements = timing->refinements;
+  m.geometric_warm = !reuse_path && warm_path;
+  m.timing_warm = reuse_timing;
+  return result;
+}
+
+Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const JointPath& path,
+                                           const TimingResult& timing) {
+  SolveResult result;
+  result.trajectory = Trajectory{path, timing.scaling};
+  SolveMetrics& m = result.metrics;
+  RobotData data(*model_);
+  double weight_sum = 0.0;
+  for (const SketchTarget& t : targets_) weight_sum += t.weight;
+  m.geometric_mse = GeometricError(*model_, data, path_targets_, param_, path, 1001) / std::max(weight_sum, 1e-300);
+  const int samples = 1001;
+  std::vector<double> normalized(samples);
+  for (int i = 0; i < samples; ++i) normalized[i] = param_.TimeAt(static_cast<double>(i) / (samples - 1)) / param_.duration();
+  m.temporal_mse = RelativeTemporalError(timing.scaling, normalized);
+  m.duration = timing.scaling.duration();
+  m.sketch_duration = param_.duration();
+  m.ratios = timing.ratios;
+  m.feasible = timing.feasible;
+  m.torque_checked = options.timing.torque_limits && model_->has_inertials;
+  return result;
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,443 @@
+#include "timing/barrier_solver.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+// LAPACK band LU (the system is symmetric indefinite; partial pivoting keeps it stable).
+extern "C" void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab,
+                        int* ipiv, int* info);
+extern "C" void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs,
+                        const double* ab, const int* ldab, const int* ipiv, double* b, const int* ldb, int* info);
+
+namespace sketchmimic {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One inequality c(y) = offset + c_prev y_prev + c_next y_next >= 0 (affine).
+struct Term {
+  int prev = -1, next = -1;
+  double c_prev = 0.0, c_next = 0.0, offset = 0.0;
+};
+
+// Times and derivatives for one y (segments j = 1..K at index j - 1).
+struct Evaluation {
+  Eigen::VectorXd delta, da, db, daa, dab, dbb;  // per segment
+  Eigen::VectorXd tau;                           // per node 1..K (index m - 1)
+  Eigen::VectorXd dF_dtau;                       // per node 1..K
+  Eigen::VectorXd suffix;                        // sum_{i >= j} dF/dtau_i
+  Eigen::VectorXd grad;                          // dF/dy
+  double objective = 0.0;
+};
+
+class Solver {
+ public:
+  explicit Solver(const BarrierProblem& p) : p_(p), k_(p.k), n_(p.k - 1) {
+    // Bounds first (their count never changes), then both sides of every row,
+    // so that a warm start can keep the multipliers of existing terms.
+    for (int i = 0; i < n_; ++i) {
+      terms_.push_back(Term{i, -1, 1.0, 0.0, 0.0});
+      if (std::isfinite(p.upper[i])) terms_.push_back(Term{i, -1, -1.0, 0.0, p.upper[i]});
+    }
+    for (const BarrierRow& r : *p.rows) {
+      if (std::isfinite(r.upper)) terms_.push_back(Term{r.prev, r.next, -r.c_prev, -r.c_next, r.upper});
+      if (std::isfinite(r.lower)) terms_.push_back(Term{r.prev, r.next, r.c_prev, r.c_next, -r.lower});
+    }
+  }
+
+  int num_terms() const { return static_cast<int>(terms_.size()); }
+
+  double Value(const Term& t, const Eigen::VectorXd& y) const {
+    return t.offset + (t.prev >= 0 ? t.c_prev * y[t.prev] : 0.0) + (t.next >= 0 ? t.c_next * y[t.next] : 0.0);
+  }
+  double Rate(const Term& t, const Eigen::VectorXd& dy) const {
+    return (t.prev >= 0 ? t.c_prev * dy[t.prev] : 0.0) + (t.next >= 0 ? t.c_next * dy[t.next] : 0.0);
+  }
+
+  int VarPrev(int segment) const { return segment >= 2 ? segment - 2 : -1; }
+  int VarNext(int segment) const { return segment <= k_ - 1 ? segment - 1 : -1; }
+
+  void Evaluate(const Eigen::VectorXd& y, Evaluation& e) const {
+    const double h = p_.h;
+    e.delta.resize(k_);
+    e.da.setZero(k_);
+    e.db.setZero(k_);
+    e.daa.setZero(k_);
+    e.dab.setZero(k_);
+    e.dbb.setZero(k_);
+    for (int j = 1; j <= k_; ++j) {
+      const int ia = VarPrev(j), ib = VarNext(j);
+      const double a = ia >= 0 ? std::max(y[ia], 1e-300) : 0.0;
+      const double b = ib >= 0 ? std::max(y[ib], 1e-300) : 0.0;
+      const double ra = std::sqrt(a), rb = std::sqrt(b);
+      const double sigma = ra + rb, s2 = sigma * sigma, s3 = s2 * sigma;
+      e.delta[j - 1] = 2.0 * h / sigma;
+      if (ia >= 0) {
+        e.da[j - 1] = -h / (s2 * ra);
+        e.daa[j - 1] = h * (1.0 / (s3 * a) + 0.5 / (s2 * a * ra));
+      }
+      if (ib >= 0) {
+        e.db[j - 1] = -h / (s2 * rb);
+        e.dbb[j - 1] = h * (1.0 / (s3 * b) + 0.5 / (s2 * b * rb));
+      }
+      if (ia >= 0 && ib >= 0) e.dab[j - 1] = h / (s3 * ra * rb);
+    }
+    e.tau.resize(k_);
+    double t = 0.0;
+    for (int m = 0; m < k_; ++m) e.tau[m] = (t += e.delta[m]);
+    const double tk = e.tau[k_ - 1];
+    const double w = 2.0 * p_.beta * h;
+    e.dF_dtau.setZero(k_);
+    double f = 0.0, cross = 0.0;
+    for (int i = 1; i < k_; ++i) {
+      const double r = e.tau[i - 1] - p_.c[i] * tk;
+      f += p_.beta * h * r * r;
+      e.dF_dtau[i - 1] = w * r;
+      cross += w * r * p_.c[i];
+    }
+    e.dF_dtau[k_ - 1] = p_.gamma - cross;
+    e.objective = f + p_.gamma * tk;
+    e.suffix.resize(k_);
+    double s = 0.0;
+    for (int m = k_ - 1; m >= 0; --m) e.suffix[m] = (s += e.dF_dtau[m]);
+    e.grad.setZero(n_);
+    for (int j = 1; j <= k_; ++j) {
+      const int ia = VarPrev(j), ib = VarNext(j);
+      if (ia >= 0) e.grad[ia] += e.suffix[j - 1] * e.da[j - 1];
+      if (ib >= 0) e.grad[ib] += e.suffix[j - 1] * e.db[j - 1];
+    }
+  }
+
+  // Barrier merit F - mu sum log c; +inf outside the strict interior.
+  double Merit(const Eigen::VectorXd& y, const Evaluation& e, double mu) const {
+    double b = 0.0;
+    for (const Term& t : terms_) {
+      const double c = Value(t, y);
+      if (!(c > 0.0)) return kInf;
+      b -= std::log(c);
+    }
+    return e.objective + mu * b;
+  }
+
+  bool StrictlyFeasible(const Eigen::VectorXd& y) const {
+    for (const Term& t : terms_) {
+      if (!(Value(t, y) > 0.0)) return false;
+    }
+    return true;
+  }
+
+  // Primal-dual Newton direction: [H + sum (z/c) a a^T] dy = -grad F + sum (mu/c) a,
+  // with H the exact Hessian of F (gauss_newton: only its convex total-time
+  // curvature). Returns false if the banded factorization failed.
+  // Builds and factors N = H + sum (z/c) a a^T (H the exact Hessian of F, or
+  // with gauss_newton only its convex total-time curvature), shifted by
+  // shift |A_ii| on the diagonal. Returns false if the factorization failed.
+  bool Factor(const Eigen::VectorXd& y, const Eigen::VectorXd& z, const Evaluation& e, bool gauss_newton,
+              double shift) {
+    diag_.setZero(n_);
+    off_.setZero(std::max(0, n_ - 1));  // off_[i] = N(i, i + 1)
+    for (int j = 1; j <= k_; ++j) {
+      const int ia = VarPrev(j), ib = VarNext(j);
+      const double g = gauss_newton ? p_.gamma : e.suffix[j - 1];
+      if (ia >= 0) diag_[ia] += g * e.daa[j - 1];
+      if (ib >= 0) diag_[ib] += g * e.dbb[j - 1];
+      if (ia >= 0 && ib >= 0) off_[ia] += g * e.dab[j - 1];
+    }
+    for (int k = 0; k < num_terms(); ++k) {
+      const Term& t = terms_[k];
+      const double c = Value(t, y);
+      const double sigma = z.size() ? z[k] / c : 0.0;
+      if (t.prev >= 0) diag_[t.prev] += sigma * t.c_prev * t.c_prev;
+      if (t.next >= 0) diag_[t.next] += sigma * t.c_next * t.c_next;
+      if (t.prev >= 0 && t.next >= 0) off_[std::min(t.prev, t.next)] += sigma * t.c_prev * t.c_next;
+    }
+    // Per-variable scale for the regularization shift delta |A_ii| (the
+    // entries span many orders of magnitude near rest).
+    scale_.resize(n_);
+    for (int i = 0; i < n_; ++i) scale_[i] = std::max(std::abs(diag_[i]), 1e-12);
+    if (shift > 0.0) diag_ += shift * scale_;
+    // tau-Hessian M = D + border with tau_K: d_i = 2bh (i < K), d_K = 2bh sum c^2, b_i = -2bh c_i.
+    const double w = 2.0 * p_.beta * p_.h;
+    d_.resize(k_);
+    double sum_c2 = 0.0;
+    for (int i = 1; i < k_; ++i) {
+      d_[i - 1] = w;
+      sum_c2 += p_.c[i] * p_.c[i];
+    }
+    d_[k_ - 1] = std::max(w * sum_c2, 1e-300);
+    // p = d tau_K / dy and q = R^T b (suffix sums of b along the segments).
+    pv_.setZero(n_);
+    qv_.setZero(n_);
+    bs_.assign(k_ + 1, 0.0);
+    double acc = 0.0;
+    for (int i = k_ - 1; i >= 1; --i) bs_[i] = (acc += -w * p_.c[i]);
+    for (int j = 1; j <= k_; ++j) {
+      const int ia = VarPrev(j), ib = VarNext(j);
+      const double bj = j <= k_ - 1 ? bs_[j] : 0.0;
+      if (ia >= 0) {
+        pv_[ia] += e.da[j - 1];
+        qv_[ia] += bj * e.da[j - 1];
+      }
+      if (ib >= 0) {
+        pv_[ib] += e.db[j - 1];
+        qv_[ib] += bj * e.db[j - 1];
+      }
+    }
+    // Banded augmented system [A J^T; J -E] (size 2K - 1, bandwidth 2),
+    // unknowns ordered w_1, x_1, w_2, ..., x_{K-1}, w_K, with
+    // E = Dif D^-1 Dif^T = (L^T D L)^-1 tridiagonal.
+    const int size = 2 * k_ - 1, kl = 2, ku = 2, ldab = 2 * kl + ku + 1;
+    ab_.assign(static_cast<size_t>(ldab) * size, 0.0);
+    const auto set = [&](int row, int col, double value) {
+      ab_[static_cast<size_t>(kl + ku + row - col) + static_cast<size_t>(col) * ldab] += value;
+    };
+    const auto iw = [](int m) { return 2 * (m - 1); };  // m = 1..K
+    const auto ix = [](int i) { return 2 * i + 1; };    // variable i (node i + 1)
+    for (int i = 0; i < n_; ++i) {
+      set(ix(i), ix(i), diag_[i]);
+      if (i + 1 < n_) {
+        set(ix(i), ix(i + 1), off_[i]);
+        set(ix(i + 1), ix(i), off_[i]);
+      }
+    }
+    for (int m = 1; m <= k_; ++m) {
+      const int ia = VarPrev(m), ib = VarNext(m);
+      if (ia >= 0) {
+        set(iw(m), ix(ia), e.da[m - 1]);
+        set(ix(ia), iw(m), e.da[m - 1]);
+      }
+      if (ib >= 0) {
+        set(iw(m), ix(ib), e.db[m - 1]);
+        set(ix(ib), iw(m), e.db[m - 1]);
+      }
+      set(iw(m), iw(m), -(1.0 / d_[m - 1] + (m >= 2 ? 1.0 / d_[m - 2] : 0.0)));
+      if (m >= 2) {
+        set(iw(m), iw(m - 1), 1.0 / d_[m - 2]);
+        set(iw(m - 1), iw(m), 1.0 / d_[m - 2]);
+      }
+    }
+    ipiv_.resize(size);
+    int info = 0;
+    dgbtrf_(&size, &size, &kl, &ku, ab_.data(), &ldab, ipiv_.data(), &info);
+    if (info != 0) return false;
+    // Woodbury for N = N0 + p q^T + q p^T (U = [p q], V = [q p]): precompute N0^-1 U.
+    zp_ = SolveBanded(pv_);
+    zq_ = SolveBanded(qv_);
+    Eigen::Matrix2d small;
+    small << 1.0 + qv_.dot(zp_), qv_.dot(zq_), pv_.dot(zp_), 1.0 + pv_.dot(zq_);
+    small_lu_ = small.fullPivLu();
+    return zp_.allFinite() && zq_.allFinite() && small_lu_.isInvertible();
+  }
+
+  // N^-1 rhs with the last factorization.
+  Eigen::VectorXd Solve(const Eigen::VectorXd& rhs) const {
+    const Eigen::VectorXd zr = SolveBanded(rhs);
+    const Eigen::Vector2d coef = small_lu_.solve(Eigen::Vector2d(qv_.dot(zr), pv_.dot(zr)));
+    return zr - zp_ * coef[0] - zq_ * coef[1];
+  }
+
+  // N0^-1 r through the factored banded augmented system.
+  Eigen::VectorXd SolveBanded(const Eigen::VectorXd& r) const {
+    const int size = 2 * k_ - 1, kl = 2, ku = 2, ldab = 2 * kl + ku + 1, nrhs = 1;
+    std::vector<double> b(size, 0.0);
+    for (int i = 0; i < n_; ++i) b[2 * i + 1] = r[i];
+    int info = 0;
+    const char trans = 'N';
+    dgbtrs_(&trans, &size, &kl, &ku, &nrhs, ab_.data(), &ldab, ipiv_.data(), b.data(), &size, &info);
+    Eigen::VectorXd out(n_);
+    for (int i = 0; i < n_; ++i) out[i] = b[2 * i + 1];
+    return out;
+  }
+
+  // Right-hand side -grad F + sum_k ((mu - r_k) / c_k) a_k of the
+  // primal-dual system (r: Mehrotra's second-order correction, may be empty).
+  Eigen::VectorXd Rhs(const Eigen::VectorXd& y, const Evaluation& e, double mu, const Eigen::VectorXd& r) const {
+    Eigen::VectorXd rhs = -e.grad;
+    for (int k = 0; k < num_terms(); ++k) {
+      const Term& t = terms_[k];
+      const double w = (mu - (r.size() ? r[k] : 0.0)) / Value(t, y);
+      if (t.prev >= 0) rhs[t.prev] += w * t.c_prev;
+      if (t.next >= 0) rhs[t.next] += w * t.c_next;
+    }
+    return rhs;
+  }
+
+  // Multiplier step dz_k = (mu - r_k) / c_k - z_k - (z_k / c_k) a_k^T dy.
+  Eigen::VectorXd MultiplierStep(const Eigen::VectorXd& y, const Eigen::VectorXd& z, const Eigen::VectorXd& dy,
+                                 double mu, const Eigen::VectorXd& r) const {
+    Eigen::VectorXd dz(num_terms());
+    for (int k = 0; k < num_terms(); ++k) {
+      const Term& t = terms_[k];
+      const double c = Value(t, y);
+      dz[k] = (mu - (r.size() ? r[k] : 0.0)) / c - z[k] - z[k] / c * Rate(t, dy);
+    }
+    return dz;
+  }
+
+  // Largest step keeping every term (or multiplier) positive, times tau.
+  double MaxPrimalStep(const Eigen::VectorXd& y, const Eigen::VectorXd& dy, double tau) const {
+    double alpha = 1.0;
+    limiting_ = -1;
+    for (int k = 0; k < num_terms(); ++k) {
+      const Term& t = terms_[k];
+      const double rate = Rate(t, dy);
+      if (rate < 0.0 && -tau * Value(t, y) / rate < alpha) {
+        alpha = -tau * Value(t, y) / rate;
+        limiting_ = k;
+      }
+    }
+    return alpha;
+  }
+  mutable int limiting_ = -1;
+
+  // Residuals of the optimality conditions: dual infeasibility and
+  // complementarity against mu.
+  std::pair<double, double> Errors(const Eigen::VectorXd& y, const Eigen::VectorXd& z, const Evaluation& e,
+                                   double mu) const {
+    Eigen::VectorXd r = e.grad;
+    double compl_err = 0.0;
+    for (int k = 0; k < num_terms(); ++k) {
+      const Term& t = terms_[k];
+      if (t.prev >= 0) r[t.prev] -= z[k] * t.c_prev;
+      if (t.next >= 0) r[t.next] -= z[k] * t.c_next;
+      compl_err = std::max(compl_err, std::abs(Value(t, y) * z[k] - mu));
+    }
+    return {r.cwiseAbs().maxCoeff(), compl_err};
+  }
+
+  const std::vector<Term>& terms() const { return terms_; }
+
+ private:
+  const BarrierProblem& p_;
+  int k_, n_;
+  std::vector<Term> terms_;
+  Eigen::VectorXd diag_, off_, d_, pv_, qv_, scale_;
+  std::vector<double> bs_, ab_;
+  std::vector<int> ipiv_;
+  Eigen::VectorXd zp_, zq_;
+  Eigen::FullPivLU<Eigen::Matrix2d> small_lu_;
+};
+
+}  // namespace
+
+double TemporalObjective(const BarrierProblem& problem, const Eigen::VectorXd& y) {
+  Solver solver(problem);
+  Evaluation e;
+  solver.Evaluate(y, e);
+  return e.objective;
+}
+
+NewtonCheck NewtonDirectionForTesting(const BarrierProblem& problem, const Eigen::VectorXd& y, bool gauss_newton) {
+  Solver solver(problem);
+  Evaluation e;
+  solver.Evaluate(y, e);
+  NewtonCheck out;
+  out.grad = e.grad;
+  // Zero multipliers and mu: the constraint terms vanish from the system.
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(solver.num_terms());
+  solver.Factor(y, z, e, gauss_newton, 0.0);
+  out.rhs = solver.Rhs(y, e, 0.0, Eigen::VectorXd());
+  out.dy = solver.Solve(out.rhs);
+  return out;
+}
+
+BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::VectorXd& y0,
+                                   const BarrierOptions& options, const ProgressCallback& progress,
+                                   const StopToken& stop) {
+  BarrierResult result;
+  result.y = y0;
+  Solver solver(problem);
+  if (!solver.StrictlyFeasible(result.y)) return result;
+  result.started = true;
+  const bool debug = std::getenv("SKETCHMIMIC_DEBUG_BARRIER") != nullptr;
+  const int m = solver.num_terms();
+  const std::vector<Term>& terms = solver.terms();
+  Evaluation e, trial_e;
+  // Centred multipliers: c_k z_k = mu.
+  Eigen::VectorXd z(m), c(m);
+  for (int k = 0; k < m; ++k) z[k] = options.mu_initial / solver.Value(terms[k], result.y);
+  solver.Evaluate(result.y, e);
+  const Eigen::VectorXd none;
+  int it = 0, stalled = 0;
+  for (; it < options.max_iterations; ++it) {
+    if (stop.stop_requested()) {
+      result.cancelled = true;
+      return result;
+    }
+    for (int k = 0; k < m; ++k) c[k] = solver.Value(terms[k], result.y);
+    const double mu_avg = c.dot(z) / m;
+    const double grad_scale = std::max(1.0, e.grad.cwiseAbs().maxCoeff());
+    const auto [dual0, compl0] = solver.Errors(result.y, z, e, 0.0);
+    if (progress) progress(ProgressReport{SolveStage::kTiming, it, e.objective, 0.0});
+    // Converged: complementarity closed and either the optimality conditions
+    // hold or the objective has stopped moving (Gauss-Newton's linear tail on
+    // this nonconvex objective; 1e-6 relative is far below what matters for
+    // the motion).
+    if (mu_avg <= options.mu_final &&
+        (dual0 <= 1e-7 * grad_scale || stalled >= 3)) {
+      result.converged = true;
+      break;
+    }
+    // Gauss-Newton model (convex): its steps are reliable on this nonconvex
+    // objective and found the better local minima in our comparisons.
+    if (!solver.Factor(result.y, z, e, true, 0.0)) break;
+    // Mehrotra predictor-corrector: affine step, centring from its progress,
+    // then the corrected step.
+    const Eigen::VectorXd dy_aff = solver.Solve(solver.Rhs(result.y, e, 0.0, none));
+    const Eigen::VectorXd dz_aff = solver.MultiplierStep(result.y, z, dy_aff, 0.0, none);
+    double ap = solver.MaxPrimalStep(result.y, dy_aff, 1.0), ad = 1.0;
+    for (int k = 0; k < m; ++k) {
+      if (dz_aff[k] < 0.0) ad = std::min(ad, -z[k] / dz_aff[k]);
+    }
+    double mu_aff = 0.0;
+    Eigen::VectorXd corr(m);
+    for (int k = 0; k < m; ++k) {
+      const double dc = solver.Rate(terms[k], dy_aff);
+      mu_aff += (c[k] + ap * dc) * (z[k] + ad * dz_aff[k]);
+      corr[k] = dc * dz_aff[k];
+    }
+    mu_aff /= m;
+    const double sigma = std::clamp(std::pow(mu_aff / mu_avg, 3.0), 0.0, 1.0);
+    const double mu = std::max(sigma * mu_avg, options.mu_final / 10.0);
+    const Eigen::VectorXd dy = solver.Solve(solver.Rhs(result.y, e, mu, corr));
+    Eigen::VectorXd dz = solver.MultiplierStep(result.y, z, dy, mu, corr);
+    if (!dy.allFinite() || !dz.allFinite()) break;
+    double alpha = solver.MaxPrimalStep(result.y, dy, 0.995), alpha_z = 1.0;
+    for (int k = 0; k < m; ++k) {
+      if (dz[k] < 0.0) alpha_z = std::min(alpha_z, -0.995 * z[k] / dz[k]);
+    }
+    // Safeguard for the nonlinear objective: the barrier merit at the target
+    // mu must not increase much (halve the step otherwise).
+    const double merit = solver.Merit(result.y, e, mu);
+    Eigen::VectorXd trial;
+    for (int ls = 0; ls < 30; ++ls) {
+      trial = result.y + alpha * dy;
+      solver.Evaluate(trial, trial_e);
+      if (solver.Merit(trial, trial_e, mu) <= merit + 1e-8 * std::abs(merit)) break;
+      alpha *= 0.5;
+    }
+    const double decrease = e.objective - trial_e.objective;
+    stalled = std::abs(decrease) <= options.objective_tolerance * std::abs(e.objective) ? stalled + 1 : 0;
+    result.y = trial;
+    e = trial_e;
+    z += alpha_z * dz;
+    for (int k = 0; k < m; ++k) {
+      const double ck = solver.Value(terms[k], result.y);
+      z[k] = std::clamp(z[k], mu / (1e10 * ck), 1e10 * mu / ck);
+    }
+    if (debug) {
+      std::fprintf(stderr, "  it %3d mu %.1e sigma %.2f F %.10g dual %.2e alpha %.2e alpha_z %.2e\n", it, mu_avg,
+                   sigma, e.objective, dual0 / grad_scale, alpha, alpha_z);
+    }
+  }
+  result.iterations = it;
+  result.objective = e.objective;
+  return result;
+}
+
+}  // namespace sketchmimic

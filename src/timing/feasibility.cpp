@@ -1,0 +1,124 @@
+#include "timing/feasibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "robot/dynamics.hpp"
+
+namespace sketchmimic {
+
+void LimitRatios::Merge(const LimitRatios& o) {
+  if (o.velocity > velocity) {
+    velocity = o.velocity;
+    velocity_joint = o.velocity_joint;
+    velocity_time = o.velocity_time;
+  }
+  if (o.acceleration > acceleration) {
+    acceleration = o.acceleration;
+    acceleration_joint = o.acceleration_joint;
+    acceleration_time = o.acceleration_time;
+  }
+  if (o.torque > torque) {
+    torque = o.torque;
+    torque_joint = o.torque_joint;
+    torque_time = o.torque_time;
+  }
+  position_excess = std::max(position_excess, o.position_excess);
+}
+
+LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, bool check_torque, double t,
+                           Eigen::VectorXd* tau_out) {
+  LimitRatios r;
+  const int n = model.nq();
+  for (int j = 0; j < n; ++j) {
+    const DofLimits& l = model.limits[j];
+    r.position_excess = std::max({r.position_excess, q[j] - l.upper, l.lower - q[j]});
+    const double v = std::abs(qd[j]) / l.velocity;
+    if (v > r.velocity) {
+      r.velocity = v;
+      r.velocity_joint = j;
+      r.velocity_time = t;
+    }
+    const double a = std::abs(qdd[j]) / l.acceleration;
+    if (a > r.acceleration) {
+      r.acceleration = a;
+      r.acceleration_joint = j;
+      r.acceleration_time = t;
+    }
+  }
+  if (check_torque && model.has_inertials) {
+    Eigen::VectorXd tau(n);
+    if (InverseDynamics(model, data, q, qd, qdd, tau).ok()) {
+      for (int j = 0; j < n; ++j) {
+        const double e = std::abs(tau[j]) / model.limits[j].effort;
+        if (e > r.torque) {
+          r.torque = e;
+          r.torque_joint = j;
+          r.torque_time = t;
+        }
+      }
+      if (tau_out) *tau_out = tau;
+    }
+  } else if (tau_out && model.has_inertials) {
+    tau_out->resize(n);
+    (void)InverseDynamics(model, data, q, qd, qdd, *tau_out);
+  }
+  return r;
+}
+
+FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& trajectory, double rate_hz,
+                                  bool check_torque, double record_threshold) {
+  FeasibilityReport report;
+  RobotData data(model);
+  const double duration = trajectory.duration();
+  const auto visit = [&](const PathState& state, double t) {
+    const TrajectoryPoint p = trajectory.AtState(state, t);
+    const LimitRatios r = EvaluateLimits(model, data, p.q, p.qd, p.qdd, check_torque, t);
+    report.ratios.Merge(r);
+    ++report.samples;
+    if (r.Max() > 1.0 + record_threshold) {
+      report.violations.push_back(state);
+      report.violation_ratios.push_back(r.Max());
+    }
+  };
+  if (!(duration > 0.0) || !std::isfinite(duration)) return report;
+  const int steps = static_cast<int>(std::ceil(duration * rate_hz));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = std::min(duration, k / rate_hz);
+    visit(trajectory.scaling.AtTime(t), t);
+  }
+  // Segment boundaries from both sides (sdd jumps there).
+  const TimeScaling& sc = trajectory.scaling;
+  const std::vector<double>& tn = sc.node_times();
+  for (int i = 1; i < sc.segments(); ++i) {
+    const double sd = std::sqrt(sc.x()[i]);
+    const double s = i * sc.ds();
+    visit(PathState{s, sd, (sc.x()[i] - sc.x()[i - 1]) / (2 * sc.ds()), i}, tn[i]);
+    visit(PathState{s, sd, (sc.x()[i + 1] - sc.x()[i]) / (2 * sc.ds()), i + 1}, tn[i]);
+  }
+  return report;
+}
+
+std::string DescribeRatios(const RobotModel& model, const LimitRatios& r, bool torque_checked) {
+  char buffer[512];
+  const auto name = [&model](int j) { return j >= 0 ? model.DofName(j) : std::string("-"); };
+  int n = std::snprintf(buffer, sizeof(buffer), "velocity %.4f (%s at %.3f s), acceleration %.4f (%s at %.3f s)",
+                        r.velocity, name(r.velocity_joint).c_str(), r.velocity_time, r.acceleration,
+                        name(r.acceleration_joint).c_str(), r.acceleration_time);
+  if (torque_checked) {
+    std::snprintf(buffer + n, sizeof(buffer) - n, ", torque %.4f (%s at %.3f s)", r.torque, name(r.torque_joint).c_str(),
+                  r.torque_time);
+  } else {
+    std::snprintf(buffer + n, sizeof(buffer) - n, ", torque not checked");
+  }
+  std::string out = buffer;
+  if (r.position_excess > 1e-9) {
+    std::snprintf(buffer, sizeof(buffer), ", position limit exceeded by %.3g", r.position_excess);
+    out += buffer;
+  }
+  return out;
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,52 @@
+// Dense feasibility checks: how close a trajectory comes to each limit.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "robot/robot_data.hpp"
+#include "robot/robot_model.hpp"
+#include "timing/time_scaling.hpp"
+
+namespace sketchmimic {
+
+/// Worst |value| / limit over joints (1 = at the limit), and where it happened.
+struct LimitRatios {
+  double velocity = 0.0;
+  double acceleration = 0.0;
+  double torque = 0.0;
+  double position_excess = 0.0;  ///< Largest distance beyond a position limit (rad or m); 0 if within.
+  int velocity_joint = -1, acceleration_joint = -1, torque_joint = -1;
+  double velocity_time = 0.0, acceleration_time = 0.0, torque_time = 0.0;
+
+  double Max() const { return std::max({velocity, acceleration, torque}); }
+  /// Merges another sample's ratios into this one.
+  void Merge(const LimitRatios& other);
+};
+
+/// Ratios of one state; torques by inverse dynamics (skipped when
+/// check_torque is false or the robot has no inertials). tau receives them.
+LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, bool check_torque, double t,
+                           Eigen::VectorXd* tau = nullptr);
+
+struct FeasibilityReport {
+  LimitRatios ratios;
+  int samples = 0;
+  /// States whose worst ratio exceeded the threshold (for refinement).
+  std::vector<PathState> violations;
+  std::vector<double> violation_ratios;
+  bool Feasible(double tolerance) const { return ratios.Max() <= 1.0 + tolerance && ratios.position_excess <= 1e-9; }
+};
+
+/// Samples the trajectory at `rate_hz` plus its end point and at every
+/// segment boundary (both sides), and records states whose worst ratio
+/// exceeds 1 + record_threshold.
+FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& trajectory, double rate_hz,
+                                  bool check_torque, double record_threshold = 1e300);
+
+/// A human-readable summary, e.g. "velocity 0.98 (joint2 at 1.23 s), ...".
+std::string DescribeRatios(const RobotModel& model, const LimitRatios& ratios, bool torque_checked);
+
+}  // namespace sketchmimic

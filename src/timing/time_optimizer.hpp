@@ -1,0 +1,114 @@
+// Stage 2: time scaling along a fixed path (paper eq. 8)
+//
+//   min  beta f_t + gamma t_f   s.t.  start and end at rest,
+//        velocity, acceleration and torque limits along the path,
+//
+// with f_t the relative temporal deviation of eq. 4. Variables are the squared
+// path speeds x_i = sd_i^2 at K + 1 uniform nodes (see time_scaling.hpp), so
+// all limits are linear constraints; with beta = 0 the problem is convex
+// (time-optimal path parameterization). With beta > 0 the node times are
+// extra variables tied to x by one equality per segment, which keeps every
+// matrix sparse.
+//
+// Limits are enforced at both ends of every segment; the result is then
+// re-sampled densely (1 kHz and every segment boundary) and, where a limit is
+// exceeded between constraint points, a constraint point is added there and
+// the problem re-solved from the previous solution, until the dense check
+// passes.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/progress.hpp"
+#include "core/status.hpp"
+#include "robot/robot_model.hpp"
+#include "solve/nlp.hpp"
+#include "spline/bspline.hpp"
+#include "timing/feasibility.hpp"
+#include "timing/time_scaling.hpp"
+
+namespace sketchmimic {
+
+/// How the beta = 0 (time-optimal) problem is solved.
+enum class TimeOptimalSolver {
+  kReachability,  ///< Backward/forward reachability passes: exact for the discretized problem, O(K).
+  kIpopt,         ///< The same problem through Ipopt (kept as the cross-check).
+};
+
+/// How the beta > 0 (temporal mimicking) problem is solved.
+enum class TemporalSolver {
+  kBarrier,  ///< Banded primal barrier Newton method (timing/barrier_solver.hpp).
+  kIpopt,    ///< Ipopt on the same problem in the paper's variables (the cross-check).
+};
+
+struct TimingOptions {
+  double beta = 0.0;             ///< Weight of the relative temporal deviation f_t (s^-2).
+  double gamma = 1.0;            ///< Weight of the total time t_f (s^-1).
+  int segments = 0;              ///< K; 0 picks from the sketch duration and path detail.
+  bool torque_limits = true;     ///< Enforce effort limits (needs inertials).
+  int max_refinements = 8;       ///< Dense-check refinement rounds.
+  double check_rate_hz = 1000.0; ///< Dense check sampling rate.
+  double feasibility_tolerance = 1e-3;  ///< Accept a worst ratio up to 1 + this.
+  int max_iterations = 500;
+  TimeOptimalSolver time_optimal_solver = TimeOptimalSolver::kReachability;
+  TemporalSolver temporal_solver = TemporalSolver::kBarrier;
+};
+
+/// Sketch timing along the path's parameter: normalized times t_x(s_i) / T_f
+/// at the nodes and the sketch's speed there (for the initial guess).
+struct SketchTiming {
+  double duration = 0.0;             ///< T_f of the sketch (s); 0 when there is no sketch.
+  std::vector<double> normalized;    ///< t_x(s_i) / T_f at i = 0..K (empty: no temporal term).
+  std::vector<double> initial_speed; ///< sd guess 1 / t_x'(s_i) at the nodes (empty: uniform).
+};
+
+struct TimingResult {
+  TimeScaling scaling;
+  LimitRatios ratios;              ///< From the final dense check.
+  bool feasible = false;           ///< Dense check within the tolerance.
+  double temporal_error = 0.0;     ///< f_t (s^2) at the nodes.
+  int iterations = 0;              ///< Ipopt iterations over all (re-)solves.
+  int refinements = 0;             ///< Constraint points added by the dense check.
+  int solves = 0;
+  double solve_ms = 0.0;           ///< All solves and dense checks.
+  double setup_ms = 0.0;           ///< Path dynamics precomputation.
+  std::string solver_status;
+  int constraints = 0;             ///< Linear limit rows in the final problem.
+};
+
+/// Precomputes the path's constraint data once and solves (and re-solves for
+/// new beta/gamma, warm-started) the time scaling. Not thread-safe; one per thread.
+class TimingSolver {
+ public:
+  /// sketch_timing.normalized must have segments + 1 entries when given.
+  static Expected<std::unique_ptr<TimingSolver>> Create(std::shared_ptr<const RobotModel> model, JointPath path,
+                                                        SketchTiming sketch_timing, const TimingOptions& options);
+  ~TimingSolver();
+
+  /// Solves for the given weights. The first call starts from the paper's
+  /// initial guess; later calls warm-start from the previous solution.
+  Expected<TimingResult> Solve(double beta, double gamma, const ProgressCallback& progress = {},
+                               const StopToken& stop = {});
+
+  int segments() const;
+  const JointPath& path() const;
+  /// Forgets the previous solution (next Solve starts cold).
+  void ResetWarmStart();
+
+  class Impl;
+
+ private:
+  explicit TimingSolver(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Number of segments picked when TimingOptions::segments is 0.
+int DefaultTimingSegments(double sketch_duration, int num_control_points);
+
+/// Relative temporal deviation (eq. 4) of a scaling against sketch times
+/// t_x(s) / T_f given at `samples` uniform parameters: the integral over s of
+/// (t_q(s) - t_x(s) t_f / T_f)^2 by the trapezoid rule.
+double RelativeTemporalError(const TimeScaling& scaling, const std::vector<double>& normalized_sketch_times);
+
+}  // namespace sketchmimic

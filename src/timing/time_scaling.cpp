@@ -1,0 +1,77 @@
+#include "timing/time_scaling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sketchmimic {
+
+TimeScaling::TimeScaling(std::vector<double> x) : x_(std::move(x)) {
+  for (double& v : x_) v = std::max(v, 0.0);
+  t_.assign(x_.size(), 0.0);
+  const double ds = x_.size() > 1 ? 1.0 / (x_.size() - 1) : 1.0;
+  for (size_t i = 1; i < x_.size(); ++i) {
+    const double speed_sum = std::sqrt(x_[i - 1]) + std::sqrt(x_[i]);
+    t_[i] = t_[i - 1] + (speed_sum > 0.0 ? 2.0 * ds / speed_sum : INFINITY);
+  }
+}
+
+PathState TimeScaling::AtTime(double t) const {
+  PathState state;
+  if (empty()) return state;
+  const int k = segments();
+  t = std::clamp(t, 0.0, duration());
+  int i = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin());
+  i = std::clamp(i, 1, k);
+  const double h = ds();
+  const double x0 = x_[i - 1], x1 = x_[i];
+  const double u = (x1 - x0) / (2.0 * h);
+  const double sd0 = std::sqrt(x0);
+  const double tau = std::clamp(t - t_[i - 1], 0.0, t_[i] - t_[i - 1]);
+  const double s0 = (i - 1) * h;
+  state.segment = i;
+  state.sdd = u;
+  state.sd = std::max(0.0, sd0 + u * tau);
+  state.s = std::clamp(s0 + sd0 * tau + 0.5 * u * tau * tau, s0, i * h);
+  return state;
+}
+
+PathState TimeScaling::AtParameter(double s) const {
+  PathState state;
+  if (empty()) return state;
+  const int k = segments();
+  const double h = ds();
+  s = std::clamp(s, 0.0, 1.0);
+  const int i = std::clamp(static_cast<int>(std::floor(s / h)) + 1, 1, k);
+  const double lambda = std::clamp((s - (i - 1) * h) / h, 0.0, 1.0);
+  const double x = (1.0 - lambda) * x_[i - 1] + lambda * x_[i];
+  state.s = s;
+  state.segment = i;
+  state.sd = std::sqrt(std::max(0.0, x));
+  state.sdd = (x_[i] - x_[i - 1]) / (2.0 * h);
+  return state;
+}
+
+double TimeScaling::TimeAt(double s) const {
+  if (empty()) return 0.0;
+  const PathState st = AtParameter(s);
+  const double h = ds();
+  const double s0 = (st.segment - 1) * h;
+  const double sum = std::sqrt(x_[st.segment - 1]) + st.sd;
+  const double d = s - s0;
+  return t_[st.segment - 1] + (d > 0.0 ? 2.0 * d / sum : 0.0);
+}
+
+TrajectoryPoint Trajectory::AtState(const PathState& state, double t) const {
+  TrajectoryPoint point;
+  point.t = t;
+  point.state = state;
+  Eigen::VectorXd dq, ddq;
+  path.Evaluate(state.s, &point.q, &dq, &ddq);
+  point.qd = dq * state.sd;
+  point.qdd = ddq * (state.sd * state.sd) + dq * state.sdd;
+  return point;
+}
+
+TrajectoryPoint Trajectory::At(double t) const { return AtState(scaling.AtTime(t), t); }
+
+}  // namespace sketchmimic
