@@ -20,7 +20,7 @@
   <joint name="joint1" type="revolute">
     <parent link="base"/><child link="link1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 -1 0"/>
-    <limit lower="-2.9" upper="2.9" velocity="1.0" effort="600"/>
+    <limit lower="-2.9" upper="2.9" velocity="1.5" effort="800"/>
   </joint>
   <link name="link2">
     <visual><origin xyz="0.75 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.075" length="1.5"/></geometry>
@@ -33,7 +33,7 @@
   <joint name="joint2" type="revolute">
     <parent link="link1"/><child link="link2"/>
     <origin xyz="1.5 0 0" rpy="0 0 0"/><axis xyz="0 -1 0"/>
-    <limit lower="-2.9" upper="2.9" velocity="1.2" effort="300"/>
+    <limit lower="-2.9" upper="2.9" velocity="1.8" effort="400"/>
   </joint>
   <link name="link3">
     <visual><origin xyz="0.75 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.06" length="1.5"/></geometry>
@@ -46,7 +46,7 @@
   <joint name="joint3" type="revolute">
     <parent link="link2"/><child link="link3"/>
     <origin xyz="1.5 0 0" rpy="0 0 0"/><axis xyz="0 -1 0"/>
-    <limit lower="-2.9" upper="2.9" velocity="1.5" effort="120"/>
+    <limit lower="-2.9" upper="2.9" velocity="2.2" effort="160"/>
   </joint>
   <link name="link4">
     <visual><origin xyz="0.75 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.045" length="1.5"/></geometry>
@@ -59,7 +59,7 @@
   <joint name="joint4" type="revolute">
     <parent link="link3"/><child link="link4"/>
     <origin xyz="1.5 0 0" rpy="0 0 0"/><axis xyz="0 -1 0"/>
-    <limit lower="-2.9" upper="2.9" velocity="2.0" effort="40"/>
+    <limit lower="-2.9" upper="2.9" velocity="2.6" effort="50"/>
   </joint>
   <link name="tip">
     <visual><geometry><sphere radius="0.07"/></geometry><material name="tip_colour"><color rgba="0.95 0.85 0.2 1"/></material></visual>

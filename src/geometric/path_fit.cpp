@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "geometric/bounded_newton.hpp"
 #include "ik/ik.hpp"
 #include "solve/nlp.hpp"
 
@@ -22,8 +23,9 @@ std::vector<double> TrapezoidWeights(int m) {
   return w;
 }
 
-// The stage-1 NLP. Variables z[a * nq + j] = P(a, j).
-class PathFitProblem : public NlpProblem {
+// The stage-1 problem, for Ipopt (NlpProblem, scaled objective) and for the
+// bounded Newton method (BandedObjective). Variables z[a * nq + j] = P(a, j).
+class PathFitProblem : public NlpProblem, public BandedObjective {
  public:
   PathFitProblem(const RobotModel& model, const std::vector<PathTarget>& targets, const SketchParameterization& sketch,
                  const BSplineBasis& basis, const Eigen::MatrixXd& initial, double alpha, int collocation,
@@ -49,6 +51,16 @@ class PathFitProblem : public NlpProblem {
   }
 
   int num_variables() const override { return ncp_ * nq_; }
+  Eigen::VectorXd LowerBounds() const {
+    Eigen::VectorXd l(num_variables()), u(num_variables()), gl, gu;
+    Bounds(l, u, gl, gu);
+    return l;
+  }
+  Eigen::VectorXd UpperBounds() const {
+    Eigen::VectorXd l(num_variables()), u(num_variables()), gl, gu;
+    Bounds(l, u, gl, gu);
+    return u;
+  }
   int num_constraints() const override { return 0; }
   void Bounds(Vec xl, Vec xu, Vec, Vec) const override {
     for (int a = 0; a < ncp_; ++a) {
@@ -113,11 +125,12 @@ class PathFitProblem : public NlpProblem {
     cols = hess_cols_;
   }
 
-  // sum_i w_i W_k N_a N_b (2 J^T J + 2 sum_c r_c d2p_c) (the second term only
-  // for the exact Hessian), plus 2 alpha H_ab on each joint.
-  bool HessianValues(ConstVec z, double obj_factor, ConstVec, Vec values) override {
+  // Calls add(a, b, block) for control points a >= b with the nq x nq block of
+  // the Hessian of f_g + alpha f_c: sum_i w_i W_k N_a N_b (2 J^T J + 2 sum_c r_c
+  // d2p_c) (the second term only for the exact Hessian) plus 2 alpha H_ab I.
+  template <typename Add>
+  bool AccumulateHessian(ConstVec z, Add&& add) {
     ToControlPoints(z);
-    values.setZero();
     Eigen::MatrixXd jtj(nq_, nq_), second(nq_, nq_);
     for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
       const BSplineBasis::Values& v = colloc_.values[i];
@@ -135,25 +148,45 @@ class PathFitProblem : public NlpProblem {
         }
       }
       for (int ca = 0; ca < BSplineBasis::kOrder; ++ca) {
-        for (int cb = 0; cb <= ca; ++cb) {
-          const int a = v.first + ca, b = v.first + cb;
-          const double nn = v.value[ca] * v.value[cb];
-          AddBlock(values, a, b, nn * jtj);
-        }
+        for (int cb = 0; cb <= ca; ++cb) add(v.first + ca, v.first + cb, (v.value[ca] * v.value[cb]) * jtj);
       }
     }
     for (int a = 0; a < ncp_; ++a) {
       for (int b = std::max(0, a - 3); b <= a; ++b) {
-        if (gram_(a, b) == 0.0) continue;
-        const int base = block_start_[a][a - b];
-        for (int j = 0; j < nq_; ++j) {
-          const int idx = a == b ? base + j * (j + 1) / 2 + j : base + j * nq_ + j;
-          values[idx] += 2.0 * alpha_ * gram_(a, b);
-        }
+        if (gram_(a, b) != 0.0) add(a, b, Eigen::MatrixXd((2.0 * alpha_ * gram_(a, b)) * Eigen::MatrixXd::Identity(nq_, nq_)));
       }
+    }
+    return true;
+  }
+
+  bool HessianValues(ConstVec z, double obj_factor, ConstVec, Vec values) override {
+    values.setZero();
+    if (!AccumulateHessian(z, [&](int a, int b, const Eigen::MatrixXd& block) { AddBlock(values, a, b, block); })) {
+      return false;
     }
     values *= obj_factor * scale_;
     return true;
+  }
+
+  // BandedObjective (unscaled).
+  int bandwidth() const override { return 4 * nq_ - 1; }
+  bool Value(const Eigen::VectorXd& z, double& f) override {
+    const auto [fg, fc] = Terms(z);
+    f = fg + alpha_ * fc;
+    return std::isfinite(f);
+  }
+  bool Derivatives(const Eigen::VectorXd& z, Eigen::VectorXd& gradient, BandMatrix& hessian) override {
+    gradient.resize(num_variables());
+    if (!Gradient(z, gradient)) return false;
+    gradient /= scale_;
+    return AccumulateHessian(z, [&](int a, int b, const Eigen::MatrixXd& block) {
+      for (int i = 0; i < nq_; ++i) {
+        for (int j = 0; j < nq_; ++j) {
+          if (a == b && j > i) continue;  // diagonal block: lower triangle only
+          hessian.Add(a * nq_ + i, b * nq_ + j, block(i, j));
+        }
+      }
+    });
   }
 
   Eigen::MatrixXd ControlPoints(ConstVec z) {
@@ -382,20 +415,38 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Pat
   result.init_ms = Ms(t0);
   if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
 
-  NlpOptions nlp;
-  nlp.max_iterations = options.max_iterations;
-  nlp.tolerance = options.tolerance;
-  nlp.acceptable_tolerance = 1e-6;
-  nlp.use_exact_hessian = options.hessian != HessianMode::kLimitedMemory;
-  const NlpResult solved = SolveNlp(problem, nlp, nullptr, SolveStage::kGeometric, progress, stop);
-  result.solve_ms = solved.solve_ms;
-  result.iterations = solved.iterations;
-  result.solver_status = NlpStatusName(solved.status);
-  if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
-  Eigen::VectorXd z = solved.point.x;
-  if (solved.status == NlpStatus::kNumericalFailure || solved.status == NlpStatus::kInfeasible || !z.allFinite()) {
-    return Status(StatusCode::kNotConverged, "path fitting failed (" + std::string(NlpStatusName(solved.status)) +
-                                                 (solved.message.empty() ? "" : ": " + solved.message) + ")");
+  Eigen::VectorXd z;
+  if (options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory) {
+    const auto ts = std::chrono::steady_clock::now();
+    Eigen::VectorXd z0(problem.num_variables());
+    problem.InitialPoint(z0);
+    BoundedNewtonOptions bn;
+    bn.max_iterations = options.max_iterations;
+    bn.gradient_tolerance = options.tolerance;
+    const BoundedNewtonResult solved = SolveBoundedNewton(problem, z0, problem.LowerBounds(), problem.UpperBounds(), bn,
+                                                          SolveStage::kGeometric, progress, stop);
+    result.solve_ms = Ms(ts);
+    result.iterations = solved.iterations;
+    result.solver_status = solved.converged ? "newton" : "newton_iteration_limit";
+    if (solved.cancelled) return Status(StatusCode::kCancelled, "solve cancelled");
+    if (solved.failed || !solved.z.allFinite()) return Status(StatusCode::kNotConverged, "path fitting failed (evaluation error)");
+    z = solved.z;
+  } else {
+    NlpOptions nlp;
+    nlp.max_iterations = options.max_iterations;
+    nlp.tolerance = options.tolerance;
+    nlp.acceptable_tolerance = 1e-6;
+    nlp.use_exact_hessian = options.hessian != HessianMode::kLimitedMemory;
+    const NlpResult solved = SolveNlp(problem, nlp, nullptr, SolveStage::kGeometric, progress, stop);
+    result.solve_ms = solved.solve_ms;
+    result.iterations = solved.iterations;
+    result.solver_status = NlpStatusName(solved.status);
+    if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
+    z = solved.point.x;
+    if (solved.status == NlpStatus::kNumericalFailure || solved.status == NlpStatus::kInfeasible || !z.allFinite()) {
+      return Status(StatusCode::kNotConverged, "path fitting failed (" + std::string(NlpStatusName(solved.status)) +
+                                                   (solved.message.empty() ? "" : ": " + solved.message) + ")");
+    }
   }
   // Ipopt keeps iterates strictly inside the bounds up to its bound relaxation; clamp exactly.
   result.path.control_points = ClampRowsToLimits(model, problem.ControlPoints(z));

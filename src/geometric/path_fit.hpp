@@ -27,6 +27,11 @@ enum class HessianMode {
   kLimitedMemory,  ///< Ipopt's L-BFGS.
 };
 
+enum class GeometricSolver {
+  kBoundedNewton,  ///< Banded bound-constrained Newton / Levenberg-Marquardt (geometric/bounded_newton.hpp).
+  kIpopt,          ///< Ipopt (the cross-check).
+};
+
 struct GeometricOptions {
   double alpha = 0.0;              ///< Smoothing weight.
   int control_points = 16;
@@ -36,6 +41,7 @@ struct GeometricOptions {
   int ik_seeds = 4;                ///< Initial paths tried (neutral pose + seeded random poses).
   unsigned seed = 1;               ///< Random seed for the re-seeds.
   HessianMode hessian = HessianMode::kExact;
+  GeometricSolver solver = GeometricSolver::kBoundedNewton;
   int max_iterations = 200;
   double tolerance = 1e-9;         ///< Relative to the initial objective.
 };

@@ -15,7 +15,8 @@ bool SameGeometryExceptAlpha(const GeometricOptions& a, const GeometricOptions& 
   return a.control_points == b.control_points && a.collocation_points == b.collocation_points &&
          a.knots.epsilon == b.knots.epsilon && a.knots.step == b.knots.step && a.knots.samples == b.knots.samples &&
          a.curvature_knots == b.curvature_knots && a.ik_seeds == b.ik_seeds && a.seed == b.seed &&
-         a.hessian == b.hessian && a.max_iterations == b.max_iterations && a.tolerance == b.tolerance;
+         a.hessian == b.hessian && a.max_iterations == b.max_iterations && a.tolerance == b.tolerance &&
+         a.solver == b.solver;
 }
 
 bool SameTimingExceptWeights(const TimingOptions& a, const TimingOptions& b) {

@@ -38,7 +38,7 @@ struct BarrierProblem {
 struct BarrierOptions {
   double mu_initial = 1e-3;   ///< Starting barrier parameter (small for warm starts).
   double mu_final = 1e-10;    ///< Complementarity at convergence.
-  double objective_tolerance = 1e-6;  ///< Stop when F changes less than this (relative) 3 times running.
+  double objective_tolerance = 1e-5;  ///< Stop when F changes less than this (relative) 3 times running.
   int max_iterations = 300;
 };
 

@@ -103,6 +103,20 @@ class TimingSolver::Impl {
     return bound;
   }
 
+  // A velocity-only row at (segment, lambda): x(s) <= v^2 / q'(s)^2.
+  void AddVelocityRow(int segment, double lambda) {
+    Eigen::VectorXd q, dq;
+    path.Evaluate((segment - 1 + lambda) * h, &q, &dq);
+    const double bound = VelocityBoundX(dq);
+    if (!std::isfinite(bound)) return;
+    const int prev = VarOfNode(segment - 1), next = VarOfNode(segment);
+    const double yb = bound * t_ref * t_ref;
+    Row row{prev, next, prev >= 0 ? (1.0 - lambda) / yb : 0.0, next >= 0 ? lambda / yb : 0.0, -kInf, 1.0};
+    const double up_prev = prev >= 0 ? node_upper[segment - 1] : 0.0, up_next = next >= 0 ? node_upper[segment] : 0.0;
+    if (row.c_prev * up_prev + row.c_next * up_next <= 1.0) return;  // implied by the node bounds
+    rows.push_back(row);
+  }
+
   Status BuildRows(const Point& p) {
     const int n = model->nq();
     const int i = p.segment;
@@ -175,9 +189,12 @@ class TimingSolver::Impl {
       t_ref = std::max(t, 1e-3);
     }
     for (int i = 1; i < k; ++i) node_upper[i] = VelocityBoundX(dq_nodes[i]) * t_ref * t_ref;
+    // Every limit at both ends and the middle of each segment, and the
+    // velocity limit (cheap: no dynamics) at the quarter points too, so that
+    // the dense check rarely has to add points and re-solve.
     for (int i = 1; i <= k; ++i) {
-      SM_RETURN_IF_ERROR(AddPoint(i, 0.0, data));
-      SM_RETURN_IF_ERROR(AddPoint(i, 1.0, data));
+      for (double lambda : {0.0, 0.5, 1.0}) SM_RETURN_IF_ERROR(AddPoint(i, lambda, data));
+      for (double lambda : {0.25, 0.75}) AddVelocityRow(i, lambda);
     }
     return Status::Ok();
   }

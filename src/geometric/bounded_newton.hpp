@@ -1,0 +1,84 @@
+// A bound-constrained Newton method with Levenberg-Marquardt damping for
+// smooth objectives whose Hessian is banded (stage 1's control points
+// interact only with their 3 neighbours). Beside Ipopt, which costs ~0.6 ms
+// per iteration on these problems through MUMPS.
+//
+// Each iteration fixes the variables held at a bound by the gradient, solves
+// (H + lambda diag(H)) d = -g on the rest with LAPACK's banded Cholesky
+// (an indefinite H raises lambda until it factors), projects the step onto the
+// bounds and adapts lambda from the ratio of actual to predicted decrease.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+#include "core/progress.hpp"
+
+namespace sketchmimic {
+
+/// Symmetric band matrix (upper storage): entry (i, j), i <= j <= i + kd.
+class BandMatrix {
+ public:
+  BandMatrix() = default;
+  BandMatrix(int n, int kd) { Resize(n, kd); }
+  void Resize(int n, int kd) {
+    n_ = n;
+    kd_ = kd;
+    data_.assign(static_cast<size_t>(kd + 1) * n, 0.0);
+  }
+  void SetZero() { std::fill(data_.begin(), data_.end(), 0.0); }
+  int n() const { return n_; }
+  int kd() const { return kd_; }
+  /// Adds to (i, j) and implicitly (j, i); |i - j| must be <= kd.
+  void Add(int i, int j, double value) {
+    if (i > j) std::swap(i, j);
+    data_[static_cast<size_t>(kd_ + i - j) + static_cast<size_t>(j) * (kd_ + 1)] += value;
+  }
+  double Get(int i, int j) const {
+    if (i > j) std::swap(i, j);
+    if (j - i > kd_) return 0.0;
+    return data_[static_cast<size_t>(kd_ + i - j) + static_cast<size_t>(j) * (kd_ + 1)];
+  }
+  /// y = A x.
+  Eigen::VectorXd Multiply(const Eigen::VectorXd& x) const;
+  std::vector<double>& raw() { return data_; }
+  const std::vector<double>& raw() const { return data_; }
+
+ private:
+  int n_ = 0, kd_ = 0;
+  std::vector<double> data_;
+};
+
+class BandedObjective {
+ public:
+  virtual ~BandedObjective() = default;
+  virtual int num_variables() const = 0;
+  virtual int bandwidth() const = 0;  ///< kd: Hessian entries (i, j) vanish for |i - j| > kd.
+  /// Objective value; false if it cannot be evaluated.
+  virtual bool Value(const Eigen::VectorXd& z, double& f) = 0;
+  /// Gradient and Hessian (the band is zeroed by the caller).
+  virtual bool Derivatives(const Eigen::VectorXd& z, Eigen::VectorXd& gradient, BandMatrix& hessian) = 0;
+};
+
+struct BoundedNewtonOptions {
+  int max_iterations = 200;
+  double gradient_tolerance = 1e-9;  ///< On the projected gradient, relative to the first one.
+  double objective_tolerance = 1e-12;///< Stop when f decreases less than this (relative) twice running.
+};
+
+struct BoundedNewtonResult {
+  Eigen::VectorXd z;
+  double objective = 0.0;
+  int iterations = 0;
+  bool converged = false;
+  bool cancelled = false;
+  bool failed = false;   ///< Evaluation error.
+};
+
+BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::VectorXd& z0,
+                                       const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                                       const BoundedNewtonOptions& options, SolveStage stage,
+                                       const ProgressCallback& progress, const StopToken& stop);
+
+}  // namespace sketchmimic
