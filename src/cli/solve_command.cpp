@@ -173,16 +173,16 @@ Expected<Eigen::VectorXd> ParseHold(const RobotModel& model, const std::string& 
 }
 
 int RunRetime(const RetimeArgs& a) {
+  if (a.sketch.empty() != a.point.empty()) return ReportError(InvalidInput("--sketch and --point go together"));
+  if (a.beta > 0.0 && a.sketch.empty()) return ReportError(InvalidInput("--beta > 0 needs --sketch and --point"));
+  auto format = ParseTrajectoryFormat(a.format);
+  if (!format.ok()) return ReportError(format.status());
   auto model = LoadRobotFor(a.robot, a.limits);
   if (!model.ok()) return ReportError(model.status());
   auto hold = ParseHold(**model, a.hold);
   if (!hold.ok()) return ReportError(hold.status());
   auto path = ReadPathJson(a.path, **model, *hold);
   if (!path.ok()) return ReportError(path.status());
-  if (a.sketch.empty() != a.point.empty()) return ReportError(InvalidInput("--sketch and --point go together"));
-  if (a.beta > 0.0 && a.sketch.empty()) return ReportError(InvalidInput("--beta > 0 needs --sketch and --point"));
-  auto format = ParseTrajectoryFormat(a.format);
-  if (!format.ok()) return ReportError(format.status());
   TimingOptions options;
   options.beta = a.beta;
   options.gamma = a.gamma;

@@ -272,6 +272,27 @@ Status ValidateTargets(const RobotModel& model, const std::vector<PathTarget>& t
 
 }  // namespace
 
+Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::vector<PathTarget>& targets,
+                                            const SketchParameterization& sketch, const JointPath& path, double alpha,
+                                            int collocation_points, HessianMode hessian) {
+  SM_RETURN_IF_ERROR(ValidateTargets(model, targets, sketch));
+  if (path.nq() != model.nq()) return InvalidInput("path and robot differ in joints");
+  PathFitProblem problem(model, targets, sketch, path.basis, path.control_points, alpha, collocation_points,
+                         hessian == HessianMode::kExact);
+  Eigen::VectorXd z(problem.num_variables());
+  problem.InitialPoint(z);
+  PathFitEvaluation out;
+  if (!problem.Value(z, out.objective)) return InvalidInput("objective cannot be evaluated");
+  BandMatrix band(problem.num_variables(), problem.bandwidth());
+  if (!problem.Derivatives(z, out.gradient, band)) return InvalidInput("derivatives cannot be evaluated");
+  const int n = problem.num_variables();
+  out.hessian.resize(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) out.hessian(i, j) = band.Get(i, j);
+  }
+  return out;
+}
+
 double GeometricError(const RobotModel& model, RobotData& data, const std::vector<PathTarget>& targets,
                       const SketchParameterization& sketch, const JointPath& path, int samples) {
   const std::vector<double> s = UniformParameters(samples);

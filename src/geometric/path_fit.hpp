@@ -79,6 +79,17 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Pat
                                   const JointPath* warm_start = nullptr, const ProgressCallback& progress = {},
                                   const StopToken& stop = {});
 
+/// The stage-1 objective f_g + alpha f_c, its gradient and its (dense) exact or
+/// Gauss-Newton Hessian at a path's control points (for tests and diagnostics).
+struct PathFitEvaluation {
+  double objective = 0.0;
+  Eigen::VectorXd gradient;   ///< d/dz, z[a * nq + j] = P(a, j).
+  Eigen::MatrixXd hessian;
+};
+Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::vector<PathTarget>& targets,
+                                            const SketchParameterization& sketch, const JointPath& path, double alpha,
+                                            int collocation_points, HessianMode hessian);
+
 /// f_g of a path at uniform collocation points (for metrics and seeds).
 double GeometricError(const RobotModel& model, RobotData& data, const std::vector<PathTarget>& targets,
                       const SketchParameterization& sketch, const JointPath& path, int samples);

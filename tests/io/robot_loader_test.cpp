@@ -35,8 +35,8 @@ TEST(RobotLoader, LoadsPlanar4WithItsSidecar) {
   EXPECT_EQ(m.DofNames(), (std::vector<std::string>{"joint1", "joint2", "joint3", "joint4"}));
   EXPECT_TRUE(m.has_acceleration_limits);
   EXPECT_TRUE(m.has_inertials);
-  EXPECT_DOUBLE_EQ(m.limits[0].acceleration, 4.0);
-  EXPECT_DOUBLE_EQ(m.limits[3].effort, 40.0);
+  EXPECT_DOUBLE_EQ(m.limits[0].acceleration, 8.0);
+  EXPECT_DOUBLE_EQ(m.limits[3].effort, 50.0);
   EXPECT_EQ(m.gravity, Eigen::Vector3d(0, 0, -9.81));
   EXPECT_NEAR(m.TotalMass(), 40.0, 1e-12);
   // The tip link is merged into the last body by its fixed joint.

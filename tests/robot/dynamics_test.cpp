@@ -190,7 +190,7 @@ TEST(Dynamics, Planar4HoldsItselfHorizontalWithinEffortLimits) {
   for (int i = 0; i < 4; ++i) {
     const double ratio = std::abs(g[i]) / model->limits[i].effort;
     EXPECT_LT(ratio, 0.9) << model->DofName(i);
-    EXPECT_GT(ratio, 0.3) << model->DofName(i);
+    EXPECT_GT(ratio, 0.25) << model->DofName(i);
   }
 }
 

@@ -85,3 +85,7 @@ std::string TempDir::Write(const std::string& name, const std::string& content) 
 }
 
 }  // namespace sketchmimic::testing
+
+namespace sketchmimic::testing {
+bool FileExists(const std::string& path) { return std::filesystem::exists(path); }
+}  // namespace sketchmimic::testing

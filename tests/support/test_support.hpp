@@ -27,6 +27,8 @@ Eigen::VectorXd RandomSymmetric(const Eigen::VectorXd& scale, std::mt19937_64& r
 Eigen::VectorXd VelocityLimits(const RobotModel& model);
 Eigen::VectorXd AccelerationLimits(const RobotModel& model);
 
+bool FileExists(const std::string& path);
+
 /// A fresh temporary directory, removed when the object goes away.
 class TempDir {
  public:

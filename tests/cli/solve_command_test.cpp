@@ -1,0 +1,163 @@
+// End-to-end: `sketchmimic solve`, `retime` and `check` on the shipped
+// examples, every output format, and clear exit-2 errors for bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "support/run_command.hpp"
+#include "support/test_support.hpp"
+
+namespace sketchmimic {
+namespace {
+
+using testing::Quote;
+using testing::RunCommand;
+using testing::SourcePath;
+using ::testing::HasSubstr;
+
+std::string Cli() { return Quote(testing::BuiltExecutable("sketchmimic")); }
+std::string Planar4() { return " --robot " + Quote(SourcePath("robots/planar4.urdf")); }
+std::string Loops() { return " --sketch " + Quote(SourcePath("assets/sketches/planar4_loops.csv")); }
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int Lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+class CliSolve : public ::testing::Test {
+ protected:
+  testing::TempDir dir_;
+  std::string Path(const std::string& name) const { return dir_.path() + "/" + name; }
+};
+
+TEST_F(CliSolve, Planar4SolveWritesAFeasibleTrajectoryThatCheckAccepts) {
+  const auto r = RunCommand(Cli() + " solve" + Planar4() + " --point tip" + Loops() + " --alpha 1e-8 --out " +
+                            Quote(Path("t.csv")) + " --path-out " + Quote(Path("p.json")) + " --report " +
+                            Quote(Path("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("feasible at 1 kHz"));
+  const std::string csv = Slurp(Path("t.csv"));
+  EXPECT_THAT(csv, HasSubstr("t,joint1,joint2,joint3,joint4,qd_joint1"));
+  EXPECT_THAT(csv, HasSubstr("tau_joint4"));
+  const auto report = nlohmann::json::parse(Slurp(Path("r.json")));
+  for (const char* key : {"geometric_mse", "temporal_mse", "duration", "sketch_duration", "feasible", "max_ratio",
+                          "solve_ms", "iterations", "status"}) {
+    EXPECT_TRUE(report.contains(key)) << key;
+  }
+  EXPECT_TRUE(report["feasible"].get<bool>());
+  EXPECT_LE(report["max_ratio"]["torque"].get<double>(), 1.001);
+  EXPECT_EQ(report["sketch_duration"].get<double>(), 3.0);
+  const auto check = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("t.csv")));
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  EXPECT_THAT(check.out, HasSubstr("feasible"));
+  // Retime the written path: time-optimal, then mimicking the sketch.
+  const auto optimal = RunCommand(Cli() + " retime" + Planar4() + " --path " + Quote(Path("p.json")) + " --out " +
+                                  Quote(Path("opt.csv")) + " --report " + Quote(Path("opt.json")));
+  ASSERT_EQ(optimal.exit_code, 0) << optimal.err;
+  const auto mimic = RunCommand(Cli() + " retime" + Planar4() + " --path " + Quote(Path("p.json")) + Loops() +
+                                " --point tip --beta 1 --gamma 0.01 --out " + Quote(Path("mim.csv")) + " --report " +
+                                Quote(Path("mim.json")));
+  ASSERT_EQ(mimic.exit_code, 0) << mimic.err;
+  const double t_opt = nlohmann::json::parse(Slurp(Path("opt.json")))["duration"].get<double>();
+  const double t_mim = nlohmann::json::parse(Slurp(Path("mim.json")))["duration"].get<double>();
+  EXPECT_LT(t_opt, t_mim) << "the time-optimal retime is the fastest";
+  EXPECT_NEAR(t_mim, report["duration"].get<double>(), 0.01 * t_mim) << "retiming the path with the same weights";
+  EXPECT_EQ(RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("opt.csv"))).exit_code, 0);
+}
+
+TEST_F(CliSolve, Tx90lHelloSolves) {
+  const auto r = RunCommand(Cli() + " solve --robot " + Quote(SourcePath("robots/staubli_tx90l.urdf")) +
+                            " --point tool0 --sketch " + Quote(SourcePath("assets/sketches/hello_tx90l.csv")) +
+                            " --control-points 48 --out " + Quote(Path("h.csv")) + " --rate 1000");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto check = RunCommand(Cli() + " check --robot " + Quote(SourcePath("robots/staubli_tx90l.urdf")) +
+                                " --traj " + Quote(Path("h.csv")));
+  EXPECT_EQ(check.exit_code, 0) << check.out;
+}
+
+TEST_F(CliSolve, JsonAndRosFormats) {
+  for (const std::string format : {"json", "ros"}) {
+    const std::string out = Path("t." + format);
+    const auto r = RunCommand(Cli() + " solve" + Planar4() + " --point tip" + Loops() + " --quiet --format " + format +
+                              " --rate 50 --out " + Quote(out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string text = Slurp(out);
+    if (format == "json") {
+      const auto doc = nlohmann::json::parse(text);
+      EXPECT_EQ(doc["joint_names"].size(), 4u);
+      EXPECT_EQ(doc["points"][0]["positions"].size(), 4u);
+      EXPECT_EQ(doc["points"][0]["time_from_start"].get<double>(), 0.0);
+      EXPECT_TRUE(doc["points"].back().contains("effort"));
+    } else {
+      EXPECT_THAT(text, HasSubstr("joint_names: ['joint1', 'joint2', 'joint3', 'joint4']"));
+      EXPECT_THAT(text, HasSubstr("time_from_start: {secs: 0, nsecs: 0}"));
+      EXPECT_THAT(text, HasSubstr("    effort: ["));
+    }
+  }
+}
+
+TEST_F(CliSolve, CheckRejectsATrajectoryThatBreaksALimit) {
+  std::ofstream(Path("fast.csv")) << "t,joint1,joint2,joint3,joint4,qd_joint1,qd_joint2,qd_joint3,qd_joint4,"
+                                     "qdd_joint1,qdd_joint2,qdd_joint3,qdd_joint4\n"
+                                     "0,0,0,0,0,0,0,0,0,0,0,0,0\n"
+                                     "0.1,0.1,0,0,0,3.0,0,0,0,0,0,0,0\n";
+  const auto r = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("fast.csv")));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.out, HasSubstr("velocity 2.0000 (joint1"));
+  EXPECT_THAT(r.out, HasSubstr("NOT feasible"));
+}
+
+TEST_F(CliSolve, BadInputsExitTwoWithOneLineNamingTheProblem) {
+  std::ofstream(Path("nan.csv")) << "t,x,y,z\n0,1,0,1\n0.5,nan,0,1\n";
+  std::ofstream(Path("path_bad.json")) << R"({"joints": ["elbow"], "knots": [0,0,0,0,1,1,1,1], "control_points": [[0],[0],[0],[0]]})";
+  const std::string out = " --out " + Quote(Path("x.csv"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {" solve" + Planar4() + " --point tip --sketch /no/such.csv" + out, "/no/such.csv"},
+      {" solve" + Planar4() + " --point tip --sketch " + Quote(Path("nan.csv")) + out, "nan.csv:3: column 'x'"},
+      {" solve" + Planar4() + " --point hand" + Loops() + out, "has no link 'hand'"},
+      {" solve" + Planar4() + " --point tip@1,2" + Loops() + out, "expected LINK@x,y,z"},
+      {" solve" + Planar4() + " --point tip" + Loops() + " --alpha -1" + out, "alpha must be"},
+      {" solve" + Planar4() + " --point tip" + Loops() + " --control-points 2" + out, "at least 4 control points"},
+      {" solve" + Planar4() + " --point tip" + Loops() + " --format xml" + out, "unknown trajectory format 'xml'"},
+      {" solve" + Planar4() + " --point base" + Loops() + out, "fixed to the robot's base"},
+      {" retime" + Planar4() + " --path " + Quote(Path("path_bad.json")) + out, "joint 'elbow' is not a movable joint"},
+      {" retime" + Planar4() + " --path " + Quote(Path("path_bad.json")) + " --beta 1" + out, "--beta > 0 needs"},
+      {" check" + Planar4() + " --traj " + Quote(Path("nan.csv")), "nan.csv:3: column 'x': value 'nan' is not finite"},
+      {" check" + Planar4() + " --traj " + Quote(SourcePath("assets/sketches/planar4_loops.csv")),
+       "column 'x' names no movable joint"},
+      {" solve --robot /no/robot.urdf --point tip" + Loops() + out, "/no/robot.urdf"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const auto r = RunCommand(Cli() + args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(Lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr(expected)) << args;
+  }
+  EXPECT_FALSE(testing::FileExists(Path("x.csv"))) << "nothing is written on bad input";
+}
+
+TEST_F(CliSolve, PathFilesWithExtraKeysAndPartialJointsLoad) {
+  std::ofstream(Path("p.json")) << R"({"generator": "other tool", "joints": ["joint2", "joint1"], "degree": 3,
+      "knots": [0,0,0,0,0.5,1,1,1,1], "control_points": [[0,0],[0.2,0.1],[0.4,0.3],[0.5,0.5],[0.6,0.6]],
+      "metadata": {"units": "rad"}})";
+  const auto r = RunCommand(Cli() + " retime" + Planar4() + " --path " + Quote(Path("p.json")) +
+                            " --hold 0,0,0.3,0 --out " + Quote(Path("o.csv")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // joint3 is held at 0.3 (it is not in the file).
+  const std::string csv = Slurp(Path("o.csv"));
+  std::istringstream lines(csv);
+  std::string line;
+  while (std::getline(lines, line) && (line.empty() || line[0] == '#' || line[0] == 't')) {
+  }
+  EXPECT_THAT(line, HasSubstr(",0.3,"));
+}
+
+}  // namespace
+}  // namespace sketchmimic

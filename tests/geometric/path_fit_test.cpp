@@ -1,0 +1,107 @@
+// Stage 1: analytic derivatives against finite differences, the bounded
+// Newton method against Ipopt, limits, and exact fits of reachable strokes.
+#include "geometric/path_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/examples.hpp"
+#include "support/test_support.hpp"
+
+namespace sketchmimic {
+namespace {
+
+TEST(PathFit, GradientAndExactHessianMatchFiniteDifferences) {
+  const auto ex = testing::Planar4Loops();
+  GeometricOptions options;
+  options.control_points = 8;
+  const BSplineBasis basis = CurvatureBasedBasis(*ex.param, 8);
+  auto cp = InitialControlPoints(*ex.model, ex.targets, *ex.param, basis, 1, 1);
+  ASSERT_TRUE(cp.ok()) << cp.status().message();
+  JointPath path{basis, *cp};
+  const double alpha = 1e-6;
+  auto at = EvaluatePathFit(*ex.model, ex.targets, *ex.param, path, alpha, 64, HessianMode::kExact);
+  ASSERT_TRUE(at.ok());
+  const int n = static_cast<int>(at->gradient.size());
+  const double h = 1e-6;
+  for (int v = 0; v < n; ++v) {
+    JointPath plus = path, minus = path;
+    plus.control_points(v / 4, v % 4) += h;
+    minus.control_points(v / 4, v % 4) -= h;
+    auto fp = EvaluatePathFit(*ex.model, ex.targets, *ex.param, plus, alpha, 64, HessianMode::kExact);
+    auto fm = EvaluatePathFit(*ex.model, ex.targets, *ex.param, minus, alpha, 64, HessianMode::kExact);
+    const double fd = (fp->objective - fm->objective) / (2 * h);
+    EXPECT_NEAR(at->gradient[v], fd, 1e-6 * std::max(1e-3, std::abs(fd))) << "variable " << v;
+    const Eigen::VectorXd fd_col = (fp->gradient - fm->gradient) / (2 * h);
+    EXPECT_LT((at->hessian.col(v) - fd_col).norm(), 1e-5 * std::max(1e-3, fd_col.norm())) << "Hessian column " << v;
+  }
+}
+
+TEST(PathFit, BoundedNewtonReachesIpoptsOptimum) {
+  for (auto ex : {testing::Planar4Loops(), testing::Tx90lHello()}) {
+    GeometricOptions options;
+    options.alpha = 1e-8;
+    options.control_points = ex.model->nq() == 4 ? 16 : 24;
+    auto newton = FitPath(*ex.model, ex.targets, *ex.param, options);
+    options.solver = GeometricSolver::kIpopt;
+    auto ipopt = FitPath(*ex.model, ex.targets, *ex.param, options);
+    ASSERT_TRUE(newton.ok()) << newton.status().message();
+    ASSERT_TRUE(ipopt.ok()) << ipopt.status().message();
+    EXPECT_LE(newton->objective, ipopt->objective * (1 + 1e-6)) << ex.model->name;
+    EXPECT_GE(newton->objective, ipopt->objective * (1 - 1e-3)) << ex.model->name;
+  }
+}
+
+TEST(PathFit, ControlPointsStayWithinJointLimits) {
+  auto ex = testing::Planar4Loops();
+  GeometricOptions options;
+  options.alpha = 0.0;
+  auto result = FitPath(*ex.model, ex.targets, *ex.param, options);
+  ASSERT_TRUE(result.ok());
+  for (int a = 0; a < result->path.control_points.rows(); ++a) {
+    for (int j = 0; j < ex.model->nq(); ++j) {
+      EXPECT_GE(result->path.control_points(a, j), ex.model->limits[j].lower) << a << "," << j;
+      EXPECT_LE(result->path.control_points(a, j), ex.model->limits[j].upper) << a << "," << j;
+    }
+  }
+}
+
+TEST(PathFit, ReachableStrokeIsFollowedClosely) {
+  for (const auto& [name, link] : {std::pair<std::string, std::string>{"planar4", "tip"}, {"staubli_tx90l", "tool0"}}) {
+    const auto model = testing::LoadOrDie(testing::SourcePath("robots/" + name + ".urdf"));
+    const RobotPoint tip{*model->FindLink(link), Eigen::Vector3d::Zero()};
+    const Sketch stroke = testing::ReachableStroke(*model, tip, 2.0);
+    auto param = SketchParameterization::Create({&stroke}, {1.0});
+    ASSERT_TRUE(param.ok());
+    GeometricOptions options;
+    options.alpha = 0.0;
+    options.control_points = 20;
+    auto result = FitPath(*model, {PathTarget{tip, 0}}, *param, options);
+    ASSERT_TRUE(result.ok()) << result.status().message();
+    const double length = stroke.Length();
+    EXPECT_LT(std::sqrt(result->geometric_error), 2e-3 * length) << name << ": RMS error over the stroke";
+  }
+}
+
+TEST(PathFit, PointOnTheFixedBaseIsRejected) {
+  auto ex = testing::Planar4Loops();
+  auto result = FitPath(*ex.model, {PathTarget{RobotPoint{*ex.model->FindLink("base"), Eigen::Vector3d::Zero()}, 0}},
+                        *ex.param, GeometricOptions{});
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(result.status().message().find("fixed to the robot's base"), std::string::npos) << result.status().message();
+}
+
+TEST(PathFit, StopTokenCancels) {
+  auto ex = testing::Planar4Loops();
+  StopSource stop;
+  int reports = 0;
+  auto result = FitPath(*ex.model, ex.targets, *ex.param, GeometricOptions{}, nullptr,
+                        [&](const ProgressReport&) {
+                          if (++reports == 3) stop.RequestStop();
+                        },
+                        stop.token());
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.status().code(), StatusCode::kCancelled);
+}
+
+}  // namespace
+}  // namespace sketchmimic

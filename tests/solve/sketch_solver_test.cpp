@@ -1,0 +1,135 @@
+// The decoupled pipeline: a full solve, warm-started re-tunes, multiple
+// points, progress and cancellation.
+#include "solve/sketch_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/examples.hpp"
+#include "support/test_support.hpp"
+
+namespace sketchmimic {
+namespace {
+
+std::unique_ptr<SketchSolver> Planar4Solver() {
+  auto ex = testing::Planar4Loops();
+  auto solver = SketchSolver::Create(ex.model, {SketchTarget{ex.targets[0].point, ex.sketch, 1.0}});
+  EXPECT_TRUE(solver.ok()) << solver.status().message();
+  return std::move(solver).value();
+}
+
+SolveOptions Options(double alpha, double beta, double gamma) {
+  SolveOptions o;
+  o.geometric.alpha = alpha;
+  o.geometric.control_points = 16;
+  o.timing.beta = beta;
+  o.timing.gamma = gamma;
+  return o;
+}
+
+TEST(SketchSolver, FullSolveIsFeasibleAndFollowsTheSketch) {
+  auto solver = Planar4Solver();
+  auto result = solver->Solve(Options(1e-8, 1.0, 0.01));
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  const SolveMetrics& m = result->metrics;
+  EXPECT_TRUE(m.feasible);
+  EXPECT_LE(m.ratios.Max(), 1.001);
+  EXPECT_LT(std::sqrt(m.geometric_mse), 0.02) << "RMS deviation (m) on a 10 m stroke";
+  EXPECT_NEAR(m.sketch_duration, 3.0, 1e-12);
+  EXPECT_GT(m.duration, 3.0) << "planar4 cannot draw this stroke as fast as it was sketched";
+  EXPECT_GT(m.geometric_iterations, 0);
+  EXPECT_GE(m.total_ms, m.geometric_ms);
+  // The trajectory ends where the path ends, at rest.
+  const TrajectoryPoint end = result->trajectory.At(result->trajectory.duration());
+  EXPECT_LT(end.qd.norm(), 1e-9);
+  EXPECT_LT((end.q - result->trajectory.path.Position(1.0)).norm(), 1e-9);
+}
+
+TEST(SketchSolver, RetuningBetaReusesTheGeometricStage) {
+  auto solver = Planar4Solver();
+  ASSERT_TRUE(solver->Solve(Options(1e-8, 1.0, 0.01)).ok());
+  auto retuned = solver->Solve(Options(1e-8, 10.0, 0.01));
+  ASSERT_TRUE(retuned.ok());
+  EXPECT_EQ(retuned->metrics.geometric_iterations, 0) << "stage 1 must not re-run for a beta change";
+  EXPECT_TRUE(retuned->metrics.timing_warm);
+  EXPECT_TRUE(retuned->metrics.feasible);
+  // Same answer as a cold solve with the same weights.
+  auto cold = Planar4Solver()->Solve(Options(1e-8, 10.0, 0.01));
+  ASSERT_TRUE(cold.ok());
+  EXPECT_NEAR(retuned->metrics.duration, cold->metrics.duration, 5e-3 * cold->metrics.duration);
+  EXPECT_NEAR(retuned->metrics.geometric_mse, cold->metrics.geometric_mse, 1e-12);
+}
+
+TEST(SketchSolver, ChangingAlphaWarmStartsStageOne) {
+  auto solver = Planar4Solver();
+  auto first = solver->Solve(Options(1e-8, 1.0, 0.01));
+  ASSERT_TRUE(first.ok());
+  auto smoother = solver->Solve(Options(1e-6, 1.0, 0.01));
+  ASSERT_TRUE(smoother.ok());
+  EXPECT_TRUE(smoother->metrics.geometric_warm);
+  EXPECT_GT(smoother->metrics.geometric_mse, first->metrics.geometric_mse) << "more smoothing, more deviation";
+  EXPECT_LT(smoother->metrics.duration, first->metrics.duration * 1.05) << "a smoother path is not slower";
+}
+
+TEST(SketchSolver, ProgressReportsBothStagesAndCancelStops) {
+  auto solver = Planar4Solver();
+  bool saw_geometric = false, saw_timing = false;
+  auto result = solver->Solve(Options(1e-8, 1.0, 0.01), [&](const ProgressReport& r) {
+    saw_geometric |= r.stage == SolveStage::kGeometric;
+    saw_timing |= r.stage == SolveStage::kTiming;
+  });
+  ASSERT_TRUE(result.ok());
+  EXPECT_TRUE(saw_geometric);
+  EXPECT_TRUE(saw_timing);
+
+  auto fresh = Planar4Solver();
+  StopSource stop;
+  auto cancelled = fresh->Solve(Options(1e-8, 1.0, 0.01), [&](const ProgressReport& r) {
+    if (r.stage == SolveStage::kTiming) stop.RequestStop();
+  }, stop.token());
+  ASSERT_FALSE(cancelled.ok());
+  EXPECT_EQ(cancelled.status().code(), StatusCode::kCancelled);
+}
+
+TEST(SketchSolver, SeveralPointsFollowTheirOwnSketches) {
+  const auto model = testing::LoadOrDie(testing::SourcePath("robots/staubli_tx90l.urdf"));
+  const RobotPoint tool{*model->FindLink("tool0"), Eigen::Vector3d::Zero()};
+  const RobotPoint wrist{*model->FindLink("link_4"), Eigen::Vector3d::Zero()};
+  // Two strokes from one joint motion: both reachable at once.
+  const Sketch a = testing::ReachableStroke(*model, tool, 3.0);
+  const Sketch b = testing::ReachableStroke(*model, wrist, 3.0);
+  auto solver = SketchSolver::Create(model, {SketchTarget{tool, a, 1.0}, SketchTarget{wrist, b, 1.0}});
+  ASSERT_TRUE(solver.ok()) << solver.status().message();
+  SolveOptions options = Options(0.0, 1.0, 0.01);
+  options.geometric.control_points = 20;
+  auto result = (*solver)->Solve(options);
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  EXPECT_LT(std::sqrt(result->metrics.geometric_mse), 0.01);
+  EXPECT_TRUE(result->metrics.feasible);
+}
+
+TEST(SketchSolver, UnreachableSketchIsFollowedAsCloselyAsPossible) {
+  auto ex = testing::Planar4Loops();
+  Sketch far = ex.sketch;
+  for (auto& x : far.x) x += Eigen::Vector3d(4.0, 0, 0);  // partly beyond the 6 m reach
+  auto solver = SketchSolver::Create(ex.model, {SketchTarget{ex.targets[0].point, far, 1.0}});
+  ASSERT_TRUE(solver.ok());
+  auto result = (*solver)->Solve(Options(1e-8, 1.0, 0.01));
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  EXPECT_GT(result->metrics.geometric_mse, 0.1);
+  EXPECT_TRUE(result->metrics.feasible);
+}
+
+TEST(SketchSolver, RobotWithoutAccelerationLimitsIsRefusedClearly) {
+  auto ex = testing::Planar4Loops();
+  auto bare = std::make_shared<RobotModel>(*ex.model);
+  for (auto& l : bare->limits) l.acceleration = std::numeric_limits<double>::infinity();
+  bare->FinalizeBodies();
+  auto solver = SketchSolver::Create(bare, {SketchTarget{ex.targets[0].point, ex.sketch, 1.0}});
+  ASSERT_TRUE(solver.ok());
+  auto result = (*solver)->Solve(Options(1e-8, 1.0, 0.01));
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(result.status().message().find("no acceleration limits"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sketchmimic

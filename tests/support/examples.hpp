@@ -1,0 +1,29 @@
+// Shared test fixtures: shipped robots with their example strokes.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometric/path_fit.hpp"
+#include "sketch/parameterization.hpp"
+#include "sketch/sketch.hpp"
+
+namespace sketchmimic::testing {
+
+struct Example {
+  std::shared_ptr<const RobotModel> model;
+  Sketch sketch;
+  std::shared_ptr<SketchParameterization> param;
+  std::vector<PathTarget> targets;
+};
+
+/// planar4 with assets/sketches/planar4_loops.csv on its tip.
+Example Planar4Loops();
+/// The TX90L's tool0 with assets/sketches/hello_tx90l.csv.
+Example Tx90lHello();
+
+/// A stroke the robot can follow exactly: the FK of a smooth joint motion.
+Sketch ReachableStroke(const RobotModel& model, const RobotPoint& point, double duration);
+
+}  // namespace sketchmimic::testing
