@@ -4,6 +4,7 @@ find_package(orocos_kdl REQUIRED)
 # KDL is the reference the robot benchmarks compare against (same binary, same run).
 add_executable(sketchmimic_bench
   robot_bench.cpp
+  solve_bench.cpp
   ${CMAKE_SOURCE_DIR}/tests/support/kdl_reference.cpp)
 target_include_directories(sketchmimic_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
 target_include_directories(sketchmimic_bench SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})

@@ -99,7 +99,7 @@ struct SolveArgs {
   std::string robot, limits, out, path_out, report, format = "csv";
   std::vector<std::string> points, sketches;
   std::vector<double> weights;
-  double alpha = 1e-9, beta = 1.0, gamma = 0.01, rate = 250.0;
+  double alpha = 1e-8, beta = 1.0, gamma = 0.01, rate = 250.0;
   int control_points = 16, segments = 0;
   bool no_torque = false, allow_infeasible = false, quiet = false;
 };

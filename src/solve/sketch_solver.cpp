@@ -45,18 +45,33 @@ SketchTiming MakeSketchTiming(const SketchParameterization& param, int segments)
   return timing;
 }
 
+namespace {
+
+// eq. 3 as a weighted mean over the mimicked points (m^2).
+double GeometricMse(const RobotModel& model, const std::vector<PathTarget>& targets, const SketchParameterization& param,
+                    const JointPath& path) {
+  RobotData data(model);
+  double weight_sum = 0.0;
+  for (const PathTarget& t : targets) weight_sum += param.weights()[t.sketch];
+  return GeometricError(model, data, targets, param, path, 1001) / std::max(weight_sum, 1e-300);
+}
+
+// eq. 4 on 1001 uniform parameters (s^2).
+double TemporalMse(const SketchParameterization& param, const TimeScaling& scaling) {
+  const int samples = 1001;
+  std::vector<double> normalized(samples);
+  for (int i = 0; i < samples; ++i) normalized[i] = param.TimeAt(static_cast<double>(i) / (samples - 1)) / param.duration();
+  return RelativeTemporalError(scaling, normalized);
+}
+
+}  // namespace
+
 SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<PathTarget>& targets,
                             const SketchParameterization& param, const Trajectory& trajectory, bool check_torque,
                             double tolerance) {
   SolveMetrics m;
-  RobotData data(model);
-  double weight_sum = 0.0;
-  for (const PathTarget& t : targets) weight_sum += param.weights()[t.sketch];
-  m.geometric_mse = GeometricError(model, data, targets, param, trajectory.path, 1001) / std::max(weight_sum, 1e-300);
-  const int samples = 1001;
-  std::vector<double> normalized(samples);
-  for (int i = 0; i < samples; ++i) normalized[i] = param.TimeAt(static_cast<double>(i) / (samples - 1)) / param.duration();
-  m.temporal_mse = RelativeTemporalError(trajectory.scaling, normalized);
+  m.geometric_mse = GeometricMse(model, targets, param, trajectory.path);
+  m.temporal_mse = TemporalMse(param, trajectory.scaling);
   m.duration = trajectory.duration();
   m.sketch_duration = param.duration();
   m.torque_checked = check_torque && model.has_inertials;
@@ -118,6 +133,7 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     if (!fitted.ok()) return fitted.status();
     geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
     last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
+    geometric_mse_ = GeometricMse(*model_, path_targets_, param_, geometric_->path);
     geometric_ms = Ms(tg);
     geometric_iterations = geometric_->iterations;
     timing_solver_.reset();
@@ -154,17 +170,11 @@ Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const Jo
   SolveResult result;
   result.trajectory = Trajectory{path, timing.scaling};
   SolveMetrics& m = result.metrics;
-  RobotData data(*model_);
-  double weight_sum = 0.0;
-  for (const SketchTarget& t : targets_) weight_sum += t.weight;
-  m.geometric_mse = GeometricError(*model_, data, path_targets_, param_, path, 1001) / std::max(weight_sum, 1e-300);
-  const int samples = 1001;
-  std::vector<double> normalized(samples);
-  for (int i = 0; i < samples; ++i) normalized[i] = param_.TimeAt(static_cast<double>(i) / (samples - 1)) / param_.duration();
-  m.temporal_mse = RelativeTemporalError(timing.scaling, normalized);
+  m.geometric_mse = geometric_mse_;
+  m.temporal_mse = TemporalMse(param_, timing.scaling);
   m.duration = timing.scaling.duration();
   m.sketch_duration = param_.duration();
-  m.ratios = timing.ratios;
+  m.ratios = timing.ratios;  // from the stage's own dense 1 kHz check
   m.feasible = timing.feasible;
   m.torque_checked = options.timing.torque_limits && model_->has_inertials;
   return result;

@@ -82,6 +82,7 @@ class SketchSolver {
   std::unique_ptr<TimingOptions> last_timing_;
   std::unique_ptr<GeometricResult> geometric_;
   std::unique_ptr<TimingSolver> timing_solver_;
+  double geometric_mse_ = 0.0;  ///< Metric of the cached path.
 };
 
 /// The sketch timing along s for a K-segment time scaling.

@@ -113,15 +113,20 @@ class Solver {
     }
   }
 
+  // Term values c(y) and rates a^T dy of all terms, in one pass each.
+  void Values(const Eigen::VectorXd& y, Eigen::VectorXd& c) const {
+    c.resize(num_terms());
+    for (int k = 0; k < num_terms(); ++k) c[k] = Value(terms_[k], y);
+  }
+  void Rates(const Eigen::VectorXd& dy, Eigen::VectorXd& dc) const {
+    dc.resize(num_terms());
+    for (int k = 0; k < num_terms(); ++k) dc[k] = Rate(terms_[k], dy);
+  }
+
   // Barrier merit F - mu sum log c; +inf outside the strict interior.
-  double Merit(const Eigen::VectorXd& y, const Evaluation& e, double mu) const {
-    double b = 0.0;
-    for (const Term& t : terms_) {
-      const double c = Value(t, y);
-      if (!(c > 0.0)) return kInf;
-      b -= std::log(c);
-    }
-    return e.objective + mu * b;
+  static double Merit(const Evaluation& e, const Eigen::VectorXd& c, double mu) {
+    if (!(c.minCoeff() > 0.0)) return kInf;
+    return e.objective - mu * c.array().log().sum();
   }
 
   bool StrictlyFeasible(const Eigen::VectorXd& y) const {
@@ -131,13 +136,10 @@ class Solver {
     return true;
   }
 
-  // Primal-dual Newton direction: [H + sum (z/c) a a^T] dy = -grad F + sum (mu/c) a,
-  // with H the exact Hessian of F (gauss_newton: only its convex total-time
-  // curvature). Returns false if the banded factorization failed.
   // Builds and factors N = H + sum (z/c) a a^T (H the exact Hessian of F, or
   // with gauss_newton only its convex total-time curvature), shifted by
   // shift |A_ii| on the diagonal. Returns false if the factorization failed.
-  bool Factor(const Eigen::VectorXd& y, const Eigen::VectorXd& z, const Evaluation& e, bool gauss_newton,
+  bool Factor(const Eigen::VectorXd& c, const Eigen::VectorXd& z, const Evaluation& e, bool gauss_newton,
               double shift) {
     diag_.setZero(n_);
     off_.setZero(std::max(0, n_ - 1));  // off_[i] = N(i, i + 1)
@@ -150,8 +152,7 @@ class Solver {
     }
     for (int k = 0; k < num_terms(); ++k) {
       const Term& t = terms_[k];
-      const double c = Value(t, y);
-      const double sigma = z.size() ? z[k] / c : 0.0;
+      const double sigma = z.size() ? z[k] / c[k] : 0.0;
       if (t.prev >= 0) diag_[t.prev] += sigma * t.c_prev * t.c_prev;
       if (t.next >= 0) diag_[t.next] += sigma * t.c_next * t.c_next;
       if (t.prev >= 0 && t.next >= 0) off_[std::min(t.prev, t.next)] += sigma * t.c_prev * t.c_next;
@@ -256,57 +257,44 @@ class Solver {
 
   // Right-hand side -grad F + sum_k ((mu - r_k) / c_k) a_k of the
   // primal-dual system (r: Mehrotra's second-order correction, may be empty).
-  Eigen::VectorXd Rhs(const Eigen::VectorXd& y, const Evaluation& e, double mu, const Eigen::VectorXd& r) const {
+  Eigen::VectorXd Rhs(const Eigen::VectorXd& c, const Evaluation& e, double mu, const Eigen::VectorXd& r) const {
     Eigen::VectorXd rhs = -e.grad;
     for (int k = 0; k < num_terms(); ++k) {
       const Term& t = terms_[k];
-      const double w = (mu - (r.size() ? r[k] : 0.0)) / Value(t, y);
+      const double w = (mu - (r.size() ? r[k] : 0.0)) / c[k];
       if (t.prev >= 0) rhs[t.prev] += w * t.c_prev;
       if (t.next >= 0) rhs[t.next] += w * t.c_next;
     }
     return rhs;
   }
 
-  // Multiplier step dz_k = (mu - r_k) / c_k - z_k - (z_k / c_k) a_k^T dy.
-  Eigen::VectorXd MultiplierStep(const Eigen::VectorXd& y, const Eigen::VectorXd& z, const Eigen::VectorXd& dy,
-                                 double mu, const Eigen::VectorXd& r) const {
-    Eigen::VectorXd dz(num_terms());
-    for (int k = 0; k < num_terms(); ++k) {
-      const Term& t = terms_[k];
-      const double c = Value(t, y);
-      dz[k] = (mu - (r.size() ? r[k] : 0.0)) / c - z[k] - z[k] / c * Rate(t, dy);
-    }
-    return dz;
+  // Multiplier step dz_k = (mu - r_k) / c_k - z_k - (z_k / c_k) dc_k.
+  static Eigen::VectorXd MultiplierStep(const Eigen::VectorXd& c, const Eigen::VectorXd& z, const Eigen::VectorXd& dc,
+                                        double mu, const Eigen::VectorXd& r) {
+    const Eigen::ArrayXd num = r.size() ? Eigen::ArrayXd(mu - r.array()) : Eigen::ArrayXd::Constant(c.size(), mu);
+    return (num / c.array() - z.array() - z.array() / c.array() * dc.array()).matrix();
   }
 
-  // Largest step keeping every term (or multiplier) positive, times tau.
-  double MaxPrimalStep(const Eigen::VectorXd& y, const Eigen::VectorXd& dy, double tau) const {
+  // Largest step in (0, 1] keeping every value c + alpha dc positive, times tau.
+  static double MaxStep(const Eigen::VectorXd& c, const Eigen::VectorXd& dc, double tau) {
     double alpha = 1.0;
-    limiting_ = -1;
-    for (int k = 0; k < num_terms(); ++k) {
-      const Term& t = terms_[k];
-      const double rate = Rate(t, dy);
-      if (rate < 0.0 && -tau * Value(t, y) / rate < alpha) {
-        alpha = -tau * Value(t, y) / rate;
-        limiting_ = k;
-      }
+    for (int k = 0; k < c.size(); ++k) {
+      if (dc[k] < 0.0) alpha = std::min(alpha, -tau * c[k] / dc[k]);
     }
     return alpha;
   }
-  mutable int limiting_ = -1;
 
   // Residuals of the optimality conditions: dual infeasibility and
   // complementarity against mu.
-  std::pair<double, double> Errors(const Eigen::VectorXd& y, const Eigen::VectorXd& z, const Evaluation& e,
+  std::pair<double, double> Errors(const Eigen::VectorXd& c, const Eigen::VectorXd& z, const Evaluation& e,
                                    double mu) const {
     Eigen::VectorXd r = e.grad;
-    double compl_err = 0.0;
     for (int k = 0; k < num_terms(); ++k) {
       const Term& t = terms_[k];
       if (t.prev >= 0) r[t.prev] -= z[k] * t.c_prev;
       if (t.next >= 0) r[t.next] -= z[k] * t.c_next;
-      compl_err = std::max(compl_err, std::abs(Value(t, y) * z[k] - mu));
     }
+    const double compl_err = (c.array() * z.array() - mu).abs().maxCoeff();
     return {r.cwiseAbs().maxCoeff(), compl_err};
   }
 
@@ -340,15 +328,17 @@ NewtonCheck NewtonDirectionForTesting(const BarrierProblem& problem, const Eigen
   out.grad = e.grad;
   // Zero multipliers and mu: the constraint terms vanish from the system.
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(solver.num_terms());
-  solver.Factor(y, z, e, gauss_newton, 0.0);
-  out.rhs = solver.Rhs(y, e, 0.0, Eigen::VectorXd());
+  Eigen::VectorXd c;
+  solver.Values(y, c);
+  solver.Factor(c, z, e, gauss_newton, 0.0);
+  out.rhs = solver.Rhs(c, e, 0.0, Eigen::VectorXd());
   out.dy = solver.Solve(out.rhs);
   return out;
 }
 
 BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::VectorXd& y0,
                                    const BarrierOptions& options, const ProgressCallback& progress,
-                                   const StopToken& stop) {
+                                   const StopToken& stop, const Eigen::VectorXd* z0) {
   BarrierResult result;
   result.y = y0;
   Solver solver(problem);
@@ -356,11 +346,15 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
   result.started = true;
   const bool debug = std::getenv("SKETCHMIMIC_DEBUG_BARRIER") != nullptr;
   const int m = solver.num_terms();
-  const std::vector<Term>& terms = solver.terms();
   Evaluation e, trial_e;
-  // Centred multipliers: c_k z_k = mu.
-  Eigen::VectorXd z(m), c(m);
-  for (int k = 0; k < m; ++k) z[k] = options.mu_initial / solver.Value(terms[k], result.y);
+  // Centred multipliers (c_k z_k = mu), or the previous ones kept within a
+  // band around that centre.
+  Eigen::VectorXd z(m), c, dc, c_trial;
+  solver.Values(result.y, c);
+  for (int k = 0; k < m; ++k) {
+    const double centred = options.mu_initial / c[k];
+    z[k] = (z0 && z0->size() == m) ? std::clamp((*z0)[k], 1e-3 * centred, 1e3 * centred) : centred;
+  }
   solver.Evaluate(result.y, e);
   const Eigen::VectorXd none;
   int it = 0, stalled = 0;
@@ -369,67 +363,54 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
       result.cancelled = true;
       return result;
     }
-    for (int k = 0; k < m; ++k) c[k] = solver.Value(terms[k], result.y);
     const double mu_avg = c.dot(z) / m;
     const double grad_scale = std::max(1.0, e.grad.cwiseAbs().maxCoeff());
-    const auto [dual0, compl0] = solver.Errors(result.y, z, e, 0.0);
+    const auto [dual0, compl0] = solver.Errors(c, z, e, 0.0);
     if (progress) progress(ProgressReport{SolveStage::kTiming, it, e.objective, 0.0});
     // Converged: complementarity closed and either the optimality conditions
     // hold or the objective has stopped moving (Gauss-Newton's linear tail on
-    // this nonconvex objective; 1e-6 relative is far below what matters for
-    // the motion).
-    if (mu_avg <= options.mu_final &&
-        (dual0 <= 1e-7 * grad_scale || stalled >= 3)) {
+    // this nonconvex objective).
+    if (mu_avg <= options.mu_final && (dual0 <= 1e-7 * grad_scale || stalled >= 3)) {
       result.converged = true;
       break;
     }
     // Gauss-Newton model (convex): its steps are reliable on this nonconvex
     // objective and found the better local minima in our comparisons.
-    if (!solver.Factor(result.y, z, e, true, 0.0)) break;
+    if (!solver.Factor(c, z, e, true, 0.0)) break;
     // Mehrotra predictor-corrector: affine step, centring from its progress,
     // then the corrected step.
-    const Eigen::VectorXd dy_aff = solver.Solve(solver.Rhs(result.y, e, 0.0, none));
-    const Eigen::VectorXd dz_aff = solver.MultiplierStep(result.y, z, dy_aff, 0.0, none);
-    double ap = solver.MaxPrimalStep(result.y, dy_aff, 1.0), ad = 1.0;
-    for (int k = 0; k < m; ++k) {
-      if (dz_aff[k] < 0.0) ad = std::min(ad, -z[k] / dz_aff[k]);
-    }
-    double mu_aff = 0.0;
-    Eigen::VectorXd corr(m);
-    for (int k = 0; k < m; ++k) {
-      const double dc = solver.Rate(terms[k], dy_aff);
-      mu_aff += (c[k] + ap * dc) * (z[k] + ad * dz_aff[k]);
-      corr[k] = dc * dz_aff[k];
-    }
-    mu_aff /= m;
+    const Eigen::VectorXd dy_aff = solver.Solve(solver.Rhs(c, e, 0.0, none));
+    solver.Rates(dy_aff, dc);
+    const Eigen::VectorXd dz_aff = Solver::MultiplierStep(c, z, dc, 0.0, none);
+    const double ap = Solver::MaxStep(c, dc, 1.0), ad = Solver::MaxStep(z, dz_aff, 1.0);
+    const double mu_aff = ((c + ap * dc).array() * (z + ad * dz_aff).array()).sum() / m;
+    const Eigen::VectorXd corr = (dc.array() * dz_aff.array()).matrix();
     const double sigma = std::clamp(std::pow(mu_aff / mu_avg, 3.0), 0.0, 1.0);
     const double mu = std::max(sigma * mu_avg, options.mu_final / 10.0);
-    const Eigen::VectorXd dy = solver.Solve(solver.Rhs(result.y, e, mu, corr));
-    Eigen::VectorXd dz = solver.MultiplierStep(result.y, z, dy, mu, corr);
+    const Eigen::VectorXd dy = solver.Solve(solver.Rhs(c, e, mu, corr));
+    solver.Rates(dy, dc);
+    const Eigen::VectorXd dz = Solver::MultiplierStep(c, z, dc, mu, corr);
     if (!dy.allFinite() || !dz.allFinite()) break;
-    double alpha = solver.MaxPrimalStep(result.y, dy, 0.995), alpha_z = 1.0;
-    for (int k = 0; k < m; ++k) {
-      if (dz[k] < 0.0) alpha_z = std::min(alpha_z, -0.995 * z[k] / dz[k]);
-    }
+    double alpha = Solver::MaxStep(c, dc, 0.995);
+    const double alpha_z = Solver::MaxStep(z, dz, 0.995);
     // Safeguard for the nonlinear objective: the barrier merit at the target
-    // mu must not increase much (halve the step otherwise).
-    const double merit = solver.Merit(result.y, e, mu);
+    // mu must not increase (halve the step otherwise).
+    const double merit = Solver::Merit(e, c, mu);
     Eigen::VectorXd trial;
     for (int ls = 0; ls < 30; ++ls) {
       trial = result.y + alpha * dy;
       solver.Evaluate(trial, trial_e);
-      if (solver.Merit(trial, trial_e, mu) <= merit + 1e-8 * std::abs(merit)) break;
+      c_trial = c + alpha * dc;  // the terms are affine in y
+      if (Solver::Merit(trial_e, c_trial, mu) <= merit + 1e-8 * std::abs(merit)) break;
       alpha *= 0.5;
     }
     const double decrease = e.objective - trial_e.objective;
     stalled = std::abs(decrease) <= options.objective_tolerance * std::abs(e.objective) ? stalled + 1 : 0;
     result.y = trial;
     e = trial_e;
+    c = c_trial;
     z += alpha_z * dz;
-    for (int k = 0; k < m; ++k) {
-      const double ck = solver.Value(terms[k], result.y);
-      z[k] = std::clamp(z[k], mu / (1e10 * ck), 1e10 * mu / ck);
-    }
+    z = z.cwiseMax((mu / 1e10) * c.cwiseInverse()).cwiseMin((1e10 * mu) * c.cwiseInverse());
     if (debug) {
       std::fprintf(stderr, "  it %3d mu %.1e sigma %.2f F %.10g dual %.2e alpha %.2e alpha_z %.2e\n", it, mu_avg,
                    sigma, e.objective, dual0 / grad_scale, alpha, alpha_z);
@@ -437,6 +418,7 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
   }
   result.iterations = it;
   result.objective = e.objective;
+  result.z = z;
   return result;
 }
 

@@ -38,12 +38,13 @@ struct BarrierProblem {
 struct BarrierOptions {
   double mu_initial = 1e-3;   ///< Starting barrier parameter (small for warm starts).
   double mu_final = 1e-10;    ///< Complementarity at convergence.
-  double objective_tolerance = 1e-5;  ///< Stop when F changes less than this (relative) 3 times running.
+  double objective_tolerance = 1e-4;  ///< Stop when F changes less than this (relative) 3 times running.
   int max_iterations = 300;
 };
 
 struct BarrierResult {
   Eigen::VectorXd y;
+  Eigen::VectorXd z;        ///< Multipliers at the solution (for a warm start).
   double objective = 0.0;
   int iterations = 0;
   bool started = false;    ///< y0 was strictly feasible.
@@ -53,9 +54,11 @@ struct BarrierResult {
 
 /// Minimizes from a strictly feasible y0 (every row and bound strictly
 /// satisfied). Progress is reported and the stop token checked every Newton step.
+/// z0 (optional): multipliers from a previous solve of a problem with the
+/// same rows (a warm start); otherwise they start centred at mu_initial.
 BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::VectorXd& y0,
                                    const BarrierOptions& options, const ProgressCallback& progress,
-                                   const StopToken& stop);
+                                   const StopToken& stop, const Eigen::VectorXd* z0 = nullptr);
 
 /// F(y) of the problem (for tests and cross-checks).
 double TemporalObjective(const BarrierProblem& problem, const Eigen::VectorXd& y);

@@ -49,7 +49,8 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
     }
   }
   if (check_torque && model.has_inertials) {
-    Eigen::VectorXd tau(n);
+    thread_local Eigen::VectorXd tau;
+    tau.resize(n);
     if (InverseDynamics(model, data, q, qd, qdd, tau).ok()) {
       for (int j = 0; j < n; ++j) {
         const double e = std::abs(tau[j]) / model.limits[j].effort;
@@ -73,8 +74,10 @@ FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& tra
   FeasibilityReport report;
   RobotData data(model);
   const double duration = trajectory.duration();
+  TrajectoryPoint p;
+  Eigen::VectorXd dq, ddq;
   const auto visit = [&](const PathState& state, double t) {
-    const TrajectoryPoint p = trajectory.AtState(state, t);
+    trajectory.EvaluateInto(state, t, p, dq, ddq);
     const LimitRatios r = EvaluateLimits(model, data, p.q, p.qd, p.qdd, check_torque, t);
     report.ratios.Merge(r);
     ++report.samples;

@@ -309,6 +309,8 @@ class TimingSolver::Impl {
   }
 
   Eigen::VectorXd initial_y;  // set before each cold solve
+  Eigen::VectorXd last_barrier_z;  // multipliers of the last barrier solve
+  size_t last_barrier_rows = 0;
 };
 
 namespace {
@@ -640,18 +642,37 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       bp.beta = scale * beta * d.t_ref * d.t_ref;
       bp.gamma = scale * gamma * d.t_ref;
       bp.c = d.timing.normalized;
-      bp.upper.assign(d.node_upper.begin() + 1, d.node_upper.end() - 1);
-      bp.rows = &d.rows;
-      BarrierOptions bo;
-      bo.mu_initial = d.have_last ? 1e-5 : 1e-3;
-      // Pull the start strictly inside (rows hold strictly at rest, so shrinking towards 0 works).
-      Eigen::VectorXd y0 = 0.98 * start_y.cwiseMax(1e-9);
-      BarrierResult br;
-      for (int attempt = 0; attempt < 30; ++attempt) {
-        br = SolveTemporalBarrier(bp, y0, bo, progress, stop);
-        if (br.started || br.cancelled) break;
-        y0 *= 0.5;  // start was not strictly feasible
+      // Every feasible profile lies below the time-optimal one y* (the
+      // pointwise largest), so the box [0, y*] bounds the variables and rows
+      // that cannot bind anywhere in it are dropped: most of them.
+      const Eigen::VectorXd fastest = d.ForwardPass(Eigen::VectorXd::Constant(d.k - 1, kInf));
+      bp.upper.resize(d.k - 1);
+      for (int i = 0; i < d.k - 1; ++i) bp.upper[i] = std::min(d.node_upper[i + 1], fastest[i] * (1.0 + 1e-6) + 1e-12);
+      std::vector<Impl::Row> binding;
+      binding.reserve(d.rows.size());
+      for (const Impl::Row& row : d.rows) {
+        const double up_prev = row.prev >= 0 ? bp.upper[row.prev] : 0.0, up_next = row.next >= 0 ? bp.upper[row.next] : 0.0;
+        const double hi = std::max(0.0, row.c_prev) * up_prev + std::max(0.0, row.c_next) * up_next;
+        const double lo = std::min(0.0, row.c_prev) * up_prev + std::min(0.0, row.c_next) * up_next;
+        if (hi > row.upper || lo < row.lower) binding.push_back(row);
       }
+      bp.rows = &binding;
+      start_y = start_y.cwiseMin(Eigen::Map<const Eigen::VectorXd>(bp.upper.data(), d.k - 1));
+      BarrierOptions bo;
+      const bool warm = d.have_last && d.last_barrier_z.size() > 0 && d.last_barrier_rows == binding.size();
+      bo.mu_initial = d.have_last ? 1e-6 : 1e-3;
+      // Start strictly inside: rows hold strictly at rest, so shrinking the
+      // speeds towards 0 gets there; a warm start shrinks as little as it can.
+      Eigen::VectorXd y0 = start_y.cwiseMax(1e-9);
+      double shrink = warm ? 1e-6 : 0.02;
+      BarrierResult br;
+      for (int attempt = 0; attempt < 40; ++attempt) {
+        br = SolveTemporalBarrier(bp, (1.0 - shrink) * y0, bo, progress, stop, warm ? &d.last_barrier_z : nullptr);
+        if (br.started || br.cancelled) break;
+        shrink = std::min(0.5, shrink * 10.0);  // start was not strictly feasible
+      }
+      d.last_barrier_z = br.z;
+      d.last_barrier_rows = binding.size();
       if (br.cancelled) return Status(StatusCode::kCancelled, "solve cancelled");
       result.iterations += br.iterations;
       ++result.solves;
@@ -661,7 +682,8 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
         return Status(StatusCode::kNotConverged, "time scaling failed (no strictly feasible start found)");
       }
       if (std::getenv("SKETCHMIMIC_DEBUG_TIMING")) {
-        std::fprintf(stderr, "timing round %d: barrier %d vars, %zu rows, %d it, %s\n", round, d.k - 1, d.rows.size(),
+        std::fprintf(stderr, "timing round %d: barrier %d vars, %zu of %zu rows, %d it, %s\n", round, d.k - 1,
+                     binding.size(), d.rows.size(),
                      br.iterations, br.converged ? "converged" : "not converged");
       }
       std::vector<double> x(d.k + 1, 0.0);

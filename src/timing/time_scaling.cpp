@@ -61,14 +61,21 @@ double TimeScaling::TimeAt(double s) const {
   return t_[st.segment - 1] + (d > 0.0 ? 2.0 * d / sum : 0.0);
 }
 
+void Trajectory::EvaluateInto(const PathState& state, double t, TrajectoryPoint& out, Eigen::VectorXd& dq,
+                              Eigen::VectorXd& ddq) const {
+  out.t = t;
+  out.state = state;
+  path.Evaluate(state.s, &out.q, &dq, &ddq);
+  out.qd.resize(dq.size());
+  out.qdd.resize(dq.size());
+  out.qd.noalias() = dq * state.sd;
+  out.qdd.noalias() = ddq * (state.sd * state.sd) + dq * state.sdd;
+}
+
 TrajectoryPoint Trajectory::AtState(const PathState& state, double t) const {
   TrajectoryPoint point;
-  point.t = t;
-  point.state = state;
   Eigen::VectorXd dq, ddq;
-  path.Evaluate(state.s, &point.q, &dq, &ddq);
-  point.qd = dq * state.sd;
-  point.qdd = ddq * (state.sd * state.sd) + dq * state.sdd;
+  EvaluateInto(state, t, point, dq, ddq);
   return point;
 }
 

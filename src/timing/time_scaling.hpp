@@ -64,6 +64,9 @@ struct Trajectory {
   TrajectoryPoint At(double t) const;
   /// Evaluates at a path state (qd = p' sd, qdd = p'' sd^2 + p' sdd).
   TrajectoryPoint AtState(const PathState& state, double t) const;
+  /// The same into `out`, reusing its storage (no allocation after the first call).
+  void EvaluateInto(const PathState& state, double t, TrajectoryPoint& out, Eigen::VectorXd& dq_ds,
+                    Eigen::VectorXd& d2q_ds2) const;
 };
 
 }  // namespace sketchmimic

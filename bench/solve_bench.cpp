@@ -1,0 +1,104 @@
+// Solve speed on the paper's two interactive cases: planar4 following the
+// Fig. 2-like stroke (3 s, 16 control points) and the TX90L writing "hello"
+// (3.7 m, 12.1 s, 48 control points): a full decoupled solve, and a beta/gamma
+// re-tune that re-runs only stage 2 from its previous solution.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+
+#include "io/robot_loader.hpp"
+#include "sketch/sketch.hpp"
+#include "solve/sketch_solver.hpp"
+
+namespace sketchmimic {
+namespace {
+
+struct Case {
+  std::shared_ptr<const RobotModel> model;
+  std::vector<SketchTarget> targets;
+  SolveOptions options;
+};
+
+Case MakeCase(const std::string& robot, const std::string& link, const std::string& sketch, int control_points,
+              double alpha) {
+  const std::string root = SKETCHMIMIC_SOURCE_DIR;
+  auto model = LoadRobot(root + "/robots/" + robot + ".urdf");
+  auto s = ReadSketchCsv(root + "/assets/sketches/" + sketch);
+  if (!model.ok() || !s.ok()) {
+    std::fprintf(stderr, "bench: %s\n", (!model.ok() ? model.status() : s.status()).message().c_str());
+    std::abort();
+  }
+  Case c;
+  c.model = *model;
+  c.targets = {SketchTarget{RobotPoint{*(*model)->FindLink(link), Eigen::Vector3d::Zero()}, *s, 1.0}};
+  c.options.geometric.control_points = control_points;
+  c.options.geometric.alpha = alpha;
+  c.options.timing.beta = 1.0;
+  c.options.timing.gamma = 0.01;
+  return c;
+}
+
+const Case& Planar4(double alpha) {
+  static std::map<double, Case> cases;
+  if (!cases.count(alpha)) cases[alpha] = MakeCase("planar4", "tip", "planar4_loops.csv", 16, alpha);
+  return cases[alpha];
+}
+
+const Case& Hello() {
+  static const Case c = MakeCase("staubli_tx90l", "tool0", "hello_tx90l.csv", 48, 1e-9);
+  return c;
+}
+
+void Report(benchmark::State& state, const SolveMetrics& m) {
+  state.counters["geometric_ms"] = m.geometric_ms;
+  state.counters["timing_ms"] = m.timing_ms;
+  state.counters["feasible"] = m.feasible;
+  state.counters["duration_s"] = m.duration;
+}
+
+void FullSolve(benchmark::State& state, const Case& c) {
+  SolveMetrics last;
+  for (auto _ : state) {
+    auto solver = SketchSolver::Create(c.model, c.targets);
+    auto result = (*solver)->Solve(c.options);
+    if (!result.ok()) {
+      state.SkipWithError(result.status().message().c_str());
+      return;
+    }
+    last = result->metrics;
+  }
+  Report(state, last);
+}
+
+void Retune(benchmark::State& state, const Case& c) {
+  auto solver = SketchSolver::Create(c.model, c.targets);
+  SolveOptions options = c.options;
+  if (!(*solver)->Solve(options).ok()) {
+    state.SkipWithError("first solve failed");
+    return;
+  }
+  SolveMetrics last;
+  int k = 0;
+  for (auto _ : state) {
+    // Alternate between two beta/gamma settings, as a user dragging a slider does.
+    options.timing.beta = (k % 2) ? 1.0 : 1.5;
+    options.timing.gamma = (k % 2) ? 0.01 : 0.02;
+    ++k;
+    auto result = (*solver)->Solve(options);
+    if (!result.ok() || result->metrics.geometric_iterations != 0) {
+      state.SkipWithError("re-tune failed or re-ran stage 1");
+      return;
+    }
+    last = result->metrics;
+  }
+  Report(state, last);
+}
+
+BENCHMARK_CAPTURE(FullSolve, planar4_alpha1e-7, Planar4(1e-7))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(FullSolve, planar4_alpha1e-8, Planar4(1e-8))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Retune, planar4_alpha1e-7, Planar4(1e-7))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(FullSolve, tx90l_hello, Hello())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Retune, tx90l_hello, Hello())->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace sketchmimic
