@@ -5,7 +5,9 @@
 #include <imgui_impl_opengl3.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "app.hpp"
@@ -13,12 +15,17 @@
 #include "render/gl.hpp"
 #include "render/image.hpp"
 #include "render/renderer.hpp"
+#include "script.hpp"
 
 namespace {
 
 bool ParseSize(const std::string& text, int& width, int& height) {
-  return std::sscanf(text.c_str(), "%dx%d", &width, &height) == 2 && width > 0 && height > 0 && width <= 8192 &&
+  return std::sscanf(text.c_str(), "%dx%d", &width, &height) == 2 && width >= 64 && height >= 64 && width <= 8192 &&
          height <= 8192;
+}
+
+double WallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace
@@ -27,11 +34,15 @@ int main(int argc, char** argv) {
   using namespace sketchmimic::ui;
   CLI::App cli{"sketchmimic-editor: sketch a stroke, get a feasible robot motion"};
   bool headless = false;
-  std::string robot, screenshot, size = "1280x800";
+  std::string robot, scene, screenshot, script_path, size = "1280x800";
+  double time = -1.0;
   int frames = 3;
   cli.add_flag("--headless", headless, "Render offscreen through OSMesa (no display needed)");
-  cli.add_option("--robot", robot, "URDF to open (default: robots/planar4.urdf)");
-  cli.add_option("--screenshot", screenshot, "Write a PNG of the window after the first frames, then exit");
+  cli.add_option("--robot", robot, "URDF to open (default: robots/planar4.urdf with its example stroke)");
+  cli.add_option("--scene", scene, "Scene file (.scene.json) to open");
+  cli.add_option("--time", time, "Show the result at this time (s), paused");
+  cli.add_option("--screenshot", screenshot, "Write a PNG after the first frames, then exit");
+  cli.add_option("--script", script_path, "Replay input events from a script file, then exit");
   cli.add_option("--size", size, "Window or image size WxH")->capture_default_str();
   cli.add_option("--frames", frames, "Frames to render before a screenshot")->capture_default_str();
   try {
@@ -43,12 +54,21 @@ int main(int argc, char** argv) {
   }
   int width = 0, height = 0;
   if (!ParseSize(size, width, height)) {
-    std::fprintf(stderr, "sketchmimic-editor: --size '%s' must be WxH, e.g. 1280x800\n", size.c_str());
+    std::fprintf(stderr, "sketchmimic-editor: --size '%s' must be WxH between 64 and 8192, e.g. 1280x800\n", size.c_str());
     return 2;
   }
-  if (headless && screenshot.empty()) {
-    std::fprintf(stderr, "sketchmimic-editor: --headless needs --screenshot OUT.png\n");
+  if (headless && screenshot.empty() && script_path.empty()) {
+    std::fprintf(stderr, "sketchmimic-editor: --headless needs --screenshot OUT.png or --script FILE\n");
     return 2;
+  }
+  std::optional<ScriptPlayer> script;
+  if (!script_path.empty()) {
+    auto loaded = ScriptPlayer::Load(script_path);
+    if (!loaded.ok()) {
+      std::fprintf(stderr, "sketchmimic-editor: %s\n", loaded.status().message().c_str());
+      return 2;
+    }
+    script = std::move(loaded).value();
   }
 
   std::string error;
@@ -73,36 +93,51 @@ int main(int argc, char** argv) {
   platform->InitImGui();
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
-  App app(AppOptions{robot, ""});
+  AppOptions options;
+  options.robot_path = robot;
+  options.scene_path = scene;
+  options.default_sketch = robot.empty() && scene.empty();
+  App app(options);
   const std::string init_error = app.Init();
   if (!init_error.empty()) {
     std::fprintf(stderr, "sketchmimic-editor: %s\n", init_error.c_str());
-    // Keep going: the message is shown in the viewport and another robot can be picked.
+    if (headless || script) return 2;  // nothing to show; interactive runs keep going with the message
+  }
+  // Screenshots and --time show a finished result, paused.
+  const bool still = !screenshot.empty() && !script;
+  if (still || time >= 0.0) {
+    app.WaitForSolve();
+    app.SetPlayback(std::max(0.0, time), false);
   }
 
-  int frame = 0;
-  int exit_code = 0;
+  int frame = 0, exit_code = 0;
+  const double start = WallSeconds();
   while (!platform->ShouldClose()) {
     platform->PollEvents();
     platform->NewImGuiFrame();
+    if (script) {
+      script->BeforeFrame(app, io);
+      if (script->finished()) platform->RequestClose();
+    }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     const int fb_w = platform->framebuffer_width(), fb_h = platform->framebuffer_height();
-    app.Frame(fb_w, fb_h);
+    const double now = script ? script->now() : WallSeconds() - start;
+    app.Frame(fb_w, fb_h, now);
     ImGui::Render();
     app.RenderScene(fb_w, fb_h);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frame;
-    if (!screenshot.empty() && frame >= frames) {
-      const auto pixels = ReadPixels(fb_w, fb_h);
-      const sketchmimic::Status status = WritePng(screenshot, fb_w, fb_h, pixels);
-      if (!status.ok()) {
-        std::fprintf(stderr, "sketchmimic-editor: %s\n", status.message().c_str());
-        exit_code = 1;
-      }
-      platform->RequestClose();
-    }
+    if (still && frame >= frames) app.RequestScreenshot(screenshot);
+    app.AfterRender(fb_w, fb_h);
+    if (!app.last_screenshot_error().empty()) exit_code = 1;
+    if (still && frame >= frames) platform->RequestClose();
     platform->SwapBuffers();
+    if (script) script->AdvanceClock();
+  }
+  if (script && !script->error().empty()) {
+    std::fprintf(stderr, "sketchmimic-editor: %s\n", script->error().c_str());
+    exit_code = 1;
   }
 
   app.Shutdown();

@@ -20,7 +20,23 @@ class OsMesaPlatform : public Platform {
   bool ShouldClose() const override { return close_; }
   void RequestClose() override { close_ = true; }
   void PollEvents() override {}
-  void InitImGui() override { ImGui::GetIO().BackendPlatformName = "sketchmimic_osmesa"; }
+  void InitImGui() override {
+    ImGuiIO& io = ImGui::GetIO();
+    io.BackendPlatformName = "sketchmimic_osmesa";
+    // The same key codes as the GLFW backend (GLFW_KEY_*), so scripts behave alike.
+    io.KeyMap[ImGuiKey_Tab] = 258;
+    io.KeyMap[ImGuiKey_LeftArrow] = 263;
+    io.KeyMap[ImGuiKey_RightArrow] = 262;
+    io.KeyMap[ImGuiKey_UpArrow] = 265;
+    io.KeyMap[ImGuiKey_DownArrow] = 264;
+    io.KeyMap[ImGuiKey_Home] = 268;
+    io.KeyMap[ImGuiKey_End] = 269;
+    io.KeyMap[ImGuiKey_Delete] = 261;
+    io.KeyMap[ImGuiKey_Backspace] = 259;
+    io.KeyMap[ImGuiKey_Space] = 32;
+    io.KeyMap[ImGuiKey_Enter] = 257;
+    io.KeyMap[ImGuiKey_Escape] = 256;
+  }
   void ShutdownImGui() override {}
   void NewImGuiFrame() override {
     ImGuiIO& io = ImGui::GetIO();

@@ -174,7 +174,8 @@ void Renderer::DrawSegments(const std::vector<LinePoint>& points, float width_px
   DrawLineQuads(vertices, width_px);
 }
 
-void Renderer::DrawGrid(double extent, double spacing) {
+void Renderer::DrawGrid(double extent, double spacing, double height) {
+  const float z = static_cast<float>(height);
   std::vector<LinePoint> lines;
   const int n = static_cast<int>(extent / spacing);
   const Eigen::Vector4f minor(0.42f, 0.43f, 0.46f, 0.55f), major(0.55f, 0.56f, 0.60f, 0.8f);
@@ -182,10 +183,10 @@ void Renderer::DrawGrid(double extent, double spacing) {
     const float c = static_cast<float>(i * spacing), e = static_cast<float>(extent);
     const Eigen::Vector4f col = (i % 5 == 0) ? major : minor;
     if (i != 0) {
-      lines.push_back({Eigen::Vector3f(c, -e, 0), col});
-      lines.push_back({Eigen::Vector3f(c, e, 0), col});
-      lines.push_back({Eigen::Vector3f(-e, c, 0), col});
-      lines.push_back({Eigen::Vector3f(e, c, 0), col});
+      lines.push_back({Eigen::Vector3f(c, -e, z), col});
+      lines.push_back({Eigen::Vector3f(c, e, z), col});
+      lines.push_back({Eigen::Vector3f(-e, c, z), col});
+      lines.push_back({Eigen::Vector3f(e, c, z), col});
     }
   }
   DrawSegments(lines, 1.0f);

@@ -42,8 +42,8 @@ class Renderer {
   void DrawPolyline(const std::vector<LinePoint>& points, float width_px);
   /// Independent segments: points [2k, 2k+1].
   void DrawSegments(const std::vector<LinePoint>& points, float width_px);
-  /// Ground grid in the z = 0 plane, with x/y/z axes at the origin.
-  void DrawGrid(double extent, double spacing);
+  /// Ground grid in the plane z = height, with x/y/z axes at the origin.
+  void DrawGrid(double extent, double spacing, double height = 0.0);
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -1,0 +1,63 @@
+// Scene files (NAME.scene.json): everything the editor shows, so a session
+// can be saved, shared and reopened — robot, mimicked points with their
+// sketches and weights, solver weights, camera, and optionally the result.
+//
+// {"format": "sketchmimic-scene", "version": 1,
+//  "robot": "relative/or/absolute.urdf", "limits": "optional.json",
+//  "points": [{"link": "tip", "offset": [x, y, z], "weight": 1,
+//              "sketch": [[t, x, y, z], ...]}],
+//  "solver": {"alpha": 1e-8, "beta": 1, "gamma": 0.01, "control_points": 16},
+//  "camera": {"target": [x, y, z], "distance": d, "yaw": a, "pitch": b},
+//  "joints": [q0, ...],
+//  "result": {"path": <path JSON>, "scaling": [x_0, ..., x_K]}}
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/status.hpp"
+#include "sketch/sketch.hpp"
+
+namespace sketchmimic {
+
+struct ScenePoint {
+  std::string link;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  double weight = 1.0;
+  Sketch sketch;  ///< May be empty (a point picked but not yet drawn).
+};
+
+struct SceneCamera {
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  double distance = 5.0, yaw = -1.5707963267948966, pitch = 0.25;
+};
+
+struct SceneResult {
+  std::vector<std::string> joints;
+  std::vector<double> knots;
+  std::vector<std::vector<double>> control_points;
+  std::vector<double> scaling;  ///< Squared path speeds at the nodes.
+};
+
+struct SceneFile {
+  std::string robot;              ///< As written in the file.
+  std::string robot_resolved;     ///< Resolved against the scene file's folder.
+  std::string limits, limits_resolved;
+  std::vector<ScenePoint> points;
+  double alpha = 1e-8, beta = 1.0, gamma = 0.01;
+  int control_points = 16;
+  std::optional<SceneCamera> camera;
+  std::vector<double> joints;     ///< Pose for the joint sliders (may be empty).
+  std::optional<SceneResult> result;
+};
+
+/// Parses scene JSON; relative robot/limits paths resolve against base_dir.
+/// Errors name the source and the field.
+Expected<SceneFile> ParseSceneJson(const std::string& text, const std::string& source, const std::string& base_dir);
+Expected<SceneFile> ReadSceneFile(const std::string& path);
+std::string FormatSceneJson(const SceneFile& scene);
+/// Writes atomically.
+Status WriteSceneFile(const std::string& path, const SceneFile& scene);
+
+}  // namespace sketchmimic

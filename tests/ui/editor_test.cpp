@@ -1,0 +1,172 @@
+// The editor, driven as a user would: headless (OSMesa) screenshots checked
+// for real content, scenes, and a scripted click-and-drag through the real
+// window under Xvfb whose exported trajectory `sketchmimic check` accepts.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "support/run_command.hpp"
+#include "support/test_support.hpp"
+
+namespace sketchmimic {
+namespace {
+
+using testing::BuiltExecutable;
+using testing::Quote;
+using testing::RunCommand;
+using testing::SourcePath;
+using ::testing::HasSubstr;
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgba;
+  const unsigned char* at(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+};
+
+Image LoadPng(const std::string& path) {
+  Image image;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 4);
+  if (data) {
+    image.rgba.assign(data, data + static_cast<size_t>(image.width) * image.height * 4);
+    stbi_image_free(data);
+  }
+  return image;
+}
+
+// Counts pixels in [x0, x1) x [y0, y1) that satisfy a colour predicate.
+template <typename Pred>
+int Count(const Image& im, int x0, int y0, int x1, int y1, Pred pred) {
+  int n = 0;
+  for (int y = std::max(0, y0); y < std::min(im.height, y1); ++y) {
+    for (int x = std::max(0, x0); x < std::min(im.width, x1); ++x) n += pred(im.at(x, y));
+  }
+  return n;
+}
+
+bool Orange(const unsigned char* p) { return p[0] > 120 && p[0] > p[1] + 40 && p[1] > p[2] + 20; }
+// The speed colour map's cyan, green and yellow (not the grey grid or dark background).
+bool StrokeColour(const unsigned char* p) {
+  const int r = p[0], g = p[1], b = p[2];
+  const bool cyan = g > 150 && b > 150 && r < 110;
+  const bool green = g > 160 && r < 140 && b < 140 && g > r + 50;
+  return cyan || green;
+}
+
+std::string EditorCommand() { return Quote(BuiltExecutable("sketchmimic-editor")); }
+
+class Editor : public ::testing::Test {
+ protected:
+  testing::TempDir dir_;
+  std::string Path(const std::string& name) const { return dir_.path() + "/" + name; }
+  Image Shot(const std::string& args, const std::string& name = "shot.png") {
+    const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --screenshot " + Quote(Path(name)) + " " + args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return LoadPng(Path(name));
+  }
+};
+
+TEST_F(Editor, DefaultRobotAndStrokeAreDrawn) {
+  const Image im = Shot("");
+  ASSERT_EQ(im.width, 960);
+  ASSERT_EQ(im.height, 640);
+  // The 3D viewport is right of the sidebar (a quarter of the width) and above the plots.
+  const int x0 = 260, y1 = 640 - 160;
+  EXPECT_GT(Count(im, x0, 0, 960, y1, Orange), 300) << "planar4's orange link is missing";
+  EXPECT_GT(Count(im, x0, 0, 960, y1, StrokeColour), 400) << "the speed-coloured stroke is missing";
+}
+
+TEST_F(Editor, Tx90lMeshesAreDrawn) {
+  const Image im = Shot("--robot " + Quote(SourcePath("robots/staubli_tx90l.urdf")));
+  EXPECT_GT(Count(im, 260, 0, 960, 640, Orange), 5000) << "the TX90L's orange meshes are missing";
+}
+
+TEST_F(Editor, EveryExampleSceneLoadsAndRenders) {
+  for (const std::string scene : {"planar4_loops", "tx90l_hello"}) {
+    const Image im = Shot("--scene " + Quote(SourcePath("assets/scenes/" + scene + ".scene.json")) + " --time 1", scene + ".png");
+    EXPECT_GT(Count(im, 260, 0, 960, 480, Orange), 300) << scene;
+    EXPECT_GT(Count(im, 260, 0, 960, 480, StrokeColour), 200) << scene;
+  }
+}
+
+TEST_F(Editor, ChangingBetaChangesThePicture) {
+  std::ifstream in(SourcePath("assets/scenes/planar4_loops.scene.json"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  nlohmann::json scene = nlohmann::json::parse(ss.str());
+  scene["robot"] = SourcePath("robots/planar4.urdf");
+  scene.erase("result");  // solve with the new weights
+  std::vector<Image> images;
+  for (double beta : {0.0, 30.0}) {
+    scene["solver"]["beta"] = beta;
+    const std::string file = Path("beta" + std::to_string(static_cast<int>(beta)) + ".scene.json");
+    std::ofstream(file) << scene.dump();
+    images.push_back(Shot("--scene " + Quote(file) + " --time 2", "beta" + std::to_string(static_cast<int>(beta)) + ".png"));
+  }
+  ASSERT_EQ(images[0].rgba.size(), images[1].rgba.size());
+  long differing = 0;
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 260; x < 960; ++x) {
+      const unsigned char *a = images[0].at(x, y), *b = images[1].at(x, y);
+      differing += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 60;
+    }
+  }
+  EXPECT_GT(differing, 500) << "the robot should be elsewhere at t = 2 s with a different timing weight";
+}
+
+TEST_F(Editor, BadScenesAndArgumentsExitTwo) {
+  std::ofstream(Path("bad.scene.json")) << R"({"robot": "nowhere.urdf"})";
+  const auto r = RunCommand(EditorCommand() + " --headless --screenshot " + Quote(Path("x.png")) + " --scene " +
+                            Quote(Path("bad.scene.json")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("nowhere.urdf"));
+  std::ofstream(Path("broken.scene.json")) << "{\"robot\": ";
+  const auto broken = RunCommand(EditorCommand() + " --headless --screenshot " + Quote(Path("x.png")) + " --scene " +
+                                 Quote(Path("broken.scene.json")));
+  EXPECT_EQ(broken.exit_code, 2);
+  EXPECT_THAT(broken.err, HasSubstr("broken.scene.json"));
+  EXPECT_EQ(RunCommand(EditorCommand() + " --headless --size 12 --screenshot " + Quote(Path("x.png"))).exit_code, 2);
+  EXPECT_EQ(RunCommand(EditorCommand() + " --headless").exit_code, 2);
+}
+
+// The full gesture: press on planar4's tip, drag a stroke, wait for the solve,
+// export; the trajectory must pass the independent checker.
+void ClickDragSolveExport(const std::string& editor_prefix, const std::string& out_dir, const std::string& extra = "") {
+  const std::string traj = out_dir + "/traj.csv", script = out_dir + "/session.txt", png = out_dir + "/after.png";
+  std::ofstream(script) << "wait 0.3\n"
+                           "stroke tip 1.5 -40 -60 -120 -80 -200 -40 -240 40 -180 120 -80 140\n"
+                           "wait_solve 120\n"
+                        << extra <<
+                           "expect_result\n"
+                           "export " << traj << "\n"
+                           "screenshot " << png << "\n"
+                           "wait 0.1\n"
+                           "quit\n";
+  const auto r = RunCommand(editor_prefix + " --robot " + Quote(SourcePath("robots/planar4.urdf")) + " --size 1024x700 --script " +
+                            Quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto check = RunCommand(Quote(BuiltExecutable("sketchmimic")) + " check --robot " +
+                                Quote(SourcePath("robots/planar4.urdf")) + " --traj " + Quote(traj));
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  const Image im = LoadPng(png);
+  EXPECT_GT(Count(im, 256, 0, 1024, 500, StrokeColour), 100) << "the drawn stroke should be on screen";
+}
+
+TEST_F(Editor, ScriptedClickAndDragHeadless) {
+  // Also: the UI kept drawing frames while the worker solved.
+  ClickDragSolveExport(EditorCommand() + " --headless", dir_.path(), "expect_smooth_solve 100\n");
+}
+
+TEST_F(Editor, ScriptedClickAndDragThroughTheRealWindowUnderXvfb) {
+  const auto probe = RunCommand("command -v xvfb-run");
+  ASSERT_EQ(probe.exit_code, 0) << "xvfb-run is missing: scripts/setup installs the xvfb package";
+  ClickDragSolveExport("xvfb-run -a -s ' -screen 0 1280x800x24' " + EditorCommand(), dir_.path());
+}
+
+}  // namespace
+}  // namespace sketchmimic

@@ -1,0 +1,27 @@
+// Speed colour map shared by strokes, executed paths and the legend.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+
+namespace sketchmimic::ui {
+
+/// Blue (slow) -> cyan -> green -> yellow -> red (fast), for v in [0, 1].
+inline Eigen::Vector4f SpeedColor(double v, float alpha = 1.0f) {
+  const float x = static_cast<float>(std::clamp(v, 0.0, 1.0)) * 4.0f;
+  const Eigen::Vector3f stops[5] = {{0.15f, 0.35f, 1.0f}, {0.1f, 0.85f, 0.95f}, {0.2f, 0.9f, 0.3f},
+                                    {0.98f, 0.9f, 0.15f}, {1.0f, 0.2f, 0.15f}};
+  const int i = std::min(3, static_cast<int>(x));
+  const float w = x - i;
+  const Eigen::Vector3f c = (1.0f - w) * stops[i] + w * stops[i + 1];
+  return Eigen::Vector4f(c.x(), c.y(), c.z(), alpha);
+}
+
+/// Distinct colours for mimicked points (marker and ghost).
+inline Eigen::Vector4f PointColor(int index) {
+  const Eigen::Vector4f palette[6] = {{1.0f, 0.85f, 0.2f, 1}, {0.9f, 0.3f, 0.9f, 1}, {0.3f, 0.9f, 0.9f, 1},
+                                      {1.0f, 0.5f, 0.2f, 1},  {0.6f, 1.0f, 0.4f, 1}, {0.9f, 0.9f, 0.9f, 1}};
+  return palette[index % 6];
+}
+
+}  // namespace sketchmimic::ui

@@ -1,0 +1,76 @@
+// Replays input events through the real window (or the headless context) for
+// tests: mouse moves, presses and drags with their own timestamps, keys,
+// waits for the solver, screenshots and exports. One command per line:
+//
+//   wait SECONDS                      move X Y            down|up [left|right|middle]
+//   drag X1 Y1 X2 Y2 SECONDS          key NAME            (space, f, delete, escape, ctrl+z, ctrl+y)
+//   stroke LINK SECONDS DX DY [DX DY ...]   press on LINK's origin on screen, move through
+//                                     the offsets (pixels from there) over SECONDS, release
+//   wait_solve [TIMEOUT_SECONDS]      set alpha|beta|gamma|control_points VALUE
+//   screenshot FILE                   export FILE [csv|json|ros]     export_path FILE
+//   save_scene FILE   open_scene FILE expect_result       quit
+//   point LINK [X Y Z]   (adds a mimicked point)     import_sketch FILE   (stroke of the active point)
+//   expect_smooth_solve MAX_MS   the frames drawn during the last wait_solve each took less than
+//                                MAX_MS of real time, and there were some (the UI did not block)
+//
+// Time is virtual (1/60 s per frame), so strokes get the same timestamps on
+// any machine; waiting for the solver uses real time.
+#pragma once
+
+#include <deque>
+#include <vector>
+#include <string>
+
+#include "core/status.hpp"
+
+struct ImGuiIO;
+
+namespace sketchmimic::ui {
+
+class App;
+
+class ScriptPlayer {
+ public:
+  static Expected<ScriptPlayer> Load(const std::string& path);
+
+  /// Applies this frame's input to io and runs any commands due. Call after
+  /// the platform's ImGui frame setup and before ImGui::NewFrame.
+  void BeforeFrame(App& app, ImGuiIO& io);
+  /// The virtual clock (seconds).
+  double now() const { return now_; }
+  void AdvanceClock() { now_ += 1.0 / 60.0; }
+  bool finished() const { return finished_; }
+  /// Non-empty if a command failed; the process should exit non-zero.
+  const std::string& error() const { return error_; }
+
+ private:
+  struct Command {
+    int line = 0;
+    std::string text;
+  };
+  bool Step(App& app, ImGuiIO& io, const Command& c);
+  void Fail(const Command& c, const std::string& why);
+
+  std::string source_;
+  std::deque<Command> commands_;
+  double now_ = 0.0;
+  // Mouse state applied every frame.
+  float mouse_x_ = -1, mouse_y_ = -1;
+  bool down_[3] = {false, false, false};
+  int key_code_ = -1;           // key held for one frame
+  bool key_ctrl_ = false;
+  // Multi-frame commands.
+  double wait_until_ = -1;
+  double real_deadline_ = -1;
+  bool waiting_solve_ = false;
+  double last_frame_real_ = -1;
+  double solve_max_frame_ms_ = 0;
+  int solve_frames_ = 0;
+  std::vector<std::pair<double, std::pair<float, float>>> motion_;  // timed waypoints of a drag
+  double motion_start_ = 0;
+  bool release_after_motion_ = false;
+  bool finished_ = false;
+  std::string error_;
+};
+
+}  // namespace sketchmimic::ui

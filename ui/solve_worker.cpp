@@ -1,0 +1,103 @@
+#include "solve_worker.hpp"
+
+namespace sketchmimic::ui {
+
+SolveWorker::SolveWorker() : thread_([this] { Run(); }) {}
+
+SolveWorker::~SolveWorker() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+    pending_.reset();
+    running_stop_.RequestStop();
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void SolveWorker::Submit(SolveRequest request) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = std::move(request);
+    if (running_) running_stop_.RequestStop();
+  }
+  wake_.notify_all();
+}
+
+void SolveWorker::Cancel() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  pending_.reset();
+  if (running_) running_stop_.RequestStop();
+}
+
+std::optional<SolveOutcome> SolveWorker::Poll() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (outcomes_.empty()) return std::nullopt;
+  SolveOutcome out = std::move(outcomes_.front());
+  outcomes_.pop_front();
+  return out;
+}
+
+void SolveWorker::WaitIdle() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [this] { return !running_ && !pending_; });
+}
+
+void SolveWorker::Run() {
+  for (;;) {
+    SolveRequest request;
+    StopToken stop;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return quit_ || pending_.has_value(); });
+      if (quit_) return;
+      request = std::move(*pending_);
+      pending_.reset();
+      running_stop_ = StopSource();
+      stop = running_stop_.token();
+      running_ = true;
+    }
+    progress_.revision = request.revision;
+    progress_.iteration = 0;
+    progress_.stage = static_cast<int>(SolveStage::kInitialization);
+    progress_.busy = true;
+    SolveOutcome outcome;
+    outcome.revision = request.revision;
+    if (!solver_ || solver_targets_revision_ != request.targets_revision) {
+      auto created = SketchSolver::Create(request.model, request.targets);
+      if (created.ok()) {
+        solver_ = std::move(created).value();
+        solver_targets_revision_ = request.targets_revision;
+      } else {
+        solver_.reset();
+        outcome.status = created.status();
+      }
+    }
+    if (solver_) {
+      auto result = solver_->Solve(request.options,
+                                   [this](const ProgressReport& r) {
+                                     progress_.stage = static_cast<int>(r.stage);
+                                     progress_.iteration = r.iteration;
+                                     progress_.objective = r.objective;
+                                     progress_.infeasibility = r.infeasibility;
+                                   },
+                                   stop);
+      if (result.ok()) {
+        outcome.result = std::move(result).value();
+      } else {
+        outcome.status = result.status();
+        // A cancelled or failed solve leaves the cached stages in an unknown state.
+        solver_->Reset();
+      }
+    }
+    progress_.busy = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      outcomes_.push_back(std::move(outcome));
+      running_ = false;
+    }
+    idle_.notify_all();
+  }
+}
+
+}  // namespace sketchmimic::ui

@@ -1,0 +1,80 @@
+// Runs the optimizer on a worker thread. The UI submits a snapshot (robot as
+// shared_ptr<const RobotModel>, copies of the sketches, the weights and the
+// document revision); the worker publishes progress through atomics and posts
+// each outcome to a queue the UI drains at the start of a frame. A newer
+// request supersedes the running one (which is stopped) and any pending one.
+// The worker never calls ImGui or GL; the UI never waits on it in a frame.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "core/progress.hpp"
+#include "solve/sketch_solver.hpp"
+
+namespace sketchmimic::ui {
+
+struct SolveRequest {
+  uint64_t revision = 0;           ///< Document revision the request was made from.
+  uint64_t targets_revision = 0;   ///< Changes when the robot, points or strokes change.
+  std::shared_ptr<const RobotModel> model;
+  std::vector<SketchTarget> targets;
+  SolveOptions options;
+};
+
+struct SolveOutcome {
+  uint64_t revision = 0;
+  Status status;
+  std::optional<SolveResult> result;
+};
+
+struct SolveProgress {
+  std::atomic<bool> busy{false};
+  std::atomic<uint64_t> revision{0};
+  std::atomic<int> stage{0};
+  std::atomic<int> iteration{0};
+  std::atomic<double> objective{0.0};
+  std::atomic<double> infeasibility{0.0};
+};
+
+class SolveWorker {
+ public:
+  SolveWorker();
+  ~SolveWorker();
+  SolveWorker(const SolveWorker&) = delete;
+  SolveWorker& operator=(const SolveWorker&) = delete;
+
+  /// Queues a request, replacing any pending one and stopping the running one.
+  void Submit(SolveRequest request);
+  /// Stops the running solve and drops any pending request.
+  void Cancel();
+  /// Next finished outcome, if any (non-blocking).
+  std::optional<SolveOutcome> Poll();
+  /// Blocks until idle with no pending request (for scripts and headless use).
+  void WaitIdle();
+  const SolveProgress& progress() const { return progress_; }
+
+ private:
+  void Run();
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable idle_;
+  std::optional<SolveRequest> pending_;
+  std::deque<SolveOutcome> outcomes_;
+  StopSource running_stop_;
+  bool running_ = false;
+  bool quit_ = false;
+  SolveProgress progress_;
+  // Worker-owned: the solver of the last targets, kept for warm starts.
+  std::unique_ptr<SketchSolver> solver_;
+  uint64_t solver_targets_revision_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace sketchmimic::ui
