@@ -15,6 +15,7 @@
 #include "render/robot_view.hpp"
 #include "robot/robot_data.hpp"
 #include "robot/robot_model.hpp"
+#include "sketch/bvh.hpp"
 #include "solve/sketch_solver.hpp"
 #include "solve_worker.hpp"
 
@@ -109,6 +110,7 @@ class App {
   void PanelPlots();
   void PanelExport();
   void OverlayViewport();
+  void PopupMocapImport();
   // [SECTION] Helpers
   void SetMessage(const std::string& text, bool error);
   void BuildView(SolveResult result, uint64_t revision);
@@ -157,6 +159,13 @@ class App {
   double last_now_ = -1.0;
 
   FileBrowser browser_;
+  // Motion-capture import: the file being mapped onto mimicked points.
+  std::unique_ptr<BvhMotion> mocap_;
+  std::string mocap_path_;
+  BvhPlacement mocap_placement_;
+  bool mocap_placed_ = false;            ///< Translation fixed by a first import from this file.
+  int mocap_joint_ = 0, mocap_first_frame_ = 1;
+  bool mocap_popup_ = false;
   std::string message_;
   bool message_is_error_ = false;
   std::string screenshot_path_, screenshot_error_;

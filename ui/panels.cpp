@@ -8,6 +8,7 @@
 #include "app.hpp"
 #include "colors.hpp"
 #include "plots.hpp"
+#include "robot/kinematics.hpp"
 #include "timing/feasibility.hpp"
 
 namespace sketchmimic::ui {
@@ -42,6 +43,7 @@ void App::PanelSidebar() {
   ImGui::PopItemWidth();
   ImGui::End();
   PanelPlots();
+  if (mocap_) PopupMocapImport();
 }
 
 void App::PanelRobot() {
@@ -138,7 +140,71 @@ void App::PanelPoints() {
       if (!s.ok()) SetMessage(s.message(), true);
     });
   }
+  ImGui::SameLine();
+  if (ImGui::Button("Import BVH...")) {
+    browser_.Open("Import motion capture", SourceDir("assets/mocap"), {".bvh"}, false, "", [this](const std::string& path) {
+      auto motion = ReadBvh(path);
+      if (!motion.ok()) {
+        SetMessage(motion.status().message(), true);
+        return;
+      }
+      if (path != mocap_path_) mocap_placed_ = false;
+      mocap_ = std::make_unique<BvhMotion>(std::move(motion).value());
+      mocap_path_ = path;
+      mocap_joint_ = std::clamp(mocap_joint_, 0, static_cast<int>(mocap_->joints.size()) - 1);
+      mocap_popup_ = true;
+    });
+  }
   if (edited) CommitEdit();
+}
+
+void App::PopupMocapImport() {
+  if (mocap_popup_) {
+    ImGui::OpenPopup("Map motion capture");
+    mocap_popup_ = false;
+  }
+  if (!ImGui::BeginPopupModal("Map motion capture", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("%s: %d frames at %.0f Hz", fs::path(mocap_path_).filename().string().c_str(), mocap_->num_frames(),
+              1.0 / mocap_->frame_time);
+  const std::string target = doc_.active_point >= 0 ? model_->links[doc_.points[doc_.active_point].link].name
+                                                    : std::string("(pick a point on the robot first)");
+  ImGui::Text("onto the active point: %s", target.c_str());
+  if (ImGui::BeginCombo("BVH joint", mocap_->joints[mocap_joint_].name.c_str())) {
+    for (int j = 0; j < static_cast<int>(mocap_->joints.size()); ++j) {
+      if (ImGui::Selectable(mocap_->joints[j].name.c_str(), j == mocap_joint_)) mocap_joint_ = j;
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SliderInt("first frame", &mocap_first_frame_, 0, mocap_->num_frames() - 2);
+  float scale = static_cast<float>(mocap_placement_.scale);
+  if (ImGui::InputFloat("metres per unit", &scale, 0.001f, 0.01f, "%.4f") && scale > 0) mocap_placement_.scale = scale;
+  ImGui::TextDisabled(mocap_placed_ ? "placed like the previous import from this file"
+                                    : "Y-up to Z-up; the joint's first position is put at the point");
+  ImGui::BeginDisabled(doc_.active_point < 0);
+  if (ImGui::Button("Import")) {
+    if (!mocap_placed_) {
+      // Place the motion so this joint starts where the robot point is now.
+      RobotData data(*model_);
+      (void)ForwardKinematics(*model_, data, DisplayedConfiguration());
+      Eigen::Vector3d at;
+      PointWorld(doc_.active_point, data, at);
+      const Eigen::Vector3d start = mocap_->Positions(mocap_first_frame_)[mocap_joint_];
+      mocap_placement_.translation = at - mocap_placement_.scale * (mocap_placement_.rotation * start);
+      mocap_placed_ = true;
+    }
+    auto sketch = BvhJointSketch(*mocap_, mocap_->joints[mocap_joint_].name, mocap_placement_, mocap_first_frame_);
+    if (sketch.ok()) {
+      doc_.points[doc_.active_point].stroke = *sketch;
+      CommitEdit();
+    } else {
+      SetMessage(sketch.status().message(), true);
+    }
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Close")) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
 }
 
 void App::PanelSolver() {

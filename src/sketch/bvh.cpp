@@ -1,0 +1,196 @@
+#include "sketch/bvh.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "io/file_util.hpp"
+
+namespace sketchmimic {
+
+namespace {
+
+// A whitespace tokenizer that tracks line numbers.
+class Tokens {
+ public:
+  explicit Tokens(const std::string& text) : text_(text) {}
+  bool Next(std::string& token) {
+    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) {
+      if (text_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+    if (pos_ >= text_.size()) return false;
+    const size_t start = pos_;
+    while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+    token = text_.substr(start, pos_ - start);
+    return true;
+  }
+  int line() const { return line_; }
+
+ private:
+  const std::string& text_;
+  size_t pos_ = 0;
+  int line_ = 1;
+};
+
+Eigen::Matrix3d AxisRotation(int axis, double degrees) {
+  return Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+}
+
+}  // namespace
+
+int BvhMotion::FindJoint(const std::string& name) const {
+  for (int i = 0; i < static_cast<int>(joints.size()); ++i) {
+    if (joints[i].name == name) return i;
+  }
+  return -1;
+}
+
+std::vector<Eigen::Vector3d> BvhMotion::Positions(int frame) const {
+  std::vector<Eigen::Vector3d> position(joints.size());
+  std::vector<Eigen::Matrix3d> rotation(joints.size());
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const BvhJoint& j = joints[i];
+    Eigen::Vector3d translation = j.offset;
+    Eigen::Matrix3d local = Eigen::Matrix3d::Identity();
+    for (size_t c = 0; c < j.channels.size(); ++c) {
+      const double v = frames(frame, j.first_channel + static_cast<int>(c));
+      const int kind = j.channels[c];
+      if (kind < 3) {
+        translation[kind] += v;
+      } else {
+        local = local * AxisRotation(kind - 3, v);  // rotations compose in the listed order
+      }
+    }
+    if (j.parent < 0) {
+      position[i] = translation;
+      rotation[i] = local;
+    } else {
+      position[i] = position[j.parent] + rotation[j.parent] * translation;
+      rotation[i] = rotation[j.parent] * local;
+    }
+  }
+  return position;
+}
+
+Expected<BvhMotion> ParseBvh(const std::string& text, const std::string& source) {
+  if (text.find('\0') != std::string::npos) return InvalidInput(source + ": binary data, expected BVH text");
+  Tokens tokens(text);
+  std::string tok;
+  const auto error = [&](const std::string& what) { return InvalidInput(source + ":" + std::to_string(tokens.line()) + ": " + what); };
+  const auto number = [&](double& out) -> bool {
+    if (!tokens.Next(tok)) return false;
+    char* end = nullptr;
+    out = std::strtod(tok.c_str(), &end);
+    return end == tok.c_str() + tok.size() && std::isfinite(out);
+  };
+  if (!tokens.Next(tok) || tok != "HIERARCHY") return error("expected HIERARCHY at the start (is this a BVH file?)");
+  BvhMotion motion;
+  std::vector<int> stack;  // open joints
+  int channels = 0;
+  int pending_parent = -1;
+  bool expect_brace = false;
+  while (tokens.Next(tok)) {
+    if (tok == "ROOT" || tok == "JOINT" || tok == "End") {
+      BvhJoint joint;
+      if (tok == "End") {
+        if (!tokens.Next(tok) || tok != "Site") return error("expected 'End Site'");
+        joint.end_site = true;
+        joint.name = (stack.empty() ? std::string("root") : motion.joints[stack.back()].name) + "_end";
+      } else {
+        if (tok == "ROOT" && !stack.empty()) return error("ROOT inside another joint");
+        if (!tokens.Next(joint.name)) return error("joint without a name");
+      }
+      joint.parent = stack.empty() ? -1 : stack.back();
+      if (tok == "ROOT" && !motion.joints.empty() && stack.empty()) return error("more than one ROOT");
+      motion.joints.push_back(joint);
+      pending_parent = static_cast<int>(motion.joints.size()) - 1;
+      expect_brace = true;
+    } else if (tok == "{") {
+      if (!expect_brace) return error("unexpected '{'");
+      stack.push_back(pending_parent);
+      expect_brace = false;
+    } else if (tok == "}") {
+      if (stack.empty()) return error("unbalanced '}'");
+      stack.pop_back();
+    } else if (tok == "OFFSET") {
+      if (stack.empty()) return error("OFFSET outside a joint");
+      Eigen::Vector3d& o = motion.joints[stack.back()].offset;
+      for (int k = 0; k < 3; ++k) {
+        if (!number(o[k])) return error("OFFSET needs 3 finite numbers");
+      }
+    } else if (tok == "CHANNELS") {
+      if (stack.empty()) return error("CHANNELS outside a joint");
+      double count = 0;
+      if (!number(count) || count < 0 || count > 6 || count != std::floor(count)) return error("CHANNELS count must be 0..6");
+      BvhJoint& j = motion.joints[stack.back()];
+      j.first_channel = channels;
+      for (int k = 0; k < static_cast<int>(count); ++k) {
+        if (!tokens.Next(tok)) return error("missing channel name");
+        static const char* kNames[6] = {"Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
+        int kind = -1;
+        for (int n = 0; n < 6; ++n) {
+          if (tok == kNames[n]) kind = n;
+        }
+        if (kind < 0) return error("unknown channel '" + tok + "'");
+        j.channels.push_back(kind);
+      }
+      channels += static_cast<int>(count);
+    } else if (tok == "MOTION") {
+      break;
+    } else {
+      return error("unexpected '" + tok.substr(0, 30) + "' in the hierarchy");
+    }
+  }
+  if (!stack.empty()) return error("the hierarchy is not closed before MOTION");
+  if (motion.joints.empty()) return error("no joints");
+  double frames = 0;
+  if (!tokens.Next(tok) || tok != "Frames:" || !number(frames) || frames < 1 || frames > 1e7 || frames != std::floor(frames)) {
+    return error("expected 'Frames: N' with N >= 1");
+  }
+  if (!tokens.Next(tok) || tok != "Frame" || !tokens.Next(tok) || tok != "Time:" || !number(motion.frame_time) ||
+      !(motion.frame_time > 0.0)) {
+    return error("expected 'Frame Time: T' with T > 0");
+  }
+  motion.frames.resize(static_cast<int>(frames), channels);
+  for (int f = 0; f < static_cast<int>(frames); ++f) {
+    for (int c = 0; c < channels; ++c) {
+      double v = 0;
+      if (!number(v)) {
+        return error("frame " + std::to_string(f) + " has " + std::to_string(c) + " values, expected " +
+                     std::to_string(channels) + (tok.empty() ? "" : " (got '" + tok.substr(0, 20) + "')"));
+      }
+      if (std::abs(v) > 1e7) return error("frame " + std::to_string(f) + ": value " + tok + " is out of range");
+      motion.frames(f, c) = v;
+    }
+  }
+  if (tokens.Next(tok)) return error("more values than Frames x CHANNELS");
+  return motion;
+}
+
+Expected<BvhMotion> ReadBvh(const std::string& path) {
+  auto text = ReadFile(path, size_t(512) << 20);
+  if (!text.ok()) return text.status();
+  return ParseBvh(*text, path);
+}
+
+Expected<Sketch> BvhJointSketch(const BvhMotion& motion, const std::string& joint, const BvhPlacement& placement,
+                                int first_frame, int last_frame) {
+  const int index = motion.FindJoint(joint);
+  if (index < 0) return NotFound("BVH has no joint '" + joint + "'");
+  if (last_frame < 0) last_frame = motion.num_frames() - 1;
+  if (first_frame < 0 || first_frame > last_frame || last_frame >= motion.num_frames()) {
+    return InvalidInput("frames " + std::to_string(first_frame) + ".." + std::to_string(last_frame) + " are outside 0.." +
+                        std::to_string(motion.num_frames() - 1));
+  }
+  Sketch s;
+  s.source = "BVH joint " + joint;
+  for (int f = first_frame; f <= last_frame; ++f) {
+    s.t.push_back((f - first_frame) * motion.frame_time);
+    s.x.push_back(placement.translation + placement.scale * (placement.rotation * motion.Positions(f)[index]));
+  }
+  SM_RETURN_IF_ERROR(ValidateSketch(s));
+  return s;
+}
+
+}  // namespace sketchmimic
