@@ -2,7 +2,6 @@
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 
 # Debian ships the ImGui backends as sources; compile them against our GL
 # function-pointer loader (force-included), so GL calls go to whichever

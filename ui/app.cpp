@@ -14,7 +14,8 @@
 #include "io/scene_io.hpp"
 #include "io/trajectory_io.hpp"
 #include "render/gl.hpp"
-#include "render/image.hpp"
+#include "io/png_io.hpp"
+#include "solve/profiles.hpp"
 #include "robot/dynamics.hpp"
 #include "robot/kinematics.hpp"
 
@@ -61,6 +62,13 @@ std::string App::Init() {
     if (entry.path().extension() == ".urdf") robot_paths_.push_back(entry.path().string());
   }
   std::sort(robot_paths_.begin(), robot_paths_.end());
+  for (const auto& entry : fs::directory_iterator(std::string(SKETCHMIMIC_SOURCE_DIR) + "/assets/scenes", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 11 && name.compare(name.size() - 11, 11, ".scene.json") == 0) {
+      example_paths_.push_back(entry.path().string());
+    }
+  }
+  std::sort(example_paths_.begin(), example_paths_.end());
   if (!options_.scene_path.empty()) {
     if (!OpenScene(options_.scene_path)) return message_;
     return {};
@@ -177,7 +185,6 @@ void App::RequestSolve() {
   request.targets = std::move(targets);
   request.options.geometric.alpha = doc_.alpha;
   request.options.geometric.control_points = doc_.control_points;
-  request.options.geometric.max_iterations = 120;
   request.options.timing.beta = doc_.beta;
   request.options.timing.gamma = doc_.gamma;
   solve_error_.clear();
@@ -328,19 +335,13 @@ void App::BuildView(SolveResult result, uint64_t revision) {
     auto param = SketchParameterization::Create(sketches, weights);
     if (param.ok()) {
       const RobotPoint rp{doc_.points[active].link, doc_.points[active].offset};
-      for (int k = 0; k <= 200; ++k) {
-        const double s = k / 200.0, h = 0.004;
-        const double dt = param->TimeAt(std::min(1.0, s + h)) - param->TimeAt(std::max(0.0, s - h));
-        const double dx = (param->PositionAt(index_in_targets, std::min(1.0, s + h)) -
-                           param->PositionAt(index_in_targets, std::max(0.0, s - h))).norm();
-        const PathState st = tr.scaling.AtParameter(s);
-        Eigen::VectorXd q, dq;
-        tr.path.Evaluate(s, &q, &dq);
-        (void)ForwardKinematics(*model_, data, q);
-        (void)PointJacobian(*model_, data, rp, jac);
-        view->s.push_back(static_cast<float>(s));
-        view->speed_desired.push_back(dt > 0 ? static_cast<float>(dx / dt) : 0.0f);
-        view->speed_executed.push_back(static_cast<float>((jac * dq).norm() * st.sd));
+      auto profile = PointSpeedProfile(*model_, *param, index_in_targets, rp, tr, 200);
+      if (profile.ok()) {
+        for (size_t k = 0; k < profile->s.size(); ++k) {
+          view->s.push_back(static_cast<float>(profile->s[k]));
+          view->speed_desired.push_back(static_cast<float>(profile->desired[k]));
+          view->speed_executed.push_back(static_cast<float>(profile->executed[k]));
+        }
       }
     }
   }
@@ -689,16 +690,7 @@ Status App::SaveScene(const std::string& path) {
   scene.camera = SceneCamera{camera_.target, camera_.distance, camera_.yaw, camera_.pitch};
   scene.joints.assign(q_.data(), q_.data() + q_.size());
   if (view_ && !result_stale_) {
-    SceneResult r;
-    const JointPath& jp = view_->result.trajectory.path;
-    r.joints = model_->DofNames();
-    r.knots = jp.basis.knots();
-    for (int i = 0; i < jp.control_points.rows(); ++i) {
-      r.control_points.emplace_back(jp.control_points.row(i).data(), jp.control_points.row(i).data() + jp.nq());
-      for (int j = 0; j < jp.nq(); ++j) r.control_points.back()[j] = jp.control_points(i, j);
-    }
-    r.scaling = view_->result.trajectory.scaling.x();
-    scene.result = r;
+    scene.result = MakeSceneResult(model_->DofNames(), view_->result.trajectory);
   }
   return WriteSceneFile(path, scene);
 }

@@ -130,6 +130,7 @@ class App {
   GpuMesh marker_mesh_;
   Eigen::VectorXd q_;                     ///< Joint sliders.
   std::vector<std::string> robot_paths_;
+  std::vector<std::string> example_paths_;  ///< assets/scenes/*.scene.json, offered in the robot menu.
 
   Document doc_;
   UndoStack undo_;

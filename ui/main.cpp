@@ -13,7 +13,7 @@
 #include "app.hpp"
 #include "platform/platform.hpp"
 #include "render/gl.hpp"
-#include "render/image.hpp"
+#include "io/png_io.hpp"
 #include "render/renderer.hpp"
 #include "script.hpp"
 

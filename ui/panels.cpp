@@ -57,6 +57,15 @@ void App::PanelRobot() {
     if (ImGui::Selectable("Open URDF...")) {
       browser_.Open("Open URDF", SourceDir("robots"), {".urdf"}, false, "", [this](const std::string& p) { OpenRobot(p); });
     }
+    if (!example_paths_.empty()) {
+      ImGui::Separator();
+      ImGui::TextDisabled("examples (the paper's experiments)");
+      for (const auto& path : example_paths_) {
+        std::string name = fs::path(path).filename().string();
+        name = "  " + name.substr(0, name.size() - 11);
+        if (ImGui::Selectable(name.c_str())) OpenScene(path);
+      }
+    }
     ImGui::EndCombo();
   }
   if (!model_) return;

@@ -20,5 +20,7 @@ int ReportError(const Status& status);
 
 void RegisterRobotCommands(CLI::App& app, int& exit_code);
 void RegisterSolveCommands(CLI::App& app, int& exit_code);
+void RegisterMocapCommand(CLI::App& app, int& exit_code);
+void RegisterBenchCommands(CLI::App& app, int& exit_code);
 
 }  // namespace sketchmimic::cli

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   int exit_code = kExitOk;
   RegisterRobotCommands(app, exit_code);
   RegisterSolveCommands(app, exit_code);
+  RegisterMocapCommand(app, exit_code);
+  RegisterBenchCommands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

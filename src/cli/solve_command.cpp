@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "baselines/iterative.hpp"
+#include "baselines/pollard.hpp"
 #include "io/path_io.hpp"
 #include "io/report_io.hpp"
 #include "io/robot_loader.hpp"
@@ -96,13 +98,110 @@ int WriteOutputs(const RobotModel& model, const Trajectory& trajectory, const So
 }
 
 struct SolveArgs {
-  std::string robot, limits, out, path_out, report, format = "csv";
+  std::string robot, limits, out, path_out, report, format = "csv", method = "decoupled";
   std::vector<std::string> points, sketches;
   std::vector<double> weights;
   double alpha = 1e-8, beta = 1.0, gamma = 0.01, rate = 250.0;
-  int control_points = 16, segments = 0;
+  int control_points = 16, segments = 0, max_iterations = 200;
+  double max_seconds = 600.0;
   bool no_torque = false, allow_infeasible = false, quiet = false;
 };
+
+void PrintBaselineSummary(const RobotModel& model, const std::string& method, const SolveMetrics& m, int iterations,
+                          int evaluations, const std::string& status) {
+  std::printf("method %s: %s after %d iterations, %d evaluations\n", method.c_str(), status.c_str(), iterations,
+              evaluations);
+  std::printf("geometric MSE %.6g m^2, relative temporal MSE %.6g s^2\n", m.geometric_mse, m.temporal_mse);
+  std::printf("duration %.4f s (sketch %.4f s), %s\n", m.duration, m.sketch_duration,
+              m.feasible ? "feasible at 1 kHz" : "NOT feasible at 1 kHz");
+  std::printf("worst ratios: %s\n", DescribeRatios(model, m.ratios, m.torque_checked).c_str());
+  std::printf("solve %.1f ms\n", m.total_ms);
+}
+
+// Pollard-style tracking keeps the sketch's clock: its samples are the output.
+int RunPollard(const SolveArgs& a, std::shared_ptr<const RobotModel> model, const std::vector<SketchTarget>& targets) {
+  if (a.rate <= 0.0 || a.rate > 1000.0) return ReportError(InvalidInput("--rate must be in (0, 1000] Hz"));
+  auto format = ParseTrajectoryFormat(a.format);
+  if (!format.ok()) return ReportError(format.status());
+  auto result = SolvePollard(model, targets);
+  if (!result.ok()) return ReportError(result.status());
+  SolveMetrics m;
+  m.geometric_mse = result->geometric_mse;
+  m.duration = m.sketch_duration = result->trajectory.t.back();
+  m.ratios = result->ratios;
+  m.torque_checked = !a.no_torque && model->has_inertials;
+  if (!m.torque_checked) m.ratios.torque = 0.0;
+  m.feasible = m.ratios.Max() <= 1.0 + 1e-3 && m.ratios.position_excess <= 1e-9;
+  m.total_ms = result->compute_ms;
+  if (!a.quiet) PrintBaselineSummary(*model, "pollard", m, 0, 0, "tracked");
+  if (!a.report.empty()) {
+    const Status s = WriteReportJson(a.report, m, m.feasible ? "ok" : "infeasible");
+    if (!s.ok()) return ReportError(s);
+  }
+  if (!m.feasible && !a.allow_infeasible) {
+    return ReportError(Status(StatusCode::kInfeasible, "the tracked motion breaks a limit (" +
+                                                           DescribeRatios(*model, m.ratios, m.torque_checked) +
+                                                           "); not written (pass --allow-infeasible to write it anyway)"));
+  }
+  // Every 1 kHz sample, or a subset at the requested rate (always the last).
+  const SampledTrajectory& full = result->trajectory;
+  const int stride = std::max(1, static_cast<int>(std::lround(1000.0 / a.rate)));
+  std::vector<int> rows;
+  for (int k = 0; k < full.samples(); k += stride) rows.push_back(k);
+  if (rows.back() != full.samples() - 1) rows.push_back(full.samples() - 1);
+  SampledTrajectory out;
+  out.joint_names = full.joint_names;
+  const auto pick = [&rows](const Eigen::MatrixXd& src) {
+    Eigen::MatrixXd dst(rows.size(), src.cols());
+    for (size_t i = 0; i < rows.size() && src.rows() > 0; ++i) dst.row(i) = src.row(rows[i]);
+    return src.rows() > 0 ? dst : Eigen::MatrixXd();
+  };
+  for (int k : rows) out.t.push_back(full.t[k]);
+  out.q = pick(full.q);
+  out.qd = pick(full.qd);
+  out.qdd = pick(full.qdd);
+  out.tau = pick(full.tau);
+  out.header_notes.push_back("sketchmimic Pollard-style tracking (sketch timing kept) for robot '" + model->name + "'");
+  if (!m.feasible) {
+    out.header_notes.push_back("INFEASIBLE: breaks a limit (" + DescribeRatios(*model, m.ratios, m.torque_checked) + ")");
+  }
+  const Status status = WriteTrajectory(a.out, out, *format);
+  return status.ok() ? kExitOk : ReportError(status);
+}
+
+int RunBaseline(const SolveArgs& a, std::shared_ptr<const RobotModel> model, const std::vector<SketchTarget>& targets) {
+  BaselineOptions o;
+  o.beta = a.beta;
+  o.gamma = a.gamma;
+  o.control_points = a.control_points;
+  if (a.segments > 0) o.segments = a.segments;
+  o.max_iterations = a.max_iterations;
+  o.max_seconds = a.max_seconds;
+  o.torque_limits = !a.no_torque;
+  auto result = a.method == "coupled" ? SolveCoupled(model, targets, o, TerminalProgress(!a.quiet))
+                                      : SolveIterativeDecoupled(model, targets, o, TerminalProgress(!a.quiet));
+  EndProgress(!a.quiet);
+  if (!result.ok()) return ReportError(result.status());
+  result->metrics.total_ms = result->compute_ms;
+  if (!a.quiet) {
+    PrintBaselineSummary(*model, a.method, result->metrics, result->iterations, result->evaluations, result->status);
+    if (a.method == "coupled") {
+      const SolveMetrics& u = result->uncertified;
+      std::printf("coupled timing before 1 kHz re-timing: geometric MSE %.6g, temporal MSE %.6g, duration %.4f s, %s\n",
+                  u.geometric_mse, u.temporal_mse, u.duration,
+                  DescribeRatios(*model, u.ratios, u.torque_checked).c_str());
+    }
+  }
+  if (!a.report.empty()) {
+    const Status s = WriteReportJson(a.report, result->metrics, result->metrics.feasible ? "ok" : "infeasible");
+    if (!s.ok()) return ReportError(s);
+  }
+  if (!a.path_out.empty()) {
+    const Status s = WritePathJson(a.path_out, result->trajectory.path, model->DofNames());
+    if (!s.ok()) return ReportError(s);
+  }
+  return WriteOutputs(*model, result->trajectory, result->metrics, a.out, a.format, a.rate, a.allow_infeasible);
+}
 
 int RunSolve(const SolveArgs& a) {
   auto model = LoadRobotFor(a.robot, a.limits);
@@ -124,6 +223,8 @@ int RunSolve(const SolveArgs& a) {
   }
   auto format = ParseTrajectoryFormat(a.format);
   if (!format.ok()) return ReportError(format.status());
+  if (a.method == "pollard") return RunPollard(a, *model, targets);
+  if (a.method == "coupled" || a.method == "iterative") return RunBaseline(a, *model, targets);
   auto solver = SketchSolver::Create(*model, std::move(targets));
   if (!solver.ok()) return ReportError(solver.status());
   SolveOptions options;
@@ -244,27 +345,9 @@ int RunCheck(const CheckArgs& a) {
   if (!hold.ok()) return ReportError(hold.status());
   auto tr = ReadTrajectoryCsv(a.traj, m, *hold);
   if (!tr.ok()) return ReportError(tr.status());
-  // Every row, and torques at 1 kHz between rows (positions, velocities and
-  // accelerations interpolated linearly, which cannot exceed the rows' own).
-  RobotData data(m);
   const bool torque = !a.no_torque && m.has_inertials;
-  LimitRatios ratios;
+  const LimitRatios ratios = CheckSampledTrajectory(m, *tr, torque);
   const int rows = tr->samples();
-  for (int k = 0; k < rows; ++k) {
-    const Eigen::VectorXd q = tr->q.row(k).transpose(), qd = tr->qd.row(k).transpose(), qdd = tr->qdd.row(k).transpose();
-    ratios.Merge(EvaluateLimits(m, data, q, qd, qdd, torque, tr->t[k]));
-    if (k + 1 < rows && torque) {
-      const double dt = tr->t[k + 1] - tr->t[k];
-      const int sub = static_cast<int>(std::ceil(dt * 1000.0));
-      for (int i = 1; i < sub; ++i) {
-        const double w = static_cast<double>(i) / sub;
-        const Eigen::VectorXd qi = (1 - w) * q + w * tr->q.row(k + 1).transpose();
-        const Eigen::VectorXd qdi = (1 - w) * qd + w * tr->qd.row(k + 1).transpose();
-        const Eigen::VectorXd qddi = (1 - w) * qdd + w * tr->qdd.row(k + 1).transpose();
-        ratios.Merge(EvaluateLimits(m, data, qi, qdi, qddi, torque, tr->t[k] + w * dt));
-      }
-    }
-  }
   const bool feasible = ratios.Max() <= 1.0 + a.tolerance && ratios.position_excess <= 1e-9;
   std::printf("%s: %d samples over %.4f s\n", a.traj.c_str(), rows, tr->t.back() - tr->t.front());
   std::printf("worst ratios: %s\n", DescribeRatios(m, ratios, torque).c_str());
@@ -292,6 +375,12 @@ void RegisterSolveCommands(CLI::App& app, int& exit_code) {
   s->add_option("--path-out", solve.path_out, "Also write the joint path (JSON)");
   s->add_option("--report", solve.report, "Write a JSON report of the solve");
   s->add_option("--rate", solve.rate, "Output sample rate (Hz)")->capture_default_str();
+  s->add_option("--method", solve.method,
+                 "decoupled (the paper's method), coupled (eq. 9), iterative (eq. 10) or pollard (sketch timing kept)")
+      ->check(CLI::IsMember({"decoupled", "coupled", "iterative", "pollard"}))
+      ->capture_default_str();
+  s->add_option("--max-iterations", solve.max_iterations, "Outer iterations (coupled, iterative)")->capture_default_str();
+  s->add_option("--max-seconds", solve.max_seconds, "Time budget (coupled, iterative)")->capture_default_str();
   s->add_flag("--no-torque", solve.no_torque, "Ignore torque limits");
   s->add_flag("--allow-infeasible", solve.allow_infeasible, "Write the trajectory even if it breaks a limit");
   s->add_flag("--quiet", solve.quiet, "Print nothing on success");

@@ -217,4 +217,17 @@ Status WriteSceneFile(const std::string& path, const SceneFile& scene) {
   return WriteFileAtomic(path, FormatSceneJson(scene));
 }
 
+SceneResult MakeSceneResult(const std::vector<std::string>& joint_names, const Trajectory& trajectory) {
+  SceneResult r;
+  const JointPath& jp = trajectory.path;
+  r.joints = joint_names;
+  r.knots = jp.basis.knots();
+  for (int i = 0; i < jp.control_points.rows(); ++i) {
+    r.control_points.emplace_back(jp.nq());
+    for (int j = 0; j < jp.nq(); ++j) r.control_points.back()[j] = jp.control_points(i, j);
+  }
+  r.scaling = trajectory.scaling.x();
+  return r;
+}
+
 }  // namespace sketchmimic

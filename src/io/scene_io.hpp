@@ -18,6 +18,7 @@
 
 #include "core/status.hpp"
 #include "sketch/sketch.hpp"
+#include "timing/time_scaling.hpp"
 
 namespace sketchmimic {
 
@@ -51,6 +52,9 @@ struct SceneFile {
   std::vector<double> joints;     ///< Pose for the joint sliders (may be empty).
   std::optional<SceneResult> result;
 };
+
+/// The result part of a scene for a solved trajectory.
+SceneResult MakeSceneResult(const std::vector<std::string>& joint_names, const Trajectory& trajectory);
 
 /// Parses scene JSON; relative robot/limits paths resolve against base_dir.
 /// Errors name the source and the field.

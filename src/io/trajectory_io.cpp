@@ -215,4 +215,27 @@ Expected<SampledTrajectory> ReadTrajectoryCsv(const std::string& path, const Rob
   return ParseTrajectoryCsv(*text, path, model, hold);
 }
 
+LimitRatios CheckSampledTrajectory(const RobotModel& model, const SampledTrajectory& tr, bool check_torque) {
+  RobotData data(model);
+  const bool torque = check_torque && model.has_inertials;
+  LimitRatios ratios;
+  const int rows = tr.samples();
+  for (int k = 0; k < rows; ++k) {
+    const Eigen::VectorXd q = tr.q.row(k).transpose(), qd = tr.qd.row(k).transpose(), qdd = tr.qdd.row(k).transpose();
+    ratios.Merge(EvaluateLimits(model, data, q, qd, qdd, torque, tr.t[k]));
+    if (k + 1 < rows && torque) {
+      const double dt = tr.t[k + 1] - tr.t[k];
+      const int sub = static_cast<int>(std::ceil(dt * 1000.0));
+      for (int i = 1; i < sub; ++i) {
+        const double w = static_cast<double>(i) / sub;
+        const Eigen::VectorXd qi = (1 - w) * q + w * tr.q.row(k + 1).transpose();
+        const Eigen::VectorXd qdi = (1 - w) * qd + w * tr.qd.row(k + 1).transpose();
+        const Eigen::VectorXd qddi = (1 - w) * qdd + w * tr.qdd.row(k + 1).transpose();
+        ratios.Merge(EvaluateLimits(model, data, qi, qdi, qddi, torque, tr.t[k] + w * dt));
+      }
+    }
+  }
+  return ratios;
+}
+
 }  // namespace sketchmimic

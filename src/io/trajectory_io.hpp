@@ -8,6 +8,7 @@
 
 #include "core/status.hpp"
 #include "robot/robot_model.hpp"
+#include "timing/feasibility.hpp"
 #include "timing/time_scaling.hpp"
 
 namespace sketchmimic {
@@ -45,5 +46,10 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
                                                const RobotModel& model, const Eigen::VectorXd& hold);
 Expected<SampledTrajectory> ReadTrajectoryCsv(const std::string& path, const RobotModel& model,
                                               const Eigen::VectorXd& hold);
+
+/// What `sketchmimic check` measures: every row's velocities, accelerations
+/// and torques, and torques at 1 kHz between rows (states interpolated
+/// linearly, which cannot exceed the rows' own velocities and accelerations).
+LimitRatios CheckSampledTrajectory(const RobotModel& model, const SampledTrajectory& trajectory, bool check_torque);
 
 }  // namespace sketchmimic

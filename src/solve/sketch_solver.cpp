@@ -23,7 +23,7 @@ bool SameTimingExceptWeights(const TimingOptions& a, const TimingOptions& b) {
   return a.segments == b.segments && a.torque_limits == b.torque_limits && a.max_refinements == b.max_refinements &&
          a.check_rate_hz == b.check_rate_hz && a.feasibility_tolerance == b.feasibility_tolerance &&
          a.max_iterations == b.max_iterations && a.time_optimal_solver == b.time_optimal_solver &&
-         a.temporal_solver == b.temporal_solver;
+         a.temporal_solver == b.temporal_solver && a.objective_tolerance == b.objective_tolerance;
 }
 
 }  // namespace
@@ -162,6 +162,8 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
   m.timing_refinements = timing->refinements;
   m.geometric_warm = !reuse_path && warm_path;
   m.timing_warm = reuse_timing;
+  m.geometric_status = geometric_->solver_status;
+  m.timing_status = timing->solver_status;
   return result;
 }
 

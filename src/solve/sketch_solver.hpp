@@ -44,6 +44,7 @@ struct SolveMetrics {
   int geometric_iterations = 0, timing_iterations = 0;
   int timing_refinements = 0;
   bool geometric_warm = false, timing_warm = false;
+  std::string geometric_status, timing_status;  ///< Each stage's solver status (e.g. "solved", "iteration_limit").
 };
 
 struct SolveResult {

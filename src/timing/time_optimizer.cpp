@@ -661,6 +661,7 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       BarrierOptions bo;
       const bool warm = d.have_last && d.last_barrier_z.size() > 0 && d.last_barrier_rows == binding.size();
       bo.mu_initial = d.have_last ? 1e-6 : 1e-3;
+      bo.objective_tolerance = d.options.objective_tolerance;
       // Start strictly inside: rows hold strictly at rest, so shrinking the
       // speeds towards 0 gets there; a warm start shrinks as little as it can.
       Eigen::VectorXd y0 = start_y.cwiseMax(1e-9);

@@ -53,6 +53,9 @@ struct TimingOptions {
   int max_iterations = 500;
   TimeOptimalSolver time_optimal_solver = TimeOptimalSolver::kReachability;
   TemporalSolver temporal_solver = TemporalSolver::kBarrier;
+  /// Barrier solver: stop when the objective changes less than this (relative)
+  /// three iterations running. Tighter for finite differences of the optimum.
+  double objective_tolerance = 1e-4;
 };
 
 /// Sketch timing along the path's parameter: normalized times t_x(s_i) / T_f

@@ -3,6 +3,8 @@
 // window under Xvfb whose exported trajectory `sketchmimic check` accepts.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
 #include <stb/stb_image.h>
 
 #include <cmath>
@@ -86,12 +88,23 @@ TEST_F(Editor, Tx90lMeshesAreDrawn) {
   EXPECT_GT(Count(im, 260, 0, 960, 640, Orange), 5000) << "the TX90L's orange meshes are missing";
 }
 
+bool LightGrey(const unsigned char* p) {
+  return p[0] > 170 && std::abs(p[0] - p[1]) < 20 && std::abs(p[1] - p[2]) < 20;
+}
+
+// Every scene the robot menu offers (assets/scenes/*.scene.json).
 TEST_F(Editor, EveryExampleSceneLoadsAndRenders) {
-  for (const std::string scene : {"planar4_loops", "tx90l_hello"}) {
-    const Image im = Shot("--scene " + Quote(SourcePath("assets/scenes/" + scene + ".scene.json")) + " --time 1", scene + ".png");
-    EXPECT_GT(Count(im, 260, 0, 960, 480, Orange), 300) << scene;
-    EXPECT_GT(Count(im, 260, 0, 960, 480, StrokeColour), 200) << scene;
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SourcePath("assets/scenes"))) {
+    const std::string file = entry.path().filename().string();
+    if (file.size() < 11 || file.compare(file.size() - 11, 11, ".scene.json") != 0) continue;
+    ++scenes;
+    const Image im = Shot("--scene " + Quote(entry.path().string()) + " --time 1", file + ".png");
+    const int robot = std::max(Count(im, 260, 0, 960, 480, Orange), Count(im, 260, 0, 960, 480, LightGrey) / 4);
+    EXPECT_GT(robot, 300) << file << ": the robot is missing";
+    EXPECT_GT(Count(im, 260, 0, 960, 480, StrokeColour), 200) << file << ": the strokes are missing";
   }
+  EXPECT_GE(scenes, 4) << "the paper's examples: planar4 loops and hammer, G1 golf, TX90L hello";
 }
 
 TEST_F(Editor, ChangingBetaChangesThePicture) {

@@ -1,10 +1,10 @@
-#include "render/image.hpp"
+#include "io/png_io.hpp"
 
 #include <stb/stb_image_write.h>
 
 #include "io/file_util.hpp"
 
-namespace sketchmimic::ui {
+namespace sketchmimic {
 
 Status WritePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgba) {
   if (width <= 0 || height <= 0 || rgba.size() < static_cast<size_t>(width) * height * 4) {
@@ -20,4 +20,4 @@ Status WritePng(const std::string& path, int width, int height, const std::vecto
   return WriteFileAtomic(path, png);
 }
 
-}  // namespace sketchmimic::ui
+}  // namespace sketchmimic

@@ -6,9 +6,9 @@
 
 #include "core/status.hpp"
 
-namespace sketchmimic::ui {
+namespace sketchmimic {
 
 /// Writes RGBA pixels (top row first) as a PNG file.
 Status WritePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgba);
 
-}  // namespace sketchmimic::ui
+}  // namespace sketchmimic
