@@ -70,6 +70,8 @@ class App {
   Status AddPoint(const std::string& link, const Eigen::Vector3d& offset);
   /// Reads a sketch CSV as the active point's stroke.
   Status ImportSketch(const std::string& path);
+  /// Reads a BVH file and opens the joint-mapping dialog; on error shows the message.
+  bool OpenBvh(const std::string& path);
   void RequestScreenshot(const std::string& path) { screenshot_path_ = path; }
   const std::string& last_screenshot_error() const { return screenshot_error_; }
   /// Solves now if anything changed (normally solves start by themselves).

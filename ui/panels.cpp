@@ -151,20 +151,24 @@ void App::PanelPoints() {
   }
   ImGui::SameLine();
   if (ImGui::Button("Import BVH...")) {
-    browser_.Open("Import motion capture", SourceDir("assets/mocap"), {".bvh"}, false, "", [this](const std::string& path) {
-      auto motion = ReadBvh(path);
-      if (!motion.ok()) {
-        SetMessage(motion.status().message(), true);
-        return;
-      }
-      if (path != mocap_path_) mocap_placed_ = false;
-      mocap_ = std::make_unique<BvhMotion>(std::move(motion).value());
-      mocap_path_ = path;
-      mocap_joint_ = std::clamp(mocap_joint_, 0, static_cast<int>(mocap_->joints.size()) - 1);
-      mocap_popup_ = true;
-    });
+    browser_.Open("Import motion capture", SourceDir("assets/mocap"), {".bvh"}, false, "",
+                  [this](const std::string& path) { OpenBvh(path); });
   }
   if (edited) CommitEdit();
+}
+
+bool App::OpenBvh(const std::string& path) {
+  auto motion = ReadBvh(path);
+  if (!motion.ok()) {
+    SetMessage(motion.status().message(), true);
+    return false;
+  }
+  if (path != mocap_path_) mocap_placed_ = false;
+  mocap_ = std::make_unique<BvhMotion>(std::move(motion).value());
+  mocap_path_ = path;
+  mocap_joint_ = std::clamp(mocap_joint_, 0, static_cast<int>(mocap_->joints.size()) - 1);
+  mocap_popup_ = true;
+  return true;
 }
 
 void App::PopupMocapImport() {

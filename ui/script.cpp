@@ -253,6 +253,44 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
     }
     return true;
   }
+  if (verb == "expect_fails") {
+    // expect_fails open_scene|import_sketch|open_bvh|open_robot FILE TEXT...: the operation fails
+    // with a message containing TEXT and leaves the document as it was.
+    std::string op, file, text;
+    in >> op >> file;
+    std::getline(in >> std::ws, text);
+    const Document before = app.document();
+    bool ok = true;
+    std::string message;
+    if (op == "open_scene") {
+      ok = app.OpenScene(file);
+      message = app.message();
+    } else if (op == "import_sketch") {
+      const Status s = app.ImportSketch(file);
+      ok = s.ok();
+      message = s.message();
+    } else if (op == "open_bvh") {
+      ok = app.OpenBvh(file);
+      message = app.message();
+    } else if (op == "open_robot") {
+      ok = app.OpenRobot(file);
+      message = app.message();
+    } else {
+      return Fail(c, "expect_fails: unknown operation '" + op + "'"), true;
+    }
+    if (ok) Fail(c, op + " " + file + " succeeded");
+    else if (message.find(text) == std::string::npos) Fail(c, "message '" + message + "' lacks '" + text + "'");
+    else if (!(app.document() == before)) Fail(c, op + " " + file + " changed the document");
+    return true;
+  }
+  if (verb == "expect_points") {
+    int n = -1;
+    in >> n;
+    if (app.document().DrawnPoints() != n) {
+      Fail(c, "expected " + std::to_string(n) + " drawn points, have " + std::to_string(app.document().DrawnPoints()));
+    }
+    return true;
+  }
   if (verb == "expect_result") {
     if (!app.has_current_result()) Fail(c, "no current result");
     else if (!app.result()->result.metrics.feasible) Fail(c, "the result is not feasible");

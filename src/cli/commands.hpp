@@ -22,5 +22,6 @@ void RegisterRobotCommands(CLI::App& app, int& exit_code);
 void RegisterSolveCommands(CLI::App& app, int& exit_code);
 void RegisterMocapCommand(CLI::App& app, int& exit_code);
 void RegisterBenchCommands(CLI::App& app, int& exit_code);
+void RegisterValidateCommand(CLI::App& app, int& exit_code);
 
 }  // namespace sketchmimic::cli

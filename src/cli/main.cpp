@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   RegisterSolveCommands(app, exit_code);
   RegisterMocapCommand(app, exit_code);
   RegisterBenchCommands(app, exit_code);
+  RegisterValidateCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

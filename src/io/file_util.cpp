@@ -19,6 +19,21 @@ Expected<std::string> ReadFile(const std::string& path, size_t max_bytes) {
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) return NotFound(path + ": no such file");
   if (fs::is_directory(st)) return InvalidInput(path + ": is a directory, expected a file");
+  const auto describe = [](double bytes) {
+    char buf[32];
+    if (bytes >= 1 << 20) {
+      std::snprintf(buf, sizeof(buf), "%.1f MiB", bytes / (1 << 20));
+    } else {
+      std::snprintf(buf, sizeof(buf), "%.0f bytes", bytes);
+    }
+    return std::string(buf);
+  };
+  const auto too_large = [&](double size) {
+    return InvalidInput(path + ": file is " + describe(size) + ", over the " + describe(static_cast<double>(max_bytes)) +
+                        " limit for this kind of file");
+  };
+  const uintmax_t size = fs::is_regular_file(st) ? fs::file_size(path, ec) : 0;
+  if (!ec && size > max_bytes) return too_large(static_cast<double>(size));
   FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) return IoError(path + ": cannot open: " + std::strerror(errno));
   std::string content;
@@ -27,7 +42,7 @@ Expected<std::string> ReadFile(const std::string& path, size_t max_bytes) {
   while ((got = std::fread(buffer, 1, sizeof(buffer), file)) > 0) {
     if (content.size() + got > max_bytes) {
       std::fclose(file);
-      return InvalidInput(path + ": file is larger than the limit of " + std::to_string(max_bytes) + " bytes");
+      return too_large(static_cast<double>(content.size() + got));
     }
     content.append(buffer, got);
   }

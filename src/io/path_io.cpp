@@ -2,22 +2,20 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+
+#include "io/json_util.hpp"
 #include <set>
 
 #include "io/file_util.hpp"
 
 namespace sketchmimic {
 
-Expected<JointPath> ParsePathJson(const std::string& text, const std::string& source, const RobotModel& model,
-                                  const Eigen::VectorXd& hold) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string what = e.what();
-    const size_t pos = what.find("] ");
-    return InvalidInput(source + ": " + (pos == std::string::npos ? what : what.substr(pos + 2)));
-  }
+namespace {
+Expected<JointPath> ParsePathJsonUnguarded(const std::string& text, const std::string& source, const RobotModel& model,
+                                           const Eigen::VectorXd& hold) {
+  auto parsed = ParseJson(text, source);
+  if (!parsed.ok()) return parsed.status();
+  nlohmann::json doc = std::move(parsed).value();
   if (!doc.is_object()) return InvalidInput(source + ": expected a JSON object");
   for (const char* key : {"joints", "knots", "control_points"}) {
     if (!doc.contains(key)) return InvalidInput(source + ": missing key \"" + key + "\"");
@@ -82,6 +80,12 @@ Expected<JointPath> ParsePathJson(const std::string& text, const std::string& so
     }
   }
   return path;
+}
+}  // namespace
+
+Expected<JointPath> ParsePathJson(const std::string& text, const std::string& source, const RobotModel& model,
+                                  const Eigen::VectorXd& hold) {
+  return GuardJsonReader(source, [&] { return ParsePathJsonUnguarded(text, source, model, hold); });
 }
 
 Expected<JointPath> ReadPathJson(const std::string& file, const RobotModel& model, const Eigen::VectorXd& hold) {

@@ -5,11 +5,15 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+
+#include "io/json_util.hpp"
 #include <set>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
@@ -90,6 +94,55 @@ std::string DescribeXmlError(const tinyxml2::XMLDocument& doc) {
   return what;
 }
 
+// Numeric attributes URDF defines, by element: each must hold finite numbers
+// (urdfdom drops some unparsable values silently, e.g. a mass of 1e400).
+Status CheckNumbers(const tinyxml2::XMLElement* e, const std::string& source_name) {
+  static const std::map<std::string, std::vector<const char*>> kNumeric = {
+      {"mass", {"value"}},
+      {"inertia", {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}},
+      {"origin", {"xyz", "rpy"}},
+      {"axis", {"xyz"}},
+      {"limit", {"lower", "upper", "velocity", "effort"}},
+      {"dynamics", {"damping", "friction"}},
+      {"box", {"size"}},
+      {"cylinder", {"radius", "length"}},
+      {"sphere", {"radius"}},
+      {"mesh", {"scale"}},
+  };
+  for (; e; e = e->NextSiblingElement()) {
+    const auto it = kNumeric.find(e->Name());
+    if (it != kNumeric.end()) {
+      for (const char* attr : it->second) {
+        const char* text = e->Attribute(attr);
+        if (!text) continue;
+        const char* p = text;
+        int count = 0;
+        while (true) {
+          while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
+          if (!*p) break;
+          char* end = nullptr;
+          errno = 0;
+          const double v = std::strtod(p, &end);
+          const std::string token(p, end && end > p ? end : p + std::strcspn(p, " \t\r\n"));
+          if (end == p || !std::isfinite(v) || errno == ERANGE ||
+              (*end && *end != ' ' && *end != '\t' && *end != '\n' && *end != '\r')) {
+            return InvalidInput(source_name + ":" + std::to_string(e->GetLineNum()) + ": <" + e->Name() + " " + attr +
+                                "=\"" + text + "\">: '" + token + "' is not a finite number");
+          }
+          p = end;
+          ++count;
+        }
+        if (count == 0) {
+          return InvalidInput(source_name + ":" + std::to_string(e->GetLineNum()) + ": <" + e->Name() + " " + attr +
+                              "> is empty");
+        }
+      }
+    }
+    SM_RETURN_IF_ERROR(CheckNumbers(e->FirstChildElement(), source_name));
+  }
+  return Status::Ok();
+}
+
 Expected<XmlIndex> IndexXml(const std::string& xml, const std::string& source_name) {
   tinyxml2::XMLDocument doc;
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos) return InvalidInput(source_name + ": file is empty");
@@ -101,6 +154,14 @@ Expected<XmlIndex> IndexXml(const std::string& xml, const std::string& source_na
   XmlIndex index;
   int order = 0;
   std::set<std::string> seen_links, seen_joints;
+  std::map<std::string, std::pair<std::string, int>> child_of;  // link -> (joint, line)
+  std::map<std::string, std::string> parent_of;                  // link -> parent link
+  struct Use {
+    std::string link;
+    int line;
+    std::string joint;
+  };
+  std::vector<Use> links_used;
   for (const tinyxml2::XMLElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     const char* name = e->Attribute("name");
@@ -111,6 +172,24 @@ Expected<XmlIndex> IndexXml(const std::string& xml, const std::string& source_na
       }
       index.joint_order[name] = order++;
       index.joint_line[name] = e->GetLineNum();
+      const tinyxml2::XMLElement* parent = e->FirstChildElement("parent");
+      const tinyxml2::XMLElement* child = e->FirstChildElement("child");
+      const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+      const char* child_link = child ? child->Attribute("link") : nullptr;
+      const std::string where = source_name + ":" + std::to_string(e->GetLineNum()) + ": joint '" + name + "'";
+      if (!parent_link || !child_link) return InvalidInput(where + ": needs <parent link=...> and <child link=...>");
+      if (std::string(parent_link) == child_link) {
+        return InvalidInput(where + ": link '" + std::string(child_link) + "' is its own parent");
+      }
+      const auto [it, fresh] = child_of.emplace(child_link, std::make_pair(std::string(name), e->GetLineNum()));
+      if (!fresh) {
+        return InvalidInput(where + ": link '" + std::string(child_link) + "' is already the child of joint '" +
+                            it->second.first + "' (line " + std::to_string(it->second.second) +
+                            "); a URDF must be a tree (no link with two parents, no loops)");
+      }
+      parent_of[child_link] = parent_link;
+      links_used.push_back({parent_link, e->GetLineNum(), name});
+      links_used.push_back({child_link, e->GetLineNum(), name});
     } else if (tag == "link") {
       if (!name) return InvalidInput(source_name + ":" + std::to_string(e->GetLineNum()) + ": <link> has no name");
       if (!seen_links.insert(name).second) {
@@ -120,6 +199,35 @@ Expected<XmlIndex> IndexXml(const std::string& xml, const std::string& source_na
     }
   }
   if (seen_links.empty()) return InvalidInput(source_name + ": the robot has no <link>");
+  SM_RETURN_IF_ERROR(CheckNumbers(robot->FirstChildElement(), source_name));
+  for (const Use& u : links_used) {
+    if (!seen_links.count(u.link)) {
+      return InvalidInput(source_name + ":" + std::to_string(u.line) + ": joint '" + u.joint + "' refers to link '" +
+                          u.link + "', which is not defined");
+    }
+  }
+  // With one parent per link, a loop is a cycle of links without a root:
+  // walk up from each link, colouring links done once they reach a root.
+  std::map<std::string, int> state;  // 1: on the current walk, 2: reaches a root
+  for (const auto& start : child_of) {
+    std::vector<std::string> walk;
+    std::string link = start.first;
+    while (true) {
+      int& st = state[link];
+      if (st == 2) break;
+      if (st == 1) {
+        const auto& joint = child_of.at(link);
+        return InvalidInput(source_name + ":" + std::to_string(joint.second) + ": joint '" + joint.first +
+                            "' closes a loop through link '" + link + "'; a URDF must be a tree");
+      }
+      st = 1;
+      walk.push_back(link);
+      const auto up = parent_of.find(link);
+      if (up == parent_of.end()) break;
+      link = up->second;
+    }
+    for (const std::string& l : walk) state[l] = 2;
+  }
   return index;
 }
 
@@ -431,16 +539,11 @@ Expected<RobotModel> ParseUrdf(const std::string& xml, const std::string& source
   return model;
 }
 
-Status ApplyLimitsJson(RobotModel& model, const std::string& json_text, const std::string& source_name) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string what = e.what();
-    const size_t pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    return InvalidInput(source_name + ": " + what);
-  }
+namespace {
+Status ApplyLimitsJsonUnguarded(RobotModel& model, const std::string& json_text, const std::string& source_name) {
+  auto parsed = ParseJson(json_text, source_name);
+  if (!parsed.ok()) return parsed.status();
+  nlohmann::json doc = std::move(parsed).value();
   if (!doc.is_object()) return InvalidInput(source_name + ": expected a JSON object at the top level");
   RobotModel updated = model;
   for (auto it = doc.begin(); it != doc.end(); ++it) {
@@ -490,6 +593,11 @@ Status ApplyLimitsJson(RobotModel& model, const std::string& json_text, const st
   updated.FinalizeBodies();
   model = std::move(updated);
   return Status::Ok();
+}
+}  // namespace
+
+Status ApplyLimitsJson(RobotModel& model, const std::string& json_text, const std::string& source_name) {
+  return GuardJsonReader(source_name, [&] { return ApplyLimitsJsonUnguarded(model, json_text, source_name); });
 }
 
 Status ApplyLimitsFile(RobotModel& model, const std::string& path) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "io/json_util.hpp"
+
 #include "io/file_util.hpp"
 
 namespace sketchmimic {
@@ -39,15 +41,11 @@ std::string Resolve(const std::string& path, const std::string& base_dir) {
 
 }  // namespace
 
-Expected<SceneFile> ParseSceneJson(const std::string& text, const std::string& source, const std::string& base_dir) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const size_t pos = what.find("] ");
-    return InvalidInput(source + ": " + (pos == std::string::npos ? what : what.substr(pos + 2)));
-  }
+namespace {
+Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::string& source, const std::string& base_dir) {
+  auto parsed = ParseJson(text, source);
+  if (!parsed.ok()) return parsed.status();
+  nlohmann::json doc = std::move(parsed).value();
   if (!doc.is_object()) return InvalidInput(source + ": expected a JSON object");
   if (doc.contains("format") && doc["format"] != "sketchmimic-scene") {
     return Field(source, "format", "expected \"sketchmimic-scene\", got " + doc["format"].dump());
@@ -167,6 +165,11 @@ Expected<SceneFile> ParseSceneJson(const std::string& text, const std::string& s
     scene.result = result;
   }
   return scene;
+}
+}  // namespace
+
+Expected<SceneFile> ParseSceneJson(const std::string& text, const std::string& source, const std::string& base_dir) {
+  return GuardJsonReader(source, [&] { return ParseSceneJsonUnguarded(text, source, base_dir); });
 }
 
 Expected<SceneFile> ReadSceneFile(const std::string& path) {

@@ -19,7 +19,10 @@ class Tokens {
       if (text_[pos_] == '\n') ++line_;
       ++pos_;
     }
-    if (pos_ >= text_.size()) return false;
+    if (pos_ >= text_.size()) {
+      token.clear();
+      return false;
+    }
     const size_t start = pos_;
     while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
     token = text_.substr(start, pos_ - start);
@@ -145,20 +148,32 @@ Expected<BvhMotion> ParseBvh(const std::string& text, const std::string& source)
   if (!stack.empty()) return error("the hierarchy is not closed before MOTION");
   if (motion.joints.empty()) return error("no joints");
   double frames = 0;
-  if (!tokens.Next(tok) || tok != "Frames:" || !number(frames) || frames < 1 || frames > 1e7 || frames != std::floor(frames)) {
-    return error("expected 'Frames: N' with N >= 1");
+  if (!tokens.Next(tok) || tok != "Frames:" || !number(frames) || frames < 1 || frames != std::floor(frames)) {
+    return error("expected 'Frames: N' with a whole number N >= 1");
   }
+  if (frames > 1e7) return error("Frames: " + tok + " is more than the 10000000 frames this reader accepts");
   if (!tokens.Next(tok) || tok != "Frame" || !tokens.Next(tok) || tok != "Time:" || !number(motion.frame_time) ||
       !(motion.frame_time > 0.0)) {
     return error("expected 'Frame Time: T' with T > 0");
+  }
+  // Each value takes at least two characters: refuse a frame count the rest of the file cannot hold
+  // before allocating for it.
+  if (frames * std::max(channels, 1) * 2.0 > static_cast<double>(text.size()) + 2.0) {
+    return error("'Frames: " + std::to_string(static_cast<long long>(frames)) + "' with " + std::to_string(channels) +
+                 " channels needs more values than the file holds");
   }
   motion.frames.resize(static_cast<int>(frames), channels);
   for (int f = 0; f < static_cast<int>(frames); ++f) {
     for (int c = 0; c < channels; ++c) {
       double v = 0;
       if (!number(v)) {
-        return error("frame " + std::to_string(f) + " has " + std::to_string(c) + " values, expected " +
-                     std::to_string(channels) + (tok.empty() ? "" : " (got '" + tok.substr(0, 20) + "')"));
+        if (tok.empty()) {
+          return error("the file ends in frame " + std::to_string(f + 1) + " of " +
+                       std::to_string(static_cast<long long>(frames)) + " (value " + std::to_string(c + 1) + " of " +
+                       std::to_string(channels) + ")");
+        }
+        return error("frame " + std::to_string(f + 1) + ", value " + std::to_string(c + 1) + ": '" + tok.substr(0, 20) +
+                     "' is not a finite number");
       }
       if (std::abs(v) > 1e7) return error("frame " + std::to_string(f) + ": value " + tok + " is out of range");
       motion.frames(f, c) = v;

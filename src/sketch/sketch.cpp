@@ -39,6 +39,20 @@ Status ValidateSketch(const Sketch& sketch, const std::vector<int>* lines) {
   for (size_t i = 0; i < sketch.t.size(); ++i) {
     if (!std::isfinite(sketch.t[i])) return InvalidInput(where(i) + " time is not finite");
     if (!sketch.x[i].allFinite()) return InvalidInput(where(i) + " position is not finite");
+    // Far beyond any robot's reach: almost always a unit mistake (mm for m).
+    constexpr double kMaxCoordinate = 1e4, kMaxTime = 1e7;
+    if (sketch.x[i].cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      char buffer[160];
+      std::snprintf(buffer, sizeof(buffer), " position (%.6g, %.6g, %.6g) is more than 10 km from the robot's origin; "
+                    "sketches are in metres", sketch.x[i].x(), sketch.x[i].y(), sketch.x[i].z());
+      return InvalidInput(where(i) + buffer);
+    }
+    if (std::abs(sketch.t[i]) > kMaxTime) {
+      char buffer[120];
+      std::snprintf(buffer, sizeof(buffer), " time %.6g s is out of range (|t| <= 1e7 s); sketches are in seconds",
+                    sketch.t[i]);
+      return InvalidInput(where(i) + buffer);
+    }
     if (i > 0 && !(sketch.t[i] > sketch.t[i - 1])) {
       char buffer[160];
       std::snprintf(buffer, sizeof(buffer), " time must increase, but t = %.9g follows t = %.9g", sketch.t[i],
@@ -78,7 +92,8 @@ Expected<Sketch> ParseSketchCsv(const std::string& text, const std::string& sour
 }
 
 Expected<Sketch> ReadSketchCsv(const std::string& path) {
-  auto text = ReadFile(path);
+  // 64 MiB is about two million samples: half an hour of a 1 kHz tablet.
+  auto text = ReadFile(path, size_t(64) << 20);
   if (!text.ok()) return text.status();
   return ParseSketchCsv(*text, path);
 }

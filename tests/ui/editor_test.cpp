@@ -181,5 +181,32 @@ TEST_F(Editor, ScriptedClickAndDragThroughTheRealWindowUnderXvfb) {
   ClickDragSolveExport("xvfb-run -a -s ' -screen 0 1280x800x24' " + EditorCommand(), dir_.path());
 }
 
+// Bad files opened mid-session: the editor shows the reader's message and
+// keeps the scene the designer had (tests/data/bad/ is the CLI's corpus too).
+TEST_F(Editor, BadFilesMidSessionKeepTheCurrentScene) {
+  const std::string bad = SourcePath("tests/data/bad/");
+  const std::string script = Path("bad.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "expect_points 1\n"
+                           "expect_fails open_scene " << bad << "not_json.scene.json parse error\n"
+                           "expect_fails open_scene " << bad << "unknown_link.scene.json unknown link 'gripper'\n"
+                           "expect_fails open_scene " << bad << "missing_robot_file.scene.json no such file\n"
+                           "expect_fails import_sketch " << bad << "nan_sketch.csv value 'nan' is not finite\n"
+                           "expect_fails import_sketch " << bad << "time_backwards_sketch.csv time must increase\n"
+                           "expect_fails open_bvh " << bad << "huge_frame_count.bvh 10000000 frames\n"
+                           "expect_fails open_robot " << bad << "cyclic_tree.urdf a URDF must be a tree\n"
+                           "expect_points 1\n"
+                           "expect_result\n"
+                           "screenshot " << Path("after_bad.png") << "\n"
+                           "wait 0.1\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const Image im = LoadPng(Path("after_bad.png"));
+  EXPECT_GT(Count(im, 260, 0, 960, 480, Orange), 300) << "planar4 is still shown";
+  EXPECT_GT(Count(im, 260, 0, 960, 480, StrokeColour), 200) << "its stroke is still shown";
+}
+
 }  // namespace
 }  // namespace sketchmimic
