@@ -317,6 +317,11 @@ void App::PanelMetrics() {
   }
   ImGui::TextColored(m.feasible ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.4f, 0.4f, 1),
                      m.feasible ? "feasible at 1 kHz" : "NOT feasible at 1 kHz");
+  for (const std::string& w : m.warnings) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1));
+    ImGui::TextWrapped("%s", w.c_str());
+    ImGui::PopStyleColor();
+  }
 }
 
 void App::PanelPlots() {

@@ -46,10 +46,15 @@ Expected<RobotPoint> ParsePoint(const RobotModel& model, const std::string& text
   return point;
 }
 
+// Loads the robot and prints its warnings (no inertials, missing meshes...) on stderr.
 Expected<std::shared_ptr<const RobotModel>> LoadRobotFor(const std::string& urdf, const std::string& limits) {
   RobotLoadOptions options;
   options.limits_path = limits;
-  return LoadRobot(urdf, options);
+  auto model = LoadRobot(urdf, options);
+  if (model.ok()) {
+    for (const std::string& w : (*model)->warnings) std::fprintf(stderr, "sketchmimic: warning: %s\n", w.c_str());
+  }
+  return model;
 }
 
 ProgressCallback TerminalProgress(bool enabled) {
@@ -63,6 +68,10 @@ ProgressCallback TerminalProgress(bool enabled) {
 
 void EndProgress(bool enabled) {
   if (enabled && ::isatty(2)) std::fprintf(stderr, "\r%80s\r", "");
+}
+
+void PrintWarnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "sketchmimic: warning: %s\n", w.c_str());
 }
 
 void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
@@ -103,7 +112,7 @@ struct SolveArgs {
   std::vector<double> weights;
   double alpha = 1e-8, beta = 1.0, gamma = 0.01, rate = 250.0;
   int control_points = 16, segments = 0, max_iterations = 200;
-  double max_seconds = 600.0;
+  double max_seconds = 600.0, max_duration = 3600.0;
   bool no_torque = false, allow_infeasible = false, quiet = false;
 };
 
@@ -234,10 +243,12 @@ int RunSolve(const SolveArgs& a) {
   options.timing.gamma = a.gamma;
   options.timing.segments = a.segments;
   options.timing.torque_limits = !a.no_torque;
+  options.timing.max_duration = a.max_duration;
   auto result = (*solver)->Solve(options, TerminalProgress(!a.quiet));
   EndProgress(!a.quiet);
   if (!result.ok()) return ReportError(result.status());
   if (!a.quiet) PrintSummary(**model, result->metrics);
+  PrintWarnings(result->metrics.warnings);
   if (!a.report.empty()) {
     const Status s = WriteReportJson(a.report, result->metrics, result->metrics.feasible ? "ok" : "infeasible");
     if (!s.ok()) return ReportError(s);
@@ -251,7 +262,7 @@ int RunSolve(const SolveArgs& a) {
 
 struct RetimeArgs {
   std::string robot, limits, path, sketch, point, out, report, format = "csv", hold;
-  double beta = 0.0, gamma = 1.0, rate = 250.0;
+  double beta = 0.0, gamma = 1.0, rate = 250.0, max_duration = 3600.0;
   int segments = 0;
   bool no_torque = false, allow_infeasible = false, quiet = false;
 };
@@ -289,6 +300,7 @@ int RunRetime(const RetimeArgs& a) {
   options.gamma = a.gamma;
   options.segments = a.segments;
   options.torque_limits = !a.no_torque;
+  options.max_duration = a.max_duration;
   SketchTiming timing;
   std::unique_ptr<SketchSolver> sketch_solver;
   const int segments = a.segments > 0 ? a.segments : DefaultTimingSegments(0.0, path->basis.num_control_points());
@@ -381,6 +393,8 @@ void RegisterSolveCommands(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   s->add_option("--max-iterations", solve.max_iterations, "Outer iterations (coupled, iterative)")->capture_default_str();
   s->add_option("--max-seconds", solve.max_seconds, "Time budget (coupled, iterative)")->capture_default_str();
+  s->add_option("--max-duration", solve.max_duration, "Refuse limits so tight that the motion would take longer (s)")
+      ->capture_default_str();
   s->add_flag("--no-torque", solve.no_torque, "Ignore torque limits");
   s->add_flag("--allow-infeasible", solve.allow_infeasible, "Write the trajectory even if it breaks a limit");
   s->add_flag("--quiet", solve.quiet, "Print nothing on success");
@@ -401,6 +415,8 @@ void RegisterSolveCommands(CLI::App& app, int& exit_code) {
   r->add_option("--format", retime.format, "csv, json or ros")->capture_default_str();
   r->add_option("--report", retime.report, "Write a JSON report");
   r->add_option("--rate", retime.rate, "Output sample rate (Hz)")->capture_default_str();
+  r->add_option("--max-duration", retime.max_duration, "Refuse limits so tight that the motion would take longer (s)")
+      ->capture_default_str();
   r->add_flag("--no-torque", retime.no_torque, "Ignore torque limits");
   r->add_flag("--allow-infeasible", retime.allow_infeasible, "Write the trajectory even if it breaks a limit");
   r->add_flag("--quiet", retime.quiet, "Print nothing on success");

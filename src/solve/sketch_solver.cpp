@@ -23,7 +23,8 @@ bool SameTimingExceptWeights(const TimingOptions& a, const TimingOptions& b) {
   return a.segments == b.segments && a.torque_limits == b.torque_limits && a.max_refinements == b.max_refinements &&
          a.check_rate_hz == b.check_rate_hz && a.feasibility_tolerance == b.feasibility_tolerance &&
          a.max_iterations == b.max_iterations && a.time_optimal_solver == b.time_optimal_solver &&
-         a.temporal_solver == b.temporal_solver && a.objective_tolerance == b.objective_tolerance;
+         a.temporal_solver == b.temporal_solver && a.objective_tolerance == b.objective_tolerance &&
+         a.max_duration == b.max_duration;
 }
 
 }  // namespace
@@ -91,6 +92,9 @@ Expected<std::unique_ptr<SketchSolver>> SketchSolver::Create(std::shared_ptr<con
                                                              std::vector<SketchTarget> targets) {
   if (!model) return InvalidInput("no robot model");
   if (targets.empty()) return InvalidInput("no sketch to follow");
+  if (model->nq() == 0) {
+    return InvalidInput("robot '" + model->name + "' has no movable joints: there is no motion to plan");
+  }
   std::vector<const Sketch*> sketches;
   std::vector<double> weights;
   for (const SketchTarget& t : targets) {
@@ -179,6 +183,22 @@ Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const Jo
   m.ratios = timing.ratios;  // from the stage's own dense 1 kHz check
   m.feasible = timing.feasible;
   m.torque_checked = options.timing.torque_limits && model_->has_inertials;
+  // A sketch mostly out of reach is followed as closely as the robot can; say so.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const SketchTarget& t : targets_) {
+    for (const Eigen::Vector3d& x : t.sketch.x) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+  }
+  const double extent = (hi - lo).norm(), rms = std::sqrt(m.geometric_mse);
+  if (rms > std::max(0.05, 0.1 * extent)) {
+    char buffer[200];
+    std::snprintf(buffer, sizeof(buffer),
+                  "the robot stays %.3g m (RMS) from the sketch, which spans %.3g m: much of it is out of reach", rms,
+                  extent);
+    m.warnings.push_back(buffer);
+  }
   return result;
 }
 

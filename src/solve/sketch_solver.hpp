@@ -44,7 +44,8 @@ struct SolveMetrics {
   int geometric_iterations = 0, timing_iterations = 0;
   int timing_refinements = 0;
   bool geometric_warm = false, timing_warm = false;
-  std::string geometric_status, timing_status;  ///< Each stage's solver status (e.g. "solved", "iteration_limit").
+  std::string geometric_status, timing_status;
+  std::vector<std::string> warnings;  ///< E.g. a sketch mostly out of reach.  ///< Each stage's solver status (e.g. "solved", "iteration_limit").
 };
 
 struct SolveResult {

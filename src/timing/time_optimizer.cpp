@@ -45,6 +45,21 @@ double RelativeTemporalError(const TimeScaling& scaling, const std::vector<doubl
 
 // ---------------------------------------------------------------------------
 
+// The least time any feasible profile needs: the time-optimal profile y (in
+// units of t_ref^2) gives it. Refuses paths the limits make absurdly slow.
+Status CheckMinimumDuration(const Eigen::VectorXd& y, double t_ref, int k, double max_duration) {
+  std::vector<double> x(k + 1, 0.0);
+  for (int i = 1; i < k; ++i) x[i] = std::max(0.0, y[i - 1]) / (t_ref * t_ref);
+  const double fastest = TimeScaling(std::move(x)).duration();
+  if (std::isfinite(fastest) && fastest <= max_duration) return Status::Ok();
+  char buffer[240];
+  std::snprintf(buffer, sizeof(buffer),
+                "the limits are too tight for this path: even the fastest feasible timing takes %.4g s (%.3g h), "
+                "more than the %.4g s allowed (the max duration setting; sketchmimic solve --max-duration)",
+                fastest, fastest / 3600.0, max_duration);
+  return Status(StatusCode::kInfeasible, buffer);
+}
+
 class TimingSolver::Impl {
  public:
   // Path data at one constraint point (segment 1..K, position lambda in it).
@@ -622,6 +637,7 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       // beta = 0: the time-optimal profile of the discretized problem, exactly.
       if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
       const Eigen::VectorXd y = d.ForwardPass(Eigen::VectorXd::Constant(d.k - 1, kInf));
+      SM_RETURN_IF_ERROR(CheckMinimumDuration(y, d.t_ref, d.k, d.options.max_duration));
       if (progress) progress(ProgressReport{SolveStage::kTiming, round, 0.0, 0.0});
       ++result.solves;
       result.solver_status = "reachability";
@@ -646,6 +662,7 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       // pointwise largest), so the box [0, y*] bounds the variables and rows
       // that cannot bind anywhere in it are dropped: most of them.
       const Eigen::VectorXd fastest = d.ForwardPass(Eigen::VectorXd::Constant(d.k - 1, kInf));
+      SM_RETURN_IF_ERROR(CheckMinimumDuration(fastest, d.t_ref, d.k, d.options.max_duration));
       bp.upper.resize(d.k - 1);
       for (int i = 0; i < d.k - 1; ++i) bp.upper[i] = std::min(d.node_upper[i + 1], fastest[i] * (1.0 + 1e-6) + 1e-12);
       std::vector<Impl::Row> binding;
@@ -664,7 +681,9 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       bo.objective_tolerance = d.options.objective_tolerance;
       // Start strictly inside: rows hold strictly at rest, so shrinking the
       // speeds towards 0 gets there; a warm start shrinks as little as it can.
-      Eigen::VectorXd y0 = start_y.cwiseMax(1e-9);
+      // Every node strictly positive but inside its box, however small the box is.
+      Eigen::VectorXd y0 = start_y;
+      for (int i = 0; i < d.k - 1; ++i) y0[i] = std::max(y0[i], 1e-6 * bp.upper[i]);
       double shrink = warm ? 1e-6 : 0.02;
       BarrierResult br;
       for (int attempt = 0; attempt < 40; ++attempt) {

@@ -56,6 +56,10 @@ struct TimingOptions {
   /// Barrier solver: stop when the objective changes less than this (relative)
   /// three iterations running. Tighter for finite differences of the optimum.
   double objective_tolerance = 1e-4;
+  /// Refuse (kInfeasible) paths whose fastest feasible timing is longer than
+  /// this (s): limits that tight are a mistake, and checking such a motion at
+  /// 1 kHz would take minutes.
+  double max_duration = 3600.0;
 };
 
 /// Sketch timing along the path's parameter: normalized times t_x(s_i) / T_f

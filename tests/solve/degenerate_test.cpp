@@ -1,0 +1,185 @@
+// Degenerate problems have defined behaviour: a clear error, or a solve that
+// does the sensible thing and says so.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "io/robot_loader.hpp"
+#include "solve/sketch_solver.hpp"
+#include "support/test_support.hpp"
+
+namespace sketchmimic {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::shared_ptr<const RobotModel> Planar4() { return testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf")); }
+
+Sketch Loops() {
+  auto s = ReadSketchCsv(testing::SourcePath("assets/sketches/planar4_loops.csv"));
+  EXPECT_TRUE(s.ok());
+  return *s;
+}
+
+Sketch Stroke(std::vector<double> t, std::vector<Eigen::Vector3d> x) {
+  Sketch s;
+  s.source = "test stroke";
+  s.t = std::move(t);
+  s.x = std::move(x);
+  return s;
+}
+
+Expected<SolveResult> Solve(std::shared_ptr<const RobotModel> model, const std::string& link, Sketch sketch,
+                            double beta = 1.0) {
+  auto solver = SketchSolver::Create(model, {SketchTarget{RobotPoint{*model->FindLink(link), Eigen::Vector3d::Zero()},
+                                                          std::move(sketch), 1.0}});
+  if (!solver.ok()) return solver.status();
+  SolveOptions o;
+  o.timing.beta = beta;
+  o.timing.gamma = 0.01;
+  return (*solver)->Solve(o);
+}
+
+// planar4 with edits: its URDF text through a regex, its limits as given.
+std::shared_ptr<const RobotModel> Planar4Variant(const testing::TempDir& dir, const std::string& pattern,
+                                                 const std::string& replacement, const std::string& limits_json) {
+  const std::string urdf = std::regex_replace(Slurp(testing::SourcePath("robots/planar4.urdf")),
+                                              std::regex(pattern), replacement);
+  const std::string path = dir.Write("variant.urdf", urdf);
+  RobotLoadOptions o;
+  o.limits_path = dir.Write("variant.limits.json", limits_json);
+  auto m = LoadRobot(path, o);
+  EXPECT_TRUE(m.ok()) << m.status().message();
+  return m.ok() ? *m : nullptr;
+}
+
+const char* kPlanar4Accelerations = R"("acceleration": {"joint1": 8, "joint2": 12, "joint3": 16, "joint4": 20})";
+
+TEST(Degenerate, SingleSampleStrokeIsRefused) {
+  auto r = Solve(Planar4(), "tip", Stroke({0.0}, {Eigen::Vector3d(1, 0, 1)}));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
+  EXPECT_THAT(r.status().message(), HasSubstr("at least 2 samples, got 1"));
+}
+
+TEST(Degenerate, ZeroLengthStrokeIsRefused) {
+  const Eigen::Vector3d p(2, 0, 1);
+  auto r = Solve(Planar4(), "tip", Stroke({0, 0.5, 1.0}, {p, p, p}));
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.status().message(), HasSubstr("zero length"));
+}
+
+TEST(Degenerate, DuplicateTimestampsAreRefusedWithTheirLine) {
+  auto s = ParseSketchCsv("t,x,y,z\n0,1,0,1\n0.1,1.1,0,1\n0.1,1.2,0,1\n", "dup.csv");
+  ASSERT_FALSE(s.ok());
+  EXPECT_THAT(s.status().message(), HasSubstr("dup.csv:4: time must increase"));
+}
+
+TEST(Degenerate, TwoSampleStrokeSolves) {
+  auto r = Solve(Planar4(), "tip", Stroke({0, 1}, {Eigen::Vector3d(3, 0, 1), Eigen::Vector3d(3.5, 0, 1.5)}));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_TRUE(r->metrics.feasible);
+  EXPECT_LT(r->metrics.geometric_mse, 1e-4);
+}
+
+TEST(Degenerate, StrokeWhollyOutOfReachIsFollowedAsCloselyAsPossibleWithAWarning) {
+  // 100 m away from a 6 m arm.
+  auto r = Solve(Planar4(), "tip", Stroke({0, 1, 2}, {Eigen::Vector3d(100, 0, 100), Eigen::Vector3d(101, 0, 100),
+                                                      Eigen::Vector3d(102, 0, 101)}));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_TRUE(r->metrics.feasible);
+  EXPECT_GT(std::sqrt(r->metrics.geometric_mse), 100.0);
+  ASSERT_EQ(r->metrics.warnings.size(), 1u);
+  EXPECT_THAT(r->metrics.warnings[0], HasSubstr("out of reach"));
+  // A reachable stroke has no such warning.
+  auto ok = Solve(Planar4(), "tip", Loops());
+  ASSERT_TRUE(ok.ok());
+  EXPECT_TRUE(ok->metrics.warnings.empty());
+}
+
+TEST(Degenerate, PointOnTheFixedBaseIsRefused) {
+  auto r = Solve(Planar4(), "base", Loops());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
+  EXPECT_THAT(r.status().message(), HasSubstr("point on link 'base' is fixed to the robot's base"));
+}
+
+TEST(Degenerate, RobotWithNoMovableJointsIsRefused) {
+  testing::TempDir dir;
+  auto model = Planar4Variant(dir, "type=\"(revolute|continuous)\"", "type=\"fixed\"", "{}");
+  ASSERT_TRUE(model);
+  EXPECT_EQ(model->nq(), 0);
+  auto r = Solve(model, "tip", Loops());
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.status().message(), HasSubstr("has no movable joints"));
+}
+
+TEST(Degenerate, MissingInertialsTurnTorqueLimitsOffWithAWarning) {
+  testing::TempDir dir;
+  auto model = Planar4Variant(dir, "<inertial>[^]*?</inertial>", "", std::string("{") + kPlanar4Accelerations + "}");
+  ASSERT_TRUE(model);
+  EXPECT_FALSE(model->has_inertials);
+  ASSERT_FALSE(model->warnings.empty());
+  EXPECT_THAT(model->warnings.back(), HasSubstr("torque limits are unavailable"));
+  auto r = Solve(model, "tip", Loops());
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_TRUE(r->metrics.feasible);
+  EXPECT_FALSE(r->metrics.torque_checked);
+  // Without gravity loads and torque limits the motion is no slower than with them.
+  auto with = Solve(Planar4(), "tip", Loops());
+  ASSERT_TRUE(with.ok());
+  EXPECT_LE(r->metrics.duration, with->metrics.duration * 1.001);
+}
+
+TEST(Degenerate, TooWeakToHoldAgainstGravityIsInfeasible) {
+  testing::TempDir dir;
+  auto model = Planar4Variant(dir, "^$", "",
+                              std::string("{") + kPlanar4Accelerations +
+                                  R"(, "effort": {"joint1": 1, "joint2": 1, "joint3": 1, "joint4": 1}})");
+  ASSERT_TRUE(model);
+  for (double beta : {0.0, 1.0}) {
+    auto r = Solve(model, "tip", Loops(), beta);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.status().code(), StatusCode::kInfeasible);
+    EXPECT_THAT(r.status().message(), HasSubstr("against gravity"));
+  }
+}
+
+TEST(Degenerate, LimitsTooTightForAnyReasonableMotionAreInfeasible) {
+  testing::TempDir dir;
+  auto model = Planar4Variant(dir, "^$", "",
+                              std::string("{") + kPlanar4Accelerations +
+                                  R"(, "velocity": {"joint1": 1e-4, "joint2": 1e-4, "joint3": 1e-4, "joint4": 1e-4}})");
+  ASSERT_TRUE(model);
+  for (double beta : {0.0, 1.0}) {
+    auto r = Solve(model, "tip", Loops(), beta);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.status().code(), StatusCode::kInfeasible);
+    EXPECT_THAT(r.status().message(), HasSubstr("the limits are too tight for this path"));
+  }
+}
+
+TEST(Degenerate, SlowButPossibleLimitsGiveALongFeasibleMotion) {
+  testing::TempDir dir;
+  auto model = Planar4Variant(dir, "^$", "",
+                              std::string("{") + kPlanar4Accelerations +
+                                  R"(, "velocity": {"joint1": 0.05, "joint2": 0.05, "joint3": 0.05, "joint4": 0.05}})");
+  ASSERT_TRUE(model);
+  auto r = Solve(model, "tip", Loops(), 1.0);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_TRUE(r->metrics.feasible);
+  EXPECT_GT(r->metrics.duration, 60.0);
+}
+
+}  // namespace
+}  // namespace sketchmimic
