@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/guard.hpp"
 #include "geometric/path_fit.hpp"
 #include "robot/dynamics.hpp"
 #include "solve/nlp.hpp"
@@ -34,6 +35,18 @@ struct Setup {
 Expected<Setup> MakeSetup(std::shared_ptr<const RobotModel> model, const std::vector<SketchTarget>& targets,
                           const BaselineOptions& options) {
   if (!model->has_acceleration_limits) return InvalidInput("robot '" + model->name + "' has no acceleration limits");
+  if (options.segments < 2 || options.segments > 2000) {
+    return InvalidInput("the baselines need 2..2000 time segments, got " + std::to_string(options.segments));
+  }
+  if (options.control_points < 4 || options.control_points > 200) {
+    return InvalidInput("the baselines need 4..200 control points, got " + std::to_string(options.control_points));
+  }
+  if (options.max_iterations < 1) return InvalidInput("max iterations must be >= 1");
+  if (!(options.max_seconds > 0.0)) return InvalidInput("max seconds must be > 0");
+  if (!std::isfinite(options.beta) || options.beta < 0 || !std::isfinite(options.gamma) || options.gamma < 0 ||
+      options.beta + options.gamma == 0) {
+    return InvalidInput("beta and gamma must be finite, >= 0 and not both 0");
+  }
   auto solver = SketchSolver::Create(model, targets);
   if (!solver.ok()) return solver.status();
   Setup s;
@@ -485,81 +498,85 @@ Expected<BaselineResult> SolveIterativeDecoupled(std::shared_ptr<const RobotMode
                                                  const std::vector<SketchTarget>& targets,
                                                  const BaselineOptions& options, const ProgressCallback& progress,
                                                  const StopToken& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto setup = MakeSetup(model, targets, options);
-  if (!setup.ok()) return setup.status();
-  IterativeProblem problem(model, *setup, options);
-  const NlpResult solved = SolveNlp(problem, OuterOptions(options), nullptr, SolveStage::kGeometric, progress, stop);
-  if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
-  if (!solved.point.x.allFinite()) return Status(StatusCode::kNotConverged, "iterative decoupled: no usable iterate");
-  const JointPath path{setup->basis, Unflatten(solved.point.x, setup->basis.num_control_points(), model->nq())};
-  // The final timing with the same settings as the decoupled method (dense check and refinement).
-  TimingOptions o;
-  o.segments = options.segments;
-  o.torque_limits = options.torque_limits;
-  auto timing = TimingSolver::Create(model, path, setup->timing, o);
-  if (!timing.ok()) return timing.status();
-  auto scaled = (*timing)->Solve(options.beta, options.gamma);
-  if (!scaled.ok()) return scaled.status();
-  auto result = Finish(*model, *setup, path, scaled->scaling, options.torque_limits);
-  if (!result.ok()) return result;
-  result->uncertified = result->metrics;
-  result->compute_ms = Ms(t0);
-  result->iterations = solved.iterations;
-  result->evaluations = problem.evaluations;
-  result->status = NlpStatusName(solved.status);
-  return result;
+  return GuardApi("solving (iterative decoupled)", [&]() -> Expected<BaselineResult> {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto setup = MakeSetup(model, targets, options);
+    if (!setup.ok()) return setup.status();
+    IterativeProblem problem(model, *setup, options);
+    const NlpResult solved = SolveNlp(problem, OuterOptions(options), nullptr, SolveStage::kGeometric, progress, stop);
+    if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
+    if (!solved.point.x.allFinite()) return Status(StatusCode::kNotConverged, "iterative decoupled: no usable iterate");
+    const JointPath path{setup->basis, Unflatten(solved.point.x, setup->basis.num_control_points(), model->nq())};
+    // The final timing with the same settings as the decoupled method (dense check and refinement).
+    TimingOptions o;
+    o.segments = options.segments;
+    o.torque_limits = options.torque_limits;
+    auto timing = TimingSolver::Create(model, path, setup->timing, o);
+    if (!timing.ok()) return timing.status();
+    auto scaled = (*timing)->Solve(options.beta, options.gamma);
+    if (!scaled.ok()) return scaled.status();
+    auto result = Finish(*model, *setup, path, scaled->scaling, options.torque_limits);
+    if (!result.ok()) return result;
+    result->uncertified = result->metrics;
+    result->compute_ms = Ms(t0);
+    result->iterations = solved.iterations;
+    result->evaluations = problem.evaluations;
+    result->status = NlpStatusName(solved.status);
+    return result;
+  });
 }
 
 Expected<BaselineResult> SolveCoupled(std::shared_ptr<const RobotModel> model, const std::vector<SketchTarget>& targets,
                                       const BaselineOptions& options, const ProgressCallback& progress,
                                       const StopToken& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto setup = MakeSetup(model, targets, options);
-  if (!setup.ok()) return setup.status();
-  // Initial speeds: the time-optimal profile of the initial path, a little slower.
-  TimingOptions o;
-  o.segments = options.segments;
-  o.max_refinements = 0;
-  o.torque_limits = options.torque_limits;
-  auto initial_timing = TimingSolver::Create(model, JointPath{setup->basis, setup->initial}, setup->timing, o);
-  if (!initial_timing.ok()) return initial_timing.status();
-  auto fastest = (*initial_timing)->Solve(0.0, 1.0);
-  if (!fastest.ok()) return fastest.status();
-  Eigen::VectorXd v0(options.segments - 1);
-  for (int i = 1; i < options.segments; ++i) v0[i - 1] = 0.9 * std::sqrt(fastest->scaling.x()[i]) * setup->timing.duration;
-  // Ipopt with the limits at the collocation points (nodes and midpoints), as in the paper.
-  CoupledProblem problem(model, *setup, options, v0.cwiseMax(1e-3), CoupledProblem::DefaultPoints(options.segments));
-  const NlpResult solved = SolveNlp(problem, OuterOptions(options), nullptr, SolveStage::kTiming, progress, stop);
-  if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
-  if (!solved.point.x.allFinite() || solved.point.x.size() == 0) {
-    return Status(StatusCode::kNotConverged, "coupled: no usable iterate");
-  }
-  const int ncp = setup->basis.num_control_points();
-  const JointPath path{setup->basis, Unflatten(solved.point.x.head(ncp * model->nq()), ncp, model->nq())};
-  std::vector<double> x(options.segments + 1, 0.0);
-  const Eigen::VectorXd v = problem.Speeds(solved.point.x);
-  for (int i = 1; i < options.segments; ++i) x[i] = std::pow(v[i - 1] / setup->timing.duration, 2);
-  const Trajectory raw{path, TimeScaling(std::move(x))};
-  // Limits hold at the collocation points only; between them the free path
-  // and speeds can break them. The executable result keeps the coupled path
-  // and re-times it with stage 2 (same beta, gamma; 1 kHz check and refinement).
-  TimingOptions certify;
-  certify.segments = options.segments;
-  certify.torque_limits = options.torque_limits;
-  auto timing = TimingSolver::Create(model, path, setup->timing, certify);
-  if (!timing.ok()) return timing.status();
-  auto scaled = (*timing)->Solve(options.beta, options.gamma);
-  if (!scaled.ok()) return scaled.status();
-  auto result = Finish(*model, *setup, path, scaled->scaling, options.torque_limits);
-  if (!result.ok()) return result;
-  result->uncertified = ComputeMetrics(*model, setup->solver->path_targets(), setup->solver->parameterization(), raw,
-                                       options.torque_limits, 1e-3);
-  result->compute_ms = Ms(t0);
-  result->iterations = solved.iterations;
-  result->evaluations = problem.evaluations;
-  result->status = NlpStatusName(solved.status);
-  return result;
+  return GuardApi("solving (coupled)", [&]() -> Expected<BaselineResult> {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto setup = MakeSetup(model, targets, options);
+    if (!setup.ok()) return setup.status();
+    // Initial speeds: the time-optimal profile of the initial path, a little slower.
+    TimingOptions o;
+    o.segments = options.segments;
+    o.max_refinements = 0;
+    o.torque_limits = options.torque_limits;
+    auto initial_timing = TimingSolver::Create(model, JointPath{setup->basis, setup->initial}, setup->timing, o);
+    if (!initial_timing.ok()) return initial_timing.status();
+    auto fastest = (*initial_timing)->Solve(0.0, 1.0);
+    if (!fastest.ok()) return fastest.status();
+    Eigen::VectorXd v0(options.segments - 1);
+    for (int i = 1; i < options.segments; ++i) v0[i - 1] = 0.9 * std::sqrt(fastest->scaling.x()[i]) * setup->timing.duration;
+    // Ipopt with the limits at the collocation points (nodes and midpoints), as in the paper.
+    CoupledProblem problem(model, *setup, options, v0.cwiseMax(1e-3), CoupledProblem::DefaultPoints(options.segments));
+    const NlpResult solved = SolveNlp(problem, OuterOptions(options), nullptr, SolveStage::kTiming, progress, stop);
+    if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
+    if (!solved.point.x.allFinite() || solved.point.x.size() == 0) {
+      return Status(StatusCode::kNotConverged, "coupled: no usable iterate");
+    }
+    const int ncp = setup->basis.num_control_points();
+    const JointPath path{setup->basis, Unflatten(solved.point.x.head(ncp * model->nq()), ncp, model->nq())};
+    std::vector<double> x(options.segments + 1, 0.0);
+    const Eigen::VectorXd v = problem.Speeds(solved.point.x);
+    for (int i = 1; i < options.segments; ++i) x[i] = std::pow(v[i - 1] / setup->timing.duration, 2);
+    const Trajectory raw{path, TimeScaling(std::move(x))};
+    // Limits hold at the collocation points only; between them the free path
+    // and speeds can break them. The executable result keeps the coupled path
+    // and re-times it with stage 2 (same beta, gamma; 1 kHz check and refinement).
+    TimingOptions certify;
+    certify.segments = options.segments;
+    certify.torque_limits = options.torque_limits;
+    auto timing = TimingSolver::Create(model, path, setup->timing, certify);
+    if (!timing.ok()) return timing.status();
+    auto scaled = (*timing)->Solve(options.beta, options.gamma);
+    if (!scaled.ok()) return scaled.status();
+    auto result = Finish(*model, *setup, path, scaled->scaling, options.torque_limits);
+    if (!result.ok()) return result;
+    result->uncertified = ComputeMetrics(*model, setup->solver->path_targets(), setup->solver->parameterization(), raw,
+                                         options.torque_limits, 1e-3);
+    result->compute_ms = Ms(t0);
+    result->iterations = solved.iterations;
+    result->evaluations = problem.evaluations;
+    result->status = NlpStatusName(solved.status);
+    return result;
+  });
 }
 
 }  // namespace sketchmimic

@@ -46,6 +46,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "sketchmimic: " << e.what() << " (see --help)\n";
     return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "sketchmimic: out of memory (the input is too large for this machine)\n";
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    // The core returns Status, not exceptions; this is a backstop so a bug
+    // never ends in an abort without a word.
+    std::cerr << "sketchmimic: internal error: " << e.what() << "\n";
+    return kExitFailure;
   }
   return exit_code;
 }

@@ -287,6 +287,9 @@ Expected<Eigen::VectorXd> ParseHold(const RobotModel& model, const std::string& 
 int RunRetime(const RetimeArgs& a) {
   if (a.sketch.empty() != a.point.empty()) return ReportError(InvalidInput("--sketch and --point go together"));
   if (a.beta > 0.0 && a.sketch.empty()) return ReportError(InvalidInput("--beta > 0 needs --sketch and --point"));
+  if (a.segments < 0 || a.segments > kMaxTimingSegments) {
+    return ReportError(InvalidInput("--segments must be 0 (automatic) or 2.." + std::to_string(kMaxTimingSegments)));
+  }
   auto format = ParseTrajectoryFormat(a.format);
   if (!format.ok()) return ReportError(format.status());
   auto model = LoadRobotFor(a.robot, a.limits);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/guard.hpp"
 #include "geometric/bounded_newton.hpp"
 #include "ik/ik.hpp"
 #include "solve/nlp.hpp"
@@ -404,79 +405,92 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
 Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<PathTarget>& targets,
                                   const SketchParameterization& sketch, const GeometricOptions& options,
                                   const JointPath* warm_start, const ProgressCallback& progress, const StopToken& stop) {
-  SM_RETURN_IF_ERROR(ValidateTargets(model, targets, sketch));
-  if (options.control_points < BSplineBasis::kOrder) {
-    return InvalidInput("at least 4 control points are needed, got " + std::to_string(options.control_points));
-  }
-  if (!std::isfinite(options.alpha) || options.alpha < 0.0) {
-    return InvalidInput("alpha must be a finite number >= 0, got " + std::to_string(options.alpha));
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  GeometricResult result;
-  Eigen::MatrixXd initial;
-  if (warm_start && warm_start->nq() == model.nq() && warm_start->basis.num_control_points() > 0) {
-    result.path.basis = warm_start->basis;
-    initial = ClampRowsToLimits(model, warm_start->control_points);
-  } else {
-    result.path.basis = options.curvature_knots ? CurvatureBasedBasis(sketch, options.control_points, options.knots)
-                                                : BSplineBasis::Uniform(options.control_points);
-    auto cp = InitialControlPoints(model, targets, sketch, result.path.basis, options.ik_seeds, options.seed);
-    if (!cp.ok()) return cp.status();
-    initial = *cp;
-  }
-  const int collocation = options.collocation_points > 0 ? options.collocation_points
-                                                         : std::max(100, 8 * result.path.basis.num_control_points());
-  PathFitProblem problem(model, targets, sketch, result.path.basis, initial, options.alpha, collocation,
-                         options.hessian == HessianMode::kExact);
-  {
-    Eigen::VectorXd z0(problem.num_variables());
-    problem.InitialPoint(z0);
-    result.initial_geometric_error = problem.Terms(z0).first;
-  }
-  result.init_ms = Ms(t0);
-  if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
-
-  Eigen::VectorXd z;
-  if (options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory) {
-    const auto ts = std::chrono::steady_clock::now();
-    Eigen::VectorXd z0(problem.num_variables());
-    problem.InitialPoint(z0);
-    BoundedNewtonOptions bn;
-    bn.max_iterations = options.max_iterations;
-    bn.gradient_tolerance = options.tolerance;
-    const BoundedNewtonResult solved = SolveBoundedNewton(problem, z0, problem.LowerBounds(), problem.UpperBounds(), bn,
-                                                          SolveStage::kGeometric, progress, stop);
-    result.solve_ms = Ms(ts);
-    result.iterations = solved.iterations;
-    result.solver_status = solved.converged ? "newton" : "newton_iteration_limit";
-    if (solved.cancelled) return Status(StatusCode::kCancelled, "solve cancelled");
-    if (solved.failed || !solved.z.allFinite()) return Status(StatusCode::kNotConverged, "path fitting failed (evaluation error)");
-    z = solved.z;
-  } else {
-    NlpOptions nlp;
-    nlp.max_iterations = options.max_iterations;
-    nlp.tolerance = options.tolerance;
-    nlp.acceptable_tolerance = 1e-6;
-    nlp.use_exact_hessian = options.hessian != HessianMode::kLimitedMemory;
-    const NlpResult solved = SolveNlp(problem, nlp, nullptr, SolveStage::kGeometric, progress, stop);
-    result.solve_ms = solved.solve_ms;
-    result.iterations = solved.iterations;
-    result.solver_status = NlpStatusName(solved.status);
-    if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
-    z = solved.point.x;
-    if (solved.status == NlpStatus::kNumericalFailure || solved.status == NlpStatus::kInfeasible || !z.allFinite()) {
-      return Status(StatusCode::kNotConverged, "path fitting failed (" + std::string(NlpStatusName(solved.status)) +
-                                                   (solved.message.empty() ? "" : ": " + solved.message) + ")");
+  return GuardApi("fitting the path", [&]() -> Expected<GeometricResult> {
+    SM_RETURN_IF_ERROR(ValidateTargets(model, targets, sketch));
+    if (options.control_points < BSplineBasis::kOrder) {
+      return InvalidInput("at least 4 control points are needed, got " + std::to_string(options.control_points));
     }
-  }
-  // Ipopt keeps iterates strictly inside the bounds up to its bound relaxation; clamp exactly.
-  result.path.control_points = ClampRowsToLimits(model, problem.ControlPoints(z));
-  z = Eigen::Map<const Eigen::VectorXd>(Eigen::MatrixXd(result.path.control_points.transpose()).data(), z.size());
-  const auto [fg, fc] = problem.Terms(z);
-  result.geometric_error = fg;
-  result.smoothness = fc;
-  result.objective = fg + options.alpha * fc;
-  return result;
+    if (options.control_points > kMaxControlPoints) {
+      return InvalidInput("at most " + std::to_string(kMaxControlPoints) + " control points are supported, got " +
+                          std::to_string(options.control_points));
+    }
+    if (options.max_iterations < 1) {
+      return InvalidInput("max_iterations must be >= 1, got " + std::to_string(options.max_iterations));
+    }
+    if (options.collocation_points < 0 || options.collocation_points > 100000) {
+      return InvalidInput("collocation points must be 0 (automatic) or at most 100000, got " +
+                          std::to_string(options.collocation_points));
+    }
+    if (!std::isfinite(options.alpha) || options.alpha < 0.0) {
+      return InvalidInput("alpha must be a finite number >= 0, got " + std::to_string(options.alpha));
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    GeometricResult result;
+    Eigen::MatrixXd initial;
+    if (warm_start && warm_start->nq() == model.nq() && warm_start->basis.num_control_points() > 0) {
+      result.path.basis = warm_start->basis;
+      initial = ClampRowsToLimits(model, warm_start->control_points);
+    } else {
+      result.path.basis = options.curvature_knots ? CurvatureBasedBasis(sketch, options.control_points, options.knots)
+                                                  : BSplineBasis::Uniform(options.control_points);
+      auto cp = InitialControlPoints(model, targets, sketch, result.path.basis, options.ik_seeds, options.seed);
+      if (!cp.ok()) return cp.status();
+      initial = *cp;
+    }
+    const int collocation = options.collocation_points > 0 ? options.collocation_points
+                                                           : std::max(100, 8 * result.path.basis.num_control_points());
+    PathFitProblem problem(model, targets, sketch, result.path.basis, initial, options.alpha, collocation,
+                           options.hessian == HessianMode::kExact);
+    {
+      Eigen::VectorXd z0(problem.num_variables());
+      problem.InitialPoint(z0);
+      result.initial_geometric_error = problem.Terms(z0).first;
+    }
+    result.init_ms = Ms(t0);
+    if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
+
+    Eigen::VectorXd z;
+    if (options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory) {
+      const auto ts = std::chrono::steady_clock::now();
+      Eigen::VectorXd z0(problem.num_variables());
+      problem.InitialPoint(z0);
+      BoundedNewtonOptions bn;
+      bn.max_iterations = options.max_iterations;
+      bn.gradient_tolerance = options.tolerance;
+      const BoundedNewtonResult solved = SolveBoundedNewton(problem, z0, problem.LowerBounds(), problem.UpperBounds(), bn,
+                                                            SolveStage::kGeometric, progress, stop);
+      result.solve_ms = Ms(ts);
+      result.iterations = solved.iterations;
+      result.solver_status = solved.converged ? "newton" : "newton_iteration_limit";
+      if (solved.cancelled) return Status(StatusCode::kCancelled, "solve cancelled");
+      if (solved.failed || !solved.z.allFinite()) return Status(StatusCode::kNotConverged, "path fitting failed (evaluation error)");
+      z = solved.z;
+    } else {
+      NlpOptions nlp;
+      nlp.max_iterations = options.max_iterations;
+      nlp.tolerance = options.tolerance;
+      nlp.acceptable_tolerance = 1e-6;
+      nlp.use_exact_hessian = options.hessian != HessianMode::kLimitedMemory;
+      const NlpResult solved = SolveNlp(problem, nlp, nullptr, SolveStage::kGeometric, progress, stop);
+      result.solve_ms = solved.solve_ms;
+      result.iterations = solved.iterations;
+      result.solver_status = NlpStatusName(solved.status);
+      if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
+      z = solved.point.x;
+      if (solved.status == NlpStatus::kNumericalFailure || solved.status == NlpStatus::kInfeasible || !z.allFinite()) {
+        return Status(StatusCode::kNotConverged, "path fitting failed (" + std::string(NlpStatusName(solved.status)) +
+                                                     (solved.message.empty() ? "" : ": " + solved.message) + ")");
+      }
+    }
+    // Ipopt keeps iterates strictly inside the bounds up to its bound relaxation; clamp exactly.
+    result.path.control_points = ClampRowsToLimits(model, problem.ControlPoints(z));
+    z = Eigen::Map<const Eigen::VectorXd>(Eigen::MatrixXd(result.path.control_points.transpose()).data(), z.size());
+    const auto [fg, fc] = problem.Terms(z);
+    result.geometric_error = fg;
+    result.smoothness = fc;
+    result.objective = fg + options.alpha * fc;
+    return result;
+  });
 }
 
 }  // namespace sketchmimic

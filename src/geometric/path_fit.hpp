@@ -32,6 +32,9 @@ enum class GeometricSolver {
   kIpopt,          ///< Ipopt (the cross-check).
 };
 
+/// Far more than a sketch needs; bounds memory (dense Hessians are n_cp x n per block).
+inline constexpr int kMaxControlPoints = 1000;
+
 struct GeometricOptions {
   double alpha = 0.0;              ///< Smoothing weight.
   int control_points = 16;

@@ -4,6 +4,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "core/guard.hpp"
 #include "io/file_util.hpp"
 
 namespace sketchmimic {
@@ -40,22 +41,24 @@ void AppendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
 }  // namespace
 
 Expected<TriangleMesh> LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
-  if (!FileExists(path)) return NotFound(path + ": mesh file not found");
-  if (!scale.allFinite()) return InvalidInput(path + ": mesh scale is not finite");
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                aiProcess_SortByPType | aiProcess_FindInvalidData);
-  if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
-    return InvalidInput(path + ": cannot read mesh: " + importer.GetErrorString());
-  }
-  TriangleMesh mesh;
-  AppendNode(*scene, *scene->mRootNode, aiMatrix4x4(), scale, mesh);
-  if (mesh.indices.empty()) return InvalidInput(path + ": mesh has no triangles");
-  for (const auto& p : mesh.positions) {
-    if (!p.allFinite()) return InvalidInput(path + ": mesh has non-finite vertex coordinates");
-  }
-  return mesh;
+  return GuardApi("loading a mesh", [&]() -> Expected<TriangleMesh> {
+    if (!FileExists(path)) return NotFound(path + ": mesh file not found");
+    if (!scale.allFinite()) return InvalidInput(path + ": mesh scale is not finite");
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(
+        path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
+                  aiProcess_SortByPType | aiProcess_FindInvalidData);
+    if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
+      return InvalidInput(path + ": cannot read mesh: " + importer.GetErrorString());
+    }
+    TriangleMesh mesh;
+    AppendNode(*scene, *scene->mRootNode, aiMatrix4x4(), scale, mesh);
+    if (mesh.indices.empty()) return InvalidInput(path + ": mesh has no triangles");
+    for (const auto& p : mesh.positions) {
+      if (!p.allFinite()) return InvalidInput(path + ": mesh has non-finite vertex coordinates");
+    }
+    return mesh;
+  });
 }
 
 }  // namespace sketchmimic

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/guard.hpp"
 #include "io/json_util.hpp"
 #include <set>
 
@@ -110,7 +111,9 @@ std::string FormatPathJson(const JointPath& path, const std::vector<std::string>
 }
 
 Status WritePathJson(const std::string& file, const JointPath& path, const std::vector<std::string>& joint_names) {
-  return WriteFileAtomic(file, FormatPathJson(path, joint_names));
+  return GuardApi("writing a path", [&]() -> Status {
+    return WriteFileAtomic(file, FormatPathJson(path, joint_names));
+  });
 }
 
 }  // namespace sketchmimic

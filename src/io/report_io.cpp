@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/guard.hpp"
 #include "io/file_util.hpp"
 
 namespace sketchmimic {
@@ -29,7 +30,9 @@ std::string FormatReportJson(const SolveMetrics& m, const std::string& status, c
 }
 
 Status WriteReportJson(const std::string& path, const SolveMetrics& metrics, const std::string& status) {
-  return WriteFileAtomic(path, FormatReportJson(metrics, status));
+  return GuardApi("writing a report", [&]() -> Status {
+    return WriteFileAtomic(path, FormatReportJson(metrics, status));
+  });
 }
 
 }  // namespace sketchmimic

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 
+#include "core/guard.hpp"
 #include "io/json_util.hpp"
 #include <set>
 #include <sstream>
@@ -344,199 +345,201 @@ std::string ResolveMeshUri(const std::string& uri, const std::string& base_dir) 
 }
 
 Expected<RobotModel> ParseUrdf(const std::string& xml, const std::string& source_name, const std::string& base_dir) {
-  auto index_or = IndexXml(xml, source_name);
-  if (!index_or.ok()) return index_or.status();
-  const XmlIndex& index = *index_or;
+  return GuardApi("reading a URDF", [&]() -> Expected<RobotModel> {
+    auto index_or = IndexXml(xml, source_name);
+    if (!index_or.ok()) return index_or.status();
+    const XmlIndex& index = *index_or;
 
-  urdf::ModelInterfaceSharedPtr urdf_model;
-  std::string urdf_errors;
-  {
-    std::lock_guard<std::mutex> lock(UrdfdomMutex());
-    CapturingOutputHandler handler;
-    console_bridge::useOutputHandler(&handler);
-    try {
-      urdf_model = urdf::parseURDF(xml);
-    } catch (const std::exception& e) {
-      handler.errors += e.what();
-      urdf_model.reset();
+    urdf::ModelInterfaceSharedPtr urdf_model;
+    std::string urdf_errors;
+    {
+      std::lock_guard<std::mutex> lock(UrdfdomMutex());
+      CapturingOutputHandler handler;
+      console_bridge::useOutputHandler(&handler);
+      try {
+        urdf_model = urdf::parseURDF(xml);
+      } catch (const std::exception& e) {
+        handler.errors += e.what();
+        urdf_model.reset();
+      }
+      console_bridge::noOutputHandler();
+      urdf_errors = handler.errors;
     }
-    console_bridge::noOutputHandler();
-    urdf_errors = handler.errors;
-  }
-  if (!urdf_model) {
-    if (urdf_errors.empty()) urdf_errors = "the URDF is not valid";
-    return InvalidInput(source_name + ": " + urdf_errors);
-  }
-  if (!urdf_model->getRoot()) return InvalidInput(source_name + ": the URDF has no root link");
+    if (!urdf_model) {
+      if (urdf_errors.empty()) urdf_errors = "the URDF is not valid";
+      return InvalidInput(source_name + ": " + urdf_errors);
+    }
+    if (!urdf_model->getRoot()) return InvalidInput(source_name + ": the URDF has no root link");
 
-  RobotModel model;
-  model.name = urdf_model->getName();
-  model.bodies.emplace_back();  // root body
+    RobotModel model;
+    model.name = urdf_model->getName();
+    model.bodies.emplace_back();  // root body
 
-  // Depth-first traversal from the root; children in document order so that
-  // the dof order follows the file for serial chains and stays stable for trees.
-  struct Pending {
-    urdf::LinkConstSharedPtr link;
-    int parent_link;
-    int joint;
-  };
-  std::vector<Pending> stack;
-  stack.push_back({urdf_model->getRoot(), -1, -1});
-  while (!stack.empty()) {
-    const Pending item = stack.back();
-    stack.pop_back();
-    const urdf::Link& ulink = *item.link;
-    const std::string link_where = Where(source_name, index.link_line, ulink.name);
-    Link link;
-    link.name = ulink.name;
-    link.parent_joint = item.joint;
-    const int link_index = static_cast<int>(model.links.size());
-    if (item.joint >= 0) {
-      Joint& joint = model.joints[item.joint];
-      joint.child_link = link_index;
-      const Link& parent = model.links[item.parent_link];
-      const Transform body_from_joint = parent.body_from_link * joint.parent_from_joint;
-      if (joint.type == JointType::kFixed) {
-        link.body = parent.body;
-        link.body_from_link = body_from_joint;
-      } else {
-        Body body;
-        body.parent = parent.body;
-        body.joint = item.joint;
-        body.type = joint.type;
-        body.parent_from_joint = body_from_joint;
-        body.axis = joint.axis;
-        joint.dof = static_cast<int>(model.bodies.size()) - 1;
-        link.body = static_cast<int>(model.bodies.size());
-        model.bodies.push_back(body);
-      }
-    }
-    if (ulink.inertial) {
-      SM_RETURN_IF_ERROR(ConvertInertial(*ulink.inertial, link_where + ": link '" + ulink.name + "'", link.mass_properties));
-      link.has_inertial = true;
-    }
-    for (const auto& visual : ulink.visual_array) {
-      if (!visual) continue;
-      auto geometry = ConvertGeometry(visual->geometry, visual->origin, base_dir,
-                                      link_where + ": visual of link '" + ulink.name + "'");
-      if (!geometry.ok()) return geometry.status();
-      if (visual->material && visual->material->color.a > 0.0) {
-        const urdf::Color& c = visual->material->color;
-        geometry->rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
-        if (!geometry->rgba->allFinite()) geometry->rgba.reset();
-      }
-      link.visuals.push_back(*geometry);
-    }
-    for (const auto& collision : ulink.collision_array) {
-      if (!collision) continue;
-      auto geometry = ConvertGeometry(collision->geometry, collision->origin, base_dir,
-                                      link_where + ": collision of link '" + ulink.name + "'");
-      if (!geometry.ok()) return geometry.status();
-      link.collisions.push_back(*geometry);
-    }
-    for (const Geometry& g : link.visuals) {
-      if (g.kind == Geometry::Kind::kMesh && g.mesh_path.empty()) {
-        model.warnings.push_back("mesh '" + g.mesh_uri + "' of link '" + ulink.name + "' not found");
-      }
-    }
-    model.links.push_back(std::move(link));
-
-    // Children, pushed in reverse document order so the first is visited first.
-    std::vector<urdf::JointSharedPtr> child_joints = ulink.child_joints;
-    std::sort(child_joints.begin(), child_joints.end(), [&index](const auto& a, const auto& b) {
-      const auto ia = index.joint_order.find(a->name), ib = index.joint_order.find(b->name);
-      const int oa = ia == index.joint_order.end() ? 0 : ia->second;
-      const int ob = ib == index.joint_order.end() ? 0 : ib->second;
-      return oa > ob;
-    });
-    for (const auto& ujoint : child_joints) {
-      const std::string where = Where(source_name, index.joint_line, ujoint->name) + ": joint '" + ujoint->name + "'";
-      Joint joint;
-      joint.name = ujoint->name;
-      joint.parent_link = link_index;
-      if (!PoseFinite(ujoint->parent_to_joint_origin_transform)) return InvalidInput(where + ": origin is not finite");
-      joint.parent_from_joint = ToTransform(ujoint->parent_to_joint_origin_transform);
-      switch (ujoint->type) {
-        case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
-        case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
-        case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
-        case urdf::Joint::FIXED: joint.type = JointType::kFixed; break;
-        case urdf::Joint::FLOATING: return Unsupported(where + ": floating joints are not supported");
-        case urdf::Joint::PLANAR: return Unsupported(where + ": planar joints are not supported");
-        default: return Unsupported(where + ": unknown joint type");
-      }
-      if (ujoint->mimic && joint.type != JointType::kFixed) {
-        return Unsupported(where + ": mimic joints are not supported");
-      }
-      if (joint.type != JointType::kFixed) {
-        const Eigen::Vector3d axis(ujoint->axis.x, ujoint->axis.y, ujoint->axis.z);
-        if (!axis.allFinite() || axis.norm() < 1e-9) {
-          return InvalidInput(where + ": axis must be a finite non-zero vector");
-        }
-        joint.axis = axis.normalized();
-        DofLimits limits;
-        if (ujoint->limits) {
-          const urdf::JointLimits& l = *ujoint->limits;
-          if (joint.type != JointType::kContinuous) {
-            if (!std::isfinite(l.lower) || !std::isfinite(l.upper)) {
-              return InvalidInput(where + ": position limits must be finite");
-            }
-            if (l.lower > l.upper) {
-              return InvalidInput(where + ": lower limit " + FormatNumber(l.lower) + " is above upper limit " +
-                                  FormatNumber(l.upper));
-            }
-            limits.lower = l.lower;
-            limits.upper = l.upper;
-          }
-          if (std::isnan(l.velocity) || l.velocity <= 0.0) {
-            return InvalidInput(where + ": velocity limit " + FormatNumber(l.velocity) + " must be > 0");
-          }
-          limits.velocity = l.velocity;
-          if (std::isnan(l.effort) || l.effort < 0.0) {
-            return InvalidInput(where + ": effort limit " + FormatNumber(l.effort) + " must be > 0");
-          }
-          // Effort 0 is validated after loading (allowed only without inertials).
-          limits.effort = l.effort;
+    // Depth-first traversal from the root; children in document order so that
+    // the dof order follows the file for serial chains and stays stable for trees.
+    struct Pending {
+      urdf::LinkConstSharedPtr link;
+      int parent_link;
+      int joint;
+    };
+    std::vector<Pending> stack;
+    stack.push_back({urdf_model->getRoot(), -1, -1});
+    while (!stack.empty()) {
+      const Pending item = stack.back();
+      stack.pop_back();
+      const urdf::Link& ulink = *item.link;
+      const std::string link_where = Where(source_name, index.link_line, ulink.name);
+      Link link;
+      link.name = ulink.name;
+      link.parent_joint = item.joint;
+      const int link_index = static_cast<int>(model.links.size());
+      if (item.joint >= 0) {
+        Joint& joint = model.joints[item.joint];
+        joint.child_link = link_index;
+        const Link& parent = model.links[item.parent_link];
+        const Transform body_from_joint = parent.body_from_link * joint.parent_from_joint;
+        if (joint.type == JointType::kFixed) {
+          link.body = parent.body;
+          link.body_from_link = body_from_joint;
         } else {
-          return InvalidInput(where + ": no <limit> with velocity and effort");
+          Body body;
+          body.parent = parent.body;
+          body.joint = item.joint;
+          body.type = joint.type;
+          body.parent_from_joint = body_from_joint;
+          body.axis = joint.axis;
+          joint.dof = static_cast<int>(model.bodies.size()) - 1;
+          link.body = static_cast<int>(model.bodies.size());
+          model.bodies.push_back(body);
         }
-        model.limits.push_back(limits);
       }
-      model.joints.push_back(joint);
-      stack.push_back({ujoint->child_link_name.empty() ? nullptr : urdf_model->getLink(ujoint->child_link_name),
-                       link_index, static_cast<int>(model.joints.size()) - 1});
-      if (!stack.back().link) return InvalidInput(where + ": child link '" + ujoint->child_link_name + "' not found");
-    }
-  }
-  if (model.links.size() != urdf_model->links_.size()) {
-    return InvalidInput(source_name + ": " + std::to_string(urdf_model->links_.size() - model.links.size()) +
-                        " link(s) are not connected to the root link '" + urdf_model->getRoot()->name + "'");
-  }
-  // Dofs were numbered by body creation order, which is the order limits were
-  // pushed in only for a serial chain; re-order limits by dof.
-  {
-    std::vector<DofLimits> by_dof(model.limits.size());
-    int k = 0;
-    std::vector<int> dof_of_push;
-    for (const Joint& j : model.joints) {
-      if (j.dof >= 0) dof_of_push.push_back(j.dof);
-    }
-    for (const DofLimits& l : model.limits) by_dof[dof_of_push[k++]] = l;
-    model.limits = by_dof;
-  }
-  model.FinalizeBodies();
-  if (model.has_inertials) {
-    for (int i = 0; i < model.nq(); ++i) {
-      if (!(model.limits[i].effort > 0.0)) {
-        const std::string& name = model.DofName(i);
-        return InvalidInput(Where(source_name, index.joint_line, name) + ": joint '" + name + "': effort limit " +
-                            FormatNumber(model.limits[i].effort) + " must be > 0");
+      if (ulink.inertial) {
+        SM_RETURN_IF_ERROR(ConvertInertial(*ulink.inertial, link_where + ": link '" + ulink.name + "'", link.mass_properties));
+        link.has_inertial = true;
+      }
+      for (const auto& visual : ulink.visual_array) {
+        if (!visual) continue;
+        auto geometry = ConvertGeometry(visual->geometry, visual->origin, base_dir,
+                                        link_where + ": visual of link '" + ulink.name + "'");
+        if (!geometry.ok()) return geometry.status();
+        if (visual->material && visual->material->color.a > 0.0) {
+          const urdf::Color& c = visual->material->color;
+          geometry->rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
+          if (!geometry->rgba->allFinite()) geometry->rgba.reset();
+        }
+        link.visuals.push_back(*geometry);
+      }
+      for (const auto& collision : ulink.collision_array) {
+        if (!collision) continue;
+        auto geometry = ConvertGeometry(collision->geometry, collision->origin, base_dir,
+                                        link_where + ": collision of link '" + ulink.name + "'");
+        if (!geometry.ok()) return geometry.status();
+        link.collisions.push_back(*geometry);
+      }
+      for (const Geometry& g : link.visuals) {
+        if (g.kind == Geometry::Kind::kMesh && g.mesh_path.empty()) {
+          model.warnings.push_back("mesh '" + g.mesh_uri + "' of link '" + ulink.name + "' not found");
+        }
+      }
+      model.links.push_back(std::move(link));
+
+      // Children, pushed in reverse document order so the first is visited first.
+      std::vector<urdf::JointSharedPtr> child_joints = ulink.child_joints;
+      std::sort(child_joints.begin(), child_joints.end(), [&index](const auto& a, const auto& b) {
+        const auto ia = index.joint_order.find(a->name), ib = index.joint_order.find(b->name);
+        const int oa = ia == index.joint_order.end() ? 0 : ia->second;
+        const int ob = ib == index.joint_order.end() ? 0 : ib->second;
+        return oa > ob;
+      });
+      for (const auto& ujoint : child_joints) {
+        const std::string where = Where(source_name, index.joint_line, ujoint->name) + ": joint '" + ujoint->name + "'";
+        Joint joint;
+        joint.name = ujoint->name;
+        joint.parent_link = link_index;
+        if (!PoseFinite(ujoint->parent_to_joint_origin_transform)) return InvalidInput(where + ": origin is not finite");
+        joint.parent_from_joint = ToTransform(ujoint->parent_to_joint_origin_transform);
+        switch (ujoint->type) {
+          case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
+          case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
+          case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
+          case urdf::Joint::FIXED: joint.type = JointType::kFixed; break;
+          case urdf::Joint::FLOATING: return Unsupported(where + ": floating joints are not supported");
+          case urdf::Joint::PLANAR: return Unsupported(where + ": planar joints are not supported");
+          default: return Unsupported(where + ": unknown joint type");
+        }
+        if (ujoint->mimic && joint.type != JointType::kFixed) {
+          return Unsupported(where + ": mimic joints are not supported");
+        }
+        if (joint.type != JointType::kFixed) {
+          const Eigen::Vector3d axis(ujoint->axis.x, ujoint->axis.y, ujoint->axis.z);
+          if (!axis.allFinite() || axis.norm() < 1e-9) {
+            return InvalidInput(where + ": axis must be a finite non-zero vector");
+          }
+          joint.axis = axis.normalized();
+          DofLimits limits;
+          if (ujoint->limits) {
+            const urdf::JointLimits& l = *ujoint->limits;
+            if (joint.type != JointType::kContinuous) {
+              if (!std::isfinite(l.lower) || !std::isfinite(l.upper)) {
+                return InvalidInput(where + ": position limits must be finite");
+              }
+              if (l.lower > l.upper) {
+                return InvalidInput(where + ": lower limit " + FormatNumber(l.lower) + " is above upper limit " +
+                                    FormatNumber(l.upper));
+              }
+              limits.lower = l.lower;
+              limits.upper = l.upper;
+            }
+            if (std::isnan(l.velocity) || l.velocity <= 0.0) {
+              return InvalidInput(where + ": velocity limit " + FormatNumber(l.velocity) + " must be > 0");
+            }
+            limits.velocity = l.velocity;
+            if (std::isnan(l.effort) || l.effort < 0.0) {
+              return InvalidInput(where + ": effort limit " + FormatNumber(l.effort) + " must be > 0");
+            }
+            // Effort 0 is validated after loading (allowed only without inertials).
+            limits.effort = l.effort;
+          } else {
+            return InvalidInput(where + ": no <limit> with velocity and effort");
+          }
+          model.limits.push_back(limits);
+        }
+        model.joints.push_back(joint);
+        stack.push_back({ujoint->child_link_name.empty() ? nullptr : urdf_model->getLink(ujoint->child_link_name),
+                         link_index, static_cast<int>(model.joints.size()) - 1});
+        if (!stack.back().link) return InvalidInput(where + ": child link '" + ujoint->child_link_name + "' not found");
       }
     }
-  } else {
-    model.warnings.push_back("the robot has no inertials: torque limits are unavailable and not enforced");
-  }
-  return model;
+    if (model.links.size() != urdf_model->links_.size()) {
+      return InvalidInput(source_name + ": " + std::to_string(urdf_model->links_.size() - model.links.size()) +
+                          " link(s) are not connected to the root link '" + urdf_model->getRoot()->name + "'");
+    }
+    // Dofs were numbered by body creation order, which is the order limits were
+    // pushed in only for a serial chain; re-order limits by dof.
+    {
+      std::vector<DofLimits> by_dof(model.limits.size());
+      int k = 0;
+      std::vector<int> dof_of_push;
+      for (const Joint& j : model.joints) {
+        if (j.dof >= 0) dof_of_push.push_back(j.dof);
+      }
+      for (const DofLimits& l : model.limits) by_dof[dof_of_push[k++]] = l;
+      model.limits = by_dof;
+    }
+    model.FinalizeBodies();
+    if (model.has_inertials) {
+      for (int i = 0; i < model.nq(); ++i) {
+        if (!(model.limits[i].effort > 0.0)) {
+          const std::string& name = model.DofName(i);
+          return InvalidInput(Where(source_name, index.joint_line, name) + ": joint '" + name + "': effort limit " +
+                              FormatNumber(model.limits[i].effort) + " must be > 0");
+        }
+      }
+    } else {
+      model.warnings.push_back("the robot has no inertials: torque limits are unavailable and not enforced");
+    }
+    return model;
+  });
 }
 
 namespace {
@@ -607,23 +610,25 @@ Status ApplyLimitsFile(RobotModel& model, const std::string& path) {
 }
 
 Expected<std::shared_ptr<const RobotModel>> LoadRobot(const std::string& urdf_path, const RobotLoadOptions& options) {
-  auto text = ReadFile(urdf_path, size_t(256) << 20);
-  if (!text.ok()) return text.status();
-  auto model = ParseUrdf(*text, urdf_path, DirectoryOf(urdf_path));
-  if (!model.ok()) return model.status();
-  model->source_path = urdf_path;
-  std::string limits_path = options.limits_path;
-  if (limits_path.empty() && options.use_sidecar) {
-    const std::string sidecar = SidecarLimitsPath(urdf_path);
-    if (FileExists(sidecar)) limits_path = sidecar;
-  }
-  if (!limits_path.empty()) {
-    SM_RETURN_IF_ERROR(ApplyLimitsFile(*model, limits_path));
-  } else if (model->nq() > 0) {
-    model->warnings.push_back("no limits file (" + SidecarLimitsPath(urdf_path) +
-                              "): acceleration limits are missing, so trajectories cannot be planned");
-  }
-  return std::shared_ptr<const RobotModel>(std::make_shared<RobotModel>(std::move(model).value()));
+  return GuardApi("loading a robot", [&]() -> Expected<std::shared_ptr<const RobotModel>> {
+    auto text = ReadFile(urdf_path, size_t(256) << 20);
+    if (!text.ok()) return text.status();
+    auto model = ParseUrdf(*text, urdf_path, DirectoryOf(urdf_path));
+    if (!model.ok()) return model.status();
+    model->source_path = urdf_path;
+    std::string limits_path = options.limits_path;
+    if (limits_path.empty() && options.use_sidecar) {
+      const std::string sidecar = SidecarLimitsPath(urdf_path);
+      if (FileExists(sidecar)) limits_path = sidecar;
+    }
+    if (!limits_path.empty()) {
+      SM_RETURN_IF_ERROR(ApplyLimitsFile(*model, limits_path));
+    } else if (model->nq() > 0) {
+      model->warnings.push_back("no limits file (" + SidecarLimitsPath(urdf_path) +
+                                "): acceleration limits are missing, so trajectories cannot be planned");
+    }
+    return std::shared_ptr<const RobotModel>(std::make_shared<RobotModel>(std::move(model).value()));
+  });
 }
 
 }  // namespace sketchmimic

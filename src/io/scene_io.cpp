@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/guard.hpp"
 #include "io/json_util.hpp"
 
 #include "io/file_util.hpp"
@@ -217,7 +218,9 @@ std::string FormatSceneJson(const SceneFile& scene) {
 }
 
 Status WriteSceneFile(const std::string& path, const SceneFile& scene) {
-  return WriteFileAtomic(path, FormatSceneJson(scene));
+  return GuardApi("writing a scene", [&]() -> Status {
+    return WriteFileAtomic(path, FormatSceneJson(scene));
+  });
 }
 
 SceneResult MakeSceneResult(const std::vector<std::string>& joint_names, const Trajectory& trajectory) {

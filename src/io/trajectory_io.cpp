@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "core/guard.hpp"
 #include "io/csv.hpp"
 #include "io/file_util.hpp"
 #include "robot/dynamics.hpp"
@@ -22,37 +23,39 @@ std::string Num(double v) {
 }  // namespace
 
 Expected<SampledTrajectory> SampleTrajectory(const RobotModel& model, const Trajectory& trajectory, double rate_hz) {
-  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz) || rate_hz > 1e5) {
-    return InvalidInput("sample rate " + Num(rate_hz) + " Hz must be in (0, 100000]");
-  }
-  const double duration = trajectory.duration();
-  if (!(duration > 0.0) || !std::isfinite(duration)) return InvalidInput("trajectory has no duration");
-  const long steps = static_cast<long>(std::floor(duration * rate_hz + 1e-9));
-  if (steps > 50'000'000) return InvalidInput("trajectory would have too many samples at " + Num(rate_hz) + " Hz");
-  std::vector<double> times;
-  for (long k = 0; k <= steps; ++k) times.push_back(k / rate_hz);
-  if (duration - times.back() > 1e-9) times.push_back(duration);
-  SampledTrajectory out;
-  out.joint_names = model.DofNames();
-  out.t = times;
-  const int n = model.nq(), m = static_cast<int>(times.size());
-  out.q.resize(m, n);
-  out.qd.resize(m, n);
-  out.qdd.resize(m, n);
-  if (model.has_inertials) out.tau.resize(m, n);
-  RobotData data(model);
-  Eigen::VectorXd tau(n);
-  for (int k = 0; k < m; ++k) {
-    const TrajectoryPoint p = trajectory.At(times[k]);
-    out.q.row(k) = p.q.transpose();
-    out.qd.row(k) = p.qd.transpose();
-    out.qdd.row(k) = p.qdd.transpose();
-    if (model.has_inertials) {
-      SM_RETURN_IF_ERROR(InverseDynamics(model, data, p.q, p.qd, p.qdd, tau));
-      out.tau.row(k) = tau.transpose();
+  return GuardApi("sampling a trajectory", [&]() -> Expected<SampledTrajectory> {
+    if (!(rate_hz > 0.0) || !std::isfinite(rate_hz) || rate_hz > 1e5) {
+      return InvalidInput("sample rate " + Num(rate_hz) + " Hz must be in (0, 100000]");
     }
-  }
-  return out;
+    const double duration = trajectory.duration();
+    if (!(duration > 0.0) || !std::isfinite(duration)) return InvalidInput("trajectory has no duration");
+    const long steps = static_cast<long>(std::floor(duration * rate_hz + 1e-9));
+    if (steps > 50'000'000) return InvalidInput("trajectory would have too many samples at " + Num(rate_hz) + " Hz");
+    std::vector<double> times;
+    for (long k = 0; k <= steps; ++k) times.push_back(k / rate_hz);
+    if (duration - times.back() > 1e-9) times.push_back(duration);
+    SampledTrajectory out;
+    out.joint_names = model.DofNames();
+    out.t = times;
+    const int n = model.nq(), m = static_cast<int>(times.size());
+    out.q.resize(m, n);
+    out.qd.resize(m, n);
+    out.qdd.resize(m, n);
+    if (model.has_inertials) out.tau.resize(m, n);
+    RobotData data(model);
+    Eigen::VectorXd tau(n);
+    for (int k = 0; k < m; ++k) {
+      const TrajectoryPoint p = trajectory.At(times[k]);
+      out.q.row(k) = p.q.transpose();
+      out.qd.row(k) = p.qd.transpose();
+      out.qdd.row(k) = p.qdd.transpose();
+      if (model.has_inertials) {
+        SM_RETURN_IF_ERROR(InverseDynamics(model, data, p.q, p.qd, p.qdd, tau));
+        out.tau.row(k) = tau.transpose();
+      }
+    }
+    return out;
+  });
 }
 
 Expected<TrajectoryFormat> ParseTrajectoryFormat(const std::string& name) {
@@ -139,73 +142,77 @@ std::string FormatTrajectoryRosYaml(const SampledTrajectory& tr) {
 }
 
 Status WriteTrajectory(const std::string& path, const SampledTrajectory& trajectory, TrajectoryFormat format) {
-  switch (format) {
-    case TrajectoryFormat::kCsv: return WriteFileAtomic(path, FormatTrajectoryCsv(trajectory));
-    case TrajectoryFormat::kJson: return WriteFileAtomic(path, FormatTrajectoryJson(trajectory));
-    case TrajectoryFormat::kRos: return WriteFileAtomic(path, FormatTrajectoryRosYaml(trajectory));
-  }
-  return Internal("unknown format");
+  return GuardApi("writing a trajectory", [&]() -> Status {
+    switch (format) {
+      case TrajectoryFormat::kCsv: return WriteFileAtomic(path, FormatTrajectoryCsv(trajectory));
+      case TrajectoryFormat::kJson: return WriteFileAtomic(path, FormatTrajectoryJson(trajectory));
+      case TrajectoryFormat::kRos: return WriteFileAtomic(path, FormatTrajectoryRosYaml(trajectory));
+    }
+    return Internal("unknown format");
+  });
 }
 
 Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const std::string& source,
                                                const RobotModel& model, const Eigen::VectorXd& hold) {
-  auto table = ParseCsv(text, source);
-  if (!table.ok()) return table.status();
-  const std::string where = source + ":" + std::to_string(table->header_line);
-  const auto& header = table->header;
-  if (header.empty() || header[0] != "t") return InvalidInput(where + ": the first column must be 't'");
-  const int n = model.nq();
-  // Column of each dof for each quantity (-1 if absent).
-  std::vector<int> col_q(n, -1), col_qd(n, -1), col_qdd(n, -1), col_tau(n, -1);
-  for (int c = 1; c < static_cast<int>(header.size()); ++c) {
-    std::string name = header[c];
-    std::vector<int>* target = &col_q;
-    for (const auto& [prefix, vec] : {std::pair<const char*, std::vector<int>*>{"qdd_", &col_qdd},
-                                      {"qd_", &col_qd}, {"tau_", &col_tau}}) {
-      if (name.rfind(prefix, 0) == 0 && !model.FindDof(name)) {
-        name = name.substr(std::string(prefix).size());
-        target = vec;
-        break;
+  return GuardApi("reading a trajectory", [&]() -> Expected<SampledTrajectory> {
+    auto table = ParseCsv(text, source);
+    if (!table.ok()) return table.status();
+    const std::string where = source + ":" + std::to_string(table->header_line);
+    const auto& header = table->header;
+    if (header.empty() || header[0] != "t") return InvalidInput(where + ": the first column must be 't'");
+    const int n = model.nq();
+    // Column of each dof for each quantity (-1 if absent).
+    std::vector<int> col_q(n, -1), col_qd(n, -1), col_qdd(n, -1), col_tau(n, -1);
+    for (int c = 1; c < static_cast<int>(header.size()); ++c) {
+      std::string name = header[c];
+      std::vector<int>* target = &col_q;
+      for (const auto& [prefix, vec] : {std::pair<const char*, std::vector<int>*>{"qdd_", &col_qdd},
+                                        {"qd_", &col_qd}, {"tau_", &col_tau}}) {
+        if (name.rfind(prefix, 0) == 0 && !model.FindDof(name)) {
+          name = name.substr(std::string(prefix).size());
+          target = vec;
+          break;
+        }
       }
-    }
-    const auto dof = model.FindDof(name);
-    if (!dof) {
-      return InvalidInput(where + ": column '" + header[c] + "' names no movable joint of robot '" + model.name + "'");
-    }
-    (*target)[*dof] = c;
-  }
-  bool any = false;
-  for (int j = 0; j < n; ++j) {
-    if (col_q[j] >= 0) {
-      any = true;
-      if (col_qd[j] < 0 || col_qdd[j] < 0) {
-        return InvalidInput(where + ": joint '" + model.DofName(j) + "' needs qd_ and qdd_ columns too");
+      const auto dof = model.FindDof(name);
+      if (!dof) {
+        return InvalidInput(where + ": column '" + header[c] + "' names no movable joint of robot '" + model.name + "'");
       }
+      (*target)[*dof] = c;
     }
-  }
-  if (!any) return InvalidInput(where + ": no joint position columns");
-  SampledTrajectory tr;
-  tr.joint_names = model.DofNames();
-  const int m = static_cast<int>(table->rows.size());
-  if (m < 1) return InvalidInput(source + ": no samples");
-  tr.q.resize(m, n);
-  tr.qd.setZero(m, n);
-  tr.qdd.setZero(m, n);
-  for (int k = 0; k < m; ++k) {
-    const CsvRow& row = table->rows[k];
-    const double t = row.values[0];
-    if (k > 0 && !(t > tr.t.back())) {
-      return InvalidInput(source + ":" + std::to_string(row.line) + ": time must increase (t = " + Num(t) +
-                          " after " + Num(tr.t.back()) + ")");
-    }
-    tr.t.push_back(t);
+    bool any = false;
     for (int j = 0; j < n; ++j) {
-      tr.q(k, j) = col_q[j] >= 0 ? row.values[col_q[j]] : hold[j];
-      if (col_qd[j] >= 0) tr.qd(k, j) = row.values[col_qd[j]];
-      if (col_qdd[j] >= 0) tr.qdd(k, j) = row.values[col_qdd[j]];
+      if (col_q[j] >= 0) {
+        any = true;
+        if (col_qd[j] < 0 || col_qdd[j] < 0) {
+          return InvalidInput(where + ": joint '" + model.DofName(j) + "' needs qd_ and qdd_ columns too");
+        }
+      }
     }
-  }
-  return tr;
+    if (!any) return InvalidInput(where + ": no joint position columns");
+    SampledTrajectory tr;
+    tr.joint_names = model.DofNames();
+    const int m = static_cast<int>(table->rows.size());
+    if (m < 1) return InvalidInput(source + ": no samples");
+    tr.q.resize(m, n);
+    tr.qd.setZero(m, n);
+    tr.qdd.setZero(m, n);
+    for (int k = 0; k < m; ++k) {
+      const CsvRow& row = table->rows[k];
+      const double t = row.values[0];
+      if (k > 0 && !(t > tr.t.back())) {
+        return InvalidInput(source + ":" + std::to_string(row.line) + ": time must increase (t = " + Num(t) +
+                            " after " + Num(tr.t.back()) + ")");
+      }
+      tr.t.push_back(t);
+      for (int j = 0; j < n; ++j) {
+        tr.q(k, j) = col_q[j] >= 0 ? row.values[col_q[j]] : hold[j];
+        if (col_qd[j] >= 0) tr.qd(k, j) = row.values[col_qd[j]];
+        if (col_qdd[j] >= 0) tr.qdd(k, j) = row.values[col_qdd[j]];
+      }
+    }
+    return tr;
+  });
 }
 
 Expected<SampledTrajectory> ReadTrajectoryCsv(const std::string& path, const RobotModel& model,

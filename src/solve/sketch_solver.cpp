@@ -1,5 +1,7 @@
 #include "solve/sketch_solver.hpp"
 
+#include "core/guard.hpp"
+
 #include <chrono>
 #include <cmath>
 
@@ -90,21 +92,23 @@ SketchSolver::SketchSolver(std::shared_ptr<const RobotModel> model, std::vector<
 
 Expected<std::unique_ptr<SketchSolver>> SketchSolver::Create(std::shared_ptr<const RobotModel> model,
                                                              std::vector<SketchTarget> targets) {
-  if (!model) return InvalidInput("no robot model");
-  if (targets.empty()) return InvalidInput("no sketch to follow");
-  if (model->nq() == 0) {
-    return InvalidInput("robot '" + model->name + "' has no movable joints: there is no motion to plan");
-  }
-  std::vector<const Sketch*> sketches;
-  std::vector<double> weights;
-  for (const SketchTarget& t : targets) {
-    SM_RETURN_IF_ERROR(ValidatePoint(*model, t.point));
-    sketches.push_back(&t.sketch);
-    weights.push_back(t.weight);
-  }
-  auto param = SketchParameterization::Create(sketches, weights);
-  if (!param.ok()) return param.status();
-  return std::unique_ptr<SketchSolver>(new SketchSolver(std::move(model), std::move(targets), std::move(param).value()));
+  return GuardApi("preparing the solve", [&]() -> Expected<std::unique_ptr<SketchSolver>> {
+    if (!model) return InvalidInput("no robot model");
+    if (targets.empty()) return InvalidInput("no sketch to follow");
+    if (model->nq() == 0) {
+      return InvalidInput("robot '" + model->name + "' has no movable joints: there is no motion to plan");
+    }
+    std::vector<const Sketch*> sketches;
+    std::vector<double> weights;
+    for (const SketchTarget& t : targets) {
+      SM_RETURN_IF_ERROR(ValidatePoint(*model, t.point));
+      sketches.push_back(&t.sketch);
+      weights.push_back(t.weight);
+    }
+    auto param = SketchParameterization::Create(sketches, weights);
+    if (!param.ok()) return param.status();
+    return std::unique_ptr<SketchSolver>(new SketchSolver(std::move(model), std::move(targets), std::move(param).value()));
+  });
 }
 
 void SketchSolver::Reset() {
@@ -116,59 +120,66 @@ void SketchSolver::Reset() {
 
 Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const ProgressCallback& progress,
                                           const StopToken& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  if (!model_->has_acceleration_limits) {
-    return InvalidInput("robot '" + model_->name + "' has no acceleration limits (write " +
-                        (model_->source_path.empty() ? std::string("NAME.limits.json") : model_->source_path) +
-                        "'s limits sidecar NAME.limits.json, or pass --limits)");
-  }
-  const bool reuse_path = geometric_ && last_geometric_ && SameGeometryExceptAlpha(*last_geometric_, options.geometric) &&
-                          last_geometric_->alpha == options.geometric.alpha;
-  const bool warm_path = geometric_ && last_geometric_ && SameGeometryExceptAlpha(*last_geometric_, options.geometric);
-  const bool reuse_timing = reuse_path && timing_solver_ && last_timing_ &&
-                            SameTimingExceptWeights(*last_timing_, options.timing);
-  double geometric_ms = 0.0;
-  int geometric_iterations = 0;
-  if (!reuse_path) {
-    if (progress) progress(ProgressReport{SolveStage::kInitialization, 0, 0.0, 0.0});
-    const auto tg = std::chrono::steady_clock::now();
-    auto fitted = FitPath(*model_, path_targets_, param_, options.geometric, warm_path ? &geometric_->path : nullptr,
-                          progress, stop);
-    if (!fitted.ok()) return fitted.status();
-    geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
-    last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
-    geometric_mse_ = GeometricMse(*model_, path_targets_, param_, geometric_->path);
-    geometric_ms = Ms(tg);
-    geometric_iterations = geometric_->iterations;
-    timing_solver_.reset();
-  }
-  if (!reuse_timing) {
-    const int segments = options.timing.segments > 0
-                             ? options.timing.segments
-                             : DefaultTimingSegments(param_.duration(), geometric_->path.basis.num_control_points());
-    auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, segments), options.timing);
-    if (!solver.ok()) return solver.status();
-    timing_solver_ = std::move(solver).value();
-    last_timing_ = std::make_unique<TimingOptions>(options.timing);
-  }
-  const auto tt = std::chrono::steady_clock::now();
-  auto timing = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
-  if (!timing.ok()) return timing.status();
-  const double timing_ms = Ms(tt);
-  auto result = Finish(options, geometric_->path, *timing);
-  if (!result.ok()) return result;
-  SolveMetrics& m = result->metrics;
-  m.geometric_ms = geometric_ms;
-  m.timing_ms = timing_ms;
-  m.total_ms = Ms(t0);
-  m.geometric_iterations = geometric_iterations;
-  m.timing_iterations = timing->iterations;
-  m.timing_refinements = timing->refinements;
-  m.geometric_warm = !reuse_path && warm_path;
-  m.timing_warm = reuse_timing;
-  m.geometric_status = geometric_->solver_status;
-  m.timing_status = timing->solver_status;
-  return result;
+  return GuardApi("solving", [&]() -> Expected<SolveResult> {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!model_->has_acceleration_limits) {
+      return InvalidInput("robot '" + model_->name + "' has no acceleration limits (write " +
+                          (model_->source_path.empty() ? std::string("NAME.limits.json") : model_->source_path) +
+                          "'s limits sidecar NAME.limits.json, or pass --limits)");
+    }
+    // Checked before anything is allocated for them (TimingSolver::Create checks the rest).
+    if (options.timing.segments < 0 || options.timing.segments > kMaxTimingSegments) {
+      return InvalidInput("time segments must be 0 (automatic) or 2.." + std::to_string(kMaxTimingSegments) +
+                          ", got " + std::to_string(options.timing.segments));
+    }
+    const bool reuse_path = geometric_ && last_geometric_ && SameGeometryExceptAlpha(*last_geometric_, options.geometric) &&
+                            last_geometric_->alpha == options.geometric.alpha;
+    const bool warm_path = geometric_ && last_geometric_ && SameGeometryExceptAlpha(*last_geometric_, options.geometric);
+    const bool reuse_timing = reuse_path && timing_solver_ && last_timing_ &&
+                              SameTimingExceptWeights(*last_timing_, options.timing);
+    double geometric_ms = 0.0;
+    int geometric_iterations = 0;
+    if (!reuse_path) {
+      if (progress) progress(ProgressReport{SolveStage::kInitialization, 0, 0.0, 0.0});
+      const auto tg = std::chrono::steady_clock::now();
+      auto fitted = FitPath(*model_, path_targets_, param_, options.geometric, warm_path ? &geometric_->path : nullptr,
+                            progress, stop);
+      if (!fitted.ok()) return fitted.status();
+      geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
+      last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
+      geometric_mse_ = GeometricMse(*model_, path_targets_, param_, geometric_->path);
+      geometric_ms = Ms(tg);
+      geometric_iterations = geometric_->iterations;
+      timing_solver_.reset();
+    }
+    if (!reuse_timing) {
+      const int segments = options.timing.segments > 0
+                               ? options.timing.segments
+                               : DefaultTimingSegments(param_.duration(), geometric_->path.basis.num_control_points());
+      auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, segments), options.timing);
+      if (!solver.ok()) return solver.status();
+      timing_solver_ = std::move(solver).value();
+      last_timing_ = std::make_unique<TimingOptions>(options.timing);
+    }
+    const auto tt = std::chrono::steady_clock::now();
+    auto timing = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
+    if (!timing.ok()) return timing.status();
+    const double timing_ms = Ms(tt);
+    auto result = Finish(options, geometric_->path, *timing);
+    if (!result.ok()) return result;
+    SolveMetrics& m = result->metrics;
+    m.geometric_ms = geometric_ms;
+    m.timing_ms = timing_ms;
+    m.total_ms = Ms(t0);
+    m.geometric_iterations = geometric_iterations;
+    m.timing_iterations = timing->iterations;
+    m.timing_refinements = timing->refinements;
+    m.geometric_warm = !reuse_path && warm_path;
+    m.timing_warm = reuse_timing;
+    m.geometric_status = geometric_->solver_status;
+    m.timing_status = timing->solver_status;
+    return result;
+  });
 }
 
 Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const JointPath& path,

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "core/guard.hpp"
 #include "robot/dynamics.hpp"
 #include "timing/barrier_solver.hpp"
 
@@ -588,216 +589,233 @@ void TimingSolver::ResetWarmStart() { impl_->have_last = false; }
 
 Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<const RobotModel> model, JointPath path,
                                                              SketchTiming sketch_timing, const TimingOptions& options) {
-  if (!model) return InvalidInput("no robot model");
-  if (model->nq() == 0) return InvalidInput("robot '" + model->name + "' has no movable joints");
-  if (!model->has_acceleration_limits) {
-    return InvalidInput("robot '" + model->name + "' has no acceleration limits: write " +
-                        (model->source_path.empty() ? std::string("NAME") : model->source_path) +
-                        " 's sidecar NAME.limits.json or pass --limits");
-  }
-  if (path.nq() != model->nq()) {
-    return InvalidInput("path has " + std::to_string(path.nq()) + " joints, robot has " + std::to_string(model->nq()));
-  }
-  if (!path.control_points.allFinite()) return InvalidInput("path control points are not finite");
-  auto impl = std::make_unique<Impl>();
-  impl->model = model;
-  impl->path = std::move(path);
-  impl->options = options;
-  impl->torque = options.torque_limits && model->has_inertials;
-  impl->k = options.segments > 0 ? options.segments
-                                 : DefaultTimingSegments(sketch_timing.duration, impl->path.basis.num_control_points());
-  if (impl->k < 2) return InvalidInput("time scaling needs at least 2 segments");
-  if (!sketch_timing.normalized.empty() && static_cast<int>(sketch_timing.normalized.size()) != impl->k + 1) {
-    return Internal("sketch timing has " + std::to_string(sketch_timing.normalized.size()) + " nodes, expected " +
-                    std::to_string(impl->k + 1));
-  }
-  impl->timing = std::move(sketch_timing);
-  SM_RETURN_IF_ERROR(impl->Setup());
-  return std::unique_ptr<TimingSolver>(new TimingSolver(std::move(impl)));
+  return GuardApi("preparing the time scaling", [&]() -> Expected<std::unique_ptr<TimingSolver>> {
+    if (!model) return InvalidInput("no robot model");
+    if (model->nq() == 0) return InvalidInput("robot '" + model->name + "' has no movable joints");
+    if (!model->has_acceleration_limits) {
+      return InvalidInput("robot '" + model->name + "' has no acceleration limits: write " +
+                          (model->source_path.empty() ? std::string("NAME") : model->source_path) +
+                          " 's sidecar NAME.limits.json or pass --limits");
+    }
+    if (path.nq() != model->nq()) {
+      return InvalidInput("path has " + std::to_string(path.nq()) + " joints, robot has " + std::to_string(model->nq()));
+    }
+    if (!path.control_points.allFinite()) return InvalidInput("path control points are not finite");
+    if (options.segments < 0 || options.segments > kMaxTimingSegments) {
+      return InvalidInput("time segments must be 0 (automatic) or 2.." + std::to_string(kMaxTimingSegments) + ", got " +
+                          std::to_string(options.segments));
+    }
+    if (!(options.max_duration > 0.0)) return InvalidInput("max duration must be > 0 s");
+    if (options.max_iterations < 1) return InvalidInput("max_iterations must be >= 1");
+    if (options.max_refinements < 0) return InvalidInput("max_refinements must be >= 0");
+    if (!(options.check_rate_hz >= 1.0 && options.check_rate_hz <= 1e5)) {
+      return InvalidInput("the dense check rate must be in [1, 100000] Hz");
+    }
+    if (!(options.feasibility_tolerance >= 0.0 && options.feasibility_tolerance < 1.0)) {
+      return InvalidInput("the feasibility tolerance must be in [0, 1)");
+    }
+    auto impl = std::make_unique<Impl>();
+    impl->model = model;
+    impl->path = std::move(path);
+    impl->options = options;
+    impl->torque = options.torque_limits && model->has_inertials;
+    impl->k = options.segments > 0 ? options.segments
+                                   : DefaultTimingSegments(sketch_timing.duration, impl->path.basis.num_control_points());
+    if (impl->k < 2) return InvalidInput("time scaling needs at least 2 segments");
+    if (!sketch_timing.normalized.empty() && static_cast<int>(sketch_timing.normalized.size()) != impl->k + 1) {
+      return Internal("sketch timing has " + std::to_string(sketch_timing.normalized.size()) + " nodes, expected " +
+                      std::to_string(impl->k + 1));
+    }
+    impl->timing = std::move(sketch_timing);
+    SM_RETURN_IF_ERROR(impl->Setup());
+    return std::unique_ptr<TimingSolver>(new TimingSolver(std::move(impl)));
+  });
 }
 
 Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const ProgressCallback& progress,
                                            const StopToken& stop) {
-  Impl& d = *impl_;
-  if (!std::isfinite(beta) || beta < 0.0) return InvalidInput("beta must be a finite number >= 0");
-  if (!std::isfinite(gamma) || gamma < 0.0) return InvalidInput("gamma must be a finite number >= 0");
-  if (beta == 0.0 && gamma == 0.0) return InvalidInput("beta and gamma cannot both be 0 (nothing to optimize)");
-  if (beta > 0.0 && d.timing.normalized.empty()) {
-    return InvalidInput("beta > 0 needs a sketch to mimic the timing of");
-  }
-  if (beta == 0.0) gamma = 1.0;  // pure time-optimal: the weight only scales the objective
-  const auto t0 = std::chrono::steady_clock::now();
-  TimingResult result;
-  RobotData data(*d.model);
-  const double feasibility_tol = d.options.feasibility_tolerance;
-  const bool temporal = beta > 0.0;
-  const bool use_ipopt = temporal || d.options.time_optimal_solver == TimeOptimalSolver::kIpopt;
-  for (int round = 0;; ++round) {
-    if (!use_ipopt) {
-      // beta = 0: the time-optimal profile of the discretized problem, exactly.
-      if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
-      const Eigen::VectorXd y = d.ForwardPass(Eigen::VectorXd::Constant(d.k - 1, kInf));
-      SM_RETURN_IF_ERROR(CheckMinimumDuration(y, d.t_ref, d.k, d.options.max_duration));
-      if (progress) progress(ProgressReport{SolveStage::kTiming, round, 0.0, 0.0});
-      ++result.solves;
-      result.solver_status = "reachability";
-      std::vector<double> x(d.k + 1, 0.0);
-      for (int i = 1; i < d.k; ++i) x[i] = std::max(0.0, y[i - 1]) / (d.t_ref * d.t_ref);
-      result.scaling = TimeScaling(std::move(x));
-      d.last.x = y.cwiseMax(0.0).cwiseSqrt();
-      d.last.z_lower.resize(0);
-      d.have_last = true;
-      d.last_temporal = false;
-    } else if (temporal && d.options.temporal_solver == TemporalSolver::kBarrier) {
-      // beta > 0: the banded barrier Newton method from a strictly feasible start.
-      Eigen::VectorXd start_y = d.have_last ? Eigen::VectorXd(d.last.x.cwiseAbs2()) : d.SketchGuess();
-      BarrierProblem bp;
-      bp.k = d.k;
-      bp.h = d.h;
-      const double scale = 1.0 / (gamma * d.t_ref + beta * d.t_ref * d.t_ref);
-      bp.beta = scale * beta * d.t_ref * d.t_ref;
-      bp.gamma = scale * gamma * d.t_ref;
-      bp.c = d.timing.normalized;
-      // Every feasible profile lies below the time-optimal one y* (the
-      // pointwise largest), so the box [0, y*] bounds the variables and rows
-      // that cannot bind anywhere in it are dropped: most of them.
-      const Eigen::VectorXd fastest = d.ForwardPass(Eigen::VectorXd::Constant(d.k - 1, kInf));
-      SM_RETURN_IF_ERROR(CheckMinimumDuration(fastest, d.t_ref, d.k, d.options.max_duration));
-      bp.upper.resize(d.k - 1);
-      for (int i = 0; i < d.k - 1; ++i) bp.upper[i] = std::min(d.node_upper[i + 1], fastest[i] * (1.0 + 1e-6) + 1e-12);
-      std::vector<Impl::Row> binding;
-      binding.reserve(d.rows.size());
-      for (const Impl::Row& row : d.rows) {
-        const double up_prev = row.prev >= 0 ? bp.upper[row.prev] : 0.0, up_next = row.next >= 0 ? bp.upper[row.next] : 0.0;
-        const double hi = std::max(0.0, row.c_prev) * up_prev + std::max(0.0, row.c_next) * up_next;
-        const double lo = std::min(0.0, row.c_prev) * up_prev + std::min(0.0, row.c_next) * up_next;
-        if (hi > row.upper || lo < row.lower) binding.push_back(row);
+  return GuardApi("time scaling", [&]() -> Expected<TimingResult> {
+    Impl& d = *impl_;
+    if (!std::isfinite(beta) || beta < 0.0) return InvalidInput("beta must be a finite number >= 0");
+    if (!std::isfinite(gamma) || gamma < 0.0) return InvalidInput("gamma must be a finite number >= 0");
+    if (beta == 0.0 && gamma == 0.0) return InvalidInput("beta and gamma cannot both be 0 (nothing to optimize)");
+    if (beta > 0.0 && d.timing.normalized.empty()) {
+      return InvalidInput("beta > 0 needs a sketch to mimic the timing of");
+    }
+    if (beta == 0.0) gamma = 1.0;  // pure time-optimal: the weight only scales the objective
+    const auto t0 = std::chrono::steady_clock::now();
+    TimingResult result;
+    RobotData data(*d.model);
+    const double feasibility_tol = d.options.feasibility_tolerance;
+    const bool temporal = beta > 0.0;
+    const bool use_ipopt = temporal || d.options.time_optimal_solver == TimeOptimalSolver::kIpopt;
+    for (int round = 0;; ++round) {
+      if (!use_ipopt) {
+        // beta = 0: the time-optimal profile of the discretized problem, exactly.
+        if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
+        const Eigen::VectorXd y = d.ForwardPass(Eigen::VectorXd::Constant(d.k - 1, kInf));
+        SM_RETURN_IF_ERROR(CheckMinimumDuration(y, d.t_ref, d.k, d.options.max_duration));
+        if (progress) progress(ProgressReport{SolveStage::kTiming, round, 0.0, 0.0});
+        ++result.solves;
+        result.solver_status = "reachability";
+        std::vector<double> x(d.k + 1, 0.0);
+        for (int i = 1; i < d.k; ++i) x[i] = std::max(0.0, y[i - 1]) / (d.t_ref * d.t_ref);
+        result.scaling = TimeScaling(std::move(x));
+        d.last.x = y.cwiseMax(0.0).cwiseSqrt();
+        d.last.z_lower.resize(0);
+        d.have_last = true;
+        d.last_temporal = false;
+      } else if (temporal && d.options.temporal_solver == TemporalSolver::kBarrier) {
+        // beta > 0: the banded barrier Newton method from a strictly feasible start.
+        Eigen::VectorXd start_y = d.have_last ? Eigen::VectorXd(d.last.x.cwiseAbs2()) : d.SketchGuess();
+        BarrierProblem bp;
+        bp.k = d.k;
+        bp.h = d.h;
+        const double scale = 1.0 / (gamma * d.t_ref + beta * d.t_ref * d.t_ref);
+        bp.beta = scale * beta * d.t_ref * d.t_ref;
+        bp.gamma = scale * gamma * d.t_ref;
+        bp.c = d.timing.normalized;
+        // Every feasible profile lies below the time-optimal one y* (the
+        // pointwise largest), so the box [0, y*] bounds the variables and rows
+        // that cannot bind anywhere in it are dropped: most of them.
+        const Eigen::VectorXd fastest = d.ForwardPass(Eigen::VectorXd::Constant(d.k - 1, kInf));
+        SM_RETURN_IF_ERROR(CheckMinimumDuration(fastest, d.t_ref, d.k, d.options.max_duration));
+        bp.upper.resize(d.k - 1);
+        for (int i = 0; i < d.k - 1; ++i) bp.upper[i] = std::min(d.node_upper[i + 1], fastest[i] * (1.0 + 1e-6) + 1e-12);
+        std::vector<Impl::Row> binding;
+        binding.reserve(d.rows.size());
+        for (const Impl::Row& row : d.rows) {
+          const double up_prev = row.prev >= 0 ? bp.upper[row.prev] : 0.0, up_next = row.next >= 0 ? bp.upper[row.next] : 0.0;
+          const double hi = std::max(0.0, row.c_prev) * up_prev + std::max(0.0, row.c_next) * up_next;
+          const double lo = std::min(0.0, row.c_prev) * up_prev + std::min(0.0, row.c_next) * up_next;
+          if (hi > row.upper || lo < row.lower) binding.push_back(row);
+        }
+        bp.rows = &binding;
+        start_y = start_y.cwiseMin(Eigen::Map<const Eigen::VectorXd>(bp.upper.data(), d.k - 1));
+        BarrierOptions bo;
+        const bool warm = d.have_last && d.last_barrier_z.size() > 0 && d.last_barrier_rows == binding.size();
+        bo.mu_initial = d.have_last ? 1e-6 : 1e-3;
+        bo.objective_tolerance = d.options.objective_tolerance;
+        // Start strictly inside: rows hold strictly at rest, so shrinking the
+        // speeds towards 0 gets there; a warm start shrinks as little as it can.
+        // Every node strictly positive but inside its box, however small the box is.
+        Eigen::VectorXd y0 = start_y;
+        for (int i = 0; i < d.k - 1; ++i) y0[i] = std::max(y0[i], 1e-6 * bp.upper[i]);
+        double shrink = warm ? 1e-6 : 0.02;
+        BarrierResult br;
+        for (int attempt = 0; attempt < 40; ++attempt) {
+          br = SolveTemporalBarrier(bp, (1.0 - shrink) * y0, bo, progress, stop, warm ? &d.last_barrier_z : nullptr);
+          if (br.started || br.cancelled) break;
+          shrink = std::min(0.5, shrink * 10.0);  // start was not strictly feasible
+        }
+        d.last_barrier_z = br.z;
+        d.last_barrier_rows = binding.size();
+        if (br.cancelled) return Status(StatusCode::kCancelled, "solve cancelled");
+        result.iterations += br.iterations;
+        ++result.solves;
+        result.solver_status = br.converged ? "barrier" : "barrier_not_converged";
+        if (!br.started || !br.y.allFinite()) {
+          d.have_last = false;
+          return Status(StatusCode::kNotConverged, "time scaling failed (no strictly feasible start found)");
+        }
+        if (std::getenv("SKETCHMIMIC_DEBUG_TIMING")) {
+          std::fprintf(stderr, "timing round %d: barrier %d vars, %zu of %zu rows, %d it, %s\n", round, d.k - 1,
+                       binding.size(), d.rows.size(),
+                       br.iterations, br.converged ? "converged" : "not converged");
+        }
+        std::vector<double> x(d.k + 1, 0.0);
+        for (int i = 1; i < d.k; ++i) x[i] = std::max(0.0, br.y[i - 1]) / (d.t_ref * d.t_ref);
+        result.scaling = TimeScaling(std::move(x));
+        d.last.x = br.y.cwiseMax(0.0).cwiseSqrt();
+        d.last.z_lower.resize(0);
+        d.have_last = true;
+        d.last_temporal = true;
+      } else {
+      if (!d.have_last) d.initial_y = temporal ? d.SketchGuess() : d.ForwardPass(Eigen::VectorXd::Constant(d.k - 1, kInf));
+      TimingNlp nlp(d, beta, gamma);
+      NlpOptions o;
+      o.max_iterations = d.options.max_iterations;
+      o.tolerance = 1e-9;
+      o.acceptable_tolerance = 1e-6;
+      o.constraint_tolerance = 1e-7;
+      NlpPoint start;
+      const NlpPoint* start_ptr = nullptr;
+      if (d.have_last) {
+        // Warm start: previous speeds (and times when both are temporal), duals padded for new rows.
+        const int n = nlp.num_variables(), m = nlp.num_constraints();
+        const int ny = d.k - 1;
+        start.x = Eigen::VectorXd::Zero(n);
+        start.x.head(ny) = d.last.x.head(ny);
+        if (nlp.temporal()) {
+          if (d.last_temporal) {
+            start.x.tail(n - ny) = d.last.x.tail(n - ny);
+          } else {
+            nlp.FillTimes(start.x);
+          }
+        }
+        if (d.last_temporal == nlp.temporal() && d.last.has_duals()) {
+          start.z_lower = d.last.z_lower;
+          start.z_upper = d.last.z_upper;
+          start.lambda = Eigen::VectorXd::Zero(m);
+          const int old_m = static_cast<int>(d.last.lambda.size());
+          start.lambda.head(std::min(old_m, m)) = d.last.lambda.head(std::min(old_m, m));
+          o.warm_start = true;
+          o.mu_init = 1e-6;
+        }
+        start_ptr = &start;
       }
-      bp.rows = &binding;
-      start_y = start_y.cwiseMin(Eigen::Map<const Eigen::VectorXd>(bp.upper.data(), d.k - 1));
-      BarrierOptions bo;
-      const bool warm = d.have_last && d.last_barrier_z.size() > 0 && d.last_barrier_rows == binding.size();
-      bo.mu_initial = d.have_last ? 1e-6 : 1e-3;
-      bo.objective_tolerance = d.options.objective_tolerance;
-      // Start strictly inside: rows hold strictly at rest, so shrinking the
-      // speeds towards 0 gets there; a warm start shrinks as little as it can.
-      // Every node strictly positive but inside its box, however small the box is.
-      Eigen::VectorXd y0 = start_y;
-      for (int i = 0; i < d.k - 1; ++i) y0[i] = std::max(y0[i], 1e-6 * bp.upper[i]);
-      double shrink = warm ? 1e-6 : 0.02;
-      BarrierResult br;
-      for (int attempt = 0; attempt < 40; ++attempt) {
-        br = SolveTemporalBarrier(bp, (1.0 - shrink) * y0, bo, progress, stop, warm ? &d.last_barrier_z : nullptr);
-        if (br.started || br.cancelled) break;
-        shrink = std::min(0.5, shrink * 10.0);  // start was not strictly feasible
-      }
-      d.last_barrier_z = br.z;
-      d.last_barrier_rows = binding.size();
-      if (br.cancelled) return Status(StatusCode::kCancelled, "solve cancelled");
-      result.iterations += br.iterations;
-      ++result.solves;
-      result.solver_status = br.converged ? "barrier" : "barrier_not_converged";
-      if (!br.started || !br.y.allFinite()) {
-        d.have_last = false;
-        return Status(StatusCode::kNotConverged, "time scaling failed (no strictly feasible start found)");
-      }
+      const NlpResult solved = SolveNlp(nlp, o, start_ptr, SolveStage::kTiming, progress, stop);
       if (std::getenv("SKETCHMIMIC_DEBUG_TIMING")) {
-        std::fprintf(stderr, "timing round %d: barrier %d vars, %zu of %zu rows, %d it, %s\n", round, d.k - 1,
-                     binding.size(), d.rows.size(),
-                     br.iterations, br.converged ? "converged" : "not converged");
+        std::fprintf(stderr, "timing round %d: %d vars, %d rows, %d it, %.2f ms, %s\n", round, nlp.num_variables(),
+                     nlp.num_constraints(), solved.iterations, solved.solve_ms, NlpStatusName(solved.status));
       }
-      std::vector<double> x(d.k + 1, 0.0);
-      for (int i = 1; i < d.k; ++i) x[i] = std::max(0.0, br.y[i - 1]) / (d.t_ref * d.t_ref);
-      result.scaling = TimeScaling(std::move(x));
-      d.last.x = br.y.cwiseMax(0.0).cwiseSqrt();
-      d.last.z_lower.resize(0);
+      result.iterations += solved.iterations;
+      ++result.solves;
+      result.solver_status = NlpStatusName(solved.status);
+      if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
+      if (solved.status == NlpStatus::kInfeasible) {
+        return Status(StatusCode::kInfeasible, "no time scaling satisfies the limits along this path");
+      }
+      if (solved.status == NlpStatus::kNumericalFailure || !solved.point.x.allFinite()) {
+        d.have_last = false;
+        return Status(StatusCode::kNotConverged, "time scaling failed (" + std::string(NlpStatusName(solved.status)) +
+                                                     (solved.message.empty() ? "" : ": " + solved.message) + ")");
+      }
+      d.last = solved.point;
       d.have_last = true;
-      d.last_temporal = true;
-    } else {
-    if (!d.have_last) d.initial_y = temporal ? d.SketchGuess() : d.ForwardPass(Eigen::VectorXd::Constant(d.k - 1, kInf));
-    TimingNlp nlp(d, beta, gamma);
-    NlpOptions o;
-    o.max_iterations = d.options.max_iterations;
-    o.tolerance = 1e-9;
-    o.acceptable_tolerance = 1e-6;
-    o.constraint_tolerance = 1e-7;
-    NlpPoint start;
-    const NlpPoint* start_ptr = nullptr;
-    if (d.have_last) {
-      // Warm start: previous speeds (and times when both are temporal), duals padded for new rows.
-      const int n = nlp.num_variables(), m = nlp.num_constraints();
-      const int ny = d.k - 1;
-      start.x = Eigen::VectorXd::Zero(n);
-      start.x.head(ny) = d.last.x.head(ny);
-      if (nlp.temporal()) {
-        if (d.last_temporal) {
-          start.x.tail(n - ny) = d.last.x.tail(n - ny);
-        } else {
-          nlp.FillTimes(start.x);
+      d.last_temporal = nlp.temporal();
+      // Nodes in x units, at rest at both ends.
+      std::vector<double> x(d.k + 1, 0.0);
+      for (int i = 1; i < d.k; ++i) x[i] = std::pow(std::max(0.0, solved.point.x[i - 1]), 2) / (d.t_ref * d.t_ref);
+      result.scaling = TimeScaling(std::move(x));
+      }
+      const Trajectory trajectory{d.path, result.scaling};
+      const FeasibilityReport report =
+          CheckTrajectory(*d.model, trajectory, d.options.check_rate_hz, d.torque, 0.25 * feasibility_tol);
+      result.ratios = report.ratios;
+      result.feasible = report.Feasible(feasibility_tol);
+      if (result.feasible && report.violations.empty()) break;
+      if (round >= d.options.max_refinements) break;
+      // Add the worst violating state of each segment as a constraint point.
+      std::map<int, std::pair<double, double>> worst;  // segment -> (ratio, lambda)
+      for (size_t v = 0; v < report.violations.size(); ++v) {
+        const PathState& st = report.violations[v];
+        const double lambda = std::clamp((st.s - (st.segment - 1) * d.h) / d.h, 0.0, 1.0);
+        auto it = worst.find(st.segment);
+        if (it == worst.end() || report.violation_ratios[v] > it->second.first) {
+          worst[st.segment] = {report.violation_ratios[v], lambda};
         }
       }
-      if (d.last_temporal == nlp.temporal() && d.last.has_duals()) {
-        start.z_lower = d.last.z_lower;
-        start.z_upper = d.last.z_upper;
-        start.lambda = Eigen::VectorXd::Zero(m);
-        const int old_m = static_cast<int>(d.last.lambda.size());
-        start.lambda.head(std::min(old_m, m)) = d.last.lambda.head(std::min(old_m, m));
-        o.warm_start = true;
-        o.mu_init = 1e-6;
-      }
-      start_ptr = &start;
+      const size_t before = d.points.size();
+      for (const auto& [segment, rl] : worst) SM_RETURN_IF_ERROR(d.AddPoint(segment, rl.second, data));
+      result.refinements += static_cast<int>(d.points.size() - before);
+      if (d.points.size() == before) break;  // nothing new to add
     }
-    const NlpResult solved = SolveNlp(nlp, o, start_ptr, SolveStage::kTiming, progress, stop);
-    if (std::getenv("SKETCHMIMIC_DEBUG_TIMING")) {
-      std::fprintf(stderr, "timing round %d: %d vars, %d rows, %d it, %.2f ms, %s\n", round, nlp.num_variables(),
-                   nlp.num_constraints(), solved.iterations, solved.solve_ms, NlpStatusName(solved.status));
-    }
-    result.iterations += solved.iterations;
-    ++result.solves;
-    result.solver_status = NlpStatusName(solved.status);
-    if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
-    if (solved.status == NlpStatus::kInfeasible) {
-      return Status(StatusCode::kInfeasible, "no time scaling satisfies the limits along this path");
-    }
-    if (solved.status == NlpStatus::kNumericalFailure || !solved.point.x.allFinite()) {
-      d.have_last = false;
-      return Status(StatusCode::kNotConverged, "time scaling failed (" + std::string(NlpStatusName(solved.status)) +
-                                                   (solved.message.empty() ? "" : ": " + solved.message) + ")");
-    }
-    d.last = solved.point;
-    d.have_last = true;
-    d.last_temporal = nlp.temporal();
-    // Nodes in x units, at rest at both ends.
-    std::vector<double> x(d.k + 1, 0.0);
-    for (int i = 1; i < d.k; ++i) x[i] = std::pow(std::max(0.0, solved.point.x[i - 1]), 2) / (d.t_ref * d.t_ref);
-    result.scaling = TimeScaling(std::move(x));
-    }
-    const Trajectory trajectory{d.path, result.scaling};
-    const FeasibilityReport report =
-        CheckTrajectory(*d.model, trajectory, d.options.check_rate_hz, d.torque, 0.25 * feasibility_tol);
-    result.ratios = report.ratios;
-    result.feasible = report.Feasible(feasibility_tol);
-    if (result.feasible && report.violations.empty()) break;
-    if (round >= d.options.max_refinements) break;
-    // Add the worst violating state of each segment as a constraint point.
-    std::map<int, std::pair<double, double>> worst;  // segment -> (ratio, lambda)
-    for (size_t v = 0; v < report.violations.size(); ++v) {
-      const PathState& st = report.violations[v];
-      const double lambda = std::clamp((st.s - (st.segment - 1) * d.h) / d.h, 0.0, 1.0);
-      auto it = worst.find(st.segment);
-      if (it == worst.end() || report.violation_ratios[v] > it->second.first) {
-        worst[st.segment] = {report.violation_ratios[v], lambda};
-      }
-    }
-    const size_t before = d.points.size();
-    for (const auto& [segment, rl] : worst) SM_RETURN_IF_ERROR(d.AddPoint(segment, rl.second, data));
-    result.refinements += static_cast<int>(d.points.size() - before);
-    if (d.points.size() == before) break;  // nothing new to add
-  }
-  result.constraints = static_cast<int>(d.rows.size());
-  if (!d.timing.normalized.empty()) result.temporal_error = RelativeTemporalError(result.scaling, d.timing.normalized);
-  result.solve_ms = Ms(t0);
-  return result;
+    result.constraints = static_cast<int>(d.rows.size());
+    if (!d.timing.normalized.empty()) result.temporal_error = RelativeTemporalError(result.scaling, d.timing.normalized);
+    result.solve_ms = Ms(t0);
+    return result;
+  });
 }
 
 }  // namespace sketchmimic

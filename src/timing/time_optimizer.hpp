@@ -42,6 +42,9 @@ enum class TemporalSolver {
   kIpopt,    ///< Ipopt on the same problem in the paper's variables (the cross-check).
 };
 
+/// Upper bound on K (a 1000 s motion at 20 segments per second).
+inline constexpr int kMaxTimingSegments = 20000;
+
 struct TimingOptions {
   double beta = 0.0;             ///< Weight of the relative temporal deviation f_t (s^-2).
   double gamma = 1.0;            ///< Weight of the total time t_f (s^-1).

@@ -87,10 +87,10 @@ TEST(Bvh, MalformedFilesAreRejectedWithLines) {
               HasSubstr("unknown channel 'Wrotation'"));
   std::string truncated = kArm;
   truncated.resize(truncated.size() - 12);
-  EXPECT_THAT(ParseBvh(truncated, "t.bvh").status().message(), HasSubstr("frame 1 has"));
+  EXPECT_THAT(ParseBvh(truncated, "t.bvh").status().message(), HasSubstr("the file ends in frame 2 of 2"));
   std::string nan = kArm;
   nan.replace(nan.find("1 2 3"), 1, "nan");
-  EXPECT_THAT(ParseBvh(nan, "n.bvh").status().message(), HasSubstr("frame 0"));
+  EXPECT_THAT(ParseBvh(nan, "n.bvh").status().message(), HasSubstr("n.bvh:19: frame 1, value 1: 'nan' is not a finite number"));
   EXPECT_FALSE(BvhJointSketch(*ParseBvh(kArm, "a"), "nose", BvhPlacement{}).ok());
 }
 
