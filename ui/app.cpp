@@ -89,6 +89,8 @@ std::string App::Init() {
 
 void App::Shutdown() {
   worker_.Cancel();
+  // A clean exit leaves no autosave behind: nothing to restore next time.
+  if (autosave_) Autosave::Remove(autosave_->path());
   view_mesh_.Release(renderer_);
   renderer_.Release(marker_mesh_);
 }
@@ -408,6 +410,18 @@ void App::Layout(int width, int height) {
 }
 
 void App::Frame(int width, int height, double now) {
+  if (!autosave_ && !options_.state_dir.empty()) {
+    // First frame: look for a session that did not exit cleanly.
+    autosave_ = std::make_unique<Autosave>(options_.state_dir);
+    std::string error;
+    if (!autosave_->Prepare(error)) {
+      SetMessage("autosave is off: " + error, true);
+      autosave_ = std::make_unique<Autosave>("");
+    } else {
+      restore_offer_ = autosave_->FindOrphan();
+      restore_popup_ = restore_offer_.has_value();
+    }
+  }
   Layout(width, height);
   const double dt = last_now_ < 0 ? 0.0 : std::clamp(now - last_now_, 0.0, 0.25);
   last_now_ = now;
@@ -416,7 +430,45 @@ void App::Frame(int width, int height, double now) {
   PanelSidebar();
   OverlayViewport();
   browser_.Draw();
+  PopupRestore();
   HandleViewportInput(now);
+  MaybeAutosave(now);
+}
+
+std::string App::autosave_path() const { return autosave_ ? autosave_->path() : std::string(); }
+
+void App::MaybeAutosave(double now) {
+  if (!autosave_ || !autosave_->enabled() || !model_) return;
+  // Saved half a second after the last edit (or new result), not on every frame of a drag.
+  const uint64_t key = revision_ * 2 + (has_current_result() ? 1 : 0);
+  if (key != autosave_key_seen_) {
+    autosave_key_seen_ = key;
+    autosave_changed_at_ = now;
+  }
+  if (key == autosave_key_saved_ || now - autosave_changed_at_ < 0.5) return;
+  autosave_key_saved_ = key;
+  const Status s = SaveScene(autosave_->path());
+  if (!s.ok() && !autosave_error_shown_) {
+    autosave_error_shown_ = true;
+    SetMessage("autosave failed: " + s.message(), true);
+  }
+}
+
+bool App::RestoreAutosave() {
+  if (!restore_offer_) return false;
+  const std::string path = *restore_offer_;
+  restore_offer_.reset();
+  restore_popup_ = false;
+  if (!OpenScene(path)) return false;  // the message says why; the file stays for a later look
+  Autosave::Remove(path);
+  SetMessage("restored the session that did not exit cleanly", false);
+  return true;
+}
+
+void App::DiscardAutosave() {
+  if (restore_offer_) Autosave::Remove(*restore_offer_);
+  restore_offer_.reset();
+  restore_popup_ = false;
 }
 
 void App::FitView() {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "autosave.hpp"
 #include "document.hpp"
 #include "file_browser.hpp"
 #include "render/camera.hpp"
@@ -30,6 +31,7 @@ struct AppOptions {
   std::string robots_dir;   ///< Folder listed in the robot picker.
   std::string scene_path;   ///< Scene to open instead.
   bool default_sketch = true;  ///< Start with the example stroke on planar4's tip.
+  std::string state_dir;       ///< Autosave folder (see autosave.hpp); "" disables autosave and restore.
 };
 
 /// What is shown of a solve result, derived once when it arrives.
@@ -89,6 +91,12 @@ class App {
   /// Screen position (pixels, top-left origin) of a link's origin; nullopt if off screen.
   std::optional<Eigen::Vector2d> LinkScreenPosition(const std::string& link) const;
   const std::string& message() const { return message_; }
+  /// An autosave left by a session that did not exit cleanly, offered for restore.
+  bool has_restore_offer() const { return restore_offer_.has_value(); }
+  bool RestoreAutosave();
+  void DiscardAutosave();
+  /// This session's autosave file ("" when autosave is off).
+  std::string autosave_path() const;
   const Document& document() const { return doc_; }
   Document& document() { return doc_; }
   /// Records the document as an undoable edit and re-solves if needed.
@@ -113,6 +121,8 @@ class App {
   void PanelExport();
   void OverlayViewport();
   void PopupMocapImport();
+  void PopupRestore();
+  void MaybeAutosave(double now);
   // [SECTION] Helpers
   void SetMessage(const std::string& text, bool error);
   void BuildView(SolveResult result, uint64_t revision);
@@ -132,7 +142,13 @@ class App {
   GpuMesh marker_mesh_;
   Eigen::VectorXd q_;                     ///< Joint sliders.
   std::vector<std::string> robot_paths_;
-  std::vector<std::string> example_paths_;  ///< assets/scenes/*.scene.json, offered in the robot menu.
+  std::vector<std::string> example_paths_;
+  std::unique_ptr<Autosave> autosave_;
+  std::optional<std::string> restore_offer_;
+  bool restore_popup_ = false;
+  uint64_t autosave_key_seen_ = ~uint64_t(0), autosave_key_saved_ = ~uint64_t(0);
+  double autosave_changed_at_ = 0.0;
+  bool autosave_error_shown_ = false;  ///< assets/scenes/*.scene.json, offered in the robot menu.
 
   Document doc_;
   UndoStack undo_;

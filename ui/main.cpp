@@ -33,11 +33,12 @@ double WallSeconds() {
 int main(int argc, char** argv) {
   using namespace sketchmimic::ui;
   CLI::App cli{"sketchmimic-editor: sketch a stroke, get a feasible robot motion"};
-  bool headless = false;
+  bool headless = false, no_autosave = false;
   std::string robot, scene, screenshot, script_path, size = "1280x800";
   double time = -1.0;
   int frames = 3;
   cli.add_flag("--headless", headless, "Render offscreen through OSMesa (no display needed)");
+  cli.add_flag("--no-autosave", no_autosave, "Neither autosave the scene nor offer to restore a crashed session");
   cli.add_option("--robot", robot, "URDF to open (default: robots/planar4.urdf with its example stroke)");
   cli.add_option("--scene", scene, "Scene file (.scene.json) to open");
   cli.add_option("--time", time, "Show the result at this time (s), paused");
@@ -97,6 +98,8 @@ int main(int argc, char** argv) {
   options.robot_path = robot;
   options.scene_path = scene;
   options.default_sketch = robot.empty() && scene.empty();
+  // One-shot renders neither autosave nor offer to restore.
+  if (!no_autosave && (screenshot.empty() || !script_path.empty())) options.state_dir = DefaultStateDir();
   App app(options);
   const std::string init_error = app.Init();
   if (!init_error.empty()) {

@@ -2,6 +2,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -155,6 +156,33 @@ void App::PanelPoints() {
                   [this](const std::string& path) { OpenBvh(path); });
   }
   if (edited) CommitEdit();
+}
+
+void App::PopupRestore() {
+  if (!restore_offer_) return;
+  if (restore_popup_) {
+    ImGui::OpenPopup("Restore the last session?");
+    restore_popup_ = false;
+  }
+  if (!ImGui::BeginPopupModal("Restore the last session?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  std::error_code ec;
+  const auto when = fs::last_write_time(*restore_offer_, ec);
+  ImGui::TextUnformatted("sketchmimic did not close normally last time.");
+  if (!ec) {
+    const auto age = std::chrono::duration_cast<std::chrono::minutes>(fs::file_time_type::clock::now() - when).count();
+    ImGui::Text("Its scene was autosaved %lld minute%s ago.", static_cast<long long>(age), age == 1 ? "" : "s");
+  }
+  ImGui::TextDisabled("%s", restore_offer_->c_str());
+  if (ImGui::Button("Restore")) {
+    ImGui::CloseCurrentPopup();
+    RestoreAutosave();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) {
+    ImGui::CloseCurrentPopup();
+    DiscardAutosave();
+  }
+  ImGui::EndPopup();
 }
 
 bool App::OpenBvh(const std::string& path) {

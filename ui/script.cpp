@@ -283,6 +283,22 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
     else if (!(app.document() == before)) Fail(c, op + " " + file + " changed the document");
     return true;
   }
+  if (verb == "expect_restore_offer") {
+    if (!app.has_restore_offer()) Fail(c, "no restore offer (no autosave of a crashed session was found)");
+    return true;
+  }
+  if (verb == "expect_no_restore_offer") {
+    if (app.has_restore_offer()) Fail(c, "unexpected restore offer");
+    return true;
+  }
+  if (verb == "restore_autosave") {
+    if (!app.RestoreAutosave()) Fail(c, "restore failed: " + app.message());
+    return true;
+  }
+  if (verb == "discard_autosave") {
+    app.DiscardAutosave();
+    return true;
+  }
   if (verb == "expect_points") {
     int n = -1;
     in >> n;

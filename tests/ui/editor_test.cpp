@@ -1,6 +1,10 @@
 // The editor, driven as a user would: headless (OSMesa) screenshots checked
 // for real content, scenes, and a scripted click-and-drag through the real
 // window under Xvfb whose exported trajectory `sketchmimic check` accepts.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -60,7 +64,14 @@ bool StrokeColour(const unsigned char* p) {
   return cyan || green;
 }
 
-std::string EditorCommand() { return Quote(BuiltExecutable("sketchmimic-editor")); }
+// Every editor the tests start autosaves into one private folder, never the user's.
+const std::string& TestStateDir() {
+  static testing::TempDir dir;
+  return dir.path();
+}
+std::string EditorCommand() {
+  return "env SKETCHMIMIC_STATE_DIR=" + Quote(TestStateDir()) + " " + Quote(BuiltExecutable("sketchmimic-editor"));
+}
 
 class Editor : public ::testing::Test {
  protected:
@@ -206,6 +217,70 @@ TEST_F(Editor, BadFilesMidSessionKeepTheCurrentScene) {
   const Image im = LoadPng(Path("after_bad.png"));
   EXPECT_GT(Count(im, 260, 0, 960, 480, Orange), 300) << "planar4 is still shown";
   EXPECT_GT(Count(im, 260, 0, 960, 480, StrokeColour), 200) << "its stroke is still shown";
+}
+
+// Autosave and crash restore: a session killed mid-edit is offered back, with
+// its stroke and result, by the next editor; a clean exit leaves nothing.
+TEST_F(Editor, KilledSessionIsOfferedForRestore) {
+  const std::string state = Path("state");
+  const std::string first = Path("first.txt"), second = Path("second.txt");
+  std::ofstream(first) << "wait 0.3\n"
+                          "stroke tip 1.5 -40 -60 -120 -80 -200 -40 -240 40 -180 120 -80 140\n"
+                          "wait_solve 120\n"
+                          "wait 1\n"
+                          "wait 100000\n";  // until killed
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::setenv("SKETCHMIMIC_STATE_DIR", state.c_str(), 1);
+    const std::string editor = BuiltExecutable("sketchmimic-editor"), robot = SourcePath("robots/planar4.urdf");
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(null_fd, 1);
+    ::dup2(null_fd, 2);
+    ::execl(editor.c_str(), editor.c_str(), "--headless", "--robot", robot.c_str(), "--script", first.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait until the autosave holds the solved result, then kill the editor mid-session.
+  const std::string autosave = state + "/autosave-" + std::to_string(pid) + ".scene.json";
+  bool saved = false;
+  for (int i = 0; i < 600 && !saved; ++i) {
+    std::ifstream in(autosave);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    saved = ss.str().find("\"result\"") != std::string::npos;
+    if (!saved) ::usleep(100000);
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(saved) << "no autosave with a result appeared at " << autosave;
+  ASSERT_TRUE(WIFSIGNALED(status));
+
+  std::ofstream(second) << "wait 0.2\n"
+                           "expect_restore_offer\n"
+                           "restore_autosave\n"
+                           "expect_points 1\n"
+                           "expect_result\n"
+                           "screenshot " << Path("restored.png") << "\n"
+                           "wait 0.1\n"
+                           "quit\n";
+  const auto r = RunCommand("env SKETCHMIMIC_STATE_DIR=" + Quote(state) + " " +
+                            Quote(BuiltExecutable("sketchmimic-editor")) + " --headless --size 960x640 --script " +
+                            Quote(second));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(testing::FileExists(autosave)) << "a restored autosave is removed";
+  const Image im = LoadPng(Path("restored.png"));
+  EXPECT_GT(Count(im, 260, 0, 960, 480, StrokeColour), 100) << "the restored stroke is drawn";
+
+  // That clean exit left nothing: the next editor offers nothing.
+  std::ofstream(second) << "wait 0.2\nexpect_no_restore_offer\nquit\n";
+  const auto again = RunCommand("env SKETCHMIMIC_STATE_DIR=" + Quote(state) + " " +
+                                Quote(BuiltExecutable("sketchmimic-editor")) + " --headless --script " + Quote(second));
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  int left = 0;
+  for (const auto& e : std::filesystem::directory_iterator(state)) left += e.path().extension() == ".json";
+  EXPECT_EQ(left, 0);
 }
 
 }  // namespace
