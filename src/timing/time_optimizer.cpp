@@ -811,6 +811,24 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       result.refinements += static_cast<int>(d.points.size() - before);
       if (d.points.size() == before) break;  // nothing new to add
     }
+    // Last resort when refinement did not close the gap (rare: a few ppm over
+    // a limit after every round): slow the whole profile down uniformly. The
+    // relative timing is unchanged; velocities fall with sqrt(f), accelerations
+    // and the inertial part of the torques with f.
+    for (int slow = 0; !result.feasible && result.ratios.position_excess <= 1e-9 && slow < 30; ++slow) {
+      if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
+      const double worst = result.ratios.Max();
+      if (!std::isfinite(worst) || worst <= 0.0) break;
+      const double f = std::clamp(1.0 / (worst * (1.0 + 0.25 * feasibility_tol)), 0.5, 0.9995);
+      std::vector<double> x = result.scaling.x();
+      for (double& xi : x) xi *= f;
+      result.scaling = TimeScaling(std::move(x));
+      result.slowdown *= std::sqrt(f);
+      const FeasibilityReport report =
+          CheckTrajectory(*d.model, Trajectory{d.path, result.scaling}, d.options.check_rate_hz, d.torque);
+      result.ratios = report.ratios;
+      result.feasible = report.Feasible(feasibility_tol);
+    }
     result.constraints = static_cast<int>(d.rows.size());
     if (!d.timing.normalized.empty()) result.temporal_error = RelativeTemporalError(result.scaling, d.timing.normalized);
     result.solve_ms = Ms(t0);

@@ -80,6 +80,7 @@ struct TimingResult {
   double temporal_error = 0.0;     ///< f_t (s^2) at the nodes.
   int iterations = 0;              ///< Ipopt iterations over all (re-)solves.
   int refinements = 0;             ///< Constraint points added by the dense check.
+  double slowdown = 1.0;           ///< Speed factor of a last-resort uniform slowdown (1: none was needed).
   int solves = 0;
   double solve_ms = 0.0;           ///< All solves and dense checks.
   double setup_ms = 0.0;           ///< Path dynamics precomputation.

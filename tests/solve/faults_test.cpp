@@ -134,3 +134,33 @@ TEST(Faults, WritersReportInvalidTextInsteadOfThrowing) {
 
 }  // namespace
 }  // namespace sketchmimic
+
+namespace sketchmimic {
+namespace {
+
+// Without refinement rounds the limits hold only at the constraint points;
+// the last-resort uniform slowdown still returns a trajectory that passes the
+// 1 kHz check, with the same relative timing.
+TEST(Faults, UniformSlowdownRescuesAProfileRefinementCouldNotFix) {
+  auto model = testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"));
+  auto solver = LoopsSolver();
+  auto full = solver->Solve(SolveOptions{});
+  ASSERT_TRUE(full.ok());
+  const JointPath& path = full->trajectory.path;
+  const SketchTiming timing = MakeSketchTiming(solver->parameterization(), 60);
+  for (double beta : {0.0, 1.0}) {
+    TimingOptions o;
+    o.segments = 60;
+    o.max_refinements = 0;
+    auto ts = TimingSolver::Create(model, path, timing, o);
+    ASSERT_TRUE(ts.ok());
+    auto r = (*ts)->Solve(beta, 0.01);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    EXPECT_LT(r->slowdown, 1.0) << "60 segments without refinement should break a limit between points";
+    EXPECT_TRUE(r->feasible);
+    EXPECT_TRUE(CheckTrajectory(*model, Trajectory{path, r->scaling}, 1000.0, true).Feasible(1e-3));
+  }
+}
+
+}  // namespace
+}  // namespace sketchmimic
