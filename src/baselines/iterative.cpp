@@ -106,6 +106,7 @@ class IterativeProblem : public NlpProblem {
     TimingOptions o;
     o.segments = options_.segments;
     o.max_refinements = 0;
+    o.uniform_slowdown = false;  // the inner optimum must be smooth in the path for finite differences
     o.objective_tolerance = 1e-10;
     o.torque_limits = options_.torque_limits;
     auto solver = TimingSolver::Create(model_, JointPath{setup_.basis, Unflatten(z, ncp_, nq_)}, setup_.timing, o);

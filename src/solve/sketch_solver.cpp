@@ -26,7 +26,7 @@ bool SameTimingExceptWeights(const TimingOptions& a, const TimingOptions& b) {
          a.check_rate_hz == b.check_rate_hz && a.feasibility_tolerance == b.feasibility_tolerance &&
          a.max_iterations == b.max_iterations && a.time_optimal_solver == b.time_optimal_solver &&
          a.temporal_solver == b.temporal_solver && a.objective_tolerance == b.objective_tolerance &&
-         a.max_duration == b.max_duration;
+         a.max_duration == b.max_duration && a.uniform_slowdown == b.uniform_slowdown;
 }
 
 }  // namespace

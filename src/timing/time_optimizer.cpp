@@ -815,7 +815,8 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
     // a limit after every round): slow the whole profile down uniformly. The
     // relative timing is unchanged; velocities fall with sqrt(f), accelerations
     // and the inertial part of the torques with f.
-    for (int slow = 0; !result.feasible && result.ratios.position_excess <= 1e-9 && slow < 30; ++slow) {
+    for (int slow = 0; d.options.uniform_slowdown && !result.feasible && result.ratios.position_excess <= 1e-9 && slow < 30;
+         ++slow) {
       if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
       const double worst = result.ratios.Max();
       if (!std::isfinite(worst) || worst <= 0.0) break;

@@ -63,6 +63,10 @@ struct TimingOptions {
   /// this (s): limits that tight are a mistake, and checking such a motion at
   /// 1 kHz would take minutes.
   double max_duration = 3600.0;
+  /// When refinement leaves a limit broken, slow the profile down uniformly
+  /// until the dense check passes. Off only for inner solves that must be a
+  /// smooth function of the path (the iterative-decoupled baseline).
+  bool uniform_slowdown = true;
 };
 
 /// Sketch timing along the path's parameter: normalized times t_x(s_i) / T_f
