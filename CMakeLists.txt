@@ -4,6 +4,8 @@ project(sketchmimic VERSION 0.1.0 LANGUAGES C CXX)
 option(SKETCHMIMIC_BUILD_EDITOR "Build the ImGui editor (needs GLFW, OpenGL, OSMesa)" ON)
 option(SKETCHMIMIC_BUILD_TESTS "Build the tests" ON)
 option(SKETCHMIMIC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, KDL)" ON)
+option(SKETCHMIMIC_FUZZ "Build libFuzzer targets (clang; the code gets -fsanitize=fuzzer-no-link)" OFF)
+set(SKETCHMIMIC_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +26,17 @@ if(CCACHE_PROGRAM)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+if(SKETCHMIMIC_SANITIZE)
+  add_compile_options(-fsanitize=${SKETCHMIMIC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SKETCHMIMIC_SANITIZE})
+endif()
+if(SKETCHMIMIC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SKETCHMIMIC_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -56,6 +69,13 @@ file(GLOB SKETCHMIMIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/
 add_executable(sketchmimic ${SKETCHMIMIC_CLI_SOURCES})
 target_link_libraries(sketchmimic PRIVATE sketchmimic_core nlohmann_json::nlohmann_json)
 target_compile_options(sketchmimic PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# The editor's background solver: core only (no GL), so that it can be tested
+# alone, also under ThreadSanitizer.
+add_library(sketchmimic_worker STATIC ${CMAKE_SOURCE_DIR}/ui/solve_worker.cpp)
+target_include_directories(sketchmimic_worker PUBLIC ${CMAKE_SOURCE_DIR}/ui)
+target_link_libraries(sketchmimic_worker PUBLIC sketchmimic_core)
+target_compile_options(sketchmimic_worker PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 if(SKETCHMIMIC_BUILD_EDITOR)
   add_subdirectory(ui)

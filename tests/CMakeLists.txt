@@ -4,7 +4,7 @@ include(GoogleTest)
 
 file(GLOB_RECURSE SKETCHMIMIC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 file(GLOB SKETCHMIMIC_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-list(FILTER SKETCHMIMIC_TEST_SOURCES EXCLUDE REGEX "/ui/")
+list(FILTER SKETCHMIMIC_TEST_SOURCES EXCLUDE REGEX "/ui/|/fuzz/|/worker/")
 
 add_library(sketchmimic_test_support STATIC ${SKETCHMIMIC_TEST_SUPPORT})
 target_include_directories(sketchmimic_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
@@ -18,6 +18,11 @@ target_link_libraries(sketchmimic_tests PRIVATE sketchmimic_test_support GTest::
 add_dependencies(sketchmimic_tests sketchmimic)
 gtest_discover_tests(sketchmimic_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+file(GLOB SKETCHMIMIC_WORKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worker/*_test.cpp)
+add_executable(sketchmimic_worker_tests ${SKETCHMIMIC_WORKER_TEST_SOURCES})
+target_link_libraries(sketchmimic_worker_tests PRIVATE sketchmimic_test_support sketchmimic_worker GTest::gmock_main)
+gtest_discover_tests(sketchmimic_worker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 if(SKETCHMIMIC_BUILD_EDITOR)
   file(GLOB_RECURSE SKETCHMIMIC_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*_test.cpp)
   add_executable(sketchmimic_ui_tests ${SKETCHMIMIC_UI_TEST_SOURCES})
@@ -25,3 +30,5 @@ if(SKETCHMIMIC_BUILD_EDITOR)
   add_dependencies(sketchmimic_ui_tests sketchmimic-editor)
   gtest_discover_tests(sketchmimic_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
+
+add_subdirectory(fuzz)

@@ -17,6 +17,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "baselines/iterative.hpp"
@@ -399,22 +400,42 @@ Status Paper::FigureFive() {
     bo.max_iterations = 3000;
     bo.max_seconds = a_.budget;
     std::cerr << "coupled, beta " << beta << " ...\n";
-    auto rc = SolveCoupled(ex->model, ex->targets, bo);
-    if (!rc.ok()) return rc.status();
+    // A baseline that fails (e.g. its budget-limited path admits no feasible
+    // timing) is reported as such; the page goes on.
+    const auto failed = [](const Status& s) {
+      BaselineResult f;
+      f.metrics.geometric_mse = f.metrics.temporal_mse = f.metrics.duration = NAN;
+      f.uncertified = f.metrics;
+      f.compute_ms = NAN;
+      f.status = "failed: " + s.message();
+      return f;
+    };
+    auto rc_or = SolveCoupled(ex->model, ex->targets, bo);
+    if (!rc_or.ok() && rc_or.status().code() == StatusCode::kCancelled) return rc_or.status();
+    const std::optional<BaselineResult> rc = rc_or.ok() ? *rc_or : failed(rc_or.status());
     const auto stopped = [&](const BaselineResult& r) {
       return r.status == "iteration_limit" ? (r.compute_ms >= 0.98e3 * a_.budget ? "time budget" : "iteration limit")
                                            : r.status;
     };
-    row("C", rc->metrics, rc->compute_ms, rc->iterations, stopped(*rc),
-        Check(*ex, rc->trajectory, Fmt("fig5_C_b%g", beta)));
+    if (rc_or.ok()) {
+      row("C", rc->metrics, rc->compute_ms, rc->iterations, stopped(*rc),
+          Check(*ex, rc->trajectory, Fmt("fig5_C_b%g", beta)));
+    } else {
+      t.rows.push_back({Fmt("%g", beta), "C", "", "", "", "", "", "", rc->status, ""});
+    }
     const SolveMetrics& u = rc->uncertified;
-    t.rows.push_back({"", "C, own timing (uncertified)", Num(u.geometric_mse), Num(u.temporal_mse), Num(u.duration),
+    if (rc_or.ok()) t.rows.push_back({"", "C, own timing (uncertified)", Num(u.geometric_mse), Num(u.temporal_mse), Num(u.duration),
                       Num(objective(u, beta)), "", "", "", Fmt("limits up to %.3f", u.ratios.Max())});
     std::cerr << "iterative decoupled, beta " << beta << " ...\n";
-    auto ri = SolveIterativeDecoupled(ex->model, ex->targets, bo);
-    if (!ri.ok()) return ri.status();
-    row("ID", ri->metrics, ri->compute_ms, ri->iterations, stopped(*ri),
-        Check(*ex, ri->trajectory, Fmt("fig5_ID_b%g", beta)));
+    auto ri_or = SolveIterativeDecoupled(ex->model, ex->targets, bo);
+    if (!ri_or.ok() && ri_or.status().code() == StatusCode::kCancelled) return ri_or.status();
+    const std::optional<BaselineResult> ri = ri_or.ok() ? *ri_or : failed(ri_or.status());
+    if (ri_or.ok()) {
+      row("ID", ri->metrics, ri->compute_ms, ri->iterations, stopped(*ri),
+          Check(*ex, ri->trajectory, Fmt("fig5_ID_b%g", beta)));
+    } else {
+      t.rows.push_back({Fmt("%g", beta), "ID", "", "", "", "", "", "", ri->status, ""});
+    }
     // Bar values per set: geometric, temporal, duration, compute time.
     const SolveMetrics* of[4] = {&dm[1], &dm[2], &rc->metrics, &ri->metrics};
     const double time_of[4] = {dm[1].total_ms, dm[2].total_ms, rc->compute_ms, ri->compute_ms};
@@ -422,14 +443,14 @@ Status Paper::FigureFive() {
     const SolveMetrics& d = dm[1];
     ratio_c.push_back(rc->compute_ms / d.total_ms);
     ratio_id.push_back(ri->compute_ms / d.total_ms);
-    mse_ratio.push_back(std::min(rc->metrics.geometric_mse, ri->metrics.geometric_mse) / d.geometric_mse);
-    time_ratio.push_back(std::max(rc->metrics.duration, ri->metrics.duration) / d.duration);
+    mse_ratio.push_back(std::fmin(rc->metrics.geometric_mse, ri->metrics.geometric_mse) / d.geometric_mse);
+    time_ratio.push_back(std::fmax(rc->metrics.duration, ri->metrics.duration) / d.duration);
     notes += Fmt("- β = %g: C took %.0f× and ID %.0f× the compute time of D (α = 1e-8). J: D %s (α = 1e-8), %s "
                  "(α = 1e-6); C %s; ID %s.\n",
                  beta, ratio_c.back(), ratio_id.back(), Num(objective(d, beta)).c_str(),
                  Num(objective(dm[2], beta)).c_str(), Num(objective(rc->metrics, beta)).c_str(),
                  Num(objective(ri->metrics, beta)).c_str());
-    const double best = std::min(objective(rc->metrics, beta), objective(ri->metrics, beta));
+    const double best = std::fmin(objective(rc->metrics, beta), objective(ri->metrics, beta));
     baselines_lower = baselines_lower && best < objective(d, beta);
     recovered.push_back((objective(d, beta) - objective(dm[2], beta)) / (objective(d, beta) - best));
     pollard_vs.push_back({Fmt("%g", beta), d.geometric_mse});
@@ -452,8 +473,18 @@ Status Paper::FigureFive() {
   ft.legend = tf.legend = ms.legend = false;
   fg.legend_corner = PlotAxes::Corner::kTopLeft;
   SM_RETURN_IF_ERROR(Figure("fig5_methods", {fg, ft, tf, ms}, 2, 600, 380));
-  std::sort(ratio_c.begin(), ratio_c.end());
-  std::sort(ratio_id.begin(), ratio_id.end());
+  // Failed runs are NaN and left out of the ranges.
+  const auto finite = [](std::vector<double> v) {
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+    std::sort(v.begin(), v.end());
+    if (v.empty()) v.push_back(NAN);
+    return v;
+  };
+  ratio_c = finite(ratio_c);
+  ratio_id = finite(ratio_id);
+  mse_ratio = finite(mse_ratio);
+  time_ratio = finite(time_ratio);
+  recovered = finite(recovered);
   Emit("![Fig. 5 counterpart](results/fig5_methods.png)\n\n" + notes +
        Fmt("\nCompute-time ratio to decoupled (α = 1e-8), measured in this run: coupled %.0f× to %.0f× (median %.0f×), "
            "iterative decoupled %.0f× to %.0f× (median %.0f×).\n\n",
@@ -469,11 +500,8 @@ Status Paper::FigureFive() {
            "keeps the shape; a larger α (1e-6 above, smoother and faster paths) closes %.0f–%.0f %% of the gap in J "
            "at D's speed. Runs that stopped at the time budget had not converged, so their compute-time "
            "ratios are lower bounds.\n\n",
-           *std::min_element(mse_ratio.begin(), mse_ratio.end()), *std::max_element(mse_ratio.begin(), mse_ratio.end()),
-           100 * *std::min_element(time_ratio.begin(), time_ratio.end()),
-           100 * *std::max_element(time_ratio.begin(), time_ratio.end()),
-           100 * *std::min_element(recovered.begin(), recovered.end()),
-           100 * *std::max_element(recovered.begin(), recovered.end())));
+           mse_ratio.front(), mse_ratio.back(), 100 * time_ratio.front(), 100 * time_ratio.back(),
+           100 * recovered.front(), 100 * recovered.back()));
 
   // Pollard et al. 2002: the sketch's clock, the path gives way.
   auto rp = SolvePollard(ex->model, ex->targets);

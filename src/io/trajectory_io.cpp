@@ -14,6 +14,8 @@ namespace sketchmimic {
 
 namespace {
 
+constexpr double kMaxTrajectorySeconds = 86400.0;
+
 std::string Num(double v) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.10g", v);
@@ -200,6 +202,11 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
     for (int k = 0; k < m; ++k) {
       const CsvRow& row = table->rows[k];
       const double t = row.values[0];
+      // A day at most: `check` samples torques at 1 kHz over the whole span.
+      if (std::abs(t) > kMaxTrajectorySeconds) {
+        return InvalidInput(source + ":" + std::to_string(row.line) + ": time " + Num(t) +
+                            " s is out of range (|t| <= 86400 s)");
+      }
       if (k > 0 && !(t > tr.t.back())) {
         return InvalidInput(source + ":" + std::to_string(row.line) + ": time must increase (t = " + Num(t) +
                             " after " + Num(tr.t.back()) + ")");

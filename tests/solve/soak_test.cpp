@@ -108,8 +108,23 @@ TEST(Soak, ThousandRandomSolvesWithoutCrashOrMemoryGrowth) {
               solves, ok, errors, infeasible, rss_start, warmup, rss_end, solves);
   EXPECT_EQ(infeasible, 0);
   EXPECT_GE(ok, solves * 9 / 10);
-  // A leak of 5 KiB per solve would show as several MiB here.
-  EXPECT_LT(rss_end - rss_start, 4.0) << "resident memory grew from " << rss_start << " to " << rss_end << " MiB";
+  // A leak of 5 KiB per solve would show as several MiB here. Under
+  // AddressSanitizer freed memory sits in its quarantine, so resident memory
+  // says nothing there; LeakSanitizer checks for leaks at exit instead.
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr bool kAsan = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  constexpr bool kAsan = true;
+#else
+  constexpr bool kAsan = false;
+#endif
+#else
+  constexpr bool kAsan = false;
+#endif
+  if (!kAsan) {
+    EXPECT_LT(rss_end - rss_start, 4.0) << "resident memory grew from " << rss_start << " to " << rss_end << " MiB";
+  }
 }
 
 }  // namespace

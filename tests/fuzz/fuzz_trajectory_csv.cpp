@@ -1,0 +1,11 @@
+// Trajectory CSV for planar4; short ones also go through `check`'s limit scan.
+#include "fuzz_support.hpp"
+#include "io/trajectory_io.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace sketchmimic;
+  const RobotModel& model = fuzz::Planar4();
+  auto tr = ParseTrajectoryCsv(fuzz::AsText(data, size), "fuzz.csv", model, model.NeutralConfiguration());
+  if (tr.ok() && tr->samples() > 0 && tr->t.back() - tr->t.front() < 2.0) (void)CheckSampledTrajectory(model, *tr, true);
+  return 0;
+}

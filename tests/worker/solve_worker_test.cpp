@@ -1,0 +1,122 @@
+// The editor's background solver: real solves on a worker thread, superseded,
+// cancelled and destroyed mid-solve while the "UI" thread reads its progress.
+// Also run under ThreadSanitizer (scripts/test).
+#include "solve_worker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "support/test_support.hpp"
+
+namespace sketchmimic::ui {
+namespace {
+
+SolveRequest LoopsRequest(uint64_t revision, double beta = 1.0) {
+  static const auto model = testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"));
+  static const Sketch sketch = *ReadSketchCsv(testing::SourcePath("assets/sketches/planar4_loops.csv"));
+  SolveRequest r;
+  r.revision = revision;
+  r.targets_revision = 1;
+  r.model = model;
+  r.targets = {SketchTarget{RobotPoint{*model->FindLink("tip"), Eigen::Vector3d::Zero()}, sketch, 1.0}};
+  r.options.timing.beta = beta;
+  r.options.timing.gamma = 0.01;
+  return r;
+}
+
+std::vector<SolveOutcome> Drain(SolveWorker& worker) {
+  std::vector<SolveOutcome> out;
+  while (auto o = worker.Poll()) out.push_back(std::move(*o));
+  return out;
+}
+
+TEST(SolveWorker, DeliversAFeasibleResult) {
+  SolveWorker worker;
+  worker.Submit(LoopsRequest(7));
+  worker.WaitIdle();
+  const auto outcomes = Drain(worker);
+  ASSERT_EQ(outcomes.size(), 1u);
+  EXPECT_EQ(outcomes[0].revision, 7u);
+  ASSERT_TRUE(outcomes[0].result.has_value()) << outcomes[0].status.message();
+  EXPECT_TRUE(outcomes[0].result->metrics.feasible);
+  EXPECT_FALSE(worker.progress().busy.load());
+}
+
+TEST(SolveWorker, ANewerRequestSupersedesTheRunningOne) {
+  SolveWorker worker;
+  worker.Submit(LoopsRequest(1));
+  // Let it start, then supersede it (the designer moved a slider).
+  while (!worker.progress().busy.load()) std::this_thread::yield();
+  worker.Submit(LoopsRequest(2, 10.0));
+  worker.WaitIdle();
+  const auto outcomes = Drain(worker);
+  ASSERT_FALSE(outcomes.empty());
+  EXPECT_EQ(outcomes.back().revision, 2u);
+  ASSERT_TRUE(outcomes.back().result.has_value()) << outcomes.back().status.message();
+  for (const auto& o : outcomes) {
+    if (o.revision == 1 && !o.result) EXPECT_EQ(o.status.code(), StatusCode::kCancelled);
+  }
+}
+
+TEST(SolveWorker, SliderDragOfManyRequestsEndsWithTheLast) {
+  SolveWorker worker;
+  for (uint64_t rev = 1; rev <= 60; ++rev) {
+    worker.Submit(LoopsRequest(rev, 0.1 * static_cast<double>(rev)));
+    // The UI thread reads progress every "frame".
+    (void)worker.progress().iteration.load();
+    (void)worker.progress().objective.load();
+    std::this_thread::sleep_for(std::chrono::microseconds(300));
+  }
+  worker.WaitIdle();
+  const auto outcomes = Drain(worker);
+  ASSERT_FALSE(outcomes.empty());
+  EXPECT_LT(outcomes.size(), 60u) << "superseded requests must not all be solved";
+  EXPECT_EQ(outcomes.back().revision, 60u);
+  ASSERT_TRUE(outcomes.back().result.has_value()) << outcomes.back().status.message();
+  EXPECT_TRUE(outcomes.back().result->metrics.feasible);
+}
+
+TEST(SolveWorker, CancelStopsTheSolveAndDropsThePendingOne) {
+  SolveWorker worker;
+  worker.Submit(LoopsRequest(1));
+  while (!worker.progress().busy.load()) std::this_thread::yield();
+  worker.Submit(LoopsRequest(2));
+  worker.Cancel();
+  worker.WaitIdle();
+  for (const auto& o : Drain(worker)) {
+    EXPECT_NE(o.revision, 2u) << "the pending request was dropped";
+    if (!o.result) EXPECT_EQ(o.status.code(), StatusCode::kCancelled);
+  }
+  // Still usable afterwards.
+  worker.Submit(LoopsRequest(3));
+  worker.WaitIdle();
+  const auto after = Drain(worker);
+  ASSERT_EQ(after.size(), 1u);
+  EXPECT_TRUE(after[0].result.has_value());
+}
+
+TEST(SolveWorker, DestroyedMidSolveWithoutHangingOrCrashing) {
+  for (int i = 0; i < 5; ++i) {
+    SolveWorker worker;
+    worker.Submit(LoopsRequest(1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2 * i));
+  }
+  SUCCEED();
+}
+
+TEST(SolveWorker, ReportsABadRequestAsAStatus) {
+  SolveWorker worker;
+  SolveRequest bad = LoopsRequest(5);
+  bad.options.geometric.control_points = 2;
+  worker.Submit(bad);
+  worker.WaitIdle();
+  const auto outcomes = Drain(worker);
+  ASSERT_EQ(outcomes.size(), 1u);
+  EXPECT_FALSE(outcomes[0].result.has_value());
+  EXPECT_EQ(outcomes[0].status.code(), StatusCode::kInvalidInput);
+}
+
+}  // namespace
+}  // namespace sketchmimic::ui
