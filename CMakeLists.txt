@@ -4,8 +4,9 @@ project(sketchmimic VERSION 0.1.0 LANGUAGES C CXX)
 option(SKETCHMIMIC_BUILD_EDITOR "Build the ImGui editor (needs GLFW, OpenGL, OSMesa)" ON)
 option(SKETCHMIMIC_BUILD_TESTS "Build the tests" ON)
 option(SKETCHMIMIC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, KDL)" ON)
-option(SKETCHMIMIC_FUZZ "Build libFuzzer targets (clang; the code gets -fsanitize=fuzzer-no-link)" OFF)
+option(SKETCHMIMIC_FUZZ "Build libFuzzer targets (clang; the readers get coverage instrumentation)" OFF)
 set(SKETCHMIMIC_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
+option(SKETCHMIMIC_PCH "Precompile the heavy library headers (Eigen, JSON, CLI11, GoogleTest) per target" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,9 +22,21 @@ add_compile_definitions($<$<CONFIG:Release>:EIGEN_NO_DEBUG>)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # pch_defines,time_macros: lets ccache cache translation units that use a
+  # precompiled header (see SKETCHMIMIC_PCH).
+  set(CMAKE_C_COMPILER_LAUNCHER /usr/bin/env CCACHE_SLOPPINESS=pch_defines,time_macros ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER /usr/bin/env CCACHE_SLOPPINESS=pch_defines,time_macros ${CCACHE_PROGRAM})
 endif()
+
+# Parsing Eigen, nlohmann/json and CLI11 is about a quarter of each translation
+# unit's compile time; a per-target precompiled header pays it once.
+set(SKETCHMIMIC_PCH_COMMON <algorithm> <cmath> <functional> <map> <memory> <optional> <string> <vector>
+    <Eigen/Core> <Eigen/Geometry>)
+function(sketchmimic_pch target)
+  if(SKETCHMIMIC_PCH)
+    target_precompile_headers(${target} PRIVATE ${SKETCHMIMIC_PCH_COMMON} ${ARGN})
+  endif()
+endfunction()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -35,7 +48,6 @@ if(SKETCHMIMIC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SKETCHMIMIC_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -63,12 +75,22 @@ target_link_libraries(sketchmimic_core
           nlohmann_json::nlohmann_json PkgConfig::STB)
 target_compile_options(sketchmimic_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_compile_definitions(sketchmimic_core PUBLIC SKETCHMIMIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+sketchmimic_pch(sketchmimic_core <nlohmann/json.hpp>)
+if(SKETCHMIMIC_FUZZ)
+  # Coverage feedback for libFuzzer where the readers are, and only there: on every
+  # comparison of the whole core it slows the sanitizer test suite down tenfold.
+  file(GLOB SKETCHMIMIC_READER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.cpp
+       ${CMAKE_SOURCE_DIR}/src/sketch/*.cpp)
+  set_source_files_properties(${SKETCHMIMIC_READER_SOURCES} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
+                              SKIP_PRECOMPILE_HEADERS ON)
+endif()
 
 # Headless command-line tool.
 file(GLOB SKETCHMIMIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(sketchmimic ${SKETCHMIMIC_CLI_SOURCES})
 target_link_libraries(sketchmimic PRIVATE sketchmimic_core nlohmann_json::nlohmann_json)
 target_compile_options(sketchmimic PRIVATE -Wall -Wextra -Wno-unused-parameter)
+sketchmimic_pch(sketchmimic <nlohmann/json.hpp> <CLI/CLI.hpp>)
 
 # The editor's background solver: core only (no GL), so that it can be tested
 # alone, also under ThreadSanitizer.

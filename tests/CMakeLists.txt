@@ -16,6 +16,7 @@ target_compile_definitions(sketchmimic_test_support PUBLIC SKETCHMIMIC_BIN_DIR="
 add_executable(sketchmimic_tests ${SKETCHMIMIC_TEST_SOURCES})
 target_link_libraries(sketchmimic_tests PRIVATE sketchmimic_test_support GTest::gmock_main PkgConfig::STB)
 add_dependencies(sketchmimic_tests sketchmimic)
+sketchmimic_pch(sketchmimic_tests <gtest/gtest.h> <gmock/gmock.h>)
 gtest_discover_tests(sketchmimic_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 file(GLOB SKETCHMIMIC_WORKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worker/*_test.cpp)
@@ -28,6 +29,7 @@ if(SKETCHMIMIC_BUILD_EDITOR)
   add_executable(sketchmimic_ui_tests ${SKETCHMIMIC_UI_TEST_SOURCES})
   target_link_libraries(sketchmimic_ui_tests PRIVATE sketchmimic_test_support GTest::gmock_main PkgConfig::STB)
   add_dependencies(sketchmimic_ui_tests sketchmimic-editor)
+  sketchmimic_pch(sketchmimic_ui_tests <gtest/gtest.h> <gmock/gmock.h>)
   gtest_discover_tests(sketchmimic_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 

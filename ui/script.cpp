@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <cstdio>
 #include <sstream>
 
 #include "app.hpp"
@@ -92,6 +93,7 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
         break;
       }
       waiting_solve_ = false;
+      solve_wait_ms_ = 1e3 * (RealSeconds() - solve_wait_start_);
     }
     if (commands_.empty()) {
       finished_ = true;
@@ -182,6 +184,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
     waiting_solve_ = true;
     solve_max_frame_ms_ = 0;
     solve_frames_ = 0;
+    solve_wait_start_ = RealSeconds();
     real_deadline_ = RealSeconds() + timeout;
     return false;
   }
@@ -244,12 +247,15 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
     return true;
   }
   if (verb == "expect_smooth_solve") {
-    double max_ms = 50;
-    in >> max_ms;
+    // A ratio measured in this run, not a frame time in ms: a UI thread blocked by
+    // the solve draws one frame as long as the whole solve, however fast the machine.
+    std::printf("smooth solve: %d frames in %.1f ms, the longest %.1f ms\n", solve_frames_, solve_wait_ms_,
+                solve_max_frame_ms_);
     if (solve_frames_ < 2) {
       Fail(c, "only " + std::to_string(solve_frames_) + " frames were drawn while solving");
-    } else if (solve_max_frame_ms_ > max_ms) {
-      Fail(c, "a frame took " + std::to_string(solve_max_frame_ms_) + " ms while solving (limit " + std::to_string(max_ms) + ")");
+    } else if (solve_max_frame_ms_ > 0.5 * solve_wait_ms_) {
+      Fail(c, "one frame took " + std::to_string(solve_max_frame_ms_) + " ms of the solve's " +
+                  std::to_string(solve_wait_ms_) + " ms: the UI waited for the solver");
     }
     return true;
   }

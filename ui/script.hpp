@@ -10,8 +10,8 @@
 //   screenshot FILE                   export FILE [csv|json|ros]     export_path FILE
 //   save_scene FILE   open_scene FILE expect_result       quit
 //   point LINK [X Y Z]   (adds a mimicked point)     import_sketch FILE   (stroke of the active point)
-//   expect_smooth_solve MAX_MS   the frames drawn during the last wait_solve each took less than
-//                                MAX_MS of real time, and there were some (the UI did not block)
+//   expect_smooth_solve          during the last wait_solve at least two frames were drawn and
+//                                none took half the wait (the UI did not block on the solver)
 //
 // Time is virtual (1/60 s per frame), so strokes get the same timestamps on
 // any machine; waiting for the solver uses real time.
@@ -66,6 +66,8 @@ class ScriptPlayer {
   double last_frame_real_ = -1;
   double solve_max_frame_ms_ = 0;
   int solve_frames_ = 0;
+  double solve_wait_start_ = 0;  // real seconds
+  double solve_wait_ms_ = 0;
   std::vector<std::pair<double, std::pair<float, float>>> motion_;  // timed waypoints of a drag
   double motion_start_ = 0;
   bool release_after_motion_ = false;

@@ -80,6 +80,16 @@ int BSplineBasis::FindSpan(double s) const {
 }
 
 BSplineBasis::Values BSplineBasis::Evaluate(double s) const {
+  if (std::isnan(s)) {
+    // A NaN parameter (from a solver that has gone astray) gives NaN values on the
+    // first span: the NaN propagates to the caller's checks, and no index leaves
+    // the control points (FindSpan would place NaN past the last span).
+    Values out;
+    out.value.fill(s);
+    out.d1.fill(s);
+    out.d2.fill(s);
+    return out;
+  }
   s = std::clamp(s, 0.0, 1.0);
   const int span = FindSpan(s);
   const double* U = knots_.data();

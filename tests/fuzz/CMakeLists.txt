@@ -17,6 +17,7 @@ foreach(name ${SKETCHMIMIC_FUZZ_TARGETS})
   if(SKETCHMIMIC_FUZZ)
     add_executable(fuzz_${name} fuzz_${name}.cpp)
     target_link_libraries(fuzz_${name} PRIVATE sketchmimic_fuzz_support)
+    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     # New inputs go to a scratch folder, never into the committed seeds.
     add_test(NAME FuzzSmoke.${name}

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "sketch/parameterization.hpp"
@@ -43,6 +44,22 @@ TEST(BSpline, PartitionOfUnityAndClampedEnds) {
   const JointPath path{basis, cp};
   EXPECT_LT((path.Position(0.0) - cp.row(0).transpose()).norm(), 1e-14);
   EXPECT_LT((path.Position(1.0) - cp.row(11).transpose()).norm(), 1e-14);
+}
+
+TEST(BSpline, NanOrOutOfRangeParametersStayInsideTheControlPoints) {
+  std::mt19937_64 rng(2);
+  const BSplineBasis basis = RandomBasis(9, rng);
+  const Eigen::MatrixXd cp = Eigen::MatrixXd::Random(9, 2);
+  const JointPath path{basis, cp};
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const auto v = basis.Evaluate(nan);
+  EXPECT_GE(v.first, 0);
+  EXPECT_LE(v.first + 3, 8);
+  EXPECT_TRUE(std::isnan(v.value[0]));
+  EXPECT_TRUE(path.Position(nan).array().isNaN().all());
+  EXPECT_LT((path.Position(-inf) - cp.row(0).transpose()).norm(), 1e-14);
+  EXPECT_LT((path.Position(inf) - cp.row(8).transpose()).norm(), 1e-14);
+  EXPECT_LT((path.Position(7.0) - cp.row(8).transpose()).norm(), 1e-14);
 }
 
 TEST(BSpline, DerivativesMatchFiniteDifferences) {

@@ -183,7 +183,7 @@ void ClickDragSolveExport(const std::string& editor_prefix, const std::string& o
 
 TEST_F(Editor, ScriptedClickAndDragHeadless) {
   // Also: the UI kept drawing frames while the worker solved.
-  ClickDragSolveExport(EditorCommand() + " --headless", dir_.path(), "expect_smooth_solve 100\n");
+  ClickDragSolveExport(EditorCommand() + " --headless", dir_.path(), "expect_smooth_solve\n");
 }
 
 TEST_F(Editor, ScriptedClickAndDragThroughTheRealWindowUnderXvfb) {
