@@ -399,58 +399,53 @@ Status Paper::FigureFive() {
     bo.segments = segments;
     bo.max_iterations = 3000;
     bo.max_seconds = a_.budget;
-    std::cerr << "coupled, beta " << beta << " ...\n";
-    // A baseline that fails (e.g. its budget-limited path admits no feasible
-    // timing) is reported as such; the page goes on.
-    const auto failed = [](const Status& s) {
-      BaselineResult f;
-      f.metrics.geometric_mse = f.metrics.temporal_mse = f.metrics.duration = NAN;
-      f.uncertified = f.metrics;
-      f.compute_ms = NAN;
-      f.status = "failed: " + s.message();
-      return f;
-    };
-    auto rc_or = SolveCoupled(ex->model, ex->targets, bo);
-    if (!rc_or.ok() && rc_or.status().code() == StatusCode::kCancelled) return rc_or.status();
-    const std::optional<BaselineResult> rc = rc_or.ok() ? *rc_or : failed(rc_or.status());
     const auto stopped = [&](const BaselineResult& r) {
       return r.status == "iteration_limit" ? (r.compute_ms >= 0.98e3 * a_.budget ? "time budget" : "iteration limit")
                                            : r.status;
     };
+    // A baseline that fails (e.g. its budget-limited path admits no feasible timing)
+    // gets a "failed" row and NaN metrics, which the ranges below leave out; the page
+    // goes on. Only a cancel stops it.
+    const auto baseline = [&](const char* method, const Expected<BaselineResult>& r, BaselineResult* out) -> Status {
+      if (r.ok()) {
+        *out = *r;
+        row(method, out->metrics, out->compute_ms, out->iterations, stopped(*out),
+            Check(*ex, out->trajectory, Fmt("fig5_%s_b%g", method, beta)));
+        return Status::Ok();
+      }
+      if (r.status().code() == StatusCode::kCancelled) return r.status();
+      out->metrics.geometric_mse = out->metrics.temporal_mse = out->metrics.duration = NAN;
+      out->compute_ms = NAN;
+      out->status = "failed: " + r.status().message();
+      t.rows.push_back({Fmt("%g", beta), method, "", "", "", "", "", "", out->status, ""});
+      return Status::Ok();
+    };
+    BaselineResult rc, ri;
+    std::cerr << "coupled, beta " << beta << " ...\n";
+    auto rc_or = SolveCoupled(ex->model, ex->targets, bo);
+    SM_RETURN_IF_ERROR(baseline("C", rc_or, &rc));
     if (rc_or.ok()) {
-      row("C", rc->metrics, rc->compute_ms, rc->iterations, stopped(*rc),
-          Check(*ex, rc->trajectory, Fmt("fig5_C_b%g", beta)));
-    } else {
-      t.rows.push_back({Fmt("%g", beta), "C", "", "", "", "", "", "", rc->status, ""});
+      const SolveMetrics& u = rc.uncertified;
+      t.rows.push_back({"", "C, own timing (uncertified)", Num(u.geometric_mse), Num(u.temporal_mse),
+                        Num(u.duration), Num(objective(u, beta)), "", "", "", Fmt("limits up to %.3f", u.ratios.Max())});
     }
-    const SolveMetrics& u = rc->uncertified;
-    if (rc_or.ok()) t.rows.push_back({"", "C, own timing (uncertified)", Num(u.geometric_mse), Num(u.temporal_mse), Num(u.duration),
-                      Num(objective(u, beta)), "", "", "", Fmt("limits up to %.3f", u.ratios.Max())});
     std::cerr << "iterative decoupled, beta " << beta << " ...\n";
-    auto ri_or = SolveIterativeDecoupled(ex->model, ex->targets, bo);
-    if (!ri_or.ok() && ri_or.status().code() == StatusCode::kCancelled) return ri_or.status();
-    const std::optional<BaselineResult> ri = ri_or.ok() ? *ri_or : failed(ri_or.status());
-    if (ri_or.ok()) {
-      row("ID", ri->metrics, ri->compute_ms, ri->iterations, stopped(*ri),
-          Check(*ex, ri->trajectory, Fmt("fig5_ID_b%g", beta)));
-    } else {
-      t.rows.push_back({Fmt("%g", beta), "ID", "", "", "", "", "", "", ri->status, ""});
-    }
+    SM_RETURN_IF_ERROR(baseline("ID", SolveIterativeDecoupled(ex->model, ex->targets, bo), &ri));
     // Bar values per set: geometric, temporal, duration, compute time.
-    const SolveMetrics* of[4] = {&dm[1], &dm[2], &rc->metrics, &ri->metrics};
-    const double time_of[4] = {dm[1].total_ms, dm[2].total_ms, rc->compute_ms, ri->compute_ms};
+    const SolveMetrics* of[4] = {&dm[1], &dm[2], &rc.metrics, &ri.metrics};
+    const double time_of[4] = {dm[1].total_ms, dm[2].total_ms, rc.compute_ms, ri.compute_ms};
     for (int k = 0; k < 4; ++k) bar_values[k].push_back({of[k]->geometric_mse, of[k]->temporal_mse, of[k]->duration, time_of[k]});
     const SolveMetrics& d = dm[1];
-    ratio_c.push_back(rc->compute_ms / d.total_ms);
-    ratio_id.push_back(ri->compute_ms / d.total_ms);
-    mse_ratio.push_back(std::fmin(rc->metrics.geometric_mse, ri->metrics.geometric_mse) / d.geometric_mse);
-    time_ratio.push_back(std::fmax(rc->metrics.duration, ri->metrics.duration) / d.duration);
+    ratio_c.push_back(rc.compute_ms / d.total_ms);
+    ratio_id.push_back(ri.compute_ms / d.total_ms);
+    mse_ratio.push_back(std::fmin(rc.metrics.geometric_mse, ri.metrics.geometric_mse) / d.geometric_mse);
+    time_ratio.push_back(std::fmax(rc.metrics.duration, ri.metrics.duration) / d.duration);
     notes += Fmt("- β = %g: C took %.0f× and ID %.0f× the compute time of D (α = 1e-8). J: D %s (α = 1e-8), %s "
                  "(α = 1e-6); C %s; ID %s.\n",
                  beta, ratio_c.back(), ratio_id.back(), Num(objective(d, beta)).c_str(),
-                 Num(objective(dm[2], beta)).c_str(), Num(objective(rc->metrics, beta)).c_str(),
-                 Num(objective(ri->metrics, beta)).c_str());
-    const double best = std::fmin(objective(rc->metrics, beta), objective(ri->metrics, beta));
+                 Num(objective(dm[2], beta)).c_str(), Num(objective(rc.metrics, beta)).c_str(),
+                 Num(objective(ri.metrics, beta)).c_str());
+    const double best = std::fmin(objective(rc.metrics, beta), objective(ri.metrics, beta));
     baselines_lower = baselines_lower && best < objective(d, beta);
     recovered.push_back((objective(d, beta) - objective(dm[2], beta)) / (objective(d, beta) - best));
     pollard_vs.push_back({Fmt("%g", beta), d.geometric_mse});

@@ -51,14 +51,13 @@ double RelativeTemporalError(const TimeScaling& scaling, const std::vector<doubl
 Status CheckMinimumDuration(const Eigen::VectorXd& y, double t_ref, int k, double max_duration) {
   std::vector<double> x(k + 1, 0.0);
   for (int i = 1; i < k; ++i) x[i] = std::max(0.0, y[i - 1]) / (t_ref * t_ref);
-  std::vector<double> x_copy = x;
-  const double fastest = TimeScaling(std::move(x)).duration();
+  const double fastest = TimeScaling(x).duration();
   if (std::isfinite(fastest) && fastest <= max_duration) return Status::Ok();
   char buffer[240];
   if (!std::isfinite(fastest)) {
     // Two neighbouring nodes where not even the slowest motion is allowed.
     int stuck = 1;
-    while (stuck < k - 1 && !(x_copy[stuck] <= 0.0 && x_copy[stuck + 1] <= 0.0)) ++stuck;
+    while (stuck < k - 1 && !(x[stuck] <= 0.0 && x[stuck + 1] <= 0.0)) ++stuck;
     std::snprintf(buffer, sizeof(buffer),
                   "no feasible timing exists for this path: near s = %.3f the limits allow no motion at all "
                   "(typically a joint whose torque limit cannot hold the arm there against gravity)",
