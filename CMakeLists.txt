@@ -8,7 +8,7 @@ option(SKETCHMIMIC_FUZZ "Build libFuzzer targets (clang; the readers get coverag
 set(SKETCHMIMIC_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
 option(SKETCHMIMIC_PCH "Precompile the heavy library headers (Eigen, JSON, CLI11, GoogleTest) per target" ON)
 
-set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -88,16 +88,23 @@ endif()
 # Headless command-line tool.
 file(GLOB SKETCHMIMIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(sketchmimic ${SKETCHMIMIC_CLI_SOURCES})
-target_link_libraries(sketchmimic PRIVATE sketchmimic_core nlohmann_json::nlohmann_json)
+target_link_libraries(sketchmimic PRIVATE sketchmimic_core)
 target_compile_options(sketchmimic PRIVATE -Wall -Wextra -Wno-unused-parameter)
-sketchmimic_pch(sketchmimic <nlohmann/json.hpp> <CLI/CLI.hpp>)
+sketchmimic_pch(sketchmimic <CLI/CLI.hpp>)
 
-# The editor's background solver: core only (no GL), so that it can be tested
-# alone, also under ThreadSanitizer.
-add_library(sketchmimic_worker STATIC ${CMAKE_SOURCE_DIR}/ui/solve_worker.cpp)
-target_include_directories(sketchmimic_worker PUBLIC ${CMAKE_SOURCE_DIR}/ui)
-target_link_libraries(sketchmimic_worker PUBLIC sketchmimic_core)
-target_compile_options(sketchmimic_worker PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# The editor's state without GL or ImGui (document, undo, the background solve
+# and robot loading, the result's display samples): tested alone, also under
+# ThreadSanitizer. ui/CMakeLists.txt builds the GL and ImGui frame around it.
+set(SKETCHMIMIC_EDITOR_STATE_SOURCES document.cpp editor_state.cpp result_view.cpp robot_geometry.cpp
+    robot_library.cpp scene_document.cpp solve_worker.cpp)
+list(TRANSFORM SKETCHMIMIC_EDITOR_STATE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/ui/)
+add_library(sketchmimic_editor_state STATIC ${SKETCHMIMIC_EDITOR_STATE_SOURCES})
+target_include_directories(sketchmimic_editor_state PUBLIC ${CMAKE_SOURCE_DIR}/ui)
+target_link_libraries(sketchmimic_editor_state PUBLIC sketchmimic_core)
+target_compile_options(sketchmimic_editor_state PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# The paper's experiments, as their own program (needs only the core).
+add_subdirectory(bench/paper)
 
 if(SKETCHMIMIC_BUILD_EDITOR)
   add_subdirectory(ui)

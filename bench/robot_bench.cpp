@@ -77,7 +77,7 @@ void BM_Rnea_Sketchmimic(benchmark::State& state, const std::string& robot, cons
 
 void BM_Rnea_Kdl(benchmark::State& state, const std::string& robot, const std::string& tip) {
   const Fixture& f = GetFixture(robot, tip);
-  const Eigen::Vector3d g = f.model->gravity;
+  const Eigen::Vector3d g = f.model->gravity();
   KDL::ChainIdSolver_RNE solver(f.chain, KDL::Vector(g.x(), g.y(), g.z()));
   std::vector<KDL::JntArray> q, qd, qdd;
   for (size_t i = 0; i < f.q.size(); ++i) {
@@ -108,7 +108,7 @@ void BM_MassMatrix_Sketchmimic(benchmark::State& state, const std::string& robot
 
 void BM_MassMatrix_Kdl(benchmark::State& state, const std::string& robot, const std::string& tip) {
   const Fixture& f = GetFixture(robot, tip);
-  const Eigen::Vector3d g = f.model->gravity;
+  const Eigen::Vector3d g = f.model->gravity();
   KDL::ChainDynParam dyn(f.chain, KDL::Vector(g.x(), g.y(), g.z()));
   std::vector<KDL::JntArray> q;
   for (const auto& v : f.q) q.push_back(ToKdl(v));

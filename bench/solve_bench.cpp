@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "io/robot_loader.hpp"
-#include "sketch/sketch.hpp"
+#include "io/sketch_io.hpp"
 #include "solve/sketch_solver.hpp"
 
 namespace sketchmimic {
@@ -15,7 +15,7 @@ namespace {
 
 struct Case {
   std::shared_ptr<const RobotModel> model;
-  std::vector<SketchTarget> targets;
+  std::vector<MimicTarget> targets;
   SolveOptions options;
 };
 
@@ -30,7 +30,7 @@ Case MakeCase(const std::string& robot, const std::string& link, const std::stri
   }
   Case c;
   c.model = *model;
-  c.targets = {SketchTarget{RobotPoint{*(*model)->FindLink(link), Eigen::Vector3d::Zero()}, *s, 1.0}};
+  c.targets = {MimicTarget{RobotPoint{*(*model)->FindLink(link), Eigen::Vector3d::Zero()}, *s, 1.0}};
   c.options.geometric.control_points = control_points;
   c.options.geometric.alpha = alpha;
   c.options.timing.beta = 1.0;

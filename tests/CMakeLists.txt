@@ -15,13 +15,13 @@ target_compile_definitions(sketchmimic_test_support PUBLIC SKETCHMIMIC_BIN_DIR="
 
 add_executable(sketchmimic_tests ${SKETCHMIMIC_TEST_SOURCES})
 target_link_libraries(sketchmimic_tests PRIVATE sketchmimic_test_support GTest::gmock_main PkgConfig::STB)
-add_dependencies(sketchmimic_tests sketchmimic)
+add_dependencies(sketchmimic_tests sketchmimic sketchmimic-paper)
 sketchmimic_pch(sketchmimic_tests <gtest/gtest.h> <gmock/gmock.h>)
 gtest_discover_tests(sketchmimic_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 file(GLOB SKETCHMIMIC_WORKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worker/*_test.cpp)
 add_executable(sketchmimic_worker_tests ${SKETCHMIMIC_WORKER_TEST_SOURCES})
-target_link_libraries(sketchmimic_worker_tests PRIVATE sketchmimic_test_support sketchmimic_worker GTest::gmock_main)
+target_link_libraries(sketchmimic_worker_tests PRIVATE sketchmimic_test_support sketchmimic_editor_state GTest::gmock_main)
 gtest_discover_tests(sketchmimic_worker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 if(SKETCHMIMIC_BUILD_EDITOR)

@@ -28,12 +28,11 @@ add_custom_command(
   VERBATIM)
 
 file(GLOB_RECURSE SKETCHMIMIC_UI_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM SKETCHMIMIC_UI_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/solve_worker.cpp)
+list(REMOVE_ITEM SKETCHMIMIC_UI_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${SKETCHMIMIC_EDITOR_STATE_SOURCES})
 add_library(sketchmimic_ui STATIC ${SKETCHMIMIC_UI_LIB_SOURCES} ${SHADER_HEADER})
 target_include_directories(sketchmimic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(sketchmimic_ui PUBLIC sketchmimic_core sketchmimic_worker sketchmimic_imgui_backends PkgConfig::OSMESA
-                      PkgConfig::STB glfw)
+target_link_libraries(sketchmimic_ui PUBLIC sketchmimic_core sketchmimic_editor_state sketchmimic_imgui_backends
+                      PkgConfig::OSMESA PkgConfig::STB glfw)
 target_compile_options(sketchmimic_ui PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 add_executable(sketchmimic-editor main.cpp)

@@ -1,6 +1,9 @@
-// The editor application: document, viewport interaction, solve requests,
-// playback and panels. Platform- and thread-agnostic: main.cpp drives it once
-// per frame with the current time; GL happens only in RenderScene.
+// The editor application: a thin frame over the testable state. It owns the
+// editor state (document, undo, solving; editor_state.hpp), the robot library
+// (background loading; robot_library.hpp), the viewport controller, playback
+// and the dialogs, and per frame: takes finished loads and solves, builds the
+// panels, handles input, and draws. Platform-agnostic: main.cpp drives it with
+// the time; GL happens only in RenderScene (app_render.cpp).
 #pragma once
 
 #include <memory>
@@ -9,42 +12,28 @@
 #include <vector>
 
 #include "autosave.hpp"
+#include "dialogs.hpp"
 #include "document.hpp"
+#include "editor_state.hpp"
 #include "file_browser.hpp"
-#include "render/camera.hpp"
+#include "playback.hpp"
 #include "render/renderer.hpp"
 #include "render/robot_view.hpp"
 #include "robot/robot_data.hpp"
-#include "robot/robot_model.hpp"
-#include "sketch/bvh.hpp"
-#include "solve/sketch_solver.hpp"
-#include "solve_worker.hpp"
-
-namespace sketchmimic {
-struct SceneFile;
-}
+#include "robot_library.hpp"
+#include "viewport.hpp"
 
 namespace sketchmimic::ui {
 
 struct AppOptions {
-  std::string robot_path;   ///< URDF to open first (default: robots/planar4.urdf with its example stroke).
-  std::string robots_dir;   ///< Folder listed in the robot picker.
-  std::string scene_path;   ///< Scene to open instead.
+  std::string robot_path;      ///< URDF to open first (default: robots/planar4.urdf with its example stroke).
+  std::string robots_dir;      ///< Folder listed in the robot picker.
+  std::string scene_path;      ///< Scene to open instead.
   bool default_sketch = true;  ///< Start with the example stroke on planar4's tip.
   std::string state_dir;       ///< Autosave folder (see autosave.hpp); "" disables autosave and restore.
-};
-
-/// What is shown of a solve result, derived once when it arrives.
-struct ResultView {
-  SolveResult result;
-  uint64_t revision = 0;
-  std::vector<std::vector<Eigen::Vector3f>> tip_paths;   ///< Executed path of each mimicked point.
-  std::vector<std::vector<float>> tip_speeds;            ///< Its speed (m/s).
-  // Sampled for plots (100 Hz).
-  std::vector<float> t;
-  std::vector<std::vector<float>> q, qd, tau;            ///< [joint][sample]
-  // Tip speed along the normalized path s of the active point (paper Fig. 6).
-  std::vector<float> s, speed_desired, speed_executed;
+  /// Init waits for the first robot or scene to load (headless and scripted
+  /// runs); interactive runs show the editor at once and load in the background.
+  bool blocking_load = false;
 };
 
 class App {
@@ -62,11 +51,11 @@ class App {
   void AfterRender(int framebuffer_width, int framebuffer_height);
   void Shutdown();
 
-  // Actions, also used by scripts and headless runs.
-  bool OpenRobot(const std::string& urdf_path, bool keep_points = false);
+  // [SECTION] Actions, also used by scripts and headless runs (these wait for their load).
+  bool OpenRobot(const std::string& urdf_path);
   bool OpenScene(const std::string& path);
   Status SaveScene(const std::string& path);
-  Status ExportTrajectory(const std::string& path, const std::string& format);
+  Status ExportTrajectory(const std::string& path, const std::string& format, double rate_hz = 250.0);
   Status ExportPath(const std::string& path);
   /// Adds a mimicked point (and makes it active).
   Status AddPoint(const std::string& link, const Eigen::Vector3d& offset);
@@ -76,15 +65,14 @@ class App {
   bool OpenBvh(const std::string& path);
   void RequestScreenshot(const std::string& path) { screenshot_path_ = path; }
   const std::string& last_screenshot_error() const { return screenshot_error_; }
-  /// Solves now if anything changed (normally solves start by themselves).
-  void RequestSolve();
   /// Stops the running solve; the last good result stays.
-  void CancelSolve();
+  void CancelSolve() { state_.CancelSolve(); }
+  /// A load or a solve is under way.
   bool solving() const;
-  /// Blocks until the worker is idle and takes its outcome (scripts, headless).
+  /// Blocks until loads and the solve are done and takes their outcome (scripts, headless).
   void WaitForSolve();
-  bool has_current_result() const { return view_ && !result_stale_; }
-  const ResultView* result() const { return view_.get(); }
+  bool has_current_result() const { return state_.has_current_result(); }
+  const ResultView* result() const { return state_.view(); }
   void SetPlayback(double time, bool playing);
   void FitView();
   void SetWeights(double alpha, double beta, double gamma, int control_points);
@@ -97,20 +85,27 @@ class App {
   void DiscardAutosave();
   /// This session's autosave file ("" when autosave is off).
   std::string autosave_path() const;
-  const Document& document() const { return doc_; }
-  Document& document() { return doc_; }
-  /// Records the document as an undoable edit and re-solves if needed.
-  void CommitEdit();
-  void Undo();
-  void Redo();
+  const Document& document() const { return state_.doc(); }
+  EditorState& state() { return state_; }
+  void Undo() { state_.Undo(); }
+  void Redo() { state_.Redo(); }
 
  private:
-  // [SECTION] Frame parts
+  // [SECTION] Frame parts (app.cpp)
   void Layout(int width, int height);
-  void DrainOutcomes();
-  void HandleViewportInput(double now);
-  void AdvancePlayback(double dt);
-  // [SECTION] Panels (panels.cpp)
+  void StartLoad(uint64_t id, bool attach_default_sketch = false);
+  void TakeLoads();
+  void TakeResults();
+  void ShowResults(bool had_result, bool new_result);
+  void ApplyLoad(LoadOutcome outcome);
+  void SyncRobot();
+  void HandleKeys();
+  void MaybeAutosave(double now);
+  void SetMessage(const std::string& text, bool error);
+  Eigen::VectorXd DisplayedConfiguration() const;
+  std::optional<Eigen::Vector3d> PointWorld(int point) const;
+  double MaxDisplayedSpeed() const;
+  // [SECTION] Panels (panels.cpp, plots_panel.cpp)
   void PanelSidebar();
   void PanelRobot();
   void PanelPoints();
@@ -120,81 +115,42 @@ class App {
   void PanelPlots();
   void PanelExport();
   void OverlayViewport();
-  void PopupMocapImport();
-  void PopupRestore();
-  void MaybeAutosave(double now);
-  // [SECTION] Helpers
-  void SetMessage(const std::string& text, bool error);
-  void BuildView(SolveResult result, uint64_t revision);
-  std::vector<SketchTarget> Targets() const;
-  Eigen::VectorXd DisplayedConfiguration() const;
-  bool PointWorld(int point, const RobotData& data, Eigen::Vector3d& out) const;
-  double MaxDisplayedSpeed() const;
-  void ApplyScene(const SceneFile& scene);
 
   AppOptions options_;
+  RobotLibrary library_;
+  EditorState state_;
   Renderer renderer_;
-  OrbitCamera camera_;
-  std::shared_ptr<const RobotModel> model_;
-  std::unique_ptr<RobotData> data_;
-  std::unique_ptr<RobotGeometry> geometry_;
-  RobotView view_mesh_;
+  RobotView robot_view_;
+  std::shared_ptr<const RobotGeometry> uploaded_;  ///< Geometry on the GPU (follows state_.robot()).
+  std::shared_ptr<const RobotModel> posed_model_;  ///< Model the joint sliders q_ are for.
   GpuMesh marker_mesh_;
-  Eigen::VectorXd q_;                     ///< Joint sliders.
-  std::vector<std::string> robot_paths_;
-  std::vector<std::string> example_paths_;
+  Eigen::VectorXd q_;                              ///< Joint sliders (the pose without a result).
+  std::vector<std::string> robot_paths_, example_paths_;  ///< Offered in the robot menu.
+  Viewport viewport_;
+  Playback playback_;
+  bool add_point_mode_ = false;
+  FileBrowser browser_;
+  MocapDialog mocap_;
+  // Loads: the newest one wins; older ones are dropped when they arrive.
+  uint64_t pending_load_ = 0;
+  bool attach_default_sketch_ = false;
+  // Autosave and restore.
   std::unique_ptr<Autosave> autosave_;
   std::optional<std::string> restore_offer_;
   bool restore_popup_ = false;
   uint64_t autosave_key_seen_ = ~uint64_t(0), autosave_key_saved_ = ~uint64_t(0);
   double autosave_changed_at_ = 0.0;
-  bool autosave_error_shown_ = false;  ///< assets/scenes/*.scene.json, offered in the robot menu.
-
-  Document doc_;
-  UndoStack undo_;
-  uint64_t revision_ = 1;                 ///< Bumped on every edit that changes the solve.
-  uint64_t targets_revision_ = 1;         ///< Bumped when robot, points or strokes change.
-  uint64_t submitted_revision_ = 0;
-  bool awaiting_ = false;                 ///< A solve for the current revision is under way.
-  bool add_point_mode_ = false;
-  SolveWorker worker_;
-  std::unique_ptr<ResultView> view_;
-  bool result_stale_ = false;
-  std::string solve_error_;
-
-  // Viewport gesture.
-  enum class Gesture { kNone, kOrbit, kPan, kDrawing };
-  Gesture gesture_ = Gesture::kNone;
-  Sketch live_stroke_;
-  Eigen::Vector3d plane_point_ = Eigen::Vector3d::Zero(), plane_normal_ = Eigen::Vector3d::UnitY();
-  double stroke_start_time_ = 0.0;
-  int hover_link_ = -1;
-  bool camera_moved_ = false;             ///< The user moved the camera since the last fit.
-
-  // Playback.
-  bool playing_ = true, loop_ = true;
-  double play_time_ = 0.0;
-  float play_speed_ = 1.0f;
-  double last_now_ = -1.0;
-
-  FileBrowser browser_;
-  // Motion-capture import: the file being mapped onto mimicked points.
-  std::unique_ptr<BvhMotion> mocap_;
-  std::string mocap_path_;
-  BvhPlacement mocap_placement_;
-  bool mocap_placed_ = false;            ///< Translation fixed by a first import from this file.
-  int mocap_joint_ = 0, mocap_first_frame_ = 1;
-  bool mocap_popup_ = false;
+  bool autosave_error_shown_ = false;
+  // Messages, screenshot and layout.
   std::string message_;
   bool message_is_error_ = false;
   std::string screenshot_path_, screenshot_error_;
-  int sidebar_width_ = 340;
+  double last_now_ = -1.0;
+  int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;
   bool show_plots_ = true;
-  int plots_height_ = 210;
   int joint_plot_ = 0;
   bool speed_at_sketch_tempo_ = true;
-  double grid_z_ = 0.0;                   ///< Height of the ground grid (below the robot's motion).
-  int viewport_x_ = 340, viewport_y_ = 0, viewport_width_ = 1, viewport_height_ = 1, framebuffer_height_ = 1;
+  float export_rate_hz_ = 250.0f;
 };
 
 }  // namespace sketchmimic::ui

@@ -12,26 +12,43 @@ const char* DrawingPlaneName(DrawingPlane plane) {
   return "?";
 }
 
+const char* DrawingPlaneKey(DrawingPlane plane) {
+  switch (plane) {
+    case DrawingPlane::kFacingCamera: return "camera";
+    case DrawingPlane::kXY: return "xy";
+    case DrawingPlane::kXZ: return "xz";
+    case DrawingPlane::kYZ: return "yz";
+  }
+  return "camera";
+}
+
+DrawingPlane DrawingPlaneFromKey(const std::string& key) {
+  if (key == "xy") return DrawingPlane::kXY;
+  if (key == "xz") return DrawingPlane::kXZ;
+  if (key == "yz") return DrawingPlane::kYZ;
+  return DrawingPlane::kFacingCamera;
+}
+
 int Document::DrawnPoints() const {
   int n = 0;
-  for (const MimicPoint& p : points) n += p.stroke.size() >= 2;
+  for (const MimicTarget& p : points) n += p.drawn();
   return n;
 }
 
-bool Document::operator==(const Document& o) const {
-  if (robot_path != o.robot_path || limits_path != o.limits_path || active_point != o.active_point ||
-      alpha != o.alpha || beta != o.beta || gamma != o.gamma || control_points != o.control_points ||
-      plane != o.plane || points.size() != o.points.size()) {
-    return false;
+std::vector<MimicTarget> Document::DrawnTargets() const {
+  std::vector<MimicTarget> targets;
+  for (const MimicTarget& p : points) {
+    if (p.drawn()) targets.push_back(p);
   }
-  for (size_t i = 0; i < points.size(); ++i) {
-    const MimicPoint &a = points[i], &b = o.points[i];
-    if (a.link != b.link || a.offset != b.offset || a.weight != b.weight || a.stroke.t != b.stroke.t ||
-        a.stroke.x != b.stroke.x) {
-      return false;
-    }
-  }
-  return true;
+  return targets;
+}
+
+bool Document::SameTargets(const Document& o) const {
+  return robot_path == o.robot_path && limits_path == o.limits_path && points == o.points;
+}
+
+bool Document::SameWeights(const Document& o) const {
+  return alpha == o.alpha && beta == o.beta && gamma == o.gamma && control_points == o.control_points;
 }
 
 void UndoStack::Reset(const Document& doc) {

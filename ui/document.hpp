@@ -1,6 +1,6 @@
 // The editor's document: what the user made (robot, mimicked points and their
-// strokes, weights), with undo/redo of every edit. Plain data; the UI edits it
-// in place and calls Commit() after each completed edit.
+// strokes, weights, drawing plane), with undo/redo of every edit. Plain data;
+// the UI edits a copy in place and commits it after each completed edit.
 #pragma once
 
 #include <Eigen/Core>
@@ -8,24 +8,20 @@
 #include <string>
 #include <vector>
 
-#include "sketch/sketch.hpp"
+#include "sketch/target.hpp"
 
 namespace sketchmimic::ui {
 
 enum class DrawingPlane { kFacingCamera, kXY, kXZ, kYZ };
 const char* DrawingPlaneName(DrawingPlane plane);
-
-struct MimicPoint {
-  int link = 0;
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< In the link frame.
-  double weight = 1.0;
-  Sketch stroke;                                      ///< Empty until drawn.
-};
+/// The plane a scene file names ("camera", "xy", "xz", "yz"), or kFacingCamera.
+DrawingPlane DrawingPlaneFromKey(const std::string& key);
+const char* DrawingPlaneKey(DrawingPlane plane);
 
 struct Document {
   std::string robot_path;
   std::string limits_path;                ///< Empty: the robot's sidecar.
-  std::vector<MimicPoint> points;
+  std::vector<MimicTarget> points;        ///< Strokes may be empty (picked, not drawn yet).
   int active_point = -1;                  ///< Point the next stroke belongs to.
   double alpha = 1e-8, beta = 1.0, gamma = 0.01;
   int control_points = 16;
@@ -33,7 +29,13 @@ struct Document {
 
   /// Points with a usable stroke (at least 2 samples).
   int DrawnPoints() const;
-  bool operator==(const Document& other) const;
+  /// The drawn points, as the solver takes them.
+  std::vector<MimicTarget> DrawnTargets() const;
+  /// Same robot, limits and points: a solve of one is a solve of the other.
+  bool SameTargets(const Document& other) const;
+  /// Same solver weights and control points.
+  bool SameWeights(const Document& other) const;
+  bool operator==(const Document& other) const = default;
 };
 
 /// Linear undo history of document snapshots.

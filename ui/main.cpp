@@ -28,24 +28,26 @@ double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  using namespace sketchmimic::ui;
-  CLI::App cli{"sketchmimic-editor: sketch a stroke, get a feasible robot motion"};
+struct EditorArgs {
   bool headless = false, no_autosave = false;
   std::string robot, scene, screenshot, script_path, size = "1280x800";
   double time = -1.0;
   int frames = 3;
-  cli.add_flag("--headless", headless, "Render offscreen through OSMesa (no display needed)");
-  cli.add_flag("--no-autosave", no_autosave, "Neither autosave the scene nor offer to restore a crashed session");
-  cli.add_option("--robot", robot, "URDF to open (default: robots/planar4.urdf with its example stroke)");
-  cli.add_option("--scene", scene, "Scene file (.scene.json) to open");
-  cli.add_option("--time", time, "Show the result at this time (s), paused");
-  cli.add_option("--screenshot", screenshot, "Write a PNG after the first frames, then exit");
-  cli.add_option("--script", script_path, "Replay input events from a script file, then exit");
-  cli.add_option("--size", size, "Window or image size WxH")->capture_default_str();
-  cli.add_option("--frames", frames, "Frames to render before a screenshot")->capture_default_str();
+  int width = 0, height = 0;
+};
+
+// The command line; an exit code when it is wrong (or asked for help).
+std::optional<int> ParseArgs(int argc, char** argv, EditorArgs& a) {
+  CLI::App cli{"sketchmimic-editor: sketch a stroke, get a feasible robot motion"};
+  cli.add_flag("--headless", a.headless, "Render offscreen through OSMesa (no display needed)");
+  cli.add_flag("--no-autosave", a.no_autosave, "Neither autosave the scene nor offer to restore a crashed session");
+  cli.add_option("--robot", a.robot, "URDF to open (default: robots/planar4.urdf with its example stroke)");
+  cli.add_option("--scene", a.scene, "Scene file (.scene.json) to open");
+  cli.add_option("--time", a.time, "Show the result at this time (s), paused");
+  cli.add_option("--screenshot", a.screenshot, "Write a PNG after the first frames, then exit");
+  cli.add_option("--script", a.script_path, "Replay input events from a script file, then exit");
+  cli.add_option("--size", a.size, "Window or image size WxH")->capture_default_str();
+  cli.add_option("--frames", a.frames, "Frames to render before a screenshot")->capture_default_str();
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -53,18 +55,27 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sketchmimic-editor: %s (see --help)\n", e.what());
     return 2;
   }
-  int width = 0, height = 0;
-  if (!ParseSize(size, width, height)) {
-    std::fprintf(stderr, "sketchmimic-editor: --size '%s' must be WxH between 64 and 8192, e.g. 1280x800\n", size.c_str());
+  if (!ParseSize(a.size, a.width, a.height)) {
+    std::fprintf(stderr, "sketchmimic-editor: --size '%s' must be WxH between 64 and 8192, e.g. 1280x800\n",
+                 a.size.c_str());
     return 2;
   }
-  if (headless && screenshot.empty() && script_path.empty()) {
+  if (a.headless && a.screenshot.empty() && a.script_path.empty()) {
     std::fprintf(stderr, "sketchmimic-editor: --headless needs --screenshot OUT.png or --script FILE\n");
     return 2;
   }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace sketchmimic::ui;
+  EditorArgs a;
+  if (const auto exit_code = ParseArgs(argc, argv, a)) return *exit_code;
   std::optional<ScriptPlayer> script;
-  if (!script_path.empty()) {
-    auto loaded = ScriptPlayer::Load(script_path);
+  if (!a.script_path.empty()) {
+    auto loaded = ScriptPlayer::Load(a.script_path);
     if (!loaded.ok()) {
       std::fprintf(stderr, "sketchmimic-editor: %s\n", loaded.status().message().c_str());
       return 2;
@@ -73,11 +84,11 @@ int main(int argc, char** argv) {
   }
 
   std::string error;
-  std::unique_ptr<Platform> platform = headless ? CreateOsMesaPlatform(width, height, error)
-                                                : CreateGlfwPlatform(width, height, "sketchmimic", error);
+  std::unique_ptr<Platform> platform = a.headless ? CreateOsMesaPlatform(a.width, a.height, error)
+                                                  : CreateGlfwPlatform(a.width, a.height, "sketchmimic", error);
   if (!platform) {
     std::fprintf(stderr, "sketchmimic-editor: %s%s\n", error.c_str(),
-                 headless ? "" : " (use --headless --screenshot OUT.png without a display)");
+                 a.headless ? "" : " (use --headless --screenshot OUT.png without a display)");
     return 1;
   }
   if (const char* missing = sketchmimic::gl::LoadFunctions(platform->proc_loader())) {
@@ -95,22 +106,24 @@ int main(int argc, char** argv) {
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
   AppOptions options;
-  options.robot_path = robot;
-  options.scene_path = scene;
-  options.default_sketch = robot.empty() && scene.empty();
+  options.robot_path = a.robot;
+  options.scene_path = a.scene;
+  options.default_sketch = a.robot.empty() && a.scene.empty();
+  // One-shot renders and scripts start from a loaded robot; interactive runs load it in the background.
+  options.blocking_load = a.headless || script.has_value();
   // One-shot renders neither autosave nor offer to restore.
-  if (!no_autosave && (screenshot.empty() || !script_path.empty())) options.state_dir = DefaultStateDir();
+  if (!a.no_autosave && (a.screenshot.empty() || script)) options.state_dir = DefaultStateDir();
   App app(options);
   const std::string init_error = app.Init();
   if (!init_error.empty()) {
     std::fprintf(stderr, "sketchmimic-editor: %s\n", init_error.c_str());
-    if (headless || script) return 2;  // nothing to show; interactive runs keep going with the message
+    if (a.headless || script) return 2;  // nothing to show; interactive runs keep going with the message
   }
   // Screenshots and --time show a finished result, paused.
-  const bool still = !screenshot.empty() && !script;
-  if (still || time >= 0.0) {
+  const bool still = !a.screenshot.empty() && !script;
+  if (still || a.time >= 0.0) {
     app.WaitForSolve();
-    app.SetPlayback(std::max(0.0, time), false);
+    app.SetPlayback(std::max(0.0, a.time), false);
   }
 
   int frame = 0, exit_code = 0;
@@ -125,16 +138,15 @@ int main(int argc, char** argv) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     const int fb_w = platform->framebuffer_width(), fb_h = platform->framebuffer_height();
-    const double now = script ? script->now() : WallSeconds() - start;
-    app.Frame(fb_w, fb_h, now);
+    app.Frame(fb_w, fb_h, script ? script->now() : WallSeconds() - start);
     ImGui::Render();
     app.RenderScene(fb_w, fb_h);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frame;
-    if (still && frame >= frames) app.RequestScreenshot(screenshot);
+    if (still && frame >= a.frames) app.RequestScreenshot(a.screenshot);
     app.AfterRender(fb_w, fb_h);
     if (!app.last_screenshot_error().empty()) exit_code = 1;
-    if (still && frame >= frames) platform->RequestClose();
+    if (still && frame >= a.frames) platform->RequestClose();
     platform->SwapBuffers();
     if (script) script->AdvanceClock();
   }

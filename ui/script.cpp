@@ -4,10 +4,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "app.hpp"
-#include "io/file_util.hpp"
+#include "core/file_util.hpp"
 
 namespace sketchmimic::ui {
 
@@ -112,218 +113,275 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
 }
 
 bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
+  using Handler = bool (ScriptPlayer::*)(App&, ImGuiIO&, const Command&, std::istringstream&);
+  static const std::map<std::string, Handler> kCommands = {
+      {"wait", &ScriptPlayer::CmdWait},
+      {"move", &ScriptPlayer::CmdMove},
+      {"down", &ScriptPlayer::CmdDown},
+      {"up", &ScriptPlayer::CmdDown},
+      {"drag", &ScriptPlayer::CmdDrag},
+      {"stroke", &ScriptPlayer::CmdStroke},
+      {"key", &ScriptPlayer::CmdKey},
+      {"wait_solve", &ScriptPlayer::CmdWaitSolve},
+      {"set", &ScriptPlayer::CmdSet},
+      {"screenshot", &ScriptPlayer::CmdScreenshot},
+      {"export", &ScriptPlayer::CmdExport},
+      {"export_path", &ScriptPlayer::CmdExportPath},
+      {"save_scene", &ScriptPlayer::CmdSaveScene},
+      {"open_scene", &ScriptPlayer::CmdOpenScene},
+      {"point", &ScriptPlayer::CmdPoint},
+      {"import_sketch", &ScriptPlayer::CmdImportSketch},
+      {"expect_smooth_solve", &ScriptPlayer::CmdExpectSmoothSolve},
+      {"expect_fails", &ScriptPlayer::CmdExpectFails},
+      {"expect_restore_offer", &ScriptPlayer::CmdExpectRestoreOffer},
+      {"expect_no_restore_offer", &ScriptPlayer::CmdExpectNoRestoreOffer},
+      {"restore_autosave", &ScriptPlayer::CmdRestoreAutosave},
+      {"discard_autosave", &ScriptPlayer::CmdDiscardAutosave},
+      {"expect_points", &ScriptPlayer::CmdExpectPoints},
+      {"expect_result", &ScriptPlayer::CmdExpectResult},
+      {"quit", &ScriptPlayer::CmdQuit},
+  };
   std::istringstream in(c.text);
   std::string verb;
   in >> verb;
-  const auto report = [&](const Status& s) {
-    if (!s.ok()) Fail(c, s.message());
-  };
-  if (verb == "wait") {
-    double seconds = 0;
-    if (!(in >> seconds)) return Fail(c, "wait needs SECONDS"), true;
-    wait_until_ = now_ + seconds;
-    return false;
-  }
-  if (verb == "move") {
-    if (!(in >> mouse_x_ >> mouse_y_)) Fail(c, "move needs X Y");
-    return false;  // the move takes effect this frame
-  }
-  if (verb == "down" || verb == "up") {
-    std::string button = "left";
-    in >> button;
-    down_[ButtonIndex(button)] = verb == "down";
-    return false;
-  }
-  if (verb == "drag") {
-    float x1, y1, x2, y2;
-    double seconds;
-    if (!(in >> x1 >> y1 >> x2 >> y2 >> seconds)) return Fail(c, "drag needs X1 Y1 X2 Y2 SECONDS"), true;
-    mouse_x_ = x1;
-    mouse_y_ = y1;
-    down_[0] = true;
-    motion_ = {{0.0, {x1, y1}}, {seconds, {x2, y2}}};
-    motion_start_ = now_ + 1.0 / 60.0;  // the press registers first
-    release_after_motion_ = true;
-    return false;
-  }
-  if (verb == "stroke") {
-    std::string link;
-    double seconds;
-    if (!(in >> link >> seconds)) return Fail(c, "stroke needs LINK SECONDS DX DY ..."), true;
-    const auto start = app.LinkScreenPosition(link);
-    if (!start) return Fail(c, "link '" + link + "' is not on screen"), true;
-    std::vector<std::pair<float, float>> points = {{static_cast<float>(start->x()), static_cast<float>(start->y())}};
-    float dx, dy;
-    while (in >> dx >> dy) points.push_back({points.front().first + dx, points.front().second + dy});
-    if (points.size() < 2) return Fail(c, "stroke needs at least one DX DY"), true;
-    motion_.clear();
-    for (size_t k = 0; k < points.size(); ++k) motion_.push_back({seconds * k / (points.size() - 1), points[k]});
-    mouse_x_ = points.front().first;
-    mouse_y_ = points.front().second;
-    down_[0] = true;
-    motion_start_ = now_ + 1.0 / 60.0;
-    release_after_motion_ = true;
-    return false;
-  }
-  if (verb == "key") {
-    std::string name;
-    in >> name;
-    key_ctrl_ = name.rfind("ctrl+", 0) == 0;
-    if (key_ctrl_) name = name.substr(5);
-    if (name == "space") key_code_ = io.KeyMap[ImGuiKey_Space];
-    else if (name == "delete") key_code_ = io.KeyMap[ImGuiKey_Delete];
-    else if (name == "escape") key_code_ = io.KeyMap[ImGuiKey_Escape];
-    else if (name == "home") key_code_ = io.KeyMap[ImGuiKey_Home];
-    else if (name.size() == 1) key_code_ = std::toupper(static_cast<unsigned char>(name[0]));
-    else return Fail(c, "unknown key '" + name + "'"), true;
-    return false;
-  }
-  if (verb == "wait_solve") {
-    double timeout = 60;
-    in >> timeout;
-    waiting_solve_ = true;
-    solve_max_frame_ms_ = 0;
-    solve_frames_ = 0;
-    solve_wait_start_ = RealSeconds();
-    real_deadline_ = RealSeconds() + timeout;
-    return false;
-  }
-  if (verb == "set") {
-    std::string name;
-    double value;
-    if (!(in >> name >> value)) return Fail(c, "set needs NAME VALUE"), true;
-    const Document& d = app.document();
-    double alpha = d.alpha, beta = d.beta, gamma = d.gamma;
-    int cps = d.control_points;
-    if (name == "alpha") alpha = value;
-    else if (name == "beta") beta = value;
-    else if (name == "gamma") gamma = value;
-    else if (name == "control_points") cps = static_cast<int>(value);
-    else return Fail(c, "unknown setting '" + name + "'"), true;
-    app.SetWeights(alpha, beta, gamma, cps);
+  const auto it = kCommands.find(verb);
+  if (it == kCommands.end()) {
+    Fail(c, "unknown command '" + verb + "'");
     return true;
   }
-  if (verb == "screenshot") {
-    std::string file;
-    in >> file;
-    app.RequestScreenshot(file);
-    return false;  // taken after this frame renders
-  }
-  if (verb == "export") {
-    std::string file, format = "csv";
-    in >> file >> format;
-    report(app.ExportTrajectory(file, format));
-    return true;
-  }
-  if (verb == "export_path") {
-    std::string file;
-    in >> file;
-    report(app.ExportPath(file));
-    return true;
-  }
-  if (verb == "save_scene") {
-    std::string file;
-    in >> file;
-    report(app.SaveScene(file));
-    return true;
-  }
-  if (verb == "open_scene") {
-    std::string file;
-    in >> file;
-    if (!app.OpenScene(file)) Fail(c, app.message());
-    return true;
-  }
-  if (verb == "point") {
-    std::string link;
-    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-    in >> link >> offset.x() >> offset.y() >> offset.z();
-    report(app.AddPoint(link, offset));
-    return true;
-  }
-  if (verb == "import_sketch") {
-    std::string file;
-    in >> file;
-    report(app.ImportSketch(file));
-    return true;
-  }
-  if (verb == "expect_smooth_solve") {
-    // A ratio measured in this run, not a frame time in ms: a UI thread blocked by
-    // the solve draws one frame as long as the whole solve, however fast the machine.
-    std::printf("smooth solve: %d frames in %.1f ms, the longest %.1f ms\n", solve_frames_, solve_wait_ms_,
-                solve_max_frame_ms_);
-    if (solve_frames_ < 2) {
-      Fail(c, "only " + std::to_string(solve_frames_) + " frames were drawn while solving");
-    } else if (solve_max_frame_ms_ > 0.5 * solve_wait_ms_) {
-      Fail(c, "one frame took " + std::to_string(solve_max_frame_ms_) + " ms of the solve's " +
-                  std::to_string(solve_wait_ms_) + " ms: the UI waited for the solver");
-    }
-    return true;
-  }
-  if (verb == "expect_fails") {
-    // expect_fails open_scene|import_sketch|open_bvh|open_robot FILE TEXT...: the operation fails
-    // with a message containing TEXT and leaves the document as it was.
-    std::string op, file, text;
-    in >> op >> file;
-    std::getline(in >> std::ws, text);
-    const Document before = app.document();
-    bool ok = true;
-    std::string message;
-    if (op == "open_scene") {
-      ok = app.OpenScene(file);
-      message = app.message();
-    } else if (op == "import_sketch") {
-      const Status s = app.ImportSketch(file);
-      ok = s.ok();
-      message = s.message();
-    } else if (op == "open_bvh") {
-      ok = app.OpenBvh(file);
-      message = app.message();
-    } else if (op == "open_robot") {
-      ok = app.OpenRobot(file);
-      message = app.message();
-    } else {
-      return Fail(c, "expect_fails: unknown operation '" + op + "'"), true;
-    }
-    if (ok) Fail(c, op + " " + file + " succeeded");
-    else if (message.find(text) == std::string::npos) Fail(c, "message '" + message + "' lacks '" + text + "'");
-    else if (!(app.document() == before)) Fail(c, op + " " + file + " changed the document");
-    return true;
-  }
-  if (verb == "expect_restore_offer") {
-    if (!app.has_restore_offer()) Fail(c, "no restore offer (no autosave of a crashed session was found)");
-    return true;
-  }
-  if (verb == "expect_no_restore_offer") {
-    if (app.has_restore_offer()) Fail(c, "unexpected restore offer");
-    return true;
-  }
-  if (verb == "restore_autosave") {
-    if (!app.RestoreAutosave()) Fail(c, "restore failed: " + app.message());
-    return true;
-  }
-  if (verb == "discard_autosave") {
-    app.DiscardAutosave();
-    return true;
-  }
-  if (verb == "expect_points") {
-    int n = -1;
-    in >> n;
-    if (app.document().DrawnPoints() != n) {
-      Fail(c, "expected " + std::to_string(n) + " drawn points, have " + std::to_string(app.document().DrawnPoints()));
-    }
-    return true;
-  }
-  if (verb == "expect_result") {
-    if (!app.has_current_result()) Fail(c, "no current result");
-    else if (!app.result()->result.metrics.feasible) Fail(c, "the result is not feasible");
-    return true;
-  }
-  if (verb == "quit") {
-    finished_ = true;
-    return false;
-  }
-  Fail(c, "unknown command '" + verb + "'");
+  return (this->*(it->second))(app, io, c, in);
+}
+
+void ScriptPlayer::Report(const Command& c, const Status& s) {
+  if (!s.ok()) Fail(c, s.message());
+}
+
+bool ScriptPlayer::CmdWait(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double seconds = 0;
+  if (!(in >> seconds)) return Fail(c, "wait needs SECONDS"), true;
+  wait_until_ = now_ + seconds;
+  return false;
+}
+
+bool ScriptPlayer::CmdMove(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  if (!(in >> mouse_x_ >> mouse_y_)) Fail(c, "move needs X Y");
+  return false;  // the move takes effect this frame
+}
+
+bool ScriptPlayer::CmdDown(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string button = "left";
+  in >> button;
+  down_[ButtonIndex(button)] = c.text.rfind("down", 0) == 0;
+  return false;
+}
+
+bool ScriptPlayer::CmdDrag(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  float x1, y1, x2, y2;
+  double seconds;
+  if (!(in >> x1 >> y1 >> x2 >> y2 >> seconds)) return Fail(c, "drag needs X1 Y1 X2 Y2 SECONDS"), true;
+  mouse_x_ = x1;
+  mouse_y_ = y1;
+  down_[0] = true;
+  motion_ = {{0.0, {x1, y1}}, {seconds, {x2, y2}}};
+  motion_start_ = now_ + 1.0 / 60.0;  // the press registers first
+  release_after_motion_ = true;
+  return false;
+}
+
+bool ScriptPlayer::CmdStroke(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string link;
+  double seconds;
+  if (!(in >> link >> seconds)) return Fail(c, "stroke needs LINK SECONDS DX DY ..."), true;
+  const auto start = app.LinkScreenPosition(link);
+  if (!start) return Fail(c, "link '" + link + "' is not on screen"), true;
+  std::vector<std::pair<float, float>> points = {{static_cast<float>(start->x()), static_cast<float>(start->y())}};
+  float dx, dy;
+  while (in >> dx >> dy) points.push_back({points.front().first + dx, points.front().second + dy});
+  if (points.size() < 2) return Fail(c, "stroke needs at least one DX DY"), true;
+  motion_.clear();
+  for (size_t k = 0; k < points.size(); ++k) motion_.push_back({seconds * k / (points.size() - 1), points[k]});
+  mouse_x_ = points.front().first;
+  mouse_y_ = points.front().second;
+  down_[0] = true;
+  motion_start_ = now_ + 1.0 / 60.0;
+  release_after_motion_ = true;
+  return false;
+}
+
+bool ScriptPlayer::CmdKey(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string name;
+  in >> name;
+  key_ctrl_ = name.rfind("ctrl+", 0) == 0;
+  if (key_ctrl_) name = name.substr(5);
+  if (name == "space") key_code_ = io.KeyMap[ImGuiKey_Space];
+  else if (name == "delete") key_code_ = io.KeyMap[ImGuiKey_Delete];
+  else if (name == "escape") key_code_ = io.KeyMap[ImGuiKey_Escape];
+  else if (name == "home") key_code_ = io.KeyMap[ImGuiKey_Home];
+  else if (name.size() == 1) key_code_ = std::toupper(static_cast<unsigned char>(name[0]));
+  else return Fail(c, "unknown key '" + name + "'"), true;
+  return false;
+}
+
+bool ScriptPlayer::CmdWaitSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double timeout = 60;
+  in >> timeout;
+  waiting_solve_ = true;
+  solve_max_frame_ms_ = 0;
+  solve_frames_ = 0;
+  solve_wait_start_ = RealSeconds();
+  real_deadline_ = RealSeconds() + timeout;
+  return false;
+}
+
+bool ScriptPlayer::CmdSet(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string name;
+  double value;
+  if (!(in >> name >> value)) return Fail(c, "set needs NAME VALUE"), true;
+  const Document& d = app.document();
+  double alpha = d.alpha, beta = d.beta, gamma = d.gamma;
+  int cps = d.control_points;
+  if (name == "alpha") alpha = value;
+  else if (name == "beta") beta = value;
+  else if (name == "gamma") gamma = value;
+  else if (name == "control_points") cps = static_cast<int>(value);
+  else return Fail(c, "unknown setting '" + name + "'"), true;
+  app.SetWeights(alpha, beta, gamma, cps);
   return true;
+}
+
+bool ScriptPlayer::CmdScreenshot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string file;
+  in >> file;
+  app.RequestScreenshot(file);
+  return false;  // taken after this frame renders
+}
+
+bool ScriptPlayer::CmdExport(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string file, format = "csv";
+  in >> file >> format;
+  Report(c, app.ExportTrajectory(file, format));
+  return true;
+}
+
+bool ScriptPlayer::CmdExportPath(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string file;
+  in >> file;
+  Report(c, app.ExportPath(file));
+  return true;
+}
+
+bool ScriptPlayer::CmdSaveScene(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string file;
+  in >> file;
+  Report(c, app.SaveScene(file));
+  return true;
+}
+
+bool ScriptPlayer::CmdOpenScene(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string file;
+  in >> file;
+  if (!app.OpenScene(file)) Fail(c, app.message());
+  return true;
+}
+
+bool ScriptPlayer::CmdPoint(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string link;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  in >> link >> offset.x() >> offset.y() >> offset.z();
+  Report(c, app.AddPoint(link, offset));
+  return true;
+}
+
+bool ScriptPlayer::CmdImportSketch(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string file;
+  in >> file;
+  Report(c, app.ImportSketch(file));
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectSmoothSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  // A ratio measured in this run, not a frame time in ms: a UI thread blocked by
+  // the solve draws one frame as long as the whole solve, however fast the machine.
+  std::printf("smooth solve: %d frames in %.1f ms, the longest %.1f ms\n", solve_frames_, solve_wait_ms_,
+              solve_max_frame_ms_);
+  if (solve_frames_ < 2) {
+    Fail(c, "only " + std::to_string(solve_frames_) + " frames were drawn while solving");
+  } else if (solve_max_frame_ms_ > 0.5 * solve_wait_ms_) {
+    Fail(c, "one frame took " + std::to_string(solve_max_frame_ms_) + " ms of the solve's " +
+                std::to_string(solve_wait_ms_) + " ms: the UI waited for the solver");
+  }
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectFails(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  // expect_fails open_scene|import_sketch|open_bvh|open_robot FILE TEXT...: the operation fails
+  // with a message containing TEXT and leaves the document as it was.
+  std::string op, file, text;
+  in >> op >> file;
+  std::getline(in >> std::ws, text);
+  const Document before = app.document();
+  bool ok = true;
+  std::string message;
+  if (op == "open_scene") {
+    ok = app.OpenScene(file);
+    message = app.message();
+  } else if (op == "import_sketch") {
+    const Status s = app.ImportSketch(file);
+    ok = s.ok();
+    message = s.message();
+  } else if (op == "open_bvh") {
+    ok = app.OpenBvh(file);
+    message = app.message();
+  } else if (op == "open_robot") {
+    ok = app.OpenRobot(file);
+    message = app.message();
+  } else {
+    return Fail(c, "expect_fails: unknown operation '" + op + "'"), true;
+  }
+  if (ok) Fail(c, op + " " + file + " succeeded");
+  else if (message.find(text) == std::string::npos) Fail(c, "message '" + message + "' lacks '" + text + "'");
+  else if (!(app.document() == before)) Fail(c, op + " " + file + " changed the document");
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectRestoreOffer(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  if (!app.has_restore_offer()) Fail(c, "no restore offer (no autosave of a crashed session was found)");
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectNoRestoreOffer(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  if (app.has_restore_offer()) Fail(c, "unexpected restore offer");
+  return true;
+}
+
+bool ScriptPlayer::CmdRestoreAutosave(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  if (!app.RestoreAutosave()) Fail(c, "restore failed: " + app.message());
+  return true;
+}
+
+bool ScriptPlayer::CmdDiscardAutosave(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  app.DiscardAutosave();
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  int n = -1;
+  in >> n;
+  if (app.document().DrawnPoints() != n) {
+    Fail(c, "expected " + std::to_string(n) + " drawn points, have " + std::to_string(app.document().DrawnPoints()));
+  }
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  if (!app.has_current_result()) Fail(c, "no current result");
+  else if (!app.result()->result.metrics.feasible) Fail(c, "the result is not feasible");
+  return true;
+}
+
+bool ScriptPlayer::CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  finished_ = true;
+  return false;
 }
 
 }  // namespace sketchmimic::ui

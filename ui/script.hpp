@@ -18,8 +18,9 @@
 #pragma once
 
 #include <deque>
-#include <vector>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/status.hpp"
 
@@ -48,8 +49,35 @@ class ScriptPlayer {
     int line = 0;
     std::string text;
   };
+  /// Runs one command; false if it spans frames (the next ones wait).
   bool Step(App& app, ImGuiIO& io, const Command& c);
   void Fail(const Command& c, const std::string& why);
+  void Report(const Command& c, const Status& s);
+  // One handler per command (script.cpp's table maps the words to them).
+  bool CmdWait(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdMove(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdDown(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdDrag(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdStroke(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdKey(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdWaitSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdSet(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdScreenshot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExport(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExportPath(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdSaveScene(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdOpenScene(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdPoint(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdImportSketch(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectSmoothSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectFails(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectRestoreOffer(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectNoRestoreOffer(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdRestoreAutosave(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdDiscardAutosave(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
 
   std::string source_;
   std::deque<Command> commands_;

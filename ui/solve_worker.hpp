@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "core/progress.hpp"
+#include "result_view.hpp"
 #include "solve/sketch_solver.hpp"
 
 namespace sketchmimic::ui {
@@ -23,14 +24,19 @@ struct SolveRequest {
   uint64_t revision = 0;           ///< Document revision the request was made from.
   uint64_t targets_revision = 0;   ///< Changes when the robot, points or strokes change.
   std::shared_ptr<const RobotModel> model;
-  std::vector<SketchTarget> targets;
+  std::vector<MimicTarget> targets;  ///< The drawn points: what is solved.
   SolveOptions options;
+  /// Every point of the document (drawn or not) and the active one: what the
+  /// result's display samples are taken for. Empty: the targets.
+  std::vector<MimicTarget> display_points;
+  int active_point = 0;
 };
 
 struct SolveOutcome {
   uint64_t revision = 0;
   Status status;
   std::optional<SolveResult> result;
+  std::shared_ptr<const ResultView> view;  ///< The result sampled for display (with `result`).
 };
 
 struct SolveProgress {

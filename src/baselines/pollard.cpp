@@ -11,15 +11,17 @@
 
 namespace sketchmimic {
 
-Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, const std::vector<SketchTarget>& targets,
-                                     const PollardOptions& options) {
+Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, const std::vector<MimicTarget>& targets,
+                                     const PollardOptions& options, bool check_torque) {
   return GuardApi("tracking (Pollard)", [&]() -> Expected<PollardResult> {
     const auto t0 = std::chrono::steady_clock::now();
-    auto solver = SketchSolver::Create(model, targets);
-    if (!solver.ok()) return solver.status();
-    const SketchParameterization& param = (*solver)->parameterization();
+    if (!model) return InvalidInput("no robot model");
     const RobotModel& m = *model;
-    if (!m.has_acceleration_limits) return InvalidInput("robot '" + m.name + "' has no acceleration limits");
+    SM_RETURN_IF_ERROR(CheckPlannable(m));
+    SM_RETURN_IF_ERROR(ValidateTargets(m, targets));
+    auto parameterized = ParameterizeTargets(targets);
+    if (!parameterized.ok()) return parameterized.status();
+    const SketchParameterization& param = *parameterized;
     const int n = m.nq();
     const double dt = 1.0 / options.rate_hz;
     const double duration = param.duration();
@@ -49,7 +51,8 @@ Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, co
     tr.q.resize(steps + 1, n);
     tr.qd.resize(steps + 1, n);
     tr.qdd.resize(steps + 1, n);
-    if (m.has_inertials) tr.tau.resize(steps + 1, n);
+    if (m.has_inertials()) tr.tau.resize(steps + 1, n);
+    LimitRatios ratios;
     Eigen::VectorXd q = target[0], qd = Eigen::VectorXd::Zero(n), qdd(n), tau(n), bias(n), zero = Eigen::VectorXd::Zero(n);
     const double kp = options.gain, kd = 2.0 * std::sqrt(options.gain);
     for (int k = 0; k <= steps; ++k) {
@@ -57,7 +60,7 @@ Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, co
       Eigen::VectorXd desired = kp * (target[k] - q) + kd * (target_qd - qd);
       // Velocity and position limits one step ahead, then acceleration limits.
       for (int j = 0; j < n; ++j) {
-        const DofLimits& l = m.limits[j];
+        const DofLimits& l = m.limits()[j];
         const double v_lo = std::max(-l.velocity, (l.lower - q[j]) / dt), v_hi = std::min(l.velocity, (l.upper - q[j]) / dt);
         desired[j] = std::clamp(desired[j], (v_lo - qd[j]) / dt, (v_hi - qd[j]) / dt);
         desired[j] = std::clamp(desired[j], -l.acceleration, l.acceleration);
@@ -65,11 +68,11 @@ Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, co
       // Torque limits: the largest fraction lambda of the desired acceleration
       // with |M (lambda qdd) + C + G| <= effort (torque is affine in lambda).
       double lambda = 1.0;
-      if (m.has_inertials) {
+      if (m.has_inertials()) {
         SM_RETURN_IF_ERROR(InverseDynamics(m, data, q, qd, zero, bias));
         SM_RETURN_IF_ERROR(InverseDynamics(m, data, q, qd, desired, tau));
         for (int j = 0; j < n; ++j) {
-          const double e = m.limits[j].effort, slope = tau[j] - bias[j];
+          const double e = m.limits()[j].effort, slope = tau[j] - bias[j];
           if (std::abs(tau[j]) <= e || slope == 0.0) continue;
           const double bound = (slope > 0 ? e : -e) - bias[j];
           lambda = std::min(lambda, std::max(0.0, bound / slope));
@@ -80,18 +83,18 @@ Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, co
       tr.q.row(k) = q.transpose();
       tr.qd.row(k) = qd.transpose();
       tr.qdd.row(k) = qdd.transpose();
-      if (m.has_inertials) {
+      if (m.has_inertials()) {
         SM_RETURN_IF_ERROR(InverseDynamics(m, data, q, qd, qdd, tau));
         tr.tau.row(k) = tau.transpose();
       }
-      result.ratios.Merge(EvaluateLimits(m, data, q, qd, qdd, m.has_inertials, k * dt));
+      ratios.Merge(EvaluateLimits(m, data, q, qd, qdd, m.has_inertials(), k * dt));
       // Constant acceleration over the step.
       q += qd * dt + 0.5 * qdd * dt * dt;
       qd += qdd * dt;
     }
     // eq. 3 with the sketch's own timing.
-    double weight_sum = 0.0;
-    for (const SketchTarget& t : targets) weight_sum += t.weight;
+    double weight_sum = 0.0, geometric_mse = 0.0;
+    for (const MimicTarget& t : targets) weight_sum += t.weight;
     const int samples = 1001;
     for (int i = 0; i < samples; ++i) {
       const double s = static_cast<double>(i) / (samples - 1);
@@ -100,12 +103,19 @@ Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, co
       SM_RETURN_IF_ERROR(ForwardKinematics(m, data, tr.q.row(k).transpose()));
       const double w = (i == 0 || i == samples - 1 ? 0.5 : 1.0) / (samples - 1);
       for (size_t p = 0; p < targets.size(); ++p) {
-        result.geometric_mse += w * targets[p].weight *
+        geometric_mse += w * targets[p].weight *
                                 (PointPosition(m, data, targets[p].point) - param.PositionAt(static_cast<int>(p), s)).squaredNorm();
       }
     }
-    result.geometric_mse /= std::max(weight_sum, 1e-300);
-    result.compute_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    SolveMetrics& metrics = result.metrics;
+    metrics.geometric_mse = geometric_mse / std::max(weight_sum, 1e-300);
+    metrics.duration = metrics.sketch_duration = tr.t.back();
+    metrics.ratios = ratios;
+    metrics.torque_checked = check_torque && m.has_inertials();
+    if (!metrics.torque_checked) metrics.ratios.torque = 0.0;
+    metrics.feasible = metrics.ratios.Max() <= 1.0 + 1e-3 && metrics.ratios.position_excess <= 1e-9;
+    metrics.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    result.rate_hz = options.rate_hz;
     return result;
   });
 }

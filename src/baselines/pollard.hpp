@@ -15,8 +15,10 @@
 #include <vector>
 
 #include "core/status.hpp"
-#include "io/trajectory_io.hpp"
-#include "solve/sketch_solver.hpp"
+#include "robot/robot_model.hpp"
+#include "sketch/target.hpp"
+#include "solve/metrics.hpp"
+#include "timing/sampling.hpp"
 
 namespace sketchmimic {
 
@@ -27,12 +29,15 @@ struct PollardOptions {
 
 struct PollardResult {
   SampledTrajectory trajectory;  ///< At rate_hz, t from 0 to the sketch duration.
-  double geometric_mse = 0.0;    ///< eq. 3 with t_q = t_x (the timing is the sketch's).
-  LimitRatios ratios;            ///< Worst ratios over the samples.
-  double compute_ms = 0.0;
+  double rate_hz = 1000.0;       ///< Its sample rate.
+  /// geometric_mse: eq. 3 with t_q = t_x (the timing is the sketch's);
+  /// ratios: worst over the samples; duration = sketch duration; total_ms.
+  SolveMetrics metrics;
 };
 
-Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, const std::vector<SketchTarget>& targets,
-                                     const PollardOptions& options = {});
+/// check_torque: whether the torque ratios count for feasibility (they are
+/// always respected by the tracking law when the robot has inertials).
+Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, const std::vector<MimicTarget>& targets,
+                                     const PollardOptions& options = {}, bool check_torque = true);
 
 }  // namespace sketchmimic

@@ -2,27 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
-
-namespace sketchmimic::cli {
-
-int ReportError(const Status& status) {
-  std::string message = status.message();
-  for (char& c : message) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  std::cerr << "sketchmimic: " << message << "\n";
-  switch (status.code()) {
-    case StatusCode::kOk: return kExitOk;
-    case StatusCode::kInvalidInput:
-    case StatusCode::kNotFound:
-    case StatusCode::kIoError:
-    case StatusCode::kUnsupported: return kExitBadInput;
-    default: return kExitFailure;
-  }
-}
-
-}  // namespace sketchmimic::cli
 
 int main(int argc, char** argv) {
   using namespace sketchmimic::cli;
@@ -31,9 +12,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "sketchmimic 0.1.0");
   int exit_code = kExitOk;
   RegisterRobotCommands(app, exit_code);
-  RegisterSolveCommands(app, exit_code);
+  RegisterSolveCommand(app, exit_code);
+  RegisterRetimeCommand(app, exit_code);
+  RegisterCheckCommand(app, exit_code);
   RegisterMocapCommand(app, exit_code);
-  RegisterBenchCommands(app, exit_code);
   RegisterValidateCommand(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -3,9 +3,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
-#include "io/file_util.hpp"
-#include "sketch/bvh.hpp"
+#include "core/file_util.hpp"
+#include "io/bvh_io.hpp"
+#include "io/sketch_io.hpp"
 
 namespace sketchmimic::cli {
 

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string>
 
+#include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
 #include "io/robot_loader.hpp"
 
@@ -25,27 +26,27 @@ int RunRobotInfo(const std::string& urdf, const std::string& limits) {
   auto loaded = LoadRobot(urdf, options);
   if (!loaded.ok()) return ReportError(loaded.status());
   const RobotModel& model = **loaded;
-  std::printf("robot        %s\n", model.name.c_str());
-  std::printf("file         %s\n", model.source_path.c_str());
-  std::printf("limits file  %s\n", model.limits_path.empty() ? "(none)" : model.limits_path.c_str());
-  std::printf("links        %zu, joints %zu, degrees of freedom %d\n", model.links.size(), model.joints.size(),
+  std::printf("robot        %s\n", model.name().c_str());
+  std::printf("file         %s\n", model.source_path().c_str());
+  std::printf("limits file  %s\n", model.limits_path().empty() ? "(none)" : model.limits_path().c_str());
+  std::printf("links        %zu, joints %zu, degrees of freedom %d\n", model.links().size(), model.joints().size(),
               model.nq());
   std::printf("total mass   %s kg\n", Num(model.TotalMass(), "%.3f").c_str());
-  std::printf("gravity      [%s, %s, %s] m/s^2\n", Num(model.gravity.x()).c_str(), Num(model.gravity.y()).c_str(),
-              Num(model.gravity.z()).c_str());
-  std::printf("torque limits %s\n", model.has_inertials ? "enforced (robot has inertials)" : "unavailable (no inertials)");
+  std::printf("gravity      [%s, %s, %s] m/s^2\n", Num(model.gravity().x()).c_str(), Num(model.gravity().y()).c_str(),
+              Num(model.gravity().z()).c_str());
+  std::printf("torque limits %s\n", model.has_inertials() ? "enforced (robot has inertials)" : "unavailable (no inertials)");
   std::printf("\n%-26s %-10s %10s %10s %10s %10s %10s\n", "joint", "type", "lower", "upper", "velocity",
               "accel", "effort");
   for (int i = 0; i < model.nq(); ++i) {
-    const DofLimits& l = model.limits[i];
-    const Joint& joint = model.joints[model.bodies[i + 1].joint];
+    const DofLimits& l = model.limits()[i];
+    const Joint& joint = model.joints()[model.bodies()[i + 1].joint];
     std::printf("%-26s %-10s %10s %10s %10s %10s %10s\n", joint.name.c_str(), JointTypeName(joint.type),
                 Num(l.lower).c_str(), Num(l.upper).c_str(), Num(l.velocity).c_str(),
                 std::isfinite(l.acceleration) ? Num(l.acceleration).c_str() : "missing",
-                model.has_inertials ? Num(l.effort).c_str() : "n/a");
+                model.has_inertials() ? Num(l.effort).c_str() : "n/a");
   }
   std::printf("\nunits: rad or m; velocity per s, acceleration per s^2; effort N*m or N\n");
-  for (const std::string& w : model.warnings) std::printf("warning: %s\n", w.c_str());
+  for (const std::string& w : model.warnings()) std::printf("warning: %s\n", w.c_str());
   return kExitOk;
 }
 

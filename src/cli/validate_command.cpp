@@ -3,25 +3,23 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
-#include "io/file_util.hpp"
+#include "core/file_util.hpp"
+#include "core/text.hpp"
 #include "io/mesh_loader.hpp"
 #include "io/path_io.hpp"
 #include "io/robot_loader.hpp"
 #include "io/scene_io.hpp"
 #include "io/trajectory_io.hpp"
-#include "sketch/bvh.hpp"
-#include "sketch/sketch.hpp"
+#include "io/bvh_io.hpp"
+#include "io/sketch_io.hpp"
 
 namespace sketchmimic::cli {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 std::string Lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -66,8 +64,8 @@ Status ValidateOne(const std::string& path, const std::string& forced_kind, cons
     o.limits_path = a.limits;
     auto m = LoadRobot(path, o);
     if (!m.ok()) return m.status();
-    std::printf("%s: ok (robot '%s', %d degrees of freedom)\n", path.c_str(), (*m)->name.c_str(), (*m)->nq());
-    for (const std::string& w : (*m)->warnings) std::printf("warning: %s\n", w.c_str());
+    std::printf("%s: ok (robot '%s', %d degrees of freedom)\n", path.c_str(), (*m)->name().c_str(), (*m)->nq());
+    for (const std::string& w : (*m)->warnings()) std::printf("warning: %s\n", w.c_str());
     return Status::Ok();
   }
   if (kind == "limits") {
@@ -76,7 +74,7 @@ Status ValidateOne(const std::string& path, const std::string& forced_kind, cons
     o.limits_path = path;
     auto m = LoadRobot(a.robot, o);
     if (!m.ok()) return m.status();
-    std::printf("%s: ok (limits for robot '%s')\n", path.c_str(), (*m)->name.c_str());
+    std::printf("%s: ok (limits for robot '%s')\n", path.c_str(), (*m)->name().c_str());
     return Status::Ok();
   }
   if (kind == "sketch") {
@@ -103,17 +101,10 @@ Status ValidateOne(const std::string& path, const std::string& forced_kind, cons
     return Status::Ok();
   }
   if (kind == "scene") {
+    // What the editor checks before it replaces the open scene: the robot loads and has every point's link.
     auto s = ReadSceneFile(path);
     if (!s.ok()) return s.status();
-    // What the editor checks before it replaces the open scene.
-    RobotLoadOptions o;
-    o.limits_path = s->limits_resolved;
-    auto m = LoadRobot(s->robot_resolved, o);
-    if (!m.ok()) return Status(m.status().code(), path + ": " + m.status().message());
-    for (const ScenePoint& p : s->points) {
-      if (!(*m)->FindLink(p.link)) return InvalidInput(path + ": point on unknown link '" + p.link + "'");
-    }
-    std::printf("%s: ok (scene, robot '%s', %zu points)\n", path.c_str(), (*m)->name.c_str(), s->points.size());
+    std::printf("%s: ok (scene, robot '%s', %zu points)\n", path.c_str(), s->model->name().c_str(), s->points.size());
     return Status::Ok();
   }
   if (kind == "bvh") {

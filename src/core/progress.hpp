@@ -8,6 +8,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <string>
 
 namespace sketchmimic {
 
@@ -22,9 +23,12 @@ const char* SolveStageName(SolveStage stage);
 
 struct ProgressReport {
   SolveStage stage = SolveStage::kInitialization;
-  int iteration = 0;          ///< Iteration within the current stage solve.
+  int iteration = 0;          ///< Iteration within the current stage solve (refinement round while verifying).
   double objective = 0.0;     ///< Current objective value of the stage.
   double infeasibility = 0.0; ///< Current constraint violation (primal infeasibility).
+  /// A trace line at the end of a step (e.g. a refinement round: variables,
+  /// rows, iterations, the worst limit ratio); empty for per-iteration reports.
+  std::string detail;
 };
 
 using ProgressCallback = std::function<void(const ProgressReport&)>;

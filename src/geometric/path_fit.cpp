@@ -2,12 +2,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <random>
 
 #include "core/guard.hpp"
-#include "geometric/bounded_newton.hpp"
+#include "optim/bounded_newton.hpp"
+#include "geometric/initial_path.hpp"
 #include "ik/ik.hpp"
-#include "solve/nlp.hpp"
+#include "optim/nlp.hpp"
 
 namespace sketchmimic {
 
@@ -17,18 +17,11 @@ double Ms(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
 
-std::vector<double> TrapezoidWeights(int m) {
-  std::vector<double> w(m, 1.0 / (m - 1));
-  w.front() *= 0.5;
-  w.back() *= 0.5;
-  return w;
-}
-
 // The stage-1 problem, for Ipopt (NlpProblem, scaled objective) and for the
 // bounded Newton method (BandedObjective). Variables z[a * nq + j] = P(a, j).
 class PathFitProblem : public NlpProblem, public BandedObjective {
  public:
-  PathFitProblem(const RobotModel& model, const std::vector<PathTarget>& targets, const SketchParameterization& sketch,
+  PathFitProblem(const RobotModel& model, const std::vector<MimicTarget>& targets, const SketchParameterization& sketch,
                  const BSplineBasis& basis, const Eigen::MatrixXd& initial, double alpha, int collocation,
                  bool exact_hessian)
       : exact_hessian_(exact_hessian), model_(model), data_(model), targets_(targets), basis_(basis), initial_(initial), alpha_(alpha),
@@ -38,9 +31,9 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     weights_ = TrapezoidWeights(collocation);
     goal_.resize(collocation);
     for (int i = 0; i < collocation; ++i) {
-      for (const PathTarget& t : targets) goal_[i].push_back(sketch.PositionAt(t.sketch, s[i]));
+      for (size_t k = 0; k < targets.size(); ++k) goal_[i].push_back(sketch.PositionAt(static_cast<int>(k), s[i]));
     }
-    for (const PathTarget& t : targets) target_weight_.push_back(sketch.weights()[t.sketch]);
+    for (size_t k = 0; k < targets.size(); ++k) target_weight_.push_back(sketch.weights()[k]);
     gram_ = basis.SecondDerivativeGram();
     BuildHessianStructure();
     jacobian_.resize(3, nq_);
@@ -66,8 +59,8 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   void Bounds(Vec xl, Vec xu, Vec, Vec) const override {
     for (int a = 0; a < ncp_; ++a) {
       for (int j = 0; j < nq_; ++j) {
-        xl[a * nq_ + j] = model_.limits[j].lower;
-        xu[a * nq_ + j] = model_.limits[j].upper;
+        xl[a * nq_ + j] = model_.limits()[j].lower;
+        xu[a * nq_ + j] = model_.limits()[j].upper;
       }
     }
   }
@@ -238,7 +231,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   bool exact_hessian_;
   const RobotModel& model_;
   RobotData data_;
-  const std::vector<PathTarget>& targets_;
+  const std::vector<MimicTarget>& targets_;
   const BSplineBasis& basis_;
   Eigen::MatrixXd initial_;
   double alpha_;
@@ -256,27 +249,21 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   double scale_ = 1.0;
 };
 
-Status ValidateTargets(const RobotModel& model, const std::vector<PathTarget>& targets,
-                       const SketchParameterization& sketch) {
-  if (model.nq() == 0) return InvalidInput("robot '" + model.name + "' has no movable joints");
-  if (targets.empty()) return InvalidInput("no robot point to mimic the sketch with");
-  for (const PathTarget& t : targets) {
-    SM_RETURN_IF_ERROR(ValidatePoint(model, t.point));
-    if (t.sketch < 0 || t.sketch >= sketch.num_sketches()) return InvalidInput("target refers to a missing sketch");
-    if (model.links[t.point.link].body == 0) {
-      return InvalidInput("point on link '" + model.links[t.point.link].name +
-                          "' is fixed to the robot's base: no joint moves it");
-    }
-  }
+// The targets against the robot and the parameterization (target k follows sketch k).
+Status CheckFitInputs(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                      const SketchParameterization& sketch) {
+  SM_RETURN_IF_ERROR(CheckHasJoints(model));
+  SM_RETURN_IF_ERROR(ValidateTargets(model, targets));
+  if (static_cast<int>(targets.size()) != sketch.num_sketches()) return InvalidInput("one sketch per target is needed");
   return Status::Ok();
 }
 
 }  // namespace
 
-Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::vector<PathTarget>& targets,
+Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                             const SketchParameterization& sketch, const JointPath& path, double alpha,
                                             int collocation_points, HessianMode hessian) {
-  SM_RETURN_IF_ERROR(ValidateTargets(model, targets, sketch));
+  SM_RETURN_IF_ERROR(CheckFitInputs(model, targets, sketch));
   if (path.nq() != model.nq()) return InvalidInput("path and robot differ in joints");
   PathFitProblem problem(model, targets, sketch, path.basis, path.control_points, alpha, collocation_points,
                          hessian == HessianMode::kExact);
@@ -294,136 +281,91 @@ Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::
   return out;
 }
 
-double GeometricError(const RobotModel& model, RobotData& data, const std::vector<PathTarget>& targets,
-                      const SketchParameterization& sketch, const JointPath& path, int samples) {
-  const std::vector<double> s = UniformParameters(samples);
-  const std::vector<double> w = TrapezoidWeights(samples);
-  double error = 0.0;
-  Eigen::VectorXd q;
-  for (int i = 0; i < samples; ++i) {
-    path.Evaluate(s[i], &q);
-    if (!ForwardKinematics(model, data, q).ok()) return NAN;
-    for (const PathTarget& t : targets) {
-      error += w[i] * sketch.weights()[t.sketch] *
-               (PointPosition(model, data, t.point) - sketch.PositionAt(t.sketch, s[i])).squaredNorm();
-    }
+const char* PathFitStatusName(PathFitStatus status) {
+  switch (status) {
+    case PathFitStatus::kConverged: return "converged";
+    case PathFitStatus::kIterationLimit: return "iteration_limit";
   }
-  return error;
+  return "unknown";
+}
+
+Status ValidateGeometricOptions(const GeometricOptions& options) {
+  if (options.control_points < BSplineBasis::kOrder) {
+    return InvalidInput("at least 4 control points are needed, got " + std::to_string(options.control_points));
+  }
+  if (options.control_points > kMaxControlPoints) {
+    return InvalidInput("at most " + std::to_string(kMaxControlPoints) + " control points are supported, got " +
+                        std::to_string(options.control_points));
+  }
+  if (options.max_iterations < 1) {
+    return InvalidInput("max_iterations must be >= 1, got " + std::to_string(options.max_iterations));
+  }
+  if (options.collocation_points < 0 || options.collocation_points > 100000) {
+    return InvalidInput("collocation points must be 0 (automatic) or at most 100000, got " +
+                        std::to_string(options.collocation_points));
+  }
+  if (!std::isfinite(options.alpha) || options.alpha < 0.0) {
+    return InvalidInput("alpha must be a finite number >= 0, got " + std::to_string(options.alpha));
+  }
+  return Status::Ok();
 }
 
 namespace {
 
-Expected<Eigen::MatrixXd> FitControlPointsToIk(const RobotModel& model, RobotData& data,
-                                               const std::vector<PathTarget>& targets,
-                                               const SketchParameterization& sketch, const JointPath& guide) {
-  const int ncp = guide.basis.num_control_points();
-  const int m = 4 * ncp;
-  const std::vector<double> s = UniformParameters(m);
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, ncp);
-  Eigen::MatrixXd q_samples(m, model.nq());
-  std::vector<IkTarget> ik_targets(targets.size());
-  Eigen::VectorXd q = guide.Position(0.0);
-  for (int i = 0; i < m; ++i) {
-    for (size_t k = 0; k < targets.size(); ++k) {
-      ik_targets[k] = IkTarget{targets[k].point, sketch.PositionAt(targets[k].sketch, s[i]),
-                               sketch.weights()[targets[k].sketch]};
-    }
-    // Seed from the guide, pulled towards the previous solution for continuity.
-    const Eigen::VectorXd seed = i == 0 ? q : Eigen::VectorXd(0.5 * (guide.Position(s[i]) + q));
-    IkOptions options;
-    options.max_iterations = 30;
-    auto ik = SolveIk(model, data, ik_targets, seed, options);
-    if (!ik.ok()) return ik.status();
-    q = ik->q;
-    q_samples.row(i) = q.transpose();
-    const BSplineBasis::Values v = guide.basis.Evaluate(s[i]);
-    for (int c = 0; c < BSplineBasis::kOrder; ++c) a(i, v.first + c) = v.value[c];
+// The minimizer z of the problem by the banded bounded Newton method.
+Expected<Eigen::VectorXd> SolveByNewton(PathFitProblem& problem, const GeometricOptions& options,
+                                        GeometricResult& result, const ProgressCallback& progress,
+                                        const StopToken& stop) {
+  const auto ts = std::chrono::steady_clock::now();
+  Eigen::VectorXd z0(problem.num_variables());
+  problem.InitialPoint(z0);
+  BoundedNewtonOptions bn;
+  bn.max_iterations = options.max_iterations;
+  bn.gradient_tolerance = options.tolerance;
+  const BoundedNewtonResult solved = SolveBoundedNewton(problem, z0, problem.LowerBounds(), problem.UpperBounds(), bn,
+                                                        SolveStage::kGeometric, progress, stop);
+  result.solve_ms = Ms(ts);
+  result.iterations = solved.iterations;
+  result.status = solved.status == BoundedNewtonStatus::kConverged ? PathFitStatus::kConverged
+                                                                    : PathFitStatus::kIterationLimit;
+  if (solved.status == BoundedNewtonStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
+  if (solved.status == BoundedNewtonStatus::kEvaluationError || !solved.z.allFinite()) {
+    return Status(StatusCode::kNotConverged, "path fitting failed (evaluation error)");
   }
-  const Eigen::MatrixXd normal = a.transpose() * a;
-  const Eigen::MatrixXd rhs = a.transpose() * q_samples;
-  return ClampRowsToLimits(model, normal.ldlt().solve(rhs));
+  return solved.z;
+}
+
+// The same through Ipopt (the cross-check, or L-BFGS).
+Expected<Eigen::VectorXd> SolveByIpopt(PathFitProblem& problem, const GeometricOptions& options,
+                                       GeometricResult& result, const ProgressCallback& progress,
+                                       const StopToken& stop) {
+  NlpOptions nlp;
+  nlp.max_iterations = options.max_iterations;
+  nlp.tolerance = options.tolerance;
+  nlp.acceptable_tolerance = 1e-6;
+  nlp.use_exact_hessian = options.hessian != HessianMode::kLimitedMemory;
+  const NlpResult solved = SolveNlp(problem, nlp, nullptr, SolveStage::kGeometric, progress, stop);
+  result.solve_ms = solved.solve_ms;
+  result.iterations = solved.iterations;
+  result.status = solved.status == NlpStatus::kIterationLimit ? PathFitStatus::kIterationLimit
+                                                               : PathFitStatus::kConverged;
+  if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
+  if (solved.status == NlpStatus::kNumericalFailure || solved.status == NlpStatus::kInfeasible ||
+      !solved.point.x.allFinite()) {
+    return Status(StatusCode::kNotConverged, "path fitting failed (" + std::string(NlpStatusName(solved.status)) +
+                                                 (solved.message.empty() ? "" : ": " + solved.message) + ")");
+  }
+  return solved.point.x;
 }
 
 }  // namespace
 
-Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const std::vector<PathTarget>& targets,
-                                               const SketchParameterization& sketch, const BSplineBasis& basis,
-                                               int num_seeds, unsigned seed) {
-  SM_RETURN_IF_ERROR(ValidateTargets(model, targets, sketch));
-  RobotData data(model);
-  const int ncp = basis.num_control_points();
-  std::vector<double> s_max(ncp);
-  for (int i = 0; i < ncp; ++i) s_max[i] = basis.ArgMaxOfBasis(i);
-  s_max.front() = 0.0;
-  s_max.back() = 1.0;
-  std::mt19937_64 rng(seed);
-  Eigen::MatrixXd best;
-  double best_error = INFINITY;
-  std::vector<IkTarget> ik_targets(targets.size());
-  for (int trial = 0; trial < std::max(1, num_seeds); ++trial) {
-    Eigen::VectorXd q = model.NeutralConfiguration();
-    if (trial > 0) {
-      for (int j = 0; j < model.nq(); ++j) {
-        const DofLimits& l = model.limits[j];
-        const double lo = std::isfinite(l.lower) ? l.lower : -M_PI, hi = std::isfinite(l.upper) ? l.upper : M_PI;
-        q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
-      }
-    }
-    Eigen::MatrixXd cp(ncp, model.nq());
-    for (int i = 0; i < ncp; ++i) {
-      for (size_t k = 0; k < targets.size(); ++k) {
-        ik_targets[k] = IkTarget{targets[k].point, sketch.PositionAt(targets[k].sketch, s_max[i]),
-                                 sketch.weights()[targets[k].sketch]};
-      }
-      IkOptions ik_options;
-      ik_options.max_iterations = i == 0 ? 200 : 50;
-      auto ik = SolveIk(model, data, ik_targets, q, ik_options);
-      if (!ik.ok()) return ik.status();
-      q = ik->q;
-      cp.row(i) = q.transpose();
-    }
-    const double error = GeometricError(model, data, targets, sketch, JointPath{basis, cp}, 200);
-    if (error < best_error) {
-      best_error = error;
-      best = cp;
-    }
-    // Beyond the paper: the IV-B control points are not on the curve, so the
-    // spline through them cuts corners. A second candidate solves IK densely
-    // along s (seeded from that spline, so it stays on the same IK branch) and
-    // fits control points to those configurations by least squares.
-    auto fitted = FitControlPointsToIk(model, data, targets, sketch, JointPath{basis, cp});
-    if (!fitted.ok()) return fitted.status();
-    const double fitted_error = GeometricError(model, data, targets, sketch, JointPath{basis, *fitted}, 200);
-    if (fitted_error < best_error) {
-      best_error = fitted_error;
-      best = *fitted;
-    }
-  }
-  return best;
-}
-
-Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<PathTarget>& targets,
+Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                   const SketchParameterization& sketch, const GeometricOptions& options,
                                   const JointPath* warm_start, const ProgressCallback& progress, const StopToken& stop) {
   return GuardApi("fitting the path", [&]() -> Expected<GeometricResult> {
-    SM_RETURN_IF_ERROR(ValidateTargets(model, targets, sketch));
-    if (options.control_points < BSplineBasis::kOrder) {
-      return InvalidInput("at least 4 control points are needed, got " + std::to_string(options.control_points));
-    }
-    if (options.control_points > kMaxControlPoints) {
-      return InvalidInput("at most " + std::to_string(kMaxControlPoints) + " control points are supported, got " +
-                          std::to_string(options.control_points));
-    }
-    if (options.max_iterations < 1) {
-      return InvalidInput("max_iterations must be >= 1, got " + std::to_string(options.max_iterations));
-    }
-    if (options.collocation_points < 0 || options.collocation_points > 100000) {
-      return InvalidInput("collocation points must be 0 (automatic) or at most 100000, got " +
-                          std::to_string(options.collocation_points));
-    }
-    if (!std::isfinite(options.alpha) || options.alpha < 0.0) {
-      return InvalidInput("alpha must be a finite number >= 0, got " + std::to_string(options.alpha));
-    }
+    SM_RETURN_IF_ERROR(CheckFitInputs(model, targets, sketch));
+    SM_RETURN_IF_ERROR(ValidateGeometricOptions(options));
     const auto t0 = std::chrono::steady_clock::now();
     GeometricResult result;
     Eigen::MatrixXd initial;
@@ -431,8 +373,9 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Pat
       result.path.basis = warm_start->basis;
       initial = ClampRowsToLimits(model, warm_start->control_points);
     } else {
-      result.path.basis = options.curvature_knots ? CurvatureBasedBasis(sketch, options.control_points, options.knots)
-                                                  : BSplineBasis::Uniform(options.control_points);
+      result.path.basis = options.curvature_knots
+                              ? CurvatureBasedBasis(sketch.curves(), options.control_points, options.knots)
+                              : BSplineBasis::Uniform(options.control_points);
       auto cp = InitialControlPoints(model, targets, sketch, result.path.basis, options.ik_seeds, options.seed);
       if (!cp.ok()) return cp.status();
       initial = *cp;
@@ -448,43 +391,14 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Pat
     }
     result.init_ms = Ms(t0);
     if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
-
-    Eigen::VectorXd z;
-    if (options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory) {
-      const auto ts = std::chrono::steady_clock::now();
-      Eigen::VectorXd z0(problem.num_variables());
-      problem.InitialPoint(z0);
-      BoundedNewtonOptions bn;
-      bn.max_iterations = options.max_iterations;
-      bn.gradient_tolerance = options.tolerance;
-      const BoundedNewtonResult solved = SolveBoundedNewton(problem, z0, problem.LowerBounds(), problem.UpperBounds(), bn,
-                                                            SolveStage::kGeometric, progress, stop);
-      result.solve_ms = Ms(ts);
-      result.iterations = solved.iterations;
-      result.solver_status = solved.converged ? "newton" : "newton_iteration_limit";
-      if (solved.cancelled) return Status(StatusCode::kCancelled, "solve cancelled");
-      if (solved.failed || !solved.z.allFinite()) return Status(StatusCode::kNotConverged, "path fitting failed (evaluation error)");
-      z = solved.z;
-    } else {
-      NlpOptions nlp;
-      nlp.max_iterations = options.max_iterations;
-      nlp.tolerance = options.tolerance;
-      nlp.acceptable_tolerance = 1e-6;
-      nlp.use_exact_hessian = options.hessian != HessianMode::kLimitedMemory;
-      const NlpResult solved = SolveNlp(problem, nlp, nullptr, SolveStage::kGeometric, progress, stop);
-      result.solve_ms = solved.solve_ms;
-      result.iterations = solved.iterations;
-      result.solver_status = NlpStatusName(solved.status);
-      if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
-      z = solved.point.x;
-      if (solved.status == NlpStatus::kNumericalFailure || solved.status == NlpStatus::kInfeasible || !z.allFinite()) {
-        return Status(StatusCode::kNotConverged, "path fitting failed (" + std::string(NlpStatusName(solved.status)) +
-                                                     (solved.message.empty() ? "" : ": " + solved.message) + ")");
-      }
-    }
+    const bool newton = options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory;
+    auto solved = newton ? SolveByNewton(problem, options, result, progress, stop)
+                         : SolveByIpopt(problem, options, result, progress, stop);
+    if (!solved.ok()) return solved.status();
     // Ipopt keeps iterates strictly inside the bounds up to its bound relaxation; clamp exactly.
-    result.path.control_points = ClampRowsToLimits(model, problem.ControlPoints(z));
-    z = Eigen::Map<const Eigen::VectorXd>(Eigen::MatrixXd(result.path.control_points.transpose()).data(), z.size());
+    result.path.control_points = ClampRowsToLimits(model, problem.ControlPoints(*solved));
+    const Eigen::VectorXd z =
+        Eigen::Map<const Eigen::VectorXd>(Eigen::MatrixXd(result.path.control_points.transpose()).data(), solved->size());
     const auto [fg, fc] = problem.Terms(z);
     result.geometric_error = fg;
     result.smoothness = fc;

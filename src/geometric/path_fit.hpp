@@ -6,7 +6,9 @@
 // points s_i (trapezoid weights w_i summing to 1, so f_g approximates the
 // integral of eq. 3), and f_c = integral_0^1 ||p''(s)||^2 ds computed exactly.
 // The box constraints on control points keep the whole path within the joint
-// limits (convex-hull property).
+// limits (convex-hull property). Target k follows sketch k of the
+// parameterization (sketch/target.hpp's ParameterizeTargets). The initial
+// path is in geometric/initial_path.hpp.
 #pragma once
 
 #include <memory>
@@ -16,6 +18,7 @@
 #include "core/status.hpp"
 #include "robot/kinematics.hpp"
 #include "sketch/parameterization.hpp"
+#include "sketch/target.hpp"
 #include "spline/bspline.hpp"
 #include "spline/knots.hpp"
 
@@ -28,7 +31,7 @@ enum class HessianMode {
 };
 
 enum class GeometricSolver {
-  kBoundedNewton,  ///< Banded bound-constrained Newton / Levenberg-Marquardt (geometric/bounded_newton.hpp).
+  kBoundedNewton,  ///< Banded bound-constrained Newton / Levenberg-Marquardt (optim/bounded_newton.hpp).
   kIpopt,          ///< Ipopt (the cross-check).
 };
 
@@ -47,13 +50,19 @@ struct GeometricOptions {
   GeometricSolver solver = GeometricSolver::kBoundedNewton;
   int max_iterations = 200;
   double tolerance = 1e-9;         ///< Relative to the initial objective.
+
+  bool operator==(const GeometricOptions& other) const = default;
 };
 
-/// One mimicked point: which sketch of the parameterization it follows.
-struct PathTarget {
-  RobotPoint point;
-  int sketch = 0;
+/// Checks the ranges of control points, iterations, collocation points and alpha.
+Status ValidateGeometricOptions(const GeometricOptions& options);
+
+/// How stage 1's solver ended (failures are error statuses).
+enum class PathFitStatus {
+  kConverged,       ///< The solver met its tolerance.
+  kIterationLimit,  ///< It stopped at max_iterations; the path is the last iterate.
 };
+const char* PathFitStatusName(PathFitStatus status);
 
 struct GeometricResult {
   JointPath path;
@@ -63,21 +72,14 @@ struct GeometricResult {
   double initial_geometric_error = 0.0;
   int iterations = 0;
   double init_ms = 0.0;            ///< Knots and IK-seeded initial path.
-  double solve_ms = 0.0;           ///< Ipopt.
-  std::string solver_status;
+  double solve_ms = 0.0;           ///< The solver (bounded Newton or Ipopt).
+  PathFitStatus status = PathFitStatus::kConverged;
 };
-
-/// Initial control points (paper IV-B): p_1 = IK(seed, x(0)),
-/// p_i = IK(p_{i-1}, x(argmax N_i)), for several seeds; keeps the path
-/// closest to the sketch.
-Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const std::vector<PathTarget>& targets,
-                                               const SketchParameterization& sketch, const BSplineBasis& basis,
-                                               int num_seeds, unsigned seed);
 
 /// Runs stage 1. With `warm_start` (a path with the same number of control
 /// points, e.g. the previous result when only alpha changed), its knots and
 /// control points are the starting point and no IK is run.
-Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<PathTarget>& targets,
+Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                   const SketchParameterization& sketch, const GeometricOptions& options,
                                   const JointPath* warm_start = nullptr, const ProgressCallback& progress = {},
                                   const StopToken& stop = {});
@@ -89,12 +91,9 @@ struct PathFitEvaluation {
   Eigen::VectorXd gradient;   ///< d/dz, z[a * nq + j] = P(a, j).
   Eigen::MatrixXd hessian;
 };
-Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::vector<PathTarget>& targets,
+Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                             const SketchParameterization& sketch, const JointPath& path, double alpha,
                                             int collocation_points, HessianMode hessian);
 
-/// f_g of a path at uniform collocation points (for metrics and seeds).
-double GeometricError(const RobotModel& model, RobotData& data, const std::vector<PathTarget>& targets,
-                      const SketchParameterization& sketch, const JointPath& path, int samples);
 
 }  // namespace sketchmimic

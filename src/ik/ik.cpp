@@ -8,7 +8,7 @@ namespace sketchmimic {
 
 Eigen::VectorXd ClampToLimits(const RobotModel& model, const Eigen::VectorXd& q) {
   Eigen::VectorXd out = q;
-  for (int i = 0; i < model.nq(); ++i) out[i] = std::clamp(out[i], model.limits[i].lower, model.limits[i].upper);
+  for (int i = 0; i < model.nq(); ++i) out[i] = std::clamp(out[i], model.limits()[i].lower, model.limits()[i].upper);
   return out;
 }
 

@@ -5,7 +5,7 @@
 #include <assimp/scene.h>
 
 #include "core/guard.hpp"
-#include "io/file_util.hpp"
+#include "core/file_util.hpp"
 
 namespace sketchmimic {
 

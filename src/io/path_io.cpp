@@ -7,7 +7,7 @@
 #include "io/json_util.hpp"
 #include <set>
 
-#include "io/file_util.hpp"
+#include "core/file_util.hpp"
 
 namespace sketchmimic {
 
@@ -33,7 +33,7 @@ Expected<JointPath> ParsePathJsonUnguarded(const std::string& text, const std::s
     const std::string name = j.get<std::string>();
     if (!seen.insert(name).second) return InvalidInput(source + ": joint '" + name + "' is listed twice");
     const auto dof = model.FindDof(name);
-    if (!dof) return InvalidInput(source + ": joint '" + name + "' is not a movable joint of robot '" + model.name + "'");
+    if (!dof) return InvalidInput(source + ": joint '" + name + "' is not a movable joint of robot '" + model.name() + "'");
     dof_of_column.push_back(*dof);
   }
   const auto& knots_json = doc["knots"];
@@ -72,7 +72,7 @@ Expected<JointPath> ParsePathJsonUnguarded(const std::string& text, const std::s
   for (int i = 0; i < path.control_points.rows(); ++i) {
     for (int j = 0; j < model.nq(); ++j) {
       const double v = path.control_points(i, j);
-      const DofLimits& l = model.limits[j];
+      const DofLimits& l = model.limits()[j];
       if (v < l.lower - 1e-9 || v > l.upper + 1e-9) {
         return InvalidInput(source + ": control point " + std::to_string(i) + " puts joint '" + model.DofName(j) +
                             "' at " + std::to_string(v) + ", outside its limits [" + std::to_string(l.lower) + ", " +

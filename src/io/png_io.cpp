@@ -2,7 +2,7 @@
 
 #include <stb/stb_image_write.h>
 
-#include "io/file_util.hpp"
+#include "core/file_util.hpp"
 
 namespace sketchmimic {
 

@@ -3,13 +3,13 @@
 #include <nlohmann/json.hpp>
 
 #include "core/guard.hpp"
-#include "io/file_util.hpp"
+#include "core/file_util.hpp"
 
 namespace sketchmimic {
 
-std::string FormatReportJson(const SolveMetrics& m, const std::string& status, const std::string& extra_json) {
+std::string FormatReportJson(const SolveMetrics& m) {
   nlohmann::json doc;
-  doc["status"] = status;
+  doc["status"] = ResultStatusName(m.status());
   doc["geometric_mse"] = m.geometric_mse;
   doc["temporal_mse"] = m.temporal_mse;
   doc["duration"] = m.duration;
@@ -22,16 +22,12 @@ std::string FormatReportJson(const SolveMetrics& m, const std::string& status, c
   doc["iterations"] = {{"geometric", m.geometric_iterations}, {"timing", m.timing_iterations}};
   doc["timing_refinements"] = m.timing_refinements;
   doc["torque_checked"] = m.torque_checked;
-  if (!extra_json.empty()) {
-    const nlohmann::json extra = nlohmann::json::parse(extra_json, nullptr, false);
-    if (extra.is_object()) doc.update(extra);
-  }
   return doc.dump(2) + "\n";
 }
 
-Status WriteReportJson(const std::string& path, const SolveMetrics& metrics, const std::string& status) {
+Status WriteReportJson(const std::string& path, const SolveMetrics& metrics) {
   return GuardApi("writing a report", [&]() -> Status {
-    return WriteFileAtomic(path, FormatReportJson(metrics, status));
+    return WriteFileAtomic(path, FormatReportJson(metrics));
   });
 }
 

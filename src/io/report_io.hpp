@@ -4,15 +4,15 @@
 #include <string>
 
 #include "core/status.hpp"
-#include "solve/sketch_solver.hpp"
+#include "solve/metrics.hpp"
 
 namespace sketchmimic {
 
-/// {"geometric_mse", "temporal_mse", "duration", "sketch_duration", "feasible",
-///  "max_ratio": {"velocity", "acceleration", "torque"},
-///  "solve_ms": {"geometric", "timing", "total"}, "iterations", "status", ...}
-std::string FormatReportJson(const SolveMetrics& metrics, const std::string& status, const std::string& extra_json = "");
+/// {"status": "ok"|"infeasible", "geometric_mse", "temporal_mse", "duration",
+///  "sketch_duration", "feasible", "max_ratio": {"velocity", "acceleration", "torque"},
+///  "solve_ms": {"geometric", "timing", "total"}, "iterations", ...}
+std::string FormatReportJson(const SolveMetrics& metrics);
 
-Status WriteReportJson(const std::string& path, const SolveMetrics& metrics, const std::string& status);
+Status WriteReportJson(const std::string& path, const SolveMetrics& metrics);
 
 }  // namespace sketchmimic

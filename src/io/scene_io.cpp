@@ -3,10 +3,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/file_util.hpp"
 #include "core/guard.hpp"
 #include "io/json_util.hpp"
-
-#include "io/file_util.hpp"
+#include "io/robot_loader.hpp"
 
 namespace sketchmimic {
 
@@ -40,9 +40,117 @@ std::string Resolve(const std::string& path, const std::string& base_dir) {
   return path.empty() ? path : JoinPath(base_dir, path);
 }
 
+// Loads the scene's robot and resolves the points' links against it.
+Status LoadSceneRobot(const std::string& source, const std::vector<std::string>& links, SceneFile& scene) {
+  RobotLoadOptions load;
+  load.limits_path = scene.limits_resolved;
+  auto robot = LoadRobot(scene.robot_resolved, load);
+  if (!robot.ok()) return Status(robot.status().code(), source + ": " + robot.status().message());
+  scene.model = *robot;
+  for (size_t i = 0; i < links.size(); ++i) {
+    const auto link = scene.model->FindLink(links[i]);
+    if (!link) return InvalidInput(source + ": points[" + std::to_string(i) + "]: point on unknown link '" + links[i] + "'");
+    scene.points[i].point.link = *link;
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 namespace {
+
+// One entry of "points": its link name goes to `link`, the rest into `point`.
+Status ParsePoint(const json& p, const std::string& source, const std::string& f, MimicTarget& point,
+                  std::string& link) {
+  if (!p.is_object() || !p.contains("link") || !p["link"].is_string()) return Field(source, f, "needs a \"link\" name");
+  link = p["link"].get<std::string>();
+  if (p.contains("offset")) {
+    auto o = Vec3(p["offset"], source, f + ".offset");
+    if (!o.ok()) return o.status();
+    point.point.offset = *o;
+  }
+  if (p.contains("weight")) {
+    auto w = Number(p["weight"], source, f + ".weight");
+    if (!w.ok()) return w.status();
+    if (*w < 0.0) return Field(source, f + ".weight", "must be >= 0");
+    point.weight = *w;
+  }
+  if (!p.contains("sketch")) return Status::Ok();
+  const json& s = p["sketch"];
+  if (!s.is_array()) return Field(source, f + ".sketch", "expected [[t, x, y, z], ...]");
+  point.stroke.source = source + " " + f;
+  for (size_t k = 0; k < s.size(); ++k) {
+    const std::string sf = f + ".sketch[" + std::to_string(k) + "]";
+    if (!s[k].is_array() || s[k].size() != 4) return Field(source, sf, "expected [t, x, y, z]");
+    double v[4];
+    for (int c = 0; c < 4; ++c) {
+      auto x = Number(s[k][c], source, sf);
+      if (!x.ok()) return x.status();
+      v[c] = *x;
+    }
+    point.stroke.t.push_back(v[0]);
+    point.stroke.x.emplace_back(v[1], v[2], v[3]);
+  }
+  if (!point.stroke.t.empty()) SM_RETURN_IF_ERROR(ValidateSketch(point.stroke));
+  return Status::Ok();
+}
+
+Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
+  if (!s.is_object()) return Field(source, "solver", "expected an object");
+  for (auto [key, target] : {std::pair<const char*, double*>{"alpha", &scene.alpha}, {"beta", &scene.beta},
+                             {"gamma", &scene.gamma}}) {
+    if (!s.contains(key)) continue;
+    auto v = Number(s[key], source, std::string("solver.") + key);
+    if (!v.ok()) return v.status();
+    if (*v < 0.0) return Field(source, std::string("solver.") + key, "must be >= 0");
+    *target = *v;
+  }
+  if (s.contains("control_points")) {
+    if (!s["control_points"].is_number_integer() || s["control_points"].get<int>() < 4 ||
+        s["control_points"].get<int>() > 1000) {
+      return Field(source, "solver.control_points", "expected an integer in [4, 1000]");
+    }
+    scene.control_points = s["control_points"].get<int>();
+  }
+  return Status::Ok();
+}
+
+Expected<SceneCamera> ParseCamera(const json& c, const std::string& source) {
+  SceneCamera camera;
+  if (!c.is_object()) return Field(source, "camera", "expected an object");
+  if (c.contains("target")) {
+    auto t = Vec3(c["target"], source, "camera.target");
+    if (!t.ok()) return t.status();
+    camera.target = *t;
+  }
+  for (auto [key, target] : {std::pair<const char*, double*>{"distance", &camera.distance}, {"yaw", &camera.yaw},
+                             {"pitch", &camera.pitch}}) {
+    if (!c.contains(key)) continue;
+    auto v = Number(c[key], source, std::string("camera.") + key);
+    if (!v.ok()) return v.status();
+    *target = *v;
+  }
+  if (!(camera.distance > 0.0)) return Field(source, "camera.distance", "must be > 0");
+  return camera;
+}
+
+Expected<SceneResult> ParseResult(const json& r, const std::string& source) {
+  SceneResult result;
+  try {
+    result.joints = r.at("path").at("joints").get<std::vector<std::string>>();
+    result.knots = r.at("path").at("knots").get<std::vector<double>>();
+    result.control_points = r.at("path").at("control_points").get<std::vector<std::vector<double>>>();
+    result.scaling = r.at("scaling").get<std::vector<double>>();
+  } catch (const json::exception& e) {
+    return Field(source, "result", std::string("malformed (") + e.what() + ")");
+  }
+  for (double v : result.scaling) {
+    if (!std::isfinite(v) || v < 0.0) return Field(source, "result.scaling", "values must be finite and >= 0");
+  }
+  if (result.scaling.size() < 3) return Field(source, "result.scaling", "needs at least 3 nodes");
+  return result;
+}
+
 Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::string& source, const std::string& base_dir) {
   auto parsed = ParseJson(text, source);
   if (!parsed.ok()) return parsed.status();
@@ -62,83 +170,28 @@ Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::
     scene.limits = doc["limits"].get<std::string>();
     scene.limits_resolved = Resolve(scene.limits, base_dir);
   }
+  std::vector<std::string> links;  // of the points, resolved once the robot is loaded
   if (doc.contains("points")) {
     if (!doc["points"].is_array()) return Field(source, "points", "expected an array");
     for (size_t i = 0; i < doc["points"].size(); ++i) {
-      const json& p = doc["points"][i];
-      const std::string f = "points[" + std::to_string(i) + "]";
-      if (!p.is_object() || !p.contains("link") || !p["link"].is_string()) return Field(source, f, "needs a \"link\" name");
-      ScenePoint point;
-      point.link = p["link"].get<std::string>();
-      if (p.contains("offset")) {
-        auto o = Vec3(p["offset"], source, f + ".offset");
-        if (!o.ok()) return o.status();
-        point.offset = *o;
-      }
-      if (p.contains("weight")) {
-        auto w = Number(p["weight"], source, f + ".weight");
-        if (!w.ok()) return w.status();
-        if (*w < 0.0) return Field(source, f + ".weight", "must be >= 0");
-        point.weight = *w;
-      }
-      if (p.contains("sketch")) {
-        const json& s = p["sketch"];
-        if (!s.is_array()) return Field(source, f + ".sketch", "expected [[t, x, y, z], ...]");
-        point.sketch.source = source + " " + f;
-        for (size_t k = 0; k < s.size(); ++k) {
-          const std::string sf = f + ".sketch[" + std::to_string(k) + "]";
-          if (!s[k].is_array() || s[k].size() != 4) return Field(source, sf, "expected [t, x, y, z]");
-          double v[4];
-          for (int c = 0; c < 4; ++c) {
-            auto x = Number(s[k][c], source, sf);
-            if (!x.ok()) return x.status();
-            v[c] = *x;
-          }
-          point.sketch.t.push_back(v[0]);
-          point.sketch.x.emplace_back(v[1], v[2], v[3]);
-        }
-        if (!point.sketch.t.empty()) SM_RETURN_IF_ERROR(ValidateSketch(point.sketch));
-      }
-      scene.points.push_back(std::move(point));
+      scene.points.emplace_back();
+      links.emplace_back();
+      SM_RETURN_IF_ERROR(ParsePoint(doc["points"][i], source, "points[" + std::to_string(i) + "]", scene.points.back(),
+                                    links.back()));
     }
   }
-  if (doc.contains("solver")) {
-    const json& s = doc["solver"];
-    if (!s.is_object()) return Field(source, "solver", "expected an object");
-    for (auto [key, target] : {std::pair<const char*, double*>{"alpha", &scene.alpha}, {"beta", &scene.beta},
-                               {"gamma", &scene.gamma}}) {
-      if (!s.contains(key)) continue;
-      auto v = Number(s[key], source, std::string("solver.") + key);
-      if (!v.ok()) return v.status();
-      if (*v < 0.0) return Field(source, std::string("solver.") + key, "must be >= 0");
-      *target = *v;
-    }
-    if (s.contains("control_points")) {
-      if (!s["control_points"].is_number_integer() || s["control_points"].get<int>() < 4 ||
-          s["control_points"].get<int>() > 1000) {
-        return Field(source, "solver.control_points", "expected an integer in [4, 1000]");
-      }
-      scene.control_points = s["control_points"].get<int>();
-    }
-  }
+  if (doc.contains("solver")) SM_RETURN_IF_ERROR(ParseSolver(doc["solver"], source, scene));
   if (doc.contains("camera")) {
-    const json& c = doc["camera"];
-    SceneCamera camera;
-    if (!c.is_object()) return Field(source, "camera", "expected an object");
-    if (c.contains("target")) {
-      auto t = Vec3(c["target"], source, "camera.target");
-      if (!t.ok()) return t.status();
-      camera.target = *t;
+    auto camera = ParseCamera(doc["camera"], source);
+    if (!camera.ok()) return camera.status();
+    scene.camera = *camera;
+  }
+  if (doc.contains("drawing_plane")) {
+    const json& p = doc["drawing_plane"];
+    if (!p.is_string() || (p != "camera" && p != "xy" && p != "xz" && p != "yz")) {
+      return Field(source, "drawing_plane", "expected \"camera\", \"xy\", \"xz\" or \"yz\"");
     }
-    for (auto [key, target] : {std::pair<const char*, double*>{"distance", &camera.distance}, {"yaw", &camera.yaw},
-                               {"pitch", &camera.pitch}}) {
-      if (!c.contains(key)) continue;
-      auto v = Number(c[key], source, std::string("camera.") + key);
-      if (!v.ok()) return v.status();
-      *target = *v;
-    }
-    if (!(camera.distance > 0.0)) return Field(source, "camera.distance", "must be > 0");
-    scene.camera = camera;
+    scene.drawing_plane = p.get<std::string>();
   }
   if (doc.contains("joints")) {
     if (!doc["joints"].is_array()) return Field(source, "joints", "expected an array of numbers");
@@ -149,24 +202,14 @@ Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::
     }
   }
   if (doc.contains("result") && !doc["result"].is_null()) {
-    const json& r = doc["result"];
-    SceneResult result;
-    try {
-      result.joints = r.at("path").at("joints").get<std::vector<std::string>>();
-      result.knots = r.at("path").at("knots").get<std::vector<double>>();
-      result.control_points = r.at("path").at("control_points").get<std::vector<std::vector<double>>>();
-      result.scaling = r.at("scaling").get<std::vector<double>>();
-    } catch (const json::exception& e) {
-      return Field(source, "result", std::string("malformed (") + e.what() + ")");
-    }
-    for (double v : result.scaling) {
-      if (!std::isfinite(v) || v < 0.0) return Field(source, "result.scaling", "values must be finite and >= 0");
-    }
-    if (result.scaling.size() < 3) return Field(source, "result.scaling", "needs at least 3 nodes");
-    scene.result = result;
+    auto result = ParseResult(doc["result"], source);
+    if (!result.ok()) return result.status();
+    scene.result = *result;
   }
+  SM_RETURN_IF_ERROR(LoadSceneRobot(source, links, scene));
   return scene;
 }
+
 }  // namespace
 
 Expected<SceneFile> ParseSceneJson(const std::string& text, const std::string& source, const std::string& base_dir) {
@@ -179,21 +222,25 @@ Expected<SceneFile> ReadSceneFile(const std::string& path) {
   return ParseSceneJson(*text, path, DirectoryOf(path));
 }
 
-std::string FormatSceneJson(const SceneFile& scene) {
+Expected<std::string> FormatSceneJson(const SceneFile& scene) {
+  if (!scene.points.empty() && !scene.model) return InvalidInput("a scene's points need its robot model");
   json doc;
   doc["format"] = "sketchmimic-scene";
   doc["version"] = 1;
   doc["robot"] = scene.robot;
   if (!scene.limits.empty()) doc["limits"] = scene.limits;
   json points = json::array();
-  for (const ScenePoint& p : scene.points) {
+  for (const MimicTarget& p : scene.points) {
+    if (p.point.link < 0 || p.point.link >= static_cast<int>(scene.model->links().size())) {
+      return InvalidInput("a scene point refers to link " + std::to_string(p.point.link) + ", which the robot lacks");
+    }
     json jp;
-    jp["link"] = p.link;
-    jp["offset"] = {p.offset.x(), p.offset.y(), p.offset.z()};
+    jp["link"] = scene.model->links()[p.point.link].name;
+    jp["offset"] = {p.point.offset.x(), p.point.offset.y(), p.point.offset.z()};
     jp["weight"] = p.weight;
     json samples = json::array();
-    for (size_t k = 0; k < p.sketch.size(); ++k) {
-      samples.push_back({p.sketch.t[k], p.sketch.x[k].x(), p.sketch.x[k].y(), p.sketch.x[k].z()});
+    for (size_t k = 0; k < p.stroke.size(); ++k) {
+      samples.push_back({p.stroke.t[k], p.stroke.x[k].x(), p.stroke.x[k].y(), p.stroke.x[k].z()});
     }
     jp["sketch"] = samples;
     points.push_back(jp);
@@ -208,6 +255,7 @@ std::string FormatSceneJson(const SceneFile& scene) {
                      {"yaw", c.yaw},
                      {"pitch", c.pitch}};
   }
+  if (scene.drawing_plane) doc["drawing_plane"] = *scene.drawing_plane;
   if (!scene.joints.empty()) doc["joints"] = scene.joints;
   if (scene.result) {
     const SceneResult& r = *scene.result;
@@ -219,7 +267,9 @@ std::string FormatSceneJson(const SceneFile& scene) {
 
 Status WriteSceneFile(const std::string& path, const SceneFile& scene) {
   return GuardApi("writing a scene", [&]() -> Status {
-    return WriteFileAtomic(path, FormatSceneJson(scene));
+    auto text = FormatSceneJson(scene);
+    if (!text.ok()) return text.status().WithContext("writing a scene");
+    return WriteFileAtomic(path, *text);
   });
 }
 

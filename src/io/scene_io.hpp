@@ -8,26 +8,22 @@
 //              "sketch": [[t, x, y, z], ...]}],
 //  "solver": {"alpha": 1e-8, "beta": 1, "gamma": 0.01, "control_points": 16},
 //  "camera": {"target": [x, y, z], "distance": d, "yaw": a, "pitch": b},
+//  "drawing_plane": "camera" | "xy" | "xz" | "yz",
 //  "joints": [q0, ...],
 //  "result": {"path": <path JSON>, "scaling": [x_0, ..., x_K]}}
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/status.hpp"
-#include "sketch/sketch.hpp"
+#include "robot/robot_model.hpp"
+#include "sketch/target.hpp"
 #include "timing/time_scaling.hpp"
 
 namespace sketchmimic {
-
-struct ScenePoint {
-  std::string link;
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  double weight = 1.0;
-  Sketch sketch;  ///< May be empty (a point picked but not yet drawn).
-};
 
 struct SceneCamera {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
@@ -45,10 +41,17 @@ struct SceneFile {
   std::string robot;              ///< As written in the file.
   std::string robot_resolved;     ///< Resolved against the scene file's folder.
   std::string limits, limits_resolved;
-  std::vector<ScenePoint> points;
+  /// The robot, loaded from robot_resolved (and limits_resolved) when the scene
+  /// is read; needed to write points (their links are written by name).
+  std::shared_ptr<const RobotModel> model;
+  /// Mimicked points (links resolved against `model`); a stroke may be empty
+  /// (a point picked but not yet drawn).
+  std::vector<MimicTarget> points;
   double alpha = 1e-8, beta = 1.0, gamma = 0.01;
   int control_points = 16;
   std::optional<SceneCamera> camera;
+  /// The editor's drawing plane ("camera", "xy", "xz" or "yz"); absent in older files.
+  std::optional<std::string> drawing_plane;
   std::vector<double> joints;     ///< Pose for the joint sliders (may be empty).
   std::optional<SceneResult> result;
 };
@@ -56,11 +59,13 @@ struct SceneFile {
 /// The result part of a scene for a solved trajectory.
 SceneResult MakeSceneResult(const std::vector<std::string>& joint_names, const Trajectory& trajectory);
 
-/// Parses scene JSON; relative robot/limits paths resolve against base_dir.
-/// Errors name the source and the field.
+/// Parses scene JSON; relative robot/limits paths resolve against base_dir,
+/// the robot is loaded and every point's link resolved against it. Errors
+/// name the source and the field (or the robot file and its problem).
 Expected<SceneFile> ParseSceneJson(const std::string& text, const std::string& source, const std::string& base_dir);
 Expected<SceneFile> ReadSceneFile(const std::string& path);
-std::string FormatSceneJson(const SceneFile& scene);
+/// The file's text; fails when points are given without the model that names their links.
+Expected<std::string> FormatSceneJson(const SceneFile& scene);
 /// Writes atomically.
 Status WriteSceneFile(const std::string& path, const SceneFile& scene);
 

@@ -7,8 +7,7 @@
 
 #include "core/guard.hpp"
 #include "io/csv.hpp"
-#include "io/file_util.hpp"
-#include "robot/dynamics.hpp"
+#include "core/file_util.hpp"
 
 namespace sketchmimic {
 
@@ -23,42 +22,6 @@ std::string Num(double v) {
 }
 
 }  // namespace
-
-Expected<SampledTrajectory> SampleTrajectory(const RobotModel& model, const Trajectory& trajectory, double rate_hz) {
-  return GuardApi("sampling a trajectory", [&]() -> Expected<SampledTrajectory> {
-    if (!(rate_hz > 0.0) || !std::isfinite(rate_hz) || rate_hz > 1e5) {
-      return InvalidInput("sample rate " + Num(rate_hz) + " Hz must be in (0, 100000]");
-    }
-    const double duration = trajectory.duration();
-    if (!(duration > 0.0) || !std::isfinite(duration)) return InvalidInput("trajectory has no duration");
-    const long steps = static_cast<long>(std::floor(duration * rate_hz + 1e-9));
-    if (steps > 50'000'000) return InvalidInput("trajectory would have too many samples at " + Num(rate_hz) + " Hz");
-    std::vector<double> times;
-    for (long k = 0; k <= steps; ++k) times.push_back(k / rate_hz);
-    if (duration - times.back() > 1e-9) times.push_back(duration);
-    SampledTrajectory out;
-    out.joint_names = model.DofNames();
-    out.t = times;
-    const int n = model.nq(), m = static_cast<int>(times.size());
-    out.q.resize(m, n);
-    out.qd.resize(m, n);
-    out.qdd.resize(m, n);
-    if (model.has_inertials) out.tau.resize(m, n);
-    RobotData data(model);
-    Eigen::VectorXd tau(n);
-    for (int k = 0; k < m; ++k) {
-      const TrajectoryPoint p = trajectory.At(times[k]);
-      out.q.row(k) = p.q.transpose();
-      out.qd.row(k) = p.qd.transpose();
-      out.qdd.row(k) = p.qdd.transpose();
-      if (model.has_inertials) {
-        SM_RETURN_IF_ERROR(InverseDynamics(model, data, p.q, p.qd, p.qdd, tau));
-        out.tau.row(k) = tau.transpose();
-      }
-    }
-    return out;
-  });
-}
 
 Expected<TrajectoryFormat> ParseTrajectoryFormat(const std::string& name) {
   if (name == "csv") return TrajectoryFormat::kCsv;
@@ -178,7 +141,7 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
       }
       const auto dof = model.FindDof(name);
       if (!dof) {
-        return InvalidInput(where + ": column '" + header[c] + "' names no movable joint of robot '" + model.name + "'");
+        return InvalidInput(where + ": column '" + header[c] + "' names no movable joint of robot '" + model.name() + "'");
       }
       (*target)[*dof] = c;
     }
@@ -227,29 +190,6 @@ Expected<SampledTrajectory> ReadTrajectoryCsv(const std::string& path, const Rob
   auto text = ReadFile(path);
   if (!text.ok()) return text.status();
   return ParseTrajectoryCsv(*text, path, model, hold);
-}
-
-LimitRatios CheckSampledTrajectory(const RobotModel& model, const SampledTrajectory& tr, bool check_torque) {
-  RobotData data(model);
-  const bool torque = check_torque && model.has_inertials;
-  LimitRatios ratios;
-  const int rows = tr.samples();
-  for (int k = 0; k < rows; ++k) {
-    const Eigen::VectorXd q = tr.q.row(k).transpose(), qd = tr.qd.row(k).transpose(), qdd = tr.qdd.row(k).transpose();
-    ratios.Merge(EvaluateLimits(model, data, q, qd, qdd, torque, tr.t[k]));
-    if (k + 1 < rows && torque) {
-      const double dt = tr.t[k + 1] - tr.t[k];
-      const int sub = static_cast<int>(std::ceil(dt * 1000.0));
-      for (int i = 1; i < sub; ++i) {
-        const double w = static_cast<double>(i) / sub;
-        const Eigen::VectorXd qi = (1 - w) * q + w * tr.q.row(k + 1).transpose();
-        const Eigen::VectorXd qdi = (1 - w) * qd + w * tr.qd.row(k + 1).transpose();
-        const Eigen::VectorXd qddi = (1 - w) * qdd + w * tr.qdd.row(k + 1).transpose();
-        ratios.Merge(EvaluateLimits(model, data, qi, qdi, qddi, torque, tr.t[k] + w * dt));
-      }
-    }
-  }
-  return ratios;
 }
 
 }  // namespace sketchmimic

@@ -8,24 +8,9 @@
 
 #include "core/status.hpp"
 #include "robot/robot_model.hpp"
-#include "timing/feasibility.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/sampling.hpp"
 
 namespace sketchmimic {
-
-/// A trajectory sampled at fixed times: row k of each matrix is sample k.
-struct SampledTrajectory {
-  std::vector<std::string> joint_names;
-  std::vector<double> t;
-  Eigen::MatrixXd q, qd, qdd, tau;  ///< samples x joints; tau may be empty (no inertials).
-  std::vector<std::string> header_notes;  ///< Lines written as comments at the top of CSV/YAML.
-
-  int samples() const { return static_cast<int>(t.size()); }
-};
-
-/// Samples at `rate_hz` from t = 0, plus the exact end point; torques by
-/// inverse dynamics when the robot has inertials.
-Expected<SampledTrajectory> SampleTrajectory(const RobotModel& model, const Trajectory& trajectory, double rate_hz);
 
 enum class TrajectoryFormat { kCsv, kJson, kRos };
 
@@ -46,10 +31,5 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
                                                const RobotModel& model, const Eigen::VectorXd& hold);
 Expected<SampledTrajectory> ReadTrajectoryCsv(const std::string& path, const RobotModel& model,
                                               const Eigen::VectorXd& hold);
-
-/// What `sketchmimic check` measures: every row's velocities, accelerations
-/// and torques, and torques at 1 kHz between rows (states interpolated
-/// linearly, which cannot exceed the rows' own velocities and accelerations).
-LimitRatios CheckSampledTrajectory(const RobotModel& model, const SampledTrajectory& trajectory, bool check_torque);
 
 }  // namespace sketchmimic

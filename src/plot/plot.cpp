@@ -164,10 +164,11 @@ struct Range {
   bool valid() const { return lo <= hi; }
 };
 
-void Draw(Canvas& cv, const PlotAxes& ax, int ox, int oy, int w, int h) {
-  const Rgb grid{225, 225, 225}, frame{60, 60, 60}, text{20, 20, 20};
+constexpr Rgb kGridColor{225, 225, 225}, kFrameColor{60, 60, 60}, kTextColor{20, 20, 20};
+
+// The data's extent on both axes (bars span their categories and include 0).
+std::pair<Range, Range> DataRanges(const PlotAxes& ax) {
   const bool bars = !ax.bars.empty();
-  // Data ranges.
   Range xr, yr;
   for (const auto& s : ax.series) {
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -191,80 +192,97 @@ void Draw(Canvas& cv, const PlotAxes& ax, int ox, int oy, int w, int h) {
   if (!yr.valid()) yr.Add(ax.log_y ? 1 : 0), yr.Add(ax.log_y ? 10 : 1);
   if (ax.x_range) xr.lo = ax.x_range->first, xr.hi = ax.x_range->second;
   if (ax.y_range) yr.lo = ax.y_range->first, yr.hi = ax.y_range->second;
+  return {xr, yr};
+}
 
-  // Layout: title on top, x label at the bottom, y label on the left.
+// The plot area in pixels, the axes' ranges and ticks, and the mapping between them.
+struct PlotFrame {
+  double x0 = 0, y0 = 0, pw = 1, ph = 1;
+  double xlo = 0, xhi = 1, ylo = 0, yhi = 1, xs = 1, ys = 1;
+  std::vector<double> xt, yt;
+  bool log_y = false;
+  double X(double v) const { return x0 + (v - xlo) / (xhi - xlo) * pw; }
+  double Y(double v) const {
+    const double u = log_y ? (v > 0 ? std::log10(v) : -1e300) : v;
+    return y0 + ph - (u - ylo) / (yhi - ylo) * ph;
+  }
+  double YT(double t) const { return y0 + ph - (t - ylo) / (yhi - ylo) * ph; }
+};
+
+// Layout: title on top, x label at the bottom, y label on the left.
+PlotFrame MakeFrame(const PlotAxes& ax, const Range& xr, const Range& yr, int ox, int oy, int w, int h) {
+  const bool bars = !ax.bars.empty();
+  PlotFrame f;
+  f.log_y = ax.log_y;
   const double left = ox + 24 + 7.5 * kTextScale * 6, right = ox + w - 14;
   const double top = oy + (ax.title.empty() ? 12 : 18 + kTextHeight), bottom = oy + h - 28 - 2 * kTextHeight;
-  double pw = right - left, ph = bottom - top;
-
-  std::vector<double> xt, yt;
-  double xs = 1, ys = 1;
-  double xlo = xr.lo, xhi = xr.hi, ylo = yr.lo, yhi = yr.hi;
-  if (!bars) xt = NiceTicks(xlo, xhi, xs);
+  f.pw = right - left;
+  f.ph = bottom - top;
+  f.xlo = xr.lo, f.xhi = xr.hi, f.ylo = yr.lo, f.yhi = yr.hi;
+  if (!bars) f.xt = NiceTicks(f.xlo, f.xhi, f.xs);
   if (ax.log_y) {
-    ylo = std::floor(std::log10(yr.lo));
-    yhi = std::ceil(std::log10(yr.hi));
-    if (yhi <= ylo) yhi = ylo + 1;
-    for (double e = ylo; e <= yhi + 1e-9; e += 1) yt.push_back(e);
+    f.ylo = std::floor(std::log10(yr.lo));
+    f.yhi = std::ceil(std::log10(yr.hi));
+    if (f.yhi <= f.ylo) f.yhi = f.ylo + 1;
+    for (double e = f.ylo; e <= f.yhi + 1e-9; e += 1) f.yt.push_back(e);
   } else {
-    yt = NiceTicks(ylo, yhi, ys);
+    f.yt = NiceTicks(f.ylo, f.yhi, f.ys);
   }
-  double x0 = left, y0 = top;
+  f.x0 = left;
+  f.y0 = top;
   if (ax.equal_aspect && !bars && !ax.log_y) {
-    const double scale = std::min(pw / (xhi - xlo), ph / (yhi - ylo));
-    const double nw = scale * (xhi - xlo), nh = scale * (yhi - ylo);
-    x0 += 0.5 * (pw - nw);
-    y0 += 0.5 * (ph - nh);
-    pw = nw;
-    ph = nh;
+    const double scale = std::min(f.pw / (f.xhi - f.xlo), f.ph / (f.yhi - f.ylo));
+    const double nw = scale * (f.xhi - f.xlo), nh = scale * (f.yhi - f.ylo);
+    f.x0 += 0.5 * (f.pw - nw);
+    f.y0 += 0.5 * (f.ph - nh);
+    f.pw = nw;
+    f.ph = nh;
   }
-  const auto X = [&](double v) { return x0 + (v - xlo) / (xhi - xlo) * pw; };
-  const auto Y = [&](double v) {
-    const double u = ax.log_y ? (v > 0 ? std::log10(v) : -1e300) : v;
-    return y0 + ph - (u - ylo) / (yhi - ylo) * ph;
-  };
-  const auto YT = [&](double t) { return y0 + ph - (t - ylo) / (yhi - ylo) * ph; };
+  return f;
+}
 
-  // Grid and ticks.
-  for (double t : yt) {
-    const double y = YT(t);
-    cv.Line(x0, y, x0 + pw, y, 1.0, grid);
+void DrawGridAndTicks(Canvas& cv, const PlotAxes& ax, const PlotFrame& f) {
+  for (double t : f.yt) {
+    const double y = f.YT(t);
+    cv.Line(f.x0, y, f.x0 + f.pw, y, 1.0, kGridColor);
     char buf[32];
     if (ax.log_y) {
       std::snprintf(buf, sizeof(buf), "1e%d", static_cast<int>(std::lround(t)));
     } else {
-      std::snprintf(buf, sizeof(buf), "%s", FormatTick(t, ys).c_str());
+      std::snprintf(buf, sizeof(buf), "%s", FormatTick(t, f.ys).c_str());
     }
-    cv.Text(x0 - 6 - TextWidth(buf), y - 0.5 * kTextHeight, buf, text);
+    cv.Text(f.x0 - 6 - TextWidth(buf), y - 0.5 * kTextHeight, buf, kTextColor);
   }
-  if (bars) {
+  if (!ax.bars.empty()) {
     for (size_t c = 0; c < ax.categories.size(); ++c) {
-      const double x = X(static_cast<double>(c));
-      cv.Text(x - 0.5 * TextWidth(ax.categories[c]), y0 + ph + 6, ax.categories[c], text);
+      const double x = f.X(static_cast<double>(c));
+      cv.Text(x - 0.5 * TextWidth(ax.categories[c]), f.y0 + f.ph + 6, ax.categories[c], kTextColor);
     }
-  } else {
-    for (double t : xt) {
-      const double x = X(t);
-      cv.Line(x, y0, x, y0 + ph, 1.0, grid);
-      const std::string label = FormatTick(t, xs);
-      cv.Text(x - 0.5 * TextWidth(label), y0 + ph + 6, label, text);
-    }
+    return;
   }
+  for (double t : f.xt) {
+    const double x = f.X(t);
+    cv.Line(x, f.y0, x, f.y0 + f.ph, 1.0, kGridColor);
+    const std::string label = FormatTick(t, f.xs);
+    cv.Text(x - 0.5 * TextWidth(label), f.y0 + f.ph + 6, label, kTextColor);
+  }
+}
 
-  // Bars.
-  if (bars) {
+// Bars, then the series, clipped to the plot area.
+void DrawData(Canvas& cv, const PlotAxes& ax, const PlotFrame& f) {
+  if (!ax.bars.empty()) {
     const double group = 0.8, bw = group / std::max<size_t>(1, ax.bars.size());
     for (size_t b = 0; b < ax.bars.size(); ++b) {
       for (size_t c = 0; c < ax.categories.size() && c < ax.bars[b].values.size(); ++c) {
         const double v = ax.bars[b].values[c];
         if (!std::isfinite(v) || (ax.log_y && v <= 0)) continue;
-        const double xa = X(static_cast<double>(c) - 0.5 * group + b * bw), xb = X(static_cast<double>(c) - 0.5 * group + (b + 1) * bw);
-        const double base = ax.log_y ? y0 + ph : Y(0.0);
-        cv.FillRect(xa + 1, std::clamp(Y(v), y0, y0 + ph), xb - 1, base, ax.bars[b].color);
+        const double xa = f.X(static_cast<double>(c) - 0.5 * group + b * bw);
+        const double xb = f.X(static_cast<double>(c) - 0.5 * group + (b + 1) * bw);
+        const double base = ax.log_y ? f.y0 + f.ph : f.Y(0.0);
+        cv.FillRect(xa + 1, std::clamp(f.Y(v), f.y0, f.y0 + f.ph), xb - 1, base, ax.bars[b].color);
       }
     }
   }
-  // Series, clipped to the plot area.
   for (const auto& s : ax.series) {
     std::vector<std::pair<double, double>> pts;
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -272,22 +290,29 @@ void Draw(Canvas& cv, const PlotAxes& ax, int ox, int oy, int w, int h) {
         pts.push_back({NAN, NAN});
         continue;
       }
-      pts.push_back({X(s.x[i]), Y(s.y[i])});
+      pts.push_back({f.X(s.x[i]), f.Y(s.y[i])});
     }
-    cv.Polyline(pts, s.width, s.color, s.points, x0, y0, x0 + pw, y0 + ph);
+    cv.Polyline(pts, s.width, s.color, s.points, f.x0, f.y0, f.x0 + f.pw, f.y0 + f.ph);
   }
-  // Frame, labels, title.
-  cv.Line(x0, y0, x0 + pw, y0, 1.0, frame);
-  cv.Line(x0, y0 + ph, x0 + pw, y0 + ph, 1.0, frame);
-  cv.Line(x0, y0, x0, y0 + ph, 1.0, frame);
-  cv.Line(x0 + pw, y0, x0 + pw, y0 + ph, 1.0, frame);
-  if (!ax.title.empty()) cv.Text(ox + 0.5 * w - 0.5 * TextWidth(ax.title), oy + 8, ax.title, text);
-  if (!ax.x_label.empty()) {
-    cv.Text(x0 + 0.5 * pw - 0.5 * TextWidth(ax.x_label), y0 + ph + 12 + kTextHeight, ax.x_label, text);
-  }
-  if (!ax.y_label.empty()) cv.Text(ox + 6, y0 + 0.5 * ph + 0.5 * TextWidth(ax.y_label), ax.y_label, text, true);
+}
 
-  // Legend in the top-right corner.
+// Frame, axis labels and title.
+void DrawLabels(Canvas& cv, const PlotAxes& ax, const PlotFrame& f, int ox, int oy, int w) {
+  cv.Line(f.x0, f.y0, f.x0 + f.pw, f.y0, 1.0, kFrameColor);
+  cv.Line(f.x0, f.y0 + f.ph, f.x0 + f.pw, f.y0 + f.ph, 1.0, kFrameColor);
+  cv.Line(f.x0, f.y0, f.x0, f.y0 + f.ph, 1.0, kFrameColor);
+  cv.Line(f.x0 + f.pw, f.y0, f.x0 + f.pw, f.y0 + f.ph, 1.0, kFrameColor);
+  if (!ax.title.empty()) cv.Text(ox + 0.5 * w - 0.5 * TextWidth(ax.title), oy + 8, ax.title, kTextColor);
+  if (!ax.x_label.empty()) {
+    cv.Text(f.x0 + 0.5 * f.pw - 0.5 * TextWidth(ax.x_label), f.y0 + f.ph + 12 + kTextHeight, ax.x_label, kTextColor);
+  }
+  if (!ax.y_label.empty()) {
+    cv.Text(ox + 6, f.y0 + 0.5 * f.ph + 0.5 * TextWidth(ax.y_label), ax.y_label, kTextColor, true);
+  }
+}
+
+// The legend in the corner the axes ask for.
+void DrawLegend(Canvas& cv, const PlotAxes& ax, const PlotFrame& f) {
   std::vector<std::pair<std::string, Rgb>> entries;
   for (const auto& s : ax.series) {
     if (!s.label.empty()) entries.push_back({s.label, s.color});
@@ -295,20 +320,28 @@ void Draw(Canvas& cv, const PlotAxes& ax, int ox, int oy, int w, int h) {
   for (const auto& b : ax.bars) {
     if (!b.label.empty()) entries.push_back({b.label, b.color});
   }
-  if (ax.legend && !entries.empty()) {
-    double lw = 0;
-    for (const auto& e : entries) lw = std::max(lw, TextWidth(e.first));
-    const double row = kTextHeight + 6, bw = lw + 40, bh = entries.size() * row + 8;
-    const bool at_left = ax.legend_corner == PlotAxes::Corner::kTopLeft || ax.legend_corner == PlotAxes::Corner::kBottomLeft;
-    const bool at_top = ax.legend_corner == PlotAxes::Corner::kTopLeft || ax.legend_corner == PlotAxes::Corner::kTopRight;
-    const double bx = at_left ? x0 + 8 : x0 + pw - bw - 8, by = at_top ? y0 + 8 : y0 + ph - bh - 8;
-    cv.FillRect(bx, by, bx + bw, by + bh, {255, 255, 255}, 0.85);
-    for (size_t i = 0; i < entries.size(); ++i) {
-      const double y = by + 4 + i * row + 0.5 * row;
-      cv.FillRect(bx + 6, y - 2, bx + 26, y + 2, entries[i].second);
-      cv.Text(bx + 32, y - 0.5 * kTextHeight, entries[i].first, text);
-    }
+  if (!ax.legend || entries.empty()) return;
+  double lw = 0;
+  for (const auto& e : entries) lw = std::max(lw, TextWidth(e.first));
+  const double row = kTextHeight + 6, bw = lw + 40, bh = entries.size() * row + 8;
+  const bool at_left = ax.legend_corner == PlotAxes::Corner::kTopLeft || ax.legend_corner == PlotAxes::Corner::kBottomLeft;
+  const bool at_top = ax.legend_corner == PlotAxes::Corner::kTopLeft || ax.legend_corner == PlotAxes::Corner::kTopRight;
+  const double bx = at_left ? f.x0 + 8 : f.x0 + f.pw - bw - 8, by = at_top ? f.y0 + 8 : f.y0 + f.ph - bh - 8;
+  cv.FillRect(bx, by, bx + bw, by + bh, {255, 255, 255}, 0.85);
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const double y = by + 4 + i * row + 0.5 * row;
+    cv.FillRect(bx + 6, y - 2, bx + 26, y + 2, entries[i].second);
+    cv.Text(bx + 32, y - 0.5 * kTextHeight, entries[i].first, kTextColor);
   }
+}
+
+void Draw(Canvas& cv, const PlotAxes& ax, int ox, int oy, int w, int h) {
+  const auto [xr, yr] = DataRanges(ax);
+  const PlotFrame f = MakeFrame(ax, xr, yr, ox, oy, w, h);
+  DrawGridAndTicks(cv, ax, f);
+  DrawData(cv, ax, f);
+  DrawLabels(cv, ax, f, ox, oy, w);
+  DrawLegend(cv, ax, f);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ Status CheckSize(const char* what, Eigen::Index size, int nq) {
 }
 
 Status CheckData(const RobotModel& model, const RobotData& data) {
-  if (data.nq != model.nq() || data.num_bodies != static_cast<int>(model.bodies.size())) {
+  if (data.nq != model.nq() || data.num_bodies != static_cast<int>(model.bodies().size())) {
     return InvalidInput("RobotData was made for a different robot");
   }
   return Status::Ok();
@@ -43,7 +43,7 @@ void Rnea(const RobotModel& model, RobotData& data, const double* qd, const doub
   data.dw[0].setZero();
   data.dv[0] = base_acceleration;
   for (int i = 1; i < nb; ++i) {
-    const Body& body = model.bodies[i];
+    const Body& body = model.bodies()[i];
     const int p = body.parent;
     const Transform& x = data.parent_from_body[i];
     const auto rt = x.rotation.transpose();
@@ -76,7 +76,7 @@ void Rnea(const RobotModel& model, RobotData& data, const double* qd, const doub
     data.f[i] += w.cross(hf);
   }
   for (int i = nb - 1; i >= 1; --i) {
-    const Body& body = model.bodies[i];
+    const Body& body = model.bodies()[i];
     tau[i - 1] = body.type == JointType::kPrismatic ? body.axis.dot(data.f[i]) : body.axis.dot(data.n[i]);
     const int p = body.parent;
     if (p > 0) {
@@ -99,7 +99,7 @@ Status InverseDynamics(const RobotModel& model, RobotData& data, const Eigen::Re
   SM_RETURN_IF_ERROR(CheckSize("qdd", qdd.size(), model.nq()));
   SM_RETURN_IF_ERROR(CheckSize("tau", tau.size(), model.nq()));
   internal::JointTransforms(model, data, q);
-  Rnea(model, data, qd.data(), qdd.data(), -model.gravity, tau);
+  Rnea(model, data, qd.data(), qdd.data(), -model.gravity(), tau);
   return Status::Ok();
 }
 
@@ -120,7 +120,7 @@ Status GravityForces(const RobotModel& model, RobotData& data, const Eigen::Ref<
   SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
   SM_RETURN_IF_ERROR(CheckSize("gravity", gravity.size(), model.nq()));
   internal::JointTransforms(model, data, q);
-  Rnea(model, data, nullptr, nullptr, -model.gravity, gravity);
+  Rnea(model, data, nullptr, nullptr, -model.gravity(), gravity);
   return Status::Ok();
 }
 
@@ -136,7 +136,7 @@ Status MassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<con
   const int nb = data.num_bodies;
   // Spatial inertias in body coordinates, (w, v) ordering.
   for (int i = 1; i < nb; ++i) {
-    const Body& body = model.bodies[i];
+    const Body& body = model.bodies()[i];
     Matrix6d& ic = data.composite_inertia[i];
     Eigen::Matrix3d mc;
     const Vector3d& h = body.mass_com;
@@ -161,7 +161,7 @@ Status MassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<con
   };
   const auto motion_subspace = [&model](int i) {
     Eigen::Matrix<double, 6, 1> s = Eigen::Matrix<double, 6, 1>::Zero();
-    const Body& body = model.bodies[i];
+    const Body& body = model.bodies()[i];
     if (body.type == JointType::kPrismatic) {
       s.tail<3>() = body.axis;
     } else {
@@ -171,14 +171,14 @@ Status MassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<con
   };
   mass_matrix.setZero();
   for (int i = nb - 1; i >= 1; --i) {
-    const int p = model.bodies[i].parent;
+    const int p = model.bodies()[i].parent;
     const Matrix6d x = motion_transform(i);
     if (p > 0) data.composite_inertia[p].noalias() += x.transpose() * data.composite_inertia[i] * x;
     Eigen::Matrix<double, 6, 1> force = data.composite_inertia[i] * motion_subspace(i);
     mass_matrix(i - 1, i - 1) = motion_subspace(i).dot(force);
-    for (int j = i; model.bodies[j].parent > 0;) {
+    for (int j = i; model.bodies()[j].parent > 0;) {
       force = motion_transform(j).transpose() * force;
-      j = model.bodies[j].parent;
+      j = model.bodies()[j].parent;
       const double mij = motion_subspace(j).dot(force);
       mass_matrix(i - 1, j - 1) = mij;
       mass_matrix(j - 1, i - 1) = mij;
@@ -211,9 +211,9 @@ Status PathDynamics(const RobotModel& model, RobotData& data, const Eigen::Ref<c
   data.dv[0].setZero();
   data.dw2[0].setZero();
   data.dv2[0].setZero();
-  const Vector3d g0 = -model.gravity;
+  const Vector3d g0 = -model.gravity();
   for (int i = 1; i < nb; ++i) {
-    const Body& body = model.bodies[i];
+    const Body& body = model.bodies()[i];
     const int p = body.parent;
     const Transform& x = data.parent_from_body[i];
     const auto rt = x.rotation.transpose();
@@ -252,16 +252,16 @@ Status PathDynamics(const RobotModel& model, RobotData& data, const Eigen::Ref<c
   std::vector<Vector3d>& gacc = data.n3;
   gacc[0] = g0;
   for (int i = 1; i < nb; ++i) {
-    gacc[i].noalias() = data.parent_from_body[i].rotation.transpose() * gacc[model.bodies[i].parent];
+    gacc[i].noalias() = data.parent_from_body[i].rotation.transpose() * gacc[model.bodies()[i].parent];
   }
   for (int i = 1; i < nb; ++i) {
-    const Body& body = model.bodies[i];
+    const Body& body = model.bodies()[i];
     const Vector3d acc = gacc[i];
     data.f3[i] = body.mass_properties.mass * acc;
     gacc[i] = body.mass_com.cross(acc);  // n3 now holds the moment
   }
   for (int i = nb - 1; i >= 1; --i) {
-    const Body& body = model.bodies[i];
+    const Body& body = model.bodies()[i];
     const bool prismatic = body.type == JointType::kPrismatic;
     b[i - 1] = prismatic ? body.axis.dot(data.f[i]) : body.axis.dot(data.n[i]);
     a[i - 1] = prismatic ? body.axis.dot(data.f2[i]) : body.axis.dot(data.n2[i]);

@@ -23,7 +23,7 @@ inline Eigen::Matrix3d AxisRotation(const Eigen::Vector3d& axis, double angle) {
 // Fills data.parent_from_body for configuration q. Sizes already checked.
 void JointTransforms(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   for (int i = 1; i < data.num_bodies; ++i) {
-    const Body& body = model.bodies[i];
+    const Body& body = model.bodies()[i];
     Transform& x = data.parent_from_body[i];
     const double qi = q[i - 1];
     if (body.type == JointType::kPrismatic) {
@@ -52,7 +52,7 @@ namespace {
 
 Status CheckConfiguration(const RobotModel& model, const RobotData& data,
                           const Eigen::Ref<const Eigen::VectorXd>& q, const char* what) {
-  if (data.nq != model.nq() || data.num_bodies != static_cast<int>(model.bodies.size())) {
+  if (data.nq != model.nq() || data.num_bodies != static_cast<int>(model.bodies().size())) {
     return InvalidInput("RobotData was made for a different robot (nq " + std::to_string(data.nq) +
                         ", model nq " + std::to_string(model.nq()) + ")");
   }
@@ -66,11 +66,11 @@ Status CheckConfiguration(const RobotModel& model, const RobotData& data,
 }  // namespace
 
 Status ValidatePoint(const RobotModel& model, const RobotPoint& point) {
-  if (point.link < 0 || point.link >= static_cast<int>(model.links.size())) {
+  if (point.link < 0 || point.link >= static_cast<int>(model.links().size())) {
     return InvalidInput("link index " + std::to_string(point.link) + " is out of range (robot has " +
-                        std::to_string(model.links.size()) + " links)");
+                        std::to_string(model.links().size()) + " links)");
   }
-  if (!point.offset.allFinite()) return InvalidInput("point offset on link '" + model.links[point.link].name + "' is not finite");
+  if (!point.offset.allFinite()) return InvalidInput("point offset on link '" + model.links()[point.link].name + "' is not finite");
   return Status::Ok();
 }
 
@@ -79,7 +79,7 @@ Status ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::
   internal::JointTransforms(model, data, q);
   data.world_from_body[0] = Transform::Identity();
   for (int i = 1; i < data.num_bodies; ++i) {
-    const Transform& parent = data.world_from_body[model.bodies[i].parent];
+    const Transform& parent = data.world_from_body[model.bodies()[i].parent];
     const Transform& local = data.parent_from_body[i];
     Transform& out = data.world_from_body[i];
     out.rotation.noalias() = parent.rotation * local.rotation;
@@ -89,14 +89,14 @@ Status ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::
 }
 
 Transform LinkPose(const RobotModel& model, const RobotData& data, int link) {
-  assert(link >= 0 && link < static_cast<int>(model.links.size()));
-  const Link& l = model.links[link];
+  assert(link >= 0 && link < static_cast<int>(model.links().size()));
+  const Link& l = model.links()[link];
   return data.world_from_body[l.body] * l.body_from_link;
 }
 
 Eigen::Vector3d PointPosition(const RobotModel& model, const RobotData& data, const RobotPoint& point) {
-  assert(point.link >= 0 && point.link < static_cast<int>(model.links.size()));
-  const Link& l = model.links[point.link];
+  assert(point.link >= 0 && point.link < static_cast<int>(model.links().size()));
+  const Link& l = model.links()[point.link];
   return data.world_from_body[l.body] * (l.body_from_link * point.offset);
 }
 
@@ -109,8 +109,8 @@ Status PointJacobian(const RobotModel& model, const RobotData& data, const Robot
   }
   jacobian.setZero();
   const Eigen::Vector3d p = PointPosition(model, data, point);
-  for (int b = model.links[point.link].body; b > 0; b = model.bodies[b].parent) {
-    const Body& body = model.bodies[b];
+  for (int b = model.links()[point.link].body; b > 0; b = model.bodies()[b].parent) {
+    const Body& body = model.bodies()[b];
     const Transform& pose = data.world_from_body[b];
     const Eigen::Vector3d axis = pose.rotation * body.axis;
     if (body.type == JointType::kPrismatic) {
@@ -132,18 +132,18 @@ Status PointHessianContraction(const RobotModel& model, const RobotData& data, c
   // Chain of bodies from the point's body to the root, and their axes and columns.
   int chain[256];
   int len = 0;
-  for (int b = model.links[point.link].body; b > 0 && len < 256; b = model.bodies[b].parent) chain[len++] = b;
+  for (int b = model.links()[point.link].body; b > 0 && len < 256; b = model.bodies()[b].parent) chain[len++] = b;
   Eigen::Vector3d axis[256], col[256];
   for (int k = 0; k < len; ++k) {
     const int b = chain[k];
     const Transform& pose = data.world_from_body[b];
-    axis[k] = pose.rotation * model.bodies[b].axis;
-    col[k] = model.bodies[b].type == JointType::kPrismatic ? axis[k] : Eigen::Vector3d(axis[k].cross(p - pose.translation));
+    axis[k] = pose.rotation * model.bodies()[b].axis;
+    col[k] = model.bodies()[b].type == JointType::kPrismatic ? axis[k] : Eigen::Vector3d(axis[k].cross(p - pose.translation));
   }
   // chain[k] is deeper than chain[k + 1]: for i at or above j (index ki >= kj).
   for (int kj = 0; kj < len; ++kj) {
     for (int ki = kj; ki < len; ++ki) {
-      if (model.bodies[chain[ki]].type == JointType::kPrismatic) continue;
+      if (model.bodies()[chain[ki]].type == JointType::kPrismatic) continue;
       const double v = r.dot(axis[ki].cross(col[kj]));
       const int i = chain[ki] - 1, j = chain[kj] - 1;
       out(i, j) += v;

@@ -14,6 +14,7 @@ namespace sketchmimic {
 struct RobotPoint {
   int link = 0;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  bool operator==(const RobotPoint& other) const = default;
 };
 
 /// Computes the pose of every body for configuration q (size nq).

@@ -58,66 +58,67 @@ std::vector<std::string> RobotModel::DofNames() const {
 }
 
 std::optional<int> RobotModel::FindLink(const std::string& link_name) const {
-  for (int i = 0; i < static_cast<int>(links.size()); ++i) {
-    if (links[i].name == link_name) return i;
+  for (int i = 0; i < static_cast<int>(d_.links.size()); ++i) {
+    if (d_.links[i].name == link_name) return i;
   }
   return std::nullopt;
 }
 
 std::optional<int> RobotModel::FindJoint(const std::string& joint_name) const {
-  for (int i = 0; i < static_cast<int>(joints.size()); ++i) {
-    if (joints[i].name == joint_name) return i;
+  for (int i = 0; i < static_cast<int>(d_.joints.size()); ++i) {
+    if (d_.joints[i].name == joint_name) return i;
   }
   return std::nullopt;
 }
 
 std::optional<int> RobotModel::FindDof(const std::string& joint_name) const {
   const auto joint = FindJoint(joint_name);
-  if (!joint || joints[*joint].dof < 0) return std::nullopt;
-  return joints[*joint].dof;
+  if (!joint || d_.joints[*joint].dof < 0) return std::nullopt;
+  return d_.joints[*joint].dof;
 }
 
 double RobotModel::TotalMass() const {
   double mass = 0.0;
-  for (const Link& link : links) mass += link.has_inertial ? link.mass_properties.mass : 0.0;
+  for (const Link& link : d_.links) mass += link.has_inertial ? link.mass_properties.mass : 0.0;
   return mass;
 }
 
 Eigen::VectorXd RobotModel::LowerLimits() const {
   Eigen::VectorXd v(nq());
-  for (int i = 0; i < nq(); ++i) v[i] = limits[i].lower;
+  for (int i = 0; i < nq(); ++i) v[i] = d_.limits[i].lower;
   return v;
 }
 
 Eigen::VectorXd RobotModel::UpperLimits() const {
   Eigen::VectorXd v(nq());
-  for (int i = 0; i < nq(); ++i) v[i] = limits[i].upper;
+  for (int i = 0; i < nq(); ++i) v[i] = d_.limits[i].upper;
   return v;
 }
 
 Eigen::VectorXd RobotModel::NeutralConfiguration() const {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(nq());
   for (int i = 0; i < nq(); ++i) {
-    const DofLimits& l = limits[i];
+    const DofLimits& l = d_.limits[i];
     if (l.lower > 0.0 || l.upper < 0.0) q[i] = 0.5 * (l.lower + l.upper);
   }
   return q;
 }
 
-void RobotModel::FinalizeBodies() {
+RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)) {
+  std::vector<Body>& bodies = d_.bodies;
   for (Body& body : bodies) body.mass_properties = MassProperties();
-  for (const Link& link : links) {
+  for (const Link& link : d_.links) {
     if (!link.has_inertial || link.mass_properties.mass <= 0.0) continue;
     Body& body = bodies[link.body];
     body.mass_properties =
         MassProperties::Combine(body.mass_properties, link.mass_properties.Transformed(link.body_from_link));
   }
-  has_inertials = false;
+  has_inertials_ = false;
   for (size_t i = 0; i < bodies.size(); ++i) {
     Body& body = bodies[i];
     body.inertia_origin = body.mass_properties.InertiaAboutOrigin();
     body.mass_com = body.mass_properties.mass * body.mass_properties.com;
-    if (i > 0 && body.mass_properties.mass > 0.0) has_inertials = true;
+    if (i > 0 && body.mass_properties.mass > 0.0) has_inertials_ = true;
     body.axis_index = -1;
     for (int k = 0; k < 3; ++k) {
       if (body.axis[(k + 1) % 3] == 0.0 && body.axis[(k + 2) % 3] == 0.0) {
@@ -126,10 +127,30 @@ void RobotModel::FinalizeBodies() {
       }
     }
   }
-  has_acceleration_limits = nq() > 0;
-  for (const DofLimits& l : limits) {
-    if (!std::isfinite(l.acceleration)) has_acceleration_limits = false;
+  has_acceleration_limits_ = nq() > 0;
+  for (const DofLimits& l : d_.limits) {
+    if (!std::isfinite(l.acceleration)) has_acceleration_limits_ = false;
   }
+}
+
+Status CheckHasJoints(const RobotModel& model) {
+  if (model.nq() == 0) {
+    return InvalidInput("robot '" + model.name() + "' has no movable joints: there is no motion to plan");
+  }
+  return Status::Ok();
+}
+
+Status CheckPlannable(const RobotModel& model) {
+  SM_RETURN_IF_ERROR(CheckHasJoints(model));
+  if (!model.has_acceleration_limits()) {
+    for (int i = 0; i < model.nq(); ++i) {
+      if (!std::isfinite(model.limits()[i].acceleration)) {
+        return InvalidInput("robot '" + model.name() + "' has no acceleration limits (joint '" + model.DofName(i) +
+                            "' has none): they come from the limits file NAME.limits.json beside the URDF");
+      }
+    }
+  }
+  return Status::Ok();
 }
 
 }  // namespace sketchmimic

@@ -1,5 +1,5 @@
 // RobotModel: the constant description of a robot (tree, joint placements,
-// limits, inertias, visual geometry). Built once by a loader (io/urdf_loader)
+// limits, inertias, visual geometry). Built once by a loader (io/robot_loader)
 // and shared read-only between threads as std::shared_ptr<const RobotModel>.
 // Per-thread scratch space lives in RobotData (robot/robot_data.hpp).
 //
@@ -18,6 +18,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/status.hpp"
 
 namespace sketchmimic {
 
@@ -119,8 +121,9 @@ struct DofLimits {
   double effort = std::numeric_limits<double>::infinity();
 };
 
-class RobotModel {
- public:
+/// What a loader fills in: the tree, limits and gravity as read from files.
+/// Body mass properties and caches are left to RobotModel's constructor.
+struct RobotDescription {
   std::string name;
   std::string source_path;                   ///< URDF file the model came from (may be empty).
   std::string limits_path;                   ///< Limits sidecar used (empty if none).
@@ -129,14 +132,37 @@ class RobotModel {
   std::vector<Body> bodies;                  ///< bodies[0] is the root; bodies[i + 1] is moved by dof i.
   std::vector<DofLimits> limits;             ///< One per degree of freedom.
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< In the root frame.
-  bool has_acceleration_limits = false;      ///< All dofs have finite acceleration limits.
-  bool has_inertials = false;                ///< Some moving body has mass: torque limits apply.
   std::vector<std::string> warnings;         ///< Non-fatal remarks from loading (shown to the user).
+};
 
-  int nq() const { return static_cast<int>(limits.size()); }
+/// A finished, immutable robot: constructing it from a description merges the
+/// links' inertias into their bodies and computes every cache and flag, so no
+/// loader can forget a step. Shared read-only as shared_ptr<const RobotModel>;
+/// a variant (other limits, a warning more) is built from description().
+class RobotModel {
+ public:
+  RobotModel() = default;  ///< No links and no degrees of freedom.
+  explicit RobotModel(RobotDescription description);
+
+  const RobotDescription& description() const { return d_; }
+  const std::string& name() const { return d_.name; }
+  const std::string& source_path() const { return d_.source_path; }
+  const std::string& limits_path() const { return d_.limits_path; }
+  const std::vector<Link>& links() const { return d_.links; }
+  const std::vector<Joint>& joints() const { return d_.joints; }
+  const std::vector<Body>& bodies() const { return d_.bodies; }
+  const std::vector<DofLimits>& limits() const { return d_.limits; }
+  const Eigen::Vector3d& gravity() const { return d_.gravity; }
+  const std::vector<std::string>& warnings() const { return d_.warnings; }
+  /// All dofs have finite acceleration limits (a trajectory can be planned).
+  bool has_acceleration_limits() const { return has_acceleration_limits_; }
+  /// Some moving body has mass: torque limits apply.
+  bool has_inertials() const { return has_inertials_; }
+
+  int nq() const { return static_cast<int>(d_.limits.size()); }
   int root_link() const { return 0; }
   /// Name of degree of freedom i (the name of its joint).
-  const std::string& DofName(int dof) const { return joints[bodies[dof + 1].joint].name; }
+  const std::string& DofName(int dof) const { return d_.joints[d_.bodies[dof + 1].joint].name; }
   std::vector<std::string> DofNames() const;
   std::optional<int> FindLink(const std::string& link_name) const;
   std::optional<int> FindJoint(const std::string& joint_name) const;
@@ -149,9 +175,17 @@ class RobotModel {
   /// A configuration inside the limits: 0 where allowed, else the middle of the range.
   Eigen::VectorXd NeutralConfiguration() const;
 
-  /// Recomputes body inertias and caches from the links. Called by loaders
-  /// after filling links/joints/bodies.
-  void FinalizeBodies();
+ private:
+  RobotDescription d_;
+  bool has_acceleration_limits_ = false;
+  bool has_inertials_ = false;
 };
+
+/// The robot has movable joints (kInvalidInput otherwise).
+Status CheckHasJoints(const RobotModel& model);
+
+/// A robot a trajectory can be planned for: it has movable joints and every
+/// one of them an acceleration limit (kInvalidInput naming what is missing).
+Status CheckPlannable(const RobotModel& model);
 
 }  // namespace sketchmimic

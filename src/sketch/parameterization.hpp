@@ -13,6 +13,7 @@
 
 #include "core/status.hpp"
 #include "sketch/sketch.hpp"
+#include "spline/sampled_curve.hpp"
 
 namespace sketchmimic {
 
@@ -22,7 +23,7 @@ class SketchParameterization {
   static Expected<SketchParameterization> Create(const std::vector<const Sketch*>& sketches,
                                                  const std::vector<double>& weights);
 
-  int num_sketches() const { return static_cast<int>(x_.size()); }
+  int num_sketches() const { return curves_.num_curves(); }
   /// T_f: length of the common time span (seconds).
   double duration() const { return t_.back() - t_.front(); }
   double start_time() const { return t_.front(); }
@@ -37,14 +38,15 @@ class SketchParameterization {
   /// Arc length of sketch k over the common span.
   double Length(int k) const;
   /// Grid of nodes (s_j, t_j) the parameterization interpolates.
-  const std::vector<double>& nodes_s() const { return s_; }
+  const std::vector<double>& nodes_s() const { return curves_.nodes; }
   const std::vector<double>& nodes_t() const { return t_; }
-  const std::vector<double>& weights() const { return weights_; }
+  const std::vector<double>& weights() const { return curves_.weights; }
+  /// The sketches as curves over s (what knot placement works on).
+  const SampledCurves& curves() const { return curves_; }
 
  private:
-  std::vector<double> s_, t_;
-  std::vector<std::vector<Eigen::Vector3d>> x_;
-  std::vector<double> weights_;
+  SampledCurves curves_;      ///< x_k(t_x(s_j)) at the nodes s_j.
+  std::vector<double> t_;     ///< t_j at the nodes.
 };
 
 }  // namespace sketchmimic

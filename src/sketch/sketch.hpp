@@ -21,6 +21,7 @@ struct Sketch {
   double Length() const;
   /// Linear interpolation in time (clamped to the sketch's time span).
   Eigen::Vector3d PositionAt(double time) const;
+  bool operator==(const Sketch& other) const = default;
 };
 
 /// Checks the rules every sketch must meet: at least 2 samples, finite and
@@ -28,15 +29,5 @@ struct Sketch {
 /// The message names the source and the offending sample, or its file line
 /// when `lines` (one per sample) is given.
 Status ValidateSketch(const Sketch& sketch, const std::vector<int>* lines = nullptr);
-
-/// Parses CSV text with header `t,x,y,z` (columns in any order; extra columns
-/// ignored; `#` lines and blank lines skipped). Errors name source:line.
-Expected<Sketch> ParseSketchCsv(const std::string& text, const std::string& source);
-
-/// Reads and validates a sketch CSV file.
-Expected<Sketch> ReadSketchCsv(const std::string& path);
-
-/// CSV text of a sketch (header t,x,y,z), full precision.
-std::string FormatSketchCsv(const Sketch& sketch);
 
 }  // namespace sketchmimic

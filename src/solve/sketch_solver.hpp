@@ -14,39 +14,21 @@
 #include "geometric/path_fit.hpp"
 #include "robot/robot_model.hpp"
 #include "sketch/parameterization.hpp"
-#include "sketch/sketch.hpp"
+#include "sketch/target.hpp"
+#include "solve/metrics.hpp"
 #include "timing/time_optimizer.hpp"
 
 namespace sketchmimic {
 
-/// One mimicked (point, sketch) pair.
-struct SketchTarget {
-  RobotPoint point;
-  Sketch sketch;
-  double weight = 1.0;
-};
-
 struct SolveOptions {
   GeometricOptions geometric;  ///< alpha, control points, knots, IK seeds.
   TimingOptions timing;        ///< beta, gamma, segments, torque limits, dense check.
+
+  bool operator==(const SolveOptions& other) const = default;
 };
 
-/// The paper's metrics plus the dense-check ratios and solve times.
-struct SolveMetrics {
-  double geometric_mse = 0.0;  ///< eq. 3: integral of ||FK(q(t_q(s))) - x(t_x(s))||^2 ds (m^2; weighted mean over points).
-  double temporal_mse = 0.0;   ///< eq. 4: integral of (t_q(s) - t_x(s) t_f / T_f)^2 ds (s^2).
-  double duration = 0.0;       ///< t_f (s).
-  double sketch_duration = 0.0;///< T_f (s).
-  LimitRatios ratios;          ///< Worst |value| / limit when re-sampled at 1 kHz.
-  bool feasible = false;
-  bool torque_checked = false;
-  double geometric_ms = 0.0, timing_ms = 0.0, total_ms = 0.0;
-  int geometric_iterations = 0, timing_iterations = 0;
-  int timing_refinements = 0;
-  bool geometric_warm = false, timing_warm = false;
-  std::string geometric_status, timing_status;
-  std::vector<std::string> warnings;  ///< E.g. a sketch mostly out of reach.  ///< Each stage's solver status (e.g. "solved", "iteration_limit").
-};
+/// Checks every option of both stages and the weights, once, before any work.
+Status ValidateSolveOptions(const SolveOptions& options);
 
 struct SolveResult {
   Trajectory trajectory;
@@ -55,9 +37,9 @@ struct SolveResult {
 
 class SketchSolver {
  public:
-  /// Validates the targets and builds the common sketch parameterization.
+  /// Validates the targets (every one drawn) and builds their common parameterization.
   static Expected<std::unique_ptr<SketchSolver>> Create(std::shared_ptr<const RobotModel> model,
-                                                        std::vector<SketchTarget> targets);
+                                                        std::vector<MimicTarget> targets);
 
   /// Solves, reusing earlier work where the options allow (see above).
   Expected<SolveResult> Solve(const SolveOptions& options, const ProgressCallback& progress = {},
@@ -67,17 +49,18 @@ class SketchSolver {
 
   const RobotModel& model() const { return *model_; }
   const SketchParameterization& parameterization() const { return param_; }
-  const std::vector<SketchTarget>& targets() const { return targets_; }
-  const std::vector<PathTarget>& path_targets() const { return path_targets_; }
+  const std::vector<MimicTarget>& targets() const { return targets_; }
 
  private:
-  SketchSolver(std::shared_ptr<const RobotModel> model, std::vector<SketchTarget> targets,
+  SketchSolver(std::shared_ptr<const RobotModel> model, std::vector<MimicTarget> targets,
                SketchParameterization param);
-  Expected<SolveResult> Finish(const SolveOptions& options, const JointPath& path, const TimingResult& timing);
+  Expected<int> RunStageOne(const SolveOptions& options, bool warm, const ProgressCallback& progress,
+                            const StopToken& stop, double& ms);
+  Status PrepareStageTwo(const SolveOptions& options);
+  SolveResult Finish(const SolveOptions& options, const TimingResult& timing) const;
 
   std::shared_ptr<const RobotModel> model_;
-  std::vector<SketchTarget> targets_;
-  std::vector<PathTarget> path_targets_;
+  std::vector<MimicTarget> targets_;
   SketchParameterization param_;
   // Cache of the last solve.
   std::unique_ptr<GeometricOptions> last_geometric_;
@@ -86,13 +69,5 @@ class SketchSolver {
   std::unique_ptr<TimingSolver> timing_solver_;
   double geometric_mse_ = 0.0;  ///< Metric of the cached path.
 };
-
-/// The sketch timing along s for a K-segment time scaling.
-SketchTiming MakeSketchTiming(const SketchParameterization& param, int segments);
-
-/// Metrics of a trajectory against sketches (used by every method and `check`).
-SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<PathTarget>& targets,
-                            const SketchParameterization& param, const Trajectory& trajectory, bool check_torque,
-                            double tolerance);
 
 }  // namespace sketchmimic

@@ -5,17 +5,17 @@
 
 namespace sketchmimic {
 
-std::vector<double> KnotGoodness(const SketchParameterization& sketch, double h, double epsilon, int samples) {
+std::vector<double> KnotGoodness(const SampledCurves& curves, double h, double epsilon, int samples) {
   samples = std::max(samples, 3);
   std::vector<double> kappa(samples, 0.0);
   for (int i = 0; i < samples; ++i) {
     // Keep the stencil inside [0, 1] near the ends.
     const double s = std::clamp(static_cast<double>(i) / (samples - 1), h, 1.0 - h);
     double value = 0.0;
-    for (int k = 0; k < sketch.num_sketches(); ++k) {
+    for (int k = 0; k < curves.num_curves(); ++k) {
       const Eigen::Vector3d d2 =
-          (sketch.PositionAt(k, s + h) + sketch.PositionAt(k, s - h) - 2.0 * sketch.PositionAt(k, s)) / (h * h);
-      value += sketch.weights()[k] * d2.norm();
+          (curves.PositionAt(k, s + h) + curves.PositionAt(k, s - h) - 2.0 * curves.PositionAt(k, s)) / (h * h);
+      value += curves.weights[k] * d2.norm();
     }
     kappa[i] = value;
   }
@@ -27,22 +27,22 @@ std::vector<double> KnotGoodness(const SketchParameterization& sketch, double h,
   return g;
 }
 
-double DefaultKnotStep(const SketchParameterization& sketch, int num_control_points) {
+double DefaultKnotStep(const SampledCurves& curves, int num_control_points) {
   // Noise: RMS distance of each node from the midpoint of its neighbours;
   // for white noise of deviation sigma that RMS is sqrt(1.5) sigma.
-  const auto& s = sketch.nodes_s();
+  const auto& s = curves.nodes;
   double total_length = 0.0, sum = 0.0;
   int count = 0;
-  for (int k = 0; k < sketch.num_sketches(); ++k) {
-    total_length += sketch.weights()[k] * sketch.Length(k);
+  for (int k = 0; k < curves.num_curves(); ++k) {
+    total_length += curves.weights[k] * curves.Length(k);
     for (size_t j = 1; j + 1 < s.size(); ++j) {
-      const Eigen::Vector3d mid = 0.5 * (sketch.PositionAt(k, s[j - 1]) + sketch.PositionAt(k, s[j + 1]));
-      sum += sketch.weights()[k] * (sketch.PositionAt(k, s[j]) - mid).squaredNorm();
+      const Eigen::Vector3d mid = 0.5 * (curves.PositionAt(k, s[j - 1]) + curves.PositionAt(k, s[j + 1]));
+      sum += curves.weights[k] * (curves.PositionAt(k, s[j]) - mid).squaredNorm();
       ++count;
     }
   }
   double weight_sum = 0.0;
-  for (double w : sketch.weights()) weight_sum += w;
+  for (double w : curves.weights) weight_sum += w;
   const double sigma = count > 0 ? std::sqrt(sum / count / 1.5) : 0.0;
   const double length = total_length / std::max(weight_sum, 1e-12);
   const double intervals = std::max(1, num_control_points - 3);
@@ -50,14 +50,14 @@ double DefaultKnotStep(const SketchParameterization& sketch, int num_control_poi
   return std::clamp(h, 1e-3, 0.5 / intervals);
 }
 
-BSplineBasis CurvatureBasedBasis(const SketchParameterization& sketch, int num_control_points,
+BSplineBasis CurvatureBasedBasis(const SampledCurves& curves, int num_control_points,
                                  const KnotOptions& options) {
   num_control_points = std::max(num_control_points, BSplineBasis::kOrder);
   const int intervals = num_control_points - 3;
   if (intervals <= 1) return BSplineBasis::Uniform(num_control_points);
-  const double h = options.step > 0.0 ? options.step : DefaultKnotStep(sketch, num_control_points);
+  const double h = options.step > 0.0 ? options.step : DefaultKnotStep(curves, num_control_points);
   const int samples = std::max(options.samples, 4 * intervals);
-  const std::vector<double> g = KnotGoodness(sketch, h, std::clamp(options.epsilon, 0.0, 1.0), samples);
+  const std::vector<double> g = KnotGoodness(curves, h, std::clamp(options.epsilon, 0.0, 1.0), samples);
   // Cumulative sum G(s) by the trapezoid rule.
   std::vector<double> cumulative(samples, 0.0);
   for (int i = 1; i < samples; ++i) cumulative[i] = cumulative[i - 1] + 0.5 * (g[i] + g[i - 1]);

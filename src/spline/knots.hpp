@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "sketch/parameterization.hpp"
 #include "spline/bspline.hpp"
+#include "spline/sampled_curve.hpp"
 
 namespace sketchmimic {
 
@@ -16,21 +16,23 @@ struct KnotOptions {
   double step = 0.0;
   /// Samples of g(s) used to build its cumulative sum.
   int samples = 2000;
+
+  bool operator==(const KnotOptions& other) const = default;
 };
 
 /// The goodness g(s) = (1 - eps) kappa(s) / mean(kappa) + eps at `samples`
 /// uniform parameters, where kappa is the weighted norm of the second
-/// difference (x(s+h) + x(s-h) - 2x(s)) / h^2 of the sketches. Normalizing by
+/// difference (x(s+h) + x(s-h) - 2x(s)) / h^2 of the curves. Normalizing by
 /// the mean makes eps the share of uniform allocation, whatever the units.
-std::vector<double> KnotGoodness(const SketchParameterization& sketch, double h, double epsilon, int samples);
+std::vector<double> KnotGoodness(const SampledCurves& curves, double h, double epsilon, int samples);
 
-/// Noise-based default step h (about twice the typical sample noise, in s units).
-double DefaultKnotStep(const SketchParameterization& sketch, int num_control_points);
+/// Noise-based default step h (about twice the typical node noise, in s units).
+double DefaultKnotStep(const SampledCurves& curves, int num_control_points);
 
 /// Interior knots at equal divisions of the cumulative goodness, for a clamped
 /// cubic spline with num_control_points control points (>= 4). Knots are kept
 /// at least a quarter of the uniform spacing apart.
-BSplineBasis CurvatureBasedBasis(const SketchParameterization& sketch, int num_control_points,
+BSplineBasis CurvatureBasedBasis(const SampledCurves& curves, int num_control_points,
                                  const KnotOptions& options = {});
 
 }  // namespace sketchmimic

@@ -33,7 +33,7 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
   LimitRatios r;
   const int n = model.nq();
   for (int j = 0; j < n; ++j) {
-    const DofLimits& l = model.limits[j];
+    const DofLimits& l = model.limits()[j];
     r.position_excess = std::max({r.position_excess, q[j] - l.upper, l.lower - q[j]});
     const double v = std::abs(qd[j]) / l.velocity;
     if (v > r.velocity) {
@@ -48,12 +48,12 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
       r.acceleration_time = t;
     }
   }
-  if (check_torque && model.has_inertials) {
+  if (check_torque && model.has_inertials()) {
     thread_local Eigen::VectorXd tau;
     tau.resize(n);
     if (InverseDynamics(model, data, q, qd, qdd, tau).ok()) {
       for (int j = 0; j < n; ++j) {
-        const double e = std::abs(tau[j]) / model.limits[j].effort;
+        const double e = std::abs(tau[j]) / model.limits()[j].effort;
         if (e > r.torque) {
           r.torque = e;
           r.torque_joint = j;
@@ -62,7 +62,7 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
       }
       if (tau_out) *tau_out = tau;
     }
-  } else if (tau_out && model.has_inertials) {
+  } else if (tau_out && model.has_inertials()) {
     tau_out->resize(n);
     (void)InverseDynamics(model, data, q, qd, qdd, *tau_out);
   }

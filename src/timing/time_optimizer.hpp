@@ -10,11 +10,12 @@
 // extra variables tied to x by one equality per segment, which keeps every
 // matrix sparse.
 //
-// Limits are enforced at both ends of every segment; the result is then
-// re-sampled densely (1 kHz and every segment boundary) and, where a limit is
-// exceeded between constraint points, a constraint point is added there and
-// the problem re-solved from the previous solution, until the dense check
-// passes.
+// Limits are enforced at both ends and the middle of every segment
+// (timing/constraint_rows.hpp); the result is then re-sampled densely (1 kHz
+// and every segment boundary) and, where a limit is exceeded between
+// constraint points, a constraint point is added there and the problem
+// re-solved from the previous solution, until the dense check passes. The
+// strategies for each round are in timing/strategies.hpp.
 #pragma once
 
 #include <memory>
@@ -23,10 +24,10 @@
 #include "core/progress.hpp"
 #include "core/status.hpp"
 #include "robot/robot_model.hpp"
-#include "solve/nlp.hpp"
 #include "spline/bspline.hpp"
 #include "timing/feasibility.hpp"
 #include "timing/time_scaling.hpp"
+#include "timing/timing_problem.hpp"
 
 namespace sketchmimic {
 
@@ -38,7 +39,7 @@ enum class TimeOptimalSolver {
 
 /// How the beta > 0 (temporal mimicking) problem is solved.
 enum class TemporalSolver {
-  kBarrier,  ///< Banded primal barrier Newton method (timing/barrier_solver.hpp).
+  kBarrier,  ///< Banded primal barrier Newton method (optim/barrier_solver.hpp).
   kIpopt,    ///< Ipopt on the same problem in the paper's variables (the cross-check).
 };
 
@@ -67,28 +68,29 @@ struct TimingOptions {
   /// until the dense check passes. Off only for inner solves that must be a
   /// smooth function of the path (the iterative-decoupled baseline).
   bool uniform_slowdown = true;
+
+  bool operator==(const TimingOptions& other) const = default;
 };
 
-/// Sketch timing along the path's parameter: normalized times t_x(s_i) / T_f
-/// at the nodes and the sketch's speed there (for the initial guess).
-struct SketchTiming {
-  double duration = 0.0;             ///< T_f of the sketch (s); 0 when there is no sketch.
-  std::vector<double> normalized;    ///< t_x(s_i) / T_f at i = 0..K (empty: no temporal term).
-  std::vector<double> initial_speed; ///< sd guess 1 / t_x'(s_i) at the nodes (empty: uniform).
-};
+/// Checks the ranges of segments, iteration and refinement counts, check
+/// rate, feasibility tolerance and max duration (not the weights).
+Status ValidateTimingOptions(const TimingOptions& options);
+
+/// Checks weights for a solve: finite, >= 0, not both 0.
+Status ValidateTimingWeights(double beta, double gamma);
 
 struct TimingResult {
   TimeScaling scaling;
   LimitRatios ratios;              ///< From the final dense check.
   bool feasible = false;           ///< Dense check within the tolerance.
   double temporal_error = 0.0;     ///< f_t (s^2) at the nodes.
-  int iterations = 0;              ///< Ipopt iterations over all (re-)solves.
+  int iterations = 0;              ///< Solver iterations over all (re-)solves.
   int refinements = 0;             ///< Constraint points added by the dense check.
   double slowdown = 1.0;           ///< Speed factor of a last-resort uniform slowdown (1: none was needed).
   int solves = 0;
   double solve_ms = 0.0;           ///< All solves and dense checks.
   double setup_ms = 0.0;           ///< Path dynamics precomputation.
-  std::string solver_status;
+  TimingStatus status = TimingStatus::kConverged;  ///< How the last round's solve ended.
   int constraints = 0;             ///< Linear limit rows in the final problem.
 };
 

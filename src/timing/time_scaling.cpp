@@ -15,6 +15,13 @@ TimeScaling::TimeScaling(std::vector<double> x) : x_(std::move(x)) {
   }
 }
 
+TimeScaling ScalingFromScaledSpeeds(const Eigen::VectorXd& y, double t_ref) {
+  const int k = static_cast<int>(y.size()) + 1;
+  std::vector<double> x(k + 1, 0.0);
+  for (int i = 1; i < k; ++i) x[i] = std::max(0.0, y[i - 1]) / (t_ref * t_ref);
+  return TimeScaling(std::move(x));
+}
+
 PathState TimeScaling::AtTime(double t) const {
   PathState state;
   if (empty()) return state;

@@ -48,6 +48,11 @@ class TimeScaling {
   std::vector<double> t_;
 };
 
+/// The scaling whose interior nodes 1..K-1 have the squared path speeds
+/// y_i / t_ref^2 (the solvers' variables, in units of t_ref; negative values
+/// count as rest), at rest at both ends: K = y.size() + 1 segments.
+TimeScaling ScalingFromScaledSpeeds(const Eigen::VectorXd& y, double t_ref);
+
 /// q(t), qd(t), qdd(t) of the trajectory q(t) = p(s(t)).
 struct TrajectoryPoint {
   double t = 0.0;

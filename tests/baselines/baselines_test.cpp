@@ -3,20 +3,22 @@
 // and return trajectories that pass the 1 kHz check.
 #include <gtest/gtest.h>
 
-#include "baselines/iterative.hpp"
+#include "baselines/baselines.hpp"
 #include "baselines/pollard.hpp"
+#include "geometric/initial_path.hpp"
 #include "geometric/path_fit.hpp"
 #include "spline/knots.hpp"
 #include "support/test_support.hpp"
+#include "io/sketch_io.hpp"
 
 namespace sketchmimic {
 namespace {
 
-std::vector<SketchTarget> LoopsTargets(const RobotModel& model, double time_scale = 1.0) {
+std::vector<MimicTarget> LoopsTargets(const RobotModel& model, double time_scale = 1.0) {
   auto sketch = ReadSketchCsv(testing::SourcePath("assets/sketches/planar4_loops.csv"));
   EXPECT_TRUE(sketch.ok());
   for (double& t : sketch->t) t *= time_scale;
-  return {SketchTarget{RobotPoint{*model.FindLink("tip"), Eigen::Vector3d::Zero()}, *sketch, 1.0}};
+  return {MimicTarget{RobotPoint{*model.FindLink("tip"), Eigen::Vector3d::Zero()}, *sketch, 1.0}};
 }
 
 double Objective(const SolveMetrics& m, double beta, double gamma) {
@@ -24,22 +26,22 @@ double Objective(const SolveMetrics& m, double beta, double gamma) {
 }
 
 // J of the baselines' common starting point: the IK-seeded initial path, time-optimally timed.
-double StartObjective(std::shared_ptr<const RobotModel> model, const std::vector<SketchTarget>& targets,
+double StartObjective(std::shared_ptr<const RobotModel> model, const std::vector<MimicTarget>& targets,
                       const BaselineOptions& o) {
-  auto solver = SketchSolver::Create(model, targets);
-  EXPECT_TRUE(solver.ok());
-  const BSplineBasis basis = CurvatureBasedBasis((*solver)->parameterization(), o.control_points);
-  auto cp = InitialControlPoints(*model, (*solver)->path_targets(), (*solver)->parameterization(), basis, 4, 1);
+  auto param = ParameterizeTargets(targets);
+  EXPECT_TRUE(param.ok());
+  const BSplineBasis basis = CurvatureBasedBasis(param->curves(), o.control_points);
+  auto cp = InitialControlPoints(*model, targets, *param, basis, 4, 1);
   EXPECT_TRUE(cp.ok());
   const JointPath path{basis, *cp};
   TimingOptions to;
   to.segments = o.segments;
-  const SketchTiming timing = MakeSketchTiming((*solver)->parameterization(), o.segments);
+  const SketchTiming timing = MakeSketchTiming(*param, o.segments);
   auto ts = TimingSolver::Create(model, path, timing, to);
   EXPECT_TRUE(ts.ok());
   auto r = (*ts)->Solve(o.beta, o.gamma);
   EXPECT_TRUE(r.ok());
-  const SolveMetrics m = ComputeMetrics(*model, (*solver)->path_targets(), (*solver)->parameterization(),
+  const SolveMetrics m = ComputeMetrics(*model, targets, *param,
                                         Trajectory{path, r->scaling}, true, 1e-3);
   return Objective(m, o.beta, o.gamma);
 }
@@ -50,13 +52,13 @@ TEST(Pollard, KeepsTheSketchClockAndEveryLimit) {
   auto r = SolvePollard(model, targets);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_NEAR(r->trajectory.t.back(), 3.0, 1e-9);
-  EXPECT_LE(r->ratios.Max(), 1.0 + 1e-9);
-  EXPECT_LE(r->ratios.position_excess, 1e-9);
+  EXPECT_LE(r->metrics.ratios.Max(), 1.0 + 1e-9);
+  EXPECT_LE(r->metrics.ratios.position_excess, 1e-9);
   // The same samples through the check `sketchmimic check` runs.
   const LimitRatios checked = CheckSampledTrajectory(*model, r->trajectory, true);
   EXPECT_LE(checked.Max(), 1.0 + 1e-3);
   // Too fast for planar4: the tip cannot stay on the path.
-  EXPECT_GT(r->geometric_mse, 0.1);
+  EXPECT_GT(r->metrics.geometric_mse, 0.1);
 }
 
 TEST(Pollard, FollowsASketchSlowEnoughForTheRobot) {
@@ -64,8 +66,8 @@ TEST(Pollard, FollowsASketchSlowEnoughForTheRobot) {
   auto r = SolvePollard(model, LoopsTargets(*model, 6.0));
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_NEAR(r->trajectory.t.back(), 18.0, 1e-9);
-  EXPECT_LT(r->geometric_mse, 1e-3);
-  EXPECT_LE(r->ratios.Max(), 1.0 + 1e-9);
+  EXPECT_LT(r->metrics.geometric_mse, 1e-3);
+  EXPECT_LE(r->metrics.ratios.Max(), 1.0 + 1e-9);
 }
 
 TEST(Coupled, ImprovesOnItsStartAndPassesTheDenseCheck) {

@@ -1,7 +1,7 @@
 // BVH motion capture; if it parses (and is small: frames x joints <= 2e4), three
 // joints' trajectories as sketches.
 #include "fuzz_support.hpp"
-#include "sketch/bvh.hpp"
+#include "io/bvh_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace sketchmimic;

@@ -1,5 +1,6 @@
 // Stage 1: analytic derivatives against finite differences, the bounded
 // Newton method against Ipopt, limits, and exact fits of reachable strokes.
+#include "geometric/initial_path.hpp"
 #include "geometric/path_fit.hpp"
 
 #include <gtest/gtest.h>
@@ -14,7 +15,7 @@ TEST(PathFit, GradientAndExactHessianMatchFiniteDifferences) {
   const auto ex = testing::Planar4Loops();
   GeometricOptions options;
   options.control_points = 8;
-  const BSplineBasis basis = CurvatureBasedBasis(*ex.param, 8);
+  const BSplineBasis basis = CurvatureBasedBasis(ex.param->curves(), 8);
   auto cp = InitialControlPoints(*ex.model, ex.targets, *ex.param, basis, 1, 1);
   ASSERT_TRUE(cp.ok()) << cp.status().message();
   JointPath path{basis, *cp};
@@ -46,8 +47,8 @@ TEST(PathFit, BoundedNewtonReachesIpoptsOptimum) {
     auto ipopt = FitPath(*ex.model, ex.targets, *ex.param, options);
     ASSERT_TRUE(newton.ok()) << newton.status().message();
     ASSERT_TRUE(ipopt.ok()) << ipopt.status().message();
-    EXPECT_LE(newton->objective, ipopt->objective * (1 + 1e-6)) << ex.model->name;
-    EXPECT_GE(newton->objective, ipopt->objective * (1 - 1e-3)) << ex.model->name;
+    EXPECT_LE(newton->objective, ipopt->objective * (1 + 1e-6)) << ex.model->name();
+    EXPECT_GE(newton->objective, ipopt->objective * (1 - 1e-3)) << ex.model->name();
   }
 }
 
@@ -59,8 +60,8 @@ TEST(PathFit, ControlPointsStayWithinJointLimits) {
   ASSERT_TRUE(result.ok());
   for (int a = 0; a < result->path.control_points.rows(); ++a) {
     for (int j = 0; j < ex.model->nq(); ++j) {
-      EXPECT_GE(result->path.control_points(a, j), ex.model->limits[j].lower) << a << "," << j;
-      EXPECT_LE(result->path.control_points(a, j), ex.model->limits[j].upper) << a << "," << j;
+      EXPECT_GE(result->path.control_points(a, j), ex.model->limits()[j].lower) << a << "," << j;
+      EXPECT_LE(result->path.control_points(a, j), ex.model->limits()[j].upper) << a << "," << j;
     }
   }
 }
@@ -75,7 +76,7 @@ TEST(PathFit, ReachableStrokeIsFollowedClosely) {
     GeometricOptions options;
     options.alpha = 0.0;
     options.control_points = 20;
-    auto result = FitPath(*model, {PathTarget{tip, 0}}, *param, options);
+    auto result = FitPath(*model, {MimicTarget{tip, stroke, 1.0}}, *param, options);
     ASSERT_TRUE(result.ok()) << result.status().message();
     const double length = stroke.Length();
     EXPECT_LT(std::sqrt(result->geometric_error), 2e-3 * length) << name << ": RMS error over the stroke";
@@ -84,7 +85,7 @@ TEST(PathFit, ReachableStrokeIsFollowedClosely) {
 
 TEST(PathFit, PointOnTheFixedBaseIsRejected) {
   auto ex = testing::Planar4Loops();
-  auto result = FitPath(*ex.model, {PathTarget{RobotPoint{*ex.model->FindLink("base"), Eigen::Vector3d::Zero()}, 0}},
+  auto result = FitPath(*ex.model, {MimicTarget{RobotPoint{*ex.model->FindLink("base"), Eigen::Vector3d::Zero()}, ex.sketch, 1.0}},
                         *ex.param, GeometricOptions{});
   ASSERT_FALSE(result.ok());
   EXPECT_NE(result.status().message().find("fixed to the robot's base"), std::string::npos) << result.status().message();

@@ -26,8 +26,8 @@ TEST(Ik, ConvergesToRandomReachableTargetsWithinLimits) {
       auto result = SolveIk(*model, data, {IkTarget{tip, goal, 1.0}}, seed);
       ASSERT_TRUE(result.ok());
       for (int j = 0; j < model->nq(); ++j) {
-        EXPECT_GE(result->q[j], model->limits[j].lower);
-        EXPECT_LE(result->q[j], model->limits[j].upper);
+        EXPECT_GE(result->q[j], model->limits()[j].lower);
+        EXPECT_LE(result->q[j], model->limits()[j].upper);
       }
       converged += result->converged;
       if (result->converged) EXPECT_LT(result->error, 1e-6);

@@ -30,19 +30,19 @@ TEST(RobotLoader, LoadsPlanar4WithItsSidecar) {
   auto model = LoadRobot(SourcePath("robots/planar4.urdf"));
   ASSERT_TRUE(model.ok()) << model.status().message();
   const RobotModel& m = **model;
-  EXPECT_EQ(m.name, "planar4");
+  EXPECT_EQ(m.name(), "planar4");
   ASSERT_EQ(m.nq(), 4);
   EXPECT_EQ(m.DofNames(), (std::vector<std::string>{"joint1", "joint2", "joint3", "joint4"}));
-  EXPECT_TRUE(m.has_acceleration_limits);
-  EXPECT_TRUE(m.has_inertials);
-  EXPECT_DOUBLE_EQ(m.limits[0].acceleration, 8.0);
-  EXPECT_DOUBLE_EQ(m.limits[3].effort, 50.0);
-  EXPECT_EQ(m.gravity, Eigen::Vector3d(0, 0, -9.81));
+  EXPECT_TRUE(m.has_acceleration_limits());
+  EXPECT_TRUE(m.has_inertials());
+  EXPECT_DOUBLE_EQ(m.limits()[0].acceleration, 8.0);
+  EXPECT_DOUBLE_EQ(m.limits()[3].effort, 50.0);
+  EXPECT_EQ(m.gravity(), Eigen::Vector3d(0, 0, -9.81));
   EXPECT_NEAR(m.TotalMass(), 40.0, 1e-12);
   // The tip link is merged into the last body by its fixed joint.
   const int tip = *m.FindLink("tip");
-  EXPECT_EQ(m.links[tip].body, 4);
-  EXPECT_NEAR(m.links[tip].body_from_link.translation.x(), 1.5, 1e-12);
+  EXPECT_EQ(m.links()[tip].body, 4);
+  EXPECT_NEAR(m.links()[tip].body_from_link.translation.x(), 1.5, 1e-12);
 }
 
 TEST(RobotLoader, LoadsTx90lMeshesAndMergesFixedFrames) {
@@ -50,15 +50,15 @@ TEST(RobotLoader, LoadsTx90lMeshesAndMergesFixedFrames) {
   ASSERT_TRUE(model.ok()) << model.status().message();
   const RobotModel& m = **model;
   EXPECT_EQ(m.nq(), 6);
-  EXPECT_EQ(m.bodies.size(), 7u);
-  EXPECT_EQ(m.links.size(), 10u);
+  EXPECT_EQ(m.bodies().size(), 7u);
+  EXPECT_EQ(m.links().size(), 10u);
   EXPECT_NEAR(m.TotalMass(), 56.541, 1e-3);
-  for (const Link& link : m.links) {
+  for (const Link& link : m.links()) {
     for (const Geometry& g : link.visuals) {
       EXPECT_FALSE(g.mesh_path.empty()) << "mesh of " << link.name << " not resolved: " << g.mesh_uri;
     }
   }
-  EXPECT_TRUE(m.warnings.empty());
+  EXPECT_TRUE(m.warnings().empty());
 }
 
 TEST(RobotLoader, MissingFileIsNotFound) {
@@ -160,9 +160,9 @@ TEST(RobotLoader, RobotWithoutInertialsLoadsWithTorqueLimitsUnavailable) {
     <limit lower="-1" upper="1" velocity="1" effort="0"/></joint></robot>)";
   auto model = ParseUrdf(xml, "light.urdf", ".");
   ASSERT_TRUE(model.ok()) << model.status().message();
-  EXPECT_FALSE(model->has_inertials);
-  ASSERT_FALSE(model->warnings.empty());
-  EXPECT_THAT(model->warnings.back(), HasSubstr("torque limits are unavailable"));
+  EXPECT_FALSE(model->has_inertials());
+  ASSERT_FALSE(model->warnings().empty());
+  EXPECT_THAT(model->warnings().back(), HasSubstr("torque limits are unavailable"));
 }
 
 TEST(RobotLoader, MissingMeshIsAWarningNotAFailure) {
@@ -172,7 +172,7 @@ TEST(RobotLoader, MissingMeshIsAWarningNotAFailure) {
   auto model = LoadRobot(path);
   ASSERT_TRUE(model.ok()) << model.status().message();
   bool warned = false;
-  for (const auto& w : (*model)->warnings) warned |= w.find("meshes/nothere.stl") != std::string::npos;
+  for (const auto& w : (*model)->warnings()) warned |= w.find("meshes/nothere.stl") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 
@@ -193,22 +193,27 @@ class LimitsFileTest : public ::testing::Test {
     ASSERT_TRUE(model.ok()) << model.status().message();
     model_ = *model;
   }
-  Status Apply(const std::string& json) { return ApplyLimitsJson(model_, json, "arm.limits.json"); }
+  Status Apply(const std::string& json) {
+    auto applied = ApplyLimitsJson(model_, json, "arm.limits.json");
+    if (!applied.ok()) return applied.status();
+    model_ = std::move(applied).value();
+    return Status::Ok();
+  }
   RobotModel model_;
 };
 
 TEST_F(LimitsFileTest, AppliesAccelerationGravityAndOverrides) {
   ASSERT_TRUE(Apply(R"({"gravity": [0, -9.8, 0], "acceleration": {"j1": 5}, "velocity": {"j1": 1.5}})").ok());
-  EXPECT_DOUBLE_EQ(model_.limits[0].acceleration, 5.0);
-  EXPECT_DOUBLE_EQ(model_.limits[0].velocity, 1.5);
-  EXPECT_EQ(model_.gravity, Eigen::Vector3d(0, -9.8, 0));
-  EXPECT_TRUE(model_.has_acceleration_limits);
+  EXPECT_DOUBLE_EQ(model_.limits()[0].acceleration, 5.0);
+  EXPECT_DOUBLE_EQ(model_.limits()[0].velocity, 1.5);
+  EXPECT_EQ(model_.gravity(), Eigen::Vector3d(0, -9.8, 0));
+  EXPECT_TRUE(model_.has_acceleration_limits());
 }
 
 TEST_F(LimitsFileTest, MissingAccelerationNamesTheJoint) {
   const Status s = Apply(R"({"gravity": [0, 0, -9.81]})");
   EXPECT_THAT(s.message(), HasSubstr("arm.limits.json: acceleration limit of joint 'j1' is missing"));
-  EXPECT_FALSE(model_.has_acceleration_limits) << "model must be unchanged on error";
+  EXPECT_FALSE(model_.has_acceleration_limits()) << "model must be unchanged on error";
 }
 
 TEST_F(LimitsFileTest, UnknownJointIsRejected) {
@@ -236,12 +241,12 @@ TEST(RobotLoader, ExplicitLimitsFileReplacesSidecar) {
   const std::string other = dir.Write("other.json", R"({"acceleration": {"j1": 7}})");
   auto sidecar = LoadRobot(urdf);
   ASSERT_TRUE(sidecar.ok()) << sidecar.status().message();
-  EXPECT_DOUBLE_EQ((*sidecar)->limits[0].acceleration, 3.0);
+  EXPECT_DOUBLE_EQ((*sidecar)->limits()[0].acceleration, 3.0);
   RobotLoadOptions options;
   options.limits_path = other;
   auto explicit_limits = LoadRobot(urdf, options);
   ASSERT_TRUE(explicit_limits.ok());
-  EXPECT_DOUBLE_EQ((*explicit_limits)->limits[0].acceleration, 7.0);
+  EXPECT_DOUBLE_EQ((*explicit_limits)->limits()[0].acceleration, 7.0);
 }
 
 TEST(RobotLoader, MalformedSidecarFailsTheLoad) {

@@ -31,7 +31,7 @@ class DynamicsOnShippedRobot : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     model_ = testing::LoadOrDie(GetParam());
-    if (!model_->has_inertials) GTEST_SKIP() << "robot has no inertials";
+    if (!model_->has_inertials()) GTEST_SKIP() << "robot has no inertials";
   }
   std::shared_ptr<const RobotModel> model_;
 };
@@ -39,7 +39,7 @@ class DynamicsOnShippedRobot : public ::testing::TestWithParam<std::string> {
 TEST_P(DynamicsOnShippedRobot, InverseDynamicsMatchesKdl) {
   const RobotModel& model = *model_;
   const auto ref = testing::BuildKdlReference(GetParam());
-  const KDL::Vector g(model.gravity.x(), model.gravity.y(), model.gravity.z());
+  const KDL::Vector g(model.gravity().x(), model.gravity().y(), model.gravity().z());
   KDL::TreeIdSolver_RNE solver(ref.tree, g);
   RobotData data(model);
   std::mt19937_64 rng(17);
@@ -138,15 +138,15 @@ TEST_P(DynamicsOnShippedRobot, SerialChainMassMatrixMatchesKdl) {
   const auto ref = testing::BuildKdlReference(GetParam());
   // Only serial robots: the chain from the root to the deepest link.
   int deepest = 0;
-  for (int l = 0; l < static_cast<int>(model.links.size()); ++l) {
-    if (model.links[l].body > model.links[deepest].body) deepest = l;
+  for (int l = 0; l < static_cast<int>(model.links().size()); ++l) {
+    if (model.links()[l].body > model.links()[deepest].body) deepest = l;
   }
   int moving_on_path = 0;
-  for (int b = model.links[deepest].body; b > 0; b = model.bodies[b].parent) ++moving_on_path;
+  for (int b = model.links()[deepest].body; b > 0; b = model.bodies()[b].parent) ++moving_on_path;
   if (moving_on_path != model.nq()) GTEST_SKIP() << "not a serial chain";
   KDL::Chain chain;
-  ASSERT_TRUE(ref.tree.getChain(ref.root, model.links[deepest].name, chain));
-  const KDL::Vector g(model.gravity.x(), model.gravity.y(), model.gravity.z());
+  ASSERT_TRUE(ref.tree.getChain(ref.root, model.links()[deepest].name, chain));
+  const KDL::Vector g(model.gravity().x(), model.gravity().y(), model.gravity().z());
   KDL::ChainDynParam dyn(chain, g);
   RobotData data(model);
   std::mt19937_64 rng(37);
@@ -188,7 +188,7 @@ TEST(Dynamics, Planar4HoldsItselfHorizontalWithinEffortLimits) {
   Eigen::VectorXd g(4);
   ASSERT_TRUE(GravityForces(*model, data, Eigen::VectorXd::Zero(4), g).ok());
   for (int i = 0; i < 4; ++i) {
-    const double ratio = std::abs(g[i]) / model->limits[i].effort;
+    const double ratio = std::abs(g[i]) / model->limits()[i].effort;
     EXPECT_LT(ratio, 0.9) << model->DofName(i);
     EXPECT_GT(ratio, 0.25) << model->DofName(i);
   }

@@ -45,8 +45,8 @@ TEST_P(KinematicsVsKdl, LinkPosesMatch) {
     const Eigen::VectorXd q = testing::RandomConfiguration(*model, rng);
     ASSERT_TRUE(ForwardKinematics(*model, data, q).ok());
     const KDL::JntArray qk = ToKdlJoints(*model, ref, q);
-    for (int l = 0; l < static_cast<int>(model->links.size()); ++l) {
-      const std::string& name = model->links[l].name;
+    for (int l = 0; l < static_cast<int>(model->links().size()); ++l) {
+      const std::string& name = model->links()[l].name;
       KDL::Frame frame;
       ASSERT_GE(fk.JntToCart(qk, frame, name), 0) << name;
       const Transform pose = LinkPose(*model, data, l);
@@ -73,11 +73,11 @@ TEST_P(KinematicsVsKdl, PointJacobiansMatch) {
     const Eigen::VectorXd q = testing::RandomConfiguration(*model, rng);
     ASSERT_TRUE(ForwardKinematics(*model, data, q).ok());
     const KDL::JntArray qk = ToKdlJoints(*model, ref, q);
-    for (int l = 1; l < static_cast<int>(model->links.size()); ++l) {
+    for (int l = 1; l < static_cast<int>(model->links().size()); ++l) {
       const RobotPoint point{l, Eigen::Vector3d(offset(rng), offset(rng), offset(rng))};
       ASSERT_TRUE(PointJacobian(*model, data, point, jacobian).ok());
       KDL::Jacobian jk(model->nq());
-      ASSERT_GE(jac_solver.JntToJac(qk, jk, model->links[l].name), 0);
+      ASSERT_GE(jac_solver.JntToJac(qk, jk, model->links()[l].name), 0);
       // KDL's reference point is the link origin: shift it to the point.
       const Transform pose = LinkPose(*model, data, l);
       const Eigen::Vector3d shift = pose.rotation * point.offset;
@@ -87,7 +87,7 @@ TEST_P(KinematicsVsKdl, PointJacobiansMatch) {
         const int ki = ref.q_index_of_joint.at(model->DofName(i));
         for (int r = 0; r < 3; ++r) {
           EXPECT_NEAR(jacobian(r, i), jk(r, ki), kRelTol * scale)
-              << "link " << model->links[l].name << " dof " << i << " row " << r << " state " << k;
+              << "link " << model->links()[l].name << " dof " << i << " row " << r << " state " << k;
         }
       }
     }
@@ -106,7 +106,7 @@ TEST_P(KinematicsFiniteDifference, PointJacobianMatchesCentralDifferences) {
   const double h = 1e-6;
   for (int k = 0; k < 30; ++k) {
     const Eigen::VectorXd q = testing::RandomConfiguration(*model, rng);
-    const int link = static_cast<int>(model->links.size()) - 1;
+    const int link = static_cast<int>(model->links().size()) - 1;
     const RobotPoint point{link, Eigen::Vector3d(0.1, -0.05, 0.2)};
     ASSERT_TRUE(ForwardKinematics(*model, data, q).ok());
     ASSERT_TRUE(PointJacobian(*model, data, point, jacobian).ok());

@@ -1,5 +1,5 @@
 // Sketch CSV reading and validation, and the common arc-length parameterization.
-#include "sketch/sketch.hpp"
+#include "io/sketch_io.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

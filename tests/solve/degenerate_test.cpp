@@ -10,6 +10,7 @@
 #include "io/robot_loader.hpp"
 #include "solve/sketch_solver.hpp"
 #include "support/test_support.hpp"
+#include "io/sketch_io.hpp"
 
 namespace sketchmimic {
 namespace {
@@ -41,7 +42,7 @@ Sketch Stroke(std::vector<double> t, std::vector<Eigen::Vector3d> x) {
 
 Expected<SolveResult> Solve(std::shared_ptr<const RobotModel> model, const std::string& link, Sketch sketch,
                             double beta = 1.0) {
-  auto solver = SketchSolver::Create(model, {SketchTarget{RobotPoint{*model->FindLink(link), Eigen::Vector3d::Zero()},
+  auto solver = SketchSolver::Create(model, {MimicTarget{RobotPoint{*model->FindLink(link), Eigen::Vector3d::Zero()},
                                                           std::move(sketch), 1.0}});
   if (!solver.ok()) return solver.status();
   SolveOptions o;
@@ -128,9 +129,9 @@ TEST(Degenerate, MissingInertialsTurnTorqueLimitsOffWithAWarning) {
   testing::TempDir dir;
   auto model = Planar4Variant(dir, "<inertial>[^]*?</inertial>", "", std::string("{") + kPlanar4Accelerations + "}");
   ASSERT_TRUE(model);
-  EXPECT_FALSE(model->has_inertials);
-  ASSERT_FALSE(model->warnings.empty());
-  EXPECT_THAT(model->warnings.back(), HasSubstr("torque limits are unavailable"));
+  EXPECT_FALSE(model->has_inertials());
+  ASSERT_FALSE(model->warnings().empty());
+  EXPECT_THAT(model->warnings().back(), HasSubstr("torque limits are unavailable"));
   auto r = Solve(model, "tip", Loops());
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_TRUE(r->metrics.feasible);

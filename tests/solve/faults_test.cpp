@@ -6,10 +6,11 @@
 #include <stdexcept>
 
 #include "io/scene_io.hpp"
-#include "solve/nlp.hpp"
+#include "optim/nlp.hpp"
 #include "solve/sketch_solver.hpp"
 #include "support/test_support.hpp"
 #include "timing/feasibility.hpp"
+#include "io/sketch_io.hpp"
 
 namespace sketchmimic {
 namespace {
@@ -71,7 +72,7 @@ std::unique_ptr<SketchSolver> LoopsSolver() {
   auto model = testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"));
   auto sketch = ReadSketchCsv(testing::SourcePath("assets/sketches/planar4_loops.csv"));
   EXPECT_TRUE(sketch.ok());
-  auto solver = SketchSolver::Create(model, {SketchTarget{RobotPoint{*model->FindLink("tip"), {}}, *sketch, 1.0}});
+  auto solver = SketchSolver::Create(model, {MimicTarget{RobotPoint{*model->FindLink("tip"), {}}, *sketch, 1.0}});
   EXPECT_TRUE(solver.ok());
   return std::move(solver).value();
 }

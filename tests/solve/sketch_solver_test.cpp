@@ -12,7 +12,7 @@ namespace {
 
 std::unique_ptr<SketchSolver> Planar4Solver() {
   auto ex = testing::Planar4Loops();
-  auto solver = SketchSolver::Create(ex.model, {SketchTarget{ex.targets[0].point, ex.sketch, 1.0}});
+  auto solver = SketchSolver::Create(ex.model, {MimicTarget{ex.targets[0].point, ex.sketch, 1.0}});
   EXPECT_TRUE(solver.ok()) << solver.status().message();
   return std::move(solver).value();
 }
@@ -97,7 +97,7 @@ TEST(SketchSolver, SeveralPointsFollowTheirOwnSketches) {
   // Two strokes from one joint motion: both reachable at once.
   const Sketch a = testing::ReachableStroke(*model, tool, 3.0);
   const Sketch b = testing::ReachableStroke(*model, wrist, 3.0);
-  auto solver = SketchSolver::Create(model, {SketchTarget{tool, a, 1.0}, SketchTarget{wrist, b, 1.0}});
+  auto solver = SketchSolver::Create(model, {MimicTarget{tool, a, 1.0}, MimicTarget{wrist, b, 1.0}});
   ASSERT_TRUE(solver.ok()) << solver.status().message();
   SolveOptions options = Options(0.0, 1.0, 0.01);
   options.geometric.control_points = 20;
@@ -111,7 +111,7 @@ TEST(SketchSolver, UnreachableSketchIsFollowedAsCloselyAsPossible) {
   auto ex = testing::Planar4Loops();
   Sketch far = ex.sketch;
   for (auto& x : far.x) x += Eigen::Vector3d(4.0, 0, 0);  // partly beyond the 6 m reach
-  auto solver = SketchSolver::Create(ex.model, {SketchTarget{ex.targets[0].point, far, 1.0}});
+  auto solver = SketchSolver::Create(ex.model, {MimicTarget{ex.targets[0].point, far, 1.0}});
   ASSERT_TRUE(solver.ok());
   auto result = (*solver)->Solve(Options(1e-8, 1.0, 0.01));
   ASSERT_TRUE(result.ok()) << result.status().message();
@@ -121,10 +121,10 @@ TEST(SketchSolver, UnreachableSketchIsFollowedAsCloselyAsPossible) {
 
 TEST(SketchSolver, RobotWithoutAccelerationLimitsIsRefusedClearly) {
   auto ex = testing::Planar4Loops();
-  auto bare = std::make_shared<RobotModel>(*ex.model);
-  for (auto& l : bare->limits) l.acceleration = std::numeric_limits<double>::infinity();
-  bare->FinalizeBodies();
-  auto solver = SketchSolver::Create(bare, {SketchTarget{ex.targets[0].point, ex.sketch, 1.0}});
+  RobotDescription d = ex.model->description();
+  for (auto& l : d.limits) l.acceleration = std::numeric_limits<double>::infinity();
+  auto bare = std::make_shared<const RobotModel>(std::move(d));
+  auto solver = SketchSolver::Create(bare, {MimicTarget{ex.targets[0].point, ex.sketch, 1.0}});
   ASSERT_TRUE(solver.ok());
   auto result = (*solver)->Solve(Options(1e-8, 1.0, 0.01));
   ASSERT_FALSE(result.ok());

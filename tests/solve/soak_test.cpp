@@ -73,7 +73,7 @@ TEST(Soak, ThousandRandomSolvesWithoutCrashOrMemoryGrowth) {
   int ok = 0, errors = 0, infeasible = 0;
   for (int i = 0; i < solves; ++i) {
     if (i == warmup) rss_start = ResidentMiB();
-    auto solver = SketchSolver::Create(model, {SketchTarget{tip, RandomStroke(rng), 1.0}});
+    auto solver = SketchSolver::Create(model, {MimicTarget{tip, RandomStroke(rng), 1.0}});
     ASSERT_TRUE(solver.ok()) << solver.status().message();
     SolveOptions o;
     o.geometric.alpha = alphas[rng() % 3];

@@ -137,14 +137,14 @@ TEST(Knots, CurvatureBasedKnotsCrowdIntoTheCorner) {
   ASSERT_TRUE(p.ok());
   KnotOptions options;
   options.epsilon = 0.2;
-  const BSplineBasis basis = CurvatureBasedBasis(*p, 20, options);
+  const BSplineBasis basis = CurvatureBasedBasis(p->curves(), 20, options);
   ASSERT_EQ(basis.num_control_points(), 20);
   int near_corner = 0;
   for (double k : basis.InteriorKnots()) near_corner += std::abs(k - 0.5) < 0.1;
   // Uniform knots would put 3 of the 16 interior knots within 0.1 of the corner.
   EXPECT_GE(near_corner, 6);
   options.epsilon = 1.0;  // uniform allocation
-  const auto uniform = CurvatureBasedBasis(*p, 20, options).InteriorKnots();
+  const auto uniform = CurvatureBasedBasis(p->curves(), 20, options).InteriorKnots();
   for (size_t i = 0; i < uniform.size(); ++i) EXPECT_NEAR(uniform[i], (i + 1) / 17.0, 2e-3);
 }
 

@@ -6,6 +6,7 @@
 
 #include "robot/kinematics.hpp"
 #include "support/test_support.hpp"
+#include "io/sketch_io.hpp"
 
 namespace sketchmimic::testing {
 
@@ -21,7 +22,7 @@ Example Load(const std::string& robot, const std::string& sketch, const std::str
   }
   e.sketch = *s;
   e.param = std::make_shared<SketchParameterization>(*SketchParameterization::Create({&e.sketch}, {1.0}));
-  e.targets = {PathTarget{RobotPoint{*e.model->FindLink(link), Eigen::Vector3d::Zero()}, 0}};
+  e.targets = {MimicTarget{RobotPoint{*e.model->FindLink(link), Eigen::Vector3d::Zero()}, e.sketch, 1.0}};
   return e;
 }
 
@@ -39,7 +40,7 @@ Sketch ReachableStroke(const RobotModel& model, const RobotPoint& point, double 
     const double u = k / 120.0;
     Eigen::VectorXd q = mid;
     for (int j = 0; j < model.nq(); ++j) {
-      const DofLimits& l = model.limits[j];
+      const DofLimits& l = model.limits()[j];
       const double range = std::isfinite(l.upper - l.lower) ? 0.25 * (l.upper - l.lower) : 1.0;
       q[j] = std::clamp(mid[j] + range * std::sin(M_PI * u * (1.0 + 0.3 * j)) * (j % 2 ? 0.5 : 1.0), l.lower, l.upper);
     }

@@ -8,6 +8,7 @@
 #include "geometric/path_fit.hpp"
 #include "sketch/parameterization.hpp"
 #include "sketch/sketch.hpp"
+#include "sketch/target.hpp"
 
 namespace sketchmimic::testing {
 
@@ -15,7 +16,7 @@ struct Example {
   std::shared_ptr<const RobotModel> model;
   Sketch sketch;
   std::shared_ptr<SketchParameterization> param;
-  std::vector<PathTarget> targets;
+  std::vector<MimicTarget> targets;  ///< One: the point and the sketch.
 };
 
 /// planar4 with assets/sketches/planar4_loops.csv on its tip.

@@ -37,7 +37,7 @@ std::shared_ptr<const RobotModel> LoadOrDie(const std::string& urdf_path) {
 Eigen::VectorXd RandomConfiguration(const RobotModel& model, std::mt19937_64& rng) {
   Eigen::VectorXd q(model.nq());
   for (int i = 0; i < model.nq(); ++i) {
-    const DofLimits& l = model.limits[i];
+    const DofLimits& l = model.limits()[i];
     const double lo = std::isfinite(l.lower) ? l.lower : -M_PI;
     const double hi = std::isfinite(l.upper) ? l.upper : M_PI;
     q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
@@ -54,14 +54,14 @@ Eigen::VectorXd RandomSymmetric(const Eigen::VectorXd& scale, std::mt19937_64& r
 
 Eigen::VectorXd VelocityLimits(const RobotModel& model) {
   Eigen::VectorXd v(model.nq());
-  for (int i = 0; i < model.nq(); ++i) v[i] = std::isfinite(model.limits[i].velocity) ? model.limits[i].velocity : 3.0;
+  for (int i = 0; i < model.nq(); ++i) v[i] = std::isfinite(model.limits()[i].velocity) ? model.limits()[i].velocity : 3.0;
   return v;
 }
 
 Eigen::VectorXd AccelerationLimits(const RobotModel& model) {
   Eigen::VectorXd v(model.nq());
   for (int i = 0; i < model.nq(); ++i) {
-    v[i] = std::isfinite(model.limits[i].acceleration) ? model.limits[i].acceleration : 10.0;
+    v[i] = std::isfinite(model.limits()[i].acceleration) ? model.limits()[i].acceleration : 10.0;
   }
   return v;
 }

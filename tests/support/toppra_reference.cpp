@@ -54,7 +54,7 @@ ToppraResult ToppraTimeOptimal(const RobotModel& model, const JointPath& path, i
     auto& hp = stage[i];
     hp.push_back({-1.0, 0.0, 0.0});  // x >= 0
     for (int j = 0; j < nq; ++j) {
-      const DofLimits& l = model.limits[j];
+      const DofLimits& l = model.limits()[j];
       if (std::abs(dq[j]) > 1e-12) hp.push_back({dq[j] * dq[j], 0.0, l.velocity * l.velocity});
       hp.push_back({ddq[j], dq[j], l.acceleration});
       hp.push_back({-ddq[j], -dq[j], l.acceleration});

@@ -126,8 +126,9 @@ TEST(TemporalMimicking, TemporalErrorFallsAsBetaRises) {
 
 TEST(TimeScaling, RobotThatCannotHoldItselfIsInfeasible) {
   const FittedPath& f = Planar4();
-  auto weak = std::make_shared<RobotModel>(*f.example.model);
-  weak->limits[0].effort = 50.0;  // the shoulder needs up to ~440 N m against gravity
+  RobotDescription d = f.example.model->description();
+  d.limits[0].effort = 50.0;  // the shoulder needs up to ~440 N m against gravity
+  auto weak = std::make_shared<const RobotModel>(std::move(d));
   auto solver = TimingSolver::Create(weak, f.path, SketchTiming{}, TimingOptions{});
   ASSERT_FALSE(solver.ok());
   EXPECT_EQ(solver.status().code(), StatusCode::kInfeasible);

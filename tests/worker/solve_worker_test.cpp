@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "support/test_support.hpp"
+#include "io/sketch_io.hpp"
 
 namespace sketchmimic::ui {
 namespace {
@@ -20,7 +21,7 @@ SolveRequest LoopsRequest(uint64_t revision, double beta = 1.0) {
   r.revision = revision;
   r.targets_revision = 1;
   r.model = model;
-  r.targets = {SketchTarget{RobotPoint{*model->FindLink("tip"), Eigen::Vector3d::Zero()}, sketch, 1.0}};
+  r.targets = {MimicTarget{RobotPoint{*model->FindLink("tip"), Eigen::Vector3d::Zero()}, sketch, 1.0}};
   r.options.timing.beta = beta;
   r.options.timing.gamma = 0.01;
   return r;

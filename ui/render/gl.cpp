@@ -90,168 +90,108 @@ PFNGLVIEWPORTPROC sm_glViewport = nullptr;
 
 namespace sketchmimic::gl {
 
+namespace {
+
+// Every GL function the renderer and ImGui's backend use: where its pointer
+// goes, and whether the editor cannot run without it.
+struct Entry {
+  const char* name;
+  void** slot;
+  bool required;
+};
+
+}  // namespace
+
 const char* LoadFunctions(ProcLoader loader) {
-  sm_glActiveTexture = reinterpret_cast<PFNGLACTIVETEXTUREPROC>(loader("glActiveTexture"));
-  if (!sm_glActiveTexture) return "glActiveTexture";
-  sm_glAttachShader = reinterpret_cast<PFNGLATTACHSHADERPROC>(loader("glAttachShader"));
-  if (!sm_glAttachShader) return "glAttachShader";
-  sm_glBindBuffer = reinterpret_cast<PFNGLBINDBUFFERPROC>(loader("glBindBuffer"));
-  if (!sm_glBindBuffer) return "glBindBuffer";
-  sm_glBindFramebuffer = reinterpret_cast<PFNGLBINDFRAMEBUFFERPROC>(loader("glBindFramebuffer"));
-  if (!sm_glBindFramebuffer) return "glBindFramebuffer";
-  sm_glBindRenderbuffer = reinterpret_cast<PFNGLBINDRENDERBUFFERPROC>(loader("glBindRenderbuffer"));
-  if (!sm_glBindRenderbuffer) return "glBindRenderbuffer";
-  sm_glBindSampler = reinterpret_cast<PFNGLBINDSAMPLERPROC>(loader("glBindSampler"));
-  sm_glBindTexture = reinterpret_cast<PFNGLBINDTEXTUREPROC>(loader("glBindTexture"));
-  if (!sm_glBindTexture) return "glBindTexture";
-  sm_glBindVertexArray = reinterpret_cast<PFNGLBINDVERTEXARRAYPROC>(loader("glBindVertexArray"));
-  if (!sm_glBindVertexArray) return "glBindVertexArray";
-  sm_glBlendEquation = reinterpret_cast<PFNGLBLENDEQUATIONPROC>(loader("glBlendEquation"));
-  if (!sm_glBlendEquation) return "glBlendEquation";
-  sm_glBlendEquationSeparate = reinterpret_cast<PFNGLBLENDEQUATIONSEPARATEPROC>(loader("glBlendEquationSeparate"));
-  if (!sm_glBlendEquationSeparate) return "glBlendEquationSeparate";
-  sm_glBlendFunc = reinterpret_cast<PFNGLBLENDFUNCPROC>(loader("glBlendFunc"));
-  if (!sm_glBlendFunc) return "glBlendFunc";
-  sm_glBlendFuncSeparate = reinterpret_cast<PFNGLBLENDFUNCSEPARATEPROC>(loader("glBlendFuncSeparate"));
-  if (!sm_glBlendFuncSeparate) return "glBlendFuncSeparate";
-  sm_glBlitFramebuffer = reinterpret_cast<PFNGLBLITFRAMEBUFFERPROC>(loader("glBlitFramebuffer"));
-  if (!sm_glBlitFramebuffer) return "glBlitFramebuffer";
-  sm_glBufferData = reinterpret_cast<PFNGLBUFFERDATAPROC>(loader("glBufferData"));
-  if (!sm_glBufferData) return "glBufferData";
-  sm_glBufferSubData = reinterpret_cast<PFNGLBUFFERSUBDATAPROC>(loader("glBufferSubData"));
-  if (!sm_glBufferSubData) return "glBufferSubData";
-  sm_glCheckFramebufferStatus = reinterpret_cast<PFNGLCHECKFRAMEBUFFERSTATUSPROC>(loader("glCheckFramebufferStatus"));
-  if (!sm_glCheckFramebufferStatus) return "glCheckFramebufferStatus";
-  sm_glClear = reinterpret_cast<PFNGLCLEARPROC>(loader("glClear"));
-  if (!sm_glClear) return "glClear";
-  sm_glClearColor = reinterpret_cast<PFNGLCLEARCOLORPROC>(loader("glClearColor"));
-  if (!sm_glClearColor) return "glClearColor";
-  sm_glClipControl = reinterpret_cast<PFNGLCLIPCONTROLPROC>(loader("glClipControl"));
-  sm_glCompileShader = reinterpret_cast<PFNGLCOMPILESHADERPROC>(loader("glCompileShader"));
-  if (!sm_glCompileShader) return "glCompileShader";
-  sm_glCreateProgram = reinterpret_cast<PFNGLCREATEPROGRAMPROC>(loader("glCreateProgram"));
-  if (!sm_glCreateProgram) return "glCreateProgram";
-  sm_glCreateShader = reinterpret_cast<PFNGLCREATESHADERPROC>(loader("glCreateShader"));
-  if (!sm_glCreateShader) return "glCreateShader";
-  sm_glCullFace = reinterpret_cast<PFNGLCULLFACEPROC>(loader("glCullFace"));
-  if (!sm_glCullFace) return "glCullFace";
-  sm_glDeleteBuffers = reinterpret_cast<PFNGLDELETEBUFFERSPROC>(loader("glDeleteBuffers"));
-  if (!sm_glDeleteBuffers) return "glDeleteBuffers";
-  sm_glDeleteFramebuffers = reinterpret_cast<PFNGLDELETEFRAMEBUFFERSPROC>(loader("glDeleteFramebuffers"));
-  if (!sm_glDeleteFramebuffers) return "glDeleteFramebuffers";
-  sm_glDeleteProgram = reinterpret_cast<PFNGLDELETEPROGRAMPROC>(loader("glDeleteProgram"));
-  if (!sm_glDeleteProgram) return "glDeleteProgram";
-  sm_glDeleteRenderbuffers = reinterpret_cast<PFNGLDELETERENDERBUFFERSPROC>(loader("glDeleteRenderbuffers"));
-  if (!sm_glDeleteRenderbuffers) return "glDeleteRenderbuffers";
-  sm_glDeleteShader = reinterpret_cast<PFNGLDELETESHADERPROC>(loader("glDeleteShader"));
-  if (!sm_glDeleteShader) return "glDeleteShader";
-  sm_glDeleteTextures = reinterpret_cast<PFNGLDELETETEXTURESPROC>(loader("glDeleteTextures"));
-  if (!sm_glDeleteTextures) return "glDeleteTextures";
-  sm_glDeleteVertexArrays = reinterpret_cast<PFNGLDELETEVERTEXARRAYSPROC>(loader("glDeleteVertexArrays"));
-  if (!sm_glDeleteVertexArrays) return "glDeleteVertexArrays";
-  sm_glDepthFunc = reinterpret_cast<PFNGLDEPTHFUNCPROC>(loader("glDepthFunc"));
-  if (!sm_glDepthFunc) return "glDepthFunc";
-  sm_glDepthMask = reinterpret_cast<PFNGLDEPTHMASKPROC>(loader("glDepthMask"));
-  if (!sm_glDepthMask) return "glDepthMask";
-  sm_glDetachShader = reinterpret_cast<PFNGLDETACHSHADERPROC>(loader("glDetachShader"));
-  if (!sm_glDetachShader) return "glDetachShader";
-  sm_glDisable = reinterpret_cast<PFNGLDISABLEPROC>(loader("glDisable"));
-  if (!sm_glDisable) return "glDisable";
-  sm_glDisableVertexAttribArray = reinterpret_cast<PFNGLDISABLEVERTEXATTRIBARRAYPROC>(loader("glDisableVertexAttribArray"));
-  if (!sm_glDisableVertexAttribArray) return "glDisableVertexAttribArray";
-  sm_glDrawArrays = reinterpret_cast<PFNGLDRAWARRAYSPROC>(loader("glDrawArrays"));
-  if (!sm_glDrawArrays) return "glDrawArrays";
-  sm_glDrawElements = reinterpret_cast<PFNGLDRAWELEMENTSPROC>(loader("glDrawElements"));
-  if (!sm_glDrawElements) return "glDrawElements";
-  sm_glDrawElementsBaseVertex = reinterpret_cast<PFNGLDRAWELEMENTSBASEVERTEXPROC>(loader("glDrawElementsBaseVertex"));
-  sm_glEnable = reinterpret_cast<PFNGLENABLEPROC>(loader("glEnable"));
-  if (!sm_glEnable) return "glEnable";
-  sm_glEnableVertexAttribArray = reinterpret_cast<PFNGLENABLEVERTEXATTRIBARRAYPROC>(loader("glEnableVertexAttribArray"));
-  if (!sm_glEnableVertexAttribArray) return "glEnableVertexAttribArray";
-  sm_glFinish = reinterpret_cast<PFNGLFINISHPROC>(loader("glFinish"));
-  if (!sm_glFinish) return "glFinish";
-  sm_glFlush = reinterpret_cast<PFNGLFLUSHPROC>(loader("glFlush"));
-  if (!sm_glFlush) return "glFlush";
-  sm_glFramebufferRenderbuffer = reinterpret_cast<PFNGLFRAMEBUFFERRENDERBUFFERPROC>(loader("glFramebufferRenderbuffer"));
-  if (!sm_glFramebufferRenderbuffer) return "glFramebufferRenderbuffer";
-  sm_glGenBuffers = reinterpret_cast<PFNGLGENBUFFERSPROC>(loader("glGenBuffers"));
-  if (!sm_glGenBuffers) return "glGenBuffers";
-  sm_glGenFramebuffers = reinterpret_cast<PFNGLGENFRAMEBUFFERSPROC>(loader("glGenFramebuffers"));
-  if (!sm_glGenFramebuffers) return "glGenFramebuffers";
-  sm_glGenRenderbuffers = reinterpret_cast<PFNGLGENRENDERBUFFERSPROC>(loader("glGenRenderbuffers"));
-  if (!sm_glGenRenderbuffers) return "glGenRenderbuffers";
-  sm_glGenTextures = reinterpret_cast<PFNGLGENTEXTURESPROC>(loader("glGenTextures"));
-  if (!sm_glGenTextures) return "glGenTextures";
-  sm_glGenVertexArrays = reinterpret_cast<PFNGLGENVERTEXARRAYSPROC>(loader("glGenVertexArrays"));
-  if (!sm_glGenVertexArrays) return "glGenVertexArrays";
-  sm_glGetAttribLocation = reinterpret_cast<PFNGLGETATTRIBLOCATIONPROC>(loader("glGetAttribLocation"));
-  if (!sm_glGetAttribLocation) return "glGetAttribLocation";
-  sm_glGetError = reinterpret_cast<PFNGLGETERRORPROC>(loader("glGetError"));
-  if (!sm_glGetError) return "glGetError";
-  sm_glGetIntegerv = reinterpret_cast<PFNGLGETINTEGERVPROC>(loader("glGetIntegerv"));
-  if (!sm_glGetIntegerv) return "glGetIntegerv";
-  sm_glGetProgramInfoLog = reinterpret_cast<PFNGLGETPROGRAMINFOLOGPROC>(loader("glGetProgramInfoLog"));
-  if (!sm_glGetProgramInfoLog) return "glGetProgramInfoLog";
-  sm_glGetProgramiv = reinterpret_cast<PFNGLGETPROGRAMIVPROC>(loader("glGetProgramiv"));
-  if (!sm_glGetProgramiv) return "glGetProgramiv";
-  sm_glGetShaderInfoLog = reinterpret_cast<PFNGLGETSHADERINFOLOGPROC>(loader("glGetShaderInfoLog"));
-  if (!sm_glGetShaderInfoLog) return "glGetShaderInfoLog";
-  sm_glGetShaderiv = reinterpret_cast<PFNGLGETSHADERIVPROC>(loader("glGetShaderiv"));
-  if (!sm_glGetShaderiv) return "glGetShaderiv";
-  sm_glGetString = reinterpret_cast<PFNGLGETSTRINGPROC>(loader("glGetString"));
-  if (!sm_glGetString) return "glGetString";
-  sm_glGetStringi = reinterpret_cast<PFNGLGETSTRINGIPROC>(loader("glGetStringi"));
-  sm_glGetUniformLocation = reinterpret_cast<PFNGLGETUNIFORMLOCATIONPROC>(loader("glGetUniformLocation"));
-  if (!sm_glGetUniformLocation) return "glGetUniformLocation";
-  sm_glIsEnabled = reinterpret_cast<PFNGLISENABLEDPROC>(loader("glIsEnabled"));
-  if (!sm_glIsEnabled) return "glIsEnabled";
-  sm_glLineWidth = reinterpret_cast<PFNGLLINEWIDTHPROC>(loader("glLineWidth"));
-  if (!sm_glLineWidth) return "glLineWidth";
-  sm_glLinkProgram = reinterpret_cast<PFNGLLINKPROGRAMPROC>(loader("glLinkProgram"));
-  if (!sm_glLinkProgram) return "glLinkProgram";
-  sm_glPixelStorei = reinterpret_cast<PFNGLPIXELSTOREIPROC>(loader("glPixelStorei"));
-  if (!sm_glPixelStorei) return "glPixelStorei";
-  sm_glPolygonMode = reinterpret_cast<PFNGLPOLYGONMODEPROC>(loader("glPolygonMode"));
-  sm_glPolygonOffset = reinterpret_cast<PFNGLPOLYGONOFFSETPROC>(loader("glPolygonOffset"));
-  if (!sm_glPolygonOffset) return "glPolygonOffset";
-  sm_glReadBuffer = reinterpret_cast<PFNGLREADBUFFERPROC>(loader("glReadBuffer"));
-  if (!sm_glReadBuffer) return "glReadBuffer";
-  sm_glReadPixels = reinterpret_cast<PFNGLREADPIXELSPROC>(loader("glReadPixels"));
-  if (!sm_glReadPixels) return "glReadPixels";
-  sm_glRenderbufferStorage = reinterpret_cast<PFNGLRENDERBUFFERSTORAGEPROC>(loader("glRenderbufferStorage"));
-  if (!sm_glRenderbufferStorage) return "glRenderbufferStorage";
-  sm_glScissor = reinterpret_cast<PFNGLSCISSORPROC>(loader("glScissor"));
-  if (!sm_glScissor) return "glScissor";
-  sm_glShaderSource = reinterpret_cast<PFNGLSHADERSOURCEPROC>(loader("glShaderSource"));
-  if (!sm_glShaderSource) return "glShaderSource";
-  sm_glTexImage2D = reinterpret_cast<PFNGLTEXIMAGE2DPROC>(loader("glTexImage2D"));
-  if (!sm_glTexImage2D) return "glTexImage2D";
-  sm_glTexParameteri = reinterpret_cast<PFNGLTEXPARAMETERIPROC>(loader("glTexParameteri"));
-  if (!sm_glTexParameteri) return "glTexParameteri";
-  sm_glUniform1f = reinterpret_cast<PFNGLUNIFORM1FPROC>(loader("glUniform1f"));
-  if (!sm_glUniform1f) return "glUniform1f";
-  sm_glUniform1i = reinterpret_cast<PFNGLUNIFORM1IPROC>(loader("glUniform1i"));
-  if (!sm_glUniform1i) return "glUniform1i";
-  sm_glUniform2f = reinterpret_cast<PFNGLUNIFORM2FPROC>(loader("glUniform2f"));
-  if (!sm_glUniform2f) return "glUniform2f";
-  sm_glUniform3f = reinterpret_cast<PFNGLUNIFORM3FPROC>(loader("glUniform3f"));
-  if (!sm_glUniform3f) return "glUniform3f";
-  sm_glUniform3fv = reinterpret_cast<PFNGLUNIFORM3FVPROC>(loader("glUniform3fv"));
-  if (!sm_glUniform3fv) return "glUniform3fv";
-  sm_glUniform4f = reinterpret_cast<PFNGLUNIFORM4FPROC>(loader("glUniform4f"));
-  if (!sm_glUniform4f) return "glUniform4f";
-  sm_glUniform4fv = reinterpret_cast<PFNGLUNIFORM4FVPROC>(loader("glUniform4fv"));
-  if (!sm_glUniform4fv) return "glUniform4fv";
-  sm_glUniformMatrix4fv = reinterpret_cast<PFNGLUNIFORMMATRIX4FVPROC>(loader("glUniformMatrix4fv"));
-  if (!sm_glUniformMatrix4fv) return "glUniformMatrix4fv";
-  sm_glUseProgram = reinterpret_cast<PFNGLUSEPROGRAMPROC>(loader("glUseProgram"));
-  if (!sm_glUseProgram) return "glUseProgram";
-  sm_glVertexAttribIPointer = reinterpret_cast<PFNGLVERTEXATTRIBIPOINTERPROC>(loader("glVertexAttribIPointer"));
-  if (!sm_glVertexAttribIPointer) return "glVertexAttribIPointer";
-  sm_glVertexAttribPointer = reinterpret_cast<PFNGLVERTEXATTRIBPOINTERPROC>(loader("glVertexAttribPointer"));
-  if (!sm_glVertexAttribPointer) return "glVertexAttribPointer";
-  sm_glViewport = reinterpret_cast<PFNGLVIEWPORTPROC>(loader("glViewport"));
-  if (!sm_glViewport) return "glViewport";
+  static const Entry kEntries[] = {
+      {"glActiveTexture", reinterpret_cast<void**>(&sm_glActiveTexture), true},
+      {"glAttachShader", reinterpret_cast<void**>(&sm_glAttachShader), true},
+      {"glBindBuffer", reinterpret_cast<void**>(&sm_glBindBuffer), true},
+      {"glBindFramebuffer", reinterpret_cast<void**>(&sm_glBindFramebuffer), true},
+      {"glBindRenderbuffer", reinterpret_cast<void**>(&sm_glBindRenderbuffer), true},
+      {"glBindSampler", reinterpret_cast<void**>(&sm_glBindSampler), false},
+      {"glBindTexture", reinterpret_cast<void**>(&sm_glBindTexture), true},
+      {"glBindVertexArray", reinterpret_cast<void**>(&sm_glBindVertexArray), true},
+      {"glBlendEquation", reinterpret_cast<void**>(&sm_glBlendEquation), true},
+      {"glBlendEquationSeparate", reinterpret_cast<void**>(&sm_glBlendEquationSeparate), true},
+      {"glBlendFunc", reinterpret_cast<void**>(&sm_glBlendFunc), true},
+      {"glBlendFuncSeparate", reinterpret_cast<void**>(&sm_glBlendFuncSeparate), true},
+      {"glBlitFramebuffer", reinterpret_cast<void**>(&sm_glBlitFramebuffer), true},
+      {"glBufferData", reinterpret_cast<void**>(&sm_glBufferData), true},
+      {"glBufferSubData", reinterpret_cast<void**>(&sm_glBufferSubData), true},
+      {"glCheckFramebufferStatus", reinterpret_cast<void**>(&sm_glCheckFramebufferStatus), true},
+      {"glClear", reinterpret_cast<void**>(&sm_glClear), true},
+      {"glClearColor", reinterpret_cast<void**>(&sm_glClearColor), true},
+      {"glClipControl", reinterpret_cast<void**>(&sm_glClipControl), false},
+      {"glCompileShader", reinterpret_cast<void**>(&sm_glCompileShader), true},
+      {"glCreateProgram", reinterpret_cast<void**>(&sm_glCreateProgram), true},
+      {"glCreateShader", reinterpret_cast<void**>(&sm_glCreateShader), true},
+      {"glCullFace", reinterpret_cast<void**>(&sm_glCullFace), true},
+      {"glDeleteBuffers", reinterpret_cast<void**>(&sm_glDeleteBuffers), true},
+      {"glDeleteFramebuffers", reinterpret_cast<void**>(&sm_glDeleteFramebuffers), true},
+      {"glDeleteProgram", reinterpret_cast<void**>(&sm_glDeleteProgram), true},
+      {"glDeleteRenderbuffers", reinterpret_cast<void**>(&sm_glDeleteRenderbuffers), true},
+      {"glDeleteShader", reinterpret_cast<void**>(&sm_glDeleteShader), true},
+      {"glDeleteTextures", reinterpret_cast<void**>(&sm_glDeleteTextures), true},
+      {"glDeleteVertexArrays", reinterpret_cast<void**>(&sm_glDeleteVertexArrays), true},
+      {"glDepthFunc", reinterpret_cast<void**>(&sm_glDepthFunc), true},
+      {"glDepthMask", reinterpret_cast<void**>(&sm_glDepthMask), true},
+      {"glDetachShader", reinterpret_cast<void**>(&sm_glDetachShader), true},
+      {"glDisable", reinterpret_cast<void**>(&sm_glDisable), true},
+      {"glDisableVertexAttribArray", reinterpret_cast<void**>(&sm_glDisableVertexAttribArray), true},
+      {"glDrawArrays", reinterpret_cast<void**>(&sm_glDrawArrays), true},
+      {"glDrawElements", reinterpret_cast<void**>(&sm_glDrawElements), true},
+      {"glDrawElementsBaseVertex", reinterpret_cast<void**>(&sm_glDrawElementsBaseVertex), false},
+      {"glEnable", reinterpret_cast<void**>(&sm_glEnable), true},
+      {"glEnableVertexAttribArray", reinterpret_cast<void**>(&sm_glEnableVertexAttribArray), true},
+      {"glFinish", reinterpret_cast<void**>(&sm_glFinish), true},
+      {"glFlush", reinterpret_cast<void**>(&sm_glFlush), true},
+      {"glFramebufferRenderbuffer", reinterpret_cast<void**>(&sm_glFramebufferRenderbuffer), true},
+      {"glGenBuffers", reinterpret_cast<void**>(&sm_glGenBuffers), true},
+      {"glGenFramebuffers", reinterpret_cast<void**>(&sm_glGenFramebuffers), true},
+      {"glGenRenderbuffers", reinterpret_cast<void**>(&sm_glGenRenderbuffers), true},
+      {"glGenTextures", reinterpret_cast<void**>(&sm_glGenTextures), true},
+      {"glGenVertexArrays", reinterpret_cast<void**>(&sm_glGenVertexArrays), true},
+      {"glGetAttribLocation", reinterpret_cast<void**>(&sm_glGetAttribLocation), true},
+      {"glGetError", reinterpret_cast<void**>(&sm_glGetError), true},
+      {"glGetIntegerv", reinterpret_cast<void**>(&sm_glGetIntegerv), true},
+      {"glGetProgramInfoLog", reinterpret_cast<void**>(&sm_glGetProgramInfoLog), true},
+      {"glGetProgramiv", reinterpret_cast<void**>(&sm_glGetProgramiv), true},
+      {"glGetShaderInfoLog", reinterpret_cast<void**>(&sm_glGetShaderInfoLog), true},
+      {"glGetShaderiv", reinterpret_cast<void**>(&sm_glGetShaderiv), true},
+      {"glGetString", reinterpret_cast<void**>(&sm_glGetString), true},
+      {"glGetStringi", reinterpret_cast<void**>(&sm_glGetStringi), false},
+      {"glGetUniformLocation", reinterpret_cast<void**>(&sm_glGetUniformLocation), true},
+      {"glIsEnabled", reinterpret_cast<void**>(&sm_glIsEnabled), true},
+      {"glLineWidth", reinterpret_cast<void**>(&sm_glLineWidth), true},
+      {"glLinkProgram", reinterpret_cast<void**>(&sm_glLinkProgram), true},
+      {"glPixelStorei", reinterpret_cast<void**>(&sm_glPixelStorei), true},
+      {"glPolygonMode", reinterpret_cast<void**>(&sm_glPolygonMode), false},
+      {"glPolygonOffset", reinterpret_cast<void**>(&sm_glPolygonOffset), true},
+      {"glReadBuffer", reinterpret_cast<void**>(&sm_glReadBuffer), true},
+      {"glReadPixels", reinterpret_cast<void**>(&sm_glReadPixels), true},
+      {"glRenderbufferStorage", reinterpret_cast<void**>(&sm_glRenderbufferStorage), true},
+      {"glScissor", reinterpret_cast<void**>(&sm_glScissor), true},
+      {"glShaderSource", reinterpret_cast<void**>(&sm_glShaderSource), true},
+      {"glTexImage2D", reinterpret_cast<void**>(&sm_glTexImage2D), true},
+      {"glTexParameteri", reinterpret_cast<void**>(&sm_glTexParameteri), true},
+      {"glUniform1f", reinterpret_cast<void**>(&sm_glUniform1f), true},
+      {"glUniform1i", reinterpret_cast<void**>(&sm_glUniform1i), true},
+      {"glUniform2f", reinterpret_cast<void**>(&sm_glUniform2f), true},
+      {"glUniform3f", reinterpret_cast<void**>(&sm_glUniform3f), true},
+      {"glUniform3fv", reinterpret_cast<void**>(&sm_glUniform3fv), true},
+      {"glUniform4f", reinterpret_cast<void**>(&sm_glUniform4f), true},
+      {"glUniform4fv", reinterpret_cast<void**>(&sm_glUniform4fv), true},
+      {"glUniformMatrix4fv", reinterpret_cast<void**>(&sm_glUniformMatrix4fv), true},
+      {"glUseProgram", reinterpret_cast<void**>(&sm_glUseProgram), true},
+      {"glVertexAttribIPointer", reinterpret_cast<void**>(&sm_glVertexAttribIPointer), true},
+      {"glVertexAttribPointer", reinterpret_cast<void**>(&sm_glVertexAttribPointer), true},
+      {"glViewport", reinterpret_cast<void**>(&sm_glViewport), true},
+  };
+  for (const Entry& e : kEntries) {
+    *e.slot = loader(e.name);
+    if (e.required && !*e.slot) return e.name;
+  }
   return nullptr;
 }
 

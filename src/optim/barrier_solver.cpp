@@ -1,4 +1,4 @@
-#include "timing/barrier_solver.hpp"
+#include "optim/barrier_solver.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -336,6 +336,16 @@ NewtonCheck NewtonDirectionForTesting(const BarrierProblem& problem, const Eigen
   return out;
 }
 
+const char* BarrierStatusName(BarrierStatus status) {
+  switch (status) {
+    case BarrierStatus::kNotStarted: return "not_started";
+    case BarrierStatus::kConverged: return "converged";
+    case BarrierStatus::kNotConverged: return "not_converged";
+    case BarrierStatus::kCancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
 BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::VectorXd& y0,
                                    const BarrierOptions& options, const ProgressCallback& progress,
                                    const StopToken& stop, const Eigen::VectorXd* z0) {
@@ -343,8 +353,7 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
   result.y = y0;
   Solver solver(problem);
   if (!solver.StrictlyFeasible(result.y)) return result;
-  result.started = true;
-  const bool debug = std::getenv("SKETCHMIMIC_DEBUG_BARRIER") != nullptr;
+  result.status = BarrierStatus::kNotConverged;
   const int m = solver.num_terms();
   Evaluation e, trial_e;
   // Centred multipliers (c_k z_k = mu), or the previous ones kept within a
@@ -360,18 +369,18 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
   int it = 0, stalled = 0;
   for (; it < options.max_iterations; ++it) {
     if (stop.stop_requested()) {
-      result.cancelled = true;
+      result.status = BarrierStatus::kCancelled;
       return result;
     }
     const double mu_avg = c.dot(z) / m;
     const double grad_scale = std::max(1.0, e.grad.cwiseAbs().maxCoeff());
     const auto [dual0, compl0] = solver.Errors(c, z, e, 0.0);
-    if (progress) progress(ProgressReport{SolveStage::kTiming, it, e.objective, 0.0});
+    if (progress) progress(ProgressReport{SolveStage::kTiming, it, e.objective, 0.0, {}});
     // Converged: complementarity closed and either the optimality conditions
     // hold or the objective has stopped moving (Gauss-Newton's linear tail on
     // this nonconvex objective).
     if (mu_avg <= options.mu_final && (dual0 <= 1e-7 * grad_scale || stalled >= 3)) {
-      result.converged = true;
+      result.status = BarrierStatus::kConverged;
       break;
     }
     // Gauss-Newton model (convex): its steps are reliable on this nonconvex
@@ -411,10 +420,6 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
     c = c_trial;
     z += alpha_z * dz;
     z = z.cwiseMax((mu / 1e10) * c.cwiseInverse()).cwiseMin((1e10 * mu) * c.cwiseInverse());
-    if (debug) {
-      std::fprintf(stderr, "  it %3d mu %.1e sigma %.2f F %.10g dual %.2e alpha %.2e alpha_z %.2e\n", it, mu_avg,
-                   sigma, e.objective, dual0 / grad_scale, alpha, alpha_z);
-    }
   }
   result.iterations = it;
   result.objective = e.objective;

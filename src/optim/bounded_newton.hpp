@@ -67,13 +67,20 @@ struct BoundedNewtonOptions {
   double objective_tolerance = 1e-12;///< Stop when f decreases less than this (relative) twice running.
 };
 
+/// How a bounded Newton solve ended.
+enum class BoundedNewtonStatus {
+  kConverged,        ///< Projected gradient small, objective settled, or no descent left.
+  kIterationLimit,   ///< Stopped at max_iterations; z is the last iterate.
+  kCancelled,        ///< The stop token was set.
+  kEvaluationError,  ///< The objective or its derivatives could not be evaluated.
+};
+const char* BoundedNewtonStatusName(BoundedNewtonStatus status);
+
 struct BoundedNewtonResult {
   Eigen::VectorXd z;
   double objective = 0.0;
   int iterations = 0;
-  bool converged = false;
-  bool cancelled = false;
-  bool failed = false;   ///< Evaluation error.
+  BoundedNewtonStatus status = BoundedNewtonStatus::kIterationLimit;
 };
 
 BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::VectorXd& z0,

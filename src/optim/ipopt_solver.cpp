@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "solve/nlp.hpp"
+#include "optim/nlp.hpp"
 
 namespace sketchmimic {
 
@@ -127,7 +127,7 @@ class TnlpAdapter : public Ipopt::TNLP {
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
-    if (progress_) progress_(ProgressReport{stage_, static_cast<int>(iter), obj_value, inf_pr});
+    if (progress_) progress_(ProgressReport{stage_, static_cast<int>(iter), obj_value, inf_pr, {}});
     if (stop_.stop_requested()) {
       cancelled_ = true;
       return false;

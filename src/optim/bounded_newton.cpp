@@ -1,4 +1,4 @@
-#include "geometric/bounded_newton.hpp"
+#include "optim/bounded_newton.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +29,16 @@ Eigen::VectorXd Project(const Eigen::VectorXd& z, const Eigen::VectorXd& lower, 
 
 }  // namespace
 
+const char* BoundedNewtonStatusName(BoundedNewtonStatus status) {
+  switch (status) {
+    case BoundedNewtonStatus::kConverged: return "converged";
+    case BoundedNewtonStatus::kIterationLimit: return "iteration_limit";
+    case BoundedNewtonStatus::kCancelled: return "cancelled";
+    case BoundedNewtonStatus::kEvaluationError: return "evaluation_error";
+  }
+  return "unknown";
+}
+
 BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::VectorXd& z0,
                                        const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                                        const BoundedNewtonOptions& options, SolveStage stage,
@@ -38,7 +48,7 @@ BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::
   result.z = Project(z0, lower, upper);
   double f = 0.0;
   if (!objective.Value(result.z, f) || !std::isfinite(f)) {
-    result.failed = true;
+    result.status = BoundedNewtonStatus::kEvaluationError;
     return result;
   }
   Eigen::VectorXd g(n), d(n);
@@ -52,12 +62,12 @@ BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::
   int it = 0;
   for (; it < options.max_iterations; ++it) {
     if (stop.stop_requested()) {
-      result.cancelled = true;
+      result.status = BoundedNewtonStatus::kCancelled;
       break;
     }
     h.SetZero();
     if (!objective.Derivatives(result.z, g, h) || !g.allFinite()) {
-      result.failed = true;
+      result.status = BoundedNewtonStatus::kEvaluationError;
       break;
     }
     // Variables held at a bound: the gradient pushes them outwards.
@@ -69,9 +79,9 @@ BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::
       if (!held[i]) pg = std::max(pg, std::abs(g[i]));
     }
     if (first_pg < 0.0) first_pg = std::max(pg, 1e-300);
-    if (progress) progress(ProgressReport{stage, it, f, 0.0});
+    if (progress) progress(ProgressReport{stage, it, f, 0.0, {}});
     if (pg <= options.gradient_tolerance * first_pg || stalled >= 2) {
-      result.converged = true;
+      result.status = BoundedNewtonStatus::kConverged;
       break;
     }
     bool stepped = false;
@@ -121,7 +131,7 @@ BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::
       }
     }
     if (!stepped) {
-      result.converged = true;  // no descent found: a (local) minimum to working precision
+      result.status = BoundedNewtonStatus::kConverged;  // no descent found: a (local) minimum to working precision
       break;
     }
   }

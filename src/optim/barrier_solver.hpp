@@ -42,14 +42,23 @@ struct BarrierOptions {
   int max_iterations = 300;
 };
 
+/// How a barrier solve ended.
+enum class BarrierStatus {
+  kNotStarted,     ///< y0 was not strictly feasible: nothing was done (y is y0).
+  kConverged,      ///< Complementarity closed and the optimality conditions (or the objective) settled.
+  kNotConverged,   ///< Stopped at the iteration limit or at a step it could not compute; y is the last iterate.
+  kCancelled,      ///< The stop token was set.
+};
+const char* BarrierStatusName(BarrierStatus status);
+
 struct BarrierResult {
   Eigen::VectorXd y;
   Eigen::VectorXd z;        ///< Multipliers at the solution (for a warm start).
   double objective = 0.0;
   int iterations = 0;
-  bool started = false;    ///< y0 was strictly feasible.
-  bool converged = false;
-  bool cancelled = false;
+  BarrierStatus status = BarrierStatus::kNotStarted;
+  /// y0 was strictly feasible, so y is an iterate of the method.
+  bool started() const { return status != BarrierStatus::kNotStarted; }
 };
 
 /// Minimizes from a strictly feasible y0 (every row and bound strictly

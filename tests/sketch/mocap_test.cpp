@@ -1,6 +1,6 @@
 // BVH parsing and skeleton kinematics: a hand-checked synthetic skeleton and
 // the CMU golf swing's physical plausibility.
-#include "sketch/bvh.hpp"
+#include "io/bvh_io.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -21,7 +21,10 @@
 #include <vector>
 
 #include "core/progress.hpp"
-#include "solve/sketch_solver.hpp"
+#include "optim/nlp.hpp"
+#include "sketch/target.hpp"
+#include "solve/metrics.hpp"
+#include "timing/time_scaling.hpp"
 
 namespace sketchmimic {
 
@@ -41,15 +44,15 @@ struct BaselineResult {
   double compute_ms = 0.0;
   int iterations = 0;
   int evaluations = 0;        ///< Inner stage-2 solves (iterative) or constraint evaluations (coupled).
-  std::string status;
+  NlpStatus status = NlpStatus::kNumericalFailure;  ///< How the outer Ipopt loop ended.
 };
 
 Expected<BaselineResult> SolveIterativeDecoupled(std::shared_ptr<const RobotModel> model,
-                                                 const std::vector<SketchTarget>& targets,
+                                                 const std::vector<MimicTarget>& targets,
                                                  const BaselineOptions& options, const ProgressCallback& progress = {},
                                                  const StopToken& stop = {});
 
-Expected<BaselineResult> SolveCoupled(std::shared_ptr<const RobotModel> model, const std::vector<SketchTarget>& targets,
+Expected<BaselineResult> SolveCoupled(std::shared_ptr<const RobotModel> model, const std::vector<MimicTarget>& targets,
                                       const BaselineOptions& options, const ProgressCallback& progress = {},
                                       const StopToken& stop = {});
 

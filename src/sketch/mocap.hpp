@@ -1,5 +1,6 @@
-// BVH motion capture: parsing, forward kinematics of the skeleton, and
-// turning a joint's motion into a sketch in the robot's frame.
+// Motion capture as sketches: a skeleton's joints and frames (as a BVH file
+// holds them; io/bvh_io.hpp reads them), forward kinematics of the skeleton,
+// and one joint's motion as a sketch in the robot's frame.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -31,10 +32,6 @@ struct BvhMotion {
   /// World positions of every joint at a frame (file units, file axes).
   std::vector<Eigen::Vector3d> Positions(int frame) const;
 };
-
-/// Parses BVH text; errors name source:line.
-Expected<BvhMotion> ParseBvh(const std::string& text, const std::string& source);
-Expected<BvhMotion> ReadBvh(const std::string& path);
 
 /// How motion capture is placed in the robot's frame:
 ///   robot = translation + scale * rotation * file_position.

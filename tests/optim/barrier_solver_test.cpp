@@ -1,6 +1,6 @@
 // The banded barrier solver's linear algebra against dense finite differences,
 // and its solutions against Ipopt's on the same problems.
-#include "timing/barrier_solver.hpp"
+#include "optim/barrier_solver.hpp"
 
 #include <gtest/gtest.h>
 

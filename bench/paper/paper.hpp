@@ -1,0 +1,99 @@
+// sketchmimic-paper: reruns every experiment of the paper on our robots and
+// strokes and writes docs/results.md with its tables and PNG figures, the
+// example scenes the editor offers, and (when the editor binary is next to
+// this one) renders of those scenes. Every trajectory is written at 1 kHz,
+// read back and checked exactly as `sketchmimic check` does.
+#pragma once
+
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/status.hpp"
+#include "plot/plot.hpp"
+#include "robot/kinematics.hpp"
+#include "sketch/parameterization.hpp"
+#include "sketch/target.hpp"
+#include "solve/sketch_solver.hpp"
+#include "timing/sampling.hpp"
+
+namespace sketchmimic::paper {
+
+inline constexpr int kExitOk = 0, kExitFailure = 1, kExitBadInput = 2;
+
+/// Prints "sketchmimic-paper: <message>" and returns the exit code (2 for input problems).
+int ReportError(const Status& status);
+
+struct PaperArgs {
+  std::string root = SKETCHMIMIC_SOURCE_DIR;
+  std::string out_dir, scenes_dir, editor, keep_trajectories;
+  double budget = 40.0;
+  bool quick = false, no_render = false;
+};
+
+/// Numbers in tables: 4 significant digits, exponent when small or large.
+std::string Num(double v);
+/// 1e-08 style, "0" for zero.
+std::string Sci(double v);
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::string Markdown() const;
+};
+
+PlotSeries Line(std::vector<double> x, std::vector<double> y, Rgb color, std::string label, double width = 2.0);
+/// Positions of a robot point along s (for path plots), axes picked by index.
+std::pair<std::vector<double>, std::vector<double>> PointPath(const RobotModel& m, const RobotPoint& p,
+                                                              const JointPath& path, int ax, int ay);
+std::pair<std::vector<double>, std::vector<double>> SketchPath(const Sketch& s, int ax, int ay);
+
+class Paper {
+ public:
+  explicit Paper(PaperArgs args) : a_(std::move(args)) {}
+  int Run();
+
+ private:
+  struct Example {
+    std::shared_ptr<const RobotModel> model;
+    std::vector<MimicTarget> targets;
+    std::shared_ptr<const SketchParameterization> param;
+    std::string robot_rel;
+  };
+  struct Checked {
+    bool pass = false;
+    LimitRatios ratios;
+  };
+  struct MethodsRun;  // what Fig. 5's table collects for its figure and text
+
+  std::string Root(const std::string& rel) const;
+  void Emit(const std::string& text);
+  Expected<Example> Load(const std::string& robot, const std::vector<std::pair<std::string, std::string>>& points);
+  Expected<SolveResult> Decoupled(const Example& ex, double alpha, double beta, double gamma, int cps, int segments = 0);
+  Checked Check(const Example& ex, const SampledTrajectory& sampled, const std::string& name);
+  Checked Check(const Example& ex, const Trajectory& trajectory, const std::string& name);
+  std::string CheckCell(const Checked& c) const;
+  Status Figure(const std::string& name, const std::vector<PlotAxes>& panels, int columns, int w = 640, int h = 420);
+  Status WriteScene(const std::string& name, const Example& ex, const SolveResult& r, double alpha, double beta,
+                    double gamma, int cps);
+  void Render(const std::string& scene_name, double time);
+
+  Status TableOne();
+  Status FigureFive();
+  Status MethodRows(const Example& ex, double beta, Table& table, MethodsRun& run);
+  Status MethodsFigure(const MethodsRun& run);
+  Status PollardSection(const Example& ex, const MethodsRun& run);
+  Status FigureSix();
+  Status FigureSeven();
+  Status Hello();
+
+  PaperArgs a_;
+  std::ostringstream md_;
+  std::string fig_dir_, traj_dir_;
+  int checked_ = 0, passed_ = 0;
+  std::vector<std::string> rendered_;
+};
+
+}  // namespace sketchmimic::paper

@@ -1,0 +1,51 @@
+// `sketchmimic check`: a trajectory CSV against every limit (exit 0 feasible, 1 not).
+#include <cstdio>
+
+#include "cli/cli_util.hpp"
+#include "cli/commands.hpp"
+#include "io/trajectory_io.hpp"
+
+namespace sketchmimic::cli {
+
+namespace {
+
+struct CheckArgs {
+  std::string robot, limits, traj, hold;
+  double tolerance = 1e-3;
+  bool no_torque = false;
+};
+
+int RunCheck(const CheckArgs& a) {
+  auto model = LoadRobotFor(a.robot, a.limits);
+  if (!model.ok()) return ReportError(model.status());
+  const RobotModel& m = **model;
+  if (const Status s = CheckPlannable(m); !s.ok()) return ReportError(s);
+  auto hold = ParseHold(m, a.hold);
+  if (!hold.ok()) return ReportError(hold.status());
+  auto tr = ReadTrajectoryCsv(a.traj, m, *hold);
+  if (!tr.ok()) return ReportError(tr.status());
+  const bool torque = !a.no_torque && m.has_inertials();
+  const LimitRatios ratios = CheckSampledTrajectory(m, *tr, torque);
+  const int rows = tr->samples();
+  const bool feasible = ratios.Max() <= 1.0 + a.tolerance && ratios.position_excess <= 1e-9;
+  std::printf("%s: %d samples over %.4f s\n", a.traj.c_str(), rows, tr->t.back() - tr->t.front());
+  std::printf("worst ratios: %s\n", DescribeRatios(m, ratios, torque).c_str());
+  std::printf("%s\n", feasible ? "feasible" : "NOT feasible");
+  return feasible ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+void RegisterCheckCommand(CLI::App& app, int& exit_code) {
+  static CheckArgs check;
+  CLI::App* c = app.add_subcommand("check", "Check a trajectory CSV against every limit (exit 0 feasible, 1 not)");
+  c->add_option("--robot", check.robot, "Robot URDF")->required();
+  c->add_option("--limits", check.limits, "Limits JSON");
+  c->add_option("--traj", check.traj, "Trajectory CSV")->required();
+  c->add_option("--hold", check.hold, "Configuration for joints the file leaves out");
+  c->add_option("--tolerance", check.tolerance, "Accepted relative excess over a limit")->capture_default_str();
+  c->add_flag("--no-torque", check.no_torque, "Ignore torque limits");
+  c->callback([&exit_code] { exit_code = RunCheck(check); });
+}
+
+}  // namespace sketchmimic::cli

@@ -1,0 +1,128 @@
+#include "cli/cli_util.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "io/robot_loader.hpp"
+#include "io/trajectory_io.hpp"
+
+namespace sketchmimic::cli {
+
+namespace {
+
+// The flag that changes a setting the core's message names.
+std::string FlagHint(const Status& status) {
+  const std::string& m = status.message();
+  if (m.find("has no acceleration limits") != std::string::npos) return " (or give a limits file with --limits)";
+  if (m.find("(the max duration setting)") != std::string::npos) return " (--max-duration)";
+  if (status.code() == StatusCode::kInfeasible && m.find("; not exported") != std::string::npos) {
+    return " (pass --allow-infeasible to write it anyway)";
+  }
+  return "";
+}
+
+}  // namespace
+
+int ReportError(const Status& status) {
+  std::string message = status.message() + FlagHint(status);
+  for (char& c : message) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::cerr << "sketchmimic: " << message << "\n";
+  switch (status.code()) {
+    case StatusCode::kOk: return kExitOk;
+    case StatusCode::kInvalidInput:
+    case StatusCode::kNotFound:
+    case StatusCode::kIoError:
+    case StatusCode::kUnsupported: return kExitBadInput;
+    default: return kExitFailure;
+  }
+}
+
+Expected<std::shared_ptr<const RobotModel>> LoadRobotFor(const std::string& urdf, const std::string& limits) {
+  RobotLoadOptions options;
+  options.limits_path = limits;
+  auto model = LoadRobot(urdf, options);
+  if (model.ok()) PrintWarnings((*model)->warnings());
+  return model;
+}
+
+Expected<RobotPoint> ParsePoint(const RobotModel& model, const std::string& text) {
+  const size_t at = text.find('@');
+  const std::string link_name = text.substr(0, at);
+  const auto link = model.FindLink(link_name);
+  if (!link) {
+    std::string names;
+    for (size_t i = 0; i < model.links().size() && i < 12; ++i) names += (i ? ", " : "") + model.links()[i].name;
+    return InvalidInput("--point: robot '" + model.name() + "' has no link '" + link_name + "' (links: " + names +
+                        (model.links().size() > 12 ? ", ..." : "") + ")");
+  }
+  RobotPoint point{*link, Eigen::Vector3d::Zero()};
+  if (at != std::string::npos) {
+    double x, y, z;
+    char extra;
+    if (std::sscanf(text.c_str() + at + 1, "%lf,%lf,%lf%c", &x, &y, &z, &extra) != 3 || !std::isfinite(x) ||
+        !std::isfinite(y) || !std::isfinite(z)) {
+      return InvalidInput("--point '" + text + "': expected LINK@x,y,z with three finite numbers (metres)");
+    }
+    point.offset = Eigen::Vector3d(x, y, z);
+  }
+  return point;
+}
+
+Expected<Eigen::VectorXd> ParseHold(const RobotModel& model, const std::string& text) {
+  Eigen::VectorXd hold = model.NeutralConfiguration();
+  if (text.empty()) return hold;
+  std::stringstream ss(text);
+  std::string item;
+  int i = 0;
+  while (std::getline(ss, item, ',')) {
+    if (i >= model.nq()) return InvalidInput("--hold has more than " + std::to_string(model.nq()) + " values");
+    char* end = nullptr;
+    hold[i] = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || !std::isfinite(hold[i])) return InvalidInput("--hold value '" + item + "' is not a number");
+    ++i;
+  }
+  if (i != model.nq()) return InvalidInput("--hold needs " + std::to_string(model.nq()) + " values, got " + std::to_string(i));
+  return hold;
+}
+
+ProgressCallback TerminalProgress(bool enabled) {
+  if (!enabled || !::isatty(2)) return {};
+  return [](const ProgressReport& r) {
+    std::fprintf(stderr, "\r%-14s iteration %4d  objective %-12.6g infeasibility %-10.3g", SolveStageName(r.stage),
+                 r.iteration, r.objective, r.infeasibility);
+    std::fflush(stderr);
+  };
+}
+
+void EndProgress(bool enabled) {
+  if (enabled && ::isatty(2)) std::fprintf(stderr, "\r%80s\r", "");
+}
+
+void PrintWarnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "sketchmimic: warning: %s\n", w.c_str());
+}
+
+void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
+  std::printf("geometric MSE %.6g m^2, relative temporal MSE %.6g s^2\n", m.geometric_mse, m.temporal_mse);
+  std::printf("duration %.4f s (sketch %.4f s), %s\n", m.duration, m.sketch_duration,
+              m.feasible ? "feasible at 1 kHz" : "NOT feasible at 1 kHz");
+  std::printf("worst ratios: %s\n", DescribeRatios(model, m.ratios, m.torque_checked).c_str());
+  std::printf("solve %.1f ms (geometric %.1f ms, %d it; timing %.1f ms, %d it, %d refinements)\n", m.total_ms,
+              m.geometric_ms, m.geometric_iterations, m.timing_ms, m.timing_iterations, m.timing_refinements);
+}
+
+int WriteExport(const Expected<SampledTrajectory>& samples, const std::string& path, const std::string& format_name) {
+  auto format = ParseTrajectoryFormat(format_name);
+  if (!format.ok()) return ReportError(format.status());
+  if (!samples.ok()) return ReportError(samples.status());
+  const Status status = WriteTrajectory(path, *samples, *format);
+  return status.ok() ? kExitOk : ReportError(status);
+}
+
+}  // namespace sketchmimic::cli

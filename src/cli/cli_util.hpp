@@ -1,0 +1,48 @@
+// What the subcommands share: exit codes and one-line errors, loading the
+// robot, reading points and configurations from arguments, progress on the
+// terminal, summaries, and writing an export.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/progress.hpp"
+#include "core/status.hpp"
+#include "robot/kinematics.hpp"
+#include "robot/robot_model.hpp"
+#include "solve/export.hpp"
+#include "solve/metrics.hpp"
+
+namespace sketchmimic::cli {
+
+/// Exit codes of the tool.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;   ///< Solver failure, cancel, or an infeasible trajectory (check).
+inline constexpr int kExitBadInput = 2;  ///< Bad input or usage.
+
+/// Prints "sketchmimic: <message>" on one line to stderr (with the flag that
+/// changes it, where the core names a setting) and returns the exit code for
+/// the status: 2 for input problems, 1 for solver problems.
+int ReportError(const Status& status);
+
+/// Loads the robot and prints its warnings (no inertials, missing meshes...) on stderr.
+Expected<std::shared_ptr<const RobotModel>> LoadRobotFor(const std::string& urdf, const std::string& limits);
+
+/// Parses "LINK" or "LINK@x,y,z" into a point of the robot.
+Expected<RobotPoint> ParsePoint(const RobotModel& model, const std::string& text);
+
+/// Parses "--hold" (comma-separated, one value per joint); the neutral pose when empty.
+Expected<Eigen::VectorXd> ParseHold(const RobotModel& model, const std::string& text);
+
+/// Progress on stderr when it is a terminal and `enabled`; EndProgress clears the line.
+ProgressCallback TerminalProgress(bool enabled);
+void EndProgress(bool enabled);
+
+void PrintWarnings(const std::vector<std::string>& warnings);
+void PrintSummary(const RobotModel& model, const SolveMetrics& metrics);
+
+/// Writes samples produced by the export pipeline in `format_name` (csv, json, ros).
+int WriteExport(const Expected<SampledTrajectory>& samples, const std::string& path, const std::string& format_name);
+
+}  // namespace sketchmimic::cli

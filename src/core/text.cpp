@@ -1,0 +1,32 @@
+#include "core/text.hpp"
+
+#include <cstdarg>
+#include <cstdio>
+#include <vector>
+
+namespace sketchmimic {
+
+std::string StrFormat(const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  va_list copy;
+  va_copy(copy, args);
+  const int size = std::vsnprintf(nullptr, 0, format, copy);
+  va_end(copy);
+  std::string out;
+  if (size > 0) {
+    std::vector<char> buffer(static_cast<size_t>(size) + 1);
+    std::vsnprintf(buffer.data(), buffer.size(), format, args);
+    out.assign(buffer.data(), static_cast<size_t>(size));
+  }
+  va_end(args);
+  return out;
+}
+
+std::string FormatNumber(double value) { return StrFormat("%.10g", value); }
+
+bool EndsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,127 @@
+#include "geometric/initial_path.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "ik/ik.hpp"
+
+namespace sketchmimic {
+
+std::vector<double> TrapezoidWeights(int m) {
+  std::vector<double> w(m, 1.0 / (m - 1));
+  w.front() *= 0.5;
+  w.back() *= 0.5;
+  return w;
+}
+
+double GeometricError(const RobotModel& model, RobotData& data, const std::vector<MimicTarget>& targets,
+                      const SketchParameterization& sketch, const JointPath& path, int samples) {
+  const std::vector<double> s = UniformParameters(samples);
+  const std::vector<double> w = TrapezoidWeights(samples);
+  double error = 0.0;
+  Eigen::VectorXd q;
+  for (int i = 0; i < samples; ++i) {
+    path.Evaluate(s[i], &q);
+    if (!ForwardKinematics(model, data, q).ok()) return NAN;
+    for (size_t k = 0; k < targets.size(); ++k) {
+      error += w[i] * sketch.weights()[k] *
+               (PointPosition(model, data, targets[k].point) - sketch.PositionAt(static_cast<int>(k), s[i])).squaredNorm();
+    }
+  }
+  return error;
+}
+
+namespace {
+
+Expected<Eigen::MatrixXd> FitControlPointsToIk(const RobotModel& model, RobotData& data,
+                                               const std::vector<MimicTarget>& targets,
+                                               const SketchParameterization& sketch, const JointPath& guide) {
+  const int ncp = guide.basis.num_control_points();
+  const int m = 4 * ncp;
+  const std::vector<double> s = UniformParameters(m);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, ncp);
+  Eigen::MatrixXd q_samples(m, model.nq());
+  std::vector<IkTarget> ik_targets(targets.size());
+  Eigen::VectorXd q = guide.Position(0.0);
+  for (int i = 0; i < m; ++i) {
+    for (size_t k = 0; k < targets.size(); ++k) {
+      ik_targets[k] = IkTarget{targets[k].point, sketch.PositionAt(static_cast<int>(k), s[i]),
+                               sketch.weights()[k]};
+    }
+    // Seed from the guide, pulled towards the previous solution for continuity.
+    const Eigen::VectorXd seed = i == 0 ? q : Eigen::VectorXd(0.5 * (guide.Position(s[i]) + q));
+    IkOptions options;
+    options.max_iterations = 30;
+    auto ik = SolveIk(model, data, ik_targets, seed, options);
+    if (!ik.ok()) return ik.status();
+    q = ik->q;
+    q_samples.row(i) = q.transpose();
+    const BSplineBasis::Values v = guide.basis.Evaluate(s[i]);
+    for (int c = 0; c < BSplineBasis::kOrder; ++c) a(i, v.first + c) = v.value[c];
+  }
+  const Eigen::MatrixXd normal = a.transpose() * a;
+  const Eigen::MatrixXd rhs = a.transpose() * q_samples;
+  return ClampRowsToLimits(model, normal.ldlt().solve(rhs));
+}
+
+}  // namespace
+
+Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                                               const SketchParameterization& sketch, const BSplineBasis& basis,
+                                               int num_seeds, unsigned seed) {
+  SM_RETURN_IF_ERROR(CheckHasJoints(model));
+  SM_RETURN_IF_ERROR(ValidateTargets(model, targets));
+  if (static_cast<int>(targets.size()) != sketch.num_sketches()) return InvalidInput("one sketch per target is needed");
+  RobotData data(model);
+  const int ncp = basis.num_control_points();
+  std::vector<double> s_max(ncp);
+  for (int i = 0; i < ncp; ++i) s_max[i] = basis.ArgMaxOfBasis(i);
+  s_max.front() = 0.0;
+  s_max.back() = 1.0;
+  std::mt19937_64 rng(seed);
+  Eigen::MatrixXd best;
+  double best_error = INFINITY;
+  std::vector<IkTarget> ik_targets(targets.size());
+  for (int trial = 0; trial < std::max(1, num_seeds); ++trial) {
+    Eigen::VectorXd q = model.NeutralConfiguration();
+    if (trial > 0) {
+      for (int j = 0; j < model.nq(); ++j) {
+        const DofLimits& l = model.limits()[j];
+        const double lo = std::isfinite(l.lower) ? l.lower : -M_PI, hi = std::isfinite(l.upper) ? l.upper : M_PI;
+        q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
+      }
+    }
+    Eigen::MatrixXd cp(ncp, model.nq());
+    for (int i = 0; i < ncp; ++i) {
+      for (size_t k = 0; k < targets.size(); ++k) {
+        ik_targets[k] = IkTarget{targets[k].point, sketch.PositionAt(static_cast<int>(k), s_max[i]),
+                                 sketch.weights()[k]};
+      }
+      IkOptions ik_options;
+      ik_options.max_iterations = i == 0 ? 200 : 50;
+      auto ik = SolveIk(model, data, ik_targets, q, ik_options);
+      if (!ik.ok()) return ik.status();
+      q = ik->q;
+      cp.row(i) = q.transpose();
+    }
+    const double error = GeometricError(model, data, targets, sketch, JointPath{basis, cp}, 200);
+    if (error < best_error) {
+      best_error = error;
+      best = cp;
+    }
+    // Beyond the paper: the IV-B control points are not on the curve, so the
+    // spline through them cuts corners. A second candidate solves IK densely
+    // along s (seeded from that spline, so it stays on the same IK branch) and
+    // fits control points to those configurations by least squares.
+    auto fitted = FitControlPointsToIk(model, data, targets, sketch, JointPath{basis, cp});
+    if (!fitted.ok()) return fitted.status();
+    const double fitted_error = GeometricError(model, data, targets, sketch, JointPath{basis, *fitted}, 200);
+    if (fitted_error < best_error) {
+      best_error = fitted_error;
+      best = *fitted;
+    }
+  }
+  return best;
+}
+
+}  // namespace sketchmimic

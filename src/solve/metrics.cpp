@@ -1,0 +1,84 @@
+#include "solve/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "geometric/initial_path.hpp"
+#include "robot/robot_data.hpp"
+
+namespace sketchmimic {
+
+const char* ResultStatusName(ResultStatus status) {
+  switch (status) {
+    case ResultStatus::kOk: return "ok";
+    case ResultStatus::kInfeasible: return "infeasible";
+  }
+  return "unknown";
+}
+
+SketchTiming MakeSketchTiming(const SketchParameterization& param, int segments) {
+  SketchTiming timing;
+  timing.duration = param.duration();
+  timing.normalized.resize(segments + 1);
+  timing.initial_speed.resize(segments + 1);
+  const double h = 1.0 / segments;
+  for (int i = 0; i <= segments; ++i) {
+    const double s = i * h;
+    timing.normalized[i] = param.TimeAt(s) / param.duration();
+    const double dt_ds = param.AverageTimeDerivative(s, 2.0 * h);
+    timing.initial_speed[i] = dt_ds > 0.0 ? 1.0 / dt_ds : 1.0 / param.duration();
+  }
+  timing.normalized.front() = 0.0;
+  timing.normalized.back() = 1.0;
+  return timing;
+}
+
+double GeometricMse(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                    const SketchParameterization& param, const JointPath& path) {
+  RobotData data(model);
+  double weight_sum = 0.0;
+  for (int k = 0; k < static_cast<int>(targets.size()); ++k) weight_sum += param.weights()[k];
+  return GeometricError(model, data, targets, param, path, 1001) / std::max(weight_sum, 1e-300);
+}
+
+double TemporalMse(const SketchParameterization& param, const TimeScaling& scaling) {
+  const int samples = 1001;
+  std::vector<double> normalized(samples);
+  for (int i = 0; i < samples; ++i) normalized[i] = param.TimeAt(static_cast<double>(i) / (samples - 1)) / param.duration();
+  return RelativeTemporalError(scaling, normalized);
+}
+
+SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                            const SketchParameterization& param, const Trajectory& trajectory, bool check_torque,
+                            double tolerance) {
+  SolveMetrics m;
+  m.geometric_mse = GeometricMse(model, targets, param, trajectory.path);
+  m.temporal_mse = TemporalMse(param, trajectory.scaling);
+  m.duration = trajectory.duration();
+  m.sketch_duration = param.duration();
+  m.torque_checked = check_torque && model.has_inertials();
+  const FeasibilityReport report = CheckTrajectory(model, trajectory, 1000.0, m.torque_checked);
+  m.ratios = report.ratios;
+  m.feasible = report.Feasible(tolerance);
+  return m;
+}
+
+std::string OutOfReachWarning(const std::vector<MimicTarget>& targets, double geometric_mse) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const MimicTarget& t : targets) {
+    for (const Eigen::Vector3d& x : t.stroke.x) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+  }
+  const double extent = (hi - lo).norm(), rms = std::sqrt(geometric_mse);
+  if (!(rms > std::max(0.05, 0.1 * extent))) return {};
+  char buffer[200];
+  std::snprintf(buffer, sizeof(buffer),
+                "the robot stays %.3g m (RMS) from the sketch, which spans %.3g m: much of it is out of reach", rms,
+                extent);
+  return buffer;
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,64 @@
+// The paper's metrics of a trajectory against its sketches (eqs. 3 and 4), the
+// dense-check ratios and the solve's own figures: what every method reports.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geometric/path_fit.hpp"
+#include "robot/robot_model.hpp"
+#include "sketch/parameterization.hpp"
+#include "sketch/target.hpp"
+#include "timing/feasibility.hpp"
+#include "timing/time_optimizer.hpp"
+#include "timing/time_scaling.hpp"
+
+namespace sketchmimic {
+
+/// Whether a result may be sent to a robot (the report's "status").
+enum class ResultStatus {
+  kOk,          ///< Every limit holds at the 1 kHz check.
+  kInfeasible,  ///< Some limit breaks at the 1 kHz check.
+};
+/// "ok" or "infeasible".
+const char* ResultStatusName(ResultStatus status);
+
+struct SolveMetrics {
+  double geometric_mse = 0.0;  ///< eq. 3: integral of ||FK(q(t_q(s))) - x(t_x(s))||^2 ds (m^2; weighted mean over points).
+  double temporal_mse = 0.0;   ///< eq. 4: integral of (t_q(s) - t_x(s) t_f / T_f)^2 ds (s^2).
+  double duration = 0.0;       ///< t_f (s).
+  double sketch_duration = 0.0;///< T_f (s).
+  LimitRatios ratios;          ///< Worst |value| / limit when re-sampled at 1 kHz.
+  bool feasible = false;
+  bool torque_checked = false;
+  double geometric_ms = 0.0, timing_ms = 0.0, total_ms = 0.0;
+  int geometric_iterations = 0, timing_iterations = 0;
+  int timing_refinements = 0;
+  bool geometric_warm = false, timing_warm = false;
+  PathFitStatus geometric_status = PathFitStatus::kConverged;  ///< How stage 1's solver ended.
+  TimingStatus timing_status = TimingStatus::kConverged;       ///< How stage 2's last solve ended.
+  std::vector<std::string> warnings;  ///< E.g. a sketch mostly out of reach.
+
+  ResultStatus status() const { return feasible ? ResultStatus::kOk : ResultStatus::kInfeasible; }
+};
+
+/// The sketch timing along s for a K-segment time scaling.
+SketchTiming MakeSketchTiming(const SketchParameterization& param, int segments);
+
+/// eq. 3 as a weighted mean over the mimicked points, on 1001 parameters (m^2).
+double GeometricMse(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                    const SketchParameterization& param, const JointPath& path);
+/// eq. 4 on 1001 uniform parameters (s^2).
+double TemporalMse(const SketchParameterization& param, const TimeScaling& scaling);
+
+/// Metrics of a trajectory against the targets' sketches, with a dense 1 kHz
+/// check (used by every method and by scenes restored with their result).
+SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                            const SketchParameterization& param, const Trajectory& trajectory, bool check_torque,
+                            double tolerance);
+
+/// A warning when the robot stays far from the sketch (RMS over 5 cm and over a
+/// tenth of the sketch's extent): much of it is out of reach. Empty otherwise.
+std::string OutOfReachWarning(const std::vector<MimicTarget>& targets, double geometric_mse);
+
+}  // namespace sketchmimic

@@ -1,0 +1,149 @@
+#include "timing/constraint_rows.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "robot/dynamics.hpp"
+
+namespace sketchmimic {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+Expected<TimingRows> TimingRows::Create(std::shared_ptr<const RobotModel> model, const JointPath& path, int segments,
+                                        double t_ref, bool torque) {
+  TimingRows rows;
+  rows.model_ = std::move(model);
+  rows.path_ = path;
+  rows.k_ = segments;
+  rows.h_ = 1.0 / segments;
+  rows.t_ref_ = t_ref;
+  rows.torque_ = torque;
+  RobotData data(*rows.model_);
+  SM_RETURN_IF_ERROR(rows.Setup(data));
+  return rows;
+}
+
+Status TimingRows::Setup(RobotData& data) {
+  node_upper_.assign(k_ + 1, kInf);
+  std::vector<Eigen::VectorXd> dq_nodes(k_ + 1);
+  for (int i = 0; i <= k_; ++i) {
+    Eigen::VectorXd q;
+    path_.Evaluate(i * h_, &q, &dq_nodes[i]);
+  }
+  // Time scale: the sketch's duration, else the time at the velocity limits.
+  if (!(t_ref_ > 0.0)) {
+    double t = 0.0;
+    for (int i = 1; i <= k_; ++i) {
+      const double ub = std::min(VelocityBoundX(dq_nodes[i - 1]), VelocityBoundX(dq_nodes[i]));
+      if (std::isfinite(ub)) t += h_ / std::sqrt(ub);
+    }
+    t_ref_ = std::max(t, 1e-3);
+  }
+  for (int i = 1; i < k_; ++i) node_upper_[i] = VelocityBoundX(dq_nodes[i]) * t_ref_ * t_ref_;
+  // Every limit at both ends and the middle of each segment, and the
+  // velocity limit (cheap: no dynamics) at the quarter points too, so that
+  // the dense check rarely has to add points and re-solve.
+  for (int i = 1; i <= k_; ++i) {
+    for (double lambda : {0.0, 0.5, 1.0}) SM_RETURN_IF_ERROR(AddPoint(i, lambda, data));
+    for (double lambda : {0.25, 0.75}) AddVelocityRow(i, lambda);
+  }
+  return Status::Ok();
+}
+
+double TimingRows::VelocityBoundX(const Eigen::VectorXd& dq) const {
+  double bound = kInf;
+  for (int j = 0; j < model_->nq(); ++j) {
+    const double d = std::abs(dq[j]);
+    if (d > 1e-12) bound = std::min(bound, std::pow(model_->limits()[j].velocity / d, 2));
+  }
+  return bound;
+}
+
+Status TimingRows::AddPoint(int segment, double lambda, RobotData& data) {
+  const long key = std::lround(lambda * 1e9);
+  if (point_keys_.count({segment, key})) return Status::Ok();
+  point_keys_[{segment, key}] = true;
+  Point p;
+  p.segment = segment;
+  p.lambda = lambda;
+  const double s = (segment - 1 + lambda) * h_;
+  Eigen::VectorXd q;
+  path_.Evaluate(s, &q, &p.dq, &p.ddq);
+  const int n = model_->nq();
+  p.a.setZero(n);
+  p.b.setZero(n);
+  p.c.setZero(n);
+  if (torque_) SM_RETURN_IF_ERROR(PathDynamics(*model_, data, q, p.dq, p.ddq, p.a, p.b, p.c));
+  return BuildRows(p);
+}
+
+void TimingRows::AddVelocityRow(int segment, double lambda) {
+  Eigen::VectorXd q, dq;
+  path_.Evaluate((segment - 1 + lambda) * h_, &q, &dq);
+  const double bound = VelocityBoundX(dq);
+  if (!std::isfinite(bound)) return;
+  const int prev = VarOfNode(segment - 1), next = VarOfNode(segment);
+  const double yb = bound * t_ref_ * t_ref_;
+  const BarrierRow row{prev, next, prev >= 0 ? (1.0 - lambda) / yb : 0.0, next >= 0 ? lambda / yb : 0.0, -kInf, 1.0};
+  const double up_prev = prev >= 0 ? node_upper_[segment - 1] : 0.0, up_next = next >= 0 ? node_upper_[segment] : 0.0;
+  if (row.c_prev * up_prev + row.c_next * up_next <= 1.0) return;  // implied by the node bounds
+  rows_.push_back(row);
+}
+
+Status TimingRows::BuildRows(const Point& p) {
+  const int n = model_->nq();
+  const int i = p.segment;
+  const double lam = p.lambda;
+  const double inv_t2 = 1.0 / (t_ref_ * t_ref_);
+  const int prev = VarOfNode(i - 1), next = VarOfNode(i);
+  const double up_prev = prev >= 0 ? node_upper_[i - 1] : 0.0;
+  const double up_next = next >= 0 ? node_upper_[i] : 0.0;
+  const double s = (i - 1 + lam) * h_;
+  const auto add = [&](double cp, double cn, double lower, double upper, const char* what, int joint) -> Status {
+    if (prev < 0) cp = 0.0;
+    if (next < 0) cn = 0.0;
+    if (lower > 0.0 || upper < 0.0) {
+      // Violated even at rest: the robot cannot hold this path point.
+      char buffer[256];
+      std::snprintf(buffer, sizeof(buffer),
+                    "joint '%s' cannot hold the path at s = %.3f against gravity: the %s needed at rest exceeds its limit",
+                    model_->DofName(joint).c_str(), s, what);
+      return Status(StatusCode::kInfeasible, buffer);
+    }
+    // Redundant on the box [0, up_prev] x [0, up_next]?
+    const double hi = std::max(0.0, cp) * up_prev + std::max(0.0, cn) * up_next;
+    const double lo = std::min(0.0, cp) * up_prev + std::min(0.0, cn) * up_next;
+    const bool finite_box = std::isfinite(hi) && std::isfinite(lo);
+    if (cp == 0.0 && cn == 0.0) return Status::Ok();
+    if (finite_box && hi <= upper && lo >= lower) return Status::Ok();
+    rows_.push_back(BarrierRow{prev, next, cp, cn, lower, upper});
+    return Status::Ok();
+  };
+  for (int j = 0; j < n; ++j) {
+    const DofLimits& l = model_->limits()[j];
+    const double a_prev = (p.ddq[j] * (1.0 - lam) - p.dq[j] / (2.0 * h_)) * inv_t2 / l.acceleration;
+    const double a_next = (p.ddq[j] * lam + p.dq[j] / (2.0 * h_)) * inv_t2 / l.acceleration;
+    SM_RETURN_IF_ERROR(add(a_prev, a_next, -1.0, 1.0, "acceleration", j));
+    if (torque_) {
+      const double e = l.effort;
+      const double t_prev = (p.b[j] * (1.0 - lam) - p.a[j] / (2.0 * h_)) * inv_t2 / e;
+      const double t_next = (p.b[j] * lam + p.a[j] / (2.0 * h_)) * inv_t2 / e;
+      SM_RETURN_IF_ERROR(add(t_prev, t_next, (-e - p.c[j]) / e, (e - p.c[j]) / e, "torque", j));
+    }
+  }
+  if (lam > 0.0 && lam < 1.0) {
+    const double bound = VelocityBoundX(p.dq);
+    if (std::isfinite(bound)) {
+      const double yb = bound * t_ref_ * t_ref_;
+      add((1.0 - lam) / yb, lam / yb, -kInf, 1.0, "velocity", 0).ok();
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,75 @@
+// The limit rows of the time-scaling problem on a fixed path (paper eq. 8).
+//
+// Variables are the scaled squared path speeds y_i = sd_i^2 t_ref^2 at the
+// nodes s_i = i/K, i = 1..K-1 (y_0 = y_K = 0: rest at both ends). Within a
+// segment the squared speed is linear in s and the path acceleration constant,
+// so at a constraint point (segment i, position lambda in it) every velocity,
+// acceleration and torque limit is one linear row in (y_{i-1}, y_i):
+//   qd^2   = q'^2 x                          (x = sd^2)
+//   qdd    = q'' x + q' u,   u = (x_i - x_{i-1}) / (2 ds)
+//   tau    = a u + b x + c   (a, b, c of eq. 7, from PathDynamics)
+// Rows that cannot bind inside the nodes' velocity box are not stored.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "core/status.hpp"
+#include "optim/barrier_solver.hpp"
+#include "robot/robot_data.hpp"
+#include "robot/robot_model.hpp"
+#include "spline/bspline.hpp"
+
+namespace sketchmimic {
+
+class TimingRows {
+ public:
+  /// Rows at both ends and the middle of every one of K segments (velocity
+  /// rows also at the quarter points). t_ref is the time unit of y: the
+  /// sketch's duration, or 0 to derive one from the velocity limits.
+  /// Fails (kInfeasible) where the robot cannot hold the path even at rest.
+  static Expected<TimingRows> Create(std::shared_ptr<const RobotModel> model, const JointPath& path, int segments,
+                                     double t_ref, bool torque);
+
+  /// Adds every limit row at (segment 1..K, lambda in [0, 1]) once.
+  Status AddPoint(int segment, double lambda, RobotData& data);
+  /// Adds the velocity-only row at (segment, lambda) unless the node box implies it.
+  void AddVelocityRow(int segment, double lambda);
+
+  int segments() const { return k_; }
+  double ds() const { return h_; }
+  double t_ref() const { return t_ref_; }
+  /// Variable index of node 1..K-1, -1 for the nodes at rest.
+  int VarOfNode(int node) const { return (node >= 1 && node <= k_ - 1) ? node - 1 : -1; }
+  /// The rows: c_prev y_prev + c_next y_next in [lower, upper].
+  const std::vector<BarrierRow>& rows() const { return rows_; }
+  /// Velocity bound on y at nodes 0..K (inf where the path does not move).
+  const std::vector<double>& node_upper() const { return node_upper_; }
+  /// Constraint points so far (each with its rows).
+  int num_points() const { return static_cast<int>(point_keys_.size()); }
+
+ private:
+  TimingRows() = default;
+  // Path derivatives and torque coefficients at one constraint point.
+  struct Point {
+    int segment = 1;
+    double lambda = 0.0;
+    Eigen::VectorXd dq, ddq, a, b, c;
+  };
+  double VelocityBoundX(const Eigen::VectorXd& dq) const;
+  Status BuildRows(const Point& p);
+  Status Setup(RobotData& data);
+
+  std::shared_ptr<const RobotModel> model_;
+  JointPath path_;
+  int k_ = 0;
+  double h_ = 0.0;       // ds
+  double t_ref_ = 1.0;   // y = x t_ref^2
+  bool torque_ = false;
+  std::vector<double> node_upper_;
+  std::vector<BarrierRow> rows_;
+  std::map<std::pair<int, long>, bool> point_keys_;  // (segment, lambda * 1e9) present
+};
+
+}  // namespace sketchmimic

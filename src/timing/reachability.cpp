@@ -1,0 +1,119 @@
+#include "timing/reachability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "timing/time_scaling.hpp"
+
+namespace sketchmimic {
+
+void Reachability::IndexRows() {
+  const std::vector<BarrierRow>& rows = rows_->rows();
+  if (rows_indexed_ == rows.size() && !segment_rows_.empty()) return;
+  segment_rows_.assign(rows_->segments() + 1, {});
+  for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
+    // A row couples y_prev (node i - 1) and y_next (node i) of segment i.
+    const BarrierRow& row = rows[r];
+    const int segment = row.next >= 0 ? row.next + 1 : (row.prev >= 0 ? row.prev + 2 : -1);
+    if (segment >= 1) segment_rows_[segment].push_back(r);
+  }
+  rows_indexed_ = rows.size();
+}
+
+// Interval of y at node i (segment i's far end) given y_prev at node i - 1,
+// from segment i's rows and the box [0, cap]; empty if lo > hi.
+std::pair<double, double> Reachability::NextInterval(int segment, double y_prev, double cap) const {
+  const std::vector<BarrierRow>& rows = rows_->rows();
+  double lo = 0.0, hi = cap;
+  for (int r : segment_rows_[segment]) {
+    const BarrierRow& row = rows[r];
+    const double base = row.prev >= 0 ? row.c_prev * y_prev : 0.0;
+    if (row.next < 0 || row.c_next == 0.0) {
+      if (base < row.lower - 1e-12 || base > row.upper + 1e-12) return {1.0, 0.0};
+      continue;
+    }
+    double a = (row.lower - base) / row.c_next, b = (row.upper - base) / row.c_next;
+    if (row.c_next < 0.0) std::swap(a, b);
+    lo = std::max(lo, a);
+    hi = std::min(hi, b);
+  }
+  return {lo, hi};
+}
+
+// Backward pass: controllable[i] = max y_i such that some y_{i+1} in
+// [0, controllable[i+1]] satisfies segment i+1 (a convex condition in y_i,
+// true at y_i = 0, so bisection finds its end).
+void Reachability::ComputeControllable() {
+  IndexRows();
+  const int k = rows_->segments();
+  controllable_.assign(k + 1, 0.0);
+  for (int i = k - 1; i >= 1; --i) {
+    const double next_cap = i + 1 == k ? 0.0 : controllable_[i + 1];
+    const auto feasible = [&](double y) {
+      const auto [lo, hi] = NextInterval(i + 1, y, next_cap);
+      return lo <= hi + 1e-12 * std::max(1.0, hi);
+    };
+    double hi = rows_->node_upper()[i];
+    if (!std::isfinite(hi)) {
+      hi = 1.0;
+      while (feasible(hi) && hi < 1e12) hi *= 4.0;
+    }
+    if (feasible(hi)) {
+      controllable_[i] = hi;
+      continue;
+    }
+    double lo = 0.0;
+    for (int it = 0; it < 60 && hi - lo > 1e-13 * hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (feasible(mid) ? lo : hi) = mid;
+    }
+    controllable_[i] = lo;
+  }
+}
+
+Eigen::VectorXd Reachability::ForwardPass(const Eigen::VectorXd& guess) {
+  ComputeControllable();
+  const int k = rows_->segments();
+  Eigen::VectorXd y(k - 1);
+  double prev = 0.0;
+  for (int i = 1; i < k; ++i) {
+    auto [lo, hi] = NextInterval(i, prev, controllable_[i]);
+    if (lo > hi) lo = hi;  // numerical slack; hi is the safe side
+    const double v = std::clamp(guess[i - 1], std::max(lo, 0.0), std::max(hi, 0.0));
+    y[i - 1] = v;
+    prev = v;
+  }
+  return y;
+}
+
+Eigen::VectorXd Reachability::TimeOptimal() {
+  return ForwardPass(Eigen::VectorXd::Constant(rows_->segments() - 1, std::numeric_limits<double>::infinity()));
+}
+
+Status CheckMinimumDuration(const Eigen::VectorXd& y, double t_ref, double max_duration) {
+  const int k = static_cast<int>(y.size()) + 1;
+  const TimeScaling scaling = ScalingFromScaledSpeeds(y, t_ref);
+  const double fastest = scaling.duration();
+  if (std::isfinite(fastest) && fastest <= max_duration) return Status::Ok();
+  char buffer[240];
+  if (!std::isfinite(fastest)) {
+    // Two neighbouring nodes where not even the slowest motion is allowed.
+    const std::vector<double>& x = scaling.x();
+    int stuck = 1;
+    while (stuck < k - 1 && !(x[stuck] <= 0.0 && x[stuck + 1] <= 0.0)) ++stuck;
+    std::snprintf(buffer, sizeof(buffer),
+                  "no feasible timing exists for this path: near s = %.3f the limits allow no motion at all "
+                  "(typically a joint whose torque limit cannot hold the arm there against gravity)",
+                  static_cast<double>(stuck) / k);
+    return Status(StatusCode::kInfeasible, buffer);
+  }
+  std::snprintf(buffer, sizeof(buffer),
+                "the limits are too tight for this path: even the fastest feasible timing takes %.4g s (%.3g h), "
+                "more than the %.4g s allowed (the max duration setting)",
+                fastest, fastest / 3600.0, max_duration);
+  return Status(StatusCode::kInfeasible, buffer);
+}
+
+}  // namespace sketchmimic

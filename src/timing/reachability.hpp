@@ -1,0 +1,45 @@
+// Time-optimal time scaling by reachability (TOPP-RA style) on the rows of
+// timing/constraint_rows.hpp: a backward pass finds at every node the largest
+// squared speed from which rest at s = 1 stays reachable (the controllable
+// set), a forward pass then takes each node as close to a guess as the
+// previous node and the controllable set allow. With an infinite guess that is
+// the time-optimal profile of the discretized problem, exactly: the pointwise
+// largest feasible one, in O(K).
+#pragma once
+
+#include <Eigen/Core>
+#include <utility>
+#include <vector>
+
+#include "core/status.hpp"
+#include "timing/constraint_rows.hpp"
+
+namespace sketchmimic {
+
+class Reachability {
+ public:
+  /// Works on `rows`, which must outlive it; rows added later are picked up.
+  explicit Reachability(const TimingRows& rows) : rows_(&rows) {}
+
+  /// Each y_i as close to guess_i as feasibility allows (K - 1 entries).
+  Eigen::VectorXd ForwardPass(const Eigen::VectorXd& guess);
+  /// The time-optimal profile: ForwardPass with an infinite guess.
+  Eigen::VectorXd TimeOptimal();
+
+ private:
+  void IndexRows();
+  void ComputeControllable();
+  std::pair<double, double> NextInterval(int segment, double y_prev, double cap) const;
+
+  const TimingRows* rows_;
+  std::vector<std::vector<int>> segment_rows_;  // rows of each segment (rebuilt when rows change)
+  std::vector<double> controllable_;           // largest y_i from which rest at s = 1 is reachable
+  size_t rows_indexed_ = 0;
+};
+
+/// Refuses paths the limits make absurdly slow: kInfeasible when the fastest
+/// feasible profile y (scaled by t_ref) takes longer than max_duration seconds,
+/// or cannot move at all somewhere.
+Status CheckMinimumDuration(const Eigen::VectorXd& fastest, double t_ref, double max_duration);
+
+}  // namespace sketchmimic

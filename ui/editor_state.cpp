@@ -1,0 +1,160 @@
+#include "editor_state.hpp"
+
+#include "io/robot_loader.hpp"
+
+namespace sketchmimic::ui {
+
+const char* SolveStateName(SolveState state) {
+  switch (state) {
+    case SolveState::kNothingToSolve: return "nothing_to_solve";
+    case SolveState::kSolving: return "solving";
+    case SolveState::kCurrent: return "current";
+    case SolveState::kFailed: return "failed";
+    case SolveState::kCancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+EditorState::EditorState(RobotLibrary& library) : library_(library) { undo_.Reset(doc_); }
+
+void EditorState::CommitEdit() {
+  const Document& before = undo_.current();
+  const bool targets_changed = !doc_.SameTargets(before);
+  const bool weights_changed = !doc_.SameWeights(before);
+  if (!undo_.Commit(doc_)) return;
+  if (targets_changed || weights_changed) Changed(targets_changed);
+}
+
+void EditorState::Undo() {
+  if (CanUndo()) Restore(undo_.Undo());
+}
+
+void EditorState::Redo() {
+  if (CanRedo()) Restore(undo_.Redo());
+}
+
+// A document from the history; its robot comes from the library's cache (every
+// robot in the history was loaded in this session).
+void EditorState::Restore(const Document& doc) {
+  if (doc.robot_path != robot_.path || doc.limits_path != robot_.limits) {
+    if (auto cached = library_.Find(doc.robot_path, doc.limits_path)) {
+      robot_ = std::move(*cached);
+    } else {
+      // Not cached (it failed to load earlier): load it here rather than mix robots.
+      RobotLoadOptions load;
+      load.limits_path = doc.limits_path;
+      auto model = LoadRobot(doc.robot_path, load);
+      if (!model.ok()) return;  // the history entry stays; the document is unchanged
+      robot_ = LoadedRobot{doc.robot_path, doc.limits_path, *model,
+                           std::make_shared<const RobotGeometry>(LoadRobotGeometry(**model))};
+    }
+  }
+  doc_ = doc;
+  Changed(true);
+}
+
+void EditorState::Reset(Document doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored) {
+  undo_.Reset(doc);
+  Adopt(doc, std::move(robot), std::move(restored));
+}
+
+void EditorState::Replace(Document doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored) {
+  if (undo_.current() == Document{} && !undo_.CanUndo()) {
+    undo_.Reset(doc);  // the very first document: nothing to go back to
+  } else {
+    undo_.Commit(doc);
+  }
+  Adopt(doc, std::move(robot), std::move(restored));
+}
+
+void EditorState::Adopt(const Document& doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored) {
+  worker_.Cancel();
+  doc_ = doc;
+  robot_ = std::move(robot);
+  ++targets_revision_;
+  ++revision_;
+  view_.reset();
+  message_.clear();
+  if (restored) {
+    auto view = std::make_shared<ResultView>(*restored);
+    view->revision = revision_;
+    view_ = std::move(view);
+    state_ = SolveState::kCurrent;
+    return;
+  }
+  RequestSolve();
+}
+
+void EditorState::Changed(bool targets_changed) {
+  if (targets_changed) ++targets_revision_;
+  ++revision_;
+  RequestSolve();
+}
+
+void EditorState::RequestSolve() {
+  message_.clear();
+  std::vector<MimicTarget> targets = doc_.DrawnTargets();
+  if (!robot_.model || targets.empty()) {
+    worker_.Cancel();
+    view_.reset();
+    state_ = SolveState::kNothingToSolve;
+    return;
+  }
+  SolveRequest request;
+  request.revision = revision_;
+  request.targets_revision = targets_revision_;
+  request.model = robot_.model;
+  request.targets = std::move(targets);
+  request.options.geometric.alpha = doc_.alpha;
+  request.options.geometric.control_points = doc_.control_points;
+  request.options.timing.beta = doc_.beta;
+  request.options.timing.gamma = doc_.gamma;
+  request.display_points = doc_.points;
+  request.active_point = doc_.active_point;
+  state_ = SolveState::kSolving;
+  worker_.Submit(std::move(request));
+}
+
+void EditorState::CancelSolve() {
+  worker_.Cancel();
+  if (state_ == SolveState::kSolving) state_ = SolveState::kCancelled;
+}
+
+bool EditorState::Poll() {
+  bool changed = false;
+  while (auto outcome = worker_.Poll()) {
+    if (outcome->revision != revision_) continue;  // superseded by a newer edit
+    if (outcome->result && outcome->view) {
+      view_ = outcome->view;
+      state_ = SolveState::kCurrent;
+      message_.clear();
+      changed = true;
+    } else if (outcome->status.code() == StatusCode::kCancelled) {
+      state_ = SolveState::kCancelled;
+    } else {
+      state_ = SolveState::kFailed;
+      message_ = outcome->status.message();
+    }
+  }
+  return changed;
+}
+
+bool EditorState::WaitForSolve() {
+  worker_.WaitIdle();
+  return Poll();
+}
+
+std::string EditorState::StatusLine() const {
+  switch (state_) {
+    case SolveState::kNothingToSolve: return "Press on the robot and drag to sketch its motion";
+    case SolveState::kSolving: return view_ ? "solving your last edit... (showing the last result)" : "solving...";
+    case SolveState::kCurrent: return "";
+    case SolveState::kFailed:
+      return "solve failed: " + message_ + (view_ ? " (showing the last good result)" : "");
+    case SolveState::kCancelled:
+      return view_ ? "solve cancelled (showing the last good result, out of date)" : "solve cancelled";
+  }
+  return "";
+}
+
+}  // namespace sketchmimic::ui

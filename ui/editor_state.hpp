@@ -1,0 +1,96 @@
+// The editor's state without any GL or ImGui: the document and its undo
+// history, the robot it is made for, the background solve and the result it
+// produced, and one source of truth for what the solve is doing. The panels,
+// the viewport and the scripts edit it; tests drive it directly.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "document.hpp"
+#include "result_view.hpp"
+#include "robot_library.hpp"
+#include "solve_worker.hpp"
+
+namespace sketchmimic::ui {
+
+/// What the solve is doing, as every label in the editor reports it.
+enum class SolveState {
+  kNothingToSolve,  ///< No point has a stroke yet.
+  kSolving,         ///< A solve of the current document is running.
+  kCurrent,         ///< The result shown was solved from the current document.
+  kFailed,          ///< The last solve of the current document failed (solve_message says why).
+  kCancelled,       ///< The user stopped it; the last good result, if any, stays (out of date).
+};
+const char* SolveStateName(SolveState state);
+
+class EditorState {
+ public:
+  /// Robots for undo and redo across robot switches come from `library`.
+  explicit EditorState(RobotLibrary& library);
+  EditorState(const EditorState&) = delete;
+  EditorState& operator=(const EditorState&) = delete;
+
+  // [SECTION] The document
+  const Document& doc() const { return doc_; }
+  /// The document to edit in place; call CommitEdit() when the edit is complete.
+  Document& edit() { return doc_; }
+  /// Records the document as an undoable edit and re-solves if what the solve
+  /// depends on changed.
+  void CommitEdit();
+  bool CanUndo() const { return undo_.CanUndo(); }
+  bool CanRedo() const { return undo_.CanRedo(); }
+  void Undo();
+  void Redo();
+  /// Starts a new history with this document (first robot, restored session).
+  void Reset(Document doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored = nullptr);
+  /// Replaces the document (another robot, an opened scene) as one undoable edit.
+  void Replace(Document doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored = nullptr);
+
+  // [SECTION] The robot
+  const LoadedRobot& robot() const { return robot_; }
+  const RobotModel* model() const { return robot_.model.get(); }
+
+  // [SECTION] Solving
+  /// Solves the current document now (normally solves start by themselves).
+  void RequestSolve();
+  /// Stops the running solve; the last good result stays.
+  void CancelSolve();
+  /// Takes finished solves from the worker; true if the shown result changed.
+  bool Poll();
+  /// Blocks until the worker is idle and takes its outcome (scripts, headless);
+  /// true if the shown result changed.
+  bool WaitForSolve();
+  SolveState solve_state() const { return state_; }
+  /// The failure's message (kFailed), else "".
+  const std::string& solve_message() const { return message_; }
+  /// One line saying what the solve is doing ("" when the result is current).
+  std::string StatusLine() const;
+  const SolveProgress& progress() const { return worker_.progress(); }
+  /// Changes on every edit that changes what is solved.
+  uint64_t revision() const { return revision_; }
+
+  // [SECTION] The result
+  const ResultView* view() const { return view_.get(); }
+  /// A result exists and was solved from the current document.
+  bool has_current_result() const { return view_ && view_->revision == revision_; }
+
+ private:
+  void Adopt(const Document& doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored);
+  void Restore(const Document& doc);
+  void Changed(bool targets_changed);
+
+  RobotLibrary& library_;
+  Document doc_;
+  UndoStack undo_;
+  LoadedRobot robot_;
+  uint64_t revision_ = 1;          ///< Bumped on every edit that changes the solve.
+  uint64_t targets_revision_ = 1;  ///< Bumped when robot, points or strokes change.
+  SolveWorker worker_;
+  std::shared_ptr<const ResultView> view_;
+  SolveState state_ = SolveState::kNothingToSolve;
+  std::string message_;
+};
+
+}  // namespace sketchmimic::ui

@@ -1,0 +1,105 @@
+#include "result_view.hpp"
+
+#include <algorithm>
+
+#include "robot/dynamics.hpp"
+#include "robot/kinematics.hpp"
+#include "solve/profiles.hpp"
+
+namespace sketchmimic::ui {
+
+namespace {
+
+// Executed paths of the points and their speeds (200 Hz).
+void SamplePointPaths(const RobotModel& model, const std::vector<MimicTarget>& points, const Trajectory& tr,
+                      ResultView& view) {
+  RobotData data(model);
+  const double duration = tr.duration();
+  const int samples = std::clamp(static_cast<int>(duration * 200.0), 2, 20000);
+  Eigen::Matrix3Xd jac(3, model.nq());
+  for (const MimicTarget& p : points) {
+    std::vector<Eigen::Vector3f> path;
+    std::vector<float> speed;
+    for (int k = 0; k <= samples; ++k) {
+      const TrajectoryPoint tp = tr.At(duration * k / samples);
+      (void)ForwardKinematics(model, data, tp.q);
+      path.push_back(PointPosition(model, data, p.point).cast<float>());
+      (void)PointJacobian(model, data, p.point, jac);
+      speed.push_back(static_cast<float>((jac * tp.qd).norm()));
+    }
+    view.tip_paths.push_back(std::move(path));
+    view.tip_speeds.push_back(std::move(speed));
+  }
+  for (int k = 0; k <= 20; ++k) {
+    (void)ForwardKinematics(model, data, tr.At(duration * k / 20).q);
+    for (int l = 0; l < static_cast<int>(model.links().size()); ++l) {
+      view.link_positions.push_back(LinkPose(model, data, l).translation);
+    }
+  }
+}
+
+// Joint positions, velocities and torques for the plots (100 Hz).
+void SampleJoints(const RobotModel& model, const Trajectory& tr, ResultView& view) {
+  RobotData data(model);
+  const double duration = tr.duration();
+  const int plot_samples = std::clamp(static_cast<int>(duration * 100.0), 2, 5000);
+  const int n = model.nq();
+  view.q.assign(n, {});
+  view.qd.assign(n, {});
+  view.tau.assign(n, {});
+  Eigen::VectorXd tau(n);
+  for (int k = 0; k <= plot_samples; ++k) {
+    const double t = duration * k / plot_samples;
+    const TrajectoryPoint tp = tr.At(t);
+    view.t.push_back(static_cast<float>(t));
+    if (model.has_inertials()) (void)InverseDynamics(model, data, tp.q, tp.qd, tp.qdd, tau);
+    for (int j = 0; j < n; ++j) {
+      view.q[j].push_back(static_cast<float>(tp.q[j]));
+      view.qd[j].push_back(static_cast<float>(tp.qd[j]));
+      view.tau[j].push_back(model.has_inertials() ? static_cast<float>(tau[j]) : 0.0f);
+    }
+  }
+}
+
+// Tip speed along s for the active (or first drawn) point: desired vs executed.
+void SampleSpeedProfile(const RobotModel& model, const std::vector<MimicTarget>& points, int active,
+                        const Trajectory& tr, ResultView& view) {
+  if (points.empty()) return;
+  active = std::clamp(active, 0, static_cast<int>(points.size()) - 1);
+  if (active >= 0 && !points[active].drawn()) active = -1;
+  for (int i = 0; active < 0 && i < static_cast<int>(points.size()); ++i) {
+    if (points[i].drawn()) active = i;
+  }
+  if (active < 0) return;
+  std::vector<MimicTarget> drawn;
+  int index_in_drawn = 0;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    if (!points[i].drawn()) continue;
+    if (i == active) index_in_drawn = static_cast<int>(drawn.size());
+    drawn.push_back(points[i]);
+  }
+  auto param = ParameterizeTargets(drawn);
+  if (!param.ok()) return;
+  auto profile = PointSpeedProfile(model, *param, index_in_drawn, points[active].point, tr, 200);
+  if (!profile.ok()) return;
+  for (size_t k = 0; k < profile->s.size(); ++k) {
+    view.s.push_back(static_cast<float>(profile->s[k]));
+    view.speed_desired.push_back(static_cast<float>(profile->desired[k]));
+    view.speed_executed.push_back(static_cast<float>(profile->executed[k]));
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const ResultView> BuildResultView(const RobotModel& model, const std::vector<MimicTarget>& points,
+                                                  int active, SolveResult result, uint64_t revision) {
+  auto view = std::make_shared<ResultView>();
+  view->revision = revision;
+  SamplePointPaths(model, points, result.trajectory, *view);
+  SampleJoints(model, result.trajectory, *view);
+  SampleSpeedProfile(model, points, active, result.trajectory, *view);
+  view->result = std::move(result);
+  return view;
+}
+
+}  // namespace sketchmimic::ui

@@ -1,0 +1,37 @@
+// What the editor shows of a solve result, sampled once on the worker thread
+// when the result arrives (forward kinematics, Jacobians and inverse dynamics
+// over up to 20,000 samples per point), so that the UI thread only draws.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "robot/robot_model.hpp"
+#include "sketch/target.hpp"
+#include "solve/sketch_solver.hpp"
+
+namespace sketchmimic::ui {
+
+struct ResultView {
+  SolveResult result;
+  uint64_t revision = 0;
+  std::vector<std::vector<Eigen::Vector3f>> tip_paths;   ///< Executed path of each point (200 Hz).
+  std::vector<std::vector<float>> tip_speeds;            ///< Its speed (m/s).
+  // Sampled for plots (100 Hz).
+  std::vector<float> t;
+  std::vector<std::vector<float>> q, qd, tau;            ///< [joint][sample]
+  // Tip speed along the normalized path s of the active point (paper Fig. 6).
+  std::vector<float> s, speed_desired, speed_executed;
+  // Poses of the links over the motion (21 samples), for framing the view.
+  std::vector<Eigen::Vector3d> link_positions;
+};
+
+/// Samples a result for display. `points` are all the document's points (the
+/// executed path of each is drawn, drawn or not); `active` is the point whose
+/// speed profile is plotted (the first drawn one if it has no stroke).
+std::shared_ptr<const ResultView> BuildResultView(const RobotModel& model, const std::vector<MimicTarget>& points,
+                                                  int active, SolveResult result, uint64_t revision);
+
+}  // namespace sketchmimic::ui

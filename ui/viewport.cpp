@@ -1,0 +1,185 @@
+#include "viewport.hpp"
+
+#include <imgui.h>
+
+#include <cmath>
+
+#include "robot/kinematics.hpp"
+
+namespace sketchmimic::ui {
+
+namespace {
+
+// Intersection of a ray with a plane; nullopt if parallel or behind.
+std::optional<Eigen::Vector3d> RayPlane(const Ray& ray, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
+  const double denom = normal.dot(ray.direction);
+  if (std::abs(denom) < 1e-9) return std::nullopt;
+  const double t = normal.dot(point - ray.origin) / denom;
+  if (t <= 0.0) return std::nullopt;
+  return ray.origin + t * ray.direction;
+}
+
+}  // namespace
+
+void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& playback, double now,
+                           bool& add_point_mode) {
+  ImGuiIO& io = ImGui::GetIO();
+  const double mx = io.MousePos.x - x_, my = io.MousePos.y;
+  const bool inside = mx >= 0 && mx < width_ && my >= 0 && my < height_;
+  const Ray ray = camera.PixelRay(mx, my, width_, height_);
+  const RobotModel* model = state.model();
+  hover_link_ = -1;
+  if (!model || !state.robot().geometry) return;
+  if (gesture_ == Gesture::kNone && !io.WantCaptureMouse && inside) {
+    const auto hit = PickRobot(*model, data, *state.robot().geometry, ray.origin, ray.direction);
+    const bool on_robot = hit && model->links()[hit->link].body != 0;
+    if (on_robot) hover_link_ = hit->link;
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift) {
+      if (on_robot) {
+        StartStroke(state, hit->link, hit->world_point, hit->link_offset, now, add_point_mode);
+        playback.playing = false;
+      } else {
+        gesture_ = Gesture::kOrbit;
+      }
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && io.KeyShift) {
+      gesture_ = Gesture::kPan;
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+      gesture_ = Gesture::kOrbit;
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+      gesture_ = Gesture::kPan;
+    }
+    if (io.MouseWheel != 0.0f) camera.Zoom(io.MouseWheel);
+  }
+  if (gesture_ == Gesture::kOrbit || gesture_ == Gesture::kPan || io.MouseWheel != 0.0f) camera_moved_ = true;
+  ContinueGesture(state, ray, playback, now);
+}
+
+// The paper's gesture: the press on the robot picks the point, the drag is its stroke.
+void Viewport::StartStroke(EditorState& state, int link, const Eigen::Vector3d& world, const Eigen::Vector3d& offset,
+                           double now, bool& add_point_mode) {
+  Document& doc = state.edit();
+  if (add_point_mode || doc.active_point < 0) {
+    doc.points.push_back(MimicTarget{RobotPoint{link, offset}, Sketch{}, 1.0});
+    doc.active_point = static_cast<int>(doc.points.size()) - 1;
+    add_point_mode = false;
+  } else {
+    doc.points[doc.active_point].point = RobotPoint{link, offset};
+  }
+  plane_point_ = world;
+  switch (doc.plane) {
+    case DrawingPlane::kFacingCamera: plane_normal_ = -camera.Forward(); break;
+    case DrawingPlane::kXY: plane_normal_ = Eigen::Vector3d::UnitZ(); break;
+    case DrawingPlane::kXZ: plane_normal_ = Eigen::Vector3d::UnitY(); break;
+    case DrawingPlane::kYZ: plane_normal_ = Eigen::Vector3d::UnitX(); break;
+  }
+  live_stroke_ = Sketch{};
+  live_stroke_.source = "stroke drawn in the editor";
+  stroke_start_time_ = now;
+  live_stroke_.t.push_back(0.0);
+  live_stroke_.x.push_back(world);
+  gesture_ = Gesture::kDrawing;
+}
+
+void Viewport::ContinueGesture(EditorState& state, const Ray& ray, Playback& playback, double now) {
+  const ImVec2 d = ImGui::GetIO().MouseDelta;
+  switch (gesture_) {
+    case Gesture::kOrbit:
+      camera.Orbit(d.x, d.y);
+      if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+        gesture_ = Gesture::kNone;
+      }
+      break;
+    case Gesture::kPan:
+      camera.Pan(d.x, d.y, height_);
+      if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+        gesture_ = Gesture::kNone;
+      }
+      break;
+    case Gesture::kDrawing: {
+      if (const auto p = RayPlane(ray, plane_point_, plane_normal_)) {
+        const double t = now - stroke_start_time_;
+        if ((*p - live_stroke_.x.back()).norm() > 1e-9 && t > live_stroke_.t.back()) {
+          live_stroke_.t.push_back(t);
+          live_stroke_.x.push_back(*p);
+        }
+      }
+      if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        gesture_ = Gesture::kNone;
+        Document& doc = state.edit();
+        if (live_stroke_.size() >= 2 && live_stroke_.Length() > 1e-4) doc.points[doc.active_point].stroke = live_stroke_;
+        live_stroke_ = Sketch{};
+        playback.playing = true;
+        state.CommitEdit();
+      }
+      break;
+    }
+    case Gesture::kNone: break;
+  }
+}
+
+void Viewport::Fit(const EditorState& state, const RobotData& data) {
+  const RobotModel* model = state.model();
+  if (!model || !state.robot().geometry) return;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+  const auto add = [&](const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  for (const auto& part : state.robot().geometry->parts) {
+    const auto [mlo, mhi] = part.mesh->Bounds();
+    const Transform pose = LinkPose(*model, data, part.link) * part.link_from_part;
+    for (int corner = 0; corner < 8; ++corner) {
+      add(pose * Eigen::Vector3d((corner & 1) ? mhi.x() : mlo.x(), (corner & 2) ? mhi.y() : mlo.y(),
+                                 (corner & 4) ? mhi.z() : mlo.z()));
+    }
+  }
+  for (int l = 0; l < static_cast<int>(model->links().size()); ++l) add(LinkPose(*model, data, l).translation);
+  for (const MimicTarget& p : state.doc().points) {
+    for (const auto& x : p.stroke.x) add(x);
+  }
+  if (const ResultView* view = state.view()) {
+    for (const Eigen::Vector3d& p : view->link_positions) add(p);  // every pose of the motion (sampled)
+  }
+  camera.Fit(0.5 * (lo + hi), std::max(0.1, 0.5 * (hi - lo).norm()));
+  camera_moved_ = false;
+  grid_z_ = std::min(0.0, lo.z());
+}
+
+DrawingPlane Viewport::LookAt(const RobotModel& model, RobotData& data) {
+  // A planar robot (all joint axes parallel) is viewed face on; others from a 3/4 view.
+  (void)ForwardKinematics(model, data, model.NeutralConfiguration());
+  std::optional<Eigen::Vector3d> common_axis;
+  bool planar = model.nq() > 0;
+  for (int b = 1; b < static_cast<int>(model.bodies().size()); ++b) {
+    const Eigen::Vector3d axis = data.world_from_body[b].rotation * model.bodies()[b].axis;
+    if (!common_axis) common_axis = axis;
+    planar = planar && model.bodies()[b].type != JointType::kPrismatic && std::abs(axis.dot(*common_axis)) > 1 - 1e-9;
+  }
+  DrawingPlane plane = DrawingPlane::kFacingCamera;
+  // Strokes for a planar robot are drawn in its plane.
+  if (planar) {
+    const Eigen::Vector3d a = common_axis->cwiseAbs();
+    if (a.y() > 1 - 1e-9) plane = DrawingPlane::kXZ;
+    if (a.z() > 1 - 1e-9) plane = DrawingPlane::kXY;
+    if (a.x() > 1 - 1e-9) plane = DrawingPlane::kYZ;
+  }
+  if (planar && std::abs(common_axis->z()) < 0.9) {
+    // Look along the axis, with +x to the right on screen when it can.
+    Eigen::Vector3d f = *common_axis;
+    if (f.y() < -1e-9 || (std::abs(f.y()) <= 1e-9 && f.x() > 0)) f = -f;
+    camera.yaw = std::atan2(-f.y(), -f.x());
+    camera.pitch = 0.12;
+  } else {
+    camera.yaw = -2.2;
+    camera.pitch = 0.35;
+  }
+  return plane;
+}
+
+std::optional<Eigen::Vector2d> Viewport::Project(const Eigen::Vector3d& world) const {
+  const Eigen::Vector3d s = camera.Project(world, width_, height_);
+  if (s.z() < -1.0 || s.z() > 1.0) return std::nullopt;
+  return Eigen::Vector2d(s.x() + x_, s.y());
+}
+
+}  // namespace sketchmimic::ui

@@ -1,0 +1,67 @@
+// The 3D viewport's controller: camera, hovering and picking the robot, and
+// the press-and-drag gesture that draws a point's stroke (paper's interaction).
+// It reads ImGui's input but draws nothing; app_render.cpp does.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "editor_state.hpp"
+#include "playback.hpp"
+#include "render/camera.hpp"
+#include "robot_geometry.hpp"
+#include "sketch/sketch.hpp"
+
+namespace sketchmimic::ui {
+
+class Viewport {
+ public:
+  /// The viewport's rectangle in the window (pixels, y down from the top).
+  void SetRect(int x, int width, int height) {
+    x_ = x;
+    width_ = width;
+    height_ = height;
+  }
+  int x() const { return x_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  /// Handles this frame's mouse input over the viewport. `data` holds the
+  /// displayed pose (after ForwardKinematics). Drawing edits `state` and
+  /// commits when the button is released.
+  void HandleMouse(EditorState& state, const RobotData& data, Playback& playback, double now, bool& add_point_mode);
+
+  /// Frames the robot (its geometry at `data`), the strokes and the result's motion.
+  void Fit(const EditorState& state, const RobotData& data);
+  /// Looks at a robot from where it is read best: face on for a planar arm,
+  /// from a three-quarter view otherwise; returns the drawing plane that suits it.
+  DrawingPlane LookAt(const RobotModel& model, RobotData& data);
+
+  /// Screen position (pixels, window coordinates) of a world point; nullopt off screen.
+  std::optional<Eigen::Vector2d> Project(const Eigen::Vector3d& world) const;
+
+  OrbitCamera camera;
+  bool drawing() const { return gesture_ == Gesture::kDrawing; }
+  const Sketch& live_stroke() const { return live_stroke_; }
+  int hover_link() const { return hover_link_; }
+  /// Height of the ground grid (below the robot's motion).
+  double grid_z() const { return grid_z_; }
+  bool camera_moved() const { return camera_moved_; }
+
+ private:
+  enum class Gesture { kNone, kOrbit, kPan, kDrawing };
+  void StartStroke(EditorState& state, int link, const Eigen::Vector3d& world, const Eigen::Vector3d& offset,
+                   double now, bool& add_point_mode);
+  void ContinueGesture(EditorState& state, const Ray& ray, Playback& playback, double now);
+
+  int x_ = 0, width_ = 1, height_ = 1;
+  Gesture gesture_ = Gesture::kNone;
+  Sketch live_stroke_;
+  Eigen::Vector3d plane_point_ = Eigen::Vector3d::Zero(), plane_normal_ = Eigen::Vector3d::UnitY();
+  double stroke_start_time_ = 0.0;
+  int hover_link_ = -1;
+  bool camera_moved_ = false;  ///< The user moved the camera since the last fit.
+  double grid_z_ = 0.0;
+};
+
+}  // namespace sketchmimic::ui
