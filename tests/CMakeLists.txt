@@ -4,7 +4,7 @@ include(GoogleTest)
 
 file(GLOB_RECURSE SKETCHMIMIC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 file(GLOB SKETCHMIMIC_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-list(FILTER SKETCHMIMIC_TEST_SOURCES EXCLUDE REGEX "/ui/|/fuzz/|/worker/")
+list(FILTER SKETCHMIMIC_TEST_SOURCES EXCLUDE REGEX "/ui/|/fuzz/|/worker/|/editor_state/")
 
 add_library(sketchmimic_test_support STATIC ${SKETCHMIMIC_TEST_SUPPORT})
 target_include_directories(sketchmimic_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
@@ -19,7 +19,9 @@ add_dependencies(sketchmimic_tests sketchmimic sketchmimic-paper)
 sketchmimic_pch(sketchmimic_tests <gtest/gtest.h> <gmock/gmock.h>)
 gtest_discover_tests(sketchmimic_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-file(GLOB SKETCHMIMIC_WORKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worker/*_test.cpp)
+# The editor's state and its background worker (no GL): also built under ThreadSanitizer.
+file(GLOB SKETCHMIMIC_WORKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worker/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/editor_state/*_test.cpp)
 add_executable(sketchmimic_worker_tests ${SKETCHMIMIC_WORKER_TEST_SOURCES})
 target_link_libraries(sketchmimic_worker_tests PRIVATE sketchmimic_test_support sketchmimic_editor_state GTest::gmock_main)
 gtest_discover_tests(sketchmimic_worker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

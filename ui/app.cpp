@@ -127,6 +127,12 @@ void App::SyncRobot() {
   if (posed_model_ != state_.robot().model) {
     posed_model_ = state_.robot().model;
     q_ = posed_model_ ? posed_model_->NeutralConfiguration() : Eigen::VectorXd();
+    if (posed_model_) {
+      // Another robot (a load, or undo across a switch): look at it afresh.
+      RobotData data(*posed_model_);
+      (void)viewport_.LookAt(*posed_model_, data);
+      FitView();
+    }
   }
 }
 
@@ -184,6 +190,7 @@ void App::Frame(int width, int height, double now) {
   last_now_ = now;
   if (view) playback_.Advance(dt, view->result.trajectory.duration());
   PanelSidebar();
+  SyncRobot();  // an undo in a panel may have switched the robot
   OverlayViewport();
   browser_.Draw();
   if (restore_offer_) {
@@ -197,6 +204,7 @@ void App::Frame(int width, int height, double now) {
     viewport_.HandleMouse(state_, data, playback_, now, add_point_mode_);
   }
   HandleKeys();
+  SyncRobot();
   MaybeAutosave(now);
 }
 
@@ -262,6 +270,7 @@ Eigen::VectorXd App::DisplayedConfiguration() const {
     const Trajectory& tr = view->result.trajectory;
     return tr.At(playback_.Shown(tr.duration())).q;
   }
+  if (state_.model() && q_.size() != state_.model()->nq()) return state_.model()->NeutralConfiguration();
   return q_;
 }
 

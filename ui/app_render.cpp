@@ -34,6 +34,7 @@ std::vector<LinePoint> SpeedLine(const Sketch& s, double vmax) {
 }  // namespace
 
 void App::RenderScene(int width, int height) {
+  SyncRobot();  // the GPU meshes always belong to the robot drawn
   Layout(width, height);
   const int plots = (show_plots_ && state_.view()) ? plots_height_ : 0;  // GL's y is from the bottom
   renderer_.BeginFrame(viewport_.x(), plots, viewport_.width(), viewport_.height(), viewport_.camera);

@@ -49,8 +49,32 @@ void EditorState::Restore(const Document& doc) {
                            std::make_shared<const RobotGeometry>(LoadRobotGeometry(**model))};
     }
   }
+  const bool robot_changed = doc.robot_path != doc_.robot_path || doc.limits_path != doc_.limits_path;
   doc_ = doc;
-  Changed(true);
+  if (robot_changed) view_.reset();  // never show one robot's motion on another
+  ++targets_revision_;
+  ++revision_;
+  if (!ShowSolvedBefore()) RequestSolve();
+}
+
+bool EditorState::ShowSolvedBefore() {
+  for (auto it = solved_.rbegin(); it != solved_.rend(); ++it) {
+    if (it->first.SameTargets(doc_) && it->first.SameWeights(doc_)) {
+      worker_.Cancel();
+      Show(it->second);
+      return true;
+    }
+  }
+  return false;
+}
+
+// The view as the current document's result.
+void EditorState::Show(std::shared_ptr<const ResultView> view) {
+  auto current = std::make_shared<ResultView>(*view);
+  current->revision = revision_;
+  view_ = std::move(current);
+  state_ = SolveState::kCurrent;
+  message_.clear();
 }
 
 void EditorState::Reset(Document doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored) {
@@ -76,13 +100,11 @@ void EditorState::Adopt(const Document& doc, LoadedRobot robot, std::shared_ptr<
   view_.reset();
   message_.clear();
   if (restored) {
-    auto view = std::make_shared<ResultView>(*restored);
-    view->revision = revision_;
-    view_ = std::move(view);
-    state_ = SolveState::kCurrent;
+    Show(restored);
+    solved_.push_back({doc_, restored});
     return;
   }
-  RequestSolve();
+  if (!ShowSolvedBefore()) RequestSolve();
 }
 
 void EditorState::Changed(bool targets_changed) {
@@ -129,6 +151,9 @@ bool EditorState::Poll() {
       state_ = SolveState::kCurrent;
       message_.clear();
       changed = true;
+      constexpr size_t kRemembered = 16;
+      solved_.push_back({doc_, view_});
+      if (solved_.size() > kRemembered) solved_.erase(solved_.begin());
     } else if (outcome->status.code() == StatusCode::kCancelled) {
       state_ = SolveState::kCancelled;
     } else {

@@ -80,6 +80,9 @@ class EditorState {
   void Adopt(const Document& doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored);
   void Restore(const Document& doc);
   void Changed(bool targets_changed);
+  /// Shows a result solved earlier from a document like the current one (undo, redo).
+  bool ShowSolvedBefore();
+  void Show(std::shared_ptr<const ResultView> view);
 
   RobotLibrary& library_;
   Document doc_;
@@ -89,6 +92,8 @@ class EditorState {
   uint64_t targets_revision_ = 1;  ///< Bumped when robot, points or strokes change.
   SolveWorker worker_;
   std::shared_ptr<const ResultView> view_;
+  /// Recent results and the documents they were solved from (newest last).
+  std::vector<std::pair<Document, std::shared_ptr<const ResultView>>> solved_;
   SolveState state_ = SolveState::kNothingToSolve;
   std::string message_;
 };

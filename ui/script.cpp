@@ -258,8 +258,9 @@ bool ScriptPlayer::CmdScreenshot(App& app, ImGuiIO& io, const Command& c, std::i
 
 bool ScriptPlayer::CmdExport(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string file, format = "csv";
-  in >> file >> format;
-  Report(c, app.ExportTrajectory(file, format));
+  double rate = 250.0;
+  in >> file >> format >> rate;
+  Report(c, app.ExportTrajectory(file, format, rate));
   return true;
 }
 
@@ -335,6 +336,10 @@ bool ScriptPlayer::CmdExpectFails(App& app, ImGuiIO& io, const Command& c, std::
   } else if (op == "open_robot") {
     ok = app.OpenRobot(file);
     message = app.message();
+  } else if (op == "export") {
+    const Status s = app.ExportTrajectory(file, "csv");
+    ok = s.ok();
+    message = s.message();
   } else {
     return Fail(c, "expect_fails: unknown operation '" + op + "'"), true;
   }

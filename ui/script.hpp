@@ -7,11 +7,14 @@
 //   stroke LINK SECONDS DX DY [DX DY ...]   press on LINK's origin on screen, move through
 //                                     the offsets (pixels from there) over SECONDS, release
 //   wait_solve [TIMEOUT_SECONDS]      set alpha|beta|gamma|control_points VALUE
-//   screenshot FILE                   export FILE [csv|json|ros]     export_path FILE
+//   screenshot FILE                   export FILE [csv|json|ros] [RATE_HZ]     export_path FILE
 //   save_scene FILE   open_scene FILE expect_result       quit
 //   point LINK [X Y Z]   (adds a mimicked point)     import_sketch FILE   (stroke of the active point)
 //   expect_smooth_solve          during the last wait_solve at least two frames were drawn and
 //                                none took half the wait (the UI did not block on the solver)
+//   expect_fails open_scene|import_sketch|open_bvh|open_robot|export FILE TEXT...
+//                                the operation fails with TEXT in its message, the document unchanged
+//   expect_points N   expect_restore_offer   expect_no_restore_offer   restore_autosave   discard_autosave
 //
 // Time is virtual (1/60 s per frame), so strokes get the same timestamps on
 // any machine; waiting for the solver uses real time.

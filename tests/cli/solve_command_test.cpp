@@ -37,6 +37,28 @@ class CliSolve : public ::testing::Test {
   std::string Path(const std::string& name) const { return dir_.path() + "/" + name; }
 };
 
+// The export gate end to end, with an input that stays infeasible whatever the
+// solver does: a shoulder too weak to hold planar4 against gravity, tracked at
+// the sketch's own tempo (Pollard-style, no retiming can help).
+TEST_F(CliSolve, AnInfeasibleTrajectoryIsWrittenOnlyWhenAllowedAndThenMarked) {
+  const std::string limits = dir_.path() + "/weak.limits.json";
+  std::ofstream(limits) << R"({"gravity": [0, 0, -9.81], "acceleration": {"joint1": 8, "joint2": 12, "joint3": 16,
+                              "joint4": 20}, "effort": {"joint1": 300}})";
+  const std::string args = " solve" + Planar4() + " --limits " + Quote(limits) + " --point tip" + Loops() + " --method pollard";
+  const auto refused = RunCommand(Cli() + args + " --out " + Quote(Path("refused.csv")));
+  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+  EXPECT_THAT(refused.err, HasSubstr("breaks a limit when re-sampled at 1 kHz"));
+  EXPECT_THAT(refused.err, HasSubstr("pass --allow-infeasible to write it anyway"));
+  EXPECT_FALSE(testing::FileExists(Path("refused.csv")));
+  const auto allowed = RunCommand(Cli() + args + " --allow-infeasible --out " + Quote(Path("allowed.csv")));
+  ASSERT_EQ(allowed.exit_code, 0) << allowed.err;
+  EXPECT_THAT(Slurp(Path("allowed.csv")), HasSubstr("# INFEASIBLE: breaks a limit at 1 kHz"));
+  const auto check = RunCommand(Cli() + " check" + Planar4() + " --limits " + Quote(limits) + " --traj " +
+                                Quote(Path("allowed.csv")));
+  EXPECT_EQ(check.exit_code, 1) << "check finds the broken limit too";
+  EXPECT_THAT(check.out, HasSubstr("NOT feasible"));
+}
+
 TEST_F(CliSolve, Planar4SolveWritesAFeasibleTrajectoryThatCheckAccepts) {
   const auto r = RunCommand(Cli() + " solve" + Planar4() + " --point tip" + Loops() + " --alpha 1e-8 --out " +
                             Quote(Path("t.csv")) + " --path-out " + Quote(Path("p.json")) + " --report " +

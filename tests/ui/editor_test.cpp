@@ -219,6 +219,38 @@ TEST_F(Editor, BadFilesMidSessionKeepTheCurrentScene) {
   EXPECT_GT(Count(im, 260, 0, 960, 480, StrokeColour), 200) << "its stroke is still shown";
 }
 
+// The one export pipeline from the editor: the rate field, and the refusal of
+// a result that breaks a limit (a scene whose saved timing is twice too fast).
+TEST_F(Editor, ExportsAtTheChosenRateAndRefusesAnInfeasibleResult) {
+  std::ifstream in(SourcePath("assets/scenes/planar4_loops.scene.json"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  nlohmann::json scene = nlohmann::json::parse(ss.str());
+  scene["robot"] = SourcePath("robots/planar4.urdf");
+  const std::string good = Path("good.scene.json"), fast = Path("fast.scene.json");
+  std::ofstream(good) << scene.dump();
+  for (auto& x : scene["result"]["scaling"]) x = x.get<double>() * 4.0;  // path speed doubled
+  std::ofstream(fast) << scene.dump();
+  const std::string script = Path("export.txt"), traj = Path("traj.csv"), refused = Path("refused.csv");
+  std::ofstream(script) << "open_scene " << good << "\n"
+                           "expect_result\n"
+                           "export " << traj << " csv 100\n"
+                           "open_scene " << fast << "\n"
+                           "expect_fails export " << refused << " breaks a limit when re-sampled at 1 kHz\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::ifstream csv(traj);
+  std::string line, first, second;
+  while (std::getline(csv, line) && (line.empty() || line[0] == '#' || line[0] == 't')) {
+  }
+  first = line;
+  std::getline(csv, second);
+  EXPECT_EQ(first.substr(0, 2), "0,");
+  EXPECT_EQ(second.substr(0, 5), "0.01,") << "100 Hz";
+  EXPECT_FALSE(testing::FileExists(refused)) << "nothing is written for an infeasible result";
+}
+
 // Autosave and crash restore: a session killed mid-edit is offered back, with
 // its stroke and result, by the next editor; a clean exit leaves nothing.
 TEST_F(Editor, KilledSessionIsOfferedForRestore) {

@@ -1,0 +1,164 @@
+// The editor's state without GL: undo and redo (also across robot switches),
+// one solve state that every label reads, cancel, and results whose display
+// samples were taken on the worker. Also run under ThreadSanitizer.
+#include "editor_state.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "io/sketch_io.hpp"
+#include "support/test_support.hpp"
+
+namespace sketchmimic::ui {
+namespace {
+
+using ::testing::HasSubstr;
+
+LoadedRobot Load(RobotLibrary& library, const std::string& urdf) {
+  const uint64_t id = library.LoadRobot(testing::SourcePath(urdf), "");
+  library.WaitIdle();
+  std::optional<LoadOutcome> outcome;
+  while (auto o = library.Poll()) {
+    if (o->id == id) outcome = std::move(o);
+  }
+  EXPECT_TRUE(outcome && outcome->status.ok()) << (outcome ? outcome->status.message() : "no outcome");
+  return *outcome->robot;
+}
+
+Document Planar4WithLoops(const LoadedRobot& robot) {
+  Document doc;
+  doc.robot_path = robot.path;
+  const Sketch loops = *ReadSketchCsv(testing::SourcePath("assets/sketches/planar4_loops.csv"));
+  doc.points.push_back(MimicTarget{RobotPoint{*robot.model->FindLink("tip"), Eigen::Vector3d::Zero()}, loops, 1.0});
+  doc.active_point = 0;
+  return doc;
+}
+
+TEST(EditorState, ASolvedStrokeIsCurrentAndSampledForDisplay) {
+  RobotLibrary library;
+  EditorState state(library);
+  const LoadedRobot planar4 = Load(library, "robots/planar4.urdf");
+  state.Reset(Planar4WithLoops(planar4), planar4);
+  EXPECT_EQ(state.solve_state(), SolveState::kSolving);
+  state.WaitForSolve();
+  ASSERT_EQ(state.solve_state(), SolveState::kCurrent) << state.solve_message();
+  ASSERT_TRUE(state.has_current_result());
+  EXPECT_EQ(state.StatusLine(), "");
+  const ResultView* view = state.view();
+  ASSERT_EQ(view->tip_paths.size(), 1u);
+  EXPECT_GT(view->tip_paths[0].size(), 100u);
+  EXPECT_EQ(view->q.size(), 4u);
+  EXPECT_FALSE(view->s.empty()) << "the speed profile of the active point";
+  EXPECT_FALSE(view->link_positions.empty());
+  EXPECT_TRUE(view->result.metrics.feasible);
+}
+
+TEST(EditorState, UndoAndRedoStepThroughEdits) {
+  RobotLibrary library;
+  EditorState state(library);
+  const LoadedRobot planar4 = Load(library, "robots/planar4.urdf");
+  state.Reset(Planar4WithLoops(planar4), planar4);
+  state.edit().beta = 10.0;
+  state.CommitEdit();
+  state.edit().points[0].weight = 2.0;
+  state.CommitEdit();
+  EXPECT_TRUE(state.CanUndo());
+  state.Undo();
+  EXPECT_EQ(state.doc().points[0].weight, 1.0);
+  EXPECT_EQ(state.doc().beta, 10.0);
+  state.Undo();
+  EXPECT_EQ(state.doc().beta, 1.0);
+  EXPECT_FALSE(state.CanUndo());
+  state.Redo();
+  EXPECT_EQ(state.doc().beta, 10.0);
+  state.WaitForSolve();
+  EXPECT_EQ(state.solve_state(), SolveState::kCurrent);
+  EXPECT_EQ(state.view()->result.metrics.sketch_duration, 3.0);
+}
+
+TEST(EditorState, ARobotSwitchIsUndoable) {
+  RobotLibrary library;
+  EditorState state(library);
+  const LoadedRobot planar4 = Load(library, "robots/planar4.urdf");
+  const LoadedRobot tx90l = Load(library, "robots/staubli_tx90l.urdf");
+  state.Reset(Planar4WithLoops(planar4), planar4);
+  Document other;
+  other.robot_path = tx90l.path;
+  state.Replace(other, tx90l);
+  EXPECT_EQ(state.model()->name(), "staubli_tx90l");
+  EXPECT_TRUE(state.doc().points.empty());
+  EXPECT_EQ(state.solve_state(), SolveState::kNothingToSolve);
+  ASSERT_TRUE(state.CanUndo());
+  state.Undo();
+  EXPECT_EQ(state.model()->name(), "planar4") << "the robot comes back with its points";
+  ASSERT_EQ(state.doc().DrawnPoints(), 1);
+  EXPECT_EQ(state.robot().geometry, planar4.geometry) << "from the library's cache, not reloaded";
+  state.Redo();
+  EXPECT_EQ(state.model()->name(), "staubli_tx90l");
+  state.Undo();
+  state.WaitForSolve();
+  EXPECT_EQ(state.solve_state(), SolveState::kCurrent);
+}
+
+// One source of truth: no label can say "re-solving" or "failed" when nothing runs.
+TEST(EditorState, TheSolveStateNeverSticks) {
+  RobotLibrary library;
+  EditorState state(library);
+  const LoadedRobot planar4 = Load(library, "robots/planar4.urdf");
+  Document empty;
+  empty.robot_path = planar4.path;
+  state.Reset(empty, planar4);
+  EXPECT_EQ(state.solve_state(), SolveState::kNothingToSolve);
+  state.edit() = Planar4WithLoops(planar4);
+  state.CommitEdit();
+  state.WaitForSolve();
+  ASSERT_EQ(state.solve_state(), SolveState::kCurrent);
+  // Undo back to no stroke: nothing to solve, nothing shown, nothing "out of date".
+  state.Undo();
+  EXPECT_EQ(state.solve_state(), SolveState::kNothingToSolve);
+  EXPECT_EQ(state.view(), nullptr);
+  EXPECT_THAT(state.StatusLine(), HasSubstr("Press on the robot"));
+  state.WaitForSolve();
+  EXPECT_EQ(state.solve_state(), SolveState::kNothingToSolve) << "no late outcome changes it";
+  // Cancel: the state says cancelled, keeps the last good result, and a new edit solves again.
+  state.Redo();
+  state.WaitForSolve();
+  state.edit().beta = 30.0;
+  state.CommitEdit();
+  state.CancelSolve();
+  EXPECT_EQ(state.solve_state(), SolveState::kCancelled);
+  EXPECT_THAT(state.StatusLine(), HasSubstr("solve cancelled"));
+  EXPECT_THAT(state.StatusLine(), ::testing::Not(HasSubstr("failed")));
+  ASSERT_NE(state.view(), nullptr);
+  EXPECT_FALSE(state.has_current_result());
+  state.WaitForSolve();
+  EXPECT_EQ(state.solve_state(), SolveState::kCancelled);
+  state.RequestSolve();
+  state.WaitForSolve();
+  EXPECT_EQ(state.solve_state(), SolveState::kCurrent);
+  EXPECT_TRUE(state.has_current_result());
+}
+
+TEST(EditorState, AFailedSolveSaysWhyAndKeepsTheLastResult) {
+  RobotLibrary library;
+  EditorState state(library);
+  const LoadedRobot planar4 = Load(library, "robots/planar4.urdf");
+  state.Reset(Planar4WithLoops(planar4), planar4);
+  state.WaitForSolve();
+  ASSERT_EQ(state.solve_state(), SolveState::kCurrent);
+  state.edit().control_points = 2;  // below the 4 a cubic spline needs
+  state.CommitEdit();
+  state.WaitForSolve();
+  EXPECT_EQ(state.solve_state(), SolveState::kFailed);
+  EXPECT_THAT(state.solve_message(), HasSubstr("at least 4 control points"));
+  EXPECT_THAT(state.StatusLine(), HasSubstr("solve failed"));
+  EXPECT_NE(state.view(), nullptr) << "the last good result stays";
+  EXPECT_FALSE(state.has_current_result());
+  state.Undo();
+  state.WaitForSolve();
+  EXPECT_EQ(state.solve_state(), SolveState::kCurrent);
+  EXPECT_EQ(state.solve_message(), "");
+}
+
+}  // namespace
+}  // namespace sketchmimic::ui
