@@ -208,15 +208,18 @@ void App::Frame(int width, int height, double now) {
   MaybeAutosave(now);
 }
 
+// Every shortcut acts once per press: holding a key does not repeat it (a held
+// Ctrl+Z must not undo the whole history).
 void App::HandleKeys() {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || !state_.model()) return;
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home)) || ImGui::IsKeyPressed('F')) FitView();
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) playback_.playing = !playback_.playing;
-  if (io.KeyCtrl && ImGui::IsKeyPressed('Z')) io.KeyShift ? state_.Redo() : state_.Undo();
-  if (io.KeyCtrl && ImGui::IsKeyPressed('Y')) state_.Redo();
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) state_.CancelSolve();
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && state_.doc().active_point >= 0) {
+  const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, /*repeat=*/false); };
+  if (pressed(ImGui::GetKeyIndex(ImGuiKey_Home)) || pressed('F')) FitView();
+  if (pressed(ImGui::GetKeyIndex(ImGuiKey_Space))) playback_.playing = !playback_.playing;
+  if (io.KeyCtrl && pressed('Z')) io.KeyShift ? state_.Redo() : state_.Undo();
+  if (io.KeyCtrl && pressed('Y')) state_.Redo();
+  if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) state_.CancelSolve();
+  if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && state_.doc().active_point >= 0) {
     Document& doc = state_.edit();
     doc.points.erase(doc.points.begin() + doc.active_point);
     doc.active_point = doc.points.empty() ? -1 : 0;

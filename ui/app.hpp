@@ -74,6 +74,7 @@ class App {
   bool has_current_result() const { return state_.has_current_result(); }
   const ResultView* result() const { return state_.view(); }
   void SetPlayback(double time, bool playing);
+  bool playing() const { return playback_.playing; }
   void FitView();
   void SetWeights(double alpha, double beta, double gamma, int control_points);
   /// Screen position (pixels, top-left origin) of a link's origin; nullopt if off screen.

@@ -104,6 +104,9 @@ int main(int argc, char** argv) {
   ImGui::GetStyle().WindowRounding = 4.0f;
   platform->InitImGui();
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  InputQueue input;  // key events of the window or the script, fed to ImGui per frame
+  platform->SetInputQueue(&input);
+  if (script) script->set_input(&input);
 
   AppOptions options;
   options.robot_path = a.robot;
@@ -135,6 +138,7 @@ int main(int argc, char** argv) {
       script->BeforeFrame(app, io);
       if (script->finished()) platform->RequestClose();
     }
+    input.Apply(io);
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     const int fb_w = platform->framebuffer_width(), fb_h = platform->framebuffer_height();

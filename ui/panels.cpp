@@ -167,20 +167,18 @@ void App::PanelSolver() {
   if (!ImGui::CollapsingHeader("Optimizer", ImGuiTreeNodeFlags_DefaultOpen)) return;
   Document& doc = state_.edit();
   bool changed = false;
-  float alpha = static_cast<float>(doc.alpha), beta = static_cast<float>(doc.beta), gamma = static_cast<float>(doc.gamma);
-  ImGui::SliderFloat("alpha (smooth)", &alpha, 1e-12f, 1e-3f, "%.1e", ImGuiSliderFlags_Logarithmic);
+  // The widgets hold floats: a value is written back only when the user moves
+  // it, so the document never drifts from its history by float rounding.
+  const auto slider = [&](const char* label, double& value, float lo, float hi, const char* format) {
+    float v = static_cast<float>(value);
+    if (ImGui::SliderFloat(label, &v, lo, hi, format, ImGuiSliderFlags_Logarithmic)) value = v;
+    changed |= ImGui::IsItemDeactivatedAfterEdit();
+  };
+  slider("alpha (smooth)", doc.alpha, 1e-12f, 1e-3f, "%.1e");
+  slider("beta (timing)", doc.beta, 0.0f, 1000.0f, "%.3g");
+  slider("gamma (time)", doc.gamma, 0.0f, 10.0f, "%.3g");
+  ImGui::SliderInt("control points", &doc.control_points, 4, 128);
   changed |= ImGui::IsItemDeactivatedAfterEdit();
-  ImGui::SliderFloat("beta (timing)", &beta, 0.0f, 1000.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
-  changed |= ImGui::IsItemDeactivatedAfterEdit();
-  ImGui::SliderFloat("gamma (time)", &gamma, 0.0f, 10.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
-  changed |= ImGui::IsItemDeactivatedAfterEdit();
-  int cps = doc.control_points;
-  ImGui::SliderInt("control points", &cps, 4, 128);
-  changed |= ImGui::IsItemDeactivatedAfterEdit();
-  doc.alpha = alpha;
-  doc.beta = beta;
-  doc.gamma = gamma;
-  doc.control_points = cps;
   if (doc.beta == 0.0 && doc.gamma == 0.0) doc.gamma = 0.01;
   if (changed) state_.CommitEdit();
   const SolveProgress& pr = state_.progress();

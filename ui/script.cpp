@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -55,11 +56,15 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
     ++solve_frames_;
   }
   last_frame_real_ = real;
-  // Key held last frame is released now.
-  if (key_code_ >= 0) {
-    io.KeysDown[key_code_] = false;
-    io.KeyCtrl = false;
-    key_code_ = -1;
+  io.DeltaTime = static_cast<float>(frame_step_);
+  // Held keys whose time is up are released (last pressed, first released).
+  for (auto it = releases_.begin(); it != releases_.end();) {
+    if (now_ + 1e-9 < it->first) {
+      ++it;
+      continue;
+    }
+    for (auto k = it->second.rbegin(); k != it->second.rend(); ++k) input_->Key(*k, false);
+    it = releases_.erase(it);
   }
   // Timed drag in progress: interpolate between waypoints.
   if (!motion_.empty()) {
@@ -106,10 +111,6 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
   }
   io.MousePos = ImVec2(mouse_x_, mouse_y_);
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = down_[b];
-  if (key_code_ >= 0) {
-    io.KeysDown[key_code_] = true;
-    io.KeyCtrl = key_ctrl_;
-  }
 }
 
 bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
@@ -122,6 +123,12 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"drag", &ScriptPlayer::CmdDrag},
       {"stroke", &ScriptPlayer::CmdStroke},
       {"key", &ScriptPlayer::CmdKey},
+      {"hold", &ScriptPlayer::CmdHold},
+      {"frame_rate", &ScriptPlayer::CmdFrameRate},
+      {"expect", &ScriptPlayer::CmdExpect},
+      {"expect_robot", &ScriptPlayer::CmdExpectRobot},
+      {"expect_status", &ScriptPlayer::CmdExpectStatus},
+      {"undo", &ScriptPlayer::CmdUndo},
       {"wait_solve", &ScriptPlayer::CmdWaitSolve},
       {"set", &ScriptPlayer::CmdSet},
       {"screenshot", &ScriptPlayer::CmdScreenshot},
@@ -129,6 +136,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"export_path", &ScriptPlayer::CmdExportPath},
       {"save_scene", &ScriptPlayer::CmdSaveScene},
       {"open_scene", &ScriptPlayer::CmdOpenScene},
+      {"open_robot", &ScriptPlayer::CmdOpenRobot},
       {"point", &ScriptPlayer::CmdPoint},
       {"import_sketch", &ScriptPlayer::CmdImportSketch},
       {"expect_smooth_solve", &ScriptPlayer::CmdExpectSmoothSolve},
@@ -183,7 +191,7 @@ bool ScriptPlayer::CmdDrag(App& app, ImGuiIO& io, const Command& c, std::istring
   mouse_y_ = y1;
   down_[0] = true;
   motion_ = {{0.0, {x1, y1}}, {seconds, {x2, y2}}};
-  motion_start_ = now_ + 1.0 / 60.0;  // the press registers first
+  motion_start_ = now_ + frame_step_;  // the press registers first
   release_after_motion_ = true;
   return false;
 }
@@ -203,23 +211,108 @@ bool ScriptPlayer::CmdStroke(App& app, ImGuiIO& io, const Command& c, std::istri
   mouse_x_ = points.front().first;
   mouse_y_ = points.front().second;
   down_[0] = true;
-  motion_start_ = now_ + 1.0 / 60.0;
+  motion_start_ = now_ + frame_step_;
   release_after_motion_ = true;
   return false;
 }
 
+std::vector<int> ScriptPlayer::KeyCodes(const ImGuiIO& io, const std::string& text) const {
+  std::vector<int> codes;
+  std::string name = text;
+  for (const auto& [prefix, code] : {std::pair<const char*, int>{"ctrl+", 341}, {"shift+", 340}, {"alt+", 342}}) {
+    const std::string p = prefix;
+    if (name.rfind(p, 0) == 0) {
+      codes.push_back(code);
+      name = name.substr(p.size());
+    }
+  }
+  // A second modifier after the first (ctrl+shift+z).
+  if (name.rfind("shift+", 0) == 0) {
+    codes.push_back(340);
+    name = name.substr(6);
+  }
+  int key = -1;
+  if (name == "space") key = io.KeyMap[ImGuiKey_Space];
+  else if (name == "enter") key = io.KeyMap[ImGuiKey_Enter];
+  else if (name == "delete") key = io.KeyMap[ImGuiKey_Delete];
+  else if (name == "escape") key = io.KeyMap[ImGuiKey_Escape];
+  else if (name == "home") key = io.KeyMap[ImGuiKey_Home];
+  else if (name.size() == 1) key = std::toupper(static_cast<unsigned char>(name[0]));
+  if (key < 0) return {};
+  codes.push_back(key);
+  return codes;
+}
+
+// A tap: every event of the key within one frame, as a quick press at a low frame rate gives.
 bool ScriptPlayer::CmdKey(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string name;
   in >> name;
-  key_ctrl_ = name.rfind("ctrl+", 0) == 0;
-  if (key_ctrl_) name = name.substr(5);
-  if (name == "space") key_code_ = io.KeyMap[ImGuiKey_Space];
-  else if (name == "delete") key_code_ = io.KeyMap[ImGuiKey_Delete];
-  else if (name == "escape") key_code_ = io.KeyMap[ImGuiKey_Escape];
-  else if (name == "home") key_code_ = io.KeyMap[ImGuiKey_Home];
-  else if (name.size() == 1) key_code_ = std::toupper(static_cast<unsigned char>(name[0]));
-  else return Fail(c, "unknown key '" + name + "'"), true;
+  const std::vector<int> codes = KeyCodes(io, name);
+  if (codes.empty() || !input_) return Fail(c, "unknown key '" + name + "'"), true;
+  for (int k : codes) input_->Key(k, true);
+  for (auto k = codes.rbegin(); k != codes.rend(); ++k) input_->Key(*k, false);
   return false;
+}
+
+bool ScriptPlayer::CmdHold(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string name;
+  double seconds = 0;
+  if (!(in >> name >> seconds) || seconds <= 0) return Fail(c, "hold needs NAME SECONDS"), true;
+  const std::vector<int> codes = KeyCodes(io, name);
+  if (codes.empty() || !input_) return Fail(c, "unknown key '" + name + "'"), true;
+  for (int k : codes) input_->Key(k, true);
+  releases_.push_back({now_ + seconds, codes});
+  wait_until_ = now_ + seconds;
+  return false;
+}
+
+bool ScriptPlayer::CmdFrameRate(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double fps = 0;
+  if (!(in >> fps) || !(fps >= 1 && fps <= 1000)) return Fail(c, "frame_rate needs FPS in [1, 1000]"), true;
+  frame_step_ = 1.0 / fps;
+  return true;
+}
+
+bool ScriptPlayer::CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string name;
+  double value = 0;
+  if (!(in >> name >> value)) return Fail(c, "expect needs NAME VALUE"), true;
+  const Document& d = app.document();
+  double actual = 0;
+  if (name == "alpha") actual = d.alpha;
+  else if (name == "beta") actual = d.beta;
+  else if (name == "gamma") actual = d.gamma;
+  else if (name == "control_points") actual = d.control_points;
+  else if (name == "playing") actual = app.playing() ? 1 : 0;
+  else return Fail(c, "unknown setting '" + name + "'"), true;
+  if (std::abs(actual - value) > 1e-9 * std::max(1.0, std::abs(value))) {
+    Fail(c, "expected " + name + " " + std::to_string(value) + ", it is " + std::to_string(actual));
+  }
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectRobot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string name;
+  in >> name;
+  const RobotModel* model = app.state().model();
+  if (!model || model->name() != name) Fail(c, "expected robot '" + name + "', it is '" + (model ? model->name() : "") + "'");
+  return true;
+}
+
+// expect_status TEXT...: the solve state line (the Result panel's and the viewport's) contains TEXT; "none": empty.
+bool ScriptPlayer::CmdExpectStatus(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string text;
+  std::getline(in >> std::ws, text);
+  const std::string status = app.state().StatusLine();
+  if (text == "none" ? !status.empty() : status.find(text) == std::string::npos) {
+    Fail(c, "the status is '" + status + "'");
+  }
+  return true;
+}
+
+bool ScriptPlayer::CmdUndo(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  app.Undo();
+  return true;
 }
 
 bool ScriptPlayer::CmdWaitSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
@@ -282,6 +375,13 @@ bool ScriptPlayer::CmdOpenScene(App& app, ImGuiIO& io, const Command& c, std::is
   std::string file;
   in >> file;
   if (!app.OpenScene(file)) Fail(c, app.message());
+  return true;
+}
+
+bool ScriptPlayer::CmdOpenRobot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string file;
+  in >> file;
+  if (!app.OpenRobot(file)) Fail(c, app.message());
   return true;
 }
 

@@ -3,21 +3,28 @@
 // waits for the solver, screenshots and exports. One command per line:
 //
 //   wait SECONDS                      move X Y            down|up [left|right|middle]
-//   drag X1 Y1 X2 Y2 SECONDS          key NAME            (space, f, delete, escape, ctrl+z, ctrl+y)
+//   drag X1 Y1 X2 Y2 SECONDS          key NAME            a tap: down and up within one frame
+//                                     (space, enter, f, delete, escape, home, ctrl+z, ctrl+shift+z, ctrl+y)
+//   hold NAME SECONDS                 the key held down for SECONDS (then released)
+//   frame_rate FPS                    frames of 1/FPS s of virtual time from now on (default 60)
 //   stroke LINK SECONDS DX DY [DX DY ...]   press on LINK's origin on screen, move through
 //                                     the offsets (pixels from there) over SECONDS, release
 //   wait_solve [TIMEOUT_SECONDS]      set alpha|beta|gamma|control_points VALUE
 //   screenshot FILE                   export FILE [csv|json|ros] [RATE_HZ]     export_path FILE
-//   save_scene FILE   open_scene FILE expect_result       quit
+//   save_scene FILE   open_scene FILE   open_robot FILE   expect_result   quit
 //   point LINK [X Y Z]   (adds a mimicked point)     import_sketch FILE   (stroke of the active point)
 //   expect_smooth_solve          during the last wait_solve at least two frames were drawn and
 //                                none took half the wait (the UI did not block on the solver)
 //   expect_fails open_scene|import_sketch|open_bvh|open_robot|export FILE TEXT...
 //                                the operation fails with TEXT in its message, the document unchanged
+//   expect alpha|beta|gamma|control_points|playing VALUE    a document setting, or playback (0 or 1)
+//   expect_robot NAME   expect_status TEXT...|none (the solve state line)   undo
 //   expect_points N   expect_restore_offer   expect_no_restore_offer   restore_autosave   discard_autosave
 //
-// Time is virtual (1/60 s per frame), so strokes get the same timestamps on
-// any machine; waiting for the solver uses real time.
+// Time is virtual (1/60 s per frame unless frame_rate says otherwise; ImGui's
+// frame time follows it), so strokes and key repeats happen the same on any
+// machine; waiting for the solver uses real time. Keys go through the same
+// InputQueue as the window's events.
 #pragma once
 
 #include <deque>
@@ -26,6 +33,7 @@
 #include <vector>
 
 #include "core/status.hpp"
+#include "input_queue.hpp"
 
 struct ImGuiIO;
 
@@ -36,13 +44,15 @@ class App;
 class ScriptPlayer {
  public:
   static Expected<ScriptPlayer> Load(const std::string& path);
+  /// Where the script's key events go (the platform's queue).
+  void set_input(InputQueue* input) { input_ = input; }
 
   /// Applies this frame's input to io and runs any commands due. Call after
   /// the platform's ImGui frame setup and before ImGui::NewFrame.
   void BeforeFrame(App& app, ImGuiIO& io);
   /// The virtual clock (seconds).
   double now() const { return now_; }
-  void AdvanceClock() { now_ += 1.0 / 60.0; }
+  void AdvanceClock() { now_ += frame_step_; }
   bool finished() const { return finished_; }
   /// Non-empty if a command failed; the process should exit non-zero.
   const std::string& error() const { return error_; }
@@ -63,6 +73,14 @@ class ScriptPlayer {
   bool CmdDrag(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdStroke(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdKey(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdHold(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdFrameRate(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectRobot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectStatus(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdUndo(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  /// The GLFW codes of "ctrl+shift+z" (modifiers first); empty if a name is unknown.
+  std::vector<int> KeyCodes(const ImGuiIO& io, const std::string& name) const;
   bool CmdWaitSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdSet(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdScreenshot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
@@ -70,6 +88,7 @@ class ScriptPlayer {
   bool CmdExportPath(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdSaveScene(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdOpenScene(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdOpenRobot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdPoint(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdImportSketch(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectSmoothSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
@@ -88,8 +107,9 @@ class ScriptPlayer {
   // Mouse state applied every frame.
   float mouse_x_ = -1, mouse_y_ = -1;
   bool down_[3] = {false, false, false};
-  int key_code_ = -1;           // key held for one frame
-  bool key_ctrl_ = false;
+  InputQueue* input_ = nullptr;
+  std::vector<std::pair<double, std::vector<int>>> releases_;  // held keys and when they go up
+  double frame_step_ = 1.0 / 60.0;
   // Multi-frame commands.
   double wait_until_ = -1;
   double real_deadline_ = -1;

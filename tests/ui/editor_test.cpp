@@ -219,6 +219,106 @@ TEST_F(Editor, BadFilesMidSessionKeepTheCurrentScene) {
   EXPECT_GT(Count(im, 260, 0, 960, 480, StrokeColour), 200) << "its stroke is still shown";
 }
 
+// Held keys step once (issue 14, defect 1): holding Ctrl+Z for a second undid
+// the whole history, 0.3 s sometimes two steps (ImGui's key repeat).
+TEST_F(Editor, HoldingUndoStepsOnce) {
+  const std::string script = Path("hold.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "set beta 2\nset beta 3\nset beta 4\n"
+                           "hold ctrl+z 1.0\n"
+                           "expect beta 3\n"
+                           "hold ctrl+shift+z 1.0\n"
+                           "expect beta 4\n"
+                           "hold ctrl+z 0.3\n"
+                           "expect beta 3\n"
+                           "key ctrl+z\n"
+                           "wait 0.1\n"
+                           "expect beta 2\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
+// Quick taps are never lost (issue 14, defect 2): at 8 frames per second a tap
+// lasts less than a frame, and ImGui 1.86 saw its press and release at once.
+TEST_F(Editor, QuickTapsAtALowFrameRateAreNotLost) {
+  const std::string script = Path("tap.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "frame_rate 8\n"
+                           "expect playing 1\n"
+                           "key space\n"
+                           "wait 0.5\n"
+                           "expect playing 0\n"
+                           "key space\n"
+                           "wait 0.5\n"
+                           "expect playing 1\n"
+                           "set beta 5\n"
+                           "key ctrl+z\n"
+                           "wait 0.5\n"
+                           "expect beta 1\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
+// Switching robot or opening an example keeps the work (issue 14, defect 3):
+// it was discarded silently, Undo greyed out. Now the switch is an edit.
+TEST_F(Editor, SwitchingRobotIsUndoable) {
+  const std::string script = Path("switch.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "point link2\n"
+                           "stroke link2 0.8 -30 -20 -60 0 -90 30\n"
+                           "wait_solve 120\n"
+                           "expect_points 2\n"
+                           "open_robot " << SourcePath("robots/staubli_tx90l.urdf") << "\n"
+                           "expect_robot staubli_tx90l\n"
+                           "expect_points 0\n"
+                           "key ctrl+z\n"
+                           "wait 0.1\n"
+                           "expect_robot planar4\n"
+                           "expect_points 2\n"
+                           "expect_result\n"
+                           "open_scene " << SourcePath("assets/scenes/tx90l_hello.scene.json") << "\n"
+                           "expect_robot staubli_tx90l\n"
+                           "undo\n"
+                           "expect_robot planar4\n"
+                           "expect_points 2\n"
+                           "wait_solve 120\n"
+                           "expect_result\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
+// One source of truth for the solve state (issue 14, defect 4): an undo on a
+// fresh start left "out of date: re-solving" for ever, and after Escape the
+// panel said "last solve failed" while the viewport said "solve cancelled".
+TEST_F(Editor, TheSolveStatusNeverSticks) {
+  const std::string script = Path("status.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "expect_status none\n"
+                           "set beta 30\n"
+                           "key escape\n"
+                           "wait 0.1\n"
+                           "expect_status solve cancelled\n"
+                           "key ctrl+z\n"
+                           "wait 0.1\n"
+                           "expect beta 1\n"
+                           "expect_status none\n"
+                           "expect_result\n"
+                           "set beta 30\n"
+                           "wait_solve 120\n"
+                           "expect_status none\n"
+                           "expect_result\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // The one export pipeline from the editor: the rate field, and the refusal of
 // a result that breaks a limit (a scene whose saved timing is twice too fast).
 TEST_F(Editor, ExportsAtTheChosenRateAndRefusesAnInfeasibleResult) {

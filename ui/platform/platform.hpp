@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "input_queue.hpp"
 
 namespace sketchmimic::ui {
 
@@ -32,6 +33,8 @@ class Platform {
   virtual bool headless() const = 0;
   /// Sets the window title (no-op headless).
   virtual void SetTitle(const std::string& title) = 0;
+  /// Where the window's key events go (after InitImGui); none headless.
+  virtual void SetInputQueue(InputQueue* queue) {}
 };
 
 /// Opens a window; returns nullptr and sets `error` if there is no display.

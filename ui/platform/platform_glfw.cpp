@@ -48,6 +48,15 @@ class GlfwPlatform : public Platform {
   }
   bool headless() const override { return false; }
   void SetTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
+  // Keys go to the queue instead of straight into ImGui (whose 1.86 backend
+  // would lose a press and release that arrive within one frame).
+  void SetInputQueue(InputQueue* queue) override {
+    glfwSetWindowUserPointer(window_, queue);
+    glfwSetKeyCallback(window_, [](GLFWwindow* window, int key, int, int action, int) {
+      auto* queue = static_cast<InputQueue*>(glfwGetWindowUserPointer(window));
+      if (queue && action != GLFW_REPEAT) queue->Key(key, action == GLFW_PRESS);
+    });
+  }
 
  private:
   GLFWwindow* window_;
