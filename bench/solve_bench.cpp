@@ -1,10 +1,13 @@
 // Solve speed on the paper's two interactive cases: planar4 following the
 // Fig. 2-like stroke (3 s, 16 control points) and the TX90L writing "hello"
 // (3.7 m, 12.1 s, 48 control points): a full decoupled solve, and a beta/gamma
-// re-tune that re-runs only stage 2 from its previous solution.
+// re-tune that re-runs only stage 2 from its previous solution. Each with
+// the robots' shipped jerk limits (the default: a smooth, jerk-limited
+// scaling) and without them (`_nojerk`: the paper's scaling).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <map>
 
 #include "io/robot_loader.hpp"
 #include "io/sketch_io.hpp"
@@ -20,7 +23,7 @@ struct Case {
 };
 
 Case MakeCase(const std::string& robot, const std::string& link, const std::string& sketch, int control_points,
-              double alpha) {
+              double alpha, bool jerk) {
   const std::string root = SKETCHMIMIC_SOURCE_DIR;
   auto model = LoadRobot(root + "/robots/" + robot + ".urdf");
   auto s = ReadSketchCsv(root + "/assets/sketches/" + sketch);
@@ -29,7 +32,7 @@ Case MakeCase(const std::string& robot, const std::string& link, const std::stri
     std::abort();
   }
   Case c;
-  c.model = *model;
+  c.model = jerk ? *model : std::make_shared<const RobotModel>(WithoutJerkLimits(**model));
   c.targets = {MimicTarget{RobotPoint{*(*model)->FindLink(link), Eigen::Vector3d::Zero()}, *s, 1.0}};
   c.options.geometric.control_points = control_points;
   c.options.geometric.alpha = alpha;
@@ -38,15 +41,16 @@ Case MakeCase(const std::string& robot, const std::string& link, const std::stri
   return c;
 }
 
-const Case& Planar4(double alpha) {
-  static std::map<double, Case> cases;
-  if (!cases.count(alpha)) cases[alpha] = MakeCase("planar4", "tip", "planar4_loops.csv", 16, alpha);
-  return cases[alpha];
+const Case& Planar4(double alpha, bool jerk = true) {
+  static std::map<std::pair<double, bool>, Case> cases;
+  if (!cases.count({alpha, jerk})) cases[{alpha, jerk}] = MakeCase("planar4", "tip", "planar4_loops.csv", 16, alpha, jerk);
+  return cases[{alpha, jerk}];
 }
 
-const Case& Hello() {
-  static const Case c = MakeCase("staubli_tx90l", "tool0", "hello_tx90l.csv", 48, 1e-9);
-  return c;
+const Case& Hello(bool jerk = true) {
+  static std::map<bool, Case> cases;
+  if (!cases.count(jerk)) cases[jerk] = MakeCase("staubli_tx90l", "tool0", "hello_tx90l.csv", 48, 1e-9, jerk);
+  return cases[jerk];
 }
 
 void Report(benchmark::State& state, const SolveMetrics& m) {
@@ -99,6 +103,10 @@ BENCHMARK_CAPTURE(FullSolve, planar4_alpha1e-8, Planar4(1e-8))->Unit(benchmark::
 BENCHMARK_CAPTURE(Retune, planar4_alpha1e-7, Planar4(1e-7))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(FullSolve, tx90l_hello, Hello())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Retune, tx90l_hello, Hello())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(FullSolve, planar4_alpha1e-7_nojerk, Planar4(1e-7, false))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Retune, planar4_alpha1e-7_nojerk, Planar4(1e-7, false))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(FullSolve, tx90l_hello_nojerk, Hello(false))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Retune, tx90l_hello_nojerk, Hello(false))->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sketchmimic

@@ -24,7 +24,7 @@ std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, const Ro
   auto param = ParameterizeTargets(targets);
   if (!param.ok()) return nullptr;
   SolveResult r;
-  r.trajectory = Trajectory{path, TimeScaling(scene.result->scaling)};
+  r.trajectory = Trajectory{path, SceneScaling(*scene.result)};
   r.metrics = ComputeMetrics(model, targets, *param, r.trajectory, true, 1e-3);
   return BuildResultView(model, doc.points, doc.active_point, std::move(r), 0);
 }

@@ -150,7 +150,8 @@ Expected<Paper::Example> Paper::Load(const std::string& robot,
   ex.robot_rel = robot;
   auto model = LoadRobot(Root(robot));
   if (!model.ok()) return model.status();
-  ex.model = *model;
+  ex.robot_model = *model;
+  ex.model = (*model)->has_jerk_limits() ? std::make_shared<const RobotModel>(WithoutJerkLimits(**model)) : *model;
   for (const auto& [point, sketch_rel] : points) {
     const size_t at = point.find('@');
     const auto link = ex.model->FindLink(point.substr(0, at));
@@ -169,6 +170,18 @@ Expected<Paper::Example> Paper::Load(const std::string& robot,
   if (!param.ok()) return param.status();
   ex.param = std::make_shared<const SketchParameterization>(std::move(param).value());
   return ex;
+}
+
+Expected<SolveResult> Paper::DecoupledOn(std::shared_ptr<const RobotModel> model, const Example& ex, double alpha,
+                                         double beta, double gamma, int cps) {
+  auto solver = SketchSolver::Create(std::move(model), ex.targets);
+  if (!solver.ok()) return solver.status();
+  SolveOptions o;
+  o.geometric.alpha = alpha;
+  o.geometric.control_points = cps;
+  o.timing.beta = beta;
+  o.timing.gamma = gamma;
+  return (*solver)->Solve(o);
 }
 
 Expected<SolveResult> Paper::Decoupled(const Example& ex, double alpha, double beta, double gamma, int cps,
@@ -221,6 +234,23 @@ Status Paper::Figure(const std::string& name, const std::vector<PlotAxes>& panel
 
 Status Paper::WriteScene(const std::string& name, const Example& ex, const SolveResult& r, double alpha, double beta,
                          double gamma, int cps) {
+  // The scene holds what the editor computes for it: the robot as shipped,
+  // with its jerk limits. Its figures go to the jerk-limited section.
+  auto jerk = DecoupledOn(ex.robot_model, ex, alpha, beta, gamma, cps);
+  if (!jerk.ok()) return jerk.status();
+  JerkRow row;
+  row.name = name;
+  row.beta = beta;
+  row.duration = r.metrics.duration;
+  row.ms = r.metrics.total_ms;
+  row.jerk_duration = jerk->metrics.duration;
+  row.jerk_free_optimum = jerk->metrics.jerk_free_duration;
+  row.jerk_ratio = jerk->metrics.ratios.jerk;
+  row.jerk_ms = jerk->metrics.total_ms;
+  Example shipped = ex;
+  shipped.model = ex.robot_model;
+  row.check = CheckCell(Check(shipped, jerk->trajectory, name + "_jerk"));
+  jerk_rows_.push_back(row);
   if (a_.scenes_dir.empty()) return Status::Ok();
   const fs::path path = fs::path(a_.scenes_dir) / (name + ".scene.json");
   SceneFile scene;
@@ -239,7 +269,7 @@ Status Paper::WriteScene(const std::string& name, const Example& ex, const Solve
   scene.gamma = gamma;
   scene.control_points = cps;
   scene.joints.assign(ex.model->nq(), 0.0);
-  scene.result = MakeSceneResult(ex.model->DofNames(), r.trajectory);
+  scene.result = MakeSceneResult(ex.model->DofNames(), jerk->trajectory);
   SM_RETURN_IF_ERROR(WriteSceneFile(path.string(), scene));
   return Status::Ok();
 }
@@ -256,6 +286,25 @@ void Paper::Render(const std::string& scene_name, double time) {
   } else {
     std::cerr << "sketchmimic-paper: rendering " << scene << " with the editor failed (skipped)\n";
   }
+}
+
+Status Paper::JerkSection() {
+  if (jerk_rows_.empty()) return Status::Ok();
+  Emit("## Jerk-limited timing (this tool's default)\n\n"
+       "The paper's scaling has constant acceleration per segment: its acceleration jumps, so its jerk is unbounded "
+       "(every result above is checked without jerk limits, as in the paper). With the shipped robots' jerk limits "
+       "(robots/README.md: each joint ramps to its acceleration limit in 0.1 s) stage 2 makes the acceleration "
+       "continuous and zero at both ends (docs/optimizer.md). Each example scene, same weights, both ways; T* is the "
+       "jerk-free time-optimal duration on the same path (a lower bound), the check includes jerk.\n\n");
+  Table t{{"example", "β", "t_f without jerk limits (s)", "t_f jerk-limited (s)", "T* (s)", "t_f jerk / T*",
+           "worst jerk ratio", "solve without / with jerk (ms)", "1 kHz check (jerk-limited)"}, {}};
+  for (const JerkRow& r : jerk_rows_) {
+    t.rows.push_back({r.name, Num(r.beta), Num(r.duration), Num(r.jerk_duration), Num(r.jerk_free_optimum),
+           StrFormat("%.3f", r.jerk_free_optimum > 0.0 ? r.jerk_duration / r.jerk_free_optimum : 0.0),
+           StrFormat("%.4f", r.jerk_ratio), StrFormat("%.1f / %.1f", r.ms, r.jerk_ms), r.check});
+  }
+  Emit(t.Markdown() + "\n");
+  return Status::Ok();
 }
 
 int Paper::Run() {
@@ -291,7 +340,8 @@ int Paper::Run() {
        "Trajectories from Sketches Using Temporal Mimicking).\n\n");
   for (const auto& step : std::vector<std::function<Status()>>{[this] { return TableOne(); }, [this] { return FigureFive(); },
                                                                [this] { return FigureSix(); },
-                                                               [this] { return FigureSeven(); }, [this] { return Hello(); }}) {
+                                                               [this] { return FigureSeven(); }, [this] { return Hello(); },
+                                                               [this] { return JerkSection(); }}) {
     const Status s = step();
     if (!s.ok()) return ReportError(s);
   }

@@ -57,7 +57,8 @@ class Paper {
 
  private:
   struct Example {
-    std::shared_ptr<const RobotModel> model;
+    std::shared_ptr<const RobotModel> model;        ///< Without jerk limits: the paper's methods.
+    std::shared_ptr<const RobotModel> robot_model;  ///< As shipped (with its jerk limits): this tool's default.
     std::vector<MimicTarget> targets;
     std::shared_ptr<const SketchParameterization> param;
     std::string robot_rel;
@@ -79,6 +80,19 @@ class Paper {
   Status WriteScene(const std::string& name, const Example& ex, const SolveResult& r, double alpha, double beta,
                     double gamma, int cps);
   void Render(const std::string& scene_name, double time);
+  Expected<SolveResult> DecoupledOn(std::shared_ptr<const RobotModel> model, const Example& ex, double alpha,
+                                    double beta, double gamma, int cps);
+
+  // One row of the jerk-limited section per example scene.
+  struct JerkRow {
+    std::string name;
+    double beta = 0.0;
+    double duration = 0.0, jerk_duration = 0.0, jerk_free_optimum = 0.0, jerk_ratio = 0.0;
+    double ms = 0.0, jerk_ms = 0.0;
+    std::string check;
+  };
+  std::vector<JerkRow> jerk_rows_;
+  Status JerkSection();
 
   Status TableOne();
   Status FigureFive();

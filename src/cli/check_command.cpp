@@ -12,11 +12,13 @@ namespace {
 struct CheckArgs {
   std::string robot, limits, traj, hold;
   double tolerance = 1e-3;
-  bool no_torque = false;
+  bool no_torque = false, no_jerk = false;
 };
 
 int RunCheck(const CheckArgs& a) {
-  auto model = LoadRobotFor(a.robot, a.limits);
+  auto loaded = LoadRobotFor(a.robot, a.limits);
+  if (!loaded.ok()) return ReportError(loaded.status());
+  auto model = PlanningModel(*loaded, a.no_jerk, 1.0);
   if (!model.ok()) return ReportError(model.status());
   const RobotModel& m = **model;
   if (const Status s = CheckPlannable(m); !s.ok()) return ReportError(s);
@@ -30,6 +32,14 @@ int RunCheck(const CheckArgs& a) {
   const bool feasible = ratios.Max() <= 1.0 + a.tolerance && ratios.position_excess <= 1e-9;
   std::printf("%s: %d samples over %.4f s\n", a.traj.c_str(), rows, tr->t.back() - tr->t.front());
   std::printf("worst ratios: %s\n", DescribeRatios(m, ratios, torque).c_str());
+  if (m.has_jerk_limits()) {
+    const EndAcceleration end = EndAccelerations(m, *tr);
+    if (end.ratio > 1e-6) {
+      std::printf("%s with acceleration %.4g of its limit on %s: with jerk limits a motion %s at zero acceleration\n",
+                  end.at_start ? "starts" : "ends", end.ratio, m.DofName(end.joint).c_str(),
+                  end.at_start ? "starts" : "ends");
+    }
+  }
   std::printf("%s\n", feasible ? "feasible" : "NOT feasible");
   return feasible ? kExitOk : kExitFailure;
 }
@@ -45,6 +55,7 @@ void RegisterCheckCommand(CLI::App& app, int& exit_code) {
   c->add_option("--hold", check.hold, "Configuration for joints the file leaves out");
   c->add_option("--tolerance", check.tolerance, "Accepted relative excess over a limit")->capture_default_str();
   c->add_flag("--no-torque", check.no_torque, "Ignore torque limits");
+  c->add_flag("--no-jerk", check.no_jerk, "Ignore jerk limits");
   c->callback([&exit_code] { exit_code = RunCheck(check); });
 }
 

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "core/text.hpp"
 #include "io/robot_loader.hpp"
 #include "io/trajectory_io.hpp"
 
@@ -100,6 +101,16 @@ ProgressCallback TerminalProgress(bool enabled) {
   };
 }
 
+Expected<std::shared_ptr<const RobotModel>> PlanningModel(std::shared_ptr<const RobotModel> model, bool no_jerk,
+                                                          double limit_scale) {
+  if (!(limit_scale > 0.0 && limit_scale <= 1.0)) {
+    return InvalidInput("--limit-scale must be in (0, 1], got " + FormatNumber(limit_scale));
+  }
+  if (no_jerk && model->has_jerk_limits()) model = std::make_shared<const RobotModel>(WithoutJerkLimits(*model));
+  if (limit_scale < 1.0) model = std::make_shared<const RobotModel>(ScaleLimits(*model, limit_scale));
+  return model;
+}
+
 void EndProgress(bool enabled) {
   if (enabled && ::isatty(2)) std::fprintf(stderr, "\r%80s\r", "");
 }
@@ -113,6 +124,10 @@ void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
   std::printf("duration %.4f s (sketch %.4f s), %s\n", m.duration, m.sketch_duration,
               m.feasible ? "feasible at 1 kHz" : "NOT feasible at 1 kHz");
   std::printf("worst ratios: %s\n", DescribeRatios(model, m.ratios, m.torque_checked).c_str());
+  if (m.jerk_limited && m.jerk_free_duration > 0.0) {
+    std::printf("jerk-limited: %.3f x the jerk-free time-optimal duration %.4f s\n", m.duration / m.jerk_free_duration,
+                m.jerk_free_duration);
+  }
   std::printf("solve %.1f ms (geometric %.1f ms, %d it; timing %.1f ms, %d it, %d refinements)\n", m.total_ms,
               m.geometric_ms, m.geometric_iterations, m.timing_ms, m.timing_iterations, m.timing_refinements);
 }

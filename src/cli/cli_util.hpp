@@ -29,6 +29,12 @@ int ReportError(const Status& status);
 /// Loads the robot and prints its warnings (no inertials, missing meshes...) on stderr.
 Expected<std::shared_ptr<const RobotModel>> LoadRobotFor(const std::string& urdf, const std::string& limits);
 
+/// The model a solve plans with: without jerk limits for --no-jerk (or a
+/// method that cannot hold them), and every velocity, acceleration, jerk and
+/// torque limit times --limit-scale (0 < F <= 1, a safety margin).
+Expected<std::shared_ptr<const RobotModel>> PlanningModel(std::shared_ptr<const RobotModel> model, bool no_jerk,
+                                                          double limit_scale);
+
 /// Parses "LINK" or "LINK@x,y,z" into a point of the robot.
 Expected<RobotPoint> ParsePoint(const RobotModel& model, const std::string& text);
 

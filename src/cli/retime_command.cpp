@@ -15,9 +15,9 @@ namespace {
 
 struct RetimeArgs {
   std::string robot, limits, path, sketch, point, out, report, format = "csv", hold;
-  double beta = 0.0, gamma = 1.0, rate = 250.0, max_duration = 3600.0;
+  double beta = 0.0, gamma = 1.0, rate = 250.0, max_duration = 3600.0, limit_scale = 1.0;
   int segments = 0;
-  bool no_torque = false, allow_infeasible = false, quiet = false;
+  bool no_torque = false, no_jerk = false, allow_infeasible = false, quiet = false;
 };
 
 // The metrics of a retimed path: against the sketch when there is one.
@@ -37,6 +37,8 @@ SolveMetrics RetimeMetrics(const RobotModel& model, const std::vector<MimicTarge
   metrics.timing_iterations = solved.iterations;
   metrics.timing_refinements = solved.refinements;
   metrics.timing_status = solved.status;
+  metrics.jerk_limited = solved.jerk_limited;
+  metrics.jerk_free_duration = solved.jerk_free_duration;
   return metrics;
 }
 
@@ -47,7 +49,9 @@ int RunRetime(const RetimeArgs& a) {
     return ReportError(InvalidInput("--segments must be 0 (automatic) or 2.." + std::to_string(kMaxTimingSegments)));
   }
   if (auto format = ParseTrajectoryFormat(a.format); !format.ok()) return ReportError(format.status());
-  auto model = LoadRobotFor(a.robot, a.limits);
+  auto loaded = LoadRobotFor(a.robot, a.limits);
+  if (!loaded.ok()) return ReportError(loaded.status());
+  auto model = PlanningModel(*loaded, a.no_jerk, a.limit_scale);
   if (!model.ok()) return ReportError(model.status());
   auto hold = ParseHold(**model, a.hold);
   if (!hold.ok()) return ReportError(hold.status());
@@ -112,7 +116,11 @@ void RegisterRetimeCommand(CLI::App& app, int& exit_code) {
   r->add_option("--rate", retime.rate, "Output sample rate (Hz)")->capture_default_str();
   r->add_option("--max-duration", retime.max_duration, "Refuse limits so tight that the motion would take longer (s)")
       ->capture_default_str();
+  r->add_option("--limit-scale", retime.limit_scale,
+                 "Plan with this fraction (0..1] of every velocity, acceleration, jerk and torque limit")
+      ->capture_default_str();
   r->add_flag("--no-torque", retime.no_torque, "Ignore torque limits");
+  r->add_flag("--no-jerk", retime.no_jerk, "Ignore jerk limits (constant-acceleration segments, as in the paper)");
   r->add_flag("--allow-infeasible", retime.allow_infeasible, "Write the trajectory even if it breaks a limit");
   r->add_flag("--quiet", retime.quiet, "Print nothing on success");
   r->callback([&exit_code] { exit_code = RunRetime(retime); });

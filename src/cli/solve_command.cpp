@@ -22,8 +22,8 @@ struct SolveArgs {
   std::vector<double> weights;
   double alpha = 1e-8, beta = 1.0, gamma = 0.01, rate = 250.0;
   int control_points = 16, segments = 0, max_iterations = 200;
-  double max_seconds = 600.0, max_duration = 3600.0;
-  bool no_torque = false, allow_infeasible = false, quiet = false;
+  double max_seconds = 600.0, max_duration = 3600.0, limit_scale = 1.0;
+  bool no_torque = false, no_jerk = false, allow_infeasible = false, quiet = false;
 
   ExportOptions Export() const {
     ExportOptions e;
@@ -121,7 +121,14 @@ Expected<std::vector<MimicTarget>> ReadTargets(const SolveArgs& a, const RobotMo
 }
 
 int RunSolve(const SolveArgs& a) {
-  auto model = LoadRobotFor(a.robot, a.limits);
+  auto loaded = LoadRobotFor(a.robot, a.limits);
+  if (!loaded.ok()) return ReportError(loaded.status());
+  // The paper's baselines time-scale with constant-acceleration segments: they cannot hold jerk limits.
+  const bool baseline = a.method != "decoupled";
+  if (baseline && (*loaded)->has_jerk_limits() && !a.no_jerk && !a.quiet) {
+    std::fprintf(stderr, "sketchmimic: note: --method %s ignores the robot's jerk limits\n", a.method.c_str());
+  }
+  auto model = PlanningModel(*loaded, a.no_jerk || baseline, a.limit_scale);
   if (!model.ok()) return ReportError(model.status());
   auto targets = ReadTargets(a, **model);
   if (!targets.ok()) return ReportError(targets.status());
@@ -178,7 +185,11 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
   s->add_option("--max-seconds", solve.max_seconds, "Time budget (coupled, iterative)")->capture_default_str();
   s->add_option("--max-duration", solve.max_duration, "Refuse limits so tight that the motion would take longer (s)")
       ->capture_default_str();
+  s->add_option("--limit-scale", solve.limit_scale,
+                 "Plan with this fraction (0..1] of every velocity, acceleration, jerk and torque limit")
+      ->capture_default_str();
   s->add_flag("--no-torque", solve.no_torque, "Ignore torque limits");
+  s->add_flag("--no-jerk", solve.no_jerk, "Ignore jerk limits (constant-acceleration segments, as in the paper)");
   s->add_flag("--allow-infeasible", solve.allow_infeasible, "Write the trajectory even if it breaks a limit");
   s->add_flag("--quiet", solve.quiet, "Print nothing on success");
   s->callback([&exit_code] { exit_code = RunSolve(solve); });

@@ -38,7 +38,7 @@ Expected<RobotModel> ApplyLimitsJsonUnguarded(const RobotModel& model, const std
       const Eigen::Vector3d gravity(g[0].get<double>(), g[1].get<double>(), g[2].get<double>());
       if (!gravity.allFinite()) return InvalidInput(source_name + ": \"gravity\" must be finite");
       updated.gravity = gravity;
-    } else if (key == "acceleration" || key == "velocity" || key == "effort") {
+    } else if (key == "acceleration" || key == "velocity" || key == "effort" || key == "jerk") {
       if (!it.value().is_object()) {
         return InvalidInput(source_name + ": \"" + key + "\" must be an object mapping joint names to numbers");
       }
@@ -57,13 +57,13 @@ Expected<RobotModel> ApplyLimitsJsonUnguarded(const RobotModel& model, const std
                               "' must be a finite number > 0");
         }
         DofLimits& l = updated.limits[dof];
-        (key == "acceleration" ? l.acceleration : key == "velocity" ? l.velocity : l.effort) = value;
+        (key == "acceleration" ? l.acceleration : key == "velocity" ? l.velocity : key == "jerk" ? l.jerk : l.effort) = value;
       }
     } else if (key.rfind("_", 0) == 0 || key == "comment" || key == "source" || key == "notes") {
       // Free-form documentation keys.
     } else {
       return InvalidInput(source_name + ": unknown key \"" + key +
-                          "\" (expected gravity, acceleration, velocity, effort)");
+                          "\" (expected gravity, acceleration, velocity, effort, jerk)");
     }
   }
   for (int i = 0; i < model.nq(); ++i) {

@@ -3,6 +3,7 @@
 //
 //   {"gravity": [gx, gy, gz],
 //    "acceleration": {"joint_name": value, ...},
+//    "jerk": {"joint_name": value, ...},      // optional per joint (rad/s^3 or m/s^3)
 //    "velocity": {...}, "effort": {...}}      // override the URDF's values
 //
 // All keys are optional except that every movable joint needs an

@@ -17,7 +17,10 @@ std::string FormatReportJson(const SolveMetrics& m) {
   doc["feasible"] = m.feasible;
   doc["max_ratio"] = {{"velocity", m.ratios.velocity},
                       {"acceleration", m.ratios.acceleration},
-                      {"torque", m.torque_checked ? nlohmann::json(m.ratios.torque) : nlohmann::json(nullptr)}};
+                      {"torque", m.torque_checked ? nlohmann::json(m.ratios.torque) : nlohmann::json(nullptr)},
+                      {"jerk", m.jerk_limited ? nlohmann::json(m.ratios.jerk) : nlohmann::json(nullptr)}};
+  doc["jerk_limited"] = m.jerk_limited;
+  if (m.jerk_limited) doc["jerk_free_duration"] = m.jerk_free_duration;
   doc["solve_ms"] = {{"geometric", m.geometric_ms}, {"timing", m.timing_ms}, {"total", m.total_ms}};
   doc["iterations"] = {{"geometric", m.geometric_iterations}, {"timing", m.timing_iterations}};
   doc["timing_refinements"] = m.timing_refinements;

@@ -148,6 +148,26 @@ Expected<SceneResult> ParseResult(const json& r, const std::string& source) {
     if (!std::isfinite(v) || v < 0.0) return Field(source, "result.scaling", "values must be finite and >= 0");
   }
   if (result.scaling.size() < 3) return Field(source, "result.scaling", "needs at least 3 nodes");
+  const std::string kind = r.contains("kind") && r["kind"].is_string() ? r["kind"].get<std::string>() : "";
+  if (r.contains("kind") && kind != "smooth" && kind != "piecewise_linear") {
+    return Field(source, "result.kind", "expected \"smooth\" or \"piecewise_linear\", got " + r["kind"].dump());
+  }
+  if (kind == "smooth") {
+    try {
+      result.profile = r.at("profile").get<std::vector<double>>();
+    } catch (const json::exception& e) {
+      return Field(source, "result.profile", std::string("malformed (") + e.what() + ")");
+    }
+    for (double v : result.profile) {
+      if (!std::isfinite(v) || v < 0.0) return Field(source, "result.profile", "values must be finite and >= 0");
+    }
+    if (result.profile.size() < static_cast<size_t>(kMinSmoothSegments)) {
+      return Field(source, "result.profile", "needs at least " + std::to_string(kMinSmoothSegments) + " coefficients");
+    }
+    if (result.profile.size() + 1 != result.scaling.size()) {
+      return Field(source, "result.profile", "needs one coefficient per segment of \"scaling\"");
+    }
+  }
   return result;
 }
 
@@ -261,6 +281,10 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
     const SceneResult& r = *scene.result;
     doc["result"] = {{"path", {{"joints", r.joints}, {"degree", 3}, {"knots", r.knots}, {"control_points", r.control_points}}},
                      {"scaling", r.scaling}};
+    if (!r.profile.empty()) {
+      doc["result"]["kind"] = "smooth";
+      doc["result"]["profile"] = r.profile;
+    }
   }
   return doc.dump(1) + "\n";
 }
@@ -283,7 +307,13 @@ SceneResult MakeSceneResult(const std::vector<std::string>& joint_names, const T
     for (int j = 0; j < jp.nq(); ++j) r.control_points.back()[j] = jp.control_points(i, j);
   }
   r.scaling = trajectory.scaling.x();
+  if (trajectory.scaling.smooth()) r.profile = trajectory.scaling.profile().coefficients();
   return r;
+}
+
+TimeScaling SceneScaling(const SceneResult& result) {
+  if (!result.profile.empty()) return TimeScaling(SmoothProfile(result.profile));
+  return TimeScaling(result.scaling);
 }
 
 }  // namespace sketchmimic

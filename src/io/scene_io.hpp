@@ -10,7 +10,11 @@
 //  "camera": {"target": [x, y, z], "distance": d, "yaw": a, "pitch": b},
 //  "drawing_plane": "camera" | "xy" | "xz" | "yz",
 //  "joints": [q0, ...],
-//  "result": {"path": <path JSON>, "scaling": [x_0, ..., x_K]}}
+//  "result": {"path": <path JSON>, "scaling": [x_0, ..., x_K],
+//             "kind": "smooth", "profile": [c_1, ..., c_K]}}
+// ("kind" and "profile" only for a jerk-limited result: the coefficients of
+// its C1 squared-speed profile, timing/smooth_profile.hpp; "scaling" then
+// holds its node values, for reading only).
 #pragma once
 
 #include <memory>
@@ -35,7 +39,11 @@ struct SceneResult {
   std::vector<double> knots;
   std::vector<std::vector<double>> control_points;
   std::vector<double> scaling;  ///< Squared path speeds at the nodes.
+  std::vector<double> profile;  ///< A smooth (jerk-limited) scaling's coefficients; empty for piecewise linear.
 };
+
+/// The time scaling a scene result describes (smooth when it has a profile).
+TimeScaling SceneScaling(const SceneResult& result);
 
 struct SceneFile {
   std::string robot;              ///< As written in the file.

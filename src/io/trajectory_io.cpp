@@ -1,5 +1,6 @@
 #include "io/trajectory_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -40,11 +41,14 @@ std::string FormatTrajectoryCsv(const SampledTrajectory& tr) {
   if (tr.tau.size() > 0) {
     for (const auto& j : tr.joint_names) out += ",tau_" + j;
   }
+  if (tr.qddd.size() > 0) {
+    for (const auto& j : tr.joint_names) out += ",qddd_" + j;
+  }
   out += "\n";
   const int n = static_cast<int>(tr.joint_names.size());
   for (int k = 0; k < tr.samples(); ++k) {
     out += Num(tr.t[k]);
-    for (const Eigen::MatrixXd* m : {&tr.q, &tr.qd, &tr.qdd, &tr.tau}) {
+    for (const Eigen::MatrixXd* m : {&tr.q, &tr.qd, &tr.qdd, &tr.tau, &tr.qddd}) {
       if (m->size() == 0) continue;
       for (int j = 0; j < n; ++j) out += "," + Num((*m)(k, j));
     }
@@ -71,6 +75,7 @@ std::string FormatTrajectoryJson(const SampledTrajectory& tr) {
     p["velocities"] = row(tr.qd);
     p["accelerations"] = row(tr.qdd);
     if (tr.tau.size() > 0) p["effort"] = row(tr.tau);
+    if (tr.qddd.size() > 0) p["jerks"] = row(tr.qddd);
     points.push_back(std::move(p));
   }
   doc["points"] = std::move(points);
@@ -127,12 +132,12 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
     if (header.empty() || header[0] != "t") return InvalidInput(where + ": the first column must be 't'");
     const int n = model.nq();
     // Column of each dof for each quantity (-1 if absent).
-    std::vector<int> col_q(n, -1), col_qd(n, -1), col_qdd(n, -1), col_tau(n, -1);
+    std::vector<int> col_q(n, -1), col_qd(n, -1), col_qdd(n, -1), col_tau(n, -1), col_qddd(n, -1);
     for (int c = 1; c < static_cast<int>(header.size()); ++c) {
       std::string name = header[c];
       std::vector<int>* target = &col_q;
       for (const auto& [prefix, vec] : {std::pair<const char*, std::vector<int>*>{"qdd_", &col_qdd},
-                                        {"qd_", &col_qd}, {"tau_", &col_tau}}) {
+                                        {"qddd_", &col_qddd}, {"qd_", &col_qd}, {"tau_", &col_tau}}) {
         if (name.rfind(prefix, 0) == 0 && !model.FindDof(name)) {
           name = name.substr(std::string(prefix).size());
           target = vec;
@@ -162,6 +167,8 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
     tr.q.resize(m, n);
     tr.qd.setZero(m, n);
     tr.qdd.setZero(m, n);
+    const bool has_jerk = std::any_of(col_qddd.begin(), col_qddd.end(), [](int c) { return c >= 0; });
+    if (has_jerk) tr.qddd.setZero(m, n);
     for (int k = 0; k < m; ++k) {
       const CsvRow& row = table->rows[k];
       const double t = row.values[0];
@@ -179,6 +186,7 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
         tr.q(k, j) = col_q[j] >= 0 ? row.values[col_q[j]] : hold[j];
         if (col_qd[j] >= 0) tr.qd(k, j) = row.values[col_qd[j]];
         if (col_qdd[j] >= 0) tr.qdd(k, j) = row.values[col_qdd[j]];
+        if (col_qddd[j] >= 0) tr.qddd(k, j) = row.values[col_qddd[j]];
       }
     }
     return tr;

@@ -24,7 +24,7 @@ std::string FormatTrajectoryRosYaml(const SampledTrajectory& trajectory);
 /// Formats and writes atomically.
 Status WriteTrajectory(const std::string& path, const SampledTrajectory& trajectory, TrajectoryFormat format);
 
-/// Parses a trajectory CSV (header t,<joint>...,qd_<joint>...,qdd_<joint>...[,tau_<joint>...]).
+/// Parses a trajectory CSV (header t,<joint>...,qd_<joint>...,qdd_<joint>...[,tau_<joint>...][,qddd_<joint>...]).
 /// Joints must exist in the robot; robot joints missing from the file are
 /// held at `hold` (zero velocity and acceleration).
 Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const std::string& source,

@@ -128,9 +128,28 @@ RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)
     }
   }
   has_acceleration_limits_ = nq() > 0;
+  has_jerk_limits_ = false;
   for (const DofLimits& l : d_.limits) {
+    if (std::isfinite(l.jerk)) has_jerk_limits_ = true;
     if (!std::isfinite(l.acceleration)) has_acceleration_limits_ = false;
   }
+}
+
+RobotModel ScaleLimits(const RobotModel& model, double factor) {
+  RobotDescription d = model.description();
+  for (DofLimits& l : d.limits) {
+    l.velocity *= factor;
+    l.acceleration *= factor;
+    l.jerk *= factor;
+    l.effort *= factor;
+  }
+  return RobotModel(std::move(d));
+}
+
+RobotModel WithoutJerkLimits(const RobotModel& model) {
+  RobotDescription d = model.description();
+  for (DofLimits& l : d.limits) l.jerk = std::numeric_limits<double>::infinity();
+  return RobotModel(std::move(d));
 }
 
 Status CheckHasJoints(const RobotModel& model) {

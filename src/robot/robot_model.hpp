@@ -118,7 +118,10 @@ struct DofLimits {
   double upper = std::numeric_limits<double>::infinity();
   double velocity = std::numeric_limits<double>::infinity();
   double acceleration = std::numeric_limits<double>::infinity();
+  double jerk = std::numeric_limits<double>::infinity();  ///< rad/s^3 or m/s^3; infinite: not limited.
   double effort = std::numeric_limits<double>::infinity();
+
+  bool operator==(const DofLimits& other) const = default;
 };
 
 /// What a loader fills in: the tree, limits and gravity as read from files.
@@ -158,6 +161,8 @@ class RobotModel {
   bool has_acceleration_limits() const { return has_acceleration_limits_; }
   /// Some moving body has mass: torque limits apply.
   bool has_inertials() const { return has_inertials_; }
+  /// Some joint has a finite jerk limit.
+  bool has_jerk_limits() const { return has_jerk_limits_; }
 
   int nq() const { return static_cast<int>(d_.limits.size()); }
   int root_link() const { return 0; }
@@ -179,7 +184,15 @@ class RobotModel {
   RobotDescription d_;
   bool has_acceleration_limits_ = false;
   bool has_inertials_ = false;
+  bool has_jerk_limits_ = false;
 };
+
+/// The model with every velocity, acceleration, jerk and effort limit scaled
+/// by `factor` (0 < factor <= 1: a safety margin); position limits unchanged.
+RobotModel ScaleLimits(const RobotModel& model, double factor);
+
+/// The model without jerk limits (a planner told to ignore them).
+RobotModel WithoutJerkLimits(const RobotModel& model);
 
 /// The robot has movable joints (kInvalidInput otherwise).
 Status CheckHasJoints(const RobotModel& model);

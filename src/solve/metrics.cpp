@@ -61,6 +61,7 @@ SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<MimicTarg
   const FeasibilityReport report = CheckTrajectory(model, trajectory, 1000.0, m.torque_checked);
   m.ratios = report.ratios;
   m.feasible = report.Feasible(tolerance);
+  m.jerk_limited = model.has_jerk_limits() && trajectory.scaling.smooth();
   return m;
 }
 

@@ -37,6 +37,8 @@ struct SolveMetrics {
   bool geometric_warm = false, timing_warm = false;
   PathFitStatus geometric_status = PathFitStatus::kConverged;  ///< How stage 1's solver ended.
   TimingStatus timing_status = TimingStatus::kConverged;       ///< How stage 2's last solve ended.
+  bool jerk_limited = false;        ///< Stage 2 held jerk limits (continuous acceleration).
+  double jerk_free_duration = 0.0;  ///< The jerk-free time-optimal duration (s), when jerk-limited.
   std::vector<std::string> warnings;  ///< E.g. a sketch mostly out of reach.
 
   ResultStatus status() const { return feasible ? ResultStatus::kOk : ResultStatus::kInfeasible; }

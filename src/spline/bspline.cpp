@@ -88,12 +88,13 @@ BSplineBasis::Values BSplineBasis::Evaluate(double s) const {
     out.value.fill(s);
     out.d1.fill(s);
     out.d2.fill(s);
+    out.d3.fill(s);
     return out;
   }
   s = std::clamp(s, 0.0, 1.0);
   const int span = FindSpan(s);
   const double* U = knots_.data();
-  // Piegl & Tiller A2.3 with n = 2 derivatives.
+  // Piegl & Tiller A2.3 with n = 3 derivatives.
   double ndu[kOrder][kOrder];
   double left[kOrder], right[kOrder];
   ndu[0][0] = 1.0;
@@ -109,13 +110,13 @@ BSplineBasis::Values BSplineBasis::Evaluate(double s) const {
     }
     ndu[j][j] = saved;
   }
-  double ders[3][kOrder];
+  double ders[4][kOrder];
   for (int j = 0; j <= kP; ++j) ders[0][j] = ndu[j][kP];
   double a[2][kOrder];
   for (int r = 0; r <= kP; ++r) {
     int s1 = 0, s2 = 1;
     a[0][0] = 1.0;
-    for (int k = 1; k <= 2; ++k) {
+    for (int k = 1; k <= 3; ++k) {
       double d = 0.0;
       const int rk = r - k, pk = kP - k;
       if (r >= k) {
@@ -142,6 +143,7 @@ BSplineBasis::Values BSplineBasis::Evaluate(double s) const {
     out.value[j] = ders[0][j];
     out.d1[j] = ders[1][j] * kP;
     out.d2[j] = ders[2][j] * kP * (kP - 1);
+    out.d3[j] = ders[3][j] * kP * (kP - 1) * (kP - 2);
   }
   return out;
 }
@@ -199,21 +201,24 @@ Eigen::MatrixXd BSplineBasis::SecondDerivativeGram() const {
 }
 
 void CombineControlPoints(const BSplineBasis::Values& v, const Eigen::MatrixXd& control_points, Eigen::VectorXd* q,
-                          Eigen::VectorXd* dq, Eigen::VectorXd* ddq) {
+                          Eigen::VectorXd* dq, Eigen::VectorXd* ddq, Eigen::VectorXd* dddq) {
   const int n = static_cast<int>(control_points.cols());
   if (q) q->setZero(n);
   if (dq) dq->setZero(n);
   if (ddq) ddq->setZero(n);
+  if (dddq) dddq->setZero(n);
   for (int k = 0; k < BSplineBasis::kOrder; ++k) {
     const auto row = control_points.row(v.first + k).transpose();
     if (q) *q += v.value[k] * row;
     if (dq) *dq += v.d1[k] * row;
     if (ddq) *ddq += v.d2[k] * row;
+    if (dddq) *dddq += v.d3[k] * row;
   }
 }
 
-void JointPath::Evaluate(double s, Eigen::VectorXd* q, Eigen::VectorXd* dq, Eigen::VectorXd* ddq) const {
-  CombineControlPoints(basis.Evaluate(s), control_points, q, dq, ddq);
+void JointPath::Evaluate(double s, Eigen::VectorXd* q, Eigen::VectorXd* dq, Eigen::VectorXd* ddq,
+                         Eigen::VectorXd* dddq) const {
+  CombineControlPoints(basis.Evaluate(s), control_points, q, dq, ddq, dddq);
 }
 
 Eigen::VectorXd JointPath::Position(double s) const {
@@ -232,7 +237,7 @@ CollocationBasis CollocationBasis::Create(const BSplineBasis& basis, const std::
 
 void CollocationBasis::Evaluate(const Eigen::MatrixXd& control_points, int i, Eigen::VectorXd* q,
                                 Eigen::VectorXd* dq, Eigen::VectorXd* ddq) const {
-  CombineControlPoints(values[i], control_points, q, dq, ddq);
+  CombineControlPoints(values[i], control_points, q, dq, ddq, nullptr);
 }
 
 std::vector<double> UniformParameters(int m) {

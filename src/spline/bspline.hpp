@@ -26,6 +26,7 @@ class BSplineBasis {
     std::array<double, kOrder> value{};   ///< N_i(s)
     std::array<double, kOrder> d1{};      ///< dN_i/ds
     std::array<double, kOrder> d2{};      ///< d2N_i/ds2
+    std::array<double, kOrder> d3{};      ///< d3N_i/ds3 (constant within a knot span)
   };
 
   BSplineBasis() = default;
@@ -64,14 +65,16 @@ struct JointPath {
   Eigen::MatrixXd control_points;
 
   int nq() const { return static_cast<int>(control_points.cols()); }
-  /// Any of q, dq (= dp/ds), ddq (= d2p/ds2) may be null.
-  void Evaluate(double s, Eigen::VectorXd* q, Eigen::VectorXd* dq = nullptr, Eigen::VectorXd* ddq = nullptr) const;
+  /// Any of q, dq (= dp/ds), ddq (= d2p/ds2), dddq (= d3p/ds3) may be null.
+  void Evaluate(double s, Eigen::VectorXd* q, Eigen::VectorXd* dq = nullptr, Eigen::VectorXd* ddq = nullptr,
+                Eigen::VectorXd* dddq = nullptr) const;
   Eigen::VectorXd Position(double s) const;
 };
 
-/// p, p', p'' at one parameter from its basis values; any output may be null.
+/// p and its first three derivatives at one parameter from its basis values; any output may be null.
 void CombineControlPoints(const BSplineBasis::Values& values, const Eigen::MatrixXd& control_points,
-                          Eigen::VectorXd* q, Eigen::VectorXd* dq, Eigen::VectorXd* ddq);
+                          Eigen::VectorXd* q, Eigen::VectorXd* dq, Eigen::VectorXd* ddq,
+                          Eigen::VectorXd* dddq = nullptr);
 
 /// Basis values precomputed at a fixed set of parameters (collocation points).
 struct CollocationBasis {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "robot/dynamics.hpp"
 
@@ -24,16 +25,29 @@ void LimitRatios::Merge(const LimitRatios& o) {
     torque_joint = o.torque_joint;
     torque_time = o.torque_time;
   }
+  if (o.jerk > jerk) {
+    jerk = o.jerk;
+    jerk_joint = o.jerk_joint;
+    jerk_time = o.jerk_time;
+  }
   position_excess = std::max(position_excess, o.position_excess);
 }
 
 LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
                            const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, bool check_torque, double t,
-                           Eigen::VectorXd* tau_out) {
+                           Eigen::VectorXd* tau_out, const Eigen::VectorXd* qddd) {
   LimitRatios r;
   const int n = model.nq();
   for (int j = 0; j < n; ++j) {
     const DofLimits& l = model.limits()[j];
+    if (qddd && std::isfinite(l.jerk)) {
+      const double k = std::abs((*qddd)[j]) / l.jerk;
+      if (k > r.jerk) {
+        r.jerk = k;
+        r.jerk_joint = j;
+        r.jerk_time = t;
+      }
+    }
     r.position_excess = std::max({r.position_excess, q[j] - l.upper, l.lower - q[j]});
     const double v = std::abs(qd[j]) / l.velocity;
     if (v > r.velocity) {
@@ -74,11 +88,18 @@ FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& tra
   FeasibilityReport report;
   RobotData data(model);
   const double duration = trajectory.duration();
+  const TimeScaling& sc = trajectory.scaling;
+  const bool jerk = model.has_jerk_limits() && sc.smooth();
+  if (model.has_jerk_limits() && !sc.smooth() && !sc.empty()) {
+    report.ratios.jerk = std::numeric_limits<double>::infinity();  // the acceleration jumps at the nodes
+    report.ratios.jerk_time = sc.segments() > 1 ? sc.node_times()[1] : 0.0;
+  }
   TrajectoryPoint p;
-  Eigen::VectorXd dq, ddq;
+  PathDerivatives work;
   const auto visit = [&](const PathState& state, double t) {
-    trajectory.EvaluateInto(state, t, p, dq, ddq);
-    const LimitRatios r = EvaluateLimits(model, data, p.q, p.qd, p.qdd, check_torque, t);
+    trajectory.EvaluateInto(state, t, p, work, jerk);
+    const LimitRatios r = EvaluateLimits(model, data, p.q, p.qd, p.qdd, check_torque, t, nullptr,
+                                         jerk ? &p.qddd : nullptr);
     report.ratios.Merge(r);
     ++report.samples;
     if (r.Max() > 1.0 + record_threshold) {
@@ -92,14 +113,11 @@ FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& tra
     const double t = std::min(duration, k / rate_hz);
     visit(trajectory.scaling.AtTime(t), t);
   }
-  // Segment boundaries from both sides (sdd jumps there).
-  const TimeScaling& sc = trajectory.scaling;
+  // Segment boundaries from both sides (sdd, or a smooth scaling's sddd, jumps there).
   const std::vector<double>& tn = sc.node_times();
   for (int i = 1; i < sc.segments(); ++i) {
-    const double sd = std::sqrt(sc.x()[i]);
-    const double s = i * sc.ds();
-    visit(PathState{s, sd, (sc.x()[i] - sc.x()[i - 1]) / (2 * sc.ds()), i}, tn[i]);
-    visit(PathState{s, sd, (sc.x()[i + 1] - sc.x()[i]) / (2 * sc.ds()), i + 1}, tn[i]);
+    visit(sc.AtSegment(i, 1.0), tn[i]);
+    visit(sc.AtSegment(i + 1, 0.0), tn[i]);
   }
   return report;
 }
@@ -117,6 +135,10 @@ std::string DescribeRatios(const RobotModel& model, const LimitRatios& r, bool t
     std::snprintf(buffer + n, sizeof(buffer) - n, ", torque not checked");
   }
   std::string out = buffer;
+  if (model.has_jerk_limits()) {
+    std::snprintf(buffer, sizeof(buffer), ", jerk %.4f (%s at %.3f s)", r.jerk, name(r.jerk_joint).c_str(), r.jerk_time);
+    out += buffer;
+  }
   if (r.position_excess > 1e-9) {
     std::snprintf(buffer, sizeof(buffer), ", position limit exceeded by %.3g", r.position_excess);
     out += buffer;

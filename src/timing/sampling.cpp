@@ -34,13 +34,18 @@ Expected<SampledTrajectory> SampleTrajectory(const RobotModel& model, const Traj
     out.qd.resize(m, n);
     out.qdd.resize(m, n);
     if (model.has_inertials()) out.tau.resize(m, n);
+    const bool jerk = trajectory.scaling.smooth();
+    if (jerk) out.qddd.resize(m, n);
     RobotData data(model);
     Eigen::VectorXd tau(n);
+    TrajectoryPoint p;
+    PathDerivatives work;
     for (int k = 0; k < m; ++k) {
-      const TrajectoryPoint p = trajectory.At(times[k]);
+      trajectory.EvaluateInto(trajectory.scaling.AtTime(times[k]), times[k], p, work, jerk);
       out.q.row(k) = p.q.transpose();
       out.qd.row(k) = p.qd.transpose();
       out.qdd.row(k) = p.qdd.transpose();
+      if (jerk) out.qddd.row(k) = p.qddd.transpose();
       if (model.has_inertials()) {
         SM_RETURN_IF_ERROR(InverseDynamics(model, data, p.q, p.qd, p.qdd, tau));
         out.tau.row(k) = tau.transpose();
@@ -73,17 +78,68 @@ Expected<SampledTrajectory> ThinSamples(const SampledTrajectory& full, double so
   out.qd = pick(full.qd);
   out.qdd = pick(full.qdd);
   out.tau = pick(full.tau);
+  out.qddd = pick(full.qddd);
   return out;
+}
+
+namespace {
+
+// Jerk ratios from the change of acceleration between rows (with rest before
+// the first and after the last row, one typical step away).
+LimitRatios FiniteDifferenceJerk(const RobotModel& model, const SampledTrajectory& tr) {
+  LimitRatios r;
+  const int rows = tr.samples(), n = model.nq();
+  if (rows == 0) return r;
+  const double step = rows > 1 ? (tr.t[rows - 1] - tr.t[0]) / (rows - 1) : 1e-3;
+  const auto visit = [&](int j, double dqdd, double dt, double t) {
+    const double limit = model.limits()[j].jerk;
+    if (!std::isfinite(limit) || !(dt > 0.0)) return;
+    const double ratio = std::abs(dqdd) / dt / limit;
+    if (ratio > r.jerk) {
+      r.jerk = ratio;
+      r.jerk_joint = j;
+      r.jerk_time = t;
+    }
+  };
+  for (int j = 0; j < n; ++j) {
+    visit(j, tr.qdd(0, j), step, tr.t[0]);
+    visit(j, tr.qdd(rows - 1, j), step, tr.t[rows - 1]);
+    for (int k = 0; k + 1 < rows; ++k) visit(j, tr.qdd(k + 1, j) - tr.qdd(k, j), tr.t[k + 1] - tr.t[k], tr.t[k]);
+  }
+  return r;
+}
+
+}  // namespace
+
+EndAcceleration EndAccelerations(const RobotModel& model, const SampledTrajectory& tr) {
+  EndAcceleration e;
+  const int rows = tr.samples();
+  if (rows == 0) return e;
+  for (const int k : {0, rows - 1}) {
+    for (int j = 0; j < model.nq(); ++j) {
+      const double ratio = std::abs(tr.qdd(k, j)) / model.limits()[j].acceleration;
+      if (ratio > e.ratio) {
+        e.ratio = ratio;
+        e.joint = j;
+        e.at_start = k == 0;
+      }
+    }
+  }
+  return e;
 }
 
 LimitRatios CheckSampledTrajectory(const RobotModel& model, const SampledTrajectory& tr, bool check_torque) {
   RobotData data(model);
   const bool torque = check_torque && model.has_inertials();
+  const bool jerk_columns = model.has_jerk_limits() && tr.qddd.rows() == tr.samples() && tr.qddd.cols() == model.nq();
   LimitRatios ratios;
+  if (model.has_jerk_limits()) ratios.Merge(FiniteDifferenceJerk(model, tr));
   const int rows = tr.samples();
+  Eigen::VectorXd qddd;
   for (int k = 0; k < rows; ++k) {
     const Eigen::VectorXd q = tr.q.row(k).transpose(), qd = tr.qd.row(k).transpose(), qdd = tr.qdd.row(k).transpose();
-    ratios.Merge(EvaluateLimits(model, data, q, qd, qdd, torque, tr.t[k]));
+    if (jerk_columns) qddd = tr.qddd.row(k).transpose();
+    ratios.Merge(EvaluateLimits(model, data, q, qd, qdd, torque, tr.t[k], nullptr, jerk_columns ? &qddd : nullptr));
     if (k + 1 < rows && torque) {
       const double dt = tr.t[k + 1] - tr.t[k];
       const int sub = static_cast<int>(std::ceil(dt * 1000.0));

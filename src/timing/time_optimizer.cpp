@@ -4,11 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "core/guard.hpp"
 #include "core/text.hpp"
 #include "timing/constraint_rows.hpp"
 #include "timing/reachability.hpp"
+#include "timing/smooth_strategy.hpp"
 #include "timing/strategies.hpp"
 
 namespace sketchmimic {
@@ -90,9 +92,33 @@ class TimingSolver::Impl {
   TimingRows rows;
   Reachability reach;
   TimingWarmStart warm;
+  std::optional<SmoothTimingRows> smooth;  // set when jerk-limited
+  SmoothWarmStart smooth_warm;
+  Eigen::VectorXd fastest;                 // the jerk-free optimum (jerk-limited solves only)
+  // The last result and its weights: the same weights again give it back.
+  std::optional<TimingResult> last_result;
+  double last_beta = -1.0, last_gamma = -1.0;
+
+  // A jerk-limited round; a cold one starts from the piecewise-linear
+  // optimum (beta = 0) or the sketch's tempo (beta > 0) made smooth.
+  Expected<TimingRound> SolveSmoothRound(const RoundSettings& settings, const ProgressCallback& progress,
+                                         const StopToken& stop) {
+    // The jerk-free rows never change here: their optimum is computed once.
+    if (fastest.size() == 0) fastest = reach.TimeOptimal();
+    SM_RETURN_IF_ERROR(CheckMinimumDuration(fastest, rows.t_ref(), settings.max_duration));
+    Eigen::VectorXd cold;
+    if (!smooth_warm.valid) {
+      cold = SmoothStartFromNodes(*smooth, settings.beta > 0.0 ? SketchTimingGuess(rows, reach, timing) : fastest);
+    }
+    const bool ipopt = settings.beta > 0.0 ? options.temporal_solver == TemporalSolver::kIpopt
+                                           : options.time_optimal_solver == TimeOptimalSolver::kIpopt;
+    if (ipopt) return SolveSmoothIpoptRound(*smooth, settings, cold, smooth_warm, progress, stop);
+    return sketchmimic::SolveSmoothRound(*smooth, timing, settings, cold, smooth_warm, progress, stop);
+  }
 
   Expected<TimingRound> SolveRound(const RoundSettings& settings, const ProgressCallback& progress,
                                    const StopToken& stop) {
+    if (smooth) return SolveSmoothRound(settings, progress, stop);
     const bool temporal = settings.beta > 0.0;
     if (!temporal && options.time_optimal_solver == TimeOptimalSolver::kReachability) {
       return SolveTimeOptimalRound(rows, reach, settings, warm, progress, stop);
@@ -117,15 +143,24 @@ class TimingSolver::Impl {
       }
     }
     RobotData data(*model);
+    if (smooth) {
+      const int before = smooth->num_points();
+      for (const auto& [segment, rl] : worst) SM_RETURN_IF_ERROR(smooth->AddPoint(segment, rl.second, data));
+      return smooth->num_points() - before;
+    }
     const int before = rows.num_points();
     for (const auto& [segment, rl] : worst) SM_RETURN_IF_ERROR(rows.AddPoint(segment, rl.second, data));
     return rows.num_points() - before;
   }
 
+  TimeScaling ScalingOf(const Eigen::VectorXd& y) const {
+    return smooth ? TimeScaling(smooth->Profile(y)) : ScalingFromScaledSpeeds(y, rows.t_ref());
+  }
+
   // Last resort when refinement did not close the gap (rare: a few ppm over a
   // limit after every round): slows the whole profile down uniformly. The
   // relative timing is unchanged; velocities fall with sqrt(f), accelerations
-  // and the inertial part of the torques with f.
+  // and the inertial part of the torques with f, jerks with f^(3/2).
   Status UniformSlowdown(TimingResult& result, const StopToken& stop) {
     const double tolerance = options.feasibility_tolerance;
     for (int slow = 0; !result.feasible && result.ratios.position_excess <= 1e-9 && slow < 30; ++slow) {
@@ -133,9 +168,7 @@ class TimingSolver::Impl {
       const double worst = result.ratios.Max();
       if (!std::isfinite(worst) || worst <= 0.0) break;
       const double f = std::clamp(1.0 / (worst * (1.0 + 0.25 * tolerance)), 0.5, 0.9995);
-      std::vector<double> x = result.scaling.x();
-      for (double& xi : x) xi *= f;
-      result.scaling = TimeScaling(std::move(x));
+      result.scaling = result.scaling.Scaled(f);
       result.slowdown *= std::sqrt(f);
       const FeasibilityReport report =
           CheckTrajectory(*model, Trajectory{path, result.scaling}, options.check_rate_hz, torque);
@@ -150,7 +183,12 @@ TimingSolver::TimingSolver(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) 
 TimingSolver::~TimingSolver() = default;
 int TimingSolver::segments() const { return impl_->rows.segments(); }
 const JointPath& TimingSolver::path() const { return impl_->path; }
-void TimingSolver::ResetWarmStart() { impl_->warm.valid = false; }
+bool TimingSolver::jerk_limited() const { return impl_->smooth.has_value(); }
+void TimingSolver::ResetWarmStart() {
+  impl_->warm.valid = false;
+  impl_->last_result.reset();
+  impl_->smooth_warm = SmoothWarmStart();
+}
 
 Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<const RobotModel> model, JointPath path,
                                                              SketchTiming sketch_timing, const TimingOptions& options) {
@@ -158,6 +196,10 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
     if (!model) return InvalidInput("no robot model");
     SM_RETURN_IF_ERROR(CheckPlannable(*model));
     SM_RETURN_IF_ERROR(ValidateTimingOptions(options));
+    // Jerk limits switched off: the dense check must not hold them either.
+    if (!options.jerk_limits && model->has_jerk_limits()) {
+      model = std::make_shared<const RobotModel>(WithoutJerkLimits(*model));
+    }
     if (path.nq() != model->nq()) {
       return InvalidInput("path has " + std::to_string(path.nq()) + " joints, robot has " + std::to_string(model->nq()));
     }
@@ -175,6 +217,11 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
     auto impl = std::make_unique<Impl>(model, std::move(path), std::move(sketch_timing), options,
                                        std::move(rows).value());
     impl->torque = torque;
+    if (options.jerk_limits && impl->model->has_jerk_limits()) {
+      auto smooth = SmoothTimingRows::Create(impl->model, impl->path, k, impl->rows.t_ref(), torque);
+      if (!smooth.ok()) return smooth.status();
+      impl->smooth.emplace(std::move(smooth).value());
+    }
     return std::unique_ptr<TimingSolver>(new TimingSolver(std::move(impl)));
   });
 }
@@ -187,6 +234,12 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
     if (beta > 0.0 && d.timing.normalized.empty()) return InvalidInput("beta > 0 needs a sketch to mimic the timing of");
     if (beta == 0.0) gamma = 1.0;  // pure time-optimal: the weight only scales the objective
     const auto t0 = std::chrono::steady_clock::now();
+    if (d.last_result && d.last_beta == beta && d.last_gamma == gamma) {
+      TimingResult same = *d.last_result;
+      same.iterations = same.solves = same.refinements = 0;
+      same.solve_ms = Ms(t0);
+      return same;
+    }
     const double tolerance = d.options.feasibility_tolerance;
     RoundSettings settings;
     settings.beta = beta;
@@ -202,7 +255,7 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       result.iterations += solved->iterations;
       ++result.solves;
       result.status = solved->status;
-      result.scaling = ScalingFromScaledSpeeds(solved->y, d.rows.t_ref());
+      result.scaling = d.ScalingOf(solved->y);
       // The dense check: every 1 kHz sample and segment boundary.
       if (progress) progress(ProgressReport{SolveStage::kVerification, round, 0.0, 0.0, solved->detail});
       const FeasibilityReport report = CheckTrajectory(*d.model, Trajectory{d.path, result.scaling},
@@ -221,9 +274,16 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       result.refinements += *added;
     }
     if (d.options.uniform_slowdown) SM_RETURN_IF_ERROR(d.UniformSlowdown(result, stop));
-    result.constraints = static_cast<int>(d.rows.rows().size());
+    result.constraints = d.smooth ? d.smooth->num_terms() : static_cast<int>(d.rows.rows().size());
+    if (d.smooth) {
+      result.jerk_limited = true;
+      result.jerk_free_duration = ScalingFromScaledSpeeds(d.fastest, d.rows.t_ref()).duration();
+    }
     if (!d.timing.normalized.empty()) result.temporal_error = RelativeTemporalError(result.scaling, d.timing.normalized);
     result.solve_ms = Ms(t0);
+    d.last_result = result;
+    d.last_beta = beta;
+    d.last_gamma = gamma;
     return result;
   });
 }

@@ -16,6 +16,12 @@
 // constraint points, a constraint point is added there and the problem
 // re-solved from the previous solution, until the dense check passes. The
 // strategies for each round are in timing/strategies.hpp.
+//
+// Where the robot has jerk limits (and TimingOptions::jerk_limits is set),
+// the scaling is smooth instead (timing/smooth_profile.hpp): continuous
+// acceleration, zero at both ends, and every jerk limit held. Its terms are
+// in timing/smooth_rows.hpp and its rounds in timing/smooth_strategy.hpp; the
+// dense check then covers jerk too.
 #pragma once
 
 #include <memory>
@@ -68,6 +74,9 @@ struct TimingOptions {
   /// until the dense check passes. Off only for inner solves that must be a
   /// smooth function of the path (the iterative-decoupled baseline).
   bool uniform_slowdown = true;
+  /// Enforce the robot's jerk limits where it has any (a smooth scaling with
+  /// continuous acceleration); off: the paper's piecewise-linear scaling.
+  bool jerk_limits = true;
 
   bool operator==(const TimingOptions& other) const = default;
 };
@@ -91,7 +100,11 @@ struct TimingResult {
   double solve_ms = 0.0;           ///< All solves and dense checks.
   double setup_ms = 0.0;           ///< Path dynamics precomputation.
   TimingStatus status = TimingStatus::kConverged;  ///< How the last round's solve ended.
-  int constraints = 0;             ///< Linear limit rows in the final problem.
+  int constraints = 0;             ///< Limit rows (terms when jerk-limited) in the final problem.
+  bool jerk_limited = false;       ///< The scaling is smooth and holds the jerk limits.
+  /// The time-optimal duration without jerk limits on the same grid (s): a
+  /// lower bound of any jerk-limited duration. 0 unless jerk_limited.
+  double jerk_free_duration = 0.0;
 };
 
 /// Precomputes the path's constraint data once and solves (and re-solves for
@@ -110,6 +123,8 @@ class TimingSolver {
 
   int segments() const;
   const JointPath& path() const;
+  /// Whether solves hold jerk limits (the robot has them and they are on).
+  bool jerk_limited() const;
   /// Forgets the previous solution (next Solve starts cold).
   void ResetWarmStart();
 

@@ -46,8 +46,10 @@ double StartObjective(std::shared_ptr<const RobotModel> model, const std::vector
   return Objective(m, o.beta, o.gamma);
 }
 
+// The paper's baselines time-scale without jerk limits (the CLI drops them for these methods).
 TEST(Pollard, KeepsTheSketchClockAndEveryLimit) {
-  auto model = testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"));
+  auto model = std::make_shared<const RobotModel>(
+      WithoutJerkLimits(*testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"))));
   const auto targets = LoopsTargets(*model);
   auto r = SolvePollard(model, targets);
   ASSERT_TRUE(r.ok()) << r.status().message();

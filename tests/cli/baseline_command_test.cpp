@@ -29,9 +29,15 @@ TEST(CliMethods, EveryBaselineWritesATrajectoryThatCheckAccepts) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_THAT(r.out, HasSubstr("method " + method));
     EXPECT_THAT(r.out, HasSubstr("feasible at 1 kHz"));
-    const auto check = RunCommand(Cli() + " check --robot " + Quote(SourcePath("robots/planar4.urdf")) + " --traj " +
-                                  Quote(out));
+    // The paper's baselines plan without the robot's jerk limits, and say so.
+    EXPECT_THAT(r.err, HasSubstr("ignores the robot's jerk limits"));
+    const std::string check_args = " check --robot " + Quote(SourcePath("robots/planar4.urdf")) + " --traj " + Quote(out);
+    const auto check = RunCommand(Cli() + check_args + " --no-jerk");
     EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+    // Checked with them, the acceleration steps break the jerk limit.
+    const auto with_jerk = RunCommand(Cli() + check_args);
+    EXPECT_EQ(with_jerk.exit_code, 1) << with_jerk.out << with_jerk.err;
+    EXPECT_THAT(with_jerk.out, HasSubstr("jerk"));
   }
 }
 

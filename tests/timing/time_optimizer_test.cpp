@@ -1,5 +1,6 @@
-// Stage 2: the time-optimal solution against an independent TOPP-RA on a fine
-// grid, the solvers against Ipopt, and the dense 1 kHz feasibility guarantee.
+// Stage 2 (the paper's piecewise-linear scaling): the time-optimal solution
+// against an independent TOPP-RA on a fine grid, the solvers against Ipopt,
+// and the dense 1 kHz feasibility guarantee.
 #include "timing/time_optimizer.hpp"
 
 #include <gtest/gtest.h>
@@ -17,7 +18,10 @@ struct FittedPath {
   JointPath path;
 };
 
+// The paper's scaling (constant acceleration per segment): the robots without
+// their jerk limits (tests/timing/jerk_timing_test.cpp has the jerk-limited one).
 FittedPath Fit(testing::Example ex, int control_points, double alpha) {
+  ex.model = std::make_shared<const RobotModel>(WithoutJerkLimits(*ex.model));
   GeometricOptions options;
   options.control_points = control_points;
   options.alpha = alpha;

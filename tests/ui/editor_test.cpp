@@ -330,6 +330,9 @@ TEST_F(Editor, ExportsAtTheChosenRateAndRefusesAnInfeasibleResult) {
   const std::string good = Path("good.scene.json"), fast = Path("fast.scene.json");
   std::ofstream(good) << scene.dump();
   for (auto& x : scene["result"]["scaling"]) x = x.get<double>() * 4.0;  // path speed doubled
+  if (scene["result"].contains("profile")) {
+    for (auto& c : scene["result"]["profile"]) c = c.get<double>() * 4.0;
+  }
   std::ofstream(fast) << scene.dump();
   const std::string script = Path("export.txt"), traj = Path("traj.csv"), refused = Path("refused.csv");
   std::ofstream(script) << "open_scene " << good << "\n"

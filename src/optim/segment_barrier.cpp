@@ -1,0 +1,397 @@
+#include "optim/segment_barrier.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+// LAPACK band LU (the augmented system is symmetric indefinite; partial pivoting keeps it stable).
+extern "C" void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab,
+                        int* ipiv, int* info);
+extern "C" void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs,
+                        const double* ab, const int* ldab, const int* ipiv, double* b, const int* ldb, int* info);
+
+namespace sketchmimic {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Segment times, node times and the objective's derivatives at one v.
+struct Evaluation {
+  std::vector<double> delta;
+  std::vector<WindowVector> grads;  // d delta_m / dv
+  std::vector<WindowMatrix> hess;   // d2 delta_m / dv2
+  Eigen::VectorXd tau, dF_dtau, suffix, grad;
+  double objective = kInf;
+  bool finite = false;
+};
+
+class Solver {
+ public:
+  Solver(const SegmentTimeModel& model, const SegmentObjective& obj)
+      : model_(model), obj_(obj), k_(model.num_segments()), n_(model.num_variables()),
+        temporal_(obj.beta > 0.0 && static_cast<int>(obj.c.size()) == model.num_segments() + 1) {
+    Layout();
+  }
+
+  int num_terms() const { return model_.num_terms(); }
+
+  void Evaluate(const Eigen::VectorXd& v, Evaluation& e) const {
+    e.delta.resize(k_);
+    e.grads.resize(k_);
+    e.hess.resize(k_);
+    e.finite = true;
+    for (int m = 0; m < k_; ++m) {
+      if (!model_.SegmentTime(v, m, e.delta[m], e.grads[m], &e.hess[m]) || !std::isfinite(e.delta[m])) {
+        e.finite = false;
+        e.objective = kInf;
+        return;
+      }
+    }
+    e.tau.resize(k_);
+    double t = 0.0;
+    for (int m = 0; m < k_; ++m) e.tau[m] = (t += e.delta[m]);
+    const double tk = e.tau[k_ - 1];
+    e.dF_dtau.setZero(k_);
+    double f = 0.0;
+    if (temporal_) {
+      const double w = 2.0 * obj_.beta * obj_.h;
+      double cross = 0.0;
+      for (int i = 1; i < k_; ++i) {
+        const double r = e.tau[i - 1] - obj_.c[i] * tk;
+        f += obj_.beta * obj_.h * r * r;
+        e.dF_dtau[i - 1] = w * r;
+        cross += w * r * obj_.c[i];
+      }
+      e.dF_dtau[k_ - 1] = obj_.gamma - cross;
+    } else {
+      e.dF_dtau[k_ - 1] = obj_.gamma;
+    }
+    e.objective = f + obj_.gamma * tk;
+    e.suffix.resize(k_);
+    double s = 0.0;
+    for (int m = k_ - 1; m >= 0; --m) e.suffix[m] = (s += e.dF_dtau[m]);
+    e.grad.setZero(n_);
+    for (int m = 0; m < k_; ++m) AddScaled(e.grads[m], e.suffix[m], e.grad);
+  }
+
+  static void AddScaled(const WindowVector& g, double scale, Eigen::VectorXd& out) {
+    for (int j = 0; j < g.window.count; ++j) out[g.window.first + j] += scale * g.g[j];
+  }
+
+  // Builds and factors N = A + J^T (L^T D L) J + (p q^T + q p^T) with
+  // A = g sum_m d2 delta_m + sum (z/c) a a^T (the Gauss-Newton model: only
+  // the total-time curvature of the segment times). Returns false if the
+  // factorization failed.
+  bool Factor(const Eigen::VectorXd& c, const Eigen::VectorXd& z, const std::vector<WindowVector>& term_grads,
+              const Evaluation& e) {
+    ab_.assign(static_cast<size_t>(ldab()) * size_, 0.0);
+    const double g = obj_.gamma > 0.0 ? obj_.gamma : 0.0;
+    for (int m = 0; m < k_; ++m) {
+      const VarWindow& w = e.grads[m].window;
+      for (int a = 0; a < w.count; ++a) {
+        for (int b = 0; b < w.count; ++b) SetX(w.first + a, w.first + b, g * e.hess[m][3 * a + b]);
+      }
+    }
+    for (int k = 0; k < num_terms(); ++k) {
+      const double sigma = z[k] / c[k];
+      const WindowVector& t = term_grads[k];
+      for (int a = 0; a < t.window.count; ++a) {
+        for (int b = 0; b < t.window.count; ++b) SetX(t.window.first + a, t.window.first + b, sigma * t.g[a] * t.g[b]);
+      }
+    }
+    if (temporal_) AddTemporal(e);
+    ipiv_.resize(size_);
+    int info = 0;
+    dgbtrf_(&size_, &size_, &bw_, &bw_, ab_.data(), &ldab_, ipiv_.data(), &info);
+    if (info != 0) return false;
+    if (!temporal_) return true;
+    zp_ = SolveBanded(pv_);
+    zq_ = SolveBanded(qv_);
+    Eigen::Matrix2d small;
+    small << 1.0 + qv_.dot(zp_), qv_.dot(zq_), pv_.dot(zp_), 1.0 + pv_.dot(zq_);
+    small_lu_ = small.fullPivLu();
+    return zp_.allFinite() && zq_.allFinite() && small_lu_.isInvertible();
+  }
+
+  // N^-1 rhs with the last factorization.
+  Eigen::VectorXd Solve(const Eigen::VectorXd& rhs) const {
+    const Eigen::VectorXd zr = SolveBanded(rhs);
+    if (!temporal_) return zr;
+    const Eigen::Vector2d coef = small_lu_.solve(Eigen::Vector2d(qv_.dot(zr), pv_.dot(zr)));
+    return zr - zp_ * coef[0] - zq_ * coef[1];
+  }
+
+  Eigen::VectorXd Rhs(const Eigen::VectorXd& c, const std::vector<WindowVector>& term_grads, const Evaluation& e,
+                      double mu, const Eigen::VectorXd& r) const {
+    Eigen::VectorXd rhs = -e.grad;
+    for (int k = 0; k < num_terms(); ++k) AddScaled(term_grads[k], (mu - (r.size() ? r[k] : 0.0)) / c[k], rhs);
+    return rhs;
+  }
+
+  static void Rates(const std::vector<WindowVector>& term_grads, const Eigen::VectorXd& dv, Eigen::VectorXd& dc) {
+    dc.resize(static_cast<Eigen::Index>(term_grads.size()));
+    for (size_t k = 0; k < term_grads.size(); ++k) dc[k] = term_grads[k].Dot(dv);
+  }
+
+  static Eigen::VectorXd MultiplierStep(const Eigen::VectorXd& c, const Eigen::VectorXd& z, const Eigen::VectorXd& dc,
+                                        double mu, const Eigen::VectorXd& r) {
+    const Eigen::ArrayXd num = r.size() ? Eigen::ArrayXd(mu - r.array()) : Eigen::ArrayXd::Constant(c.size(), mu);
+    return (num / c.array() - z.array() - z.array() / c.array() * dc.array()).matrix();
+  }
+
+  static double MaxStep(const Eigen::VectorXd& c, const Eigen::VectorXd& dc, double tau) {
+    double alpha = 1.0;
+    for (int k = 0; k < c.size(); ++k) {
+      if (dc[k] < 0.0) alpha = std::min(alpha, -tau * c[k] / dc[k]);
+    }
+    return alpha;
+  }
+
+  double DualError(const Eigen::VectorXd& z, const std::vector<WindowVector>& term_grads, const Evaluation& e) const {
+    Eigen::VectorXd r = e.grad;
+    for (int k = 0; k < num_terms(); ++k) AddScaled(term_grads[k], -z[k], r);
+    return r.size() ? r.cwiseAbs().maxCoeff() : 0.0;
+  }
+
+ private:
+  int ldab() const { return ldab_; }
+
+  // Orders the unknowns (variables, and with beta > 0 one auxiliary per
+  // segment placed beside its window) and finds the band width.
+  void Layout() {
+    pos_x_.resize(n_);
+    if (!temporal_) {
+      std::iota(pos_x_.begin(), pos_x_.end(), 0);
+      size_ = n_;
+    } else {
+      std::vector<std::pair<double, int>> keys;  // (key, id): id < n a variable, else segment id - n
+      for (int i = 0; i < n_; ++i) keys.push_back({static_cast<double>(i), i});
+      for (int m = 0; m < k_; ++m) {
+        const VarWindow w = model_.SegmentWindow(m);
+        keys.push_back({w.count > 0 ? w.first + 0.5 * (w.count - 1) - 0.25 : m - 0.25, n_ + m});
+      }
+      std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      pos_w_.resize(k_);
+      for (size_t p = 0; p < keys.size(); ++p) {
+        if (keys[p].second < n_) pos_x_[keys[p].second] = static_cast<int>(p);
+        else pos_w_[keys[p].second - n_] = static_cast<int>(p);
+      }
+      size_ = n_ + k_;
+    }
+    bw_ = 0;
+    const auto span = [&](int a, int b) { bw_ = std::max(bw_, std::abs(a - b)); };
+    for (int i = 0; i < n_; ++i) {
+      for (int j = i; j < std::min(n_, i + 3); ++j) span(pos_x_[i], pos_x_[j]);
+    }
+    if (temporal_) {
+      for (int m = 0; m < k_; ++m) {
+        const VarWindow w = model_.SegmentWindow(m);
+        for (int j = 0; j < w.count; ++j) span(pos_w_[m], pos_x_[w.first + j]);
+        if (m > 0) span(pos_w_[m], pos_w_[m - 1]);
+      }
+    }
+    bw_ = std::max(bw_, 1);
+    ldab_ = 3 * bw_ + 1;
+  }
+
+  void Set(int row, int col, double value) {
+    ab_[static_cast<size_t>(2 * bw_ + row - col) + static_cast<size_t>(col) * ldab_] += value;
+  }
+  void SetX(int i, int j, double value) { Set(pos_x_[i], pos_x_[j], value); }
+
+  // The J^T (L^T D L) J part as [A J^T; J -E], and p, q of the rank-2 term.
+  void AddTemporal(const Evaluation& e) {
+    const double w = 2.0 * obj_.beta * obj_.h;
+    d_.resize(k_);
+    double sum_c2 = 0.0;
+    for (int i = 1; i < k_; ++i) {
+      d_[i - 1] = w;
+      sum_c2 += obj_.c[i] * obj_.c[i];
+    }
+    d_[k_ - 1] = std::max(w * sum_c2, 1e-300);
+    pv_.setZero(n_);
+    qv_.setZero(n_);
+    bs_.assign(k_ + 1, 0.0);
+    double acc = 0.0;
+    for (int i = k_ - 1; i >= 1; --i) bs_[i] = (acc += -w * obj_.c[i]);
+    for (int m = 0; m < k_; ++m) {  // segment m + 1
+      const double bj = m + 1 <= k_ - 1 ? bs_[m + 1] : 0.0;
+      AddScaled(e.grads[m], 1.0, pv_);
+      AddScaled(e.grads[m], bj, qv_);
+      const VarWindow& win = e.grads[m].window;
+      for (int j = 0; j < win.count; ++j) {
+        Set(pos_w_[m], pos_x_[win.first + j], e.grads[m].g[j]);
+        Set(pos_x_[win.first + j], pos_w_[m], e.grads[m].g[j]);
+      }
+      Set(pos_w_[m], pos_w_[m], -(1.0 / d_[m] + (m >= 1 ? 1.0 / d_[m - 1] : 0.0)));
+      if (m >= 1) {
+        Set(pos_w_[m], pos_w_[m - 1], 1.0 / d_[m - 1]);
+        Set(pos_w_[m - 1], pos_w_[m], 1.0 / d_[m - 1]);
+      }
+    }
+  }
+
+  Eigen::VectorXd SolveBanded(const Eigen::VectorXd& r) const {
+    std::vector<double> b(size_, 0.0);
+    for (int i = 0; i < n_; ++i) b[pos_x_[i]] = r[i];
+    int info = 0, nrhs = 1;
+    const char trans = 'N';
+    dgbtrs_(&trans, &size_, &bw_, &bw_, &nrhs, ab_.data(), &ldab_, ipiv_.data(), b.data(), &size_, &info);
+    Eigen::VectorXd out(n_);
+    for (int i = 0; i < n_; ++i) out[i] = b[pos_x_[i]];
+    return out;
+  }
+
+  const SegmentTimeModel& model_;
+  const SegmentObjective& obj_;
+  int k_, n_;
+  bool temporal_;
+  std::vector<int> pos_x_, pos_w_;
+  int size_ = 0, bw_ = 1, ldab_ = 4;
+  std::vector<double> ab_, bs_;
+  std::vector<int> ipiv_;
+  Eigen::VectorXd d_, pv_, qv_, zp_, zq_;
+  Eigen::FullPivLU<Eigen::Matrix2d> small_lu_;
+};
+
+double Merit(const Evaluation& e, const Eigen::VectorXd& c, double mu) {
+  if (!e.finite || !(c.size() == 0 || c.minCoeff() > 0.0)) return kInf;
+  return e.objective - mu * c.array().log().sum();
+}
+
+}  // namespace
+
+double SegmentObjectiveValue(const SegmentTimeModel& model, const SegmentObjective& objective,
+                             const Eigen::VectorXd& v) {
+  Solver solver(model, objective);
+  Evaluation e;
+  solver.Evaluate(v, e);
+  return e.objective;
+}
+
+NewtonCheck SegmentNewtonDirectionForTesting(const SegmentTimeModel& model, const SegmentObjective& objective,
+                                             const Eigen::VectorXd& v) {
+  Solver solver(model, objective);
+  Evaluation e;
+  solver.Evaluate(v, e);
+  NewtonCheck out;
+  out.grad = e.grad;
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(solver.num_terms());
+  Eigen::VectorXd c = Eigen::VectorXd::Ones(solver.num_terms());
+  std::vector<WindowVector> grads;
+  model.TermGradients(v, grads);
+  solver.Factor(c, z, grads, e);
+  out.rhs = solver.Rhs(c, grads, e, 0.0, Eigen::VectorXd());
+  out.dy = solver.Solve(out.rhs);
+  return out;
+}
+
+BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjective& objective,
+                                  const Eigen::VectorXd& v0, const BarrierOptions& options,
+                                  const ProgressCallback& progress, const StopToken& stop, const Eigen::VectorXd* z0) {
+  BarrierResult result;
+  result.y = v0;
+  Solver solver(model, objective);
+  int m = solver.num_terms();
+  Eigen::VectorXd c, dc, c_trial;
+  model.TermValues(result.y, c);
+  Evaluation e, trial_e;
+  solver.Evaluate(result.y, e);
+  if ((m > 0 && !(c.minCoeff() > 0.0)) || !e.finite) return result;
+  result.status = BarrierStatus::kNotConverged;
+  std::vector<WindowVector> grads;
+  model.TermGradients(result.y, grads);
+  Eigen::VectorXd z(m);
+  for (int k = 0; k < m; ++k) {
+    const double centred = options.mu_initial / c[k];
+    z[k] = (z0 && z0->size() == m && std::isfinite((*z0)[k])) ? std::clamp((*z0)[k], 1e-3 * centred, 1e3 * centred) : centred;
+  }
+  const Eigen::VectorXd none;
+  int it = 0, stalled = 0;
+  for (; it < options.max_iterations; ++it) {
+    if (stop.stop_requested()) {
+      result.status = BarrierStatus::kCancelled;
+      return result;
+    }
+    const double mu_avg = m > 0 ? c.dot(z) / m : 0.0;
+    const double grad_scale = std::max(1.0, e.grad.cwiseAbs().maxCoeff());
+    const double dual0 = solver.DualError(z, grads, e);
+    if (progress) progress(ProgressReport{SolveStage::kTiming, it, e.objective, 0.0, {}});
+    if (mu_avg <= options.mu_final && (dual0 <= 1e-7 * grad_scale || stalled >= 3)) {
+      result.status = BarrierStatus::kConverged;
+      break;
+    }
+    if (!solver.Factor(c, z, grads, e)) break;
+    // Mehrotra predictor-corrector.
+    const Eigen::VectorXd dv_aff = solver.Solve(solver.Rhs(c, grads, e, 0.0, none));
+    Solver::Rates(grads, dv_aff, dc);
+    const Eigen::VectorXd dz_aff = Solver::MultiplierStep(c, z, dc, 0.0, none);
+    const double ap = Solver::MaxStep(c, dc, 1.0), ad = Solver::MaxStep(z, dz_aff, 1.0);
+    const double mu_aff = m > 0 ? ((c + ap * dc).array() * (z + ad * dz_aff).array()).sum() / m : 0.0;
+    const Eigen::VectorXd corr = (dc.array() * dz_aff.array()).matrix();
+    const double sigma = mu_avg > 0.0 ? std::clamp(std::pow(mu_aff / mu_avg, 3.0), 0.0, 1.0) : 0.0;
+    const double mu = std::max(sigma * mu_avg, options.mu_final / 10.0);
+    const Eigen::VectorXd dv = solver.Solve(solver.Rhs(c, grads, e, mu, corr));
+    Solver::Rates(grads, dv, dc);
+    Eigen::VectorXd dz = Solver::MultiplierStep(c, z, dc, mu, corr);
+    if (!dv.allFinite() || !dz.allFinite()) break;
+    // The terms are affine or convex: a step that keeps their linearization
+    // positive keeps them positive.
+    double alpha = Solver::MaxStep(c, dc, 0.995);
+    const double alpha_z = Solver::MaxStep(z, dz, 0.995);
+    const double merit = Merit(e, c, mu);
+    Eigen::VectorXd trial;
+    bool accepted = false;
+    for (int ls = 0; ls < 30; ++ls) {
+      trial = result.y + alpha * dv;
+      solver.Evaluate(trial, trial_e);
+      model.TermValues(trial, c_trial);
+      if (Merit(trial_e, c_trial, mu) <= merit + 1e-8 * std::abs(merit)) {
+        accepted = true;
+        break;
+      }
+      alpha *= 0.5;
+    }
+    if (!accepted) break;
+    // Terms the model had left out that the new iterate comes near join,
+    // with centred multipliers; if it breaks one, stay and take a new step.
+    bool violated = false;
+    const int added = model.ScreenTerms(trial, violated);
+    if (added > 0) {
+      Eigen::VectorXd z_new(m + added);
+      z_new.head(m) = z;
+      if (violated) {
+        model.TermValues(result.y, c);
+        for (int k = m; k < m + added; ++k) z_new[k] = mu / c[k];
+        z = z_new;
+        m += added;
+        model.TermGradients(result.y, grads);
+        stalled = 0;
+        continue;
+      }
+      model.TermValues(trial, c_trial);
+      for (int k = m; k < m + added; ++k) z_new[k] = mu / c_trial[k];
+      z = z_new;
+      dz.conservativeResize(m + added);
+      dz.tail(added).setZero();
+      m += added;
+    }
+    const double decrease = e.objective - trial_e.objective;
+    stalled = std::abs(decrease) <= options.objective_tolerance * std::abs(e.objective) ? stalled + 1 : 0;
+    result.y = trial;
+    e = trial_e;
+    c = c_trial;
+    model.TermGradients(result.y, grads);
+    z += alpha_z * dz;
+    z = z.cwiseMax((mu / 1e10) * c.cwiseInverse()).cwiseMin((1e10 * mu) * c.cwiseInverse());
+  }
+  result.iterations = it;
+  result.objective = e.objective;
+  result.z = z;
+  return result;
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,209 @@
+#include "timing/smooth_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sketchmimic {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Gauss-Legendre abscissae and weights on [-1, 1], positive half.
+constexpr double kXi[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+constexpr double kW[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+
+// Composite rule: 8-point Gauss-Legendre on each half of [0, 1] (16 nodes).
+std::array<double, 16> MakeNodes() {
+  std::array<double, 16> n{};
+  for (int half = 0; half < 2; ++half) {
+    for (int i = 0; i < 4; ++i) {
+      n[8 * half + 3 - i] = 0.5 * (half + 0.5 * (1.0 - kXi[i]));
+      n[8 * half + 4 + i] = 0.5 * (half + 0.5 * (1.0 + kXi[i]));
+    }
+  }
+  return n;
+}
+
+std::array<double, 16> MakeWeights() {
+  std::array<double, 16> w{};
+  for (int half = 0; half < 2; ++half) {
+    for (int i = 0; i < 4; ++i) w[8 * half + 3 - i] = w[8 * half + 4 + i] = 0.25 * kW[i];
+  }
+  return w;
+}
+
+}  // namespace
+
+const std::array<double, ProfileQuadrature::kPoints>& ProfileQuadrature::Nodes() {
+  static const std::array<double, kPoints> nodes = MakeNodes();
+  return nodes;
+}
+
+const std::array<double, ProfileQuadrature::kPoints>& ProfileQuadrature::Weights() {
+  static const std::array<double, kPoints> weights = MakeWeights();
+  return weights;
+}
+
+CoefficientSource SourceOfCoefficient(int i, int k) {
+  if (i <= 1) return {0, 1.0};
+  if (i == 2) return {0, 5.0};
+  if (i >= k) return {k - 3, 1.0};
+  if (i == k - 1) return {k - 3, 5.0};
+  return {i - 2, 1.0};
+}
+
+SplineWeights InteriorWeights(double lambda, double h) {
+  SplineWeights w;
+  const double l = lambda, m = 1.0 - lambda;
+  w.x = {0.5 * m * m, 0.5 * (-2.0 * l * l + 2.0 * l + 1.0), 0.5 * l * l};
+  w.dx = {-m / h, (1.0 - 2.0 * l) / h, l / h};
+  const double h2 = h * h;
+  w.ddx = {1.0 / h2, -2.0 / h2, 1.0 / h2};
+  return w;
+}
+
+SmoothProfile::SmoothProfile(std::vector<double> coefficients) : c_(std::move(coefficients)) {
+  for (double& c : c_) c = std::max(0.0, c);
+  const int k = segments();
+  if (k >= kMinSmoothSegments) {
+    c_[1] = 5.0 * c_[0];
+    c_[k - 2] = 5.0 * c_[k - 1];
+  }
+}
+
+void SmoothProfile::BuildTimeTables() {
+  tables_.assign(segments(), {});
+  for (int m = 1; m <= segments(); ++m) {
+    for (int j = 0; j < kTableSize; ++j) tables_[m - 1][j] = TimeInSegment(m, static_cast<double>(j) / (kTableSize - 1));
+  }
+}
+
+SmoothProfile SmoothProfile::FromFree(const std::vector<double>& free, int k) {
+  std::vector<double> c(std::max(k, 0), 0.0);
+  for (int i = 1; i <= k; ++i) {
+    const CoefficientSource src = SourceOfCoefficient(i, k);
+    if (src.var < static_cast<int>(free.size())) c[i - 1] = src.multiplier * std::max(0.0, free[src.var]);
+  }
+  return SmoothProfile(std::move(c));
+}
+
+std::vector<double> SmoothProfile::Free() const {
+  const int k = segments();
+  std::vector<double> v(std::max(k - 2, 0), 0.0);
+  for (int i = 1; i <= k; ++i) {
+    const CoefficientSource src = SourceOfCoefficient(i, k);
+    if (src.multiplier == 1.0 && src.var < static_cast<int>(v.size())) v[src.var] = c_[i - 1];
+  }
+  return v;
+}
+
+ProfileValue SmoothProfile::At(int m, double lambda) const {
+  ProfileValue v;
+  const int k = segments();
+  if (empty()) return v;
+  m = std::clamp(m, 1, k);
+  lambda = std::clamp(lambda, 0.0, 1.0);
+  const double h = ds();
+  if (m == 1 || m == k) {
+    const double c = m == 1 ? c_[0] : c_[k - 1];
+    const double r = m == 1 ? lambda : 1.0 - lambda;  // distance from the rest end, in segments
+    const double xh = 3.0 * c;
+    const double cbrt_r = std::cbrt(r);
+    v.x = xh * r * cbrt_r;
+    v.sd = std::sqrt(xh) * cbrt_r * cbrt_r;
+    v.sdd = (m == 1 ? 2.0 : -2.0) * c * cbrt_r / h;
+    v.sddd = (2.0 / 9.0) * xh * std::sqrt(xh) / (h * h);
+    return v;
+  }
+  const SplineWeights w = InteriorWeights(lambda, h);
+  double x = 0.0, dx = 0.0, ddx = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    const double c = Coefficient(m - 1 + j);
+    x += w.x[j] * c;
+    dx += w.dx[j] * c;
+    ddx += w.ddx[j] * c;
+  }
+  v.x = std::max(0.0, x);
+  v.sd = std::sqrt(v.x);
+  v.sdd = 0.5 * dx;
+  v.sddd = 0.5 * ddx * v.sd;
+  return v;
+}
+
+double SmoothProfile::SegmentTime(int m) const { return TimeInSegment(m, 1.0); }
+
+double SmoothProfile::TimeInSegment(int m, double lambda) const {
+  const int k = segments();
+  if (empty()) return 0.0;
+  m = std::clamp(m, 1, k);
+  lambda = std::clamp(lambda, 0.0, 1.0);
+  if (lambda == 0.0) return 0.0;
+  const double h = ds();
+  if (m == 1 || m == k) {
+    const double xh = 3.0 * (m == 1 ? c_[0] : c_[k - 1]);
+    if (!(xh > 0.0)) return kInf;
+    const double scale = 3.0 * h / std::sqrt(xh);
+    return m == 1 ? scale * std::cbrt(lambda) : scale * (1.0 - std::cbrt(1.0 - lambda));
+  }
+  // x(mu) = p0 + p1 mu + p2 mu^2 on this segment.
+  const double a = c_[m - 2], b = c_[m - 1], d = c_[m];
+  const double p0 = 0.5 * (a + b), p1 = b - a, p2 = 0.5 * (a - 2.0 * b + d);
+  const auto& nodes = ProfileQuadrature::Nodes();
+  const auto& weights = ProfileQuadrature::Weights();
+  double sum = 0.0;
+  for (int q = 0; q < ProfileQuadrature::kPoints; ++q) {
+    const double mu = lambda * nodes[q];
+    const double x = p0 + mu * (p1 + mu * p2);
+    if (!(x > 0.0)) return kInf;
+    sum += weights[q] / std::sqrt(x);
+  }
+  return h * lambda * sum;
+}
+
+double SmoothProfile::LambdaAfter(int m, double tau) const {
+  const int k = segments();
+  if (empty() || !(tau > 0.0)) return 0.0;
+  m = std::clamp(m, 1, k);
+  const double total = SegmentTime(m);
+  if (!std::isfinite(total)) return 0.0;
+  if (tau >= total) return 1.0;
+  const double h = ds();
+  if (m == 1 || m == k) {
+    const double xh = 3.0 * (m == 1 ? c_[0] : c_[k - 1]);
+    const double u = tau * std::sqrt(xh) / (3.0 * h);  // in [0, 1)
+    return m == 1 ? u * u * u : 1.0 - std::pow(1.0 - u, 3.0);
+  }
+  // Safeguarded Newton on T(lambda) = tau, dT/dlambda = h / sd, from the
+  // segment's table of times at lambda = j / 8.
+  double lo = 0.0, hi = 1.0, lambda = tau / total;
+  if (static_cast<int>(tables_.size()) == segments()) {
+    const std::array<double, kTableSize>& table = tables_[m - 1];
+    int j = 0;
+    while (j + 2 < kTableSize && table[j + 1] <= tau) ++j;
+    lo = static_cast<double>(j) / (kTableSize - 1);
+    hi = static_cast<double>(j + 1) / (kTableSize - 1);
+    const double span = table[j + 1] - table[j];
+    lambda = lo + (span > 0.0 ? (tau - table[j]) / span : 0.5) * (hi - lo);
+  }
+  for (int it = 0; it < 50; ++it) {
+    const double f = TimeInSegment(m, lambda) - tau;
+    if (std::abs(f) <= 1e-13 * total) break;
+    (f > 0.0 ? hi : lo) = lambda;
+    const double sd = At(m, lambda).sd;
+    double next = sd > 0.0 ? lambda - f * sd / h : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - lambda) <= 1e-15) break;
+    lambda = next;
+  }
+  return lambda;
+}
+
+SmoothProfile SmoothProfile::Scaled(double f) const {
+  std::vector<double> c = c_;
+  for (double& v : c) v *= f;
+  return SmoothProfile(std::move(c));
+}
+
+}  // namespace sketchmimic

@@ -1,0 +1,476 @@
+#include "timing/smooth_rows.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "robot/dynamics.hpp"
+
+namespace sketchmimic {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const double kSqrt3 = std::sqrt(3.0);
+
+}  // namespace
+
+Expected<SmoothTimingRows> SmoothTimingRows::Create(std::shared_ptr<const RobotModel> model, const JointPath& path,
+                                                    int segments, double t_ref, bool torque) {
+  if (segments < kMinSmoothSegments) {
+    return InvalidInput("a jerk-limited time scaling needs at least " + std::to_string(kMinSmoothSegments) +
+                        " segments, got " + std::to_string(segments));
+  }
+  if (!(t_ref > 0.0)) return InvalidInput("the time unit of a jerk-limited time scaling must be > 0");
+  SmoothTimingRows rows;
+  rows.model_ = std::move(model);
+  rows.path_ = path;
+  rows.k_ = segments;
+  rows.h_ = 1.0 / segments;
+  rows.t_ref_ = t_ref;
+  rows.torque_ = torque;
+  // Velocity, acceleration and jerk are held a hair inside their limits at
+  // the constraint points, so that their small overshoots between points
+  // rarely send the dense check back for another round.
+  rows.limits_ = rows.model_->limits();
+  for (DofLimits& l : rows.limits_) {
+    l.velocity *= 1.0 - kPointMargin;
+    l.acceleration *= 1.0 - kPointMargin;
+    l.jerk *= 1.0 - kPointMargin;
+  }
+  RobotData data(*rows.model_);
+  SM_RETURN_IF_ERROR(rows.Setup(data));
+  return rows;
+}
+
+VarWindow SmoothTimingRows::WindowOfSegment(int m) const {
+  if (m <= 1) return {0, 1};
+  if (m >= k_) return {k_ - 3, 1};
+  const int first = SourceOfCoefficient(m - 1, k_).var, last = SourceOfCoefficient(m + 1, k_).var;
+  return {first, last - first + 1};
+}
+
+void SmoothTimingRows::InteriorWindowWeights(int m, double lambda, std::array<double, 3>& wx,
+                                             std::array<double, 3>& wdx, std::array<double, 3>& wddx) const {
+  const SplineWeights base = InteriorWeights(lambda, h_);
+  const int first = WindowOfSegment(m).first;
+  wx.fill(0.0);
+  wdx.fill(0.0);
+  wddx.fill(0.0);
+  for (int k = 0; k < 3; ++k) {
+    const CoefficientSource src = SourceOfCoefficient(m - 1 + k, k_);
+    const int j = src.var - first;
+    wx[j] += src.multiplier * base.x[k];
+    wdx[j] += src.multiplier * base.dx[k];
+    wddx[j] += src.multiplier * base.ddx[k];
+  }
+}
+
+Status SmoothTimingRows::Setup(RobotData& data) {
+  const int n = k_ - 2;
+  segment_windows_.resize(k_);
+  quad_weights_.assign(k_, {});
+  for (int m = 1; m <= k_; ++m) {
+    segment_windows_[m - 1] = WindowOfSegment(m);
+    if (m == 1 || m == k_) continue;
+    for (int q = 0; q < ProfileQuadrature::kPoints; ++q) {
+      std::array<double, 3> wdx, wddx;
+      InteriorWindowWeights(m, ProfileQuadrature::Nodes()[q], quad_weights_[m - 1][q], wdx, wddx);
+    }
+  }
+  // Positivity of every parameter first (their number never changes, so a
+  // warm start keeps its multipliers aligned when points are added).
+  for (int i = 0; i < n; ++i) {
+    Term t;
+    t.window = {i, 1};
+    t.a[0] = 1.0;
+    t.always = true;
+    AddTerm(t);
+  }
+  for (int m = 1; m <= k_; ++m) {
+    // The jerk jumps at the start of every segment but the first (x'' or the
+    // patch changes there); everything else is continuous.
+    if (m >= 2) SM_RETURN_IF_ERROR(AddJerkPoint(m, 0.0));
+    // Velocity and jerk vary more within a segment than the other limits
+    // do: both at the quarter points too (cheap: no dynamics, and the jerk
+    // terms mostly left inactive), so that the dense check rarely refines.
+    for (double lambda : {0.25, 0.75}) SM_RETURN_IF_ERROR(AddJerkPoint(m, lambda, true));
+    for (double lambda : {m == 1 ? 0.0 : 0.5, m == 1 ? 0.5 : 1.0}) SM_RETURN_IF_ERROR(AddPoint(m, lambda, data));
+    if (m == 1) SM_RETURN_IF_ERROR(AddPoint(1, 1.0, data));
+  }
+  // The path's q''' jumps at its knots, so the jerk jumps there and the
+  // acceleration and torque have a kink (often their largest value): every
+  // limit just after each knot, the jerk also just before.
+  for (const double knot : path_.basis.InteriorKnots()) {
+    for (const double side : {-1e-7, 1e-7}) {
+      const double s = std::clamp(knot + side * h_, 0.0, 1.0);
+      const int m = std::clamp(static_cast<int>(std::floor(s / h_)) + 1, 1, k_);
+      const double lambda = std::clamp(s / h_ - (m - 1), 0.0, 1.0);
+      SM_RETURN_IF_ERROR(side < 0.0 ? AddJerkPoint(m, lambda) : AddPoint(m, lambda, data));
+    }
+  }
+  return Status::Ok();
+}
+
+Status SmoothTimingRows::AddJerkPoint(int segment, double lambda, bool velocity) {
+  const long key = std::lround(lambda * 1e9);
+  if (point_keys_.count({segment, key})) return Status::Ok();
+  point_keys_[{segment, key}] = true;
+  Point p;
+  p.segment = segment;
+  p.lambda = lambda;
+  Eigen::VectorXd q;
+  path_.Evaluate(std::min(1.0, (segment - 1 + lambda) * h_), &q, &p.dq, &p.ddq, &p.dddq);
+  if (velocity) AddVelocityTerm(p);
+  return BuildTerms(p, true);
+}
+
+void SmoothTimingRows::AddVelocityTerm(const Point& p) {
+  double y_max = kInf;
+  for (int j = 0; j < model_->nq(); ++j) {
+    const double d = std::abs(p.dq[j]);
+    if (d > 1e-12) y_max = std::min(y_max, std::pow(limits_[j].velocity * t_ref_ / d, 2));
+  }
+  if (!std::isfinite(y_max)) return;
+  Term t;
+  t.window = WindowOfSegment(p.segment);
+  t.offset = 1.0;
+  t.always = true;
+  if (p.segment == 1 || p.segment == k_) {
+    const double r = p.segment == 1 ? p.lambda : 1.0 - p.lambda;
+    t.a[0] = -3.0 * r * std::cbrt(r) / y_max;
+    if (t.a[0] == 0.0) return;
+  } else {
+    std::array<double, 3> wx, wdx, wddx;
+    InteriorWindowWeights(p.segment, p.lambda, wx, wdx, wddx);
+    for (int k = 0; k < 3; ++k) t.a[k] = -wx[k] / y_max;
+  }
+  AddTerm(t);
+}
+
+Status SmoothTimingRows::AddPoint(int segment, double lambda, RobotData& data) {
+  const long key = std::lround(lambda * 1e9);
+  const auto it = point_keys_.find({segment, key});
+  if (it != point_keys_.end() && !it->second) return Status::Ok();
+  const bool had_jerk = it != point_keys_.end();
+  point_keys_[{segment, key}] = false;
+  Point p;
+  p.segment = segment;
+  p.lambda = lambda;
+  const double s = std::min(1.0, (segment - 1 + lambda) * h_);
+  Eigen::VectorXd q;
+  path_.Evaluate(s, &q, &p.dq, &p.ddq, &p.dddq);
+  const int n = model_->nq();
+  p.a.setZero(n);
+  p.b.setZero(n);
+  p.c.setZero(n);
+  if (torque_) SM_RETURN_IF_ERROR(PathDynamics(*model_, data, q, p.dq, p.ddq, p.a, p.b, p.c));
+  SM_RETURN_IF_ERROR(BuildTerms(p, false));
+  if (!had_jerk) SM_RETURN_IF_ERROR(BuildTerms(p, true));
+  return Status::Ok();
+}
+
+Status SmoothTimingRows::ZeroJerk(int joint) const {
+  return InvalidInput("joint '" + model_->DofName(joint) + "' has a jerk limit of 0, which allows no motion at all");
+}
+
+Status SmoothTimingRows::CheckAtRest(double lower, double upper, const char* what, int joint, double s) const {
+  if (lower < 0.0 && upper > 0.0) return Status::Ok();
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer),
+                "joint '%s' cannot hold the path at s = %.3f against gravity: the %s needed at rest exceeds its limit",
+                model_->DofName(joint).c_str(), s, what);
+  return Status(StatusCode::kInfeasible, buffer);
+}
+
+// Limit terms (jerk == false) or jerk terms (jerk == true) at one point.
+Status SmoothTimingRows::BuildTerms(const Point& p, bool jerk) {
+  const int m = p.segment;
+  if (m == 1 || m == k_) {
+    if (!jerk) return BuildPatchTerms(p);
+    // Patch jerk: x_h^(3/2) |w| <= J, with x_h = 3 v.
+    const double sign = m == 1 ? 1.0 : -1.0, r = m == 1 ? p.lambda : 1.0 - p.lambda;
+    double v_max = kInf;
+    for (int j = 0; j < model_->nq(); ++j) {
+      const double limit = limits_[j].jerk;
+      if (!std::isfinite(limit)) continue;
+      if (!(limit > 0.0)) return ZeroJerk(j);
+      const double w = (2.0 / 9.0) * p.dq[j] / (h_ * h_) + sign * 2.0 * p.ddq[j] * r / h_ + p.dddq[j] * r * r;
+      const double jt = limit * t_ref_ * t_ref_ * t_ref_;
+      if (std::abs(w) > 1e-300) v_max = std::min(v_max, std::pow(jt / std::abs(w), 2.0 / 3.0) / 3.0);
+    }
+    if (std::isfinite(v_max)) {
+      Term t;
+      t.window = WindowOfSegment(m);
+      t.offset = 1.0;
+      t.a[0] = -1.0 / v_max;
+      t.always = true;
+      AddTerm(t);
+    }
+    return Status::Ok();
+  }
+  std::array<double, 3> wx, wdx, wddx;
+  InteriorWindowWeights(m, p.lambda, wx, wdx, wddx);
+  const VarWindow window = WindowOfSegment(m);
+  const double t2 = t_ref_ * t_ref_, t3 = t2 * t_ref_;
+  const auto push = [&](double offset, const std::array<double, 3>& a, bool root, bool always = false) {
+    Term t;
+    t.window = window;
+    t.offset = offset;
+    t.a = a;
+    if (root) t.y = wx;
+    t.has_root = root;
+    t.always = always;
+    AddTerm(t);
+  };
+  const auto combine = [&](double cx, double cdx, double cddx, double scale) {
+    std::array<double, 3> out{};
+    for (int k = 0; k < window.count; ++k) out[k] = (cx * wx[k] + cdx * wdx[k] + cddx * wddx[k]) * scale;
+    return out;
+  };
+  const auto negate = [](std::array<double, 3> a) {
+    for (double& v : a) v = -v;
+    return a;
+  };
+  const double s = std::min(1.0, (m - 1 + p.lambda) * h_);
+  if (jerk) {
+    for (int j = 0; j < model_->nq(); ++j) {
+      const double limit = limits_[j].jerk;
+      if (!std::isfinite(limit)) continue;
+      if (!(limit > 0.0)) return ZeroJerk(j);
+      const auto l = combine(p.dddq[j], 1.5 * p.ddq[j], 0.5 * p.dq[j], 1.0 / (limit * t3));
+      push(0.0, negate(l), true);
+      terms_.back().pair = 1;
+      push(0.0, l, true);
+      terms_.back().pair = -1;
+    }
+    return Status::Ok();
+  }
+  double y_max = kInf;
+  for (int j = 0; j < model_->nq(); ++j) {
+    const double d = std::abs(p.dq[j]);
+    if (d > 1e-12) y_max = std::min(y_max, std::pow(limits_[j].velocity * t_ref_ / d, 2));
+  }
+  if (std::isfinite(y_max)) push(1.0, combine(-1.0 / y_max, 0.0, 0.0, 1.0), false, true);
+  for (int j = 0; j < model_->nq(); ++j) {
+    const DofLimits& l = limits_[j];
+    if (std::isfinite(l.acceleration)) {
+      const auto acc = combine(p.ddq[j], 0.5 * p.dq[j], 0.0, 1.0 / (l.acceleration * t2));
+      push(1.0, negate(acc), false);
+      push(1.0, acc, false);
+    }
+    if (torque_ && std::isfinite(l.effort)) {
+      const double e = l.effort;
+      SM_RETURN_IF_ERROR(CheckAtRest((-e - p.c[j]) / e, (e - p.c[j]) / e, "torque", j, s));
+      const auto tq = combine(p.b[j], 0.5 * p.a[j], 0.0, 1.0 / (e * t2));
+      push((e - p.c[j]) / e, negate(tq), false);
+      push((e + p.c[j]) / e, tq, false);
+    }
+  }
+  return Status::Ok();
+}
+
+// Velocity, acceleration and torque on an end patch: x = 3 v r^(4/3) and
+// sdd = +-2 v r^(1/3) / h, r the distance from the rest end in segments.
+Status SmoothTimingRows::BuildPatchTerms(const Point& p) {
+  const int m = p.segment;
+  const double sign = m == 1 ? 1.0 : -1.0, r = m == 1 ? p.lambda : 1.0 - p.lambda;
+  const double cr = std::cbrt(r);
+  const double cy = 3.0 * r * cr, csdd = sign * 2.0 * cr / h_;
+  const double t2 = t_ref_ * t_ref_;
+  const double s = std::min(1.0, (m - 1 + p.lambda) * h_);
+  const VarWindow window = WindowOfSegment(m);
+  const auto push = [&](double offset, double a, bool always = false) {
+    if (a == 0.0) return;
+    Term t;
+    t.window = window;
+    t.offset = offset;
+    t.a[0] = a;
+    t.always = always;
+    AddTerm(t);
+  };
+  double y_max = kInf;
+  for (int j = 0; j < model_->nq(); ++j) {
+    const double d = std::abs(p.dq[j]);
+    if (d > 1e-12) y_max = std::min(y_max, std::pow(limits_[j].velocity * t_ref_ / d, 2));
+  }
+  if (std::isfinite(y_max)) push(1.0, -cy / y_max, true);
+  for (int j = 0; j < model_->nq(); ++j) {
+    const DofLimits& l = limits_[j];
+    if (std::isfinite(l.acceleration)) {
+      const double acc = (p.ddq[j] * cy + p.dq[j] * csdd) / (l.acceleration * t2);
+      push(1.0, -acc);
+      push(1.0, acc);
+    }
+    if (torque_ && std::isfinite(l.effort)) {
+      const double e = l.effort;
+      SM_RETURN_IF_ERROR(CheckAtRest((-e - p.c[j]) / e, (e - p.c[j]) / e, "torque", j, s));
+      const double tq = (p.b[j] * cy + p.a[j] * csdd) / (e * t2);
+      push((e - p.c[j]) / e, -tq);
+      push((e + p.c[j]) / e, tq);
+    }
+  }
+  return Status::Ok();
+}
+
+bool SmoothTimingRows::SegmentTime(const Eigen::VectorXd& v, int m, double& delta, WindowVector& gradient,
+                                   WindowMatrix* hess) const {
+  const VarWindow w = segment_windows_[m];
+  gradient.window = w;
+  gradient.g.fill(0.0);
+  if (hess) hess->fill(0.0);
+  if (m == 0 || m == k_ - 1) {
+    const double x = v[w.first];
+    if (!(x > 0.0)) return false;
+    const double r = 1.0 / std::sqrt(x);
+    delta = kSqrt3 * h_ * r;
+    gradient.g[0] = -0.5 * kSqrt3 * h_ * r / x;
+    if (hess) (*hess)[0] = 0.75 * kSqrt3 * h_ * r / (x * x);
+    return true;
+  }
+  const auto& weights = ProfileQuadrature::Weights();
+  delta = 0.0;
+  for (int q = 0; q < ProfileQuadrature::kPoints; ++q) {
+    const std::array<double, 3>& W = quad_weights_[m][q];
+    double y = 0.0;
+    for (int j = 0; j < w.count; ++j) y += W[j] * v[w.first + j];
+    if (!(y > 0.0)) return false;
+    const double r = 1.0 / std::sqrt(y);
+    delta += h_ * weights[q] * r;
+    const double g = -0.5 * h_ * weights[q] * r / y;
+    for (int j = 0; j < w.count; ++j) gradient.g[j] += g * W[j];
+    if (hess) {
+      const double c = 0.75 * h_ * weights[q] * r / (y * y);
+      for (int a = 0; a < w.count; ++a) {
+        for (int b = 0; b < w.count; ++b) (*hess)[3 * a + b] += c * W[a] * W[b];
+      }
+    }
+  }
+  return true;
+}
+
+double SmoothTimingRows::Value(const Term& t, const Eigen::VectorXd& v, double* y_out) const {
+  double c = t.offset, y = 0.0;
+  for (int j = 0; j < t.window.count; ++j) {
+    const double vj = v[t.window.first + j];
+    c += t.a[j] * vj;
+    y += t.y[j] * vj;
+  }
+  if (y_out) *y_out = y;
+  if (!t.has_root) return c;
+  return y > 0.0 ? c + 1.0 / std::sqrt(y) : -kInf;
+}
+
+void SmoothTimingRows::AddTerm(const Term& t) {
+  terms_.push_back(t);
+  is_active_.push_back(t.always ? 1 : 0);
+  if (t.always) active_.push_back(static_cast<int>(terms_.size()) - 1);
+}
+
+void SmoothTimingRows::ActivateAll() {
+  is_active_.resize(terms_.size(), 0);
+  for (size_t k = 0; k < terms_.size(); ++k) {
+    if (!is_active_[k]) {
+      is_active_[k] = 1;
+      active_.push_back(static_cast<int>(k));
+    }
+  }
+}
+
+int SmoothTimingRows::ScreenTerms(const Eigen::VectorXd& v, bool& violated) {
+  int added = 0;
+  violated = Activate(v, 0.9, &added) > 0;
+  return added;
+}
+
+int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* added) {
+  is_active_.resize(terms_.size(), 0);
+  int violated = 0;
+  const size_t before = active_.size();
+  for (size_t k = 0; k < terms_.size(); ++k) {
+    if (is_active_[k]) continue;
+    const Term& t = terms_[k];
+    double y = 0.0;
+    const double value = Value(t, v, &y);
+    // Use of the limit: the jerk ratio sqrt(y) L, or the share of the slack at rest.
+    const double use = t.has_root ? (y > 0.0 ? 1.0 - value * std::sqrt(y) : kInf)
+                                  : (t.offset > 0.0 ? 1.0 - value / t.offset : kInf);
+    if (use >= usage || !(value > 0.0)) {
+      // Both sides of a jerk limit together (the Ipopt cross-check takes them as one constraint).
+      if (t.pair < 0 && !is_active_[k - 1]) {
+        is_active_[k - 1] = 1;
+        active_.push_back(static_cast<int>(k) - 1);
+      }
+      is_active_[k] = 1;
+      active_.push_back(static_cast<int>(k));
+      if (t.pair > 0 && !is_active_[k + 1]) {
+        is_active_[k + 1] = 1;
+        active_.push_back(static_cast<int>(k) + 1);
+      }
+      if (!(value > 0.0)) ++violated;
+    }
+  }
+  if (added) *added = static_cast<int>(active_.size() - before);
+  return violated;
+}
+
+void SmoothTimingRows::TermValues(const Eigen::VectorXd& v, Eigen::VectorXd& values) const {
+  values.resize(num_terms());
+  for (int k = 0; k < num_terms(); ++k) values[k] = Value(terms_[active_[k]], v);
+}
+
+void SmoothTimingRows::TermGradients(const Eigen::VectorXd& v, std::vector<WindowVector>& gradients) const {
+  gradients.resize(active_.size());
+  for (int k = 0; k < num_terms(); ++k) {
+    const Term& t = terms_[active_[k]];
+    WindowVector& g = gradients[k];
+    g.window = t.window;
+    g.g = t.a;
+    if (!t.has_root) continue;
+    double y = 0.0;
+    for (int j = 0; j < t.window.count; ++j) y += t.y[j] * v[t.window.first + j];
+    const double f = y > 0.0 ? -0.5 / (y * std::sqrt(y)) : 0.0;
+    for (int j = 0; j < t.window.count; ++j) g.g[j] += f * t.y[j];
+  }
+}
+
+bool SmoothTimingRows::TermHessian(const Eigen::VectorXd& v, int k, WindowMatrix& hess) const {
+  const Term& t = terms_[active_[k]];
+  hess.fill(0.0);
+  if (!t.has_root) return false;
+  double y = 0.0;
+  for (int j = 0; j < t.window.count; ++j) y += t.y[j] * v[t.window.first + j];
+  if (!(y > 0.0)) return true;
+  const double f = 0.75 / (y * y * std::sqrt(y));
+  for (int a = 0; a < t.window.count; ++a) {
+    for (int b = 0; b < t.window.count; ++b) hess[3 * a + b] = f * t.y[a] * t.y[b];
+  }
+  return true;
+}
+
+bool SmoothTimingRows::JerkPolynomial(int k, VarWindow& window, std::array<double, 3>& y,
+                                      std::array<double, 3>& l, bool& first) const {
+  const Term& t = terms_[active_[k]];
+  if (!t.has_root) return false;
+  window = t.window;
+  y = t.y;
+  l = t.a;
+  first = t.pair > 0;
+  return true;
+}
+
+SmoothProfile SmoothTimingRows::Profile(const Eigen::VectorXd& v) const {
+  std::vector<double> free(v.size());
+  for (int i = 0; i < v.size(); ++i) free[i] = v[i] / (t_ref_ * t_ref_);
+  return SmoothProfile::FromFree(free, k_);
+}
+
+Eigen::VectorXd SmoothTimingRows::Free(const SmoothProfile& profile) const {
+  const std::vector<double> free = profile.Free();
+  Eigen::VectorXd v(free.size());
+  for (size_t i = 0; i < free.size(); ++i) v[i] = free[i] * t_ref_ * t_ref_;
+  return v;
+}
+
+}  // namespace sketchmimic

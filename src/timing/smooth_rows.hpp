@@ -1,0 +1,137 @@
+// The limits of the jerk-limited time scaling (timing/smooth_profile.hpp) as
+// terms c_k(v) >= 0 in its K - 2 free parameters v (scaled by t_ref^2 like
+// the piecewise-linear rows: v = c t_ref^2), for optim/segment_barrier.hpp.
+//
+// At a constraint point (segment m, lambda) the squared speed y and its
+// derivatives y', y'' are linear in v, so with x = y / t_ref^2
+//   velocity      q'^2 x <= V^2                            affine
+//   acceleration  |q'' x + q' x'/2| <= A                    affine
+//   torque        tau = a x'/2 + b x + c within +-E         affine
+//   jerk          sqrt(x) |q' x''/2 + 3/2 q'' x' + q''' x| <= J
+// The jerk limit is written J / sqrt(x) -+ L(v) >= 0 (one term per sign):
+// convex in v, so the interior-point method keeps it by its linearization
+// (below it) and converges to a point that satisfies it exactly. On the two
+// end patches the jerk is x_h^(3/2) times a known factor, an upper bound on
+// the patch's parameter. Joints without a jerk limit get no jerk terms.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "core/status.hpp"
+#include "optim/segment_barrier.hpp"
+#include "robot/robot_data.hpp"
+#include "robot/robot_model.hpp"
+#include "spline/bspline.hpp"
+#include "timing/smooth_profile.hpp"
+
+namespace sketchmimic {
+
+class SmoothTimingRows : public SegmentTimeModel {
+ public:
+  /// Velocity, acceleration and jerk are held this fraction inside their
+  /// limits at the constraint points (overshoots between points are about
+  /// that small, so the dense check rarely needs another round for them).
+  static constexpr double kPointMargin = 3e-4;
+
+  /// Points at the middle and end of every segment (and the jerk alone at
+  /// the start of each and on both sides of every knot of the path). t_ref > 0 is the time unit. Fails (kInfeasible)
+  /// where the robot cannot hold the path at rest, (kInvalidInput) for
+  /// K < 4.
+  static Expected<SmoothTimingRows> Create(std::shared_ptr<const RobotModel> model, const JointPath& path,
+                                           int segments, double t_ref, bool torque);
+
+  /// Adds every limit at (segment 1..K, lambda in [0, 1]) once.
+  Status AddPoint(int segment, double lambda, RobotData& data);
+
+  int segments() const { return k_; }
+  double ds() const { return h_; }
+  double t_ref() const { return t_ref_; }
+  int num_points() const { return static_cast<int>(point_keys_.size()); }
+  /// Every term built so far, active or not.
+  int num_all_terms() const { return static_cast<int>(terms_.size()); }
+
+  /// The solver sees only the active terms (the parameters' positivity
+  /// always): a limit far from binding changes nothing but the cost of an
+  /// iteration. Activates every inactive term whose use of its limit at v
+  /// is at least `usage` (1: at the limit; an affine term's use is the
+  /// share of its slack at rest taken, a jerk term's the jerk ratio), in the
+  /// order found, after the active ones (so a warm start's multipliers stay
+  /// aligned). Returns how many of them v violates.
+  int Activate(const Eigen::VectorXd& v, double usage, int* added = nullptr);
+  /// Activates every term (the Ipopt cross-check and tests).
+  void ActivateAll();
+  /// The profile of free parameters v (scaled).
+  SmoothProfile Profile(const Eigen::VectorXd& v) const;
+  /// Free parameters of a profile (scaled).
+  Eigen::VectorXd Free(const SmoothProfile& profile) const;
+
+  // SegmentTimeModel
+  int num_variables() const override { return k_ - 2; }
+  int num_segments() const override { return k_; }
+  VarWindow SegmentWindow(int m) const override { return segment_windows_[m]; }
+  bool SegmentTime(const Eigen::VectorXd& v, int m, double& delta, WindowVector& gradient,
+                   WindowMatrix* hess) const override;
+  int num_terms() const override { return static_cast<int>(active_.size()); }
+  void TermValues(const Eigen::VectorXd& v, Eigen::VectorXd& values) const override;
+  void TermGradients(const Eigen::VectorXd& v, std::vector<WindowVector>& gradients) const override;
+  bool TermHessian(const Eigen::VectorXd& v, int k, WindowMatrix& hess) const override;
+  /// For the Ipopt cross-check: active term k as the polynomial limit
+  /// y(v) L(v)^2 <= 1 when it is a jerk term (false otherwise), with the
+  /// weights of y and L on its window; `first` marks one of the limit's two
+  /// terms (both are active together and give the same polynomial).
+  bool JerkPolynomial(int k, VarWindow& window, std::array<double, 3>& y, std::array<double, 3>& l,
+                      bool& first) const;
+  /// Activates the terms an iterate uses at least 90 % of (or breaks).
+  int ScreenTerms(const Eigen::VectorXd& v, bool& violated) override;
+
+ private:
+  SmoothTimingRows() = default;
+  // c = offset + a.v + (y.v)^(-1/2) when has_root (a jerk term).
+  struct Term {
+    VarWindow window;
+    std::array<double, 3> a{}, y{};
+    double offset = 0.0;
+    bool has_root = false;
+    bool always = false;  // velocity limits: they bound every parameter, so always active
+    int pair = 0;         // jerk terms: +1 the first of a limit's two sides, -1 the second
+  };
+  struct Point {
+    int segment = 1;
+    double lambda = 0.0;
+    Eigen::VectorXd dq, ddq, dddq, a, b, c;
+  };
+  Status Setup(RobotData& data);
+  // The jerk limits alone at one point (where only the jerk jumps), and the
+  // velocity limit too when `velocity`.
+  Status AddJerkPoint(int segment, double lambda, bool velocity = false);
+  void AddVelocityTerm(const Point& p);
+  Status BuildTerms(const Point& p, bool jerk_only);
+  Status BuildPatchTerms(const Point& p);
+  // Weights of the coefficients of segment m (1-based) on its window.
+  void InteriorWindowWeights(int m, double lambda, std::array<double, 3>& wx, std::array<double, 3>& wdx,
+                             std::array<double, 3>& wddx) const;
+  VarWindow WindowOfSegment(int m) const;
+  Status ZeroJerk(int joint) const;
+  Status CheckAtRest(double lower, double upper, const char* what, int joint, double s) const;
+
+  std::shared_ptr<const RobotModel> model_;
+  std::vector<DofLimits> limits_;  // the model's, velocity, acceleration and jerk a hair tighter
+  JointPath path_;
+  int k_ = 0;
+  double h_ = 0.0;
+  double t_ref_ = 1.0;
+  bool torque_ = false;
+  std::vector<VarWindow> segment_windows_;
+  // Coefficient weights of x at the quadrature nodes of each segment (interior only).
+  std::vector<std::array<std::array<double, 3>, ProfileQuadrature::kPoints>> quad_weights_;
+  void AddTerm(const Term& t);
+  double Value(const Term& t, const Eigen::VectorXd& v, double* y_out = nullptr) const;
+  std::vector<Term> terms_;
+  std::vector<int> active_;        // indices into terms_, in activation order
+  std::vector<char> is_active_;
+  std::map<std::pair<int, long>, bool> point_keys_;  // (segment, lambda * 1e9) -> jerk only
+};
+
+}  // namespace sketchmimic

@@ -1,0 +1,119 @@
+// The C1 squared-speed profile of the jerk-limited scaling: continuity, its
+// derivatives against finite differences in s and in time, segment times
+// against an independent integration, and rest with zero acceleration at
+// both ends.
+#include "timing/smooth_profile.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "timing/time_scaling.hpp"
+
+namespace sketchmimic {
+namespace {
+
+SmoothProfile RandomProfile(int k, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.2, 3.0);
+  std::vector<double> free(k - 2);
+  for (double& v : free) v = u(rng);
+  return SmoothProfile::FromFree(free, k);
+}
+
+TEST(SmoothProfile, FreeParametersRoundTrip) {
+  const SmoothProfile p = RandomProfile(9, 1);
+  const std::vector<double> free = p.Free();
+  ASSERT_EQ(free.size(), 7u);
+  EXPECT_EQ(SmoothProfile::FromFree(free, 9).coefficients(), p.coefficients());
+  EXPECT_DOUBLE_EQ(p.coefficients()[1], 5.0 * p.coefficients()[0]);
+  EXPECT_DOUBLE_EQ(p.coefficients()[7], 5.0 * p.coefficients()[8]);
+}
+
+TEST(SmoothProfile, SpeedAndAccelerationAreContinuousAcrossNodes) {
+  for (int k : {4, 5, 12}) {
+    const SmoothProfile p = RandomProfile(k, 2 + k);
+    for (int i = 1; i < k; ++i) {
+      const ProfileValue left = p.At(i, 1.0), right = p.At(i + 1, 0.0);
+      EXPECT_NEAR(left.x, right.x, 1e-12 * (1 + left.x)) << "K " << k << " node " << i;
+      EXPECT_NEAR(left.sdd, right.sdd, 1e-10 * (1 + std::abs(left.sdd))) << "K " << k << " node " << i;
+    }
+  }
+}
+
+TEST(SmoothProfile, StartsAndEndsAtRestWithZeroAcceleration) {
+  const SmoothProfile p = RandomProfile(10, 3);
+  for (const ProfileValue& v : {p.At(1, 0.0), p.At(10, 1.0)}) {
+    EXPECT_EQ(v.x, 0.0);
+    EXPECT_EQ(v.sd, 0.0);
+    EXPECT_EQ(v.sdd, 0.0);
+    EXPECT_GT(v.sddd, 0.0);  // the jerk that starts (and ends) the motion
+  }
+}
+
+TEST(SmoothProfile, AccelerationIsHalfTheSlopeOfX) {
+  const SmoothProfile p = RandomProfile(8, 4);
+  const double h = p.ds(), e = 1e-6;
+  for (int m = 1; m <= 8; ++m) {
+    for (double lambda : {0.2, 0.5, 0.8}) {
+      const double slope = (p.At(m, lambda + e).x - p.At(m, lambda - e).x) / (2 * e * h);
+      EXPECT_NEAR(p.At(m, lambda).sdd, 0.5 * slope, 1e-6 * (1 + std::abs(slope))) << "segment " << m;
+    }
+  }
+}
+
+TEST(SmoothProfile, SegmentTimesMatchAFineIntegration) {
+  const SmoothProfile p = RandomProfile(7, 5);
+  const double h = p.ds();
+  for (int m = 2; m <= 6; ++m) {
+    // Midpoint rule on 20000 pieces of dt = ds / sd.
+    double t = 0.0;
+    const int pieces = 20000;
+    for (int i = 0; i < pieces; ++i) t += h / pieces / p.At(m, (i + 0.5) / pieces).sd;
+    EXPECT_NEAR(p.SegmentTime(m), t, 1e-7 * t) << "segment " << m;
+  }
+  // The patches have a closed form: 3 h / sqrt(x_h).
+  EXPECT_NEAR(p.SegmentTime(1), 3 * h / std::sqrt(3 * p.coefficients()[0]), 1e-14);
+}
+
+TEST(SmoothProfile, LambdaAfterInvertsTheTimeInASegment) {
+  const SmoothProfile p = RandomProfile(6, 6);
+  for (int m = 1; m <= 6; ++m) {
+    for (double lambda : {0.01, 0.3, 0.77, 0.999}) {
+      const double tau = p.TimeInSegment(m, lambda);
+      EXPECT_NEAR(p.LambdaAfter(m, tau), lambda, 1e-9) << "segment " << m;
+    }
+  }
+}
+
+// sd, sdd and sddd against finite differences of s(t) along the whole motion.
+TEST(SmoothProfile, TimeDerivativesMatchFiniteDifferencesOfTheMotion) {
+  const TimeScaling scaling(RandomProfile(12, 7));
+  ASSERT_TRUE(scaling.smooth());
+  const double e = 1e-5;  // this profile's sddd is ~4000: FD truncation e^2 sddd / 6
+  const double tf = scaling.duration();
+  for (int i = 1; i < 40; ++i) {
+    const double t = tf * i / 40.0;
+    const PathState a = scaling.AtTime(t - e), b = scaling.AtTime(t), c = scaling.AtTime(t + e);
+    if (a.segment != c.segment) continue;  // sddd jumps at nodes
+    EXPECT_NEAR(b.sd, (c.s - a.s) / (2 * e), 1e-6 * (1 + b.sd)) << "t " << t;
+    EXPECT_NEAR(b.sdd, (c.sd - a.sd) / (2 * e), 1e-5 * (1 + std::abs(b.sdd))) << "t " << t;
+    EXPECT_NEAR(b.sddd, (c.sdd - a.sdd) / (2 * e), 1e-4 * (1 + std::abs(b.sddd))) << "t " << t;
+  }
+  EXPECT_NEAR(scaling.AtTime(tf).s, 1.0, 1e-12);
+  EXPECT_NEAR(scaling.TimeAt(0.37), scaling.node_times()[4] + scaling.profile().TimeInSegment(5, 0.37 * 12 - 4), 1e-12);
+}
+
+TEST(SmoothProfile, ScalingSlowsUniformly) {
+  const TimeScaling scaling(RandomProfile(9, 8));
+  const TimeScaling slow = scaling.Scaled(0.25);
+  EXPECT_NEAR(slow.duration(), 2.0 * scaling.duration(), 1e-9 * scaling.duration());
+  const PathState a = scaling.AtSegment(4, 0.3), b = slow.AtSegment(4, 0.3);
+  EXPECT_NEAR(b.sd, 0.5 * a.sd, 1e-12);
+  EXPECT_NEAR(b.sdd, 0.25 * a.sdd, 1e-12);
+  EXPECT_NEAR(b.sddd, 0.125 * a.sddd, 1e-12);
+}
+
+}  // namespace
+}  // namespace sketchmimic

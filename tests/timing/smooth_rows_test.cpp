@@ -1,0 +1,229 @@
+// The jerk-limited problem's pieces: segment times and terms against finite
+// differences, the terms against the profile's own jerk, and the interior
+// point method's banded Newton solve against a dense matrix.
+#include "timing/smooth_rows.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "optim/segment_barrier.hpp"
+#include "support/test_support.hpp"
+#include "timing/time_scaling.hpp"
+
+namespace sketchmimic {
+namespace {
+
+struct Fixture {
+  std::shared_ptr<const RobotModel> model;
+  JointPath path;
+};
+
+const Fixture& Planar() {
+  static const Fixture f = [] {
+    const auto base = testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"));
+    RobotDescription d = base->description();
+    for (DofLimits& l : d.limits) l.jerk = 10.0 * l.acceleration;
+    Fixture out;
+    out.model = std::make_shared<const RobotModel>(RobotModel(std::move(d)));
+    out.path.basis = BSplineBasis::Uniform(7);
+    std::mt19937_64 rng(7);
+    out.path.control_points.resize(7, 4);
+    for (int i = 0; i < 7; ++i) {
+      out.path.control_points.row(i) = testing::RandomConfiguration(*out.model, rng).transpose() * 0.5;
+    }
+    return out;
+  }();
+  return f;
+}
+
+SmoothTimingRows MakeRows(int k) {
+  auto rows = SmoothTimingRows::Create(Planar().model, Planar().path, k, 2.0, true);
+  EXPECT_TRUE(rows.ok()) << rows.status().message();
+  rows->ActivateAll();
+  return std::move(rows).value();
+}
+
+Eigen::VectorXd RandomV(int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.05, 0.3);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = u(rng);
+  return v;
+}
+
+TEST(SmoothRows, SegmentTimeDerivativesMatchFiniteDifferences) {
+  const SmoothTimingRows rows = MakeRows(9);
+  const Eigen::VectorXd v = RandomV(rows.num_variables(), 1);
+  const double e = 1e-6;
+  for (int m = 0; m < rows.num_segments(); ++m) {
+    double d = 0.0;
+    WindowVector g;
+    WindowMatrix h;
+    ASSERT_TRUE(rows.SegmentTime(v, m, d, g, &h));
+    for (int a = 0; a < g.window.count; ++a) {
+      Eigen::VectorXd vp = v, vm = v;
+      vp[g.window.first + a] += e;
+      vm[g.window.first + a] -= e;
+      double dp, dm;
+      WindowVector gp, gm;
+      rows.SegmentTime(vp, m, dp, gp, nullptr);
+      rows.SegmentTime(vm, m, dm, gm, nullptr);
+      EXPECT_NEAR(g.g[a], (dp - dm) / (2 * e), 1e-6 * (1 + std::abs(g.g[a]))) << "segment " << m;
+      for (int b = 0; b < g.window.count; ++b) {
+        EXPECT_NEAR(h[3 * a + b], (gp.g[b] - gm.g[b]) / (2 * e), 1e-5 * (1 + std::abs(h[3 * a + b])))
+            << "segment " << m << " entry " << a << "," << b;
+      }
+    }
+  }
+}
+
+TEST(SmoothRows, SegmentTimesAreTheProfilesOwn) {
+  const SmoothTimingRows rows = MakeRows(8);
+  const Eigen::VectorXd v = RandomV(rows.num_variables(), 2);
+  const SmoothProfile profile = rows.Profile(v);
+  for (int m = 0; m < rows.num_segments(); ++m) {
+    double d = 0.0;
+    WindowVector g;
+    ASSERT_TRUE(rows.SegmentTime(v, m, d, g, nullptr));
+    // Scaled time d = t / t_ref with y = x t_ref^2.
+    EXPECT_NEAR(d * rows.t_ref(), profile.SegmentTime(m + 1), 1e-10 * profile.SegmentTime(m + 1));
+  }
+  EXPECT_NEAR((rows.Free(profile) - v).norm(), 0.0, 1e-12);
+}
+
+TEST(SmoothRows, TermGradientsAndHessiansMatchFiniteDifferences) {
+  const SmoothTimingRows rows = MakeRows(7);
+  const Eigen::VectorXd v = RandomV(rows.num_variables(), 3);
+  std::vector<WindowVector> grads;
+  rows.TermGradients(v, grads);
+  Eigen::VectorXd c0, cp, cm;
+  rows.TermValues(v, c0);
+  const double e = 1e-6;
+  for (int i = 0; i < rows.num_variables(); ++i) {
+    Eigen::VectorXd vp = v, vm = v;
+    vp[i] += e;
+    vm[i] -= e;
+    rows.TermValues(vp, cp);
+    rows.TermValues(vm, cm);
+    for (int k = 0; k < rows.num_terms(); ++k) {
+      const VarWindow& w = grads[k].window;
+      const double analytic = (i >= w.first && i < w.first + w.count) ? grads[k].g[i - w.first] : 0.0;
+      EXPECT_NEAR(analytic, (cp[k] - cm[k]) / (2 * e), 1e-5 * (1 + std::abs(analytic))) << "term " << k << " var " << i;
+    }
+  }
+  // The jerk terms' curvature.
+  for (int k = 0; k < rows.num_terms(); ++k) {
+    WindowMatrix h;
+    if (!rows.TermHessian(v, k, h)) continue;
+    const VarWindow& w = grads[k].window;
+    for (int a = 0; a < w.count; ++a) {
+      Eigen::VectorXd vp = v, vm = v;
+      vp[w.first + a] += e;
+      vm[w.first + a] -= e;
+      std::vector<WindowVector> gp, gm;
+      rows.TermGradients(vp, gp);
+      rows.TermGradients(vm, gm);
+      for (int b = 0; b < w.count; ++b) {
+        EXPECT_NEAR(h[3 * a + b], (gp[k].g[b] - gm[k].g[b]) / (2 * e), 1e-4 * (1 + std::abs(h[3 * a + b])));
+      }
+    }
+  }
+}
+
+// A term is >= 0 exactly where its limit holds: check the jerk terms against
+// the jerk of the trajectory itself at the constraint points.
+TEST(SmoothRows, JerkTermsHoldExactlyWhereTheJerkDoes) {
+  const SmoothTimingRows rows = MakeRows(10);
+  const Eigen::VectorXd v = RandomV(rows.num_variables(), 4);
+  const Trajectory trajectory{Planar().path, TimeScaling(rows.Profile(v))};
+  Eigen::VectorXd values;
+  rows.TermValues(v, values);
+  // Worst jerk ratio at the constraint points (start, middle and end of every segment).
+  double worst = 0.0;
+  for (int m = 1; m <= rows.segments(); ++m) {
+    for (double lambda : {0.0, 0.5, 1.0}) {
+      const TrajectoryPoint p = trajectory.AtState(trajectory.scaling.AtSegment(m, lambda), 0.0);
+      for (int j = 0; j < 4; ++j) worst = std::max(worst, std::abs(p.qddd[j]) / Planar().model->limits()[j].jerk);
+    }
+  }
+  // Terms hold the jerk kPointMargin inside its limit.
+  const double target = 1.0 - SmoothTimingRows::kPointMargin;
+  const Eigen::VectorXd scaled = (v * std::pow(target / worst, 2.0 / 3.0)).eval();
+  rows.TermValues(scaled, values);
+  // Scaling by (target / worst)^(2/3) puts the worst jerk at the terms' limit:
+  // no jerk term is negative, and at least one is (nearly) zero.
+  double smallest_jerk_term = 1e300;
+  for (int k = 0; k < rows.num_terms(); ++k) {
+    WindowMatrix h;
+    if (rows.TermHessian(scaled, k, h)) smallest_jerk_term = std::min(smallest_jerk_term, values[k]);
+  }
+  EXPECT_GT(smallest_jerk_term, -1e-9);
+  EXPECT_LT(smallest_jerk_term, 1e-9 * std::sqrt(1.0 / scaled.minCoeff()));
+}
+
+TEST(SmoothRows, BandedNewtonSolveMatchesADenseOne) {
+  const SmoothTimingRows rows = MakeRows(11);
+  const int n = rows.num_variables(), k = rows.num_segments();
+  const Eigen::VectorXd v = RandomV(n, 5);
+  SegmentObjective objective;
+  objective.beta = 0.7;
+  objective.gamma = 0.3;
+  objective.h = 1.0 / k;
+  for (int i = 0; i <= k; ++i) objective.c.push_back(std::pow(static_cast<double>(i) / k, 1.3));
+  const NewtonCheck check = SegmentNewtonDirectionForTesting(rows, objective, v);
+  // Dense Gauss-Newton matrix: g sum d2 delta + J^T (2 b h R^T R) J.
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(k, n), a = Eigen::MatrixXd::Zero(n, n);
+  for (int m = 0; m < k; ++m) {
+    double d;
+    WindowVector g;
+    WindowMatrix h;
+    rows.SegmentTime(v, m, d, g, &h);
+    for (int p = 0; p < g.window.count; ++p) {
+      jac(m, g.window.first + p) = g.g[p];
+      for (int q = 0; q < g.window.count; ++q) a(g.window.first + p, g.window.first + q) += objective.gamma * h[3 * p + q];
+    }
+  }
+  Eigen::MatrixXd lower = Eigen::MatrixXd::Zero(k, k);  // tau = L delta
+  for (int i = 0; i < k; ++i) lower.row(i).head(i + 1).setOnes();
+  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(k - 1, k);
+  for (int i = 1; i < k; ++i) {
+    r(i - 1, i - 1) = 1.0;
+    r(i - 1, k - 1) -= objective.c[i];
+  }
+  const Eigen::MatrixXd dense =
+      a + jac.transpose() * lower.transpose() * (2 * objective.beta * objective.h * r.transpose() * r) * lower * jac;
+  EXPECT_LT((dense * check.dy - check.rhs).norm(), 1e-8 * check.rhs.norm());
+  // The gradient against finite differences of the objective.
+  const double e = 1e-7;
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd vp = v, vm = v;
+    vp[i] += e;
+    vm[i] -= e;
+    const double fd = (SegmentObjectiveValue(rows, objective, vp) - SegmentObjectiveValue(rows, objective, vm)) / (2 * e);
+    EXPECT_NEAR(check.grad[i], fd, 1e-6 * (1 + std::abs(fd))) << "var " << i;
+  }
+}
+
+TEST(SmoothRows, TimeOptimalWithoutBetaSolvesTheBandedSystemDirectly) {
+  const SmoothTimingRows rows = MakeRows(9);
+  const Eigen::VectorXd v = RandomV(rows.num_variables(), 6);
+  SegmentObjective objective;
+  objective.h = 1.0 / 9;
+  const NewtonCheck check = SegmentNewtonDirectionForTesting(rows, objective, v);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows.num_variables(), rows.num_variables());
+  for (int m = 0; m < rows.num_segments(); ++m) {
+    double d;
+    WindowVector g;
+    WindowMatrix h;
+    rows.SegmentTime(v, m, d, g, &h);
+    for (int p = 0; p < g.window.count; ++p) {
+      for (int q = 0; q < g.window.count; ++q) a(g.window.first + p, g.window.first + q) += h[3 * p + q];
+    }
+  }
+  EXPECT_LT((a * check.dy - check.rhs).norm(), 1e-10 * check.rhs.norm());
+}
+
+}  // namespace
+}  // namespace sketchmimic
