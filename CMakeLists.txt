@@ -58,6 +58,7 @@ find_package(urdfdom REQUIRED)
 find_package(console_bridge QUIET)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 find_package(CLI11 QUIET)
 find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
@@ -72,7 +73,7 @@ target_include_directories(sketchmimic_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIR
 target_link_libraries(sketchmimic_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE PkgConfig::IPOPT PkgConfig::TINYXML2 ${urdfdom_LIBRARIES} console_bridge assimp::assimp
-          nlohmann_json::nlohmann_json PkgConfig::STB)
+          nlohmann_json::nlohmann_json PkgConfig::STB yaml-cpp)
 target_compile_options(sketchmimic_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_compile_definitions(sketchmimic_core PUBLIC SKETCHMIMIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 sketchmimic_pch(sketchmimic_core <nlohmann/json.hpp>)

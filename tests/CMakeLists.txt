@@ -14,7 +14,7 @@ target_link_libraries(sketchmimic_test_support PUBLIC sketchmimic_core GTest::gt
 target_compile_definitions(sketchmimic_test_support PUBLIC SKETCHMIMIC_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 
 add_executable(sketchmimic_tests ${SKETCHMIMIC_TEST_SOURCES})
-target_link_libraries(sketchmimic_tests PRIVATE sketchmimic_test_support GTest::gmock_main PkgConfig::STB)
+target_link_libraries(sketchmimic_tests PRIVATE sketchmimic_test_support GTest::gmock_main PkgConfig::STB yaml-cpp)
 add_dependencies(sketchmimic_tests sketchmimic sketchmimic-paper)
 sketchmimic_pch(sketchmimic_tests <gtest/gtest.h> <gmock/gmock.h>)
 gtest_discover_tests(sketchmimic_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -263,6 +263,25 @@ void App::SetWeights(double alpha, double beta, double gamma, int control_points
   state_.CommitEdit();
 }
 
+void App::SetLimits(double limit_scale, bool jerk_limits) {
+  Document& doc = state_.edit();
+  doc.limit_scale = limit_scale;
+  doc.jerk_limits = jerk_limits;
+  state_.CommitEdit();
+}
+
+Status App::SetView(const std::string& what, const std::string& value) {
+  const auto pick = [&](bool& flag, const char* off, const char* on) -> Status {
+    if (value != off && value != on) return InvalidInput("view " + what + " takes " + off + " or " + on);
+    flag = value == on;
+    return Status::Ok();
+  };
+  if (what == "color") return pick(color_by_binding_, "speed", "binding");
+  if (what == "plot") return pick(phase_plane_, "speed", "phase");
+  if (what == "joints") return pick(joint_derivatives_, "position", "acceleration");
+  return InvalidInput("unknown view '" + what + "' (color, plot or joints)");
+}
+
 void App::SetPlayback(double time, bool playing) {
   const ResultView* view = state_.view();
   playback_.Seek(time, view ? view->result.trajectory.duration() : 0.0, playing);

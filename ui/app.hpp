@@ -77,6 +77,11 @@ class App {
   bool playing() const { return playback_.playing; }
   void FitView();
   void SetWeights(double alpha, double beta, double gamma, int control_points);
+  /// The limit settings of the document (an undoable edit; re-solves).
+  void SetLimits(double limit_scale, bool jerk_limits);
+  /// View toggles (scripts): "color" speed|binding, "plot" speed|phase,
+  /// "joints" position|acceleration.
+  Status SetView(const std::string& what, const std::string& value);
   /// Screen position (pixels, top-left origin) of a link's origin; nullopt if off screen.
   std::optional<Eigen::Vector2d> LinkScreenPosition(const std::string& link) const;
   const std::string& message() const { return message_; }
@@ -114,6 +119,8 @@ class App {
   void PanelPlayback();
   void PanelMetrics();
   void PanelPlots();
+  void PlotJoint(const ResultView& view, const RobotModel& model, float width, float height);
+  void PlotPhasePlane(const ResultView& view, const RobotModel& model, float width, float height);
   void PanelExport();
   void OverlayViewport();
 
@@ -151,6 +158,9 @@ class App {
   bool show_plots_ = true;
   int joint_plot_ = 0;
   bool speed_at_sketch_tempo_ = true;
+  bool color_by_binding_ = false;  ///< Executed paths coloured by the binding limit instead of speed.
+  bool phase_plane_ = false;       ///< First plot: the phase plane instead of the tip speed.
+  bool joint_derivatives_ = false; ///< Joint plots: acceleration and jerk instead of position and velocity.
   float export_rate_hz_ = 250.0f;
 };
 

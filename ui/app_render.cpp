@@ -24,10 +24,10 @@ std::vector<float> SampleSpeeds(const Sketch& s) {
   return v;
 }
 
-std::vector<LinePoint> SpeedLine(const Sketch& s, double vmax) {
+std::vector<LinePoint> SpeedLine(const Sketch& s, double vmax, float alpha = 1.0f) {
   const std::vector<float> speeds = SampleSpeeds(s);
   std::vector<LinePoint> line;
-  for (size_t k = 0; k < s.size(); ++k) line.push_back({s.x[k].cast<float>(), SpeedColor(speeds[k] / vmax)});
+  for (size_t k = 0; k < s.size(); ++k) line.push_back({s.x[k].cast<float>(), SpeedColor(speeds[k] / vmax, alpha)});
   return line;
 }
 
@@ -49,9 +49,12 @@ void App::RenderScene(int width, int height) {
   const Document& doc = state_.doc();
   const ResultView* view = state_.view();
   glDisable(GL_DEPTH_TEST);  // strokes and markers stay visible through the robot
+  // Coloured by binding limit, the executed path is what matters: the strokes recede.
+  const bool by_binding_shown = view && color_by_binding_ && !view->tip_binding.empty();
   for (size_t i = 0; i < doc.points.size(); ++i) {
     if (!doc.points[i].drawn()) continue;
-    renderer_.DrawPolyline(SpeedLine(doc.points[i].stroke, vmax), static_cast<int>(i) == doc.active_point ? 4.0f : 3.0f);
+    renderer_.DrawPolyline(SpeedLine(doc.points[i].stroke, vmax, by_binding_shown ? 0.25f : 1.0f),
+                           static_cast<int>(i) == doc.active_point ? 4.0f : 3.0f);
   }
   if (viewport_.live_stroke().size() >= 2) renderer_.DrawPolyline(SpeedLine(viewport_.live_stroke(), vmax), 4.0f);
   // Executed paths (thinner, translucent; dimmer while out of date).
@@ -59,10 +62,12 @@ void App::RenderScene(int width, int height) {
     const float alpha = has_current_result() ? 0.85f : 0.35f;
     for (size_t i = 0; i < view->tip_paths.size(); ++i) {
       std::vector<LinePoint> line;
+      const bool by_binding = color_by_binding_ && i < view->tip_binding.size();
       for (size_t k = 0; k < view->tip_paths[i].size(); ++k) {
-        line.push_back({view->tip_paths[i][k], SpeedColor(view->tip_speeds[i][k] / vmax, alpha)});
+        line.push_back({view->tip_paths[i][k], by_binding ? BindingColor(view->tip_binding[i][k], alpha)
+                                                          : SpeedColor(view->tip_speeds[i][k] / vmax, alpha)});
       }
-      renderer_.DrawPolyline(line, 1.8f);
+      renderer_.DrawPolyline(line, by_binding ? 3.5f : 1.8f);
     }
   }
   // Markers on the robot, and ghosts on the strokes at the sketch's own timing.

@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <algorithm>
 
+#include "timing/binding.hpp"
+
 namespace sketchmimic::ui {
 
 /// Blue (slow) -> cyan -> green -> yellow -> red (fast), for v in [0, 1].
@@ -15,6 +17,18 @@ inline Eigen::Vector4f SpeedColor(double v, float alpha = 1.0f) {
   const float w = x - i;
   const Eigen::Vector3f c = (1.0f - w) * stops[i] + w * stops[i + 1];
   return Eigen::Vector4f(c.x(), c.y(), c.z(), alpha);
+}
+
+/// One colour per kind of binding limit (the executed path's "why slow" colouring).
+inline Eigen::Vector4f BindingColor(LimitKind kind, float alpha = 1.0f) {
+  switch (kind) {
+    case LimitKind::kVelocity: return {0.25f, 0.55f, 1.0f, alpha};
+    case LimitKind::kAcceleration: return {0.2f, 0.9f, 0.35f, alpha};
+    case LimitKind::kJerk: return {0.95f, 0.35f, 0.95f, alpha};
+    case LimitKind::kTorque: return {1.0f, 0.45f, 0.15f, alpha};
+    case LimitKind::kNone: break;
+  }
+  return {0.6f, 0.6f, 0.6f, alpha};
 }
 
 /// Distinct colours for mimicked points (marker and ghost).

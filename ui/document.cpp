@@ -43,8 +43,20 @@ std::vector<MimicTarget> Document::DrawnTargets() const {
   return targets;
 }
 
+std::shared_ptr<const RobotModel> PlanningModel(const std::shared_ptr<const RobotModel>& robot, const Document& doc) {
+  std::shared_ptr<const RobotModel> model = robot;
+  if (model && !doc.jerk_limits && model->has_jerk_limits()) {
+    model = std::make_shared<const RobotModel>(WithoutJerkLimits(*model));
+  }
+  if (model && doc.limit_scale > 0.0 && doc.limit_scale < 1.0) {
+    model = std::make_shared<const RobotModel>(ScaleLimits(*model, doc.limit_scale));
+  }
+  return model;
+}
+
 bool Document::SameTargets(const Document& o) const {
-  return robot_path == o.robot_path && limits_path == o.limits_path && points == o.points;
+  return robot_path == o.robot_path && limits_path == o.limits_path && points == o.points &&
+         limit_scale == o.limit_scale && jerk_limits == o.jerk_limits;
 }
 
 bool Document::SameWeights(const Document& o) const {

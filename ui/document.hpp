@@ -5,9 +5,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "robot/robot_model.hpp"
 #include "sketch/target.hpp"
 
 namespace sketchmimic::ui {
@@ -25,18 +27,24 @@ struct Document {
   int active_point = -1;                  ///< Point the next stroke belongs to.
   double alpha = 1e-8, beta = 1.0, gamma = 0.01;
   int control_points = 16;
+  double limit_scale = 1.0;  ///< Plan with this fraction of every limit (a safety margin).
+  bool jerk_limits = true;   ///< Hold the robot's jerk limits (where it has any).
   DrawingPlane plane = DrawingPlane::kFacingCamera;
 
   /// Points with a usable stroke (at least 2 samples).
   int DrawnPoints() const;
   /// The drawn points, as the solver takes them.
   std::vector<MimicTarget> DrawnTargets() const;
-  /// Same robot, limits and points: a solve of one is a solve of the other.
+  /// Same robot, limits (and limit settings) and points: a solve of one is a solve of the other.
   bool SameTargets(const Document& other) const;
   /// Same solver weights and control points.
   bool SameWeights(const Document& other) const;
   bool operator==(const Document& other) const = default;
 };
+
+/// The limits a document plans with: the robot's, without its jerk limits
+/// when they are off, scaled by the limit scale (the robot itself when neither).
+std::shared_ptr<const RobotModel> PlanningModel(const std::shared_ptr<const RobotModel>& robot, const Document& doc);
 
 /// Linear undo history of document snapshots.
 class UndoStack {

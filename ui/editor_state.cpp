@@ -125,7 +125,8 @@ void EditorState::RequestSolve() {
   SolveRequest request;
   request.revision = revision_;
   request.targets_revision = targets_revision_;
-  request.model = robot_.model;
+  request.model = PlanningModel(robot_.model, doc_);
+  request.limit_scale = doc_.limit_scale;
   request.targets = std::move(targets);
   request.options.geometric.alpha = doc_.alpha;
   request.options.geometric.control_points = doc_.control_points;

@@ -179,6 +179,16 @@ void App::PanelSolver() {
   slider("gamma (time)", doc.gamma, 0.0f, 10.0f, "%.3g");
   ImGui::SliderInt("control points", &doc.control_points, 4, 128);
   changed |= ImGui::IsItemDeactivatedAfterEdit();
+  // A safety margin: plan with this share of every velocity, acceleration,
+  // jerk and torque limit (the metrics are then ratios to the scaled limits).
+  float scale = static_cast<float>(doc.limit_scale);
+  if (ImGui::SliderFloat("limit scale", &scale, 0.1f, 1.0f, "%.2f")) doc.limit_scale = std::clamp(scale, 0.1f, 1.0f);
+  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  if (state_.model() && state_.model()->has_jerk_limits()) {
+    changed |= ImGui::Checkbox("jerk limits (smooth acceleration)", &doc.jerk_limits);
+  } else {
+    ImGui::TextDisabled("this robot's limits give no jerk limits");
+  }
   if (doc.beta == 0.0 && doc.gamma == 0.0) doc.gamma = 0.01;
   if (changed) state_.CommitEdit();
   const SolveProgress& pr = state_.progress();
@@ -232,9 +242,34 @@ void App::PanelMetrics() {
     row("temporal MSE", "%.4g %s", m.temporal_mse, "s^2");
     row("duration", "%.3f %s", m.duration, "s");
     row("sketch duration", "%.3f %s", m.sketch_duration, "s");
-    row("max velocity", "%.3f %s", m.ratios.velocity, "of limit");
-    row("max acceleration", "%.3f %s", m.ratios.acceleration, "of limit");
-    if (m.torque_checked) row("max torque", "%.3f %s", m.ratios.torque, "of limit");
+    // Each worst ratio with the joint it belongs to.
+    const RobotModel* model = state_.model();
+    const auto ratio_row = [&](const char* name, double ratio, int joint) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(name);
+      ImGui::TableNextColumn();
+      const std::string who = model && joint >= 0 && joint < model->nq() ? "  " + model->DofName(joint) : "";
+      ImGui::Text("%.3f%s", ratio, who.c_str());
+      if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("the largest |value| / limit at 1 kHz%s, and its joint",
+                          m.limit_scale < 1.0 ? " (to the full limits: planned within the limit scale)" : "");
+      }
+    };
+    ratio_row("velocity / limit", m.ratios.velocity, m.ratios.velocity_joint);
+    ratio_row("accel. / limit", m.ratios.acceleration, m.ratios.acceleration_joint);
+    if (m.torque_checked) ratio_row("torque / limit", m.ratios.torque, m.ratios.torque_joint);
+    if (m.jerk_limited) {
+      ratio_row("jerk / limit", m.ratios.jerk, m.ratios.jerk_joint);
+      if (m.jerk_free_duration > 0.0) row("without jerk limits", ">= %.3f %s", m.jerk_free_duration, "s");
+    }
+    if (m.binding.share[0] + m.binding.share[1] + m.binding.share[2] + m.binding.share[3] + m.binding.share[4] > 0.0) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted("binding");
+      ImGui::TableNextColumn();
+      ImGui::TextWrapped("%s", model ? DescribeBinding(*model, m.binding).c_str() : "");
+    }
     if (m.total_ms > 0.0) {
       row("solve time", "%.1f %s", m.total_ms, "ms");
     } else {
@@ -248,6 +283,8 @@ void App::PanelMetrics() {
   }
   ImGui::TextColored(m.feasible ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.4f, 0.4f, 1),
                      m.feasible ? "feasible at 1 kHz" : "NOT feasible at 1 kHz");
+  // Beside the speed colouring: where the robot is slow, and which limit makes it so.
+  ImGui::Checkbox("colour the path by its binding limit", &color_by_binding_);
   for (const std::string& w : m.warnings) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1));
     ImGui::TextWrapped("%s", w.c_str());
@@ -264,11 +301,12 @@ void App::PanelExport() {
   ImGui::BeginDisabled(!has_current_result());
   ImGui::InputFloat("sample rate (Hz)", &export_rate_hz_, 50.0f, 250.0f, "%.0f");
   export_rate_hz_ = std::clamp(export_rate_hz_, 1.0f, 100000.0f);
-  for (const char* format : {"csv", "json", "ros"}) {
+  for (const char* format : {"csv", "json", "ros", "ros1"}) {
     if (ImGui::Button((std::string("Trajectory ") + format).c_str())) {
       const std::string f = format;
       const double rate = export_rate_hz_;
-      browser_.Open("Export trajectory", dir, {}, true, std::string("trajectory.") + (f == "ros" ? "yaml" : f),
+      browser_.Open("Export trajectory", dir, {}, true,
+                    std::string("trajectory") + (f == "ros" ? ".yaml" : f == "ros1" ? "_ros1.yaml" : "." + f),
                     [this, f, rate, report](const std::string& p) { report(ExportTrajectory(p, f, rate), "wrote " + p); });
     }
     ImGui::SameLine();

@@ -32,9 +32,11 @@ void App::PanelPlots() {
                                           ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar);
   const float plot_h = h - 62;
   const float col = (ImGui::GetContentRegionAvail().x - 24) / 4.0f;
-  // Tip speed along the normalized path, desired vs executed (paper Fig. 6).
   ImGui::BeginGroup();
-  if (!view->s.empty()) {
+  if (phase_plane_) {
+    PlotPhasePlane(*view, *model, col, plot_h);
+  } else if (!view->s.empty()) {
+    // Tip speed along the normalized path, desired vs executed (paper Fig. 6).
     // At the sketch's tempo (executed speeds times t_f / T_f) the relative
     // timing the optimizer mimics is compared directly.
     std::vector<float> executed = view->speed_executed;
@@ -49,46 +51,104 @@ void App::PanelPlots() {
              ImVec2(col, plot_h), "s", "tip speed (m/s)");
   }
   ImGui::EndGroup();
-  // One joint at a time: position, velocity and torque against time, limits dashed.
-  joint_plot_ = std::clamp(joint_plot_, 0, std::max(0, model->nq() - 1));
-  const DofLimits& l = model->limits()[joint_plot_];
-  const float now = static_cast<float>(playback_.Shown(view->result.trajectory.duration()));
+  PlotJoint(*view, *model, col, plot_h);
+  ImGui::Checkbox("phase plane", &phase_plane_);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("path speed ds/dt against the velocity-limit curve; hover it for the binding limit");
+  if (!phase_plane_) {
+    ImGui::SameLine();
+    ImGui::Checkbox("sketch's tempo", &speed_at_sketch_tempo_);
+  }
+  ImGui::SameLine(col + 16);
+  ImGui::SetNextItemWidth(200);
+  ImGui::SliderInt("joint", &joint_plot_, 0, model->nq() - 1, model->DofName(joint_plot_).c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("limits dashed; the vertical line is the playback time");
+  ImGui::SameLine();
+  ImGui::Checkbox("acceleration and jerk", &joint_derivatives_);
+  ImGui::End();
+}
+
+// One joint against time: position, velocity and torque, or acceleration,
+// jerk and torque; limits dashed.
+void App::PlotJoint(const ResultView& view, const RobotModel& model, float width, float height) {
+  const ImVec2 size(width, height);
+  joint_plot_ = std::clamp(joint_plot_, 0, std::max(0, model.nq() - 1));
+  const int j = joint_plot_;
+  const DofLimits& l = model.limits()[j];
+  const float now = static_cast<float>(playback_.Shown(view.result.trajectory.duration()));
   const auto limit = [&](double value) {
     const float v = static_cast<float>(value);
-    return PlotSeries{"", {view->t.front(), view->t.back()}, {v, v}, IM_COL32(255, 90, 90, 200), 1.0f, true};
+    return PlotSeries{"", {view.t.front(), view.t.back()}, {v, v}, IM_COL32(255, 90, 90, 200), 1.0f, true};
   };
-  const std::string joint = model->DofName(joint_plot_);
-  std::vector<PlotSeries> q = {PlotSeries{"", view->t, view->q[joint_plot_], IM_COL32(120, 220, 120, 255)}};
+  const auto with_limits = [&](std::vector<float> y, ImU32 color, double bound) {
+    std::vector<PlotSeries> out = {PlotSeries{"", view.t, std::move(y), color}};
+    if (std::isfinite(bound)) {
+      out.push_back(limit(bound));
+      out.push_back(limit(-bound));
+    }
+    return out;
+  };
+  const std::string joint = model.DofName(j);
+  std::vector<PlotSeries> q = {PlotSeries{"", view.t, view.q[j], IM_COL32(120, 220, 120, 255)}};
   if (std::isfinite(l.lower)) q.push_back(limit(l.lower));
   if (std::isfinite(l.upper)) q.push_back(limit(l.upper));
-  const std::vector<PlotSeries> qd = {PlotSeries{"", view->t, view->qd[joint_plot_], IM_COL32(240, 200, 90, 255)},
-                                      limit(l.velocity), limit(-l.velocity)};
-  const struct {
+  const bool jerk = !view.qddd.empty();
+  struct Plot {
     const char* id;
     std::vector<PlotSeries> series;
     std::string title;
     bool show;
-  } plots[] = {{"q", q, joint + " position", true},
-               {"qd", qd, joint + " velocity", true},
-               {"tau",
-                {PlotSeries{"", view->t, view->tau[joint_plot_], IM_COL32(220, 120, 240, 255)}, limit(l.effort),
-                 limit(-l.effort)},
-                joint + " torque",
-                model->has_inertials()}};
-  for (const auto& p : plots) {
+  };
+  std::vector<Plot> plots;
+  if (joint_derivatives_) {
+    plots.push_back({"qdd", with_limits(view.qdd[j], IM_COL32(120, 220, 200, 255), l.acceleration),
+                     joint + " acceleration", true});
+    plots.push_back({"qddd", jerk ? with_limits(view.qddd[j], IM_COL32(240, 110, 240, 255), l.jerk)
+                                  : std::vector<PlotSeries>{},
+                     jerk ? joint + " jerk" : joint + " jerk (unbounded: constant-acceleration timing)", true});
+  } else {
+    plots.push_back({"q", q, joint + " position", true});
+    plots.push_back({"qd", with_limits(view.qd[j], IM_COL32(240, 200, 90, 255), l.velocity), joint + " velocity", true});
+  }
+  plots.push_back({"tau", with_limits(view.tau[j], IM_COL32(220, 120, 240, 255), l.effort), joint + " torque",
+                   model.has_inertials()});
+  for (const Plot& p : plots) {
     if (!p.show) continue;
     ImGui::SameLine();
     ImGui::BeginGroup();
-    DrawPlot(p.id, p.series, ImVec2(col, plot_h), "t (s)", p.title.c_str(), now);
+    DrawPlot(p.id, p.series, size, "t (s)", p.title.c_str(), now);
     ImGui::EndGroup();
   }
-  ImGui::Checkbox("speed at the sketch's tempo", &speed_at_sketch_tempo_);
-  ImGui::SameLine(col + 16);
-  ImGui::SetNextItemWidth(200);
-  ImGui::SliderInt("joint", &joint_plot_, 0, model->nq() - 1, model->DofName(joint_plot_).c_str());
-  ImGui::SameLine();
-  ImGui::TextDisabled("limits dashed; the vertical line is the playback time");
-  ImGui::End();
+}
+
+// The phase plane: path speed sd(s) under the velocity-limit curve, with the
+// binding limit under the mouse.
+void App::PlotPhasePlane(const ResultView& view, const RobotModel& model, float width, float height) {
+  const ImVec2 size(width, height);
+  if (view.binding.empty()) return;
+  std::vector<float> s, sd, limit;
+  float top = 0.0f;
+  for (const BindingPoint& p : view.binding) top = std::max(top, static_cast<float>(p.sd));
+  for (const BindingPoint& p : view.binding) {
+    s.push_back(static_cast<float>(p.s));
+    sd.push_back(static_cast<float>(p.sd));
+    // The curve can be far above the motion (or infinite where the path stops): clip it for the plot.
+    limit.push_back(static_cast<float>(std::min(p.sd_max, 2.0 * std::max(1e-6f, top))));
+  }
+  DrawPlot("phase",
+           {PlotSeries{"velocity limit", s, limit, IM_COL32(255, 90, 90, 220), 1.5f, true},
+            PlotSeries{"path speed", s, sd, IM_COL32(80, 170, 255, 255)}},
+           size, "s", "phase plane: ds/dt");
+  if (!ImGui::IsItemHovered()) return;
+  // The same geometry as DrawPlot: a 44 px margin on the left, 4 on the right.
+  const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+  const float u = (ImGui::GetIO().MousePos.x - (min.x + 44.0f)) / std::max(1.0f, max.x - 4.0f - (min.x + 44.0f));
+  const double at = std::clamp(static_cast<double>(u), 0.0, 1.0) * (s.back() - s.front()) + s.front();
+  const auto it = std::lower_bound(view.binding.begin(), view.binding.end(), at,
+                                   [](const BindingPoint& p, double value) { return p.s < value; });
+  const BindingPoint& p = it == view.binding.end() ? view.binding.back() : *it;
+  const std::string who = p.joint >= 0 && p.joint < model.nq() ? " of " + model.DofName(p.joint) : "";
+  ImGui::SetTooltip("s = %.3f, t = %.2f s: %s%s binds (%.3f of its limit)\nds/dt %.4g, velocity-limit curve %.4g",
+                    p.s, p.t, LimitKindName(p.kind), who.c_str(), p.ratio, p.sd, p.sd_max);
 }
 
 // [SECTION] Viewport overlay: hints, messages, colour legend
@@ -110,7 +170,20 @@ void App::OverlayViewport() {
   std::snprintf(buf, sizeof(buf), "%.2f m/s", vmax);
   const float tw = ImGui::CalcTextSize(buf).x;
   dl->AddText(ImVec2(lx + 200 - tw, ly + 12), IM_COL32(220, 220, 220, 255), buf);
-  dl->AddText(ImVec2(lx + 60, ly - 16), IM_COL32(200, 200, 200, 255), "tip speed");
+  dl->AddText(ImVec2(lx + 60, ly - 16), IM_COL32(200, 200, 200, 255),
+              color_by_binding_ ? "tip speed (sketch)" : "tip speed");
+  if (color_by_binding_ && view) {
+    // The executed path's colours: the limit that binds there.
+    float by = ly - 40;
+    for (const LimitKind kind : {LimitKind::kTorque, LimitKind::kJerk, LimitKind::kAcceleration, LimitKind::kVelocity,
+                                 LimitKind::kNone}) {
+      dl->AddRectFilled(ImVec2(lx, by), ImVec2(lx + 18, by + 10), ToU32(BindingColor(kind)));
+      dl->AddText(ImVec2(lx + 24, by - 3), IM_COL32(220, 220, 220, 255),
+                  kind == LimitKind::kNone ? "no limit binds" : LimitKindName(kind));
+      by -= 16;
+    }
+    dl->AddText(ImVec2(lx, by - 2), IM_COL32(200, 200, 200, 255), "executed path: binding limit");
+  }
   // The state line at the top of the viewport: the same words as the Result
   // panel (a failed or cancelled solve is said in the message box below).
   const SolveState solve = state_.solve_state();

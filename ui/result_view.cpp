@@ -10,6 +10,14 @@ namespace sketchmimic::ui {
 
 namespace {
 
+// The binding kind at time t: that of the last grid node at or before t.
+LimitKind BindingAt(const std::vector<BindingPoint>& nodes, double t) {
+  if (nodes.empty()) return LimitKind::kNone;
+  const auto it = std::upper_bound(nodes.begin(), nodes.end(), t,
+                                   [](double value, const BindingPoint& p) { return value < p.t; });
+  return it == nodes.begin() ? nodes.front().kind : std::prev(it)->kind;
+}
+
 // Executed paths of the points and their speeds (200 Hz).
 void SamplePointPaths(const RobotModel& model, const std::vector<MimicTarget>& points, const Trajectory& tr,
                       ResultView& view) {
@@ -20,8 +28,10 @@ void SamplePointPaths(const RobotModel& model, const std::vector<MimicTarget>& p
   for (const MimicTarget& p : points) {
     std::vector<Eigen::Vector3f> path;
     std::vector<float> speed;
+    std::vector<LimitKind> binding;
     for (int k = 0; k <= samples; ++k) {
       const TrajectoryPoint tp = tr.At(duration * k / samples);
+      binding.push_back(BindingAt(view.binding, tp.t));
       (void)ForwardKinematics(model, data, tp.q);
       path.push_back(PointPosition(model, data, p.point).cast<float>());
       (void)PointJacobian(model, data, p.point, jac);
@@ -29,6 +39,7 @@ void SamplePointPaths(const RobotModel& model, const std::vector<MimicTarget>& p
     }
     view.tip_paths.push_back(std::move(path));
     view.tip_speeds.push_back(std::move(speed));
+    view.tip_binding.push_back(std::move(binding));
   }
   for (int k = 0; k <= 20; ++k) {
     (void)ForwardKinematics(model, data, tr.At(duration * k / 20).q);
@@ -46,16 +57,21 @@ void SampleJoints(const RobotModel& model, const Trajectory& tr, ResultView& vie
   const int n = model.nq();
   view.q.assign(n, {});
   view.qd.assign(n, {});
+  view.qdd.assign(n, {});
   view.tau.assign(n, {});
+  const bool jerk = tr.scaling.smooth();
+  if (jerk) view.qddd.assign(n, {});
   Eigen::VectorXd tau(n);
   for (int k = 0; k <= plot_samples; ++k) {
     const double t = duration * k / plot_samples;
-    const TrajectoryPoint tp = tr.At(t);
+    const TrajectoryPoint tp = tr.At(t);  // with qddd
     view.t.push_back(static_cast<float>(t));
     if (model.has_inertials()) (void)InverseDynamics(model, data, tp.q, tp.qd, tp.qdd, tau);
     for (int j = 0; j < n; ++j) {
       view.q[j].push_back(static_cast<float>(tp.q[j]));
       view.qd[j].push_back(static_cast<float>(tp.qd[j]));
+      view.qdd[j].push_back(static_cast<float>(tp.qdd[j]));
+      if (jerk) view.qddd[j].push_back(static_cast<float>(tp.qddd[j]));
       view.tau[j].push_back(model.has_inertials() ? static_cast<float>(tau[j]) : 0.0f);
     }
   }
@@ -95,6 +111,7 @@ std::shared_ptr<const ResultView> BuildResultView(const RobotModel& model, const
                                                   int active, SolveResult result, uint64_t revision) {
   auto view = std::make_shared<ResultView>();
   view->revision = revision;
+  view->binding = AnalyzeBinding(model, result.trajectory, result.metrics.torque_checked).points;
   SamplePointPaths(model, points, result.trajectory, *view);
   SampleJoints(model, result.trajectory, *view);
   SampleSpeedProfile(model, points, active, result.trajectory, *view);

@@ -11,6 +11,7 @@
 #include "robot/robot_model.hpp"
 #include "sketch/target.hpp"
 #include "solve/sketch_solver.hpp"
+#include "timing/binding.hpp"
 
 namespace sketchmimic::ui {
 
@@ -19,9 +20,14 @@ struct ResultView {
   uint64_t revision = 0;
   std::vector<std::vector<Eigen::Vector3f>> tip_paths;   ///< Executed path of each point (200 Hz).
   std::vector<std::vector<float>> tip_speeds;            ///< Its speed (m/s).
+  std::vector<std::vector<LimitKind>> tip_binding;       ///< The limit that binds at each of its samples.
   // Sampled for plots (100 Hz).
   std::vector<float> t;
-  std::vector<std::vector<float>> q, qd, tau;            ///< [joint][sample]
+  std::vector<std::vector<float>> q, qd, qdd, tau;       ///< [joint][sample]
+  std::vector<std::vector<float>> qddd;                  ///< [joint][sample]; empty unless jerk-limited.
+  // The binding limit and the velocity-limit curve at every timing-grid node
+  // (timing/binding.hpp), for the phase plane and the binding colouring.
+  std::vector<BindingPoint> binding;
   // Tip speed along the normalized path s of the active point (paper Fig. 6).
   std::vector<float> s, speed_desired, speed_executed;
   // Poses of the links over the motion (21 samples), for framing the view.

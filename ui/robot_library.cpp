@@ -8,7 +8,9 @@ namespace sketchmimic::ui {
 namespace {
 
 // A scene's saved result, checked against the robot's current limits at 1 kHz.
-std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, const RobotModel& model, const Document& doc) {
+std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, const std::shared_ptr<const RobotModel>& robot,
+                                                const Document& doc) {
+  const RobotModel& model = *robot;
   if (!scene.result || static_cast<int>(scene.result->joints.size()) != model.nq()) return nullptr;
   auto basis = BSplineBasis::Create(scene.result->knots);
   if (!basis.ok() || static_cast<int>(scene.result->control_points.size()) != basis->num_control_points()) {
@@ -25,7 +27,9 @@ std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, const Ro
   if (!param.ok()) return nullptr;
   SolveResult r;
   r.trajectory = Trajectory{path, SceneScaling(*scene.result)};
-  r.metrics = ComputeMetrics(model, targets, *param, r.trajectory, true, 1e-3);
+  // Checked against the limits the scene planned with; ratios to the full limits.
+  const auto planning = PlanningModel(robot, doc);
+  r.metrics = OfFullLimits(ComputeMetrics(*planning, targets, *param, r.trajectory, true, 1e-3), doc.limit_scale);
   return BuildResultView(model, doc.points, doc.active_point, std::move(r), 0);
 }
 
@@ -120,7 +124,7 @@ LoadOutcome RobotLibrary::Execute(const Job& job) {
     robot.path = scene->robot_resolved;
     robot.limits = scene->limits_resolved;
     robot.model = scene->model;
-    out.restored = RestoreResult(*scene, *robot.model, DocumentFromScene(*scene));
+    out.restored = RestoreResult(*scene, robot.model, DocumentFromScene(*scene));
     out.scene = std::move(scene).value();
   } else {
     RobotLoadOptions load;

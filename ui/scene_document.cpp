@@ -16,6 +16,8 @@ Document DocumentFromScene(const SceneFile& scene) {
   doc.beta = scene.beta;
   doc.gamma = scene.gamma;
   doc.control_points = scene.control_points;
+  doc.limit_scale = scene.limit_scale;
+  doc.jerk_limits = scene.jerk_limits;
   if (scene.drawing_plane) doc.plane = DrawingPlaneFromKey(*scene.drawing_plane);
   return doc;
 }
@@ -38,6 +40,8 @@ SceneFile SceneFromDocument(const Document& doc, std::shared_ptr<const RobotMode
   scene.beta = doc.beta;
   scene.gamma = doc.gamma;
   scene.control_points = doc.control_points;
+  scene.limit_scale = doc.limit_scale;
+  scene.jerk_limits = doc.jerk_limits;
   scene.drawing_plane = DrawingPlaneKey(doc.plane);
   return scene;
 }

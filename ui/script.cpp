@@ -131,6 +131,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"undo", &ScriptPlayer::CmdUndo},
       {"wait_solve", &ScriptPlayer::CmdWaitSolve},
       {"set", &ScriptPlayer::CmdSet},
+      {"view", &ScriptPlayer::CmdView},
       {"screenshot", &ScriptPlayer::CmdScreenshot},
       {"export", &ScriptPlayer::CmdExport},
       {"export_path", &ScriptPlayer::CmdExportPath},
@@ -284,6 +285,14 @@ bool ScriptPlayer::CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istri
   else if (name == "gamma") actual = d.gamma;
   else if (name == "control_points") actual = d.control_points;
   else if (name == "playing") actual = app.playing() ? 1 : 0;
+  else if (name == "limit_scale") actual = d.limit_scale;
+  else if (name == "jerk_limits") actual = d.jerk_limits ? 1 : 0;
+  else if (name == "jerk_limited" || name == "max_velocity") {
+    const ResultView* view = app.state().view();
+    if (!view) return Fail(c, "expect " + name + ": there is no result"), true;
+    actual = name == "jerk_limited" ? (view->result.metrics.jerk_limited ? 1 : 0) : view->result.metrics.ratios.velocity;
+    if (name == "max_velocity" && actual <= value) return true;  // a bound: at most VALUE
+  }
   else return Fail(c, "unknown setting '" + name + "'"), true;
   if (std::abs(actual - value) > 1e-9 * std::max(1.0, std::abs(value))) {
     Fail(c, "expected " + name + " " + std::to_string(value) + ", it is " + std::to_string(actual));
@@ -337,8 +346,19 @@ bool ScriptPlayer::CmdSet(App& app, ImGuiIO& io, const Command& c, std::istrings
   else if (name == "beta") beta = value;
   else if (name == "gamma") gamma = value;
   else if (name == "control_points") cps = static_cast<int>(value);
-  else return Fail(c, "unknown setting '" + name + "'"), true;
+  else if (name != "limit_scale" && name != "jerk_limits") return Fail(c, "unknown setting '" + name + "'"), true;
+  if (name == "limit_scale" || name == "jerk_limits") {
+    app.SetLimits(name == "limit_scale" ? value : d.limit_scale, name == "jerk_limits" ? value != 0.0 : d.jerk_limits);
+    return true;
+  }
   app.SetWeights(alpha, beta, gamma, cps);
+  return true;
+}
+
+bool ScriptPlayer::CmdView(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string what, value;
+  if (!(in >> what >> value)) return Fail(c, "view needs WHAT VALUE"), true;
+  Report(c, app.SetView(what, value));
   return true;
 }
 

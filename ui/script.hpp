@@ -9,15 +9,18 @@
 //   frame_rate FPS                    frames of 1/FPS s of virtual time from now on (default 60)
 //   stroke LINK SECONDS DX DY [DX DY ...]   press on LINK's origin on screen, move through
 //                                     the offsets (pixels from there) over SECONDS, release
-//   wait_solve [TIMEOUT_SECONDS]      set alpha|beta|gamma|control_points VALUE
-//   screenshot FILE                   export FILE [csv|json|ros] [RATE_HZ]     export_path FILE
+//   wait_solve [TIMEOUT_SECONDS]      set alpha|beta|gamma|control_points|limit_scale|jerk_limits VALUE
+//   view color speed|binding   view plot speed|phase   view joints position|acceleration
+//   screenshot FILE                   export FILE [csv|json|ros|ros1] [RATE_HZ]     export_path FILE
 //   save_scene FILE   open_scene FILE   open_robot FILE   expect_result   quit
 //   point LINK [X Y Z]   (adds a mimicked point)     import_sketch FILE   (stroke of the active point)
 //   expect_smooth_solve          during the last wait_solve at least two frames were drawn and
 //                                none took half the wait (the UI did not block on the solver)
 //   expect_fails open_scene|import_sketch|open_bvh|open_robot|export FILE TEXT...
 //                                the operation fails with TEXT in its message, the document unchanged
-//   expect alpha|beta|gamma|control_points|playing VALUE    a document setting, or playback (0 or 1)
+//   expect alpha|beta|gamma|control_points|limit_scale|jerk_limits|playing VALUE    a document setting,
+//                                or playback (0 or 1); expect jerk_limited 0|1 (the result), expect
+//                                max_velocity VALUE (the result's worst velocity ratio is at most VALUE)
 //   expect_robot NAME   expect_status TEXT...|none (the solve state line)   undo
 //   expect_points N   expect_restore_offer   expect_no_restore_offer   restore_autosave   discard_autosave
 //
@@ -83,6 +86,7 @@ class ScriptPlayer {
   std::vector<int> KeyCodes(const ImGuiIO& io, const std::string& name) const;
   bool CmdWaitSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdSet(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdView(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdScreenshot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExport(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExportPath(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

@@ -83,6 +83,7 @@ void SolveWorker::Run() {
                                    },
                                    stop);
       if (result.ok()) {
+        result->metrics = OfFullLimits(std::move(result->metrics), request.limit_scale);
         // The display samples are taken here too: the UI thread only draws.
         progress_.stage = static_cast<int>(SolveStage::kVerification);
         const std::vector<MimicTarget>& shown = request.display_points.empty() ? request.targets : request.display_points;

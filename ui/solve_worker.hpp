@@ -26,6 +26,9 @@ struct SolveRequest {
   std::shared_ptr<const RobotModel> model;
   std::vector<MimicTarget> targets;  ///< The drawn points: what is solved.
   SolveOptions options;
+  /// The model's limits are this share of the robot's: the result's ratios
+  /// are given to the full limits (OfFullLimits).
+  double limit_scale = 1.0;
   /// Every point of the document (drawn or not) and the active one: what the
   /// result's display samples are taken for. Empty: the targets.
   std::vector<MimicTarget> display_points;

@@ -250,6 +250,11 @@ Status Paper::WriteScene(const std::string& name, const Example& ex, const Solve
   Example shipped = ex;
   shipped.model = ex.robot_model;
   row.check = CheckCell(Check(shipped, jerk->trajectory, name + "_jerk"));
+  // T_jerk / T*: the jerk-limited time-optimal motion (beta = 0) on the same kind of path.
+  auto fastest = DecoupledOn(ex.robot_model, ex, alpha, 0.0, gamma, cps);
+  if (!fastest.ok()) return fastest.status();
+  row.jerk_optimum = fastest->metrics.duration;
+  row.check += " / " + CheckCell(Check(shipped, fastest->trajectory, name + "_jerk_fastest"));
   jerk_rows_.push_back(row);
   if (a_.scenes_dir.empty()) return Status::Ok();
   const fs::path path = fs::path(a_.scenes_dir) / (name + ".scene.json");
@@ -294,14 +299,17 @@ Status Paper::JerkSection() {
        "The paper's scaling has constant acceleration per segment: its acceleration jumps, so its jerk is unbounded "
        "(every result above is checked without jerk limits, as in the paper). With the shipped robots' jerk limits "
        "(robots/README.md: each joint ramps to its acceleration limit in 0.1 s) stage 2 makes the acceleration "
-       "continuous and zero at both ends (docs/optimizer.md). Each example scene, same weights, both ways; T* is the "
-       "jerk-free time-optimal duration on the same path (a lower bound), the check includes jerk.\n\n");
-  Table t{{"example", "β", "t_f without jerk limits (s)", "t_f jerk-limited (s)", "T* (s)", "t_f jerk / T*",
-           "worst jerk ratio", "solve without / with jerk (ms)", "1 kHz check (jerk-limited)"}, {}};
+       "continuous and zero at both ends (docs/optimizer.md). Each example scene, same weights, both ways. T* is the "
+       "jerk-free time-optimal duration on the jerk-limited result's path (a lower bound), T_jerk the jerk-limited "
+       "time-optimal one (β = 0, same α, γ and control points); their ratio is what the jerk limits cost at full "
+       "speed. The checks (of the example's β, then of β = 0) include jerk.\n\n");
+  Table t{{"example", "β", "t_f without jerk limits (s)", "t_f jerk-limited (s)", "worst jerk ratio", "T* (s)",
+           "T_jerk (s)", "T_jerk / T*", "solve without / with jerk (ms)", "1 kHz check (jerk-limited)"}, {}};
   for (const JerkRow& r : jerk_rows_) {
-    t.rows.push_back({r.name, Num(r.beta), Num(r.duration), Num(r.jerk_duration), Num(r.jerk_free_optimum),
-           StrFormat("%.3f", r.jerk_free_optimum > 0.0 ? r.jerk_duration / r.jerk_free_optimum : 0.0),
-           StrFormat("%.4f", r.jerk_ratio), StrFormat("%.1f / %.1f", r.ms, r.jerk_ms), r.check});
+    t.rows.push_back({r.name, Num(r.beta), Num(r.duration), Num(r.jerk_duration), StrFormat("%.4f", r.jerk_ratio),
+                      Num(r.jerk_free_optimum), Num(r.jerk_optimum),
+                      StrFormat("%.3f", r.jerk_free_optimum > 0.0 ? r.jerk_optimum / r.jerk_free_optimum : 0.0),
+                      StrFormat("%.1f / %.1f", r.ms, r.jerk_ms), r.check});
   }
   Emit(t.Markdown() + "\n");
   return Status::Ok();

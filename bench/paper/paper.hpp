@@ -88,6 +88,7 @@ class Paper {
     std::string name;
     double beta = 0.0;
     double duration = 0.0, jerk_duration = 0.0, jerk_free_optimum = 0.0, jerk_ratio = 0.0;
+    double jerk_optimum = 0.0;  ///< The jerk-limited duration at beta = 0 (time-optimal along the same path).
     double ms = 0.0, jerk_ms = 0.0;
     std::string check;
   };

@@ -1,4 +1,4 @@
-// `sketchmimic check`: a trajectory CSV against every limit (exit 0 feasible, 1 not).
+// `sketchmimic check`: a trajectory file (CSV, JSON or ROS YAML) against every limit (exit 0 feasible, 1 not).
 #include <cstdio>
 
 #include "cli/cli_util.hpp"
@@ -24,7 +24,7 @@ int RunCheck(const CheckArgs& a) {
   if (const Status s = CheckPlannable(m); !s.ok()) return ReportError(s);
   auto hold = ParseHold(m, a.hold);
   if (!hold.ok()) return ReportError(hold.status());
-  auto tr = ReadTrajectoryCsv(a.traj, m, *hold);
+  auto tr = ReadTrajectoryFile(a.traj, m, *hold);
   if (!tr.ok()) return ReportError(tr.status());
   const bool torque = !a.no_torque && m.has_inertials();
   const LimitRatios ratios = CheckSampledTrajectory(m, *tr, torque);
@@ -48,10 +48,10 @@ int RunCheck(const CheckArgs& a) {
 
 void RegisterCheckCommand(CLI::App& app, int& exit_code) {
   static CheckArgs check;
-  CLI::App* c = app.add_subcommand("check", "Check a trajectory CSV against every limit (exit 0 feasible, 1 not)");
+  CLI::App* c = app.add_subcommand("check", "Check a trajectory (CSV, JSON or ROS YAML) against every limit (exit 0 feasible, 1 not)");
   c->add_option("--robot", check.robot, "Robot URDF")->required();
   c->add_option("--limits", check.limits, "Limits JSON");
-  c->add_option("--traj", check.traj, "Trajectory CSV")->required();
+  c->add_option("--traj", check.traj, "Trajectory file: CSV, JSON or ROS (1 or 2) YAML")->required();
   c->add_option("--hold", check.hold, "Configuration for joints the file leaves out");
   c->add_option("--tolerance", check.tolerance, "Accepted relative excess over a limit")->capture_default_str();
   c->add_flag("--no-torque", check.no_torque, "Ignore torque limits");

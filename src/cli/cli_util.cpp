@@ -123,10 +123,17 @@ void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
   std::printf("geometric MSE %.6g m^2, relative temporal MSE %.6g s^2\n", m.geometric_mse, m.temporal_mse);
   std::printf("duration %.4f s (sketch %.4f s), %s\n", m.duration, m.sketch_duration,
               m.feasible ? "feasible at 1 kHz" : "NOT feasible at 1 kHz");
-  std::printf("worst ratios: %s\n", DescribeRatios(model, m.ratios, m.torque_checked).c_str());
+  if (m.limit_scale < 1.0) {
+    std::printf("worst ratios (to the full limits; planned within %.3g of them): %s\n", m.limit_scale,
+                DescribeRatios(model, m.ratios, m.torque_checked).c_str());
+  } else {
+    std::printf("worst ratios: %s\n", DescribeRatios(model, m.ratios, m.torque_checked).c_str());
+  }
+  std::printf("binding limits (share of the time): %s\n", DescribeBinding(model, m.binding).c_str());
   if (m.jerk_limited && m.jerk_free_duration > 0.0) {
-    std::printf("jerk-limited: %.3f x the jerk-free time-optimal duration %.4f s\n", m.duration / m.jerk_free_duration,
-                m.jerk_free_duration);
+    std::printf("jerk-limited; the jerk-free time-optimal duration on this path is %.4f s (a lower bound: this "
+                "result takes %.3f x)\n",
+                m.jerk_free_duration, m.duration / m.jerk_free_duration);
   }
   std::printf("solve %.1f ms (geometric %.1f ms, %d it; timing %.1f ms, %d it, %d refinements)\n", m.total_ms,
               m.geometric_ms, m.geometric_iterations, m.timing_ms, m.timing_iterations, m.timing_refinements);

@@ -32,6 +32,7 @@ SolveMetrics RetimeMetrics(const RobotModel& model, const std::vector<MimicTarge
     metrics.ratios = solved.ratios;
     metrics.feasible = solved.feasible;
     metrics.torque_checked = options.torque_limits && model.has_inertials();
+    metrics.binding = AnalyzeBinding(model, trajectory, metrics.torque_checked).summary;
   }
   metrics.timing_ms = metrics.total_ms = solved.solve_ms;
   metrics.timing_iterations = solved.iterations;
@@ -85,9 +86,9 @@ int RunRetime(const RetimeArgs& a) {
   if (!solved.ok()) return ReportError(solved.status());
   const Trajectory trajectory{*path, solved->scaling};
   const SolveMetrics metrics = RetimeMetrics(**model, targets, param ? &*param : nullptr, trajectory, options, *solved);
-  if (!a.quiet) PrintSummary(**model, metrics);
+  if (!a.quiet) PrintSummary(**model, OfFullLimits(metrics, a.limit_scale));
   if (!a.report.empty()) {
-    const Status s = WriteReportJson(a.report, metrics);
+    const Status s = WriteReportJson(a.report, OfFullLimits(metrics, a.limit_scale));
     if (!s.ok()) return ReportError(s);
   }
   ExportOptions e;
@@ -111,7 +112,7 @@ void RegisterRetimeCommand(CLI::App& app, int& exit_code) {
   r->add_option("--segments", retime.segments, "Time-scaling segments (0: automatic)");
   r->add_option("--hold", retime.hold, "Configuration (comma-separated) for joints the path leaves out");
   r->add_option("--out", retime.out, "Output trajectory file")->required();
-  r->add_option("--format", retime.format, "csv, json or ros")->capture_default_str();
+  r->add_option("--format", retime.format, "csv, json, ros (ROS 2 JointTrajectory YAML) or ros1")->capture_default_str();
   r->add_option("--report", retime.report, "Write a JSON report");
   r->add_option("--rate", retime.rate, "Output sample rate (Hz)")->capture_default_str();
   r->add_option("--max-duration", retime.max_duration, "Refuse limits so tight that the motion would take longer (s)")

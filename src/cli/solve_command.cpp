@@ -40,14 +40,15 @@ void PrintBaselineSummary(const RobotModel& model, const std::string& method, co
   std::printf("geometric MSE %.6g m^2, relative temporal MSE %.6g s^2\n", m.geometric_mse, m.temporal_mse);
   std::printf("duration %.4f s (sketch %.4f s), %s\n", m.duration, m.sketch_duration,
               m.feasible ? "feasible at 1 kHz" : "NOT feasible at 1 kHz");
-  std::printf("worst ratios: %s\n", DescribeRatios(model, m.ratios, m.torque_checked).c_str());
+  std::printf("worst ratios%s: %s\n", m.limit_scale < 1.0 ? " (to the full limits)" : "",
+              DescribeRatios(model, m.ratios, m.torque_checked).c_str());
   std::printf("solve %.1f ms\n", m.total_ms);
 }
 
 // The report and the path, when asked for.
 int WriteSideFiles(const SolveArgs& a, const RobotModel& model, const SolveMetrics& metrics, const JointPath* path) {
   if (!a.report.empty()) {
-    const Status s = WriteReportJson(a.report, metrics);
+    const Status s = WriteReportJson(a.report, OfFullLimits(metrics, a.limit_scale));
     if (!s.ok()) return ReportError(s);
   }
   if (!a.path_out.empty() && path) {
@@ -63,7 +64,7 @@ int RunPollard(const SolveArgs& a, std::shared_ptr<const RobotModel> model, cons
   auto result = SolvePollard(model, targets, {}, !a.no_torque);
   if (!result.ok()) return ReportError(result.status());
   const SolveMetrics& m = result->metrics;
-  if (!a.quiet) PrintBaselineSummary(*model, "pollard", m, 0, 0, "tracked");
+  if (!a.quiet) PrintBaselineSummary(*model, "pollard", OfFullLimits(m, a.limit_scale), 0, 0, "tracked");
   if (const int code = WriteSideFiles(a, *model, m, nullptr); code != kExitOk) return code;
   ExportOptions e = a.Export();
   e.origin = "sketchmimic Pollard-style tracking (sketch timing kept)";
@@ -85,7 +86,8 @@ int RunBaseline(const SolveArgs& a, std::shared_ptr<const RobotModel> model, con
   if (!result.ok()) return ReportError(result.status());
   result->metrics.total_ms = result->compute_ms;
   if (!a.quiet) {
-    PrintBaselineSummary(*model, a.method, result->metrics, result->iterations, result->evaluations,
+    PrintBaselineSummary(*model, a.method, OfFullLimits(result->metrics, a.limit_scale), result->iterations,
+                         result->evaluations,
                          NlpStatusName(result->status));
     if (a.method == "coupled") {
       const SolveMetrics& u = result->uncertified;
@@ -149,7 +151,7 @@ int RunSolve(const SolveArgs& a) {
   auto result = (*solver)->Solve(options, TerminalProgress(!a.quiet));
   EndProgress(!a.quiet);
   if (!result.ok()) return ReportError(result.status());
-  if (!a.quiet) PrintSummary(**model, result->metrics);
+  if (!a.quiet) PrintSummary(**model, OfFullLimits(result->metrics, a.limit_scale));
   PrintWarnings(result->metrics.warnings);
   if (const int code = WriteSideFiles(a, **model, result->metrics, &result->trajectory.path); code != kExitOk) {
     return code;
@@ -173,7 +175,7 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
   s->add_option("--control-points", solve.control_points, "B-spline control points")->capture_default_str();
   s->add_option("--segments", solve.segments, "Time-scaling segments (0: automatic)");
   s->add_option("--out", solve.out, "Output trajectory file")->required();
-  s->add_option("--format", solve.format, "csv, json or ros")->capture_default_str();
+  s->add_option("--format", solve.format, "csv, json, ros (ROS 2 JointTrajectory YAML) or ros1")->capture_default_str();
   s->add_option("--path-out", solve.path_out, "Also write the joint path (JSON)");
   s->add_option("--report", solve.report, "Write a JSON report of the solve");
   s->add_option("--rate", solve.rate, "Output sample rate (Hz)")->capture_default_str();

@@ -94,7 +94,7 @@ Status ValidateOne(const std::string& path, const std::string& forced_kind, cons
   if (kind == "trajectory") {
     auto m = robot();
     if (!m.ok()) return m.status();
-    auto t = ReadTrajectoryCsv(path, **m, (*m)->NeutralConfiguration());
+    auto t = ReadTrajectoryFile(path, **m, (*m)->NeutralConfiguration());
     if (!t.ok()) return t.status();
     std::printf("%s: ok (trajectory, %d samples over %.3f s)\n", path.c_str(), t->samples(),
                 t->samples() ? t->t.back() - t->t.front() : 0.0);

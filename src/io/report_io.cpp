@@ -19,7 +19,13 @@ std::string FormatReportJson(const SolveMetrics& m) {
                       {"acceleration", m.ratios.acceleration},
                       {"torque", m.torque_checked ? nlohmann::json(m.ratios.torque) : nlohmann::json(nullptr)},
                       {"jerk", m.jerk_limited ? nlohmann::json(m.ratios.jerk) : nlohmann::json(nullptr)}};
+  doc["limit_scale"] = m.limit_scale;  // max_ratio is to the full limits: at most limit_scale when feasible
   doc["jerk_limited"] = m.jerk_limited;
+  nlohmann::json share = nlohmann::json::object();
+  for (int k = 0; k < kLimitKinds; ++k) share[LimitKindName(static_cast<LimitKind>(k))] = m.binding.share[k];
+  nlohmann::json joints = nlohmann::json::array();
+  for (const BindingJoint& j : m.binding.top_joints) joints.push_back({{"joint", j.name}, {"share", j.share}});
+  doc["binding"] = {{"share", share}, {"joints", joints}};
   if (m.jerk_limited) doc["jerk_free_duration"] = m.jerk_free_duration;
   doc["solve_ms"] = {{"geometric", m.geometric_ms}, {"timing", m.timing_ms}, {"total", m.total_ms}};
   doc["iterations"] = {{"geometric", m.geometric_iterations}, {"timing", m.timing_iterations}};

@@ -112,6 +112,16 @@ Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
     }
     scene.control_points = s["control_points"].get<int>();
   }
+  if (s.contains("limit_scale")) {
+    auto v = Number(s["limit_scale"], source, "solver.limit_scale");
+    if (!v.ok()) return v.status();
+    if (!(*v > 0.0 && *v <= 1.0)) return Field(source, "solver.limit_scale", "must be in (0, 1]");
+    scene.limit_scale = *v;
+  }
+  if (s.contains("jerk_limits")) {
+    if (!s["jerk_limits"].is_boolean()) return Field(source, "solver.jerk_limits", "expected true or false");
+    scene.jerk_limits = s["jerk_limits"].get<bool>();
+  }
   return Status::Ok();
 }
 
@@ -267,7 +277,8 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
   }
   doc["points"] = points;
   doc["solver"] = {{"alpha", scene.alpha}, {"beta", scene.beta}, {"gamma", scene.gamma},
-                   {"control_points", scene.control_points}};
+                   {"control_points", scene.control_points}, {"limit_scale", scene.limit_scale},
+                   {"jerk_limits", scene.jerk_limits}};
   if (scene.camera) {
     const SceneCamera& c = *scene.camera;
     doc["camera"] = {{"target", {c.target.x(), c.target.y(), c.target.z()}},

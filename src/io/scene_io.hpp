@@ -6,7 +6,8 @@
 //  "robot": "relative/or/absolute.urdf", "limits": "optional.json",
 //  "points": [{"link": "tip", "offset": [x, y, z], "weight": 1,
 //              "sketch": [[t, x, y, z], ...]}],
-//  "solver": {"alpha": 1e-8, "beta": 1, "gamma": 0.01, "control_points": 16},
+//  "solver": {"alpha": 1e-8, "beta": 1, "gamma": 0.01, "control_points": 16,
+//             "limit_scale": 1, "jerk_limits": true},
 //  "camera": {"target": [x, y, z], "distance": d, "yaw": a, "pitch": b},
 //  "drawing_plane": "camera" | "xy" | "xz" | "yz",
 //  "joints": [q0, ...],
@@ -57,6 +58,8 @@ struct SceneFile {
   std::vector<MimicTarget> points;
   double alpha = 1e-8, beta = 1.0, gamma = 0.01;
   int control_points = 16;
+  double limit_scale = 1.0;  ///< Plan with this fraction of every limit.
+  bool jerk_limits = true;   ///< Hold the robot's jerk limits.
   std::optional<SceneCamera> camera;
   /// The editor's drawing plane ("camera", "xy", "xz" or "yz"); absent in older files.
   std::optional<std::string> drawing_plane;

@@ -27,8 +27,9 @@ std::string Num(double v) {
 Expected<TrajectoryFormat> ParseTrajectoryFormat(const std::string& name) {
   if (name == "csv") return TrajectoryFormat::kCsv;
   if (name == "json") return TrajectoryFormat::kJson;
-  if (name == "ros") return TrajectoryFormat::kRos;
-  return InvalidInput("unknown trajectory format '" + name + "' (expected csv, json or ros)");
+  if (name == "ros" || name == "ros2") return TrajectoryFormat::kRos;
+  if (name == "ros1") return TrajectoryFormat::kRos1;
+  return InvalidInput("unknown trajectory format '" + name + "' (expected csv, json, ros or ros1)");
 }
 
 std::string FormatTrajectoryCsv(const SampledTrajectory& tr) {
@@ -82,10 +83,12 @@ std::string FormatTrajectoryJson(const SampledTrajectory& tr) {
   return doc.dump(1) + "\n";
 }
 
-std::string FormatTrajectoryRosYaml(const SampledTrajectory& tr) {
-  std::string out = "# trajectory_msgs/JointTrajectory\n";
+std::string FormatTrajectoryRosYaml(const SampledTrajectory& tr, bool ros1) {
+  // builtin_interfaces/Duration and Time: sec/nanosec in ROS 2, secs/nsecs in ROS 1.
+  const std::string sec = ros1 ? "secs" : "sec", nsec = ros1 ? "nsecs" : "nanosec";
+  std::string out = ros1 ? "# trajectory_msgs/JointTrajectory (ROS 1)\n" : "# trajectory_msgs/msg/JointTrajectory (ROS 2)\n";
   for (const std::string& note : tr.header_notes) out += "# " + note + "\n";
-  out += "header:\n  stamp: {secs: 0, nsecs: 0}\n  frame_id: ''\njoint_names: [";
+  out += "header:\n  stamp: {" + sec + ": 0, " + nsec + ": 0}\n  frame_id: ''\njoint_names: [";
   for (size_t j = 0; j < tr.joint_names.size(); ++j) out += (j ? ", " : "") + std::string("'") + tr.joint_names[j] + "'";
   out += "]\npoints:\n";
   const int n = static_cast<int>(tr.joint_names.size());
@@ -106,7 +109,7 @@ std::string FormatTrajectoryRosYaml(const SampledTrajectory& tr) {
     out += "    velocities: " + list(tr.qd, k) + "\n";
     out += "    accelerations: " + list(tr.qdd, k) + "\n";
     out += "    effort: " + (tr.tau.size() > 0 ? list(tr.tau, k) : std::string("[]")) + "\n";
-    out += "    time_from_start: {secs: " + std::to_string(secs) + ", nsecs: " + std::to_string(nsecs) + "}\n";
+    out += "    time_from_start: {" + sec + ": " + std::to_string(secs) + ", " + nsec + ": " + std::to_string(nsecs) + "}\n";
   }
   return out;
 }
@@ -117,6 +120,7 @@ Status WriteTrajectory(const std::string& path, const SampledTrajectory& traject
       case TrajectoryFormat::kCsv: return WriteFileAtomic(path, FormatTrajectoryCsv(trajectory));
       case TrajectoryFormat::kJson: return WriteFileAtomic(path, FormatTrajectoryJson(trajectory));
       case TrajectoryFormat::kRos: return WriteFileAtomic(path, FormatTrajectoryRosYaml(trajectory));
+      case TrajectoryFormat::kRos1: return WriteFileAtomic(path, FormatTrajectoryRosYaml(trajectory, true));
     }
     return Internal("unknown format");
   });

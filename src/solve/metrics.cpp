@@ -17,6 +17,17 @@ const char* ResultStatusName(ResultStatus status) {
   return "unknown";
 }
 
+SolveMetrics OfFullLimits(SolveMetrics m, double limit_scale) {
+  if (limit_scale == m.limit_scale) return m;
+  const double f = limit_scale / m.limit_scale;
+  m.ratios.velocity *= f;
+  m.ratios.acceleration *= f;
+  m.ratios.torque *= f;
+  m.ratios.jerk *= f;
+  m.limit_scale = limit_scale;
+  return m;
+}
+
 SketchTiming MakeSketchTiming(const SketchParameterization& param, int segments) {
   SketchTiming timing;
   timing.duration = param.duration();
@@ -62,6 +73,7 @@ SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<MimicTarg
   m.ratios = report.ratios;
   m.feasible = report.Feasible(tolerance);
   m.jerk_limited = model.has_jerk_limits() && trajectory.scaling.smooth();
+  m.binding = AnalyzeBinding(model, trajectory, m.torque_checked).summary;
   return m;
 }
 

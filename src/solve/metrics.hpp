@@ -9,6 +9,7 @@
 #include "robot/robot_model.hpp"
 #include "sketch/parameterization.hpp"
 #include "sketch/target.hpp"
+#include "timing/binding.hpp"
 #include "timing/feasibility.hpp"
 #include "timing/time_optimizer.hpp"
 #include "timing/time_scaling.hpp"
@@ -28,7 +29,8 @@ struct SolveMetrics {
   double temporal_mse = 0.0;   ///< eq. 4: integral of (t_q(s) - t_x(s) t_f / T_f)^2 ds (s^2).
   double duration = 0.0;       ///< t_f (s).
   double sketch_duration = 0.0;///< T_f (s).
-  LimitRatios ratios;          ///< Worst |value| / limit when re-sampled at 1 kHz.
+  LimitRatios ratios;          ///< Worst |value| / limit when re-sampled at 1 kHz (limits planned with; see limit_scale).
+  double limit_scale = 1.0;    ///< After OfFullLimits: ratios are to the robot's full limits, planned within this share.
   bool feasible = false;
   bool torque_checked = false;
   double geometric_ms = 0.0, timing_ms = 0.0, total_ms = 0.0;
@@ -39,10 +41,16 @@ struct SolveMetrics {
   TimingStatus timing_status = TimingStatus::kConverged;       ///< How stage 2's last solve ended.
   bool jerk_limited = false;        ///< Stage 2 held jerk limits (continuous acceleration).
   double jerk_free_duration = 0.0;  ///< The jerk-free time-optimal duration (s), when jerk-limited.
+  BindingSummary binding;           ///< Which limits bind how much of the time (timing/binding.hpp).
   std::vector<std::string> warnings;  ///< E.g. a sketch mostly out of reach.
 
   ResultStatus status() const { return feasible ? ResultStatus::kOk : ResultStatus::kInfeasible; }
 };
+
+/// The metrics of a plan made within limit_scale x the robot's limits, with
+/// its ratios to the full limits (each ratio times limit_scale: at most
+/// limit_scale where the plan is feasible), as `check` reports them.
+SolveMetrics OfFullLimits(SolveMetrics metrics, double limit_scale);
 
 /// The sketch timing along s for a K-segment time scaling.
 SketchTiming MakeSketchTiming(const SketchParameterization& param, int segments);

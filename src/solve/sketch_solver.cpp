@@ -134,6 +134,7 @@ SolveResult SketchSolver::Finish(const SolveOptions& options, const TimingResult
   m.timing_status = timing.status;
   m.jerk_limited = timing.jerk_limited;
   m.jerk_free_duration = timing.jerk_free_duration;
+  m.binding = AnalyzeBinding(*model_, result.trajectory, m.torque_checked).summary;
   // A sketch mostly out of reach is followed as closely as the robot can; say so.
   const std::string warning = OutOfReachWarning(targets_, m.geometric_mse);
   if (!warning.empty()) m.warnings.push_back(warning);

@@ -42,6 +42,7 @@ const std::vector<Adapter>& Adapters() {
       {std::regex(R"(^(urdf_|tinyxml2|console_bridge))"), {"src/io/urdf_io.cpp"}},
       {std::regex(R"(^assimp/)"), {"src/io/mesh_loader.cpp"}},
       {std::regex(R"(^nlohmann/)"), {"src/io/"}},
+      {std::regex(R"(^yaml-cpp/)"), {"src/io/trajectory_read.cpp"}},
       {std::regex(R"(^stb/)"), {"src/io/png_io.cpp", "src/plot/plot.cpp"}},
       {std::regex(R"(^CLI/)"), {"src/cli/", "ui/main.cpp"}},
       {std::regex(R"(^(imgui|GL/|GLFW/|osmesa|GL\.h))"), {"ui/"}},

@@ -105,8 +105,8 @@ TEST_F(CliSolve, Tx90lHelloSolves) {
 }
 
 TEST_F(CliSolve, JsonAndRosFormats) {
-  for (const std::string format : {"json", "ros"}) {
-    const std::string out = Path("t." + format);
+  for (const std::string format : {"json", "ros", "ros1"}) {
+    const std::string out = Path("t." + format + (format == "json" ? "" : ".yaml"));
     const auto r = RunCommand(Cli() + " solve" + Planar4() + " --point tip" + Loops() + " --quiet --format " + format +
                               " --rate 50 --out " + Quote(out));
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -118,9 +118,13 @@ TEST_F(CliSolve, JsonAndRosFormats) {
       EXPECT_EQ(doc["points"][0]["time_from_start"].get<double>(), 0.0);
       EXPECT_TRUE(doc["points"].back().contains("effort"));
     } else {
+      // ROS 2's builtin_interfaces/Duration has sec/nanosec, ROS 1's secs/nsecs.
       EXPECT_THAT(text, HasSubstr("joint_names: ['joint1', 'joint2', 'joint3', 'joint4']"));
-      EXPECT_THAT(text, HasSubstr("time_from_start: {secs: 0, nsecs: 0}"));
+      EXPECT_THAT(text, HasSubstr(format == "ros" ? "time_from_start: {sec: 0, nanosec: 0}"
+                                                  : "time_from_start: {secs: 0, nsecs: 0}"));
       EXPECT_THAT(text, HasSubstr("    effort: ["));
+      const auto check = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(out));
+      EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
     }
   }
 }

@@ -319,6 +319,62 @@ TEST_F(Editor, TheSolveStatusNeverSticks) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Jerk limits and the limit scale are undoable document settings: a margin
+// keeps every ratio (to the full limits) under it, the jerk toggle switches
+// between smooth and constant-acceleration timing, and the binding colouring,
+// the phase plane and the acceleration/jerk plots render.
+TEST_F(Editor, LimitSettingsAndBindingViews) {
+  const std::string script = Path("limits.txt"), binding = Path("binding.png"), jerk = Path("jerk.png");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "expect_status none\n"
+                           "expect jerk_limits 1\n"
+                           "expect jerk_limited 1\n"
+                           "view color binding\n"
+                           "view plot phase\n"
+                           "screenshot " << binding << "\n"
+                           "view joints acceleration\n"
+                           "view plot speed\n"
+                           "view color speed\n"
+                           "screenshot " << jerk << "\n"
+                           "set limit_scale 0.8\n"
+                           "wait_solve 120\n"
+                           "expect_status none\n"
+                           "expect limit_scale 0.8\n"
+                           "expect max_velocity 0.8\n"
+                           "set jerk_limits 0\n"
+                           "wait_solve 120\n"
+                           "expect jerk_limited 0\n"
+                           "key ctrl+z\n"
+                           "wait 0.2\n"
+                           "expect jerk_limits 1\n"
+                           "expect jerk_limited 1\n"
+                           "key ctrl+z\n"
+                           "wait 0.2\n"
+                           "expect limit_scale 1\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  // Coloured by binding, the executed path is mostly the velocity's blue and
+  // the speed-coloured strokes recede; coloured by speed, they are back.
+  const Image by_binding = LoadPng(binding), by_speed = LoadPng(jerk);
+  ASSERT_EQ(by_binding.width, 1280);
+  ASSERT_EQ(by_speed.width, 1280);
+  const auto velocity_blue = [](const unsigned char* p) { return p[2] > 200 && p[0] < 110 && p[1] > 100 && p[1] < 170; };
+  const int x0 = 760, y0 = 130, x1 = 1040, y1 = 260;  // around the loops at this window size
+  const int blue_binding = Count(by_binding, x0, y0, x1, y1, velocity_blue);
+  const int blue_speed = Count(by_speed, x0, y0, x1, y1, velocity_blue);
+  const int stroke_binding = Count(by_binding, x0, y0, x1, y1, StrokeColour);
+  const int stroke_speed = Count(by_speed, x0, y0, x1, y1, StrokeColour);
+  EXPECT_GT(blue_binding, 2 * blue_speed + 300) << blue_binding << " vs " << blue_speed;
+  EXPECT_GT(stroke_speed, 2 * stroke_binding + 300) << stroke_speed << " vs " << stroke_binding;
+  const std::string bad = Path("bad_view.txt");
+  std::ofstream(bad) << "view color sideways\nquit\n";
+  const auto refused = RunCommand(EditorCommand() + " --headless --size 640x480 --script " + Quote(bad));
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_THAT(refused.err, HasSubstr("view color takes speed or binding"));
+}
+
 // The one export pipeline from the editor: the rate field, and the refusal of
 // a result that breaks a limit (a scene whose saved timing is twice too fast).
 TEST_F(Editor, ExportsAtTheChosenRateAndRefusesAnInfeasibleResult) {

@@ -1,0 +1,2 @@
+joint_names: [joint1, joint2
+points: [
