@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -93,6 +94,19 @@ Expected<Eigen::VectorXd> ParseHold(const RobotModel& model, const std::string& 
 }
 
 ProgressCallback TerminalProgress(bool enabled) {
+  // SKETCHMIMIC_TRACE=1: the solvers' trace lines (rounds, terms, iterations) on stderr instead;
+  // SKETCHMIMIC_TRACE=2: every iteration too.
+  if (const char* trace = std::getenv("SKETCHMIMIC_TRACE"); trace && (trace == std::string("1") || trace == std::string("2"))) {
+    const bool iterations = trace == std::string("2");
+    return [iterations](const ProgressReport& r) {
+      if (!r.detail.empty()) {
+        std::fprintf(stderr, "%s: %s\n", SolveStageName(r.stage), r.detail.c_str());
+      } else if (iterations) {
+        std::fprintf(stderr, "%s: iteration %d objective %.10g infeasibility %.3g\n", SolveStageName(r.stage),
+                     r.iteration, r.objective, r.infeasibility);
+      }
+    };
+  }
   if (!enabled || !::isatty(2)) return {};
   return [](const ProgressReport& r) {
     std::fprintf(stderr, "\r%-14s iteration %4d  objective %-12.6g infeasibility %-10.3g", SolveStageName(r.stage),

@@ -362,34 +362,84 @@ double SmoothTimingRows::Value(const Term& t, const Eigen::VectorXd& v, double* 
   return y > 0.0 ? c + 1.0 / std::sqrt(y) : -kInf;
 }
 
+Eigen::VectorXd SmoothTimingRows::LocalScales(const Eigen::VectorXd& v, double margin) const {
+  Eigen::VectorXd phi = Eigen::VectorXd::Ones(v.size());
+  for (const Term& t : terms_) {
+    double s = 0.0, y = 0.0;
+    for (int j = 0; j < t.window.count; ++j) {
+      s += t.a[j] * v[t.window.first + j];
+      y += t.y[j] * v[t.window.first + j];
+    }
+    double f = 1.0;
+    if (!t.has_root) {
+      // offset + f s >= margin offset
+      if (s < 0.0 && t.offset > 0.0) f = std::min(1.0, (1.0 - margin) * t.offset / -s);
+    } else if (y > 0.0) {
+      // offset + f s + (1 - margin) / sqrt(f y) >= 0: convex in f, infinite at 0; the first crossing.
+      const auto g = [&](double x) { return t.offset + x * s + (1.0 - margin) / std::sqrt(x * y); };
+      if (g(1.0) < 0.0) {
+        double lo = 0.0, hi = 1.0;
+        for (int it = 0; it < 40 && hi - lo > 1e-4 * hi; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (g(mid) >= 0.0 ? lo : hi) = mid;
+        }
+        f = lo;
+      }
+    }
+    for (int j = 0; j < t.window.count; ++j) phi[t.window.first + j] = std::min(phi[t.window.first + j], f);
+  }
+  return phi;
+}
+
 void SmoothTimingRows::AddTerm(const Term& t) {
   terms_.push_back(t);
-  is_active_.push_back(t.always ? 1 : 0);
-  if (t.always) active_.push_back(static_cast<int>(terms_.size()) - 1);
+  is_active_.push_back(0);
+  if (t.always) ActivateTerm(static_cast<int>(terms_.size()) - 1);
+}
+
+void SmoothTimingRows::ActivateTerm(int k) {
+  is_active_[k] = 1;
+  active_.push_back(k);
+  active_terms_.push_back(terms_[k]);
 }
 
 void SmoothTimingRows::ActivateAll() {
   is_active_.resize(terms_.size(), 0);
   for (size_t k = 0; k < terms_.size(); ++k) {
-    if (!is_active_[k]) {
-      is_active_[k] = 1;
-      active_.push_back(static_cast<int>(k));
-    }
+    if (!is_active_[k]) ActivateTerm(static_cast<int>(k));
   }
 }
 
 int SmoothTimingRows::ScreenTerms(const Eigen::VectorXd& v, bool& violated) {
   int added = 0;
-  violated = Activate(v, 0.9, &added) > 0;
+  violated = Scan(v, kScreenUsage, true, &added) > 0;
   return added;
 }
 
 int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* added) {
+  // What cannot reach kScreenUsage cannot reach a higher usage either.
+  return Scan(v, usage, usage >= kScreenUsage, added);
+}
+
+double SmoothTimingRows::WindowMoved(const VarWindow& w) const {
+  double sum = 0.0;
+  for (int j = 0; j < w.count; ++j) sum += moved_[w.first + j];
+  return sum;
+}
+
+int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added) {
   is_active_.resize(terms_.size(), 0);
+  recheck_at_.resize(terms_.size(), 0.0);
+  if (last_screened_.size() == v.size()) {
+    moved_ += (v - last_screened_).cwiseAbs();
+  } else {
+    moved_ = Eigen::VectorXd::Zero(v.size());
+  }
+  last_screened_ = v;
   int violated = 0;
   const size_t before = active_.size();
   for (size_t k = 0; k < terms_.size(); ++k) {
-    if (is_active_[k]) continue;
+    if (is_active_[k] || (screening && WindowMoved(terms_[k].window) < recheck_at_[k])) continue;
     const Term& t = terms_[k];
     double y = 0.0;
     const double value = Value(t, v, &y);
@@ -398,18 +448,31 @@ int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* adde
                                   : (t.offset > 0.0 ? 1.0 - value / t.offset : kInf);
     if (use >= usage || !(value > 0.0)) {
       // Both sides of a jerk limit together (the Ipopt cross-check takes them as one constraint).
-      if (t.pair < 0 && !is_active_[k - 1]) {
-        is_active_[k - 1] = 1;
-        active_.push_back(static_cast<int>(k) - 1);
-      }
-      is_active_[k] = 1;
-      active_.push_back(static_cast<int>(k));
-      if (t.pair > 0 && !is_active_[k + 1]) {
-        is_active_[k + 1] = 1;
-        active_.push_back(static_cast<int>(k) + 1);
-      }
+      if (t.pair < 0 && !is_active_[k - 1]) ActivateTerm(static_cast<int>(k) - 1);
+      ActivateTerm(static_cast<int>(k));
+      if (t.pair > 0 && !is_active_[k + 1]) ActivateTerm(static_cast<int>(k) + 1);
       if (!(value > 0.0)) ++violated;
+      continue;
     }
+    // How far (summed parameter changes over its window) v can move before the term could
+    // reach kScreenUsage: affine terms change by at most |a|_1 per unit; a
+    // jerk term c = offset + a.v + 1/sqrt(y) is convex (above its tangent),
+    // and with y kept above y0 / 2 its use stays below kScreenUsage while
+    // (c0 - |grad|_1 d) sqrt(y0 / 2) > 1 - kScreenUsage.
+    double a1 = 0.0, y1 = 0.0, g1 = 0.0;
+    const double slope = t.has_root && y > 0.0 ? -0.5 / (y * std::sqrt(y)) : 0.0;
+    for (int j = 0; j < t.window.count; ++j) {
+      a1 += std::abs(t.a[j]);
+      y1 += std::abs(t.y[j]);
+      g1 += std::abs(t.a[j] + slope * t.y[j]);
+    }
+    double reach = 0.0;
+    if (!t.has_root) {
+      reach = a1 > 0.0 ? (value - (1.0 - kScreenUsage) * t.offset) / a1 : kInf;
+    } else if (y > 0.0 && g1 > 0.0) {
+      reach = std::min(y1 > 0.0 ? 0.5 * y / y1 : kInf, (value - (1.0 - kScreenUsage) / std::sqrt(0.5 * y)) / g1);
+    }
+    recheck_at_[k] = reach > 0.0 ? WindowMoved(t.window) + reach : 0.0;
   }
   if (added) *added = static_cast<int>(active_.size() - before);
   return violated;
@@ -417,13 +480,13 @@ int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* adde
 
 void SmoothTimingRows::TermValues(const Eigen::VectorXd& v, Eigen::VectorXd& values) const {
   values.resize(num_terms());
-  for (int k = 0; k < num_terms(); ++k) values[k] = Value(terms_[active_[k]], v);
+  for (int k = 0; k < num_terms(); ++k) values[k] = Value(active_terms_[k], v);
 }
 
 void SmoothTimingRows::TermGradients(const Eigen::VectorXd& v, std::vector<WindowVector>& gradients) const {
   gradients.resize(active_.size());
   for (int k = 0; k < num_terms(); ++k) {
-    const Term& t = terms_[active_[k]];
+    const Term& t = active_terms_[k];
     WindowVector& g = gradients[k];
     g.window = t.window;
     g.g = t.a;
@@ -436,7 +499,7 @@ void SmoothTimingRows::TermGradients(const Eigen::VectorXd& v, std::vector<Windo
 }
 
 bool SmoothTimingRows::TermHessian(const Eigen::VectorXd& v, int k, WindowMatrix& hess) const {
-  const Term& t = terms_[active_[k]];
+  const Term& t = active_terms_[k];
   hess.fill(0.0);
   if (!t.has_root) return false;
   double y = 0.0;
@@ -451,7 +514,7 @@ bool SmoothTimingRows::TermHessian(const Eigen::VectorXd& v, int k, WindowMatrix
 
 bool SmoothTimingRows::JerkPolynomial(int k, VarWindow& window, std::array<double, 3>& y,
                                       std::array<double, 3>& l, bool& first) const {
-  const Term& t = terms_[active_[k]];
+  const Term& t = active_terms_[k];
   if (!t.has_root) return false;
   window = t.window;
   y = t.y;

@@ -34,6 +34,11 @@ class SmoothTimingRows : public SegmentTimeModel {
   /// limits at the constraint points (overshoots between points are about
   /// that small, so the dense check rarely needs another round for them).
   static constexpr double kPointMargin = 3e-4;
+  /// ScreenTerms activates the inactive terms an iterate uses this much:
+  /// well before they bind, since each activation that finds a term broken
+  /// costs the interior-point method an iteration (measured on the TX90L
+  /// hello: 0.6 takes 56 iterations where 0.9 took 63-90).
+  static constexpr double kScreenUsage = 0.6;
 
   /// Points at the middle and end of every segment (and the jerk alone at
   /// the start of each and on both sides of every knot of the path). t_ref > 0 is the time unit. Fails (kInfeasible)
@@ -62,6 +67,11 @@ class SmoothTimingRows : public SegmentTimeModel {
   int Activate(const Eigen::VectorXd& v, double usage, int* added = nullptr);
   /// Activates every term (the Ipopt cross-check and tests).
   void ActivateAll();
+  /// For every parameter, the largest factor phi in (0, 1] by which its
+  /// window could be scaled with every term (active or not) still holding
+  /// with `margin` to spare (the share of its slack at rest, or of its jerk
+  /// limit), the minimum over the terms that touch it.
+  Eigen::VectorXd LocalScales(const Eigen::VectorXd& v, double margin) const;
   /// The profile of free parameters v (scaled).
   SmoothProfile Profile(const Eigen::VectorXd& v) const;
   /// Free parameters of a profile (scaled).
@@ -127,10 +137,20 @@ class SmoothTimingRows : public SegmentTimeModel {
   // Coefficient weights of x at the quadrature nodes of each segment (interior only).
   std::vector<std::array<std::array<double, 3>, ProfileQuadrature::kPoints>> quad_weights_;
   void AddTerm(const Term& t);
+  void ActivateTerm(int k);
   double Value(const Term& t, const Eigen::VectorXd& v, double* y_out = nullptr) const;
   std::vector<Term> terms_;
   std::vector<int> active_;        // indices into terms_, in activation order
+  std::vector<Term> active_terms_; // their copies, contiguous for the solver's passes
   std::vector<char> is_active_;
+  // Screening skips what cannot have come near: moved_ sums each parameter's
+  // changes between scanned iterates, and an inactive term needs no look
+  // while the sum of moved_ over its window stays below its recheck_at_
+  // (that sum at its last look plus its distance from activation there).
+  std::vector<double> recheck_at_;
+  Eigen::VectorXd last_screened_, moved_;
+  double WindowMoved(const VarWindow& w) const;
+  int Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added);
   std::map<std::pair<int, long>, bool> point_keys_;  // (segment, lambda * 1e9) -> jerk only
 };
 

@@ -207,6 +207,36 @@ Expected<Eigen::VectorXd> ShrinkToInterior(const SmoothTimingRows& rows, Eigen::
   return Eigen::VectorXd(inside * v);
 }
 
+// A cold start far outside the jerk limits (a jerk-free profile switches its
+// acceleration at once) is slowed where it breaks them, not everywhere: each
+// parameter by the factor its terms need (LocalScales), eroded and averaged
+// over a few neighbours so the slowdown itself adds little acceleration or
+// jerk, repeated while terms still break; the rest is a uniform shrink.
+Expected<Eigen::VectorXd> ShrinkLocallyToInterior(SmoothTimingRows& rows, Eigen::VectorXd v, double usage) {
+  const int n = rows.num_variables();
+  if (v.size() != n) return Internal("smooth profile start has the wrong size");
+  constexpr int kRadius = 2, kRounds = 6;
+  constexpr double kMargin = 0.05;
+  for (int i = 0; i < n; ++i) v[i] = std::isfinite(v[i]) ? std::max(v[i], 0.0) : 0.0;
+  for (int round = 0; round < kRounds; ++round) {
+    const Eigen::VectorXd phi = rows.LocalScales(v, kMargin);
+    if (phi.size() == 0 || phi.minCoeff() >= 1.0) break;
+    Eigen::VectorXd eroded(n), smooth(n);
+    for (int i = 0; i < n; ++i) {
+      const int lo = std::max(0, i - kRadius), hi = std::min(n, i + kRadius + 1);
+      eroded[i] = phi.segment(lo, hi - lo).minCoeff();
+    }
+    for (int i = 0; i < n; ++i) {
+      const int lo = std::max(0, i - kRadius), hi = std::min(n, i + kRadius + 1);
+      smooth[i] = eroded.segment(lo, hi - lo).mean();  // <= phi[i]: every eroded value in reach covers i
+    }
+    v = v.cwiseProduct(smooth);
+  }
+  // Terms the new shape comes near join before the uniform shrink.
+  rows.Activate(v, usage);
+  return ShrinkToInterior(rows, v);
+}
+
 Eigen::VectorXd SmoothStartFromNodes(const SmoothTimingRows& rows, const Eigen::VectorXd& node_y) {
   const int k = rows.segments();
   const auto y = [&](int node) {
@@ -231,7 +261,7 @@ namespace {
 struct Usage {
   double start = 0.5, solution = 0.9;
 };
-constexpr Usage kInteriorPointUsage{0.5, 0.9};
+constexpr Usage kInteriorPointUsage{SmoothTimingRows::kScreenUsage, 0.9};
 constexpr Usage kIpoptUsage{0.2, 0.6};
 constexpr int kMaxActivationRounds = 12;
 
@@ -255,7 +285,8 @@ Expected<TimingRound> SolveWithActiveTerms(SmoothTimingRows& rows, const Eigen::
   int activations = 0, passes = 0;
   for (int pass = 0;; ++pass) {
     ++passes;
-    auto start = ShrinkToInterior(rows, from);
+    auto start =
+        pass == 0 && !warm.valid ? ShrinkLocallyToInterior(rows, from, usage.start) : ShrinkToInterior(rows, from);
     if (!start.ok()) return start.status();
     auto solved = solve(*start, z, warm.valid || pass > 0);
     if (!solved.ok()) {

@@ -47,7 +47,7 @@ TEST_F(CliJerk, SolvesHoldTheShippedJerkLimitsByDefault) {
   const auto r = RunCommand(Cli() + Solve() + " --rate 1000 --out " + Quote(Path("t.csv")) + " --report " +
                             Quote(Path("r.json")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("jerk-limited: "));
+  EXPECT_THAT(r.out, HasSubstr("jerk-limited; the jerk-free time-optimal duration on this path is "));
   EXPECT_THAT(r.out, HasSubstr(", jerk "));
   const std::string csv = Slurp(Path("t.csv"));
   EXPECT_THAT(csv, HasSubstr("tau_joint4,qddd_joint1,qddd_joint2,qddd_joint3,qddd_joint4\n"));
