@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include "core/text.hpp"
 #include "io/sketch_io.hpp"
@@ -108,10 +109,15 @@ void App::ApplyLoad(LoadOutcome outcome) {
   if (static_cast<int>(joints.size()) == robot.model->nq()) q_ = Eigen::Map<const Eigen::VectorXd>(joints.data(), joints.size());
   playback_.time = 0.0;
   if (camera) {
-    viewport_.camera.target = camera->target;
-    viewport_.camera.distance = camera->distance;
-    viewport_.camera.yaw = camera->yaw;
-    viewport_.camera.pitch = camera->pitch;
+    // As the user left it: the first result of the scene's strokes does not refit it.
+    OrbitCamera saved = viewport_.camera;
+    saved.target = camera->target;
+    saved.distance = camera->distance;
+    saved.yaw = camera->yaw;
+    saved.pitch = camera->pitch;
+    RobotData posed(*state_.model());
+    (void)ForwardKinematics(*state_.model(), posed, DisplayedConfiguration());
+    viewport_.Restore(saved, state_, posed);
   } else {
     FitView();
   }
@@ -329,7 +335,12 @@ std::string App::autosave_path() const { return autosave_ ? autosave_->path() : 
 void App::MaybeAutosave(double now) {
   if (!autosave_ || !autosave_->enabled() || !state_.model()) return;
   // Saved half a second after the last edit (or new result), not on every frame of a drag.
-  const uint64_t key = state_.revision() * 2 + (has_current_result() ? 1 : 0);
+  // The camera is part of the session too: a move alone is saved as well.
+  const OrbitCamera& c = viewport_.camera;
+  const uint64_t camera = std::hash<std::string>{}(StrFormat("%.6g %.6g %.6g %.6g %.6g %.6g %.6g", c.target.x(),
+                                                             c.target.y(), c.target.z(), c.distance, c.yaw, c.pitch,
+                                                             static_cast<double>(state_.doc().plane)));
+  const uint64_t key = (state_.revision() * 2 + (has_current_result() ? 1 : 0)) ^ (camera * 0x9e3779b97f4a7c15ULL);
   if (key != autosave_key_seen_) {
     autosave_key_seen_ = key;
     autosave_changed_at_ = now;

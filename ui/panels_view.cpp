@@ -195,10 +195,7 @@ void App::OverlayViewport() {
   } else if (!loading.empty()) {
     top = loading + " ...";
   } else if (state_.solve_state() == SolveState::kCurrent && view) {
-    const double duration = view->result.trajectory.duration();
-    std::snprintf(buf, sizeof(buf), "t = %.2f / %.2f s   (sketch: %.2f s)", playback_.Shown(duration), duration,
-                  view->result.metrics.sketch_duration);
-    top = buf;
+    top = playback_.Readout(view->result.trajectory.duration(), view->result.metrics.sketch_duration);
   }
   dl->AddText(ImVec2(x0 + 12, vp->Pos.y + 10), IM_COL32(235, 235, 235, 255), top.c_str());
   const int hover = viewport_.hover_link();

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 namespace sketchmimic::ui {
 
@@ -22,6 +24,13 @@ struct Playback {
   }
   /// The time the robot is shown at: within [0, duration].
   double Shown(double duration) const { return std::clamp(time, 0.0, std::max(0.0, duration)); }
+  /// The viewport's readout, "t = 1.20 / 7.02 s   (sketch: 3.00 s)": the time
+  /// shown, never past the end while the last pose is held.
+  std::string Readout(double duration, double sketch_duration) const {
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "t = %.2f / %.2f s   (sketch: %.2f s)", Shown(duration), duration, sketch_duration);
+    return buf;
+  }
   /// Jumps to a time (clamped to the motion) and pauses or plays.
   void Seek(double t, double duration, bool play) {
     time = std::clamp(t, 0.0, std::max(0.0, duration));

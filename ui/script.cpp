@@ -132,6 +132,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"wait_solve", &ScriptPlayer::CmdWaitSolve},
       {"set", &ScriptPlayer::CmdSet},
       {"view", &ScriptPlayer::CmdView},
+      {"pause_at", &ScriptPlayer::CmdPauseAt},
       {"screenshot", &ScriptPlayer::CmdScreenshot},
       {"export", &ScriptPlayer::CmdExport},
       {"export_path", &ScriptPlayer::CmdExportPath},
@@ -359,6 +360,13 @@ bool ScriptPlayer::CmdView(App& app, ImGuiIO& io, const Command& c, std::istring
   std::string what, value;
   if (!(in >> what >> value)) return Fail(c, "view needs WHAT VALUE"), true;
   Report(c, app.SetView(what, value));
+  return true;
+}
+
+bool ScriptPlayer::CmdPauseAt(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double t = 0.0;
+  if (!(in >> t)) return Fail(c, "pause_at needs SECONDS"), true;
+  app.SetPlayback(t, false);
   return true;
 }
 

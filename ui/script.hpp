@@ -11,6 +11,7 @@
 //                                     the offsets (pixels from there) over SECONDS, release
 //   wait_solve [TIMEOUT_SECONDS]      set alpha|beta|gamma|control_points|limit_scale|jerk_limits VALUE
 //   view color speed|binding   view plot speed|phase   view joints position|acceleration
+//   pause_at SECONDS                  playback paused at that time (screenshots independent of solve speed)
 //   screenshot FILE                   export FILE [csv|json|ros|ros1] [RATE_HZ]     export_path FILE
 //   save_scene FILE   open_scene FILE   open_robot FILE   expect_result   quit
 //   point LINK [X Y Z]   (adds a mimicked point)     import_sketch FILE   (stroke of the active point)
@@ -87,6 +88,7 @@ class ScriptPlayer {
   bool CmdWaitSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdSet(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdView(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdPauseAt(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdScreenshot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExport(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExportPath(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

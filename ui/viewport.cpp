@@ -145,6 +145,15 @@ void Viewport::Fit(const EditorState& state, const RobotData& data) {
   grid_z_ = std::min(0.0, lo.z());
 }
 
+void Viewport::Restore(const OrbitCamera& saved, const EditorState& state, const RobotData& data) {
+  Fit(state, data);
+  camera.target = saved.target;
+  camera.distance = saved.distance;
+  camera.yaw = saved.yaw;
+  camera.pitch = saved.pitch;
+  camera_moved_ = true;
+}
+
 DrawingPlane Viewport::LookAt(const RobotModel& model, RobotData& data) {
   // A planar robot (all joint axes parallel) is viewed face on; others from a 3/4 view.
   (void)ForwardKinematics(model, data, model.NeutralConfiguration());

@@ -33,6 +33,10 @@ class Viewport {
 
   /// Frames the robot (its geometry at `data`), the strokes and the result's motion.
   void Fit(const EditorState& state, const RobotData& data);
+  /// Puts the camera where the user had it (a scene, a restored session):
+  /// the grid follows the robot as in Fit, and no automatic fit moves the
+  /// camera afterwards.
+  void Restore(const OrbitCamera& saved, const EditorState& state, const RobotData& data);
   /// Looks at a robot from where it is read best: face on for a planar arm,
   /// from a three-quarter view otherwise; returns the drawing plane that suits it.
   DrawingPlane LookAt(const RobotModel& model, RobotData& data);

@@ -2,6 +2,7 @@
 // one solve state that every label reads, cancel, and results whose display
 // samples were taken on the worker. Also run under ThreadSanitizer.
 #include "editor_state.hpp"
+#include "playback.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -161,4 +162,22 @@ TEST(EditorState, AFailedSolveSaysWhyAndKeepsTheLastResult) {
 }
 
 }  // namespace
+// Defect: the readout ran past the end ("t = 7.36 / 7.02 s") while the last
+// pose was held before the loop starts over.
+TEST(Playback, TheReadoutNeverRunsPastTheEnd) {
+  Playback p;
+  const double duration = 7.02;
+  for (int frame = 0; frame < 1000; ++frame) {
+    p.Advance(1.0 / 60.0, duration);
+    EXPECT_LE(p.Shown(duration), duration);
+    if (p.time > duration) EXPECT_EQ(p.Readout(duration, 3.0), "t = 7.02 / 7.02 s   (sketch: 3.00 s)");
+  }
+  p.loop = false;
+  p.playing = true;
+  p.time = duration - 0.01;
+  for (int frame = 0; frame < 100; ++frame) p.Advance(1.0 / 60.0, duration);
+  EXPECT_FALSE(p.playing);
+  EXPECT_EQ(p.Readout(duration, 3.0), "t = 7.02 / 7.02 s   (sketch: 3.00 s)");
+}
+
 }  // namespace sketchmimic::ui

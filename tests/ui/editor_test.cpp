@@ -14,6 +14,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "support/run_command.hpp"
@@ -319,6 +320,92 @@ TEST_F(Editor, TheSolveStatusNeverSticks) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Defect: reopening a scene changed the camera (the first result refitted
+// the view) and the drawing plane. A scene saved without its result, opened
+// and saved again after the solve, keeps both exactly.
+TEST_F(Editor, ReopeningASceneKeepsItsCameraAndDrawingPlane) {
+  std::ifstream in(SourcePath("assets/scenes/planar4_loops.scene.json"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  nlohmann::json scene = nlohmann::json::parse(ss.str());
+  scene["robot"] = SourcePath("robots/planar4.urdf");
+  scene.erase("result");  // opening solves it: the first result must not move the camera
+  scene["camera"] = {{"target", {0.4, -0.2, 0.9}}, {"distance", 7.5}, {"yaw", -1.1}, {"pitch", 0.6}};
+  scene["drawing_plane"] = "camera";
+  const std::string first = Path("first.scene.json"), second = Path("second.scene.json"), script = Path("reopen.txt");
+  std::ofstream(first) << scene.dump();
+  std::ofstream(script) << "open_scene " << first << "\n"
+                           "wait_solve 120\n"
+                           "expect_result\n"
+                           "wait 0.5\n"
+                           "save_scene " << second << "\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::ifstream saved_in(second);
+  const nlohmann::json saved = nlohmann::json::parse(saved_in);
+  ASSERT_TRUE(saved.contains("camera"));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(saved["camera"]["target"][i].get<double>(), scene["camera"]["target"][i].get<double>(), 1e-9) << i;
+  }
+  for (const char* key : {"distance", "yaw", "pitch"}) {
+    EXPECT_NEAR(saved["camera"][key].get<double>(), scene["camera"][key].get<double>(), 1e-9) << key;
+  }
+  EXPECT_EQ(saved["drawing_plane"], "camera");
+}
+
+// Defect: a restored session came back with an old camera, since only edits
+// were autosaved. Orbiting the view alone is saved too (after the same half
+// second), so a killed session restores the view it had.
+TEST_F(Editor, ACameraMoveAloneIsAutosaved) {
+  const std::string state = Path("state"), script = Path("orbit.txt");
+  std::ofstream(script) << "wait 0.3\n"
+                           "stroke tip 1.5 -40 -60 -120 -80 -200 -40 -240 40 -180 120 -80 140\n"
+                           "wait_solve 120\n"
+                           "wait 1.5\n"
+                           "move 700 150\n"
+                           "down left\n"
+                           "wait 0.1\n"
+                           "move 760 190\n"
+                           "wait 0.1\n"
+                           "move 820 230\n"
+                           "wait 0.1\n"
+                           "up left\n"
+                           "wait 100000\n";  // until killed
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::setenv("SKETCHMIMIC_STATE_DIR", state.c_str(), 1);
+    const std::string editor = BuiltExecutable("sketchmimic-editor"), robot = SourcePath("robots/planar4.urdf");
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(null_fd, 1);
+    ::dup2(null_fd, 2);
+    ::execl(editor.c_str(), editor.c_str(), "--headless", "--robot", robot.c_str(), "--script", script.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const std::string autosave = state + "/autosave-" + std::to_string(pid) + ".scene.json";
+  std::optional<double> first_yaw;
+  bool moved = false;
+  for (int i = 0; i < 900 && !moved; ++i) {
+    std::ifstream in(autosave);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const auto doc = nlohmann::json::parse(ss.str(), nullptr, false);
+    if (!doc.is_discarded() && doc.contains("result") && doc.contains("camera")) {
+      const double yaw = doc["camera"]["yaw"].get<double>();
+      if (!first_yaw) first_yaw = yaw;
+      moved = std::abs(yaw - *first_yaw) > 1e-3;
+    }
+    if (!moved) ::usleep(100000);
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(first_yaw.has_value()) << "no autosave with a result appeared at " << autosave;
+  EXPECT_TRUE(moved) << "the orbit alone was not autosaved";
+}
+
 // Jerk limits and the limit scale are undoable document settings: a margin
 // keeps every ratio (to the full limits) under it, the jerk toggle switches
 // between smooth and constant-acceleration timing, and the binding colouring,
@@ -330,6 +417,7 @@ TEST_F(Editor, LimitSettingsAndBindingViews) {
                            "expect_status none\n"
                            "expect jerk_limits 1\n"
                            "expect jerk_limited 1\n"
+                           "pause_at 0\n"  // the arm at the stroke's start, whatever the solve took
                            "view color binding\n"
                            "view plot phase\n"
                            "screenshot " << binding << "\n"
@@ -366,8 +454,10 @@ TEST_F(Editor, LimitSettingsAndBindingViews) {
   const int blue_speed = Count(by_speed, x0, y0, x1, y1, velocity_blue);
   const int stroke_binding = Count(by_binding, x0, y0, x1, y1, StrokeColour);
   const int stroke_speed = Count(by_speed, x0, y0, x1, y1, StrokeColour);
-  EXPECT_GT(blue_binding, 2 * blue_speed + 300) << blue_binding << " vs " << blue_speed;
-  EXPECT_GT(stroke_speed, 2 * stroke_binding + 300) << stroke_speed << " vs " << stroke_binding;
+  EXPECT_GT(blue_binding, 2 * blue_speed) << blue_binding << " vs " << blue_speed;
+  EXPECT_GT(blue_binding, 800) << "the executed path is hardly drawn";
+  EXPECT_GT(stroke_speed, 2 * stroke_binding) << stroke_speed << " vs " << stroke_binding;
+  EXPECT_GT(stroke_speed, 800) << "the strokes are hardly drawn";
   const std::string bad = Path("bad_view.txt");
   std::ofstream(bad) << "view color sideways\nquit\n";
   const auto refused = RunCommand(EditorCommand() + " --headless --size 640x480 --script " + Quote(bad));
