@@ -198,6 +198,7 @@ void App::Frame(int width, int height, double now) {
   PanelSidebar();
   SyncRobot();  // an undo in a panel may have switched the robot
   OverlayViewport();
+  PanelShortcuts();
   browser_.Draw();
   if (restore_offer_) {
     const RestoreChoice choice = DrawRestorePopup(*restore_offer_, restore_popup_);
@@ -225,11 +226,19 @@ void App::HandleKeys() {
   if (io.KeyCtrl && pressed('Z')) io.KeyShift ? state_.Redo() : state_.Undo();
   if (io.KeyCtrl && pressed('Y')) state_.Redo();
   if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) state_.CancelSolve();
+  if (pressed(kKeyF1)) show_shortcuts_ = !show_shortcuts_;
   if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && state_.doc().active_point >= 0) {
+    // Destructive, so it says what it did and how to take it back.
     Document& doc = state_.edit();
+    const RobotModel& model = *state_.model();
+    const RobotPoint& point = doc.points[doc.active_point].point;
+    const std::string name = point.link >= 0 && point.link < static_cast<int>(model.links().size())
+                                 ? model.links()[point.link].name
+                                 : "point";
     doc.points.erase(doc.points.begin() + doc.active_point);
     doc.active_point = doc.points.empty() ? -1 : 0;
     state_.CommitEdit();
+    SetMessage("deleted the point on " + name + " and its stroke (Ctrl+Z brings them back)", false);
   }
 }
 

@@ -75,6 +75,7 @@ class App {
   const ResultView* result() const { return state_.view(); }
   void SetPlayback(double time, bool playing);
   bool playing() const { return playback_.playing; }
+  bool shortcuts_shown() const { return show_shortcuts_; }
   void FitView();
   void SetWeights(double alpha, double beta, double gamma, int control_points);
   /// The limit settings of the document (an undoable edit; re-solves).
@@ -123,6 +124,7 @@ class App {
   void PlotPhasePlane(const ResultView& view, const RobotModel& model, float width, float height);
   void PanelExport();
   void OverlayViewport();
+  void PanelShortcuts();
 
   AppOptions options_;
   RobotLibrary library_;
@@ -156,6 +158,8 @@ class App {
   double last_now_ = -1.0;
   int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;
   bool show_plots_ = true;
+  bool show_shortcuts_ = false;  ///< The shortcut list (F1).
+  static constexpr int kKeyF1 = 290;  ///< GLFW_KEY_F1: the backend's key codes index ImGui's keys.
   int joint_plot_ = 0;
   bool speed_at_sketch_tempo_ = true;
   bool color_by_binding_ = false;  ///< Executed paths coloured by the binding limit instead of speed.

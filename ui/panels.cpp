@@ -85,6 +85,8 @@ void App::PanelRobot() {
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Fit view")) FitView();
+  ImGui::SameLine();
+  if (ImGui::Button("Keys (F1)")) show_shortcuts_ = !show_shortcuts_;
   if (ImGui::TreeNode("Joint sliders")) {
     ImGui::TextDisabled(state_.view() ? "(the result's motion is shown; pause to pose)" : "pose the robot by hand");
     for (int i = 0; i < model->nq() && i < q_.size(); ++i) {
@@ -180,7 +182,7 @@ void App::PanelSolver() {
   ImGui::SliderInt("control points", &doc.control_points, 4, 128);
   changed |= ImGui::IsItemDeactivatedAfterEdit();
   // A safety margin: plan with this share of every velocity, acceleration,
-  // jerk and torque limit (the metrics are then ratios to the scaled limits).
+  // jerk and torque limit (the metrics stay ratios to the full limits).
   float scale = static_cast<float>(doc.limit_scale);
   if (ImGui::SliderFloat("limit scale", &scale, 0.1f, 1.0f, "%.2f")) doc.limit_scale = std::clamp(scale, 0.1f, 1.0f);
   changed |= ImGui::IsItemDeactivatedAfterEdit();

@@ -9,6 +9,7 @@
 #include "app.hpp"
 #include "colors.hpp"
 #include "plots.hpp"
+#include "shortcuts.hpp"
 
 namespace sketchmimic::ui {
 
@@ -221,6 +222,28 @@ void App::OverlayViewport() {
   ImGui::PopStyleColor();
   ImGui::PopTextWrapPos();
   if (ImGui::SmallButton("dismiss")) message_.clear();
+  ImGui::End();
+}
+
+// [SECTION] Shortcut list (F1)
+
+void App::PanelShortcuts() {
+  if (!show_shortcuts_) return;
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + viewport_.x() + 20, vp->Pos.y + 40), ImGuiCond_Appearing);
+  if (ImGui::Begin("Shortcuts (F1)", &show_shortcuts_,
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+      for (const Shortcut& s : kShortcuts) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "%s", s.keys);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(s.action);
+      }
+      ImGui::EndTable();
+    }
+  }
   ImGui::End();
 }
 

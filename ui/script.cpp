@@ -128,6 +128,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"expect", &ScriptPlayer::CmdExpect},
       {"expect_robot", &ScriptPlayer::CmdExpectRobot},
       {"expect_status", &ScriptPlayer::CmdExpectStatus},
+      {"expect_message", &ScriptPlayer::CmdExpectMessage},
       {"undo", &ScriptPlayer::CmdUndo},
       {"wait_solve", &ScriptPlayer::CmdWaitSolve},
       {"set", &ScriptPlayer::CmdSet},
@@ -239,6 +240,7 @@ std::vector<int> ScriptPlayer::KeyCodes(const ImGuiIO& io, const std::string& te
   else if (name == "delete") key = io.KeyMap[ImGuiKey_Delete];
   else if (name == "escape") key = io.KeyMap[ImGuiKey_Escape];
   else if (name == "home") key = io.KeyMap[ImGuiKey_Home];
+  else if (name == "f1") key = 290;  // GLFW_KEY_F1
   else if (name.size() == 1) key = std::toupper(static_cast<unsigned char>(name[0]));
   if (key < 0) return {};
   codes.push_back(key);
@@ -287,6 +289,7 @@ bool ScriptPlayer::CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istri
   else if (name == "control_points") actual = d.control_points;
   else if (name == "playing") actual = app.playing() ? 1 : 0;
   else if (name == "limit_scale") actual = d.limit_scale;
+  else if (name == "shortcuts") actual = app.shortcuts_shown() ? 1 : 0;
   else if (name == "jerk_limits") actual = d.jerk_limits ? 1 : 0;
   else if (name == "jerk_limited" || name == "max_velocity") {
     const ResultView* view = app.state().view();
@@ -317,6 +320,13 @@ bool ScriptPlayer::CmdExpectStatus(App& app, ImGuiIO& io, const Command& c, std:
   if (text == "none" ? !status.empty() : status.find(text) == std::string::npos) {
     Fail(c, "the status is '" + status + "'");
   }
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectMessage(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string text;
+  std::getline(in >> std::ws, text);
+  if (app.message().find(text) == std::string::npos) Fail(c, "the message is '" + app.message() + "'");
   return true;
 }
 

@@ -19,10 +19,11 @@
 //                                none took half the wait (the UI did not block on the solver)
 //   expect_fails open_scene|import_sketch|open_bvh|open_robot|export FILE TEXT...
 //                                the operation fails with TEXT in its message, the document unchanged
-//   expect alpha|beta|gamma|control_points|limit_scale|jerk_limits|playing VALUE    a document setting,
+//   expect alpha|beta|gamma|control_points|limit_scale|jerk_limits|playing|shortcuts VALUE    a setting,
 //                                or playback (0 or 1); expect jerk_limited 0|1 (the result), expect
 //                                max_velocity VALUE (the result's worst velocity ratio is at most VALUE)
 //   expect_robot NAME   expect_status TEXT...|none (the solve state line)   undo
+//   expect_message TEXT...            the message box contains TEXT
 //   expect_points N   expect_restore_offer   expect_no_restore_offer   restore_autosave   discard_autosave
 //
 // Time is virtual (1/60 s per frame unless frame_rate says otherwise; ImGui's
@@ -88,6 +89,7 @@ class ScriptPlayer {
   bool CmdWaitSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdSet(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdView(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectMessage(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdPauseAt(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdScreenshot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExport(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

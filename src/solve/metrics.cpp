@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/text.hpp"
 #include "geometric/initial_path.hpp"
 #include "robot/robot_data.hpp"
 
@@ -92,6 +93,28 @@ std::string OutOfReachWarning(const std::vector<MimicTarget>& targets, double ge
                 "the robot stays %.3g m (RMS) from the sketch, which spans %.3g m: much of it is out of reach", rms,
                 extent);
   return buffer;
+}
+
+std::string TimeSpanWarning(const RobotModel& model, const std::vector<MimicTarget>& targets) {
+  if (targets.size() < 2) return {};
+  double start = -1e300, end = 1e300, longest = 0.0;
+  std::string spans;
+  for (const MimicTarget& t : targets) {
+    if (t.stroke.size() < 2) return {};
+    const double t0 = t.stroke.t.front(), t1 = t.stroke.t.back();
+    start = std::max(start, t0);
+    end = std::min(end, t1);
+    longest = std::max(longest, t1 - t0);
+    const int link = t.point.link;
+    const std::string name = link >= 0 && link < static_cast<int>(model.links().size()) ? model.links()[link].name
+                                                                                          : "a point";
+    spans += StrFormat("%s%s %.2f-%.2f s", spans.empty() ? "" : ", ", name.c_str(), t0, t1);
+  }
+  const double common = std::max(0.0, end - start);
+  if (common >= 0.98 * longest) return {};
+  return StrFormat("the strokes cover different times (%s): only their common %.2f s (%.2f-%.2f s) is mimicked, "
+                   "the rest of the longer strokes is left out",
+                   spans.c_str(), common, start, end);
 }
 
 }  // namespace sketchmimic

@@ -71,4 +71,10 @@ SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<MimicTarg
 /// tenth of the sketch's extent): much of it is out of reach. Empty otherwise.
 std::string OutOfReachWarning(const std::vector<MimicTarget>& targets, double geometric_mse);
 
+/// A warning when the strokes cover different times (the common span is
+/// under 98 % of the longest): only their common span is mimicked, so the
+/// rest of the longer strokes is left out, and the user must hear of it.
+/// Empty otherwise.
+std::string TimeSpanWarning(const RobotModel& model, const std::vector<MimicTarget>& targets);
+
 }  // namespace sketchmimic

@@ -138,6 +138,9 @@ SolveResult SketchSolver::Finish(const SolveOptions& options, const TimingResult
   // A sketch mostly out of reach is followed as closely as the robot can; say so.
   const std::string warning = OutOfReachWarning(targets_, m.geometric_mse);
   if (!warning.empty()) m.warnings.push_back(warning);
+  // Strokes of different lengths are never cut silently.
+  const std::string spans = TimeSpanWarning(*model_, targets_);
+  if (!spans.empty()) m.warnings.push_back(spans);
   return result;
 }
 

@@ -3,9 +3,13 @@
 // samples were taken on the worker. Also run under ThreadSanitizer.
 #include "editor_state.hpp"
 #include "playback.hpp"
+#include "shortcuts.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
 
 #include "io/sketch_io.hpp"
 #include "support/test_support.hpp"
@@ -178,6 +182,17 @@ TEST(Playback, TheReadoutNeverRunsPastTheEnd) {
   for (int frame = 0; frame < 100; ++frame) p.Advance(1.0 / 60.0, duration);
   EXPECT_FALSE(p.playing);
   EXPECT_EQ(p.Readout(duration, 3.0), "t = 7.02 / 7.02 s   (sketch: 3.00 s)");
+}
+
+// The in-app list and the user's guide say the same: every shortcut of
+// ui/shortcuts.hpp is in docs/editor.md.
+TEST(Shortcuts, EveryShortcutIsInTheGuide) {
+  std::ifstream in(testing::SourcePath("docs/editor.md"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string guide = ss.str();
+  ASSERT_FALSE(guide.empty());
+  for (const Shortcut& s : kShortcuts) EXPECT_NE(guide.find(std::string("| ") + s.keys + " |"), std::string::npos) << s.keys;
 }
 
 }  // namespace sketchmimic::ui

@@ -108,6 +108,35 @@ TEST(Degenerate, StrokeWhollyOutOfReachIsFollowedAsCloselyAsPossibleWithAWarning
   EXPECT_TRUE(ok->metrics.warnings.empty());
 }
 
+// Strokes of different lengths are mimicked over their common span, and the
+// result says so (the editor once cut a 5.9 s stroke to a 2.1 s one silently).
+TEST(Degenerate, StrokesOfDifferentLengthsSayWhatIsLeftOut) {
+  auto model = Planar4();
+  const Sketch loops = Loops();  // 3 s
+  Sketch short_one;
+  short_one.source = "short";
+  for (size_t k = 0; k < loops.size() && loops.t[k] <= 1.0; ++k) {
+    short_one.t.push_back(loops.t[k]);
+    short_one.x.push_back(loops.x[k] - Eigen::Vector3d(1.5, 0, 0));
+  }
+  auto solver = SketchSolver::Create(model, {MimicTarget{RobotPoint{*model->FindLink("tip")}, loops, 1.0},
+                                             MimicTarget{RobotPoint{*model->FindLink("link3")}, short_one, 1.0}});
+  ASSERT_TRUE(solver.ok()) << solver.status().message();
+  SolveOptions o;
+  o.timing.gamma = 0.01;
+  auto r = (*solver)->Solve(o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_FALSE(r->metrics.warnings.empty());
+  EXPECT_THAT(r->metrics.warnings.back(), HasSubstr("the strokes cover different times (tip 0.00-3.00 s, link3 0.00-1.00 s)"));
+  EXPECT_THAT(r->metrics.warnings.back(), HasSubstr("only their common 1.00 s"));
+  // Strokes over the same time have no such warning.
+  auto same = SketchSolver::Create(model, {MimicTarget{RobotPoint{*model->FindLink("tip")}, loops, 1.0}});
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(TimeSpanWarning(*model, {MimicTarget{RobotPoint{*model->FindLink("tip")}, loops, 1.0},
+                                     MimicTarget{RobotPoint{*model->FindLink("link3")}, loops, 1.0}}),
+            "");
+}
+
 TEST(Degenerate, PointOnTheFixedBaseIsRefused) {
   auto r = Solve(Planar4(), "base", Loops());
   ASSERT_FALSE(r.ok());

@@ -358,7 +358,9 @@ TEST_F(Editor, ReopeningASceneKeepsItsCameraAndDrawingPlane) {
 // were autosaved. Orbiting the view alone is saved too (after the same half
 // second), so a killed session restores the view it had.
 TEST_F(Editor, ACameraMoveAloneIsAutosaved) {
-  const std::string state = Path("state"), script = Path("orbit.txt");
+  // The session orbits the view after its last edit and saves a scene by hand
+  // (its camera is the one on screen); the autosave must come to hold that camera.
+  const std::string state = Path("state"), script = Path("orbit.txt"), by_hand = Path("by_hand.scene.json");
   std::ofstream(script) << "wait 0.3\n"
                            "stroke tip 1.5 -40 -60 -120 -80 -200 -40 -240 40 -180 120 -80 140\n"
                            "wait_solve 120\n"
@@ -371,6 +373,8 @@ TEST_F(Editor, ACameraMoveAloneIsAutosaved) {
                            "move 820 230\n"
                            "wait 0.1\n"
                            "up left\n"
+                           "wait 0.2\n"
+                           "save_scene " << by_hand << "\n"
                            "wait 100000\n";  // until killed
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
@@ -384,26 +388,56 @@ TEST_F(Editor, ACameraMoveAloneIsAutosaved) {
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  const std::string autosave = state + "/autosave-" + std::to_string(pid) + ".scene.json";
-  std::optional<double> first_yaw;
-  bool moved = false;
-  for (int i = 0; i < 900 && !moved; ++i) {
-    std::ifstream in(autosave);
+  const auto camera_of = [](const std::string& path) -> std::optional<nlohmann::json> {
+    std::ifstream in(path);
     std::stringstream ss;
     ss << in.rdbuf();
     const auto doc = nlohmann::json::parse(ss.str(), nullptr, false);
-    if (!doc.is_discarded() && doc.contains("result") && doc.contains("camera")) {
-      const double yaw = doc["camera"]["yaw"].get<double>();
-      if (!first_yaw) first_yaw = yaw;
-      moved = std::abs(yaw - *first_yaw) > 1e-3;
-    }
-    if (!moved) ::usleep(100000);
+    if (doc.is_discarded() || !doc.contains("camera")) return std::nullopt;
+    return doc["camera"];
+  };
+  const std::string autosave = state + "/autosave-" + std::to_string(pid) + ".scene.json";
+  std::optional<nlohmann::json> shown, saved;
+  for (int i = 0; i < 900 && !(shown && saved && *shown == *saved); ++i) {
+    if (!shown) shown = camera_of(by_hand);
+    saved = camera_of(autosave);
+    if (!(shown && saved && *shown == *saved)) ::usleep(100000);
   }
   ::kill(pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(first_yaw.has_value()) << "no autosave with a result appeared at " << autosave;
-  EXPECT_TRUE(moved) << "the orbit alone was not autosaved";
+  ASSERT_TRUE(shown.has_value()) << "the session did not save " << by_hand;
+  ASSERT_TRUE(saved.has_value()) << "no autosave appeared at " << autosave;
+  EXPECT_EQ(*saved, *shown) << "the orbit alone was not autosaved";
+}
+
+// Defect: Delete removed the active point without a word and was nowhere
+// documented. It says what it did and how to undo it, Ctrl+Z brings the point
+// back, and F1 (or the Keys button) lists every shortcut.
+TEST_F(Editor, DeleteSaysWhatItDidAndF1ListsTheShortcuts) {
+  const std::string script = Path("delete.txt"), png = Path("keys.png");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "expect_points 1\n"
+                           "key delete\n"
+                           "wait 0.1\n"
+                           "expect_points 0\n"
+                           "expect_message deleted the point on tip and its stroke (Ctrl+Z brings them back)\n"
+                           "key ctrl+z\n"
+                           "wait 0.1\n"
+                           "expect_points 1\n"
+                           "expect shortcuts 0\n"
+                           "key f1\n"
+                           "wait 0.1\n"
+                           "expect shortcuts 1\n"
+                           "screenshot " << png << "\n"
+                           "key f1\n"
+                           "wait 0.1\n"
+                           "expect shortcuts 0\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_EQ(LoadPng(png).width, 1280);
 }
 
 // Jerk limits and the limit scale are undoable document settings: a margin
