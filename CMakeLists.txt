@@ -57,6 +57,8 @@ pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 find_package(urdfdom REQUIRED)
 find_package(console_bridge QUIET)
 find_package(assimp REQUIRED)
+find_package(fcl REQUIRED)
+find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 QUIET)
@@ -72,7 +74,7 @@ target_include_directories(sketchmimic_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(sketchmimic_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(sketchmimic_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE PkgConfig::IPOPT PkgConfig::TINYXML2 ${urdfdom_LIBRARIES} console_bridge assimp::assimp
+  PRIVATE PkgConfig::IPOPT PkgConfig::TINYXML2 ${urdfdom_LIBRARIES} console_bridge assimp::assimp fcl ${QHULL_R_LIBRARY}
           nlohmann_json::nlohmann_json PkgConfig::STB yaml-cpp)
 target_compile_options(sketchmimic_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_compile_definitions(sketchmimic_core PUBLIC SKETCHMIMIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -7,6 +7,7 @@
   <link name="base">
     <visual><origin xyz="0 0 -0.15" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.3"/></geometry>
       <material name="base_grey"><color rgba="0.35 0.35 0.38 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.15" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.3"/></geometry></collision>
     <inertial><origin xyz="0 0 -0.15"/><mass value="20"/><inertia ixx="0.5" ixy="0" ixz="0" iyy="0.5" iyz="0" izz="0.5"/></inertial>
   </link>
   <link name="link1">
@@ -63,6 +64,7 @@
   </joint>
   <link name="tip">
     <visual><geometry><sphere radius="0.07"/></geometry><material name="tip_colour"><color rgba="0.95 0.85 0.2 1"/></material></visual>
+    <collision><geometry><sphere radius="0.07"/></geometry></collision>
   </link>
   <joint name="tip_joint" type="fixed"><parent link="link4"/><child link="tip"/><origin xyz="1.5 0 0" rpy="0 0 0"/></joint>
 </robot>

@@ -3,6 +3,7 @@
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
+#include "collision/clearance.hpp"
 #include "io/trajectory_io.hpp"
 
 namespace sketchmimic::cli {
@@ -12,8 +13,30 @@ namespace {
 struct CheckArgs {
   std::string robot, limits, traj, hold;
   double tolerance = 1e-3;
-  bool no_torque = false, no_jerk = false;
+  bool no_torque = false, no_jerk = false, self_collision = false;
+  CollisionArgs collision;
 };
+
+// Collisions at every row of the file (with --obstacles or --self-collision).
+// Returns whether every row keeps the margin.
+Expected<bool> CheckCollisions(const RobotModel& m, const SampledTrajectory& tr, const CheckArgs& a) {
+  CollisionArgs args = a.collision;
+  if (args.obstacles.empty() && !a.self_collision) args.no_collision = true;
+  if (args.obstacles.empty()) args.no_self_collision = false;
+  std::vector<std::string> warnings;
+  auto world = CollisionWorldFor(m, args, &warnings);
+  if (!world.ok()) return world.status();
+  PrintWarnings(warnings);
+  if (!*world || (*world)->empty()) return true;
+  std::vector<Eigen::VectorXd> q;
+  for (int k = 0; k < tr.samples(); ++k) q.push_back(tr.q.row(k).transpose());
+  const ClearanceReport report = CheckClearance(m, **world, q, tr.t);
+  std::printf("%s\n", DescribeClearance(report, "at every sample").c_str());
+  if (!report.clear()) {
+    std::printf("%zu of %d samples closer than the margin\n", report.violations.size(), report.samples);
+  }
+  return report.clear();
+}
 
 int RunCheck(const CheckArgs& a) {
   auto loaded = LoadRobotFor(a.robot, a.limits);
@@ -40,8 +63,10 @@ int RunCheck(const CheckArgs& a) {
                   end.at_start ? "starts" : "ends");
     }
   }
-  std::printf("%s\n", feasible ? "feasible" : "NOT feasible");
-  return feasible ? kExitOk : kExitFailure;
+  auto clear = CheckCollisions(m, *tr, a);
+  if (!clear.ok()) return ReportError(clear.status());
+  std::printf("%s\n", feasible && *clear ? "feasible" : (feasible ? "NOT collision-free" : "NOT feasible"));
+  return feasible && *clear ? kExitOk : kExitFailure;
 }
 
 }  // namespace
@@ -56,6 +81,9 @@ void RegisterCheckCommand(CLI::App& app, int& exit_code) {
   c->add_option("--tolerance", check.tolerance, "Accepted relative excess over a limit")->capture_default_str();
   c->add_flag("--no-torque", check.no_torque, "Ignore torque limits");
   c->add_flag("--no-jerk", check.no_jerk, "Ignore jerk limits");
+  AddCollisionOptions(c, check.collision);
+  c->add_flag("--self-collision", check.self_collision,
+              "Check links against each other (on with --obstacles unless --no-self-collision)");
   c->callback([&exit_code] { exit_code = RunCheck(check); });
 }
 

@@ -1,5 +1,7 @@
 #include "cli/cli_util.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <unistd.h>
 
 #include <cmath>
@@ -9,6 +11,8 @@
 #include <sstream>
 
 #include "core/text.hpp"
+#include "io/collision_io.hpp"
+#include "io/obstacles_io.hpp"
 #include "io/robot_loader.hpp"
 #include "io/trajectory_io.hpp"
 
@@ -149,6 +153,10 @@ void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
                 "result takes %.3f x)\n",
                 m.jerk_free_duration, m.duration / m.jerk_free_duration);
   }
+  if (m.clearance.checked) {
+    std::printf("%s; stage 1: %d penalty rounds, %d collision refinements\n", DescribeClearance(m.clearance).c_str(),
+                m.collision_rounds, m.collision_refinements);
+  }
   std::printf("solve %.1f ms (geometric %.1f ms, %d it; timing %.1f ms, %d it, %d refinements)\n", m.total_ms,
               m.geometric_ms, m.geometric_iterations, m.timing_ms, m.timing_iterations, m.timing_refinements);
 }
@@ -159,6 +167,43 @@ int WriteExport(const Expected<SampledTrajectory>& samples, const std::string& p
   if (!samples.ok()) return ReportError(samples.status());
   const Status status = WriteTrajectory(path, *samples, *format);
   return status.ok() ? kExitOk : ReportError(status);
+}
+
+void AddCollisionOptions(CLI::App* command, CollisionArgs& args) {
+  command->add_option("--obstacles", args.obstacles, "Obstacles JSON (planes, boxes, spheres, cylinders, meshes)");
+  command->add_option("--collision-margin", args.margin, "Distance every checked pair keeps (m)")->capture_default_str();
+  command->add_flag("--no-collision", args.no_collision, "Check no collisions at all");
+  command->add_flag("--no-self-collision", args.no_self_collision, "Do not check links against each other");
+}
+
+Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotModel& model, const CollisionArgs& args,
+                                                                  std::vector<std::string>* warnings) {
+  if (!(args.margin >= 0.0 && args.margin <= 1.0)) {
+    return InvalidInput("--collision-margin must be in [0, 1] m, got " + FormatNumber(args.margin));
+  }
+  if (args.no_collision) return std::shared_ptr<const CollisionWorld>();
+  ObstacleSet obstacles;
+  if (!args.obstacles.empty()) {
+    auto read = ReadObstaclesFile(args.obstacles);
+    if (!read.ok()) return read.status();
+    obstacles = std::move(*read);
+  }
+  CollisionOptions options;
+  options.self = !args.no_self_collision;
+  options.obstacles = true;
+  options.margin = args.margin;
+  return LoadCollisionWorld(model, obstacles, options, warnings);
+}
+
+std::string DescribeClearance(const ClearanceReport& r, const char* where) {
+  char text[320];
+  std::snprintf(text, sizeof(text), "%s %s: closest %s %s %.1f mm at t = %.3f s (margin %.0f mm)",
+                r.clear() ? "collision-free" : "COLLIDING", where, r.min_pair.c_str(),
+                r.min_distance < 0 ? "overlap" : "", std::abs(r.min_distance) * 1e3, r.min_time, r.margin * 1e3);
+  std::string out = text;
+  const size_t gap = out.find("  ");
+  if (gap != std::string::npos) out.erase(gap, 1);
+  return out;
 }
 
 }  // namespace sketchmimic::cli

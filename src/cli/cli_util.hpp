@@ -7,12 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "collision/collision_world.hpp"
 #include "core/progress.hpp"
 #include "core/status.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/robot_model.hpp"
 #include "solve/export.hpp"
 #include "solve/metrics.hpp"
+
+namespace CLI {
+class App;
+}
 
 namespace sketchmimic::cli {
 
@@ -28,6 +33,22 @@ int ReportError(const Status& status);
 
 /// Loads the robot and prints its warnings (no inertials, missing meshes...) on stderr.
 Expected<std::shared_ptr<const RobotModel>> LoadRobotFor(const std::string& urdf, const std::string& limits);
+
+/// Collision settings shared by solve and check.
+struct CollisionArgs {
+  std::string obstacles;          ///< --obstacles FILE.json
+  double margin = 0.01;           ///< --collision-margin (m)
+  bool no_collision = false;      ///< --no-collision: nothing is checked
+  bool no_self_collision = false; ///< --no-self-collision: links against obstacles only
+};
+/// Adds --obstacles, --collision-margin, --no-collision and --no-self-collision.
+void AddCollisionOptions(CLI::App* command, CollisionArgs& args);
+/// The collision world the arguments ask for (null: nothing to check);
+/// loading remarks are added to `warnings` (printed with the result's).
+Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotModel& model, const CollisionArgs& args,
+                                                                  std::vector<std::string>* warnings);
+/// "collision-free at 1 kHz: closest link2 / floor 12.0 mm at t = 1.204 s (margin 10 mm)".
+std::string DescribeClearance(const ClearanceReport& report, const char* where = "at 1 kHz");
 
 /// The model a solve plans with: without jerk limits for --no-jerk (or a
 /// method that cannot hold them), and every velocity, acceleration, jerk and

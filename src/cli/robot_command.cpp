@@ -3,10 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <string>
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
+#include "collision/collision_world.hpp"
+#include "io/collision_io.hpp"
+#include "io/collision_pairs_io.hpp"
 #include "io/robot_loader.hpp"
 
 namespace sketchmimic::cli {
@@ -50,6 +54,46 @@ int RunRobotInfo(const std::string& urdf, const std::string& limits) {
   return kExitOk;
 }
 
+// `sketchmimic robot collision-pairs ROBOT.urdf`: NAME.collision.json by
+// sampling the joint space; the "user" pairs of an existing file are kept.
+int RunCollisionPairs(const std::string& urdf, int samples, unsigned seed, const std::string& out) {
+  if (samples < 0 || samples > 10000000) {
+    return ReportError(InvalidInput("--samples must be in [0, 10000000], got " + std::to_string(samples)));
+  }
+  auto loaded = LoadRobot(urdf, RobotLoadOptions{});
+  if (!loaded.ok()) return ReportError(loaded.status());
+  const RobotModel& model = **loaded;
+  std::vector<std::string> warnings;
+  auto shapes = LoadRobotCollisionShapes(model, &warnings);
+  if (!shapes.ok()) return ReportError(shapes.status());
+  PrintWarnings(warnings);
+  const std::string path = out.empty() ? CollisionPairsPathFor(model.source_path()) : out;
+  std::vector<DisabledPair> user;
+  if (std::FILE* f = std::fopen(path.c_str(), "r")) {
+    std::fclose(f);
+    auto existing = ReadCollisionPairsFile(path);
+    if (!existing.ok()) return ReportError(existing.status());
+    for (const DisabledPair& p : existing->disabled) {
+      if (p.reason == "user") user.push_back(p);
+    }
+  }
+  auto pairs = ComputeCollisionPairs(model, *shapes, samples, seed, user);
+  if (!pairs.ok()) return ReportError(pairs.status());
+  const Status written = WriteCollisionPairsFile(*pairs, path);
+  if (!written.ok()) return ReportError(written);
+  std::map<std::string, int> count;
+  for (const DisabledPair& p : pairs->disabled) ++count[p.reason];
+  const size_t links = shapes->size();
+  std::printf("%s: %zu of %zu link pairs not checked (", path.c_str(), pairs->disabled.size(), links * (links - 1) / 2);
+  bool first = true;
+  for (const auto& [reason, n] : count) {
+    std::printf("%s%s %d", first ? "" : ", ", reason.c_str(), n);
+    first = false;
+  }
+  std::printf(") from %d samples\n", samples);
+  return kExitOk;
+}
+
 }  // namespace
 
 void RegisterRobotCommands(CLI::App& app, int& exit_code) {
@@ -61,6 +105,16 @@ void RegisterRobotCommands(CLI::App& app, int& exit_code) {
   info->add_option("urdf", urdf, "Robot URDF file")->required();
   info->add_option("--limits", limits, "Limits JSON (default: NAME.limits.json next to the URDF)");
   info->callback([&exit_code] { exit_code = RunRobotInfo(urdf, limits); });
+  CLI::App* pairs = robot->add_subcommand(
+      "collision-pairs", "Write NAME.collision.json: link pairs never checked (adjacent, always or never in collision)");
+  static std::string pairs_urdf, pairs_out;
+  static int samples = 20000;
+  static unsigned seed = 1;
+  pairs->add_option("urdf", pairs_urdf, "Robot URDF file")->required();
+  pairs->add_option("--samples", samples, "Random configurations to sample")->capture_default_str();
+  pairs->add_option("--seed", seed, "Random seed")->capture_default_str();
+  pairs->add_option("--out", pairs_out, "Output file (default: NAME.collision.json next to the URDF)");
+  pairs->callback([&exit_code] { exit_code = RunCollisionPairs(pairs_urdf, samples, seed, pairs_out); });
 }
 
 }  // namespace sketchmimic::cli

@@ -24,6 +24,7 @@ struct SolveArgs {
   int control_points = 16, segments = 0, max_iterations = 200;
   double max_seconds = 600.0, max_duration = 3600.0, limit_scale = 1.0;
   bool no_torque = false, no_jerk = false, allow_infeasible = false, quiet = false;
+  CollisionArgs collision;
 
   ExportOptions Export() const {
     ExportOptions e;
@@ -138,11 +139,15 @@ int RunSolve(const SolveArgs& a) {
   if (auto format = ParseTrajectoryFormat(a.format); !format.ok()) return ReportError(format.status());
   if (a.method == "pollard") return RunPollard(a, *model, *targets);
   if (a.method == "coupled" || a.method == "iterative") return RunBaseline(a, *model, *targets);
+  std::vector<std::string> collision_warnings;
+  auto world = CollisionWorldFor(**model, a.collision, &collision_warnings);
+  if (!world.ok()) return ReportError(world.status());
   auto solver = SketchSolver::Create(*model, std::move(targets).value());
   if (!solver.ok()) return ReportError(solver.status());
   SolveOptions options;
   options.geometric.alpha = a.alpha;
   options.geometric.control_points = a.control_points;
+  options.geometric.collision = *world;
   options.timing.beta = a.beta;
   options.timing.gamma = a.gamma;
   options.timing.segments = a.segments;
@@ -152,6 +157,7 @@ int RunSolve(const SolveArgs& a) {
   EndProgress(!a.quiet);
   if (!result.ok()) return ReportError(result.status());
   if (!a.quiet) PrintSummary(**model, OfFullLimits(result->metrics, a.limit_scale));
+  PrintWarnings(collision_warnings);
   PrintWarnings(result->metrics.warnings);
   if (const int code = WriteSideFiles(a, **model, result->metrics, &result->trajectory.path); code != kExitOk) {
     return code;
@@ -190,6 +196,7 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
   s->add_option("--limit-scale", solve.limit_scale,
                  "Plan with this fraction (0..1] of every velocity, acceleration, jerk and torque limit")
       ->capture_default_str();
+  AddCollisionOptions(s, solve.collision);
   s->add_flag("--no-torque", solve.no_torque, "Ignore torque limits");
   s->add_flag("--no-jerk", solve.no_jerk, "Ignore jerk limits (constant-acceleration segments, as in the paper)");
   s->add_flag("--allow-infeasible", solve.allow_infeasible, "Write the trajectory even if it breaks a limit");

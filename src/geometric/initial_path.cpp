@@ -64,11 +64,25 @@ Expected<Eigen::MatrixXd> FitControlPointsToIk(const RobotModel& model, RobotDat
   return ClampRowsToLimits(model, normal.ldlt().solve(rhs));
 }
 
+// Mean depth below the margin over 100 points of the path (0 when clear).
+double MeanDepth(const RobotModel& model, RobotData& data, const CollisionWorld& world, const JointPath& path) {
+  constexpr int kSamples = 100;
+  const double margin = world.options().margin;
+  std::vector<PairDistance> near;
+  double sum = 0.0;
+  for (int i = 0; i <= kSamples; ++i) {
+    if (!ForwardKinematics(model, data, path.Position(static_cast<double>(i) / kSamples)).ok()) return INFINITY;
+    world.Distances(model, data, margin, &near);
+    for (const PairDistance& d : near) sum += margin - d.distance;
+  }
+  return sum / (kSamples + 1);
+}
+
 }  // namespace
 
 Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                                const SketchParameterization& sketch, const BSplineBasis& basis,
-                                               int num_seeds, unsigned seed) {
+                                               int num_seeds, unsigned seed, const CollisionWorld* world) {
   SM_RETURN_IF_ERROR(CheckHasJoints(model));
   SM_RETURN_IF_ERROR(ValidateTargets(model, targets));
   if (static_cast<int>(targets.size()) != sketch.num_sketches()) return InvalidInput("one sketch per target is needed");
@@ -82,7 +96,13 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
   Eigen::MatrixXd best;
   double best_error = INFINITY;
   std::vector<IkTarget> ik_targets(targets.size());
-  for (int trial = 0; trial < std::max(1, num_seeds); ++trial) {
+  const bool clear = world && !world->empty();
+  auto score = [&](const Eigen::MatrixXd& cp) {
+    const JointPath path{basis, cp};
+    const double error = GeometricError(model, data, targets, sketch, path, 200);
+    return clear ? error + 10.0 * MeanDepth(model, data, *world, path) : error;
+  };
+  for (int trial = 0; trial < std::max(1, num_seeds) * (clear ? 2 : 1); ++trial) {
     Eigen::VectorXd q = model.NeutralConfiguration();
     if (trial > 0) {
       for (int j = 0; j < model.nq(); ++j) {
@@ -104,7 +124,7 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
       q = ik->q;
       cp.row(i) = q.transpose();
     }
-    const double error = GeometricError(model, data, targets, sketch, JointPath{basis, cp}, 200);
+    const double error = score(cp);
     if (error < best_error) {
       best_error = error;
       best = cp;
@@ -115,7 +135,7 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
     // fits control points to those configurations by least squares.
     auto fitted = FitControlPointsToIk(model, data, targets, sketch, JointPath{basis, cp});
     if (!fitted.ok()) return fitted.status();
-    const double fitted_error = GeometricError(model, data, targets, sketch, JointPath{basis, *fitted}, 200);
+    const double fitted_error = score(*fitted);
     if (fitted_error < best_error) {
       best_error = fitted_error;
       best = *fitted;

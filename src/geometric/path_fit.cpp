@@ -1,10 +1,12 @@
 #include "geometric/path_fit.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "core/guard.hpp"
 #include "optim/bounded_newton.hpp"
+#include "geometric/collision_term.hpp"
 #include "geometric/initial_path.hpp"
 #include "ik/ik.hpp"
 #include "optim/nlp.hpp"
@@ -64,13 +66,27 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
       }
     }
   }
+  void SetInitialPoint(ConstVec z) {
+    ToControlPoints(z);
+    initial_ = cp_;
+  }
   void InitialPoint(Vec z) const override {
     for (int a = 0; a < ncp_; ++a) z.segment(a * nq_, nq_) = initial_.row(a).transpose();
   }
 
+  /// The clearance term (null: none); not owned.
+  void set_collision(CollisionTerm* collision) { collision_ = collision; }
+
+  /// f_x at z (0 without a clearance term).
+  double ClearanceValue(ConstVec z) {
+    if (!collision_) return 0.0;
+    ToControlPoints(z);
+    return collision_->Value(cp_);
+  }
+
   bool Objective(ConstVec z, double& f) override {
     const auto [fg, fc] = Terms(z);
-    f = scale_ * (fg + alpha_ * fc);
+    f = scale_ * (fg + alpha_ * fc + ClearanceValue(z));
     return std::isfinite(f);
   }
 
@@ -109,6 +125,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
       const Eigen::VectorXd hg = gram_ * cp_.col(j);
       for (int a = 0; a < ncp_; ++a) grad[a * nq_ + j] += 2.0 * alpha_ * hg[a];
     }
+    if (collision_ && !collision_->AddDerivatives(cp_, grad, [](int, int, const Eigen::MatrixXd&) {})) return false;
     grad *= scale_;
     return true;
   }
@@ -150,6 +167,10 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
         if (gram_(a, b) != 0.0) add(a, b, Eigen::MatrixXd((2.0 * alpha_ * gram_(a, b)) * Eigen::MatrixXd::Identity(nq_, nq_)));
       }
     }
+    if (collision_) {
+      Eigen::VectorXd unused = Eigen::VectorXd::Zero(num_variables());
+      if (!collision_->AddDerivatives(cp_, unused, add)) return false;
+    }
     return true;
   }
 
@@ -166,7 +187,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   int bandwidth() const override { return 4 * nq_ - 1; }
   bool Value(const Eigen::VectorXd& z, double& f) override {
     const auto [fg, fc] = Terms(z);
-    f = fg + alpha_ * fc;
+    f = fg + alpha_ * fc + ClearanceValue(z);
     return std::isfinite(f);
   }
   bool Derivatives(const Eigen::VectorXd& z, Eigen::VectorXd& gradient, BandMatrix& hessian) override {
@@ -247,6 +268,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   Eigen::VectorXd q_, g_q_;
   Eigen::Matrix3Xd jacobian_;
   double scale_ = 1.0;
+  CollisionTerm* collision_ = nullptr;
 };
 
 // The targets against the robot and the parameterization (target k follows sketch k).
@@ -358,6 +380,50 @@ Expected<Eigen::VectorXd> SolveByIpopt(PathFitProblem& problem, const GeometricO
   return solved.point.x;
 }
 
+// The clearance term at stage 1's collision points: the collocation points
+// and the dense check's extra points.
+std::unique_ptr<CollisionTerm> MakeCollisionTerm(const RobotModel& model, const GeometricOptions& options,
+                                                 const BSplineBasis& basis, int collocation) {
+  std::vector<double> s = UniformParameters(collocation);
+  for (double extra : options.collision_points) s.push_back(std::clamp(extra, 0.0, 1.0));
+  std::sort(s.begin(), s.end());
+  auto term = std::make_unique<CollisionTerm>(model, *options.collision, basis, s, options.collision->options().margin);
+  term->set_weight(options.collision_weight);
+  return term;
+}
+
+// After a solve with the clearance term: raises its weight tenfold and
+// re-solves (warm) until every checked pair keeps the margin at the collision
+// points, or the weight reaches its cap (the result then says how close it came).
+Expected<Eigen::VectorXd> KeepClear(PathFitProblem& problem, CollisionTerm& term, const GeometricOptions& options,
+                                    Eigen::VectorXd z, GeometricResult& result, const ProgressCallback& progress,
+                                    const StopToken& stop) {
+  constexpr double kTolerance = 1e-4;  // metres below the margin still counted as keeping it
+  constexpr double kMaxWeight = 1e10;
+  PathClearance clearance = term.Clearance(problem.ControlPoints(z));
+  while (clearance.distance < term.margin() - kTolerance && term.weight() * 10.0 <= kMaxWeight) {
+    term.set_weight(term.weight() * 10.0);
+    GeometricResult inner;
+    problem.SetInitialPoint(z);
+    auto solved = options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory
+                      ? SolveByNewton(problem, options, inner, progress, stop)
+                      : SolveByIpopt(problem, options, inner, progress, stop);
+    if (!solved.ok()) return solved.status();
+    z = *solved;
+    result.iterations += inner.iterations;
+    result.solve_ms += inner.solve_ms;
+    ++result.collision_rounds;
+    clearance = term.Clearance(problem.ControlPoints(z));
+  }
+  result.collision_checked = true;
+  result.collision_points = static_cast<int>(term.points().size());
+  result.collision_weight = term.weight();
+  result.clearance = clearance.distance;
+  result.clearance_s = clearance.s;
+  result.clearance_pair = options.collision->PairName(clearance.pair);
+  return z;
+}
+
 }  // namespace
 
 Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
@@ -376,7 +442,8 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
       result.path.basis = options.curvature_knots
                               ? CurvatureBasedBasis(sketch.curves(), options.control_points, options.knots)
                               : BSplineBasis::Uniform(options.control_points);
-      auto cp = InitialControlPoints(model, targets, sketch, result.path.basis, options.ik_seeds, options.seed);
+      auto cp = InitialControlPoints(model, targets, sketch, result.path.basis, options.ik_seeds, options.seed,
+                                     options.collision.get());
       if (!cp.ok()) return cp.status();
       initial = *cp;
     }
@@ -391,10 +458,21 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
     }
     result.init_ms = Ms(t0);
     if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
+    std::unique_ptr<CollisionTerm> term;
+    if (options.collision && !options.collision->empty()) {
+      term = MakeCollisionTerm(model, options, result.path.basis, collocation);
+      problem.set_collision(term.get());
+    }
     const bool newton = options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory;
     auto solved = newton ? SolveByNewton(problem, options, result, progress, stop)
                          : SolveByIpopt(problem, options, result, progress, stop);
     if (!solved.ok()) return solved.status();
+    if (term) {
+      auto cleared = KeepClear(problem, *term, options, *solved, result, progress, stop);
+      if (!cleared.ok()) return cleared.status();
+      solved = std::move(cleared);
+      problem.set_collision(nullptr);  // the errors below are f_g and f_c alone
+    }
     // Ipopt keeps iterates strictly inside the bounds up to its bound relaxation; clamp exactly.
     result.path.control_points = ClampRowsToLimits(model, problem.ControlPoints(*solved));
     const Eigen::VectorXd z =

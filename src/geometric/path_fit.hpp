@@ -12,8 +12,10 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "collision/collision_world.hpp"
 #include "core/progress.hpp"
 #include "core/status.hpp"
 #include "robot/kinematics.hpp"
@@ -50,6 +52,14 @@ struct GeometricOptions {
   GeometricSolver solver = GeometricSolver::kBoundedNewton;
   int max_iterations = 200;
   double tolerance = 1e-9;         ///< Relative to the initial objective.
+  /// Pairs that keep `margin` apart (null or empty: no clearance term, and
+  /// stage 1 costs what it costs without collisions).
+  std::shared_ptr<const CollisionWorld> collision;
+  /// Extra collision points beyond the collocation points (from the dense
+  /// check's refinement), in [0, 1].
+  std::vector<double> collision_points;
+  /// The clearance penalty's first weight (raised tenfold until the margin holds).
+  double collision_weight = 1e3;
 
   bool operator==(const GeometricOptions& other) const = default;
 };
@@ -74,6 +84,15 @@ struct GeometricResult {
   double init_ms = 0.0;            ///< Knots and IK-seeded initial path.
   double solve_ms = 0.0;           ///< The solver (bounded Newton or Ipopt).
   PathFitStatus status = PathFitStatus::kConverged;
+  /// With a collision world: the closest pair at the collision points, the
+  /// penalty weight that held the margin and the re-solves it took.
+  bool collision_checked = false;
+  double clearance = 0.0;
+  double clearance_s = 0.0;
+  std::string clearance_pair;
+  double collision_weight = 0.0;
+  int collision_rounds = 0;
+  int collision_points = 0;
 };
 
 /// Runs stage 1. With `warm_start` (a path with the same number of control

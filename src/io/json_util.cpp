@@ -1,18 +1,47 @@
 #include "io/json_util.hpp"
 
+#include <algorithm>
 #include <set>
 #include <vector>
 
 namespace sketchmimic {
 
-Expected<nlohmann::json> ParseJson(const std::string& text, const std::string& source) {
+namespace {
+
+// Thrown by the parser callback to stop at the first value nested too deep.
+struct TooDeep {};
+
+}  // namespace
+
+bool IsFreeTextKey(const std::string& key) {
+  return key.rfind('_', 0) == 0 || key == "comment" || key == "source" || key == "notes";
+}
+
+std::string ShownJson(const nlohmann::json& value) {
+  const std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return text.size() <= 60 ? text : text.substr(0, 57) + "...";
+}
+
+bool IsOneLineName(const nlohmann::json& value, size_t max_chars) {
+  if (!value.is_string()) return false;
+  const std::string& s = value.get_ref<const std::string&>();
+  if (s.empty() || s.size() > max_chars) return false;
+  return std::none_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+}
+
+Expected<nlohmann::json> ParseJson(const std::string& text, const std::string& source, int max_depth) {
   using json = nlohmann::json;
   std::vector<std::set<std::string>> keys;  // one set per open object
   std::string duplicate;
-  const json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
+  // `depth` counts the containers open around the event's value (0 at the top level).
+  const json::parser_callback_t callback = [&](int depth, json::parse_event_t event, json& parsed) {
     switch (event) {
       case json::parse_event_t::object_start:
+        if (max_depth > 0 && depth >= max_depth) throw TooDeep{};
         keys.emplace_back();
+        break;
+      case json::parse_event_t::array_start:
+        if (max_depth > 0 && depth >= max_depth) throw TooDeep{};
         break;
       case json::parse_event_t::object_end:
         if (!keys.empty()) keys.pop_back();
@@ -32,6 +61,8 @@ Expected<nlohmann::json> ParseJson(const std::string& text, const std::string& s
     json doc = json::parse(text, callback);
     if (!duplicate.empty()) return InvalidInput(source + ": duplicate key \"" + duplicate + "\"");
     return doc;
+  } catch (const TooDeep&) {
+    return InvalidInput(source + ": nested deeper than the reader's limit of " + std::to_string(max_depth) + " levels");
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     const size_t pos = what.find("] ");

@@ -10,8 +10,20 @@
 namespace sketchmimic {
 
 /// Parses text as JSON. Errors: "source: parse error at line L, column C: ...",
-/// "source: number 1e999 is out of range", "source: duplicate key "k"".
-Expected<nlohmann::json> ParseJson(const std::string& text, const std::string& source);
+/// "source: number 1e999 is out of range", "source: duplicate key "k"", and,
+/// when max_depth > 0, "source: nested deeper than the reader's limit of N
+/// levels" (the top-level value is level 1).
+Expected<nlohmann::json> ParseJson(const std::string& text, const std::string& source, int max_depth = 0);
+
+/// Keys every reader accepts as free text: "_...", "comment", "source", "notes".
+bool IsFreeTextKey(const std::string& key);
+
+/// A JSON value for a message: its text, cut to about 60 characters.
+std::string ShownJson(const nlohmann::json& value);
+
+/// True for a non-empty string of at most `max_chars` without control characters
+/// (names and paths that go into one-line messages).
+bool IsOneLineName(const nlohmann::json& value, size_t max_chars);
 
 /// Runs a reader body; a nlohmann or standard exception thrown inside becomes
 /// kInvalidInput naming the source (a backstop: readers check types first).

@@ -59,7 +59,7 @@ Expected<RobotModel> ApplyLimitsJsonUnguarded(const RobotModel& model, const std
         DofLimits& l = updated.limits[dof];
         (key == "acceleration" ? l.acceleration : key == "velocity" ? l.velocity : key == "jerk" ? l.jerk : l.effort) = value;
       }
-    } else if (key.rfind("_", 0) == 0 || key == "comment" || key == "source" || key == "notes") {
+    } else if (IsFreeTextKey(key)) {
       // Free-form documentation keys.
     } else {
       return InvalidInput(source_name + ": unknown key \"" + key +

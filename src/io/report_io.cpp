@@ -27,6 +27,19 @@ std::string FormatReportJson(const SolveMetrics& m) {
   for (const BindingJoint& j : m.binding.top_joints) joints.push_back({{"joint", j.name}, {"share", j.share}});
   doc["binding"] = {{"share", share}, {"joints", joints}};
   if (m.jerk_limited) doc["jerk_free_duration"] = m.jerk_free_duration;
+  if (m.clearance.checked) {
+    const ClearanceReport& c = m.clearance;
+    doc["collision"] = {{"collision_free", c.clear()},
+                        {"margin", c.margin},
+                        {"min_distance", c.min_distance},
+                        {"min_pair", c.min_pair},
+                        {"min_time", c.min_time},
+                        {"samples", c.samples},
+                        {"samples_within_margin", c.violations.size()},
+                        {"stage1_clearance", m.stage1_clearance},
+                        {"stage1_penalty_rounds", m.collision_rounds},
+                        {"refinements", m.collision_refinements}};
+  }
   doc["solve_ms"] = {{"geometric", m.geometric_ms}, {"timing", m.timing_ms}, {"total", m.total_ms}};
   doc["iterations"] = {{"geometric", m.geometric_iterations}, {"timing", m.timing_iterations}};
   doc["timing_refinements"] = m.timing_refinements;

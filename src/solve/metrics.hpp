@@ -9,6 +9,7 @@
 #include "robot/robot_model.hpp"
 #include "sketch/parameterization.hpp"
 #include "sketch/target.hpp"
+#include "collision/clearance.hpp"
 #include "timing/binding.hpp"
 #include "timing/feasibility.hpp"
 #include "timing/time_optimizer.hpp"
@@ -42,9 +43,15 @@ struct SolveMetrics {
   bool jerk_limited = false;        ///< Stage 2 held jerk limits (continuous acceleration).
   double jerk_free_duration = 0.0;  ///< The jerk-free time-optimal duration (s), when jerk-limited.
   BindingSummary binding;           ///< Which limits bind how much of the time (timing/binding.hpp).
+  ClearanceReport clearance;        ///< The 1 kHz collision check (checked: a collision world was given).
+  int collision_refinements = 0;    ///< Stage-1 re-solves with collision points where the check failed.
+  double stage1_clearance = 0.0;    ///< Closest pair at stage 1's collision points (m).
+  int collision_rounds = 0;         ///< Stage 1's penalty rounds (weight raised tenfold each).
   std::vector<std::string> warnings;  ///< E.g. a sketch mostly out of reach.
 
-  ResultStatus status() const { return feasible ? ResultStatus::kOk : ResultStatus::kInfeasible; }
+  /// No checked pair came closer than the margin at 1 kHz (true when nothing was checked).
+  bool collision_free() const { return !clearance.checked || clearance.clear(); }
+  ResultStatus status() const { return feasible && collision_free() ? ResultStatus::kOk : ResultStatus::kInfeasible; }
 };
 
 /// The metrics of a plan made within limit_scale x the robot's limits, with

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/guard.hpp"
+#include "solve/collision_check.hpp"
 
 namespace sketchmimic {
 
@@ -55,13 +56,21 @@ void SketchSolver::Reset() {
   last_timing_.reset();
   geometric_.reset();
   timing_solver_.reset();
+  extra_collision_points_.clear();
 }
 
 Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, const ProgressCallback& progress,
                                         const StopToken& stop, double& ms) {
   if (progress) progress(ProgressReport{SolveStage::kInitialization, 0, 0.0, 0.0, {}});
   const auto tg = std::chrono::steady_clock::now();
-  auto fitted = FitPath(*model_, targets_, param_, options.geometric, warm ? &geometric_->path : nullptr, progress, stop);
+  GeometricOptions geometric = options.geometric;
+  geometric.collision_points.insert(geometric.collision_points.end(), extra_collision_points_.begin(),
+                                    extra_collision_points_.end());
+  // A refinement starts where the last penalty rounds ended.
+  if (!extra_collision_points_.empty() && geometric_) {
+    geometric.collision_weight = std::max(geometric.collision_weight, geometric_->collision_weight);
+  }
+  auto fitted = FitPath(*model_, targets_, param_, geometric, warm ? &geometric_->path : nullptr, progress, stop);
   if (!fitted.ok()) return fitted.status();
   geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
   last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
@@ -105,7 +114,24 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     const auto tt = std::chrono::steady_clock::now();
     auto timing = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
     if (!timing.ok()) return timing.status();
+    ClearanceReport clearance;
+    int collision_refinements = 0;
+    if (options.geometric.collision && !options.geometric.collision->empty()) {
+      auto cleared = KeepClearDensely(options, std::move(*timing), &clearance, &collision_refinements, progress, stop);
+      if (!cleared.ok()) return cleared.status();
+      timing = std::move(cleared);
+    }
     SolveResult result = Finish(options, *timing);
+    if (clearance.checked) {
+      result.metrics.clearance = clearance;
+      result.metrics.collision_refinements = collision_refinements;
+      result.metrics.stage1_clearance = geometric_->clearance;
+      result.metrics.collision_rounds = geometric_->collision_rounds;
+      if (!clearance.clear()) result.metrics.warnings.push_back(ClearanceWarning(clearance));
+      const std::string gave_way =
+          GaveWayWarning(*model_, *options.geometric.collision, targets_, param_, geometric_->path);
+      if (!gave_way.empty()) result.metrics.warnings.push_back(gave_way);
+    }
     SolveMetrics& m = result.metrics;
     m.geometric_ms = geometric_ms;
     m.timing_ms = Ms(tt);
@@ -115,6 +141,27 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     m.timing_warm = reuse_timing;
     return result;
   });
+}
+
+Expected<TimingResult> SketchSolver::KeepClearDensely(const SolveOptions& options, TimingResult timing,
+                                                     ClearanceReport* report, int* rounds,
+                                                     const ProgressCallback& progress, const StopToken& stop) {
+  constexpr int kCollisionRounds = 3;
+  const CollisionWorld& world = *options.geometric.collision;
+  for (*rounds = 0;; ++*rounds) {
+    std::vector<double> s;
+    *report = CheckTrajectoryClearance(*model_, world, Trajectory{geometric_->path, timing.scaling}, &s);
+    if (report->clear() || *rounds == kCollisionRounds) return timing;
+    // Collision points where the check failed, and halfway to their neighbours.
+    for (double v : s) extra_collision_points_.push_back(v);
+    double ms = 0.0;
+    auto iterations = RunStageOne(options, /*warm=*/true, progress, stop, ms);
+    if (!iterations.ok()) return iterations.status();
+    SM_RETURN_IF_ERROR(PrepareStageTwo(options));
+    auto retimed = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
+    if (!retimed.ok()) return retimed.status();
+    timing = std::move(*retimed);
+  }
 }
 
 SolveResult SketchSolver::Finish(const SolveOptions& options, const TimingResult& timing) const {

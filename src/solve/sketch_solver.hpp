@@ -58,6 +58,10 @@ class SketchSolver {
                             const StopToken& stop, double& ms);
   Status PrepareStageTwo(const SolveOptions& options);
   SolveResult Finish(const SolveOptions& options, const TimingResult& timing) const;
+  // The 1 kHz collision check; where it fails, stage 1 re-runs with collision
+  // points there and stage 2 after it (at most kCollisionRounds times).
+  Expected<TimingResult> KeepClearDensely(const SolveOptions& options, TimingResult timing, ClearanceReport* report,
+                                          int* rounds, const ProgressCallback& progress, const StopToken& stop);
 
   std::shared_ptr<const RobotModel> model_;
   std::vector<MimicTarget> targets_;
@@ -68,6 +72,7 @@ class SketchSolver {
   std::unique_ptr<GeometricResult> geometric_;
   std::unique_ptr<TimingSolver> timing_solver_;
   double geometric_mse_ = 0.0;  ///< Metric of the cached path.
+  std::vector<double> extra_collision_points_;  ///< Added where the dense collision check failed.
 };
 
 }  // namespace sketchmimic

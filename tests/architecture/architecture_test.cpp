@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 // Layers of src/, lowest first. A folder may include its own and lower ranks,
 // except geometric and timing, which share a rank and do not include each other.
 const std::map<std::string, int> kRank = {{"core", 0},     {"robot", 1}, {"spline", 1}, {"sketch", 2},
-                                          {"ik", 3},       {"optim", 4}, {"geometric", 5}, {"timing", 5},
+                                          {"ik", 3},       {"collision", 3}, {"optim", 4}, {"geometric", 5}, {"timing", 5},
                                           {"solve", 6},    {"baselines", 7}, {"io", 8}, {"plot", 9},
                                           {"cli", 10}};
 
@@ -41,6 +41,8 @@ const std::vector<Adapter>& Adapters() {
       {std::regex(R"(^(coin/|coin-or/|Ip[A-Z]))"), {"src/optim/ipopt_solver.cpp"}},
       {std::regex(R"(^(urdf_|tinyxml2|console_bridge))"), {"src/io/urdf_io.cpp"}},
       {std::regex(R"(^assimp/)"), {"src/io/mesh_loader.cpp"}},
+      {std::regex(R"(^fcl/)"), {"src/collision/fcl_distance.cpp"}},
+      {std::regex(R"(^libqhull)"), {"src/collision/convex_hull.cpp"}},
       {std::regex(R"(^nlohmann/)"), {"src/io/"}},
       {std::regex(R"(^yaml-cpp/)"), {"src/io/trajectory_read.cpp"}},
       {std::regex(R"(^stb/)"), {"src/io/png_io.cpp", "src/plot/plot.cpp"}},

@@ -4,7 +4,8 @@
 #    the whole bad-input corpus (ctest FuzzReplay.<name>).
 #  * SKETCHMIMIC_FUZZ=ON (clang): fuzz_<name> is a libFuzzer binary;
 #    ctest FuzzSmoke.<name> runs it briefly; scripts/fuzz runs it for longer.
-set(SKETCHMIMIC_FUZZ_TARGETS urdf limits sketch_csv path_json trajectory_csv scene_json bvh)
+set(SKETCHMIMIC_FUZZ_TARGETS urdf limits sketch_csv path_json trajectory_csv scene_json bvh obstacles
+    collision_pairs)
 add_library(sketchmimic_fuzz_support STATIC fuzz_support.cpp)
 target_link_libraries(sketchmimic_fuzz_support PUBLIC sketchmimic_core)
 target_include_directories(sketchmimic_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

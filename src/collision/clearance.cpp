@@ -1,0 +1,86 @@
+#include "collision/clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "robot/kinematics.hpp"
+
+namespace sketchmimic {
+namespace {
+
+// reach[o][j]: an upper bound on the distance of any point of object o from
+// the origin of dof j's joint, for every configuration (0 where dof j does
+// not move o; 1 for a prismatic dof, whose motion moves points by |dq|).
+std::vector<Eigen::VectorXd> Reaches(const RobotModel& model, const CollisionWorld& world) {
+  std::vector<Eigen::VectorXd> reach;
+  for (const CollisionWorld::Object& object : world.objects()) {
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(model.nq());
+    if (object.link >= 0 && object.body > 0) {
+      const Link& link = model.links()[object.link];
+      double extent = 0.0;  // from the body frame to the farthest point of the shapes
+      for (const CollisionShape& shape : object.shapes) {
+        const Transform body_from_shape = link.body_from_link * shape.frame_from_shape;
+        extent = std::max(extent, body_from_shape.translation.norm() + shape.BoundingRadius());
+      }
+      double chain = extent;  // grows from the body towards the root
+      for (int b = object.body; b > 0; b = model.bodies()[b].parent) {
+        const Body& body = model.bodies()[b];
+        r[b - 1] = body.type == JointType::kPrismatic ? 1.0 : chain;
+        chain += body.parent_from_joint.translation.norm();
+        if (body.type == JointType::kPrismatic) {
+          const DofLimits& l = model.limits()[b - 1];
+          chain += std::isfinite(l.lower) && std::isfinite(l.upper) ? std::max(std::abs(l.lower), std::abs(l.upper))
+                                                                   : 1e3;
+        }
+      }
+    }
+    reach.push_back(r);
+  }
+  return reach;
+}
+
+}  // namespace
+
+ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& world,
+                               const std::vector<Eigen::VectorXd>& q, const std::vector<double>& times,
+                               double tolerance) {
+  ClearanceReport report;
+  report.checked = !world.empty();
+  report.margin = world.options().margin;
+  report.samples = static_cast<int>(q.size());
+  if (world.empty() || q.empty()) return report;
+  const std::vector<Eigen::VectorXd> reach = Reaches(model, world);
+  const int num_pairs = static_cast<int>(world.pairs().size());
+  std::vector<double> lower(num_pairs, -std::numeric_limits<double>::infinity());  // distance lower bounds
+  std::vector<Eigen::VectorXd> pair_reach(num_pairs);
+  for (int p = 0; p < num_pairs; ++p) pair_reach[p] = reach[world.pairs()[p].a] + reach[world.pairs()[p].b];
+  RobotData data(model);
+  std::vector<Transform> poses;
+  const double limit = report.margin - tolerance;
+  for (size_t k = 0; k < q.size(); ++k) {
+    if (k > 0) {
+      const Eigen::VectorXd dq = (q[k] - q[k - 1]).cwiseAbs();
+      for (int p = 0; p < num_pairs; ++p) lower[p] -= pair_reach[p].dot(dq);
+    }
+    if (!ForwardKinematics(model, data, q[k]).ok()) continue;
+    world.ShapePoses(model, data, &poses);
+    bool violated = false;
+    for (int p = 0; p < num_pairs; ++p) {
+      if (lower[p] >= std::max(limit, report.min_distance)) continue;
+      const PairDistance d = world.Distance(poses, p);
+      ++report.distance_queries;
+      lower[p] = d.distance;
+      if (d.distance < limit) violated = true;
+      if (d.distance < report.min_distance) {
+        report.min_distance = d.distance;
+        report.min_sample = static_cast<int>(k);
+        report.min_time = k < times.size() ? times[k] : 0.0;
+        report.min_pair = world.PairName(p);
+      }
+    }
+    if (violated) report.violations.push_back(static_cast<int>(k));
+  }
+  return report;
+}
+
+}  // namespace sketchmimic

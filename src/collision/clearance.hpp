@@ -1,0 +1,39 @@
+// The dense collision check: signed distances of every checked pair at each
+// sample of a motion (e.g. every millisecond), skipping a pair at a sample
+// only when it provably cannot be closer than both the margin and the closest
+// pair found so far (conservative advancement: since its last exact distance
+// no point of either object moved farther than sum_j |dq_j| r_j, r_j bounding
+// the object's distance from joint j). The minimum and every violation are exact.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "collision/collision_world.hpp"
+
+namespace sketchmimic {
+
+struct ClearanceReport {
+  bool checked = false;          ///< A collision world with pairs was given.
+  double margin = 0.0;
+  double min_distance = std::numeric_limits<double>::infinity();  ///< Signed (m); negative: penetration depth.
+  int min_sample = -1;           ///< Sample index of the minimum.
+  double min_time = 0.0;         ///< Its time (s), when times were given.
+  std::string min_pair;          ///< "link2 / floor".
+  std::vector<int> violations;   ///< Samples where some pair is closer than the margin (minus tolerance).
+  int samples = 0;
+  long distance_queries = 0;     ///< Exact pair distances computed.
+
+  /// Every sample kept the margin (within tolerance).
+  bool clear() const { return violations.empty(); }
+};
+
+/// Checks `q` (one configuration per sample) against the world: tolerance is
+/// how far below the margin still counts as keeping it. `times` may be empty.
+ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& world,
+                               const std::vector<Eigen::VectorXd>& q, const std::vector<double>& times,
+                               double tolerance = 1e-4);
+
+}  // namespace sketchmimic

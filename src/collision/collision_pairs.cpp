@@ -1,0 +1,95 @@
+// NAME.collision.json's content by sampling the joint space, as MoveIt's
+// setup assistant does: pairs that are adjacent, in collision at the neutral
+// configuration, (almost) always or never in collision are not checked.
+#include <map>
+#include <random>
+#include <set>
+
+#include "collision/collision_world.hpp"
+#include "robot/kinematics.hpp"
+
+namespace sketchmimic {
+namespace {
+
+// Per body: the nearest ancestor body (itself excluded) that has a link with geometry.
+std::vector<int> GeometricParents(const RobotModel& model, const std::vector<LinkShapes>& links) {
+  std::vector<bool> has_geometry(model.bodies().size(), false);
+  for (const LinkShapes& l : links) has_geometry[model.links()[l.link].body] = true;
+  std::vector<int> parent(model.bodies().size(), -1);
+  for (size_t b = 1; b < model.bodies().size(); ++b) {
+    int p = model.bodies()[b].parent;
+    while (p > 0 && !has_geometry[p]) p = model.bodies()[p].parent;
+    parent[b] = p;
+  }
+  return parent;
+}
+
+bool Adjacent(const RobotModel& model, const std::vector<int>& geometric_parent, int link_a, int link_b) {
+  const int a = model.links()[link_a].body;
+  const int b = model.links()[link_b].body;
+  return a == b || geometric_parent[a] == b || geometric_parent[b] == a;
+}
+
+Eigen::VectorXd RandomConfiguration(const RobotModel& model, std::mt19937& rng) {
+  Eigen::VectorXd q(model.nq());
+  for (int i = 0; i < model.nq(); ++i) {
+    double lo = model.limits()[i].lower, hi = model.limits()[i].upper;
+    if (!std::isfinite(lo) || !std::isfinite(hi)) lo = -M_PI, hi = M_PI;
+    q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  return q;
+}
+
+}  // namespace
+
+Expected<CollisionPairs> ComputeCollisionPairs(const RobotModel& model, const std::vector<LinkShapes>& links,
+                                               int samples, unsigned seed, const std::vector<DisabledPair>& user) {
+  CollisionPairs out;
+  out.robot = model.name();
+  out.samples = samples;
+  out.seed = seed;
+  const std::vector<int> geometric_parent = GeometricParents(model, links);
+  std::set<std::pair<std::string, std::string>> decided;
+  auto add = [&](const std::string& a, const std::string& b, const std::string& reason) {
+    const auto key = a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+    if (decided.insert(key).second) out.disabled.push_back({key.first, key.second, reason});
+  };
+  for (const DisabledPair& pair : user) add(pair.link_a, pair.link_b, "user");
+  for (size_t i = 0; i < links.size(); ++i) {
+    for (size_t j = i + 1; j < links.size(); ++j) {
+      if (Adjacent(model, geometric_parent, links[i].link, links[j].link)) {
+        add(model.links()[links[i].link].name, model.links()[links[j].link].name, "adjacent");
+      }
+    }
+  }
+  CollisionPairs skip = out;  // what is decided so far is not sampled
+  auto world = CollisionWorld::Create(model, links, ObstacleSet{}, skip, CollisionOptions{true, false, 0.0});
+  if (!world.ok()) return world.status();
+  RobotData data(model);
+  std::vector<PairDistance> touching;
+  SM_RETURN_IF_ERROR(ForwardKinematics(model, data, model.NeutralConfiguration()));
+  world->Distances(model, data, 0.0, &touching);
+  std::set<int> at_default;
+  for (const PairDistance& d : touching) at_default.insert(d.pair);
+  std::vector<int> hits(world->pairs().size(), 0);
+  std::mt19937 rng(seed);
+  for (int s = 0; s < samples; ++s) {
+    SM_RETURN_IF_ERROR(ForwardKinematics(model, data, RandomConfiguration(model, rng)));
+    world->Distances(model, data, 0.0, &touching);
+    for (const PairDistance& d : touching) ++hits[d.pair];
+  }
+  for (int p = 0; p < static_cast<int>(world->pairs().size()); ++p) {
+    const std::string& a = world->objects()[world->pairs()[p].a].name;
+    const std::string& b = world->objects()[world->pairs()[p].b].name;
+    if (at_default.count(p)) {
+      add(a, b, "default");
+    } else if (samples > 0 && hits[p] >= 0.95 * samples) {
+      add(a, b, "always");
+    } else if (samples > 0 && hits[p] == 0) {
+      add(a, b, "never");
+    }
+  }
+  return out;
+}
+
+}  // namespace sketchmimic

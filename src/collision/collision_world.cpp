@@ -1,0 +1,235 @@
+#include "collision/collision_world.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
+
+#include "robot/kinematics.hpp"
+
+namespace sketchmimic {
+namespace {
+
+using Kind = CollisionShape::Kind;
+
+std::pair<std::string, std::string> Key(const std::string& a, const std::string& b) {
+  return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+}
+
+Expected<CollisionWorld::Object> MakeObject(std::string name, int link, int body, std::vector<CollisionShape> shapes) {
+  CollisionWorld::Object object{std::move(name), link, body, std::move(shapes), {}};
+  for (const CollisionShape& shape : object.shapes) {
+    if (shape.kind == Kind::kPlane) {
+      object.fcl.push_back(nullptr);
+      continue;
+    }
+    auto geometry = MakeFclGeometry(shape);
+    if (!geometry.ok()) return geometry.status().WithContext(object.name);
+    object.fcl.push_back(std::move(*geometry));
+  }
+  return object;
+}
+
+Status CheckDisabledLinks(const RobotModel& model, const CollisionPairs& disabled) {
+  for (const DisabledPair& pair : disabled.disabled) {
+    for (const std::string* name : {&pair.link_a, &pair.link_b}) {
+      if (!model.FindLink(*name)) {
+        return NotFound((disabled.source_path.empty() ? std::string("collision pairs") : disabled.source_path) +
+                        ": link '" + *name + "' is not a link of robot '" + model.name() + "'");
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Expected<CollisionWorld> CollisionWorld::Create(const RobotModel& model, const std::vector<LinkShapes>& links,
+                                                const ObstacleSet& obstacles, const CollisionPairs& disabled,
+                                                const CollisionOptions& options) {
+  SM_RETURN_IF_ERROR(CheckDisabledLinks(model, disabled));
+  CollisionWorld world;
+  world.options_ = options;
+  for (const LinkShapes& link : links) {
+    const Link& l = model.links()[link.link];
+    auto object = MakeObject(l.name, link.link, l.body, link.shapes);
+    if (!object.ok()) return object.status();
+    world.objects_.push_back(std::move(*object));
+  }
+  const int num_links = static_cast<int>(world.objects_.size());
+  if (options.obstacles) {
+    for (const Obstacle& obstacle : obstacles.obstacles) {
+      auto object = MakeObject(obstacle.name, -1, 0, {obstacle.shape});
+      if (!object.ok()) return object.status();
+      world.objects_.push_back(std::move(*object));
+    }
+  }
+  std::set<std::pair<std::string, std::string>> skip;
+  for (const DisabledPair& pair : disabled.disabled) skip.insert(Key(pair.link_a, pair.link_b));
+  for (int a = 0; a < num_links; ++a) {
+    const Object& oa = world.objects_[a];
+    if (options.self) {
+      for (int b = a + 1; b < num_links; ++b) {
+        const Object& ob = world.objects_[b];
+        if (oa.body == ob.body || skip.count(Key(oa.name, ob.name))) continue;
+        world.pairs_.push_back({a, b});
+      }
+    }
+    if (oa.body == 0) continue;  // fixed to the world: no motion changes its distance to an obstacle
+    for (int b = num_links; b < static_cast<int>(world.objects_.size()); ++b) world.pairs_.push_back({a, b});
+  }
+  world.Index();
+  world.DropAlwaysNear(model);
+  return world;
+}
+
+void CollisionWorld::Index() {
+  shape_offset_.assign(1, 0);
+  bound_.clear();
+  for (const Object& object : objects_) {
+    shape_offset_.push_back(shape_offset_.back() + static_cast<int>(object.shapes.size()));
+    for (const CollisionShape& shape : object.shapes) bound_.push_back(shape.BoundingRadius());
+  }
+}
+
+void CollisionWorld::DropAlwaysNear(const RobotModel& model) {
+  constexpr int kSamples = 200;
+  std::vector<int> near(pairs_.size(), 0);
+  RobotData data(model);
+  std::vector<Transform> poses;
+  std::mt19937 rng(1);
+  for (int s = 0; s < kSamples; ++s) {
+    Eigen::VectorXd q(model.nq());
+    for (int i = 0; i < model.nq(); ++i) {
+      double lo = model.limits()[i].lower, hi = model.limits()[i].upper;
+      if (!std::isfinite(lo) || !std::isfinite(hi)) lo = -M_PI, hi = M_PI;
+      q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    if (!ForwardKinematics(model, data, q).ok()) return;
+    ShapePoses(model, data, &poses);
+    for (size_t p = 0; p < pairs_.size(); ++p) {
+      if (objects_[pairs_[p].b].link >= 0 || near[p] < s) continue;  // robot pairs, or already clear once
+      if (Distance(poses, static_cast<int>(p)).distance < options_.margin) ++near[p];
+    }
+  }
+  std::vector<Pair> kept;
+  for (size_t p = 0; p < pairs_.size(); ++p) {
+    if (objects_[pairs_[p].b].link < 0 && near[p] == kSamples) {
+      always_near_.push_back(PairName(static_cast<int>(p)));
+    } else {
+      kept.push_back(pairs_[p]);
+    }
+  }
+  pairs_ = std::move(kept);
+}
+
+std::string CollisionWorld::PairName(int pair) const {
+  if (pair < 0 || pair >= static_cast<int>(pairs_.size())) return "none";
+  return objects_[pairs_[pair].a].name + " / " + objects_[pairs_[pair].b].name;
+}
+
+void CollisionWorld::ShapePoses(const RobotModel& model, const RobotData& data, std::vector<Transform>* poses) const {
+  poses->resize(shape_offset_.empty() ? 0 : shape_offset_.back());
+  for (size_t o = 0; o < objects_.size(); ++o) {
+    const Object& object = objects_[o];
+    const Transform link = object.link < 0 ? Transform::Identity() : LinkPose(model, data, object.link);
+    for (size_t i = 0; i < object.shapes.size(); ++i) {
+      (*poses)[shape_offset_[o] + i] = link * object.shapes[i].frame_from_shape;
+    }
+  }
+}
+
+bool CollisionWorld::MayBeWithin(const std::vector<Transform>& poses, int pair, double within) const {
+  const int oa = pairs_[pair].a, ob = pairs_[pair].b;
+  const Object& a = objects_[oa];
+  const Object& b = objects_[ob];
+  for (size_t i = 0; i < a.shapes.size(); ++i) {
+    const Transform& pa = poses[shape_offset_[oa] + i];
+    const double ra = bound_[shape_offset_[oa] + i];
+    for (size_t j = 0; j < b.shapes.size(); ++j) {
+      const CollisionShape& sb = b.shapes[j];
+      double gap;
+      if (sb.kind == Kind::kPlane) {
+        gap = sb.normal.dot(pa.translation) - sb.offset - ra;
+      } else {
+        const Transform& pb = poses[shape_offset_[ob] + j];
+        gap = (pa.translation - pb.translation).norm() - ra - bound_[shape_offset_[ob] + j];
+      }
+      if (gap <= within) return true;
+    }
+  }
+  return false;
+}
+
+PairDistance CollisionWorld::Distance(const RobotModel& model, const RobotData& data, int pair) const {
+  std::vector<Transform> poses;
+  ShapePoses(model, data, &poses);
+  return Distance(poses, pair);
+}
+
+PairDistance CollisionWorld::Distance(const std::vector<Transform>& poses, int pair) const {
+  const int oa = pairs_[pair].a, ob = pairs_[pair].b;
+  const Object& a = objects_[oa];
+  const Object& b = objects_[ob];
+  PairDistance best;
+  best.pair = pair;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < a.shapes.size(); ++i) {
+    const Transform& pa = poses[shape_offset_[oa] + i];
+    for (size_t j = 0; j < b.shapes.size(); ++j) {
+      const ShapeDistance d = b.shapes[j].kind == Kind::kPlane
+                                  ? PlaneDistance(a.shapes[i], pa, b.shapes[j])
+                                  : FclDistance(*a.fcl[i], pa, *b.fcl[j], poses[shape_offset_[ob] + j]);
+      if (d.distance < best.distance) {
+        best.distance = d.distance;
+        best.point_a = d.point_a;
+        best.point_b = d.point_b;
+        best.normal = d.normal;
+      }
+    }
+  }
+  return best;
+}
+
+void CollisionWorld::Distances(const RobotModel& model, const RobotData& data, double within,
+                               std::vector<PairDistance>* out) const {
+  out->clear();
+  thread_local std::vector<Transform> poses;
+  ShapePoses(model, data, &poses);
+  for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
+    if (!MayBeWithin(poses, p, within)) continue;
+    PairDistance d = Distance(poses, p);
+    if (d.distance <= within) out->push_back(d);
+  }
+}
+
+PairDistance CollisionWorld::Closest(const RobotModel& model, const RobotData& data) const {
+  PairDistance best;
+  best.distance = std::numeric_limits<double>::infinity();
+  thread_local std::vector<Transform> poses;
+  ShapePoses(model, data, &poses);
+  for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
+    if (best.pair >= 0 && !MayBeWithin(poses, p, best.distance)) continue;
+    PairDistance d = Distance(poses, p);
+    if (d.distance < best.distance) best = d;
+  }
+  return best;
+}
+
+void CollisionWorld::Gradient(const RobotModel& model, const RobotData& data, const PairDistance& d,
+                              Eigen::Ref<Eigen::RowVectorXd> gradient) const {
+  gradient.setZero();
+  Eigen::Matrix3Xd jacobian(3, model.nq());
+  const Object* objects[2] = {&objects_[pairs_[d.pair].a], &objects_[pairs_[d.pair].b]};
+  const Eigen::Vector3d* points[2] = {&d.point_a, &d.point_b};
+  for (int side = 0; side < 2; ++side) {
+    const Object& object = *objects[side];
+    if (object.link < 0 || object.body == 0) continue;
+    const RobotPoint point{object.link, LinkPose(model, data, object.link).Inverse() * *points[side]};
+    if (!PointJacobian(model, data, point, jacobian).ok()) continue;
+    gradient += (side == 0 ? 1.0 : -1.0) * d.normal.transpose() * jacobian;
+  }
+}
+
+}  // namespace sketchmimic

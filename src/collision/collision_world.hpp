@@ -1,0 +1,108 @@
+// CollisionWorld: the robot's links and the scene's obstacles as collision
+// objects, the pairs that are checked, and their signed distances and
+// gradients at a configuration. Built once per robot and scene, constant
+// after, shared between threads; queries take the caller's RobotData (after
+// ForwardKinematics).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "collision/fcl_distance.hpp"
+#include "collision/shapes.hpp"
+#include "core/status.hpp"
+#include "robot/robot_data.hpp"
+
+namespace sketchmimic {
+
+struct CollisionOptions {
+  bool self = true;         ///< Check link against link (but the disabled pairs).
+  bool obstacles = true;    ///< Check links against the obstacles.
+  double margin = 0.01;     ///< Metres every checked pair keeps apart.
+};
+
+/// Signed distance of one checked pair at a configuration.
+struct PairDistance {
+  int pair = -1;
+  double distance = 0.0;
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  ///< World frame, on object a.
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< d(distance)/d(point a).
+};
+
+class CollisionWorld {
+ public:
+  struct Object {
+    std::string name;       ///< Link or obstacle name.
+    int link = -1;          ///< Robot link, or -1 for an obstacle.
+    int body = 0;           ///< Robot body it moves with (0: fixed to the world).
+    std::vector<CollisionShape> shapes;                       ///< In the link frame (robot) or world.
+    std::vector<std::shared_ptr<const FclGeometry>> fcl;      ///< Null for planes.
+  };
+  struct Pair {
+    int a = 0, b = 0;       ///< Objects; a is always a robot link.
+  };
+
+  CollisionWorld() = default;  ///< Nothing to check.
+
+  /// Robot objects from `links` (see RobotCollisionShapes), obstacles from
+  /// `obstacles`; pairs: every two links on different bodies that `disabled`
+  /// does not list (when options.self), every moving link against every
+  /// obstacle (when options.obstacles) but those within the margin at each
+  /// of 200 random configurations (always_near). Unknown link names in
+  /// `disabled` are an error naming its file.
+  static Expected<CollisionWorld> Create(const RobotModel& model, const std::vector<LinkShapes>& links,
+                                         const ObstacleSet& obstacles, const CollisionPairs& disabled,
+                                         const CollisionOptions& options);
+
+  bool empty() const { return pairs_.empty(); }
+  /// Link-obstacle pairs left out because they are within the margin at every
+  /// sampled configuration (a link mounted on the floor): "link1 / floor".
+  const std::vector<std::string>& always_near() const { return always_near_; }
+  const CollisionOptions& options() const { return options_; }
+  const std::vector<Object>& objects() const { return objects_; }
+  const std::vector<Pair>& pairs() const { return pairs_; }
+  /// "link2 / floor".
+  std::string PairName(int pair) const;
+
+  /// Distances of every pair that may be closer than `within` (pairs whose
+  /// bounding spheres are farther apart are skipped). Requires
+  /// ForwardKinematics(model, data, q) first.
+  void Distances(const RobotModel& model, const RobotData& data, double within, std::vector<PairDistance>* out) const;
+  /// The closest pair (pair -1 and +infinity when there are no pairs).
+  PairDistance Closest(const RobotModel& model, const RobotData& data) const;
+  /// Signed distance of one pair.
+  PairDistance Distance(const RobotModel& model, const RobotData& data, int pair) const;
+  /// World pose of every shape (after ForwardKinematics), for Distance below:
+  /// computing them once serves every pair at that configuration.
+  void ShapePoses(const RobotModel& model, const RobotData& data, std::vector<Transform>* poses) const;
+  PairDistance Distance(const std::vector<Transform>& poses, int pair) const;
+  /// d(distance)/dq (1 x nq) of a pair distance computed at the same
+  /// configuration: normal . (J_a(point_a) - J_b(point_b)).
+  void Gradient(const RobotModel& model, const RobotData& data, const PairDistance& d,
+                Eigen::Ref<Eigen::RowVectorXd> gradient) const;
+
+ private:
+  void Index();
+  void DropAlwaysNear(const RobotModel& model);
+  bool MayBeWithin(const std::vector<Transform>& poses, int pair, double within) const;
+
+  CollisionOptions options_;
+  std::vector<Object> objects_;
+  std::vector<Pair> pairs_;
+  std::vector<std::string> always_near_;
+  std::vector<int> shape_offset_;   ///< First shape of each object in a pose list (and the total at the end).
+  std::vector<double> bound_;       ///< Bounding radius per shape, same order.
+};
+
+/// NAME.collision.json's content: adjacent pairs (links on the same body or
+/// on a body and its nearest ancestor with geometry), pairs in collision at
+/// the neutral configuration ("default"), and, over `samples` random
+/// configurations within the joint limits (seeded), pairs in collision in at
+/// least 95 % of them ("always") or never ("never"). `user` pairs are kept.
+Expected<CollisionPairs> ComputeCollisionPairs(const RobotModel& model, const std::vector<LinkShapes>& links,
+                                               int samples, unsigned seed, const std::vector<DisabledPair>& user);
+
+}  // namespace sketchmimic

@@ -1,0 +1,63 @@
+#include "io/collision_io.hpp"
+
+#include <filesystem>
+
+#include "io/collision_pairs_io.hpp"
+#include "io/mesh_loader.hpp"
+
+namespace sketchmimic {
+
+Expected<std::vector<LinkShapes>> LoadRobotCollisionShapes(const RobotModel& model, std::vector<std::string>* warnings) {
+  const MeshVertexLoader load = [](const Geometry& g) -> Expected<std::vector<Eigen::Vector3d>> {
+    auto mesh = LoadMesh(g.mesh_path, g.mesh_scale);
+    if (!mesh.ok()) return mesh.status();
+    std::vector<Eigen::Vector3d> vertices;
+    vertices.reserve(mesh->positions.size());
+    for (const Eigen::Vector3f& p : mesh->positions) vertices.push_back(p.cast<double>());
+    return vertices;
+  };
+  return RobotCollisionShapes(model, load, warnings);
+}
+
+Expected<CollisionPairs> LoadCollisionPairsFor(const RobotModel& model, const std::vector<LinkShapes>& shapes,
+                                               std::vector<std::string>* warnings) {
+  const std::string path = model.source_path().empty() ? std::string() : CollisionPairsPathFor(model.source_path());
+  std::error_code ec;
+  if (!path.empty() && std::filesystem::exists(path, ec)) {
+    auto pairs = ReadCollisionPairsFile(path);
+    if (!pairs.ok()) return pairs.status();
+    SM_RETURN_IF_ERROR(CheckCollisionPairs(*pairs, model));
+    return pairs;
+  }
+  if (warnings) {
+    warnings->push_back("no " + (path.empty() ? std::string("collision pairs file") : path) +
+                        ": only adjacent links are skipped (make one with `sketchmimic robot collision-pairs`)");
+  }
+  return ComputeCollisionPairs(model, shapes, 0, 0, {});
+}
+
+Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotModel& model,
+                                                                   const ObstacleSet& obstacles,
+                                                                   const CollisionOptions& options,
+                                                                   std::vector<std::string>* warnings) {
+  const bool any_obstacles = options.obstacles && !obstacles.obstacles.empty();
+  if (!options.self && !any_obstacles) return std::shared_ptr<const CollisionWorld>();
+  auto shapes = LoadRobotCollisionShapes(model, warnings);
+  if (!shapes.ok()) return shapes.status();
+  CollisionPairs pairs;
+  if (options.self) {
+    auto loaded = LoadCollisionPairsFor(model, *shapes, warnings);
+    if (!loaded.ok()) return loaded.status();
+    pairs = std::move(*loaded);
+  }
+  auto world = CollisionWorld::Create(model, *shapes, obstacles, pairs, options);
+  if (!world.ok()) return world.status();
+  if (warnings) {
+    for (const std::string& pair : world->always_near()) {
+      warnings->push_back(pair + " are within the margin in every configuration (a link mounted there): not checked");
+    }
+  }
+  return std::make_shared<const CollisionWorld>(std::move(*world));
+}
+
+}  // namespace sketchmimic

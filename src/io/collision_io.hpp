@@ -1,0 +1,31 @@
+// The collision world of a robot and a scene, from files: the robot's
+// collision shapes (meshes loaded through assimp and turned into convex
+// hulls), its NAME.collision.json beside the URDF, and the obstacles.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "collision/collision_world.hpp"
+#include "collision/robot_shapes.hpp"
+#include "core/status.hpp"
+
+namespace sketchmimic {
+
+/// The robot's collision shapes (warnings: links that use their visuals).
+Expected<std::vector<LinkShapes>> LoadRobotCollisionShapes(const RobotModel& model, std::vector<std::string>* warnings);
+
+/// NAME.collision.json beside the robot's URDF, checked against the robot;
+/// when there is none, only adjacent pairs are skipped and a warning says so.
+Expected<CollisionPairs> LoadCollisionPairsFor(const RobotModel& model, const std::vector<LinkShapes>& shapes,
+                                               std::vector<std::string>* warnings);
+
+/// Everything together. Returns null when options check neither self
+/// collisions nor obstacles (or there are no obstacles and self is off).
+Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotModel& model,
+                                                                   const ObstacleSet& obstacles,
+                                                                   const CollisionOptions& options,
+                                                                   std::vector<std::string>* warnings);
+
+}  // namespace sketchmimic

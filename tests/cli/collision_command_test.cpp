@@ -1,0 +1,106 @@
+// End-to-end collisions: a planar4 stroke that drove the arm through the floor
+// stays above it at every 1 kHz sample with --obstacles (and `check
+// --obstacles` agrees, while it rejects the floor-blind result), a stroke
+// that runs through the floor gives way with a warning and stays clear, and
+// `robot collision-pairs` writes the shipped kind of file.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "support/cli_fixture.hpp"
+
+namespace sketchmimic {
+namespace {
+
+using testing::Cli;
+using testing::Quote;
+using testing::RunCommand;
+using testing::Slurp;
+using testing::SourcePath;
+using ::testing::HasSubstr;
+
+std::string Planar4() { return " --robot " + Quote(SourcePath("robots/planar4.urdf")); }
+std::string Floor() { return " --obstacles " + Quote(SourcePath("assets/obstacles/floor.json")); }
+std::string Loops() {
+  return " solve" + Planar4() + " --point tip --sketch " + Quote(SourcePath("assets/sketches/planar4_loops.csv"));
+}
+
+class CliCollision : public testing::CliTest {
+ protected:
+  // A tip stroke that ends 1.4 m under the floor.
+  std::string BelowTheFloor() {
+    std::ofstream out(Path("below.csv"));
+    out << "t,x,y,z\n";
+    for (int i = 0; i <= 60; ++i) {
+      const double t = i / 30.0;
+      out << t << "," << 3.0 + 0.5 * std::cos(t) << ",0," << 1.0 - 1.2 * t << "\n";
+    }
+    return Path("below.csv");
+  }
+};
+
+TEST_F(CliCollision, AFloorKeepsThePlanar4LoopsAboveItAtEverySample) {
+  // Without the floor the arm swings metres under it: check --obstacles says so.
+  ASSERT_EQ(RunCommand(Cli() + Loops() + " --no-collision --rate 1000 --out " + Quote(Path("blind.csv"))).exit_code, 0);
+  const auto blind = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("blind.csv")) + Floor());
+  EXPECT_EQ(blind.exit_code, 1) << blind.out << blind.err;
+  EXPECT_THAT(blind.out, HasSubstr("COLLIDING at every sample: closest link"));
+  EXPECT_THAT(blind.out, HasSubstr("/ floor overlap"));
+  EXPECT_THAT(blind.out, HasSubstr("NOT collision-free"));
+  // With it: collision-free at 1 kHz in the solve's own check, the report and check.
+  const auto r = RunCommand(Cli() + Loops() + Floor() + " --rate 1000 --out " + Quote(Path("t.csv")) + " --report " +
+                            Quote(Path("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("collision-free at 1 kHz: closest "));
+  const auto c = Report("r.json")["collision"];
+  EXPECT_TRUE(c["collision_free"].get<bool>());
+  EXPECT_GE(c["min_distance"].get<double>(), 0.01 - 1e-4);
+  EXPECT_EQ(c["margin"].get<double>(), 0.01);
+  EXPECT_EQ(c["samples_within_margin"].get<int>(), 0);
+  const auto check = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("t.csv")) + Floor());
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  EXPECT_THAT(check.out, HasSubstr("collision-free at every sample"));
+  // The mounted first link always touches the floor through its base: said, not checked.
+  EXPECT_THAT(r.err, HasSubstr("link1 / floor are within the margin in every configuration"));
+}
+
+TEST_F(CliCollision, AStrokeThroughTheFloorGivesWayAndSaysWhere) {
+  const auto r = RunCommand(Cli() + " solve" + Planar4() + " --point tip --sketch " + Quote(BelowTheFloor()) + Floor() +
+                            " --out " + Quote(Path("t.csv")) + " --report " + Quote(Path("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: kept clear of tip / floor: from "));
+  EXPECT_THAT(r.err, HasSubstr("the robot is up to "));
+  EXPECT_TRUE(Report("r.json")["collision"]["collision_free"].get<bool>());
+  const auto check = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("t.csv")) + Floor());
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+}
+
+TEST_F(CliCollision, BadCollisionArgumentsExitTwoWithOneLine) {
+  const std::string out = " --out " + Quote(Path("t.csv"));
+  const auto margin = RunCommand(Cli() + Loops() + " --collision-margin -1" + out);
+  EXPECT_EQ(margin.exit_code, 2);
+  EXPECT_THAT(margin.err, HasSubstr("--collision-margin must be in [0, 1] m, got -1"));
+  const auto missing = RunCommand(Cli() + Loops() + " --obstacles " + Quote(Path("nope.json")) + out);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("nope.json"));
+}
+
+TEST_F(CliCollision, CollisionPairsWritesTheSkippedPairsAndKeepsUserPairs) {
+  const std::string file = Path("p.json");
+  {
+    std::ofstream out(file);
+    out << R"({"robot": "planar4", "disabled": [{"a": "link1", "b": "link4", "reason": "user"}]})";
+  }
+  const auto r = RunCommand(Cli() + " robot collision-pairs " + Quote(SourcePath("robots/planar4.urdf")) +
+                            " --samples 500 --out " + Quote(file));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("link pairs not checked (adjacent 6, user 1) from 500 samples"));
+  const std::string text = Slurp(file);
+  EXPECT_THAT(text, HasSubstr(R"("a":"link1","b":"link4","reason":"user")"));
+  EXPECT_THAT(text, HasSubstr(R"("a":"link1","b":"link2","reason":"adjacent")"));
+}
+
+}  // namespace
+}  // namespace sketchmimic

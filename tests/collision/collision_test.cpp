@@ -1,0 +1,250 @@
+// Signed distances through FCL against closed forms, convex hulls, the
+// distance gradient against finite differences, and the sampled pair list.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "collision/collision_world.hpp"
+#include "collision/convex_hull.hpp"
+#include "collision/fcl_distance.hpp"
+#include "collision/robot_shapes.hpp"
+#include "io/mesh_loader.hpp"
+#include "robot/kinematics.hpp"
+#include "support/test_support.hpp"
+
+namespace sketchmimic {
+namespace {
+
+using namespace testing;
+using Kind = CollisionShape::Kind;
+
+CollisionShape Sphere(double r) {
+  CollisionShape s;
+  s.kind = Kind::kSphere;
+  s.radius = r;
+  return s;
+}
+CollisionShape Box(const Eigen::Vector3d& size) {
+  CollisionShape s;
+  s.kind = Kind::kBox;
+  s.box_size = size;
+  return s;
+}
+CollisionShape Capsule(double r, double length) {
+  CollisionShape s;
+  s.kind = Kind::kCapsule;
+  s.radius = r;
+  s.length = length;
+  return s;
+}
+CollisionShape Plane(const Eigen::Vector3d& normal, double offset) {
+  CollisionShape s;
+  s.kind = Kind::kPlane;
+  s.normal = normal.normalized();
+  s.offset = offset;
+  return s;
+}
+Transform At(const Eigen::Vector3d& t, const Eigen::Matrix3d& r = Eigen::Matrix3d::Identity()) {
+  return Transform{r, t};
+}
+ShapeDistance Fcl(const CollisionShape& a, const Transform& ta, const CollisionShape& b, const Transform& tb) {
+  auto ga = MakeFclGeometry(a);
+  auto gb = MakeFclGeometry(b);
+  EXPECT_TRUE(ga.ok() && gb.ok());
+  return FclDistance(**ga, ta, **gb, tb);
+}
+Eigen::Matrix3d Rotation(double angle, const Eigen::Vector3d& axis) {
+  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
+
+TEST(CollisionDistance, SphereToPlaneIsTheCentreHeightLessTheRadius) {
+  const CollisionShape floor = Plane({0, 0, 1}, 0.0);
+  for (double z : {1.0, 0.35, 0.0, -0.1}) {
+    const ShapeDistance d = PlaneDistance(Sphere(0.25), At({0.3, -2, z}), floor);
+    EXPECT_NEAR(d.distance, z - 0.25, 1e-12);
+    EXPECT_TRUE(d.point_a.isApprox(Eigen::Vector3d(0.3, -2, z - 0.25)));
+    EXPECT_NEAR(d.point_b.z(), 0.0, 1e-12);
+    EXPECT_TRUE(d.normal.isApprox(Eigen::Vector3d::UnitZ()));
+  }
+  // A tilted plane with an offset: free where n . p >= 1.
+  const Eigen::Vector3d n = Eigen::Vector3d(1, 1, 0).normalized();
+  const ShapeDistance d = PlaneDistance(Sphere(0.5), At({2, 2, 7}), Plane(n, 1.0));
+  EXPECT_NEAR(d.distance, n.dot(Eigen::Vector3d(2, 2, 7)) - 1.0 - 0.5, 1e-12);
+}
+
+TEST(CollisionDistance, BoxToPlaneIsItsLowestCorner) {
+  const CollisionShape floor = Plane({0, 0, 1}, 0.0);
+  const Eigen::Vector3d size(0.4, 0.2, 0.1);
+  EXPECT_NEAR(PlaneDistance(Box(size), At({0, 0, 1}), floor).distance, 1.0 - 0.05, 1e-12);
+  // Tilted 30 degrees about x: the lowest corner sits at z - (0.1 cos30 + 0.05 sin30).
+  const double a = M_PI / 6;
+  const ShapeDistance d = PlaneDistance(Box(size), At({0, 0, 1}, Rotation(a, Eigen::Vector3d::UnitX())), floor);
+  EXPECT_NEAR(d.distance, 1.0 - (0.1 * std::sin(a) + 0.05 * std::cos(a)), 1e-12);
+  // Sunk through the floor: negative by the depth of the lowest corner.
+  EXPECT_NEAR(PlaneDistance(Box(size), At({0, 0, 0.02}), floor).distance, 0.02 - 0.05, 1e-12);
+}
+
+TEST(CollisionDistance, CapsuleToCapsuleIsTheSegmentDistanceLessBothRadii) {
+  // Two capsules along z and along x, crossing at a vertical offset of 1 m.
+  const CollisionShape a = Capsule(0.1, 2.0);
+  const CollisionShape b = Capsule(0.2, 2.0);
+  const ShapeDistance d = Fcl(a, At({0, 0, 0}), b, At({0, 1.0, 0}, Rotation(M_PI / 2, Eigen::Vector3d::UnitY())));
+  EXPECT_NEAR(d.distance, 1.0 - 0.3, 1e-6);
+  EXPECT_TRUE(d.normal.isApprox(-Eigen::Vector3d::UnitY(), 1e-6)) << d.normal.transpose();
+  // Parallel and end to end along z: 0.5 m between the segments' ends.
+  const ShapeDistance e = Fcl(a, At({0, 0, 0}), b, At({0, 0, 2.5}));
+  EXPECT_NEAR(e.distance, 0.5 - 0.3, 1e-6);
+  EXPECT_NEAR(e.point_a.z(), 1.1, 1e-6);
+  EXPECT_NEAR(e.point_b.z(), 1.3, 1e-6);
+}
+
+TEST(CollisionDistance, OverlapGivesTheNegativeDepthAndTheWayOut) {
+  // Spheres 1.5 apart with radii 1: 0.5 deep; a moves away along -x.
+  const ShapeDistance d = Fcl(Sphere(1.0), At({0, 0, 0}), Sphere(1.0), At({1.5, 0, 0}));
+  EXPECT_NEAR(d.distance, -0.5, 1e-6);
+  EXPECT_TRUE(d.normal.isApprox(-Eigen::Vector3d::UnitX(), 1e-6)) << d.normal.transpose();
+  // Boxes of 1 m overlapping by 0.2 m along y (convex GJK/EPA).
+  const ShapeDistance b = Fcl(Box({1, 1, 1}), At({0, 0, 0}), Box({1, 1, 1}), At({0.05, 0.8, 0.1}));
+  EXPECT_NEAR(b.distance, -0.2, 1e-6);
+  EXPECT_TRUE(b.normal.isApprox(-Eigen::Vector3d::UnitY(), 1e-6)) << b.normal.transpose();
+}
+
+TEST(ConvexHull, OfACubesCornersAndInnerPointsIsTheCube) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 8; ++i) points.emplace_back(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> inside(-0.4, 0.4);
+  for (int i = 0; i < 50; ++i) points.emplace_back(inside(rng), inside(rng), inside(rng));
+  auto hull = ConvexHullShape(points, "cube");
+  ASSERT_TRUE(hull.ok()) << hull.status().message();
+  EXPECT_EQ(hull->vertices.size(), 8u);
+  EXPECT_EQ(hull->faces.size(), 12u * 4u);  // triangulated: two per side
+  // Same distances as the box itself, to the floor and to a sphere beside it.
+  const CollisionShape floor = Plane({0, 0, 1}, 0.0);
+  const Transform pose = At({0, 0, 1}, Rotation(0.4, Eigen::Vector3d(1, 2, 3)));
+  EXPECT_NEAR(PlaneDistance(*hull, pose, floor).distance, PlaneDistance(Box({1, 1, 1}), pose, floor).distance, 1e-12);
+  EXPECT_NEAR(Fcl(*hull, pose, Sphere(0.1), At({1.5, 0.2, 1})).distance,
+              Fcl(Box({1, 1, 1}), pose, Sphere(0.1), At({1.5, 0.2, 1})).distance, 1e-6);
+}
+
+TEST(ConvexHull, RefusesFlatAndTooFewPoints) {
+  auto few = ConvexHullShape({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, "mesh 'tri.stl'");
+  ASSERT_FALSE(few.ok());
+  EXPECT_EQ(few.status().message(), "mesh 'tri.stl': needs at least 4 vertices for a convex hull, has 3");
+  auto flat = ConvexHullShape({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0.5, 0}}, "mesh 'flat.stl'");
+  ASSERT_FALSE(flat.ok());
+  EXPECT_NE(flat.status().message().find("mesh 'flat.stl': has no volume"), std::string::npos)
+      << flat.status().message();
+}
+
+MeshVertexLoader LoadVertices() {
+  return [](const Geometry& g) -> Expected<std::vector<Eigen::Vector3d>> {
+    auto mesh = LoadMesh(g.mesh_path, g.mesh_scale);
+    if (!mesh.ok()) return mesh.status();
+    std::vector<Eigen::Vector3d> out;
+    for (const Eigen::Vector3f& p : mesh->positions) out.push_back(p.cast<double>());
+    return out;
+  };
+}
+
+CollisionWorld MakeWorld(const RobotModel& model, const ObstacleSet& obstacles, const CollisionPairs& disabled) {
+  std::vector<std::string> warnings;
+  auto shapes = RobotCollisionShapes(model, LoadVertices(), &warnings);
+  EXPECT_TRUE(shapes.ok()) << shapes.status().message();
+  auto world = CollisionWorld::Create(model, *shapes, obstacles, disabled, CollisionOptions{});
+  EXPECT_TRUE(world.ok()) << world.status().message();
+  return *world;
+}
+
+ObstacleSet Floor() {
+  ObstacleSet set;
+  set.obstacles.push_back(Obstacle{"floor", Plane({0, 0, 1}, 0.0), "", Eigen::Vector3d::Ones()});
+  return set;
+}
+
+// d(distance)/dq of every pair within 1 m against central differences, at
+// random configurations of each shipped robot (meshes as hulls, primitives,
+// the floor), where the closest points are unique.
+TEST(CollisionWorld, DistanceGradientsMatchFiniteDifferences) {
+  for (const std::string& path : ShippedRobotPaths()) {
+    auto model = LoadOrDie(path);
+    const CollisionWorld world = MakeWorld(*model, Floor(), CollisionPairs{});
+    ASSERT_FALSE(world.empty()) << path;
+    RobotData data(*model);
+    std::mt19937_64 rng(11);
+    int checked = 0;
+    for (int trial = 0; trial < (model->nq() > 10 ? 2 : 5); ++trial) {
+      const Eigen::VectorXd q = RandomConfiguration(*model, rng);
+      ASSERT_TRUE(ForwardKinematics(*model, data, q).ok());
+      std::vector<PairDistance> near;
+      world.Distances(*model, data, 1.0, &near);
+      for (const PairDistance& d : near) {
+        if (d.distance < 1e-3) continue;  // witness points jump where shapes touch
+        Eigen::RowVectorXd gradient(model->nq());
+        world.Gradient(*model, data, d, gradient);
+        const double h = 1e-5;
+        for (int i = 0; i < model->nq(); ++i) {
+          Eigen::VectorXd qp = q, qm = q;
+          qp[i] += h;
+          qm[i] -= h;
+          ASSERT_TRUE(ForwardKinematics(*model, data, qp).ok());
+          const double dp = world.Distance(*model, data, d.pair).distance;
+          ASSERT_TRUE(ForwardKinematics(*model, data, qm).ok());
+          const double dm = world.Distance(*model, data, d.pair).distance;
+          const double fd = (dp - dm) / (2 * h);
+          // Nearly parallel faces of two hulls make a kink (the closest point
+          // jumps between corners): skip where the one-sided slopes differ by
+          // more than a smooth curvature would make them over h.
+          if (std::abs((dp - d.distance) / h - (d.distance - dm) / h) > 2e-5) continue;
+          EXPECT_NEAR(gradient[i], fd, 1e-4 * std::max(1.0, std::abs(fd)))
+              << path << " " << world.PairName(d.pair) << " dof " << i;
+          ++checked;
+        }
+        ASSERT_TRUE(ForwardKinematics(*model, data, q).ok());
+      }
+    }
+    EXPECT_GT(checked, 20) << path;
+  }
+}
+
+TEST(CollisionWorld, Planar4LinksBelowTheFloorHaveNegativeDistances) {
+  auto model = LoadOrDie(SourcePath("robots/planar4.urdf"));
+  const CollisionWorld world = MakeWorld(*model, Floor(), CollisionPairs{});
+  RobotData data(*model);
+  // Arm straight out along +x at q = 0 (link radius 0.09 at the base): touching
+  // the floor through its thickness; pointing down at joint1 = pi/2: deep.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model->nq());
+  q[0] = -M_PI / 2;  // joint axes are -y: a negative angle turns the arm down? find out from FK
+  ASSERT_TRUE(ForwardKinematics(*model, data, q).ok());
+  const Eigen::Vector3d tip = PointPosition(*model, data, RobotPoint{model->FindLink("link1").value(), {1.5, 0, 0}});
+  const double sign = tip.z() < 0 ? 1.0 : -1.0;
+  q[0] = sign * -M_PI / 2;
+  ASSERT_TRUE(ForwardKinematics(*model, data, q).ok());
+  const PairDistance closest = world.Closest(*model, data);
+  EXPECT_LT(closest.distance, -1.0) << world.PairName(closest.pair);
+  EXPECT_NE(world.PairName(closest.pair).find("/ floor"), std::string::npos);
+}
+
+TEST(CollisionPairs, Planar4SkipsAdjacentLinksAndKeepsFoldingPairs) {
+  auto model = LoadOrDie(SourcePath("robots/planar4.urdf"));
+  std::vector<std::string> warnings;
+  auto shapes = RobotCollisionShapes(*model, LoadVertices(), &warnings);
+  ASSERT_TRUE(shapes.ok());
+  auto pairs = ComputeCollisionPairs(*model, *shapes, 2000, 7, {{"link1", "link4", "user"}});
+  ASSERT_TRUE(pairs.ok()) << pairs.status().message();
+  std::map<std::pair<std::string, std::string>, std::string> reason;
+  for (const DisabledPair& p : pairs->disabled) reason[{p.link_a, p.link_b}] = p.reason;
+  EXPECT_EQ(reason[std::make_pair(std::string("link1"), std::string("link2"))], "adjacent");
+  EXPECT_EQ(reason[std::make_pair(std::string("link2"), std::string("link3"))], "adjacent");
+  EXPECT_EQ(reason[std::make_pair(std::string("link1"), std::string("link4"))], "user");
+  // link1 and link3 can fold onto each other within the joint limits: checked.
+  EXPECT_EQ(reason.count(std::make_pair(std::string("link1"), std::string("link3"))), 0u);
+  // The same seed gives the same file.
+  auto again = ComputeCollisionPairs(*model, *shapes, 2000, 7, {{"link1", "link4", "user"}});
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->disabled, pairs->disabled);
+}
+
+}  // namespace
+}  // namespace sketchmimic
