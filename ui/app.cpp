@@ -27,6 +27,8 @@ std::string App::Init() {
   const std::string err = renderer_.Init();
   if (!err.empty()) return err;
   marker_mesh_ = renderer_.Upload(MakeSphereMesh(1.0, 12, 24));
+  box_mesh_ = renderer_.Upload(MakeBoxMesh(Eigen::Vector3d::Ones()));
+  cylinder_mesh_ = renderer_.Upload(MakeCylinderMesh(1.0, 1.0, 32));
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(options_.robots_dir, ec)) {
     if (entry.path().extension() == ".urdf") robot_paths_.push_back(entry.path().string());
@@ -54,6 +56,8 @@ void App::Shutdown() {
   if (autosave_) Autosave::Remove(autosave_->path());
   robot_view_.Release(renderer_);
   renderer_.Release(marker_mesh_);
+  renderer_.Release(box_mesh_);
+  renderer_.Release(cylinder_mesh_);
 }
 
 // [SECTION] Loading robots and scenes
@@ -282,6 +286,11 @@ void App::SetLimits(double limit_scale, bool jerk_limits) {
   Document& doc = state_.edit();
   doc.limit_scale = limit_scale;
   doc.jerk_limits = jerk_limits;
+  state_.CommitEdit();
+}
+
+void App::SetCollision(const SceneCollision& collision) {
+  state_.edit().collision = collision;
   state_.CommitEdit();
 }
 

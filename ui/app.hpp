@@ -80,6 +80,8 @@ class App {
   void SetWeights(double alpha, double beta, double gamma, int control_points);
   /// The limit settings of the document (an undoable edit; re-solves).
   void SetLimits(double limit_scale, bool jerk_limits);
+  /// Collision settings and obstacles as one undoable edit (for scripts).
+  void SetCollision(const SceneCollision& collision);
   /// View toggles (scripts): "color" speed|binding, "plot" speed|phase,
   /// "joints" position|acceleration.
   Status SetView(const std::string& what, const std::string& value);
@@ -123,6 +125,10 @@ class App {
   void PlotJoint(const ResultView& view, const RobotModel& model, float width, float height);
   void PlotPhasePlane(const ResultView& view, const RobotModel& model, float width, float height);
   void PanelExport();
+  void PanelCollision();                      // panels_collision.cpp
+  bool EditObstacle(Obstacle& obstacle, int index);
+  void DrawObstacles();
+  std::vector<int> TouchingLinks(const RobotModel& model, const RobotData& data);
   void OverlayViewport();
   void PanelShortcuts();
 
@@ -134,6 +140,7 @@ class App {
   std::shared_ptr<const RobotGeometry> uploaded_;  ///< Geometry on the GPU (follows state_.robot()).
   std::shared_ptr<const RobotModel> posed_model_;  ///< Model the joint sliders q_ are for.
   GpuMesh marker_mesh_;
+  GpuMesh box_mesh_, cylinder_mesh_;                ///< Unit shapes for obstacles.
   Eigen::VectorXd q_;                              ///< Joint sliders (the pose without a result).
   std::vector<std::string> robot_paths_, example_paths_;  ///< Offered in the robot menu.
   Viewport viewport_;

@@ -44,7 +44,8 @@ void App::RenderScene(int width, int height) {
   if (!model) return;
   RobotData data(*model);
   (void)ForwardKinematics(*model, data, DisplayedConfiguration());
-  robot_view_.Draw(renderer_, *model, data, 1.0f, viewport_.hover_link());
+  robot_view_.Draw(renderer_, *model, data, TouchingLinks(*model, data), 1.0f, viewport_.hover_link());
+  DrawObstacles();
   const double vmax = MaxDisplayedSpeed();
   const Document& doc = state_.doc();
   const ResultView* view = state_.view();

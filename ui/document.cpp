@@ -56,7 +56,7 @@ std::shared_ptr<const RobotModel> PlanningModel(const std::shared_ptr<const Robo
 
 bool Document::SameTargets(const Document& o) const {
   return robot_path == o.robot_path && limits_path == o.limits_path && points == o.points &&
-         limit_scale == o.limit_scale && jerk_limits == o.jerk_limits;
+         limit_scale == o.limit_scale && jerk_limits == o.jerk_limits && collision == o.collision;
 }
 
 bool Document::SameWeights(const Document& o) const {

@@ -46,7 +46,8 @@ void EditorState::Restore(const Document& doc) {
       auto model = LoadRobot(doc.robot_path, load);
       if (!model.ok()) return;  // the history entry stays; the document is unchanged
       robot_ = LoadedRobot{doc.robot_path, doc.limits_path, *model,
-                           std::make_shared<const RobotGeometry>(LoadRobotGeometry(**model))};
+                           std::make_shared<const RobotGeometry>(LoadRobotGeometry(**model)),
+                           LoadRobotCollision(**model)};
     }
   }
   const bool robot_changed = doc.robot_path != doc_.robot_path || doc.limits_path != doc_.limits_path;
@@ -132,10 +133,34 @@ void EditorState::RequestSolve() {
   request.options.geometric.control_points = doc_.control_points;
   request.options.timing.beta = doc_.beta;
   request.options.timing.gamma = doc_.gamma;
+  request.options.geometric.collision = CollisionWorldForDocument();
   request.display_points = doc_.points;
   request.active_point = doc_.active_point;
   state_ = SolveState::kSolving;
   worker_.Submit(std::move(request));
+}
+
+std::shared_ptr<const CollisionWorld> EditorState::CollisionWorldForDocument() {
+  const SceneCollision& c = doc_.collision;
+  if (!robot_.model || !robot_.collision || !robot_.collision->error.empty() ||
+      (!c.self && !c.floor && c.obstacles.empty())) {
+    return nullptr;
+  }
+  if (world_model_ == robot_.model.get() && world_key_ == c) return world_;
+  ObstacleSet obstacles;
+  obstacles.obstacles = c.obstacles;
+  if (c.floor) obstacles.obstacles.insert(obstacles.obstacles.begin(), FloorObstacle(*robot_.model, robot_.collision->shapes));
+  CollisionOptions options;
+  options.self = c.self;
+  options.obstacles = true;
+  options.margin = c.margin;
+  auto world = CollisionWorld::Create(*robot_.model, robot_.collision->shapes, obstacles,
+                                      c.self ? robot_.collision->pairs : CollisionPairs{}, options);
+  world_model_ = robot_.model.get();
+  world_key_ = c;
+  world_ = world.ok() ? std::make_shared<const CollisionWorld>(std::move(*world)) : nullptr;
+  world_error_ = world.ok() ? std::string() : world.status().message();
+  return world_;
 }
 
 void EditorState::CancelSolve() {

@@ -50,6 +50,12 @@ class EditorState {
 
   // [SECTION] The robot
   const LoadedRobot& robot() const { return robot_; }
+  /// The collision world the next solve uses (null: nothing checked), and why
+  /// there is none when the robot's collision geometry could not be loaded.
+  std::shared_ptr<const CollisionWorld> collision_world() { return CollisionWorldForDocument(); }
+  std::string collision_error() const {
+    return robot_.collision && !robot_.collision->error.empty() ? robot_.collision->error : world_error_;
+  }
   const RobotModel* model() const { return robot_.model.get(); }
 
   // [SECTION] Solving
@@ -88,6 +94,12 @@ class EditorState {
   Document doc_;
   UndoStack undo_;
   LoadedRobot robot_;
+  // The collision world of the document's robot and settings, built when they change.
+  std::shared_ptr<const CollisionWorld> CollisionWorldForDocument();
+  std::shared_ptr<const CollisionWorld> world_;
+  const RobotModel* world_model_ = nullptr;
+  SceneCollision world_key_;
+  std::string world_error_;
   uint64_t revision_ = 1;          ///< Bumped on every edit that changes the solve.
   uint64_t targets_revision_ = 1;  ///< Bumped when robot, points or strokes change.
   SolveWorker worker_;

@@ -32,6 +32,7 @@ void App::PanelSidebar() {
   if (state_.model()) {
     PanelPoints();
     PanelSolver();
+    PanelCollision();
     PanelPlayback();
     PanelMetrics();
     if (ImGui::CollapsingHeader("View")) ImGui::Checkbox("plots", &show_plots_);

@@ -1,5 +1,7 @@
 #include "robot_geometry.hpp"
 
+#include "io/collision_io.hpp"
+
 #include <map>
 
 #include "io/mesh_loader.hpp"
@@ -63,6 +65,24 @@ std::optional<RobotHit> PickRobot(const RobotModel& model, const RobotData& data
     }
   }
   return best;
+}
+
+std::shared_ptr<const RobotCollision> LoadRobotCollision(const RobotModel& model) {
+  auto out = std::make_shared<RobotCollision>();
+  auto shapes = LoadRobotCollisionShapes(model, &out->warnings);
+  if (!shapes.ok()) {
+    out->error = shapes.status().message();
+    return out;
+  }
+  out->shapes = std::move(*shapes);
+  auto pairs = LoadCollisionPairsFor(model, out->shapes, &out->warnings);
+  if (!pairs.ok()) {
+    out->error = pairs.status().message();
+    out->shapes.clear();
+    return out;
+  }
+  out->pairs = std::move(*pairs);
+  return out;
 }
 
 }  // namespace sketchmimic::ui

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/shapes.hpp"
 #include "robot/mesh.hpp"
 #include "robot/robot_data.hpp"
 #include "robot/robot_model.hpp"
@@ -28,6 +29,17 @@ struct RobotGeometry {
 };
 
 RobotGeometry LoadRobotGeometry(const RobotModel& model);
+
+/// A robot's collision shapes and its pairs never checked (NAME.collision.json),
+/// loaded once per robot. When they cannot be loaded, `error` says why and
+/// solves check no collisions.
+struct RobotCollision {
+  std::vector<LinkShapes> shapes;
+  CollisionPairs pairs;
+  std::vector<std::string> warnings;
+  std::string error;
+};
+std::shared_ptr<const RobotCollision> LoadRobotCollision(const RobotModel& model);
 
 /// Result of a ray cast against the robot's triangles.
 struct RobotHit {

@@ -140,8 +140,10 @@ LoadOutcome RobotLibrary::Execute(const Job& job) {
   }
   if (const auto cached = Find(robot.path, robot.limits)) {
     robot.geometry = cached->geometry;
+    robot.collision = cached->collision;
   } else {
     robot.geometry = std::make_shared<const RobotGeometry>(LoadRobotGeometry(*robot.model));
+    robot.collision = LoadRobotCollision(*robot.model);
   }
   out.robot = robot;
   return out;

@@ -27,6 +27,7 @@ struct LoadedRobot {
   std::string limits;  ///< Limits file given ("" for the sidecar).
   std::shared_ptr<const RobotModel> model;
   std::shared_ptr<const RobotGeometry> geometry;
+  std::shared_ptr<const RobotCollision> collision;
 };
 
 struct LoadOutcome {

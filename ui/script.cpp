@@ -131,6 +131,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"expect_message", &ScriptPlayer::CmdExpectMessage},
       {"undo", &ScriptPlayer::CmdUndo},
       {"wait_solve", &ScriptPlayer::CmdWaitSolve},
+      {"obstacle", &ScriptPlayer::CmdObstacle},
       {"set", &ScriptPlayer::CmdSet},
       {"view", &ScriptPlayer::CmdView},
       {"pause_at", &ScriptPlayer::CmdPauseAt},
@@ -291,6 +292,18 @@ bool ScriptPlayer::CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istri
   else if (name == "limit_scale") actual = d.limit_scale;
   else if (name == "shortcuts") actual = app.shortcuts_shown() ? 1 : 0;
   else if (name == "jerk_limits") actual = d.jerk_limits ? 1 : 0;
+  else if (name == "self_collision") actual = d.collision.self ? 1 : 0;
+  else if (name == "floor") actual = d.collision.floor ? 1 : 0;
+  else if (name == "collision_margin") actual = d.collision.margin;
+  else if (name == "obstacles") actual = static_cast<double>(d.collision.obstacles.size());
+  else if (name == "collision_free" || name == "min_distance") {
+    const ResultView* view = app.state().view();
+    if (!view) return Fail(c, "expect " + name + ": there is no result"), true;
+    const ClearanceReport& r = view->result.metrics.clearance;
+    if (!r.checked) return Fail(c, "expect " + name + ": the result was not checked for collisions"), true;
+    actual = name == "collision_free" ? (r.clear() ? 1 : 0) : r.min_distance;
+    if (name == "min_distance" && actual >= value) return true;  // a bound: at least VALUE
+  }
   else if (name == "jerk_limited" || name == "max_velocity") {
     const ResultView* view = app.state().view();
     if (!view) return Fail(c, "expect " + name + ": there is no result"), true;
@@ -357,12 +370,45 @@ bool ScriptPlayer::CmdSet(App& app, ImGuiIO& io, const Command& c, std::istrings
   else if (name == "beta") beta = value;
   else if (name == "gamma") gamma = value;
   else if (name == "control_points") cps = static_cast<int>(value);
+  else if (name == "self_collision" || name == "floor" || name == "collision_margin") {
+    SceneCollision collision = d.collision;
+    if (name == "self_collision") collision.self = value != 0.0;
+    if (name == "floor") collision.floor = value != 0.0;
+    if (name == "collision_margin") collision.margin = value;
+    app.SetCollision(collision);
+    return true;
+  }
   else if (name != "limit_scale" && name != "jerk_limits") return Fail(c, "unknown setting '" + name + "'"), true;
   if (name == "limit_scale" || name == "jerk_limits") {
     app.SetLimits(name == "limit_scale" ? value : d.limit_scale, name == "jerk_limits" ? value != 0.0 : d.jerk_limits);
     return true;
   }
   app.SetWeights(alpha, beta, gamma, cps);
+  return true;
+}
+
+// obstacle box X Y Z SX SY SZ | obstacle sphere X Y Z R: adds one (undoable).
+bool ScriptPlayer::CmdObstacle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string kind;
+  double x, y, z, a;
+  if (!(in >> kind >> x >> y >> z >> a)) return Fail(c, "obstacle needs box X Y Z SX SY SZ or sphere X Y Z R"), true;
+  Obstacle o;
+  o.name = kind + " " + std::to_string(app.document().collision.obstacles.size() + 1);
+  o.shape.frame_from_shape.translation = Eigen::Vector3d(x, y, z);
+  if (kind == "box") {
+    double b, h;
+    if (!(in >> b >> h)) return Fail(c, "obstacle box needs X Y Z SX SY SZ"), true;
+    o.shape.kind = CollisionShape::Kind::kBox;
+    o.shape.box_size = Eigen::Vector3d(a, b, h);
+  } else if (kind == "sphere") {
+    o.shape.kind = CollisionShape::Kind::kSphere;
+    o.shape.radius = a;
+  } else {
+    return Fail(c, "obstacle takes box or sphere, got '" + kind + "'"), true;
+  }
+  SceneCollision collision = app.document().collision;
+  collision.obstacles.push_back(o);
+  app.SetCollision(collision);
   return true;
 }
 

@@ -89,6 +89,7 @@ class ScriptPlayer {
   bool CmdWaitSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdSet(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdView(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdObstacle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectMessage(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdPauseAt(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdScreenshot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

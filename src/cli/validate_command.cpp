@@ -9,6 +9,8 @@
 #include "core/text.hpp"
 #include "io/mesh_loader.hpp"
 #include "io/path_io.hpp"
+#include "io/collision_pairs_io.hpp"
+#include "io/obstacles_io.hpp"
 #include "io/robot_loader.hpp"
 #include "io/scene_io.hpp"
 #include "io/trajectory_io.hpp"
@@ -32,6 +34,8 @@ std::string GuessKind(const std::string& path) {
   if (EndsWith(name, ".urdf")) return "urdf";
   if (EndsWith(name, ".limits.json")) return "limits";
   if (EndsWith(name, ".scene.json")) return "scene";
+  if (EndsWith(name, ".obstacles.json")) return "obstacles";
+  if (EndsWith(name, ".collision.json")) return "collision";
   if (EndsWith(name, ".json")) return "path";
   if (EndsWith(name, ".bvh")) return "bvh";
   for (const char* ext : {".stl", ".dae", ".obj", ".ply", ".off", ".3ds", ".fbx"}) {
@@ -107,6 +111,22 @@ Status ValidateOne(const std::string& path, const std::string& forced_kind, cons
     std::printf("%s: ok (scene, robot '%s', %zu points)\n", path.c_str(), s->model->name().c_str(), s->points.size());
     return Status::Ok();
   }
+  if (kind == "obstacles") {
+    auto o = ReadObstaclesFile(path);
+    if (!o.ok()) return o.status();
+    std::printf("%s: ok (%zu obstacles)\n", path.c_str(), o->obstacles.size());
+    return Status::Ok();
+  }
+  if (kind == "collision") {
+    auto m = robot();
+    if (!m.ok()) return m.status();
+    auto pairs = ReadCollisionPairsFile(path);
+    if (!pairs.ok()) return pairs.status();
+    SM_RETURN_IF_ERROR(CheckCollisionPairs(*pairs, **m));
+    std::printf("%s: ok (%zu pairs never checked, for robot '%s')\n", path.c_str(), pairs->disabled.size(),
+                (*m)->name().c_str());
+    return Status::Ok();
+  }
   if (kind == "bvh") {
     auto b = ReadBvh(path);
     if (!b.ok()) return b.status();
@@ -137,10 +157,11 @@ void RegisterValidateCommand(CLI::App& app, int& exit_code) {
   static ValidateArgs args;
   CLI::App* v = app.add_subcommand("validate", "Read files with sketchmimic's readers and report what is wrong");
   v->add_option("files", args.files, "Files: .urdf, .limits.json, sketch or trajectory .csv, path .json, "
-                                     ".scene.json, .bvh, meshes")
+                                     ".scene.json, .obstacles.json, .collision.json, .bvh, meshes")
       ->required();
   v->add_option("--kind", args.kind, "Force the kind")
-      ->check(CLI::IsMember({"urdf", "limits", "sketch", "path", "trajectory", "scene", "bvh", "mesh"}));
+      ->check(CLI::IsMember({"urdf", "limits", "sketch", "path", "trajectory", "scene", "bvh", "mesh", "obstacles",
+                             "collision"}));
   v->add_option("--robot", args.robot, "Robot to check limits, paths and trajectories against");
   v->add_option("--limits", args.limits, "Limits JSON for --robot");
   v->callback([&exit_code] { exit_code = RunValidate(args); });

@@ -11,7 +11,9 @@ namespace {
 // reach[o][j]: an upper bound on the distance of any point of object o from
 // the origin of dof j's joint, for every configuration (0 where dof j does
 // not move o; 1 for a prismatic dof, whose motion moves points by |dq|).
-std::vector<Eigen::VectorXd> Reaches(const RobotModel& model, const CollisionWorld& world) {
+}  // namespace
+
+std::vector<Eigen::VectorXd> ObjectReaches(const RobotModel& model, const CollisionWorld& world) {
   std::vector<Eigen::VectorXd> reach;
   for (const CollisionWorld::Object& object : world.objects()) {
     Eigen::VectorXd r = Eigen::VectorXd::Zero(model.nq());
@@ -39,8 +41,6 @@ std::vector<Eigen::VectorXd> Reaches(const RobotModel& model, const CollisionWor
   return reach;
 }
 
-}  // namespace
-
 ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& world,
                                const std::vector<Eigen::VectorXd>& q, const std::vector<double>& times,
                                double tolerance) {
@@ -49,7 +49,7 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
   report.margin = world.options().margin;
   report.samples = static_cast<int>(q.size());
   if (world.empty() || q.empty()) return report;
-  const std::vector<Eigen::VectorXd> reach = Reaches(model, world);
+  const std::vector<Eigen::VectorXd> reach = ObjectReaches(model, world);
   const int num_pairs = static_cast<int>(world.pairs().size());
   std::vector<double> lower(num_pairs, -std::numeric_limits<double>::infinity());  // distance lower bounds
   std::vector<Eigen::VectorXd> pair_reach(num_pairs);

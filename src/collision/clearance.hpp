@@ -30,6 +30,10 @@ struct ClearanceReport {
   bool clear() const { return violations.empty(); }
 };
 
+/// Per object of the world, per dof j: a bound on how far any point of the
+/// object moves per unit of |dq_j| (its reach from joint j; 0 for obstacles).
+std::vector<Eigen::VectorXd> ObjectReaches(const RobotModel& model, const CollisionWorld& world);
+
 /// Checks `q` (one configuration per sample) against the world: tolerance is
 /// how far below the margin still counts as keeping it. `times` may be empty.
 ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& world,

@@ -124,6 +124,31 @@ void CollisionWorld::DropAlwaysNear(const RobotModel& model) {
   pairs_ = std::move(kept);
 }
 
+Obstacle FloorObstacle(const RobotModel& model, const std::vector<LinkShapes>& links) {
+  Obstacle floor;
+  floor.name = "floor";
+  floor.shape.kind = Kind::kPlane;
+  const Eigen::Vector3d g = model.gravity();
+  floor.shape.normal = g.norm() > 0 ? Eigen::Vector3d(-g.normalized()) : Eigen::Vector3d::UnitZ();
+  floor.shape.offset = 0.0;
+  bool found = false;
+  double lowest = 0.0;
+  CollisionShape at_origin = floor.shape;  // a plane through the origin: distances are heights
+  for (const LinkShapes& link : links) {
+    const Link& l = model.links()[link.link];
+    if (l.body != 0) continue;
+    for (const CollisionShape& shape : link.shapes) {
+      if (shape.kind == Kind::kPlane) continue;
+      const Transform pose = l.body_from_link * shape.frame_from_shape;  // body 0 is the world
+      const double height = PlaneDistance(shape, pose, at_origin).distance;
+      lowest = found ? std::min(lowest, height) : height;
+      found = true;
+    }
+  }
+  if (found) floor.shape.offset = lowest;
+  return floor;
+}
+
 std::string CollisionWorld::PairName(int pair) const {
   if (pair < 0 || pair >= static_cast<int>(pairs_.size())) return "none";
   return objects_[pairs_[pair].a].name + " / " + objects_[pairs_[pair].b].name;

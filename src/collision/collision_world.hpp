@@ -97,6 +97,12 @@ class CollisionWorld {
   std::vector<double> bound_;       ///< Bounding radius per shape, same order.
 };
 
+/// The floor: a plane named "floor" perpendicular to gravity (free above; +z
+/// without gravity) under the robot's base: through the lowest point of the
+/// collision shapes fixed to the world (the base a robot stands on), or
+/// through the root frame's origin when nothing is fixed there.
+Obstacle FloorObstacle(const RobotModel& model, const std::vector<LinkShapes>& links);
+
 /// NAME.collision.json's content: adjacent pairs (links on the same body or
 /// on a body and its nearest ancestor with geometry), pairs in collision at
 /// the neutral configuration ("default"), and, over `samples` random

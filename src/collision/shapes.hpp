@@ -26,6 +26,8 @@ struct CollisionShape {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< Plane: unit normal of the free side.
   double offset = 0.0;                        ///< Plane: free where normal . p >= offset.
 
+  bool operator==(const CollisionShape& other) const = default;
+
   /// Radius of a sphere about the shape frame's origin that holds the shape
   /// (infinite for a plane).
   double BoundingRadius() const;
@@ -39,6 +41,7 @@ struct Obstacle {
   CollisionShape shape;
   std::string mesh_file;                      ///< Mesh obstacles: the file as written.
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
+  bool operator==(const Obstacle& other) const = default;
 };
 
 /// The obstacles of a scene (an --obstacles file or the scene's own list).

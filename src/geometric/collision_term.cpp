@@ -17,12 +17,20 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
       margin_(margin),
       target_(margin + std::max(0.002, 0.25 * margin)) {}
 
-bool CollisionTerm::Active(const Eigen::MatrixXd& cp, int i) {
-  colloc_.Evaluate(cp, i, &q_);
-  if (!ForwardKinematics(model_, data_, q_).ok()) return false;
-  world_.Distances(model_, data_, target_, &near_);
-  gradients_.resize(static_cast<Eigen::Index>(near_.size()), model_.nq());
-  for (size_t p = 0; p < near_.size(); ++p) world_.Gradient(model_, data_, near_[p], gradients_.row(p));
+bool CollisionTerm::Update(const Eigen::MatrixXd& cp) {
+  if (cached_cp_.rows() == cp.rows() && cached_cp_.cols() == cp.cols() && cached_cp_ == cp) return true;
+  const int m = static_cast<int>(colloc_.s.size());
+  near_.resize(m);
+  gradients_.resize(m);
+  cached_cp_.resize(0, 0);
+  for (int i = 0; i < m; ++i) {
+    colloc_.Evaluate(cp, i, &q_);
+    if (!ForwardKinematics(model_, data_, q_).ok()) return false;
+    world_.Distances(model_, data_, target_, &near_[i]);
+    gradients_[i].resize(static_cast<Eigen::Index>(near_[i].size()), model_.nq());
+    for (size_t p = 0; p < near_[i].size(); ++p) world_.Gradient(model_, data_, near_[i][p], gradients_[i].row(p));
+  }
+  cached_cp_ = cp;
   return true;
 }
 
@@ -31,8 +39,8 @@ double CollisionTerm::Value(const Eigen::MatrixXd& cp) {
   for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
     colloc_.Evaluate(cp, i, &q_);
     if (!ForwardKinematics(model_, data_, q_).ok()) return NAN;
-    world_.Distances(model_, data_, target_, &near_);
-    for (const PairDistance& d : near_) sum += (target_ - d.distance) * (target_ - d.distance);
+    world_.Distances(model_, data_, target_, &scratch_);
+    for (const PairDistance& d : scratch_) sum += std::pow(target_ - d.distance, 3);
   }
   return weight_ * sum / static_cast<double>(colloc_.s.size());
 }

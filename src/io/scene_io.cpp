@@ -1,3 +1,4 @@
+#include "io/obstacles_json.hpp"
 #include "io/scene_io.hpp"
 
 #include <cmath>
@@ -125,6 +126,34 @@ Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
   return Status::Ok();
 }
 
+Expected<SceneCollision> ParseCollision(const json& c, const std::string& source, const std::string& base_dir) {
+  if (!c.is_object()) return Field(source, "collision", "expected an object");
+  SceneCollision out;
+  for (auto it = c.begin(); it != c.end(); ++it) {
+    const std::string& key = it.key();
+    if (key != "self" && key != "floor" && key != "margin" && key != "obstacles") {
+      return Field(source, "collision", "unknown key \"" + key + "\" (expected self, floor, margin, obstacles)");
+    }
+  }
+  for (auto [key, target] : {std::pair<const char*, bool*>{"self", &out.self}, {"floor", &out.floor}}) {
+    if (!c.contains(key)) continue;
+    if (!c[key].is_boolean()) return Field(source, std::string("collision.") + key, "expected true or false");
+    *target = c[key].get<bool>();
+  }
+  if (c.contains("margin")) {
+    auto v = Number(c["margin"], source, "collision.margin");
+    if (!v.ok()) return v.status();
+    if (!(*v >= 0.0 && *v <= 1.0)) return Field(source, "collision.margin", "must be in [0, 1] m");
+    out.margin = *v;
+  }
+  if (c.contains("obstacles")) {
+    auto obstacles = ObstaclesFromJson(c["obstacles"], source + ": collision", base_dir);
+    if (!obstacles.ok()) return obstacles.status();
+    out.obstacles = std::move(*obstacles);
+  }
+  return out;
+}
+
 Expected<SceneCamera> ParseCamera(const json& c, const std::string& source) {
   SceneCamera camera;
   if (!c.is_object()) return Field(source, "camera", "expected an object");
@@ -216,6 +245,11 @@ Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::
     if (!camera.ok()) return camera.status();
     scene.camera = *camera;
   }
+  if (doc.contains("collision")) {
+    auto collision = ParseCollision(doc["collision"], source, base_dir);
+    if (!collision.ok()) return collision.status();
+    scene.collision = std::move(*collision);
+  }
   if (doc.contains("drawing_plane")) {
     const json& p = doc["drawing_plane"];
     if (!p.is_string() || (p != "camera" && p != "xy" && p != "xz" && p != "yz")) {
@@ -287,6 +321,11 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
                      {"pitch", c.pitch}};
   }
   if (scene.drawing_plane) doc["drawing_plane"] = *scene.drawing_plane;
+  if (scene.collision) {
+    const SceneCollision& c = *scene.collision;
+    doc["collision"] = {{"self", c.self}, {"floor", c.floor}, {"margin", c.margin},
+                        {"obstacles", ObstaclesToJson(c.obstacles)}};
+  }
   if (!scene.joints.empty()) doc["joints"] = scene.joints;
   if (scene.result) {
     const SceneResult& r = *scene.result;

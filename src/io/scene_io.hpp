@@ -10,6 +10,8 @@
 //             "limit_scale": 1, "jerk_limits": true},
 //  "camera": {"target": [x, y, z], "distance": d, "yaw": a, "pitch": b},
 //  "drawing_plane": "camera" | "xy" | "xz" | "yz",
+//  "collision": {"self": true, "floor": true, "margin": 0.01,
+//                "obstacles": [<obstacle>, ...]},   (io/obstacles_io.hpp)
 //  "joints": [q0, ...],
 //  "result": {"path": <path JSON>, "scaling": [x_0, ..., x_K],
 //             "kind": "smooth", "profile": [c_1, ..., c_K]}}
@@ -23,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/shapes.hpp"
 #include "core/status.hpp"
 #include "robot/robot_model.hpp"
 #include "sketch/target.hpp"
@@ -46,6 +49,16 @@ struct SceneResult {
 /// The time scaling a scene result describes (smooth when it has a profile).
 TimeScaling SceneScaling(const SceneResult& result);
 
+/// What a scene checks for collisions. A scene without it (older files)
+/// checks nothing.
+struct SceneCollision {
+  bool self = true;                 ///< Links against each other.
+  bool floor = true;                ///< The plane through the robot's base, perpendicular to gravity.
+  double margin = 0.01;             ///< Metres every checked pair keeps.
+  std::vector<Obstacle> obstacles;  ///< Placed by the user.
+  bool operator==(const SceneCollision& other) const = default;
+};
+
 struct SceneFile {
   std::string robot;              ///< As written in the file.
   std::string robot_resolved;     ///< Resolved against the scene file's folder.
@@ -63,6 +76,7 @@ struct SceneFile {
   std::optional<SceneCamera> camera;
   /// The editor's drawing plane ("camera", "xy", "xz" or "yz"); absent in older files.
   std::optional<std::string> drawing_plane;
+  std::optional<SceneCollision> collision;
   std::vector<double> joints;     ///< Pose for the joint sliders (may be empty).
   std::optional<SceneResult> result;
 };

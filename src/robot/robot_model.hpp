@@ -33,6 +33,9 @@ struct Transform {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
 
   static Transform Identity() { return Transform(); }
+  bool operator==(const Transform& other) const {
+    return rotation == other.rotation && translation == other.translation;
+  }
   Transform operator*(const Transform& other) const {
     return Transform{rotation * other.rotation, rotation * other.translation + translation};
   }

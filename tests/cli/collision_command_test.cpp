@@ -22,7 +22,7 @@ using testing::SourcePath;
 using ::testing::HasSubstr;
 
 std::string Planar4() { return " --robot " + Quote(SourcePath("robots/planar4.urdf")); }
-std::string Floor() { return " --obstacles " + Quote(SourcePath("assets/obstacles/floor.json")); }
+std::string Floor() { return " --obstacles " + Quote(SourcePath("assets/obstacles/floor.obstacles.json")); }
 std::string Loops() {
   return " solve" + Planar4() + " --point tip --sketch " + Quote(SourcePath("assets/sketches/planar4_loops.csv"));
 }

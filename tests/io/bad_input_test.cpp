@@ -9,8 +9,6 @@
 #include <set>
 #include <sstream>
 
-#include "io/collision_pairs_io.hpp"
-#include "io/obstacles_io.hpp"
 #include "support/run_command.hpp"
 #include "support/test_support.hpp"
 
@@ -65,33 +63,12 @@ TEST(BadInput, CorpusIsLargeAndEveryFileIsListed) {
   }
 }
 
-// Kinds `sketchmimic validate` does not read yet: their reader's status, as the CLI would map it.
-bool ReadInProcess(const std::string& kind) { return kind == "obstacles" || kind == "collision"; }
-
-Status ReadWithReader(const std::string& kind, const std::string& path) {
-  if (kind == "obstacles") return ReadObstaclesFile(path).status();
-  auto pairs = ReadCollisionPairsFile(path);
-  if (!pairs.ok()) return pairs.status();
-  return CheckCollisionPairs(*pairs, *testing::LoadOrDie(SourcePath("robots/planar4.urdf")));
-}
-
-void ExpectInProcess(const BadFile& b, const std::string& path) {
-  const Status s = ReadWithReader(b.kind, path);
-  const bool bad_input = s.code() == StatusCode::kInvalidInput || s.code() == StatusCode::kNotFound ||
-                         s.code() == StatusCode::kIoError || s.code() == StatusCode::kUnsupported;
-  EXPECT_EQ(s.ok() ? 0 : bad_input ? 2 : 1, b.exit_code) << s.message();
-  EXPECT_EQ(s.message().find('\n'), std::string::npos) << s.message();
-  EXPECT_THAT(s.message(), HasSubstr(b.file)) << "the message must name the file";
-  EXPECT_THAT(s.message(), HasSubstr(b.expected));
-}
-
 class BadInputFile : public ::testing::TestWithParam<BadFile> {};
 
 TEST_P(BadInputFile, GetsOneClearLineAndTheRightExitCode) {
   const BadFile& b = GetParam();
   const std::string path = SourcePath("tests/data/bad/" + b.file);
   ASSERT_TRUE(testing::FileExists(path)) << path;
-  if (ReadInProcess(b.kind)) return ExpectInProcess(b, path);
   const auto r = RunCommand("timeout 60 " + Cli() + " validate --kind " + b.kind + " --robot " +
                             Quote(SourcePath("robots/planar4.urdf")) + " " + Quote(path));
   EXPECT_EQ(r.exit_code, b.exit_code) << r.out << r.err;

@@ -72,7 +72,7 @@ std::unique_ptr<SketchSolver> LoopsSolver() {
   auto model = testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"));
   auto sketch = ReadSketchCsv(testing::SourcePath("assets/sketches/planar4_loops.csv"));
   EXPECT_TRUE(sketch.ok());
-  auto solver = SketchSolver::Create(model, {MimicTarget{RobotPoint{*model->FindLink("tip"), {}}, *sketch, 1.0}});
+  auto solver = SketchSolver::Create(model, {MimicTarget{RobotPoint{*model->FindLink("tip"), Eigen::Vector3d::Zero()}, *sketch, 1.0}});
   EXPECT_TRUE(solver.ok());
   return std::move(solver).value();
 }

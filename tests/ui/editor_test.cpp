@@ -598,5 +598,51 @@ TEST_F(Editor, KilledSessionIsOfferedForRestore) {
   EXPECT_EQ(left, 0);
 }
 
+// Collisions are document settings: a new document checks self-collision, the
+// floor is one setting away, the result is collision-free at 1 kHz, an obstacle added in the
+// arm's way is kept clear of, and undo takes it away again.
+TEST_F(Editor, CollisionSettingsAndObstacles) {
+  const std::string script = Path("collision.txt"), png = Path("collision.png");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "expect_status none\n"
+                           "expect self_collision 1\n"
+                           "expect floor 0\n"
+                           "expect collision_margin 0.01\n"
+                           "expect collision_free 1\n"
+                           "set floor 1\n"
+                           "wait_solve 120\n"
+                           "expect floor 1\n"
+                           "expect collision_free 1\n"
+                           "expect min_distance 0.0099\n"
+                           "obstacle sphere 0.8 0 1.0 0.3\n"
+                           "wait_solve 120\n"
+                           "expect obstacles 1\n"
+                           "expect collision_free 1\n"
+                           "expect min_distance 0.0099\n"
+                           "pause_at 0\n"
+                           "screenshot " << png << "\n"
+                           "set collision_margin 0.05\n"
+                           "wait_solve 120\n"
+                           "expect collision_free 1\n"
+                           "expect min_distance 0.0499\n"
+                           "key ctrl+z\n"
+                           "wait 0.2\n"
+                           "expect collision_margin 0.01\n"
+                           "key ctrl+z\n"
+                           "wait 0.2\n"
+                           "expect obstacles 0\n"
+                           "key ctrl+z\n"
+                           "wait 0.2\n"
+                           "expect floor 0\n"
+                           "set self_collision 0\n"
+                           "wait_solve 120\n"
+                           "expect self_collision 0\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_EQ(LoadPng(png).width, 1280);
+}
+
 }  // namespace
 }  // namespace sketchmimic

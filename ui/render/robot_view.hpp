@@ -16,6 +16,9 @@ class RobotView {
   void Upload(Renderer& renderer, std::shared_ptr<const RobotGeometry> geometry);
   void Release(Renderer& renderer);
   /// Draws every part at the pose held in `data` (after ForwardKinematics).
+  /// Links in `touching` are drawn red (they come within the collision margin).
+  void Draw(Renderer& renderer, const RobotModel& model, const RobotData& data, const std::vector<int>& touching,
+            float alpha = 1.0f, int highlight_link = -1) const;
   void Draw(Renderer& renderer, const RobotModel& model, const RobotData& data, float alpha = 1.0f,
             int highlight_link = -1) const;
 

@@ -1,0 +1,189 @@
+// The Collisions panel: self-collision, the floor, the margin and the user's
+// obstacles (boxes, spheres, cylinders, planes with numeric fields); the
+// obstacles drawn in the viewport and the links within the margin in red.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app.hpp"
+#include "collision/collision_world.hpp"
+#include "robot/kinematics.hpp"
+
+namespace sketchmimic::ui {
+
+namespace {
+
+Obstacle NewObstacle(CollisionShape::Kind kind, const std::vector<Obstacle>& existing, const Eigen::Vector3d& at) {
+  Obstacle o;
+  o.shape.kind = kind;
+  o.shape.frame_from_shape.translation = at;
+  switch (kind) {
+    case CollisionShape::Kind::kBox: o.shape.box_size = Eigen::Vector3d(0.5, 0.5, 0.5); break;
+    case CollisionShape::Kind::kSphere: o.shape.radius = 0.2; break;
+    case CollisionShape::Kind::kCylinder: o.shape.radius = 0.15; o.shape.length = 0.5; break;
+    case CollisionShape::Kind::kPlane: o.shape.normal = Eigen::Vector3d::UnitZ(); o.shape.offset = at.z(); break;
+    default: break;
+  }
+  for (int n = 1;; ++n) {
+    o.name = std::string(ShapeKindName(kind)) + " " + std::to_string(n);
+    if (std::none_of(existing.begin(), existing.end(), [&](const Obstacle& e) { return e.name == o.name; })) break;
+  }
+  return o;
+}
+
+// A float3 field editing a double vector; true when an edit is committed.
+bool Vector3Field(const char* label, Eigen::Vector3d& v, double min_value) {
+  float f[3] = {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+  if (ImGui::InputFloat3(label, f, "%.3f")) {
+    for (int i = 0; i < 3; ++i) v[i] = std::max(static_cast<double>(f[i]), min_value);
+  }
+  return ImGui::IsItemDeactivatedAfterEdit();
+}
+
+bool ScalarField(const char* label, double& v, double min_value) {
+  float f = static_cast<float>(v);
+  if (ImGui::InputFloat(label, &f, 0.0f, 0.0f, "%.3f")) v = std::max(static_cast<double>(f), min_value);
+  return ImGui::IsItemDeactivatedAfterEdit();
+}
+
+}  // namespace
+
+bool App::EditObstacle(Obstacle& o, int index) {
+  using Kind = CollisionShape::Kind;
+  bool changed = false;
+  ImGui::PushID(index);
+  ImGui::TextUnformatted(o.name.c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled("(%s)", ShapeKindName(o.shape.kind));
+  if (o.shape.kind == Kind::kPlane) {
+    Eigen::Vector3d n = o.shape.normal;
+    if (Vector3Field("normal", n, -1e9) && n.norm() > 1e-9) {
+      o.shape.normal = n.normalized();
+      changed = true;
+    } else if (n.norm() > 1e-9) {
+      o.shape.normal = n.normalized();
+    }
+    changed |= ScalarField("offset (m)", o.shape.offset, -1e4);
+  } else {
+    changed |= Vector3Field("position (m)", o.shape.frame_from_shape.translation, -1e4);
+    if (o.shape.kind == Kind::kBox) changed |= Vector3Field("size (m)", o.shape.box_size, 1e-3);
+    if (o.shape.kind == Kind::kSphere || o.shape.kind == Kind::kCylinder || o.shape.kind == Kind::kCapsule) {
+      changed |= ScalarField("radius (m)", o.shape.radius, 1e-3);
+    }
+    if (o.shape.kind == Kind::kCylinder || o.shape.kind == Kind::kCapsule) {
+      changed |= ScalarField("length (m)", o.shape.length, 1e-3);
+    }
+  }
+  ImGui::PopID();
+  return changed;
+}
+
+void App::PanelCollision() {
+  if (!ImGui::CollapsingHeader("Collisions", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  Document& doc = state_.edit();
+  SceneCollision& c = doc.collision;
+  bool changed = ImGui::Checkbox("self-collision", &c.self);
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("floor", &c.floor);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the plane through the robot's base, perpendicular to gravity");
+  float margin_mm = static_cast<float>(c.margin * 1e3);
+  if (ImGui::SliderFloat("margin (mm)", &margin_mm, 0.0f, 100.0f, "%.0f")) c.margin = std::clamp(margin_mm, 0.0f, 100.0f) * 1e-3;
+  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  int remove = -1;
+  for (size_t i = 0; i < c.obstacles.size(); ++i) {
+    changed |= EditObstacle(c.obstacles[i], static_cast<int>(i));
+    ImGui::PushID(static_cast<int>(i));
+    if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
+    ImGui::PopID();
+    ImGui::Separator();
+  }
+  if (remove >= 0) {
+    SetMessage("removed " + c.obstacles[remove].name + " (Ctrl+Z brings it back)", false);
+    c.obstacles.erase(c.obstacles.begin() + remove);
+    changed = true;
+  }
+  // New obstacles appear in front of the robot, at the active point when there is one.
+  Eigen::Vector3d at(1.0, 0.0, 0.5);
+  if (auto p = PointWorld(doc.active_point)) at = *p;
+  using Kind = CollisionShape::Kind;
+  for (auto [label, kind] : {std::pair<const char*, Kind>{"+ box", Kind::kBox}, {"+ sphere", Kind::kSphere},
+                             {"+ cylinder", Kind::kCylinder}, {"+ plane", Kind::kPlane}}) {
+    if (ImGui::SmallButton(label)) {
+      c.obstacles.push_back(NewObstacle(kind, c.obstacles, at));
+      changed = true;
+    }
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
+  const std::string error = state_.collision_error();
+  if (!error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "collisions unavailable: %s", error.c_str());
+  if (changed) state_.CommitEdit();
+  const ResultView* view = state_.view();
+  if (view && view->result.metrics.clearance.checked) {
+    const ClearanceReport& r = view->result.metrics.clearance;
+    ImGui::PushStyleColor(ImGuiCol_Text, r.clear() ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.4f, 0.4f, 1));
+    ImGui::TextWrapped("%s at 1 kHz: closest %s, %.1f mm at t = %.2f s", r.clear() ? "collision-free" : "COLLIDES",
+                       r.min_pair.c_str(), r.min_distance * 1e3, r.min_time);
+    ImGui::PopStyleColor();
+  }
+}
+
+std::vector<int> App::TouchingLinks(const RobotModel& model, const RobotData& data) {
+  std::vector<int> links;
+  const auto world = state_.collision_world();
+  if (!world || world->empty() || world->objects().empty()) return links;
+  std::vector<PairDistance> near;
+  world->Distances(model, data, world->options().margin, &near);
+  for (const PairDistance& d : near) {
+    for (int o : {world->pairs()[d.pair].a, world->pairs()[d.pair].b}) {
+      const int link = world->objects()[o].link;
+      if (link >= 0 && std::find(links.begin(), links.end(), link) == links.end()) links.push_back(link);
+    }
+  }
+  return links;
+}
+
+void App::DrawObstacles() {
+  using Kind = CollisionShape::Kind;
+  const Eigen::Vector4f color(0.55f, 0.6f, 0.7f, 0.55f);
+  for (const Obstacle& o : state_.doc().collision.obstacles) {
+    const CollisionShape& s = o.shape;
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.topLeftCorner<3, 3>() = s.frame_from_shape.rotation.cast<float>();
+    m.topRightCorner<3, 1>() = s.frame_from_shape.translation.cast<float>();
+    Eigen::Vector3f scale = Eigen::Vector3f::Ones();
+    const GpuMesh* mesh = &box_mesh_;
+    switch (s.kind) {
+      case Kind::kBox: scale = s.box_size.cast<float>(); break;
+      case Kind::kSphere: mesh = &marker_mesh_; scale.setConstant(static_cast<float>(s.radius)); break;
+      case Kind::kCylinder:
+      case Kind::kCapsule:
+        mesh = &cylinder_mesh_;
+        scale = Eigen::Vector3f(static_cast<float>(s.radius), static_cast<float>(s.radius),
+                                static_cast<float>(s.length + (s.kind == Kind::kCapsule ? 2 * s.radius : 0.0)));
+        break;
+      case Kind::kPlane: {
+        // A thin square 4 m across, centred on the point of the plane nearest the origin.
+        const Eigen::Vector3d n = s.normal;
+        const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+        m.topLeftCorner<3, 3>() << u.cast<float>(), v.cast<float>(), n.cast<float>();
+        m.topRightCorner<3, 1>() = (s.offset * n).cast<float>();
+        scale = Eigen::Vector3f(4.0f, 4.0f, 0.002f);
+        break;
+      }
+      case Kind::kConvex: {
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;  // its bounding box
+        for (const Eigen::Vector3d& p : s.vertices) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+        if (s.vertices.empty()) continue;
+        m.topRightCorner<3, 1>() += (s.frame_from_shape.rotation * (0.5 * (lo + hi))).cast<float>();
+        scale = (hi - lo).cast<float>();
+        break;
+      }
+    }
+    m.topLeftCorner<3, 3>() = m.topLeftCorner<3, 3>() * scale.asDiagonal();
+    renderer_.DrawMesh(*mesh, m, color);
+  }
+}
+
+}  // namespace sketchmimic::ui
