@@ -8,6 +8,7 @@
 
 #include "app.hpp"
 #include "collision/collision_world.hpp"
+#include "solve/collision_check.hpp"
 #include "robot/kinematics.hpp"
 
 namespace sketchmimic::ui {
@@ -123,8 +124,7 @@ void App::PanelCollision() {
   if (view && view->result.metrics.clearance.checked) {
     const ClearanceReport& r = view->result.metrics.clearance;
     ImGui::PushStyleColor(ImGuiCol_Text, r.clear() ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.4f, 0.4f, 1));
-    ImGui::TextWrapped("%s at 1 kHz: closest %s, %.1f mm at t = %.2f s", r.clear() ? "collision-free" : "COLLIDES",
-                       r.min_pair.c_str(), r.min_distance * 1e3, r.min_time);
+    ImGui::TextWrapped("%s", DescribeClearance(r).c_str());
     ImGui::PopStyleColor();
   }
 }

@@ -3,7 +3,7 @@
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
-#include "collision/clearance.hpp"
+#include "solve/collision_check.hpp"
 #include "io/trajectory_io.hpp"
 
 namespace sketchmimic::cli {
@@ -32,9 +32,6 @@ Expected<bool> CheckCollisions(const RobotModel& m, const SampledTrajectory& tr,
   for (int k = 0; k < tr.samples(); ++k) q.push_back(tr.q.row(k).transpose());
   const ClearanceReport report = CheckClearance(m, **world, q, tr.t);
   std::printf("%s\n", DescribeClearance(report, "at every sample").c_str());
-  if (!report.clear()) {
-    std::printf("%zu of %d samples closer than the margin\n", report.violations.size(), report.samples);
-  }
   return report.clear();
 }
 

@@ -14,6 +14,7 @@
 #include "io/collision_io.hpp"
 #include "io/obstacles_io.hpp"
 #include "io/robot_loader.hpp"
+#include "solve/collision_check.hpp"
 #include "io/trajectory_io.hpp"
 
 namespace sketchmimic::cli {
@@ -193,17 +194,6 @@ Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotMod
   options.obstacles = true;
   options.margin = args.margin;
   return LoadCollisionWorld(model, obstacles, options, warnings);
-}
-
-std::string DescribeClearance(const ClearanceReport& r, const char* where) {
-  char text[320];
-  std::snprintf(text, sizeof(text), "%s %s: closest %s %s %.1f mm at t = %.3f s (margin %.0f mm)",
-                r.clear() ? "collision-free" : "COLLIDING", where, r.min_pair.c_str(),
-                r.min_distance < 0 ? "overlap" : "", std::abs(r.min_distance) * 1e3, r.min_time, r.margin * 1e3);
-  std::string out = text;
-  const size_t gap = out.find("  ");
-  if (gap != std::string::npos) out.erase(gap, 1);
-  return out;
 }
 
 }  // namespace sketchmimic::cli

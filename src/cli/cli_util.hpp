@@ -47,8 +47,6 @@ void AddCollisionOptions(CLI::App* command, CollisionArgs& args);
 /// loading remarks are added to `warnings` (printed with the result's).
 Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotModel& model, const CollisionArgs& args,
                                                                   std::vector<std::string>* warnings);
-/// "collision-free at 1 kHz: closest link2 / floor 12.0 mm at t = 1.204 s (margin 10 mm)".
-std::string DescribeClearance(const ClearanceReport& report, const char* where = "at 1 kHz");
 
 /// The model a solve plans with: without jerk limits for --no-jerk (or a
 /// method that cannot hold them), and every velocity, acceleration, jerk and

@@ -11,6 +11,7 @@
 #include "collision/collision_world.hpp"
 #include "io/collision_io.hpp"
 #include "io/collision_pairs_io.hpp"
+#include "core/file_util.hpp"
 #include "io/robot_loader.hpp"
 
 namespace sketchmimic::cli {
@@ -69,8 +70,7 @@ int RunCollisionPairs(const std::string& urdf, int samples, unsigned seed, const
   PrintWarnings(warnings);
   const std::string path = out.empty() ? CollisionPairsPathFor(model.source_path()) : out;
   std::vector<DisabledPair> user;
-  if (std::FILE* f = std::fopen(path.c_str(), "r")) {
-    std::fclose(f);
+  if (FileExists(path)) {
     auto existing = ReadCollisionPairsFile(path);
     if (!existing.ok()) return ReportError(existing.status());
     for (const DisabledPair& p : existing->disabled) {

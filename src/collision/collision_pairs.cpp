@@ -30,17 +30,23 @@ bool Adjacent(const RobotModel& model, const std::vector<int>& geometric_parent,
   return a == b || geometric_parent[a] == b || geometric_parent[b] == a;
 }
 
-Eigen::VectorXd RandomConfiguration(const RobotModel& model, std::mt19937& rng) {
-  Eigen::VectorXd q(model.nq());
-  for (int i = 0; i < model.nq(); ++i) {
-    double lo = model.limits()[i].lower, hi = model.limits()[i].upper;
-    if (!std::isfinite(lo) || !std::isfinite(hi)) lo = -M_PI, hi = M_PI;
-    q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
-  }
-  return q;
-}
-
 }  // namespace
+
+Status CheckCollisionPairs(const CollisionPairs& pairs, const RobotModel& model) {
+  const std::string source = pairs.source_path.empty() ? "collision pairs" : pairs.source_path;
+  if (!pairs.robot.empty() && pairs.robot != model.name()) {
+    return InvalidInput(source + ": made for robot '" + pairs.robot + "', not '" + model.name() + "'");
+  }
+  for (const DisabledPair& p : pairs.disabled) {
+    for (const std::string& link : {p.link_a, p.link_b}) {
+      if (!model.FindLink(link)) {
+        return InvalidInput(source + ": pair ('" + p.link_a + "', '" + p.link_b + "'): robot '" + model.name() +
+                            "' has no link '" + link + "'");
+      }
+    }
+  }
+  return Status::Ok();
+}
 
 Expected<CollisionPairs> ComputeCollisionPairs(const RobotModel& model, const std::vector<LinkShapes>& links,
                                                int samples, unsigned seed, const std::vector<DisabledPair>& user) {
@@ -74,7 +80,7 @@ Expected<CollisionPairs> ComputeCollisionPairs(const RobotModel& model, const st
   std::vector<int> hits(world->pairs().size(), 0);
   std::mt19937 rng(seed);
   for (int s = 0; s < samples; ++s) {
-    SM_RETURN_IF_ERROR(ForwardKinematics(model, data, RandomConfiguration(model, rng)));
+    SM_RETURN_IF_ERROR(ForwardKinematics(model, data, SampleConfiguration(model, rng)));
     world->Distances(model, data, 0.0, &touching);
     for (const PairDistance& d : touching) ++hits[d.pair];
   }

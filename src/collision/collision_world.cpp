@@ -31,24 +31,12 @@ Expected<CollisionWorld::Object> MakeObject(std::string name, int link, int body
   return object;
 }
 
-Status CheckDisabledLinks(const RobotModel& model, const CollisionPairs& disabled) {
-  for (const DisabledPair& pair : disabled.disabled) {
-    for (const std::string* name : {&pair.link_a, &pair.link_b}) {
-      if (!model.FindLink(*name)) {
-        return NotFound((disabled.source_path.empty() ? std::string("collision pairs") : disabled.source_path) +
-                        ": link '" + *name + "' is not a link of robot '" + model.name() + "'");
-      }
-    }
-  }
-  return Status::Ok();
-}
-
 }  // namespace
 
 Expected<CollisionWorld> CollisionWorld::Create(const RobotModel& model, const std::vector<LinkShapes>& links,
                                                 const ObstacleSet& obstacles, const CollisionPairs& disabled,
                                                 const CollisionOptions& options) {
-  SM_RETURN_IF_ERROR(CheckDisabledLinks(model, disabled));
+  SM_RETURN_IF_ERROR(CheckCollisionPairs(disabled, model));
   CollisionWorld world;
   world.options_ = options;
   for (const LinkShapes& link : links) {
@@ -100,13 +88,7 @@ void CollisionWorld::DropAlwaysNear(const RobotModel& model) {
   std::vector<Transform> poses;
   std::mt19937 rng(1);
   for (int s = 0; s < kSamples; ++s) {
-    Eigen::VectorXd q(model.nq());
-    for (int i = 0; i < model.nq(); ++i) {
-      double lo = model.limits()[i].lower, hi = model.limits()[i].upper;
-      if (!std::isfinite(lo) || !std::isfinite(hi)) lo = -M_PI, hi = M_PI;
-      q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
-    }
-    if (!ForwardKinematics(model, data, q).ok()) return;
+    if (!ForwardKinematics(model, data, SampleConfiguration(model, rng)).ok()) return;
     ShapePoses(model, data, &poses);
     for (size_t p = 0; p < pairs_.size(); ++p) {
       if (objects_[pairs_[p].b].link >= 0 || near[p] < s) continue;  // robot pairs, or already clear once

@@ -51,8 +51,8 @@ class CollisionWorld {
   /// `obstacles`; pairs: every two links on different bodies that `disabled`
   /// does not list (when options.self), every moving link against every
   /// obstacle (when options.obstacles) but those within the margin at each
-  /// of 200 random configurations (always_near). Unknown link names in
-  /// `disabled` are an error naming its file.
+  /// of 200 random configurations (always_near). `disabled` is checked
+  /// against the robot (CheckCollisionPairs).
   static Expected<CollisionWorld> Create(const RobotModel& model, const std::vector<LinkShapes>& links,
                                          const ObstacleSet& obstacles, const CollisionPairs& disabled,
                                          const CollisionOptions& options);
@@ -102,6 +102,10 @@ class CollisionWorld {
 /// collision shapes fixed to the world (the base a robot stands on), or
 /// through the root frame's origin when nothing is fixed there.
 Obstacle FloorObstacle(const RobotModel& model, const std::vector<LinkShapes>& links);
+
+/// Checks that the pairs were made for `model` (when they name a robot) and
+/// name only its links; the message names the file and the link.
+Status CheckCollisionPairs(const CollisionPairs& pairs, const RobotModel& model);
 
 /// NAME.collision.json's content: adjacent pairs (links on the same body or
 /// on a body and its nearest ancestor with geometry), pairs in collision at

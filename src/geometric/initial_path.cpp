@@ -103,14 +103,7 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
     return clear ? error + 10.0 * MeanDepth(model, data, *world, path) : error;
   };
   for (int trial = 0; trial < std::max(1, num_seeds) * (clear ? 2 : 1); ++trial) {
-    Eigen::VectorXd q = model.NeutralConfiguration();
-    if (trial > 0) {
-      for (int j = 0; j < model.nq(); ++j) {
-        const DofLimits& l = model.limits()[j];
-        const double lo = std::isfinite(l.lower) ? l.lower : -M_PI, hi = std::isfinite(l.upper) ? l.upper : M_PI;
-        q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
-      }
-    }
+    Eigen::VectorXd q = trial > 0 ? SampleConfiguration(model, rng) : model.NeutralConfiguration();
     Eigen::MatrixXd cp(ncp, model.nq());
     for (int i = 0; i < ncp; ++i) {
       for (size_t k = 0; k < targets.size(); ++k) {

@@ -380,6 +380,15 @@ Expected<Eigen::VectorXd> SolveByIpopt(PathFitProblem& problem, const GeometricO
   return solved.point.x;
 }
 
+// One solve by the configured method (bounded Newton, or Ipopt for its
+// cross-check and L-BFGS).
+Expected<Eigen::VectorXd> SolveOnce(PathFitProblem& problem, const GeometricOptions& options, GeometricResult& result,
+                                    const ProgressCallback& progress, const StopToken& stop) {
+  const bool newton = options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory;
+  return newton ? SolveByNewton(problem, options, result, progress, stop)
+                : SolveByIpopt(problem, options, result, progress, stop);
+}
+
 // The clearance term at stage 1's collision points: the collocation points
 // and the dense check's extra points.
 std::unique_ptr<CollisionTerm> MakeCollisionTerm(const RobotModel& model, const GeometricOptions& options,
@@ -405,13 +414,12 @@ Expected<Eigen::VectorXd> KeepClear(PathFitProblem& problem, CollisionTerm& term
     term.set_weight(term.weight() * 10.0);
     GeometricResult inner;
     problem.SetInitialPoint(z);
-    auto solved = options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory
-                      ? SolveByNewton(problem, options, inner, progress, stop)
-                      : SolveByIpopt(problem, options, inner, progress, stop);
+    auto solved = SolveOnce(problem, options, inner, progress, stop);
     if (!solved.ok()) return solved.status();
     z = *solved;
     result.iterations += inner.iterations;
     result.solve_ms += inner.solve_ms;
+    result.status = inner.status;  // how the last round ended
     ++result.collision_rounds;
     clearance = term.Clearance(problem.ControlPoints(z));
   }
@@ -463,9 +471,7 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
       term = MakeCollisionTerm(model, options, result.path.basis, collocation);
       problem.set_collision(term.get());
     }
-    const bool newton = options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory;
-    auto solved = newton ? SolveByNewton(problem, options, result, progress, stop)
-                         : SolveByIpopt(problem, options, result, progress, stop);
+    auto solved = SolveOnce(problem, options, result, progress, stop);
     if (!solved.ok()) return solved.status();
     if (term) {
       auto cleared = KeepClear(problem, *term, options, *solved, result, progress, stop);

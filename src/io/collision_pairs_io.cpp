@@ -148,20 +148,4 @@ std::string CollisionPairsPathFor(const std::string& urdf_path) {
   return p.string();
 }
 
-Status CheckCollisionPairs(const CollisionPairs& pairs, const RobotModel& model) {
-  const std::string source = pairs.source_path.empty() ? "collision pairs" : pairs.source_path;
-  if (!pairs.robot.empty() && pairs.robot != model.name()) {
-    return InvalidInput(source + ": made for robot '" + pairs.robot + "', not '" + model.name() + "'");
-  }
-  for (const DisabledPair& p : pairs.disabled) {
-    for (const std::string& link : {p.link_a, p.link_b}) {
-      if (!model.FindLink(link)) {
-        return InvalidInput(source + ": pair ('" + p.link_a + "', '" + p.link_b + "'): robot '" + model.name() +
-                            "' has no link '" + link + "'");
-      }
-    }
-  }
-  return Status::Ok();
-}
-
 }  // namespace sketchmimic

@@ -13,6 +13,7 @@
 
 #include <string>
 
+#include "collision/collision_world.hpp"
 #include "collision/shapes.hpp"
 #include "core/status.hpp"
 #include "robot/robot_model.hpp"
@@ -35,8 +36,6 @@ Status WriteCollisionPairsFile(const CollisionPairs& pairs, const std::string& p
 /// The sidecar path for a URDF: robots/foo.urdf -> robots/foo.collision.json.
 std::string CollisionPairsPathFor(const std::string& urdf_path);
 
-/// Checks that the pairs were made for `model` (when they name a robot) and
-/// name only its links; the message names the file and the link.
-Status CheckCollisionPairs(const CollisionPairs& pairs, const RobotModel& model);
+/// CheckCollisionPairs (the pairs against a robot) is in collision/collision_world.hpp.
 
 }  // namespace sketchmimic

@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 #include <limits>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -196,6 +197,19 @@ RobotModel ScaleLimits(const RobotModel& model, double factor);
 
 /// The model without jerk limits (a planner told to ignore them).
 RobotModel WithoutJerkLimits(const RobotModel& model);
+
+/// A configuration drawn uniformly within the position limits (a missing
+/// bound is -pi or pi), for seeds and joint-space sampling.
+template <typename Rng>
+Eigen::VectorXd SampleConfiguration(const RobotModel& model, Rng& rng) {
+  Eigen::VectorXd q(model.nq());
+  for (int j = 0; j < model.nq(); ++j) {
+    const DofLimits& l = model.limits()[j];
+    const double lo = std::isfinite(l.lower) ? l.lower : -M_PI, hi = std::isfinite(l.upper) ? l.upper : M_PI;
+    q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  return q;
+}
 
 /// The robot has movable joints (kInvalidInput otherwise).
 Status CheckHasJoints(const RobotModel& model);

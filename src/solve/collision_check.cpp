@@ -33,13 +33,17 @@ ClearanceReport CheckTrajectoryClearance(const RobotModel& model, const Collisio
   return report;
 }
 
-std::string ClearanceWarning(const ClearanceReport& report) {
-  char text[256];
-  std::snprintf(text, sizeof(text), "collision: %s %s %.1f mm at t = %.3f s (margin %.0f mm); %zu of %d samples closer than the margin",
-                report.min_pair.c_str(), report.min_distance < 0 ? "overlap by" : "apart",
-                std::abs(report.min_distance) * 1e3, report.min_time, report.margin * 1e3, report.violations.size(),
-                report.samples);
-  return text;
+std::string DescribeClearance(const ClearanceReport& r, const std::string& where) {
+  char text[320];
+  std::snprintf(text, sizeof(text), "%s %s: closest %s %s%.1f mm at t = %.3f s (margin %.0f mm)",
+                r.clear() ? "collision-free" : "COLLIDING", where.c_str(), r.min_pair.c_str(),
+                r.min_distance < 0 ? "overlap " : "", std::abs(r.min_distance) * 1e3, r.min_time, r.margin * 1e3);
+  std::string out = text;
+  if (!r.clear()) {
+    out += "; " + std::to_string(r.violations.size()) + " of " + std::to_string(r.samples) +
+           " samples closer than the margin";
+  }
+  return out;
 }
 
 std::string GaveWayWarning(const RobotModel& model, const CollisionWorld& world, const std::vector<MimicTarget>& targets,

@@ -28,8 +28,11 @@ ClearanceReport CheckTrajectoryClearance(const RobotModel& model, const Collisio
 std::string GaveWayWarning(const RobotModel& model, const CollisionWorld& world, const std::vector<MimicTarget>& targets,
                            const SketchParameterization& sketch, const JointPath& path);
 
-/// "collision: link2 / floor 3.1 mm apart at t = 1.204 s (margin 10 mm); 42
-/// samples closer than the margin" — for a result that failed the check.
-std::string ClearanceWarning(const ClearanceReport& report);
+/// The one description of a check, for the CLI, the export gate and the
+/// warnings: "collision-free at 1 kHz: closest link4 / floor 10.8 mm at t =
+/// 4.566 s (margin 10 mm)" or "COLLIDING at 1 kHz: closest link2 / floor
+/// overlap 2265.4 mm at t = 4.664 s (margin 10 mm); 2108 of 2108 samples
+/// closer than the margin". `where` says how it was checked.
+std::string DescribeClearance(const ClearanceReport& report, const std::string& where = "at 1 kHz");
 
 }  // namespace sketchmimic

@@ -4,6 +4,7 @@
 
 #include "core/guard.hpp"
 #include "core/text.hpp"
+#include "solve/collision_check.hpp"
 
 namespace sketchmimic {
 
@@ -13,12 +14,8 @@ namespace {
 Status Gate(const RobotModel& model, const SolveMetrics& metrics, const ExportOptions& options) {
   if ((metrics.feasible && metrics.collision_free()) || options.allow_infeasible) return Status::Ok();
   if (metrics.feasible) {
-    return Status(StatusCode::kInfeasible, "the trajectory collides when checked at 1 kHz (" + metrics.clearance.min_pair +
-                                               (metrics.clearance.min_distance < 0 ? " overlap by " : " ") +
-                                               FormatNumber(std::abs(metrics.clearance.min_distance) * 1e3) +
-                                               " mm at t = " + FormatNumber(metrics.clearance.min_time) +
-                                               " s, margin " + FormatNumber(metrics.clearance.margin * 1e3) +
-                                               " mm); not exported");
+    return Status(StatusCode::kInfeasible,
+                  "the trajectory collides (" + DescribeClearance(metrics.clearance) + "); not exported");
   }
   return Status(StatusCode::kInfeasible, "the trajectory breaks a limit when re-sampled at 1 kHz (" +
                                              DescribeRatios(model, metrics.ratios, metrics.torque_checked) +
@@ -33,10 +30,7 @@ void Annotate(const RobotModel& model, const SolveMetrics& metrics, const Export
                                    DescribeRatios(model, metrics.ratios, metrics.torque_checked) + ")");
   }
   if (!metrics.collision_free()) {
-    samples.header_notes.push_back("COLLIDES: " + metrics.clearance.min_pair + " " +
-                                   FormatNumber(metrics.clearance.min_distance * 1e3) + " mm at t = " +
-                                   FormatNumber(metrics.clearance.min_time) + " s (margin " +
-                                   FormatNumber(metrics.clearance.margin * 1e3) + " mm)");
+    samples.header_notes.push_back("COLLIDES: " + DescribeClearance(metrics.clearance));
   }
 }
 

@@ -73,6 +73,7 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
   auto fitted = FitPath(*model_, targets_, param_, geometric, warm ? &geometric_->path : nullptr, progress, stop);
   if (!fitted.ok()) return fitted.status();
   geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
+  ++path_revision_;
   last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
   geometric_mse_ = GeometricMse(*model_, targets_, param_, geometric_->path);
   ms = Ms(tg);
@@ -127,10 +128,13 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
       result.metrics.collision_refinements = collision_refinements;
       result.metrics.stage1_clearance = geometric_->clearance;
       result.metrics.collision_rounds = geometric_->collision_rounds;
-      if (!clearance.clear()) result.metrics.warnings.push_back(ClearanceWarning(clearance));
-      const std::string gave_way =
-          GaveWayWarning(*model_, *options.geometric.collision, targets_, param_, geometric_->path);
-      if (!gave_way.empty()) result.metrics.warnings.push_back(gave_way);
+      if (!clearance.clear()) result.metrics.warnings.push_back(DescribeClearance(clearance));
+      // A property of the path alone: a beta/gamma re-tune reuses it.
+      if (gave_way_path_ != path_revision_) {
+        gave_way_ = GaveWayWarning(*model_, *options.geometric.collision, targets_, param_, geometric_->path);
+        gave_way_path_ = path_revision_;
+      }
+      if (!gave_way_.empty()) result.metrics.warnings.push_back(gave_way_);
     }
     SolveMetrics& m = result.metrics;
     m.geometric_ms = geometric_ms;

@@ -5,6 +5,7 @@
 //  * anything else: a full solve.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -73,6 +74,9 @@ class SketchSolver {
   std::unique_ptr<TimingSolver> timing_solver_;
   double geometric_mse_ = 0.0;  ///< Metric of the cached path.
   std::vector<double> extra_collision_points_;  ///< Added where the dense collision check failed.
+  uint64_t path_revision_ = 0;                  ///< Bumped by every stage-1 result.
+  uint64_t gave_way_path_ = ~uint64_t{0};       ///< Path revision gave_way_ was computed for.
+  std::string gave_way_;                        ///< GaveWayWarning of that path.
 };
 
 }  // namespace sketchmimic

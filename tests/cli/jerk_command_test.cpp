@@ -6,42 +6,27 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <sstream>
-
-#include "support/run_command.hpp"
-#include "support/test_support.hpp"
+#include "support/cli_fixture.hpp"
 
 namespace sketchmimic {
 namespace {
 
+using testing::Cli;
 using testing::Quote;
 using testing::RunCommand;
 using testing::SourcePath;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string Cli() { return Quote(testing::BuiltExecutable("sketchmimic")); }
 std::string Planar4() { return " --robot " + Quote(SourcePath("robots/planar4.urdf")); }
 std::string Solve() {
   return " solve" + Planar4() + " --point tip --sketch " + Quote(SourcePath("assets/sketches/planar4_loops.csv")) +
          " --alpha 1e-7";
 }
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::Slurp;
 
-class CliJerk : public ::testing::Test {
- protected:
-  testing::TempDir dir_;
-  std::string Path(const std::string& name) const { return dir_.path() + "/" + name; }
-  nlohmann::json Report(const std::string& name) const { return nlohmann::json::parse(Slurp(Path(name))); }
-};
+class CliJerk : public testing::CliTest {};
 
 TEST_F(CliJerk, SolvesHoldTheShippedJerkLimitsByDefault) {
   const auto r = RunCommand(Cli() + Solve() + " --rate 1000 --out " + Quote(Path("t.csv")) + " --report " +

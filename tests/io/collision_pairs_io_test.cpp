@@ -15,11 +15,7 @@ using testing::SourcePath;
 using testing::TempDir;
 
 std::string Error(const std::string& text) {
-  auto pairs = ParseCollisionPairs(text, "planar4.collision.json");
-  if (pairs.ok()) return "(accepted)";
-  EXPECT_EQ(pairs.status().code(), StatusCode::kInvalidInput) << pairs.status().message();
-  EXPECT_EQ(pairs.status().message().find('\n'), std::string::npos) << pairs.status().message();
-  return pairs.status().message();
+  return testing::RefusalMessage(ParseCollisionPairs(text, "planar4.collision.json"));
 }
 
 std::string PairError(const std::string& entry) { return Error(R"({"disabled": [)" + entry + "]}"); }

@@ -42,11 +42,7 @@ Expected<ObstacleSet> Parse(const std::string& text, const std::string& base_dir
 
 // The one-line message for a document that must be rejected.
 std::string Error(const std::string& text, const std::string& base_dir = ".") {
-  auto set = Parse(text, base_dir);
-  if (set.ok()) return "(accepted)";
-  EXPECT_EQ(set.status().code(), StatusCode::kInvalidInput) << set.status().message();
-  EXPECT_EQ(set.status().message().find('\n'), std::string::npos) << set.status().message();
-  return set.status().message();
+  return testing::RefusalMessage(Parse(text, base_dir));
 }
 
 // The message for a document with one obstacle entry.

@@ -1,6 +1,8 @@
 // Helpers shared by the tests: the shipped robots and seeded random states.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Core>
 #include <memory>
 #include <random>
@@ -43,5 +45,15 @@ class TempDir {
  private:
   std::string path_;
 };
+
+/// A reader's refusal: expects kInvalidInput and one line, returns the
+/// message ("(accepted)" when the reader took the input).
+template <typename T>
+std::string RefusalMessage(const Expected<T>& read) {
+  if (read.ok()) return "(accepted)";
+  EXPECT_EQ(read.status().code(), StatusCode::kInvalidInput) << read.status().message();
+  EXPECT_EQ(read.status().message().find('\n'), std::string::npos) << read.status().message();
+  return read.status().message();
+}
 
 }  // namespace sketchmimic::testing
