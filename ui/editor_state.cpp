@@ -154,6 +154,7 @@ std::shared_ptr<const CollisionWorld> EditorState::CollisionWorldForDocument() {
   options.self = c.self;
   options.obstacles = true;
   options.margin = c.margin;
+  options.allowed = c.allowed;
   auto world = CollisionWorld::Create(*robot_.model, robot_.collision->shapes, obstacles,
                                       c.self ? robot_.collision->pairs : CollisionPairs{}, options);
   world_model_ = robot_.model.get();

@@ -175,6 +175,8 @@ void AddCollisionOptions(CLI::App* command, CollisionArgs& args) {
   command->add_option("--collision-margin", args.margin, "Distance every checked pair keeps (m)")->capture_default_str();
   command->add_flag("--no-collision", args.no_collision, "Check no collisions at all");
   command->add_flag("--no-self-collision", args.no_self_collision, "Do not check links against each other");
+  command->add_option("--allow-contact", args.allow,
+                      "A,B: links or obstacles that may touch (a tool on its work, two hands on one club); repeatable");
 }
 
 Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotModel& model, const CollisionArgs& args,
@@ -193,6 +195,15 @@ Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotMod
   options.self = !args.no_self_collision;
   options.obstacles = true;
   options.margin = args.margin;
+  for (const std::string& pair : args.allow) {
+    const size_t comma = pair.find(',');
+    if (comma == std::string::npos || comma == 0 || comma + 1 == pair.size() ||
+        pair.find(',', comma + 1) != std::string::npos) {
+      return InvalidInput("--allow-contact takes two names separated by a comma (LINK,LINK or LINK,OBSTACLE), got '" +
+                          pair + "'");
+    }
+    options.allowed.push_back({pair.substr(0, comma), pair.substr(comma + 1), "scene"});
+  }
   return LoadCollisionWorld(model, obstacles, options, warnings);
 }
 

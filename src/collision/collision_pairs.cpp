@@ -1,6 +1,10 @@
 // NAME.collision.json's content by sampling the joint space, as MoveIt's
 // setup assistant does: pairs that are adjacent, in collision at the neutral
-// configuration, (almost) always or never in collision are not checked.
+// configuration, (almost) always or never in collision are not checked. Unlike
+// MoveIt, "in collision at the neutral configuration" means closer than the
+// default margin (10 mm): every checked pair keeps a margin, and links the
+// robot is built with that close together (the G1's pelvis and right hip roll
+// link, 0.2 mm apart) would otherwise hold every motion in violation.
 #include <map>
 #include <random>
 #include <set>
@@ -10,6 +14,8 @@
 
 namespace sketchmimic {
 namespace {
+
+constexpr double kDefaultClearance = 0.01;  // m: CollisionOptions' default margin
 
 // Per body: the nearest ancestor body (itself excluded) that has a link with geometry.
 std::vector<int> GeometricParents(const RobotModel& model, const std::vector<LinkShapes>& links) {
@@ -74,9 +80,11 @@ Expected<CollisionPairs> ComputeCollisionPairs(const RobotModel& model, const st
   RobotData data(model);
   std::vector<PairDistance> touching;
   SM_RETURN_IF_ERROR(ForwardKinematics(model, data, model.NeutralConfiguration()));
-  world->Distances(model, data, 0.0, &touching);
+  world->Distances(model, data, kDefaultClearance, &touching);
   std::set<int> at_default;
-  for (const PairDistance& d : touching) at_default.insert(d.pair);
+  for (const PairDistance& d : touching) {
+    if (d.distance < kDefaultClearance) at_default.insert(d.pair);
+  }
   std::vector<int> hits(world->pairs().size(), 0);
   std::mt19937 rng(seed);
   for (int s = 0; s < samples; ++s) {

@@ -55,6 +55,18 @@ Expected<CollisionWorld> CollisionWorld::Create(const RobotModel& model, const s
   }
   std::set<std::pair<std::string, std::string>> skip;
   for (const DisabledPair& pair : disabled.disabled) skip.insert(Key(pair.link_a, pair.link_b));
+  for (const DisabledPair& pair : options.allowed) {
+    for (const std::string* name : {&pair.link_a, &pair.link_b}) {
+      const bool known = std::any_of(world.objects_.begin(), world.objects_.end(),
+                                     [&](const Object& o) { return o.name == *name; }) ||
+                         std::any_of(obstacles.obstacles.begin(), obstacles.obstacles.end(),
+                                     [&](const Obstacle& o) { return o.name == *name; });
+      if (!known) {
+        return InvalidInput("allowed contact " + pair.link_a + " / " + pair.link_b + ": no link with collision geometry or obstacle is named '" + *name + "'");
+      }
+    }
+    skip.insert(Key(pair.link_a, pair.link_b));
+  }
   for (int a = 0; a < num_links; ++a) {
     const Object& oa = world.objects_[a];
     if (options.self) {
@@ -65,10 +77,12 @@ Expected<CollisionWorld> CollisionWorld::Create(const RobotModel& model, const s
       }
     }
     if (oa.body == 0) continue;  // fixed to the world: no motion changes its distance to an obstacle
-    for (int b = num_links; b < static_cast<int>(world.objects_.size()); ++b) world.pairs_.push_back({a, b});
+    for (int b = num_links; b < static_cast<int>(world.objects_.size()); ++b) {
+      if (!skip.count(Key(oa.name, world.objects_[b].name))) world.pairs_.push_back({a, b});
+    }
   }
   world.Index();
-  world.DropAlwaysNear(model);
+  if (options.margin > 0.0) world.DropAlwaysNear(model);  // at 0 the pair sampler decides (collision_pairs.cpp)
   return world;
 }
 
@@ -91,13 +105,13 @@ void CollisionWorld::DropAlwaysNear(const RobotModel& model) {
     if (!ForwardKinematics(model, data, SampleConfiguration(model, rng)).ok()) return;
     ShapePoses(model, data, &poses);
     for (size_t p = 0; p < pairs_.size(); ++p) {
-      if (objects_[pairs_[p].b].link >= 0 || near[p] < s) continue;  // robot pairs, or already clear once
+      if (near[p] < s) continue;  // already clear once
       if (Distance(poses, static_cast<int>(p)).distance < options_.margin) ++near[p];
     }
   }
   std::vector<Pair> kept;
   for (size_t p = 0; p < pairs_.size(); ++p) {
-    if (objects_[pairs_[p].b].link < 0 && near[p] == kSamples) {
+    if (near[p] == kSamples) {
       always_near_.push_back(PairName(static_cast<int>(p)));
     } else {
       kept.push_back(pairs_[p]);

@@ -21,6 +21,10 @@ struct CollisionOptions {
   bool self = true;         ///< Check link against link (but the disabled pairs).
   bool obstacles = true;    ///< Check links against the obstacles.
   double margin = 0.01;     ///< Metres every checked pair keeps apart.
+  /// Contacts the scene allows (a gripped tool touching its work, two hands
+  /// holding one club): links or obstacles by name, reason "scene". They are
+  /// not checked, with or without the robot's NAME.collision.json.
+  std::vector<DisabledPair> allowed;
 };
 
 /// Signed distance of one checked pair at a configuration.
@@ -50,16 +54,19 @@ class CollisionWorld {
   /// Robot objects from `links` (see RobotCollisionShapes), obstacles from
   /// `obstacles`; pairs: every two links on different bodies that `disabled`
   /// does not list (when options.self), every moving link against every
-  /// obstacle (when options.obstacles) but those within the margin at each
-  /// of 200 random configurations (always_near). `disabled` is checked
-  /// against the robot (CheckCollisionPairs).
+  /// obstacle (when options.obstacles), but the contacts options.allowed
+  /// names and the pairs within the margin at each of 200 random
+  /// configurations (always_near: a link mounted on the floor, two links
+  /// built closer together than the margin). `disabled` is checked against
+  /// the robot (CheckCollisionPairs); an allowed contact naming no link or
+  /// obstacle is an error.
   static Expected<CollisionWorld> Create(const RobotModel& model, const std::vector<LinkShapes>& links,
                                          const ObstacleSet& obstacles, const CollisionPairs& disabled,
                                          const CollisionOptions& options);
 
   bool empty() const { return pairs_.empty(); }
-  /// Link-obstacle pairs left out because they are within the margin at every
-  /// sampled configuration (a link mounted on the floor): "link1 / floor".
+  /// Pairs left out because they are within the margin at every sampled
+  /// configuration: "link1 / floor", "pelvis / right_hip_roll_link".
   const std::vector<std::string>& always_near() const { return always_near_; }
   const CollisionOptions& options() const { return options_; }
   const std::vector<Object>& objects() const { return objects_; }
@@ -79,6 +86,9 @@ class CollisionWorld {
   /// computing them once serves every pair at that configuration.
   void ShapePoses(const RobotModel& model, const RobotData& data, std::vector<Transform>* poses) const;
   PairDistance Distance(const std::vector<Transform>& poses, int pair) const;
+  /// False when the pair's bounding spheres are farther apart than `within`
+  /// (then its distance is too).
+  bool MayBeWithin(const std::vector<Transform>& poses, int pair, double within) const;
   /// d(distance)/dq (1 x nq) of a pair distance computed at the same
   /// configuration: normal . (J_a(point_a) - J_b(point_b)).
   void Gradient(const RobotModel& model, const RobotData& data, const PairDistance& d,
@@ -87,7 +97,6 @@ class CollisionWorld {
  private:
   void Index();
   void DropAlwaysNear(const RobotModel& model);
-  bool MayBeWithin(const std::vector<Transform>& poses, int pair, double within) const;
 
   CollisionOptions options_;
   std::vector<Object> objects_;

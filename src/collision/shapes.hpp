@@ -53,7 +53,7 @@ struct ObstacleSet {
 /// A pair of links that is never checked, and why.
 struct DisabledPair {
   std::string link_a, link_b;
-  std::string reason;                         ///< "adjacent", "always", "never" or "user".
+  std::string reason;                         ///< "adjacent", "default", "always", "never", "user" (NAME.collision.json) or "scene" (allowed contacts).
   bool operator==(const DisabledPair& other) const = default;
 };
 

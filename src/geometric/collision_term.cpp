@@ -15,7 +15,45 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
       data_(model),
       colloc_(CollocationBasis::Create(basis, s)),
       margin_(margin),
-      target_(margin + std::max(0.002, 0.25 * margin)) {}
+      target_(margin + std::max(0.002, 0.25 * margin)) {
+  const std::vector<Eigen::VectorXd> reach = ObjectReaches(model, world);
+  for (const CollisionWorld::Pair& pair : world.pairs()) pair_reach_.push_back(reach[pair.a] + reach[pair.b]);
+  reference_q_ = Eigen::MatrixXd::Constant(model.nq(), static_cast<Eigen::Index>(colloc_.s.size()), NAN);
+  lower_.resize(static_cast<Eigen::Index>(pair_reach_.size()), static_cast<Eigen::Index>(colloc_.s.size()));
+}
+
+void CollisionTerm::Near(int i, const Eigen::VectorXd& q, std::vector<PairDistance>* out) {
+  constexpr double kSlack = 0.03;  // m: a reference serves until some pair may have moved this far
+  // m: GJK's distances between hulls move by up to ~0.1 mm more than the
+  // links do (seen on the G1's wrist links); the bound allows for it.
+  constexpr double kDistanceError = 1e-3;
+  out->clear();
+  const int num_pairs = static_cast<int>(pair_reach_.size());
+  world_.ShapePoses(model_, data_, &poses_);
+  Eigen::VectorXd dq = (q - reference_q_.col(i)).cwiseAbs();
+  double drift_max = std::isnan(dq[0]) ? INFINITY : 0.0;
+  for (int p = 0; p < num_pairs && drift_max < kSlack; ++p) drift_max = std::max(drift_max, pair_reach_[p].dot(dq));
+  if (!(drift_max < kSlack)) {  // a new reference: bounds for every pair
+    reference_q_.col(i) = q;
+    for (int p = 0; p < num_pairs; ++p) {
+      if (!world_.MayBeWithin(poses_, p, target_ + kSlack)) {
+        lower_(p, i) = target_ + kSlack;
+        continue;
+      }
+      const PairDistance d = world_.Distance(poses_, p);
+      lower_(p, i) = d.distance;
+      if (d.distance <= target_) out->push_back(d);
+    }
+    return;
+  }
+  for (int p = 0; p < num_pairs; ++p) {
+    const double drift = pair_reach_[p].dot(dq);
+    if (lower_(p, i) - drift - kDistanceError > target_ || !world_.MayBeWithin(poses_, p, target_)) continue;
+    const PairDistance d = world_.Distance(poses_, p);
+    lower_(p, i) = std::max(lower_(p, i), d.distance - drift);
+    if (d.distance <= target_) out->push_back(d);
+  }
+}
 
 bool CollisionTerm::Update(const Eigen::MatrixXd& cp) {
   if (cached_cp_.rows() == cp.rows() && cached_cp_.cols() == cp.cols() && cached_cp_ == cp) return true;
@@ -26,7 +64,7 @@ bool CollisionTerm::Update(const Eigen::MatrixXd& cp) {
   for (int i = 0; i < m; ++i) {
     colloc_.Evaluate(cp, i, &q_);
     if (!ForwardKinematics(model_, data_, q_).ok()) return false;
-    world_.Distances(model_, data_, target_, &near_[i]);
+    Near(i, q_, &near_[i]);
     gradients_[i].resize(static_cast<Eigen::Index>(near_[i].size()), model_.nq());
     for (size_t p = 0; p < near_[i].size(); ++p) world_.Gradient(model_, data_, near_[i][p], gradients_[i].row(p));
   }
@@ -39,7 +77,7 @@ double CollisionTerm::Value(const Eigen::MatrixXd& cp) {
   for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
     colloc_.Evaluate(cp, i, &q_);
     if (!ForwardKinematics(model_, data_, q_).ok()) return NAN;
-    world_.Distances(model_, data_, target_, &scratch_);
+    Near(i, q_, &scratch_);
     for (const PairDistance& d : scratch_) sum += std::pow(target_ - d.distance, 3);
   }
   return weight_ * sum / static_cast<double>(colloc_.s.size());

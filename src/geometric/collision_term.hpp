@@ -8,7 +8,12 @@
 // a link can still sweep through an obstacle (a whip between two points):
 // the dense check after timing finds that and stage 1 re-runs with points there. The gradient is
 // analytic (witness points and point Jacobians, CollisionWorld::Gradient);
-// the Hessian is Gauss-Newton (6 w gap grad^T grad), banded like f_g's. The
+// the Hessian is Gauss-Newton (6 w gap grad^T grad), banded like f_g's.
+// Between evaluations most pairs are far and stay far: at each point a
+// reference configuration keeps a lower bound on every pair's distance, and
+// a pair is measured again only when the bound minus how far its links can
+// have moved since (conservative advancement, ObjectReaches) falls to the
+// target (the G1's 400 pairs: GJK was 83 % of stage 1's time). The
 // cube makes the term twice continuously differentiable where a pair crosses
 // d_target (a square's Hessian jumps there): on the TX90L, whose wrist links
 // hover near the target all along a word, Newton needs 118 iterations instead
@@ -19,6 +24,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "collision/clearance.hpp"
 #include "collision/collision_world.hpp"
 #include "robot/robot_data.hpp"
 #include "spline/bspline.hpp"
@@ -59,6 +65,8 @@ class CollisionTerm {
   // for the same control points (a Newton step asks for the gradient and the
   // Hessian at one point: the distances are computed once).
   bool Update(const Eigen::MatrixXd& cp);
+  // Pairs within the target at point i, configuration q (after FK in data_).
+  void Near(int i, const Eigen::VectorXd& q, std::vector<PairDistance>* out);
 
   const RobotModel& model_;
   const CollisionWorld& world_;
@@ -71,6 +79,13 @@ class CollisionTerm {
   Eigen::MatrixXd cached_cp_;
   std::vector<std::vector<PairDistance>> near_;  ///< Per point.
   std::vector<Gradients> gradients_;             ///< Per point: one row per entry of near_.
+  // Conservative advancement: per pair, how far its links move per |dq_j|;
+  // per point, the reference configuration and each pair's distance lower
+  // bound there (NaN: no reference yet).
+  std::vector<Eigen::VectorXd> pair_reach_;
+  Eigen::MatrixXd reference_q_;  ///< nq x points
+  Eigen::MatrixXd lower_;        ///< pairs x points
+  std::vector<Transform> poses_;
 };
 
 template <typename Add>

@@ -54,7 +54,7 @@ Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotMo
   if (!world.ok()) return world.status();
   if (warnings) {
     for (const std::string& pair : world->always_near()) {
-      warnings->push_back(pair + " are within the margin in every configuration (a link mounted there): not checked");
+      warnings->push_back(pair + " are within the margin in every configuration (mounted or built that close): not checked");
     }
   }
   return std::make_shared<const CollisionWorld>(std::move(*world));

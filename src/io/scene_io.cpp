@@ -131,8 +131,8 @@ Expected<SceneCollision> ParseCollision(const json& c, const std::string& source
   SceneCollision out;
   for (auto it = c.begin(); it != c.end(); ++it) {
     const std::string& key = it.key();
-    if (key != "self" && key != "floor" && key != "margin" && key != "obstacles") {
-      return Field(source, "collision", "unknown key \"" + key + "\" (expected self, floor, margin, obstacles)");
+    if (key != "self" && key != "floor" && key != "margin" && key != "obstacles" && key != "allow") {
+      return Field(source, "collision", "unknown key \"" + key + "\" (expected self, floor, margin, obstacles, allow)");
     }
   }
   for (auto [key, target] : {std::pair<const char*, bool*>{"self", &out.self}, {"floor", &out.floor}}) {
@@ -150,6 +150,19 @@ Expected<SceneCollision> ParseCollision(const json& c, const std::string& source
     auto obstacles = ObstaclesFromJson(c["obstacles"], source + ": collision", base_dir);
     if (!obstacles.ok()) return obstacles.status();
     out.obstacles = std::move(*obstacles);
+  }
+  if (c.contains("allow")) {
+    const json& allow = c["allow"];
+    if (!allow.is_array()) return Field(source, "collision.allow", "expected an array of [name, name] pairs");
+    for (size_t i = 0; i < allow.size(); ++i) {
+      const json& pair = allow[i];
+      const std::string field = "collision.allow[" + std::to_string(i) + "]";
+      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string() ||
+          pair[0].get<std::string>().empty() || pair[1].get<std::string>().empty()) {
+        return Field(source, field, "expected two names, [\"link\", \"link or obstacle\"]");
+      }
+      out.allowed.push_back({pair[0].get<std::string>(), pair[1].get<std::string>(), "scene"});
+    }
   }
   return out;
 }
@@ -325,6 +338,11 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
     const SceneCollision& c = *scene.collision;
     doc["collision"] = {{"self", c.self}, {"floor", c.floor}, {"margin", c.margin},
                         {"obstacles", ObstaclesToJson(c.obstacles)}};
+    if (!c.allowed.empty()) {
+      json allow = json::array();
+      for (const DisabledPair& pair : c.allowed) allow.push_back({pair.link_a, pair.link_b});
+      doc["collision"]["allow"] = allow;
+    }
   }
   if (!scene.joints.empty()) doc["joints"] = scene.joints;
   if (scene.result) {

@@ -56,6 +56,9 @@ struct SceneCollision {
   bool floor = true;                ///< The plane through the robot's base, perpendicular to gravity.
   double margin = 0.01;             ///< Metres every checked pair keeps.
   std::vector<Obstacle> obstacles;  ///< Placed by the user.
+  /// Contacts allowed in this scene ("allow": [["a", "b"], ...]): links or
+  /// obstacles by name, e.g. a pen and the board it writes on.
+  std::vector<DisabledPair> allowed;
   bool operator==(const SceneCollision& other) const = default;
 };
 

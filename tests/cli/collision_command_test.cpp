@@ -85,6 +85,12 @@ TEST_F(CliCollision, BadCollisionArgumentsExitTwoWithOneLine) {
   const auto missing = RunCommand(Cli() + Loops() + " --obstacles " + Quote(Path("nope.json")) + out);
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.err, HasSubstr("nope.json"));
+  const auto one_name = RunCommand(Cli() + Loops() + " --allow-contact tip" + out);
+  EXPECT_EQ(one_name.exit_code, 2);
+  EXPECT_THAT(one_name.err, HasSubstr("--allow-contact takes two names separated by a comma"));
+  const auto unknown = RunCommand(Cli() + Loops() + " --allow-contact tip,table" + out);
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("no link with collision geometry or obstacle is named 'table'"));
 }
 
 TEST_F(CliCollision, CollisionPairsWritesTheSkippedPairsAndKeepsUserPairs) {

@@ -4,11 +4,15 @@
 
 #include <cmath>
 #include <random>
+#include <set>
+#include <map>
 
+#include "collision/clearance.hpp"
 #include "collision/collision_world.hpp"
 #include "collision/convex_hull.hpp"
 #include "collision/fcl_distance.hpp"
 #include "collision/robot_shapes.hpp"
+#include "io/collision_io.hpp"
 #include "io/mesh_loader.hpp"
 #include "robot/kinematics.hpp"
 #include "support/test_support.hpp"
@@ -244,6 +248,90 @@ TEST(CollisionPairs, Planar4SkipsAdjacentLinksAndKeepsFoldingPairs) {
   auto again = ComputeCollisionPairs(*model, *shapes, 2000, 7, {{"link1", "link4", "user"}});
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again->disabled, pairs->disabled);
+}
+
+
+TEST(CollisionWorld, AllowedContactsAreNotCheckedAndUnknownNamesAreRefused) {
+  auto model = LoadOrDie(SourcePath("robots/planar4.urdf"));
+  std::vector<std::string> warnings;
+  auto shapes = RobotCollisionShapes(*model, LoadVertices(), &warnings);
+  ASSERT_TRUE(shapes.ok());
+  ObstacleSet obstacles = Floor();
+  obstacles.obstacles.push_back(Obstacle{"anvil", Box({0.4, 0.4, 0.4}), "", Eigen::Vector3d::Ones()});
+  obstacles.obstacles.back().shape.frame_from_shape.translation = Eigen::Vector3d(2.0, 0.0, 0.5);
+  auto names = [](const CollisionWorld& world) {
+    std::set<std::string> out;
+    for (int p = 0; p < static_cast<int>(world.pairs().size()); ++p) out.insert(world.PairName(p));
+    return out;
+  };
+  auto all = CollisionWorld::Create(*model, *shapes, obstacles, CollisionPairs{}, CollisionOptions{});
+  ASSERT_TRUE(all.ok()) << all.status().message();
+  ASSERT_TRUE(names(*all).count("tip / anvil"));
+  ASSERT_TRUE(names(*all).count("link1 / link3"));
+  CollisionOptions options;
+  options.allowed = {{"tip", "anvil", "scene"}, {"link3", "link1", "scene"}};
+  auto allowed = CollisionWorld::Create(*model, *shapes, obstacles, CollisionPairs{}, options);
+  ASSERT_TRUE(allowed.ok()) << allowed.status().message();
+  EXPECT_FALSE(names(*allowed).count("tip / anvil"));
+  EXPECT_FALSE(names(*allowed).count("link1 / link3"));
+  EXPECT_TRUE(names(*allowed).count("link4 / anvil"));
+  EXPECT_EQ(names(*allowed).size() + 2, names(*all).size());
+  options.allowed = {{"tip", "table", "scene"}};
+  auto unknown = CollisionWorld::Create(*model, *shapes, obstacles, CollisionPairs{}, options);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.status().message(),
+            "allowed contact tip / table: no link with collision geometry or obstacle is named 'table'");
+}
+
+// A robot standing still in its neutral pose keeps the default margin on every
+// pair its NAME.collision.json leaves checked (the G1 is built with its pelvis
+// 0.2 mm from its right hip roll link: that pair is skipped as "default").
+TEST(CollisionPairs, EveryShippedRobotAtRestKeepsTheDefaultMargin) {
+  for (const std::string& path : ShippedRobotPaths()) {
+    auto model = LoadOrDie(path);
+    std::vector<std::string> warnings;
+    auto world = LoadCollisionWorld(*model, ObstacleSet{}, CollisionOptions{}, &warnings);
+    ASSERT_TRUE(world.ok()) << world.status().message();
+    RobotData data(*model);
+    ASSERT_TRUE(ForwardKinematics(*model, data, model->NeutralConfiguration()).ok());
+    const PairDistance closest = (*world)->Closest(*model, data);
+    EXPECT_GE(closest.distance, CollisionOptions{}.margin) << path << ": " << (*world)->PairName(closest.pair);
+  }
+}
+
+// The dense check's skipping (conservative advancement) finds the same
+// minimum and the same violating samples as measuring every pair everywhere.
+TEST(Clearance, DenseCheckAgreesWithMeasuringEveryPairAtEverySample) {
+  for (const std::string& path : ShippedRobotPaths()) {
+    auto model = LoadOrDie(path);
+    std::vector<std::string> warnings;
+    auto world = LoadCollisionWorld(*model, Floor(), CollisionOptions{}, &warnings);
+    ASSERT_TRUE(world.ok()) << world.status().message();
+    std::mt19937_64 rng(3);
+    const Eigen::VectorXd a = RandomConfiguration(*model, rng), b = RandomConfiguration(*model, rng);
+    std::vector<Eigen::VectorXd> q;
+    const int n = model->nq() > 10 ? 60 : 400;
+    for (int k = 0; k < n; ++k) {
+      const double u = static_cast<double>(k) / (n - 1);
+      q.push_back(a + (b - a) * (u + 0.1 * std::sin(6 * M_PI * u)));  // there and back again, in places
+    }
+    const ClearanceReport report = CheckClearance(*model, **world, q, {});
+    RobotData data(*model);
+    double min = std::numeric_limits<double>::infinity();
+    std::vector<int> violations;
+    for (int k = 0; k < n; ++k) {
+      ASSERT_TRUE(ForwardKinematics(*model, data, q[k]).ok());
+      double here = std::numeric_limits<double>::infinity();
+      for (int p = 0; p < static_cast<int>((*world)->pairs().size()); ++p) {
+        here = std::min(here, (*world)->Distance(*model, data, p).distance);
+      }
+      min = std::min(min, here);
+      if (here < report.margin - 1e-4) violations.push_back(k);
+    }
+    EXPECT_NEAR(report.min_distance, min, 1e-12) << path;
+    EXPECT_EQ(report.violations, violations) << path;
+    EXPECT_LT(report.distance_queries, static_cast<long>(n * (*world)->pairs().size())) << path << ": nothing skipped";
+  }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "io/rpy.hpp"
+#include "io/scene_io.hpp"
 #include "robot/mesh.hpp"
 #include "support/test_support.hpp"
 
@@ -322,6 +323,28 @@ TEST(ObstaclesIo, MissingFileIsNotFound) {
   ASSERT_FALSE(set.ok());
   EXPECT_EQ(set.status().code(), StatusCode::kNotFound);
   EXPECT_THAT(set.status().message(), ::testing::HasSubstr("/nonexistent/scene.obstacles.json"));
+}
+
+
+// A scene keeps its collision settings, allowed contacts included, through a
+// write and a read.
+TEST(SceneCollisionIo, AllowedContactsSurviveAWriteAndARead) {
+  const std::string dir = testing::SourcePath("assets/scenes");
+  auto scene = ReadSceneFile(dir + "/planar4_loops.scene.json");
+  ASSERT_TRUE(scene.ok()) << scene.status().message();
+  SceneCollision c;
+  c.self = true;
+  c.floor = false;
+  c.margin = 0.02;
+  c.allowed = {{"tip", "anvil", "scene"}, {"link1", "link3", "scene"}};
+  scene->collision = c;
+  auto text = FormatSceneJson(*scene);
+  ASSERT_TRUE(text.ok()) << text.status().message();
+  EXPECT_NE(text->find("\"allow\""), std::string::npos);
+  auto again = ParseSceneJson(*text, "again.scene.json", dir);
+  ASSERT_TRUE(again.ok()) << again.status().message();
+  ASSERT_TRUE(again->collision.has_value());
+  EXPECT_EQ(*again->collision, c);
 }
 
 }  // namespace
