@@ -301,7 +301,14 @@ Status App::SetView(const std::string& what, const std::string& value) {
     return Status::Ok();
   };
   if (what == "color") return pick(color_by_binding_, "speed", "binding");
-  if (what == "plot") return pick(phase_plane_, "speed", "phase");
+  if (what == "plot") {
+    if (value != "speed" && value != "phase" && value != "clearance") {
+      return InvalidInput("view plot takes speed, phase or clearance");
+    }
+    phase_plane_ = value == "phase";
+    clearance_plot_ = value == "clearance";
+    return Status::Ok();
+  }
   if (what == "joints") return pick(joint_derivatives_, "position", "acceleration");
   return InvalidInput("unknown view '" + what + "' (color, plot or joints)");
 }

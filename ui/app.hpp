@@ -123,6 +123,8 @@ class App {
   void PanelMetrics();
   void PanelPlots();
   void PlotJoint(const ResultView& view, const RobotModel& model, float width, float height);
+  bool EditAllowedContacts(SceneCollision& c);
+  void PlotClearance(const ResultView& view, float width, float height);
   void PlotPhasePlane(const ResultView& view, const RobotModel& model, float width, float height);
   void PanelExport();
   void PanelCollision();                      // panels_collision.cpp
@@ -168,9 +170,11 @@ class App {
   bool show_shortcuts_ = false;  ///< The shortcut list (F1).
   static constexpr int kKeyF1 = 290;  ///< GLFW_KEY_F1: the backend's key codes index ImGui's keys.
   int joint_plot_ = 0;
+  int allow_a_ = 0, allow_b_ = 0;  ///< The Collisions panel's new allowed contact (indices into its name list).
   bool speed_at_sketch_tempo_ = true;
   bool color_by_binding_ = false;  ///< Executed paths coloured by the binding limit instead of speed.
   bool phase_plane_ = false;       ///< First plot: the phase plane instead of the tip speed.
+  bool clearance_plot_ = false;    ///< First plot: the closest pair's distance against time.
   bool joint_derivatives_ = false; ///< Joint plots: acceleration and jerk instead of position and velocity.
   float export_rate_hz_ = 250.0f;
 };

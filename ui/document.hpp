@@ -31,10 +31,9 @@ struct Document {
   double limit_scale = 1.0;  ///< Plan with this fraction of every limit (a safety margin).
   bool jerk_limits = true;   ///< Hold the robot's jerk limits (where it has any).
   DrawingPlane plane = DrawingPlane::kFacingCamera;
-  /// Collision checks (self, the floor, the margin, the user's obstacles). A
-  /// new document checks self-collision; the floor is one click away (not yet
-  /// on by default: a stroke that starts in it can leave stage 1 stuck there).
-  SceneCollision collision{true, false, 0.01, {}};
+  /// Collision checks (self, the floor, the margin, the user's obstacles,
+  /// allowed contacts). A new document checks self-collision and the floor.
+  SceneCollision collision{true, true, 0.01, {}, {}};
 
   /// Points with a usable stroke (at least 2 samples).
   int DrawnPoints() const;

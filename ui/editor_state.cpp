@@ -1,5 +1,6 @@
 #include "editor_state.hpp"
 
+#include "io/collision_io.hpp"
 #include "io/robot_loader.hpp"
 
 namespace sketchmimic::ui {
@@ -147,19 +148,10 @@ std::shared_ptr<const CollisionWorld> EditorState::CollisionWorldForDocument() {
     return nullptr;
   }
   if (world_model_ == robot_.model.get() && world_key_ == c) return world_;
-  ObstacleSet obstacles;
-  obstacles.obstacles = c.obstacles;
-  if (c.floor) obstacles.obstacles.insert(obstacles.obstacles.begin(), FloorObstacle(*robot_.model, robot_.collision->shapes));
-  CollisionOptions options;
-  options.self = c.self;
-  options.obstacles = true;
-  options.margin = c.margin;
-  options.allowed = c.allowed;
-  auto world = CollisionWorld::Create(*robot_.model, robot_.collision->shapes, obstacles,
-                                      c.self ? robot_.collision->pairs : CollisionPairs{}, options);
+  auto world = SceneCollisionWorld(*robot_.model, robot_.collision->shapes, robot_.collision->pairs, c);
   world_model_ = robot_.model.get();
   world_key_ = c;
-  world_ = world.ok() ? std::make_shared<const CollisionWorld>(std::move(*world)) : nullptr;
+  world_ = world.ok() ? *world : nullptr;
   world_error_ = world.ok() ? std::string() : world.status().message();
   return world_;
 }

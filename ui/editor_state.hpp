@@ -53,6 +53,8 @@ class EditorState {
   /// The collision world the next solve uses (null: nothing checked), and why
   /// there is none when the robot's collision geometry could not be loaded.
   std::shared_ptr<const CollisionWorld> collision_world() { return CollisionWorldForDocument(); }
+  /// The robot's collision shapes and skipped pairs (null until loaded).
+  const RobotCollision* robot_collision() const { return robot_.collision.get(); }
   std::string collision_error() const {
     return robot_.collision && !robot_.collision->error.empty() ? robot_.collision->error : world_error_;
   }

@@ -223,7 +223,22 @@ void App::PanelPlayback() {
   ImGui::SetNextItemWidth(70);
   if (ImGui::Combo("##speed", &current, labels, 5)) playback_.speed = speeds[current];
   float t = static_cast<float>(playback_.Shown(duration));
+  const float frame_width = ImGui::CalcItemWidth();
   if (ImGui::SliderFloat("time (s)", &t, 0.0f, static_cast<float>(duration), "%.2f")) playback_.Seek(t, duration, false);
+  // Where some checked pair comes within the margin: red under the time slider.
+  if (!view->clearance_mm.empty() && duration > 0.0) {
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const float dx = frame_width / static_cast<float>(duration);
+    bool any = false;
+    for (size_t k = 0; k + 1 < view->t.size(); ++k) {
+      if (!(view->clearance_mm[k] < view->margin_mm - 0.1f)) continue;
+      any = true;
+      draw->AddRectFilled(ImVec2(lo.x + view->t[k] * dx, hi.y - 3), ImVec2(lo.x + view->t[k + 1] * dx + 1, hi.y),
+                          IM_COL32(255, 70, 70, 255));
+    }
+    if (any && ImGui::IsItemHovered()) ImGui::SetTooltip("red: some checked pair closer than the margin");
+  }
 }
 
 void App::PanelMetrics() {

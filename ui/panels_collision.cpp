@@ -80,6 +80,57 @@ bool App::EditObstacle(Obstacle& o, int index) {
   return changed;
 }
 
+// Contacts the scene allows (a pen on its board, two hands on one club):
+// listed with remove, and a new one from two names (links with collision
+// geometry, the floor, the obstacles).
+bool App::EditAllowedContacts(SceneCollision& c) {
+  const RobotCollision* robot = state_.robot_collision();
+  const RobotModel* model = state_.model();
+  char header[64];
+  std::snprintf(header, sizeof(header), "allowed contacts (%zu)###allowed", c.allowed.size());
+  if (!robot || !model || !ImGui::TreeNode(header)) return false;
+  bool changed = false;
+  int remove = -1;
+  for (size_t i = 0; i < c.allowed.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::Text("%s / %s", c.allowed[i].link_a.c_str(), c.allowed[i].link_b.c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
+    ImGui::PopID();
+  }
+  if (remove >= 0) {
+    SetMessage("checking " + c.allowed[remove].link_a + " / " + c.allowed[remove].link_b + " again (Ctrl+Z undoes)", false);
+    c.allowed.erase(c.allowed.begin() + remove);
+    changed = true;
+  }
+  std::vector<std::string> names;
+  for (const LinkShapes& l : robot->shapes) names.push_back(model->links()[l.link].name);
+  if (c.floor) names.push_back("floor");
+  for (const Obstacle& o : c.obstacles) names.push_back(o.name);
+  allow_a_ = std::clamp(allow_a_, 0, std::max(0, static_cast<int>(names.size()) - 1));
+  allow_b_ = std::clamp(allow_b_, 0, std::max(0, static_cast<int>(names.size()) - 1));
+  const auto combo = [&](const char* id, int& index) {
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::BeginCombo(id, names.empty() ? "" : names[index].c_str())) {
+      for (int k = 0; k < static_cast<int>(names.size()); ++k) {
+        if (ImGui::Selectable(names[k].c_str(), k == index)) index = k;
+      }
+      ImGui::EndCombo();
+    }
+  };
+  combo("##allow_a", allow_a_);
+  ImGui::SameLine();
+  combo("##allow_b", allow_b_);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("allow") && !names.empty() && allow_a_ != allow_b_) {
+    c.allowed.push_back({names[allow_a_], names[allow_b_], "scene"});
+    SetMessage(names[allow_a_] + " / " + names[allow_b_] + " may touch (not checked)", false);
+    changed = true;
+  }
+  ImGui::TreePop();
+  return changed;
+}
+
 void App::PanelCollision() {
   if (!ImGui::CollapsingHeader("Collisions", ImGuiTreeNodeFlags_DefaultOpen)) return;
   Document& doc = state_.edit();
@@ -100,8 +151,10 @@ void App::PanelCollision() {
     ImGui::Separator();
   }
   if (remove >= 0) {
-    SetMessage("removed " + c.obstacles[remove].name + " (Ctrl+Z brings it back)", false);
+    const std::string name = c.obstacles[remove].name;
+    SetMessage("removed " + name + " (Ctrl+Z brings it back)", false);
     c.obstacles.erase(c.obstacles.begin() + remove);
+    std::erase_if(c.allowed, [&](const DisabledPair& p) { return p.link_a == name || p.link_b == name; });
     changed = true;
   }
   // New obstacles appear in front of the robot, at the active point when there is one.
@@ -117,6 +170,7 @@ void App::PanelCollision() {
     ImGui::SameLine();
   }
   ImGui::NewLine();
+  changed |= EditAllowedContacts(c);
   const std::string error = state_.collision_error();
   if (!error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "collisions unavailable: %s", error.c_str());
   if (changed) state_.CommitEdit();

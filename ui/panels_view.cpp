@@ -34,7 +34,10 @@ void App::PanelPlots() {
   const float plot_h = h - 62;
   const float col = (ImGui::GetContentRegionAvail().x - 24) / 4.0f;
   ImGui::BeginGroup();
-  if (phase_plane_) {
+  const bool clearance = !view->clearance_mm.empty();
+  if (clearance && clearance_plot_) {
+    PlotClearance(*view, col, plot_h);
+  } else if (phase_plane_) {
     PlotPhasePlane(*view, *model, col, plot_h);
   } else if (!view->s.empty()) {
     // Tip speed along the normalized path, desired vs executed (paper Fig. 6).
@@ -53,9 +56,14 @@ void App::PanelPlots() {
   }
   ImGui::EndGroup();
   PlotJoint(*view, *model, col, plot_h);
-  ImGui::Checkbox("phase plane", &phase_plane_);
+  if (clearance) {
+    if (ImGui::Checkbox("clearance", &clearance_plot_) && clearance_plot_) phase_plane_ = false;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("distance of the closest checked pair over time; the margin dashed");
+    ImGui::SameLine();
+  }
+  if (ImGui::Checkbox("phase plane", &phase_plane_) && phase_plane_) clearance_plot_ = false;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("path speed ds/dt against the velocity-limit curve; hover it for the binding limit");
-  if (!phase_plane_) {
+  if (!phase_plane_ && !(clearance && clearance_plot_)) {
     ImGui::SameLine();
     ImGui::Checkbox("sketch's tempo", &speed_at_sketch_tempo_);
   }
@@ -119,6 +127,24 @@ void App::PlotJoint(const ResultView& view, const RobotModel& model, float width
     DrawPlot(p.id, p.series, size, "t (s)", p.title.c_str(), now);
     ImGui::EndGroup();
   }
+}
+
+// The closest checked pair's distance against time, the margin dashed; the
+// title names the pair at the playback time.
+void App::PlotClearance(const ResultView& view, float width, float height) {
+  const float now = static_cast<float>(playback_.Shown(view.result.trajectory.duration()));
+  size_t k = 0;
+  while (k + 1 < view.t.size() && view.t[k + 1] <= now) ++k;
+  const int name = k < view.clearance_pair.size() ? view.clearance_pair[k] : -1;
+  char title[160];
+  std::snprintf(title, sizeof(title), "closest (mm): %s", name >= 0 ? view.clearance_names[name].c_str() : "none");
+  std::vector<float> shown = view.clearance_mm;
+  for (float& v : shown) v = std::isfinite(v) ? v : 0.0f;
+  const float m = view.margin_mm;
+  DrawPlot("clearance",
+           {PlotSeries{"margin", {view.t.front(), view.t.back()}, {m, m}, IM_COL32(255, 90, 90, 220), 1.0f, true},
+            PlotSeries{"", view.t, std::move(shown), IM_COL32(120, 200, 255, 255)}},
+           ImVec2(width, height), "t (s)", title, now);
 }
 
 // The phase plane: path speed sd(s) under the velocity-limit curve, with the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "collision/clearance.hpp"
 #include "robot/dynamics.hpp"
 #include "robot/kinematics.hpp"
 #include "solve/profiles.hpp"
@@ -105,16 +106,39 @@ void SampleSpeedProfile(const RobotModel& model, const std::vector<MimicTarget>&
   }
 }
 
+// The closest pair at every plot sample.
+void SampleClearance(const RobotModel& model, const CollisionWorld& world, ResultView& view) {
+  if (world.empty() || view.t.empty()) return;
+  std::vector<Eigen::VectorXd> q(view.t.size(), Eigen::VectorXd(model.nq()));
+  for (size_t k = 0; k < view.t.size(); ++k) {
+    for (int j = 0; j < model.nq(); ++j) q[k][j] = view.q[j][k];
+  }
+  const ClosestAlong closest = ClosestPairAlong(model, world, q);
+  std::vector<int> name_of(world.pairs().size(), -1);
+  for (size_t k = 0; k < q.size(); ++k) {
+    view.clearance_mm.push_back(static_cast<float>(1e3 * closest.distance[k]));
+    const int p = closest.pair[k];
+    if (p >= 0 && name_of[p] < 0) {
+      name_of[p] = static_cast<int>(view.clearance_names.size());
+      view.clearance_names.push_back(world.PairName(p));
+    }
+    view.clearance_pair.push_back(p >= 0 ? name_of[p] : -1);
+  }
+  view.margin_mm = static_cast<float>(1e3 * world.options().margin);
+}
+
 }  // namespace
 
 std::shared_ptr<const ResultView> BuildResultView(const RobotModel& model, const std::vector<MimicTarget>& points,
-                                                  int active, SolveResult result, uint64_t revision) {
+                                                  int active, SolveResult result, uint64_t revision,
+                                                  const CollisionWorld* collision) {
   auto view = std::make_shared<ResultView>();
   view->revision = revision;
   view->binding = AnalyzeBinding(model, result.trajectory, result.metrics.torque_checked).points;
   SamplePointPaths(model, points, result.trajectory, *view);
   SampleJoints(model, result.trajectory, *view);
   SampleSpeedProfile(model, points, active, result.trajectory, *view);
+  if (collision) SampleClearance(model, *collision, *view);
   view->result = std::move(result);
   return view;
 }

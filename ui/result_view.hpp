@@ -6,8 +6,10 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "collision/collision_world.hpp"
 #include "robot/robot_model.hpp"
 #include "sketch/target.hpp"
 #include "solve/sketch_solver.hpp"
@@ -30,14 +32,22 @@ struct ResultView {
   std::vector<BindingPoint> binding;
   // Tip speed along the normalized path s of the active point (paper Fig. 6).
   std::vector<float> s, speed_desired, speed_executed;
+  // The closest checked pair at each plot sample (when collisions were
+  // checked): its signed distance (mm) and name, and the margin (mm).
+  std::vector<float> clearance_mm;
+  std::vector<int> clearance_pair;             ///< Index into clearance_names; -1: none.
+  std::vector<std::string> clearance_names;    ///< "link2 / floor"
+  float margin_mm = 0.0f;
   // Poses of the links over the motion (21 samples), for framing the view.
   std::vector<Eigen::Vector3d> link_positions;
 };
 
 /// Samples a result for display. `points` are all the document's points (the
 /// executed path of each is drawn, drawn or not); `active` is the point whose
-/// speed profile is plotted (the first drawn one if it has no stroke).
+/// speed profile is plotted (the first drawn one if it has no stroke);
+/// `collision` (may be null) is the world the solve kept clear of.
 std::shared_ptr<const ResultView> BuildResultView(const RobotModel& model, const std::vector<MimicTarget>& points,
-                                                  int active, SolveResult result, uint64_t revision);
+                                                  int active, SolveResult result, uint64_t revision,
+                                                  const CollisionWorld* collision = nullptr);
 
 }  // namespace sketchmimic::ui

@@ -19,7 +19,7 @@ Document DocumentFromScene(const SceneFile& scene) {
   doc.limit_scale = scene.limit_scale;
   doc.jerk_limits = scene.jerk_limits;
   // A scene from before collisions were checked keeps its meaning: none.
-  doc.collision = scene.collision ? *scene.collision : SceneCollision{false, false, 0.01, {}};
+  doc.collision = scene.collision ? *scene.collision : SceneCollision{false, false, 0.01, {}, {}};
   if (scene.drawing_plane) doc.plane = DrawingPlaneFromKey(*scene.drawing_plane);
   return doc;
 }

@@ -304,6 +304,12 @@ bool ScriptPlayer::CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istri
     actual = name == "collision_free" ? (r.clear() ? 1 : 0) : r.min_distance;
     if (name == "min_distance" && actual >= value) return true;  // a bound: at least VALUE
   }
+  else if (name == "plot_clearance") {  // the clearance plot's smallest distance (m): at least VALUE
+    const ResultView* view = app.state().view();
+    if (!view || view->clearance_mm.empty()) return Fail(c, "expect plot_clearance: no clearance was sampled"), true;
+    actual = 1e-3 * *std::min_element(view->clearance_mm.begin(), view->clearance_mm.end());
+    if (actual >= value) return true;
+  }
   else if (name == "jerk_limited" || name == "max_velocity") {
     const ResultView* view = app.state().view();
     if (!view) return Fail(c, "expect " + name + ": there is no result"), true;

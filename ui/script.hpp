@@ -10,7 +10,7 @@
 //   stroke LINK SECONDS DX DY [DX DY ...]   press on LINK's origin on screen, move through
 //                                     the offsets (pixels from there) over SECONDS, release
 //   wait_solve [TIMEOUT_SECONDS]      set alpha|beta|gamma|control_points|limit_scale|jerk_limits VALUE
-//   view color speed|binding   view plot speed|phase   view joints position|acceleration
+//   view color speed|binding   view plot speed|phase|clearance   view joints position|acceleration
 //   pause_at SECONDS                  playback paused at that time (screenshots independent of solve speed)
 //   screenshot FILE                   export FILE [csv|json|ros|ros1] [RATE_HZ]     export_path FILE
 //   save_scene FILE   open_scene FILE   open_robot FILE   expect_result   quit

@@ -87,7 +87,8 @@ void SolveWorker::Run() {
         // The display samples are taken here too: the UI thread only draws.
         progress_.stage = static_cast<int>(SolveStage::kVerification);
         const std::vector<MimicTarget>& shown = request.display_points.empty() ? request.targets : request.display_points;
-        outcome.view = BuildResultView(*request.model, shown, request.active_point, *result, request.revision);
+        outcome.view = BuildResultView(*request.model, shown, request.active_point, *result, request.revision,
+                                       request.options.geometric.collision.get());
         outcome.result = std::move(result).value();
       } else {
         outcome.status = result.status();

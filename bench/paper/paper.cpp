@@ -16,6 +16,7 @@
 
 #include "core/file_util.hpp"
 #include "core/text.hpp"
+#include "io/collision_io.hpp"
 #include "io/robot_loader.hpp"
 #include "io/scene_io.hpp"
 #include "io/sketch_io.hpp"
@@ -173,10 +174,12 @@ Expected<Paper::Example> Paper::Load(const std::string& robot,
 }
 
 Expected<SolveResult> Paper::DecoupledOn(std::shared_ptr<const RobotModel> model, const Example& ex, double alpha,
-                                         double beta, double gamma, int cps) {
+                                         double beta, double gamma, int cps,
+                                         std::shared_ptr<const CollisionWorld> collision) {
   auto solver = SketchSolver::Create(std::move(model), ex.targets);
   if (!solver.ok()) return solver.status();
   SolveOptions o;
+  o.geometric.collision = std::move(collision);
   o.geometric.alpha = alpha;
   o.geometric.control_points = cps;
   o.timing.beta = beta;
@@ -232,6 +235,58 @@ Status Paper::Figure(const std::string& name, const std::vector<PlotAxes>& panel
   return WritePlotPng((fs::path(fig_dir_) / (name + ".png")).string(), RenderPlotGrid(panels, columns, w, h));
 }
 
+namespace {
+
+Obstacle BoxObstacle(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& centre) {
+  Obstacle box;
+  box.name = name;
+  box.shape.kind = CollisionShape::Kind::kBox;
+  box.shape.box_size = size;
+  box.shape.frame_from_shape.translation = centre;
+  return box;
+}
+
+// What each example scene keeps clear of (issue 12), and how it reads in the table.
+std::pair<SceneCollision, std::string> ExampleCollision(const std::string& name) {
+  SceneCollision c;  // self-collision, the floor, 10 mm
+  std::string setup = "self, floor";
+  if (name == "planar4_hammer") {
+    // The hammer strikes below the arm's base (the tip at z = -0.35 m in the
+    // collision-blind result): the arm stands on a pedestal over the ground,
+    // and the anvil stands on the ground with its face 15 mm under the tip
+    // sphere (radius 0.07 m) at the strike.
+    c.floor = false;
+    Obstacle ground;
+    ground.name = "ground";
+    ground.shape.kind = CollisionShape::Kind::kPlane;
+    ground.shape.normal = Eigen::Vector3d::UnitZ();
+    ground.shape.offset = -0.935;
+    c.obstacles.push_back(ground);
+    c.obstacles.push_back(BoxObstacle("anvil", {0.5, 0.5, 0.5}, {4.28, 0.0, -0.685}));
+    setup = "self, ground at z = -0.94 m, anvil box (face 15 mm under the strike)";
+  } else if (name == "tx90l_hello") {
+    // A 2 cm board whose face is the writing plane x = 0.60 m: the flange
+    // (link_6, which carries tool0) writes on it; every other link keeps clear.
+    c.obstacles.push_back(BoxObstacle("board", {0.02, 1.2, 0.6}, {0.61, 0.0, 0.9}));
+    c.allowed.push_back({"link_6", "board", "scene"});
+    setup = "self, floor, board (face at x = 0.60 m; link_6 may touch it)";
+  } else if (name == "g1_golf") {
+    // Both hands hold one club: the hands and wrists touch each other.
+    for (const auto& [a, b] : std::vector<std::pair<const char*, const char*>>{
+             {"left_rubber_hand", "right_rubber_hand"},
+             {"left_rubber_hand", "right_wrist_yaw_link"},
+             {"left_rubber_hand", "right_wrist_pitch_link"},
+             {"left_wrist_yaw_link", "right_rubber_hand"},
+             {"left_wrist_pitch_link", "right_rubber_hand"}}) {
+      c.allowed.push_back({a, b, "scene"});
+    }
+    setup = "self (hands on the club may touch), floor under the feet";
+  }
+  return {c, setup};
+}
+
+}  // namespace
+
 Status Paper::WriteScene(const std::string& name, const Example& ex, const SolveResult& r, double alpha, double beta,
                          double gamma, int cps) {
   // The scene holds what the editor computes for it: the robot as shipped,
@@ -256,6 +311,43 @@ Status Paper::WriteScene(const std::string& name, const Example& ex, const Solve
   row.jerk_optimum = fastest->metrics.duration;
   row.check += " / " + CheckCell(Check(shipped, fastest->trajectory, name + "_jerk_fastest"));
   jerk_rows_.push_back(row);
+  // The scene keeps what its collision setup asks for: the result below
+  // stays clear of the floor, its obstacles and itself.
+  const auto [setup, setup_text] = ExampleCollision(name);
+  std::vector<std::string> warnings;
+  auto shapes = LoadRobotCollisionShapes(*ex.robot_model, &warnings);
+  if (!shapes.ok()) return shapes.status();
+  auto pairs = LoadCollisionPairsFor(*ex.robot_model, *shapes, &warnings);
+  if (!pairs.ok()) return pairs.status();
+  auto world = SceneCollisionWorld(*ex.robot_model, *shapes, *pairs, setup);
+  if (!world.ok()) return world.status();
+  auto clear = DecoupledOn(ex.robot_model, ex, alpha, beta, gamma, cps, *world);
+  if (!clear.ok()) return clear.status();
+  CollisionRow crow;
+  crow.name = name;
+  crow.setup = setup_text;
+  crow.pairs = static_cast<int>((*world)->pairs().size());
+  crow.mse = jerk->metrics.geometric_mse;
+  crow.duration = jerk->metrics.duration;
+  crow.ms = jerk->metrics.total_ms;
+  {
+    auto sampled = SampleTrajectory(*ex.robot_model, jerk->trajectory, 1000.0);
+    if (!sampled.ok()) return sampled.status();
+    std::vector<Eigen::VectorXd> q;
+    for (int k = 0; k < sampled->samples(); ++k) q.push_back(sampled->q.row(k).transpose());
+    const ClearanceReport before = CheckClearance(*ex.robot_model, **world, q, sampled->t);
+    crow.before_free = before.clear();
+    crow.before_min = before.min_distance;
+  }
+  crow.clear_mse = clear->metrics.geometric_mse;
+  crow.clear_duration = clear->metrics.duration;
+  crow.clear_ms = clear->metrics.total_ms;
+  crow.min_distance = clear->metrics.clearance.min_distance;
+  crow.min_pair = clear->metrics.clearance.min_pair;
+  crow.refinements = clear->metrics.collision_refinements;
+  crow.collision_free = clear->metrics.collision_free();
+  crow.check = CheckCell(Check(shipped, clear->trajectory, name + "_clear"));
+  collision_rows_.push_back(crow);
   if (a_.scenes_dir.empty()) return Status::Ok();
   const fs::path path = fs::path(a_.scenes_dir) / (name + ".scene.json");
   SceneFile scene;
@@ -274,7 +366,8 @@ Status Paper::WriteScene(const std::string& name, const Example& ex, const Solve
   scene.gamma = gamma;
   scene.control_points = cps;
   scene.joints.assign(ex.model->nq(), 0.0);
-  scene.result = MakeSceneResult(ex.model->DofNames(), jerk->trajectory);
+  scene.collision = setup;
+  scene.result = MakeSceneResult(ex.model->DofNames(), clear->trajectory);
   SM_RETURN_IF_ERROR(WriteSceneFile(path.string(), scene));
   return Status::Ok();
 }
@@ -315,6 +408,29 @@ Status Paper::JerkSection() {
   return Status::Ok();
 }
 
+Status Paper::CollisionSection() {
+  if (collision_rows_.empty()) return Status::Ok();
+  Emit("## Collision-free examples (self-collision, floor, obstacles)\n\n"
+       "Each example scene as shipped in `assets/scenes/` keeps every checked pair of links, and every link and "
+       "obstacle, at least 10 mm apart (docs/optimizer.md, \"Stage 1 with collisions\"), checked at every "
+       "millisecond of the result. The scene's collision setup is stored in it and the editor's Collisions panel "
+       "shows it. Same weights and jerk limits as the section above, without and with the collision checks. "
+       "\"Before\" is the collision-blind result checked against the same world.\n\n");
+  Table t{{"example", "checked", "before: closest (mm)", "geometric MSE without / with (m²)", "t_f without / with (s)",
+           "solve without / with (ms)", "closest pair (mm)", "collision refinements", "1 kHz check (limits, collisions)"},
+          {}};
+  for (const CollisionRow& r : collision_rows_) {
+    t.rows.push_back({r.name, StrFormat("%s; %d pairs", r.setup.c_str(), r.pairs),
+                      StrFormat("%.1f%s", 1e3 * r.before_min, r.before_free ? "" : " (collides)"),
+                      Num(r.mse) + " / " + Num(r.clear_mse), Num(r.duration) + " / " + Num(r.clear_duration),
+                      StrFormat("%.1f / %.1f", r.ms, r.clear_ms),
+                      StrFormat("%.1f (%s)", 1e3 * r.min_distance, r.min_pair.c_str()), StrFormat("%d", r.refinements),
+                      r.check + (r.collision_free ? ", collision-free" : ", COLLIDES")});
+  }
+  Emit(t.Markdown() + "\n");
+  return Status::Ok();
+}
+
 int Paper::Run() {
   const auto t0 = Clock::now();
   if (a_.out_dir.empty()) a_.out_dir = Root("docs");
@@ -349,7 +465,8 @@ int Paper::Run() {
   for (const auto& step : std::vector<std::function<Status()>>{[this] { return TableOne(); }, [this] { return FigureFive(); },
                                                                [this] { return FigureSix(); },
                                                                [this] { return FigureSeven(); }, [this] { return Hello(); },
-                                                               [this] { return JerkSection(); }}) {
+                                                               [this] { return JerkSection(); },
+                                                               [this] { return CollisionSection(); }}) {
     const Status s = step();
     if (!s.ok()) return ReportError(s);
   }

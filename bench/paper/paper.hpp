@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "collision/collision_world.hpp"
 #include "core/status.hpp"
 #include "plot/plot.hpp"
 #include "robot/kinematics.hpp"
@@ -81,7 +82,22 @@ class Paper {
                     double gamma, int cps);
   void Render(const std::string& scene_name, double time);
   Expected<SolveResult> DecoupledOn(std::shared_ptr<const RobotModel> model, const Example& ex, double alpha,
-                                    double beta, double gamma, int cps);
+                                    double beta, double gamma, int cps,
+                                    std::shared_ptr<const CollisionWorld> collision = nullptr);
+
+  // One row of the collisions section per example scene: the scene's
+  // collision setup against no collision checks, same weights.
+  struct CollisionRow {
+    std::string name, setup;
+    double mse = 0.0, clear_mse = 0.0, duration = 0.0, clear_duration = 0.0, ms = 0.0, clear_ms = 0.0;
+    double min_distance = 0.0;
+    std::string min_pair, check;
+    int refinements = 0, pairs = 0;
+    bool collision_free = false, before_free = false;
+    double before_min = 0.0;
+  };
+  std::vector<CollisionRow> collision_rows_;
+  Status CollisionSection();
 
   // One row of the jerk-limited section per example scene.
   struct JerkRow {

@@ -66,7 +66,7 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
     world.ShapePoses(model, data, &poses);
     bool violated = false;
     for (int p = 0; p < num_pairs; ++p) {
-      if (lower[p] >= std::max(limit, report.min_distance)) continue;
+      if (lower[p] - kDistanceBoundSlack >= std::max(limit, report.min_distance)) continue;
       const PairDistance d = world.Distance(poses, p);
       ++report.distance_queries;
       lower[p] = d.distance;
@@ -81,6 +81,42 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
     if (violated) report.violations.push_back(static_cast<int>(k));
   }
   return report;
+}
+
+ClosestAlong ClosestPairAlong(const RobotModel& model, const CollisionWorld& world, const std::vector<Eigen::VectorXd>& q) {
+  ClosestAlong out;
+  out.distance.assign(q.size(), std::numeric_limits<double>::infinity());
+  out.pair.assign(q.size(), -1);
+  if (world.empty()) return out;
+  const std::vector<Eigen::VectorXd> reach = ObjectReaches(model, world);
+  const int num_pairs = static_cast<int>(world.pairs().size());
+  std::vector<double> lower(num_pairs, -std::numeric_limits<double>::infinity());
+  std::vector<Eigen::VectorXd> pair_reach(num_pairs);
+  for (int p = 0; p < num_pairs; ++p) pair_reach[p] = reach[world.pairs()[p].a] + reach[world.pairs()[p].b];
+  RobotData data(model);
+  std::vector<Transform> poses;
+  std::vector<int> order(num_pairs);
+  for (size_t k = 0; k < q.size(); ++k) {
+    if (k > 0) {
+      const Eigen::VectorXd dq = (q[k] - q[k - 1]).cwiseAbs();
+      for (int p = 0; p < num_pairs; ++p) lower[p] -= pair_reach[p].dot(dq);
+    }
+    if (!ForwardKinematics(model, data, q[k]).ok()) continue;
+    world.ShapePoses(model, data, &poses);
+    // Likely closest first, so that the rest can be skipped.
+    for (int p = 0; p < num_pairs; ++p) order[p] = p;
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return lower[a] < lower[b]; });
+    for (int p : order) {
+      if (lower[p] - kDistanceBoundSlack >= out.distance[k]) break;  // sorted: the rest are farther too
+      const PairDistance d = world.Distance(poses, p);
+      lower[p] = d.distance;
+      if (d.distance < out.distance[k]) {
+        out.distance[k] = d.distance;
+        out.pair[k] = p;
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace sketchmimic

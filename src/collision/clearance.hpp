@@ -30,6 +30,21 @@ struct ClearanceReport {
   bool clear() const { return violations.empty(); }
 };
 
+/// Metres a pair's measured distance can change beyond how far its links
+/// moved: GJK's distances between hulls carry errors of ~0.1 mm (seen on the
+/// G1's wrist links), so distance bounds carried from one configuration to
+/// the next allow for this much more.
+inline constexpr double kDistanceBoundSlack = 1e-3;
+
+/// The closest pair at each configuration.
+struct ClosestAlong {
+  std::vector<double> distance;  ///< Signed (m); +inf where nothing is checked.
+  std::vector<int> pair;         ///< CollisionWorld pair index; -1 where none.
+};
+/// Exact at every sample; a pair is skipped at a sample only where its bound
+/// proves it farther than the closest pair found there.
+ClosestAlong ClosestPairAlong(const RobotModel& model, const CollisionWorld& world, const std::vector<Eigen::VectorXd>& q);
+
 /// Per object of the world, per dof j: a bound on how far any point of the
 /// object moves per unit of |dq_j| (its reach from joint j; 0 for obstacles).
 std::vector<Eigen::VectorXd> ObjectReaches(const RobotModel& model, const CollisionWorld& world);

@@ -130,19 +130,40 @@ Obstacle FloorObstacle(const RobotModel& model, const std::vector<LinkShapes>& l
   bool found = false;
   double lowest = 0.0;
   CollisionShape at_origin = floor.shape;  // a plane through the origin: distances are heights
+  RobotData data(model);
+  const bool posed = ForwardKinematics(model, data, model.NeutralConfiguration()).ok();
   for (const LinkShapes& link : links) {
     const Link& l = model.links()[link.link];
-    if (l.body != 0) continue;
+    if (l.body != 0 && !posed) continue;
+    const Transform world_from_link = l.body == 0 ? l.body_from_link : LinkPose(model, data, link.link);  // body 0 is the world
     for (const CollisionShape& shape : link.shapes) {
       if (shape.kind == Kind::kPlane) continue;
-      const Transform pose = l.body_from_link * shape.frame_from_shape;  // body 0 is the world
-      const double height = PlaneDistance(shape, pose, at_origin).distance;
+      const double height = PlaneDistance(shape, world_from_link * shape.frame_from_shape, at_origin).distance;
       lowest = found ? std::min(lowest, height) : height;
       found = true;
     }
   }
   if (found) floor.shape.offset = lowest;
   return floor;
+}
+
+std::vector<std::string> LinksOnFloor(const RobotModel& model, const std::vector<LinkShapes>& links,
+                                      const Obstacle& floor, double margin) {
+  std::vector<std::string> out;
+  RobotData data(model);
+  if (!ForwardKinematics(model, data, model.NeutralConfiguration()).ok()) return out;
+  for (const LinkShapes& link : links) {
+    const Link& l = model.links()[link.link];
+    if (l.body == 0) continue;
+    for (const CollisionShape& shape : link.shapes) {
+      if (shape.kind == Kind::kPlane) continue;
+      if (PlaneDistance(shape, LinkPose(model, data, link.link) * shape.frame_from_shape, floor.shape).distance < margin) {
+        out.push_back(l.name);
+        break;
+      }
+    }
+  }
+  return out;
 }
 
 std::string CollisionWorld::PairName(int pair) const {

@@ -107,10 +107,16 @@ class CollisionWorld {
 };
 
 /// The floor: a plane named "floor" perpendicular to gravity (free above; +z
-/// without gravity) under the robot's base: through the lowest point of the
-/// collision shapes fixed to the world (the base a robot stands on), or
-/// through the root frame's origin when nothing is fixed there.
+/// without gravity) under the robot: through the lowest point of the
+/// collision shapes fixed to the world (the base an arm stands on) or of the
+/// robot in its neutral pose, whichever is lower (a humanoid fixed at its
+/// pelvis stands on its feet), or through the root frame's origin when the
+/// robot has no shapes.
 Obstacle FloorObstacle(const RobotModel& model, const std::vector<LinkShapes>& links);
+/// Moving links within `margin` of `floor` in the neutral pose (the feet a
+/// robot stands on).
+std::vector<std::string> LinksOnFloor(const RobotModel& model, const std::vector<LinkShapes>& links,
+                                      const Obstacle& floor, double margin);
 
 /// Checks that the pairs were made for `model` (when they name a robot) and
 /// name only its links; the message names the file and the link.

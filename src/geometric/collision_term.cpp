@@ -24,9 +24,6 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
 
 void CollisionTerm::Near(int i, const Eigen::VectorXd& q, std::vector<PairDistance>* out) {
   constexpr double kSlack = 0.03;  // m: a reference serves until some pair may have moved this far
-  // m: GJK's distances between hulls move by up to ~0.1 mm more than the
-  // links do (seen on the G1's wrist links); the bound allows for it.
-  constexpr double kDistanceError = 1e-3;
   out->clear();
   const int num_pairs = static_cast<int>(pair_reach_.size());
   world_.ShapePoses(model_, data_, &poses_);
@@ -48,7 +45,7 @@ void CollisionTerm::Near(int i, const Eigen::VectorXd& q, std::vector<PairDistan
   }
   for (int p = 0; p < num_pairs; ++p) {
     const double drift = pair_reach_[p].dot(dq);
-    if (lower_(p, i) - drift - kDistanceError > target_ || !world_.MayBeWithin(poses_, p, target_)) continue;
+    if (lower_(p, i) - drift - kDistanceBoundSlack > target_ || !world_.MayBeWithin(poses_, p, target_)) continue;
     const PairDistance d = world_.Distance(poses_, p);
     lower_(p, i) = std::max(lower_(p, i), d.distance - drift);
     if (d.distance <= target_) out->push_back(d);

@@ -1,5 +1,6 @@
 #include "geometric/initial_path.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -78,6 +79,81 @@ double MeanDepth(const RobotModel& model, RobotData& data, const CollisionWorld&
   return sum / (kSamples + 1);
 }
 
+// Moves q, an IK solution, out of the obstacles' margin while keeping
+// the points as near their targets as it can: Levenberg-Marquardt on
+//   sum_k w_k |x_k(q) - target_k|^2 + mu sum_obstacle_pairs max(0, d* - d_pair(q))^2
+// within the joint limits. A stroke through an obstacle then gets seeds that
+// reach towards it from outside instead of through it (planar4 dragged below
+// the floor: plain IK folds the arm back through the floor against a joint
+// limit, where the clearance penalty cannot pull it out).
+Eigen::VectorXd KeepIkClear(const RobotModel& model, RobotData& data, const CollisionWorld& world,
+                            const std::vector<IkTarget>& targets, Eigen::VectorXd q) {
+  constexpr double kMu = 1e4;  // 1 cm of depth weighs as 1 m of distance from the target
+  const double target = world.options().margin + 0.005;
+  const int nq = model.nq();
+  std::vector<PairDistance> near;
+  Eigen::Matrix3Xd point_jacobian(3, nq);
+  Eigen::RowVectorXd gradient(nq);
+  auto cost = [&](const Eigen::VectorXd& at, bool derivatives, Eigen::MatrixXd* jtj, Eigen::VectorXd* jtr) -> double {
+    if (!ForwardKinematics(model, data, at).ok()) return INFINITY;
+    double c = 0.0;
+    if (derivatives) {
+      jtj->setZero(nq, nq);
+      jtr->setZero(nq);
+    }
+    for (const IkTarget& t : targets) {
+      const Eigen::Vector3d r = PointPosition(model, data, t.point) - t.position;
+      c += t.weight * r.squaredNorm();
+      if (derivatives && PointJacobian(model, data, t.point, point_jacobian).ok()) {
+        jtj->noalias() += t.weight * point_jacobian.transpose() * point_jacobian;
+        jtr->noalias() += t.weight * point_jacobian.transpose() * r;
+      }
+    }
+    world.Distances(model, data, target, &near);
+    // Obstacles only: against itself plain IK seeds serve better (on the G1's
+    // golf swing, seeds pushed clear of its own body led stage 1 into a pose
+    // it could not free).
+    std::erase_if(near, [&](const PairDistance& d) { return world.objects()[world.pairs()[d.pair].b].link >= 0; });
+    for (const PairDistance& d : near) {
+      const double gap = target - d.distance;  // residual sqrt(mu) gap, d(residual)/dq = -sqrt(mu) grad d
+      c += kMu * gap * gap;
+      if (derivatives) {
+        world.Gradient(model, data, d, gradient);
+        jtj->noalias() += kMu * gradient.transpose() * gradient;
+        jtr->noalias() -= kMu * gap * gradient.transpose();
+      }
+    }
+    return c;
+  };
+  Eigen::MatrixXd jtj;
+  Eigen::VectorXd jtr;
+  double c = cost(q, true, &jtj, &jtr);
+  if (near.empty()) return q;  // already clear
+  double lambda = 1e-3 * std::max(1e-12, jtj.diagonal().maxCoeff());
+  for (int it = 0; it < 60 && std::isfinite(c); ++it) {
+    Eigen::MatrixXd a = jtj;
+    a.diagonal().array() += lambda;
+    const Eigen::VectorXd step = a.ldlt().solve(-jtr).cwiseMax(-0.5).cwiseMin(0.5);
+    const Eigen::VectorXd trial = ClampToLimits(model, q + step);
+    Eigen::MatrixXd trial_jtj;
+    Eigen::VectorXd trial_jtr;
+    const double trial_cost = cost(trial, true, &trial_jtj, &trial_jtr);
+    if (trial_cost < c) {
+      const bool small = c - trial_cost < 1e-9 * c;
+      q = trial;
+      c = trial_cost;
+      jtj = std::move(trial_jtj);
+      jtr = std::move(trial_jtr);
+      lambda = std::max(lambda / 3.0, 1e-12);
+      if (small) break;
+    } else {
+      lambda *= 5.0;
+      if (lambda > 1e12) break;
+    }
+  }
+  return q;
+}
+
 }  // namespace
 
 Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const std::vector<MimicTarget>& targets,
@@ -115,6 +191,8 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
       auto ik = SolveIk(model, data, ik_targets, q, ik_options);
       if (!ik.ok()) return ik.status();
       q = ik->q;
+      // Every other seed with a world reaches from outside the obstacles.
+      if (clear && trial % 2 == 1) q = KeepIkClear(model, data, *world, ik_targets, q);
       cp.row(i) = q.transpose();
     }
     const double error = score(cp);

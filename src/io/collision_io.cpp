@@ -1,5 +1,7 @@
 #include "io/collision_io.hpp"
 
+#include <algorithm>
+
 #include <filesystem>
 
 #include "io/collision_pairs_io.hpp"
@@ -57,6 +59,36 @@ Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotMo
       warnings->push_back(pair + " are within the margin in every configuration (mounted or built that close): not checked");
     }
   }
+  return std::make_shared<const CollisionWorld>(std::move(*world));
+}
+
+Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotModel& model,
+                                                                    const std::vector<LinkShapes>& shapes,
+                                                                    const CollisionPairs& pairs,
+                                                                    const SceneCollision& c) {
+  if (!c.self && !c.floor && c.obstacles.empty()) return std::shared_ptr<const CollisionWorld>();
+  ObstacleSet obstacles;
+  CollisionOptions options;
+  options.self = c.self;
+  options.obstacles = true;
+  options.margin = c.margin;
+  options.allowed = c.allowed;
+  const bool floor_obstacle = std::any_of(c.obstacles.begin(), c.obstacles.end(),
+                                          [](const Obstacle& o) { return o.name == "floor"; });
+  if (!c.floor && !floor_obstacle) {  // contacts with a floor switched off are kept for when it is back
+    std::erase_if(options.allowed, [](const DisabledPair& p) { return p.link_a == "floor" || p.link_b == "floor"; });
+  }
+  if (c.floor) {
+    obstacles.obstacles.push_back(FloorObstacle(model, shapes));
+    // Links on the floor in the neutral pose stand on it (a humanoid's feet):
+    // they may touch it.
+    for (const std::string& link : LinksOnFloor(model, shapes, obstacles.obstacles.back(), c.margin)) {
+      options.allowed.push_back({link, "floor", "scene"});
+    }
+  }
+  obstacles.obstacles.insert(obstacles.obstacles.end(), c.obstacles.begin(), c.obstacles.end());
+  auto world = CollisionWorld::Create(model, shapes, obstacles, c.self ? pairs : CollisionPairs{}, options);
+  if (!world.ok()) return world.status();
   return std::make_shared<const CollisionWorld>(std::move(*world));
 }
 

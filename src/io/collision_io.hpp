@@ -10,6 +10,7 @@
 #include "collision/collision_world.hpp"
 #include "collision/robot_shapes.hpp"
 #include "core/status.hpp"
+#include "io/scene_io.hpp"
 
 namespace sketchmimic {
 
@@ -27,5 +28,14 @@ Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotMo
                                                                    const ObstacleSet& obstacles,
                                                                    const CollisionOptions& options,
                                                                    std::vector<std::string>* warnings);
+
+/// The world a scene's collision settings describe, from the robot's shapes
+/// and skipped pairs (loaded once, e.g. by the editor's library thread): the
+/// floor (FloorObstacle) when c.floor, then c.obstacles; links against each
+/// other when c.self; c.allowed left unchecked. Null when nothing is checked.
+Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotModel& model,
+                                                                    const std::vector<LinkShapes>& shapes,
+                                                                    const CollisionPairs& pairs,
+                                                                    const SceneCollision& c);
 
 }  // namespace sketchmimic

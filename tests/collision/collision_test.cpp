@@ -334,5 +334,39 @@ TEST(Clearance, DenseCheckAgreesWithMeasuringEveryPairAtEverySample) {
   }
 }
 
+// The editor's floor: under planar4's base box, under the G1's feet (not
+// through its pelvis, the link fixed to the world), and the feet it stands on
+// may touch it while every other link keeps the margin.
+TEST(CollisionWorld, SceneFloorLiesUnderTheRobotAndItsFeetMayTouchIt) {
+  for (const char* robot : {"robots/planar4.urdf", "robots/unitree_g1_29dof.urdf"}) {
+    auto model = LoadOrDie(SourcePath(robot));
+    std::vector<std::string> warnings;
+    auto shapes = LoadRobotCollisionShapes(*model, &warnings);
+    ASSERT_TRUE(shapes.ok());
+    const Obstacle floor = FloorObstacle(*model, *shapes);
+    auto pairs = LoadCollisionPairsFor(*model, *shapes, &warnings);
+    ASSERT_TRUE(pairs.ok());
+    SceneCollision c;
+    auto world = SceneCollisionWorld(*model, *shapes, *pairs, c);
+    ASSERT_TRUE(world.ok()) << world.status().message();
+    std::set<std::string> names;
+    for (int p = 0; p < static_cast<int>((*world)->pairs().size()); ++p) names.insert((*world)->PairName(p));
+    RobotData data(*model);
+    ASSERT_TRUE(ForwardKinematics(*model, data, model->NeutralConfiguration()).ok());
+    const PairDistance closest = (*world)->Closest(*model, data);
+    EXPECT_GE(closest.distance, c.margin) << robot << ": " << (*world)->PairName(closest.pair);
+    if (model->nq() > 10) {
+      EXPECT_LT(floor.shape.offset, -0.7) << "the G1's floor is under its feet";
+      EXPECT_FALSE(names.count("left_ankle_roll_link / floor"));
+      EXPECT_FALSE(names.count("right_ankle_roll_link / floor"));
+      EXPECT_TRUE(names.count("left_knee_link / floor"));
+      EXPECT_TRUE(names.count("left_rubber_hand / floor"));
+    } else {
+      EXPECT_NEAR(floor.shape.offset, -0.3, 1e-9) << "planar4's base box reaches 0.3 m below its origin";
+      EXPECT_TRUE(names.count("tip / floor"));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sketchmimic

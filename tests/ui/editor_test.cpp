@@ -446,7 +446,10 @@ TEST_F(Editor, DeleteSaysWhatItDidAndF1ListsTheShortcuts) {
 // the phase plane and the acceleration/jerk plots render.
 TEST_F(Editor, LimitSettingsAndBindingViews) {
   const std::string script = Path("limits.txt"), binding = Path("binding.png"), jerk = Path("jerk.png");
+  // Without the floor: on the loops the velocity limits then bind most of the way.
   std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "set floor 0\n"
                            "wait_solve 120\n"
                            "expect_status none\n"
                            "expect jerk_limits 1\n"
@@ -463,7 +466,8 @@ TEST_F(Editor, LimitSettingsAndBindingViews) {
                            "wait_solve 120\n"
                            "expect_status none\n"
                            "expect limit_scale 0.8\n"
-                           "expect max_velocity 0.8\n"
+                           // planned with 0.8 of every limit, held to the solver's feasibility tolerance (1e-3)
+                           "expect max_velocity 0.8008\n"
                            "set jerk_limits 0\n"
                            "wait_solve 120\n"
                            "expect jerk_limited 0\n"
@@ -474,6 +478,9 @@ TEST_F(Editor, LimitSettingsAndBindingViews) {
                            "key ctrl+z\n"
                            "wait 0.2\n"
                            "expect limit_scale 1\n"
+                           "key ctrl+z\n"
+                           "wait 0.2\n"
+                           "expect floor 1\n"
                            "quit\n";
   const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
@@ -483,7 +490,7 @@ TEST_F(Editor, LimitSettingsAndBindingViews) {
   ASSERT_EQ(by_binding.width, 1280);
   ASSERT_EQ(by_speed.width, 1280);
   const auto velocity_blue = [](const unsigned char* p) { return p[2] > 200 && p[0] < 110 && p[1] > 100 && p[1] < 170; };
-  const int x0 = 760, y0 = 130, x1 = 1040, y1 = 260;  // around the loops at this window size
+  const int x0 = 740, y0 = 250, x1 = 1040, y1 = 385;  // around the loops at this window size (arm folded under its base)
   const int blue_binding = Count(by_binding, x0, y0, x1, y1, velocity_blue);
   const int blue_speed = Count(by_speed, x0, y0, x1, y1, velocity_blue);
   const int stroke_binding = Count(by_binding, x0, y0, x1, y1, StrokeColour);
@@ -603,16 +610,13 @@ TEST_F(Editor, KilledSessionIsOfferedForRestore) {
 // arm's way is kept clear of, and undo takes it away again.
 TEST_F(Editor, CollisionSettingsAndObstacles) {
   const std::string script = Path("collision.txt"), png = Path("collision.png");
+  // A new document checks self-collision and the floor.
   std::ofstream(script) << "wait 0.2\n"
                            "wait_solve 120\n"
                            "expect_status none\n"
                            "expect self_collision 1\n"
-                           "expect floor 0\n"
-                           "expect collision_margin 0.01\n"
-                           "expect collision_free 1\n"
-                           "set floor 1\n"
-                           "wait_solve 120\n"
                            "expect floor 1\n"
+                           "expect collision_margin 0.01\n"
                            "expect collision_free 1\n"
                            "expect min_distance 0.0099\n"
                            "obstacle sphere 0.8 0 1.0 0.3\n"
@@ -620,6 +624,8 @@ TEST_F(Editor, CollisionSettingsAndObstacles) {
                            "expect obstacles 1\n"
                            "expect collision_free 1\n"
                            "expect min_distance 0.0099\n"
+                           "expect plot_clearance 0.0099\n"
+                           "view plot clearance\n"
                            "pause_at 0\n"
                            "screenshot " << png << "\n"
                            "set collision_margin 0.05\n"
@@ -632,9 +638,12 @@ TEST_F(Editor, CollisionSettingsAndObstacles) {
                            "key ctrl+z\n"
                            "wait 0.2\n"
                            "expect obstacles 0\n"
+                           "set floor 0\n"
+                           "wait_solve 120\n"
+                           "expect floor 0\n"
                            "key ctrl+z\n"
                            "wait 0.2\n"
-                           "expect floor 0\n"
+                           "expect floor 1\n"
                            "set self_collision 0\n"
                            "wait_solve 120\n"
                            "expect self_collision 0\n"
