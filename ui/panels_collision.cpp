@@ -201,7 +201,18 @@ std::vector<int> App::TouchingLinks(const RobotModel& model, const RobotData& da
 void App::DrawObstacles() {
   using Kind = CollisionShape::Kind;
   const Eigen::Vector4f color(0.55f, 0.6f, 0.7f, 0.55f);
-  for (const Obstacle& o : state_.doc().collision.obstacles) {
+  std::vector<Obstacle> shown = state_.doc().collision.obstacles;
+  if (state_.doc().collision.floor) {  // the floor as the solve sees it (under the robot)
+    if (auto world = state_.collision_world()) {
+      for (const CollisionWorld::Object& object : world->objects()) {
+        if (object.link < 0 && object.name == "floor" && !object.shapes.empty()) {
+          shown.push_back(Obstacle{"floor", object.shapes.front(), "", Eigen::Vector3d::Ones()});
+          break;
+        }
+      }
+    }
+  }
+  for (const Obstacle& o : shown) {
     const CollisionShape& s = o.shape;
     Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
     m.topLeftCorner<3, 3>() = s.frame_from_shape.rotation.cast<float>();
@@ -218,12 +229,13 @@ void App::DrawObstacles() {
                                 static_cast<float>(s.length + (s.kind == Kind::kCapsule ? 2 * s.radius : 0.0)));
         break;
       case Kind::kPlane: {
-        // A thin square 4 m across, centred on the point of the plane nearest the origin.
+        // A thin square 4 m across (the floor: 8 m), centred on the point of the plane nearest the origin.
         const Eigen::Vector3d n = s.normal;
         const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
         m.topLeftCorner<3, 3>() << u.cast<float>(), v.cast<float>(), n.cast<float>();
         m.topRightCorner<3, 1>() = (s.offset * n).cast<float>();
-        scale = Eigen::Vector3f(4.0f, 4.0f, 0.002f);
+        const float side = &o == &shown.back() && state_.doc().collision.floor && o.name == "floor" ? 8.0f : 4.0f;  // see below
+        scale = Eigen::Vector3f(side, side, 0.002f);
         break;
       }
       case Kind::kConvex: {
@@ -236,7 +248,8 @@ void App::DrawObstacles() {
       }
     }
     m.topLeftCorner<3, 3>() = m.topLeftCorner<3, 3>() * scale.asDiagonal();
-    renderer_.DrawMesh(*mesh, m, color);
+    const bool floor = &o == &shown.back() && state_.doc().collision.floor && o.name == "floor";
+    renderer_.DrawMesh(*mesh, m, floor ? Eigen::Vector4f(0.45f, 0.5f, 0.6f, 0.22f) : color);
   }
 }
 

@@ -41,6 +41,14 @@ std::vector<Eigen::VectorXd> ObjectReaches(const RobotModel& model, const Collis
   return reach;
 }
 
+std::vector<Eigen::VectorXd> PairReaches(const RobotModel& model, const CollisionWorld& world) {
+  const std::vector<Eigen::VectorXd> reach = ObjectReaches(model, world);
+  std::vector<Eigen::VectorXd> out;
+  out.reserve(world.pairs().size());
+  for (const CollisionWorld::Pair& pair : world.pairs()) out.push_back(reach[pair.a] + reach[pair.b]);
+  return out;
+}
+
 ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& world,
                                const std::vector<Eigen::VectorXd>& q, const std::vector<double>& times,
                                double tolerance) {
@@ -49,11 +57,9 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
   report.margin = world.options().margin;
   report.samples = static_cast<int>(q.size());
   if (world.empty() || q.empty()) return report;
-  const std::vector<Eigen::VectorXd> reach = ObjectReaches(model, world);
+  const std::vector<Eigen::VectorXd> pair_reach = PairReaches(model, world);
   const int num_pairs = static_cast<int>(world.pairs().size());
   std::vector<double> lower(num_pairs, -std::numeric_limits<double>::infinity());  // distance lower bounds
-  std::vector<Eigen::VectorXd> pair_reach(num_pairs);
-  for (int p = 0; p < num_pairs; ++p) pair_reach[p] = reach[world.pairs()[p].a] + reach[world.pairs()[p].b];
   RobotData data(model);
   std::vector<Transform> poses;
   const double limit = report.margin - tolerance;
@@ -88,11 +94,9 @@ ClosestAlong ClosestPairAlong(const RobotModel& model, const CollisionWorld& wor
   out.distance.assign(q.size(), std::numeric_limits<double>::infinity());
   out.pair.assign(q.size(), -1);
   if (world.empty()) return out;
-  const std::vector<Eigen::VectorXd> reach = ObjectReaches(model, world);
+  const std::vector<Eigen::VectorXd> pair_reach = PairReaches(model, world);
   const int num_pairs = static_cast<int>(world.pairs().size());
   std::vector<double> lower(num_pairs, -std::numeric_limits<double>::infinity());
-  std::vector<Eigen::VectorXd> pair_reach(num_pairs);
-  for (int p = 0; p < num_pairs; ++p) pair_reach[p] = reach[world.pairs()[p].a] + reach[world.pairs()[p].b];
   RobotData data(model);
   std::vector<Transform> poses;
   std::vector<int> order(num_pairs);

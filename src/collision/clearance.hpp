@@ -48,6 +48,9 @@ ClosestAlong ClosestPairAlong(const RobotModel& model, const CollisionWorld& wor
 /// Per object of the world, per dof j: a bound on how far any point of the
 /// object moves per unit of |dq_j| (its reach from joint j; 0 for obstacles).
 std::vector<Eigen::VectorXd> ObjectReaches(const RobotModel& model, const CollisionWorld& world);
+/// Per pair of the world: the sum of its two objects' reaches, so that
+/// reach . |dq| bounds how much its distance can change.
+std::vector<Eigen::VectorXd> PairReaches(const RobotModel& model, const CollisionWorld& world);
 
 /// Checks `q` (one configuration per sample) against the world: tolerance is
 /// how far below the margin still counts as keeping it. `times` may be empty.

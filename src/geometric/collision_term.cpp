@@ -16,8 +16,7 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
       colloc_(CollocationBasis::Create(basis, s)),
       margin_(margin),
       target_(margin + std::max(0.002, 0.25 * margin)) {
-  const std::vector<Eigen::VectorXd> reach = ObjectReaches(model, world);
-  for (const CollisionWorld::Pair& pair : world.pairs()) pair_reach_.push_back(reach[pair.a] + reach[pair.b]);
+  pair_reach_ = PairReaches(model, world);
   reference_q_ = Eigen::MatrixXd::Constant(model.nq(), static_cast<Eigen::Index>(colloc_.s.size()), NAN);
   lower_.resize(static_cast<Eigen::Index>(pair_reach_.size()), static_cast<Eigen::Index>(colloc_.s.size()));
 }

@@ -170,16 +170,22 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
   s_max.back() = 1.0;
   std::mt19937_64 rng(seed);
   Eigen::MatrixXd best;
-  double best_error = INFINITY;
+  double best_error = INFINITY, best_depth = 0.0;
   std::vector<IkTarget> ik_targets(targets.size());
   const bool clear = world && !world->empty();
-  auto score = [&](const Eigen::MatrixXd& cp) {
+  auto consider = [&](const Eigen::MatrixXd& cp) {
     const JointPath path{basis, cp};
-    const double error = GeometricError(model, data, targets, sketch, path, 200);
-    return clear ? error + 10.0 * MeanDepth(model, data, *world, path) : error;
+    const double depth = clear ? MeanDepth(model, data, *world, path) : 0.0;
+    const double error = GeometricError(model, data, targets, sketch, path, 200) + 10.0 * depth;
+    if (error < best_error) {
+      best_error = error;
+      best_depth = depth;
+      best = cp;
+    }
   };
-  for (int trial = 0; trial < std::max(1, num_seeds) * (clear ? 2 : 1); ++trial) {
-    Eigen::VectorXd q = trial > 0 ? SampleConfiguration(model, rng) : model.NeutralConfiguration();
+  // One seed: IK at the control points' parameters from q (pushed out of the
+  // obstacles when keep_clear), and the least-squares fit to dense IK from it.
+  auto try_seed = [&](Eigen::VectorXd q, bool keep_clear) -> Status {
     Eigen::MatrixXd cp(ncp, model.nq());
     for (int i = 0; i < ncp; ++i) {
       for (size_t k = 0; k < targets.size(); ++k) {
@@ -190,26 +196,30 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
       ik_options.max_iterations = i == 0 ? 200 : 50;
       auto ik = SolveIk(model, data, ik_targets, q, ik_options);
       if (!ik.ok()) return ik.status();
-      q = ik->q;
-      // Every other seed with a world reaches from outside the obstacles.
-      if (clear && trial % 2 == 1) q = KeepIkClear(model, data, *world, ik_targets, q);
+      q = keep_clear ? KeepIkClear(model, data, *world, ik_targets, ik->q) : ik->q;
       cp.row(i) = q.transpose();
     }
-    const double error = score(cp);
-    if (error < best_error) {
-      best_error = error;
-      best = cp;
-    }
+    consider(cp);
     // Beyond the paper: the IV-B control points are not on the curve, so the
     // spline through them cuts corners. A second candidate solves IK densely
     // along s (seeded from that spline, so it stays on the same IK branch) and
     // fits control points to those configurations by least squares.
     auto fitted = FitControlPointsToIk(model, data, targets, sketch, JointPath{basis, cp});
     if (!fitted.ok()) return fitted.status();
-    const double fitted_error = score(*fitted);
-    if (fitted_error < best_error) {
-      best_error = fitted_error;
-      best = *fitted;
+    consider(*fitted);
+    return Status::Ok();
+  };
+  for (int trial = 0; trial < std::max(1, num_seeds) * (clear ? 2 : 1); ++trial) {
+    SM_RETURN_IF_ERROR(try_seed(trial > 0 ? SampleConfiguration(model, rng) : model.NeutralConfiguration(), false));
+  }
+  // When every seed runs deep through an obstacle (a stroke drawn through
+  // it), more seeds reach towards the stroke from outside the obstacles. Only
+  // then: where plain seeds are nearly clear they fit better (the TX90L on its
+  // board: 8.9e-5 m^2 against 4.2e-3 when clear seeds compete).
+  constexpr double kDeep = 0.05;  // m of mean depth below the margin
+  if (clear && best_depth > kDeep) {
+    for (int trial = 0; trial < std::max(1, num_seeds); ++trial) {
+      SM_RETURN_IF_ERROR(try_seed(trial > 0 ? SampleConfiguration(model, rng) : model.NeutralConfiguration(), true));
     }
   }
   return best;

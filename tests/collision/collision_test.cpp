@@ -300,7 +300,8 @@ TEST(CollisionPairs, EveryShippedRobotAtRestKeepsTheDefaultMargin) {
 }
 
 // The dense check's skipping (conservative advancement) finds the same
-// minimum and the same violating samples as measuring every pair everywhere.
+// minimum and the same violating samples as measuring every pair everywhere,
+// and the per-sample closest pair (the editor's plot) is the same at each.
 TEST(Clearance, DenseCheckAgreesWithMeasuringEveryPairAtEverySample) {
   for (const std::string& path : ShippedRobotPaths()) {
     auto model = LoadOrDie(path);
@@ -316,6 +317,7 @@ TEST(Clearance, DenseCheckAgreesWithMeasuringEveryPairAtEverySample) {
       q.push_back(a + (b - a) * (u + 0.1 * std::sin(6 * M_PI * u)));  // there and back again, in places
     }
     const ClearanceReport report = CheckClearance(*model, **world, q, {});
+    const ClosestAlong along = ClosestPairAlong(*model, **world, q);
     RobotData data(*model);
     double min = std::numeric_limits<double>::infinity();
     std::vector<int> violations;
@@ -325,6 +327,8 @@ TEST(Clearance, DenseCheckAgreesWithMeasuringEveryPairAtEverySample) {
       for (int p = 0; p < static_cast<int>((*world)->pairs().size()); ++p) {
         here = std::min(here, (*world)->Distance(*model, data, p).distance);
       }
+      // The editor's clearance plot: the closest pair at every sample, exactly.
+      ASSERT_NEAR(along.distance[k], here, 1e-12) << path << " sample " << k;
       min = std::min(min, here);
       if (here < report.margin - 1e-4) violations.push_back(k);
     }
