@@ -8,11 +8,19 @@
 namespace sketchmimic {
 namespace {
 
+// Distance lower bounds carried from configuration `from` to `to`: each pair
+// may have come closer by as much as its links can have moved.
+void LowerByMotion(const std::vector<Eigen::VectorXd>& pair_reach, const Eigen::VectorXd& from,
+                   const Eigen::VectorXd& to, std::vector<double>& lower) {
+  const Eigen::VectorXd dq = (to - from).cwiseAbs();
+  for (size_t p = 0; p < lower.size(); ++p) lower[p] -= pair_reach[p].dot(dq);
+}
+
+}  // namespace
+
 // reach[o][j]: an upper bound on the distance of any point of object o from
 // the origin of dof j's joint, for every configuration (0 where dof j does
 // not move o; 1 for a prismatic dof, whose motion moves points by |dq|).
-}  // namespace
-
 std::vector<Eigen::VectorXd> ObjectReaches(const RobotModel& model, const CollisionWorld& world) {
   std::vector<Eigen::VectorXd> reach;
   for (const CollisionWorld::Object& object : world.objects()) {
@@ -64,10 +72,7 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
   std::vector<Transform> poses;
   const double limit = report.margin - tolerance;
   for (size_t k = 0; k < q.size(); ++k) {
-    if (k > 0) {
-      const Eigen::VectorXd dq = (q[k] - q[k - 1]).cwiseAbs();
-      for (int p = 0; p < num_pairs; ++p) lower[p] -= pair_reach[p].dot(dq);
-    }
+    if (k > 0) LowerByMotion(pair_reach, q[k - 1], q[k], lower);
     if (!ForwardKinematics(model, data, q[k]).ok()) continue;
     world.ShapePoses(model, data, &poses);
     bool violated = false;
@@ -101,10 +106,7 @@ ClosestAlong ClosestPairAlong(const RobotModel& model, const CollisionWorld& wor
   std::vector<Transform> poses;
   std::vector<int> order(num_pairs);
   for (size_t k = 0; k < q.size(); ++k) {
-    if (k > 0) {
-      const Eigen::VectorXd dq = (q[k] - q[k - 1]).cwiseAbs();
-      for (int p = 0; p < num_pairs; ++p) lower[p] -= pair_reach[p].dot(dq);
-    }
+    if (k > 0) LowerByMotion(pair_reach, q[k - 1], q[k], lower);
     if (!ForwardKinematics(model, data, q[k]).ok()) continue;
     world.ShapePoses(model, data, &poses);
     // Likely closest first, so that the rest can be skipped.

@@ -26,9 +26,13 @@ void CollisionTerm::Near(int i, const Eigen::VectorXd& q, std::vector<PairDistan
   out->clear();
   const int num_pairs = static_cast<int>(pair_reach_.size());
   world_.ShapePoses(model_, data_, &poses_);
-  Eigen::VectorXd dq = (q - reference_q_.col(i)).cwiseAbs();
-  double drift_max = std::isnan(dq[0]) ? INFINITY : 0.0;
-  for (int p = 0; p < num_pairs && drift_max < kSlack; ++p) drift_max = std::max(drift_max, pair_reach_[p].dot(dq));
+  const Eigen::VectorXd dq = (q - reference_q_.col(i)).cwiseAbs();
+  drift_.resize(num_pairs);
+  double drift_max = std::isnan(dq[0]) ? INFINITY : 0.0;  // no reference yet
+  for (int p = 0; p < num_pairs && drift_max < kSlack; ++p) {
+    drift_[p] = pair_reach_[p].dot(dq);
+    drift_max = std::max(drift_max, drift_[p]);
+  }
   if (!(drift_max < kSlack)) {  // a new reference: bounds for every pair
     reference_q_.col(i) = q;
     for (int p = 0; p < num_pairs; ++p) {
@@ -43,7 +47,7 @@ void CollisionTerm::Near(int i, const Eigen::VectorXd& q, std::vector<PairDistan
     return;
   }
   for (int p = 0; p < num_pairs; ++p) {
-    const double drift = pair_reach_[p].dot(dq);
+    const double drift = drift_[p];
     if (lower_(p, i) - drift - kDistanceBoundSlack > target_ || !world_.MayBeWithin(poses_, p, target_)) continue;
     const PairDistance d = world_.Distance(poses_, p);
     lower_(p, i) = std::max(lower_(p, i), d.distance - drift);

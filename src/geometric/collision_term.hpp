@@ -85,6 +85,7 @@ class CollisionTerm {
   std::vector<Eigen::VectorXd> pair_reach_;
   Eigen::MatrixXd reference_q_;  ///< nq x points
   Eigen::MatrixXd lower_;        ///< pairs x points
+  std::vector<double> drift_;    ///< Per pair: how far it may have moved since the reference (scratch).
   std::vector<Transform> poses_;
 };
 

@@ -8,6 +8,7 @@
 
 #include "collision/clearance.hpp"
 #include "io/collision_io.hpp"
+#include "io/scene_io.hpp"
 #include "io/sketch_io.hpp"
 #include "solve/sketch_solver.hpp"
 #include "support/test_support.hpp"
@@ -36,16 +37,14 @@ TEST(SelfCollision, TheG1GolfSwingThroughItsHipsIsFixed) {
     ASSERT_TRUE(sketch.ok()) << sketch.status().message();
     targets.push_back(MimicTarget{RobotPoint{*model->FindLink(link), offset}, *sketch, 1.0});
   }
+  // The hands and wrists that hold the club together, as the shipped scene allows them.
+  auto scene = ReadSceneFile(testing::SourcePath("assets/scenes/g1_golf.scene.json"));
+  ASSERT_TRUE(scene.ok()) << scene.status().message();
+  ASSERT_TRUE(scene->collision.has_value());
+  ASSERT_FALSE(scene->collision->allowed.empty());
   std::vector<std::string> warnings;
   CollisionOptions options;
-  for (const auto& [a, b] : std::vector<std::pair<const char*, const char*>>{
-           {"left_rubber_hand", "right_rubber_hand"},
-           {"left_rubber_hand", "right_wrist_yaw_link"},
-           {"left_rubber_hand", "right_wrist_pitch_link"},
-           {"left_wrist_yaw_link", "right_rubber_hand"},
-           {"left_wrist_pitch_link", "right_rubber_hand"}}) {
-    options.allowed.push_back({a, b, "scene"});
-  }
+  options.allowed = scene->collision->allowed;
   auto world = LoadCollisionWorld(*model, ObstacleSet{}, options, &warnings);
   ASSERT_TRUE(world.ok()) << world.status().message();
   SolveOptions o;
