@@ -17,3 +17,8 @@ add_custom_target(bench
   DEPENDS sketchmimic_bench
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   USES_TERMINAL)
+
+# The stroke set nobody tuned for (bench/strokes/, issue 13): median, 95th
+# percentile and worst per robot, with jerk limits, the floor and self-collision.
+add_executable(sketchmimic_stroke_bench stroke_bench.cpp)
+target_link_libraries(sketchmimic_stroke_bench PRIVATE sketchmimic_core)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "geometric/initial_path.hpp"
+#include "geometric/resolution.hpp"
 #include "solve/metrics.hpp"
 #include "spline/knots.hpp"
 #include "timing/time_optimizer.hpp"
@@ -15,7 +16,7 @@ Expected<Setup> MakeSetup(const RobotModel& model, const std::vector<MimicTarget
   if (options.segments < 2 || options.segments > 2000) {
     return InvalidInput("the baselines need 2..2000 time segments, got " + std::to_string(options.segments));
   }
-  if (options.control_points < 4 || options.control_points > 200) {
+  if (options.control_points != 0 && (options.control_points < 4 || options.control_points > 200)) {
     return InvalidInput("the baselines need 4..200 control points, got " + std::to_string(options.control_points));
   }
   if (options.max_iterations < 1) return InvalidInput("max iterations must be >= 1");
@@ -25,7 +26,8 @@ Expected<Setup> MakeSetup(const RobotModel& model, const std::vector<MimicTarget
   auto param = ParameterizeTargets(targets);
   if (!param.ok()) return param.status();
   Setup s{targets, std::move(param).value(), {}, {}, {}};
-  s.basis = CurvatureBasedBasis(s.param.curves(), options.control_points);
+  s.basis = CurvatureBasedBasis(s.param.curves(), options.control_points > 0 ? options.control_points
+                                                                             : AutomaticControlPoints(s.targets));
   auto cp = InitialControlPoints(model, s.targets, s.param, s.basis, 4, 1);
   if (!cp.ok()) return cp.status();
   s.initial = *cp;

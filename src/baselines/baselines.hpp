@@ -30,7 +30,7 @@ namespace sketchmimic {
 
 struct BaselineOptions {
   double beta = 1.0, gamma = 0.01;
-  int control_points = 16;
+  int control_points = 0;     ///< 0: AutomaticControlPoints (geometric/resolution.hpp).
   int segments = 60;          ///< Time grid (kept small: these methods are slow).
   int max_iterations = 200;   ///< Outer (Ipopt) iterations.
   double max_seconds = 120.0;

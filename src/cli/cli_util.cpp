@@ -158,8 +158,9 @@ void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
     std::printf("%s; stage 1: %d penalty rounds, %d collision refinements\n", DescribeClearance(m.clearance).c_str(),
                 m.collision_rounds, m.collision_refinements);
   }
-  std::printf("solve %.1f ms (geometric %.1f ms, %d it; timing %.1f ms, %d it, %d refinements)\n", m.total_ms,
-              m.geometric_ms, m.geometric_iterations, m.timing_ms, m.timing_iterations, m.timing_refinements);
+  std::printf("solve %.1f ms (geometric %.1f ms, %d it, %d control points; timing %.1f ms, %d it, %d refinements)\n",
+              m.total_ms, m.geometric_ms, m.geometric_iterations, m.control_points, m.timing_ms, m.timing_iterations,
+              m.timing_refinements);
 }
 
 int WriteExport(const Expected<SampledTrajectory>& samples, const std::string& path, const std::string& format_name) {

@@ -21,7 +21,7 @@ struct SolveArgs {
   std::vector<std::string> points, sketches;
   std::vector<double> weights;
   double alpha = 1e-8, beta = 1.0, gamma = 0.01, rate = 250.0;
-  int control_points = 16, segments = 0, max_iterations = 200;
+  int control_points = 0, segments = 0, max_iterations = 200;
   double max_seconds = 600.0, max_duration = 3600.0, limit_scale = 1.0;
   bool no_torque = false, no_jerk = false, allow_infeasible = false, quiet = false;
   CollisionArgs collision;
@@ -178,7 +178,9 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
   s->add_option("--alpha", solve.alpha, "Smoothing weight")->capture_default_str();
   s->add_option("--beta", solve.beta, "Timing weight")->capture_default_str();
   s->add_option("--gamma", solve.gamma, "Total-time weight")->capture_default_str();
-  s->add_option("--control-points", solve.control_points, "B-spline control points")->capture_default_str();
+  s->add_option("--control-points", solve.control_points,
+                "B-spline control points (0, the default: from the stroke's turning, 16 to 64)")
+      ->capture_default_str();
   s->add_option("--segments", solve.segments, "Time-scaling segments (0: automatic)");
   s->add_option("--out", solve.out, "Output trajectory file")->required();
   s->add_option("--format", solve.format, "csv, json, ros (ROS 2 JointTrajectory YAML) or ros1")->capture_default_str();

@@ -8,6 +8,7 @@
 #include "optim/bounded_newton.hpp"
 #include "geometric/collision_term.hpp"
 #include "geometric/initial_path.hpp"
+#include "geometric/resolution.hpp"
 #include "ik/ik.hpp"
 #include "optim/nlp.hpp"
 
@@ -204,6 +205,34 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     });
   }
 
+  bool StepCorrection(const Eigen::VectorXd& z, const Eigen::VectorXd& step, Eigen::VectorXd& c) override {
+    c.setZero(num_variables());
+    ToControlPoints(z + step);
+    const Eigen::MatrixXd moved = cp_;
+    Eigen::MatrixXd dp(ncp_, nq_);
+    for (int a = 0; a < ncp_; ++a) dp.row(a) = step.segment(a * nq_, nq_).transpose();
+    ToControlPoints(z);
+    Eigen::VectorXd q1, dq;
+    std::vector<Eigen::Vector3d> p0(targets_.size());
+    for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
+      const BSplineBasis::Values& v = colloc_.values[i];
+      colloc_.Evaluate(moved, i, &q1);
+      if (!ForwardKinematics(model_, data_, q1).ok()) return false;
+      for (size_t k = 0; k < targets_.size(); ++k) p0[k] = PointPosition(model_, data_, targets_[k].point);
+      colloc_.Evaluate(cp_, i, &q_);
+      colloc_.Evaluate(dp, i, &dq);
+      if (!ForwardKinematics(model_, data_, q_).ok()) return false;
+      g_q_.setZero(nq_);
+      for (size_t k = 0; k < targets_.size(); ++k) {
+        if (!PointJacobian(model_, data_, targets_[k].point, jacobian_).ok()) return false;
+        const Eigen::Vector3d e2 = p0[k] - PointPosition(model_, data_, targets_[k].point) - jacobian_ * dq;
+        g_q_.noalias() += (2.0 * weights_[i] * target_weight_[k]) * (jacobian_.transpose() * e2);
+      }
+      for (int cc = 0; cc < BSplineBasis::kOrder; ++cc) c.segment((v.first + cc) * nq_, nq_) += v.value[cc] * g_q_;
+    }
+    return true;
+  }
+
   Eigen::MatrixXd ControlPoints(ConstVec z) {
     ToControlPoints(z);
     return cp_;
@@ -312,8 +341,9 @@ const char* PathFitStatusName(PathFitStatus status) {
 }
 
 Status ValidateGeometricOptions(const GeometricOptions& options) {
-  if (options.control_points < BSplineBasis::kOrder) {
-    return InvalidInput("at least 4 control points are needed, got " + std::to_string(options.control_points));
+  if (options.control_points != kAutomaticControlPoints && options.control_points < BSplineBasis::kOrder) {
+    return InvalidInput("at least 4 control points are needed (0: automatic), got " +
+                        std::to_string(options.control_points));
   }
   if (options.control_points > kMaxControlPoints) {
     return InvalidInput("at most " + std::to_string(kMaxControlPoints) + " control points are supported, got " +
@@ -447,9 +477,10 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
       result.path.basis = warm_start->basis;
       initial = ClampRowsToLimits(model, warm_start->control_points);
     } else {
-      result.path.basis = options.curvature_knots
-                              ? CurvatureBasedBasis(sketch.curves(), options.control_points, options.knots)
-                              : BSplineBasis::Uniform(options.control_points);
+      const int count =
+          options.control_points == kAutomaticControlPoints ? AutomaticControlPoints(targets) : options.control_points;
+      result.path.basis = options.curvature_knots ? CurvatureBasedBasis(sketch.curves(), count, options.knots)
+                                                  : BSplineBasis::Uniform(count);
       auto cp = InitialControlPoints(model, targets, sketch, result.path.basis, options.ik_seeds, options.seed,
                                      options.collision.get());
       if (!cp.ok()) return cp.status();

@@ -37,12 +37,16 @@ enum class GeometricSolver {
   kIpopt,          ///< Ipopt (the cross-check).
 };
 
+/// GeometricOptions::control_points: as many as the strokes need (geometric/resolution.hpp).
+inline constexpr int kAutomaticControlPoints = 0;
+
 /// Far more than a sketch needs; bounds memory (dense Hessians are n_cp x n per block).
 inline constexpr int kMaxControlPoints = 1000;
 
 struct GeometricOptions {
   double alpha = 0.0;              ///< Smoothing weight.
-  int control_points = 16;
+  /// kAutomaticControlPoints: from the strokes' turning (AutomaticControlPoints).
+  int control_points = kAutomaticControlPoints;
   int collocation_points = 0;      ///< 0: max(100, 8 * control_points).
   KnotOptions knots;
   bool curvature_knots = true;     ///< false: uniform knots.

@@ -43,6 +43,7 @@ std::string FormatReportJson(const SolveMetrics& m) {
   doc["solve_ms"] = {{"geometric", m.geometric_ms}, {"timing", m.timing_ms}, {"total", m.total_ms}};
   doc["iterations"] = {{"geometric", m.geometric_iterations}, {"timing", m.timing_iterations}};
   doc["timing_refinements"] = m.timing_refinements;
+  if (m.control_points > 0) doc["control_points"] = m.control_points;
   doc["torque_checked"] = m.torque_checked;
   return doc.dump(2) + "\n";
 }

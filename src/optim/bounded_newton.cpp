@@ -27,6 +27,83 @@ Eigen::VectorXd Project(const Eigen::VectorXd& z, const Eigen::VectorXd& lower, 
   return z.cwiseMax(lower).cwiseMin(upper);
 }
 
+// One damped step: (H + lambda diag(H)) d = -g on the free variables, fixed
+// ones getting identity rows. A step that the bounds clip into a direction
+// the model says goes uphill is re-solved with the clipped variables pinned
+// to the bound they reached, the others solving for the rest. Keeps the
+// factorization for the step's second-order correction.
+class DampedStep {
+ public:
+  DampedStep(int n, int kd) : n_(n), kd_(kd), work_(n, kd), d_(n), pinned_(n), fixed_(n) {}
+
+  /// False when the damped matrix is not positive definite.
+  bool Solve(const BandMatrix& h, const Eigen::VectorXd& g, const std::vector<char>& held, double lambda,
+             const Eigen::VectorXd& z, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+    fixed_ = held;
+    pinned_.setZero();
+    const int ldab = kd_ + 1;
+    for (int pass = 0; pass < 4; ++pass) {
+      work_.raw() = h.raw();
+      for (int j = 0; j < n_; ++j) {
+        for (int i = std::max(0, j - kd_); i <= j; ++i) {
+          double& a = work_.raw()[static_cast<size_t>(kd_ + i - j) + static_cast<size_t>(j) * ldab];
+          if (fixed_[i] || fixed_[j]) a = (i == j) ? 1.0 : 0.0;
+          if (i == j && !fixed_[i]) a += lambda * std::max(std::abs(h.Get(i, i)), 1e-12);
+        }
+      }
+      const Eigen::VectorXd coupling = h.Multiply(pinned_);
+      for (int i = 0; i < n_; ++i) d_[i] = fixed_[i] ? pinned_[i] : -g[i] - coupling[i];
+      int info = 0;
+      dpbtrf_(&kUplo, &n_, &kd_, work_.raw().data(), &ldab, &info);
+      if (info != 0) return false;
+      BackSolve(d_);
+      trial = Project(z + d_, lower, upper);
+      step = trial - z;
+      // Predicted decrease of the quadratic model along the projected step.
+      predicted = -(g.dot(step) + 0.5 * step.dot(h.Multiply(step)));
+      if (predicted > 0.0) break;
+      bool clipped = false;
+      for (int i = 0; i < n_; ++i) {
+        if (!fixed_[i] && trial[i] != z[i] + d_[i]) {
+          fixed_[i] = clipped = true;
+          pinned_[i] = step[i];
+        }
+      }
+      if (!clipped) break;
+    }
+    return true;
+  }
+
+  /// Second-order (geodesic) correction from c = 2 J^T (r(z + step) - r(z) -
+  /// J step): where the residuals bend away from their linearization along
+  /// the step, bring them back with the same factorization, so that steps can
+  /// follow a curved valley. Kept only when no longer than max_ratio * step.
+  void Correct(Eigen::VectorXd& c, double max_ratio, const Eigen::VectorXd& z, const Eigen::VectorXd& lower,
+               const Eigen::VectorXd& upper) {
+    for (int i = 0; i < n_; ++i) c[i] = fixed_[i] ? 0.0 : -c[i];
+    BackSolve(c);
+    if (c.norm() > max_ratio * step.norm()) return;
+    trial = Project(trial + c, lower, upper);
+    step = trial - z;
+  }
+
+  Eigen::VectorXd trial, step;
+  double predicted = 0.0;
+
+ private:
+  void BackSolve(Eigen::VectorXd& x) const {
+    const int ldab = kd_ + 1, nrhs = 1;
+    int info = 0;
+    dpbtrs_(&kUplo, &n_, &kd_, &nrhs, work_.raw().data(), &ldab, x.data(), &n_, &info);
+  }
+
+  static constexpr char kUplo = 'U';
+  int n_, kd_;
+  BandMatrix work_;
+  Eigen::VectorXd d_, pinned_;
+  std::vector<char> fixed_;
+};
+
 }  // namespace
 
 const char* BoundedNewtonStatusName(BoundedNewtonStatus status) {
@@ -51,14 +128,13 @@ BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::
     result.status = BoundedNewtonStatus::kEvaluationError;
     return result;
   }
-  Eigen::VectorXd g(n), d(n);
-  BandMatrix h(n, kd), work(n, kd);
+  Eigen::VectorXd g(n), correction(n);
+  BandMatrix h(n, kd);
+  DampedStep damped(n, kd);
   double lambda = 1e-6;
   double first_pg = -1.0;
   int stalled = 0;
   std::vector<char> held(n);
-  const char uplo = 'U';
-  const int ldab = kd + 1, nrhs = 1;
   int it = 0;
   for (; it < options.max_iterations; ++it) {
     if (stop.stop_requested()) {
@@ -86,27 +162,16 @@ BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::
     }
     bool stepped = false;
     for (int attempt = 0; attempt < 40 && !stepped; ++attempt) {
-      // (H + lambda diag(H)) on the free variables; held ones get identity rows.
-      work.raw() = h.raw();
-      for (int j = 0; j < n; ++j) {
-        for (int i = std::max(0, j - kd); i <= j; ++i) {
-          double& a = work.raw()[static_cast<size_t>(kd + i - j) + static_cast<size_t>(j) * ldab];
-          if (held[i] || held[j]) a = (i == j) ? 1.0 : 0.0;
-          if (i == j && !held[i]) a += lambda * std::max(std::abs(h.Get(i, i)), 1e-12);
-        }
-      }
-      for (int i = 0; i < n; ++i) d[i] = held[i] ? 0.0 : -g[i];
-      int info = 0;
-      dpbtrf_(&uplo, &n, &kd, work.raw().data(), &ldab, &info);
-      if (info != 0) {
+      if (!damped.Solve(h, g, held, lambda, result.z, lower, upper)) {
         lambda = std::max(lambda * 10.0, 1e-8);  // not positive definite: damp more
         continue;
       }
-      dpbtrs_(&uplo, &n, &kd, &nrhs, work.raw().data(), &ldab, d.data(), &n, &info);
-      const Eigen::VectorXd trial = Project(result.z + d, lower, upper);
-      const Eigen::VectorXd step = trial - result.z;
-      // Predicted decrease of the quadratic model along the projected step.
-      const double predicted = -(g.dot(step) + 0.5 * step.dot(h.Multiply(step)));
+      if (options.max_correction > 0.0 && objective.StepCorrection(result.z, damped.step, correction)) {
+        damped.Correct(correction, options.max_correction, result.z, lower, upper);
+      }
+      const Eigen::VectorXd& trial = damped.trial;
+      const Eigen::VectorXd& step = damped.step;
+      const double predicted = damped.predicted;
       double f_trial = 0.0;
       if (!objective.Value(trial, f_trial) || !std::isfinite(f_trial)) {
         lambda = std::max(lambda * 10.0, 1e-8);

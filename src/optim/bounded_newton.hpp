@@ -6,7 +6,12 @@
 // Each iteration fixes the variables held at a bound by the gradient, solves
 // (H + lambda diag(H)) d = -g on the rest with LAPACK's banded Cholesky
 // (an indefinite H raises lambda until it factors), projects the step onto the
-// bounds and adapts lambda from the ratio of actual to predicted decrease.
+// bounds (a step the bounds clip uphill is re-solved with the clipped
+// variables fixed too) and adapts lambda from the ratio of actual to
+// predicted decrease. For least-squares objectives each step gets a
+// second-order ("geodesic acceleration", Transtrum & Sethna 2012) correction
+// from the residuals at its end, which lets it follow curved valleys: on
+// bench/strokes a third to a half of the iterations.
 #pragma once
 
 #include <Eigen/Core>
@@ -59,12 +64,21 @@ class BandedObjective {
   virtual bool Value(const Eigen::VectorXd& z, double& f) = 0;
   /// Gradient and Hessian (the band is zeroed by the caller).
   virtual bool Derivatives(const Eigen::VectorXd& z, Eigen::VectorXd& gradient, BandMatrix& hessian) = 0;
+  /// For a least-squares objective f = ||r||^2 + ..., the gradient-like
+  /// 2 J^T (r(z + step) - r(z) - J step): the second-order (geodesic) correction
+  /// of a step. False: not available, and steps are taken uncorrected.
+  virtual bool StepCorrection(const Eigen::VectorXd& z, const Eigen::VectorXd& step, Eigen::VectorXd& c) {
+    return false;
+  }
 };
 
 struct BoundedNewtonOptions {
   int max_iterations = 200;
   double gradient_tolerance = 1e-9;  ///< On the projected gradient, relative to the first one.
   double objective_tolerance = 1e-12;///< Stop when f decreases less than this (relative) twice running.
+  /// The second-order correction (BandedObjective::StepCorrection) is kept
+  /// when no longer than this times the step (0: never corrected).
+  double max_correction = 0.5;
 };
 
 /// How a bounded Newton solve ended.

@@ -24,6 +24,34 @@ Eigen::Vector3d Sketch::PositionAt(double time) const {
   return (1.0 - w) * x[lo] + w * x[hi];
 }
 
+double StrokeTurns(const Sketch& sketch) {
+  if (sketch.x.size() < 3) return 0.0;
+  Eigen::Vector3d lo = sketch.x.front(), hi = lo;
+  for (const Eigen::Vector3d& x : sketch.x) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const double spacing = (hi - lo).norm() / 40.0;
+  if (!(spacing > 0.0)) return 0.0;
+  std::vector<Eigen::Vector3d> p{sketch.x.front()};
+  for (const Eigen::Vector3d& x : sketch.x) {
+    if ((x - p.back()).norm() >= spacing) p.push_back(x);
+  }
+  for (int pass = 0; pass < 2 && p.size() >= 3; ++pass) {
+    std::vector<Eigen::Vector3d> smooth = p;
+    for (size_t i = 1; i + 1 < p.size(); ++i) smooth[i] = 0.25 * p[i - 1] + 0.5 * p[i] + 0.25 * p[i + 1];
+    p.swap(smooth);
+  }
+  double turning = 0.0;
+  for (size_t i = 1; i + 1 < p.size(); ++i) {
+    const Eigen::Vector3d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
+    const double na = a.norm(), nb = b.norm();
+    if (na < 1e-12 || nb < 1e-12) continue;
+    turning += std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0));
+  }
+  return turning / (2.0 * M_PI);
+}
+
 Status ValidateSketch(const Sketch& sketch, const std::vector<int>* lines) {
   const std::string src = sketch.source.empty() ? std::string("sketch") : sketch.source;
   const auto where = [&](size_t i) {

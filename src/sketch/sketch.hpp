@@ -24,6 +24,12 @@ struct Sketch {
   bool operator==(const Sketch& other) const = default;
 };
 
+/// Full turns of the stroke's direction (total turning angle / 2 pi) along
+/// its polyline resampled every 1/40 of its extent and smoothed twice with
+/// [1 2 1]/4, so that mouse jitter and dense sampling do not count: a circle
+/// drawn 6 times round gives about 6, a cursive word 7-11, a straight line 0.
+double StrokeTurns(const Sketch& sketch);
+
 /// Checks the rules every sketch must meet: at least 2 samples, finite and
 /// strictly increasing times, finite positions, non-zero total length.
 /// The message names the source and the offending sample, or its file line

@@ -78,23 +78,6 @@ SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<MimicTarg
   return m;
 }
 
-std::string OutOfReachWarning(const std::vector<MimicTarget>& targets, double geometric_mse) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (const MimicTarget& t : targets) {
-    for (const Eigen::Vector3d& x : t.stroke.x) {
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-    }
-  }
-  const double extent = (hi - lo).norm(), rms = std::sqrt(geometric_mse);
-  if (!(rms > std::max(0.05, 0.1 * extent))) return {};
-  char buffer[200];
-  std::snprintf(buffer, sizeof(buffer),
-                "the robot stays %.3g m (RMS) from the sketch, which spans %.3g m: much of it is out of reach", rms,
-                extent);
-  return buffer;
-}
-
 std::string TimeSpanWarning(const RobotModel& model, const std::vector<MimicTarget>& targets) {
   if (targets.size() < 2) return {};
   double start = -1e300, end = 1e300, longest = 0.0;

@@ -37,6 +37,7 @@ struct SolveMetrics {
   double geometric_ms = 0.0, timing_ms = 0.0, total_ms = 0.0;
   int geometric_iterations = 0, timing_iterations = 0;
   int timing_refinements = 0;
+  int control_points = 0;       ///< Of the path stage 1 fitted (chosen automatically unless set).
   bool geometric_warm = false, timing_warm = false;
   PathFitStatus geometric_status = PathFitStatus::kConverged;  ///< How stage 1's solver ended.
   TimingStatus timing_status = TimingStatus::kConverged;       ///< How stage 2's last solve ended.
@@ -73,10 +74,6 @@ double TemporalMse(const SketchParameterization& param, const TimeScaling& scali
 SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<MimicTarget>& targets,
                             const SketchParameterization& param, const Trajectory& trajectory, bool check_torque,
                             double tolerance);
-
-/// A warning when the robot stays far from the sketch (RMS over 5 cm and over a
-/// tenth of the sketch's extent): much of it is out of reach. Empty otherwise.
-std::string OutOfReachWarning(const std::vector<MimicTarget>& targets, double geometric_mse);
 
 /// A warning when the strokes cover different times (the common span is
 /// under 98 % of the longest): only their common span is mimicked, so the

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/guard.hpp"
+#include "geometric/resolution.hpp"
 #include "solve/collision_check.hpp"
 
 namespace sketchmimic {
@@ -76,6 +77,8 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
   ++path_revision_;
   last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
   geometric_mse_ = GeometricMse(*model_, targets_, param_, geometric_->path);
+  // A property of the path alone (a beta/gamma re-tune reuses it).
+  reach_warning_ = ReachWarning(*model_, targets_, param_, geometric_->path, geometric_mse_);
   ms = Ms(tg);
   timing_solver_.reset();
   return geometric_->iterations;
@@ -181,14 +184,15 @@ SolveResult SketchSolver::Finish(const SolveOptions& options, const TimingResult
   m.torque_checked = options.timing.torque_limits && model_->has_inertials();
   m.timing_iterations = timing.iterations;
   m.timing_refinements = timing.refinements;
+  m.control_points = geometric_->path.basis.num_control_points();
   m.geometric_status = geometric_->status;
   m.timing_status = timing.status;
   m.jerk_limited = timing.jerk_limited;
   m.jerk_free_duration = timing.jerk_free_duration;
   m.binding = AnalyzeBinding(*model_, result.trajectory, m.torque_checked).summary;
-  // A sketch mostly out of reach is followed as closely as the robot can; say so.
-  const std::string warning = OutOfReachWarning(targets_, m.geometric_mse);
-  if (!warning.empty()) m.warnings.push_back(warning);
+  // A sketch out of reach is followed as closely as the robot can, and a
+  // path with too few control points as closely as it can bend; say which.
+  if (!reach_warning_.empty()) m.warnings.push_back(reach_warning_);
   // Strokes of different lengths are never cut silently.
   const std::string spans = TimeSpanWarning(*model_, targets_);
   if (!spans.empty()) m.warnings.push_back(spans);

@@ -77,6 +77,7 @@ class SketchSolver {
   uint64_t path_revision_ = 0;                  ///< Bumped by every stage-1 result.
   uint64_t gave_way_path_ = ~uint64_t{0};       ///< Path revision gave_way_ was computed for.
   std::string gave_way_;                        ///< GaveWayWarning of that path.
+  std::string reach_warning_;                   ///< ReachWarning of the current path.
 };
 
 }  // namespace sketchmimic

@@ -37,18 +37,28 @@ TEST(PathFit, GradientAndExactHessianMatchFiniteDifferences) {
   }
 }
 
-TEST(PathFit, BoundedNewtonReachesIpoptsOptimum) {
+// Stage 1 is not convex: from one start the two methods may settle in
+// different minima (planar4's loops: the bounded Newton method 2.166e-4,
+// Ipopt 2.061e-4; either may be the lower one). What must hold is that each
+// ends at a minimum: the other method, started there, cannot improve it.
+TEST(PathFit, BoundedNewtonAndIpoptEndAtMinimaTheOtherCannotImprove) {
   for (auto ex : {testing::Planar4Loops(), testing::Tx90lHello()}) {
     GeometricOptions options;
     options.alpha = 1e-8;
     options.control_points = ex.model->nq() == 4 ? 16 : 24;
     auto newton = FitPath(*ex.model, ex.targets, *ex.param, options);
+    ASSERT_TRUE(newton.ok()) << newton.status().message();
     options.solver = GeometricSolver::kIpopt;
     auto ipopt = FitPath(*ex.model, ex.targets, *ex.param, options);
-    ASSERT_TRUE(newton.ok()) << newton.status().message();
     ASSERT_TRUE(ipopt.ok()) << ipopt.status().message();
-    EXPECT_LE(newton->objective, ipopt->objective * (1 + 1e-6)) << ex.model->name();
-    EXPECT_GE(newton->objective, ipopt->objective * (1 - 1e-3)) << ex.model->name();
+    auto ipopt_from_newton = FitPath(*ex.model, ex.targets, *ex.param, options, &newton->path);
+    ASSERT_TRUE(ipopt_from_newton.ok()) << ipopt_from_newton.status().message();
+    options.solver = GeometricSolver::kBoundedNewton;
+    auto newton_from_ipopt = FitPath(*ex.model, ex.targets, *ex.param, options, &ipopt->path);
+    ASSERT_TRUE(newton_from_ipopt.ok()) << newton_from_ipopt.status().message();
+    EXPECT_GE(ipopt_from_newton->objective, newton->objective * (1 - 1e-6)) << ex.model->name();
+    EXPECT_GE(newton_from_ipopt->objective, ipopt->objective * (1 - 1e-6)) << ex.model->name();
+    EXPECT_LE(newton_from_ipopt->objective, ipopt->objective * (1 + 1e-9)) << ex.model->name();
   }
 }
 

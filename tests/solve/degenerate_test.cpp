@@ -40,12 +40,14 @@ Sketch Stroke(std::vector<double> t, std::vector<Eigen::Vector3d> x) {
   return s;
 }
 
+// control_points 0: automatic (from the stroke's turning).
 Expected<SolveResult> Solve(std::shared_ptr<const RobotModel> model, const std::string& link, Sketch sketch,
-                            double beta = 1.0) {
+                            double beta = 1.0, int control_points = 0) {
   auto solver = SketchSolver::Create(model, {MimicTarget{RobotPoint{*model->FindLink(link), Eigen::Vector3d::Zero()},
                                                           std::move(sketch), 1.0}});
   if (!solver.ok()) return solver.status();
   SolveOptions o;
+  o.geometric.control_points = control_points;
   o.timing.beta = beta;
   o.timing.gamma = 0.01;
   return (*solver)->Solve(o);
@@ -191,8 +193,11 @@ TEST(Degenerate, LimitsTooTightForAnyReasonableMotionAreInfeasible) {
                               std::string("{") + kPlanar4Accelerations +
                                   R"(, "velocity": {"joint1": 1e-4, "joint2": 1e-4, "joint3": 1e-4, "joint4": 1e-4}})");
   ASSERT_TRUE(model);
+  // 16 control points: a path whose end the joints' torques hold at rest (the
+  // automatic 25 end with the arm stretched out, which they cannot hold
+  // still, and that is another test's message).
   for (double beta : {0.0, 1.0}) {
-    auto r = Solve(model, "tip", Loops(), beta);
+    auto r = Solve(model, "tip", Loops(), beta, 16);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.status().code(), StatusCode::kInfeasible);
     EXPECT_THAT(r.status().message(), HasSubstr("the limits are too tight for this path"));
@@ -205,7 +210,7 @@ TEST(Degenerate, SlowButPossibleLimitsGiveALongFeasibleMotion) {
                               std::string("{") + kPlanar4Accelerations +
                                   R"(, "velocity": {"joint1": 0.05, "joint2": 0.05, "joint3": 0.05, "joint4": 0.05}})");
   ASSERT_TRUE(model);
-  auto r = Solve(model, "tip", Loops(), 1.0);
+  auto r = Solve(model, "tip", Loops(), 1.0, 16);  // as above: a path held at rest
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_TRUE(r->metrics.feasible);
   EXPECT_GT(r->metrics.duration, 60.0);

@@ -163,10 +163,12 @@ TEST_P(JerkLimited, RetuningWarmStarts) {
   auto second = (*solver)->Solve(1.5, 0.02);
   ASSERT_TRUE(first.ok() && second.ok());
   EXPECT_TRUE(second->feasible);
-  EXPECT_LT(second->iterations, first->iterations);
-  // Same answer as a cold solve of the new weights, to the solver's tolerance.
+  // Same answer as a cold solve of the new weights, to the solver's tolerance,
+  // for no more work (the cold solve also re-finds the refinement points).
   auto cold = Solve(C(), 1.5, 0.02);
   ASSERT_TRUE(cold.ok());
+  EXPECT_LE(second->iterations, cold->iterations);
+  EXPECT_LE(second->refinements, cold->refinements);
   EXPECT_NEAR(second->scaling.duration(), cold->scaling.duration(), 0.01 * cold->scaling.duration());
 }
 

@@ -1,0 +1,288 @@
+// sketchmimic_stroke_bench: solve speed on strokes nobody tuned for (issue 13).
+//
+// Reads bench/strokes/strokes.json (written by bench/strokes/make_strokes.py)
+// and solves every stroke as a new user would: the CLI's default settings
+// (alpha 1e-8, beta 1, gamma 0.01, the default control-point count), jerk
+// limits on, the floor and self-collision checked. For each stroke it times
+// the full solve (median of --repetitions fresh solvers) and a beta/gamma
+// re-tune (median of --retunes, alternating two settings as a slider does),
+// and records stage 1's iterations and whether it hit its cap, stage 2's
+// refinement rounds, the collision rounds, the fit and whether the result
+// passed the 1 kHz checks. Then, per robot: median, 95th percentile and worst.
+//
+//   build/bin/sketchmimic_stroke_bench [--robot planar4] [--repetitions 3]
+//                                      [--markdown docs/strokes_bench.md]
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/collision_io.hpp"
+#include "io/robot_loader.hpp"
+#include "io/sketch_io.hpp"
+#include "solve/sketch_solver.hpp"
+
+namespace sketchmimic {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Row {
+  std::string name, kind, robot;
+  bool reachable = true;
+  int control_points = 0;
+  double full_ms = 0.0, stage1_ms = 0.0, stage2_ms = 0.0, retune_ms = 0.0;
+  int stage1_iterations = 0;
+  bool stage1_capped = false;
+  int refinements = 0, collision_rounds = 0;
+  double rms = 0.0, duration = 0.0;
+  bool feasible = false, clear = false, said_out_of_reach = false;
+  std::string error;
+};
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The nearest-rank 95th percentile.
+double Percentile95(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t rank = static_cast<size_t>(std::ceil(0.95 * v.size()));
+  return v[std::max<size_t>(rank, 1) - 1];
+}
+
+double Ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+struct RobotSetup {
+  std::shared_ptr<const RobotModel> model;
+  std::shared_ptr<const CollisionWorld> world;
+};
+
+Expected<RobotSetup> LoadSetup(const std::string& urdf, bool collisions) {
+  RobotSetup s;
+  auto model = LoadRobot(urdf);
+  if (!model.ok()) return model.status();
+  s.model = *model;
+  if (!collisions) return s;
+  std::vector<std::string> warnings;
+  auto shapes = LoadRobotCollisionShapes(*s.model, &warnings);
+  if (!shapes.ok()) return shapes.status();
+  auto pairs = LoadCollisionPairsFor(*s.model, *shapes, &warnings);
+  if (!pairs.ok()) return pairs.status();
+  SceneCollision setup;  // self and the floor, as the editor checks by default
+  auto world = SceneCollisionWorld(*s.model, *shapes, *pairs, setup);
+  if (!world.ok()) return world.status();
+  s.world = *world;
+  return s;
+}
+
+Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup& setup, int repetitions,
+        int retunes) {
+  Row row;
+  row.name = stroke.at("name");
+  row.kind = stroke.at("kind");
+  row.reachable = stroke.value("reachable", true);
+  std::vector<MimicTarget> targets;
+  for (const auto& p : stroke.at("points")) {
+    auto link = setup.model->FindLink(p.at("link").get<std::string>());
+    auto sketch = ReadSketchCsv(root + "/bench/strokes/" + p.at("sketch").get<std::string>());
+    if (!link || !sketch.ok()) {
+      row.error = !link ? "unknown link" : sketch.status().message();
+      return row;
+    }
+    const auto& o = p.at("offset");
+    targets.push_back(MimicTarget{RobotPoint{*link, Eigen::Vector3d(o[0], o[1], o[2])}, *sketch, 1.0});
+  }
+  SolveOptions options;  // the CLI's defaults
+  options.geometric.alpha = 1e-8;
+  options.geometric.collision = setup.world;
+  options.timing.beta = 1.0;
+  options.timing.gamma = 0.01;
+  row.control_points = options.geometric.control_points;
+  std::vector<double> full, stage1, stage2, retune;
+  std::unique_ptr<SketchSolver> kept;
+  for (int r = 0; r < repetitions; ++r) {
+    const auto t0 = Clock::now();
+    auto solver = SketchSolver::Create(setup.model, targets);
+    if (!solver.ok()) {
+      row.error = solver.status().message();
+      return row;
+    }
+    auto result = (*solver)->Solve(options);
+    const auto t1 = Clock::now();
+    if (!result.ok()) {
+      row.error = result.status().message();
+      return row;
+    }
+    full.push_back(Ms(t0, t1));
+    const SolveMetrics& m = result->metrics;
+    stage1.push_back(m.geometric_ms);
+    stage2.push_back(m.timing_ms);
+    row.stage1_iterations = m.geometric_iterations;
+    row.stage1_capped = m.geometric_status == PathFitStatus::kIterationLimit;
+    row.refinements = m.timing_refinements;
+    row.collision_rounds = m.collision_refinements;
+    row.rms = std::sqrt(m.geometric_mse);
+    row.duration = m.duration;
+    row.feasible = m.feasible;
+    row.clear = m.collision_free();
+    row.said_out_of_reach = false;
+    for (const auto& w : m.warnings)
+      if (w.find("out of reach") != std::string::npos) row.said_out_of_reach = true;
+    kept = std::move(*solver);
+  }
+  for (int k = 0; k < retunes; ++k) {
+    SolveOptions o = options;
+    o.timing.beta = (k % 2) ? 1.0 : 1.5;
+    o.timing.gamma = (k % 2) ? 0.01 : 0.02;
+    const auto t0 = Clock::now();
+    auto result = kept->Solve(o);
+    const auto t1 = Clock::now();
+    if (!result.ok()) {
+      row.error = "re-tune: " + result.status().message();
+      return row;
+    }
+    retune.push_back(Ms(t0, t1));
+  }
+  row.full_ms = Median(full);
+  row.stage1_ms = Median(stage1);
+  row.stage2_ms = Median(stage2);
+  row.retune_ms = Median(retune);
+  return row;
+}
+
+std::string Fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// One robot's summary line set, as markdown.
+std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
+  std::vector<double> full, retune, s1, s2, its;
+  int capped = 0, refine_le1 = 0, feasible = 0, clear = 0, ok = 0, false_reach = 0, rounds = 0;
+  for (const Row& r : rows) {
+    if (!r.error.empty()) continue;
+    ++ok;
+    full.push_back(r.full_ms);
+    retune.push_back(r.retune_ms);
+    s1.push_back(r.stage1_ms);
+    s2.push_back(r.stage2_ms);
+    its.push_back(r.stage1_iterations);
+    capped += r.stage1_capped;
+    refine_le1 += r.refinements <= 1;
+    feasible += r.feasible;
+    clear += r.clear;
+    rounds += r.collision_rounds > 0;
+    false_reach += r.reachable && r.said_out_of_reach;
+  }
+  std::ostringstream o;
+  auto three = [&](const std::vector<double>& v) {
+    return Fmt("%.1f", Median(v)) + " / " + Fmt("%.1f", Percentile95(v)) + " / " +
+           Fmt("%.1f", v.empty() ? NAN : *std::max_element(v.begin(), v.end()));
+  };
+  o << "| " << robot << " | " << ok << "/" << rows.size() << " | " << three(full) << " | " << three(retune)
+    << " | " << Fmt("%.1f", Median(s1)) << " / " << Fmt("%.1f", Median(s2)) << " | " << Fmt("%.0f", Median(its))
+    << " (" << capped << " capped) | " << refine_le1 << "/" << ok << " | " << rounds << " | " << feasible << "/"
+    << ok << " feasible, " << clear << "/" << ok << " clear | " << false_reach << " |\n";
+  return o.str();
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{"Solve every stroke of bench/strokes/strokes.json and report speed per robot"};
+  std::string root = SKETCHMIMIC_SOURCE_DIR, set, robot_filter, markdown, name_filter;
+  int repetitions = 3, retunes = 5;
+  bool no_collision = false;
+  app.add_option("--root", root, "Repository root");
+  app.add_option("--set", set, "Stroke set (default ROOT/bench/strokes/strokes.json)");
+  app.add_option("--robot", robot_filter, "Only robots whose URDF path contains this");
+  app.add_option("--name", name_filter, "Only strokes whose name contains this");
+  app.add_option("--repetitions", repetitions, "Full solves per stroke (median)")->check(CLI::PositiveNumber);
+  app.add_option("--retunes", retunes, "beta/gamma re-tunes per stroke (median)")->check(CLI::PositiveNumber);
+  app.add_flag("--no-collision", no_collision, "Check neither the floor nor self-collision");
+  app.add_option("--markdown", markdown, "Also write the tables as markdown here");
+  CLI11_PARSE(app, argc, argv);
+  if (set.empty()) set = root + "/bench/strokes/strokes.json";
+  std::ifstream in(set);
+  if (!in) {
+    std::fprintf(stderr, "stroke bench: cannot read %s\n", set.c_str());
+    return 2;
+  }
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stroke bench: %s: %s\n", set.c_str(), e.what());
+    return 2;
+  }
+  std::map<std::string, RobotSetup> setups;
+  std::map<std::string, std::vector<Row>> by_robot;
+  std::vector<std::string> order;
+  std::ostringstream cases;
+  cases << "| stroke | kind | full ms | stage 1 / 2 ms | re-tune ms | stage-1 its | refinements | collision rounds "
+           "| RMS (m) | t_f (s) | checks |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::printf("%-34s %-15s %8s %8s %8s %8s %5s %4s %4s %9s %7s %s\n", "stroke", "kind", "full", "stage1", "stage2",
+              "retune", "its", "ref", "col", "rms", "t_f", "checks");
+  for (const auto& stroke : manifest.at("strokes")) {
+    const std::string urdf = stroke.at("robot");
+    const std::string name = stroke.at("name");
+    if (urdf.find(robot_filter) == std::string::npos || name.find(name_filter) == std::string::npos) continue;
+    if (!setups.count(urdf)) {
+      auto s = LoadSetup(root + "/" + urdf, !no_collision);
+      if (!s.ok()) {
+        std::fprintf(stderr, "stroke bench: %s: %s\n", urdf.c_str(), s.status().message().c_str());
+        return 1;
+      }
+      setups[urdf] = *s;
+      order.push_back(urdf);
+    }
+    Row row = Run(stroke, root, setups[urdf], repetitions, retunes);
+    row.robot = urdf;
+    const std::string checks = !row.error.empty() ? "ERROR " + row.error
+                               : std::string(row.feasible ? "feasible" : "INFEASIBLE") +
+                                     (row.clear ? "" : " COLLIDES") + (row.stage1_capped ? " CAPPED" : "") +
+                                     (row.said_out_of_reach ? (row.reachable ? " FALSE-OUT-OF-REACH" : " out-of-reach")
+                                                            : "");
+    std::printf("%-34s %-15s %8.1f %8.1f %8.1f %8.1f %5d %4d %4d %9.4f %7.2f %s\n", name.c_str(), row.kind.c_str(),
+                row.full_ms, row.stage1_ms, row.stage2_ms, row.retune_ms, row.stage1_iterations, row.refinements,
+                row.collision_rounds, row.rms, row.duration, checks.c_str());
+    std::fflush(stdout);
+    cases << "| " << name << " | " << row.kind << " | " << Fmt("%.1f", row.full_ms) << " | "
+          << Fmt("%.1f", row.stage1_ms) << " / " << Fmt("%.1f", row.stage2_ms) << " | " << Fmt("%.1f", row.retune_ms)
+          << " | " << row.stage1_iterations << " | " << row.refinements << " | " << row.collision_rounds << " | "
+          << Fmt("%.4f", row.rms) << " | " << Fmt("%.2f", row.duration) << " | " << checks << " |\n";
+    by_robot[urdf].push_back(row);
+  }
+  std::ostringstream summary;
+  summary << "| robot | solved | full solve ms: median / p95 / worst | re-tune ms: median / p95 / worst "
+             "| stage 1 / 2 ms (medians) | stage-1 iterations (median) | ≤ 1 refinement round | collision rounds > 0 "
+             "| 1 kHz checks | reachable strokes called out of reach |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& urdf : order) summary << Summary(urdf, by_robot[urdf]);
+  std::printf("\n%s", summary.str().c_str());
+  if (!markdown.empty()) {
+    std::ofstream out(markdown);
+    out << summary.str() << "\n" << cases.str();
+    if (!out) {
+      std::fprintf(stderr, "stroke bench: cannot write %s\n", markdown.c_str());
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace sketchmimic
+
+int main(int argc, char** argv) { return sketchmimic::Main(argc, argv); }

@@ -1,0 +1,41 @@
+// How many control points a stroke needs, and why a path stays far from its
+// sketch: the robot cannot get there (out of reach), or the path has too few
+// control points to follow it (under-resolved).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "robot/robot_model.hpp"
+#include "sketch/parameterization.hpp"
+#include "sketch/target.hpp"
+#include "spline/bspline.hpp"
+
+namespace sketchmimic {
+
+/// The automatic count: 8 plus 6 per full turn (StrokeTurns) of the most
+/// turning stroke, within [16, 64]. 16 for an arc, about 25 for three loops,
+/// about 50 for a cursive word, 56 for a circle drawn 8 times round.
+int AutomaticControlPoints(const std::vector<MimicTarget>& targets);
+inline constexpr int kMinAutomaticControlPoints = 16;
+inline constexpr int kMaxAutomaticControlPoints = 64;
+
+struct ReachDiagnosis {
+  double path_rms = 0.0;   ///< The path's distance from the sketch (m, RMS over the samples).
+  double reach_rms = 0.0;  ///< What inverse kinematics reaches at the same samples (m, RMS).
+  double extent = 0.0;     ///< The sketches' bounding-box diagonal (m).
+};
+
+/// At `samples` parameters: the path's distance from the sketch and, from
+/// the path's own configuration there, how close inverse kinematics gets.
+ReachDiagnosis DiagnoseReach(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                             const SketchParameterization& param, const JointPath& path, int samples = 60);
+
+/// A warning when the path stays far from its sketch (RMS over 2 % of the
+/// sketch's extent and over 1 cm): "out of reach" where the robot cannot get
+/// closer either, "under-resolved" (with a count to try) where it can. Empty
+/// when the fit is close.
+std::string ReachWarning(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                         const SketchParameterization& param, const JointPath& path, double geometric_mse);
+
+}  // namespace sketchmimic
