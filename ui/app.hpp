@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -96,10 +97,16 @@ class App {
   std::string autosave_path() const;
   const Document& document() const { return state_.doc(); }
   EditorState& state() { return state_; }
+  /// Screen rectangle (pixels) of a labelled widget drawn last frame (scripts
+  /// drag sliders by label); false if it was not drawn.
+  bool WidgetRect(const std::string& label, Eigen::Vector4d* rect) const;
   void Undo() { state_.Undo(); }
   void Redo() { state_.Redo(); }
 
  private:
+  /// Records the last ImGui item's rectangle under its label (WidgetRect).
+  void RememberWidget(const char* label);
+  std::map<std::string, Eigen::Vector4d> widget_rects_;
   // [SECTION] Frame parts (app.cpp)
   void Layout(int width, int height);
   void StartLoad(uint64_t id, bool attach_default_sketch = false);

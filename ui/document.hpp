@@ -27,7 +27,7 @@ struct Document {
   std::vector<MimicTarget> points;        ///< Strokes may be empty (picked, not drawn yet).
   int active_point = -1;                  ///< Point the next stroke belongs to.
   double alpha = 1e-8, beta = 1.0, gamma = 0.01;
-  int control_points = 16;
+  int control_points = 0;  ///< 0: automatic, from the strokes' turning.
   double limit_scale = 1.0;  ///< Plan with this fraction of every limit (a safety margin).
   bool jerk_limits = true;   ///< Hold the robot's jerk limits (where it has any).
   DrawingPlane plane = DrawingPlane::kFacingCamera;

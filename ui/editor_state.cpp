@@ -22,8 +22,22 @@ void EditorState::CommitEdit() {
   const Document& before = undo_.current();
   const bool targets_changed = !doc_.SameTargets(before);
   const bool weights_changed = !doc_.SameWeights(before);
+  const bool previewed = preview_revision_ == revision_ && doc_.SameWeights(previewed_);
+  preview_revision_ = 0;
   if (!undo_.Commit(doc_)) return;
+  // A slider released where its live preview last solved: that solve (shown,
+  // or still running) is of this document already.
+  if (previewed && !targets_changed) return;
   if (targets_changed || weights_changed) Changed(targets_changed);
+}
+
+void EditorState::PreviewEdit() {
+  const Document& last = preview_revision_ == revision_ ? previewed_ : undo_.current();
+  if (doc_.SameWeights(last)) return;
+  previewed_ = doc_;
+  ++revision_;
+  preview_revision_ = revision_;
+  RequestSolve(/*preview=*/true);
 }
 
 void EditorState::Undo() {
@@ -115,7 +129,7 @@ void EditorState::Changed(bool targets_changed) {
   RequestSolve();
 }
 
-void EditorState::RequestSolve() {
+void EditorState::RequestSolve(bool preview) {
   message_.clear();
   std::vector<MimicTarget> targets = doc_.DrawnTargets();
   if (!robot_.model || targets.empty()) {
@@ -137,6 +151,7 @@ void EditorState::RequestSolve() {
   request.options.geometric.collision = CollisionWorldForDocument();
   request.display_points = doc_.points;
   request.active_point = doc_.active_point;
+  request.preview = preview;
   state_ = SolveState::kSolving;
   worker_.Submit(std::move(request));
 }
@@ -164,7 +179,19 @@ void EditorState::CancelSolve() {
 bool EditorState::Poll() {
   bool changed = false;
   while (auto outcome = worker_.Poll()) {
-    if (outcome->revision != revision_) continue;  // superseded by a newer edit
+    if (outcome->revision != revision_) {
+      // Superseded by a newer edit. A live preview of a value the slider has
+      // since left is still shown, newest first, but never as current: the
+      // state stays kSolving until the solve of the current value arrives.
+      if (preview_revision_ != 0 && outcome->preview && outcome->view && outcome->revision > shown_preview_) {
+        shown_preview_ = outcome->revision;
+        view_ = outcome->view;
+        ++previews_shown_;
+        changed = true;
+      }
+      continue;
+    }
+    if (outcome->preview && outcome->view) ++previews_shown_;
     if (outcome->result && outcome->view) {
       view_ = outcome->view;
       state_ = SolveState::kCurrent;

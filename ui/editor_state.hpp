@@ -61,8 +61,14 @@ class EditorState {
   const RobotModel* model() const { return robot_.model.get(); }
 
   // [SECTION] Solving
+  /// While a slider is dragged: solves the document as it is now without
+  /// recording it in the history (CommitEdit does that on release). Each
+  /// solve waits for the one before, so results keep following the value.
+  void PreviewEdit();
+  /// Results of live previews shown so far (for the latency test).
+  int previews_shown() const { return previews_shown_; }
   /// Solves the current document now (normally solves start by themselves).
-  void RequestSolve();
+  void RequestSolve(bool preview = false);
   /// Stops the running solve; the last good result stays.
   void CancelSolve();
   /// Takes finished solves from the worker; true if the shown result changed.
@@ -109,6 +115,10 @@ class EditorState {
   /// Recent results and the documents they were solved from (newest last).
   std::vector<std::pair<Document, std::shared_ptr<const ResultView>>> solved_;
   SolveState state_ = SolveState::kNothingToSolve;
+  Document previewed_;            ///< The document of the last live preview.
+  uint64_t preview_revision_ = 0; ///< revision_ of that preview (0: none since the last commit).
+  uint64_t shown_preview_ = 0;    ///< Revision of the newest preview shown.
+  int previews_shown_ = 0;
   std::string message_;
 };
 

@@ -1,6 +1,7 @@
 // The editor's sidebar: one function per panel, editing the document in place
 // and committing each completed edit.
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cmath>
@@ -166,22 +167,57 @@ void App::PanelPoints() {
   }
 }
 
+void App::RememberWidget(const char* label) {
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  widget_rects_[label] = Eigen::Vector4d(lo.x, lo.y, hi.x, hi.y);
+}
+
+bool App::WidgetRect(const std::string& label, Eigen::Vector4d* rect) const {
+  auto it = widget_rects_.find(label);
+  if (it == widget_rects_.end()) return false;
+  *rect = it->second;
+  return true;
+}
+
 void App::PanelSolver() {
   if (!ImGui::CollapsingHeader("Optimizer", ImGuiTreeNodeFlags_DefaultOpen)) return;
   Document& doc = state_.edit();
   bool changed = false;
   // The widgets hold floats: a value is written back only when the user moves
   // it, so the document never drifts from its history by float rounding.
+  // While one is dragged the result follows it (live previews, coalesced to
+  // the newest value); releasing it records one undoable edit.
+  bool moved = false;
   const auto slider = [&](const char* label, double& value, float lo, float hi, const char* format) {
     float v = static_cast<float>(value);
-    if (ImGui::SliderFloat(label, &v, lo, hi, format, ImGuiSliderFlags_Logarithmic)) value = v;
+    if (ImGui::SliderFloat(label, &v, lo, hi, format, ImGuiSliderFlags_Logarithmic)) {
+      value = v;
+      // Typing a value (Ctrl+click) solves once, on Enter: no previews.
+      moved |= ImGui::IsItemActive() && !ImGui::TempInputIsActive(ImGui::GetItemID());
+    }
     changed |= ImGui::IsItemDeactivatedAfterEdit();
+    RememberWidget(label);
   };
   slider("alpha (smooth)", doc.alpha, 1e-12f, 1e-3f, "%.1e");
   slider("beta (timing)", doc.beta, 0.0f, 1000.0f, "%.3g");
   slider("gamma (time)", doc.gamma, 0.0f, 10.0f, "%.3g");
-  ImGui::SliderInt("control points", &doc.control_points, 4, 128);
-  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  // As many control points as the stroke's turning needs, unless set.
+  bool automatic = doc.control_points == 0;
+  if (ImGui::Checkbox("automatic control points", &automatic)) {
+    const ResultView* shown = state_.view();
+    doc.control_points = automatic ? 0 : std::max(4, shown ? shown->result.metrics.control_points : 16);
+    changed = true;
+  }
+  if (automatic) {
+    const ResultView* shown = state_.view();
+    if (shown && shown->result.metrics.control_points > 0) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("(%d)", shown->result.metrics.control_points);
+    }
+  } else {
+    ImGui::SliderInt("control points", &doc.control_points, 4, 128);
+    changed |= ImGui::IsItemDeactivatedAfterEdit();
+  }
   // A safety margin: plan with this share of every velocity, acceleration,
   // jerk and torque limit (the metrics stay ratios to the full limits).
   float scale = static_cast<float>(doc.limit_scale);
@@ -193,7 +229,11 @@ void App::PanelSolver() {
     ImGui::TextDisabled("this robot's limits give no jerk limits");
   }
   if (doc.beta == 0.0 && doc.gamma == 0.0) doc.gamma = 0.01;
-  if (changed) state_.CommitEdit();
+  if (changed) {
+    state_.CommitEdit();
+  } else if (moved) {
+    state_.PreviewEdit();
+  }
   const SolveProgress& pr = state_.progress();
   if (state_.solve_state() == SolveState::kSolving) {
     const char* stages[] = {"initial path", "stage 1: path", "stage 2: timing", "checking at 1 kHz"};

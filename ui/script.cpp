@@ -151,6 +151,8 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"discard_autosave", &ScriptPlayer::CmdDiscardAutosave},
       {"expect_points", &ScriptPlayer::CmdExpectPoints},
       {"expect_result", &ScriptPlayer::CmdExpectResult},
+      {"drag_slider", &ScriptPlayer::CmdDragSlider},
+      {"expect_previews", &ScriptPlayer::CmdExpectPreviews},
       {"quit", &ScriptPlayer::CmdQuit},
   };
   std::istringstream in(c.text);

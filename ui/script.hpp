@@ -25,6 +25,10 @@
 //   expect_robot NAME   expect_status TEXT...|none (the solve state line)   undo
 //   expect_message TEXT...            the message box contains TEXT
 //   expect_points N   expect_restore_offer   expect_no_restore_offer   restore_autosave   discard_autosave
+//   drag_slider NAME FROM TO SECONDS  drag the slider whose label starts with NAME (alpha, beta, gamma)
+//                                     from FROM to TO (fractions of its width) with the left button
+//   expect_previews N                 at least N live results were shown during the last drag_slider
+//                                     (prints how many per second of real time)
 //
 // Time is virtual (1/60 s per frame unless frame_rate says otherwise; ImGui's
 // frame time follows it), so strokes and key repeats happen the same on any
@@ -109,6 +113,11 @@ class ScriptPlayer {
   bool CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  // script_live.cpp: the live slider.
+  bool CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  int previews_at_drag_ = 0;
+  double drag_real_start_ = 0.0;
 
   std::string source_;
   std::deque<Command> commands_;

@@ -18,8 +18,9 @@ SolveWorker::~SolveWorker() {
 void SolveWorker::Submit(SolveRequest request) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    const bool keep_running = request.preview && running_preview_;
     pending_ = std::move(request);
-    if (running_) running_stop_.RequestStop();
+    if (running_ && !keep_running) running_stop_.RequestStop();
   }
   wake_.notify_all();
 }
@@ -56,6 +57,7 @@ void SolveWorker::Run() {
       running_stop_ = StopSource();
       stop = running_stop_.token();
       running_ = true;
+      running_preview_ = request.preview;
     }
     progress_.revision = request.revision;
     progress_.iteration = 0;
@@ -63,6 +65,7 @@ void SolveWorker::Run() {
     progress_.busy = true;
     SolveOutcome outcome;
     outcome.revision = request.revision;
+    outcome.preview = request.preview;
     if (!solver_ || solver_targets_revision_ != request.targets_revision) {
       auto created = SketchSolver::Create(request.model, request.targets);
       if (created.ok()) {

@@ -33,10 +33,15 @@ struct SolveRequest {
   /// result's display samples are taken for. Empty: the targets.
   std::vector<MimicTarget> display_points;
   int active_point = 0;
+  /// A live preview (a slider being dragged): it does not stop a running
+  /// preview, it waits to run next (the newest one only), so results keep
+  /// coming while the value moves.
+  bool preview = false;
 };
 
 struct SolveOutcome {
   uint64_t revision = 0;
+  bool preview = false;  ///< Of a live preview (SolveRequest::preview).
   Status status;
   std::optional<SolveResult> result;
   std::shared_ptr<const ResultView> view;  ///< The result sampled for display (with `result`).
@@ -58,7 +63,8 @@ class SolveWorker {
   SolveWorker(const SolveWorker&) = delete;
   SolveWorker& operator=(const SolveWorker&) = delete;
 
-  /// Queues a request, replacing any pending one and stopping the running one.
+  /// Queues a request, replacing any pending one and stopping the running one
+  /// (unless both are previews: the running one then finishes first).
   void Submit(SolveRequest request);
   /// Stops the running solve and drops any pending request.
   void Cancel();
@@ -78,6 +84,7 @@ class SolveWorker {
   std::deque<SolveOutcome> outcomes_;
   StopSource running_stop_;
   bool running_ = false;
+  bool running_preview_ = false;
   bool quit_ = false;
   SolveProgress progress_;
   // Worker-owned: the solver of the last targets, kept for warm starts.

@@ -107,9 +107,10 @@ Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
     *target = *v;
   }
   if (s.contains("control_points")) {
-    if (!s["control_points"].is_number_integer() || s["control_points"].get<int>() < 4 ||
-        s["control_points"].get<int>() > 1000) {
-      return Field(source, "solver.control_points", "expected an integer in [4, 1000]");
+    const bool automatic = s["control_points"].is_number_integer() && s["control_points"].get<int>() == 0;
+    if (!automatic && (!s["control_points"].is_number_integer() || s["control_points"].get<int>() < 4 ||
+                       s["control_points"].get<int>() > 1000)) {
+      return Field(source, "solver.control_points", "expected 0 (automatic) or an integer in [4, 1000]");
     }
     scene.control_points = s["control_points"].get<int>();
   }

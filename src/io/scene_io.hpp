@@ -6,7 +6,7 @@
 //  "robot": "relative/or/absolute.urdf", "limits": "optional.json",
 //  "points": [{"link": "tip", "offset": [x, y, z], "weight": 1,
 //              "sketch": [[t, x, y, z], ...]}],
-//  "solver": {"alpha": 1e-8, "beta": 1, "gamma": 0.01, "control_points": 16,
+//  "solver": {"alpha": 1e-8, "beta": 1, "gamma": 0.01, "control_points": 16 (0: automatic),
 //             "limit_scale": 1, "jerk_limits": true},
 //  "camera": {"target": [x, y, z], "distance": d, "yaw": a, "pitch": b},
 //  "drawing_plane": "camera" | "xy" | "xz" | "yz",
@@ -73,7 +73,7 @@ struct SceneFile {
   /// (a point picked but not yet drawn).
   std::vector<MimicTarget> points;
   double alpha = 1e-8, beta = 1.0, gamma = 0.01;
-  int control_points = 16;
+  int control_points = 0;  ///< 0: automatic (geometric/resolution.hpp).
   double limit_scale = 1.0;  ///< Plan with this fraction of every limit.
   bool jerk_limits = true;   ///< Hold the robot's jerk limits.
   std::optional<SceneCamera> camera;

@@ -12,6 +12,7 @@
 #include <stb/stb_image.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -241,6 +242,27 @@ TEST_F(Editor, HoldingUndoStepsOnce) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Sliders are live (issue 13): while beta is dragged the result follows it
+// (each solve waits for the one before, so results keep coming), the whole
+// drag is one undoable edit, and the value released at is solved and current.
+TEST_F(Editor, ASliderSolvesWhileItIsDragged) {
+  const std::string script = Path("live.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "drag_slider beta 0.3 0.7 2.0\n"
+                           "expect_previews 3\n"
+                           "wait_solve 60\n"
+                           "expect_status none\n"
+                           "undo\n"
+                           "wait 0.1\n"
+                           "expect beta 1\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  // The rate, for the log (a speed figure, not a pass mark).
+  std::printf("%s", r.out.c_str());
+}
+
 // Quick taps are never lost (issue 14, defect 2): at 8 frames per second a tap
 // lasts less than a frame, and ImGui 1.86 saw its press and release at once.
 TEST_F(Editor, QuickTapsAtALowFrameRateAreNotLost) {
@@ -446,8 +468,12 @@ TEST_F(Editor, DeleteSaysWhatItDidAndF1ListsTheShortcuts) {
 // the phase plane and the acceleration/jerk plots render.
 TEST_F(Editor, LimitSettingsAndBindingViews) {
   const std::string script = Path("limits.txt"), binding = Path("binding.png"), jerk = Path("jerk.png");
-  // Without the floor: on the loops the velocity limits then bind most of the way.
+  // Without the floor and with 16 control points: on the loops the velocity
+  // limits then bind most of the way (the automatic 25 give a faster path that
+  // the torques bind more).
   std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "set control_points 16\n"
                            "wait_solve 120\n"
                            "set floor 0\n"
                            "wait_solve 120\n"
