@@ -42,7 +42,7 @@ struct Row {
   bool stage1_capped = false;
   int refinements = 0, collision_rounds = 0;
   double rms = 0.0, duration = 0.0;
-  bool feasible = false, clear = false, said_out_of_reach = false;
+  bool feasible = false, clear = false, said_out_of_reach = false, said_too_few = false;
   std::string error;
 };
 
@@ -110,7 +110,6 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
   options.geometric.collision = setup.world;
   options.timing.beta = 1.0;
   options.timing.gamma = 0.01;
-  row.control_points = options.geometric.control_points;
   std::vector<double> full, stage1, stage2, retune;
   std::unique_ptr<SketchSolver> kept;
   for (int r = 0; r < repetitions; ++r) {
@@ -138,9 +137,12 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
     row.duration = m.duration;
     row.feasible = m.feasible;
     row.clear = m.collision_free();
-    row.said_out_of_reach = false;
-    for (const auto& w : m.warnings)
+    row.said_out_of_reach = row.said_too_few = false;
+    for (const auto& w : m.warnings) {
       if (w.find("out of reach") != std::string::npos) row.said_out_of_reach = true;
+      if (w.find("too few for this stroke") != std::string::npos) row.said_too_few = true;
+    }
+    row.control_points = m.control_points;
     kept = std::move(*solver);
   }
   for (int k = 0; k < retunes; ++k) {
@@ -231,10 +233,10 @@ int Main(int argc, char** argv) {
   std::map<std::string, std::vector<Row>> by_robot;
   std::vector<std::string> order;
   std::ostringstream cases;
-  cases << "| stroke | kind | full ms | stage 1 / 2 ms | re-tune ms | stage-1 its | refinements | collision rounds "
-           "| RMS (m) | t_f (s) | checks |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::printf("%-34s %-15s %8s %8s %8s %8s %5s %4s %4s %9s %7s %s\n", "stroke", "kind", "full", "stage1", "stage2",
-              "retune", "its", "ref", "col", "rms", "t_f", "checks");
+  cases << "| stroke | kind | control points | full ms | stage 1 / 2 ms | re-tune ms | stage-1 its | refinements "
+           "| collision rounds | RMS (m) | t_f (s) | checks |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::printf("%-34s %-15s %4s %8s %8s %8s %8s %5s %4s %4s %9s %7s %s\n", "stroke", "kind", "cps", "full", "stage1",
+              "stage2", "retune", "its", "ref", "col", "rms", "t_f", "checks");
   for (const auto& stroke : manifest.at("strokes")) {
     const std::string urdf = stroke.at("robot");
     const std::string name = stroke.at("name");
@@ -253,13 +255,14 @@ int Main(int argc, char** argv) {
     const std::string checks = !row.error.empty() ? "ERROR " + row.error
                                : std::string(row.feasible ? "feasible" : "INFEASIBLE") +
                                      (row.clear ? "" : " COLLIDES") + (row.stage1_capped ? " CAPPED" : "") +
+                                     (row.said_too_few ? " under-resolved" : "") +
                                      (row.said_out_of_reach ? (row.reachable ? " FALSE-OUT-OF-REACH" : " out-of-reach")
                                                             : "");
-    std::printf("%-34s %-15s %8.1f %8.1f %8.1f %8.1f %5d %4d %4d %9.4f %7.2f %s\n", name.c_str(), row.kind.c_str(),
-                row.full_ms, row.stage1_ms, row.stage2_ms, row.retune_ms, row.stage1_iterations, row.refinements,
+    std::printf("%-34s %-15s %4d %8.1f %8.1f %8.1f %8.1f %5d %4d %4d %9.4f %7.2f %s\n", name.c_str(),
+                row.kind.c_str(), row.control_points, row.full_ms, row.stage1_ms, row.stage2_ms, row.retune_ms, row.stage1_iterations, row.refinements,
                 row.collision_rounds, row.rms, row.duration, checks.c_str());
     std::fflush(stdout);
-    cases << "| " << name << " | " << row.kind << " | " << Fmt("%.1f", row.full_ms) << " | "
+    cases << "| " << name << " | " << row.kind << " | " << row.control_points << " | " << Fmt("%.1f", row.full_ms) << " | "
           << Fmt("%.1f", row.stage1_ms) << " / " << Fmt("%.1f", row.stage2_ms) << " | " << Fmt("%.1f", row.retune_ms)
           << " | " << row.stage1_iterations << " | " << row.refinements << " | " << row.collision_rounds << " | "
           << Fmt("%.4f", row.rms) << " | " << Fmt("%.2f", row.duration) << " | " << checks << " |\n";

@@ -212,7 +212,7 @@ void App::Frame(int width, int height, double now) {
   if (state_.model()) {
     RobotData data(*state_.model());
     (void)ForwardKinematics(*state_.model(), data, DisplayedConfiguration());
-    viewport_.HandleMouse(state_, data, playback_, now, add_point_mode_);
+    viewport_.HandleMouse(state_, data, playback_, now, add_point_mode_, pointer_samples_);
   }
   HandleKeys();
   SyncRobot();

@@ -97,6 +97,8 @@ class App {
   std::string autosave_path() const;
   const Document& document() const { return state_.doc(); }
   EditorState& state() { return state_; }
+  /// The pointer's moves since the last frame (a stroke records every one).
+  void set_pointer_samples(std::vector<InputQueue::PointerSample> samples) { pointer_samples_ = std::move(samples); }
   /// Screen rectangle (pixels) of a labelled widget drawn last frame (scripts
   /// drag sliders by label); false if it was not drawn.
   bool WidgetRect(const std::string& label, Eigen::Vector4d* rect) const;
@@ -107,6 +109,7 @@ class App {
   /// Records the last ImGui item's rectangle under its label (WidgetRect).
   void RememberWidget(const char* label);
   std::map<std::string, Eigen::Vector4d> widget_rects_;
+  std::vector<InputQueue::PointerSample> pointer_samples_;
   // [SECTION] Frame parts (app.cpp)
   void Layout(int width, int height);
   void StartLoad(uint64_t id, bool attach_default_sketch = false);

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <chrono>
 #include <set>
 
 namespace sketchmimic::ui {
@@ -17,6 +18,23 @@ constexpr int kRightShift = 344, kRightControl = 345, kRightAlt = 346, kRightSup
 void InputQueue::Key(int key, bool down) {
   if (key < 0 || key >= static_cast<int>(sizeof(ImGuiIO::KeysDown) / sizeof(bool))) return;
   events_.push_back(Event{key, down});
+}
+
+void InputQueue::Pointer(double x, double y, double time) {
+  // A frame that never comes (minimized window) must not grow this forever.
+  constexpr size_t kMaxSamples = 4096;
+  if (pointer_.size() >= kMaxSamples) pointer_.erase(pointer_.begin());
+  pointer_.push_back(PointerSample{x, y, time});
+}
+
+double InputQueue::Now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() - origin_;
+}
+
+std::vector<InputQueue::PointerSample> InputQueue::TakePointerSamples() {
+  std::vector<PointerSample> out;
+  out.swap(pointer_);
+  return out;
 }
 
 void InputQueue::Apply(ImGuiIO& io) {

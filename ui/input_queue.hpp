@@ -4,6 +4,7 @@
 #pragma once
 
 #include <deque>
+#include <vector>
 
 struct ImGuiIO;
 
@@ -18,7 +19,23 @@ class InputQueue {
   void Apply(ImGuiIO& io);
   bool empty() const { return events_.empty(); }
 
+  /// The pointer moved to (x, y) (window pixels, as ImGui's MousePos) at
+  /// `time` (the clock App::Frame's `now` uses): every move the window
+  /// reports, with its own time, so a stroke keeps its detail at any frame rate.
+  struct PointerSample {
+    double x, y, time;
+  };
+  void Pointer(double x, double y, double time);
+  /// The window's moves are timed from here (steady clock seconds): the
+  /// origin of App::Frame's `now`.
+  void set_time_origin(double steady_seconds) { origin_ = steady_seconds; }
+  double Now() const;
+  /// The moves since the last call, oldest first.
+  std::vector<PointerSample> TakePointerSamples();
+
  private:
+  std::vector<PointerSample> pointer_;
+  double origin_ = 0.0;
   struct Event {
     int key;
     bool down;

@@ -131,6 +131,7 @@ int main(int argc, char** argv) {
 
   int frame = 0, exit_code = 0;
   const double start = WallSeconds();
+  input.set_time_origin(start);
   while (!platform->ShouldClose()) {
     platform->PollEvents();
     platform->NewImGuiFrame();
@@ -142,6 +143,7 @@ int main(int argc, char** argv) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     const int fb_w = platform->framebuffer_width(), fb_h = platform->framebuffer_height();
+    app.set_pointer_samples(input.TakePointerSamples());
     app.Frame(fb_w, fb_h, script ? script->now() : WallSeconds() - start);
     ImGui::Render();
     app.RenderScene(fb_w, fb_h);

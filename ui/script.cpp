@@ -66,22 +66,17 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
     for (auto k = it->second.rbegin(); k != it->second.rend(); ++k) input_->Key(*k, false);
     it = releases_.erase(it);
   }
-  // Timed drag in progress: interpolate between waypoints.
+  // Timed drag in progress: interpolate between waypoints, and report the
+  // moves in between as a mouse does (every 8 ms, whatever the frame rate).
   if (!motion_.empty()) {
+    PushPointerSamples();
     const double t = now_ - motion_start_;
-    size_t k = 1;
-    while (k < motion_.size() && motion_[k].first < t) ++k;
-    if (k >= motion_.size()) {
-      mouse_x_ = motion_.back().second.first;
-      mouse_y_ = motion_.back().second.second;
+    const auto [x, y] = MotionAt(t);
+    mouse_x_ = x;
+    mouse_y_ = y;
+    if (t >= motion_.back().first) {
       motion_.clear();
       if (release_after_motion_) down_[0] = false;
-    } else {
-      const auto& a = motion_[k - 1];
-      const auto& b = motion_[k];
-      const double w = (t - a.first) / std::max(1e-9, b.first - a.first);
-      mouse_x_ = static_cast<float>(a.second.first + w * (b.second.first - a.second.first));
-      mouse_y_ = static_cast<float>(a.second.second + w * (b.second.second - a.second.second));
     }
   }
   // Run commands until one needs more frames.
@@ -152,6 +147,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"expect_points", &ScriptPlayer::CmdExpectPoints},
       {"expect_result", &ScriptPlayer::CmdExpectResult},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},
+      {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},
       {"expect_previews", &ScriptPlayer::CmdExpectPreviews},
       {"quit", &ScriptPlayer::CmdQuit},
   };

@@ -29,6 +29,8 @@
 //                                     from FROM to TO (fractions of its width) with the left button
 //   expect_previews N                 at least N live results were shown during the last drag_slider
 //                                     (prints how many per second of real time)
+//   expect_stroke_samples N           the active point's stroke has at least N samples (drags report
+//                                     the pointer every 8 ms of virtual time, as a mouse does)
 //
 // Time is virtual (1/60 s per frame unless frame_rate says otherwise; ImGui's
 // frame time follows it), so strokes and key repeats happen the same on any
@@ -116,6 +118,10 @@ class ScriptPlayer {
   // script_live.cpp: the live slider.
   bool CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectStrokeSamples(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  std::pair<float, float> MotionAt(double t) const;  ///< Position along the drag's waypoints.
+  void PushPointerSamples();                         ///< The drag's moves since the last frame.
+  double last_pointer_time_ = -1.0;
   int previews_at_drag_ = 0;
   double drag_real_start_ = 0.0;
 

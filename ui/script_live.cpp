@@ -2,6 +2,7 @@
 // with the real mouse path through ImGui, and check that results followed it.
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -17,6 +18,29 @@ double WallSeconds() {
 }
 
 }  // namespace
+
+std::pair<float, float> ScriptPlayer::MotionAt(double t) const {
+  size_t k = 1;
+  while (k < motion_.size() && motion_[k].first < t) ++k;
+  if (k >= motion_.size()) return motion_.back().second;
+  const auto& a = motion_[k - 1];
+  const auto& b = motion_[k];
+  const double w = std::clamp((t - a.first) / std::max(1e-9, b.first - a.first), 0.0, 1.0);
+  return {static_cast<float>(a.second.first + w * (b.second.first - a.second.first)),
+          static_cast<float>(a.second.second + w * (b.second.second - a.second.second))};
+}
+
+void ScriptPlayer::PushPointerSamples() {
+  constexpr double kMouseInterval = 0.008;  // a 125 Hz mouse
+  double from = std::max(last_pointer_time_, motion_start_);
+  if (from < now_ - frame_step_ - 1e-9) from = now_ - frame_step_;
+  for (double t = from + kMouseInterval; t < now_ - 1e-9; t += kMouseInterval) {
+    const auto [x, y] = MotionAt(t - motion_start_);
+    if (input_) input_->Pointer(x, y, t);
+    last_pointer_time_ = t;
+  }
+  last_pointer_time_ = std::max(last_pointer_time_, now_);
+}
 
 bool ScriptPlayer::CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string name;
@@ -46,6 +70,16 @@ bool ScriptPlayer::CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, st
   std::printf("live slider: %d results shown while dragging, %.2f s of real time (%.1f per second)\n", shown, seconds,
               seconds > 0.0 ? shown / seconds : 0.0);
   if (shown < at_least) Fail(c, "only " + std::to_string(shown) + " live results, expected " + std::to_string(at_least));
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectStrokeSamples(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  size_t at_least = 0;
+  if (!(in >> at_least)) return Fail(c, "expect_stroke_samples needs N"), true;
+  const Document& d = app.document();
+  const size_t n = d.points.empty() ? 0 : d.points[d.active_point].stroke.size();
+  std::printf("stroke: %zu samples\n", n);
+  if (n < at_least) Fail(c, "the stroke has " + std::to_string(n) + " samples, expected at least " + std::to_string(at_least));
   return true;
 }
 

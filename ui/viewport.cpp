@@ -22,7 +22,7 @@ std::optional<Eigen::Vector3d> RayPlane(const Ray& ray, const Eigen::Vector3d& p
 }  // namespace
 
 void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& playback, double now,
-                           bool& add_point_mode) {
+                           bool& add_point_mode, const std::vector<InputQueue::PointerSample>& samples) {
   ImGuiIO& io = ImGui::GetIO();
   const double mx = io.MousePos.x - x_, my = io.MousePos.y;
   const bool inside = mx >= 0 && mx < width_ && my >= 0 && my < height_;
@@ -51,7 +51,22 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
     if (io.MouseWheel != 0.0f) camera.Zoom(io.MouseWheel);
   }
   if (gesture_ == Gesture::kOrbit || gesture_ == Gesture::kPan || io.MouseWheel != 0.0f) camera_moved_ = true;
+  if (gesture_ == Gesture::kDrawing) {
+    for (const InputQueue::PointerSample& s : samples) {
+      if (s.time < now) AddStrokeSample(camera.PixelRay(s.x - x_, s.y, width_, height_), s.time);
+    }
+  }
   ContinueGesture(state, ray, playback, now);
+}
+
+void Viewport::AddStrokeSample(const Ray& ray, double time) {
+  const auto p = RayPlane(ray, plane_point_, plane_normal_);
+  if (!p) return;
+  const double t = time - stroke_start_time_;
+  if ((*p - live_stroke_.x.back()).norm() > 1e-9 && t > live_stroke_.t.back()) {
+    live_stroke_.t.push_back(t);
+    live_stroke_.x.push_back(*p);
+  }
 }
 
 // The paper's gesture: the press on the robot picks the point, the drag is its stroke.
@@ -96,13 +111,7 @@ void Viewport::ContinueGesture(EditorState& state, const Ray& ray, Playback& pla
       }
       break;
     case Gesture::kDrawing: {
-      if (const auto p = RayPlane(ray, plane_point_, plane_normal_)) {
-        const double t = now - stroke_start_time_;
-        if ((*p - live_stroke_.x.back()).norm() > 1e-9 && t > live_stroke_.t.back()) {
-          live_stroke_.t.push_back(t);
-          live_stroke_.x.push_back(*p);
-        }
-      }
+      AddStrokeSample(ray, now);
       if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
         gesture_ = Gesture::kNone;
         Document& doc = state.edit();

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "editor_state.hpp"
+#include "input_queue.hpp"
 #include "playback.hpp"
 #include "render/camera.hpp"
 #include "robot_geometry.hpp"
@@ -29,7 +30,10 @@ class Viewport {
   /// Handles this frame's mouse input over the viewport. `data` holds the
   /// displayed pose (after ForwardKinematics). Drawing edits `state` and
   /// commits when the button is released.
-  void HandleMouse(EditorState& state, const RobotData& data, Playback& playback, double now, bool& add_point_mode);
+  /// `samples`: the pointer's moves since the last frame, each with its time
+  /// (a stroke records all of them, not one point per frame).
+  void HandleMouse(EditorState& state, const RobotData& data, Playback& playback, double now, bool& add_point_mode,
+                   const std::vector<InputQueue::PointerSample>& samples = {});
 
   /// Frames the robot (its geometry at `data`), the strokes and the result's motion.
   void Fit(const EditorState& state, const RobotData& data);
@@ -54,6 +58,9 @@ class Viewport {
 
  private:
   enum class Gesture { kNone, kOrbit, kPan, kDrawing };
+  /// The drawing plane's point under `ray` at `time` joins the live stroke
+  /// (when it moved and is later than the last sample).
+  void AddStrokeSample(const Ray& ray, double time);
   void StartStroke(EditorState& state, int link, const Eigen::Vector3d& world, const Eigen::Vector3d& offset,
                    double now, bool& add_point_mode);
   void ContinueGesture(EditorState& state, const Ray& ray, Playback& playback, double now);

@@ -35,6 +35,7 @@ SolveMetrics RetimeMetrics(const RobotModel& model, const std::vector<MimicTarge
     metrics.binding = AnalyzeBinding(model, trajectory, metrics.torque_checked).summary;
   }
   metrics.timing_ms = metrics.total_ms = solved.solve_ms;
+  metrics.control_points = trajectory.path.basis.num_control_points();
   metrics.timing_iterations = solved.iterations;
   metrics.timing_refinements = solved.refinements;
   metrics.timing_status = solved.status;

@@ -242,6 +242,22 @@ TEST_F(Editor, HoldingUndoStepsOnce) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Every pointer move is a stroke sample, with its own time (issue 13): at 10
+// frames per second a 1 s stroke once kept about 11 samples (one a frame);
+// with the pointer reported every 8 ms it keeps over 100.
+TEST_F(Editor, AStrokeDrawnAtTenFramesPerSecondKeepsEveryPointerMove) {
+  const std::string script = Path("ten_fps.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "frame_rate 10\n"
+                           "stroke tip 1.0 -100 0 -100 -100 0 -100\n"
+                           "wait 0.3\n"
+                           "expect_stroke_samples 100\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // Sliders are live (issue 13): while beta is dragged the result follows it
 // (each solve waits for the one before, so results keep coming), the whole
 // drag is one undoable edit, and the value released at is solved and current.

@@ -56,6 +56,11 @@ class GlfwPlatform : public Platform {
       auto* queue = static_cast<InputQueue*>(glfwGetWindowUserPointer(window));
       if (queue && action != GLFW_REPEAT) queue->Key(key, action == GLFW_PRESS);
     });
+    // Every move with its own time: ImGui 1.86 polls the pointer once a frame.
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* window, double x, double y) {
+      auto* queue = static_cast<InputQueue*>(glfwGetWindowUserPointer(window));
+      if (queue) queue->Pointer(x, y, queue->Now());
+    });
   }
 
  private:
