@@ -62,11 +62,14 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   void Bounds(Vec xl, Vec xu, Vec, Vec) const override {
     for (int a = 0; a < ncp_; ++a) {
       for (int j = 0; j < nq_; ++j) {
-        xl[a * nq_ + j] = model_.limits()[j].lower;
-        xu[a * nq_ + j] = model_.limits()[j].upper;
+        const bool held = j < static_cast<int>(held_.size()) && held_[j];
+        xl[a * nq_ + j] = held ? initial_(a, j) : model_.limits()[j].lower;
+        xu[a * nq_ + j] = held ? initial_(a, j) : model_.limits()[j].upper;
       }
     }
   }
+  /// Joints held where the initial control points put them (both bounds there).
+  void Hold(std::vector<bool> held) { held_ = std::move(held); }
   void SetInitialPoint(ConstVec z) {
     ToControlPoints(z);
     initial_ = cp_;
@@ -298,6 +301,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   Eigen::Matrix3Xd jacobian_;
   double scale_ = 1.0;
   CollisionTerm* collision_ = nullptr;
+  std::vector<bool> held_;
 };
 
 // The targets against the robot and the parameterization (target k follows sketch k).
@@ -462,6 +466,18 @@ Expected<Eigen::VectorXd> KeepClear(PathFitProblem& problem, CollisionTerm& term
   return z;
 }
 
+// Joints on no mimicked point's chain from the root (a humanoid's legs and
+// other arm under one hand's stroke): they cost only smoothness (and the
+// slide along the null space they add), so they are held at the neutral pose.
+std::vector<bool> UnusedJoints(const RobotModel& model, const std::vector<MimicTarget>& targets) {
+  std::vector<bool> unused(model.nq(), true);
+  for (const MimicTarget& t : targets) {
+    if (t.point.link < 0 || t.point.link >= static_cast<int>(model.links().size())) continue;
+    for (int b = model.links()[t.point.link].body; b > 0; b = model.bodies()[b].parent) unused[b - 1] = false;
+  }
+  return unused;
+}
+
 }  // namespace
 
 Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
@@ -485,11 +501,17 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
                                      options.collision.get());
       if (!cp.ok()) return cp.status();
       initial = *cp;
+      const Eigen::VectorXd neutral = model.NeutralConfiguration();
+      const std::vector<bool> unused = UnusedJoints(model, targets);
+      for (int j = 0; j < model.nq(); ++j) {
+        if (unused[j]) initial.col(j).setConstant(neutral[j]);
+      }
     }
     const int collocation = options.collocation_points > 0 ? options.collocation_points
                                                            : std::max(100, 8 * result.path.basis.num_control_points());
     PathFitProblem problem(model, targets, sketch, result.path.basis, initial, options.alpha, collocation,
                            options.hessian == HessianMode::kExact);
+    problem.Hold(UnusedJoints(model, targets));
     {
       Eigen::VectorXd z0(problem.num_variables());
       problem.InitialPoint(z0);

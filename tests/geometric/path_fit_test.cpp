@@ -116,3 +116,48 @@ TEST(PathFit, StopTokenCancels) {
 
 }  // namespace
 }  // namespace sketchmimic
+
+namespace sketchmimic {
+namespace {
+
+// Joints on no mimicked point's chain (the G1's legs and right arm under a
+// left-hand stroke) only cost smoothness: they are held at the neutral pose,
+// and the ones on the chain (waist and left arm) do the work.
+TEST(PathFit, JointsThatMoveNoMimickedPointAreHeldAtTheNeutralPose) {
+  auto model = testing::LoadOrDie(testing::SourcePath("robots/unitree_g1_29dof.urdf"));
+  const int hand = *model->FindLink("left_rubber_hand");
+  Sketch arc;
+  for (int i = 0; i <= 60; ++i) {
+    const double a = 0.05 * i;
+    arc.t.push_back(0.05 * i);
+    arc.x.push_back(Eigen::Vector3d(0.30 + 0.08 * std::cos(a), 0.15 + 0.08 * std::sin(a), 0.15));
+  }
+  const std::vector<MimicTarget> targets{MimicTarget{RobotPoint{hand}, arc, 1.0}};
+  auto param = SketchParameterization::Create({&targets[0].stroke}, {1.0});
+  ASSERT_TRUE(param.ok());
+  GeometricOptions options;
+  options.alpha = 1e-8;
+  auto fit = FitPath(*model, targets, *param, options);
+  ASSERT_TRUE(fit.ok()) << fit.status().message();
+  EXPECT_LT(std::sqrt(fit->geometric_error), 0.01);
+  const Eigen::VectorXd neutral = model->NeutralConfiguration();
+  int held = 0, moved = 0;
+  for (int j = 0; j < model->nq(); ++j) {
+    const std::string& name = model->DofName(j);
+    const bool on_chain = name.rfind("waist", 0) == 0 || name.rfind("left_shoulder", 0) == 0 ||
+                          name.rfind("left_elbow", 0) == 0 || name.rfind("left_wrist", 0) == 0;
+    const Eigen::VectorXd column = fit->path.control_points.col(j);
+    if (on_chain) {
+      moved += (column.maxCoeff() - column.minCoeff()) > 1e-3;
+    } else {
+      EXPECT_EQ(column.minCoeff(), neutral[j]) << name;
+      EXPECT_EQ(column.maxCoeff(), neutral[j]) << name;
+      ++held;
+    }
+  }
+  EXPECT_EQ(held, 29 - 10);  // legs (12) and the right arm (7)
+  EXPECT_GT(moved, 3);
+}
+
+}  // namespace
+}  // namespace sketchmimic
