@@ -338,7 +338,7 @@ Expected<TimingRound> SolveSmoothRound(SmoothTimingRows& rows, const SketchTimin
   const auto solve = [&](const Eigen::VectorXd& v0, const Eigen::VectorXd& z_prev,
                          bool warm_started) -> Expected<InnerSolve> {
     BarrierOptions bo;
-    bo.mu_initial = warm_started ? 1e-6 : 1e-3;  // bench/strokes: 1e-6 re-tunes no slower than 1e-5 or 1e-4
+    bo.mu_initial = warm_started ? 1e-6 : 1e-3;  // re-tunes: as fast as 1e-5 (bench, same run), and no slower than cold
     bo.objective_tolerance = settings.objective_tolerance;
     bo.max_iterations = settings.max_iterations;
     const Eigen::VectorXd z0 = PaddedMultipliers(z_prev, rows.num_terms());
