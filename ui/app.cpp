@@ -231,6 +231,7 @@ void App::HandleKeys() {
   if (io.KeyCtrl && pressed('Y')) state_.Redo();
   if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) state_.CancelSolve();
   if (pressed(kKeyF1)) show_shortcuts_ = !show_shortcuts_;
+  if (pressed(kKeyF3)) show_timings_ = !show_timings_;
   if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && state_.doc().active_point >= 0) {
     // Destructive, so it says what it did and how to take it back.
     Document& doc = state_.edit();

@@ -77,6 +77,7 @@ class App {
   void SetPlayback(double time, bool playing);
   bool playing() const { return playback_.playing; }
   bool shortcuts_shown() const { return show_shortcuts_; }
+  bool timings_shown() const { return show_timings_; }
   void FitView();
   void SetWeights(double alpha, double beta, double gamma, int control_points);
   /// The limit settings of the document (an undoable edit; re-solves).
@@ -178,7 +179,10 @@ class App {
   int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;
   bool show_plots_ = true;
   bool show_shortcuts_ = false;  ///< The shortcut list (F1).
+  bool show_timings_ = false;    ///< Frame time and solve latency (F3).
+  double last_frame_real_ = -1.0, frame_ms_ = 0.0;
   static constexpr int kKeyF1 = 290;  ///< GLFW_KEY_F1: the backend's key codes index ImGui's keys.
+  static constexpr int kKeyF3 = 292;
   int joint_plot_ = 0;
   int allow_a_ = 0, allow_b_ = 0;  ///< The Collisions panel's new allowed contact (indices into its name list).
   bool speed_at_sketch_tempo_ = true;

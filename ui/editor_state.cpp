@@ -1,9 +1,20 @@
 #include "editor_state.hpp"
 
+#include <chrono>
+
 #include "io/collision_io.hpp"
 #include "io/robot_loader.hpp"
 
 namespace sketchmimic::ui {
+
+namespace {
+
+double SteadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
 
 const char* SolveStateName(SolveState state) {
   switch (state) {
@@ -152,6 +163,7 @@ void EditorState::RequestSolve(bool preview) {
   request.display_points = doc_.points;
   request.active_point = doc_.active_point;
   request.preview = preview;
+  request.submitted = SteadySeconds();
   state_ = SolveState::kSolving;
   worker_.Submit(std::move(request));
 }
@@ -192,6 +204,7 @@ bool EditorState::Poll() {
       continue;
     }
     if (outcome->preview && outcome->view) ++previews_shown_;
+    if (outcome->view) latency_ms_ = 1e3 * (SteadySeconds() - outcome->submitted);
     if (outcome->result && outcome->view) {
       view_ = outcome->view;
       state_ = SolveState::kCurrent;

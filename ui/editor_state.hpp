@@ -67,6 +67,8 @@ class EditorState {
   void PreviewEdit();
   /// Results of live previews shown so far (for the latency test).
   int previews_shown() const { return previews_shown_; }
+  /// From the edit that asked for the shown result to its arrival (ms; 0: none yet).
+  double latency_ms() const { return latency_ms_; }
   /// Solves the current document now (normally solves start by themselves).
   void RequestSolve(bool preview = false);
   /// Stops the running solve; the last good result stays.
@@ -119,6 +121,7 @@ class EditorState {
   uint64_t preview_revision_ = 0; ///< revision_ of that preview (0: none since the last commit).
   uint64_t shown_preview_ = 0;    ///< Revision of the newest preview shown.
   int previews_shown_ = 0;
+  double latency_ms_ = 0.0;
   std::string message_;
 };
 

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -225,6 +226,20 @@ void App::OverlayViewport() {
     top = playback_.Readout(view->result.trajectory.duration(), view->result.metrics.sketch_duration);
   }
   dl->AddText(ImVec2(x0 + 12, vp->Pos.y + 10), IM_COL32(235, 235, 235, 255), top.c_str());
+  // F3: how long a frame takes (real time) and how long the last edit waited
+  // for its result.
+  const double real = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  if (last_frame_real_ >= 0.0) frame_ms_ = 0.9 * frame_ms_ + 0.1 * 1e3 * (real - last_frame_real_);
+  last_frame_real_ = real;
+  if (show_timings_) {
+    char timing[160];
+    const SolveMetrics* m = view ? &view->result.metrics : nullptr;
+    std::snprintf(timing, sizeof(timing), "frame %.1f ms (%.0f fps)\nsolve %.0f ms (path %.0f, timing %.0f)\nedit to result %.0f ms",
+                  frame_ms_, frame_ms_ > 0.0 ? 1e3 / frame_ms_ : 0.0, m ? m->total_ms : 0.0, m ? m->geometric_ms : 0.0,
+                  m ? m->timing_ms : 0.0, state_.latency_ms());
+    const float tw = ImGui::CalcTextSize(timing).x;
+    dl->AddText(ImVec2(x0 + w - tw - 12, vp->Pos.y + 10), IM_COL32(235, 235, 160, 255), timing);
+  }
   const int hover = viewport_.hover_link();
   if (hover >= 0 && !viewport_.drawing() && state_.model()) {
     dl->AddText(ImVec2(x0 + 12, vp->Pos.y + 28), IM_COL32(250, 230, 120, 255), state_.model()->links()[hover].name.c_str());

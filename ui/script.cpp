@@ -240,6 +240,7 @@ std::vector<int> ScriptPlayer::KeyCodes(const ImGuiIO& io, const std::string& te
   else if (name == "escape") key = io.KeyMap[ImGuiKey_Escape];
   else if (name == "home") key = io.KeyMap[ImGuiKey_Home];
   else if (name == "f1") key = 290;  // GLFW_KEY_F1
+  else if (name == "f3") key = 292;
   else if (name.size() == 1) key = std::toupper(static_cast<unsigned char>(name[0]));
   if (key < 0) return {};
   codes.push_back(key);
@@ -289,6 +290,7 @@ bool ScriptPlayer::CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istri
   else if (name == "playing") actual = app.playing() ? 1 : 0;
   else if (name == "limit_scale") actual = d.limit_scale;
   else if (name == "shortcuts") actual = app.shortcuts_shown() ? 1 : 0;
+  else if (name == "timings") actual = app.timings_shown() ? 1 : 0;
   else if (name == "jerk_limits") actual = d.jerk_limits ? 1 : 0;
   else if (name == "self_collision") actual = d.collision.self ? 1 : 0;
   else if (name == "floor") actual = d.collision.floor ? 1 : 0;

@@ -23,6 +23,7 @@ inline constexpr Shortcut kShortcuts[] = {
     {"Escape", "cancel the running solve"},
     {"Ctrl+click a slider", "type an exact value (Enter commits)"},
     {"F1", "show or hide this list"},
+    {"F3", "show or hide the frame time and the solve's latency (top right of the viewport)"},
 };
 
 }  // namespace sketchmimic::ui

@@ -66,6 +66,7 @@ void SolveWorker::Run() {
     SolveOutcome outcome;
     outcome.revision = request.revision;
     outcome.preview = request.preview;
+    outcome.submitted = request.submitted;
     if (!solver_ || solver_targets_revision_ != request.targets_revision) {
       auto created = SketchSolver::Create(request.model, request.targets);
       if (created.ok()) {

@@ -37,11 +37,13 @@ struct SolveRequest {
   /// preview, it waits to run next (the newest one only), so results keep
   /// coming while the value moves.
   bool preview = false;
+  double submitted = 0.0;  ///< Steady-clock seconds when the edit asked for it (latency readout).
 };
 
 struct SolveOutcome {
   uint64_t revision = 0;
   bool preview = false;  ///< Of a live preview (SolveRequest::preview).
+  double submitted = 0.0;  ///< SolveRequest::submitted.
   Status status;
   std::optional<SolveResult> result;
   std::shared_ptr<const ResultView> view;  ///< The result sampled for display (with `result`).

@@ -258,6 +258,23 @@ TEST_F(Editor, AStrokeDrawnAtTenFramesPerSecondKeepsEveryPointerMove) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// F3 shows the frame time and the edit-to-result latency (issue 13), and hides them.
+TEST_F(Editor, F3TogglesTheTimingReadout) {
+  const std::string script = Path("f3.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "expect timings 0\n"
+                           "key f3\n"
+                           "wait 0.2\n"
+                           "expect timings 1\n"
+                           "key f3\n"
+                           "wait 0.2\n"
+                           "expect timings 0\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // Sliders are live (issue 13): while beta is dragged the result follows it
 // (each solve waits for the one before, so results keep coming), the whole
 // drag is one undoable edit, and the value released at is solved and current.
