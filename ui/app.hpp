@@ -100,9 +100,10 @@ class App {
   EditorState& state() { return state_; }
   /// The pointer's moves since the last frame (a stroke records every one).
   void set_pointer_samples(std::vector<InputQueue::PointerSample> samples) { pointer_samples_ = std::move(samples); }
-  /// Screen rectangle (pixels) of a labelled widget drawn last frame (scripts
-  /// drag sliders by label); false if it was not drawn.
-  bool WidgetRect(const std::string& label, Eigen::Vector4d* rect) const;
+  /// Screen rectangle (pixels) of the widget drawn last frame whose label
+  /// starts with `prefix` ("beta" for "beta (timing)"; scripts drag sliders by
+  /// it); false if none was drawn.
+  bool WidgetRect(const std::string& prefix, Eigen::Vector4d* rect) const;
   void Undo() { state_.Undo(); }
   void Redo() { state_.Redo(); }
 

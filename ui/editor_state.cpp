@@ -1,20 +1,10 @@
 #include "editor_state.hpp"
 
-#include <chrono>
-
+#include "clock.hpp"
 #include "io/collision_io.hpp"
 #include "io/robot_loader.hpp"
 
 namespace sketchmimic::ui {
-
-namespace {
-
-double SteadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
-
 
 const char* SolveStateName(SolveState state) {
   switch (state) {

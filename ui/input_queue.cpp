@@ -2,8 +2,9 @@
 
 #include <imgui.h>
 
-#include <chrono>
 #include <set>
+
+#include "clock.hpp"
 
 namespace sketchmimic::ui {
 
@@ -28,7 +29,7 @@ void InputQueue::Pointer(double x, double y, double time) {
 }
 
 double InputQueue::Now() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() - origin_;
+  return SteadySeconds() - origin_;
 }
 
 std::vector<InputQueue::PointerSample> InputQueue::TakePointerSamples() {

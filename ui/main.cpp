@@ -5,12 +5,12 @@
 #include <imgui_impl_opengl3.h>
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <string>
 
 #include "app.hpp"
+#include "clock.hpp"
 #include "platform/platform.hpp"
 #include "render/gl.hpp"
 #include "io/png_io.hpp"
@@ -22,10 +22,6 @@ namespace {
 bool ParseSize(const std::string& text, int& width, int& height) {
   return std::sscanf(text.c_str(), "%dx%d", &width, &height) == 2 && width >= 64 && height >= 64 && width <= 8192 &&
          height <= 8192;
-}
-
-double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 struct EditorArgs {
@@ -130,7 +126,7 @@ int main(int argc, char** argv) {
   }
 
   int frame = 0, exit_code = 0;
-  const double start = WallSeconds();
+  const double start = SteadySeconds();
   input.set_time_origin(start);
   while (!platform->ShouldClose()) {
     platform->PollEvents();
@@ -144,7 +140,7 @@ int main(int argc, char** argv) {
     ImGui::NewFrame();
     const int fb_w = platform->framebuffer_width(), fb_h = platform->framebuffer_height();
     app.set_pointer_samples(input.TakePointerSamples());
-    app.Frame(fb_w, fb_h, script ? script->now() : WallSeconds() - start);
+    app.Frame(fb_w, fb_h, script ? script->now() : SteadySeconds() - start);
     ImGui::Render();
     app.RenderScene(fb_w, fb_h);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

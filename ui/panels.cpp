@@ -172,9 +172,9 @@ void App::RememberWidget(const char* label) {
   widget_rects_[label] = Eigen::Vector4d(lo.x, lo.y, hi.x, hi.y);
 }
 
-bool App::WidgetRect(const std::string& label, Eigen::Vector4d* rect) const {
-  auto it = widget_rects_.find(label);
-  if (it == widget_rects_.end()) return false;
+bool App::WidgetRect(const std::string& prefix, Eigen::Vector4d* rect) const {
+  auto it = widget_rects_.lower_bound(prefix);
+  if (it == widget_rects_.end() || it->first.rfind(prefix, 0) != 0) return false;
   *rect = it->second;
   return true;
 }
@@ -203,13 +203,12 @@ void App::PanelSolver() {
   slider("gamma (time)", doc.gamma, 0.0f, 10.0f, "%.3g");
   // As many control points as the stroke's turning needs, unless set.
   bool automatic = doc.control_points == 0;
+  const ResultView* shown = state_.view();
   if (ImGui::Checkbox("automatic control points", &automatic)) {
-    const ResultView* shown = state_.view();
     doc.control_points = automatic ? 0 : std::max(4, shown ? shown->result.metrics.control_points : 16);
     changed = true;
   }
   if (automatic) {
-    const ResultView* shown = state_.view();
     if (shown && shown->result.metrics.control_points > 0) {
       ImGui::SameLine();
       ImGui::TextDisabled("(%d)", shown->result.metrics.control_points);

@@ -3,11 +3,11 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "app.hpp"
+#include "clock.hpp"
 #include "colors.hpp"
 #include "plots.hpp"
 #include "shortcuts.hpp"
@@ -228,7 +228,7 @@ void App::OverlayViewport() {
   dl->AddText(ImVec2(x0 + 12, vp->Pos.y + 10), IM_COL32(235, 235, 235, 255), top.c_str());
   // F3: how long a frame takes (real time) and how long the last edit waited
   // for its result.
-  const double real = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  const double real = SteadySeconds();
   if (last_frame_real_ >= 0.0) frame_ms_ = 0.9 * frame_ms_ + 0.1 * 1e3 * (real - last_frame_real_);
   last_frame_real_ = real;
   if (show_timings_) {

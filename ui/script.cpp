@@ -2,22 +2,18 @@
 
 #include <imgui.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
 
 #include "app.hpp"
+#include "clock.hpp"
 #include "core/file_util.hpp"
 
 namespace sketchmimic::ui {
 
 namespace {
-
-double RealSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 int ButtonIndex(const std::string& name) {
   if (name == "right") return 1;
@@ -50,7 +46,7 @@ void ScriptPlayer::Fail(const Command& c, const std::string& why) {
 }
 
 void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
-  const double real = RealSeconds();
+  const double real = SteadySeconds();
   if (waiting_solve_ && last_frame_real_ >= 0) {
     solve_max_frame_ms_ = std::max(solve_max_frame_ms_, 1e3 * (real - last_frame_real_));
     ++solve_frames_;
@@ -87,14 +83,14 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
     }
     if (waiting_solve_) {
       if (app.solving()) {
-        if (RealSeconds() > real_deadline_) {
+        if (SteadySeconds() > real_deadline_) {
           error_ = source_ + ": the solve did not finish in time";
           finished_ = true;
         }
         break;
       }
       waiting_solve_ = false;
-      solve_wait_ms_ = 1e3 * (RealSeconds() - solve_wait_start_);
+      solve_wait_ms_ = 1e3 * (SteadySeconds() - solve_wait_start_);
     }
     if (commands_.empty()) {
       finished_ = true;
@@ -360,8 +356,8 @@ bool ScriptPlayer::CmdWaitSolve(App& app, ImGuiIO& io, const Command& c, std::is
   waiting_solve_ = true;
   solve_max_frame_ms_ = 0;
   solve_frames_ = 0;
-  solve_wait_start_ = RealSeconds();
-  real_deadline_ = RealSeconds() + timeout;
+  solve_wait_start_ = SteadySeconds();
+  real_deadline_ = SteadySeconds() + timeout;
   return false;
 }
 

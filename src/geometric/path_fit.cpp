@@ -147,6 +147,10 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   bool AccumulateHessian(ConstVec z, Add&& add) {
     ToControlPoints(z);
     Eigen::MatrixXd jtj(nq_, nq_), second(nq_, nq_);
+    const size_t nk = targets_.size();
+    linear_z_.resize(0);  // valid again only once every point is recorded
+    linear_p_.resize(colloc_.s.size() * nk);
+    linear_j_.resize(colloc_.s.size() * nk);
     for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
       const BSplineBasis::Values& v = colloc_.values[i];
       colloc_.Evaluate(cp_, i, &q_);
@@ -154,6 +158,8 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
       jtj.setZero();
       for (size_t k = 0; k < targets_.size(); ++k) {
         if (!PointJacobian(model_, data_, targets_[k].point, jacobian_).ok()) return false;
+        linear_p_[i * nk + k] = PointPosition(model_, data_, targets_[k].point);
+        linear_j_[i * nk + k] = jacobian_;
         const double w = 2.0 * weights_[i] * target_weight_[k];
         jtj.noalias() += w * (jacobian_.transpose() * jacobian_);
         if (exact_hessian_) {
@@ -166,6 +172,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
         for (int cb = 0; cb <= ca; ++cb) add(v.first + ca, v.first + cb, (v.value[ca] * v.value[cb]) * jtj);
       }
     }
+    linear_z_ = z;
     for (int a = 0; a < ncp_; ++a) {
       for (int b = std::max(0, a - 3); b <= a; ++b) {
         if (gram_(a, b) != 0.0) add(a, b, Eigen::MatrixXd((2.0 * alpha_ * gram_(a, b)) * Eigen::MatrixXd::Identity(nq_, nq_)));
@@ -208,28 +215,27 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     });
   }
 
+  // Uses the positions and Jacobians the last Derivatives call recorded at z
+  // (false, no correction, if it was at another point).
   bool StepCorrection(const Eigen::VectorXd& z, const Eigen::VectorXd& step, Eigen::VectorXd& c) override {
+    if (linear_z_.size() != z.size() || linear_z_ != z) return false;
     c.setZero(num_variables());
     ToControlPoints(z + step);
-    const Eigen::MatrixXd moved = cp_;
+    const size_t nk = targets_.size();
     Eigen::MatrixXd dp(ncp_, nq_);
     for (int a = 0; a < ncp_; ++a) dp.row(a) = step.segment(a * nq_, nq_).transpose();
-    ToControlPoints(z);
-    Eigen::VectorXd q1, dq;
-    std::vector<Eigen::Vector3d> p0(targets_.size());
+    Eigen::VectorXd dq;
     for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
       const BSplineBasis::Values& v = colloc_.values[i];
-      colloc_.Evaluate(moved, i, &q1);
-      if (!ForwardKinematics(model_, data_, q1).ok()) return false;
-      for (size_t k = 0; k < targets_.size(); ++k) p0[k] = PointPosition(model_, data_, targets_[k].point);
       colloc_.Evaluate(cp_, i, &q_);
       colloc_.Evaluate(dp, i, &dq);
       if (!ForwardKinematics(model_, data_, q_).ok()) return false;
       g_q_.setZero(nq_);
-      for (size_t k = 0; k < targets_.size(); ++k) {
-        if (!PointJacobian(model_, data_, targets_[k].point, jacobian_).ok()) return false;
-        const Eigen::Vector3d e2 = p0[k] - PointPosition(model_, data_, targets_[k].point) - jacobian_ * dq;
-        g_q_.noalias() += (2.0 * weights_[i] * target_weight_[k]) * (jacobian_.transpose() * e2);
+      for (size_t k = 0; k < nk; ++k) {
+        const Eigen::Matrix3Xd& jacobian = linear_j_[i * nk + k];
+        // The part of the residual's change along the step its linearization missed.
+        const Eigen::Vector3d e2 = PointPosition(model_, data_, targets_[k].point) - linear_p_[i * nk + k] - jacobian * dq;
+        g_q_.noalias() += (2.0 * weights_[i] * target_weight_[k]) * (jacobian.transpose() * e2);
       }
       for (int cc = 0; cc < BSplineBasis::kOrder; ++cc) c.segment((v.first + cc) * nq_, nq_) += v.value[cc] * g_q_;
     }
@@ -302,6 +308,11 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   double scale_ = 1.0;
   CollisionTerm* collision_ = nullptr;
   std::vector<bool> held_;
+  // Recorded by AccumulateHessian for StepCorrection: per collocation point
+  // and target, the point's position and Jacobian at linear_z_.
+  Eigen::VectorXd linear_z_;
+  std::vector<Eigen::Vector3d> linear_p_;
+  std::vector<Eigen::Matrix3Xd> linear_j_;
 };
 
 // The targets against the robot and the parameterization (target k follows sketch k).
@@ -489,6 +500,7 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
     const auto t0 = std::chrono::steady_clock::now();
     GeometricResult result;
     Eigen::MatrixXd initial;
+    const std::vector<bool> unused = UnusedJoints(model, targets);
     if (warm_start && warm_start->nq() == model.nq() && warm_start->basis.num_control_points() > 0) {
       result.path.basis = warm_start->basis;
       initial = ClampRowsToLimits(model, warm_start->control_points);
@@ -502,7 +514,6 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
       if (!cp.ok()) return cp.status();
       initial = *cp;
       const Eigen::VectorXd neutral = model.NeutralConfiguration();
-      const std::vector<bool> unused = UnusedJoints(model, targets);
       for (int j = 0; j < model.nq(); ++j) {
         if (unused[j]) initial.col(j).setConstant(neutral[j]);
       }
@@ -511,7 +522,7 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
                                                            : std::max(100, 8 * result.path.basis.num_control_points());
     PathFitProblem problem(model, targets, sketch, result.path.basis, initial, options.alpha, collocation,
                            options.hessian == HessianMode::kExact);
-    problem.Hold(UnusedJoints(model, targets));
+    problem.Hold(unused);
     {
       Eigen::VectorXd z0(problem.num_variables());
       problem.InitialPoint(z0);

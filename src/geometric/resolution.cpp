@@ -32,55 +32,46 @@ double Extent(const std::vector<MimicTarget>& targets) {
 
 }  // namespace
 
-ReachDiagnosis DiagnoseReach(const RobotModel& model, const std::vector<MimicTarget>& targets,
-                             const SketchParameterization& param, const JointPath& path, int samples) {
-  ReachDiagnosis d;
-  d.extent = Extent(targets);
+double ReachableRms(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                    const SketchParameterization& param, const JointPath& path, int samples) {
   RobotData data(model);
   IkOptions ik;
   ik.max_iterations = 60;
   ik.tolerance = 1e-4;
-  double path_sq = 0.0, reach_sq = 0.0, weight_sum = 0.0;
+  double weight_sum = 0.0, reach_sq = 0.0;
   for (const double w : param.weights()) weight_sum += w;
   for (int i = 0; i < samples; ++i) {
     const double s = samples > 1 ? static_cast<double>(i) / (samples - 1) : 0.0;
-    const Eigen::VectorXd q = path.Position(s);
-    if (!ForwardKinematics(model, data, q).ok()) continue;
     std::vector<IkTarget> goals;
     for (size_t k = 0; k < targets.size(); ++k) {
-      const Eigen::Vector3d goal = param.PositionAt(static_cast<int>(k), s);
-      const double w = param.weights()[k] / std::max(weight_sum, 1e-300);
-      path_sq += w * (PointPosition(model, data, targets[k].point) - goal).squaredNorm();
-      goals.push_back(IkTarget{targets[k].point, goal, w});
+      goals.push_back(IkTarget{targets[k].point, param.PositionAt(static_cast<int>(k), s),
+                               param.weights()[k] / std::max(weight_sum, 1e-300)});
     }
-    auto reached = SolveIk(model, data, goals, q, ik);
-    if (!reached.ok()) continue;
-    reach_sq += reached->error * reached->error;
+    auto reached = SolveIk(model, data, goals, path.Position(s), ik);
+    if (reached.ok()) reach_sq += reached->error * reached->error;
   }
-  d.path_rms = std::sqrt(path_sq / samples);
-  d.reach_rms = std::sqrt(reach_sq / samples);
-  return d;
+  return std::sqrt(reach_sq / std::max(samples, 1));
 }
 
 std::string ReachWarning(const RobotModel& model, const std::vector<MimicTarget>& targets,
                          const SketchParameterization& param, const JointPath& path, double geometric_mse) {
   const double rms = std::sqrt(geometric_mse), extent = Extent(targets);
   if (!(rms > std::max(0.01, 0.02 * extent))) return {};
-  const ReachDiagnosis d = DiagnoseReach(model, targets, param, path);
+  const double reach = ReachableRms(model, targets, param, path);
   const int count = path.basis.num_control_points();
   // Inverse kinematics gets to within a third of the path's distance: the
   // robot can follow the stroke, the path cannot bend often enough.
-  if (d.reach_rms < rms / 3.0) {
+  if (reach < rms / 3.0) {
     const int suggest = std::min(kMaxControlPoints, 2 * count);
     return StrFormat(
         "the path stays %.3g m (RMS) from the sketch, though the robot can reach it to %.3g m: %d control points "
         "are too few for this stroke (try %d)",
-        rms, d.reach_rms, count, suggest);
+        rms, reach, count, suggest);
   }
   if (!(rms > std::max(0.05, 0.1 * extent))) return {};
   return StrFormat("the robot stays %.3g m (RMS) from the sketch, which spans %.3g m: much of it is out of reach "
                    "(inverse kinematics gets no closer than %.3g m)",
-                   rms, extent, d.reach_rms);
+                   rms, extent, reach);
 }
 
 }  // namespace sketchmimic

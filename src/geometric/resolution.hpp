@@ -20,16 +20,10 @@ int AutomaticControlPoints(const std::vector<MimicTarget>& targets);
 inline constexpr int kMinAutomaticControlPoints = 16;
 inline constexpr int kMaxAutomaticControlPoints = 64;
 
-struct ReachDiagnosis {
-  double path_rms = 0.0;   ///< The path's distance from the sketch (m, RMS over the samples).
-  double reach_rms = 0.0;  ///< What inverse kinematics reaches at the same samples (m, RMS).
-  double extent = 0.0;     ///< The sketches' bounding-box diagonal (m).
-};
-
-/// At `samples` parameters: the path's distance from the sketch and, from
-/// the path's own configuration there, how close inverse kinematics gets.
-ReachDiagnosis DiagnoseReach(const RobotModel& model, const std::vector<MimicTarget>& targets,
-                             const SketchParameterization& param, const JointPath& path, int samples = 60);
+/// How close inverse kinematics gets to the sketch (m, RMS over `samples`
+/// parameters), started at each from the path's own configuration there.
+double ReachableRms(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                    const SketchParameterization& param, const JointPath& path, int samples = 60);
 
 /// A warning when the path stays far from its sketch (RMS over 2 % of the
 /// sketch's extent and over 1 cm): "out of reach" where the robot cannot get
