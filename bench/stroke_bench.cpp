@@ -10,6 +10,12 @@
 // refinement rounds, the collision rounds, the fit and whether the result
 // passed the 1 kHz checks. Then, per robot: median, 95th percentile and worst.
 //
+// --drawing also replays each stroke as the editor fits it while it is drawn
+// (SimulateDrawing): stage 1 on the growing stroke whenever the worker is
+// free, each fit grown from the one before, then the full solve at release.
+// It reports the release-to-result latency (the wait for a fit still running
+// at release plus the final solve) and the fit against the cold solve's.
+//
 //   build/bin/sketchmimic_stroke_bench [--robot planar4] [--repetitions 3]
 //                                      [--markdown docs/strokes_bench.md]
 #include <CLI/CLI.hpp>
@@ -26,6 +32,7 @@
 #include "io/collision_io.hpp"
 #include "io/robot_loader.hpp"
 #include "io/sketch_io.hpp"
+#include "solve/drawing_fit.hpp"
 #include "solve/sketch_solver.hpp"
 
 namespace sketchmimic {
@@ -43,6 +50,10 @@ struct Row {
   int refinements = 0, collision_rounds = 0;
   double rms = 0.0, duration = 0.0;
   bool feasible = false, clear = false, said_out_of_reach = false, said_too_few = false;
+  // --drawing
+  double drawn_latency_ms = NAN, drawn_rms = NAN, drawn_stage1_ms = NAN, drawn_stage2_ms = NAN;
+  int drawn_fits = 0, drawn_cold_fits = 0, drawn_stage1_iterations = 0;
+  bool drawn_feasible = false;
   std::string error;
 };
 
@@ -88,8 +99,55 @@ Expected<RobotSetup> LoadSetup(const std::string& urdf, bool collisions) {
   return s;
 }
 
+// The strokes as drawn up to `seconds` after their first sample.
+std::vector<MimicTarget> Prefix(const std::vector<MimicTarget>& targets, double seconds) {
+  std::vector<MimicTarget> out = targets;
+  for (MimicTarget& t : out) {
+    Sketch& s = t.stroke;
+    const double end = s.t.front() + seconds;
+    size_t n = 0;
+    while (n < s.t.size() && s.t[n] <= end) ++n;
+    s.t.resize(n);
+    s.x.resize(n);
+  }
+  return out;
+}
+
+// Stage 1 on the growing strokes whenever the (simulated) worker is free: a
+// fit that starts at sketch time t and takes d ms lets the next start at
+// t + max(d, one 60 Hz frame). At release (the strokes' end) the final solve
+// waits for the fit still running and grows from it.
+void SimulateDrawing(const std::vector<MimicTarget>& targets, const RobotSetup& setup, const SolveOptions& options,
+                     Row& row) {
+  constexpr double kFirstFit = 0.25, kFrame = 1.0 / 60.0;  // s of stroke before the first fit; one frame
+  double end = 0.0;
+  for (const MimicTarget& t : targets) end = std::max(end, t.stroke.duration());
+  DrawingFit fit;
+  double t = kFirstFit, finished = 0.0;
+  while (t < end) {
+    const auto t0 = Clock::now();
+    fit.Update(setup.model, Prefix(targets, t), options).ok();  // a failed fit keeps the one before
+    const double ms = Ms(t0, Clock::now());
+    finished = t + 1e-3 * ms;
+    t += std::max(1e-3 * ms, kFrame);
+  }
+  row.drawn_fits = fit.fits();
+  row.drawn_cold_fits = fit.cold_fits();
+  const auto t0 = Clock::now();
+  auto solver = fit.Finish(setup.model, targets);
+  if (!solver.ok()) return;
+  auto result = (*solver)->Solve(options);
+  if (!result.ok()) return;
+  row.drawn_latency_ms = 1e3 * std::max(0.0, finished - end) + Ms(t0, Clock::now());
+  row.drawn_rms = std::sqrt(result->metrics.geometric_mse);
+  row.drawn_stage1_ms = result->metrics.geometric_ms;
+  row.drawn_stage2_ms = result->metrics.timing_ms;
+  row.drawn_stage1_iterations = result->metrics.geometric_iterations;
+  row.drawn_feasible = result->metrics.feasible && result->metrics.collision_free();
+}
+
 Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup& setup, int repetitions,
-        int retunes) {
+        int retunes, bool drawing) {
   Row row;
   row.name = stroke.at("name");
   row.kind = stroke.at("kind");
@@ -158,6 +216,7 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
     }
     retune.push_back(Ms(t0, t1));
   }
+  if (drawing) SimulateDrawing(targets, setup, options, row);
   row.full_ms = Median(full);
   row.stage1_ms = Median(stage1);
   row.stage2_ms = Median(stage2);
@@ -202,11 +261,33 @@ std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
   return o.str();
 }
 
+// Solve while drawing, per robot (--drawing).
+std::string DrawingSummary(const std::string& robot, const std::vector<Row>& rows) {
+  std::vector<double> latency, speedup, rms_ratio, fits;
+  int good = 0, n = 0;
+  for (const Row& r : rows) {
+    if (!r.error.empty() || std::isnan(r.drawn_latency_ms)) continue;
+    ++n;
+    latency.push_back(r.drawn_latency_ms);
+    speedup.push_back(r.full_ms / r.drawn_latency_ms);
+    rms_ratio.push_back(r.drawn_rms / std::max(r.rms, 1e-9));
+    fits.push_back(r.drawn_fits);
+    good += r.drawn_feasible;
+  }
+  const auto worst = [](const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); };
+  std::ostringstream o;
+  o << "| " << robot << " | " << n << "/" << rows.size() << " | " << Fmt("%.1f", Median(latency)) << " / "
+    << Fmt("%.1f", Percentile95(latency)) << " / " << Fmt("%.1f", worst(latency)) << " | "
+    << Fmt("%.2f", Median(speedup)) << "x | " << Fmt("%.3f", Median(rms_ratio)) << " / " << Fmt("%.3f", worst(rms_ratio))
+    << " | " << Fmt("%.0f", Median(fits)) << " | " << good << "/" << n << " |\n";
+  return o.str();
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"Solve every stroke of bench/strokes/strokes.json and report speed per robot"};
   std::string root = SKETCHMIMIC_SOURCE_DIR, set, robot_filter, markdown, name_filter;
   int repetitions = 3, retunes = 5;
-  bool no_collision = false;
+  bool no_collision = false, drawing = false;
   app.add_option("--root", root, "Repository root");
   app.add_option("--set", set, "Stroke set (default ROOT/bench/strokes/strokes.json)");
   app.add_option("--robot", robot_filter, "Only robots whose URDF path contains this");
@@ -214,6 +295,7 @@ int Main(int argc, char** argv) {
   app.add_option("--repetitions", repetitions, "Full solves per stroke (median)")->check(CLI::PositiveNumber);
   app.add_option("--retunes", retunes, "beta/gamma re-tunes per stroke (median)")->check(CLI::PositiveNumber);
   app.add_flag("--no-collision", no_collision, "Check neither the floor nor self-collision");
+  app.add_flag("--drawing", drawing, "Also replay each stroke as the editor fits it while it is drawn");
   app.add_option("--markdown", markdown, "Also write the tables as markdown here");
   CLI11_PARSE(app, argc, argv);
   if (set.empty()) set = root + "/bench/strokes/strokes.json";
@@ -250,7 +332,7 @@ int Main(int argc, char** argv) {
       setups[urdf] = *s;
       order.push_back(urdf);
     }
-    Row row = Run(stroke, root, setups[urdf], repetitions, retunes);
+    Row row = Run(stroke, root, setups[urdf], repetitions, retunes, drawing);
     row.robot = urdf;
     const std::string checks = !row.error.empty() ? "ERROR " + row.error
                                : std::string(row.feasible ? "feasible" : "INFEASIBLE") +
@@ -261,6 +343,12 @@ int Main(int argc, char** argv) {
     std::printf("%-34s %-15s %4d %8.1f %8.1f %8.1f %8.1f %5d %4d %4d %9.4f %7.2f %s\n", name.c_str(),
                 row.kind.c_str(), row.control_points, row.full_ms, row.stage1_ms, row.stage2_ms, row.retune_ms, row.stage1_iterations, row.refinements,
                 row.collision_rounds, row.rms, row.duration, checks.c_str());
+    if (drawing) {
+      std::printf("%-34s drawn: %d fits while drawing (%d cold), release-to-result %.1f ms (stage 1 %.1f ms, %d its; stage 2 %.1f ms; cold %.1f ms), RMS %.4f (cold %.4f)%s\n",
+                  "", row.drawn_fits, row.drawn_cold_fits, row.drawn_latency_ms, row.drawn_stage1_ms, row.drawn_stage1_iterations,
+                  row.drawn_stage2_ms, row.full_ms, row.drawn_rms, row.rms,
+                  row.drawn_feasible ? "" : " NOT FEASIBLE/CLEAR");
+    }
     std::fflush(stdout);
     cases << "| " << name << " | " << row.kind << " | " << row.control_points << " | " << Fmt("%.1f", row.full_ms) << " | "
           << Fmt("%.1f", row.stage1_ms) << " / " << Fmt("%.1f", row.stage2_ms) << " | " << Fmt("%.1f", row.retune_ms)
@@ -273,6 +361,13 @@ int Main(int argc, char** argv) {
              "| stage 1 / 2 ms (medians) | stage-1 iterations (median) | ≤ 1 refinement round | collision rounds > 0 "
              "| 1 kHz checks | reachable strokes called out of reach |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& urdf : order) summary << Summary(urdf, by_robot[urdf]);
+  if (drawing) {
+    summary << "\nSolve while drawing (stage 1 on the growing stroke, the final solve grown from it):\n\n"
+               "| robot | replayed | release-to-result ms: median / p95 / worst | cold full solve / latency (median) "
+               "| RMS drawn / cold: median / worst | fits while drawing (median) | feasible and clear |\n"
+               "|---|---|---|---|---|---|---|\n";
+    for (const auto& urdf : order) summary << DrawingSummary(urdf, by_robot[urdf]);
+  }
   std::printf("\n%s", summary.str().c_str());
   if (!markdown.empty()) {
     std::ofstream out(markdown);

@@ -213,6 +213,7 @@ void App::Frame(int width, int height, double now) {
     RobotData data(*state_.model());
     (void)ForwardKinematics(*state_.model(), data, DisplayedConfiguration());
     viewport_.HandleMouse(state_, data, playback_, now, add_point_mode_, pointer_samples_);
+    if (viewport_.drawing()) state_.DrawingUpdate(viewport_.live_stroke());  // solve while drawing
   }
   HandleKeys();
   SyncRobot();

@@ -25,6 +25,11 @@ void EditorState::CommitEdit() {
   const bool weights_changed = !doc_.SameWeights(before);
   const bool previewed = preview_revision_ == revision_ && doc_.SameWeights(previewed_);
   preview_revision_ = 0;
+  // The solve this commit starts grows from the stroke's fits (RequestSolve).
+  struct EndDrawing {
+    bool& drawing;
+    ~EndDrawing() { drawing = false; }
+  } end_drawing{drawing_};
   if (!undo_.Commit(doc_)) return;
   // A slider released where its live preview last solved: that solve (shown,
   // or still running) is of this document already.
@@ -39,6 +44,33 @@ void EditorState::PreviewEdit() {
   ++revision_;
   preview_revision_ = revision_;
   RequestSolve(/*preview=*/true);
+}
+
+void EditorState::BeginDrawing() {
+  ++drawing_id_;
+  drawing_ = true;
+  drawing_samples_ = 0;
+}
+
+void EditorState::DrawingUpdate(const Sketch& live) {
+  constexpr double kFirstFit = 0.2;  // s of stroke before the first fit
+  if (!drawing_ || !robot_.model || doc_.active_point < 0 || live.size() < 3 || live.size() == drawing_samples_ ||
+      live.duration() < kFirstFit || live.Length() < 1e-3) {
+    return;
+  }
+  Document partial = doc_;
+  partial.points[partial.active_point].stroke = live;
+  SolveRequest request;
+  request.drawing = true;
+  request.drawing_id = drawing_id_;
+  request.model = robot_.model;  // stage 1 sees only the joint limits, which no setting scales
+  request.targets = partial.DrawnTargets();
+  request.options.geometric.alpha = doc_.alpha;
+  request.options.geometric.control_points = doc_.control_points;
+  request.options.geometric.collision = CollisionWorldForDocument();
+  request.submitted = SteadySeconds();
+  drawing_samples_ = live.size();
+  worker_.Submit(std::move(request));
 }
 
 void EditorState::Undo() {
@@ -153,6 +185,7 @@ void EditorState::RequestSolve(bool preview) {
   request.display_points = doc_.points;
   request.active_point = doc_.active_point;
   request.preview = preview;
+  request.drawing_id = drawing_ ? drawing_id_ : 0;
   request.submitted = SteadySeconds();
   state_ = SolveState::kSolving;
   worker_.Submit(std::move(request));
@@ -181,6 +214,7 @@ void EditorState::CancelSolve() {
 bool EditorState::Poll() {
   bool changed = false;
   while (auto outcome = worker_.Poll()) {
+    if (outcome->drawing) continue;  // a fit while drawing: nothing to show
     if (outcome->revision != revision_) {
       // Superseded by a newer edit. A live preview of a value the slider has
       // since left is still shown, newest first, but never as current: the

@@ -69,6 +69,13 @@ class EditorState {
   int previews_shown() const { return previews_shown_; }
   /// From the edit that asked for the shown result to its arrival (ms; 0: none yet).
   double latency_ms() const { return latency_ms_; }
+  /// Solve while drawing: a stroke of the active point has begun (BeginDrawing),
+  /// and `live` is it so far; the worker fits stage 1 to it when idle, and the
+  /// solve at release (CommitEdit) starts from those fits.
+  void BeginDrawing();
+  void DrawingUpdate(const Sketch& live);
+  /// Fits of the stroke being drawn, or of the last one.
+  int drawing_fits() const { return worker_.progress().drawing_fits.load(); }
   /// Solves the current document now (normally solves start by themselves).
   void RequestSolve(bool preview = false);
   /// Stops the running solve; the last good result stays.
@@ -122,6 +129,9 @@ class EditorState {
   uint64_t shown_preview_ = 0;    ///< Revision of the newest preview shown.
   int previews_shown_ = 0;
   double latency_ms_ = 0.0;
+  uint64_t drawing_id_ = 0;     ///< Counts the strokes begun.
+  bool drawing_ = false;        ///< A stroke is being drawn (its release solves grown).
+  size_t drawing_samples_ = 0;  ///< Samples of the live stroke at its last fit request.
   std::string message_;
 };
 

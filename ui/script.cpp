@@ -145,6 +145,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"drag_slider", &ScriptPlayer::CmdDragSlider},
       {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},
       {"expect_previews", &ScriptPlayer::CmdExpectPreviews},
+      {"expect_drawing_fits", &ScriptPlayer::CmdExpectDrawingFits},
       {"quit", &ScriptPlayer::CmdQuit},
   };
   std::istringstream in(c.text);

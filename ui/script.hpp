@@ -118,6 +118,7 @@ class ScriptPlayer {
   // script_live.cpp: the live slider.
   bool CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectDrawingFits(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectStrokeSamples(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   std::pair<float, float> MotionAt(double t) const;  ///< Position along the drag's waypoints.
   void PushPointerSamples();                         ///< The drag's moves since the last frame.

@@ -60,6 +60,26 @@ bool ScriptPlayer::CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, st
   return true;
 }
 
+// expect_drawing_fits N: at least N stage-1 fits ran while the last stroke was
+// drawn, and the result shown (solved after its release) started from them.
+// Prints the release-to-result latency.
+bool ScriptPlayer::CmdExpectDrawingFits(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  int at_least = 0;
+  if (!(in >> at_least)) return Fail(c, "expect_drawing_fits needs N"), true;
+  const EditorState& state = app.state();
+  const ResultView* view = state.view();
+  const int fits = state.drawing_fits();
+  const bool grown = view && view->result.metrics.geometric_grown;
+  std::printf("solve while drawing: %d fits while the stroke was drawn; release to result %.1f ms "
+              "(stage 1 %.1f ms, %d iterations, %s; stage 2 %.1f ms)\n",
+              fits, state.latency_ms(), view ? view->result.metrics.geometric_ms : 0.0,
+              view ? view->result.metrics.geometric_iterations : 0, grown ? "grown from them" : "NOT grown",
+              view ? view->result.metrics.timing_ms : 0.0);
+  if (fits < at_least) Fail(c, "only " + std::to_string(fits) + " fits while drawing, expected " + std::to_string(at_least));
+  else if (!grown) Fail(c, "the result did not start from the fits made while drawing");
+  return true;
+}
+
 bool ScriptPlayer::CmdExpectStrokeSamples(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   size_t at_least = 0;
   if (!(in >> at_least)) return Fail(c, "expect_stroke_samples needs N"), true;

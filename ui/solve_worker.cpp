@@ -18,7 +18,8 @@ SolveWorker::~SolveWorker() {
 void SolveWorker::Submit(SolveRequest request) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    const bool keep_running = request.preview && running_preview_;
+    if (request.drawing && ((running_ && !running_drawing_) || (pending_ && !pending_->drawing))) return;
+    const bool keep_running = (request.preview && running_preview_) || (request.drawing && running_drawing_);
     pending_ = std::move(request);
     if (running_ && !keep_running) running_stop_.RequestStop();
   }
@@ -58,6 +59,11 @@ void SolveWorker::Run() {
       stop = running_stop_.token();
       running_ = true;
       running_preview_ = request.preview;
+      running_drawing_ = request.drawing;
+    }
+    if (request.drawing) {
+      FitWhileDrawing(request, stop);
+      continue;
     }
     progress_.revision = request.revision;
     progress_.iteration = 0;
@@ -67,8 +73,12 @@ void SolveWorker::Run() {
     outcome.revision = request.revision;
     outcome.preview = request.preview;
     outcome.submitted = request.submitted;
-    if (!solver_ || solver_targets_revision_ != request.targets_revision) {
-      auto created = SketchSolver::Create(request.model, request.targets);
+    // The stroke just drawn starts from its fits while it was drawn.
+    const bool grown = request.drawing_id != 0 && drawing_fit_ && drawing_fit_id_ == request.drawing_id;
+    if (!solver_ || solver_targets_revision_ != request.targets_revision || grown) {
+      auto created = grown ? drawing_fit_->Finish(request.model, request.targets)
+                           : SketchSolver::Create(request.model, request.targets);
+      drawing_fit_.reset();
       if (created.ok()) {
         solver_ = std::move(created).value();
         solver_targets_revision_ = request.targets_revision;
@@ -108,6 +118,27 @@ void SolveWorker::Run() {
     }
     idle_.notify_all();
   }
+}
+
+void SolveWorker::FitWhileDrawing(const SolveRequest& request, const StopToken& stop) {
+  if (!drawing_fit_ || drawing_fit_id_ != request.drawing_id) {
+    drawing_fit_ = std::make_unique<DrawingFit>();
+    drawing_fit_id_ = request.drawing_id;
+    progress_.drawing_fits = 0;
+  }
+  SolveOutcome outcome;
+  outcome.revision = request.revision;
+  outcome.drawing = true;
+  outcome.submitted = request.submitted;
+  // A failed or stopped fit keeps the one before; the solve at release says what is wrong.
+  outcome.status = drawing_fit_->Update(request.model, request.targets, request.options, stop);
+  progress_.drawing_fits = drawing_fit_->fits();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    outcomes_.push_back(std::move(outcome));
+    running_ = false;
+  }
+  idle_.notify_all();
 }
 
 }  // namespace sketchmimic::ui

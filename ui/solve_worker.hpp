@@ -16,6 +16,7 @@
 
 #include "core/progress.hpp"
 #include "result_view.hpp"
+#include "solve/drawing_fit.hpp"
 #include "solve/sketch_solver.hpp"
 
 namespace sketchmimic::ui {
@@ -38,11 +39,19 @@ struct SolveRequest {
   /// coming while the value moves.
   bool preview = false;
   double submitted = 0.0;  ///< Steady-clock seconds when the edit asked for it (latency readout).
+  /// Solve while drawing: stage 1 alone on the strokes drawn so far, one
+  /// still being drawn (DrawingFit). It runs only on an otherwise idle
+  /// worker: it never stops or replaces a solve, and a solve stops it.
+  bool drawing = false;
+  /// The stroke being drawn (nonzero): a solve with the drawing's id starts
+  /// its stage 1 from that drawing's last fit.
+  uint64_t drawing_id = 0;
 };
 
 struct SolveOutcome {
   uint64_t revision = 0;
   bool preview = false;  ///< Of a live preview (SolveRequest::preview).
+  bool drawing = false;  ///< Of a fit while drawing (no result to show).
   double submitted = 0.0;  ///< SolveRequest::submitted.
   Status status;
   std::optional<SolveResult> result;
@@ -56,6 +65,7 @@ struct SolveProgress {
   std::atomic<int> iteration{0};
   std::atomic<double> objective{0.0};
   std::atomic<double> infeasibility{0.0};
+  std::atomic<int> drawing_fits{0};  ///< Fits of the stroke being drawn, or last drawn.
 };
 
 class SolveWorker {
@@ -66,7 +76,8 @@ class SolveWorker {
   SolveWorker& operator=(const SolveWorker&) = delete;
 
   /// Queues a request, replacing any pending one and stopping the running one
-  /// (unless both are previews: the running one then finishes first).
+  /// (unless both are previews: the running one then finishes first). A
+  /// drawing fit is dropped when a solve is running or pending.
   void Submit(SolveRequest request);
   /// Stops the running solve and drops any pending request.
   void Cancel();
@@ -78,6 +89,7 @@ class SolveWorker {
 
  private:
   void Run();
+  void FitWhileDrawing(const SolveRequest& request, const StopToken& stop);
 
   std::mutex mutex_;
   std::condition_variable wake_;
@@ -87,11 +99,15 @@ class SolveWorker {
   StopSource running_stop_;
   bool running_ = false;
   bool running_preview_ = false;
+  bool running_drawing_ = false;
   bool quit_ = false;
   SolveProgress progress_;
   // Worker-owned: the solver of the last targets, kept for warm starts.
   std::unique_ptr<SketchSolver> solver_;
   uint64_t solver_targets_revision_ = 0;
+  // Worker-owned: the fits of the stroke being drawn.
+  std::unique_ptr<DrawingFit> drawing_fit_;
+  uint64_t drawing_fit_id_ = 0;
   std::thread thread_;
 };
 

@@ -93,6 +93,7 @@ void Viewport::StartStroke(EditorState& state, int link, const Eigen::Vector3d& 
   live_stroke_.t.push_back(0.0);
   live_stroke_.x.push_back(world);
   gesture_ = Gesture::kDrawing;
+  state.BeginDrawing();
 }
 
 void Viewport::ContinueGesture(EditorState& state, const Ray& ray, Playback& playback, double now) {

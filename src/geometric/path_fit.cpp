@@ -48,6 +48,8 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   }
 
   int num_variables() const override { return ncp_ * nq_; }
+  /// The objective's scale: 1 / (f_g + alpha f_c) at the initial point.
+  double scale() const { return scale_; }
   Eigen::VectorXd LowerBounds() const {
     Eigen::VectorXd l(num_variables()), u(num_variables()), gl, gu;
     Bounds(l, u, gl, gu);
@@ -389,10 +391,13 @@ Expected<Eigen::VectorXd> SolveByNewton(PathFitProblem& problem, const Geometric
   BoundedNewtonOptions bn;
   bn.max_iterations = options.max_iterations;
   bn.gradient_tolerance = options.tolerance;
+  bn.reference_gradient = options.reference_gradient * problem.scale();
   const BoundedNewtonResult solved = SolveBoundedNewton(problem, z0, problem.LowerBounds(), problem.UpperBounds(), bn,
                                                         SolveStage::kGeometric, progress, stop);
   result.solve_ms = Ms(ts);
   result.iterations = solved.iterations;
+  result.reference_gradient =
+      options.reference_gradient > 0.0 ? options.reference_gradient : solved.first_gradient / problem.scale();
   result.status = solved.status == BoundedNewtonStatus::kConverged ? PathFitStatus::kConverged
                                                                     : PathFitStatus::kIterationLimit;
   if (solved.status == BoundedNewtonStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
@@ -455,11 +460,14 @@ Expected<Eigen::VectorXd> KeepClear(PathFitProblem& problem, CollisionTerm& term
   constexpr double kTolerance = 1e-4;  // metres below the margin still counted as keeping it
   constexpr double kMaxWeight = 1e10;
   PathClearance clearance = term.Clearance(problem.ControlPoints(z));
+  // Each round starts warm: it converges as far as the first solve did.
+  GeometricOptions round = options;
+  round.reference_gradient = result.reference_gradient;
   while (clearance.distance < term.margin() - kTolerance && term.weight() * 10.0 <= kMaxWeight) {
     term.set_weight(term.weight() * 10.0);
     GeometricResult inner;
     problem.SetInitialPoint(z);
-    auto solved = SolveOnce(problem, options, inner, progress, stop);
+    auto solved = SolveOnce(problem, round, inner, progress, stop);
     if (!solved.ok()) return solved.status();
     z = *solved;
     result.iterations += inner.iterations;
@@ -477,9 +485,8 @@ Expected<Eigen::VectorXd> KeepClear(PathFitProblem& problem, CollisionTerm& term
   return z;
 }
 
-// Joints on no mimicked point's chain from the root (a humanoid's legs and
-// other arm under one hand's stroke): they cost only smoothness (and the
-// slide along the null space they add), so they are held at the neutral pose.
+}  // namespace
+
 std::vector<bool> UnusedJoints(const RobotModel& model, const std::vector<MimicTarget>& targets) {
   std::vector<bool> unused(model.nq(), true);
   for (const MimicTarget& t : targets) {
@@ -489,7 +496,13 @@ std::vector<bool> UnusedJoints(const RobotModel& model, const std::vector<MimicT
   return unused;
 }
 
-}  // namespace
+BSplineBasis PathBasis(const std::vector<MimicTarget>& targets, const SketchParameterization& sketch,
+                       const GeometricOptions& options) {
+  const int count =
+      options.control_points == kAutomaticControlPoints ? AutomaticControlPoints(targets) : options.control_points;
+  return options.curvature_knots ? CurvatureBasedBasis(sketch.curves(), count, options.knots)
+                                 : BSplineBasis::Uniform(count);
+}
 
 Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                   const SketchParameterization& sketch, const GeometricOptions& options,
@@ -505,10 +518,7 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
       result.path.basis = warm_start->basis;
       initial = ClampRowsToLimits(model, warm_start->control_points);
     } else {
-      const int count =
-          options.control_points == kAutomaticControlPoints ? AutomaticControlPoints(targets) : options.control_points;
-      result.path.basis = options.curvature_knots ? CurvatureBasedBasis(sketch.curves(), count, options.knots)
-                                                  : BSplineBasis::Uniform(count);
+      result.path.basis = PathBasis(targets, sketch, options);
       auto cp = InitialControlPoints(model, targets, sketch, result.path.basis, options.ik_seeds, options.seed,
                                      options.collision.get());
       if (!cp.ok()) return cp.status();

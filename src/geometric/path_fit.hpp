@@ -64,6 +64,10 @@ struct GeometricOptions {
   std::vector<double> collision_points;
   /// The clearance penalty's first weight (raised tenfold until the margin holds).
   double collision_weight = 1e3;
+  /// Stage 1's tolerance is relative to this projected gradient of f_g +
+  /// alpha f_c (0: the start's). A warm start passes its cold fit's
+  /// (GeometricResult::reference_gradient) so it stops as early as that did.
+  double reference_gradient = 0.0;
 
   bool operator==(const GeometricOptions& other) const = default;
 };
@@ -85,6 +89,9 @@ struct GeometricResult {
   double smoothness = 0.0;         ///< f_c.
   double initial_geometric_error = 0.0;
   int iterations = 0;
+  /// The projected gradient (max norm, unscaled) the tolerance was relative
+  /// to: the start's for a cold fit, the one passed in for a warm start.
+  double reference_gradient = 0.0;
   double init_ms = 0.0;            ///< Knots and IK-seeded initial path.
   double solve_ms = 0.0;           ///< The solver (bounded Newton or Ipopt).
   PathFitStatus status = PathFitStatus::kConverged;
@@ -106,6 +113,15 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
                                   const SketchParameterization& sketch, const GeometricOptions& options,
                                   const JointPath* warm_start = nullptr, const ProgressCallback& progress = {},
                                   const StopToken& stop = {});
+
+/// The knots stage 1 puts on these strokes: curvature-based (or uniform) with
+/// the configured count, or the automatic count (AutomaticControlPoints).
+BSplineBasis PathBasis(const std::vector<MimicTarget>& targets, const SketchParameterization& sketch,
+                       const GeometricOptions& options);
+
+/// Joints on no mimicked point's chain from the root (a humanoid's legs and
+/// other arm under one hand's stroke): stage 1 holds them at the neutral pose.
+std::vector<bool> UnusedJoints(const RobotModel& model, const std::vector<MimicTarget>& targets);
 
 /// The stage-1 objective f_g + alpha f_c, its gradient and its (dense) exact or
 /// Gauss-Newton Hessian at a path's control points (for tests and diagnostics).

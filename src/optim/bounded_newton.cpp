@@ -154,7 +154,10 @@ BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::
       held[i] = at_lower || at_upper;
       if (!held[i]) pg = std::max(pg, std::abs(g[i]));
     }
-    if (first_pg < 0.0) first_pg = std::max(pg, 1e-300);
+    if (first_pg < 0.0) {
+      result.first_gradient = pg;
+      first_pg = options.reference_gradient > 0.0 ? options.reference_gradient : std::max(pg, 1e-300);
+    }
     if (progress) progress(ProgressReport{stage, it, f, 0.0, {}});
     if (pg <= options.gradient_tolerance * first_pg || stalled >= 2) {
       result.status = BoundedNewtonStatus::kConverged;

@@ -75,6 +75,11 @@ class BandedObjective {
 struct BoundedNewtonOptions {
   int max_iterations = 200;
   double gradient_tolerance = 1e-9;  ///< On the projected gradient, relative to the first one.
+  /// The projected gradient gradient_tolerance is relative to (0: the first
+  /// one). A warm start passes its cold solve's: relative to its own, already
+  /// small first gradient it would have to converge far tighter than the
+  /// cold solve did.
+  double reference_gradient = 0.0;
   double objective_tolerance = 1e-12;///< Stop when f decreases less than this (relative) twice running.
   /// The second-order correction (BandedObjective::StepCorrection) is kept
   /// when no longer than this times the step (0: never corrected).
@@ -94,6 +99,7 @@ struct BoundedNewtonResult {
   Eigen::VectorXd z;
   double objective = 0.0;
   int iterations = 0;
+  double first_gradient = 0.0;  ///< Projected gradient (max norm) at the start.
   BoundedNewtonStatus status = BoundedNewtonStatus::kIterationLimit;
 };
 

@@ -39,6 +39,8 @@ struct SolveMetrics {
   int timing_refinements = 0;
   int control_points = 0;       ///< Of the path stage 1 fitted (chosen automatically unless set).
   bool geometric_warm = false, timing_warm = false;
+  /// Stage 1 started from the fit of the stroke's first part (solve while drawing).
+  bool geometric_grown = false;
   PathFitStatus geometric_status = PathFitStatus::kConverged;  ///< How stage 1's solver ended.
   TimingStatus timing_status = TimingStatus::kConverged;       ///< How stage 2's last solve ended.
   bool jerk_limited = false;        ///< Stage 2 held jerk limits (continuous acceleration).

@@ -2,8 +2,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "core/guard.hpp"
+#include "geometric/grow_path.hpp"
 #include "geometric/resolution.hpp"
 #include "solve/collision_check.hpp"
 
@@ -52,6 +54,17 @@ Expected<std::unique_ptr<SketchSolver>> SketchSolver::Create(std::shared_ptr<con
   });
 }
 
+void SketchSolver::GrowFrom(const SketchSolver& earlier) {
+  if (!earlier.geometric_ || earlier.model_->nq() != model_->nq()) return;
+  grow_path_ = std::make_unique<JointPath>(earlier.geometric_->path);
+  grow_param_ = std::make_unique<SketchParameterization>(earlier.param_);
+  grow_reference_ = earlier.geometric_->reference_gradient;
+}
+
+double SketchSolver::path_objective() const {
+  return geometric_ ? geometric_->objective : std::numeric_limits<double>::infinity();
+}
+
 void SketchSolver::Reset() {
   last_geometric_.reset();
   last_timing_.reset();
@@ -71,9 +84,24 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
   if (!extra_collision_points_.empty() && geometric_) {
     geometric.collision_weight = std::max(geometric.collision_weight, geometric_->collision_weight);
   }
-  auto fitted = FitPath(*model_, targets_, param_, geometric, warm ? &geometric_->path : nullptr, progress, stop);
+  // Grown from the fit of the stroke's first part: its knots and count are
+  // this stroke's, its configurations the earlier path's where they overlap.
+  std::unique_ptr<JointPath> grown;
+  if (!warm && grow_path_) {
+    const BSplineBasis basis = PathBasis(targets_, param_, options.geometric);
+    auto cp = GrowControlPoints(*model_, targets_, param_, basis, *grow_path_, *grow_param_);
+    if (cp.ok()) grown = std::make_unique<JointPath>(JointPath{basis, std::move(cp).value()});
+    grow_path_.reset();
+    grow_param_.reset();
+  }
+  const JointPath* start = warm ? &geometric_->path : grown.get();
+  // A warm or grown start converges as far as the cold fit it comes from.
+  if (warm) geometric.reference_gradient = geometric_->reference_gradient;
+  if (grown) geometric.reference_gradient = grow_reference_;
+  auto fitted = FitPath(*model_, targets_, param_, geometric, start, progress, stop);
   if (!fitted.ok()) return fitted.status();
   geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
+  grown_ = grown != nullptr;
   ++path_revision_;
   last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
   geometric_mse_ = GeometricMse(*model_, targets_, param_, geometric_->path);
@@ -82,6 +110,18 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
   ms = Ms(tg);
   timing_solver_.reset();
   return geometric_->iterations;
+}
+
+Expected<int> SketchSolver::FitPathOnly(const SolveOptions& options, const ProgressCallback& progress,
+                                        const StopToken& stop) {
+  return GuardApi("fitting the path", [&]() -> Expected<int> {
+    SM_RETURN_IF_ERROR(CheckPlannable(*model_));
+    SM_RETURN_IF_ERROR(ValidateSolveOptions(options));
+    const bool warm = geometric_ && last_geometric_ && SameGeometryExceptAlpha(*last_geometric_, options.geometric);
+    if (warm && last_geometric_->alpha == options.geometric.alpha) return 0;
+    double ms = 0.0;
+    return RunStageOne(options, warm, progress, stop, ms);
+  });
 }
 
 Status SketchSolver::PrepareStageTwo(const SolveOptions& options) {
@@ -145,6 +185,7 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     m.total_ms = Ms(t0);
     m.geometric_iterations = geometric_iterations;
     m.geometric_warm = !reuse_path && warm_path;
+    m.geometric_grown = grown_;
     m.timing_warm = reuse_timing;
     return result;
   });

@@ -3,6 +3,8 @@
 //  * only beta or gamma changed: stage 2 re-runs from its previous solution;
 //  * alpha changed: stage 1 re-runs from the previous control points;
 //  * anything else: a full solve.
+// A solver of a stroke that grew while it was drawn can start its stage 1
+// from the solver of the stroke's first part (GrowFrom) instead of IK.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +47,20 @@ class SketchSolver {
   /// Solves, reusing earlier work where the options allow (see above).
   Expected<SolveResult> Solve(const SolveOptions& options, const ProgressCallback& progress = {},
                               const StopToken& stop = {});
+  /// Stage 1 alone (the editor fits a stroke while it is drawn); the path
+  /// stays cached, so a Solve with the same options only times it. Returns
+  /// stage 1's iterations.
+  Expected<int> FitPathOnly(const SolveOptions& options, const ProgressCallback& progress = {},
+                            const StopToken& stop = {});
+  /// The next stage 1 without a cached path starts from `earlier`'s path, a
+  /// fit of the first part of these strokes, continued by IK along the rest
+  /// (GrowControlPoints), instead of the IK seeds. Nothing happens if
+  /// `earlier` has no path for this robot.
+  void GrowFrom(const SketchSolver& earlier);
+  bool has_path() const { return geometric_ != nullptr; }
+  /// Stage 1's objective f_g + alpha f_c of the cached path (infinity: none).
+  double path_objective() const;
+
   /// Drops cached stages: the next Solve is a full solve.
   void Reset();
 
@@ -78,6 +94,11 @@ class SketchSolver {
   uint64_t gave_way_path_ = ~uint64_t{0};       ///< Path revision gave_way_ was computed for.
   std::string gave_way_;                        ///< GaveWayWarning of that path.
   std::string reach_warning_;                   ///< ReachWarning of the current path.
+  // GrowFrom's path and the parameterization it was fitted on (used once).
+  std::unique_ptr<JointPath> grow_path_;
+  std::unique_ptr<SketchParameterization> grow_param_;
+  double grow_reference_ = 0.0;  ///< Its fit's GeometricResult::reference_gradient.
+  bool grown_ = false;                          ///< The cached path was grown (metrics).
 };
 
 }  // namespace sketchmimic

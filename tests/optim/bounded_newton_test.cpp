@@ -166,5 +166,33 @@ TEST(BoundedNewton, SecondOrderCorrectionFollowsACurvedValley) {
   EXPECT_LT(iterations[1], iterations[0]) << "with the correction " << iterations[1] << ", without " << iterations[0];
 }
 
+// A warm start near the minimum stops at the tolerance relative to the cold
+// solve's first gradient, not its own far smaller one (the editor's re-fits
+// while drawing took 45-100 iterations for a stroke 17 ms longer without it).
+TEST(BoundedNewton, AWarmStartConvergesAsFarAsTheColdSolveItComesFrom) {
+  const Eigen::Vector2d lo(-5.0, -5.0), hi(5.0, 5.0);
+  Rosenbrock f(true);
+  BoundedNewtonOptions options;
+  options.max_iterations = 500;
+  options.gradient_tolerance = 1e-6;
+  const BoundedNewtonResult cold =
+      SolveBoundedNewton(f, Eigen::Vector2d(-1.2, 1.0), lo, hi, options, SolveStage::kGeometric, {}, {});
+  ASSERT_EQ(cold.status, BoundedNewtonStatus::kConverged);
+  EXPECT_GT(cold.first_gradient, 1.0);
+  const Eigen::Vector2d near(1.0 + 1e-4, 1.0 + 3e-4);
+  const BoundedNewtonResult own =
+      SolveBoundedNewton(f, Eigen::VectorXd(near), lo, hi, options, SolveStage::kGeometric, {}, {});
+  options.reference_gradient = cold.first_gradient;
+  const BoundedNewtonResult referred =
+      SolveBoundedNewton(f, Eigen::VectorXd(near), lo, hi, options, SolveStage::kGeometric, {}, {});
+  ASSERT_EQ(referred.status, BoundedNewtonStatus::kConverged);
+  EXPECT_LT(referred.iterations, own.iterations);
+  // It still meets the cold solve's tolerance.
+  Eigen::VectorXd g(2);
+  BandMatrix h(2, 1);
+  ASSERT_TRUE(f.Derivatives(referred.z, g, h));
+  EXPECT_LE(g.cwiseAbs().maxCoeff(), 1e-6 * cold.first_gradient);
+}
+
 }  // namespace
 }  // namespace sketchmimic

@@ -258,6 +258,24 @@ TEST_F(Editor, AStrokeDrawnAtTenFramesPerSecondKeepsEveryPointerMove) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Solve while drawing (issue 13): stage 1 runs on the growing stroke while it
+// is drawn, and the solve after the release starts from those fits. The test
+// prints the release-to-result latency (a figure, not a pass mark: it depends
+// on the machine; docs/performance.md has the stroke set's).
+TEST_F(Editor, AStrokeIsFittedWhileItIsDrawnAndTheReleaseSolveStartsFromThat) {
+  const std::string script = Path("drawing.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "stroke tip 2.0 -60 -40 -120 0 -60 40 0 0 -60 -40 -120 0\n"
+                           "wait_solve 120\n"
+                           "expect_drawing_fits 5\n"
+                           "expect_status none\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::printf("%s", r.out.c_str());
+}
+
 // F3 shows the frame time and the edit-to-result latency (issue 13), and hides them.
 TEST_F(Editor, F3TogglesTheTimingReadout) {
   const std::string script = Path("f3.txt");

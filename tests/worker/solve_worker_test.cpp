@@ -79,6 +79,56 @@ TEST(SolveWorker, SliderDragOfManyRequestsEndsWithTheLast) {
   EXPECT_TRUE(outcomes.back().result->metrics.feasible);
 }
 
+// A drawing fit of the stroke's first `seconds`.
+SolveRequest DrawingRequest(double seconds) {
+  SolveRequest r = LoopsRequest(0);
+  Sketch& s = r.targets[0].stroke;
+  size_t n = 0;
+  while (n < s.t.size() && s.t[n] <= s.t.front() + seconds) ++n;
+  s.t.resize(n);
+  s.x.resize(n);
+  r.drawing = true;
+  r.drawing_id = 5;
+  return r;
+}
+
+// Solve while drawing: fits of the growing stroke while the worker is free,
+// never in place of a solve; the solve at release grows from them.
+TEST(SolveWorker, FitsWhileDrawingNeverDisplaceASolveAndSeedTheRelease) {
+  SolveWorker worker;
+  worker.Submit(LoopsRequest(1));
+  while (!worker.progress().busy.load()) std::this_thread::yield();
+  worker.Submit(DrawingRequest(1.0));  // dropped: a solve is running
+  worker.WaitIdle();
+  auto outcomes = Drain(worker);
+  ASSERT_EQ(outcomes.size(), 1u);
+  EXPECT_FALSE(outcomes[0].drawing);
+  EXPECT_TRUE(outcomes[0].result.has_value());
+  for (double t = 0.5; t < 2.9; t += 0.2) {
+    worker.Submit(DrawingRequest(t));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    (void)worker.progress().drawing_fits.load();
+  }
+  worker.WaitIdle();
+  outcomes = Drain(worker);
+  ASSERT_FALSE(outcomes.empty());
+  for (const auto& o : outcomes) {
+    EXPECT_TRUE(o.drawing);
+    EXPECT_FALSE(o.result.has_value()) << "a fit while drawing has no result to show";
+  }
+  EXPECT_GE(worker.progress().drawing_fits.load(), 1);
+  SolveRequest release = LoopsRequest(2);
+  release.targets_revision = 2;
+  release.drawing_id = 5;
+  worker.Submit(release);
+  worker.WaitIdle();
+  outcomes = Drain(worker);
+  ASSERT_EQ(outcomes.size(), 1u);
+  ASSERT_TRUE(outcomes[0].result.has_value()) << outcomes[0].status.message();
+  EXPECT_TRUE(outcomes[0].result->metrics.geometric_grown);
+  EXPECT_TRUE(outcomes[0].result->metrics.feasible);
+}
+
 TEST(SolveWorker, CancelStopsTheSolveAndDropsThePendingOne) {
   SolveWorker worker;
   worker.Submit(LoopsRequest(1));

@@ -1,0 +1,117 @@
+// Solve while drawing (issue 13): stage 1 fitted to a stroke as it grows,
+// each fit started from the one before, and the solve at release started
+// from the last fit.
+#include "solve/drawing_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include "geometric/grow_path.hpp"
+#include "geometric/path_fit.hpp"
+#include "support/examples.hpp"
+#include "support/test_support.hpp"
+
+namespace sketchmimic {
+namespace {
+
+// The stroke as drawn up to `seconds`.
+MimicTarget Prefix(const MimicTarget& target, double seconds) {
+  MimicTarget out = target;
+  size_t n = 0;
+  while (n < out.stroke.t.size() && out.stroke.t[n] <= out.stroke.t.front() + seconds) ++n;
+  out.stroke.t.resize(n);
+  out.stroke.x.resize(n);
+  return out;
+}
+
+SolveOptions Defaults() {
+  SolveOptions o;  // the CLI's weights, the automatic control-point count
+  o.geometric.alpha = 1e-8;
+  o.timing.beta = 1.0;
+  o.timing.gamma = 0.01;
+  return o;
+}
+
+// Where the earlier (shorter) sketch covers a time, the grown path puts the
+// point where the earlier path did; beyond, IK follows the new part.
+TEST(GrowPath, KeepsTheEarlierFitAndFollowsTheNewPart) {
+  auto ex = testing::Planar4Loops();
+  const MimicTarget whole{ex.targets[0].point, ex.sketch, 1.0};
+  const std::vector<MimicTarget> part = {Prefix(whole, 2.0)};
+  auto part_param = ParameterizeTargets(part);
+  ASSERT_TRUE(part_param.ok());
+  auto earlier = FitPath(*ex.model, part, *part_param, Defaults().geometric);
+  ASSERT_TRUE(earlier.ok()) << earlier.status().message();
+  auto param = ParameterizeTargets({whole});
+  ASSERT_TRUE(param.ok());
+  const BSplineBasis basis = PathBasis({whole}, *param, Defaults().geometric);
+  auto cp = GrowControlPoints(*ex.model, {whole}, *param, basis, earlier->path, *part_param);
+  ASSERT_TRUE(cp.ok()) << cp.status().message();
+  const JointPath grown{basis, *cp};
+  RobotData a(*ex.model), b(*ex.model);
+  double worst_kept = 0.0, worst_new = 0.0;
+  for (int i = 0; i <= 200; ++i) {
+    const double s = i / 200.0;
+    const double time = param->TimeAt(s);
+    ASSERT_TRUE(ForwardKinematics(*ex.model, a, grown.Position(s)).ok());
+    const Eigen::Vector3d x = PointPosition(*ex.model, a, whole.point);
+    if (time < 1.9) {
+      ASSERT_TRUE(ForwardKinematics(*ex.model, b, earlier->path.Position(part_param->ParameterAtTime(time))).ok());
+      worst_kept = std::max(worst_kept, (x - PointPosition(*ex.model, b, whole.point)).norm());
+    } else if (time > 2.1) {
+      worst_new = std::max(worst_new, (x - param->PositionAt(0, s)).norm());
+    }
+  }
+  // The loops span about 3 m; 16-26 control points fitted by least squares.
+  EXPECT_LT(worst_kept, 0.05) << "m from the earlier fit";
+  EXPECT_LT(worst_new, 0.05) << "m from the new part of the stroke";
+}
+
+// The editor's cadence, coarsened: a fit every 0.25 s of stroke, then the
+// solve at release. It starts from the fits, takes fewer stage-1 iterations
+// than a cold solve, and fits as well.
+TEST(DrawingFit, TheSolveAtReleaseStartsFromTheFitsAndFitsAsWellAsAColdSolve) {
+  auto ex = testing::Planar4Loops();
+  const MimicTarget whole{ex.targets[0].point, ex.sketch, 1.0};
+  const SolveOptions options = Defaults();
+  DrawingFit fit;
+  for (double t = 0.25; t < whole.stroke.duration(); t += 0.25) {
+    ASSERT_TRUE(fit.Update(ex.model, {Prefix(whole, t)}, options).ok()) << "at " << t << " s";
+  }
+  EXPECT_EQ(fit.fits() - fit.cold_fits(), 10) << "one grown fit per update after the first";
+  EXPECT_GE(fit.cold_fits(), 3) << "cold fits compete as the stroke grows by half";
+  auto solver = fit.Finish(ex.model, {whole});
+  ASSERT_TRUE(solver.ok());
+  auto drawn = (*solver)->Solve(options);
+  ASSERT_TRUE(drawn.ok()) << drawn.status().message();
+  auto cold_solver = SketchSolver::Create(ex.model, {whole});
+  ASSERT_TRUE(cold_solver.ok());
+  auto cold = (*cold_solver)->Solve(options);
+  ASSERT_TRUE(cold.ok());
+  EXPECT_TRUE(drawn->metrics.geometric_grown);
+  EXPECT_FALSE(cold->metrics.geometric_grown);
+  EXPECT_LT(drawn->metrics.geometric_iterations, cold->metrics.geometric_iterations);
+  EXPECT_LE(drawn->metrics.geometric_mse, 1.05 * cold->metrics.geometric_mse)
+      << "drawn " << drawn->metrics.geometric_mse << ", cold " << cold->metrics.geometric_mse;
+  EXPECT_TRUE(drawn->metrics.feasible);
+}
+
+// A fit that is stopped (the stroke was released) keeps the fit before it.
+TEST(DrawingFit, AStoppedFitKeepsTheOneBefore) {
+  auto ex = testing::Planar4Loops();
+  const MimicTarget whole{ex.targets[0].point, ex.sketch, 1.0};
+  DrawingFit fit;
+  ASSERT_TRUE(fit.Update(ex.model, {Prefix(whole, 1.0)}, Defaults()).ok());
+  StopSource stop;
+  stop.RequestStop();
+  EXPECT_EQ(fit.Update(ex.model, {Prefix(whole, 1.5)}, Defaults(), stop.token()).code(), StatusCode::kCancelled);
+  EXPECT_EQ(fit.fits(), 1);
+  EXPECT_FALSE(fit.empty());
+  auto solver = fit.Finish(ex.model, {whole});
+  ASSERT_TRUE(solver.ok());
+  auto result = (*solver)->Solve(Defaults());
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  EXPECT_TRUE(result->metrics.geometric_grown);
+}
+
+}  // namespace
+}  // namespace sketchmimic
