@@ -20,5 +20,7 @@ add_custom_target(bench
 
 # The stroke set nobody tuned for (bench/strokes/, issue 13): median, 95th
 # percentile and worst per robot, with jerk limits, the floor and self-collision.
-add_executable(sketchmimic_stroke_bench stroke_bench.cpp)
+# --toppra compares with the tests' independent TOPP-RA.
+add_executable(sketchmimic_stroke_bench stroke_bench.cpp ${CMAKE_SOURCE_DIR}/tests/support/toppra_reference.cpp)
+target_include_directories(sketchmimic_stroke_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(sketchmimic_stroke_bench PRIVATE sketchmimic_core)

@@ -16,12 +16,20 @@
 // It reports the release-to-result latency (the wait for a fit still running
 // at release plus the final solve) and the fit against the cold solve's.
 //
+// --toppra times each cold solve's path time-optimally (beta = 0, no jerk
+// limits, torque limits on) and compares the duration with an independent
+// TOPP-RA on a 4000-point grid (tests/support/toppra_reference.hpp); ours is
+// certified by the dense 1 kHz check, the reference only at its grid points.
+//
 //   build/bin/sketchmimic_stroke_bench [--robot planar4] [--repetitions 3]
 //                                      [--markdown docs/strokes_bench.md]
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -34,6 +42,7 @@
 #include "io/sketch_io.hpp"
 #include "solve/drawing_fit.hpp"
 #include "solve/sketch_solver.hpp"
+#include "support/toppra_reference.hpp"
 
 namespace sketchmimic {
 namespace {
@@ -54,6 +63,9 @@ struct Row {
   double drawn_latency_ms = NAN, drawn_rms = NAN, drawn_stage1_ms = NAN, drawn_stage2_ms = NAN;
   int drawn_fits = 0, drawn_cold_fits = 0, drawn_stage1_iterations = 0;
   bool drawn_feasible = false;
+  // --toppra
+  double toppra_ratio = NAN;
+  bool toppra_certified = false;
   std::string error;
 };
 
@@ -115,20 +127,33 @@ std::vector<MimicTarget> Prefix(const std::vector<MimicTarget>& targets, double 
 
 // Stage 1 on the growing strokes whenever the (simulated) worker is free: a
 // fit that starts at sketch time t and takes d ms lets the next start at
-// t + max(d, one 60 Hz frame). At release (the strokes' end) the final solve
-// waits for the fit still running and grows from it.
+// t + max(d, one 60 Hz frame). At release (the strokes' end) the editor's
+// solve stops a fit still running (as here: a timer stops it then) and grows
+// from the last one finished.
 void SimulateDrawing(const std::vector<MimicTarget>& targets, const RobotSetup& setup, const SolveOptions& options,
                      Row& row) {
-  constexpr double kFirstFit = 0.25, kFrame = 1.0 / 60.0;  // s of stroke before the first fit; one frame
+  constexpr double kFirstFit = 0.2, kFrame = 1.0 / 60.0;  // s of stroke before the first fit (as the editor); one frame
   double end = 0.0;
   for (const MimicTarget& t : targets) end = std::max(end, t.stroke.duration());
   DrawingFit fit;
-  double t = kFirstFit, finished = 0.0;
-  while (t < end) {
+  for (double t = kFirstFit; t < end;) {
+    StopSource release;
+    std::mutex m;
+    std::condition_variable cv;
+    bool done = false;
+    std::thread timer([&] {
+      std::unique_lock<std::mutex> lock(m);
+      if (!cv.wait_for(lock, std::chrono::duration<double>(end - t), [&] { return done; })) release.RequestStop();
+    });
     const auto t0 = Clock::now();
-    fit.Update(setup.model, Prefix(targets, t), options).ok();  // a failed fit keeps the one before
+    fit.Update(setup.model, Prefix(targets, t), options, release.token()).ok();  // a failed fit keeps the one before
     const double ms = Ms(t0, Clock::now());
-    finished = t + 1e-3 * ms;
+    {
+      std::lock_guard<std::mutex> lock(m);
+      done = true;
+    }
+    cv.notify_all();
+    timer.join();
     t += std::max(1e-3 * ms, kFrame);
   }
   row.drawn_fits = fit.fits();
@@ -138,7 +163,7 @@ void SimulateDrawing(const std::vector<MimicTarget>& targets, const RobotSetup& 
   if (!solver.ok()) return;
   auto result = (*solver)->Solve(options);
   if (!result.ok()) return;
-  row.drawn_latency_ms = 1e3 * std::max(0.0, finished - end) + Ms(t0, Clock::now());
+  row.drawn_latency_ms = Ms(t0, Clock::now());
   row.drawn_rms = std::sqrt(result->metrics.geometric_mse);
   row.drawn_stage1_ms = result->metrics.geometric_ms;
   row.drawn_stage2_ms = result->metrics.timing_ms;
@@ -146,8 +171,25 @@ void SimulateDrawing(const std::vector<MimicTarget>& targets, const RobotSetup& 
   row.drawn_feasible = result->metrics.feasible && result->metrics.collision_free();
 }
 
+// beta = 0 on the cold solve's path against TOPP-RA on a 4000-point grid.
+void CompareWithToppra(const RobotSetup& setup, const SketchSolver& solver, const JointPath& path, Row& row) {
+  TimingOptions options;
+  options.beta = 0.0;
+  options.gamma = 1.0;
+  options.jerk_limits = false;
+  const SketchParameterization& param = solver.parameterization();
+  const int k = DefaultTimingSegments(param.duration(), path.basis.num_control_points());
+  auto timing = TimingSolver::Create(setup.model, path, MakeSketchTiming(param, k), options);
+  if (!timing.ok()) return;
+  auto ours = (*timing)->Solve(0.0, 1.0);
+  const testing::ToppraResult reference = testing::ToppraTimeOptimal(*setup.model, path, 4000, true);
+  if (!ours.ok() || !reference.feasible) return;
+  row.toppra_ratio = ours->scaling.duration() / reference.duration;
+  row.toppra_certified = ours->feasible;
+}
+
 Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup& setup, int repetitions,
-        int retunes, bool drawing) {
+        int retunes, bool drawing, bool toppra) {
   Row row;
   row.name = stroke.at("name");
   row.kind = stroke.at("kind");
@@ -201,6 +243,7 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
       if (w.find("too few for this stroke") != std::string::npos) row.said_too_few = true;
     }
     row.control_points = m.control_points;
+    if (toppra && r == 0) CompareWithToppra(setup, **solver, result->trajectory.path, row);
     kept = std::move(*solver);
   }
   for (int k = 0; k < retunes; ++k) {
@@ -287,7 +330,7 @@ int Main(int argc, char** argv) {
   CLI::App app{"Solve every stroke of bench/strokes/strokes.json and report speed per robot"};
   std::string root = SKETCHMIMIC_SOURCE_DIR, set, robot_filter, markdown, name_filter;
   int repetitions = 3, retunes = 5;
-  bool no_collision = false, drawing = false;
+  bool no_collision = false, drawing = false, toppra = false;
   app.add_option("--root", root, "Repository root");
   app.add_option("--set", set, "Stroke set (default ROOT/bench/strokes/strokes.json)");
   app.add_option("--robot", robot_filter, "Only robots whose URDF path contains this");
@@ -296,6 +339,7 @@ int Main(int argc, char** argv) {
   app.add_option("--retunes", retunes, "beta/gamma re-tunes per stroke (median)")->check(CLI::PositiveNumber);
   app.add_flag("--no-collision", no_collision, "Check neither the floor nor self-collision");
   app.add_flag("--drawing", drawing, "Also replay each stroke as the editor fits it while it is drawn");
+  app.add_flag("--toppra", toppra, "Also compare beta = 0 on each path with TOPP-RA on a 4000-point grid");
   app.add_option("--markdown", markdown, "Also write the tables as markdown here");
   CLI11_PARSE(app, argc, argv);
   if (set.empty()) set = root + "/bench/strokes/strokes.json";
@@ -332,7 +376,7 @@ int Main(int argc, char** argv) {
       setups[urdf] = *s;
       order.push_back(urdf);
     }
-    Row row = Run(stroke, root, setups[urdf], repetitions, retunes, drawing);
+    Row row = Run(stroke, root, setups[urdf], repetitions, retunes, drawing, toppra);
     row.robot = urdf;
     const std::string checks = !row.error.empty() ? "ERROR " + row.error
                                : std::string(row.feasible ? "feasible" : "INFEASIBLE") +
@@ -343,6 +387,14 @@ int Main(int argc, char** argv) {
     std::printf("%-34s %-15s %4d %8.1f %8.1f %8.1f %8.1f %5d %4d %4d %9.4f %7.2f %s\n", name.c_str(),
                 row.kind.c_str(), row.control_points, row.full_ms, row.stage1_ms, row.stage2_ms, row.retune_ms, row.stage1_iterations, row.refinements,
                 row.collision_rounds, row.rms, row.duration, checks.c_str());
+    if (toppra) {
+      if (std::isnan(row.toppra_ratio)) {
+        std::printf("%-34s beta = 0: not compared (a solve failed or the reference found no feasible timing)\n", "");
+      } else {
+        std::printf("%-34s beta = 0: %.5f x TOPP-RA at 4000 points%s\n", "", row.toppra_ratio,
+                    row.toppra_certified ? ", passes at 1 kHz" : ", FAILS the 1 kHz check");
+      }
+    }
     if (drawing) {
       std::printf("%-34s drawn: %d fits while drawing (%d cold), release-to-result %.1f ms (stage 1 %.1f ms, %d its; stage 2 %.1f ms; cold %.1f ms), RMS %.4f (cold %.4f)%s\n",
                   "", row.drawn_fits, row.drawn_cold_fits, row.drawn_latency_ms, row.drawn_stage1_ms, row.drawn_stage1_iterations,
@@ -361,6 +413,27 @@ int Main(int argc, char** argv) {
              "| stage 1 / 2 ms (medians) | stage-1 iterations (median) | ≤ 1 refinement round | collision rounds > 0 "
              "| 1 kHz checks | reachable strokes called out of reach |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& urdf : order) summary << Summary(urdf, by_robot[urdf]);
+  if (toppra) {
+    summary << "\nbeta = 0 against TOPP-RA on a 4000-point grid (jerk limits off, torque limits on):\n\n"
+               "| robot | compared | ours / TOPP-RA: median / p95 / worst | ≤ 1.005 | best | passes at 1 kHz |\n"
+               "|---|---|---|---|---|---|\n";
+    for (const auto& urdf : order) {
+      std::vector<double> ratios;
+      int within = 0, certified = 0;
+      for (const Row& r : by_robot[urdf]) {
+        if (std::isnan(r.toppra_ratio)) continue;
+        ratios.push_back(r.toppra_ratio);
+        within += r.toppra_ratio <= 1.005;
+        certified += r.toppra_certified;
+      }
+      const size_t n = ratios.size();
+      summary << "| " << urdf << " | " << n << "/" << by_robot[urdf].size() << " | " << Fmt("%.4f", Median(ratios))
+              << " / " << Fmt("%.4f", Percentile95(ratios)) << " / "
+              << Fmt("%.4f", n ? *std::max_element(ratios.begin(), ratios.end()) : NAN) << " | " << within << "/" << n
+              << " | " << Fmt("%.4f", n ? *std::min_element(ratios.begin(), ratios.end()) : NAN) << " | " << certified
+              << "/" << n << " |\n";
+    }
+  }
   if (drawing) {
     summary << "\nSolve while drawing (stage 1 on the growing stroke, the final solve grown from it):\n\n"
                "| robot | replayed | release-to-result ms: median / p95 / worst | cold full solve / latency (median) "

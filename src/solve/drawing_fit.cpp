@@ -18,21 +18,21 @@ Status DrawingFit::Update(std::shared_ptr<const RobotModel> model, std::vector<M
   auto fitted = (*grown)->FitPathOnly(options, {}, stop);
   if (!fitted.ok()) return fitted.status();
   ++fits_;
-  std::unique_ptr<SketchSolver> best = std::move(*grown);
-  if (had_fit && duration >= kColdGrowth * cold_duration_) {
+  last_ = std::move(*grown);  // kept even if the cold fit below is stopped
+  const bool compete = had_fit && duration >= kColdGrowth * cold_duration_;
+  if (!had_fit || compete) {
+    cold_duration_ = duration;
+    if (!had_fit) ++cold_fits_;
+  }
+  if (compete) {
     auto cold = SketchSolver::Create(std::move(model), std::move(partial));
     if (!cold.ok()) return cold.status();
     auto cold_fitted = (*cold)->FitPathOnly(options, {}, stop);
     if (!cold_fitted.ok()) return cold_fitted.status();
     ++fits_;
     ++cold_fits_;
-    if ((*cold)->path_objective() < best->path_objective()) best = std::move(*cold);
+    if ((*cold)->path_objective() < last_->path_objective()) last_ = std::move(*cold);
   }
-  if (!had_fit || duration >= kColdGrowth * cold_duration_) {
-    cold_duration_ = duration;
-    if (!had_fit) ++cold_fits_;
-  }
-  last_ = std::move(best);
   return Status::Ok();
 }
 

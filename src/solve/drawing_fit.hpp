@@ -20,8 +20,9 @@ namespace sketchmimic {
 
 class DrawingFit {
  public:
-  /// Fits `partial` (the strokes so far). A failed or cancelled fit leaves
-  /// the last good one in place.
+  /// Fits `partial` (the strokes so far). A failed or stopped fit leaves the
+  /// last good one in place (a grown fit stays when only the cold one that
+  /// competes with it is stopped).
   Status Update(std::shared_ptr<const RobotModel> model, std::vector<MimicTarget> partial, const SolveOptions& options,
                 const StopToken& stop = {});
   /// A solver for the finished strokes, its first stage 1 grown from the last
