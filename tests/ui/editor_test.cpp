@@ -176,6 +176,7 @@ void ClickDragSolveExport(const std::string& editor_prefix, const std::string& o
   const auto r = RunCommand(editor_prefix + " --robot " + Quote(SourcePath("robots/planar4.urdf")) + " --size 1024x700 --script " +
                             Quote(script));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::printf("%s", r.out.c_str());  // the figures the script printed
   const auto check = RunCommand(Quote(BuiltExecutable("sketchmimic")) + " check --robot " +
                                 Quote(SourcePath("robots/planar4.urdf")) + " --traj " + Quote(traj));
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
@@ -191,7 +192,10 @@ TEST_F(Editor, ScriptedClickAndDragHeadless) {
 TEST_F(Editor, ScriptedClickAndDragThroughTheRealWindowUnderXvfb) {
   const auto probe = RunCommand("command -v xvfb-run");
   ASSERT_EQ(probe.exit_code, 0) << "xvfb-run is missing: scripts/setup installs the xvfb package";
-  ClickDragSolveExport("xvfb-run -a -s ' -screen 0 1280x800x24' " + EditorCommand(), dir_.path());
+  // The stroke is fitted while it is drawn there too; the release-to-result
+  // latency is printed.
+  ClickDragSolveExport("xvfb-run -a -s ' -screen 0 1280x800x24' " + EditorCommand(), dir_.path(),
+                       "expect_drawing_fits 3\n");
 }
 
 // Bad files opened mid-session: the editor shows the reader's message and
