@@ -24,3 +24,11 @@ add_custom_target(bench
 add_executable(sketchmimic_stroke_bench stroke_bench.cpp ${CMAKE_SOURCE_DIR}/tests/support/toppra_reference.cpp)
 target_include_directories(sketchmimic_stroke_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(sketchmimic_stroke_bench PRIVATE sketchmimic_core)
+
+# The work of `sketchmimic retime` done by the tests' independent TOPP-RA, for
+# scripts/retime-vs-toppra (whole processes side by side).
+add_executable(sketchmimic_toppra_retime toppra_retime.cpp ${CMAKE_SOURCE_DIR}/tests/support/toppra_reference.cpp)
+target_include_directories(sketchmimic_toppra_retime PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(sketchmimic_toppra_retime PRIVATE sketchmimic_core)
+# Only the shared libraries it uses are loaded (Debian's linker keeps every one listed).
+target_link_options(sketchmimic_toppra_retime PRIVATE -Wl,--as-needed)
