@@ -65,6 +65,9 @@ class App {
   /// Reads a BVH file and opens the joint-mapping dialog; on error shows the message.
   bool OpenBvh(const std::string& path);
   void RequestScreenshot(const std::string& path) { screenshot_path_ = path; }
+  /// The file browser as the Files panel's scene buttons open it.
+  void BrowseScene(bool save);
+  FileBrowser& browser() { return browser_; }
   const std::string& last_screenshot_error() const { return screenshot_error_; }
   /// Stops the running solve; the last good result stays.
   void CancelSolve() { state_.CancelSolve(); }

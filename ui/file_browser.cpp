@@ -2,51 +2,40 @@
 
 #include <imgui.h>
 
-#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
 namespace sketchmimic::ui {
 
-namespace fs = std::filesystem;
+namespace {
 
-void FileBrowser::Open(const std::string& title, const std::string& start_dir, std::vector<std::string> extensions,
-                       bool save, const std::string& default_name, std::function<void(const std::string&)> on_choose) {
-  title_ = title;
-  std::error_code ec;
-  dir_ = fs::absolute(start_dir.empty() ? fs::current_path(ec) : fs::path(start_dir), ec).lexically_normal().string();
-  if (!fs::is_directory(dir_, ec)) dir_ = fs::current_path(ec).string();
-  extensions_ = std::move(extensions);
-  save_ = save;
-  name_ = default_name;
-  on_choose_ = std::move(on_choose);
-  error_.clear();
-  open_ = true;
-  just_opened_ = true;
-  Refresh();
+// A text field over a std::string; true when Enter was pressed in it.
+bool StringField(const char* id, std::string& value, float width) {
+  char buffer[1024];
+  std::strncpy(buffer, value.c_str(), sizeof(buffer) - 1);
+  buffer[sizeof(buffer) - 1] = 0;
+  ImGui::SetNextItemWidth(width);
+  const bool enter = ImGui::InputText(id, buffer, sizeof(buffer), ImGuiInputTextFlags_EnterReturnsTrue);
+  value = buffer;
+  return enter;
 }
 
-void FileBrowser::Refresh() {
-  folders_.clear();
-  files_.clear();
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir_, fs::directory_options::skip_permission_denied, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.empty() || name[0] == '.') continue;
-    if (entry.is_directory(ec)) {
-      folders_.push_back(name);
-    } else {
-      const std::string ext = entry.path().extension().string();
-      const std::string full = entry.path().filename().string();
-      const bool match = extensions_.empty() || std::any_of(extensions_.begin(), extensions_.end(), [&](const std::string& e) {
-                           return full.size() >= e.size() && full.compare(full.size() - e.size(), e.size(), e) == 0;
-                         });
-      if (match) files_.push_back(name);
-    }
-  }
-  std::sort(folders_.begin(), folders_.end());
-  std::sort(files_.begin(), files_.end());
-  if (ec) error_ = "cannot list " + dir_ + ": " + ec.message();
+}  // namespace
+
+void FileBrowser::Open(const std::string& title, const std::string& kind, const std::string& default_dir,
+                       std::vector<std::string> extensions, bool save, const std::string& default_name,
+                       std::function<Status(const std::string&)> on_choose) {
+  title_ = title;
+  state_.Open(kind, default_dir, std::move(extensions), save, default_name);
+  path_field_ = state_.dir();
+  new_folder_.clear();
+  on_choose_ = std::move(on_choose);
+  open_ = true;
+  just_opened_ = true;
+}
+
+void FileBrowser::Choose(const std::string& name) {
+  if (state_.Confirm(name, on_choose_)) open_ = false;
 }
 
 void FileBrowser::Draw() {
@@ -55,55 +44,64 @@ void FileBrowser::Draw() {
     ImGui::OpenPopup(title_.c_str());
     just_opened_ = false;
   }
-  ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(600, 440), ImGuiCond_Appearing);
   bool keep = true;
   if (!ImGui::BeginPopupModal(title_.c_str(), &keep)) {
     open_ = keep && open_;
     return;
   }
-  ImGui::TextWrapped("%s", dir_.c_str());
+  const auto go = [this](const std::string& folder) {
+    const Status s = state_.GoTo(folder);
+    if (!s.ok()) state_.error = s.message();
+    path_field_ = state_.dir();
+  };
   if (ImGui::Button("Up")) {
-    dir_ = fs::path(dir_).parent_path().string();
-    Refresh();
+    state_.Up();
+    path_field_ = state_.dir();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Refresh")) Refresh();
-  ImGui::BeginChild("##entries", ImVec2(0, -60), true);
-  for (const std::string& f : folders_) {
+  if (StringField("##path", path_field_, -70)) go(path_field_);
+  ImGui::SameLine();
+  if (ImGui::Button("Go")) go(path_field_);
+  ImGui::BeginChild("##entries", ImVec2(0, -86), true);
+  for (const std::string& f : state_.folders()) {
     if (ImGui::Selectable(("[" + f + "]").c_str(), false, ImGuiSelectableFlags_DontClosePopups)) {
-      dir_ = (fs::path(dir_) / f).lexically_normal().string();
-      Refresh();
+      go(f);
       break;
     }
   }
   std::string chosen;
-  for (const std::string& f : files_) {
-    if (ImGui::Selectable(f.c_str(), name_ == f, ImGuiSelectableFlags_DontClosePopups | ImGuiSelectableFlags_AllowDoubleClick)) {
-      name_ = f;
-      if (ImGui::IsMouseDoubleClicked(0)) chosen = (fs::path(dir_) / f).string();
+  for (const std::string& f : state_.files()) {
+    if (ImGui::Selectable(f.c_str(), state_.name == f,
+                          ImGuiSelectableFlags_DontClosePopups | ImGuiSelectableFlags_AllowDoubleClick)) {
+      state_.name = f;
+      if (ImGui::IsMouseDoubleClicked(0)) chosen = f;
     }
   }
+  if (state_.files().empty() && state_.folders().empty()) ImGui::TextDisabled("(empty)");
   ImGui::EndChild();
-  char buffer[512];
-  std::strncpy(buffer, name_.c_str(), sizeof(buffer) - 1);
-  buffer[sizeof(buffer) - 1] = 0;
-  ImGui::SetNextItemWidth(-130);
-  if (ImGui::InputText("##name", buffer, sizeof(buffer))) name_ = buffer;
+  const bool make_folder = StringField("##newfolder", new_folder_, 200);
   ImGui::SameLine();
-  if (ImGui::Button(save_ ? "Save" : "Open", ImVec2(60, 0)) && !name_.empty()) {
-    chosen = fs::path(name_).is_absolute() ? name_ : (fs::path(dir_) / name_).string();
+  if (ImGui::Button("New folder") || make_folder) {
+    const Status s = state_.MakeFolder(new_folder_);
+    if (s.ok()) new_folder_.clear();
+    state_.error = s.ok() ? "" : s.message();
+    path_field_ = state_.dir();
   }
+  if (!state_.extensions().empty()) {
+    ImGui::SameLine();
+    std::string filter;
+    for (const std::string& e : state_.extensions()) filter += (filter.empty() ? "" : " ") + ("*" + e);
+    ImGui::TextDisabled("showing %s", filter.c_str());
+  }
+  if (StringField("##name", state_.name, -140)) chosen = state_.name;
   ImGui::SameLine();
-  if (ImGui::Button("Cancel", ImVec2(60, 0))) {
-    open_ = false;
-    ImGui::CloseCurrentPopup();
-  }
-  if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
-  if (!chosen.empty()) {
-    open_ = false;
-    ImGui::CloseCurrentPopup();
-    if (on_choose_) on_choose_(chosen);
-  }
+  if (ImGui::Button(state_.save() ? "Save" : "Open", ImVec2(60, 0))) chosen = state_.name;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(60, 0))) open_ = false;
+  if (!state_.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", state_.error.c_str());
+  if (!chosen.empty()) Choose(chosen);
+  if (!open_) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
   if (!keep) open_ = false;
 }

@@ -58,8 +58,10 @@ void App::PanelRobot() {
       if (ImGui::Selectable(name.c_str(), doc.robot_path == path)) StartLoad(library_.LoadRobot(path, ""));
     }
     if (ImGui::Selectable("Open URDF...")) {
-      browser_.Open("Open URDF", SourceDir("robots"), {".urdf"}, false, "",
-                    [this](const std::string& p) { StartLoad(library_.LoadRobot(p, "")); });
+      browser_.Open("Open URDF", "robot", SourceDir("robots"), {".urdf"}, false, "", [this](const std::string& p) {
+        StartLoad(library_.LoadRobot(p, ""));  // loads in the background; its errors come as a message
+        return Status::Ok();
+      });
     }
     if (!example_paths_.empty()) {
       ImGui::Separator();
@@ -151,19 +153,23 @@ void App::PanelPoints() {
   }
   if (edited) state_.CommitEdit();
   if (ImGui::Button("Import sketch CSV...")) {
-    browser_.Open("Import sketch", SourceDir("assets/sketches"), {".csv"}, false, "", [this](const std::string& path) {
-      if (state_.doc().active_point < 0) {
-        // No point yet: attach the sketch to the robot's last link.
-        (void)AddPoint(state_.model()->links().back().name, Eigen::Vector3d::Zero());
-      }
-      const Status s = ImportSketch(path);
-      if (!s.ok()) SetMessage(s.message(), true);
-    });
+    browser_.Open("Import sketch", "sketch", SourceDir("assets/sketches"), {".csv"}, false, "",
+                  [this](const std::string& path) {
+                    if (state_.doc().active_point < 0) {
+                      // No point yet: attach the sketch to the robot's last link.
+                      (void)AddPoint(state_.model()->links().back().name, Eigen::Vector3d::Zero());
+                    }
+                    const Status s = ImportSketch(path);
+                    if (!s.ok()) SetMessage(s.message(), true);
+                    return s;
+                  });
   }
   ImGui::SameLine();
   if (ImGui::Button("Import BVH...")) {
-    browser_.Open("Import motion capture", SourceDir("assets/mocap"), {".bvh"}, false, "",
-                  [this](const std::string& path) { OpenBvh(path); });
+    browser_.Open("Import motion capture", "bvh", SourceDir("assets/mocap"), {".bvh"}, false, "",
+                  [this](const std::string& path) {
+                    return OpenBvh(path) ? Status::Ok() : InvalidInput(message_);  // OpenBvh says why
+                  });
   }
 }
 
@@ -349,11 +355,29 @@ void App::PanelMetrics() {
   }
 }
 
+void App::BrowseScene(bool save) {
+  if (save) {
+    browser_.Open("Save scene", "scene", fs::current_path().string(), {".scene.json"}, true, "sketch.scene.json",
+                  [this](const std::string& p) {
+                    const Status s = SaveScene(p);
+                    SetMessage(s.ok() ? "saved " + p : s.message(), !s.ok());
+                    return s;
+                  });
+    return;
+  }
+  browser_.Open("Open scene", "scene", SourceDir("assets/scenes"), {".scene.json"}, false, "",
+                [this](const std::string& p) {
+                  StartLoad(library_.LoadScene(p));  // loads in the background; its errors come as a message
+                  return Status::Ok();
+                });
+}
+
 void App::PanelExport() {
   if (!ImGui::CollapsingHeader("Files")) return;
   const std::string dir = fs::current_path().string();
   const auto report = [this](const Status& s, const std::string& what) {
     SetMessage(s.ok() ? what : s.message(), !s.ok());
+    return s;
   };
   ImGui::BeginDisabled(!has_current_result());
   ImGui::InputFloat("sample rate (Hz)", &export_rate_hz_, 50.0f, 250.0f, "%.0f");
@@ -362,29 +386,31 @@ void App::PanelExport() {
     if (ImGui::Button((std::string("Trajectory ") + format).c_str())) {
       const std::string f = format;
       const double rate = export_rate_hz_;
-      browser_.Open("Export trajectory", dir, {}, true,
-                    std::string("trajectory") + (f == "ros" ? ".yaml" : f == "ros1" ? "_ros1.yaml" : "." + f),
-                    [this, f, rate, report](const std::string& p) { report(ExportTrajectory(p, f, rate), "wrote " + p); });
+      const std::string ext = f == "ros" || f == "ros1" ? ".yaml" : "." + f;
+      browser_.Open("Export trajectory (" + f + ")", "trajectory " + f, dir, {ext}, true,
+                    std::string("trajectory") + (f == "ros1" ? "_ros1" : "") + ext,
+                    [this, f, rate, report](const std::string& p) { return report(ExportTrajectory(p, f, rate), "wrote " + p); });
     }
     ImGui::SameLine();
   }
   if (ImGui::Button("Path JSON")) {
-    browser_.Open("Export path", dir, {".json"}, true, "path.json",
-                  [this, report](const std::string& p) { report(ExportPath(p), "wrote " + p); });
+    browser_.Open("Export path", "path", dir, {".json"}, true, "path.json",
+                  [this, report](const std::string& p) { return report(ExportPath(p), "wrote " + p); });
   }
   ImGui::EndDisabled();
   if (ImGui::Button("Save scene...")) {
-    browser_.Open("Save scene", dir, {".scene.json"}, true, "sketch.scene.json",
-                  [this, report](const std::string& p) { report(SaveScene(p), "saved " + p); });
+    BrowseScene(/*save=*/true);
   }
   ImGui::SameLine();
   if (ImGui::Button("Open scene...")) {
-    browser_.Open("Open scene", SourceDir("assets/scenes"), {".scene.json"}, false, "",
-                  [this](const std::string& p) { StartLoad(library_.LoadScene(p)); });
+    BrowseScene(/*save=*/false);
   }
   ImGui::SameLine();
   if (ImGui::Button("Screenshot...")) {
-    browser_.Open("Screenshot", dir, {".png"}, true, "sketchmimic.png", [this](const std::string& p) { RequestScreenshot(p); });
+    browser_.Open("Screenshot", "screenshot", dir, {".png"}, true, "sketchmimic.png", [this](const std::string& p) {
+      RequestScreenshot(p);
+      return Status::Ok();
+    });
   }
 }
 

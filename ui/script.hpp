@@ -119,6 +119,9 @@ class ScriptPlayer {
   bool CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectDrawingFits(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdDialog(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdDialogChoose(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectDialog(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectStrokeSamples(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   std::pair<float, float> MotionAt(double t) const;  ///< Position along the drag's waypoints.
   void PushPointerSamples();                         ///< The drag's moves since the last frame.

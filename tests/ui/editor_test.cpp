@@ -280,6 +280,36 @@ TEST_F(Editor, AStrokeIsFittedWhileItIsDrawnAndTheReleaseSolveStartsFromThat) {
   std::printf("%s", r.out.c_str());
 }
 
+// Issue 14, defect 8: the file browser forgot its folder, hid a scene saved
+// without its extension and closed on an error.
+TEST_F(Editor, TheFileBrowserRemembersItsFolderAppendsTheExtensionAndStaysOpenOnErrors) {
+  const std::string mine = Path("mine");
+  std::filesystem::create_directories(mine);
+  const std::string script = Path("browser.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "dialog save_scene\n"
+                           "wait 0.1\n"
+                           "dialog_choose " << Path("nowhere/x") << "\n"
+                           "expect_dialog open\n"
+                           "dialog_choose " << mine << "/take2\n"
+                           "expect_dialog closed\n"
+                           "dialog open_scene\n"
+                           "wait 0.1\n"
+                           "expect_dialog open " << mine << "\n"
+                           "dialog_choose missing.scene.json\n"
+                           "wait 0.1\n"
+                           "expect_dialog open " << mine << " no file\n"
+                           "dialog_choose take2.scene.json\n"
+                           "expect_dialog closed\n"
+                           "wait_solve 120\n"
+                           "expect_result\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_TRUE(std::filesystem::exists(mine + "/take2.scene.json")) << "saved with its extension";
+}
+
 // F3 shows the frame time and the edit-to-result latency (issue 13), and hides them.
 TEST_F(Editor, F3TogglesTheTimingReadout) {
   const std::string script = Path("f3.txt");
