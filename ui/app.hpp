@@ -115,6 +115,18 @@ class App {
   void RememberWidget(const char* label);
   std::map<std::string, Eigen::Vector4d> widget_rects_;
   std::vector<InputQueue::PointerSample> pointer_samples_;
+  // The weight sliders' clicks (panels.cpp, issue 14 defect 10): a click's
+  // value is committed once the double-click time has passed, unless a
+  // second click makes the slider a text field (the clicks' jump undone).
+  struct SliderClicks {
+    std::string pressed;         ///< Label of the slider pressed last,
+    double pressed_time = -1e9;  ///< when (ImGui time),
+    double pressed_value = 0.0;  ///< and its value before that press.
+    std::string pending;         ///< A click's edit waiting for the double-click time,
+    double pending_until = 0.0;  ///< until then.
+    std::string typing;          ///< The slider being typed into (Ctrl+click or double-click).
+    std::string type_into;       ///< The slider to open as a text field next frame.
+  } clicks_;
   // [SECTION] Frame parts (app.cpp)
   void Layout(int width, int height);
   void StartLoad(uint64_t id, bool attach_default_sketch = false);

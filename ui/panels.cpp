@@ -186,22 +186,61 @@ bool App::WidgetRect(const std::string& prefix, Eigen::Vector4d* rect) const {
 }
 
 void App::PanelSolver() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const double now = ImGui::GetTime();
+  // A click's value, once no second click came (even with the panel closed since).
+  if (!clicks_.pending.empty() && now >= clicks_.pending_until) {
+    clicks_.pending.clear();
+    state_.CommitEdit();
+  }
   if (!ImGui::CollapsingHeader("Optimizer", ImGuiTreeNodeFlags_DefaultOpen)) return;
   Document& doc = state_.edit();
   bool changed = false;
   // The widgets hold floats: a value is written back only when the user moves
   // it, so the document never drifts from its history by float rounding.
   // While one is dragged the result follows it (live previews, coalesced to
-  // the newest value); releasing it records one undoable edit.
+  // the newest value); releasing it records one undoable edit. A click
+  // commits after the double-click time; a double-click (or Ctrl+click)
+  // types a value, committed once on Enter.
   bool moved = false;
   const auto slider = [&](const char* label, double& value, float lo, float hi, const char* format) {
-    float v = static_cast<float>(value);
-    if (ImGui::SliderFloat(label, &v, lo, hi, format, ImGuiSliderFlags_Logarithmic)) {
-      value = v;
-      // Typing a value (Ctrl+click) solves once, on Enter: no previews.
-      moved |= ImGui::IsItemActive() && !ImGui::TempInputIsActive(ImGui::GetItemID());
+    if (clicks_.type_into == label) {
+      ImGui::SetKeyboardFocusHere();
+      clicks_.type_into.clear();
     }
-    changed |= ImGui::IsItemDeactivatedAfterEdit();
+    const double before = value;
+    float v = static_cast<float>(value);
+    const bool edited = ImGui::SliderFloat(label, &v, lo, hi, format, ImGuiSliderFlags_Logarithmic);
+    const bool typing = ImGui::TempInputIsActive(ImGui::GetItemID());
+    const bool was_typing = clicks_.typing == label;
+    if (typing) {
+      clicks_.typing = label;
+    } else if (was_typing && !ImGui::IsItemActive()) {
+      clicks_.typing.clear();
+    }
+    if (ImGui::IsItemActivated() && !typing) {
+      if (clicks_.pressed != label || now - clicks_.pressed_time > io.MouseDoubleClickTime) clicks_.pressed_value = before;
+      clicks_.pressed = label;
+      clicks_.pressed_time = now;
+    }
+    if (edited) {
+      value = v;
+      moved |= ImGui::IsItemActive() && !typing && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
+    }
+    if (!typing && ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) &&
+        clicks_.pressed == label) {
+      value = clicks_.pressed_value;  // the two clicks' jump, taken back
+      if (clicks_.pending == label) clicks_.pending.clear();
+      clicks_.type_into = label;
+    } else if (ImGui::IsItemDeactivatedAfterEdit()) {
+      constexpr float kClick = 3.0f;  // px the pointer may move in a click
+      if (!typing && !was_typing && io.MouseDragMaxDistanceSqr[0] <= kClick * kClick) {
+        clicks_.pending = label;
+        clicks_.pending_until = now + io.MouseDoubleClickTime;
+      } else {
+        changed = true;
+      }
+    }
     RememberWidget(label);
   };
   slider("alpha (smooth)", doc.alpha, 1e-12f, 1e-3f, "%.1e");

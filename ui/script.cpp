@@ -146,6 +146,8 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},
       {"expect_previews", &ScriptPlayer::CmdExpectPreviews},
       {"expect_drawing_fits", &ScriptPlayer::CmdExpectDrawingFits},
+      {"move_to_slider", &ScriptPlayer::CmdMoveToSlider},
+      {"type", &ScriptPlayer::CmdType},
       {"dialog", &ScriptPlayer::CmdDialog},
       {"dialog_choose", &ScriptPlayer::CmdDialogChoose},
       {"expect_dialog", &ScriptPlayer::CmdExpectDialog},

@@ -119,6 +119,8 @@ class ScriptPlayer {
   bool CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectDrawingFits(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdMoveToSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdType(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdDialog(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdDialogChoose(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectDialog(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

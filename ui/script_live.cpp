@@ -49,6 +49,27 @@ bool ScriptPlayer::CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::i
   return CmdDrag(app, io, c, drag);
 }
 
+// move_to_slider NAME FRACTION: the pointer over the slider, FRACTION of
+// the way along it (then down/up taps click it).
+bool ScriptPlayer::CmdMoveToSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string name;
+  double at = 0.5;
+  if (!(in >> name >> at)) return Fail(c, "move_to_slider needs NAME FRACTION"), true;
+  Eigen::Vector4d r;
+  if (!app.WidgetRect(name, &r)) return Fail(c, "no slider '" + name + "' on screen"), true;
+  mouse_x_ = static_cast<float>(r[0] + at * (r[2] - r[0]));
+  mouse_y_ = static_cast<float>(0.5 * (r[1] + r[3]));
+  return false;
+}
+
+// type TEXT: the characters, as typed into the focused text field.
+bool ScriptPlayer::CmdType(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string text;
+  if (!(in >> text)) return Fail(c, "type needs TEXT"), true;
+  for (char ch : text) io.AddInputCharacter(static_cast<unsigned char>(ch));
+  return false;
+}
+
 bool ScriptPlayer::CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   int at_least = 0;
   if (!(in >> at_least)) return Fail(c, "expect_previews needs N"), true;

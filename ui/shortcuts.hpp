@@ -21,7 +21,7 @@ inline constexpr Shortcut kShortcuts[] = {
     {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
     {"Delete", "delete the active point and its stroke (Ctrl+Z brings it back)"},
     {"Escape", "cancel the running solve"},
-    {"Ctrl+click a slider", "type an exact value (Enter commits)"},
+    {"Double-click or Ctrl+click a weight slider", "type an exact value (Enter commits, Escape keeps the old one)"},
     {"F1", "show or hide this list"},
     {"F3", "show or hide the frame time and the solve's latency (top right of the viewport)"},
 };

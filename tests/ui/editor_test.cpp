@@ -280,6 +280,44 @@ TEST_F(Editor, AStrokeIsFittedWhileItIsDrawnAndTheReleaseSolveStartsFromThat) {
   std::printf("%s", r.out.c_str());
 }
 
+// Issue 14, defect 10: a double-click on a slider jumped its value. Now the
+// clicks' jump is taken back and the slider becomes a text field: Enter
+// commits the typed value once (one undo step); a single click still sets
+// the value where it lands.
+TEST_F(Editor, DoubleClickOnASliderTypesAValueWithoutJumpingIt) {
+  const std::string script = Path("double_click.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "expect beta 1\n"
+                           "move_to_slider beta 0.4\n"
+                           "wait 0.1\n"
+                           "down\n"
+                           "up\n"
+                           "down\n"
+                           "up\n"
+                           "wait 0.2\n"
+                           "expect beta 1\n"
+                           "type 0.5\n"
+                           "key enter\n"
+                           "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "expect beta 0.5\n"
+                           "undo\n"
+                           "wait_solve 120\n"
+                           "expect beta 1\n"
+                           "move_to_slider gamma 0.0\n"
+                           "wait 0.1\n"
+                           "down\n"
+                           "up\n"
+                           "wait 0.6\n"
+                           "wait_solve 120\n"
+                           "expect gamma 0\n"
+                           "expect_status none\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // Issue 14, defect 8: the file browser forgot its folder, hid a scene saved
 // without its extension and closed on an error.
 TEST_F(Editor, TheFileBrowserRemembersItsFolderAppendsTheExtensionAndStaysOpenOnErrors) {
