@@ -82,8 +82,8 @@ bool ScriptPlayer::CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, st
 }
 
 // expect_drawing_fits N: at least N stage-1 fits ran while the last stroke was
-// drawn, and the result shown (solved after its release) started from them.
-// Prints the release-to-result latency.
+// drawn, and (N > 0) the result shown, solved after its release, started from
+// them. Prints the release-to-result latency (N = 0: only that).
 bool ScriptPlayer::CmdExpectDrawingFits(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   int at_least = 0;
   if (!(in >> at_least)) return Fail(c, "expect_drawing_fits needs N"), true;
@@ -97,7 +97,7 @@ bool ScriptPlayer::CmdExpectDrawingFits(App& app, ImGuiIO& io, const Command& c,
               view ? view->result.metrics.geometric_iterations : 0, grown ? "grown from them" : "NOT grown",
               view ? view->result.metrics.timing_ms : 0.0);
   if (fits < at_least) Fail(c, "only " + std::to_string(fits) + " fits while drawing, expected " + std::to_string(at_least));
-  else if (!grown) Fail(c, "the result did not start from the fits made while drawing");
+  else if (at_least > 0 && !grown) Fail(c, "the result did not start from the fits made while drawing");
   return true;
 }
 

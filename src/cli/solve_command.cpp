@@ -17,7 +17,7 @@ namespace sketchmimic::cli {
 namespace {
 
 struct SolveArgs {
-  std::string robot, limits, out, path_out, report, format = "csv", method = "decoupled";
+  std::string robot, limits, out, path_out, report, format = "csv", method = "decoupled", tempo = "relative";
   std::vector<std::string> points, sketches;
   std::vector<double> weights;
   double alpha = 1e-8, beta = 1.0, gamma = 0.01, rate = 250.0;
@@ -137,6 +137,9 @@ int RunSolve(const SolveArgs& a) {
   if (!targets.ok()) return ReportError(targets.status());
   // A wrong format is refused before any solving.
   if (auto format = ParseTrajectoryFormat(a.format); !format.ok()) return ReportError(format.status());
+  if (a.tempo == "sketch" && a.method != "decoupled") {
+    return ReportError(InvalidInput("--tempo sketch works with --method decoupled only (got --method " + a.method + ")"));
+  }
   if (a.method == "pollard") return RunPollard(a, *model, *targets);
   if (a.method == "coupled" || a.method == "iterative") return RunBaseline(a, *model, *targets);
   std::vector<std::string> collision_warnings;
@@ -153,6 +156,7 @@ int RunSolve(const SolveArgs& a) {
   options.timing.segments = a.segments;
   options.timing.torque_limits = !a.no_torque;
   options.timing.max_duration = a.max_duration;
+  options.timing.tempo = a.tempo == "sketch" ? Tempo::kSketch : Tempo::kRelative;
   auto result = (*solver)->Solve(options, TerminalProgress(!a.quiet));
   EndProgress(!a.quiet);
   if (!result.ok()) return ReportError(result.status());
@@ -180,6 +184,11 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
   s->add_option("--gamma", solve.gamma, "Total-time weight")->capture_default_str();
   s->add_option("--control-points", solve.control_points,
                 "B-spline control points (0, the default: from the stroke's turning, 16 to 64)")
+      ->capture_default_str();
+  s->add_option("--tempo", solve.tempo,
+                "relative (the paper's: the sketch's relative timing, as fast as beta and gamma trade it) or sketch "
+                "(the sketch's own pace, slower only where a limit forces it; beta and gamma do not apply)")
+      ->check(CLI::IsMember({"relative", "sketch"}))
       ->capture_default_str();
   s->add_option("--segments", solve.segments, "Time-scaling segments (0: automatic)");
   s->add_option("--out", solve.out, "Output trajectory file")->required();

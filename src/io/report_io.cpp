@@ -21,6 +21,7 @@ std::string FormatReportJson(const SolveMetrics& m) {
                       {"jerk", m.jerk_limited ? nlohmann::json(m.ratios.jerk) : nlohmann::json(nullptr)}};
   doc["limit_scale"] = m.limit_scale;  // max_ratio is to the full limits: at most limit_scale when feasible
   doc["jerk_limited"] = m.jerk_limited;
+  doc["tempo"] = TempoName(m.tempo);
   nlohmann::json share = nlohmann::json::object();
   for (int k = 0; k < kLimitKinds; ++k) share[LimitKindName(static_cast<LimitKind>(k))] = m.binding.share[k];
   nlohmann::json joints = nlohmann::json::array();

@@ -44,6 +44,7 @@ struct SolveMetrics {
   PathFitStatus geometric_status = PathFitStatus::kConverged;  ///< How stage 1's solver ended.
   TimingStatus timing_status = TimingStatus::kConverged;       ///< How stage 2's last solve ended.
   bool jerk_limited = false;        ///< Stage 2 held jerk limits (continuous acceleration).
+  Tempo tempo = Tempo::kRelative;   ///< What the sketch's timing asked of stage 2.
   double jerk_free_duration = 0.0;  ///< The jerk-free time-optimal duration (s), when jerk-limited.
   BindingSummary binding;           ///< Which limits bind how much of the time (timing/binding.hpp).
   ClearanceReport clearance;        ///< The 1 kHz collision check (checked: a collision world was given).

@@ -26,6 +26,7 @@ bool SameGeometryExceptAlpha(GeometricOptions a, const GeometricOptions& b) {
 bool SameTimingExceptWeights(TimingOptions a, const TimingOptions& b) {
   a.beta = b.beta;
   a.gamma = b.gamma;
+  a.pace = b.pace;  // SolveTiming's own choice
   return a == b;
 }
 
@@ -124,11 +125,13 @@ Expected<int> SketchSolver::FitPathOnly(const SolveOptions& options, const Progr
   });
 }
 
-Status SketchSolver::PrepareStageTwo(const SolveOptions& options) {
+Status SketchSolver::PrepareStageTwo(const SolveOptions& options, double pace) {
   const int segments = options.timing.segments > 0
                            ? options.timing.segments
                            : DefaultTimingSegments(param_.duration(), geometric_->path.basis.num_control_points());
-  auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, segments), options.timing);
+  TimingOptions timing = options.timing;
+  timing.pace = pace;
+  auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, segments), timing);
   if (!solver.ok()) return solver.status();
   timing_solver_ = std::move(solver).value();
   last_timing_ = std::make_unique<TimingOptions>(options.timing);
@@ -154,9 +157,12 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
       if (!iterations.ok()) return iterations.status();
       geometric_iterations = *iterations;
     }
-    if (!reuse_timing) SM_RETURN_IF_ERROR(PrepareStageTwo(options));
+    if (!reuse_timing) {
+      pace_ = 1.0;
+      SM_RETURN_IF_ERROR(PrepareStageTwo(options, pace_));
+    }
     const auto tt = std::chrono::steady_clock::now();
-    auto timing = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
+    auto timing = SolveTiming(options, progress, stop);
     if (!timing.ok()) return timing.status();
     ClearanceReport clearance;
     int collision_refinements = 0;
@@ -191,6 +197,31 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
   });
 }
 
+Expected<TimingResult> SketchSolver::SolveTiming(const SolveOptions& options, const ProgressCallback& progress,
+                                                 const StopToken& stop) {
+  auto timing = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
+  if (options.timing.tempo != Tempo::kSketch || !timing.ok()) return timing;
+  // Starting and stopping at rest (and a profile that cannot follow the
+  // sketch's speed exactly) lose time against the sketch: a slightly higher
+  // pace makes it up where the limits allow, so a feasible sketch keeps its
+  // duration. Duration falls about as the pace rises.
+  const double target = param_.duration();
+  double pace = pace_;
+  for (int round = 0; round < 3; ++round) {
+    const double ratio = timing->scaling.duration() / target;
+    if (std::abs(ratio - 1.0) < 2e-3 || (ratio > 1.0 && pace >= kMaxPace)) break;
+    const double next = std::clamp(pace * ratio, 1.0, kMaxPace);
+    if (std::abs(next - pace) < 1e-4) break;
+    SM_RETURN_IF_ERROR(PrepareStageTwo(options, next));
+    auto faster = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
+    if (!faster.ok()) return faster.status();
+    pace = next;
+    timing = std::move(faster);
+  }
+  pace_ = pace;
+  return timing;
+}
+
 Expected<TimingResult> SketchSolver::KeepClearDensely(const SolveOptions& options, TimingResult timing,
                                                      ClearanceReport* report, int* rounds,
                                                      const ProgressCallback& progress, const StopToken& stop) {
@@ -205,8 +236,8 @@ Expected<TimingResult> SketchSolver::KeepClearDensely(const SolveOptions& option
     double ms = 0.0;
     auto iterations = RunStageOne(options, /*warm=*/true, progress, stop, ms);
     if (!iterations.ok()) return iterations.status();
-    SM_RETURN_IF_ERROR(PrepareStageTwo(options));
-    auto retimed = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
+    SM_RETURN_IF_ERROR(PrepareStageTwo(options, pace_));
+    auto retimed = SolveTiming(options, progress, stop);
     if (!retimed.ok()) return retimed.status();
     timing = std::move(*retimed);
   }
@@ -229,6 +260,7 @@ SolveResult SketchSolver::Finish(const SolveOptions& options, const TimingResult
   m.geometric_status = geometric_->status;
   m.timing_status = timing.status;
   m.jerk_limited = timing.jerk_limited;
+  m.tempo = options.timing.tempo;
   m.jerk_free_duration = timing.jerk_free_duration;
   m.binding = AnalyzeBinding(*model_, result.trajectory, m.torque_checked).summary;
   // A sketch out of reach is followed as closely as the robot can, and a

@@ -73,7 +73,11 @@ class SketchSolver {
                SketchParameterization param);
   Expected<int> RunStageOne(const SolveOptions& options, bool warm, const ProgressCallback& progress,
                             const StopToken& stop, double& ms);
-  Status PrepareStageTwo(const SolveOptions& options);
+  Status PrepareStageTwo(const SolveOptions& options, double pace);
+  // Stage 2; with tempo "sketch", the pace raised (up to kMaxPace) until the
+  // duration is the sketch's where the limits allow.
+  Expected<TimingResult> SolveTiming(const SolveOptions& options, const ProgressCallback& progress,
+                                     const StopToken& stop);
   SolveResult Finish(const SolveOptions& options, const TimingResult& timing) const;
   // The 1 kHz collision check; where it fails, stage 1 re-runs with collision
   // points there and stage 2 after it (at most kCollisionRounds times).
@@ -98,7 +102,8 @@ class SketchSolver {
   std::unique_ptr<JointPath> grow_path_;
   std::unique_ptr<SketchParameterization> grow_param_;
   double grow_reference_ = 0.0;  ///< Its fit's GeometricResult::reference_gradient.
-  bool grown_ = false;                          ///< The cached path was grown (metrics).
+  bool grown_ = false;
+  double pace_ = 1.0;  ///< The pace the cached stage 2 was built with (tempo "sketch").                          ///< The cached path was grown (metrics).
 };
 
 }  // namespace sketchmimic

@@ -1,5 +1,6 @@
 #include "timing/constraint_rows.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -15,8 +16,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 Expected<TimingRows> TimingRows::Create(std::shared_ptr<const RobotModel> model, const JointPath& path, int segments,
-                                        double t_ref, bool torque) {
+                                        double t_ref, bool torque, std::vector<double> speed_cap) {
+  if (!speed_cap.empty() && static_cast<int>(speed_cap.size()) != segments + 1) {
+    return Internal("the speed cap needs one value per node");
+  }
   TimingRows rows;
+  rows.speed_cap_ = std::move(speed_cap);
   rows.model_ = std::move(model);
   rows.path_ = path;
   rows.k_ = segments;
@@ -44,7 +49,7 @@ Status TimingRows::Setup(RobotData& data) {
     }
     t_ref_ = std::max(t, 1e-3);
   }
-  for (int i = 1; i < k_; ++i) node_upper_[i] = VelocityBoundX(dq_nodes[i]) * t_ref_ * t_ref_;
+  for (int i = 1; i < k_; ++i) node_upper_[i] = SpeedBoundX(dq_nodes[i], i * h_) * t_ref_ * t_ref_;
   // Every limit at both ends and the middle of each segment, and the
   // velocity limit (cheap: no dynamics) at the quarter points too, so that
   // the dense check rarely has to add points and re-solve.
@@ -62,6 +67,15 @@ double TimingRows::VelocityBoundX(const Eigen::VectorXd& dq) const {
     if (d > 1e-12) bound = std::min(bound, std::pow(model_->limits()[j].velocity / d, 2));
   }
   return bound;
+}
+
+double TimingRows::SpeedBoundX(const Eigen::VectorXd& dq, double s) const {
+  const double bound = VelocityBoundX(dq);
+  if (speed_cap_.empty()) return bound;
+  const double u = std::clamp(s / h_, 0.0, static_cast<double>(k_));
+  const int i = std::min(static_cast<int>(u), k_ - 1);
+  const double w = u - i;
+  return std::min(bound, (1.0 - w) * speed_cap_[i] + w * speed_cap_[i + 1]);
 }
 
 Status TimingRows::AddPoint(int segment, double lambda, RobotData& data) {
@@ -85,7 +99,7 @@ Status TimingRows::AddPoint(int segment, double lambda, RobotData& data) {
 void TimingRows::AddVelocityRow(int segment, double lambda) {
   Eigen::VectorXd q, dq;
   path_.Evaluate((segment - 1 + lambda) * h_, &q, &dq);
-  const double bound = VelocityBoundX(dq);
+  const double bound = SpeedBoundX(dq, (segment - 1 + lambda) * h_);
   if (!std::isfinite(bound)) return;
   const int prev = VarOfNode(segment - 1), next = VarOfNode(segment);
   const double yb = bound * t_ref_ * t_ref_;
@@ -137,7 +151,7 @@ Status TimingRows::BuildRows(const Point& p) {
     }
   }
   if (lam > 0.0 && lam < 1.0) {
-    const double bound = VelocityBoundX(p.dq);
+    const double bound = SpeedBoundX(p.dq, (p.segment - 1 + lam) * h_);
     if (std::isfinite(bound)) {
       const double yb = bound * t_ref_ * t_ref_;
       add((1.0 - lam) / yb, lam / yb, -kInf, 1.0, "velocity", 0).ok();

@@ -29,8 +29,10 @@ class TimingRows {
   /// rows also at the quarter points). t_ref is the time unit of y: the
   /// sketch's duration, or 0 to derive one from the velocity limits.
   /// Fails (kInfeasible) where the robot cannot hold the path even at rest.
+  /// `speed_cap` (tempo "sketch"): an upper bound on x = sd^2 (1/s^2) at the
+  /// K + 1 nodes, linear in between, held like a velocity limit (empty: none).
   static Expected<TimingRows> Create(std::shared_ptr<const RobotModel> model, const JointPath& path, int segments,
-                                     double t_ref, bool torque);
+                                     double t_ref, bool torque, std::vector<double> speed_cap = {});
 
   /// Adds every limit row at (segment 1..K, lambda in [0, 1]) once.
   Status AddPoint(int segment, double lambda, RobotData& data);
@@ -58,6 +60,8 @@ class TimingRows {
     Eigen::VectorXd dq, ddq, a, b, c;
   };
   double VelocityBoundX(const Eigen::VectorXd& dq) const;
+  /// VelocityBoundX and the speed cap at s.
+  double SpeedBoundX(const Eigen::VectorXd& dq, double s) const;
   Status BuildRows(const Point& p);
   Status Setup(RobotData& data);
 
@@ -68,6 +72,7 @@ class TimingRows {
   double t_ref_ = 1.0;   // y = x t_ref^2
   bool torque_ = false;
   std::vector<double> node_upper_;
+  std::vector<double> speed_cap_;
   std::vector<BarrierRow> rows_;
   std::map<std::pair<int, long>, bool> point_keys_;  // (segment, lambda * 1e9) present
 };

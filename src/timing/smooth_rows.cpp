@@ -17,7 +17,11 @@ const double kSqrt3 = std::sqrt(3.0);
 }  // namespace
 
 Expected<SmoothTimingRows> SmoothTimingRows::Create(std::shared_ptr<const RobotModel> model, const JointPath& path,
-                                                    int segments, double t_ref, bool torque) {
+                                                    int segments, double t_ref, bool torque,
+                                                    std::vector<double> speed_cap) {
+  if (!speed_cap.empty() && static_cast<int>(speed_cap.size()) != segments + 1) {
+    return Internal("the speed cap needs one value per node");
+  }
   if (segments < kMinSmoothSegments) {
     return InvalidInput("a jerk-limited time scaling needs at least " + std::to_string(kMinSmoothSegments) +
                         " segments, got " + std::to_string(segments));
@@ -30,6 +34,7 @@ Expected<SmoothTimingRows> SmoothTimingRows::Create(std::shared_ptr<const RobotM
   rows.h_ = 1.0 / segments;
   rows.t_ref_ = t_ref;
   rows.torque_ = torque;
+  rows.speed_cap_ = std::move(speed_cap);
   // Velocity, acceleration and jerk are held a hair inside their limits at
   // the constraint points, so that their small overshoots between points
   // rarely send the dense check back for another round.
@@ -126,12 +131,21 @@ Status SmoothTimingRows::AddJerkPoint(int segment, double lambda, bool velocity)
   return BuildTerms(p, true);
 }
 
-void SmoothTimingRows::AddVelocityTerm(const Point& p) {
+double SmoothTimingRows::VelocityBoundY(const Point& p) const {
   double y_max = kInf;
   for (int j = 0; j < model_->nq(); ++j) {
     const double d = std::abs(p.dq[j]);
     if (d > 1e-12) y_max = std::min(y_max, std::pow(limits_[j].velocity * t_ref_ / d, 2));
   }
+  if (speed_cap_.empty()) return y_max;
+  const double u = std::clamp(p.segment - 1 + p.lambda, 0.0, static_cast<double>(k_));
+  const int i = std::min(static_cast<int>(u), k_ - 1);
+  const double w = u - i;
+  return std::min(y_max, ((1.0 - w) * speed_cap_[i] + w * speed_cap_[i + 1]) * t_ref_ * t_ref_);
+}
+
+void SmoothTimingRows::AddVelocityTerm(const Point& p) {
+  const double y_max = VelocityBoundY(p);
   if (!std::isfinite(y_max)) return;
   Term t;
   t.window = WindowOfSegment(p.segment);
@@ -247,11 +261,7 @@ Status SmoothTimingRows::BuildTerms(const Point& p, bool jerk) {
     }
     return Status::Ok();
   }
-  double y_max = kInf;
-  for (int j = 0; j < model_->nq(); ++j) {
-    const double d = std::abs(p.dq[j]);
-    if (d > 1e-12) y_max = std::min(y_max, std::pow(limits_[j].velocity * t_ref_ / d, 2));
-  }
+  const double y_max = VelocityBoundY(p);
   if (std::isfinite(y_max)) push(1.0, combine(-1.0 / y_max, 0.0, 0.0, 1.0), false, true);
   for (int j = 0; j < model_->nq(); ++j) {
     const DofLimits& l = limits_[j];
@@ -290,11 +300,7 @@ Status SmoothTimingRows::BuildPatchTerms(const Point& p) {
     t.always = always;
     AddTerm(t);
   };
-  double y_max = kInf;
-  for (int j = 0; j < model_->nq(); ++j) {
-    const double d = std::abs(p.dq[j]);
-    if (d > 1e-12) y_max = std::min(y_max, std::pow(limits_[j].velocity * t_ref_ / d, 2));
-  }
+  const double y_max = VelocityBoundY(p);
   if (std::isfinite(y_max)) push(1.0, -cy / y_max, true);
   for (int j = 0; j < model_->nq(); ++j) {
     const DofLimits& l = limits_[j];

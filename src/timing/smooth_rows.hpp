@@ -44,8 +44,10 @@ class SmoothTimingRows : public SegmentTimeModel {
   /// the start of each and on both sides of every knot of the path). t_ref > 0 is the time unit. Fails (kInfeasible)
   /// where the robot cannot hold the path at rest, (kInvalidInput) for
   /// K < 4.
+  /// `speed_cap`: as TimingRows::Create's (tempo "sketch").
   static Expected<SmoothTimingRows> Create(std::shared_ptr<const RobotModel> model, const JointPath& path,
-                                           int segments, double t_ref, bool torque);
+                                           int segments, double t_ref, bool torque,
+                                           std::vector<double> speed_cap = {});
 
   /// Adds every limit at (segment 1..K, lambda in [0, 1]) once.
   Status AddPoint(int segment, double lambda, RobotData& data);
@@ -117,6 +119,8 @@ class SmoothTimingRows : public SegmentTimeModel {
   // velocity limit too when `velocity`.
   Status AddJerkPoint(int segment, double lambda, bool velocity = false);
   void AddVelocityTerm(const Point& p);
+  /// The scaled velocity bound on y at a point: the joints' limits and the speed cap.
+  double VelocityBoundY(const Point& p) const;
   Status BuildTerms(const Point& p, bool jerk_only);
   Status BuildPatchTerms(const Point& p);
   // Weights of the coefficients of segment m (1-based) on its window.
@@ -127,6 +131,7 @@ class SmoothTimingRows : public SegmentTimeModel {
   Status CheckAtRest(double lower, double upper, const char* what, int joint, double s) const;
 
   std::shared_ptr<const RobotModel> model_;
+  std::vector<double> speed_cap_;  // x (1/s^2) at the nodes (tempo "sketch"); empty: none
   std::vector<DofLimits> limits_;  // the model's, velocity, acceleration and jerk a hair tighter
   JointPath path_;
   int k_ = 0;

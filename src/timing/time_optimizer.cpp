@@ -70,6 +70,14 @@ Status ValidateTimingOptions(const TimingOptions& options) {
   return Status::Ok();
 }
 
+const char* TempoName(Tempo tempo) {
+  switch (tempo) {
+    case Tempo::kRelative: return "relative";
+    case Tempo::kSketch: return "sketch";
+  }
+  return "unknown";
+}
+
 Status ValidateTimingWeights(double beta, double gamma) {
   if (!std::isfinite(beta) || beta < 0.0) return InvalidInput("beta must be a finite number >= 0");
   if (!std::isfinite(gamma) || gamma < 0.0) return InvalidInput("gamma must be a finite number >= 0");
@@ -212,13 +220,22 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
                       std::to_string(k + 1));
     }
     const bool torque = options.torque_limits && model->has_inertials();
-    auto rows = TimingRows::Create(model, path, k, sketch_timing.duration, torque);
+    // Tempo "sketch": the sketch's speed along the path bounds the robot's.
+    std::vector<double> cap;
+    if (options.tempo == Tempo::kSketch) {
+      if (sketch_timing.initial_speed.size() != static_cast<size_t>(k + 1) || !(sketch_timing.duration > 0.0)) {
+        return InvalidInput("tempo 'sketch' needs a sketch to take the pace from");
+      }
+      if (!(options.pace >= 1.0 && options.pace <= kMaxPace)) return InvalidInput("the pace must be in [1, 1.05]");
+      for (double sd : sketch_timing.initial_speed) cap.push_back(sd * sd * options.pace * options.pace);
+    }
+    auto rows = TimingRows::Create(model, path, k, sketch_timing.duration, torque, cap);
     if (!rows.ok()) return rows.status();
     auto impl = std::make_unique<Impl>(model, std::move(path), std::move(sketch_timing), options,
                                        std::move(rows).value());
     impl->torque = torque;
     if (options.jerk_limits && impl->model->has_jerk_limits()) {
-      auto smooth = SmoothTimingRows::Create(impl->model, impl->path, k, impl->rows.t_ref(), torque);
+      auto smooth = SmoothTimingRows::Create(impl->model, impl->path, k, impl->rows.t_ref(), torque, cap);
       if (!smooth.ok()) return smooth.status();
       impl->smooth.emplace(std::move(smooth).value());
     }
@@ -232,6 +249,8 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
     Impl& d = *impl_;
     SM_RETURN_IF_ERROR(ValidateTimingWeights(beta, gamma));
     if (beta > 0.0 && d.timing.normalized.empty()) return InvalidInput("beta > 0 needs a sketch to mimic the timing of");
+    // Tempo "sketch": the fastest timing under the sketch's pace (beta, gamma do not apply).
+    if (d.options.tempo == Tempo::kSketch) beta = 0.0;
     if (beta == 0.0) gamma = 1.0;  // pure time-optimal: the weight only scales the objective
     const auto t0 = std::chrono::steady_clock::now();
     if (d.last_result && d.last_beta == beta && d.last_gamma == gamma) {

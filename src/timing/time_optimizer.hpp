@@ -49,6 +49,17 @@ enum class TemporalSolver {
   kIpopt,    ///< Ipopt on the same problem in the paper's variables (the cross-check).
 };
 
+/// What the sketch's timing asks of the robot (TimingOptions::tempo).
+enum class Tempo {
+  kRelative,  ///< The paper's eq. 4: the sketch's timing relative to its duration, traded by beta and gamma against t_f.
+  kSketch,    ///< The sketch's own pace: at every point of the path as fast as the sketch was drawn there where the
+              ///< limits allow, never faster, slower only where a limit forces it (beta and gamma do not apply).
+};
+const char* TempoName(Tempo tempo);
+
+/// Tempo "sketch": at most this much faster than the sketch anywhere.
+inline constexpr double kMaxPace = 1.05;
+
 /// Upper bound on K (a 1000 s motion at 20 segments per second).
 inline constexpr int kMaxTimingSegments = 20000;
 
@@ -77,6 +88,11 @@ struct TimingOptions {
   /// Enforce the robot's jerk limits where it has any (a smooth scaling with
   /// continuous acceleration); off: the paper's piecewise-linear scaling.
   bool jerk_limits = true;
+  Tempo tempo = Tempo::kRelative;
+  /// Tempo "sketch": the robot's path speed is held below this times the
+  /// sketch's (SketchSolver raises it up to kMaxPace so that what starting and
+  /// stopping at rest lose is made up and a feasible sketch keeps its duration).
+  double pace = 1.0;
 
   bool operator==(const TimingOptions& other) const = default;
 };

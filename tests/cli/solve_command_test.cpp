@@ -94,6 +94,53 @@ TEST_F(CliSolve, Planar4SolveWritesAFeasibleTrajectoryThatCheckAccepts) {
   EXPECT_EQ(RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("opt.csv"))).exit_code, 0);
 }
 
+// Tempo (issue 14, "keep my tempo"): --tempo sketch keeps a feasible slow
+// sketch's duration (within 2 %) and slows an infeasible one where it must;
+// the report says which tempo; a wrong value or method is refused.
+TEST_F(CliSolve, TempoSketchKeepsTheSketchsPace) {
+  std::ifstream in(SourcePath("assets/sketches/planar4_loops.csv"));
+  std::ofstream slow(Path("slow.csv"));
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t comma = line.find(',');
+    if (line.empty() || line[0] == '#' || line[0] == 't') {  // comments and the header
+      slow << line << "\n";
+      continue;
+    }
+    slow << std::stod(line.substr(0, comma)) * 6.0 << line.substr(comma) << "\n";
+  }
+  slow.close();
+  for (const std::string tempo : {"sketch", "relative"}) {
+    const auto r = RunCommand(Cli() + " solve" + Planar4() + " --point tip --sketch " + Quote(Path("slow.csv")) +
+                              " --tempo " + tempo + " --quiet --out " + Quote(Path(tempo + ".csv")) + " --report " +
+                              Quote(Path(tempo + ".json")));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto sketch = nlohmann::json::parse(Slurp(Path("sketch.json")));
+  const auto relative = nlohmann::json::parse(Slurp(Path("relative.json")));
+  EXPECT_EQ(sketch["tempo"], "sketch");
+  EXPECT_EQ(relative["tempo"], "relative");
+  const double t_sketch = sketch["sketch_duration"].get<double>();
+  EXPECT_NEAR(sketch["duration"].get<double>(), t_sketch, 0.02 * t_sketch);
+  EXPECT_LT(relative["duration"].get<double>(), 0.7 * t_sketch) << "relative tempo finishes as fast as it can";
+  EXPECT_EQ(RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("sketch.csv"))).exit_code, 0);
+  // The loops as drawn are too fast: slowed, never below the sketch's duration.
+  const auto fast = RunCommand(Cli() + " solve" + Planar4() + " --point tip" + Loops() + " --tempo sketch --quiet --out " +
+                               Quote(Path("fast.csv")) + " --report " + Quote(Path("fast.json")));
+  ASSERT_EQ(fast.exit_code, 0) << fast.err;
+  const auto f = nlohmann::json::parse(Slurp(Path("fast.json")));
+  EXPECT_GT(f["duration"].get<double>(), f["sketch_duration"].get<double>());
+  EXPECT_TRUE(f["feasible"].get<bool>());
+  const auto bad = RunCommand(Cli() + " solve" + Planar4() + " --point tip" + Loops() + " --tempo fast --out " +
+                              Quote(Path("x.csv")));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_THAT(bad.err, ::testing::HasSubstr("--tempo"));
+  const auto coupled = RunCommand(Cli() + " solve" + Planar4() + " --point tip" + Loops() +
+                                  " --tempo sketch --method coupled --out " + Quote(Path("x.csv")));
+  EXPECT_NE(coupled.exit_code, 0);
+  EXPECT_THAT(coupled.err, ::testing::HasSubstr("--method decoupled"));
+}
+
 TEST_F(CliSolve, Tx90lHelloSolves) {
   const auto r = RunCommand(Cli() + " solve --robot " + Quote(SourcePath("robots/staubli_tx90l.urdf")) +
                             " --point tool0 --sketch " + Quote(SourcePath("assets/sketches/hello_tx90l.csv")) +
