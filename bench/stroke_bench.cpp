@@ -114,14 +114,7 @@ Expected<RobotSetup> LoadSetup(const std::string& urdf, bool collisions) {
 // The strokes as drawn up to `seconds` after their first sample.
 std::vector<MimicTarget> Prefix(const std::vector<MimicTarget>& targets, double seconds) {
   std::vector<MimicTarget> out = targets;
-  for (MimicTarget& t : out) {
-    Sketch& s = t.stroke;
-    const double end = s.t.front() + seconds;
-    size_t n = 0;
-    while (n < s.t.size() && s.t[n] <= end) ++n;
-    s.t.resize(n);
-    s.x.resize(n);
-  }
+  for (MimicTarget& t : out) t.stroke = SketchUntil(t.stroke, seconds);
   return out;
 }
 

@@ -30,7 +30,6 @@ class FileBrowser {
   /// Confirms `name` as if typed and Open/Save pressed (scripts, tests):
   /// the same checks, callback and memory as the button.
   void Choose(const std::string& name);
-  void Close() { open_ = false; }
   FileBrowserState& state() { return state_; }
 
  private:

@@ -1,8 +1,8 @@
 #include "geometric/grow_path.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 
+#include "geometric/initial_path.hpp"
 #include "ik/ik.hpp"
 
 namespace sketchmimic {
@@ -20,7 +20,6 @@ Expected<Eigen::MatrixXd> GrowControlPoints(const RobotModel& model, const std::
   const int ncp = basis.num_control_points();
   const int m = 4 * ncp;
   const std::vector<double> s = UniformParameters(m);
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, ncp);
   Eigen::MatrixXd q_samples(m, model.nq());
   std::vector<IkTarget> ik_targets(targets.size());
   const double earlier_end = earlier_sketch.start_time() + earlier_sketch.duration();
@@ -41,11 +40,8 @@ Expected<Eigen::MatrixXd> GrowControlPoints(const RobotModel& model, const std::
       q = ik->q;
     }
     q_samples.row(i) = q.transpose();
-    const BSplineBasis::Values v = basis.Evaluate(s[i]);
-    for (int c = 0; c < BSplineBasis::kOrder; ++c) a(i, v.first + c) = v.value[c];
   }
-  const Eigen::MatrixXd normal = a.transpose() * a;
-  return ClampRowsToLimits(model, normal.ldlt().solve(a.transpose() * q_samples));
+  return FitControlPointsToConfigurations(model, basis, s, q_samples);
 }
 
 }  // namespace sketchmimic

@@ -32,6 +32,17 @@ double GeometricError(const RobotModel& model, RobotData& data, const std::vecto
   return error;
 }
 
+Eigen::MatrixXd FitControlPointsToConfigurations(const RobotModel& model, const BSplineBasis& basis,
+                                                 const std::vector<double>& s, const Eigen::MatrixXd& q) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(s.size()), basis.num_control_points());
+  for (size_t i = 0; i < s.size(); ++i) {
+    const BSplineBasis::Values v = basis.Evaluate(s[i]);
+    for (int c = 0; c < BSplineBasis::kOrder; ++c) a(static_cast<Eigen::Index>(i), v.first + c) = v.value[c];
+  }
+  const Eigen::MatrixXd normal = a.transpose() * a;
+  return ClampRowsToLimits(model, normal.ldlt().solve(a.transpose() * q));
+}
+
 namespace {
 
 Expected<Eigen::MatrixXd> FitControlPointsToIk(const RobotModel& model, RobotData& data,
@@ -40,7 +51,6 @@ Expected<Eigen::MatrixXd> FitControlPointsToIk(const RobotModel& model, RobotDat
   const int ncp = guide.basis.num_control_points();
   const int m = 4 * ncp;
   const std::vector<double> s = UniformParameters(m);
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, ncp);
   Eigen::MatrixXd q_samples(m, model.nq());
   std::vector<IkTarget> ik_targets(targets.size());
   Eigen::VectorXd q = guide.Position(0.0);
@@ -57,12 +67,8 @@ Expected<Eigen::MatrixXd> FitControlPointsToIk(const RobotModel& model, RobotDat
     if (!ik.ok()) return ik.status();
     q = ik->q;
     q_samples.row(i) = q.transpose();
-    const BSplineBasis::Values v = guide.basis.Evaluate(s[i]);
-    for (int c = 0; c < BSplineBasis::kOrder; ++c) a(i, v.first + c) = v.value[c];
   }
-  const Eigen::MatrixXd normal = a.transpose() * a;
-  const Eigen::MatrixXd rhs = a.transpose() * q_samples;
-  return ClampRowsToLimits(model, normal.ldlt().solve(rhs));
+  return FitControlPointsToConfigurations(model, guide.basis, s, q_samples);
 }
 
 // Mean depth below the margin over 100 points of the path (0 when clear).

@@ -29,6 +29,11 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
 double GeometricError(const RobotModel& model, RobotData& data, const std::vector<MimicTarget>& targets,
                       const SketchParameterization& sketch, const JointPath& path, int samples);
 
+/// Control points on `basis` whose path passes closest (least squares) to
+/// configurations `q` (one row per parameter in `s`), clamped into the joint limits.
+Eigen::MatrixXd FitControlPointsToConfigurations(const RobotModel& model, const BSplineBasis& basis,
+                                                 const std::vector<double>& s, const Eigen::MatrixXd& q);
+
 /// Trapezoid weights of m uniform samples on [0, 1] (they sum to 1).
 std::vector<double> TrapezoidWeights(int m);
 

@@ -24,6 +24,15 @@ Eigen::Vector3d Sketch::PositionAt(double time) const {
   return (1.0 - w) * x[lo] + w * x[hi];
 }
 
+Sketch SketchUntil(const Sketch& sketch, double seconds) {
+  Sketch out = sketch;
+  size_t n = 0;
+  while (n < out.t.size() && out.t[n] <= out.t.front() + seconds) ++n;
+  out.t.resize(n);
+  out.x.resize(n);
+  return out;
+}
+
 double StrokeTurns(const Sketch& sketch) {
   if (sketch.x.size() < 3) return 0.0;
   Eigen::Vector3d lo = sketch.x.front(), hi = lo;

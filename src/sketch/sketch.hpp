@@ -30,6 +30,10 @@ struct Sketch {
 /// drawn 6 times round gives about 6, a cursive word 7-11, a straight line 0.
 double StrokeTurns(const Sketch& sketch);
 
+/// The samples of the first `seconds` after the first one: the stroke as it
+/// had been drawn by then (solve while drawing, its tests and benchmark).
+Sketch SketchUntil(const Sketch& sketch, double seconds);
+
 /// Checks the rules every sketch must meet: at least 2 samples, finite and
 /// strictly increasing times, finite positions, non-zero total length.
 /// The message names the source and the offending sample, or its file line

@@ -102,7 +102,7 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
   auto fitted = FitPath(*model_, targets_, param_, geometric, start, progress, stop);
   if (!fitted.ok()) return fitted.status();
   geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
-  grown_ = grown != nullptr;
+  if (!warm) grown_ = grown != nullptr;  // a warm re-run (alpha, collision points) keeps where the path came from
   ++path_revision_;
   last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
   geometric_mse_ = GeometricMse(*model_, targets_, param_, geometric_->path);

@@ -57,7 +57,6 @@ class SketchSolver {
   /// (GrowControlPoints), instead of the IK seeds. Nothing happens if
   /// `earlier` has no path for this robot.
   void GrowFrom(const SketchSolver& earlier);
-  bool has_path() const { return geometric_ != nullptr; }
   /// Stage 1's objective f_g + alpha f_c of the cached path (infinity: none).
   double path_objective() const;
 
@@ -102,8 +101,8 @@ class SketchSolver {
   std::unique_ptr<JointPath> grow_path_;
   std::unique_ptr<SketchParameterization> grow_param_;
   double grow_reference_ = 0.0;  ///< Its fit's GeometricResult::reference_gradient.
-  bool grown_ = false;
-  double pace_ = 1.0;  ///< The pace the cached stage 2 was built with (tempo "sketch").                          ///< The cached path was grown (metrics).
+  bool grown_ = false;  ///< The cached path descends from a grown start (metrics).
+  double pace_ = 1.0;   ///< The pace the cached stage 2 was built with (tempo "sketch").
 };
 
 }  // namespace sketchmimic

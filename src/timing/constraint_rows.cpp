@@ -69,13 +69,17 @@ double TimingRows::VelocityBoundX(const Eigen::VectorXd& dq) const {
   return bound;
 }
 
-double TimingRows::SpeedBoundX(const Eigen::VectorXd& dq, double s) const {
-  const double bound = VelocityBoundX(dq);
-  if (speed_cap_.empty()) return bound;
-  const double u = std::clamp(s / h_, 0.0, static_cast<double>(k_));
-  const int i = std::min(static_cast<int>(u), k_ - 1);
+double SpeedCapAt(const std::vector<double>& cap, double u) {
+  if (cap.size() < 2) return kInf;
+  const int k = static_cast<int>(cap.size()) - 1;
+  u = std::clamp(u, 0.0, static_cast<double>(k));
+  const int i = std::min(static_cast<int>(u), k - 1);
   const double w = u - i;
-  return std::min(bound, (1.0 - w) * speed_cap_[i] + w * speed_cap_[i + 1]);
+  return (1.0 - w) * cap[i] + w * cap[i + 1];
+}
+
+double TimingRows::SpeedBoundX(const Eigen::VectorXd& dq, double s) const {
+  return std::min(VelocityBoundX(dq), SpeedCapAt(speed_cap_, s / h_));
 }
 
 Status TimingRows::AddPoint(int segment, double lambda, RobotData& data) {

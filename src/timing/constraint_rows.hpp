@@ -23,6 +23,10 @@
 
 namespace sketchmimic {
 
+/// A node-sampled speed cap (TimingRows::Create's `speed_cap`, K + 1 values)
+/// at u = s / ds in [0, K], linear between nodes; infinity when empty.
+double SpeedCapAt(const std::vector<double>& cap, double u);
+
 class TimingRows {
  public:
   /// Rows at both ends and the middle of every one of K segments (velocity

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "robot/dynamics.hpp"
+#include "timing/constraint_rows.hpp"
 
 namespace sketchmimic {
 
@@ -138,10 +139,7 @@ double SmoothTimingRows::VelocityBoundY(const Point& p) const {
     if (d > 1e-12) y_max = std::min(y_max, std::pow(limits_[j].velocity * t_ref_ / d, 2));
   }
   if (speed_cap_.empty()) return y_max;
-  const double u = std::clamp(p.segment - 1 + p.lambda, 0.0, static_cast<double>(k_));
-  const int i = std::min(static_cast<int>(u), k_ - 1);
-  const double w = u - i;
-  return std::min(y_max, ((1.0 - w) * speed_cap_[i] + w * speed_cap_[i + 1]) * t_ref_ * t_ref_);
+  return std::min(y_max, SpeedCapAt(speed_cap_, p.segment - 1 + p.lambda) * t_ref_ * t_ref_);
 }
 
 void SmoothTimingRows::AddVelocityTerm(const Point& p) {

@@ -15,12 +15,7 @@ namespace {
 
 // The stroke as drawn up to `seconds`.
 MimicTarget Prefix(const MimicTarget& target, double seconds) {
-  MimicTarget out = target;
-  size_t n = 0;
-  while (n < out.stroke.t.size() && out.stroke.t[n] <= out.stroke.t.front() + seconds) ++n;
-  out.stroke.t.resize(n);
-  out.stroke.x.resize(n);
-  return out;
+  return MimicTarget{target.point, SketchUntil(target.stroke, seconds), target.weight};
 }
 
 SolveOptions Defaults() {

@@ -82,11 +82,7 @@ TEST(SolveWorker, SliderDragOfManyRequestsEndsWithTheLast) {
 // A drawing fit of the stroke's first `seconds`.
 SolveRequest DrawingRequest(double seconds) {
   SolveRequest r = LoopsRequest(0);
-  Sketch& s = r.targets[0].stroke;
-  size_t n = 0;
-  while (n < s.t.size() && s.t[n] <= s.t.front() + seconds) ++n;
-  s.t.resize(n);
-  s.x.resize(n);
+  r.targets[0].stroke = SketchUntil(r.targets[0].stroke, seconds);
   r.drawing = true;
   r.drawing_id = 5;
   return r;
