@@ -81,6 +81,7 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
       if (now_ < wait_until_) break;
       wait_until_ = -1;
     }
+    if (WaitingPreviews(app)) break;
     if (waiting_solve_) {
       if (app.solving()) {
         if (SteadySeconds() > real_deadline_) {
@@ -112,6 +113,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"down", &ScriptPlayer::CmdDown},
       {"up", &ScriptPlayer::CmdDown},
       {"drag", &ScriptPlayer::CmdDrag},
+      {"wait_previews", &ScriptPlayer::CmdWaitPreviews},
       {"stroke", &ScriptPlayer::CmdStroke},
       {"key", &ScriptPlayer::CmdKey},
       {"hold", &ScriptPlayer::CmdHold},

@@ -25,8 +25,10 @@
 //   expect_robot NAME   expect_status TEXT...|none (the solve state line)   undo
 //   expect_message TEXT...            the message box contains TEXT
 //   expect_points N   expect_restore_offer   expect_no_restore_offer   restore_autosave   discard_autosave
-//   drag_slider NAME FROM TO SECONDS  drag the slider whose label starts with NAME (alpha, beta, gamma)
-//                                     from FROM to TO (fractions of its width) with the left button
+//   drag_slider NAME FROM TO SECONDS [held]  drag the slider whose label starts with NAME (alpha, beta,
+//                                     gamma) from FROM to TO (fractions of its width) with the left button;
+//                                     held: the button stays down (the next drag_slider goes on, up ends it)
+//   wait_previews N [TIMEOUT]         frames go on until N live results were shown since the press
 //   expect_previews N                 at least N live results were shown during the last drag_slider
 //                                     (prints how many per second of real time)
 //   expect_stroke_samples N           the active point's stroke has at least N samples (drags report
@@ -118,6 +120,8 @@ class ScriptPlayer {
   // script_live.cpp: the live slider.
   bool CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdWaitPreviews(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool WaitingPreviews(App& app);  ///< A wait_previews still waiting (fails the script at its timeout).
   bool CmdExpectDrawingFits(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdMoveToSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdType(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
@@ -129,6 +133,8 @@ class ScriptPlayer {
   void PushPointerSamples();                         ///< The drag's moves since the last frame.
   double last_pointer_time_ = -1.0;
   int previews_at_drag_ = 0;
+  int previews_wanted_ = 0;  // wait_previews
+  int waiting_previews_line_ = 0;
   double drag_real_start_ = 0.0;
 
   std::string source_;

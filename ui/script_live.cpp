@@ -37,16 +37,49 @@ void ScriptPlayer::PushPointerSamples() {
 bool ScriptPlayer::CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string name;
   double from, to, seconds;
-  if (!(in >> name >> from >> to >> seconds)) return Fail(c, "drag_slider needs NAME FROM TO SECONDS"), true;
+  if (!(in >> name >> from >> to >> seconds)) return Fail(c, "drag_slider needs NAME FROM TO SECONDS [held]"), true;
+  std::string held;
+  in >> held;
+  if (!held.empty() && held != "held") return Fail(c, "drag_slider's last word is 'held' or nothing"), true;
   Eigen::Vector4d r;
   if (!app.WidgetRect(name, &r)) return Fail(c, "no slider '" + name + "' on screen"), true;
   const float y = static_cast<float>(0.5 * (r[1] + r[3]));
   const float x1 = static_cast<float>(r[0] + from * (r[2] - r[0])), x2 = static_cast<float>(r[0] + to * (r[2] - r[0]));
-  previews_at_drag_ = app.state().previews_shown();
-  drag_real_start_ = SteadySeconds();
+  if (!down_[0]) {  // a new press (not the held drag going on)
+    previews_at_drag_ = app.state().previews_shown();
+    drag_real_start_ = SteadySeconds();
+  }
   std::istringstream drag(std::to_string(x1) + " " + std::to_string(y) + " " + std::to_string(x2) + " " +
                           std::to_string(y) + " " + std::to_string(seconds));
-  return CmdDrag(app, io, c, drag);
+  const bool spans = CmdDrag(app, io, c, drag);
+  release_after_motion_ = held.empty();
+  return spans;
+}
+
+// wait_previews N [TIMEOUT]: frames go on, the mouse as it is (a held
+// drag_slider), until N live results were shown since its press.
+bool ScriptPlayer::CmdWaitPreviews(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double timeout = 60.0;
+  if (!(in >> previews_wanted_) || previews_wanted_ < 1) return Fail(c, "wait_previews needs N >= 1"), true;
+  in >> timeout;
+  real_deadline_ = SteadySeconds() + timeout;
+  waiting_previews_line_ = c.line;
+  return false;
+}
+
+bool ScriptPlayer::WaitingPreviews(App& app) {
+  if (previews_wanted_ < 1) return false;
+  if (app.state().previews_shown() - previews_at_drag_ >= previews_wanted_) {
+    previews_wanted_ = 0;
+    return false;
+  }
+  if (SteadySeconds() > real_deadline_) {
+    error_ = source_ + ":" + std::to_string(waiting_previews_line_) + ": only " +
+             std::to_string(app.state().previews_shown() - previews_at_drag_) + " live results, waited for " +
+             std::to_string(previews_wanted_);
+    finished_ = true;
+  }
+  return true;
 }
 
 // move_to_slider NAME FRACTION: the pointer over the slider, FRACTION of

@@ -368,12 +368,27 @@ TEST_F(Editor, F3TogglesTheTimingReadout) {
 // Sliders are live (issue 13): while beta is dragged the result follows it
 // (each solve waits for the one before, so results keep coming), the whole
 // drag is one undoable edit, and the value released at is solved and current.
+// The drag pauses, button held, until each new value's result is shown, so a
+// slow machine (ASan) checks the same thing; the one-go drag prints the rate.
 TEST_F(Editor, ASliderSolvesWhileItIsDragged) {
   const std::string script = Path("live.txt");
   std::ofstream(script) << "wait 0.2\n"
                            "wait_solve 120\n"
+                           "drag_slider beta 0.3 0.45 0.5 held\n"
+                           "wait_previews 1\n"
+                           "drag_slider beta 0.45 0.6 0.5 held\n"
+                           "wait_previews 2\n"
+                           "drag_slider beta 0.6 0.7 0.5 held\n"
+                           "wait_previews 3\n"
+                           "up\n"
+                           "wait_solve 60\n"
+                           "expect_status none\n"
+                           "undo\n"
+                           "wait 0.1\n"
+                           "expect beta 1\n"
+                           "wait_solve 60\n"
                            "drag_slider beta 0.3 0.7 2.0\n"
-                           "expect_previews 3\n"
+                           "expect_previews 1\n"
                            "wait_solve 60\n"
                            "expect_status none\n"
                            "undo\n"
