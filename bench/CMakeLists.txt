@@ -32,3 +32,7 @@ target_include_directories(sketchmimic_toppra_retime PRIVATE ${CMAKE_SOURCE_DIR}
 target_link_libraries(sketchmimic_toppra_retime PRIVATE sketchmimic_core)
 # Only the shared libraries it uses are loaded (Debian's linker keeps every one listed).
 target_link_options(sketchmimic_toppra_retime PRIVATE -Wl,--as-needed)
+
+# The two tempos on the TX90L "hello", for docs/optimizer.md (docs/images/tempo_hello.png).
+add_executable(sketchmimic_tempo_figure tempo_figure.cpp)
+target_link_libraries(sketchmimic_tempo_figure PRIVATE sketchmimic_core)

@@ -119,6 +119,7 @@ void App::ApplyLoad(LoadOutcome outcome) {
     saved.distance = camera->distance;
     saved.yaw = camera->yaw;
     saved.pitch = camera->pitch;
+    saved.orthographic = camera->orthographic;
     RobotData posed(*state_.model());
     (void)ForwardKinematics(*state_.model(), posed, DisplayedConfiguration());
     viewport_.Restore(saved, state_, posed);
@@ -137,6 +138,8 @@ void App::SyncRobot() {
   if (posed_model_ != state_.robot().model) {
     posed_model_ = state_.robot().model;
     q_ = posed_model_ ? posed_model_->NeutralConfiguration() : Eigen::VectorXd();
+    joint_plot_chosen_ = false;
+    playback_.ClearRange();
     if (posed_model_) {
       // Another robot (a load, or undo across a switch): look at it afresh.
       RobotData data(*posed_model_);
@@ -170,12 +173,15 @@ void App::SetMessage(const std::string& text, bool error) {
 }
 
 void App::Layout(int width, int height) {
-  sidebar_width_ = std::clamp(width / 4, 260, 360);
+  // The sidebar: about 28 % of the window until its edge is dragged.
+  if (!sidebar_chosen_) sidebar_width_ = std::clamp(width * 7 / 25, 280, 420);
+  sidebar_width_ = std::clamp(sidebar_width_, 240, std::max(240, width / 2));
   const int viewport_x = std::min(sidebar_width_, width - 1);
   plots_height_ = std::clamp(height / 4, 150, 240);
-  // The 3D view sits above the plots when they are shown.
+  // The 3D view sits above the timeline and the plots (when there is a result).
   const int plots = (show_plots_ && state_.view()) ? plots_height_ : 0;
-  viewport_.SetRect(viewport_x, std::max(1, width - viewport_x), std::max(1, height - plots));
+  timeline_height_ = state_.view() ? kTimelineHeight : 0;
+  viewport_.SetRect(viewport_x, std::max(1, width - viewport_x), std::max(1, height - plots - timeline_height_));
   framebuffer_height_ = height;
 }
 
@@ -201,6 +207,7 @@ void App::Frame(int width, int height, double now) {
   if (view) playback_.Advance(dt, view->result.trajectory.duration());
   PanelSidebar();
   SyncRobot();  // an undo in a panel may have switched the robot
+  PanelTimeline();
   OverlayViewport();
   PanelShortcuts();
   browser_.Draw();
@@ -212,8 +219,14 @@ void App::Frame(int width, int height, double now) {
   if (state_.model()) {
     RobotData data(*state_.model());
     (void)ForwardKinematics(*state_.model(), data, DisplayedConfiguration());
+    const bool was_drawing = viewport_.drawing();
     viewport_.HandleMouse(state_, data, playback_, now, add_point_mode_, pointer_samples_);
     if (viewport_.drawing()) state_.DrawingUpdate(viewport_.live_stroke());  // solve while drawing
+    // A stroke of another length than the others: say how they share the timeline.
+    if (was_drawing && !viewport_.drawing()) {
+      const std::string note = state_.doc().AlignmentNote(state_.model());
+      if (!note.empty()) SetMessage(note + " (Mimicked points: strokes' timing)", false);
+    }
   }
   HandleKeys();
   SyncRobot();
@@ -232,6 +245,29 @@ void App::HandleKeys() {
   if (io.KeyCtrl && pressed('Y')) state_.Redo();
   if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) state_.CancelSolve();
   if (pressed(kKeyF1)) show_shortcuts_ = !show_shortcuts_;
+  // View presets, numpad style (the top-row digits too): 1 front, 3 side,
+  // 7 top, 9 along the drawing plane, 5 orthographic on or off.
+  const auto digit = [&](int d) { return pressed('0' + d) || pressed(kKeyPad0 + d); };
+  if (digit(1)) ViewPreset(Viewport::Preset::kFront);
+  if (digit(3)) ViewPreset(Viewport::Preset::kSide);
+  if (digit(7)) ViewPreset(Viewport::Preset::kTop);
+  if (digit(9)) ViewPreset(Viewport::Preset::kPlane);
+  if (digit(5)) viewport_.camera.orthographic = !viewport_.camera.orthographic;
+  // The timeline: a frame back or on (arrows), the loop range's in and out
+  // at the playhead (I, O; Alt+I or Alt+O clears it).
+  if (const ResultView* view = state_.view()) {
+    const double duration = view->result.trajectory.duration();
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) playback_.Step(-1, duration);  // repeats
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) playback_.Step(1, duration);
+    if ((pressed('I') || pressed('O')) && io.KeyAlt) {
+      playback_.ClearRange();
+    } else if (pressed('I')) {
+      playback_.range_in = playback_.Shown(duration);
+      if (playback_.range_out >= 0.0 && playback_.range_out < playback_.range_in) playback_.range_out = -1.0;
+    } else if (pressed('O')) {
+      playback_.range_out = std::max(playback_.Shown(duration), playback_.RangeIn(duration));
+    }
+  }
   if (pressed(kKeyF3)) show_timings_ = !show_timings_;
   if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && state_.doc().active_point >= 0) {
     // Destructive, so it says what it did and how to take it back.
@@ -273,6 +309,19 @@ void App::ShowResults(bool had_result, bool new_result) {
   if (!had_result || playback_.time > view->result.trajectory.duration()) playback_.time = 0.0;
   // Frame the first result of a robot's strokes, unless the user has moved the camera.
   if (!had_result && !viewport_.camera_moved()) FitView();
+  // Until the user picks one, the joint plots show the joint that moves most
+  // (the G1's golf swing barely moves its first joint).
+  if (!joint_plot_chosen_ && !view->q.empty()) {
+    float widest = -1.0f;
+    for (int j = 0; j < static_cast<int>(view->q.size()); ++j) {
+      if (view->q[j].empty()) continue;
+      const auto [lo, hi] = std::minmax_element(view->q[j].begin(), view->q[j].end());
+      if (*hi - *lo > widest + 1e-6f) {
+        widest = *hi - *lo;
+        joint_plot_ = j;
+      }
+    }
+  }
 }
 
 void App::SetWeights(double alpha, double beta, double gamma, int control_points) {
@@ -364,9 +413,10 @@ void App::MaybeAutosave(double now) {
   // Saved half a second after the last edit (or new result), not on every frame of a drag.
   // The camera is part of the session too: a move alone is saved as well.
   const OrbitCamera& c = viewport_.camera;
-  const uint64_t camera = std::hash<std::string>{}(StrFormat("%.6g %.6g %.6g %.6g %.6g %.6g %.6g", c.target.x(),
+  const uint64_t camera = std::hash<std::string>{}(StrFormat("%.6g %.6g %.6g %.6g %.6g %.6g %.6g %d", c.target.x(),
                                                              c.target.y(), c.target.z(), c.distance, c.yaw, c.pitch,
-                                                             static_cast<double>(state_.doc().plane)));
+                                                             static_cast<double>(state_.doc().plane),
+                                                             c.orthographic ? 1 : 0));
   const uint64_t key = (state_.revision() * 2 + (has_current_result() ? 1 : 0)) ^ (camera * 0x9e3779b97f4a7c15ULL);
   if (key != autosave_key_seen_) {
     autosave_key_seen_ = key;

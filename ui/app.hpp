@@ -6,6 +6,8 @@
 // the time; GL happens only in RenderScene (app_render.cpp).
 #pragma once
 
+#include <algorithm>
+#include <future>
 #include <memory>
 #include <map>
 #include <optional>
@@ -15,6 +17,7 @@
 #include "autosave.hpp"
 #include "dialogs.hpp"
 #include "document.hpp"
+#include "robot/reach_shell.hpp"
 #include "editor_state.hpp"
 #include "file_browser.hpp"
 #include "playback.hpp"
@@ -101,6 +104,14 @@ class App {
   std::string autosave_path() const;
   const Document& document() const { return state_.doc(); }
   EditorState& state() { return state_; }
+  const OrbitCamera& camera() const { return viewport_.camera; }
+  const Playback& playback() const { return playback_; }
+  /// Onion skin on and its number of poses (0 when off).
+  int onion_poses() const { return onion_skin_ ? onion_poses_ : 0; }
+  void set_onion_poses(int n) {
+    onion_skin_ = n >= 2;
+    if (onion_skin_) onion_poses_ = std::min(n, 24);
+  }
   /// The pointer's moves since the last frame (a stroke records every one).
   void set_pointer_samples(std::vector<InputQueue::PointerSample> samples) { pointer_samples_ = std::move(samples); }
   /// Screen rectangle (pixels) of the widget drawn last frame whose label
@@ -150,6 +161,8 @@ class App {
   void PanelMetrics();
   void PanelPlots();
   void PlotJoint(const ResultView& view, const RobotModel& model, float width, float height);
+  void JointCombo(const RobotModel& model, float width);
+  std::string SpeedPointName() const;
   bool EditAllowedContacts(SceneCollision& c);
   void PlotClearance(const ResultView& view, float width, float height);
   void PlotPhasePlane(const ResultView& view, const RobotModel& model, float width, float height);
@@ -160,6 +173,14 @@ class App {
   std::vector<int> TouchingLinks(const RobotModel& model, const RobotData& data);
   void OverlayViewport();
   void PanelShortcuts();
+  void PanelView();                           // panels_view.cpp
+  void PanelTimeline();                       // timeline.cpp
+  void ViewPreset(Viewport::Preset preset);
+  void DrawOnionSkin(const RobotModel& model);  // app_render.cpp
+  /// The reach shell of a point on the current robot: sampled once on a
+  /// thread of its own, then cached; null until it is ready.
+  const ReachShell* ReachOf(const RobotPoint& point);
+  void DrawReachShell(const RobotModel& model);
 
   AppOptions options_;
   RobotLibrary library_;
@@ -194,12 +215,26 @@ class App {
   double last_now_ = -1.0;
   int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;
   bool show_plots_ = true;
+  bool sidebar_chosen_ = false;  ///< The user dragged the sidebar's edge.
   bool show_shortcuts_ = false;  ///< The shortcut list (F1).
   bool show_timings_ = false;    ///< Frame time and solve latency (F3).
   double last_frame_real_ = -1.0, frame_ms_ = 0.0;
   static constexpr int kKeyF1 = 290;  ///< GLFW_KEY_F1: the backend's key codes index ImGui's keys.
   static constexpr int kKeyF3 = 292;
+  static constexpr int kKeyPad0 = 320;  ///< GLFW_KEY_KP_0 (KP_1 .. KP_9 follow).
+  static constexpr int kTimelineHeight = 58;
+  int timeline_height_ = 0;  ///< The timeline's strip under the viewport (0 without a result).
+  struct CachedShell {
+    const RobotModel* model;
+    RobotPoint point;
+    std::shared_future<std::shared_ptr<const ReachShell>> shell;
+  };
+  std::vector<CachedShell> reach_cache_;
+  bool onion_skin_ = false;  ///< Ghosted poses at regular times along the motion.
+  int onion_poses_ = 6;
   int joint_plot_ = 0;
+  bool joint_plot_chosen_ = false;  ///< The user picked the plotted joint (else: the one that moves most).
+  char joint_filter_[64] = "";
   int allow_a_ = 0, allow_b_ = 0;  ///< The Collisions panel's new allowed contact (indices into its name list).
   bool speed_at_sketch_tempo_ = true;
   bool color_by_binding_ = false;  ///< Executed paths coloured by the binding limit instead of speed.

@@ -15,7 +15,7 @@ Status App::SaveScene(const std::string& path) {
   if (!state_.model()) return InvalidInput("no robot to save a scene of");
   SceneFile scene = SceneFromDocument(state_.doc(), state_.robot().model, path);
   const OrbitCamera& c = viewport_.camera;
-  scene.camera = SceneCamera{c.target, c.distance, c.yaw, c.pitch};
+  scene.camera = SceneCamera{c.target, c.distance, c.yaw, c.pitch, c.orthographic};
   scene.joints.assign(q_.data(), q_.data() + q_.size());
   if (has_current_result()) scene.result = MakeSceneResult(state_.model()->DofNames(), state_.view()->result.trajectory);
   return WriteSceneFile(path, scene);

@@ -2,6 +2,7 @@
 // by their own speed, the executed paths, and the point markers with their
 // ghosts on the strokes at the sketch's own timing.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "app.hpp"
@@ -24,10 +25,17 @@ std::vector<float> SampleSpeeds(const Sketch& s) {
   return v;
 }
 
-std::vector<LinePoint> SpeedLine(const Sketch& s, double vmax, float alpha = 1.0f) {
+// Out of reach: the stroke's samples beyond the point's reach shell.
+const Eigen::Vector4f kOutOfReach(0.9f, 0.25f, 0.85f, 1.0f);
+
+std::vector<LinePoint> SpeedLine(const Sketch& s, double vmax, float alpha = 1.0f, const ReachShell* shell = nullptr) {
   const std::vector<float> speeds = SampleSpeeds(s);
   std::vector<LinePoint> line;
-  for (size_t k = 0; k < s.size(); ++k) line.push_back({s.x[k].cast<float>(), SpeedColor(speeds[k] / vmax, alpha)});
+  for (size_t k = 0; k < s.size(); ++k) {
+    Eigen::Vector4f color = SpeedColor(speeds[k] / vmax, alpha);
+    if (shell && !shell->Contains(s.x[k])) color = Eigen::Vector4f(kOutOfReach.x(), kOutOfReach.y(), kOutOfReach.z(), alpha);
+    line.push_back({s.x[k].cast<float>(), color});
+  }
   return line;
 }
 
@@ -36,8 +44,8 @@ std::vector<LinePoint> SpeedLine(const Sketch& s, double vmax, float alpha = 1.0
 void App::RenderScene(int width, int height) {
   SyncRobot();  // the GPU meshes always belong to the robot drawn
   Layout(width, height);
-  const int plots = (show_plots_ && state_.view()) ? plots_height_ : 0;  // GL's y is from the bottom
-  renderer_.BeginFrame(viewport_.x(), plots, viewport_.width(), viewport_.height(), viewport_.camera);
+  const int below = ((show_plots_ && state_.view()) ? plots_height_ : 0) + timeline_height_;  // GL's y is from the bottom
+  renderer_.BeginFrame(viewport_.x(), below, viewport_.width(), viewport_.height(), viewport_.camera);
   const double extent = std::max(2.0, viewport_.camera.distance);
   renderer_.DrawGrid(std::ceil(extent), extent > 8 ? 1.0 : 0.25, viewport_.grid_z());
   const RobotModel* model = state_.model();
@@ -45,6 +53,7 @@ void App::RenderScene(int width, int height) {
   RobotData data(*model);
   (void)ForwardKinematics(*model, data, DisplayedConfiguration());
   robot_view_.Draw(renderer_, *model, data, TouchingLinks(*model, data), 1.0f, viewport_.hover_link());
+  DrawOnionSkin(*model);
   DrawObstacles();
   const double vmax = MaxDisplayedSpeed();
   const Document& doc = state_.doc();
@@ -52,12 +61,19 @@ void App::RenderScene(int width, int height) {
   glDisable(GL_DEPTH_TEST);  // strokes and markers stay visible through the robot
   // Coloured by binding limit, the executed path is what matters: the strokes recede.
   const bool by_binding_shown = view && color_by_binding_ && !view->tip_binding.empty();
+  // Strokes (tinted where they leave the point's reach), and the reach shell's
+  // cut by the drawing plane while one is drawn.
   for (size_t i = 0; i < doc.points.size(); ++i) {
     if (!doc.points[i].drawn()) continue;
-    renderer_.DrawPolyline(SpeedLine(doc.points[i].stroke, vmax, by_binding_shown ? 0.25f : 1.0f),
+    renderer_.DrawPolyline(SpeedLine(doc.points[i].stroke, vmax, by_binding_shown ? 0.25f : 1.0f,
+                                     ReachOf(doc.points[i].point)),
                            static_cast<int>(i) == doc.active_point ? 4.0f : 3.0f);
   }
-  if (viewport_.live_stroke().size() >= 2) renderer_.DrawPolyline(SpeedLine(viewport_.live_stroke(), vmax), 4.0f);
+  if (viewport_.drawing() && doc.active_point >= 0) DrawReachShell(*model);
+  if (viewport_.live_stroke().size() >= 2 && doc.active_point >= 0) {
+    renderer_.DrawPolyline(SpeedLine(viewport_.live_stroke(), vmax, 1.0f, ReachOf(doc.points[doc.active_point].point)),
+                           4.0f);
+  }
   // Executed paths (thinner, translucent; dimmer while out of date).
   if (view) {
     const float alpha = has_current_result() ? 0.85f : 0.35f;
@@ -73,7 +89,11 @@ void App::RenderScene(int width, int height) {
   }
   // Markers on the robot, and ghosts on the strokes at the sketch's own timing.
   const float scale = static_cast<float>(0.012 * viewport_.camera.distance);
-  const double shown = view ? playback_.Shown(view->result.trajectory.duration()) : 0.0;
+  // While a stroke is drawn, the others play back at their own timing beside
+  // it (the shared timeline: a second take is drawn against the first).
+  const bool drawing = viewport_.drawing() && !viewport_.live_stroke().t.empty();
+  const double shown = drawing ? viewport_.live_stroke().t.back()
+                               : view ? playback_.Shown(view->result.trajectory.duration()) : 0.0;
   for (size_t i = 0; i < doc.points.size(); ++i) {
     const Eigen::Vector3d w = PointPosition(*model, data, doc.points[i].point);
     Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
@@ -81,7 +101,8 @@ void App::RenderScene(int width, int height) {
     m.topRightCorner<3, 1>() = w.cast<float>();
     renderer_.DrawMesh(marker_mesh_, m, PointColor(static_cast<int>(i)));
     const Sketch& s = doc.points[i].stroke;
-    if (s.size() >= 2 && view) {
+    const bool redrawn = drawing && static_cast<int>(i) == doc.active_point;
+    if (s.size() >= 2 && (view || drawing) && !redrawn) {
       const Eigen::Vector3d ghost = s.PositionAt(s.t.front() + std::min(shown, s.duration()));
       m.topLeftCorner<3, 3>() = Eigen::Matrix3f::Identity() * scale * 0.8f;
       m.topRightCorner<3, 1>() = ghost.cast<float>();
@@ -91,6 +112,50 @@ void App::RenderScene(int width, int height) {
     }
   }
   glEnable(GL_DEPTH_TEST);
+}
+
+const ReachShell* App::ReachOf(const RobotPoint& point) {
+  const RobotModel* model = state_.model();
+  for (const CachedShell& c : reach_cache_) {
+    if (c.model != model || !(c.point == point)) continue;
+    if (c.shell.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return nullptr;
+    return c.shell.get().get();
+  }
+  if (reach_cache_.size() >= 32) reach_cache_.erase(reach_cache_.begin());  // a long session's picks
+  // Sampled beside the UI (tens of milliseconds for the G1): the model is
+  // kept alive by the library for the session, a copy of the pointer here.
+  std::shared_ptr<const RobotModel> keep = state_.robot().model;
+  reach_cache_.push_back({model, point, std::async(std::launch::async, [keep, point] {
+                                          return std::make_shared<const ReachShell>(ReachShell::Sample(*keep, point));
+                                        }).share()});
+  return nullptr;
+}
+
+// The workspace envelope in the drawing plane: where the point can go at all.
+void App::DrawReachShell(const RobotModel& model) {
+  const ReachShell* shell = ReachOf(state_.doc().points[state_.doc().active_point].point);
+  if (!shell) return;
+  const std::vector<Eigen::Vector3d> loop = shell->PlaneCut(viewport_.plane_point(), viewport_.plane_normal());
+  if (loop.size() < 3) return;
+  std::vector<LinePoint> line;
+  for (const Eigen::Vector3d& p : loop) line.push_back({p.cast<float>(), Eigen::Vector4f(0.55f, 0.85f, 1.0f, 0.55f)});
+  line.push_back(line.front());
+  renderer_.DrawPolyline(line, 1.5f);
+}
+
+// Onion skin: the robot ghosted at evenly spaced times of the motion, start
+// and end included, drawn after the solid robot without writing depth.
+void App::DrawOnionSkin(const RobotModel& model) {
+  const ResultView* view = state_.view();
+  if (!onion_skin_ || !view || onion_poses_ < 2) return;
+  const Trajectory& tr = view->result.trajectory;
+  RobotData ghost(model);
+  glDepthMask(GL_FALSE);
+  for (int k = 0; k < onion_poses_; ++k) {
+    (void)ForwardKinematics(model, ghost, tr.At(tr.duration() * k / (onion_poses_ - 1)).q);
+    robot_view_.Draw(renderer_, model, ghost, 0.18f, -1);
+  }
+  glDepthMask(GL_TRUE);
 }
 
 void App::AfterRender(int width, int height) {

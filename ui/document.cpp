@@ -35,12 +35,23 @@ int Document::DrawnPoints() const {
   return n;
 }
 
+std::vector<MimicTarget> Document::AlignedPoints() const { return AlignStrokes(points, align); }
+
 std::vector<MimicTarget> Document::DrawnTargets() const {
   std::vector<MimicTarget> targets;
-  for (const MimicTarget& p : points) {
-    if (p.drawn()) targets.push_back(p);
+  for (MimicTarget& p : AlignedPoints()) {
+    if (p.drawn()) targets.push_back(std::move(p));
   }
   return targets;
+}
+
+std::string Document::AlignmentNote(const RobotModel* model) const {
+  std::vector<std::string> labels;
+  for (const MimicTarget& p : points) {
+    const bool named = model && p.point.link >= 0 && p.point.link < static_cast<int>(model->links().size());
+    labels.push_back(named ? model->links()[p.point.link].name : "point " + std::to_string(labels.size() + 1));
+  }
+  return DescribeAlignment(points, labels, align);
 }
 
 std::shared_ptr<const RobotModel> PlanningModel(const std::shared_ptr<const RobotModel>& robot, const Document& doc) {
@@ -56,11 +67,12 @@ std::shared_ptr<const RobotModel> PlanningModel(const std::shared_ptr<const Robo
 
 bool Document::SameTargets(const Document& o) const {
   return robot_path == o.robot_path && limits_path == o.limits_path && points == o.points &&
-         limit_scale == o.limit_scale && jerk_limits == o.jerk_limits && collision == o.collision;
+         limit_scale == o.limit_scale && jerk_limits == o.jerk_limits && collision == o.collision && align == o.align;
 }
 
 bool Document::SameWeights(const Document& o) const {
-  return alpha == o.alpha && beta == o.beta && gamma == o.gamma && control_points == o.control_points;
+  return alpha == o.alpha && beta == o.beta && gamma == o.gamma && control_points == o.control_points &&
+         tempo == o.tempo;
 }
 
 void UndoStack::Reset(const Document& doc) {

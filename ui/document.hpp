@@ -11,7 +11,9 @@
 
 #include "io/scene_io.hpp"
 #include "robot/robot_model.hpp"
+#include "sketch/align.hpp"
 #include "sketch/target.hpp"
+#include "timing/time_optimizer.hpp"
 
 namespace sketchmimic::ui {
 
@@ -30,6 +32,11 @@ struct Document {
   int control_points = 0;  ///< 0: automatic, from the strokes' turning.
   double limit_scale = 1.0;  ///< Plan with this fraction of every limit (a safety margin).
   bool jerk_limits = true;   ///< Hold the robot's jerk limits (where it has any).
+  /// relative: the paper's (the sketch's relative timing, as fast as beta and
+  /// gamma trade it); sketch: the sketch's own pace, slower only where a limit forces it.
+  Tempo tempo = Tempo::kRelative;
+  /// Strokes of different lengths on the shared timeline (never silently cut).
+  StrokeAlignment align = StrokeAlignment::kHold;
   DrawingPlane plane = DrawingPlane::kFacingCamera;
   /// Collision checks (self, the floor, the margin, the user's obstacles,
   /// allowed contacts). A new document checks self-collision and the floor.
@@ -37,8 +44,13 @@ struct Document {
 
   /// Points with a usable stroke (at least 2 samples).
   int DrawnPoints() const;
-  /// The drawn points, as the solver takes them.
+  /// The points with their drawn strokes on the shared timeline (`align`).
+  std::vector<MimicTarget> AlignedPoints() const;
+  /// The drawn points, aligned, as the solver takes them.
   std::vector<MimicTarget> DrawnTargets() const;
+  /// What the alignment does to strokes of different lengths (a sentence
+  /// naming the points by link); empty when the strokes share their span.
+  std::string AlignmentNote(const RobotModel* model) const;
   /// Same robot, limits (and limit settings) and points: a solve of one is a solve of the other.
   bool SameTargets(const Document& other) const;
   /// Same solver weights and control points.

@@ -181,8 +181,9 @@ void EditorState::RequestSolve(bool preview) {
   request.options.geometric.control_points = doc_.control_points;
   request.options.timing.beta = doc_.beta;
   request.options.timing.gamma = doc_.gamma;
+  request.options.timing.tempo = doc_.tempo;
   request.options.geometric.collision = CollisionWorldForDocument();
-  request.display_points = doc_.points;
+  request.display_points = doc_.AlignedPoints();
   request.active_point = doc_.active_point;
   request.preview = preview;
   request.drawing_id = drawing_ ? drawing_id_ : 0;

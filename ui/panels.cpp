@@ -24,11 +24,19 @@ std::string SourceDir(const char* sub) { return std::string(SKETCHMIMIC_SOURCE_D
 // [SECTION] Sidebar
 
 void App::PanelSidebar() {
+  // The sidebar's right edge can be dragged (its width is kept while the
+  // window is resized); labels get a share of it, at least 130 px.
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(vp->Pos);
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(sidebar_width_), vp->Size.y));
-  ImGui::Begin("sketchmimic", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-  ImGui::PushItemWidth(-120);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(240.0f, vp->Size.y), ImVec2(std::max(240.0f, 0.5f * vp->Size.x), vp->Size.y));
+  ImGui::Begin("sketchmimic", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+  const int width = static_cast<int>(ImGui::GetWindowWidth());
+  if (width != sidebar_width_) {
+    sidebar_width_ = width;
+    sidebar_chosen_ = true;
+  }
+  ImGui::PushItemWidth(-std::max(130.0f, 0.38f * sidebar_width_));
   PanelRobot();
   if (state_.model()) {
     PanelPoints();
@@ -36,7 +44,7 @@ void App::PanelSidebar() {
     PanelCollision();
     PanelPlayback();
     PanelMetrics();
-    if (ImGui::CollapsingHeader("View")) ImGui::Checkbox("plots", &show_plots_);
+    PanelView();
     PanelExport();
   }
   ImGui::PopItemWidth();
@@ -119,7 +127,11 @@ void App::PanelPoints() {
                        ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();
     const std::string label = model.links()[p.point.link].name + (p.drawn() ? "" : " (no stroke yet)");
-    if (ImGui::Selectable(label.c_str(), doc.active_point == i, 0, ImVec2(150, 0))) {
+    // The name takes what the two buttons leave of the row.
+    const float buttons = ImGui::CalcTextSize("clear delete").x + 4 * ImGui::GetStyle().FramePadding.x +
+                          2 * ImGui::GetStyle().ItemSpacing.x;
+    const float name_w = std::max(60.0f, ImGui::GetContentRegionAvail().x - buttons);
+    if (ImGui::Selectable(label.c_str(), doc.active_point == i, 0, ImVec2(name_w, 0))) {
       doc.active_point = i;
       edited = true;
     }
@@ -150,6 +162,18 @@ void App::PanelPoints() {
   if (ImGui::Combo("drawing plane", &plane, planes, 4)) {
     doc.plane = static_cast<DrawingPlane>(plane);
     edited = true;
+  }
+  // Strokes of different lengths share one timeline as chosen, never cut silently.
+  if (doc.DrawnPoints() >= 2) {
+    int align = static_cast<int>(doc.align);
+    const char* aligns[] = {"own timing, hold ends", "stretch to the longest", "trim to the overlap"};
+    if (ImGui::Combo("strokes' timing", &align, aligns, 3)) {
+      doc.align = static_cast<StrokeAlignment>(align);
+      edited = true;
+    }
+    RememberWidget("strokes' timing");
+    const std::string note = doc.AlignmentNote(&model);
+    if (!note.empty()) ImGui::TextWrapped("%s", note.c_str());
   }
   if (edited) state_.CommitEdit();
   if (ImGui::Button("Import sketch CSV...")) {
@@ -246,6 +270,19 @@ void App::PanelSolver() {
   slider("alpha (smooth)", doc.alpha, 1e-12f, 1e-3f, "%.1e");
   slider("beta (timing)", doc.beta, 0.0f, 1000.0f, "%.3g");
   slider("gamma (time)", doc.gamma, 0.0f, 10.0f, "%.3g");
+  // Keep my tempo: the sketch's own pace instead of its relative timing.
+  int tempo = doc.tempo == Tempo::kSketch ? 1 : 0;
+  const char* tempos[] = {"relative (paper)", "the sketch's pace"};
+  if (ImGui::Combo("tempo", &tempo, tempos, 2)) {
+    doc.tempo = tempo == 1 ? Tempo::kSketch : Tempo::kRelative;
+    changed = true;
+  }
+  RememberWidget("tempo");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("relative: the sketch's timing relative to its length, as fast as beta and gamma trade it\n"
+                      "the sketch's pace: as drawn, slower only where a limit forces it (beta, gamma do not apply)");
+  }
+  if (doc.tempo == Tempo::kSketch) ImGui::TextDisabled("slower than drawn only where a limit forces it");
   // As many control points as the stroke's turning needs, unless set.
   bool automatic = doc.control_points == 0;
   const ResultView* shown = state_.view();

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -22,6 +23,33 @@ ImU32 ToU32(const Eigen::Vector4f& c) { return ImGui::ColorConvertFloat4ToU32(Im
 
 // [SECTION] Plots
 
+// Plots, the view presets (as the 1, 3, 7, 9 and 5 keys), the projection and the onion skin.
+void App::PanelView() {
+  if (!ImGui::CollapsingHeader("View")) return;
+  ImGui::Checkbox("plots", &show_plots_);
+  const std::pair<const char*, Viewport::Preset> presets[] = {{"Front (1)", Viewport::Preset::kFront},
+                                                              {"Side (3)", Viewport::Preset::kSide},
+                                                              {"Top (7)", Viewport::Preset::kTop},
+                                                              {"Plane (9)", Viewport::Preset::kPlane}};
+  for (size_t i = 0; i < std::size(presets); ++i) {
+    if (i > 0) ImGui::SameLine();
+    if (ImGui::Button(presets[i].first)) ViewPreset(presets[i].second);
+  }
+  ImGui::Checkbox("orthographic (5)", &viewport_.camera.orthographic);
+  ImGui::Checkbox("onion skin", &onion_skin_);
+  if (onion_skin_) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(90);
+    ImGui::SliderInt("poses", &onion_poses_, 2, 24);
+  }
+}
+
+void App::ViewPreset(Viewport::Preset preset) {
+  if (!viewport_.ViewFrom(preset, state_.doc().plane)) {
+    SetMessage("the drawing plane faces the camera: choose XY, XZ or YZ (Mimicked points) to view along it", false);
+  }
+}
+
 void App::PanelPlots() {
   const ResultView* view = state_.view();
   const RobotModel* model = state_.model();
@@ -31,7 +59,8 @@ void App::PanelPlots() {
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + viewport_.x(), vp->Pos.y + vp->Size.y - h));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(viewport_.width()), h));
   ImGui::Begin("Plots", &show_plots_, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                          ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar);
+                                          ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar |
+                                          ImGuiWindowFlags_NoScrollWithMouse);  // the wheel zooms a plot
   const float plot_h = h - 62;
   const float col = (ImGui::GetContentRegionAvail().x - 24) / 4.0f;
   ImGui::BeginGroup();
@@ -53,7 +82,7 @@ void App::PanelPlots() {
              {PlotSeries{"sketch", view->s, view->speed_desired, IM_COL32(230, 230, 230, 255)},
               PlotSeries{speed_at_sketch_tempo_ ? "robot, sketch tempo" : "robot", view->s, executed,
                          IM_COL32(80, 170, 255, 255)}},
-             ImVec2(col, plot_h), "s", "tip speed (m/s)");
+             ImVec2(col, plot_h), "s", (SpeedPointName() + " speed (m/s)").c_str());
   }
   ImGui::EndGroup();
   PlotJoint(*view, *model, col, plot_h);
@@ -67,14 +96,58 @@ void App::PanelPlots() {
   if (!phase_plane_ && !(clearance && clearance_plot_)) {
     ImGui::SameLine();
     ImGui::Checkbox("sketch's tempo", &speed_at_sketch_tempo_);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the robot's speeds scaled to the sketch's duration");
   }
-  ImGui::SameLine(col + 16);
-  ImGui::SetNextItemWidth(200);
-  ImGui::SliderInt("joint", &joint_plot_, 0, model->nq() - 1, model->DofName(joint_plot_).c_str());
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("limits dashed; the vertical line is the playback time");
+  // The joint controls start under the joint plots, or after the first
+  // plot's controls when those are wider.
+  const float start = ImGui::GetCursorPosX();
+  ImGui::SameLine();
+  if (ImGui::GetCursorPosX() < start + col + 16) ImGui::SameLine(start + col + 16);
+  JointCombo(*model, std::clamp(col - 60.0f, 120.0f, 220.0f));
   ImGui::SameLine();
   ImGui::Checkbox("acceleration and jerk", &joint_derivatives_);
   ImGui::End();
+}
+
+// The plotted joint, chosen from a list filtered by what is typed (29 joints on the G1).
+void App::JointCombo(const RobotModel& model, float width) {
+  ImGui::SetNextItemWidth(width);
+  if (ImGui::BeginCombo("joint", model.DofName(joint_plot_).c_str(), ImGuiComboFlags_HeightLarge)) {
+    if (ImGui::IsWindowAppearing()) {
+      joint_filter_[0] = '\0';
+      ImGui::SetKeyboardFocusHere();
+    }
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputTextWithHint("##filter", "type to filter", joint_filter_, sizeof(joint_filter_));
+    std::string filter = joint_filter_;
+    std::transform(filter.begin(), filter.end(), filter.begin(), [](unsigned char c) { return std::tolower(c); });
+    for (int j = 0; j < model.nq(); ++j) {
+      std::string name = model.DofName(j);
+      std::string lower = name;
+      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+      if (!filter.empty() && lower.find(filter) == std::string::npos) continue;
+      if (ImGui::Selectable(name.c_str(), j == joint_plot_)) {
+        joint_plot_ = j;
+        joint_plot_chosen_ = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  RememberWidget("joint");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("limits dashed; the vertical line is the playback time");
+}
+
+// The point whose speed the first plot shows (the active one, or the first drawn).
+std::string App::SpeedPointName() const {
+  const Document& doc = state_.doc();
+  const RobotModel* model = state_.model();
+  int k = doc.active_point;
+  if (k < 0 || k >= static_cast<int>(doc.points.size()) || !doc.points[k].drawn()) {
+    k = -1;
+    for (int i = 0; i < static_cast<int>(doc.points.size()) && k < 0; ++i) k = doc.points[i].drawn() ? i : -1;
+  }
+  if (!model || k < 0) return "point";
+  return model->links()[doc.points[k].point.link].name;
 }
 
 // One joint against time: position, velocity and torque, or acceleration,
@@ -259,7 +332,7 @@ void App::OverlayViewport() {
   ImGui::Begin("##messages", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
-  ImGui::PushTextWrapPos(x0 + w * 0.8f);
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 0.7f * w);  // window-local: at most 70 % of the viewport wide
   ImGui::PushStyleColor(ImGuiCol_Text, error ? ImVec4(1.0f, 0.45f, 0.4f, 1) : ImVec4(1.0f, 0.85f, 0.4f, 1));
   ImGui::TextUnformatted(text.c_str());
   ImGui::PopStyleColor();

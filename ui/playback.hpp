@@ -11,12 +11,40 @@ struct Playback {
   bool playing = true, loop = true;
   double time = 0.0;    ///< May run up to 0.75 s past the end (the last pose is held there).
   float speed = 1.0f;
+  /// The loop range (the timeline's in and out points); out < 0: the end.
+  double range_in = 0.0, range_out = -1.0;
+
+  double RangeIn(double duration) const { return std::clamp(range_in, 0.0, std::max(0.0, duration)); }
+  double RangeOut(double duration) const {
+    return range_out < 0.0 ? duration : std::clamp(range_out, RangeIn(duration), std::max(0.0, duration));
+  }
+  /// A range narrower than the whole motion is set.
+  bool HasRange(double duration) const { return RangeIn(duration) > 0.0 || RangeOut(duration) < duration; }
+  void ClearRange() {
+    range_in = 0.0;
+    range_out = -1.0;
+  }
+  /// One frame (1/30 s) forward or back, paused (the timeline's frame stepping).
+  void Step(int frames, double duration) {
+    playing = false;
+    time = std::clamp(Shown(duration) + frames / 30.0, 0.0, std::max(0.0, duration));
+  }
 
   /// Advances by dt seconds of wall time; after holding the last pose for
-  /// 0.75 s it starts over (loop) or stops at the end.
+  /// 0.75 s it starts over (loop) or stops at the end. Within a loop range it
+  /// plays from the in point to the out point and over again.
   void Advance(double dt, double duration) {
     if (!playing) return;
     time += dt * speed;
+    if (HasRange(duration)) {
+      const double in = RangeIn(duration), out = RangeOut(duration);
+      if (time < in) time = in;
+      if (time > out) {
+        time = loop ? in : out;
+        if (!loop) playing = false;
+      }
+      return;
+    }
     if (time > duration + 0.75) {
       time = loop ? 0.0 : duration;
       if (!loop) playing = false;

@@ -16,7 +16,9 @@ struct PlotSeries {
   bool dashed = false;  ///< For limit lines.
 };
 
-/// A framed plot of the series with axes labelled by their ranges.
+/// A framed plot of the series with axes labelled by their ranges. Hovering
+/// reads the values under the pointer; the wheel zooms the x axis about the
+/// pointer, dragging pans it, a double-click shows the whole range again.
 void DrawPlot(const char* id, const std::vector<PlotSeries>& series, ImVec2 size, const char* x_label,
               const char* y_label, float cursor_x = -1e30f);
 

@@ -106,6 +106,20 @@ void SampleSpeedProfile(const RobotModel& model, const std::vector<MimicTarget>&
   }
 }
 
+// The sketch's own time where the robot is at each plot sample: t_x(s(t)),
+// for the timeline's sketch clock beside the robot's.
+void SampleSketchTime(const std::vector<MimicTarget>& points, const Trajectory& tr, ResultView& view) {
+  std::vector<MimicTarget> drawn;
+  for (const MimicTarget& p : points) {
+    if (p.drawn()) drawn.push_back(p);
+  }
+  if (drawn.empty()) return;
+  auto param = ParameterizeTargets(drawn);
+  if (!param.ok()) return;
+  view.sketch_duration = static_cast<float>(param->duration());
+  for (const float t : view.t) view.sketch_time.push_back(static_cast<float>(param->TimeAt(tr.scaling.AtTime(t).s)));
+}
+
 // The closest pair at every plot sample.
 void SampleClearance(const RobotModel& model, const CollisionWorld& world, ResultView& view) {
   if (world.empty() || view.t.empty()) return;
@@ -138,6 +152,7 @@ std::shared_ptr<const ResultView> BuildResultView(const RobotModel& model, const
   SamplePointPaths(model, points, result.trajectory, *view);
   SampleJoints(model, result.trajectory, *view);
   SampleSpeedProfile(model, points, active, result.trajectory, *view);
+  SampleSketchTime(points, result.trajectory, *view);
   if (collision) SampleClearance(model, *collision, *view);
   view->result = std::move(result);
   return view;

@@ -30,6 +30,9 @@ struct ResultView {
   // The binding limit and the velocity-limit curve at every timing-grid node
   // (timing/binding.hpp), for the phase plane and the binding colouring.
   std::vector<BindingPoint> binding;
+  // The sketch's clock at each plot sample (t_x(s(t)), seconds) and its length.
+  std::vector<float> sketch_time;
+  float sketch_duration = 0.0f;
   // Tip speed along the normalized path s of the active point (paper Fig. 6).
   std::vector<float> s, speed_desired, speed_executed;
   // The closest checked pair at each plot sample (when collisions were

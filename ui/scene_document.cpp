@@ -18,6 +18,8 @@ Document DocumentFromScene(const SceneFile& scene) {
   doc.control_points = scene.control_points;
   doc.limit_scale = scene.limit_scale;
   doc.jerk_limits = scene.jerk_limits;
+  doc.tempo = scene.tempo;
+  doc.align = scene.align;
   // A scene from before collisions were checked keeps its meaning: none.
   doc.collision = scene.collision ? *scene.collision : SceneCollision{false, false, 0.01, {}, {}};
   if (scene.drawing_plane) doc.plane = DrawingPlaneFromKey(*scene.drawing_plane);
@@ -44,6 +46,8 @@ SceneFile SceneFromDocument(const Document& doc, std::shared_ptr<const RobotMode
   scene.control_points = doc.control_points;
   scene.limit_scale = doc.limit_scale;
   scene.jerk_limits = doc.jerk_limits;
+  scene.tempo = doc.tempo;
+  scene.align = doc.align;
   scene.collision = doc.collision;
   scene.drawing_plane = DrawingPlaneKey(doc.plane);
   return scene;

@@ -143,6 +143,9 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"restore_autosave", &ScriptPlayer::CmdRestoreAutosave},
       {"discard_autosave", &ScriptPlayer::CmdDiscardAutosave},
       {"expect_points", &ScriptPlayer::CmdExpectPoints},
+      {"expect_timeline", &ScriptPlayer::CmdExpectTimeline},
+      {"expect_view", &ScriptPlayer::CmdExpectView},
+      {"expect_time", &ScriptPlayer::CmdExpectTime},
       {"expect_result", &ScriptPlayer::CmdExpectResult},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},
       {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},
@@ -243,6 +246,7 @@ std::vector<int> ScriptPlayer::KeyCodes(const ImGuiIO& io, const std::string& te
   else if (name == "delete") key = io.KeyMap[ImGuiKey_Delete];
   else if (name == "escape") key = io.KeyMap[ImGuiKey_Escape];
   else if (name == "home") key = io.KeyMap[ImGuiKey_Home];
+  else if (name == "left" || name == "right") key = io.KeyMap[name == "left" ? ImGuiKey_LeftArrow : ImGuiKey_RightArrow];
   else if (name == "f1") key = 290;  // GLFW_KEY_F1
   else if (name == "f3") key = 292;
   else if (name.size() == 1) key = std::toupper(static_cast<unsigned char>(name[0]));
@@ -388,6 +392,7 @@ bool ScriptPlayer::CmdSet(App& app, ImGuiIO& io, const Command& c, std::istrings
     app.SetCollision(collision);
     return true;
   }
+  else if (SetTimeline(app, name, value)) return true;
   else if (name != "limit_scale" && name != "jerk_limits") return Fail(c, "unknown setting '" + name + "'"), true;
   if (name == "limit_scale" || name == "jerk_limits") {
     app.SetLimits(name == "limit_scale" ? value : d.limit_scale, name == "jerk_limits" ? value != 0.0 : d.jerk_limits);

@@ -31,6 +31,15 @@
 //   wait_previews N [TIMEOUT]         frames go on until N live results were shown since the press
 //   expect_previews N                 at least N live results were shown during the last drag_slider
 //                                     (prints how many per second of real time)
+//   expect_timeline TEMPO ALIGN longest|shortest   the document's tempo (relative|sketch) and
+//                                     alignment (hold|stretch|trim), and the result's sketch lasts as
+//                                     long as the longest or the shortest drawn stroke
+//   expect_view front|side|top|any perspective|orthographic   the camera looks along +y, -x or down
+//   set onion N                       onion skin with N poses (0: off)
+//   expect_time T|inrange|sketch F [IN OUT|none]   the robot is shown at T s (1e-4), inside the loop
+//                                     range, or where the sketch's clock is at F of its length (1 %);
+//                                     the loop range is [IN, OUT] (none: no range)
+//   key left|right                    the arrow keys (frame stepping on the timeline)
 //   expect_stroke_samples N           the active point's stroke has at least N samples (drags report
 //                                     the pointer every 8 ms of virtual time, as a mouse does)
 //
@@ -129,6 +138,11 @@ class ScriptPlayer {
   bool CmdDialogChoose(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectDialog(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectStrokeSamples(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectTimeline(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectView(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectTime(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  /// set tempo 0|1 (relative, sketch), set align 0|1|2 (hold, stretch, trim); false for other names.
+  bool SetTimeline(App& app, const std::string& name, double value);
   std::pair<float, float> MotionAt(double t) const;  ///< Position along the drag's waypoints.
   void PushPointerSamples();                         ///< The drag's moves since the last frame.
   double last_pointer_time_ = -1.0;

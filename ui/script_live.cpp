@@ -3,7 +3,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "app.hpp"
 #include "clock.hpp"
@@ -141,6 +143,110 @@ bool ScriptPlayer::CmdExpectStrokeSamples(App& app, ImGuiIO& io, const Command& 
   const size_t n = d.points.empty() ? 0 : d.points[d.active_point].stroke.size();
   std::printf("stroke: %zu samples\n", n);
   if (n < at_least) Fail(c, "the stroke has " + std::to_string(n) + " samples, expected at least " + std::to_string(at_least));
+  return true;
+}
+
+bool ScriptPlayer::SetTimeline(App& app, const std::string& name, double value) {
+  if (name == "onion") {
+    app.set_onion_poses(static_cast<int>(value));
+    return true;
+  }
+  if (name != "tempo" && name != "align") return false;
+  Document& doc = app.state().edit();
+  if (name == "tempo") doc.tempo = value != 0.0 ? Tempo::kSketch : Tempo::kRelative;
+  if (name == "align") doc.align = static_cast<StrokeAlignment>(std::clamp(static_cast<int>(value), 0, 2));
+  app.state().CommitEdit();
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectTimeline(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string tempo, align, which;
+  if (!(in >> tempo >> align >> which) || (which != "longest" && which != "shortest")) {
+    return Fail(c, "expect_timeline needs TEMPO ALIGN longest|shortest"), true;
+  }
+  const Document& d = app.document();
+  if (tempo != TempoName(d.tempo) || align != StrokeAlignmentKey(d.align)) {
+    return Fail(c, std::string("the timeline is tempo ") + TempoName(d.tempo) + ", align " + StrokeAlignmentKey(d.align)),
+           true;
+  }
+  double longest = 0.0, shortest = 1e300;
+  for (const MimicTarget& p : d.points) {
+    if (!p.drawn()) continue;
+    longest = std::max(longest, p.stroke.duration());
+    shortest = std::min(shortest, p.stroke.duration());
+  }
+  const ResultView* view = app.state().view();
+  if (!view) return Fail(c, "expect_timeline: there is no result"), true;
+  const double want = which == "longest" ? longest : shortest, got = view->result.metrics.sketch_duration;
+  std::printf("timeline: the result's sketch lasts %.3f s (strokes %.3f to %.3f s)\n", got, shortest, longest);
+  if (std::abs(got - want) > 1e-6) {
+    Fail(c, "the result's sketch lasts " + std::to_string(got) + " s, the " + which + " stroke " + std::to_string(want));
+  }
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectTime(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string what;
+  if (!(in >> what)) return Fail(c, "expect_time needs T or sketch F"), true;
+  const ResultView* view = app.state().view();
+  if (!view || view->t.empty()) return Fail(c, "expect_time: there is no result"), true;
+  const double duration = view->result.trajectory.duration(), shown = app.playback().Shown(duration);
+  if (what == "sketch") {
+    double fraction = 0.0;
+    if (!(in >> fraction)) return Fail(c, "expect_time sketch needs F"), true;
+    // The sketch's clock at the shown time, from the plot samples around it.
+    size_t k = 0;
+    while (k + 1 < view->t.size() && view->t[k + 1] <= shown) ++k;
+    const double at = view->sketch_time.empty() ? 0.0 : view->sketch_time[k] / std::max(1e-9f, view->sketch_duration);
+    if (std::abs(at - fraction) > 0.01) {
+      return Fail(c, "the sketch's clock is at " + std::to_string(at) + " of its length, not " + std::to_string(fraction)),
+             true;
+    }
+  } else if (what == "inrange") {
+    const Playback& p = app.playback();
+    if (shown < p.RangeIn(duration) - 1e-9 || shown > p.RangeOut(duration) + 1e-9) {
+      return Fail(c, "the robot is shown at " + std::to_string(shown) + " s, outside the loop range"), true;
+    }
+  } else {
+    const double t = std::atof(what.c_str());
+    if (std::abs(shown - t) > 1e-4) return Fail(c, "the robot is shown at " + std::to_string(shown) + " s"), true;
+  }
+  std::string range;
+  if (!(in >> range)) return true;
+  const Playback& p = app.playback();
+  if (range == "none") {
+    if (p.HasRange(duration)) Fail(c, "a loop range is set");
+    return true;
+  }
+  const double lo = std::atof(range.c_str());
+  double hi = 0.0;
+  in >> hi;
+  if (std::abs(p.RangeIn(duration) - lo) > 1e-4 || std::abs(p.RangeOut(duration) - hi) > 1e-4) {
+    Fail(c, "the loop range is " + std::to_string(p.RangeIn(duration)) + " to " + std::to_string(p.RangeOut(duration)));
+  }
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectView(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string from, projection;
+  if (!(in >> from >> projection) || (projection != "perspective" && projection != "orthographic")) {
+    return Fail(c, "expect_view needs front|side|top|any perspective|orthographic"), true;
+  }
+  const OrbitCamera& camera = app.camera();
+  Eigen::Vector3d want = Eigen::Vector3d::Zero();
+  if (from == "front") want = Eigen::Vector3d::UnitY();
+  else if (from == "side") want = -Eigen::Vector3d::UnitX();
+  else if (from == "top") want = -Eigen::Vector3d::UnitZ();
+  else if (from != "any") return Fail(c, "unknown view '" + from + "'"), true;
+  const Eigen::Vector3d f = camera.Forward();
+  if (from != "any" && (f - want).norm() > 1e-3) {
+    return Fail(c, "the camera looks along (" + std::to_string(f.x()) + ", " + std::to_string(f.y()) + ", " +
+                       std::to_string(f.z()) + "), not the " + from + " view"),
+           true;
+  }
+  if (camera.orthographic != (projection == "orthographic")) {
+    Fail(c, std::string("the projection is ") + (camera.orthographic ? "orthographic" : "perspective"));
+  }
   return true;
 }
 

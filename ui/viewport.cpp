@@ -150,7 +150,8 @@ void Viewport::Fit(const EditorState& state, const RobotData& data) {
   if (const ResultView* view = state.view()) {
     for (const Eigen::Vector3d& p : view->link_positions) add(p);  // every pose of the motion (sampled)
   }
-  camera.Fit(0.5 * (lo + hi), std::max(0.1, 0.5 * (hi - lo).norm()));
+  constexpr double kRoomToSketch = 1.3;  // the frame leaves space around the robot to draw in
+  camera.Fit(0.5 * (lo + hi), kRoomToSketch * std::max(0.1, 0.5 * (hi - lo).norm()));
   camera_moved_ = false;
   grid_z_ = std::min(0.0, lo.z());
 }
@@ -161,7 +162,30 @@ void Viewport::Restore(const OrbitCamera& saved, const EditorState& state, const
   camera.distance = saved.distance;
   camera.yaw = saved.yaw;
   camera.pitch = saved.pitch;
+  camera.orthographic = saved.orthographic;
   camera_moved_ = true;
+}
+
+bool Viewport::ViewFrom(Preset preset, DrawingPlane plane) {
+  if (preset == Preset::kPlane) {
+    switch (plane) {
+      case DrawingPlane::kFacingCamera: return false;
+      case DrawingPlane::kXY: preset = Preset::kTop; break;
+      case DrawingPlane::kXZ: preset = Preset::kFront; break;
+      case DrawingPlane::kYZ: preset = Preset::kSide; break;
+    }
+  }
+  switch (preset) {
+    case Preset::kFront: camera.LookAlong(Eigen::Vector3d::UnitY()); break;
+    case Preset::kSide: camera.LookAlong(-Eigen::Vector3d::UnitX()); break;
+    case Preset::kTop:
+      camera.yaw = -1.5707963267948966;  // +x to the right, +y up on screen
+      camera.pitch = 1.5707;
+      break;
+    case Preset::kPlane: break;
+  }
+  camera_moved_ = true;
+  return true;
 }
 
 DrawingPlane Viewport::LookAt(const RobotModel& model, RobotData& data) {

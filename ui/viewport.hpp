@@ -45,12 +45,21 @@ class Viewport {
   /// from a three-quarter view otherwise; returns the drawing plane that suits it.
   DrawingPlane LookAt(const RobotModel& model, RobotData& data);
 
+  /// View presets (numpad style): front (along +y), right side (along -x),
+  /// top (down), or along the drawing plane's normal; target and distance kept.
+  enum class Preset { kFront, kSide, kTop, kPlane };
+  /// False (camera unchanged) for kPlane when the plane faces the camera.
+  bool ViewFrom(Preset preset, DrawingPlane plane);
+
   /// Screen position (pixels, window coordinates) of a world point; nullopt off screen.
   std::optional<Eigen::Vector2d> Project(const Eigen::Vector3d& world) const;
 
   OrbitCamera camera;
   bool drawing() const { return gesture_ == Gesture::kDrawing; }
   const Sketch& live_stroke() const { return live_stroke_; }
+  /// The plane the stroke being drawn lies in (valid while drawing).
+  const Eigen::Vector3d& plane_point() const { return plane_point_; }
+  const Eigen::Vector3d& plane_normal() const { return plane_normal_; }
   int hover_link() const { return hover_link_; }
   /// Height of the ground grid (below the robot's motion).
   double grid_z() const { return grid_z_; }

@@ -10,6 +10,7 @@
 #include "io/report_io.hpp"
 #include "io/sketch_io.hpp"
 #include "io/trajectory_io.hpp"
+#include "sketch/align.hpp"
 #include "solve/sketch_solver.hpp"
 
 namespace sketchmimic::cli {
@@ -17,7 +18,8 @@ namespace sketchmimic::cli {
 namespace {
 
 struct SolveArgs {
-  std::string robot, limits, out, path_out, report, format = "csv", method = "decoupled", tempo = "relative";
+  std::string robot, limits, out, path_out, report, format = "csv", method = "decoupled", tempo = "relative",
+              align = "hold";
   std::vector<std::string> points, sketches;
   std::vector<double> weights;
   double alpha = 1e-8, beta = 1.0, gamma = 0.01, rate = 250.0;
@@ -120,7 +122,15 @@ Expected<std::vector<MimicTarget>> ReadTargets(const SolveArgs& a, const RobotMo
     if (!sketch.ok()) return sketch.status();
     targets.push_back(MimicTarget{*point, std::move(sketch).value(), a.weights.empty() ? 1.0 : a.weights[k]});
   }
-  return targets;
+  // Sketches of different lengths go on one timeline as --align says, and say so.
+  const StrokeAlignment alignment = StrokeAlignmentFromKey(a.align).value_or(StrokeAlignment::kHold);
+  if (!a.quiet && StrokesDiffer(targets)) {
+    std::vector<std::string> labels;
+    for (size_t k = 0; k < targets.size(); ++k) labels.push_back(a.sketches[k]);
+    std::fprintf(stderr, "sketchmimic: note: the sketches differ in length (--align %s): %s\n", a.align.c_str(),
+                 DescribeAlignment(targets, labels, alignment).c_str());
+  }
+  return AlignStrokes(std::move(targets), alignment);
 }
 
 int RunSolve(const SolveArgs& a) {
@@ -189,6 +199,11 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
                 "relative (the paper's: the sketch's relative timing, as fast as beta and gamma trade it) or sketch "
                 "(the sketch's own pace, slower only where a limit forces it; beta and gamma do not apply)")
       ->check(CLI::IsMember({"relative", "sketch"}))
+      ->capture_default_str();
+  s->add_option("--align", solve.align,
+                "Sketches of different lengths: hold (each keeps its timing, a shorter one holds its end), stretch "
+                "(each stretched to the longest) or trim (only the time all cover)")
+      ->check(CLI::IsMember({"hold", "stretch", "trim"}))
       ->capture_default_str();
   s->add_option("--segments", solve.segments, "Time-scaling segments (0: automatic)");
   s->add_option("--out", solve.out, "Output trajectory file")->required();

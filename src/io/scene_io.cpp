@@ -124,6 +124,19 @@ Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
     if (!s["jerk_limits"].is_boolean()) return Field(source, "solver.jerk_limits", "expected true or false");
     scene.jerk_limits = s["jerk_limits"].get<bool>();
   }
+  if (s.contains("tempo")) {
+    const json& t = s["tempo"];
+    if (t == "relative" || t == "sketch") {
+      scene.tempo = t == "sketch" ? Tempo::kSketch : Tempo::kRelative;
+    } else {
+      return Field(source, "solver.tempo", "expected \"relative\" or \"sketch\"");
+    }
+  }
+  if (s.contains("align")) {
+    const auto a = s["align"].is_string() ? StrokeAlignmentFromKey(s["align"].get<std::string>()) : std::nullopt;
+    if (!a) return Field(source, "solver.align", "expected \"hold\", \"stretch\" or \"trim\"");
+    scene.align = *a;
+  }
   return Status::Ok();
 }
 
@@ -184,6 +197,10 @@ Expected<SceneCamera> ParseCamera(const json& c, const std::string& source) {
     *target = *v;
   }
   if (!(camera.distance > 0.0)) return Field(source, "camera.distance", "must be > 0");
+  if (c.contains("orthographic")) {
+    if (!c["orthographic"].is_boolean()) return Field(source, "camera.orthographic", "expected true or false");
+    camera.orthographic = c["orthographic"].get<bool>();
+  }
   return camera;
 }
 
@@ -326,13 +343,15 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
   doc["points"] = points;
   doc["solver"] = {{"alpha", scene.alpha}, {"beta", scene.beta}, {"gamma", scene.gamma},
                    {"control_points", scene.control_points}, {"limit_scale", scene.limit_scale},
-                   {"jerk_limits", scene.jerk_limits}};
+                   {"jerk_limits", scene.jerk_limits}, {"tempo", TempoName(scene.tempo)},
+                   {"align", StrokeAlignmentKey(scene.align)}};
   if (scene.camera) {
     const SceneCamera& c = *scene.camera;
     doc["camera"] = {{"target", {c.target.x(), c.target.y(), c.target.z()}},
                      {"distance", c.distance},
                      {"yaw", c.yaw},
                      {"pitch", c.pitch}};
+    if (c.orthographic) doc["camera"]["orthographic"] = true;
   }
   if (scene.drawing_plane) doc["drawing_plane"] = *scene.drawing_plane;
   if (scene.collision) {

@@ -7,8 +7,9 @@
 //  "points": [{"link": "tip", "offset": [x, y, z], "weight": 1,
 //              "sketch": [[t, x, y, z], ...]}],
 //  "solver": {"alpha": 1e-8, "beta": 1, "gamma": 0.01, "control_points": 16 (0: automatic),
-//             "limit_scale": 1, "jerk_limits": true},
-//  "camera": {"target": [x, y, z], "distance": d, "yaw": a, "pitch": b},
+//             "limit_scale": 1, "jerk_limits": true, "tempo": "relative" | "sketch",
+//             "align": "hold" | "stretch" | "trim" (sketch/align.hpp)},
+//  "camera": {"target": [x, y, z], "distance": d, "yaw": a, "pitch": b, "orthographic": false},
 //  "drawing_plane": "camera" | "xy" | "xz" | "yz",
 //  "collision": {"self": true, "floor": true, "margin": 0.01,
 //                "obstacles": [<obstacle>, ...]},   (io/obstacles_io.hpp)
@@ -28,7 +29,9 @@
 #include "collision/shapes.hpp"
 #include "core/status.hpp"
 #include "robot/robot_model.hpp"
+#include "sketch/align.hpp"
 #include "sketch/target.hpp"
+#include "timing/time_optimizer.hpp"
 #include "timing/time_scaling.hpp"
 
 namespace sketchmimic {
@@ -36,6 +39,7 @@ namespace sketchmimic {
 struct SceneCamera {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   double distance = 5.0, yaw = -1.5707963267948966, pitch = 0.25;
+  bool orthographic = false;  ///< Parallel projection ("orthographic": true).
 };
 
 struct SceneResult {
@@ -76,6 +80,8 @@ struct SceneFile {
   int control_points = 0;  ///< 0: automatic (geometric/resolution.hpp).
   double limit_scale = 1.0;  ///< Plan with this fraction of every limit.
   bool jerk_limits = true;   ///< Hold the robot's jerk limits.
+  Tempo tempo = Tempo::kRelative;                    ///< What stage 2 makes of the sketch's timing.
+  StrokeAlignment align = StrokeAlignment::kHold;    ///< Strokes of different lengths on one timeline.
   std::optional<SceneCamera> camera;
   /// The editor's drawing plane ("camera", "xy", "xz" or "yz"); absent in older files.
   std::optional<std::string> drawing_plane;

@@ -94,6 +94,42 @@ TEST_F(CliSolve, Planar4SolveWritesAFeasibleTrajectoryThatCheckAccepts) {
   EXPECT_EQ(RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("opt.csv"))).exit_code, 0);
 }
 
+// Sketches of different lengths (issue 14, defect 5) are never silently cut
+// to the shortest: by default each keeps its timing on the longest's clock
+// (the shorter one holds its end), --align trim keeps only the overlap, and
+// either way a note says what happened to which sketch.
+TEST_F(CliSolve, SketchesOfDifferentLengthsAreAlignedAndSaidSo) {
+  std::ifstream in(SourcePath("assets/sketches/planar4_loops.csv"));
+  std::ofstream shorter(Path("elbow.csv"));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 't') {
+      shorter << line << "\n";
+      continue;
+    }
+    double t, x, y, z;
+    char c;
+    std::istringstream(line) >> t >> c >> x >> c >> y >> c >> z;
+    if (t <= 1.0) shorter << t << "," << 0.5 * x << "," << y << "," << 0.5 * z << "\n";
+  }
+  shorter.close();
+  const std::string both = Planar4() + " --point tip" + Loops() + " --point link3 --sketch " + Quote(Path("elbow.csv"));
+  const auto held = RunCommand(Cli() + " solve" + both + " --out " + Quote(Path("held.csv")) + " --report " +
+                               Quote(Path("held.json")));
+  ASSERT_EQ(held.exit_code, 0) << held.err;
+  EXPECT_THAT(held.err, HasSubstr("the sketches differ in length (--align hold)"));
+  EXPECT_THAT(held.err, HasSubstr("elbow.csv (1.00 s) holds its last position for 2.00 s of the 3.00 s timeline"));
+  EXPECT_NEAR(nlohmann::json::parse(Slurp(Path("held.json")))["sketch_duration"].get<double>(), 3.0, 1e-6);
+  const auto trimmed = RunCommand(Cli() + " solve" + both + " --align trim --out " + Quote(Path("trim.csv")) +
+                                  " --report " + Quote(Path("trim.json")));
+  ASSERT_EQ(trimmed.exit_code, 0) << trimmed.err;
+  EXPECT_THAT(trimmed.err, HasSubstr("loses 2.00 s: only the 1.00 s all strokes cover are kept"));
+  EXPECT_NEAR(nlohmann::json::parse(Slurp(Path("trim.json")))["sketch_duration"].get<double>(), 0.9981, 1e-9) << "the last sample of the shorter sketch";
+  const auto bad = RunCommand(Cli() + " solve" + both + " --align longest --out " + Quote(Path("x.csv")));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_THAT(bad.err, HasSubstr("--align"));
+}
+
 // Tempo (issue 14, "keep my tempo"): --tempo sketch keeps a feasible slow
 // sketch's duration (within 2 %) and slows an infeasible one where it must;
 // the report says which tempo; a wrong value or method is refused.

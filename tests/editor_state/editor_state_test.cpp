@@ -184,6 +184,37 @@ TEST(Playback, TheReadoutNeverRunsPastTheEnd) {
   EXPECT_EQ(p.Readout(duration, 3.0), "t = 7.02 / 7.02 s   (sketch: 3.00 s)");
 }
 
+// The timeline's loop range: playback runs from its in point to its out
+// point and over again (or stops at the out point without loop); frame steps
+// pause and stay within the motion; a range is cleared back to the whole.
+TEST(Playback, ALoopRangeKeepsPlaybackInsideIt) {
+  Playback p;
+  const double duration = 5.0;
+  p.range_in = 1.0;
+  p.range_out = 2.0;
+  ASSERT_TRUE(p.HasRange(duration));
+  for (int frame = 0; frame < 600; ++frame) {
+    p.Advance(1.0 / 60.0, duration);
+    ASSERT_GE(p.Shown(duration), 1.0);
+    ASSERT_LE(p.Shown(duration), 2.0);
+  }
+  p.loop = false;
+  for (int frame = 0; frame < 120; ++frame) p.Advance(1.0 / 60.0, duration);
+  EXPECT_FALSE(p.playing);
+  EXPECT_DOUBLE_EQ(p.Shown(duration), 2.0);
+  p.range_out = 9.0;  // past the end: the end
+  EXPECT_DOUBLE_EQ(p.RangeOut(duration), duration);
+  p.ClearRange();
+  EXPECT_FALSE(p.HasRange(duration));
+  p.playing = true;
+  p.time = 0.01;
+  p.Step(-1, duration);
+  EXPECT_FALSE(p.playing);
+  EXPECT_DOUBLE_EQ(p.time, 0.0);
+  p.Step(3, duration);
+  EXPECT_NEAR(p.time, 0.1, 1e-12);
+}
+
 // The in-app list and the user's guide say the same: every shortcut of
 // ui/shortcuts.hpp is in docs/editor.md.
 TEST(Shortcuts, EveryShortcutIsInTheGuide) {

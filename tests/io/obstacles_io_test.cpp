@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
@@ -345,6 +347,42 @@ TEST(SceneCollisionIo, AllowedContactsSurviveAWriteAndARead) {
   ASSERT_TRUE(again.ok()) << again.status().message();
   ASSERT_TRUE(again->collision.has_value());
   EXPECT_EQ(*again->collision, c);
+}
+
+// The tempo, the strokes' alignment and the orthographic camera come back
+// as saved (issue 14: everything the user set); a bad value names its field.
+TEST(SceneTimelineIo, TempoAlignmentAndProjectionSurviveAWriteAndARead) {
+  const std::string dir = testing::SourcePath("assets/scenes");
+  auto scene = ReadSceneFile(dir + "/planar4_loops.scene.json");
+  ASSERT_TRUE(scene.ok()) << scene.status().message();
+  EXPECT_EQ(scene->tempo, Tempo::kRelative) << "older scenes: the paper's tempo";
+  EXPECT_EQ(scene->align, StrokeAlignment::kHold);
+  scene->tempo = Tempo::kSketch;
+  scene->align = StrokeAlignment::kTrim;
+  SceneCamera camera;
+  camera.orthographic = true;
+  scene->camera = camera;
+  auto text = FormatSceneJson(*scene);
+  ASSERT_TRUE(text.ok()) << text.status().message();
+  auto again = ParseSceneJson(*text, "again.scene.json", dir);
+  ASSERT_TRUE(again.ok()) << again.status().message();
+  EXPECT_EQ(again->tempo, Tempo::kSketch);
+  EXPECT_EQ(again->align, StrokeAlignment::kTrim);
+  ASSERT_TRUE(again->camera.has_value());
+  EXPECT_TRUE(again->camera->orthographic);
+  for (const auto& [from, to, field] : {std::tuple<std::string, std::string, std::string>{
+                                            "\"tempo\": \"sketch\"", "\"tempo\": \"fast\"", "solver.tempo"},
+                                        {"\"align\": \"trim\"", "\"align\": 3", "solver.align"},
+                                        {"\"orthographic\": true", "\"orthographic\": 1", "camera.orthographic"}}) {
+    std::string bad = *text;
+    const size_t at = bad.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    bad.replace(at, from.size(), to);
+    auto refused = ParseSceneJson(bad, "bad.scene.json", dir);
+    ASSERT_FALSE(refused.ok()) << to;
+    EXPECT_THAT(refused.status().message(), ::testing::HasSubstr("bad.scene.json"));
+    EXPECT_THAT(refused.status().message(), ::testing::HasSubstr(field));
+  }
 }
 
 }  // namespace

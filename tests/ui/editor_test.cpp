@@ -454,6 +454,132 @@ TEST_F(Editor, SwitchingRobotIsUndoable) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Strokes of different lengths (issue 14, defect 5): the tip's 3 s stroke and
+// a 0.8 s one on link2 were merged into a 0.8 s sketch without a word. Now
+// each keeps its timing on the shared timeline (link2 holds its end), the
+// message says so, stretch and trim are explicit choices, and the choice and
+// the tempo are undoable and come back with the scene.
+TEST_F(Editor, StrokesOfDifferentLengthsShareTheTimelineAsChosen) {
+  const std::string script = Path("align.txt"), saved = Path("aligned.scene.json");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "point link2\n"
+                           "stroke link2 0.8 -30 -20 -60 0 -90 30\n"
+                           "wait 0.1\n"
+                           "expect_message link2 (\n"
+                           "expect_message holds its last position for 2.\n"
+                           "wait_solve 120\n"
+                           "expect_timeline relative hold longest\n"
+                           "set align 2\n"
+                           "wait_solve 120\n"
+                           "expect_timeline relative trim shortest\n"
+                           "set align 1\n"
+                           "wait_solve 120\n"
+                           "expect_timeline relative stretch longest\n"
+                           "set tempo 1\n"
+                           "wait_solve 120\n"
+                           "expect_timeline sketch stretch longest\n"
+                           "save_scene " << saved << "\n"
+                           "undo\n"
+                           "undo\n"
+                           "wait_solve 120\n"
+                           "expect_timeline relative trim shortest\n"
+                           "open_scene " << saved << "\n"
+                           "wait_solve 120\n"
+                           "expect_timeline sketch stretch longest\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::ifstream in(saved);
+  const nlohmann::json scene = nlohmann::json::parse(in);
+  EXPECT_EQ(scene["solver"]["align"], "stretch");
+  EXPECT_EQ(scene["solver"]["tempo"], "sketch");
+}
+
+// View presets and the orthographic toggle (issue 14): the numpad-style keys
+// (top-row digits and the keypad) turn the camera, 9 looks along the drawing
+// plane, 5 switches the projection; a stroke drawn in the parallel view lands
+// where it was drawn, and the scene keeps the projection. Onion skin on.
+TEST_F(Editor, ViewPresetsAndTheOrthographicToggle) {
+  const std::string script = Path("views.txt"), saved = Path("ortho.scene.json"), shot = Path("onion.png");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "expect_view any perspective\n"
+                           "key 7\n"
+                           "wait 0.05\n"
+                           "expect_view top perspective\n"
+                           "key 5\n"
+                           "wait 0.05\n"
+                           "expect_view top orthographic\n"
+                           "key 3\n"
+                           "wait 0.05\n"
+                           "expect_view side orthographic\n"
+                           "key 9\n"
+                           "wait 0.05\n"
+                           "expect_view front orthographic\n"
+                           "stroke tip 0.6 -40 -30 -80 0 -120 30\n"
+                           "wait_solve 120\n"
+                           "expect_result\n"
+                           "set onion 6\n"
+                           "pause_at 0.5\n"
+                           "screenshot " << shot << "\n"
+                           "save_scene " << saved << "\n"
+                           "key 5\n"
+                           "wait 0.05\n"
+                           "expect_view front perspective\n"
+                           "open_scene " << saved << "\n"
+                           "wait 0.05\n"
+                           "expect_view front orthographic\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_TRUE(std::filesystem::exists(shot));
+  std::ifstream in(saved);
+  const nlohmann::json scene = nlohmann::json::parse(in);
+  EXPECT_EQ(scene["camera"]["orthographic"], true);
+}
+
+// The timeline (issue 14): frame stepping with the arrows, the loop range
+// from I and O at the playhead (playback stays inside it, Alt+I clears it),
+// and a press on the sketch's clock puts the robot where the sketch is then.
+TEST_F(Editor, TheTimelineStepsLoopsAndScrubsEitherClock) {
+  const std::string script = Path("timeline.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "pause_at 1.0\n"
+                           "key right\n"
+                           "wait 0.05\n"
+                           "expect_time 1.033333 none\n"
+                           "key left\n"
+                           "key left\n"
+                           "wait 0.05\n"
+                           "expect_time 0.966667\n"
+                           "key i\n"
+                           "pause_at 1.5\n"
+                           "key o\n"
+                           "wait 0.05\n"
+                           "expect_time 1.5 0.966667 1.5\n"
+                           "key space\n"
+                           "wait 2.0\n"
+                           "expect playing 1\n"
+                           "key space\n"
+                           "wait 0.05\n"
+                           "expect_time inrange 0.966667 1.5\n"
+                           "key alt+i\n"
+                           "wait 0.05\n"
+                           "expect_time inrange none\n"
+                           "move_to_slider timeline_sketch 0.5\n"
+                           "down\n"
+                           "wait 0.05\n"
+                           "up\n"
+                           "wait 0.05\n"
+                           "expect_time sketch 0.5 none\n"
+                           "expect playing 0\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // One source of truth for the solve state (issue 14, defect 4): an undo on a
 // fresh start left "out of date: re-solving" for ever, and after Escape the
 // panel said "last solve failed" while the viewport said "solve cancelled".

@@ -32,6 +32,16 @@ Eigen::Matrix4f OrbitCamera::Projection(double aspect) const {
   const double near_plane = std::max(1e-3, distance * 0.01), far_plane = distance * 100.0 + 100.0;
   const double f = 1.0 / std::tan(0.5 * fov_y);
   Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  if (orthographic) {
+    // Depth from behind the eye too: nothing near the target is clipped.
+    const double h = distance / f, n = -far_plane, d = far_plane;
+    p(0, 0) = 1.0 / (h * aspect);
+    p(1, 1) = 1.0 / h;
+    p(2, 2) = -2.0 / (d - n);
+    p(2, 3) = -(d + n) / (d - n);
+    p(3, 3) = 1.0;
+    return p.cast<float>();
+  }
   p(0, 0) = f / aspect;
   p(1, 1) = f;
   p(2, 2) = (far_plane + near_plane) / (near_plane - far_plane);
@@ -50,6 +60,11 @@ Ray OrbitCamera::PixelRay(double x, double y, int width, int height) const {
   if (right.norm() < 1e-9) right = Eigen::Vector3d::UnitX();
   right.normalize();
   const Eigen::Vector3d up = right.cross(f);
+  if (orthographic) {
+    // Parallel rays, from far behind the eye so that nothing is missed.
+    const Eigen::Vector3d across = distance * t * (right * (ndc_x * aspect) + up * ndc_y);
+    return Ray{Eye() + across - f * (distance * 100.0), f};
+  }
   const Eigen::Vector3d dir = (f + right * (ndc_x * t * aspect) + up * (ndc_y * t)).normalized();
   return Ray{Eye(), dir};
 }
@@ -79,6 +94,12 @@ void OrbitCamera::Pan(double dx, double dy, int height) {
 }
 
 void OrbitCamera::Zoom(double steps) { distance = std::clamp(distance * std::pow(0.88, steps), 0.05, 500.0); }
+
+void OrbitCamera::LookAlong(const Eigen::Vector3d& direction) {
+  const Eigen::Vector3d f = direction.normalized();
+  pitch = std::clamp(std::asin(std::clamp(-f.z(), -1.0, 1.0)), -1.5707, 1.5707);
+  if (std::hypot(f.x(), f.y()) > 1e-9) yaw = std::atan2(-f.y(), -f.x());
+}
 
 void OrbitCamera::Fit(const Eigen::Vector3d& centre, double radius) {
   target = centre;

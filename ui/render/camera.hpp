@@ -17,6 +17,9 @@ struct OrbitCamera {
   double yaw = -1.5707963267948966;  ///< Around z; -pi/2 looks along +y (the XZ plane face on).
   double pitch = 0.25;               ///< Elevation above the horizon.
   double fov_y = 0.7;                ///< Radians.
+  /// Parallel projection: the view shows a window of the height a perspective
+  /// view has at the target (so toggling keeps the target's scale).
+  bool orthographic = false;
 
   Eigen::Vector3d Eye() const;
   Eigen::Vector3d Forward() const;  ///< Unit vector from the eye to the target.
@@ -32,6 +35,8 @@ struct OrbitCamera {
   void Zoom(double wheel_steps);
   /// Frames a bounding sphere, keeping the viewing direction.
   void Fit(const Eigen::Vector3d& centre, double radius);
+  /// Looks along `direction` (need not be unit), keeping target and distance.
+  void LookAlong(const Eigen::Vector3d& direction);
 };
 
 }  // namespace sketchmimic::ui
