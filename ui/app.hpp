@@ -95,6 +95,9 @@ class App {
   Status SetView(const std::string& what, const std::string& value);
   /// Screen position (pixels, top-left origin) of a link's origin; nullopt if off screen.
   std::optional<Eigen::Vector2d> LinkScreenPosition(const std::string& link) const;
+  /// Screen position (pixels) of a world point; nullopt off screen.
+  std::optional<Eigen::Vector2d> ScreenPosition(const Eigen::Vector3d& world) const { return viewport_.Project(world); }
+  void set_edit_stroke(bool on) { viewport_.edit_stroke = on; }
   const std::string& message() const { return message_; }
   /// An autosave left by a session that did not exit cleanly, offered for restore.
   bool has_restore_offer() const { return restore_offer_.has_value(); }
@@ -175,6 +178,8 @@ class App {
   void PanelShortcuts();
   void PanelView();                           // panels_view.cpp
   void PanelTimeline();                       // timeline.cpp
+  void PanelStrokeEditing();                  // stroke_timing.cpp
+  void StrokeTimingEditor(Document& doc);
   void ViewPreset(Viewport::Preset preset);
   void DrawOnionSkin(const RobotModel& model);  // app_render.cpp
   /// The reach shell of a point on the current robot: sampled once on a
@@ -230,6 +235,12 @@ class App {
     std::shared_future<std::shared_ptr<const ReachShell>> shell;
   };
   std::vector<CachedShell> reach_cache_;
+  // The stroke timing editor's drag: the stroke and its handles when it began.
+  struct Retime {
+    int handle = 0;  ///< The handle dragged (1..8), 0: none.
+    Sketch original;
+    std::vector<double> from, to;
+  } retime_;
   bool onion_skin_ = false;  ///< Ghosted poses at regular times along the motion.
   int onion_poses_ = 6;
   int joint_plot_ = 0;

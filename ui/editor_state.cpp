@@ -187,6 +187,7 @@ void EditorState::RequestSolve(bool preview) {
   request.active_point = doc_.active_point;
   request.preview = preview;
   request.drawing_id = drawing_ ? drawing_id_ : 0;
+  request.warm_from_last = warm_from_last_;
   request.submitted = SteadySeconds();
   state_ = SolveState::kSolving;
   worker_.Submit(std::move(request));

@@ -39,6 +39,13 @@ class EditorState {
   /// Records the document as an undoable edit and re-solves if what the solve
   /// depends on changed.
   void CommitEdit();
+  /// CommitEdit for a stroke moved in place (stroke editing): its solve starts
+  /// stage 1 from the last solve's path (SketchSolver::GrowFrom) instead of IK.
+  void CommitStrokeEdit() {
+    warm_from_last_ = true;
+    CommitEdit();
+    warm_from_last_ = false;
+  }
   bool CanUndo() const { return undo_.CanUndo(); }
   bool CanRedo() const { return undo_.CanRedo(); }
   void Undo();
@@ -130,6 +137,7 @@ class EditorState {
   int previews_shown_ = 0;
   double latency_ms_ = 0.0;
   uint64_t drawing_id_ = 0;     ///< Counts the strokes begun.
+  bool warm_from_last_ = false;  ///< The solve being requested is of a stroke edit.
   bool drawing_ = false;        ///< A stroke is being drawn (its release solves grown).
   size_t drawing_samples_ = 0;  ///< Samples of the live stroke at its last fit request.
   std::string message_;

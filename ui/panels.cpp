@@ -30,7 +30,10 @@ void App::PanelSidebar() {
   ImGui::SetNextWindowPos(vp->Pos);
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(sidebar_width_), vp->Size.y));
   ImGui::SetNextWindowSizeConstraints(ImVec2(240.0f, vp->Size.y), ImVec2(std::max(240.0f, 0.5f * vp->Size.x), vp->Size.y));
-  ImGui::Begin("sketchmimic", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+  // The scrollbar is always there: the panels' width (and so their wrapping)
+  // does not change when a result makes them taller than the window.
+  ImGui::Begin("sketchmimic", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysVerticalScrollbar);
   const int width = static_cast<int>(ImGui::GetWindowWidth());
   if (width != sidebar_width_) {
     sidebar_width_ = width;
@@ -176,6 +179,7 @@ void App::PanelPoints() {
     if (!note.empty()) ImGui::TextWrapped("%s", note.c_str());
   }
   if (edited) state_.CommitEdit();
+  PanelStrokeEditing();
   if (ImGui::Button("Import sketch CSV...")) {
     browser_.Open("Import sketch", "sketch", SourceDir("assets/sketches"), {".csv"}, false, "",
                   [this](const std::string& path) {

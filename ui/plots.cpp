@@ -31,30 +31,10 @@ std::string Fit(const std::string& text, float width) {
   return t + "...";
 }
 
-}  // namespace
-
-void DrawPlot(const char* id, const std::vector<PlotSeries>& series, ImVec2 size, const char* x_label,
-              const char* y_label, float cursor_x) {
-  float x0 = 1e30f, x1 = -1e30f;
-  for (const auto& s : series) {
-    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      x0 = std::min(x0, s.x[i]);
-      x1 = std::max(x1, s.x[i]);
-    }
-  }
-  if (x0 >= x1) {
-    x0 = 0;
-    x1 = 1;
-  }
-  ImGui::PushID(id);
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  ImGui::InvisibleButton("##plot", size);
-  const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
-  const float left = 44, bottom = 16;
-  const ImVec2 a(origin.x + left, origin.y + 2), b(origin.x + size.x - 4, origin.y + size.y - bottom);
-  // Zoom (the wheel, about the pointer), pan (drag), reset (double-click):
-  // the visible share [f0, f1] of the x range, kept in ImGui's storage.
+// Zoom (the wheel, about the pointer), pan (drag), reset (double-click):
+// the visible share [f0, f1] of the x range, kept in ImGui's storage under
+// the plot's ID.
+void ZoomAndPan(bool hovered, bool active, ImVec2 a, ImVec2 b, float* f0_out, float* f1_out) {
   ImGuiStorage* store = ImGui::GetStateStorage();
   const ImGuiID key0 = ImGui::GetID("f0"), key1 = ImGui::GetID("f1");
   float f0 = store->GetFloat(key0, 0.0f), f1 = store->GetFloat(key1, 1.0f);
@@ -79,6 +59,59 @@ void DrawPlot(const char* id, const std::vector<PlotSeries>& series, ImVec2 size
   f1 = f0 + w;
   store->SetFloat(key0, f0);
   store->SetFloat(key1, f1);
+  *f0_out = f0;
+  *f1_out = f1;
+}
+
+// Hover readout: a line at the pointer, a dot on each curve, their values.
+template <typename Px, typename Py>
+void HoverReadout(const std::vector<PlotSeries>& series, const char* x_label, const char* y_label, ImVec2 a, ImVec2 b,
+                  float vx0, float vx1, bool zoomed, const Px& px, const Py& py) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.MousePos.x < a.x || io.MousePos.x > b.x) return;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float hover_x = vx0 + std::clamp((io.MousePos.x - a.x) / std::max(1.0f, b.x - a.x), 0.0f, 1.0f) * (vx1 - vx0);
+  dl->AddLine(ImVec2(io.MousePos.x, a.y), ImVec2(io.MousePos.x, b.y), IM_COL32(150, 200, 255, 110));
+  char head[64];
+  std::snprintf(head, sizeof(head), "%s %.3f", x_label, hover_x);
+  std::string tip = head;
+  for (const auto& s : series) {
+    float y = 0.0f;
+    if (s.dashed || !ValueAt(s, hover_x, &y)) continue;
+    char line[160];
+    std::snprintf(line, sizeof(line), "\n%s: %.4g", s.label.empty() ? y_label : s.label.c_str(), y);
+    tip += line;
+    dl->AddCircleFilled(ImVec2(px(hover_x), py(y)), 3.0f, s.color);
+  }
+  if (zoomed) tip += "\n(double-click: whole range)";
+  ImGui::SetTooltip("%s", tip.c_str());
+}
+
+}  // namespace
+
+void DrawPlot(const char* id, const std::vector<PlotSeries>& series, ImVec2 size, const char* x_label,
+              const char* y_label, float cursor_x) {
+  float x0 = 1e30f, x1 = -1e30f;
+  for (const auto& s : series) {
+    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      x0 = std::min(x0, s.x[i]);
+      x1 = std::max(x1, s.x[i]);
+    }
+  }
+  if (x0 >= x1) {
+    x0 = 0;
+    x1 = 1;
+  }
+  ImGui::PushID(id);
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("##plot", size);
+  const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
+  const float left = 44, bottom = 16;
+  const ImVec2 a(origin.x + left, origin.y + 2), b(origin.x + size.x - 4, origin.y + size.y - bottom);
+  float f0 = 0.0f, f1 = 1.0f;
+  ZoomAndPan(hovered, active, a, b, &f0, &f1);
+  const float w = f1 - f0;
   const float vx0 = x0 + f0 * (x1 - x0), vx1 = x0 + f1 * (x1 - x0);
   // The y range of what is visible.
   float y0 = 1e30f, y1 = -1e30f;
@@ -135,24 +168,7 @@ void DrawPlot(const char* id, const std::vector<PlotSeries>& series, ImVec2 size
     dl->AddText(ImVec2(lx + 12, a.y + 16), IM_COL32(220, 220, 220, 255), label.c_str());
     lx += 12 + ImGui::CalcTextSize(label.c_str()).x + 10;
   }
-  // Hover readout: the values under the pointer.
-  const float hover_x = vx0 + std::clamp((io.MousePos.x - a.x) / std::max(1.0f, b.x - a.x), 0.0f, 1.0f) * (vx1 - vx0);
-  if (hovered && io.MousePos.x >= a.x && io.MousePos.x <= b.x) {
-    dl->AddLine(ImVec2(io.MousePos.x, a.y), ImVec2(io.MousePos.x, b.y), IM_COL32(150, 200, 255, 110));
-    char head[64];
-    std::snprintf(head, sizeof(head), "%s %.3f", x_label, hover_x);
-    std::string tip = head;
-    for (const auto& s : series) {
-      float y = 0.0f;
-      if (s.dashed || !ValueAt(s, hover_x, &y)) continue;
-      char line[160];
-      std::snprintf(line, sizeof(line), "\n%s: %.4g", s.label.empty() ? y_label : s.label.c_str(), y);
-      tip += line;
-      dl->AddCircleFilled(ImVec2(px(hover_x), py(y)), 3.0f, s.color);
-    }
-    if (w < 0.999f) tip += "\n(double-click: whole range)";
-    ImGui::SetTooltip("%s", tip.c_str());
-  }
+  if (hovered) HoverReadout(series, x_label, y_label, a, b, vx0, vx1, w < 0.999f, px, py);
   dl->PopClipRect();
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.3g", y1 - pad);

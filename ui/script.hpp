@@ -40,6 +40,10 @@
 //                                     range, or where the sketch's clock is at F of its length (1 %);
 //                                     the loop range is [IN, OUT] (none: no range)
 //   key left|right                    the arrow keys (frame stepping on the timeline)
+//   set edit_stroke 0|1               stroke editing   grab_stroke FRACTION DX DY SECONDS  drag the active
+//                                     stroke by its sample at FRACTION of its length
+//   drag_handle K DX SECONDS          drag the timing graph's handle K (1..8) sideways by DX pixels
+//   expect_grown 0|1                  the result's stage 1 started from an earlier path
 //   expect_stroke_samples N           the active point's stroke has at least N samples (drags report
 //                                     the pointer every 8 ms of virtual time, as a mouse does)
 //
@@ -141,6 +145,9 @@ class ScriptPlayer {
   bool CmdExpectTimeline(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectView(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectTime(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdGrabStroke(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdDragHandle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectGrown(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   /// set tempo 0|1 (relative, sketch), set align 0|1|2 (hold, stretch, trim); false for other names.
   bool SetTimeline(App& app, const std::string& name, double value);
   std::pair<float, float> MotionAt(double t) const;  ///< Position along the drag's waypoints.

@@ -10,6 +10,7 @@
 #include "app.hpp"
 #include "clock.hpp"
 #include "script.hpp"
+#include "sketch/stroke_edit.hpp"
 
 namespace sketchmimic::ui {
 
@@ -151,6 +152,10 @@ bool ScriptPlayer::SetTimeline(App& app, const std::string& name, double value) 
     app.set_onion_poses(static_cast<int>(value));
     return true;
   }
+  if (name == "edit_stroke") {
+    app.set_edit_stroke(value != 0.0);
+    return true;
+  }
   if (name != "tempo" && name != "align") return false;
   Document& doc = app.state().edit();
   if (name == "tempo") doc.tempo = value != 0.0 ? Tempo::kSketch : Tempo::kRelative;
@@ -224,6 +229,51 @@ bool ScriptPlayer::CmdExpectTime(App& app, ImGuiIO& io, const Command& c, std::i
   if (std::abs(p.RangeIn(duration) - lo) > 1e-4 || std::abs(p.RangeOut(duration) - hi) > 1e-4) {
     Fail(c, "the loop range is " + std::to_string(p.RangeIn(duration)) + " to " + std::to_string(p.RangeOut(duration)));
   }
+  return true;
+}
+
+// grab_stroke FRACTION DX DY SECONDS: press on the active stroke's sample at
+// FRACTION of its length (on screen) and drag it by DX DY pixels.
+bool ScriptPlayer::CmdGrabStroke(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double fraction = 0.0, dx = 0.0, dy = 0.0, seconds = 0.0;
+  if (!(in >> fraction >> dx >> dy >> seconds)) return Fail(c, "grab_stroke needs FRACTION DX DY SECONDS"), true;
+  const Document& d = app.document();
+  if (d.active_point < 0 || !d.points[d.active_point].drawn()) return Fail(c, "grab_stroke: no active stroke"), true;
+  const Sketch& s = d.points[d.active_point].stroke;
+  const std::vector<double> arc = ArcLengths(s);
+  size_t k = 0;
+  while (k + 1 < arc.size() && arc[k] < fraction * arc.back()) ++k;
+  const auto at = app.ScreenPosition(s.x[k]);
+  if (!at) return Fail(c, "grab_stroke: that part of the stroke is off screen"), true;
+  std::istringstream drag(std::to_string(at->x()) + " " + std::to_string(at->y()) + " " + std::to_string(at->x() + dx) +
+                          " " + std::to_string(at->y() + dy) + " " + std::to_string(seconds));
+  return CmdDrag(app, io, c, drag);
+}
+
+// drag_handle K DX SECONDS: drag the stroke timing graph's handle K sideways.
+bool ScriptPlayer::CmdDragHandle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  int k = 0;
+  double dx = 0.0, seconds = 0.0;
+  if (!(in >> k >> dx >> seconds)) return Fail(c, "drag_handle needs K DX SECONDS"), true;
+  Eigen::Vector4d r;
+  if (!app.WidgetRect("stroke_handle " + std::to_string(k), &r)) return Fail(c, "no timing handle " + std::to_string(k)), true;
+  const double x = 0.5 * (r[0] + r[2]), y = 0.5 * (r[1] + r[3]);
+  std::istringstream drag(std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(x + dx) + " " +
+                          std::to_string(y) + " " + std::to_string(seconds));
+  return CmdDrag(app, io, c, drag);
+}
+
+// expect_grown 0|1: the result's stage 1 started from an earlier path (a fit
+// while drawing, or the last solve for a stroke edited in place).
+bool ScriptPlayer::CmdExpectGrown(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  int want = 0;
+  if (!(in >> want)) return Fail(c, "expect_grown needs 0 or 1"), true;
+  const ResultView* view = app.state().view();
+  if (!view) return Fail(c, "expect_grown: there is no result"), true;
+  const bool grown = view->result.metrics.geometric_grown;
+  std::printf("stroke edit: stage 1 %s, %d iterations, %.1f ms\n", grown ? "grown from the last path" : "from IK",
+              view->result.metrics.geometric_iterations, view->result.metrics.geometric_ms);
+  if (grown != (want != 0)) Fail(c, grown ? "the result was grown" : "the result was not grown from the last path");
   return true;
 }
 

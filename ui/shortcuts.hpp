@@ -27,6 +27,7 @@ inline constexpr Shortcut kShortcuts[] = {
     {"Shift+drag on the robot's timeline", "set the loop range"},
     {"Ctrl+Z", "undo (once per press: holding it does not repeat)"},
     {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
+    {"E", "edit the active stroke: drag it to move it (timing kept), re-time it in its graph (sidebar)"},
     {"Delete", "delete the active point and its stroke (Ctrl+Z brings it back)"},
     {"Escape", "cancel the running solve"},
     {"Double-click or Ctrl+click a weight slider", "type an exact value (Enter commits, Escape keeps the old one)"},

@@ -79,6 +79,7 @@ void SolveWorker::Run() {
       auto created = grown ? drawing_fit_->Finish(request.model, request.targets)
                            : SketchSolver::Create(request.model, request.targets);
       drawing_fit_.reset();
+      if (created.ok() && !grown && request.warm_from_last && solver_) (*created)->GrowFrom(*solver_);
       if (created.ok()) {
         solver_ = std::move(created).value();
         solver_targets_revision_ = request.targets_revision;

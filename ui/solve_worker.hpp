@@ -46,6 +46,9 @@ struct SolveRequest {
   /// The stroke being drawn (nonzero): a solve with the drawing's id starts
   /// its stage 1 from that drawing's last fit.
   uint64_t drawing_id = 0;
+  /// A stroke edited in place: stage 1 starts from the last solve's path
+  /// (same robot) instead of the IK seeds.
+  bool warm_from_last = false;
 };
 
 struct SolveOutcome {

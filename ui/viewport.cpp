@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "robot/kinematics.hpp"
+#include "sketch/stroke_edit.hpp"
 
 namespace sketchmimic::ui {
 
@@ -34,7 +35,23 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
     const auto hit = PickRobot(*model, data, *state.robot().geometry, ray.origin, ray.direction);
     const bool on_robot = hit && model->links()[hit->link].body != 0;
     if (on_robot) hover_link_ = hit->link;
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift) {
+    const int near_sample = edit_stroke ? NearestStrokeSample(state, mx, my) : -1;
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift && near_sample >= 0) {
+      // Grab the stroke: the plane through the sample, as the stroke was drawn.
+      const Document& doc = state.doc();
+      edit_original_ = doc.points[doc.active_point].stroke;
+      grabbed_ = near_sample;
+      grab_point_ = edit_original_.x[near_sample];
+      plane_point_ = grab_point_;
+      switch (doc.plane) {
+        case DrawingPlane::kFacingCamera: plane_normal_ = -camera.Forward(); break;
+        case DrawingPlane::kXY: plane_normal_ = Eigen::Vector3d::UnitZ(); break;
+        case DrawingPlane::kXZ: plane_normal_ = Eigen::Vector3d::UnitY(); break;
+        case DrawingPlane::kYZ: plane_normal_ = Eigen::Vector3d::UnitX(); break;
+      }
+      gesture_ = Gesture::kEditing;
+      playback.playing = false;
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift) {
       if (on_robot) {
         StartStroke(state, hit->link, hit->world_point, hit->link_offset, now, add_point_mode);
         playback.playing = false;
@@ -57,6 +74,42 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
     }
   }
   ContinueGesture(state, ray, playback, now);
+}
+
+int Viewport::NearestStrokeSample(const EditorState& state, double mx, double my) const {
+  const Document& doc = state.doc();
+  if (doc.active_point < 0 || doc.active_point >= static_cast<int>(doc.points.size())) return -1;
+  const Sketch& s = doc.points[doc.active_point].stroke;
+  constexpr double kReach = 10.0;  // px
+  int best = -1;
+  double best_d = kReach * kReach;
+  for (size_t k = 0; k < s.size(); ++k) {
+    const Eigen::Vector3d p = camera.Project(s.x[k], width_, height_);
+    if (p.z() < -1.0 || p.z() > 1.0) continue;
+    const double d = (p.x() - mx) * (p.x() - mx) + (p.y() - my) * (p.y() - my);
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+void Viewport::ContinueEdit(EditorState& state, const Ray& ray) {
+  Document& doc = state.edit();
+  if (doc.active_point < 0 || doc.active_point >= static_cast<int>(doc.points.size())) {
+    gesture_ = Gesture::kNone;
+    return;
+  }
+  if (const auto p = RayPlane(ray, plane_point_, plane_normal_)) {
+    doc.points[doc.active_point].stroke = MoveStrokeSamples(edit_original_, grabbed_, *p - grab_point_, falloff);
+  }
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    gesture_ = Gesture::kNone;
+    grabbed_ = -1;
+    const bool moved = !(doc.points[doc.active_point].stroke == edit_original_);
+    if (moved) state.CommitStrokeEdit();
+  }
 }
 
 void Viewport::AddStrokeSample(const Ray& ray, double time) {
@@ -123,6 +176,7 @@ void Viewport::ContinueGesture(EditorState& state, const Ray& ray, Playback& pla
       }
       break;
     }
+    case Gesture::kEditing: ContinueEdit(state, ray); break;
     case Gesture::kNone: break;
   }
 }

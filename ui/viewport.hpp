@@ -55,7 +55,15 @@ class Viewport {
   std::optional<Eigen::Vector2d> Project(const Eigen::Vector3d& world) const;
 
   OrbitCamera camera;
+  /// Stroke editing: a press within a few pixels of the active stroke grabs
+  /// its nearest sample, and the drag moves it (and its neighbours, fading
+  /// over `falloff` metres of the stroke) in the drawing plane, timing kept.
+  bool edit_stroke = false;
+  double falloff = 0.15;
   bool drawing() const { return gesture_ == Gesture::kDrawing; }
+  bool editing() const { return gesture_ == Gesture::kEditing; }
+  /// The sample grabbed (editing), or -1.
+  int grabbed_sample() const { return gesture_ == Gesture::kEditing ? grabbed_ : -1; }
   const Sketch& live_stroke() const { return live_stroke_; }
   /// The plane the stroke being drawn lies in (valid while drawing).
   const Eigen::Vector3d& plane_point() const { return plane_point_; }
@@ -66,7 +74,10 @@ class Viewport {
   bool camera_moved() const { return camera_moved_; }
 
  private:
-  enum class Gesture { kNone, kOrbit, kPan, kDrawing };
+  enum class Gesture { kNone, kOrbit, kPan, kDrawing, kEditing };
+  /// The active stroke's sample nearest the pointer on screen, within 10 px; -1 if none.
+  int NearestStrokeSample(const EditorState& state, double mx, double my) const;
+  void ContinueEdit(EditorState& state, const Ray& ray);
   /// The drawing plane's point under `ray` at `time` joins the live stroke
   /// (when it moved and is later than the last sample).
   void AddStrokeSample(const Ray& ray, double time);
@@ -82,6 +93,9 @@ class Viewport {
   int hover_link_ = -1;
   bool camera_moved_ = false;  ///< The user moved the camera since the last fit.
   double grid_z_ = 0.0;
+  int grabbed_ = -1;
+  Sketch edit_original_;        ///< The stroke as it was when grabbed.
+  Eigen::Vector3d grab_point_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace sketchmimic::ui

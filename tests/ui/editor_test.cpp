@@ -580,6 +580,56 @@ TEST_F(Editor, TheTimelineStepsLoopsAndScrubsEitherClock) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Stroke editing (issue 14): with E on, dragging the stroke moves it (the
+// timing kept, far samples untouched) and its solve starts from the last
+// path; dragging the last timing handle makes the stroke end later; both are
+// undoable edits.
+TEST_F(Editor, AStrokeIsMovedAndRetimedAfterItIsDrawn) {
+  const std::string script = Path("edit.txt"), before = Path("before.scene.json"), moved = Path("moved.scene.json"),
+                    retimed = Path("retimed.scene.json");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "save_scene " << before << "\n"
+                           "key e\n"
+                           "wait 0.1\n"
+                           "grab_stroke 0.5 0 -40 0.4\n"
+                           "wait 0.1\n"
+                           "wait_solve 120\n"
+                           "expect_result\n"
+                           "expect_grown 1\n"
+                           "save_scene " << moved << "\n"
+                           "drag_handle 8 40 0.4\n"
+                           "wait 0.1\n"
+                           "wait_solve 120\n"
+                           "expect_result\n"
+                           "expect_message re-timed the stroke of tip\n"
+                           "save_scene " << retimed << "\n"
+                           "undo\n"
+                           "undo\n"
+                           "wait_solve 120\n"
+                           "save_scene " << Path("undone.scene.json") << "\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::printf("%s", r.out.c_str());
+  const auto sketch_of = [](const std::string& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in)["points"][0]["sketch"];
+  };
+  const auto a = sketch_of(before), b = sketch_of(moved), c = sketch_of(retimed), u = sketch_of(Path("undone.scene.json"));
+  ASSERT_EQ(a.size(), b.size());
+  int changed = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(b[k][0], a[k][0]) << "sample " << k << ": the timing is kept";
+    changed += b[k][1] != a[k][1] || b[k][3] != a[k][3];
+  }
+  EXPECT_GT(changed, 3) << "the grabbed part moved";
+  EXPECT_LT(changed, static_cast<int>(a.size())) << "the far ends stayed";
+  EXPECT_EQ(b.front(), a.front());
+  EXPECT_GT(c.back()[0].get<double>(), b.back()[0].get<double>() + 0.1) << "the last handle moved the end later";
+  EXPECT_EQ(u, a) << "two undos give the stroke as drawn";
+}
+
 // One source of truth for the solve state (issue 14, defect 4): an undo on a
 // fresh start left "out of date: re-solving" for ever, and after Escape the
 // panel said "last solve failed" while the viewport said "solve cancelled".
