@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", (!model.ok() ? model.status() : sketch.status()).message().c_str());
     return 2;
   }
-  const RobotPoint tool{*(*model)->FindLink("tool0"), {}};
+  const RobotPoint tool{*(*model)->FindLink("tool0"), Eigen::Vector3d::Zero()};
   PlotAxes timing, speed;
   timing.title = "hello: when the tool gets along the path";
   timing.x_label = "s (normalized path)";

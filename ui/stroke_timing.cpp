@@ -42,7 +42,9 @@ void App::StrokeTimingEditor(Document& doc) {
   const double length = arc.empty() ? 0.0 : arc.back();
   const double t0 = retime_.from.front(), t_end = std::max(retime_.from.back(), retime_.to.back());
   const double span = std::max(1e-3, 1.25 * (t_end - t0));
-  ImGui::TextDisabled("arc length against time: drag a handle sideways");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("arc length against time: drag a handle sideways");
+  ImGui::PopStyleColor();
   const float width = std::max(120.0f, ImGui::GetContentRegionAvail().x), height = 110.0f;
   const ImVec2 lo = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("##stroke_timing", ImVec2(width, height));

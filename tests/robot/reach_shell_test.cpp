@@ -15,7 +15,7 @@ namespace {
 using testing::LoadOrDie;
 using testing::SourcePath;
 
-RobotPoint Tip(const RobotModel& model, const std::string& link) { return RobotPoint{*model.FindLink(link), {}}; }
+RobotPoint Tip(const RobotModel& model, const std::string& link) { return RobotPoint{*model.FindLink(link), Eigen::Vector3d::Zero()}; }
 
 TEST(ReachShell, Planar4ReachesTheLengthOfItsArmAndNoFarther) {
   const auto model = LoadOrDie(SourcePath("robots/planar4.urdf"));
