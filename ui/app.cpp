@@ -310,19 +310,6 @@ void App::ShowResults(bool had_result, bool new_result) {
   if (!had_result || playback_.time > view->result.trajectory.duration()) playback_.time = 0.0;
   // Frame the first result of a robot's strokes, unless the user has moved the camera.
   if (!had_result && !viewport_.camera_moved()) FitView();
-  // Until the user picks one, the joint plots show the joint that moves most
-  // (the G1's golf swing barely moves its first joint).
-  if (!joint_plot_chosen_ && !view->q.empty()) {
-    float widest = -1.0f;
-    for (int j = 0; j < static_cast<int>(view->q.size()); ++j) {
-      if (view->q[j].empty()) continue;
-      const auto [lo, hi] = std::minmax_element(view->q[j].begin(), view->q[j].end());
-      if (*hi - *lo > widest + 1e-6f) {
-        widest = *hi - *lo;
-        joint_plot_ = j;
-      }
-    }
-  }
 }
 
 void App::SetWeights(double alpha, double beta, double gamma, int control_points) {

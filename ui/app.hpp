@@ -109,6 +109,8 @@ class App {
   EditorState& state() { return state_; }
   const OrbitCamera& camera() const { return viewport_.camera; }
   const Playback& playback() const { return playback_; }
+  /// The joint the plots show.
+  int plotted_joint() const { return joint_plot_; }
   /// Onion skin on and its number of poses (0 when off).
   int onion_poses() const { return onion_skin_ ? onion_poses_ : 0; }
   void set_onion_poses(int n) {
@@ -245,6 +247,8 @@ class App {
   int onion_poses_ = 6;
   int joint_plot_ = 0;
   bool joint_plot_chosen_ = false;  ///< The user picked the plotted joint (else: the one that moves most).
+  const ResultView* auto_joint_view_ = nullptr;  ///< The result the joint was last chosen for (and its revision).
+  uint64_t auto_joint_revision_ = 0;
   char joint_filter_[64] = "";
   int allow_a_ = 0, allow_b_ = 0;  ///< The Collisions panel's new allowed contact (indices into its name list).
   bool speed_at_sketch_tempo_ = true;

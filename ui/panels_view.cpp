@@ -54,6 +54,21 @@ void App::PanelPlots() {
   const ResultView* view = state_.view();
   const RobotModel* model = state_.model();
   if (!show_plots_ || !view || !model) return;
+  // Until the user picks one, the joint plots show the joint that moves most
+  // in each new result (the G1's golf swing barely moves its first joint).
+  if (!joint_plot_chosen_ && (view != auto_joint_view_ || view->revision != auto_joint_revision_) && !view->q.empty()) {
+    auto_joint_view_ = view;
+    auto_joint_revision_ = view->revision;
+    float widest = -1.0f;
+    for (int j = 0; j < static_cast<int>(view->q.size()); ++j) {
+      if (view->q[j].empty()) continue;
+      const auto [lo, hi] = std::minmax_element(view->q[j].begin(), view->q[j].end());
+      if (*hi - *lo > widest + 1e-6f) {
+        widest = *hi - *lo;
+        joint_plot_ = j;
+      }
+    }
+  }
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float h = static_cast<float>(plots_height_);
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + viewport_.x(), vp->Pos.y + vp->Size.y - h));
@@ -118,19 +133,24 @@ void App::JointCombo(const RobotModel& model, float width) {
       ImGui::SetKeyboardFocusHere();
     }
     ImGui::SetNextItemWidth(-1);
-    ImGui::InputTextWithHint("##filter", "type to filter", joint_filter_, sizeof(joint_filter_));
+    // Enter takes the first joint that matches.
+    const bool enter = ImGui::InputTextWithHint("##filter", "type to filter, Enter takes the first", joint_filter_,
+                                                sizeof(joint_filter_), ImGuiInputTextFlags_EnterReturnsTrue);
     std::string filter = joint_filter_;
     std::transform(filter.begin(), filter.end(), filter.begin(), [](unsigned char c) { return std::tolower(c); });
+    bool taken = false;
     for (int j = 0; j < model.nq(); ++j) {
       std::string name = model.DofName(j);
       std::string lower = name;
       std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
       if (!filter.empty() && lower.find(filter) == std::string::npos) continue;
-      if (ImGui::Selectable(name.c_str(), j == joint_plot_)) {
+      if (ImGui::Selectable(name.c_str(), j == joint_plot_) || (enter && !taken)) {
         joint_plot_ = j;
         joint_plot_chosen_ = true;
+        taken = true;
       }
     }
+    if (enter) ImGui::CloseCurrentPopup();
     ImGui::EndCombo();
   }
   RememberWidget("joint");

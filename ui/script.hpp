@@ -44,6 +44,7 @@
 //                                     stroke by its sample at FRACTION of its length
 //   drag_handle K DX SECONDS          drag the timing graph's handle K (1..8) sideways by DX pixels
 //   expect_grown 0|1                  the result's stage 1 started from an earlier path
+//   expect_plot TEXT|moving           the plotted joint's name contains TEXT, or it moves most
 //   expect_stroke_samples N           the active point's stroke has at least N samples (drags report
 //                                     the pointer every 8 ms of virtual time, as a mouse does)
 //
@@ -148,6 +149,7 @@ class ScriptPlayer {
   bool CmdGrabStroke(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdDragHandle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectGrown(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectPlot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   /// set tempo 0|1 (relative, sketch), set align 0|1|2 (hold, stretch, trim); false for other names.
   bool SetTimeline(App& app, const std::string& name, double value);
   std::pair<float, float> MotionAt(double t) const;  ///< Position along the drag's waypoints.

@@ -277,6 +277,32 @@ bool ScriptPlayer::CmdExpectGrown(App& app, ImGuiIO& io, const Command& c, std::
   return true;
 }
 
+// expect_plot TEXT|moving: the plotted joint's name contains TEXT, or it is
+// the joint that moves most in the result (and it moves).
+bool ScriptPlayer::CmdExpectPlot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string what;
+  if (!(in >> what)) return Fail(c, "expect_plot needs TEXT or moving"), true;
+  const RobotModel* model = app.state().model();
+  const ResultView* view = app.state().view();
+  if (!model || !view) return Fail(c, "expect_plot: there is no result"), true;
+  const int j = app.plotted_joint();
+  const std::string name = model->DofName(j);
+  std::printf("plot: joint %s\n", name.c_str());
+  if (what != "moving") {
+    if (name.find(what) == std::string::npos) Fail(c, "the plotted joint is " + name);
+    return true;
+  }
+  const auto range = [&](int k) {
+    const auto [lo, hi] = std::minmax_element(view->q[k].begin(), view->q[k].end());
+    return *hi - *lo;
+  };
+  for (int k = 0; k < static_cast<int>(view->q.size()); ++k) {
+    if (range(k) > range(j) + 1e-6f) return Fail(c, name + " is plotted, " + model->DofName(k) + " moves more"), true;
+  }
+  if (!(range(j) > 0.05f)) Fail(c, "the plotted joint " + name + " barely moves");
+  return true;
+}
+
 bool ScriptPlayer::CmdExpectView(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string from, projection;
   if (!(in >> from >> projection) || (projection != "perspective" && projection != "orthographic")) {

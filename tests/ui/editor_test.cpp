@@ -630,6 +630,32 @@ TEST_F(Editor, AStrokeIsMovedAndRetimedAfterItIsDrawn) {
   EXPECT_EQ(u, a) << "two undos give the stroke as drawn";
 }
 
+// Plots on a 29-joint robot (issue 14, defect 9): the golf swing opened on
+// a flat first joint and the joint was chosen with a slider over 29; now the
+// joint that moves most is shown first, and the joint list is filtered by
+// what is typed (Enter takes the first match). At 1000x650.
+TEST_F(Editor, TheJointPlotStartsOnAMovingJointAndIsChosenByTyping) {
+  const std::string script = Path("joints.txt");
+  std::ofstream(script) << "open_scene " << SourcePath("assets/scenes/g1_golf.scene.json") << "\n"
+                           "wait_solve 600\n"
+                           "expect_result\n"
+                           "wait 0.1\n"
+                           "expect_plot moving\n"
+                           "move_to_slider joint 0.3\n"
+                           "wait 0.1\n"
+                           "down\n"
+                           "up\n"
+                           "wait 0.1\n"
+                           "type elbow\n"
+                           "wait 0.1\n"
+                           "key enter\n"
+                           "wait 0.1\n"
+                           "expect_plot left_elbow\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1000x650 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // One source of truth for the solve state (issue 14, defect 4): an undo on a
 // fresh start left "out of date: re-solving" for ever, and after Escape the
 // panel said "last solve failed" while the viewport said "solve cancelled".
