@@ -56,9 +56,11 @@ void App::StrokeTimingEditor(Document& doc) {
   dl->AddRectFilled(lo, hi, IM_COL32(28, 30, 34, 255));
   dl->AddRect(lo, hi, IM_COL32(90, 92, 98, 255));
   // The curve as it is now (re-timed while a handle is dragged).
+  // (A re-timed stroke has a sample more at each handle: its own arc lengths.)
   const Sketch shown = dragging ? RetimeStroke(retime_.original, retime_.from, retime_.to) : retime_.original;
+  const std::vector<double> shown_arc = ArcLengths(shown);
   for (size_t k = 1; k < shown.size(); ++k) {
-    dl->AddLine(ImVec2(px(shown.t[k - 1]), py(arc[k - 1])), ImVec2(px(shown.t[k]), py(arc[k])),
+    dl->AddLine(ImVec2(px(shown.t[k - 1]), py(shown_arc[k - 1])), ImVec2(px(shown.t[k]), py(shown_arc[k])),
                 IM_COL32(120, 200, 255, 255), 1.5f);
   }
   const ImGuiIO& io = ImGui::GetIO();
