@@ -11,6 +11,17 @@ namespace sketchmimic::ui {
 
 namespace {
 
+// The normal of the plane strokes are drawn (and dragged) in.
+Eigen::Vector3d PlaneNormal(DrawingPlane plane, const OrbitCamera& camera) {
+  switch (plane) {
+    case DrawingPlane::kXY: return Eigen::Vector3d::UnitZ();
+    case DrawingPlane::kXZ: return Eigen::Vector3d::UnitY();
+    case DrawingPlane::kYZ: return Eigen::Vector3d::UnitX();
+    case DrawingPlane::kFacingCamera: break;
+  }
+  return -camera.Forward();
+}
+
 // Intersection of a ray with a plane; nullopt if parallel or behind.
 std::optional<Eigen::Vector3d> RayPlane(const Ray& ray, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
   const double denom = normal.dot(ray.direction);
@@ -43,12 +54,7 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
       grabbed_ = near_sample;
       grab_point_ = edit_original_.x[near_sample];
       plane_point_ = grab_point_;
-      switch (doc.plane) {
-        case DrawingPlane::kFacingCamera: plane_normal_ = -camera.Forward(); break;
-        case DrawingPlane::kXY: plane_normal_ = Eigen::Vector3d::UnitZ(); break;
-        case DrawingPlane::kXZ: plane_normal_ = Eigen::Vector3d::UnitY(); break;
-        case DrawingPlane::kYZ: plane_normal_ = Eigen::Vector3d::UnitX(); break;
-      }
+      plane_normal_ = PlaneNormal(doc.plane, camera);
       gesture_ = Gesture::kEditing;
       playback.playing = false;
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift) {
@@ -134,12 +140,7 @@ void Viewport::StartStroke(EditorState& state, int link, const Eigen::Vector3d& 
     doc.points[doc.active_point].point = RobotPoint{link, offset};
   }
   plane_point_ = world;
-  switch (doc.plane) {
-    case DrawingPlane::kFacingCamera: plane_normal_ = -camera.Forward(); break;
-    case DrawingPlane::kXY: plane_normal_ = Eigen::Vector3d::UnitZ(); break;
-    case DrawingPlane::kXZ: plane_normal_ = Eigen::Vector3d::UnitY(); break;
-    case DrawingPlane::kYZ: plane_normal_ = Eigen::Vector3d::UnitX(); break;
-  }
+  plane_normal_ = PlaneNormal(doc.plane, camera);
   live_stroke_ = Sketch{};
   live_stroke_.source = "stroke drawn in the editor";
   stroke_start_time_ = now;
