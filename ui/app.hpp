@@ -237,6 +237,11 @@ class App {
     std::shared_future<std::shared_ptr<const ReachShell>> shell;
   };
   std::vector<CachedShell> reach_cache_;
+  struct ReachCut {  ///< The drawn outline of the last shell cut (DrawReachShell).
+    const ReachShell* shell = nullptr;
+    Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+    std::vector<LinePoint> line;
+  } reach_cut_;
   // The stroke timing editor's drag: the stroke and its handles when it began.
   struct Retime {
     int handle = 0;  ///< The handle dragged (1..8), 0: none.

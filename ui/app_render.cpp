@@ -135,12 +135,16 @@ const ReachShell* App::ReachOf(const RobotPoint& point) {
 void App::DrawReachShell(const RobotModel& model) {
   const ReachShell* shell = ReachOf(state_.doc().points[state_.doc().active_point].point);
   if (!shell) return;
-  const std::vector<Eigen::Vector3d> loop = shell->PlaneCut(viewport_.plane_point(), viewport_.plane_normal());
-  if (loop.size() < 3) return;
-  std::vector<LinePoint> line;
-  for (const Eigen::Vector3d& p : loop) line.push_back({p.cast<float>(), Eigen::Vector4f(0.55f, 0.85f, 1.0f, 0.55f)});
-  line.push_back(line.front());
-  renderer_.DrawPolyline(line, 1.5f);
+  // The plane stays put while a stroke is drawn: cut once per stroke, not per frame.
+  ReachCut& cut = reach_cut_;
+  if (cut.shell != shell || cut.point != viewport_.plane_point() || cut.normal != viewport_.plane_normal()) {
+    cut = {shell, viewport_.plane_point(), viewport_.plane_normal(), {}};
+    for (const Eigen::Vector3d& p : shell->PlaneCut(cut.point, cut.normal)) {
+      cut.line.push_back({p.cast<float>(), Eigen::Vector4f(0.55f, 0.85f, 1.0f, 0.55f)});
+    }
+    if (!cut.line.empty()) cut.line.push_back(cut.line.front());
+  }
+  if (cut.line.size() >= 4) renderer_.DrawPolyline(cut.line, 1.5f);
 }
 
 // Onion skin: the robot ghosted at evenly spaced times of the motion, start
