@@ -36,3 +36,8 @@ target_link_options(sketchmimic_toppra_retime PRIVATE -Wl,--as-needed)
 # The two tempos on the TX90L "hello", for docs/optimizer.md (docs/images/tempo_hello.png).
 add_executable(sketchmimic_tempo_figure tempo_figure.cpp)
 target_link_libraries(sketchmimic_tempo_figure PRIVATE sketchmimic_core)
+
+# The time-aware path stage (decoupled+) against decoupled and coupled (issue 15):
+# J and compute-time ratios in one run. --coupled SECONDS adds the coupled baseline.
+add_executable(sketchmimic_time_aware_bench time_aware_bench.cpp)
+target_link_libraries(sketchmimic_time_aware_bench PRIVATE sketchmimic_core)

@@ -162,6 +162,8 @@ class App {
   void PanelRobot();
   void PanelPoints();
   void PanelSolver();
+  bool SolverModeControls(Document& doc);
+  void SolverProgress();
   void PanelPlayback();
   void PanelMetrics();
   void PanelPlots();

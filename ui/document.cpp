@@ -72,7 +72,7 @@ bool Document::SameTargets(const Document& o) const {
 
 bool Document::SameWeights(const Document& o) const {
   return alpha == o.alpha && beta == o.beta && gamma == o.gamma && control_points == o.control_points &&
-         tempo == o.tempo;
+         tempo == o.tempo && time_aware == o.time_aware;
 }
 
 void UndoStack::Reset(const Document& doc) {

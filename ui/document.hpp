@@ -35,6 +35,9 @@ struct Document {
   /// relative: the paper's (the sketch's relative timing, as fast as beta and
   /// gamma trade it); sketch: the sketch's own pace, slower only where a limit forces it.
   Tempo tempo = Tempo::kRelative;
+  /// Quality "time-aware path" (decoupled+): stage 1 sees what the timing
+  /// costs (SketchSolver::SolveTimeAware); lower J, a few times the compute.
+  bool time_aware = false;
   /// Strokes of different lengths on the shared timeline (never silently cut).
   StrokeAlignment align = StrokeAlignment::kHold;
   DrawingPlane plane = DrawingPlane::kFacingCamera;

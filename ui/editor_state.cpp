@@ -188,6 +188,8 @@ void EditorState::RequestSolve(bool preview) {
   request.preview = preview;
   request.drawing_id = drawing_ ? drawing_id_ : 0;
   request.warm_from_last = warm_from_last_;
+  // The time-aware path stage takes the relative tempo's weights; the sketch's pace has none.
+  request.time_aware = doc_.time_aware && doc_.tempo == Tempo::kRelative;
   request.submitted = SteadySeconds();
   state_ = SolveState::kSolving;
   worker_.Submit(std::move(request));
@@ -257,7 +259,16 @@ bool EditorState::WaitForSolve() {
 std::string EditorState::StatusLine() const {
   switch (state_) {
     case SolveState::kNothingToSolve: return "Press on the robot and drag to sketch its motion";
-    case SolveState::kSolving: return view_ ? "solving your last edit... (showing the last result)" : "solving...";
+    case SolveState::kSolving: {
+      // The time-aware path stage says how far its outer steps are.
+      std::string what = "solving";
+      if (worker_.progress().time_aware.load() &&
+          worker_.progress().stage.load() == static_cast<int>(SolveStage::kTimeAware)) {
+        what = "time-aware path: outer step " + std::to_string(worker_.progress().outer_steps.load()) + " of " +
+               std::to_string(TimeAwareOptions().max_outer_iterations) + " (Esc cancels)";
+      }
+      return view_ ? what + "... (showing the last result)" : what + "...";
+    }
     case SolveState::kCurrent: return "";
     case SolveState::kFailed:
       return "solve failed: " + message_ + (view_ ? " (showing the last good result)" : "");

@@ -9,6 +9,7 @@
 
 #include "app.hpp"
 #include "colors.hpp"
+#include "core/text.hpp"
 #include "robot/kinematics.hpp"
 
 namespace sketchmimic::ui {
@@ -274,19 +275,7 @@ void App::PanelSolver() {
   slider("alpha (smooth)", doc.alpha, 1e-12f, 1e-3f, "%.1e");
   slider("beta (timing)", doc.beta, 0.0f, 1000.0f, "%.3g");
   slider("gamma (time)", doc.gamma, 0.0f, 10.0f, "%.3g");
-  // Keep my tempo: the sketch's own pace instead of its relative timing.
-  int tempo = doc.tempo == Tempo::kSketch ? 1 : 0;
-  const char* tempos[] = {"relative (paper)", "the sketch's pace"};
-  if (ImGui::Combo("tempo", &tempo, tempos, 2)) {
-    doc.tempo = tempo == 1 ? Tempo::kSketch : Tempo::kRelative;
-    changed = true;
-  }
-  RememberWidget("tempo");
-  if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip("relative: the sketch's timing relative to its length, as fast as beta and gamma trade it\n"
-                      "the sketch's pace: as drawn, slower only where a limit forces it (beta, gamma do not apply)");
-  }
-  if (doc.tempo == Tempo::kSketch) ImGui::TextDisabled("slower than drawn only where a limit forces it");
+  changed |= SolverModeControls(doc);
   // As many control points as the stroke's turning needs, unless set.
   bool automatic = doc.control_points == 0;
   const ResultView* shown = state_.view();
@@ -319,11 +308,25 @@ void App::PanelSolver() {
   } else if (moved) {
     state_.PreviewEdit();
   }
+  SolverProgress();
+}
+
+// The running solve's stage and iterations (the time-aware path stage's outer
+// steps), with Cancel; else Solve again.
+void App::SolverProgress() {
   const SolveProgress& pr = state_.progress();
   if (state_.solve_state() == SolveState::kSolving) {
-    const char* stages[] = {"initial path", "stage 1: path", "stage 2: timing", "checking at 1 kHz"};
-    const int stage = std::clamp(pr.stage.load(), 0, 3);
-    ImGui::ProgressBar(static_cast<float>(stage + 1) / 4.0f, ImVec2(-70, 0), stages[stage]);
+    const char* stages[] = {"initial path", "stage 1: path", "stage 2: timing", "checking at 1 kHz",
+                            "time-aware path"};
+    const int stage = std::clamp(pr.stage.load(), 0, 4);
+    const int outer = pr.outer_steps.load(), outer_max = TimeAwareOptions().max_outer_iterations;
+    const std::string label = stage == static_cast<int>(SolveStage::kTimeAware)
+                                  ? StrFormat("%s %d/%d", stages[stage], outer, outer_max)
+                                  : std::string(stages[stage]);
+    const float fraction = stage == static_cast<int>(SolveStage::kTimeAware)
+                               ? static_cast<float>(outer) / static_cast<float>(std::max(1, outer_max))
+                               : static_cast<float>(std::min(stage, 3) + 1) / 4.0f;
+    ImGui::ProgressBar(fraction, ImVec2(-70, 0), label.c_str());
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) state_.CancelSolve();
     ImGui::TextDisabled("iteration %d, objective %.4g, infeasibility %.2g", pr.iteration.load(), pr.objective.load(),
@@ -331,6 +334,41 @@ void App::PanelSolver() {
   } else if (ImGui::Button("Solve again")) {
     state_.RequestSolve();
   }
+}
+
+// The tempo and the quality (decoupled, or the time-aware path stage); true
+// when either changed.
+bool App::SolverModeControls(Document& doc) {
+  bool changed = false;
+  // Keep my tempo: the sketch's own pace instead of its relative timing.
+  int tempo = doc.tempo == Tempo::kSketch ? 1 : 0;
+  const char* tempos[] = {"relative (paper)", "the sketch's pace"};
+  if (ImGui::Combo("tempo", &tempo, tempos, 2)) {
+    doc.tempo = tempo == 1 ? Tempo::kSketch : Tempo::kRelative;
+    changed = true;
+  }
+  RememberWidget("tempo");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("relative: the sketch's timing relative to its length, as fast as beta and gamma trade it\n"
+                      "the sketch's pace: as drawn, slower only where a limit forces it (beta, gamma do not apply)");
+  }
+  if (doc.tempo == Tempo::kSketch) ImGui::TextDisabled("slower than drawn only where a limit forces it");
+  // Quality: the paper's decoupled method, or a path stage that sees what the timing costs.
+  int quality = doc.time_aware ? 1 : 0;
+  const char* qualities[] = {"fast (decoupled)", "time-aware path"};
+  ImGui::BeginDisabled(doc.tempo == Tempo::kSketch);
+  if (ImGui::Combo("quality", &quality, qualities, 2)) {
+    doc.time_aware = quality == 1;
+    changed = true;
+  }
+  ImGui::EndDisabled();
+  RememberWidget("quality");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("fast: stage 1 keeps the shape, stage 2 times it (the paper's decoupled method)\n"
+                      "time-aware path: stage 1 then gives up shape where that saves more time than it costs\n"
+                      "(lower J = f_g + beta f_t + gamma t_f; a few times the compute; relative tempo only)");
+  }
+  return changed;
 }
 
 void App::PanelPlayback() {
@@ -385,6 +423,15 @@ void App::PanelMetrics() {
     row("temporal MSE", "%.4g %s", m.temporal_mse, "s^2");
     row("duration", "%.3f %s", m.duration, "s");
     row("sketch duration", "%.3f %s", m.sketch_duration, "s");
+    row("objective J", "%.4g%s", m.objective, "");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("J = f_g + beta f_t + gamma t_f with this solve's weights");
+    if (m.decoupled_objective > 0.0) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted("time-aware path");
+      ImGui::TableNextColumn();
+      ImGui::Text("J %.4g -> %.4g, %d steps", m.decoupled_objective, m.objective, m.outer_iterations);
+    }
     // Each worst ratio with the joint it belongs to.
     const RobotModel* model = state_.model();
     const auto ratio_row = [&](const char* name, double ratio, int joint) {

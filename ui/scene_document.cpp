@@ -19,6 +19,7 @@ Document DocumentFromScene(const SceneFile& scene) {
   doc.limit_scale = scene.limit_scale;
   doc.jerk_limits = scene.jerk_limits;
   doc.tempo = scene.tempo;
+  doc.time_aware = scene.time_aware;
   doc.align = scene.align;
   // A scene from before collisions were checked keeps its meaning: none.
   doc.collision = scene.collision ? *scene.collision : SceneCollision{false, false, 0.01, {}, {}};
@@ -47,6 +48,7 @@ SceneFile SceneFromDocument(const Document& doc, std::shared_ptr<const RobotMode
   scene.limit_scale = doc.limit_scale;
   scene.jerk_limits = doc.jerk_limits;
   scene.tempo = doc.tempo;
+  scene.time_aware = doc.time_aware;
   scene.align = doc.align;
   scene.collision = doc.collision;
   scene.drawing_plane = DrawingPlaneKey(doc.plane);

@@ -149,6 +149,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"grab_stroke", &ScriptPlayer::CmdGrabStroke},
       {"drag_handle", &ScriptPlayer::CmdDragHandle},
       {"expect_grown", &ScriptPlayer::CmdExpectGrown},
+      {"expect_time_aware", &ScriptPlayer::CmdExpectTimeAware}, {"wait_status", &ScriptPlayer::CmdWaitStatus},
       {"expect_plot", &ScriptPlayer::CmdExpectPlot},
       {"expect_result", &ScriptPlayer::CmdExpectResult},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},

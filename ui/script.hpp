@@ -149,6 +149,8 @@ class ScriptPlayer {
   bool CmdGrabStroke(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdDragHandle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectGrown(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectTimeAware(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdWaitStatus(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectPlot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   /// set tempo 0|1 (relative, sketch), set align 0|1|2 (hold, stretch, trim); false for other names.
   bool SetTimeline(App& app, const std::string& name, double value);
@@ -158,6 +160,7 @@ class ScriptPlayer {
   int previews_at_drag_ = 0;
   int previews_wanted_ = 0;  // wait_previews
   int waiting_previews_line_ = 0;
+  std::string status_wanted_;  // wait_status
   double drag_real_start_ = 0.0;
 
   std::string source_;

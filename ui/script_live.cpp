@@ -70,7 +70,29 @@ bool ScriptPlayer::CmdWaitPreviews(App& app, ImGuiIO& io, const Command& c, std:
   return false;
 }
 
+// wait_status TEXT: until the status line contains TEXT (real time, at most 60 s).
+bool ScriptPlayer::CmdWaitStatus(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::getline(in >> std::ws, status_wanted_);
+  if (status_wanted_.empty()) return Fail(c, "wait_status needs TEXT"), true;
+  real_deadline_ = SteadySeconds() + 60.0;
+  waiting_previews_line_ = c.line;
+  return false;
+}
+
 bool ScriptPlayer::WaitingPreviews(App& app) {
+  if (!status_wanted_.empty()) {
+    const std::string status = app.state().StatusLine();
+    if (status.find(status_wanted_) != std::string::npos) {
+      status_wanted_.clear();
+      return false;
+    }
+    if (SteadySeconds() > real_deadline_) {
+      error_ = source_ + ":" + std::to_string(waiting_previews_line_) + ": the status never said '" + status_wanted_ +
+               "' (it says '" + status + "')";
+      finished_ = true;
+    }
+    return true;
+  }
   if (previews_wanted_ < 1) return false;
   if (app.state().previews_shown() - previews_at_drag_ >= previews_wanted_) {
     previews_wanted_ = 0;
@@ -156,8 +178,9 @@ bool ScriptPlayer::SetTimeline(App& app, const std::string& name, double value) 
     app.set_edit_stroke(value != 0.0);
     return true;
   }
-  if (name != "tempo" && name != "align") return false;
+  if (name != "tempo" && name != "align" && name != "quality") return false;
   Document& doc = app.state().edit();
+  if (name == "quality") doc.time_aware = value != 0.0;
   if (name == "tempo") doc.tempo = value != 0.0 ? Tempo::kSketch : Tempo::kRelative;
   if (name == "align") doc.align = static_cast<StrokeAlignment>(std::clamp(static_cast<int>(value), 0, 2));
   app.state().CommitEdit();
@@ -261,6 +284,22 @@ bool ScriptPlayer::CmdDragHandle(App& app, ImGuiIO& io, const Command& c, std::i
   std::istringstream drag(std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(x + dx) + " " +
                           std::to_string(y) + " " + std::to_string(seconds));
   return CmdDrag(app, io, c, drag);
+}
+
+// expect_time_aware N: the result is the time-aware path stage's, after at
+// least N outer steps, with a lower J than the decoupled solve it started from.
+bool ScriptPlayer::CmdExpectTimeAware(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  int at_least = 0;
+  if (!(in >> at_least)) return Fail(c, "expect_time_aware needs N"), true;
+  const ResultView* view = app.state().view();
+  if (!view) return Fail(c, "expect_time_aware: there is no result"), true;
+  const SolveMetrics& m = view->result.metrics;
+  std::printf("time-aware path: J %.5g from %.5g in %d outer steps, %.1f ms\n", m.objective, m.decoupled_objective,
+              m.outer_iterations, m.total_ms);
+  if (!(m.decoupled_objective > 0.0)) return Fail(c, "the result is not a time-aware one"), true;
+  if (m.outer_iterations < at_least) Fail(c, "it took " + std::to_string(m.outer_iterations) + " outer steps");
+  if (m.outer_iterations > 0 && !(m.objective < m.decoupled_objective)) Fail(c, "J did not fall");
+  return true;
 }
 
 // expect_grown 0|1: the result's stage 1 started from an earlier path (a fit

@@ -89,14 +89,17 @@ void SolveWorker::Run() {
       }
     }
     if (solver_) {
-      auto result = solver_->Solve(request.options,
-                                   [this](const ProgressReport& r) {
-                                     progress_.stage = static_cast<int>(r.stage);
-                                     progress_.iteration = r.iteration;
-                                     progress_.objective = r.objective;
-                                     progress_.infeasibility = r.infeasibility;
-                                   },
-                                   stop);
+      const ProgressCallback report = [this](const ProgressReport& r) {
+        progress_.stage = static_cast<int>(r.stage);
+        progress_.iteration = r.iteration;
+        progress_.objective = r.objective;
+        progress_.infeasibility = r.infeasibility;
+        if (r.stage == SolveStage::kTimeAware) progress_.outer_steps = r.iteration + 1;
+      };
+      progress_.outer_steps = 0;
+      progress_.time_aware = request.time_aware;
+      auto result = request.time_aware ? solver_->SolveTimeAware(request.options, {}, report, stop)
+                                       : solver_->Solve(request.options, report, stop);
       if (result.ok()) {
         result->metrics = OfFullLimits(std::move(result->metrics), request.limit_scale);
         // The display samples are taken here too: the UI thread only draws.

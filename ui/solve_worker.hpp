@@ -49,6 +49,9 @@ struct SolveRequest {
   /// A stroke edited in place: stage 1 starts from the last solve's path
   /// (same robot) instead of the IK seeds.
   bool warm_from_last = false;
+  /// Quality "time-aware path": SketchSolver::SolveTimeAware (progress
+  /// reports its outer steps as SolveStage::kTimeAware).
+  bool time_aware = false;
 };
 
 struct SolveOutcome {
@@ -69,6 +72,8 @@ struct SolveProgress {
   std::atomic<double> objective{0.0};
   std::atomic<double> infeasibility{0.0};
   std::atomic<int> drawing_fits{0};  ///< Fits of the stroke being drawn, or last drawn.
+  std::atomic<bool> time_aware{false};  ///< The running solve is a time-aware one.
+  std::atomic<int> outer_steps{0};      ///< Its outer steps tried so far.
 };
 
 class SolveWorker {

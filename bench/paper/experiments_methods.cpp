@@ -83,6 +83,7 @@ struct Paper::MethodsRun {
   std::vector<std::pair<std::string, double>> pollard_vs;
   std::vector<double> stretch;  // t_f / T_f of the decoupled runs
   std::string notes;
+  std::vector<double> plus_vs_c, plus_vs_d_ms;  // decoupled+: J / J(C) and compute / D's
   double Objective(const SolveMetrics& m, double beta) const {
     return m.geometric_mse + beta * m.temporal_mse + gamma * m.duration;
   }
@@ -100,7 +101,9 @@ Status Paper::FigureFive() {
            "solver (α = 1e-8, and α = 0 and 1e-6); coupled (C, eq. 9) optimizes control points and path speeds together in "
            "Ipopt with the limits at the segment nodes and midpoints; iterative decoupled (ID, eq. 10) puts stage 2 "
            "inside stage 1's objective (Ipopt, L-BFGS, finite-difference gradients of the inner optimum). C and ID "
-           "stop at %g s or 3000 iterations. C's own timing breaks the limits between its constraint points, so its "
+           "stop at %g s or 3000 iterations. D+ is `--method decoupled+`: D's stage 1 then moved to lower J, "
+           "the timing's cost in its objective and its gradient from stage 2's multipliers (docs/optimizer.md). "
+           "C's own timing breaks the limits between its constraint points, so its "
            "path is re-timed by stage 2 with the 1 kHz check (its uncertified figures are listed too). "
            "J = f_g + β f_t + γ t_f is the objective all three minimize.\n\n",
            gamma, cps, segments, a_.budget));
@@ -138,6 +141,24 @@ Status Paper::MethodRows(const Example& ex, double beta, Table& table, MethodsRu
         r->metrics.geometric_status == PathFitStatus::kIterationLimit ? "stage 1 at its iteration limit" : "converged",
         Check(ex, r->trajectory, StrFormat("fig5_D_a%g_b%g", alpha, beta)));
     dm.push_back(r->metrics);
+  }
+  // decoupled+ from D at alpha = 1e-8 (its compute time includes D's).
+  SolveResult plus;
+  {
+    auto solver = SketchSolver::Create(ex.model, ex.targets);
+    if (!solver.ok()) return solver.status();
+    SolveOptions o;
+    o.geometric.alpha = 1e-8;
+    o.geometric.control_points = run.cps;
+    o.timing.beta = beta;
+    o.timing.gamma = run.gamma;
+    o.timing.segments = run.segments;
+    auto r = (*solver)->SolveTimeAware(o);
+    if (!r.ok()) return r.status();
+    plus = std::move(r).value();
+    row("D+, α = 1e-08", plus.metrics, plus.metrics.total_ms, plus.metrics.outer_iterations,
+        StrFormat("%d outer steps", plus.metrics.outer_iterations),
+        Check(ex, plus.trajectory, StrFormat("fig5_Dplus_b%g", beta)));
   }
   BaselineOptions bo;
   bo.beta = beta;
@@ -186,11 +207,14 @@ Status Paper::MethodRows(const Example& ex, double beta, Table& table, MethodsRu
   run.ratio_id.push_back(ri.compute_ms / d.total_ms);
   run.mse_ratio.push_back(std::fmin(rc.metrics.geometric_mse, ri.metrics.geometric_mse) / d.geometric_mse);
   run.time_ratio.push_back(std::fmax(rc.metrics.duration, ri.metrics.duration) / d.duration);
-  run.notes += StrFormat("- β = %g: C took %.0f× and ID %.0f× the compute time of D (α = 1e-8). J: D %s (α = 1e-8), %s "
-               "(α = 1e-6); C %s; ID %s.\n",
-               beta, run.ratio_c.back(), run.ratio_id.back(), Num(run.Objective(d, beta)).c_str(),
+  run.plus_vs_c.push_back(run.Objective(plus.metrics, beta) / run.Objective(rc.metrics, beta));
+  run.plus_vs_d_ms.push_back(plus.metrics.total_ms / d.total_ms);
+  run.notes += StrFormat("- β = %g: C took %.0f× and ID %.0f× the compute time of D (α = 1e-8), D+ %.1f×. J: D %s (α = 1e-8), "
+               "%s (α = 1e-6); C %s; ID %s; D+ %s (%.3f× C's).\n",
+               beta, run.ratio_c.back(), run.ratio_id.back(), run.plus_vs_d_ms.back(), Num(run.Objective(d, beta)).c_str(),
                Num(run.Objective(dm[2], beta)).c_str(), Num(run.Objective(rc.metrics, beta)).c_str(),
-               Num(run.Objective(ri.metrics, beta)).c_str());
+               Num(run.Objective(ri.metrics, beta)).c_str(), Num(run.Objective(plus.metrics, beta)).c_str(),
+               run.plus_vs_c.back());
   const double best = std::fmin(run.Objective(rc.metrics, beta), run.Objective(ri.metrics, beta));
   run.baselines_lower = run.baselines_lower && best < run.Objective(d, beta);
   run.recovered.push_back((run.Objective(d, beta) - run.Objective(dm[2], beta)) / (run.Objective(d, beta) - best));
@@ -231,7 +255,8 @@ Status Paper::MethodsFigure(const MethodsRun& run) {
   };
   const std::vector<double> ratio_c = finite(run.ratio_c), ratio_id = finite(run.ratio_id),
                             mse_ratio = finite(run.mse_ratio), time_ratio = finite(run.time_ratio),
-                            recovered = finite(run.recovered);
+                            recovered = finite(run.recovered), plus_vs_c = finite(run.plus_vs_c),
+                            plus_ms = finite(run.plus_vs_d_ms);
   
   
   
@@ -242,6 +267,9 @@ Status Paper::MethodsFigure(const MethodsRun& run) {
            "iterative decoupled %.0f× to %.0f× (median %.0f×).\n\n",
            ratio_c.front(), ratio_c.back(), ratio_c[ratio_c.size() / 2], ratio_id.front(), ratio_id.back(),
            ratio_id[ratio_id.size() / 2]) +
+       StrFormat("D+ (the time-aware path stage) reached %.3f× to %.3f× C's J at %.1f× to %.1f× D's compute time "
+                 "(target: at most 1.10× and 10×).\n\n",
+                 plus_vs_c.front(), plus_vs_c.back(), plus_ms.front(), plus_ms.back()) +
        (!run.baselines_lower ? std::string("**In this run C or ID did not reach a lower J than D at every β** (see the "
                                        "table); the paragraph below describes the usual outcome.\n\n")
                          : std::string()) +

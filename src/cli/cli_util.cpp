@@ -149,6 +149,10 @@ void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
     std::printf("worst ratios: %s\n", DescribeRatios(model, m.ratios, m.torque_checked).c_str());
   }
   std::printf("binding limits (share of the time): %s\n", DescribeBinding(model, m.binding).c_str());
+  if (m.outer_iterations > 0 || m.decoupled_objective > 0.0) {
+    std::printf("objective J %.6g (beta %g, gamma %g): %.6g from the decoupled solve after %d outer steps\n", m.objective,
+                m.objective_beta, m.objective_gamma, m.decoupled_objective, m.outer_iterations);
+  }
   if (m.jerk_limited && m.jerk_free_duration > 0.0) {
     std::printf("jerk-limited; the jerk-free time-optimal duration on this path is %.4f s (a lower bound: this "
                 "result takes %.3f x)\n",

@@ -23,7 +23,7 @@ struct SolveArgs {
   std::vector<std::string> points, sketches;
   std::vector<double> weights;
   double alpha = 1e-8, beta = 1.0, gamma = 0.01, rate = 250.0;
-  int control_points = 0, segments = 0, max_iterations = 200;
+  int control_points = 0, segments = 0, max_iterations = 200, outer_steps = TimeAwareOptions().max_outer_iterations;
   double max_seconds = 600.0, max_duration = 3600.0, limit_scale = 1.0;
   bool no_torque = false, no_jerk = false, allow_infeasible = false, quiet = false;
   CollisionArgs collision;
@@ -66,7 +66,7 @@ int RunPollard(const SolveArgs& a, std::shared_ptr<const RobotModel> model, cons
   if (a.rate <= 0.0 || a.rate > 1000.0) return ReportError(InvalidInput("--rate must be in (0, 1000] Hz"));
   auto result = SolvePollard(model, targets, {}, !a.no_torque);
   if (!result.ok()) return ReportError(result.status());
-  const SolveMetrics& m = result->metrics;
+  const SolveMetrics m = WithObjective(result->metrics, a.beta, a.gamma);
   if (!a.quiet) PrintBaselineSummary(*model, "pollard", OfFullLimits(m, a.limit_scale), 0, 0, "tracked");
   if (const int code = WriteSideFiles(a, *model, m, nullptr); code != kExitOk) return code;
   ExportOptions e = a.Export();
@@ -88,6 +88,7 @@ int RunBaseline(const SolveArgs& a, std::shared_ptr<const RobotModel> model, con
   EndProgress(!a.quiet);
   if (!result.ok()) return ReportError(result.status());
   result->metrics.total_ms = result->compute_ms;
+  result->metrics = WithObjective(result->metrics, a.beta, a.gamma);
   if (!a.quiet) {
     PrintBaselineSummary(*model, a.method, OfFullLimits(result->metrics, a.limit_scale), result->iterations,
                          result->evaluations,
@@ -137,7 +138,8 @@ int RunSolve(const SolveArgs& a) {
   auto loaded = LoadRobotFor(a.robot, a.limits);
   if (!loaded.ok()) return ReportError(loaded.status());
   // The paper's baselines time-scale with constant-acceleration segments: they cannot hold jerk limits.
-  const bool baseline = a.method != "decoupled";
+  const bool time_aware = a.method == "decoupled+";
+  const bool baseline = a.method != "decoupled" && !time_aware;
   if (baseline && (*loaded)->has_jerk_limits() && !a.no_jerk && !a.quiet) {
     std::fprintf(stderr, "sketchmimic: note: --method %s ignores the robot's jerk limits\n", a.method.c_str());
   }
@@ -148,6 +150,10 @@ int RunSolve(const SolveArgs& a) {
   // A wrong format is refused before any solving.
   if (auto format = ParseTrajectoryFormat(a.format); !format.ok()) return ReportError(format.status());
   if (a.tempo == "sketch" && a.method != "decoupled") {
+    if (time_aware) {
+      return ReportError(InvalidInput("--tempo sketch works with --method decoupled only: the sketch's own pace has no "
+                                      "beta and gamma for decoupled+ to trade the shape against"));
+    }
     return ReportError(InvalidInput("--tempo sketch works with --method decoupled only (got --method " + a.method + ")"));
   }
   if (a.method == "pollard") return RunPollard(a, *model, *targets);
@@ -167,7 +173,11 @@ int RunSolve(const SolveArgs& a) {
   options.timing.torque_limits = !a.no_torque;
   options.timing.max_duration = a.max_duration;
   options.timing.tempo = a.tempo == "sketch" ? Tempo::kSketch : Tempo::kRelative;
-  auto result = (*solver)->Solve(options, TerminalProgress(!a.quiet));
+  if (a.outer_steps < 0) return ReportError(InvalidInput("--outer-steps must be >= 0"));
+  TimeAwareOptions time_aware_options;
+  time_aware_options.max_outer_iterations = a.outer_steps;
+  auto result = time_aware ? (*solver)->SolveTimeAware(options, time_aware_options, TerminalProgress(!a.quiet))
+                           : (*solver)->Solve(options, TerminalProgress(!a.quiet));
   EndProgress(!a.quiet);
   if (!result.ok()) return ReportError(result.status());
   if (!a.quiet) PrintSummary(**model, OfFullLimits(result->metrics, a.limit_scale));
@@ -212,8 +222,11 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
   s->add_option("--report", solve.report, "Write a JSON report of the solve");
   s->add_option("--rate", solve.rate, "Output sample rate (Hz)")->capture_default_str();
   s->add_option("--method", solve.method,
-                 "decoupled (the paper's method), coupled (eq. 9), iterative (eq. 10) or pollard (sketch timing kept)")
-      ->check(CLI::IsMember({"decoupled", "coupled", "iterative", "pollard"}))
+                 "decoupled (the paper's method), decoupled+ (its path stage sees the timing's cost: lower J, a few "
+                 "times the compute), coupled (eq. 9), iterative (eq. 10) or pollard (sketch timing kept)")
+      ->check(CLI::IsMember({"decoupled", "decoupled+", "coupled", "iterative", "pollard"}))
+      ->capture_default_str();
+  s->add_option("--outer-steps", solve.outer_steps, "Outer steps of decoupled+ (each a stage-2 solve)")
       ->capture_default_str();
   s->add_option("--max-iterations", solve.max_iterations, "Outer iterations (coupled, iterative)")->capture_default_str();
   s->add_option("--max-seconds", solve.max_seconds, "Time budget (coupled, iterative)")->capture_default_str();

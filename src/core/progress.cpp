@@ -8,6 +8,7 @@ const char* SolveStageName(SolveStage stage) {
     case SolveStage::kGeometric: return "geometric";
     case SolveStage::kTiming: return "timing";
     case SolveStage::kVerification: return "verification";
+    case SolveStage::kTimeAware: return "time-aware path";
   }
   return "unknown";
 }

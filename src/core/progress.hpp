@@ -17,6 +17,7 @@ enum class SolveStage {
   kGeometric,       ///< Stage 1: fitting the B-spline path to the sketch.
   kTiming,          ///< Stage 2: time scaling along the fixed path.
   kVerification,    ///< Dense re-sampling and limit check (with refinement re-solves).
+  kTimeAware,       ///< decoupled+: an outer step of the time-aware path stage (objective: J).
 };
 
 const char* SolveStageName(SolveStage stage);

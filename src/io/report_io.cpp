@@ -14,6 +14,12 @@ std::string FormatReportJson(const SolveMetrics& m) {
   doc["temporal_mse"] = m.temporal_mse;
   doc["duration"] = m.duration;
   doc["sketch_duration"] = m.sketch_duration;
+  // J = f_g + beta f_t + gamma t_f with the weights the solve used (every method).
+  doc["objective"] = m.objective;
+  doc["objective_weights"] = {{"beta", m.objective_beta}, {"gamma", m.objective_gamma}};
+  if (m.outer_iterations > 0 || m.decoupled_objective > 0.0) {
+    doc["time_aware"] = {{"outer_iterations", m.outer_iterations}, {"decoupled_objective", m.decoupled_objective}};
+  }
   doc["feasible"] = m.feasible;
   doc["max_ratio"] = {{"velocity", m.ratios.velocity},
                       {"acceleration", m.ratios.acceleration},

@@ -132,6 +132,11 @@ Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
       return Field(source, "solver.tempo", "expected \"relative\" or \"sketch\"");
     }
   }
+  if (s.contains("method")) {
+    const json& m = s["method"];
+    if (m != "decoupled" && m != "decoupled+") return Field(source, "solver.method", "expected \"decoupled\" or \"decoupled+\"");
+    scene.time_aware = m == "decoupled+";
+  }
   if (s.contains("align")) {
     const auto a = s["align"].is_string() ? StrokeAlignmentFromKey(s["align"].get<std::string>()) : std::nullopt;
     if (!a) return Field(source, "solver.align", "expected \"hold\", \"stretch\" or \"trim\"");
@@ -344,7 +349,8 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
   doc["solver"] = {{"alpha", scene.alpha}, {"beta", scene.beta}, {"gamma", scene.gamma},
                    {"control_points", scene.control_points}, {"limit_scale", scene.limit_scale},
                    {"jerk_limits", scene.jerk_limits}, {"tempo", TempoName(scene.tempo)},
-                   {"align", StrokeAlignmentKey(scene.align)}};
+                   {"align", StrokeAlignmentKey(scene.align)},
+                   {"method", scene.time_aware ? "decoupled+" : "decoupled"}};
   if (scene.camera) {
     const SceneCamera& c = *scene.camera;
     doc["camera"] = {{"target", {c.target.x(), c.target.y(), c.target.z()}},

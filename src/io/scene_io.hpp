@@ -8,7 +8,8 @@
 //              "sketch": [[t, x, y, z], ...]}],
 //  "solver": {"alpha": 1e-8, "beta": 1, "gamma": 0.01, "control_points": 16 (0: automatic),
 //             "limit_scale": 1, "jerk_limits": true, "tempo": "relative" | "sketch",
-//             "align": "hold" | "stretch" | "trim" (sketch/align.hpp)},
+//             "align": "hold" | "stretch" | "trim" (sketch/align.hpp),
+//             "method": "decoupled" | "decoupled+" (the time-aware path stage)},
 //  "camera": {"target": [x, y, z], "distance": d, "yaw": a, "pitch": b, "orthographic": false},
 //  "drawing_plane": "camera" | "xy" | "xz" | "yz",
 //  "collision": {"self": true, "floor": true, "margin": 0.01,
@@ -82,6 +83,7 @@ struct SceneFile {
   bool jerk_limits = true;   ///< Hold the robot's jerk limits.
   Tempo tempo = Tempo::kRelative;                    ///< What stage 2 makes of the sketch's timing.
   StrokeAlignment align = StrokeAlignment::kHold;    ///< Strokes of different lengths on one timeline.
+  bool time_aware = false;   ///< "method": "decoupled+" (SketchSolver::SolveTimeAware).
   std::optional<SceneCamera> camera;
   /// The editor's drawing plane ("camera", "xy", "xz" or "yz"); absent in older files.
   std::optional<std::string> drawing_plane;

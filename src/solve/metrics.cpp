@@ -29,6 +29,13 @@ SolveMetrics OfFullLimits(SolveMetrics m, double limit_scale) {
   return m;
 }
 
+SolveMetrics WithObjective(SolveMetrics metrics, double beta, double gamma) {
+  metrics.objective_beta = beta;
+  metrics.objective_gamma = gamma;
+  metrics.objective = metrics.geometric_mse + beta * metrics.temporal_mse + gamma * metrics.duration;
+  return metrics;
+}
+
 SketchTiming MakeSketchTiming(const SketchParameterization& param, int segments) {
   SketchTiming timing;
   timing.duration = param.duration();

@@ -52,6 +52,13 @@ struct SolveMetrics {
   double stage1_clearance = 0.0;    ///< Closest pair at stage 1's collision points (m).
   int collision_rounds = 0;         ///< Stage 1's penalty rounds (weight raised tenfold each).
   std::vector<std::string> warnings;  ///< E.g. a sketch mostly out of reach.
+  /// J = f_g + beta f_t + gamma t_f (geometric_mse, temporal_mse, duration)
+  /// with the weights the solve used (WithObjective); every method reports it.
+  double objective = 0.0;
+  double objective_beta = 0.0, objective_gamma = 0.0;
+  /// decoupled+: accepted outer steps, and J of the decoupled solve it started from.
+  int outer_iterations = 0;
+  double decoupled_objective = 0.0;
 
   /// No checked pair came closer than the margin at 1 kHz (true when nothing was checked).
   bool collision_free() const { return !clearance.checked || clearance.clear(); }
@@ -62,6 +69,9 @@ struct SolveMetrics {
 /// its ratios to the full limits (each ratio times limit_scale: at most
 /// limit_scale where the plan is feasible), as `check` reports them.
 SolveMetrics OfFullLimits(SolveMetrics metrics, double limit_scale);
+
+/// The metrics with objective set to J under these weights.
+SolveMetrics WithObjective(SolveMetrics metrics, double beta, double gamma);
 
 /// The sketch timing along s for a K-segment time scaling.
 SketchTiming MakeSketchTiming(const SketchParameterization& param, int segments);

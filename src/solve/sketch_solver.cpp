@@ -67,6 +67,7 @@ double SketchSolver::path_objective() const {
 }
 
 void SketchSolver::Reset() {
+  decoupled_geometric_.reset();
   last_geometric_.reset();
   last_timing_.reset();
   geometric_.reset();
@@ -118,6 +119,7 @@ Expected<int> SketchSolver::FitPathOnly(const SolveOptions& options, const Progr
   return GuardApi("fitting the path", [&]() -> Expected<int> {
     SM_RETURN_IF_ERROR(CheckPlannable(*model_));
     SM_RETURN_IF_ERROR(ValidateSolveOptions(options));
+    RestoreDecoupledPath();
     const bool warm = geometric_ && last_geometric_ && SameGeometryExceptAlpha(*last_geometric_, options.geometric);
     if (warm && last_geometric_->alpha == options.geometric.alpha) return 0;
     double ms = 0.0;
@@ -145,6 +147,7 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     // Everything is checked before anything is allocated or solved.
     SM_RETURN_IF_ERROR(CheckPlannable(*model_));
     SM_RETURN_IF_ERROR(ValidateSolveOptions(options));
+    RestoreDecoupledPath();
     const bool cached = geometric_ && last_geometric_;
     const bool warm_path = cached && SameGeometryExceptAlpha(*last_geometric_, options.geometric);
     const bool reuse_path = warm_path && last_geometric_->alpha == options.geometric.alpha;
@@ -269,6 +272,7 @@ SolveResult SketchSolver::Finish(const SolveOptions& options, const TimingResult
   // Strokes of different lengths are never cut silently.
   const std::string spans = TimeSpanWarning(*model_, targets_);
   if (!spans.empty()) m.warnings.push_back(spans);
+  m = WithObjective(m, options.timing.beta, options.timing.gamma);
   return result;
 }
 

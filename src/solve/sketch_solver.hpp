@@ -33,6 +33,12 @@ struct SolveOptions {
 /// Checks every option of both stages and the weights, once, before any work.
 Status ValidateSolveOptions(const SolveOptions& options);
 
+/// The time-aware path stage (`solve --method decoupled+`, solve/time_aware.cpp).
+struct TimeAwareOptions {
+  int max_outer_iterations = 12;  ///< Outer steps tried (each a stage-2 solve on a moved path).
+  double tolerance = 1e-4;        ///< Stop when an accepted step lowers J by less than this (relative).
+};
+
 struct SolveResult {
   Trajectory trajectory;
   SolveMetrics metrics;
@@ -47,6 +53,16 @@ class SketchSolver {
   /// Solves, reusing earlier work where the options allow (see above).
   Expected<SolveResult> Solve(const SolveOptions& options, const ProgressCallback& progress = {},
                               const StopToken& stop = {});
+  /// The time-aware path stage: the decoupled solve, then stage 1's path
+  /// moved to lower f_g + alpha f_c + min over the timing of (beta f_t +
+  /// gamma t_f), the inner minimum's gradient by the envelope theorem from
+  /// stage 2's multipliers (TimingSolver::ObjectiveGradient), in a few
+  /// Levenberg-Marquardt steps that each keep J monotone. Stage 2 then times
+  /// the final path exactly as the decoupled method would (same limits,
+  /// dense check). Progress reports outer steps as SolveStage::kTimeAware.
+  Expected<SolveResult> SolveTimeAware(const SolveOptions& options, const TimeAwareOptions& time_aware = {},
+                                       const ProgressCallback& progress = {}, const StopToken& stop = {});
+
   /// Stage 1 alone (the editor fits a stroke while it is drawn); the path
   /// stays cached, so a Solve with the same options only times it. Returns
   /// stage 1's iterations.
@@ -78,6 +94,19 @@ class SketchSolver {
   Expected<TimingResult> SolveTiming(const SolveOptions& options, const ProgressCallback& progress,
                                      const StopToken& stop);
   SolveResult Finish(const SolveOptions& options, const TimingResult& timing) const;
+  // The time-aware stage's pieces (solve/time_aware.cpp).
+  struct OuterPoint;
+  Expected<OuterPoint> EvaluateOuter(const SolveOptions& options, const JointPath& path, bool gradient,
+                                     const StopToken& stop) const;
+  Expected<OuterPoint> StartOuter(const SolveOptions& options, const ProgressCallback& progress,
+                                  const StopToken& stop) const;
+  Expected<OuterPoint> OuterSteps(const SolveOptions& options, OuterPoint start, const TimeAwareOptions& time_aware,
+                                  const ProgressCallback& progress, const StopToken& stop, int* accepted) const;
+  Status AdoptPath(const SolveOptions& options, const JointPath& path);
+  // Puts back the decoupled path a time-aware solve replaced (its cache is
+  // for the decoupled method only).
+  void RestoreDecoupledPath();
+  std::unique_ptr<GeometricResult> decoupled_geometric_;  ///< Set while geometric_ is a time-aware path.
   // The 1 kHz collision check; where it fails, stage 1 re-runs with collision
   // points there and stage 2 after it (at most kCollisionRounds times).
   Expected<TimingResult> KeepClearDensely(const SolveOptions& options, TimingResult timing, ClearanceReport* report,

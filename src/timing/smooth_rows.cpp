@@ -126,10 +126,9 @@ Status SmoothTimingRows::AddJerkPoint(int segment, double lambda, bool velocity)
   Point p;
   p.segment = segment;
   p.lambda = lambda;
-  Eigen::VectorXd q;
-  path_.Evaluate(std::min(1.0, (segment - 1 + lambda) * h_), &q, &p.dq, &p.ddq, &p.dddq);
-  if (velocity) AddVelocityTerm(p);
-  return BuildTerms(p, true);
+  path_.Evaluate(std::min(1.0, (segment - 1 + lambda) * h_), &p.q, &p.dq, &p.ddq, &p.dddq);
+  if (velocity) SM_RETURN_IF_ERROR(RunBuild(BuildKind::kVelocity, p));
+  return RunBuild(BuildKind::kJerk, p);
 }
 
 double SmoothTimingRows::VelocityBoundY(const Point& p) const {
@@ -171,15 +170,14 @@ Status SmoothTimingRows::AddPoint(int segment, double lambda, RobotData& data) {
   p.segment = segment;
   p.lambda = lambda;
   const double s = std::min(1.0, (segment - 1 + lambda) * h_);
-  Eigen::VectorXd q;
-  path_.Evaluate(s, &q, &p.dq, &p.ddq, &p.dddq);
+  path_.Evaluate(s, &p.q, &p.dq, &p.ddq, &p.dddq);
   const int n = model_->nq();
   p.a.setZero(n);
   p.b.setZero(n);
   p.c.setZero(n);
-  if (torque_) SM_RETURN_IF_ERROR(PathDynamics(*model_, data, q, p.dq, p.ddq, p.a, p.b, p.c));
-  SM_RETURN_IF_ERROR(BuildTerms(p, false));
-  if (!had_jerk) SM_RETURN_IF_ERROR(BuildTerms(p, true));
+  if (torque_) SM_RETURN_IF_ERROR(PathDynamics(*model_, data, p.q, p.dq, p.ddq, p.a, p.b, p.c));
+  SM_RETURN_IF_ERROR(RunBuild(BuildKind::kLimits, p));
+  if (!had_jerk) SM_RETURN_IF_ERROR(RunBuild(BuildKind::kJerk, p));
   return Status::Ok();
 }
 
@@ -253,9 +251,9 @@ Status SmoothTimingRows::BuildTerms(const Point& p, bool jerk) {
       if (!(limit > 0.0)) return ZeroJerk(j);
       const auto l = combine(p.dddq[j], 1.5 * p.ddq[j], 0.5 * p.dq[j], 1.0 / (limit * t3));
       push(0.0, negate(l), true);
-      terms_.back().pair = 1;
+      LastTerm().pair = 1;
       push(0.0, l, true);
-      terms_.back().pair = -1;
+      LastTerm().pair = -1;
     }
     return Status::Ok();
   }
@@ -289,8 +287,12 @@ Status SmoothTimingRows::BuildPatchTerms(const Point& p) {
   const double t2 = t_ref_ * t_ref_;
   const double s = std::min(1.0, (m - 1 + p.lambda) * h_);
   const VarWindow window = WindowOfSegment(m);
+  // At the rest end itself (r = 0) nothing depends on v; elsewhere a term is
+  // kept even where its coefficient is 0 (a joint at rest there), so that a
+  // point's terms do not depend on the path's values (WeightedTermPathGradient
+  // rebuilds them).
   const auto push = [&](double offset, double a, bool always = false) {
-    if (a == 0.0) return;
+    if (r == 0.0) return;
     Term t;
     t.window = window;
     t.offset = offset;
@@ -396,6 +398,10 @@ Eigen::VectorXd SmoothTimingRows::LocalScales(const Eigen::VectorXd& v, double m
 }
 
 void SmoothTimingRows::AddTerm(const Term& t) {
+  if (sink_) {
+    sink_->push_back(t);
+    return;
+  }
   terms_.push_back(t);
   is_active_.push_back(0);
   if (t.always) ActivateTerm(static_cast<int>(terms_.size()) - 1);

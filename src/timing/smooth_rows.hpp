@@ -98,6 +98,20 @@ class SmoothTimingRows : public SegmentTimeModel {
   /// Activates the terms an iterate uses at least 90 % of (or breaks).
   int ScreenTerms(const Eigen::VectorXd& v, bool& violated) override;
 
+  /// The partial derivative, with v held, of sum_k w_k c_k(v) over the
+  /// active terms (w: one weight per active term in activation order, e.g. a
+  /// solve's multipliers; missing entries count as 0) in the path's control
+  /// points (n_cp x nq). Each constraint point's terms are linear in the
+  /// path's q', q'', q''' and the torque coefficients a, b, c there (the
+  /// velocity and end-patch jerk bounds smoothly nonlinear), so their
+  /// derivatives in those are taken by central differences of the terms'
+  /// construction; a, b, c are chained to q, q', q'' through PathDynamics
+  /// the same way, and q, q', q'', q''' to the control points through the
+  /// B-spline basis (exact). Terms whose weight is below `drop` times the
+  /// largest are left out.
+  Expected<Eigen::MatrixXd> WeightedTermPathGradient(const Eigen::VectorXd& v, const Eigen::VectorXd& w,
+                                                     double drop = 1e-9);
+
  private:
   SmoothTimingRows() = default;
   // c = offset + a.v + (y.v)^(-1/2) when has_root (a jerk term).
@@ -112,8 +126,25 @@ class SmoothTimingRows : public SegmentTimeModel {
   struct Point {
     int segment = 1;
     double lambda = 0.0;
-    Eigen::VectorXd dq, ddq, dddq, a, b, c;
+    Eigen::VectorXd q, dq, ddq, dddq, a, b, c;
   };
+  // One call of a term builder at a point: terms [first, first + count).
+  enum class BuildKind { kVelocity, kLimits, kJerk };
+  struct Build {
+    BuildKind kind = BuildKind::kLimits;
+    Point point;
+    int first = 0, count = 0;
+  };
+  /// Runs a builder and records it (WeightedTermPathGradient rebuilds it).
+  Status RunBuild(BuildKind kind, const Point& p);
+  /// The builder's terms of a (perturbed) point into `out`, not into terms_.
+  Status Rebuild(BuildKind kind, const Point& p, std::vector<Term>& out);
+  /// sum_i w[first + i] c_i(v) over a rebuild of `b` at point p (NaN if it fails or differs).
+  double WeightedBuildValue(const Build& b, const Point& p, const Eigen::VectorXd& v,
+                            const std::vector<double>& w);
+  Term& LastTerm() { return sink_ ? sink_->back() : terms_.back(); }
+  std::vector<Build> builds_;
+  std::vector<Term>* sink_ = nullptr;  // set while rebuilding
   Status Setup(RobotData& data);
   // The jerk limits alone at one point (where only the jerk jumps), and the
   // velocity limit too when `velocity`.

@@ -198,6 +198,23 @@ void TimingSolver::ResetWarmStart() {
   impl_->smooth_warm = SmoothWarmStart();
 }
 
+Expected<Eigen::MatrixXd> TimingSolver::ObjectiveGradient(double beta, double gamma) {
+  return GuardApi("the timing's gradient in the path", [&]() -> Expected<Eigen::MatrixXd> {
+    Impl& d = *impl_;
+    if (!d.smooth) return InvalidInput("the timing's gradient in the path needs a jerk-limited time scaling");
+    if (!d.smooth_warm.valid || !d.last_result) return InvalidInput("the timing has not been solved");
+    if (d.options.tempo == Tempo::kSketch) return InvalidInput("tempo 'sketch' has no weighted objective");
+    // SolveSmoothRound minimizes F = (beta f_t + gamma t_f) / (gamma t_ref + beta t_ref^2)
+    // with beta > 0, and F = t_f / t_ref with beta = 0.
+    const double t_ref = d.rows.t_ref();
+    const bool temporal = beta > 0.0 && !d.timing.normalized.empty();
+    const double units = temporal ? gamma * t_ref + beta * t_ref * t_ref : gamma * t_ref;
+    auto g = d.smooth->WeightedTermPathGradient(d.smooth_warm.v, d.smooth_warm.z);
+    if (!g.ok()) return g.status();
+    return Eigen::MatrixXd(-units * *g);
+  });
+}
+
 Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<const RobotModel> model, JointPath path,
                                                              SketchTiming sketch_timing, const TimingOptions& options) {
   return GuardApi("preparing the time scaling", [&]() -> Expected<std::unique_ptr<TimingSolver>> {
@@ -234,7 +251,7 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
     auto impl = std::make_unique<Impl>(model, std::move(path), std::move(sketch_timing), options,
                                        std::move(rows).value());
     impl->torque = torque;
-    if (options.jerk_limits && impl->model->has_jerk_limits()) {
+    if ((options.jerk_limits && impl->model->has_jerk_limits()) || options.smooth_profile) {
       auto smooth = SmoothTimingRows::Create(impl->model, impl->path, k, impl->rows.t_ref(), torque, cap);
       if (!smooth.ok()) return smooth.status();
       impl->smooth.emplace(std::move(smooth).value());

@@ -88,6 +88,10 @@ struct TimingOptions {
   /// Enforce the robot's jerk limits where it has any (a smooth scaling with
   /// continuous acceleration); off: the paper's piecewise-linear scaling.
   bool jerk_limits = true;
+  /// The smooth scaling (continuous acceleration) even where the robot has
+  /// no jerk limits to hold, so that ObjectiveGradient works on any robot
+  /// (the time-aware path stage's inner solves).
+  bool smooth_profile = false;
   Tempo tempo = Tempo::kRelative;
   /// Tempo "sketch": the robot's path speed is held below this times the
   /// sketch's (SketchSolver raises it up to kMaxPace so that what starting and
@@ -143,6 +147,16 @@ class TimingSolver {
   bool jerk_limited() const;
   /// Forgets the previous solution (next Solve starts cold).
   void ResetWarmStart();
+
+  /// The gradient in the path's control points (n_cp x nq, row a = control
+  /// point a) of the last Solve's optimal beta f_t + gamma t_f (the weights
+  /// given here, which must be the ones that solve used), by the envelope
+  /// theorem: the timing held at its optimum, the objective does not depend
+  /// on the path, so the gradient is minus the multiplier-weighted
+  /// derivative of the limit terms (SmoothTimingRows::
+  /// WeightedTermPathGradient), scaled to the objective's units. Needs a
+  /// jerk-limited solver (jerk_limited()) that has solved.
+  Expected<Eigen::MatrixXd> ObjectiveGradient(double beta, double gamma);
 
   class Impl;
 

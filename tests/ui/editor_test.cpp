@@ -496,6 +496,33 @@ TEST_F(Editor, StrokesOfDifferentLengthsShareTheTimelineAsChosen) {
   EXPECT_EQ(scene["solver"]["tempo"], "sketch");
 }
 
+// The quality toggle (issue 15): "time-aware path" runs decoupled+ on the
+// worker, the status counts its outer steps, Esc cancels it there, and a
+// finished one has a lower J than the decoupled solve it started from; the
+// scene keeps the choice.
+TEST_F(Editor, TheTimeAwareQualityShowsItsStepsAndCancels) {
+  const std::string script = Path("quality.txt"), saved = Path("quality.scene.json");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "set quality 1\n"
+                           "wait_status time-aware path: outer step\n"
+                           "key escape\n"
+                           "wait 0.2\n"
+                           "expect_status solve cancelled\n"
+                           "set quality 0\n"
+                           "wait_solve 120\n"
+                           "set quality 1\n"
+                           "wait_solve 120\n"
+                           "expect_time_aware 1\n"
+                           "save_scene " << saved << "\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::ifstream in(saved);
+  const nlohmann::json scene = nlohmann::json::parse(in);
+  EXPECT_EQ(scene["solver"]["method"], "decoupled+");
+}
+
 // View presets and the orthographic toggle (issue 14): the numpad-style keys
 // (top-row digits and the keypad) turn the camera, 9 looks along the drawing
 // plane, 5 switches the projection; a stroke drawn in the parallel view lands
