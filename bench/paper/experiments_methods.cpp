@@ -105,7 +105,7 @@ Status Paper::FigureFive() {
            "the timing's cost in its objective and its gradient from stage 2's multipliers (docs/optimizer.md). "
            "C's own timing breaks the limits between its constraint points, so its "
            "path is re-timed by stage 2 with the 1 kHz check (its uncertified figures are listed too). "
-           "J = f_g + β f_t + γ t_f is the objective all three minimize.\n\n",
+           "J = f_g + β f_t + γ t_f is the objective every method here minimizes.\n\n",
            gamma, cps, segments, a_.budget));
   Table t{{"β", "method", "f_g: geometric MSE (m²)", "f_t: temporal MSE (s²)", "t_f (s)", "J", "compute (ms)",
            "iterations", "stopped", "1 kHz check"}, {}};

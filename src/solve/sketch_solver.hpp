@@ -35,7 +35,7 @@ Status ValidateSolveOptions(const SolveOptions& options);
 
 /// The time-aware path stage (`solve --method decoupled+`, solve/time_aware.cpp).
 struct TimeAwareOptions {
-  int max_outer_iterations = 12;  ///< Outer steps tried (each a stage-2 solve on a moved path).
+  int max_outer_iterations = 16;  ///< Outer steps tried (each a stage-2 solve on a moved path).
   double tolerance = 1e-4;        ///< Stop when an accepted step lowers J by less than this (relative).
 };
 

@@ -322,7 +322,6 @@ Expected<SolveResult> SketchSolver::SolveTimeAware(const SolveOptions& options, 
                           "gamma to trade the shape against");
     }
     if (time_aware.max_outer_iterations < 0) return InvalidInput("outer iterations must be >= 0");
-    const double beta = options.timing.beta, gamma = options.timing.gamma;
     RestoreDecoupledPath();
     auto base = Solve(options, progress, stop);
     if (!base.ok()) return base.status();

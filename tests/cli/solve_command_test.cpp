@@ -268,5 +268,38 @@ TEST_F(CliSolve, PathFilesWithExtraKeysAndPartialJointsLoad) {
   EXPECT_THAT(line, HasSubstr(",0.3,"));
 }
 
+// decoupled+ (issue 15): every method's report has J under the solve's
+// weights; the time-aware one also says what it started from, comes out
+// lower, passes the 1 kHz check, and refuses the sketch's own pace.
+TEST_F(CliSolve, DecoupledPlusReportsALowerObjectiveThanDecoupled) {
+  const std::string common = Planar4() + " --point tip" + Loops() + " --segments 60 --control-points 16";
+  const auto plain = RunCommand(Cli() + " solve" + common + " --out " + Quote(Path("d.csv")) + " --report " +
+                                Quote(Path("d.json")));
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const auto plus = RunCommand(Cli() + " solve" + common + " --method decoupled+ --out " + Quote(Path("dp.csv")) +
+                               " --report " + Quote(Path("dp.json")));
+  ASSERT_EQ(plus.exit_code, 0) << plus.err;
+  EXPECT_THAT(plus.out, HasSubstr("from the decoupled solve after"));
+  const nlohmann::json d = nlohmann::json::parse(Slurp(Path("d.json")));
+  const nlohmann::json dp = nlohmann::json::parse(Slurp(Path("dp.json")));
+  for (const nlohmann::json* r : {&d, &dp}) {
+    const double j = (*r)["geometric_mse"].get<double>() + 1.0 * (*r)["temporal_mse"].get<double>() +
+                     0.01 * (*r)["duration"].get<double>();
+    EXPECT_NEAR((*r)["objective"].get<double>(), j, 1e-12);
+    EXPECT_EQ((*r)["objective_weights"]["beta"], 1.0);
+    EXPECT_EQ((*r)["status"], "ok");
+  }
+  EXPECT_FALSE(d.contains("time_aware"));
+  EXPECT_NEAR(dp["time_aware"]["decoupled_objective"].get<double>(), d["objective"].get<double>(), 1e-9);
+  EXPECT_GE(dp["time_aware"]["outer_iterations"].get<int>(), 1);
+  EXPECT_LT(dp["objective"].get<double>(), 0.9 * d["objective"].get<double>());
+  const auto check = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("dp.csv")));
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  const auto paced = RunCommand(Cli() + " solve" + common + " --method decoupled+ --tempo sketch --out " +
+                                Quote(Path("x.csv")));
+  EXPECT_NE(paced.exit_code, 0);
+  EXPECT_THAT(paced.err, HasSubstr("--tempo sketch works with --method decoupled only"));
+}
+
 }  // namespace
 }  // namespace sketchmimic
