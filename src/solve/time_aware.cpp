@@ -234,7 +234,10 @@ Status SketchSolver::AdoptPath(const SolveOptions& options, const JointPath& pat
   geometric_->smoothness = smoothness;
   geometric_->geometric_error = fit->objective - options.geometric.alpha * smoothness;
   geometric_mse_ = GeometricMse(*model_, targets_, param_, path);
-  reach_warning_ = ReachWarning(*model_, targets_, param_, path, geometric_mse_);
+  // The shape given up for time is the point of this path, not a sign of too
+  // few control points or a stroke out of reach: the decoupled path's warning stands.
+  reach_warning_ = ReachWarning(*model_, targets_, param_, decoupled_geometric_->path,
+                                GeometricMse(*model_, targets_, param_, decoupled_geometric_->path));
   ++path_revision_;
   timing_solver_.reset();
   return PrepareStageTwo(options, pace_);
