@@ -8,13 +8,17 @@
 // limit terms move with the path, so dV/dP is minus their multiplier-weighted
 // derivative (TimingSolver::ObjectiveGradient). Each outer step is a
 // Levenberg-Marquardt step on f_g + alpha f_c (its Gauss-Newton Hessian) plus
-// V's gradient, inside the joint limits and a max-norm radius; it is kept only
-// if E falls when stage 2 is solved again on the moved path, so E never rises.
-// On a robot without jerk limits the certified stage 2 is the paper's
-// piecewise-linear scaling, which has no multipliers at beta = 0
-// (reachability); the gradient is then taken on the smooth scaling of the
-// same path and limits (continuous acceleration, no jerk terms), a close
-// stand-in, while every E that decides a step is the certified one.
+// V's gradient and a BFGS estimate of V's curvature, inside the joint limits
+// and a max-norm radius; it is kept only if E falls when stage 2 is solved
+// again on the moved path, so E never rises.
+//
+// V is the smooth (jerk-limited) scaling's optimum, whose interior-point
+// method has the multipliers: with the robot's jerk limits where it has them,
+// else the same limits without jerk terms (the certified timing of such a
+// robot is the paper's piecewise-linear one, which at beta = 0 has none). It is
+// solved on at most kOuterSegments segments and on its constraint points
+// alone, so each step costs a fraction of a full stage 2. The final path is
+// then timed exactly as the decoupled method times its own.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -126,7 +130,7 @@ struct SketchSolver::OuterPoint {
   Eigen::MatrixXd fit_hessian;    // Gauss-Newton
   double timing = 0.0;            // beta f_t + gamma t_f at stage 2's optimum
   Eigen::VectorXd timing_gradient;
-  bool clear = true;              // collision-free at 1 kHz (with a collision world)
+  bool clear = true;              // collision-free at kTrialCheckHz (with a collision world)
   double total() const { return fit + timing; }
 };
 
@@ -339,7 +343,11 @@ Expected<SolveResult> SketchSolver::SolveTimeAware(const SolveOptions& options, 
       return result;
     };
     auto start = StartOuter(options, progress, stop);
-    if (!start.ok()) return start.status();
+    if (!start.ok() && start.status().code() == StatusCode::kCancelled) return start.status();
+    if (!start.ok()) {
+      return decoupled("the time-aware path stage could not start (" + start.status().message() +
+                       "); this is the decoupled result");
+    }
     int accepted = 0;
     auto best = OuterSteps(options, std::move(start).value(), time_aware, progress, stop, &accepted);
     if (!best.ok()) return best.status();
