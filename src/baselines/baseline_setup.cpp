@@ -35,17 +35,6 @@ Expected<Setup> MakeSetup(const RobotModel& model, const std::vector<MimicTarget
   return s;
 }
 
-Eigen::VectorXd Flatten(const Eigen::MatrixXd& cp) {
-  const Eigen::MatrixXd t = cp.transpose();  // z[a * nq + j] = P(a, j)
-  return Eigen::Map<const Eigen::VectorXd>(t.data(), t.size());
-}
-
-Eigen::MatrixXd Unflatten(const Eigen::Ref<const Eigen::VectorXd>& z, int ncp, int nq) {
-  Eigen::MatrixXd cp(ncp, nq);
-  for (int a = 0; a < ncp; ++a) cp.row(a) = z.segment(a * nq, nq).transpose();
-  return cp;
-}
-
 BaselineResult Finish(const RobotModel& model, const Setup& setup, const JointPath& path, const TimeScaling& scaling,
                       bool torque) {
   BaselineResult r;

@@ -28,9 +28,6 @@ struct Setup {
 Expected<Setup> MakeSetup(const RobotModel& model, const std::vector<MimicTarget>& targets,
                           const BaselineOptions& options);
 
-/// z[a * nq + j] = P(a, j) and back.
-Eigen::VectorXd Flatten(const Eigen::MatrixXd& control_points);
-Eigen::MatrixXd Unflatten(const Eigen::Ref<const Eigen::VectorXd>& z, int num_control_points, int nq);
 
 /// The result for a path and its timing, with the same metrics and dense check as every method.
 BaselineResult Finish(const RobotModel& model, const Setup& setup, const JointPath& path, const TimeScaling& scaling,

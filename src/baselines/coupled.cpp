@@ -13,12 +13,10 @@ namespace sketchmimic {
 namespace {
 
 using baselines::Finish;
-using baselines::Flatten;
 using baselines::MakeSetup;
 using baselines::Ms;
 using baselines::OuterOptions;
 using baselines::Setup;
-using baselines::Unflatten;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -94,7 +92,7 @@ class CoupledProblem : public NlpProblem {
   }
 
   void InitialPoint(Vec z) const override {
-    z.head(np()) = Flatten(setup_.initial);
+    z.head(np()) = FlattenControlPoints(setup_.initial);
     z.segment(np(), nv()) = v0_;
     if (temporal_) {
       double tau = 0.0;
@@ -134,7 +132,7 @@ class CoupledProblem : public NlpProblem {
     if (temporal_) {
       for (int i = 1; i <= k_; ++i, ++r) g[r] = z[Tau(i)] - (i > 1 ? z[Tau(i - 1)] : 0.0) - 2.0 * h_ / Sigma(z, i);
     }
-    const Eigen::MatrixXd cp = Unflatten(z.head(np()), ncp_, nq_);
+    const Eigen::MatrixXd cp = UnflattenControlPoints(z.head(np()), ncp_, nq_);
     for (const auto& p : points_) {
       Quantities q;
       if (!Evaluate(cp, p, q)) return false;
@@ -160,7 +158,7 @@ class CoupledProblem : public NlpProblem {
         if (V(i) >= 0) values[e++] = d;
       }
     }
-    const Eigen::MatrixXd cp = Unflatten(z.head(np()), ncp_, nq_);
+    const Eigen::MatrixXd cp = UnflattenControlPoints(z.head(np()), ncp_, nq_);
     Eigen::VectorXd base(rows_per_point_), bumped(rows_per_point_);
     for (const auto& p : points_) {
       Quantities q;
@@ -205,7 +203,7 @@ class CoupledProblem : public NlpProblem {
 
   Expected<PathFitEvaluation> PathFit(ConstVec z, bool /*gradient*/) {
     return EvaluatePathFit(*model_, setup_.targets, setup_.param,
-                           JointPath{setup_.basis, Unflatten(z.head(np()), ncp_, nq_)}, 0.0,
+                           JointPath{setup_.basis, UnflattenControlPoints(z.head(np()), ncp_, nq_)}, 0.0,
                            std::max(100, 8 * ncp_), HessianMode::kGaussNewton);
   }
 
@@ -369,7 +367,7 @@ Expected<BaselineResult> SolveCoupled(std::shared_ptr<const RobotModel> model, c
       return Status(StatusCode::kNotConverged, "coupled: no usable iterate");
     }
     const int ncp = setup->basis.num_control_points();
-    const JointPath path{setup->basis, Unflatten(solved.point.x.head(ncp * model->nq()), ncp, model->nq())};
+    const JointPath path{setup->basis, UnflattenControlPoints(solved.point.x.head(ncp * model->nq()), ncp, model->nq())};
     std::vector<double> x(options.segments + 1, 0.0);
     const Eigen::VectorXd v = problem.Speeds(solved.point.x);
     for (int i = 1; i < options.segments; ++i) x[i] = std::pow(v[i - 1] / setup->timing.duration, 2);

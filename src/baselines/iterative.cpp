@@ -11,12 +11,10 @@ namespace sketchmimic {
 namespace {
 
 using baselines::Finish;
-using baselines::Flatten;
 using baselines::MakeSetup;
 using baselines::Ms;
 using baselines::OuterOptions;
 using baselines::Setup;
-using baselines::Unflatten;
 
 // Iterative decoupled (eq. 10).
 
@@ -36,7 +34,7 @@ class IterativeProblem : public NlpProblem {
       }
     }
   }
-  void InitialPoint(Vec z) const override { z = Flatten(setup_.initial); }
+  void InitialPoint(Vec z) const override { z = FlattenControlPoints(setup_.initial); }
 
   // min over the timing of beta f_t + gamma t_f for the path of z (NaN if it fails).
   double Inner(ConstVec z) {
@@ -47,7 +45,7 @@ class IterativeProblem : public NlpProblem {
     o.uniform_slowdown = false;  // the inner optimum must be smooth in the path for finite differences
     o.objective_tolerance = 1e-10;
     o.torque_limits = options_.torque_limits;
-    auto solver = TimingSolver::Create(model_, JointPath{setup_.basis, Unflatten(z, ncp_, nq_)}, setup_.timing, o);
+    auto solver = TimingSolver::Create(model_, JointPath{setup_.basis, UnflattenControlPoints(z, ncp_, nq_)}, setup_.timing, o);
     if (!solver.ok()) return NAN;
     auto r = (*solver)->Solve(options_.beta, options_.gamma);
     if (!r.ok()) return NAN;
@@ -56,7 +54,7 @@ class IterativeProblem : public NlpProblem {
 
   double Outer(ConstVec z, Eigen::VectorXd* gradient) {
     auto e = EvaluatePathFit(*model_, setup_.targets, setup_.param,
-                             JointPath{setup_.basis, Unflatten(z, ncp_, nq_)}, 0.0,
+                             JointPath{setup_.basis, UnflattenControlPoints(z, ncp_, nq_)}, 0.0,
                              std::max(100, 8 * ncp_), HessianMode::kGaussNewton);
     if (!e.ok()) return NAN;
     if (gradient) *gradient = e->gradient;
@@ -113,7 +111,7 @@ Expected<BaselineResult> SolveIterativeDecoupled(std::shared_ptr<const RobotMode
     const NlpResult solved = SolveNlp(problem, OuterOptions(options), nullptr, SolveStage::kGeometric, progress, stop);
     if (solved.status == NlpStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
     if (!solved.point.x.allFinite()) return Status(StatusCode::kNotConverged, "iterative decoupled: no usable iterate");
-    const JointPath path{setup->basis, Unflatten(solved.point.x, setup->basis.num_control_points(), model->nq())};
+    const JointPath path{setup->basis, UnflattenControlPoints(solved.point.x, setup->basis.num_control_points(), model->nq())};
     // The final timing with the same settings as the decoupled method (dense check and refinement).
     TimingOptions o;
     o.segments = options.segments;

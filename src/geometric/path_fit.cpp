@@ -349,6 +349,17 @@ Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::
   return out;
 }
 
+Eigen::VectorXd FlattenControlPoints(const Eigen::MatrixXd& control_points) {
+  const Eigen::MatrixXd t = control_points.transpose();  // z[a * nq + j] = P(a, j)
+  return Eigen::Map<const Eigen::VectorXd>(t.data(), t.size());
+}
+
+Eigen::MatrixXd UnflattenControlPoints(const Eigen::Ref<const Eigen::VectorXd>& z, int num_control_points, int nq) {
+  Eigen::MatrixXd cp(num_control_points, nq);
+  for (int a = 0; a < num_control_points; ++a) cp.row(a) = z.segment(a * nq, nq).transpose();
+  return cp;
+}
+
 const char* PathFitStatusName(PathFitStatus status) {
   switch (status) {
     case PathFitStatus::kConverged: return "converged";

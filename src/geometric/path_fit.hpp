@@ -123,6 +123,11 @@ BSplineBasis PathBasis(const std::vector<MimicTarget>& targets, const SketchPara
 /// other arm under one hand's stroke): stage 1 holds them at the neutral pose.
 std::vector<bool> UnusedJoints(const RobotModel& model, const std::vector<MimicTarget>& targets);
 
+/// Control points (n_cp x nq) as one vector z[a * nq + j] = P(a, j), the
+/// order of stage 1's variables (PathFitEvaluation), and back.
+Eigen::VectorXd FlattenControlPoints(const Eigen::MatrixXd& control_points);
+Eigen::MatrixXd UnflattenControlPoints(const Eigen::Ref<const Eigen::VectorXd>& z, int num_control_points, int nq);
+
 /// The stage-1 objective f_g + alpha f_c, its gradient and its (dense) exact or
 /// Gauss-Newton Hessian at a path's control points (for tests and diagnostics).
 struct PathFitEvaluation {

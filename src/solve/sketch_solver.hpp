@@ -102,7 +102,7 @@ class SketchSolver {
                                   const StopToken& stop) const;
   Expected<OuterPoint> OuterSteps(const SolveOptions& options, OuterPoint start, const TimeAwareOptions& time_aware,
                                   const ProgressCallback& progress, const StopToken& stop, int* accepted) const;
-  Status AdoptPath(const SolveOptions& options, const JointPath& path);
+  Status AdoptPath(const SolveOptions& options, const OuterPoint& point);
   // Puts back the decoupled path a time-aware solve replaced (its cache is
   // for the decoupled method only).
   void RestoreDecoupledPath();

@@ -26,7 +26,6 @@
 
 #include "core/guard.hpp"
 #include "core/text.hpp"
-#include "geometric/resolution.hpp"
 #include "solve/collision_check.hpp"
 #include "solve/sketch_solver.hpp"
 
@@ -36,22 +35,6 @@ namespace {
 
 double Ms(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
-}
-
-Eigen::VectorXd Flatten(const Eigen::MatrixXd& p) {
-  Eigen::VectorXd z(p.size());
-  for (int a = 0; a < p.rows(); ++a) {
-    for (int j = 0; j < p.cols(); ++j) z[a * p.cols() + j] = p(a, j);
-  }
-  return z;
-}
-
-Eigen::MatrixXd Unflatten(const Eigen::VectorXd& z, int rows, int cols) {
-  Eigen::MatrixXd p(rows, cols);
-  for (int a = 0; a < rows; ++a) {
-    for (int j = 0; j < cols; ++j) p(a, j) = z[a * cols + j];
-  }
-  return p;
 }
 
 // The inner solves' settings: the decoupled method's stage 2 on its
@@ -175,7 +158,7 @@ Expected<SketchSolver::OuterPoint> SketchSolver::EvaluateOuter(const SolveOption
   if (!gradient) return out;
   auto g = (*solver)->ObjectiveGradient(beta, gamma);
   if (!g.ok()) return g.status();
-  out.timing_gradient = Flatten(*g);
+  out.timing_gradient = FlattenControlPoints(*g);
   return out;
 }
 
@@ -217,31 +200,24 @@ void SketchSolver::RestoreDecoupledPath() {
   if (!decoupled_geometric_) return;
   geometric_ = std::move(decoupled_geometric_);
   geometric_mse_ = GeometricMse(*model_, targets_, param_, geometric_->path);
-  reach_warning_ = ReachWarning(*model_, targets_, param_, geometric_->path, geometric_mse_);
-  ++path_revision_;
+  ++path_revision_;  // reach_warning_ is still this path's (AdoptPath keeps it)
   timing_solver_.reset();
 }
 
-Status SketchSolver::AdoptPath(const SolveOptions& options, const JointPath& path) {
+Status SketchSolver::AdoptPath(const SolveOptions& options, const OuterPoint& point) {
   if (!decoupled_geometric_) decoupled_geometric_ = std::make_unique<GeometricResult>(*geometric_);
+  const JointPath& path = point.path;
   const Eigen::MatrixXd gram = path.basis.SecondDerivativeGram();
   double smoothness = 0.0;
   for (int j = 0; j < path.nq(); ++j) smoothness += path.control_points.col(j).dot(gram * path.control_points.col(j));
-  const int ncp = path.basis.num_control_points();
-  const int collocation =
-      options.geometric.collocation_points > 0 ? options.geometric.collocation_points : std::max(100, 8 * ncp);
-  auto fit = EvaluatePathFit(*model_, targets_, param_, path, options.geometric.alpha, collocation,
-                             HessianMode::kGaussNewton);
-  if (!fit.ok()) return fit.status();
   geometric_->path = path;
-  geometric_->objective = fit->objective;
+  geometric_->objective = point.fit;
   geometric_->smoothness = smoothness;
-  geometric_->geometric_error = fit->objective - options.geometric.alpha * smoothness;
+  geometric_->geometric_error = point.fit - options.geometric.alpha * smoothness;
   geometric_mse_ = GeometricMse(*model_, targets_, param_, path);
-  // The shape given up for time is the point of this path, not a sign of too
-  // few control points or a stroke out of reach: the decoupled path's warning stands.
-  reach_warning_ = ReachWarning(*model_, targets_, param_, decoupled_geometric_->path,
-                                GeometricMse(*model_, targets_, param_, decoupled_geometric_->path));
+  // reach_warning_ stays the decoupled path's: the shape given up for time is
+  // the point of this path, not a sign of too few control points or a stroke
+  // out of reach.
   ++path_revision_;
   timing_solver_.reset();
   return PrepareStageTwo(options, pace_);
@@ -269,7 +245,7 @@ Expected<SketchSolver::OuterPoint> SketchSolver::OuterSteps(const SolveOptions& 
   *accepted = 0;
   for (int it = 0; it < time_aware.max_outer_iterations; ++it) {
     if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
-    const Eigen::VectorXd z = Flatten(current.path.control_points);
+    const Eigen::VectorXd z = FlattenControlPoints(current.path.control_points);
     const Eigen::VectorXd g = current.fit_gradient + current.timing_gradient;
     const Eigen::MatrixXd model_hessian = current.fit_hessian + curvature;
     Eigen::MatrixXd a = model_hessian;
@@ -280,7 +256,8 @@ Expected<SketchSolver::OuterPoint> SketchSolver::OuterSteps(const SolveOptions& 
     if (!(longest > 1e-9)) break;
     if (longest > radius) d *= radius / longest;
     const double predicted = -(g.dot(d) + 0.5 * d.dot(model_hessian * d));
-    auto trial = EvaluateOuter(options, JointPath{current.path.basis, Unflatten(z + d, ncp, nq)}, true, stop);
+    const JointPath moved{current.path.basis, UnflattenControlPoints(z + d, ncp, nq)};
+    auto trial = EvaluateOuter(options, moved, true, stop);
     if (!trial.ok() && trial.status().code() == StatusCode::kCancelled) return trial.status();
     const double fall = trial.ok() ? current.total() - trial->total() : -1.0;
     if (trial.ok()) {
@@ -352,7 +329,7 @@ Expected<SolveResult> SketchSolver::SolveTimeAware(const SolveOptions& options, 
     auto best = OuterSteps(options, std::move(start).value(), time_aware, progress, stop, &accepted);
     if (!best.ok()) return best.status();
     if (accepted == 0 && best->path.control_points == geometric_->path.control_points) return decoupled("");
-    SM_RETURN_IF_ERROR(AdoptPath(options, best->path));
+    SM_RETURN_IF_ERROR(AdoptPath(options, *best));
     const auto tt = std::chrono::steady_clock::now();
     auto timing = SolveTiming(options, progress, stop);
     if (!timing.ok()) return timing.status();
