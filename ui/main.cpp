@@ -6,11 +6,14 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 
 #include "app.hpp"
 #include "clock.hpp"
+#include "core/file_util.hpp"
+#include "core/text.hpp"
 #include "platform/platform.hpp"
 #include "render/gl.hpp"
 #include "io/png_io.hpp"
@@ -60,6 +63,22 @@ std::optional<int> ParseArgs(int argc, char** argv, EditorArgs& a) {
     std::fprintf(stderr, "sketchmimic-editor: --headless needs --screenshot OUT.png or --script FILE\n");
     return 2;
   }
+  // A screenshot that cannot be written is refused before anything renders.
+  if (!a.screenshot.empty()) {
+    std::error_code ec;
+    const std::string folder = sketchmimic::DirectoryOf(a.screenshot);
+    std::string problem;
+    if (!std::filesystem::is_directory(folder, ec)) problem = "folder " + folder + " does not exist";
+    else if (std::filesystem::is_directory(a.screenshot, ec)) problem = "is a directory (give a file name)";
+    else if (!a.scene.empty() && sketchmimic::SameFile(a.screenshot, a.scene)) problem = "is the --scene file: refusing to overwrite it";
+    else if (!a.script_path.empty() && sketchmimic::SameFile(a.screenshot, a.script_path)) problem = "is the --script file: refusing to overwrite it";
+    else if (!a.robot.empty() && sketchmimic::SameFile(a.screenshot, a.robot)) problem = "is the --robot file: refusing to overwrite it";
+    if (!problem.empty()) {
+      std::fprintf(stderr, "sketchmimic-editor: --screenshot %s: %s\n", sketchmimic::Ellipsize(a.screenshot, 200).c_str(),
+                   problem.c_str());
+      return 2;
+    }
+  }
   return std::nullopt;
 }
 
@@ -69,6 +88,7 @@ int main(int argc, char** argv) {
   using namespace sketchmimic::ui;
   EditorArgs a;
   if (const auto exit_code = ParseArgs(argc, argv, a)) return *exit_code;
+  sketchmimic::InstallTemporaryFileCleanup();  // a killed autosave or export leaves no hidden temporary file
   std::optional<ScriptPlayer> script;
   if (!a.script_path.empty()) {
     auto loaded = ScriptPlayer::Load(a.script_path);
@@ -147,7 +167,10 @@ int main(int argc, char** argv) {
     ++frame;
     if (still && frame >= a.frames) app.RequestScreenshot(a.screenshot);
     app.AfterRender(fb_w, fb_h);
-    if (!app.last_screenshot_error().empty()) exit_code = 1;
+    if (!app.last_screenshot_error().empty() && exit_code == 0) {
+      std::fprintf(stderr, "sketchmimic-editor: %s\n", app.last_screenshot_error().c_str());
+      exit_code = 1;
+    }
     if (still && frame >= a.frames) platform->RequestClose();
     platform->SwapBuffers();
     if (script) script->AdvanceClock();

@@ -471,8 +471,9 @@ void App::PanelMetrics() {
     }
     ImGui::EndTable();
   }
-  ImGui::TextColored(m.feasible ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.4f, 0.4f, 1),
-                     m.feasible ? "feasible at 1 kHz" : "NOT feasible at 1 kHz");
+  // One verdict: limits and collisions together (never "feasible" beside a collision).
+  ImGui::TextColored(m.status() == ResultStatus::kOk ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.4f, 0.4f, 1), "%s",
+                     Verdict(m).c_str());
   // Beside the speed colouring: where the robot is slow, and which limit makes it so.
   ImGui::Checkbox("colour the path by its binding limit", &color_by_binding_);
   for (const std::string& w : m.warnings) {

@@ -215,8 +215,9 @@ Paper::Checked Paper::Check(const Example& ex, const SampledTrajectory& sampled,
     std::cerr << "sketchmimic: " << back.status().message() << "\n";
     return c;
   }
-  c.ratios = CheckSampledTrajectory(*ex.model, *back, true);
-  c.pass = c.ratios.Max() <= 1.0 + 1e-3 && c.ratios.position_excess <= 1e-9;
+  const SampleCheck checked = CheckSamples(*ex.model, *back, true);
+  c.ratios = checked.ratios;
+  c.pass = checked.Feasible(1e-3);
   if (c.pass) ++passed_;
   return c;
 }

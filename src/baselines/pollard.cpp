@@ -7,6 +7,7 @@
 #include "ik/ik.hpp"
 #include "robot/dynamics.hpp"
 #include "robot/kinematics.hpp"
+#include "solve/certificate.hpp"
 #include "timing/feasibility.hpp"
 
 namespace sketchmimic {
@@ -52,7 +53,6 @@ Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, co
     tr.qd.resize(steps + 1, n);
     tr.qdd.resize(steps + 1, n);
     if (m.has_inertials()) tr.tau.resize(steps + 1, n);
-    LimitRatios ratios;
     Eigen::VectorXd q = target[0], qd = Eigen::VectorXd::Zero(n), qdd(n), tau(n), bias(n), zero = Eigen::VectorXd::Zero(n);
     const double kp = options.gain, kd = 2.0 * std::sqrt(options.gain);
     for (int k = 0; k <= steps; ++k) {
@@ -66,16 +66,25 @@ Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, co
         desired[j] = std::clamp(desired[j], -l.acceleration, l.acceleration);
       }
       // Torque limits: the largest fraction lambda of the desired acceleration
-      // with |M (lambda qdd) + C + G| <= effort (torque is affine in lambda).
+      // with |M (lambda qdd) + C + G| <= effort (torque is affine in lambda),
+      // at the step's start and at its middle (where the certificate checks
+      // the step's constant acceleration too).
       double lambda = 1.0;
       if (m.has_inertials()) {
-        SM_RETURN_IF_ERROR(InverseDynamics(m, data, q, qd, zero, bias));
-        SM_RETURN_IF_ERROR(InverseDynamics(m, data, q, qd, desired, tau));
-        for (int j = 0; j < n; ++j) {
-          const double e = m.limits()[j].effort, slope = tau[j] - bias[j];
-          if (std::abs(tau[j]) <= e || slope == 0.0) continue;
-          const double bound = (slope > 0 ? e : -e) - bias[j];
-          lambda = std::min(lambda, std::max(0.0, bound / slope));
+        // The middle depends on lambda: a few passes settle it (to ~1e-12).
+        for (int pass = 0; pass < 4; ++pass) {
+          // The middle as the certificate takes it: the mean of the step's two positions and velocities.
+          const double w = pass == 0 ? 0.0 : 0.5;
+          const Eigen::VectorXd qa = q + w * (qd * dt + 0.5 * lambda * desired * dt * dt);
+          const Eigen::VectorXd qda = qd + w * lambda * desired * dt;
+          SM_RETURN_IF_ERROR(InverseDynamics(m, data, qa, qda, zero, bias));
+          SM_RETURN_IF_ERROR(InverseDynamics(m, data, qa, qda, desired, tau));
+          for (int j = 0; j < n; ++j) {
+            const double e = m.limits()[j].effort, slope = tau[j] - bias[j];
+            if (std::abs(bias[j] + lambda * slope) <= e || slope == 0.0) continue;
+            const double bound = (slope > 0 ? e : -e) - bias[j];
+            lambda = std::min(lambda, std::max(0.0, bound / slope));
+          }
         }
       }
       qdd = lambda * desired;
@@ -87,7 +96,6 @@ Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, co
         SM_RETURN_IF_ERROR(InverseDynamics(m, data, q, qd, qdd, tau));
         tr.tau.row(k) = tau.transpose();
       }
-      ratios.Merge(EvaluateLimits(m, data, q, qd, qdd, m.has_inertials(), k * dt));
       // Constant acceleration over the step.
       q += qd * dt + 0.5 * qdd * dt * dt;
       qd += qdd * dt;
@@ -110,10 +118,14 @@ Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, co
     SolveMetrics& metrics = result.metrics;
     metrics.geometric_mse = geometric_mse / std::max(weight_sum, 1e-300);
     metrics.duration = metrics.sketch_duration = tr.t.back();
-    metrics.ratios = ratios;
-    metrics.torque_checked = check_torque && m.has_inertials();
-    if (!metrics.torque_checked) metrics.ratios.torque = 0.0;
-    metrics.feasible = metrics.ratios.Max() <= 1.0 + 1e-3 && metrics.ratios.position_excess <= 1e-9;
+    // The certificate of the samples themselves (what `check` runs on the file).
+    CertificateOptions certify;
+    certify.torque = check_torque;
+    const Certificate certificate = CertifySamples(m, tr, certify);
+    metrics.ratios = certificate.limits.ratios;
+    metrics.agreement = certificate.limits.agreement;
+    metrics.torque_checked = certificate.limits.torque_checked;
+    metrics.feasible = certificate.feasible();
     metrics.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     result.rate_hz = options.rate_hz;
     return result;

@@ -1,10 +1,19 @@
-// `sketchmimic check`: a trajectory file (CSV, JSON or ROS YAML) against every limit (exit 0 feasible, 1 not).
+// `sketchmimic check`: a trajectory file (CSV, JSON or ROS YAML) against every
+// limit and the collision world (exit 0 feasible and collision-free, 1 not).
+// It runs the certificate every solve's own verdict runs (solve/certificate),
+// and by default checks what `solve` keeps by default: the robot's links
+// against each other (with its NAME.collision.json), and the obstacles (and
+// floor) it is given. Its summary says what it did not check.
+#include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
-#include "solve/collision_check.hpp"
+#include "core/text.hpp"
 #include "io/trajectory_io.hpp"
+#include "solve/certificate.hpp"
+#include "solve/collision_check.hpp"
 
 namespace sketchmimic::cli {
 
@@ -17,25 +26,55 @@ struct CheckArgs {
   CollisionArgs collision;
 };
 
-// Collisions at every row of the file (with --obstacles or --self-collision).
-// Returns whether every row keeps the margin.
-Expected<bool> CheckCollisions(const RobotModel& m, const SampledTrajectory& tr, const CheckArgs& a) {
-  CollisionArgs args = a.collision;
-  if (args.obstacles.empty() && !a.self_collision) args.no_collision = true;
-  if (args.obstacles.empty()) args.no_self_collision = false;
-  std::vector<std::string> warnings;
-  auto world = CollisionWorldFor(m, args, &warnings);
-  if (!world.ok()) return world.status();
-  PrintWarnings(warnings);
-  if (!*world || (*world)->empty()) return true;
-  std::vector<Eigen::VectorXd> q;
-  for (int k = 0; k < tr.samples(); ++k) q.push_back(tr.q.row(k).transpose());
-  const ClearanceReport report = CheckClearance(m, **world, q, tr.t);
-  std::printf("%s\n", DescribeClearance(report, "at every sample").c_str());
-  return report.clear();
+// "12 link pairs (adjacent 8, never 4)" for the pairs a world skips by `reasons`.
+std::string CountSkipped(const CollisionWorld& world, const std::vector<std::string>& reasons) {
+  std::map<std::string, int> count;
+  int total = 0;
+  for (const DisabledPair& p : world.skipped()) {
+    for (const std::string& r : reasons) {
+      if (p.reason == r) {
+        ++count[r];
+        ++total;
+      }
+    }
+  }
+  if (total == 0) return {};
+  std::string parts;
+  for (const auto& [reason, n] : count) parts += (parts.empty() ? "" : ", ") + reason + " " + std::to_string(n);
+  return std::to_string(total) + " pairs (" + parts + ")";
+}
+
+// What the check left out, one clause each.
+std::vector<std::string> NotChecked(const RobotModel& m, const CheckArgs& a, const Certificate& c,
+                                    const CollisionWorld* world) {
+  std::vector<std::string> out;
+  if (!c.limits.torque_checked) {
+    out.push_back(a.no_torque ? "torques (--no-torque)" : "torques (the robot has no inertials)");
+  }
+  if (!c.limits.jerk_checked) out.push_back(a.no_jerk ? "jerk (--no-jerk)" : "jerk (the robot has no jerk limits)");
+  if (a.collision.no_collision) {
+    out.push_back("collisions (--no-collision)");
+    return out;
+  }
+  if (a.collision.no_self_collision) out.push_back("links against each other (--no-self-collision)");
+  if (a.collision.obstacles.empty()) out.push_back("obstacles and floor (none given: --obstacles)");
+  if (world) {
+    const std::string self = CountSkipped(*world, {"adjacent", "default", "always", "never", "user", "always near"});
+    if (!self.empty()) {
+      out.push_back("link pairs the robot's build keeps close or apart: " + self +
+                    (m.source_path().empty() ? "" : " (see `sketchmimic robot collision-pairs`)"));
+    }
+    const std::string allowed = CountSkipped(*world, {"scene", "support"});
+    if (!allowed.empty()) out.push_back("allowed contacts: " + allowed);
+  }
+  return out;
 }
 
 int RunCheck(const CheckArgs& a) {
+  if (!(a.tolerance >= 0.0 && a.tolerance <= 1.0)) {
+    return ReportError(InvalidInput("--tolerance must be a number in [0, 1] (a share of each limit), got " +
+                                    FormatNumber(a.tolerance)));
+  }
   auto loaded = LoadRobotFor(a.robot, a.limits);
   if (!loaded.ok()) return ReportError(loaded.status());
   auto model = PlanningModel(*loaded, a.no_jerk, 1.0);
@@ -44,14 +83,26 @@ int RunCheck(const CheckArgs& a) {
   if (const Status s = CheckPlannable(m); !s.ok()) return ReportError(s);
   auto hold = ParseHold(m, a.hold);
   if (!hold.ok()) return ReportError(hold.status());
+  std::vector<std::string> warnings;
+  auto world = CollisionWorldFor(m, a.collision, &warnings);
+  if (!world.ok()) return ReportError(world.status());
   auto tr = ReadTrajectoryFile(a.traj, m, *hold);
   if (!tr.ok()) return ReportError(tr.status());
-  const bool torque = !a.no_torque && m.has_inertials();
-  const LimitRatios ratios = CheckSampledTrajectory(m, *tr, torque);
-  const int rows = tr->samples();
-  const bool feasible = ratios.Max() <= 1.0 + a.tolerance && ratios.position_excess <= 1e-9;
-  std::printf("%s: %d samples over %.4f s\n", a.traj.c_str(), rows, tr->t.back() - tr->t.front());
-  std::printf("worst ratios: %s\n", DescribeRatios(m, ratios, torque).c_str());
+  PrintWarnings(warnings);
+  CertificateOptions options;
+  options.tolerance = a.tolerance;
+  options.torque = !a.no_torque;
+  options.world = *world && !(*world)->empty() ? *world : nullptr;
+  const Certificate c = CertifySamples(m, *tr, options);
+  std::printf("%s: %d samples over %.4f s\n", a.traj.c_str(), c.samples, c.duration);
+  if (!c.limits.derived.empty()) {
+    std::string derived;
+    for (const std::string& d : c.limits.derived) derived += (derived.empty() ? "" : " and ") + d;
+    std::printf("the file gives no %s: derived from its positions at its own times\n", derived.c_str());
+  }
+  std::printf("worst ratios: %s\n", DescribeRatios(m, c.limits.ratios, c.limits.torque_checked).c_str());
+  const std::string disagreement = DescribeAgreement(m, c.limits.agreement, a.tolerance);
+  if (!disagreement.empty()) std::printf("%s\n", disagreement.c_str());
   if (m.has_jerk_limits()) {
     const EndAcceleration end = EndAccelerations(m, *tr);
     if (end.ratio > 1e-6) {
@@ -60,27 +111,31 @@ int RunCheck(const CheckArgs& a) {
                   end.at_start ? "starts" : "ends");
     }
   }
-  auto clear = CheckCollisions(m, *tr, a);
-  if (!clear.ok()) return ReportError(clear.status());
-  std::printf("%s\n", feasible && *clear ? "feasible" : (feasible ? "NOT collision-free" : "NOT feasible"));
-  return feasible && *clear ? kExitOk : kExitFailure;
+  if (c.clearance.checked) std::printf("%s\n", DescribeClearance(c.clearance, "at every sample and 1 kHz between").c_str());
+  const std::vector<std::string> unchecked = NotChecked(m, a, c, options.world.get());
+  for (const std::string& u : unchecked) std::printf("not checked: %s\n", u.c_str());
+  const bool feasible = c.feasible(), clear = c.collision_free();
+  std::printf("%s\n", feasible && clear ? "feasible" : (feasible ? "NOT collision-free" : "NOT feasible"));
+  return feasible && clear ? kExitOk : kExitFailure;
 }
 
 }  // namespace
 
 void RegisterCheckCommand(CLI::App& app, int& exit_code) {
   static CheckArgs check;
-  CLI::App* c = app.add_subcommand("check", "Check a trajectory (CSV, JSON or ROS YAML) against every limit (exit 0 feasible, 1 not)");
+  CLI::App* c = app.add_subcommand(
+      "check", "Check a trajectory (CSV, JSON or ROS YAML) against every limit and collisions (exit 0 feasible, 1 not)");
   c->add_option("--robot", check.robot, "Robot URDF")->required();
   c->add_option("--limits", check.limits, "Limits JSON");
   c->add_option("--traj", check.traj, "Trajectory file: CSV, JSON or ROS (1 or 2) YAML")->required();
   c->add_option("--hold", check.hold, "Configuration for joints the file leaves out");
-  c->add_option("--tolerance", check.tolerance, "Accepted relative excess over a limit")->capture_default_str();
+  c->add_option("--tolerance", check.tolerance, "Accepted relative excess over a limit, in [0, 1]")
+      ->capture_default_str();
   c->add_flag("--no-torque", check.no_torque, "Ignore torque limits");
   c->add_flag("--no-jerk", check.no_jerk, "Ignore jerk limits");
   AddCollisionOptions(c, check.collision);
   c->add_flag("--self-collision", check.self_collision,
-              "Check links against each other (on with --obstacles unless --no-self-collision)");
+              "Check links against each other (the default, as in solve; kept for old scripts)");
   c->callback([&exit_code] { exit_code = RunCheck(check); });
 }
 

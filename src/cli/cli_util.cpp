@@ -7,9 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
+#include "core/file_util.hpp"
 #include "core/text.hpp"
 #include "io/collision_io.hpp"
 #include "io/obstacles_io.hpp"
@@ -26,6 +28,8 @@ std::string FlagHint(const Status& status) {
   const std::string& m = status.message();
   if (m.find("has no acceleration limits") != std::string::npos) return " (or give a limits file with --limits)";
   if (m.find("(the max duration setting)") != std::string::npos) return " (--max-duration)";
+  if (m.rfind("sample rate ", 0) == 0) return " (--rate)";
+  if (m.rfind("collides in every pose of the robot", 0) == 0) return " (--allow-contact LINK,OBSTACLE)";
   if (status.code() == StatusCode::kInfeasible && m.find("; not exported") != std::string::npos) {
     return " (pass --allow-infeasible to write it anyway)";
   }
@@ -65,7 +69,7 @@ Expected<RobotPoint> ParsePoint(const RobotModel& model, const std::string& text
   if (!link) {
     std::string names;
     for (size_t i = 0; i < model.links().size() && i < 12; ++i) names += (i ? ", " : "") + model.links()[i].name;
-    return InvalidInput("--point: robot '" + model.name() + "' has no link '" + link_name + "' (links: " + names +
+    return InvalidInput("--point: robot '" + model.name() + "' has no link '" + Ellipsize(link_name) + "' (links: " + names +
                         (model.links().size() > 12 ? ", ..." : "") + ")");
   }
   RobotPoint point{*link, Eigen::Vector3d::Zero()};
@@ -74,9 +78,13 @@ Expected<RobotPoint> ParsePoint(const RobotModel& model, const std::string& text
     char extra;
     if (std::sscanf(text.c_str() + at + 1, "%lf,%lf,%lf%c", &x, &y, &z, &extra) != 3 || !std::isfinite(x) ||
         !std::isfinite(y) || !std::isfinite(z)) {
-      return InvalidInput("--point '" + text + "': expected LINK@x,y,z with three finite numbers (metres)");
+      return InvalidInput("--point '" + Ellipsize(text) + "': expected LINK@x,y,z with three finite numbers (metres)");
     }
     point.offset = Eigen::Vector3d(x, y, z);
+    // Offsets reach the kinematics like sketch positions do: within 10 km.
+    if (point.offset.cwiseAbs().maxCoeff() > 1e4) {
+      return InvalidInput("--point '" + Ellipsize(text) + "': the offset is out of range (|x|, |y|, |z| <= 10000 m)");
+    }
   }
   return point;
 }
@@ -89,11 +97,21 @@ Expected<Eigen::VectorXd> ParseHold(const RobotModel& model, const std::string& 
   int i = 0;
   while (std::getline(ss, item, ',')) {
     if (i >= model.nq()) return InvalidInput("--hold has more than " + std::to_string(model.nq()) + " values");
+    const size_t first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
+    const std::string value = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
     char* end = nullptr;
-    hold[i] = std::strtod(item.c_str(), &end);
-    if (end == item.c_str() || !std::isfinite(hold[i])) return InvalidInput("--hold value '" + item + "' is not a number");
+    hold[i] = std::strtod(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(hold[i])) {
+      return InvalidInput("--hold value " + std::to_string(i + 1) + " '" + Ellipsize(item, 40) +
+                          "' is not a number (radians or metres, one per joint)");
+    }
+    if (std::abs(hold[i]) > 1e4) {
+      return InvalidInput("--hold value " + std::to_string(i + 1) + " '" + Ellipsize(item, 40) +
+                          "' is out of range (|v| <= 10000)");
+    }
     ++i;
   }
+  if (!text.empty() && text.back() == ',') return InvalidInput("--hold ends with a comma");
   if (i != model.nq()) return InvalidInput("--hold needs " + std::to_string(model.nq()) + " values, got " + std::to_string(i));
   return hold;
 }
@@ -140,8 +158,7 @@ void PrintWarnings(const std::vector<std::string>& warnings) {
 
 void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
   std::printf("geometric MSE %.6g m^2, relative temporal MSE %.6g s^2\n", m.geometric_mse, m.temporal_mse);
-  std::printf("duration %.4f s (sketch %.4f s), %s\n", m.duration, m.sketch_duration,
-              m.feasible ? "feasible at 1 kHz" : "NOT feasible at 1 kHz");
+  std::printf("duration %.4f s (sketch %.4f s), %s\n", m.duration, m.sketch_duration, Verdict(m).c_str());
   if (m.limit_scale < 1.0) {
     std::printf("worst ratios (to the full limits; planned within %.3g of them): %s\n", m.limit_scale,
                 DescribeRatios(model, m.ratios, m.torque_checked).c_str());
@@ -165,6 +182,46 @@ void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
   std::printf("solve %.1f ms (geometric %.1f ms, %d it, %d control points; timing %.1f ms, %d it, %d refinements)\n",
               m.total_ms, m.geometric_ms, m.geometric_iterations, m.control_points, m.timing_ms, m.timing_iterations,
               m.timing_refinements);
+}
+
+Status CheckOutputs(const std::vector<NamedFile>& outputs, const std::vector<NamedFile>& inputs) {
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const NamedFile& out = outputs[i];
+    if (out.path.empty()) continue;
+    const std::string folder = DirectoryOf(out.path);
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec)) {
+      return NotFound(out.option + " " + Ellipsize(out.path, 200) + ": folder " + Ellipsize(folder, 200) +
+                      " does not exist");
+    }
+    if (std::filesystem::is_directory(out.path, ec)) {
+      return InvalidInput(out.option + " " + Ellipsize(out.path, 200) + ": is a directory (give a file name)");
+    }
+    for (const NamedFile& in : inputs) {
+      if (!in.path.empty() && SameFile(out.path, in.path)) {
+        return InvalidInput(out.option + " " + Ellipsize(out.path, 200) + " is the " + in.option +
+                            " file: refusing to overwrite an input (write to another file)");
+      }
+    }
+    for (size_t j = 0; j < i; ++j) {
+      if (!outputs[j].path.empty() && SameFile(out.path, outputs[j].path) &&
+          !std::filesystem::is_character_file(out.path, ec)) {
+        return InvalidInput(out.option + " and " + outputs[j].option + " name the same file " +
+                            Ellipsize(out.path, 200));
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+std::vector<NamedFile> RobotInputs(const std::string& urdf, const std::string& limits) {
+  std::vector<NamedFile> in = {{"--robot", urdf}, {"--limits", limits}};
+  if (EndsWith(urdf, ".urdf")) {
+    const std::string stem = urdf.substr(0, urdf.size() - 5);
+    in.push_back({"robot's limits", stem + ".limits.json"});
+    in.push_back({"robot's collision pairs", stem + ".collision.json"});
+  }
+  return in;
 }
 
 int WriteExport(const Expected<SampledTrajectory>& samples, const std::string& path, const std::string& format_name) {
@@ -205,7 +262,7 @@ Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotMod
     if (comma == std::string::npos || comma == 0 || comma + 1 == pair.size() ||
         pair.find(',', comma + 1) != std::string::npos) {
       return InvalidInput("--allow-contact takes two names separated by a comma (LINK,LINK or LINK,OBSTACLE), got '" +
-                          pair + "'");
+                          Ellipsize(pair) + "'");
     }
     options.allowed.push_back({pair.substr(0, comma), pair.substr(comma + 1), "scene"});
   }

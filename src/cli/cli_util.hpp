@@ -68,6 +68,19 @@ void EndProgress(bool enabled);
 void PrintWarnings(const std::vector<std::string>& warnings);
 void PrintSummary(const RobotModel& model, const SolveMetrics& metrics);
 
+/// A file a command reads or writes, with the option that names it.
+struct NamedFile {
+  std::string option;  ///< "--out", "--sketch"...
+  std::string path;
+};
+/// Checked before anything is solved or written: every output's folder
+/// exists, no output is a directory or one of the inputs (through links too)
+/// or another output. Empty paths are skipped. The message names both options.
+Status CheckOutputs(const std::vector<NamedFile>& outputs, const std::vector<NamedFile>& inputs);
+/// The robot's own files beside its URDF (its limits sidecar and
+/// NAME.collision.json), as inputs for CheckOutputs.
+std::vector<NamedFile> RobotInputs(const std::string& urdf, const std::string& limits);
+
 /// Writes samples produced by the export pipeline in `format_name` (csv, json, ros).
 int WriteExport(const Expected<SampledTrajectory>& samples, const std::string& path, const std::string& format_name);
 

@@ -4,9 +4,11 @@
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
+#include "core/file_util.hpp"
 
 int main(int argc, char** argv) {
   using namespace sketchmimic::cli;
+  sketchmimic::InstallTemporaryFileCleanup();  // a killed write leaves no hidden temporary file
   CLI::App app{"sketchmimic: turn a timed sketch into a dynamically feasible robot trajectory"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "sketchmimic 0.1.0");

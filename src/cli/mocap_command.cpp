@@ -5,6 +5,7 @@
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
+#include "core/text.hpp"
 #include "core/file_util.hpp"
 #include "io/bvh_io.hpp"
 #include "io/sketch_io.hpp"
@@ -41,7 +42,10 @@ Expected<Eigen::Vector3d> ParseVector(const std::string& text, const char* what)
   Eigen::Vector3d v;
   char extra;
   if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v.x(), &v.y(), &v.z(), &extra) != 3 || !v.allFinite()) {
-    return InvalidInput(std::string(what) + " '" + text + "': expected x,y,z");
+    return InvalidInput(std::string(what) + " '" + Ellipsize(text) + "': expected x,y,z");
+  }
+  if (v.cwiseAbs().maxCoeff() > 1e4) {
+    return InvalidInput(std::string(what) + " '" + Ellipsize(text) + "': out of range (|x|, |y|, |z| <= 10000 m)");
   }
   return v;
 }
@@ -58,6 +62,7 @@ int RunMocap(const MocapArgs& a) {
   auto offset = ParseVector(a.offset, "--offset");
   if (!offset.ok()) return ReportError(offset.status());
   if (!(a.scale > 0.0) || !std::isfinite(a.scale)) return ReportError(InvalidInput("--scale must be > 0"));
+  if (const Status s = CheckOutputs({{"--out", a.out}}, {{"--bvh", a.bvh}}); !s.ok()) return ReportError(s);
   auto motion = ReadBvh(a.bvh);
   if (!motion.ok()) return ReportError(motion.status());
   BvhPlacement placement;

@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 #include "io/path_io.hpp"
 #include "io/report_io.hpp"
+#include "solve/certificate.hpp"
 #include "io/sketch_io.hpp"
 #include "io/trajectory_io.hpp"
 #include "solve/metrics.hpp"
@@ -29,8 +30,16 @@ SolveMetrics RetimeMetrics(const RobotModel& model, const std::vector<MimicTarge
     metrics = ComputeMetrics(model, targets, *param, trajectory, options.torque_limits, options.feasibility_tolerance);
   } else {
     metrics.duration = trajectory.duration();
-    metrics.ratios = solved.ratios;
-    metrics.feasible = solved.feasible;
+    // The verdict is the certificate's, as for every solve.
+    CertificateOptions certify;
+    certify.tolerance = options.feasibility_tolerance;
+    certify.torque = options.torque_limits;
+    auto certificate = CertifyTrajectory(model, trajectory, certify);
+    metrics.feasible = certificate.ok() && certificate->feasible();
+    if (certificate.ok()) {
+      metrics.ratios = certificate->limits.ratios;
+      metrics.agreement = certificate->limits.agreement;
+    }
     metrics.torque_checked = options.torque_limits && model.has_inertials();
     metrics.binding = AnalyzeBinding(model, trajectory, metrics.torque_checked).summary;
   }
@@ -51,6 +60,14 @@ int RunRetime(const RetimeArgs& a) {
     return ReportError(InvalidInput("--segments must be 0 (automatic) or 2.." + std::to_string(kMaxTimingSegments)));
   }
   if (auto format = ParseTrajectoryFormat(a.format); !format.ok()) return ReportError(format.status());
+  ExportOptions e;
+  e.rate_hz = a.rate;
+  e.allow_infeasible = a.allow_infeasible;
+  if (const Status s = ValidateExportOptions(e); !s.ok()) return ReportError(s);
+  std::vector<NamedFile> inputs = RobotInputs(a.robot, a.limits);
+  inputs.push_back({"--path", a.path});
+  inputs.push_back({"--sketch", a.sketch});
+  if (const Status s = CheckOutputs({{"--out", a.out}, {"--report", a.report}}, inputs); !s.ok()) return ReportError(s);
   auto loaded = LoadRobotFor(a.robot, a.limits);
   if (!loaded.ok()) return ReportError(loaded.status());
   auto model = PlanningModel(*loaded, a.no_jerk, a.limit_scale);
@@ -88,14 +105,15 @@ int RunRetime(const RetimeArgs& a) {
   const Trajectory trajectory{*path, solved->scaling};
   const SolveMetrics metrics = RetimeMetrics(**model, targets, param ? &*param : nullptr, trajectory, options, *solved);
   if (!a.quiet) PrintSummary(**model, OfFullLimits(metrics, a.limit_scale));
+  // The trajectory first: a refused export writes no report either.
+  if (const int code = WriteExport(ExportSamples(**model, trajectory, metrics, e), a.out, a.format); code != kExitOk) {
+    return code;
+  }
   if (!a.report.empty()) {
     const Status s = WriteReportJson(a.report, OfFullLimits(metrics, a.limit_scale));
     if (!s.ok()) return ReportError(s);
   }
-  ExportOptions e;
-  e.rate_hz = a.rate;
-  e.allow_infeasible = a.allow_infeasible;
-  return WriteExport(ExportSamples(**model, trajectory, metrics, e), a.out, a.format);
+  return kExitOk;
 }
 
 }  // namespace

@@ -79,6 +79,7 @@ int RunCollisionPairs(const std::string& urdf, int samples, unsigned seed, const
   }
   auto pairs = ComputeCollisionPairs(model, *shapes, samples, seed, user);
   if (!pairs.ok()) return ReportError(pairs.status());
+  if (const Status s = CheckOutputs({{"--out", path}}, {{"--robot", urdf}}); !s.ok()) return ReportError(s);
   const Status written = WriteCollisionPairsFile(*pairs, path);
   if (!written.ok()) return ReportError(written);
   std::map<std::string, int> count;

@@ -6,6 +6,7 @@
 #include "baselines/pollard.hpp"
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
+#include "core/text.hpp"
 #include "io/path_io.hpp"
 #include "io/report_io.hpp"
 #include "io/sketch_io.hpp"
@@ -41,15 +42,18 @@ void PrintBaselineSummary(const RobotModel& model, const std::string& method, co
   std::printf("method %s: %s after %d iterations, %d evaluations\n", method.c_str(), status.c_str(), iterations,
               evaluations);
   std::printf("geometric MSE %.6g m^2, relative temporal MSE %.6g s^2\n", m.geometric_mse, m.temporal_mse);
-  std::printf("duration %.4f s (sketch %.4f s), %s\n", m.duration, m.sketch_duration,
-              m.feasible ? "feasible at 1 kHz" : "NOT feasible at 1 kHz");
+  std::printf("duration %.4f s (sketch %.4f s), %s\n", m.duration, m.sketch_duration, Verdict(m).c_str());
   std::printf("worst ratios%s: %s\n", m.limit_scale < 1.0 ? " (to the full limits)" : "",
               DescribeRatios(model, m.ratios, m.torque_checked).c_str());
   std::printf("solve %.1f ms\n", m.total_ms);
 }
 
-// The report and the path, when asked for.
-int WriteSideFiles(const SolveArgs& a, const RobotModel& model, const SolveMetrics& metrics, const JointPath* path) {
+// The trajectory, then the report and the path, when asked for: only once
+// the solve succeeded and the export pipeline took its result, so that a
+// failed run writes nothing.
+int WriteOutputs(const SolveArgs& a, const RobotModel& model, const SolveMetrics& metrics, const JointPath* path,
+                 const Expected<SampledTrajectory>& samples) {
+  if (const int code = WriteExport(samples, a.out, a.format); code != kExitOk) return code;
   if (!a.report.empty()) {
     const Status s = WriteReportJson(a.report, OfFullLimits(metrics, a.limit_scale));
     if (!s.ok()) return ReportError(s);
@@ -63,15 +67,17 @@ int WriteSideFiles(const SolveArgs& a, const RobotModel& model, const SolveMetri
 
 // Pollard-style tracking keeps the sketch's clock: its samples are the output.
 int RunPollard(const SolveArgs& a, std::shared_ptr<const RobotModel> model, const std::vector<MimicTarget>& targets) {
-  if (a.rate <= 0.0 || a.rate > 1000.0) return ReportError(InvalidInput("--rate must be in (0, 1000] Hz"));
+  if (!(a.rate > 0.0 && a.rate <= 1000.0)) {
+    return ReportError(InvalidInput("--rate " + FormatNumber(a.rate) + ": Pollard-style tracking samples at 1 kHz, so "
+                                    "the rate must be in (0, 1000] Hz"));
+  }
   auto result = SolvePollard(model, targets, {}, !a.no_torque);
   if (!result.ok()) return ReportError(result.status());
   const SolveMetrics m = WithObjective(result->metrics, a.beta, a.gamma);
   if (!a.quiet) PrintBaselineSummary(*model, "pollard", OfFullLimits(m, a.limit_scale), 0, 0, "tracked");
-  if (const int code = WriteSideFiles(a, *model, m, nullptr); code != kExitOk) return code;
   ExportOptions e = a.Export();
   e.origin = "sketchmimic Pollard-style tracking (sketch timing kept)";
-  return WriteExport(ExportSamples(*model, result->trajectory, result->rate_hz, m, e), a.out, a.format);
+  return WriteOutputs(a, *model, m, nullptr, ExportSamples(*model, result->trajectory, result->rate_hz, m, e));
 }
 
 int RunBaseline(const SolveArgs& a, std::shared_ptr<const RobotModel> model, const std::vector<MimicTarget>& targets) {
@@ -100,10 +106,8 @@ int RunBaseline(const SolveArgs& a, std::shared_ptr<const RobotModel> model, con
                   DescribeRatios(*model, u.ratios, u.torque_checked).c_str());
     }
   }
-  if (const int code = WriteSideFiles(a, *model, result->metrics, &result->trajectory.path); code != kExitOk) {
-    return code;
-  }
-  return WriteExport(ExportSamples(*model, result->trajectory, result->metrics, a.Export()), a.out, a.format);
+  return WriteOutputs(a, *model, result->metrics, &result->trajectory.path,
+                      ExportSamples(*model, result->trajectory, result->metrics, a.Export()));
 }
 
 // The (point, sketch, weight) triples of the arguments.
@@ -135,6 +139,16 @@ Expected<std::vector<MimicTarget>> ReadTargets(const SolveArgs& a, const RobotMo
 }
 
 int RunSolve(const SolveArgs& a) {
+  // Every argument is checked before anything is loaded, solved or written.
+  if (const Status s = ValidateExportOptions(a.Export()); !s.ok()) return ReportError(s);
+  if (auto format = ParseTrajectoryFormat(a.format); !format.ok()) return ReportError(format.status());
+  std::vector<NamedFile> inputs = RobotInputs(a.robot, a.limits);
+  for (const std::string& sketch : a.sketches) inputs.push_back({"--sketch", sketch});
+  inputs.push_back({"--obstacles", a.collision.obstacles});
+  if (const Status s = CheckOutputs({{"--out", a.out}, {"--report", a.report}, {"--path-out", a.path_out}}, inputs);
+      !s.ok()) {
+    return ReportError(s);
+  }
   auto loaded = LoadRobotFor(a.robot, a.limits);
   if (!loaded.ok()) return ReportError(loaded.status());
   // The paper's baselines time-scale with constant-acceleration segments: they cannot hold jerk limits.
@@ -147,8 +161,6 @@ int RunSolve(const SolveArgs& a) {
   if (!model.ok()) return ReportError(model.status());
   auto targets = ReadTargets(a, **model);
   if (!targets.ok()) return ReportError(targets.status());
-  // A wrong format is refused before any solving.
-  if (auto format = ParseTrajectoryFormat(a.format); !format.ok()) return ReportError(format.status());
   if (a.tempo == "sketch" && a.method != "decoupled") {
     if (time_aware) {
       return ReportError(InvalidInput("--tempo sketch works with --method decoupled only: the sketch's own pace has no "
@@ -183,10 +195,8 @@ int RunSolve(const SolveArgs& a) {
   if (!a.quiet) PrintSummary(**model, OfFullLimits(result->metrics, a.limit_scale));
   PrintWarnings(collision_warnings);
   PrintWarnings(result->metrics.warnings);
-  if (const int code = WriteSideFiles(a, **model, result->metrics, &result->trajectory.path); code != kExitOk) {
-    return code;
-  }
-  return WriteExport(ExportSamples(**model, result->trajectory, result->metrics, a.Export()), a.out, a.format);
+  return WriteOutputs(a, **model, result->metrics, &result->trajectory.path,
+                      ExportSamples(**model, result->trajectory, result->metrics, a.Export()));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
+#include "io/collision_io.hpp"
 #include "core/file_util.hpp"
 #include "core/text.hpp"
 #include "io/mesh_loader.hpp"
@@ -114,6 +115,20 @@ Status ValidateOne(const std::string& path, const std::string& forced_kind, cons
   if (kind == "obstacles") {
     auto o = ReadObstaclesFile(path);
     if (!o.ok()) return o.status();
+    if (!a.robot.empty()) {
+      // Placed around the robot: names that are the robot's own, and a robot
+      // inside an obstacle (no pose keeps clear of it), are what solve refuses.
+      auto m = robot();
+      if (!m.ok()) return m.status();
+      std::vector<std::string> warnings;
+      auto world = LoadCollisionWorld(**m, *o, CollisionOptions{}, &warnings);
+      if (!world.ok()) return world.status();
+      if (*world && !(*world)->always_colliding().empty()) {
+        std::string names;
+        for (const std::string& pair : (*world)->always_colliding()) names += (names.empty() ? "" : ", ") + pair;
+        return Status(StatusCode::kInfeasible, path + ": collides in every pose of the robot: " + Ellipsize(names, 300));
+      }
+    }
     std::printf("%s: ok (%zu obstacles)\n", path.c_str(), o->obstacles.size());
     return Status::Ok();
   }

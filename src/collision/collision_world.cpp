@@ -6,6 +6,7 @@
 #include <random>
 #include <set>
 
+#include "core/text.hpp"
 #include "robot/kinematics.hpp"
 
 namespace sketchmimic {
@@ -46,43 +47,83 @@ Expected<CollisionWorld> CollisionWorld::Create(const RobotModel& model, const s
     world.objects_.push_back(std::move(*object));
   }
   const int num_links = static_cast<int>(world.objects_.size());
-  if (options.obstacles) {
-    for (const Obstacle& obstacle : obstacles.obstacles) {
-      auto object = MakeObject(obstacle.name, -1, 0, {obstacle.shape});
-      if (!object.ok()) return object.status();
-      world.objects_.push_back(std::move(*object));
+  const std::string source = obstacles.source_path.empty() ? std::string("obstacles") : obstacles.source_path;
+  world.support_.assign(num_links, false);
+  for (const Obstacle& obstacle : obstacles.obstacles) {
+    // A skipped pair is a pair of things, never of names: an obstacle named
+    // like a link would take that link's skipped pairs and allowed contacts.
+    if (model.FindLink(obstacle.name)) {
+      return InvalidInput(source + ": obstacle '" + Ellipsize(obstacle.name) + "' has the name of a link of robot '" +
+                          model.name() + "': give it another name");
     }
+    if (!options.obstacles) continue;
+    auto object = MakeObject(obstacle.name, -1, 0, {obstacle.shape});
+    if (!object.ok()) return object.status();
+    world.objects_.push_back(std::move(*object));
+    world.support_.push_back(obstacle.support);
   }
-  std::set<std::pair<std::string, std::string>> skip;
-  for (const DisabledPair& pair : disabled.disabled) skip.insert(Key(pair.link_a, pair.link_b));
+  const auto find = [&](const std::string& name) {
+    for (size_t o = 0; o < world.objects_.size(); ++o) {
+      if (world.objects_[o].name == name) return static_cast<int>(o);
+    }
+    return -1;
+  };
+  std::set<std::pair<std::string, std::string>> self_skip;  // link names: NAME.collision.json's pairs
+  std::map<std::pair<std::string, std::string>, std::string> self_reason;
+  for (const DisabledPair& pair : disabled.disabled) {
+    self_skip.insert(Key(pair.link_a, pair.link_b));
+    self_reason[Key(pair.link_a, pair.link_b)] = pair.reason;
+  }
+  std::set<std::pair<int, int>> allowed;  // objects
   for (const DisabledPair& pair : options.allowed) {
-    for (const std::string* name : {&pair.link_a, &pair.link_b}) {
-      const bool known = std::any_of(world.objects_.begin(), world.objects_.end(),
-                                     [&](const Object& o) { return o.name == *name; }) ||
-                         std::any_of(obstacles.obstacles.begin(), obstacles.obstacles.end(),
-                                     [&](const Obstacle& o) { return o.name == *name; });
-      if (!known) {
-        return InvalidInput("allowed contact " + pair.link_a + " / " + pair.link_b + ": no link with collision geometry or obstacle is named '" + *name + "'");
+    int ends[2];
+    for (int side = 0; side < 2; ++side) {
+      const std::string& name = side == 0 ? pair.link_a : pair.link_b;
+      ends[side] = find(name);
+      const bool obstacle = std::any_of(obstacles.obstacles.begin(), obstacles.obstacles.end(),
+                                        [&](const Obstacle& o) { return o.name == name; });
+      if (ends[side] < 0 && !obstacle) {
+        return InvalidInput("allowed contact " + Ellipsize(pair.link_a) + " / " + Ellipsize(pair.link_b) +
+                            ": no link with collision geometry or obstacle is named '" + Ellipsize(name) + "'");
       }
     }
-    skip.insert(Key(pair.link_a, pair.link_b));
+    if (pair.link_a == pair.link_b) {
+      return InvalidInput("allowed contact " + Ellipsize(pair.link_a) + " / " + Ellipsize(pair.link_b) +
+                          ": names one thing twice (a contact is between two links or a link and an obstacle)");
+    }
+    if (ends[0] >= 0 && ends[1] >= 0) allowed.insert(std::minmax(ends[0], ends[1]));
   }
+  const auto skip = [&world](int a, int b, const std::string& reason) {
+    world.skipped_.push_back({world.objects_[a].name, world.objects_[b].name, reason});
+  };
   for (int a = 0; a < num_links; ++a) {
     const Object& oa = world.objects_[a];
     if (options.self) {
       for (int b = a + 1; b < num_links; ++b) {
         const Object& ob = world.objects_[b];
-        if (oa.body == ob.body || skip.count(Key(oa.name, ob.name))) continue;
+        if (oa.body == ob.body) {
+          skip(a, b, "same body");
+        } else if (self_skip.count(Key(oa.name, ob.name))) {
+          skip(a, b, self_reason[Key(oa.name, ob.name)]);
+        } else if (allowed.count({a, b})) {
+          skip(a, b, "scene");
+        } else {
+          world.pairs_.push_back({a, b});
+        }
+      }
+    }
+    // Links fixed to the world too: a pillar through the base collides in every pose.
+    for (int b = num_links; b < static_cast<int>(world.objects_.size()); ++b) {
+      if (allowed.count({a, b})) {
+        skip(a, b, "scene");
+      } else {
         world.pairs_.push_back({a, b});
       }
     }
-    if (oa.body == 0) continue;  // fixed to the world: no motion changes its distance to an obstacle
-    for (int b = num_links; b < static_cast<int>(world.objects_.size()); ++b) {
-      if (!skip.count(Key(oa.name, world.objects_[b].name))) world.pairs_.push_back({a, b});
-    }
   }
   world.Index();
-  if (options.margin > 0.0) world.DropAlwaysNear(model);  // at 0 the pair sampler decides (collision_pairs.cpp)
+  SM_RETURN_IF_ERROR(world.DropSupported(model));
+  world.DropAlwaysNear(model);
   return world;
 }
 
@@ -109,10 +150,22 @@ void CollisionWorld::DropAlwaysNear(const RobotModel& model) {
       if (Distance(poses, static_cast<int>(p)).distance < options_.margin) ++near[p];
     }
   }
+  // Links built closer than the margin are the robot's own business: not
+  // checked (at margin 0 the pair sampler decides, collision_pairs.cpp). An
+  // obstacle that close in every pose is a collision nothing can avoid: kept,
+  // and named up front.
   std::vector<Pair> kept;
   for (size_t p = 0; p < pairs_.size(); ++p) {
-    if (near[p] == kSamples) {
+    const bool obstacle = objects_[pairs_[p].b].link < 0;
+    const bool always = near[p] == kSamples;
+    if (always && obstacle && support_[pairs_[p].b]) {  // mounted on what the robot stands on
+      skipped_.push_back({objects_[pairs_[p].a].name, objects_[pairs_[p].b].name, "support"});
+    } else if (always && obstacle) {
+      always_colliding_.push_back(PairName(static_cast<int>(p)));
+      kept.push_back(pairs_[p]);
+    } else if (always && options_.margin > 0.0) {
       always_near_.push_back(PairName(static_cast<int>(p)));
+      skipped_.push_back({objects_[pairs_[p].a].name, objects_[pairs_[p].b].name, "always near"});
     } else {
       kept.push_back(pairs_[p]);
     }
@@ -123,6 +176,7 @@ void CollisionWorld::DropAlwaysNear(const RobotModel& model) {
 Obstacle FloorObstacle(const RobotModel& model, const std::vector<LinkShapes>& links) {
   Obstacle floor;
   floor.name = "floor";
+  floor.support = true;
   floor.shape.kind = Kind::kPlane;
   const Eigen::Vector3d g = model.gravity();
   floor.shape.normal = g.norm() > 0 ? Eigen::Vector3d(-g.normalized()) : Eigen::Vector3d::UnitZ();
@@ -147,23 +201,28 @@ Obstacle FloorObstacle(const RobotModel& model, const std::vector<LinkShapes>& l
   return floor;
 }
 
-std::vector<std::string> LinksOnFloor(const RobotModel& model, const std::vector<LinkShapes>& links,
-                                      const Obstacle& floor, double margin) {
-  std::vector<std::string> out;
+Status CollisionWorld::DropSupported(const RobotModel& model) {
+  if (std::none_of(support_.begin(), support_.end(), [](bool b) { return b; })) return Status::Ok();
   RobotData data(model);
-  if (!ForwardKinematics(model, data, model.NeutralConfiguration()).ok()) return out;
-  for (const LinkShapes& link : links) {
-    const Link& l = model.links()[link.link];
-    if (l.body == 0) continue;
-    for (const CollisionShape& shape : link.shapes) {
-      if (shape.kind == Kind::kPlane) continue;
-      if (PlaneDistance(shape, LinkPose(model, data, link.link) * shape.frame_from_shape, floor.shape).distance < margin) {
-        out.push_back(l.name);
-        break;
-      }
+  SM_RETURN_IF_ERROR(ForwardKinematics(model, data, model.NeutralConfiguration()));
+  std::vector<Transform> poses;
+  ShapePoses(model, data, &poses);
+  std::vector<Pair> kept;
+  for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
+    const Pair& pair = pairs_[p];
+    // Fixed to the world within the margin (a base mounted on it, or sunk
+    // into it), or resting on it in the neutral pose (a humanoid's feet: no
+    // deeper than the margin; a link buried in it is a collision).
+    const double d = support_[pair.b] ? Distance(poses, p).distance : 1e300;
+    const bool fixed = objects_[pair.a].body == 0;
+    if (d < options_.margin && (fixed || d > -std::max(options_.margin, 1e-3))) {
+      skipped_.push_back({objects_[pair.a].name, objects_[pair.b].name, "support"});
+    } else {
+      kept.push_back(pair);
     }
   }
-  return out;
+  pairs_ = std::move(kept);
+  return Status::Ok();
 }
 
 std::string CollisionWorld::PairName(int pair) const {
@@ -220,9 +279,14 @@ PairDistance CollisionWorld::Distance(const std::vector<Transform>& poses, int p
   for (size_t i = 0; i < a.shapes.size(); ++i) {
     const Transform& pa = poses[shape_offset_[oa] + i];
     for (size_t j = 0; j < b.shapes.size(); ++j) {
-      const ShapeDistance d = b.shapes[j].kind == Kind::kPlane
-                                  ? PlaneDistance(a.shapes[i], pa, b.shapes[j])
-                                  : FclDistance(*a.fcl[i], pa, *b.fcl[j], poses[shape_offset_[ob] + j]);
+      ShapeDistance d;
+      if (b.shapes[j].kind == Kind::kPlane) {
+        d = PlaneDistance(a.shapes[i], pa, b.shapes[j]);
+      } else {
+        const Transform& pb = poses[shape_offset_[ob] + j];
+        d = FclDistance(*a.fcl[i], pa, *b.fcl[j], pb);
+        if (d.distance <= 0.0) d = RefineOverlap(a.shapes[i], pa, b.shapes[j], pb, d);
+      }
       if (d.distance < best.distance) {
         best.distance = d.distance;
         best.point_a = d.point_a;

@@ -53,21 +53,35 @@ class CollisionWorld {
 
   /// Robot objects from `links` (see RobotCollisionShapes), obstacles from
   /// `obstacles`; pairs: every two links on different bodies that `disabled`
-  /// does not list (when options.self), every moving link against every
-  /// obstacle (when options.obstacles), but the contacts options.allowed
-  /// names and the pairs within the margin at each of 200 random
-  /// configurations (always_near: a link mounted on the floor, two links
-  /// built closer together than the margin). `disabled` is checked against
-  /// the robot (CheckCollisionPairs); an allowed contact naming no link or
-  /// obstacle is an error.
+  /// does not list and that are not within the margin at each of 200 random
+  /// configurations (always_near: links built closer together than the
+  /// margin) (when options.self), and every link, moving or fixed, against
+  /// every obstacle (when options.obstacles), but the contacts
+  /// options.allowed names and the links a support obstacle holds: links
+  /// fixed to the world within the margin of it, links within the margin in
+  /// every sampled configuration (mounted on it), and links resting on it in
+  /// the neutral pose (within the margin, no deeper). An obstacle is never skipped for
+  /// being near in every pose: a robot inside a box collides. `disabled` is
+  /// checked against the robot (CheckCollisionPairs); an allowed contact
+  /// naming no link or obstacle, or naming one thing twice, and an obstacle
+  /// with the name of a link, are errors.
   static Expected<CollisionWorld> Create(const RobotModel& model, const std::vector<LinkShapes>& links,
                                          const ObstacleSet& obstacles, const CollisionPairs& disabled,
                                          const CollisionOptions& options);
 
   bool empty() const { return pairs_.empty(); }
-  /// Pairs left out because they are within the margin at every sampled
-  /// configuration: "link1 / floor", "pelvis / right_hip_roll_link".
+  /// Link pairs left out because they are within the margin at every sampled
+  /// configuration: "pelvis / right_hip_roll_link".
   const std::vector<std::string>& always_near() const { return always_near_; }
+  /// Link / obstacle pairs closer than the margin in every one of 200 random
+  /// configurations (a robot inside a box, a pillar through its base):
+  /// checked, and no motion can keep them clear.
+  const std::vector<std::string>& always_colliding() const { return always_colliding_; }
+  /// Every pair of objects that is not checked, and why: "same body",
+  /// NAME.collision.json's reasons ("adjacent", "default", "always",
+  /// "never", "user"), "scene" (an allowed contact), "support" (a link
+  /// resting on a support obstacle), "always near" (see always_near).
+  const std::vector<DisabledPair>& skipped() const { return skipped_; }
   const CollisionOptions& options() const { return options_; }
   const std::vector<Object>& objects() const { return objects_; }
   const std::vector<Pair>& pairs() const { return pairs_; }
@@ -97,26 +111,26 @@ class CollisionWorld {
  private:
   void Index();
   void DropAlwaysNear(const RobotModel& model);
+  Status DropSupported(const RobotModel& model);
 
   CollisionOptions options_;
   std::vector<Object> objects_;
   std::vector<Pair> pairs_;
   std::vector<std::string> always_near_;
+  std::vector<std::string> always_colliding_;
+  std::vector<DisabledPair> skipped_;
+  std::vector<bool> support_;       ///< Per object: an obstacle the robot stands on (Obstacle::support).
   std::vector<int> shape_offset_;   ///< First shape of each object in a pose list (and the total at the end).
   std::vector<double> bound_;       ///< Bounding radius per shape, same order.
 };
 
-/// The floor: a plane named "floor" perpendicular to gravity (free above; +z
+/// The floor: a support plane named "floor" perpendicular to gravity (free above; +z
 /// without gravity) under the robot: through the lowest point of the
 /// collision shapes fixed to the world (the base an arm stands on) or of the
 /// robot in its neutral pose, whichever is lower (a humanoid fixed at its
 /// pelvis stands on its feet), or through the root frame's origin when the
 /// robot has no shapes.
 Obstacle FloorObstacle(const RobotModel& model, const std::vector<LinkShapes>& links);
-/// Moving links within `margin` of `floor` in the neutral pose (the feet a
-/// robot stands on).
-std::vector<std::string> LinksOnFloor(const RobotModel& model, const std::vector<LinkShapes>& links,
-                                      const Obstacle& floor, double margin);
 
 /// Checks that the pairs were made for `model` (when they name a robot) and
 /// name only its links; the message names the file and the link.

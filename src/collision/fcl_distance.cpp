@@ -5,6 +5,8 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace sketchmimic {
 
@@ -130,6 +132,42 @@ ShapeDistance FclDistance(const FclGeometry& a, const Transform& world_from_a, c
     out.point_b = c.pos - 0.5 * c.penetration_depth * c.normal;
   }
   return out;
+}
+
+ShapeDistance RefineOverlap(const CollisionShape& a, const Transform& world_from_a, const CollisionShape& b,
+                            const Transform& world_from_b, const ShapeDistance& estimate) {
+  if (estimate.distance > 0.0) return estimate;
+  ShapeDistance best = estimate;
+  // MPR found no contact where GJK found no gap: the depth is not known yet.
+  double best_depth = estimate.distance < 0.0 ? -estimate.distance : std::numeric_limits<double>::infinity();
+  // Support point in world direction u of a posed shape.
+  const auto support = [](const CollisionShape& shape, const Transform& pose, const Eigen::Vector3d& u) {
+    return Eigen::Vector3d(pose * Support(shape, pose.rotation.transpose() * u));
+  };
+  std::vector<Eigen::Vector3d> directions = {estimate.normal, world_from_a.translation - world_from_b.translation};
+  for (int axis = 0; axis < 3; ++axis) {
+    directions.push_back(Eigen::Vector3d::Unit(axis));
+    directions.push_back(world_from_a.rotation.col(axis));
+    directions.push_back(world_from_b.rotation.col(axis));
+  }
+  for (Eigen::Vector3d u : directions) {
+    if (!(u.norm() > 1e-12)) continue;
+    u.normalize();
+    for (const double sign : {1.0, -1.0}) {
+      const Eigen::Vector3d dir = sign * u;
+      // Moving a by depth along dir puts its lowest point (along dir) past b's highest.
+      const Eigen::Vector3d deepest_a = support(a, world_from_a, -dir), farthest_b = support(b, world_from_b, dir);
+      const double depth = std::max(0.0, dir.dot(farthest_b - deepest_a));
+      if (depth < best_depth) {
+        best_depth = depth;
+        best.distance = -depth;
+        best.normal = dir;
+        best.point_a = deepest_a;
+        best.point_b = deepest_a + depth * dir;
+      }
+    }
+  }
+  return best;
 }
 
 ShapeDistance PlaneDistance(const CollisionShape& shape, const Transform& world_from_shape,

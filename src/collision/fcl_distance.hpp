@@ -31,6 +31,16 @@ Expected<std::shared_ptr<const FclGeometry>> MakeFclGeometry(const CollisionShap
 ShapeDistance FclDistance(const FclGeometry& a, const Transform& world_from_a, const FclGeometry& b,
                           const Transform& world_from_b);
 
+/// An overlap's depth as the shortest translation of a that separates it from
+/// b along any of a few directions: the estimate's normal, the world axes,
+/// each shape's own axes and the line between their centres. Each is a true
+/// separating translation, so the depth is never less than the exact one and
+/// never more than the thinner shape is wide along it (MPR's own depth can be
+/// several times either: 672 mm for a 0.1 m box). `estimate` (from
+/// FclDistance, distance <= 0) is returned when it is shallower.
+ShapeDistance RefineOverlap(const CollisionShape& a, const Transform& world_from_a, const CollisionShape& b,
+                            const Transform& world_from_b, const ShapeDistance& estimate);
+
 /// Signed distance of a bounded shape (posed by world_from_shape) to the free
 /// side of a plane (normal . p >= offset): exact, from the shape's support
 /// point in the direction -normal. point_b is that point projected on the plane.

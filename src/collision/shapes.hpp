@@ -41,6 +41,12 @@ struct Obstacle {
   CollisionShape shape;
   std::string mesh_file;                      ///< Mesh obstacles: the file as written.
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
+  /// The robot stands on it or is mounted on it (a floor, a table): links
+  /// mounted on it (fixed to the world, or within the margin in every pose)
+  /// and links resting on it in the neutral pose may touch it
+  /// (CollisionWorld::Create). Every other contact with an obstacle is a
+  /// collision unless allowed by name.
+  bool support = false;
   bool operator==(const Obstacle& other) const = default;
 };
 

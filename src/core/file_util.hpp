@@ -12,9 +12,21 @@ namespace sketchmimic {
 Expected<std::string> ReadFile(const std::string& path, size_t max_bytes = size_t(1) << 30);
 
 /// Writes a file atomically: the content goes to a temporary file in the same
-/// folder, is flushed to disk, and is renamed over the target. A reader never
-/// sees a half-written file and a failed write leaves the old file intact.
+/// folder, is flushed to disk, and is renamed over the target (keeping its
+/// permissions). A reader never sees a half-written file and a failed write
+/// leaves the old file intact. Only regular files are replaced: a symlink is
+/// written through to the file it names, a character device (/dev/null, a
+/// terminal) or a FIFO is streamed into, a block device or socket is refused.
 Status WriteFileAtomic(const std::string& path, const std::string& content);
+
+/// Makes SIGINT, SIGTERM, SIGHUP and SIGPIPE remove the temporary files of
+/// writes in progress before the process dies (the CLI and the editor call it
+/// once at start).
+void InstallTemporaryFileCleanup();
+
+/// Whether two paths name the same file (through links; by their resolved
+/// paths when either does not exist yet).
+bool SameFile(const std::string& a, const std::string& b);
 
 /// Directory part of a path ("." if none).
 std::string DirectoryOf(const std::string& path);

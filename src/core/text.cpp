@@ -25,6 +25,19 @@ std::string StrFormat(const char* format, ...) {
 
 std::string FormatNumber(double value) { return StrFormat("%.10g", value); }
 
+std::string Ellipsize(const std::string& text, size_t max_bytes) {
+  std::string out = text;
+  if (out.size() > max_bytes) {
+    size_t cut = max_bytes;
+    while (cut > 0 && (static_cast<unsigned char>(out[cut]) & 0xC0) == 0x80) --cut;  // not inside a character
+    out = out.substr(0, cut) + "... (" + std::to_string(text.size()) + " bytes)";
+  }
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  }
+  return out;
+}
+
 bool EndsWith(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }

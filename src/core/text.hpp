@@ -12,6 +12,11 @@ std::string StrFormat(const char* format, ...) __attribute__((format(printf, 1, 
 /// ("%.10g"), "inf"/"-inf"/"nan" for non-finite values.
 std::string FormatNumber(double value);
 
+/// `text` for quoting in a message: at most `max_bytes` of it (cut at a
+/// UTF-8 character boundary, then "... (N bytes)"), control characters shown
+/// as '?', so that a value pasted from a 100 MB file stays one short line.
+std::string Ellipsize(const std::string& text, size_t max_bytes = 80);
+
 /// True if `text` ends with `suffix`.
 bool EndsWith(const std::string& text, const std::string& suffix);
 

@@ -78,14 +78,9 @@ Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotM
   if (!c.floor && !floor_obstacle) {  // contacts with a floor switched off are kept for when it is back
     std::erase_if(options.allowed, [](const DisabledPair& p) { return p.link_a == "floor" || p.link_b == "floor"; });
   }
-  if (c.floor) {
-    obstacles.obstacles.push_back(FloorObstacle(model, shapes));
-    // Links on the floor in the neutral pose stand on it (a humanoid's feet):
-    // they may touch it.
-    for (const std::string& link : LinksOnFloor(model, shapes, obstacles.obstacles.back(), c.margin)) {
-      options.allowed.push_back({link, "floor", "scene"});
-    }
-  }
+  // The floor supports the robot: links on it in the neutral pose (the base,
+  // a humanoid's feet) may touch it.
+  if (c.floor) obstacles.obstacles.push_back(FloorObstacle(model, shapes));
   obstacles.obstacles.insert(obstacles.obstacles.end(), c.obstacles.begin(), c.obstacles.end());
   auto world = CollisionWorld::Create(model, shapes, obstacles, c.self ? pairs : CollisionPairs{}, options);
   if (!world.ok()) return world.status();

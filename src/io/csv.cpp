@@ -33,7 +33,8 @@ std::vector<std::string> Split(const std::string& line) {
 Expected<CsvTable> ParseCsv(const std::string& text, const std::string& source) {
   CsvTable table;
   if (text.find('\0') != std::string::npos) return InvalidInput(source + ": binary data, expected CSV text");
-  size_t pos = 0;
+  // A UTF-8 byte order mark (spreadsheets write one) is not part of the header.
+  size_t pos = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   int line_number = 0;
   bool have_header = false;
   while (pos <= text.size()) {

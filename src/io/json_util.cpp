@@ -4,6 +4,8 @@
 #include <set>
 #include <vector>
 
+#include "core/text.hpp"
+
 namespace sketchmimic {
 
 namespace {
@@ -18,8 +20,32 @@ bool IsFreeTextKey(const std::string& key) {
 }
 
 std::string ShownJson(const nlohmann::json& value) {
+  // A big container is summarized rather than written out whole.
+  if ((value.is_array() || value.is_object()) && value.size() > 16) {
+    return std::string(value.is_array() ? "an array of " : "an object of ") + std::to_string(value.size()) +
+           (value.is_array() ? " values" : " keys");
+  }
+  if (value.is_string() && value.get_ref<const std::string&>().size() > 200) {
+    return "\"" + Ellipsize(value.get_ref<const std::string&>(), 50) + "\"";
+  }
   const std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return text.size() <= 60 ? text : text.substr(0, 57) + "...";
+}
+
+Expected<long long> JsonInteger(const nlohmann::json& value, const std::string& where, long long min, long long max) {
+  const auto refuse = [&] {
+    return InvalidInput(where + ": expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
+                        "], got " + ShownJson(value));
+  };
+  if (value.is_number_unsigned()) {
+    const auto v = value.get<unsigned long long>();
+    if (v > static_cast<unsigned long long>(max)) return refuse();
+    return static_cast<long long>(v);
+  }
+  if (!value.is_number_integer()) return refuse();
+  const auto v = value.get<long long>();
+  if (v < min || v > max) return refuse();
+  return v;
 }
 
 bool IsOneLineName(const nlohmann::json& value, size_t max_chars) {
@@ -59,7 +85,7 @@ Expected<nlohmann::json> ParseJson(const std::string& text, const std::string& s
   };
   try {
     json doc = json::parse(text, callback);
-    if (!duplicate.empty()) return InvalidInput(source + ": duplicate key \"" + duplicate + "\"");
+    if (!duplicate.empty()) return InvalidInput(source + ": duplicate key \"" + Ellipsize(duplicate) + "\"");
     return doc;
   } catch (const TooDeep&) {
     return InvalidInput(source + ": nested deeper than the reader's limit of " + std::to_string(max_depth) + " levels");

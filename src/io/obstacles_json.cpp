@@ -48,7 +48,7 @@ std::string KeysOf(const TypeSpec& type) {
   for (const auto* list : {&type.required, &type.optional}) {
     for (const std::string& k : *list) keys += ", " + k;
   }
-  return keys;
+  return keys + ", support";
 }
 
 Status Problem(const std::string& where, const std::string& problem) { return InvalidInput(where + ": " + problem); }
@@ -174,7 +174,7 @@ Expected<Obstacle> ParseEntry(const json& e, size_t index, const std::string& so
   }
   for (auto it = e.begin(); it != e.end(); ++it) {
     const std::string& key = it.key();
-    const bool known = key == "name" || key == "type" || IsFreeTextKey(key) ||
+    const bool known = key == "name" || key == "type" || key == "support" || IsFreeTextKey(key) ||
                        std::count(type->required.begin(), type->required.end(), key) ||
                        std::count(type->optional.begin(), type->optional.end(), key);
     if (!known) return Problem(where, "unknown key " + ShownJson(key) + " (" + KeysOf(*type) + ")");
@@ -189,6 +189,12 @@ Expected<Obstacle> ParseEntry(const json& e, size_t index, const std::string& so
     auto v = Triple(e[key], where, key, false);
     if (!v.ok()) return v.status();
     *target = *v;
+  }
+  if (e.contains("support")) {
+    if (!e["support"].is_boolean()) {
+      return Problem(where, "\"support\" must be true or false (the robot stands on it), got " + ShownJson(e["support"]));
+    }
+    obstacle.support = e["support"].get<bool>();
   }
   auto shape = EntryShape(e, *type, where, base_dir, obstacle);
   if (!shape.ok()) return shape.status();
@@ -245,6 +251,7 @@ json ObstaclesToJson(const std::vector<Obstacle>& obstacles) {
   for (const Obstacle& o : obstacles) {
     const CollisionShape& s = o.shape;
     json e = {{"name", o.name}, {"type", TypeName(s.kind)}};
+    if (o.support) e["support"] = true;
     switch (s.kind) {
       case Kind::kPlane:
         e["normal"] = Array3(s.normal);

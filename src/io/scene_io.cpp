@@ -1,11 +1,13 @@
 #include "io/obstacles_json.hpp"
 #include "io/scene_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "core/file_util.hpp"
 #include "core/guard.hpp"
+#include "core/text.hpp"
 #include "io/json_util.hpp"
 #include "io/robot_loader.hpp"
 
@@ -19,10 +21,17 @@ Status Field(const std::string& source, const std::string& field, const std::str
   return InvalidInput(source + ": " + field + ": " + problem);
 }
 
-Expected<double> Number(const json& j, const std::string& source, const std::string& field) {
-  if (!j.is_number()) return Field(source, field, "expected a number, got " + j.dump().substr(0, 40));
+// Numbers that reach geometry or timing stay within 10 km (10^4), like sketch positions.
+constexpr double kMaxMagnitude = 1e4;
+
+Expected<double> Number(const json& j, const std::string& source, const std::string& field,
+                        double max_magnitude = kMaxMagnitude) {
+  if (!j.is_number()) return Field(source, field, "expected a number, got " + ShownJson(j));
   const double v = j.get<double>();
   if (!std::isfinite(v)) return Field(source, field, "must be finite");
+  if (std::abs(v) > max_magnitude) {
+    return Field(source, field, FormatNumber(v) + " is out of range (|v| <= " + FormatNumber(max_magnitude) + ")");
+  }
   return v;
 }
 
@@ -50,8 +59,35 @@ Status LoadSceneRobot(const std::string& source, const std::vector<std::string>&
   scene.model = *robot;
   for (size_t i = 0; i < links.size(); ++i) {
     const auto link = scene.model->FindLink(links[i]);
-    if (!link) return InvalidInput(source + ": points[" + std::to_string(i) + "]: point on unknown link '" + links[i] + "'");
+    if (!link) {
+      return InvalidInput(source + ": points[" + std::to_string(i) + "]: point on unknown link '" + Ellipsize(links[i]) +
+                          "'");
+    }
     scene.points[i].point.link = *link;
+  }
+  // Allowed contacts name links or the scene's obstacles (or its floor), as
+  // the CLI's --allow-contact must; obstacles never take a link's name.
+  if (!scene.collision) return Status::Ok();
+  const SceneCollision& c = *scene.collision;
+  for (const Obstacle& o : c.obstacles) {
+    if (scene.model->FindLink(o.name)) {
+      return InvalidInput(source + ": collision.obstacles: obstacle '" + Ellipsize(o.name) +
+                          "' has the name of a link of robot '" + scene.model->name() + "': give it another name");
+    }
+  }
+  for (size_t i = 0; i < c.allowed.size(); ++i) {
+    const DisabledPair& pair = c.allowed[i];
+    const std::string field = "collision.allow[" + std::to_string(i) + "]";
+    if (pair.link_a == pair.link_b) return Field(source, field, "names '" + Ellipsize(pair.link_a) + "' twice");
+    for (const std::string* name : {&pair.link_a, &pair.link_b}) {
+      const bool known = scene.model->FindLink(*name) || *name == "floor" ||
+                         std::any_of(c.obstacles.begin(), c.obstacles.end(),
+                                     [&](const Obstacle& o) { return o.name == *name; });
+      if (!known) {
+        return Field(source, field, "robot '" + scene.model->name() + "' has no link and the scene no obstacle named '" +
+                                        Ellipsize(*name) + "'");
+      }
+    }
   }
   return Status::Ok();
 }
@@ -71,7 +107,7 @@ Status ParsePoint(const json& p, const std::string& source, const std::string& f
     point.point.offset = *o;
   }
   if (p.contains("weight")) {
-    auto w = Number(p["weight"], source, f + ".weight");
+    auto w = Number(p["weight"], source, f + ".weight", 1e6);
     if (!w.ok()) return w.status();
     if (*w < 0.0) return Field(source, f + ".weight", "must be >= 0");
     point.weight = *w;
@@ -85,7 +121,7 @@ Status ParsePoint(const json& p, const std::string& source, const std::string& f
     if (!s[k].is_array() || s[k].size() != 4) return Field(source, sf, "expected [t, x, y, z]");
     double v[4];
     for (int c = 0; c < 4; ++c) {
-      auto x = Number(s[k][c], source, sf);
+      auto x = Number(s[k][c], source, sf, 1e300);  // ValidateSketch bounds times and positions
       if (!x.ok()) return x.status();
       v[c] = *x;
     }
@@ -101,18 +137,18 @@ Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
   for (auto [key, target] : {std::pair<const char*, double*>{"alpha", &scene.alpha}, {"beta", &scene.beta},
                              {"gamma", &scene.gamma}}) {
     if (!s.contains(key)) continue;
-    auto v = Number(s[key], source, std::string("solver.") + key);
+    auto v = Number(s[key], source, std::string("solver.") + key, 1e12);
     if (!v.ok()) return v.status();
     if (*v < 0.0) return Field(source, std::string("solver.") + key, "must be >= 0");
     *target = *v;
   }
   if (s.contains("control_points")) {
-    const bool automatic = s["control_points"].is_number_integer() && s["control_points"].get<int>() == 0;
-    if (!automatic && (!s["control_points"].is_number_integer() || s["control_points"].get<int>() < 4 ||
-                       s["control_points"].get<int>() > 1000)) {
-      return Field(source, "solver.control_points", "expected 0 (automatic) or an integer in [4, 1000]");
+    auto k = JsonInteger(s["control_points"], source + ": solver.control_points", 0, 1000);
+    if (!k.ok() || (*k != 0 && *k < 4)) {
+      return Field(source, "solver.control_points",
+                   "expected 0 (automatic) or an integer in [4, 1000], got " + ShownJson(s["control_points"]));
     }
-    scene.control_points = s["control_points"].get<int>();
+    scene.control_points = static_cast<int>(*k);
   }
   if (s.contains("limit_scale")) {
     auto v = Number(s["limit_scale"], source, "solver.limit_scale");
@@ -197,7 +233,7 @@ Expected<SceneCamera> ParseCamera(const json& c, const std::string& source) {
   for (auto [key, target] : {std::pair<const char*, double*>{"distance", &camera.distance}, {"yaw", &camera.yaw},
                              {"pitch", &camera.pitch}}) {
     if (!c.contains(key)) continue;
-    auto v = Number(c[key], source, std::string("camera.") + key);
+    auto v = Number(c[key], source, std::string("camera.") + key, std::string(key) == "distance" ? 1e5 : 1e3);
     if (!v.ok()) return v.status();
     *target = *v;
   }
@@ -225,7 +261,7 @@ Expected<SceneResult> ParseResult(const json& r, const std::string& source) {
   if (result.scaling.size() < 3) return Field(source, "result.scaling", "needs at least 3 nodes");
   const std::string kind = r.contains("kind") && r["kind"].is_string() ? r["kind"].get<std::string>() : "";
   if (r.contains("kind") && kind != "smooth" && kind != "piecewise_linear") {
-    return Field(source, "result.kind", "expected \"smooth\" or \"piecewise_linear\", got " + r["kind"].dump());
+    return Field(source, "result.kind", "expected \"smooth\" or \"piecewise_linear\", got " + ShownJson(r["kind"]));
   }
   if (kind == "smooth") {
     try {
@@ -252,11 +288,12 @@ Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::
   nlohmann::json doc = std::move(parsed).value();
   if (!doc.is_object()) return InvalidInput(source + ": expected a JSON object");
   if (doc.contains("format") && doc["format"] != "sketchmimic-scene") {
-    return Field(source, "format", "expected \"sketchmimic-scene\", got " + doc["format"].dump());
+    return Field(source, "format", "expected \"sketchmimic-scene\", got " + ShownJson(doc["format"]));
   }
   SceneFile scene;
-  if (!doc.contains("robot") || !doc["robot"].is_string() || doc["robot"].get<std::string>().empty()) {
-    return Field(source, "robot", "missing (path of the robot's URDF)");
+  if (!doc.contains("robot")) return Field(source, "robot", "missing (path of the robot's URDF)");
+  if (!doc["robot"].is_string() || doc["robot"].get<std::string>().empty()) {
+    return Field(source, "robot", "expected the path of the robot's URDF, got " + ShownJson(doc["robot"]));
   }
   scene.robot = doc["robot"].get<std::string>();
   scene.robot_resolved = Resolve(scene.robot, base_dir);

@@ -1,6 +1,7 @@
 #include "io/trajectory_io.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -16,10 +17,12 @@ namespace {
 
 constexpr double kMaxTrajectorySeconds = 86400.0;
 
+// The shortest text that reads back as the same double: the file holds
+// exactly the samples that were certified.
 std::string Num(double v) {
   char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.10g", v);
-  return buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  return std::string(buffer, result.ptr);
 }
 
 }  // namespace
@@ -154,23 +157,42 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
       }
       (*target)[*dof] = c;
     }
-    bool any = false;
+    // Positions for some joints; velocities and accelerations for every one of
+    // them or for none (then the check derives them from the positions).
+    bool any = false, some_qd = false, some_qdd = false;
     for (int j = 0; j < n; ++j) {
-      if (col_q[j] >= 0) {
-        any = true;
-        if (col_qd[j] < 0 || col_qdd[j] < 0) {
-          return InvalidInput(where + ": joint '" + model.DofName(j) + "' needs qd_ and qdd_ columns too");
+      any = any || col_q[j] >= 0;
+      some_qd = some_qd || col_qd[j] >= 0;
+      some_qdd = some_qdd || col_qdd[j] >= 0;
+    }
+    if (!any) return InvalidInput(where + ": no joint position columns");
+    for (int j = 0; j < n; ++j) {
+      const bool listed = col_q[j] >= 0;
+      for (const auto& [cols, prefix, every] :
+           {std::tuple{&col_qd, "qd_", some_qd}, std::tuple{&col_qdd, "qdd_", some_qdd},
+            std::tuple{&col_qddd, "qddd_", false}, std::tuple{&col_tau, "tau_", false}}) {
+        if (!listed && (*cols)[j] >= 0) {
+          return InvalidInput(where + ": column '" + std::string(prefix) + model.DofName(j) +
+                              "' has no position column '" + model.DofName(j) + "'");
+        }
+        if (every && listed && (*cols)[j] < 0) {
+          return InvalidInput(where + ": joint '" + model.DofName(j) + "' needs a " + prefix + " column too (give " +
+                              prefix + " columns for every joint or for none)");
         }
       }
     }
-    if (!any) return InvalidInput(where + ": no joint position columns");
+    if (some_qdd && !some_qd) {
+      return InvalidInput(where + ": accelerations without velocities (give qd_ columns too, or positions only)");
+    }
     SampledTrajectory tr;
     tr.joint_names = model.DofNames();
     const int m = static_cast<int>(table->rows.size());
     if (m < 1) return InvalidInput(source + ": no samples");
+    tr.has_velocities = some_qd;
+    tr.has_accelerations = some_qdd;
     tr.q.resize(m, n);
-    tr.qd.setZero(m, n);
-    tr.qdd.setZero(m, n);
+    if (some_qd) tr.qd.setZero(m, n);
+    if (some_qdd) tr.qdd.setZero(m, n);
     const bool has_jerk = std::any_of(col_qddd.begin(), col_qddd.end(), [](int c) { return c >= 0; });
     if (has_jerk) tr.qddd.setZero(m, n);
     for (int k = 0; k < m; ++k) {

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <set>
+#include <vector>
 
 #include "core/file_util.hpp"
 #include "core/guard.hpp"
@@ -39,31 +41,57 @@ Status CheckRow(const std::vector<double>& row, size_t joints, const std::string
   return Status::Ok();
 }
 
+// Velocities or accelerations are given for every point or for none (an empty
+// list counts as none, as ROS leaves them).
+Expected<bool> ColumnGiven(const std::vector<std::vector<double>>& rows, const std::string& source, const char* key) {
+  const bool first = !rows.empty() && !rows[0].empty();
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k].empty() == first) {
+      return InvalidInput(source + ": points[" + std::to_string(k) + "]." + key + ": " + (first ? "empty" : "given") +
+                          " where points[0]." + key + " is " + (first ? "given" : "empty") +
+                          " (give it for every point or for none)");
+    }
+  }
+  return first;
+}
+
 // The table as the robot's samples: joints matched by name, the rest held.
 Expected<SampledTrajectory> FromTable(const PointTable& p, const std::string& source, const RobotModel& model,
                                       const Eigen::VectorXd& hold) {
   if (p.names.empty()) return InvalidInput(source + ": joint_names is empty");
   std::vector<int> dof(p.names.size());
+  std::vector<int> listed_at(model.nq(), -1);
   for (size_t c = 0; c < p.names.size(); ++c) {
     const auto d = model.FindDof(p.names[c]);
     if (!d) {
-      return InvalidInput(source + ": joint_names: '" + p.names[c] + "' names no movable joint of robot '" +
+      return InvalidInput(source + ": joint_names: '" + Ellipsize(p.names[c], 80) + "' names no movable joint of robot '" +
                           model.name() + "'");
     }
+    if (listed_at[*d] >= 0) {
+      return InvalidInput(source + ": joint_names: '" + p.names[c] + "' is listed twice (entries " +
+                          std::to_string(listed_at[*d] + 1) + " and " + std::to_string(c + 1) + ")");
+    }
+    listed_at[*d] = static_cast<int>(c);
     dof[c] = *d;
   }
   const int m = static_cast<int>(p.t.size()), n = model.nq();
   if (m < 1) return InvalidInput(source + ": no points");
   const size_t joints = p.names.size();
-  bool has_tau = true, has_jerk = true;
+  auto given_qd = ColumnGiven(p.qd, source, "velocities");
+  if (!given_qd.ok()) return given_qd.status();
+  auto given_qdd = ColumnGiven(p.qdd, source, "accelerations");
+  if (!given_qdd.ok()) return given_qdd.status();
+  if (*given_qdd && !*given_qd) {
+    return InvalidInput(source + ": accelerations without velocities (give velocities too, or positions only)");
+  }
+  bool has_jerk = true;
   for (int k = 0; k < m; ++k) {
     const std::string where = source + ": points[" + std::to_string(k) + "]";
     SM_RETURN_IF_ERROR(CheckRow(p.q[k], joints, where + ".positions", false));
-    SM_RETURN_IF_ERROR(CheckRow(p.qd[k], joints, where + ".velocities", false));
-    SM_RETURN_IF_ERROR(CheckRow(p.qdd[k], joints, where + ".accelerations", false));
+    SM_RETURN_IF_ERROR(CheckRow(p.qd[k], joints, where + ".velocities", true));
+    SM_RETURN_IF_ERROR(CheckRow(p.qdd[k], joints, where + ".accelerations", true));
     SM_RETURN_IF_ERROR(CheckRow(p.tau[k], joints, where + ".effort", true));
     SM_RETURN_IF_ERROR(CheckRow(p.qddd[k], joints, where + ".jerks", true));
-    has_tau = has_tau && !p.tau[k].empty();
     has_jerk = has_jerk && !p.qddd[k].empty();
     if (!std::isfinite(p.t[k]) || std::abs(p.t[k]) > kMaxTrajectorySeconds) {
       return InvalidInput(where + ": time_from_start " + FormatNumber(p.t[k]) + " s is out of range (|t| <= 86400 s)");
@@ -76,20 +104,22 @@ Expected<SampledTrajectory> FromTable(const PointTable& p, const std::string& so
   SampledTrajectory tr;
   tr.joint_names = model.DofNames();
   tr.t = p.t;
+  tr.has_velocities = *given_qd;
+  tr.has_accelerations = *given_qdd;
   tr.q.resize(m, n);
-  tr.qd.setZero(m, n);
-  tr.qdd.setZero(m, n);
+  if (*given_qd) tr.qd.setZero(m, n);
+  if (*given_qdd) tr.qdd.setZero(m, n);
   if (has_jerk) tr.qddd.setZero(m, n);
   for (int k = 0; k < m; ++k) {
     tr.q.row(k) = hold.transpose();
     for (size_t c = 0; c < joints; ++c) {
       tr.q(k, dof[c]) = p.q[k][c];
-      tr.qd(k, dof[c]) = p.qd[k][c];
-      tr.qdd(k, dof[c]) = p.qdd[k][c];
+      if (*given_qd) tr.qd(k, dof[c]) = p.qd[k][c];
+      if (*given_qdd) tr.qdd(k, dof[c]) = p.qdd[k][c];
       if (has_jerk) tr.qddd(k, dof[c]) = p.qddd[k][c];
     }
   }
-  (void)has_tau;  // torques are recomputed by inverse dynamics when checked
+  // Torques are recomputed by inverse dynamics when checked: a file's own are never trusted.
   return tr;
 }
 
@@ -160,6 +190,30 @@ Expected<double> YamlDuration(const YAML::Node& point, const std::string& source
   }
 }
 
+// yaml-cpp keeps both entries of a key given twice and answers with the
+// first: a file whose second joint_names is the one its author meant would
+// be read silently wrong. Every mapping is walked (without recursion).
+Status CheckDuplicateKeys(const YAML::Node& root, const std::string& source) {
+  std::vector<YAML::Node> pending = {root};
+  while (!pending.empty()) {
+    const YAML::Node node = pending.back();
+    pending.pop_back();
+    if (node.IsMap()) {
+      std::set<std::string> keys;
+      for (const auto& entry : node) {
+        if (entry.first.IsScalar() && !keys.insert(entry.first.Scalar()).second) {
+          return InvalidInput(YamlWhere(source, entry.first, "") + "duplicate key '" + Ellipsize(entry.first.Scalar()) +
+                              "'");
+        }
+        pending.push_back(entry.second);
+      }
+    } else if (node.IsSequence()) {
+      for (const auto& item : node) pending.push_back(item);
+    }
+  }
+  return Status::Ok();
+}
+
 Expected<PointTable> YamlTable(const std::string& text, const std::string& source) {
   YAML::Node doc;
   try {
@@ -172,6 +226,7 @@ Expected<PointTable> YamlTable(const std::string& text, const std::string& sourc
     return InvalidInput(source + ":" + std::to_string(e.mark.line + 1) + ": not YAML (" + e.msg + ")");
   }
   if (!doc.IsMap()) return InvalidInput(source + ": expected a trajectory_msgs/JointTrajectory mapping");
+  SM_RETURN_IF_ERROR(CheckDuplicateKeys(doc, source));
   PointTable table;
   const YAML::Node names = doc["joint_names"];
   if (!names || !names.IsSequence()) return InvalidInput(source + ": missing joint_names (a list of joint names)");
@@ -189,8 +244,8 @@ Expected<PointTable> YamlTable(const std::string& text, const std::string& sourc
     if (!t.ok()) return t.status();
     table.t.push_back(*t);
     for (const auto& [key, target, optional] :
-         {std::tuple{"positions", &table.q, false}, std::tuple{"velocities", &table.qd, false},
-          std::tuple{"accelerations", &table.qdd, false}, std::tuple{"effort", &table.tau, true}}) {
+         {std::tuple{"positions", &table.q, false}, std::tuple{"velocities", &table.qd, true},
+          std::tuple{"accelerations", &table.qdd, true}, std::tuple{"effort", &table.tau, true}}) {
       auto row = YamlRow(p, key, source, field, optional);
       if (!row.ok()) return row.status();
       target->push_back(std::move(row).value());
@@ -234,8 +289,8 @@ Expected<SampledTrajectory> ParseTrajectoryJson(const std::string& text, const s
       }
       table.t.push_back(p["time_from_start"].get<double>());
       for (const auto& [key, target, optional] :
-           {std::tuple{"positions", &table.q, false}, std::tuple{"velocities", &table.qd, false},
-            std::tuple{"accelerations", &table.qdd, false}, std::tuple{"effort", &table.tau, true},
+           {std::tuple{"positions", &table.q, false}, std::tuple{"velocities", &table.qd, true},
+            std::tuple{"accelerations", &table.qdd, true}, std::tuple{"effort", &table.tau, true},
             std::tuple{"jerks", &table.qddd, true}}) {
         auto row = JsonRow(p, key, where, optional);
         if (!row.ok()) return row.status();

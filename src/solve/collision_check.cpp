@@ -3,25 +3,34 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/text.hpp"
+
 #include "robot/kinematics.hpp"
+#include "solve/certificate.hpp"
 
 namespace sketchmimic {
 
 ClearanceReport CheckTrajectoryClearance(const RobotModel& model, const CollisionWorld& world,
                                          const Trajectory& trajectory, std::vector<double>* violation_s,
-                                         double rate_hz) {
-  const double duration = trajectory.duration();
-  const int n = std::max(2, static_cast<int>(std::floor(duration * rate_hz)) + 2);
+                                         double trial_rate_hz) {
+  // The certificate's own samples (solve/certificate.hpp), so that the
+  // solver's last refinement round is the certificate's collision check.
+  std::vector<double> times;
+  if (trial_rate_hz > 0.0) {
+    const double duration = trajectory.duration();
+    for (long k = 0; k / trial_rate_hz < duration; ++k) times.push_back(k / trial_rate_hz);
+    times.push_back(duration);
+  } else {
+    times = CertificateTimes(trajectory);
+  }
   std::vector<Eigen::VectorXd> q;
-  std::vector<double> times, s;
-  q.reserve(n);
-  for (int k = 0; k < n; ++k) {
-    const double t = std::min(duration, k / rate_hz);
+  std::vector<double> s;
+  q.reserve(times.size());
+  s.reserve(times.size());
+  for (const double t : times) {
     const TrajectoryPoint point = trajectory.At(t);
     q.push_back(point.q);
-    times.push_back(t);
     s.push_back(point.state.s);
-    if (t >= duration) break;
   }
   ClearanceReport report = CheckClearance(model, world, q, times);
   if (violation_s) {
@@ -34,16 +43,18 @@ ClearanceReport CheckTrajectoryClearance(const RobotModel& model, const Collisio
 }
 
 std::string DescribeClearance(const ClearanceReport& r, const std::string& where) {
-  char text[320];
-  std::snprintf(text, sizeof(text), "%s %s: closest %s %s%.1f mm at t = %.3f s (margin %.0f mm)",
-                r.clear() ? "collision-free" : "COLLIDING", where.c_str(), r.min_pair.c_str(),
-                r.min_distance < 0 ? "overlap " : "", std::abs(r.min_distance) * 1e3, r.min_time, r.margin * 1e3);
-  std::string out = text;
-  if (!r.clear()) {
-    out += "; " + std::to_string(r.violations.size()) + " of " + std::to_string(r.samples) +
-           " samples closer than the margin";
+  if (r.clear()) {
+    return StrFormat("collision-free %s: closest %s %s%.1f mm at t = %.3f s (margin %.0f mm)", where.c_str(),
+                     r.min_pair.c_str(), r.min_distance < 0 ? "overlap " : "", std::abs(r.min_distance) * 1e3,
+                     r.min_time, r.margin * 1e3);
   }
-  return out;
+  const size_t bad = r.violations.size();
+  const std::string share = bad == static_cast<size_t>(r.samples)
+                                ? "all " + std::to_string(r.samples) + " samples"
+                                : std::to_string(bad) + " of " + std::to_string(r.samples) + " samples";
+  return StrFormat("COLLIDING (checked %s): %s closer than the margin (%.0f mm); closest %s %s%.1f mm at t = %.3f s",
+                   where.c_str(), share.c_str(), r.margin * 1e3, r.min_pair.c_str(),
+                   r.min_distance < 0 ? "overlap " : "", std::abs(r.min_distance) * 1e3, r.min_time);
 }
 
 std::string GaveWayWarning(const RobotModel& model, const CollisionWorld& world, const std::vector<MimicTarget>& targets,

@@ -13,12 +13,14 @@
 
 namespace sketchmimic {
 
-/// Checks the trajectory at `rate_hz` (and its last instant). `violation_s`
-/// (optional) gets the path parameters of failing samples, at most 200 spread
-/// over them.
+/// Checks the trajectory at the certificate's samples (every millisecond,
+/// every segment boundary and the end: solve/certificate.hpp). `violation_s`
+/// (optional) gets the path parameters of failing samples, at most 200
+/// spread over them. A trial_rate_hz > 0 samples at that rate instead (a
+/// search's trial step, never a verdict).
 ClearanceReport CheckTrajectoryClearance(const RobotModel& model, const CollisionWorld& world,
                                          const Trajectory& trajectory, std::vector<double>* violation_s,
-                                         double rate_hz = 1000.0);
+                                         double trial_rate_hz = 0.0);
 
 /// Where the path gave way to keep clear: along 400 points of the path, the
 /// stretches where some pair is within 5 mm of the margin while a point is
@@ -30,9 +32,9 @@ std::string GaveWayWarning(const RobotModel& model, const CollisionWorld& world,
 
 /// The one description of a check, for the CLI, the export gate and the
 /// warnings: "collision-free at 1 kHz: closest link4 / floor 10.8 mm at t =
-/// 4.566 s (margin 10 mm)" or "COLLIDING at 1 kHz: closest link2 / floor
-/// overlap 2265.4 mm at t = 4.664 s (margin 10 mm); 2108 of 2108 samples
-/// closer than the margin". `where` says how it was checked.
+/// 4.566 s (margin 10 mm)" or "COLLIDING (checked at 1 kHz): 151 of 1282
+/// samples closer than the margin (10 mm); closest link2 / floor overlap
+/// 65.4 mm at t = 4.664 s". `where` says how it was checked.
 std::string DescribeClearance(const ClearanceReport& report, const std::string& where = "at 1 kHz");
 
 }  // namespace sketchmimic

@@ -7,6 +7,7 @@
 #include "core/text.hpp"
 #include "geometric/initial_path.hpp"
 #include "robot/robot_data.hpp"
+#include "solve/certificate.hpp"
 
 namespace sketchmimic {
 
@@ -18,6 +19,13 @@ const char* ResultStatusName(ResultStatus status) {
   return "unknown";
 }
 
+std::string Verdict(const SolveMetrics& m) {
+  const bool checked = m.clearance.checked, clear = m.collision_free();
+  if (!m.feasible) return std::string("NOT feasible at 1 kHz") + (clear ? "" : ", and collides");
+  if (!clear) return "COLLIDES at 1 kHz (every limit holds)";
+  return checked ? "feasible at 1 kHz, collision-free" : "feasible at 1 kHz (collisions not checked)";
+}
+
 SolveMetrics OfFullLimits(SolveMetrics m, double limit_scale) {
   if (limit_scale == m.limit_scale) return m;
   const double f = limit_scale / m.limit_scale;
@@ -25,6 +33,7 @@ SolveMetrics OfFullLimits(SolveMetrics m, double limit_scale) {
   m.ratios.acceleration *= f;
   m.ratios.torque *= f;
   m.ratios.jerk *= f;
+  m.agreement.ratio *= f;  // what a motion may disagree by grows with the limits
   m.limit_scale = limit_scale;
   return m;
 }
@@ -77,9 +86,16 @@ SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<MimicTarg
   m.duration = trajectory.duration();
   m.sketch_duration = param.duration();
   m.torque_checked = check_torque && model.has_inertials();
-  const FeasibilityReport report = CheckTrajectory(model, trajectory, 1000.0, m.torque_checked);
-  m.ratios = report.ratios;
-  m.feasible = report.Feasible(tolerance);
+  // The certificate every solver's verdict comes from (solve/certificate.hpp).
+  CertificateOptions certify;
+  certify.tolerance = tolerance;
+  certify.torque = check_torque;
+  auto certificate = CertifyTrajectory(model, trajectory, certify);
+  if (certificate.ok()) {
+    m.ratios = certificate->limits.ratios;
+    m.agreement = certificate->limits.agreement;
+    m.feasible = certificate->feasible();
+  }
   m.jerk_limited = model.has_jerk_limits() && trajectory.scaling.smooth();
   m.binding = AnalyzeBinding(model, trajectory, m.torque_checked).summary;
   return m;

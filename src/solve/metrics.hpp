@@ -12,6 +12,7 @@
 #include "collision/clearance.hpp"
 #include "timing/binding.hpp"
 #include "timing/feasibility.hpp"
+#include "timing/sampling.hpp"
 #include "timing/time_optimizer.hpp"
 #include "timing/time_scaling.hpp"
 
@@ -31,6 +32,7 @@ struct SolveMetrics {
   double duration = 0.0;       ///< t_f (s).
   double sketch_duration = 0.0;///< T_f (s).
   LimitRatios ratios;          ///< Worst |value| / limit when re-sampled at 1 kHz (limits planned with; see limit_scale).
+  ColumnAgreement agreement;   ///< Of the certificate's samples (solve/certificate.hpp): near 0 for a result.
   double limit_scale = 1.0;    ///< After OfFullLimits: ratios are to the robot's full limits, planned within this share.
   bool feasible = false;
   bool torque_checked = false;
@@ -64,6 +66,12 @@ struct SolveMetrics {
   bool collision_free() const { return !clearance.checked || clearance.clear(); }
   ResultStatus status() const { return feasible && collision_free() ? ResultStatus::kOk : ResultStatus::kInfeasible; }
 };
+
+/// The one verdict of a result, for the CLI's summary and the editor's panel:
+/// "feasible at 1 kHz, collision-free", "feasible at 1 kHz (collisions not
+/// checked)", "COLLIDES at 1 kHz (every limit holds)" or "NOT feasible at 1
+/// kHz" (", and collides"). Never "feasible" beside a collision.
+std::string Verdict(const SolveMetrics& metrics);
 
 /// The metrics of a plan made within limit_scale x the robot's limits, with
 /// its ratios to the full limits (each ratio times limit_scale: at most

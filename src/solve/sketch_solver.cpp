@@ -5,8 +5,10 @@
 #include <limits>
 
 #include "core/guard.hpp"
+#include "core/text.hpp"
 #include "geometric/grow_path.hpp"
 #include "geometric/resolution.hpp"
+#include "solve/certificate.hpp"
 #include "solve/collision_check.hpp"
 
 namespace sketchmimic {
@@ -34,6 +36,19 @@ bool SameTimingExceptWeights(TimingOptions a, const TimingOptions& b) {
 
 Status ValidateSolveOptions(const SolveOptions& options) {
   SM_RETURN_IF_ERROR(ValidateGeometricOptions(options.geometric));
+  // An obstacle the robot is inside in every pose: no motion keeps it clear.
+  if (options.geometric.collision && !options.geometric.collision->always_colliding().empty()) {
+    const std::vector<std::string>& pairs = options.geometric.collision->always_colliding();
+    std::string names;
+    for (size_t i = 0; i < pairs.size() && i < 3; ++i) names += (i ? ", " : "") + pairs[i];
+    if (pairs.size() > 3) names += " and " + std::to_string(pairs.size() - 3) + " more";
+    const size_t slash = pairs[0].find(" / ");
+    return Status(StatusCode::kInfeasible,
+                  "collides in every pose of the robot: " + names +
+                      " (closer than the margin in each of 200 random configurations: the robot is inside the obstacle "
+                      "or it runs through a link); move or resize the obstacle, or allow the contact of " +
+                      pairs[0].substr(0, slash) + " and " + pairs[0].substr(slash + 3));
+  }
   SM_RETURN_IF_ERROR(ValidateTimingOptions(options.timing));
   return ValidateTimingWeights(options.timing.beta, options.timing.gamma);
 }
@@ -147,6 +162,12 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     // Everything is checked before anything is allocated or solved.
     SM_RETURN_IF_ERROR(CheckPlannable(*model_));
     SM_RETURN_IF_ERROR(ValidateSolveOptions(options));
+    // Keeping the sketch's own pace makes the motion as long as the sketch.
+    if (options.timing.tempo == Tempo::kSketch && param_.duration() > options.timing.max_duration) {
+      return InvalidInput(StrFormat("the sketch lasts %.6g s and its own pace keeps that, more than the %.6g s "
+                                    "allowed (the max duration setting)",
+                                    param_.duration(), options.timing.max_duration));
+    }
     RestoreDecoupledPath();
     const bool cached = geometric_ && last_geometric_;
     const bool warm_path = cached && SameGeometryExceptAlpha(*last_geometric_, options.geometric);
@@ -174,9 +195,10 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
       if (!cleared.ok()) return cleared.status();
       timing = std::move(cleared);
     }
-    SolveResult result = Finish(options, *timing);
+    auto finished = Finish(options, *timing, clearance.checked ? &clearance : nullptr);
+    if (!finished.ok()) return finished.status();
+    SolveResult result = std::move(finished).value();
     if (clearance.checked) {
-      result.metrics.clearance = clearance;
       result.metrics.collision_refinements = collision_refinements;
       result.metrics.stage1_clearance = geometric_->clearance;
       result.metrics.collision_rounds = geometric_->collision_rounds;
@@ -186,7 +208,8 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
         gave_way_ = GaveWayWarning(*model_, *options.geometric.collision, targets_, param_, geometric_->path);
         gave_way_path_ = path_revision_;
       }
-      if (!gave_way_.empty()) result.metrics.warnings.push_back(gave_way_);
+      // Where it gave way to keep clear: said only of a result that is clear.
+      if (!gave_way_.empty() && clearance.clear()) result.metrics.warnings.push_back(gave_way_);
     }
     SolveMetrics& m = result.metrics;
     m.geometric_ms = geometric_ms;
@@ -246,16 +269,27 @@ Expected<TimingResult> SketchSolver::KeepClearDensely(const SolveOptions& option
   }
 }
 
-SolveResult SketchSolver::Finish(const SolveOptions& options, const TimingResult& timing) const {
+Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const TimingResult& timing,
+                                           const ClearanceReport* clearance) const {
   SolveResult result;
   result.trajectory = Trajectory{geometric_->path, timing.scaling};
+  // The verdict is the certificate's (solve/certificate.hpp), the code
+  // `sketchmimic check` runs, never the timing stage's own claim.
+  CertificateOptions certify;
+  certify.tolerance = options.timing.feasibility_tolerance;
+  certify.torque = options.timing.torque_limits;
+  auto certificate = CertifyTrajectory(*model_, result.trajectory, certify, clearance,
+                                       timing.certified ? &*timing.certified : nullptr);
+  if (!certificate.ok()) return certificate.status();
   SolveMetrics& m = result.metrics;
+  m.ratios = certificate->limits.ratios;
+  m.agreement = certificate->limits.agreement;
+  m.feasible = certificate->feasible();
+  if (clearance) m.clearance = certificate->clearance;
   m.geometric_mse = geometric_mse_;
   m.temporal_mse = TemporalMse(param_, timing.scaling);
   m.duration = timing.scaling.duration();
   m.sketch_duration = param_.duration();
-  m.ratios = timing.ratios;  // from the stage's own dense 1 kHz check
-  m.feasible = timing.feasible;
   m.torque_checked = options.timing.torque_limits && model_->has_inertials();
   m.timing_iterations = timing.iterations;
   m.timing_refinements = timing.refinements;

@@ -93,7 +93,10 @@ class SketchSolver {
   // duration is the sketch's where the limits allow.
   Expected<TimingResult> SolveTiming(const SolveOptions& options, const ProgressCallback& progress,
                                      const StopToken& stop);
-  SolveResult Finish(const SolveOptions& options, const TimingResult& timing) const;
+  /// The result with its metrics and the certificate's verdict; `clearance`
+  /// is the last refinement round's check of the certificate's samples.
+  Expected<SolveResult> Finish(const SolveOptions& options, const TimingResult& timing,
+                               const ClearanceReport* clearance) const;
   // The time-aware stage's pieces (solve/time_aware.cpp).
   struct OuterPoint;
   Expected<OuterPoint> EvaluateOuter(const SolveOptions& options, const JointPath& path, bool gradient,

@@ -333,10 +333,17 @@ Expected<SolveResult> SketchSolver::SolveTimeAware(const SolveOptions& options, 
     const auto tt = std::chrono::steady_clock::now();
     auto timing = SolveTiming(options, progress, stop);
     if (!timing.ok()) return timing.status();
-    SolveResult result = Finish(options, *timing);
+    ClearanceReport clearance;
+    const bool collisions = options.geometric.collision && !options.geometric.collision->empty();
+    if (collisions) {
+      clearance = CheckTrajectoryClearance(*model_, *options.geometric.collision,
+                                           Trajectory{geometric_->path, timing->scaling}, nullptr);
+    }
+    auto finished = Finish(options, *timing, collisions ? &clearance : nullptr);
+    if (!finished.ok()) return finished.status();
+    SolveResult result = std::move(finished).value();
     SolveMetrics& m = result.metrics;
-    if (options.geometric.collision && !options.geometric.collision->empty()) {
-      m.clearance = CheckTrajectoryClearance(*model_, *options.geometric.collision, result.trajectory, nullptr);
+    if (collisions) {
       if (!m.clearance.clear() && base->metrics.collision_free()) {
         return decoupled("the time-aware path came closer than the margin at 1 kHz; this is the decoupled result");
       }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/text.hpp"
 #include "robot/dynamics.hpp"
 
 namespace sketchmimic {
@@ -14,23 +15,31 @@ void LimitRatios::Merge(const LimitRatios& o) {
     velocity = o.velocity;
     velocity_joint = o.velocity_joint;
     velocity_time = o.velocity_time;
+    velocity_implied = o.velocity_implied;
   }
   if (o.acceleration > acceleration) {
     acceleration = o.acceleration;
     acceleration_joint = o.acceleration_joint;
     acceleration_time = o.acceleration_time;
+    acceleration_implied = o.acceleration_implied;
   }
   if (o.torque > torque) {
     torque = o.torque;
     torque_joint = o.torque_joint;
     torque_time = o.torque_time;
+    torque_implied = o.torque_implied;
   }
   if (o.jerk > jerk) {
     jerk = o.jerk;
     jerk_joint = o.jerk_joint;
     jerk_time = o.jerk_time;
+    jerk_implied = o.jerk_implied;
   }
-  position_excess = std::max(position_excess, o.position_excess);
+  if (o.position_excess > position_excess) {
+    position_excess = o.position_excess;
+    position_joint = o.position_joint;
+    position_time = o.position_time;
+  }
 }
 
 LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
@@ -48,7 +57,12 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
         r.jerk_time = t;
       }
     }
-    r.position_excess = std::max({r.position_excess, q[j] - l.upper, l.lower - q[j]});
+    const double excess = std::max(q[j] - l.upper, l.lower - q[j]);
+    if (excess > r.position_excess) {
+      r.position_excess = excess;
+      r.position_joint = j;
+      r.position_time = t;
+    }
     const double v = std::abs(qd[j]) / l.velocity;
     if (v > r.velocity) {
       r.velocity = v;
@@ -123,25 +137,27 @@ FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& tra
 }
 
 std::string DescribeRatios(const RobotModel& model, const LimitRatios& r, bool torque_checked) {
-  char buffer[512];
   const auto name = [&model](int j) { return j >= 0 ? model.DofName(j) : std::string("-"); };
-  int n = std::snprintf(buffer, sizeof(buffer), "velocity %.4f (%s at %.3f s), acceleration %.4f (%s at %.3f s)",
-                        r.velocity, name(r.velocity_joint).c_str(), r.velocity_time, r.acceleration,
-                        name(r.acceleration_joint).c_str(), r.acceleration_time);
-  if (torque_checked) {
-    std::snprintf(buffer + n, sizeof(buffer) - n, ", torque %.4f (%s at %.3f s)", r.torque, name(r.torque_joint).c_str(),
-                  r.torque_time);
-  } else {
-    std::snprintf(buffer + n, sizeof(buffer) - n, ", torque not checked");
-  }
-  std::string out = buffer;
+  // "velocity 0.9812 (joint2 at 1.234 s)", or "... (joint2 at 1.234 s, from the positions)".
+  const auto one = [&](const char* kind, double ratio, int joint, double time, bool implied, const char* from) {
+    return StrFormat("%s %.4f (%s at %.3f s%s%s)", kind, ratio, name(joint).c_str(), time, implied ? ", " : "",
+                     implied ? from : "");
+  };
+  std::string out = one("velocity", r.velocity, r.velocity_joint, r.velocity_time, r.velocity_implied,
+                        "from the positions") +
+                    ", " +
+                    one("acceleration", r.acceleration, r.acceleration_joint, r.acceleration_time,
+                        r.acceleration_implied, "from the velocities or positions");
+  out += torque_checked ? ", " + one("torque", r.torque, r.torque_joint, r.torque_time, r.torque_implied,
+                                     "at the mean acceleration between samples")
+                        : std::string(", torque not checked");
   if (model.has_jerk_limits()) {
-    std::snprintf(buffer, sizeof(buffer), ", jerk %.4f (%s at %.3f s)", r.jerk, name(r.jerk_joint).c_str(), r.jerk_time);
-    out += buffer;
+    out += ", " + one("jerk", r.jerk, r.jerk_joint, r.jerk_time, r.jerk_implied, "from the accelerations or positions");
   }
   if (r.position_excess > 1e-9) {
-    std::snprintf(buffer, sizeof(buffer), ", position limit exceeded by %.3g", r.position_excess);
-    out += buffer;
+    out += StrFormat(", position limit exceeded by %.3g %s (%s at %.3f s)", r.position_excess,
+                     r.position_joint >= 0 && model.bodies()[r.position_joint + 1].type == JointType::kPrismatic ? "m" : "rad",
+                     name(r.position_joint).c_str(), r.position_time);
   }
   return out;
 }

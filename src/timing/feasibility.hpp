@@ -18,8 +18,12 @@ struct LimitRatios {
   double torque = 0.0;
   double jerk = 0.0;             ///< Only where the robot has jerk limits; infinite where the acceleration jumps.
   double position_excess = 0.0;  ///< Largest distance beyond a position limit (rad or m); 0 if within.
-  int velocity_joint = -1, acceleration_joint = -1, torque_joint = -1, jerk_joint = -1;
-  double velocity_time = 0.0, acceleration_time = 0.0, torque_time = 0.0, jerk_time = 0.0;
+  int velocity_joint = -1, acceleration_joint = -1, torque_joint = -1, jerk_joint = -1, position_joint = -1;
+  double velocity_time = 0.0, acceleration_time = 0.0, torque_time = 0.0, jerk_time = 0.0, position_time = 0.0;
+  /// The worst value of its kind was not a value of the samples but implied by
+  /// them: a mean velocity from two positions, a mean acceleration from two
+  /// velocities, a divided difference of positions (timing/sampling.hpp).
+  bool velocity_implied = false, acceleration_implied = false, torque_implied = false, jerk_implied = false;
 
   double Max() const { return std::max({velocity, acceleration, torque, jerk}); }
   /// Merges another sample's ratios into this one.

@@ -1,5 +1,6 @@
 #include "timing/sampling.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/guard.hpp"
@@ -14,18 +15,10 @@ std::string Num(double v) { return FormatNumber(v); }
 
 }  // namespace
 
-Expected<SampledTrajectory> SampleTrajectory(const RobotModel& model, const Trajectory& trajectory, double rate_hz) {
+Expected<SampledTrajectory> SampleTrajectoryAt(const RobotModel& model, const Trajectory& trajectory,
+                                               const std::vector<double>& times, bool torques,
+                                               std::vector<double>* path_parameters) {
   return GuardApi("sampling a trajectory", [&]() -> Expected<SampledTrajectory> {
-    if (!(rate_hz > 0.0) || !std::isfinite(rate_hz) || rate_hz > 1e5) {
-      return InvalidInput("sample rate " + Num(rate_hz) + " Hz must be in (0, 100000]");
-    }
-    const double duration = trajectory.duration();
-    if (!(duration > 0.0) || !std::isfinite(duration)) return InvalidInput("trajectory has no duration");
-    const long steps = static_cast<long>(std::floor(duration * rate_hz + 1e-9));
-    if (steps > 50'000'000) return InvalidInput("trajectory would have too many samples at " + Num(rate_hz) + " Hz");
-    std::vector<double> times;
-    for (long k = 0; k <= steps; ++k) times.push_back(k / rate_hz);
-    if (duration - times.back() > 1e-9) times.push_back(duration);
     SampledTrajectory out;
     out.joint_names = model.DofNames();
     out.t = times;
@@ -33,26 +26,49 @@ Expected<SampledTrajectory> SampleTrajectory(const RobotModel& model, const Traj
     out.q.resize(m, n);
     out.qd.resize(m, n);
     out.qdd.resize(m, n);
-    if (model.has_inertials()) out.tau.resize(m, n);
+    const bool tau_rows = torques && model.has_inertials();
+    if (tau_rows) out.tau.resize(m, n);
     const bool jerk = trajectory.scaling.smooth();
     if (jerk) out.qddd.resize(m, n);
+    if (path_parameters) path_parameters->resize(m);
     RobotData data(model);
     Eigen::VectorXd tau(n);
     TrajectoryPoint p;
     PathDerivatives work;
     for (int k = 0; k < m; ++k) {
-      trajectory.EvaluateInto(trajectory.scaling.AtTime(times[k]), times[k], p, work, jerk);
+      const PathState state = trajectory.scaling.AtTime(times[k]);
+      if (path_parameters) (*path_parameters)[k] = state.s;
+      trajectory.EvaluateInto(state, times[k], p, work, jerk);
       out.q.row(k) = p.q.transpose();
       out.qd.row(k) = p.qd.transpose();
       out.qdd.row(k) = p.qdd.transpose();
       if (jerk) out.qddd.row(k) = p.qddd.transpose();
-      if (model.has_inertials()) {
+      if (tau_rows) {
         SM_RETURN_IF_ERROR(InverseDynamics(model, data, p.q, p.qd, p.qdd, tau));
         out.tau.row(k) = tau.transpose();
       }
     }
     return out;
   });
+}
+
+Expected<SampledTrajectory> SampleTrajectory(const RobotModel& model, const Trajectory& trajectory, double rate_hz) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz) || rate_hz > 1e5) {
+    return InvalidInput("sample rate " + Num(rate_hz) + " Hz must be in (0, 100000]");
+  }
+  const double duration = trajectory.duration();
+  if (!(duration > 0.0) || !std::isfinite(duration)) return InvalidInput("trajectory has no duration");
+  const double steps_real = std::floor(duration * rate_hz + 1e-9);
+  if (steps_real > 50'000'000) {
+    return InvalidInput("sample rate " + Num(rate_hz) + " Hz: the " + Num(duration) + " s trajectory would have " +
+                        Num(steps_real + 1) + " samples (at most 50000001)");
+  }
+  const long steps = static_cast<long>(steps_real);
+  std::vector<double> times;
+  times.reserve(steps + 2);
+  for (long k = 0; k <= steps; ++k) times.push_back(k / rate_hz);
+  if (duration - times.back() > 1e-9) times.push_back(duration);
+  return SampleTrajectoryAt(model, trajectory, times, true, nullptr);
 }
 
 Expected<SampledTrajectory> ThinSamples(const SampledTrajectory& full, double source_rate_hz, double rate_hz) {
@@ -84,29 +100,90 @@ Expected<SampledTrajectory> ThinSamples(const SampledTrajectory& full, double so
 
 namespace {
 
+// Derivatives at the rows of a column (velocities from positions,
+// accelerations from velocities): the slope at t_k of the parabola through
+// rows k-1, k, k+1 (the first and last rows take the first and last three).
+Eigen::MatrixXd RowDerivative(const std::vector<double>& t, const Eigen::MatrixXd& x) {
+  const int m = static_cast<int>(x.rows());
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(m, x.cols());
+  if (m < 2) return d;
+  if (m == 2) {
+    d.row(0) = d.row(1) = (x.row(1) - x.row(0)) / (t[1] - t[0]);
+    return d;
+  }
+  for (int k = 0; k < m; ++k) {
+    const int c = std::clamp(k, 1, m - 2);
+    const double t0 = t[c - 1], t1 = t[c], t2 = t[c + 1], tk = t[k];
+    const double l0 = (2 * tk - t1 - t2) / ((t0 - t1) * (t0 - t2));
+    const double l1 = (2 * tk - t0 - t2) / ((t1 - t0) * (t1 - t2));
+    const double l2 = (2 * tk - t0 - t1) / ((t2 - t0) * (t2 - t1));
+    d.row(k) = l0 * x.row(c - 1) + l1 * x.row(c) + l2 * x.row(c + 1);
+  }
+  return d;
+}
+
+// Accelerations at the rows from positions alone: twice the second divided
+// difference (a weighted mean of the acceleration over rows k-1..k+1; the
+// first and last rows take their neighbour's).
+Eigen::MatrixXd SecondDifference(const std::vector<double>& t, const Eigen::MatrixXd& q) {
+  const int m = static_cast<int>(q.rows());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, q.cols());
+  if (m < 3) return a;
+  for (int k = 1; k + 1 < m; ++k) {
+    const Eigen::RowVectorXd right = (q.row(k + 1) - q.row(k)) / (t[k + 1] - t[k]);
+    const Eigen::RowVectorXd left = (q.row(k) - q.row(k - 1)) / (t[k] - t[k - 1]);
+    a.row(k) = 2.0 * (right - left) / (t[k + 1] - t[k - 1]);
+  }
+  a.row(0) = a.row(1);
+  a.row(m - 1) = a.row(m - 2);
+  return a;
+}
+
 // Jerk ratios from the change of acceleration between rows (with rest before
-// the first and after the last row, one typical step away).
-LimitRatios FiniteDifferenceJerk(const RobotModel& model, const SampledTrajectory& tr) {
+// the first and after the last row, one typical step away). Accelerations
+// derived from positions are divided differences: their changes between
+// interior rows are the positions' third divided differences (weighted means
+// of the jerk), and the copied first and last rows are left out.
+LimitRatios FiniteDifferenceJerk(const RobotModel& model, const std::vector<double>& t, const Eigen::MatrixXd& qdd,
+                                 bool derived) {
   LimitRatios r;
-  const int rows = tr.samples(), n = model.nq();
+  const int rows = static_cast<int>(t.size()), n = model.nq();
   if (rows == 0) return r;
-  const double step = rows > 1 ? (tr.t[rows - 1] - tr.t[0]) / (rows - 1) : 1e-3;
-  const auto visit = [&](int j, double dqdd, double dt, double t) {
+  const double step = rows > 1 ? (t[rows - 1] - t[0]) / (rows - 1) : 1e-3;
+  const auto visit = [&](int j, double dqdd, double dt, double time) {
     const double limit = model.limits()[j].jerk;
     if (!std::isfinite(limit) || !(dt > 0.0)) return;
     const double ratio = std::abs(dqdd) / dt / limit;
     if (ratio > r.jerk) {
       r.jerk = ratio;
       r.jerk_joint = j;
-      r.jerk_time = t;
+      r.jerk_time = time;
     }
   };
   for (int j = 0; j < n; ++j) {
-    visit(j, tr.qdd(0, j), step, tr.t[0]);
-    visit(j, tr.qdd(rows - 1, j), step, tr.t[rows - 1]);
-    for (int k = 0; k + 1 < rows; ++k) visit(j, tr.qdd(k + 1, j) - tr.qdd(k, j), tr.t[k + 1] - tr.t[k], tr.t[k]);
+    if (!derived) {
+      visit(j, qdd(0, j), step, t[0]);
+      visit(j, qdd(rows - 1, j), step, t[rows - 1]);
+    }
+    for (int k = derived ? 1 : 0; k + (derived ? 2 : 1) < rows; ++k) {
+      visit(j, qdd(k + 1, j) - qdd(k, j), derived ? (t[k + 2] - t[k - 1]) / 3.0 : t[k + 1] - t[k],
+            t[k]);
+    }
   }
+  r.jerk_implied = true;
   return r;
+}
+
+// The trapezoid rule against the change of a column over one step.
+void Agree(double changed, double rate0, double rate1, double bound_rate, double h, double magnitude, int joint,
+           double time, bool positions, ColumnAgreement& worst) {
+  const double integrated = 0.5 * h * (rate0 + rate1);
+  const double rounding = kWrittenRelativeResolution * magnitude + 1e-300;
+  const double allowed = 0.25 * bound_rate * h * h + rounding;
+  const double ratio = std::abs(changed - integrated) / allowed;
+  if (!(ratio <= worst.ratio)) {  // NaN counts as the worst
+    worst = ColumnAgreement{ratio, joint, time, h, changed, integrated, allowed, positions};
+  }
 }
 
 }  // namespace
@@ -114,7 +191,7 @@ LimitRatios FiniteDifferenceJerk(const RobotModel& model, const SampledTrajector
 EndAcceleration EndAccelerations(const RobotModel& model, const SampledTrajectory& tr) {
   EndAcceleration e;
   const int rows = tr.samples();
-  if (rows == 0) return e;
+  if (rows == 0 || tr.qdd.rows() != rows) return e;
   for (const int k : {0, rows - 1}) {
     for (int j = 0; j < model.nq(); ++j) {
       const double ratio = std::abs(tr.qdd(k, j)) / model.limits()[j].acceleration;
@@ -128,31 +205,119 @@ EndAcceleration EndAccelerations(const RobotModel& model, const SampledTrajector
   return e;
 }
 
-LimitRatios CheckSampledTrajectory(const RobotModel& model, const SampledTrajectory& tr, bool check_torque) {
+SampleCheck CheckSamples(const RobotModel& model, const SampledTrajectory& tr, bool check_torque) {
+  SampleCheck check;
   RobotData data(model);
+  const int rows = tr.samples(), n = model.nq();
   const bool torque = check_torque && model.has_inertials();
-  const bool jerk_columns = model.has_jerk_limits() && tr.qddd.rows() == tr.samples() && tr.qddd.cols() == model.nq();
-  LimitRatios ratios;
-  if (model.has_jerk_limits()) ratios.Merge(FiniteDifferenceJerk(model, tr));
-  const int rows = tr.samples();
+  check.torque_checked = torque;
+  check.jerk_checked = model.has_jerk_limits();
+  if (rows == 0 || tr.q.rows() != rows || tr.q.cols() != n) return check;
+  const bool given_qd = tr.has_velocities && tr.qd.rows() == rows && tr.qd.cols() == n;
+  const bool given_qdd = given_qd && tr.has_accelerations && tr.qdd.rows() == rows && tr.qdd.cols() == n;
+  const Eigen::MatrixXd qd = given_qd ? tr.qd : RowDerivative(tr.t, tr.q);
+  const Eigen::MatrixXd qdd = given_qdd ? tr.qdd : given_qd ? RowDerivative(tr.t, tr.qd) : SecondDifference(tr.t, tr.q);
+  if (!given_qd) check.derived.push_back("velocities");
+  if (!given_qdd) check.derived.push_back("accelerations");
+  const bool jerk_columns = model.has_jerk_limits() && tr.qddd.rows() == rows && tr.qddd.cols() == n;
+  LimitRatios& ratios = check.ratios;
+  if (model.has_jerk_limits()) ratios.Merge(FiniteDifferenceJerk(model, tr.t, qdd, !given_qdd));
   Eigen::VectorXd qddd;
   for (int k = 0; k < rows; ++k) {
-    const Eigen::VectorXd q = tr.q.row(k).transpose(), qd = tr.qd.row(k).transpose(), qdd = tr.qdd.row(k).transpose();
+    const Eigen::VectorXd q = tr.q.row(k).transpose(), v = qd.row(k).transpose(), a = qdd.row(k).transpose();
     if (jerk_columns) qddd = tr.qddd.row(k).transpose();
-    ratios.Merge(EvaluateLimits(model, data, q, qd, qdd, torque, tr.t[k], nullptr, jerk_columns ? &qddd : nullptr));
-    if (k + 1 < rows && torque) {
-      const double dt = tr.t[k + 1] - tr.t[k];
-      const int sub = static_cast<int>(std::ceil(dt * 1000.0));
+    LimitRatios row = EvaluateLimits(model, data, q, v, a, torque, tr.t[k], nullptr, jerk_columns ? &qddd : nullptr);
+    row.velocity_implied = !given_qd;
+    row.acceleration_implied = !given_qdd;
+    row.torque_implied = !given_qdd;
+    ratios.Merge(row);
+    if (k + 1 >= rows) continue;
+    const double h = tr.t[k + 1] - tr.t[k], mid = tr.t[k] + 0.5 * h;
+    const Eigen::VectorXd q1 = tr.q.row(k + 1).transpose(), v1 = qd.row(k + 1).transpose();
+    // What the step implies: mean velocity from the positions, mean
+    // acceleration from the velocities (or the positions' divided difference,
+    // already the rows' accelerations), and the torque with it mid-step.
+    LimitRatios between;
+    for (int j = 0; j < n; ++j) {
+      const DofLimits& l = model.limits()[j];
+      const double mean_v = std::abs(q1[j] - q[j]) / h / l.velocity;
+      if (!(mean_v <= between.velocity)) {
+        between.velocity = mean_v;
+        between.velocity_joint = j;
+        between.velocity_time = mid;
+      }
+      if (given_qd) {
+        const double mean_a = std::abs(v1[j] - v[j]) / h / l.acceleration;
+        if (!(mean_a <= between.acceleration)) {
+          between.acceleration = mean_a;
+          between.acceleration_joint = j;
+          between.acceleration_time = mid;
+        }
+        Agree(q1[j] - q[j], v[j], v1[j], l.acceleration, h, std::abs(q[j]) + std::abs(q1[j]) + 0.5 * h * (std::abs(v[j]) + std::abs(v1[j])),
+              j, tr.t[k], true, check.agreement);
+      }
+      if (given_qdd && std::isfinite(l.jerk)) {
+        Agree(v1[j] - v[j], a[j], qdd(k + 1, j), l.jerk, h,
+              std::abs(v[j]) + std::abs(v1[j]) + 0.5 * h * (std::abs(a[j]) + std::abs(qdd(k + 1, j))), j, tr.t[k], false,
+              check.agreement);
+      }
+    }
+    between.velocity_implied = between.acceleration_implied = true;
+    ratios.Merge(between);
+    if (torque && given_qd) {
+      const Eigen::VectorXd qm = 0.5 * (q + q1), vm = 0.5 * (v + v1), am = (v1 - v) / h;
+      LimitRatios step = EvaluateLimits(model, data, qm, vm, am, torque, mid);
+      step.velocity = step.acceleration = 0.0;  // only the torque is new here
+      step.position_excess = 0.0;
+      step.torque_implied = true;
+      ratios.Merge(step);
+    }
+    if (torque) {
+      const int sub = static_cast<int>(std::ceil(h * 1000.0 - 1e-9));
+      const Eigen::VectorXd a1 = qdd.row(k + 1).transpose();
       for (int i = 1; i < sub; ++i) {
         const double w = static_cast<double>(i) / sub;
-        const Eigen::VectorXd qi = (1 - w) * q + w * tr.q.row(k + 1).transpose();
-        const Eigen::VectorXd qdi = (1 - w) * qd + w * tr.qd.row(k + 1).transpose();
-        const Eigen::VectorXd qddi = (1 - w) * qdd + w * tr.qdd.row(k + 1).transpose();
-        ratios.Merge(EvaluateLimits(model, data, qi, qdi, qddi, torque, tr.t[k] + w * dt));
+        LimitRatios inner = EvaluateLimits(model, data, (1 - w) * q + w * q1, (1 - w) * v + w * v1,
+                                           (1 - w) * a + w * a1, torque, tr.t[k] + w * h);
+        inner.velocity_implied = !given_qd;
+        inner.acceleration_implied = !given_qdd;
+        inner.torque_implied = !given_qdd;
+        ratios.Merge(inner);
       }
     }
   }
-  return ratios;
+  return check;
+}
+
+std::vector<double> CertificateTimes(const Trajectory& trajectory) {
+  const double duration = trajectory.duration();
+  if (!(duration > 0.0) || !std::isfinite(duration)) return {0.0};
+  const long steps = static_cast<long>(std::floor(duration * 1000.0 + 1e-9));
+  std::vector<double> times;
+  times.reserve(steps + 2 + trajectory.scaling.segments());
+  for (long k = 0; k <= steps; ++k) times.push_back(k / 1000.0);
+  if (duration - times.back() > 1e-9) times.push_back(duration);
+  // Segment boundaries, unless within a microsecond of a sample already there.
+  const std::vector<double>& nodes = trajectory.scaling.node_times();
+  bool added = false;
+  for (size_t i = 1; i + 1 < nodes.size(); ++i) {
+    const double node = nodes[i];
+    if (std::abs(node - std::round(node * 1000.0) / 1000.0) > 1e-6 && node > 0.0 && node < duration) {
+      times.push_back(node);
+      added = true;
+    }
+  }
+  if (added) std::sort(times.begin(), times.end());
+  return times;
+}
+
+Expected<SampleCheck> CheckResultSamples(const RobotModel& model, const Trajectory& trajectory, bool check_torque) {
+  if (!(trajectory.duration() > 0.0) || !std::isfinite(trajectory.duration())) {
+    return InvalidInput("trajectory has no duration");
+  }
+  auto samples = SampleTrajectoryAt(model, trajectory, CertificateTimes(trajectory), false, nullptr);
+  if (!samples.ok()) return samples.status();
+  return CheckSamples(model, *samples, check_torque);
 }
 
 }  // namespace sketchmimic

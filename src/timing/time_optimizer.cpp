@@ -180,9 +180,22 @@ class TimingSolver::Impl {
       result.slowdown *= std::sqrt(f);
       const FeasibilityReport report =
           CheckTrajectory(*model, Trajectory{path, result.scaling}, options.check_rate_hz, torque);
-      result.ratios = report.ratios;
-      result.feasible = report.Feasible(tolerance);
+      SM_RETURN_IF_ERROR(Verdict(report, result));
     }
+    return Status::Ok();
+  }
+
+  // The final verdict: the dense check and the certificate's own samples
+  // (what they imply between them too), so that a result the stage calls
+  // feasible is one the certificate calls feasible.
+  Status Verdict(const FeasibilityReport& report, TimingResult& result) const {
+    auto certified = CheckResultSamples(*model, Trajectory{path, result.scaling}, torque);
+    if (!certified.ok()) return certified.status();
+    result.certified = std::move(certified).value();
+    result.ratios = report.ratios;
+    result.ratios.Merge(result.certified->ratios);
+    result.feasible = report.Feasible(options.feasibility_tolerance) &&
+                      result.certified->Feasible(options.feasibility_tolerance);
     return Status::Ok();
   }
 };
@@ -284,6 +297,7 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
     settings.objective_tolerance = d.options.objective_tolerance;
     settings.max_duration = d.options.max_duration;
     TimingResult result;
+    FeasibilityReport report;  // the last round's
     for (int round = 0;; ++round) {
       settings.round = round;
       auto solved = d.SolveRound(settings, progress, stop);
@@ -294,8 +308,8 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       result.scaling = d.ScalingOf(solved->y);
       // The dense check: every 1 kHz sample and segment boundary.
       if (progress) progress(ProgressReport{SolveStage::kVerification, round, 0.0, 0.0, solved->detail});
-      const FeasibilityReport report = CheckTrajectory(*d.model, Trajectory{d.path, result.scaling},
-                                                       d.options.check_rate_hz, d.torque, 0.25 * tolerance);
+      report = CheckTrajectory(*d.model, Trajectory{d.path, result.scaling}, d.options.check_rate_hz, d.torque,
+                               0.25 * tolerance);
       result.ratios = report.ratios;
       result.feasible = report.Feasible(tolerance);
       if (progress) {
@@ -309,6 +323,7 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       if (*added == 0) break;  // nothing new to add
       result.refinements += *added;
     }
+    SM_RETURN_IF_ERROR(d.Verdict(report, result));
     if (d.options.uniform_slowdown) SM_RETURN_IF_ERROR(d.UniformSlowdown(result, stop));
     result.constraints = d.smooth ? d.smooth->num_terms() : static_cast<int>(d.rows.rows().size());
     if (d.smooth) {

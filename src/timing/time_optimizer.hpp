@@ -25,6 +25,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/progress.hpp"
@@ -32,6 +33,7 @@
 #include "robot/robot_model.hpp"
 #include "spline/bspline.hpp"
 #include "timing/feasibility.hpp"
+#include "timing/sampling.hpp"
 #include "timing/time_scaling.hpp"
 #include "timing/timing_problem.hpp"
 
@@ -110,8 +112,12 @@ Status ValidateTimingWeights(double beta, double gamma);
 
 struct TimingResult {
   TimeScaling scaling;
-  LimitRatios ratios;              ///< From the final dense check.
-  bool feasible = false;           ///< Dense check within the tolerance.
+  LimitRatios ratios;              ///< From the final dense check and the certificate's samples.
+  bool feasible = false;           ///< Both within the tolerance.
+  /// The limits part of the certificate of the final scaling on this path
+  /// (timing/sampling.hpp CheckResultSamples), for the solver's verdict;
+  /// empty where a result was made without it.
+  std::optional<SampleCheck> certified;
   double temporal_error = 0.0;     ///< f_t (s^2) at the nodes.
   int iterations = 0;              ///< Solver iterations over all (re-)solves.
   int refinements = 0;             ///< Constraint points added by the dense check.

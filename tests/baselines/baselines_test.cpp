@@ -54,22 +54,38 @@ TEST(Pollard, KeepsTheSketchClockAndEveryLimit) {
   auto r = SolvePollard(model, targets);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_NEAR(r->trajectory.t.back(), 3.0, 1e-9);
-  EXPECT_LE(r->metrics.ratios.Max(), 1.0 + 1e-9);
+  EXPECT_LE(r->metrics.ratios.Max(), 1.0 + 1e-9) << DescribeRatios(*model, r->metrics.ratios, true);
   EXPECT_LE(r->metrics.ratios.position_excess, 1e-9);
   // The same samples through the check `sketchmimic check` runs.
-  const LimitRatios checked = CheckSampledTrajectory(*model, r->trajectory, true);
+  const LimitRatios checked = CheckSamples(*model, r->trajectory, true).ratios;
   EXPECT_LE(checked.Max(), 1.0 + 1e-3);
   // Too fast for planar4: the tip cannot stay on the path.
   EXPECT_GT(r->metrics.geometric_mse, 0.1);
 }
 
 TEST(Pollard, FollowsASketchSlowEnoughForTheRobot) {
-  auto model = testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"));
+  // Pollard-style tracking steps its acceleration: it plans without jerk limits (as the CLI does).
+  auto model = std::make_shared<const RobotModel>(
+      WithoutJerkLimits(*testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"))));
   auto r = SolvePollard(model, LoopsTargets(*model, 6.0));
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_NEAR(r->trajectory.t.back(), 18.0, 1e-9);
   EXPECT_LT(r->metrics.geometric_mse, 1e-3);
+  EXPECT_TRUE(r->metrics.feasible);
   EXPECT_LE(r->metrics.ratios.Max(), 1.0 + 1e-9);
+}
+
+TEST(Pollard, ItsStepsBreakAJerkLimitAndItsCertificateSaysSo) {
+  // Regression: Pollard's own check never looked at jerk, so on a robot with
+  // jerk limits its stepped accelerations were "feasible". The certificate
+  // (the one `check` runs) sees the mean jerk between samples.
+  auto model = testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"));
+  ASSERT_TRUE(model->has_jerk_limits());
+  auto r = SolvePollard(model, LoopsTargets(*model, 6.0));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_FALSE(r->metrics.feasible);
+  EXPECT_GT(r->metrics.ratios.jerk, 2.0);
+  EXPECT_TRUE(r->metrics.ratios.jerk_implied);
 }
 
 TEST(Coupled, ImprovesOnItsStartAndPassesTheDenseCheck) {

@@ -46,7 +46,8 @@ TEST_F(CliCollision, AFloorKeepsThePlanar4LoopsAboveItAtEverySample) {
   ASSERT_EQ(RunCommand(Cli() + Loops() + " --no-collision --rate 1000 --out " + Quote(Path("blind.csv"))).exit_code, 0);
   const auto blind = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("blind.csv")) + Floor());
   EXPECT_EQ(blind.exit_code, 1) << blind.out << blind.err;
-  EXPECT_THAT(blind.out, HasSubstr("COLLIDING at every sample: closest link"));
+  EXPECT_THAT(blind.out, HasSubstr("COLLIDING (checked at every sample and 1 kHz between): "));
+  EXPECT_THAT(blind.out, HasSubstr("; closest link"));
   EXPECT_THAT(blind.out, HasSubstr("/ floor overlap"));
   EXPECT_THAT(blind.out, HasSubstr("NOT collision-free"));
   // With it: collision-free at 1 kHz in the solve's own check, the report and check.
@@ -62,8 +63,9 @@ TEST_F(CliCollision, AFloorKeepsThePlanar4LoopsAboveItAtEverySample) {
   const auto check = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("t.csv")) + Floor());
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
   EXPECT_THAT(check.out, HasSubstr("collision-free at every sample"));
-  // The mounted first link always touches the floor through its base: said, not checked.
-  EXPECT_THAT(r.err, HasSubstr("link1 / floor are within the margin in every configuration"));
+  // The floor file says the robot stands on it: the base and the first link,
+  // on it in the neutral pose, may touch it, and check says it left them out.
+  EXPECT_THAT(check.out, HasSubstr("not checked: allowed contacts: 2 pairs (support 2)"));
 }
 
 TEST_F(CliCollision, AStrokeThroughTheFloorGivesWayAndSaysWhere) {

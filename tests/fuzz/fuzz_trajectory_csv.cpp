@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (auto tr : {ParseTrajectoryCsv(text, "fuzz.csv", model, hold), ParseTrajectoryJson(text, "fuzz.json", model, hold),
                   ParseTrajectoryRosYaml(text, "fuzz.yaml", model, hold)}) {
     if (tr.ok() && tr->samples() > 0 && tr->t.back() - tr->t.front() < 0.25) {
-      (void)CheckSampledTrajectory(model, *tr, true);
+      (void)CheckSamples(model, *tr, true);
     }
   }
   return 0;

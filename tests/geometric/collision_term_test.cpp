@@ -25,7 +25,7 @@ std::shared_ptr<const CollisionWorld> WorldWithFloor(const RobotModel& model, do
   plane.kind = CollisionShape::Kind::kPlane;
   plane.normal = Eigen::Vector3d::UnitZ();
   plane.offset = height;
-  floor.obstacles.push_back(Obstacle{"floor", plane, "", Eigen::Vector3d::Ones()});
+  floor.obstacles.push_back(Obstacle{"floor", plane, "", Eigen::Vector3d::Ones(), /*support=*/true});
   std::vector<std::string> warnings;
   CollisionOptions options;
   options.margin = margin;

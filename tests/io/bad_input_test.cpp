@@ -69,8 +69,15 @@ TEST_P(BadInputFile, GetsOneClearLineAndTheRightExitCode) {
   const BadFile& b = GetParam();
   const std::string path = SourcePath("tests/data/bad/" + b.file);
   ASSERT_TRUE(testing::FileExists(path)) << path;
-  const auto r = RunCommand("timeout 60 " + Cli() + " validate --kind " + b.kind + " --robot " +
-                            Quote(SourcePath("robots/planar4.urdf")) + " " + Quote(path));
+  const std::string robot = " --robot " + Quote(SourcePath("robots/planar4.urdf"));
+  if (b.kind == "check") {  // the file reads; its verdict is what is expected
+    const auto r = RunCommand("timeout 60 " + Cli() + " check" + robot + " --traj " + Quote(path));
+    EXPECT_EQ(r.exit_code, b.exit_code) << r.out << r.err;
+    EXPECT_THAT(r.out, HasSubstr(b.expected));
+    EXPECT_THAT(r.out, HasSubstr(b.exit_code == 0 ? "\nfeasible\n" : "NOT "));
+    return;
+  }
+  const auto r = RunCommand("timeout 60 " + Cli() + " validate --kind " + b.kind + robot + " " + Quote(path));
   EXPECT_EQ(r.exit_code, b.exit_code) << r.out << r.err;
   if (b.exit_code == 0) {
     EXPECT_THAT(r.out, HasSubstr(b.expected));

@@ -249,11 +249,11 @@ TEST(ObstaclesIo, RejectsBadEntriesNamingTheObstacle) {
        "obs.json: obstacle 1: offset must be a number, got \"low\""},
       {R"({"type": "plane"})", "obs.json: obstacle 1: a plane needs \"normal\""},
       {R"({"type": "plane", "normal": [0, 0, 1], "xyz": [0, 0, 0]})",
-       "obs.json: obstacle 1: unknown key \"xyz\" (a plane has name, type, normal, offset)"},
+       "obs.json: obstacle 1: unknown key \"xyz\" (a plane has name, type, normal, offset, support)"},
       {R"({"name": "table", "type": "box", "size": [1, 1, 1], "colour": "red"})",
-       "obs.json: obstacle 1 ('table'): unknown key \"colour\" (a box has name, type, size, xyz, rpy)"},
+       "obs.json: obstacle 1 ('table'): unknown key \"colour\" (a box has name, type, size, xyz, rpy, support)"},
       {R"({"type": "sphere", "radius": 1, "length": 1})",
-       "obs.json: obstacle 1: unknown key \"length\" (a sphere has name, type, radius, xyz, rpy)"},
+       "obs.json: obstacle 1: unknown key \"length\" (a sphere has name, type, radius, xyz, rpy, support)"},
       {R"({"type": "cone", "radius": 1})",
        "obs.json: obstacle 1: unknown type \"cone\" (expected plane, box, sphere, cylinder, capsule or mesh)"},
       {R"({"type": 3})",
@@ -338,6 +338,12 @@ TEST(SceneCollisionIo, AllowedContactsSurviveAWriteAndARead) {
   c.self = true;
   c.floor = false;
   c.margin = 0.02;
+  Obstacle anvil;
+  anvil.name = "anvil";
+  anvil.shape.kind = CollisionShape::Kind::kBox;
+  anvil.shape.box_size = Eigen::Vector3d(0.5, 0.5, 0.5);
+  anvil.shape.frame_from_shape.translation = Eigen::Vector3d(4.0, 0.0, -1.0);
+  c.obstacles = {anvil};
   c.allowed = {{"tip", "anvil", "scene"}, {"link1", "link3", "scene"}};
   scene->collision = c;
   auto text = FormatSceneJson(*scene);
@@ -347,6 +353,13 @@ TEST(SceneCollisionIo, AllowedContactsSurviveAWriteAndARead) {
   ASSERT_TRUE(again.ok()) << again.status().message();
   ASSERT_TRUE(again->collision.has_value());
   EXPECT_EQ(*again->collision, c);
+  // A contact naming nothing in the scene is refused, as the CLI refuses it.
+  c.obstacles.clear();
+  scene->collision = c;
+  auto orphan = ParseSceneJson(*FormatSceneJson(*scene), "orphan.scene.json", dir);
+  ASSERT_FALSE(orphan.ok());
+  EXPECT_THAT(orphan.status().message(), ::testing::HasSubstr("orphan.scene.json: collision.allow[0]: robot 'planar4' "
+                                                              "has no link and the scene no obstacle named 'anvil'"));
 }
 
 // The tempo, the strokes' alignment and the orthographic camera come back

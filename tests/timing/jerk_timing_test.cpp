@@ -70,7 +70,7 @@ Expected<TimingResult> Solve(const Case& c, double beta, double gamma, TimingOpt
 void ExpectDenseFeasible(const RobotModel& model, const Trajectory& trajectory, const std::string& what) {
   auto samples = SampleTrajectory(model, trajectory, 1000.0);
   ASSERT_TRUE(samples.ok()) << samples.status().message();
-  const LimitRatios r = CheckSampledTrajectory(model, *samples, true);
+  const LimitRatios r = CheckSamples(model, *samples, true).ratios;
   EXPECT_LE(r.velocity, 1.001) << what;
   EXPECT_LE(r.acceleration, 1.001) << what;
   EXPECT_LE(r.torque, 1.001) << what;
