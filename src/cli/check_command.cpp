@@ -57,7 +57,9 @@ std::vector<std::string> NotChecked(const RobotModel& m, const CheckArgs& a, con
     return out;
   }
   if (a.collision.no_self_collision) out.push_back("links against each other (--no-self-collision)");
-  if (a.collision.obstacles.empty()) out.push_back("obstacles and floor (none given: --obstacles)");
+  if (a.collision.obstacles.empty() && !a.collision.floor) {
+    out.push_back("obstacles and floor (none given: --obstacles, --floor)");
+  }
   if (world) {
     const std::string self = CountSkipped(*world, {"adjacent", "default", "always", "never", "user", "always near"});
     if (!self.empty()) {

@@ -234,6 +234,9 @@ int WriteExport(const Expected<SampledTrajectory>& samples, const std::string& p
 
 void AddCollisionOptions(CLI::App* command, CollisionArgs& args) {
   command->add_option("--obstacles", args.obstacles, "Obstacles JSON (planes, boxes, spheres, cylinders, meshes)");
+  command->add_flag("--floor", args.floor,
+                    "The floor the editor puts under the robot: perpendicular to gravity, through the lowest point of "
+                    "its base (or of its neutral pose); it stands on it");
   command->add_option("--collision-margin", args.margin, "Distance every checked pair keeps (m)")->capture_default_str();
   command->add_flag("--no-collision", args.no_collision, "Check no collisions at all");
   command->add_flag("--no-self-collision", args.no_self_collision, "Do not check links against each other");
@@ -266,7 +269,7 @@ Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotMod
     }
     options.allowed.push_back({pair.substr(0, comma), pair.substr(comma + 1), "scene"});
   }
-  return LoadCollisionWorld(model, obstacles, options, warnings);
+  return LoadCollisionWorld(model, obstacles, options, warnings, args.floor);
 }
 
 }  // namespace sketchmimic::cli

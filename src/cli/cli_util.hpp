@@ -40,9 +40,10 @@ struct CollisionArgs {
   double margin = 0.01;           ///< --collision-margin (m)
   bool no_collision = false;      ///< --no-collision: nothing is checked
   bool no_self_collision = false; ///< --no-self-collision: links against obstacles only
+  bool floor = false;             ///< --floor: the editor's floor under the robot
   std::vector<std::string> allow; ///< --allow-contact A,B (repeatable)
 };
-/// Adds --obstacles, --collision-margin, --no-collision, --no-self-collision and --allow-contact.
+/// Adds --obstacles, --floor, --collision-margin, --no-collision, --no-self-collision and --allow-contact.
 void AddCollisionOptions(CLI::App* command, CollisionArgs& args);
 /// The collision world the arguments ask for (null: nothing to check);
 /// loading remarks are added to `warnings` (printed with the result's).

@@ -41,18 +41,28 @@ Expected<CollisionPairs> LoadCollisionPairsFor(const RobotModel& model, const st
 Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotModel& model,
                                                                    const ObstacleSet& obstacles,
                                                                    const CollisionOptions& options,
-                                                                   std::vector<std::string>* warnings) {
-  const bool any_obstacles = options.obstacles && !obstacles.obstacles.empty();
+                                                                   std::vector<std::string>* warnings, bool floor) {
+  const bool any_obstacles = options.obstacles && (!obstacles.obstacles.empty() || floor);
   if (!options.self && !any_obstacles) return std::shared_ptr<const CollisionWorld>();
   auto shapes = LoadRobotCollisionShapes(model, warnings);
   if (!shapes.ok()) return shapes.status();
+  ObstacleSet with_floor;
+  if (floor) {
+    const std::string source = obstacles.source_path.empty() ? std::string("obstacles") : obstacles.source_path;
+    for (const Obstacle& o : obstacles.obstacles) {
+      if (o.name == "floor") return InvalidInput(source + ": has an obstacle named 'floor' and the floor is asked for too");
+    }
+    with_floor = obstacles;
+    with_floor.obstacles.push_back(FloorObstacle(model, *shapes));
+  }
+  const ObstacleSet& all = floor ? with_floor : obstacles;
   CollisionPairs pairs;
   if (options.self) {
     auto loaded = LoadCollisionPairsFor(model, *shapes, warnings);
     if (!loaded.ok()) return loaded.status();
     pairs = std::move(*loaded);
   }
-  auto world = CollisionWorld::Create(model, *shapes, obstacles, pairs, options);
+  auto world = CollisionWorld::Create(model, *shapes, all, pairs, options);
   if (!world.ok()) return world.status();
   if (warnings) {
     for (const std::string& pair : world->always_near()) {

@@ -22,12 +22,15 @@ Expected<std::vector<LinkShapes>> LoadRobotCollisionShapes(const RobotModel& mod
 Expected<CollisionPairs> LoadCollisionPairsFor(const RobotModel& model, const std::vector<LinkShapes>& shapes,
                                                std::vector<std::string>* warnings);
 
-/// Everything together. Returns null when options check neither self
-/// collisions nor obstacles (or there are no obstacles and self is off).
+/// Everything together; with `floor`, the robot's floor (FloorObstacle: the
+/// support plane the editor puts under it) is added to the obstacles.
+/// Returns null when options check neither self collisions nor obstacles (or
+/// there are no obstacles and self is off).
 Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotModel& model,
                                                                    const ObstacleSet& obstacles,
                                                                    const CollisionOptions& options,
-                                                                   std::vector<std::string>* warnings);
+                                                                   std::vector<std::string>* warnings,
+                                                                   bool floor = false);
 
 /// The world a scene's collision settings describe, from the robot's shapes
 /// and skipped pairs (loaded once, e.g. by the editor's library thread): the

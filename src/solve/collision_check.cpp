@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <set>
 
 #include "core/text.hpp"
 
@@ -61,33 +63,61 @@ std::string GaveWayWarning(const RobotModel& model, const CollisionWorld& world,
                            const SketchParameterization& sketch, const JointPath& path) {
   constexpr int kSamples = 400;
   RobotData data(model);
-  double first = -1.0, last = -1.0, worst = 0.0;
-  std::string pair;
+  // Which pair made the path give way: of the pairs near the margin where a
+  // point is off its stroke, one with an obstacle and the point's own link
+  // first, then one with an obstacle, then one with the point's link, then
+  // any (two links a robot is built close together stay near the margin
+  // everywhere and explain nothing).
+  struct Stretch {
+    double first = -1.0, last = -1.0, worst = 0.0;
+  };
+  std::map<int, Stretch> stretches;
+  int best_pair = -1, best_rank = 4;
+  std::vector<PairDistance> near;
+  // Links near the margin of each other in the neutral pose are built that close: never the reason.
+  std::set<int> built_close;
+  if (ForwardKinematics(model, data, model.NeutralConfiguration()).ok()) {
+    world.Distances(model, data, world.options().margin + 0.005, &near);
+    for (const PairDistance& d : near) {
+      if (world.objects()[world.pairs()[d.pair].b].link >= 0) built_close.insert(d.pair);
+    }
+  }
   for (int i = 0; i <= kSamples; ++i) {
     const double s = static_cast<double>(i) / kSamples;
     if (!ForwardKinematics(model, data, path.Position(s)).ok()) continue;
-    const PairDistance closest = world.Closest(model, data);
-    if (closest.distance > world.options().margin + 0.005) continue;
     double deviation = 0.0;
+    int off_link = -1;
     for (size_t k = 0; k < targets.size(); ++k) {
-      deviation = std::max(deviation, (PointPosition(model, data, targets[k].point) -
-                                       sketch.PositionAt(static_cast<int>(k), s)).norm());
+      const double d = (PointPosition(model, data, targets[k].point) - sketch.PositionAt(static_cast<int>(k), s)).norm();
+      if (d > deviation) {
+        deviation = d;
+        off_link = targets[k].point.link;
+      }
     }
     if (deviation <= 0.01) continue;
-    if (first < 0) first = s;
-    last = s;
-    if (deviation > worst) {
-      worst = deviation;
-      pair = world.PairName(closest.pair);
+    world.Distances(model, data, world.options().margin + 0.005, &near);
+    for (const PairDistance& d : near) {
+      if (built_close.count(d.pair)) continue;
+      const CollisionWorld::Object& a = world.objects()[world.pairs()[d.pair].a];
+      const CollisionWorld::Object& b = world.objects()[world.pairs()[d.pair].b];
+      const bool obstacle = b.link < 0, own = a.link == off_link || b.link == off_link;
+      const int rank = obstacle && own ? 0 : obstacle ? 1 : own ? 2 : 3;
+      Stretch& st = stretches[d.pair];
+      if (st.first < 0) st.first = s;
+      st.last = s;
+      st.worst = std::max(st.worst, deviation);
+      if (rank < best_rank || (rank == best_rank && st.worst > stretches[best_pair].worst)) {
+        best_rank = rank;
+        best_pair = d.pair;
+      }
     }
   }
-  if (first < 0) return {};
-  char text[320];
-  std::snprintf(text, sizeof(text),
-                "kept clear of %s: from %.0f %% to %.0f %% of the sketch (t = %.2f-%.2f s) the robot is up to %.3f m off "
-                "the stroke",
-                pair.c_str(), 100 * first, 100 * last, sketch.TimeAt(first), sketch.TimeAt(last), worst);
-  return text;
+  if (best_pair < 0) return {};
+  const Stretch& st = stretches[best_pair];
+  return StrFormat("kept clear of %s: from %.0f %% to %.0f %% of the sketch (t = %.2f-%.2f s) the robot is up to %.3f m "
+                   "off the stroke",
+                   world.PairName(best_pair).c_str(), 100 * st.first, 100 * st.last, sketch.TimeAt(st.first),
+                   sketch.TimeAt(st.last), st.worst);
 }
 
 }  // namespace sketchmimic

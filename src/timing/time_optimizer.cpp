@@ -265,7 +265,22 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
                                        std::move(rows).value());
     impl->torque = torque;
     if ((options.jerk_limits && impl->model->has_jerk_limits()) || options.smooth_profile) {
-      auto smooth = SmoothTimingRows::Create(impl->model, impl->path, k, impl->rows.t_ref(), torque, cap);
+      // The smooth profile's end patches leave rest as s ~ t^3 (smooth_profile.hpp)
+      // and last 3 h / sd at their inner node; an eased stroke does the same,
+      // but its path speed averaged over the first two segments (the cap) is
+      // about half its speed at the node, and the patch then took twice the
+      // sketch's time (a 10 s eased stroke became 10.84 s). The cap at the
+      // patches' inner nodes is the speed with which the patch takes the
+      // sketch's own time through its segment.
+      std::vector<double> smooth_cap = cap;
+      if (!cap.empty() && k >= kMinSmoothSegments && impl->timing.normalized.size() == static_cast<size_t>(k + 1)) {
+        const double h = 1.0 / k, total = impl->timing.duration;
+        const double first = total * impl->timing.normalized[1], last = total * (1.0 - impl->timing.normalized[k - 1]);
+        const double pace2 = options.pace * options.pace;
+        if (first > 0.0) smooth_cap[1] = std::max(smooth_cap[1], pace2 * std::pow(3.0 * h / first, 2));
+        if (last > 0.0) smooth_cap[k - 1] = std::max(smooth_cap[k - 1], pace2 * std::pow(3.0 * h / last, 2));
+      }
+      auto smooth = SmoothTimingRows::Create(impl->model, impl->path, k, impl->rows.t_ref(), torque, smooth_cap);
       if (!smooth.ok()) return smooth.status();
       impl->smooth.emplace(std::move(smooth).value());
     }

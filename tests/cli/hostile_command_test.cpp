@@ -114,7 +114,7 @@ TEST_F(CliHostile, CheckLooksForSelfCollisionByDefaultAndSaysWhatItLeftOut) {
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("COLLIDING (checked at every sample and 1 kHz between)"));
   EXPECT_THAT(r.out, HasSubstr("NOT collision-free"));
-  EXPECT_THAT(r.out, HasSubstr("not checked: obstacles and floor (none given: --obstacles)"));
+  EXPECT_THAT(r.out, HasSubstr("not checked: obstacles and floor (none given: --obstacles, --floor)"));
   EXPECT_THAT(r.out, HasSubstr("not checked: link pairs the robot's build keeps close or apart: "));
   // --no-collision says so too.
   const auto blind = RunCommand(Cli() + " check" + g1 + " --traj " + Quote(Path("golf.csv")) + " --no-collision");
@@ -155,6 +155,32 @@ TEST_F(CliHostile, AnObstacleNamedLikeALinkIsRefused) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(Lines(r.err), 1) << r.err;
     EXPECT_THAT(r.err, HasSubstr("named.json: obstacle 'link3' has the name of a link of robot 'planar4'"));
+  }
+}
+
+// ------------------------------------------------------------ item 6
+
+TEST_F(CliHostile, AStrokeOutOfReachAndUnderTheFloorGivesWayAboveItAndIsExported) {
+  // 4 s, out to 7 m from the base (planar4 reaches 6 m) and 2 m under it.
+  std::string stroke = "t,x,y,z\n";
+  for (int i = 0; i <= 120; ++i) {
+    const double t = 4.0 * i / 120, u = t / 4.0;
+    stroke += std::to_string(t) + "," + std::to_string(3.0 + 4.0 * u) + ",0," +
+              std::to_string(1.0 - 3.0 * u + 0.5 * std::sin(M_PI * u)) + "\n";
+  }
+  const std::string sketch = WriteFile("deep.csv", stroke);
+  const std::string floor75 = WriteFile("floor.json", R"({"obstacles": [{"name": "floor", "type": "plane", "normal": [0, 0, 1], "offset": -0.75, "support": true}]})");
+  for (const std::string& floor : {std::string(" --floor"), " --obstacles " + Quote(floor75)}) {
+    const std::string out = Path("deep_out.csv");
+    fs::remove(out);
+    const auto r = RunCommand(Cli() + " solve" + Planar4() + " --point tip --sketch " + Quote(sketch) + floor +
+                              " --out " + Quote(out));
+    ASSERT_EQ(r.exit_code, 0) << floor << r.out << r.err;
+    EXPECT_THAT(r.out, HasSubstr("feasible at 1 kHz, collision-free")) << floor;
+    EXPECT_THAT(r.err, HasSubstr("much of it is out of reach")) << floor;
+    EXPECT_THAT(r.err, HasSubstr("warning: kept clear of tip / floor: from ")) << floor;
+    const auto c = Check(out, floor);
+    EXPECT_EQ(c.exit_code, 0) << floor << c.out;
   }
 }
 

@@ -36,7 +36,7 @@ Expected<SolveResult> SolveLoops(double factor, Tempo tempo) {
   return (*solver)->Solve(Options(tempo));
 }
 
-// A sketch slow enough for the robot keeps its duration (within 2 %); the
+// A sketch slow enough for the robot keeps its duration (within 1 %); the
 // paper's relative tempo finishes it as fast as the limits allow instead.
 TEST(Tempo, AFeasibleSlowSketchKeepsItsDuration) {
   auto sketch = SolveLoops(6.0, Tempo::kSketch);
@@ -44,11 +44,41 @@ TEST(Tempo, AFeasibleSlowSketchKeepsItsDuration) {
   const SolveMetrics& m = sketch->metrics;
   EXPECT_TRUE(m.feasible);
   EXPECT_EQ(m.tempo, Tempo::kSketch);
-  EXPECT_NEAR(m.duration, m.sketch_duration, 0.02 * m.sketch_duration)
+  EXPECT_NEAR(m.duration, m.sketch_duration, 0.01 * m.sketch_duration)
       << "robot " << m.duration << " s, sketch " << m.sketch_duration << " s";
   auto relative = SolveLoops(6.0, Tempo::kRelative);
   ASSERT_TRUE(relative.ok());
   EXPECT_LT(relative->metrics.duration, 0.7 * m.sketch_duration) << "relative tempo hurries";
+}
+
+// Regression (issue 24, item 13): a 10 s stroke that eases in and out, slow
+// enough for every limit, kept its whole duration without jerk limits but
+// took 10.28 s (cosine ease), 10.22 s (cubic) and 10.84 s (quintic) with
+// them: the jerk-limited profile's end patches were capped by the stroke's
+// speed averaged over two segments, about half its speed where they end.
+TEST(Tempo, AnEasedSlowStrokeKeepsItsWholeDuration) {
+  auto ex = testing::Planar4Loops();
+  const std::vector<std::pair<const char*, double (*)(double)>> eases = {
+      {"cosine", [](double u) { return 0.5 - 0.5 * std::cos(M_PI * u); }},
+      {"cubic", [](double u) { return u * u * (3 - 2 * u); }},
+      {"quintic", [](double u) { return u * u * u * (u * (6 * u - 15) + 10); }}};
+  for (const auto& [name, ease] : eases) {
+    MimicTarget t{ex.targets[0].point, Sketch{}, 1.0};
+    for (int i = 0; i <= 300; ++i) {  // a quarter circle of 1 m radius in the arm's plane, over 10 s
+      const double time = 10.0 * i / 300, a = 0.5 * M_PI * ease(time / 10.0);
+      t.stroke.t.push_back(time);
+      t.stroke.x.emplace_back(2.0 + std::cos(a), 0.0, 1.0 + std::sin(a));
+    }
+    auto solver = SketchSolver::Create(ex.model, {t});
+    ASSERT_TRUE(solver.ok()) << solver.status().message();
+    auto r = (*solver)->Solve(Options(Tempo::kSketch));
+    ASSERT_TRUE(r.ok()) << name << ": " << r.status().message();
+    const SolveMetrics& m = r->metrics;
+    EXPECT_TRUE(m.jerk_limited) << name;
+    EXPECT_TRUE(m.feasible) << name;
+    EXPECT_LT(m.ratios.Max(), 0.6) << name << ": every limit well under its bound";
+    EXPECT_NEAR(m.duration, 10.0, 0.01 * 10.0) << name;
+  }
 }
 
 // The loops as drawn (3 s) are too fast for planar4: the robot is never
