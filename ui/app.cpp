@@ -167,9 +167,36 @@ bool App::OpenScene(const std::string& path) {
 
 // [SECTION] Frame
 
-void App::SetMessage(const std::string& text, bool error) {
+void App::SetMessage(const std::string& text, bool error, MessageTie tie) {
   message_ = text;
   message_is_error_ = error;
+  message_tie_ = tie;
+  message_bound_ = false;
+  message_set_at_ = std::max(0.0, last_now_);
+  if (text.empty()) return;
+  if (message_log_.size() >= 200) message_log_.erase(message_log_.begin());
+  message_log_.push_back({message_set_at_, text, error});
+}
+
+void App::ReportExport(const Status& status, const std::string& done) {
+  SetMessage(status.ok() ? done : status.message(), !status.ok(), MessageTie::kResult);
+}
+
+void App::AgeMessage() {
+  constexpr double kNoteSeconds = 8.0;
+  if (message_.empty()) return;
+  const uint64_t revision = state_.revision();
+  const void* view = state_.view();
+  if (!message_bound_) {  // the edit that set it is committed by now
+    message_bound_ = true;
+    message_revision_ = revision;
+    message_view_ = view;
+    return;
+  }
+  const bool stale = (message_tie_ != MessageTie::kNone && revision != message_revision_) ||
+                     (message_tie_ == MessageTie::kResult && view != message_view_);
+  const bool faded = !message_is_error_ && last_now_ - message_set_at_ > kNoteSeconds;
+  if (stale || faded) message_.clear();
 }
 
 void App::Layout(int width, int height) {
@@ -200,6 +227,7 @@ void App::Frame(int width, int height, double now) {
   }
   TakeLoads();
   TakeResults();
+  AgeMessage();
   const ResultView* view = state_.view();
   Layout(width, height);
   const double dt = last_now_ < 0 ? 0.0 : std::clamp(now - last_now_, 0.0, 0.25);
@@ -210,6 +238,7 @@ void App::Frame(int width, int height, double now) {
   PanelTimeline();
   OverlayViewport();
   PanelShortcuts();
+  PanelMessageLog();
   browser_.Draw();
   if (restore_offer_) {
     const RestoreChoice choice = DrawRestorePopup(*restore_offer_, restore_popup_);
@@ -270,6 +299,7 @@ void App::HandleKeys() {
     }
   }
   if (pressed(kKeyF3)) show_timings_ = !show_timings_;
+  if (pressed(kKeyF4)) show_message_log_ = !show_message_log_;
   if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && state_.doc().active_point >= 0) {
     // Destructive, so it says what it did and how to take it back.
     Document& doc = state_.edit();
@@ -437,18 +467,29 @@ void App::DiscardAutosave() {
 }
 
 double App::MaxDisplayedSpeed() const {
-  double v = 1e-6;
+  // The plots' figures when there is a result (the legend and the speed plot
+  // agree), else the strokes' speed over 30 ms (a single mouse step says little).
+  double v = 0.0;
+  if (const ResultView* view = state_.view()) {
+    // One point: exactly the speed plot's figures; several: every point's executed speed too.
+    if (state_.doc().points.size() != 1 || view->speed_desired.empty()) {
+      for (const auto& speeds : view->tip_speeds) {
+        for (float s : speeds) v = std::max(v, static_cast<double>(s));
+      }
+    }
+    for (const auto* series : {&view->speed_desired, &view->speed_executed}) {
+      for (float s : *series) v = std::max(v, static_cast<double>(s));
+    }
+    return v;
+  }
+  constexpr double kWindow = 0.03;
   for (const MimicTarget& p : state_.doc().points) {
     const Sketch& s = p.stroke;
-    for (size_t i = 0; i < s.size(); ++i) {
-      const size_t a = i == 0 ? 0 : i - 1, b = std::min(s.size() - 1, i + 1);
+    size_t a = 0;
+    for (size_t b = 1; b < s.size(); ++b) {
+      while (a + 1 < b && s.t[b] - s.t[a + 1] >= kWindow) ++a;
       const double dt = s.t[b] - s.t[a];
-      if (dt > 0) v = std::max(v, (s.x[b] - s.x[a]).norm() / dt);
-    }
-  }
-  if (const ResultView* view = state_.view()) {
-    for (const auto& speeds : view->tip_speeds) {
-      for (float s : speeds) v = std::max(v, static_cast<double>(s));
+      if (dt >= kWindow || (a == 0 && b + 1 == s.size() && dt > 0.0)) v = std::max(v, (s.x[b] - s.x[a]).norm() / dt);
     }
   }
   return v;

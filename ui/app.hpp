@@ -99,6 +99,11 @@ class App {
   std::optional<Eigen::Vector2d> ScreenPosition(const Eigen::Vector3d& world) const { return viewport_.Project(world); }
   void set_edit_stroke(bool on) { viewport_.edit_stroke = on; }
   const std::string& message() const { return message_; }
+  /// The speed legend's maximum (m/s): the plots' when there is a result.
+  double LegendSpeed() const { return MaxDisplayedSpeed(); }
+  /// Shows how an export from the Files panel ended: `done` (e.g. "wrote
+  /// F"), or its refusal, which stays until the result or the document changes.
+  void ReportExport(const Status& status, const std::string& done);
   /// An autosave left by a session that did not exit cleanly, offered for restore.
   bool has_restore_offer() const { return restore_offer_.has_value(); }
   bool RestoreAutosave();
@@ -153,7 +158,18 @@ class App {
   void SyncRobot();
   void HandleKeys();
   void MaybeAutosave(double now);
-  void SetMessage(const std::string& text, bool error);
+  /// What a message is about: it leaves the screen when that changes (it
+  /// stays in the message log, F4). Notes fade after kNoteSeconds; errors
+  /// stay until dismissed or their state changes.
+  enum class MessageTie {
+    kDocument,  ///< The document as it is now (an edit, undo or robot switch ends it).
+    kResult,    ///< The document and the result shown now (a new result ends it too).
+    kNone,      ///< Nothing: only dismissing or fading ends it.
+  };
+  void SetMessage(const std::string& text, bool error, MessageTie tie = MessageTie::kDocument);
+  /// Ties a new message to the state it was set in, and ends it when that changes.
+  void AgeMessage();
+  void PanelMessageLog();
   Eigen::VectorXd DisplayedConfiguration() const;
   std::optional<Eigen::Vector3d> PointWorld(int point) const;
   double MaxDisplayedSpeed() const;
@@ -220,6 +236,18 @@ class App {
   // Messages, screenshot and layout.
   std::string message_;
   bool message_is_error_ = false;
+  MessageTie message_tie_ = MessageTie::kDocument;
+  bool message_bound_ = false;          ///< Tied to the state below (the frame after it was set).
+  uint64_t message_revision_ = 0;
+  const void* message_view_ = nullptr;
+  double message_set_at_ = 0.0;         ///< `now` of the frame that set it.
+  struct LoggedMessage {
+    double time;
+    std::string text;
+    bool error;
+  };
+  std::vector<LoggedMessage> message_log_;  ///< The last 200, oldest first.
+  bool show_message_log_ = false;           ///< The message log window (F4).
   std::string screenshot_path_, screenshot_error_;
   double last_now_ = -1.0;
   int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;
@@ -230,6 +258,7 @@ class App {
   double last_frame_real_ = -1.0, frame_ms_ = 0.0;
   static constexpr int kKeyF1 = 290;  ///< GLFW_KEY_F1: the backend's key codes index ImGui's keys.
   static constexpr int kKeyF3 = 292;
+  static constexpr int kKeyF4 = 293;
   static constexpr int kKeyPad0 = 320;  ///< GLFW_KEY_KP_0 (KP_1 .. KP_9 follow).
   static constexpr int kTimelineHeight = 58;
   int timeline_height_ = 0;  ///< The timeline's strip under the viewport (0 without a result).

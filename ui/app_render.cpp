@@ -55,7 +55,7 @@ void App::RenderScene(int width, int height) {
   robot_view_.Draw(renderer_, *model, data, TouchingLinks(*model, data), 1.0f, viewport_.hover_link());
   DrawOnionSkin(*model);
   DrawObstacles();
-  const double vmax = MaxDisplayedSpeed();
+  const double vmax = std::max(1e-6, MaxDisplayedSpeed());
   const Document& doc = state_.doc();
   const ResultView* view = state_.view();
   glDisable(GL_DEPTH_TEST);  // strokes and markers stay visible through the robot

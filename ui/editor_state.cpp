@@ -148,6 +148,7 @@ void EditorState::Adopt(const Document& doc, LoadedRobot robot, std::shared_ptr<
   ++revision_;
   view_.reset();
   message_.clear();
+  latency_ms_ = 0.0;  // the edit-to-result time is the new robot's, once it has one
   if (restored) {
     Show(restored);
     solved_.push_back({doc_, restored});

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "clock.hpp"
@@ -24,8 +26,48 @@ void InputQueue::Key(int key, bool down) {
 void InputQueue::Pointer(double x, double y, double time) {
   // A frame that never comes (minimized window) must not grow this forever.
   constexpr size_t kMaxSamples = 4096;
-  if (pointer_.size() >= kMaxSamples) pointer_.erase(pointer_.begin());
+  if (pointer_.size() >= kMaxSamples) {
+    pointer_.erase(pointer_.begin());
+    if (untimed_from_ > 0) --untimed_from_;
+  }
+  if (!has_untimed_) untimed_from_ = pointer_.size();
   pointer_.push_back(PointerSample{x, y, time});
+}
+
+void InputQueue::PointerUntimed(double x, double y) {
+  if (!has_untimed_) untimed_from_ = pointer_.size();
+  Pointer(x, y, std::numeric_limits<double>::quiet_NaN());
+  has_untimed_ = true;
+}
+
+void InputQueue::EndPoll(double now) {
+  if (has_untimed_) {
+    // Spread over (from, now]: from the last poll, or the last timed move before them.
+    double from = last_poll_ >= 0.0 ? std::max(last_poll_, now - 0.25) : now - 0.25;
+    if (untimed_from_ > 0 && !std::isnan(pointer_[untimed_from_ - 1].time)) {
+      from = std::max(from, pointer_[untimed_from_ - 1].time);
+    }
+    from = std::min(from, now);
+    // Timed moves among them keep their times; the untimed ones between are spread.
+    size_t k = untimed_from_;
+    while (k < pointer_.size()) {
+      if (!std::isnan(pointer_[k].time)) {
+        from = std::max(from, pointer_[k].time);
+        ++k;
+        continue;
+      }
+      size_t end = k;
+      while (end < pointer_.size() && std::isnan(pointer_[end].time)) ++end;
+      const double to = end < pointer_.size() ? std::max(from, pointer_[end].time) : now;
+      const size_t n = end - k;
+      for (size_t i = 0; i < n; ++i) pointer_[k + i].time = from + (to - from) * static_cast<double>(i + 1) / n;
+      from = to;
+      k = end;
+    }
+    has_untimed_ = false;
+  }
+  untimed_from_ = pointer_.size();
+  last_poll_ = now;
 }
 
 double InputQueue::Now() const {
@@ -35,6 +77,8 @@ double InputQueue::Now() const {
 std::vector<InputQueue::PointerSample> InputQueue::TakePointerSamples() {
   std::vector<PointerSample> out;
   out.swap(pointer_);
+  untimed_from_ = 0;
+  has_untimed_ = false;
   return out;
 }
 

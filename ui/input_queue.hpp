@@ -3,6 +3,7 @@
 // queued and applied to ImGuiIO before ImGui::NewFrame.
 #pragma once
 
+#include <cstddef>
 #include <deque>
 #include <vector>
 
@@ -26,6 +27,13 @@ class InputQueue {
     double x, y, time;
   };
   void Pointer(double x, double y, double time);
+  /// A move whose time the platform does not know (it reports the moves of
+  /// a frame together, when its events are polled): timed by EndPoll.
+  void PointerUntimed(double x, double y);
+  /// The events of a poll are in: untimed moves since the last poll are
+  /// spread evenly over the time since then (at most 0.25 s back), in order,
+  /// never before a timed move they follow.
+  void EndPoll(double now);
   /// The window's moves are timed from here (steady clock seconds): the
   /// origin of App::Frame's `now`.
   void set_time_origin(double steady_seconds) { origin_ = steady_seconds; }
@@ -35,6 +43,9 @@ class InputQueue {
 
  private:
   std::vector<PointerSample> pointer_;
+  size_t untimed_from_ = 0;        ///< First sample of pointer_ still waiting for EndPoll.
+  bool has_untimed_ = false;
+  double last_poll_ = -1.0;        ///< `now` of the last EndPoll.
   double origin_ = 0.0;
   struct Event {
     int key;

@@ -504,7 +504,7 @@ void App::PanelExport() {
   if (!ImGui::CollapsingHeader("Files")) return;
   const std::string dir = fs::current_path().string();
   const auto report = [this](const Status& s, const std::string& what) {
-    SetMessage(s.ok() ? what : s.message(), !s.ok());
+    ReportExport(s, what);  // a refusal is about the result shown: a new one (or an edit) ends it
     return s;
   };
   ImGui::BeginDisabled(!has_current_result());

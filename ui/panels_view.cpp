@@ -283,16 +283,30 @@ void App::OverlayViewport() {
   // Colour legend (shared by the strokes and the executed paths).
   const double vmax = MaxDisplayedSpeed();
   const float lx = x0 + w - 214, ly = vp->Pos.y + h - 46;
-  for (int i = 0; i < 200; ++i) {
-    dl->AddRectFilled(ImVec2(lx + i, ly), ImVec2(lx + i + 1, ly + 10), ToU32(SpeedColor(i / 199.0)));
+  // Named for the point(s) it colours; without a stroke there is no speed to show.
+  const Document& doc = state_.doc();
+  const bool any_stroke = std::any_of(doc.points.begin(), doc.points.end(),
+                                      [](const MimicTarget& p) { return p.stroke.size() >= 2; });
+  if (any_stroke && vmax > 0.0) {
+    for (int i = 0; i < 200; ++i) {
+      dl->AddRectFilled(ImVec2(lx + i, ly), ImVec2(lx + i + 1, ly + 10), ToU32(SpeedColor(i / 199.0)));
+    }
+    char buf[96];
+    dl->AddText(ImVec2(lx, ly + 12), IM_COL32(220, 220, 220, 255), "0");
+    std::snprintf(buf, sizeof(buf), "%.2f m/s", vmax);
+    const float tw = ImGui::CalcTextSize(buf).x;
+    dl->AddText(ImVec2(lx + 200 - tw, ly + 12), IM_COL32(220, 220, 220, 255), buf);
+    std::string label = "speed of the points";
+    if (doc.points.size() == 1 && state_.model()) {
+      const int link = doc.points[0].point.link;
+      if (link >= 0 && link < static_cast<int>(state_.model()->links().size())) {
+        label = state_.model()->links()[link].name + " speed";
+      }
+    }
+    if (color_by_binding_) label += " (sketch)";
+    const float lw = ImGui::CalcTextSize(label.c_str()).x;
+    dl->AddText(ImVec2(lx + std::max(0.0f, 100 - 0.5f * lw), ly - 16), IM_COL32(200, 200, 200, 255), label.c_str());
   }
-  char buf[96];
-  dl->AddText(ImVec2(lx, ly + 12), IM_COL32(220, 220, 220, 255), "0");
-  std::snprintf(buf, sizeof(buf), "%.2f m/s", vmax);
-  const float tw = ImGui::CalcTextSize(buf).x;
-  dl->AddText(ImVec2(lx + 200 - tw, ly + 12), IM_COL32(220, 220, 220, 255), buf);
-  dl->AddText(ImVec2(lx + 60, ly - 16), IM_COL32(200, 200, 200, 255),
-              color_by_binding_ ? "tip speed (sketch)" : "tip speed");
   if (color_by_binding_ && view) {
     // The executed path's colours: the limit that binds there.
     float by = ly - 40;
@@ -358,6 +372,30 @@ void App::OverlayViewport() {
   ImGui::PopStyleColor();
   ImGui::PopTextWrapPos();
   if (ImGui::SmallButton("dismiss")) message_.clear();
+  ImGui::SameLine();
+  if (ImGui::SmallButton("log (F4)")) show_message_log_ = true;
+  ImGui::End();
+}
+
+// [SECTION] Message log (F4)
+
+void App::PanelMessageLog() {
+  if (!show_message_log_) return;
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + viewport_.x() + 40, vp->Pos.y + 60), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(std::min(640.0f, vp->Size.x * 0.6f), std::min(360.0f, vp->Size.y * 0.5f)),
+                           ImGuiCond_Appearing);
+  if (ImGui::Begin("Messages (F4)", &show_message_log_, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
+    if (message_log_.empty()) ImGui::TextDisabled("no messages yet");
+    for (const LoggedMessage& m : message_log_) {
+      ImGui::TextDisabled("%7.1f s", m.time);
+      ImGui::SameLine();
+      ImGui::PushStyleColor(ImGuiCol_Text, m.error ? ImVec4(1.0f, 0.45f, 0.4f, 1) : ImVec4(0.9f, 0.9f, 0.9f, 1));
+      ImGui::TextWrapped("%s", m.text.c_str());
+      ImGui::PopStyleColor();
+    }
+    if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) ImGui::SetScrollHereY(1.0f);  // follow the newest
+  }
   ImGui::End();
 }
 

@@ -47,6 +47,7 @@ void ScriptPlayer::Fail(const Command& c, const std::string& why) {
 
 void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
   const double real = SteadySeconds();
+  frame_started_real_ = real;
   if (waiting_solve_ && last_frame_real_ >= 0) {
     solve_max_frame_ms_ = std::max(solve_max_frame_ms_, 1e3 * (real - last_frame_real_));
     ++solve_frames_;
@@ -81,7 +82,7 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
       if (now_ < wait_until_) break;
       wait_until_ = -1;
     }
-    if (WaitingPreviews(app)) break;
+    if (WaitingPreviews(app) || WaitingFile()) break;
     if (waiting_solve_) {
       if (app.solving()) {
         if (SteadySeconds() > real_deadline_) {
@@ -101,6 +102,7 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
     commands_.pop_front();
     if (!Step(app, io, c)) break;  // the command spans frames
   }
+  if (real_input_) return;  // the pointer is the window's own
   io.MousePos = ImVec2(mouse_x_, mouse_y_);
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = down_[b];
 }
@@ -122,6 +124,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"expect_robot", &ScriptPlayer::CmdExpectRobot},
       {"expect_status", &ScriptPlayer::CmdExpectStatus},
       {"expect_message", &ScriptPlayer::CmdExpectMessage},
+      {"expect_no_message", &ScriptPlayer::CmdExpectNoMessage},
       {"undo", &ScriptPlayer::CmdUndo},
       {"wait_solve", &ScriptPlayer::CmdWaitSolve},
       {"obstacle", &ScriptPlayer::CmdObstacle},
@@ -161,6 +164,10 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"dialog", &ScriptPlayer::CmdDialog},
       {"dialog_choose", &ScriptPlayer::CmdDialogChoose},
       {"expect_dialog", &ScriptPlayer::CmdExpectDialog},
+      {"real_input", &ScriptPlayer::CmdRealInput},
+      {"frame_sleep", &ScriptPlayer::CmdFrameSleep},
+      {"write_link_position", &ScriptPlayer::CmdWriteLinkPosition},
+      {"wait_file", &ScriptPlayer::CmdWaitFile},
       {"quit", &ScriptPlayer::CmdQuit},
   };
   std::istringstream in(c.text);
@@ -180,8 +187,8 @@ void ScriptPlayer::Report(const Command& c, const Status& s) {
 
 bool ScriptPlayer::CmdWait(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   double seconds = 0;
-  if (!(in >> seconds)) return Fail(c, "wait needs SECONDS"), true;
-  wait_until_ = now_ + seconds;
+  if (!(in >> seconds) || !(seconds >= 0 && seconds <= 3600)) return Fail(c, "wait needs SECONDS in [0, 3600]"), true;
+  wait_until_ = now() + seconds;
   return false;
 }
 
@@ -200,7 +207,9 @@ bool ScriptPlayer::CmdDown(App& app, ImGuiIO& io, const Command& c, std::istring
 bool ScriptPlayer::CmdDrag(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   float x1, y1, x2, y2;
   double seconds;
-  if (!(in >> x1 >> y1 >> x2 >> y2 >> seconds)) return Fail(c, "drag needs X1 Y1 X2 Y2 SECONDS"), true;
+  if (!(in >> x1 >> y1 >> x2 >> y2 >> seconds) || !(seconds >= 0 && seconds <= 3600)) {
+    return Fail(c, "drag needs X1 Y1 X2 Y2 SECONDS (SECONDS in [0, 3600])"), true;
+  }
   mouse_x_ = x1;
   mouse_y_ = y1;
   down_[0] = true;
@@ -213,7 +222,9 @@ bool ScriptPlayer::CmdDrag(App& app, ImGuiIO& io, const Command& c, std::istring
 bool ScriptPlayer::CmdStroke(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string link;
   double seconds;
-  if (!(in >> link >> seconds)) return Fail(c, "stroke needs LINK SECONDS DX DY ..."), true;
+  if (!(in >> link >> seconds) || !(seconds > 0 && seconds <= 3600)) {
+    return Fail(c, "stroke needs LINK SECONDS DX DY ... (SECONDS in (0, 3600])"), true;
+  }
   const auto start = app.LinkScreenPosition(link);
   if (!start) return Fail(c, "link '" + link + "' is not on screen"), true;
   std::vector<std::pair<float, float>> points = {{static_cast<float>(start->x()), static_cast<float>(start->y())}};
@@ -274,7 +285,7 @@ bool ScriptPlayer::CmdKey(App& app, ImGuiIO& io, const Command& c, std::istrings
 bool ScriptPlayer::CmdHold(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string name;
   double seconds = 0;
-  if (!(in >> name >> seconds) || seconds <= 0) return Fail(c, "hold needs NAME SECONDS"), true;
+  if (!(in >> name >> seconds) || !(seconds > 0 && seconds <= 3600)) return Fail(c, "hold needs NAME SECONDS in (0, 3600]"), true;
   const std::vector<int> codes = KeyCodes(io, name);
   if (codes.empty() || !input_) return Fail(c, "unknown key '" + name + "'"), true;
   for (int k : codes) input_->Key(k, true);
@@ -329,6 +340,22 @@ bool ScriptPlayer::CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istri
     actual = name == "jerk_limited" ? (view->result.metrics.jerk_limited ? 1 : 0) : view->result.metrics.ratios.velocity;
     if (name == "max_velocity" && actual <= value) return true;  // a bound: at most VALUE
   }
+  else if (name == "min_objective" || name == "legend_speed") {  // bounds: at least VALUE
+    const ResultView* view = app.state().view();
+    if (!view) return Fail(c, "expect " + name + ": there is no result"), true;
+    actual = name == "min_objective" ? view->result.metrics.objective : app.LegendSpeed();
+    if (actual >= value) return true;
+  }
+  else if (name == "legend_matches_plot") {  // the legend's maximum is the speed plot's (VALUE: tolerance, m/s)
+    const ResultView* view = app.state().view();
+    if (!view) return Fail(c, "expect " + name + ": there is no result"), true;
+    double plot = 0.0;
+    for (const auto* series : {&view->speed_desired, &view->speed_executed}) {
+      for (float v : *series) plot = std::max(plot, static_cast<double>(v));
+    }
+    actual = std::abs(app.LegendSpeed() - plot);
+    if (actual <= value) return true;
+  }
   else return Fail(c, "unknown setting '" + name + "'"), true;
   if (std::abs(actual - value) > 1e-9 * std::max(1.0, std::abs(value))) {
     Fail(c, "expected " + name + " " + std::to_string(value) + ", it is " + std::to_string(actual));
@@ -362,6 +389,12 @@ bool ScriptPlayer::CmdExpectMessage(App& app, ImGuiIO& io, const Command& c, std
   return true;
 }
 
+// expect_no_message: nothing is shown in the message box (it may be in the log).
+bool ScriptPlayer::CmdExpectNoMessage(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  if (!app.message().empty()) Fail(c, "the message is '" + app.message() + "'");
+  return true;
+}
+
 bool ScriptPlayer::CmdUndo(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   app.Undo();
   return true;
@@ -370,6 +403,7 @@ bool ScriptPlayer::CmdUndo(App& app, ImGuiIO& io, const Command& c, std::istring
 bool ScriptPlayer::CmdWaitSolve(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   double timeout = 60;
   in >> timeout;
+  if (!(timeout > 0 && timeout <= 3600)) return Fail(c, "wait_solve's TIMEOUT must be in (0, 3600] s"), true;
   waiting_solve_ = true;
   solve_max_frame_ms_ = 0;
   solve_frames_ = 0;
@@ -515,41 +549,6 @@ bool ScriptPlayer::CmdExpectSmoothSolve(App& app, ImGuiIO& io, const Command& c,
     Fail(c, "one frame took " + std::to_string(solve_max_frame_ms_) + " ms of the solve's " +
                 std::to_string(solve_wait_ms_) + " ms: the UI waited for the solver");
   }
-  return true;
-}
-
-bool ScriptPlayer::CmdExpectFails(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
-  // expect_fails open_scene|import_sketch|open_bvh|open_robot FILE TEXT...: the operation fails
-  // with a message containing TEXT and leaves the document as it was.
-  std::string op, file, text;
-  in >> op >> file;
-  std::getline(in >> std::ws, text);
-  const Document before = app.document();
-  bool ok = true;
-  std::string message;
-  if (op == "open_scene") {
-    ok = app.OpenScene(file);
-    message = app.message();
-  } else if (op == "import_sketch") {
-    const Status s = app.ImportSketch(file);
-    ok = s.ok();
-    message = s.message();
-  } else if (op == "open_bvh") {
-    ok = app.OpenBvh(file);
-    message = app.message();
-  } else if (op == "open_robot") {
-    ok = app.OpenRobot(file);
-    message = app.message();
-  } else if (op == "export") {
-    const Status s = app.ExportTrajectory(file, "csv");
-    ok = s.ok();
-    message = s.message();
-  } else {
-    return Fail(c, "expect_fails: unknown operation '" + op + "'"), true;
-  }
-  if (ok) Fail(c, op + " " + file + " succeeded");
-  else if (message.find(text) == std::string::npos) Fail(c, "message '" + message + "' lacks '" + text + "'");
-  else if (!(app.document() == before)) Fail(c, op + " " + file + " changed the document");
   return true;
 }
 

@@ -77,9 +77,13 @@ class ScriptPlayer {
   /// Applies this frame's input to io and runs any commands due. Call after
   /// the platform's ImGui frame setup and before ImGui::NewFrame.
   void BeforeFrame(App& app, ImGuiIO& io);
-  /// The virtual clock (seconds).
-  double now() const { return now_; }
-  void AdvanceClock() { now_ += frame_step_; }
+  /// The virtual clock (seconds); the real one (the input queue's) after real_input.
+  double now() const { return real_input_ && input_ ? input_->Now() : now_; }
+  /// After the frame: sleeps out frame_sleep, then steps the virtual clock.
+  void AdvanceClock() {
+    SleepOutTheFrame();
+    now_ = real_input_ && input_ ? input_->Now() : now_ + frame_step_;
+  }
   bool finished() const { return finished_; }
   /// Non-empty if a command failed; the process should exit non-zero.
   const std::string& error() const { return error_; }
@@ -113,6 +117,7 @@ class ScriptPlayer {
   bool CmdView(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdObstacle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectMessage(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectNoMessage(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdPauseAt(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdScreenshot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExport(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
@@ -131,6 +136,13 @@ class ScriptPlayer {
   bool CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  // script_real.cpp: input from outside (xdotool under Xvfb).
+  bool CmdRealInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdFrameSleep(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdWriteLinkPosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdWaitFile(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool WaitingFile();  ///< A wait_file still waiting (fails the script at its timeout).
+  void SleepOutTheFrame();
   // script_live.cpp: the live slider.
   bool CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectPreviews(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
@@ -166,6 +178,12 @@ class ScriptPlayer {
   std::string source_;
   std::deque<Command> commands_;
   double now_ = 0.0;
+  bool real_input_ = false;          ///< real_input: the pointer and the clock are the real ones.
+  double frame_sleep_ms_ = 0.0;      ///< frame_sleep: the least a frame lasts.
+  double frame_started_real_ = 0.0;  ///< Steady clock at BeforeFrame.
+  std::string waited_file_;          ///< wait_file's file, while it waits.
+  double file_deadline_ = 0.0;
+  int waited_file_line_ = 0;
   // Mouse state applied every frame.
   float mouse_x_ = -1, mouse_y_ = -1;
   bool down_[3] = {false, false, false};

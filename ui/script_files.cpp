@@ -1,5 +1,6 @@
-// Script commands for the file browser (issue 14, defect 8): open it as the
-// Files panel's buttons do, confirm a name as if typed, and check what it shows.
+// Script commands for files: the file browser (issue 14, defect 8) opened as
+// the Files panel's buttons do, a name confirmed as if typed, what it shows;
+// and operations on files that must fail (expect_fails).
 #include <imgui.h>
 
 #include "app.hpp"
@@ -42,6 +43,42 @@ bool ScriptPlayer::CmdExpectDialog(App& app, ImGuiIO& io, const Command& c, std:
   if (!text.empty() && b.state().error.find(text) == std::string::npos) {
     Fail(c, "its message is '" + b.state().error + "', expected '" + text + "'");
   }
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectFails(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  // expect_fails open_scene|import_sketch|open_bvh|open_robot FILE TEXT...: the operation fails
+  // with a message containing TEXT and leaves the document as it was.
+  std::string op, file, text;
+  in >> op >> file;
+  std::getline(in >> std::ws, text);
+  const Document before = app.document();
+  bool ok = true;
+  std::string message;
+  if (op == "open_scene") {
+    ok = app.OpenScene(file);
+    message = app.message();
+  } else if (op == "import_sketch") {
+    const Status s = app.ImportSketch(file);
+    ok = s.ok();
+    message = s.message();
+  } else if (op == "open_bvh") {
+    ok = app.OpenBvh(file);
+    message = app.message();
+  } else if (op == "open_robot") {
+    ok = app.OpenRobot(file);
+    message = app.message();
+  } else if (op == "export") {  // as the Files panel's button: the refusal is shown
+    const Status s = app.ExportTrajectory(file, "csv");
+    app.ReportExport(s, "wrote " + file);
+    ok = s.ok();
+    message = s.message();
+  } else {
+    return Fail(c, "expect_fails: unknown operation '" + op + "'"), true;
+  }
+  if (ok) Fail(c, op + " " + file + " succeeded");
+  else if (message.find(text) == std::string::npos) Fail(c, "message '" + message + "' lacks '" + text + "'");
+  else if (!(app.document() == before)) Fail(c, op + " " + file + " changed the document");
   return true;
 }
 

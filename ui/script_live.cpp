@@ -34,6 +34,12 @@ void ScriptPlayer::PushPointerSamples() {
     if (input_) input_->Pointer(x, y, t);
     last_pointer_time_ = t;
   }
+  // And where the pointer is now, as a mouse reports its last move of a frame.
+  const double at = std::min(now_, motion_start_ + motion_.back().first);
+  if (at > last_pointer_time_ + 1e-9 && at >= motion_start_) {
+    const auto [x, y] = MotionAt(at - motion_start_);
+    if (input_) input_->Pointer(x, y, at);
+  }
   last_pointer_time_ = std::max(last_pointer_time_, now_);
 }
 

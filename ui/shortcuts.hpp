@@ -33,6 +33,7 @@ inline constexpr Shortcut kShortcuts[] = {
     {"Double-click or Ctrl+click a weight slider", "type an exact value (Enter commits, Escape keeps the old one)"},
     {"F1", "show or hide this list"},
     {"F3", "show or hide the frame time and the solve's latency (top right of the viewport)"},
+    {"F4", "show or hide the message log (every message since the editor started)"},
 };
 
 }  // namespace sketchmimic::ui

@@ -74,9 +74,14 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
     if (io.MouseWheel != 0.0f) camera.Zoom(io.MouseWheel);
   }
   if (gesture_ == Gesture::kOrbit || gesture_ == Gesture::kPan || io.MouseWheel != 0.0f) camera_moved_ = true;
+  // The frame's own sample (the pointer where it is now) only in frames
+  // without reported moves: GLFW's cursor position is the server's current
+  // one, ahead of the moves still queued, and a sample of it at `now` would
+  // put the stroke ahead of them (and drop them: time must increase).
+  frame_sample_ = samples.empty();
   if (gesture_ == Gesture::kDrawing) {
     for (const InputQueue::PointerSample& s : samples) {
-      if (s.time < now) AddStrokeSample(camera.PixelRay(s.x - x_, s.y, width_, height_), s.time);
+      if (s.time <= now) AddStrokeSample(camera.PixelRay(s.x - x_, s.y, width_, height_), s.time);
     }
   }
   ContinueGesture(state, ray, playback, now);
@@ -166,7 +171,7 @@ void Viewport::ContinueGesture(EditorState& state, const Ray& ray, Playback& pla
       }
       break;
     case Gesture::kDrawing: {
-      AddStrokeSample(ray, now);
+      if (frame_sample_) AddStrokeSample(ray, now);
       if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
         gesture_ = Gesture::kNone;
         Document& doc = state.edit();

@@ -87,6 +87,7 @@ class Viewport {
 
   int x_ = 0, width_ = 1, height_ = 1;
   Gesture gesture_ = Gesture::kNone;
+  bool frame_sample_ = true;  ///< This frame adds the pointer's own sample (HandleMouse).
   Sketch live_stroke_;
   Eigen::Vector3d plane_point_ = Eigen::Vector3d::Zero(), plane_normal_ = Eigen::Vector3d::UnitY();
   double stroke_start_time_ = 0.0;

@@ -114,6 +114,10 @@ std::string GaveWayWarning(const RobotModel& model, const CollisionWorld& world,
   }
   if (best_pair < 0) return {};
   const Stretch& st = stretches[best_pair];
+  if (std::lround(100 * st.first) == std::lround(100 * st.last)) {  // not "from 20 % to 20 %"
+    return StrFormat("kept clear of %s: at %.0f %% of the sketch (t = %.2f s) the robot is up to %.3f m off the stroke",
+                     world.PairName(best_pair).c_str(), 100 * st.first, sketch.TimeAt(st.first), st.worst);
+  }
   return StrFormat("kept clear of %s: from %.0f %% to %.0f %% of the sketch (t = %.2f-%.2f s) the robot is up to %.3f m "
                    "off the stroke",
                    world.PairName(best_pair).c_str(), 100 * st.first, 100 * st.last, sketch.TimeAt(st.first),

@@ -158,6 +158,24 @@ TEST_F(CliHostile, AnObstacleNamedLikeALinkIsRefused) {
   }
 }
 
+// ------------------------------------------------------------ item 5
+
+TEST_F(CliHostile, ACollidingResultGetsOneVerdictAndNoKeptClear) {
+  // A 0.5 m box on the loops: stage 1 cannot keep every pair clear within its rounds.
+  const std::string box = WriteFile("box.json", R"({"obstacles": [{"name": "box 1", "type": "box", "size": [0.5, 0.5, 0.5], "xyz": [2.8, 0, 1.3]}]})");
+  const auto r = RunCommand(Cli() + Loops() + " --obstacles " + Quote(box) + " --out " + Quote(Path("t.csv")));
+  if (r.exit_code == 0) {  // it found a clear path: then it says so, and only so
+    EXPECT_THAT(r.out, HasSubstr("feasible at 1 kHz, collision-free"));
+    EXPECT_THAT(r.out, Not(HasSubstr("COLLID")));
+    return;
+  }
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("COLLIDES at 1 kHz (every limit holds)"));
+  EXPECT_THAT(r.out, Not(HasSubstr("feasible at 1 kHz")));
+  EXPECT_THAT(r.err, Not(HasSubstr("kept clear of")));
+  EXPECT_FALSE(fs::exists(Path("t.csv")));
+}
+
 // ------------------------------------------------------------ item 6
 
 TEST_F(CliHostile, AStrokeOutOfReachAndUnderTheFloorGivesWayAboveItAndIsExported) {

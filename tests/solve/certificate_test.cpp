@@ -164,5 +164,20 @@ TEST(Certificate, TheSolversVerdictIsTheCertificateOfItsOwnSamples) {
   }
 }
 
+// Regression (issue 24, item 5): the editor showed "feasible at 1 kHz" beside
+// "COLLIDING": one verdict covers limits and collisions together.
+TEST(Certificate, OneVerdictNeverCallsACollidingResultFeasible) {
+  SolveMetrics m;
+  m.feasible = true;
+  EXPECT_EQ(Verdict(m), "feasible at 1 kHz (collisions not checked)");
+  m.clearance.checked = true;
+  EXPECT_EQ(Verdict(m), "feasible at 1 kHz, collision-free");
+  m.clearance.violations = {3, 4};
+  EXPECT_EQ(Verdict(m), "COLLIDES at 1 kHz (every limit holds)");
+  EXPECT_EQ(m.status(), ResultStatus::kInfeasible);
+  m.feasible = false;
+  EXPECT_EQ(Verdict(m), "NOT feasible at 1 kHz, and collides");
+}
+
 }  // namespace
 }  // namespace sketchmimic

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <stb/stb_image.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include <optional>
 #include <sstream>
 
+#include "support/cli_fixture.hpp"
 #include "support/run_command.hpp"
 #include "support/test_support.hpp"
 
@@ -196,6 +198,113 @@ TEST_F(Editor, ScriptedClickAndDragThroughTheRealWindowUnderXvfb) {
   // many fits a 1.5 s stroke gets depends on the machine: none under ASan).
   ClickDragSolveExport("xvfb-run -a -s ' -screen 0 1280x800x24' " + EditorCommand(), dir_.path(),
                        "expect_drawing_fits 0\n");
+}
+
+// Regression (issue 24, item 12): at 10 frames a second, pointer moves 20 ms
+// apart were stamped when the frame polled them, 56 of 75 gaps under 1 ms,
+// and the sketch's speed read 250,914 m/s. The real pointer (xdotool under
+// Xvfb) moves 75 times, 20 ms apart, while every frame lasts 100 ms: the
+// stroke keeps the gaps, with X11's event times and with the fallback that
+// spreads a frame's moves over its interval.
+TEST_F(Editor, PointerMovesKeepTheirTimesAtTenFramesASecondUnderXvfb) {
+  ASSERT_EQ(RunCommand("command -v xvfb-run && command -v xdotool").exit_code, 0)
+      << "scripts/setup installs xvfb and xdotool";
+  for (const std::string& x11_times : {"1", "0"}) {
+    const std::string pos = Path("pos"), done = Path("done"), scene = Path("drawn.scene.json");
+    for (const std::string& f : {pos, done, scene}) std::filesystem::remove(f);
+    std::ofstream(Path("real.txt")) << "real_input\nframe_sleep 100\nwait 1.0\nwrite_link_position tip " << pos
+                                    << "\nwait_file " << done << " 120\nwait 0.5\nsave_scene " << scene << "\nquit\n";
+    std::string moves;
+    for (int i = 1; i <= 75; ++i) {
+      moves += " sleep 0.02 mousemove $((x - " + std::to_string(3 * i) + ")) $((y - " + std::to_string(i) + "))";
+    }
+    std::ofstream(Path("drive.sh")) << "SKETCHMIMIC_X11_MOTION_TIMES=" << x11_times << " " << EditorCommand()
+                                    << " --no-autosave --robot " << Quote(SourcePath("robots/planar4.urdf"))
+                                    << " --size 1024x700 --script " << Quote(Path("real.txt")) << " &\n"
+                                    << "pid=$!\n"
+                                    << "n=0; while [ ! -f " << Quote(pos) << " ] && [ $n -lt 1200 ]; do sleep 0.1; n=$((n+1)); done\n"
+                                    << "read x y < " << Quote(pos) << "\n"
+                                    << "xdotool mousemove $x $y sleep 0.3 mousedown 1" << moves << " mouseup 1\n"
+                                    << "touch " << Quote(done) << "\nwait $pid\n";
+    const auto r = RunCommand("xvfb-run -a -s ' -screen 0 1280x800x24' sh " + Quote(Path("drive.sh")));
+    ASSERT_EQ(r.exit_code, 0) << x11_times << r.err << r.out;
+    const auto doc = nlohmann::json::parse(testing::Slurp(scene));
+    const auto& sketch = doc["points"][0]["sketch"];
+    ASSERT_GE(sketch.size(), 60u) << x11_times;
+    std::vector<double> gaps, speeds;
+    for (size_t k = 1; k < sketch.size(); ++k) {
+      const double dt = sketch[k][0].get<double>() - sketch[k - 1][0].get<double>();
+      gaps.push_back(dt);
+      double d2 = 0.0;
+      for (int c = 1; c <= 3; ++c) d2 += std::pow(sketch[k][c].get<double>() - sketch[k - 1][c].get<double>(), 2);
+      speeds.push_back(std::sqrt(d2) / dt);
+    }
+    const auto median = [](std::vector<double> v) {
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      return v[v.size() / 2];
+    };
+    EXPECT_NEAR(median(gaps), 0.020, 0.002) << "X11 times " << x11_times;
+    EXPECT_GT(*std::min_element(gaps.begin(), gaps.end()), 0.005) << "X11 times " << x11_times << ": moves bunched";
+    // Every move is 3.2 px: the speed is even (no sample 1000 times faster than the stroke).
+    EXPECT_LT(*std::max_element(speeds.begin(), speeds.end()), 2.5 * median(speeds)) << "X11 times " << x11_times;
+  }
+}
+
+// Regression (issue 24, item 14): messages never closed and outlived what
+// they said ("not exported" after a clean re-solve, "re-timed ... Ctrl+Z"
+// after undoing it). A message tied to a state goes when the state goes;
+// notes fade; errors stay until then; all stay in the log (F4). And a
+// script's wait is bounded (`wait 1e12` hung the editor).
+TEST_F(Editor, MessagesGoWithTheStateTheyDescribe) {
+  const std::string script = Path("messages.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "wait_solve 120\n"
+                           "expect_fails export /nonexistent/folder/t.csv does not exist\n"
+                           "expect_message does not exist\n"
+                           "wait 10\n"
+                           "expect_message does not exist\n"  // an error stays while its result is shown
+                           "set beta 2\n"
+                           "wait 0.1\n"
+                           "wait_solve 120\n"
+                           "expect_no_message\n"  // a new result: the refusal was about the old one
+                           "key e\n"
+                           "wait 0.1\n"
+                           "drag_handle 8 40 0.4\n"
+                           "wait 0.1\n"
+                           "expect_message re-timed the stroke of tip\n"
+                           "undo\n"
+                           "wait 0.1\n"
+                           "expect_no_message\n"  // undone: nothing to take back any more
+                           "key delete\n"
+                           "wait 0.1\n"
+                           "expect_message deleted the point\n"
+                           "wait 9\n"
+                           "expect_no_message\n"  // a note fades
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::ofstream(Path("forever.txt")) << "wait 1e12\nquit\n";
+  const auto forever = RunCommand("timeout 60 " + EditorCommand() + " --headless --no-autosave --script " +
+                                  Quote(Path("forever.txt")));
+  EXPECT_EQ(forever.exit_code, 1) << forever.err;
+  EXPECT_THAT(forever.err, HasSubstr("wait needs SECONDS in [0, 3600]"));
+}
+
+// Regression (issue 24, item 15): a result restored from a scene said
+// "objective J 0", and the speed legend's maximum (1.44 m/s on the hello,
+// from two mouse samples) disagreed with the speed plot's (0.766 m/s).
+TEST_F(Editor, ARestoredResultHasItsObjectiveAndTheLegendAgreesWithThePlot) {
+  const std::string script = Path("restored.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "expect_result\n"
+                           "expect min_objective 1e-6\n"
+                           "expect legend_matches_plot 1e-6\n"
+                           "quit\n";
+  for (const std::string scene : {"tx90l_hello", "planar4_loops"}) {
+    const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --scene " +
+                              Quote(SourcePath("assets/scenes/" + scene + ".scene.json")) + " --script " + Quote(script));
+    EXPECT_EQ(r.exit_code, 0) << scene << r.err << r.out;
+  }
 }
 
 // Bad files opened mid-session: the editor shows the reader's message and
@@ -764,7 +873,7 @@ TEST_F(Editor, ACameraMoveAloneIsAutosaved) {
                            "up left\n"
                            "wait 0.2\n"
                            "save_scene " << by_hand << "\n"
-                           "wait 100000\n";  // until killed
+                           "wait 3600\n";  // until killed
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -943,7 +1052,7 @@ TEST_F(Editor, KilledSessionIsOfferedForRestore) {
                           "stroke tip 1.5 -40 -60 -120 -80 -200 -40 -240 40 -180 120 -80 140\n"
                           "wait_solve 120\n"
                           "wait 1\n"
-                          "wait 100000\n";  // until killed
+                          "wait 3600\n";  // until killed
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {

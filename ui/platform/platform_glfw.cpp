@@ -2,7 +2,10 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 
+#include <cmath>
+
 #include "platform/platform.hpp"
+#include "platform/x11_motion_times.hpp"
 
 namespace sketchmimic::ui {
 
@@ -16,7 +19,7 @@ void* GlfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAdd
 
 class GlfwPlatform : public Platform {
  public:
-  explicit GlfwPlatform(GLFWwindow* window) : window_(window) {}
+  explicit GlfwPlatform(GLFWwindow* window) : window_(window), motion_times_(X11MotionTimes::ForWindow(window)) {}
   ~GlfwPlatform() override {
     ShutdownImGui();
     glfwDestroyWindow(window_);
@@ -25,7 +28,13 @@ class GlfwPlatform : public Platform {
   GlProcLoader proc_loader() const override { return &GlfwProc; }
   bool ShouldClose() const override { return glfwWindowShouldClose(window_); }
   void RequestClose() override { glfwSetWindowShouldClose(window_, 1); }
-  void PollEvents() override { glfwPollEvents(); }
+  // Every move with the time it happened: X11's stamps where there are
+  // (read before GLFW takes the events), else spread over the poll's interval.
+  void PollEvents() override {
+    if (queue_ && motion_times_) motion_times_->Scan(queue_->Now());
+    glfwPollEvents();
+    if (queue_) queue_->EndPoll(queue_->Now());
+  }
   void InitImGui() override {
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     imgui_initialized_ = true;
@@ -51,20 +60,29 @@ class GlfwPlatform : public Platform {
   // Keys go to the queue instead of straight into ImGui (whose 1.86 backend
   // would lose a press and release that arrive within one frame).
   void SetInputQueue(InputQueue* queue) override {
-    glfwSetWindowUserPointer(window_, queue);
+    queue_ = queue;
+    glfwSetWindowUserPointer(window_, this);
     glfwSetKeyCallback(window_, [](GLFWwindow* window, int key, int, int action, int) {
-      auto* queue = static_cast<InputQueue*>(glfwGetWindowUserPointer(window));
-      if (queue && action != GLFW_REPEAT) queue->Key(key, action == GLFW_PRESS);
+      auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(window));
+      if (self && self->queue_ && action != GLFW_REPEAT) self->queue_->Key(key, action == GLFW_PRESS);
     });
     // Every move with its own time: ImGui 1.86 polls the pointer once a frame.
     glfwSetCursorPosCallback(window_, [](GLFWwindow* window, double x, double y) {
-      auto* queue = static_cast<InputQueue*>(glfwGetWindowUserPointer(window));
-      if (queue) queue->Pointer(x, y, queue->Now());
+      auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(window));
+      if (!self || !self->queue_) return;
+      const double t = self->motion_times_ ? self->motion_times_->TakeTime(x, y) : std::nan("");
+      if (std::isnan(t)) {
+        self->queue_->PointerUntimed(x, y);
+      } else {
+        self->queue_->Pointer(x, y, t);
+      }
     });
   }
 
  private:
   GLFWwindow* window_;
+  std::unique_ptr<X11MotionTimes> motion_times_;
+  InputQueue* queue_ = nullptr;
   bool imgui_initialized_ = false;
 };
 

@@ -1,0 +1,78 @@
+// Script commands for input from outside the editor (issue 24, item 12): a
+// test moves the real pointer with xdotool under Xvfb while the script only
+// slows the frames down, says where a link is on screen, waits and saves.
+#include <imgui.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "app.hpp"
+#include "clock.hpp"
+#include "script.hpp"
+
+namespace sketchmimic::ui {
+
+// real_input: the script stops driving the pointer and its clock is the real one.
+bool ScriptPlayer::CmdRealInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  real_input_ = true;
+  return true;
+}
+
+// frame_sleep MS: every frame from now on lasts at least MS milliseconds (a slow machine, a big robot).
+bool ScriptPlayer::CmdFrameSleep(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double ms = 0;
+  if (!(in >> ms) || !(ms >= 0 && ms <= 2000)) return Fail(c, "frame_sleep needs MS in [0, 2000]"), true;
+  frame_sleep_ms_ = ms;
+  return true;
+}
+
+// write_link_position LINK FILE: "x y", the link's origin in window pixels.
+bool ScriptPlayer::CmdWriteLinkPosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string link, file;
+  if (!(in >> link >> file)) return Fail(c, "write_link_position needs LINK FILE"), true;
+  const auto at = app.LinkScreenPosition(link);
+  if (!at) return Fail(c, "link '" + link + "' is not on screen"), true;
+  const std::string tmp = file + ".tmp";
+  std::ofstream(tmp) << static_cast<int>(std::lround(at->x())) << " " << static_cast<int>(std::lround(at->y())) << "\n";
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);  // whole, or not there yet
+  if (ec) Fail(c, "cannot write " + file + ": " + ec.message());
+  return true;
+}
+
+// wait_file FILE [TIMEOUT]: frames go on until FILE exists (real time, 60 s by default).
+bool ScriptPlayer::CmdWaitFile(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double timeout = 60;
+  if (!(in >> waited_file_)) return Fail(c, "wait_file needs FILE [TIMEOUT]"), true;
+  in >> timeout;
+  if (!(timeout > 0 && timeout <= 3600)) return Fail(c, "wait_file's TIMEOUT must be in (0, 3600] s"), true;
+  file_deadline_ = SteadySeconds() + timeout;
+  waited_file_line_ = c.line;
+  return false;
+}
+
+bool ScriptPlayer::WaitingFile() {
+  if (waited_file_.empty()) return false;
+  std::error_code ec;
+  if (std::filesystem::exists(waited_file_, ec)) {
+    waited_file_.clear();
+    return false;
+  }
+  if (SteadySeconds() > file_deadline_) {
+    error_ = source_ + ":" + std::to_string(waited_file_line_) + ": " + waited_file_ + " did not appear in time";
+    finished_ = true;
+    waited_file_.clear();
+  }
+  return true;
+}
+
+void ScriptPlayer::SleepOutTheFrame() {
+  if (frame_sleep_ms_ <= 0.0) return;
+  const double until = frame_started_real_ + 1e-3 * frame_sleep_ms_;
+  const double left = until - SteadySeconds();
+  if (left > 0) std::this_thread::sleep_for(std::chrono::duration<double>(left));
+}
+
+}  // namespace sketchmimic::ui
