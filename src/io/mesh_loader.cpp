@@ -1,5 +1,7 @@
 #include "io/mesh_loader.hpp"
 
+#include <filesystem>
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -42,6 +44,8 @@ void AppendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
 
 Expected<TriangleMesh> LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   return GuardApi("loading a mesh", [&]() -> Expected<TriangleMesh> {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) return InvalidInput(path + ": is a directory, not a mesh file");
     if (!FileExists(path)) return NotFound(path + ": mesh file not found");
     if (!scale.allFinite()) return InvalidInput(path + ": mesh scale is not finite");
     Assimp::Importer importer;

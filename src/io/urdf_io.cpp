@@ -327,7 +327,11 @@ Expected<Link> ConvertLink(const urdf::Link& ulink, const std::string& where, co
   }
   for (const Geometry& g : link.visuals) {
     if (g.kind == Geometry::Kind::kMesh && g.mesh_path.empty()) {
-      warnings.push_back("mesh '" + g.mesh_uri + "' of link '" + ulink.name + "' not found");
+      std::error_code ec;
+      const fs::path plain = fs::path(g.mesh_uri).is_absolute() ? fs::path(g.mesh_uri) : fs::path(base_dir) / g.mesh_uri;
+      const bool folder = fs::is_directory(plain, ec);
+      warnings.push_back("mesh '" + g.mesh_uri + "' of link '" + ulink.name + "' " +
+                         (folder ? "is a directory, not a mesh file" : "not found"));
     }
   }
   return link;

@@ -5,12 +5,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <csignal>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include "core/file_util.hpp"
 #include "support/cli_fixture.hpp"
 
 namespace sketchmimic {
@@ -322,6 +325,7 @@ TEST_F(CliHostile, ReadersAndOptionsRefuseWhatTheyShould) {
                            " --tempo sketch --out " + Quote(Path("t.csv")),
                        "(--max-duration)"}},
       {"bom", {" validate --kind sketch " + Quote(WriteFile("bom.csv", "\xEF\xBB\xBFt,x,y,z\n0,1,0,1\n1,2,0,1\n")), ""}},
+      {"folder as a mesh", {" validate --kind mesh " + Quote(dir_.path()), "is a directory, not a mesh file"}},
   };
   for (const auto& [what, c] : cases) {
     const auto r = RunCommand(Cli() + c.first);
@@ -338,6 +342,26 @@ TEST_F(CliHostile, ReadersAndOptionsRefuseWhatTheyShould) {
   const auto long_path = RunCommand(Cli() + " check" + Planar4() + " --traj " + std::string(100000, 'x') + ".csv");
   EXPECT_EQ(long_path.exit_code, 2);
   EXPECT_LT(long_path.err.size(), 600u);
+}
+
+// A write killed by SIGTERM leaves no hidden temporary file beside its target.
+TEST_F(CliHostile, ASignalDuringAWriteLeavesNoTemporaryFile) {
+  const std::string target = Path("big.txt");
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    InstallTemporaryFileCleanup();
+    const std::string content(64 << 20, 'x');
+    for (;;) (void)WriteFileAtomic(target, content);  // until killed, almost always inside a write
+  }
+  ::usleep(400000);
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  for (const auto& entry : fs::directory_iterator(dir_.path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  }
 }
 
 TEST_F(CliHostile, ASceneRefusesWhatTheCliRefuses) {
