@@ -78,8 +78,9 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
     bool violated = false;
     for (int p = 0; p < num_pairs; ++p) {
       if (lower[p] - kDistanceBoundSlack >= std::max(limit, report.min_distance)) continue;
-      const PairDistance d = world.Distance(poses, p);
+      PairDistance d = world.Distance(poses, p);
       ++report.distance_queries;
+      if (d.distance < 0.0) d = world.Distance(poses, p, /*refine_overlap=*/true);  // the depth a report gives
       lower[p] = d.distance;
       if (d.distance < limit) violated = true;
       if (d.distance < report.min_distance) {

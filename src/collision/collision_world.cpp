@@ -269,7 +269,7 @@ PairDistance CollisionWorld::Distance(const RobotModel& model, const RobotData& 
   return Distance(poses, pair);
 }
 
-PairDistance CollisionWorld::Distance(const std::vector<Transform>& poses, int pair) const {
+PairDistance CollisionWorld::Distance(const std::vector<Transform>& poses, int pair, bool refine_overlap) const {
   const int oa = pairs_[pair].a, ob = pairs_[pair].b;
   const Object& a = objects_[oa];
   const Object& b = objects_[ob];
@@ -285,7 +285,7 @@ PairDistance CollisionWorld::Distance(const std::vector<Transform>& poses, int p
       } else {
         const Transform& pb = poses[shape_offset_[ob] + j];
         d = FclDistance(*a.fcl[i], pa, *b.fcl[j], pb);
-        if (d.distance <= 0.0) d = RefineOverlap(a.shapes[i], pa, b.shapes[j], pb, d);
+        if (refine_overlap && d.distance <= 0.0) d = RefineOverlap(a.shapes[i], pa, b.shapes[j], pb, d);
       }
       if (d.distance < best.distance) {
         best.distance = d.distance;

@@ -99,7 +99,10 @@ class CollisionWorld {
   /// World pose of every shape (after ForwardKinematics), for Distance below:
   /// computing them once serves every pair at that configuration.
   void ShapePoses(const RobotModel& model, const RobotData& data, std::vector<Transform>* poses) const;
-  PairDistance Distance(const std::vector<Transform>& poses, int pair) const;
+  /// With refine_overlap, an overlap's depth is the shortest separating
+  /// translation along a few directions (RefineOverlap: for reports; the
+  /// optimizer keeps FCL's contact depth and normal, which it converges on).
+  PairDistance Distance(const std::vector<Transform>& poses, int pair, bool refine_overlap = false) const;
   /// False when the pair's bounding spheres are farther apart than `within`
   /// (then its distance is too).
   bool MayBeWithin(const std::vector<Transform>& poses, int pair, double within) const;

@@ -372,5 +372,68 @@ TEST(CollisionWorld, SceneFloorLiesUnderTheRobotAndItsFeetMayTouchIt) {
   }
 }
 
+// Regressions (issue 24, items 3, 4, 11): an obstacle the robot is inside in
+// every pose was dropped as "always near" (a robot inside a box was
+// "collision-free"); a link fixed to the world was never checked against an
+// obstacle; an obstacle named like a link took that link's skipped pairs; an
+// overlap's depth from MPR was 672 mm for a 0.1 m box.
+TEST(CollisionWorld, ObstaclesNearInEveryPoseAreCheckedAndNamedUpFront) {
+  auto model = LoadOrDie(SourcePath("robots/planar4.urdf"));
+  std::vector<std::string> warnings;
+  auto shapes = RobotCollisionShapes(*model, LoadVertices(), &warnings);
+  ASSERT_TRUE(shapes.ok());
+  const auto create = [&](const std::vector<Obstacle>& list, const CollisionOptions& o = CollisionOptions{}) {
+    ObstacleSet set;
+    set.source_path = "scene.obstacles.json";
+    set.obstacles = list;
+    return CollisionWorld::Create(*model, *shapes, set, CollisionPairs{}, o);
+  };
+  Obstacle crate{"crate", Box({20, 20, 20}), "", Eigen::Vector3d::Ones()};
+  auto inside = create({crate});
+  ASSERT_TRUE(inside.ok());
+  EXPECT_GE(inside->always_colliding().size(), 5u);
+  EXPECT_EQ(inside->always_colliding().front(), "base / crate") << "the fixed base is checked too";
+  for (double margin : {0.01, 0.0}) {
+    CollisionOptions o;
+    o.margin = margin;
+    auto w = create({crate}, o);
+    ASSERT_TRUE(w.ok());
+    const std::vector<Eigen::VectorXd> q = {model->NeutralConfiguration()};
+    EXPECT_FALSE(CheckClearance(*model, *w, q, {}).clear()) << "margin " << margin;
+  }
+  // The same box named like a link is refused, whatever that link's pairs.
+  Obstacle named = crate;
+  named.name = "link3";
+  auto refused = create({named});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.status().message(),
+            "scene.obstacles.json: obstacle 'link3' has the name of a link of robot 'planar4': give it another name");
+  // A support plane under the base holds the base; the arm's links stay checked.
+  Obstacle floor{"floor", Plane({0, 0, 1}, -0.3), "", Eigen::Vector3d::Ones(), /*support=*/true};
+  auto standing = create({floor});
+  ASSERT_TRUE(standing.ok());
+  EXPECT_TRUE(standing->always_colliding().empty());
+  std::set<std::string> checked, supported;
+  for (int p = 0; p < static_cast<int>(standing->pairs().size()); ++p) checked.insert(standing->PairName(p));
+  for (const DisabledPair& p : standing->skipped()) {
+    if (p.reason == "support") supported.insert(p.link_a + " / " + p.link_b);
+  }
+  EXPECT_TRUE(supported.count("base / floor"));
+  EXPECT_TRUE(checked.count("tip / floor"));
+  EXPECT_TRUE(checked.count("link2 / floor"));
+  // The reported depth of a 0.1 m box inside link1 (a 0.09 m cylinder): at most
+  // the shortest way out, 0.05 + 0.09 m.
+  Obstacle small{"small", Box({0.1, 0.1, 0.1}), "", Eigen::Vector3d::Ones()};
+  small.shape.frame_from_shape.translation = Eigen::Vector3d(0.75, 0.0, 0.0);
+  auto overlap = create({small});
+  ASSERT_TRUE(overlap.ok());
+  RobotData data(*model);
+  ASSERT_TRUE(ForwardKinematics(*model, data, model->NeutralConfiguration()).ok());
+  const ClearanceReport r = CheckClearance(*model, *overlap, {model->NeutralConfiguration()}, {});
+  EXPECT_FALSE(r.clear());
+  EXPECT_LT(r.min_distance, -0.05);
+  EXPECT_GE(r.min_distance, -0.14 - 1e-9) << r.min_pair;
+}
+
 }  // namespace
 }  // namespace sketchmimic
