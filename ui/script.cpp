@@ -265,6 +265,7 @@ std::vector<int> ScriptPlayer::KeyCodes(const ImGuiIO& io, const std::string& te
   else if (name == "left" || name == "right") key = io.KeyMap[name == "left" ? ImGuiKey_LeftArrow : ImGuiKey_RightArrow];
   else if (name == "f1") key = 290;  // GLFW_KEY_F1
   else if (name == "f3") key = 292;
+  else if (name == "f4") key = 293;
   else if (name.size() == 1) key = std::toupper(static_cast<unsigned char>(name[0]));
   if (key < 0) return {};
   codes.push_back(key);
