@@ -96,7 +96,8 @@ int RunCheck(const CheckArgs& a) {
   options.torque = !a.no_torque;
   options.world = *world && !(*world)->empty() ? *world : nullptr;
   const Certificate c = CertifySamples(m, *tr, options);
-  std::printf("%s: %d samples over %.4f s\n", a.traj.c_str(), c.samples, c.duration);
+  std::printf("%s: %d samples over %.4f s\n", a.traj.c_str(), c.limits.samples,
+              c.limits.duration);
   if (!c.limits.derived.empty()) {
     std::string derived;
     for (const std::string& d : c.limits.derived) derived += (derived.empty() ? "" : " and ") + d;

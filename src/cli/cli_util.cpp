@@ -14,6 +14,8 @@
 #include "core/file_util.hpp"
 #include "core/text.hpp"
 #include "io/collision_io.hpp"
+#include "io/collision_pairs_io.hpp"
+#include "io/limits_io.hpp"
 #include "io/obstacles_io.hpp"
 #include "io/robot_loader.hpp"
 #include "solve/collision_check.hpp"
@@ -215,13 +217,10 @@ Status CheckOutputs(const std::vector<NamedFile>& outputs, const std::vector<Nam
 }
 
 std::vector<NamedFile> RobotInputs(const std::string& urdf, const std::string& limits) {
-  std::vector<NamedFile> in = {{"--robot", urdf}, {"--limits", limits}};
-  if (EndsWith(urdf, ".urdf")) {
-    const std::string stem = urdf.substr(0, urdf.size() - 5);
-    in.push_back({"robot's limits", stem + ".limits.json"});
-    in.push_back({"robot's collision pairs", stem + ".collision.json"});
-  }
-  return in;
+  return {{"--robot", urdf},
+          {"--limits", limits},
+          {"robot's limits", SidecarLimitsPath(urdf)},
+          {"robot's collision pairs", CollisionPairsPathFor(urdf)}};
 }
 
 int WriteExport(const Expected<SampledTrajectory>& samples, const std::string& path, const std::string& format_name) {

@@ -123,11 +123,7 @@ Status ValidateOne(const std::string& path, const std::string& forced_kind, cons
       std::vector<std::string> warnings;
       auto world = LoadCollisionWorld(**m, *o, CollisionOptions{}, &warnings);
       if (!world.ok()) return world.status();
-      if (*world && !(*world)->always_colliding().empty()) {
-        std::string names;
-        for (const std::string& pair : (*world)->always_colliding()) names += (names.empty() ? "" : ", ") + pair;
-        return Status(StatusCode::kInfeasible, path + ": collides in every pose of the robot: " + Ellipsize(names, 300));
-      }
+      if (*world) SM_RETURN_IF_ERROR((*world)->AlwaysCollidingStatus().WithContext(path));
     }
     std::printf("%s: ok (%zu obstacles)\n", path.c_str(), o->obstacles.size());
     return Status::Ok();

@@ -225,6 +225,20 @@ Status CollisionWorld::DropSupported(const RobotModel& model) {
   return Status::Ok();
 }
 
+Status CollisionWorld::AlwaysCollidingStatus() const {
+  if (always_colliding_.empty()) return Status::Ok();
+  std::string names;
+  for (size_t i = 0; i < always_colliding_.size() && i < 3; ++i) names += (i ? ", " : "") + always_colliding_[i];
+  if (always_colliding_.size() > 3) names += " and " + std::to_string(always_colliding_.size() - 3) + " more";
+  const std::string& first = always_colliding_.front();
+  const size_t slash = first.find(" / ");
+  return Status(StatusCode::kInfeasible,
+                "collides in every pose of the robot: " + names +
+                    " (closer than the margin in each of 200 random configurations: the robot is inside the obstacle "
+                    "or it runs through a link); move or resize the obstacle, or allow the contact of " +
+                    first.substr(0, slash) + " and " + first.substr(slash + 3));
+}
+
 std::string CollisionWorld::PairName(int pair) const {
   if (pair < 0 || pair >= static_cast<int>(pairs_.size())) return "none";
   return objects_[pairs_[pair].a].name + " / " + objects_[pairs_[pair].b].name;

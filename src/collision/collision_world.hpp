@@ -77,6 +77,9 @@ class CollisionWorld {
   /// configurations (a robot inside a box, a pillar through its base):
   /// checked, and no motion can keep them clear.
   const std::vector<std::string>& always_colliding() const { return always_colliding_; }
+  /// kInfeasible naming always_colliding()'s pairs (three, and how many more)
+  /// and what to do about it; Ok when there are none.
+  Status AlwaysCollidingStatus() const;
   /// Every pair of objects that is not checked, and why: "same body",
   /// NAME.collision.json's reasons ("adjacent", "default", "always",
   /// "never", "user"), "scene" (an allowed contact), "support" (a link

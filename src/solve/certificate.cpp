@@ -32,8 +32,6 @@ void DenseConfigurations(const SampledTrajectory& tr, std::vector<Eigen::VectorX
 Certificate CertifySamples(const RobotModel& model, const SampledTrajectory& samples, const CertificateOptions& options) {
   Certificate c;
   c.tolerance = options.tolerance;
-  c.samples = samples.samples();
-  c.duration = c.samples > 0 ? samples.t.back() - samples.t.front() : 0.0;
   c.limits = CheckSamples(model, samples, options.torque);
   if (options.world) {
     std::vector<Eigen::VectorXd> q;
@@ -44,14 +42,6 @@ Certificate CertifySamples(const RobotModel& model, const SampledTrajectory& sam
   return c;
 }
 
-Expected<SampledTrajectory> CertificateSamples(const RobotModel& model, const Trajectory& trajectory,
-                                               std::vector<double>* path_parameters) {
-  if (!(trajectory.duration() > 0.0) || !std::isfinite(trajectory.duration())) {
-    return InvalidInput("trajectory has no duration");
-  }
-  return SampleTrajectoryAt(model, trajectory, CertificateTimes(trajectory), false, path_parameters);
-}
-
 Expected<Certificate> CertifyTrajectory(const RobotModel& model, const Trajectory& trajectory,
                                         const CertificateOptions& options, const ClearanceReport* clearance,
                                         const SampleCheck* limits) {
@@ -60,8 +50,6 @@ Expected<Certificate> CertifyTrajectory(const RobotModel& model, const Trajector
       Certificate c;
       c.tolerance = options.tolerance;
       c.limits = *limits;
-      c.samples = static_cast<int>(CertificateTimes(trajectory).size());
-      c.duration = trajectory.duration();
       if (clearance) c.clearance = *clearance;
       return c;
     }

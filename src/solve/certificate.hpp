@@ -31,8 +31,6 @@ struct Certificate {
   SampleCheck limits;
   ClearanceReport clearance;  ///< checked is false without a world (or one with no pairs).
   double tolerance = 1e-3;
-  int samples = 0;            ///< Rows certified.
-  double duration = 0.0;      ///< From the first row to the last (s).
 
   bool feasible() const { return limits.Feasible(tolerance); }
   bool collision_free() const { return !clearance.checked || clearance.clear(); }
@@ -43,13 +41,8 @@ struct Certificate {
 /// apart, at 1 kHz on positions interpolated linearly.
 Certificate CertifySamples(const RobotModel& model, const SampledTrajectory& samples, const CertificateOptions& options);
 
-/// A result sampled at CertificateTimes (without torques: the check computes
-/// them); `path_parameters` (optional) gets s at each row.
-Expected<SampledTrajectory> CertificateSamples(const RobotModel& model, const Trajectory& trajectory,
-                                               std::vector<double>* path_parameters = nullptr);
-
-/// CertifySamples(CertificateSamples(trajectory)) (CertificateTimes is in
-/// timing/sampling.hpp). `limits` and `clearance` (optional) are checks of
+/// CertifySamples(CertificateSamples(trajectory)) (CertificateSamples and
+/// CertificateTimes are in timing/sampling.hpp). `limits` and `clearance` (optional) are checks of
 /// the same samples already made (the timing stage's final check, the
 /// solver's last collision round), used instead of making them again.
 Expected<Certificate> CertifyTrajectory(const RobotModel& model, const Trajectory& trajectory,

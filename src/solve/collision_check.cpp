@@ -8,14 +8,14 @@
 #include "core/text.hpp"
 
 #include "robot/kinematics.hpp"
-#include "solve/certificate.hpp"
+#include "timing/sampling.hpp"
 
 namespace sketchmimic {
 
 ClearanceReport CheckTrajectoryClearance(const RobotModel& model, const CollisionWorld& world,
                                          const Trajectory& trajectory, std::vector<double>* violation_s,
                                          double trial_rate_hz) {
-  // The certificate's own samples (solve/certificate.hpp), so that the
+  // The certificate's own samples (timing/sampling.hpp), so that the
   // solver's last refinement round is the certificate's collision check.
   std::vector<double> times;
   if (trial_rate_hz > 0.0) {

@@ -37,18 +37,7 @@ bool SameTimingExceptWeights(TimingOptions a, const TimingOptions& b) {
 Status ValidateSolveOptions(const SolveOptions& options) {
   SM_RETURN_IF_ERROR(ValidateGeometricOptions(options.geometric));
   // An obstacle the robot is inside in every pose: no motion keeps it clear.
-  if (options.geometric.collision && !options.geometric.collision->always_colliding().empty()) {
-    const std::vector<std::string>& pairs = options.geometric.collision->always_colliding();
-    std::string names;
-    for (size_t i = 0; i < pairs.size() && i < 3; ++i) names += (i ? ", " : "") + pairs[i];
-    if (pairs.size() > 3) names += " and " + std::to_string(pairs.size() - 3) + " more";
-    const size_t slash = pairs[0].find(" / ");
-    return Status(StatusCode::kInfeasible,
-                  "collides in every pose of the robot: " + names +
-                      " (closer than the margin in each of 200 random configurations: the robot is inside the obstacle "
-                      "or it runs through a link); move or resize the obstacle, or allow the contact of " +
-                      pairs[0].substr(0, slash) + " and " + pairs[0].substr(slash + 3));
-  }
+  if (options.geometric.collision) SM_RETURN_IF_ERROR(options.geometric.collision->AlwaysCollidingStatus());
   SM_RETURN_IF_ERROR(ValidateTimingOptions(options.timing));
   return ValidateTimingWeights(options.timing.beta, options.timing.gamma);
 }

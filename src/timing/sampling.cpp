@@ -209,6 +209,8 @@ SampleCheck CheckSamples(const RobotModel& model, const SampledTrajectory& tr, b
   SampleCheck check;
   RobotData data(model);
   const int rows = tr.samples(), n = model.nq();
+  check.samples = rows;
+  check.duration = rows > 0 ? tr.t.back() - tr.t.front() : 0.0;
   const bool torque = check_torque && model.has_inertials();
   check.torque_checked = torque;
   check.jerk_checked = model.has_jerk_limits();
@@ -311,11 +313,15 @@ std::vector<double> CertificateTimes(const Trajectory& trajectory) {
   return times;
 }
 
-Expected<SampleCheck> CheckResultSamples(const RobotModel& model, const Trajectory& trajectory, bool check_torque) {
+Expected<SampledTrajectory> CertificateSamples(const RobotModel& model, const Trajectory& trajectory) {
   if (!(trajectory.duration() > 0.0) || !std::isfinite(trajectory.duration())) {
     return InvalidInput("trajectory has no duration");
   }
-  auto samples = SampleTrajectoryAt(model, trajectory, CertificateTimes(trajectory), false, nullptr);
+  return SampleTrajectoryAt(model, trajectory, CertificateTimes(trajectory), false, nullptr);
+}
+
+Expected<SampleCheck> CheckResultSamples(const RobotModel& model, const Trajectory& trajectory, bool check_torque) {
+  auto samples = CertificateSamples(model, trajectory);
   if (!samples.ok()) return samples.status();
   return CheckSamples(model, *samples, check_torque);
 }

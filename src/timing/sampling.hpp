@@ -66,6 +66,8 @@ struct ColumnAgreement {
 inline constexpr double kWrittenRelativeResolution = 5e-7;
 
 struct SampleCheck {
+  int samples = 0;            ///< Rows checked.
+  double duration = 0.0;      ///< From the first row to the last (s).
   LimitRatios ratios;         ///< Rows, and what the rows imply between them (LimitRatios::*_implied).
   ColumnAgreement agreement;  ///< Worst disagreement between columns (none when a column is derived).
   bool torque_checked = false;
@@ -102,9 +104,12 @@ SampleCheck CheckSamples(const RobotModel& model, const SampledTrajectory& traje
 /// the end.
 std::vector<double> CertificateTimes(const Trajectory& trajectory);
 
+/// A result sampled at CertificateTimes, without torques (the check computes them).
+Expected<SampledTrajectory> CertificateSamples(const RobotModel& model, const Trajectory& trajectory);
+
 /// The limits part of a result's certificate (solve/certificate.hpp):
-/// CheckSamples of the result sampled at CertificateTimes. The timing stage
-/// slows down until this passes, so its verdict is the certificate's.
+/// CheckSamples of CertificateSamples. The timing stage slows down until
+/// this passes, so its verdict is the certificate's.
 Expected<SampleCheck> CheckResultSamples(const RobotModel& model, const Trajectory& trajectory, bool check_torque);
 
 /// The largest |acceleration| / limit at the first and last rows (0 for a
