@@ -1,5 +1,6 @@
 // `sketchmimic robot info ROBOT.urdf [--limits L.json]`: what the tool
 // understood of a robot: its joints and limits, links and total mass.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "collision/collision_world.hpp"
 #include "io/collision_io.hpp"
 #include "io/collision_pairs_io.hpp"
+#include "collision/proxy.hpp"
 #include "core/file_util.hpp"
 #include "io/robot_loader.hpp"
 
@@ -23,6 +25,44 @@ std::string Num(double value, const char* format = "%.4g") {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), format, value);
   return buffer;
+}
+
+// The collision shapes and their proxies (collision/proxy.hpp): how many,
+// and how far the proxies reach beyond the shapes (what the screen costs).
+void PrintCollisionShapes(const RobotModel& model) {
+  std::vector<std::string> warnings;
+  auto shapes = LoadRobotCollisionShapes(model, &warnings);
+  if (!shapes.ok()) {
+    std::printf("\ncollision    not loaded: %s\n", shapes.status().message().c_str());
+    return;
+  }
+  int count = 0, spheres = 0, meshes = 0;
+  double worst = 0.0;
+  std::string worst_link = "none";
+  std::vector<double> overshoots;
+  for (const LinkShapes& link : *shapes) {
+    for (const CollisionShape& shape : link.shapes) {
+      const ShapeProxy proxy = MakeShapeProxy(shape);
+      const double overshoot = ProxyOvershoot(shape, proxy);
+      ++count;
+      meshes += shape.kind == CollisionShape::Kind::kConvex;
+      spheres += static_cast<int>(proxy.spheres.size());
+      overshoots.push_back(overshoot);
+      if (overshoot > worst) {
+        worst = overshoot;
+        worst_link = model.links()[link.link].name;
+      }
+    }
+  }
+  std::sort(overshoots.begin(), overshoots.end());
+  std::printf("\ncollision    %d shapes on %zu links (%d mesh hulls); proxies: %d spheres\n", count, shapes->size(),
+              meshes, spheres);
+  if (!overshoots.empty()) {
+    std::printf("proxy reach  beyond the shapes: median %.1f mm, worst %.1f mm (%s); they only screen pairs,\n"
+                "             every distance used is the exact shape's\n",
+                1e3 * overshoots[overshoots.size() / 2], 1e3 * worst, worst_link.c_str());
+  }
+  for (const std::string& w : warnings) std::printf("warning: %s\n", w.c_str());
 }
 
 int RunRobotInfo(const std::string& urdf, const std::string& limits) {
@@ -52,6 +92,7 @@ int RunRobotInfo(const std::string& urdf, const std::string& limits) {
   }
   std::printf("\nunits: rad or m; velocity per s, acceleration per s^2; effort N*m or N\n");
   for (const std::string& w : model.warnings()) std::printf("warning: %s\n", w.c_str());
+  PrintCollisionShapes(model);
   return kExitOk;
 }
 

@@ -69,7 +69,7 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
   const int num_pairs = static_cast<int>(world.pairs().size());
   std::vector<double> lower(num_pairs, -std::numeric_limits<double>::infinity());  // distance lower bounds
   RobotData data(model);
-  std::vector<Transform> poses;
+  PosedShapes poses;
   const double limit = report.margin - tolerance;
   for (size_t k = 0; k < q.size(); ++k) {
     if (k > 0) LowerByMotion(pair_reach, q[k - 1], q[k], lower);
@@ -77,7 +77,13 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
     world.ShapePoses(model, data, &poses);
     bool violated = false;
     for (int p = 0; p < num_pairs; ++p) {
-      if (lower[p] - kDistanceBoundSlack >= std::max(limit, report.min_distance)) continue;
+      const double needed = std::max(limit, report.min_distance);
+      if (lower[p] - kDistanceBoundSlack >= needed) continue;
+      const double bound = world.LowerBound(poses, p, needed + kDistanceBoundSlack);
+      if (bound > needed + kDistanceBoundSlack) {
+        lower[p] = bound;
+        continue;
+      }
       PairDistance d = world.Distance(poses, p);
       ++report.distance_queries;
       if (d.distance < 0.0) d = world.Distance(poses, p, /*refine_overlap=*/true);  // the depth a report gives
@@ -104,7 +110,7 @@ ClosestAlong ClosestPairAlong(const RobotModel& model, const CollisionWorld& wor
   const int num_pairs = static_cast<int>(world.pairs().size());
   std::vector<double> lower(num_pairs, -std::numeric_limits<double>::infinity());
   RobotData data(model);
-  std::vector<Transform> poses;
+  PosedShapes poses;
   std::vector<int> order(num_pairs);
   for (size_t k = 0; k < q.size(); ++k) {
     if (k > 0) LowerByMotion(pair_reach, q[k - 1], q[k], lower);
@@ -115,6 +121,11 @@ ClosestAlong ClosestPairAlong(const RobotModel& model, const CollisionWorld& wor
     std::sort(order.begin(), order.end(), [&](int a, int b) { return lower[a] < lower[b]; });
     for (int p : order) {
       if (lower[p] - kDistanceBoundSlack >= out.distance[k]) break;  // sorted: the rest are farther too
+      const double bound = world.LowerBound(poses, p, out.distance[k] + kDistanceBoundSlack);
+      if (bound > out.distance[k] + kDistanceBoundSlack) {
+        lower[p] = bound;
+        continue;
+      }
       const PairDistance d = world.Distance(poses, p);
       lower[p] = d.distance;
       if (d.distance < out.distance[k]) {

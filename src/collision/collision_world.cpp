@@ -129,10 +129,17 @@ Expected<CollisionWorld> CollisionWorld::Create(const RobotModel& model, const s
 
 void CollisionWorld::Index() {
   shape_offset_.assign(1, 0);
+  sphere_offset_.assign(1, 0);
   bound_.clear();
+  proxy_.clear();
   for (const Object& object : objects_) {
     shape_offset_.push_back(shape_offset_.back() + static_cast<int>(object.shapes.size()));
-    for (const CollisionShape& shape : object.shapes) bound_.push_back(shape.BoundingRadius());
+    for (const CollisionShape& shape : object.shapes) {
+      bound_.push_back(shape.BoundingRadius());
+      proxy_.push_back(MakeShapeProxy(shape));
+      const int spheres = object.link >= 0 ? static_cast<int>(proxy_.back().spheres.size()) : 0;
+      sphere_offset_.push_back(sphere_offset_.back() + spheres);
+    }
   }
 }
 
@@ -140,13 +147,14 @@ void CollisionWorld::DropAlwaysNear(const RobotModel& model) {
   constexpr int kSamples = 200;
   std::vector<int> near(pairs_.size(), 0);
   RobotData data(model);
-  std::vector<Transform> poses;
+  PosedShapes poses;
   std::mt19937 rng(1);
   for (int s = 0; s < kSamples; ++s) {
     if (!ForwardKinematics(model, data, SampleConfiguration(model, rng)).ok()) return;
     ShapePoses(model, data, &poses);
     for (size_t p = 0; p < pairs_.size(); ++p) {
       if (near[p] < s) continue;  // already clear once
+      if (LowerBound(poses, static_cast<int>(p), options_.margin) > options_.margin) continue;
       if (Distance(poses, static_cast<int>(p)).distance < options_.margin) ++near[p];
     }
   }
@@ -205,7 +213,7 @@ Status CollisionWorld::DropSupported(const RobotModel& model) {
   if (std::none_of(support_.begin(), support_.end(), [](bool b) { return b; })) return Status::Ok();
   RobotData data(model);
   SM_RETURN_IF_ERROR(ForwardKinematics(model, data, model.NeutralConfiguration()));
-  std::vector<Transform> poses;
+  PosedShapes poses;
   ShapePoses(model, data, &poses);
   std::vector<Pair> kept;
   for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
@@ -244,46 +252,95 @@ std::string CollisionWorld::PairName(int pair) const {
   return objects_[pairs_[pair].a].name + " / " + objects_[pairs_[pair].b].name;
 }
 
-void CollisionWorld::ShapePoses(const RobotModel& model, const RobotData& data, std::vector<Transform>* poses) const {
-  poses->resize(shape_offset_.empty() ? 0 : shape_offset_.back());
+void CollisionWorld::ShapePoses(const RobotModel& model, const RobotData& data, PosedShapes* poses) const {
+  poses->shapes.resize(shape_offset_.empty() ? 0 : shape_offset_.back());
+  poses->spheres.resize(sphere_offset_.empty() ? 0 : sphere_offset_.back());
   for (size_t o = 0; o < objects_.size(); ++o) {
     const Object& object = objects_[o];
     const Transform link = object.link < 0 ? Transform::Identity() : LinkPose(model, data, object.link);
     for (size_t i = 0; i < object.shapes.size(); ++i) {
-      (*poses)[shape_offset_[o] + i] = link * object.shapes[i].frame_from_shape;
+      const int shape = shape_offset_[o] + static_cast<int>(i);
+      const Transform& pose = poses->shapes[shape] = link * object.shapes[i].frame_from_shape;
+      if (object.link < 0) continue;
+      const std::vector<ProxySphere>& spheres = proxy_[shape].spheres;
+      for (size_t k = 0; k < spheres.size(); ++k) poses->spheres[sphere_offset_[shape] + k] = pose * spheres[k].center;
     }
   }
 }
 
-bool CollisionWorld::MayBeWithin(const std::vector<Transform>& poses, int pair, double within) const {
+namespace {
+
+// The least bound of `spheres` (world centres) against a shape posed at
+// `pose`, stopping at the first at or below `within`.
+double SpheresToShape(const std::vector<ProxySphere>& spheres, const Eigen::Vector3d* centres,
+                      const CollisionShape& shape, const ShapeProxy& proxy, const Transform& pose, double within) {
+  const Transform shape_from_world = pose.Inverse();
+  double least = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < spheres.size() && least > within; ++k) {
+    least = std::min(least, PointLowerBound(shape, proxy, shape_from_world * centres[k]) - spheres[k].radius);
+  }
+  return least;
+}
+
+}  // namespace
+
+double CollisionWorld::LowerBound(const PosedShapes& poses, int pair, double within) const {
   const int oa = pairs_[pair].a, ob = pairs_[pair].b;
   const Object& a = objects_[oa];
   const Object& b = objects_[ob];
+  const bool b_obstacle = b.link < 0;
+  double least = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < a.shapes.size(); ++i) {
-    const Transform& pa = poses[shape_offset_[oa] + i];
-    const double ra = bound_[shape_offset_[oa] + i];
+    const int ia = shape_offset_[oa] + static_cast<int>(i);
+    const Transform& pa = poses.shapes[ia];
+    const double ra = bound_[ia];
+    const std::vector<ProxySphere>& sa = proxy_[ia].spheres;
+    const Eigen::Vector3d* ca = poses.spheres.data() + sphere_offset_[ia];
     for (size_t j = 0; j < b.shapes.size(); ++j) {
-      const CollisionShape& sb = b.shapes[j];
-      double gap;
-      if (sb.kind == Kind::kPlane) {
-        gap = sb.normal.dot(pa.translation) - sb.offset - ra;
+      const int ib = shape_offset_[ob] + static_cast<int>(j);
+      const CollisionShape& shape_b = b.shapes[j];
+      double bound;  // the bounding spheres'
+      if (shape_b.kind == Kind::kPlane) {
+        bound = shape_b.normal.dot(pa.translation) - shape_b.offset - ra;
       } else {
-        const Transform& pb = poses[shape_offset_[ob] + j];
-        gap = (pa.translation - pb.translation).norm() - ra - bound_[shape_offset_[ob] + j];
+        bound = (pa.translation - poses.shapes[ib].translation).norm() - ra - bound_[ib];
       }
-      if (gap <= within) return true;
+      if (bound >= least) continue;  // this shape pair cannot lower the least
+      double spheres = std::numeric_limits<double>::infinity();  // the proxies'
+      if (shape_b.kind == Kind::kPlane) {
+        for (size_t k = 0; k < sa.size(); ++k) spheres = std::min(spheres, shape_b.normal.dot(ca[k]) - shape_b.offset - sa[k].radius);
+      } else if (b_obstacle) {
+        spheres = SpheresToShape(sa, ca, shape_b, proxy_[ib], poses.shapes[ib], within);
+      } else {
+        const std::vector<ProxySphere>& sb = proxy_[ib].spheres;
+        const Eigen::Vector3d* cb = poses.spheres.data() + sphere_offset_[ib];
+        for (size_t k = 0; k < sa.size() && spheres > within; ++k) {
+          for (size_t m = 0; m < sb.size(); ++m) {
+            spheres = std::min(spheres, (ca[k] - cb[m]).norm() - sa[k].radius - sb[m].radius);
+          }
+        }
+        if (spheres <= within) {  // tighter: one side's spheres against the other's exact shape, both ways
+          const double ab = SpheresToShape(sa, ca, shape_b, proxy_[ib], poses.shapes[ib], within);
+          const double ba = ab > within ? ab : SpheresToShape(sb, cb, a.shapes[i], proxy_[ia], pa, within);
+          spheres = std::max(spheres, std::max(ab, ba));
+        }
+      }
+      if (sa.empty()) spheres = bound;  // no proxy (cannot happen for a bounded shape)
+      least = std::min(least, std::max(bound, spheres));
+      if (least <= within) return least;
     }
   }
-  return false;
+  return least;
 }
 
 PairDistance CollisionWorld::Distance(const RobotModel& model, const RobotData& data, int pair) const {
-  std::vector<Transform> poses;
+  PosedShapes poses;
   ShapePoses(model, data, &poses);
   return Distance(poses, pair);
 }
 
-PairDistance CollisionWorld::Distance(const std::vector<Transform>& poses, int pair, bool refine_overlap) const {
+PairDistance CollisionWorld::Distance(const PosedShapes& posed, int pair, bool refine_overlap) const {
+  const std::vector<Transform>& poses = posed.shapes;
   const int oa = pairs_[pair].a, ob = pairs_[pair].b;
   const Object& a = objects_[oa];
   const Object& b = objects_[ob];
@@ -315,7 +372,7 @@ PairDistance CollisionWorld::Distance(const std::vector<Transform>& poses, int p
 void CollisionWorld::Distances(const RobotModel& model, const RobotData& data, double within,
                                std::vector<PairDistance>* out) const {
   out->clear();
-  thread_local std::vector<Transform> poses;
+  thread_local PosedShapes poses;
   ShapePoses(model, data, &poses);
   for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
     if (!MayBeWithin(poses, p, within)) continue;
@@ -327,7 +384,7 @@ void CollisionWorld::Distances(const RobotModel& model, const RobotData& data, d
 PairDistance CollisionWorld::Closest(const RobotModel& model, const RobotData& data) const {
   PairDistance best;
   best.distance = std::numeric_limits<double>::infinity();
-  thread_local std::vector<Transform> poses;
+  thread_local PosedShapes poses;
   ShapePoses(model, data, &poses);
   for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
     if (best.pair >= 0 && !MayBeWithin(poses, p, best.distance)) continue;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "collision/fcl_distance.hpp"
+#include "collision/proxy.hpp"
 #include "collision/shapes.hpp"
 #include "core/status.hpp"
 #include "robot/robot_data.hpp"
@@ -34,6 +35,13 @@ struct PairDistance {
   Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  ///< World frame, on object a.
   Eigen::Vector3d point_b = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< d(distance)/d(point a).
+};
+
+/// Every shape's world pose at one configuration, and the world centres of
+/// the proxy spheres of the robot's shapes (CollisionWorld::ShapePoses).
+struct PosedShapes {
+  std::vector<Transform> shapes;
+  std::vector<Eigen::Vector3d> spheres;
 };
 
 class CollisionWorld {
@@ -99,16 +107,28 @@ class CollisionWorld {
   PairDistance Closest(const RobotModel& model, const RobotData& data) const;
   /// Signed distance of one pair.
   PairDistance Distance(const RobotModel& model, const RobotData& data, int pair) const;
-  /// World pose of every shape (after ForwardKinematics), for Distance below:
-  /// computing them once serves every pair at that configuration.
-  void ShapePoses(const RobotModel& model, const RobotData& data, std::vector<Transform>* poses) const;
+  /// World pose of every shape and its proxy spheres (after
+  /// ForwardKinematics), for Distance and LowerBound below: computing them
+  /// once serves every pair at that configuration.
+  void ShapePoses(const RobotModel& model, const RobotData& data, PosedShapes* poses) const;
   /// With refine_overlap, an overlap's depth is the shortest separating
   /// translation along a few directions (RefineOverlap: for reports; the
   /// optimizer keeps FCL's contact depth and normal, which it converges on).
-  PairDistance Distance(const std::vector<Transform>& poses, int pair, bool refine_overlap = false) const;
-  /// False when the pair's bounding spheres are farther apart than `within`
-  /// (then its distance is too).
-  bool MayBeWithin(const std::vector<Transform>& poses, int pair, double within) const;
+  PairDistance Distance(const PosedShapes& poses, int pair, bool refine_overlap = false) const;
+  /// A lower bound on the pair's distance from its proxies (closed form, no
+  /// FCL): the farthest of the bounding spheres' and the proxy spheres'
+  /// bounds, per shape pair, the least over shape pairs (against an obstacle
+  /// its exact point bound, collision/proxy.hpp). It stops at the first
+  /// bound at or below `within`, so a result above `within` is a bound on the
+  /// whole pair and one at or below it only says the pair may be that near.
+  double LowerBound(const PosedShapes& poses, int pair, double within) const;
+  /// False when the pair's proxies are farther apart than `within` (then its
+  /// distance is too).
+  bool MayBeWithin(const PosedShapes& poses, int pair, double within) const {
+    return LowerBound(poses, pair, within) <= within;
+  }
+  /// Proxy of each shape (ShapeProxy), objects in order, shapes in order.
+  const std::vector<ShapeProxy>& proxies() const { return proxy_; }
   /// d(distance)/dq (1 x nq) of a pair distance computed at the same
   /// configuration: normal . (J_a(point_a) - J_b(point_b)).
   void Gradient(const RobotModel& model, const RobotData& data, const PairDistance& d,
@@ -128,6 +148,8 @@ class CollisionWorld {
   std::vector<bool> support_;       ///< Per object: an obstacle the robot stands on (Obstacle::support).
   std::vector<int> shape_offset_;   ///< First shape of each object in a pose list (and the total at the end).
   std::vector<double> bound_;       ///< Bounding radius per shape, same order.
+  std::vector<ShapeProxy> proxy_;   ///< Per shape, same order.
+  std::vector<int> sphere_offset_;  ///< First proxy sphere of each shape in PosedShapes::spheres (robot shapes only; total at the end).
 };
 
 /// The floor: a support plane named "floor" perpendicular to gravity (free above; +z

@@ -8,8 +8,23 @@
 
 namespace sketchmimic {
 
+namespace {
+
+// Per object, the dofs whose motion moves it (its body's chain to the root).
+std::vector<std::vector<bool>> ObjectChains(const RobotModel& model, const CollisionWorld& world) {
+  std::vector<std::vector<bool>> chains;
+  for (const CollisionWorld::Object& object : world.objects()) {
+    std::vector<bool> chain(model.nq(), false);
+    for (int b = object.link >= 0 ? object.body : 0; b > 0; b = model.bodies()[b].parent) chain[b - 1] = true;
+    chains.push_back(std::move(chain));
+  }
+  return chains;
+}
+
+}  // namespace
+
 CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& world, const BSplineBasis& basis,
-                             std::vector<double> s, double margin)
+                             std::vector<double> s, double margin, const std::vector<bool>& held)
     : model_(model),
       world_(world),
       data_(model),
@@ -17,6 +32,14 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
       margin_(margin),
       target_(margin + std::max(0.002, 0.25 * margin)) {
   pair_reach_ = PairReaches(model, world);
+  const std::vector<std::vector<bool>> chains = ObjectChains(model, world);
+  for (int p = 0; p < static_cast<int>(world.pairs().size()); ++p) {
+    const std::vector<bool>& a = chains[world.pairs()[p].a];
+    const std::vector<bool>& b = chains[world.pairs()[p].b];
+    bool moves = false;  // a dof moving one link and not the other that is free
+    for (int j = 0; j < model.nq() && !moves; ++j) moves = a[j] != b[j] && !(j < static_cast<int>(held.size()) && held[j]);
+    if (moves) moving_.push_back(p);
+  }
   reference_q_ = Eigen::MatrixXd::Constant(model.nq(), static_cast<Eigen::Index>(colloc_.s.size()), NAN);
   lower_.resize(static_cast<Eigen::Index>(pair_reach_.size()), static_cast<Eigen::Index>(colloc_.s.size()));
 }
@@ -24,20 +47,21 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
 void CollisionTerm::Near(int i, const Eigen::VectorXd& q, std::vector<PairDistance>* out) {
   constexpr double kSlack = 0.03;  // m: a reference serves until some pair may have moved this far
   out->clear();
-  const int num_pairs = static_cast<int>(pair_reach_.size());
   world_.ShapePoses(model_, data_, &poses_);
   const Eigen::VectorXd dq = (q - reference_q_.col(i)).cwiseAbs();
-  drift_.resize(num_pairs);
+  drift_.resize(pair_reach_.size());
   double drift_max = std::isnan(dq[0]) ? INFINITY : 0.0;  // no reference yet
-  for (int p = 0; p < num_pairs && drift_max < kSlack; ++p) {
+  for (size_t k = 0; k < moving_.size() && drift_max < kSlack; ++k) {
+    const int p = moving_[k];
     drift_[p] = pair_reach_[p].dot(dq);
     drift_max = std::max(drift_max, drift_[p]);
   }
   if (!(drift_max < kSlack)) {  // a new reference: bounds for every pair
     reference_q_.col(i) = q;
-    for (int p = 0; p < num_pairs; ++p) {
-      if (!world_.MayBeWithin(poses_, p, target_ + kSlack)) {
-        lower_(p, i) = target_ + kSlack;
+    for (const int p : moving_) {
+      const double bound = world_.LowerBound(poses_, p, target_ + kSlack);
+      if (bound > target_ + kSlack) {
+        lower_(p, i) = bound;
         continue;
       }
       const PairDistance d = world_.Distance(poses_, p);
@@ -46,9 +70,14 @@ void CollisionTerm::Near(int i, const Eigen::VectorXd& q, std::vector<PairDistan
     }
     return;
   }
-  for (int p = 0; p < num_pairs; ++p) {
+  for (const int p : moving_) {
     const double drift = drift_[p];
-    if (lower_(p, i) - drift - kDistanceBoundSlack > target_ || !world_.MayBeWithin(poses_, p, target_)) continue;
+    if (lower_(p, i) - drift - kDistanceBoundSlack > target_) continue;
+    const double bound = world_.LowerBound(poses_, p, target_);
+    if (bound > target_) {  // a bound here is one at the reference less the drift
+      lower_(p, i) = std::max(lower_(p, i), bound - drift);
+      continue;
+    }
     const PairDistance d = world_.Distance(poses_, p);
     lower_(p, i) = std::max(lower_(p, i), d.distance - drift);
     if (d.distance <= target_) out->push_back(d);

@@ -40,8 +40,13 @@ struct PathClearance {
 
 class CollisionTerm {
  public:
+  /// `held` (optional, one per dof): joints stage 1 holds still. A pair
+  /// whose links move relative to each other only by held joints (a
+  /// humanoid's pelvis and thigh under a hand's stroke, a held foot and the
+  /// floor) keeps one distance along every path: it is left out of the term
+  /// (a constant) and of its queries.
   CollisionTerm(const RobotModel& model, const CollisionWorld& world, const BSplineBasis& basis,
-                std::vector<double> s, double margin);
+                std::vector<double> s, double margin, const std::vector<bool>& held = {});
 
   double weight() const { return weight_; }
   void set_weight(double weight) { weight_ = weight; }
@@ -83,10 +88,11 @@ class CollisionTerm {
   // per point, the reference configuration and each pair's distance lower
   // bound there (NaN: no reference yet).
   std::vector<Eigen::VectorXd> pair_reach_;
+  std::vector<int> moving_;      ///< Pairs whose distance can change (not held rigid).
   Eigen::MatrixXd reference_q_;  ///< nq x points
   Eigen::MatrixXd lower_;        ///< pairs x points
   std::vector<double> drift_;    ///< Per pair: how far it may have moved since the reference (scratch).
-  std::vector<Transform> poses_;
+  PosedShapes poses_;
 };
 
 template <typename Add>

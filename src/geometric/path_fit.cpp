@@ -453,11 +453,13 @@ Expected<Eigen::VectorXd> SolveOnce(PathFitProblem& problem, const GeometricOpti
 // The clearance term at stage 1's collision points: the collocation points
 // and the dense check's extra points.
 std::unique_ptr<CollisionTerm> MakeCollisionTerm(const RobotModel& model, const GeometricOptions& options,
-                                                 const BSplineBasis& basis, int collocation) {
+                                                 const BSplineBasis& basis, int collocation,
+                                                 const std::vector<bool>& held) {
   std::vector<double> s = UniformParameters(collocation);
   for (double extra : options.collision_points) s.push_back(std::clamp(extra, 0.0, 1.0));
   std::sort(s.begin(), s.end());
-  auto term = std::make_unique<CollisionTerm>(model, *options.collision, basis, s, options.collision->options().margin);
+  auto term =
+      std::make_unique<CollisionTerm>(model, *options.collision, basis, s, options.collision->options().margin, held);
   term->set_weight(options.collision_weight);
   return term;
 }
@@ -553,7 +555,13 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
     if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
     std::unique_ptr<CollisionTerm> term;
     if (options.collision && !options.collision->empty()) {
-      term = MakeCollisionTerm(model, options, result.path.basis, collocation);
+      // Held joints that are also constant along the initial path (a warm
+      // start may hold a joint that varies): their pairs keep one distance.
+      std::vector<bool> rigid = unused;
+      for (int j = 0; j < model.nq(); ++j) {
+        rigid[j] = rigid[j] && initial.col(j).maxCoeff() == initial.col(j).minCoeff();
+      }
+      term = MakeCollisionTerm(model, options, result.path.basis, collocation, rigid);
       problem.set_collision(term.get());
     }
     auto solved = SolveOnce(problem, options, result, progress, stop);
