@@ -86,7 +86,7 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
       }
       PairDistance d = world.Distance(poses, p);
       ++report.distance_queries;
-      if (d.distance < 0.0) d = world.Distance(poses, p, /*refine_overlap=*/true);  // the depth a report gives
+      if (d.distance < 0.0) d = world.Distance(poses, p, DistanceQuery::kReport);  // the depth a report gives
       lower[p] = d.distance;
       if (d.distance < limit) violated = true;
       if (d.distance < report.min_distance) {

@@ -6,6 +6,7 @@
 #include <random>
 #include <set>
 
+#include "collision/gjk.hpp"
 #include "core/text.hpp"
 #include "robot/kinematics.hpp"
 
@@ -339,7 +340,7 @@ PairDistance CollisionWorld::Distance(const RobotModel& model, const RobotData& 
   return Distance(poses, pair);
 }
 
-PairDistance CollisionWorld::Distance(const PosedShapes& posed, int pair, bool refine_overlap) const {
+PairDistance CollisionWorld::Distance(const PosedShapes& posed, int pair, DistanceQuery query) const {
   const std::vector<Transform>& poses = posed.shapes;
   const int oa = pairs_[pair].a, ob = pairs_[pair].b;
   const Object& a = objects_[oa];
@@ -355,8 +356,10 @@ PairDistance CollisionWorld::Distance(const PosedShapes& posed, int pair, bool r
         d = PlaneDistance(a.shapes[i], pa, b.shapes[j]);
       } else {
         const Transform& pb = poses[shape_offset_[ob] + j];
-        d = FclDistance(*a.fcl[i], pa, *b.fcl[j], pb);
-        if (refine_overlap && d.distance <= 0.0) d = RefineOverlap(a.shapes[i], pa, b.shapes[j], pb, d);
+        if (query != DistanceQuery::kFast || !GjkDistance(a.shapes[i], pa, b.shapes[j], pb, &d)) {
+          d = FclDistance(*a.fcl[i], pa, *b.fcl[j], pb);
+          if (query == DistanceQuery::kReport && d.distance <= 0.0) d = RefineOverlap(a.shapes[i], pa, b.shapes[j], pb, d);
+        }
       }
       if (d.distance < best.distance) {
         best.distance = d.distance;
@@ -370,13 +373,13 @@ PairDistance CollisionWorld::Distance(const PosedShapes& posed, int pair, bool r
 }
 
 void CollisionWorld::Distances(const RobotModel& model, const RobotData& data, double within,
-                               std::vector<PairDistance>* out) const {
+                               std::vector<PairDistance>* out, DistanceQuery query) const {
   out->clear();
   thread_local PosedShapes poses;
   ShapePoses(model, data, &poses);
   for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
     if (!MayBeWithin(poses, p, within)) continue;
-    PairDistance d = Distance(poses, p);
+    PairDistance d = Distance(poses, p, query);
     if (d.distance <= within) out->push_back(d);
   }
 }

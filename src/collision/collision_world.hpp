@@ -28,6 +28,17 @@ struct CollisionOptions {
   std::vector<DisabledPair> allowed;
 };
 
+/// How CollisionWorld::Distance measures a pair.
+enum class DistanceQuery {
+  kExact,   ///< FCL's GJK apart, its contact (MPR) depth in overlap: the certificate and `check`.
+  /// Our own GJK (collision/gjk.hpp) apart, FCL in overlap. Not used by the
+  /// solver yet: in stage 1 its switches to FCL (overlaps, rare stalls) and
+  /// FCL's own small misses make the distance jump, and the G1's multi-loop
+  /// stroke then took 436 Newton iterations instead of 155.
+  kFast,
+  kReport,  ///< As kExact, overlaps refined (RefineOverlap): the depth a report gives.
+};
+
 /// Signed distance of one checked pair at a configuration.
 struct PairDistance {
   int pair = -1;
@@ -102,7 +113,8 @@ class CollisionWorld {
   /// Distances of every pair that may be closer than `within` (pairs whose
   /// bounding spheres are farther apart are skipped). Requires
   /// ForwardKinematics(model, data, q) first.
-  void Distances(const RobotModel& model, const RobotData& data, double within, std::vector<PairDistance>* out) const;
+  void Distances(const RobotModel& model, const RobotData& data, double within, std::vector<PairDistance>* out,
+                 DistanceQuery query = DistanceQuery::kExact) const;
   /// The closest pair (pair -1 and +infinity when there are no pairs).
   PairDistance Closest(const RobotModel& model, const RobotData& data) const;
   /// Signed distance of one pair.
@@ -111,10 +123,10 @@ class CollisionWorld {
   /// ForwardKinematics), for Distance and LowerBound below: computing them
   /// once serves every pair at that configuration.
   void ShapePoses(const RobotModel& model, const RobotData& data, PosedShapes* poses) const;
-  /// With refine_overlap, an overlap's depth is the shortest separating
+  /// With kReport, an overlap's depth is the shortest separating
   /// translation along a few directions (RefineOverlap: for reports; the
   /// optimizer keeps FCL's contact depth and normal, which it converges on).
-  PairDistance Distance(const PosedShapes& poses, int pair, bool refine_overlap = false) const;
+  PairDistance Distance(const PosedShapes& poses, int pair, DistanceQuery query = DistanceQuery::kExact) const;
   /// A lower bound on the pair's distance from its proxies (closed form, no
   /// FCL): the farthest of the bounding spheres' and the proxy spheres'
   /// bounds, per shape pair, the least over shape pairs (against an obstacle

@@ -1,5 +1,6 @@
 // The only file that sees FCL.
 #include "collision/fcl_distance.hpp"
+#include "collision/gjk.hpp"
 
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
@@ -21,43 +22,6 @@ fcl::Transform3d ToFcl(const Transform& t) {
   out.linear() = t.rotation;
   out.translation() = t.translation;
   return out;
-}
-
-// Support point of a bounded shape (in its own frame) in direction dir.
-Eigen::Vector3d Support(const CollisionShape& shape, const Eigen::Vector3d& dir) {
-  using Kind = CollisionShape::Kind;
-  switch (shape.kind) {
-    case Kind::kSphere: {
-      const double n = dir.norm();
-      return n > 0 ? Eigen::Vector3d(shape.radius * dir / n) : Eigen::Vector3d::Zero();
-    }
-    case Kind::kBox:
-      return Eigen::Vector3d((dir.x() >= 0 ? 0.5 : -0.5) * shape.box_size.x(),
-                             (dir.y() >= 0 ? 0.5 : -0.5) * shape.box_size.y(),
-                             (dir.z() >= 0 ? 0.5 : -0.5) * shape.box_size.z());
-    case Kind::kCylinder: {
-      const double r = std::hypot(dir.x(), dir.y());
-      Eigen::Vector3d p(0, 0, (dir.z() >= 0 ? 0.5 : -0.5) * shape.length);
-      if (r > 0) p.head<2>() = shape.radius * dir.head<2>() / r;
-      return p;
-    }
-    case Kind::kCapsule: {
-      const double n = dir.norm();
-      Eigen::Vector3d p(0, 0, (dir.z() >= 0 ? 0.5 : -0.5) * shape.length);
-      if (n > 0) p += shape.radius * dir / n;
-      return p;
-    }
-    case Kind::kConvex: {
-      Eigen::Vector3d best = shape.vertices.empty() ? Eigen::Vector3d::Zero() : shape.vertices.front();
-      for (const Eigen::Vector3d& v : shape.vertices) {
-        if (v.dot(dir) > best.dot(dir)) best = v;
-      }
-      return best;
-    }
-    case Kind::kPlane:
-      break;
-  }
-  return Eigen::Vector3d::Zero();
 }
 
 }  // namespace
@@ -142,7 +106,7 @@ ShapeDistance RefineOverlap(const CollisionShape& a, const Transform& world_from
   double best_depth = estimate.distance < 0.0 ? -estimate.distance : std::numeric_limits<double>::infinity();
   // Support point in world direction u of a posed shape.
   const auto support = [](const CollisionShape& shape, const Transform& pose, const Eigen::Vector3d& u) {
-    return Eigen::Vector3d(pose * Support(shape, pose.rotation.transpose() * u));
+    return Eigen::Vector3d(pose * ShapeSupport(shape, pose.rotation.transpose() * u));
   };
   std::vector<Eigen::Vector3d> directions = {estimate.normal, world_from_a.translation - world_from_b.translation};
   for (int axis = 0; axis < 3; ++axis) {
@@ -174,7 +138,7 @@ ShapeDistance PlaneDistance(const CollisionShape& shape, const Transform& world_
                             const CollisionShape& plane) {
   const Eigen::Vector3d local_dir = world_from_shape.rotation.transpose() * (-plane.normal);
   ShapeDistance out;
-  out.point_a = world_from_shape * Support(shape, local_dir);
+  out.point_a = world_from_shape * ShapeSupport(shape, local_dir);
   out.distance = plane.normal.dot(out.point_a) - plane.offset;
   out.point_b = out.point_a - out.distance * plane.normal;
   out.normal = plane.normal;
