@@ -308,12 +308,12 @@ double CollisionWorld::LowerBound(const PosedShapes& poses, int pair, double wit
       }
       if (bound >= least) continue;  // this shape pair cannot lower the least
       double spheres = std::numeric_limits<double>::infinity();  // the proxies'
-      if (shape_b.kind == Kind::kPlane) {
+      if (a.shapes[i].kind != Kind::kConvex && shape_b.kind != Kind::kConvex) {
+        spheres = bound;  // no hull: FCL's query (or a plane's support point) is about as cheap as the spheres'
+      } else if (shape_b.kind == Kind::kPlane) {
         for (size_t k = 0; k < sa.size(); ++k) spheres = std::min(spheres, shape_b.normal.dot(ca[k]) - shape_b.offset - sa[k].radius);
       } else if (b_obstacle) {
         spheres = SpheresToShape(sa, ca, shape_b, proxy_[ib], poses.shapes[ib], within);
-      } else if (a.shapes[i].kind != Kind::kConvex && shape_b.kind != Kind::kConvex) {
-        spheres = bound;  // two primitives: FCL's query is about as cheap as the spheres' screen
       } else {
         const std::vector<ProxySphere>& sb = proxy_[ib].spheres;
         const Eigen::Vector3d* cb = poses.spheres.data() + sphere_offset_[ib];
