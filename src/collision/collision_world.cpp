@@ -358,7 +358,7 @@ PairDistance CollisionWorld::Distance(const PosedShapes& posed, int pair, Distan
         d = PlaneDistance(a.shapes[i], pa, b.shapes[j]);
       } else {
         const Transform& pb = poses[shape_offset_[ob] + j];
-        if (query != DistanceQuery::kFast || !GjkDistance(a.shapes[i], pa, b.shapes[j], pb, &d)) {
+        if (!GjkDistance(a.shapes[i], pa, b.shapes[j], pb, &d)) {
           d = FclDistance(*a.fcl[i], pa, *b.fcl[j], pb);
           if (query == DistanceQuery::kReport && d.distance <= 0.0) d = RefineOverlap(a.shapes[i], pa, b.shapes[j], pb, d);
         }

@@ -28,14 +28,13 @@ struct CollisionOptions {
   std::vector<DisabledPair> allowed;
 };
 
-/// How CollisionWorld::Distance measures a pair.
+/// How CollisionWorld::Distance measures a pair: apart, by our GJK
+/// (collision/gjk.hpp, certified by its duality gap: FCL 0.7's GJK reports
+/// some hull / hull distances up to 18 mm long on the G1, with its own
+/// closest points inside the hulls); in overlap or within 1 um, by FCL's
+/// contact query (MPR depth and normal).
 enum class DistanceQuery {
-  kExact,   ///< FCL's GJK apart, its contact (MPR) depth in overlap: the certificate and `check`.
-  /// Our own GJK (collision/gjk.hpp) apart, FCL in overlap. Not used by the
-  /// solver yet: in stage 1 its switches to FCL (overlaps, rare stalls) and
-  /// FCL's own small misses make the distance jump, and the G1's multi-loop
-  /// stroke then took 436 Newton iterations instead of 155.
-  kFast,
+  kExact,   ///< Stage 1, the seeds, the certificate and `check`.
   kReport,  ///< As kExact, overlaps refined (RefineOverlap): the depth a report gives.
 };
 

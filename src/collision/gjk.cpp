@@ -187,24 +187,22 @@ bool GjkDistance(const CollisionShape& a, const Transform& world_from_a, const C
   s.size = 1;
   Vec v = s.v[0].w;
   bool converged = false;
+  double lower = 0.0;  // the best certified lower bound so far: v . w / |v|
   for (int it = 0; it < kMaxIterations; ++it) {
     const double vv = v.squaredNorm();
     if (vv <= min_distance * min_distance) return false;
     const Vertex w = vertex(-v);
-    if (vv - v.dot(w.w) <= kRelative * vv) {
+    const double vw = v.dot(w.w);
+    lower = std::max(lower, vw / std::sqrt(vv));
+    if (vv - vw <= kRelative * vv) {
       converged = true;
       break;
     }
     // Rounding can stall GJK short of the gap test (w already in the simplex,
-    // or no closer point): v is then kept only if its gap is small.
-    constexpr double kStalled = 1e-6;  // of |v|^2: the distance to ~5e-7 relative
-    const bool close = vv - v.dot(w.w) <= kStalled * vv;
+    // or no closer point): the distance is then the certified lower bound.
     bool repeated = false;
     for (int i = 0; i < s.size; ++i) repeated = repeated || (s.v[i].w - w.w).squaredNorm() <= 1e-24 + 1e-20 * vv;
-    if (repeated) {
-      converged = close;
-      break;
-    }
+    if (repeated) break;
     const Simplex before = s;
     s.v[s.size++] = w;
     switch (s.size) {
@@ -222,12 +220,10 @@ bool GjkDistance(const CollisionShape& a, const Transform& world_from_a, const C
     if (s.size == 0) return false;
     if (next.squaredNorm() >= vv) {  // no progress (rounding): v, and its simplex, are as close as it gets
       s = before;
-      converged = close;
       break;
     }
     v = next;
   }
-  if (!converged) return false;
   // Witness points from the simplex weights.
   double total = 0.0;
   Vec pa = Vec::Zero(), pb = Vec::Zero();
@@ -238,12 +234,15 @@ bool GjkDistance(const CollisionShape& a, const Transform& world_from_a, const C
     pb += (s.weight[i] / total) * s.v[i].b;
   }
   const Vec d = pa - pb;
-  const double distance = d.norm();
-  if (!(distance > min_distance)) return false;
+  const double gap = d.norm();
+  // Converged: the witnesses' distance (within kRelative of the bound).
+  // Stalled: the bound, never more than the true distance.
+  const double distance = converged ? gap : lower;
+  if (!(distance > min_distance) || !(gap > 0.0)) return false;
   out->distance = distance;
   out->point_a = pa;
   out->point_b = pb;
-  out->normal = d / distance;
+  out->normal = d / gap;
   return true;
 }
 

@@ -4,9 +4,10 @@
 // no allocation and no FCL. It certifies its result by the duality gap of its
 // last support point, and is nearer the truth than FCL 0.7 where they differ
 // (FCL overestimates some box / hull distances by up to ~2 mm:
-// tests/collision/gjk_test.cpp). Overlap and touching are left to FCL
-// (FclDistance), which gives their depth. CollisionWorld's kFast query uses
-// it; the solver and the certificate do not yet (collision_world.hpp).
+// tests/collision/gjk_test.cpp; on the G1's hull pairs FCL was up to 18 mm
+// long, its own closest points inside the hulls). CollisionWorld measures
+// every pair that is apart with it; overlap and touching are left to FCL
+// (FclDistance), which gives their depth.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,9 +22,11 @@ namespace sketchmimic {
 Eigen::Vector3d ShapeSupport(const CollisionShape& shape, const Eigen::Vector3d& direction);
 
 /// The closest points of a and b (posed) when they are apart by more than
-/// `min_distance`: true and `out` filled (distance to ~1e-9 m relative; normal along
-/// point_a - point_b). False when they overlap, touch or come within
-/// `min_distance`, or GJK does not converge: the caller asks FCL then.
+/// `min_distance`: true and `out` filled (normal along point_a - point_b; the
+/// distance to 1e-10 relative, or, where rounding stalls GJK first, its
+/// certified lower bound, which the witness points exceed by the gap). False
+/// when they overlap, touch or come within `min_distance`: the caller asks
+/// FCL then.
 bool GjkDistance(const CollisionShape& a, const Transform& world_from_a, const CollisionShape& b,
                  const Transform& world_from_b, ShapeDistance* out, double min_distance = 1e-6);
 

@@ -84,7 +84,7 @@ std::vector<Eigen::Vector3d> SampledPoints(const CollisionShape& shape, const Tr
 TEST(Gjk, AgreesWithFclOnEveryPairOfShapeKindsOrIsCloserToTheTruth) {
   const std::vector<CollisionShape> shapes = Shapes();
   std::mt19937_64 rng(4);
-  int apart = 0, refused = 0, stalled = 0, fcl_farther = 0;
+  int apart = 0, refused = 0, fcl_farther = 0;
   for (const CollisionShape& a : shapes) {
     for (const CollisionShape& b : shapes) {
       auto ga = MakeFclGeometry(a);
@@ -95,14 +95,17 @@ TEST(Gjk, AgreesWithFclOnEveryPairOfShapeKindsOrIsCloserToTheTruth) {
         const Transform pa = RandomPose(rng, 0.25), pb = RandomPose(rng, 0.25);
         const ShapeDistance fcl = FclDistance(**ga, pa, **gb, pb);
         ShapeDistance ours;
-        if (!GjkDistance(a, pa, b, pb, &ours)) {  // FCL's turn: overlaps, and a few stalls apart
-          ++(fcl.distance < 1e-5 ? refused : stalled);
+        if (!GjkDistance(a, pa, b, pb, &ours)) {  // FCL's turn: overlaps
+          EXPECT_LT(fcl.distance, 1e-5) << kinds << ": refused apart";
+          ++refused;
           continue;
         }
         ++apart;
         ASSERT_GT(fcl.distance, 0.0) << kinds << ": apart in overlap";
-        EXPECT_NEAR((ours.point_a - ours.point_b).norm(), ours.distance, 1e-9);
-        EXPECT_NEAR(ours.normal.dot(ours.point_a - ours.point_b), ours.distance, 1e-9);
+        // The witness points are as far apart as the distance (a stall's bound
+        // is a little less).
+        EXPECT_NEAR((ours.point_a - ours.point_b).norm(), ours.distance, 1e-9 + 1e-5 * ours.distance);
+        EXPECT_NEAR(ours.normal.dot(ours.point_a - ours.point_b), (ours.point_a - ours.point_b).norm(), 1e-12);
         EXPECT_LE(ours.distance, fcl.distance + 1e-7 + 1e-6 * fcl.distance) << kinds;
         if (std::abs(ours.distance - fcl.distance) <= 1e-7 + 1e-6 * fcl.distance) continue;
         ++fcl_farther;
@@ -122,13 +125,30 @@ TEST(Gjk, AgreesWithFclOnEveryPairOfShapeKindsOrIsCloserToTheTruth) {
   EXPECT_GT(apart, 2000);
   EXPECT_GT(refused, 100);   // overlaps were tried too
   EXPECT_LT(fcl_farther, 20);  // FCL's few misses
-  EXPECT_LT(stalled, apart / 50);  // rounding stalls left to FCL: rare
 }
 
-// Every checked pair of the G1 (hulls, cylinders, spheres) and the TX90L at
-// random configurations: the fast query gives FCL's distance, or a nearer one
-// in FCL's rare misses.
-TEST(Gjk, FastQueryMatchesExactOnShippedRobots) {
+// FCL alone on one pair: the least over its shape pairs (no planes here).
+double FclPairDistance(const CollisionWorld& world, const PosedShapes& poses, int pair) {
+  const CollisionWorld::Pair& p = world.pairs()[pair];
+  int offset_a = 0, offset_b = 0;
+  for (int o = 0; o < p.a; ++o) offset_a += static_cast<int>(world.objects()[o].shapes.size());
+  for (int o = 0; o < p.b; ++o) offset_b += static_cast<int>(world.objects()[o].shapes.size());
+  const CollisionWorld::Object& a = world.objects()[p.a];
+  const CollisionWorld::Object& b = world.objects()[p.b];
+  double least = INFINITY;
+  for (size_t i = 0; i < a.shapes.size(); ++i) {
+    for (size_t j = 0; j < b.shapes.size(); ++j) {
+      least = std::min(least,
+                       FclDistance(*a.fcl[i], poses.shapes[offset_a + i], *b.fcl[j], poses.shapes[offset_b + j]).distance);
+    }
+  }
+  return least;
+}
+
+// Every checked pair of the shipped robots at random configurations: the
+// world's distance is FCL's, or a nearer one where FCL misses, and FCL's
+// depth in overlap.
+TEST(Gjk, WorldDistanceIsFclsOrNearerOnShippedRobots) {
   for (const std::string& path : ShippedRobotPaths()) {
     auto model = LoadOrDie(path);
     std::vector<std::string> warnings;
@@ -142,13 +162,12 @@ TEST(Gjk, FastQueryMatchesExactOnShippedRobots) {
       ASSERT_TRUE(ForwardKinematics(*model, data, RandomConfiguration(*model, rng)).ok());
       (*world)->ShapePoses(*model, data, &poses);
       for (int p = 0; p < static_cast<int>((*world)->pairs().size()); ++p) {
-        const PairDistance exact = (*world)->Distance(poses, p, DistanceQuery::kExact);
-        const PairDistance fast = (*world)->Distance(poses, p, DistanceQuery::kFast);
-        // Never farther than FCL's (ours is certified; FCL's can be a little long).
-        ASSERT_LE(fast.distance, exact.distance + 1e-7 + 1e-6 * std::abs(exact.distance))
-            << path << " " << (*world)->PairName(p);
+        const double fcl = FclPairDistance(**world, poses, p);
+        const double ours = (*world)->Distance(poses, p).distance;
+        ASSERT_LE(ours, fcl + 1e-7 + 1e-6 * std::abs(fcl)) << path << " " << (*world)->PairName(p);
+        if (fcl <= 0.0) ASSERT_NEAR(ours, fcl, 1e-6) << path << " " << (*world)->PairName(p);
         ++pairs;
-        if (exact.distance - fast.distance > 1e-7 + 1e-6 * std::abs(exact.distance)) ++fcl_farther;
+        if (fcl - ours > 1e-7 + 1e-6 * std::abs(fcl)) ++fcl_farther;
       }
     }
     EXPECT_LT(fcl_farther, pairs / 50 + 1) << path;
