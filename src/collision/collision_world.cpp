@@ -328,7 +328,7 @@ double CollisionWorld::LowerBound(const PosedShapes& poses, int pair, double wit
           spheres = std::max(spheres, std::max(ab, ba));
         }
       }
-      if (sa.empty()) spheres = bound;  // no proxy (cannot happen for a bounded shape)
+      if (sa.empty()) spheres = bound;  // no proxy: a hull without vertices
       least = std::min(least, std::max(bound, spheres));
       if (least <= within) return least;
     }
@@ -375,13 +375,13 @@ PairDistance CollisionWorld::Distance(const PosedShapes& posed, int pair, Distan
 }
 
 void CollisionWorld::Distances(const RobotModel& model, const RobotData& data, double within,
-                               std::vector<PairDistance>* out, DistanceQuery query) const {
+                               std::vector<PairDistance>* out) const {
   out->clear();
   thread_local PosedShapes poses;
   ShapePoses(model, data, &poses);
   for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
     if (!MayBeWithin(poses, p, within)) continue;
-    PairDistance d = Distance(poses, p, query);
+    PairDistance d = Distance(poses, p);
     if (d.distance <= within) out->push_back(d);
   }
 }

@@ -112,8 +112,7 @@ class CollisionWorld {
   /// Distances of every pair that may be closer than `within` (pairs whose
   /// bounding spheres are farther apart are skipped). Requires
   /// ForwardKinematics(model, data, q) first.
-  void Distances(const RobotModel& model, const RobotData& data, double within, std::vector<PairDistance>* out,
-                 DistanceQuery query = DistanceQuery::kExact) const;
+  void Distances(const RobotModel& model, const RobotData& data, double within, std::vector<PairDistance>* out) const;
   /// The closest pair (pair -1 and +infinity when there are no pairs).
   PairDistance Closest(const RobotModel& model, const RobotData& data) const;
   /// Signed distance of one pair.
