@@ -29,7 +29,7 @@ gtest_discover_tests(sketchmimic_worker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TI
 if(SKETCHMIMIC_BUILD_EDITOR)
   file(GLOB_RECURSE SKETCHMIMIC_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*_test.cpp)
   add_executable(sketchmimic_ui_tests ${SKETCHMIMIC_UI_TEST_SOURCES})
-  target_link_libraries(sketchmimic_ui_tests PRIVATE sketchmimic_test_support GTest::gmock_main PkgConfig::STB)
+  target_link_libraries(sketchmimic_ui_tests PRIVATE sketchmimic_test_support sketchmimic_ui GTest::gmock_main PkgConfig::STB)
   add_dependencies(sketchmimic_ui_tests sketchmimic-editor)
   sketchmimic_pch(sketchmimic_ui_tests <gtest/gtest.h> <gmock/gmock.h>)
   gtest_discover_tests(sketchmimic_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

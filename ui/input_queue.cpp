@@ -32,6 +32,15 @@ void InputQueue::Pointer(double x, double y, double time) {
   }
   if (!has_untimed_) untimed_from_ = pointer_.size();
   pointer_.push_back(PointerSample{x, y, time});
+  last_x_ = x;
+  last_y_ = y;
+  has_position_ = true;
+}
+
+void InputQueue::Press(int button) {
+  if (!has_position_) return;  // no move seen yet: GLFW's position is all there is
+  PointerUntimed(last_x_, last_y_);
+  pointer_.back().press = button;
 }
 
 void InputQueue::PointerUntimed(double x, double y) {
@@ -58,9 +67,12 @@ void InputQueue::EndPoll(double now) {
       }
       size_t end = k;
       while (end < pointer_.size() && std::isnan(pointer_[end].time)) ++end;
-      const double to = end < pointer_.size() ? std::max(from, pointer_[end].time) : now;
-      const size_t n = end - k;
-      for (size_t i = 0; i < n; ++i) pointer_[k + i].time = from + (to - from) * static_cast<double>(i + 1) / n;
+      // Up to `now` the last one is at now (the poll saw it); before a timed
+      // move they are all before it.
+      const bool before_timed = end < pointer_.size();
+      const double to = before_timed ? std::max(from, pointer_[end].time) : now;
+      const size_t n = end - k, slots = before_timed ? n + 1 : n;
+      for (size_t i = 0; i < n; ++i) pointer_[k + i].time = from + (to - from) * static_cast<double>(i + 1) / slots;
       from = to;
       k = end;
     }
@@ -99,6 +111,11 @@ void InputQueue::Apply(ImGuiIO& io) {
   io.KeyShift = io.KeysDown[kLeftShift] || io.KeysDown[kRightShift];
   io.KeyAlt = io.KeysDown[kLeftAlt] || io.KeysDown[kRightAlt];
   io.KeySuper = io.KeysDown[kLeftSuper] || io.KeysDown[kRightSuper];
+  for (const PointerSample& s : pointer_) {
+    if (s.press < 0) continue;
+    io.MousePos = ImVec2(static_cast<float>(s.x), static_cast<float>(s.y));
+    break;
+  }
 }
 
 }  // namespace sketchmimic::ui

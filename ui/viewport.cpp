@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "robot/kinematics.hpp"
@@ -59,7 +60,16 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
       playback.playing = false;
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift) {
       if (on_robot) {
-        StartStroke(state, hit->link, hit->world_point, hit->link_offset, now, add_point_mode);
+        // The stroke starts when the button went down (the window's report),
+        // and the frame's moves after it are its first samples.
+        double pressed_at = now;
+        for (const InputQueue::PointerSample& s : samples) {
+          if (s.press == ImGuiMouseButton_Left) {
+            pressed_at = std::min(now, s.time);
+            break;
+          }
+        }
+        StartStroke(state, hit->link, hit->world_point, hit->link_offset, pressed_at, add_point_mode);
         playback.playing = false;
       } else {
         gesture_ = Gesture::kOrbit;
@@ -81,7 +91,7 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
   frame_sample_ = samples.empty();
   if (gesture_ == Gesture::kDrawing) {
     for (const InputQueue::PointerSample& s : samples) {
-      if (s.time <= now) AddStrokeSample(camera.PixelRay(s.x - x_, s.y, width_, height_), s.time);
+      if (s.press < 0 && s.time <= now) AddStrokeSample(camera.PixelRay(s.x - x_, s.y, width_, height_), s.time);
     }
   }
   ContinueGesture(state, ray, playback, now);

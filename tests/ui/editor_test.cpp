@@ -246,7 +246,9 @@ TEST_F(Editor, PointerMovesKeepTheirTimesAtTenFramesASecondUnderXvfb) {
     EXPECT_NEAR(median(gaps), 0.020, 0.002) << "X11 times " << x11_times;
     EXPECT_GT(*std::min_element(gaps.begin(), gaps.end()), 0.005) << "X11 times " << x11_times << ": moves bunched";
     // Every move is 3.2 px: the speed is even (no sample 1000 times faster than the stroke).
-    EXPECT_LT(*std::max_element(speeds.begin(), speeds.end()), 2.5 * median(speeds)) << "X11 times " << x11_times;
+    std::string listed;
+    for (size_t k = 0; k < gaps.size(); ++k) listed += " " + std::to_string(gaps[k] * 1e3) + "ms/" + std::to_string(speeds[k]);
+    EXPECT_LT(*std::max_element(speeds.begin(), speeds.end()), 2.5 * median(speeds)) << "X11 times " << x11_times << ":" << listed;
   }
 }
 

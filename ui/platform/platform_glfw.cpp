@@ -66,6 +66,14 @@ class GlfwPlatform : public Platform {
       auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(window));
       if (self && self->queue_ && action != GLFW_REPEAT) self->queue_->Key(key, action == GLFW_PRESS);
     });
+    // A press where the pointer was when it happened (ImGui's own callback,
+    // installed before, still runs first and sees the button).
+    imgui_button_callback_ = glfwSetMouseButtonCallback(window_, [](GLFWwindow* window, int button, int action, int mods) {
+      auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(window));
+      if (!self) return;
+      if (self->imgui_button_callback_) self->imgui_button_callback_(window, button, action, mods);
+      if (self->queue_ && action == GLFW_PRESS) self->queue_->Press(button);
+    });
     // Every move with its own time: ImGui 1.86 polls the pointer once a frame.
     glfwSetCursorPosCallback(window_, [](GLFWwindow* window, double x, double y) {
       auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(window));
@@ -83,6 +91,7 @@ class GlfwPlatform : public Platform {
   GLFWwindow* window_;
   std::unique_ptr<X11MotionTimes> motion_times_;
   InputQueue* queue_ = nullptr;
+  GLFWmousebuttonfun imgui_button_callback_ = nullptr;
   bool imgui_initialized_ = false;
 };
 
