@@ -21,8 +21,11 @@
 // TOPP-RA on a 4000-point grid (tests/support/toppra_reference.hpp); ours is
 // certified by the dense 1 kHz check, the reference only at its grid points.
 //
+// --trace FILE appends, per stroke, stage 1's objective at each iteration of
+// its first solve (all collision rounds in order) as a JSON line.
+//
 //   build/bin/sketchmimic_stroke_bench [--robot planar4] [--repetitions 3]
-//                                      [--markdown docs/strokes_bench.md]
+//                                      [--markdown docs/strokes_bench.md] [--trace FILE]
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -63,6 +66,8 @@ struct Row {
   double drawn_latency_ms = NAN, drawn_rms = NAN, drawn_stage1_ms = NAN, drawn_stage2_ms = NAN;
   int drawn_fits = 0, drawn_cold_fits = 0, drawn_stage1_iterations = 0;
   bool drawn_feasible = false;
+  // --trace: stage 1's objective at each iteration of the first solve (every round).
+  std::vector<double> stage1_trace;
   // --toppra
   double toppra_ratio = NAN;
   bool toppra_certified = false;
@@ -212,8 +217,13 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
       row.error = solver.status().message();
       return row;
     }
-    auto result = (*solver)->Solve(options);
+    std::vector<double> trace;
+    const ProgressCallback record = [&](const ProgressReport& p) {
+      if (p.stage == SolveStage::kGeometric && p.detail.empty()) trace.push_back(p.objective);
+    };
+    auto result = (*solver)->Solve(options, r == 0 ? record : ProgressCallback{});
     const auto t1 = Clock::now();
+    if (r == 0) row.stage1_trace = std::move(trace);
     if (!result.ok()) {
       row.error = result.status().message();
       return row;
@@ -334,6 +344,8 @@ int Main(int argc, char** argv) {
   app.add_flag("--drawing", drawing, "Also replay each stroke as the editor fits it while it is drawn");
   app.add_flag("--toppra", toppra, "Also compare beta = 0 on each path with TOPP-RA on a 4000-point grid");
   app.add_option("--markdown", markdown, "Also write the tables as markdown here");
+  std::string trace_file;
+  app.add_option("--trace", trace_file, "Write stage 1's objective per iteration of each stroke's first solve (JSON lines)");
   CLI11_PARSE(app, argc, argv);
   if (set.empty()) set = root + "/bench/strokes/strokes.json";
   std::ifstream in(set);
@@ -395,6 +407,12 @@ int Main(int argc, char** argv) {
                   row.drawn_feasible ? "" : " NOT FEASIBLE/CLEAR");
     }
     std::fflush(stdout);
+    if (!trace_file.empty()) {
+      std::ofstream trace(trace_file, std::ios::app);
+      trace << nlohmann::json{{"robot", urdf}, {"name", name}, {"rms", row.rms}, {"t_f", row.duration},
+                              {"f", row.stage1_trace}}.dump()
+            << "\n";
+    }
     cases << "| " << name << " | " << row.kind << " | " << row.control_points << " | " << Fmt("%.1f", row.full_ms) << " | "
           << Fmt("%.1f", row.stage1_ms) << " / " << Fmt("%.1f", row.stage2_ms) << " | " << Fmt("%.1f", row.retune_ms)
           << " | " << row.stage1_iterations << " | " << row.refinements << " | " << row.collision_rounds << " | "

@@ -84,16 +84,28 @@ void CollisionTerm::Near(int i, const Eigen::VectorXd& q, std::vector<PairDistan
   }
 }
 
+namespace {
+
+bool Same(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
+}
+
+}  // namespace
+
 bool CollisionTerm::Update(const Eigen::MatrixXd& cp) {
-  if (cached_cp_.rows() == cp.rows() && cached_cp_.cols() == cp.cols() && cached_cp_ == cp) return true;
+  if (Same(cached_cp_, cp)) return true;
+  // A step's trial point is where the next derivatives are asked for: its
+  // distances (Value) are reused, only their gradients are new.
+  const bool measured = Same(valued_cp_, cp);
   const int m = static_cast<int>(colloc_.s.size());
   near_.resize(m);
   gradients_.resize(m);
   cached_cp_.resize(0, 0);
+  valued_cp_.resize(0, 0);
   for (int i = 0; i < m; ++i) {
     colloc_.Evaluate(cp, i, &q_);
     if (!ForwardKinematics(model_, data_, q_).ok()) return false;
-    Near(i, q_, &near_[i]);
+    if (!measured) Near(i, q_, &near_[i]);
     gradients_[i].resize(static_cast<Eigen::Index>(near_[i].size()), model_.nq());
     for (size_t p = 0; p < near_[i].size(); ++p) world_.Gradient(model_, data_, near_[i][p], gradients_[i].row(p));
   }
@@ -102,14 +114,19 @@ bool CollisionTerm::Update(const Eigen::MatrixXd& cp) {
 }
 
 double CollisionTerm::Value(const Eigen::MatrixXd& cp) {
+  const int m = static_cast<int>(colloc_.s.size());
+  near_.resize(m);
+  cached_cp_.resize(0, 0);  // near_ is about to hold cp's distances, without gradients
+  valued_cp_.resize(0, 0);
   double sum = 0.0;
-  for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
+  for (int i = 0; i < m; ++i) {
     colloc_.Evaluate(cp, i, &q_);
     if (!ForwardKinematics(model_, data_, q_).ok()) return NAN;
-    Near(i, q_, &scratch_);
-    for (const PairDistance& d : scratch_) sum += std::pow(target_ - d.distance, 3);
+    Near(i, q_, &near_[i]);
+    for (const PairDistance& d : near_[i]) sum += std::pow(target_ - d.distance, 3);
   }
-  return weight_ * sum / static_cast<double>(colloc_.s.size());
+  valued_cp_ = cp;
+  return weight_ * sum / static_cast<double>(m);
 }
 
 PathClearance CollisionTerm::Clearance(const Eigen::MatrixXd& cp) {

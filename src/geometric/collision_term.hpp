@@ -80,8 +80,8 @@ class CollisionTerm {
   double margin_, target_;
   double weight_ = 0.0;
   Eigen::VectorXd q_;
-  std::vector<PairDistance> scratch_;
-  Eigen::MatrixXd cached_cp_;
+  Eigen::MatrixXd cached_cp_;  ///< near_ and gradients_ are at these control points.
+  Eigen::MatrixXd valued_cp_;  ///< near_ alone is (Value was last asked here).
   std::vector<std::vector<PairDistance>> near_;  ///< Per point.
   std::vector<Gradients> gradients_;             ///< Per point: one row per entry of near_.
   // Conservative advancement: per pair, how far its links move per |dq_j|;

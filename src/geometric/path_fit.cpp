@@ -145,9 +145,12 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   // Calls add(a, b, block) for control points a >= b with the nq x nq block of
   // the Hessian of f_g + alpha f_c: sum_i w_i W_k N_a N_b (2 J^T J + 2 sum_c r_c
   // d2p_c) (the second term only for the exact Hessian) plus 2 alpha H_ab I.
+  // With `gradient`, also sets the (unscaled) gradient from the same
+  // kinematics (a Newton step needs both at one point).
   template <typename Add>
-  bool AccumulateHessian(ConstVec z, Add&& add) {
+  bool AccumulateHessian(ConstVec z, Add&& add, Eigen::VectorXd* gradient = nullptr) {
     ToControlPoints(z);
+    if (gradient) gradient->setZero(num_variables());
     Eigen::MatrixXd jtj(nq_, nq_), second(nq_, nq_);
     const size_t nk = targets_.size();
     linear_z_.resize(0);  // valid again only once every point is recorded
@@ -158,20 +161,30 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
       colloc_.Evaluate(cp_, i, &q_);
       if (!ForwardKinematics(model_, data_, q_).ok()) return false;
       jtj.setZero();
+      g_q_.setZero(nq_);
       for (size_t k = 0; k < targets_.size(); ++k) {
         if (!PointJacobian(model_, data_, targets_[k].point, jacobian_).ok()) return false;
-        linear_p_[i * nk + k] = PointPosition(model_, data_, targets_[k].point);
+        const Eigen::Vector3d p = PointPosition(model_, data_, targets_[k].point);
+        linear_p_[i * nk + k] = p;
         linear_j_[i * nk + k] = jacobian_;
         const double w = 2.0 * weights_[i] * target_weight_[k];
+        const Eigen::Vector3d r = p - goal_[i][k];
         jtj.noalias() += w * (jacobian_.transpose() * jacobian_);
+        if (gradient) g_q_.noalias() += w * (jacobian_.transpose() * r);
         if (exact_hessian_) {
-          const Eigen::Vector3d r = PointPosition(model_, data_, targets_[k].point) - goal_[i][k];
           if (!PointHessianContraction(model_, data_, targets_[k].point, r, second).ok()) return false;
           jtj += w * second;
         }
       }
       for (int ca = 0; ca < BSplineBasis::kOrder; ++ca) {
         for (int cb = 0; cb <= ca; ++cb) add(v.first + ca, v.first + cb, (v.value[ca] * v.value[cb]) * jtj);
+        if (gradient) gradient->segment((v.first + ca) * nq_, nq_) += v.value[ca] * g_q_;
+      }
+    }
+    if (gradient) {
+      for (int j = 0; j < nq_; ++j) {
+        const Eigen::VectorXd hg = gram_ * cp_.col(j);
+        for (int a = 0; a < ncp_; ++a) (*gradient)[a * nq_ + j] += 2.0 * alpha_ * hg[a];
       }
     }
     linear_z_ = z;
@@ -181,8 +194,9 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
       }
     }
     if (collision_) {
-      Eigen::VectorXd unused = Eigen::VectorXd::Zero(num_variables());
-      if (!collision_->AddDerivatives(cp_, unused, add)) return false;
+      Eigen::VectorXd unused;
+      if (!gradient) unused.setZero(num_variables());
+      if (!collision_->AddDerivatives(cp_, gradient ? *gradient : unused, add)) return false;
     }
     return true;
   }
@@ -204,17 +218,17 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     return std::isfinite(f);
   }
   bool Derivatives(const Eigen::VectorXd& z, Eigen::VectorXd& gradient, BandMatrix& hessian) override {
-    gradient.resize(num_variables());
-    if (!Gradient(z, gradient)) return false;
-    gradient /= scale_;
-    return AccumulateHessian(z, [&](int a, int b, const Eigen::MatrixXd& block) {
-      for (int i = 0; i < nq_; ++i) {
-        for (int j = 0; j < nq_; ++j) {
-          if (a == b && j > i) continue;  // diagonal block: lower triangle only
-          hessian.Add(a * nq_ + i, b * nq_ + j, block(i, j));
-        }
-      }
-    });
+    return AccumulateHessian(
+        z,
+        [&](int a, int b, const Eigen::MatrixXd& block) {
+          for (int i = 0; i < nq_; ++i) {
+            for (int j = 0; j < nq_; ++j) {
+              if (a == b && j > i) continue;  // diagonal block: lower triangle only
+              hessian.Add(a * nq_ + i, b * nq_ + j, block(i, j));
+            }
+          }
+        },
+        &gradient);
   }
 
   // Uses the positions and Jacobians the last Derivatives call recorded at z
