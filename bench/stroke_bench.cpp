@@ -40,6 +40,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/parallel.hpp"
 #include "io/collision_io.hpp"
 #include "io/robot_loader.hpp"
 #include "io/sketch_io.hpp"
@@ -344,9 +345,14 @@ int Main(int argc, char** argv) {
   app.add_flag("--drawing", drawing, "Also replay each stroke as the editor fits it while it is drawn");
   app.add_flag("--toppra", toppra, "Also compare beta = 0 on each path with TOPP-RA on a 4000-point grid");
   app.add_option("--markdown", markdown, "Also write the tables as markdown here");
+  int threads = 0;
+  app.add_option("--threads", threads, "Solver threads (default: SKETCHMIMIC_THREADS, else the cores up to 8)")
+      ->check(CLI::Range(1, kMaxSolverThreads));
   std::string trace_file;
   app.add_option("--trace", trace_file, "Write stage 1's objective per iteration of each stroke's first solve (JSON lines)");
   CLI11_PARSE(app, argc, argv);
+  if (threads > 0) SetSolverThreads(threads);
+  std::printf("solver threads: %d\n", SolverThreads());
   if (set.empty()) set = root + "/bench/strokes/strokes.json";
   std::ifstream in(set);
   if (!in) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/parallel.hpp"
 #include "robot/kinematics.hpp"
 
 namespace sketchmimic {
@@ -27,7 +28,6 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
                              std::vector<double> s, double margin, const std::vector<bool>& held)
     : model_(model),
       world_(world),
-      data_(model),
       colloc_(CollocationBasis::Create(basis, s)),
       margin_(margin),
       target_(margin + std::max(0.002, 0.25 * margin)) {
@@ -44,41 +44,63 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
   lower_.resize(static_cast<Eigen::Index>(pair_reach_.size()), static_cast<Eigen::Index>(colloc_.s.size()));
 }
 
-void CollisionTerm::Near(int i, const Eigen::VectorXd& q, std::vector<PairDistance>* out) {
+template <typename Point>
+bool CollisionTerm::ForEachPoint(ParallelLoop& loop, Point&& point) {
+  const int m = static_cast<int>(colloc_.s.size());
+  const int want = loop.Slots(m);
+  while (static_cast<int>(slots_.size()) < want) slots_.push_back(std::make_unique<Slot>(model_));
+  std::vector<char> ok(want, 1);
+  loop.Run(m, want, [&](int begin, int end, int slot) {
+    Slot& t = *slots_[slot];
+    for (int i = begin; i < end && ok[slot]; ++i) {
+      colloc_.Evaluate(*points_cp_, i, &t.q);
+      ok[slot] = ForwardKinematics(model_, t.data, t.q).ok() && point(i, t);
+    }
+  });
+  for (const char o : ok) {
+    if (!o) return false;
+  }
+  return true;
+}
+
+void CollisionTerm::Near(int i, Slot& t, std::vector<PairDistance>* out) {
   constexpr double kSlack = 0.03;  // m: a reference serves until some pair may have moved this far
   out->clear();
-  world_.ShapePoses(model_, data_, &poses_);
+  const Eigen::VectorXd& q = t.q;
+  PosedShapes& poses = t.poses;
+  std::vector<double>& drifts = t.drift;
+  world_.ShapePoses(model_, t.data, &poses);
   const Eigen::VectorXd dq = (q - reference_q_.col(i)).cwiseAbs();
-  drift_.resize(pair_reach_.size());
+  drifts.resize(pair_reach_.size());
   double drift_max = std::isnan(dq[0]) ? INFINITY : 0.0;  // no reference yet
   for (size_t k = 0; k < moving_.size() && drift_max < kSlack; ++k) {
     const int p = moving_[k];
-    drift_[p] = pair_reach_[p].dot(dq);
-    drift_max = std::max(drift_max, drift_[p]);
+    drifts[p] = pair_reach_[p].dot(dq);
+    drift_max = std::max(drift_max, drifts[p]);
   }
   if (!(drift_max < kSlack)) {  // a new reference: bounds for every pair
     reference_q_.col(i) = q;
     for (const int p : moving_) {
-      const double bound = world_.LowerBound(poses_, p, target_ + kSlack);
+      const double bound = world_.LowerBound(poses, p, target_ + kSlack);
       if (bound > target_ + kSlack) {
         lower_(p, i) = bound;
         continue;
       }
-      const PairDistance d = world_.Distance(poses_, p);
+      const PairDistance d = world_.Distance(poses, p);
       lower_(p, i) = d.distance;
       if (d.distance <= target_) out->push_back(d);
     }
     return;
   }
   for (const int p : moving_) {
-    const double drift = drift_[p];
+    const double drift = drifts[p];
     if (lower_(p, i) - drift - kDistanceBoundSlack > target_) continue;
-    const double bound = world_.LowerBound(poses_, p, target_);
+    const double bound = world_.LowerBound(poses, p, target_);
     if (bound > target_) {  // a bound here is one at the reference less the drift
       lower_(p, i) = std::max(lower_(p, i), bound - drift);
       continue;
     }
-    const PairDistance d = world_.Distance(poses_, p);
+    const PairDistance d = world_.Distance(poses, p);
     lower_(p, i) = std::max(lower_(p, i), d.distance - drift);
     if (d.distance <= target_) out->push_back(d);
   }
@@ -102,13 +124,14 @@ bool CollisionTerm::Update(const Eigen::MatrixXd& cp) {
   gradients_.resize(m);
   cached_cp_.resize(0, 0);
   valued_cp_.resize(0, 0);
-  for (int i = 0; i < m; ++i) {
-    colloc_.Evaluate(cp, i, &q_);
-    if (!ForwardKinematics(model_, data_, q_).ok()) return false;
-    if (!measured) Near(i, q_, &near_[i]);
+  points_cp_ = &cp;
+  const bool ok = ForEachPoint(measured ? gradient_loop_ : update_loop_, [&](int i, Slot& t) {
+    if (!measured) Near(i, t, &near_[i]);
     gradients_[i].resize(static_cast<Eigen::Index>(near_[i].size()), model_.nq());
-    for (size_t p = 0; p < near_[i].size(); ++p) world_.Gradient(model_, data_, near_[i][p], gradients_[i].row(p));
-  }
+    for (size_t p = 0; p < near_[i].size(); ++p) world_.Gradient(model_, t.data, near_[i][p], gradients_[i].row(p));
+    return true;
+  });
+  if (!ok) return false;
   cached_cp_ = cp;
   return true;
 }
@@ -118,11 +141,14 @@ double CollisionTerm::Value(const Eigen::MatrixXd& cp) {
   near_.resize(m);
   cached_cp_.resize(0, 0);  // near_ is about to hold cp's distances, without gradients
   valued_cp_.resize(0, 0);
-  double sum = 0.0;
+  points_cp_ = &cp;
+  const bool ok = ForEachPoint(value_loop_, [&](int i, Slot& t) {
+    Near(i, t, &near_[i]);
+    return true;
+  });
+  if (!ok) return NAN;
+  double sum = 0.0;  // in point order: the same with any number of threads
   for (int i = 0; i < m; ++i) {
-    colloc_.Evaluate(cp, i, &q_);
-    if (!ForwardKinematics(model_, data_, q_).ok()) return NAN;
-    Near(i, q_, &near_[i]);
     for (const PairDistance& d : near_[i]) sum += std::pow(target_ - d.distance, 3);
   }
   valued_cp_ = cp;
@@ -132,10 +158,12 @@ double CollisionTerm::Value(const Eigen::MatrixXd& cp) {
 PathClearance CollisionTerm::Clearance(const Eigen::MatrixXd& cp) {
   PathClearance out;
   out.distance = std::numeric_limits<double>::infinity();
+  if (slots_.empty()) slots_.push_back(std::make_unique<Slot>(model_));
+  Slot& t = *slots_[0];
   for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
-    colloc_.Evaluate(cp, i, &q_);
-    if (!ForwardKinematics(model_, data_, q_).ok()) continue;
-    const PairDistance d = world_.Closest(model_, data_);
+    colloc_.Evaluate(cp, i, &t.q);
+    if (!ForwardKinematics(model_, t.data, t.q).ok()) continue;
+    const PairDistance d = world_.Closest(model_, t.data);
     if (d.distance < out.distance) out = PathClearance{d.distance, colloc_.s[i], d.pair};
   }
   return out;

@@ -22,10 +22,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "collision/clearance.hpp"
 #include "collision/collision_world.hpp"
+#include "core/parallel.hpp"
 #include "robot/robot_data.hpp"
 #include "spline/bspline.hpp"
 
@@ -70,16 +72,30 @@ class CollisionTerm {
   // for the same control points (a Newton step asks for the gradient and the
   // Hessian at one point: the distances are computed once).
   bool Update(const Eigen::MatrixXd& cp);
-  // Pairs within the target at point i, configuration q (after FK in data_).
-  void Near(int i, const Eigen::VectorXd& q, std::vector<PairDistance>* out);
+  // One thread's workspace.
+  struct Slot {
+    explicit Slot(const RobotModel& model) : data(model) {}
+    RobotData data;
+    Eigen::VectorXd q;
+    PosedShapes poses;
+    std::vector<double> drift;  ///< Per pair: how far it may have moved since the reference.
+  };
+  // point(i, slot) at every collision point of *points_cp_, after its
+  // kinematics in slot.data, on the solver's threads (each point's state is
+  // its own); false if FK or a call failed.
+  template <typename Point>
+  bool ForEachPoint(ParallelLoop& loop, Point&& point);
+  ParallelLoop value_loop_, update_loop_, gradient_loop_;  // each decides its own split
+  // Pairs within the target at point i, configuration t.q (after FK in t.data).
+  void Near(int i, Slot& t, std::vector<PairDistance>* out);
 
   const RobotModel& model_;
   const CollisionWorld& world_;
-  RobotData data_;
   CollocationBasis colloc_;
   double margin_, target_;
   double weight_ = 0.0;
-  Eigen::VectorXd q_;
+  std::vector<std::unique_ptr<Slot>> slots_;
+  const Eigen::MatrixXd* points_cp_ = nullptr;  ///< The control points ForEachPoint evaluates.
   Eigen::MatrixXd cached_cp_;  ///< near_ and gradients_ are at these control points.
   Eigen::MatrixXd valued_cp_;  ///< near_ alone is (Value was last asked here).
   std::vector<std::vector<PairDistance>> near_;  ///< Per point.
@@ -91,17 +107,20 @@ class CollisionTerm {
   std::vector<int> moving_;      ///< Pairs whose distance can change (not held rigid).
   Eigen::MatrixXd reference_q_;  ///< nq x points
   Eigen::MatrixXd lower_;        ///< pairs x points
-  std::vector<double> drift_;    ///< Per pair: how far it may have moved since the reference (scratch).
-  PosedShapes poses_;
 };
 
 template <typename Add>
 bool CollisionTerm::AddDerivatives(const Eigen::MatrixXd& cp, Eigen::Ref<Eigen::VectorXd> grad, Add&& add) {
   const int nq = model_.nq();
+  constexpr int kOrder = BSplineBasis::kOrder;
   const double w = weight_ / static_cast<double>(colloc_.s.size());
   Eigen::VectorXd g(nq);
   Eigen::MatrixXd h(nq, nq);
   if (!Update(cp)) return false;
+  // Summed per block (a, a - d) first, handed to `add` once each (per entry it costs).
+  const int ncp = static_cast<int>(cp.rows());
+  std::vector<Eigen::MatrixXd> blocks(static_cast<size_t>(ncp) * kOrder);
+  std::vector<char> touched(blocks.size(), 0);
   for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
     const std::vector<PairDistance>& near = near_[i];
     if (near.empty()) continue;
@@ -114,9 +133,19 @@ bool CollisionTerm::AddDerivatives(const Eigen::MatrixXd& cp, Eigen::Ref<Eigen::
       h.noalias() += (6.0 * w * gap) * (gradients.row(p).transpose() * gradients.row(p));
     }
     const BSplineBasis::Values& v = colloc_.values[i];
-    for (int ca = 0; ca < BSplineBasis::kOrder; ++ca) {
+    for (int ca = 0; ca < kOrder; ++ca) {
       grad.segment((v.first + ca) * nq, nq) += v.value[ca] * g;
-      for (int cb = 0; cb <= ca; ++cb) add(v.first + ca, v.first + cb, Eigen::MatrixXd((v.value[ca] * v.value[cb]) * h));
+      for (int cb = 0; cb <= ca; ++cb) {
+        const size_t k = static_cast<size_t>(v.first + ca) * kOrder + (ca - cb);
+        if (!touched[k]) blocks[k].setZero(nq, nq);
+        touched[k] = 1;
+        blocks[k].noalias() += (v.value[ca] * v.value[cb]) * h;
+      }
+    }
+  }
+  for (int a = 0; a < ncp; ++a) {
+    for (int d = 0; d < kOrder && d <= a; ++d) {
+      if (touched[static_cast<size_t>(a) * kOrder + d]) add(a, a - d, blocks[static_cast<size_t>(a) * kOrder + d]);
     }
   }
   return true;

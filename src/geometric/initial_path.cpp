@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 
+#include "core/parallel.hpp"
 #include "ik/ik.hpp"
 
 namespace sketchmimic {
@@ -168,30 +170,28 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
   SM_RETURN_IF_ERROR(CheckHasJoints(model));
   SM_RETURN_IF_ERROR(ValidateTargets(model, targets));
   if (static_cast<int>(targets.size()) != sketch.num_sketches()) return InvalidInput("one sketch per target is needed");
-  RobotData data(model);
   const int ncp = basis.num_control_points();
   std::vector<double> s_max(ncp);
   for (int i = 0; i < ncp; ++i) s_max[i] = basis.ArgMaxOfBasis(i);
   s_max.front() = 0.0;
   s_max.back() = 1.0;
   std::mt19937_64 rng(seed);
-  Eigen::MatrixXd best;
-  double best_error = INFINITY, best_depth = 0.0;
-  std::vector<IkTarget> ik_targets(targets.size());
   const bool clear = world && !world->empty();
-  auto consider = [&](const Eigen::MatrixXd& cp) {
+  // A seed's two candidates (below) and their scores.
+  struct Candidates {
+    Status status = Status::Ok();
+    Eigen::MatrixXd cp[2];
+    double error[2] = {INFINITY, INFINITY}, depth[2] = {0.0, 0.0};
+  };
+  auto score = [&](RobotData& data, const Eigen::MatrixXd& cp, double& error, double& depth) {
     const JointPath path{basis, cp};
-    const double depth = clear ? MeanDepth(model, data, *world, path) : 0.0;
-    const double error = GeometricError(model, data, targets, sketch, path, 200) + 10.0 * depth;
-    if (error < best_error) {
-      best_error = error;
-      best_depth = depth;
-      best = cp;
-    }
+    depth = clear ? MeanDepth(model, data, *world, path) : 0.0;
+    error = GeometricError(model, data, targets, sketch, path, 200) + 10.0 * depth;
   };
   // One seed: IK at the control points' parameters from q (pushed out of the
   // obstacles when keep_clear), and the least-squares fit to dense IK from it.
-  auto try_seed = [&](Eigen::VectorXd q, bool keep_clear) -> Status {
+  auto try_seed = [&](RobotData& data, Eigen::VectorXd q, bool keep_clear, Candidates& out) -> Status {
+    std::vector<IkTarget> ik_targets(targets.size());
     Eigen::MatrixXd cp(ncp, model.nq());
     for (int i = 0; i < ncp; ++i) {
       for (size_t k = 0; k < targets.size(); ++k) {
@@ -205,29 +205,53 @@ Expected<Eigen::MatrixXd> InitialControlPoints(const RobotModel& model, const st
       q = keep_clear ? KeepIkClear(model, data, *world, ik_targets, ik->q) : ik->q;
       cp.row(i) = q.transpose();
     }
-    consider(cp);
+    out.cp[0] = cp;
+    score(data, cp, out.error[0], out.depth[0]);
     // Beyond the paper: the IV-B control points are not on the curve, so the
     // spline through them cuts corners. A second candidate solves IK densely
     // along s (seeded from that spline, so it stays on the same IK branch) and
     // fits control points to those configurations by least squares.
     auto fitted = FitControlPointsToIk(model, data, targets, sketch, JointPath{basis, cp});
     if (!fitted.ok()) return fitted.status();
-    consider(*fitted);
+    out.cp[1] = *fitted;
+    score(data, *fitted, out.error[1], out.depth[1]);
     return Status::Ok();
   };
-  for (int trial = 0; trial < std::max(1, num_seeds) * (clear ? 2 : 1); ++trial) {
-    SM_RETURN_IF_ERROR(try_seed(trial > 0 ? SampleConfiguration(model, rng) : model.NeutralConfiguration(), false));
-  }
+  Eigen::MatrixXd best;
+  double best_error = INFINITY, best_depth = 0.0;
+  // The seeds drawn in order, tried on the solver's threads, the best kept in
+  // the same order (the first of equals): the same pick with any thread count.
+  auto try_seeds = [&](int count, bool keep_clear) -> Status {
+    std::vector<Eigen::VectorXd> starts;
+    for (int trial = 0; trial < count; ++trial) {
+      starts.push_back(trial > 0 ? SampleConfiguration(model, rng) : model.NeutralConfiguration());
+    }
+    std::vector<Candidates> found(starts.size());
+    const int slots = ParallelSlots(count, 1);
+    std::vector<std::unique_ptr<RobotData>> data;
+    for (int k = 0; k < slots; ++k) data.push_back(std::make_unique<RobotData>(model));
+    ParallelFor(count, slots, [&](int begin, int end, int slot) {
+      for (int t = begin; t < end; ++t) found[t].status = try_seed(*data[slot], starts[t], keep_clear, found[t]);
+    });
+    for (const Candidates& c : found) {
+      SM_RETURN_IF_ERROR(c.status);
+      for (int k = 0; k < 2; ++k) {
+        if (c.error[k] < best_error) {
+          best_error = c.error[k];
+          best_depth = c.depth[k];
+          best = c.cp[k];
+        }
+      }
+    }
+    return Status::Ok();
+  };
+  SM_RETURN_IF_ERROR(try_seeds(std::max(1, num_seeds) * (clear ? 2 : 1), false));
   // When every seed runs deep through an obstacle (a stroke drawn through
   // it), more seeds reach towards the stroke from outside the obstacles. Only
   // then: where plain seeds are nearly clear they fit better (the TX90L on its
   // board: 8.9e-5 m^2 against 4.2e-3 when clear seeds compete).
   constexpr double kDeep = 0.05;  // m of mean depth below the margin
-  if (clear && best_depth > kDeep) {
-    for (int trial = 0; trial < std::max(1, num_seeds); ++trial) {
-      SM_RETURN_IF_ERROR(try_seed(trial > 0 ? SampleConfiguration(model, rng) : model.NeutralConfiguration(), true));
-    }
-  }
+  if (clear && best_depth > kDeep) SM_RETURN_IF_ERROR(try_seeds(std::max(1, num_seeds), true));
   return best;
 }
 

@@ -51,8 +51,12 @@ class DampedStep {
           if (i == j && !fixed_[i]) a += lambda * std::max(std::abs(h.Get(i, i)), 1e-12);
         }
       }
-      const Eigen::VectorXd coupling = h.Multiply(pinned_);
-      for (int i = 0; i < n_; ++i) d_[i] = fixed_[i] ? pinned_[i] : -g[i] - coupling[i];
+      if (pass == 0) {
+        for (int i = 0; i < n_; ++i) d_[i] = fixed_[i] ? 0.0 : -g[i];  // nothing pinned yet
+      } else {
+        const Eigen::VectorXd coupling = h.Multiply(pinned_);
+        for (int i = 0; i < n_; ++i) d_[i] = fixed_[i] ? pinned_[i] : -g[i] - coupling[i];
+      }
       int info = 0;
       dpbtrf_(&kUplo, &n_, &kd_, work_.raw().data(), &ldab, &info);
       if (info != 0) return false;

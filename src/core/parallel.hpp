@@ -1,0 +1,61 @@
+// Data-parallel loops on a small process-wide pool of worker threads.
+//
+// Stage 1 spends its time in loops over collocation points (kinematics,
+// Jacobians, the clearance term's distances), each point independent of the
+// others. ParallelFor hands out chunks of such a loop to the pool's threads
+// and its caller as each becomes free (points do not cost the same). Which
+// thread gets which point varies from run to run: a caller that keeps each
+// item's result and combines them in item order gets the same result on
+// every run and with any thread count.
+//
+// One loop at a time uses the pool: a loop started while another holds it
+// (a second solve, a loop inside a loop) runs on its caller alone, so a
+// caller never waits for the pool and nothing can deadlock.
+#pragma once
+
+#include <functional>
+
+namespace sketchmimic {
+
+/// The threads a ParallelFor may use, the caller's included (>= 1). The
+/// default is std::thread::hardware_concurrency() capped at 8, or the
+/// SKETCHMIMIC_THREADS environment variable where set to 1..64.
+int SolverThreads();
+/// Sets it (clamped to 1..64); 1 runs every loop on its caller. Takes effect
+/// for the next loop; call it between solves.
+void SetSolverThreads(int threads);
+
+/// The most slots a ParallelFor can hand out.
+inline constexpr int kMaxSolverThreads = 64;
+
+/// The ranges a loop over n items would be split into now: SolverThreads(),
+/// fewer so that each gets at least min_per_thread items, at least 1. Size
+/// per-slot scratch with it and pass it to ParallelFor.
+int ParallelSlots(int n, int min_per_thread);
+
+/// Calls body(begin, end, slot) over chunks that cover [0, n) once each, by
+/// up to `slots` threads (slot 0 the caller; calls with one slot never
+/// overlap), and returns when all are done: the number of slots used,
+/// `slots`, or 1 (body(0, n, 0) on the caller) when the pool is busy with
+/// another loop. body must not throw.
+int ParallelFor(int n, int slots, const std::function<void(int begin, int end, int slot)>& body);
+
+/// A loop that runs in parallel only where that gains: handing out a loop
+/// costs ~2 us with the workers spinning and ~20 us to wake a sleeping one,
+/// so a loop that takes less than kMinParallelSeconds on one thread stays on
+/// its caller.
+/// It remembers how long its last run took (its threads' time added up) and
+/// decides the next run's split from that; the first run is on one thread.
+class ParallelLoop {
+ public:
+  static constexpr double kMinParallelSeconds = 1e-4;
+  /// The slots the next Run over n items will use (size per-slot scratch with it).
+  int Slots(int n) const;
+  /// ParallelFor(n, slots, body), timed; slots as Slots(n) returned.
+  int Run(int n, int slots, const std::function<void(int begin, int end, int slot)>& body);
+
+ private:
+  double serial_seconds_ = 0.0;  ///< The last run's duration times the threads it used.
+};
+
+}  // namespace sketchmimic
