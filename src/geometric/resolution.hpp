@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/collision_world.hpp"
 #include "robot/robot_model.hpp"
 #include "sketch/parameterization.hpp"
 #include "sketch/target.hpp"
@@ -22,14 +23,21 @@ inline constexpr int kMaxAutomaticControlPoints = 64;
 
 /// How close inverse kinematics gets to the sketch (m, RMS over `samples`
 /// parameters), started at each from the path's own configuration there.
+/// With a collision world, a sample where that configuration breaks the
+/// margin counts the path's own distance instead: the robot may not go there.
 double ReachableRms(const RobotModel& model, const std::vector<MimicTarget>& targets,
-                    const SketchParameterization& param, const JointPath& path, int samples = 60);
+                    const SketchParameterization& param, const JointPath& path, int samples = 60,
+                    const CollisionWorld* world = nullptr);
 
 /// A warning when the path stays far from its sketch (RMS over 2 % of the
 /// sketch's extent and over 1 cm): "out of reach" where the robot cannot get
-/// closer either, "under-resolved" (with a count to try) where it can. Empty
-/// when the fit is close.
+/// closer either, "under-resolved" (with a count to try) where it can while
+/// keeping clear. Empty when the fit is close, and where only the collision
+/// world keeps the robot from the sketch (a stroke through the floor: more
+/// control points would not help; the solve's "kept clear of" warning says
+/// which pair and where).
 std::string ReachWarning(const RobotModel& model, const std::vector<MimicTarget>& targets,
-                         const SketchParameterization& param, const JointPath& path, double geometric_mse);
+                         const SketchParameterization& param, const JointPath& path, double geometric_mse,
+                         const CollisionWorld* world = nullptr);
 
 }  // namespace sketchmimic

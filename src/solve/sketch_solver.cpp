@@ -112,7 +112,8 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
   last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
   geometric_mse_ = GeometricMse(*model_, targets_, param_, geometric_->path);
   // A property of the path alone (a beta/gamma re-tune reuses it).
-  reach_warning_ = ReachWarning(*model_, targets_, param_, geometric_->path, geometric_mse_);
+  reach_warning_ =
+      ReachWarning(*model_, targets_, param_, geometric_->path, geometric_mse_, options.geometric.collision.get());
   ms = Ms(tg);
   timing_solver_.reset();
   return geometric_->iterations;

@@ -20,6 +20,7 @@ using testing::RunCommand;
 using testing::Slurp;
 using testing::SourcePath;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string Planar4() { return " --robot " + Quote(SourcePath("robots/planar4.urdf")); }
 std::string Floor() { return " --obstacles " + Quote(SourcePath("assets/obstacles/floor.obstacles.json")); }
@@ -74,6 +75,11 @@ TEST_F(CliCollision, AStrokeThroughTheFloorGivesWayAndSaysWhere) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_THAT(r.err, HasSubstr("warning: kept clear of tip / floor: from "));
   EXPECT_THAT(r.err, HasSubstr("the robot is up to "));
+  // Regression (issue 27, item 5): it also said "16 control points are too
+  // few for this stroke (try 32)"; at 32 the RMS was the same. The floor, not
+  // the control points, keeps the tip away: no advice that cannot help.
+  EXPECT_THAT(r.err, Not(HasSubstr("control points")));
+  EXPECT_THAT(r.err, Not(HasSubstr("out of reach")));
   EXPECT_TRUE(Report("r.json")["collision"]["collision_free"].get<bool>());
   const auto check = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("t.csv")) + Floor());
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
