@@ -149,9 +149,12 @@ void EditorState::Adopt(const Document& doc, LoadedRobot robot, std::shared_ptr<
   view_.reset();
   message_.clear();
   latency_ms_ = 0.0;  // the edit-to-result time is the new robot's, once it has one
+  stored_ = StoredPath{};
   if (restored) {
     Show(restored);
     solved_.push_back({doc_, restored});
+    stored_ = StoredPath{std::make_shared<const JointPath>(restored->result.trajectory.path), targets_revision_,
+                         doc_.alpha, doc_.limit_scale, doc_.control_points, doc_.collision};
     return;
   }
   if (!ShowSolvedBefore()) RequestSolve();
@@ -191,6 +194,11 @@ void EditorState::RequestSolve(bool preview) {
   request.warm_from_last = warm_from_last_;
   // The time-aware path stage takes the relative tempo's weights; the sketch's pace has none.
   request.time_aware = doc_.time_aware && doc_.tempo == Tempo::kRelative;
+  if (stored_.path && !request.time_aware && stored_.targets_revision == targets_revision_ &&
+      stored_.alpha == doc_.alpha && stored_.limit_scale == doc_.limit_scale &&
+      stored_.control_points == doc_.control_points && stored_.collision == doc_.collision) {
+    request.stored_path = stored_.path;
+  }
   request.submitted = SteadySeconds();
   state_ = SolveState::kSolving;
   worker_.Submit(std::move(request));

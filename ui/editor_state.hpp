@@ -138,6 +138,16 @@ class EditorState {
   double latency_ms_ = 0.0;
   uint64_t drawing_id_ = 0;     ///< Counts the strokes begun.
   bool warm_from_last_ = false;  ///< The solve being requested is of a stroke edit.
+  // A restored scene result's path, and what it was solved for: offered to
+  // the worker while the targets and stage-1 settings are still those.
+  struct StoredPath {
+    std::shared_ptr<const JointPath> path;
+    uint64_t targets_revision = 0;
+    double alpha = 0.0, limit_scale = 1.0;
+    int control_points = 0;
+    SceneCollision collision;
+  };
+  StoredPath stored_;
   bool drawing_ = false;        ///< A stroke is being drawn (its release solves grown).
   size_t drawing_samples_ = 0;  ///< Samples of the live stroke at its last fit request.
   std::string message_;

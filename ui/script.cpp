@@ -582,12 +582,6 @@ bool ScriptPlayer::CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std:
   return true;
 }
 
-bool ScriptPlayer::CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
-  if (!app.has_current_result()) Fail(c, "no current result");
-  else if (!app.result()->result.metrics.feasible) Fail(c, "the result is not feasible");
-  return true;
-}
-
 bool ScriptPlayer::CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   finished_ = true;
   return false;

@@ -371,4 +371,24 @@ bool ScriptPlayer::CmdExpectView(App& app, ImGuiIO& io, const Command& c, std::i
   return true;
 }
 
+// expect_result [retimed|refitted]: a current, feasible result; "retimed":
+// its path was not fitted again (stage 1 ran no iteration for it),
+// "refitted": it was.
+bool ScriptPlayer::CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string what;
+  in >> what;
+  if (!what.empty() && what != "retimed" && what != "refitted") {
+    return Fail(c, "expect_result takes nothing, \"retimed\" or \"refitted\", got \"" + what + "\""), true;
+  }
+  if (!app.has_current_result()) return Fail(c, "no current result"), true;
+  const SolveMetrics& m = app.result()->result.metrics;
+  if (!m.feasible) Fail(c, "the result is not feasible");
+  else if (what == "retimed" && m.geometric_iterations != 0) {
+    Fail(c, "stage 1 ran " + std::to_string(m.geometric_iterations) + " iterations for this result");
+  } else if (what == "refitted" && m.geometric_iterations == 0) {
+    Fail(c, "stage 1 did not run for this result");
+  }
+  return true;
+}
+
 }  // namespace sketchmimic::ui

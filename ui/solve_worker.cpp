@@ -80,6 +80,8 @@ void SolveWorker::Run() {
                            : SketchSolver::Create(request.model, request.targets);
       drawing_fit_.reset();
       if (created.ok() && !grown && request.warm_from_last && solver_) (*created)->GrowFrom(*solver_);
+      // A path it refuses (limits changed since the scene was saved) is fitted anew.
+      if (created.ok() && !grown && request.stored_path) (void)(*created)->UseStoredPath(*request.stored_path, request.options);
       if (created.ok()) {
         solver_ = std::move(created).value();
         solver_targets_revision_ = request.targets_revision;

@@ -52,6 +52,10 @@ struct SolveRequest {
   /// Quality "time-aware path": SketchSolver::SolveTimeAware (progress
   /// reports its outer steps as SolveStage::kTimeAware).
   bool time_aware = false;
+  /// A scene's saved path for exactly these targets and stage-1 settings: a
+  /// new solver takes it as its stage 1 (SketchSolver::UseStoredPath), so the
+  /// first re-tune after opening a scene only re-times it.
+  std::shared_ptr<const JointPath> stored_path;
 };
 
 struct SolveOutcome {

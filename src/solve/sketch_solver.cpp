@@ -66,6 +66,37 @@ void SketchSolver::GrowFrom(const SketchSolver& earlier) {
   grow_reference_ = earlier.geometric_->reference_gradient;
 }
 
+Status SketchSolver::UseStoredPath(const JointPath& path, const SolveOptions& options) {
+  return GuardApi("adopting the stored path", [&]() -> Status {
+    SM_RETURN_IF_ERROR(ValidateSolveOptions(options));
+    if (path.nq() != model_->nq() || path.basis.num_control_points() < BSplineBasis::kOrder ||
+        path.control_points.rows() != path.basis.num_control_points() || !path.control_points.allFinite()) {
+      return InvalidInput(StrFormat("the stored path has %d joints and %d control points; the robot has %d joints",
+                                    path.nq(), static_cast<int>(path.control_points.rows()), model_->nq()));
+    }
+    for (int j = 0; j < model_->nq(); ++j) {
+      const DofLimits& l = model_->limits()[j];
+      const double lo = path.control_points.col(j).minCoeff(), hi = path.control_points.col(j).maxCoeff();
+      if (lo < l.lower - 1e-9 || hi > l.upper + 1e-9) {
+        return InvalidInput(StrFormat("the stored path leaves joint '%s''s limits [%g, %g]: it spans [%g, %g]",
+                                      model_->DofName(j).c_str(), l.lower, l.upper, lo, hi));
+      }
+    }
+    Reset();
+    auto result = std::make_unique<GeometricResult>();
+    result->path = path;
+    geometric_mse_ = GeometricMse(*model_, targets_, param_, path);
+    result->geometric_error = geometric_mse_;
+    geometric_ = std::move(result);
+    last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
+    grown_ = false;
+    ++path_revision_;
+    reach_warning_ =
+        ReachWarning(*model_, targets_, param_, path, geometric_mse_, options.geometric.collision.get());
+    return Status::Ok();
+  });
+}
+
 double SketchSolver::path_objective() const {
   return geometric_ ? geometric_->objective : std::numeric_limits<double>::infinity();
 }

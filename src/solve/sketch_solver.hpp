@@ -73,6 +73,13 @@ class SketchSolver {
   /// (GrowControlPoints), instead of the IK seeds. Nothing happens if
   /// `earlier` has no path for this robot.
   void GrowFrom(const SketchSolver& earlier);
+  /// Takes `path` as stage 1's result for `options.geometric` (a scene's
+  /// saved path, solved for exactly these strokes and stage-1 settings): a
+  /// Solve with those settings then only times it, as after a solve of its
+  /// own. Its tolerance reference is unknown, so an alpha change re-fits it
+  /// to its own first gradient. InvalidInput if the path does not fit the
+  /// robot or leaves its joint limits.
+  Status UseStoredPath(const JointPath& path, const SolveOptions& options);
   /// Stage 1's objective f_g + alpha f_c of the cached path (infinity: none).
   double path_objective() const;
 

@@ -59,6 +59,49 @@ TEST(SketchSolver, RetuningBetaReusesTheGeometricStage) {
   EXPECT_NEAR(retuned->metrics.geometric_mse, cold->metrics.geometric_mse, 1e-12);
 }
 
+// A scene's saved path (issue 25, item 5): the editor opened the G1 golf
+// scene and its first re-tune ran both stages again (22 s). A new solver
+// that takes the stored path re-times it, as the solver that found it does.
+TEST(SketchSolver, AStoredPathIsOnlyRetimed) {
+  auto original = Planar4Solver();
+  auto first = original->Solve(Options(1e-8, 1.0, 0.01));
+  ASSERT_TRUE(first.ok());
+  auto reopened = Planar4Solver();
+  ASSERT_TRUE(reopened->UseStoredPath(first->trajectory.path, Options(1e-8, 1.0, 0.01)).ok());
+  auto retuned = reopened->Solve(Options(1e-8, 10.0, 0.01));
+  ASSERT_TRUE(retuned.ok()) << retuned.status().message();
+  EXPECT_EQ(retuned->metrics.geometric_iterations, 0) << "stage 1 must not re-run on a stored path";
+  EXPECT_EQ(retuned->trajectory.path.control_points, first->trajectory.path.control_points);
+  EXPECT_TRUE(retuned->metrics.feasible);
+  EXPECT_NEAR(retuned->metrics.geometric_mse, first->metrics.geometric_mse, 1e-12);
+  auto same = original->Solve(Options(1e-8, 10.0, 0.01));
+  ASSERT_TRUE(same.ok());
+  EXPECT_NEAR(retuned->metrics.duration, same->metrics.duration, 5e-3 * same->metrics.duration);
+  // Other stage-1 settings fit a path of their own.
+  SolveOptions more = Options(1e-8, 10.0, 0.01);
+  more.geometric.control_points = 20;
+  auto refit = reopened->Solve(more);
+  ASSERT_TRUE(refit.ok());
+  EXPECT_GT(refit->metrics.geometric_iterations, 0);
+  EXPECT_EQ(refit->metrics.control_points, 20);
+}
+
+TEST(SketchSolver, AStoredPathForAnotherRobotOrBeyondItsLimitsIsRefused) {
+  auto ex = testing::Planar4Loops();
+  auto solved = Planar4Solver()->Solve(Options(1e-8, 1.0, 0.01));
+  ASSERT_TRUE(solved.ok());
+  JointPath narrow = solved->trajectory.path;
+  narrow.control_points.conservativeResize(Eigen::NoChange, narrow.control_points.cols() - 1);
+  const Status wrong = Planar4Solver()->UseStoredPath(narrow, Options(1e-8, 1.0, 0.01));
+  EXPECT_EQ(wrong.code(), StatusCode::kInvalidInput);
+  EXPECT_NE(wrong.message().find("joints"), std::string::npos) << wrong.message();
+  JointPath far = solved->trajectory.path;
+  far.control_points(0, 0) = ex.model->limits()[0].upper + 1.0;
+  const Status beyond = Planar4Solver()->UseStoredPath(far, Options(1e-8, 1.0, 0.01));
+  EXPECT_EQ(beyond.code(), StatusCode::kInvalidInput);
+  EXPECT_NE(beyond.message().find("limits"), std::string::npos) << beyond.message();
+}
+
 TEST(SketchSolver, ChangingAlphaWarmStartsStageOne) {
   auto solver = Planar4Solver();
   auto first = solver->Solve(Options(1e-8, 1.0, 0.01));

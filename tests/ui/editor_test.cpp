@@ -309,6 +309,28 @@ TEST_F(Editor, ARestoredResultHasItsObjectiveAndTheLegendAgreesWithThePlot) {
   }
 }
 
+// Regression (issue 25, item 5): after opening a scene, the first re-tune
+// fitted the path again (the G1 golf scene: 22 s). The scene's saved path is
+// stage 1's result for its strokes and settings: a beta change re-times it,
+// an alpha change fits a path of its own.
+TEST_F(Editor, TheFirstRetuneAfterOpeningASceneOnlyRetimesItsPath) {
+  const std::string script = Path("retune.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "expect_result\n"
+                           "set beta 2\n"
+                           "wait 0.1\n"
+                           "wait_solve 120\n"
+                           "expect_result retimed\n"
+                           "set alpha 1e-6\n"
+                           "wait 0.1\n"
+                           "wait_solve 120\n"
+                           "expect_result refitted\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --scene " +
+                            Quote(SourcePath("assets/scenes/planar4_loops.scene.json")) + " --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // Bad files opened mid-session: the editor shows the reader's message and
 // keeps the scene the designer had (tests/data/bad/ is the CLI's corpus too).
 TEST_F(Editor, BadFilesMidSessionKeepTheCurrentScene) {
