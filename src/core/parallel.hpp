@@ -13,7 +13,10 @@
 // caller never waits for the pool and nothing can deadlock.
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <memory>
+#include <vector>
 
 namespace sketchmimic {
 
@@ -57,5 +60,23 @@ class ParallelLoop {
  private:
   double serial_seconds_ = 0.0;  ///< The last run's duration times the threads it used.
 };
+
+/// item(i, slot) for every i in [0, n), run by `loop` with one workspace per
+/// thread: `slots` grows to the slots the run uses, each new one made by
+/// make(). False if an item returned false (items after it in its chunk, and
+/// in chunks not yet started, are then skipped).
+template <typename Slot, typename Make, typename Item>
+bool ForEachItem(ParallelLoop& loop, int n, std::vector<std::unique_ptr<Slot>>& slots, Make&& make, Item&& item) {
+  const int want = loop.Slots(n);
+  while (static_cast<int>(slots.size()) < want) slots.push_back(make());
+  std::atomic<bool> ok{true};
+  loop.Run(n, want, [&](int begin, int end, int slot) {
+    Slot& workspace = *slots[static_cast<size_t>(slot)];
+    for (int i = begin; i < end && ok.load(std::memory_order_relaxed); ++i) {
+      if (!item(i, workspace)) ok.store(false, std::memory_order_relaxed);
+    }
+  });
+  return ok.load();
+}
 
 }  // namespace sketchmimic

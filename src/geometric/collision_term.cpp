@@ -46,21 +46,11 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
 
 template <typename Point>
 bool CollisionTerm::ForEachPoint(ParallelLoop& loop, Point&& point) {
-  const int m = static_cast<int>(colloc_.s.size());
-  const int want = loop.Slots(m);
-  while (static_cast<int>(slots_.size()) < want) slots_.push_back(std::make_unique<Slot>(model_));
-  std::vector<char> ok(want, 1);
-  loop.Run(m, want, [&](int begin, int end, int slot) {
-    Slot& t = *slots_[slot];
-    for (int i = begin; i < end && ok[slot]; ++i) {
-      colloc_.Evaluate(*points_cp_, i, &t.q);
-      ok[slot] = ForwardKinematics(model_, t.data, t.q).ok() && point(i, t);
-    }
+  const auto make = [&] { return std::make_unique<Slot>(model_); };
+  return ForEachItem(loop, static_cast<int>(colloc_.s.size()), slots_, make, [&](int i, Slot& t) {
+    colloc_.Evaluate(*points_cp_, i, &t.q);
+    return ForwardKinematics(model_, t.data, t.q).ok() && point(i, t);
   });
-  for (const char o : ok) {
-    if (!o) return false;
-  }
-  return true;
 }
 
 void CollisionTerm::Near(int i, Slot& t, std::vector<PairDistance>* out) {

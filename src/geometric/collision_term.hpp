@@ -107,6 +107,11 @@ class CollisionTerm {
   std::vector<int> moving_;      ///< Pairs whose distance can change (not held rigid).
   Eigen::MatrixXd reference_q_;  ///< nq x points
   Eigen::MatrixXd lower_;        ///< pairs x points
+  // AddDerivatives' workspace, kept between calls.
+  Eigen::VectorXd point_gradient_;
+  Eigen::MatrixXd point_hessian_;
+  std::vector<Eigen::MatrixXd> block_sum_;  ///< Per block (a, a - d), d < 4: at a * 4 + d.
+  std::vector<char> block_touched_;
 };
 
 template <typename Add>
@@ -114,13 +119,17 @@ bool CollisionTerm::AddDerivatives(const Eigen::MatrixXd& cp, Eigen::Ref<Eigen::
   const int nq = model_.nq();
   constexpr int kOrder = BSplineBasis::kOrder;
   const double w = weight_ / static_cast<double>(colloc_.s.size());
-  Eigen::VectorXd g(nq);
-  Eigen::MatrixXd h(nq, nq);
+  Eigen::VectorXd& g = point_gradient_;
+  Eigen::MatrixXd& h = point_hessian_;
+  g.resize(nq);
+  h.resize(nq, nq);
   if (!Update(cp)) return false;
   // Summed per block (a, a - d) first, handed to `add` once each (per entry it costs).
   const int ncp = static_cast<int>(cp.rows());
-  std::vector<Eigen::MatrixXd> blocks(static_cast<size_t>(ncp) * kOrder);
-  std::vector<char> touched(blocks.size(), 0);
+  std::vector<Eigen::MatrixXd>& blocks = block_sum_;
+  std::vector<char>& touched = block_touched_;
+  blocks.resize(static_cast<size_t>(ncp) * kOrder);
+  touched.assign(blocks.size(), 0);
   for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
     const std::vector<PairDistance>& near = near_[i];
     if (near.empty()) continue;

@@ -309,17 +309,8 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   template <typename Point>
   bool ForEachPoint(ParallelLoop& loop, Point&& point) {
     const int m = static_cast<int>(colloc_.s.size());
-    const int want = loop.Slots(m);
-    while (static_cast<int>(slots_.size()) < want) slots_.push_back(std::make_unique<Slot>(model_));
     point_value_.resize(m);
-    std::vector<char> ok(want, 1);
-    loop.Run(m, want, [&](int begin, int end, int slot) {
-      for (int i = begin; i < end && ok[slot]; ++i) ok[slot] = point(i, *slots_[slot]);
-    });
-    for (const char o : ok) {
-      if (!o) return false;
-    }
-    return true;
+    return ForEachItem(loop, m, slots_, [&] { return std::make_unique<Slot>(model_); }, point);
   }
 
   ParallelLoop terms_loop_, hessian_loop_, correction_loop_;  // each decides its own split
