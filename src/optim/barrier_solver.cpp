@@ -7,11 +7,8 @@
 #include <cstdlib>
 #include <limits>
 
-// LAPACK band LU (the system is symmetric indefinite; partial pivoting keeps it stable).
-extern "C" void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab,
-                        int* ipiv, int* info);
-extern "C" void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs,
-                        const double* ab, const int* ldab, const int* ipiv, double* b, const int* ldb, int* info);
+#include "optim/banded_lu.hpp"
+
 
 namespace sketchmimic {
 
@@ -192,13 +189,13 @@ class Solver {
     // Banded augmented system [A J^T; J -E] (size 2K - 1, bandwidth 2),
     // unknowns ordered w_1, x_1, w_2, ..., x_{K-1}, w_K, with
     // E = Dif D^-1 Dif^T = (L^T D L)^-1 tridiagonal.
-    const int size = 2 * k_ - 1, kl = 2, ku = 2, ldab = 2 * kl + ku + 1;
-    ab_.assign(static_cast<size_t>(ldab) * size, 0.0);
-    const auto set = [&](int row, int col, double value) {
-      ab_[static_cast<size_t>(kl + ku + row - col) + static_cast<size_t>(col) * ldab] += value;
-    };
+    const int size = 2 * k_ - 1;
+    lu_.Reset(size, 2, 2);
+    const auto set = [&](int row, int col, double value) { lu_.Add(row, col, value); };
     const auto iw = [](int m) { return 2 * (m - 1); };  // m = 1..K
     const auto ix = [](int i) { return 2 * i + 1; };    // variable i (node i + 1)
+    rows_x_.resize(n_);
+    for (int i = 0; i < n_; ++i) rows_x_[i] = ix(i);
     for (int i = 0; i < n_; ++i) {
       set(ix(i), ix(i), diag_[i]);
       if (i + 1 < n_) {
@@ -222,38 +219,15 @@ class Solver {
         set(iw(m - 1), iw(m), 1.0 / d_[m - 2]);
       }
     }
-    ipiv_.resize(size);
-    int info = 0;
-    dgbtrf_(&size, &size, &kl, &ku, ab_.data(), &ldab, ipiv_.data(), &info);
-    if (info != 0) return false;
-    // Woodbury for N = N0 + p q^T + q p^T (U = [p q], V = [q p]): precompute N0^-1 U.
-    zp_ = SolveBanded(pv_);
-    zq_ = SolveBanded(qv_);
-    Eigen::Matrix2d small;
-    small << 1.0 + qv_.dot(zp_), qv_.dot(zq_), pv_.dot(zp_), 1.0 + pv_.dot(zq_);
-    small_lu_ = small.fullPivLu();
-    return zp_.allFinite() && zq_.allFinite() && small_lu_.isInvertible();
+    if (!lu_.Factor()) return false;
+    return woodbury_.Prepare(pv_, qv_, [&](const Eigen::VectorXd& r) { return SolveBanded(r); });
   }
 
   // N^-1 rhs with the last factorization.
-  Eigen::VectorXd Solve(const Eigen::VectorXd& rhs) const {
-    const Eigen::VectorXd zr = SolveBanded(rhs);
-    const Eigen::Vector2d coef = small_lu_.solve(Eigen::Vector2d(qv_.dot(zr), pv_.dot(zr)));
-    return zr - zp_ * coef[0] - zq_ * coef[1];
-  }
+  Eigen::VectorXd Solve(const Eigen::VectorXd& rhs) const { return woodbury_.Solve(SolveBanded(rhs)); }
 
   // N0^-1 r through the factored banded augmented system.
-  Eigen::VectorXd SolveBanded(const Eigen::VectorXd& r) const {
-    const int size = 2 * k_ - 1, kl = 2, ku = 2, ldab = 2 * kl + ku + 1, nrhs = 1;
-    std::vector<double> b(size, 0.0);
-    for (int i = 0; i < n_; ++i) b[2 * i + 1] = r[i];
-    int info = 0;
-    const char trans = 'N';
-    dgbtrs_(&trans, &size, &kl, &ku, &nrhs, ab_.data(), &ldab, ipiv_.data(), b.data(), &size, &info);
-    Eigen::VectorXd out(n_);
-    for (int i = 0; i < n_; ++i) out[i] = b[2 * i + 1];
-    return out;
-  }
+  Eigen::VectorXd SolveBanded(const Eigen::VectorXd& r) const { return lu_.SolveAt(r, rows_x_); }
 
   // Right-hand side -grad F + sum_k ((mu - r_k) / c_k) a_k of the
   // primal-dual system (r: Mehrotra's second-order correction, may be empty).
@@ -305,10 +279,10 @@ class Solver {
   int k_, n_;
   std::vector<Term> terms_;
   Eigen::VectorXd diag_, off_, d_, pv_, qv_, scale_;
-  std::vector<double> bs_, ab_;
-  std::vector<int> ipiv_;
-  Eigen::VectorXd zp_, zq_;
-  Eigen::FullPivLU<Eigen::Matrix2d> small_lu_;
+  std::vector<double> bs_;
+  BandedLu lu_;               ///< The augmented system N0.
+  std::vector<int> rows_x_;   ///< Its rows of the variables.
+  RankTwoWoodbury woodbury_;  ///< N = N0 + p q^T + q p^T.
 };
 
 }  // namespace

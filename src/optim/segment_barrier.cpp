@@ -6,11 +6,8 @@
 #include <limits>
 #include <numeric>
 
-// LAPACK band LU (the augmented system is symmetric indefinite; partial pivoting keeps it stable).
-extern "C" void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab,
-                        int* ipiv, int* info);
-extern "C" void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs,
-                        const double* ab, const int* ldab, const int* ipiv, double* b, const int* ldb, int* info);
+#include "optim/banded_lu.hpp"
+
 
 namespace sketchmimic {
 
@@ -87,7 +84,7 @@ class Solver {
   // factorization failed.
   bool Factor(const Eigen::VectorXd& c, const Eigen::VectorXd& z, const std::vector<WindowVector>& term_grads,
               const Evaluation& e) {
-    ab_.assign(static_cast<size_t>(ldab()) * size_, 0.0);
+    lu_.Reset(size_, bw_, bw_);
     const double g = obj_.gamma > 0.0 ? obj_.gamma : 0.0;
     for (int m = 0; m < k_; ++m) {
       const VarWindow& w = e.grads[m].window;
@@ -103,25 +100,15 @@ class Solver {
       }
     }
     if (temporal_) AddTemporal(e);
-    ipiv_.resize(size_);
-    int info = 0;
-    dgbtrf_(&size_, &size_, &bw_, &bw_, ab_.data(), &ldab_, ipiv_.data(), &info);
-    if (info != 0) return false;
+    if (!lu_.Factor()) return false;
     if (!temporal_) return true;
-    zp_ = SolveBanded(pv_);
-    zq_ = SolveBanded(qv_);
-    Eigen::Matrix2d small;
-    small << 1.0 + qv_.dot(zp_), qv_.dot(zq_), pv_.dot(zp_), 1.0 + pv_.dot(zq_);
-    small_lu_ = small.fullPivLu();
-    return zp_.allFinite() && zq_.allFinite() && small_lu_.isInvertible();
+    return woodbury_.Prepare(pv_, qv_, [&](const Eigen::VectorXd& r) { return SolveBanded(r); });
   }
 
   // N^-1 rhs with the last factorization.
   Eigen::VectorXd Solve(const Eigen::VectorXd& rhs) const {
     const Eigen::VectorXd zr = SolveBanded(rhs);
-    if (!temporal_) return zr;
-    const Eigen::Vector2d coef = small_lu_.solve(Eigen::Vector2d(qv_.dot(zr), pv_.dot(zr)));
-    return zr - zp_ * coef[0] - zq_ * coef[1];
+    return temporal_ ? woodbury_.Solve(zr) : zr;
   }
 
   Eigen::VectorXd Rhs(const Eigen::VectorXd& c, const std::vector<WindowVector>& term_grads, const Evaluation& e,
@@ -157,8 +144,6 @@ class Solver {
   }
 
  private:
-  int ldab() const { return ldab_; }
-
   // Orders the unknowns (variables, and with beta > 0 one auxiliary per
   // segment placed beside its window) and finds the band width.
   void Layout() {
@@ -194,12 +179,9 @@ class Solver {
       }
     }
     bw_ = std::max(bw_, 1);
-    ldab_ = 3 * bw_ + 1;
   }
 
-  void Set(int row, int col, double value) {
-    ab_[static_cast<size_t>(2 * bw_ + row - col) + static_cast<size_t>(col) * ldab_] += value;
-  }
+  void Set(int row, int col, double value) { lu_.Add(row, col, value); }
   void SetX(int i, int j, double value) { Set(pos_x_[i], pos_x_[j], value); }
 
   // The J^T (L^T D L) J part as [A J^T; J -E], and p, q of the rank-2 term.
@@ -234,27 +216,18 @@ class Solver {
     }
   }
 
-  Eigen::VectorXd SolveBanded(const Eigen::VectorXd& r) const {
-    std::vector<double> b(size_, 0.0);
-    for (int i = 0; i < n_; ++i) b[pos_x_[i]] = r[i];
-    int info = 0, nrhs = 1;
-    const char trans = 'N';
-    dgbtrs_(&trans, &size_, &bw_, &bw_, &nrhs, ab_.data(), &ldab_, ipiv_.data(), b.data(), &size_, &info);
-    Eigen::VectorXd out(n_);
-    for (int i = 0; i < n_; ++i) out[i] = b[pos_x_[i]];
-    return out;
-  }
+  Eigen::VectorXd SolveBanded(const Eigen::VectorXd& r) const { return lu_.SolveAt(r, pos_x_); }
 
   const SegmentTimeModel& model_;
   const SegmentObjective& obj_;
   int k_, n_;
   bool temporal_;
   std::vector<int> pos_x_, pos_w_;
-  int size_ = 0, bw_ = 1, ldab_ = 4;
-  std::vector<double> ab_, bs_;
-  std::vector<int> ipiv_;
-  Eigen::VectorXd d_, pv_, qv_, zp_, zq_;
-  Eigen::FullPivLU<Eigen::Matrix2d> small_lu_;
+  int size_ = 0, bw_ = 1;
+  std::vector<double> bs_;
+  BandedLu lu_;               ///< The (augmented) banded system N0.
+  RankTwoWoodbury woodbury_;  ///< N = N0 + p q^T + q p^T (beta > 0).
+  Eigen::VectorXd d_, pv_, qv_;
 };
 
 double Merit(const Evaluation& e, const Eigen::VectorXd& c, double mu) {

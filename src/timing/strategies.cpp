@@ -99,6 +99,7 @@ Expected<TimingRound> SolveBarrierRound(const TimingRows& rows, Reachability& re
   const bool warm_duals = warm.valid && warm.barrier_z.size() > 0 && warm.barrier_rows == binding.size();
   bo.mu_initial = warm.valid ? 1e-6 : 1e-3;
   bo.objective_tolerance = settings.objective_tolerance;
+  bo.max_iterations = std::min(bo.max_iterations, settings.max_iterations);
   // Start strictly inside: rows hold strictly at rest, so shrinking the
   // speeds towards 0 gets there; a warm start shrinks as little as it can.
   // Every node strictly positive but inside its box, however small the box is.
