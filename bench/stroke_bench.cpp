@@ -65,6 +65,9 @@ struct Row {
   bool feasible = false, clear = false, said_out_of_reach = false, said_too_few = false;
   // --drawing
   double drawn_latency_ms = NAN, drawn_rms = NAN, drawn_stage1_ms = NAN, drawn_stage2_ms = NAN;
+  // The editor's preview at release (SketchSolver::Preview): of the last fit
+  // while drawing (--drawing), and of a cold solve's path (stage 1 + preview).
+  double drawn_preview_ms = NAN, preview_ms = NAN;
   int drawn_fits = 0, drawn_cold_fits = 0, drawn_stage1_iterations = 0;
   bool drawn_feasible = false;
   // --trace: stage 1's objective at each iteration of the first solve (every round).
@@ -157,10 +160,14 @@ void SimulateDrawing(const std::vector<MimicTarget>& targets, const RobotSetup& 
   }
   row.drawn_fits = fit.fits();
   row.drawn_cold_fits = fit.cold_fits();
+  // As the editor's worker does at release: a preview of the last fit, then
+  // the solve grown from it (which previews its own path too).
   const auto t0 = Clock::now();
+  if (fit.Preview(options).ok()) row.drawn_preview_ms = Ms(t0, Clock::now());
   auto solver = fit.Finish(setup.model, targets);
   if (!solver.ok()) return;
-  auto result = (*solver)->Solve(options);
+  const PathReadyCallback path_ready = [&](const SketchSolver& s) { (void)s.Preview(options); };
+  auto result = (*solver)->Solve(options, {}, {}, path_ready);
   if (!result.ok()) return;
   row.drawn_latency_ms = Ms(t0, Clock::now());
   row.drawn_rms = std::sqrt(result->metrics.geometric_mse);
@@ -263,6 +270,10 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
     }
     retune.push_back(Ms(t0, t1));
   }
+  {
+    const auto t0 = Clock::now();
+    if (kept->Preview(options).ok()) row.preview_ms = Ms(t0, Clock::now());
+  }
   if (drawing) SimulateDrawing(targets, setup, options, row);
   row.full_ms = Median(full);
   row.stage1_ms = Median(stage1);
@@ -279,7 +290,7 @@ std::string Fmt(const char* f, double v) {
 
 // One robot's summary line set, as markdown.
 std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
-  std::vector<double> full, retune, s1, s2, its;
+  std::vector<double> full, retune, s1, s2, its, preview;
   int capped = 0, refine_le1 = 0, feasible = 0, clear = 0, ok = 0, false_reach = 0, rounds = 0;
   for (const Row& r : rows) {
     if (!r.error.empty()) continue;
@@ -289,6 +300,7 @@ std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
     s1.push_back(r.stage1_ms);
     s2.push_back(r.stage2_ms);
     its.push_back(r.stage1_iterations);
+    preview.push_back(r.stage1_ms + r.preview_ms);
     capped += r.stage1_capped;
     refine_le1 += r.refinements <= 1;
     feasible += r.feasible;
@@ -302,7 +314,8 @@ std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
            Fmt("%.1f", v.empty() ? NAN : *std::max_element(v.begin(), v.end()));
   };
   o << "| " << robot << " | " << ok << "/" << rows.size() << " | " << three(full) << " | " << three(retune)
-    << " | " << Fmt("%.1f", Median(s1)) << " / " << Fmt("%.1f", Median(s2)) << " | " << Fmt("%.0f", Median(its))
+    << " | " << Fmt("%.1f", Median(s1)) << " / " << Fmt("%.1f", Median(s2)) << " | " << three(preview) << " | "
+    << Fmt("%.0f", Median(its))
     << " (" << capped << " capped) | " << refine_le1 << "/" << ok << " | " << rounds << " | " << feasible << "/"
     << ok << " feasible, " << clear << "/" << ok << " clear | " << false_reach << " |\n";
   return o.str();
@@ -310,12 +323,13 @@ std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
 
 // Solve while drawing, per robot (--drawing).
 std::string DrawingSummary(const std::string& robot, const std::vector<Row>& rows) {
-  std::vector<double> latency, speedup, rms_ratio, fits;
+  std::vector<double> latency, speedup, rms_ratio, fits, preview;
   int good = 0, n = 0;
   for (const Row& r : rows) {
     if (!r.error.empty() || std::isnan(r.drawn_latency_ms)) continue;
     ++n;
     latency.push_back(r.drawn_latency_ms);
+    if (!std::isnan(r.drawn_preview_ms)) preview.push_back(r.drawn_preview_ms);
     speedup.push_back(r.full_ms / r.drawn_latency_ms);
     rms_ratio.push_back(r.drawn_rms / std::max(r.rms, 1e-9));
     fits.push_back(r.drawn_fits);
@@ -324,7 +338,8 @@ std::string DrawingSummary(const std::string& robot, const std::vector<Row>& row
   const auto worst = [](const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); };
   std::ostringstream o;
   o << "| " << robot << " | " << n << "/" << rows.size() << " | " << Fmt("%.1f", Median(latency)) << " / "
-    << Fmt("%.1f", Percentile95(latency)) << " / " << Fmt("%.1f", worst(latency)) << " | "
+    << Fmt("%.1f", Percentile95(latency)) << " / " << Fmt("%.1f", worst(latency)) << " | " << Fmt("%.1f", Median(preview))
+    << " / " << Fmt("%.1f", Percentile95(preview)) << " / " << Fmt("%.1f", worst(preview)) << " | "
     << Fmt("%.2f", Median(speedup)) << "x | " << Fmt("%.3f", Median(rms_ratio)) << " / " << Fmt("%.3f", worst(rms_ratio))
     << " | " << Fmt("%.0f", Median(fits)) << " | " << good << "/" << n << " |\n";
   return o.str();
@@ -407,8 +422,10 @@ int Main(int argc, char** argv) {
       }
     }
     if (drawing) {
-      std::printf("%-34s drawn: %d fits while drawing (%d cold), release-to-result %.1f ms (stage 1 %.1f ms, %d its; stage 2 %.1f ms; cold %.1f ms), RMS %.4f (cold %.4f)%s\n",
-                  "", row.drawn_fits, row.drawn_cold_fits, row.drawn_latency_ms, row.drawn_stage1_ms, row.drawn_stage1_iterations,
+      std::printf("%-34s drawn: %d fits while drawing (%d cold), release-to-preview %.1f ms, release-to-result %.1f ms "
+                  "(stage 1 %.1f ms, %d its; stage 2 %.1f ms; cold %.1f ms), RMS %.4f (cold %.4f)%s\n",
+                  "", row.drawn_fits, row.drawn_cold_fits, row.drawn_preview_ms, row.drawn_latency_ms,
+                  row.drawn_stage1_ms, row.drawn_stage1_iterations,
                   row.drawn_stage2_ms, row.full_ms, row.drawn_rms, row.rms,
                   row.drawn_feasible ? "" : " NOT FEASIBLE/CLEAR");
     }
@@ -427,8 +444,9 @@ int Main(int argc, char** argv) {
   }
   std::ostringstream summary;
   summary << "| robot | solved | full solve ms: median / p95 / worst | re-tune ms: median / p95 / worst "
-             "| stage 1 / 2 ms (medians) | stage-1 iterations (median) | ≤ 1 refinement round | collision rounds > 0 "
-             "| 1 kHz checks | reachable strokes called out of reach |\n|---|---|---|---|---|---|---|---|---|---|\n";
+             "| stage 1 / 2 ms (medians) | preview (stage 1 + jerk-free timing) ms: median / p95 / worst "
+             "| stage-1 iterations (median) | ≤ 1 refinement round | collision rounds > 0 "
+             "| 1 kHz checks | reachable strokes called out of reach |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& urdf : order) summary << Summary(urdf, by_robot[urdf]);
   if (toppra) {
     summary << "\nbeta = 0 against TOPP-RA on a 4000-point grid (jerk limits off, torque limits on):\n\n"
@@ -453,9 +471,10 @@ int Main(int argc, char** argv) {
   }
   if (drawing) {
     summary << "\nSolve while drawing (stage 1 on the growing stroke, the final solve grown from it):\n\n"
-               "| robot | replayed | release-to-result ms: median / p95 / worst | cold full solve / latency (median) "
+               "| robot | replayed | release-to-result ms: median / p95 / worst "
+               "| release-to-preview ms: median / p95 / worst | cold full solve / latency (median) "
                "| RMS drawn / cold: median / worst | fits while drawing (median) | feasible and clear |\n"
-               "|---|---|---|---|---|---|---|\n";
+               "|---|---|---|---|---|---|---|---|\n";
     for (const auto& urdf : order) summary << DrawingSummary(urdf, by_robot[urdf]);
   }
   std::printf("\n%s", summary.str().c_str());

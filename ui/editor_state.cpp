@@ -200,6 +200,7 @@ void EditorState::RequestSolve(bool preview) {
     request.stored_path = stored_.path;
   }
   request.submitted = SteadySeconds();
+  preview_latency_ms_ = 0.0;  // until this request's preview (if any) is shown
   state_ = SolveState::kSolving;
   worker_.Submit(std::move(request));
 }
@@ -222,6 +223,7 @@ std::shared_ptr<const CollisionWorld> EditorState::CollisionWorldForDocument() {
 void EditorState::CancelSolve() {
   worker_.Cancel();
   if (state_ == SolveState::kSolving) state_ = SolveState::kCancelled;
+  if (view_ && view_->result.metrics.preview) view_ = before_preview_;
 }
 
 bool EditorState::Poll() {
@@ -240,6 +242,18 @@ bool EditorState::Poll() {
       }
       continue;
     }
+    if (outcome->provisional) {
+      // Shown, faded and labelled, until the certified result replaces it;
+      // it is not current (no export, no scene result) and not remembered.
+      if (outcome->view) {
+        if (!view_ || !view_->result.metrics.preview) before_preview_ = view_;
+        view_ = outcome->view;
+        preview_latency_ms_ = 1e3 * (SteadySeconds() - outcome->submitted);
+        ++provisional_shown_;
+        changed = true;
+      }
+      continue;
+    }
     if (outcome->preview && outcome->view) ++previews_shown_;
     if (outcome->view) latency_ms_ = 1e3 * (SteadySeconds() - outcome->submitted);
     if (outcome->result && outcome->view) {
@@ -250,11 +264,14 @@ bool EditorState::Poll() {
       constexpr size_t kRemembered = 16;
       solved_.push_back({doc_, view_});
       if (solved_.size() > kRemembered) solved_.erase(solved_.begin());
-    } else if (outcome->status.code() == StatusCode::kCancelled) {
-      state_ = SolveState::kCancelled;
     } else {
-      state_ = SolveState::kFailed;
-      message_ = outcome->status.message();
+      // A preview is never left standing for a solve that did not finish.
+      if (view_ && view_->result.metrics.preview) {
+        view_ = before_preview_;
+        changed = true;
+      }
+      state_ = outcome->status.code() == StatusCode::kCancelled ? SolveState::kCancelled : SolveState::kFailed;
+      if (state_ == SolveState::kFailed) message_ = outcome->status.message();
     }
   }
   return changed;
@@ -276,6 +293,7 @@ std::string EditorState::StatusLine() const {
         what = "time-aware path: outer step " + std::to_string(worker_.progress().outer_steps.load()) + " of " +
                std::to_string(TimeAwareOptions().max_outer_iterations) + " (Esc cancels)";
       }
+      if (showing_preview()) return "certifying... (showing a preview: jerk-free timing, not checked yet)";
       return view_ ? what + "... (showing the last result)" : what + "...";
     }
     case SolveState::kCurrent: return "";

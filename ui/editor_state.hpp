@@ -104,7 +104,15 @@ class EditorState {
   // [SECTION] The result
   const ResultView* view() const { return view_.get(); }
   /// A result exists and was solved from the current document.
-  bool has_current_result() const { return view_ && view_->revision == revision_; }
+  bool has_current_result() const {
+    return view_ && view_->revision == revision_ && !view_->result.metrics.preview;
+  }
+  /// The shown result is a preview of the solve running for the current document.
+  bool showing_preview() const { return view_ && view_->revision == revision_ && view_->result.metrics.preview; }
+  /// Previews of running solves shown so far, and the last one's time from
+  /// the edit that asked for it (ms).
+  int provisional_shown() const { return provisional_shown_; }
+  double preview_latency_ms() const { return preview_latency_ms_; }
 
  private:
   void Adopt(const Document& doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored);
@@ -128,6 +136,7 @@ class EditorState {
   uint64_t targets_revision_ = 1;  ///< Bumped when robot, points or strokes change.
   SolveWorker worker_;
   std::shared_ptr<const ResultView> view_;
+  std::shared_ptr<const ResultView> before_preview_;  ///< What view_ was when a preview replaced it.
   /// Recent results and the documents they were solved from (newest last).
   std::vector<std::pair<Document, std::shared_ptr<const ResultView>>> solved_;
   SolveState state_ = SolveState::kNothingToSolve;
@@ -136,6 +145,8 @@ class EditorState {
   uint64_t shown_preview_ = 0;    ///< Revision of the newest preview shown.
   int previews_shown_ = 0;
   double latency_ms_ = 0.0;
+  int provisional_shown_ = 0;
+  double preview_latency_ms_ = 0.0;
   uint64_t drawing_id_ = 0;     ///< Counts the strokes begun.
   bool warm_from_last_ = false;  ///< The solve being requested is of a stroke edit.
   // A restored scene result's path, and what it was solved for: offered to

@@ -472,8 +472,10 @@ void App::PanelMetrics() {
     ImGui::EndTable();
   }
   // One verdict: limits and collisions together (never "feasible" beside a collision).
-  ImGui::TextColored(m.status() == ResultStatus::kOk ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.4f, 0.4f, 1), "%s",
-                     Verdict(m).c_str());
+  const ImVec4 verdict_colour = m.preview                          ? ImVec4(1.0f, 0.8f, 0.3f, 1)
+                                : m.status() == ResultStatus::kOk ? ImVec4(0.5f, 0.9f, 0.5f, 1)
+                                                                  : ImVec4(1, 0.4f, 0.4f, 1);
+  ImGui::TextColored(verdict_colour, "%s", Verdict(m).c_str());
   // Beside the speed colouring: where the robot is slow, and which limit makes it so.
   ImGui::Checkbox("colour the path by its binding limit", &color_by_binding_);
   for (const std::string& w : m.warnings) {

@@ -155,9 +155,9 @@ bool ScriptPlayer::CmdExpectDrawingFits(App& app, ImGuiIO& io, const Command& c,
   const ResultView* view = state.view();
   const int fits = state.drawing_fits();
   const bool grown = view && view->result.metrics.geometric_grown;
-  std::printf("solve while drawing: %d fits while the stroke was drawn; release to result %.1f ms "
+  std::printf("solve while drawing: %d fits while the stroke was drawn; release to preview %.1f ms, to result %.1f ms "
               "(stage 1 %.1f ms, %d iterations, %s; stage 2 %.1f ms)\n",
-              fits, state.latency_ms(), view ? view->result.metrics.geometric_ms : 0.0,
+              fits, state.preview_latency_ms(), state.latency_ms(), view ? view->result.metrics.geometric_ms : 0.0,
               view ? view->result.metrics.geometric_iterations : 0, grown ? "grown from them" : "NOT grown",
               view ? view->result.metrics.timing_ms : 0.0);
   if (fits < at_least) Fail(c, "only " + std::to_string(fits) + " fits while drawing, expected " + std::to_string(at_least));

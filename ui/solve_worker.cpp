@@ -76,6 +76,8 @@ void SolveWorker::Run() {
     // The stroke just drawn starts from its fits while it was drawn.
     const bool grown = request.drawing_id != 0 && drawing_fit_ && drawing_fit_id_ == request.drawing_id;
     if (!solver_ || solver_targets_revision_ != request.targets_revision || grown) {
+      // What was fitted while the stroke was drawn is shown at once, as a preview.
+      if (grown && !request.preview) PostPreview(request, drawing_fit_->Preview(request.options, stop));
       auto created = grown ? drawing_fit_->Finish(request.model, request.targets)
                            : SketchSolver::Create(request.model, request.targets);
       drawing_fit_.reset();
@@ -100,8 +102,13 @@ void SolveWorker::Run() {
       };
       progress_.outer_steps = 0;
       progress_.time_aware = request.time_aware;
+      // A new path is previewed while stage 2 and the checks make it certified.
+      PathReadyCallback path_ready;
+      if (!request.preview) {
+        path_ready = [&](const SketchSolver& s) { PostPreview(request, s.Preview(request.options, stop)); };
+      }
       auto result = request.time_aware ? solver_->SolveTimeAware(request.options, {}, report, stop)
-                                       : solver_->Solve(request.options, report, stop);
+                                       : solver_->Solve(request.options, report, stop, path_ready);
       if (result.ok()) {
         result->metrics = OfFullLimits(std::move(result->metrics), request.limit_scale);
         // The display samples are taken here too: the UI thread only draws.
@@ -124,6 +131,21 @@ void SolveWorker::Run() {
     }
     idle_.notify_all();
   }
+}
+
+void SolveWorker::PostPreview(const SolveRequest& request, Expected<SolveResult> preview) {
+  if (!preview.ok()) return;
+  preview->metrics = OfFullLimits(std::move(preview->metrics), request.limit_scale);
+  SolveOutcome outcome;
+  outcome.revision = request.revision;
+  outcome.provisional = true;
+  outcome.submitted = request.submitted;
+  const std::vector<MimicTarget>& shown = request.display_points.empty() ? request.targets : request.display_points;
+  // Without the clearance plot: the preview is about the motion's shape and pace.
+  outcome.view = BuildResultView(*request.model, shown, request.active_point, *preview, request.revision);
+  outcome.result = std::move(preview).value();
+  std::lock_guard<std::mutex> lock(mutex_);
+  outcomes_.push_back(std::move(outcome));
 }
 
 void SolveWorker::FitWhileDrawing(const SolveRequest& request, const StopToken& stop) {

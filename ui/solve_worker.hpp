@@ -62,6 +62,9 @@ struct SolveOutcome {
   uint64_t revision = 0;
   bool preview = false;  ///< Of a live preview (SolveRequest::preview).
   bool drawing = false;  ///< Of a fit while drawing (no result to show).
+  /// A preview of the solve still running (SketchSolver::Preview: jerk-free
+  /// timing, uncertified); its certified outcome follows with the same revision.
+  bool provisional = false;
   double submitted = 0.0;  ///< SolveRequest::submitted.
   Status status;
   std::optional<SolveResult> result;
@@ -102,6 +105,8 @@ class SolveWorker {
  private:
   void Run();
   void FitWhileDrawing(const SolveRequest& request, const StopToken& stop);
+  // Posts a preview of the running request (nothing when it failed or was stopped).
+  void PostPreview(const SolveRequest& request, Expected<SolveResult> preview);
 
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -44,4 +44,9 @@ Expected<std::unique_ptr<SketchSolver>> DrawingFit::Finish(std::shared_ptr<const
   return solver;
 }
 
+Expected<SolveResult> DrawingFit::Preview(const SolveOptions& options, const StopToken& stop) const {
+  if (!last_) return InvalidInput("no fit of the stroke being drawn to preview");
+  return last_->Preview(options, stop);
+}
+
 }  // namespace sketchmimic

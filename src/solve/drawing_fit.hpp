@@ -29,6 +29,8 @@ class DrawingFit {
   /// fit (a plain solver when there is none).
   Expected<std::unique_ptr<SketchSolver>> Finish(std::shared_ptr<const RobotModel> model,
                                                  std::vector<MimicTarget> targets) const;
+  /// A preview (SketchSolver::Preview) of the last fit; InvalidInput when there is none.
+  Expected<SolveResult> Preview(const SolveOptions& options, const StopToken& stop = {}) const;
   /// Fits made (grown and cold) and cold fits among them.
   int fits() const { return fits_; }
   int cold_fits() const { return cold_fits_; }

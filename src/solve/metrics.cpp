@@ -21,6 +21,7 @@ const char* ResultStatusName(ResultStatus status) {
 
 std::string Verdict(const SolveMetrics& m) {
   const bool checked = m.clearance.checked, clear = m.collision_free();
+  if (m.preview) return "PREVIEW: jerk-free timing, not checked yet (the certified result follows)";
   if (!m.feasible) return std::string("NOT feasible at 1 kHz") + (clear ? "" : ", and collides");
   if (!clear) return "COLLIDES at 1 kHz (every limit holds)";
   return checked ? "feasible at 1 kHz, collision-free" : "feasible at 1 kHz (collisions not checked)";

@@ -35,6 +35,10 @@ struct SolveMetrics {
   ColumnAgreement agreement;   ///< Of the certificate's samples (solve/certificate.hpp): near 0 for a result.
   double limit_scale = 1.0;    ///< After OfFullLimits: ratios are to the robot's full limits, planned within this share.
   bool feasible = false;
+  /// A preview (SketchSolver::Preview): the path timed without jerk limits,
+  /// refinement or the dense collision check, and not certified; never
+  /// feasible, never exported. The certified result follows it.
+  bool preview = false;
   bool torque_checked = false;
   double geometric_ms = 0.0, timing_ms = 0.0, total_ms = 0.0;
   int geometric_iterations = 0, timing_iterations = 0;

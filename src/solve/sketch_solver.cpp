@@ -177,7 +177,7 @@ Status SketchSolver::PrepareStageTwo(const SolveOptions& options, double pace) {
 }
 
 Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const ProgressCallback& progress,
-                                          const StopToken& stop) {
+                                          const StopToken& stop, const PathReadyCallback& path_ready) {
   return GuardApi("solving", [&]() -> Expected<SolveResult> {
     const auto t0 = std::chrono::steady_clock::now();
     // Everything is checked before anything is allocated or solved.
@@ -201,6 +201,7 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
       auto iterations = RunStageOne(options, warm_path, progress, stop, geometric_ms);
       if (!iterations.ok()) return iterations.status();
       geometric_iterations = *iterations;
+      if (path_ready) path_ready(*this);
     }
     if (!reuse_timing) {
       pace_ = 1.0;
@@ -240,6 +241,54 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     m.geometric_warm = !reuse_path && warm_path;
     m.geometric_grown = grown_;
     m.timing_warm = reuse_timing;
+    return result;
+  });
+}
+
+Expected<SolveResult> SketchSolver::Preview(const SolveOptions& options, const StopToken& stop) const {
+  return GuardApi("previewing", [&]() -> Expected<SolveResult> {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!geometric_) return InvalidInput("no path to preview: fit the path first");
+    SM_RETURN_IF_ERROR(ValidateSolveOptions(options));
+    constexpr double kPreviewCheckHz = 100.0;
+    TimingOptions timing = options.timing;
+    timing.jerk_limits = false;
+    timing.smooth_profile = false;
+    timing.max_refinements = 0;
+    timing.uniform_slowdown = false;
+    timing.check_rate_hz = kPreviewCheckHz;
+    timing.pace = 1.0;
+    // A quarter of stage 2's grid: a quarter of the cost, durations within
+    // about 1 % of the jerk-free timing on the full grid (planar4 bench).
+    constexpr int kCoarsening = 4, kMinSegments = 25;
+    const int segments = timing.segments > 0
+                             ? timing.segments
+                             : DefaultTimingSegments(param_.duration(), geometric_->path.basis.num_control_points());
+    timing.segments = std::max(kMinSegments, segments / kCoarsening);
+    auto solver =
+        TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, timing.segments), timing);
+    if (!solver.ok()) return solver.status();
+    auto timed = (*solver)->Solve(timing.beta, timing.gamma, {}, stop);
+    if (!timed.ok()) return timed.status();
+    SolveResult result;
+    result.trajectory = Trajectory{geometric_->path, timed->scaling};
+    SolveMetrics& m = result.metrics;
+    m.preview = true;
+    m.feasible = false;
+    m.ratios = timed->ratios;
+    m.geometric_mse = geometric_mse_;
+    m.temporal_mse = TemporalMse(param_, timed->scaling);
+    m.duration = timed->scaling.duration();
+    m.sketch_duration = param_.duration();
+    m.torque_checked = timing.torque_limits && model_->has_inertials();
+    m.timing_iterations = timed->iterations;
+    m.control_points = geometric_->path.basis.num_control_points();
+    m.geometric_status = geometric_->status;
+    m.timing_status = timed->status;
+    m.tempo = timing.tempo;
+    if (!reach_warning_.empty()) m.warnings.push_back(reach_warning_);
+    m.timing_ms = m.total_ms = Ms(t0);
+    m = WithObjective(m, timing.beta, timing.gamma);
     return result;
   });
 }

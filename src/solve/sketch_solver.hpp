@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,6 +45,11 @@ struct SolveResult {
   SolveMetrics metrics;
 };
 
+class SketchSolver;
+/// Called by Solve once stage 1 has fitted a new path, before stage 2 times it
+/// (the editor shows a Preview of it meanwhile).
+using PathReadyCallback = std::function<void(const SketchSolver&)>;
+
 class SketchSolver {
  public:
   /// Validates the targets (every one drawn) and builds their common parameterization.
@@ -52,7 +58,15 @@ class SketchSolver {
 
   /// Solves, reusing earlier work where the options allow (see above).
   Expected<SolveResult> Solve(const SolveOptions& options, const ProgressCallback& progress = {},
-                              const StopToken& stop = {});
+                              const StopToken& stop = {}, const PathReadyCallback& path_ready = {});
+  /// A quick look at the cached path's motion while the certified result is
+  /// being made: the path timed for options' weights and tempo without jerk
+  /// limits, refinement rounds, the uniform slowdown or the dense collision
+  /// check, on a quarter of stage 2's grid (a 100 Hz look at the limits
+  /// only; durations within about 1 % of the full grid's), metrics marked
+  /// `preview` and never feasible. The cache is left as it was.
+  /// InvalidInput when no path is cached.
+  Expected<SolveResult> Preview(const SolveOptions& options, const StopToken& stop = {}) const;
   /// The time-aware path stage: the decoupled solve, then stage 1's path
   /// moved to lower f_g + alpha f_c + min over the timing of (beta f_t +
   /// gamma t_f), the inner minimum's gradient by the envelope theorem from

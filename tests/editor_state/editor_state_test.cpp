@@ -8,8 +8,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "io/sketch_io.hpp"
 #include "support/test_support.hpp"
@@ -142,6 +144,53 @@ TEST(EditorState, TheSolveStateNeverSticks) {
   state.WaitForSolve();
   EXPECT_EQ(state.solve_state(), SolveState::kCurrent);
   EXPECT_TRUE(state.has_current_result());
+}
+
+// Polls until the running solve's preview is shown or the solve ends; true if it was shown.
+bool WaitForPreview(EditorState& state) {
+  while (state.solve_state() == SolveState::kSolving) {
+    state.Poll();
+    if (state.showing_preview()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+TEST(EditorState, APreviewIsShownWhileTheCertifiedResultIsMadeAndNeverExported) {
+  RobotLibrary library;
+  EditorState state(library);
+  const LoadedRobot planar4 = Load(library, "robots/planar4.urdf");
+  state.Reset(Planar4WithLoops(planar4), planar4);
+  ASSERT_TRUE(WaitForPreview(state)) << "stage 2 of planar4's loops takes tens of ms: the preview comes first";
+  EXPECT_FALSE(state.has_current_result()) << "a preview is not a result to export or save";
+  EXPECT_TRUE(state.view()->result.metrics.preview);
+  EXPECT_FALSE(state.view()->result.metrics.feasible);
+  EXPECT_THAT(state.StatusLine(), HasSubstr("preview"));
+  EXPECT_GT(state.preview_latency_ms(), 0.0);
+  state.WaitForSolve();
+  ASSERT_EQ(state.solve_state(), SolveState::kCurrent) << state.solve_message();
+  EXPECT_TRUE(state.has_current_result());
+  EXPECT_FALSE(state.view()->result.metrics.preview) << "the certified result replaces the preview";
+  EXPECT_TRUE(state.view()->result.metrics.feasible);
+  EXPECT_EQ(state.provisional_shown(), 1);
+}
+
+TEST(EditorState, ACancelledSolveTakesItsPreviewAway) {
+  RobotLibrary library;
+  EditorState state(library);
+  const LoadedRobot planar4 = Load(library, "robots/planar4.urdf");
+  state.Reset(Planar4WithLoops(planar4), planar4);
+  state.WaitForSolve();
+  const ResultView* certified = state.view();
+  ASSERT_TRUE(certified && !certified->result.metrics.preview);
+  state.edit().alpha = 1e-6;  // a new path: stage 1 runs and is previewed
+  state.CommitEdit();
+  ASSERT_TRUE(WaitForPreview(state));
+  state.CancelSolve();
+  EXPECT_EQ(state.view(), certified) << "back to the last certified result";
+  state.WaitForSolve();
+  EXPECT_EQ(state.view(), certified);
+  EXPECT_EQ(state.solve_state(), SolveState::kCancelled);
 }
 
 TEST(EditorState, AFailedSolveSaysWhyAndKeepsTheLastResult) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "support/examples.hpp"
 #include "support/test_support.hpp"
 
@@ -62,6 +64,49 @@ TEST(SketchSolver, RetuningBetaReusesTheGeometricStage) {
 // A scene's saved path (issue 25, item 5): the editor opened the G1 golf
 // scene and its first re-tune ran both stages again (22 s). A new solver
 // that takes the stored path re-times it, as the solver that found it does.
+TEST(SketchSolver, APreviewOfTheNewPathComesBeforeStageTwoAndChangesNothing) {
+  auto solver = Planar4Solver();
+  EXPECT_EQ(solver->Preview(Options(1e-8, 1.0, 0.01)).status().code(), StatusCode::kInvalidInput)
+      << "nothing to preview before a path is fitted";
+  int ready = 0;
+  std::optional<SolveResult> preview;
+  const PathReadyCallback path_ready = [&](const SketchSolver& s) {
+    ++ready;
+    auto p = s.Preview(Options(1e-8, 1.0, 0.01));
+    ASSERT_TRUE(p.ok()) << p.status().message();
+    preview = std::move(p).value();
+  };
+  auto result = solver->Solve(Options(1e-8, 1.0, 0.01), {}, {}, path_ready);
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  ASSERT_EQ(ready, 1);
+  ASSERT_TRUE(preview.has_value());
+  // A preview never claims what only the certificate can say.
+  EXPECT_TRUE(preview->metrics.preview);
+  EXPECT_FALSE(preview->metrics.feasible);
+  EXPECT_NE(Verdict(preview->metrics).find("PREVIEW"), std::string::npos);
+  EXPECT_FALSE(result->metrics.preview);
+  EXPECT_TRUE(result->metrics.feasible);
+  // Same path, timed.
+  EXPECT_EQ(preview->trajectory.path.control_points, result->trajectory.path.control_points);
+  EXPECT_NEAR(preview->metrics.geometric_mse, result->metrics.geometric_mse, 1e-15);
+  EXPECT_GT(preview->metrics.duration, 0.0);
+  // The preview left the solver's cache alone: the result equals a solve without it.
+  auto plain = Planar4Solver()->Solve(Options(1e-8, 1.0, 0.01));
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(plain->trajectory.path.control_points, result->trajectory.path.control_points);
+  EXPECT_EQ(plain->metrics.duration, result->metrics.duration);
+  // A re-tune fits no new path: nothing to preview.
+  ASSERT_TRUE(solver->Solve(Options(1e-8, 10.0, 0.01), {}, {}, path_ready).ok());
+  EXPECT_EQ(ready, 1);
+  // Time-optimal (beta = 0): without jerk limits the preview is faster than
+  // the result, give or take its coarser grid (~1 %).
+  auto fastest = solver->Solve(Options(1e-8, 0.0, 1.0));
+  auto fastest_preview = solver->Preview(Options(1e-8, 0.0, 1.0));
+  ASSERT_TRUE(fastest.ok() && fastest_preview.ok());
+  EXPECT_LE(fastest_preview->metrics.duration, 1.01 * fastest->metrics.duration);
+  EXPECT_GE(fastest_preview->metrics.duration, 0.9 * fastest->metrics.duration);
+}
+
 TEST(SketchSolver, AStoredPathIsOnlyRetimed) {
   auto original = Planar4Solver();
   auto first = original->Solve(Options(1e-8, 1.0, 0.01));

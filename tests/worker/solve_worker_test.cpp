@@ -33,16 +33,42 @@ std::vector<SolveOutcome> Drain(SolveWorker& worker) {
   return out;
 }
 
-TEST(SolveWorker, DeliversAFeasibleResult) {
+// The outcomes that are not previews.
+std::vector<SolveOutcome> Final(std::vector<SolveOutcome> outcomes) {
+  std::erase_if(outcomes, [](const SolveOutcome& o) { return o.provisional; });
+  return outcomes;
+}
+
+TEST(SolveWorker, DeliversAPreviewThenAFeasibleResult) {
   SolveWorker worker;
   worker.Submit(LoopsRequest(7));
   worker.WaitIdle();
   const auto outcomes = Drain(worker);
-  ASSERT_EQ(outcomes.size(), 1u);
+  ASSERT_EQ(outcomes.size(), 2u);
+  // The path as soon as stage 1 has it, timed without jerk limits, uncertified.
+  EXPECT_TRUE(outcomes[0].provisional);
   EXPECT_EQ(outcomes[0].revision, 7u);
-  ASSERT_TRUE(outcomes[0].result.has_value()) << outcomes[0].status.message();
-  EXPECT_TRUE(outcomes[0].result->metrics.feasible);
+  ASSERT_TRUE(outcomes[0].result.has_value() && outcomes[0].view);
+  EXPECT_TRUE(outcomes[0].result->metrics.preview);
+  EXPECT_FALSE(outcomes[0].result->metrics.feasible);
+  EXPECT_FALSE(outcomes[1].provisional);
+  EXPECT_EQ(outcomes[1].revision, 7u);
+  ASSERT_TRUE(outcomes[1].result.has_value()) << outcomes[1].status.message();
+  EXPECT_FALSE(outcomes[1].result->metrics.preview);
+  EXPECT_TRUE(outcomes[1].result->metrics.feasible);
   EXPECT_FALSE(worker.progress().busy.load());
+}
+
+TEST(SolveWorker, ALiveSliderPreviewGetsNoPreviewOfItsOwn) {
+  SolveWorker worker;
+  SolveRequest r = LoopsRequest(3);
+  r.preview = true;
+  worker.Submit(r);
+  worker.WaitIdle();
+  const auto outcomes = Drain(worker);
+  ASSERT_EQ(outcomes.size(), 1u);
+  EXPECT_FALSE(outcomes[0].provisional);
+  EXPECT_TRUE(outcomes[0].result.has_value());
 }
 
 TEST(SolveWorker, ANewerRequestSupersedesTheRunningOne) {
@@ -96,7 +122,7 @@ TEST(SolveWorker, FitsWhileDrawingNeverDisplaceASolveAndSeedTheRelease) {
   while (!worker.progress().busy.load()) std::this_thread::yield();
   worker.Submit(DrawingRequest(1.0));  // dropped: a solve is running
   worker.WaitIdle();
-  auto outcomes = Drain(worker);
+  auto outcomes = Final(Drain(worker));
   ASSERT_EQ(outcomes.size(), 1u);
   EXPECT_FALSE(outcomes[0].drawing);
   EXPECT_TRUE(outcomes[0].result.has_value());
@@ -119,6 +145,17 @@ TEST(SolveWorker, FitsWhileDrawingNeverDisplaceASolveAndSeedTheRelease) {
   worker.Submit(release);
   worker.WaitIdle();
   outcomes = Drain(worker);
+  // At once the last fit while drawing, timed (a preview); then the preview
+  // of the whole stroke's path; then the certified result.
+  ASSERT_EQ(outcomes.size(), 3u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(outcomes[i].provisional);
+    ASSERT_TRUE(outcomes[i].result.has_value());
+    EXPECT_TRUE(outcomes[i].result->metrics.preview);
+  }
+  EXPECT_LT(outcomes[0].result->metrics.sketch_duration, outcomes[1].result->metrics.sketch_duration)
+      << "the first preview is of the stroke as far as it was fitted while drawn";
+  outcomes = Final(std::move(outcomes));
   ASSERT_EQ(outcomes.size(), 1u);
   ASSERT_TRUE(outcomes[0].result.has_value()) << outcomes[0].status.message();
   EXPECT_TRUE(outcomes[0].result->metrics.geometric_grown);
@@ -139,7 +176,7 @@ TEST(SolveWorker, CancelStopsTheSolveAndDropsThePendingOne) {
   // Still usable afterwards.
   worker.Submit(LoopsRequest(3));
   worker.WaitIdle();
-  const auto after = Drain(worker);
+  const auto after = Final(Drain(worker));
   ASSERT_EQ(after.size(), 1u);
   EXPECT_TRUE(after[0].result.has_value());
 }
