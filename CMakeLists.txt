@@ -58,6 +58,7 @@ find_package(urdfdom REQUIRED)
 find_package(console_bridge QUIET)
 find_package(assimp REQUIRED)
 find_package(fcl REQUIRED)
+find_package(LAPACK REQUIRED)  # stage 1 and 2's banded solves
 find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -69,13 +70,14 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 # Core library: no UI dependency anywhere under src/.
 file(GLOB_RECURSE SKETCHMIMIC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER SKETCHMIMIC_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER SKETCHMIMIC_CORE_SOURCES EXCLUDE REGEX "_plugin\\.cpp$")
 add_library(sketchmimic_core STATIC ${SKETCHMIMIC_CORE_SOURCES})
 target_include_directories(sketchmimic_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(sketchmimic_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(sketchmimic_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE PkgConfig::IPOPT PkgConfig::TINYXML2 ${urdfdom_LIBRARIES} console_bridge assimp::assimp fcl ${QHULL_R_LIBRARY}
-          nlohmann_json::nlohmann_json PkgConfig::STB yaml-cpp)
+  PRIVATE PkgConfig::TINYXML2 ${urdfdom_LIBRARIES} console_bridge ${QHULL_R_LIBRARY}
+          nlohmann_json::nlohmann_json PkgConfig::STB yaml-cpp LAPACK::LAPACK ${CMAKE_DL_LIBS})
 target_compile_options(sketchmimic_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_compile_definitions(sketchmimic_core PUBLIC SKETCHMIMIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 sketchmimic_pch(sketchmimic_core <nlohmann/json.hpp>)
@@ -84,9 +86,30 @@ if(SKETCHMIMIC_FUZZ)
   # comparison of the whole core it slows the sanitizer test suite down tenfold.
   file(GLOB SKETCHMIMIC_READER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.cpp
        ${CMAKE_SOURCE_DIR}/src/sketch/*.cpp)
+  list(FILTER SKETCHMIMIC_READER_SOURCES EXCLUDE REGEX "_plugin\\.cpp$")  # modules: no libFuzzer runtime to call
   set_source_files_properties(${SKETCHMIMIC_READER_SOURCES} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
                               SKIP_PRECOMPILE_HEADERS ON)
 endif()
+
+# Plug-in modules (src/core/plugin.hpp): assimp, FCL and Ipopt are loaded on
+# first use, from libsketchmimic_NAME.so beside the programs, so that a
+# command that needs none of them does not load them. A module uses only the
+# core's header-only types: the Release build links it with --no-undefined.
+function(sketchmimic_plugin name source)
+  add_library(sketchmimic_${name} MODULE ${source})
+  set_target_properties(sketchmimic_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_include_directories(sketchmimic_${name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(sketchmimic_${name} PRIVATE Eigen3::Eigen ${ARGN})
+  target_compile_options(sketchmimic_${name} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  if(NOT SKETCHMIMIC_SANITIZE AND NOT SKETCHMIMIC_FUZZ)
+    target_link_options(sketchmimic_${name} PRIVATE -Wl,--no-undefined)
+  endif()
+  add_dependencies(sketchmimic_core sketchmimic_${name})
+endfunction()
+sketchmimic_plugin(assimp src/io/assimp_plugin.cpp assimp::assimp)
+sketchmimic_plugin(fcl src/collision/fcl_plugin.cpp fcl)
+sketchmimic_plugin(ipopt src/optim/ipopt_plugin.cpp PkgConfig::IPOPT)
 
 # Headless command-line tool.
 file(GLOB SKETCHMIMIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

@@ -291,6 +291,7 @@ std::string Fmt(const char* f, double v) {
 // One robot's summary line set, as markdown.
 std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
   std::vector<double> full, retune, s1, s2, its, preview;
+  int no_preview = 0;
   int capped = 0, refine_le1 = 0, feasible = 0, clear = 0, ok = 0, false_reach = 0, rounds = 0;
   for (const Row& r : rows) {
     if (!r.error.empty()) continue;
@@ -300,7 +301,8 @@ std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
     s1.push_back(r.stage1_ms);
     s2.push_back(r.stage2_ms);
     its.push_back(r.stage1_iterations);
-    preview.push_back(r.stage1_ms + r.preview_ms);
+    if (!std::isnan(r.preview_ms)) preview.push_back(r.stage1_ms + r.preview_ms);
+    else ++no_preview;
     capped += r.stage1_capped;
     refine_le1 += r.refinements <= 1;
     feasible += r.feasible;
@@ -314,7 +316,7 @@ std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
            Fmt("%.1f", v.empty() ? NAN : *std::max_element(v.begin(), v.end()));
   };
   o << "| " << robot << " | " << ok << "/" << rows.size() << " | " << three(full) << " | " << three(retune)
-    << " | " << Fmt("%.1f", Median(s1)) << " / " << Fmt("%.1f", Median(s2)) << " | " << three(preview) << " | "
+    << " | " << Fmt("%.1f", Median(s1)) << " / " << Fmt("%.1f", Median(s2)) << " | " << three(preview) << (no_preview ? " (" + std::to_string(no_preview) + " failed)" : std::string()) << " | "
     << Fmt("%.0f", Median(its))
     << " (" << capped << " capped) | " << refine_le1 << "/" << ok << " | " << rounds << " | " << feasible << "/"
     << ok << " feasible, " << clear << "/" << ok << " clear | " << false_reach << " |\n";

@@ -1,9 +1,8 @@
-// The only file that sees FCL.
+// FCL through its plug-in (collision/fcl_plugin.cpp, loaded on first use),
+// and the overlap refinement and plane distance of our own.
 #include "collision/fcl_distance.hpp"
 #include "collision/gjk.hpp"
-
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
+#include "core/plugin.hpp"
 
 #include <cmath>
 #include <limits>
@@ -12,89 +11,64 @@
 namespace sketchmimic {
 
 struct FclGeometry {
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  void* handle = nullptr;
+  void (*free)(void*) noexcept = nullptr;
+  ~FclGeometry() {
+    if (handle) free(handle);
+  }
 };
 
 namespace {
 
-fcl::Transform3d ToFcl(const Transform& t) {
-  fcl::Transform3d out = fcl::Transform3d::Identity();
-  out.linear() = t.rotation;
-  out.translation() = t.translation;
-  return out;
+// The plug-in's entry points, resolved once.
+struct FclPlugin {
+  using Make = void*(const CollisionShape&) noexcept;
+  using Free = void(void*) noexcept;
+  using Distance = void(const void*, const Transform&, const void*, const Transform&, ShapeDistance&) noexcept;
+  Status status;
+  Make* make = nullptr;
+  Free* free = nullptr;
+  Distance* distance = nullptr;
+};
+
+const FclPlugin& Fcl() {
+  static const FclPlugin plugin = [] {
+    FclPlugin p;
+    auto make = PluginFunction<FclPlugin::Make>("fcl", "sketchmimic_fcl_make");
+    auto free = PluginFunction<FclPlugin::Free>("fcl", "sketchmimic_fcl_free");
+    auto distance = PluginFunction<FclPlugin::Distance>("fcl", "sketchmimic_fcl_distance");
+    if (!make.ok()) p.status = make.status();
+    else if (!free.ok()) p.status = free.status();
+    else if (!distance.ok()) p.status = distance.status();
+    else {
+      p.make = *make;
+      p.free = *free;
+      p.distance = *distance;
+    }
+    return p;
+  }();
+  return plugin;
 }
 
 }  // namespace
 
 Expected<std::shared_ptr<const FclGeometry>> MakeFclGeometry(const CollisionShape& shape) {
-  using Kind = CollisionShape::Kind;
-  auto out = std::make_shared<FclGeometry>();
-  switch (shape.kind) {
-    case Kind::kSphere:
-      out->geometry = std::make_shared<fcl::Sphered>(shape.radius);
-      break;
-    case Kind::kBox:
-      out->geometry = std::make_shared<fcl::Boxd>(shape.box_size);
-      break;
-    case Kind::kCylinder:
-      out->geometry = std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
-      break;
-    case Kind::kCapsule:
-      out->geometry = std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
-      break;
-    case Kind::kConvex: {
-      auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(shape.vertices.begin(), shape.vertices.end());
-      auto faces = std::make_shared<std::vector<int>>(shape.faces);
-      const int num_faces = static_cast<int>(shape.faces.size() / 4);
-      out->geometry = std::make_shared<fcl::Convexd>(vertices, num_faces, faces);
-      break;
-    }
-    case Kind::kPlane:
-      return InvalidInput("a plane has no FCL distance geometry (use PlaneDistance)");
+  if (shape.kind == CollisionShape::Kind::kPlane) {
+    return InvalidInput("a plane has no FCL distance geometry (use PlaneDistance)");
   }
-  out->geometry->computeLocalAABB();
+  const FclPlugin& fcl = Fcl();
+  if (!fcl.status.ok()) return fcl.status;
+  auto out = std::make_shared<FclGeometry>();
+  out->handle = fcl.make(shape);
+  out->free = fcl.free;
+  if (!out->handle) return Internal("FCL could not build the geometry of a shape");
   return std::shared_ptr<const FclGeometry>(std::move(out));
 }
 
 ShapeDistance FclDistance(const FclGeometry& a, const Transform& world_from_a, const FclGeometry& b,
                           const Transform& world_from_b) {
-  const fcl::Transform3d ta = ToFcl(world_from_a), tb = ToFcl(world_from_b);
-  // Apart: GJK's distance and closest points. FCL's signed distance (EPA) is
-  // not used for overlaps: on touching hulls it trips an assertion inside
-  // libfcl 0.7; the contact query (MPR) gives depth and normal robustly.
-  fcl::DistanceRequestd request;
-  request.enable_nearest_points = true;
-  request.enable_signed_distance = false;
-  request.distance_tolerance = 1e-10;
-  request.gjk_solver_type = fcl::GST_INDEP;
-  fcl::DistanceResultd result;
-  fcl::distance(a.geometry.get(), ta, b.geometry.get(), tb, request, result);
   ShapeDistance out;
-  if (result.min_distance > 0) {
-    out.distance = result.min_distance;
-    out.point_a = result.nearest_points[0];
-    out.point_b = result.nearest_points[1];
-    Eigen::Vector3d direction = out.point_a - out.point_b;
-    if (direction.norm() < 1e-12) direction = world_from_a.translation - world_from_b.translation;
-    out.normal = direction.norm() < 1e-12 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(direction.normalized());
-    return out;
-  }
-  fcl::CollisionRequestd contact_request(1, true);
-  contact_request.gjk_solver_type = fcl::GST_LIBCCD;
-  fcl::CollisionResultd contacts;
-  fcl::collide(a.geometry.get(), ta, b.geometry.get(), tb, contact_request, contacts);
-  out.distance = 0.0;
-  out.point_a = out.point_b = 0.5 * (world_from_a.translation + world_from_b.translation);
-  Eigen::Vector3d direction = world_from_a.translation - world_from_b.translation;
-  out.normal = direction.norm() < 1e-12 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(direction.normalized());
-  if (contacts.numContacts() > 0) {
-    const fcl::Contactd& c = contacts.getContact(0);
-    // c.normal points from a to b: a gets out by moving against it.
-    out.distance = -c.penetration_depth;
-    out.normal = -c.normal.normalized();
-    out.point_a = c.pos + 0.5 * c.penetration_depth * c.normal;
-    out.point_b = c.pos - 0.5 * c.penetration_depth * c.normal;
-  }
+  Fcl().distance(a.handle, world_from_a, b.handle, world_from_b, out);  // a and b exist: the plug-in is loaded
   return out;
 }
 

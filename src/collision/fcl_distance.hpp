@@ -1,5 +1,6 @@
 // Signed distances between two bounded convex shapes through FCL (the only
-// header of the adapter; FCL itself appears in fcl_distance.cpp alone).
+// header of the adapter; FCL itself appears in its plug-in, fcl_plugin.cpp,
+// alone).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,5 @@
-// Loading triangle meshes (STL, DAE, OBJ, ...) through assimp.
+// Loading triangle meshes (STL, DAE, OBJ, ...) through assimp, in its plug-in
+// (io/assimp_plugin.cpp, loaded on the first mesh).
 #pragma once
 
 #include <string>

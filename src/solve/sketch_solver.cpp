@@ -264,11 +264,17 @@ Expected<SolveResult> SketchSolver::Preview(const SolveOptions& options, const S
     const int segments = timing.segments > 0
                              ? timing.segments
                              : DefaultTimingSegments(param_.duration(), geometric_->path.basis.num_control_points());
-    timing.segments = std::max(kMinSegments, segments / kCoarsening);
-    auto solver =
-        TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, timing.segments), timing);
-    if (!solver.ok()) return solver.status();
-    auto timed = (*solver)->Solve(timing.beta, timing.gamma, {}, stop);
+    const auto time_on = [&](int k) -> Expected<TimingResult> {
+      timing.segments = k;
+      auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, k), timing);
+      if (!solver.ok()) return solver.status();
+      return (*solver)->Solve(timing.beta, timing.gamma, {}, stop);
+    };
+    auto timed = time_on(std::max(kMinSegments, segments / kCoarsening));
+    // A coarse node can land where the limits allow no motion at all (a
+    // gravity torque over its limit that the motion itself carries the arm
+    // through): the full grid then decides.
+    if (!timed.ok() && timed.status().code() == StatusCode::kInfeasible) timed = time_on(segments);
     if (!timed.ok()) return timed.status();
     SolveResult result;
     result.trajectory = Trajectory{geometric_->path, timed->scaling};

@@ -38,10 +38,10 @@ struct Adapter {
 };
 const std::vector<Adapter>& Adapters() {
   static const std::vector<Adapter> adapters = {
-      {std::regex(R"(^(coin/|coin-or/|Ip[A-Z]))"), {"src/optim/ipopt_solver.cpp"}},
+      {std::regex(R"(^(coin/|coin-or/|Ip[A-Z]))"), {"src/optim/ipopt_plugin.cpp"}},
       {std::regex(R"(^(urdf_|tinyxml2|console_bridge))"), {"src/io/urdf_io.cpp"}},
-      {std::regex(R"(^assimp/)"), {"src/io/mesh_loader.cpp"}},
-      {std::regex(R"(^fcl/)"), {"src/collision/fcl_distance.cpp"}},
+      {std::regex(R"(^assimp/)"), {"src/io/assimp_plugin.cpp"}},
+      {std::regex(R"(^fcl/)"), {"src/collision/fcl_plugin.cpp"}},
       {std::regex(R"(^libqhull)"), {"src/collision/convex_hull.cpp"}},
       {std::regex(R"(^nlohmann/)"), {"src/io/"}},
       {std::regex(R"(^yaml-cpp/)"), {"src/io/trajectory_read.cpp"}},

@@ -301,5 +301,28 @@ TEST_F(CliSolve, DecoupledPlusReportsALowerObjectiveThanDecoupled) {
   EXPECT_THAT(paced.err, HasSubstr("--tempo sketch works with --method decoupled only"));
 }
 
+// assimp, FCL and Ipopt are plug-ins loaded on first use (core/plugin.hpp):
+// a command that needs none of them runs without them, and one that needs a
+// missing one says which file it could not load.
+TEST_F(CliSolve, CommandsThatNeedNoPlugInRunWithoutThemAndTheOthersSayWhich) {
+  ASSERT_EQ(RunCommand(Cli() + " solve" + Planar4() + Loops() + " --point tip --out " + Quote(Path("t.csv")) +
+                       " --path-out " + Quote(Path("p.json")))
+                .exit_code,
+            0);
+  testing::TempDir empty;
+  const std::string none = "SKETCHMIMIC_PLUGIN_DIR=" + Quote(empty.path()) + " ";
+  const auto help = RunCommand(none + Cli() + " --help");
+  EXPECT_EQ(help.exit_code, 0) << help.err;
+  const auto retimed = RunCommand(none + Cli() + " retime" + Planar4() + " --path " + Quote(Path("p.json")) +
+                                  " --out " + Quote(Path("opt.csv")));
+  EXPECT_EQ(retimed.exit_code, 0) << retimed.err;
+  const auto meshes =
+      RunCommand(none + Cli() + " robot info " + Quote(SourcePath("robots/staubli_tx90l.urdf")));
+  // The robot is described; its collision geometry is "not loaded", with why.
+  EXPECT_EQ(meshes.exit_code, 0) << meshes.err;
+  EXPECT_THAT(meshes.out, HasSubstr("not loaded"));
+  EXPECT_THAT(meshes.out, HasSubstr("cannot load the assimp plug-in: " + empty.path() + "/libsketchmimic_assimp.so"));
+}
+
 }  // namespace
 }  // namespace sketchmimic
