@@ -1,6 +1,5 @@
 #include "optim/banded_lu.hpp"
 
-#include <cassert>
 #include <cstdlib>
 
 // LAPACK band LU.
@@ -17,11 +16,6 @@ void BandedLu::Reset(int n, int kl, int ku) {
   ku_ = ku;
   ldab_ = 2 * kl + ku + 1;
   ab_.assign(static_cast<size_t>(ldab_) * static_cast<size_t>(n), 0.0);
-}
-
-void BandedLu::Add(int row, int col, double value) {
-  assert(row - col <= kl_ && col - row <= ku_ && row >= 0 && col >= 0 && row < n_ && col < n_);
-  ab_[static_cast<size_t>(kl_ + ku_ + row - col) + static_cast<size_t>(col) * static_cast<size_t>(ldab_)] += value;
 }
 
 bool BandedLu::Factor() {

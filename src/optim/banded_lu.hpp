@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <cassert>
 #include <vector>
 
 namespace sketchmimic {
@@ -25,8 +26,12 @@ class BandedLu {
  public:
   /// A zero n x n matrix with kl sub- and ku super-diagonals.
   void Reset(int n, int kl, int ku);
-  /// A(row, col) += value; |row - col| within the band (asserted).
-  void Add(int row, int col, double value);
+  /// A(row, col) += value; |row - col| within the band (asserted). Inline:
+  /// the jerk-limited solver adds ~10^5 entries per factorization.
+  void Add(int row, int col, double value) {
+    assert(row - col <= kl_ && col - row <= ku_ && row >= 0 && col >= 0 && row < n_ && col < n_);
+    ab_[static_cast<size_t>(kl_ + ku_ + row - col) + static_cast<size_t>(col) * static_cast<size_t>(ldab_)] += value;
+  }
   /// Factors A in place; false if it is singular (nothing to solve with).
   bool Factor();
   /// A^-1 b in place (b has size() entries), with the last factorization.
