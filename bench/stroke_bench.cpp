@@ -68,7 +68,6 @@ struct Row {
   // The editor's preview at release (SketchSolver::Preview): of the last fit
   // while drawing (--drawing), and of a cold solve's path (stage 1 + preview).
   double drawn_preview_ms = NAN, preview_ms = NAN;
-  double seed_preview_ms = NAN;  ///< A cold solve's first preview (of the IK seeds' path).
   int drawn_fits = 0, drawn_cold_fits = 0, drawn_stage1_iterations = 0;
   bool drawn_feasible = false;
   // --trace: stage 1's objective at each iteration of the first solve (every round).
@@ -167,7 +166,8 @@ void SimulateDrawing(const std::vector<MimicTarget>& targets, const RobotSetup& 
   if (fit.Preview(options).ok()) row.drawn_preview_ms = Ms(t0, Clock::now());
   auto solver = fit.Finish(setup.model, targets);
   if (!solver.ok()) return;
-  auto result = (*solver)->Solve(options, {}, {}, [](SolveResult) {});
+  const PathReadyCallback path_ready = [&](const SketchSolver& s) { (void)s.Preview(options); };
+  auto result = (*solver)->Solve(options, {}, {}, path_ready);
   if (!result.ok()) return;
   row.drawn_latency_ms = Ms(t0, Clock::now());
   row.drawn_rms = std::sqrt(result->metrics.geometric_mse);
@@ -274,19 +274,6 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
     const auto t0 = Clock::now();
     if (kept->Preview(options).ok()) row.preview_ms = Ms(t0, Clock::now());
   }
-  {
-    // A cold solve's first preview: of the IK seeds, before any Newton iteration.
-    // Stopped there: the rest is the full solve measured above.
-    auto solver = SketchSolver::Create(setup.model, targets);
-    StopSource stop;
-    const auto t0 = Clock::now();
-    if (solver.ok()) {
-      (void)(*solver)->Solve(options, {}, stop.token(), [&](SolveResult) {
-        if (std::isnan(row.seed_preview_ms)) row.seed_preview_ms = Ms(t0, Clock::now());
-        stop.RequestStop();
-      });
-    }
-  }
   if (drawing) SimulateDrawing(targets, setup, options, row);
   row.full_ms = Median(full);
   row.stage1_ms = Median(stage1);
@@ -314,7 +301,7 @@ std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
     s1.push_back(r.stage1_ms);
     s2.push_back(r.stage2_ms);
     its.push_back(r.stage1_iterations);
-    if (!std::isnan(r.seed_preview_ms)) preview.push_back(r.seed_preview_ms);
+    if (!std::isnan(r.preview_ms)) preview.push_back(r.stage1_ms + r.preview_ms);
     else ++no_preview;
     capped += r.stage1_capped;
     refine_le1 += r.refinements <= 1;
@@ -459,7 +446,7 @@ int Main(int argc, char** argv) {
   }
   std::ostringstream summary;
   summary << "| robot | solved | full solve ms: median / p95 / worst | re-tune ms: median / p95 / worst "
-             "| stage 1 / 2 ms (medians) | cold solve's first preview (IK seeds) ms: median / p95 / worst "
+             "| stage 1 / 2 ms (medians) | preview (stage 1 + jerk-free timing) ms: median / p95 / worst "
              "| stage-1 iterations (median) | ≤ 1 refinement round | collision rounds > 0 "
              "| 1 kHz checks | reachable strokes called out of reach |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& urdf : order) summary << Summary(urdf, by_robot[urdf]);

@@ -102,11 +102,13 @@ void SolveWorker::Run() {
       };
       progress_.outer_steps = 0;
       progress_.time_aware = request.time_aware;
-      // The IK seeds' path and stage 1's are previewed while the rest makes it certified.
-      PreviewCallback preview;
-      if (!request.preview) preview = [&](SolveResult seen) { PostPreview(request, std::move(seen)); };
+      // A new path is previewed while stage 2 and the checks make it certified.
+      PathReadyCallback path_ready;
+      if (!request.preview) {
+        path_ready = [&](const SketchSolver& s) { PostPreview(request, s.Preview(request.options, stop)); };
+      }
       auto result = request.time_aware ? solver_->SolveTimeAware(request.options, {}, report, stop)
-                                       : solver_->Solve(request.options, report, stop, preview);
+                                       : solver_->Solve(request.options, report, stop, path_ready);
       if (result.ok()) {
         result->metrics = OfFullLimits(std::move(result->metrics), request.limit_scale);
         // The display samples are taken here too: the UI thread only draws.

@@ -224,8 +224,7 @@ BSplineBasis PathBasis(const std::vector<MimicTarget>& targets, const SketchPara
 
 Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                   const SketchParameterization& sketch, const GeometricOptions& options,
-                                  const JointPath* warm_start, const ProgressCallback& progress, const StopToken& stop,
-                                  const InitialPathCallback& initial_path) {
+                                  const JointPath* warm_start, const ProgressCallback& progress, const StopToken& stop) {
   return GuardApi("fitting the path", [&]() -> Expected<GeometricResult> {
     SM_RETURN_IF_ERROR(CheckFitInputs(model, targets, sketch));
     SM_RETURN_IF_ERROR(ValidateGeometricOptions(options));
@@ -246,7 +245,6 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
       for (int j = 0; j < model.nq(); ++j) {
         if (unused[j]) initial.col(j).setConstant(neutral[j]);
       }
-      if (initial_path) initial_path(JointPath{result.path.basis, initial});
     }
     const int collocation = options.collocation_points > 0 ? options.collocation_points
                                                            : std::max(100, 8 * result.path.basis.num_control_points());

@@ -11,7 +11,6 @@
 // path is in geometric/initial_path.hpp.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -107,17 +106,13 @@ struct GeometricResult {
   int collision_points = 0;
 };
 
-/// Called with the IK seeds' path when stage 1 has picked it, before any
-/// Newton iteration (the editor previews it).
-using InitialPathCallback = std::function<void(const JointPath& initial)>;
-
 /// Runs stage 1. With `warm_start` (a path with the same number of control
 /// points, e.g. the previous result when only alpha changed), its knots and
-/// control points are the starting point and no IK is run (nor `initial_path`).
+/// control points are the starting point and no IK is run.
 Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                   const SketchParameterization& sketch, const GeometricOptions& options,
                                   const JointPath* warm_start = nullptr, const ProgressCallback& progress = {},
-                                  const StopToken& stop = {}, const InitialPathCallback& initial_path = {});
+                                  const StopToken& stop = {});
 
 /// The knots stage 1 puts on these strokes: curvature-based (or uniform) with
 /// the configured count, or the automatic count (AutomaticControlPoints).

@@ -111,7 +111,7 @@ void SketchSolver::Reset() {
 }
 
 Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, const ProgressCallback& progress,
-                                        const StopToken& stop, double& ms, const PreviewCallback* preview) {
+                                        const StopToken& stop, double& ms) {
   if (progress) progress(ProgressReport{SolveStage::kInitialization, 0, 0.0, 0.0, {}});
   const auto tg = std::chrono::steady_clock::now();
   GeometricOptions geometric = options.geometric;
@@ -135,15 +135,7 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
   // A warm or grown start converges as far as the cold fit it comes from.
   if (warm) geometric.reference_gradient = geometric_->reference_gradient;
   if (grown) geometric.reference_gradient = grow_reference_;
-  // A cold start's IK seeds are previewed while the Newton iterations run.
-  InitialPathCallback seeds;
-  if (preview && !start) {
-    seeds = [&](const JointPath& initial) {
-      auto seen = PreviewOf(initial, GeometricMse(*model_, targets_, param_, initial), {}, options, stop);
-      if (seen.ok()) (*preview)(std::move(seen).value());
-    };
-  }
-  auto fitted = FitPath(*model_, targets_, param_, geometric, start, progress, stop, seeds);
+  auto fitted = FitPath(*model_, targets_, param_, geometric, start, progress, stop);
   if (!fitted.ok()) return fitted.status();
   geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
   if (!warm) grown_ = grown != nullptr;  // a warm re-run (alpha, collision points) keeps where the path came from
@@ -185,7 +177,7 @@ Status SketchSolver::PrepareStageTwo(const SolveOptions& options, double pace) {
 }
 
 Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const ProgressCallback& progress,
-                                          const StopToken& stop, const PreviewCallback& preview) {
+                                          const StopToken& stop, const PathReadyCallback& path_ready) {
   return GuardApi("solving", [&]() -> Expected<SolveResult> {
     const auto t0 = std::chrono::steady_clock::now();
     // Everything is checked before anything is allocated or solved.
@@ -206,13 +198,10 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     double geometric_ms = 0.0;
     int geometric_iterations = 0;
     if (!reuse_path) {
-      auto iterations = RunStageOne(options, warm_path, progress, stop, geometric_ms, preview ? &preview : nullptr);
+      auto iterations = RunStageOne(options, warm_path, progress, stop, geometric_ms);
       if (!iterations.ok()) return iterations.status();
       geometric_iterations = *iterations;
-      if (preview) {
-        auto seen = Preview(options, stop);
-        if (seen.ok()) preview(std::move(seen).value());
-      }
+      if (path_ready) path_ready(*this);
     }
     if (!reuse_timing) {
       pace_ = 1.0;
@@ -257,16 +246,9 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
 }
 
 Expected<SolveResult> SketchSolver::Preview(const SolveOptions& options, const StopToken& stop) const {
-  if (!geometric_) return InvalidInput("no path to preview: fit the path first");
-  auto seen = PreviewOf(geometric_->path, geometric_mse_, reach_warning_, options, stop);
-  if (seen.ok()) seen->metrics.geometric_status = geometric_->status;
-  return seen;
-}
-
-Expected<SolveResult> SketchSolver::PreviewOf(const JointPath& path, double mse, const std::string& warning,
-                                              const SolveOptions& options, const StopToken& stop) const {
   return GuardApi("previewing", [&]() -> Expected<SolveResult> {
     const auto t0 = std::chrono::steady_clock::now();
+    if (!geometric_) return InvalidInput("no path to preview: fit the path first");
     SM_RETURN_IF_ERROR(ValidateSolveOptions(options));
     constexpr double kPreviewCheckHz = 100.0;
     TimingOptions timing = options.timing;
@@ -281,10 +263,10 @@ Expected<SolveResult> SketchSolver::PreviewOf(const JointPath& path, double mse,
     constexpr int kCoarsening = 4, kMinSegments = 25;
     const int segments = timing.segments > 0
                              ? timing.segments
-                             : DefaultTimingSegments(param_.duration(), path.basis.num_control_points());
+                             : DefaultTimingSegments(param_.duration(), geometric_->path.basis.num_control_points());
     const auto time_on = [&](int k) -> Expected<TimingResult> {
       timing.segments = k;
-      auto solver = TimingSolver::Create(model_, path, MakeSketchTiming(param_, k), timing);
+      auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, k), timing);
       if (!solver.ok()) return solver.status();
       return (*solver)->Solve(timing.beta, timing.gamma, {}, stop);
     };
@@ -295,21 +277,22 @@ Expected<SolveResult> SketchSolver::PreviewOf(const JointPath& path, double mse,
     if (!timed.ok() && timed.status().code() == StatusCode::kInfeasible) timed = time_on(segments);
     if (!timed.ok()) return timed.status();
     SolveResult result;
-    result.trajectory = Trajectory{path, timed->scaling};
+    result.trajectory = Trajectory{geometric_->path, timed->scaling};
     SolveMetrics& m = result.metrics;
     m.preview = true;
     m.feasible = false;
     m.ratios = timed->ratios;
-    m.geometric_mse = mse;
+    m.geometric_mse = geometric_mse_;
     m.temporal_mse = TemporalMse(param_, timed->scaling);
     m.duration = timed->scaling.duration();
     m.sketch_duration = param_.duration();
     m.torque_checked = timing.torque_limits && model_->has_inertials();
     m.timing_iterations = timed->iterations;
-    m.control_points = path.basis.num_control_points();
+    m.control_points = geometric_->path.basis.num_control_points();
+    m.geometric_status = geometric_->status;
     m.timing_status = timed->status;
     m.tempo = timing.tempo;
-    if (!warning.empty()) m.warnings.push_back(warning);
+    if (!reach_warning_.empty()) m.warnings.push_back(reach_warning_);
     m.timing_ms = m.total_ms = Ms(t0);
     m = WithObjective(m, timing.beta, timing.gamma);
     return result;

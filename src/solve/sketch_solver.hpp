@@ -45,10 +45,10 @@ struct SolveResult {
   SolveMetrics metrics;
 };
 
-/// Given each preview (SketchSolver::Preview) a Solve makes while it works:
-/// of the IK seeds' path when stage 1 starts cold, then of stage 1's path
-/// before stage 2 times it (the editor shows them until the result comes).
-using PreviewCallback = std::function<void(SolveResult preview)>;
+class SketchSolver;
+/// Called by Solve once stage 1 has fitted a new path, before stage 2 times it
+/// (the editor shows a Preview of it meanwhile).
+using PathReadyCallback = std::function<void(const SketchSolver&)>;
 
 class SketchSolver {
  public:
@@ -58,7 +58,7 @@ class SketchSolver {
 
   /// Solves, reusing earlier work where the options allow (see above).
   Expected<SolveResult> Solve(const SolveOptions& options, const ProgressCallback& progress = {},
-                              const StopToken& stop = {}, const PreviewCallback& preview = {});
+                              const StopToken& stop = {}, const PathReadyCallback& path_ready = {});
   /// A quick look at the cached path's motion while the certified result is
   /// being made: the path timed for options' weights and tempo without jerk
   /// limits, refinement rounds, the uniform slowdown or the dense collision
@@ -108,10 +108,7 @@ class SketchSolver {
   SketchSolver(std::shared_ptr<const RobotModel> model, std::vector<MimicTarget> targets,
                SketchParameterization param);
   Expected<int> RunStageOne(const SolveOptions& options, bool warm, const ProgressCallback& progress,
-                            const StopToken& stop, double& ms, const PreviewCallback* preview = nullptr);
-  // Preview of `path` (geometric error `mse`, `warning` if any).
-  Expected<SolveResult> PreviewOf(const JointPath& path, double mse, const std::string& warning,
-                                  const SolveOptions& options, const StopToken& stop) const;
+                            const StopToken& stop, double& ms);
   Status PrepareStageTwo(const SolveOptions& options, double pace);
   // Stage 2; with tempo "sketch", the pace raised (up to kMaxPace) until the
   // duration is the sketch's where the limits allow.

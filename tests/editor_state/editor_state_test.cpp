@@ -172,7 +172,7 @@ TEST(EditorState, APreviewIsShownWhileTheCertifiedResultIsMadeAndNeverExported) 
   EXPECT_TRUE(state.has_current_result());
   EXPECT_FALSE(state.view()->result.metrics.preview) << "the certified result replaces the preview";
   EXPECT_TRUE(state.view()->result.metrics.feasible);
-  EXPECT_EQ(state.provisional_shown(), 2) << "the IK seeds' path, then stage 1's";
+  EXPECT_EQ(state.provisional_shown(), 1);
 }
 
 TEST(EditorState, ACancelledSolveTakesItsPreviewAway) {

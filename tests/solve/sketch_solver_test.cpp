@@ -64,20 +64,22 @@ TEST(SketchSolver, RetuningBetaReusesTheGeometricStage) {
 // A scene's saved path (issue 25, item 5): the editor opened the G1 golf
 // scene and its first re-tune ran both stages again (22 s). A new solver
 // that takes the stored path re-times it, as the solver that found it does.
-TEST(SketchSolver, PreviewsOfTheSeedsAndTheNewPathComeBeforeStageTwoAndChangeNothing) {
+TEST(SketchSolver, APreviewOfTheNewPathComesBeforeStageTwoAndChangesNothing) {
   auto solver = Planar4Solver();
   EXPECT_EQ(solver->Preview(Options(1e-8, 1.0, 0.01)).status().code(), StatusCode::kInvalidInput)
       << "nothing to preview before a path is fitted";
-  std::vector<SolveResult> previews;
-  const PreviewCallback path_ready = [&](SolveResult p) { previews.push_back(std::move(p)); };
+  int ready = 0;
+  std::optional<SolveResult> preview;
+  const PathReadyCallback path_ready = [&](const SketchSolver& s) {
+    ++ready;
+    auto p = s.Preview(Options(1e-8, 1.0, 0.01));
+    ASSERT_TRUE(p.ok()) << p.status().message();
+    preview = std::move(p).value();
+  };
   auto result = solver->Solve(Options(1e-8, 1.0, 0.01), {}, {}, path_ready);
   ASSERT_TRUE(result.ok()) << result.status().message();
-  // The IK seeds' path before stage 1 iterates, then stage 1's path.
-  ASSERT_EQ(previews.size(), 2u);
-  EXPECT_TRUE(previews[0].metrics.preview);
-  EXPECT_NE(previews[0].trajectory.path.control_points, result->trajectory.path.control_points);
-  EXPECT_GT(previews[0].metrics.duration, 0.0);
-  const std::optional<SolveResult> preview = previews[1];
+  ASSERT_EQ(ready, 1);
+  ASSERT_TRUE(preview.has_value());
   // A preview never claims what only the certificate can say.
   EXPECT_TRUE(preview->metrics.preview);
   EXPECT_FALSE(preview->metrics.feasible);
@@ -95,7 +97,7 @@ TEST(SketchSolver, PreviewsOfTheSeedsAndTheNewPathComeBeforeStageTwoAndChangeNot
   EXPECT_EQ(plain->metrics.duration, result->metrics.duration);
   // A re-tune fits no new path: nothing to preview.
   ASSERT_TRUE(solver->Solve(Options(1e-8, 10.0, 0.01), {}, {}, path_ready).ok());
-  EXPECT_EQ(previews.size(), 2u);
+  EXPECT_EQ(ready, 1);
   // Time-optimal (beta = 0): without jerk limits the preview is faster than
   // the result, give or take its coarser grid (~1 %).
   auto fastest = solver->Solve(Options(1e-8, 0.0, 1.0));

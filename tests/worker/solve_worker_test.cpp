@@ -44,21 +44,18 @@ TEST(SolveWorker, DeliversAPreviewThenAFeasibleResult) {
   worker.Submit(LoopsRequest(7));
   worker.WaitIdle();
   const auto outcomes = Drain(worker);
-  ASSERT_EQ(outcomes.size(), 3u);
-  // The IK seeds' path, then stage 1's, each timed without jerk limits and
-  // uncertified; then the result.
-  for (int i = 0; i < 2; ++i) {
-    EXPECT_TRUE(outcomes[i].provisional);
-    EXPECT_EQ(outcomes[i].revision, 7u);
-    ASSERT_TRUE(outcomes[i].result.has_value() && outcomes[i].view);
-    EXPECT_TRUE(outcomes[i].result->metrics.preview);
-    EXPECT_FALSE(outcomes[i].result->metrics.feasible);
-  }
-  EXPECT_FALSE(outcomes[2].provisional);
-  EXPECT_EQ(outcomes[2].revision, 7u);
-  ASSERT_TRUE(outcomes[2].result.has_value()) << outcomes[2].status.message();
-  EXPECT_FALSE(outcomes[2].result->metrics.preview);
-  EXPECT_TRUE(outcomes[2].result->metrics.feasible);
+  ASSERT_EQ(outcomes.size(), 2u);
+  // The path as soon as stage 1 has it, timed without jerk limits, uncertified.
+  EXPECT_TRUE(outcomes[0].provisional);
+  EXPECT_EQ(outcomes[0].revision, 7u);
+  ASSERT_TRUE(outcomes[0].result.has_value() && outcomes[0].view);
+  EXPECT_TRUE(outcomes[0].result->metrics.preview);
+  EXPECT_FALSE(outcomes[0].result->metrics.feasible);
+  EXPECT_FALSE(outcomes[1].provisional);
+  EXPECT_EQ(outcomes[1].revision, 7u);
+  ASSERT_TRUE(outcomes[1].result.has_value()) << outcomes[1].status.message();
+  EXPECT_FALSE(outcomes[1].result->metrics.preview);
+  EXPECT_TRUE(outcomes[1].result->metrics.feasible);
   EXPECT_FALSE(worker.progress().busy.load());
 }
 
