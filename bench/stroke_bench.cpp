@@ -58,7 +58,8 @@ struct Row {
   bool reachable = true;
   int control_points = 0;
   double full_ms = 0.0, stage1_ms = 0.0, stage2_ms = 0.0, retune_ms = 0.0;
-  int stage1_iterations = 0;
+  int stage1_iterations = 0, stage2_iterations = 0;
+  SolveMetrics::StageTwoProfile stage2;  ///< Field-wise medians over the full solves.
   bool stage1_capped = false;
   int refinements = 0, collision_rounds = 0;
   double rms = 0.0, duration = 0.0;
@@ -217,6 +218,7 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
   options.timing.beta = 1.0;
   options.timing.gamma = 0.01;
   std::vector<double> full, stage1, stage2, retune;
+  std::vector<SolveMetrics::StageTwoProfile> profiles;
   std::unique_ptr<SketchSolver> kept;
   for (int r = 0; r < repetitions; ++r) {
     const auto t0 = Clock::now();
@@ -240,7 +242,9 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
     const SolveMetrics& m = result->metrics;
     stage1.push_back(m.geometric_ms);
     stage2.push_back(m.timing_ms);
+    profiles.push_back(m.stage2);
     row.stage1_iterations = m.geometric_iterations;
+    row.stage2_iterations = m.timing_iterations;
     row.stage1_capped = m.geometric_status == PathFitStatus::kIterationLimit;
     row.refinements = m.timing_refinements;
     row.collision_rounds = m.collision_refinements;
@@ -279,6 +283,15 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
   row.stage1_ms = Median(stage1);
   row.stage2_ms = Median(stage2);
   row.retune_ms = Median(retune);
+  const auto median_of = [&](double SolveMetrics::StageTwoProfile::*field) {
+    std::vector<double> v;
+    for (const auto& p : profiles) v.push_back(p.*field);
+    return Median(v);
+  };
+  using P = SolveMetrics::StageTwoProfile;
+  for (double P::*field : {&P::setup, &P::rounds, &P::check, &P::certificate, &P::clearance, &P::refit, &P::finish}) {
+    row.stage2.*field = median_of(field);
+  }
   return row;
 }
 
@@ -320,6 +333,30 @@ std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
     << Fmt("%.0f", Median(its))
     << " (" << capped << " capped) | " << refine_le1 << "/" << ok << " | " << rounds << " | " << feasible << "/"
     << ok << " feasible, " << clear << "/" << ok << " clear | " << false_reach << " |\n";
+  return o.str();
+}
+
+// Where stage 2 goes, per robot: medians over the strokes of each part.
+std::string ProfileSummary(const std::string& robot, const std::vector<Row>& rows) {
+  using P = SolveMetrics::StageTwoProfile;
+  const std::vector<double P::*> fields = {&P::setup, &P::rounds, &P::check, &P::certificate,
+                                           &P::clearance, &P::refit, &P::finish};
+  std::ostringstream o;
+  o << "| " << robot;
+  std::vector<double> total, its;
+  for (const Row& r : rows) {
+    if (!r.error.empty()) continue;
+    total.push_back(r.stage2_ms);
+    its.push_back(r.stage2_iterations);
+  }
+  for (double P::*field : fields) {
+    std::vector<double> v;
+    for (const Row& r : rows) {
+      if (r.error.empty()) v.push_back(r.stage2.*field);
+    }
+    o << " | " << Fmt("%.1f", Median(v));
+  }
+  o << " | " << Fmt("%.1f", Median(total)) << " | " << Fmt("%.0f", Median(its)) << " |\n";
   return o.str();
 }
 
@@ -450,6 +487,10 @@ int Main(int argc, char** argv) {
              "| stage-1 iterations (median) | ≤ 1 refinement round | collision rounds > 0 "
              "| 1 kHz checks | reachable strokes called out of reach |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& urdf : order) summary << Summary(urdf, by_robot[urdf]);
+  summary << "\nWhere stage 2 goes (ms, medians over the strokes; setup is outside the stage-2 figure):\n\n"
+             "| robot | setup (rows) | solver rounds | dense checks | certificate | clearance 1 kHz | stage-1 refits "
+             "| verdict and metrics | stage 2 | stage-2 iterations |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& urdf : order) summary << ProfileSummary(urdf, by_robot[urdf]);
   if (toppra) {
     summary << "\nbeta = 0 against TOPP-RA on a 4000-point grid (jerk limits off, torque limits on):\n\n"
                "| robot | compared | ours / TOPP-RA: median / p95 / worst | ≤ 1.005 | best | passes at 1 kHz |\n"

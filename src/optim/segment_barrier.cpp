@@ -230,7 +230,7 @@ class Solver {
   Eigen::VectorXd d_, pv_, qv_;
 };
 
-double Merit(const Evaluation& e, const Eigen::VectorXd& c, double mu) {
+double Merit(const Evaluation& e, const Eigen::Ref<const Eigen::VectorXd>& c, double mu) {
   if (!e.finite || !(c.size() == 0 || c.minCoeff() > 0.0)) return kInf;
   return e.objective - mu * c.array().log().sum();
 }
@@ -269,7 +269,8 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
   result.y = v0;
   Solver solver(model, objective);
   int m = solver.num_terms();
-  Eigen::VectorXd c, dc, c_trial;
+  Eigen::VectorXd c, dc, c_trial, c_here;
+  std::vector<WindowVector> grads_here;
   model.TermValues(result.y, c);
   Evaluation e, trial_e;
   solver.Evaluate(result.y, e);
@@ -317,22 +318,38 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
     const double alpha_z = Solver::MaxStep(z, dz, 0.995);
     const double merit = Merit(e, c, mu);
     Eigen::VectorXd trial;
-    bool accepted = false;
-    for (int ls = 0; ls < 30; ++ls) {
-      trial = result.y + alpha * dv;
-      solver.Evaluate(trial, trial_e);
-      model.TermValues(trial, c_trial);
-      if (Merit(trial_e, c_trial, mu) <= merit + 1e-8 * std::abs(merit)) {
-        accepted = true;
-        break;
+    // Backtracks from `alpha` until the merit of the first m terms falls
+    // and every active term (new ones too) is positive.
+    const auto search = [&]() {
+      for (int ls = 0; ls < 30; ++ls) {
+        trial = result.y + alpha * dv;
+        solver.Evaluate(trial, trial_e);
+        model.TermValues(trial, c_trial);
+        const bool positive = c_trial.size() == m || c_trial.tail(c_trial.size() - m).minCoeff() > 0.0;
+        if (positive && Merit(trial_e, c_trial.head(m), mu) <= merit + 1e-8 * std::abs(merit)) return true;
+        alpha *= 0.5;
       }
-      alpha *= 0.5;
-    }
-    if (!accepted) break;
+      return false;
+    };
+    if (!search()) break;
     // Terms the model had left out that the new iterate comes near join,
-    // with centred multipliers; if it breaks one, stay and take a new step.
+    // with centred multipliers. If it breaks one, the step is shortened to
+    // keep it (and any it brings in) strictly positive, as the active terms
+    // are; only if that fails does the method stay and take a new step.
     bool violated = false;
-    const int added = model.ScreenTerms(trial, violated);
+    int added = model.ScreenTerms(trial, violated);
+    for (int round = 0; violated && round < 4; ++round) {
+      model.TermValues(result.y, c_here);
+      model.TermGradients(result.y, grads_here);
+      for (int k = m; k < c_here.size(); ++k) {
+        const double rate = grads_here[k].Dot(dv);  // the tangent lies below a convex term
+        if (rate < 0.0) alpha = std::min(alpha, -0.995 * c_here[k] / rate);
+      }
+      if (!search()) break;  // still violated: stay
+      violated = false;
+      model.ScreenTerms(trial, violated);
+    }
+    added = model.num_terms() - m;
     if (added > 0) {
       Eigen::VectorXd z_new(m + added);
       z_new.head(m) = z;

@@ -41,6 +41,16 @@ struct SolveMetrics {
   bool preview = false;
   bool torque_checked = false;
   double geometric_ms = 0.0, timing_ms = 0.0, total_ms = 0.0;
+  /// Where stage 2 went (ms; a solve's collision rounds add to every part).
+  struct StageTwoProfile {
+    double setup = 0.0;        ///< The timing problem's rows (before timing_ms starts).
+    double rounds = 0.0;       ///< The timing solver's rounds.
+    double check = 0.0;        ///< The dense limit checks and refinement.
+    double certificate = 0.0;  ///< The certificate's limit samples (with any uniform slowdown).
+    double clearance = 0.0;    ///< The 1 kHz collision checks.
+    double refit = 0.0;        ///< Stage 1 re-run where that check failed.
+    double finish = 0.0;       ///< The verdict, the binding summary and the metrics.
+  } stage2;
   int geometric_iterations = 0, timing_iterations = 0;
   int timing_refinements = 0;
   int control_points = 0;       ///< Of the path stage 1 fitted (chosen automatically unless set).

@@ -163,15 +163,31 @@ Expected<int> SketchSolver::FitPathOnly(const SolveOptions& options, const Progr
   });
 }
 
+int SketchSolver::TimingSegments(const SolveOptions& options) const {
+  if (options.timing.segments > 0) return options.timing.segments;
+  // The sketch's own pace sets the motion's duration.
+  if (options.timing.tempo == Tempo::kSketch) {
+    return DefaultTimingSegments(param_.duration(), geometric_->path.basis.num_control_points());
+  }
+  const bool torque = options.timing.torque_limits && model_->has_inertials();
+  if (segments_path_ != path_revision_ || segments_torque_ != torque) {
+    segments_ = SketchTimingSegments(model_, geometric_->path, param_.duration(), torque);
+    segments_path_ = path_revision_;
+    segments_torque_ = torque;
+  }
+  return segments_;
+}
+
 Status SketchSolver::PrepareStageTwo(const SolveOptions& options, double pace) {
-  const int segments = options.timing.segments > 0
-                           ? options.timing.segments
-                           : DefaultTimingSegments(param_.duration(), geometric_->path.basis.num_control_points());
+  const int segments = TimingSegments(options);
   TimingOptions timing = options.timing;
+  timing.segments = segments;
   timing.pace = pace;
+  const auto t0 = std::chrono::steady_clock::now();
   auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, segments), timing);
   if (!solver.ok()) return solver.status();
   timing_solver_ = std::move(solver).value();
+  profile_.setup += Ms(t0);
   last_timing_ = std::make_unique<TimingOptions>(options.timing);
   return Status::Ok();
 }
@@ -190,6 +206,7 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
                                     param_.duration(), options.timing.max_duration));
     }
     RestoreDecoupledPath();
+    profile_ = {};
     const bool cached = geometric_ && last_geometric_;
     const bool warm_path = cached && SameGeometryExceptAlpha(*last_geometric_, options.geometric);
     const bool reuse_path = warm_path && last_geometric_->alpha == options.geometric.alpha;
@@ -217,9 +234,11 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
       if (!cleared.ok()) return cleared.status();
       timing = std::move(cleared);
     }
+    const auto tf = std::chrono::steady_clock::now();
     auto finished = Finish(options, *timing, clearance.checked ? &clearance : nullptr);
     if (!finished.ok()) return finished.status();
     SolveResult result = std::move(finished).value();
+    profile_.finish += Ms(tf);
     if (clearance.checked) {
       result.metrics.collision_refinements = collision_refinements;
       result.metrics.stage1_clearance = geometric_->clearance;
@@ -236,6 +255,7 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     SolveMetrics& m = result.metrics;
     m.geometric_ms = geometric_ms;
     m.timing_ms = Ms(tt);
+    m.stage2 = profile_;
     m.total_ms = Ms(t0);
     m.geometric_iterations = geometric_iterations;
     m.geometric_warm = !reuse_path && warm_path;
@@ -261,9 +281,7 @@ Expected<SolveResult> SketchSolver::Preview(const SolveOptions& options, const S
     // A quarter of stage 2's grid: a quarter of the cost, durations within
     // about 1 % of the jerk-free timing on the full grid (planar4 bench).
     constexpr int kCoarsening = 4, kMinSegments = 25;
-    const int segments = timing.segments > 0
-                             ? timing.segments
-                             : DefaultTimingSegments(param_.duration(), geometric_->path.basis.num_control_points());
+    const int segments = TimingSegments(options);
     const auto time_on = [&](int k) -> Expected<TimingResult> {
       timing.segments = k;
       auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, k), timing);
@@ -301,7 +319,13 @@ Expected<SolveResult> SketchSolver::Preview(const SolveOptions& options, const S
 
 Expected<TimingResult> SketchSolver::SolveTiming(const SolveOptions& options, const ProgressCallback& progress,
                                                  const StopToken& stop) {
+  const auto add = [&](const TimingResult& t) {
+    profile_.rounds += t.rounds_ms;
+    profile_.check += t.check_ms;
+    profile_.certificate += t.certificate_ms;
+  };
   auto timing = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
+  if (timing.ok()) add(*timing);
   if (options.timing.tempo != Tempo::kSketch || !timing.ok()) return timing;
   // Starting and stopping at rest (and a profile that cannot follow the
   // sketch's speed exactly) lose time against the sketch: a slightly higher
@@ -317,6 +341,7 @@ Expected<TimingResult> SketchSolver::SolveTiming(const SolveOptions& options, co
     SM_RETURN_IF_ERROR(PrepareStageTwo(options, next));
     auto faster = timing_solver_->Solve(options.timing.beta, options.timing.gamma, progress, stop);
     if (!faster.ok()) return faster.status();
+    add(*faster);
     pace = next;
     timing = std::move(faster);
   }
@@ -331,13 +356,16 @@ Expected<TimingResult> SketchSolver::KeepClearDensely(const SolveOptions& option
   const CollisionWorld& world = *options.geometric.collision;
   for (*rounds = 0;; ++*rounds) {
     std::vector<double> s;
+    const auto tc = std::chrono::steady_clock::now();
     *report = CheckTrajectoryClearance(*model_, world, Trajectory{geometric_->path, timing.scaling}, &s);
+    profile_.clearance += Ms(tc);
     if (report->clear() || *rounds == kCollisionRounds) return timing;
     // Collision points where the check failed, and halfway to their neighbours.
     for (double v : s) extra_collision_points_.push_back(v);
     double ms = 0.0;
     auto iterations = RunStageOne(options, /*warm=*/true, progress, stop, ms);
     if (!iterations.ok()) return iterations.status();
+    profile_.refit += ms;
     SM_RETURN_IF_ERROR(PrepareStageTwo(options, pace_));
     auto retimed = SolveTiming(options, progress, stop);
     if (!retimed.ok()) return retimed.status();

@@ -110,6 +110,11 @@ class SketchSolver {
   Expected<int> RunStageOne(const SolveOptions& options, bool warm, const ProgressCallback& progress,
                             const StopToken& stop, double& ms);
   Status PrepareStageTwo(const SolveOptions& options, double pace);
+  /// Stage 2's segments for the current path (SketchTimingSegments unless set; cached per path).
+  int TimingSegments(const SolveOptions& options) const;
+  mutable int segments_ = 0;
+  mutable uint64_t segments_path_ = ~uint64_t{0};
+  mutable bool segments_torque_ = false;
   // Stage 2; with tempo "sketch", the pace raised (up to kMaxPace) until the
   // duration is the sketch's where the limits allow.
   Expected<TimingResult> SolveTiming(const SolveOptions& options, const ProgressCallback& progress,
@@ -137,6 +142,7 @@ class SketchSolver {
                                           int* rounds, const ProgressCallback& progress, const StopToken& stop);
 
   std::shared_ptr<const RobotModel> model_;
+  SolveMetrics::StageTwoProfile profile_;  ///< Of the solve under way.
   std::vector<MimicTarget> targets_;
   SketchParameterization param_;
   // Cache of the last solve.

@@ -457,10 +457,9 @@ int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screenin
     const double use = t.has_root ? (y > 0.0 ? 1.0 - value * std::sqrt(y) : kInf)
                                   : (t.offset > 0.0 ? 1.0 - value / t.offset : kInf);
     if (use >= usage || !(value > 0.0)) {
-      // Both sides of a jerk limit together (the Ipopt cross-check takes them as one constraint).
-      if (t.pair < 0 && !is_active_[k - 1]) ActivateTerm(static_cast<int>(k) - 1);
+      // One side of a jerk limit: the other is far from binding where this
+      // one is used (the Ipopt cross-check takes either as the limit's polynomial).
       ActivateTerm(static_cast<int>(k));
-      if (t.pair > 0 && !is_active_[k + 1]) ActivateTerm(static_cast<int>(k) + 1);
       if (!(value > 0.0)) ++violated;
       continue;
     }
@@ -529,7 +528,8 @@ bool SmoothTimingRows::JerkPolynomial(int k, VarWindow& window, std::array<doubl
   window = t.window;
   y = t.y;
   l = t.a;
-  first = t.pair > 0;
+  // The limit's representative: its first side, or the second while the first is inactive.
+  first = t.pair > 0 || !is_active_[active_[k] - 1];
   return true;
 }
 

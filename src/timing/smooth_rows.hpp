@@ -40,6 +40,7 @@ class SmoothTimingRows : public SegmentTimeModel {
   /// hello: 0.6 takes 56 iterations where 0.9 took 63-90).
   static constexpr double kScreenUsage = 0.6;
 
+
   /// Points at the middle and end of every segment (and the jerk alone at
   /// the start of each and on both sides of every knot of the path). t_ref > 0 is the time unit. Fails (kInfeasible)
   /// where the robot cannot hold the path at rest, (kInvalidInput) for
@@ -97,6 +98,7 @@ class SmoothTimingRows : public SegmentTimeModel {
                       bool& first) const;
   /// Activates the terms an iterate uses at least 90 % of (or breaks).
   int ScreenTerms(const Eigen::VectorXd& v, bool& violated) override;
+
 
   /// The partial derivative, with v held, of sum_k w_k c_k(v) over the
   /// active terms (w: one weight per active term in activation order, e.g. a

@@ -31,6 +31,21 @@ int DefaultTimingSegments(double sketch_duration, int num_control_points) {
   return static_cast<int>(std::clamp(std::max(by_time, by_path), 100.0, 1000.0));
 }
 
+int SketchTimingSegments(std::shared_ptr<const RobotModel> model, const JointPath& path, double sketch_duration,
+                         bool torque) {
+  const int ncp = path.basis.num_control_points();
+  const int by_sketch = DefaultTimingSegments(sketch_duration, ncp), by_path = DefaultTimingSegments(0.0, ncp);
+  if (by_sketch <= by_path || !model || path.nq() != model->nq()) return by_sketch;
+  auto rows = TimingRows::Create(std::move(model), path, by_path, sketch_duration, torque);
+  if (!rows.ok()) return by_sketch;
+  Reachability reach(*rows);
+  const Eigen::VectorXd fastest = reach.TimeOptimal();
+  if (fastest.size() == 0 || !fastest.allFinite() || !(fastest.minCoeff() > 0.0)) return by_sketch;
+  const double duration = ScalingFromScaledSpeeds(fastest, rows->t_ref()).duration();
+  if (!(duration > 0.0) || !std::isfinite(duration)) return by_sketch;
+  return DefaultTimingSegments(std::min(sketch_duration, 2.0 * duration), ncp);
+}
+
 double RelativeTemporalError(const TimeScaling& scaling, const std::vector<double>& normalized) {
   const int m = static_cast<int>(normalized.size());
   if (m < 2 || scaling.empty()) return 0.0;
@@ -315,8 +330,11 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
     FeasibilityReport report;  // the last round's
     for (int round = 0;; ++round) {
       settings.round = round;
+      auto tr = std::chrono::steady_clock::now();
       auto solved = d.SolveRound(settings, progress, stop);
       if (!solved.ok()) return solved.status();
+      result.rounds_ms += Ms(tr);
+      tr = std::chrono::steady_clock::now();
       result.iterations += solved->iterations;
       ++result.solves;
       result.status = solved->status;
@@ -332,14 +350,17 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
                                 StrFormat("round %d: worst limit ratio %.6f, %zu samples over a limit", round,
                                           result.ratios.Max(), report.violations.size())});
       }
-      if ((result.feasible && report.violations.empty()) || round >= d.options.max_refinements) break;
-      auto added = d.Refine(report);
+      const bool done = (result.feasible && report.violations.empty()) || round >= d.options.max_refinements;
+      auto added = done ? Expected<int>(0) : d.Refine(report);
+      result.check_ms += Ms(tr);
       if (!added.ok()) return added.status();
-      if (*added == 0) break;  // nothing new to add
+      if (*added == 0) break;  // done, or nothing new to add
       result.refinements += *added;
     }
+    const auto tc = std::chrono::steady_clock::now();
     SM_RETURN_IF_ERROR(d.Verdict(report, result));
     if (d.options.uniform_slowdown) SM_RETURN_IF_ERROR(d.UniformSlowdown(result, stop));
+    result.certificate_ms = Ms(tc);
     result.constraints = d.smooth ? d.smooth->num_terms() : static_cast<int>(d.rows.rows().size());
     if (d.smooth) {
       result.jerk_limited = true;

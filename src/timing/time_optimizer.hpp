@@ -125,6 +125,9 @@ struct TimingResult {
   int solves = 0;
   double solve_ms = 0.0;           ///< All solves and dense checks.
   double setup_ms = 0.0;           ///< Path dynamics precomputation.
+  /// Where solve_ms went: the rounds' solvers, the dense checks (with
+  /// refinement), and the verdict's certificate samples (with any slowdown).
+  double rounds_ms = 0.0, check_ms = 0.0, certificate_ms = 0.0;
   TimingStatus status = TimingStatus::kConverged;  ///< How the last round's solve ended.
   int constraints = 0;             ///< Limit rows (terms when jerk-limited) in the final problem.
   bool jerk_limited = false;       ///< The scaling is smooth and holds the jerk limits.
@@ -173,6 +176,17 @@ class TimingSolver {
 
 /// Number of segments picked when TimingOptions::segments is 0.
 int DefaultTimingSegments(double sketch_duration, int num_control_points);
+
+/// The segments for timing `path` against a sketch of `sketch_duration` s:
+/// DefaultTimingSegments with the sketch's duration capped at twice the
+/// path's jerk-free time-optimal duration (reachability on the path's own
+/// grid, 12 segments per control point): a robot much faster than the
+/// sketch moves for a fraction of its time, and the segments per second of
+/// its own motion are what the grid must resolve (the results of the bench
+/// strokes take 1.06-1.8 times that duration). Falls back to
+/// DefaultTimingSegments where the path cannot be timed on that grid.
+int SketchTimingSegments(std::shared_ptr<const RobotModel> model, const JointPath& path, double sketch_duration,
+                         bool torque);
 
 /// Relative temporal deviation (eq. 4) of a scaling against sketch times
 /// t_x(s) / T_f given at `samples` uniform parameters: the integral over s of

@@ -40,10 +40,54 @@ TEST(SketchSolver, FullSolveIsFeasibleAndFollowsTheSketch) {
   EXPECT_GT(m.duration, 3.0) << "planar4 cannot draw this stroke as fast as it was sketched";
   EXPECT_GT(m.geometric_iterations, 0);
   EXPECT_GE(m.total_ms, m.geometric_ms);
+  // Where stage 2 went: its parts are measured, and all but the setup lie within it.
+  const SolveMetrics::StageTwoProfile& p = m.stage2;
+  EXPECT_GT(p.setup, 0.0);
+  EXPECT_GT(p.rounds, 0.0);
+  EXPECT_GT(p.check, 0.0);
+  EXPECT_GT(p.certificate, 0.0);
+  EXPECT_EQ(p.clearance, 0.0) << "no collision world";
+  EXPECT_EQ(p.refit, 0.0);
+  EXPECT_LE(p.rounds + p.check + p.certificate + p.clearance + p.refit + p.finish, m.timing_ms * (1.0 + 1e-9));
   // The trajectory ends where the path ends, at rest.
   const TrajectoryPoint end = result->trajectory.At(result->trajectory.duration());
   EXPECT_LT(end.qd.norm(), 1e-9);
   EXPECT_LT((end.q - result->trajectory.path.Position(1.0)).norm(), 1e-9);
+}
+
+// A sketch drawn ten times slower than the robot can move: its 30 s would
+// ask for 1000 segments, the robot's own motion of a few seconds needs a
+// fifth of them. The coarser grid keeps at least 40 segments per second of
+// the motion and loses little against the sketch's grid.
+TEST(SketchSolver, ASlowSketchOfAFastMotionIsTimedOnTheMotionsGrid) {
+  auto ex = testing::Planar4Loops();
+  Sketch slow = ex.sketch;
+  for (double& t : slow.t) t *= 10.0;
+  auto solver = SketchSolver::Create(ex.model, {MimicTarget{ex.targets[0].point, slow, 1.0}});
+  ASSERT_TRUE(solver.ok()) << solver.status().message();
+  auto result = (*solver)->Solve(Options(1e-8, 1.0, 0.01));
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  ASSERT_TRUE(result->metrics.feasible);
+  const JointPath& path = result->trajectory.path;
+  const int by_sketch = DefaultTimingSegments(slow.duration(), 16);
+  const int k = SketchTimingSegments(ex.model, path, slow.duration(), true);
+  EXPECT_EQ(by_sketch, 1000);
+  EXPECT_LT(k, by_sketch / 2);
+  EXPECT_GE(k, DefaultTimingSegments(0.0, 16));
+  EXPECT_GE(k, 40.0 * result->metrics.duration) << "segments per second of the motion";
+  // On the sketch's own grid: about the same motion.
+  SolveOptions fine = Options(1e-8, 1.0, 0.01);
+  fine.timing.segments = by_sketch;
+  auto reference = SketchSolver::Create(ex.model, {MimicTarget{ex.targets[0].point, slow, 1.0}});
+  ASSERT_TRUE(reference.ok());
+  auto fine_result = (*reference)->Solve(fine);
+  ASSERT_TRUE(fine_result.ok()) << fine_result.status().message();
+  EXPECT_TRUE(fine_result->metrics.feasible);
+  EXPECT_NEAR(result->metrics.duration, fine_result->metrics.duration, 0.01 * fine_result->metrics.duration);
+  EXPECT_NEAR(result->metrics.objective, fine_result->metrics.objective, 0.02 * fine_result->metrics.objective);
+  // A sketch the robot is slower than keeps the sketch's rule.
+  EXPECT_EQ(SketchTimingSegments(ex.model, path, ex.sketch.duration(), true),
+            DefaultTimingSegments(ex.sketch.duration(), 16));
 }
 
 TEST(SketchSolver, RetuningBetaReusesTheGeometricStage) {

@@ -163,6 +163,49 @@ TEST(SmoothRows, JerkTermsHoldExactlyWhereTheJerkDoes) {
   EXPECT_LT(smallest_jerk_term, 1e-9 * std::sqrt(1.0 / scaled.minCoeff()));
 }
 
+// Screening activates the side of a jerk limit that is used, not its
+// other side (far from binding there); the Ipopt cross-check then takes the
+// lone side as the limit's polynomial.
+TEST(SmoothRows, ScreeningActivatesTheUsedSideOfAJerkLimitAlone) {
+  auto rows = SmoothTimingRows::Create(Planar().model, Planar().path, 10, 2.0, true);
+  ASSERT_TRUE(rows.ok()) << rows.status().message();
+  const Eigen::VectorXd v = RandomV(rows->num_variables(), 4);
+  const int before = rows->num_terms();
+  rows->Activate(v, 0.0);  // every term used at all
+  Eigen::VectorXd values;
+  rows->TermValues(v, values);
+  int jerk = 0, representatives = 0;
+  for (int k = before; k < rows->num_terms(); ++k) {
+    VarWindow w;
+    std::array<double, 3> y{}, l{};
+    bool first = false;
+    if (!rows->JerkPolynomial(k, w, y, l, first)) continue;
+    ++jerk;
+    representatives += first;
+    // Its use sqrt(y) L is >= 0: the side that is used.
+    double yv = 0.0, lv = 0.0;
+    for (int j = 0; j < w.count; ++j) {
+      yv += y[j] * v[w.first + j];
+      lv += l[j] * v[w.first + j];
+    }
+    EXPECT_GE(-lv * std::sqrt(yv), -1e-12) << "term " << k;
+  }
+  EXPECT_GT(jerk, 0);
+  EXPECT_EQ(representatives, jerk) << "each active side stands for its limit alone";
+  // Every side activated: both sides of each limit, one representative per limit.
+  rows->ActivateAll();
+  representatives = jerk = 0;
+  for (int k = 0; k < rows->num_terms(); ++k) {
+    VarWindow w;
+    std::array<double, 3> y{}, l{};
+    bool first = false;
+    if (!rows->JerkPolynomial(k, w, y, l, first)) continue;
+    ++jerk;
+    representatives += first;
+  }
+  EXPECT_EQ(2 * representatives, jerk);
+}
+
 TEST(SmoothRows, BandedNewtonSolveMatchesADenseOne) {
   const SmoothTimingRows rows = MakeRows(11);
   const int n = rows.num_variables(), k = rows.num_segments();
