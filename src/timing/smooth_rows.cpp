@@ -404,7 +404,12 @@ void SmoothTimingRows::AddTerm(const Term& t) {
   }
   terms_.push_back(t);
   is_active_.push_back(0);
-  if (t.always) ActivateTerm(static_cast<int>(terms_.size()) - 1);
+  const int k = static_cast<int>(terms_.size()) - 1;
+  if (t.always) {
+    ActivateTerm(k);
+  } else {
+    inactive_.push_back({0.0, k, static_cast<short>(t.window.first), static_cast<short>(t.window.count)});
+  }
 }
 
 void SmoothTimingRows::ActivateTerm(int k) {
@@ -414,10 +419,10 @@ void SmoothTimingRows::ActivateTerm(int k) {
 }
 
 void SmoothTimingRows::ActivateAll() {
-  is_active_.resize(terms_.size(), 0);
   for (size_t k = 0; k < terms_.size(); ++k) {
     if (!is_active_[k]) ActivateTerm(static_cast<int>(k));
   }
+  inactive_.clear();
 }
 
 int SmoothTimingRows::ScreenTerms(const Eigen::VectorXd& v, bool& violated) {
@@ -431,15 +436,13 @@ int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* adde
   return Scan(v, usage, usage >= kScreenUsage, added);
 }
 
-double SmoothTimingRows::WindowMoved(const VarWindow& w) const {
+double SmoothTimingRows::WindowMoved(int first, int count) const {
   double sum = 0.0;
-  for (int j = 0; j < w.count; ++j) sum += moved_[w.first + j];
+  for (int j = 0; j < count; ++j) sum += moved_[first + j];
   return sum;
 }
 
 int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added) {
-  is_active_.resize(terms_.size(), 0);
-  recheck_at_.resize(terms_.size(), 0.0);
   if (last_screened_.size() == v.size()) {
     moved_ += (v - last_screened_).cwiseAbs();
   } else {
@@ -448,41 +451,57 @@ int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screenin
   last_screened_ = v;
   int violated = 0;
   const size_t before = active_.size();
-  for (size_t k = 0; k < terms_.size(); ++k) {
-    if (is_active_[k] || (screening && WindowMoved(terms_[k].window) < recheck_at_[k])) continue;
-    const Term& t = terms_[k];
-    double y = 0.0;
-    const double value = Value(t, v, &y);
-    // Use of the limit: the jerk ratio sqrt(y) L, or the share of the slack at rest.
-    const double use = t.has_root ? (y > 0.0 ? 1.0 - value * std::sqrt(y) : kInf)
-                                  : (t.offset > 0.0 ? 1.0 - value / t.offset : kInf);
+  // The records stay in the terms' order (read in sequence); activated ones are dropped.
+  size_t kept = 0;
+  for (size_t r = 0; r < inactive_.size(); ++r) {
+    Inactive rec = inactive_[r];
+    const double moved = WindowMoved(rec.first, rec.count);
+    if (screening && moved < rec.recheck_at) {
+      inactive_[kept++] = rec;
+      continue;
+    }
+    const Term& t = terms_[rec.term];
+    double c = t.offset, y = 0.0;
+    for (int j = 0; j < t.window.count; ++j) {
+      c += t.a[j] * v[t.window.first + j];
+      y += t.y[j] * v[t.window.first + j];
+    }
+    // Value and use of the limit: the jerk ratio sqrt(y) L = -c sqrt(y)
+    // (c = offset + a.v without its root), or the share of the slack at rest.
+    const bool root_ok = t.has_root && y > 0.0;
+    const double root = root_ok ? std::sqrt(y) : 0.0, inv_root = root_ok ? 1.0 / root : 0.0;
+    const double value = !t.has_root ? c : (root_ok ? c + inv_root : -kInf);
+    const double use = t.has_root ? (root_ok ? -c * root : kInf) : (t.offset > 0.0 ? 1.0 - c / t.offset : kInf);
     if (use >= usage || !(value > 0.0)) {
       // One side of a jerk limit: the other is far from binding where this
       // one is used (the Ipopt cross-check takes either as the limit's polynomial).
-      ActivateTerm(static_cast<int>(k));
+      ActivateTerm(rec.term);
       if (!(value > 0.0)) ++violated;
       continue;
     }
-    // How far (summed parameter changes over its window) v can move before the term could
-    // reach kScreenUsage: affine terms change by at most |a|_1 per unit; a
-    // jerk term c = offset + a.v + 1/sqrt(y) is convex (above its tangent),
-    // and with y kept above y0 / 2 its use stays below kScreenUsage while
-    // (c0 - |grad|_1 d) sqrt(y0 / 2) > 1 - kScreenUsage.
-    double a1 = 0.0, y1 = 0.0, g1 = 0.0;
-    const double slope = t.has_root && y > 0.0 ? -0.5 / (y * std::sqrt(y)) : 0.0;
+    // How far (summed parameter changes over its window, d >= |dv|_1) v can
+    // move before the term could reach kScreenUsage: an affine term changes
+    // by at most |a|_inf d; a jerk term c = offset + a.v + 1/sqrt(y) is
+    // convex (above its tangent), and with y kept above y0 / 2 its use stays
+    // below kScreenUsage while (c0 - |grad|_inf d) sqrt(y0 / 2) > 1 - kScreenUsage.
+    double a_inf = 0.0, y_inf = 0.0, g_inf = 0.0;
+    const double slope = root_ok ? -0.5 * inv_root * inv_root * inv_root : 0.0;
     for (int j = 0; j < t.window.count; ++j) {
-      a1 += std::abs(t.a[j]);
-      y1 += std::abs(t.y[j]);
-      g1 += std::abs(t.a[j] + slope * t.y[j]);
+      a_inf = std::max(a_inf, std::abs(t.a[j]));
+      y_inf = std::max(y_inf, std::abs(t.y[j]));
+      g_inf = std::max(g_inf, std::abs(t.a[j] + slope * t.y[j]));
     }
     double reach = 0.0;
     if (!t.has_root) {
-      reach = a1 > 0.0 ? (value - (1.0 - kScreenUsage) * t.offset) / a1 : kInf;
-    } else if (y > 0.0 && g1 > 0.0) {
-      reach = std::min(y1 > 0.0 ? 0.5 * y / y1 : kInf, (value - (1.0 - kScreenUsage) / std::sqrt(0.5 * y)) / g1);
+      reach = a_inf > 0.0 ? (value - (1.0 - kScreenUsage) * t.offset) / a_inf : kInf;
+    } else if (root_ok && g_inf > 0.0) {
+      reach = std::min(y_inf > 0.0 ? 0.5 * y / y_inf : kInf,
+                       (value - (1.0 - kScreenUsage) * std::sqrt(2.0) * inv_root) / g_inf);
     }
-    recheck_at_[k] = reach > 0.0 ? WindowMoved(t.window) + reach : 0.0;
+    rec.recheck_at = reach > 0.0 ? moved + reach : 0.0;
+    inactive_[kept++] = rec;
   }
+  inactive_.resize(kept);
   if (added) *added = static_cast<int>(active_.size() - before);
   return violated;
 }

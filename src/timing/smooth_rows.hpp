@@ -183,11 +183,18 @@ class SmoothTimingRows : public SegmentTimeModel {
   std::vector<char> is_active_;
   // Screening skips what cannot have come near: moved_ sums each parameter's
   // changes between scanned iterates, and an inactive term needs no look
-  // while the sum of moved_ over its window stays below its recheck_at_
+  // while the sum of moved_ over its window stays below its recheck_at
   // (that sum at its last look plus its distance from activation there).
-  std::vector<double> recheck_at_;
+  // The inactive terms' records are kept apart and compact, so that a scan
+  // streams 16 bytes per term rather than the terms themselves.
+  struct Inactive {
+    double recheck_at = 0.0;
+    int term = 0;
+    short first = 0, count = 0;
+  };
+  std::vector<Inactive> inactive_;
   Eigen::VectorXd last_screened_, moved_;
-  double WindowMoved(const VarWindow& w) const;
+  double WindowMoved(int first, int count) const;
   int Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added);
   std::map<std::pair<int, long>, bool> point_keys_;  // (segment, lambda * 1e9) -> jerk only
 };
