@@ -340,6 +340,7 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
   }
   solver.Evaluate(result.y, e);
   const Eigen::VectorXd none;
+  const double grad_ref = std::max(e.grad.size() ? e.grad.cwiseAbs().maxCoeff() : 0.0, 1e-300);
   int it = 0, stalled = 0;
   for (; it < options.max_iterations; ++it) {
     if (stop.stop_requested()) {
@@ -347,7 +348,11 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
       return result;
     }
     const double mu_avg = c.dot(z) / m;
-    const double grad_scale = std::max(1.0, e.grad.cwiseAbs().maxCoeff());
+    // Relative to the objective's own gradient (the first one's, or this one's
+    // if larger): the objective is scaled by the sketch's duration, and a
+    // long sketch of a fast motion has gradients of 1e-4 or less, where an
+    // absolute tolerance called a point 4x off the optimum converged.
+    const double grad_scale = std::max(grad_ref, e.grad.cwiseAbs().maxCoeff());
     const auto [dual0, compl0] = solver.Errors(c, z, e, 0.0);
     if (progress) progress(ProgressReport{SolveStage::kTiming, it, e.objective, 0.0, {}});
     // Converged: complementarity closed and either the optimality conditions

@@ -230,7 +230,7 @@ class Solver {
   Eigen::VectorXd d_, pv_, qv_;
 };
 
-double Merit(const Evaluation& e, const Eigen::Ref<const Eigen::VectorXd>& c, double mu) {
+double Merit(const Evaluation& e, const Eigen::VectorXd& c, double mu) {
   if (!e.finite || !(c.size() == 0 || c.minCoeff() > 0.0)) return kInf;
   return e.objective - mu * c.array().log().sum();
 }
@@ -269,8 +269,7 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
   result.y = v0;
   Solver solver(model, objective);
   int m = solver.num_terms();
-  Eigen::VectorXd c, dc, c_trial, c_here;
-  std::vector<WindowVector> grads_here;
+  Eigen::VectorXd c, dc, c_trial;
   model.TermValues(result.y, c);
   Evaluation e, trial_e;
   solver.Evaluate(result.y, e);
@@ -284,6 +283,7 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
     z[k] = (z0 && z0->size() == m && std::isfinite((*z0)[k])) ? std::clamp((*z0)[k], 1e-3 * centred, 1e3 * centred) : centred;
   }
   const Eigen::VectorXd none;
+  const double grad_ref = std::max(e.grad.size() ? e.grad.cwiseAbs().maxCoeff() : 0.0, 1e-300);
   int it = 0, stalled = 0;
   for (; it < options.max_iterations; ++it) {
     if (stop.stop_requested()) {
@@ -291,7 +291,11 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
       return result;
     }
     const double mu_avg = m > 0 ? c.dot(z) / m : 0.0;
-    const double grad_scale = std::max(1.0, e.grad.cwiseAbs().maxCoeff());
+    // Relative to the objective's own gradient (the first one's, or this one's
+    // if larger): the objective is scaled by the sketch's duration, and a
+    // long sketch of a fast motion has gradients of 1e-4 or less, where an
+    // absolute tolerance called a point 4x off the optimum converged.
+    const double grad_scale = std::max(grad_ref, e.grad.cwiseAbs().maxCoeff());
     const double dual0 = solver.DualError(z, grads, e);
     if (progress) progress(ProgressReport{SolveStage::kTiming, it, e.objective, 0.0, {}});
     if (mu_avg <= options.mu_final && (dual0 <= 1e-7 * grad_scale || stalled >= 3)) {
@@ -318,38 +322,22 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
     const double alpha_z = Solver::MaxStep(z, dz, 0.995);
     const double merit = Merit(e, c, mu);
     Eigen::VectorXd trial;
-    // Backtracks from `alpha` until the merit of the first m terms falls
-    // and every active term (new ones too) is positive.
-    const auto search = [&]() {
-      for (int ls = 0; ls < 30; ++ls) {
-        trial = result.y + alpha * dv;
-        solver.Evaluate(trial, trial_e);
-        model.TermValues(trial, c_trial);
-        const bool positive = c_trial.size() == m || c_trial.tail(c_trial.size() - m).minCoeff() > 0.0;
-        if (positive && Merit(trial_e, c_trial.head(m), mu) <= merit + 1e-8 * std::abs(merit)) return true;
-        alpha *= 0.5;
+    bool accepted = false;
+    for (int ls = 0; ls < 30; ++ls) {
+      trial = result.y + alpha * dv;
+      solver.Evaluate(trial, trial_e);
+      model.TermValues(trial, c_trial);
+      if (Merit(trial_e, c_trial, mu) <= merit + 1e-8 * std::abs(merit)) {
+        accepted = true;
+        break;
       }
-      return false;
-    };
-    if (!search()) break;
-    // Terms the model had left out that the new iterate comes near join,
-    // with centred multipliers. If it breaks one, the step is shortened to
-    // keep it (and any it brings in) strictly positive, as the active terms
-    // are; only if that fails does the method stay and take a new step.
-    bool violated = false;
-    int added = model.ScreenTerms(trial, violated);
-    for (int round = 0; violated && round < 4; ++round) {
-      model.TermValues(result.y, c_here);
-      model.TermGradients(result.y, grads_here);
-      for (int k = m; k < c_here.size(); ++k) {
-        const double rate = grads_here[k].Dot(dv);  // the tangent lies below a convex term
-        if (rate < 0.0) alpha = std::min(alpha, -0.995 * c_here[k] / rate);
-      }
-      if (!search()) break;  // still violated: stay
-      violated = false;
-      model.ScreenTerms(trial, violated);
+      alpha *= 0.5;
     }
-    added = model.num_terms() - m;
+    if (!accepted) break;
+    // Terms the model had left out that the new iterate comes near join,
+    // with centred multipliers; if it breaks one, stay and take a new step.
+    bool violated = false;
+    const int added = model.ScreenTerms(trial, violated);
     if (added > 0) {
       Eigen::VectorXd z_new(m + added);
       z_new.head(m) = z;

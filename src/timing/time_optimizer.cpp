@@ -43,7 +43,11 @@ int SketchTimingSegments(std::shared_ptr<const RobotModel> model, const JointPat
   if (fastest.size() == 0 || !fastest.allFinite() || !(fastest.minCoeff() > 0.0)) return by_sketch;
   const double duration = ScalingFromScaledSpeeds(fastest, rows->t_ref()).duration();
   if (!(duration > 0.0) || !std::isfinite(duration)) return by_sketch;
-  return DefaultTimingSegments(std::min(sketch_duration, 2.0 * duration), ncp);
+  // Half the sketch's own density stays: the relative timing is the
+  // sketch's, and fewer nodes than that lost up to 7 % of the objective on
+  // the TX90L's long bench strokes.
+  return std::max(DefaultTimingSegments(std::min(sketch_duration, 2.0 * duration), ncp),
+                  DefaultTimingSegments(0.5 * sketch_duration, ncp));
 }
 
 double RelativeTemporalError(const TimeScaling& scaling, const std::vector<double>& normalized) {

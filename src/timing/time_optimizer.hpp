@@ -180,11 +180,12 @@ int DefaultTimingSegments(double sketch_duration, int num_control_points);
 /// The segments for timing `path` against a sketch of `sketch_duration` s:
 /// DefaultTimingSegments with the sketch's duration capped at twice the
 /// path's jerk-free time-optimal duration (reachability on the path's own
-/// grid, 12 segments per control point): a robot much faster than the
-/// sketch moves for a fraction of its time, and the segments per second of
-/// its own motion are what the grid must resolve (the results of the bench
-/// strokes take 1.06-1.8 times that duration). Falls back to
-/// DefaultTimingSegments where the path cannot be timed on that grid.
+/// grid, 12 segments per control point), but never below half the sketch's
+/// density: a robot much faster than the sketch moves for a fraction of its
+/// time (the results of the bench strokes take 1.06-1.8 times that
+/// duration), while the sketch's relative timing still asks for nodes.
+/// Never more than DefaultTimingSegments; falls back to it where the path
+/// cannot be timed on that grid.
 int SketchTimingSegments(std::shared_ptr<const RobotModel> model, const JointPath& path, double sketch_duration,
                          bool torque);
 

@@ -10,6 +10,7 @@
 
 #include "optim/segment_barrier.hpp"
 #include "support/test_support.hpp"
+#include "timing/smooth_strategy.hpp"
 #include "timing/time_scaling.hpp"
 
 namespace sketchmimic {
@@ -247,6 +248,32 @@ TEST(SmoothRows, BandedNewtonSolveMatchesADenseOne) {
     const double fd = (SegmentObjectiveValue(rows, objective, vp) - SegmentObjectiveValue(rows, objective, vm)) / (2 * e);
     EXPECT_NEAR(check.grad[i], fd, 1e-6 * (1 + std::abs(fd))) << "var " << i;
   }
+}
+
+// The interior point's convergence is relative to the objective's own
+// scale: stage 2 divides it by the sketch's duration, and a long sketch of a
+// fast motion has gradients of 1e-4 or less, where an absolute tolerance
+// called a point 4x off the optimum converged (a G1 bench stroke). The same
+// problem scaled by 1e-5 has the same minimizer.
+TEST(SmoothRows, TheInteriorPointConvergesAtAnyScaleOfTheObjective) {
+  SmoothTimingRows rows = MakeRows(40);
+  auto start = ShrinkToInterior(rows, RandomV(rows.num_variables(), 8) * 0.01);
+  ASSERT_TRUE(start.ok()) << start.status().message();
+  BarrierOptions options;
+  const auto solve = [&](double scale) {
+    SegmentObjective objective;
+    objective.h = 1.0 / 40;
+    objective.gamma = scale;
+    return SolveSegmentBarrier(rows, objective, *start, options, {}, {});
+  };
+  const BarrierResult unit = solve(1.0), tiny = solve(1e-5);
+  ASSERT_EQ(unit.status, BarrierStatus::kConverged);
+  ASSERT_EQ(tiny.status, BarrierStatus::kConverged);
+  SegmentObjective objective;
+  objective.h = 1.0 / 40;
+  const double f_unit = SegmentObjectiveValue(rows, objective, unit.y);
+  const double f_tiny = SegmentObjectiveValue(rows, objective, tiny.y);
+  EXPECT_NEAR(f_tiny, f_unit, 1e-4 * f_unit) << "the duration each reached, in the same units";
 }
 
 TEST(SmoothRows, TimeOptimalWithoutBetaSolvesTheBandedSystemDirectly) {
