@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
+#include "core/parallel.hpp"
 #include "robot/kinematics.hpp"
 
 namespace sketchmimic {
@@ -57,22 +59,19 @@ std::vector<Eigen::VectorXd> PairReaches(const RobotModel& model, const Collisio
   return out;
 }
 
-ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& world,
-                               const std::vector<Eigen::VectorXd>& q, const std::vector<double>& times,
-                               double tolerance) {
+namespace {
+
+// CheckClearance over samples [begin, end): a report of its own, with the
+// bounds carried from sample to sample within the range only.
+ClearanceReport CheckRange(const RobotModel& model, const CollisionWorld& world,
+                           const std::vector<Eigen::VectorXd>& pair_reach, const std::vector<Eigen::VectorXd>& q,
+                           const std::vector<double>& times, double limit, int begin, int end, RobotData& data,
+                           PosedShapes& poses) {
   ClearanceReport report;
-  report.checked = !world.empty();
-  report.margin = world.options().margin;
-  report.samples = static_cast<int>(q.size());
-  if (world.empty() || q.empty()) return report;
-  const std::vector<Eigen::VectorXd> pair_reach = PairReaches(model, world);
   const int num_pairs = static_cast<int>(world.pairs().size());
   std::vector<double> lower(num_pairs, -std::numeric_limits<double>::infinity());  // distance lower bounds
-  RobotData data(model);
-  PosedShapes poses;
-  const double limit = report.margin - tolerance;
-  for (size_t k = 0; k < q.size(); ++k) {
-    if (k > 0) LowerByMotion(pair_reach, q[k - 1], q[k], lower);
+  for (int k = begin; k < end; ++k) {
+    if (k > begin) LowerByMotion(pair_reach, q[k - 1], q[k], lower);
     if (!ForwardKinematics(model, data, q[k]).ok()) continue;
     world.ShapePoses(model, data, &poses);
     bool violated = false;
@@ -91,12 +90,55 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
       if (d.distance < limit) violated = true;
       if (d.distance < report.min_distance) {
         report.min_distance = d.distance;
-        report.min_sample = static_cast<int>(k);
-        report.min_time = k < times.size() ? times[k] : 0.0;
+        report.min_sample = k;
+        report.min_time = static_cast<size_t>(k) < times.size() ? times[k] : 0.0;
         report.min_pair = world.PairName(p);
       }
     }
-    if (violated) report.violations.push_back(static_cast<int>(k));
+    if (violated) report.violations.push_back(k);
+  }
+  return report;
+}
+
+}  // namespace
+
+ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& world,
+                               const std::vector<Eigen::VectorXd>& q, const std::vector<double>& times,
+                               double tolerance) {
+  ClearanceReport report;
+  report.checked = !world.empty();
+  report.margin = world.options().margin;
+  report.samples = static_cast<int>(q.size());
+  if (world.empty() || q.empty()) return report;
+  const std::vector<Eigen::VectorXd> pair_reach = PairReaches(model, world);
+  const double limit = report.margin - tolerance;
+  // Ranges of samples checked independently, on the solver's threads: each
+  // finds the minimum of its own samples exactly (a bound never hides a
+  // pair that could be below the range's minimum so far), so the merged
+  // minimum, its sample (the first of equals) and the violations are those
+  // of one pass in order; only the count of distance queries differs.
+  constexpr int kRange = 250;
+  const int n = static_cast<int>(q.size()), ranges = (n + kRange - 1) / kRange;
+  const int slots = ParallelSlots(ranges, 1);
+  std::vector<std::unique_ptr<RobotData>> data;
+  std::vector<PosedShapes> poses(static_cast<size_t>(slots));
+  for (int i = 0; i < slots; ++i) data.push_back(std::make_unique<RobotData>(model));
+  std::vector<ClearanceReport> parts(static_cast<size_t>(ranges));
+  ParallelFor(ranges, slots, [&](int first, int last, int slot) {
+    for (int r = first; r < last; ++r) {
+      parts[r] = CheckRange(model, world, pair_reach, q, times, limit, r * kRange, std::min(n, (r + 1) * kRange),
+                            *data[slot], poses[slot]);
+    }
+  });
+  for (ClearanceReport& part : parts) {
+    report.distance_queries += part.distance_queries;
+    report.violations.insert(report.violations.end(), part.violations.begin(), part.violations.end());
+    if (part.min_distance < report.min_distance) {
+      report.min_distance = part.min_distance;
+      report.min_sample = part.min_sample;
+      report.min_time = part.min_time;
+      report.min_pair = std::move(part.min_pair);
+    }
   }
   return report;
 }

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 
+#include "core/parallel.hpp"
 #include "core/text.hpp"
 #include "robot/dynamics.hpp"
 
@@ -100,7 +102,6 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
 FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& trajectory, double rate_hz,
                                   bool check_torque, double record_threshold) {
   FeasibilityReport report;
-  RobotData data(model);
   const double duration = trajectory.duration();
   const TimeScaling& sc = trajectory.scaling;
   const bool jerk = model.has_jerk_limits() && sc.smooth();
@@ -108,30 +109,59 @@ FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& tra
     report.ratios.jerk = std::numeric_limits<double>::infinity();  // the acceleration jumps at the nodes
     report.ratios.jerk_time = sc.segments() > 1 ? sc.node_times()[1] : 0.0;
   }
-  TrajectoryPoint p;
-  PathDerivatives work;
-  const auto visit = [&](const PathState& state, double t) {
-    trajectory.EvaluateInto(state, t, p, work, jerk);
-    const LimitRatios r = EvaluateLimits(model, data, p.q, p.qd, p.qdd, check_torque, t, nullptr,
-                                         jerk ? &p.qddd : nullptr);
-    report.ratios.Merge(r);
-    ++report.samples;
-    if (r.Max() > 1.0 + record_threshold) {
-      report.violations.push_back(state);
-      report.violation_ratios.push_back(r.Max());
-    }
-  };
   if (!(duration > 0.0) || !std::isfinite(duration)) return report;
+  // The samples in order: every 1/rate_hz s and the end, then each segment
+  // boundary from both sides (sdd, or a smooth scaling's sddd, jumps there).
   const int steps = static_cast<int>(std::ceil(duration * rate_hz));
-  for (int k = 0; k <= steps; ++k) {
-    const double t = std::min(duration, k / rate_hz);
-    visit(trajectory.scaling.AtTime(t), t);
-  }
-  // Segment boundaries from both sides (sdd, or a smooth scaling's sddd, jumps there).
   const std::vector<double>& tn = sc.node_times();
-  for (int i = 1; i < sc.segments(); ++i) {
-    visit(sc.AtSegment(i, 1.0), tn[i]);
-    visit(sc.AtSegment(i + 1, 0.0), tn[i]);
+  const int count = steps + 1 + 2 * std::max(0, sc.segments() - 1);
+  const auto sample = [&](int i, double& t) {
+    if (i <= steps) {
+      t = std::min(duration, i / rate_hz);
+      return sc.AtTime(t);
+    }
+    const int j = i - steps - 1, node = j / 2 + 1;
+    t = tn[node];
+    return j % 2 == 0 ? sc.AtSegment(node, 1.0) : sc.AtSegment(node + 1, 0.0);
+  };
+  // Ranges of samples on the solver's threads, merged in order: the worst of
+  // each kind is the first of equals, as in one pass.
+  struct Slot {
+    explicit Slot(const RobotModel& model) : data(model) {}
+    RobotData data;
+    TrajectoryPoint p;
+    PathDerivatives work;
+  };
+  constexpr int kRange = 250;
+  const int ranges = (count + kRange - 1) / kRange, slots = ParallelSlots(ranges, 1);
+  std::vector<std::unique_ptr<Slot>> workspace;
+  for (int i = 0; i < slots; ++i) workspace.push_back(std::make_unique<Slot>(model));
+  std::vector<FeasibilityReport> parts(static_cast<size_t>(ranges));
+  ParallelFor(ranges, slots, [&](int first, int last, int slot) {
+    Slot& w = *workspace[static_cast<size_t>(slot)];
+    for (int r = first; r < last; ++r) {
+      FeasibilityReport& part = parts[static_cast<size_t>(r)];
+      for (int i = r * kRange; i < std::min(count, (r + 1) * kRange); ++i) {
+        double t = 0.0;
+        const PathState state = sample(i, t);
+        trajectory.EvaluateInto(state, t, w.p, w.work, jerk);
+        const LimitRatios ratio = EvaluateLimits(model, w.data, w.p.q, w.p.qd, w.p.qdd, check_torque, t, nullptr,
+                                                 jerk ? &w.p.qddd : nullptr);
+        part.ratios.Merge(ratio);
+        ++part.samples;
+        if (ratio.Max() > 1.0 + record_threshold) {
+          part.violations.push_back(state);
+          part.violation_ratios.push_back(ratio.Max());
+        }
+      }
+    }
+  });
+  for (const FeasibilityReport& part : parts) {
+    report.ratios.Merge(part.ratios);
+    report.samples += part.samples;
+    report.violations.insert(report.violations.end(), part.violations.begin(), part.violations.end());
+    report.violation_ratios.insert(report.violation_ratios.end(), part.violation_ratios.begin(),
+                                   part.violation_ratios.end());
   }
   return report;
 }

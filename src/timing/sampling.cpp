@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/guard.hpp"
+#include "core/parallel.hpp"
 #include "core/text.hpp"
 #include "robot/dynamics.hpp"
 
@@ -31,22 +33,43 @@ Expected<SampledTrajectory> SampleTrajectoryAt(const RobotModel& model, const Tr
     const bool jerk = trajectory.scaling.smooth();
     if (jerk) out.qddd.resize(m, n);
     if (path_parameters) path_parameters->resize(m);
-    RobotData data(model);
-    Eigen::VectorXd tau(n);
-    TrajectoryPoint p;
-    PathDerivatives work;
-    for (int k = 0; k < m; ++k) {
-      const PathState state = trajectory.scaling.AtTime(times[k]);
-      if (path_parameters) (*path_parameters)[k] = state.s;
-      trajectory.EvaluateInto(state, times[k], p, work, jerk);
-      out.q.row(k) = p.q.transpose();
-      out.qd.row(k) = p.qd.transpose();
-      out.qdd.row(k) = p.qdd.transpose();
-      if (jerk) out.qddd.row(k) = p.qddd.transpose();
-      if (tau_rows) {
-        SM_RETURN_IF_ERROR(InverseDynamics(model, data, p.q, p.qd, p.qdd, tau));
-        out.tau.row(k) = tau.transpose();
+    // Ranges of rows on the solver's threads (each row is its own).
+    struct Slot {
+      explicit Slot(const RobotModel& model) : data(model), tau(model.nq()) {}
+      RobotData data;
+      Eigen::VectorXd tau;
+      TrajectoryPoint p;
+      PathDerivatives work;
+    };
+    constexpr int kRange = 250;
+    const int ranges = (m + kRange - 1) / kRange, slots = ParallelSlots(ranges, 1);
+    std::vector<std::unique_ptr<Slot>> workspace;
+    for (int i = 0; i < slots; ++i) workspace.push_back(std::make_unique<Slot>(model));
+    std::vector<Status> failed(static_cast<size_t>(ranges), Status::Ok());
+    ParallelFor(ranges, slots, [&](int first, int last, int slot) {
+      Slot& w = *workspace[static_cast<size_t>(slot)];
+      for (int r = first; r < last; ++r) {
+        for (int k = r * kRange; k < std::min(m, (r + 1) * kRange); ++k) {
+          const PathState state = trajectory.scaling.AtTime(times[k]);
+          if (path_parameters) (*path_parameters)[k] = state.s;
+          trajectory.EvaluateInto(state, times[k], w.p, w.work, jerk);
+          out.q.row(k) = w.p.q.transpose();
+          out.qd.row(k) = w.p.qd.transpose();
+          out.qdd.row(k) = w.p.qdd.transpose();
+          if (jerk) out.qddd.row(k) = w.p.qddd.transpose();
+          if (tau_rows) {
+            Status st = InverseDynamics(model, w.data, w.p.q, w.p.qd, w.p.qdd, w.tau);
+            if (!st.ok()) {
+              failed[static_cast<size_t>(r)] = std::move(st);
+              break;
+            }
+            out.tau.row(k) = w.tau.transpose();
+          }
+        }
       }
+    });
+    for (Status& st : failed) {
+      if (!st.ok()) return st;  // the first range's failure, as one pass would stop there
     }
     return out;
   });
@@ -181,9 +204,14 @@ void Agree(double changed, double rate0, double rate1, double bound_rate, double
   const double rounding = kWrittenRelativeResolution * magnitude + 1e-300;
   const double allowed = 0.25 * bound_rate * h * h + rounding;
   const double ratio = std::abs(changed - integrated) / allowed;
-  if (!(ratio <= worst.ratio)) {  // NaN counts as the worst
-    worst = ColumnAgreement{ratio, joint, time, h, changed, integrated, allowed, positions};
-  }
+  if (std::isnan(worst.ratio)) return;  // NaN counts as the worst, and the first one stays
+  if (!(ratio <= worst.ratio)) worst = ColumnAgreement{ratio, joint, time, h, changed, integrated, allowed, positions};
+}
+
+// The worse of two agreements, `earlier`'s if they are equal (as Agree keeps it).
+void MergeAgreement(const ColumnAgreement& later, ColumnAgreement& earlier) {
+  if (std::isnan(earlier.ratio)) return;
+  if (!(later.ratio <= earlier.ratio)) earlier = later;
 }
 
 }  // namespace
@@ -207,7 +235,6 @@ EndAcceleration EndAccelerations(const RobotModel& model, const SampledTrajector
 
 SampleCheck CheckSamples(const RobotModel& model, const SampledTrajectory& tr, bool check_torque) {
   SampleCheck check;
-  RobotData data(model);
   const int rows = tr.samples(), n = model.nq();
   check.samples = rows;
   check.duration = rows > 0 ? tr.t.back() - tr.t.front() : 0.0;
@@ -224,69 +251,93 @@ SampleCheck CheckSamples(const RobotModel& model, const SampledTrajectory& tr, b
   const bool jerk_columns = model.has_jerk_limits() && tr.qddd.rows() == rows && tr.qddd.cols() == n;
   LimitRatios& ratios = check.ratios;
   if (model.has_jerk_limits()) ratios.Merge(FiniteDifferenceJerk(model, tr.t, qdd, !given_qdd));
-  Eigen::VectorXd qddd;
-  for (int k = 0; k < rows; ++k) {
-    const Eigen::VectorXd q = tr.q.row(k).transpose(), v = qd.row(k).transpose(), a = qdd.row(k).transpose();
-    if (jerk_columns) qddd = tr.qddd.row(k).transpose();
-    LimitRatios row = EvaluateLimits(model, data, q, v, a, torque, tr.t[k], nullptr, jerk_columns ? &qddd : nullptr);
-    row.velocity_implied = !given_qd;
-    row.acceleration_implied = !given_qdd;
-    row.torque_implied = !given_qdd;
-    ratios.Merge(row);
-    if (k + 1 >= rows) continue;
-    const double h = tr.t[k + 1] - tr.t[k], mid = tr.t[k] + 0.5 * h;
-    const Eigen::VectorXd q1 = tr.q.row(k + 1).transpose(), v1 = qd.row(k + 1).transpose();
-    // What the step implies: mean velocity from the positions, mean
-    // acceleration from the velocities (or the positions' divided difference,
-    // already the rows' accelerations), and the torque with it mid-step.
-    LimitRatios between;
-    for (int j = 0; j < n; ++j) {
-      const DofLimits& l = model.limits()[j];
-      const double mean_v = std::abs(q1[j] - q[j]) / h / l.velocity;
-      if (!(mean_v <= between.velocity)) {
-        between.velocity = mean_v;
-        between.velocity_joint = j;
-        between.velocity_time = mid;
-      }
-      if (given_qd) {
-        const double mean_a = std::abs(v1[j] - v[j]) / h / l.acceleration;
-        if (!(mean_a <= between.acceleration)) {
-          between.acceleration = mean_a;
-          between.acceleration_joint = j;
-          between.acceleration_time = mid;
+  // Ranges of rows on the solver's threads, each with its own worst ratios
+  // and agreement, merged in order: the first of equals, as in one pass.
+  struct Part {
+    LimitRatios ratios;
+    ColumnAgreement agreement;
+  };
+  const auto check_rows = [&](int begin, int end, RobotData& data, Part& part) {
+    Eigen::VectorXd qddd;
+    for (int k = begin; k < end; ++k) {
+      const Eigen::VectorXd q = tr.q.row(k).transpose(), v = qd.row(k).transpose(), a = qdd.row(k).transpose();
+      if (jerk_columns) qddd = tr.qddd.row(k).transpose();
+      LimitRatios row = EvaluateLimits(model, data, q, v, a, torque, tr.t[k], nullptr, jerk_columns ? &qddd : nullptr);
+      row.velocity_implied = !given_qd;
+      row.acceleration_implied = !given_qdd;
+      row.torque_implied = !given_qdd;
+      part.ratios.Merge(row);
+      if (k + 1 >= rows) continue;
+      const double h = tr.t[k + 1] - tr.t[k], mid = tr.t[k] + 0.5 * h;
+      const Eigen::VectorXd q1 = tr.q.row(k + 1).transpose(), v1 = qd.row(k + 1).transpose();
+      // What the step implies: mean velocity from the positions, mean
+      // acceleration from the velocities (or the positions' divided difference,
+      // already the rows' accelerations), and the torque with it mid-step.
+      LimitRatios between;
+      for (int j = 0; j < n; ++j) {
+        const DofLimits& l = model.limits()[j];
+        const double mean_v = std::abs(q1[j] - q[j]) / h / l.velocity;
+        if (!(mean_v <= between.velocity)) {
+          between.velocity = mean_v;
+          between.velocity_joint = j;
+          between.velocity_time = mid;
         }
-        Agree(q1[j] - q[j], v[j], v1[j], l.acceleration, h, std::abs(q[j]) + std::abs(q1[j]) + 0.5 * h * (std::abs(v[j]) + std::abs(v1[j])),
-              j, tr.t[k], true, check.agreement);
+        if (given_qd) {
+          const double mean_a = std::abs(v1[j] - v[j]) / h / l.acceleration;
+          if (!(mean_a <= between.acceleration)) {
+            between.acceleration = mean_a;
+            between.acceleration_joint = j;
+            between.acceleration_time = mid;
+          }
+          Agree(q1[j] - q[j], v[j], v1[j], l.acceleration, h,
+                std::abs(q[j]) + std::abs(q1[j]) + 0.5 * h * (std::abs(v[j]) + std::abs(v1[j])), j, tr.t[k], true,
+                part.agreement);
+        }
+        if (given_qdd && std::isfinite(l.jerk)) {
+          Agree(v1[j] - v[j], a[j], qdd(k + 1, j), l.jerk, h,
+                std::abs(v[j]) + std::abs(v1[j]) + 0.5 * h * (std::abs(a[j]) + std::abs(qdd(k + 1, j))), j, tr.t[k],
+                false, part.agreement);
+        }
       }
-      if (given_qdd && std::isfinite(l.jerk)) {
-        Agree(v1[j] - v[j], a[j], qdd(k + 1, j), l.jerk, h,
-              std::abs(v[j]) + std::abs(v1[j]) + 0.5 * h * (std::abs(a[j]) + std::abs(qdd(k + 1, j))), j, tr.t[k], false,
-              check.agreement);
+      between.velocity_implied = between.acceleration_implied = true;
+      part.ratios.Merge(between);
+      if (torque && given_qd) {
+        const Eigen::VectorXd qm = 0.5 * (q + q1), vm = 0.5 * (v + v1), am = (v1 - v) / h;
+        LimitRatios step = EvaluateLimits(model, data, qm, vm, am, torque, mid);
+        step.velocity = step.acceleration = 0.0;  // only the torque is new here
+        step.position_excess = 0.0;
+        step.torque_implied = true;
+        part.ratios.Merge(step);
+      }
+      if (torque) {
+        const int sub = static_cast<int>(std::ceil(h * 1000.0 - 1e-9));
+        const Eigen::VectorXd a1 = qdd.row(k + 1).transpose();
+        for (int i = 1; i < sub; ++i) {
+          const double w = static_cast<double>(i) / sub;
+          LimitRatios inner = EvaluateLimits(model, data, (1 - w) * q + w * q1, (1 - w) * v + w * v1,
+                                             (1 - w) * a + w * a1, torque, tr.t[k] + w * h);
+          inner.velocity_implied = !given_qd;
+          inner.acceleration_implied = !given_qdd;
+          inner.torque_implied = !given_qdd;
+          part.ratios.Merge(inner);
+        }
       }
     }
-    between.velocity_implied = between.acceleration_implied = true;
-    ratios.Merge(between);
-    if (torque && given_qd) {
-      const Eigen::VectorXd qm = 0.5 * (q + q1), vm = 0.5 * (v + v1), am = (v1 - v) / h;
-      LimitRatios step = EvaluateLimits(model, data, qm, vm, am, torque, mid);
-      step.velocity = step.acceleration = 0.0;  // only the torque is new here
-      step.position_excess = 0.0;
-      step.torque_implied = true;
-      ratios.Merge(step);
+  };
+  constexpr int kRange = 250;
+  const int ranges = (rows + kRange - 1) / kRange, slots = ParallelSlots(ranges, 1);
+  std::vector<std::unique_ptr<RobotData>> data;
+  for (int i = 0; i < slots; ++i) data.push_back(std::make_unique<RobotData>(model));
+  std::vector<Part> parts(static_cast<size_t>(ranges));
+  ParallelFor(ranges, slots, [&](int first, int last, int slot) {
+    for (int r = first; r < last; ++r) {
+      check_rows(r * kRange, std::min(rows, (r + 1) * kRange), *data[static_cast<size_t>(slot)],
+                 parts[static_cast<size_t>(r)]);
     }
-    if (torque) {
-      const int sub = static_cast<int>(std::ceil(h * 1000.0 - 1e-9));
-      const Eigen::VectorXd a1 = qdd.row(k + 1).transpose();
-      for (int i = 1; i < sub; ++i) {
-        const double w = static_cast<double>(i) / sub;
-        LimitRatios inner = EvaluateLimits(model, data, (1 - w) * q + w * q1, (1 - w) * v + w * v1,
-                                           (1 - w) * a + w * a1, torque, tr.t[k] + w * h);
-        inner.velocity_implied = !given_qd;
-        inner.acceleration_implied = !given_qdd;
-        inner.torque_implied = !given_qdd;
-        ratios.Merge(inner);
-      }
-    }
+  });
+  for (const Part& part : parts) {
+    ratios.Merge(part.ratios);
+    MergeAgreement(part.agreement, check.agreement);
   }
   return check;
 }

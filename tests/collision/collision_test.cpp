@@ -12,6 +12,7 @@
 #include "collision/convex_hull.hpp"
 #include "collision/fcl_distance.hpp"
 #include "collision/robot_shapes.hpp"
+#include "core/parallel.hpp"
 #include "io/collision_io.hpp"
 #include "io/mesh_loader.hpp"
 #include "robot/kinematics.hpp"
@@ -336,6 +337,38 @@ TEST(Clearance, DenseCheckAgreesWithMeasuringEveryPairAtEverySample) {
     EXPECT_EQ(report.violations, violations) << path;
     EXPECT_LT(report.distance_queries, static_cast<long>(n * (*world)->pairs().size())) << path << ": nothing skipped";
   }
+}
+
+// The dense check runs ranges of samples on the solver's threads: one
+// thread and two find the same minimum, at the same sample and pair, and the
+// same violating samples (a path through the floor and back).
+TEST(Clearance, DenseCheckIsTheSameOnOneAndTwoThreads) {
+  auto model = LoadOrDie(SourcePath("robots/planar4.urdf"));
+  std::vector<std::string> warnings;
+  auto world = LoadCollisionWorld(*model, Floor(), CollisionOptions{}, &warnings);
+  ASSERT_TRUE(world.ok()) << world.status().message();
+  std::mt19937_64 rng(5);
+  const Eigen::VectorXd a = RandomConfiguration(*model, rng), b = RandomConfiguration(*model, rng);
+  std::vector<Eigen::VectorXd> q;
+  std::vector<double> times;
+  const int n = 1300;
+  for (int k = 0; k < n; ++k) {
+    const double u = static_cast<double>(k) / (n - 1);
+    q.push_back(a + (b - a) * (u + 0.1 * std::sin(6 * M_PI * u)));
+    times.push_back(1e-3 * k);
+  }
+  const int saved = SolverThreads();
+  SetSolverThreads(1);
+  const ClearanceReport one = CheckClearance(*model, **world, q, times);
+  SetSolverThreads(2);
+  const ClearanceReport two = CheckClearance(*model, **world, q, times);
+  SetSolverThreads(saved);
+  EXPECT_FALSE(one.violations.empty()) << "the path dips through the floor";
+  EXPECT_EQ(one.min_distance, two.min_distance);
+  EXPECT_EQ(one.min_sample, two.min_sample);
+  EXPECT_EQ(one.min_time, two.min_time);
+  EXPECT_EQ(one.min_pair, two.min_pair);
+  EXPECT_EQ(one.violations, two.violations);
 }
 
 // The editor's floor: under planar4's base box, under the G1's feet (not

@@ -6,6 +6,7 @@
 
 #include <optional>
 
+#include "core/parallel.hpp"
 #include "support/examples.hpp"
 #include "support/test_support.hpp"
 
@@ -91,6 +92,52 @@ TEST(SketchSolver, ASlowSketchOfAFastMotionIsTimedOnTheMotionsGrid) {
   // A sketch the robot is slower than keeps the sketch's rule.
   EXPECT_EQ(SketchTimingSegments(ex.model, path, ex.sketch.duration(), true),
             DefaultTimingSegments(ex.sketch.duration(), 16));
+}
+
+// The dense check and the certificate sample ranges of the trajectory on the
+// solver's threads: one thread and two give the same worst ratios (the first
+// of equals, at the same joint and time), the same samples and the same
+// recorded states in order.
+TEST(SketchSolver, TheDenseCheckIsTheSameOnOneAndTwoThreads) {
+  auto solver = Planar4Solver();
+  auto result = solver->Solve(Options(1e-8, 1.0, 0.01));
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  const int saved = SolverThreads();
+  const auto check = [&](int threads) {
+    SetSolverThreads(threads);
+    return CheckTrajectory(solver->model(), result->trajectory, 1000.0, true, -0.5);  // records most samples
+  };
+  const FeasibilityReport one = check(1), two = check(2);
+  // The certificate's samples too (the verdict): the same worst ratios and column agreement.
+  SetSolverThreads(1);
+  auto cert_one = CheckResultSamples(solver->model(), result->trajectory, true);
+  SetSolverThreads(2);
+  auto cert_two = CheckResultSamples(solver->model(), result->trajectory, true);
+  SetSolverThreads(saved);
+  ASSERT_TRUE(cert_one.ok() && cert_two.ok());
+  EXPECT_EQ(cert_one->samples, cert_two->samples);
+  EXPECT_EQ(cert_one->ratios.Max(), cert_two->ratios.Max());
+  EXPECT_EQ(cert_one->ratios.torque, cert_two->ratios.torque);
+  EXPECT_EQ(cert_one->ratios.torque_time, cert_two->ratios.torque_time);
+  EXPECT_EQ(cert_one->ratios.torque_implied, cert_two->ratios.torque_implied);
+  EXPECT_EQ(cert_one->ratios.jerk_time, cert_two->ratios.jerk_time);
+  EXPECT_EQ(cert_one->agreement.ratio, cert_two->agreement.ratio);
+  EXPECT_EQ(cert_one->agreement.time, cert_two->agreement.time);
+  EXPECT_EQ(cert_one->agreement.joint, cert_two->agreement.joint);
+  EXPECT_GT(one.samples, 1000);
+  EXPECT_GT(one.violations.size(), 100u);
+  EXPECT_EQ(one.samples, two.samples);
+  EXPECT_EQ(one.violation_ratios, two.violation_ratios);
+  ASSERT_EQ(one.violations.size(), two.violations.size());
+  for (size_t i = 0; i < one.violations.size(); ++i) EXPECT_EQ(one.violations[i].s, two.violations[i].s);
+  const LimitRatios &a = one.ratios, &b = two.ratios;
+  EXPECT_EQ(a.velocity, b.velocity);
+  EXPECT_EQ(a.acceleration, b.acceleration);
+  EXPECT_EQ(a.torque, b.torque);
+  EXPECT_EQ(a.jerk, b.jerk);
+  EXPECT_EQ(a.velocity_joint, b.velocity_joint);
+  EXPECT_EQ(a.torque_time, b.torque_time);
+  EXPECT_EQ(a.jerk_time, b.jerk_time);
 }
 
 TEST(SketchSolver, RetuningBetaReusesTheGeometricStage) {
