@@ -118,17 +118,16 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
   // minimum, its sample (the first of equals) and the violations are those
   // of one pass in order; only the count of distance queries differs.
   constexpr int kRange = 250;
-  const int n = static_cast<int>(q.size()), ranges = (n + kRange - 1) / kRange;
-  const int slots = ParallelSlots(ranges, 1);
-  std::vector<std::unique_ptr<RobotData>> data;
-  std::vector<PosedShapes> poses(static_cast<size_t>(slots));
-  for (int i = 0; i < slots; ++i) data.push_back(std::make_unique<RobotData>(model));
-  std::vector<ClearanceReport> parts(static_cast<size_t>(ranges));
-  ParallelFor(ranges, slots, [&](int first, int last, int slot) {
-    for (int r = first; r < last; ++r) {
-      parts[r] = CheckRange(model, world, pair_reach, q, times, limit, r * kRange, std::min(n, (r + 1) * kRange),
-                            *data[slot], poses[slot]);
-    }
+  const int n = static_cast<int>(q.size());
+  struct Slot {
+    explicit Slot(const RobotModel& model) : data(model) {}
+    RobotData data;
+    PosedShapes poses;
+  };
+  std::vector<ClearanceReport> parts(static_cast<size_t>(RangeCount(n, kRange)));
+  const auto make = [&] { return std::make_unique<Slot>(model); };
+  ForEachRange(n, kRange, make, [&](int begin, int end, int r, Slot& w) {
+    parts[static_cast<size_t>(r)] = CheckRange(model, world, pair_reach, q, times, limit, begin, end, w.data, w.poses);
   });
   for (ClearanceReport& part : parts) {
     report.distance_queries += part.distance_queries;

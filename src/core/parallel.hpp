@@ -13,6 +13,7 @@
 // caller never waits for the pool and nothing can deadlock.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -77,6 +78,25 @@ bool ForEachItem(ParallelLoop& loop, int n, std::vector<std::unique_ptr<Slot>>& 
     }
   });
   return ok.load();
+}
+
+/// Items [0, n) in consecutive ranges of `range` (the last one shorter), for
+/// loops whose results are kept per range and merged in order afterwards so
+/// that they do not depend on the thread count (the 1 kHz checks).
+inline int RangeCount(int n, int range) { return n > 0 ? (n + range - 1) / range : 0; }
+
+/// body(begin, end, r, workspace) for every range r of RangeCount(n, range)
+/// on the solver's threads, one workspace per thread made by make() (a
+/// std::unique_ptr). body must not throw.
+template <typename Make, typename Body>
+void ForEachRange(int n, int range, Make&& make, Body&& body) {
+  const int ranges = RangeCount(n, range), slots = ParallelSlots(ranges, 1);
+  std::vector<decltype(make())> workspace;
+  for (int i = 0; i < slots; ++i) workspace.push_back(make());
+  ParallelFor(ranges, slots, [&](int first, int last, int slot) {
+    auto& w = *workspace[static_cast<size_t>(slot)];
+    for (int r = first; r < last; ++r) body(r * range, std::min(n, (r + 1) * range), r, w);
+  });
 }
 
 }  // namespace sketchmimic

@@ -133,26 +133,21 @@ FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& tra
     PathDerivatives work;
   };
   constexpr int kRange = 250;
-  const int ranges = (count + kRange - 1) / kRange, slots = ParallelSlots(ranges, 1);
-  std::vector<std::unique_ptr<Slot>> workspace;
-  for (int i = 0; i < slots; ++i) workspace.push_back(std::make_unique<Slot>(model));
-  std::vector<FeasibilityReport> parts(static_cast<size_t>(ranges));
-  ParallelFor(ranges, slots, [&](int first, int last, int slot) {
-    Slot& w = *workspace[static_cast<size_t>(slot)];
-    for (int r = first; r < last; ++r) {
-      FeasibilityReport& part = parts[static_cast<size_t>(r)];
-      for (int i = r * kRange; i < std::min(count, (r + 1) * kRange); ++i) {
-        double t = 0.0;
-        const PathState state = sample(i, t);
-        trajectory.EvaluateInto(state, t, w.p, w.work, jerk);
-        const LimitRatios ratio = EvaluateLimits(model, w.data, w.p.q, w.p.qd, w.p.qdd, check_torque, t, nullptr,
-                                                 jerk ? &w.p.qddd : nullptr);
-        part.ratios.Merge(ratio);
-        ++part.samples;
-        if (ratio.Max() > 1.0 + record_threshold) {
-          part.violations.push_back(state);
-          part.violation_ratios.push_back(ratio.Max());
-        }
+  std::vector<FeasibilityReport> parts(static_cast<size_t>(RangeCount(count, kRange)));
+  const auto make = [&] { return std::make_unique<Slot>(model); };
+  ForEachRange(count, kRange, make, [&](int begin, int end, int r, Slot& w) {
+    FeasibilityReport& part = parts[static_cast<size_t>(r)];
+    for (int i = begin; i < end; ++i) {
+      double t = 0.0;
+      const PathState state = sample(i, t);
+      trajectory.EvaluateInto(state, t, w.p, w.work, jerk);
+      const LimitRatios ratio = EvaluateLimits(model, w.data, w.p.q, w.p.qd, w.p.qdd, check_torque, t, nullptr,
+                                               jerk ? &w.p.qddd : nullptr);
+      part.ratios.Merge(ratio);
+      ++part.samples;
+      if (ratio.Max() > 1.0 + record_threshold) {
+        part.violations.push_back(state);
+        part.violation_ratios.push_back(ratio.Max());
       }
     }
   });

@@ -42,29 +42,24 @@ Expected<SampledTrajectory> SampleTrajectoryAt(const RobotModel& model, const Tr
       PathDerivatives work;
     };
     constexpr int kRange = 250;
-    const int ranges = (m + kRange - 1) / kRange, slots = ParallelSlots(ranges, 1);
-    std::vector<std::unique_ptr<Slot>> workspace;
-    for (int i = 0; i < slots; ++i) workspace.push_back(std::make_unique<Slot>(model));
-    std::vector<Status> failed(static_cast<size_t>(ranges), Status::Ok());
-    ParallelFor(ranges, slots, [&](int first, int last, int slot) {
-      Slot& w = *workspace[static_cast<size_t>(slot)];
-      for (int r = first; r < last; ++r) {
-        for (int k = r * kRange; k < std::min(m, (r + 1) * kRange); ++k) {
-          const PathState state = trajectory.scaling.AtTime(times[k]);
-          if (path_parameters) (*path_parameters)[k] = state.s;
-          trajectory.EvaluateInto(state, times[k], w.p, w.work, jerk);
-          out.q.row(k) = w.p.q.transpose();
-          out.qd.row(k) = w.p.qd.transpose();
-          out.qdd.row(k) = w.p.qdd.transpose();
-          if (jerk) out.qddd.row(k) = w.p.qddd.transpose();
-          if (tau_rows) {
-            Status st = InverseDynamics(model, w.data, w.p.q, w.p.qd, w.p.qdd, w.tau);
-            if (!st.ok()) {
-              failed[static_cast<size_t>(r)] = std::move(st);
-              break;
-            }
-            out.tau.row(k) = w.tau.transpose();
+    std::vector<Status> failed(static_cast<size_t>(RangeCount(m, kRange)), Status::Ok());
+    const auto make = [&] { return std::make_unique<Slot>(model); };
+    ForEachRange(m, kRange, make, [&](int begin, int end, int r, Slot& w) {
+      for (int k = begin; k < end; ++k) {
+        const PathState state = trajectory.scaling.AtTime(times[k]);
+        if (path_parameters) (*path_parameters)[k] = state.s;
+        trajectory.EvaluateInto(state, times[k], w.p, w.work, jerk);
+        out.q.row(k) = w.p.q.transpose();
+        out.qd.row(k) = w.p.qd.transpose();
+        out.qdd.row(k) = w.p.qdd.transpose();
+        if (jerk) out.qddd.row(k) = w.p.qddd.transpose();
+        if (tau_rows) {
+          Status st = InverseDynamics(model, w.data, w.p.q, w.p.qd, w.p.qdd, w.tau);
+          if (!st.ok()) {
+            failed[static_cast<size_t>(r)] = std::move(st);
+            return;
           }
+          out.tau.row(k) = w.tau.transpose();
         }
       }
     });
@@ -325,15 +320,10 @@ SampleCheck CheckSamples(const RobotModel& model, const SampledTrajectory& tr, b
     }
   };
   constexpr int kRange = 250;
-  const int ranges = (rows + kRange - 1) / kRange, slots = ParallelSlots(ranges, 1);
-  std::vector<std::unique_ptr<RobotData>> data;
-  for (int i = 0; i < slots; ++i) data.push_back(std::make_unique<RobotData>(model));
-  std::vector<Part> parts(static_cast<size_t>(ranges));
-  ParallelFor(ranges, slots, [&](int first, int last, int slot) {
-    for (int r = first; r < last; ++r) {
-      check_rows(r * kRange, std::min(rows, (r + 1) * kRange), *data[static_cast<size_t>(slot)],
-                 parts[static_cast<size_t>(r)]);
-    }
+  std::vector<Part> parts(static_cast<size_t>(RangeCount(rows, kRange)));
+  const auto make = [&] { return std::make_unique<RobotData>(model); };
+  ForEachRange(rows, kRange, make, [&](int begin, int end, int r, RobotData& data) {
+    check_rows(begin, end, data, parts[static_cast<size_t>(r)]);
   });
   for (const Part& part : parts) {
     ratios.Merge(part.ratios);

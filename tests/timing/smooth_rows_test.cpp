@@ -173,16 +173,21 @@ TEST(SmoothRows, ScreeningActivatesTheUsedSideOfAJerkLimitAlone) {
   const Eigen::VectorXd v = RandomV(rows->num_variables(), 4);
   const int before = rows->num_terms();
   rows->Activate(v, 0.0);  // every term used at all
-  Eigen::VectorXd values;
-  rows->TermValues(v, values);
+  // Active jerk terms from `from` on, and how many of them stand for their limit.
   int jerk = 0, representatives = 0;
-  for (int k = before; k < rows->num_terms(); ++k) {
-    VarWindow w;
-    std::array<double, 3> y{}, l{};
-    bool first = false;
-    if (!rows->JerkPolynomial(k, w, y, l, first)) continue;
-    ++jerk;
-    representatives += first;
+  const auto count = [&](int from, const auto& each) {
+    jerk = representatives = 0;
+    for (int k = from; k < rows->num_terms(); ++k) {
+      VarWindow w;
+      std::array<double, 3> y{}, l{};
+      bool first = false;
+      if (!rows->JerkPolynomial(k, w, y, l, first)) continue;
+      ++jerk;
+      representatives += first;
+      each(k, w, y, l);
+    }
+  };
+  count(before, [&](int k, const VarWindow& w, const std::array<double, 3>& y, const std::array<double, 3>& l) {
     // Its use sqrt(y) L is >= 0: the side that is used.
     double yv = 0.0, lv = 0.0;
     for (int j = 0; j < w.count; ++j) {
@@ -190,20 +195,12 @@ TEST(SmoothRows, ScreeningActivatesTheUsedSideOfAJerkLimitAlone) {
       lv += l[j] * v[w.first + j];
     }
     EXPECT_GE(-lv * std::sqrt(yv), -1e-12) << "term " << k;
-  }
+  });
   EXPECT_GT(jerk, 0);
   EXPECT_EQ(representatives, jerk) << "each active side stands for its limit alone";
   // Every side activated: both sides of each limit, one representative per limit.
   rows->ActivateAll();
-  representatives = jerk = 0;
-  for (int k = 0; k < rows->num_terms(); ++k) {
-    VarWindow w;
-    std::array<double, 3> y{}, l{};
-    bool first = false;
-    if (!rows->JerkPolynomial(k, w, y, l, first)) continue;
-    ++jerk;
-    representatives += first;
-  }
+  count(0, [](int, const VarWindow&, const std::array<double, 3>&, const std::array<double, 3>&) {});
   EXPECT_EQ(2 * representatives, jerk);
 }
 
