@@ -60,6 +60,8 @@ struct Row {
   double full_ms = 0.0, stage1_ms = 0.0, stage2_ms = 0.0, retune_ms = 0.0;
   int stage1_iterations = 0, stage2_iterations = 0;
   SolveMetrics::StageTwoProfile stage2;  ///< Field-wise medians over the full solves.
+  SolveMetrics::StageTwoProfile retune2;  ///< The same over the re-tunes.
+  int retune_iterations = 0;              ///< Stage-2 iterations of the re-tunes (median).
   bool stage1_capped = false;
   int refinements = 0, collision_rounds = 0;
   double rms = 0.0, duration = 0.0;
@@ -218,7 +220,8 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
   options.timing.beta = 1.0;
   options.timing.gamma = 0.01;
   std::vector<double> full, stage1, stage2, retune;
-  std::vector<SolveMetrics::StageTwoProfile> profiles;
+  std::vector<SolveMetrics::StageTwoProfile> profiles, retune_profiles;
+  std::vector<double> retune_its;
   std::unique_ptr<SketchSolver> kept;
   for (int r = 0; r < repetitions; ++r) {
     const auto t0 = Clock::now();
@@ -273,6 +276,8 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
       return row;
     }
     retune.push_back(Ms(t0, t1));
+    retune_profiles.push_back(result->metrics.stage2);
+    retune_its.push_back(result->metrics.timing_iterations);
   }
   {
     const auto t0 = Clock::now();
@@ -283,15 +288,18 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
   row.stage1_ms = Median(stage1);
   row.stage2_ms = Median(stage2);
   row.retune_ms = Median(retune);
-  const auto median_of = [&](double SolveMetrics::StageTwoProfile::*field) {
+  const auto median_of = [](const std::vector<SolveMetrics::StageTwoProfile>& of,
+                             double SolveMetrics::StageTwoProfile::*field) {
     std::vector<double> v;
-    for (const auto& p : profiles) v.push_back(p.*field);
+    for (const auto& p : of) v.push_back(p.*field);
     return Median(v);
   };
   using P = SolveMetrics::StageTwoProfile;
   for (double P::*field : {&P::setup, &P::rounds, &P::check, &P::certificate, &P::clearance, &P::refit, &P::finish}) {
-    row.stage2.*field = median_of(field);
+    row.stage2.*field = median_of(profiles, field);
+    row.retune2.*field = median_of(retune_profiles, field);
   }
+  row.retune_iterations = static_cast<int>(Median(retune_its));
   return row;
 }
 
@@ -336,8 +344,9 @@ std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
   return o.str();
 }
 
-// Where stage 2 goes, per robot: medians over the strokes of each part.
-std::string ProfileSummary(const std::string& robot, const std::vector<Row>& rows) {
+// Where stage 2 goes, per robot: medians over the strokes of each part, of
+// the full solves or (retune) of the beta/gamma re-tunes.
+std::string ProfileSummary(const std::string& robot, const std::vector<Row>& rows, bool retune) {
   using P = SolveMetrics::StageTwoProfile;
   const std::vector<double P::*> fields = {&P::setup, &P::rounds, &P::check, &P::certificate,
                                            &P::clearance, &P::refit, &P::finish};
@@ -346,13 +355,13 @@ std::string ProfileSummary(const std::string& robot, const std::vector<Row>& row
   std::vector<double> total, its;
   for (const Row& r : rows) {
     if (!r.error.empty()) continue;
-    total.push_back(r.stage2_ms);
-    its.push_back(r.stage2_iterations);
+    total.push_back(retune ? r.retune_ms : r.stage2_ms);
+    its.push_back(retune ? r.retune_iterations : r.stage2_iterations);
   }
   for (double P::*field : fields) {
     std::vector<double> v;
     for (const Row& r : rows) {
-      if (r.error.empty()) v.push_back(r.stage2.*field);
+      if (r.error.empty()) v.push_back((retune ? r.retune2 : r.stage2).*field);
     }
     o << " | " << Fmt("%.1f", Median(v));
   }
@@ -490,7 +499,12 @@ int Main(int argc, char** argv) {
   summary << "\nWhere stage 2 goes (ms, medians over the strokes; setup is outside the stage-2 figure):\n\n"
              "| robot | setup (rows) | solver rounds | dense checks | certificate | clearance 1 kHz | stage-1 refits "
              "| verdict and metrics | stage 2 | stage-2 iterations |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& urdf : order) summary << ProfileSummary(urdf, by_robot[urdf]);
+  for (const auto& urdf : order) summary << ProfileSummary(urdf, by_robot[urdf], false);
+  summary << "\nWhere a re-tune goes (ms, medians over the strokes; the last columns are the whole re-tune and its "
+             "iterations):\n\n"
+             "| robot | setup (rows) | solver rounds | dense checks | certificate | clearance 1 kHz | stage-1 refits "
+             "| verdict and metrics | re-tune | stage-2 iterations |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& urdf : order) summary << ProfileSummary(urdf, by_robot[urdf], true);
   if (toppra) {
     summary << "\nbeta = 0 against TOPP-RA on a 4000-point grid (jerk limits off, torque limits on):\n\n"
                "| robot | compared | ours / TOPP-RA: median / p95 / worst | ≤ 1.005 | best | passes at 1 kHz |\n"

@@ -76,7 +76,11 @@ SmoothProfile::SmoothProfile(std::vector<double> coefficients) : c_(std::move(co
 void SmoothProfile::BuildTimeTables() {
   tables_.assign(segments(), {});
   for (int m = 1; m <= segments(); ++m) {
-    for (int j = 0; j < kTableSize; ++j) tables_[m - 1][j] = TimeInSegment(m, static_cast<double>(j) / (kTableSize - 1));
+    for (int j = 0; j < kTableSize; ++j) {
+      const double lambda = static_cast<double>(j) / (kTableSize - 1);
+      tables_[m - 1].t[j] = TimeInSegment(m, lambda);
+      tables_[m - 1].sd[j] = At(m, lambda).sd;
+    }
   }
 }
 
@@ -175,24 +179,58 @@ double SmoothProfile::LambdaAfter(int m, double tau) const {
     const double u = tau * std::sqrt(xh) / (3.0 * h);  // in [0, 1)
     return m == 1 ? u * u * u : 1.0 - std::pow(1.0 - u, 3.0);
   }
-  // Safeguarded Newton on T(lambda) = tau, dT/dlambda = h / sd, from the
-  // segment's table of times at lambda = j / 8.
+  // Safeguarded Newton on T(lambda) = tau, dT/dlambda = h / sd.
   double lo = 0.0, hi = 1.0, lambda = tau / total;
-  if (static_cast<int>(tables_.size()) == segments()) {
-    const std::array<double, kTableSize>& table = tables_[m - 1];
-    int j = 0;
-    while (j + 2 < kTableSize && table[j + 1] <= tau) ++j;
-    lo = static_cast<double>(j) / (kTableSize - 1);
-    hi = static_cast<double>(j + 1) / (kTableSize - 1);
-    const double span = table[j + 1] - table[j];
-    lambda = lo + (span > 0.0 ? (tau - table[j]) / span : 0.5) * (hi - lo);
+  if (static_cast<int>(tables_.size()) != segments()) {
+    for (int it = 0; it < 50; ++it) {
+      const double f = TimeInSegment(m, lambda) - tau;
+      if (std::abs(f) <= 1e-13 * total) break;
+      (f > 0.0 ? hi : lo) = lambda;
+      const double sd = At(m, lambda).sd;
+      double next = sd > 0.0 ? lambda - f * sd / h : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (std::abs(next - lambda) <= 1e-15) break;
+      lambda = next;
+    }
+    return lambda;
   }
+  // From the table: the time and speed at lambda = j/8 bracket tau; lambda(tau)
+  // is interpolated by the cubic with those slopes (dlambda/dtau = sd / h),
+  // and T(lambda) = T(lambda_j) + the 8-point rule from lambda_j, an eighth of
+  // the segment at most (more accurate than the 16-point rule over it all).
+  const TimeTable& table = tables_[m - 1];
+  int j = 0;
+  while (j + 2 < kTableSize && table.t[j + 1] <= tau) ++j;
+  constexpr double kStep = 1.0 / (kTableSize - 1);
+  lo = j * kStep;
+  hi = (j + 1) * kStep;
+  const double span = table.t[j + 1] - table.t[j];
+  if (span > 0.0) {
+    const double u = std::clamp((tau - table.t[j]) / span, 0.0, 1.0), u2 = u * u, u3 = u2 * u;
+    const double m0 = span * table.sd[j] / h, m1 = span * table.sd[j + 1] / h;
+    lambda = (2.0 * u3 - 3.0 * u2 + 1.0) * lo + (u3 - 2.0 * u2 + u) * m0 + (-2.0 * u3 + 3.0 * u2) * hi +
+             (u3 - u2) * m1;
+    if (!(lambda > lo && lambda < hi)) lambda = lo + u * (hi - lo);
+  } else {
+    lambda = 0.5 * (lo + hi);
+  }
+  const double a = c_[m - 2], b = c_[m - 1], d = c_[m];
+  const double p0 = 0.5 * (a + b), p1 = b - a, p2 = 0.5 * (a - 2.0 * b + d);
+  const double from = lo, t_from = table.t[j];
+  const auto x_at = [&](double mu) { return p0 + mu * (p1 + mu * p2); };
   for (int it = 0; it < 50; ++it) {
-    const double f = TimeInSegment(m, lambda) - tau;
+    const double half = 0.5 * (lambda - from), mid = from + half;
+    double sum = 0.0;
+    for (int q = 0; q < 4; ++q) {
+      const double x1 = x_at(mid - half * kXi[q]), x2 = x_at(mid + half * kXi[q]);
+      if (!(x1 > 0.0 && x2 > 0.0)) return lambda;
+      sum += kW[q] * (1.0 / std::sqrt(x1) + 1.0 / std::sqrt(x2));
+    }
+    const double f = t_from + h * half * sum - tau;
     if (std::abs(f) <= 1e-13 * total) break;
     (f > 0.0 ? hi : lo) = lambda;
-    const double sd = At(m, lambda).sd;
-    double next = sd > 0.0 ? lambda - f * sd / h : 0.5 * (lo + hi);
+    const double x = x_at(lambda);
+    double next = x > 0.0 ? lambda - f * std::sqrt(x) / h : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::abs(next - lambda) <= 1e-15) break;
     lambda = next;

@@ -88,13 +88,19 @@ class SmoothProfile {
   /// The same profile with every x scaled by f (velocities by sqrt f,
   /// accelerations by f, jerks by f^(3/2)).
   SmoothProfile Scaled(double f) const;
-  /// Tabulates each segment's time at lambda = j/8 so that LambdaAfter
-  /// starts Newton's method next to its answer (TimeScaling does this once).
+  /// Tabulates each segment's time and speed at lambda = j/8 so that
+  /// LambdaAfter starts Newton's method next to its answer, from a cubic
+  /// interpolation of lambda(tau), and integrates only from the table's
+  /// node before it (TimeScaling does this once).
   void BuildTimeTables();
 
  private:
   static constexpr int kTableSize = 9;
-  std::vector<std::array<double, kTableSize>> tables_;
+  struct TimeTable {
+    std::array<double, kTableSize> t{};   ///< TimeInSegment at lambda = j/8.
+    std::array<double, kTableSize> sd{};  ///< The path speed there.
+  };
+  std::vector<TimeTable> tables_;
   double Coefficient(int i) const { return c_[i - 1]; }  // 1-based
   std::vector<double> c_;
 };
