@@ -44,6 +44,23 @@ ClearanceReport CheckTrajectoryClearance(const RobotModel& model, const Collisio
   return report;
 }
 
+ClearanceReport CheckSampledClearance(const RobotModel& model, const CollisionWorld& world,
+                                      const SampledTrajectory& samples, const TimeScaling& scaling,
+                                      std::vector<double>* violation_s) {
+  std::vector<Eigen::VectorXd> q(static_cast<size_t>(samples.samples()));
+  for (int k = 0; k < samples.samples(); ++k) q[static_cast<size_t>(k)] = samples.q.row(k).transpose();
+  ClearanceReport report = CheckClearance(model, world, q, samples.t);
+  if (violation_s) {
+    violation_s->clear();
+    const size_t count = report.violations.size();
+    const size_t stride = std::max<size_t>(1, (count + 199) / 200);
+    for (size_t i = 0; i < count; i += stride) {
+      violation_s->push_back(scaling.AtTime(samples.t[static_cast<size_t>(report.violations[i])]).s);
+    }
+  }
+  return report;
+}
+
 std::string DescribeClearance(const ClearanceReport& r, const std::string& where) {
   if (r.clear()) {
     return StrFormat("collision-free %s: closest %s %s%.1f mm at t = %.3f s (margin %.0f mm)", where.c_str(),

@@ -9,6 +9,7 @@
 #include "collision/clearance.hpp"
 #include "sketch/parameterization.hpp"
 #include "sketch/target.hpp"
+#include "timing/sampling.hpp"
 #include "timing/time_scaling.hpp"
 
 namespace sketchmimic {
@@ -21,6 +22,13 @@ namespace sketchmimic {
 ClearanceReport CheckTrajectoryClearance(const RobotModel& model, const CollisionWorld& world,
                                          const Trajectory& trajectory, std::vector<double>* violation_s,
                                          double trial_rate_hz = 0.0);
+
+/// The same check of samples already taken at the certificate's times
+/// (TimingResult::certified_samples of `scaling`): their positions, with
+/// the path parameters of failing samples from `scaling`.
+ClearanceReport CheckSampledClearance(const RobotModel& model, const CollisionWorld& world,
+                                      const SampledTrajectory& samples, const TimeScaling& scaling,
+                                      std::vector<double>* violation_s);
 
 /// Where the path gave way to keep clear: along 400 points of the path, the
 /// stretches where some pair is within 5 mm of the margin while a point is

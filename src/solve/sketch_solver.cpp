@@ -357,7 +357,9 @@ Expected<TimingResult> SketchSolver::KeepClearDensely(const SolveOptions& option
   for (*rounds = 0;; ++*rounds) {
     std::vector<double> s;
     const auto tc = std::chrono::steady_clock::now();
-    *report = CheckTrajectoryClearance(*model_, world, Trajectory{geometric_->path, timing.scaling}, &s);
+    *report = timing.certified_samples
+                  ? CheckSampledClearance(*model_, world, *timing.certified_samples, timing.scaling, &s)
+                  : CheckTrajectoryClearance(*model_, world, Trajectory{geometric_->path, timing.scaling}, &s);
     profile_.clearance += Ms(tc);
     if (report->clear() || *rounds == kCollisionRounds) return timing;
     // Collision points where the check failed, and halfway to their neighbours.

@@ -208,9 +208,10 @@ class TimingSolver::Impl {
   // (what they imply between them too), so that a result the stage calls
   // feasible is one the certificate calls feasible.
   Status Verdict(const FeasibilityReport& report, TimingResult& result) const {
-    auto certified = CheckResultSamples(*model, Trajectory{path, result.scaling}, torque);
-    if (!certified.ok()) return certified.status();
-    result.certified = std::move(certified).value();
+    auto samples = CertificateSamples(*model, Trajectory{path, result.scaling});
+    if (!samples.ok()) return samples.status();
+    result.certified_samples = std::make_shared<const SampledTrajectory>(std::move(samples).value());
+    result.certified = CheckSamples(*model, *result.certified_samples, torque);
     result.ratios = report.ratios;
     result.ratios.Merge(result.certified->ratios);
     result.feasible = report.Feasible(options.feasibility_tolerance) &&

@@ -118,6 +118,10 @@ struct TimingResult {
   /// (timing/sampling.hpp CheckResultSamples), for the solver's verdict;
   /// empty where a result was made without it.
   std::optional<SampleCheck> certified;
+  /// The samples `certified` checked (CertificateSamples of the final
+  /// scaling), so that the collision check of the same samples need not
+  /// sample the trajectory again; null where `certified` is empty.
+  std::shared_ptr<const SampledTrajectory> certified_samples;
   double temporal_error = 0.0;     ///< f_t (s^2) at the nodes.
   int iterations = 0;              ///< Solver iterations over all (re-)solves.
   int refinements = 0;             ///< Constraint points added by the dense check.

@@ -7,6 +7,8 @@
 #include <optional>
 
 #include "core/parallel.hpp"
+#include "io/collision_io.hpp"
+#include "solve/collision_check.hpp"
 #include "support/examples.hpp"
 #include "support/test_support.hpp"
 
@@ -138,6 +140,45 @@ TEST(SketchSolver, TheDenseCheckIsTheSameOnOneAndTwoThreads) {
   EXPECT_EQ(a.velocity_joint, b.velocity_joint);
   EXPECT_EQ(a.torque_time, b.torque_time);
   EXPECT_EQ(a.jerk_time, b.jerk_time);
+}
+
+// The collision check of a result takes the positions the certificate
+// sampled (TimingResult::certified_samples) instead of sampling again: the
+// same report as sampling the trajectory, on a motion whose loops cross a
+// wall (violations) and with the wall out of reach.
+TEST(SketchSolver, TheCollisionCheckOfTheCertificatesSamplesIsTheTrajectorysOwn) {
+  auto solver = Planar4Solver();
+  auto result = solver->Solve(Options(1e-8, 1.0, 0.01));
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  const Trajectory& trajectory = result->trajectory;
+  auto samples = CertificateSamples(solver->model(), trajectory);
+  ASSERT_TRUE(samples.ok());
+  for (const double reach : {10.0, 3.0}) {
+    ObstacleSet plane;
+    CollisionShape shape;
+    shape.kind = CollisionShape::Kind::kPlane;
+    shape.normal = -Eigen::Vector3d::UnitX();  // free where x <= -offset
+    shape.offset = -reach;
+    plane.obstacles.push_back(Obstacle{"plane", shape, "", Eigen::Vector3d::Ones()});
+    std::vector<std::string> warnings;
+    CollisionOptions wall_only;
+    wall_only.self = false;  // the loops were solved without collisions: links cross
+    auto world = LoadCollisionWorld(solver->model(), plane, wall_only, &warnings);
+    ASSERT_TRUE(world.ok()) << world.status().message();
+    std::vector<double> s_sampled, s_own;
+    const ClearanceReport sampled =
+        CheckSampledClearance(solver->model(), **world, *samples, trajectory.scaling, &s_sampled);
+    const ClearanceReport own = CheckTrajectoryClearance(solver->model(), **world, trajectory, &s_own);
+    EXPECT_EQ(reach < 5.0, !own.clear()) << "a wall at x = " << reach << ": " << own.min_distance;
+    EXPECT_FALSE(own.clear() && own.violations.size() + 100 > static_cast<size_t>(own.samples))
+        << "the wall should cut some samples, not all";
+    EXPECT_EQ(sampled.samples, own.samples);
+    EXPECT_EQ(sampled.min_distance, own.min_distance);
+    EXPECT_EQ(sampled.min_time, own.min_time);
+    EXPECT_EQ(sampled.min_pair, own.min_pair);
+    EXPECT_EQ(sampled.violations, own.violations);
+    EXPECT_EQ(s_sampled, s_own);
+  }
 }
 
 TEST(SketchSolver, RetuningBetaReusesTheGeometricStage) {
