@@ -334,11 +334,17 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
   // band around that centre.
   Eigen::VectorXd z(m), c, dc, c_trial;
   solver.Values(result.y, c);
+  solver.Evaluate(result.y, e);
+  // The barrier weights are relative to the objective at the start (as if it
+  // were kBarrierObjectiveScale, the bench strokes' typical value, where they were
+  // tuned): the objective is divided by the sketch's duration, and absolute
+  // weights left a problem scaled by 1e-5 short of its optimum (test).
+  const double mu_scale = std::max(std::abs(e.objective), 1e-300) / kBarrierObjectiveScale;
+  const double mu_final = options.mu_final * mu_scale;
   for (int k = 0; k < m; ++k) {
-    const double centred = options.mu_initial / c[k];
+    const double centred = options.mu_initial * mu_scale / c[k];
     z[k] = (z0 && z0->size() == m) ? std::clamp((*z0)[k], 1e-3 * centred, 1e3 * centred) : centred;
   }
-  solver.Evaluate(result.y, e);
   const Eigen::VectorXd none;
   const double grad_ref = std::max(e.grad.size() ? e.grad.cwiseAbs().maxCoeff() : 0.0, 1e-300);
   int it = 0, stalled = 0;
@@ -358,7 +364,7 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
     // Converged: complementarity closed and either the optimality conditions
     // hold or the objective has stopped moving (Gauss-Newton's linear tail on
     // this nonconvex objective).
-    if (mu_avg <= options.mu_final && (dual0 <= 1e-7 * grad_scale || stalled >= 3)) {
+    if (mu_avg <= mu_final && (dual0 <= 1e-7 * grad_scale || stalled >= 3)) {
       result.status = BarrierStatus::kConverged;
       break;
     }
@@ -374,7 +380,7 @@ BarrierResult SolveTemporalBarrier(const BarrierProblem& problem, const Eigen::V
     const double mu_aff = ((c + ap * dc).array() * (z + ad * dz_aff).array()).sum() / m;
     const Eigen::VectorXd corr = (dc.array() * dz_aff.array()).matrix();
     const double sigma = std::clamp(std::pow(mu_aff / mu_avg, 3.0), 0.0, 1.0);
-    const double mu = std::max(sigma * mu_avg, options.mu_final / 10.0);
+    const double mu = std::max(sigma * mu_avg, mu_final / 10.0);
     const Eigen::VectorXd dy = solver.Solve(solver.Rhs(c, e, mu, corr));
     solver.Rates(dy, dc);
     const Eigen::VectorXd dz = Solver::MultiplierStep(c, z, dc, mu, corr);

@@ -35,9 +35,15 @@ struct BarrierProblem {
   const std::vector<BarrierRow>* rows = nullptr;
 };
 
+/// Both barrier methods scale their barrier weights by the objective at the
+/// start over this (stage 2's objectives on the bench strokes start near it,
+/// where mu_initial and mu_final were tuned), so that the method behaves the
+/// same at any scale of the objective.
+inline constexpr double kBarrierObjectiveScale = 1e-3;
+
 struct BarrierOptions {
-  double mu_initial = 1e-3;   ///< Starting barrier parameter (small for warm starts).
-  double mu_final = 1e-10;    ///< Complementarity at convergence.
+  double mu_initial = 1e-3;   ///< Starting barrier parameter (small for warm starts), for an objective of kBarrierObjectiveScale.
+  double mu_final = 1e-10;    ///< Complementarity at convergence, for an objective of kBarrierObjectiveScale.
   double objective_tolerance = 1e-4;  ///< Stop when F changes less than this (relative) 3 times running.
   int max_iterations = 300;
 };

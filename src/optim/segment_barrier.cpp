@@ -14,7 +14,6 @@ namespace sketchmimic {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kObjectiveScale = 1e-3;
 
 // Segment times, node times and the objective's derivatives at one v.
 struct Evaluation {
@@ -279,11 +278,11 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
   std::vector<WindowVector> grads;
   model.TermGradients(result.y, grads);
   // The barrier weights are relative to the objective's scale at the start
-  // (as if it were kObjectiveScale, the bench strokes' typical value, where
+  // (as if it were kBarrierObjectiveScale, the bench strokes' typical value, where
   // the absolute settings were tuned): stage 2 divides its objective by the
   // sketch's duration, and a long sketch of a fast motion is 20x smaller.
   // On the planar4 bench strokes: 7 % fewer iterations, objectives within 0.05 %.
-  const double mu_scale = std::max(std::abs(e.objective), 1e-300) / kObjectiveScale;
+  const double mu_scale = std::max(std::abs(e.objective), 1e-300) / kBarrierObjectiveScale;
   const double mu_final = options.mu_final * mu_scale;
   Eigen::VectorXd z(m);
   for (int k = 0; k < m; ++k) {

@@ -69,5 +69,38 @@ TEST(BarrierSolver, NewtonSystemMatchesDenseHessian) {
                                                                     << check.rhs.transpose();
 }
 
+// The objective is divided by the sketch's duration, so its scale varies
+// with the stroke: the same problem with both weights scaled by 1e-5 reaches
+// the same optimum (the barrier weights follow the objective's scale; with
+// absolute ones it ended 1.3e-4 off).
+TEST(BarrierSolver, ConvergesAtAnyScaleOfTheObjective) {
+  std::mt19937_64 rng(4);
+  std::vector<BarrierRow> rows;
+  BarrierProblem p = SmallProblem(40, rows, rng);
+  for (int i = 0; i < 39; ++i) p.upper[i] = 2.0 + std::sin(0.3 * i);  // velocity bounds
+  for (int i = 0; i <= 39; ++i) {  // |y_i - y_{i-1}| <= 0.8: acceleration rows
+    BarrierRow r;
+    r.prev = i - 1;
+    r.next = i < 39 ? i : -1;
+    r.c_prev = r.prev >= 0 ? -1.0 : 0.0;
+    r.c_next = r.next >= 0 ? 1.0 : 0.0;
+    r.lower = -0.8;
+    r.upper = 0.8;
+    rows.push_back(r);
+  }
+  const Eigen::VectorXd y0 = Eigen::VectorXd::Constant(39, 0.01);
+  const auto solve = [&](double scale) {
+    BarrierProblem scaled = p;
+    scaled.beta *= scale;
+    scaled.gamma *= scale;
+    return SolveTemporalBarrier(scaled, y0, BarrierOptions{}, {}, {});
+  };
+  const BarrierResult unit = solve(1.0), tiny = solve(1e-5);
+  ASSERT_EQ(unit.status, BarrierStatus::kConverged);
+  ASSERT_EQ(tiny.status, BarrierStatus::kConverged);
+  const double f_unit = TemporalObjective(p, unit.y), f_tiny = TemporalObjective(p, tiny.y);
+  EXPECT_NEAR(f_tiny, f_unit, 1e-6 * f_unit) << "the objective each reached, in the same units";
+}
+
 }  // namespace
 }  // namespace sketchmimic
