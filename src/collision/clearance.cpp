@@ -10,14 +10,6 @@
 namespace sketchmimic {
 namespace {
 
-// Distance lower bounds carried from configuration `from` to `to`: each pair
-// may have come closer by as much as its links can have moved.
-void LowerByMotion(const std::vector<Eigen::VectorXd>& pair_reach, const Eigen::VectorXd& from,
-                   const Eigen::VectorXd& to, std::vector<double>& lower) {
-  const Eigen::VectorXd dq = (to - from).cwiseAbs();
-  for (size_t p = 0; p < lower.size(); ++p) lower[p] -= pair_reach[p].dot(dq);
-}
-
 }  // namespace
 
 // reach[o][j]: an upper bound on the distance of any point of object o from
@@ -51,6 +43,13 @@ std::vector<Eigen::VectorXd> ObjectReaches(const RobotModel& model, const Collis
   return reach;
 }
 
+MotionBound::MotionBound(const RobotModel& model, const CollisionWorld& world) {
+  const std::vector<Eigen::VectorXd> reach = ObjectReaches(model, world);
+  reach_.resize(static_cast<Eigen::Index>(reach.size()), model.nq());
+  for (size_t o = 0; o < reach.size(); ++o) reach_.row(static_cast<Eigen::Index>(o)) = reach[o].transpose();
+  for (const CollisionWorld::Pair& pair : world.pairs()) pairs_.emplace_back(pair.a, pair.b);
+}
+
 std::vector<Eigen::VectorXd> PairReaches(const RobotModel& model, const CollisionWorld& world) {
   const std::vector<Eigen::VectorXd> reach = ObjectReaches(model, world);
   std::vector<Eigen::VectorXd> out;
@@ -64,14 +63,14 @@ namespace {
 // CheckClearance over samples [begin, end): a report of its own, with the
 // bounds carried from sample to sample within the range only.
 ClearanceReport CheckRange(const RobotModel& model, const CollisionWorld& world,
-                           const std::vector<Eigen::VectorXd>& pair_reach, const std::vector<Eigen::VectorXd>& q,
+                           const MotionBound& motion, const std::vector<Eigen::VectorXd>& q,
                            const std::vector<double>& times, double limit, int begin, int end, RobotData& data,
-                           PosedShapes& poses) {
+                           PosedShapes& poses, Eigen::VectorXd& moved) {
   ClearanceReport report;
   const int num_pairs = static_cast<int>(world.pairs().size());
   std::vector<double> lower(num_pairs, -std::numeric_limits<double>::infinity());  // distance lower bounds
   for (int k = begin; k < end; ++k) {
-    if (k > begin) LowerByMotion(pair_reach, q[k - 1], q[k], lower);
+    if (k > begin) motion.Lower(q[k - 1], q[k], lower, moved);
     if (!ForwardKinematics(model, data, q[k]).ok()) continue;
     world.ShapePoses(model, data, &poses);
     bool violated = false;
@@ -110,8 +109,8 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
   report.margin = world.options().margin;
   report.samples = static_cast<int>(q.size());
   if (world.empty() || q.empty()) return report;
-  const std::vector<Eigen::VectorXd> pair_reach = PairReaches(model, world);
   const double limit = report.margin - tolerance;
+  const MotionBound motion(model, world);
   // Ranges of samples checked independently, on the solver's threads: each
   // finds the minimum of its own samples exactly (a bound never hides a
   // pair that could be below the range's minimum so far), so the merged
@@ -123,11 +122,13 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
     explicit Slot(const RobotModel& model) : data(model) {}
     RobotData data;
     PosedShapes poses;
+    Eigen::VectorXd moved;
   };
   std::vector<ClearanceReport> parts(static_cast<size_t>(RangeCount(n, kRange)));
   const auto make = [&] { return std::make_unique<Slot>(model); };
   ForEachRange(n, kRange, make, [&](int begin, int end, int r, Slot& w) {
-    parts[static_cast<size_t>(r)] = CheckRange(model, world, pair_reach, q, times, limit, begin, end, w.data, w.poses);
+    parts[static_cast<size_t>(r)] =
+        CheckRange(model, world, motion, q, times, limit, begin, end, w.data, w.poses, w.moved);
   });
   for (ClearanceReport& part : parts) {
     report.distance_queries += part.distance_queries;
@@ -147,14 +148,15 @@ ClosestAlong ClosestPairAlong(const RobotModel& model, const CollisionWorld& wor
   out.distance.assign(q.size(), std::numeric_limits<double>::infinity());
   out.pair.assign(q.size(), -1);
   if (world.empty()) return out;
-  const std::vector<Eigen::VectorXd> pair_reach = PairReaches(model, world);
+  const MotionBound motion(model, world);
+  Eigen::VectorXd moved;
   const int num_pairs = static_cast<int>(world.pairs().size());
   std::vector<double> lower(num_pairs, -std::numeric_limits<double>::infinity());
   RobotData data(model);
   PosedShapes poses;
   std::vector<int> order(num_pairs);
   for (size_t k = 0; k < q.size(); ++k) {
-    if (k > 0) LowerByMotion(pair_reach, q[k - 1], q[k], lower);
+    if (k > 0) motion.Lower(q[k - 1], q[k], lower, moved);
     if (!ForwardKinematics(model, data, q[k]).ok()) continue;
     world.ShapePoses(model, data, &poses);
     // Likely closest first, so that the rest can be skipped.

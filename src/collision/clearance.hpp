@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "collision/collision_world.hpp"
@@ -51,6 +52,34 @@ std::vector<Eigen::VectorXd> ObjectReaches(const RobotModel& model, const Collis
 /// Per pair of the world: the sum of its two objects' reaches, so that
 /// reach . |dq| bounds how much its distance can change.
 std::vector<Eigen::VectorXd> PairReaches(const RobotModel& model, const CollisionWorld& world);
+
+/// How far each pair's objects can have moved between two configurations:
+/// reach[o] . |dq| per object (ObjectReaches; one matrix-vector product over
+/// the objects), then per pair the sum of its two objects'. The same bound as
+/// PairReaches(p) . |dq|, at a tenth of the work on the G1 (412 pairs of 40
+/// objects, 29 dofs).
+class MotionBound {
+ public:
+  MotionBound(const RobotModel& model, const CollisionWorld& world);
+  /// Per object: how far it can have moved (m) for |dq| (moved: objects).
+  void Objects(const Eigen::VectorXd& abs_dq, Eigen::VectorXd& moved) const { moved.noalias() = reach_ * abs_dq; }
+  /// Pair p's bound from Objects' result.
+  double Pair(int p, const Eigen::VectorXd& moved) const {
+    return moved[pairs_[static_cast<size_t>(p)].first] + moved[pairs_[static_cast<size_t>(p)].second];
+  }
+  /// Distance lower bounds carried from `from` to `to`: each pair may have
+  /// come closer by as much as its objects can have moved. `moved` is the
+  /// caller's scratch (one per thread).
+  void Lower(const Eigen::VectorXd& from, const Eigen::VectorXd& to, std::vector<double>& lower,
+             Eigen::VectorXd& moved) const {
+    Objects((to - from).cwiseAbs(), moved);
+    for (size_t p = 0; p < lower.size(); ++p) lower[p] -= Pair(static_cast<int>(p), moved);
+  }
+
+ private:
+  Eigen::MatrixXd reach_;  // objects x dofs
+  std::vector<std::pair<int, int>> pairs_;
+};
 
 /// Checks `q` (one configuration per sample) against the world: tolerance is
 /// how far below the margin still counts as keeping it. `times` may be empty.

@@ -31,7 +31,7 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
       colloc_(CollocationBasis::Create(basis, s)),
       margin_(margin),
       target_(margin + std::max(0.002, 0.25 * margin)) {
-  pair_reach_ = PairReaches(model, world);
+  motion_ = std::make_unique<MotionBound>(model, world);
   const std::vector<std::vector<bool>> chains = ObjectChains(model, world);
   for (int p = 0; p < static_cast<int>(world.pairs().size()); ++p) {
     const std::vector<bool>& a = chains[world.pairs()[p].a];
@@ -41,7 +41,7 @@ CollisionTerm::CollisionTerm(const RobotModel& model, const CollisionWorld& worl
     if (moves) moving_.push_back(p);
   }
   reference_q_ = Eigen::MatrixXd::Constant(model.nq(), static_cast<Eigen::Index>(colloc_.s.size()), NAN);
-  lower_.resize(static_cast<Eigen::Index>(pair_reach_.size()), static_cast<Eigen::Index>(colloc_.s.size()));
+  lower_.resize(static_cast<Eigen::Index>(world.pairs().size()), static_cast<Eigen::Index>(colloc_.s.size()));
 }
 
 template <typename Point>
@@ -61,11 +61,12 @@ void CollisionTerm::Near(int i, Slot& t, std::vector<PairDistance>* out) {
   std::vector<double>& drifts = t.drift;
   world_.ShapePoses(model_, t.data, &poses);
   const Eigen::VectorXd dq = (q - reference_q_.col(i)).cwiseAbs();
-  drifts.resize(pair_reach_.size());
+  drifts.resize(world_.pairs().size());
   double drift_max = std::isnan(dq[0]) ? INFINITY : 0.0;  // no reference yet
+  if (drift_max < kSlack) motion_->Objects(dq, t.moved);
   for (size_t k = 0; k < moving_.size() && drift_max < kSlack; ++k) {
     const int p = moving_[k];
-    drifts[p] = pair_reach_[p].dot(dq);
+    drifts[p] = motion_->Pair(p, t.moved);
     drift_max = std::max(drift_max, drifts[p]);
   }
   if (!(drift_max < kSlack)) {  // a new reference: bounds for every pair

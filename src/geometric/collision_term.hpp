@@ -79,6 +79,7 @@ class CollisionTerm {
     Eigen::VectorXd q;
     PosedShapes poses;
     std::vector<double> drift;  ///< Per pair: how far it may have moved since the reference.
+    Eigen::VectorXd moved;      ///< Per object: the same (MotionBound::Objects).
   };
   // point(i, slot) at every collision point of *points_cp_, after its
   // kinematics in slot.data, on the solver's threads (each point's state is
@@ -103,7 +104,7 @@ class CollisionTerm {
   // Conservative advancement: per pair, how far its links move per |dq_j|;
   // per point, the reference configuration and each pair's distance lower
   // bound there (NaN: no reference yet).
-  std::vector<Eigen::VectorXd> pair_reach_;
+  std::unique_ptr<MotionBound> motion_;  ///< How far pairs can have moved (a pointer: the term is movable).
   std::vector<int> moving_;      ///< Pairs whose distance can change (not held rigid).
   Eigen::MatrixXd reference_q_;  ///< nq x points
   Eigen::MatrixXd lower_;        ///< pairs x points
