@@ -1,14 +1,17 @@
 #include "optim/banded_lu.hpp"
 
-#include <cstdlib>
-
-// LAPACK band LU.
-extern "C" void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab,
-                        int* ipiv, int* info);
-extern "C" void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs,
-                        const double* ab, const int* ldab, const int* ipiv, double* b, const int* ldb, int* info);
+#include <algorithm>
+#include <cmath>
+#include <utility>
 
 namespace sketchmimic {
+
+// LAPACK's band LU (dgbtf2, dgbtrs), written out: the bands here are 2 to 5
+// wide, where LAPACK through OpenBLAS spends its time in a BLAS call per
+// column (dger, daxpy, dtbsv): a fifth of an interior-point iteration on
+// planar4. Same storage, pivots and operations as LAPACK's unblocked code.
+// Entry (r, c) of the band lives at ab_[kv + r - c + c * ldab], kv = kl + ku;
+// rows 0..kl-1 of the storage take the factorization's fill.
 
 void BandedLu::Reset(int n, int kl, int ku) {
   n_ = n;
@@ -20,16 +23,73 @@ void BandedLu::Reset(int n, int kl, int ku) {
 
 bool BandedLu::Factor() {
   ipiv_.resize(static_cast<size_t>(n_));
-  int info = 0;
-  dgbtrf_(&n_, &n_, &kl_, &ku_, ab_.data(), &ldab_, ipiv_.data(), &info);
-  return info == 0;
+  const int kv = kl_ + ku_, n = n_, ld = ldab_;
+  double* ab = ab_.data();
+  const auto at = [&](int r, int c) -> double& { return ab[kv + r - c + static_cast<size_t>(c) * ld]; };
+  // The fill rows of the first columns start at zero.
+  for (int c = ku_ + 1; c < std::min(kv, n); ++c) {
+    for (int r = kv - c; r < kl_; ++r) ab[r + static_cast<size_t>(c) * ld] = 0.0;
+  }
+  bool singular = false;
+  int ju = 0;  // the last column that row interchanges so far reach
+  for (int j = 0; j < n; ++j) {
+    if (j + kv < n) {
+      for (int r = 0; r < kl_; ++r) ab[r + static_cast<size_t>(j + kv) * ld] = 0.0;
+    }
+    const int km = std::min(kl_, n - 1 - j);
+    int jp = 0;  // the pivot: the first largest below the diagonal
+    double big = std::abs(at(j, j));
+    for (int i = 1; i <= km; ++i) {
+      const double v = std::abs(at(j + i, j));
+      if (v > big) {
+        big = v;
+        jp = i;
+      }
+    }
+    ipiv_[static_cast<size_t>(j)] = j + jp;
+    if (at(j + jp, j) == 0.0) {
+      singular = true;
+      continue;
+    }
+    ju = std::max(ju, std::min(j + ku_ + jp, n - 1));
+    if (jp != 0) {
+      for (int c = j; c <= ju; ++c) std::swap(at(j + jp, c), at(j, c));
+    }
+    if (km > 0) {
+      const double inv = 1.0 / at(j, j);
+      for (int i = 1; i <= km; ++i) at(j + i, j) *= inv;
+      for (int c = j + 1; c <= ju; ++c) {
+        const double u = at(j, c);
+        if (u == 0.0) continue;
+        for (int i = 1; i <= km; ++i) at(j + i, c) -= at(j + i, j) * u;
+      }
+    }
+  }
+  return !singular;
 }
 
 void BandedLu::Solve(double* b) const {
-  int info = 0;
-  const int nrhs = 1;
-  const char trans = 'N';
-  dgbtrs_(&trans, &n_, &kl_, &ku_, &nrhs, ab_.data(), &ldab_, ipiv_.data(), b, &n_, &info);
+  const int kv = kl_ + ku_, n = n_, ld = ldab_;
+  const double* ab = ab_.data();
+  const auto at = [&](int r, int c) { return ab[kv + r - c + static_cast<size_t>(c) * ld]; };
+  // L: the row interchanges and multipliers in order.
+  if (kl_ > 0) {
+    for (int j = 0; j < n - 1; ++j) {
+      const int lm = std::min(kl_, n - 1 - j);
+      const int l = ipiv_[static_cast<size_t>(j)];
+      if (l != j) std::swap(b[l], b[j]);
+      const double bj = b[j];
+      if (bj == 0.0) continue;
+      for (int i = 1; i <= lm; ++i) b[j + i] -= at(j + i, j) * bj;
+    }
+  }
+  // U: upper triangular with kl + ku super-diagonals.
+  for (int j = n - 1; j >= 0; --j) {
+    if (b[j] == 0.0) continue;
+    b[j] /= at(j, j);
+    const double bj = b[j];
+    for (int i = std::max(0, j - kv); i < j; ++i) b[i] -= at(i, j) * bj;
+  }
 }
 
 Eigen::VectorXd BandedLu::SolveAt(const Eigen::VectorXd& r, const std::vector<int>& rows) const {

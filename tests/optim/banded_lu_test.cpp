@@ -7,6 +7,12 @@
 #include <Eigen/Dense>
 #include <random>
 
+// LAPACK's band LU, the reference the written-out one follows.
+extern "C" void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab,
+                        int* ipiv, int* info);
+extern "C" void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs,
+                        const double* ab, const int* ldab, const int* ipiv, double* b, const int* ldb, int* info);
+
 namespace sketchmimic {
 namespace {
 
@@ -43,6 +49,47 @@ TEST(BandedLu, SolvesLikeADenseLuAtAnyBandwidth) {
     Eigen::VectorXd x = b;
     lu.Solve(x.data());
     EXPECT_LT((a * x - b).norm(), 1e-10 * b.norm()) << "bandwidth " << bw;
+  }
+}
+
+// Where the diagonal is small or zero the factorization must interchange
+// rows: the same solutions as LAPACK's dgbtrf/dgbtrs (whose algorithm it
+// writes out) and as a dense LU, with different sub- and super-bandwidths.
+TEST(BandedLu, PivotsLikeLapackWhereTheDiagonalIsSmall) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const auto& [kl, ku] : std::vector<std::pair<int, int>>{{1, 1}, {2, 2}, {5, 5}, {2, 4}, {3, 1}}) {
+    const int n = 37;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = std::max(0, i - kl); j <= std::min(n - 1, i + ku); ++j) a(i, j) = u(rng);
+      a(i, i) = (i % 4 == 0) ? 0.0 : 1e-3 * u(rng);  // pivoting needed
+    }
+    BandedLu lu;
+    lu.Reset(n, kl, ku);
+    const int ldab = 2 * kl + ku + 1;
+    std::vector<double> ab(static_cast<size_t>(ldab) * n, 0.0);
+    for (int i = 0; i < n; ++i) {
+      for (int j = std::max(0, i - kl); j <= std::min(n - 1, i + ku); ++j) {
+        lu.Add(i, j, a(i, j));
+        ab[static_cast<size_t>(kl + ku + i - j) + static_cast<size_t>(j) * ldab] = a(i, j);
+      }
+    }
+    ASSERT_TRUE(lu.Factor()) << kl << " " << ku;
+    std::vector<int> ipiv(n);
+    int info = 0;
+    dgbtrf_(&n, &n, &kl, &ku, ab.data(), &ldab, ipiv.data(), &info);
+    ASSERT_EQ(info, 0);
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+    Eigen::VectorXd x = b, reference = b;
+    lu.Solve(x.data());
+    const char trans = 'N';
+    const int nrhs = 1;
+    dgbtrs_(&trans, &n, &kl, &ku, &nrhs, ab.data(), &ldab, ipiv.data(), reference.data(), &n, &info);
+    const Eigen::VectorXd dense = a.fullPivLu().solve(b);
+    EXPECT_LT((x - reference).norm(), 1e-10 * reference.norm()) << "kl " << kl << " ku " << ku;
+    EXPECT_LT((x - dense).norm(), 1e-9 * dense.norm()) << "kl " << kl << " ku " << ku;
+    EXPECT_LT((a * x - b).norm(), 1e-9 * b.norm()) << "kl " << kl << " ku " << ku;
   }
 }
 
