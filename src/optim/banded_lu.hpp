@@ -5,9 +5,11 @@
 // banded symmetric indefinite one, N0, plus, with beta > 0, the rank-2 term
 // p q^T + q p^T of the total time's coupling:
 //
-//   BandedLu          N0 in LAPACK's band storage, factored by dgbtrf (LU
-//                     with partial pivoting, stable on indefinite systems)
-//                     and solved by dgbtrs;
+//   BandedLu          N0 in LAPACK's band storage, factored by LU with
+//                     partial pivoting (stable on indefinite systems) and
+//                     solved: LAPACK's unblocked dgbtf2/dgbtrs written out
+//                     (banded_lu.cpp), since these 2-5 bands made LAPACK
+//                     spend its time in one BLAS call per column;
 //   RankTwoWoodbury   N = N0 + p q^T + q p^T solved from N0's factors by the
 //                     Sherman-Morrison-Woodbury formula (U = [p q], V = [q p]).
 //
