@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "core/file_util.hpp"
 #include "core/text.hpp"
 #include "io/sketch_io.hpp"
 #include "robot/kinematics.hpp"
@@ -53,7 +54,7 @@ std::string App::Init() {
 void App::Shutdown() {
   state_.CancelSolve();
   // A clean exit leaves no autosave behind: nothing to restore next time.
-  if (autosave_) Autosave::Remove(autosave_->path());
+  if (autosave_ && !keep_autosave_) Autosave::Remove(autosave_->path());
   robot_view_.Release(renderer_);
   renderer_.Release(marker_mesh_);
   renderer_.Release(box_mesh_);
@@ -109,6 +110,7 @@ void App::ApplyLoad(LoadOutcome outcome) {
   }
   attach_default_sketch_ = false;
   state_.Replace(std::move(doc), robot, outcome.restored);
+  clean_revision_ = state_.revision();
   SyncRobot();
   if (static_cast<int>(joints.size()) == robot.model->nq()) q_ = Eigen::Map<const Eigen::VectorXd>(joints.data(), joints.size());
   playback_.time = 0.0;
@@ -454,10 +456,29 @@ bool App::RestoreAutosave() {
   const std::string path = *restore_offer_;
   restore_offer_.reset();
   restore_popup_ = false;
+  const std::string closed_by = Autosave::ClosedBy(path);
   if (!OpenScene(path)) return false;  // the message says why; the file stays for a later look
   Autosave::Remove(path);
-  SetMessage("restored the session that did not exit cleanly", false);
+  clean_revision_ = 0;  // what was restored is in no scene file but this session's autosave
+  SetMessage(closed_by.empty() ? "restored the session that did not exit cleanly"
+                               : "restored the session closed by " + closed_by,
+             false);
   return true;
+}
+
+std::string App::restore_offer_closed_by() const {
+  return restore_offer_ ? Autosave::ClosedBy(*restore_offer_) : std::string();
+}
+
+bool App::has_unsaved_edits() const { return state_.model() && state_.revision() != clean_revision_; }
+
+bool App::CloseBySignal(int signal_number) {
+  if (!autosave_ || !autosave_->enabled() || !has_unsaved_edits()) return false;  // Shutdown removes the autosave
+  // The last edit may be younger than the autosave's half second.
+  (void)SaveScene(autosave_->path());  // if it fails, the last autosave (if any) is still better than none
+  if (!FileExists(autosave_->path())) return false;
+  keep_autosave_ = Autosave::MarkClosedBy(autosave_->path(), SignalName(signal_number));
+  return keep_autosave_;
 }
 
 void App::DiscardAutosave() {

@@ -54,6 +54,13 @@ class App {
   /// After the frame is rendered (before swap): takes a pending screenshot.
   void AfterRender(int framebuffer_width, int framebuffer_height);
   void Shutdown();
+  /// The editor was asked to end by a signal (core/file_util.hpp QuitSignal):
+  /// with edits not saved to a scene, the autosave is brought up to date and
+  /// kept, marked with the signal, for the next editor to offer back
+  /// (Shutdown then leaves it). True when it was kept.
+  bool CloseBySignal(int signal_number);
+  /// Edits since the robot or scene was opened or the scene saved (the camera aside).
+  bool has_unsaved_edits() const;
 
   // [SECTION] Actions, also used by scripts and headless runs (these wait for their load).
   bool OpenRobot(const std::string& urdf_path);
@@ -106,6 +113,8 @@ class App {
   void ReportExport(const Status& status, const std::string& done);
   /// An autosave left by a session that did not exit cleanly, offered for restore.
   bool has_restore_offer() const { return restore_offer_.has_value(); }
+  /// The offered autosave's mark ("" for a crash; else the signal that closed it).
+  std::string restore_offer_closed_by() const;
   bool RestoreAutosave();
   void DiscardAutosave();
   /// This session's autosave file ("" when autosave is off).
@@ -233,6 +242,8 @@ class App {
   uint64_t autosave_key_seen_ = ~uint64_t(0), autosave_key_saved_ = ~uint64_t(0);
   double autosave_changed_at_ = 0.0;
   bool autosave_error_shown_ = false;
+  bool keep_autosave_ = false;     ///< CloseBySignal kept it for the next editor.
+  uint64_t clean_revision_ = 0;    ///< state_.revision() when last opened or saved to a scene (0: never).
   // Messages, screenshot and layout.
   std::string message_;
   bool message_is_error_ = false;

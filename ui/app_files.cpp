@@ -18,7 +18,9 @@ Status App::SaveScene(const std::string& path) {
   scene.camera = SceneCamera{c.target, c.distance, c.yaw, c.pitch, c.orthographic};
   scene.joints.assign(q_.data(), q_.data() + q_.size());
   if (has_current_result()) scene.result = MakeSceneResult(state_.model()->DofNames(), state_.view()->result.trajectory);
-  return WriteSceneFile(path, scene);
+  const Status written = WriteSceneFile(path, scene);
+  if (written.ok() && !(autosave_ && path == autosave_->path())) clean_revision_ = state_.revision();
+  return written;
 }
 
 Status App::ExportTrajectory(const std::string& path, const std::string& format_name, double rate_hz) {

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 namespace sketchmimic::ui {
 
@@ -61,9 +62,36 @@ std::optional<std::string> Autosave::FindOrphan() const {
   return best;
 }
 
+namespace {
+
+std::string MarkPath(const std::string& path) { return path + ".closed"; }
+
+}  // namespace
+
 void Autosave::Remove(const std::string& path) {
   std::error_code ec;
-  if (!path.empty()) fs::remove(path, ec);
+  if (path.empty()) return;
+  fs::remove(path, ec);
+  fs::remove(MarkPath(path), ec);
+}
+
+bool Autosave::MarkClosedBy(const std::string& path, const std::string& reason) {
+  if (path.empty()) return false;
+  std::ofstream out(MarkPath(path), std::ios::trunc);
+  out << reason << "\n";
+  return static_cast<bool>(out.flush());
+}
+
+std::string Autosave::ClosedBy(const std::string& path) {
+  std::ifstream in(MarkPath(path));
+  std::string reason;
+  if (!in || !std::getline(in, reason)) return {};
+  // A name, not a story: what the mark may say is short and printable.
+  if (reason.size() > 40) reason.resize(40);
+  for (char& ch : reason) {
+    if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) > 0x7e) ch = '?';
+  }
+  return reason;
 }
 
 }  // namespace sketchmimic::ui

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "autosave.hpp"
 #include "io/bvh_io.hpp"
 
 namespace sketchmimic::ui {
@@ -84,7 +85,12 @@ RestoreChoice DrawRestorePopup(const std::string& autosave_path, bool& open_requ
   }
   std::error_code ec;
   const auto when = fs::last_write_time(autosave_path, ec);
-  ImGui::TextUnformatted("sketchmimic did not close normally last time.");
+  const std::string closed_by = Autosave::ClosedBy(autosave_path);
+  if (closed_by.empty()) {
+    ImGui::TextUnformatted("sketchmimic did not close normally last time.");
+  } else {
+    ImGui::Text("sketchmimic was closed by %s last time, with edits not saved to a scene.", closed_by.c_str());
+  }
   if (!ec) {
     const auto age = std::chrono::duration_cast<std::chrono::minutes>(fs::file_time_type::clock::now() - when).count();
     ImGui::Text("Its scene was autosaved %lld minute%s ago.", static_cast<long long>(age), age == 1 ? "" : "s");

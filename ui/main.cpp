@@ -88,7 +88,10 @@ int main(int argc, char** argv) {
   using namespace sketchmimic::ui;
   EditorArgs a;
   if (const auto exit_code = ParseArgs(argc, argv, a)) return *exit_code;
-  sketchmimic::InstallTemporaryFileCleanup();  // a killed autosave or export leaves no hidden temporary file
+  // SIGINT, SIGTERM and SIGHUP end the main loop, so that unsaved edits stay
+  // in the autosave (App::CloseBySignal); a killed autosave or export leaves
+  // no hidden temporary file.
+  sketchmimic::InstallQuitOnSignal();
   std::optional<ScriptPlayer> script;
   if (!a.script_path.empty()) {
     auto loaded = ScriptPlayer::Load(a.script_path);
@@ -148,7 +151,7 @@ int main(int argc, char** argv) {
   int frame = 0, exit_code = 0;
   const double start = SteadySeconds();
   input.set_time_origin(start);
-  while (!platform->ShouldClose()) {
+  while (!platform->ShouldClose() && !sketchmimic::QuitSignal()) {
     platform->PollEvents();
     platform->NewImGuiFrame();
     if (script) {
@@ -180,6 +183,13 @@ int main(int argc, char** argv) {
     exit_code = 1;
   }
 
+  if (const int signal_number = sketchmimic::QuitSignal()) {
+    const bool kept = app.CloseBySignal(signal_number);
+    std::fprintf(stderr, "sketchmimic-editor: closed by %s%s\n", sketchmimic::SignalName(signal_number).c_str(),
+                 kept ? " (the edits not saved to a scene are kept in " : "");
+    if (kept) std::fprintf(stderr, "  %s; the next editor offers them back)\n", app.autosave_path().c_str());
+    exit_code = 128 + signal_number;
+  }
   app.Shutdown();
   ImGui_ImplOpenGL3_Shutdown();
   platform->ShutdownImGui();

@@ -554,7 +554,17 @@ bool ScriptPlayer::CmdExpectSmoothSolve(App& app, ImGuiIO& io, const Command& c,
 }
 
 bool ScriptPlayer::CmdExpectRestoreOffer(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
-  if (!app.has_restore_offer()) Fail(c, "no restore offer (no autosave of a crashed session was found)");
+  if (!app.has_restore_offer()) {
+    Fail(c, "no restore offer (no autosave of a crashed session was found)");
+    return true;
+  }
+  // Optional: how the offered session ended, "crash" or the signal's name.
+  std::string how;
+  if (in >> how) {
+    const std::string closed_by = app.restore_offer_closed_by();
+    const std::string got = closed_by.empty() ? "crash" : closed_by;
+    if (got != how) Fail(c, "the offered session ended by " + got + ", expected " + how);
+  }
   return true;
 }
 

@@ -122,6 +122,40 @@ Status WriteToStream(const std::string& path, const std::string& content, bool f
 
 }  // namespace
 
+namespace {
+
+volatile sig_atomic_t quit_signal = 0;
+
+void RequestQuit(int signal_number) {
+  if (quit_signal != 0) RemoveTemporariesAndDie(signal_number);  // asked twice: end now
+  quit_signal = signal_number;
+}
+
+}  // namespace
+
+void InstallQuitOnSignal() {
+  InstallTemporaryFileCleanup();
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction action {};
+    action.sa_handler = RequestQuit;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(s, &action, nullptr);
+  }
+}
+
+int QuitSignal() { return quit_signal; }
+
+std::string SignalName(int signal_number) {
+  switch (signal_number) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    case SIGPIPE: return "SIGPIPE";
+    case SIGKILL: return "SIGKILL";
+  }
+  return "signal " + std::to_string(signal_number);
+}
+
 void InstallTemporaryFileCleanup() {
   for (const int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
     struct sigaction action {};

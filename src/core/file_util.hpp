@@ -24,6 +24,18 @@ Status WriteFileAtomic(const std::string& path, const std::string& content);
 /// once at start).
 void InstallTemporaryFileCleanup();
 
+/// For a program with a main loop (the editor) instead: SIGINT, SIGTERM and
+/// SIGHUP ask the loop to end (QuitSignal() names the signal) rather than end
+/// the process, so that it can keep what the user made; a second one ends it
+/// as InstallTemporaryFileCleanup's handler does. SIGPIPE as there.
+void InstallQuitOnSignal();
+
+/// The signal that asked the main loop to end (0: none yet).
+int QuitSignal();
+
+/// "SIGTERM", "SIGINT", ... for a signal number ("signal N" for others).
+std::string SignalName(int signal_number);
+
 /// Whether two paths name the same file (through links; by their resolved
 /// paths when either does not exist yet).
 bool SameFile(const std::string& a, const std::string& b);

@@ -1067,38 +1067,65 @@ TEST_F(Editor, ExportsAtTheChosenRateAndRefusesAnInfeasibleResult) {
   EXPECT_FALSE(testing::FileExists(refused)) << "nothing is written for an infeasible result";
 }
 
+// An editor run in the background on a script, with its own state folder,
+// as a user's session that something outside ends.
+pid_t SpawnEditor(const std::string& state, const std::string& script, const std::vector<std::string>& args) {
+  const std::string editor = BuiltExecutable("sketchmimic-editor");
+  std::vector<std::string> argv = {editor, "--headless"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  argv.push_back("--script");
+  argv.push_back(script);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setenv("SKETCHMIMIC_STATE_DIR", state.c_str(), 1);
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(null_fd, 1);
+    ::dup2(null_fd, 2);
+    std::vector<char*> c_argv;
+    for (std::string& a : argv) c_argv.push_back(a.data());
+    c_argv.push_back(nullptr);
+    ::execv(editor.c_str(), c_argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits (up to a minute) until `file` exists and holds `text`.
+bool WaitForFileWith(const std::string& file, const std::string& text) {
+  for (int i = 0; i < 600; ++i) {
+    std::ifstream in(file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (in && ss.str().find(text) != std::string::npos) return true;
+    ::usleep(100000);
+  }
+  return false;
+}
+
+int JsonFilesIn(const std::string& folder) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(folder)) count += e.path().extension() == ".json";
+  return count;
+}
+
+const char* kSessionScript =
+    "wait 0.3\n"
+    "stroke tip 1.5 -40 -60 -120 -80 -200 -40 -240 40 -180 120 -80 140\n"
+    "wait_solve 120\n"
+    "wait 1\n"
+    "wait 3600\n";  // until ended from outside
+
 // Autosave and crash restore: a session killed mid-edit is offered back, with
 // its stroke and result, by the next editor; a clean exit leaves nothing.
 TEST_F(Editor, KilledSessionIsOfferedForRestore) {
   const std::string state = Path("state");
   const std::string first = Path("first.txt"), second = Path("second.txt");
-  std::ofstream(first) << "wait 0.3\n"
-                          "stroke tip 1.5 -40 -60 -120 -80 -200 -40 -240 40 -180 120 -80 140\n"
-                          "wait_solve 120\n"
-                          "wait 1\n"
-                          "wait 3600\n";  // until killed
-  const pid_t pid = ::fork();
+  std::ofstream(first) << kSessionScript;
+  const pid_t pid = SpawnEditor(state, first, {"--robot", SourcePath("robots/planar4.urdf")});
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::setenv("SKETCHMIMIC_STATE_DIR", state.c_str(), 1);
-    const std::string editor = BuiltExecutable("sketchmimic-editor"), robot = SourcePath("robots/planar4.urdf");
-    const int null_fd = ::open("/dev/null", O_WRONLY);
-    ::dup2(null_fd, 1);
-    ::dup2(null_fd, 2);
-    ::execl(editor.c_str(), editor.c_str(), "--headless", "--robot", robot.c_str(), "--script", first.c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   // Wait until the autosave holds the solved result, then kill the editor mid-session.
   const std::string autosave = state + "/autosave-" + std::to_string(pid) + ".scene.json";
-  bool saved = false;
-  for (int i = 0; i < 600 && !saved; ++i) {
-    std::ifstream in(autosave);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    saved = ss.str().find("\"result\"") != std::string::npos;
-    if (!saved) ::usleep(100000);
-  }
+  const bool saved = WaitForFileWith(autosave, "\"result\"");
   ::kill(pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
@@ -1106,7 +1133,7 @@ TEST_F(Editor, KilledSessionIsOfferedForRestore) {
   ASSERT_TRUE(WIFSIGNALED(status));
 
   std::ofstream(second) << "wait 0.2\n"
-                           "expect_restore_offer\n"
+                           "expect_restore_offer crash\n"
                            "restore_autosave\n"
                            "expect_points 1\n"
                            "expect_result\n"
@@ -1126,9 +1153,60 @@ TEST_F(Editor, KilledSessionIsOfferedForRestore) {
   const auto again = RunCommand("env SKETCHMIMIC_STATE_DIR=" + Quote(state) + " " +
                                 Quote(BuiltExecutable("sketchmimic-editor")) + " --headless --script " + Quote(second));
   EXPECT_EQ(again.exit_code, 0) << again.err;
-  int left = 0;
-  for (const auto& e : std::filesystem::directory_iterator(state)) left += e.path().extension() == ".json";
-  EXPECT_EQ(left, 0);
+  EXPECT_EQ(JsonFilesIn(state), 0);
+}
+
+// Defect (issue 27, item 7): a plain SIGTERM (logout, `kill`) counted as a
+// crash at the next start. Now the editor ends its loop, keeps the edits it
+// has not saved to a scene in its autosave, marked with the signal, and exits
+// with 128 + the signal; the next editor offers them back as closed by
+// SIGTERM. A session without such edits leaves nothing.
+TEST_F(Editor, SigtermKeepsUnsavedEditsAndIsNotACrash) {
+  const std::string state = Path("state_term");
+  const std::string first = Path("term_first.txt"), second = Path("term_second.txt");
+  std::ofstream(first) << kSessionScript;
+  const pid_t pid = SpawnEditor(state, first, {"--robot", SourcePath("robots/planar4.urdf")});
+  ASSERT_GE(pid, 0);
+  const std::string autosave = state + "/autosave-" + std::to_string(pid) + ".scene.json";
+  const bool saved = WaitForFileWith(autosave, "\"result\"");
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(saved) << "no autosave with a result appeared at " << autosave;
+  ASSERT_TRUE(WIFEXITED(status)) << "SIGTERM ends the main loop, not the process";
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_TRUE(testing::FileExists(autosave)) << "the unsaved stroke is kept";
+
+  std::ofstream(second) << "wait 0.2\n"
+                           "expect_restore_offer SIGTERM\n"
+                           "restore_autosave\n"
+                           "expect_message closed by SIGTERM\n"
+                           "expect_points 1\n"
+                           "expect_result\n"
+                           "quit\n";
+  const auto r = RunCommand("env SKETCHMIMIC_STATE_DIR=" + Quote(state) + " " +
+                            Quote(BuiltExecutable("sketchmimic-editor")) + " --headless --script " + Quote(second));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_FALSE(testing::FileExists(autosave)) << "a restored autosave is removed";
+  EXPECT_FALSE(testing::FileExists(autosave + ".closed")) << "with its mark";
+
+  // A robot opened and nothing drawn: nothing to keep, nothing offered.
+  std::ofstream(first) << "wait 3600\n";
+  const pid_t idle = SpawnEditor(state, first, {"--robot", SourcePath("robots/planar4.urdf")});
+  ASSERT_GE(idle, 0);
+  const std::string idle_autosave = state + "/autosave-" + std::to_string(idle) + ".scene.json";
+  const bool idle_saved = WaitForFileWith(idle_autosave, "planar4");
+  ::kill(idle, SIGINT);
+  ::waitpid(idle, &status, 0);
+  ASSERT_TRUE(idle_saved) << "no autosave appeared at " << idle_autosave;
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  EXPECT_FALSE(testing::FileExists(idle_autosave)) << "nothing unsaved: nothing kept";
+  std::ofstream(second) << "wait 0.2\nexpect_no_restore_offer\nquit\n";
+  const auto again = RunCommand("env SKETCHMIMIC_STATE_DIR=" + Quote(state) + " " +
+                                Quote(BuiltExecutable("sketchmimic-editor")) + " --headless --script " + Quote(second));
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(JsonFilesIn(state), 0);
 }
 
 // Collisions are document settings: a new document checks self-collision, the
