@@ -111,6 +111,8 @@ void App::ApplyLoad(LoadOutcome outcome) {
   attach_default_sketch_ = false;
   state_.Replace(std::move(doc), robot, outcome.restored);
   clean_revision_ = state_.revision();
+  // File dialogs start in the scene's folder until one is used.
+  SetSceneFile(outcome.scene ? outcome.scene_path : std::string());
   SyncRobot();
   if (static_cast<int>(joints.size()) == robot.model->nq()) q_ = Eigen::Map<const Eigen::VectorXd>(joints.data(), joints.size());
   playback_.time = 0.0;
@@ -225,6 +227,7 @@ void App::Frame(int width, int height, double now) {
     } else {
       restore_offer_ = autosave_->FindOrphan();
       restore_popup_ = restore_offer_.has_value();
+      browser_.set_recent_file((fs::path(options_.state_dir) / "recent-files.txt").string());
     }
   }
   TakeLoads();
@@ -459,11 +462,17 @@ bool App::RestoreAutosave() {
   const std::string closed_by = Autosave::ClosedBy(path);
   if (!OpenScene(path)) return false;  // the message says why; the file stays for a later look
   Autosave::Remove(path);
+  SetSceneFile("");     // not the state folder: the session's own scene file is not known
   clean_revision_ = 0;  // what was restored is in no scene file but this session's autosave
   SetMessage(closed_by.empty() ? "restored the session that did not exit cleanly"
                                : "restored the session closed by " + closed_by,
              false);
   return true;
+}
+
+void App::SetSceneFile(const std::string& path) {
+  scene_file_ = path;
+  browser_.state().set_scene_dir(path.empty() ? std::string() : fs::path(path).parent_path().string());
 }
 
 std::string App::restore_offer_closed_by() const {

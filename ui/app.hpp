@@ -243,6 +243,8 @@ class App {
   double autosave_changed_at_ = 0.0;
   bool autosave_error_shown_ = false;
   bool keep_autosave_ = false;     ///< CloseBySignal kept it for the next editor.
+  std::string scene_file_;         ///< The scene file opened or last saved ("" for none).
+  void SetSceneFile(const std::string& path);
   uint64_t clean_revision_ = 0;    ///< state_.revision() when last opened or saved to a scene (0: never).
   // Messages, screenshot and layout.
   std::string message_;

@@ -22,12 +22,16 @@ bool StringField(const char* id, std::string& value, float width) {
 
 }  // namespace
 
-void FileBrowser::Open(const std::string& title, const std::string& kind, const std::string& default_dir,
+void FileBrowser::set_recent_file(const std::string& file) {
+  recent_file_ = file;
+  if (!file.empty()) state_.LoadRecent(file);
+}
+
+void FileBrowser::Open(const std::string& title, const std::string& kind, const std::string& examples_dir,
                        std::vector<std::string> extensions, bool save, const std::string& default_name,
                        std::function<Status(const std::string&)> on_choose) {
   title_ = title;
-  state_.Open(kind, default_dir, std::move(extensions), save, default_name);
-  path_field_ = state_.dir();
+  state_.Open(kind, examples_dir, std::move(extensions), save, default_name);
   new_folder_.clear();
   on_choose_ = std::move(on_choose);
   open_ = true;
@@ -35,7 +39,9 @@ void FileBrowser::Open(const std::string& title, const std::string& kind, const 
 }
 
 void FileBrowser::Choose(const std::string& name) {
-  if (state_.Confirm(name, on_choose_)) open_ = false;
+  if (!state_.Confirm(name, on_choose_)) return;
+  open_ = false;
+  if (!recent_file_.empty()) state_.SaveRecent(recent_file_);
 }
 
 void FileBrowser::Draw() {
@@ -50,19 +56,39 @@ void FileBrowser::Draw() {
     open_ = keep && open_;
     return;
   }
+  // A folder that cannot be gone to stays in the field, with the error: the
+  // field and the list then disagree, and Save refuses until they agree.
   const auto go = [this](const std::string& folder) {
     const Status s = state_.GoTo(folder);
     if (!s.ok()) state_.error = s.message();
-    path_field_ = state_.dir();
   };
-  if (ImGui::Button("Up")) {
-    state_.Up();
-    path_field_ = state_.dir();
+  if (ImGui::Button("Up")) state_.Up();
+  ImGui::SameLine();
+  if (StringField("##path", state_.folder_field, -70)) go(state_.folder_field);
+  ImGui::SameLine();
+  if (ImGui::Button("Go")) go(state_.folder_field);
+  // Places, then the recent files of this kind.
+  if (!state_.home().empty() && ImGui::SmallButton("Home")) go(state_.home());
+  if (!state_.examples_dir().empty()) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Examples")) go(state_.examples_dir());
   }
-  ImGui::SameLine();
-  if (StringField("##path", path_field_, -70)) go(path_field_);
-  ImGui::SameLine();
-  if (ImGui::Button("Go")) go(path_field_);
+  const std::vector<std::string> recent = state_.RecentOfKind();
+  std::string chosen;
+  if (!recent.empty()) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::BeginCombo("##recent", "recent files", ImGuiComboFlags_HeightLarge)) {
+      for (const std::string& f : recent) {
+        if (ImGui::Selectable(f.c_str())) {
+          go(std::filesystem::path(f).parent_path().string());
+          state_.name = std::filesystem::path(f).filename().string();
+          if (!state_.save()) chosen = state_.name;
+        }
+      }
+      ImGui::EndCombo();
+    }
+  }
   ImGui::BeginChild("##entries", ImVec2(0, -86), true);
   for (const std::string& f : state_.folders()) {
     if (ImGui::Selectable(("[" + f + "]").c_str(), false, ImGuiSelectableFlags_DontClosePopups)) {
@@ -70,7 +96,6 @@ void FileBrowser::Draw() {
       break;
     }
   }
-  std::string chosen;
   for (const std::string& f : state_.files()) {
     if (ImGui::Selectable(f.c_str(), state_.name == f,
                           ImGuiSelectableFlags_DontClosePopups | ImGuiSelectableFlags_AllowDoubleClick)) {
@@ -86,7 +111,6 @@ void FileBrowser::Draw() {
     const Status s = state_.MakeFolder(new_folder_);
     if (s.ok()) new_folder_.clear();
     state_.error = s.ok() ? "" : s.message();
-    path_field_ = state_.dir();
   }
   if (!state_.extensions().empty()) {
     ImGui::SameLine();

@@ -487,7 +487,7 @@ void App::PanelMetrics() {
 
 void App::BrowseScene(bool save) {
   if (save) {
-    browser_.Open("Save scene", "scene", fs::current_path().string(), {".scene.json"}, true, "sketch.scene.json",
+    browser_.Open("Save scene", "scene", SourceDir("assets/scenes"), {".scene.json"}, true, "sketch.scene.json",
                   [this](const std::string& p) {
                     const Status s = SaveScene(p);
                     SetMessage(s.ok() ? "saved " + p : s.message(), !s.ok());
@@ -504,7 +504,7 @@ void App::BrowseScene(bool save) {
 
 void App::PanelExport() {
   if (!ImGui::CollapsingHeader("Files")) return;
-  const std::string dir = fs::current_path().string();
+  const std::string dir;  // no shipped files to export beside
   const auto report = [this](const Status& s, const std::string& what) {
     ReportExport(s, what);  // a refusal is about the result shown: a new one (or an edit) ends it
     return s;

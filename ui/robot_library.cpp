@@ -129,6 +129,7 @@ LoadOutcome RobotLibrary::Execute(const Job& job) {
     robot.model = scene->model;
     out.restored = RestoreResult(*scene, robot.model, DocumentFromScene(*scene));
     out.scene = std::move(scene).value();
+    out.scene_path = job.scene;
   } else {
     RobotLoadOptions load;
     load.limits_path = job.limits;

@@ -35,6 +35,7 @@ struct LoadOutcome {
   Status status;
   std::optional<LoadedRobot> robot;
   std::optional<SceneFile> scene;                  ///< For scene loads.
+  std::string scene_path;                          ///< The scene file read (scene loads).
   std::shared_ptr<const ResultView> restored;      ///< A scene's saved result, checked against today's limits.
 };
 
