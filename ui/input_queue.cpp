@@ -1,6 +1,7 @@
 #include "input_queue.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <cmath>
 #include <limits>
@@ -16,11 +17,37 @@ namespace {
 constexpr int kLeftShift = 340, kLeftControl = 341, kLeftAlt = 342, kLeftSuper = 343;
 constexpr int kRightShift = 344, kRightControl = 345, kRightAlt = 346, kRightSuper = 347;
 
+bool IsModifier(int key) { return key >= kLeftShift && key <= kRightSuper; }
+
+// Keys whose character is the whole of their meaning in a text field
+// (GLFW: space to the world keys, and the keypad's digits and operators).
+bool IsPrintable(int key) { return (key >= 32 && key <= 162) || (key >= 320 && key <= 334); }
+
+// Keys a text field acts on itself (GLFW: Escape .. End, and keypad Enter).
+bool IsEditing(int key) { return (key >= 256 && key <= 269) || key == 335; }
+
 }  // namespace
 
 void InputQueue::Key(int key, bool down) {
   if (key < 0 || key >= static_cast<int>(sizeof(ImGuiIO::KeysDown) / sizeof(bool))) return;
-  events_.push_back(Event{key, down});
+  events_.push_back(Event{Kind::kKey, key, down});
+}
+
+void InputQueue::Char(unsigned int codepoint) {
+  if (codepoint == 0) return;
+  events_.push_back(Event{Kind::kChar, static_cast<int>(codepoint), true});
+}
+
+void InputQueue::Button(int button, bool down) {
+  if (button < 0 || button >= 5) return;
+  owns_buttons_ = true;
+  Event e{Kind::kButton, button, down};
+  if (down && has_position_) {
+    e.x = last_x_;
+    e.y = last_y_;
+    e.has_xy = true;
+  }
+  events_.push_back(e);
 }
 
 void InputQueue::Pointer(double x, double y, double time) {
@@ -95,22 +122,49 @@ std::vector<InputQueue::PointerSample> InputQueue::TakePointerSamples() {
 }
 
 void InputQueue::Apply(ImGuiIO& io) {
-  // Each key changes at most once per frame: a press and a release that came
-  // within one frame are a press now and a release next frame, so the frame
-  // in between sees the key down (ImGui 1.86 would see neither). Events stay
-  // in order: the first one that must wait holds back the ones after it.
+  // A text field was active in the frame just drawn (io.WantTextInput is a
+  // frame older).
+  const ImGuiContext* context = ImGui::GetCurrentContext();
+  const bool text_field = context && context->WantTextInputNextFrame == 1;
   std::set<int> changed;
+  bool buttons_changed[5] = {};
+  bool press_placed = false;
   while (!events_.empty()) {
     const Event e = events_.front();
-    if (changed.count(e.key)) break;
-    if (io.KeysDown[e.key] != e.down) changed.insert(e.key);
-    io.KeysDown[e.key] = e.down;
+    if (e.kind == Kind::kChar) {
+      io.AddInputCharacter(static_cast<unsigned int>(e.code));
+      events_.pop_front();
+      continue;
+    }
+    if (e.kind == Kind::kButton) {
+      if (buttons_changed[e.code]) break;
+      buttons_changed[e.code] = buttons_[e.code] != e.down;
+      buttons_[e.code] = e.down;
+      events_.pop_front();
+      if (!e.down) continue;
+      if (e.has_xy) {
+        io.MousePos = ImVec2(static_cast<float>(e.x), static_cast<float>(e.y));
+        press_placed = true;
+      }
+      break;  // what the press activates gets the rest next frame
+    }
+    const bool command = io.KeysDown[kLeftControl] || io.KeysDown[kRightControl] || io.KeysDown[kLeftSuper] ||
+                         io.KeysDown[kRightSuper];
+    const bool typed = text_field && IsPrintable(e.code) && !command;
+    if (!typed && changed.count(e.code)) break;
+    if (io.KeysDown[e.code] != e.down) changed.insert(e.code);
+    io.KeysDown[e.code] = e.down;
     events_.pop_front();
+    if (e.down && (IsEditing(e.code) || (command && !IsModifier(e.code)))) break;
   }
   io.KeyCtrl = io.KeysDown[kLeftControl] || io.KeysDown[kRightControl];
   io.KeyShift = io.KeysDown[kLeftShift] || io.KeysDown[kRightShift];
   io.KeyAlt = io.KeysDown[kLeftAlt] || io.KeysDown[kRightAlt];
   io.KeySuper = io.KeysDown[kLeftSuper] || io.KeysDown[kRightSuper];
+  if (owns_buttons_) {
+    for (int b = 0; b < 5; ++b) io.MouseDown[b] = buttons_[b];
+  }
+  if (owns_buttons_ || press_placed) return;  // a press in the queue carries its own place
   for (const PointerSample& s : pointer_) {
     if (s.press < 0) continue;
     io.MousePos = ImVec2(static_cast<float>(s.x), static_cast<float>(s.y));

@@ -1,6 +1,9 @@
-// Key events between the platform (GLFW callbacks, or a test script) and
-// ImGui 1.86, which has no input queue of its own: the events of a frame are
-// queued and applied to ImGuiIO before ImGui::NewFrame.
+// Key, character and mouse-button events between the platform (GLFW
+// callbacks, or a test script) and ImGui 1.86, which has no input queue of
+// its own: they are queued in the order they happened and applied to ImGuiIO
+// before ImGui::NewFrame, a frame taking them as far as ImGui can tell them
+// apart (issue 27, item 1: at 7 frames a second, typed characters reached the
+// previous field, a view shortcut, or nothing).
 #pragma once
 
 #include <cstddef>
@@ -15,9 +18,25 @@ class InputQueue {
  public:
   /// A key went down or up (GLFW key codes, which are ImGui 1.86's KeysDown indices).
   void Key(int key, bool down);
-  /// Applies queued events to io.KeysDown and the modifier flags, each key
-  /// changing at most once per frame (later events wait for later frames),
-  /// and puts io.MousePos where the frame's first press happened.
+  /// A character was typed (after its key's press, before its release).
+  void Char(unsigned int codepoint);
+  /// A mouse button went down or up (ImGui's button index). From the first
+  /// call on, the queue owns io.MouseDown (a script that sets it itself never calls this).
+  void Button(int button, bool down);
+  /// Applies queued events in order: to io.KeysDown and the modifier flags,
+  /// io.AddInputCharacter and io.MouseDown. Later events wait for a later
+  /// frame where ImGui 1.86 would lose them or take them in another order:
+  ///  * a key or button that already changed this frame (a tap is down for
+  ///    one frame, up the next), except printable keys while a text field
+  ///    is active (their characters carry them);
+  ///  * everything after a button press, so that what the press activates
+  ///    (a slider's text field, Ctrl+click) gets the keys typed after it, and
+  ///    they are not read as view shortcuts;
+  ///  * everything after an editing key's press (Enter, Tab, Escape,
+  ///    Backspace, Delete, arrows, Home, End, or any key with Ctrl or Super):
+  ///    ImGui's text field takes a frame's characters before its keys, so a
+  ///    character typed after Enter would join the field Enter closed.
+  /// Puts io.MousePos where the frame's first press happened.
   void Apply(ImGuiIO& io);
   bool empty() const { return events_.empty(); }
 
@@ -57,11 +76,17 @@ class InputQueue {
   double last_x_ = 0.0, last_y_ = 0.0;
   double last_poll_ = -1.0;        ///< `now` of the last EndPoll.
   double origin_ = 0.0;
+  enum class Kind { kKey, kChar, kButton };
   struct Event {
-    int key;
-    bool down;
+    Kind kind = Kind::kKey;
+    int code = 0;  ///< Key, codepoint or button.
+    bool down = false;
+    double x = 0.0, y = 0.0;  ///< A button press: where the pointer was (has_xy).
+    bool has_xy = false;
   };
   std::deque<Event> events_;
+  bool owns_buttons_ = false;
+  bool buttons_[5] = {};
 };
 
 }  // namespace sketchmimic::ui

@@ -167,6 +167,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"real_input", &ScriptPlayer::CmdRealInput},
       {"frame_sleep", &ScriptPlayer::CmdFrameSleep},
       {"write_link_position", &ScriptPlayer::CmdWriteLinkPosition},
+      {"write_widget_position", &ScriptPlayer::CmdWriteWidgetPosition},
       {"wait_file", &ScriptPlayer::CmdWaitFile},
       {"quit", &ScriptPlayer::CmdQuit},
   };

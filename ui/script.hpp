@@ -140,6 +140,7 @@ class ScriptPlayer {
   bool CmdRealInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdFrameSleep(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdWriteLinkPosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdWriteWidgetPosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdWaitFile(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool WaitingFile();  ///< A wait_file still waiting (fails the script at its timeout).
   void SleepOutTheFrame();

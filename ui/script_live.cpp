@@ -130,7 +130,13 @@ bool ScriptPlayer::CmdMoveToSlider(App& app, ImGuiIO& io, const Command& c, std:
 bool ScriptPlayer::CmdType(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string text;
   if (!(in >> text)) return Fail(c, "type needs TEXT"), true;
-  for (char ch : text) io.AddInputCharacter(static_cast<unsigned char>(ch));
+  for (char ch : text) {
+    if (input_) {
+      input_->Char(static_cast<unsigned char>(ch));  // in order with the keys around it
+    } else {
+      io.AddInputCharacter(static_cast<unsigned char>(ch));
+    }
+  }
   return false;
 }
 

@@ -28,17 +28,38 @@ bool ScriptPlayer::CmdFrameSleep(App& app, ImGuiIO& io, const Command& c, std::i
   return true;
 }
 
+namespace {
+
+// "x y" into FILE whole (a reader polling for it never sees half of it).
+std::string WritePosition(const std::string& file, double x, double y) {
+  const std::string tmp = file + ".tmp";
+  std::ofstream(tmp) << static_cast<int>(std::lround(x)) << " " << static_cast<int>(std::lround(y)) << "\n";
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  return ec ? "cannot write " + file + ": " + ec.message() : std::string();
+}
+
+}  // namespace
+
 // write_link_position LINK FILE: "x y", the link's origin in window pixels.
 bool ScriptPlayer::CmdWriteLinkPosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string link, file;
   if (!(in >> link >> file)) return Fail(c, "write_link_position needs LINK FILE"), true;
   const auto at = app.LinkScreenPosition(link);
   if (!at) return Fail(c, "link '" + link + "' is not on screen"), true;
-  const std::string tmp = file + ".tmp";
-  std::ofstream(tmp) << static_cast<int>(std::lround(at->x())) << " " << static_cast<int>(std::lround(at->y())) << "\n";
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);  // whole, or not there yet
-  if (ec) Fail(c, "cannot write " + file + ": " + ec.message());
+  const std::string error = WritePosition(file, at->x(), at->y());
+  if (!error.empty()) Fail(c, error);
+  return true;
+}
+
+// write_widget_position NAME FILE: "x y", the middle of a slider or field in window pixels.
+bool ScriptPlayer::CmdWriteWidgetPosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string name, file;
+  if (!(in >> name >> file)) return Fail(c, "write_widget_position needs NAME FILE"), true;
+  Eigen::Vector4d r;
+  if (!app.WidgetRect(name, &r)) return Fail(c, "no widget '" + name + "' on screen"), true;
+  const std::string error = WritePosition(file, 0.5 * (r[0] + r[2]), 0.5 * (r[1] + r[3]));
+  if (!error.empty()) Fail(c, error);
   return true;
 }
 

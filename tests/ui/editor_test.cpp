@@ -252,6 +252,43 @@ TEST_F(Editor, PointerMovesKeepTheirTimesAtTenFramesASecondUnderXvfb) {
   }
 }
 
+// Issue 27, item 1: at 7 frames a second, Ctrl+click on beta and "250",
+// "450", "300" typed quickly committed 0.88, 50 and 0, and a stray "5"
+// toggled the orthographic view: keys and characters reached ImGui in
+// different frames and out of order. The real keyboard (xdotool under Xvfb)
+// types each value 12 ms a key, the next Ctrl+click 150 ms after Enter,
+// while every frame lasts 140 ms; every value
+// is committed as typed, Ctrl+A selects what a field holds, and no typed key
+// is a view shortcut.
+TEST_F(Editor, FastTypingAtSevenFramesASecondReachesTheFieldInOrder) {
+  ASSERT_EQ(RunCommand("command -v xvfb-run && command -v xdotool").exit_code, 0)
+      << "scripts/setup installs xvfb and xdotool";
+  const std::string pos = Path("beta_pos"), done = Path("typed");
+  std::ofstream(Path("typing.txt")) << "real_input\nframe_sleep 140\nwait 1.0\nwrite_widget_position beta " << pos
+                                    << "\nwait_file " << done << " 120\nwait 1.0\nexpect_view any perspective\n"
+                                    << "expect beta 7\nundo\nwait 0.5\nexpect beta 300\n"
+                                    << "undo\nwait 0.5\nexpect beta 450\nundo\nwait 0.5\nexpect beta 250\nquit\n";
+  // xdotool's `type` takes the rest of its command line as text: one command each.
+  std::string keys;
+  for (const char* value : {"250", "450", "300"}) {
+    keys += std::string("xdotool keydown ctrl click 1 keyup ctrl\nxdotool type --delay 12 ") + value +
+            "\nxdotool key Return sleep 0.15\n";
+  }
+  // Ctrl+A in a field that holds text: what is typed next replaces all of it.
+  keys += "xdotool sleep 0.6 keydown ctrl click 1 keyup ctrl sleep 0.4 key End\nxdotool type --delay 12 12\n"
+          "xdotool key ctrl+a\nxdotool type 7\nxdotool key Return sleep 0.8\n";
+  std::ofstream(Path("typing.sh")) << EditorCommand() << " --no-autosave --robot "
+                                   << Quote(SourcePath("robots/planar4.urdf")) << " --size 1280x800 --script "
+                                   << Quote(Path("typing.txt")) << " &\n"
+                                   << "pid=$!\n"
+                                   << "n=0; while [ ! -f " << Quote(pos) << " ] && [ $n -lt 1200 ]; do sleep 0.1; n=$((n+1)); done\n"
+                                   << "read x y < " << Quote(pos) << "\n"
+                                   << "xdotool mousemove $x $y sleep 0.3\n" << keys
+                                   << "touch " << Quote(done) << "\nwait $pid\n";
+  const auto r = RunCommand("xvfb-run -a -s ' -screen 0 1280x800x24' sh " + Quote(Path("typing.sh")));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // Regression (issue 24, item 14): messages never closed and outlived what
 // they said ("not exported" after a clean re-solve, "re-timed ... Ctrl+Z"
 // after undoing it). A message tied to a state goes when the state goes;

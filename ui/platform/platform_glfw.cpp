@@ -57,8 +57,9 @@ class GlfwPlatform : public Platform {
   }
   bool headless() const override { return false; }
   void SetTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
-  // Keys go to the queue instead of straight into ImGui (whose 1.86 backend
-  // would lose a press and release that arrive within one frame).
+  // Keys, characters and buttons go to the queue instead of straight into
+  // ImGui (whose 1.86 backend would lose a press and release that arrive
+  // within one frame, and takes a frame's characters before its keys).
   void SetInputQueue(InputQueue* queue) override {
     queue_ = queue;
     glfwSetWindowUserPointer(window_, this);
@@ -72,7 +73,13 @@ class GlfwPlatform : public Platform {
       auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(window));
       if (!self) return;
       if (self->imgui_button_callback_) self->imgui_button_callback_(window, button, action, mods);
-      if (self->queue_ && action == GLFW_PRESS) self->queue_->Press(button);
+      if (!self->queue_) return;
+      if (action == GLFW_PRESS) self->queue_->Press(button);
+      self->queue_->Button(button, action == GLFW_PRESS);
+    });
+    glfwSetCharCallback(window_, [](GLFWwindow* window, unsigned int codepoint) {
+      auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(window));
+      if (self && self->queue_) self->queue_->Char(codepoint);
     });
     // Every move with its own time: ImGui 1.86 polls the pointer once a frame.
     glfwSetCursorPosCallback(window_, [](GLFWwindow* window, double x, double y) {
