@@ -289,6 +289,31 @@ TEST_F(Editor, FastTypingAtSevenFramesASecondReachesTheFieldInOrder) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Issue 27, item 2: instant Ctrl+Z / Ctrl+Y taps were sometimes ignored,
+// e.g. the first Ctrl+Z after Delete: a Delete and a Ctrl+Z typed within
+// one frame were both pressed in it, and the frame undid before it deleted.
+// The real keyboard deletes the point and takes it back 50 ms later, 12
+// times, then deletes, undoes and redoes, at 140 ms a frame.
+TEST_F(Editor, QuickUndoRedoTapsAtSevenFramesASecondAreEachTaken) {
+  ASSERT_EQ(RunCommand("command -v xvfb-run && command -v xdotool").exit_code, 0)
+      << "scripts/setup installs xvfb and xdotool";
+  const std::string ready = Path("undo_ready"), done = Path("undo_done");
+  std::ofstream(Path("undo.txt")) << "real_input\nframe_sleep 140\nwait 1.0\nwait_solve 120\nexpect_points 1\n"
+                                  << "write_widget_position beta " << ready << "\nwait_file " << done
+                                  << " 120\nwait 4.0\nexpect_points 0\nundo\nwait 0.5\nexpect_points 1\nquit\n";
+  std::string keys;
+  for (int i = 0; i < 12; ++i) keys += "xdotool key Delete sleep 0.05 key ctrl+z sleep 0.05\n";
+  keys += "xdotool key Delete sleep 0.05 key ctrl+z sleep 0.05 key ctrl+y sleep 0.05\n";
+  std::ofstream(Path("undo.sh")) << EditorCommand() << " --no-autosave --size 1280x800 --script "
+                                 << Quote(Path("undo.txt")) << " &\n"
+                                 << "pid=$!\n"
+                                 << "n=0; while [ ! -f " << Quote(ready) << " ] && [ $n -lt 1200 ]; do sleep 0.1; n=$((n+1)); done\n"
+                                 << "xdotool mousemove 900 600 sleep 0.3\n" << keys
+                                 << "touch " << Quote(done) << "\nwait $pid\n";
+  const auto r = RunCommand("xvfb-run -a -s ' -screen 0 1280x800x24' sh " + Quote(Path("undo.sh")));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // Regression (issue 24, item 14): messages never closed and outlived what
 // they said ("not exported" after a clean re-solve, "re-timed ... Ctrl+Z"
 // after undoing it). A message tied to a state goes when the state goes;
