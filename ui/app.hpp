@@ -145,18 +145,32 @@ class App {
   void RememberWidget(const char* label);
   std::map<std::string, Eigen::Vector4d> widget_rects_;
   std::vector<InputQueue::PointerSample> pointer_samples_;
-  // The weight sliders' clicks (panels.cpp, issue 14 defect 10): a click's
-  // value is committed once the double-click time has passed, unless a
-  // second click makes the slider a text field (the clicks' jump undone).
+  // The document's sliders' clicks (panels.cpp, issue 14 defect 10, issue
+  // 27 item 3): a click's value is committed once the double-click time has
+  // passed, unless a second click makes the slider a text field (the clicks'
+  // jump undone). Sliders are told apart by their ImGui ids (0: none).
   struct SliderClicks {
-    std::string pressed;         ///< Label of the slider pressed last,
+    unsigned pressed = 0;        ///< The slider pressed last,
     double pressed_time = -1e9;  ///< when (ImGui time),
     double pressed_value = 0.0;  ///< and its value before that press.
-    std::string pending;         ///< A click's edit waiting for the double-click time,
+    unsigned pending = 0;        ///< A click's edit waiting for the double-click time,
     double pending_until = 0.0;  ///< until then.
-    std::string typing;          ///< The slider being typed into (Ctrl+click or double-click).
-    std::string type_into;       ///< The slider to open as a text field next frame.
+    unsigned typing = 0;         ///< The slider being typed into (Ctrl+click or double-click).
+    unsigned type_into = 0;      ///< The slider to open as a text field next frame.
   } clicks_;
+  /// What a document slider did this frame: moved by a drag (a live
+  /// preview), or an edit to commit (released after a drag, or typed).
+  struct SliderEdit {
+    bool moved = false, committed = false;
+  };
+  /// A slider over a document value with the clicks' rules above; a click
+  /// alone commits later by itself (CommitPendingClick). The slider shows
+  /// value * scale (lo, hi and format in those units: mm for m, say); the
+  /// value taken back by a double-click is the document's own, exactly.
+  SliderEdit EditSlider(const char* label, double& value, float lo, float hi, const char* format, int flags = 0,
+                        double scale = 1.0);
+  /// Commits a click's value once no second click came.
+  void CommitPendingClick();
   // [SECTION] Frame parts (app.cpp)
   void Layout(int width, int height);
   void StartLoad(uint64_t id, bool attach_default_sketch = false);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "app.hpp"
@@ -149,10 +150,8 @@ void App::PanelPoints() {
     if (p.drawn()) {
       ImGui::TextDisabled("  %zu samples, %.2f m in %.2f s", p.stroke.size(), p.stroke.Length(), p.stroke.duration());
     }
-    float weight = static_cast<float>(p.weight);
     ImGui::SetNextItemWidth(140);
-    if (ImGui::SliderFloat("weight", &weight, 0.0f, 10.0f, "%.2f")) p.weight = weight;
-    if (ImGui::IsItemDeactivatedAfterEdit()) edited = true;
+    edited |= EditSlider("weight", p.weight, 0.0f, 10.0f, "%.2f").committed;
     ImGui::PopID();
   }
   if (remove >= 0) {
@@ -214,14 +213,65 @@ bool App::WidgetRect(const std::string& prefix, Eigen::Vector4d* rect) const {
   return true;
 }
 
-void App::PanelSolver() {
+App::SliderEdit App::EditSlider(const char* label, double& value, float lo, float hi, const char* format,
+                                int flags, double scale) {
   const ImGuiIO& io = ImGui::GetIO();
   const double now = ImGui::GetTime();
+  const ImGuiID id = ImGui::GetID(label);
+  SliderEdit out;
+  if (clicks_.type_into == id) {
+    ImGui::SetKeyboardFocusHere();
+    clicks_.type_into = 0;
+  }
+  const double before = value;
+  float v = static_cast<float>(value * scale);
+  const bool edited = ImGui::SliderFloat(label, &v, lo, hi, format, flags);
+  const bool typing = ImGui::TempInputIsActive(ImGui::GetItemID());
+  const bool was_typing = clicks_.typing == id;
+  if (typing) {
+    clicks_.typing = id;
+  } else if (was_typing && !ImGui::IsItemActive()) {
+    clicks_.typing = 0;
+  }
+  if (ImGui::IsItemActivated() && !typing) {
+    if (clicks_.pressed != id || now - clicks_.pressed_time > io.MouseDoubleClickTime) clicks_.pressed_value = before;
+    clicks_.pressed = id;
+    clicks_.pressed_time = now;
+  }
+  if (edited) {
+    // A float's 7 digits, as the decimal they print as: "0.8" typed is 0.8 in
+    // the document and the scene file, not 0.800000011920929.
+    value = std::strtod(StrFormat("%.7g", static_cast<double>(v)).c_str(), nullptr) / scale;
+    out.moved = ImGui::IsItemActive() && !typing && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
+  }
+  if (!typing && ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) &&
+      clicks_.pressed == id) {
+    value = clicks_.pressed_value;  // the two clicks' jump, taken back
+    if (clicks_.pending == id) clicks_.pending = 0;
+    clicks_.type_into = id;
+  } else if (ImGui::IsItemDeactivatedAfterEdit()) {
+    constexpr float kClick = 3.0f;  // px the pointer may move in a click
+    if (!typing && !was_typing && io.MouseDragMaxDistanceSqr[0] <= kClick * kClick) {
+      clicks_.pending = id;
+      clicks_.pending_until = now + io.MouseDoubleClickTime;
+    } else {
+      out.committed = true;
+    }
+  }
+  RememberWidget(label);
+  return out;
+}
+
+void App::CommitPendingClick() {
   // A click's value, once no second click came (even with the panel closed since).
-  if (!clicks_.pending.empty() && now >= clicks_.pending_until) {
-    clicks_.pending.clear();
+  if (clicks_.pending != 0 && ImGui::GetTime() >= clicks_.pending_until) {
+    clicks_.pending = 0;
     state_.CommitEdit();
   }
+}
+
+void App::PanelSolver() {
+  CommitPendingClick();
   if (!ImGui::CollapsingHeader("Optimizer", ImGuiTreeNodeFlags_DefaultOpen)) return;
   Document& doc = state_.edit();
   bool changed = false;
@@ -233,44 +283,9 @@ void App::PanelSolver() {
   // types a value, committed once on Enter.
   bool moved = false;
   const auto slider = [&](const char* label, double& value, float lo, float hi, const char* format) {
-    if (clicks_.type_into == label) {
-      ImGui::SetKeyboardFocusHere();
-      clicks_.type_into.clear();
-    }
-    const double before = value;
-    float v = static_cast<float>(value);
-    const bool edited = ImGui::SliderFloat(label, &v, lo, hi, format, ImGuiSliderFlags_Logarithmic);
-    const bool typing = ImGui::TempInputIsActive(ImGui::GetItemID());
-    const bool was_typing = clicks_.typing == label;
-    if (typing) {
-      clicks_.typing = label;
-    } else if (was_typing && !ImGui::IsItemActive()) {
-      clicks_.typing.clear();
-    }
-    if (ImGui::IsItemActivated() && !typing) {
-      if (clicks_.pressed != label || now - clicks_.pressed_time > io.MouseDoubleClickTime) clicks_.pressed_value = before;
-      clicks_.pressed = label;
-      clicks_.pressed_time = now;
-    }
-    if (edited) {
-      value = v;
-      moved |= ImGui::IsItemActive() && !typing && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
-    }
-    if (!typing && ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) &&
-        clicks_.pressed == label) {
-      value = clicks_.pressed_value;  // the two clicks' jump, taken back
-      if (clicks_.pending == label) clicks_.pending.clear();
-      clicks_.type_into = label;
-    } else if (ImGui::IsItemDeactivatedAfterEdit()) {
-      constexpr float kClick = 3.0f;  // px the pointer may move in a click
-      if (!typing && !was_typing && io.MouseDragMaxDistanceSqr[0] <= kClick * kClick) {
-        clicks_.pending = label;
-        clicks_.pending_until = now + io.MouseDoubleClickTime;
-      } else {
-        changed = true;
-      }
-    }
-    RememberWidget(label);
+    const SliderEdit e = EditSlider(label, value, lo, hi, format, ImGuiSliderFlags_Logarithmic);
+    moved |= e.moved;
+    changed |= e.committed;
   };
   slider("alpha (smooth)", doc.alpha, 1e-12f, 1e-3f, "%.1e");
   slider("beta (timing)", doc.beta, 0.0f, 1000.0f, "%.3g");
@@ -294,9 +309,8 @@ void App::PanelSolver() {
   }
   // A safety margin: plan with this share of every velocity, acceleration,
   // jerk and torque limit (the metrics stay ratios to the full limits).
-  float scale = static_cast<float>(doc.limit_scale);
-  if (ImGui::SliderFloat("limit scale", &scale, 0.1f, 1.0f, "%.2f")) doc.limit_scale = std::clamp(scale, 0.1f, 1.0f);
-  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  changed |= EditSlider("limit scale", doc.limit_scale, 0.1f, 1.0f, "%.2f").committed;
+  doc.limit_scale = std::clamp(doc.limit_scale, 0.1, 1.0);
   if (state_.model() && state_.model()->has_jerk_limits()) {
     changed |= ImGui::Checkbox("jerk limits (smooth acceleration)", &doc.jerk_limits);
   } else {

@@ -139,9 +139,8 @@ void App::PanelCollision() {
   ImGui::SameLine();
   changed |= ImGui::Checkbox("floor", &c.floor);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the plane through the robot's base, perpendicular to gravity");
-  float margin_mm = static_cast<float>(c.margin * 1e3);
-  if (ImGui::SliderFloat("margin (mm)", &margin_mm, 0.0f, 100.0f, "%.0f")) c.margin = std::clamp(margin_mm, 0.0f, 100.0f) * 1e-3;
-  changed |= ImGui::IsItemDeactivatedAfterEdit();
+  changed |= EditSlider("margin (mm)", c.margin, 0.0f, 100.0f, "%.0f", 0, 1e3).committed;
+  c.margin = std::clamp(c.margin, 0.0, 0.1);
   int remove = -1;
   for (size_t i = 0; i < c.obstacles.size(); ++i) {
     changed |= EditObstacle(c.obstacles[i], static_cast<int>(i));

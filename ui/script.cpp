@@ -315,6 +315,10 @@ bool ScriptPlayer::CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istri
   else if (name == "control_points") actual = d.control_points;
   else if (name == "playing") actual = app.playing() ? 1 : 0;
   else if (name == "limit_scale") actual = d.limit_scale;
+  else if (name == "weight") {
+    if (d.active_point < 0) return Fail(c, "expect weight: no point is active"), true;
+    actual = d.points[d.active_point].weight;
+  }
   else if (name == "shortcuts") actual = app.shortcuts_shown() ? 1 : 0;
   else if (name == "timings") actual = app.timings_shown() ? 1 : 0;
   else if (name == "jerk_limits") actual = d.jerk_limits ? 1 : 0;
