@@ -260,6 +260,12 @@ void App::Frame(int width, int height, double now) {
     if (was_drawing && !viewport_.drawing()) {
       const std::string note = state_.doc().AlignmentNote(state_.model());
       if (!note.empty()) SetMessage(note + " (Mimicked points: strokes' timing)", false);
+      // A stroke partly beyond the point's reach: it is magenta there; say so in words.
+      const Document& doc = state_.doc();
+      if (note.empty() && doc.active_point >= 0) {
+        const std::string reach = ReachNote(doc.points[doc.active_point]);
+        if (!reach.empty()) SetMessage(reach, false);
+      }
     }
   }
   HandleKeys();

@@ -228,6 +228,11 @@ class App {
   /// The reach shell of a point on the current robot: sampled once on a
   /// thread of its own, then cached; null until it is ready.
   const ReachShell* ReachOf(const RobotPoint& point);
+  /// "tip's stroke leaves its reach on 23 % of its length (magenta, 0.21-0.48 s): ..."
+  /// for a drawn point whose stroke goes where the point cannot ("" when it
+  /// does not, or the point's reach is not sampled yet).
+  /// `brief`: "94 % beyond reach (magenta, 0.08-1.02 s)" for the point's line.
+  std::string ReachNote(const MimicTarget& point, bool brief = false);
   void DrawReachShell(const RobotModel& model);
 
   AppOptions options_;

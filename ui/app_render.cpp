@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "app.hpp"
+#include "core/text.hpp"
 #include "colors.hpp"
 #include "io/png_io.hpp"
 #include "render/gl.hpp"
@@ -129,6 +130,34 @@ const ReachShell* App::ReachOf(const RobotPoint& point) {
                                           return std::make_shared<const ReachShell>(ReachShell::Sample(*keep, point));
                                         }).share()});
   return nullptr;
+}
+
+std::string App::ReachNote(const MimicTarget& p, bool brief) {
+  const RobotModel* model = state_.model();
+  if (!model || !p.drawn()) return {};
+  const ReachShell* shell = ReachOf(p.point);
+  if (!shell) return {};
+  const Sketch& s = p.stroke;
+  // Out of reach as the colouring says it (SpeedLine), by arc length.
+  double out = 0.0, total = 0.0, first = -1.0, last = -1.0;
+  for (size_t k = 0; k < s.size(); ++k) {
+    if (shell->Contains(s.x[k])) continue;
+    if (first < 0.0) first = s.t[k];
+    last = s.t[k];
+  }
+  for (size_t k = 1; k < s.size(); ++k) {
+    const double len = (s.x[k] - s.x[k - 1]).norm();
+    total += len;
+    if (!shell->Contains(s.x[k]) || !shell->Contains(s.x[k - 1])) out += len;
+  }
+  if (first < 0.0 || !(total > 0.0)) return {};
+  const double percent = std::max(1.0, 100.0 * out / total);
+  if (brief) return StrFormat("%.0f %% beyond reach (magenta, %.2f-%.2f s)", percent, first, last);
+  const int link = p.point.link;
+  const std::string name = link >= 0 && link < static_cast<int>(model->links().size()) ? model->links()[link].name : "the point";
+  return StrFormat("%s's stroke leaves its reach on %.0f %% of its length (magenta, %.2f-%.2f s): the robot cannot "
+                   "follow it there and cuts inside; draw it nearer or pick a point that reaches",
+                   name.c_str(), percent, first, last);
 }
 
 // The workspace envelope in the drawing plane: where the point can go at all.

@@ -149,6 +149,12 @@ void App::PanelPoints() {
     if (ImGui::SmallButton("delete")) remove = i;
     if (p.drawn()) {
       ImGui::TextDisabled("  %zu samples, %.2f m in %.2f s", p.stroke.size(), p.stroke.Length(), p.stroke.duration());
+      const std::string reach = ReachNote(p, /*brief=*/true);
+      if (!reach.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.9f, 0.25f, 0.85f, 1.0f));  // the stroke's out-of-reach colour
+        ImGui::TextWrapped("  %s", reach.c_str());
+        ImGui::PopStyleColor();
+      }
     }
     ImGui::SetNextItemWidth(140);
     edited |= EditSlider("weight", p.weight, 0.0f, 10.0f, "%.2f").committed;

@@ -314,6 +314,24 @@ TEST_F(Editor, QuickUndoRedoTapsAtSevenFramesASecondAreEachTaken) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Issue 27, item 7: a stroke out of reach was only coloured magenta, with no
+// message. A stroke drawn outwards past planar4's stretched tip says, at the
+// release, how much of it the tip cannot reach and when.
+TEST_F(Editor, AStrokeBeyondReachSaysSo) {
+  const std::string script = Path("reach.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                           "stroke tip 0.5 -20 -20 -40 -10\n"  // picks the tip; its reach is sampled meanwhile
+                           "wait 1.0\n"
+                           "stroke tip 1.0 100 0 200 0 300 -20\n"
+                           "wait 0.1\n"
+                           "expect_message leaves its reach\n"
+                           "expect_message (magenta\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --robot " +
+                            Quote(SourcePath("robots/planar4.urdf")) + " --size 1280x800 --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // Regression (issue 24, item 14): messages never closed and outlived what
 // they said ("not exported" after a clean re-solve, "re-timed ... Ctrl+Z"
 // after undoing it). A message tied to a state goes when the state goes;
