@@ -226,9 +226,15 @@ bool ScriptPlayer::CmdStroke(App& app, ImGuiIO& io, const Command& c, std::istri
   if (!(in >> link >> seconds) || !(seconds > 0 && seconds <= 3600)) {
     return Fail(c, "stroke needs LINK SECONDS DX DY ... (SECONDS in (0, 3600])"), true;
   }
+  // LINK@DX,DY: the press that many pixels from the link's origin.
+  float px = 0.0f, py = 0.0f;
+  if (const size_t at = link.find('@'); at != std::string::npos) {
+    if (std::sscanf(link.c_str() + at + 1, "%f,%f", &px, &py) != 2) return Fail(c, "stroke's LINK@DX,DY is malformed"), true;
+    link.resize(at);
+  }
   const auto start = app.LinkScreenPosition(link);
   if (!start) return Fail(c, "link '" + link + "' is not on screen"), true;
-  std::vector<std::pair<float, float>> points = {{static_cast<float>(start->x()), static_cast<float>(start->y())}};
+  std::vector<std::pair<float, float>> points = {{static_cast<float>(start->x()) + px, static_cast<float>(start->y()) + py}};
   float dx, dy;
   while (in >> dx >> dy) points.push_back({points.front().first + dx, points.front().second + dy});
   if (points.size() < 2) return Fail(c, "stroke needs at least one DX DY"), true;
@@ -593,7 +599,23 @@ bool ScriptPlayer::CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std:
   in >> n;
   if (app.document().DrawnPoints() != n) {
     Fail(c, "expected " + std::to_string(n) + " drawn points, have " + std::to_string(app.document().DrawnPoints()));
+    return true;
   }
+  // expect_points N LINK...: and they are on these links, in order.
+  const RobotModel* model = app.state().model();
+  std::string link, have;
+  bool same = true;
+  size_t k = 0;
+  for (const MimicTarget& p : app.document().points) {
+    have += (have.empty() ? "" : " ") + (model && p.point.link >= 0 ? model->links()[p.point.link].name : "?");
+  }
+  std::istringstream names(have);
+  std::string got;
+  while (in >> link) {
+    if (!(names >> got) || got != link) same = false;
+    ++k;
+  }
+  if (k > 0 && (!same || (names >> got))) Fail(c, "the points are on " + have);
   return true;
 }
 

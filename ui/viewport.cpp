@@ -48,6 +48,7 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
     const bool on_robot = hit && model->links()[hit->link].body != 0;
     if (on_robot) hover_link_ = hit->link;
     const int near_sample = edit_stroke ? NearestStrokeSample(state, mx, my) : -1;
+    const int near_point = add_point_mode ? -1 : NearestPointMarker(state, data, mx, my);
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift && near_sample >= 0) {
       // Grab the stroke: the plane through the sample, as the stroke was drawn.
       const Document& doc = state.doc();
@@ -59,7 +60,7 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
       gesture_ = Gesture::kEditing;
       playback.playing = false;
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift) {
-      if (on_robot) {
+      if (near_point >= 0 || on_robot) {
         // The stroke starts when the button went down (the window's report),
         // and the frame's moves after it are its first samples.
         double pressed_at = now;
@@ -69,7 +70,17 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
             break;
           }
         }
-        StartStroke(state, hit->link, hit->world_point, hit->link_offset, pressed_at, add_point_mode);
+        if (near_point >= 0) {
+          // A press on (or beside) a point's marker redraws that point, even
+          // where the ray hits the link under it or misses a thin one.
+          Document& doc = state.edit();
+          doc.active_point = near_point;
+          const RobotPoint& p = doc.points[near_point].point;
+          const Eigen::Vector3d world = LinkPose(*model, data, p.link) * p.offset;
+          StartStroke(state, p.link, world, p.offset, pressed_at, add_point_mode);
+        } else {
+          StartStroke(state, hit->link, hit->world_point, hit->link_offset, pressed_at, add_point_mode);
+        }
         playback.playing = false;
       } else {
         gesture_ = Gesture::kOrbit;
@@ -95,6 +106,27 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
     }
   }
   ContinueGesture(state, ray, playback, now);
+}
+
+int Viewport::NearestPointMarker(const EditorState& state, const RobotData& data, double mx, double my) const {
+  const Document& doc = state.doc();
+  const RobotModel* model = state.model();
+  if (!model) return -1;
+  constexpr double kReach = 9.0;  // px: about the marker's size on screen
+  int best = -1;
+  double best_d = kReach * kReach;
+  for (size_t i = 0; i < doc.points.size(); ++i) {
+    const RobotPoint& p = doc.points[i].point;
+    if (p.link < 0 || p.link >= static_cast<int>(model->links().size())) continue;
+    const Eigen::Vector3d s = camera.Project(LinkPose(*model, data, p.link) * p.offset, width_, height_);
+    if (s.z() < -1.0 || s.z() > 1.0) continue;
+    const double d = (s.x() - mx) * (s.x() - mx) + (s.y() - my) * (s.y() - my);
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
 }
 
 int Viewport::NearestStrokeSample(const EditorState& state, double mx, double my) const {

@@ -77,6 +77,8 @@ class Viewport {
   enum class Gesture { kNone, kOrbit, kPan, kDrawing, kEditing };
   /// The active stroke's sample nearest the pointer on screen, within 10 px; -1 if none.
   int NearestStrokeSample(const EditorState& state, double mx, double my) const;
+  /// The point whose marker is within a few pixels of (mx, my), nearest first; -1: none.
+  int NearestPointMarker(const EditorState& state, const RobotData& data, double mx, double my) const;
   void ContinueEdit(EditorState& state, const Ray& ray);
   /// The drawing plane's point under `ray` at `time` joins the live stroke
   /// (when it moved and is later than the last sample).

@@ -332,6 +332,40 @@ TEST_F(Editor, AStrokeBeyondReachSaysSo) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Issue 27, item 7: pressing near the tip made a point named "link4" that
+// replaced "tip" (the press hit the link beside the marker). A press on or
+// beside a point's marker redraws that point.
+TEST_F(Editor, APressBesideAPointsMarkerRedrawsThatPoint) {
+  // Where the tip and link4 are on screen at t = 0, paused.
+  const std::string where = Path("where.txt"), tip = Path("tip_pos"), link4 = Path("link4_pos");
+  std::ofstream(where) << "wait 0.2\nwrite_link_position tip " << tip << "\nwrite_link_position link4 " << link4
+                       << "\nquit\n";
+  const std::string editor = EditorCommand() + " --headless --no-autosave --size 1280x800 --time 0 --script ";
+  ASSERT_EQ(RunCommand(editor + Quote(where)).exit_code, 0);
+  double tx = 0, ty = 0, lx = 0, ly = 0;
+  std::ifstream(tip) >> tx >> ty;
+  std::ifstream(link4) >> lx >> ly;
+  const double len = std::hypot(lx - tx, ly - ty);
+  ASSERT_GT(len, 30.0) << "link4 is long enough on screen to press beside the tip";
+  // 8 px from the tip's centre towards link4: on link4, beside the tip's marker.
+  const int dx = static_cast<int>(std::lround(8.0 * (lx - tx) / len)), dy = static_cast<int>(std::lround(8.0 * (ly - ty) / len));
+  const int fx = static_cast<int>(std::lround(0.5 * (lx - tx))), fy = static_cast<int>(std::lround(0.5 * (ly - ty)));
+  const std::string script = Path("marker.txt");
+  std::ofstream(script) << "wait 0.2\n"
+                        << "expect_points 1 tip\n"
+                        << "stroke tip@" << dx << "," << dy << " 1.0 -40 -60 -120 -80 -200 -40\n"
+                        << "wait 0.2\n"
+                        << "expect_points 1 tip\n"
+                        // Halfway along link4, away from the marker: a point on link4.
+                        << "undo\nwait 0.2\n"
+                        << "stroke tip@" << fx << "," << fy << " 1.0 -40 -60 -120 -80 -200 -40\n"
+                        << "wait 0.2\n"
+                        << "expect_points 1 link4\n"
+                        << "quit\n";
+  const auto r = RunCommand(editor + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // Regression (issue 24, item 14): messages never closed and outlived what
 // they said ("not exported" after a clean re-solve, "re-timed ... Ctrl+Z"
 // after undoing it). A message tied to a state goes when the state goes;
