@@ -390,7 +390,12 @@ Status App::SetView(const std::string& what, const std::string& value) {
     return Status::Ok();
   }
   if (what == "joints") return pick(joint_derivatives_, "position", "acceleration");
-  return InvalidInput("unknown view '" + what + "' (color, plot or joints)");
+  if (what == "panels") {
+    if (value != "open") return InvalidInput("view panels takes open");
+    open_all_panels_ = true;
+    return Status::Ok();
+  }
+  return InvalidInput("unknown view '" + what + "' (color, plot, joints or panels)");
 }
 
 void App::SetPlayback(double time, bool playing) {

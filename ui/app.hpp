@@ -120,6 +120,8 @@ class App {
   /// This session's autosave file ("" when autosave is off).
   std::string autosave_path() const;
   const Document& document() const { return state_.doc(); }
+  /// What the last frame cut off (panels past the sidebar's edge, combos too narrow for their choice).
+  const std::vector<std::string>& clipped() const { return clipped_; }
   EditorState& state() { return state_; }
   const OrbitCamera& camera() const { return viewport_.camera; }
   const Playback& playback() const { return playback_; }
@@ -143,6 +145,20 @@ class App {
  private:
   /// Records the last ImGui item's rectangle under its label (WidgetRect).
   void RememberWidget(const char* label);
+  /// Layout checks (issue 27, item 6): a panel's header, opened by `view
+  /// panels open`; a button that goes on the line of the one before when it
+  /// fits there (else on the next); and what was cut off this frame: a panel
+  /// whose widgets run past the sidebar's edge, or a combo whose choice does
+  /// not fit in it.
+  bool PanelHeader(const char* label, bool default_open);
+  bool FlowButton(const char* label, bool first, bool small = false);
+  void CheckComboFits(const char* label, const char* preview);
+  /// The label to give a combo showing `preview`: its own where the choice
+  /// fits beside it; else the label goes on a line of its own above a combo
+  /// as wide as the panel (`storage` holds the hidden label).
+  const char* FitCombo(const char* label, const char* preview, std::string& storage);
+  bool open_all_panels_ = false;
+  std::vector<std::string> clipped_;
   std::map<std::string, Eigen::Vector4d> widget_rects_;
   std::vector<InputQueue::PointerSample> pointer_samples_;
   // The document's sliders' clicks (panels.cpp, issue 14 defect 10, issue

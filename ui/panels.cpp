@@ -4,6 +4,7 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -42,16 +43,31 @@ void App::PanelSidebar() {
     sidebar_chosen_ = true;
   }
   ImGui::PushItemWidth(-std::max(130.0f, 0.38f * sidebar_width_));
-  PanelRobot();
+  // A panel whose widgets reach past the sidebar's edge is cut off there.
+  clipped_.clear();
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  const auto panel = [&](const char* name, void (App::*draw)()) {
+    ImGuiWindow* window = ImGui::GetCurrentWindow();
+    const float before = window->DC.CursorMaxPos.x;
+    window->DC.CursorMaxPos.x = window->DC.CursorStartPos.x;
+    (this->*draw)();
+    if (window->DC.CursorMaxPos.x > right + 0.5f) {
+      clipped_.push_back(StrFormat("the %s panel runs %.0f px past the sidebar's edge", name,
+                                   window->DC.CursorMaxPos.x - right));
+    }
+    window->DC.CursorMaxPos.x = std::max(before, window->DC.CursorMaxPos.x);
+  };
+  panel("Robot", &App::PanelRobot);
   if (state_.model()) {
-    PanelPoints();
-    PanelSolver();
-    PanelCollision();
-    PanelPlayback();
-    PanelMetrics();
-    PanelView();
-    PanelExport();
+    panel("Mimicked points", &App::PanelPoints);
+    panel("Optimizer", &App::PanelSolver);
+    panel("Collisions", &App::PanelCollision);
+    panel("Playback", &App::PanelPlayback);
+    panel("Result", &App::PanelMetrics);
+    panel("View", &App::PanelView);
+    panel("Files", &App::PanelExport);
   }
+  open_all_panels_ = false;
   ImGui::PopItemWidth();
   ImGui::End();
   PanelPlots();
@@ -62,10 +78,13 @@ void App::PanelSidebar() {
 }
 
 void App::PanelRobot() {
-  if (!ImGui::CollapsingHeader("Robot", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!PanelHeader("Robot", true)) return;
   const Document& doc = state_.doc();
   const std::string current = state_.model() ? fs::path(doc.robot_path).stem().string() : "(none)";
-  if (ImGui::BeginCombo("robot", current.c_str())) {
+  std::string hidden;
+  const char* robot_label = FitCombo("robot", current.c_str(), hidden);
+  CheckComboFits(robot_label, current.c_str());
+  if (ImGui::BeginCombo(robot_label, current.c_str())) {
     for (const auto& path : robot_paths_) {
       const std::string name = fs::path(path).stem().string();
       if (ImGui::Selectable(name.c_str(), doc.robot_path == path)) StartLoad(library_.LoadRobot(path, ""));
@@ -119,7 +138,7 @@ void App::PanelRobot() {
 }
 
 void App::PanelPoints() {
-  if (!ImGui::CollapsingHeader("Mimicked points", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!PanelHeader("Mimicked points", true)) return;
   ImGui::TextWrapped("Press on the robot and drag: the point you press follows the stroke you draw, at your speed.");
   const RobotModel& model = *state_.model();
   Document& doc = state_.edit();
@@ -168,7 +187,10 @@ void App::PanelPoints() {
   ImGui::Checkbox("next press adds a point", &add_point_mode_);
   int plane = static_cast<int>(doc.plane);
   const char* planes[] = {"facing the camera", "XY (horizontal)", "XZ", "YZ"};
-  if (ImGui::Combo("drawing plane", &plane, planes, 4)) {
+  std::string plane_hidden;
+  const char* plane_label = FitCombo("drawing plane", planes[plane], plane_hidden);
+  CheckComboFits("drawing plane", planes[plane]);
+  if (ImGui::Combo(plane_label, &plane, planes, 4)) {
     doc.plane = static_cast<DrawingPlane>(plane);
     edited = true;
   }
@@ -176,7 +198,10 @@ void App::PanelPoints() {
   if (doc.DrawnPoints() >= 2) {
     int align = static_cast<int>(doc.align);
     const char* aligns[] = {"own timing, hold ends", "stretch to the longest", "trim to the overlap"};
-    if (ImGui::Combo("strokes' timing", &align, aligns, 3)) {
+    std::string align_hidden;
+    const char* align_label = FitCombo("strokes' timing", aligns[align], align_hidden);
+    CheckComboFits("strokes' timing", aligns[align]);
+    if (ImGui::Combo(align_label, &align, aligns, 3)) {
       doc.align = static_cast<StrokeAlignment>(align);
       edited = true;
     }
@@ -186,7 +211,7 @@ void App::PanelPoints() {
   }
   if (edited) state_.CommitEdit();
   PanelStrokeEditing();
-  if (ImGui::Button("Import sketch CSV...")) {
+  if (FlowButton("Import sketch CSV...", true)) {
     browser_.Open("Import sketch", "sketch", SourceDir("assets/sketches"), {".csv"}, false, "",
                   [this](const std::string& path) {
                     if (state_.doc().active_point < 0) {
@@ -198,8 +223,8 @@ void App::PanelPoints() {
                     return s;
                   });
   }
-  ImGui::SameLine();
-  if (ImGui::Button("Import BVH...")) {
+  
+  if (FlowButton("Import BVH...", false)) {
     browser_.Open("Import motion capture", "bvh", SourceDir("assets/mocap"), {".bvh"}, false, "",
                   [this](const std::string& path) {
                     return OpenBvh(path) ? Status::Ok() : InvalidInput(message_);  // OpenBvh says why
@@ -219,66 +244,9 @@ bool App::WidgetRect(const std::string& prefix, Eigen::Vector4d* rect) const {
   return true;
 }
 
-App::SliderEdit App::EditSlider(const char* label, double& value, float lo, float hi, const char* format,
-                                int flags, double scale) {
-  const ImGuiIO& io = ImGui::GetIO();
-  const double now = ImGui::GetTime();
-  const ImGuiID id = ImGui::GetID(label);
-  SliderEdit out;
-  if (clicks_.type_into == id) {
-    ImGui::SetKeyboardFocusHere();
-    clicks_.type_into = 0;
-  }
-  const double before = value;
-  float v = static_cast<float>(value * scale);
-  const bool edited = ImGui::SliderFloat(label, &v, lo, hi, format, flags);
-  const bool typing = ImGui::TempInputIsActive(ImGui::GetItemID());
-  const bool was_typing = clicks_.typing == id;
-  if (typing) {
-    clicks_.typing = id;
-  } else if (was_typing && !ImGui::IsItemActive()) {
-    clicks_.typing = 0;
-  }
-  if (ImGui::IsItemActivated() && !typing) {
-    if (clicks_.pressed != id || now - clicks_.pressed_time > io.MouseDoubleClickTime) clicks_.pressed_value = before;
-    clicks_.pressed = id;
-    clicks_.pressed_time = now;
-  }
-  if (edited) {
-    // A float's 7 digits, as the decimal they print as: "0.8" typed is 0.8 in
-    // the document and the scene file, not 0.800000011920929.
-    value = std::strtod(StrFormat("%.7g", static_cast<double>(v)).c_str(), nullptr) / scale;
-    out.moved = ImGui::IsItemActive() && !typing && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
-  }
-  if (!typing && ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) &&
-      clicks_.pressed == id) {
-    value = clicks_.pressed_value;  // the two clicks' jump, taken back
-    if (clicks_.pending == id) clicks_.pending = 0;
-    clicks_.type_into = id;
-  } else if (ImGui::IsItemDeactivatedAfterEdit()) {
-    constexpr float kClick = 3.0f;  // px the pointer may move in a click
-    if (!typing && !was_typing && io.MouseDragMaxDistanceSqr[0] <= kClick * kClick) {
-      clicks_.pending = id;
-      clicks_.pending_until = now + io.MouseDoubleClickTime;
-    } else {
-      out.committed = true;
-    }
-  }
-  RememberWidget(label);
-  return out;
-}
-
-void App::CommitPendingClick() {
-  // A click's value, once no second click came (even with the panel closed since).
-  if (clicks_.pending != 0 && ImGui::GetTime() >= clicks_.pending_until) {
-    clicks_.pending = 0;
-    state_.CommitEdit();
-  }
-}
-
 void App::PanelSolver() {
   CommitPendingClick();
-  if (!ImGui::CollapsingHeader("Optimizer", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!PanelHeader("Optimizer", true)) return;
   Document& doc = state_.edit();
   bool changed = false;
   // The widgets hold floats: a value is written back only when the user moves
@@ -318,7 +286,8 @@ void App::PanelSolver() {
   changed |= EditSlider("limit scale", doc.limit_scale, 0.1f, 1.0f, "%.2f").committed;
   doc.limit_scale = std::clamp(doc.limit_scale, 0.1, 1.0);
   if (state_.model() && state_.model()->has_jerk_limits()) {
-    changed |= ImGui::Checkbox("jerk limits (smooth acceleration)", &doc.jerk_limits);
+    changed |= ImGui::Checkbox("jerk limits", &doc.jerk_limits);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("hold the robot's jerk limits: a smooth acceleration, zero at both ends");
   } else {
     ImGui::TextDisabled("this robot's limits give no jerk limits");
   }
@@ -362,20 +331,22 @@ bool App::SolverModeControls(Document& doc) {
   bool changed = false;
   // Keep my tempo: the sketch's own pace instead of its relative timing.
   int tempo = doc.tempo == Tempo::kSketch ? 1 : 0;
-  const char* tempos[] = {"relative (paper)", "the sketch's pace"};
+  const char* tempos[] = {"relative", "sketch's pace"};
+  CheckComboFits("tempo", tempos[tempo]);
   if (ImGui::Combo("tempo", &tempo, tempos, 2)) {
     doc.tempo = tempo == 1 ? Tempo::kSketch : Tempo::kRelative;
     changed = true;
   }
   RememberWidget("tempo");
   if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip("relative: the sketch's timing relative to its length, as fast as beta and gamma trade it\n"
-                      "the sketch's pace: as drawn, slower only where a limit forces it (beta, gamma do not apply)");
+    ImGui::SetTooltip("relative (the paper's): the sketch's timing relative to its length, as fast as beta and gamma\n"
+                      "trade it\nsketch's pace: as drawn, slower only where a limit forces it (beta, gamma do not apply)");
   }
   if (doc.tempo == Tempo::kSketch) ImGui::TextDisabled("slower than drawn only where a limit forces it");
   // Quality: the paper's decoupled method, or a path stage that sees what the timing costs.
   int quality = doc.time_aware ? 1 : 0;
-  const char* qualities[] = {"fast (decoupled)", "time-aware path"};
+  const char* qualities[] = {"fast", "time-aware"};
+  CheckComboFits("quality", qualities[quality]);
   ImGui::BeginDisabled(doc.tempo == Tempo::kSketch);
   if (ImGui::Combo("quality", &quality, qualities, 2)) {
     doc.time_aware = quality == 1;
@@ -385,7 +356,7 @@ bool App::SolverModeControls(Document& doc) {
   RememberWidget("quality");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
     ImGui::SetTooltip("fast: stage 1 keeps the shape, stage 2 times it (the paper's decoupled method)\n"
-                      "time-aware path: stage 1 then gives up shape where that saves more time than it costs\n"
+                      "time-aware: stage 1 then gives up shape where that saves more time than it costs\n"
                       "(lower J = f_g + beta f_t + gamma t_f; a few times the compute; relative tempo only)");
   }
   return changed;
@@ -393,7 +364,7 @@ bool App::SolverModeControls(Document& doc) {
 
 void App::PanelPlayback() {
   const ResultView* view = state_.view();
-  if (!ImGui::CollapsingHeader("Playback", ImGuiTreeNodeFlags_DefaultOpen) || !view) return;
+  if (!PanelHeader("Playback", true) || !view) return;
   const double duration = view->result.trajectory.duration();
   if (ImGui::Button(playback_.playing ? "Pause" : "Play")) playback_.playing = !playback_.playing;
   ImGui::SameLine();
@@ -425,19 +396,23 @@ void App::PanelPlayback() {
 }
 
 void App::PanelMetrics() {
-  if (!ImGui::CollapsingHeader("Result", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!PanelHeader("Result", true)) return;
   const std::string status = state_.StatusLine();
   if (!status.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s", status.c_str());
   const ResultView* view = state_.view();
   if (!view) return;
   const SolveMetrics& m = view->result.metrics;
-  if (ImGui::BeginTable("metrics", 2, ImGuiTableFlags_SizingStretchProp)) {
+  // Names in a column as wide as the longest; values wrap in the rest (a
+  // humanoid's joint names are longer than a narrow sidebar).
+  if (ImGui::BeginTable("metrics", 2)) {
+    ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("without jerk limits").x);
+    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
     const auto row = [](const char* name, const char* fmt, double v, const char* unit) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(name);
       ImGui::TableNextColumn();
-      ImGui::Text(fmt, v, unit);
+      ImGui::TextWrapped(fmt, v, unit);
     };
     row("geometric RMS", "%.4g %s", std::sqrt(m.geometric_mse), "m");
     row("temporal MSE", "%.4g %s", m.temporal_mse, "s^2");
@@ -450,7 +425,7 @@ void App::PanelMetrics() {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted("time-aware path");
       ImGui::TableNextColumn();
-      ImGui::Text("J %.4g -> %.4g, %d steps", m.decoupled_objective, m.objective, m.outer_iterations);
+      ImGui::TextWrapped("J %.4g -> %.4g, %d steps", m.decoupled_objective, m.objective, m.outer_iterations);
     }
     // Each worst ratio with the joint it belongs to.
     const RobotModel* model = state_.model();
@@ -460,7 +435,7 @@ void App::PanelMetrics() {
       ImGui::TextUnformatted(name);
       ImGui::TableNextColumn();
       const std::string who = model && joint >= 0 && joint < model->nq() ? "  " + model->DofName(joint) : "";
-      ImGui::Text("%.3f%s", ratio, who.c_str());
+      ImGui::TextWrapped("%.3f%s", ratio, who.c_str());
       if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip("the largest |value| / limit at 1 kHz%s, and its joint",
                           m.limit_scale < 1.0 ? " (to the full limits: planned within the limit scale)" : "");
@@ -487,7 +462,9 @@ void App::PanelMetrics() {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted("solve time");
       ImGui::TableNextColumn();
-      ImGui::TextDisabled("(restored from the scene)");
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+      ImGui::TextWrapped("(restored from the scene)");
+      ImGui::PopStyleColor();
     }
     ImGui::EndTable();
   }
@@ -495,9 +472,12 @@ void App::PanelMetrics() {
   const ImVec4 verdict_colour = m.preview                          ? ImVec4(1.0f, 0.8f, 0.3f, 1)
                                 : m.status() == ResultStatus::kOk ? ImVec4(0.5f, 0.9f, 0.5f, 1)
                                                                   : ImVec4(1, 0.4f, 0.4f, 1);
-  ImGui::TextColored(verdict_colour, "%s", Verdict(m).c_str());
+  ImGui::PushStyleColor(ImGuiCol_Text, verdict_colour);
+  ImGui::TextWrapped("%s", Verdict(m).c_str());
+  ImGui::PopStyleColor();
   // Beside the speed colouring: where the robot is slow, and which limit makes it so.
-  ImGui::Checkbox("colour the path by its binding limit", &color_by_binding_);
+  ImGui::Checkbox("colour by binding limit", &color_by_binding_);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("colour the path by the limit that binds there, instead of its speed");
   for (const std::string& w : m.warnings) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1));
     ImGui::TextWrapped("%s", w.c_str());
@@ -523,7 +503,7 @@ void App::BrowseScene(bool save) {
 }
 
 void App::PanelExport() {
-  if (!ImGui::CollapsingHeader("Files")) return;
+  if (!PanelHeader("Files", false)) return;
   const std::string dir;  // no shipped files to export beside
   const auto report = [this](const Status& s, const std::string& what) {
     ReportExport(s, what);  // a refusal is about the result shown: a new one (or an edit) ends it
@@ -532,8 +512,9 @@ void App::PanelExport() {
   ImGui::BeginDisabled(!has_current_result());
   ImGui::InputFloat("sample rate (Hz)", &export_rate_hz_, 50.0f, 250.0f, "%.0f");
   export_rate_hz_ = std::clamp(export_rate_hz_, 1.0f, 100000.0f);
+  bool first = true;
   for (const char* format : {"csv", "json", "ros", "ros1"}) {
-    if (ImGui::Button((std::string("Trajectory ") + format).c_str())) {
+    if (FlowButton((std::string("Trajectory ") + format).c_str(), first)) {
       const std::string f = format;
       const double rate = export_rate_hz_;
       const std::string ext = f == "ros" || f == "ros1" ? ".yaml" : "." + f;
@@ -541,22 +522,20 @@ void App::PanelExport() {
                     std::string("trajectory") + (f == "ros1" ? "_ros1" : "") + ext,
                     [this, f, rate, report](const std::string& p) { return report(ExportTrajectory(p, f, rate), "wrote " + p); });
     }
-    ImGui::SameLine();
+    first = false;
   }
-  if (ImGui::Button("Path JSON")) {
+  if (FlowButton("Path JSON", false)) {
     browser_.Open("Export path", "path", dir, {".json"}, true, "path.json",
                   [this, report](const std::string& p) { return report(ExportPath(p), "wrote " + p); });
   }
   ImGui::EndDisabled();
-  if (ImGui::Button("Save scene...")) {
+  if (FlowButton("Save scene...", true)) {
     BrowseScene(/*save=*/true);
   }
-  ImGui::SameLine();
-  if (ImGui::Button("Open scene...")) {
+  if (FlowButton("Open scene...", false)) {
     BrowseScene(/*save=*/false);
   }
-  ImGui::SameLine();
-  if (ImGui::Button("Screenshot...")) {
+  if (FlowButton("Screenshot...", false)) {
     browser_.Open("Screenshot", "screenshot", dir, {".png"}, true, "sketchmimic.png", [this](const std::string& p) {
       RequestScreenshot(p);
       return Status::Ok();

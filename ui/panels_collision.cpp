@@ -132,7 +132,7 @@ bool App::EditAllowedContacts(SceneCollision& c) {
 }
 
 void App::PanelCollision() {
-  if (!ImGui::CollapsingHeader("Collisions", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!PanelHeader("Collisions", true)) return;
   Document& doc = state_.edit();
   SceneCollision& c = doc.collision;
   bool changed = ImGui::Checkbox("self-collision", &c.self);
@@ -160,15 +160,15 @@ void App::PanelCollision() {
   Eigen::Vector3d at(1.0, 0.0, 0.5);
   if (auto p = PointWorld(doc.active_point)) at = *p;
   using Kind = CollisionShape::Kind;
+  bool first = true;
   for (auto [label, kind] : {std::pair<const char*, Kind>{"+ box", Kind::kBox}, {"+ sphere", Kind::kSphere},
                              {"+ cylinder", Kind::kCylinder}, {"+ plane", Kind::kPlane}}) {
-    if (ImGui::SmallButton(label)) {
+    if (FlowButton(label, first, /*small=*/true)) {
       c.obstacles.push_back(NewObstacle(kind, c.obstacles, at));
       changed = true;
     }
-    ImGui::SameLine();
+    first = false;
   }
-  ImGui::NewLine();
   changed |= EditAllowedContacts(c);
   const std::string error = state_.collision_error();
   if (!error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "collisions unavailable: %s", error.c_str());

@@ -25,15 +25,14 @@ ImU32 ToU32(const Eigen::Vector4f& c) { return ImGui::ColorConvertFloat4ToU32(Im
 
 // Plots, the view presets (as the 1, 3, 7, 9 and 5 keys), the projection and the onion skin.
 void App::PanelView() {
-  if (!ImGui::CollapsingHeader("View")) return;
+  if (!PanelHeader("View", false)) return;
   ImGui::Checkbox("plots", &show_plots_);
   const std::pair<const char*, Viewport::Preset> presets[] = {{"Front (1)", Viewport::Preset::kFront},
                                                               {"Side (3)", Viewport::Preset::kSide},
                                                               {"Top (7)", Viewport::Preset::kTop},
                                                               {"Plane (9)", Viewport::Preset::kPlane}};
   for (size_t i = 0; i < std::size(presets); ++i) {
-    if (i > 0) ImGui::SameLine();
-    if (ImGui::Button(presets[i].first)) ViewPreset(presets[i].second);
+    if (FlowButton(presets[i].first, i == 0)) ViewPreset(presets[i].second);
   }
   ImGui::Checkbox("orthographic (5)", &viewport_.camera.orthographic);
   ImGui::Checkbox("onion skin", &onion_skin_);

@@ -146,6 +146,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"restore_autosave", &ScriptPlayer::CmdRestoreAutosave},
       {"discard_autosave", &ScriptPlayer::CmdDiscardAutosave},
       {"expect_points", &ScriptPlayer::CmdExpectPoints},
+      {"expect_no_clipping", &ScriptPlayer::CmdExpectNoClipping},
       {"expect_timeline", &ScriptPlayer::CmdExpectTimeline},
       {"expect_view", &ScriptPlayer::CmdExpectView},
       {"expect_time", &ScriptPlayer::CmdExpectTime},
@@ -564,58 +565,9 @@ bool ScriptPlayer::CmdExpectSmoothSolve(App& app, ImGuiIO& io, const Command& c,
   return true;
 }
 
-bool ScriptPlayer::CmdExpectRestoreOffer(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
-  if (!app.has_restore_offer()) {
-    Fail(c, "no restore offer (no autosave of a crashed session was found)");
-    return true;
-  }
-  // Optional: how the offered session ended, "crash" or the signal's name.
-  std::string how;
-  if (in >> how) {
-    const std::string closed_by = app.restore_offer_closed_by();
-    const std::string got = closed_by.empty() ? "crash" : closed_by;
-    if (got != how) Fail(c, "the offered session ended by " + got + ", expected " + how);
-  }
-  return true;
-}
-
-bool ScriptPlayer::CmdExpectNoRestoreOffer(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
-  if (app.has_restore_offer()) Fail(c, "unexpected restore offer");
-  return true;
-}
-
-bool ScriptPlayer::CmdRestoreAutosave(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
-  if (!app.RestoreAutosave()) Fail(c, "restore failed: " + app.message());
-  return true;
-}
 
 bool ScriptPlayer::CmdDiscardAutosave(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   app.DiscardAutosave();
-  return true;
-}
-
-bool ScriptPlayer::CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
-  int n = -1;
-  in >> n;
-  if (app.document().DrawnPoints() != n) {
-    Fail(c, "expected " + std::to_string(n) + " drawn points, have " + std::to_string(app.document().DrawnPoints()));
-    return true;
-  }
-  // expect_points N LINK...: and they are on these links, in order.
-  const RobotModel* model = app.state().model();
-  std::string link, have;
-  bool same = true;
-  size_t k = 0;
-  for (const MimicTarget& p : app.document().points) {
-    have += (have.empty() ? "" : " ") + (model && p.point.link >= 0 ? model->links()[p.point.link].name : "?");
-  }
-  std::istringstream names(have);
-  std::string got;
-  while (in >> link) {
-    if (!(names >> got) || got != link) same = false;
-    ++k;
-  }
-  if (k > 0 && (!same || (names >> got))) Fail(c, "the points are on " + have);
   return true;
 }
 

@@ -134,6 +134,7 @@ class ScriptPlayer {
   bool CmdRestoreAutosave(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdDiscardAutosave(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectNoClipping(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   // script_real.cpp: input from outside (xdotool under Xvfb).

@@ -82,4 +82,30 @@ bool ScriptPlayer::CmdExpectFails(App& app, ImGuiIO& io, const Command& c, std::
   return true;
 }
 
+// The autosave of a session that did not exit cleanly: offered, how it ended, restored.
+bool ScriptPlayer::CmdExpectRestoreOffer(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  if (!app.has_restore_offer()) {
+    Fail(c, "no restore offer (no autosave of a crashed session was found)");
+    return true;
+  }
+  // Optional: how the offered session ended, "crash" or the signal's name.
+  std::string how;
+  if (in >> how) {
+    const std::string closed_by = app.restore_offer_closed_by();
+    const std::string got = closed_by.empty() ? "crash" : closed_by;
+    if (got != how) Fail(c, "the offered session ended by " + got + ", expected " + how);
+  }
+  return true;
+}
+
+bool ScriptPlayer::CmdExpectNoRestoreOffer(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  if (app.has_restore_offer()) Fail(c, "unexpected restore offer");
+  return true;
+}
+
+bool ScriptPlayer::CmdRestoreAutosave(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  if (!app.RestoreAutosave()) Fail(c, "restore failed: " + app.message());
+  return true;
+}
+
 }  // namespace sketchmimic::ui

@@ -397,4 +397,38 @@ bool ScriptPlayer::CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std:
   return true;
 }
 
+// expect_no_clipping: the last frame cut nothing off (App::clipped).
+bool ScriptPlayer::CmdExpectNoClipping(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string all;
+  for (const std::string& what : app.clipped()) all += (all.empty() ? "" : "; ") + what;
+  if (!all.empty()) Fail(c, all);
+  return true;
+}
+
+// expect_points N [LINK...]: N drawn points (on these links, in order).
+bool ScriptPlayer::CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  int n = -1;
+  in >> n;
+  if (app.document().DrawnPoints() != n) {
+    Fail(c, "expected " + std::to_string(n) + " drawn points, have " + std::to_string(app.document().DrawnPoints()));
+    return true;
+  }
+  // expect_points N LINK...: and they are on these links, in order.
+  const RobotModel* model = app.state().model();
+  std::string link, have;
+  bool same = true;
+  size_t k = 0;
+  for (const MimicTarget& p : app.document().points) {
+    have += (have.empty() ? "" : " ") + (model && p.point.link >= 0 ? model->links()[p.point.link].name : "?");
+  }
+  std::istringstream names(have);
+  std::string got;
+  while (in >> link) {
+    if (!(names >> got) || got != link) same = false;
+    ++k;
+  }
+  if (k > 0 && (!same || (names >> got))) Fail(c, "the points are on " + have);
+  return true;
+}
+
 }  // namespace sketchmimic::ui

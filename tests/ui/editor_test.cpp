@@ -366,6 +366,24 @@ TEST_F(Editor, APressBesideAPointsMarkerRedrawsThatPoint) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Issue 27, item 6: at 1000x650 and 1280x800 buttons ran past the sidebar
+// ("Trajec", "Scree", "Plane"), combos cut their choice ("relative (pape",
+// "fast (decouple", "unitree_g1_29d") and the result table its values
+// ("velocity / lim1.000"). With every panel open, no panel's widgets reach
+// past the sidebar's edge and every combo's choice fits in it.
+TEST_F(Editor, NoPanelIsCutOffAtSmallWindowSizes) {
+  const std::string script = Path("layout.txt");
+  std::ofstream(script) << "wait 0.3\nwait_solve 120\nview panels open\nwait 0.2\nexpect_no_clipping\nquit\n";
+  for (const std::string size : {"1000x650", "1280x800"}) {
+    for (const std::string scene : {"planar4_loops", "tx90l_hello", "g1_golf"}) {
+      const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size " + size + " --scene " +
+                                Quote(SourcePath("assets/scenes/" + scene + ".scene.json")) + " --script " +
+                                Quote(script));
+      EXPECT_EQ(r.exit_code, 0) << size << " " << scene << ": " << r.err << r.out;
+    }
+  }
+}
+
 // Regression (issue 24, item 14): messages never closed and outlived what
 // they said ("not exported" after a clean re-solve, "re-timed ... Ctrl+Z"
 // after undoing it). A message tied to a state goes when the state goes;
