@@ -82,7 +82,7 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
       if (now_ < wait_until_) break;
       wait_until_ = -1;
     }
-    if (WaitingPreviews(app) || WaitingFile()) break;
+    if (WaitingPreviews(app) || WaitingFile() || WaitingInput()) break;
     if (waiting_solve_) {
       if (app.solving()) {
         if (SteadySeconds() > real_deadline_) {
@@ -169,6 +169,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"frame_sleep", &ScriptPlayer::CmdFrameSleep},
       {"write_link_position", &ScriptPlayer::CmdWriteLinkPosition},
       {"write_widget_position", &ScriptPlayer::CmdWriteWidgetPosition},
+      {"wait_input", &ScriptPlayer::CmdWaitInput},
       {"wait_file", &ScriptPlayer::CmdWaitFile},
       {"quit", &ScriptPlayer::CmdQuit},
   };

@@ -144,6 +144,8 @@ class ScriptPlayer {
   bool CmdWriteWidgetPosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdWaitFile(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool WaitingFile();  ///< A wait_file still waiting (fails the script at its timeout).
+  bool WaitingInput();  ///< A wait_input still waiting (fails the script at its timeout).
+  bool CmdWaitInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   void SleepOutTheFrame();
   // script_live.cpp: the live slider.
   bool CmdDragSlider(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
@@ -186,6 +188,8 @@ class ScriptPlayer {
   std::string waited_file_;          ///< wait_file's file, while it waits.
   double file_deadline_ = 0.0;
   int waited_file_line_ = 0;
+  double input_deadline_ = -1.0;     ///< wait_input: until the input queue is empty, or this (steady clock).
+  int waited_input_line_ = 0;
   // Mouse state applied every frame.
   float mouse_x_ = -1, mouse_y_ = -1;
   bool down_[3] = {false, false, false};

@@ -89,6 +89,31 @@ bool ScriptPlayer::WaitingFile() {
   return true;
 }
 
+// wait_input [TIMEOUT]: frames go on until every key, character and button
+// the window reported has reached ImGui (real time, 60 s by default).
+bool ScriptPlayer::CmdWaitInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double timeout = 60;
+  in >> timeout;
+  if (!(timeout > 0 && timeout <= 3600)) return Fail(c, "wait_input's TIMEOUT must be in (0, 3600] s"), true;
+  input_deadline_ = SteadySeconds() + timeout;
+  waited_input_line_ = c.line;
+  return false;
+}
+
+bool ScriptPlayer::WaitingInput() {
+  if (input_deadline_ < 0.0) return false;
+  if (!input_ || input_->empty()) {
+    input_deadline_ = -1.0;
+    return false;
+  }
+  if (SteadySeconds() > input_deadline_) {
+    error_ = source_ + ":" + std::to_string(waited_input_line_) + ": the input queue did not empty in time";
+    finished_ = true;
+    input_deadline_ = -1.0;
+  }
+  return true;
+}
+
 void ScriptPlayer::SleepOutTheFrame() {
   if (frame_sleep_ms_ <= 0.0) return;
   const double until = frame_started_real_ + 1e-3 * frame_sleep_ms_;

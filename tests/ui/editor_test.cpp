@@ -260,12 +260,12 @@ TEST_F(Editor, PointerMovesKeepTheirTimesAtTenFramesASecondUnderXvfb) {
 // while every frame lasts 140 ms; every value
 // is committed as typed, Ctrl+A selects what a field holds, and no typed key
 // is a view shortcut.
-TEST_F(Editor, FastTypingAtSevenFramesASecondReachesTheFieldInOrder) {
+TEST_F(Editor, FastTypingAtSevenFramesASecondReachesTheFieldInOrderUnderXvfb) {
   ASSERT_EQ(RunCommand("command -v xvfb-run && command -v xdotool").exit_code, 0)
       << "scripts/setup installs xvfb and xdotool";
   const std::string pos = Path("beta_pos"), done = Path("typed");
   std::ofstream(Path("typing.txt")) << "real_input\nframe_sleep 140\nwait 1.0\nwrite_widget_position beta " << pos
-                                    << "\nwait_file " << done << " 120\nwait 1.0\nexpect_view any perspective\n"
+                                    << "\nwait_file " << done << " 120\nwait_input 60\nwait 0.5\nexpect_view any perspective\n"
                                     << "expect beta 7\nundo\nwait 0.5\nexpect beta 300\n"
                                     << "undo\nwait 0.5\nexpect beta 450\nundo\nwait 0.5\nexpect beta 250\nquit\n";
   // xdotool's `type` takes the rest of its command line as text: one command each.
@@ -294,13 +294,13 @@ TEST_F(Editor, FastTypingAtSevenFramesASecondReachesTheFieldInOrder) {
 // one frame were both pressed in it, and the frame undid before it deleted.
 // The real keyboard deletes the point and takes it back 50 ms later, 12
 // times, then deletes, undoes and redoes, at 140 ms a frame.
-TEST_F(Editor, QuickUndoRedoTapsAtSevenFramesASecondAreEachTaken) {
+TEST_F(Editor, QuickUndoRedoTapsAtSevenFramesASecondAreEachTakenUnderXvfb) {
   ASSERT_EQ(RunCommand("command -v xvfb-run && command -v xdotool").exit_code, 0)
       << "scripts/setup installs xvfb and xdotool";
   const std::string ready = Path("undo_ready"), done = Path("undo_done");
   std::ofstream(Path("undo.txt")) << "real_input\nframe_sleep 140\nwait 1.0\nwait_solve 120\nexpect_points 1\n"
                                   << "write_widget_position beta " << ready << "\nwait_file " << done
-                                  << " 120\nwait 4.0\nexpect_points 0\nundo\nwait 0.5\nexpect_points 1\nquit\n";
+                                  << " 120\nwait_input 60\nwait 0.5\nexpect_points 0\nundo\nwait 0.5\nexpect_points 1\nquit\n";
   std::string keys;
   for (int i = 0; i < 12; ++i) keys += "xdotool key Delete sleep 0.05 key ctrl+z sleep 0.05\n";
   keys += "xdotool key Delete sleep 0.05 key ctrl+z sleep 0.05 key ctrl+y sleep 0.05\n";
