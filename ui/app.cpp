@@ -482,7 +482,6 @@ bool App::RestoreAutosave() {
 }
 
 void App::SetSceneFile(const std::string& path) {
-  scene_file_ = path;
   browser_.state().set_scene_dir(path.empty() ? std::string() : fs::path(path).parent_path().string());
 }
 

@@ -145,14 +145,13 @@ class App {
  private:
   /// Records the last ImGui item's rectangle under its label (WidgetRect).
   void RememberWidget(const char* label);
-  /// Layout checks (issue 27, item 6): a panel's header, opened by `view
-  /// panels open`; a button that goes on the line of the one before when it
-  /// fits there (else on the next); and what was cut off this frame: a panel
-  /// whose widgets run past the sidebar's edge, or a combo whose choice does
-  /// not fit in it.
+  /// Layout (issue 27, item 6): a panel's header, opened by `view panels
+  /// open`; a button that goes on the line of the one before when it fits
+  /// there (else on the next). clipped_ holds what this frame cut off: a
+  /// panel whose widgets run past the sidebar's edge (PanelSidebar), a combo
+  /// whose choice does not fit even as wide as the panel (FitCombo).
   bool PanelHeader(const char* label, bool default_open);
   bool FlowButton(const char* label, bool first, bool small = false);
-  void CheckComboFits(const char* label, const char* preview);
   /// The label to give a combo showing `preview`: its own where the choice
   /// fits beside it; else the label goes on a line of its own above a combo
   /// as wide as the panel (`storage` holds the hidden label).
@@ -278,7 +277,7 @@ class App {
   double autosave_changed_at_ = 0.0;
   bool autosave_error_shown_ = false;
   bool keep_autosave_ = false;     ///< CloseBySignal kept it for the next editor.
-  std::string scene_file_;         ///< The scene file opened or last saved ("" for none).
+  /// The scene file opened or last saved ("" for none): where file dialogs start until one is used.
   void SetSceneFile(const std::string& path);
   uint64_t clean_revision_ = 0;    ///< state_.revision() when last opened or saved to a scene (0: never).
   // Messages, screenshot and layout.

@@ -138,17 +138,22 @@ std::string App::ReachNote(const MimicTarget& p, bool brief) {
   const ReachShell* shell = ReachOf(p.point);
   if (!shell) return {};
   const Sketch& s = p.stroke;
-  // Out of reach as the colouring says it (SpeedLine), by arc length.
+  // Out of reach as the colouring says it (SpeedLine), by arc length: a
+  // segment with either end outside counts.
   double out = 0.0, total = 0.0, first = -1.0, last = -1.0;
+  bool previous_inside = true;
   for (size_t k = 0; k < s.size(); ++k) {
-    if (shell->Contains(s.x[k])) continue;
-    if (first < 0.0) first = s.t[k];
-    last = s.t[k];
-  }
-  for (size_t k = 1; k < s.size(); ++k) {
-    const double len = (s.x[k] - s.x[k - 1]).norm();
-    total += len;
-    if (!shell->Contains(s.x[k]) || !shell->Contains(s.x[k - 1])) out += len;
+    const bool inside = shell->Contains(s.x[k]);
+    if (!inside) {
+      if (first < 0.0) first = s.t[k];
+      last = s.t[k];
+    }
+    if (k > 0) {
+      const double len = (s.x[k] - s.x[k - 1]).norm();
+      total += len;
+      if (!inside || !previous_inside) out += len;
+    }
+    previous_inside = inside;
   }
   if (first < 0.0 || !(total > 0.0)) return {};
   const double percent = std::max(1.0, 100.0 * out / total);

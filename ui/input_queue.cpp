@@ -65,7 +65,8 @@ void InputQueue::Pointer(double x, double y, double time) {
 }
 
 void InputQueue::Press(int button) {
-  if (!has_position_) return;  // no move seen yet: GLFW's position is all there is
+  Button(button, true);  // where the pointer is now (no move seen yet: GLFW's position stands)
+  if (!has_position_) return;
   PointerUntimed(last_x_, last_y_);
   pointer_.back().press = button;
 }
@@ -128,7 +129,6 @@ void InputQueue::Apply(ImGuiIO& io) {
   const bool text_field = context && context->WantTextInputNextFrame == 1;
   std::set<int> changed;
   bool buttons_changed[5] = {};
-  bool press_placed = false;
   while (!events_.empty()) {
     const Event e = events_.front();
     if (e.kind == Kind::kChar) {
@@ -142,10 +142,7 @@ void InputQueue::Apply(ImGuiIO& io) {
       buttons_[e.code] = e.down;
       events_.pop_front();
       if (!e.down) continue;
-      if (e.has_xy) {
-        io.MousePos = ImVec2(static_cast<float>(e.x), static_cast<float>(e.y));
-        press_placed = true;
-      }
+      if (e.has_xy) io.MousePos = ImVec2(static_cast<float>(e.x), static_cast<float>(e.y));
       break;  // what the press activates gets the rest next frame
     }
     const bool command = io.KeysDown[kLeftControl] || io.KeysDown[kRightControl] || io.KeysDown[kLeftSuper] ||
@@ -163,12 +160,6 @@ void InputQueue::Apply(ImGuiIO& io) {
   io.KeySuper = io.KeysDown[kLeftSuper] || io.KeysDown[kRightSuper];
   if (owns_buttons_) {
     for (int b = 0; b < 5; ++b) io.MouseDown[b] = buttons_[b];
-  }
-  if (owns_buttons_ || press_placed) return;  // a press in the queue carries its own place
-  for (const PointerSample& s : pointer_) {
-    if (s.press < 0) continue;
-    io.MousePos = ImVec2(static_cast<float>(s.x), static_cast<float>(s.y));
-    break;
   }
 }
 

@@ -20,8 +20,9 @@ class InputQueue {
   void Key(int key, bool down);
   /// A character was typed (after its key's press, before its release).
   void Char(unsigned int codepoint);
-  /// A mouse button went down or up (ImGui's button index). From the first
-  /// call on, the queue owns io.MouseDown (a script that sets it itself never calls this).
+  /// A mouse button went down (Press, below) or up (ImGui's button index).
+  /// From the first call on, the queue owns io.MouseDown (a script that sets
+  /// it itself never calls this).
   void Button(int button, bool down);
   /// Applies queued events in order: to io.KeysDown and the modifier flags,
   /// io.AddInputCharacter and io.MouseDown. Later events wait for a later
@@ -49,10 +50,10 @@ class InputQueue {
   };
   void Pointer(double x, double y, double time);
   /// A mouse button went down: where the last reported move left the
-  /// pointer, in order among the moves (and timed with them). The frame that
-  /// sees the press gets this position as io.MousePos (Apply): GLFW's cursor
-  /// position is the server's current one, which at a low frame rate is
-  /// already several moves past the press.
+  /// pointer, in order among the moves (and timed with them), and as the
+  /// button's event (Button). The frame that applies it gets this position
+  /// as io.MousePos (Apply): GLFW's cursor position is the server's current
+  /// one, which at a low frame rate is already several moves past the press.
   void Press(int button);
   /// A move whose time the platform does not know (it reports the moves of
   /// a frame together, when its events are polled): timed by EndPoll.

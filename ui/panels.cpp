@@ -82,9 +82,7 @@ void App::PanelRobot() {
   const Document& doc = state_.doc();
   const std::string current = state_.model() ? fs::path(doc.robot_path).stem().string() : "(none)";
   std::string hidden;
-  const char* robot_label = FitCombo("robot", current.c_str(), hidden);
-  CheckComboFits(robot_label, current.c_str());
-  if (ImGui::BeginCombo(robot_label, current.c_str())) {
+  if (ImGui::BeginCombo(FitCombo("robot", current.c_str(), hidden), current.c_str())) {
     for (const auto& path : robot_paths_) {
       const std::string name = fs::path(path).stem().string();
       if (ImGui::Selectable(name.c_str(), doc.robot_path == path)) StartLoad(library_.LoadRobot(path, ""));
@@ -187,10 +185,8 @@ void App::PanelPoints() {
   ImGui::Checkbox("next press adds a point", &add_point_mode_);
   int plane = static_cast<int>(doc.plane);
   const char* planes[] = {"facing the camera", "XY (horizontal)", "XZ", "YZ"};
-  std::string plane_hidden;
-  const char* plane_label = FitCombo("drawing plane", planes[plane], plane_hidden);
-  CheckComboFits("drawing plane", planes[plane]);
-  if (ImGui::Combo(plane_label, &plane, planes, 4)) {
+  std::string hidden;
+  if (ImGui::Combo(FitCombo("drawing plane", planes[plane], hidden), &plane, planes, 4)) {
     doc.plane = static_cast<DrawingPlane>(plane);
     edited = true;
   }
@@ -198,10 +194,7 @@ void App::PanelPoints() {
   if (doc.DrawnPoints() >= 2) {
     int align = static_cast<int>(doc.align);
     const char* aligns[] = {"own timing, hold ends", "stretch to the longest", "trim to the overlap"};
-    std::string align_hidden;
-    const char* align_label = FitCombo("strokes' timing", aligns[align], align_hidden);
-    CheckComboFits("strokes' timing", aligns[align]);
-    if (ImGui::Combo(align_label, &align, aligns, 3)) {
+    if (ImGui::Combo(FitCombo("strokes' timing", aligns[align], hidden), &align, aligns, 3)) {
       doc.align = static_cast<StrokeAlignment>(align);
       edited = true;
     }
@@ -223,7 +216,6 @@ void App::PanelPoints() {
                     return s;
                   });
   }
-  
   if (FlowButton("Import BVH...", false)) {
     browser_.Open("Import motion capture", "bvh", SourceDir("assets/mocap"), {".bvh"}, false, "",
                   [this](const std::string& path) {
@@ -332,8 +324,8 @@ bool App::SolverModeControls(Document& doc) {
   // Keep my tempo: the sketch's own pace instead of its relative timing.
   int tempo = doc.tempo == Tempo::kSketch ? 1 : 0;
   const char* tempos[] = {"relative", "sketch's pace"};
-  CheckComboFits("tempo", tempos[tempo]);
-  if (ImGui::Combo("tempo", &tempo, tempos, 2)) {
+  std::string hidden;
+  if (ImGui::Combo(FitCombo("tempo", tempos[tempo], hidden), &tempo, tempos, 2)) {
     doc.tempo = tempo == 1 ? Tempo::kSketch : Tempo::kRelative;
     changed = true;
   }
@@ -346,9 +338,8 @@ bool App::SolverModeControls(Document& doc) {
   // Quality: the paper's decoupled method, or a path stage that sees what the timing costs.
   int quality = doc.time_aware ? 1 : 0;
   const char* qualities[] = {"fast", "time-aware"};
-  CheckComboFits("quality", qualities[quality]);
   ImGui::BeginDisabled(doc.tempo == Tempo::kSketch);
-  if (ImGui::Combo("quality", &quality, qualities, 2)) {
+  if (ImGui::Combo(FitCombo("quality", qualities[quality], hidden), &quality, qualities, 2)) {
     doc.time_aware = quality == 1;
     changed = true;
   }

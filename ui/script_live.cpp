@@ -415,19 +415,14 @@ bool ScriptPlayer::CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std:
   }
   // expect_points N LINK...: and they are on these links, in order.
   const RobotModel* model = app.state().model();
-  std::string link, have;
-  bool same = true;
-  size_t k = 0;
+  std::vector<std::string> wanted, have;
+  for (std::string link; in >> link;) wanted.push_back(link);
+  std::string listed;
   for (const MimicTarget& p : app.document().points) {
-    have += (have.empty() ? "" : " ") + (model && p.point.link >= 0 ? model->links()[p.point.link].name : "?");
+    have.push_back(model && p.point.link >= 0 ? model->links()[p.point.link].name : "?");
+    listed += (listed.empty() ? "" : " ") + have.back();
   }
-  std::istringstream names(have);
-  std::string got;
-  while (in >> link) {
-    if (!(names >> got) || got != link) same = false;
-    ++k;
-  }
-  if (k > 0 && (!same || (names >> got))) Fail(c, "the points are on " + have);
+  if (!wanted.empty() && wanted != have) Fail(c, "the points are on " + listed);
   return true;
 }
 

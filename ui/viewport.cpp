@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "robot/kinematics.hpp"
 #include "sketch/stroke_edit.hpp"
@@ -48,7 +49,6 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
     const bool on_robot = hit && model->links()[hit->link].body != 0;
     if (on_robot) hover_link_ = hit->link;
     const int near_sample = edit_stroke ? NearestStrokeSample(state, mx, my) : -1;
-    const int near_point = add_point_mode ? -1 : NearestPointMarker(state, data, mx, my);
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift && near_sample >= 0) {
       // Grab the stroke: the plane through the sample, as the stroke was drawn.
       const Document& doc = state.doc();
@@ -60,6 +60,7 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
       gesture_ = Gesture::kEditing;
       playback.playing = false;
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift) {
+      const int near_point = add_point_mode ? -1 : NearestPointMarker(state, data, mx, my);
       if (near_point >= 0 || on_robot) {
         // The stroke starts when the button went down (the window's report),
         // and the frame's moves after it are its first samples.
@@ -75,9 +76,8 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
           // where the ray hits the link under it or misses a thin one.
           Document& doc = state.edit();
           doc.active_point = near_point;
-          const RobotPoint& p = doc.points[near_point].point;
-          const Eigen::Vector3d world = LinkPose(*model, data, p.link) * p.offset;
-          StartStroke(state, p.link, world, p.offset, pressed_at, add_point_mode);
+          const RobotPoint p = doc.points[near_point].point;
+          StartStroke(state, p.link, PointPosition(*model, data, p), p.offset, pressed_at, add_point_mode);
         } else {
           StartStroke(state, hit->link, hit->world_point, hit->link_offset, pressed_at, add_point_mode);
         }
@@ -108,25 +108,37 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
   ContinueGesture(state, ray, playback, now);
 }
 
+// The index i < n whose world position at(i) is within `reach` pixels of
+// (mx, my) on screen, the nearest; -1: none.
+template <typename At>
+int Viewport::NearestOnScreen(int n, const At& at, double mx, double my, double reach) const {
+  int best = -1;
+  double best_d = reach * reach;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = camera.Project(at(i), width_, height_);
+    if (p.z() < -1.0 || p.z() > 1.0) continue;
+    const double d = (p.x() - mx) * (p.x() - mx) + (p.y() - my) * (p.y() - my);
+    if (d < best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
 int Viewport::NearestPointMarker(const EditorState& state, const RobotData& data, double mx, double my) const {
   const Document& doc = state.doc();
   const RobotModel* model = state.model();
   if (!model) return -1;
+  const int links = static_cast<int>(model->links().size());
   constexpr double kReach = 9.0;  // px: about the marker's size on screen
-  int best = -1;
-  double best_d = kReach * kReach;
-  for (size_t i = 0; i < doc.points.size(); ++i) {
+  const auto at = [&](int i) {
     const RobotPoint& p = doc.points[i].point;
-    if (p.link < 0 || p.link >= static_cast<int>(model->links().size())) continue;
-    const Eigen::Vector3d s = camera.Project(LinkPose(*model, data, p.link) * p.offset, width_, height_);
-    if (s.z() < -1.0 || s.z() > 1.0) continue;
-    const double d = (s.x() - mx) * (s.x() - mx) + (s.y() - my) * (s.y() - my);
-    if (d < best_d) {
-      best_d = d;
-      best = static_cast<int>(i);
-    }
-  }
-  return best;
+    // A point on no link of this robot is nowhere on screen (NaN is never near).
+    return p.link >= 0 && p.link < links ? PointPosition(*model, data, p)
+                                         : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  };
+  return NearestOnScreen(static_cast<int>(doc.points.size()), at, mx, my, kReach);
 }
 
 int Viewport::NearestStrokeSample(const EditorState& state, double mx, double my) const {
@@ -134,18 +146,7 @@ int Viewport::NearestStrokeSample(const EditorState& state, double mx, double my
   if (doc.active_point < 0 || doc.active_point >= static_cast<int>(doc.points.size())) return -1;
   const Sketch& s = doc.points[doc.active_point].stroke;
   constexpr double kReach = 10.0;  // px
-  int best = -1;
-  double best_d = kReach * kReach;
-  for (size_t k = 0; k < s.size(); ++k) {
-    const Eigen::Vector3d p = camera.Project(s.x[k], width_, height_);
-    if (p.z() < -1.0 || p.z() > 1.0) continue;
-    const double d = (p.x() - mx) * (p.x() - mx) + (p.y() - my) * (p.y() - my);
-    if (d < best_d) {
-      best_d = d;
-      best = static_cast<int>(k);
-    }
-  }
-  return best;
+  return NearestOnScreen(static_cast<int>(s.size()), [&](int k) { return s.x[k]; }, mx, my, kReach);
 }
 
 void Viewport::ContinueEdit(EditorState& state, const Ray& ray) {

@@ -79,6 +79,8 @@ class Viewport {
   int NearestStrokeSample(const EditorState& state, double mx, double my) const;
   /// The point whose marker is within a few pixels of (mx, my), nearest first; -1: none.
   int NearestPointMarker(const EditorState& state, const RobotData& data, double mx, double my) const;
+  template <typename At>
+  int NearestOnScreen(int n, const At& at, double mx, double my, double reach) const;
   void ContinueEdit(EditorState& state, const Ray& ray);
   /// The drawing plane's point under `ray` at `time` joins the live stroke
   /// (when it moved and is later than the last sample).

@@ -28,18 +28,15 @@ bool App::FlowButton(const char* label, bool first, bool small) {
   return small ? ImGui::SmallButton(label) : ImGui::Button(label);
 }
 
-void App::CheckComboFits(const char* label, const char* preview) {
-  const ImGuiStyle& style = ImGui::GetStyle();
-  const float room = ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 2.0f * style.FramePadding.x;
-  if (ImGui::CalcTextSize(preview).x > room) clipped_.push_back(std::string(label) + ": '" + preview + "' is cut off");
-}
 
 const char* App::FitCombo(const char* label, const char* preview, std::string& storage) {
   const ImGuiStyle& style = ImGui::GetStyle();
-  const float room = ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 2.0f * style.FramePadding.x;
-  if (ImGui::CalcTextSize(preview).x <= room) return label;
+  const auto room = [&] { return ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 2.0f * style.FramePadding.x; };
+  const float width = ImGui::CalcTextSize(preview).x;
+  if (width <= room()) return label;
   ImGui::TextUnformatted(label);
   ImGui::SetNextItemWidth(-FLT_MIN);
+  if (width > room()) clipped_.push_back(std::string(label) + ": '" + preview + "' is cut off");
   storage = std::string("##") + label;
   return storage.c_str();
 }

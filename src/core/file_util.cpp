@@ -146,14 +146,8 @@ void InstallQuitOnSignal() {
 int QuitSignal() { return quit_signal; }
 
 std::string SignalName(int signal_number) {
-  switch (signal_number) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    case SIGHUP: return "SIGHUP";
-    case SIGPIPE: return "SIGPIPE";
-    case SIGKILL: return "SIGKILL";
-  }
-  return "signal " + std::to_string(signal_number);
+  const char* abbreviation = ::sigabbrev_np(signal_number);  // glibc: "TERM" for SIGTERM
+  return abbreviation ? std::string("SIG") + abbreviation : "signal " + std::to_string(signal_number);
 }
 
 void InstallTemporaryFileCleanup() {

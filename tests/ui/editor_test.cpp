@@ -86,6 +86,24 @@ class Editor : public ::testing::Test {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return LoadPng(Path(name));
   }
+  // The editor in a real window under Xvfb at 140 ms a frame, driven by the
+  // real keyboard and mouse: the script's `setup` lines end by writing
+  // Ready(); then the shell lines `drive` run (xdotool), and once every event
+  // they sent has reached the editor, the script's `checks` lines.
+  std::string Ready() const { return Path("ready"); }
+  testing::CommandResult DriveRealWindow(const std::string& editor_args, const std::string& setup,
+                                         const std::string& drive, const std::string& checks) const {
+    const std::string done = Path("driven");
+    std::ofstream(Path("real.txt")) << "real_input\nframe_sleep 140\n" << setup << "wait_file " << done
+                                    << " 120\nwait_input 60\nwait 0.5\n" << checks << "quit\n";
+    std::ofstream(Path("drive.sh")) << EditorCommand() << " --no-autosave --size 1280x800 " << editor_args
+                                    << " --script " << Quote(Path("real.txt")) << " &\n"
+                                    << "pid=$!\n"
+                                    << "n=0; while [ ! -f " << Quote(Ready()) << " ] && [ $n -lt 1200 ]; do sleep 0.1; "
+                                    << "n=$((n+1)); done\n"
+                                    << drive << "touch " << Quote(done) << "\nwait $pid\n";
+    return RunCommand("xvfb-run -a -s ' -screen 0 1280x800x24' sh " + Quote(Path("drive.sh")));
+  }
 };
 
 TEST_F(Editor, DefaultRobotAndStrokeAreDrawn) {
@@ -263,13 +281,8 @@ TEST_F(Editor, PointerMovesKeepTheirTimesAtTenFramesASecondUnderXvfb) {
 TEST_F(Editor, FastTypingAtSevenFramesASecondReachesTheFieldInOrderUnderXvfb) {
   ASSERT_EQ(RunCommand("command -v xvfb-run && command -v xdotool").exit_code, 0)
       << "scripts/setup installs xvfb and xdotool";
-  const std::string pos = Path("beta_pos"), done = Path("typed");
-  std::ofstream(Path("typing.txt")) << "real_input\nframe_sleep 140\nwait 1.0\nwrite_widget_position beta " << pos
-                                    << "\nwait_file " << done << " 120\nwait_input 60\nwait 0.5\nexpect_view any perspective\n"
-                                    << "expect beta 7\nundo\nwait 0.5\nexpect beta 300\n"
-                                    << "undo\nwait 0.5\nexpect beta 450\nundo\nwait 0.5\nexpect beta 250\nquit\n";
   // xdotool's `type` takes the rest of its command line as text: one command each.
-  std::string keys;
+  std::string keys = "read x y < " + Quote(Ready()) + "\nxdotool mousemove $x $y sleep 0.3\n";
   for (const char* value : {"250", "450", "300"}) {
     keys += std::string("xdotool keydown ctrl click 1 keyup ctrl\nxdotool type --delay 12 ") + value +
             "\nxdotool key Return sleep 0.15\n";
@@ -277,15 +290,10 @@ TEST_F(Editor, FastTypingAtSevenFramesASecondReachesTheFieldInOrderUnderXvfb) {
   // Ctrl+A in a field that holds text: what is typed next replaces all of it.
   keys += "xdotool sleep 0.6 keydown ctrl click 1 keyup ctrl sleep 0.4 key End\nxdotool type --delay 12 12\n"
           "xdotool key ctrl+a\nxdotool type 7\nxdotool key Return sleep 0.8\n";
-  std::ofstream(Path("typing.sh")) << EditorCommand() << " --no-autosave --robot "
-                                   << Quote(SourcePath("robots/planar4.urdf")) << " --size 1280x800 --script "
-                                   << Quote(Path("typing.txt")) << " &\n"
-                                   << "pid=$!\n"
-                                   << "n=0; while [ ! -f " << Quote(pos) << " ] && [ $n -lt 1200 ]; do sleep 0.1; n=$((n+1)); done\n"
-                                   << "read x y < " << Quote(pos) << "\n"
-                                   << "xdotool mousemove $x $y sleep 0.3\n" << keys
-                                   << "touch " << Quote(done) << "\nwait $pid\n";
-  const auto r = RunCommand("xvfb-run -a -s ' -screen 0 1280x800x24' sh " + Quote(Path("typing.sh")));
+  const auto r = DriveRealWindow("--robot " + Quote(SourcePath("robots/planar4.urdf")),
+                                 "wait 1.0\nwrite_widget_position beta " + Ready() + "\n", keys,
+                                 "expect_view any perspective\nexpect beta 7\nundo\nwait 0.5\nexpect beta 300\n"
+                                 "undo\nwait 0.5\nexpect beta 450\nundo\nwait 0.5\nexpect beta 250\n");
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
@@ -297,20 +305,12 @@ TEST_F(Editor, FastTypingAtSevenFramesASecondReachesTheFieldInOrderUnderXvfb) {
 TEST_F(Editor, QuickUndoRedoTapsAtSevenFramesASecondAreEachTakenUnderXvfb) {
   ASSERT_EQ(RunCommand("command -v xvfb-run && command -v xdotool").exit_code, 0)
       << "scripts/setup installs xvfb and xdotool";
-  const std::string ready = Path("undo_ready"), done = Path("undo_done");
-  std::ofstream(Path("undo.txt")) << "real_input\nframe_sleep 140\nwait 1.0\nwait_solve 120\nexpect_points 1\n"
-                                  << "write_widget_position beta " << ready << "\nwait_file " << done
-                                  << " 120\nwait_input 60\nwait 0.5\nexpect_points 0\nundo\nwait 0.5\nexpect_points 1\nquit\n";
-  std::string keys;
+  std::string keys = "xdotool mousemove 900 600 sleep 0.3\n";
   for (int i = 0; i < 12; ++i) keys += "xdotool key Delete sleep 0.05 key ctrl+z sleep 0.05\n";
   keys += "xdotool key Delete sleep 0.05 key ctrl+z sleep 0.05 key ctrl+y sleep 0.05\n";
-  std::ofstream(Path("undo.sh")) << EditorCommand() << " --no-autosave --size 1280x800 --script "
-                                 << Quote(Path("undo.txt")) << " &\n"
-                                 << "pid=$!\n"
-                                 << "n=0; while [ ! -f " << Quote(ready) << " ] && [ $n -lt 1200 ]; do sleep 0.1; n=$((n+1)); done\n"
-                                 << "xdotool mousemove 900 600 sleep 0.3\n" << keys
-                                 << "touch " << Quote(done) << "\nwait $pid\n";
-  const auto r = RunCommand("xvfb-run -a -s ' -screen 0 1280x800x24' sh " + Quote(Path("undo.sh")));
+  const auto r = DriveRealWindow("", "wait 1.0\nwait_solve 120\nexpect_points 1\nwrite_widget_position beta " +
+                                         Ready() + "\n",
+                                 keys, "expect_points 0\nundo\nwait 0.5\nexpect_points 1\n");
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 

@@ -122,7 +122,6 @@ TEST_F(TypingTest, WhatIsTypedAfterAPressWaitsForWhatThePressOpens) {
   queue.Key(kCtrl, true);
   queue.PointerUntimed(100, 50);
   queue.Press(0);
-  queue.Button(0, true);
   queue.Button(0, false);
   queue.Key(kCtrl, false);
   Type("5");

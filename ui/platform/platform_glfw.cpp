@@ -74,8 +74,11 @@ class GlfwPlatform : public Platform {
       if (!self) return;
       if (self->imgui_button_callback_) self->imgui_button_callback_(window, button, action, mods);
       if (!self->queue_) return;
-      if (action == GLFW_PRESS) self->queue_->Press(button);
-      self->queue_->Button(button, action == GLFW_PRESS);
+      if (action == GLFW_PRESS) {
+        self->queue_->Press(button);
+      } else {
+        self->queue_->Button(button, false);
+      }
     });
     glfwSetCharCallback(window_, [](GLFWwindow* window, unsigned int codepoint) {
       auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(window));
