@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/file_util.hpp"
+
 namespace sketchmimic::ui {
 
 namespace fs = std::filesystem;
@@ -76,10 +78,7 @@ void Autosave::Remove(const std::string& path) {
 }
 
 bool Autosave::MarkClosedBy(const std::string& path, const std::string& reason) {
-  if (path.empty()) return false;
-  std::ofstream out(MarkPath(path), std::ios::trunc);
-  out << reason << "\n";
-  return static_cast<bool>(out.flush());
+  return !path.empty() && WriteFileAtomic(MarkPath(path), reason + "\n").ok();
 }
 
 std::string Autosave::ClosedBy(const std::string& path) {
