@@ -78,18 +78,26 @@ class DampedStep {
     return true;
   }
 
-  /// Second-order (geodesic) correction from c = 2 J^T (r(z + step) - r(z) -
-  /// J step): where the residuals bend away from their linearization along
-  /// the step, bring them back with the same factorization, so that steps can
-  /// follow a curved valley. Kept only when no longer than max_ratio * step.
-  void Correct(Eigen::VectorXd& c, double max_ratio, const Eigen::VectorXd& z, const Eigen::VectorXd& lower,
+  /// Second-order (geodesic) correction from c = 2 J^T (r(z + s) - r(z) -
+  /// J s) at the current step s: where the residuals bend away from their
+  /// linearization along it, bring them back with the same factorization, so
+  /// that steps can follow a curved valley. The corrected step is the
+  /// uncorrected one plus H^-1 c, so a second call with the corrected step's
+  /// c iterates towards the fixed point s = d - H^-1 c(s) (the step whose
+  /// model is right about where its residuals end). Kept only when no longer
+  /// than max_ratio times the uncorrected step; false when not kept.
+  bool Correct(Eigen::VectorXd& c, double max_ratio, const Eigen::VectorXd& z, const Eigen::VectorXd& lower,
                const Eigen::VectorXd& upper) {
+    if (uncorrected_.size() != n_) uncorrected_ = step;
     for (int i = 0; i < n_; ++i) c[i] = fixed_[i] ? 0.0 : -c[i];
     BackSolve(c);
-    if (c.norm() > max_ratio * step.norm()) return;
-    trial = Project(trial + c, lower, upper);
+    if (c.norm() > max_ratio * uncorrected_.norm()) return false;
+    trial = Project(z + uncorrected_ + c, lower, upper);
     step = trial - z;
+    return true;
   }
+  /// The step Solve made is the uncorrected one of the Correct calls that follow.
+  void StartCorrections() { uncorrected_.resize(0); }
 
   Eigen::VectorXd trial, step;
   double predicted = 0.0;
@@ -104,7 +112,7 @@ class DampedStep {
   static constexpr char kUplo = 'U';
   int n_, kd_;
   BandMatrix work_;
-  Eigen::VectorXd d_, pinned_;
+  Eigen::VectorXd d_, pinned_, uncorrected_;
   std::vector<char> fixed_;
 };
 
@@ -173,8 +181,10 @@ BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::
         lambda = std::max(lambda * 10.0, 1e-8);  // not positive definite: damp more
         continue;
       }
-      if (options.max_correction > 0.0 && objective.StepCorrection(result.z, damped.step, correction)) {
-        damped.Correct(correction, options.max_correction, result.z, lower, upper);
+      damped.StartCorrections();
+      for (int pass = 0; pass < options.correction_passes && options.max_correction > 0.0; ++pass) {
+        if (!objective.StepCorrection(result.z, damped.step, correction)) break;
+        if (!damped.Correct(correction, options.max_correction, result.z, lower, upper)) break;
       }
       const Eigen::VectorXd& trial = damped.trial;
       const Eigen::VectorXd& step = damped.step;

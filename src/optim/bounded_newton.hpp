@@ -11,7 +11,11 @@
 // predicted decrease. For least-squares objectives each step gets a
 // second-order ("geodesic acceleration", Transtrum & Sethna 2012) correction
 // from the residuals at its end, which lets it follow curved valleys: on
-// bench/strokes a third to a half of the iterations.
+// bench/strokes a third to a half of the iterations. The correction is
+// iterated (correction_passes, each from the residuals where the last one
+// ended): a redundant arm's self-motion manifold curves, and a single
+// correction left the steps along it short (stage 1 slid for 100+
+// iterations; 3 passes halve the median iteration count).
 #pragma once
 
 #include <Eigen/Core>
@@ -84,6 +88,11 @@ struct BoundedNewtonOptions {
   /// The second-order correction (BandedObjective::StepCorrection) is kept
   /// when no longer than this times the step (0: never corrected).
   double max_correction = 0.5;
+  /// Corrections per step, each from the residuals at the last corrected
+  /// trial point (one FK pass each). On the bench strokes 3 passes took the
+  /// median iterations from 89 / 62 / 120 to 50 / 32 / 68 (planar4 / TX90L /
+  /// G1) at the same objectives (median ratio 1.0000); 2 and 4 were slower.
+  int correction_passes = 3;
 };
 
 /// How a bounded Newton solve ended.

@@ -1,6 +1,7 @@
 // The banded bounded Newton method: box-constrained convex quadratics against
 // their exact minimizers (found by trying every active set), and the
 // second-order correction on a curved least-squares valley.
+#include <cmath>
 #include "optim/bounded_newton.hpp"
 
 #include <gtest/gtest.h>
@@ -164,6 +165,66 @@ TEST(BoundedNewton, SecondOrderCorrectionFollowsACurvedValley) {
     }
   }
   EXPECT_LT(iterations[1], iterations[0]) << "with the correction " << iterations[1] << ", without " << iterations[0];
+}
+
+// A redundant fit in miniature: r = (10 (x^2 + y^2 - 1), e (x - 2), e y).
+// The first residual is zero on the unit circle (the task's self-motion
+// manifold), the small ones pull along it towards (1, 0), as alpha f_c pulls
+// stage 1's control points along a redundant arm's null space. From the far
+// side of the circle every step has to follow its curve.
+class CircleValley : public BandedObjective {
+ public:
+  int num_variables() const override { return 2; }
+  int bandwidth() const override { return 1; }
+  static constexpr double kE = 0.03;
+  static Eigen::Vector3d R(const Eigen::VectorXd& z) {
+    return {10.0 * (z.squaredNorm() - 1.0), kE * (z[0] - 2.0), kE * z[1]};
+  }
+  static Eigen::Matrix<double, 3, 2> J(const Eigen::VectorXd& z) {
+    Eigen::Matrix<double, 3, 2> j;
+    j << 20.0 * z[0], 20.0 * z[1], kE, 0.0, 0.0, kE;
+    return j;
+  }
+  bool Value(const Eigen::VectorXd& z, double& f) override {
+    f = R(z).squaredNorm();
+    return true;
+  }
+  bool Derivatives(const Eigen::VectorXd& z, Eigen::VectorXd& g, BandMatrix& h) override {
+    const Eigen::Matrix<double, 3, 2> j = J(z);
+    g = 2.0 * j.transpose() * R(z);
+    const Eigen::Matrix2d gn = 2.0 * j.transpose() * j;
+    h.Add(0, 0, gn(0, 0));
+    h.Add(0, 1, gn(0, 1));
+    h.Add(1, 1, gn(1, 1));
+    return true;
+  }
+  bool StepCorrection(const Eigen::VectorXd& z, const Eigen::VectorXd& step, Eigen::VectorXd& c) override {
+    c = 2.0 * J(z).transpose() * (R(z + step) - R(z) - J(z) * step);
+    return true;
+  }
+};
+
+TEST(BoundedNewton, IteratedCorrectionsSlideAlongACurvedNullSpaceInFewerSteps) {
+  const Eigen::VectorXd lo = Eigen::VectorXd::Constant(2, -10.0), hi = Eigen::VectorXd::Constant(2, 10.0);
+  const Eigen::Vector2d start(std::cos(2.8), std::sin(2.8));
+  // The minimizer: on the circle's outside by a hair, at angle 0 (symmetry).
+  int iterations[2] = {0, 0};
+  double objective[2] = {0.0, 0.0};
+  for (int passes = 1; passes <= 3; passes += 2) {
+    CircleValley f;
+    BoundedNewtonOptions options;
+    options.max_iterations = 500;
+    options.correction_passes = passes;
+    const BoundedNewtonResult r =
+        SolveBoundedNewton(f, Eigen::VectorXd(start), lo, hi, options, SolveStage::kGeometric, {}, {});
+    EXPECT_EQ(r.status, BoundedNewtonStatus::kConverged) << passes << " passes";
+    EXPECT_NEAR(r.z[1], 0.0, 1e-6) << passes << " passes";
+    EXPECT_NEAR(r.z[0], 1.0, 1e-3) << passes << " passes";
+    iterations[passes / 2] = r.iterations;
+    objective[passes / 2] = r.objective;
+  }
+  EXPECT_NEAR(objective[1], objective[0], 1e-9 * objective[0]);
+  EXPECT_LT(iterations[1], iterations[0]) << "3 passes " << iterations[1] << ", 1 pass " << iterations[0];
 }
 
 // A warm start near the minimum stops at the tolerance relative to the cold
