@@ -146,6 +146,7 @@ BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::
   double lambda = 1e-6;
   double first_pg = -1.0;
   int stalled = 0;
+  std::vector<double> history;
   std::vector<char> held(n);
   int it = 0;
   for (; it < options.max_iterations; ++it) {
@@ -171,7 +172,11 @@ BoundedNewtonResult SolveBoundedNewton(BandedObjective& objective, const Eigen::
       first_pg = options.reference_gradient > 0.0 ? options.reference_gradient : std::max(pg, 1e-300);
     }
     if (progress) progress(ProgressReport{stage, it, f, 0.0, {}});
-    if (pg <= options.gradient_tolerance * first_pg || stalled >= 2) {
+    history.push_back(f);
+    const size_t window = static_cast<size_t>(std::max(options.settle_window, 1));
+    const bool settled = options.settle_tolerance > 0.0 && history.size() > window &&
+                         history[history.size() - 1 - window] - f <= options.settle_tolerance * std::abs(f);
+    if (pg <= options.gradient_tolerance * first_pg || stalled >= 2 || settled) {
       result.status = BoundedNewtonStatus::kConverged;
       break;
     }

@@ -85,6 +85,14 @@ struct BoundedNewtonOptions {
   /// cold solve did.
   double reference_gradient = 0.0;
   double objective_tolerance = 1e-12;///< Stop when f decreases less than this (relative) twice running.
+  /// Stop when the last settle_window iterations together decreased f by
+  /// less than settle_tolerance times f (0: never). Where the damping climbs
+  /// at a kink (a hull pair's closest features switching) the steps shrink
+  /// and gain 1e-7 of f per iteration for a hundred iterations and more; on
+  /// the 96 bench strokes 1e-5 over 10 left every final objective within
+  /// 0.04 % and took the G1's worst solve from 7.1 to 5.1 s.
+  double settle_tolerance = 1e-5;
+  int settle_window = 10;
   /// The second-order correction (BandedObjective::StepCorrection) is kept
   /// when no longer than this times the step (0: never corrected).
   double max_correction = 0.5;

@@ -214,6 +214,7 @@ TEST(BoundedNewton, IteratedCorrectionsSlideAlongACurvedNullSpaceInFewerSteps) {
     CircleValley f;
     BoundedNewtonOptions options;
     options.max_iterations = 500;
+    options.settle_tolerance = 0.0;  // to the gradient tolerance: the test counts the slide's iterations
     options.correction_passes = passes;
     const BoundedNewtonResult r =
         SolveBoundedNewton(f, Eigen::VectorXd(start), lo, hi, options, SolveStage::kGeometric, {}, {});
@@ -225,6 +226,46 @@ TEST(BoundedNewton, IteratedCorrectionsSlideAlongACurvedNullSpaceInFewerSteps) {
   }
   EXPECT_NEAR(objective[1], objective[0], 1e-9 * objective[0]);
   EXPECT_LT(iterations[1], iterations[0]) << "3 passes " << iterations[1] << ", 1 pass " << iterations[0];
+}
+
+// f = 1 + (z - 1)^2 + 0.1 |z - 1|: a kink at the minimum, as where a hull
+// pair's closest features switch. Newton's model is wrong on one side at
+// every step, the damping climbs and the steps shrink without end; the settle
+// rule stops once ten iterations gain less than 1e-5 of f.
+class Kink : public BandedObjective {
+ public:
+  int num_variables() const override { return 1; }
+  int bandwidth() const override { return 0; }
+  bool Value(const Eigen::VectorXd& z, double& f) override {
+    const double e = z[0] - 1.0;
+    f = 1.0 + e * e + 0.1 * std::abs(e);
+    return true;
+  }
+  bool Derivatives(const Eigen::VectorXd& z, Eigen::VectorXd& g, BandMatrix& h) override {
+    const double e = z[0] - 1.0;
+    g.resize(1);
+    g[0] = 2.0 * e + (e > 0.0 ? 0.1 : e < 0.0 ? -0.1 : 0.0);
+    h.Add(0, 0, 2.0);
+    return true;
+  }
+};
+
+TEST(BoundedNewton, AKinkThatStopsProgressEndsTheSolveOnceTheObjectiveSettles) {
+  const Eigen::VectorXd lo = Eigen::VectorXd::Constant(1, -10.0), hi = Eigen::VectorXd::Constant(1, 10.0);
+  int iterations[2] = {0, 0};
+  for (int settle = 0; settle < 2; ++settle) {
+    Kink f;
+    BoundedNewtonOptions options;
+    options.max_iterations = 500;
+    options.settle_tolerance = settle ? 1e-5 : 0.0;
+    const BoundedNewtonResult r =
+        SolveBoundedNewton(f, Eigen::VectorXd::Constant(1, 3.0), lo, hi, options, SolveStage::kGeometric, {}, {});
+    EXPECT_EQ(r.status, BoundedNewtonStatus::kConverged) << "settle " << settle;
+    EXPECT_LT(r.objective - 1.0, 1e-4) << "settle " << settle;
+    iterations[settle] = r.iterations;
+  }
+  EXPECT_LT(iterations[1], iterations[0]) << "settled after " << iterations[1] << ", without the rule " << iterations[0];
+  EXPECT_LE(iterations[1], 40);
 }
 
 // A warm start near the minimum stops at the tolerance relative to the cold
