@@ -169,6 +169,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"frame_sleep", &ScriptPlayer::CmdFrameSleep},
       {"write_link_position", &ScriptPlayer::CmdWriteLinkPosition},
       {"write_widget_position", &ScriptPlayer::CmdWriteWidgetPosition},
+      {"write_stroke_position", &ScriptPlayer::CmdWriteStrokePosition},
       {"wait_input", &ScriptPlayer::CmdWaitInput},
       {"wait_file", &ScriptPlayer::CmdWaitFile},
       {"quit", &ScriptPlayer::CmdQuit},

@@ -142,6 +142,7 @@ class ScriptPlayer {
   bool CmdFrameSleep(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdWriteLinkPosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdWriteWidgetPosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdWriteStrokePosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdWaitFile(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool WaitingFile();  ///< A wait_file still waiting (fails the script at its timeout).
   bool WaitingInput();  ///< A wait_input still waiting (fails the script at its timeout).

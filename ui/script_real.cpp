@@ -11,6 +11,7 @@
 #include "app.hpp"
 #include "clock.hpp"
 #include "script.hpp"
+#include "sketch/stroke_edit.hpp"
 
 namespace sketchmimic::ui {
 
@@ -47,6 +48,25 @@ bool ScriptPlayer::CmdWriteLinkPosition(App& app, ImGuiIO& io, const Command& c,
   if (!(in >> link >> file)) return Fail(c, "write_link_position needs LINK FILE"), true;
   const auto at = app.LinkScreenPosition(link);
   if (!at) return Fail(c, "link '" + link + "' is not on screen"), true;
+  const std::string error = WritePosition(file, at->x(), at->y());
+  if (!error.empty()) Fail(c, error);
+  return true;
+}
+
+// write_stroke_position FRACTION FILE: "x y", the active stroke's sample at
+// FRACTION of its length in window pixels (grab_stroke's sample).
+bool ScriptPlayer::CmdWriteStrokePosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double fraction = 0.0;
+  std::string file;
+  if (!(in >> fraction >> file)) return Fail(c, "write_stroke_position needs FRACTION FILE"), true;
+  const Document& d = app.document();
+  if (d.active_point < 0 || !d.points[d.active_point].drawn()) return Fail(c, "write_stroke_position: no active stroke"), true;
+  const Sketch& s = d.points[d.active_point].stroke;
+  const std::vector<double> arc = ArcLengths(s);
+  size_t k = 0;
+  while (k + 1 < arc.size() && arc[k] < fraction * arc.back()) ++k;
+  const auto at = app.ScreenPosition(s.x[k]);
+  if (!at) return Fail(c, "write_stroke_position: that part of the stroke is off screen"), true;
   const std::string error = WritePosition(file, at->x(), at->y());
   if (!error.empty()) Fail(c, error);
   return true;

@@ -314,6 +314,41 @@ TEST_F(Editor, QuickUndoRedoTapsAtSevenFramesASecondAreEachTakenUnderXvfb) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Issue 27, item 2: stroke editing needed 3 undos where 2 were expected.
+// With the real mouse at 140 ms a frame: E typed, the stroke grabbed at its
+// middle and dragged up (press, two moves and the release within a frame),
+// then grabbed where it went and dragged sideways; two undos give the stroke
+// as drawn, each one step back.
+TEST_F(Editor, TwoRealStrokeEditsAreTakenBackByTwoUndosUnderXvfb) {
+  ASSERT_EQ(RunCommand("command -v xvfb-run && command -v xdotool").exit_code, 0)
+      << "scripts/setup installs xvfb and xdotool";
+  const std::string before = Path("before.scene.json"), after = Path("after.scene.json"), one = Path("one.scene.json"),
+                    two = Path("two.scene.json");
+  std::string drive = "read x y < ";
+  drive += Quote(Ready());
+  drive += "; x=${x%.*}; y=${y%.*}\n"
+                            "xdotool mousemove 900 300 sleep 0.2 key e sleep 0.4\n"
+                            "xdotool mousemove $x $y mousedown 1 mousemove $x $((y-20)) mousemove $x $((y-40)) mouseup 1 "
+                            "sleep 1.5\n"
+                            "xdotool mousemove $x $((y-40)) mousedown 1 mousemove $((x+20)) $((y-40)) "
+                            "mousemove $((x+40)) $((y-40)) mouseup 1 sleep 1.5\n";
+  const auto r = DriveRealWindow("", "wait 1.0\nwait_solve 120\nsave_scene " + before + "\nwait 0.1\n" +
+                                         "write_stroke_position 0.5 " + Ready() + "\n",
+                                 drive,
+                                 "wait_solve 120\nsave_scene " + after + "\nundo\nwait 0.3\nsave_scene " + one +
+                                     "\nundo\nwait 0.3\nsave_scene " + two + "\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto sketch_of = [](const std::string& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in)["points"][0]["sketch"];
+  };
+  const auto a = sketch_of(before), b = sketch_of(after), u1 = sketch_of(one), u2 = sketch_of(two);
+  EXPECT_NE(b, a) << "the edits moved the stroke";
+  EXPECT_NE(u1, a) << "one undo takes back only the second edit";
+  EXPECT_NE(u1, b);
+  EXPECT_EQ(u2, a) << "two undos give the stroke as drawn";
+}
+
 // Issue 27, item 7: a stroke out of reach was only coloured magenta, with no
 // message. A stroke drawn outwards past planar4's stretched tip says, at the
 // release, how much of it the tip cannot reach and when.
