@@ -251,8 +251,11 @@ void App::Frame(int width, int height, double now) {
     if (choice == RestoreChoice::kDiscard) DiscardAutosave();
   }
   if (state_.model()) {
+    // Picked against the pose on screen when the button went down (the
+    // last frame's), drawn again this frame at the advanced time.
     RobotData data(*state_.model());
-    (void)ForwardKinematics(*state_.model(), data, DisplayedConfiguration());
+    const bool drawn = drawn_model_ == state_.model() && drawn_q_.size() == state_.model()->nq();
+    (void)ForwardKinematics(*state_.model(), data, drawn ? drawn_q_ : DisplayedConfiguration());
     const bool was_drawing = viewport_.drawing();
     viewport_.HandleMouse(state_, data, playback_, now, add_point_mode_, pointer_samples_);
     if (viewport_.drawing()) state_.DrawingUpdate(viewport_.live_stroke());  // solve while drawing

@@ -105,6 +105,7 @@ class App {
   /// Screen position (pixels) of a world point; nullopt off screen.
   std::optional<Eigen::Vector2d> ScreenPosition(const Eigen::Vector3d& world) const { return viewport_.Project(world); }
   void set_edit_stroke(bool on) { viewport_.edit_stroke = on; }
+  void set_playback_speed(float speed) { playback_.speed = speed; }
   const std::string& message() const { return message_; }
   /// The speed legend's maximum (m/s): the plots' when there is a result.
   double LegendSpeed() const { return MaxDisplayedSpeed(); }
@@ -260,6 +261,11 @@ class App {
   GpuMesh marker_mesh_;
   GpuMesh box_mesh_, cylinder_mesh_;                ///< Unit shapes for obstacles.
   Eigen::VectorXd q_;                              ///< Joint sliders (the pose without a result).
+  /// The pose the last frame drew: a press picks against what the user saw
+  /// when pressing, not the pose playback advanced to since (at 7 fps a
+  /// playing robot moves 140 ms between them, off a thin link).
+  Eigen::VectorXd drawn_q_;
+  const RobotModel* drawn_model_ = nullptr;  ///< The robot drawn_q_ is of.
   std::vector<std::string> robot_paths_, example_paths_;  ///< Offered in the robot menu.
   Viewport viewport_;
   Playback playback_;

@@ -52,7 +52,9 @@ void App::RenderScene(int width, int height) {
   const RobotModel* model = state_.model();
   if (!model) return;
   RobotData data(*model);
-  (void)ForwardKinematics(*model, data, DisplayedConfiguration());
+  drawn_q_ = DisplayedConfiguration();
+  drawn_model_ = model;
+  (void)ForwardKinematics(*model, data, drawn_q_);
   robot_view_.Draw(renderer_, *model, data, TouchingLinks(*model, data), 1.0f, viewport_.hover_link());
   DrawOnionSkin(*model);
   DrawObstacles();

@@ -190,6 +190,10 @@ bool ScriptPlayer::SetTimeline(App& app, const std::string& name, double value) 
     app.set_edit_stroke(value != 0.0);
     return true;
   }
+  if (name == "speed") {
+    app.set_playback_speed(static_cast<float>(std::clamp(value, 0.0, 16.0)));
+    return true;
+  }
   if (name != "tempo" && name != "align" && name != "quality") return false;
   Document& doc = app.state().edit();
   if (name == "quality") doc.time_aware = value != 0.0;

@@ -401,6 +401,31 @@ TEST_F(Editor, APressBesideAPointsMarkerRedrawsThatPoint) {
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
+// Issue 27, item 7: a press on a thin link 150 ms after moving there
+// orbited instead. While the result plays, the press was picked against the
+// pose playback had advanced to, not the one on screen when the button went
+// down. At 3 frames a second and 8x playback speed (2 s of motion between
+// frames) a press on the tip where it was drawn redraws the tip's stroke.
+TEST_F(Editor, APressPicksThePoseThatWasOnScreenWhilePlaybackRuns) {
+  const std::string script = Path("moving.txt"), before = Path("before.scene.json"), after = Path("after.scene.json");
+  std::ofstream(script) << "wait 0.2\nwait_solve 120\nwait 0.3\nexpect playing 1\nset speed 8\n"
+                        << "save_scene " << before << "\n"
+                        << "frame_rate 3\nwait 0.7\n"
+                        << "stroke tip 1.0 -40 -60 -120 -80 -200 -40\n"
+                        << "wait 1.5\nframe_rate 30\n"
+                        << "save_scene " << after << "\nquit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto points_of = [](const std::string& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in)["points"];
+  };
+  const auto a = points_of(before), b = points_of(after);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(b[0]["link"], "tip");
+  EXPECT_NE(b[0]["sketch"], a[0]["sketch"]) << "the press drew a new stroke for the tip (it orbited the view)";
+}
+
 // Issue 27, item 6: at 1000x650 and 1280x800 buttons ran past the sidebar
 // ("Trajec", "Scree", "Plane"), combos cut their choice ("relative (pape",
 // "fast (decouple", "unitree_g1_29d") and the result table its values
