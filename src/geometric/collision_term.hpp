@@ -59,9 +59,18 @@ class CollisionTerm {
   /// f_x at control points cp (ncp x nq); NaN where FK fails.
   double Value(const Eigen::MatrixXd& cp);
   /// Adds df_x/dz (z[a * nq + j] = P(a, j)) to grad and calls
-  /// add(a, b, block) (a >= b) with f_x's Gauss-Newton Hessian blocks.
+  /// add(a, b, block) (a >= b) with f_x's Gauss-Newton Hessian blocks over
+  /// the joints `free` (their rows and columns, in that order).
   template <typename Add>
-  bool AddDerivatives(const Eigen::MatrixXd& cp, Eigen::Ref<Eigen::VectorXd> grad, Add&& add);
+  bool AddDerivatives(const Eigen::MatrixXd& cp, Eigen::Ref<Eigen::VectorXd> grad, Add&& add,
+                      const std::vector<int>& free);
+  /// The same over every joint.
+  template <typename Add>
+  bool AddDerivatives(const Eigen::MatrixXd& cp, Eigen::Ref<Eigen::VectorXd> grad, Add&& add) {
+    std::vector<int> all(model_.nq());
+    for (int j = 0; j < model_.nq(); ++j) all[j] = j;
+    return AddDerivatives(cp, grad, add, all);
+  }
   /// The closest pair over the collision points.
   PathClearance Clearance(const Eigen::MatrixXd& cp);
 
@@ -110,20 +119,22 @@ class CollisionTerm {
   Eigen::MatrixXd lower_;        ///< pairs x points
   // AddDerivatives' workspace, kept between calls.
   Eigen::VectorXd point_gradient_;
+  Eigen::RowVectorXd free_gradient_;
   Eigen::MatrixXd point_hessian_;
   std::vector<Eigen::MatrixXd> block_sum_;  ///< Per block (a, a - d), d < 4: at a * 4 + d.
   std::vector<char> block_touched_;
 };
 
 template <typename Add>
-bool CollisionTerm::AddDerivatives(const Eigen::MatrixXd& cp, Eigen::Ref<Eigen::VectorXd> grad, Add&& add) {
-  const int nq = model_.nq();
+bool CollisionTerm::AddDerivatives(const Eigen::MatrixXd& cp, Eigen::Ref<Eigen::VectorXd> grad, Add&& add,
+                                   const std::vector<int>& free) {
+  const int nq = model_.nq(), nf = static_cast<int>(free.size());
   constexpr int kOrder = BSplineBasis::kOrder;
   const double w = weight_ / static_cast<double>(colloc_.s.size());
   Eigen::VectorXd& g = point_gradient_;
   Eigen::MatrixXd& h = point_hessian_;
   g.resize(nq);
-  h.resize(nq, nq);
+  h.resize(nf, nf);
   if (!Update(cp)) return false;
   // Summed per block (a, a - d) first, handed to `add` once each (per entry it costs).
   const int ncp = static_cast<int>(cp.rows());
@@ -140,14 +151,19 @@ bool CollisionTerm::AddDerivatives(const Eigen::MatrixXd& cp, Eigen::Ref<Eigen::
     for (size_t p = 0; p < near.size(); ++p) {
       const double gap = target_ - near[p].distance;
       g.noalias() -= (3.0 * w * gap * gap) * gradients.row(p).transpose();
-      h.noalias() += (6.0 * w * gap) * (gradients.row(p).transpose() * gradients.row(p));
+      if (nf == nq) {
+        h.noalias() += (6.0 * w * gap) * (gradients.row(p).transpose() * gradients.row(p));
+      } else {
+        free_gradient_ = gradients.row(p)(free);
+        h.noalias() += (6.0 * w * gap) * (free_gradient_.transpose() * free_gradient_);
+      }
     }
     const BSplineBasis::Values& v = colloc_.values[i];
     for (int ca = 0; ca < kOrder; ++ca) {
       grad.segment((v.first + ca) * nq, nq) += v.value[ca] * g;
       for (int cb = 0; cb <= ca; ++cb) {
         const size_t k = static_cast<size_t>(v.first + ca) * kOrder + (ca - cb);
-        if (!touched[k]) blocks[k].setZero(nq, nq);
+        if (!touched[k]) blocks[k].setZero(nf, nf);
         touched[k] = 1;
         blocks[k].noalias() += (v.value[ca] * v.value[cb]) * h;
       }

@@ -35,11 +35,13 @@ Status CheckFitInputs(const RobotModel& model, const std::vector<MimicTarget>& t
 
 Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                             const SketchParameterization& sketch, const JointPath& path, double alpha,
-                                            int collocation_points, HessianMode hessian) {
+                                            int collocation_points, HessianMode hessian,
+                                            const std::vector<bool>& held) {
   SM_RETURN_IF_ERROR(CheckFitInputs(model, targets, sketch));
   if (path.nq() != model.nq()) return InvalidInput("path and robot differ in joints");
   PathFitProblem problem(model, targets, sketch, path.basis, path.control_points, alpha, collocation_points,
                          hessian == HessianMode::kExact);
+  problem.Hold(held);
   Eigen::VectorXd z(problem.num_variables());
   problem.InitialPoint(z);
   PathFitEvaluation out;
@@ -50,6 +52,14 @@ Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::
   out.hessian.resize(n, n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) out.hessian(i, j) = band.Get(i, j);
+  }
+  std::vector<int> rows, cols;
+  problem.HessianStructure(rows, cols);
+  Eigen::VectorXd values(rows.size());
+  if (!problem.HessianValues(z, 1.0, Eigen::VectorXd(), values)) return InvalidInput("Hessian cannot be evaluated");
+  out.ipopt_hessian = Eigen::MatrixXd::Zero(n, n);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    out.ipopt_hessian(rows[k], cols[k]) = out.ipopt_hessian(cols[k], rows[k]) = values[k] / problem.scale();
   }
   return out;
 }

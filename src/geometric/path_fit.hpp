@@ -133,11 +133,14 @@ Eigen::MatrixXd UnflattenControlPoints(const Eigen::Ref<const Eigen::VectorXd>& 
 struct PathFitEvaluation {
   double objective = 0.0;
   Eigen::VectorXd gradient;   ///< d/dz, z[a * nq + j] = P(a, j).
-  Eigen::MatrixXd hessian;
+  Eigen::MatrixXd hessian;    ///< Rows and columns of held joints are zero (the solvers fix them).
+  Eigen::MatrixXd ipopt_hessian;  ///< The same entries as Ipopt is given them (lower triangle mirrored).
 };
+/// `held` (optional, one per dof): joints held as a solve holds them (UnusedJoints).
 Expected<PathFitEvaluation> EvaluatePathFit(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                             const SketchParameterization& sketch, const JointPath& path, double alpha,
-                                            int collocation_points, HessianMode hessian);
+                                            int collocation_points, HessianMode hessian,
+                                            const std::vector<bool>& held = {});
 
 
 }  // namespace sketchmimic

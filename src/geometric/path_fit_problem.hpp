@@ -41,6 +41,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     }
     for (size_t k = 0; k < targets.size(); ++k) target_weight_.push_back(sketch.weights()[k]);
     gram_ = basis.SecondDerivativeGram();
+    for (int j = 0; j < nq_; ++j) free_.push_back(j);
     BuildHessianStructure();
     jacobian_.resize(3, nq_);
     double f0 = 0.0;
@@ -73,8 +74,19 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
       }
     }
   }
-  /// Joints held where the initial control points put them (both bounds there).
-  void Hold(std::vector<bool> held) { held_ = std::move(held); }
+  /// Joints held where the initial control points put them (both bounds
+  /// there). Their Hessian rows and columns are left out of the blocks (the
+  /// Newton step fixes them; the G1 holds 12 of its 29 joints under the
+  /// hands and head).
+  void Hold(std::vector<bool> held) {
+    held_ = std::move(held);
+    free_.clear();
+    for (int j = 0; j < nq_; ++j) {
+      if (!(j < static_cast<int>(held_.size()) && held_[j])) free_.push_back(j);
+    }
+  }
+  /// The joints not held, in order: the Hessian blocks' rows and columns.
+  const std::vector<int>& free_joints() const { return free_; }
   void SetInitialPoint(ConstVec z) {
     ToControlPoints(z);
     initial_ = cp_;
@@ -139,7 +151,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
       const Eigen::VectorXd hg = gram_ * cp_.col(j);
       for (int a = 0; a < ncp_; ++a) grad[a * nq_ + j] += 2.0 * alpha_ * hg[a];
     }
-    if (collision_ && !collision_->AddDerivatives(cp_, grad, [](int, int, const Eigen::MatrixXd&) {})) return false;
+    if (collision_ && !collision_->AddDerivatives(cp_, grad, [](int, int, const Eigen::MatrixXd&) {}, free_)) return false;
     grad *= scale_;
     return true;
   }
@@ -150,9 +162,11 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     cols = hess_cols_;
   }
 
-  // Calls add(a, b, block) for control points a >= b with the nq x nq block of
-  // the Hessian of f_g + alpha f_c: sum_i w_i W_k N_a N_b (2 J^T J + 2 sum_c r_c
-  // d2p_c) (the second term only for the exact Hessian) plus 2 alpha H_ab I.
+  // Calls add(a, b, block) for control points a >= b with the nf x nf block of
+  // the Hessian of f_g + alpha f_c over the free joints (free_joints(); the
+  // held ones' rows and columns are not computed): sum_i w_i W_k N_a N_b
+  // (2 J^T J + 2 sum_c r_c d2p_c) (the second term only for the exact
+  // Hessian) plus 2 alpha H_ab I.
   // With `gradient`, also sets the (unscaled) gradient from the same
   // kinematics (a Newton step needs both at one point).
   template <typename Add>
@@ -165,12 +179,14 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     linear_j_.resize(colloc_.s.size() * nk);
     point_hessian_.resize(colloc_.s.size());
     point_gradient_.resize(colloc_.s.size());
+    const int nf = static_cast<int>(free_.size());
+    const bool all_free = nf == nq_;
     const bool ok = ForEachPoint(hessian_loop_, [&](int i, Slot& t) {
       colloc_.Evaluate(cp_, i, &t.q);
       if (!ForwardKinematics(model_, t.data, t.q).ok()) return false;
       Eigen::MatrixXd& jtj = point_hessian_[i];
       Eigen::VectorXd& g = point_gradient_[i];
-      jtj.setZero(nq_, nq_);
+      jtj.setZero(nf, nf);
       g.setZero(nq_);
       for (size_t k = 0; k < nk; ++k) {
         if (!PointJacobian(model_, t.data, targets_[k].point, t.jacobian).ok()) return false;
@@ -179,11 +195,20 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
         linear_j_[i * nk + k] = t.jacobian;
         const double w = 2.0 * weights_[i] * target_weight_[k];
         const Eigen::Vector3d r = p - goal_[i][k];
-        jtj.noalias() += w * (t.jacobian.transpose() * t.jacobian);
         g.noalias() += w * (t.jacobian.transpose() * r);
+        if (all_free) {
+          jtj.noalias() += w * (t.jacobian.transpose() * t.jacobian);
+        } else {
+          t.free_jacobian = t.jacobian(Eigen::all, free_);
+          jtj.noalias() += w * (t.free_jacobian.transpose() * t.free_jacobian);
+        }
         if (exact_hessian_) {
           if (!PointHessianContraction(model_, t.data, targets_[k].point, r, t.second).ok()) return false;
-          jtj += w * t.second;
+          if (all_free) {
+            jtj += w * t.second;
+          } else {
+            jtj += w * t.second(free_, free_);
+          }
         }
       }
       return true;
@@ -192,7 +217,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     // Summed per pair of control points first (dense, in point order), then
     // handed on once per block: `add` into a band matrix costs per entry.
     block_sum_.resize(static_cast<size_t>(ncp_) * BSplineBasis::kOrder);
-    for (Eigen::MatrixXd& b : block_sum_) b.setZero(nq_, nq_);
+    for (Eigen::MatrixXd& b : block_sum_) b.setZero(nf, nf);
     for (int i = 0; i < static_cast<int>(colloc_.s.size()); ++i) {
       const BSplineBasis::Values& v = colloc_.values[i];
       for (int ca = 0; ca < BSplineBasis::kOrder; ++ca) {
@@ -215,13 +240,13 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     linear_z_ = z;
     for (int a = 0; a < ncp_; ++a) {
       for (int b = std::max(0, a - 3); b <= a; ++b) {
-        if (gram_(a, b) != 0.0) add(a, b, Eigen::MatrixXd((2.0 * alpha_ * gram_(a, b)) * Eigen::MatrixXd::Identity(nq_, nq_)));
+        if (gram_(a, b) != 0.0) add(a, b, Eigen::MatrixXd((2.0 * alpha_ * gram_(a, b)) * Eigen::MatrixXd::Identity(nf, nf)));
       }
     }
     if (collision_) {
       Eigen::VectorXd unused;
       if (!gradient) unused.setZero(num_variables());
-      if (!collision_->AddDerivatives(cp_, gradient ? *gradient : unused, add)) return false;
+      if (!collision_->AddDerivatives(cp_, gradient ? *gradient : unused, add, free_)) return false;
     }
     return true;
   }
@@ -246,10 +271,11 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     return AccumulateHessian(
         z,
         [&](int a, int b, const Eigen::MatrixXd& block) {
-          for (int i = 0; i < nq_; ++i) {
-            for (int j = 0; j < nq_; ++j) {
+          const int nf = static_cast<int>(free_.size());
+          for (int i = 0; i < nf; ++i) {
+            for (int j = 0; j < nf; ++j) {
               if (a == b && j > i) continue;  // diagonal block: lower triangle only
-              hessian.Add(a * nq_ + i, b * nq_ + j, block(i, j));
+              hessian.Add(a * nq_ + free_[i], b * nq_ + free_[j], block(i, j));
             }
           }
         },
@@ -300,7 +326,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     explicit Slot(const RobotModel& model) : data(model), jacobian(3, model.nq()), second(model.nq(), model.nq()) {}
     RobotData data;
     Eigen::VectorXd q, dq;
-    Eigen::Matrix3Xd jacobian;
+    Eigen::Matrix3Xd jacobian, free_jacobian;
     Eigen::MatrixXd second;
   };
 
@@ -338,18 +364,16 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
     }
   }
 
-  // Adds the symmetric block for control points a >= b (only the lower part for a == b).
+  // Adds the symmetric block (over the free joints) for control points a >= b
+  // (only the lower part for a == b) into the nq x nq structure.
   void AddBlock(Vec values, int a, int b, const Eigen::MatrixXd& block) const {
     const int base = block_start_[a][a - b];
-    if (a == b) {
-      int idx = base;
-      for (int i = 0; i < nq_; ++i) {
-        for (int j = 0; j <= i; ++j) values[idx++] += block(i, j);
-      }
-    } else {
-      int idx = base;
-      for (int i = 0; i < nq_; ++i) {
-        for (int j = 0; j < nq_; ++j) values[idx++] += block(i, j);
+    const int nf = static_cast<int>(free_.size());
+    for (int fi = 0; fi < nf; ++fi) {
+      const int i = free_[fi];
+      for (int fj = 0; fj < (a == b ? fi + 1 : nf); ++fj) {
+        const int j = free_[fj];
+        values[base + (a == b ? i * (i + 1) / 2 + j : i * nq_ + j)] += block(fi, fj);
       }
     }
   }
@@ -382,6 +406,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   double scale_ = 1.0;
   CollisionTerm* collision_ = nullptr;
   std::vector<bool> held_;
+  std::vector<int> free_;  ///< Joints not held, in order.
   // Recorded by AccumulateHessian for StepCorrection: per collocation point
   // and target, the point's position and Jacobian at linear_z_.
   Eigen::VectorXd linear_z_;

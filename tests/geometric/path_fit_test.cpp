@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <optional>
+
 #include "support/examples.hpp"
 #include "support/test_support.hpp"
 
@@ -34,6 +37,42 @@ TEST(PathFit, GradientAndExactHessianMatchFiniteDifferences) {
     EXPECT_NEAR(at->gradient[v], fd, 1e-6 * std::max(1e-3, std::abs(fd))) << "variable " << v;
     const Eigen::VectorXd fd_col = (fp->gradient - fm->gradient) / (2 * h);
     EXPECT_LT((at->hessian.col(v) - fd_col).norm(), 1e-5 * std::max(1e-3, fd_col.norm())) << "Hessian column " << v;
+  }
+}
+
+// With joints held (the G1 holds its legs under the hands' strokes) the
+// Hessian blocks leave their rows and columns out: the free entries still
+// match finite differences of the gradient, the held ones are zero, and Ipopt
+// is given the same entries. Planar4 with its point on link3: joint 4 held.
+TEST(PathFit, HeldJointsLeaveTheHessianBlocksAndTheFreeEntriesStayExact) {
+  auto ex = testing::Planar4Loops();
+  const std::optional<int> link3 = ex.model->FindLink("link3");
+  ASSERT_TRUE(link3.has_value());
+  ex.targets[0].point.link = *link3;
+  const std::vector<bool> held = UnusedJoints(*ex.model, ex.targets);
+  ASSERT_EQ(std::count(held.begin(), held.end(), true), 1) << "joint 4 moves only link4 and the tip";
+  const BSplineBasis basis = CurvatureBasedBasis(ex.param->curves(), 8);
+  auto cp = InitialControlPoints(*ex.model, ex.targets, *ex.param, basis, 1, 1);
+  ASSERT_TRUE(cp.ok()) << cp.status().message();
+  JointPath path{basis, *cp};
+  for (const HessianMode mode : {HessianMode::kExact, HessianMode::kGaussNewton}) {
+    auto at = EvaluatePathFit(*ex.model, ex.targets, *ex.param, path, 1e-6, 64, mode, held);
+    auto all = EvaluatePathFit(*ex.model, ex.targets, *ex.param, path, 1e-6, 64, mode);
+    ASSERT_TRUE(at.ok() && all.ok());
+    const int n = static_cast<int>(at->gradient.size());
+    for (int u = 0; u < n; ++u) {
+      for (int v = 0; v < n; ++v) {
+        const bool free = !held[u % 4] && !held[v % 4];
+        if (free) {
+          EXPECT_NEAR(at->hessian(u, v), all->hessian(u, v), 1e-12 * (1.0 + std::abs(all->hessian(u, v)))) << u << ", " << v;
+        } else {
+          EXPECT_EQ(at->hessian(u, v), 0.0) << u << ", " << v;
+        }
+        EXPECT_NEAR(at->ipopt_hessian(u, v), at->hessian(u, v), 1e-9 * (1.0 + std::abs(at->hessian(u, v))))
+            << u << ", " << v;
+      }
+    }
+    EXPECT_LT((at->gradient - all->gradient).norm(), 1e-12 * all->gradient.norm());
   }
 }
 
