@@ -68,6 +68,9 @@ struct GeometricOptions {
   /// alpha f_c (0: the start's). A warm start passes its cold fit's
   /// (GeometricResult::reference_gradient) so it stops as early as that did.
   double reference_gradient = 0.0;
+  /// Stop once ten Newton iterations gain less than this share of the
+  /// objective (BoundedNewtonOptions::settle_tolerance).
+  double settle_tolerance = 1e-5;
 
   bool operator==(const GeometricOptions& other) const = default;
 };
