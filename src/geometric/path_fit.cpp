@@ -192,14 +192,9 @@ Expected<Eigen::VectorXd> KeepClear(PathFitProblem& problem, CollisionTerm& term
   // Each round starts warm: it converges as far as the first solve did.
   GeometricOptions round = options;
   round.reference_gradient = result.reference_gradient;
-  // Each round moves the path by the weight's tenfold step and ends where
-  // the last Newton iterations gain less than a thousandth of f: a round
-  // that ran to the settle rule of the first solve spent most of its 200
-  // iterations on the redundant arms' slide (the G1 golf scene: three
-  // rounds at the cap, 2.3 s; 0.8 % of RMS and 1.8 % of duration between
-  // the two, docs/performance.md). The margin is still checked after each.
-  constexpr double kRoundSettle = 1e-3;
-  round.settle_tolerance = std::max(options.settle_tolerance, kRoundSettle);
+  // Each round moves the path by the weight's tenfold step, to a looser
+  // settle rule than the first solve's; the margin is checked after each.
+  round.settle_tolerance = std::max(options.settle_tolerance, kContinuationSettle);
   while (clearance.distance < term.margin() - kTolerance && term.weight() * 10.0 <= kMaxWeight) {
     term.set_weight(term.weight() * 10.0);
     GeometricResult inner;

@@ -43,6 +43,14 @@ inline constexpr int kAutomaticControlPoints = 0;
 /// Far more than a sketch needs; bounds memory (dense Hessians are n_cp x n per block).
 inline constexpr int kMaxControlPoints = 1000;
 
+/// The settle tolerance of a step of stage 1's penalty continuation: a
+/// clearance round (the weight raised tenfold) or a refit after the dense
+/// check (collision points added). Each starts from a fit and moves it a
+/// little; run to the first solve's 1e-5 they spent most of their 200
+/// iterations on the redundant arms' slide (docs/performance.md: the G1 golf
+/// scene 5.0 -> 1.9 s, RMS within 0.8 %, duration within 1.8 %).
+constexpr double kContinuationSettle = 1e-3;
+
 struct GeometricOptions {
   double alpha = 0.0;              ///< Smoothing weight.
   /// kAutomaticControlPoints: from the strokes' turning (AutomaticControlPoints).
@@ -69,7 +77,8 @@ struct GeometricOptions {
   /// (GeometricResult::reference_gradient) so it stops as early as that did.
   double reference_gradient = 0.0;
   /// Stop once ten Newton iterations gain less than this share of the
-  /// objective (BoundedNewtonOptions::settle_tolerance).
+  /// objective (BoundedNewtonOptions::settle_tolerance). The clearance
+  /// rounds and the dense check's refits use at least kContinuationSettle.
   double settle_tolerance = 1e-5;
 
   bool operator==(const GeometricOptions& other) const = default;

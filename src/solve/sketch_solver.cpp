@@ -121,6 +121,8 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
   if (!extra_collision_points_.empty() && geometric_) {
     geometric.collision_weight = std::max(geometric.collision_weight, geometric_->collision_weight);
   }
+  // A refit of the dense check's is a step of the penalty continuation too.
+  if (refitting_) geometric.settle_tolerance = std::max(geometric.settle_tolerance, kContinuationSettle);
   // Grown from the fit of the stroke's first part: its knots and count are
   // this stroke's, its configurations the earlier path's where they overlap.
   std::unique_ptr<JointPath> grown;
@@ -365,7 +367,9 @@ Expected<TimingResult> SketchSolver::KeepClearDensely(const SolveOptions& option
     // Collision points where the check failed, and halfway to their neighbours.
     for (double v : s) extra_collision_points_.push_back(v);
     double ms = 0.0;
+    refitting_ = true;
     auto iterations = RunStageOne(options, /*warm=*/true, progress, stop, ms);
+    refitting_ = false;
     if (!iterations.ok()) return iterations.status();
     profile_.refit += ms;
     SM_RETURN_IF_ERROR(PrepareStageTwo(options, pace_));
