@@ -49,7 +49,7 @@ inline constexpr int kMaxControlPoints = 1000;
 /// little; run to the first solve's 1e-5 they spent most of their 200
 /// iterations on the redundant arms' slide (docs/performance.md: the G1 golf
 /// scene 5.0 -> 1.9 s, RMS within 0.8 %, duration within 1.8 %).
-constexpr double kContinuationSettle = 1e-3;
+inline constexpr double kContinuationSettle = 1e-3;
 
 struct GeometricOptions {
   double alpha = 0.0;              ///< Smoothing weight.

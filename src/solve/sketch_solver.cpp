@@ -111,7 +111,7 @@ void SketchSolver::Reset() {
 }
 
 Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, const ProgressCallback& progress,
-                                        const StopToken& stop, double& ms) {
+                                        const StopToken& stop, double& ms, bool refit) {
   if (progress) progress(ProgressReport{SolveStage::kInitialization, 0, 0.0, 0.0, {}});
   const auto tg = std::chrono::steady_clock::now();
   GeometricOptions geometric = options.geometric;
@@ -122,7 +122,7 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
     geometric.collision_weight = std::max(geometric.collision_weight, geometric_->collision_weight);
   }
   // A refit of the dense check's is a step of the penalty continuation too.
-  if (refitting_) geometric.settle_tolerance = std::max(geometric.settle_tolerance, kContinuationSettle);
+  if (refit) geometric.settle_tolerance = std::max(geometric.settle_tolerance, kContinuationSettle);
   // Grown from the fit of the stroke's first part: its knots and count are
   // this stroke's, its configurations the earlier path's where they overlap.
   std::unique_ptr<JointPath> grown;
@@ -367,9 +367,7 @@ Expected<TimingResult> SketchSolver::KeepClearDensely(const SolveOptions& option
     // Collision points where the check failed, and halfway to their neighbours.
     for (double v : s) extra_collision_points_.push_back(v);
     double ms = 0.0;
-    refitting_ = true;
-    auto iterations = RunStageOne(options, /*warm=*/true, progress, stop, ms);
-    refitting_ = false;
+    auto iterations = RunStageOne(options, /*warm=*/true, progress, stop, ms, /*refit=*/true);
     if (!iterations.ok()) return iterations.status();
     profile_.refit += ms;
     SM_RETURN_IF_ERROR(PrepareStageTwo(options, pace_));

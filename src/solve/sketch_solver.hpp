@@ -107,8 +107,11 @@ class SketchSolver {
  private:
   SketchSolver(std::shared_ptr<const RobotModel> model, std::vector<MimicTarget> targets,
                SketchParameterization param);
+  /// Stage 1 from the last path (`warm`) or the IK seeds. `refit`: a refit of
+  /// the dense collision check's, a step of the penalty continuation that
+  /// stops at kContinuationSettle.
   Expected<int> RunStageOne(const SolveOptions& options, bool warm, const ProgressCallback& progress,
-                            const StopToken& stop, double& ms);
+                            const StopToken& stop, double& ms, bool refit = false);
   Status PrepareStageTwo(const SolveOptions& options, double pace);
   /// Stage 2's segments for the current path (SketchTimingSegments unless set; cached per path).
   int TimingSegments(const SolveOptions& options) const;
@@ -151,8 +154,7 @@ class SketchSolver {
   std::unique_ptr<GeometricResult> geometric_;
   std::unique_ptr<TimingSolver> timing_solver_;
   double geometric_mse_ = 0.0;  ///< Metric of the cached path.
-  std::vector<double> extra_collision_points_;
-  bool refitting_ = false;  ///< RunStageOne is a refinement of the dense check's (KeepClearDensely).  ///< Added where the dense collision check failed.
+  std::vector<double> extra_collision_points_;  ///< Added where the dense collision check failed.
   uint64_t path_revision_ = 0;                  ///< Bumped by every stage-1 result.
   uint64_t gave_way_path_ = ~uint64_t{0};       ///< Path revision gave_way_ was computed for.
   std::string gave_way_;                        ///< GaveWayWarning of that path.
