@@ -12,6 +12,7 @@
 #include "io/sketch_io.hpp"
 #include "robot/kinematics.hpp"
 #include "scene_document.hpp"
+#include "sketch/stroke_edit.hpp"
 
 namespace sketchmimic::ui {
 
@@ -439,6 +440,18 @@ std::optional<Eigen::Vector2d> App::LinkScreenPosition(const std::string& link) 
   RobotData data(*model);
   (void)ForwardKinematics(*model, data, DisplayedConfiguration());
   return viewport_.Project(LinkPose(*model, data, *index).translation);
+}
+
+std::optional<Eigen::Vector2d> App::StrokeScreenPosition(double fraction) const {
+  const Document& d = state_.doc();
+  if (d.active_point < 0 || d.active_point >= static_cast<int>(d.points.size()) || !d.points[d.active_point].drawn()) {
+    return std::nullopt;
+  }
+  const Sketch& s = d.points[d.active_point].stroke;
+  const std::vector<double> arc = ArcLengths(s);
+  size_t k = 0;
+  while (k + 1 < arc.size() && arc[k] < fraction * arc.back()) ++k;
+  return viewport_.Project(s.x[k]);
 }
 
 // [SECTION] Autosave

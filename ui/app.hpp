@@ -102,6 +102,9 @@ class App {
   Status SetView(const std::string& what, const std::string& value);
   /// Screen position (pixels, top-left origin) of a link's origin; nullopt if off screen.
   std::optional<Eigen::Vector2d> LinkScreenPosition(const std::string& link) const;
+  /// Screen position of the active stroke's sample at `fraction` of its arc
+  /// length; nullopt with no drawn active stroke or off screen.
+  std::optional<Eigen::Vector2d> StrokeScreenPosition(double fraction) const;
   /// Screen position (pixels) of a world point; nullopt off screen.
   std::optional<Eigen::Vector2d> ScreenPosition(const Eigen::Vector3d& world) const { return viewport_.Project(world); }
   void set_edit_stroke(bool on) { viewport_.edit_stroke = on; }

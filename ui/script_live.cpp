@@ -10,7 +10,6 @@
 #include "app.hpp"
 #include "clock.hpp"
 #include "script.hpp"
-#include "sketch/stroke_edit.hpp"
 
 namespace sketchmimic::ui {
 
@@ -276,14 +275,8 @@ bool ScriptPlayer::CmdExpectTime(App& app, ImGuiIO& io, const Command& c, std::i
 bool ScriptPlayer::CmdGrabStroke(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   double fraction = 0.0, dx = 0.0, dy = 0.0, seconds = 0.0;
   if (!(in >> fraction >> dx >> dy >> seconds)) return Fail(c, "grab_stroke needs FRACTION DX DY SECONDS"), true;
-  const Document& d = app.document();
-  if (d.active_point < 0 || !d.points[d.active_point].drawn()) return Fail(c, "grab_stroke: no active stroke"), true;
-  const Sketch& s = d.points[d.active_point].stroke;
-  const std::vector<double> arc = ArcLengths(s);
-  size_t k = 0;
-  while (k + 1 < arc.size() && arc[k] < fraction * arc.back()) ++k;
-  const auto at = app.ScreenPosition(s.x[k]);
-  if (!at) return Fail(c, "grab_stroke: that part of the stroke is off screen"), true;
+  const auto at = app.StrokeScreenPosition(fraction);
+  if (!at) return Fail(c, "grab_stroke: no active stroke, or that part of it is off screen"), true;
   std::istringstream drag(std::to_string(at->x()) + " " + std::to_string(at->y()) + " " + std::to_string(at->x() + dx) +
                           " " + std::to_string(at->y() + dy) + " " + std::to_string(seconds));
   return CmdDrag(app, io, c, drag);

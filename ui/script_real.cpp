@@ -11,7 +11,6 @@
 #include "app.hpp"
 #include "clock.hpp"
 #include "script.hpp"
-#include "sketch/stroke_edit.hpp"
 
 namespace sketchmimic::ui {
 
@@ -59,14 +58,8 @@ bool ScriptPlayer::CmdWriteStrokePosition(App& app, ImGuiIO& io, const Command& 
   double fraction = 0.0;
   std::string file;
   if (!(in >> fraction >> file)) return Fail(c, "write_stroke_position needs FRACTION FILE"), true;
-  const Document& d = app.document();
-  if (d.active_point < 0 || !d.points[d.active_point].drawn()) return Fail(c, "write_stroke_position: no active stroke"), true;
-  const Sketch& s = d.points[d.active_point].stroke;
-  const std::vector<double> arc = ArcLengths(s);
-  size_t k = 0;
-  while (k + 1 < arc.size() && arc[k] < fraction * arc.back()) ++k;
-  const auto at = app.ScreenPosition(s.x[k]);
-  if (!at) return Fail(c, "write_stroke_position: that part of the stroke is off screen"), true;
+  const auto at = app.StrokeScreenPosition(fraction);
+  if (!at) return Fail(c, "write_stroke_position: no active stroke, or that part of it is off screen"), true;
   const std::string error = WritePosition(file, at->x(), at->y());
   if (!error.empty()) Fail(c, error);
   return true;
