@@ -235,6 +235,44 @@ double Merit(const Evaluation& e, const Eigen::VectorXd& c, double mu) {
   return e.objective - mu * c.array().log().sum();
 }
 
+// The Mehrotra predictor-corrector direction (dv, dz) on the factored
+// Newton matrix: the affine step's reach sets the barrier weight, which is
+// returned (never below mu_floor). dc: the terms' rates along dv.
+double MehrotraStep(const Solver& solver, const Eigen::VectorXd& c, const Eigen::VectorXd& z,
+                    const std::vector<WindowVector>& grads, const Evaluation& e, double mu_floor, Eigen::VectorXd& dc,
+                    Eigen::VectorXd& dv, Eigen::VectorXd& dz) {
+  const Eigen::VectorXd none;
+  const Eigen::Index m = c.size();
+  const double mu_avg = m > 0 ? c.dot(z) / m : 0.0;
+  const Eigen::VectorXd dv_aff = solver.Solve(solver.Rhs(c, grads, e, 0.0, none));
+  Solver::Rates(grads, dv_aff, dc);
+  const Eigen::VectorXd dz_aff = Solver::MultiplierStep(c, z, dc, 0.0, none);
+  const double ap = Solver::MaxStep(c, dc, 1.0), ad = Solver::MaxStep(z, dz_aff, 1.0);
+  const double mu_aff = m > 0 ? ((c + ap * dc).array() * (z + ad * dz_aff).array()).sum() / m : 0.0;
+  const Eigen::VectorXd corr = (dc.array() * dz_aff.array()).matrix();
+  const double sigma = mu_avg > 0.0 ? std::clamp(std::pow(mu_aff / mu_avg, 3.0), 0.0, 1.0) : 0.0;
+  const double mu = std::max(sigma * mu_avg, mu_floor);
+  dv = solver.Solve(solver.Rhs(c, grads, e, mu, corr));
+  Solver::Rates(grads, dv, dc);
+  dz = Solver::MultiplierStep(c, z, dc, mu, corr);
+  return mu;
+}
+
+// Backtracks alpha along dv from y until the merit at barrier weight mu is
+// no more than `merit` (y's); false if no step of 30 halvings is.
+bool SearchStep(const SegmentTimeModel& model, const Solver& solver, const Eigen::VectorXd& y,
+                const Eigen::VectorXd& dv, double mu, double merit, double& alpha, Eigen::VectorXd& trial,
+                Evaluation& trial_e, Eigen::VectorXd& c_trial) {
+  for (int ls = 0; ls < 30; ++ls) {
+    trial = y + alpha * dv;
+    solver.Evaluate(trial, trial_e);
+    model.TermValues(trial, c_trial);
+    if (Merit(trial_e, c_trial, mu) <= merit + 1e-8 * std::abs(merit)) return true;
+    alpha *= 0.5;
+  }
+  return false;
+}
+
 }  // namespace
 
 double SegmentObjectiveValue(const SegmentTimeModel& model, const SegmentObjective& objective,
@@ -289,7 +327,7 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
     const double centred = options.mu_initial * mu_scale / c[k];
     z[k] = (z0 && z0->size() == m && std::isfinite((*z0)[k])) ? std::clamp((*z0)[k], 1e-3 * centred, 1e3 * centred) : centred;
   }
-  const Eigen::VectorXd none;
+  Eigen::VectorXd dv, dz;
   const double grad_ref = std::max(e.grad.size() ? e.grad.cwiseAbs().maxCoeff() : 0.0, 1e-300);
   int it = 0, stalled = 0;
   for (; it < options.max_iterations; ++it) {
@@ -310,68 +348,63 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
       break;
     }
     if (!solver.Factor(c, z, grads, e)) break;
-    // Mehrotra predictor-corrector.
-    const Eigen::VectorXd dv_aff = solver.Solve(solver.Rhs(c, grads, e, 0.0, none));
-    Solver::Rates(grads, dv_aff, dc);
-    const Eigen::VectorXd dz_aff = Solver::MultiplierStep(c, z, dc, 0.0, none);
-    const double ap = Solver::MaxStep(c, dc, 1.0), ad = Solver::MaxStep(z, dz_aff, 1.0);
-    const double mu_aff = m > 0 ? ((c + ap * dc).array() * (z + ad * dz_aff).array()).sum() / m : 0.0;
-    const Eigen::VectorXd corr = (dc.array() * dz_aff.array()).matrix();
-    const double sigma = mu_avg > 0.0 ? std::clamp(std::pow(mu_aff / mu_avg, 3.0), 0.0, 1.0) : 0.0;
-    const double mu = std::max(sigma * mu_avg, mu_final / 10.0);
-    const Eigen::VectorXd dv = solver.Solve(solver.Rhs(c, grads, e, mu, corr));
-    Solver::Rates(grads, dv, dc);
-    Eigen::VectorXd dz = Solver::MultiplierStep(c, z, dc, mu, corr);
+    const double mu = MehrotraStep(solver, c, z, grads, e, mu_final / 10.0, dc, dv, dz);
     if (!dv.allFinite() || !dz.allFinite()) break;
     // The terms are affine or convex: a step that keeps their linearization
     // positive keeps them positive.
     double alpha = Solver::MaxStep(c, dc, 0.995);
     const double alpha_z = Solver::MaxStep(z, dz, 0.995);
-    const double merit = Merit(e, c, mu);
     Eigen::VectorXd trial;
-    bool accepted = false;
-    for (int ls = 0; ls < 30; ++ls) {
-      trial = result.y + alpha * dv;
-      solver.Evaluate(trial, trial_e);
-      model.TermValues(trial, c_trial);
-      if (Merit(trial_e, c_trial, mu) <= merit + 1e-8 * std::abs(merit)) {
-        accepted = true;
+    if (!SearchStep(model, solver, result.y, dv, mu, Merit(e, c, mu), alpha, trial, trial_e, c_trial)) break;
+    // Terms the model had left out that the new iterate comes near join,
+    // with centred multipliers. If it breaks one, the step is shortened to
+    // hold the joined terms too (they held strictly here, and each is affine
+    // or convex, so its linearization bounds the step) and searched again
+    // with their barrier in the merit; it stays where it was only if no
+    // such step decreases the merit.
+    bool moved = false;
+    for (int pass = 0; pass < 4; ++pass) {
+      bool violated = false;
+      const int added = model.ScreenTerms(trial, violated);
+      if (added > 0) {
+        Eigen::VectorXd z_new(m + added);
+        z_new.head(m) = z;
+        model.TermValues(violated ? result.y : trial, violated ? c : c_trial);
+        const Eigen::VectorXd& at = violated ? c : c_trial;
+        for (int k = m; k < m + added; ++k) z_new[k] = mu / at[k];
+        z = z_new;
+        dz.conservativeResize(m + added);
+        dz.tail(added).setZero();
+        m += added;
+      }
+      if (!violated) {
+        moved = true;
         break;
       }
-      alpha *= 0.5;
-    }
-    if (!accepted) break;
-    // Terms the model had left out that the new iterate comes near join,
-    // with centred multipliers; if it breaks one, stay and take a new step.
-    bool violated = false;
-    const int added = model.ScreenTerms(trial, violated);
-    if (added > 0) {
-      Eigen::VectorXd z_new(m + added);
-      z_new.head(m) = z;
-      if (violated) {
-        model.TermValues(result.y, c);
-        for (int k = m; k < m + added; ++k) z_new[k] = mu / c[k];
-        z = z_new;
-        m += added;
-        model.TermGradients(result.y, grads);
-        stalled = 0;
-        continue;
+      // c holds every term at result.y now.
+      model.TermGradients(result.y, grads);
+      Solver::Rates(grads, dv, dc);
+      double cap = alpha;
+      for (int k = m - added; k < m; ++k) {
+        if (dc[k] < 0.0) cap = std::min(cap, -0.995 * c[k] / dc[k]);
       }
-      model.TermValues(trial, c_trial);
-      for (int k = m; k < m + added; ++k) z_new[k] = mu / c_trial[k];
-      z = z_new;
-      dz.conservativeResize(m + added);
-      dz.tail(added).setZero();
-      m += added;
+      alpha = cap;
+      if (!SearchStep(model, solver, result.y, dv, mu, Merit(e, c, mu), alpha, trial, trial_e, c_trial)) break;
+    }
+    if (!moved) {
+      model.TermValues(result.y, c);
+      model.TermGradients(result.y, grads);
+      stalled = 0;
+      continue;
     }
     const double decrease = e.objective - trial_e.objective;
     stalled = std::abs(decrease) <= options.objective_tolerance * std::abs(e.objective) ? stalled + 1 : 0;
     result.y = trial;
     e = trial_e;
     c = c_trial;
-    model.TermGradients(result.y, grads);
     z += alpha_z * dz;
     z = z.cwiseMax((mu / 1e10) * c.cwiseInverse()).cwiseMin((1e10 * mu) * c.cwiseInverse());
+    model.TermGradients(result.y, grads);
   }
   result.iterations = it;
   result.objective = e.objective;

@@ -71,8 +71,9 @@ class SegmentTimeModel {
   /// A model may leave terms far from binding out of num_terms(): called
   /// with every new iterate, it appends those the iterate comes near (after
   /// the present ones) and returns how many; `violated` is set if the
-  /// iterate breaks one of them (the method then stays where it was, which
-  /// holds them strictly). The default has no such terms.
+  /// iterate breaks one of them (the method then shortens its step to keep
+  /// them too, from where it was, which holds them strictly). The default
+  /// has no such terms.
   virtual int ScreenTerms(const Eigen::VectorXd& v, bool& violated) {
     violated = false;
     return 0;

@@ -423,87 +423,8 @@ void SmoothTimingRows::ActivateAll() {
     if (!is_active_[k]) ActivateTerm(static_cast<int>(k));
   }
   inactive_.clear();
-}
-
-int SmoothTimingRows::ScreenTerms(const Eigen::VectorXd& v, bool& violated) {
-  int added = 0;
-  violated = Scan(v, kScreenUsage, true, &added) > 0;
-  return added;
-}
-
-int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* added) {
-  // What cannot reach kScreenUsage cannot reach a higher usage either.
-  return Scan(v, usage, usage >= kScreenUsage, added);
-}
-
-double SmoothTimingRows::WindowMoved(int first, int count) const {
-  double sum = 0.0;
-  for (int j = 0; j < count; ++j) sum += moved_[first + j];
-  return sum;
-}
-
-int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added) {
-  if (last_screened_.size() == v.size()) {
-    moved_ += (v - last_screened_).cwiseAbs();
-  } else {
-    moved_ = Eigen::VectorXd::Zero(v.size());
-  }
-  last_screened_ = v;
-  int violated = 0;
-  const size_t before = active_.size();
-  // The records stay in the terms' order (read in sequence); activated ones are dropped.
-  size_t kept = 0;
-  for (size_t r = 0; r < inactive_.size(); ++r) {
-    Inactive rec = inactive_[r];
-    const double moved = WindowMoved(rec.first, rec.count);
-    if (screening && moved < rec.recheck_at) {
-      inactive_[kept++] = rec;
-      continue;
-    }
-    const Term& t = terms_[rec.term];
-    double c = t.offset, y = 0.0;
-    for (int j = 0; j < t.window.count; ++j) {
-      c += t.a[j] * v[t.window.first + j];
-      y += t.y[j] * v[t.window.first + j];
-    }
-    // Value and use of the limit: the jerk ratio sqrt(y) L = -c sqrt(y)
-    // (c = offset + a.v without its root), or the share of the slack at rest.
-    const bool root_ok = t.has_root && y > 0.0;
-    const double root = root_ok ? std::sqrt(y) : 0.0, inv_root = root_ok ? 1.0 / root : 0.0;
-    const double value = !t.has_root ? c : (root_ok ? c + inv_root : -kInf);
-    const double use = t.has_root ? (root_ok ? -c * root : kInf) : (t.offset > 0.0 ? 1.0 - c / t.offset : kInf);
-    if (use >= usage || !(value > 0.0)) {
-      // One side of a jerk limit: the other is far from binding where this
-      // one is used (the Ipopt cross-check takes either as the limit's polynomial).
-      ActivateTerm(rec.term);
-      if (!(value > 0.0)) ++violated;
-      continue;
-    }
-    // How far (summed parameter changes over its window, d >= |dv|_1) v can
-    // move before the term could reach kScreenUsage: an affine term changes
-    // by at most |a|_inf d; a jerk term c = offset + a.v + 1/sqrt(y) is
-    // convex (above its tangent), and with y kept above y0 / 2 its use stays
-    // below kScreenUsage while (c0 - |grad|_inf d) sqrt(y0 / 2) > 1 - kScreenUsage.
-    double a_inf = 0.0, y_inf = 0.0, g_inf = 0.0;
-    const double slope = root_ok ? -0.5 * inv_root * inv_root * inv_root : 0.0;
-    for (int j = 0; j < t.window.count; ++j) {
-      a_inf = std::max(a_inf, std::abs(t.a[j]));
-      y_inf = std::max(y_inf, std::abs(t.y[j]));
-      g_inf = std::max(g_inf, std::abs(t.a[j] + slope * t.y[j]));
-    }
-    double reach = 0.0;
-    if (!t.has_root) {
-      reach = a_inf > 0.0 ? (value - (1.0 - kScreenUsage) * t.offset) / a_inf : kInf;
-    } else if (root_ok && g_inf > 0.0) {
-      reach = std::min(y_inf > 0.0 ? 0.5 * y / y_inf : kInf,
-                       (value - (1.0 - kScreenUsage) * std::sqrt(2.0) * inv_root) / g_inf);
-    }
-    rec.recheck_at = reach > 0.0 ? moved + reach : 0.0;
-    inactive_[kept++] = rec;
-  }
-  inactive_.resize(kept);
-  if (added) *added = static_cast<int>(active_.size() - before);
-  return violated;
+  blocks_.clear();
+  dead_records_ = 0;
 }
 
 void SmoothTimingRows::TermValues(const Eigen::VectorXd& v, Eigen::VectorXd& values) const {

@@ -192,10 +192,26 @@ class SmoothTimingRows : public SegmentTimeModel {
     int term = 0;
     short first = 0, count = 0;
   };
-  std::vector<Inactive> inactive_;
-  Eigen::VectorXd last_screened_, moved_;
+  std::vector<Inactive> inactive_;  // a record's term is -1 once it is activated (until compacted)
+  // Consecutive records in blocks: a block is skipped whole while the
+  // parameters its records touch ([lo, hi)) have moved, in sum, less since
+  // its last look (moved_then) than its records' least distance (slack).
+  struct InactiveBlock {
+    int begin = 0, end = 0, lo = 0, hi = 0;
+    double moved_then = 0.0, slack = 0.0;
+  };
+  static constexpr size_t kBlockRecords = 32;
+  std::vector<InactiveBlock> blocks_;
+  size_t dead_records_ = 0;
+  void BlockRecords();
+  void CompactRecords();
+  Eigen::VectorXd last_screened_, moved_, moved_prefix_;
   double WindowMoved(int first, int count) const;
   int Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added);
+  // A term's value and use of its limit at v (see Scan), and y.v.
+  void Use(const Term& t, const Eigen::VectorXd& v, double& value, double& use, double& y) const;
+  // How far (summed parameter changes over the window) v can move before the term could reach kScreenUsage.
+  static double Reach(const Term& t, double value, double y);
   std::map<std::pair<int, long>, bool> point_keys_;  // (segment, lambda * 1e9) -> jerk only
 };
 

@@ -8,6 +8,7 @@
 
 #include "core/guard.hpp"
 #include "core/text.hpp"
+#include "timing/coarse_start.hpp"
 #include "timing/constraint_rows.hpp"
 #include "timing/reachability.hpp"
 #include "timing/smooth_strategy.hpp"
@@ -120,6 +121,7 @@ class TimingSolver::Impl {
   Reachability reach;
   TimingWarmStart warm;
   std::optional<SmoothTimingRows> smooth;  // set when jerk-limited
+  std::vector<double> smooth_cap;          // its speed cap (tempo "sketch")
   SmoothWarmStart smooth_warm;
   Eigen::VectorXd fastest;                 // the jerk-free optimum (jerk-limited solves only)
   // The last result and its weights: the same weights again give it back.
@@ -133,14 +135,32 @@ class TimingSolver::Impl {
     // The jerk-free rows never change here: their optimum is computed once.
     if (fastest.size() == 0) fastest = reach.TimeOptimal();
     SM_RETURN_IF_ERROR(CheckMinimumDuration(fastest, rows.t_ref(), settings.max_duration));
-    Eigen::VectorXd cold;
-    if (!smooth_warm.valid) {
-      cold = SmoothStartFromNodes(*smooth, settings.beta > 0.0 ? SketchTimingGuess(rows, reach, timing) : fastest);
-    }
     const bool ipopt = settings.beta > 0.0 ? options.temporal_solver == TemporalSolver::kIpopt
                                            : options.time_optimal_solver == TimeOptimalSolver::kIpopt;
+    Eigen::VectorXd cold;
+    int coarse_iterations = 0;
+    if (!smooth_warm.valid) {
+      const Eigen::VectorXd nodes = settings.beta > 0.0 ? SketchTimingGuess(rows, reach, timing) : fastest;
+      cold = SmoothStartFromNodes(*smooth, nodes);
+      if (options.coarse_start && !ipopt) {
+        // The interior-point method starts next to the optimum from the
+        // coarser grids' solution (timing/coarse_start.hpp).
+        const FineProblem fine{model, &path, smooth->segments(), rows.t_ref(), torque, smooth_cap, &timing};
+        auto coarse = SolveOnCoarserGrids(fine, *smooth, nodes, settings, stop);
+        if (coarse.ok()) {
+          smooth_warm.valid = true;
+          smooth_warm.v = coarse->v;
+          smooth_warm.z.resize(0);
+          coarse_iterations = coarse->iterations;
+        } else if (coarse.status().code() == StatusCode::kCancelled) {
+          return coarse.status();
+        }
+      }
+    }
     if (ipopt) return SolveSmoothIpoptRound(*smooth, settings, cold, smooth_warm, progress, stop);
-    return sketchmimic::SolveSmoothRound(*smooth, timing, settings, cold, smooth_warm, progress, stop);
+    auto round = sketchmimic::SolveSmoothRound(*smooth, timing, settings, cold, smooth_warm, progress, stop);
+    if (round.ok()) round->iterations += coarse_iterations;
+    return round;
   }
 
   Expected<TimingRound> SolveRound(const RoundSettings& settings, const ProgressCallback& progress,
@@ -303,6 +323,7 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
       auto smooth = SmoothTimingRows::Create(impl->model, impl->path, k, impl->rows.t_ref(), torque, smooth_cap);
       if (!smooth.ok()) return smooth.status();
       impl->smooth.emplace(std::move(smooth).value());
+      impl->smooth_cap = std::move(smooth_cap);
     }
     return std::unique_ptr<TimingSolver>(new TimingSolver(std::move(impl)));
   });

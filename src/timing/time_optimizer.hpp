@@ -94,6 +94,10 @@ struct TimingOptions {
   /// no jerk limits to hold, so that ObjectiveGradient works on any robot
   /// (the time-aware path stage's inner solves).
   bool smooth_profile = false;
+  /// A cold jerk-limited solve by the interior-point method starts from the
+  /// same problem solved on coarser grids (timing/coarse_start.hpp); off:
+  /// from the start guess itself.
+  bool coarse_start = true;
   Tempo tempo = Tempo::kRelative;
   /// Tempo "sketch": the robot's path speed is held below this times the
   /// sketch's (SketchSolver raises it up to kMaxPace so that what starting and

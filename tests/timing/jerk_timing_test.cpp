@@ -172,6 +172,23 @@ TEST_P(JerkLimited, RetuningWarmStarts) {
   EXPECT_NEAR(second->scaling.duration(), cold->scaling.duration(), 0.01 * cold->scaling.duration());
 }
 
+TEST_P(JerkLimited, ACoarseStartReachesTheColdStartsOptimum) {
+  // The coarse-to-fine start changes where the interior-point method starts,
+  // not what it solves: the same objective, to the solver's tolerance, and
+  // a certified result either way.
+  TimingOptions off;
+  off.coarse_start = false;
+  for (const auto& [beta, gamma] : {std::pair{0.0, 1.0}, std::pair{1.0, 0.01}, std::pair{10.0, 0.01}}) {
+    auto coarse = Solve(C(), beta, gamma), cold = Solve(C(), beta, gamma, off);
+    ASSERT_TRUE(coarse.ok() && cold.ok()) << "beta " << beta;
+    EXPECT_TRUE(coarse->feasible && cold->feasible) << "beta " << beta;
+    const auto objective = [&](const TimingResult& r) {
+      return beta * r.temporal_error + gamma * r.scaling.duration();
+    };
+    EXPECT_NEAR(objective(*coarse), objective(*cold), 2e-3 * objective(*cold)) << "beta " << beta;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, JerkLimited, ::testing::Values(0, 1),
                          [](const auto& info) { return info.param == 0 ? "Planar4" : "Tx90l"; });
 

@@ -252,6 +252,31 @@ TEST(SmoothRows, BandedNewtonSolveMatchesADenseOne) {
 // fast motion has gradients of 1e-4 or less, where an absolute tolerance
 // called a point 4x off the optimum converged (a G1 bench stroke). The same
 // problem scaled by 1e-5 has the same minimizer.
+TEST(SmoothRows, ScreeningLeavesOutOnlyTermsFarFromTheirLimitsAlongAWalk) {
+  // Screening skips terms (and blocks of them) that cannot have come near
+  // since their last look; a full look at every iterate of a walk (small
+  // steps, where it skips most, and jumps) must find none it left out used
+  // kScreenUsage or more.
+  auto rows = SmoothTimingRows::Create(Planar().model, Planar().path, 60, 2.0, true);
+  ASSERT_TRUE(rows.ok()) << rows.status().message();
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> step(0.0, 1.0);
+  Eigen::VectorXd v = RandomV(rows->num_variables(), 9) * 0.2;
+  int activated = 0;
+  for (int it = 0; it < 200; ++it) {
+    const double size = it % 25 == 24 ? 0.3 : 0.01;
+    for (int i = 0; i < v.size(); ++i) v[i] = std::max(1e-4, v[i] * (1.0 + size * step(rng)));
+    bool violated = false;
+    activated += rows->ScreenTerms(v, violated);
+    SmoothTimingRows full = *rows;
+    int added = 0;
+    full.Activate(v, SmoothTimingRows::kScreenUsage * (1.0 - 1e-12), &added);  // below kScreenUsage: every term looked at
+    ASSERT_EQ(added, 0) << "step " << it;
+  }
+  EXPECT_GT(activated, 0) << "the walk comes near some limits";
+  EXPECT_LT(rows->num_terms(), rows->num_all_terms()) << "and stays far from others";
+}
+
 TEST(SmoothRows, TheInteriorPointConvergesAtAnyScaleOfTheObjective) {
   SmoothTimingRows rows = MakeRows(40);
   auto start = ShrinkToInterior(rows, RandomV(rows.num_variables(), 8) * 0.01);

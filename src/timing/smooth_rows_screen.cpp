@@ -1,0 +1,159 @@
+// Screening of SmoothTimingRows: which of the terms far from binding an
+// iterate comes near (timing/smooth_rows.hpp, ScreenTerms and Activate).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "timing/smooth_rows.hpp"
+
+namespace sketchmimic {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+int SmoothTimingRows::ScreenTerms(const Eigen::VectorXd& v, bool& violated) {
+  int added = 0;
+  violated = Scan(v, kScreenUsage, true, &added) > 0;
+  return added;
+}
+
+int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* added) {
+  // What cannot reach kScreenUsage cannot reach a higher usage either.
+  return Scan(v, usage, usage >= kScreenUsage, added);
+}
+
+double SmoothTimingRows::WindowMoved(int first, int count) const {
+  double sum = 0.0;
+  for (int j = 0; j < count; ++j) sum += moved_[first + j];
+  return sum;
+}
+
+[[gnu::always_inline]] inline void SmoothTimingRows::Use(const Term& t, const Eigen::VectorXd& v, double& value, double& use,
+                                                         double& y) const {
+  double c = t.offset;
+  y = 0.0;
+  for (int j = 0; j < t.window.count; ++j) {
+    c += t.a[j] * v[t.window.first + j];
+    y += t.y[j] * v[t.window.first + j];
+  }
+  // Value and use of the limit: the jerk ratio sqrt(y) L = -c sqrt(y)
+  // (c = offset + a.v without its root), or the share of the slack at rest.
+  const bool root_ok = t.has_root && y > 0.0;
+  const double root = root_ok ? std::sqrt(y) : 0.0;
+  value = !t.has_root ? c : (root_ok ? c + 1.0 / root : -kInf);
+  use = t.has_root ? (root_ok ? -c * root : kInf) : (t.offset > 0.0 ? 1.0 - c / t.offset : kInf);
+}
+
+[[gnu::always_inline]] inline double SmoothTimingRows::Reach(const Term& t, double value, double y) {
+  // An affine term changes by at most |a|_inf d; a jerk term c = offset +
+  // a.v + 1/sqrt(y) is convex (above its tangent), and with y kept above
+  // y0 / 2 its use stays below kScreenUsage while
+  // (c0 - |grad|_inf d) sqrt(y0 / 2) > 1 - kScreenUsage.
+  const bool root_ok = t.has_root && y > 0.0;
+  const double inv_root = root_ok ? 1.0 / std::sqrt(y) : 0.0;
+  double a_inf = 0.0, y_inf = 0.0, g_inf = 0.0;
+  const double slope = root_ok ? -0.5 * inv_root * inv_root * inv_root : 0.0;
+  for (int j = 0; j < t.window.count; ++j) {
+    a_inf = std::max(a_inf, std::abs(t.a[j]));
+    y_inf = std::max(y_inf, std::abs(t.y[j]));
+    g_inf = std::max(g_inf, std::abs(t.a[j] + slope * t.y[j]));
+  }
+  if (!t.has_root) return a_inf > 0.0 ? (value - (1.0 - kScreenUsage) * t.offset) / a_inf : kInf;
+  if (root_ok && g_inf > 0.0) {
+    return std::min(y_inf > 0.0 ? 0.5 * y / y_inf : kInf,
+                    (value - (1.0 - kScreenUsage) * std::sqrt(2.0) * inv_root) / g_inf);
+  }
+  return 0.0;
+}
+
+void SmoothTimingRows::BlockRecords() {
+  // Records appended since the last scan form new blocks, looked at next time.
+  size_t from = blocks_.empty() ? 0 : static_cast<size_t>(blocks_.back().end);
+  while (from < inactive_.size()) {
+    InactiveBlock b;
+    b.begin = static_cast<int>(from);
+    b.end = static_cast<int>(std::min(inactive_.size(), from + kBlockRecords));
+    b.slack = -kInf;
+    blocks_.push_back(b);
+    from = static_cast<size_t>(b.end);
+  }
+}
+
+void SmoothTimingRows::CompactRecords() {
+  // Keeps each block's records together (their order, so activation order
+  // stays the terms' order); blocks that lost records keep their bounds,
+  // which still hold for the records left.
+  size_t out = 0;
+  for (InactiveBlock& b : blocks_) {
+    const size_t begin = out;
+    for (int r = b.begin; r < b.end; ++r) {
+      if (inactive_[r].term >= 0) inactive_[out++] = inactive_[r];
+    }
+    b.begin = static_cast<int>(begin);
+    b.end = static_cast<int>(out);
+  }
+  inactive_.resize(out);
+  blocks_.erase(std::remove_if(blocks_.begin(), blocks_.end(), [](const InactiveBlock& b) { return b.begin == b.end; }),
+                blocks_.end());
+  dead_records_ = 0;
+}
+
+int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added) {
+  const int n = static_cast<int>(v.size());
+  if (last_screened_.size() == v.size()) {
+    moved_ += (v - last_screened_).cwiseAbs();
+  } else {
+    moved_ = Eigen::VectorXd::Zero(v.size());
+  }
+  last_screened_ = v;
+  moved_prefix_.resize(n + 1);
+  moved_prefix_[0] = 0.0;
+  for (int i = 0; i < n; ++i) moved_prefix_[i + 1] = moved_prefix_[i] + moved_[i];
+  BlockRecords();
+  int violated = 0;
+  const size_t before = active_.size();
+  for (InactiveBlock& b : blocks_) {
+    // A block needs no look while the parameters its records touch have
+    // moved, in sum, less than the least distance any of them had left:
+    // each record's own window sum grew by no more than that.
+    if (screening && moved_prefix_[b.hi] - moved_prefix_[b.lo] - b.moved_then < b.slack) continue;
+    double slack = kInf;
+    int lo = n, hi = 0;
+    for (int r = b.begin; r < b.end; ++r) {
+      Inactive& rec = inactive_[r];
+      if (rec.term < 0) continue;
+      const double moved = WindowMoved(rec.first, rec.count);
+      if (!screening || moved >= rec.recheck_at) {
+        const Term& t = terms_[rec.term];
+        double value = 0.0, use = 0.0, y = 0.0;
+        Use(t, v, value, use, y);
+        if (use >= usage || !(value > 0.0)) {
+          // One side of a jerk limit: the other is far from binding where this
+          // one is used (the Ipopt cross-check takes either as the limit's polynomial).
+          ActivateTerm(rec.term);
+          if (!(value > 0.0)) ++violated;
+          rec.term = -1;
+          ++dead_records_;
+          continue;
+        }
+        const double reach = Reach(t, value, y);
+        rec.recheck_at = reach > 0.0 ? moved + reach : 0.0;
+      }
+      slack = std::min(slack, rec.recheck_at - moved);
+      lo = std::min(lo, static_cast<int>(rec.first));
+      hi = std::max(hi, rec.first + rec.count);
+    }
+    b.lo = std::min(lo, hi);
+    b.hi = hi;
+    b.moved_then = moved_prefix_[b.hi] - moved_prefix_[b.lo];
+    b.slack = slack;
+  }
+  if (4 * dead_records_ > inactive_.size()) CompactRecords();
+  if (added) *added = static_cast<int>(active_.size() - before);
+  return violated;
+}
+
+}  // namespace sketchmimic
