@@ -85,6 +85,16 @@ Status SmoothTimingRows::Setup(RobotData& data) {
       InteriorWindowWeights(m, ProfileQuadrature::Nodes()[q], quad_weights_[m - 1][q], wdx, wddx);
     }
   }
+  // About every term the points below build (each segment's five points
+  // with their limits per joint, and the knots'), reserved at once: growing
+  // the arrays term by term was a third of the setup.
+  const size_t nq = static_cast<size_t>(model_->nq());
+  const size_t expected = static_cast<size_t>(k_) * (18 * nq + 4) +
+                          path_.basis.InteriorKnots().size() * (8 * nq + 1) + static_cast<size_t>(n);
+  terms_.reserve(expected);
+  is_active_.reserve(expected);
+  inactive_.reserve(expected);
+  builds_.reserve(static_cast<size_t>(k_) * 6 + 2 * path_.basis.InteriorKnots().size());
   // Positivity of every parameter first (their number never changes, so a
   // warm start keeps its multipliers aligned when points are added).
   for (int i = 0; i < n; ++i) {
