@@ -24,6 +24,9 @@
 // --trace FILE appends, per stroke, stage 1's objective at each iteration of
 // its first solve (all collision rounds in order) as a JSON line.
 //
+// --no-coarse-start starts stage 2's cold solves from their guess rather than
+// from the coarser grids' solution (timing/coarse_start.hpp), to compare.
+//
 //   build/bin/sketchmimic_stroke_bench [--robot planar4] [--repetitions 3]
 //                                      [--markdown docs/strokes_bench.md] [--trace FILE]
 #include <CLI/CLI.hpp>
@@ -197,8 +200,16 @@ void CompareWithToppra(const RobotSetup& setup, const SketchSolver& solver, cons
   row.toppra_certified = ours->feasible;
 }
 
-Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup& setup, int repetitions,
-        int retunes, bool drawing, bool toppra) {
+// What every stroke is run with (the command line's).
+struct RunSettings {
+  int repetitions = 3, retunes = 5;
+  bool drawing = false, toppra = false;
+  bool coarse_start = true;  ///< TimingOptions::coarse_start (--no-coarse-start: off, for A/B runs).
+};
+
+Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup& setup, const RunSettings& run) {
+  const int repetitions = run.repetitions, retunes = run.retunes;
+  const bool drawing = run.drawing, toppra = run.toppra;
   Row row;
   row.name = stroke.at("name");
   row.kind = stroke.at("kind");
@@ -219,6 +230,7 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
   options.geometric.collision = setup.world;
   options.timing.beta = 1.0;
   options.timing.gamma = 0.01;
+  options.timing.coarse_start = run.coarse_start;
   std::vector<double> full, stage1, stage2, retune;
   std::vector<SolveMetrics::StageTwoProfile> profiles, retune_profiles;
   std::vector<double> retune_its;
@@ -396,8 +408,12 @@ std::string DrawingSummary(const std::string& robot, const std::vector<Row>& row
 int Main(int argc, char** argv) {
   CLI::App app{"Solve every stroke of bench/strokes/strokes.json and report speed per robot"};
   std::string root = SKETCHMIMIC_SOURCE_DIR, set, robot_filter, markdown, name_filter;
-  int repetitions = 3, retunes = 5;
-  bool no_collision = false, drawing = false, toppra = false;
+  RunSettings run;
+  int& repetitions = run.repetitions;
+  int& retunes = run.retunes;
+  bool& drawing = run.drawing;
+  bool& toppra = run.toppra;
+  bool no_collision = false, no_coarse_start = false;
   app.add_option("--root", root, "Repository root");
   app.add_option("--set", set, "Stroke set (default ROOT/bench/strokes/strokes.json)");
   app.add_option("--robot", robot_filter, "Only robots whose URDF path contains this");
@@ -407,6 +423,8 @@ int Main(int argc, char** argv) {
   app.add_flag("--no-collision", no_collision, "Check neither the floor nor self-collision");
   app.add_flag("--drawing", drawing, "Also replay each stroke as the editor fits it while it is drawn");
   app.add_flag("--toppra", toppra, "Also compare beta = 0 on each path with TOPP-RA on a 4000-point grid");
+  app.add_flag("--no-coarse-start", no_coarse_start,
+               "Start stage 2's cold solves from the guess itself, not from coarser grids (A/B runs)");
   app.add_option("--markdown", markdown, "Also write the tables as markdown here");
   int threads = 0;
   app.add_option("--threads", threads, "Solver threads (default: SKETCHMIMIC_THREADS, else the cores up to 8)")
@@ -414,6 +432,7 @@ int Main(int argc, char** argv) {
   std::string trace_file;
   app.add_option("--trace", trace_file, "Write stage 1's objective per iteration of each stroke's first solve (JSON lines)");
   CLI11_PARSE(app, argc, argv);
+  run.coarse_start = !no_coarse_start;
   if (threads > 0) SetSolverThreads(threads);
   std::printf("solver threads: %d\n", SolverThreads());
   if (set.empty()) set = root + "/bench/strokes/strokes.json";
@@ -450,7 +469,7 @@ int Main(int argc, char** argv) {
       setups[urdf] = *s;
       order.push_back(urdf);
     }
-    Row row = Run(stroke, root, setups[urdf], repetitions, retunes, drawing, toppra);
+    Row row = Run(stroke, root, setups[urdf], run);
     row.robot = urdf;
     const std::string checks = !row.error.empty() ? "ERROR " + row.error
                                : std::string(row.feasible ? "feasible" : "INFEASIBLE") +
