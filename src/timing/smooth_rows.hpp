@@ -208,10 +208,9 @@ class SmoothTimingRows : public SegmentTimeModel {
   Eigen::VectorXd last_screened_, moved_, moved_prefix_;
   double WindowMoved(int first, int count) const;
   int Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added);
-  // A term's value and use of its limit at v (see Scan), and y.v.
-  void Use(const Term& t, const Eigen::VectorXd& v, double& value, double& use, double& y) const;
-  // How far (summed parameter changes over the window) v can move before the term could reach kScreenUsage.
-  static double Reach(const Term& t, double value, double y);
+  // A term's value and use of its limit at v and (when asked) how far v can
+  // move before it could reach kScreenUsage (smooth_rows_screen.cpp).
+  void Look(const Term& t, const Eigen::VectorXd& v, double& value, double& use, double* reach) const;
   std::map<std::pair<int, long>, bool> point_keys_;  // (segment, lambda * 1e9) -> jerk only
 };
 

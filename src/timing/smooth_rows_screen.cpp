@@ -11,6 +11,7 @@ namespace sketchmimic {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+const double kSqrt2 = std::sqrt(2.0);
 
 }  // namespace
 
@@ -31,42 +32,49 @@ double SmoothTimingRows::WindowMoved(int first, int count) const {
   return sum;
 }
 
-[[gnu::always_inline]] inline void SmoothTimingRows::Use(const Term& t, const Eigen::VectorXd& v, double& value, double& use,
-                                                         double& y) const {
-  double c = t.offset;
-  y = 0.0;
+// A term's value and use of its limit at v: the jerk ratio sqrt(y) L =
+// -c sqrt(y) (c = offset + a.v without its root), or the share of the
+// slack at rest taken. With `reach`, also how far (summed parameter changes
+// over its window, d >= |dv|_1) v can move before it could reach
+// kScreenUsage: an affine term changes by at most |a|_inf d; a jerk term
+// c = offset + a.v + 1/sqrt(y) is convex (above its tangent), and with y
+// kept above y0 / 2 its use stays below kScreenUsage while
+// (c0 - |grad|_inf d) sqrt(y0 / 2) > 1 - kScreenUsage.
+[[gnu::always_inline]] inline void SmoothTimingRows::Look(const Term& t, const Eigen::VectorXd& v, double& value,
+                                                          double& use, double* reach) const {
+  double c = t.offset, y = 0.0;
   for (int j = 0; j < t.window.count; ++j) {
     c += t.a[j] * v[t.window.first + j];
     y += t.y[j] * v[t.window.first + j];
   }
-  // Value and use of the limit: the jerk ratio sqrt(y) L = -c sqrt(y)
-  // (c = offset + a.v without its root), or the share of the slack at rest.
-  const bool root_ok = t.has_root && y > 0.0;
-  const double root = root_ok ? std::sqrt(y) : 0.0;
-  value = !t.has_root ? c : (root_ok ? c + 1.0 / root : -kInf);
-  use = t.has_root ? (root_ok ? -c * root : kInf) : (t.offset > 0.0 ? 1.0 - c / t.offset : kInf);
-}
-
-[[gnu::always_inline]] inline double SmoothTimingRows::Reach(const Term& t, double value, double y) {
-  // An affine term changes by at most |a|_inf d; a jerk term c = offset +
-  // a.v + 1/sqrt(y) is convex (above its tangent), and with y kept above
-  // y0 / 2 its use stays below kScreenUsage while
-  // (c0 - |grad|_inf d) sqrt(y0 / 2) > 1 - kScreenUsage.
-  const bool root_ok = t.has_root && y > 0.0;
-  const double inv_root = root_ok ? 1.0 / std::sqrt(y) : 0.0;
-  double a_inf = 0.0, y_inf = 0.0, g_inf = 0.0;
-  const double slope = root_ok ? -0.5 * inv_root * inv_root * inv_root : 0.0;
+  if (!t.has_root) {
+    value = c;
+    use = t.offset > 0.0 ? 1.0 - c / t.offset : kInf;
+    if (!reach) return;
+    double a_inf = 0.0;
+    for (int j = 0; j < t.window.count; ++j) a_inf = std::max(a_inf, std::abs(t.a[j]));
+    *reach = a_inf > 0.0 ? (value - (1.0 - kScreenUsage) * t.offset) / a_inf : kInf;
+    return;
+  }
+  if (!(y > 0.0)) {
+    value = -kInf;
+    use = kInf;
+    if (reach) *reach = 0.0;
+    return;
+  }
+  const double root = std::sqrt(y), inv_root = 1.0 / root;
+  value = c + inv_root;
+  use = -c * root;
+  if (!reach) return;
+  const double slope = -0.5 * inv_root * inv_root * inv_root;
+  double y_inf = 0.0, g_inf = 0.0;
   for (int j = 0; j < t.window.count; ++j) {
-    a_inf = std::max(a_inf, std::abs(t.a[j]));
     y_inf = std::max(y_inf, std::abs(t.y[j]));
     g_inf = std::max(g_inf, std::abs(t.a[j] + slope * t.y[j]));
   }
-  if (!t.has_root) return a_inf > 0.0 ? (value - (1.0 - kScreenUsage) * t.offset) / a_inf : kInf;
-  if (root_ok && g_inf > 0.0) {
-    return std::min(y_inf > 0.0 ? 0.5 * y / y_inf : kInf,
-                    (value - (1.0 - kScreenUsage) * std::sqrt(2.0) * inv_root) / g_inf);
-  }
-  return 0.0;
+  *reach = g_inf > 0.0 ? std::min(y_inf > 0.0 ? 0.5 * y / y_inf : kInf,
+                                  (value - (1.0 - kScreenUsage) * kSqrt2 * inv_root) / g_inf)
+                       : 0.0;
 }
 
 void SmoothTimingRows::BlockRecords() {
@@ -128,8 +136,8 @@ int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screenin
       const double moved = WindowMoved(rec.first, rec.count);
       if (!screening || moved >= rec.recheck_at) {
         const Term& t = terms_[rec.term];
-        double value = 0.0, use = 0.0, y = 0.0;
-        Use(t, v, value, use, y);
+        double value = 0.0, use = 0.0, reach = 0.0;
+        Look(t, v, value, use, &reach);
         if (use >= usage || !(value > 0.0)) {
           // One side of a jerk limit: the other is far from binding where this
           // one is used (the Ipopt cross-check takes either as the limit's polynomial).
@@ -139,7 +147,6 @@ int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screenin
           ++dead_records_;
           continue;
         }
-        const double reach = Reach(t, value, y);
         rec.recheck_at = reach > 0.0 ? moved + reach : 0.0;
       }
       slack = std::min(slack, rec.recheck_at - moved);
