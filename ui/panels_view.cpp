@@ -95,8 +95,9 @@ void App::PanelPlots() {
     DrawPlot("speed",
              {PlotSeries{"sketch", view->s, view->speed_desired, IM_COL32(230, 230, 230, 255)},
               PlotSeries{speed_at_sketch_tempo_ ? "robot, sketch tempo" : "robot", view->s, executed,
-                         IM_COL32(80, 170, 255, 255)}},
-             ImVec2(col, plot_h), "s", (SpeedPointName() + " speed (m/s)").c_str());
+                         IM_COL32(80, 170, 255, 255), 1.5f, false, "robot"}},
+             ImVec2(col, plot_h), "s", (SpeedPointName() + " speed (m/s)").c_str(), -1e30f, &clipped_,
+             "speed (m/s)");
   }
   ImGui::EndGroup();
   PlotJoint(*view, *model, col, plot_h);
@@ -117,9 +118,19 @@ void App::PanelPlots() {
   const float start = ImGui::GetCursorPosX();
   ImGui::SameLine();
   if (ImGui::GetCursorPosX() < start + col + 16) ImGui::SameLine(start + col + 16);
-  JointCombo(*model, std::clamp(col - 60.0f, 120.0f, 220.0f));
-  ImGui::SameLine();
+  // Wide enough for the plotted joint's name (the plots' titles leave it
+  // out where it does not fit), the checkbox after it on the next line if
+  // the row has no room for both.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float name_width = ImGui::CalcTextSize(model->DofName(joint_plot_).c_str()).x + ImGui::GetFrameHeight() +
+                           2.0f * style.FramePadding.x;
+  JointCombo(*model, std::max(std::clamp(col - 60.0f, 120.0f, 220.0f), name_width));
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  const float checkbox = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x +
+                         ImGui::CalcTextSize("acceleration and jerk").x;
+  if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + checkbox <= right) ImGui::SameLine();
   ImGui::Checkbox("acceleration and jerk", &joint_derivatives_);
+  if (ImGui::GetItemRectMax().x > right + 0.5f) clipped_.push_back("the plots' controls run past the window's edge");
   ImGui::End();
 }
 
@@ -217,7 +228,10 @@ void App::PlotJoint(const ResultView& view, const RobotModel& model, float width
     if (!p.show) continue;
     ImGui::SameLine();
     ImGui::BeginGroup();
-    DrawPlot(p.id, p.series, size, "t (s)", p.title.c_str(), now);
+    // Where the joint's name does not fit, the joint combo below names it.
+    const std::string quantity = p.title.rfind(joint + " ", 0) == 0 ? p.title.substr(joint.size() + 1) : p.title;
+    const std::string shorter = quantity.rfind("jerk (unbounded", 0) == 0 ? "jerk (unbounded)" : quantity;
+    DrawPlot(p.id, p.series, size, "t (s)", p.title.c_str(), now, &clipped_, shorter.c_str());
     ImGui::EndGroup();
   }
 }
@@ -237,7 +251,7 @@ void App::PlotClearance(const ResultView& view, float width, float height) {
   DrawPlot("clearance",
            {PlotSeries{"margin", {view.t.front(), view.t.back()}, {m, m}, IM_COL32(255, 90, 90, 220), 1.0f, true},
             PlotSeries{"", view.t, std::move(shown), IM_COL32(120, 200, 255, 255)}},
-           ImVec2(width, height), "t (s)", title, now);
+           ImVec2(width, height), "t (s)", title, now, &clipped_);
 }
 
 // The phase plane: path speed sd(s) under the velocity-limit curve, with the
@@ -257,7 +271,7 @@ void App::PlotPhasePlane(const ResultView& view, const RobotModel& model, float 
   DrawPlot("phase",
            {PlotSeries{"velocity limit", s, limit, IM_COL32(255, 90, 90, 220), 1.5f, true},
             PlotSeries{"path speed", s, sd, IM_COL32(80, 170, 255, 255)}},
-           size, "s", "phase plane: ds/dt");
+           size, "s", "phase plane: ds/dt", -1e30f, &clipped_);
   if (!ImGui::IsItemHovered()) return;
   // The same geometry as DrawPlot: a 44 px margin on the left, 4 on the right.
   const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();

@@ -90,7 +90,7 @@ void HoverReadout(const std::vector<PlotSeries>& series, const char* x_label, co
 }  // namespace
 
 void DrawPlot(const char* id, const std::vector<PlotSeries>& series, ImVec2 size, const char* x_label,
-              const char* y_label, float cursor_x) {
+              const char* y_label, float cursor_x, std::vector<std::string>* clipped, const char* short_title) {
   float x0 = 1e30f, x1 = -1e30f;
   for (const auto& s : series) {
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -152,21 +152,43 @@ void DrawPlot(const char* id, const std::vector<PlotSeries>& series, ImVec2 size
   if (cursor_x >= vx0 && cursor_x <= vx1) {
     dl->AddLine(ImVec2(px(cursor_x), a.y), ImVec2(px(cursor_x), b.y), IM_COL32(255, 255, 255, 120));
   }
-  // The title, and the legend on the line below it, inside the frame: long
-  // joint names are cut with an ellipsis instead of running into the next plot.
+  // The title, and the legend on the lines below it, inside the frame: the
+  // legend wraps where its entries do not fit on one line; a title or label
+  // wider than the whole plot is cut with an ellipsis (and noted) instead of
+  // running into the next plot.
   const float inner = b.x - a.x - 8;
-  const std::string title = Fit(y_label, inner);
-  // A dark band under the title and legend keeps them readable over the curves.
-  const bool any_legend = std::any_of(series.begin(), series.end(), [](const PlotSeries& s) { return !s.label.empty(); });
-  dl->AddRectFilled(ImVec2(a.x + 1, a.y + 1), ImVec2(b.x - 1, a.y + (any_legend ? 31 : 17)), IM_COL32(28, 30, 34, 200));
-  dl->AddText(ImVec2(a.x + 4, a.y + 2), IM_COL32(200, 200, 200, 255), title.c_str());
-  float lx = a.x + 4;
+  const auto fit = [&](const std::string& text, const std::string& shorter, float width) {
+    if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
+    const std::string& cut = shorter.empty() ? text : shorter;
+    std::string out = Fit(cut, width);
+    if (clipped && out != cut) clipped->push_back("plot '" + std::string(y_label) + "': '" + cut + "' is cut off");
+    return out;
+  };
+  const std::string title = fit(y_label, short_title ? short_title : "", inner);
+  struct Entry {
+    ImVec2 at;
+    std::string label;
+    ImU32 color;
+  };
+  std::vector<Entry> entries;
+  float lx = a.x + 4, ly = a.y + 16;
   for (const auto& s : series) {
     if (s.label.empty()) continue;
-    const std::string label = Fit(s.label, std::max(0.0f, b.x - lx - 16));
-    dl->AddLine(ImVec2(lx, a.y + 23), ImVec2(lx + 10, a.y + 23), s.color, 2.0f);
-    dl->AddText(ImVec2(lx + 12, a.y + 16), IM_COL32(220, 220, 220, 255), label.c_str());
-    lx += 12 + ImGui::CalcTextSize(label.c_str()).x + 10;
+    const float width = 12 + ImGui::CalcTextSize(s.label.c_str()).x;
+    if (lx > a.x + 4 && lx + width > b.x - 4) {  // onto the next line
+      lx = a.x + 4;
+      ly += 14;
+    }
+    entries.push_back({ImVec2(lx, ly), fit(s.label, s.short_label, std::max(0.0f, b.x - lx - 16)), s.color});
+    lx += 12 + ImGui::CalcTextSize(entries.back().label.c_str()).x + 10;
+  }
+  // A dark band under the title and legend keeps them readable over the curves.
+  const float band = entries.empty() ? a.y + 17 : ly + 15;
+  dl->AddRectFilled(ImVec2(a.x + 1, a.y + 1), ImVec2(b.x - 1, std::min(band, b.y - 1)), IM_COL32(28, 30, 34, 200));
+  dl->AddText(ImVec2(a.x + 4, a.y + 2), IM_COL32(200, 200, 200, 255), title.c_str());
+  for (const Entry& e : entries) {
+    dl->AddLine(ImVec2(e.at.x, e.at.y + 7), ImVec2(e.at.x + 10, e.at.y + 7), e.color, 2.0f);
+    dl->AddText(ImVec2(e.at.x + 12, e.at.y), IM_COL32(220, 220, 220, 255), e.label.c_str());
   }
   if (hovered) HoverReadout(series, x_label, y_label, a, b, vx0, vx1, w < 0.999f, px, py);
   dl->PopClipRect();

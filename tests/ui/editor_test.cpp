@@ -429,8 +429,10 @@ TEST_F(Editor, APressPicksThePoseThatWasOnScreenWhilePlaybackRuns) {
 // Issue 27, item 6: at 1000x650 and 1280x800 buttons ran past the sidebar
 // ("Trajec", "Scree", "Plane"), combos cut their choice ("relative (pape",
 // "fast (decouple", "unitree_g1_29d") and the result table its values
-// ("velocity / lim1.000"). With every panel open, no panel's widgets reach
-// past the sidebar's edge and every combo's choice fits in it.
+// ("velocity / lim1.000"), and the plots their legends ("ro...") and
+// titles. With every panel open, no panel's widgets reach past the
+// sidebar's edge, every combo's choice fits in it, and no plot's title or
+// legend is cut (they wrap, or give way to their short forms).
 TEST_F(Editor, NoPanelIsCutOffAtSmallWindowSizes) {
   const std::string script = Path("layout.txt");
   std::ofstream(script) << "wait 0.3\nwait_solve 120\nview panels open\nwait 0.2\nexpect_no_clipping\nquit\n";
