@@ -45,6 +45,18 @@ Expected<SmoothTimingRows> SmoothTimingRows::Create(std::shared_ptr<const RobotM
     l.acceleration *= 1.0 - kPointMargin;
     l.jerk *= 1.0 - kPointMargin;
   }
+  // A joint the path holds (every control point the same: the G1 holds 12
+  // of its 29) neither moves nor accelerates nor jerks, so those terms could
+  // never bind: left out, they cost no setup and no screening. Its torque
+  // (the others' motion pulls on it) stays. Per joint, not per point, so a
+  // rebuild for WeightedTermPathGradient makes the same terms.
+  for (int j = 0; j < rows.model_->nq() && j < path.control_points.cols(); ++j) {
+    const auto column = path.control_points.col(j);
+    if (column.size() > 0 && column.maxCoeff() == column.minCoeff()) {
+      rows.limits_[j].acceleration = std::numeric_limits<double>::infinity();
+      rows.limits_[j].jerk = std::numeric_limits<double>::infinity();
+    }
+  }
   RobotData data(*rows.model_);
   SM_RETURN_IF_ERROR(rows.Setup(data));
   return rows;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <limits>
 #include <random>
 
 #include "optim/segment_barrier.hpp"
@@ -275,6 +276,31 @@ TEST(SmoothRows, ScreeningLeavesOutOnlyTermsFarFromTheirLimitsAlongAWalk) {
   }
   EXPECT_GT(activated, 0) << "the walk comes near some limits";
   EXPECT_LT(rows->num_terms(), rows->num_all_terms()) << "and stays far from others";
+}
+
+TEST(SmoothRows, AJointThePathHoldsGetsOnlyItsTorqueTerms) {
+  // A held joint (every control point the same) never moves, accelerates
+  // or jerks: its terms for those are left out, as if it had no such
+  // limits; its torque terms stay (the other joints' motion pulls on it).
+  JointPath held = Planar().path;
+  held.control_points.col(1).setConstant(0.3);
+  RobotDescription d = Planar().model->description();
+  d.limits[1].acceleration = std::numeric_limits<double>::infinity();
+  d.limits[1].jerk = std::numeric_limits<double>::infinity();
+  const auto unlimited = std::make_shared<const RobotModel>(RobotModel(std::move(d)));
+  auto rows = SmoothTimingRows::Create(Planar().model, held, 30, 2.0, true);
+  auto expected = SmoothTimingRows::Create(unlimited, held, 30, 2.0, true);
+  auto moving = SmoothTimingRows::Create(Planar().model, Planar().path, 30, 2.0, true);
+  ASSERT_TRUE(rows.ok() && expected.ok() && moving.ok());
+  EXPECT_EQ(rows->num_all_terms(), expected->num_all_terms());
+  EXPECT_LT(rows->num_all_terms(), moving->num_all_terms());
+  // Its torque still counts: with a tiny effort limit on it, no timing exists.
+  RobotDescription weak = Planar().model->description();
+  weak.limits[1].effort = 1e-3;
+  EXPECT_FALSE(SmoothTimingRows::Create(std::make_shared<const RobotModel>(RobotModel(std::move(weak))), held, 30,
+                                        2.0, true)
+                   .ok())
+      << "it cannot hold the path at rest against gravity";
 }
 
 TEST(SmoothRows, TheInteriorPointConvergesAtAnyScaleOfTheObjective) {
