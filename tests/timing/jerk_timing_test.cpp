@@ -178,7 +178,8 @@ TEST_P(JerkLimited, ACoarseStartReachesTheColdStartsOptimum) {
   // a certified result either way.
   TimingOptions off;
   off.coarse_start = false;
-  for (const auto& [beta, gamma] : {std::pair{0.0, 1.0}, std::pair{1.0, 0.01}, std::pair{10.0, 0.01}}) {
+  for (const auto& weights : {std::pair{0.0, 1.0}, std::pair{1.0, 0.01}, std::pair{10.0, 0.01}}) {
+    const double beta = weights.first, gamma = weights.second;
     auto coarse = Solve(C(), beta, gamma), cold = Solve(C(), beta, gamma, off);
     ASSERT_TRUE(coarse.ok() && cold.ok()) << "beta " << beta;
     EXPECT_TRUE(coarse->feasible && cold->feasible) << "beta " << beta;
