@@ -208,8 +208,6 @@ struct RunSettings {
 };
 
 Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup& setup, const RunSettings& run) {
-  const int repetitions = run.repetitions, retunes = run.retunes;
-  const bool drawing = run.drawing, toppra = run.toppra;
   Row row;
   row.name = stroke.at("name");
   row.kind = stroke.at("kind");
@@ -235,7 +233,7 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
   std::vector<SolveMetrics::StageTwoProfile> profiles, retune_profiles;
   std::vector<double> retune_its;
   std::unique_ptr<SketchSolver> kept;
-  for (int r = 0; r < repetitions; ++r) {
+  for (int r = 0; r < run.repetitions; ++r) {
     const auto t0 = Clock::now();
     auto solver = SketchSolver::Create(setup.model, targets);
     if (!solver.ok()) {
@@ -273,10 +271,10 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
       if (w.find("too few for this stroke") != std::string::npos) row.said_too_few = true;
     }
     row.control_points = m.control_points;
-    if (toppra && r == 0) CompareWithToppra(setup, **solver, result->trajectory.path, row);
+    if (run.toppra && r == 0) CompareWithToppra(setup, **solver, result->trajectory.path, row);
     kept = std::move(*solver);
   }
-  for (int k = 0; k < retunes; ++k) {
+  for (int k = 0; k < run.retunes; ++k) {
     SolveOptions o = options;
     o.timing.beta = (k % 2) ? 1.0 : 1.5;
     o.timing.gamma = (k % 2) ? 0.01 : 0.02;
@@ -295,7 +293,7 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
     const auto t0 = Clock::now();
     if (kept->Preview(options).ok()) row.preview_ms = Ms(t0, Clock::now());
   }
-  if (drawing) SimulateDrawing(targets, setup, options, row);
+  if (run.drawing) SimulateDrawing(targets, setup, options, row);
   row.full_ms = Median(full);
   row.stage1_ms = Median(stage1);
   row.stage2_ms = Median(stage2);
@@ -409,20 +407,16 @@ int Main(int argc, char** argv) {
   CLI::App app{"Solve every stroke of bench/strokes/strokes.json and report speed per robot"};
   std::string root = SKETCHMIMIC_SOURCE_DIR, set, robot_filter, markdown, name_filter;
   RunSettings run;
-  int& repetitions = run.repetitions;
-  int& retunes = run.retunes;
-  bool& drawing = run.drawing;
-  bool& toppra = run.toppra;
   bool no_collision = false, no_coarse_start = false;
   app.add_option("--root", root, "Repository root");
   app.add_option("--set", set, "Stroke set (default ROOT/bench/strokes/strokes.json)");
   app.add_option("--robot", robot_filter, "Only robots whose URDF path contains this");
   app.add_option("--name", name_filter, "Only strokes whose name contains this");
-  app.add_option("--repetitions", repetitions, "Full solves per stroke (median)")->check(CLI::PositiveNumber);
-  app.add_option("--retunes", retunes, "beta/gamma re-tunes per stroke (median)")->check(CLI::PositiveNumber);
+  app.add_option("--repetitions", run.repetitions, "Full solves per stroke (median)")->check(CLI::PositiveNumber);
+  app.add_option("--retunes", run.retunes, "beta/gamma re-tunes per stroke (median)")->check(CLI::PositiveNumber);
   app.add_flag("--no-collision", no_collision, "Check neither the floor nor self-collision");
-  app.add_flag("--drawing", drawing, "Also replay each stroke as the editor fits it while it is drawn");
-  app.add_flag("--toppra", toppra, "Also compare beta = 0 on each path with TOPP-RA on a 4000-point grid");
+  app.add_flag("--drawing", run.drawing, "Also replay each stroke as the editor fits it while it is drawn");
+  app.add_flag("--toppra", run.toppra, "Also compare beta = 0 on each path with TOPP-RA on a 4000-point grid");
   app.add_flag("--no-coarse-start", no_coarse_start,
                "Start stage 2's cold solves from the guess itself, not from coarser grids (A/B runs)");
   app.add_option("--markdown", markdown, "Also write the tables as markdown here");
@@ -480,7 +474,7 @@ int Main(int argc, char** argv) {
     std::printf("%-34s %-15s %4d %8.1f %8.1f %8.1f %8.1f %5d %4d %4d %9.4f %7.2f %s\n", name.c_str(),
                 row.kind.c_str(), row.control_points, row.full_ms, row.stage1_ms, row.stage2_ms, row.retune_ms, row.stage1_iterations, row.refinements,
                 row.collision_rounds, row.rms, row.duration, checks.c_str());
-    if (toppra) {
+    if (run.toppra) {
       if (std::isnan(row.toppra_ratio)) {
         std::printf("%-34s beta = 0: not compared (a solve failed or the reference found no feasible timing)\n", "");
       } else {
@@ -488,7 +482,7 @@ int Main(int argc, char** argv) {
                     row.toppra_certified ? ", passes at 1 kHz" : ", FAILS the 1 kHz check");
       }
     }
-    if (drawing) {
+    if (run.drawing) {
       std::printf("%-34s drawn: %d fits while drawing (%d cold), release-to-preview %.1f ms, release-to-result %.1f ms "
                   "(stage 1 %.1f ms, %d its; stage 2 %.1f ms; cold %.1f ms), RMS %.4f (cold %.4f)%s\n",
                   "", row.drawn_fits, row.drawn_cold_fits, row.drawn_preview_ms, row.drawn_latency_ms,
@@ -524,7 +518,7 @@ int Main(int argc, char** argv) {
              "| robot | setup (rows) | solver rounds | dense checks | certificate | clearance 1 kHz | stage-1 refits "
              "| verdict and metrics | re-tune | stage-2 iterations |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& urdf : order) summary << ProfileSummary(urdf, by_robot[urdf], true);
-  if (toppra) {
+  if (run.toppra) {
     summary << "\nbeta = 0 against TOPP-RA on a 4000-point grid (jerk limits off, torque limits on):\n\n"
                "| robot | compared | ours / TOPP-RA: median / p95 / worst | ≤ 1.005 | best | passes at 1 kHz |\n"
                "|---|---|---|---|---|---|\n";
@@ -545,7 +539,7 @@ int Main(int argc, char** argv) {
               << "/" << n << " |\n";
     }
   }
-  if (drawing) {
+  if (run.drawing) {
     summary << "\nSolve while drawing (stage 1 on the growing stroke, the final solve grown from it):\n\n"
                "| robot | replayed | release-to-result ms: median / p95 / worst "
                "| release-to-preview ms: median / p95 / worst | cold full solve / latency (median) "

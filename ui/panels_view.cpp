@@ -205,33 +205,36 @@ void App::PlotJoint(const ResultView& view, const RobotModel& model, float width
   if (std::isfinite(l.lower)) q.push_back(limit(l.lower));
   if (std::isfinite(l.upper)) q.push_back(limit(l.upper));
   const bool jerk = !view.qddd.empty();
+  // Titles are the joint's name and the quantity; where that does not fit,
+  // the quantity (or its short form) alone: the joint combo below names it.
   struct Plot {
     const char* id;
     std::vector<PlotSeries> series;
-    std::string title;
+    std::string quantity;
     bool show;
+    std::string shorter = "";
   };
   std::vector<Plot> plots;
   if (joint_derivatives_) {
-    plots.push_back({"qdd", with_limits(view.qdd[j], IM_COL32(120, 220, 200, 255), l.acceleration),
-                     joint + " acceleration", true});
-    plots.push_back({"qddd", jerk ? with_limits(view.qddd[j], IM_COL32(240, 110, 240, 255), l.jerk)
-                                  : std::vector<PlotSeries>{},
-                     jerk ? joint + " jerk" : joint + " jerk (unbounded: constant-acceleration timing)", true});
+    plots.push_back({"qdd", with_limits(view.qdd[j], IM_COL32(120, 220, 200, 255), l.acceleration), "acceleration",
+                     true});
+    if (jerk) {
+      plots.push_back({"qddd", with_limits(view.qddd[j], IM_COL32(240, 110, 240, 255), l.jerk), "jerk", true});
+    } else {
+      plots.push_back({"qddd", {}, "jerk (unbounded: constant-acceleration timing)", true, "jerk (unbounded)"});
+    }
   } else {
-    plots.push_back({"q", q, joint + " position", true});
-    plots.push_back({"qd", with_limits(view.qd[j], IM_COL32(240, 200, 90, 255), l.velocity), joint + " velocity", true});
+    plots.push_back({"q", q, "position", true});
+    plots.push_back({"qd", with_limits(view.qd[j], IM_COL32(240, 200, 90, 255), l.velocity), "velocity", true});
   }
-  plots.push_back({"tau", with_limits(view.tau[j], IM_COL32(220, 120, 240, 255), l.effort), joint + " torque",
+  plots.push_back({"tau", with_limits(view.tau[j], IM_COL32(220, 120, 240, 255), l.effort), "torque",
                    model.has_inertials()});
   for (const Plot& p : plots) {
     if (!p.show) continue;
     ImGui::SameLine();
     ImGui::BeginGroup();
-    // Where the joint's name does not fit, the joint combo below names it.
-    const std::string quantity = p.title.rfind(joint + " ", 0) == 0 ? p.title.substr(joint.size() + 1) : p.title;
-    const std::string shorter = quantity.rfind("jerk (unbounded", 0) == 0 ? "jerk (unbounded)" : quantity;
-    DrawPlot(p.id, p.series, size, "t (s)", p.title.c_str(), now, &clipped_, shorter.c_str());
+    DrawPlot(p.id, p.series, size, "t (s)", (joint + " " + p.quantity).c_str(), now, &clipped_,
+             (p.shorter.empty() ? p.quantity : p.shorter).c_str());
     ImGui::EndGroup();
   }
 }

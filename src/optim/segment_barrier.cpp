@@ -391,9 +391,7 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
       alpha = cap;
       if (!SearchStep(model, solver, result.y, dv, mu, Merit(e, c, mu), alpha, trial, trial_e, c_trial)) break;
     }
-    if (!moved) {
-      model.TermValues(result.y, c);
-      model.TermGradients(result.y, grads);
+    if (!moved) {  // c and grads already hold every term at result.y (the last pass broke one)
       stalled = 0;
       continue;
     }

@@ -58,12 +58,12 @@ Eigen::VectorXd ResampleProfile(const SmoothTimingRows& from, const Eigen::Vecto
 Expected<CoarseStart> SolveOnCoarserGrids(const FineProblem& fine, const SmoothTimingRows& fine_rows,
                                           const Eigen::VectorXd& node_guess, const RoundSettings& settings,
                                           const StopToken& stop) {
-  const int k = fine.segments, kc = CoarserSegments(k);
+  const int k = fine_rows.segments(), kc = CoarserSegments(k);
   if (kc == 0) return NotFound("the grid has no coarser one");
   // The coarse problem: the same path, limits and time unit, and the
   // sketch's timing, the speed cap and the start guess at its own nodes.
   const std::vector<double> cap = fine.speed_cap.empty() ? std::vector<double>() : ResampleNodes(fine.speed_cap, kc);
-  auto rows = SmoothTimingRows::Create(fine.model, *fine.path, kc, fine.t_ref, fine.torque, cap);
+  auto rows = SmoothTimingRows::Create(fine.model, *fine.path, kc, fine_rows.t_ref(), fine.torque, cap);
   if (!rows.ok()) return rows.status();
   SketchTiming timing;
   timing.duration = fine.timing->duration;
@@ -79,7 +79,6 @@ Expected<CoarseStart> SolveOnCoarserGrids(const FineProblem& fine, const SmoothT
   CoarseStart out;
   SmoothWarmStart warm;
   FineProblem coarse = fine;
-  coarse.segments = kc;
   coarse.speed_cap = cap;
   coarse.timing = &timing;
   auto coarser = SolveOnCoarserGrids(coarse, *rows, coarse_nodes, settings, stop);
@@ -87,7 +86,6 @@ Expected<CoarseStart> SolveOnCoarserGrids(const FineProblem& fine, const SmoothT
     warm.valid = true;
     warm.v = coarser->v;
     out.iterations = coarser->iterations;
-    out.levels = coarser->levels;
   } else if (coarser.status().code() != StatusCode::kNotFound) {
     return coarser.status();
   }
@@ -96,7 +94,6 @@ Expected<CoarseStart> SolveOnCoarserGrids(const FineProblem& fine, const SmoothT
   if (!solved.ok()) return solved.status();
   out.v = ResampleProfile(*rows, solved->y, fine_rows);
   out.iterations += solved->iterations;
-  ++out.levels;
   return out;
 }
 

@@ -38,16 +38,16 @@ int CoarserSegments(int segments);
 std::vector<double> ResampleNodes(const std::vector<double>& values, int segments);
 
 /// The free parameters on `to` of the profile `v` on `from` (both scaled by
-/// the same t_ref): each coefficient the profile's value at the middle of
-/// its segment (the end patches' from their inner node).
+/// the same t_ref): each coefficient x - x'' h^2 / 8 of the profile at the
+/// middle of its segment, which on a nested grid is the coarse profile
+/// itself (the end patches' from their inner node).
 Eigen::VectorXd ResampleProfile(const SmoothTimingRows& from, const Eigen::VectorXd& v, const SmoothTimingRows& to);
 
-/// What the fine grid's problem is: its path and limits, and what it mimics.
+/// What the fine grid's problem is besides its rows (which give its
+/// segments and time unit): the path and limits, and what it mimics.
 struct FineProblem {
   std::shared_ptr<const RobotModel> model;
   const JointPath* path = nullptr;
-  int segments = 0;
-  double t_ref = 1.0;
   bool torque = false;
   std::vector<double> speed_cap;  ///< At the K + 1 nodes (tempo "sketch"); empty: none.
   const SketchTiming* timing = nullptr;
@@ -56,7 +56,6 @@ struct FineProblem {
 struct CoarseStart {
   Eigen::VectorXd v;   ///< Free parameters on the fine grid (scaled).
   int iterations = 0;  ///< The coarse solves' iterations, all levels.
-  int levels = 0;      ///< How many coarser grids were solved.
 };
 
 /// Solves the problem on the coarser grids, from `node_guess` (the fine

@@ -141,11 +141,10 @@ class TimingSolver::Impl {
     int coarse_iterations = 0;
     if (!smooth_warm.valid) {
       const Eigen::VectorXd nodes = settings.beta > 0.0 ? SketchTimingGuess(rows, reach, timing) : fastest;
-      cold = SmoothStartFromNodes(*smooth, nodes);
       if (options.coarse_start && !ipopt) {
         // The interior-point method starts next to the optimum from the
         // coarser grids' solution (timing/coarse_start.hpp).
-        const FineProblem fine{model, &path, smooth->segments(), rows.t_ref(), torque, smooth_cap, &timing};
+        const FineProblem fine{model, &path, torque, smooth_cap, &timing};
         auto coarse = SolveOnCoarserGrids(fine, *smooth, nodes, settings, stop);
         if (coarse.ok()) {
           smooth_warm.valid = true;
@@ -156,6 +155,7 @@ class TimingSolver::Impl {
           return coarse.status();
         }
       }
+      if (!smooth_warm.valid) cold = SmoothStartFromNodes(*smooth, nodes);
     }
     if (ipopt) return SolveSmoothIpoptRound(*smooth, settings, cold, smooth_warm, progress, stop);
     auto round = sketchmimic::SolveSmoothRound(*smooth, timing, settings, cold, smooth_warm, progress, stop);
