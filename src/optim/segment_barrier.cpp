@@ -230,9 +230,30 @@ class Solver {
   Eigen::VectorXd d_, pv_, qv_;
 };
 
+// sum_k log c_k for c > 0, one logarithm per eight terms: a product of
+// eight stays a normal number unless a term is beyond 1e+-38, and such a
+// chunk takes the terms' own logarithms.
+double LogSum(const Eigen::VectorXd& c) {
+  constexpr int kChunk = 8;
+  const Eigen::Index n = c.size();
+  double sum = 0.0;
+  Eigen::Index k = 0;
+  for (; k + kChunk <= n; k += kChunk) {
+    double p = 1.0;
+    for (int i = 0; i < kChunk; ++i) p *= c[k + i];
+    if (std::isnormal(p)) {
+      sum += std::log(p);
+    } else {
+      for (int i = 0; i < kChunk; ++i) sum += std::log(c[k + i]);
+    }
+  }
+  for (; k < n; ++k) sum += std::log(c[k]);
+  return sum;
+}
+
 double Merit(const Evaluation& e, const Eigen::VectorXd& c, double mu) {
   if (!e.finite || !(c.size() == 0 || c.minCoeff() > 0.0)) return kInf;
-  return e.objective - mu * c.array().log().sum();
+  return e.objective - mu * LogSum(c);
 }
 
 // The Mehrotra predictor-corrector direction (dv, dz) on the factored

@@ -47,6 +47,12 @@ std::pair<double, double> Reachability::NextInterval(int segment, double y_prev,
 // true at y_i = 0, so bisection finds its end).
 void Reachability::ComputeControllable() {
   IndexRows();
+  // The rows only grow: the sets of the same rows are the ones computed
+  // last (SketchTimingGuess, the jerk-free optimum and the re-tunes'
+  // passes would each run the bisections again).
+  if (controllable_valid_ && controllable_rows_ == rows_->rows().size()) return;
+  controllable_valid_ = true;
+  controllable_rows_ = rows_->rows().size();
   const int k = rows_->segments();
   controllable_.assign(k + 1, 0.0);
   for (int i = k - 1; i >= 1; --i) {

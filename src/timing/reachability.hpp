@@ -35,6 +35,8 @@ class Reachability {
   std::vector<std::vector<int>> segment_rows_;  // rows of each segment (rebuilt when rows change)
   std::vector<double> controllable_;           // largest y_i from which rest at s = 1 is reachable
   size_t rows_indexed_ = 0;
+  size_t controllable_rows_ = 0;  // how many rows controllable_ was computed with (rows are only ever added)
+  bool controllable_valid_ = false;
 };
 
 /// Refuses paths the limits make absurdly slow: kInfeasible when the fastest

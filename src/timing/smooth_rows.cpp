@@ -93,8 +93,9 @@ Status SmoothTimingRows::Setup(RobotData& data) {
     segment_windows_[m - 1] = WindowOfSegment(m);
     if (m == 1 || m == k_) continue;
     for (int q = 0; q < ProfileQuadrature::kPoints; ++q) {
-      std::array<double, 3> wdx, wddx;
-      InteriorWindowWeights(m, ProfileQuadrature::Nodes()[q], quad_weights_[m - 1][q], wdx, wddx);
+      std::array<double, 3> wx, wdx, wddx;
+      InteriorWindowWeights(m, ProfileQuadrature::Nodes()[q], wx, wdx, wddx);
+      for (int j = 0; j < 3; ++j) quad_weights_[m - 1][j][q] = wx[j];
     }
   }
   // About every term the points below build (each segment's five points
@@ -357,23 +358,47 @@ bool SmoothTimingRows::SegmentTime(const Eigen::VectorXd& v, int m, double& delt
     if (hess) (*hess)[0] = 0.75 * kSqrt3 * h_ * r / (x * x);
     return true;
   }
+  // delta = h sum_q w_q y_q^(-1/2) with y_q = W_q . v; its gradient is
+  // -h/2 sum_q w_q y_q^(-3/2) W_q and its Hessian 3h/4 sum_q w_q y_q^(-5/2) W_q W_q^T.
+  constexpr int kQ = ProfileQuadrature::kPoints;
   const auto& weights = ProfileQuadrature::Weights();
-  delta = 0.0;
-  for (int q = 0; q < ProfileQuadrature::kPoints; ++q) {
-    const std::array<double, 3>& W = quad_weights_[m][q];
-    double y = 0.0;
-    for (int j = 0; j < w.count; ++j) y += W[j] * v[w.first + j];
-    if (!(y > 0.0)) return false;
-    const double r = 1.0 / std::sqrt(y);
-    delta += h_ * weights[q] * r;
-    const double g = -0.5 * h_ * weights[q] * r / y;
-    for (int j = 0; j < w.count; ++j) gradient.g[j] += g * W[j];
-    if (hess) {
-      const double c = 0.75 * h_ * weights[q] * r / (y * y);
-      for (int a = 0; a < w.count; ++a) {
-        for (int b = 0; b < w.count; ++b) (*hess)[3 * a + b] += c * W[a] * W[b];
-      }
-    }
+  const auto& W = quad_weights_[m];
+  std::array<double, 3> vw{};
+  for (int j = 0; j < w.count; ++j) vw[j] = v[w.first + j];
+  alignas(16) double y[kQ], r[kQ];
+  double y_min = kInf;
+  for (int q = 0; q < kQ; ++q) {
+    y[q] = W[0][q] * vw[0] + W[1][q] * vw[1] + W[2][q] * vw[2];
+    y_min = std::min(y_min, y[q]);
+  }
+  if (!(y_min > 0.0)) return false;
+  for (int q = 0; q < kQ; ++q) r[q] = 1.0 / std::sqrt(y[q]);
+  double d = 0.0;
+  std::array<double, 3> g{};
+  std::array<double, 6> hs{};  // (0,0) (1,0) (1,1) (2,0) (2,1) (2,2)
+  for (int q = 0; q < kQ; ++q) {
+    const double wr = weights[q] * r[q], wr3 = wr * r[q] * r[q];
+    d += wr;
+    g[0] += wr3 * W[0][q];
+    g[1] += wr3 * W[1][q];
+    g[2] += wr3 * W[2][q];
+  }
+  delta = h_ * d;
+  for (int j = 0; j < w.count; ++j) gradient.g[j] = -0.5 * h_ * g[j];
+  if (!hess) return true;
+  for (int q = 0; q < kQ; ++q) {
+    const double r2 = r[q] * r[q], wr5 = weights[q] * r[q] * r2 * r2;
+    const double a0 = wr5 * W[0][q], a1 = wr5 * W[1][q], a2 = wr5 * W[2][q];
+    hs[0] += a0 * W[0][q];
+    hs[1] += a1 * W[0][q];
+    hs[2] += a1 * W[1][q];
+    hs[3] += a2 * W[0][q];
+    hs[4] += a2 * W[1][q];
+    hs[5] += a2 * W[2][q];
+  }
+  constexpr int kIndex[3][3] = {{0, 1, 3}, {1, 2, 4}, {3, 4, 5}};
+  for (int a = 0; a < w.count; ++a) {
+    for (int b = 0; b < w.count; ++b) (*hess)[3 * a + b] = 0.75 * h_ * hs[kIndex[a][b]];
   }
   return true;
 }

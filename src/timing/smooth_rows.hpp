@@ -172,8 +172,10 @@ class SmoothTimingRows : public SegmentTimeModel {
   double t_ref_ = 1.0;
   bool torque_ = false;
   std::vector<VarWindow> segment_windows_;
-  // Coefficient weights of x at the quadrature nodes of each segment (interior only).
-  std::vector<std::array<std::array<double, 3>, ProfileQuadrature::kPoints>> quad_weights_;
+  // Coefficient weights of x at the quadrature nodes of each segment
+  // (interior only), by window position then node, so that SegmentTime's
+  // passes over the nodes vectorize; positions past a window's count are 0.
+  std::vector<std::array<std::array<double, ProfileQuadrature::kPoints>, 3>> quad_weights_;
   void AddTerm(const Term& t);
   void ActivateTerm(int k);
   double Value(const Term& t, const Eigen::VectorXd& v, double* y_out = nullptr) const;
@@ -206,7 +208,6 @@ class SmoothTimingRows : public SegmentTimeModel {
   void BlockRecords();
   void CompactRecords();
   Eigen::VectorXd last_screened_, moved_, moved_prefix_;
-  double WindowMoved(int first, int count) const;
   int Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added);
   // A term's value and use of its limit at v and (when asked) how far v can
   // move before it could reach kScreenUsage (smooth_rows_screen.cpp).

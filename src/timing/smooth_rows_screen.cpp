@@ -26,12 +26,6 @@ int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* adde
   return Scan(v, usage, usage >= kScreenUsage, added);
 }
 
-double SmoothTimingRows::WindowMoved(int first, int count) const {
-  double sum = 0.0;
-  for (int j = 0; j < count; ++j) sum += moved_[first + j];
-  return sum;
-}
-
 // A term's value and use of its limit at v: the jerk ratio sqrt(y) L =
 // -c sqrt(y) (c = offset + a.v without its root), or the share of the
 // slack at rest taken. With `reach`, also how far (summed parameter changes
@@ -133,7 +127,7 @@ int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screenin
     for (int r = b.begin; r < b.end; ++r) {
       Inactive& rec = inactive_[r];
       if (rec.term < 0) continue;
-      const double moved = WindowMoved(rec.first, rec.count);
+      const double moved = moved_prefix_[rec.first + rec.count] - moved_prefix_[rec.first];
       if (!screening || moved >= rec.recheck_at) {
         const Term& t = terms_[rec.term];
         double value = 0.0, use = 0.0, reach = 0.0;
