@@ -247,7 +247,7 @@ Status SmoothTimingRows::BuildTerms(const Point& p, bool jerk) {
   InteriorWindowWeights(m, p.lambda, wx, wdx, wddx);
   const VarWindow window = WindowOfSegment(m);
   const double t2 = t_ref_ * t_ref_, t3 = t2 * t_ref_;
-  const auto push = [&](double offset, const std::array<double, 3>& a, bool root, bool always = false) {
+  const auto push = [&](double offset, const std::array<double, 3>& a, bool root, bool always = false, int pair = 0) {
     Term t;
     t.window = window;
     t.offset = offset;
@@ -255,6 +255,7 @@ Status SmoothTimingRows::BuildTerms(const Point& p, bool jerk) {
     if (root) t.y = wx;
     t.has_root = root;
     t.always = always;
+    t.pair = pair;
     AddTerm(t);
   };
   const auto combine = [&](double cx, double cdx, double cddx, double scale) {
@@ -273,10 +274,8 @@ Status SmoothTimingRows::BuildTerms(const Point& p, bool jerk) {
       if (!std::isfinite(limit)) continue;
       if (!(limit > 0.0)) return ZeroJerk(j);
       const auto l = combine(p.dddq[j], 1.5 * p.ddq[j], 0.5 * p.dq[j], 1.0 / (limit * t3));
-      push(0.0, negate(l), true);
-      LastTerm().pair = 1;
-      push(0.0, l, true);
-      LastTerm().pair = -1;
+      push(0.0, negate(l), true, false, 1);
+      push(0.0, l, true, false, -1);
     }
     return Status::Ok();
   }
@@ -454,9 +453,22 @@ void SmoothTimingRows::AddTerm(const Term& t) {
   const int k = static_cast<int>(terms_.size()) - 1;
   if (t.always) {
     ActivateTerm(k);
-  } else {
-    inactive_.push_back({0.0, k, static_cast<short>(t.window.first), static_cast<short>(t.window.count)});
+    return;
   }
+  // The second side of a jerk limit joins its first side's record while
+  // that has not been looked at (the sides share y and their a are opposite).
+  if (t.pair < 0 && !inactive_.empty() && t.offset == 0.0 && t.has_root) {
+    Inactive& last = inactive_.back();
+    const Term& first = terms_[k - 1];
+    if (last.term == k - 1 && last.sides == 1 && last.recheck_at == 0.0 && first.pair > 0 && first.has_root &&
+        first.offset == 0.0 && first.y == t.y && first.window.first == t.window.first &&
+        first.window.count == t.window.count &&
+        std::equal(first.a.begin(), first.a.end(), t.a.begin(), [](double x, double y) { return x == -y; })) {
+      last.sides = 2;
+      return;
+    }
+  }
+  inactive_.push_back({0.0, k, static_cast<short>(t.window.first), static_cast<char>(t.window.count), 1});
 }
 
 void SmoothTimingRows::ActivateTerm(int k) {

@@ -189,10 +189,12 @@ class SmoothTimingRows : public SegmentTimeModel {
   // (that sum at its last look plus its distance from activation there).
   // The inactive terms' records are kept apart and compact, so that a scan
   // streams 16 bytes per term rather than the terms themselves.
+  // A jerk limit's two sides (consecutive terms) share one record (sides 2).
   struct Inactive {
     double recheck_at = 0.0;
     int term = 0;
-    short first = 0, count = 0;
+    short first = 0;
+    char count = 0, sides = 1;
   };
   std::vector<Inactive> inactive_;  // a record's term is -1 once it is activated (until compacted)
   // Consecutive records in blocks: a block is skipped whole while the
@@ -211,7 +213,7 @@ class SmoothTimingRows : public SegmentTimeModel {
   int Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added);
   // A term's value and use of its limit at v and (when asked) how far v can
   // move before it could reach kScreenUsage (smooth_rows_screen.cpp).
-  void Look(const Term& t, const Eigen::VectorXd& v, double& value, double& use, double* reach) const;
+  void Look(const Term& t, int sides, const Eigen::VectorXd& v, double value[2], double use[2], double& reach) const;
   std::map<std::pair<int, long>, bool> point_keys_;  // (segment, lambda * 1e9) -> jerk only
 };
 

@@ -1,6 +1,8 @@
 // Screening of SmoothTimingRows: which of the terms far from binding an
 // iterate comes near (timing/smooth_rows.hpp, ScreenTerms and Activate).
 #include <algorithm>
+#include <array>
+#include <utility>
 #include <cmath>
 #include <limits>
 
@@ -11,7 +13,9 @@ namespace sketchmimic {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-const double kSqrt2 = std::sqrt(2.0);
+// (rho, 1 / sqrt(rho)) tried for a jerk term's reach (Look).
+const std::array<std::pair<double, double>, 4> kReachRhos = {
+    {{0.5, 1.4142135623730951}, {0.75, 1.1547005383792515}, {0.9, 1.0540925533894598}, {0.97, 1.0153461651336192}}};
 
 }  // namespace
 
@@ -28,47 +32,61 @@ int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* adde
 
 // A term's value and use of its limit at v: the jerk ratio sqrt(y) L =
 // -c sqrt(y) (c = offset + a.v without its root), or the share of the
-// slack at rest taken. With `reach`, also how far (summed parameter changes
-// over its window, d >= |dv|_1) v can move before it could reach
-// kScreenUsage: an affine term changes by at most |a|_inf d; a jerk term
-// c = offset + a.v + 1/sqrt(y) is convex (above its tangent), and with y
-// kept above y0 / 2 its use stays below kScreenUsage while
-// (c0 - |grad|_inf d) sqrt(y0 / 2) > 1 - kScreenUsage.
-[[gnu::always_inline]] inline void SmoothTimingRows::Look(const Term& t, const Eigen::VectorXd& v, double& value,
-                                                          double& use, double* reach) const {
+// slack at rest taken; with `sides` 2, also those of the limit's other side
+// (the next term: the same y, -a and no offset). And how far (summed
+// parameter changes over its window, d >= |dv|_1) v can move before either
+// side could reach kScreenUsage: an affine term changes by at most
+// |a|_inf d; a jerk term c = offset + a.v + 1/sqrt(y) is convex (above its
+// tangent), and with y kept above rho y0 (a move of at most
+// (1 - rho) y0 / |y|_inf) its use stays below kScreenUsage while
+// c0 - |grad|_inf d > (1 - kScreenUsage) / sqrt(rho y0); the best of a few
+// rho is taken (rho = 1/2 alone left every term used more than 0.43 with
+// no reach, to be looked at on every scan).
+[[gnu::always_inline]] inline void SmoothTimingRows::Look(const Term& t, int sides, const Eigen::VectorXd& v,
+                                                          double value[2], double use[2], double& reach) const {
   double c = t.offset, y = 0.0;
   for (int j = 0; j < t.window.count; ++j) {
     c += t.a[j] * v[t.window.first + j];
     y += t.y[j] * v[t.window.first + j];
   }
   if (!t.has_root) {
-    value = c;
-    use = t.offset > 0.0 ? 1.0 - c / t.offset : kInf;
-    if (!reach) return;
+    value[0] = c;
+    use[0] = t.offset > 0.0 ? 1.0 - c / t.offset : kInf;
     double a_inf = 0.0;
     for (int j = 0; j < t.window.count; ++j) a_inf = std::max(a_inf, std::abs(t.a[j]));
-    *reach = a_inf > 0.0 ? (value - (1.0 - kScreenUsage) * t.offset) / a_inf : kInf;
+    reach = a_inf > 0.0 ? (value[0] - (1.0 - kScreenUsage) * t.offset) / a_inf : kInf;
     return;
   }
   if (!(y > 0.0)) {
-    value = -kInf;
-    use = kInf;
-    if (reach) *reach = 0.0;
+    value[0] = value[1] = -kInf;
+    use[0] = use[1] = kInf;
+    reach = 0.0;
     return;
   }
   const double root = std::sqrt(y), inv_root = 1.0 / root;
-  value = c + inv_root;
-  use = -c * root;
-  if (!reach) return;
+  value[0] = c + inv_root;
+  use[0] = -c * root;
+  value[1] = -c + inv_root;  // sides == 2: offset 0, so the other side's linear part is -c
+  use[1] = c * root;
   const double slope = -0.5 * inv_root * inv_root * inv_root;
   double y_inf = 0.0, g_inf = 0.0;
   for (int j = 0; j < t.window.count; ++j) {
     y_inf = std::max(y_inf, std::abs(t.y[j]));
     g_inf = std::max(g_inf, std::abs(t.a[j] + slope * t.y[j]));
+    if (sides == 2) g_inf = std::max(g_inf, std::abs(-t.a[j] + slope * t.y[j]));
   }
-  *reach = g_inf > 0.0 ? std::min(y_inf > 0.0 ? 0.5 * y / y_inf : kInf,
-                                  (value - (1.0 - kScreenUsage) * kSqrt2 * inv_root) / g_inf)
-                       : 0.0;
+  if (!(g_inf > 0.0)) {
+    reach = 0.0;
+    return;
+  }
+  const double by_y = y_inf > 0.0 ? y / y_inf : kInf;
+  const double by_c = (sides == 2 ? std::min(value[0], value[1]) : value[0]) / g_inf;
+  const double margin = (1.0 - kScreenUsage) * inv_root / g_inf;
+  double best = 0.0;
+  for (const auto& [rho, inv_sqrt_rho] : kReachRhos) {
+    best = std::max(best, std::min((1.0 - rho) * by_y, by_c - margin * inv_sqrt_rho));
+  }
+  reach = best;
 }
 
 void SmoothTimingRows::BlockRecords() {
@@ -121,7 +139,6 @@ int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screenin
     // A block needs no look while the parameters its records touch have
     // moved, in sum, less than the least distance any of them had left:
     // each record's own window sum grew by no more than that.
-    if (screening && moved_prefix_[b.hi] - moved_prefix_[b.lo] - b.moved_then < b.slack) continue;
     double slack = kInf;
     int lo = n, hi = 0;
     for (int r = b.begin; r < b.end; ++r) {
@@ -130,16 +147,29 @@ int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screenin
       const double moved = moved_prefix_[rec.first + rec.count] - moved_prefix_[rec.first];
       if (!screening || moved >= rec.recheck_at) {
         const Term& t = terms_[rec.term];
-        double value = 0.0, use = 0.0, reach = 0.0;
-        Look(t, v, value, use, &reach);
-        if (use >= usage || !(value > 0.0)) {
-          // One side of a jerk limit: the other is far from binding where this
-          // one is used (the Ipopt cross-check takes either as the limit's polynomial).
-          ActivateTerm(rec.term);
-          if (!(value > 0.0)) ++violated;
+        double value[2], use[2], reach = 0.0;
+        Look(t, rec.sides, v, value, use, reach);
+        int left = rec.sides, keep = 0;
+        for (int side = 0; side < rec.sides; ++side) {
+          if (use[side] >= usage || !(value[side] > 0.0)) {
+            // One side of a jerk limit: the other is far from binding where this
+            // one is used (the Ipopt cross-check takes either as the limit's polynomial).
+            ActivateTerm(rec.term + side);
+            if (!(value[side] > 0.0)) ++violated;
+            --left;
+          } else {
+            keep = side;
+          }
+        }
+        if (left == 0) {
           rec.term = -1;
           ++dead_records_;
           continue;
+        }
+        if (left < rec.sides) {  // one side of a pair joined: the record keeps the other, looked at next scan
+          rec.term += keep;
+          rec.sides = 1;
+          reach = 0.0;
         }
         rec.recheck_at = reach > 0.0 ? moved + reach : 0.0;
       }
