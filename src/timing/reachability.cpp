@@ -42,6 +42,60 @@ std::pair<double, double> Reachability::NextInterval(int segment, double y_prev,
   return {lo, hi};
 }
 
+// The largest y_prev from which segment `segment` leaves some y_next in
+// [0, cap], from hi (where it leaves none). The interval's ends are a convex
+// (lo) and a concave (hi) piecewise-linear function of y_prev, so g = lo - hi
+// is convex, and a Newton step on the binding pair of lines never passes the
+// answer; on a piecewise-linear g it lands on it in a few steps (TX90L rows:
+// the 60 bisections this replaces were a quarter of `retime --no-jerk`).
+// Rows on y_prev alone (no y_next) clip it to their end. Returns NaN where
+// this does not reach a y the bisection's test accepts (the caller bisects).
+double Reachability::LargestFeasible(int segment, double cap, double hi) const {
+  const std::vector<BarrierRow>& rows = rows_->rows();
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double y = hi;
+  for (int it = 0; it < 64; ++it) {
+    double lo = 0.0, lo_slope = 0.0, up = cap, up_slope = 0.0, clip = std::numeric_limits<double>::infinity();
+    for (int r : segment_rows_[segment]) {
+      const BarrierRow& row = rows[r];
+      const double cp = row.prev >= 0 ? row.c_prev : 0.0, base = cp * y;
+      if (row.next < 0 || row.c_next == 0.0) {
+        if (base >= row.lower - 1e-12 && base <= row.upper + 1e-12) continue;
+        if (cp > 0.0 && base > row.upper + 1e-12) {
+          clip = std::min(clip, row.upper / cp);
+        } else if (cp < 0.0 && base < row.lower - 1e-12) {
+          clip = std::min(clip, row.lower / cp);
+        } else {
+          return kNaN;  // broken at every smaller y_prev too
+        }
+        continue;
+      }
+      double a = (row.lower - base) / row.c_next, b = (row.upper - base) / row.c_next;
+      if (row.c_next < 0.0) std::swap(a, b);
+      const double slope = -cp / row.c_next;
+      if (a > lo) {
+        lo = a;
+        lo_slope = slope;
+      }
+      if (b < up) {
+        up = b;
+        up_slope = slope;
+      }
+    }
+    double next = y;
+    if (std::isfinite(clip)) {
+      next = clip;
+    } else if (lo <= up + 1e-12 * std::max(1.0, up)) {
+      return y;
+    } else if (lo_slope - up_slope > 0.0) {
+      next = y - (lo - up) / (lo_slope - up_slope);
+    }
+    if (!(next < y) || !(next >= 0.0)) return kNaN;
+    y = next;
+  }
+  return kNaN;
+}
+
 // Backward pass: controllable[i] = max y_i such that some y_{i+1} in
 // [0, controllable[i+1]] satisfies segment i+1 (a convex condition in y_i,
 // true at y_i = 0, so bisection finds its end).
@@ -68,6 +122,11 @@ void Reachability::ComputeControllable() {
     }
     if (feasible(hi)) {
       controllable_[i] = hi;
+      continue;
+    }
+    const double newton = LargestFeasible(i + 1, next_cap, hi);
+    if (std::isfinite(newton)) {
+      controllable_[i] = newton;
       continue;
     }
     double lo = 0.0;

@@ -29,6 +29,7 @@ class Reachability {
  private:
   void IndexRows();
   void ComputeControllable();
+  double LargestFeasible(int segment, double cap, double hi) const;
   std::pair<double, double> NextInterval(int segment, double y_prev, double cap) const;
 
   const TimingRows* rows_;
