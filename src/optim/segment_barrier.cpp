@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -85,18 +86,37 @@ class Solver {
   bool Factor(const Eigen::VectorXd& c, const Eigen::VectorXd& z, const std::vector<WindowVector>& term_grads,
               const Evaluation& e) {
     lu_.Reset(size_, bw_, bw_);
+    // Every window's 3x3 block is summed here first (the terms of a segment
+    // share its window), then added to the band once: adding each term's
+    // entries to the band was most of this function.
+    block_.assign(n_, {});
+    block_count_.assign(n_, 0);
+    const auto add_block = [&](const VarWindow& w, const auto& entry) {
+      if (w.count <= 0) return;
+      std::array<double, 9>& B = block_[w.first];
+      block_count_[w.first] = std::max<int>(block_count_[w.first], w.count);
+      for (int a = 0; a < w.count; ++a) {
+        for (int b = 0; b <= a; ++b) B[3 * a + b] += entry(a, b);
+      }
+    };
     const double g = obj_.gamma > 0.0 ? obj_.gamma : 0.0;
     for (int m = 0; m < k_; ++m) {
-      const VarWindow& w = e.grads[m].window;
-      for (int a = 0; a < w.count; ++a) {
-        for (int b = 0; b < w.count; ++b) SetX(w.first + a, w.first + b, g * e.hess[m][3 * a + b]);
-      }
+      const WindowMatrix& h = e.hess[m];
+      add_block(e.grads[m].window, [&](int a, int b) { return g * h[3 * a + b]; });
     }
     for (int k = 0; k < num_terms(); ++k) {
       const double sigma = z[k] / c[k];
       const WindowVector& t = term_grads[k];
-      for (int a = 0; a < t.window.count; ++a) {
-        for (int b = 0; b < t.window.count; ++b) SetX(t.window.first + a, t.window.first + b, sigma * t.g[a] * t.g[b]);
+      add_block(t.window, [&](int a, int b) { return sigma * t.g[a] * t.g[b]; });
+    }
+    for (int first = 0; first < n_; ++first) {
+      const std::array<double, 9>& B = block_[first];
+      for (int a = 0; a < block_count_[first]; ++a) {
+        for (int b = 0; b < a; ++b) {
+          SetX(first + a, first + b, B[3 * a + b]);
+          SetX(first + b, first + a, B[3 * a + b]);
+        }
+        SetX(first + a, first + a, B[4 * a]);
       }
     }
     if (temporal_) AddTemporal(e);
@@ -228,6 +248,8 @@ class Solver {
   BandedLu lu_;               ///< The (augmented) banded system N0.
   RankTwoWoodbury woodbury_;  ///< N = N0 + p q^T + q p^T (beta > 0).
   Eigen::VectorXd d_, pv_, qv_;
+  std::vector<std::array<double, 9>> block_;  ///< Factor's per-window sums (lower triangle), by the window's first variable.
+  std::vector<int> block_count_;
 };
 
 // sum_k log c_k for c > 0, one logarithm per eight terms: a product of
