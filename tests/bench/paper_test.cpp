@@ -8,23 +8,19 @@
 
 #include "io/scene_io.hpp"
 #include "support/run_command.hpp"
+#include "support/cli_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic {
 namespace {
+
+using testing::Slurp;
 
 using testing::Quote;
 using testing::RunCommand;
 using ::testing::HasSubstr;
 
 std::string Paper() { return Quote(testing::BuiltExecutable("sketchmimic-paper")); }
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 TEST(PaperHarness, QuickRunWritesEverySectionFigureAndScene) {
   testing::TempDir dir;

@@ -3,17 +3,19 @@
 #include <gtest/gtest.h>
 
 #include "support/run_command.hpp"
+#include "support/cli_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic {
 namespace {
+
+using testing::Cli;
 
 using testing::Quote;
 using testing::RunCommand;
 using testing::SourcePath;
 using ::testing::HasSubstr;
 
-std::string Cli() { return Quote(testing::BuiltExecutable("sketchmimic")); }
 std::string Loops() {
   return " --robot " + Quote(SourcePath("robots/planar4.urdf")) + " --point tip --sketch " +
          Quote(SourcePath("assets/sketches/planar4_loops.csv"));

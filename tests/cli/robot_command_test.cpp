@@ -5,18 +5,19 @@
 #include <algorithm>
 
 #include "support/run_command.hpp"
+#include "support/cli_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic {
 namespace {
+
+using testing::Cli;
 
 using testing::BuiltExecutable;
 using testing::Quote;
 using testing::RunCommand;
 using testing::SourcePath;
 using ::testing::HasSubstr;
-
-std::string Cli() { return Quote(BuiltExecutable("sketchmimic")); }
 
 int Lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 

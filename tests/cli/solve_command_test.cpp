@@ -8,26 +8,22 @@
 #include <sstream>
 
 #include "support/run_command.hpp"
+#include "support/cli_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic {
 namespace {
+
+using testing::Cli;
+using testing::Slurp;
 
 using testing::Quote;
 using testing::RunCommand;
 using testing::SourcePath;
 using ::testing::HasSubstr;
 
-std::string Cli() { return Quote(testing::BuiltExecutable("sketchmimic")); }
 std::string Planar4() { return " --robot " + Quote(SourcePath("robots/planar4.urdf")); }
 std::string Loops() { return " --sketch " + Quote(SourcePath("assets/sketches/planar4_loops.csv")); }
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 int Lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 

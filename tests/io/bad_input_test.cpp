@@ -10,10 +10,13 @@
 #include <sstream>
 
 #include "support/run_command.hpp"
+#include "support/cli_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic {
 namespace {
+
+using testing::Cli;
 
 namespace fs = std::filesystem;
 using testing::Quote;
@@ -46,8 +49,6 @@ std::vector<BadFile> Manifest() {
   }
   return entries;
 }
-
-std::string Cli() { return Quote(testing::BuiltExecutable("sketchmimic")); }
 
 int Lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 

@@ -9,20 +9,16 @@
 
 #include "io/robot_loader.hpp"
 #include "solve/sketch_solver.hpp"
+#include "support/cli_fixture.hpp"
 #include "support/test_support.hpp"
 #include "io/sketch_io.hpp"
 
 namespace sketchmimic {
 namespace {
 
-using ::testing::HasSubstr;
+using testing::Slurp;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using ::testing::HasSubstr;
 
 std::shared_ptr<const RobotModel> Planar4() { return testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf")); }
 

@@ -81,6 +81,10 @@ class Editor : public ::testing::Test {
  protected:
   testing::TempDir dir_;
   std::string Path(const std::string& name) const { return dir_.path() + "/" + name; }
+  // The editor without a window, running the script file `script` (args: its other options).
+  testing::CommandResult Headless(const std::string& args, const std::string& script) const {
+    return RunCommand(EditorCommand() + " --headless " + args + " --script " + Quote(script));
+  }
   Image Shot(const std::string& args, const std::string& name = "shot.png") {
     const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --screenshot " + Quote(Path(name)) + " " + args);
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -414,7 +418,7 @@ TEST_F(Editor, APressPicksThePoseThatWasOnScreenWhilePlaybackRuns) {
                         << "stroke tip 1.0 -40 -60 -120 -80 -200 -40\n"
                         << "wait 1.5\nframe_rate 30\n"
                         << "save_scene " << after << "\nquit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1280x800", script);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const auto points_of = [](const std::string& path) {
     std::ifstream in(path);
@@ -477,7 +481,7 @@ TEST_F(Editor, MessagesGoWithTheStateTheyDescribe) {
                            "wait 9\n"
                            "expect_no_message\n"  // a note fades
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   std::ofstream(Path("forever.txt")) << "wait 1e12\nquit\n";
   const auto forever = RunCommand("timeout 60 " + EditorCommand() + " --headless --no-autosave --script " +
@@ -545,7 +549,7 @@ TEST_F(Editor, BadFilesMidSessionKeepTheCurrentScene) {
                            "screenshot " << Path("after_bad.png") << "\n"
                            "wait 0.1\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  const auto r = Headless("--size 960x640", script);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const Image im = LoadPng(Path("after_bad.png"));
   EXPECT_GT(Count(im, 260, 0, 960, 480, Orange), 300) << "planar4 is still shown";
@@ -569,7 +573,7 @@ TEST_F(Editor, HoldingUndoStepsOnce) {
                            "wait 0.1\n"
                            "expect beta 2\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  const auto r = Headless("--size 960x640", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
@@ -585,7 +589,7 @@ TEST_F(Editor, AStrokeDrawnAtTenFramesPerSecondKeepsEveryPointerMove) {
                            "wait 0.3\n"
                            "expect_stroke_samples 100\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
@@ -602,7 +606,7 @@ TEST_F(Editor, AStrokeIsFittedWhileItIsDrawnAndTheReleaseSolveStartsFromThat) {
                            "expect_drawing_fits 1\n"
                            "expect_status none\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   std::printf("%s", r.out.c_str());
 }
@@ -690,7 +694,7 @@ TEST_F(Editor, DoubleClickOnASliderTypesAValueWithoutJumpingIt) {
                            "wait 0.2\n"
                            "expect weight 1\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
@@ -719,7 +723,7 @@ TEST_F(Editor, TheFileBrowserRemembersItsFolderAppendsTheExtensionAndStaysOpenOn
                            "wait_solve 120\n"
                            "expect_result\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_TRUE(std::filesystem::exists(mine + "/take2.scene.json")) << "saved with its extension";
 }
@@ -737,7 +741,7 @@ TEST_F(Editor, F3TogglesTheTimingReadout) {
                            "wait 0.2\n"
                            "expect timings 0\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
@@ -771,7 +775,7 @@ TEST_F(Editor, ASliderSolvesWhileItIsDragged) {
                            "wait 0.1\n"
                            "expect beta 1\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   // The rate, for the log (a speed figure, not a pass mark).
   std::printf("%s", r.out.c_str());
@@ -796,7 +800,7 @@ TEST_F(Editor, QuickTapsAtALowFrameRateAreNotLost) {
                            "wait 0.5\n"
                            "expect beta 1\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  const auto r = Headless("--size 960x640", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
@@ -826,7 +830,7 @@ TEST_F(Editor, SwitchingRobotIsUndoable) {
                            "wait_solve 120\n"
                            "expect_result\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  const auto r = Headless("--size 960x640", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
@@ -864,7 +868,7 @@ TEST_F(Editor, StrokesOfDifferentLengthsShareTheTimelineAsChosen) {
                            "wait_solve 120\n"
                            "expect_timeline sketch stretch longest\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   std::ifstream in(saved);
   const nlohmann::json scene = nlohmann::json::parse(in);
@@ -892,7 +896,7 @@ TEST_F(Editor, TheTimeAwareQualityShowsItsStepsAndCancels) {
                            "expect_time_aware 1\n"
                            "save_scene " << saved << "\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   std::ifstream in(saved);
   const nlohmann::json scene = nlohmann::json::parse(in);
@@ -934,7 +938,7 @@ TEST_F(Editor, ViewPresetsAndTheOrthographicToggle) {
                            "wait 0.05\n"
                            "expect_view front orthographic\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_TRUE(std::filesystem::exists(shot));
   std::ifstream in(saved);
@@ -979,7 +983,7 @@ TEST_F(Editor, TheTimelineStepsLoopsAndScrubsEitherClock) {
                            "expect_time sketch 0.5 none\n"
                            "expect playing 0\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1280x800", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
@@ -1012,7 +1016,7 @@ TEST_F(Editor, AStrokeIsMovedAndRetimedAfterItIsDrawn) {
                            "wait_solve 120\n"
                            "save_scene " << Path("undone.scene.json") << "\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1280x800", script);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   std::printf("%s", r.out.c_str());
   const auto sketch_of = [](const std::string& path) {
@@ -1055,7 +1059,7 @@ TEST_F(Editor, TheJointPlotStartsOnAMovingJointAndIsChosenByTyping) {
                            "wait 0.1\n"
                            "expect_plot left_elbow\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1000x650 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1000x650", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
@@ -1081,7 +1085,7 @@ TEST_F(Editor, TheSolveStatusNeverSticks) {
                            "expect_status none\n"
                            "expect_result\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  const auto r = Headless("--size 960x640", script);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
@@ -1105,7 +1109,7 @@ TEST_F(Editor, ReopeningASceneKeepsItsCameraAndDrawingPlane) {
                            "wait 0.5\n"
                            "save_scene " << second << "\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  const auto r = Headless("--size 960x640", script);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   std::ifstream saved_in(second);
   const nlohmann::json saved = nlohmann::json::parse(saved_in);
@@ -1200,7 +1204,7 @@ TEST_F(Editor, DeleteSaysWhatItDidAndF1ListsTheShortcuts) {
                            "wait 0.1\n"
                            "expect shortcuts 0\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--size 1280x800", script);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_EQ(LoadPng(png).width, 1280);
 }
@@ -1251,7 +1255,7 @@ TEST_F(Editor, LimitSettingsAndBindingViews) {
                            "wait 0.2\n"
                            "expect floor 1\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--size 1280x800", script);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   // Coloured by binding, the executed path is mostly the velocity's blue and
   // the speed-coloured strokes recede; coloured by speed, they are back.
@@ -1270,7 +1274,7 @@ TEST_F(Editor, LimitSettingsAndBindingViews) {
   EXPECT_GT(stroke_speed, 800) << "the strokes are hardly drawn";
   const std::string bad = Path("bad_view.txt");
   std::ofstream(bad) << "view color sideways\nquit\n";
-  const auto refused = RunCommand(EditorCommand() + " --headless --size 640x480 --script " + Quote(bad));
+  const auto refused = Headless("--size 640x480", bad);
   EXPECT_NE(refused.exit_code, 0);
   EXPECT_THAT(refused.err, HasSubstr("view color takes speed or binding"));
 }
@@ -1297,7 +1301,7 @@ TEST_F(Editor, ExportsAtTheChosenRateAndRefusesAnInfeasibleResult) {
                            "open_scene " << fast << "\n"
                            "expect_fails export " << refused << " breaks a limit when re-sampled at 1 kHz\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --size 960x640 --script " + Quote(script));
+  const auto r = Headless("--size 960x640", script);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   std::ifstream csv(traj);
   std::string line, first, second;
@@ -1495,7 +1499,7 @@ TEST_F(Editor, CollisionSettingsAndObstacles) {
                            "wait_solve 120\n"
                            "expect self_collision 0\n"
                            "quit\n";
-  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1280x800 --script " + Quote(script));
+  const auto r = Headless("--no-autosave --size 1280x800", script);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_EQ(LoadPng(png).width, 1280);
 }
