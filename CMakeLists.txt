@@ -136,6 +136,10 @@ if(SKETCHMIMIC_BUILD_EDITOR)
   add_subdirectory(ui)
 endif()
 
+if(SKETCHMIMIC_BUILD_TESTS OR SKETCHMIMIC_BUILD_BENCH)
+  add_subdirectory(bench/reference)
+endif()
+
 if(SKETCHMIMIC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

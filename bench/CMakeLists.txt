@@ -1,15 +1,8 @@
 find_package(benchmark REQUIRED)
-find_package(orocos_kdl REQUIRED)
 
 # KDL is the reference the robot benchmarks compare against (same binary, same run).
-add_executable(sketchmimic_bench
-  robot_bench.cpp
-  solve_bench.cpp
-  ${CMAKE_SOURCE_DIR}/tests/support/kdl_reference.cpp)
-target_include_directories(sketchmimic_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
-target_include_directories(sketchmimic_bench SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(sketchmimic_bench PRIVATE sketchmimic_core benchmark::benchmark ${orocos_kdl_LIBRARIES}
-                      ${urdfdom_LIBRARIES})
+add_executable(sketchmimic_bench robot_bench.cpp solve_bench.cpp)
+target_link_libraries(sketchmimic_bench PRIVATE sketchmimic_kdl_reference benchmark::benchmark)
 
 # `ninja bench` (or `cmake --build build --target bench`) builds and runs every benchmark.
 add_custom_target(bench
@@ -20,16 +13,14 @@ add_custom_target(bench
 
 # The stroke set nobody tuned for (bench/strokes/, issue 13): median, 95th
 # percentile and worst per robot, with jerk limits, the floor and self-collision.
-# --toppra compares with the tests' independent TOPP-RA.
-add_executable(sketchmimic_stroke_bench stroke_bench.cpp ${CMAKE_SOURCE_DIR}/tests/support/toppra_reference.cpp)
-target_include_directories(sketchmimic_stroke_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(sketchmimic_stroke_bench PRIVATE sketchmimic_core)
+# --toppra compares with the independent TOPP-RA (bench/reference/).
+add_executable(sketchmimic_stroke_bench stroke_bench.cpp)
+target_link_libraries(sketchmimic_stroke_bench PRIVATE sketchmimic_toppra_reference)
 
-# The work of `sketchmimic retime` done by the tests' independent TOPP-RA, for
+# The work of `sketchmimic retime` done by the independent TOPP-RA, for
 # scripts/retime-vs-toppra (whole processes side by side).
-add_executable(sketchmimic_toppra_retime toppra_retime.cpp ${CMAKE_SOURCE_DIR}/tests/support/toppra_reference.cpp)
-target_include_directories(sketchmimic_toppra_retime PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(sketchmimic_toppra_retime PRIVATE sketchmimic_core)
+add_executable(sketchmimic_toppra_retime toppra_retime.cpp)
+target_link_libraries(sketchmimic_toppra_retime PRIVATE sketchmimic_toppra_reference)
 # Only the shared libraries it uses are loaded (Debian's linker keeps every one listed).
 target_link_options(sketchmimic_toppra_retime PRIVATE -Wl,--as-needed)
 

@@ -12,7 +12,7 @@
 #include "io/robot_loader.hpp"
 #include "robot/dynamics.hpp"
 #include "robot/kinematics.hpp"
-#include "support/kdl_reference.hpp"
+#include "reference/kdl_reference.hpp"
 
 namespace sketchmimic {
 namespace {

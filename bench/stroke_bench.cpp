@@ -18,7 +18,7 @@
 //
 // --toppra times each cold solve's path time-optimally (beta = 0, no jerk
 // limits, torque limits on) and compares the duration with an independent
-// TOPP-RA on a 4000-point grid (tests/support/toppra_reference.hpp); ours is
+// TOPP-RA on a 4000-point grid (bench/reference/toppra_reference.hpp); ours is
 // certified by the dense 1 kHz check, the reference only at its grid points.
 //
 // --trace FILE appends, per stroke, stage 1's objective at each iteration of
@@ -49,7 +49,7 @@
 #include "io/sketch_io.hpp"
 #include "solve/drawing_fit.hpp"
 #include "solve/sketch_solver.hpp"
-#include "support/toppra_reference.hpp"
+#include "reference/toppra_reference.hpp"
 
 namespace sketchmimic {
 namespace {
@@ -403,6 +403,72 @@ std::string DrawingSummary(const std::string& robot, const std::vector<Row>& row
   return o.str();
 }
 
+// The verdict column of a stroke's row.
+std::string ChecksText(const Row& row) {
+  if (!row.error.empty()) return "ERROR " + row.error;
+  return std::string(row.feasible ? "feasible" : "INFEASIBLE") + (row.clear ? "" : " COLLIDES") +
+         (row.stage1_capped ? " CAPPED" : "") + (row.said_too_few ? " under-resolved" : "") +
+         (row.said_out_of_reach ? (row.reachable ? " FALSE-OUT-OF-REACH" : " out-of-reach") : "");
+}
+
+// A stroke's line on the terminal (and its TOPP-RA and drawing lines when asked).
+void PrintStroke(const std::string& name, const Row& row, const std::string& checks, const RunSettings& run) {
+  std::printf("%-34s %-15s %4d %8.1f %8.1f %8.1f %8.1f %5d %4d %4d %9.4f %7.2f %s\n", name.c_str(),
+              row.kind.c_str(), row.control_points, row.full_ms, row.stage1_ms, row.stage2_ms, row.retune_ms, row.stage1_iterations, row.refinements,
+              row.collision_rounds, row.rms, row.duration, checks.c_str());
+  if (run.toppra) {
+    if (std::isnan(row.toppra_ratio)) {
+      std::printf("%-34s beta = 0: not compared (a solve failed or the reference found no feasible timing)\n", "");
+    } else {
+      std::printf("%-34s beta = 0: %.5f x TOPP-RA at 4000 points%s\n", "", row.toppra_ratio,
+                  row.toppra_certified ? ", passes at 1 kHz" : ", FAILS the 1 kHz check");
+    }
+  }
+  if (run.drawing) {
+    std::printf("%-34s drawn: %d fits while drawing (%d cold), release-to-preview %.1f ms, release-to-result %.1f ms "
+                "(stage 1 %.1f ms, %d its; stage 2 %.1f ms; cold %.1f ms), RMS %.4f (cold %.4f)%s\n",
+                "", row.drawn_fits, row.drawn_cold_fits, row.drawn_preview_ms, row.drawn_latency_ms,
+                row.drawn_stage1_ms, row.drawn_stage1_iterations,
+                row.drawn_stage2_ms, row.full_ms, row.drawn_rms, row.rms,
+                row.drawn_feasible ? "" : " NOT FEASIBLE/CLEAR");
+  }
+}
+
+// A stroke's row of the markdown table.
+std::string CaseRow(const std::string& name, const Row& row, const std::string& checks) {
+  std::ostringstream cases;
+  cases << "| " << name << " | " << row.kind << " | " << row.control_points << " | " << Fmt("%.1f", row.full_ms) << " | "
+        << Fmt("%.1f", row.stage1_ms) << " / " << Fmt("%.1f", row.stage2_ms) << " | " << Fmt("%.1f", row.retune_ms)
+        << " | " << row.stage1_iterations << " | " << row.refinements << " | " << row.collision_rounds << " | "
+        << Fmt("%.4f", row.rms) << " | " << Fmt("%.2f", row.duration) << " | " << checks << " |\n";
+  return cases.str();
+}
+
+// beta = 0 against TOPP-RA per robot (--toppra).
+std::string ToppraSummary(const std::vector<std::string>& order, std::map<std::string, std::vector<Row>>& by_robot) {
+  std::ostringstream summary;
+  summary << "\nbeta = 0 against TOPP-RA on a 4000-point grid (jerk limits off, torque limits on):\n\n"
+             "| robot | compared | ours / TOPP-RA: median / p95 / worst | ≤ 1.005 | best | passes at 1 kHz |\n"
+             "|---|---|---|---|---|---|\n";
+  for (const auto& urdf : order) {
+    std::vector<double> ratios;
+    int within = 0, certified = 0;
+    for (const Row& r : by_robot[urdf]) {
+      if (std::isnan(r.toppra_ratio)) continue;
+      ratios.push_back(r.toppra_ratio);
+      within += r.toppra_ratio <= 1.005;
+      certified += r.toppra_certified;
+    }
+    const size_t n = ratios.size();
+    summary << "| " << urdf << " | " << n << "/" << by_robot[urdf].size() << " | " << Fmt("%.4f", Median(ratios))
+            << " / " << Fmt("%.4f", Percentile95(ratios)) << " / "
+            << Fmt("%.4f", n ? *std::max_element(ratios.begin(), ratios.end()) : NAN) << " | " << within << "/" << n
+            << " | " << Fmt("%.4f", n ? *std::min_element(ratios.begin(), ratios.end()) : NAN) << " | " << certified
+            << "/" << n << " |\n";
+  }
+  return summary.str();
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"Solve every stroke of bench/strokes/strokes.json and report speed per robot"};
   std::string root = SKETCHMIMIC_SOURCE_DIR, set, robot_filter, markdown, name_filter;
@@ -465,31 +531,8 @@ int Main(int argc, char** argv) {
     }
     Row row = Run(stroke, root, setups[urdf], run);
     row.robot = urdf;
-    const std::string checks = !row.error.empty() ? "ERROR " + row.error
-                               : std::string(row.feasible ? "feasible" : "INFEASIBLE") +
-                                     (row.clear ? "" : " COLLIDES") + (row.stage1_capped ? " CAPPED" : "") +
-                                     (row.said_too_few ? " under-resolved" : "") +
-                                     (row.said_out_of_reach ? (row.reachable ? " FALSE-OUT-OF-REACH" : " out-of-reach")
-                                                            : "");
-    std::printf("%-34s %-15s %4d %8.1f %8.1f %8.1f %8.1f %5d %4d %4d %9.4f %7.2f %s\n", name.c_str(),
-                row.kind.c_str(), row.control_points, row.full_ms, row.stage1_ms, row.stage2_ms, row.retune_ms, row.stage1_iterations, row.refinements,
-                row.collision_rounds, row.rms, row.duration, checks.c_str());
-    if (run.toppra) {
-      if (std::isnan(row.toppra_ratio)) {
-        std::printf("%-34s beta = 0: not compared (a solve failed or the reference found no feasible timing)\n", "");
-      } else {
-        std::printf("%-34s beta = 0: %.5f x TOPP-RA at 4000 points%s\n", "", row.toppra_ratio,
-                    row.toppra_certified ? ", passes at 1 kHz" : ", FAILS the 1 kHz check");
-      }
-    }
-    if (run.drawing) {
-      std::printf("%-34s drawn: %d fits while drawing (%d cold), release-to-preview %.1f ms, release-to-result %.1f ms "
-                  "(stage 1 %.1f ms, %d its; stage 2 %.1f ms; cold %.1f ms), RMS %.4f (cold %.4f)%s\n",
-                  "", row.drawn_fits, row.drawn_cold_fits, row.drawn_preview_ms, row.drawn_latency_ms,
-                  row.drawn_stage1_ms, row.drawn_stage1_iterations,
-                  row.drawn_stage2_ms, row.full_ms, row.drawn_rms, row.rms,
-                  row.drawn_feasible ? "" : " NOT FEASIBLE/CLEAR");
-    }
+    const std::string checks = ChecksText(row);
+    PrintStroke(name, row, checks, run);
     std::fflush(stdout);
     if (!trace_file.empty()) {
       std::ofstream trace(trace_file, std::ios::app);
@@ -497,10 +540,7 @@ int Main(int argc, char** argv) {
                               {"f", row.stage1_trace}}.dump()
             << "\n";
     }
-    cases << "| " << name << " | " << row.kind << " | " << row.control_points << " | " << Fmt("%.1f", row.full_ms) << " | "
-          << Fmt("%.1f", row.stage1_ms) << " / " << Fmt("%.1f", row.stage2_ms) << " | " << Fmt("%.1f", row.retune_ms)
-          << " | " << row.stage1_iterations << " | " << row.refinements << " | " << row.collision_rounds << " | "
-          << Fmt("%.4f", row.rms) << " | " << Fmt("%.2f", row.duration) << " | " << checks << " |\n";
+    cases << CaseRow(name, row, checks);
     by_robot[urdf].push_back(row);
   }
   std::ostringstream summary;
@@ -518,27 +558,7 @@ int Main(int argc, char** argv) {
              "| robot | setup (rows) | solver rounds | dense checks | certificate | clearance 1 kHz | stage-1 refits "
              "| verdict and metrics | re-tune | stage-2 iterations |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& urdf : order) summary << ProfileSummary(urdf, by_robot[urdf], true);
-  if (run.toppra) {
-    summary << "\nbeta = 0 against TOPP-RA on a 4000-point grid (jerk limits off, torque limits on):\n\n"
-               "| robot | compared | ours / TOPP-RA: median / p95 / worst | ≤ 1.005 | best | passes at 1 kHz |\n"
-               "|---|---|---|---|---|---|\n";
-    for (const auto& urdf : order) {
-      std::vector<double> ratios;
-      int within = 0, certified = 0;
-      for (const Row& r : by_robot[urdf]) {
-        if (std::isnan(r.toppra_ratio)) continue;
-        ratios.push_back(r.toppra_ratio);
-        within += r.toppra_ratio <= 1.005;
-        certified += r.toppra_certified;
-      }
-      const size_t n = ratios.size();
-      summary << "| " << urdf << " | " << n << "/" << by_robot[urdf].size() << " | " << Fmt("%.4f", Median(ratios))
-              << " / " << Fmt("%.4f", Percentile95(ratios)) << " / "
-              << Fmt("%.4f", n ? *std::max_element(ratios.begin(), ratios.end()) : NAN) << " | " << within << "/" << n
-              << " | " << Fmt("%.4f", n ? *std::min_element(ratios.begin(), ratios.end()) : NAN) << " | " << certified
-              << "/" << n << " |\n";
-    }
-  }
+  if (run.toppra) summary << ToppraSummary(order, by_robot);
   if (run.drawing) {
     summary << "\nSolve while drawing (stage 1 on the growing stroke, the final solve grown from it):\n\n"
                "| robot | replayed | release-to-result ms: median / p95 / worst "

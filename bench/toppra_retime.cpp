@@ -1,6 +1,6 @@
 // sketchmimic_toppra_retime: the work of `sketchmimic retime` (URDF and limits
 // parsed, a joint path read, a time-optimal timing, a file written, exit) done
-// by the tests' independent TOPP-RA (tests/support/toppra_reference.hpp:
+// by the tests' independent TOPP-RA (bench/reference/toppra_reference.hpp:
 // reachability analysis on a uniform grid, limits at the grid points only).
 // scripts/retime-vs-toppra times the two processes side by side. Upstream
 // TOPP-RA's C++ library is not packaged in Debian; this is our own
@@ -13,7 +13,7 @@
 
 #include "io/path_io.hpp"
 #include "io/robot_loader.hpp"
-#include "support/toppra_reference.hpp"
+#include "reference/toppra_reference.hpp"
 
 int main(int argc, char** argv) {
   using namespace sketchmimic;

@@ -1,5 +1,4 @@
 find_package(GTest REQUIRED)
-find_package(orocos_kdl REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE SKETCHMIMIC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -7,10 +6,10 @@ file(GLOB SKETCHMIMIC_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 list(FILTER SKETCHMIMIC_TEST_SOURCES EXCLUDE REGEX "/ui/|/fuzz/|/worker/|/editor_state/")
 
 add_library(sketchmimic_test_support STATIC ${SKETCHMIMIC_TEST_SUPPORT})
-target_include_directories(sketchmimic_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
-target_include_directories(sketchmimic_test_support SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
+target_include_directories(sketchmimic_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The independent references (bench/reference/) the tests check against.
 target_link_libraries(sketchmimic_test_support PUBLIC sketchmimic_core GTest::gtest GTest::gmock
-                      ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
+                      sketchmimic_kdl_reference sketchmimic_toppra_reference)
 target_compile_definitions(sketchmimic_test_support PUBLIC SKETCHMIMIC_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 
 add_executable(sketchmimic_tests ${SKETCHMIMIC_TEST_SOURCES})

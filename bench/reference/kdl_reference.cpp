@@ -1,4 +1,4 @@
-#include "support/kdl_reference.hpp"
+#include "reference/kdl_reference.hpp"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "support/toppra_reference.hpp"
+#include "reference/toppra_reference.hpp"
 
 #include <algorithm>
 #include <cmath>

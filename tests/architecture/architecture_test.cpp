@@ -131,6 +131,46 @@ TEST(Architecture, TheEditorIncludesNothingAboveTheCore) {
   EXPECT_THAT(violations, ::testing::IsEmpty());
 }
 
+TEST(Architecture, TheBenchmarksIncludeTheCoreAndTheirOwnFolderOnly) {
+  // bench/ measures the core (and keeps the independent references the
+  // tests check against, bench/reference/): it includes src/ and bench/,
+  // never the tests' support or the editor.
+  const std::string root = testing::SourcePath("");
+  std::vector<std::string> violations;
+  for (const std::string& file : SourceFiles(root, "bench")) {
+    for (const Include& inc : Includes(root, file)) {
+      if (!inc.quoted) continue;
+      const bool in_src = fs::exists(fs::path(root) / "src" / inc.target);
+      const bool in_bench = fs::exists(fs::path(root) / "bench" / inc.target) ||
+                            fs::exists((fs::path(root) / file).parent_path() / inc.target);
+      if (!in_src && !in_bench) violations.push_back(Where(inc) + " is neither under src/ nor under bench/");
+    }
+  }
+  EXPECT_THAT(violations, ::testing::IsEmpty());
+}
+
+TEST(Architecture, OurHeadersAreIncludedWithQuotes) {
+  // An angle-bracket include of one of our headers would pass the layer
+  // checks above unseen (they read quoted includes).
+  const std::string root = testing::SourcePath("");
+  std::vector<std::string> violations;
+  for (const std::string folder : {"src", "ui", "bench", "tests"}) {
+    for (const std::string& file : SourceFiles(root, folder)) {
+      for (const Include& inc : Includes(root, file)) {
+        if (inc.quoted) continue;
+        for (const char* ours : {"src", "ui", "bench", "tests"}) {
+          if (fs::exists(fs::path(root) / ours / inc.target)) {
+            violations.push_back(inc.file + ":" + std::to_string(inc.line) + ": <" + inc.target + "> is ours (" +
+                                 ours + "/): include it with quotes");
+            break;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_THAT(violations, ::testing::IsEmpty());
+}
+
 TEST(Architecture, ThirdPartyLibrariesAreSeenOnlyByTheirAdapters) {
   const std::string root = testing::SourcePath("");
   std::vector<std::string> violations;
@@ -296,12 +336,40 @@ TEST(Architecture, FunctionScannerFindsBodies) {
   EXPECT_EQ(functions[2].last_line, 13);
 }
 
+// docs/architecture.md states these figures between two markers; the
+// size test below rewrites them there when they changed (so the figures a
+// reader sees are those of the last test run, committed with the change).
+void RefreshDocumentedSizes(const std::string& root, int files, int longest_file, const std::string& file_where,
+                            int functions, int longest_function, const std::string& function_where) {
+  const std::string begin = "<!-- sizes: written by tests/architecture/architecture_test.cpp -->\n";
+  const std::string end = "<!-- /sizes -->";
+  const fs::path doc = fs::path(root) / "docs" / "architecture.md";
+  std::ifstream in(doc);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const size_t b = text.find(begin), e = text.find(end);
+  ASSERT_TRUE(b != std::string::npos && e != std::string::npos && e > b)
+      << doc.string() << " has lost its size markers (" << begin.substr(0, begin.size() - 1) << " ... " << end << ")";
+  const std::string figures = std::to_string(files) + " files under `src/`, `ui/` and `bench/`, the longest " +
+                              std::to_string(longest_file) + " lines (`" + file_where + "`); " +
+                              std::to_string(functions) + " functions, the longest " +
+                              std::to_string(longest_function) + " lines (`" + function_where + "`).\n";
+  const std::string updated = text.substr(0, b + begin.size()) + figures + text.substr(e);
+  if (updated == text) return;
+  const fs::path tmp = doc.string() + ".sizes.tmp";
+  std::ofstream(tmp) << updated;
+  std::error_code ec;
+  fs::rename(tmp, doc, ec);
+  std::printf("%s: the size figures were refreshed%s\n", doc.string().c_str(), ec ? " (failed: read-only?)" : "");
+}
+
 TEST(Architecture, NoFileOrFunctionIsTooLong) {
   const std::string root = testing::SourcePath("");
   std::vector<std::string> violations;
   int files = 0, functions = 0, longest_function = 0, longest_file = 0;
   std::string longest_function_where, longest_file_where;
-  for (const std::string folder : {"src", "ui"}) {
+  for (const std::string folder : {"src", "ui", "bench"}) {
     for (const std::string& file : SourceFiles(root, folder)) {
       std::ifstream in(fs::path(root) / file);
       std::stringstream ss;
@@ -330,6 +398,8 @@ TEST(Architecture, NoFileOrFunctionIsTooLong) {
   }
   std::printf("architecture: %d files (longest %d lines, %s), %d functions (longest %d lines, %s)\n", files,
               longest_file, longest_file_where.c_str(), functions, longest_function, longest_function_where.c_str());
+  RefreshDocumentedSizes(root, files, longest_file, longest_file_where, functions, longest_function,
+                         longest_function_where);
   EXPECT_GT(functions, 500) << "the scanner should find the functions";
   EXPECT_THAT(violations, ::testing::IsEmpty());
 }

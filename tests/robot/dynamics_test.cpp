@@ -12,7 +12,7 @@
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
 
 #include "robot/kinematics.hpp"
-#include "support/kdl_reference.hpp"
+#include "reference/kdl_reference.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic {

@@ -10,7 +10,7 @@
 #include <kdl/treefksolverpos_recursive.hpp>
 #include <kdl/treejnttojacsolver.hpp>
 
-#include "support/kdl_reference.hpp"
+#include "reference/kdl_reference.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic {

@@ -8,7 +8,7 @@
 #include "solve/sketch_solver.hpp"
 #include "support/examples.hpp"
 #include "support/test_support.hpp"
-#include "support/toppra_reference.hpp"
+#include "reference/toppra_reference.hpp"
 
 namespace sketchmimic {
 namespace {
