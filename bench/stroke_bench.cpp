@@ -119,7 +119,7 @@ Expected<RobotSetup> LoadSetup(const std::string& urdf, bool collisions) {
   if (!shapes.ok()) return shapes.status();
   auto pairs = LoadCollisionPairsFor(*s.model, *shapes, &warnings);
   if (!pairs.ok()) return pairs.status();
-  SceneCollision setup;  // self and the floor, as the editor checks by default
+  CollisionSettings setup;  // self and the floor, as the editor checks by default
   auto world = SceneCollisionWorld(*s.model, *shapes, *pairs, setup);
   if (!world.ok()) return world.status();
   s.world = *world;

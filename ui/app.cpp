@@ -359,21 +359,21 @@ void App::ShowResults(bool had_result, bool new_result) {
 
 void App::SetWeights(double alpha, double beta, double gamma, int control_points) {
   Document& doc = state_.edit();
-  doc.alpha = alpha;
-  doc.beta = beta;
-  doc.gamma = gamma;
-  doc.control_points = control_points;
+  doc.settings.alpha = alpha;
+  doc.settings.beta = beta;
+  doc.settings.gamma = gamma;
+  doc.settings.control_points = control_points;
   state_.CommitEdit();
 }
 
 void App::SetLimits(double limit_scale, bool jerk_limits) {
   Document& doc = state_.edit();
-  doc.limit_scale = limit_scale;
-  doc.jerk_limits = jerk_limits;
+  doc.settings.limit_scale = limit_scale;
+  doc.settings.jerk_limits = jerk_limits;
   state_.CommitEdit();
 }
 
-void App::SetCollision(const SceneCollision& collision) {
+void App::SetCollision(const CollisionSettings& collision) {
   state_.edit().collision = collision;
   state_.CommitEdit();
 }

@@ -96,7 +96,7 @@ class App {
   /// The limit settings of the document (an undoable edit; re-solves).
   void SetLimits(double limit_scale, bool jerk_limits);
   /// Collision settings and obstacles as one undoable edit (for scripts).
-  void SetCollision(const SceneCollision& collision);
+  void SetCollision(const CollisionSettings& collision);
   /// View toggles (scripts): "color" speed|binding, "plot" speed|phase,
   /// "joints" position|acceleration.
   Status SetView(const std::string& what, const std::string& value);
@@ -228,7 +228,7 @@ class App {
   void PlotJoint(const ResultView& view, const RobotModel& model, float width, float height);
   void JointCombo(const RobotModel& model, float width);
   std::string SpeedPointName() const;
-  bool EditAllowedContacts(SceneCollision& c);
+  bool EditAllowedContacts(CollisionSettings& c);
   void PlotClearance(const ResultView& view, float width, float height);
   void PlotPhasePlane(const ResultView& view, const RobotModel& model, float width, float height);
   void PanelExport();

@@ -35,7 +35,7 @@ int Document::DrawnPoints() const {
   return n;
 }
 
-std::vector<MimicTarget> Document::AlignedPoints() const { return AlignStrokes(points, align); }
+std::vector<MimicTarget> Document::AlignedPoints() const { return AlignStrokes(points, settings.align); }
 
 std::vector<MimicTarget> Document::DrawnTargets() const {
   std::vector<MimicTarget> targets;
@@ -51,28 +51,20 @@ std::string Document::AlignmentNote(const RobotModel* model) const {
     const bool named = model && p.point.link >= 0 && p.point.link < static_cast<int>(model->links().size());
     labels.push_back(named ? model->links()[p.point.link].name : "point " + std::to_string(labels.size() + 1));
   }
-  return DescribeAlignment(points, labels, align);
-}
-
-std::shared_ptr<const RobotModel> PlanningModel(const std::shared_ptr<const RobotModel>& robot, const Document& doc) {
-  std::shared_ptr<const RobotModel> model = robot;
-  if (model && !doc.jerk_limits && model->has_jerk_limits()) {
-    model = std::make_shared<const RobotModel>(WithoutJerkLimits(*model));
-  }
-  if (model && doc.limit_scale > 0.0 && doc.limit_scale < 1.0) {
-    model = std::make_shared<const RobotModel>(ScaleLimits(*model, doc.limit_scale));
-  }
-  return model;
+  return DescribeAlignment(points, labels, settings.align);
 }
 
 bool Document::SameTargets(const Document& o) const {
   return robot_path == o.robot_path && limits_path == o.limits_path && points == o.points &&
-         limit_scale == o.limit_scale && jerk_limits == o.jerk_limits && collision == o.collision && align == o.align;
+         settings.limit_scale == o.settings.limit_scale && settings.jerk_limits == o.settings.jerk_limits &&
+         collision == o.collision && settings.align == o.settings.align;
 }
 
 bool Document::SameWeights(const Document& o) const {
-  return alpha == o.alpha && beta == o.beta && gamma == o.gamma && control_points == o.control_points &&
-         tempo == o.tempo && time_aware == o.time_aware;
+  const SolveSettings& a = settings;
+  const SolveSettings& b = o.settings;
+  return a.alpha == b.alpha && a.beta == b.beta && a.gamma == b.gamma && a.control_points == b.control_points &&
+         a.tempo == b.tempo && a.time_aware == b.time_aware;
 }
 
 void UndoStack::Reset(const Document& doc) {

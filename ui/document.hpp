@@ -13,6 +13,7 @@
 #include "robot/robot_model.hpp"
 #include "sketch/align.hpp"
 #include "sketch/target.hpp"
+#include "solve/settings.hpp"
 #include "timing/time_optimizer.hpp"
 
 namespace sketchmimic::ui {
@@ -28,22 +29,11 @@ struct Document {
   std::string limits_path;                ///< Empty: the robot's sidecar.
   std::vector<MimicTarget> points;        ///< Strokes may be empty (picked, not drawn yet).
   int active_point = -1;                  ///< Point the next stroke belongs to.
-  double alpha = 1e-8, beta = 1.0, gamma = 0.01;
-  int control_points = 0;  ///< 0: automatic, from the strokes' turning.
-  double limit_scale = 1.0;  ///< Plan with this fraction of every limit (a safety margin).
-  bool jerk_limits = true;   ///< Hold the robot's jerk limits (where it has any).
-  /// relative: the paper's (the sketch's relative timing, as fast as beta and
-  /// gamma trade it); sketch: the sketch's own pace, slower only where a limit forces it.
-  Tempo tempo = Tempo::kRelative;
-  /// Quality "time-aware path" (decoupled+): stage 1 sees what the timing
-  /// costs (SketchSolver::SolveTimeAware); lower J, a few times the compute.
-  bool time_aware = false;
-  /// Strokes of different lengths on the shared timeline (never silently cut).
-  StrokeAlignment align = StrokeAlignment::kHold;
+  SolveSettings settings;  ///< Weights, control points, limits, tempo, alignment, method.
   DrawingPlane plane = DrawingPlane::kFacingCamera;
   /// Collision checks (self, the floor, the margin, the user's obstacles,
   /// allowed contacts). A new document checks self-collision and the floor.
-  SceneCollision collision{true, true, 0.01, {}, {}};
+  CollisionSettings collision;
 
   /// Points with a usable stroke (at least 2 samples).
   int DrawnPoints() const;
@@ -61,9 +51,6 @@ struct Document {
   bool operator==(const Document& other) const = default;
 };
 
-/// The limits a document plans with: the robot's, without its jerk limits
-/// when they are off, scaled by the limit scale (the robot itself when neither).
-std::shared_ptr<const RobotModel> PlanningModel(const std::shared_ptr<const RobotModel>& robot, const Document& doc);
 
 /// Linear undo history of document snapshots.
 class UndoStack {

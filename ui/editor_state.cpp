@@ -65,8 +65,8 @@ void EditorState::DrawingUpdate(const Sketch& live) {
   request.drawing_id = drawing_id_;
   request.model = robot_.model;  // stage 1 sees only the joint limits, which no setting scales
   request.targets = partial.DrawnTargets();
-  request.options.geometric.alpha = doc_.alpha;
-  request.options.geometric.control_points = doc_.control_points;
+  request.options.geometric.alpha = doc_.settings.alpha;
+  request.options.geometric.control_points = doc_.settings.control_points;
   request.options.geometric.collision = CollisionWorldForDocument();
   request.submitted = SteadySeconds();
   drawing_samples_ = live.size();
@@ -154,7 +154,7 @@ void EditorState::Adopt(const Document& doc, LoadedRobot robot, std::shared_ptr<
     Show(restored);
     solved_.push_back({doc_, restored});
     stored_ = StoredPath{std::make_shared<const JointPath>(restored->result.trajectory.path), targets_revision_,
-                         doc_.alpha, doc_.limit_scale, doc_.control_points, doc_.collision};
+                         doc_.settings.alpha, doc_.settings.limit_scale, doc_.settings.control_points, doc_.collision};
     return;
   }
   if (!ShowSolvedBefore()) RequestSolve();
@@ -178,14 +178,10 @@ void EditorState::RequestSolve(bool preview) {
   SolveRequest request;
   request.revision = revision_;
   request.targets_revision = targets_revision_;
-  request.model = PlanningModel(robot_.model, doc_);
-  request.limit_scale = doc_.limit_scale;
+  request.model = PlanningModel(robot_.model, doc_.settings);
+  request.limit_scale = doc_.settings.limit_scale;
   request.targets = std::move(targets);
-  request.options.geometric.alpha = doc_.alpha;
-  request.options.geometric.control_points = doc_.control_points;
-  request.options.timing.beta = doc_.beta;
-  request.options.timing.gamma = doc_.gamma;
-  request.options.timing.tempo = doc_.tempo;
+  request.options = ApplySettings(doc_.settings, request.options);
   request.options.geometric.collision = CollisionWorldForDocument();
   request.display_points = doc_.AlignedPoints();
   request.active_point = doc_.active_point;
@@ -193,10 +189,10 @@ void EditorState::RequestSolve(bool preview) {
   request.drawing_id = drawing_ ? drawing_id_ : 0;
   request.warm_from_last = warm_from_last_;
   // The time-aware path stage takes the relative tempo's weights; the sketch's pace has none.
-  request.time_aware = doc_.time_aware && doc_.tempo == Tempo::kRelative;
+  request.time_aware = doc_.settings.time_aware && doc_.settings.tempo == Tempo::kRelative;
   if (stored_.path && !request.time_aware && stored_.targets_revision == targets_revision_ &&
-      stored_.alpha == doc_.alpha && stored_.limit_scale == doc_.limit_scale &&
-      stored_.control_points == doc_.control_points && stored_.collision == doc_.collision) {
+      stored_.alpha == doc_.settings.alpha && stored_.limit_scale == doc_.settings.limit_scale &&
+      stored_.control_points == doc_.settings.control_points && stored_.collision == doc_.collision) {
     request.stored_path = stored_.path;
   }
   request.submitted = SteadySeconds();
@@ -206,7 +202,7 @@ void EditorState::RequestSolve(bool preview) {
 }
 
 std::shared_ptr<const CollisionWorld> EditorState::CollisionWorldForDocument() {
-  const SceneCollision& c = doc_.collision;
+  const CollisionSettings& c = doc_.collision;
   if (!robot_.model || !robot_.collision || !robot_.collision->error.empty() ||
       (!c.self && !c.floor && c.obstacles.empty())) {
     return nullptr;

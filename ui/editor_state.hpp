@@ -130,7 +130,7 @@ class EditorState {
   std::shared_ptr<const CollisionWorld> CollisionWorldForDocument();
   std::shared_ptr<const CollisionWorld> world_;
   const RobotModel* world_model_ = nullptr;
-  SceneCollision world_key_;
+  CollisionSettings world_key_;
   std::string world_error_;
   uint64_t revision_ = 1;          ///< Bumped on every edit that changes the solve.
   uint64_t targets_revision_ = 1;  ///< Bumped when robot, points or strokes change.
@@ -156,7 +156,7 @@ class EditorState {
     uint64_t targets_revision = 0;
     double alpha = 0.0, limit_scale = 1.0;
     int control_points = 0;
-    SceneCollision collision;
+    CollisionSettings collision;
   };
   StoredPath stored_;
   bool drawing_ = false;        ///< A stroke is being drawn (its release solves grown).

@@ -192,10 +192,10 @@ void App::PanelPoints() {
   }
   // Strokes of different lengths share one timeline as chosen, never cut silently.
   if (doc.DrawnPoints() >= 2) {
-    int align = static_cast<int>(doc.align);
+    int align = static_cast<int>(doc.settings.align);
     const char* aligns[] = {"own timing, hold ends", "stretch to the longest", "trim to the overlap"};
     if (ImGui::Combo(FitCombo("strokes' timing", aligns[align], hidden), &align, aligns, 3)) {
-      doc.align = static_cast<StrokeAlignment>(align);
+      doc.settings.align = static_cast<StrokeAlignment>(align);
       edited = true;
     }
     RememberWidget("strokes' timing");
@@ -253,15 +253,15 @@ void App::PanelSolver() {
     moved |= e.moved;
     changed |= e.committed;
   };
-  slider("alpha (smooth)", doc.alpha, 1e-12f, 1e-3f, "%.1e");
-  slider("beta (timing)", doc.beta, 0.0f, 1000.0f, "%.3g");
-  slider("gamma (time)", doc.gamma, 0.0f, 10.0f, "%.3g");
+  slider("alpha (smooth)", doc.settings.alpha, 1e-12f, 1e-3f, "%.1e");
+  slider("beta (timing)", doc.settings.beta, 0.0f, 1000.0f, "%.3g");
+  slider("gamma (time)", doc.settings.gamma, 0.0f, 10.0f, "%.3g");
   changed |= SolverModeControls(doc);
   // As many control points as the stroke's turning needs, unless set.
-  bool automatic = doc.control_points == 0;
+  bool automatic = doc.settings.control_points == 0;
   const ResultView* shown = state_.view();
   if (ImGui::Checkbox("automatic control points", &automatic)) {
-    doc.control_points = automatic ? 0 : std::max(4, shown ? shown->result.metrics.control_points : 16);
+    doc.settings.control_points = automatic ? 0 : std::max(4, shown ? shown->result.metrics.control_points : 16);
     changed = true;
   }
   if (automatic) {
@@ -270,20 +270,20 @@ void App::PanelSolver() {
       ImGui::TextDisabled("(%d)", shown->result.metrics.control_points);
     }
   } else {
-    ImGui::SliderInt("control points", &doc.control_points, 4, 128);
+    ImGui::SliderInt("control points", &doc.settings.control_points, 4, 128);
     changed |= ImGui::IsItemDeactivatedAfterEdit();
   }
   // A safety margin: plan with this share of every velocity, acceleration,
   // jerk and torque limit (the metrics stay ratios to the full limits).
-  changed |= EditSlider("limit scale", doc.limit_scale, 0.1f, 1.0f, "%.2f").committed;
-  doc.limit_scale = std::clamp(doc.limit_scale, 0.1, 1.0);
+  changed |= EditSlider("limit scale", doc.settings.limit_scale, 0.1f, 1.0f, "%.2f").committed;
+  doc.settings.limit_scale = std::clamp(doc.settings.limit_scale, 0.1, 1.0);
   if (state_.model() && state_.model()->has_jerk_limits()) {
-    changed |= ImGui::Checkbox("jerk limits", &doc.jerk_limits);
+    changed |= ImGui::Checkbox("jerk limits", &doc.settings.jerk_limits);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("hold the robot's jerk limits: a smooth acceleration, zero at both ends");
   } else {
     ImGui::TextDisabled("this robot's limits give no jerk limits");
   }
-  if (doc.beta == 0.0 && doc.gamma == 0.0) doc.gamma = 0.01;
+  if (doc.settings.beta == 0.0 && doc.settings.gamma == 0.0) doc.settings.gamma = 0.01;
   if (changed) {
     state_.CommitEdit();
   } else if (moved) {
@@ -322,11 +322,11 @@ void App::SolverProgress() {
 bool App::SolverModeControls(Document& doc) {
   bool changed = false;
   // Keep my tempo: the sketch's own pace instead of its relative timing.
-  int tempo = doc.tempo == Tempo::kSketch ? 1 : 0;
+  int tempo = doc.settings.tempo == Tempo::kSketch ? 1 : 0;
   const char* tempos[] = {"relative", "sketch's pace"};
   std::string hidden;
   if (ImGui::Combo(FitCombo("tempo", tempos[tempo], hidden), &tempo, tempos, 2)) {
-    doc.tempo = tempo == 1 ? Tempo::kSketch : Tempo::kRelative;
+    doc.settings.tempo = tempo == 1 ? Tempo::kSketch : Tempo::kRelative;
     changed = true;
   }
   RememberWidget("tempo");
@@ -334,13 +334,13 @@ bool App::SolverModeControls(Document& doc) {
     ImGui::SetTooltip("relative (the paper's): the sketch's timing relative to its length, as fast as beta and gamma\n"
                       "trade it\nsketch's pace: as drawn, slower only where a limit forces it (beta, gamma do not apply)");
   }
-  if (doc.tempo == Tempo::kSketch) ImGui::TextDisabled("slower than drawn only where a limit forces it");
+  if (doc.settings.tempo == Tempo::kSketch) ImGui::TextDisabled("slower than drawn only where a limit forces it");
   // Quality: the paper's decoupled method, or a path stage that sees what the timing costs.
-  int quality = doc.time_aware ? 1 : 0;
+  int quality = doc.settings.time_aware ? 1 : 0;
   const char* qualities[] = {"fast", "time-aware"};
-  ImGui::BeginDisabled(doc.tempo == Tempo::kSketch);
+  ImGui::BeginDisabled(doc.settings.tempo == Tempo::kSketch);
   if (ImGui::Combo(FitCombo("quality", qualities[quality], hidden), &quality, qualities, 2)) {
-    doc.time_aware = quality == 1;
+    doc.settings.time_aware = quality == 1;
     changed = true;
   }
   ImGui::EndDisabled();

@@ -83,7 +83,7 @@ bool App::EditObstacle(Obstacle& o, int index) {
 // Contacts the scene allows (a pen on its board, two hands on one club):
 // listed with remove, and a new one from two names (links with collision
 // geometry, the floor, the obstacles).
-bool App::EditAllowedContacts(SceneCollision& c) {
+bool App::EditAllowedContacts(CollisionSettings& c) {
   const RobotCollision* robot = state_.robot_collision();
   const RobotModel* model = state_.model();
   char header[64];
@@ -134,7 +134,7 @@ bool App::EditAllowedContacts(SceneCollision& c) {
 void App::PanelCollision() {
   if (!PanelHeader("Collisions", true)) return;
   Document& doc = state_.edit();
-  SceneCollision& c = doc.collision;
+  CollisionSettings& c = doc.collision;
   bool changed = ImGui::Checkbox("self-collision", &c.self);
   ImGui::SameLine();
   changed |= ImGui::Checkbox("floor", &c.floor);

@@ -28,11 +28,11 @@ std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, const st
   SolveResult r;
   r.trajectory = Trajectory{path, SceneScaling(*scene.result)};
   // Checked against the limits the scene planned with; ratios to the full limits.
-  const auto planning = PlanningModel(robot, doc);
+  const auto planning = PlanningModel(robot, doc.settings);
   // J with the scene's weights, as a solve reports it (restored results said J 0).
   r.metrics = WithObjective(
-      OfFullLimits(ComputeMetrics(*planning, targets, *param, r.trajectory, true, 1e-3), doc.limit_scale), doc.beta,
-      doc.gamma);
+      OfFullLimits(ComputeMetrics(*planning, targets, *param, r.trajectory, true, 1e-3), doc.settings.limit_scale),
+      doc.settings.beta, doc.settings.gamma);
   return BuildResultView(model, doc.points, doc.active_point, std::move(r), 0);
 }
 

@@ -12,17 +12,9 @@ Document DocumentFromScene(const SceneFile& scene) {
   doc.limits_path = scene.limits_resolved;
   doc.points = scene.points;
   doc.active_point = doc.points.empty() ? -1 : 0;
-  doc.alpha = scene.alpha;
-  doc.beta = scene.beta;
-  doc.gamma = scene.gamma;
-  doc.control_points = scene.control_points;
-  doc.limit_scale = scene.limit_scale;
-  doc.jerk_limits = scene.jerk_limits;
-  doc.tempo = scene.tempo;
-  doc.time_aware = scene.time_aware;
-  doc.align = scene.align;
+  doc.settings = scene.settings;
   // A scene from before collisions were checked keeps its meaning: none.
-  doc.collision = scene.collision ? *scene.collision : SceneCollision{false, false, 0.01, {}, {}};
+  doc.collision = scene.collision ? *scene.collision : CollisionSettings{false, false, 0.01, {}, {}};
   if (scene.drawing_plane) doc.plane = DrawingPlaneFromKey(*scene.drawing_plane);
   return doc;
 }
@@ -41,15 +33,7 @@ SceneFile SceneFromDocument(const Document& doc, std::shared_ptr<const RobotMode
   scene.limits = relative(doc.limits_path);
   scene.model = std::move(model);
   scene.points = doc.points;
-  scene.alpha = doc.alpha;
-  scene.beta = doc.beta;
-  scene.gamma = doc.gamma;
-  scene.control_points = doc.control_points;
-  scene.limit_scale = doc.limit_scale;
-  scene.jerk_limits = doc.jerk_limits;
-  scene.tempo = doc.tempo;
-  scene.time_aware = doc.time_aware;
-  scene.align = doc.align;
+  scene.settings = doc.settings;
   scene.collision = doc.collision;
   scene.drawing_plane = DrawingPlaneKey(doc.plane);
   return scene;

@@ -318,19 +318,19 @@ bool ScriptPlayer::CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istri
   if (!(in >> name >> value)) return Fail(c, "expect needs NAME VALUE"), true;
   const Document& d = app.document();
   double actual = 0;
-  if (name == "alpha") actual = d.alpha;
-  else if (name == "beta") actual = d.beta;
-  else if (name == "gamma") actual = d.gamma;
-  else if (name == "control_points") actual = d.control_points;
+  if (name == "alpha") actual = d.settings.alpha;
+  else if (name == "beta") actual = d.settings.beta;
+  else if (name == "gamma") actual = d.settings.gamma;
+  else if (name == "control_points") actual = d.settings.control_points;
   else if (name == "playing") actual = app.playing() ? 1 : 0;
-  else if (name == "limit_scale") actual = d.limit_scale;
+  else if (name == "limit_scale") actual = d.settings.limit_scale;
   else if (name == "weight") {
     if (d.active_point < 0) return Fail(c, "expect weight: no point is active"), true;
     actual = d.points[d.active_point].weight;
   }
   else if (name == "shortcuts") actual = app.shortcuts_shown() ? 1 : 0;
   else if (name == "timings") actual = app.timings_shown() ? 1 : 0;
-  else if (name == "jerk_limits") actual = d.jerk_limits ? 1 : 0;
+  else if (name == "jerk_limits") actual = d.settings.jerk_limits ? 1 : 0;
   else if (name == "self_collision") actual = d.collision.self ? 1 : 0;
   else if (name == "floor") actual = d.collision.floor ? 1 : 0;
   else if (name == "collision_margin") actual = d.collision.margin;
@@ -432,14 +432,14 @@ bool ScriptPlayer::CmdSet(App& app, ImGuiIO& io, const Command& c, std::istrings
   double value;
   if (!(in >> name >> value)) return Fail(c, "set needs NAME VALUE"), true;
   const Document& d = app.document();
-  double alpha = d.alpha, beta = d.beta, gamma = d.gamma;
-  int cps = d.control_points;
+  double alpha = d.settings.alpha, beta = d.settings.beta, gamma = d.settings.gamma;
+  int cps = d.settings.control_points;
   if (name == "alpha") alpha = value;
   else if (name == "beta") beta = value;
   else if (name == "gamma") gamma = value;
   else if (name == "control_points") cps = static_cast<int>(value);
   else if (name == "self_collision" || name == "floor" || name == "collision_margin") {
-    SceneCollision collision = d.collision;
+    CollisionSettings collision = d.collision;
     if (name == "self_collision") collision.self = value != 0.0;
     if (name == "floor") collision.floor = value != 0.0;
     if (name == "collision_margin") collision.margin = value;
@@ -449,7 +449,8 @@ bool ScriptPlayer::CmdSet(App& app, ImGuiIO& io, const Command& c, std::istrings
   else if (SetTimeline(app, name, value)) return true;
   else if (name != "limit_scale" && name != "jerk_limits") return Fail(c, "unknown setting '" + name + "'"), true;
   if (name == "limit_scale" || name == "jerk_limits") {
-    app.SetLimits(name == "limit_scale" ? value : d.limit_scale, name == "jerk_limits" ? value != 0.0 : d.jerk_limits);
+    app.SetLimits(name == "limit_scale" ? value : d.settings.limit_scale,
+                  name == "jerk_limits" ? value != 0.0 : d.settings.jerk_limits);
     return true;
   }
   app.SetWeights(alpha, beta, gamma, cps);
@@ -475,7 +476,7 @@ bool ScriptPlayer::CmdObstacle(App& app, ImGuiIO& io, const Command& c, std::ist
   } else {
     return Fail(c, "obstacle takes box or sphere, got '" + kind + "'"), true;
   }
-  SceneCollision collision = app.document().collision;
+  CollisionSettings collision = app.document().collision;
   collision.obstacles.push_back(o);
   app.SetCollision(collision);
   return true;

@@ -195,9 +195,9 @@ bool ScriptPlayer::SetTimeline(App& app, const std::string& name, double value) 
   }
   if (name != "tempo" && name != "align" && name != "quality") return false;
   Document& doc = app.state().edit();
-  if (name == "quality") doc.time_aware = value != 0.0;
-  if (name == "tempo") doc.tempo = value != 0.0 ? Tempo::kSketch : Tempo::kRelative;
-  if (name == "align") doc.align = static_cast<StrokeAlignment>(std::clamp(static_cast<int>(value), 0, 2));
+  if (name == "quality") doc.settings.time_aware = value != 0.0;
+  if (name == "tempo") doc.settings.tempo = value != 0.0 ? Tempo::kSketch : Tempo::kRelative;
+  if (name == "align") doc.settings.align = static_cast<StrokeAlignment>(std::clamp(static_cast<int>(value), 0, 2));
   app.state().CommitEdit();
   return true;
 }
@@ -208,8 +208,9 @@ bool ScriptPlayer::CmdExpectTimeline(App& app, ImGuiIO& io, const Command& c, st
     return Fail(c, "expect_timeline needs TEMPO ALIGN longest|shortest"), true;
   }
   const Document& d = app.document();
-  if (tempo != TempoName(d.tempo) || align != StrokeAlignmentKey(d.align)) {
-    return Fail(c, std::string("the timeline is tempo ") + TempoName(d.tempo) + ", align " + StrokeAlignmentKey(d.align)),
+  if (tempo != TempoName(d.settings.tempo) || align != StrokeAlignmentKey(d.settings.align)) {
+    return Fail(c, std::string("the timeline is tempo ") + TempoName(d.settings.tempo) + ", align " +
+                       StrokeAlignmentKey(d.settings.align)),
            true;
   }
   double longest = 0.0, shortest = 1e300;

@@ -178,12 +178,8 @@ Expected<SolveResult> Paper::DecoupledOn(std::shared_ptr<const RobotModel> model
                                          std::shared_ptr<const CollisionWorld> collision) {
   auto solver = SketchSolver::Create(std::move(model), ex.targets);
   if (!solver.ok()) return solver.status();
-  SolveOptions o;
+  SolveOptions o = ApplySettings(SolveSettings{alpha, beta, gamma, cps});
   o.geometric.collision = std::move(collision);
-  o.geometric.alpha = alpha;
-  o.geometric.control_points = cps;
-  o.timing.beta = beta;
-  o.timing.gamma = gamma;
   return (*solver)->Solve(o);
 }
 
@@ -191,11 +187,7 @@ Expected<SolveResult> Paper::Decoupled(const Example& ex, double alpha, double b
                                        int segments) {
   auto solver = SketchSolver::Create(ex.model, ex.targets);
   if (!solver.ok()) return solver.status();
-  SolveOptions o;
-  o.geometric.alpha = alpha;
-  o.geometric.control_points = cps;
-  o.timing.beta = beta;
-  o.timing.gamma = gamma;
+  SolveOptions o = ApplySettings(SolveSettings{alpha, beta, gamma, cps});
   o.timing.segments = segments;
   return (*solver)->Solve(o);
 }
@@ -248,8 +240,8 @@ Obstacle BoxObstacle(const std::string& name, const Eigen::Vector3d& size, const
 }
 
 // What each example scene keeps clear of (issue 12), and how it reads in the table.
-std::pair<SceneCollision, std::string> ExampleCollision(const std::string& name) {
-  SceneCollision c;  // self-collision, the floor, 10 mm
+std::pair<CollisionSettings, std::string> ExampleCollision(const std::string& name) {
+  CollisionSettings c;  // self-collision, the floor, 10 mm
   std::string setup = "self, floor";
   if (name == "planar4_hammer") {
     // The hammer strikes below the arm's base (the tip at z = -0.35 m in the
@@ -362,10 +354,7 @@ Status Paper::WriteScene(const std::string& name, const Example& ex, const Solve
   const fs::path base = fs::absolute(path.parent_path(), ec);
   scene.robot = fs::relative(fs::absolute(Root(ex.robot_rel), ec), base, ec).string();
   scene.points = ex.targets;
-  scene.alpha = alpha;
-  scene.beta = beta;
-  scene.gamma = gamma;
-  scene.control_points = cps;
+  scene.settings = SolveSettings{alpha, beta, gamma, cps};
   scene.joints.assign(ex.model->nq(), 0.0);
   scene.collision = setup;
   scene.result = MakeSceneResult(ex.model->DofNames(), clear->trajectory);

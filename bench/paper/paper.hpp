@@ -17,6 +17,7 @@
 #include "robot/kinematics.hpp"
 #include "sketch/parameterization.hpp"
 #include "sketch/target.hpp"
+#include "solve/settings.hpp"
 #include "solve/sketch_solver.hpp"
 #include "timing/sampling.hpp"
 

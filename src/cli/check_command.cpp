@@ -79,7 +79,9 @@ int RunCheck(const CheckArgs& a) {
   }
   auto loaded = LoadRobotFor(a.robot, a.limits);
   if (!loaded.ok()) return ReportError(loaded.status());
-  auto model = PlanningModel(*loaded, a.no_jerk, 1.0);
+  SolveSettings planning;
+  planning.jerk_limits = !a.no_jerk;
+  auto model = CheckedPlanningModel(*loaded, planning);
   if (!model.ok()) return ReportError(model.status());
   const RobotModel& m = **model;
   if (const Status s = CheckPlannable(m); !s.ok()) return ReportError(s);

@@ -140,14 +140,12 @@ ProgressCallback TerminalProgress(bool enabled) {
   };
 }
 
-Expected<std::shared_ptr<const RobotModel>> PlanningModel(std::shared_ptr<const RobotModel> model, bool no_jerk,
-                                                          double limit_scale) {
-  if (!(limit_scale > 0.0 && limit_scale <= 1.0)) {
-    return InvalidInput("--limit-scale must be in (0, 1], got " + FormatNumber(limit_scale));
+Expected<std::shared_ptr<const RobotModel>> CheckedPlanningModel(std::shared_ptr<const RobotModel> model,
+                                                                 const SolveSettings& settings) {
+  if (!(settings.limit_scale > 0.0 && settings.limit_scale <= 1.0)) {
+    return InvalidInput("--limit-scale must be in (0, 1], got " + FormatNumber(settings.limit_scale));
   }
-  if (no_jerk && model->has_jerk_limits()) model = std::make_shared<const RobotModel>(WithoutJerkLimits(*model));
-  if (limit_scale < 1.0) model = std::make_shared<const RobotModel>(ScaleLimits(*model, limit_scale));
-  return model;
+  return PlanningModel(std::move(model), settings);
 }
 
 void EndProgress(bool enabled) {

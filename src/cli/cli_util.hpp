@@ -12,6 +12,7 @@
 #include "core/status.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/robot_model.hpp"
+#include "solve/settings.hpp"
 #include "solve/export.hpp"
 #include "solve/metrics.hpp"
 
@@ -50,11 +51,11 @@ void AddCollisionOptions(CLI::App* command, CollisionArgs& args);
 Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotModel& model, const CollisionArgs& args,
                                                                   std::vector<std::string>* warnings);
 
-/// The model a solve plans with: without jerk limits for --no-jerk (or a
-/// method that cannot hold them), and every velocity, acceleration, jerk and
-/// torque limit times --limit-scale (0 < F <= 1, a safety margin).
-Expected<std::shared_ptr<const RobotModel>> PlanningModel(std::shared_ptr<const RobotModel> model, bool no_jerk,
-                                                          double limit_scale);
+/// The model a command plans with (solve/settings.hpp's PlanningModel: without
+/// jerk limits for --no-jerk or a method that cannot hold them, every limit
+/// times --limit-scale), refusing a --limit-scale outside (0, 1].
+Expected<std::shared_ptr<const RobotModel>> CheckedPlanningModel(std::shared_ptr<const RobotModel> model,
+                                                                 const SolveSettings& settings);
 
 /// Parses "LINK" or "LINK@x,y,z" into a point of the robot.
 Expected<RobotPoint> ParsePoint(const RobotModel& model, const std::string& text);

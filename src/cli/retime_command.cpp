@@ -70,7 +70,10 @@ int RunRetime(const RetimeArgs& a) {
   if (const Status s = CheckOutputs({{"--out", a.out}, {"--report", a.report}}, inputs); !s.ok()) return ReportError(s);
   auto loaded = LoadRobotFor(a.robot, a.limits);
   if (!loaded.ok()) return ReportError(loaded.status());
-  auto model = PlanningModel(*loaded, a.no_jerk, a.limit_scale);
+  SolveSettings planning;  // retime's own weights (time-optimal by default) stay in RetimeArgs
+  planning.jerk_limits = !a.no_jerk;
+  planning.limit_scale = a.limit_scale;
+  auto model = CheckedPlanningModel(*loaded, planning);
   if (!model.ok()) return ReportError(model.status());
   auto hold = ParseHold(**model, a.hold);
   if (!hold.ok()) return ReportError(hold.status());

@@ -12,6 +12,7 @@
 #include "io/sketch_io.hpp"
 #include "io/trajectory_io.hpp"
 #include "sketch/align.hpp"
+#include "solve/settings.hpp"
 #include "solve/sketch_solver.hpp"
 
 namespace sketchmimic::cli {
@@ -23,9 +24,10 @@ struct SolveArgs {
               align = "hold";
   std::vector<std::string> points, sketches;
   std::vector<double> weights;
-  double alpha = 1e-8, beta = 1.0, gamma = 0.01, rate = 250.0;
-  int control_points = 0, segments = 0, max_iterations = 200, outer_steps = TimeAwareOptions().max_outer_iterations;
-  double max_seconds = 600.0, max_duration = 3600.0, limit_scale = 1.0;
+  SolveSettings settings;  ///< --alpha, --beta, --gamma, --control-points, --limit-scale (tempo, align, method: below)
+  double rate = 250.0;
+  int segments = 0, max_iterations = 200, outer_steps = TimeAwareOptions().max_outer_iterations;
+  double max_seconds = 600.0, max_duration = 3600.0;
   bool no_torque = false, no_jerk = false, allow_infeasible = false, quiet = false;
   CollisionArgs collision;
 
@@ -55,7 +57,7 @@ int WriteOutputs(const SolveArgs& a, const RobotModel& model, const SolveMetrics
                  const Expected<SampledTrajectory>& samples) {
   if (const int code = WriteExport(samples, a.out, a.format); code != kExitOk) return code;
   if (!a.report.empty()) {
-    const Status s = WriteReportJson(a.report, OfFullLimits(metrics, a.limit_scale));
+    const Status s = WriteReportJson(a.report, OfFullLimits(metrics, a.settings.limit_scale));
     if (!s.ok()) return ReportError(s);
   }
   if (!a.path_out.empty() && path) {
@@ -73,8 +75,8 @@ int RunPollard(const SolveArgs& a, std::shared_ptr<const RobotModel> model, cons
   }
   auto result = SolvePollard(model, targets, {}, !a.no_torque);
   if (!result.ok()) return ReportError(result.status());
-  const SolveMetrics m = WithObjective(result->metrics, a.beta, a.gamma);
-  if (!a.quiet) PrintBaselineSummary(*model, "pollard", OfFullLimits(m, a.limit_scale), 0, 0, "tracked");
+  const SolveMetrics m = WithObjective(result->metrics, a.settings.beta, a.settings.gamma);
+  if (!a.quiet) PrintBaselineSummary(*model, "pollard", OfFullLimits(m, a.settings.limit_scale), 0, 0, "tracked");
   ExportOptions e = a.Export();
   e.origin = "sketchmimic Pollard-style tracking (sketch timing kept)";
   return WriteOutputs(a, *model, m, nullptr, ExportSamples(*model, result->trajectory, result->rate_hz, m, e));
@@ -82,9 +84,9 @@ int RunPollard(const SolveArgs& a, std::shared_ptr<const RobotModel> model, cons
 
 int RunBaseline(const SolveArgs& a, std::shared_ptr<const RobotModel> model, const std::vector<MimicTarget>& targets) {
   BaselineOptions o;
-  o.beta = a.beta;
-  o.gamma = a.gamma;
-  o.control_points = a.control_points;
+  o.beta = a.settings.beta;
+  o.gamma = a.settings.gamma;
+  o.control_points = a.settings.control_points;
   if (a.segments > 0) o.segments = a.segments;
   o.max_iterations = a.max_iterations;
   o.max_seconds = a.max_seconds;
@@ -94,9 +96,9 @@ int RunBaseline(const SolveArgs& a, std::shared_ptr<const RobotModel> model, con
   EndProgress(!a.quiet);
   if (!result.ok()) return ReportError(result.status());
   result->metrics.total_ms = result->compute_ms;
-  result->metrics = WithObjective(result->metrics, a.beta, a.gamma);
+  result->metrics = WithObjective(result->metrics, a.settings.beta, a.settings.gamma);
   if (!a.quiet) {
-    PrintBaselineSummary(*model, a.method, OfFullLimits(result->metrics, a.limit_scale), result->iterations,
+    PrintBaselineSummary(*model, a.method, OfFullLimits(result->metrics, a.settings.limit_scale), result->iterations,
                          result->evaluations,
                          NlpStatusName(result->status));
     if (a.method == "coupled") {
@@ -157,7 +159,12 @@ int RunSolve(const SolveArgs& a) {
   if (baseline && (*loaded)->has_jerk_limits() && !a.no_jerk && !a.quiet) {
     std::fprintf(stderr, "sketchmimic: note: --method %s ignores the robot's jerk limits\n", a.method.c_str());
   }
-  auto model = PlanningModel(*loaded, a.no_jerk || baseline, a.limit_scale);
+  SolveSettings settings = a.settings;
+  settings.jerk_limits = !(a.no_jerk || baseline);
+  settings.tempo = a.tempo == "sketch" ? Tempo::kSketch : Tempo::kRelative;
+  settings.align = StrokeAlignmentFromKey(a.align).value_or(StrokeAlignment::kHold);
+  settings.time_aware = time_aware;
+  auto model = CheckedPlanningModel(*loaded, settings);
   if (!model.ok()) return ReportError(model.status());
   auto targets = ReadTargets(a, **model);
   if (!targets.ok()) return ReportError(targets.status());
@@ -175,16 +182,11 @@ int RunSolve(const SolveArgs& a) {
   if (!world.ok()) return ReportError(world.status());
   auto solver = SketchSolver::Create(*model, std::move(targets).value());
   if (!solver.ok()) return ReportError(solver.status());
-  SolveOptions options;
-  options.geometric.alpha = a.alpha;
-  options.geometric.control_points = a.control_points;
+  SolveOptions options = ApplySettings(settings);
   options.geometric.collision = *world;
-  options.timing.beta = a.beta;
-  options.timing.gamma = a.gamma;
   options.timing.segments = a.segments;
   options.timing.torque_limits = !a.no_torque;
   options.timing.max_duration = a.max_duration;
-  options.timing.tempo = a.tempo == "sketch" ? Tempo::kSketch : Tempo::kRelative;
   if (a.outer_steps < 0) return ReportError(InvalidInput("--outer-steps must be >= 0"));
   TimeAwareOptions time_aware_options;
   time_aware_options.max_outer_iterations = a.outer_steps;
@@ -192,7 +194,7 @@ int RunSolve(const SolveArgs& a) {
                            : (*solver)->Solve(options, TerminalProgress(!a.quiet));
   EndProgress(!a.quiet);
   if (!result.ok()) return ReportError(result.status());
-  if (!a.quiet) PrintSummary(**model, OfFullLimits(result->metrics, a.limit_scale));
+  if (!a.quiet) PrintSummary(**model, OfFullLimits(result->metrics, a.settings.limit_scale));
   PrintWarnings(collision_warnings);
   PrintWarnings(result->metrics.warnings);
   return WriteOutputs(a, **model, result->metrics, &result->trajectory.path,
@@ -209,10 +211,10 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
   s->add_option("--point", solve.points, "Robot point LINK[@x,y,z] (repeat with --sketch for several)")->required();
   s->add_option("--sketch", solve.sketches, "Sketch CSV (t,x,y,z), one per --point")->required();
   s->add_option("--weight", solve.weights, "Weight of each (point, sketch) pair");
-  s->add_option("--alpha", solve.alpha, "Smoothing weight")->capture_default_str();
-  s->add_option("--beta", solve.beta, "Timing weight")->capture_default_str();
-  s->add_option("--gamma", solve.gamma, "Total-time weight")->capture_default_str();
-  s->add_option("--control-points", solve.control_points,
+  s->add_option("--alpha", solve.settings.alpha, "Smoothing weight")->capture_default_str();
+  s->add_option("--beta", solve.settings.beta, "Timing weight")->capture_default_str();
+  s->add_option("--gamma", solve.settings.gamma, "Total-time weight")->capture_default_str();
+  s->add_option("--control-points", solve.settings.control_points,
                 "B-spline control points (0, the default: from the stroke's turning, 16 to 64)")
       ->capture_default_str();
   s->add_option("--tempo", solve.tempo,
@@ -242,7 +244,7 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
   s->add_option("--max-seconds", solve.max_seconds, "Time budget (coupled, iterative)")->capture_default_str();
   s->add_option("--max-duration", solve.max_duration, "Refuse limits so tight that the motion would take longer (s)")
       ->capture_default_str();
-  s->add_option("--limit-scale", solve.limit_scale,
+  s->add_option("--limit-scale", solve.settings.limit_scale,
                  "Plan with this fraction (0..1] of every velocity, acceleration, jerk and torque limit")
       ->capture_default_str();
   AddCollisionOptions(s, solve.collision);

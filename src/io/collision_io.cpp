@@ -75,7 +75,7 @@ Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotMo
 Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotModel& model,
                                                                     const std::vector<LinkShapes>& shapes,
                                                                     const CollisionPairs& pairs,
-                                                                    const SceneCollision& c) {
+                                                                    const CollisionSettings& c) {
   if (!c.self && !c.floor && c.obstacles.empty()) return std::shared_ptr<const CollisionWorld>();
   ObstacleSet obstacles;
   CollisionOptions options;

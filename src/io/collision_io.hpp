@@ -39,6 +39,6 @@ Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotMo
 Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotModel& model,
                                                                     const std::vector<LinkShapes>& shapes,
                                                                     const CollisionPairs& pairs,
-                                                                    const SceneCollision& c);
+                                                                    const CollisionSettings& c);
 
 }  // namespace sketchmimic

@@ -68,7 +68,7 @@ Status LoadSceneRobot(const std::string& source, const std::vector<std::string>&
   // Allowed contacts name links or the scene's obstacles (or its floor), as
   // the CLI's --allow-contact must; obstacles never take a link's name.
   if (!scene.collision) return Status::Ok();
-  const SceneCollision& c = *scene.collision;
+  const CollisionSettings& c = *scene.collision;
   for (const Obstacle& o : c.obstacles) {
     if (scene.model->FindLink(o.name)) {
       return InvalidInput(source + ": collision.obstacles: obstacle '" + Ellipsize(o.name) +
@@ -134,8 +134,9 @@ Status ParsePoint(const json& p, const std::string& source, const std::string& f
 
 Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
   if (!s.is_object()) return Field(source, "solver", "expected an object");
-  for (auto [key, target] : {std::pair<const char*, double*>{"alpha", &scene.alpha}, {"beta", &scene.beta},
-                             {"gamma", &scene.gamma}}) {
+  SolveSettings& settings = scene.settings;
+  for (auto [key, target] : {std::pair<const char*, double*>{"alpha", &settings.alpha}, {"beta", &settings.beta},
+                             {"gamma", &settings.gamma}}) {
     if (!s.contains(key)) continue;
     auto v = Number(s[key], source, std::string("solver.") + key, 1e12);
     if (!v.ok()) return v.status();
@@ -148,22 +149,22 @@ Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
       return Field(source, "solver.control_points",
                    "expected 0 (automatic) or an integer in [4, 1000], got " + ShownJson(s["control_points"]));
     }
-    scene.control_points = static_cast<int>(*k);
+    settings.control_points = static_cast<int>(*k);
   }
   if (s.contains("limit_scale")) {
     auto v = Number(s["limit_scale"], source, "solver.limit_scale");
     if (!v.ok()) return v.status();
     if (!(*v > 0.0 && *v <= 1.0)) return Field(source, "solver.limit_scale", "must be in (0, 1]");
-    scene.limit_scale = *v;
+    settings.limit_scale = *v;
   }
   if (s.contains("jerk_limits")) {
     if (!s["jerk_limits"].is_boolean()) return Field(source, "solver.jerk_limits", "expected true or false");
-    scene.jerk_limits = s["jerk_limits"].get<bool>();
+    settings.jerk_limits = s["jerk_limits"].get<bool>();
   }
   if (s.contains("tempo")) {
     const json& t = s["tempo"];
     if (t == "relative" || t == "sketch") {
-      scene.tempo = t == "sketch" ? Tempo::kSketch : Tempo::kRelative;
+      settings.tempo = t == "sketch" ? Tempo::kSketch : Tempo::kRelative;
     } else {
       return Field(source, "solver.tempo", "expected \"relative\" or \"sketch\"");
     }
@@ -171,19 +172,23 @@ Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
   if (s.contains("method")) {
     const json& m = s["method"];
     if (m != "decoupled" && m != "decoupled+") return Field(source, "solver.method", "expected \"decoupled\" or \"decoupled+\"");
-    scene.time_aware = m == "decoupled+";
+    settings.time_aware = m == "decoupled+";
   }
   if (s.contains("align")) {
     const auto a = s["align"].is_string() ? StrokeAlignmentFromKey(s["align"].get<std::string>()) : std::nullopt;
     if (!a) return Field(source, "solver.align", "expected \"hold\", \"stretch\" or \"trim\"");
-    scene.align = *a;
+    settings.align = *a;
+  }
+  // What the fields allow one by one may still be refused together (beta and gamma both 0).
+  if (const Status valid = ValidateSettings(scene.settings); !valid.ok()) {
+    return Field(source, "solver", valid.message());
   }
   return Status::Ok();
 }
 
-Expected<SceneCollision> ParseCollision(const json& c, const std::string& source, const std::string& base_dir) {
+Expected<CollisionSettings> ParseCollision(const json& c, const std::string& source, const std::string& base_dir) {
   if (!c.is_object()) return Field(source, "collision", "expected an object");
-  SceneCollision out;
+  CollisionSettings out;
   for (auto it = c.begin(); it != c.end(); ++it) {
     const std::string& key = it.key();
     if (key != "self" && key != "floor" && key != "margin" && key != "obstacles" && key != "allow") {
@@ -383,11 +388,12 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
     points.push_back(jp);
   }
   doc["points"] = points;
-  doc["solver"] = {{"alpha", scene.alpha}, {"beta", scene.beta}, {"gamma", scene.gamma},
-                   {"control_points", scene.control_points}, {"limit_scale", scene.limit_scale},
-                   {"jerk_limits", scene.jerk_limits}, {"tempo", TempoName(scene.tempo)},
-                   {"align", StrokeAlignmentKey(scene.align)},
-                   {"method", scene.time_aware ? "decoupled+" : "decoupled"}};
+  const SolveSettings& settings = scene.settings;
+  doc["solver"] = {{"alpha", settings.alpha}, {"beta", settings.beta}, {"gamma", settings.gamma},
+                   {"control_points", settings.control_points}, {"limit_scale", settings.limit_scale},
+                   {"jerk_limits", settings.jerk_limits}, {"tempo", TempoName(settings.tempo)},
+                   {"align", StrokeAlignmentKey(settings.align)},
+                   {"method", settings.time_aware ? "decoupled+" : "decoupled"}};
   if (scene.camera) {
     const SceneCamera& c = *scene.camera;
     doc["camera"] = {{"target", {c.target.x(), c.target.y(), c.target.z()}},
@@ -398,7 +404,7 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
   }
   if (scene.drawing_plane) doc["drawing_plane"] = *scene.drawing_plane;
   if (scene.collision) {
-    const SceneCollision& c = *scene.collision;
+    const CollisionSettings& c = *scene.collision;
     doc["collision"] = {{"self", c.self}, {"floor", c.floor}, {"margin", c.margin},
                         {"obstacles", ObstaclesToJson(c.obstacles)}};
     if (!c.allowed.empty()) {

@@ -32,6 +32,7 @@
 #include "robot/robot_model.hpp"
 #include "sketch/align.hpp"
 #include "sketch/target.hpp"
+#include "solve/settings.hpp"
 #include "timing/time_optimizer.hpp"
 #include "timing/time_scaling.hpp"
 
@@ -54,19 +55,6 @@ struct SceneResult {
 /// The time scaling a scene result describes (smooth when it has a profile).
 TimeScaling SceneScaling(const SceneResult& result);
 
-/// What a scene checks for collisions. A scene without it (older files)
-/// checks nothing.
-struct SceneCollision {
-  bool self = true;                 ///< Links against each other.
-  bool floor = true;                ///< The plane through the robot's base, perpendicular to gravity.
-  double margin = 0.01;             ///< Metres every checked pair keeps.
-  std::vector<Obstacle> obstacles;  ///< Placed by the user.
-  /// Contacts allowed in this scene ("allow": [["a", "b"], ...]): links or
-  /// obstacles by name, e.g. a pen and the board it writes on.
-  std::vector<DisabledPair> allowed;
-  bool operator==(const SceneCollision& other) const = default;
-};
-
 struct SceneFile {
   std::string robot;              ///< As written in the file.
   std::string robot_resolved;     ///< Resolved against the scene file's folder.
@@ -77,17 +65,11 @@ struct SceneFile {
   /// Mimicked points (links resolved against `model`); a stroke may be empty
   /// (a point picked but not yet drawn).
   std::vector<MimicTarget> points;
-  double alpha = 1e-8, beta = 1.0, gamma = 0.01;
-  int control_points = 0;  ///< 0: automatic (geometric/resolution.hpp).
-  double limit_scale = 1.0;  ///< Plan with this fraction of every limit.
-  bool jerk_limits = true;   ///< Hold the robot's jerk limits.
-  Tempo tempo = Tempo::kRelative;                    ///< What stage 2 makes of the sketch's timing.
-  StrokeAlignment align = StrokeAlignment::kHold;    ///< Strokes of different lengths on one timeline.
-  bool time_aware = false;   ///< "method": "decoupled+" (SketchSolver::SolveTimeAware).
+  SolveSettings settings;  ///< "solver" ("method": "decoupled+" is settings.time_aware).
   std::optional<SceneCamera> camera;
   /// The editor's drawing plane ("camera", "xy", "xz" or "yz"); absent in older files.
   std::optional<std::string> drawing_plane;
-  std::optional<SceneCollision> collision;
+  std::optional<CollisionSettings> collision;  ///< Absent in older files: nothing is checked.
   std::vector<double> joints;     ///< Pose for the joint sliders (may be empty).
   std::optional<SceneResult> result;
 };

@@ -383,7 +383,7 @@ TEST(CollisionWorld, SceneFloorLiesUnderTheRobotAndItsFeetMayTouchIt) {
     const Obstacle floor = FloorObstacle(*model, *shapes);
     auto pairs = LoadCollisionPairsFor(*model, *shapes, &warnings);
     ASSERT_TRUE(pairs.ok());
-    SceneCollision c;
+    CollisionSettings c;
     auto world = SceneCollisionWorld(*model, *shapes, *pairs, c);
     ASSERT_TRUE(world.ok()) << world.status().message();
     std::set<std::string> names;

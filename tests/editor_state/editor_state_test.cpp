@@ -65,19 +65,19 @@ TEST(EditorState, UndoAndRedoStepThroughEdits) {
   EditorState state(library);
   const LoadedRobot planar4 = Load(library, "robots/planar4.urdf");
   state.Reset(Planar4WithLoops(planar4), planar4);
-  state.edit().beta = 10.0;
+  state.edit().settings.beta = 10.0;
   state.CommitEdit();
   state.edit().points[0].weight = 2.0;
   state.CommitEdit();
   EXPECT_TRUE(state.CanUndo());
   state.Undo();
   EXPECT_EQ(state.doc().points[0].weight, 1.0);
-  EXPECT_EQ(state.doc().beta, 10.0);
+  EXPECT_EQ(state.doc().settings.beta, 10.0);
   state.Undo();
-  EXPECT_EQ(state.doc().beta, 1.0);
+  EXPECT_EQ(state.doc().settings.beta, 1.0);
   EXPECT_FALSE(state.CanUndo());
   state.Redo();
-  EXPECT_EQ(state.doc().beta, 10.0);
+  EXPECT_EQ(state.doc().settings.beta, 10.0);
   state.WaitForSolve();
   EXPECT_EQ(state.solve_state(), SolveState::kCurrent);
   EXPECT_EQ(state.view()->result.metrics.sketch_duration, 3.0);
@@ -130,7 +130,7 @@ TEST(EditorState, TheSolveStateNeverSticks) {
   // Cancel: the state says cancelled, keeps the last good result, and a new edit solves again.
   state.Redo();
   state.WaitForSolve();
-  state.edit().beta = 30.0;
+  state.edit().settings.beta = 30.0;
   state.CommitEdit();
   state.CancelSolve();
   EXPECT_EQ(state.solve_state(), SolveState::kCancelled);
@@ -183,7 +183,7 @@ TEST(EditorState, ACancelledSolveTakesItsPreviewAway) {
   state.WaitForSolve();
   const ResultView* certified = state.view();
   ASSERT_TRUE(certified && !certified->result.metrics.preview);
-  state.edit().alpha = 1e-6;  // a new path: stage 1 runs and is previewed
+  state.edit().settings.alpha = 1e-6;  // a new path: stage 1 runs and is previewed
   state.CommitEdit();
   ASSERT_TRUE(WaitForPreview(state));
   state.CancelSolve();
@@ -200,7 +200,7 @@ TEST(EditorState, AFailedSolveSaysWhyAndKeepsTheLastResult) {
   state.Reset(Planar4WithLoops(planar4), planar4);
   state.WaitForSolve();
   ASSERT_EQ(state.solve_state(), SolveState::kCurrent);
-  state.edit().control_points = 2;  // below the 4 a cubic spline needs
+  state.edit().settings.control_points = 2;  // below the 4 a cubic spline needs
   state.CommitEdit();
   state.WaitForSolve();
   EXPECT_EQ(state.solve_state(), SolveState::kFailed);

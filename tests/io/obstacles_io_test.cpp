@@ -334,7 +334,7 @@ TEST(SceneCollisionIo, AllowedContactsSurviveAWriteAndARead) {
   const std::string dir = testing::SourcePath("assets/scenes");
   auto scene = ReadSceneFile(dir + "/planar4_loops.scene.json");
   ASSERT_TRUE(scene.ok()) << scene.status().message();
-  SceneCollision c;
+  CollisionSettings c;
   c.self = true;
   c.floor = false;
   c.margin = 0.02;
@@ -368,10 +368,10 @@ TEST(SceneTimelineIo, TempoAlignmentAndProjectionSurviveAWriteAndARead) {
   const std::string dir = testing::SourcePath("assets/scenes");
   auto scene = ReadSceneFile(dir + "/planar4_loops.scene.json");
   ASSERT_TRUE(scene.ok()) << scene.status().message();
-  EXPECT_EQ(scene->tempo, Tempo::kRelative) << "older scenes: the paper's tempo";
-  EXPECT_EQ(scene->align, StrokeAlignment::kHold);
-  scene->tempo = Tempo::kSketch;
-  scene->align = StrokeAlignment::kTrim;
+  EXPECT_EQ(scene->settings.tempo, Tempo::kRelative) << "older scenes: the paper's tempo";
+  EXPECT_EQ(scene->settings.align, StrokeAlignment::kHold);
+  scene->settings.tempo = Tempo::kSketch;
+  scene->settings.align = StrokeAlignment::kTrim;
   SceneCamera camera;
   camera.orthographic = true;
   scene->camera = camera;
@@ -379,8 +379,8 @@ TEST(SceneTimelineIo, TempoAlignmentAndProjectionSurviveAWriteAndARead) {
   ASSERT_TRUE(text.ok()) << text.status().message();
   auto again = ParseSceneJson(*text, "again.scene.json", dir);
   ASSERT_TRUE(again.ok()) << again.status().message();
-  EXPECT_EQ(again->tempo, Tempo::kSketch);
-  EXPECT_EQ(again->align, StrokeAlignment::kTrim);
+  EXPECT_EQ(again->settings.tempo, Tempo::kSketch);
+  EXPECT_EQ(again->settings.align, StrokeAlignment::kTrim);
   ASSERT_TRUE(again->camera.has_value());
   EXPECT_TRUE(again->camera->orthographic);
   for (const auto& [from, to, field] : {std::tuple<std::string, std::string, std::string>{
