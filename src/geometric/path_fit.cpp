@@ -109,22 +109,22 @@ namespace {
 
 // The minimizer z of the problem by the banded bounded Newton method.
 Expected<Eigen::VectorXd> SolveByNewton(PathFitProblem& problem, const GeometricOptions& options,
-                                        GeometricResult& result, const ProgressCallback& progress,
-                                        const StopToken& stop) {
+                                        double reference_gradient, GeometricResult& result,
+                                        const ProgressCallback& progress, const StopToken& stop) {
   const auto ts = std::chrono::steady_clock::now();
   Eigen::VectorXd z0(problem.num_variables());
   problem.InitialPoint(z0);
   BoundedNewtonOptions bn;
   bn.max_iterations = options.max_iterations;
   bn.gradient_tolerance = options.tolerance;
-  bn.reference_gradient = options.reference_gradient * problem.scale();
+  bn.reference_gradient = reference_gradient * problem.scale();
   bn.settle_tolerance = options.settle_tolerance;
   const BoundedNewtonResult solved = SolveBoundedNewton(problem, z0, problem.LowerBounds(), problem.UpperBounds(), bn,
                                                         SolveStage::kGeometric, progress, stop);
   result.solve_ms = Ms(ts);
   result.iterations = solved.iterations;
   result.reference_gradient =
-      options.reference_gradient > 0.0 ? options.reference_gradient : solved.first_gradient / problem.scale();
+      reference_gradient > 0.0 ? reference_gradient : solved.first_gradient / problem.scale();
   result.status = solved.status == BoundedNewtonStatus::kConverged ? PathFitStatus::kConverged
                                                                     : PathFitStatus::kIterationLimit;
   if (solved.status == BoundedNewtonStatus::kCancelled) return Status(StatusCode::kCancelled, "solve cancelled");
@@ -159,20 +159,21 @@ Expected<Eigen::VectorXd> SolveByIpopt(PathFitProblem& problem, const GeometricO
 
 // One solve by the configured method (bounded Newton, or Ipopt for its
 // cross-check and L-BFGS).
-Expected<Eigen::VectorXd> SolveOnce(PathFitProblem& problem, const GeometricOptions& options, GeometricResult& result,
+Expected<Eigen::VectorXd> SolveOnce(PathFitProblem& problem, const GeometricOptions& options,
+                                    double reference_gradient, GeometricResult& result,
                                     const ProgressCallback& progress, const StopToken& stop) {
   const bool newton = options.solver == GeometricSolver::kBoundedNewton && options.hessian != HessianMode::kLimitedMemory;
-  return newton ? SolveByNewton(problem, options, result, progress, stop)
+  return newton ? SolveByNewton(problem, options, reference_gradient, result, progress, stop)
                 : SolveByIpopt(problem, options, result, progress, stop);
 }
 
 // The clearance term at stage 1's collision points: the collocation points
 // and the dense check's extra points.
 std::unique_ptr<CollisionTerm> MakeCollisionTerm(const RobotModel& model, const GeometricOptions& options,
-                                                 const BSplineBasis& basis, int collocation,
-                                                 const std::vector<bool>& held) {
+                                                 const std::vector<double>& extra_points, const BSplineBasis& basis,
+                                                 int collocation, const std::vector<bool>& held) {
   std::vector<double> s = UniformParameters(collocation);
-  for (double extra : options.collision_points) s.push_back(std::clamp(extra, 0.0, 1.0));
+  for (double extra : extra_points) s.push_back(std::clamp(extra, 0.0, 1.0));
   std::sort(s.begin(), s.end());
   auto term =
       std::make_unique<CollisionTerm>(model, *options.collision, basis, s, options.collision->options().margin, held);
@@ -189,17 +190,17 @@ Expected<Eigen::VectorXd> KeepClear(PathFitProblem& problem, CollisionTerm& term
   constexpr double kTolerance = 1e-4;  // metres below the margin still counted as keeping it
   constexpr double kMaxWeight = 1e10;
   PathClearance clearance = term.Clearance(problem.ControlPoints(z));
-  // Each round starts warm: it converges as far as the first solve did.
+  // Each round starts warm: it converges as far as the first solve did
+  // (result.reference_gradient). Each round moves the path by the weight's
+  // tenfold step, to a looser settle rule than the first solve's; the margin
+  // is checked after each.
   GeometricOptions round = options;
-  round.reference_gradient = result.reference_gradient;
-  // Each round moves the path by the weight's tenfold step, to a looser
-  // settle rule than the first solve's; the margin is checked after each.
   round.settle_tolerance = std::max(options.settle_tolerance, kContinuationSettle);
   while (clearance.distance < term.margin() - kTolerance && term.weight() * 10.0 <= kMaxWeight) {
     term.set_weight(term.weight() * 10.0);
     GeometricResult inner;
     problem.SetInitialPoint(z);
-    auto solved = SolveOnce(problem, round, inner, progress, stop);
+    auto solved = SolveOnce(problem, round, result.reference_gradient, inner, progress, stop);
     if (!solved.ok()) return solved.status();
     z = *solved;
     result.iterations += inner.iterations;
@@ -239,7 +240,16 @@ BSplineBasis PathBasis(const std::vector<MimicTarget>& targets, const SketchPara
 Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                   const SketchParameterization& sketch, const GeometricOptions& options,
                                   const JointPath* warm_start, const ProgressCallback& progress, const StopToken& stop) {
+  FitStart start;
+  start.path = warm_start;
+  return FitPath(model, targets, sketch, options, start, progress, stop);
+}
+
+Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                                  const SketchParameterization& sketch, const GeometricOptions& options,
+                                  const FitStart& start, const ProgressCallback& progress, const StopToken& stop) {
   return GuardApi("fitting the path", [&]() -> Expected<GeometricResult> {
+    const JointPath* warm_start = start.path;
     SM_RETURN_IF_ERROR(CheckFitInputs(model, targets, sketch));
     SM_RETURN_IF_ERROR(ValidateGeometricOptions(options));
     const auto t0 = std::chrono::steady_clock::now();
@@ -280,10 +290,10 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
       for (int j = 0; j < model.nq(); ++j) {
         rigid[j] = rigid[j] && initial.col(j).maxCoeff() == initial.col(j).minCoeff();
       }
-      term = MakeCollisionTerm(model, options, result.path.basis, collocation, rigid);
+      term = MakeCollisionTerm(model, options, start.collision_points, result.path.basis, collocation, rigid);
       problem.set_collision(term.get());
     }
-    auto solved = SolveOnce(problem, options, result, progress, stop);
+    auto solved = SolveOnce(problem, options, start.reference_gradient, result, progress, stop);
     if (!solved.ok()) return solved.status();
     if (term) {
       auto cleared = KeepClear(problem, *term, options, *solved, result, progress, stop);

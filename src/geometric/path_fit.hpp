@@ -67,15 +67,8 @@ struct GeometricOptions {
   /// Pairs that keep `margin` apart (null or empty: no clearance term, and
   /// stage 1 costs what it costs without collisions).
   std::shared_ptr<const CollisionWorld> collision;
-  /// Extra collision points beyond the collocation points (from the dense
-  /// check's refinement), in [0, 1].
-  std::vector<double> collision_points;
   /// The clearance penalty's first weight (raised tenfold until the margin holds).
   double collision_weight = 1e3;
-  /// Stage 1's tolerance is relative to this projected gradient of f_g +
-  /// alpha f_c (0: the start's). A warm start passes its cold fit's
-  /// (GeometricResult::reference_gradient) so it stops as early as that did.
-  double reference_gradient = 0.0;
   /// Stop once ten Newton iterations gain less than this share of the
   /// objective (BoundedNewtonOptions::settle_tolerance). The clearance
   /// rounds and the dense check's refits use at least kContinuationSettle.
@@ -118,9 +111,28 @@ struct GeometricResult {
   int collision_points = 0;
 };
 
-/// Runs stage 1. With `warm_start` (a path with the same number of control
-/// points, e.g. the previous result when only alpha changed), its knots and
-/// control points are the starting point and no IK is run.
+/// Where a fit starts and what earlier fits of the same strokes left: the
+/// solver's own state (SketchSolver keeps it), not an option a user sets.
+struct FitStart {
+  /// A path with the same number of control points (e.g. the previous
+  /// result when only alpha changed): its knots and control points are the
+  /// starting point and no IK is run. Null: IK-seeded.
+  const JointPath* path = nullptr;
+  /// Extra collision points beyond the collocation points (from the dense
+  /// check's refinement), in [0, 1].
+  std::vector<double> collision_points;
+  /// Stage 1's tolerance is relative to this projected gradient of f_g +
+  /// alpha f_c (0: the start's). A warm start passes its cold fit's
+  /// (GeometricResult::reference_gradient) so it stops as early as that did.
+  double reference_gradient = 0.0;
+};
+
+/// Runs stage 1 from `start`.
+Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
+                                  const SketchParameterization& sketch, const GeometricOptions& options,
+                                  const FitStart& start, const ProgressCallback& progress = {},
+                                  const StopToken& stop = {});
+/// Runs stage 1, cold or from `warm_start` (FitStart::path).
 Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<MimicTarget>& targets,
                                   const SketchParameterization& sketch, const GeometricOptions& options,
                                   const JointPath* warm_start = nullptr, const ProgressCallback& progress = {},

@@ -28,7 +28,6 @@ bool SameGeometryExceptAlpha(GeometricOptions a, const GeometricOptions& b) {
 bool SameTimingExceptWeights(TimingOptions a, const TimingOptions& b) {
   a.beta = b.beta;
   a.gamma = b.gamma;
-  a.pace = b.pace;  // SolveTiming's own choice
   return a == b;
 }
 
@@ -115,8 +114,8 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
   if (progress) progress(ProgressReport{SolveStage::kInitialization, 0, 0.0, 0.0, {}});
   const auto tg = std::chrono::steady_clock::now();
   GeometricOptions geometric = options.geometric;
-  geometric.collision_points.insert(geometric.collision_points.end(), extra_collision_points_.begin(),
-                                    extra_collision_points_.end());
+  FitStart fit;
+  fit.collision_points = extra_collision_points_;
   // A refinement starts where the last penalty rounds ended.
   if (!extra_collision_points_.empty() && geometric_) {
     geometric.collision_weight = std::max(geometric.collision_weight, geometric_->collision_weight);
@@ -133,11 +132,11 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
     grow_path_.reset();
     grow_param_.reset();
   }
-  const JointPath* start = warm ? &geometric_->path : grown.get();
+  fit.path = warm ? &geometric_->path : grown.get();
   // A warm or grown start converges as far as the cold fit it comes from.
-  if (warm) geometric.reference_gradient = geometric_->reference_gradient;
-  if (grown) geometric.reference_gradient = grow_reference_;
-  auto fitted = FitPath(*model_, targets_, param_, geometric, start, progress, stop);
+  if (warm) fit.reference_gradient = geometric_->reference_gradient;
+  if (grown) fit.reference_gradient = grow_reference_;
+  auto fitted = FitPath(*model_, targets_, param_, geometric, fit, progress, stop);
   if (!fitted.ok()) return fitted.status();
   geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
   if (!warm) grown_ = grown != nullptr;  // a warm re-run (alpha, collision points) keeps where the path came from
@@ -184,9 +183,8 @@ Status SketchSolver::PrepareStageTwo(const SolveOptions& options, double pace) {
   const int segments = TimingSegments(options);
   TimingOptions timing = options.timing;
   timing.segments = segments;
-  timing.pace = pace;
   const auto t0 = std::chrono::steady_clock::now();
-  auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, segments), timing);
+  auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, segments), timing, pace);
   if (!solver.ok()) return solver.status();
   timing_solver_ = std::move(solver).value();
   profile_.setup += Ms(t0);
@@ -279,7 +277,6 @@ Expected<SolveResult> SketchSolver::Preview(const SolveOptions& options, const S
     timing.max_refinements = 0;
     timing.uniform_slowdown = false;
     timing.check_rate_hz = kPreviewCheckHz;
-    timing.pace = 1.0;
     // A quarter of stage 2's grid: a quarter of the cost, durations within
     // about 1 % of the jerk-free timing on the full grid (planar4 bench).
     constexpr int kCoarsening = 4, kMinSegments = 25;

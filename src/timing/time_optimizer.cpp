@@ -269,7 +269,8 @@ Expected<Eigen::MatrixXd> TimingSolver::ObjectiveGradient(double beta, double ga
 }
 
 Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<const RobotModel> model, JointPath path,
-                                                             SketchTiming sketch_timing, const TimingOptions& options) {
+                                                             SketchTiming sketch_timing, const TimingOptions& options,
+                                                             double pace) {
   return GuardApi("preparing the time scaling", [&]() -> Expected<std::unique_ptr<TimingSolver>> {
     if (!model) return InvalidInput("no robot model");
     SM_RETURN_IF_ERROR(CheckPlannable(*model));
@@ -296,8 +297,8 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
       if (sketch_timing.initial_speed.size() != static_cast<size_t>(k + 1) || !(sketch_timing.duration > 0.0)) {
         return InvalidInput("tempo 'sketch' needs a sketch to take the pace from");
       }
-      if (!(options.pace >= 1.0 && options.pace <= kMaxPace)) return InvalidInput("the pace must be in [1, 1.05]");
-      for (double sd : sketch_timing.initial_speed) cap.push_back(sd * sd * options.pace * options.pace);
+      if (!(pace >= 1.0 && pace <= kMaxPace)) return InvalidInput("the pace must be in [1, 1.05]");
+      for (double sd : sketch_timing.initial_speed) cap.push_back(sd * sd * pace * pace);
     }
     auto rows = TimingRows::Create(model, path, k, sketch_timing.duration, torque, cap);
     if (!rows.ok()) return rows.status();
@@ -316,7 +317,7 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
       if (!cap.empty() && k >= kMinSmoothSegments && impl->timing.normalized.size() == static_cast<size_t>(k + 1)) {
         const double h = 1.0 / k, total = impl->timing.duration;
         const double first = total * impl->timing.normalized[1], last = total * (1.0 - impl->timing.normalized[k - 1]);
-        const double pace2 = options.pace * options.pace;
+        const double pace2 = pace * pace;
         if (first > 0.0) smooth_cap[1] = std::max(smooth_cap[1], pace2 * std::pow(3.0 * h / first, 2));
         if (last > 0.0) smooth_cap[k - 1] = std::max(smooth_cap[k - 1], pace2 * std::pow(3.0 * h / last, 2));
       }

@@ -99,10 +99,6 @@ struct TimingOptions {
   /// from the start guess itself.
   bool coarse_start = true;
   Tempo tempo = Tempo::kRelative;
-  /// Tempo "sketch": the robot's path speed is held below this times the
-  /// sketch's (SketchSolver raises it up to kMaxPace so that what starting and
-  /// stopping at rest lose is made up and a feasible sketch keeps its duration).
-  double pace = 1.0;
 
   bool operator==(const TimingOptions& other) const = default;
 };
@@ -149,8 +145,13 @@ struct TimingResult {
 class TimingSolver {
  public:
   /// sketch_timing.normalized must have segments + 1 entries when given.
+  /// `pace` (tempo "sketch"): the robot's path speed is held below this
+  /// times the sketch's, in [1, kMaxPace] (SketchSolver raises it so that
+  /// what starting and stopping at rest lose is made up and a feasible
+  /// sketch keeps its duration; the solver's choice, not an option).
   static Expected<std::unique_ptr<TimingSolver>> Create(std::shared_ptr<const RobotModel> model, JointPath path,
-                                                        SketchTiming sketch_timing, const TimingOptions& options);
+                                                        SketchTiming sketch_timing, const TimingOptions& options,
+                                                        double pace = 1.0);
   ~TimingSolver();
 
   /// Solves for the given weights. The first call starts from the paper's
