@@ -148,7 +148,9 @@ std::shared_ptr<const ResultView> BuildResultView(const RobotModel& model, const
                                                   const CollisionWorld* collision) {
   auto view = std::make_shared<ResultView>();
   view->revision = revision;
-  view->binding = AnalyzeBinding(model, result.trajectory, result.metrics.torque_checked).points;
+  // The solver's own analysis where it made one (the same model and trajectory).
+  view->binding = !result.binding.empty() ? result.binding
+                                          : AnalyzeBinding(model, result.trajectory, result.metrics.torque_checked).points;
   SamplePointPaths(model, points, result.trajectory, *view);
   SampleJoints(model, result.trajectory, *view);
   SampleSpeedProfile(model, points, active, result.trajectory, *view);

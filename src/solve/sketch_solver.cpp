@@ -404,7 +404,9 @@ Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const Ti
   m.jerk_limited = timing.jerk_limited;
   m.tempo = options.timing.tempo;
   m.jerk_free_duration = timing.jerk_free_duration;
-  m.binding = AnalyzeBinding(*model_, result.trajectory, m.torque_checked).summary;
+  BindingReport binding = AnalyzeBinding(*model_, result.trajectory, m.torque_checked);
+  m.binding = binding.summary;
+  result.binding = std::move(binding.points);
   // A sketch out of reach is followed as closely as the robot can, and a
   // path with too few control points as closely as it can bend; say which.
   if (!reach_warning_.empty()) m.warnings.push_back(reach_warning_);

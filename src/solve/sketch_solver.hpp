@@ -43,6 +43,10 @@ struct TimeAwareOptions {
 struct SolveResult {
   Trajectory trajectory;
   SolveMetrics metrics;
+  /// Which limit binds where (AnalyzeBinding's points; metrics.binding is
+  /// their summary), computed once with the metrics. Empty for a result that
+  /// did not come from SketchSolver::Solve (a preview, a restored scene).
+  std::vector<BindingPoint> binding;
 };
 
 class SketchSolver;
