@@ -98,7 +98,7 @@ double Reachability::LargestFeasible(int segment, double cap, double hi) const {
 
 // Backward pass: controllable[i] = max y_i such that some y_{i+1} in
 // [0, controllable[i+1]] satisfies segment i+1 (a convex condition in y_i,
-// true at y_i = 0, so bisection finds its end).
+// true at y_i = 0: LargestFeasible finds its end, bisection where it cannot).
 void Reachability::ComputeControllable() {
   IndexRows();
   // The rows only grow: the sets of the same rows are the ones computed

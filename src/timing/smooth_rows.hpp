@@ -98,7 +98,8 @@ class SmoothTimingRows : public SegmentTimeModel {
                       bool& first) const;
   /// Activates the terms an iterate uses at least 90 % of (or breaks).
   int ScreenTerms(const Eigen::VectorXd& v, bool& violated) override;
-
+  /// Inactive records the scans have visited so far (blocks skipped whole are not visited).
+  size_t records_visited() const { return records_visited_; }
 
   /// The partial derivative, with v held, of sum_k w_k c_k(v) over the
   /// active terms (w: one weight per active term in activation order, e.g. a
@@ -144,7 +145,6 @@ class SmoothTimingRows : public SegmentTimeModel {
   /// sum_i w[first + i] c_i(v) over a rebuild of `b` at point p (NaN if it fails or differs).
   double WeightedBuildValue(const Build& b, const Point& p, const Eigen::VectorXd& v,
                             const std::vector<double>& w);
-  Term& LastTerm() { return sink_ ? sink_->back() : terms_.back(); }
   std::vector<Build> builds_;
   std::vector<Term>* sink_ = nullptr;  // set while rebuilding
   Status Setup(RobotData& data);
@@ -207,6 +207,7 @@ class SmoothTimingRows : public SegmentTimeModel {
   static constexpr size_t kBlockRecords = 32;
   std::vector<InactiveBlock> blocks_;
   size_t dead_records_ = 0;
+  size_t records_visited_ = 0;
   void BlockRecords();
   void CompactRecords();
   Eigen::VectorXd last_screened_, moved_, moved_prefix_;

@@ -139,11 +139,13 @@ int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screenin
     // A block needs no look while the parameters its records touch have
     // moved, in sum, less than the least distance any of them had left:
     // each record's own window sum grew by no more than that.
+    if (screening && moved_prefix_[b.hi] - moved_prefix_[b.lo] - b.moved_then < b.slack) continue;
     double slack = kInf;
     int lo = n, hi = 0;
     for (int r = b.begin; r < b.end; ++r) {
       Inactive& rec = inactive_[r];
       if (rec.term < 0) continue;
+      ++records_visited_;
       const double moved = moved_prefix_[rec.first + rec.count] - moved_prefix_[rec.first];
       if (!screening || moved >= rec.recheck_at) {
         const Term& t = terms_[rec.term];

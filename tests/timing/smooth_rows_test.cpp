@@ -278,6 +278,21 @@ TEST(SmoothRows, ScreeningLeavesOutOnlyTermsFarFromTheirLimitsAlongAWalk) {
   EXPECT_LT(rows->num_terms(), rows->num_all_terms()) << "and stays far from others";
 }
 
+TEST(SmoothRows, AScanAfterATinyStepSkipsWholeBlocks) {
+  // Blocks whose records all kept a distance to coming near are not visited
+  // while the parameters they touch moved less than it.
+  auto rows = SmoothTimingRows::Create(Planar().model, Planar().path, 60, 2.0, true);
+  ASSERT_TRUE(rows.ok()) << rows.status().message();
+  Eigen::VectorXd v = RandomV(rows->num_variables(), 9) * 0.2;
+  bool violated = false;
+  rows->ScreenTerms(v, violated);
+  const size_t first = rows->records_visited();
+  v *= 1.0 + 1e-9;
+  rows->ScreenTerms(v, violated);
+  const size_t second = rows->records_visited() - first;
+  EXPECT_LT(second, first / 4) << "first scan visited " << first << ", the next " << second;
+}
+
 TEST(SmoothRows, AJointThePathHoldsGetsOnlyItsTorqueTerms) {
   // A held joint (every control point the same) never moves, accelerates
   // or jerks: its terms for those are left out, as if it had no such
