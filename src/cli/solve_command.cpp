@@ -113,7 +113,8 @@ int RunBaseline(const SolveArgs& a, std::shared_ptr<const RobotModel> model, con
 }
 
 // The (point, sketch, weight) triples of the arguments.
-Expected<std::vector<MimicTarget>> ReadTargets(const SolveArgs& a, const RobotModel& model) {
+Expected<std::vector<MimicTarget>> ReadTargets(const SolveArgs& a, StrokeAlignment alignment,
+                                               const RobotModel& model) {
   if (a.points.size() != a.sketches.size()) {
     return InvalidInput("give one --point per --sketch (got " + std::to_string(a.points.size()) + " points and " +
                         std::to_string(a.sketches.size()) + " sketches)");
@@ -130,7 +131,6 @@ Expected<std::vector<MimicTarget>> ReadTargets(const SolveArgs& a, const RobotMo
     targets.push_back(MimicTarget{*point, std::move(sketch).value(), a.weights.empty() ? 1.0 : a.weights[k]});
   }
   // Sketches of different lengths go on one timeline as --align says, and say so.
-  const StrokeAlignment alignment = StrokeAlignmentFromKey(a.align).value_or(StrokeAlignment::kHold);
   if (!a.quiet && StrokesDiffer(targets)) {
     std::vector<std::string> labels;
     for (size_t k = 0; k < targets.size(); ++k) labels.push_back(a.sketches[k]);
@@ -163,10 +163,9 @@ int RunSolve(const SolveArgs& a) {
   settings.jerk_limits = !(a.no_jerk || baseline);
   settings.tempo = a.tempo == "sketch" ? Tempo::kSketch : Tempo::kRelative;
   settings.align = StrokeAlignmentFromKey(a.align).value_or(StrokeAlignment::kHold);
-  settings.time_aware = time_aware;
   auto model = CheckedPlanningModel(*loaded, settings);
   if (!model.ok()) return ReportError(model.status());
-  auto targets = ReadTargets(a, **model);
+  auto targets = ReadTargets(a, settings.align, **model);
   if (!targets.ok()) return ReportError(targets.status());
   if (a.tempo == "sketch" && a.method != "decoupled") {
     if (time_aware) {
