@@ -25,7 +25,7 @@
 // its first solve (all collision rounds in order) as a JSON line.
 //
 // --no-coarse-start starts stage 2's cold solves from their guess rather than
-// from the coarser grids' solution (timing/coarse_start.hpp), to compare.
+// from the coarser grids' solution (timing/solvers/coarse_start.hpp), to compare.
 //
 //   build/bin/sketchmimic_stroke_bench [--robot planar4] [--repetitions 3]
 //                                      [--markdown docs/strokes_bench.md] [--trace FILE]

@@ -24,7 +24,7 @@
 #include "optim/nlp.hpp"
 #include "sketch/target.hpp"
 #include "solve/metrics.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 

@@ -18,7 +18,7 @@
 //  "result": {"path": <path JSON>, "scaling": [x_0, ..., x_K],
 //             "kind": "smooth", "profile": [c_1, ..., c_K]}}
 // ("kind" and "profile" only for a jerk-limited result: the coefficients of
-// its C1 squared-speed profile, timing/smooth_profile.hpp; "scaling" then
+// its C1 squared-speed profile, timing/scaling/smooth_profile.hpp; "scaling" then
 // holds its node values, for reading only).
 #pragma once
 
@@ -34,7 +34,7 @@
 #include "sketch/target.hpp"
 #include "solve/settings.hpp"
 #include "timing/time_optimizer.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 

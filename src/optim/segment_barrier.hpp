@@ -1,6 +1,6 @@
 // A primal-dual interior-point method (Mehrotra predictor-corrector) for
 // time scalings whose segment times each depend on a few consecutive
-// variables: the jerk-limited profile of timing/smooth_profile.hpp.
+// variables: the jerk-limited profile of timing/scaling/smooth_profile.hpp.
 //
 //   min  F(tau) = b sum_{i<K} h (tau_i - c_i tau_K)^2 + g tau_K,
 //        tau_i = sum_{m<=i} delta_m(v),

@@ -16,7 +16,7 @@
 #include "core/status.hpp"
 #include "robot/robot_model.hpp"
 #include "timing/sampling.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 

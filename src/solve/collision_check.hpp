@@ -10,7 +10,7 @@
 #include "sketch/parameterization.hpp"
 #include "sketch/target.hpp"
 #include "timing/sampling.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 

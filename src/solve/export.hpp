@@ -12,7 +12,7 @@
 #include "robot/robot_model.hpp"
 #include "solve/metrics.hpp"
 #include "timing/sampling.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 

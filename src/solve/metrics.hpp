@@ -14,7 +14,7 @@
 #include "timing/feasibility.hpp"
 #include "timing/sampling.hpp"
 #include "timing/time_optimizer.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 

@@ -7,7 +7,7 @@
 #include "core/status.hpp"
 #include "robot/kinematics.hpp"
 #include "sketch/parameterization.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 

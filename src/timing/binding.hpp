@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "robot/robot_model.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 
@@ -42,7 +42,7 @@ struct BindingSummary {
 };
 
 /// Samples per segment of the timing grid: its node and the quarter points,
-/// where the smooth profile's limits are also enforced (smooth_rows.hpp), so
+/// where the smooth profile's limits are also enforced (constraints/smooth_terms.hpp), so
 /// a limit that binds between two nodes is seen.
 inline constexpr int kBindingSamplesPerSegment = 4;
 

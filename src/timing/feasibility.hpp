@@ -7,7 +7,7 @@
 
 #include "robot/robot_data.hpp"
 #include "robot/robot_model.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 

@@ -10,7 +10,7 @@
 #include "core/status.hpp"
 #include "robot/robot_model.hpp"
 #include "timing/feasibility.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 

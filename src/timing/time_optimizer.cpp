@@ -8,11 +8,10 @@
 
 #include "core/guard.hpp"
 #include "core/text.hpp"
-#include "timing/coarse_start.hpp"
-#include "timing/constraint_rows.hpp"
-#include "timing/reachability.hpp"
-#include "timing/smooth_strategy.hpp"
-#include "timing/strategies.hpp"
+#include "timing/constraints/piecewise_rows.hpp"
+#include "timing/solvers/piecewise_rounds.hpp"
+#include "timing/solvers/reachability.hpp"
+#include "timing/solvers/smooth_rounds.hpp"
 
 namespace sketchmimic {
 
@@ -37,7 +36,7 @@ int SketchTimingSegments(std::shared_ptr<const RobotModel> model, const JointPat
   const int ncp = path.basis.num_control_points();
   const int by_sketch = DefaultTimingSegments(sketch_duration, ncp), by_path = DefaultTimingSegments(0.0, ncp);
   if (by_sketch <= by_path || !model || path.nq() != model->nq()) return by_sketch;
-  auto rows = TimingRows::Create(std::move(model), path, by_path, sketch_duration, torque);
+  auto rows = PiecewiseRows::Create(std::move(model), path, by_path, sketch_duration, torque);
   if (!rows.ok()) return by_sketch;
   Reachability reach(*rows);
   const Eigen::VectorXd fastest = reach.TimeOptimal();
@@ -105,11 +104,12 @@ Status ValidateTimingWeights(double beta, double gamma) {
   return Status::Ok();
 }
 
-// The path's rows, the reachability passes over them, and what a re-solve
-// warm-starts from.
+// The path's jerk-free rows with the reachability passes over them (the time
+// unit, the jerk-free optimum and the sketch-tempo guess come from them), the
+// rounds of the discretization in use, and the last result.
 class TimingSolver::Impl {
  public:
-  Impl(std::shared_ptr<const RobotModel> m, JointPath p, SketchTiming t, const TimingOptions& o, TimingRows r)
+  Impl(std::shared_ptr<const RobotModel> m, JointPath p, SketchTiming t, const TimingOptions& o, PiecewiseRows r)
       : model(std::move(m)), path(std::move(p)), timing(std::move(t)), options(o), rows(std::move(r)), reach(rows) {}
 
   std::shared_ptr<const RobotModel> model;
@@ -117,64 +117,13 @@ class TimingSolver::Impl {
   SketchTiming timing;
   TimingOptions options;
   bool torque = false;
-  TimingRows rows;
+  PiecewiseRows rows;
   Reachability reach;
-  TimingWarmStart warm;
-  std::optional<SmoothTimingRows> smooth;  // set when jerk-limited
-  std::vector<double> smooth_cap;          // its speed cap (tempo "sketch")
-  SmoothWarmStart smooth_warm;
-  Eigen::VectorXd fastest;                 // the jerk-free optimum (jerk-limited solves only)
+  std::unique_ptr<RoundSolver> rounds;
+  SmoothRounds* smooth = nullptr;  // rounds, when jerk-limited
   // The last result and its weights: the same weights again give it back.
   std::optional<TimingResult> last_result;
   double last_beta = -1.0, last_gamma = -1.0;
-
-  // A jerk-limited round; a cold one starts from the piecewise-linear
-  // optimum (beta = 0) or the sketch's tempo (beta > 0) made smooth.
-  Expected<TimingRound> SolveSmoothRound(const RoundSettings& settings, const ProgressCallback& progress,
-                                         const StopToken& stop) {
-    // The jerk-free rows never change here: their optimum is computed once.
-    if (fastest.size() == 0) fastest = reach.TimeOptimal();
-    SM_RETURN_IF_ERROR(CheckMinimumDuration(fastest, rows.t_ref(), settings.max_duration));
-    const bool ipopt = settings.beta > 0.0 ? options.temporal_solver == TemporalSolver::kIpopt
-                                           : options.time_optimal_solver == TimeOptimalSolver::kIpopt;
-    Eigen::VectorXd cold;
-    int coarse_iterations = 0;
-    if (!smooth_warm.valid) {
-      const Eigen::VectorXd nodes = settings.beta > 0.0 ? SketchTimingGuess(rows, reach, timing) : fastest;
-      if (options.coarse_start && !ipopt) {
-        // The interior-point method starts next to the optimum from the
-        // coarser grids' solution (timing/coarse_start.hpp).
-        const FineProblem fine{model, &path, torque, smooth_cap, &timing};
-        auto coarse = SolveOnCoarserGrids(fine, *smooth, nodes, settings, stop);
-        if (coarse.ok()) {
-          smooth_warm.valid = true;
-          smooth_warm.v = coarse->v;
-          smooth_warm.z.resize(0);
-          coarse_iterations = coarse->iterations;
-        } else if (coarse.status().code() == StatusCode::kCancelled) {
-          return coarse.status();
-        }
-      }
-      if (!smooth_warm.valid) cold = SmoothStartFromNodes(*smooth, nodes);
-    }
-    if (ipopt) return SolveSmoothIpoptRound(*smooth, settings, cold, smooth_warm, progress, stop);
-    auto round = sketchmimic::SolveSmoothRound(*smooth, timing, settings, cold, smooth_warm, progress, stop);
-    if (round.ok()) round->iterations += coarse_iterations;
-    return round;
-  }
-
-  Expected<TimingRound> SolveRound(const RoundSettings& settings, const ProgressCallback& progress,
-                                   const StopToken& stop) {
-    if (smooth) return SolveSmoothRound(settings, progress, stop);
-    const bool temporal = settings.beta > 0.0;
-    if (!temporal && options.time_optimal_solver == TimeOptimalSolver::kReachability) {
-      return SolveTimeOptimalRound(rows, reach, settings, warm, progress, stop);
-    }
-    if (temporal && options.temporal_solver == TemporalSolver::kBarrier) {
-      return SolveBarrierRound(rows, reach, timing, settings, warm, progress, stop);
-    }
-    return SolveIpoptRound(rows, reach, timing, settings, warm, progress, stop);
-  }
 
   // Adds the worst violating state of each segment as a constraint point;
   // returns how many were new.
@@ -190,18 +139,10 @@ class TimingSolver::Impl {
       }
     }
     RobotData data(*model);
-    if (smooth) {
-      const int before = smooth->num_points();
-      for (const auto& [segment, rl] : worst) SM_RETURN_IF_ERROR(smooth->AddPoint(segment, rl.second, data));
-      return smooth->num_points() - before;
-    }
-    const int before = rows.num_points();
-    for (const auto& [segment, rl] : worst) SM_RETURN_IF_ERROR(rows.AddPoint(segment, rl.second, data));
-    return rows.num_points() - before;
-  }
-
-  TimeScaling ScalingOf(const Eigen::VectorXd& y) const {
-    return smooth ? TimeScaling(smooth->Profile(y)) : ScalingFromScaledSpeeds(y, rows.t_ref());
+    PathConstraints& constraints = rounds->constraints();
+    const int before = constraints.num_points();
+    for (const auto& [segment, rl] : worst) SM_RETURN_IF_ERROR(constraints.AddPoint(segment, rl.second, data));
+    return constraints.num_points() - before;
   }
 
   // Last resort when refinement did not close the gap (rare: a few ppm over a
@@ -244,25 +185,24 @@ TimingSolver::TimingSolver(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) 
 TimingSolver::~TimingSolver() = default;
 int TimingSolver::segments() const { return impl_->rows.segments(); }
 const JointPath& TimingSolver::path() const { return impl_->path; }
-bool TimingSolver::jerk_limited() const { return impl_->smooth.has_value(); }
+bool TimingSolver::jerk_limited() const { return impl_->smooth != nullptr; }
 void TimingSolver::ResetWarmStart() {
-  impl_->warm.valid = false;
+  impl_->rounds->ResetWarmStart();
   impl_->last_result.reset();
-  impl_->smooth_warm = SmoothWarmStart();
 }
 
 Expected<Eigen::MatrixXd> TimingSolver::ObjectiveGradient(double beta, double gamma) {
   return GuardApi("the timing's gradient in the path", [&]() -> Expected<Eigen::MatrixXd> {
     Impl& d = *impl_;
     if (!d.smooth) return InvalidInput("the timing's gradient in the path needs a jerk-limited time scaling");
-    if (!d.smooth_warm.valid || !d.last_result) return InvalidInput("the timing has not been solved");
+    if (!d.smooth->solved() || !d.last_result) return InvalidInput("the timing has not been solved");
     if (d.options.tempo == Tempo::kSketch) return InvalidInput("tempo 'sketch' has no weighted objective");
     // SolveSmoothRound minimizes F = (beta f_t + gamma t_f) / (gamma t_ref + beta t_ref^2)
     // with beta > 0, and F = t_f / t_ref with beta = 0.
     const double t_ref = d.rows.t_ref();
     const bool temporal = beta > 0.0 && !d.timing.normalized.empty();
     const double units = temporal ? gamma * t_ref + beta * t_ref * t_ref : gamma * t_ref;
-    auto g = d.smooth->WeightedTermPathGradient(d.smooth_warm.v, d.smooth_warm.z);
+    auto g = d.smooth->WeightedTermPathGradient();
     if (!g.ok()) return g.status();
     return Eigen::MatrixXd(-units * *g);
   });
@@ -300,7 +240,7 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
       if (!(pace >= 1.0 && pace <= kMaxPace)) return InvalidInput("the pace must be in [1, 1.05]");
       for (double sd : sketch_timing.initial_speed) cap.push_back(sd * sd * pace * pace);
     }
-    auto rows = TimingRows::Create(model, path, k, sketch_timing.duration, torque, cap);
+    auto rows = PiecewiseRows::Create(model, path, k, sketch_timing.duration, torque, cap);
     if (!rows.ok()) return rows.status();
     auto impl = std::make_unique<Impl>(model, std::move(path), std::move(sketch_timing), options,
                                        std::move(rows).value());
@@ -321,10 +261,19 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
         if (first > 0.0) smooth_cap[1] = std::max(smooth_cap[1], pace2 * std::pow(3.0 * h / first, 2));
         if (last > 0.0) smooth_cap[k - 1] = std::max(smooth_cap[k - 1], pace2 * std::pow(3.0 * h / last, 2));
       }
-      auto smooth = SmoothTimingRows::Create(impl->model, impl->path, k, impl->rows.t_ref(), torque, smooth_cap);
-      if (!smooth.ok()) return smooth.status();
-      impl->smooth.emplace(std::move(smooth).value());
-      impl->smooth_cap = std::move(smooth_cap);
+      auto terms = SmoothTerms::Create(impl->model, impl->path, k, impl->rows.t_ref(), torque, smooth_cap);
+      if (!terms.ok()) return terms.status();
+      SmoothRounds::Choice choice;
+      choice.ipopt_time_optimal = options.time_optimal_solver == TimeOptimalSolver::kIpopt;
+      choice.ipopt_temporal = options.temporal_solver == TemporalSolver::kIpopt;
+      choice.coarse_start = options.coarse_start;
+      auto smooth = std::make_unique<SmoothRounds>(std::move(terms).value(), std::move(smooth_cap), impl->rows,
+                                                   impl->reach, impl->model, impl->path, torque, impl->timing, choice);
+      impl->smooth = smooth.get();
+      impl->rounds = std::move(smooth);
+    } else {
+      impl->rounds = std::make_unique<PiecewiseRounds>(impl->rows, impl->reach, impl->timing,
+                                                       options.time_optimal_solver, options.temporal_solver);
     }
     return std::unique_ptr<TimingSolver>(new TimingSolver(std::move(impl)));
   });
@@ -358,14 +307,14 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
     for (int round = 0;; ++round) {
       settings.round = round;
       auto tr = std::chrono::steady_clock::now();
-      auto solved = d.SolveRound(settings, progress, stop);
+      auto solved = d.rounds->Solve(settings, progress, stop);
       if (!solved.ok()) return solved.status();
       result.rounds_ms += Ms(tr);
       tr = std::chrono::steady_clock::now();
       result.iterations += solved->iterations;
       ++result.solves;
       result.status = solved->status;
-      result.scaling = d.ScalingOf(solved->y);
+      result.scaling = d.rounds->Scaling(solved->y);
       // The dense check: every 1 kHz sample and segment boundary.
       if (progress) progress(ProgressReport{SolveStage::kVerification, round, 0.0, 0.0, solved->detail});
       report = CheckTrajectory(*d.model, Trajectory{d.path, result.scaling}, d.options.check_rate_hz, d.torque,
@@ -388,10 +337,10 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
     SM_RETURN_IF_ERROR(d.Verdict(report, result));
     if (d.options.uniform_slowdown) SM_RETURN_IF_ERROR(d.UniformSlowdown(result, stop));
     result.certificate_ms = Ms(tc);
-    result.constraints = d.smooth ? d.smooth->num_terms() : static_cast<int>(d.rows.rows().size());
+    result.constraints = d.rounds->num_constraints();
     if (d.smooth) {
       result.jerk_limited = true;
-      result.jerk_free_duration = ScalingFromScaledSpeeds(d.fastest, d.rows.t_ref()).duration();
+      result.jerk_free_duration = ScalingFromScaledSpeeds(d.smooth->fastest(), d.rows.t_ref()).duration();
     }
     if (!d.timing.normalized.empty()) result.temporal_error = RelativeTemporalError(result.scaling, d.timing.normalized);
     result.solve_ms = Ms(t0);

@@ -4,24 +4,24 @@
 //        velocity, acceleration and torque limits along the path,
 //
 // with f_t the relative temporal deviation of eq. 4. Variables are the squared
-// path speeds x_i = sd_i^2 at K + 1 uniform nodes (see time_scaling.hpp), so
+// path speeds x_i = sd_i^2 at K + 1 uniform nodes (see scaling/time_scaling.hpp), so
 // all limits are linear constraints; with beta = 0 the problem is convex
 // (time-optimal path parameterization). With beta > 0 the node times are
 // extra variables tied to x by one equality per segment, which keeps every
 // matrix sparse.
 //
 // Limits are enforced at both ends and the middle of every segment
-// (timing/constraint_rows.hpp); the result is then re-sampled densely (1 kHz
-// and every segment boundary) and, where a limit is exceeded between
-// constraint points, a constraint point is added there and the problem
-// re-solved from the previous solution, until the dense check passes. The
-// strategies for each round are in timing/strategies.hpp.
+// (timing/constraints/piecewise_rows.hpp); a round of a solver behind
+// timing/solvers/round_solver.hpp solves on them, the result is re-sampled
+// densely (1 kHz and every segment boundary) and, where a limit is exceeded
+// between constraint points, a constraint point is added there and the
+// problem re-solved from the previous solution, until the dense check passes.
 //
 // Where the robot has jerk limits (and TimingOptions::jerk_limits is set),
-// the scaling is smooth instead (timing/smooth_profile.hpp): continuous
-// acceleration, zero at both ends, and every jerk limit held. Its terms are
-// in timing/smooth_rows.hpp and its rounds in timing/smooth_strategy.hpp; the
-// dense check then covers jerk too.
+// the scaling is smooth instead (timing/scaling/smooth_profile.hpp):
+// continuous acceleration, zero at both ends, and every jerk limit held. Its
+// terms are in timing/constraints/smooth_terms.hpp and its rounds in
+// timing/solvers/smooth_rounds.hpp; the dense check then covers jerk too.
 #pragma once
 
 #include <memory>
@@ -34,81 +34,10 @@
 #include "spline/bspline.hpp"
 #include "timing/feasibility.hpp"
 #include "timing/sampling.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 #include "timing/timing_problem.hpp"
 
 namespace sketchmimic {
-
-/// How the beta = 0 (time-optimal) problem is solved.
-enum class TimeOptimalSolver {
-  kReachability,  ///< Backward/forward reachability passes: exact for the discretized problem, O(K).
-  kIpopt,         ///< The same problem through Ipopt (kept as the cross-check).
-};
-
-/// How the beta > 0 (temporal mimicking) problem is solved.
-enum class TemporalSolver {
-  kBarrier,  ///< Banded primal barrier Newton method (optim/barrier_solver.hpp).
-  kIpopt,    ///< Ipopt on the same problem in the paper's variables (the cross-check).
-};
-
-/// What the sketch's timing asks of the robot (TimingOptions::tempo).
-enum class Tempo {
-  kRelative,  ///< The paper's eq. 4: the sketch's timing relative to its duration, traded by beta and gamma against t_f.
-  kSketch,    ///< The sketch's own pace: at every point of the path as fast as the sketch was drawn there where the
-              ///< limits allow, never faster, slower only where a limit forces it (beta and gamma do not apply).
-};
-const char* TempoName(Tempo tempo);
-
-/// Tempo "sketch": at most this much faster than the sketch anywhere.
-inline constexpr double kMaxPace = 1.05;
-
-/// Upper bound on K (a 1000 s motion at 20 segments per second).
-inline constexpr int kMaxTimingSegments = 20000;
-
-struct TimingOptions {
-  double beta = 0.0;             ///< Weight of the relative temporal deviation f_t (s^-2).
-  double gamma = 1.0;            ///< Weight of the total time t_f (s^-1).
-  int segments = 0;              ///< K; 0 picks from the sketch duration and path detail.
-  bool torque_limits = true;     ///< Enforce effort limits (needs inertials).
-  int max_refinements = 8;       ///< Dense-check refinement rounds.
-  double check_rate_hz = 1000.0; ///< Dense check sampling rate.
-  double feasibility_tolerance = 1e-3;  ///< Accept a worst ratio up to 1 + this.
-  int max_iterations = 500;
-  TimeOptimalSolver time_optimal_solver = TimeOptimalSolver::kReachability;
-  TemporalSolver temporal_solver = TemporalSolver::kBarrier;
-  /// Barrier solver: stop when the objective changes less than this (relative)
-  /// three iterations running. Tighter for finite differences of the optimum.
-  double objective_tolerance = 1e-4;
-  /// Refuse (kInfeasible) paths whose fastest feasible timing is longer than
-  /// this (s): limits that tight are a mistake, and checking such a motion at
-  /// 1 kHz would take minutes.
-  double max_duration = 3600.0;
-  /// When refinement leaves a limit broken, slow the profile down uniformly
-  /// until the dense check passes. Off only for inner solves that must be a
-  /// smooth function of the path (the iterative-decoupled baseline).
-  bool uniform_slowdown = true;
-  /// Enforce the robot's jerk limits where it has any (a smooth scaling with
-  /// continuous acceleration); off: the paper's piecewise-linear scaling.
-  bool jerk_limits = true;
-  /// The smooth scaling (continuous acceleration) even where the robot has
-  /// no jerk limits to hold, so that ObjectiveGradient works on any robot
-  /// (the time-aware path stage's inner solves).
-  bool smooth_profile = false;
-  /// A cold jerk-limited solve by the interior-point method starts from the
-  /// same problem solved on coarser grids (timing/coarse_start.hpp); off:
-  /// from the start guess itself.
-  bool coarse_start = true;
-  Tempo tempo = Tempo::kRelative;
-
-  bool operator==(const TimingOptions& other) const = default;
-};
-
-/// Checks the ranges of segments, iteration and refinement counts, check
-/// rate, feasibility tolerance and max duration (not the weights).
-Status ValidateTimingOptions(const TimingOptions& options);
-
-/// Checks weights for a solve: finite, >= 0, not both 0.
-Status ValidateTimingWeights(double beta, double gamma);
 
 struct TimingResult {
   TimeScaling scaling;
@@ -171,7 +100,7 @@ class TimingSolver {
   /// given here, which must be the ones that solve used), by the envelope
   /// theorem: the timing held at its optimum, the objective does not depend
   /// on the path, so the gradient is minus the multiplier-weighted
-  /// derivative of the limit terms (SmoothTimingRows::
+  /// derivative of the limit terms (SmoothTerms::
   /// WeightedTermPathGradient), scaled to the objective's units. Needs a
   /// jerk-limited solver (jerk_limited()) that has solved.
   Expected<Eigen::MatrixXd> ObjectiveGradient(double beta, double gamma);

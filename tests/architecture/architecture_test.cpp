@@ -116,6 +116,44 @@ TEST(Architecture, IncludesUnderSrcPointToTheirOwnOrALowerLayer) {
   EXPECT_THAT(violations, ::testing::IsEmpty());
 }
 
+// timing/ has TOPP-RA's shape (docs/architecture.md): the time scalings
+// (scaling/) and the limits' two discretizations over one base
+// (constraints/) below the solvers behind one round interface (solvers/),
+// with the stage that checks and refines their rounds (the folder's own
+// files) on top. timing_problem.hpp (the sketch's timing, the options, how a
+// solve ended) is the shared vocabulary below them all.
+TEST(Architecture, TimingsConceptFoldersIncludeDownwardsOnly) {
+  const std::map<std::string, int> rank = {{"timing/timing_problem.hpp", 0}, {"timing/scaling", 1},
+                                           {"timing/constraints", 2},        {"timing/solvers", 3},
+                                           {"timing", 4}};
+  const auto rank_of = [&](const std::string& src_relative) {
+    if (rank.count(src_relative)) return rank.at(src_relative);
+    const size_t slash = src_relative.rfind('/');
+    const std::string dir = src_relative.substr(0, slash);
+    return rank.count(dir) ? rank.at(dir) : -1;
+  };
+  const std::string root = testing::SourcePath("");
+  std::vector<std::string> violations;
+  int files = 0;
+  for (const std::string& file : SourceFiles(root, "src/timing")) {
+    const int from = rank_of(file.substr(4));
+    if (from < 0) {
+      violations.push_back(file + ": a folder of timing/ with no rank here");
+      continue;
+    }
+    ++files;
+    for (const Include& inc : Includes(root, file)) {
+      if (!inc.quoted || Folder(inc.target) != "timing") continue;
+      const int to = rank_of(inc.target);
+      if (to > from || (to == from && from == 0)) {
+        violations.push_back(Where(inc) + ": " + file.substr(4) + " may not include a higher part of timing/");
+      }
+    }
+  }
+  EXPECT_THAT(violations, ::testing::IsEmpty());
+  EXPECT_GT(files, 20);
+}
+
 TEST(Architecture, TheEditorIncludesNothingAboveTheCore) {
   // ui/ sits above solve, io and plot: it may include any core folder but the CLI's.
   const std::string root = testing::SourcePath("");

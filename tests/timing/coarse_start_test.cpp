@@ -1,13 +1,13 @@
 // The coarse-to-fine start of the jerk-limited solve: which grids nest, and
 // a profile resampled onto a nested grid is the coarse one itself.
-#include "timing/coarse_start.hpp"
+#include "timing/solvers/coarse_start.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "support/test_support.hpp"
-#include "timing/smooth_profile.hpp"
+#include "timing/scaling/smooth_profile.hpp"
 
 namespace sketchmimic {
 namespace {
@@ -42,8 +42,8 @@ TEST(CoarseStart, AProfileResampledOntoANestedGridIsTheCoarseOneItself) {
   path.control_points.resize(7, model->nq());
   for (int i = 0; i < 7; ++i) path.control_points.row(i) = testing::RandomConfiguration(*model, rng).transpose() * 0.5;
   constexpr int kCoarse = 48, kFine = 192;
-  auto coarse = SmoothTimingRows::Create(model, path, kCoarse, 2.0, false);
-  auto fine = SmoothTimingRows::Create(model, path, kFine, 2.0, false);
+  auto coarse = SmoothTerms::Create(model, path, kCoarse, 2.0, false);
+  auto fine = SmoothTerms::Create(model, path, kFine, 2.0, false);
   ASSERT_TRUE(coarse.ok() && fine.ok());
   std::uniform_real_distribution<double> u(0.05, 0.3);
   Eigen::VectorXd v(coarse->num_variables());

@@ -2,7 +2,7 @@
 // steps on the binding rows (the bisection it replaced stays as its
 // fallback): the time-optimal profile must be the bisection's, on the rows
 // of real paths with torque limits.
-#include "timing/reachability.hpp"
+#include "timing/solvers/reachability.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ namespace {
 
 // The interval of y at node i given y at node i - 1 (segment i's rows), as
 // the method defines it.
-std::pair<double, double> Interval(const TimingRows& rows, int segment, double y_prev, double cap) {
+std::pair<double, double> Interval(const PiecewiseRows& rows, int segment, double y_prev, double cap) {
   double lo = 0.0, hi = cap;
   for (const BarrierRow& row : rows.rows()) {
     const int s = row.next >= 0 ? row.next + 1 : (row.prev >= 0 ? row.prev + 2 : -1);
@@ -40,7 +40,7 @@ std::pair<double, double> Interval(const TimingRows& rows, int segment, double y
 }
 
 // The time-optimal profile with every controllable set's end bisected.
-Eigen::VectorXd BisectedTimeOptimal(const TimingRows& rows) {
+Eigen::VectorXd BisectedTimeOptimal(const PiecewiseRows& rows) {
   const int k = rows.segments();
   std::vector<double> controllable(k + 1, 0.0);
   for (int i = k - 1; i >= 1; --i) {
@@ -77,7 +77,7 @@ void ExpectSameAsBisection(const testing::Example& ex, int control_points, int s
   options.control_points = control_points;
   auto fitted = FitPath(*model, ex.targets, *ex.param, options);
   ASSERT_TRUE(fitted.ok()) << fitted.status().message();
-  auto rows = TimingRows::Create(model, fitted->path, segments, 1.0, true);
+  auto rows = PiecewiseRows::Create(model, fitted->path, segments, 1.0, true);
   ASSERT_TRUE(rows.ok()) << rows.status().message();
   Reachability reach(*rows);
   const Eigen::VectorXd fast = reach.TimeOptimal();

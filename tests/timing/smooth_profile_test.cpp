@@ -2,14 +2,14 @@
 // derivatives against finite differences in s and in time, segment times
 // against an independent integration, and rest with zero acceleration at
 // both ends.
-#include "timing/smooth_profile.hpp"
+#include "timing/scaling/smooth_profile.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 namespace {

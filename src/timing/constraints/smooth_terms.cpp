@@ -1,12 +1,9 @@
-#include "timing/smooth_rows.hpp"
+#include "timing/constraints/smooth_terms.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
-#include "robot/dynamics.hpp"
-#include "timing/constraint_rows.hpp"
 
 namespace sketchmimic {
 
@@ -17,25 +14,16 @@ const double kSqrt3 = std::sqrt(3.0);
 
 }  // namespace
 
-Expected<SmoothTimingRows> SmoothTimingRows::Create(std::shared_ptr<const RobotModel> model, const JointPath& path,
-                                                    int segments, double t_ref, bool torque,
-                                                    std::vector<double> speed_cap) {
-  if (!speed_cap.empty() && static_cast<int>(speed_cap.size()) != segments + 1) {
-    return Internal("the speed cap needs one value per node");
-  }
+Expected<SmoothTerms> SmoothTerms::Create(std::shared_ptr<const RobotModel> model, const JointPath& path,
+                                          int segments, double t_ref, bool torque,
+                                          std::vector<double> speed_cap) {
   if (segments < kMinSmoothSegments) {
     return InvalidInput("a jerk-limited time scaling needs at least " + std::to_string(kMinSmoothSegments) +
                         " segments, got " + std::to_string(segments));
   }
   if (!(t_ref > 0.0)) return InvalidInput("the time unit of a jerk-limited time scaling must be > 0");
-  SmoothTimingRows rows;
-  rows.model_ = std::move(model);
-  rows.path_ = path;
-  rows.k_ = segments;
-  rows.h_ = 1.0 / segments;
-  rows.t_ref_ = t_ref;
-  rows.torque_ = torque;
-  rows.speed_cap_ = std::move(speed_cap);
+  SmoothTerms rows;
+  SM_RETURN_IF_ERROR(rows.Init(std::move(model), path, segments, t_ref, torque, std::move(speed_cap)));
   // Velocity, acceleration and jerk are held a hair inside their limits at
   // the constraint points, so that their small overshoots between points
   // rarely send the dense check back for another round.
@@ -62,15 +50,15 @@ Expected<SmoothTimingRows> SmoothTimingRows::Create(std::shared_ptr<const RobotM
   return rows;
 }
 
-VarWindow SmoothTimingRows::WindowOfSegment(int m) const {
+VarWindow SmoothTerms::WindowOfSegment(int m) const {
   if (m <= 1) return {0, 1};
   if (m >= k_) return {k_ - 3, 1};
   const int first = SourceOfCoefficient(m - 1, k_).var, last = SourceOfCoefficient(m + 1, k_).var;
   return {first, last - first + 1};
 }
 
-void SmoothTimingRows::InteriorWindowWeights(int m, double lambda, std::array<double, 3>& wx,
-                                             std::array<double, 3>& wdx, std::array<double, 3>& wddx) const {
+void SmoothTerms::InteriorWindowWeights(int m, double lambda, std::array<double, 3>& wx,
+                                        std::array<double, 3>& wdx, std::array<double, 3>& wddx) const {
   const SplineWeights base = InteriorWeights(lambda, h_);
   const int first = WindowOfSegment(m).first;
   wx.fill(0.0);
@@ -85,7 +73,7 @@ void SmoothTimingRows::InteriorWindowWeights(int m, double lambda, std::array<do
   }
 }
 
-Status SmoothTimingRows::Setup(RobotData& data) {
+Status SmoothTerms::Setup(RobotData& data) {
   const int n = k_ - 2;
   segment_windows_.resize(k_);
   quad_weights_.assign(k_, {});
@@ -142,19 +130,17 @@ Status SmoothTimingRows::Setup(RobotData& data) {
   return Status::Ok();
 }
 
-Status SmoothTimingRows::AddJerkPoint(int segment, double lambda, bool velocity) {
-  const long key = std::lround(lambda * 1e9);
-  if (point_keys_.count({segment, key})) return Status::Ok();
-  point_keys_[{segment, key}] = true;
+Status SmoothTerms::AddJerkPoint(int segment, double lambda, bool velocity) {
+  if (!point_keys_.emplace(PointKey(segment, lambda), true).second) return Status::Ok();
   Point p;
   p.segment = segment;
   p.lambda = lambda;
-  path_.Evaluate(std::min(1.0, (segment - 1 + lambda) * h_), &p.q, &p.dq, &p.ddq, &p.dddq);
+  SM_RETURN_IF_ERROR(EvaluatePoint(p, true, nullptr));
   if (velocity) SM_RETURN_IF_ERROR(RunBuild(BuildKind::kVelocity, p));
   return RunBuild(BuildKind::kJerk, p);
 }
 
-double SmoothTimingRows::VelocityBoundY(const Point& p) const {
+double SmoothTerms::VelocityBoundY(const Point& p) const {
   double y_max = kInf;
   for (int j = 0; j < model_->nq(); ++j) {
     const double d = std::abs(p.dq[j]);
@@ -164,7 +150,7 @@ double SmoothTimingRows::VelocityBoundY(const Point& p) const {
   return std::min(y_max, SpeedCapAt(speed_cap_, p.segment - 1 + p.lambda) * t_ref_ * t_ref_);
 }
 
-void SmoothTimingRows::AddVelocityTerm(const Point& p) {
+void SmoothTerms::AddVelocityTerm(const Point& p) {
   const double y_max = VelocityBoundY(p);
   if (!std::isfinite(y_max)) return;
   Term t;
@@ -183,42 +169,32 @@ void SmoothTimingRows::AddVelocityTerm(const Point& p) {
   AddTerm(t);
 }
 
-Status SmoothTimingRows::AddPoint(int segment, double lambda, RobotData& data) {
-  const long key = std::lround(lambda * 1e9);
-  const auto it = point_keys_.find({segment, key});
+Status SmoothTerms::AddPoint(int segment, double lambda, RobotData& data) {
+  const auto key = PointKey(segment, lambda);
+  const auto it = point_keys_.find(key);
   if (it != point_keys_.end() && !it->second) return Status::Ok();
   const bool had_jerk = it != point_keys_.end();
-  point_keys_[{segment, key}] = false;
+  point_keys_[key] = false;
   Point p;
   p.segment = segment;
   p.lambda = lambda;
-  const double s = std::min(1.0, (segment - 1 + lambda) * h_);
-  path_.Evaluate(s, &p.q, &p.dq, &p.ddq, &p.dddq);
-  const int n = model_->nq();
-  p.a.setZero(n);
-  p.b.setZero(n);
-  p.c.setZero(n);
-  if (torque_) SM_RETURN_IF_ERROR(PathDynamics(*model_, data, p.q, p.dq, p.ddq, p.a, p.b, p.c));
+  SM_RETURN_IF_ERROR(EvaluatePoint(p, true, &data));
   SM_RETURN_IF_ERROR(RunBuild(BuildKind::kLimits, p));
   if (!had_jerk) SM_RETURN_IF_ERROR(RunBuild(BuildKind::kJerk, p));
   return Status::Ok();
 }
 
-Status SmoothTimingRows::ZeroJerk(int joint) const {
+Status SmoothTerms::ZeroJerk(int joint) const {
   return InvalidInput("joint '" + model_->DofName(joint) + "' has a jerk limit of 0, which allows no motion at all");
 }
 
-Status SmoothTimingRows::CheckAtRest(double lower, double upper, const char* what, int joint, double s) const {
+Status SmoothTerms::CheckAtRest(double lower, double upper, const char* what, int joint, double s) const {
   if (lower < 0.0 && upper > 0.0) return Status::Ok();
-  char buffer[256];
-  std::snprintf(buffer, sizeof(buffer),
-                "joint '%s' cannot hold the path at s = %.3f against gravity: the %s needed at rest exceeds its limit",
-                model_->DofName(joint).c_str(), s, what);
-  return Status(StatusCode::kInfeasible, buffer);
+  return CannotHoldAtRest(joint, s, what);
 }
 
 // Limit terms (jerk == false) or jerk terms (jerk == true) at one point.
-Status SmoothTimingRows::BuildTerms(const Point& p, bool jerk) {
+Status SmoothTerms::BuildTerms(const Point& p, bool jerk) {
   const int m = p.segment;
   if (m == 1 || m == k_) {
     if (!jerk) return BuildPatchTerms(p);
@@ -267,7 +243,7 @@ Status SmoothTimingRows::BuildTerms(const Point& p, bool jerk) {
     for (double& v : a) v = -v;
     return a;
   };
-  const double s = std::min(1.0, (m - 1 + p.lambda) * h_);
+  const double s = ParamOf(m, p.lambda);
   if (jerk) {
     for (int j = 0; j < model_->nq(); ++j) {
       const double limit = limits_[j].jerk;
@@ -301,13 +277,13 @@ Status SmoothTimingRows::BuildTerms(const Point& p, bool jerk) {
 
 // Velocity, acceleration and torque on an end patch: x = 3 v r^(4/3) and
 // sdd = +-2 v r^(1/3) / h, r the distance from the rest end in segments.
-Status SmoothTimingRows::BuildPatchTerms(const Point& p) {
+Status SmoothTerms::BuildPatchTerms(const Point& p) {
   const int m = p.segment;
   const double sign = m == 1 ? 1.0 : -1.0, r = m == 1 ? p.lambda : 1.0 - p.lambda;
   const double cr = std::cbrt(r);
   const double cy = 3.0 * r * cr, csdd = sign * 2.0 * cr / h_;
   const double t2 = t_ref_ * t_ref_;
-  const double s = std::min(1.0, (m - 1 + p.lambda) * h_);
+  const double s = ParamOf(m, p.lambda);
   const VarWindow window = WindowOfSegment(m);
   // At the rest end itself (r = 0) nothing depends on v; elsewhere a term is
   // kept even where its coefficient is 0 (a joint at rest there), so that a
@@ -342,8 +318,8 @@ Status SmoothTimingRows::BuildPatchTerms(const Point& p) {
   return Status::Ok();
 }
 
-bool SmoothTimingRows::SegmentTime(const Eigen::VectorXd& v, int m, double& delta, WindowVector& gradient,
-                                   WindowMatrix* hess) const {
+bool SmoothTerms::SegmentTime(const Eigen::VectorXd& v, int m, double& delta, WindowVector& gradient,
+                              WindowMatrix* hess) const {
   const VarWindow w = segment_windows_[m];
   gradient.window = w;
   gradient.g.fill(0.0);
@@ -402,7 +378,7 @@ bool SmoothTimingRows::SegmentTime(const Eigen::VectorXd& v, int m, double& delt
   return true;
 }
 
-double SmoothTimingRows::Value(const Term& t, const Eigen::VectorXd& v, double* y_out) const {
+double SmoothTerms::Value(const Term& t, const Eigen::VectorXd& v, double* y_out) const {
   double c = t.offset, y = 0.0;
   for (int j = 0; j < t.window.count; ++j) {
     const double vj = v[t.window.first + j];
@@ -414,7 +390,7 @@ double SmoothTimingRows::Value(const Term& t, const Eigen::VectorXd& v, double* 
   return y > 0.0 ? c + 1.0 / std::sqrt(y) : -kInf;
 }
 
-Eigen::VectorXd SmoothTimingRows::LocalScales(const Eigen::VectorXd& v, double margin) const {
+Eigen::VectorXd SmoothTerms::LocalScales(const Eigen::VectorXd& v, double margin) const {
   Eigen::VectorXd phi = Eigen::VectorXd::Ones(v.size());
   for (const Term& t : terms_) {
     double s = 0.0, y = 0.0;
@@ -443,7 +419,7 @@ Eigen::VectorXd SmoothTimingRows::LocalScales(const Eigen::VectorXd& v, double m
   return phi;
 }
 
-void SmoothTimingRows::AddTerm(const Term& t) {
+void SmoothTerms::AddTerm(const Term& t) {
   if (sink_) {
     sink_->push_back(t);
     return;
@@ -471,13 +447,13 @@ void SmoothTimingRows::AddTerm(const Term& t) {
   inactive_.push_back({0.0, k, static_cast<short>(t.window.first), static_cast<char>(t.window.count), 1});
 }
 
-void SmoothTimingRows::ActivateTerm(int k) {
+void SmoothTerms::ActivateTerm(int k) {
   is_active_[k] = 1;
   active_.push_back(k);
   active_terms_.push_back(terms_[k]);
 }
 
-void SmoothTimingRows::ActivateAll() {
+void SmoothTerms::ActivateAll() {
   for (size_t k = 0; k < terms_.size(); ++k) {
     if (!is_active_[k]) ActivateTerm(static_cast<int>(k));
   }
@@ -486,12 +462,12 @@ void SmoothTimingRows::ActivateAll() {
   dead_records_ = 0;
 }
 
-void SmoothTimingRows::TermValues(const Eigen::VectorXd& v, Eigen::VectorXd& values) const {
+void SmoothTerms::TermValues(const Eigen::VectorXd& v, Eigen::VectorXd& values) const {
   values.resize(num_terms());
   for (int k = 0; k < num_terms(); ++k) values[k] = Value(active_terms_[k], v);
 }
 
-void SmoothTimingRows::TermGradients(const Eigen::VectorXd& v, std::vector<WindowVector>& gradients) const {
+void SmoothTerms::TermGradients(const Eigen::VectorXd& v, std::vector<WindowVector>& gradients) const {
   gradients.resize(active_.size());
   for (int k = 0; k < num_terms(); ++k) {
     const Term& t = active_terms_[k];
@@ -506,7 +482,7 @@ void SmoothTimingRows::TermGradients(const Eigen::VectorXd& v, std::vector<Windo
   }
 }
 
-bool SmoothTimingRows::TermHessian(const Eigen::VectorXd& v, int k, WindowMatrix& hess) const {
+bool SmoothTerms::TermHessian(const Eigen::VectorXd& v, int k, WindowMatrix& hess) const {
   const Term& t = active_terms_[k];
   hess.fill(0.0);
   if (!t.has_root) return false;
@@ -520,8 +496,8 @@ bool SmoothTimingRows::TermHessian(const Eigen::VectorXd& v, int k, WindowMatrix
   return true;
 }
 
-bool SmoothTimingRows::JerkPolynomial(int k, VarWindow& window, std::array<double, 3>& y,
-                                      std::array<double, 3>& l, bool& first) const {
+bool SmoothTerms::JerkPolynomial(int k, VarWindow& window, std::array<double, 3>& y,
+                                 std::array<double, 3>& l, bool& first) const {
   const Term& t = active_terms_[k];
   if (!t.has_root) return false;
   window = t.window;
@@ -532,13 +508,13 @@ bool SmoothTimingRows::JerkPolynomial(int k, VarWindow& window, std::array<doubl
   return true;
 }
 
-SmoothProfile SmoothTimingRows::Profile(const Eigen::VectorXd& v) const {
+SmoothProfile SmoothTerms::Profile(const Eigen::VectorXd& v) const {
   std::vector<double> free(v.size());
   for (int i = 0; i < v.size(); ++i) free[i] = v[i] / (t_ref_ * t_ref_);
   return SmoothProfile::FromFree(free, k_);
 }
 
-Eigen::VectorXd SmoothTimingRows::Free(const SmoothProfile& profile) const {
+Eigen::VectorXd SmoothTerms::Free(const SmoothProfile& profile) const {
   const std::vector<double> free = profile.Free();
   Eigen::VectorXd v(free.size());
   for (size_t i = 0; i < free.size(); ++i) v[i] = free[i] * t_ref_ * t_ref_;

@@ -1,4 +1,4 @@
-// The limits of the jerk-limited time scaling (timing/smooth_profile.hpp) as
+// The limits of the jerk-limited time scaling (timing/scaling/smooth_profile.hpp) as
 // terms c_k(v) >= 0 in its K - 2 free parameters v (scaled by t_ref^2 like
 // the piecewise-linear rows: v = c t_ref^2), for optim/segment_barrier.hpp.
 //
@@ -15,7 +15,6 @@
 // the patch's parameter. Joints without a jerk limit get no jerk terms.
 #pragma once
 
-#include <map>
 #include <memory>
 #include <vector>
 
@@ -24,11 +23,12 @@
 #include "robot/robot_data.hpp"
 #include "robot/robot_model.hpp"
 #include "spline/bspline.hpp"
-#include "timing/smooth_profile.hpp"
+#include "timing/constraints/path_constraints.hpp"
+#include "timing/scaling/smooth_profile.hpp"
 
 namespace sketchmimic {
 
-class SmoothTimingRows : public SegmentTimeModel {
+class SmoothTerms : public PathConstraints, public SegmentTimeModel {
  public:
   /// Velocity, acceleration and jerk are held this fraction inside their
   /// limits at the constraint points (overshoots between points are about
@@ -45,18 +45,14 @@ class SmoothTimingRows : public SegmentTimeModel {
   /// the start of each and on both sides of every knot of the path). t_ref > 0 is the time unit. Fails (kInfeasible)
   /// where the robot cannot hold the path at rest, (kInvalidInput) for
   /// K < 4.
-  /// `speed_cap`: as TimingRows::Create's (tempo "sketch").
-  static Expected<SmoothTimingRows> Create(std::shared_ptr<const RobotModel> model, const JointPath& path,
-                                           int segments, double t_ref, bool torque,
-                                           std::vector<double> speed_cap = {});
+  /// `speed_cap`: as PiecewiseRows::Create's (tempo "sketch").
+  static Expected<SmoothTerms> Create(std::shared_ptr<const RobotModel> model, const JointPath& path,
+                                      int segments, double t_ref, bool torque,
+                                      std::vector<double> speed_cap = {});
 
   /// Adds every limit at (segment 1..K, lambda in [0, 1]) once.
-  Status AddPoint(int segment, double lambda, RobotData& data);
+  Status AddPoint(int segment, double lambda, RobotData& data) override;
 
-  int segments() const { return k_; }
-  double ds() const { return h_; }
-  double t_ref() const { return t_ref_; }
-  int num_points() const { return static_cast<int>(point_keys_.size()); }
   /// Every term built so far, active or not.
   int num_all_terms() const { return static_cast<int>(terms_.size()); }
 
@@ -116,7 +112,7 @@ class SmoothTimingRows : public SegmentTimeModel {
                                                      double drop = 1e-9);
 
  private:
-  SmoothTimingRows() = default;
+  SmoothTerms() = default;
   // c = offset + a.v + (y.v)^(-1/2) when has_root (a jerk term).
   struct Term {
     VarWindow window;
@@ -126,11 +122,7 @@ class SmoothTimingRows : public SegmentTimeModel {
     bool always = false;  // velocity limits: they bound every parameter, so always active
     int pair = 0;         // jerk terms: +1 the first of a limit's two sides, -1 the second
   };
-  struct Point {
-    int segment = 1;
-    double lambda = 0.0;
-    Eigen::VectorXd q, dq, ddq, dddq, a, b, c;
-  };
+  using Point = PathPoint;
   // One call of a term builder at a point: terms [first, first + count).
   enum class BuildKind { kVelocity, kLimits, kJerk };
   struct Build {
@@ -163,14 +155,7 @@ class SmoothTimingRows : public SegmentTimeModel {
   Status ZeroJerk(int joint) const;
   Status CheckAtRest(double lower, double upper, const char* what, int joint, double s) const;
 
-  std::shared_ptr<const RobotModel> model_;
-  std::vector<double> speed_cap_;  // x (1/s^2) at the nodes (tempo "sketch"); empty: none
   std::vector<DofLimits> limits_;  // the model's, velocity, acceleration and jerk a hair tighter
-  JointPath path_;
-  int k_ = 0;
-  double h_ = 0.0;
-  double t_ref_ = 1.0;
-  bool torque_ = false;
   std::vector<VarWindow> segment_windows_;
   // Coefficient weights of x at the quadrature nodes of each segment
   // (interior only), by window position then node, so that SegmentTime's
@@ -213,9 +198,9 @@ class SmoothTimingRows : public SegmentTimeModel {
   Eigen::VectorXd last_screened_, moved_, moved_prefix_;
   int Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added);
   // A term's value and use of its limit at v and (when asked) how far v can
-  // move before it could reach kScreenUsage (smooth_rows_screen.cpp).
+  // move before it could reach kScreenUsage (smooth_terms_screen.cpp).
   void Look(const Term& t, int sides, const Eigen::VectorXd& v, double value[2], double use[2], double& reach) const;
-  std::map<std::pair<int, long>, bool> point_keys_;  // (segment, lambda * 1e9) -> jerk only
+  // point_keys_' flag: the point has only its jerk terms (and velocity's).
 };
 
 }  // namespace sketchmimic

@@ -1,4 +1,4 @@
-#include "timing/strategies.hpp"
+#include "timing/solvers/piecewise_rounds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // profile lies below the time-optimal one (the pointwise largest), so the box
 // [0, y*] bounds the variables and rows that cannot bind anywhere in it are
 // dropped: most of them.
-BarrierProblem MakeBarrierProblem(const TimingRows& rows, const SketchTiming& timing, const Eigen::VectorXd& fastest,
+BarrierProblem MakeBarrierProblem(const PiecewiseRows& rows, const SketchTiming& timing, const Eigen::VectorXd& fastest,
                                   const RoundSettings& settings, std::vector<BarrierRow>& binding) {
   const int k = rows.segments();
   const double t_ref = rows.t_ref();
@@ -45,7 +45,7 @@ BarrierProblem MakeBarrierProblem(const TimingRows& rows, const SketchTiming& ti
 
 }  // namespace
 
-Eigen::VectorXd SketchTimingGuess(const TimingRows& rows, Reachability& reach, const SketchTiming& timing) {
+Eigen::VectorXd SketchTimingGuess(const PiecewiseRows& rows, Reachability& reach, const SketchTiming& timing) {
   const int k = rows.segments();
   const double h = rows.ds(), t_ref = rows.t_ref();
   const Eigen::VectorXd fastest = reach.TimeOptimal();
@@ -67,9 +67,9 @@ Eigen::VectorXd SketchTimingGuess(const TimingRows& rows, Reachability& reach, c
   return reach.ForwardPass(guess);
 }
 
-Expected<TimingRound> SolveTimeOptimalRound(const TimingRows& rows, Reachability& reach, const RoundSettings& settings,
-                                            TimingWarmStart& warm, const ProgressCallback& progress,
-                                            const StopToken& stop) {
+Expected<TimingRound> SolveTimeOptimalRound(const PiecewiseRows& rows, Reachability& reach,
+                                            const RoundSettings& settings, TimingWarmStart& warm,
+                                            const ProgressCallback& progress, const StopToken& stop) {
   if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
   TimingRound round;
   round.y = reach.TimeOptimal();
@@ -84,7 +84,7 @@ Expected<TimingRound> SolveTimeOptimalRound(const TimingRows& rows, Reachability
   return round;
 }
 
-Expected<TimingRound> SolveBarrierRound(const TimingRows& rows, Reachability& reach, const SketchTiming& timing,
+Expected<TimingRound> SolveBarrierRound(const PiecewiseRows& rows, Reachability& reach, const SketchTiming& timing,
                                         const RoundSettings& settings, TimingWarmStart& warm,
                                         const ProgressCallback& progress, const StopToken& stop) {
   const int k = rows.segments();
@@ -130,6 +130,18 @@ Expected<TimingRound> SolveBarrierRound(const TimingRows& rows, Reachability& re
   warm.valid = true;
   warm.ipopt_temporal = false;
   return round;
+}
+
+Expected<TimingRound> PiecewiseRounds::Solve(const RoundSettings& settings, const ProgressCallback& progress,
+                                             const StopToken& stop) {
+  const bool temporal = settings.beta > 0.0;
+  if (!temporal && time_optimal_ == TimeOptimalSolver::kReachability) {
+    return SolveTimeOptimalRound(rows_, reach_, settings, warm_, progress, stop);
+  }
+  if (temporal && temporal_ == TemporalSolver::kBarrier) {
+    return SolveBarrierRound(rows_, reach_, timing_, settings, warm_, progress, stop);
+  }
+  return SolveIpoptRound(rows_, reach_, timing_, settings, warm_, progress, stop);
 }
 
 }  // namespace sketchmimic

@@ -1,12 +1,12 @@
-// Screening of SmoothTimingRows: which of the terms far from binding an
-// iterate comes near (timing/smooth_rows.hpp, ScreenTerms and Activate).
+// Screening of SmoothTerms: which of the terms far from binding an
+// iterate comes near (timing/constraints/smooth_terms.hpp, ScreenTerms and Activate).
 #include <algorithm>
 #include <array>
 #include <utility>
 #include <cmath>
 #include <limits>
 
-#include "timing/smooth_rows.hpp"
+#include "timing/constraints/smooth_terms.hpp"
 
 namespace sketchmimic {
 
@@ -19,13 +19,13 @@ const std::array<std::pair<double, double>, 4> kReachRhos = {
 
 }  // namespace
 
-int SmoothTimingRows::ScreenTerms(const Eigen::VectorXd& v, bool& violated) {
+int SmoothTerms::ScreenTerms(const Eigen::VectorXd& v, bool& violated) {
   int added = 0;
   violated = Scan(v, kScreenUsage, true, &added) > 0;
   return added;
 }
 
-int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* added) {
+int SmoothTerms::Activate(const Eigen::VectorXd& v, double usage, int* added) {
   // What cannot reach kScreenUsage cannot reach a higher usage either.
   return Scan(v, usage, usage >= kScreenUsage, added);
 }
@@ -42,8 +42,8 @@ int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* adde
 // c0 - |grad|_inf d > (1 - kScreenUsage) / sqrt(rho y0); the best of a few
 // rho is taken (rho = 1/2 alone left every term used more than 0.43 with
 // no reach, to be looked at on every scan).
-[[gnu::always_inline]] inline void SmoothTimingRows::Look(const Term& t, int sides, const Eigen::VectorXd& v,
-                                                          double value[2], double use[2], double& reach) const {
+[[gnu::always_inline]] inline void SmoothTerms::Look(const Term& t, int sides, const Eigen::VectorXd& v,
+                                                     double value[2], double use[2], double& reach) const {
   double c = t.offset, y = 0.0;
   for (int j = 0; j < t.window.count; ++j) {
     c += t.a[j] * v[t.window.first + j];
@@ -89,7 +89,7 @@ int SmoothTimingRows::Activate(const Eigen::VectorXd& v, double usage, int* adde
   reach = best;
 }
 
-void SmoothTimingRows::BlockRecords() {
+void SmoothTerms::BlockRecords() {
   // Records appended since the last scan form new blocks, looked at next time.
   size_t from = blocks_.empty() ? 0 : static_cast<size_t>(blocks_.back().end);
   while (from < inactive_.size()) {
@@ -102,7 +102,7 @@ void SmoothTimingRows::BlockRecords() {
   }
 }
 
-void SmoothTimingRows::CompactRecords() {
+void SmoothTerms::CompactRecords() {
   // Keeps each block's records together (their order, so activation order
   // stays the terms' order); blocks that lost records keep their bounds,
   // which still hold for the records left.
@@ -121,7 +121,7 @@ void SmoothTimingRows::CompactRecords() {
   dead_records_ = 0;
 }
 
-int SmoothTimingRows::Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added) {
+int SmoothTerms::Scan(const Eigen::VectorXd& v, double usage, bool screening, int* added) {
   const int n = static_cast<int>(v.size());
   if (last_screened_.size() == v.size()) {
     moved_ += (v - last_screened_).cwiseAbs();

@@ -1,10 +1,10 @@
-#include "timing/coarse_start.hpp"
+#include "timing/solvers/coarse_start.hpp"
 
 #include <algorithm>
 #include <utility>
 
-#include "timing/smooth_profile.hpp"
-#include "timing/smooth_strategy.hpp"
+#include "timing/scaling/smooth_profile.hpp"
+#include "timing/solvers/smooth_rounds.hpp"
 
 namespace sketchmimic {
 
@@ -30,7 +30,7 @@ std::vector<double> ResampleNodes(const std::vector<double>& values, int segment
   return out;
 }
 
-Eigen::VectorXd ResampleProfile(const SmoothTimingRows& from, const Eigen::VectorXd& v, const SmoothTimingRows& to) {
+Eigen::VectorXd ResampleProfile(const SmoothTerms& from, const Eigen::VectorXd& v, const SmoothTerms& to) {
   const SmoothProfile profile = from.Profile(v);
   const int kf = from.segments(), k = to.segments();
   const auto value_at = [&](double s) {
@@ -55,7 +55,7 @@ Eigen::VectorXd ResampleProfile(const SmoothTimingRows& from, const Eigen::Vecto
   return to.Free(SmoothProfile(std::move(coefficients)));
 }
 
-Expected<CoarseStart> SolveOnCoarserGrids(const FineProblem& fine, const SmoothTimingRows& fine_rows,
+Expected<CoarseStart> SolveOnCoarserGrids(const FineProblem& fine, const SmoothTerms& fine_rows,
                                           const Eigen::VectorXd& node_guess, const RoundSettings& settings,
                                           const StopToken& stop) {
   const int k = fine_rows.segments(), kc = CoarserSegments(k);
@@ -63,7 +63,7 @@ Expected<CoarseStart> SolveOnCoarserGrids(const FineProblem& fine, const SmoothT
   // The coarse problem: the same path, limits and time unit, and the
   // sketch's timing, the speed cap and the start guess at its own nodes.
   const std::vector<double> cap = fine.speed_cap.empty() ? std::vector<double>() : ResampleNodes(fine.speed_cap, kc);
-  auto rows = SmoothTimingRows::Create(fine.model, *fine.path, kc, fine_rows.t_ref(), fine.torque, cap);
+  auto rows = SmoothTerms::Create(fine.model, *fine.path, kc, fine_rows.t_ref(), fine.torque, cap);
   if (!rows.ok()) return rows.status();
   SketchTiming timing;
   timing.duration = fine.timing->duration;

@@ -1,4 +1,4 @@
-// How the jerk-limited terms move with the path (SmoothTimingRows::
+// How the jerk-limited terms move with the path (SmoothTerms::
 // WeightedTermPathGradient): the partial derivative of a weighted sum of the
 // terms in the control points, with the timing's parameters held. With a
 // solve's multipliers as the weights it is the envelope theorem's gradient of
@@ -7,11 +7,11 @@
 #include <cmath>
 
 #include "robot/dynamics.hpp"
-#include "timing/smooth_rows.hpp"
+#include "timing/constraints/smooth_terms.hpp"
 
 namespace sketchmimic {
 
-Status SmoothTimingRows::RunBuild(BuildKind kind, const Point& p) {
+Status SmoothTerms::RunBuild(BuildKind kind, const Point& p) {
   Build b;
   b.kind = kind;
   b.point = p;
@@ -27,7 +27,7 @@ Status SmoothTimingRows::RunBuild(BuildKind kind, const Point& p) {
   return s;
 }
 
-Status SmoothTimingRows::Rebuild(BuildKind kind, const Point& p, std::vector<Term>& out) {
+Status SmoothTerms::Rebuild(BuildKind kind, const Point& p, std::vector<Term>& out) {
   out.clear();
   sink_ = &out;
   Status s = Status::Ok();
@@ -40,8 +40,8 @@ Status SmoothTimingRows::Rebuild(BuildKind kind, const Point& p, std::vector<Ter
   return s;
 }
 
-double SmoothTimingRows::WeightedBuildValue(const Build& b, const Point& p, const Eigen::VectorXd& v,
-                                            const std::vector<double>& w) {
+double SmoothTerms::WeightedBuildValue(const Build& b, const Point& p, const Eigen::VectorXd& v,
+                                       const std::vector<double>& w) {
   std::vector<Term> terms;
   if (!Rebuild(b.kind, p, terms).ok() || static_cast<int>(terms.size()) != b.count) return std::nan("");
   double sum = 0.0;
@@ -59,8 +59,8 @@ double Step(double x) { return 1e-6 * std::max(1.0, std::abs(x)); }
 
 }  // namespace
 
-Expected<Eigen::MatrixXd> SmoothTimingRows::WeightedTermPathGradient(const Eigen::VectorXd& v,
-                                                                    const Eigen::VectorXd& w, double drop) {
+Expected<Eigen::MatrixXd> SmoothTerms::WeightedTermPathGradient(const Eigen::VectorXd& v,
+                                                                const Eigen::VectorXd& w, double drop) {
   const int n = model_->nq();
   std::vector<double> weight(terms_.size(), 0.0);
   double largest = 0.0;
@@ -133,7 +133,7 @@ Expected<Eigen::MatrixXd> SmoothTimingRows::WeightedTermPathGradient(const Eigen
       }
     }
     // To the control points: q^(r)(s) = sum_i N_i^(r)(s) P_i.
-    const double s = std::min(1.0, (build.point.segment - 1 + build.point.lambda) * h_);
+    const double s = ParamOf(build.point.segment, build.point.lambda);
     const BSplineBasis::Values basis = path_.basis.Evaluate(s);
     for (int i = 0; i < BSplineBasis::kOrder; ++i) {
       grad.row(basis.first + i) += (basis.value[i] * dq0 + basis.d1[i] * dpath.col(0) + basis.d2[i] * dpath.col(1) +

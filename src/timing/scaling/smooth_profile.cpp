@@ -1,4 +1,4 @@
-#include "timing/smooth_profile.hpp"
+#include "timing/scaling/smooth_profile.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,6 @@
 // Rows that cannot bind inside the nodes' velocity box are not stored.
 #pragma once
 
-#include <map>
 #include <memory>
 #include <vector>
 
@@ -20,14 +19,11 @@
 #include "robot/robot_data.hpp"
 #include "robot/robot_model.hpp"
 #include "spline/bspline.hpp"
+#include "timing/constraints/path_constraints.hpp"
 
 namespace sketchmimic {
 
-/// A node-sampled speed cap (TimingRows::Create's `speed_cap`, K + 1 values)
-/// at u = s / ds in [0, K], linear between nodes; infinity when empty.
-double SpeedCapAt(const std::vector<double>& cap, double u);
-
-class TimingRows {
+class PiecewiseRows : public PathConstraints {
  public:
   /// Rows at both ends and the middle of every one of K segments (velocity
   /// rows also at the quarter points). t_ref is the time unit of y: the
@@ -35,50 +31,31 @@ class TimingRows {
   /// Fails (kInfeasible) where the robot cannot hold the path even at rest.
   /// `speed_cap` (tempo "sketch"): an upper bound on x = sd^2 (1/s^2) at the
   /// K + 1 nodes, linear in between, held like a velocity limit (empty: none).
-  static Expected<TimingRows> Create(std::shared_ptr<const RobotModel> model, const JointPath& path, int segments,
-                                     double t_ref, bool torque, std::vector<double> speed_cap = {});
+  static Expected<PiecewiseRows> Create(std::shared_ptr<const RobotModel> model, const JointPath& path, int segments,
+                                        double t_ref, bool torque, std::vector<double> speed_cap = {});
 
   /// Adds every limit row at (segment 1..K, lambda in [0, 1]) once.
-  Status AddPoint(int segment, double lambda, RobotData& data);
+  Status AddPoint(int segment, double lambda, RobotData& data) override;
   /// Adds the velocity-only row at (segment, lambda) unless the node box implies it.
   void AddVelocityRow(int segment, double lambda);
 
-  int segments() const { return k_; }
-  double ds() const { return h_; }
-  double t_ref() const { return t_ref_; }
   /// Variable index of node 1..K-1, -1 for the nodes at rest.
   int VarOfNode(int node) const { return (node >= 1 && node <= k_ - 1) ? node - 1 : -1; }
   /// The rows: c_prev y_prev + c_next y_next in [lower, upper].
   const std::vector<BarrierRow>& rows() const { return rows_; }
   /// Velocity bound on y at nodes 0..K (inf where the path does not move).
   const std::vector<double>& node_upper() const { return node_upper_; }
-  /// Constraint points so far (each with its rows).
-  int num_points() const { return static_cast<int>(point_keys_.size()); }
 
  private:
-  TimingRows() = default;
-  // Path derivatives and torque coefficients at one constraint point.
-  struct Point {
-    int segment = 1;
-    double lambda = 0.0;
-    Eigen::VectorXd dq, ddq, a, b, c;
-  };
+  PiecewiseRows() = default;
   double VelocityBoundX(const Eigen::VectorXd& dq) const;
   /// VelocityBoundX and the speed cap at s.
   double SpeedBoundX(const Eigen::VectorXd& dq, double s) const;
-  Status BuildRows(const Point& p);
+  Status BuildRows(const PathPoint& p);
   Status Setup(RobotData& data);
 
-  std::shared_ptr<const RobotModel> model_;
-  JointPath path_;
-  int k_ = 0;
-  double h_ = 0.0;       // ds
-  double t_ref_ = 1.0;   // y = x t_ref^2
-  bool torque_ = false;
   std::vector<double> node_upper_;
-  std::vector<double> speed_cap_;
   std::vector<BarrierRow> rows_;
-  std::map<std::pair<int, long>, bool> point_keys_;  // (segment, lambda * 1e9) present
 };
 
 }  // namespace sketchmimic

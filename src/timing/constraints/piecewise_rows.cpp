@@ -1,11 +1,8 @@
-#include "timing/constraint_rows.hpp"
+#include "timing/constraints/piecewise_rows.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-
-#include "robot/dynamics.hpp"
 
 namespace sketchmimic {
 
@@ -15,25 +12,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-Expected<TimingRows> TimingRows::Create(std::shared_ptr<const RobotModel> model, const JointPath& path, int segments,
-                                        double t_ref, bool torque, std::vector<double> speed_cap) {
-  if (!speed_cap.empty() && static_cast<int>(speed_cap.size()) != segments + 1) {
-    return Internal("the speed cap needs one value per node");
-  }
-  TimingRows rows;
-  rows.speed_cap_ = std::move(speed_cap);
-  rows.model_ = std::move(model);
-  rows.path_ = path;
-  rows.k_ = segments;
-  rows.h_ = 1.0 / segments;
-  rows.t_ref_ = t_ref;
-  rows.torque_ = torque;
+Expected<PiecewiseRows> PiecewiseRows::Create(std::shared_ptr<const RobotModel> model, const JointPath& path,
+                                              int segments, double t_ref, bool torque,
+                                              std::vector<double> speed_cap) {
+  PiecewiseRows rows;
+  SM_RETURN_IF_ERROR(rows.Init(std::move(model), path, segments, t_ref, torque, std::move(speed_cap)));
   RobotData data(*rows.model_);
   SM_RETURN_IF_ERROR(rows.Setup(data));
   return rows;
 }
 
-Status TimingRows::Setup(RobotData& data) {
+Status PiecewiseRows::Setup(RobotData& data) {
   node_upper_.assign(k_ + 1, kInf);
   std::vector<Eigen::VectorXd> dq_nodes(k_ + 1);
   for (int i = 0; i <= k_; ++i) {
@@ -60,7 +49,7 @@ Status TimingRows::Setup(RobotData& data) {
   return Status::Ok();
 }
 
-double TimingRows::VelocityBoundX(const Eigen::VectorXd& dq) const {
+double PiecewiseRows::VelocityBoundX(const Eigen::VectorXd& dq) const {
   double bound = kInf;
   for (int j = 0; j < model_->nq(); ++j) {
     const double d = std::abs(dq[j]);
@@ -69,38 +58,20 @@ double TimingRows::VelocityBoundX(const Eigen::VectorXd& dq) const {
   return bound;
 }
 
-double SpeedCapAt(const std::vector<double>& cap, double u) {
-  if (cap.size() < 2) return kInf;
-  const int k = static_cast<int>(cap.size()) - 1;
-  u = std::clamp(u, 0.0, static_cast<double>(k));
-  const int i = std::min(static_cast<int>(u), k - 1);
-  const double w = u - i;
-  return (1.0 - w) * cap[i] + w * cap[i + 1];
-}
-
-double TimingRows::SpeedBoundX(const Eigen::VectorXd& dq, double s) const {
+double PiecewiseRows::SpeedBoundX(const Eigen::VectorXd& dq, double s) const {
   return std::min(VelocityBoundX(dq), SpeedCapAt(speed_cap_, s / h_));
 }
 
-Status TimingRows::AddPoint(int segment, double lambda, RobotData& data) {
-  const long key = std::lround(lambda * 1e9);
-  if (point_keys_.count({segment, key})) return Status::Ok();
-  point_keys_[{segment, key}] = true;
-  Point p;
+Status PiecewiseRows::AddPoint(int segment, double lambda, RobotData& data) {
+  if (!point_keys_.emplace(PointKey(segment, lambda), true).second) return Status::Ok();
+  PathPoint p;
   p.segment = segment;
   p.lambda = lambda;
-  const double s = (segment - 1 + lambda) * h_;
-  Eigen::VectorXd q;
-  path_.Evaluate(s, &q, &p.dq, &p.ddq);
-  const int n = model_->nq();
-  p.a.setZero(n);
-  p.b.setZero(n);
-  p.c.setZero(n);
-  if (torque_) SM_RETURN_IF_ERROR(PathDynamics(*model_, data, q, p.dq, p.ddq, p.a, p.b, p.c));
+  SM_RETURN_IF_ERROR(EvaluatePoint(p, false, &data));
   return BuildRows(p);
 }
 
-void TimingRows::AddVelocityRow(int segment, double lambda) {
+void PiecewiseRows::AddVelocityRow(int segment, double lambda) {
   Eigen::VectorXd q, dq;
   path_.Evaluate((segment - 1 + lambda) * h_, &q, &dq);
   const double bound = SpeedBoundX(dq, (segment - 1 + lambda) * h_);
@@ -113,7 +84,7 @@ void TimingRows::AddVelocityRow(int segment, double lambda) {
   rows_.push_back(row);
 }
 
-Status TimingRows::BuildRows(const Point& p) {
+Status PiecewiseRows::BuildRows(const PathPoint& p) {
   const int n = model_->nq();
   const int i = p.segment;
   const double lam = p.lambda;
@@ -126,12 +97,7 @@ Status TimingRows::BuildRows(const Point& p) {
     if (prev < 0) cp = 0.0;
     if (next < 0) cn = 0.0;
     if (lower > 0.0 || upper < 0.0) {
-      // Violated even at rest: the robot cannot hold this path point.
-      char buffer[256];
-      std::snprintf(buffer, sizeof(buffer),
-                    "joint '%s' cannot hold the path at s = %.3f against gravity: the %s needed at rest exceeds its limit",
-                    model_->DofName(joint).c_str(), s, what);
-      return Status(StatusCode::kInfeasible, buffer);
+      return CannotHoldAtRest(joint, s, what);  // violated even at rest
     }
     // Redundant on the box [0, up_prev] x [0, up_next]?
     const double hi = std::max(0.0, cp) * up_prev + std::max(0.0, cn) * up_next;

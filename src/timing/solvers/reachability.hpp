@@ -1,10 +1,14 @@
 // Time-optimal time scaling by reachability (TOPP-RA style) on the rows of
-// timing/constraint_rows.hpp: a backward pass finds at every node the largest
-// squared speed from which rest at s = 1 stays reachable (the controllable
-// set), a forward pass then takes each node as close to a guess as the
-// previous node and the controllable set allow. With an infinite guess that is
-// the time-optimal profile of the discretized problem, exactly: the pointwise
-// largest feasible one, in O(K).
+// timing/constraints/piecewise_rows.hpp: a backward pass finds at every node
+// the largest squared speed from which rest at s = 1 stays reachable (the
+// controllable set), a forward pass then takes each node as close to a guess
+// as the previous node and the controllable set allow, in O(K). With an
+// infinite guess that is a feasible profile, but the optimum of the
+// discretized problem only where its rows have the lattice property (the
+// largest of two feasible profiles is feasible). A row inside a segment bounds
+// both of its nodes' speeds from above at once, which breaks it: the greedy
+// profile took 0.60 % longer than Ipopt's optimum of the same rows on planar4
+// and 0.056 % on the TX90L (tests/timing/round_solver_test.cpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -12,14 +16,14 @@
 #include <vector>
 
 #include "core/status.hpp"
-#include "timing/constraint_rows.hpp"
+#include "timing/constraints/piecewise_rows.hpp"
 
 namespace sketchmimic {
 
 class Reachability {
  public:
   /// Works on `rows`, which must outlive it; rows added later are picked up.
-  explicit Reachability(const TimingRows& rows) : rows_(&rows) {}
+  explicit Reachability(const PiecewiseRows& rows) : rows_(&rows) {}
 
   /// Each y_i as close to guess_i as feasibility allows (K - 1 entries).
   Eigen::VectorXd ForwardPass(const Eigen::VectorXd& guess);
@@ -32,7 +36,7 @@ class Reachability {
   double LargestFeasible(int segment, double cap, double hi) const;
   std::pair<double, double> NextInterval(int segment, double y_prev, double cap) const;
 
-  const TimingRows* rows_;
+  const PiecewiseRows* rows_;
   std::vector<std::vector<int>> segment_rows_;  // rows of each segment (rebuilt when rows change)
   std::vector<double> controllable_;           // largest y_i from which rest at s = 1 is reachable
   size_t rows_indexed_ = 0;

@@ -1,11 +1,11 @@
-#include "timing/reachability.hpp"
+#include "timing/solvers/reachability.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 

@@ -9,7 +9,7 @@
 //   in x (the "numerically kinder" variable). Segment times are
 //   dt_i = 2 ds / (sqrt(x_{i-1}) + sqrt(x_i)). The path acceleration jumps
 //   at the nodes: the jerk is unbounded there.
-// * smooth (jerk-limited): x(s) is C1 (timing/smooth_profile.hpp), so the
+// * smooth (jerk-limited): x(s) is C1 (timing/scaling/smooth_profile.hpp), so the
 //   path acceleration is continuous, zero at both ends, and the path jerk
 //   sddd is bounded.
 #pragma once
@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "spline/bspline.hpp"
-#include "timing/smooth_profile.hpp"
+#include "timing/scaling/smooth_profile.hpp"
 
 namespace sketchmimic {
 

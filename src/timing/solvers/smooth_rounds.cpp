@@ -1,4 +1,4 @@
-#include "timing/smooth_strategy.hpp"
+#include "timing/solvers/smooth_rounds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +9,7 @@
 #include "core/text.hpp"
 #include "optim/nlp.hpp"
 #include "optim/segment_barrier.hpp"
+#include "timing/solvers/coarse_start.hpp"
 
 namespace sketchmimic {
 
@@ -16,7 +17,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool StrictlyInside(const SmoothTimingRows& rows, const Eigen::VectorXd& v, Eigen::VectorXd& values) {
+bool StrictlyInside(const SmoothTerms& rows, const Eigen::VectorXd& v, Eigen::VectorXd& values) {
   rows.TermValues(v, values);
   return values.size() == 0 || values.minCoeff() > 0.0;
 }
@@ -26,7 +27,7 @@ bool StrictlyInside(const SmoothTimingRows& rows, const Eigen::VectorXd& v, Eige
 // polynomial y L^2 <= 1 (smooth everywhere, unlike J / sqrt(x) - L >= 0).
 class SmoothTimingNlp : public NlpProblem {
  public:
-  SmoothTimingNlp(const SmoothTimingRows& rows, const Eigen::VectorXd& start) : rows_(rows), start_(start) {
+  SmoothTimingNlp(const SmoothTerms& rows, const Eigen::VectorXd& start) : rows_(rows), start_(start) {
     n_ = rows.num_variables();
     rows.TermGradients(start, grads_);
     for (int k = n_; k < rows.num_terms(); ++k) {  // the first n terms are v_i >= 0
@@ -167,7 +168,7 @@ class SmoothTimingNlp : public NlpProblem {
     return {y, l};
   }
 
-  const SmoothTimingRows& rows_;
+  const SmoothTerms& rows_;
   Eigen::VectorXd start_;
   int n_ = 0;
   std::vector<Row> rows_of_;
@@ -177,7 +178,7 @@ class SmoothTimingNlp : public NlpProblem {
 
 }  // namespace
 
-Expected<Eigen::VectorXd> ShrinkToInterior(const SmoothTimingRows& rows, Eigen::VectorXd v) {
+Expected<Eigen::VectorXd> ShrinkToInterior(const SmoothTerms& rows, Eigen::VectorXd v) {
   const int n = rows.num_variables();
   if (v.size() != n) return Internal("smooth profile start has the wrong size");
   const double top = v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
@@ -212,7 +213,7 @@ Expected<Eigen::VectorXd> ShrinkToInterior(const SmoothTimingRows& rows, Eigen::
 // parameter by the factor its terms need (LocalScales), eroded and averaged
 // over a few neighbours so the slowdown itself adds little acceleration or
 // jerk, repeated while terms still break; the rest is a uniform shrink.
-Expected<Eigen::VectorXd> ShrinkLocallyToInterior(SmoothTimingRows& rows, Eigen::VectorXd v, double usage) {
+Expected<Eigen::VectorXd> ShrinkLocallyToInterior(SmoothTerms& rows, Eigen::VectorXd v, double usage) {
   const int n = rows.num_variables();
   if (v.size() != n) return Internal("smooth profile start has the wrong size");
   constexpr int kRadius = 2, kRounds = 6;
@@ -237,7 +238,7 @@ Expected<Eigen::VectorXd> ShrinkLocallyToInterior(SmoothTimingRows& rows, Eigen:
   return ShrinkToInterior(rows, v);
 }
 
-Eigen::VectorXd SmoothStartFromNodes(const SmoothTimingRows& rows, const Eigen::VectorXd& node_y) {
+Eigen::VectorXd SmoothStartFromNodes(const SmoothTerms& rows, const Eigen::VectorXd& node_y) {
   const int k = rows.segments();
   const auto y = [&](int node) {
     return node >= 1 && node <= k - 1 && node - 1 < node_y.size() ? std::max(0.0, node_y[node - 1]) : 0.0;
@@ -256,12 +257,12 @@ namespace {
 // Terms far from their limits are left out of the solve: those used at least
 // `start` by the start, then those used `solution` by a solution (passes
 // repeat while a solution breaks a left-out term). The interior-point method
-// also screens every iterate (SmoothTimingRows::ScreenTerms), so one pass is
+// also screens every iterate (SmoothTerms::ScreenTerms), so one pass is
 // the rule; Ipopt cannot, so it starts with more.
 struct Usage {
   double start = 0.5, solution = 0.9;
 };
-constexpr Usage kInteriorPointUsage{SmoothTimingRows::kScreenUsage, 0.9};
+constexpr Usage kInteriorPointUsage{SmoothTerms::kScreenUsage, 0.9};
 constexpr Usage kIpoptUsage{0.2, 0.6};
 constexpr int kMaxActivationRounds = 12;
 
@@ -276,7 +277,7 @@ struct InnerSolve {
 // nearly uses) and solves again from there until none is broken: the result
 // is then a solution of the problem with every term.
 template <typename Solve>
-Expected<TimingRound> SolveWithActiveTerms(SmoothTimingRows& rows, const Eigen::VectorXd& candidate,
+Expected<TimingRound> SolveWithActiveTerms(SmoothTerms& rows, const Eigen::VectorXd& candidate,
                                            SmoothWarmStart& warm, Usage usage, const Solve& solve) {
   rows.Activate(candidate, usage.start);
   Eigen::VectorXd from = candidate, z = warm.valid ? warm.z : Eigen::VectorXd();
@@ -323,7 +324,7 @@ Eigen::VectorXd PaddedMultipliers(const Eigen::VectorXd& z, int terms) {
 
 }  // namespace
 
-Expected<TimingRound> SolveSmoothRound(SmoothTimingRows& rows, const SketchTiming& timing,
+Expected<TimingRound> SolveSmoothRound(SmoothTerms& rows, const SketchTiming& timing,
                                        const RoundSettings& settings, const Eigen::VectorXd& cold_start,
                                        SmoothWarmStart& warm, const ProgressCallback& progress,
                                        const StopToken& stop) {
@@ -354,7 +355,7 @@ Expected<TimingRound> SolveSmoothRound(SmoothTimingRows& rows, const SketchTimin
   return SolveWithActiveTerms(rows, warm.valid ? warm.v : cold_start, warm, kInteriorPointUsage, solve);
 }
 
-Expected<TimingRound> SolveSmoothIpoptRound(SmoothTimingRows& rows, const RoundSettings& settings,
+Expected<TimingRound> SolveSmoothIpoptRound(SmoothTerms& rows, const RoundSettings& settings,
                                             const Eigen::VectorXd& cold_start, SmoothWarmStart& warm,
                                             const ProgressCallback& progress, const StopToken& stop) {
   if (settings.beta > 0.0) {
@@ -382,6 +383,50 @@ Expected<TimingRound> SolveSmoothIpoptRound(SmoothTimingRows& rows, const RoundS
                       StrFormat("ipopt, jerk-limited (%s)", NlpStatusName(r.status))};
   };
   return SolveWithActiveTerms(rows, warm.valid ? warm.v : cold_start, warm, kIpoptUsage, solve);
+}
+
+SmoothRounds::SmoothRounds(SmoothTerms terms, std::vector<double> speed_cap, const PiecewiseRows& rows,
+                           Reachability& reach, std::shared_ptr<const RobotModel> model, const JointPath& path,
+                           bool torque, const SketchTiming& timing, Choice choice)
+    : terms_(std::move(terms)),
+      speed_cap_(std::move(speed_cap)),
+      rows_(rows),
+      reach_(reach),
+      model_(std::move(model)),
+      path_(path),
+      torque_(torque),
+      timing_(timing),
+      choice_(choice) {}
+
+Expected<TimingRound> SmoothRounds::Solve(const RoundSettings& settings, const ProgressCallback& progress,
+                                          const StopToken& stop) {
+  if (fastest_.size() == 0) fastest_ = reach_.TimeOptimal();
+  SM_RETURN_IF_ERROR(CheckMinimumDuration(fastest_, rows_.t_ref(), settings.max_duration));
+  const bool ipopt = settings.beta > 0.0 ? choice_.ipopt_temporal : choice_.ipopt_time_optimal;
+  Eigen::VectorXd cold;
+  int coarse_iterations = 0;
+  if (!warm_.valid) {
+    const Eigen::VectorXd nodes = settings.beta > 0.0 ? SketchTimingGuess(rows_, reach_, timing_) : fastest_;
+    if (choice_.coarse_start && !ipopt) {
+      // The interior-point method starts next to the optimum from the
+      // coarser grids' solution (solvers/coarse_start.hpp).
+      const FineProblem fine{model_, &path_, torque_, speed_cap_, &timing_};
+      auto coarse = SolveOnCoarserGrids(fine, terms_, nodes, settings, stop);
+      if (coarse.ok()) {
+        warm_.valid = true;
+        warm_.v = coarse->v;
+        warm_.z.resize(0);
+        coarse_iterations = coarse->iterations;
+      } else if (coarse.status().code() == StatusCode::kCancelled) {
+        return coarse.status();
+      }
+    }
+    if (!warm_.valid) cold = SmoothStartFromNodes(terms_, nodes);
+  }
+  if (ipopt) return SolveSmoothIpoptRound(terms_, settings, cold, warm_, progress, stop);
+  auto round = SolveSmoothRound(terms_, timing_, settings, cold, warm_, progress, stop);
+  if (round.ok()) round->iterations += coarse_iterations;
+  return round;
 }
 
 }  // namespace sketchmimic

@@ -1,7 +1,7 @@
 // The jerk-limited problem's pieces: segment times and terms against finite
 // differences, the terms against the profile's own jerk, and the interior
 // point method's banded Newton solve against a dense matrix.
-#include "timing/smooth_rows.hpp"
+#include "timing/constraints/smooth_terms.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 
 #include "optim/segment_barrier.hpp"
 #include "support/test_support.hpp"
-#include "timing/smooth_strategy.hpp"
-#include "timing/time_scaling.hpp"
+#include "timing/solvers/smooth_rounds.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
 namespace {
@@ -40,8 +40,8 @@ const Fixture& Planar() {
   return f;
 }
 
-SmoothTimingRows MakeRows(int k) {
-  auto rows = SmoothTimingRows::Create(Planar().model, Planar().path, k, 2.0, true);
+SmoothTerms MakeRows(int k) {
+  auto rows = SmoothTerms::Create(Planar().model, Planar().path, k, 2.0, true);
   EXPECT_TRUE(rows.ok()) << rows.status().message();
   rows->ActivateAll();
   return std::move(rows).value();
@@ -55,8 +55,8 @@ Eigen::VectorXd RandomV(int n, unsigned seed) {
   return v;
 }
 
-TEST(SmoothRows, SegmentTimeDerivativesMatchFiniteDifferences) {
-  const SmoothTimingRows rows = MakeRows(9);
+TEST(SmoothTerms, SegmentTimeDerivativesMatchFiniteDifferences) {
+  const SmoothTerms rows = MakeRows(9);
   const Eigen::VectorXd v = RandomV(rows.num_variables(), 1);
   const double e = 1e-6;
   for (int m = 0; m < rows.num_segments(); ++m) {
@@ -81,8 +81,8 @@ TEST(SmoothRows, SegmentTimeDerivativesMatchFiniteDifferences) {
   }
 }
 
-TEST(SmoothRows, SegmentTimesAreTheProfilesOwn) {
-  const SmoothTimingRows rows = MakeRows(8);
+TEST(SmoothTerms, SegmentTimesAreTheProfilesOwn) {
+  const SmoothTerms rows = MakeRows(8);
   const Eigen::VectorXd v = RandomV(rows.num_variables(), 2);
   const SmoothProfile profile = rows.Profile(v);
   for (int m = 0; m < rows.num_segments(); ++m) {
@@ -95,8 +95,8 @@ TEST(SmoothRows, SegmentTimesAreTheProfilesOwn) {
   EXPECT_NEAR((rows.Free(profile) - v).norm(), 0.0, 1e-12);
 }
 
-TEST(SmoothRows, TermGradientsAndHessiansMatchFiniteDifferences) {
-  const SmoothTimingRows rows = MakeRows(7);
+TEST(SmoothTerms, TermGradientsAndHessiansMatchFiniteDifferences) {
+  const SmoothTerms rows = MakeRows(7);
   const Eigen::VectorXd v = RandomV(rows.num_variables(), 3);
   std::vector<WindowVector> grads;
   rows.TermGradients(v, grads);
@@ -136,8 +136,8 @@ TEST(SmoothRows, TermGradientsAndHessiansMatchFiniteDifferences) {
 
 // A term is >= 0 exactly where its limit holds: check the jerk terms against
 // the jerk of the trajectory itself at the constraint points.
-TEST(SmoothRows, JerkTermsHoldExactlyWhereTheJerkDoes) {
-  const SmoothTimingRows rows = MakeRows(10);
+TEST(SmoothTerms, JerkTermsHoldExactlyWhereTheJerkDoes) {
+  const SmoothTerms rows = MakeRows(10);
   const Eigen::VectorXd v = RandomV(rows.num_variables(), 4);
   const Trajectory trajectory{Planar().path, TimeScaling(rows.Profile(v))};
   Eigen::VectorXd values;
@@ -151,7 +151,7 @@ TEST(SmoothRows, JerkTermsHoldExactlyWhereTheJerkDoes) {
     }
   }
   // Terms hold the jerk kPointMargin inside its limit.
-  const double target = 1.0 - SmoothTimingRows::kPointMargin;
+  const double target = 1.0 - SmoothTerms::kPointMargin;
   const Eigen::VectorXd scaled = (v * std::pow(target / worst, 2.0 / 3.0)).eval();
   rows.TermValues(scaled, values);
   // Scaling by (target / worst)^(2/3) puts the worst jerk at the terms' limit:
@@ -168,8 +168,8 @@ TEST(SmoothRows, JerkTermsHoldExactlyWhereTheJerkDoes) {
 // Screening activates the side of a jerk limit that is used, not its
 // other side (far from binding there); the Ipopt cross-check then takes the
 // lone side as the limit's polynomial.
-TEST(SmoothRows, ScreeningActivatesTheUsedSideOfAJerkLimitAlone) {
-  auto rows = SmoothTimingRows::Create(Planar().model, Planar().path, 10, 2.0, true);
+TEST(SmoothTerms, ScreeningActivatesTheUsedSideOfAJerkLimitAlone) {
+  auto rows = SmoothTerms::Create(Planar().model, Planar().path, 10, 2.0, true);
   ASSERT_TRUE(rows.ok()) << rows.status().message();
   const Eigen::VectorXd v = RandomV(rows->num_variables(), 4);
   const int before = rows->num_terms();
@@ -205,8 +205,8 @@ TEST(SmoothRows, ScreeningActivatesTheUsedSideOfAJerkLimitAlone) {
   EXPECT_EQ(2 * representatives, jerk);
 }
 
-TEST(SmoothRows, BandedNewtonSolveMatchesADenseOne) {
-  const SmoothTimingRows rows = MakeRows(11);
+TEST(SmoothTerms, BandedNewtonSolveMatchesADenseOne) {
+  const SmoothTerms rows = MakeRows(11);
   const int n = rows.num_variables(), k = rows.num_segments();
   const Eigen::VectorXd v = RandomV(n, 5);
   SegmentObjective objective;
@@ -253,12 +253,12 @@ TEST(SmoothRows, BandedNewtonSolveMatchesADenseOne) {
 // fast motion has gradients of 1e-4 or less, where an absolute tolerance
 // called a point 4x off the optimum converged (a G1 bench stroke). The same
 // problem scaled by 1e-5 has the same minimizer.
-TEST(SmoothRows, ScreeningLeavesOutOnlyTermsFarFromTheirLimitsAlongAWalk) {
+TEST(SmoothTerms, ScreeningLeavesOutOnlyTermsFarFromTheirLimitsAlongAWalk) {
   // Screening skips terms (and blocks of them) that cannot have come near
   // since their last look; a full look at every iterate of a walk (small
   // steps, where it skips most, and jumps) must find none it left out used
   // kScreenUsage or more.
-  auto rows = SmoothTimingRows::Create(Planar().model, Planar().path, 60, 2.0, true);
+  auto rows = SmoothTerms::Create(Planar().model, Planar().path, 60, 2.0, true);
   ASSERT_TRUE(rows.ok()) << rows.status().message();
   std::mt19937_64 rng(12);
   std::normal_distribution<double> step(0.0, 1.0);
@@ -269,19 +269,19 @@ TEST(SmoothRows, ScreeningLeavesOutOnlyTermsFarFromTheirLimitsAlongAWalk) {
     for (int i = 0; i < v.size(); ++i) v[i] = std::max(1e-4, v[i] * (1.0 + size * step(rng)));
     bool violated = false;
     activated += rows->ScreenTerms(v, violated);
-    SmoothTimingRows full = *rows;
+    SmoothTerms full = *rows;
     int added = 0;
-    full.Activate(v, SmoothTimingRows::kScreenUsage * (1.0 - 1e-12), &added);  // below kScreenUsage: every term looked at
+    full.Activate(v, SmoothTerms::kScreenUsage * (1.0 - 1e-12), &added);  // below kScreenUsage: every term looked at
     ASSERT_EQ(added, 0) << "step " << it;
   }
   EXPECT_GT(activated, 0) << "the walk comes near some limits";
   EXPECT_LT(rows->num_terms(), rows->num_all_terms()) << "and stays far from others";
 }
 
-TEST(SmoothRows, AScanAfterATinyStepSkipsWholeBlocks) {
+TEST(SmoothTerms, AScanAfterATinyStepSkipsWholeBlocks) {
   // Blocks whose records all kept a distance to coming near are not visited
   // while the parameters they touch moved less than it.
-  auto rows = SmoothTimingRows::Create(Planar().model, Planar().path, 60, 2.0, true);
+  auto rows = SmoothTerms::Create(Planar().model, Planar().path, 60, 2.0, true);
   ASSERT_TRUE(rows.ok()) << rows.status().message();
   Eigen::VectorXd v = RandomV(rows->num_variables(), 9) * 0.2;
   bool violated = false;
@@ -293,7 +293,7 @@ TEST(SmoothRows, AScanAfterATinyStepSkipsWholeBlocks) {
   EXPECT_LT(second, first / 4) << "first scan visited " << first << ", the next " << second;
 }
 
-TEST(SmoothRows, AJointThePathHoldsGetsOnlyItsTorqueTerms) {
+TEST(SmoothTerms, AJointThePathHoldsGetsOnlyItsTorqueTerms) {
   // A held joint (every control point the same) never moves, accelerates
   // or jerks: its terms for those are left out, as if it had no such
   // limits; its torque terms stay (the other joints' motion pulls on it).
@@ -303,23 +303,23 @@ TEST(SmoothRows, AJointThePathHoldsGetsOnlyItsTorqueTerms) {
   d.limits[1].acceleration = std::numeric_limits<double>::infinity();
   d.limits[1].jerk = std::numeric_limits<double>::infinity();
   const auto unlimited = std::make_shared<const RobotModel>(RobotModel(std::move(d)));
-  auto rows = SmoothTimingRows::Create(Planar().model, held, 30, 2.0, true);
-  auto expected = SmoothTimingRows::Create(unlimited, held, 30, 2.0, true);
-  auto moving = SmoothTimingRows::Create(Planar().model, Planar().path, 30, 2.0, true);
+  auto rows = SmoothTerms::Create(Planar().model, held, 30, 2.0, true);
+  auto expected = SmoothTerms::Create(unlimited, held, 30, 2.0, true);
+  auto moving = SmoothTerms::Create(Planar().model, Planar().path, 30, 2.0, true);
   ASSERT_TRUE(rows.ok() && expected.ok() && moving.ok());
   EXPECT_EQ(rows->num_all_terms(), expected->num_all_terms());
   EXPECT_LT(rows->num_all_terms(), moving->num_all_terms());
   // Its torque still counts: with a tiny effort limit on it, no timing exists.
   RobotDescription weak = Planar().model->description();
   weak.limits[1].effort = 1e-3;
-  EXPECT_FALSE(SmoothTimingRows::Create(std::make_shared<const RobotModel>(RobotModel(std::move(weak))), held, 30,
-                                        2.0, true)
+  EXPECT_FALSE(SmoothTerms::Create(std::make_shared<const RobotModel>(RobotModel(std::move(weak))), held, 30,
+                                   2.0, true)
                    .ok())
       << "it cannot hold the path at rest against gravity";
 }
 
-TEST(SmoothRows, TheInteriorPointConvergesAtAnyScaleOfTheObjective) {
-  SmoothTimingRows rows = MakeRows(40);
+TEST(SmoothTerms, TheInteriorPointConvergesAtAnyScaleOfTheObjective) {
+  SmoothTerms rows = MakeRows(40);
   auto start = ShrinkToInterior(rows, RandomV(rows.num_variables(), 8) * 0.01);
   ASSERT_TRUE(start.ok()) << start.status().message();
   BarrierOptions options;
@@ -339,8 +339,8 @@ TEST(SmoothRows, TheInteriorPointConvergesAtAnyScaleOfTheObjective) {
   EXPECT_NEAR(f_tiny, f_unit, 1e-4 * f_unit) << "the duration each reached, in the same units";
 }
 
-TEST(SmoothRows, TimeOptimalWithoutBetaSolvesTheBandedSystemDirectly) {
-  const SmoothTimingRows rows = MakeRows(9);
+TEST(SmoothTerms, TimeOptimalWithoutBetaSolvesTheBandedSystemDirectly) {
+  const SmoothTerms rows = MakeRows(9);
   const Eigen::VectorXd v = RandomV(rows.num_variables(), 6);
   SegmentObjective objective;
   objective.h = 1.0 / 9;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/text.hpp"
-#include "timing/strategies.hpp"
+#include "timing/solvers/piecewise_rounds.hpp"
 
 namespace sketchmimic {
 
@@ -22,7 +22,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 class TimingNlp : public NlpProblem {
  public:
   /// The rows, timing and initial guess must outlive the problem.
-  TimingNlp(const TimingRows& rows, const SketchTiming& timing, const Eigen::VectorXd& initial_y, double beta,
+  TimingNlp(const PiecewiseRows& rows, const SketchTiming& timing, const Eigen::VectorXd& initial_y, double beta,
             double gamma)
       : d_(rows), timing_(timing), initial_y_(initial_y), k_(rows.segments()), nv_(rows.segments() - 1),
         temporal_(beta > 0.0 && !timing.normalized.empty()),
@@ -257,7 +257,7 @@ class TimingNlp : public NlpProblem {
     }
   }
 
-  const TimingRows& d_;
+  const PiecewiseRows& d_;
   const SketchTiming& timing_;
   const Eigen::VectorXd& initial_y_;
   int k_, nv_, nt_ = 0;
@@ -269,7 +269,7 @@ class TimingNlp : public NlpProblem {
 
 }  // namespace
 
-Expected<TimingRound> SolveIpoptRound(const TimingRows& rows, Reachability& reach, const SketchTiming& timing,
+Expected<TimingRound> SolveIpoptRound(const PiecewiseRows& rows, Reachability& reach, const SketchTiming& timing,
                                       const RoundSettings& settings, TimingWarmStart& warm,
                                       const ProgressCallback& progress, const StopToken& stop) {
   const int k = rows.segments();

@@ -19,8 +19,8 @@
 #include "core/status.hpp"
 #include "robot/robot_model.hpp"
 #include "spline/bspline.hpp"
-#include "timing/smooth_rows.hpp"
-#include "timing/strategies.hpp"
+#include "timing/constraints/smooth_terms.hpp"
+#include "timing/solvers/round_solver.hpp"
 #include "timing/timing_problem.hpp"
 
 namespace sketchmimic {
@@ -41,7 +41,7 @@ std::vector<double> ResampleNodes(const std::vector<double>& values, int segment
 /// the same t_ref): each coefficient x - x'' h^2 / 8 of the profile at the
 /// middle of its segment, which on a nested grid is the coarse profile
 /// itself (the end patches' from their inner node).
-Eigen::VectorXd ResampleProfile(const SmoothTimingRows& from, const Eigen::VectorXd& v, const SmoothTimingRows& to);
+Eigen::VectorXd ResampleProfile(const SmoothTerms& from, const Eigen::VectorXd& v, const SmoothTerms& to);
 
 /// What the fine grid's problem is besides its rows (which give its
 /// segments and time unit): the path and limits, and what it mimics.
@@ -62,7 +62,7 @@ struct CoarseStart {
 /// grid's start guess: scaled squared speeds at its nodes 1..K-1), and
 /// returns the finest coarse solution resampled onto the fine grid.
 /// kNotFound where the grid is too coarse to have a coarser one.
-Expected<CoarseStart> SolveOnCoarserGrids(const FineProblem& fine, const SmoothTimingRows& fine_rows,
+Expected<CoarseStart> SolveOnCoarserGrids(const FineProblem& fine, const SmoothTerms& fine_rows,
                                           const Eigen::VectorXd& node_guess, const RoundSettings& settings,
                                           const StopToken& stop);
 

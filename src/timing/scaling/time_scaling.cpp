@@ -1,4 +1,4 @@
-#include "timing/time_scaling.hpp"
+#include "timing/scaling/time_scaling.hpp"
 
 #include <algorithm>
 #include <cmath>
