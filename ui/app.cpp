@@ -125,9 +125,7 @@ void App::ApplyLoad(LoadOutcome outcome) {
     saved.yaw = camera->yaw;
     saved.pitch = camera->pitch;
     saved.orthographic = camera->orthographic;
-    RobotData posed(*state_.model());
-    (void)ForwardKinematics(*state_.model(), posed, DisplayedConfiguration());
-    viewport_.Restore(saved, state_, posed);
+    viewport_.Restore(saved, state_, ShownPose());
   } else {
     FitView();
   }
@@ -255,8 +253,8 @@ void App::Frame(int width, int height, double now) {
     // Picked against the pose on screen when the button went down (the
     // last frame's), drawn again this frame at the advanced time.
     RobotData data(*state_.model());
-    const bool drawn = drawn_model_ == state_.model() && drawn_q_.size() == state_.model()->nq();
-    (void)ForwardKinematics(*state_.model(), data, drawn ? drawn_q_ : DisplayedConfiguration());
+    const bool drawn = drawn_model_ == state_.model() && drawn_bodies_.size() == data.world_from_body.size();
+    data.world_from_body = drawn ? drawn_bodies_ : ShownPose().world_from_body;
     const bool was_drawing = viewport_.drawing();
     viewport_.HandleMouse(state_, data, playback_, now, add_point_mode_, pointer_samples_);
     if (viewport_.drawing()) state_.DrawingUpdate(viewport_.live_stroke());  // solve while drawing
@@ -407,29 +405,22 @@ void App::SetPlayback(double time, bool playing) {
   playback_.Seek(time, view ? view->result.trajectory.duration() : 0.0, playing);
 }
 
-Eigen::VectorXd App::DisplayedConfiguration() const {
-  if (const ResultView* view = state_.view()) {
-    const Trajectory& tr = view->result.trajectory;
-    return tr.At(playback_.Shown(tr.duration())).q;
-  }
-  if (state_.model() && q_.size() != state_.model()->nq()) return state_.model()->NeutralConfiguration();
-  return q_;
+const RobotData& App::ShownPose() const {
+  const ResultView* view = state_.view();
+  const double time = view ? playback_.Shown(view->result.trajectory.duration()) : 0.0;
+  return display_pose_.Pose(state_.robot().model, view, time, q_);
 }
 
 std::optional<Eigen::Vector3d> App::PointWorld(int point) const {
   const RobotModel* model = state_.model();
   if (!model || point < 0 || point >= static_cast<int>(state_.doc().points.size())) return std::nullopt;
-  RobotData data(*model);
-  (void)ForwardKinematics(*model, data, DisplayedConfiguration());
-  return PointPosition(*model, data, state_.doc().points[point].point);
+  return PointPosition(*model, ShownPose(), state_.doc().points[point].point);
 }
 
 void App::FitView() {
   const RobotModel* model = state_.model();
   if (!model) return;
-  RobotData data(*model);
-  (void)ForwardKinematics(*model, data, DisplayedConfiguration());
-  viewport_.Fit(state_, data);
+  viewport_.Fit(state_, ShownPose());
 }
 
 std::optional<Eigen::Vector2d> App::LinkScreenPosition(const std::string& link) const {
@@ -437,9 +428,7 @@ std::optional<Eigen::Vector2d> App::LinkScreenPosition(const std::string& link) 
   if (!model) return std::nullopt;
   const auto index = model->FindLink(link);
   if (!index) return std::nullopt;
-  RobotData data(*model);
-  (void)ForwardKinematics(*model, data, DisplayedConfiguration());
-  return viewport_.Project(LinkPose(*model, data, *index).translation);
+  return viewport_.Project(LinkPose(*model, ShownPose(), *index).translation);
 }
 
 std::optional<Eigen::Vector2d> App::StrokeScreenPosition(double fraction) const {

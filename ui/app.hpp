@@ -16,6 +16,7 @@
 
 #include "autosave.hpp"
 #include "dialogs.hpp"
+#include "display_pose.hpp"
 #include "document.hpp"
 #include "robot/reach_shell.hpp"
 #include "editor_state.hpp"
@@ -212,7 +213,8 @@ class App {
   /// Ties a new message to the state it was set in, and ends it when that changes.
   void AgeMessage();
   void PanelMessageLog();
-  Eigen::VectorXd DisplayedConfiguration() const;
+  /// The pose on screen now (display_pose_: no forward kinematics while a result plays).
+  const RobotData& ShownPose() const;
   std::optional<Eigen::Vector3d> PointWorld(int point) const;
   double MaxDisplayedSpeed() const;
   // [SECTION] Panels (panels.cpp, plots_panel.cpp)
@@ -235,7 +237,6 @@ class App {
   void PanelCollision();                      // panels_collision.cpp
   bool EditObstacle(Obstacle& obstacle, int index);
   void DrawObstacles();
-  std::vector<int> TouchingLinks(const RobotModel& model, const RobotData& data);
   void OverlayViewport();
   void PanelShortcuts();
   void PanelView();                           // panels_view.cpp
@@ -267,8 +268,9 @@ class App {
   /// The pose the last frame drew: a press picks against what the user saw
   /// when pressing, not the pose playback advanced to since (at 7 fps a
   /// playing robot moves 140 ms between them, off a thin link).
-  Eigen::VectorXd drawn_q_;
-  const RobotModel* drawn_model_ = nullptr;  ///< The robot drawn_q_ is of.
+  std::vector<Transform> drawn_bodies_;
+  const RobotModel* drawn_model_ = nullptr;  ///< The robot drawn_bodies_ are of.
+  mutable DisplayPose display_pose_;         ///< The pose shown and its links near a collision.
   std::vector<std::string> robot_paths_, example_paths_;  ///< Offered in the robot menu.
   Viewport viewport_;
   Playback playback_;

@@ -51,11 +51,11 @@ void App::RenderScene(int width, int height) {
   renderer_.DrawGrid(std::ceil(extent), extent > 8 ? 1.0 : 0.25, viewport_.grid_z());
   const RobotModel* model = state_.model();
   if (!model) return;
-  RobotData data(*model);
-  drawn_q_ = DisplayedConfiguration();
+  const RobotData& data = ShownPose();
+  drawn_bodies_ = data.world_from_body;
   drawn_model_ = model;
-  (void)ForwardKinematics(*model, data, drawn_q_);
-  robot_view_.Draw(renderer_, *model, data, TouchingLinks(*model, data), 1.0f, viewport_.hover_link());
+  robot_view_.Draw(renderer_, *model, data, display_pose_.Touching(state_.collision_world()), 1.0f,
+                   viewport_.hover_link());
   DrawOnionSkin(*model);
   DrawObstacles();
   const double vmax = std::max(1e-6, MaxDisplayedSpeed());
@@ -187,12 +187,12 @@ void App::DrawReachShell(const RobotModel& model) {
 // and end included, drawn after the solid robot without writing depth.
 void App::DrawOnionSkin(const RobotModel& model) {
   const ResultView* view = state_.view();
-  if (!onion_skin_ || !view || onion_poses_ < 2) return;
-  const Trajectory& tr = view->result.trajectory;
+  if (!onion_skin_ || !view || onion_poses_ < 2 || view->poses.empty()) return;
+  const double duration = view->result.trajectory.duration();
   RobotData ghost(model);
   glDepthMask(GL_FALSE);
   for (int k = 0; k < onion_poses_; ++k) {
-    (void)ForwardKinematics(model, ghost, tr.At(tr.duration() * k / (onion_poses_ - 1)).q);
+    view->poses.At(duration * k / (onion_poses_ - 1), ghost);  // the worker's poses
     robot_view_.Draw(renderer_, model, ghost, 0.18f, -1);
   }
   glDepthMask(GL_TRUE);

@@ -182,21 +182,6 @@ void App::PanelCollision() {
   }
 }
 
-std::vector<int> App::TouchingLinks(const RobotModel& model, const RobotData& data) {
-  std::vector<int> links;
-  const auto world = state_.collision_world();
-  if (!world || world->empty() || world->objects().empty()) return links;
-  std::vector<PairDistance> near;
-  world->Distances(model, data, world->options().margin, &near);
-  for (const PairDistance& d : near) {
-    for (int o : {world->pairs()[d.pair].a, world->pairs()[d.pair].b}) {
-      const int link = world->objects()[o].link;
-      if (link >= 0 && std::find(links.begin(), links.end(), link) == links.end()) links.push_back(link);
-    }
-  }
-  return links;
-}
-
 void App::DrawObstacles() {
   using Kind = CollisionShape::Kind;
   const Eigen::Vector4f color(0.55f, 0.6f, 0.7f, 0.55f);

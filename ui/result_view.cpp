@@ -19,28 +19,39 @@ LimitKind BindingAt(const std::vector<BindingPoint>& nodes, double t) {
   return it == nodes.begin() ? nodes.front().kind : std::prev(it)->kind;
 }
 
-// Executed paths of the points and their speeds (200 Hz).
+// Executed paths of the points and their speeds (200 Hz), and the robot's
+// pose at those samples (every few of them past kMaxPoses).
 void SamplePointPaths(const RobotModel& model, const std::vector<MimicTarget>& points, const Trajectory& tr,
                       ResultView& view) {
+  constexpr int kMaxPoses = 6000;
   RobotData data(model);
   const double duration = tr.duration();
   const int samples = std::clamp(static_cast<int>(duration * 200.0), 2, 20000);
+  const int pose_every = (samples + kMaxPoses) / kMaxPoses;
   Eigen::Matrix3Xd jac(3, model.nq());
-  for (const MimicTarget& p : points) {
-    std::vector<Eigen::Vector3f> path;
-    std::vector<float> speed;
-    std::vector<LimitKind> binding;
-    for (int k = 0; k <= samples; ++k) {
-      const TrajectoryPoint tp = tr.At(duration * k / samples);
-      binding.push_back(BindingAt(view.binding, tp.t));
-      (void)ForwardKinematics(model, data, tp.q);
-      path.push_back(PointPosition(model, data, p.point).cast<float>());
-      (void)PointJacobian(model, data, p.point, jac);
-      speed.push_back(static_cast<float>((jac * tp.qd).norm()));
+  const size_t n = points.size();
+  view.tip_paths.assign(n, {});
+  view.tip_speeds.assign(n, {});
+  view.tip_binding.assign(n, {});
+  PoseTrack& poses = view.poses;
+  poses.bodies = data.num_bodies;
+  for (int k = 0; k <= samples; ++k) {
+    const TrajectoryPoint tp = tr.At(duration * k / samples);
+    (void)ForwardKinematics(model, data, tp.q);
+    if (k % pose_every == 0 || k == samples) {
+      poses.t.push_back(tp.t);
+      for (const Transform& x : data.world_from_body) {
+        poses.rotation.emplace_back(x.rotation);
+        poses.translation.push_back(x.translation);
+      }
     }
-    view.tip_paths.push_back(std::move(path));
-    view.tip_speeds.push_back(std::move(speed));
-    view.tip_binding.push_back(std::move(binding));
+    const LimitKind binding = BindingAt(view.binding, tp.t);
+    for (size_t i = 0; i < n; ++i) {
+      view.tip_binding[i].push_back(binding);
+      view.tip_paths[i].push_back(PointPosition(model, data, points[i].point).cast<float>());
+      (void)PointJacobian(model, data, points[i].point, jac);
+      view.tip_speeds[i].push_back(static_cast<float>((jac * tp.qd).norm()));
+    }
   }
   for (int k = 0; k <= 20; ++k) {
     (void)ForwardKinematics(model, data, tr.At(duration * k / 20).q);
@@ -139,9 +150,44 @@ void SampleClearance(const RobotModel& model, const CollisionWorld& world, Resul
     view.clearance_pair.push_back(p >= 0 ? name_of[p] : -1);
   }
   view.margin_mm = static_cast<float>(1e3 * world.options().margin);
+  // The links near a collision: only where the closest pair is within the margin.
+  RobotData data(model);
+  view.touching.assign(q.size(), {});
+  for (size_t k = 0; k < q.size(); ++k) {
+    if (!(closest.distance[k] <= world.options().margin)) continue;
+    (void)ForwardKinematics(model, data, q[k]);
+    view.touching[k] = TouchingLinks(world, model, data);
+  }
 }
 
 }  // namespace
+
+void PoseTrack::At(double time, RobotData& data) const {
+  if (t.empty() || static_cast<int>(data.world_from_body.size()) != bodies) return;
+  const auto next = std::upper_bound(t.begin(), t.end(), time);
+  const size_t hi = std::min<size_t>(next - t.begin(), t.size() - 1), lo = hi > 0 ? hi - 1 : 0;
+  const double span = t[hi] - t[lo];
+  const double w = span > 0.0 ? std::clamp((time - t[lo]) / span, 0.0, 1.0) : 0.0;
+  for (int b = 0; b < bodies; ++b) {
+    const size_t a = lo * bodies + b, c = hi * bodies + b;
+    data.world_from_body[b].rotation = rotation[a].slerp(w, rotation[c]).toRotationMatrix();
+    data.world_from_body[b].translation = (1.0 - w) * translation[a] + w * translation[c];
+  }
+}
+
+std::vector<int> TouchingLinks(const CollisionWorld& world, const RobotModel& model, const RobotData& data) {
+  std::vector<int> links;
+  if (world.empty() || world.objects().empty()) return links;
+  std::vector<PairDistance> near;
+  world.Distances(model, data, world.options().margin, &near);
+  for (const PairDistance& d : near) {
+    for (int o : {world.pairs()[d.pair].a, world.pairs()[d.pair].b}) {
+      const int link = world.objects()[o].link;
+      if (link >= 0 && std::find(links.begin(), links.end(), link) == links.end()) links.push_back(link);
+    }
+  }
+  return links;
+}
 
 std::shared_ptr<const ResultView> BuildResultView(const RobotModel& model, const std::vector<MimicTarget>& points,
                                                   int active, SolveResult result, uint64_t revision,

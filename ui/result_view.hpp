@@ -1,21 +1,45 @@
 // What the editor shows of a solve result, sampled once on the worker thread
 // when the result arrives (forward kinematics, Jacobians and inverse dynamics
-// over up to 20,000 samples per point), so that the UI thread only draws.
+// over up to 20,000 samples per point, the robot's pose over the motion and
+// the links near a collision), so that the UI thread only draws.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "collision/collision_world.hpp"
+#include "robot/robot_data.hpp"
 #include "robot/robot_model.hpp"
 #include "sketch/target.hpp"
 #include "solve/sketch_solver.hpp"
 #include "timing/binding.hpp"
 
 namespace sketchmimic::ui {
+
+/// The robot's body poses over the motion, so that playback, the onion skin
+/// and picking show the pose at any time without forward kinematics: at the
+/// executed paths' samples (200 Hz; every few of them past 6,000), the pose
+/// between two samples interpolated: off forward kinematics by at most
+/// a dt^2 / 8 (measured: 0.07 mm and 0.04 mrad on planar4's loops, 0.014 mm
+/// and 0.10 mrad on the TX90L's hello).
+struct PoseTrack {
+  std::vector<double> t;                     ///< Sample times (s), increasing, from 0 to the duration.
+  int bodies = 0;
+  std::vector<Eigen::Quaterniond> rotation;  ///< World rotation of body b at sample k: [k * bodies + b].
+  std::vector<Eigen::Vector3d> translation;  ///< Its position.
+  bool empty() const { return t.empty(); }
+  /// data.world_from_body at time t (clamped to the motion); the rest of
+  /// `data` is left as it was.
+  void At(double time, RobotData& data) const;
+};
+
+/// The links of the pairs closer than the world's margin at the pose in
+/// `data` (after ForwardKinematics or PoseTrack::At), each once.
+std::vector<int> TouchingLinks(const CollisionWorld& world, const RobotModel& model, const RobotData& data);
 
 struct ResultView {
   SolveResult result;
@@ -41,6 +65,9 @@ struct ResultView {
   std::vector<int> clearance_pair;             ///< Index into clearance_names; -1: none.
   std::vector<std::string> clearance_names;    ///< "link2 / floor"
   float margin_mm = 0.0f;
+  // The links within the margin at each plot sample (empty where none are).
+  std::vector<std::vector<int>> touching;
+  PoseTrack poses;
   // Poses of the links over the motion (21 samples), for framing the view.
   std::vector<Eigen::Vector3d> link_positions;
 };
