@@ -121,7 +121,7 @@ sketchmimic_pch(sketchmimic <CLI/CLI.hpp>)
 # The editor's state without GL or ImGui (document, undo, the background solve
 # and robot loading, the result's display samples): tested alone, also under
 # ThreadSanitizer. ui/CMakeLists.txt builds the GL and ImGui frame around it.
-set(SKETCHMIMIC_EDITOR_STATE_SOURCES display_pose.cpp document.cpp editor_state.cpp result_view.cpp robot_geometry.cpp
+set(SKETCHMIMIC_EDITOR_STATE_SOURCES collision_worlds.cpp display_pose.cpp document.cpp editor_state.cpp result_view.cpp robot_geometry.cpp
     robot_library.cpp scene_document.cpp solve_worker.cpp file_browser_state.cpp)
 list(TRANSFORM SKETCHMIMIC_EDITOR_STATE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/ui/)
 add_library(sketchmimic_editor_state STATIC ${SKETCHMIMIC_EDITOR_STATE_SOURCES})

@@ -1,5 +1,7 @@
 #include "editor_state.hpp"
 
+#include <chrono>
+
 #include "clock.hpp"
 #include "io/collision_io.hpp"
 #include "io/robot_loader.hpp"
@@ -67,7 +69,7 @@ void EditorState::DrawingUpdate(const Sketch& live) {
   request.targets = partial.DrawnTargets();
   request.options.geometric.alpha = doc_.settings.alpha;
   request.options.geometric.control_points = doc_.settings.control_points;
-  request.options.geometric.collision = CollisionWorldForDocument();
+  request.collision_world = CollisionWorldForDocument();
   request.submitted = SteadySeconds();
   drawing_samples_ = live.size();
   worker_.Submit(std::move(request));
@@ -182,7 +184,7 @@ void EditorState::RequestSolve(bool preview) {
   request.limit_scale = doc_.settings.limit_scale;
   request.targets = std::move(targets);
   request.options = ApplySettings(doc_.settings, request.options);
-  request.options.geometric.collision = CollisionWorldForDocument();
+  request.collision_world = CollisionWorldForDocument();
   request.display_points = doc_.AlignedPoints();
   request.active_point = doc_.active_point;
   request.preview = preview;
@@ -201,19 +203,28 @@ void EditorState::RequestSolve(bool preview) {
   worker_.Submit(std::move(request));
 }
 
-std::shared_ptr<const CollisionWorld> EditorState::CollisionWorldForDocument() {
+std::shared_future<BuiltWorld> EditorState::CollisionWorldForDocument() {
   const CollisionSettings& c = doc_.collision;
-  if (!robot_.model || !robot_.collision || !robot_.collision->error.empty() ||
-      (!c.self && !c.floor && c.obstacles.empty())) {
-    return nullptr;
+  if (!robot_.model || (!c.self && !c.floor && c.obstacles.empty())) return {};
+  return worlds_.Request(robot_.model, robot_.collision, c);
+}
+
+void EditorState::TakeCollisionWorld() {
+  const std::shared_future<BuiltWorld> world = CollisionWorldForDocument();
+  if (!world.valid()) {
+    shown_world_.reset();
+    world_error_.clear();
+    return;
   }
-  if (world_model_ == robot_.model.get() && world_key_ == c) return world_;
-  auto world = SceneCollisionWorld(*robot_.model, robot_.collision->shapes, robot_.collision->pairs, c);
-  world_model_ = robot_.model.get();
-  world_key_ = c;
-  world_ = world.ok() ? *world : nullptr;
-  world_error_ = world.ok() ? std::string() : world.status().message();
-  return world_;
+  if (world.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    if (shown_world_model_ != robot_.model) shown_world_.reset();  // never another robot's
+    return;
+  }
+  const BuiltWorld& built = world.get();
+  shown_world_ = built.ok() ? *built : nullptr;
+  shown_world_model_ = robot_.model;
+  world_error_ = built.ok() || (robot_.collision && !robot_.collision->error.empty()) ? std::string()
+                                                                                        : built.status().message();
 }
 
 void EditorState::CancelSolve() {
@@ -223,6 +234,7 @@ void EditorState::CancelSolve() {
 }
 
 bool EditorState::Poll() {
+  TakeCollisionWorld();
   bool changed = false;
   while (auto outcome = worker_.Poll()) {
     if (outcome->drawing) continue;  // a fit while drawing: nothing to show
@@ -275,6 +287,7 @@ bool EditorState::Poll() {
 
 bool EditorState::WaitForSolve() {
   worker_.WaitIdle();
+  worlds_.WaitIdle();
   return Poll();
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "collision_worlds.hpp"
 #include "document.hpp"
 #include "result_view.hpp"
 #include "robot_library.hpp"
@@ -57,9 +58,11 @@ class EditorState {
 
   // [SECTION] The robot
   const LoadedRobot& robot() const { return robot_; }
-  /// The collision world the next solve uses (null: nothing checked), and why
-  /// there is none when the robot's collision geometry could not be loaded.
-  std::shared_ptr<const CollisionWorld> collision_world() { return CollisionWorldForDocument(); }
+  /// The collision world of the document as last built (null: nothing
+  /// checked, or not built yet; while the world of new settings is built,
+  /// the robot's last one), and why there is none when the robot's collision
+  /// geometry or the world could not be made. Poll takes finished builds.
+  std::shared_ptr<const CollisionWorld> collision_world() const { return shown_world_; }
   /// The robot's collision shapes and skipped pairs (null until loaded).
   const RobotCollision* robot_collision() const { return robot_.collision.get(); }
   std::string collision_error() const {
@@ -126,11 +129,14 @@ class EditorState {
   Document doc_;
   UndoStack undo_;
   LoadedRobot robot_;
-  // The collision world of the document's robot and settings, built when they change.
-  std::shared_ptr<const CollisionWorld> CollisionWorldForDocument();
-  std::shared_ptr<const CollisionWorld> world_;
-  const RobotModel* world_model_ = nullptr;
-  CollisionSettings world_key_;
+  // The collision world of the document's robot and settings (built on
+  // worlds_' thread; invalid when the settings check nothing), and the one
+  // last ready for the UI to draw with.
+  std::shared_future<BuiltWorld> CollisionWorldForDocument();
+  void TakeCollisionWorld();
+  CollisionWorlds worlds_;
+  std::shared_ptr<const CollisionWorld> shown_world_;
+  std::shared_ptr<const RobotModel> shown_world_model_;
   std::string world_error_;
   uint64_t revision_ = 1;          ///< Bumped on every edit that changes the solve.
   uint64_t targets_revision_ = 1;  ///< Bumped when robot, points or strokes change.

@@ -1,5 +1,7 @@
 #include "solve_worker.hpp"
 
+#include <chrono>
+
 namespace sketchmimic::ui {
 
 SolveWorker::SolveWorker() : thread_([this] { Run(); }) {}
@@ -60,6 +62,21 @@ void SolveWorker::Run() {
       running_ = true;
       running_preview_ = request.preview;
       running_drawing_ = request.drawing;
+    }
+    if (!TakeCollisionWorld(request, stop)) {
+      SolveOutcome stopped;
+      stopped.revision = request.revision;
+      stopped.preview = request.preview;
+      stopped.drawing = request.drawing;
+      stopped.submitted = request.submitted;
+      stopped.status = Status(StatusCode::kCancelled, "solve cancelled");
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        outcomes_.push_back(std::move(stopped));
+        running_ = false;
+      }
+      idle_.notify_all();
+      continue;
     }
     if (request.drawing) {
       FitWhileDrawing(request, stop);
@@ -146,6 +163,16 @@ void SolveWorker::PostPreview(const SolveRequest& request, Expected<SolveResult>
   outcome.result = std::move(preview).value();
   std::lock_guard<std::mutex> lock(mutex_);
   outcomes_.push_back(std::move(outcome));
+}
+
+bool SolveWorker::TakeCollisionWorld(SolveRequest& request, const StopToken& stop) {
+  if (!request.collision_world.valid()) return true;
+  while (request.collision_world.wait_for(std::chrono::milliseconds(5)) != std::future_status::ready) {
+    if (stop.stop_requested()) return false;
+  }
+  const BuiltWorld& world = request.collision_world.get();
+  request.options.geometric.collision = world.ok() ? *world : nullptr;
+  return true;
 }
 
 void SolveWorker::FitWhileDrawing(const SolveRequest& request, const StopToken& stop) {

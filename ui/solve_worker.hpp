@@ -14,6 +14,7 @@
 #include <optional>
 #include <thread>
 
+#include "collision_worlds.hpp"
 #include "core/progress.hpp"
 #include "result_view.hpp"
 #include "solve/drawing_fit.hpp"
@@ -56,6 +57,10 @@ struct SolveRequest {
   /// new solver takes it as its stage 1 (SketchSolver::UseStoredPath), so the
   /// first re-tune after opening a scene only re-times it.
   std::shared_ptr<const JointPath> stored_path;
+  /// The collision world to keep clear of (CollisionWorlds), waited for on
+  /// the worker and set as options.geometric.collision (no world: the
+  /// options' own, if any). A world that failed to build checks nothing.
+  std::shared_future<BuiltWorld> collision_world;
 };
 
 struct SolveOutcome {
@@ -105,6 +110,9 @@ class SolveWorker {
  private:
   void Run();
   void FitWhileDrawing(const SolveRequest& request, const StopToken& stop);
+  /// Waits for the request's collision world and puts it in its options;
+  /// false when the request is stopped first.
+  static bool TakeCollisionWorld(SolveRequest& request, const StopToken& stop);
   // Posts a preview of the running request (nothing when it failed or was stopped).
   void PostPreview(const SolveRequest& request, Expected<SolveResult> preview);
 
