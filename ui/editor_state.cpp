@@ -4,7 +4,6 @@
 
 #include "clock.hpp"
 #include "io/collision_io.hpp"
-#include "io/robot_loader.hpp"
 
 namespace sketchmimic::ui {
 
@@ -83,22 +82,18 @@ void EditorState::Redo() {
   if (CanRedo()) Restore(undo_.Redo());
 }
 
-// A document from the history; its robot comes from the library's cache (every
-// robot in the history was loaded in this session).
+// A document from the history; its robot comes from the library's cache
+// (every robot the history holds was loaded by it or kept by Adopt), so an
+// undo never loads a robot on this thread.
 void EditorState::Restore(const Document& doc) {
   if (doc.robot_path != robot_.path || doc.limits_path != robot_.limits) {
-    if (auto cached = library_.Find(doc.robot_path, doc.limits_path)) {
-      robot_ = std::move(*cached);
-    } else {
-      // Not cached (it failed to load earlier): load it here rather than mix robots.
-      RobotLoadOptions load;
-      load.limits_path = doc.limits_path;
-      auto model = LoadRobot(doc.robot_path, load);
-      if (!model.ok()) return;  // the history entry stays; the document is unchanged
-      robot_ = LoadedRobot{doc.robot_path, doc.limits_path, *model,
-                           std::make_shared<const RobotGeometry>(LoadRobotGeometry(**model)),
-                           LoadRobotCollision(**model)};
+    auto cached = library_.Find(doc.robot_path, doc.limits_path);
+    if (!cached) {
+      // Cannot happen while Adopt keeps every robot; never mix robots if it does.
+      message_ = "the robot of that step (" + doc.robot_path + ") is not loaded any more: undo stopped there";
+      return;
     }
+    robot_ = std::move(*cached);
   }
   const bool robot_changed = doc.robot_path != doc_.robot_path || doc.limits_path != doc_.limits_path;
   doc_ = doc;
@@ -146,6 +141,7 @@ void EditorState::Adopt(const Document& doc, LoadedRobot robot, std::shared_ptr<
   worker_.Cancel();
   doc_ = doc;
   robot_ = std::move(robot);
+  library_.Keep(robot_);  // an undo back to it takes it from there
   ++targets_revision_;
   ++revision_;
   view_.reset();

@@ -84,6 +84,12 @@ std::string RobotLibrary::Busy() const {
   return busy_;
 }
 
+void RobotLibrary::Keep(const LoadedRobot& robot) {
+  if (!robot.model) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  cache_.emplace(std::make_pair(robot.path, robot.limits), robot);
+}
+
 std::optional<LoadedRobot> RobotLibrary::Find(const std::string& urdf, const std::string& limits) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = cache_.find({urdf, limits});

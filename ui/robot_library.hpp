@@ -57,6 +57,9 @@ class RobotLibrary {
   std::string Busy() const;
   /// A robot loaded earlier in this session.
   std::optional<LoadedRobot> Find(const std::string& urdf, const std::string& limits) const;
+  /// Keeps a robot loaded elsewhere (unless one of its path and limits is
+  /// kept already), so that an undo back to it never loads it again.
+  void Keep(const LoadedRobot& robot);
 
  private:
   struct Job {

@@ -107,6 +107,26 @@ TEST(EditorState, ARobotSwitchIsUndoable) {
   EXPECT_EQ(state.solve_state(), SolveState::kCurrent);
 }
 
+// A robot the library did not load (a scene's, a test's) is kept there when it
+// is adopted: undoing back to it takes it from the cache instead of loading
+// its URDF on the UI thread (issue 26, item 4).
+TEST(EditorState, UndoingBackToARobotLoadedElsewhereLoadsNothing) {
+  RobotLibrary library, elsewhere;
+  EditorState state(library);
+  const LoadedRobot planar4 = Load(elsewhere, "robots/planar4.urdf");
+  const LoadedRobot tx90l = Load(library, "robots/staubli_tx90l.urdf");
+  ASSERT_FALSE(library.Find(planar4.path, planar4.limits));
+  state.Reset(Planar4WithLoops(planar4), planar4);
+  ASSERT_TRUE(library.Find(planar4.path, planar4.limits));
+  Document other;
+  other.robot_path = tx90l.path;
+  state.Replace(other, tx90l);
+  state.Undo();
+  EXPECT_EQ(state.model(), planar4.model.get()) << "the very model adopted, not one loaded again";
+  EXPECT_EQ(state.robot().geometry, planar4.geometry);
+  EXPECT_EQ(library.Busy(), "");
+}
+
 // One source of truth: no label can say "re-solving" or "failed" when nothing runs.
 TEST(EditorState, TheSolveStateNeverSticks) {
   RobotLibrary library;
