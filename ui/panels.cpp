@@ -420,7 +420,9 @@ void App::PanelMetrics() {
     }
     // Each worst ratio with the joint it belongs to.
     const RobotModel* model = state_.model();
-    const auto ratio_row = [&](const char* name, double ratio, int joint) {
+    const auto ratio_row = [&](const char* name, LimitKind kind) {
+      const double ratio = m.ratios[kind].ratio;
+      const int joint = m.ratios[kind].joint;
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(name);
@@ -432,11 +434,11 @@ void App::PanelMetrics() {
                           m.limit_scale < 1.0 ? " (to the full limits: planned within the limit scale)" : "");
       }
     };
-    ratio_row("velocity / limit", m.ratios.velocity, m.ratios.velocity_joint);
-    ratio_row("accel. / limit", m.ratios.acceleration, m.ratios.acceleration_joint);
-    if (m.torque_checked) ratio_row("torque / limit", m.ratios.torque, m.ratios.torque_joint);
+    ratio_row("velocity / limit", LimitKind::kVelocity);
+    ratio_row("accel. / limit", LimitKind::kAcceleration);
+    if (m.torque_checked) ratio_row("torque / limit", LimitKind::kTorque);
     if (m.jerk_limited) {
-      ratio_row("jerk / limit", m.ratios.jerk, m.ratios.jerk_joint);
+      ratio_row("jerk / limit", LimitKind::kJerk);
       if (m.jerk_free_duration > 0.0) row("without jerk limits", ">= %.3f %s", m.jerk_free_duration, "s");
     }
     if (m.binding.share[0] + m.binding.share[1] + m.binding.share[2] + m.binding.share[3] + m.binding.share[4] > 0.0) {

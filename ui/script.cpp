@@ -352,7 +352,8 @@ bool ScriptPlayer::CmdExpect(App& app, ImGuiIO& io, const Command& c, std::istri
   else if (name == "jerk_limited" || name == "max_velocity") {
     const ResultView* view = app.state().view();
     if (!view) return Fail(c, "expect " + name + ": there is no result"), true;
-    actual = name == "jerk_limited" ? (view->result.metrics.jerk_limited ? 1 : 0) : view->result.metrics.ratios.velocity;
+    const SolveMetrics& m = view->result.metrics;
+    actual = name == "jerk_limited" ? (m.jerk_limited ? 1 : 0) : m.ratios[LimitKind::kVelocity].ratio;
     if (name == "max_velocity" && actual <= value) return true;  // a bound: at most VALUE
   }
   else if (name == "min_objective" || name == "legend_speed") {  // bounds: at least VALUE

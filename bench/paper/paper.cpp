@@ -293,7 +293,7 @@ Status Paper::WriteScene(const std::string& name, const Example& ex, const Solve
   row.ms = r.metrics.total_ms;
   row.jerk_duration = jerk->metrics.duration;
   row.jerk_free_optimum = jerk->metrics.jerk_free_duration;
-  row.jerk_ratio = jerk->metrics.ratios.jerk;
+  row.jerk_ratio = jerk->metrics.ratios[LimitKind::kJerk].ratio;
   row.jerk_ms = jerk->metrics.total_ms;
   Example shipped = ex;
   shipped.model = ex.robot_model;

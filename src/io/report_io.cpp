@@ -21,10 +21,13 @@ std::string FormatReportJson(const SolveMetrics& m) {
     doc["time_aware"] = {{"outer_iterations", m.outer_iterations}, {"decoupled_objective", m.decoupled_objective}};
   }
   doc["feasible"] = m.feasible;
-  doc["max_ratio"] = {{"velocity", m.ratios.velocity},
-                      {"acceleration", m.ratios.acceleration},
-                      {"torque", m.torque_checked ? nlohmann::json(m.ratios.torque) : nlohmann::json(nullptr)},
-                      {"jerk", m.jerk_limited ? nlohmann::json(m.ratios.jerk) : nlohmann::json(nullptr)}};
+  const auto ratio = [&m](LimitKind kind, bool checked) {
+    return checked ? nlohmann::json(m.ratios[kind].ratio) : nlohmann::json(nullptr);
+  };
+  doc["max_ratio"] = {{"velocity", ratio(LimitKind::kVelocity, true)},
+                      {"acceleration", ratio(LimitKind::kAcceleration, true)},
+                      {"torque", ratio(LimitKind::kTorque, m.torque_checked)},
+                      {"jerk", ratio(LimitKind::kJerk, m.jerk_limited)}};
   doc["limit_scale"] = m.limit_scale;  // max_ratio is to the full limits: at most limit_scale when feasible
   doc["jerk_limited"] = m.jerk_limited;
   doc["tempo"] = TempoName(m.tempo);

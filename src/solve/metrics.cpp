@@ -30,10 +30,7 @@ std::string Verdict(const SolveMetrics& m) {
 SolveMetrics OfFullLimits(SolveMetrics m, double limit_scale) {
   if (limit_scale == m.limit_scale) return m;
   const double f = limit_scale / m.limit_scale;
-  m.ratios.velocity *= f;
-  m.ratios.acceleration *= f;
-  m.ratios.torque *= f;
-  m.ratios.jerk *= f;
+  for (const LimitKind kind : kDynamicLimits) m.ratios[kind].ratio *= f;
   m.agreement.ratio *= f;  // what a motion may disagree by grows with the limits
   m.limit_scale = limit_scale;
   return m;

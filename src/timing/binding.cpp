@@ -10,26 +10,15 @@
 
 namespace sketchmimic {
 
-const char* LimitKindName(LimitKind kind) {
-  switch (kind) {
-    case LimitKind::kNone: return "none";
-    case LimitKind::kVelocity: return "velocity";
-    case LimitKind::kAcceleration: return "acceleration";
-    case LimitKind::kJerk: return "jerk";
-    case LimitKind::kTorque: return "torque";
-  }
-  return "unknown";
-}
-
 namespace {
 
 // The binding kind and joint of one state's ratios (the largest ratio wins).
 void Classify(const LimitRatios& r, BindingPoint& p) {
   const std::array<std::pair<double, std::pair<LimitKind, int>>, 4> candidates = {{
-      {r.velocity, {LimitKind::kVelocity, r.velocity_joint}},
-      {r.acceleration, {LimitKind::kAcceleration, r.acceleration_joint}},
-      {r.jerk, {LimitKind::kJerk, r.jerk_joint}},
-      {r.torque, {LimitKind::kTorque, r.torque_joint}},
+      {r[LimitKind::kVelocity].ratio, {LimitKind::kVelocity, r[LimitKind::kVelocity].joint}},
+      {r[LimitKind::kAcceleration].ratio, {LimitKind::kAcceleration, r[LimitKind::kAcceleration].joint}},
+      {r[LimitKind::kJerk].ratio, {LimitKind::kJerk, r[LimitKind::kJerk].joint}},
+      {r[LimitKind::kTorque].ratio, {LimitKind::kTorque, r[LimitKind::kTorque].joint}},
   }};
   p.ratio = 0.0;
   for (const auto& [ratio, what] : candidates) {

@@ -9,14 +9,10 @@
 #include <vector>
 
 #include "robot/robot_model.hpp"
+#include "timing/feasibility.hpp"
 #include "timing/scaling/time_scaling.hpp"
 
 namespace sketchmimic {
-
-enum class LimitKind { kNone, kVelocity, kAcceleration, kJerk, kTorque };
-inline constexpr int kLimitKinds = 5;
-/// "none", "velocity", "acceleration", "jerk", "torque".
-const char* LimitKindName(LimitKind kind);
 
 /// A limit binds where its ratio is at least this (1 % short of the limit).
 inline constexpr double kBindingRatio = 0.99;

@@ -12,30 +12,26 @@
 
 namespace sketchmimic {
 
+const char* LimitKindName(LimitKind kind) {
+  switch (kind) {
+    case LimitKind::kNone: return "none";
+    case LimitKind::kVelocity: return "velocity";
+    case LimitKind::kAcceleration: return "acceleration";
+    case LimitKind::kJerk: return "jerk";
+    case LimitKind::kTorque: return "torque";
+  }
+  return "unknown";
+}
+
+double LimitRatios::Max() const {
+  double worst = (*this)[kDynamicLimits[0]].ratio;
+  for (size_t k = 1; k < kDynamicLimits.size(); ++k) worst = std::max(worst, (*this)[kDynamicLimits[k]].ratio);
+  return worst;
+}
+
 void LimitRatios::Merge(const LimitRatios& o) {
-  if (o.velocity > velocity) {
-    velocity = o.velocity;
-    velocity_joint = o.velocity_joint;
-    velocity_time = o.velocity_time;
-    velocity_implied = o.velocity_implied;
-  }
-  if (o.acceleration > acceleration) {
-    acceleration = o.acceleration;
-    acceleration_joint = o.acceleration_joint;
-    acceleration_time = o.acceleration_time;
-    acceleration_implied = o.acceleration_implied;
-  }
-  if (o.torque > torque) {
-    torque = o.torque;
-    torque_joint = o.torque_joint;
-    torque_time = o.torque_time;
-    torque_implied = o.torque_implied;
-  }
-  if (o.jerk > jerk) {
-    jerk = o.jerk;
-    jerk_joint = o.jerk_joint;
-    jerk_time = o.jerk_time;
-    jerk_implied = o.jerk_implied;
+  for (const LimitKind kind : kDynamicLimits) {
+    if (o[kind].ratio > (*this)[kind].ratio) (*this)[kind] = o[kind];
   }
   if (o.position_excess > position_excess) {
     position_excess = o.position_excess;
@@ -53,10 +49,10 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
     const DofLimits& l = model.limits()[j];
     if (qddd && std::isfinite(l.jerk)) {
       const double k = std::abs((*qddd)[j]) / l.jerk;
-      if (k > r.jerk) {
-        r.jerk = k;
-        r.jerk_joint = j;
-        r.jerk_time = t;
+      if (k > r[LimitKind::kJerk].ratio) {
+        r[LimitKind::kJerk].ratio = k;
+        r[LimitKind::kJerk].joint = j;
+        r[LimitKind::kJerk].time = t;
       }
     }
     const double excess = std::max(q[j] - l.upper, l.lower - q[j]);
@@ -66,16 +62,16 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
       r.position_time = t;
     }
     const double v = std::abs(qd[j]) / l.velocity;
-    if (v > r.velocity) {
-      r.velocity = v;
-      r.velocity_joint = j;
-      r.velocity_time = t;
+    if (v > r[LimitKind::kVelocity].ratio) {
+      r[LimitKind::kVelocity].ratio = v;
+      r[LimitKind::kVelocity].joint = j;
+      r[LimitKind::kVelocity].time = t;
     }
     const double a = std::abs(qdd[j]) / l.acceleration;
-    if (a > r.acceleration) {
-      r.acceleration = a;
-      r.acceleration_joint = j;
-      r.acceleration_time = t;
+    if (a > r[LimitKind::kAcceleration].ratio) {
+      r[LimitKind::kAcceleration].ratio = a;
+      r[LimitKind::kAcceleration].joint = j;
+      r[LimitKind::kAcceleration].time = t;
     }
   }
   if (check_torque && model.has_inertials()) {
@@ -84,10 +80,10 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
     if (InverseDynamics(model, data, q, qd, qdd, tau).ok()) {
       for (int j = 0; j < n; ++j) {
         const double e = std::abs(tau[j]) / model.limits()[j].effort;
-        if (e > r.torque) {
-          r.torque = e;
-          r.torque_joint = j;
-          r.torque_time = t;
+        if (e > r[LimitKind::kTorque].ratio) {
+          r[LimitKind::kTorque].ratio = e;
+          r[LimitKind::kTorque].joint = j;
+          r[LimitKind::kTorque].time = t;
         }
       }
       if (tau_out) *tau_out = tau;
@@ -106,8 +102,9 @@ FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& tra
   const TimeScaling& sc = trajectory.scaling;
   const bool jerk = model.has_jerk_limits() && sc.smooth();
   if (model.has_jerk_limits() && !sc.smooth() && !sc.empty()) {
-    report.ratios.jerk = std::numeric_limits<double>::infinity();  // the acceleration jumps at the nodes
-    report.ratios.jerk_time = sc.segments() > 1 ? sc.node_times()[1] : 0.0;
+    // The acceleration jumps at the nodes.
+    report.ratios[LimitKind::kJerk].ratio = std::numeric_limits<double>::infinity();
+    report.ratios[LimitKind::kJerk].time = sc.segments() > 1 ? sc.node_times()[1] : 0.0;
   }
   if (!(duration > 0.0) || !std::isfinite(duration)) return report;
   // The samples in order: every 1/rate_hz s and the end, then each segment
@@ -164,21 +161,16 @@ FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& tra
 std::string DescribeRatios(const RobotModel& model, const LimitRatios& r, bool torque_checked) {
   const auto name = [&model](int j) { return j >= 0 ? model.DofName(j) : std::string("-"); };
   // "velocity 0.9812 (joint2 at 1.234 s)", or "... (joint2 at 1.234 s, from the positions)".
-  const auto one = [&](const char* kind, double ratio, int joint, double time, bool implied, const char* from) {
-    return StrFormat("%s %.4f (%s at %.3f s%s%s)", kind, ratio, name(joint).c_str(), time, implied ? ", " : "",
-                     implied ? from : "");
+  const auto one = [&](LimitKind kind, const char* from) {
+    const LimitExtreme& e = r[kind];
+    return StrFormat("%s %.4f (%s at %.3f s%s%s)", LimitKindName(kind), e.ratio, name(e.joint).c_str(), e.time,
+                     e.implied ? ", " : "", e.implied ? from : "");
   };
-  std::string out = one("velocity", r.velocity, r.velocity_joint, r.velocity_time, r.velocity_implied,
-                        "from the positions") +
-                    ", " +
-                    one("acceleration", r.acceleration, r.acceleration_joint, r.acceleration_time,
-                        r.acceleration_implied, "from the velocities or positions");
-  out += torque_checked ? ", " + one("torque", r.torque, r.torque_joint, r.torque_time, r.torque_implied,
-                                     "at the mean acceleration between samples")
+  std::string out = one(LimitKind::kVelocity, "from the positions") + ", " +
+                    one(LimitKind::kAcceleration, "from the velocities or positions");
+  out += torque_checked ? ", " + one(LimitKind::kTorque, "at the mean acceleration between samples")
                         : std::string(", torque not checked");
-  if (model.has_jerk_limits()) {
-    out += ", " + one("jerk", r.jerk, r.jerk_joint, r.jerk_time, r.jerk_implied, "from the accelerations or positions");
-  }
+  if (model.has_jerk_limits()) out += ", " + one(LimitKind::kJerk, "from the accelerations or positions");
   if (r.position_excess > 1e-9) {
     out += StrFormat(", position limit exceeded by %.3g %s (%s at %.3f s)", r.position_excess,
                      r.position_joint >= 0 && model.bodies()[r.position_joint + 1].type == JointType::kPrismatic ? "m" : "rad",

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -11,21 +12,37 @@
 
 namespace sketchmimic {
 
-/// Worst |value| / limit over joints (1 = at the limit), and where it happened.
-struct LimitRatios {
-  double velocity = 0.0;
-  double acceleration = 0.0;
-  double torque = 0.0;
-  double jerk = 0.0;             ///< Only where the robot has jerk limits; infinite where the acceleration jumps.
-  double position_excess = 0.0;  ///< Largest distance beyond a position limit (rad or m); 0 if within.
-  int velocity_joint = -1, acceleration_joint = -1, torque_joint = -1, jerk_joint = -1, position_joint = -1;
-  double velocity_time = 0.0, acceleration_time = 0.0, torque_time = 0.0, jerk_time = 0.0, position_time = 0.0;
-  /// The worst value of its kind was not a value of the samples but implied by
-  /// them: a mean velocity from two positions, a mean acceleration from two
-  /// velocities, a divided difference of positions (timing/sampling.hpp).
-  bool velocity_implied = false, acceleration_implied = false, torque_implied = false, jerk_implied = false;
+/// The kinds of limit a trajectory can bind (kNone: nothing binds).
+enum class LimitKind { kNone, kVelocity, kAcceleration, kJerk, kTorque };
+inline constexpr int kLimitKinds = 5;
+/// "none", "velocity", "acceleration", "jerk", "torque".
+const char* LimitKindName(LimitKind kind);
+/// The four kinds of a dynamic limit, in the order reports list them.
+inline constexpr std::array<LimitKind, 4> kDynamicLimits = {LimitKind::kVelocity, LimitKind::kAcceleration,
+                                                            LimitKind::kTorque, LimitKind::kJerk};
 
-  double Max() const { return std::max({velocity, acceleration, torque, jerk}); }
+/// The worst |value| / limit of one kind over joints (1 = at the limit), and where it happened.
+struct LimitExtreme {
+  double ratio = 0.0;  ///< Jerk: only where the robot has jerk limits; infinite where the acceleration jumps.
+  int joint = -1;
+  double time = 0.0;
+  /// The worst value was not a value of the samples but implied by them: a
+  /// mean velocity from two positions, a mean acceleration from two
+  /// velocities, a divided difference of positions (timing/sampling.hpp).
+  bool implied = false;
+};
+
+/// The worst ratio of each kind of limit, and the largest excess over a position limit.
+struct LimitRatios {
+  std::array<LimitExtreme, kLimitKinds> kinds;  ///< Indexed by LimitKind (kNone unused).
+  double position_excess = 0.0;  ///< Largest distance beyond a position limit (rad or m); 0 if within.
+  int position_joint = -1;
+  double position_time = 0.0;
+
+  LimitExtreme& operator[](LimitKind kind) { return kinds[static_cast<int>(kind)]; }
+  const LimitExtreme& operator[](LimitKind kind) const { return kinds[static_cast<int>(kind)]; }
+  /// The largest ratio of the four kinds.
+  double Max() const;
   /// Merges another sample's ratios into this one.
   void Merge(const LimitRatios& other);
 };

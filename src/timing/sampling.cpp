@@ -172,10 +172,10 @@ LimitRatios FiniteDifferenceJerk(const RobotModel& model, const std::vector<doub
     const double limit = model.limits()[j].jerk;
     if (!std::isfinite(limit) || !(dt > 0.0)) return;
     const double ratio = std::abs(dqdd) / dt / limit;
-    if (ratio > r.jerk) {
-      r.jerk = ratio;
-      r.jerk_joint = j;
-      r.jerk_time = time;
+    if (ratio > r[LimitKind::kJerk].ratio) {
+      r[LimitKind::kJerk].ratio = ratio;
+      r[LimitKind::kJerk].joint = j;
+      r[LimitKind::kJerk].time = time;
     }
   };
   for (int j = 0; j < n; ++j) {
@@ -188,7 +188,7 @@ LimitRatios FiniteDifferenceJerk(const RobotModel& model, const std::vector<doub
             t[k]);
     }
   }
-  r.jerk_implied = true;
+  r[LimitKind::kJerk].implied = true;
   return r;
 }
 
@@ -258,9 +258,9 @@ SampleCheck CheckSamples(const RobotModel& model, const SampledTrajectory& tr, b
       const Eigen::VectorXd q = tr.q.row(k).transpose(), v = qd.row(k).transpose(), a = qdd.row(k).transpose();
       if (jerk_columns) qddd = tr.qddd.row(k).transpose();
       LimitRatios row = EvaluateLimits(model, data, q, v, a, torque, tr.t[k], nullptr, jerk_columns ? &qddd : nullptr);
-      row.velocity_implied = !given_qd;
-      row.acceleration_implied = !given_qdd;
-      row.torque_implied = !given_qdd;
+      row[LimitKind::kVelocity].implied = !given_qd;
+      row[LimitKind::kAcceleration].implied = !given_qdd;
+      row[LimitKind::kTorque].implied = !given_qdd;
       part.ratios.Merge(row);
       if (k + 1 >= rows) continue;
       const double h = tr.t[k + 1] - tr.t[k], mid = tr.t[k] + 0.5 * h;
@@ -272,17 +272,17 @@ SampleCheck CheckSamples(const RobotModel& model, const SampledTrajectory& tr, b
       for (int j = 0; j < n; ++j) {
         const DofLimits& l = model.limits()[j];
         const double mean_v = std::abs(q1[j] - q[j]) / h / l.velocity;
-        if (!(mean_v <= between.velocity)) {
-          between.velocity = mean_v;
-          between.velocity_joint = j;
-          between.velocity_time = mid;
+        if (!(mean_v <= between[LimitKind::kVelocity].ratio)) {
+          between[LimitKind::kVelocity].ratio = mean_v;
+          between[LimitKind::kVelocity].joint = j;
+          between[LimitKind::kVelocity].time = mid;
         }
         if (given_qd) {
           const double mean_a = std::abs(v1[j] - v[j]) / h / l.acceleration;
-          if (!(mean_a <= between.acceleration)) {
-            between.acceleration = mean_a;
-            between.acceleration_joint = j;
-            between.acceleration_time = mid;
+          if (!(mean_a <= between[LimitKind::kAcceleration].ratio)) {
+            between[LimitKind::kAcceleration].ratio = mean_a;
+            between[LimitKind::kAcceleration].joint = j;
+            between[LimitKind::kAcceleration].time = mid;
           }
           Agree(q1[j] - q[j], v[j], v1[j], l.acceleration, h,
                 std::abs(q[j]) + std::abs(q1[j]) + 0.5 * h * (std::abs(v[j]) + std::abs(v1[j])), j, tr.t[k], true,
@@ -294,14 +294,14 @@ SampleCheck CheckSamples(const RobotModel& model, const SampledTrajectory& tr, b
                 false, part.agreement);
         }
       }
-      between.velocity_implied = between.acceleration_implied = true;
+      between[LimitKind::kVelocity].implied = between[LimitKind::kAcceleration].implied = true;
       part.ratios.Merge(between);
       if (torque && given_qd) {
         const Eigen::VectorXd qm = 0.5 * (q + q1), vm = 0.5 * (v + v1), am = (v1 - v) / h;
         LimitRatios step = EvaluateLimits(model, data, qm, vm, am, torque, mid);
-        step.velocity = step.acceleration = 0.0;  // only the torque is new here
+        step[LimitKind::kVelocity].ratio = step[LimitKind::kAcceleration].ratio = 0.0;  // only the torque is new here
         step.position_excess = 0.0;
-        step.torque_implied = true;
+        step[LimitKind::kTorque].implied = true;
         part.ratios.Merge(step);
       }
       if (torque) {
@@ -311,9 +311,9 @@ SampleCheck CheckSamples(const RobotModel& model, const SampledTrajectory& tr, b
           const double w = static_cast<double>(i) / sub;
           LimitRatios inner = EvaluateLimits(model, data, (1 - w) * q + w * q1, (1 - w) * v + w * v1,
                                              (1 - w) * a + w * a1, torque, tr.t[k] + w * h);
-          inner.velocity_implied = !given_qd;
-          inner.acceleration_implied = !given_qdd;
-          inner.torque_implied = !given_qdd;
+          inner[LimitKind::kVelocity].implied = !given_qd;
+          inner[LimitKind::kAcceleration].implied = !given_qdd;
+          inner[LimitKind::kTorque].implied = !given_qdd;
           part.ratios.Merge(inner);
         }
       }

@@ -84,8 +84,8 @@ TEST(Pollard, ItsStepsBreakAJerkLimitAndItsCertificateSaysSo) {
   auto r = SolvePollard(model, LoopsTargets(*model, 6.0));
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_FALSE(r->metrics.feasible);
-  EXPECT_GT(r->metrics.ratios.jerk, 2.0);
-  EXPECT_TRUE(r->metrics.ratios.jerk_implied);
+  EXPECT_GT(r->metrics.ratios[LimitKind::kJerk].ratio, 2.0);
+  EXPECT_TRUE(r->metrics.ratios[LimitKind::kJerk].implied);
 }
 
 TEST(Coupled, ImprovesOnItsStartAndPassesTheDenseCheck) {

@@ -58,10 +58,10 @@ TEST(Certificate, PositionsThatTeleportAreNotFeasibleWhateverTheVelocitiesSay) {
   const Certificate c = Certify(Teleport(true));
   EXPECT_FALSE(c.feasible());
   // The mean velocity over the step: 2.8 rad in 10 ms.
-  EXPECT_NEAR(c.limits.ratios.velocity, 280.0 / Planar4().limits()[0].velocity, 1e-9);
-  EXPECT_EQ(c.limits.ratios.velocity_joint, 0);
-  EXPECT_TRUE(c.limits.ratios.velocity_implied);
-  EXPECT_NEAR(c.limits.ratios.velocity_time, 0.045, 1e-12);
+  EXPECT_NEAR(c.limits.ratios[LimitKind::kVelocity].ratio, 280.0 / Planar4().limits()[0].velocity, 1e-9);
+  EXPECT_EQ(c.limits.ratios[LimitKind::kVelocity].joint, 0);
+  EXPECT_TRUE(c.limits.ratios[LimitKind::kVelocity].implied);
+  EXPECT_NEAR(c.limits.ratios[LimitKind::kVelocity].time, 0.045, 1e-12);
   // And the columns disagree: the velocities integrate to nothing.
   EXPECT_GT(c.limits.agreement.ratio, 100.0);
   EXPECT_EQ(c.limits.agreement.joint, 0);
@@ -75,8 +75,8 @@ TEST(Certificate, PositionsOnlyAreCheckedFromThePositions) {
   const Certificate c = Certify(Teleport(false));
   EXPECT_FALSE(c.feasible());
   EXPECT_THAT(c.limits.derived, ::testing::ElementsAre("velocities", "accelerations"));
-  EXPECT_GT(c.limits.ratios.velocity, 100.0);
-  EXPECT_GT(c.limits.ratios.acceleration, 100.0);
+  EXPECT_GT(c.limits.ratios[LimitKind::kVelocity].ratio, 100.0);
+  EXPECT_GT(c.limits.ratios[LimitKind::kAcceleration].ratio, 100.0);
   // The solved loops with their positions alone, at 1 kHz: feasible.
   auto samples = SampleTrajectory(Planar4(), LoopsResult().trajectory, 1000.0);
   ASSERT_TRUE(samples.ok());
@@ -96,8 +96,8 @@ TEST(Certificate, OneRowMovedByOneRadianFails) {
   samples->q(row, 1) += 1.0;
   const Certificate c = Certify(*samples);
   EXPECT_FALSE(c.feasible());
-  EXPECT_EQ(c.limits.ratios.velocity_joint, 1);
-  EXPECT_GT(c.limits.ratios.velocity, 50.0);
+  EXPECT_EQ(c.limits.ratios[LimitKind::kVelocity].joint, 1);
+  EXPECT_GT(c.limits.ratios[LimitKind::kVelocity].ratio, 50.0);
   EXPECT_EQ(c.limits.agreement.joint, 1);
   EXPECT_GT(c.limits.agreement.ratio, 1000.0);
   // A change far below any limit's reach is not called a disagreement: 1e-9 rad.
@@ -112,19 +112,19 @@ TEST(Certificate, AccelerationsThatLieAboutATorqueLimitedMotionFail) {
   // disagreement with the accelerations catch it.
   auto samples = SampleTrajectory(Planar4(), LoopsResult().trajectory, 250.0);
   ASSERT_TRUE(samples.ok());
-  ASSERT_GT(LoopsResult().metrics.ratios.torque, 0.99);
+  ASSERT_GT(LoopsResult().metrics.ratios[LimitKind::kTorque].ratio, 0.99);
   samples->qdd.setZero();
   samples->qddd.setZero();
   const Certificate c = Certify(*samples);
   EXPECT_FALSE(c.feasible());
-  EXPECT_GT(c.limits.ratios.torque, 0.99);
+  EXPECT_GT(c.limits.ratios[LimitKind::kTorque].ratio, 0.99);
   EXPECT_FALSE(c.limits.agreement.positions);
   // Without jerk limits only the torque at the mean acceleration is left to see it.
   const RobotModel no_jerk = WithoutJerkLimits(Planar4());
   CertificateOptions o;
   const Certificate plain = CertifySamples(no_jerk, *samples, o);
-  EXPECT_GT(plain.limits.ratios.torque, 0.99);
-  EXPECT_TRUE(plain.limits.ratios.torque_implied);
+  EXPECT_GT(plain.limits.ratios[LimitKind::kTorque].ratio, 0.99);
+  EXPECT_TRUE(plain.limits.ratios[LimitKind::kTorque].implied);
 }
 
 TEST(Certificate, ASolvedTrajectoryPassesAtEveryRateAndInEveryFormat) {

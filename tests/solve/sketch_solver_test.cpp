@@ -119,10 +119,10 @@ TEST(SketchSolver, TheDenseCheckIsTheSameOnOneAndTwoThreads) {
   ASSERT_TRUE(cert_one.ok() && cert_two.ok());
   EXPECT_EQ(cert_one->samples, cert_two->samples);
   EXPECT_EQ(cert_one->ratios.Max(), cert_two->ratios.Max());
-  EXPECT_EQ(cert_one->ratios.torque, cert_two->ratios.torque);
-  EXPECT_EQ(cert_one->ratios.torque_time, cert_two->ratios.torque_time);
-  EXPECT_EQ(cert_one->ratios.torque_implied, cert_two->ratios.torque_implied);
-  EXPECT_EQ(cert_one->ratios.jerk_time, cert_two->ratios.jerk_time);
+  EXPECT_EQ(cert_one->ratios[LimitKind::kTorque].ratio, cert_two->ratios[LimitKind::kTorque].ratio);
+  EXPECT_EQ(cert_one->ratios[LimitKind::kTorque].time, cert_two->ratios[LimitKind::kTorque].time);
+  EXPECT_EQ(cert_one->ratios[LimitKind::kTorque].implied, cert_two->ratios[LimitKind::kTorque].implied);
+  EXPECT_EQ(cert_one->ratios[LimitKind::kJerk].time, cert_two->ratios[LimitKind::kJerk].time);
   EXPECT_EQ(cert_one->agreement.ratio, cert_two->agreement.ratio);
   EXPECT_EQ(cert_one->agreement.time, cert_two->agreement.time);
   EXPECT_EQ(cert_one->agreement.joint, cert_two->agreement.joint);
@@ -133,13 +133,13 @@ TEST(SketchSolver, TheDenseCheckIsTheSameOnOneAndTwoThreads) {
   ASSERT_EQ(one.violations.size(), two.violations.size());
   for (size_t i = 0; i < one.violations.size(); ++i) EXPECT_EQ(one.violations[i].s, two.violations[i].s);
   const LimitRatios &a = one.ratios, &b = two.ratios;
-  EXPECT_EQ(a.velocity, b.velocity);
-  EXPECT_EQ(a.acceleration, b.acceleration);
-  EXPECT_EQ(a.torque, b.torque);
-  EXPECT_EQ(a.jerk, b.jerk);
-  EXPECT_EQ(a.velocity_joint, b.velocity_joint);
-  EXPECT_EQ(a.torque_time, b.torque_time);
-  EXPECT_EQ(a.jerk_time, b.jerk_time);
+  EXPECT_EQ(a[LimitKind::kVelocity].ratio, b[LimitKind::kVelocity].ratio);
+  EXPECT_EQ(a[LimitKind::kAcceleration].ratio, b[LimitKind::kAcceleration].ratio);
+  EXPECT_EQ(a[LimitKind::kTorque].ratio, b[LimitKind::kTorque].ratio);
+  EXPECT_EQ(a[LimitKind::kJerk].ratio, b[LimitKind::kJerk].ratio);
+  EXPECT_EQ(a[LimitKind::kVelocity].joint, b[LimitKind::kVelocity].joint);
+  EXPECT_EQ(a[LimitKind::kTorque].time, b[LimitKind::kTorque].time);
+  EXPECT_EQ(a[LimitKind::kJerk].time, b[LimitKind::kJerk].time);
 }
 
 // The collision check of a result takes the positions the certificate

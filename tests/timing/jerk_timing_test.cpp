@@ -71,9 +71,9 @@ void ExpectDenseFeasible(const RobotModel& model, const Trajectory& trajectory, 
   auto samples = SampleTrajectory(model, trajectory, 1000.0);
   ASSERT_TRUE(samples.ok()) << samples.status().message();
   const LimitRatios r = CheckSamples(model, *samples, true).ratios;
-  EXPECT_LE(r.velocity, 1.001) << what;
-  EXPECT_LE(r.acceleration, 1.001) << what;
-  EXPECT_LE(r.torque, 1.001) << what;
+  EXPECT_LE(r[LimitKind::kVelocity].ratio, 1.001) << what;
+  EXPECT_LE(r[LimitKind::kAcceleration].ratio, 1.001) << what;
+  EXPECT_LE(r[LimitKind::kTorque].ratio, 1.001) << what;
   const int n = model.nq();
   double worst_jerk = 0.0, worst_acc_fd = 0.0;
   for (int k = 0; k + 1 < samples->samples(); ++k) {
@@ -116,7 +116,7 @@ TEST_P(JerkLimited, PassesAnIndependentDenseCheckForEveryBeta) {
     EXPECT_TRUE(r->jerk_limited);
     EXPECT_TRUE(r->scaling.smooth());
     EXPECT_TRUE(r->feasible) << "beta " << beta << ": " << DescribeRatios(*C().model, r->ratios, true);
-    EXPECT_LE(r->ratios.jerk, 1.001);
+    EXPECT_LE(r->ratios[LimitKind::kJerk].ratio, 1.001);
     ExpectDenseFeasible(*C().model, Trajectory{C().path, r->scaling}, "beta " + std::to_string(beta));
   }
 }
