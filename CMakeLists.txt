@@ -78,7 +78,7 @@ target_link_libraries(sketchmimic_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE PkgConfig::TINYXML2 ${urdfdom_LIBRARIES} console_bridge ${QHULL_R_LIBRARY}
           nlohmann_json::nlohmann_json PkgConfig::STB yaml-cpp LAPACK::LAPACK ${CMAKE_DL_LIBS})
-target_compile_options(sketchmimic_core PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_compile_options(sketchmimic_core PRIVATE -Wall -Wextra -Wno-unused-parameter -Werror=return-type)
 target_compile_definitions(sketchmimic_core PUBLIC SKETCHMIMIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 sketchmimic_pch(sketchmimic_core <nlohmann/json.hpp>)
 if(SKETCHMIMIC_FUZZ)
@@ -127,7 +127,7 @@ list(TRANSFORM SKETCHMIMIC_EDITOR_STATE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/ui/)
 add_library(sketchmimic_editor_state STATIC ${SKETCHMIMIC_EDITOR_STATE_SOURCES})
 target_include_directories(sketchmimic_editor_state PUBLIC ${CMAKE_SOURCE_DIR}/ui)
 target_link_libraries(sketchmimic_editor_state PUBLIC sketchmimic_core)
-target_compile_options(sketchmimic_editor_state PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_compile_options(sketchmimic_editor_state PRIVATE -Wall -Wextra -Wno-unused-parameter -Werror=return-type)
 
 # The paper's experiments, as their own program (needs only the core).
 add_subdirectory(bench/paper)

@@ -34,7 +34,7 @@ add_library(sketchmimic_ui STATIC ${SKETCHMIMIC_UI_LIB_SOURCES} ${SHADER_HEADER}
 target_include_directories(sketchmimic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sketchmimic_ui PUBLIC sketchmimic_core sketchmimic_editor_state sketchmimic_imgui_backends
                       PkgConfig::OSMESA PkgConfig::STB glfw X11::X11)
-target_compile_options(sketchmimic_ui PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_compile_options(sketchmimic_ui PRIVATE -Wall -Wextra -Wno-unused-parameter -Werror=return-type)
 
 add_executable(sketchmimic-editor main.cpp)
 target_link_libraries(sketchmimic-editor PRIVATE sketchmimic_ui)

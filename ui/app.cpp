@@ -25,9 +25,8 @@ App::App(AppOptions options) : options_(std::move(options)), state_(library_) {
 
 App::~App() = default;
 
-std::string App::Init() {
-  const std::string err = renderer_.Init();
-  if (!err.empty()) return err;
+Status App::Init() {
+  SM_RETURN_IF_ERROR(renderer_.Init());
   marker_mesh_ = renderer_.Upload(MakeSphereMesh(1.0, 12, 24));
   box_mesh_ = renderer_.Upload(MakeBoxMesh(Eigen::Vector3d::Ones()));
   cylinder_mesh_ = renderer_.Upload(MakeCylinderMesh(1.0, 1.0, 32));
@@ -46,10 +45,9 @@ std::string App::Init() {
     // The built-in default: planar4's tip follows the example stroke.
     StartLoad(library_.LoadRobot(options_.robot_path, ""), options_.default_sketch);
   }
-  if (!options_.blocking_load) return {};
+  if (!options_.blocking_load) return Status::Ok();
   library_.WaitIdle();
-  TakeLoads();
-  return state_.model() ? std::string() : message_;
+  return TakeLoad();
 }
 
 void App::Shutdown() {
@@ -69,18 +67,20 @@ void App::StartLoad(uint64_t id, bool attach_default_sketch) {
   attach_default_sketch_ = attach_default_sketch;
 }
 
-void App::TakeLoads() {
+Status App::TakeLoad() {
+  Status applied;
   while (auto outcome = library_.Poll()) {
     if (outcome->id != pending_load_) continue;  // superseded by a newer load
     pending_load_ = 0;
-    ApplyLoad(std::move(*outcome));
+    applied = ApplyLoad(std::move(*outcome));
   }
+  return applied;
 }
 
-void App::ApplyLoad(LoadOutcome outcome) {
+Status App::ApplyLoad(LoadOutcome outcome) {
   if (!outcome.status.ok()) {
     SetMessage(outcome.status.message(), true);  // the document the user has stays
-    return;
+    return outcome.status;
   }
   LoadedRobot robot = std::move(*outcome.robot);
   std::string warnings;
@@ -129,6 +129,7 @@ void App::ApplyLoad(LoadOutcome outcome) {
   } else {
     FitView();
   }
+  return Status::Ok();
 }
 
 // Keeps the GPU meshes and the joint sliders with the state's robot (which
@@ -152,20 +153,16 @@ void App::SyncRobot() {
   }
 }
 
-bool App::OpenRobot(const std::string& urdf_path) {
+Status App::OpenRobot(const std::string& urdf_path) {
   StartLoad(library_.LoadRobot(urdf_path, ""));
   library_.WaitIdle();
-  message_is_error_ = false;
-  TakeLoads();
-  return !message_is_error_;
+  return TakeLoad();
 }
 
-bool App::OpenScene(const std::string& path) {
+Status App::OpenScene(const std::string& path) {
   StartLoad(library_.LoadScene(path));
   library_.WaitIdle();
-  message_is_error_ = false;
-  TakeLoads();
-  return !message_is_error_;
+  return TakeLoad();
 }
 
 // [SECTION] Frame
@@ -476,7 +473,7 @@ bool App::RestoreAutosave() {
   restore_offer_.reset();
   restore_popup_ = false;
   const std::string closed_by = Autosave::ClosedBy(path);
-  if (!OpenScene(path)) return false;  // the message says why; the file stays for a later look
+  if (!OpenScene(path).ok()) return false;  // the message says why; the file stays for a later look
   Autosave::Remove(path);
   SetSceneFile("");     // not the state folder: the session's own scene file is not known
   clean_revision_ = 0;  // what was restored is in no scene file but this session's autosave

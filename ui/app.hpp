@@ -46,7 +46,7 @@ class App {
   explicit App(AppOptions options);
   ~App();
   /// Needs a current GL context. Returns an error message or "".
-  std::string Init();
+  Status Init();
   /// Builds the panels and handles viewport input. Call between ImGui::NewFrame
   /// and ImGui::Render; `now` is the time in seconds (real or scripted).
   void Frame(int framebuffer_width, int framebuffer_height, double now);
@@ -64,8 +64,8 @@ class App {
   bool has_unsaved_edits() const;
 
   // [SECTION] Actions, also used by scripts and headless runs (these wait for their load).
-  bool OpenRobot(const std::string& urdf_path);
-  bool OpenScene(const std::string& path);
+  Status OpenRobot(const std::string& urdf_path);
+  Status OpenScene(const std::string& path);
   Status SaveScene(const std::string& path);
   Status ExportTrajectory(const std::string& path, const std::string& format, double rate_hz = 250.0);
   Status ExportPath(const std::string& path);
@@ -74,7 +74,7 @@ class App {
   /// Reads a sketch CSV as the active point's stroke.
   Status ImportSketch(const std::string& path);
   /// Reads a BVH file and opens the joint-mapping dialog; on error shows the message.
-  bool OpenBvh(const std::string& path);
+  Status OpenBvh(const std::string& path);
   void RequestScreenshot(const std::string& path) { screenshot_path_ = path; }
   /// The file browser as the Files panel's scene buttons open it.
   void BrowseScene(bool save);
@@ -194,10 +194,14 @@ class App {
   // [SECTION] Frame parts (app.cpp)
   void Layout(int width, int height);
   void StartLoad(uint64_t id, bool attach_default_sketch = false);
-  void TakeLoads();
+  /// Applies the finished load the editor waits for, if any: how it went (a
+  /// failure is also shown as the message, and the document stays).
+  Status TakeLoad();
+  /// TakeLoad each frame, whose failure the message shows.
+  void TakeLoads() { latest_load_ = TakeLoad(); }
   void TakeResults();
   void ShowResults(bool had_result, bool new_result);
-  void ApplyLoad(LoadOutcome outcome);
+  Status ApplyLoad(LoadOutcome outcome);
   void SyncRobot();
   void HandleKeys();
   void MaybeAutosave(double now);
@@ -294,6 +298,7 @@ class App {
   // Messages, screenshot and layout.
   std::string message_;
   bool message_is_error_ = false;
+  Status latest_load_;  ///< How the last load taken went.
   MessageTie message_tie_ = MessageTie::kDocument;
   bool message_bound_ = false;          ///< Tied to the state below (the frame after it was set).
   uint64_t message_revision_ = 0;

@@ -66,10 +66,10 @@ Status App::ImportSketch(const std::string& path) {
   return Status::Ok();
 }
 
-bool App::OpenBvh(const std::string& path) {
+Status App::OpenBvh(const std::string& path) {
   const Status s = mocap_.Open(path);
   if (!s.ok()) SetMessage(s.message(), true);
-  return s.ok();
+  return s;
 }
 
 }  // namespace sketchmimic::ui

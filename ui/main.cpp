@@ -136,9 +136,9 @@ int main(int argc, char** argv) {
   // One-shot renders neither autosave nor offer to restore.
   if (!a.no_autosave && (a.screenshot.empty() || script)) options.state_dir = DefaultStateDir();
   App app(options);
-  const std::string init_error = app.Init();
-  if (!init_error.empty()) {
-    std::fprintf(stderr, "sketchmimic-editor: %s\n", init_error.c_str());
+  const sketchmimic::Status init = app.Init();
+  if (!init.ok()) {
+    std::fprintf(stderr, "sketchmimic-editor: %s\n", init.message().c_str());
     if (a.headless || script) return 2;  // nothing to show; interactive runs keep going with the message
   }
   // Screenshots and --time show a finished result, paused.

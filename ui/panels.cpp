@@ -219,7 +219,7 @@ void App::PanelPoints() {
   if (FlowButton("Import BVH...", false)) {
     browser_.Open("Import motion capture", "bvh", SourceDir("assets/mocap"), {".bvh"}, false, "",
                   [this](const std::string& path) {
-                    return OpenBvh(path) ? Status::Ok() : InvalidInput(message_);  // OpenBvh says why
+                    return OpenBvh(path);
                   });
   }
 }

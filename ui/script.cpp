@@ -529,14 +529,14 @@ bool ScriptPlayer::CmdSaveScene(App& app, ImGuiIO& io, const Command& c, std::is
 bool ScriptPlayer::CmdOpenScene(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string file;
   in >> file;
-  if (!app.OpenScene(file)) Fail(c, app.message());
+  if (const Status s = app.OpenScene(file); !s.ok()) Fail(c, s.message());
   return true;
 }
 
 bool ScriptPlayer::CmdOpenRobot(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string file;
   in >> file;
-  if (!app.OpenRobot(file)) Fail(c, app.message());
+  if (const Status s = app.OpenRobot(file); !s.ok()) Fail(c, s.message());
   return true;
 }
 

@@ -56,18 +56,21 @@ bool ScriptPlayer::CmdExpectFails(App& app, ImGuiIO& io, const Command& c, std::
   bool ok = true;
   std::string message;
   if (op == "open_scene") {
-    ok = app.OpenScene(file);
-    message = app.message();
+    const Status s = app.OpenScene(file);
+    ok = s.ok();
+    message = s.message();
   } else if (op == "import_sketch") {
     const Status s = app.ImportSketch(file);
     ok = s.ok();
     message = s.message();
   } else if (op == "open_bvh") {
-    ok = app.OpenBvh(file);
-    message = app.message();
+    const Status s = app.OpenBvh(file);
+    ok = s.ok();
+    message = s.message();
   } else if (op == "open_robot") {
-    ok = app.OpenRobot(file);
-    message = app.message();
+    const Status s = app.OpenRobot(file);
+    ok = s.ok();
+    message = s.message();
   } else if (op == "export") {  // as the Files panel's button: the refusal is shown
     const Status s = app.ExportTrajectory(file, "csv");
     app.ReportExport(s, "wrote " + file);

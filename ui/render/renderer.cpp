@@ -47,10 +47,10 @@ Renderer::~Renderer() {
   if (line_vao_) glDeleteVertexArrays(1, &line_vao_);
 }
 
-std::string Renderer::Init() {
+Status Renderer::Init() {
   std::string err = Link(shaders::kMeshVert, shaders::kMeshFrag, mesh_program_);
   if (err.empty()) err = Link(shaders::kLineVert, shaders::kLineFrag, line_program_);
-  if (!err.empty()) return err;
+  if (!err.empty()) return Status(StatusCode::kUnsupported, err);  // the GL driver refused our shaders
   glGenVertexArrays(1, &line_vao_);
   glGenBuffers(1, &line_vbo_);
   glBindVertexArray(line_vao_);
@@ -62,7 +62,7 @@ std::string Renderer::Init() {
   glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(7 * sizeof(float)));
   for (int i = 0; i < 4; ++i) glEnableVertexAttribArray(i);
   glBindVertexArray(0);
-  return {};
+  return Status::Ok();
 }
 
 void Renderer::BeginFrame(int x, int y, int width, int height, const OrbitCamera& camera) {

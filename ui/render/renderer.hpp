@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/status.hpp"
 #include "render/camera.hpp"
 #include "robot/mesh.hpp"
 
@@ -30,7 +31,7 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   /// Compiles the shaders. Returns an empty string or the compiler's message.
-  std::string Init();
+  Status Init();
 
   /// Clears the framebuffer and sets up drawing into the viewport rectangle
   /// (x, y from the bottom-left, in pixels) seen through `camera`.
