@@ -197,8 +197,8 @@ class App {
   /// Applies the finished load the editor waits for, if any: how it went (a
   /// failure is also shown as the message, and the document stays).
   Status TakeLoad();
-  /// TakeLoad each frame, whose failure the message shows.
-  void TakeLoads() { latest_load_ = TakeLoad(); }
+  /// TakeLoad each frame: a failure is shown as the message already.
+  void TakeLoads() { (void)TakeLoad(); }
   void TakeResults();
   void ShowResults(bool had_result, bool new_result);
   Status ApplyLoad(LoadOutcome outcome);
@@ -298,7 +298,6 @@ class App {
   // Messages, screenshot and layout.
   std::string message_;
   bool message_is_error_ = false;
-  Status latest_load_;  ///< How the last load taken went.
   MessageTie message_tie_ = MessageTie::kDocument;
   bool message_bound_ = false;          ///< Tied to the state below (the frame after it was set).
   uint64_t message_revision_ = 0;

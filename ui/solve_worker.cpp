@@ -64,18 +64,9 @@ void SolveWorker::Run() {
       running_drawing_ = request.drawing;
     }
     if (!TakeCollisionWorld(request, stop)) {
-      SolveOutcome stopped;
-      stopped.revision = request.revision;
-      stopped.preview = request.preview;
-      stopped.drawing = request.drawing;
-      stopped.submitted = request.submitted;
+      SolveOutcome stopped = OutcomeOf(request);
       stopped.status = Status(StatusCode::kCancelled, "solve cancelled");
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        outcomes_.push_back(std::move(stopped));
-        running_ = false;
-      }
-      idle_.notify_all();
+      Finish(std::move(stopped));
       continue;
     }
     if (request.drawing) {
@@ -86,10 +77,7 @@ void SolveWorker::Run() {
     progress_.iteration = 0;
     progress_.stage = static_cast<int>(SolveStage::kInitialization);
     progress_.busy = true;
-    SolveOutcome outcome;
-    outcome.revision = request.revision;
-    outcome.preview = request.preview;
-    outcome.submitted = request.submitted;
+    SolveOutcome outcome = OutcomeOf(request);
     // The stroke just drawn starts from its fits while it was drawn.
     const bool grown = request.drawing_id != 0 && drawing_fit_ && drawing_fit_id_ == request.drawing_id;
     if (!solver_ || solver_targets_revision_ != request.targets_revision || grown) {
@@ -141,22 +129,33 @@ void SolveWorker::Run() {
       }
     }
     progress_.busy = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      outcomes_.push_back(std::move(outcome));
-      running_ = false;
-    }
-    idle_.notify_all();
+    Finish(std::move(outcome));
   }
+}
+
+SolveOutcome SolveWorker::OutcomeOf(const SolveRequest& request) {
+  SolveOutcome outcome;
+  outcome.revision = request.revision;
+  outcome.preview = request.preview;
+  outcome.drawing = request.drawing;
+  outcome.submitted = request.submitted;
+  return outcome;
+}
+
+void SolveWorker::Finish(SolveOutcome outcome) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    outcomes_.push_back(std::move(outcome));
+    running_ = false;
+  }
+  idle_.notify_all();
 }
 
 void SolveWorker::PostPreview(const SolveRequest& request, Expected<SolveResult> preview) {
   if (!preview.ok()) return;
   preview->metrics = OfFullLimits(std::move(preview->metrics), request.limit_scale);
-  SolveOutcome outcome;
-  outcome.revision = request.revision;
+  SolveOutcome outcome = OutcomeOf(request);  // never of a preview request (it posts none)
   outcome.provisional = true;
-  outcome.submitted = request.submitted;
   const std::vector<MimicTarget>& shown = request.display_points.empty() ? request.targets : request.display_points;
   // Without the clearance plot: the preview is about the motion's shape and pace.
   outcome.view = BuildResultView(*request.model, shown, request.active_point, *preview, request.revision);
@@ -181,19 +180,11 @@ void SolveWorker::FitWhileDrawing(const SolveRequest& request, const StopToken& 
     drawing_fit_id_ = request.drawing_id;
     progress_.drawing_fits = 0;
   }
-  SolveOutcome outcome;
-  outcome.revision = request.revision;
-  outcome.drawing = true;
-  outcome.submitted = request.submitted;
+  SolveOutcome outcome = OutcomeOf(request);
   // A failed or stopped fit keeps the one before; the solve at release says what is wrong.
   outcome.status = drawing_fit_->Update(request.model, request.targets, request.options, stop);
   progress_.drawing_fits = drawing_fit_->fits();
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    outcomes_.push_back(std::move(outcome));
-    running_ = false;
-  }
-  idle_.notify_all();
+  Finish(std::move(outcome));
 }
 
 }  // namespace sketchmimic::ui

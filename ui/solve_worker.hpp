@@ -113,6 +113,10 @@ class SolveWorker {
   /// Waits for the request's collision world and puts it in its options;
   /// false when the request is stopped first.
   static bool TakeCollisionWorld(SolveRequest& request, const StopToken& stop);
+  /// An outcome of `request`, to be filled.
+  static SolveOutcome OutcomeOf(const SolveRequest& request);
+  /// Posts the running request's outcome and marks the worker idle.
+  void Finish(SolveOutcome outcome);
   // Posts a preview of the running request (nothing when it failed or was stopped).
   void PostPreview(const SolveRequest& request, Expected<SolveResult> preview);
 

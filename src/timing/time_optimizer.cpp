@@ -267,8 +267,8 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
       choice.ipopt_time_optimal = options.time_optimal_solver == TimeOptimalSolver::kIpopt;
       choice.ipopt_temporal = options.temporal_solver == TemporalSolver::kIpopt;
       choice.coarse_start = options.coarse_start;
-      auto smooth = std::make_unique<SmoothRounds>(std::move(terms).value(), std::move(smooth_cap), impl->rows,
-                                                   impl->reach, impl->model, impl->path, torque, impl->timing, choice);
+      auto smooth = std::make_unique<SmoothRounds>(std::move(terms).value(), impl->rows, impl->reach, impl->timing,
+                                                   choice);
       impl->smooth = smooth.get();
       impl->rounds = std::move(smooth);
     } else {

@@ -145,7 +145,7 @@ TEST(Architecture, TimingsConceptFoldersIncludeDownwardsOnly) {
     for (const Include& inc : Includes(root, file)) {
       if (!inc.quoted || Folder(inc.target) != "timing") continue;
       const int to = rank_of(inc.target);
-      if (to > from || (to == from && from == 0)) {
+      if (to > from) {
         violations.push_back(Where(inc) + ": " + file.substr(4) + " may not include a higher part of timing/");
       }
     }

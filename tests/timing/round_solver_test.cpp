@@ -53,8 +53,7 @@ std::unique_ptr<RoundSolver> Smooth(Problem& p, SmoothRounds::Choice choice) {
   auto terms = SmoothTerms::Create(p.model, p.path, kSegments, p.rows->t_ref(), true);
   EXPECT_TRUE(terms.ok()) << terms.status().message();
   if (!terms.ok()) return nullptr;
-  return std::make_unique<SmoothRounds>(std::move(terms).value(), std::vector<double>{}, *p.rows, *p.reach, p.model,
-                                        p.path, true, p.timing, choice);
+  return std::make_unique<SmoothRounds>(std::move(terms).value(), *p.rows, *p.reach, p.timing, choice);
 }
 
 double Duration(RoundSolver& solver, const std::string& name) {

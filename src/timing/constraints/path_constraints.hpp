@@ -32,6 +32,10 @@ class PathConstraints {
   double t_ref() const { return t_ref_; }
   /// Constraint points placed so far.
   int num_points() const { return static_cast<int>(point_keys_.size()); }
+  const std::shared_ptr<const RobotModel>& model() const { return model_; }
+  const JointPath& path() const { return path_; }
+  bool torque() const { return torque_; }
+  const std::vector<double>& speed_cap() const { return speed_cap_; }
   /// Adds every limit at (segment 1..K, lambda in [0, 1]) once.
   virtual Status AddPoint(int segment, double lambda, RobotData& data) = 0;
 

@@ -385,19 +385,6 @@ Expected<TimingRound> SolveSmoothIpoptRound(SmoothTerms& rows, const RoundSettin
   return SolveWithActiveTerms(rows, warm.valid ? warm.v : cold_start, warm, kIpoptUsage, solve);
 }
 
-SmoothRounds::SmoothRounds(SmoothTerms terms, std::vector<double> speed_cap, const PiecewiseRows& rows,
-                           Reachability& reach, std::shared_ptr<const RobotModel> model, const JointPath& path,
-                           bool torque, const SketchTiming& timing, Choice choice)
-    : terms_(std::move(terms)),
-      speed_cap_(std::move(speed_cap)),
-      rows_(rows),
-      reach_(reach),
-      model_(std::move(model)),
-      path_(path),
-      torque_(torque),
-      timing_(timing),
-      choice_(choice) {}
-
 Expected<TimingRound> SmoothRounds::Solve(const RoundSettings& settings, const ProgressCallback& progress,
                                           const StopToken& stop) {
   if (fastest_.size() == 0) fastest_ = reach_.TimeOptimal();
@@ -410,7 +397,7 @@ Expected<TimingRound> SmoothRounds::Solve(const RoundSettings& settings, const P
     if (choice_.coarse_start && !ipopt) {
       // The interior-point method starts next to the optimum from the
       // coarser grids' solution (solvers/coarse_start.hpp).
-      const FineProblem fine{model_, &path_, torque_, speed_cap_, &timing_};
+      const FineProblem fine{terms_.model(), &terms_.path(), terms_.torque(), terms_.speed_cap(), &timing_};
       auto coarse = SolveOnCoarserGrids(fine, terms_, nodes, settings, stop);
       if (coarse.ok()) {
         warm_.valid = true;

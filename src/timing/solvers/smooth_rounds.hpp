@@ -50,8 +50,8 @@ Expected<TimingRound> SolveSmoothIpoptRound(SmoothTerms& rows, const RoundSettin
 
 /// The rounds on `terms`. A cold round starts from the jerk-free optimum
 /// (beta = 0) or the sketch's tempo (beta > 0) on `rows`, the piecewise-linear
-/// rows of the same grid, made smooth; `rows`, `reach` over them, `path` and
-/// `timing` must outlive it.
+/// rows of the same grid, made smooth; `rows`, `reach` over them and `timing`
+/// must outlive it.
 class SmoothRounds : public RoundSolver {
  public:
   struct Choice {
@@ -59,9 +59,9 @@ class SmoothRounds : public RoundSolver {
     bool ipopt_temporal = false;      ///< beta > 0 by Ipopt (refused: it solves beta = 0 only).
     bool coarse_start = true;         ///< A cold interior-point round starts from coarser grids.
   };
-  SmoothRounds(SmoothTerms terms, std::vector<double> speed_cap, const PiecewiseRows& rows, Reachability& reach,
-               std::shared_ptr<const RobotModel> model, const JointPath& path, bool torque,
-               const SketchTiming& timing, Choice choice);
+  SmoothRounds(SmoothTerms terms, const PiecewiseRows& rows, Reachability& reach, const SketchTiming& timing,
+               Choice choice)
+      : terms_(std::move(terms)), rows_(rows), reach_(reach), timing_(timing), choice_(choice) {}
 
   Expected<TimingRound> Solve(const RoundSettings& settings, const ProgressCallback& progress,
                               const StopToken& stop) override;
@@ -80,12 +80,8 @@ class SmoothRounds : public RoundSolver {
 
  private:
   SmoothTerms terms_;
-  std::vector<double> speed_cap_;  // the terms' (tempo "sketch"), for the coarser grids
   const PiecewiseRows& rows_;
   Reachability& reach_;
-  std::shared_ptr<const RobotModel> model_;
-  const JointPath& path_;
-  bool torque_ = false;
   const SketchTiming& timing_;
   Choice choice_;
   SmoothWarmStart warm_;
