@@ -118,12 +118,10 @@ target_link_libraries(sketchmimic PRIVATE sketchmimic_core)
 target_compile_options(sketchmimic PRIVATE -Wall -Wextra -Wno-unused-parameter)
 sketchmimic_pch(sketchmimic <CLI/CLI.hpp>)
 
-# The editor's state without GL or ImGui (document, undo, the background solve
-# and robot loading, the result's display samples): tested alone, also under
+# The editor's state without GL or ImGui, ui/state/ (document, undo, the background solve
+# and robot loading, the result's display samples, autosave): tested alone, also under
 # ThreadSanitizer. ui/CMakeLists.txt builds the GL and ImGui frame around it.
-set(SKETCHMIMIC_EDITOR_STATE_SOURCES collision_worlds.cpp display_pose.cpp document.cpp editor_state.cpp result_view.cpp robot_geometry.cpp
-    robot_library.cpp scene_document.cpp solve_worker.cpp file_browser_state.cpp)
-list(TRANSFORM SKETCHMIMIC_EDITOR_STATE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/ui/)
+file(GLOB SKETCHMIMIC_EDITOR_STATE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ui/state/*.cpp)
 add_library(sketchmimic_editor_state STATIC ${SKETCHMIMIC_EDITOR_STATE_SOURCES})
 target_include_directories(sketchmimic_editor_state PUBLIC ${CMAKE_SOURCE_DIR}/ui)
 target_link_libraries(sketchmimic_editor_state PUBLIC sketchmimic_core)

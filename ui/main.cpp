@@ -10,15 +10,15 @@
 #include <optional>
 #include <string>
 
-#include "app.hpp"
-#include "clock.hpp"
+#include "app/app.hpp"
+#include "platform/clock.hpp"
 #include "core/file_util.hpp"
 #include "core/text.hpp"
 #include "platform/platform.hpp"
 #include "render/gl.hpp"
 #include "io/png_io.hpp"
 #include "render/renderer.hpp"
-#include "script.hpp"
+#include "script/script.hpp"
 
 namespace {
 

@@ -2,13 +2,13 @@
 // robot and settings once, on CollisionWorlds' thread; the editor's state
 // takes a finished one when it polls and solves with the world its request
 // names; closing with builds queued never leaves a solve waiting.
-#include "collision_worlds.hpp"
+#include "state/collision_worlds.hpp"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 
-#include "editor_state.hpp"
+#include "state/editor_state.hpp"
 #include "io/collision_io.hpp"
 #include "io/sketch_io.hpp"
 #include "support/test_support.hpp"

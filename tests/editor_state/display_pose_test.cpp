@@ -3,7 +3,7 @@
 // any time is forward kinematics' within its interpolation bound, playing a result runs no
 // kinematics and no distance query, a hand-set pose is computed once per
 // change, and the links near a collision are the worker's at every sample.
-#include "display_pose.hpp"
+#include "state/display_pose.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 
 #include "io/collision_io.hpp"
 #include "robot/kinematics.hpp"
-#include "robot_geometry.hpp"
+#include "state/robot_geometry.hpp"
 #include "solve/sketch_solver.hpp"
 #include "support/examples.hpp"
 #include "support/test_support.hpp"

@@ -1,9 +1,9 @@
 // The editor's state without GL: undo and redo (also across robot switches),
 // one solve state that every label reads, cancel, and results whose display
 // samples were taken on the worker. Also run under ThreadSanitizer.
-#include "editor_state.hpp"
-#include "playback.hpp"
-#include "shortcuts.hpp"
+#include "state/editor_state.hpp"
+#include "state/playback.hpp"
+#include "platform/shortcuts.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // steps without GL: it forgot its folder, hid a scene saved without its
 // extension, listed PNGs for trajectories, had no path field or new-folder
 // button, and closed on an error.
-#include "file_browser_state.hpp"
+#include "state/file_browser_state.hpp"
 
 #include <gtest/gtest.h>
 

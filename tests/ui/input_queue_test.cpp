@@ -1,6 +1,6 @@
 // The input queue between GLFW and ImGui 1.86: pointer moves keep their
 // order and times, and a press keeps the position it happened at.
-#include "input_queue.hpp"
+#include "platform/input_queue.hpp"
 
 #include <gtest/gtest.h>
 #include <imgui.h>

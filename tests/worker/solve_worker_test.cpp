@@ -1,7 +1,7 @@
 // The editor's background solver: real solves on a worker thread, superseded,
 // cancelled and destroyed mid-solve while the "UI" thread reads its progress.
 // Also run under ThreadSanitizer (scripts/test).
-#include "solve_worker.hpp"
+#include "state/solve_worker.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "input_queue.hpp"
+#include "platform/input_queue.hpp"
 
 namespace sketchmimic::ui {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "render/renderer.hpp"
-#include "robot_geometry.hpp"
+#include "state/robot_geometry.hpp"
 #include "robot/robot_data.hpp"
 #include "robot/robot_model.hpp"
 

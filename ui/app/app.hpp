@@ -1,0 +1,360 @@
+// The editor application: a thin frame over the testable state. It owns the
+// editor state (document, undo, solving; editor_state.hpp), the robot library
+// (background loading; robot_library.hpp), the viewport controller, playback
+// and the dialogs, and per frame: takes finished loads and solves, builds the
+// panels, handles input, and draws. Platform-agnostic: main.cpp drives it with
+// the time; GL happens only in RenderScene (app_render.cpp).
+#pragma once
+
+#include <algorithm>
+#include <future>
+#include <memory>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "state/autosave.hpp"
+#include "panels/dialogs.hpp"
+#include "state/display_pose.hpp"
+#include "state/document.hpp"
+#include "robot/reach_shell.hpp"
+#include "state/editor_state.hpp"
+#include "panels/file_browser.hpp"
+#include "state/playback.hpp"
+#include "render/renderer.hpp"
+#include "render/robot_view.hpp"
+#include "robot/robot_data.hpp"
+#include "state/robot_library.hpp"
+#include "viewport/viewport.hpp"
+
+namespace sketchmimic::ui {
+
+struct AppOptions {
+  std::string robot_path;      ///< URDF to open first (default: robots/planar4.urdf with its example stroke).
+  std::string robots_dir;      ///< Folder listed in the robot picker.
+  std::string scene_path;      ///< Scene to open instead.
+  bool default_sketch = true;  ///< Start with the example stroke on planar4's tip.
+  std::string state_dir;       ///< Autosave folder (see autosave.hpp); "" disables autosave and restore.
+  /// Init waits for the first robot or scene to load (headless and scripted
+  /// runs); interactive runs show the editor at once and load in the background.
+  bool blocking_load = false;
+};
+
+class App {
+ public:
+  explicit App(AppOptions options);
+  ~App();
+  /// Needs a current GL context. Returns an error message or "".
+  Status Init();
+  /// Builds the panels and handles viewport input. Call between ImGui::NewFrame
+  /// and ImGui::Render; `now` is the time in seconds (real or scripted).
+  void Frame(int framebuffer_width, int framebuffer_height, double now);
+  /// Draws the 3D scene into the current framebuffer.
+  void RenderScene(int framebuffer_width, int framebuffer_height);
+  /// After the frame is rendered (before swap): takes a pending screenshot.
+  void AfterRender(int framebuffer_width, int framebuffer_height);
+  void Shutdown();
+  /// The editor was asked to end by a signal (core/file_util.hpp QuitSignal):
+  /// with edits not saved to a scene, the autosave is brought up to date and
+  /// kept, marked with the signal, for the next editor to offer back
+  /// (Shutdown then leaves it). True when it was kept.
+  bool CloseBySignal(int signal_number);
+  /// Edits since the robot or scene was opened or the scene saved (the camera aside).
+  bool has_unsaved_edits() const;
+
+  // [SECTION] Actions, also used by scripts and headless runs (these wait for their load).
+  Status OpenRobot(const std::string& urdf_path);
+  Status OpenScene(const std::string& path);
+  Status SaveScene(const std::string& path);
+  Status ExportTrajectory(const std::string& path, const std::string& format, double rate_hz = 250.0);
+  Status ExportPath(const std::string& path);
+  /// Adds a mimicked point (and makes it active).
+  Status AddPoint(const std::string& link, const Eigen::Vector3d& offset);
+  /// Reads a sketch CSV as the active point's stroke.
+  Status ImportSketch(const std::string& path);
+  /// Reads a BVH file and opens the joint-mapping dialog; on error shows the message.
+  Status OpenBvh(const std::string& path);
+  void RequestScreenshot(const std::string& path) { screenshot_path_ = path; }
+  /// The file browser as the Files panel's scene buttons open it.
+  void BrowseScene(bool save);
+  FileBrowser& browser() { return browser_; }
+  const std::string& last_screenshot_error() const { return screenshot_error_; }
+  /// Stops the running solve; the last good result stays.
+  void CancelSolve() { state_.CancelSolve(); }
+  /// A load or a solve is under way.
+  bool solving() const;
+  /// Blocks until loads and the solve are done and takes their outcome (scripts, headless).
+  void WaitForSolve();
+  bool has_current_result() const { return state_.has_current_result(); }
+  const ResultView* result() const { return state_.view(); }
+  void SetPlayback(double time, bool playing);
+  bool playing() const { return playback_.playing; }
+  bool shortcuts_shown() const { return show_shortcuts_; }
+  bool timings_shown() const { return show_timings_; }
+  void FitView();
+  void SetWeights(double alpha, double beta, double gamma, int control_points);
+  /// The limit settings of the document (an undoable edit; re-solves).
+  void SetLimits(double limit_scale, bool jerk_limits);
+  /// Collision settings and obstacles as one undoable edit (for scripts).
+  void SetCollision(const CollisionSettings& collision);
+  /// View toggles (scripts): "color" speed|binding, "plot" speed|phase,
+  /// "joints" position|acceleration.
+  Status SetView(const std::string& what, const std::string& value);
+  /// Screen position (pixels, top-left origin) of a link's origin; nullopt if off screen.
+  std::optional<Eigen::Vector2d> LinkScreenPosition(const std::string& link) const;
+  /// Screen position of the active stroke's sample at `fraction` of its arc
+  /// length; nullopt with no drawn active stroke or off screen.
+  std::optional<Eigen::Vector2d> StrokeScreenPosition(double fraction) const;
+  /// Screen position (pixels) of a world point; nullopt off screen.
+  std::optional<Eigen::Vector2d> ScreenPosition(const Eigen::Vector3d& world) const { return viewport_.Project(world); }
+  void set_edit_stroke(bool on) { viewport_.edit_stroke = on; }
+  void set_playback_speed(float speed) { playback_.speed = speed; }
+  const std::string& message() const { return message_; }
+  /// The speed legend's maximum (m/s): the plots' when there is a result.
+  double LegendSpeed() const { return MaxDisplayedSpeed(); }
+  /// Shows how an export from the Files panel ended: `done` (e.g. "wrote
+  /// F"), or its refusal, which stays until the result or the document changes.
+  void ReportExport(const Status& status, const std::string& done);
+  /// An autosave left by a session that did not exit cleanly, offered for restore.
+  bool has_restore_offer() const { return restore_offer_.has_value(); }
+  /// The offered autosave's mark ("" for a crash; else the signal that closed it).
+  std::string restore_offer_closed_by() const;
+  bool RestoreAutosave();
+  void DiscardAutosave();
+  /// This session's autosave file ("" when autosave is off).
+  std::string autosave_path() const;
+  const Document& document() const { return state_.doc(); }
+  /// What the last frame cut off (panels past the sidebar's edge, combos too narrow for their choice).
+  const std::vector<std::string>& clipped() const { return clipped_; }
+  EditorState& state() { return state_; }
+  const OrbitCamera& camera() const { return viewport_.camera; }
+  const Playback& playback() const { return playback_; }
+  /// The joint the plots show.
+  int plotted_joint() const { return joint_plot_; }
+  /// Onion skin on and its number of poses (0 when off).
+  int onion_poses() const { return onion_skin_ ? onion_poses_ : 0; }
+  void set_onion_poses(int n) {
+    onion_skin_ = n >= 2;
+    if (onion_skin_) onion_poses_ = std::min(n, 24);
+  }
+  /// The pointer's moves since the last frame (a stroke records every one).
+  void set_pointer_samples(std::vector<InputQueue::PointerSample> samples) { pointer_samples_ = std::move(samples); }
+  /// Screen rectangle (pixels) of the widget drawn last frame whose label
+  /// starts with `prefix` ("beta" for "beta (timing)"; scripts drag sliders by
+  /// it); false if none was drawn.
+  bool WidgetRect(const std::string& prefix, Eigen::Vector4d* rect) const;
+  void Undo() { state_.Undo(); }
+  void Redo() { state_.Redo(); }
+
+ private:
+  /// Records the last ImGui item's rectangle under its label (WidgetRect).
+  void RememberWidget(const char* label);
+  /// Layout (issue 27, item 6): a panel's header, opened by `view panels
+  /// open`; a button that goes on the line of the one before when it fits
+  /// there (else on the next). clipped_ holds what this frame cut off: a
+  /// panel whose widgets run past the sidebar's edge (PanelSidebar), a combo
+  /// whose choice does not fit even as wide as the panel (FitCombo).
+  bool PanelHeader(const char* label, bool default_open);
+  bool FlowButton(const char* label, bool first, bool small = false);
+  /// The label to give a combo showing `preview`: its own where the choice
+  /// fits beside it; else the label goes on a line of its own above a combo
+  /// as wide as the panel (`storage` holds the hidden label).
+  const char* FitCombo(const char* label, const char* preview, std::string& storage);
+  bool open_all_panels_ = false;
+  std::vector<std::string> clipped_;
+  std::map<std::string, Eigen::Vector4d> widget_rects_;
+  std::vector<InputQueue::PointerSample> pointer_samples_;
+  // The document's sliders' clicks (panels.cpp, issue 14 defect 10, issue
+  // 27 item 3): a click's value is committed once the double-click time has
+  // passed, unless a second click makes the slider a text field (the clicks'
+  // jump undone). Sliders are told apart by their ImGui ids (0: none).
+  struct SliderClicks {
+    unsigned pressed = 0;        ///< The slider pressed last,
+    double pressed_time = -1e9;  ///< when (ImGui time),
+    double pressed_value = 0.0;  ///< and its value before that press.
+    unsigned pending = 0;        ///< A click's edit waiting for the double-click time,
+    double pending_until = 0.0;  ///< until then.
+    unsigned typing = 0;         ///< The slider being typed into (Ctrl+click or double-click).
+    unsigned type_into = 0;      ///< The slider to open as a text field next frame.
+  } clicks_;
+  /// What a document slider did this frame: moved by a drag (a live
+  /// preview), or an edit to commit (released after a drag, or typed).
+  struct SliderEdit {
+    bool moved = false, committed = false;
+  };
+  /// A slider over a document value with the clicks' rules above; a click
+  /// alone commits later by itself (CommitPendingClick). The slider shows
+  /// value * scale (lo, hi and format in those units: mm for m, say); the
+  /// value taken back by a double-click is the document's own, exactly.
+  SliderEdit EditSlider(const char* label, double& value, float lo, float hi, const char* format, int flags = 0,
+                        double scale = 1.0);
+  /// Commits a click's value once no second click came.
+  void CommitPendingClick();
+  // [SECTION] Frame parts (app.cpp)
+  void Layout(int width, int height);
+  void StartLoad(uint64_t id, bool attach_default_sketch = false);
+  /// Applies the finished load the editor waits for, if any: how it went (a
+  /// failure is also shown as the message, and the document stays).
+  Status TakeLoad();
+  /// TakeLoad each frame: a failure is shown as the message already.
+  void TakeLoads() { (void)TakeLoad(); }
+  void TakeResults();
+  void ShowResults(bool had_result, bool new_result);
+  Status ApplyLoad(LoadOutcome outcome);
+  void SyncRobot();
+  void HandleKeys();
+  void MaybeAutosave(double now);
+  /// What a message is about: it leaves the screen when that changes (it
+  /// stays in the message log, F4). Notes fade after kNoteSeconds; errors
+  /// stay until dismissed or their state changes.
+  enum class MessageTie {
+    kDocument,  ///< The document as it is now (an edit, undo or robot switch ends it).
+    kResult,    ///< The document and the result shown now (a new result ends it too).
+    kNone,      ///< Nothing: only dismissing or fading ends it.
+  };
+  void SetMessage(const std::string& text, bool error, MessageTie tie = MessageTie::kDocument);
+  /// Ties a new message to the state it was set in, and ends it when that changes.
+  void AgeMessage();
+  void PanelMessageLog();
+  /// The pose on screen now (display_pose_: no forward kinematics while a result plays).
+  const RobotData& ShownPose() const;
+  std::optional<Eigen::Vector3d> PointWorld(int point) const;
+  double MaxDisplayedSpeed() const;
+  // [SECTION] Panels (panels.cpp, plots_panel.cpp)
+  void PanelSidebar();
+  void PanelRobot();
+  void PanelPoints();
+  void PanelSolver();
+  bool SolverModeControls(Document& doc);
+  void SolverProgress();
+  void PanelPlayback();
+  void PanelMetrics();
+  void PanelPlots();
+  void PlotJoint(const ResultView& view, const RobotModel& model, float width, float height);
+  void JointCombo(const RobotModel& model, float width);
+  std::string SpeedPointName() const;
+  bool EditAllowedContacts(CollisionSettings& c);
+  void PlotClearance(const ResultView& view, float width, float height);
+  void PlotPhasePlane(const ResultView& view, const RobotModel& model, float width, float height);
+  void PanelExport();
+  void PanelCollision();                      // panels_collision.cpp
+  bool EditObstacle(Obstacle& obstacle, int index);
+  void DrawObstacles();
+  void OverlayViewport();
+  void PanelShortcuts();
+  void PanelView();                           // panels_view.cpp
+  void PanelTimeline();                       // timeline.cpp
+  void PanelStrokeEditing();                  // stroke_timing.cpp
+  void StrokeTimingEditor(Document& doc);
+  void ViewPreset(Viewport::Preset preset);
+  void DrawOnionSkin(const RobotModel& model);  // app_render.cpp
+  /// The reach shell of a point on the current robot: sampled once on a
+  /// thread of its own, then cached; null until it is ready.
+  const ReachShell* ReachOf(const RobotPoint& point);
+  /// "tip's stroke leaves its reach on 23 % of its length (magenta, 0.21-0.48 s): ..."
+  /// for a drawn point whose stroke goes where the point cannot ("" when it
+  /// does not, or the point's reach is not sampled yet).
+  /// `brief`: "94 % beyond reach (magenta, 0.08-1.02 s)" for the point's line.
+  std::string ReachNote(const MimicTarget& point, bool brief = false);
+  void DrawReachShell(const RobotModel& model);
+
+  AppOptions options_;
+  RobotLibrary library_;
+  EditorState state_;
+  Renderer renderer_;
+  RobotView robot_view_;
+  std::shared_ptr<const RobotGeometry> uploaded_;  ///< Geometry on the GPU (follows state_.robot()).
+  std::shared_ptr<const RobotModel> posed_model_;  ///< Model the joint sliders q_ are for.
+  GpuMesh marker_mesh_;
+  GpuMesh box_mesh_, cylinder_mesh_;                ///< Unit shapes for obstacles.
+  Eigen::VectorXd q_;                              ///< Joint sliders (the pose without a result).
+  /// The pose the last frame drew: a press picks against what the user saw
+  /// when pressing, not the pose playback advanced to since (at 7 fps a
+  /// playing robot moves 140 ms between them, off a thin link).
+  std::vector<Transform> drawn_bodies_;
+  const RobotModel* drawn_model_ = nullptr;  ///< The robot drawn_bodies_ are of.
+  mutable DisplayPose display_pose_;         ///< The pose shown and its links near a collision.
+  std::vector<std::string> robot_paths_, example_paths_;  ///< Offered in the robot menu.
+  Viewport viewport_;
+  Playback playback_;
+  bool add_point_mode_ = false;
+  FileBrowser browser_;
+  MocapDialog mocap_;
+  // Loads: the newest one wins; older ones are dropped when they arrive.
+  uint64_t pending_load_ = 0;
+  bool attach_default_sketch_ = false;
+  // Autosave and restore.
+  std::unique_ptr<Autosave> autosave_;
+  std::optional<std::string> restore_offer_;
+  bool restore_popup_ = false;
+  uint64_t autosave_key_seen_ = ~uint64_t(0), autosave_key_saved_ = ~uint64_t(0);
+  double autosave_changed_at_ = 0.0;
+  bool autosave_error_shown_ = false;
+  bool keep_autosave_ = false;     ///< CloseBySignal kept it for the next editor.
+  /// The scene file opened or last saved ("" for none): where file dialogs start until one is used.
+  void SetSceneFile(const std::string& path);
+  uint64_t clean_revision_ = 0;    ///< state_.revision() when last opened or saved to a scene (0: never).
+  // Messages, screenshot and layout.
+  std::string message_;
+  bool message_is_error_ = false;
+  MessageTie message_tie_ = MessageTie::kDocument;
+  bool message_bound_ = false;          ///< Tied to the state below (the frame after it was set).
+  uint64_t message_revision_ = 0;
+  const void* message_view_ = nullptr;
+  double message_set_at_ = 0.0;         ///< `now` of the frame that set it.
+  struct LoggedMessage {
+    double time;
+    std::string text;
+    bool error;
+  };
+  std::vector<LoggedMessage> message_log_;  ///< The last 200, oldest first.
+  bool show_message_log_ = false;           ///< The message log window (F4).
+  std::string screenshot_path_, screenshot_error_;
+  double last_now_ = -1.0;
+  int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;
+  bool show_plots_ = true;
+  bool sidebar_chosen_ = false;  ///< The user dragged the sidebar's edge.
+  bool show_shortcuts_ = false;  ///< The shortcut list (F1).
+  bool show_timings_ = false;    ///< Frame time and solve latency (F3).
+  double last_frame_real_ = -1.0, frame_ms_ = 0.0;
+  static constexpr int kKeyF1 = 290;  ///< GLFW_KEY_F1: the backend's key codes index ImGui's keys.
+  static constexpr int kKeyF3 = 292;
+  static constexpr int kKeyF4 = 293;
+  static constexpr int kKeyPad0 = 320;  ///< GLFW_KEY_KP_0 (KP_1 .. KP_9 follow).
+  static constexpr int kTimelineHeight = 58;
+  int timeline_height_ = 0;  ///< The timeline's strip under the viewport (0 without a result).
+  struct CachedShell {
+    const RobotModel* model;
+    RobotPoint point;
+    std::shared_future<std::shared_ptr<const ReachShell>> shell;
+  };
+  std::vector<CachedShell> reach_cache_;
+  struct ReachCut {  ///< The drawn outline of the last shell cut (DrawReachShell).
+    const ReachShell* shell = nullptr;
+    Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+    std::vector<LinePoint> line;
+  } reach_cut_;
+  // The stroke timing editor's drag: the stroke and its handles when it began.
+  struct Retime {
+    int handle = 0;  ///< The handle dragged (1..8), 0: none.
+    Sketch original;
+    std::vector<double> from, to;
+  } retime_;
+  bool onion_skin_ = false;  ///< Ghosted poses at regular times along the motion.
+  int onion_poses_ = 6;
+  int joint_plot_ = 0;
+  bool joint_plot_chosen_ = false;  ///< The user picked the plotted joint (else: the one that moves most).
+  const ResultView* auto_joint_view_ = nullptr;  ///< The result the joint was last chosen for (and its revision).
+  uint64_t auto_joint_revision_ = 0;
+  char joint_filter_[64] = "";
+  int allow_a_ = 0, allow_b_ = 0;  ///< The Collisions panel's new allowed contact (indices into its name list).
+  bool speed_at_sketch_tempo_ = true;
+  bool color_by_binding_ = false;  ///< Executed paths coloured by the binding limit instead of speed.
+  bool phase_plane_ = false;       ///< First plot: the phase plane instead of the tip speed.
+  bool clearance_plot_ = false;    ///< First plot: the closest pair's distance against time.
+  bool joint_derivatives_ = false; ///< Joint plots: acceleration and jerk instead of position and velocity.
+  float export_rate_hz_ = 250.0f;
+};
+
+}  // namespace sketchmimic::ui

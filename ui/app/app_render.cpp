@@ -1,0 +1,209 @@
+// Drawing the 3D scene: the robot at the displayed pose, the strokes coloured
+// by their own speed, the executed paths, and the point markers with their
+// ghosts on the strokes at the sketch's own timing.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "app/app.hpp"
+#include "core/text.hpp"
+#include "panels/colors.hpp"
+#include "io/png_io.hpp"
+#include "render/gl.hpp"
+#include "robot/kinematics.hpp"
+
+namespace sketchmimic::ui {
+
+namespace {
+
+std::vector<float> SampleSpeeds(const Sketch& s) {
+  std::vector<float> v(s.size(), 0.0f);
+  for (size_t i = 0; i < s.size(); ++i) {
+    const size_t a = i == 0 ? 0 : i - 1, b = std::min(s.size() - 1, i + 1);
+    const double dt = s.t[b] - s.t[a];
+    v[i] = dt > 0 ? static_cast<float>((s.x[b] - s.x[a]).norm() / dt) : 0.0f;
+  }
+  return v;
+}
+
+// Out of reach: the stroke's samples beyond the point's reach shell.
+const Eigen::Vector4f kOutOfReach(0.9f, 0.25f, 0.85f, 1.0f);
+
+std::vector<LinePoint> SpeedLine(const Sketch& s, double vmax, float alpha = 1.0f, const ReachShell* shell = nullptr) {
+  const std::vector<float> speeds = SampleSpeeds(s);
+  std::vector<LinePoint> line;
+  for (size_t k = 0; k < s.size(); ++k) {
+    Eigen::Vector4f color = SpeedColor(speeds[k] / vmax, alpha);
+    if (shell && !shell->Contains(s.x[k])) color = Eigen::Vector4f(kOutOfReach.x(), kOutOfReach.y(), kOutOfReach.z(), alpha);
+    line.push_back({s.x[k].cast<float>(), color});
+  }
+  return line;
+}
+
+}  // namespace
+
+void App::RenderScene(int width, int height) {
+  SyncRobot();  // the GPU meshes always belong to the robot drawn
+  Layout(width, height);
+  const int below = ((show_plots_ && state_.view()) ? plots_height_ : 0) + timeline_height_;  // GL's y is from the bottom
+  renderer_.BeginFrame(viewport_.x(), below, viewport_.width(), viewport_.height(), viewport_.camera);
+  const double extent = std::max(2.0, viewport_.camera.distance);
+  renderer_.DrawGrid(std::ceil(extent), extent > 8 ? 1.0 : 0.25, viewport_.grid_z());
+  const RobotModel* model = state_.model();
+  if (!model) return;
+  const RobotData& data = ShownPose();
+  drawn_bodies_ = data.world_from_body;
+  drawn_model_ = model;
+  robot_view_.Draw(renderer_, *model, data, display_pose_.Touching(state_.collision_world()), 1.0f,
+                   viewport_.hover_link());
+  DrawOnionSkin(*model);
+  DrawObstacles();
+  const double vmax = std::max(1e-6, MaxDisplayedSpeed());
+  const Document& doc = state_.doc();
+  const ResultView* view = state_.view();
+  glDisable(GL_DEPTH_TEST);  // strokes and markers stay visible through the robot
+  // Coloured by binding limit, the executed path is what matters: the strokes recede.
+  const bool by_binding_shown = view && color_by_binding_ && !view->tip_binding.empty();
+  // Strokes (tinted where they leave the point's reach), and the reach shell's
+  // cut by the drawing plane while one is drawn.
+  for (size_t i = 0; i < doc.points.size(); ++i) {
+    if (!doc.points[i].drawn()) continue;
+    renderer_.DrawPolyline(SpeedLine(doc.points[i].stroke, vmax, by_binding_shown ? 0.25f : 1.0f,
+                                     ReachOf(doc.points[i].point)),
+                           static_cast<int>(i) == doc.active_point ? 4.0f : 3.0f);
+  }
+  if (viewport_.drawing() && doc.active_point >= 0) DrawReachShell(*model);
+  if (viewport_.live_stroke().size() >= 2 && doc.active_point >= 0) {
+    renderer_.DrawPolyline(SpeedLine(viewport_.live_stroke(), vmax, 1.0f, ReachOf(doc.points[doc.active_point].point)),
+                           4.0f);
+  }
+  // Executed paths (thinner, translucent; dimmer while out of date).
+  if (view) {
+    const float alpha = has_current_result() ? 0.85f : 0.35f;
+    for (size_t i = 0; i < view->tip_paths.size(); ++i) {
+      std::vector<LinePoint> line;
+      const bool by_binding = color_by_binding_ && i < view->tip_binding.size();
+      for (size_t k = 0; k < view->tip_paths[i].size(); ++k) {
+        line.push_back({view->tip_paths[i][k], by_binding ? BindingColor(view->tip_binding[i][k], alpha)
+                                                          : SpeedColor(view->tip_speeds[i][k] / vmax, alpha)});
+      }
+      renderer_.DrawPolyline(line, by_binding ? 3.5f : 1.8f);
+    }
+  }
+  // Markers on the robot, and ghosts on the strokes at the sketch's own timing.
+  const float scale = static_cast<float>(0.012 * viewport_.camera.distance);
+  // While a stroke is drawn, the others play back at their own timing beside
+  // it (the shared timeline: a second take is drawn against the first).
+  const bool drawing = viewport_.drawing() && !viewport_.live_stroke().t.empty();
+  const double shown = drawing ? viewport_.live_stroke().t.back()
+                               : view ? playback_.Shown(view->result.trajectory.duration()) : 0.0;
+  for (size_t i = 0; i < doc.points.size(); ++i) {
+    const Eigen::Vector3d w = PointPosition(*model, data, doc.points[i].point);
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.topLeftCorner<3, 3>() *= scale;
+    m.topRightCorner<3, 1>() = w.cast<float>();
+    renderer_.DrawMesh(marker_mesh_, m, PointColor(static_cast<int>(i)));
+    const Sketch& s = doc.points[i].stroke;
+    const bool redrawn = drawing && static_cast<int>(i) == doc.active_point;
+    if (s.size() >= 2 && (view || drawing) && !redrawn) {
+      const Eigen::Vector3d ghost = s.PositionAt(s.t.front() + std::min(shown, s.duration()));
+      m.topLeftCorner<3, 3>() = Eigen::Matrix3f::Identity() * scale * 0.8f;
+      m.topRightCorner<3, 1>() = ghost.cast<float>();
+      Eigen::Vector4f c = PointColor(static_cast<int>(i));
+      c.w() = 0.55f;
+      renderer_.DrawMesh(marker_mesh_, m, c);
+    }
+  }
+  glEnable(GL_DEPTH_TEST);
+}
+
+const ReachShell* App::ReachOf(const RobotPoint& point) {
+  const RobotModel* model = state_.model();
+  for (const CachedShell& c : reach_cache_) {
+    if (c.model != model || !(c.point == point)) continue;
+    if (c.shell.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return nullptr;
+    return c.shell.get().get();
+  }
+  if (reach_cache_.size() >= 32) reach_cache_.erase(reach_cache_.begin());  // a long session's picks
+  // Sampled beside the UI (tens of milliseconds for the G1): the model is
+  // kept alive by the library for the session, a copy of the pointer here.
+  std::shared_ptr<const RobotModel> keep = state_.robot().model;
+  reach_cache_.push_back({model, point, std::async(std::launch::async, [keep, point] {
+                                          return std::make_shared<const ReachShell>(ReachShell::Sample(*keep, point));
+                                        }).share()});
+  return nullptr;
+}
+
+std::string App::ReachNote(const MimicTarget& p, bool brief) {
+  const RobotModel* model = state_.model();
+  if (!model || !p.drawn()) return {};
+  const ReachShell* shell = ReachOf(p.point);
+  if (!shell) return {};
+  const Sketch& s = p.stroke;
+  // Out of reach as the colouring says it (SpeedLine), by arc length: a
+  // segment with either end outside counts.
+  double out = 0.0, total = 0.0, first = -1.0, last = -1.0;
+  bool previous_inside = true;
+  for (size_t k = 0; k < s.size(); ++k) {
+    const bool inside = shell->Contains(s.x[k]);
+    if (!inside) {
+      if (first < 0.0) first = s.t[k];
+      last = s.t[k];
+    }
+    if (k > 0) {
+      const double len = (s.x[k] - s.x[k - 1]).norm();
+      total += len;
+      if (!inside || !previous_inside) out += len;
+    }
+    previous_inside = inside;
+  }
+  if (first < 0.0 || !(total > 0.0)) return {};
+  const double percent = std::max(1.0, 100.0 * out / total);
+  if (brief) return StrFormat("%.0f %% beyond reach (magenta, %.2f-%.2f s)", percent, first, last);
+  const int link = p.point.link;
+  const std::string name = link >= 0 && link < static_cast<int>(model->links().size()) ? model->links()[link].name : "the point";
+  return StrFormat("%s's stroke leaves its reach on %.0f %% of its length (magenta, %.2f-%.2f s): the robot cannot "
+                   "follow it there and cuts inside; draw it nearer or pick a point that reaches",
+                   name.c_str(), percent, first, last);
+}
+
+// The workspace envelope in the drawing plane: where the point can go at all.
+void App::DrawReachShell(const RobotModel& model) {
+  const ReachShell* shell = ReachOf(state_.doc().points[state_.doc().active_point].point);
+  if (!shell) return;
+  // The plane stays put while a stroke is drawn: cut once per stroke, not per frame.
+  ReachCut& cut = reach_cut_;
+  if (cut.shell != shell || cut.point != viewport_.plane_point() || cut.normal != viewport_.plane_normal()) {
+    cut = {shell, viewport_.plane_point(), viewport_.plane_normal(), {}};
+    for (const Eigen::Vector3d& p : shell->PlaneCut(cut.point, cut.normal)) {
+      cut.line.push_back({p.cast<float>(), Eigen::Vector4f(0.55f, 0.85f, 1.0f, 0.55f)});
+    }
+    if (!cut.line.empty()) cut.line.push_back(cut.line.front());
+  }
+  if (cut.line.size() >= 4) renderer_.DrawPolyline(cut.line, 1.5f);
+}
+
+// Onion skin: the robot ghosted at evenly spaced times of the motion, start
+// and end included, drawn after the solid robot without writing depth.
+void App::DrawOnionSkin(const RobotModel& model) {
+  const ResultView* view = state_.view();
+  if (!onion_skin_ || !view || onion_poses_ < 2 || view->poses.empty()) return;
+  const double duration = view->result.trajectory.duration();
+  RobotData ghost(model);
+  glDepthMask(GL_FALSE);
+  for (int k = 0; k < onion_poses_; ++k) {
+    view->poses.At(duration * k / (onion_poses_ - 1), ghost);  // the worker's poses
+    robot_view_.Draw(renderer_, model, ghost, 0.18f, -1);
+  }
+  glDepthMask(GL_TRUE);
+}
+
+void App::AfterRender(int width, int height) {
+  if (screenshot_path_.empty()) return;
+  const Status status = WritePng(screenshot_path_, width, height, ReadPixels(width, height));
+  screenshot_error_ = status.ok() ? "" : status.message();
+  if (!status.ok()) SetMessage(status.message(), true);
+  screenshot_path_.clear();
+}
+
+}  // namespace sketchmimic::ui

@@ -1,0 +1,240 @@
+// The Collisions panel: self-collision, the floor, the margin and the user's
+// obstacles (boxes, spheres, cylinders, planes with numeric fields); the
+// obstacles drawn in the viewport and the links within the margin in red.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/app.hpp"
+#include "collision/collision_world.hpp"
+#include "solve/collision_check.hpp"
+#include "robot/kinematics.hpp"
+
+namespace sketchmimic::ui {
+
+namespace {
+
+Obstacle NewObstacle(CollisionShape::Kind kind, const std::vector<Obstacle>& existing, const Eigen::Vector3d& at) {
+  Obstacle o;
+  o.shape.kind = kind;
+  o.shape.frame_from_shape.translation = at;
+  switch (kind) {
+    case CollisionShape::Kind::kBox: o.shape.box_size = Eigen::Vector3d(0.5, 0.5, 0.5); break;
+    case CollisionShape::Kind::kSphere: o.shape.radius = 0.2; break;
+    case CollisionShape::Kind::kCylinder: o.shape.radius = 0.15; o.shape.length = 0.5; break;
+    case CollisionShape::Kind::kPlane: o.shape.normal = Eigen::Vector3d::UnitZ(); o.shape.offset = at.z(); break;
+    default: break;
+  }
+  for (int n = 1;; ++n) {
+    o.name = std::string(ShapeKindName(kind)) + " " + std::to_string(n);
+    if (std::none_of(existing.begin(), existing.end(), [&](const Obstacle& e) { return e.name == o.name; })) break;
+  }
+  return o;
+}
+
+// A float3 field editing a double vector; true when an edit is committed.
+bool Vector3Field(const char* label, Eigen::Vector3d& v, double min_value) {
+  float f[3] = {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+  if (ImGui::InputFloat3(label, f, "%.3f")) {
+    for (int i = 0; i < 3; ++i) v[i] = std::max(static_cast<double>(f[i]), min_value);
+  }
+  return ImGui::IsItemDeactivatedAfterEdit();
+}
+
+bool ScalarField(const char* label, double& v, double min_value) {
+  float f = static_cast<float>(v);
+  if (ImGui::InputFloat(label, &f, 0.0f, 0.0f, "%.3f")) v = std::max(static_cast<double>(f), min_value);
+  return ImGui::IsItemDeactivatedAfterEdit();
+}
+
+}  // namespace
+
+bool App::EditObstacle(Obstacle& o, int index) {
+  using Kind = CollisionShape::Kind;
+  bool changed = false;
+  ImGui::PushID(index);
+  ImGui::TextUnformatted(o.name.c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled("(%s)", ShapeKindName(o.shape.kind));
+  if (o.shape.kind == Kind::kPlane) {
+    Eigen::Vector3d n = o.shape.normal;
+    if (Vector3Field("normal", n, -1e9) && n.norm() > 1e-9) {
+      o.shape.normal = n.normalized();
+      changed = true;
+    } else if (n.norm() > 1e-9) {
+      o.shape.normal = n.normalized();
+    }
+    changed |= ScalarField("offset (m)", o.shape.offset, -1e4);
+  } else {
+    changed |= Vector3Field("position (m)", o.shape.frame_from_shape.translation, -1e4);
+    if (o.shape.kind == Kind::kBox) changed |= Vector3Field("size (m)", o.shape.box_size, 1e-3);
+    if (o.shape.kind == Kind::kSphere || o.shape.kind == Kind::kCylinder || o.shape.kind == Kind::kCapsule) {
+      changed |= ScalarField("radius (m)", o.shape.radius, 1e-3);
+    }
+    if (o.shape.kind == Kind::kCylinder || o.shape.kind == Kind::kCapsule) {
+      changed |= ScalarField("length (m)", o.shape.length, 1e-3);
+    }
+  }
+  ImGui::PopID();
+  return changed;
+}
+
+// Contacts the scene allows (a pen on its board, two hands on one club):
+// listed with remove, and a new one from two names (links with collision
+// geometry, the floor, the obstacles).
+bool App::EditAllowedContacts(CollisionSettings& c) {
+  const RobotCollision* robot = state_.robot_collision();
+  const RobotModel* model = state_.model();
+  char header[64];
+  std::snprintf(header, sizeof(header), "allowed contacts (%zu)###allowed", c.allowed.size());
+  if (!robot || !model || !ImGui::TreeNode(header)) return false;
+  bool changed = false;
+  int remove = -1;
+  for (size_t i = 0; i < c.allowed.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::Text("%s / %s", c.allowed[i].link_a.c_str(), c.allowed[i].link_b.c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
+    ImGui::PopID();
+  }
+  if (remove >= 0) {
+    SetMessage("checking " + c.allowed[remove].link_a + " / " + c.allowed[remove].link_b + " again (Ctrl+Z undoes)", false);
+    c.allowed.erase(c.allowed.begin() + remove);
+    changed = true;
+  }
+  std::vector<std::string> names;
+  for (const LinkShapes& l : robot->shapes) names.push_back(model->links()[l.link].name);
+  if (c.floor) names.push_back("floor");
+  for (const Obstacle& o : c.obstacles) names.push_back(o.name);
+  allow_a_ = std::clamp(allow_a_, 0, std::max(0, static_cast<int>(names.size()) - 1));
+  allow_b_ = std::clamp(allow_b_, 0, std::max(0, static_cast<int>(names.size()) - 1));
+  const auto combo = [&](const char* id, int& index) {
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::BeginCombo(id, names.empty() ? "" : names[index].c_str())) {
+      for (int k = 0; k < static_cast<int>(names.size()); ++k) {
+        if (ImGui::Selectable(names[k].c_str(), k == index)) index = k;
+      }
+      ImGui::EndCombo();
+    }
+  };
+  combo("##allow_a", allow_a_);
+  ImGui::SameLine();
+  combo("##allow_b", allow_b_);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("allow") && !names.empty() && allow_a_ != allow_b_) {
+    c.allowed.push_back({names[allow_a_], names[allow_b_], "scene"});
+    SetMessage(names[allow_a_] + " / " + names[allow_b_] + " may touch (not checked)", false);
+    changed = true;
+  }
+  ImGui::TreePop();
+  return changed;
+}
+
+void App::PanelCollision() {
+  if (!PanelHeader("Collisions", true)) return;
+  Document& doc = state_.edit();
+  CollisionSettings& c = doc.collision;
+  bool changed = ImGui::Checkbox("self-collision", &c.self);
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("floor", &c.floor);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the plane through the robot's base, perpendicular to gravity");
+  changed |= EditSlider("margin (mm)", c.margin, 0.0f, 100.0f, "%.0f", 0, 1e3).committed;
+  c.margin = std::clamp(c.margin, 0.0, 0.1);
+  int remove = -1;
+  for (size_t i = 0; i < c.obstacles.size(); ++i) {
+    changed |= EditObstacle(c.obstacles[i], static_cast<int>(i));
+    ImGui::PushID(static_cast<int>(i));
+    if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
+    ImGui::PopID();
+    ImGui::Separator();
+  }
+  if (remove >= 0) {
+    const std::string name = c.obstacles[remove].name;
+    SetMessage("removed " + name + " (Ctrl+Z brings it back)", false);
+    c.obstacles.erase(c.obstacles.begin() + remove);
+    std::erase_if(c.allowed, [&](const DisabledPair& p) { return p.link_a == name || p.link_b == name; });
+    changed = true;
+  }
+  // New obstacles appear in front of the robot, at the active point when there is one.
+  Eigen::Vector3d at(1.0, 0.0, 0.5);
+  if (auto p = PointWorld(doc.active_point)) at = *p;
+  using Kind = CollisionShape::Kind;
+  bool first = true;
+  for (auto [label, kind] : {std::pair<const char*, Kind>{"+ box", Kind::kBox}, {"+ sphere", Kind::kSphere},
+                             {"+ cylinder", Kind::kCylinder}, {"+ plane", Kind::kPlane}}) {
+    if (FlowButton(label, first, /*small=*/true)) {
+      c.obstacles.push_back(NewObstacle(kind, c.obstacles, at));
+      changed = true;
+    }
+    first = false;
+  }
+  changed |= EditAllowedContacts(c);
+  const std::string error = state_.collision_error();
+  if (!error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "collisions unavailable: %s", error.c_str());
+  if (changed) state_.CommitEdit();
+  const ResultView* view = state_.view();
+  if (view && view->result.metrics.clearance.checked) {
+    const ClearanceReport& r = view->result.metrics.clearance;
+    ImGui::PushStyleColor(ImGuiCol_Text, r.clear() ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.4f, 0.4f, 1));
+    ImGui::TextWrapped("%s", DescribeClearance(r).c_str());
+    ImGui::PopStyleColor();
+  }
+}
+
+void App::DrawObstacles() {
+  using Kind = CollisionShape::Kind;
+  const Eigen::Vector4f color(0.55f, 0.6f, 0.7f, 0.55f);
+  std::vector<Obstacle> shown = state_.doc().collision.obstacles;
+  if (state_.doc().collision.floor) {  // the floor as the solve sees it (under the robot)
+    if (auto world = state_.collision_world()) {
+      for (const CollisionWorld::Object& object : world->objects()) {
+        if (object.link < 0 && object.name == "floor" && !object.shapes.empty()) {
+          shown.push_back(Obstacle{"floor", object.shapes.front(), "", Eigen::Vector3d::Ones()});
+          break;
+        }
+      }
+    }
+  }
+  for (const Obstacle& o : shown) {
+    const CollisionShape& s = o.shape;
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.topLeftCorner<3, 3>() = s.frame_from_shape.rotation.cast<float>();
+    m.topRightCorner<3, 1>() = s.frame_from_shape.translation.cast<float>();
+    Eigen::Vector3f scale = Eigen::Vector3f::Ones();
+    const GpuMesh* mesh = &box_mesh_;
+    switch (s.kind) {
+      case Kind::kBox: scale = s.box_size.cast<float>(); break;
+      case Kind::kSphere: mesh = &marker_mesh_; scale.setConstant(static_cast<float>(s.radius)); break;
+      case Kind::kCylinder:
+      case Kind::kCapsule:
+        mesh = &cylinder_mesh_;
+        scale = Eigen::Vector3f(static_cast<float>(s.radius), static_cast<float>(s.radius),
+                                static_cast<float>(s.length + (s.kind == Kind::kCapsule ? 2 * s.radius : 0.0)));
+        break;
+      case Kind::kPlane: {
+        // A thin square 4 m across (the floor: 8 m), centred on the point of the plane nearest the origin.
+        const Eigen::Vector3d n = s.normal;
+        const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+        m.topLeftCorner<3, 3>() << u.cast<float>(), v.cast<float>(), n.cast<float>();
+        m.topRightCorner<3, 1>() = (s.offset * n).cast<float>();
+        const float side = &o == &shown.back() && state_.doc().collision.floor && o.name == "floor" ? 8.0f : 4.0f;  // see below
+        scale = Eigen::Vector3f(side, side, 0.002f);
+        break;
+      }
+      case Kind::kConvex: {
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;  // its bounding box
+        for (const Eigen::Vector3d& p : s.vertices) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+        if (s.vertices.empty()) continue;
+        m.topRightCorner<3, 1>() += (s.frame_from_shape.rotation * (0.5 * (lo + hi))).cast<float>();
+        scale = (hi - lo).cast<float>();
+        break;
+      }
+    }
+    m.topLeftCorner<3, 3>() = m.topLeftCorner<3, 3>() * scale.asDiagonal();
+    const bool floor = &o == &shown.back() && state_.doc().collision.floor && o.name == "floor";
+    renderer_.DrawMesh(*mesh, m, floor ? Eigen::Vector4f(0.45f, 0.5f, 0.6f, 0.22f) : color);
+  }
+}
+
+}  // namespace sketchmimic::ui

@@ -1,0 +1,103 @@
+// Stroke editing in the sidebar (issue 14): the edit toggle and falloff, and
+// a graph editor of the active stroke's arc length against time whose
+// handles (at even shares of its length) are dragged sideways to re-time it.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "app/app.hpp"
+#include "sketch/stroke_edit.hpp"
+
+namespace sketchmimic::ui {
+
+void App::PanelStrokeEditing() {
+  Document& doc = state_.edit();
+  if (doc.active_point < 0 || doc.active_point >= static_cast<int>(doc.points.size()) ||
+      !doc.points[doc.active_point].drawn()) {
+    viewport_.edit_stroke = false;
+    return;
+  }
+  ImGui::Checkbox("edit the active stroke (E)", &viewport_.edit_stroke);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("drag the stroke to move it (its timing kept); drag the handles below to re-time it");
+  }
+  if (!viewport_.edit_stroke) return;
+  float falloff = static_cast<float>(viewport_.falloff);
+  if (ImGui::SliderFloat("falloff (m)", &falloff, 0.0f, 1.0f, "%.2f")) viewport_.falloff = falloff;
+  StrokeTimingEditor(doc);
+}
+
+void App::StrokeTimingEditor(Document& doc) {
+  constexpr int kHandles = 8;
+  Sketch& stroke = doc.points[doc.active_point].stroke;
+  const bool dragging = retime_.handle > 0;
+  if (!dragging) {
+    retime_.original = stroke;
+    retime_.from = TimingHandles(stroke, kHandles);
+    retime_.to = retime_.from;
+  }
+  const std::vector<double> arc = ArcLengths(retime_.original);
+  const double length = arc.empty() ? 0.0 : arc.back();
+  const double t0 = retime_.from.front(), t_end = std::max(retime_.from.back(), retime_.to.back());
+  const double span = std::max(1e-3, 1.25 * (t_end - t0));
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("arc length against time: drag a handle sideways");
+  ImGui::PopStyleColor();
+  const float width = std::max(120.0f, ImGui::GetContentRegionAvail().x), height = 110.0f;
+  const ImVec2 lo = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("##stroke_timing", ImVec2(width, height));
+  RememberWidget("stroke_timing");
+  const ImVec2 hi(lo.x + width, lo.y + height);
+  const auto px = [&](double t) { return lo.x + 6 + static_cast<float>((t - t0) / span) * (width - 12); };
+  const auto py = [&](double l) { return hi.y - 6 - static_cast<float>(length > 0 ? l / length : 0.0) * (height - 12); };
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(lo, hi, IM_COL32(28, 30, 34, 255));
+  dl->AddRect(lo, hi, IM_COL32(90, 92, 98, 255));
+  // The curve as it is now (re-timed while a handle is dragged).
+  // (A re-timed stroke has a sample more at each handle: its own arc lengths.)
+  const Sketch shown = dragging ? RetimeStroke(retime_.original, retime_.from, retime_.to) : retime_.original;
+  const std::vector<double> shown_arc = ArcLengths(shown);
+  for (size_t k = 1; k < shown.size(); ++k) {
+    dl->AddLine(ImVec2(px(shown.t[k - 1]), py(shown_arc[k - 1])), ImVec2(px(shown.t[k]), py(shown_arc[k])),
+                IM_COL32(120, 200, 255, 255), 1.5f);
+  }
+  const ImGuiIO& io = ImGui::GetIO();
+  int hovered = -1;
+  for (int k = 1; k <= kHandles; ++k) {
+    const ImVec2 c(px(retime_.to[k]), py(length * k / kHandles));
+    const bool near = std::abs(io.MousePos.x - c.x) < 7 && std::abs(io.MousePos.y - c.y) < 7;
+    if (near) hovered = k;
+    dl->AddCircleFilled(c, k == retime_.handle || near ? 5.0f : 4.0f,
+                        k == kHandles ? IM_COL32(255, 200, 90, 255) : IM_COL32(230, 230, 230, 255));
+    widget_rects_["stroke_handle " + std::to_string(k)] = Eigen::Vector4d(c.x - 2, c.y - 2, c.x + 2, c.y + 2);
+  }
+  if (ImGui::IsItemActivated() && hovered > 0) retime_.handle = hovered;
+  if (retime_.handle > 0 && ImGui::IsItemActive()) {
+    // Between its neighbours (the last handle sets the end: no neighbour after it).
+    const int k = retime_.handle;
+    const double t = t0 + (io.MousePos.x - lo.x - 6) / (width - 12) * span;
+    const double lo_t = retime_.to[k - 1] + 0.02;
+    const double hi_t = k == kHandles ? 1e9 : retime_.to[k + 1] - 0.02;
+    retime_.to[k] = std::clamp(t, lo_t, std::max(lo_t, hi_t));
+    stroke = RetimeStroke(retime_.original, retime_.from, retime_.to);
+  }
+  if (retime_.handle > 0 && !ImGui::IsItemActive()) {
+    const bool changed = retime_.to != retime_.from;
+    retime_.handle = 0;
+    if (changed) {
+      state_.CommitEdit();  // a new timing: solved afresh
+      SetMessage("re-timed the stroke of " + state_.model()->links()[doc.points[doc.active_point].point.link].name +
+                     " (Ctrl+Z takes it back)",
+                 false);
+    }
+  }
+  if (hovered > 0 && !dragging) {
+    ImGui::SetTooltip("reaches %d/%d of its length at %.2f s: drag sideways to re-time%s", hovered, kHandles,
+                      retime_.to[hovered] - t0, hovered == kHandles ? " (sets its end)" : "");
+  }
+  ImGui::TextDisabled("%.2f m in %.2f s", length, shown.duration());
+}
+
+}  // namespace sketchmimic::ui

@@ -1,0 +1,126 @@
+// The timeline under the viewport (issue 14): the robot's clock and the
+// sketch's side by side, scrubbing on either, the loop range (shift-drag on
+// the robot's bar, or I and O at the playhead), frame stepping, and ticks
+// where a limit binds, coloured as the binding legend.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/app.hpp"
+#include "panels/colors.hpp"
+
+namespace sketchmimic::ui {
+
+namespace {
+
+ImU32 U32(const Eigen::Vector4f& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x(), c.y(), c.z(), c.w())); }
+
+// The robot time at which the sketch's clock reaches `sketch_t` (the plot
+// samples' t_x(s(t)) is non-decreasing).
+double RobotTimeAtSketchTime(const ResultView& view, double sketch_t) {
+  const auto& st = view.sketch_time;
+  if (st.empty()) return 0.0;
+  const auto it = std::lower_bound(st.begin(), st.end(), static_cast<float>(sketch_t));
+  if (it == st.begin()) return view.t.front();
+  if (it == st.end()) return view.t.back();
+  const size_t k = static_cast<size_t>(it - st.begin());
+  const double a = st[k - 1], b = st[k], w = b > a ? (sketch_t - a) / (b - a) : 0.0;
+  return view.t[k - 1] + w * (view.t[k] - view.t[k - 1]);
+}
+
+// The sketch's clock at robot time t (interpolated between plot samples).
+double SketchTimeAt(const ResultView& view, double t) {
+  if (view.sketch_time.empty() || view.t.empty()) return 0.0;
+  const auto it = std::lower_bound(view.t.begin(), view.t.end(), static_cast<float>(t));
+  if (it == view.t.begin()) return view.sketch_time.front();
+  if (it == view.t.end()) return view.sketch_time.back();
+  const size_t k = static_cast<size_t>(it - view.t.begin());
+  const double a = view.t[k - 1], b = view.t[k], w = b > a ? (t - a) / (b - a) : 0.0;
+  return view.sketch_time[k - 1] + w * (view.sketch_time[k] - view.sketch_time[k - 1]);
+}
+
+}  // namespace
+
+void App::PanelTimeline() {
+  const ResultView* view = state_.view();
+  if (!view || timeline_height_ <= 0) return;
+  const double duration = view->result.trajectory.duration();
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + viewport_.x(), vp->Pos.y + viewport_.height()));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(viewport_.width()), static_cast<float>(timeline_height_)));
+  ImGui::Begin("##timeline", nullptr,
+               ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  // Transport: start of the range, a frame back, play, a frame on, end.
+  const double in = playback_.RangeIn(duration), out = playback_.RangeOut(duration);
+  if (ImGui::SmallButton("|<")) playback_.Seek(in, duration, false);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("<")) playback_.Step(-1, duration);
+  ImGui::SameLine();
+  if (ImGui::SmallButton(playback_.playing ? "||" : ">")) playback_.playing = !playback_.playing;
+  ImGui::SameLine();
+  if (ImGui::SmallButton(">##step")) playback_.Step(1, duration);
+  ImGui::SameLine();
+  if (ImGui::SmallButton(">|")) playback_.Seek(out, duration, false);
+  if (playback_.HasRange(duration)) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("clear range")) playback_.ClearRange();
+  }
+  ImGui::SameLine();
+  const double shown = playback_.Shown(duration), sketch_shown = SketchTimeAt(*view, shown);
+  ImGui::TextDisabled("robot %.2f / %.2f s   sketch %.2f / %.2f s", shown, duration, sketch_shown,
+                      view->sketch_duration);
+  // Two bars: the robot's clock (binding ticks, loop range) and the sketch's.
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float label_w = 48.0f, bar_h = 12.0f;
+  const float x0 = ImGui::GetCursorScreenPos().x + label_w;
+  const float width = std::max(10.0f, ImGui::GetContentRegionAvail().x - label_w);
+  const auto bar = [&](const char* id, const char* label, double length, double at, bool robot) {
+    ImGui::TextDisabled("%s", label);
+    ImGui::SameLine(label_w + ImGui::GetStyle().WindowPadding.x);
+    const ImVec2 lo = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton(id, ImVec2(width, bar_h));
+    const ImVec2 hi(lo.x + width, lo.y + bar_h);
+    const auto x_of = [&](double t) { return x0 + static_cast<float>(length > 0 ? t / length : 0.0) * width; };
+    dl->AddRectFilled(lo, hi, IM_COL32(60, 60, 66, 255));
+    if (robot) {
+      if (playback_.HasRange(duration)) {
+        dl->AddRectFilled(ImVec2(x_of(in), lo.y), ImVec2(x_of(out), hi.y), IM_COL32(70, 110, 160, 255));
+      }
+      // Where a limit binds: a tick per timing-grid node, coloured by the limit.
+      for (const BindingPoint& b : view->binding) {
+        if (b.kind == LimitKind::kNone) continue;
+        const float x = x_of(b.t);
+        dl->AddRectFilled(ImVec2(x, hi.y - 4), ImVec2(x + 1.5f, hi.y), U32(BindingColor(b.kind)));
+      }
+    }
+    const float px = x_of(at);
+    dl->AddRectFilled(ImVec2(px - 1, lo.y - 1), ImVec2(px + 1, hi.y + 1), IM_COL32(255, 220, 90, 255));
+    // Press or drag to scrub (paused); shift-drag on the robot's bar sets the loop range.
+    const ImGuiIO& io = ImGui::GetIO();
+    const double t_mouse = std::clamp((io.MousePos.x - x0) / width, 0.0f, 1.0f) * length;
+    if (ImGui::IsItemActive()) {
+      if (robot && io.KeyShift) {
+        const double t_press = std::clamp((io.MouseClickedPos[0].x - x0) / width, 0.0f, 1.0f) * length;
+        playback_.range_in = std::min(t_press, t_mouse);
+        playback_.range_out = std::max(t_press, t_mouse);
+      } else {
+        playback_.Seek(robot ? t_mouse : RobotTimeAtSketchTime(*view, t_mouse), duration, false);
+      }
+    }
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip(robot ? "robot %.2f s: press to scrub, shift-drag for a loop range (I, O at the playhead)"
+                              : "sketch %.2f s: press to put the robot where the sketch is then",
+                        t_mouse);
+    }
+  };
+  bar("##robot_bar", "robot", duration, shown, true);
+  RememberWidget("timeline_robot");
+  bar("##sketch_bar", "sketch", view->sketch_duration, sketch_shown, false);
+  RememberWidget("timeline_sketch");
+  ImGui::End();
+}
+
+}  // namespace sketchmimic::ui

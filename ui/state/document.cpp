@@ -1,0 +1,98 @@
+#include "state/document.hpp"
+
+namespace sketchmimic::ui {
+
+const char* DrawingPlaneName(DrawingPlane plane) {
+  switch (plane) {
+    case DrawingPlane::kFacingCamera: return "facing the camera";
+    case DrawingPlane::kXY: return "XY (horizontal)";
+    case DrawingPlane::kXZ: return "XZ";
+    case DrawingPlane::kYZ: return "YZ";
+  }
+  return "?";
+}
+
+const char* DrawingPlaneKey(DrawingPlane plane) {
+  switch (plane) {
+    case DrawingPlane::kFacingCamera: return "camera";
+    case DrawingPlane::kXY: return "xy";
+    case DrawingPlane::kXZ: return "xz";
+    case DrawingPlane::kYZ: return "yz";
+  }
+  return "camera";
+}
+
+DrawingPlane DrawingPlaneFromKey(const std::string& key) {
+  if (key == "xy") return DrawingPlane::kXY;
+  if (key == "xz") return DrawingPlane::kXZ;
+  if (key == "yz") return DrawingPlane::kYZ;
+  return DrawingPlane::kFacingCamera;
+}
+
+int Document::DrawnPoints() const {
+  int n = 0;
+  for (const MimicTarget& p : points) n += p.drawn();
+  return n;
+}
+
+std::vector<MimicTarget> Document::AlignedPoints() const { return AlignStrokes(points, settings.align); }
+
+std::vector<MimicTarget> Document::DrawnTargets() const {
+  std::vector<MimicTarget> targets;
+  for (MimicTarget& p : AlignedPoints()) {
+    if (p.drawn()) targets.push_back(std::move(p));
+  }
+  return targets;
+}
+
+std::string Document::AlignmentNote(const RobotModel* model) const {
+  std::vector<std::string> labels;
+  for (const MimicTarget& p : points) {
+    const bool named = model && p.point.link >= 0 && p.point.link < static_cast<int>(model->links().size());
+    labels.push_back(named ? model->links()[p.point.link].name : "point " + std::to_string(labels.size() + 1));
+  }
+  return DescribeAlignment(points, labels, settings.align);
+}
+
+bool Document::SameTargets(const Document& o) const {
+  return robot_path == o.robot_path && limits_path == o.limits_path && points == o.points &&
+         settings.limit_scale == o.settings.limit_scale && settings.jerk_limits == o.settings.jerk_limits &&
+         collision == o.collision && settings.align == o.settings.align;
+}
+
+bool Document::SameWeights(const Document& o) const {
+  const SolveSettings& a = settings;
+  const SolveSettings& b = o.settings;
+  return a.alpha == b.alpha && a.beta == b.beta && a.gamma == b.gamma && a.control_points == b.control_points &&
+         a.tempo == b.tempo && a.time_aware == b.time_aware;
+}
+
+void UndoStack::Reset(const Document& doc) {
+  history_ = {doc};
+  index_ = 0;
+}
+
+bool UndoStack::Commit(const Document& doc) {
+  if (!history_.empty() && history_[index_] == doc) return false;
+  history_.resize(index_ + 1);
+  history_.push_back(doc);
+  index_ = history_.size() - 1;
+  constexpr size_t kMaxHistory = 200;
+  if (history_.size() > kMaxHistory) {
+    history_.erase(history_.begin());
+    --index_;
+  }
+  return true;
+}
+
+const Document& UndoStack::Undo() {
+  if (CanUndo()) --index_;
+  return history_[index_];
+}
+
+const Document& UndoStack::Redo() {
+  if (CanRedo()) ++index_;
+  return history_[index_];
+}
+
+}  // namespace sketchmimic::ui

@@ -1,0 +1,173 @@
+// The editor's state without any GL or ImGui: the document and its undo
+// history, the robot it is made for, the background solve and the result it
+// produced, and one source of truth for what the solve is doing. The panels,
+// the viewport and the scripts edit it; tests drive it directly.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "state/collision_worlds.hpp"
+#include "state/document.hpp"
+#include "state/result_view.hpp"
+#include "state/robot_library.hpp"
+#include "state/solve_worker.hpp"
+
+namespace sketchmimic::ui {
+
+/// What the solve is doing, as every label in the editor reports it.
+enum class SolveState {
+  kNothingToSolve,  ///< No point has a stroke yet.
+  kSolving,         ///< A solve of the current document is running.
+  kCurrent,         ///< The result shown was solved from the current document.
+  kFailed,          ///< The last solve of the current document failed (solve_message says why).
+  kCancelled,       ///< The user stopped it; the last good result, if any, stays (out of date).
+};
+const char* SolveStateName(SolveState state);
+
+class EditorState {
+ public:
+  /// Robots for undo and redo across robot switches come from `library`.
+  explicit EditorState(RobotLibrary& library);
+  EditorState(const EditorState&) = delete;
+  EditorState& operator=(const EditorState&) = delete;
+
+  // [SECTION] The document
+  const Document& doc() const { return doc_; }
+  /// The document to edit in place; call CommitEdit() when the edit is complete.
+  Document& edit() { return doc_; }
+  /// Records the document as an undoable edit and re-solves if what the solve
+  /// depends on changed.
+  void CommitEdit();
+  /// CommitEdit for a stroke moved in place (stroke editing): its solve starts
+  /// stage 1 from the last solve's path (SketchSolver::GrowFrom) instead of IK.
+  void CommitStrokeEdit() {
+    warm_from_last_ = true;
+    CommitEdit();
+    warm_from_last_ = false;
+  }
+  bool CanUndo() const { return undo_.CanUndo(); }
+  bool CanRedo() const { return undo_.CanRedo(); }
+  void Undo();
+  void Redo();
+  /// Starts a new history with this document (first robot, restored session).
+  void Reset(Document doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored = nullptr);
+  /// Replaces the document (another robot, an opened scene) as one undoable edit.
+  void Replace(Document doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored = nullptr);
+
+  // [SECTION] The robot
+  const LoadedRobot& robot() const { return robot_; }
+  /// The collision world of the document as last built (null: nothing
+  /// checked, or not built yet; while the world of new settings is built,
+  /// the robot's last one), and why there is none when the robot's collision
+  /// geometry or the world could not be made. Poll takes finished builds.
+  std::shared_ptr<const CollisionWorld> collision_world() const { return shown_world_; }
+  /// The robot's collision shapes and skipped pairs (null until loaded).
+  const RobotCollision* robot_collision() const { return robot_.collision.get(); }
+  std::string collision_error() const {
+    return robot_.collision && !robot_.collision->error.empty() ? robot_.collision->error : world_error_;
+  }
+  const RobotModel* model() const { return robot_.model.get(); }
+
+  // [SECTION] Solving
+  /// While a slider is dragged: solves the document as it is now without
+  /// recording it in the history (CommitEdit does that on release). Each
+  /// solve waits for the one before, so results keep following the value.
+  void PreviewEdit();
+  /// Results of live previews shown so far (for the latency test).
+  int previews_shown() const { return previews_shown_; }
+  /// From the edit that asked for the shown result to its arrival (ms; 0: none yet).
+  double latency_ms() const { return latency_ms_; }
+  /// Solve while drawing: a stroke of the active point has begun (BeginDrawing),
+  /// and `live` is it so far; the worker fits stage 1 to it when idle, and the
+  /// solve at release (CommitEdit) starts from those fits.
+  void BeginDrawing();
+  void DrawingUpdate(const Sketch& live);
+  /// Fits of the stroke being drawn, or of the last one.
+  int drawing_fits() const { return worker_.progress().drawing_fits.load(); }
+  /// Solves the current document now (normally solves start by themselves).
+  void RequestSolve(bool preview = false);
+  /// Stops the running solve; the last good result stays.
+  void CancelSolve();
+  /// Takes finished solves from the worker; true if the shown result changed.
+  bool Poll();
+  /// Blocks until the worker is idle and takes its outcome (scripts, headless);
+  /// true if the shown result changed.
+  bool WaitForSolve();
+  SolveState solve_state() const { return state_; }
+  /// The failure's message (kFailed), else "".
+  const std::string& solve_message() const { return message_; }
+  /// One line saying what the solve is doing ("" when the result is current).
+  std::string StatusLine() const;
+  const SolveProgress& progress() const { return worker_.progress(); }
+  /// Changes on every edit that changes what is solved.
+  uint64_t revision() const { return revision_; }
+
+  // [SECTION] The result
+  const ResultView* view() const { return view_.get(); }
+  /// A result exists and was solved from the current document.
+  bool has_current_result() const {
+    return view_ && view_->revision == revision_ && !view_->result.metrics.preview;
+  }
+  /// The shown result is a preview of the solve running for the current document.
+  bool showing_preview() const { return view_ && view_->revision == revision_ && view_->result.metrics.preview; }
+  /// Previews of running solves shown so far, and the last one's time from
+  /// the edit that asked for it (ms).
+  int provisional_shown() const { return provisional_shown_; }
+  double preview_latency_ms() const { return preview_latency_ms_; }
+
+ private:
+  void Adopt(const Document& doc, LoadedRobot robot, std::shared_ptr<const ResultView> restored);
+  void Restore(const Document& doc);
+  void Changed(bool targets_changed);
+  /// Shows a result solved earlier from a document like the current one (undo, redo).
+  bool ShowSolvedBefore();
+  void Show(std::shared_ptr<const ResultView> view);
+
+  RobotLibrary& library_;
+  Document doc_;
+  UndoStack undo_;
+  LoadedRobot robot_;
+  // The collision world of the document's robot and settings (built on
+  // worlds_' thread; invalid when the settings check nothing), and the one
+  // last ready for the UI to draw with.
+  std::shared_future<BuiltWorld> CollisionWorldForDocument();
+  void TakeCollisionWorld();
+  CollisionWorlds worlds_;
+  std::shared_ptr<const CollisionWorld> shown_world_;
+  std::shared_ptr<const RobotModel> shown_world_model_;
+  std::string world_error_;
+  uint64_t revision_ = 1;          ///< Bumped on every edit that changes the solve.
+  uint64_t targets_revision_ = 1;  ///< Bumped when robot, points or strokes change.
+  SolveWorker worker_;
+  std::shared_ptr<const ResultView> view_;
+  std::shared_ptr<const ResultView> before_preview_;  ///< What view_ was when a preview replaced it.
+  /// Recent results and the documents they were solved from (newest last).
+  std::vector<std::pair<Document, std::shared_ptr<const ResultView>>> solved_;
+  SolveState state_ = SolveState::kNothingToSolve;
+  Document previewed_;            ///< The document of the last live preview.
+  uint64_t preview_revision_ = 0; ///< revision_ of that preview (0: none since the last commit).
+  uint64_t shown_preview_ = 0;    ///< Revision of the newest preview shown.
+  int previews_shown_ = 0;
+  double latency_ms_ = 0.0;
+  int provisional_shown_ = 0;
+  double preview_latency_ms_ = 0.0;
+  uint64_t drawing_id_ = 0;     ///< Counts the strokes begun.
+  bool warm_from_last_ = false;  ///< The solve being requested is of a stroke edit.
+  // A restored scene result's path, and what it was solved for: offered to
+  // the worker while the targets and stage-1 settings are still those.
+  struct StoredPath {
+    std::shared_ptr<const JointPath> path;
+    uint64_t targets_revision = 0;
+    double alpha = 0.0, limit_scale = 1.0;
+    int control_points = 0;
+    CollisionSettings collision;
+  };
+  StoredPath stored_;
+  bool drawing_ = false;        ///< A stroke is being drawn (its release solves grown).
+  size_t drawing_samples_ = 0;  ///< Samples of the live stroke at its last fit request.
+  std::string message_;
+};
+
+}  // namespace sketchmimic::ui

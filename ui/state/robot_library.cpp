@@ -1,0 +1,162 @@
+#include "state/robot_library.hpp"
+
+#include "io/robot_loader.hpp"
+#include "state/scene_document.hpp"
+
+namespace sketchmimic::ui {
+
+namespace {
+
+// A scene's saved result, checked against the robot's current limits at 1 kHz.
+std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, const std::shared_ptr<const RobotModel>& robot,
+                                                const Document& doc) {
+  const RobotModel& model = *robot;
+  if (!scene.result || static_cast<int>(scene.result->joints.size()) != model.nq()) return nullptr;
+  auto basis = BSplineBasis::Create(scene.result->knots);
+  if (!basis.ok() || static_cast<int>(scene.result->control_points.size()) != basis->num_control_points()) {
+    return nullptr;
+  }
+  JointPath path{*basis, Eigen::MatrixXd(basis->num_control_points(), model.nq())};
+  for (int i = 0; i < path.control_points.rows(); ++i) {
+    if (static_cast<int>(scene.result->control_points[i].size()) != model.nq()) return nullptr;
+    for (int j = 0; j < model.nq(); ++j) path.control_points(i, j) = scene.result->control_points[i][j];
+  }
+  const std::vector<MimicTarget> targets = doc.DrawnTargets();
+  if (targets.empty() || !ValidateTargets(model, targets).ok()) return nullptr;
+  auto param = ParameterizeTargets(targets);
+  if (!param.ok()) return nullptr;
+  SolveResult r;
+  r.trajectory = Trajectory{path, SceneScaling(*scene.result)};
+  // Checked against the limits the scene planned with; ratios to the full limits.
+  const auto planning = PlanningModel(robot, doc.settings);
+  // J with the scene's weights, as a solve reports it (restored results said J 0).
+  r.metrics = WithObjective(
+      OfFullLimits(ComputeMetrics(*planning, targets, *param, r.trajectory, true, 1e-3), doc.settings.limit_scale),
+      doc.settings.beta, doc.settings.gamma);
+  return BuildResultView(model, doc.points, doc.active_point, std::move(r), 0);
+}
+
+}  // namespace
+
+RobotLibrary::RobotLibrary() : thread_([this] { Run(); }) {}
+
+RobotLibrary::~RobotLibrary() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+    jobs_.clear();
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+uint64_t RobotLibrary::LoadRobot(const std::string& urdf, const std::string& limits) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const uint64_t id = next_id_++;
+  jobs_.push_back(Job{id, urdf, limits, ""});
+  wake_.notify_all();
+  return id;
+}
+
+uint64_t RobotLibrary::LoadScene(const std::string& path) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const uint64_t id = next_id_++;
+  jobs_.push_back(Job{id, "", "", path});
+  wake_.notify_all();
+  return id;
+}
+
+std::optional<LoadOutcome> RobotLibrary::Poll() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (outcomes_.empty()) return std::nullopt;
+  LoadOutcome out = std::move(outcomes_.front());
+  outcomes_.pop_front();
+  return out;
+}
+
+void RobotLibrary::WaitIdle() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [this] { return jobs_.empty() && busy_.empty(); });
+}
+
+std::string RobotLibrary::Busy() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return busy_;
+}
+
+void RobotLibrary::Keep(const LoadedRobot& robot) {
+  if (!robot.model) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  cache_.emplace(std::make_pair(robot.path, robot.limits), robot);
+}
+
+std::optional<LoadedRobot> RobotLibrary::Find(const std::string& urdf, const std::string& limits) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = cache_.find({urdf, limits});
+  if (it == cache_.end()) return std::nullopt;
+  return it->second;
+}
+
+void RobotLibrary::Run() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return quit_ || !jobs_.empty(); });
+      if (quit_) return;
+      job = jobs_.front();
+      jobs_.pop_front();
+      busy_ = "loading " + (job.scene.empty() ? job.robot : job.scene);
+    }
+    LoadOutcome outcome = Execute(job);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (outcome.robot) cache_[{outcome.robot->path, outcome.robot->limits}] = *outcome.robot;
+      outcomes_.push_back(std::move(outcome));
+      busy_.clear();
+    }
+    idle_.notify_all();
+  }
+}
+
+LoadOutcome RobotLibrary::Execute(const Job& job) {
+  LoadOutcome out;
+  out.id = job.id;
+  LoadedRobot robot;
+  if (!job.scene.empty()) {
+    // Reading the scene loads its robot and resolves its points' links.
+    auto scene = ReadSceneFile(job.scene);
+    if (!scene.ok()) {
+      out.status = scene.status();
+      return out;
+    }
+    robot.path = scene->robot_resolved;
+    robot.limits = scene->limits_resolved;
+    robot.model = scene->model;
+    out.restored = RestoreResult(*scene, robot.model, DocumentFromScene(*scene));
+    out.scene = std::move(scene).value();
+    out.scene_path = job.scene;
+  } else {
+    RobotLoadOptions load;
+    load.limits_path = job.limits;
+    auto model = sketchmimic::LoadRobot(job.robot, load);
+    if (!model.ok()) {
+      out.status = model.status();
+      return out;
+    }
+    robot.path = job.robot;
+    robot.limits = job.limits;
+    robot.model = *model;
+  }
+  if (const auto cached = Find(robot.path, robot.limits)) {
+    robot.geometry = cached->geometry;
+    robot.collision = cached->collision;
+  } else {
+    robot.geometry = std::make_shared<const RobotGeometry>(LoadRobotGeometry(*robot.model));
+    robot.collision = LoadRobotCollision(*robot.model);
+  }
+  out.robot = robot;
+  return out;
+}
+
+}  // namespace sketchmimic::ui
