@@ -11,7 +11,7 @@
 #include <string>
 
 #include "app/app.hpp"
-#include "platform/clock.hpp"
+#include "state/clock.hpp"
 #include "core/file_util.hpp"
 #include "core/text.hpp"
 #include "platform/platform.hpp"

@@ -154,6 +154,42 @@ TEST(Architecture, TimingsConceptFoldersIncludeDownwardsOnly) {
   EXPECT_GT(files, 20);
 }
 
+TEST(Architecture, TheEditorsFoldersIncludeDownwardsOnly) {
+  // ui/'s parts, lowest first (docs/architecture.md): the GL-free state, then
+  // GL drawing and the platform (which do not include each other), the
+  // viewport, the panels, the app that ties them, the scripts that drive it,
+  // and main.cpp. The state sees no ImGui and no GL: it is built and tested
+  // without them.
+  const std::map<std::string, int> rank = {{"state", 0},  {"render", 1}, {"platform", 1}, {"viewport", 2},
+                                           {"panels", 3}, {"app", 4},    {"script", 5},   {"main.cpp", 6}};
+  const std::string root = testing::SourcePath("");
+  static const std::regex gui(R"(^(imgui|GL/|GLFW/|osmesa|GL\.h))");
+  std::vector<std::string> violations;
+  int files = 0;
+  for (const std::string& file : SourceFiles(root, "ui")) {
+    const std::string part = Folder(file.substr(3));
+    if (!rank.count(part)) {
+      violations.push_back(file + ": a part of ui/ with no rank here");
+      continue;
+    }
+    ++files;
+    const int from = rank.at(part);
+    for (const Include& inc : Includes(root, file)) {
+      if (part == "state" && std::regex_search(inc.target, gui)) {
+        violations.push_back(Where(inc) + ": ui/state/ is built without ImGui and GL");
+      }
+      if (!inc.quoted || !fs::exists(fs::path(root) / "ui" / inc.target)) continue;
+      const std::string to_part = Folder(inc.target);
+      const int to = rank.count(to_part) ? rank.at(to_part) : 99;
+      if (to > from || (to == from && to_part != part)) {
+        violations.push_back(Where(inc) + ": ui/" + part + "/ may not include ui/" + to_part + "/");
+      }
+    }
+  }
+  EXPECT_THAT(violations, ::testing::IsEmpty());
+  EXPECT_GT(files, 40);
+}
+
 TEST(Architecture, TheEditorIncludesNothingAboveTheCore) {
   // ui/ sits above solve, io and plot: it may include any core folder but the CLI's.
   const std::string root = testing::SourcePath("");

@@ -10,6 +10,7 @@
 #include "core/file_util.hpp"
 #include "core/text.hpp"
 #include "io/sketch_io.hpp"
+#include "panels/panels.hpp"
 #include "robot/kinematics.hpp"
 #include "state/scene_document.hpp"
 #include "sketch/stroke_edit.hpp"
@@ -142,7 +143,7 @@ void App::SyncRobot() {
   if (posed_model_ != state_.robot().model) {
     posed_model_ = state_.robot().model;
     q_ = posed_model_ ? posed_model_->NeutralConfiguration() : Eigen::VectorXd();
-    joint_plot_chosen_ = false;
+    view_.joint_plot_chosen = false;
     playback_.ClearRange();
     if (posed_model_) {
       // Another robot (a load, or undo across a switch): look at it afresh.
@@ -167,36 +168,13 @@ Status App::OpenScene(const std::string& path) {
 
 // [SECTION] Frame
 
-void App::SetMessage(const std::string& text, bool error, MessageTie tie) {
-  message_ = text;
-  message_is_error_ = error;
-  message_tie_ = tie;
-  message_bound_ = false;
-  message_set_at_ = std::max(0.0, last_now_);
-  if (text.empty()) return;
-  if (message_log_.size() >= 200) message_log_.erase(message_log_.begin());
-  message_log_.push_back({message_set_at_, text, error});
-}
-
 void App::ReportExport(const Status& status, const std::string& done) {
   SetMessage(status.ok() ? done : status.message(), !status.ok(), MessageTie::kResult);
 }
 
-void App::AgeMessage() {
-  constexpr double kNoteSeconds = 8.0;
-  if (message_.empty()) return;
-  const uint64_t revision = state_.revision();
-  const void* view = state_.view();
-  if (!message_bound_) {  // the edit that set it is committed by now
-    message_bound_ = true;
-    message_revision_ = revision;
-    message_view_ = view;
-    return;
-  }
-  const bool stale = (message_tie_ != MessageTie::kNone && revision != message_revision_) ||
-                     (message_tie_ == MessageTie::kResult && view != message_view_);
-  const bool faded = !message_is_error_ && last_now_ - message_set_at_ > kNoteSeconds;
-  if (stale || faded) message_.clear();
+PanelContext App::Context() {
+  return PanelContext{state_,    view_,      panel_memory_, widgets_, messages_,
+                      playback_, viewport_, state_.model() ? &ShownPose() : nullptr};
 }
 
 void App::Layout(int width, int height) {
@@ -206,7 +184,7 @@ void App::Layout(int width, int height) {
   const int viewport_x = std::min(sidebar_width_, width - 1);
   plots_height_ = std::clamp(height / 4, 150, 240);
   // The 3D view sits above the timeline and the plots (when there is a result).
-  const int plots = (show_plots_ && state_.view()) ? plots_height_ : 0;
+  const int plots = (view_.show_plots && state_.view()) ? plots_height_ : 0;
   timeline_height_ = state_.view() ? kTimelineHeight : 0;
   viewport_.SetRect(viewport_x, std::max(1, width - viewport_x), std::max(1, height - plots - timeline_height_));
   framebuffer_height_ = height;
@@ -228,18 +206,20 @@ void App::Frame(int width, int height, double now) {
   }
   TakeLoads();
   TakeResults();
-  AgeMessage();
+  messages_.SetTime(last_now_);
+  messages_.Age(state_.revision(), state_.view());
   const ResultView* view = state_.view();
   Layout(width, height);
   const double dt = last_now_ < 0 ? 0.0 : std::clamp(now - last_now_, 0.0, 0.25);
   last_now_ = now;
+  messages_.SetTime(now);
   if (view) playback_.Advance(dt, view->result.trajectory.duration());
   PanelSidebar();
   SyncRobot();  // an undo in a panel may have switched the robot
-  PanelTimeline();
+  PanelTimeline(Context(), timeline_height_);
   OverlayViewport();
-  PanelShortcuts();
-  PanelMessageLog();
+  PanelShortcuts(Context());
+  PanelMessageLog(Context());
   browser_.Draw();
   if (restore_offer_) {
     const RestoreChoice choice = DrawRestorePopup(*restore_offer_, restore_popup_);
@@ -262,7 +242,7 @@ void App::Frame(int width, int height, double now) {
       // A stroke partly beyond the point's reach: it is magenta there; say so in words.
       const Document& doc = state_.doc();
       if (note.empty() && doc.active_point >= 0) {
-        const std::string reach = ReachNote(doc.points[doc.active_point]);
+        const std::string reach = reach_.Note(state_.robot().model, doc.points[doc.active_point]);
         if (!reach.empty()) SetMessage(reach, false);
       }
     }
@@ -283,14 +263,14 @@ void App::HandleKeys() {
   if (io.KeyCtrl && pressed('Z')) io.KeyShift ? state_.Redo() : state_.Undo();
   if (io.KeyCtrl && pressed('Y')) state_.Redo();
   if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) state_.CancelSolve();
-  if (pressed(kKeyF1)) show_shortcuts_ = !show_shortcuts_;
+  if (pressed(kKeyF1)) view_.show_shortcuts = !view_.show_shortcuts;
   // View presets, numpad style (the top-row digits too): 1 front, 3 side,
   // 7 top, 9 along the drawing plane, 5 orthographic on or off.
   const auto digit = [&](int d) { return pressed('0' + d) || pressed(kKeyPad0 + d); };
-  if (digit(1)) ViewPreset(Viewport::Preset::kFront);
-  if (digit(3)) ViewPreset(Viewport::Preset::kSide);
-  if (digit(7)) ViewPreset(Viewport::Preset::kTop);
-  if (digit(9)) ViewPreset(Viewport::Preset::kPlane);
+  if (digit(1)) ViewPreset(Context(), Viewport::Preset::kFront);
+  if (digit(3)) ViewPreset(Context(), Viewport::Preset::kSide);
+  if (digit(7)) ViewPreset(Context(), Viewport::Preset::kTop);
+  if (digit(9)) ViewPreset(Context(), Viewport::Preset::kPlane);
   if (digit(5)) viewport_.camera.orthographic = !viewport_.camera.orthographic;
   if (pressed('E')) viewport_.edit_stroke = !viewport_.edit_stroke;
   // The timeline: a frame back or on (arrows), the loop range's in and out
@@ -308,8 +288,8 @@ void App::HandleKeys() {
       playback_.range_out = std::max(playback_.Shown(duration), playback_.RangeIn(duration));
     }
   }
-  if (pressed(kKeyF3)) show_timings_ = !show_timings_;
-  if (pressed(kKeyF4)) show_message_log_ = !show_message_log_;
+  if (pressed(kKeyF3)) view_.show_timings = !view_.show_timings;
+  if (pressed(kKeyF4)) view_.show_message_log = !view_.show_message_log;
   if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && state_.doc().active_point >= 0) {
     // Destructive, so it says what it did and how to take it back.
     Document& doc = state_.edit();
@@ -379,19 +359,19 @@ Status App::SetView(const std::string& what, const std::string& value) {
     flag = value == on;
     return Status::Ok();
   };
-  if (what == "color") return pick(color_by_binding_, "speed", "binding");
+  if (what == "color") return pick(view_.color_by_binding, "speed", "binding");
   if (what == "plot") {
     if (value != "speed" && value != "phase" && value != "clearance") {
       return InvalidInput("view plot takes speed, phase or clearance");
     }
-    phase_plane_ = value == "phase";
-    clearance_plot_ = value == "clearance";
+    view_.phase_plane = value == "phase";
+    view_.clearance_plot = value == "clearance";
     return Status::Ok();
   }
-  if (what == "joints") return pick(joint_derivatives_, "position", "acceleration");
+  if (what == "joints") return pick(view_.joint_derivatives, "position", "acceleration");
   if (what == "panels") {
     if (value != "open") return InvalidInput("view panels takes open");
-    open_all_panels_ = true;
+    widgets_.OpenAllPanels();
     return Status::Ok();
   }
   return InvalidInput("unknown view '" + what + "' (color, plot, joints or panels)");

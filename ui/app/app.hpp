@@ -18,6 +18,9 @@
 #include "panels/dialogs.hpp"
 #include "state/display_pose.hpp"
 #include "state/document.hpp"
+#include "state/messages.hpp"
+#include "state/reach_shells.hpp"
+#include "panels/panel_context.hpp"
 #include "robot/reach_shell.hpp"
 #include "state/editor_state.hpp"
 #include "panels/file_browser.hpp"
@@ -90,8 +93,8 @@ class App {
   const ResultView* result() const { return state_.view(); }
   void SetPlayback(double time, bool playing);
   bool playing() const { return playback_.playing; }
-  bool shortcuts_shown() const { return show_shortcuts_; }
-  bool timings_shown() const { return show_timings_; }
+  bool shortcuts_shown() const { return view_.show_shortcuts; }
+  bool timings_shown() const { return view_.show_timings; }
   void FitView();
   void SetWeights(double alpha, double beta, double gamma, int control_points);
   /// The limit settings of the document (an undoable edit; re-solves).
@@ -110,7 +113,7 @@ class App {
   std::optional<Eigen::Vector2d> ScreenPosition(const Eigen::Vector3d& world) const { return viewport_.Project(world); }
   void set_edit_stroke(bool on) { viewport_.edit_stroke = on; }
   void set_playback_speed(float speed) { playback_.speed = speed; }
-  const std::string& message() const { return message_; }
+  const std::string& message() const { return messages_.text(); }
   /// The speed legend's maximum (m/s): the plots' when there is a result.
   double LegendSpeed() const { return MaxDisplayedSpeed(); }
   /// Shows how an export from the Files panel ended: `done` (e.g. "wrote
@@ -126,71 +129,31 @@ class App {
   std::string autosave_path() const;
   const Document& document() const { return state_.doc(); }
   /// What the last frame cut off (panels past the sidebar's edge, combos too narrow for their choice).
-  const std::vector<std::string>& clipped() const { return clipped_; }
+  const std::vector<std::string>& clipped() const { return widgets_.clipped(); }
   EditorState& state() { return state_; }
   const OrbitCamera& camera() const { return viewport_.camera; }
   const Playback& playback() const { return playback_; }
   /// The joint the plots show.
-  int plotted_joint() const { return joint_plot_; }
+  int plotted_joint() const { return view_.joint_plot; }
   /// Onion skin on and its number of poses (0 when off).
-  int onion_poses() const { return onion_skin_ ? onion_poses_ : 0; }
+  int onion_poses() const { return view_.onion_skin ? view_.onion_poses : 0; }
   void set_onion_poses(int n) {
-    onion_skin_ = n >= 2;
-    if (onion_skin_) onion_poses_ = std::min(n, 24);
+    view_.onion_skin = n >= 2;
+    if (view_.onion_skin) view_.onion_poses = std::min(n, 24);
   }
   /// The pointer's moves since the last frame (a stroke records every one).
   void set_pointer_samples(std::vector<InputQueue::PointerSample> samples) { pointer_samples_ = std::move(samples); }
   /// Screen rectangle (pixels) of the widget drawn last frame whose label
   /// starts with `prefix` ("beta" for "beta (timing)"; scripts drag sliders by
   /// it); false if none was drawn.
-  bool WidgetRect(const std::string& prefix, Eigen::Vector4d* rect) const;
+  bool WidgetRect(const std::string& prefix, Eigen::Vector4d* rect) const { return widgets_.Rect(prefix, rect); }
   void Undo() { state_.Undo(); }
   void Redo() { state_.Redo(); }
 
  private:
-  /// Records the last ImGui item's rectangle under its label (WidgetRect).
-  void RememberWidget(const char* label);
-  /// Layout (issue 27, item 6): a panel's header, opened by `view panels
-  /// open`; a button that goes on the line of the one before when it fits
-  /// there (else on the next). clipped_ holds what this frame cut off: a
-  /// panel whose widgets run past the sidebar's edge (PanelSidebar), a combo
-  /// whose choice does not fit even as wide as the panel (FitCombo).
-  bool PanelHeader(const char* label, bool default_open);
-  bool FlowButton(const char* label, bool first, bool small = false);
-  /// The label to give a combo showing `preview`: its own where the choice
-  /// fits beside it; else the label goes on a line of its own above a combo
-  /// as wide as the panel (`storage` holds the hidden label).
-  const char* FitCombo(const char* label, const char* preview, std::string& storage);
-  bool open_all_panels_ = false;
-  std::vector<std::string> clipped_;
-  std::map<std::string, Eigen::Vector4d> widget_rects_;
   std::vector<InputQueue::PointerSample> pointer_samples_;
-  // The document's sliders' clicks (panels.cpp, issue 14 defect 10, issue
-  // 27 item 3): a click's value is committed once the double-click time has
-  // passed, unless a second click makes the slider a text field (the clicks'
-  // jump undone). Sliders are told apart by their ImGui ids (0: none).
-  struct SliderClicks {
-    unsigned pressed = 0;        ///< The slider pressed last,
-    double pressed_time = -1e9;  ///< when (ImGui time),
-    double pressed_value = 0.0;  ///< and its value before that press.
-    unsigned pending = 0;        ///< A click's edit waiting for the double-click time,
-    double pending_until = 0.0;  ///< until then.
-    unsigned typing = 0;         ///< The slider being typed into (Ctrl+click or double-click).
-    unsigned type_into = 0;      ///< The slider to open as a text field next frame.
-  } clicks_;
-  /// What a document slider did this frame: moved by a drag (a live
-  /// preview), or an edit to commit (released after a drag, or typed).
-  struct SliderEdit {
-    bool moved = false, committed = false;
-  };
-  /// A slider over a document value with the clicks' rules above; a click
-  /// alone commits later by itself (CommitPendingClick). The slider shows
-  /// value * scale (lo, hi and format in those units: mm for m, say); the
-  /// value taken back by a double-click is the document's own, exactly.
-  SliderEdit EditSlider(const char* label, double& value, float lo, float hi, const char* format, int flags = 0,
-                        double scale = 1.0);
-  /// Commits a click's value once no second click came.
-  void CommitPendingClick();
+  /// The panels' view of the editor this frame (panels/panels.hpp).
+  PanelContext Context();
   // [SECTION] Frame parts (app.cpp)
   void Layout(int width, int height);
   void StartLoad(uint64_t id, bool attach_default_sketch = false);
@@ -205,58 +168,21 @@ class App {
   void SyncRobot();
   void HandleKeys();
   void MaybeAutosave(double now);
-  /// What a message is about: it leaves the screen when that changes (it
-  /// stays in the message log, F4). Notes fade after kNoteSeconds; errors
-  /// stay until dismissed or their state changes.
-  enum class MessageTie {
-    kDocument,  ///< The document as it is now (an edit, undo or robot switch ends it).
-    kResult,    ///< The document and the result shown now (a new result ends it too).
-    kNone,      ///< Nothing: only dismissing or fading ends it.
-  };
-  void SetMessage(const std::string& text, bool error, MessageTie tie = MessageTie::kDocument);
-  /// Ties a new message to the state it was set in, and ends it when that changes.
-  void AgeMessage();
-  void PanelMessageLog();
+  void SetMessage(const std::string& text, bool error, MessageTie tie = MessageTie::kDocument) {
+    messages_.Set(text, error, tie);
+  }
   /// The pose on screen now (display_pose_: no forward kinematics while a result plays).
   const RobotData& ShownPose() const;
   std::optional<Eigen::Vector3d> PointWorld(int point) const;
   double MaxDisplayedSpeed() const;
-  // [SECTION] Panels (panels.cpp, plots_panel.cpp)
+  // [SECTION] The panels that open files and load robots (app_sidebar.cpp; the others are free functions, panels/panels.hpp)
   void PanelSidebar();
   void PanelRobot();
   void PanelPoints();
-  void PanelSolver();
-  bool SolverModeControls(Document& doc);
-  void SolverProgress();
-  void PanelPlayback();
-  void PanelMetrics();
-  void PanelPlots();
-  void PlotJoint(const ResultView& view, const RobotModel& model, float width, float height);
-  void JointCombo(const RobotModel& model, float width);
-  std::string SpeedPointName() const;
-  bool EditAllowedContacts(CollisionSettings& c);
-  void PlotClearance(const ResultView& view, float width, float height);
-  void PlotPhasePlane(const ResultView& view, const RobotModel& model, float width, float height);
   void PanelExport();
-  void PanelCollision();                      // panels_collision.cpp
-  bool EditObstacle(Obstacle& obstacle, int index);
-  void DrawObstacles();
-  void OverlayViewport();
-  void PanelShortcuts();
-  void PanelView();                           // panels_view.cpp
-  void PanelTimeline();                       // timeline.cpp
-  void PanelStrokeEditing();                  // stroke_timing.cpp
-  void StrokeTimingEditor(Document& doc);
-  void ViewPreset(Viewport::Preset preset);
-  void DrawOnionSkin(const RobotModel& model);  // app_render.cpp
-  /// The reach shell of a point on the current robot: sampled once on a
-  /// thread of its own, then cached; null until it is ready.
-  const ReachShell* ReachOf(const RobotPoint& point);
-  /// "tip's stroke leaves its reach on 23 % of its length (magenta, 0.21-0.48 s): ..."
-  /// for a drawn point whose stroke goes where the point cannot ("" when it
-  /// does not, or the point's reach is not sampled yet).
-  /// `brief`: "94 % beyond reach (magenta, 0.08-1.02 s)" for the point's line.
-  std::string ReachNote(const MimicTarget& point, bool brief = false);
+  void DrawObstacles();    // app_render.cpp
+  void OverlayViewport();  // app_overlay.cpp
+  void DrawOnionSkin(const RobotModel& model);
   void DrawReachShell(const RobotModel& model);
 
   AppOptions options_;
@@ -296,27 +222,11 @@ class App {
   void SetSceneFile(const std::string& path);
   uint64_t clean_revision_ = 0;    ///< state_.revision() when last opened or saved to a scene (0: never).
   // Messages, screenshot and layout.
-  std::string message_;
-  bool message_is_error_ = false;
-  MessageTie message_tie_ = MessageTie::kDocument;
-  bool message_bound_ = false;          ///< Tied to the state below (the frame after it was set).
-  uint64_t message_revision_ = 0;
-  const void* message_view_ = nullptr;
-  double message_set_at_ = 0.0;         ///< `now` of the frame that set it.
-  struct LoggedMessage {
-    double time;
-    std::string text;
-    bool error;
-  };
-  std::vector<LoggedMessage> message_log_;  ///< The last 200, oldest first.
-  bool show_message_log_ = false;           ///< The message log window (F4).
+  MessageBoard messages_;
   std::string screenshot_path_, screenshot_error_;
   double last_now_ = -1.0;
   int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;
-  bool show_plots_ = true;
   bool sidebar_chosen_ = false;  ///< The user dragged the sidebar's edge.
-  bool show_shortcuts_ = false;  ///< The shortcut list (F1).
-  bool show_timings_ = false;    ///< Frame time and solve latency (F3).
   double last_frame_real_ = -1.0, frame_ms_ = 0.0;
   static constexpr int kKeyF1 = 290;  ///< GLFW_KEY_F1: the backend's key codes index ImGui's keys.
   static constexpr int kKeyF3 = 292;
@@ -324,37 +234,15 @@ class App {
   static constexpr int kKeyPad0 = 320;  ///< GLFW_KEY_KP_0 (KP_1 .. KP_9 follow).
   static constexpr int kTimelineHeight = 58;
   int timeline_height_ = 0;  ///< The timeline's strip under the viewport (0 without a result).
-  struct CachedShell {
-    const RobotModel* model;
-    RobotPoint point;
-    std::shared_future<std::shared_ptr<const ReachShell>> shell;
-  };
-  std::vector<CachedShell> reach_cache_;
+  ReachShells reach_;  ///< The reach shells of the points picked.
   struct ReachCut {  ///< The drawn outline of the last shell cut (DrawReachShell).
     const ReachShell* shell = nullptr;
     Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
     std::vector<LinePoint> line;
   } reach_cut_;
-  // The stroke timing editor's drag: the stroke and its handles when it began.
-  struct Retime {
-    int handle = 0;  ///< The handle dragged (1..8), 0: none.
-    Sketch original;
-    std::vector<double> from, to;
-  } retime_;
-  bool onion_skin_ = false;  ///< Ghosted poses at regular times along the motion.
-  int onion_poses_ = 6;
-  int joint_plot_ = 0;
-  bool joint_plot_chosen_ = false;  ///< The user picked the plotted joint (else: the one that moves most).
-  const ResultView* auto_joint_view_ = nullptr;  ///< The result the joint was last chosen for (and its revision).
-  uint64_t auto_joint_revision_ = 0;
-  char joint_filter_[64] = "";
-  int allow_a_ = 0, allow_b_ = 0;  ///< The Collisions panel's new allowed contact (indices into its name list).
-  bool speed_at_sketch_tempo_ = true;
-  bool color_by_binding_ = false;  ///< Executed paths coloured by the binding limit instead of speed.
-  bool phase_plane_ = false;       ///< First plot: the phase plane instead of the tip speed.
-  bool clearance_plot_ = false;    ///< First plot: the closest pair's distance against time.
-  bool joint_derivatives_ = false; ///< Joint plots: acceleration and jerk instead of position and velocity.
-  float export_rate_hz_ = 250.0f;
+  ViewSettings view_;
+  PanelMemory panel_memory_;
+  Widgets widgets_;
 };
 
 }  // namespace sketchmimic::ui

@@ -45,7 +45,7 @@ std::vector<LinePoint> SpeedLine(const Sketch& s, double vmax, float alpha = 1.0
 void App::RenderScene(int width, int height) {
   SyncRobot();  // the GPU meshes always belong to the robot drawn
   Layout(width, height);
-  const int below = ((show_plots_ && state_.view()) ? plots_height_ : 0) + timeline_height_;  // GL's y is from the bottom
+  const int below = ((view_.show_plots && state_.view()) ? plots_height_ : 0) + timeline_height_;  // GL's y is from the bottom
   renderer_.BeginFrame(viewport_.x(), below, viewport_.width(), viewport_.height(), viewport_.camera);
   const double extent = std::max(2.0, viewport_.camera.distance);
   renderer_.DrawGrid(std::ceil(extent), extent > 8 ? 1.0 : 0.25, viewport_.grid_z());
@@ -63,18 +63,18 @@ void App::RenderScene(int width, int height) {
   const ResultView* view = state_.view();
   glDisable(GL_DEPTH_TEST);  // strokes and markers stay visible through the robot
   // Coloured by binding limit, the executed path is what matters: the strokes recede.
-  const bool by_binding_shown = view && color_by_binding_ && !view->tip_binding.empty();
+  const bool by_binding_shown = view && view_.color_by_binding && !view->tip_binding.empty();
   // Strokes (tinted where they leave the point's reach), and the reach shell's
   // cut by the drawing plane while one is drawn.
   for (size_t i = 0; i < doc.points.size(); ++i) {
     if (!doc.points[i].drawn()) continue;
     renderer_.DrawPolyline(SpeedLine(doc.points[i].stroke, vmax, by_binding_shown ? 0.25f : 1.0f,
-                                     ReachOf(doc.points[i].point)),
+                                     reach_.Of(state_.robot().model, doc.points[i].point)),
                            static_cast<int>(i) == doc.active_point ? 4.0f : 3.0f);
   }
   if (viewport_.drawing() && doc.active_point >= 0) DrawReachShell(*model);
   if (viewport_.live_stroke().size() >= 2 && doc.active_point >= 0) {
-    renderer_.DrawPolyline(SpeedLine(viewport_.live_stroke(), vmax, 1.0f, ReachOf(doc.points[doc.active_point].point)),
+    renderer_.DrawPolyline(SpeedLine(viewport_.live_stroke(), vmax, 1.0f, reach_.Of(state_.robot().model, doc.points[doc.active_point].point)),
                            4.0f);
   }
   // Executed paths (thinner, translucent; dimmer while out of date).
@@ -82,7 +82,7 @@ void App::RenderScene(int width, int height) {
     const float alpha = has_current_result() ? 0.85f : 0.35f;
     for (size_t i = 0; i < view->tip_paths.size(); ++i) {
       std::vector<LinePoint> line;
-      const bool by_binding = color_by_binding_ && i < view->tip_binding.size();
+      const bool by_binding = view_.color_by_binding && i < view->tip_binding.size();
       for (size_t k = 0; k < view->tip_paths[i].size(); ++k) {
         line.push_back({view->tip_paths[i][k], by_binding ? BindingColor(view->tip_binding[i][k], alpha)
                                                           : SpeedColor(view->tip_speeds[i][k] / vmax, alpha)});
@@ -117,59 +117,9 @@ void App::RenderScene(int width, int height) {
   glEnable(GL_DEPTH_TEST);
 }
 
-const ReachShell* App::ReachOf(const RobotPoint& point) {
-  const RobotModel* model = state_.model();
-  for (const CachedShell& c : reach_cache_) {
-    if (c.model != model || !(c.point == point)) continue;
-    if (c.shell.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return nullptr;
-    return c.shell.get().get();
-  }
-  if (reach_cache_.size() >= 32) reach_cache_.erase(reach_cache_.begin());  // a long session's picks
-  // Sampled beside the UI (tens of milliseconds for the G1): the model is
-  // kept alive by the library for the session, a copy of the pointer here.
-  std::shared_ptr<const RobotModel> keep = state_.robot().model;
-  reach_cache_.push_back({model, point, std::async(std::launch::async, [keep, point] {
-                                          return std::make_shared<const ReachShell>(ReachShell::Sample(*keep, point));
-                                        }).share()});
-  return nullptr;
-}
-
-std::string App::ReachNote(const MimicTarget& p, bool brief) {
-  const RobotModel* model = state_.model();
-  if (!model || !p.drawn()) return {};
-  const ReachShell* shell = ReachOf(p.point);
-  if (!shell) return {};
-  const Sketch& s = p.stroke;
-  // Out of reach as the colouring says it (SpeedLine), by arc length: a
-  // segment with either end outside counts.
-  double out = 0.0, total = 0.0, first = -1.0, last = -1.0;
-  bool previous_inside = true;
-  for (size_t k = 0; k < s.size(); ++k) {
-    const bool inside = shell->Contains(s.x[k]);
-    if (!inside) {
-      if (first < 0.0) first = s.t[k];
-      last = s.t[k];
-    }
-    if (k > 0) {
-      const double len = (s.x[k] - s.x[k - 1]).norm();
-      total += len;
-      if (!inside || !previous_inside) out += len;
-    }
-    previous_inside = inside;
-  }
-  if (first < 0.0 || !(total > 0.0)) return {};
-  const double percent = std::max(1.0, 100.0 * out / total);
-  if (brief) return StrFormat("%.0f %% beyond reach (magenta, %.2f-%.2f s)", percent, first, last);
-  const int link = p.point.link;
-  const std::string name = link >= 0 && link < static_cast<int>(model->links().size()) ? model->links()[link].name : "the point";
-  return StrFormat("%s's stroke leaves its reach on %.0f %% of its length (magenta, %.2f-%.2f s): the robot cannot "
-                   "follow it there and cuts inside; draw it nearer or pick a point that reaches",
-                   name.c_str(), percent, first, last);
-}
-
 // The workspace envelope in the drawing plane: where the point can go at all.
 void App::DrawReachShell(const RobotModel& model) {
-  const ReachShell* shell = ReachOf(state_.doc().points[state_.doc().active_point].point);
+  const ReachShell* shell = reach_.Of(state_.robot().model, state_.doc().points[state_.doc().active_point].point);
   if (!shell) return;
   // The plane stays put while a stroke is drawn: cut once per stroke, not per frame.
   ReachCut& cut = reach_cut_;
@@ -187,15 +137,70 @@ void App::DrawReachShell(const RobotModel& model) {
 // and end included, drawn after the solid robot without writing depth.
 void App::DrawOnionSkin(const RobotModel& model) {
   const ResultView* view = state_.view();
-  if (!onion_skin_ || !view || onion_poses_ < 2 || view->poses.empty()) return;
+  if (!view_.onion_skin || !view || view_.onion_poses < 2 || view->poses.empty()) return;
   const double duration = view->result.trajectory.duration();
   RobotData ghost(model);
   glDepthMask(GL_FALSE);
-  for (int k = 0; k < onion_poses_; ++k) {
-    view->poses.At(duration * k / (onion_poses_ - 1), ghost);  // the worker's poses
+  for (int k = 0; k < view_.onion_poses; ++k) {
+    view->poses.At(duration * k / (view_.onion_poses - 1), ghost);  // the worker's poses
     robot_view_.Draw(renderer_, model, ghost, 0.18f, -1);
   }
   glDepthMask(GL_TRUE);
+}
+
+void App::DrawObstacles() {
+  using Kind = CollisionShape::Kind;
+  const Eigen::Vector4f color(0.55f, 0.6f, 0.7f, 0.55f);
+  std::vector<Obstacle> shown = state_.doc().collision.obstacles;
+  if (state_.doc().collision.floor) {  // the floor as the solve sees it (under the robot)
+    if (auto world = state_.collision_world()) {
+      for (const CollisionWorld::Object& object : world->objects()) {
+        if (object.link < 0 && object.name == "floor" && !object.shapes.empty()) {
+          shown.push_back(Obstacle{"floor", object.shapes.front(), "", Eigen::Vector3d::Ones()});
+          break;
+        }
+      }
+    }
+  }
+  for (const Obstacle& o : shown) {
+    const CollisionShape& s = o.shape;
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.topLeftCorner<3, 3>() = s.frame_from_shape.rotation.cast<float>();
+    m.topRightCorner<3, 1>() = s.frame_from_shape.translation.cast<float>();
+    Eigen::Vector3f scale = Eigen::Vector3f::Ones();
+    const GpuMesh* mesh = &box_mesh_;
+    switch (s.kind) {
+      case Kind::kBox: scale = s.box_size.cast<float>(); break;
+      case Kind::kSphere: mesh = &marker_mesh_; scale.setConstant(static_cast<float>(s.radius)); break;
+      case Kind::kCylinder:
+      case Kind::kCapsule:
+        mesh = &cylinder_mesh_;
+        scale = Eigen::Vector3f(static_cast<float>(s.radius), static_cast<float>(s.radius),
+                                static_cast<float>(s.length + (s.kind == Kind::kCapsule ? 2 * s.radius : 0.0)));
+        break;
+      case Kind::kPlane: {
+        // A thin square 4 m across (the floor: 8 m), centred on the point of the plane nearest the origin.
+        const Eigen::Vector3d n = s.normal;
+        const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+        m.topLeftCorner<3, 3>() << u.cast<float>(), v.cast<float>(), n.cast<float>();
+        m.topRightCorner<3, 1>() = (s.offset * n).cast<float>();
+        const float side = &o == &shown.back() && state_.doc().collision.floor && o.name == "floor" ? 8.0f : 4.0f;  
+        scale = Eigen::Vector3f(side, side, 0.002f);
+        break;
+      }
+      case Kind::kConvex: {
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;  // its bounding box
+        for (const Eigen::Vector3d& p : s.vertices) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+        if (s.vertices.empty()) continue;
+        m.topRightCorner<3, 1>() += (s.frame_from_shape.rotation * (0.5 * (lo + hi))).cast<float>();
+        scale = (hi - lo).cast<float>();
+        break;
+      }
+    }
+    m.topLeftCorner<3, 3>() = m.topLeftCorner<3, 3>() * scale.asDiagonal();
+    const bool floor = &o == &shown.back() && state_.doc().collision.floor && o.name == "floor";
+    renderer_.DrawMesh(*mesh, m, floor ? Eigen::Vector4f(0.45f, 0.5f, 0.6f, 0.22f) : color);
+  }
 }
 
 void App::AfterRender(int width, int height) {

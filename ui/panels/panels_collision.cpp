@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/app.hpp"
+#include "panels/panels.hpp"
 #include "collision/collision_world.hpp"
 #include "solve/collision_check.hpp"
 #include "robot/kinematics.hpp"
@@ -48,9 +48,7 @@ bool ScalarField(const char* label, double& v, double min_value) {
   return ImGui::IsItemDeactivatedAfterEdit();
 }
 
-}  // namespace
-
-bool App::EditObstacle(Obstacle& o, int index) {
+bool EditObstacle(Obstacle& o, int index) {
   using Kind = CollisionShape::Kind;
   bool changed = false;
   ImGui::PushID(index);
@@ -83,9 +81,9 @@ bool App::EditObstacle(Obstacle& o, int index) {
 // Contacts the scene allows (a pen on its board, two hands on one club):
 // listed with remove, and a new one from two names (links with collision
 // geometry, the floor, the obstacles).
-bool App::EditAllowedContacts(CollisionSettings& c) {
-  const RobotCollision* robot = state_.robot_collision();
-  const RobotModel* model = state_.model();
+bool EditAllowedContacts(const PanelContext& ctx, CollisionSettings& c) {
+  const RobotCollision* robot = ctx.state.robot_collision();
+  const RobotModel* model = ctx.state.model();
   char header[64];
   std::snprintf(header, sizeof(header), "allowed contacts (%zu)###allowed", c.allowed.size());
   if (!robot || !model || !ImGui::TreeNode(header)) return false;
@@ -99,7 +97,7 @@ bool App::EditAllowedContacts(CollisionSettings& c) {
     ImGui::PopID();
   }
   if (remove >= 0) {
-    SetMessage("checking " + c.allowed[remove].link_a + " / " + c.allowed[remove].link_b + " again (Ctrl+Z undoes)", false);
+    ctx.messages.Set("checking " + c.allowed[remove].link_a + " / " + c.allowed[remove].link_b + " again (Ctrl+Z undoes)", false);
     c.allowed.erase(c.allowed.begin() + remove);
     changed = true;
   }
@@ -107,8 +105,8 @@ bool App::EditAllowedContacts(CollisionSettings& c) {
   for (const LinkShapes& l : robot->shapes) names.push_back(model->links()[l.link].name);
   if (c.floor) names.push_back("floor");
   for (const Obstacle& o : c.obstacles) names.push_back(o.name);
-  allow_a_ = std::clamp(allow_a_, 0, std::max(0, static_cast<int>(names.size()) - 1));
-  allow_b_ = std::clamp(allow_b_, 0, std::max(0, static_cast<int>(names.size()) - 1));
+  ctx.memory.allow_a = std::clamp(ctx.memory.allow_a, 0, std::max(0, static_cast<int>(names.size()) - 1));
+  ctx.memory.allow_b = std::clamp(ctx.memory.allow_b, 0, std::max(0, static_cast<int>(names.size()) - 1));
   const auto combo = [&](const char* id, int& index) {
     ImGui::SetNextItemWidth(110);
     if (ImGui::BeginCombo(id, names.empty() ? "" : names[index].c_str())) {
@@ -118,28 +116,30 @@ bool App::EditAllowedContacts(CollisionSettings& c) {
       ImGui::EndCombo();
     }
   };
-  combo("##allow_a", allow_a_);
+  combo("##allow_a", ctx.memory.allow_a);
   ImGui::SameLine();
-  combo("##allow_b", allow_b_);
+  combo("##allow_b", ctx.memory.allow_b);
   ImGui::SameLine();
-  if (ImGui::SmallButton("allow") && !names.empty() && allow_a_ != allow_b_) {
-    c.allowed.push_back({names[allow_a_], names[allow_b_], "scene"});
-    SetMessage(names[allow_a_] + " / " + names[allow_b_] + " may touch (not checked)", false);
+  if (ImGui::SmallButton("allow") && !names.empty() && ctx.memory.allow_a != ctx.memory.allow_b) {
+    c.allowed.push_back({names[ctx.memory.allow_a], names[ctx.memory.allow_b], "scene"});
+    ctx.messages.Set(names[ctx.memory.allow_a] + " / " + names[ctx.memory.allow_b] + " may touch (not checked)", false);
     changed = true;
   }
   ImGui::TreePop();
   return changed;
 }
 
-void App::PanelCollision() {
-  if (!PanelHeader("Collisions", true)) return;
-  Document& doc = state_.edit();
+}  // namespace
+
+void PanelCollision(const PanelContext& ctx) {
+  if (!ctx.widgets.PanelHeader("Collisions", true)) return;
+  Document& doc = ctx.state.edit();
   CollisionSettings& c = doc.collision;
   bool changed = ImGui::Checkbox("self-collision", &c.self);
   ImGui::SameLine();
   changed |= ImGui::Checkbox("floor", &c.floor);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the plane through the robot's base, perpendicular to gravity");
-  changed |= EditSlider("margin (mm)", c.margin, 0.0f, 100.0f, "%.0f", 0, 1e3).committed;
+  changed |= ctx.widgets.EditSlider("margin (mm)", c.margin, 0.0f, 100.0f, "%.0f", 0, 1e3).committed;
   c.margin = std::clamp(c.margin, 0.0, 0.1);
   int remove = -1;
   for (size_t i = 0; i < c.obstacles.size(); ++i) {
@@ -151,89 +151,36 @@ void App::PanelCollision() {
   }
   if (remove >= 0) {
     const std::string name = c.obstacles[remove].name;
-    SetMessage("removed " + name + " (Ctrl+Z brings it back)", false);
+    ctx.messages.Set("removed " + name + " (Ctrl+Z brings it back)", false);
     c.obstacles.erase(c.obstacles.begin() + remove);
     std::erase_if(c.allowed, [&](const DisabledPair& p) { return p.link_a == name || p.link_b == name; });
     changed = true;
   }
   // New obstacles appear in front of the robot, at the active point when there is one.
   Eigen::Vector3d at(1.0, 0.0, 0.5);
-  if (auto p = PointWorld(doc.active_point)) at = *p;
+  if (ctx.pose && doc.active_point >= 0 && doc.active_point < static_cast<int>(doc.points.size())) {
+    at = PointPosition(*ctx.state.model(), *ctx.pose, doc.points[doc.active_point].point);
+  }
   using Kind = CollisionShape::Kind;
   bool first = true;
   for (auto [label, kind] : {std::pair<const char*, Kind>{"+ box", Kind::kBox}, {"+ sphere", Kind::kSphere},
                              {"+ cylinder", Kind::kCylinder}, {"+ plane", Kind::kPlane}}) {
-    if (FlowButton(label, first, /*small=*/true)) {
+    if (ctx.widgets.FlowButton(label, first, /*small=*/true)) {
       c.obstacles.push_back(NewObstacle(kind, c.obstacles, at));
       changed = true;
     }
     first = false;
   }
-  changed |= EditAllowedContacts(c);
-  const std::string error = state_.collision_error();
+  changed |= EditAllowedContacts(ctx, c);
+  const std::string error = ctx.state.collision_error();
   if (!error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "collisions unavailable: %s", error.c_str());
-  if (changed) state_.CommitEdit();
-  const ResultView* view = state_.view();
+  if (changed) ctx.state.CommitEdit();
+  const ResultView* view = ctx.state.view();
   if (view && view->result.metrics.clearance.checked) {
     const ClearanceReport& r = view->result.metrics.clearance;
     ImGui::PushStyleColor(ImGuiCol_Text, r.clear() ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.4f, 0.4f, 1));
     ImGui::TextWrapped("%s", DescribeClearance(r).c_str());
     ImGui::PopStyleColor();
-  }
-}
-
-void App::DrawObstacles() {
-  using Kind = CollisionShape::Kind;
-  const Eigen::Vector4f color(0.55f, 0.6f, 0.7f, 0.55f);
-  std::vector<Obstacle> shown = state_.doc().collision.obstacles;
-  if (state_.doc().collision.floor) {  // the floor as the solve sees it (under the robot)
-    if (auto world = state_.collision_world()) {
-      for (const CollisionWorld::Object& object : world->objects()) {
-        if (object.link < 0 && object.name == "floor" && !object.shapes.empty()) {
-          shown.push_back(Obstacle{"floor", object.shapes.front(), "", Eigen::Vector3d::Ones()});
-          break;
-        }
-      }
-    }
-  }
-  for (const Obstacle& o : shown) {
-    const CollisionShape& s = o.shape;
-    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
-    m.topLeftCorner<3, 3>() = s.frame_from_shape.rotation.cast<float>();
-    m.topRightCorner<3, 1>() = s.frame_from_shape.translation.cast<float>();
-    Eigen::Vector3f scale = Eigen::Vector3f::Ones();
-    const GpuMesh* mesh = &box_mesh_;
-    switch (s.kind) {
-      case Kind::kBox: scale = s.box_size.cast<float>(); break;
-      case Kind::kSphere: mesh = &marker_mesh_; scale.setConstant(static_cast<float>(s.radius)); break;
-      case Kind::kCylinder:
-      case Kind::kCapsule:
-        mesh = &cylinder_mesh_;
-        scale = Eigen::Vector3f(static_cast<float>(s.radius), static_cast<float>(s.radius),
-                                static_cast<float>(s.length + (s.kind == Kind::kCapsule ? 2 * s.radius : 0.0)));
-        break;
-      case Kind::kPlane: {
-        // A thin square 4 m across (the floor: 8 m), centred on the point of the plane nearest the origin.
-        const Eigen::Vector3d n = s.normal;
-        const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
-        m.topLeftCorner<3, 3>() << u.cast<float>(), v.cast<float>(), n.cast<float>();
-        m.topRightCorner<3, 1>() = (s.offset * n).cast<float>();
-        const float side = &o == &shown.back() && state_.doc().collision.floor && o.name == "floor" ? 8.0f : 4.0f;  // see below
-        scale = Eigen::Vector3f(side, side, 0.002f);
-        break;
-      }
-      case Kind::kConvex: {
-        Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;  // its bounding box
-        for (const Eigen::Vector3d& p : s.vertices) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-        if (s.vertices.empty()) continue;
-        m.topRightCorner<3, 1>() += (s.frame_from_shape.rotation * (0.5 * (lo + hi))).cast<float>();
-        scale = (hi - lo).cast<float>();
-        break;
-      }
-    }
-    m.topLeftCorner<3, 3>() = m.topLeftCorner<3, 3>() * scale.asDiagonal();
-    const bool floor = &o == &shown.back() && state_.doc().collision.floor && o.name == "floor";
-    renderer_.DrawMesh(*mesh, m, floor ? Eigen::Vector4f(0.45f, 0.5f, 0.6f, 0.22f) : color);
   }
 }
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/app.hpp"
+#include "panels/panels.hpp"
 #include "panels/colors.hpp"
 
 namespace sketchmimic::ui {
@@ -43,33 +43,33 @@ double SketchTimeAt(const ResultView& view, double t) {
 
 }  // namespace
 
-void App::PanelTimeline() {
-  const ResultView* view = state_.view();
-  if (!view || timeline_height_ <= 0) return;
+void PanelTimeline(const PanelContext& ctx, int height) {
+  const ResultView* view = ctx.state.view();
+  if (!view || height <= 0) return;
   const double duration = view->result.trajectory.duration();
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + viewport_.x(), vp->Pos.y + viewport_.height()));
-  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(viewport_.width()), static_cast<float>(timeline_height_)));
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + ctx.viewport.x(), vp->Pos.y + ctx.viewport.height()));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(ctx.viewport.width()), static_cast<float>(height)));
   ImGui::Begin("##timeline", nullptr,
                ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
   // Transport: start of the range, a frame back, play, a frame on, end.
-  const double in = playback_.RangeIn(duration), out = playback_.RangeOut(duration);
-  if (ImGui::SmallButton("|<")) playback_.Seek(in, duration, false);
+  const double in = ctx.playback.RangeIn(duration), out = ctx.playback.RangeOut(duration);
+  if (ImGui::SmallButton("|<")) ctx.playback.Seek(in, duration, false);
   ImGui::SameLine();
-  if (ImGui::SmallButton("<")) playback_.Step(-1, duration);
+  if (ImGui::SmallButton("<")) ctx.playback.Step(-1, duration);
   ImGui::SameLine();
-  if (ImGui::SmallButton(playback_.playing ? "||" : ">")) playback_.playing = !playback_.playing;
+  if (ImGui::SmallButton(ctx.playback.playing ? "||" : ">")) ctx.playback.playing = !ctx.playback.playing;
   ImGui::SameLine();
-  if (ImGui::SmallButton(">##step")) playback_.Step(1, duration);
+  if (ImGui::SmallButton(">##step")) ctx.playback.Step(1, duration);
   ImGui::SameLine();
-  if (ImGui::SmallButton(">|")) playback_.Seek(out, duration, false);
-  if (playback_.HasRange(duration)) {
+  if (ImGui::SmallButton(">|")) ctx.playback.Seek(out, duration, false);
+  if (ctx.playback.HasRange(duration)) {
     ImGui::SameLine();
-    if (ImGui::SmallButton("clear range")) playback_.ClearRange();
+    if (ImGui::SmallButton("clear range")) ctx.playback.ClearRange();
   }
   ImGui::SameLine();
-  const double shown = playback_.Shown(duration), sketch_shown = SketchTimeAt(*view, shown);
+  const double shown = ctx.playback.Shown(duration), sketch_shown = SketchTimeAt(*view, shown);
   ImGui::TextDisabled("robot %.2f / %.2f s   sketch %.2f / %.2f s", shown, duration, sketch_shown,
                       view->sketch_duration);
   // Two bars: the robot's clock (binding ticks, loop range) and the sketch's.
@@ -86,7 +86,7 @@ void App::PanelTimeline() {
     const auto x_of = [&](double t) { return x0 + static_cast<float>(length > 0 ? t / length : 0.0) * width; };
     dl->AddRectFilled(lo, hi, IM_COL32(60, 60, 66, 255));
     if (robot) {
-      if (playback_.HasRange(duration)) {
+      if (ctx.playback.HasRange(duration)) {
         dl->AddRectFilled(ImVec2(x_of(in), lo.y), ImVec2(x_of(out), hi.y), IM_COL32(70, 110, 160, 255));
       }
       // Where a limit binds: a tick per timing-grid node, coloured by the limit.
@@ -104,10 +104,10 @@ void App::PanelTimeline() {
     if (ImGui::IsItemActive()) {
       if (robot && io.KeyShift) {
         const double t_press = std::clamp((io.MouseClickedPos[0].x - x0) / width, 0.0f, 1.0f) * length;
-        playback_.range_in = std::min(t_press, t_mouse);
-        playback_.range_out = std::max(t_press, t_mouse);
+        ctx.playback.range_in = std::min(t_press, t_mouse);
+        ctx.playback.range_out = std::max(t_press, t_mouse);
       } else {
-        playback_.Seek(robot ? t_mouse : RobotTimeAtSketchTime(*view, t_mouse), duration, false);
+        ctx.playback.Seek(robot ? t_mouse : RobotTimeAtSketchTime(*view, t_mouse), duration, false);
       }
     }
     if (ImGui::IsItemHovered()) {
@@ -117,9 +117,9 @@ void App::PanelTimeline() {
     }
   };
   bar("##robot_bar", "robot", duration, shown, true);
-  RememberWidget("timeline_robot");
+  ctx.widgets.Remember("timeline_robot");
   bar("##sketch_bar", "sketch", view->sketch_duration, sketch_shown, false);
-  RememberWidget("timeline_sketch");
+  ctx.widgets.Remember("timeline_sketch");
   ImGui::End();
 }
 

@@ -1,24 +1,20 @@
-// The sidebar's widgets with the house's rules (issue 27, items 3 and 6):
-// sliders over document values that type a value on double-click without
-// jumping it, and layout helpers that keep every panel inside the sidebar
-// and say what a frame cut off.
 #include <imgui.h>
 #include <imgui_internal.h>
 
 #include <cfloat>
 #include <cstdlib>
 
-#include "app/app.hpp"
+#include "panels/widgets.hpp"
 #include "core/text.hpp"
 
 namespace sketchmimic::ui {
 
-bool App::PanelHeader(const char* label, bool default_open) {
+bool Widgets::PanelHeader(const char* label, bool default_open) {
   if (open_all_panels_) ImGui::SetNextItemOpen(true);
   return ImGui::CollapsingHeader(label, default_open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
 }
 
-bool App::FlowButton(const char* label, bool first, bool small) {
+bool Widgets::FlowButton(const char* label, bool first, bool small) {
   if (!first) {
     const ImGuiStyle& style = ImGui::GetStyle();
     const float width = ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * (small ? 0.0f : style.FramePadding.x);
@@ -28,8 +24,7 @@ bool App::FlowButton(const char* label, bool first, bool small) {
   return small ? ImGui::SmallButton(label) : ImGui::Button(label);
 }
 
-
-const char* App::FitCombo(const char* label, const char* preview, std::string& storage) {
+const char* Widgets::FitCombo(const char* label, const char* preview, std::string& storage) {
   const ImGuiStyle& style = ImGui::GetStyle();
   const auto room = [&] { return ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 2.0f * style.FramePadding.x; };
   const float width = ImGui::CalcTextSize(preview).x;
@@ -41,8 +36,8 @@ const char* App::FitCombo(const char* label, const char* preview, std::string& s
   return storage.c_str();
 }
 
-App::SliderEdit App::EditSlider(const char* label, double& value, float lo, float hi, const char* format,
-                                int flags, double scale) {
+Widgets::SliderEdit Widgets::EditSlider(const char* label, double& value, float lo, float hi, const char* format,
+                                        int flags, double scale) {
   const ImGuiIO& io = ImGui::GetIO();
   const double now = ImGui::GetTime();
   const ImGuiID id = ImGui::GetID(label);
@@ -86,16 +81,28 @@ App::SliderEdit App::EditSlider(const char* label, double& value, float lo, floa
       out.committed = true;
     }
   }
-  RememberWidget(label);
+  Remember(label);
   return out;
 }
 
-void App::CommitPendingClick() {
+void Widgets::CommitPendingClick(EditorState& state) {
   // A click's value, once no second click came (even with the panel closed since).
   if (clicks_.pending != 0 && ImGui::GetTime() >= clicks_.pending_until) {
     clicks_.pending = 0;
-    state_.CommitEdit();
+    state.CommitEdit();
   }
+}
+
+void Widgets::Remember(const char* label) {
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  rects_[label] = Eigen::Vector4d(lo.x, lo.y, hi.x, hi.y);
+}
+
+bool Widgets::Rect(const std::string& prefix, Eigen::Vector4d* rect) const {
+  auto it = rects_.lower_bound(prefix);
+  if (it == rects_.end() || it->first.rfind(prefix, 0) != 0) return false;
+  *rect = it->second;
+  return true;
 }
 
 }  // namespace sketchmimic::ui

@@ -7,7 +7,7 @@
 #include <limits>
 #include <set>
 
-#include "platform/clock.hpp"
+#include "state/clock.hpp"
 
 namespace sketchmimic::ui {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "app/app.hpp"
-#include "platform/clock.hpp"
+#include "state/clock.hpp"
 #include "core/file_util.hpp"
 
 namespace sketchmimic::ui {

@@ -8,7 +8,7 @@
 #include <cstdlib>
 
 #include "app/app.hpp"
-#include "platform/clock.hpp"
+#include "state/clock.hpp"
 #include "script/script.hpp"
 
 namespace sketchmimic::ui {

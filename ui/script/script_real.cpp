@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "app/app.hpp"
-#include "platform/clock.hpp"
+#include "state/clock.hpp"
 #include "script/script.hpp"
 
 namespace sketchmimic::ui {

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "platform/clock.hpp"
+#include "state/clock.hpp"
 #include "io/collision_io.hpp"
 
 namespace sketchmimic::ui {

@@ -1,0 +1,36 @@
+// The panels: free functions over one PanelContext (panel_context.hpp), each
+// drawing its part with ImGui and editing the document through the editor
+// state (an edit is committed once, as one undo step). The sidebar's Robot,
+// Mimicked points and Files panels, which open files and load robots, are
+// still App's (app/app_sidebar.cpp).
+#pragma once
+
+#include "panels/panel_context.hpp"
+
+namespace sketchmimic::ui {
+
+// [SECTION] The sidebar (panels.cpp, panels_collision.cpp, panels_view.cpp, stroke_timing.cpp)
+/// The weights, tempo, quality, control points, limit scale and jerk limits; the solve's progress.
+void PanelSolver(const PanelContext& ctx);
+/// Self-collision, the floor, the margin, the obstacles and the allowed contacts.
+void PanelCollision(const PanelContext& ctx);
+/// Play, loop, speed and the time slider (red where a pair comes within the margin).
+void PanelPlayback(const PanelContext& ctx);
+/// The result's figures, its verdict and its warnings.
+void PanelMetrics(const PanelContext& ctx);
+/// Plots on or off, the view presets, the projection and the onion skin.
+void PanelView(const PanelContext& ctx);
+/// The stroke edit toggle, its falloff and the active stroke's timing graph.
+void PanelStrokeEditing(const PanelContext& ctx);
+
+// [SECTION] Beside the viewport (panels_view.cpp, timeline.cpp)
+/// The plots under the viewport, `height` px tall.
+void PanelPlots(const PanelContext& ctx, float height);
+/// The timeline strip between the viewport and the plots, `height` px tall.
+void PanelTimeline(const PanelContext& ctx, int height);
+void PanelMessageLog(const PanelContext& ctx);  ///< F4
+void PanelShortcuts(const PanelContext& ctx);   ///< F1
+/// Looks from a preset (the 1, 3, 7 and 9 keys); says why not along a plane facing the camera.
+void ViewPreset(const PanelContext& ctx, Viewport::Preset preset);
+
+}  // namespace sketchmimic::ui
