@@ -54,7 +54,7 @@ Status App::Init() {
 void App::Shutdown() {
   state_.CancelSolve();
   // A clean exit leaves no autosave behind: nothing to restore next time.
-  if (autosave_ && !keep_autosave_) Autosave::Remove(autosave_->path());
+  autosave_.Finish();
   robot_view_.Release(renderer_);
   renderer_.Release(marker_mesh_);
   renderer_.Release(box_mesh_);
@@ -191,16 +191,12 @@ void App::Layout(int width, int height) {
 }
 
 void App::Frame(int width, int height, double now) {
-  if (!autosave_ && !options_.state_dir.empty()) {
+  if (!autosave_.started() && !options_.state_dir.empty()) {
     // First frame: look for a session that did not exit cleanly.
-    autosave_ = std::make_unique<Autosave>(options_.state_dir);
-    std::string error;
-    if (!autosave_->Prepare(error)) {
-      SetMessage("autosave is off: " + error, true);
-      autosave_ = std::make_unique<Autosave>("");
+    const Status started = autosave_.Start(options_.state_dir);
+    if (!started.ok()) {
+      SetMessage("autosave is off: " + started.message(), true);
     } else {
-      restore_offer_ = autosave_->FindOrphan();
-      restore_popup_ = restore_offer_.has_value();
       browser_.set_recent_file((fs::path(options_.state_dir) / "recent-files.txt").string());
     }
   }
@@ -221,8 +217,8 @@ void App::Frame(int width, int height, double now) {
   PanelShortcuts(Context());
   PanelMessageLog(Context());
   browser_.Draw();
-  if (restore_offer_) {
-    const RestoreChoice choice = DrawRestorePopup(*restore_offer_, restore_popup_);
+  if (autosave_.offer()) {
+    const RestoreChoice choice = DrawRestorePopup(*autosave_.offer(), autosave_.offer_popup());
     if (choice == RestoreChoice::kRestore) RestoreAutosave();
     if (choice == RestoreChoice::kDiscard) DiscardAutosave();
   }
@@ -422,10 +418,10 @@ std::optional<Eigen::Vector2d> App::StrokeScreenPosition(double fraction) const 
 
 // [SECTION] Autosave
 
-std::string App::autosave_path() const { return autosave_ ? autosave_->path() : std::string(); }
+std::string App::autosave_path() const { return autosave_.path(); }
 
 void App::MaybeAutosave(double now) {
-  if (!autosave_ || !autosave_->enabled() || !state_.model()) return;
+  if (!autosave_.enabled() || !state_.model()) return;
   // Saved half a second after the last edit (or new result), not on every frame of a drag.
   // The camera is part of the session too: a move alone is saved as well.
   const OrbitCamera& c = viewport_.camera;
@@ -434,24 +430,15 @@ void App::MaybeAutosave(double now) {
                                                              static_cast<double>(state_.doc().plane),
                                                              c.orthographic ? 1 : 0));
   const uint64_t key = (state_.revision() * 2 + (has_current_result() ? 1 : 0)) ^ (camera * 0x9e3779b97f4a7c15ULL);
-  if (key != autosave_key_seen_) {
-    autosave_key_seen_ = key;
-    autosave_changed_at_ = now;
-  }
-  if (key == autosave_key_saved_ || now - autosave_changed_at_ < 0.5) return;
-  autosave_key_saved_ = key;
-  const Status s = SaveScene(autosave_->path());
-  if (!s.ok() && !autosave_error_shown_) {
-    autosave_error_shown_ = true;
-    SetMessage("autosave failed: " + s.message(), true);
-  }
+  if (!autosave_.Due(key, now)) return;
+  const std::string error = autosave_.Saved(SaveScene(autosave_.path()));
+  if (!error.empty()) SetMessage(error, true);
 }
 
 bool App::RestoreAutosave() {
-  if (!restore_offer_) return false;
-  const std::string path = *restore_offer_;
-  restore_offer_.reset();
-  restore_popup_ = false;
+  const std::optional<std::string> offer = autosave_.TakeOffer();
+  if (!offer) return false;
+  const std::string path = *offer;
   const std::string closed_by = Autosave::ClosedBy(path);
   if (!OpenScene(path).ok()) return false;  // the message says why; the file stays for a later look
   Autosave::Remove(path);
@@ -468,24 +455,20 @@ void App::SetSceneFile(const std::string& path) {
 }
 
 std::string App::restore_offer_closed_by() const {
-  return restore_offer_ ? Autosave::ClosedBy(*restore_offer_) : std::string();
+  return autosave_.offer() ? Autosave::ClosedBy(*autosave_.offer()) : std::string();
 }
 
 bool App::has_unsaved_edits() const { return state_.model() && state_.revision() != clean_revision_; }
 
 bool App::CloseBySignal(int signal_number) {
-  if (!autosave_ || !autosave_->enabled() || !has_unsaved_edits()) return false;  // Shutdown removes the autosave
+  if (!autosave_.enabled() || !has_unsaved_edits()) return false;  // Shutdown removes the autosave
   // The last edit may be younger than the autosave's half second.
-  (void)SaveScene(autosave_->path());  // if it fails, the last autosave (if any) is still better than none
-  if (!FileExists(autosave_->path())) return false;
-  keep_autosave_ = Autosave::MarkClosedBy(autosave_->path(), SignalName(signal_number));
-  return keep_autosave_;
+  (void)SaveScene(autosave_.path());  // if it fails, the last autosave (if any) is still better than none
+  return autosave_.KeepForSignal(FileExists(autosave_.path()), SignalName(signal_number));
 }
 
 void App::DiscardAutosave() {
-  if (restore_offer_) Autosave::Remove(*restore_offer_);
-  restore_offer_.reset();
-  restore_popup_ = false;
+  autosave_.DiscardOffer();
 }
 
 double App::MaxDisplayedSpeed() const {

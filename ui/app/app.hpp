@@ -120,7 +120,7 @@ class App {
   /// F"), or its refusal, which stays until the result or the document changes.
   void ReportExport(const Status& status, const std::string& done);
   /// An autosave left by a session that did not exit cleanly, offered for restore.
-  bool has_restore_offer() const { return restore_offer_.has_value(); }
+  bool has_restore_offer() const { return autosave_.offer().has_value(); }
   /// The offered autosave's mark ("" for a crash; else the signal that closed it).
   std::string restore_offer_closed_by() const;
   bool RestoreAutosave();
@@ -210,14 +210,7 @@ class App {
   // Loads: the newest one wins; older ones are dropped when they arrive.
   uint64_t pending_load_ = 0;
   bool attach_default_sketch_ = false;
-  // Autosave and restore.
-  std::unique_ptr<Autosave> autosave_;
-  std::optional<std::string> restore_offer_;
-  bool restore_popup_ = false;
-  uint64_t autosave_key_seen_ = ~uint64_t(0), autosave_key_saved_ = ~uint64_t(0);
-  double autosave_changed_at_ = 0.0;
-  bool autosave_error_shown_ = false;
-  bool keep_autosave_ = false;     ///< CloseBySignal kept it for the next editor.
+  AutosaveSession autosave_;  ///< Autosave and the restore offer.
   /// The scene file opened or last saved ("" for none): where file dialogs start until one is used.
   void SetSceneFile(const std::string& path);
   uint64_t clean_revision_ = 0;    ///< state_.revision() when last opened or saved to a scene (0: never).

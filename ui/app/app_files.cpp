@@ -19,7 +19,7 @@ Status App::SaveScene(const std::string& path) {
   scene.joints.assign(q_.data(), q_.data() + q_.size());
   if (has_current_result()) scene.result = MakeSceneResult(state_.model()->DofNames(), state_.view()->result.trajectory);
   const Status written = WriteSceneFile(path, scene);
-  if (written.ok() && !(autosave_ && path == autosave_->path())) {
+  if (written.ok() && !(autosave_.enabled() && path == autosave_.path())) {
     clean_revision_ = state_.revision();
     SetSceneFile(path);
   }

@@ -93,4 +93,56 @@ std::string Autosave::ClosedBy(const std::string& path) {
   return reason;
 }
 
+Status AutosaveSession::Start(const std::string& state_dir) {
+  file_ = std::make_unique<Autosave>(state_dir);
+  if (state_dir.empty()) return Status::Ok();  // off by choice
+  std::string error;
+  if (!file_->Prepare(error)) {
+    file_ = std::make_unique<Autosave>("");
+    return IoError(error);
+  }
+  offer_ = file_->FindOrphan();
+  offer_popup_ = offer_.has_value();
+  return Status::Ok();
+}
+
+bool AutosaveSession::Due(uint64_t key, double now) {
+  if (key != key_seen_) {
+    key_seen_ = key;
+    changed_at_ = now;
+  }
+  if (key == key_saved_ || now - changed_at_ < kQuietSeconds) return false;
+  key_saved_ = key;
+  return true;
+}
+
+std::string AutosaveSession::Saved(const Status& status) {
+  if (status.ok() || error_shown_) return {};
+  error_shown_ = true;
+  return "autosave failed: " + status.message();
+}
+
+std::optional<std::string> AutosaveSession::TakeOffer() {
+  std::optional<std::string> offer = std::move(offer_);
+  offer_.reset();
+  offer_popup_ = false;
+  return offer;
+}
+
+void AutosaveSession::DiscardOffer() {
+  if (offer_) Autosave::Remove(*offer_);
+  offer_.reset();
+  offer_popup_ = false;
+}
+
+bool AutosaveSession::KeepForSignal(bool saved, const std::string& signal_name) {
+  if (!enabled() || !saved) return false;
+  kept_ = Autosave::MarkClosedBy(file_->path(), signal_name);
+  return kept_;
+}
+
+void AutosaveSession::Finish() {
+  if (enabled() && !kept_) Autosave::Remove(file_->path());
+}
+
 }  // namespace sketchmimic::ui

@@ -7,8 +7,12 @@
 // next one offers it back as closed by that signal, not as a crash.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
+
+#include "core/status.hpp"
 
 namespace sketchmimic::ui {
 
@@ -38,6 +42,51 @@ class Autosave {
 
  private:
   std::string dir_, path_;
+};
+
+/// The editor's side of autosave: started on its first frame (which looks
+/// for an orphan to offer), a save once what it would write has stayed the
+/// same for kQuietSeconds (not on every frame of a drag), the first failure
+/// said once, and the file kept at exit only when a signal closed the editor.
+class AutosaveSession {
+ public:
+  static constexpr double kQuietSeconds = 0.5;
+
+  /// Prepares `state_dir` ("" : autosave off) and looks for an orphan. On an
+  /// error autosave stays off (the error says why) and there is no offer.
+  Status Start(const std::string& state_dir);
+  bool started() const { return file_ != nullptr; }
+  bool enabled() const { return file_ && file_->enabled(); }
+  /// This session's file ("" when autosave is off).
+  std::string path() const { return enabled() ? file_->path() : std::string(); }
+  /// `key` stands for what a save would write now; true when it changed
+  /// since the last save and has stayed put for kQuietSeconds (save then).
+  bool Due(uint64_t key, double now);
+  /// The save's outcome: "autosave failed: ..." for the first failure (to show), else "".
+  std::string Saved(const Status& status);
+
+  /// The orphan offered for restore, if any, and whether its popup is open.
+  const std::optional<std::string>& offer() const { return offer_; }
+  bool& offer_popup() { return offer_popup_; }
+  /// Takes the offer (to restore it): it is not offered again.
+  std::optional<std::string> TakeOffer();
+  /// Removes the offered orphan and its mark.
+  void DiscardOffer();
+
+  /// A signal closed the editor with edits not in a scene: `saved` is whether
+  /// the file is now up to date; marks it for the next editor. True when kept.
+  bool KeepForSignal(bool saved, const std::string& signal_name);
+  /// A clean exit: removes this session's file unless it was kept.
+  void Finish();
+
+ private:
+  std::unique_ptr<Autosave> file_;
+  std::optional<std::string> offer_;
+  bool offer_popup_ = false;
+  uint64_t key_seen_ = ~uint64_t(0), key_saved_ = ~uint64_t(0);
+  double changed_at_ = 0.0;
+  bool error_shown_ = false;
+  bool kept_ = false;
 };
 
 }  // namespace sketchmimic::ui
