@@ -173,8 +173,8 @@ void App::ReportExport(const Status& status, const std::string& done) {
 }
 
 PanelContext App::Context() {
-  return PanelContext{state_,    view_,      panel_memory_, widgets_, messages_,
-                      playback_, viewport_, state_.model() ? &ShownPose() : nullptr};
+  return PanelContext{state_,    view_,     panel_memory_, widgets_, messages_,
+                      playback_, viewport_, reach_,        q_,       state_.model() ? &ShownPose() : nullptr};
 }
 
 void App::Layout(int width, int height) {
@@ -229,7 +229,7 @@ void App::Frame(int width, int height, double now) {
     const bool drawn = drawn_model_ == state_.model() && drawn_bodies_.size() == data.world_from_body.size();
     data.world_from_body = drawn ? drawn_bodies_ : ShownPose().world_from_body;
     const bool was_drawing = viewport_.drawing();
-    viewport_.HandleMouse(state_, data, playback_, now, add_point_mode_, pointer_samples_);
+    viewport_.HandleMouse(state_, data, playback_, now, panel_memory_.add_point, pointer_samples_);
     if (viewport_.drawing()) state_.DrawingUpdate(viewport_.live_stroke());  // solve while drawing
     // A stroke of another length than the others: say how they share the timeline.
     if (was_drawing && !viewport_.drawing()) {

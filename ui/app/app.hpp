@@ -20,6 +20,7 @@
 #include "state/document.hpp"
 #include "state/messages.hpp"
 #include "state/reach_shells.hpp"
+#include "panels/editor_actions.hpp"
 #include "panels/panel_context.hpp"
 #include "robot/reach_shell.hpp"
 #include "state/editor_state.hpp"
@@ -44,7 +45,7 @@ struct AppOptions {
   bool blocking_load = false;
 };
 
-class App {
+class App : public EditorActions {
  public:
   explicit App(AppOptions options);
   ~App();
@@ -69,19 +70,19 @@ class App {
   // [SECTION] Actions, also used by scripts and headless runs (these wait for their load).
   Status OpenRobot(const std::string& urdf_path);
   Status OpenScene(const std::string& path);
-  Status SaveScene(const std::string& path);
-  Status ExportTrajectory(const std::string& path, const std::string& format, double rate_hz = 250.0);
-  Status ExportPath(const std::string& path);
+  Status SaveScene(const std::string& path) override;
+  Status ExportTrajectory(const std::string& path, const std::string& format, double rate_hz = 250.0) override;
+  Status ExportPath(const std::string& path) override;
   /// Adds a mimicked point (and makes it active).
-  Status AddPoint(const std::string& link, const Eigen::Vector3d& offset);
+  Status AddPoint(const std::string& link, const Eigen::Vector3d& offset) override;
   /// Reads a sketch CSV as the active point's stroke.
-  Status ImportSketch(const std::string& path);
+  Status ImportSketch(const std::string& path) override;
   /// Reads a BVH file and opens the joint-mapping dialog; on error shows the message.
-  Status OpenBvh(const std::string& path);
-  void RequestScreenshot(const std::string& path) { screenshot_path_ = path; }
+  Status OpenBvh(const std::string& path) override;
+  void RequestScreenshot(const std::string& path) override { screenshot_path_ = path; }
   /// The file browser as the Files panel's scene buttons open it.
-  void BrowseScene(bool save);
-  FileBrowser& browser() { return browser_; }
+  void BrowseScene(bool save) override;
+  FileBrowser& browser() override { return browser_; }
   const std::string& last_screenshot_error() const { return screenshot_error_; }
   /// Stops the running solve; the last good result stays.
   void CancelSolve() { state_.CancelSolve(); }
@@ -95,7 +96,7 @@ class App {
   bool playing() const { return playback_.playing; }
   bool shortcuts_shown() const { return view_.show_shortcuts; }
   bool timings_shown() const { return view_.show_timings; }
-  void FitView();
+  void FitView() override;
   void SetWeights(double alpha, double beta, double gamma, int control_points);
   /// The limit settings of the document (an undoable edit; re-solves).
   void SetLimits(double limit_scale, bool jerk_limits);
@@ -118,7 +119,7 @@ class App {
   double LegendSpeed() const { return MaxDisplayedSpeed(); }
   /// Shows how an export from the Files panel ended: `done` (e.g. "wrote
   /// F"), or its refusal, which stays until the result or the document changes.
-  void ReportExport(const Status& status, const std::string& done);
+  void ReportExport(const Status& status, const std::string& done) override;
   /// An autosave left by a session that did not exit cleanly, offered for restore.
   bool has_restore_offer() const { return autosave_.offer().has_value(); }
   /// The offered autosave's mark ("" for a crash; else the signal that closed it).
@@ -175,11 +176,14 @@ class App {
   const RobotData& ShownPose() const;
   std::optional<Eigen::Vector3d> PointWorld(int point) const;
   double MaxDisplayedSpeed() const;
-  // [SECTION] The panels that open files and load robots (app_sidebar.cpp; the others are free functions, panels/panels.hpp)
+  // [SECTION] The sidebar (app_sidebar.cpp; its panels are free functions, panels/panels.hpp) and drawing
   void PanelSidebar();
-  void PanelRobot();
-  void PanelPoints();
-  void PanelExport();
+  // EditorActions for the panels (app_sidebar.cpp).
+  void LoadRobotInBackground(const std::string& urdf_path) override;
+  void LoadSceneInBackground(const std::string& path) override;
+  std::string Loading() const override;
+  const std::vector<std::string>& robot_paths() const override { return robot_paths_; }
+  const std::vector<std::string>& example_paths() const override { return example_paths_; }
   void DrawObstacles();    // app_render.cpp
   void OverlayViewport();  // app_overlay.cpp
   void DrawOnionSkin(const RobotModel& model);
@@ -204,7 +208,6 @@ class App {
   std::vector<std::string> robot_paths_, example_paths_;  ///< Offered in the robot menu.
   Viewport viewport_;
   Playback playback_;
-  bool add_point_mode_ = false;
   FileBrowser browser_;
   MocapDialog mocap_;
   // Loads: the newest one wins; older ones are dropped when they arrive.

@@ -13,6 +13,7 @@
 #include "state/editor_state.hpp"
 #include "state/messages.hpp"
 #include "state/playback.hpp"
+#include "state/reach_shells.hpp"
 #include "state/result_view.hpp"
 #include "viewport/viewport.hpp"
 
@@ -39,6 +40,7 @@ struct ViewSettings {
 
 /// What panels keep between frames that is neither a document value nor a view setting.
 struct PanelMemory {
+  bool add_point = false;                       ///< The next press on the robot adds a point.
   const ResultView* auto_joint_view = nullptr;  ///< The result the plotted joint was last chosen for,
   uint64_t auto_joint_revision = 0;             ///< and its revision.
   char joint_filter[64] = "";                   ///< The joint combo's filter.
@@ -59,6 +61,8 @@ struct PanelContext {
   MessageBoard& messages;
   Playback& playback;
   Viewport& viewport;
+  ReachShells& reach;
+  Eigen::VectorXd& hand_pose;       ///< The joint sliders: the pose shown without a result.
   const RobotData* pose = nullptr;  ///< The pose on screen (null without a robot).
 };
 

@@ -1,15 +1,22 @@
 // The panels: free functions over one PanelContext (panel_context.hpp), each
 // drawing its part with ImGui and editing the document through the editor
-// state (an edit is committed once, as one undo step). The sidebar's Robot,
-// Mimicked points and Files panels, which open files and load robots, are
-// still App's (app/app_sidebar.cpp).
+// state (an edit is committed once, as one undo step). The panels that open
+// files and load robots also take the EditorActions App implements. App's
+// sidebar (app/app_sidebar.cpp) lays them out.
 #pragma once
 
+#include "panels/editor_actions.hpp"
 #include "panels/panel_context.hpp"
 
 namespace sketchmimic::ui {
 
-// [SECTION] The sidebar (panels.cpp, panels_collision.cpp, panels_view.cpp, stroke_timing.cpp)
+// [SECTION] The sidebar (file_panels.cpp, panels.cpp, panels_collision.cpp, panels_view.cpp, stroke_timing.cpp)
+/// The robot menu (robots, a URDF, the examples), undo and redo, the joint sliders.
+void PanelRobot(const PanelContext& ctx, EditorActions& app);
+/// The mimicked points and their strokes' timing; importing a sketch CSV or a BVH.
+void PanelPoints(const PanelContext& ctx, EditorActions& app);
+/// Exports (trajectory, path), scenes and screenshots.
+void PanelExport(const PanelContext& ctx, EditorActions& app);
 /// The weights, tempo, quality, control points, limit scale and jerk limits; the solve's progress.
 void PanelSolver(const PanelContext& ctx);
 /// Self-collision, the floor, the margin, the obstacles and the allowed contacts.
