@@ -144,7 +144,7 @@ TEST_F(FileBrowserStateTest, RecentFilesAreKeptBetweenSessions) {
 }
 
 TEST_F(FileBrowserStateTest, ListsOnlyTheKindAskedFor) {
-  for (const char* f : {"a.csv", "b.png", "c.scene.json", "d.json"}) Write((root_ / "mine" / f).string());
+  for (const char* f : {"a.csv", "b.png", "c.scene.json", "d.json"}) ASSERT_TRUE(Write((root_ / "mine" / f).string()).ok());
   FileBrowserState b;
   b.set_home((root_ / "mine").string());
   b.Open("trajectory csv", (root_ / "mine").string(), {".csv"}, true, "trajectory.csv");
@@ -183,7 +183,7 @@ TEST_F(FileBrowserStateTest, AnErrorKeepsTheDialogOpenWithItsMessage) {
   EXPECT_FALSE(b.Confirm("gone.scene.json", Write));
   EXPECT_NE(b.error.find("gone.scene.json"), std::string::npos) << b.error;
   // The callback's own failure (a file that does not read) is shown the same way.
-  Write((root_ / "mine" / "bad.scene.json").string());
+  ASSERT_TRUE(Write((root_ / "mine" / "bad.scene.json").string()).ok());
   EXPECT_FALSE(b.Confirm("bad.scene.json", [](const std::string& p) { return InvalidInput(p + ": line 1: bad"); }));
   EXPECT_NE(b.error.find("line 1: bad"), std::string::npos);
   EXPECT_EQ(b.dir(), (root_ / "mine").string());

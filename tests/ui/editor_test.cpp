@@ -1295,11 +1295,25 @@ TEST_F(Editor, ExportsAtTheChosenRateAndRefusesAnInfeasibleResult) {
   }
   std::ofstream(fast) << scene.dump();
   const std::string script = Path("export.txt"), traj = Path("traj.csv"), refused = Path("refused.csv");
+  const std::string mine = Path("exports");
+  std::filesystem::create_directories(mine);
+  // The Files panel's browser writes on a thread of its own (issue 26, item 4):
+  // the same file, the same refusal, which keeps the browser open.
   std::ofstream(script) << "open_scene " << good << "\n"
                            "expect_result\n"
                            "export " << traj << " csv 100\n"
+                           "dialog export json\n"
+                           "wait 0.1\n"
+                           "dialog_choose " << mine << "/browsed\n"
+                           "expect_dialog closed\n"
+                           "expect_message wrote " << mine << "/browsed.json\n"
                            "open_scene " << fast << "\n"
                            "expect_fails export " << refused << " breaks a limit when re-sampled at 1 kHz\n"
+                           "dialog export csv\n"
+                           "wait 0.1\n"
+                           "dialog_choose " << mine << "/refused\n"
+                           "expect_dialog open " << mine << " breaks a limit when re-sampled at 1 kHz\n"
+                           "expect_message breaks a limit\n"
                            "quit\n";
   const auto r = Headless("--size 960x640", script);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
@@ -1312,6 +1326,8 @@ TEST_F(Editor, ExportsAtTheChosenRateAndRefusesAnInfeasibleResult) {
   EXPECT_EQ(first.substr(0, 2), "0,");
   EXPECT_EQ(second.substr(0, 5), "0.01,") << "100 Hz";
   EXPECT_FALSE(testing::FileExists(refused)) << "nothing is written for an infeasible result";
+  EXPECT_TRUE(testing::FileExists(mine + "/browsed.json"));
+  EXPECT_FALSE(testing::FileExists(mine + "/refused.csv"));
 }
 
 // An editor run in the background on a script, with its own state folder,

@@ -71,7 +71,11 @@ class App : public EditorActions {
   Status OpenRobot(const std::string& urdf_path);
   Status OpenScene(const std::string& path);
   Status SaveScene(const std::string& path) override;
-  Status ExportTrajectory(const std::string& path, const std::string& format, double rate_hz = 250.0) override;
+  /// Samples and writes the result shown; waits for it (scripts). The Files
+  /// panel starts it off the UI thread instead (StartExportTrajectory).
+  Status ExportTrajectory(const std::string& path, const std::string& format, double rate_hz = 250.0);
+  std::shared_future<Status> StartExportTrajectory(const std::string& path, const std::string& format,
+                                                   double rate_hz) override;
   Status ExportPath(const std::string& path) override;
   /// Adds a mimicked point (and makes it active).
   Status AddPoint(const std::string& link, const Eigen::Vector3d& offset) override;

@@ -1,6 +1,7 @@
 // The editor's file actions: scenes, exports through the one export pipeline,
 // sketch and motion-capture imports, points added by name.
 #include <filesystem>
+#include <future>
 
 #include "app/app.hpp"
 #include "io/path_io.hpp"
@@ -26,17 +27,34 @@ Status App::SaveScene(const std::string& path) {
   return written;
 }
 
-Status App::ExportTrajectory(const std::string& path, const std::string& format_name, double rate_hz) {
-  if (!has_current_result()) return InvalidInput("no current result to export (solve first)");
+Status App::ExportTrajectory(const std::string& path, const std::string& format, double rate_hz) {
+  return StartExportTrajectory(path, format, rate_hz).get();
+}
+
+std::shared_future<Status> App::StartExportTrajectory(const std::string& path, const std::string& format_name,
+                                                      double rate_hz) {
+  const auto ready = [](Status s) {
+    std::promise<Status> p;
+    p.set_value(std::move(s));
+    return p.get_future().share();
+  };
+  if (!has_current_result()) return ready(InvalidInput("no current result to export (solve first)"));
   auto format = ParseTrajectoryFormat(format_name);
-  if (!format.ok()) return format.status();
+  if (!format.ok()) return ready(format.status());
   ExportOptions options;
   options.rate_hz = rate_hz;
   options.origin = "sketchmimic trajectory (editor export)";
-  const SolveResult& result = state_.view()->result;
-  auto samples = ExportSamples(*state_.model(), result.trajectory, result.metrics, options);
-  if (!samples.ok()) return samples.status();
-  return WriteTrajectory(path, *samples, *format);
+  // The result shown and its robot, kept alive by the thread: an edit or a
+  // new result meanwhile does not change what is written.
+  std::shared_ptr<const ResultView> view = state_.shared_view();
+  std::shared_ptr<const RobotModel> model = state_.robot().model;
+  return std::async(std::launch::async, [view, model, options, path, format = *format]() -> Status {
+           const SolveResult& result = view->result;
+           auto samples = ExportSamples(*model, result.trajectory, result.metrics, options);
+           if (!samples.ok()) return samples.status();
+           return WriteTrajectory(path, *samples, format);
+         })
+      .share();
 }
 
 Status App::ExportPath(const std::string& path) {

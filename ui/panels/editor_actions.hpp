@@ -3,6 +3,7 @@
 // and reading and writing files. App implements it.
 #pragma once
 
+#include <future>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,10 @@ class EditorActions {
   virtual Status ImportSketch(const std::string& path) = 0;
   virtual Status OpenBvh(const std::string& path) = 0;
   virtual Status SaveScene(const std::string& path) = 0;
-  virtual Status ExportTrajectory(const std::string& path, const std::string& format, double rate_hz) = 0;
+  /// Samples the result shown and writes it on a thread of its own; the
+  /// future says how it went (a refusal checked on the UI thread is ready at once).
+  virtual std::shared_future<Status> StartExportTrajectory(const std::string& path, const std::string& format,
+                                                           double rate_hz) = 0;
   virtual Status ExportPath(const std::string& path) = 0;
   /// Shows how an export ended (its refusal stays until the result or the document changes).
   virtual void ReportExport(const Status& status, const std::string& done) = 0;

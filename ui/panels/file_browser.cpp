@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 
@@ -30,21 +31,59 @@ void FileBrowser::set_recent_file(const std::string& file) {
 void FileBrowser::Open(const std::string& title, const std::string& kind, const std::string& examples_dir,
                        std::vector<std::string> extensions, bool save, const std::string& default_name,
                        std::function<Status(const std::string&)> on_choose) {
+  if (busy()) return;  // a choice is still being written: its browser stays
   title_ = title;
   state_.Open(kind, examples_dir, std::move(extensions), save, default_name);
   new_folder_.clear();
   on_choose_ = std::move(on_choose);
+  start_ = nullptr;
+  done_ = nullptr;
   open_ = true;
   just_opened_ = true;
 }
 
+void FileBrowser::OpenAsync(const std::string& title, const std::string& kind, const std::string& examples_dir,
+                            std::vector<std::string> extensions, bool save, const std::string& default_name,
+                            StartChoice start, ChoiceDone done) {
+  if (busy()) return;  // the running choice's browser stays until it is done
+  Open(title, kind, examples_dir, std::move(extensions), save, default_name, nullptr);
+  start_ = std::move(start);
+  done_ = std::move(done);
+}
+
 void FileBrowser::Choose(const std::string& name) {
+  if (busy()) return;
+  if (start_) {
+    const std::optional<std::string> file = state_.Check(name);
+    if (!file) return;
+    pending_file_ = *file;
+    pending_ = start_(*file);
+    Poll();
+    return;
+  }
   if (!state_.Confirm(name, on_choose_)) return;
   open_ = false;
   if (!recent_file_.empty()) state_.SaveRecent(recent_file_);
 }
 
+void FileBrowser::Poll() {
+  if (!busy() || pending_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  const Status outcome = pending_.get();
+  pending_ = {};
+  const bool ok = state_.Finish(pending_file_, outcome);
+  if (done_) done_(pending_file_, outcome);
+  if (!ok) return;
+  open_ = false;
+  if (!recent_file_.empty()) state_.SaveRecent(recent_file_);
+}
+
+void FileBrowser::Wait() {
+  if (busy()) pending_.wait();
+  Poll();
+}
+
 void FileBrowser::Draw() {
+  Poll();
   if (!open_) return;
   if (just_opened_) {
     ImGui::OpenPopup(title_.c_str());
@@ -53,9 +92,12 @@ void FileBrowser::Draw() {
   ImGui::SetNextWindowSize(ImVec2(600, 440), ImGuiCond_Appearing);
   bool keep = true;
   if (!ImGui::BeginPopupModal(title_.c_str(), &keep)) {
-    open_ = keep && open_;
+    open_ = (keep || busy()) && open_;
     return;
   }
+  // While a choice is written off the UI thread: said, and nothing else to press.
+  const bool was_busy = busy();
+  ImGui::BeginDisabled(was_busy);
   // A folder that cannot be gone to stays in the field, with the error: the
   // field and the list then disagree, and Save refuses until they agree.
   const auto go = [this](const std::string& folder) {
@@ -123,11 +165,16 @@ void FileBrowser::Draw() {
   if (ImGui::Button(state_.save() ? "Save" : "Open", ImVec2(60, 0))) chosen = state_.name;
   ImGui::SameLine();
   if (ImGui::Button("Cancel", ImVec2(60, 0))) open_ = false;
-  if (!state_.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", state_.error.c_str());
-  if (!chosen.empty()) Choose(chosen);
+  ImGui::EndDisabled();
+  if (was_busy) {
+    ImGui::TextDisabled("writing %s ...", pending_file_.c_str());
+  } else if (!state_.error.empty()) {
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", state_.error.c_str());
+  }
+  if (!chosen.empty() && !was_busy) Choose(chosen);
   if (!open_) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
-  if (!keep) open_ = false;
+  if (!keep && !busy()) open_ = false;
 }
 
 }  // namespace sketchmimic::ui

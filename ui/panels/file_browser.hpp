@@ -6,10 +6,12 @@
 // scene's folder, else at home; appends the kind's extension when saving;
 // and stays open with the message when the choice fails (a missing file, a
 // folder it cannot write to, a file that does not read, a folder field that
-// says another folder than the one shown).
+// says another folder than the one shown). A choice acted on off the UI
+// thread (an export) keeps it open and busy until it is done.
 #pragma once
 
 #include <functional>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,23 @@ class FileBrowser {
   void Open(const std::string& title, const std::string& kind, const std::string& examples_dir,
             std::vector<std::string> extensions, bool save, const std::string& default_name,
             std::function<Status(const std::string&)> on_choose);
+  /// Starts acting on the chosen path off the UI thread (an export).
+  using StartChoice = std::function<std::shared_future<Status>(const std::string&)>;
+  /// Called on the UI thread with the chosen path and how acting on it went.
+  using ChoiceDone = std::function<void(const std::string&, const Status&)>;
+  /// As Open, for a choice acted on off the UI thread: `start` returns its
+  /// future; until it is ready the browser stays open, says what it is
+  /// writing and takes no other choice; then it closes, or shows the error
+  /// and stays open. `done` hears the outcome either way.
+  void OpenAsync(const std::string& title, const std::string& kind, const std::string& examples_dir,
+                 std::vector<std::string> extensions, bool save, const std::string& default_name, StartChoice start,
+                 ChoiceDone done);
+  /// A choice is being acted on off the UI thread.
+  bool busy() const { return pending_.valid(); }
+  /// Takes a finished choice's outcome (each frame; Draw calls it).
+  void Poll();
+  /// Waits for a running choice and takes its outcome (scripts).
+  void Wait();
   /// Draws the browser if open; call once per frame.
   void Draw();
   bool is_open() const { return open_; }
@@ -42,6 +61,10 @@ class FileBrowser {
   std::string title_, new_folder_, recent_file_;
   FileBrowserState state_;
   std::function<Status(const std::string&)> on_choose_;
+  StartChoice start_;
+  ChoiceDone done_;
+  std::string pending_file_;
+  std::shared_future<Status> pending_;
 };
 
 }  // namespace sketchmimic::ui

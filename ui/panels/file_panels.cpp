@@ -168,6 +168,19 @@ void PanelPoints(const PanelContext& ctx, EditorActions& app) {
   }
 }
 
+void BrowseTrajectoryExport(EditorActions& app, const std::string& f, double rate_hz) {
+  const std::string ext = f == "ros" || f == "ros1" ? ".yaml" : "." + f;
+  // Sampled and written off the UI thread (a long motion at a high rate
+  // takes seconds); the browser stays open and busy until it is done.
+  app.browser().OpenAsync(
+      "Export trajectory (" + f + ")", "trajectory " + f, "", {ext}, true,
+      std::string("trajectory") + (f == "ros1" ? "_ros1" : "") + ext,
+      [&app, f, rate_hz](const std::string& p) { return app.StartExportTrajectory(p, f, rate_hz); },
+      [&app](const std::string& p, const Status& s) {
+        app.ReportExport(s, "wrote " + p);  // a refusal is about the result shown: a new one (or an edit) ends it
+      });
+}
+
 void PanelExport(const PanelContext& ctx, EditorActions& app) {
   if (!ctx.widgets.PanelHeader("Files", false)) return;
   const std::string dir;  // no shipped files to export beside
@@ -181,12 +194,7 @@ void PanelExport(const PanelContext& ctx, EditorActions& app) {
   bool first = true;
   for (const char* format : {"csv", "json", "ros", "ros1"}) {
     if (ctx.widgets.FlowButton((std::string("Trajectory ") + format).c_str(), first)) {
-      const std::string f = format;
-      const double rate = ctx.view.export_rate_hz;
-      const std::string ext = f == "ros" || f == "ros1" ? ".yaml" : "." + f;
-      app.browser().Open("Export trajectory (" + f + ")", "trajectory " + f, dir, {ext}, true,
-                    std::string("trajectory") + (f == "ros1" ? "_ros1" : "") + ext,
-                    [&app, f, rate, report](const std::string& p) { return report(app.ExportTrajectory(p, f, rate), "wrote " + p); });
+      BrowseTrajectoryExport(app, format, ctx.view.export_rate_hz);
     }
     first = false;
   }

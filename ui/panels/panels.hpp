@@ -17,6 +17,9 @@ void PanelRobot(const PanelContext& ctx, EditorActions& app);
 void PanelPoints(const PanelContext& ctx, EditorActions& app);
 /// Exports (trajectory, path), scenes and screenshots.
 void PanelExport(const PanelContext& ctx, EditorActions& app);
+/// The file browser a Files panel's trajectory button opens: `format` csv,
+/// json, ros or ros1, sampled at `rate_hz`, written off the UI thread.
+void BrowseTrajectoryExport(EditorActions& app, const std::string& format, double rate_hz);
 /// The weights, tempo, quality, control points, limit scale and jerk limits; the solve's progress.
 void PanelSolver(const PanelContext& ctx);
 /// Self-collision, the floor, the margin, the obstacles and the allowed contacts.

@@ -4,15 +4,24 @@
 #include <imgui.h>
 
 #include "app/app.hpp"
+#include "panels/panels.hpp"
 #include "script/script.hpp"
 
 namespace sketchmimic::ui {
 
-// dialog save_scene|open_scene
+// dialog save_scene|open_scene|export FORMAT
 bool ScriptPlayer::CmdDialog(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string which;
   in >> which;
-  if (which != "save_scene" && which != "open_scene") return Fail(c, "dialog needs save_scene or open_scene"), true;
+  if (which == "export") {
+    std::string format;
+    if (!(in >> format)) return Fail(c, "dialog export needs FORMAT (csv, json, ros or ros1)"), true;
+    BrowseTrajectoryExport(app, format, 250.0);
+    return true;
+  }
+  if (which != "save_scene" && which != "open_scene") {
+    return Fail(c, "dialog needs save_scene, open_scene or export FORMAT"), true;
+  }
   app.BrowseScene(which == "save_scene");
   return true;
 }
@@ -23,6 +32,7 @@ bool ScriptPlayer::CmdDialogChoose(App& app, ImGuiIO& io, const Command& c, std:
   if (!(in >> name)) return Fail(c, "dialog_choose needs NAME"), true;
   if (!app.browser().is_open()) return Fail(c, "no file browser is open"), true;
   app.browser().Choose(name);
+  app.browser().Wait();  // an export runs off the UI thread: the script sees its outcome
   return true;
 }
 

@@ -106,6 +106,8 @@ class EditorState {
 
   // [SECTION] The result
   const ResultView* view() const { return view_.get(); }
+  /// The same, shared: for work on another thread that must outlive an edit (an export).
+  std::shared_ptr<const ResultView> shared_view() const { return view_; }
   /// A result exists and was solved from the current document.
   bool has_current_result() const {
     return view_ && view_->revision == revision_ && !view_->result.metrics.preview;

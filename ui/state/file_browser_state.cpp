@@ -126,25 +126,34 @@ void FileBrowserState::Remember(const std::string& chosen) {
 }
 
 bool FileBrowserState::Confirm(const std::string& chosen, const std::function<Status(const std::string&)>& on_choose) {
+  const std::optional<std::string> file = Check(chosen);
+  if (!file) return false;
+  return Finish(*file, on_choose ? on_choose(*file) : Status::Ok());
+}
+
+std::optional<std::string> FileBrowserState::Check(const std::string& chosen) {
   if (Normal(folder_field.empty() ? dir_ : folder_field) != dir_) {
     error = "the folder field says " + folder_field + " but the list shows " + dir_ +
             ": press Go to go there first (New folder makes one), or type the folder shown back";
-    return false;
+    return std::nullopt;
   }
   auto file = Resolve(chosen);
   if (!file.ok()) {
     error = file.status().message();
-    return false;
+    return std::nullopt;
   }
   Remember(*file);  // a refusal (an infeasible export, say) keeps the folder the user went to
-  const Status s = on_choose ? on_choose(*file) : Status::Ok();
+  return *file;
+}
+
+bool FileBrowserState::Finish(const std::string& file, const Status& s) {
   if (!s.ok()) {
     error = s.message();
     Refresh();  // a failed save may still have made a file
     return false;
   }
-  recent_.erase(std::remove(recent_.begin(), recent_.end(), *file), recent_.end());
-  recent_.insert(recent_.begin(), *file);
+  recent_.erase(std::remove(recent_.begin(), recent_.end(), file), recent_.end());
+  recent_.insert(recent_.begin(), file);
   if (recent_.size() > kMaxRecent) recent_.resize(kMaxRecent);
   error.clear();
   return true;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,11 @@ class FileBrowserState {
   /// names another folder than the one shown (typed but not gone to, or
   /// one that does not exist): a save goes only where the user looked.
   bool Confirm(const std::string& name, const std::function<Status(const std::string&)>& on_choose);
+  /// Confirm in two steps, for a choice acted on off the UI thread (an
+  /// export): Check resolves `name` under Confirm's rules (the file, or
+  /// nullopt with error set); Finish takes how acting on the file went.
+  std::optional<std::string> Check(const std::string& name);
+  bool Finish(const std::string& file, const Status& outcome);
   /// The files chosen lately (newest first, at most kMaxRecent, over every
   /// kind), and those of them that are of this kind and still there.
   static constexpr size_t kMaxRecent = 12;
