@@ -75,7 +75,8 @@ Expected<CollisionPairs> ComputeCollisionPairs(const RobotModel& model, const st
     }
   }
   CollisionPairs skip = out;  // what is decided so far is not sampled
-  auto world = CollisionWorld::Create(model, links, ObstacleSet{}, skip, CollisionOptions{true, false, 0.0});
+  const CollisionOptions self_only{.self = true, .obstacles = false, .margin = 0.0, .allowed = {}};
+  auto world = CollisionWorld::Create(model, links, ObstacleSet{}, skip, self_only);
   if (!world.ok()) return world.status();
   RobotData data(model);
   std::vector<PairDistance> touching;

@@ -1,5 +1,6 @@
 #include "robot/dynamics.hpp"
 
+#include <cassert>
 #include <string>
 
 namespace sketchmimic {
@@ -98,9 +99,17 @@ Status InverseDynamics(const RobotModel& model, RobotData& data, const Eigen::Re
   SM_RETURN_IF_ERROR(CheckSize("qd", qd.size(), model.nq()));
   SM_RETURN_IF_ERROR(CheckSize("qdd", qdd.size(), model.nq()));
   SM_RETURN_IF_ERROR(CheckSize("tau", tau.size(), model.nq()));
+  JointTorques(model, data, q, qd, qdd, tau);
+  return Status::Ok();
+}
+
+void JointTorques(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                  const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd,
+                  Eigen::Ref<Eigen::VectorXd> tau) {
+  assert(CheckData(model, data).ok() && q.size() == model.nq() && qd.size() == model.nq() &&
+         qdd.size() == model.nq() && tau.size() == model.nq());
   internal::JointTransforms(model, data, q);
   Rnea(model, data, qd.data(), qdd.data(), -model.gravity(), tau);
-  return Status::Ok();
 }
 
 Status CoriolisForces(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,

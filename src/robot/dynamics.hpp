@@ -17,6 +17,12 @@ Status InverseDynamics(const RobotModel& model, RobotData& data, const Eigen::Re
                        const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd,
                        Eigen::Ref<Eigen::VectorXd> tau);
 
+/// InverseDynamics for sizes known to fit (q, qd, qdd and tau of size nq,
+/// `data` made for the model; asserted, as kinematics.hpp's PoseBodies).
+void JointTorques(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                  const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd,
+                  Eigen::Ref<Eigen::VectorXd> tau);
+
 /// The joint-space mass matrix M(q) (symmetric positive definite for a robot
 /// with mass on every moving body), by the composite rigid-body algorithm.
 Status MassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -1,5 +1,6 @@
 #include "robot/kinematics.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <string>
 
@@ -76,6 +77,12 @@ Status ValidatePoint(const RobotModel& model, const RobotPoint& point) {
 
 Status ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
   SM_RETURN_IF_ERROR(CheckConfiguration(model, data, q, "q"));
+  PoseBodies(model, data, q);
+  return Status::Ok();
+}
+
+void PoseBodies(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  assert(CheckConfiguration(model, data, q, "q").ok());
   internal::JointTransforms(model, data, q);
   data.world_from_body[0] = Transform::Identity();
   for (int i = 1; i < data.num_bodies; ++i) {
@@ -85,7 +92,6 @@ Status ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::
     out.rotation.noalias() = parent.rotation * local.rotation;
     out.translation = parent.rotation * local.translation + parent.translation;
   }
-  return Status::Ok();
 }
 
 Transform LinkPose(const RobotModel& model, const RobotData& data, int link) {
@@ -120,6 +126,21 @@ Status PointJacobian(const RobotModel& model, const RobotData& data, const Robot
     }
   }
   return Status::Ok();
+}
+
+Eigen::Vector3d PointVelocity(const RobotModel& model, const RobotData& data, const RobotPoint& point,
+                              const Eigen::Ref<const Eigen::VectorXd>& qd) {
+  assert(ValidatePoint(model, point).ok() && qd.size() == model.nq());
+  // The Jacobian's columns, summed as they are made: J qd without J.
+  const Eigen::Vector3d p = PointPosition(model, data, point);
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (int b = model.links()[point.link].body; b > 0; b = model.bodies()[b].parent) {
+    const Body& body = model.bodies()[b];
+    const Transform& pose = data.world_from_body[b];
+    const Eigen::Vector3d axis = pose.rotation * body.axis;
+    v += qd[b - 1] * (body.type == JointType::kPrismatic ? axis : axis.cross(p - pose.translation));
+  }
+  return v;
 }
 
 Status PointHessianContraction(const RobotModel& model, const RobotData& data, const RobotPoint& point,

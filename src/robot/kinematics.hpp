@@ -21,6 +21,12 @@ struct RobotPoint {
 /// Results land in data.parent_from_body and data.world_from_body.
 Status ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q);
 
+/// ForwardKinematics for a configuration known to fit: its size checked once
+/// where it came in (a trajectory solved or read for this model, the model's
+/// neutral pose, joint sliders sized from it) and `data` made for the model.
+/// Nothing to report: the sizes are asserted (debug builds), not returned.
+void PoseBodies(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q);
+
 /// Pose of a link in the root frame. Requires ForwardKinematics first.
 Transform LinkPose(const RobotModel& model, const RobotData& data, int link);
 
@@ -32,6 +38,12 @@ Eigen::Vector3d PointPosition(const RobotModel& model, const RobotData& data, co
 /// ForwardKinematics first. `jacobian` must be 3 x nq.
 Status PointJacobian(const RobotModel& model, const RobotData& data, const RobotPoint& point,
                      Eigen::Ref<Eigen::Matrix3Xd> jacobian);
+
+/// The root-frame velocity J(q) qd of a valid point (ValidatePoint) at the
+/// pose PoseBodies or ForwardKinematics left in `data`; qd of size nq
+/// (asserted, like PoseBodies).
+Eigen::Vector3d PointVelocity(const RobotModel& model, const RobotData& data, const RobotPoint& point,
+                              const Eigen::Ref<const Eigen::VectorXd>& qd);
 
 /// Contraction of the point's position Hessian with a vector r:
 /// out(i, j) = sum_c r_c d2p_c / dq_i dq_j (nq x nq, symmetric). Uses

@@ -18,7 +18,7 @@ ReachShell ReachShell::Sample(const RobotModel& model, const RobotPoint& point, 
   RobotData data(model);
   const Eigen::VectorXd neutral = model.NeutralConfiguration();
   // The centre: the joint nearest the base that moves the point, at rest.
-  (void)ForwardKinematics(model, data, neutral);
+  PoseBodies(model, data, neutral);
   int body = model.links()[point.link].body;
   while (body > 0 && model.bodies()[body].parent > 0) body = model.bodies()[body].parent;
   shell.centre_ = body > 0 ? data.world_from_body[body].translation : PointPosition(model, data, point);
@@ -35,7 +35,7 @@ ReachShell ReachShell::Sample(const RobotModel& model, const RobotPoint& point, 
       const double lo = std::isfinite(l.lower) ? l.lower : -M_PI, hi = std::isfinite(l.upper) ? l.upper : M_PI;
       q[j] = r < 0.15 ? std::clamp(0.0, lo, hi) : (r < 0.225 ? lo : hi);
     }
-    (void)ForwardKinematics(model, data, q);
+    PoseBodies(model, data, q);
     const Eigen::Vector3d d = PointPosition(model, data, point) - shell.centre_;
     const double radius = d.norm();
     if (radius < 1e-9) continue;

@@ -11,6 +11,7 @@
 #include <kdl/treejnttojacsolver.hpp>
 
 #include "reference/kdl_reference.hpp"
+#include "robot/dynamics.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic {
@@ -121,6 +122,33 @@ TEST_P(KinematicsFiniteDifference, PointJacobianMatchesCentralDifferences) {
       const Eigen::Vector3d fd = (pp - pm) / (2 * h);
       EXPECT_LT((fd - jacobian.col(i)).norm(), 1e-7 * std::max(1.0, fd.norm())) << "dof " << i << " state " << k;
     }
+  }
+}
+
+// The unchecked calls for configurations known to fit (issue 26, item 5) are
+// the checked ones without the checks: the same poses, J qd and torques.
+TEST_P(KinematicsFiniteDifference, UncheckedCallsMatchTheCheckedOnes) {
+  const auto model = testing::LoadOrDie(GetParam());
+  RobotData checked(*model), fitted(*model);
+  std::mt19937_64 rng(5);
+  Eigen::Matrix3Xd jacobian(3, model->nq());
+  Eigen::VectorXd tau_checked(model->nq()), tau_fitted(model->nq());
+  const RobotPoint point{static_cast<int>(model->links().size()) - 1, Eigen::Vector3d(0.1, -0.05, 0.2)};
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::VectorXd q = testing::RandomConfiguration(*model, rng);
+    const Eigen::VectorXd qd = Eigen::VectorXd::Random(model->nq()), qdd = Eigen::VectorXd::Random(model->nq());
+    ASSERT_TRUE(ForwardKinematics(*model, checked, q).ok());
+    PoseBodies(*model, fitted, q);
+    for (int b = 0; b < checked.num_bodies; ++b) {
+      EXPECT_EQ(checked.world_from_body[b].translation, fitted.world_from_body[b].translation);
+      EXPECT_EQ(checked.world_from_body[b].rotation, fitted.world_from_body[b].rotation);
+    }
+    ASSERT_TRUE(PointJacobian(*model, checked, point, jacobian).ok());
+    const Eigen::Vector3d v = jacobian * qd;
+    EXPECT_LT((PointVelocity(*model, fitted, point, qd) - v).norm(), 1e-12 * std::max(1.0, v.norm()));
+    ASSERT_TRUE(InverseDynamics(*model, checked, q, qd, qdd, tau_checked).ok());
+    JointTorques(*model, fitted, q, qd, qdd, tau_fitted);
+    EXPECT_EQ(tau_checked, tau_fitted);
   }
 }
 

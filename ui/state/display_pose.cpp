@@ -22,7 +22,7 @@ const RobotData& DisplayPose::Pose(std::shared_ptr<const RobotModel> model, cons
   }
   const Eigen::VectorXd shown = q.size() == model_->nq() ? q : model_->NeutralConfiguration();
   if (!(valid_ && view_ == nullptr && q_.size() == shown.size() && q_ == shown)) {
-    (void)ForwardKinematics(*model_, *data_, shown);  // sizes match: nothing to report
+    PoseBodies(*model_, *data_, shown);  // sized from the model above
     ++kinematics_runs_;
     view_ = nullptr;
     q_ = shown;

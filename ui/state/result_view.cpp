@@ -28,7 +28,6 @@ void SamplePointPaths(const RobotModel& model, const std::vector<MimicTarget>& p
   const double duration = tr.duration();
   const int samples = std::clamp(static_cast<int>(duration * 200.0), 2, 20000);
   const int pose_every = (samples + kMaxPoses) / kMaxPoses;
-  Eigen::Matrix3Xd jac(3, model.nq());
   const size_t n = points.size();
   view.tip_paths.assign(n, {});
   view.tip_speeds.assign(n, {});
@@ -37,7 +36,7 @@ void SamplePointPaths(const RobotModel& model, const std::vector<MimicTarget>& p
   poses.bodies = data.num_bodies;
   for (int k = 0; k <= samples; ++k) {
     const TrajectoryPoint tp = tr.At(duration * k / samples);
-    (void)ForwardKinematics(model, data, tp.q);
+    PoseBodies(model, data, tp.q);
     if (k % pose_every == 0 || k == samples) {
       poses.t.push_back(tp.t);
       for (const Transform& x : data.world_from_body) {
@@ -49,12 +48,11 @@ void SamplePointPaths(const RobotModel& model, const std::vector<MimicTarget>& p
     for (size_t i = 0; i < n; ++i) {
       view.tip_binding[i].push_back(binding);
       view.tip_paths[i].push_back(PointPosition(model, data, points[i].point).cast<float>());
-      (void)PointJacobian(model, data, points[i].point, jac);
-      view.tip_speeds[i].push_back(static_cast<float>((jac * tp.qd).norm()));
+      view.tip_speeds[i].push_back(static_cast<float>(PointVelocity(model, data, points[i].point, tp.qd).norm()));
     }
   }
   for (int k = 0; k <= 20; ++k) {
-    (void)ForwardKinematics(model, data, tr.At(duration * k / 20).q);
+    PoseBodies(model, data, tr.At(duration * k / 20).q);
     for (int l = 0; l < static_cast<int>(model.links().size()); ++l) {
       view.link_positions.push_back(LinkPose(model, data, l).translation);
     }
@@ -78,7 +76,7 @@ void SampleJoints(const RobotModel& model, const Trajectory& tr, ResultView& vie
     const double t = duration * k / plot_samples;
     const TrajectoryPoint tp = tr.At(t);  // with qddd
     view.t.push_back(static_cast<float>(t));
-    if (model.has_inertials()) (void)InverseDynamics(model, data, tp.q, tp.qd, tp.qdd, tau);
+    if (model.has_inertials()) JointTorques(model, data, tp.q, tp.qd, tp.qdd, tau);
     for (int j = 0; j < n; ++j) {
       view.q[j].push_back(static_cast<float>(tp.q[j]));
       view.qd[j].push_back(static_cast<float>(tp.qd[j]));
@@ -155,7 +153,7 @@ void SampleClearance(const RobotModel& model, const CollisionWorld& world, Resul
   view.touching.assign(q.size(), {});
   for (size_t k = 0; k < q.size(); ++k) {
     if (!(closest.distance[k] <= world.options().margin)) continue;
-    (void)ForwardKinematics(model, data, q[k]);
+    PoseBodies(model, data, q[k]);
     view.touching[k] = TouchingLinks(world, model, data);
   }
 }

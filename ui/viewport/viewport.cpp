@@ -293,7 +293,7 @@ bool Viewport::ViewFrom(Preset preset, DrawingPlane plane) {
 
 DrawingPlane Viewport::LookAt(const RobotModel& model, RobotData& data) {
   // A planar robot (all joint axes parallel) is viewed face on; others from a 3/4 view.
-  (void)ForwardKinematics(model, data, model.NeutralConfiguration());
+  PoseBodies(model, data, model.NeutralConfiguration());
   std::optional<Eigen::Vector3d> common_axis;
   bool planar = model.nq() > 0;
   for (int b = 1; b < static_cast<int>(model.bodies().size()); ++b) {
