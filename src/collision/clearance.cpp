@@ -92,6 +92,7 @@ ClearanceReport CheckRange(const RobotModel& model, const CollisionWorld& world,
         report.min_sample = k;
         report.min_time = static_cast<size_t>(k) < times.size() ? times[k] : 0.0;
         report.min_pair = world.PairName(p);
+        report.min_pair_margin = world.PairMargin(p);
       }
     }
     if (violated) report.violations.push_back(k);
@@ -107,6 +108,7 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
   ClearanceReport report;
   report.checked = !world.empty();
   report.margin = world.options().margin;
+  report.min_pair_margin = report.margin;
   report.samples = static_cast<int>(q.size());
   if (world.empty() || q.empty()) return report;
   const double limit = report.margin - tolerance;
@@ -138,8 +140,13 @@ ClearanceReport CheckClearance(const RobotModel& model, const CollisionWorld& wo
       report.min_sample = part.min_sample;
       report.min_time = part.min_time;
       report.min_pair = std::move(part.min_pair);
+      report.min_pair_margin = part.min_pair_margin;
     }
   }
+  // The minimum is the least distance to a margin (a pair held to its own
+  // is measured less its extra, CollisionWorld::PairMargin); said as the
+  // pair's true distance.
+  if (report.min_sample >= 0) report.min_distance += report.min_pair_margin - report.margin;
   return report;
 }
 

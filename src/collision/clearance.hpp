@@ -22,7 +22,8 @@ struct ClearanceReport {
   double min_distance = std::numeric_limits<double>::infinity();  ///< Signed (m); negative: penetration depth.
   int min_sample = -1;           ///< Sample index of the minimum.
   double min_time = 0.0;         ///< Its time (s), when times were given.
-  std::string min_pair;          ///< "link2 / floor".
+  std::string min_pair;          ///< "link2 / floor": the pair nearest its margin.
+  double min_pair_margin = 0.0;  ///< That pair's margin (an obstacle may have its own; else `margin`).
   std::vector<int> violations;   ///< Samples where some pair is closer than the margin (minus tolerance).
   int samples = 0;
   long distance_queries = 0;     ///< Exact pair distances computed.

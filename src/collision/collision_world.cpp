@@ -60,6 +60,7 @@ Expected<CollisionWorld> CollisionWorld::Create(const RobotModel& model, const s
     if (!options.obstacles) continue;
     auto object = MakeObject(obstacle.name, -1, 0, {obstacle.shape});
     if (!object.ok()) return object.status();
+    if (obstacle.margin) object->extra_margin = *obstacle.margin - options.margin;
     world.objects_.push_back(std::move(*object));
     world.support_.push_back(obstacle.support);
   }
@@ -285,7 +286,7 @@ double SpheresToShape(const std::vector<ProxySphere>& spheres, const Eigen::Vect
 
 }  // namespace
 
-double CollisionWorld::LowerBound(const PosedShapes& poses, int pair, double within) const {
+double CollisionWorld::BoundWithin(const PosedShapes& poses, int pair, double within) const {
   const int oa = pairs_[pair].a, ob = pairs_[pair].b;
   const Object& a = objects_[oa];
   const Object& b = objects_[ob];
@@ -371,6 +372,7 @@ PairDistance CollisionWorld::Distance(const PosedShapes& posed, int pair, Distan
       }
     }
   }
+  best.distance -= b.extra_margin;  // held to its own margin (PairMargin)
   return best;
 }
 

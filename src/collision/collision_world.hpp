@@ -62,6 +62,10 @@ class CollisionWorld {
     int body = 0;           ///< Robot body it moves with (0: fixed to the world).
     std::vector<CollisionShape> shapes;                       ///< In the link frame (robot) or world.
     std::vector<std::shared_ptr<const FclGeometry>> fcl;      ///< Null for planes.
+    /// An obstacle with a margin of its own: that margin less the world's.
+    /// Its pairs' distances are reported less this, so that every check
+    /// against the world's margin holds each pair to its own (PairMargin).
+    double extra_margin = 0.0;
   };
   struct Pair {
     int a = 0, b = 0;       ///< Objects; a is always a robot link.
@@ -108,6 +112,11 @@ class CollisionWorld {
   const std::vector<Pair>& pairs() const { return pairs_; }
   /// "link2 / floor".
   std::string PairName(int pair) const;
+  /// The margin the pair keeps: the world's, or its obstacle's own. The
+  /// distances below are the pair's true distance less PairMargin(pair) -
+  /// options().margin, so that one comparison with options().margin holds
+  /// every pair to its own margin.
+  double PairMargin(int pair) const { return options_.margin + objects_[pairs_[pair].b].extra_margin; }
 
   /// Distances of every pair that may be closer than `within` (pairs whose
   /// bounding spheres are farther apart are skipped). Requires
@@ -131,7 +140,10 @@ class CollisionWorld {
   /// its exact point bound, collision/proxy.hpp). It stops at the first
   /// bound at or below `within`, so a result above `within` is a bound on the
   /// whole pair and one at or below it only says the pair may be that near.
-  double LowerBound(const PosedShapes& poses, int pair, double within) const;
+  double LowerBound(const PosedShapes& poses, int pair, double within) const {
+    const double extra = objects_[pairs_[pair].b].extra_margin;
+    return BoundWithin(poses, pair, within + extra) - extra;
+  }
   /// False when the pair's proxies are farther apart than `within` (then its
   /// distance is too).
   bool MayBeWithin(const PosedShapes& poses, int pair, double within) const {
@@ -145,6 +157,8 @@ class CollisionWorld {
                 Eigen::Ref<Eigen::RowVectorXd> gradient) const;
 
  private:
+  /// LowerBound of the pair's true distance.
+  double BoundWithin(const PosedShapes& poses, int pair, double within) const;
   void Index();
   void DropAlwaysNear(const RobotModel& model);
   Status DropSupported(const RobotModel& model);

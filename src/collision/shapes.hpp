@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,9 @@ struct Obstacle {
   /// (CollisionWorld::Create). Every other contact with an obstacle is a
   /// collision unless allowed by name.
   bool support = false;
+  /// Metres the robot keeps from it; unset: the world's margin
+  /// (CollisionOptions::margin). A glass case may want 5 cm, a workpiece none.
+  std::optional<double> margin;
   bool operator==(const Obstacle& other) const = default;
 };
 

@@ -48,7 +48,7 @@ std::string KeysOf(const TypeSpec& type) {
   for (const auto* list : {&type.required, &type.optional}) {
     for (const std::string& k : *list) keys += ", " + k;
   }
-  return keys + ", support";
+  return keys + ", support, margin";
 }
 
 Status Problem(const std::string& where, const std::string& problem) { return InvalidInput(where + ": " + problem); }
@@ -174,7 +174,7 @@ Expected<Obstacle> ParseEntry(const json& e, size_t index, const std::string& so
   }
   for (auto it = e.begin(); it != e.end(); ++it) {
     const std::string& key = it.key();
-    const bool known = key == "name" || key == "type" || key == "support" || IsFreeTextKey(key) ||
+    const bool known = key == "name" || key == "type" || key == "support" || key == "margin" || IsFreeTextKey(key) ||
                        std::count(type->required.begin(), type->required.end(), key) ||
                        std::count(type->optional.begin(), type->optional.end(), key);
     if (!known) return Problem(where, "unknown key " + ShownJson(key) + " (" + KeysOf(*type) + ")");
@@ -195,6 +195,14 @@ Expected<Obstacle> ParseEntry(const json& e, size_t index, const std::string& so
       return Problem(where, "\"support\" must be true or false (the robot stands on it), got " + ShownJson(e["support"]));
     }
     obstacle.support = e["support"].get<bool>();
+  }
+  if (e.contains("margin")) {
+    // Its own distance for the robot to keep (m), instead of the scene's margin.
+    if (!e["margin"].is_number() || !(e["margin"].get<double>() >= 0.0 && e["margin"].get<double>() <= 1.0)) {
+      return Problem(where, "\"margin\" must be a number of metres in [0, 1] (what the robot keeps from it), got " +
+                                ShownJson(e["margin"]));
+    }
+    obstacle.margin = e["margin"].get<double>();
   }
   auto shape = EntryShape(e, *type, where, base_dir, obstacle);
   if (!shape.ok()) return shape.status();
@@ -252,6 +260,7 @@ json ObstaclesToJson(const std::vector<Obstacle>& obstacles) {
     const CollisionShape& s = o.shape;
     json e = {{"name", o.name}, {"type", TypeName(s.kind)}};
     if (o.support) e["support"] = true;
+    if (o.margin) e["margin"] = *o.margin;
     switch (s.kind) {
       case Kind::kPlane:
         e["normal"] = Array3(s.normal);

@@ -49,6 +49,7 @@ std::string FormatReportJson(const SolveMetrics& m) {
                         {"stage1_clearance", m.stage1_clearance},
                         {"stage1_penalty_rounds", m.collision_rounds},
                         {"refinements", m.collision_refinements}};
+    if (c.min_pair_margin != c.margin) doc["collision"]["min_pair_margin"] = c.min_pair_margin;  // its obstacle's own
   }
   doc["solve_ms"] = {{"geometric", m.geometric_ms}, {"timing", m.timing_ms}, {"total", m.total_ms}};
   doc["iterations"] = {{"geometric", m.geometric_iterations}, {"timing", m.timing_iterations}};

@@ -62,18 +62,21 @@ ClearanceReport CheckSampledClearance(const RobotModel& model, const CollisionWo
 }
 
 std::string DescribeClearance(const ClearanceReport& r, const std::string& where) {
+  // The closest pair is the one nearest its margin: an obstacle's own when it has one.
+  const std::string own = r.min_pair_margin != r.margin ? StrFormat("; its own %.0f mm", r.min_pair_margin * 1e3) : "";
   if (r.clear()) {
-    return StrFormat("collision-free %s: closest %s %s%.1f mm at t = %.3f s (margin %.0f mm)", where.c_str(),
+    return StrFormat("collision-free %s: closest %s %s%.1f mm at t = %.3f s (margin %.0f mm%s)", where.c_str(),
                      r.min_pair.c_str(), r.min_distance < 0 ? "overlap " : "", std::abs(r.min_distance) * 1e3,
-                     r.min_time, r.margin * 1e3);
+                     r.min_time, r.margin * 1e3, own.c_str());
   }
   const size_t bad = r.violations.size();
   const std::string share = bad == static_cast<size_t>(r.samples)
                                 ? "all " + std::to_string(r.samples) + " samples"
                                 : std::to_string(bad) + " of " + std::to_string(r.samples) + " samples";
-  return StrFormat("COLLIDING (checked %s): %s closer than the margin (%.0f mm); closest %s %s%.1f mm at t = %.3f s",
+  return StrFormat("COLLIDING (checked %s): %s closer than the margin (%.0f mm); closest %s %s%.1f mm at t = %.3f s%s",
                    where.c_str(), share.c_str(), r.margin * 1e3, r.min_pair.c_str(),
-                   r.min_distance < 0 ? "overlap " : "", std::abs(r.min_distance) * 1e3, r.min_time);
+                   r.min_distance < 0 ? "overlap " : "", std::abs(r.min_distance) * 1e3, r.min_time,
+                   own.empty() ? "" : (" (" + own.substr(2) + ")").c_str());
 }
 
 std::string GaveWayWarning(const RobotModel& model, const CollisionWorld& world, const std::vector<MimicTarget>& targets,

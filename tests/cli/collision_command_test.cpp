@@ -69,6 +69,42 @@ TEST_F(CliCollision, AFloorKeepsThePlanar4LoopsAboveItAtEverySample) {
   EXPECT_THAT(check.out, HasSubstr("not checked: allowed contacts: 2 pairs (support 2)"));
 }
 
+// An obstacle's own margin (issue 26's new-setting exercise): the same floor
+// asking for 8 cm keeps the tip of a stroke drawn through it 8 cm above it,
+// where the scene's 1 cm margin let it come to about 1 cm; the verdict, the
+// report and `check` all hold the pair to the floor's own margin.
+TEST_F(CliCollision, AnObstaclesOwnMarginIsKeptAndSaid) {
+  const std::string wide = Path("wide_floor.json");
+  std::ofstream(wide) << R"({"obstacles": [{"name": "floor", "type": "plane", "normal": [0, 0, 1], "offset": 0.0,)"
+                         R"( "support": true, "margin": 0.08}]})";
+  const std::string through = " solve" + Planar4() + " --point tip --sketch " + Quote(BelowTheFloor());
+  ASSERT_EQ(RunCommand(Cli() + through + Floor() + " --rate 1000 --out " + Quote(Path("near.csv"))).exit_code, 0);
+  const auto near = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("near.csv")) + " --obstacles " +
+                               Quote(wide));
+  EXPECT_EQ(near.exit_code, 1) << near.out << near.err;
+  EXPECT_THAT(near.out, HasSubstr("(its own 80 mm)"));
+  const auto r = RunCommand(Cli() + through + " --obstacles " + Quote(wide) + " --rate 1000 --out " +
+                            Quote(Path("far.csv")) + " --report " + Quote(Path("r.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("(margin 10 mm; its own 80 mm)"));
+  const auto c = Report("r.json")["collision"];
+  EXPECT_TRUE(c["collision_free"].get<bool>());
+  EXPECT_EQ(c["min_pair_margin"].get<double>(), 0.08);
+  EXPECT_THAT(c["min_pair"].get<std::string>(), HasSubstr("/ floor"));
+  EXPECT_GE(c["min_distance"].get<double>(), 0.08 - 1e-4);
+  const auto far = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("far.csv")) + " --obstacles " +
+                              Quote(wide));
+  EXPECT_EQ(far.exit_code, 0) << far.out << far.err;
+  // A margin out of range is refused, naming the file and the key.
+  const std::string bad = Path("bad_floor.json");
+  std::ofstream(bad) << R"({"obstacles": [{"name": "floor", "type": "plane", "normal": [0, 0, 1], "offset": 0.0,)"
+                        R"( "margin": -0.1}]})";
+  const auto refused = RunCommand(Cli() + Loops() + " --obstacles " + Quote(bad) + " --out " + Quote(Path("x.csv")));
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.err, HasSubstr("bad_floor.json"));
+  EXPECT_THAT(refused.err, HasSubstr("\"margin\" must be a number of metres in [0, 1]"));
+}
+
 TEST_F(CliCollision, AStrokeThroughTheFloorGivesWayAndSaysWhere) {
   const auto r = RunCommand(Cli() + " solve" + Planar4() + " --point tip --sketch " + Quote(BelowTheFloor()) + Floor() +
                             " --out " + Quote(Path("t.csv")) + " --report " + Quote(Path("r.json")));

@@ -284,6 +284,39 @@ TEST(CollisionWorld, AllowedContactsAreNotCheckedAndUnknownNamesAreRefused) {
             "allowed contact tip / table: no link with collision geometry or obstacle is named 'table'");
 }
 
+// An obstacle's own margin: its pairs are held to it (distances less its
+// extra over the world's margin, bounds likewise), the others to the world's.
+TEST(CollisionWorld, AnObstaclesOwnMarginHoldsItsPairsToIt) {
+  auto model = LoadOrDie(SourcePath("robots/planar4.urdf"));
+  std::vector<std::string> warnings;
+  auto shapes = RobotCollisionShapes(*model, LoadVertices(), &warnings);
+  ASSERT_TRUE(shapes.ok());
+  ObstacleSet plain = Floor();
+  plain.obstacles.push_back(Obstacle{"anvil", Box({0.4, 0.4, 0.4}), "", Eigen::Vector3d::Ones()});
+  plain.obstacles.back().shape.frame_from_shape.translation = Eigen::Vector3d(2.0, 0.0, 1.5);
+  ObstacleSet own = plain;
+  own.obstacles.back().margin = 0.05;
+  auto a = CollisionWorld::Create(*model, *shapes, plain, CollisionPairs{}, CollisionOptions{});
+  auto b = CollisionWorld::Create(*model, *shapes, own, CollisionPairs{}, CollisionOptions{});
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->pairs().size(), b->pairs().size());
+  RobotData data(*model);
+  ASSERT_TRUE(ForwardKinematics(*model, data, model->NeutralConfiguration()).ok());
+  PosedShapes pa, pb;
+  a->ShapePoses(*model, data, &pa);
+  b->ShapePoses(*model, data, &pb);
+  int anvil_pairs = 0;
+  for (int p = 0; p < static_cast<int>(a->pairs().size()); ++p) {
+    const bool anvil = a->PairName(p).find("anvil") != std::string::npos;
+    anvil_pairs += anvil;
+    const double extra = anvil ? 0.05 - 0.01 : 0.0;
+    EXPECT_DOUBLE_EQ(b->PairMargin(p), anvil ? 0.05 : 0.01) << a->PairName(p);
+    EXPECT_NEAR(b->Distance(pb, p).distance, a->Distance(pa, p).distance - extra, 1e-12) << a->PairName(p);
+    EXPECT_NEAR(b->LowerBound(pb, p, -1e9), a->LowerBound(pa, p, -1e9) - extra, 1e-12) << a->PairName(p);
+  }
+  EXPECT_GT(anvil_pairs, 0);
+}
+
 // A robot standing still in its neutral pose keeps the default margin on every
 // pair its NAME.collision.json leaves checked (the G1 is built with its pelvis
 // 0.2 mm from its right hip roll link: that pair is skipped as "default").

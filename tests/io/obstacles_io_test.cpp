@@ -55,7 +55,7 @@ TEST(ObstaclesIo, ParsesEveryTypeWithItsValues) {
   auto set = Parse(R"({"obstacles": [
     {"name": "floor", "type": "plane", "normal": [0, 0, 2], "offset": -0.5},
     {"name": "table", "type": "box", "size": [1.0, 0.6, 0.05], "xyz": [0.6, 0, 0.4], "rpy": [0, 0, 0]},
-    {"type": "sphere", "radius": 0.1, "xyz": [0, 0, 1]},
+    {"type": "sphere", "radius": 0.1, "xyz": [0, 0, 1], "margin": 0.05},
     {"type": "cylinder", "radius": 0.1, "length": 0.5, "xyz": [1, 2, 3], "rpy": [0.1, 0.2, 0.3]},
     {"name": "post", "type": "capsule", "radius": 0.05, "length": 0.3}]})");
   ASSERT_TRUE(set.ok()) << set.status().message();
@@ -165,7 +165,7 @@ TEST(ObstaclesIo, WriteThenReadGivesTheSameObstacles) {
   const std::string original = dir.Write("a.obstacles.json", R"({"obstacles": [
     {"name": "floor", "type": "plane", "normal": [0, 1, 1], "offset": 0.25},
     {"name": "table", "type": "box", "size": [1.0, 0.6, 0.05], "xyz": [0.6, 0, 0.4], "rpy": [0.1, -0.2, 3.0]},
-    {"type": "sphere", "radius": 0.1, "xyz": [0, 0, 1]},
+    {"type": "sphere", "radius": 0.1, "xyz": [0, 0, 1], "margin": 0.05},
     {"type": "cylinder", "radius": 0.1, "length": 0.5, "xyz": [1, 2, 3], "rpy": [0.1, 0.2, 0.3]},
     {"type": "capsule", "radius": 0.2, "length": 0.7, "rpy": [0, 1.5707963267948966, 0.4]},
     {"name": "part", "type": "mesh", "file": "part.stl", "scale": [2, 1, 0.5], "xyz": [0, 0, 1], "rpy": [0, 0, 0.5]}]})");
@@ -192,7 +192,10 @@ TEST(ObstaclesIo, WriteThenReadGivesTheSameObstacles) {
     EXPECT_EQ(b.shape.vertices.size(), a.shape.vertices.size()) << where;
     EXPECT_EQ(b.mesh_file, a.mesh_file) << where;
     EXPECT_EQ(b.mesh_scale, a.mesh_scale) << where;
+    EXPECT_EQ(b.margin, a.margin) << where;
   }
+  EXPECT_EQ(first->obstacles[2].margin, 0.05);  // its own margin
+  EXPECT_FALSE(first->obstacles[3].margin);     // the scene's
   // Written once more, the text is the same: nothing drifts, and angles are written as given.
   EXPECT_EQ(ObstaclesToJsonText(*second), ObstaclesToJsonText(*first));
   EXPECT_THAT(ObstaclesToJsonText(*first), ::testing::HasSubstr("\"rpy\":[0.1,-0.2,3.0]"));
@@ -248,12 +251,14 @@ TEST(ObstaclesIo, RejectsBadEntriesNamingTheObstacle) {
       {R"({"type": "plane", "normal": [0, 0, 1], "offset": "low"})",
        "obs.json: obstacle 1: offset must be a number, got \"low\""},
       {R"({"type": "plane"})", "obs.json: obstacle 1: a plane needs \"normal\""},
+      {R"({"type": "sphere", "radius": 1, "margin": 2})",
+       "obs.json: obstacle 1: \"margin\" must be a number of metres in [0, 1] (what the robot keeps from it), got 2"},
       {R"({"type": "plane", "normal": [0, 0, 1], "xyz": [0, 0, 0]})",
-       "obs.json: obstacle 1: unknown key \"xyz\" (a plane has name, type, normal, offset, support)"},
+       "obs.json: obstacle 1: unknown key \"xyz\" (a plane has name, type, normal, offset, support, margin)"},
       {R"({"name": "table", "type": "box", "size": [1, 1, 1], "colour": "red"})",
-       "obs.json: obstacle 1 ('table'): unknown key \"colour\" (a box has name, type, size, xyz, rpy, support)"},
+       "obs.json: obstacle 1 ('table'): unknown key \"colour\" (a box has name, type, size, xyz, rpy, support, margin)"},
       {R"({"type": "sphere", "radius": 1, "length": 1})",
-       "obs.json: obstacle 1: unknown key \"length\" (a sphere has name, type, radius, xyz, rpy, support)"},
+       "obs.json: obstacle 1: unknown key \"length\" (a sphere has name, type, radius, xyz, rpy, support, margin)"},
       {R"({"type": "cone", "radius": 1})",
        "obs.json: obstacle 1: unknown type \"cone\" (expected plane, box, sphere, cylinder, capsule or mesh)"},
       {R"({"type": 3})",

@@ -156,7 +156,10 @@ void App::DrawObstacles() {
     if (auto world = state_.collision_world()) {
       for (const CollisionWorld::Object& object : world->objects()) {
         if (object.link < 0 && object.name == "floor" && !object.shapes.empty()) {
-          shown.push_back(Obstacle{"floor", object.shapes.front(), "", Eigen::Vector3d::Ones()});
+          Obstacle floor;
+          floor.name = "floor";
+          floor.shape = object.shapes.front();
+          shown.push_back(std::move(floor));
           break;
         }
       }

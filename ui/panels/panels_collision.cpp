@@ -48,7 +48,7 @@ bool ScalarField(const char* label, double& v, double min_value) {
   return ImGui::IsItemDeactivatedAfterEdit();
 }
 
-bool EditObstacle(Obstacle& o, int index) {
+bool EditObstacle(Obstacle& o, int index, double scene_margin) {
   using Kind = CollisionShape::Kind;
   bool changed = false;
   ImGui::PushID(index);
@@ -73,6 +73,19 @@ bool EditObstacle(Obstacle& o, int index) {
     if (o.shape.kind == Kind::kCylinder || o.shape.kind == Kind::kCapsule) {
       changed |= ScalarField("length (m)", o.shape.length, 1e-3);
     }
+  }
+  // A margin of its own instead of the scene's (a glass case, a workpiece).
+  bool own = o.margin.has_value();
+  if (ImGui::Checkbox("own margin", &own)) {
+    o.margin = own ? std::optional<double>(scene_margin) : std::nullopt;
+    changed = true;
+  }
+  if (own) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(90);
+    float mm = static_cast<float>(*o.margin * 1e3);
+    if (ImGui::InputFloat("mm##margin", &mm, 0.0f, 0.0f, "%.0f")) o.margin = std::clamp(mm, 0.0f, 1000.0f) * 1e-3;
+    changed |= ImGui::IsItemDeactivatedAfterEdit();
   }
   ImGui::PopID();
   return changed;
@@ -143,7 +156,7 @@ void PanelCollision(const PanelContext& ctx) {
   c.margin = std::clamp(c.margin, 0.0, 0.1);
   int remove = -1;
   for (size_t i = 0; i < c.obstacles.size(); ++i) {
-    changed |= EditObstacle(c.obstacles[i], static_cast<int>(i));
+    changed |= EditObstacle(c.obstacles[i], static_cast<int>(i), c.margin);
     ImGui::PushID(static_cast<int>(i));
     if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
     ImGui::PopID();
