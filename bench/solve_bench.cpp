@@ -54,8 +54,8 @@ const Case& Hello(bool jerk = true) {
 }
 
 void Report(benchmark::State& state, const SolveMetrics& m) {
-  state.counters["geometric_ms"] = m.geometric_ms;
-  state.counters["timing_ms"] = m.timing_ms;
+  state.counters["geometric_ms"] = m.diagnostics.geometric_ms;
+  state.counters["timing_ms"] = m.diagnostics.timing_ms;
   state.counters["feasible"] = m.feasible;
   state.counters["duration_s"] = m.duration;
 }
@@ -89,7 +89,7 @@ void Retune(benchmark::State& state, const Case& c) {
     options.timing.gamma = (k % 2) ? 0.01 : 0.02;
     ++k;
     auto result = (*solver)->Solve(options);
-    if (!result.ok() || result->metrics.geometric_iterations != 0) {
+    if (!result.ok() || result->metrics.diagnostics.geometric_iterations != 0) {
       state.SkipWithError("re-tune failed or re-ran stage 1");
       return;
     }

@@ -62,8 +62,8 @@ struct Row {
   int control_points = 0;
   double full_ms = 0.0, stage1_ms = 0.0, stage2_ms = 0.0, retune_ms = 0.0;
   int stage1_iterations = 0, stage2_iterations = 0;
-  SolveMetrics::StageTwoProfile stage2;  ///< Field-wise medians over the full solves.
-  SolveMetrics::StageTwoProfile retune2;  ///< The same over the re-tunes.
+  SolveDiagnostics::StageTwoProfile stage2;  ///< Field-wise medians over the full solves.
+  SolveDiagnostics::StageTwoProfile retune2;  ///< The same over the re-tunes.
   int retune_iterations = 0;              ///< Stage-2 iterations of the re-tunes (median).
   bool stage1_capped = false;
   int refinements = 0, collision_rounds = 0;
@@ -177,9 +177,9 @@ void SimulateDrawing(const std::vector<MimicTarget>& targets, const RobotSetup& 
   if (!result.ok()) return;
   row.drawn_latency_ms = Ms(t0, Clock::now());
   row.drawn_rms = std::sqrt(result->metrics.geometric_mse);
-  row.drawn_stage1_ms = result->metrics.geometric_ms;
-  row.drawn_stage2_ms = result->metrics.timing_ms;
-  row.drawn_stage1_iterations = result->metrics.geometric_iterations;
+  row.drawn_stage1_ms = result->metrics.diagnostics.geometric_ms;
+  row.drawn_stage2_ms = result->metrics.diagnostics.timing_ms;
+  row.drawn_stage1_iterations = result->metrics.diagnostics.geometric_iterations;
   row.drawn_feasible = result->metrics.feasible && result->metrics.collision_free();
 }
 
@@ -230,7 +230,7 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
   options.timing.gamma = 0.01;
   options.timing.coarse_start = run.coarse_start;
   std::vector<double> full, stage1, stage2, retune;
-  std::vector<SolveMetrics::StageTwoProfile> profiles, retune_profiles;
+  std::vector<SolveDiagnostics::StageTwoProfile> profiles, retune_profiles;
   std::vector<double> retune_its;
   std::unique_ptr<SketchSolver> kept;
   for (int r = 0; r < run.repetitions; ++r) {
@@ -253,14 +253,14 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
     }
     full.push_back(Ms(t0, t1));
     const SolveMetrics& m = result->metrics;
-    stage1.push_back(m.geometric_ms);
-    stage2.push_back(m.timing_ms);
-    profiles.push_back(m.stage2);
-    row.stage1_iterations = m.geometric_iterations;
-    row.stage2_iterations = m.timing_iterations;
-    row.stage1_capped = m.geometric_status == PathFitStatus::kIterationLimit;
-    row.refinements = m.timing_refinements;
-    row.collision_rounds = m.collision_refinements;
+    stage1.push_back(m.diagnostics.geometric_ms);
+    stage2.push_back(m.diagnostics.timing_ms);
+    profiles.push_back(m.diagnostics.stage2);
+    row.stage1_iterations = m.diagnostics.geometric_iterations;
+    row.stage2_iterations = m.diagnostics.timing_iterations;
+    row.stage1_capped = m.diagnostics.geometric_status == PathFitStatus::kIterationLimit;
+    row.refinements = m.diagnostics.timing_refinements;
+    row.collision_rounds = m.diagnostics.collision_refinements;
     row.rms = std::sqrt(m.geometric_mse);
     row.duration = m.duration;
     row.feasible = m.feasible;
@@ -286,8 +286,8 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
       return row;
     }
     retune.push_back(Ms(t0, t1));
-    retune_profiles.push_back(result->metrics.stage2);
-    retune_its.push_back(result->metrics.timing_iterations);
+    retune_profiles.push_back(result->metrics.diagnostics.stage2);
+    retune_its.push_back(result->metrics.diagnostics.timing_iterations);
   }
   {
     const auto t0 = Clock::now();
@@ -298,13 +298,13 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
   row.stage1_ms = Median(stage1);
   row.stage2_ms = Median(stage2);
   row.retune_ms = Median(retune);
-  const auto median_of = [](const std::vector<SolveMetrics::StageTwoProfile>& of,
-                             double SolveMetrics::StageTwoProfile::*field) {
+  const auto median_of = [](const std::vector<SolveDiagnostics::StageTwoProfile>& of,
+                             double SolveDiagnostics::StageTwoProfile::*field) {
     std::vector<double> v;
     for (const auto& p : of) v.push_back(p.*field);
     return Median(v);
   };
-  using P = SolveMetrics::StageTwoProfile;
+  using P = SolveDiagnostics::StageTwoProfile;
   for (double P::*field : {&P::setup, &P::rounds, &P::check, &P::certificate, &P::clearance, &P::refit, &P::finish}) {
     row.stage2.*field = median_of(profiles, field);
     row.retune2.*field = median_of(retune_profiles, field);
@@ -357,7 +357,7 @@ std::string Summary(const std::string& robot, const std::vector<Row>& rows) {
 // Where stage 2 goes, per robot: medians over the strokes of each part, of
 // the full solves or (retune) of the beta/gamma re-tunes.
 std::string ProfileSummary(const std::string& robot, const std::vector<Row>& rows, bool retune) {
-  using P = SolveMetrics::StageTwoProfile;
+  using P = SolveDiagnostics::StageTwoProfile;
   const std::vector<double P::*> fields = {&P::setup, &P::rounds, &P::check, &P::certificate,
                                            &P::clearance, &P::refit, &P::finish};
   std::ostringstream o;

@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
     timing.series.push_back(t_robot);
     speed.series.push_back(v_robot);
     std::printf("tempo %-8s duration %.2f s (sketch %.2f s), geometric MSE %.3g m^2, solve %.0f ms\n", TempoName(tempo),
-                r->metrics.duration, r->metrics.sketch_duration, r->metrics.geometric_mse, r->metrics.total_ms);
+                r->metrics.duration, r->metrics.sketch_duration, r->metrics.geometric_mse,
+                r->metrics.diagnostics.total_ms);
   }
   const Status s = WritePlotPng(out, RenderPlotGrid({timing, speed}, 2, 640, 400));
   if (!s.ok()) return std::fprintf(stderr, "%s\n", s.message().c_str()), 1;

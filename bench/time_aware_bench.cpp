@@ -74,7 +74,7 @@ Expected<Run> Solve(std::shared_ptr<const RobotModel> model, const std::vector<M
     auto result = time_aware ? (*solver)->SolveTimeAware(options, ta, trace) : (*solver)->Solve(options);
     if (!result.ok()) return result.status();
     run.metrics = result->metrics;
-    ms.push_back(result->metrics.total_ms);
+    ms.push_back(result->metrics.diagnostics.total_ms);
   }
   run.ms = Median(ms);
   return run;

@@ -37,7 +37,7 @@ Status Paper::FigureSix() {
     const SolveMetrics& m = r->metrics;
     errors.push_back(m.temporal_mse);
     t.rows.push_back({StrFormat("%g", betas[k]), Num(m.duration), Num(m.temporal_mse), StrFormat("%.2f %%", 100 * std::sqrt(m.temporal_mse) / m.duration),
-                      Num(m.geometric_mse), Num(m.total_ms), CheckCell(c)});
+                      Num(m.geometric_mse), Num(m.diagnostics.total_ms), CheckCell(c)});
     auto prof = PointSpeedProfile(*ex->model, *ex->param, 0, ex->targets[0].point, r->trajectory);
     if (!prof.ok()) return prof.status();
     if (k == 0) {
@@ -103,7 +103,7 @@ Status Paper::FigureSeven() {
     const SolveMetrics& m = r->metrics;
     t.rows.push_back({StrFormat("%g", beta), betas[k].second, Num(m.duration), Num(m.temporal_mse),
                       StrFormat("%.2f %%", 100 * std::sqrt(m.temporal_mse) / m.duration), Num(m.geometric_mse),
-                      Num(m.total_ms), CheckCell(c)});
+                      Num(m.diagnostics.total_ms), CheckCell(c)});
     auto prof = PointSpeedProfile(*ex->model, *ex->param, 0, ex->targets[0].point, r->trajectory);
     if (!prof.ok()) return prof.status();
     if (k == 0) {
@@ -161,7 +161,7 @@ Status Paper::Hello() {
     const Checked c = Check(*ex, r->trajectory, StrFormat("hello_b%g", beta));
     const SolveMetrics& m = r->metrics;
     t.rows.push_back({StrFormat("β = %g", beta), Num(length), Num(m.sketch_duration), Num(m.geometric_mse),
-                      Num(m.temporal_mse), Num(m.duration), Num(m.total_ms), CheckCell(c)});
+                      Num(m.temporal_mse), Num(m.duration), Num(m.diagnostics.total_ms), CheckCell(c)});
     if (beta == 1.0) shown = *r;
     if (beta == 0.0) beta0_duration = m.duration;
   }

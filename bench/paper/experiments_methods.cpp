@@ -48,7 +48,7 @@ Status Paper::TableOne() {
     const auto p = paper.find(alpha);
     t.rows.push_back({Sci(alpha), p != paper.end() ? Num(p->second.first) : "", p != paper.end() ? Num(p->second.second) : "",
                       Num(std::sqrt(r->metrics.geometric_mse)), Num(r->metrics.geometric_mse), Num(r->metrics.duration),
-                      Num(r->metrics.total_ms), CheckCell(c)});
+                      Num(r->metrics.diagnostics.total_ms), CheckCell(c)});
     if (alpha == 0 || alpha == 1e-6 || alpha == 1e-4 || alpha == 1e-3) {
       const Rgb col = PlotColor(color++);
       auto [px, py] = PointPath(*ex->model, ex->targets[0].point, r->trajectory.path, 0, 2);
@@ -136,9 +136,10 @@ Status Paper::MethodRows(const Example& ex, double beta, Table& table, MethodsRu
   for (double alpha : {0.0, 1e-8, 1e-6}) {
     auto r = Decoupled(ex, alpha, beta, run.gamma, run.cps, run.segments);
     if (!r.ok()) return r.status();
-    row("D, α = " + Sci(alpha), r->metrics, r->metrics.total_ms,
-        r->metrics.geometric_iterations + r->metrics.timing_iterations,
-        r->metrics.geometric_status == PathFitStatus::kIterationLimit ? "stage 1 at its iteration limit" : "converged",
+    row("D, α = " + Sci(alpha), r->metrics, r->metrics.diagnostics.total_ms,
+        r->metrics.diagnostics.geometric_iterations + r->metrics.diagnostics.timing_iterations,
+        r->metrics.diagnostics.geometric_status == PathFitStatus::kIterationLimit ? "stage 1 at its iteration limit"
+                                                                                  : "converged",
         Check(ex, r->trajectory, StrFormat("fig5_D_a%g_b%g", alpha, beta)));
     dm.push_back(r->metrics);
   }
@@ -156,7 +157,7 @@ Status Paper::MethodRows(const Example& ex, double beta, Table& table, MethodsRu
     auto r = (*solver)->SolveTimeAware(o);
     if (!r.ok()) return r.status();
     plus = std::move(r).value();
-    row("D+, α = 1e-08", plus.metrics, plus.metrics.total_ms, plus.metrics.outer_iterations,
+    row("D+, α = 1e-08", plus.metrics, plus.metrics.diagnostics.total_ms, plus.metrics.outer_iterations,
         StrFormat("%d outer steps", plus.metrics.outer_iterations),
         Check(ex, plus.trajectory, StrFormat("fig5_Dplus_b%g", beta)));
   }
@@ -200,15 +201,15 @@ Status Paper::MethodRows(const Example& ex, double beta, Table& table, MethodsRu
   SM_RETURN_IF_ERROR(baseline("ID", SolveIterativeDecoupled(ex.model, ex.targets, bo), &ri));
   // Bar values per set: geometric, temporal, duration, compute time.
   const SolveMetrics* of[4] = {&dm[1], &dm[2], &rc.metrics, &ri.metrics};
-  const double time_of[4] = {dm[1].total_ms, dm[2].total_ms, rc.compute_ms, ri.compute_ms};
+  const double time_of[4] = {dm[1].diagnostics.total_ms, dm[2].diagnostics.total_ms, rc.compute_ms, ri.compute_ms};
   for (int k = 0; k < 4; ++k) run.bar_values[k].push_back({of[k]->geometric_mse, of[k]->temporal_mse, of[k]->duration, time_of[k]});
   const SolveMetrics& d = dm[1];
-  run.ratio_c.push_back(rc.compute_ms / d.total_ms);
-  run.ratio_id.push_back(ri.compute_ms / d.total_ms);
+  run.ratio_c.push_back(rc.compute_ms / d.diagnostics.total_ms);
+  run.ratio_id.push_back(ri.compute_ms / d.diagnostics.total_ms);
   run.mse_ratio.push_back(std::fmin(rc.metrics.geometric_mse, ri.metrics.geometric_mse) / d.geometric_mse);
   run.time_ratio.push_back(std::fmax(rc.metrics.duration, ri.metrics.duration) / d.duration);
   run.plus_vs_c.push_back(run.Objective(plus.metrics, beta) / run.Objective(rc.metrics, beta));
-  run.plus_vs_d_ms.push_back(plus.metrics.total_ms / d.total_ms);
+  run.plus_vs_d_ms.push_back(plus.metrics.diagnostics.total_ms / d.diagnostics.total_ms);
   run.notes += StrFormat("- β = %g: C took %.0f× and ID %.0f× the compute time of D (α = 1e-8), D+ %.1f×. J: D %s (α = 1e-8), "
                "%s (α = 1e-6); C %s; ID %s; D+ %s (%.3f× C's).\n",
                beta, run.ratio_c.back(), run.ratio_id.back(), run.plus_vs_d_ms.back(), Num(run.Objective(d, beta)).c_str(),
@@ -296,7 +297,7 @@ Status Paper::PollardSection(const Example& ex, const MethodsRun& run) {
        "acceleration and torque limits, giving way on the path where the robot cannot keep up "
        "(`sketchmimic solve --method pollard`).\n\n");
   Table pt{{"method", "geometric MSE (m²)", "t_f (s)", "compute (ms)", "1 kHz check"}, {}};
-  pt.rows.push_back({"Pollard-style tracking", Num(rp->metrics.geometric_mse), Num(rp->trajectory.t.back()), Num(rp->metrics.total_ms),
+  pt.rows.push_back({"Pollard-style tracking", Num(rp->metrics.geometric_mse), Num(rp->trajectory.t.back()), Num(rp->metrics.diagnostics.total_ms),
                      CheckCell(pc)});
   const double d_mse = run.pollard_vs.front().second;
   pt.rows.push_back({"decoupled, α = 1e-8 (any β: stage 1 does not see β)", Num(d_mse), "see above", "see above",

@@ -290,11 +290,11 @@ Status Paper::WriteScene(const std::string& name, const Example& ex, const Solve
   row.name = name;
   row.beta = beta;
   row.duration = r.metrics.duration;
-  row.ms = r.metrics.total_ms;
+  row.ms = r.metrics.diagnostics.total_ms;
   row.jerk_duration = jerk->metrics.duration;
   row.jerk_free_optimum = jerk->metrics.jerk_free_duration;
   row.jerk_ratio = jerk->metrics.ratios[LimitKind::kJerk].ratio;
-  row.jerk_ms = jerk->metrics.total_ms;
+  row.jerk_ms = jerk->metrics.diagnostics.total_ms;
   Example shipped = ex;
   shipped.model = ex.robot_model;
   row.check = CheckCell(Check(shipped, jerk->trajectory, name + "_jerk"));
@@ -322,7 +322,7 @@ Status Paper::WriteScene(const std::string& name, const Example& ex, const Solve
   crow.pairs = static_cast<int>((*world)->pairs().size());
   crow.mse = jerk->metrics.geometric_mse;
   crow.duration = jerk->metrics.duration;
-  crow.ms = jerk->metrics.total_ms;
+  crow.ms = jerk->metrics.diagnostics.total_ms;
   {
     auto sampled = SampleTrajectory(*ex.robot_model, jerk->trajectory, 1000.0);
     if (!sampled.ok()) return sampled.status();
@@ -334,10 +334,10 @@ Status Paper::WriteScene(const std::string& name, const Example& ex, const Solve
   }
   crow.clear_mse = clear->metrics.geometric_mse;
   crow.clear_duration = clear->metrics.duration;
-  crow.clear_ms = clear->metrics.total_ms;
+  crow.clear_ms = clear->metrics.diagnostics.total_ms;
   crow.min_distance = clear->metrics.clearance.min_distance;
   crow.min_pair = clear->metrics.clearance.min_pair;
-  crow.refinements = clear->metrics.collision_refinements;
+  crow.refinements = clear->metrics.diagnostics.collision_refinements;
   crow.collision_free = clear->metrics.collision_free();
   crow.check = CheckCell(Check(shipped, clear->trajectory, name + "_clear"));
   collision_rows_.push_back(crow);

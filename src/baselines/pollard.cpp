@@ -126,7 +126,8 @@ Expected<PollardResult> SolvePollard(std::shared_ptr<const RobotModel> model, co
     metrics.agreement = certificate.limits.agreement;
     metrics.torque_checked = certificate.limits.torque_checked;
     metrics.feasible = certificate.feasible();
-    metrics.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    metrics.diagnostics.total_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     result.rate_hz = options.rate_hz;
     return result;
   });

@@ -177,11 +177,11 @@ void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
   }
   if (m.clearance.checked) {
     std::printf("%s; stage 1: %d penalty rounds, %d collision refinements\n", DescribeClearance(m.clearance).c_str(),
-                m.collision_rounds, m.collision_refinements);
+                m.diagnostics.collision_rounds, m.diagnostics.collision_refinements);
   }
   std::printf("solve %.1f ms (geometric %.1f ms, %d it, %d control points; timing %.1f ms, %d it, %d refinements)\n",
-              m.total_ms, m.geometric_ms, m.geometric_iterations, m.control_points, m.timing_ms, m.timing_iterations,
-              m.timing_refinements);
+              m.diagnostics.total_ms, m.diagnostics.geometric_ms, m.diagnostics.geometric_iterations, m.control_points,
+              m.diagnostics.timing_ms, m.diagnostics.timing_iterations, m.diagnostics.timing_refinements);
 }
 
 Status CheckOutputs(const std::vector<NamedFile>& outputs, const std::vector<NamedFile>& inputs) {

@@ -43,11 +43,11 @@ SolveMetrics RetimeMetrics(const RobotModel& model, const std::vector<MimicTarge
     metrics.torque_checked = options.torque_limits && model.has_inertials();
     metrics.binding = AnalyzeBinding(model, trajectory, metrics.torque_checked).summary;
   }
-  metrics.timing_ms = metrics.total_ms = solved.solve_ms;
+  metrics.diagnostics.timing_ms = metrics.diagnostics.total_ms = solved.solve_ms;
   metrics.control_points = trajectory.path.basis.num_control_points();
-  metrics.timing_iterations = solved.iterations;
-  metrics.timing_refinements = solved.refinements;
-  metrics.timing_status = solved.status;
+  metrics.diagnostics.timing_iterations = solved.iterations;
+  metrics.diagnostics.timing_refinements = solved.refinements;
+  metrics.diagnostics.timing_status = solved.status;
   metrics.jerk_limited = solved.jerk_limited;
   metrics.jerk_free_duration = solved.jerk_free_duration;
   return metrics;

@@ -47,7 +47,7 @@ void PrintBaselineSummary(const RobotModel& model, const std::string& method, co
   std::printf("duration %.4f s (sketch %.4f s), %s\n", m.duration, m.sketch_duration, Verdict(m).c_str());
   std::printf("worst ratios%s: %s\n", m.limit_scale < 1.0 ? " (to the full limits)" : "",
               DescribeRatios(model, m.ratios, m.torque_checked).c_str());
-  std::printf("solve %.1f ms\n", m.total_ms);
+  std::printf("solve %.1f ms\n", m.diagnostics.total_ms);
 }
 
 // The trajectory, then the report and the path, when asked for: only once
@@ -95,7 +95,7 @@ int RunBaseline(const SolveArgs& a, std::shared_ptr<const RobotModel> model, con
                                       : SolveIterativeDecoupled(model, targets, o, TerminalProgress(!a.quiet));
   EndProgress(!a.quiet);
   if (!result.ok()) return ReportError(result.status());
-  result->metrics.total_ms = result->compute_ms;
+  result->metrics.diagnostics.total_ms = result->compute_ms;
   result->metrics = WithObjective(result->metrics, a.settings.beta, a.settings.gamma);
   if (!a.quiet) {
     PrintBaselineSummary(*model, a.method, OfFullLimits(result->metrics, a.settings.limit_scale), result->iterations,

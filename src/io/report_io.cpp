@@ -46,14 +46,16 @@ std::string FormatReportJson(const SolveMetrics& m) {
                         {"min_time", c.min_time},
                         {"samples", c.samples},
                         {"samples_within_margin", c.violations.size()},
-                        {"stage1_clearance", m.stage1_clearance},
-                        {"stage1_penalty_rounds", m.collision_rounds},
-                        {"refinements", m.collision_refinements}};
+                        {"stage1_clearance", m.diagnostics.stage1_clearance},
+                        {"stage1_penalty_rounds", m.diagnostics.collision_rounds},
+                        {"refinements", m.diagnostics.collision_refinements}};
     if (c.min_pair_margin != c.margin) doc["collision"]["min_pair_margin"] = c.min_pair_margin;  // its obstacle's own
   }
-  doc["solve_ms"] = {{"geometric", m.geometric_ms}, {"timing", m.timing_ms}, {"total", m.total_ms}};
-  doc["iterations"] = {{"geometric", m.geometric_iterations}, {"timing", m.timing_iterations}};
-  doc["timing_refinements"] = m.timing_refinements;
+  doc["solve_ms"] = {{"geometric", m.diagnostics.geometric_ms},
+                     {"timing", m.diagnostics.timing_ms},
+                     {"total", m.diagnostics.total_ms}};
+  doc["iterations"] = {{"geometric", m.diagnostics.geometric_iterations}, {"timing", m.diagnostics.timing_iterations}};
+  doc["timing_refinements"] = m.diagnostics.timing_refinements;
   if (m.control_points > 0) doc["control_points"] = m.control_points;
   doc["torque_checked"] = m.torque_checked;
   return doc.dump(2) + "\n";

@@ -26,6 +26,36 @@ enum class ResultStatus {
 /// "ok" or "infeasible".
 const char* ResultStatusName(ResultStatus status);
 
+/// How a solve went, beside what its result is: times, iterations, warm
+/// starts, how each stage's solver ended and stage 1's collision rounds
+/// (the report's solve_ms and iterations, the editor's F3 readout).
+struct SolveDiagnostics {
+  double geometric_ms = 0.0, timing_ms = 0.0, total_ms = 0.0;
+  /// Where stage 2 went (ms; a solve's collision rounds add to every part).
+  struct StageTwoProfile {
+    double setup = 0.0;        ///< The timing problem's rows (before timing_ms starts).
+    double rounds = 0.0;       ///< The timing solver's rounds.
+    double check = 0.0;        ///< The dense limit checks and refinement.
+    double certificate = 0.0;  ///< The certificate's limit samples (with any uniform slowdown).
+    double clearance = 0.0;    ///< The 1 kHz collision checks.
+    double refit = 0.0;        ///< Stage 1 re-run where that check failed.
+    double finish = 0.0;       ///< The verdict, the binding summary and the metrics.
+  } stage2;
+  int geometric_iterations = 0, timing_iterations = 0;
+  int timing_refinements = 0;
+  bool geometric_warm = false, timing_warm = false;
+  /// Stage 1 started from the fit of the stroke's first part (solve while drawing).
+  bool geometric_grown = false;
+  PathFitStatus geometric_status = PathFitStatus::kConverged;  ///< How stage 1's solver ended.
+  TimingStatus timing_status = TimingStatus::kConverged;       ///< How stage 2's last solve ended.
+  int collision_refinements = 0;  ///< Stage-1 re-solves with collision points where the check failed.
+  double stage1_clearance = 0.0;  ///< Closest pair at stage 1's collision points (m).
+  int collision_rounds = 0;       ///< Stage 1's penalty rounds (weight raised tenfold each).
+};
+
+/// What a result is: the paper's metrics, the 1 kHz check's ratios and
+/// verdict, the binding limits and the clearance; then how the solve went
+/// (diagnostics) and what to tell the user (warnings).
 struct SolveMetrics {
   double geometric_mse = 0.0;  ///< eq. 3: integral of ||FK(q(t_q(s))) - x(t_x(s))||^2 ds (m^2; weighted mean over points).
   double temporal_mse = 0.0;   ///< eq. 4: integral of (t_q(s) - t_x(s) t_f / T_f)^2 ds (s^2).
@@ -40,34 +70,12 @@ struct SolveMetrics {
   /// feasible, never exported. The certified result follows it.
   bool preview = false;
   bool torque_checked = false;
-  double geometric_ms = 0.0, timing_ms = 0.0, total_ms = 0.0;
-  /// Where stage 2 went (ms; a solve's collision rounds add to every part).
-  struct StageTwoProfile {
-    double setup = 0.0;        ///< The timing problem's rows (before timing_ms starts).
-    double rounds = 0.0;       ///< The timing solver's rounds.
-    double check = 0.0;        ///< The dense limit checks and refinement.
-    double certificate = 0.0;  ///< The certificate's limit samples (with any uniform slowdown).
-    double clearance = 0.0;    ///< The 1 kHz collision checks.
-    double refit = 0.0;        ///< Stage 1 re-run where that check failed.
-    double finish = 0.0;       ///< The verdict, the binding summary and the metrics.
-  } stage2;
-  int geometric_iterations = 0, timing_iterations = 0;
-  int timing_refinements = 0;
   int control_points = 0;       ///< Of the path stage 1 fitted (chosen automatically unless set).
-  bool geometric_warm = false, timing_warm = false;
-  /// Stage 1 started from the fit of the stroke's first part (solve while drawing).
-  bool geometric_grown = false;
-  PathFitStatus geometric_status = PathFitStatus::kConverged;  ///< How stage 1's solver ended.
-  TimingStatus timing_status = TimingStatus::kConverged;       ///< How stage 2's last solve ended.
   bool jerk_limited = false;        ///< Stage 2 held jerk limits (continuous acceleration).
   Tempo tempo = Tempo::kRelative;   ///< What the sketch's timing asked of stage 2.
   double jerk_free_duration = 0.0;  ///< The jerk-free time-optimal duration (s), when jerk-limited.
   BindingSummary binding;           ///< Which limits bind how much of the time (timing/binding.hpp).
   ClearanceReport clearance;        ///< The 1 kHz collision check (checked: a collision world was given).
-  int collision_refinements = 0;    ///< Stage-1 re-solves with collision points where the check failed.
-  double stage1_clearance = 0.0;    ///< Closest pair at stage 1's collision points (m).
-  int collision_rounds = 0;         ///< Stage 1's penalty rounds (weight raised tenfold each).
-  std::vector<std::string> warnings;  ///< E.g. a sketch mostly out of reach.
   /// J = f_g + beta f_t + gamma t_f (geometric_mse, temporal_mse, duration)
   /// with the weights the solve used (WithObjective); every method reports it.
   double objective = 0.0;
@@ -75,6 +83,9 @@ struct SolveMetrics {
   /// decoupled+: accepted outer steps, and J of the decoupled solve it started from.
   int outer_iterations = 0;
   double decoupled_objective = 0.0;
+
+  SolveDiagnostics diagnostics;       ///< How the solve went (not what the result is).
+  std::vector<std::string> warnings;  ///< What the user should know of it, e.g. a sketch mostly out of reach.
 
   /// No checked pair came closer than the margin at 1 kHz (true when nothing was checked).
   bool collision_free() const { return !clearance.checked || clearance.clear(); }

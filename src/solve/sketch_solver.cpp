@@ -240,9 +240,9 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     SolveResult result = std::move(finished).value();
     profile_.finish += Ms(tf);
     if (clearance.checked) {
-      result.metrics.collision_refinements = collision_refinements;
-      result.metrics.stage1_clearance = geometric_->clearance;
-      result.metrics.collision_rounds = geometric_->collision_rounds;
+      result.metrics.diagnostics.collision_refinements = collision_refinements;
+      result.metrics.diagnostics.stage1_clearance = geometric_->clearance;
+      result.metrics.diagnostics.collision_rounds = geometric_->collision_rounds;
       if (!clearance.clear()) result.metrics.warnings.push_back(DescribeClearance(clearance));
       // A property of the path alone: a beta/gamma re-tune reuses it.
       if (gave_way_path_ != path_revision_) {
@@ -253,14 +253,14 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
       if (!gave_way_.empty() && clearance.clear()) result.metrics.warnings.push_back(gave_way_);
     }
     SolveMetrics& m = result.metrics;
-    m.geometric_ms = geometric_ms;
-    m.timing_ms = Ms(tt);
-    m.stage2 = profile_;
-    m.total_ms = Ms(t0);
-    m.geometric_iterations = geometric_iterations;
-    m.geometric_warm = !reuse_path && warm_path;
-    m.geometric_grown = grown_;
-    m.timing_warm = reuse_timing;
+    m.diagnostics.geometric_ms = geometric_ms;
+    m.diagnostics.timing_ms = Ms(tt);
+    m.diagnostics.stage2 = profile_;
+    m.diagnostics.total_ms = Ms(t0);
+    m.diagnostics.geometric_iterations = geometric_iterations;
+    m.diagnostics.geometric_warm = !reuse_path && warm_path;
+    m.diagnostics.geometric_grown = grown_;
+    m.diagnostics.timing_warm = reuse_timing;
     return result;
   });
 }
@@ -304,13 +304,13 @@ Expected<SolveResult> SketchSolver::Preview(const SolveOptions& options, const S
     m.duration = timed->scaling.duration();
     m.sketch_duration = param_.duration();
     m.torque_checked = timing.torque_limits && model_->has_inertials();
-    m.timing_iterations = timed->iterations;
+    m.diagnostics.timing_iterations = timed->iterations;
     m.control_points = geometric_->path.basis.num_control_points();
-    m.geometric_status = geometric_->status;
-    m.timing_status = timed->status;
+    m.diagnostics.geometric_status = geometric_->status;
+    m.diagnostics.timing_status = timed->status;
     m.tempo = timing.tempo;
     if (!reach_warning_.empty()) m.warnings.push_back(reach_warning_);
-    m.timing_ms = m.total_ms = Ms(t0);
+    m.diagnostics.timing_ms = m.diagnostics.total_ms = Ms(t0);
     m = WithObjective(m, timing.beta, timing.gamma);
     return result;
   });
@@ -396,11 +396,11 @@ Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const Ti
   m.duration = timing.scaling.duration();
   m.sketch_duration = param_.duration();
   m.torque_checked = options.timing.torque_limits && model_->has_inertials();
-  m.timing_iterations = timing.iterations;
-  m.timing_refinements = timing.refinements;
+  m.diagnostics.timing_iterations = timing.iterations;
+  m.diagnostics.timing_refinements = timing.refinements;
   m.control_points = geometric_->path.basis.num_control_points();
-  m.geometric_status = geometric_->status;
-  m.timing_status = timing.status;
+  m.diagnostics.geometric_status = geometric_->status;
+  m.diagnostics.timing_status = timing.status;
   m.jerk_limited = timing.jerk_limited;
   m.tempo = options.timing.tempo;
   m.jerk_free_duration = timing.jerk_free_duration;

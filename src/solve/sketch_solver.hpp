@@ -149,7 +149,7 @@ class SketchSolver {
                                           int* rounds, const ProgressCallback& progress, const StopToken& stop);
 
   std::shared_ptr<const RobotModel> model_;
-  SolveMetrics::StageTwoProfile profile_;  ///< Of the solve under way.
+  SolveDiagnostics::StageTwoProfile profile_;  ///< Of the solve under way.
   std::vector<MimicTarget> targets_;
   SketchParameterization param_;
   // Cache of the last solve.

@@ -316,7 +316,7 @@ Expected<SolveResult> SketchSolver::SolveTimeAware(const SolveOptions& options, 
       RestoreDecoupledPath();
       SolveResult result = *base;
       if (!why.empty()) result.metrics.warnings.push_back(why);
-      result.metrics.total_ms += Ms(t0);
+      result.metrics.diagnostics.total_ms += Ms(t0);
       return result;
     };
     auto start = StartOuter(options, progress, stop);
@@ -356,10 +356,10 @@ Expected<SolveResult> SketchSolver::SolveTimeAware(const SolveOptions& options, 
     }
     m.outer_iterations = accepted;
     m.decoupled_objective = base->metrics.objective;
-    m.geometric_ms = base->metrics.geometric_ms;
-    m.geometric_iterations = base->metrics.geometric_iterations;
-    m.timing_ms = Ms(tt);
-    m.total_ms = base->metrics.total_ms + Ms(t0);
+    m.diagnostics.geometric_ms = base->metrics.diagnostics.geometric_ms;
+    m.diagnostics.geometric_iterations = base->metrics.diagnostics.geometric_iterations;
+    m.diagnostics.timing_ms = Ms(tt);
+    m.diagnostics.total_ms = base->metrics.diagnostics.total_ms + Ms(t0);
     return result;
   });
 }

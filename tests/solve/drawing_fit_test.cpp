@@ -82,9 +82,9 @@ TEST(DrawingFit, TheSolveAtReleaseStartsFromTheFitsAndFitsAsWellAsAColdSolve) {
   ASSERT_TRUE(cold_solver.ok());
   auto cold = (*cold_solver)->Solve(options);
   ASSERT_TRUE(cold.ok());
-  EXPECT_TRUE(drawn->metrics.geometric_grown);
-  EXPECT_FALSE(cold->metrics.geometric_grown);
-  EXPECT_LT(drawn->metrics.geometric_iterations, cold->metrics.geometric_iterations);
+  EXPECT_TRUE(drawn->metrics.diagnostics.geometric_grown);
+  EXPECT_FALSE(cold->metrics.diagnostics.geometric_grown);
+  EXPECT_LT(drawn->metrics.diagnostics.geometric_iterations, cold->metrics.diagnostics.geometric_iterations);
   // As well as: stage 1's objective (f_g + alpha f_c and any clearance
   // penalty), which is what it minimizes. Its parts trade against each other
   // between minima of the redundant arm: with stage 1's iterated step
@@ -111,7 +111,7 @@ TEST(DrawingFit, AStoppedFitKeepsTheOneBefore) {
   ASSERT_TRUE(solver.ok());
   auto result = (*solver)->Solve(Defaults());
   ASSERT_TRUE(result.ok()) << result.status().message();
-  EXPECT_TRUE(result->metrics.geometric_grown);
+  EXPECT_TRUE(result->metrics.diagnostics.geometric_grown);
 }
 
 }  // namespace

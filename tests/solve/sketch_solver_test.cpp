@@ -41,17 +41,18 @@ TEST(SketchSolver, FullSolveIsFeasibleAndFollowsTheSketch) {
   EXPECT_LT(std::sqrt(m.geometric_mse), 0.02) << "RMS deviation (m) on a 10 m stroke";
   EXPECT_NEAR(m.sketch_duration, 3.0, 1e-12);
   EXPECT_GT(m.duration, 3.0) << "planar4 cannot draw this stroke as fast as it was sketched";
-  EXPECT_GT(m.geometric_iterations, 0);
-  EXPECT_GE(m.total_ms, m.geometric_ms);
+  EXPECT_GT(m.diagnostics.geometric_iterations, 0);
+  EXPECT_GE(m.diagnostics.total_ms, m.diagnostics.geometric_ms);
   // Where stage 2 went: its parts are measured, and all but the setup lie within it.
-  const SolveMetrics::StageTwoProfile& p = m.stage2;
+  const SolveDiagnostics::StageTwoProfile& p = m.diagnostics.stage2;
   EXPECT_GT(p.setup, 0.0);
   EXPECT_GT(p.rounds, 0.0);
   EXPECT_GT(p.check, 0.0);
   EXPECT_GT(p.certificate, 0.0);
   EXPECT_EQ(p.clearance, 0.0) << "no collision world";
   EXPECT_EQ(p.refit, 0.0);
-  EXPECT_LE(p.rounds + p.check + p.certificate + p.clearance + p.refit + p.finish, m.timing_ms * (1.0 + 1e-9));
+  EXPECT_LE(p.rounds + p.check + p.certificate + p.clearance + p.refit + p.finish,
+            m.diagnostics.timing_ms * (1.0 + 1e-9));
   // The trajectory ends where the path ends, at rest.
   const TrajectoryPoint end = result->trajectory.At(result->trajectory.duration());
   EXPECT_LT(end.qd.norm(), 1e-9);
@@ -186,8 +187,8 @@ TEST(SketchSolver, RetuningBetaReusesTheGeometricStage) {
   ASSERT_TRUE(solver->Solve(Options(1e-8, 1.0, 0.01)).ok());
   auto retuned = solver->Solve(Options(1e-8, 10.0, 0.01));
   ASSERT_TRUE(retuned.ok());
-  EXPECT_EQ(retuned->metrics.geometric_iterations, 0) << "stage 1 must not re-run for a beta change";
-  EXPECT_TRUE(retuned->metrics.timing_warm);
+  EXPECT_EQ(retuned->metrics.diagnostics.geometric_iterations, 0) << "stage 1 must not re-run for a beta change";
+  EXPECT_TRUE(retuned->metrics.diagnostics.timing_warm);
   EXPECT_TRUE(retuned->metrics.feasible);
   // Same answer as a cold solve with the same weights.
   auto cold = Planar4Solver()->Solve(Options(1e-8, 10.0, 0.01));
@@ -250,7 +251,7 @@ TEST(SketchSolver, AStoredPathIsOnlyRetimed) {
   ASSERT_TRUE(reopened->UseStoredPath(first->trajectory.path, Options(1e-8, 1.0, 0.01)).ok());
   auto retuned = reopened->Solve(Options(1e-8, 10.0, 0.01));
   ASSERT_TRUE(retuned.ok()) << retuned.status().message();
-  EXPECT_EQ(retuned->metrics.geometric_iterations, 0) << "stage 1 must not re-run on a stored path";
+  EXPECT_EQ(retuned->metrics.diagnostics.geometric_iterations, 0) << "stage 1 must not re-run on a stored path";
   EXPECT_EQ(retuned->trajectory.path.control_points, first->trajectory.path.control_points);
   EXPECT_TRUE(retuned->metrics.feasible);
   EXPECT_NEAR(retuned->metrics.geometric_mse, first->metrics.geometric_mse, 1e-12);
@@ -262,7 +263,7 @@ TEST(SketchSolver, AStoredPathIsOnlyRetimed) {
   more.geometric.control_points = 20;
   auto refit = reopened->Solve(more);
   ASSERT_TRUE(refit.ok());
-  EXPECT_GT(refit->metrics.geometric_iterations, 0);
+  EXPECT_GT(refit->metrics.diagnostics.geometric_iterations, 0);
   EXPECT_EQ(refit->metrics.control_points, 20);
 }
 
@@ -288,7 +289,7 @@ TEST(SketchSolver, ChangingAlphaWarmStartsStageOne) {
   ASSERT_TRUE(first.ok());
   auto smoother = solver->Solve(Options(1e-6, 1.0, 0.01));
   ASSERT_TRUE(smoother.ok());
-  EXPECT_TRUE(smoother->metrics.geometric_warm);
+  EXPECT_TRUE(smoother->metrics.diagnostics.geometric_warm);
   EXPECT_GT(smoother->metrics.geometric_mse, first->metrics.geometric_mse) << "more smoothing, more deviation";
   EXPECT_LT(smoother->metrics.duration, first->metrics.duration * 1.05) << "a smoother path is not slower";
 }

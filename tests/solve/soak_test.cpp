@@ -93,7 +93,7 @@ TEST(Soak, ThousandRandomSolvesWithoutCrashOrMemoryGrowth) {
       ADD_FAILURE() << "solve " << i << " (alpha " << o.geometric.alpha << ", " << o.geometric.control_points
                     << " control points, beta " << o.timing.beta << ", gamma " << o.timing.gamma
                     << ") is not feasible at 1 kHz: " << DescribeRatios(*model, r->metrics.ratios, true)
-                    << "; refinements " << r->metrics.timing_refinements;
+                    << "; refinements " << r->metrics.diagnostics.timing_refinements;
     }
     // Every tenth: re-tune beta on the same solver (the editor's slider path).
     if (i % 10 == 0) {

@@ -123,7 +123,8 @@ TEST(TimeAware, LowersTheObjectiveOfTheDecoupledSolveAndKeepsEveryLimit) {
   ASSERT_TRUE(r.ok()) << r.status().message();
   const SolveMetrics& m = r->metrics;
   std::printf("J %.5f from decoupled %.5f in %d outer steps (%zu tried), %.1f ms; f_g %.3g t_f %.3f\n", m.objective,
-              m.decoupled_objective, m.outer_iterations, objectives.size(), m.total_ms, m.geometric_mse, m.duration);
+              m.decoupled_objective, m.outer_iterations, objectives.size(), m.diagnostics.total_ms, m.geometric_mse,
+              m.duration);
   EXPECT_GE(m.outer_iterations, 1);
   EXPECT_LT(m.objective, 0.9 * m.decoupled_objective);
   for (size_t k = 1; k < objectives.size(); ++k) EXPECT_LE(objectives[k], objectives[k - 1]);

@@ -158,7 +158,7 @@ TEST(SolveWorker, FitsWhileDrawingNeverDisplaceASolveAndSeedTheRelease) {
   outcomes = Final(std::move(outcomes));
   ASSERT_EQ(outcomes.size(), 1u);
   ASSERT_TRUE(outcomes[0].result.has_value()) << outcomes[0].status.message();
-  EXPECT_TRUE(outcomes[0].result->metrics.geometric_grown);
+  EXPECT_TRUE(outcomes[0].result->metrics.diagnostics.geometric_grown);
   EXPECT_TRUE(outcomes[0].result->metrics.feasible);
 }
 

@@ -85,10 +85,12 @@ void App::OverlayViewport() {
     char timing[200];
     const SolveMetrics* m = view ? &view->result.metrics : nullptr;
     std::snprintf(timing, sizeof(timing),
-                  "frame %.1f ms (%.0f fps)\nsolve %.0f ms (path %.0f, timing %.0f)\nedit to preview %.0f ms, to result %.0f ms%s",
-                  frame_ms_, frame_ms_ > 0.0 ? 1e3 / frame_ms_ : 0.0, m ? m->total_ms : 0.0, m ? m->geometric_ms : 0.0,
-                  m ? m->timing_ms : 0.0, state_.preview_latency_ms(), state_.latency_ms(),
-                  m && m->geometric_grown ? "\npath grown from its fits while drawn" : "");
+                  "frame %.1f ms (%.0f fps)\nsolve %.0f ms (path %.0f, timing %.0f)\nedit to preview %.0f ms, to "
+                  "result %.0f ms%s",
+                  frame_ms_, frame_ms_ > 0.0 ? 1e3 / frame_ms_ : 0.0, m ? m->diagnostics.total_ms : 0.0,
+                  m ? m->diagnostics.geometric_ms : 0.0, m ? m->diagnostics.timing_ms : 0.0,
+                  state_.preview_latency_ms(), state_.latency_ms(),
+                  m && m->diagnostics.geometric_grown ? "\npath grown from its fits while drawn" : "");
     const float tw = ImGui::CalcTextSize(timing).x;
     dl->AddText(ImVec2(x0 + w - tw - 12, vp->Pos.y + 10), IM_COL32(235, 235, 160, 255), timing);
   }

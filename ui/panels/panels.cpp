@@ -229,8 +229,8 @@ void PanelMetrics(const PanelContext& ctx) {
       ImGui::TableNextColumn();
       ImGui::TextWrapped("%s", model ? DescribeBinding(*model, m.binding).c_str() : "");
     }
-    if (m.total_ms > 0.0) {
-      row("solve time", "%.1f %s", m.total_ms, "ms");
+    if (m.diagnostics.total_ms > 0.0) {
+      row("solve time", "%.1f %s", m.diagnostics.total_ms, "ms");
     } else {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();

@@ -159,12 +159,13 @@ bool ScriptPlayer::CmdExpectDrawingFits(App& app, ImGuiIO& io, const Command& c,
   const EditorState& state = app.state();
   const ResultView* view = state.view();
   const int fits = state.drawing_fits();
-  const bool grown = view && view->result.metrics.geometric_grown;
-  std::printf("solve while drawing: %d fits while the stroke was drawn; release to preview %.1f ms, to result %.1f ms "
-              "(stage 1 %.1f ms, %d iterations, %s; stage 2 %.1f ms)\n",
-              fits, state.preview_latency_ms(), state.latency_ms(), view ? view->result.metrics.geometric_ms : 0.0,
-              view ? view->result.metrics.geometric_iterations : 0, grown ? "grown from them" : "NOT grown",
-              view ? view->result.metrics.timing_ms : 0.0);
+  const bool grown = view && view->result.metrics.diagnostics.geometric_grown;
+  std::printf(
+      "solve while drawing: %d fits while the stroke was drawn; release to preview %.1f ms, to result %.1f ms "
+      "(stage 1 %.1f ms, %d iterations, %s; stage 2 %.1f ms)\n",
+      fits, state.preview_latency_ms(), state.latency_ms(), view ? view->result.metrics.diagnostics.geometric_ms : 0.0,
+      view ? view->result.metrics.diagnostics.geometric_iterations : 0, grown ? "grown from them" : "NOT grown",
+      view ? view->result.metrics.diagnostics.timing_ms : 0.0);
   if (fits < at_least) Fail(c, "only " + std::to_string(fits) + " fits while drawing, expected " + std::to_string(at_least));
   else if (at_least > 0 && !grown) Fail(c, "the result did not start from the fits made while drawing");
   return true;
@@ -305,7 +306,7 @@ bool ScriptPlayer::CmdExpectTimeAware(App& app, ImGuiIO& io, const Command& c, s
   if (!view) return Fail(c, "expect_time_aware: there is no result"), true;
   const SolveMetrics& m = view->result.metrics;
   std::printf("time-aware path: J %.5g from %.5g in %d outer steps, %.1f ms\n", m.objective, m.decoupled_objective,
-              m.outer_iterations, m.total_ms);
+              m.outer_iterations, m.diagnostics.total_ms);
   if (!(m.decoupled_objective > 0.0)) return Fail(c, "the result is not a time-aware one"), true;
   if (m.outer_iterations < at_least) Fail(c, "it took " + std::to_string(m.outer_iterations) + " outer steps");
   if (m.outer_iterations > 0 && !(m.objective < m.decoupled_objective)) Fail(c, "J did not fall");
@@ -319,9 +320,9 @@ bool ScriptPlayer::CmdExpectGrown(App& app, ImGuiIO& io, const Command& c, std::
   if (!(in >> want)) return Fail(c, "expect_grown needs 0 or 1"), true;
   const ResultView* view = app.state().view();
   if (!view) return Fail(c, "expect_grown: there is no result"), true;
-  const bool grown = view->result.metrics.geometric_grown;
+  const bool grown = view->result.metrics.diagnostics.geometric_grown;
   std::printf("stroke edit: stage 1 %s, %d iterations, %.1f ms\n", grown ? "grown from the last path" : "from IK",
-              view->result.metrics.geometric_iterations, view->result.metrics.geometric_ms);
+              view->result.metrics.diagnostics.geometric_iterations, view->result.metrics.diagnostics.geometric_ms);
   if (grown != (want != 0)) Fail(c, grown ? "the result was grown" : "the result was not grown from the last path");
   return true;
 }
@@ -387,9 +388,9 @@ bool ScriptPlayer::CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std:
   if (!app.has_current_result()) return Fail(c, "no current result"), true;
   const SolveMetrics& m = app.result()->result.metrics;
   if (!m.feasible) Fail(c, "the result is not feasible");
-  else if (what == "retimed" && m.geometric_iterations != 0) {
-    Fail(c, "stage 1 ran " + std::to_string(m.geometric_iterations) + " iterations for this result");
-  } else if (what == "refitted" && m.geometric_iterations == 0) {
+  else if (what == "retimed" && m.diagnostics.geometric_iterations != 0) {
+    Fail(c, "stage 1 ran " + std::to_string(m.diagnostics.geometric_iterations) + " iterations for this result");
+  } else if (what == "refitted" && m.diagnostics.geometric_iterations == 0) {
     Fail(c, "stage 1 did not run for this result");
   }
   return true;

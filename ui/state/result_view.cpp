@@ -3,9 +3,9 @@
 #include <algorithm>
 
 #include "collision/clearance.hpp"
-#include "robot/dynamics.hpp"
 #include "robot/kinematics.hpp"
 #include "solve/profiles.hpp"
+#include "timing/sampling.hpp"
 
 namespace sketchmimic::ui {
 
@@ -59,31 +59,36 @@ void SamplePointPaths(const RobotModel& model, const std::vector<MimicTarget>& p
   }
 }
 
-// Joint positions, velocities and torques for the plots (100 Hz).
+// Joint positions, velocities, accelerations, jerks and torques for the
+// plots (100 Hz): the core's sampling (timing/sampling.hpp), as floats.
 void SampleJoints(const RobotModel& model, const Trajectory& tr, ResultView& view) {
-  RobotData data(model);
   const double duration = tr.duration();
   const int plot_samples = std::clamp(static_cast<int>(duration * 100.0), 2, 5000);
+  std::vector<double> times(static_cast<size_t>(plot_samples) + 1);
+  for (int k = 0; k <= plot_samples; ++k) times[static_cast<size_t>(k)] = duration * k / plot_samples;
+  auto sampled = SampleTrajectoryAt(model, tr, times, /*torques=*/true, nullptr);
+  if (!sampled.ok()) return;  // a trajectory of this model: sizes fit (no plots otherwise)
+  const SampledTrajectory& st = *sampled;
   const int n = model.nq();
+  const auto column = [&](const Eigen::MatrixXd& m, int j) {
+    std::vector<float> out(times.size(), 0.0f);
+    if (m.rows() == static_cast<Eigen::Index>(times.size())) {
+      for (size_t k = 0; k < times.size(); ++k) out[k] = static_cast<float>(m(static_cast<Eigen::Index>(k), j));
+    }
+    return out;
+  };
+  for (double t : times) view.t.push_back(static_cast<float>(t));
   view.q.assign(n, {});
   view.qd.assign(n, {});
   view.qdd.assign(n, {});
   view.tau.assign(n, {});
-  const bool jerk = tr.scaling.smooth();
-  if (jerk) view.qddd.assign(n, {});
-  Eigen::VectorXd tau(n);
-  for (int k = 0; k <= plot_samples; ++k) {
-    const double t = duration * k / plot_samples;
-    const TrajectoryPoint tp = tr.At(t);  // with qddd
-    view.t.push_back(static_cast<float>(t));
-    if (model.has_inertials()) JointTorques(model, data, tp.q, tp.qd, tp.qdd, tau);
-    for (int j = 0; j < n; ++j) {
-      view.q[j].push_back(static_cast<float>(tp.q[j]));
-      view.qd[j].push_back(static_cast<float>(tp.qd[j]));
-      view.qdd[j].push_back(static_cast<float>(tp.qdd[j]));
-      if (jerk) view.qddd[j].push_back(static_cast<float>(tp.qddd[j]));
-      view.tau[j].push_back(model.has_inertials() ? static_cast<float>(tau[j]) : 0.0f);
-    }
+  if (st.qddd.size() > 0) view.qddd.assign(n, {});
+  for (int j = 0; j < n; ++j) {
+    view.q[j] = column(st.q, j);
+    view.qd[j] = column(st.qd, j);
+    view.qdd[j] = column(st.qdd, j);
+    view.tau[j] = column(st.tau, j);  // zeros without inertials
+    if (st.qddd.size() > 0) view.qddd[j] = column(st.qddd, j);
   }
 }
 
