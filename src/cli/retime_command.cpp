@@ -15,8 +15,15 @@ namespace sketchmimic::cli {
 namespace {
 
 struct RetimeArgs {
+  RetimeArgs() {
+    settings.beta = 0.0;  // retime's defaults are time-optimal: no sketch timing, all weight on the time
+    settings.gamma = 1.0;
+  }
   std::string robot, limits, path, sketch, point, out, report, format = "csv", hold;
-  double beta = 0.0, gamma = 1.0, rate = 250.0, max_duration = 3600.0, limit_scale = 1.0;
+  /// --beta, --gamma and --limit-scale (and --no-jerk's jerk limits): the
+  /// settings type every command shares (solve/settings.hpp).
+  SolveSettings settings;
+  double rate = 250.0, max_duration = 3600.0;
   int segments = 0;
   bool no_torque = false, no_jerk = false, allow_infeasible = false, quiet = false;
 };
@@ -55,7 +62,7 @@ SolveMetrics RetimeMetrics(const RobotModel& model, const std::vector<MimicTarge
 
 int RunRetime(const RetimeArgs& a) {
   if (a.sketch.empty() != a.point.empty()) return ReportError(InvalidInput("--sketch and --point go together"));
-  if (a.beta > 0.0 && a.sketch.empty()) return ReportError(InvalidInput("--beta > 0 needs --sketch and --point"));
+  if (a.settings.beta > 0.0 && a.sketch.empty()) return ReportError(InvalidInput("--beta > 0 needs --sketch and --point"));
   if (a.segments < 0 || a.segments > kMaxTimingSegments) {
     return ReportError(InvalidInput("--segments must be 0 (automatic) or 2.." + std::to_string(kMaxTimingSegments)));
   }
@@ -70,9 +77,8 @@ int RunRetime(const RetimeArgs& a) {
   if (const Status s = CheckOutputs({{"--out", a.out}, {"--report", a.report}}, inputs); !s.ok()) return ReportError(s);
   auto loaded = LoadRobotFor(a.robot, a.limits);
   if (!loaded.ok()) return ReportError(loaded.status());
-  SolveSettings planning;  // retime's own weights (time-optimal by default) stay in RetimeArgs
+  SolveSettings planning = a.settings;
   planning.jerk_limits = !a.no_jerk;
-  planning.limit_scale = a.limit_scale;
   auto model = CheckedPlanningModel(*loaded, planning);
   if (!model.ok()) return ReportError(model.status());
   auto hold = ParseHold(**model, a.hold);
@@ -80,8 +86,8 @@ int RunRetime(const RetimeArgs& a) {
   auto path = ReadPathJson(a.path, **model, *hold);
   if (!path.ok()) return ReportError(path.status());
   TimingOptions options;
-  options.beta = a.beta;
-  options.gamma = a.gamma;
+  options.beta = a.settings.beta;
+  options.gamma = a.settings.gamma;
   options.segments = a.segments > 0 ? a.segments : DefaultTimingSegments(0.0, path->basis.num_control_points());
   options.torque_limits = !a.no_torque;
   options.max_duration = a.max_duration;
@@ -102,18 +108,18 @@ int RunRetime(const RetimeArgs& a) {
   }
   auto timing_solver = TimingSolver::Create(*model, *path, timing, options);
   if (!timing_solver.ok()) return ReportError(timing_solver.status());
-  auto solved = (*timing_solver)->Solve(a.beta, a.gamma, TerminalProgress(!a.quiet));
+  auto solved = (*timing_solver)->Solve(a.settings.beta, a.settings.gamma, TerminalProgress(!a.quiet));
   EndProgress(!a.quiet);
   if (!solved.ok()) return ReportError(solved.status());
   const Trajectory trajectory{*path, solved->scaling};
   const SolveMetrics metrics = RetimeMetrics(**model, targets, param ? &*param : nullptr, trajectory, options, *solved);
-  if (!a.quiet) PrintSummary(**model, OfFullLimits(metrics, a.limit_scale));
+  if (!a.quiet) PrintSummary(**model, OfFullLimits(metrics, a.settings.limit_scale));
   // The trajectory first: a refused export writes no report either.
   if (const int code = WriteExport(ExportSamples(**model, trajectory, metrics, e), a.out, a.format); code != kExitOk) {
     return code;
   }
   if (!a.report.empty()) {
-    const Status s = WriteReportJson(a.report, OfFullLimits(metrics, a.limit_scale));
+    const Status s = WriteReportJson(a.report, OfFullLimits(metrics, a.settings.limit_scale));
     if (!s.ok()) return ReportError(s);
   }
   return kExitOk;
@@ -129,8 +135,8 @@ void RegisterRetimeCommand(CLI::App& app, int& exit_code) {
   r->add_option("--path", retime.path, "Joint path JSON")->required();
   r->add_option("--sketch", retime.sketch, "Sketch whose timing to mimic (with --point)");
   r->add_option("--point", retime.point, "Robot point LINK[@x,y,z] the sketch belongs to");
-  r->add_option("--beta", retime.beta, "Timing weight (needs --sketch)")->capture_default_str();
-  r->add_option("--gamma", retime.gamma, "Total-time weight")->capture_default_str();
+  r->add_option("--beta", retime.settings.beta, "Timing weight (needs --sketch)")->capture_default_str();
+  r->add_option("--gamma", retime.settings.gamma, "Total-time weight")->capture_default_str();
   r->add_option("--segments", retime.segments, "Time-scaling segments (0: automatic)");
   r->add_option("--hold", retime.hold, "Configuration (comma-separated) for joints the path leaves out");
   r->add_option("--out", retime.out, "Output trajectory file")->required();
@@ -139,7 +145,7 @@ void RegisterRetimeCommand(CLI::App& app, int& exit_code) {
   r->add_option("--rate", retime.rate, "Output sample rate (Hz)")->capture_default_str();
   r->add_option("--max-duration", retime.max_duration, "Refuse limits so tight that the motion would take longer (s)")
       ->capture_default_str();
-  r->add_option("--limit-scale", retime.limit_scale,
+  r->add_option("--limit-scale", retime.settings.limit_scale,
                  "Plan with this fraction (0..1] of every velocity, acceleration, jerk and torque limit")
       ->capture_default_str();
   r->add_flag("--no-torque", retime.no_torque, "Ignore torque limits");
