@@ -116,7 +116,7 @@ class CollisionWorld {
   /// distances below are the pair's true distance less PairMargin(pair) -
   /// options().margin, so that one comparison with options().margin holds
   /// every pair to its own margin.
-  double PairMargin(int pair) const { return options_.margin + objects_[pairs_[pair].b].extra_margin; }
+  double PairMargin(int pair) const { return options_.margin + ExtraMargin(pair); }
 
   /// Distances of every pair that may be closer than `within` (pairs whose
   /// bounding spheres are farther apart are skipped). Requires
@@ -141,7 +141,7 @@ class CollisionWorld {
   /// bound at or below `within`, so a result above `within` is a bound on the
   /// whole pair and one at or below it only says the pair may be that near.
   double LowerBound(const PosedShapes& poses, int pair, double within) const {
-    const double extra = objects_[pairs_[pair].b].extra_margin;
+    const double extra = ExtraMargin(pair);
     return BoundWithin(poses, pair, within + extra) - extra;
   }
   /// False when the pair's proxies are farther apart than `within` (then its
@@ -157,6 +157,8 @@ class CollisionWorld {
                 Eigen::Ref<Eigen::RowVectorXd> gradient) const;
 
  private:
+  /// How much more than the world's margin the pair keeps (its obstacle's Object::extra_margin).
+  double ExtraMargin(int pair) const { return objects_[pairs_[pair].b].extra_margin; }
   /// LowerBound of the pair's true distance.
   double BoundWithin(const PosedShapes& poses, int pair, double within) const;
   void Index();

@@ -198,11 +198,13 @@ Expected<Obstacle> ParseEntry(const json& e, size_t index, const std::string& so
   }
   if (e.contains("margin")) {
     // Its own distance for the robot to keep (m), instead of the scene's margin.
-    if (!e["margin"].is_number() || !(e["margin"].get<double>() >= 0.0 && e["margin"].get<double>() <= 1.0)) {
+    auto margin = Scalar(e["margin"], where, "margin", false);
+    if (!margin.ok()) return margin.status();
+    if (!(*margin >= 0.0 && *margin <= 1.0)) {
       return Problem(where, "\"margin\" must be a number of metres in [0, 1] (what the robot keeps from it), got " +
                                 ShownJson(e["margin"]));
     }
-    obstacle.margin = e["margin"].get<double>();
+    obstacle.margin = *margin;
   }
   auto shape = EntryShape(e, *type, where, base_dir, obstacle);
   if (!shape.ok()) return shape.status();

@@ -51,6 +51,20 @@ void JointTransforms(const RobotModel& model, RobotData& data, const Eigen::Ref<
 
 namespace {
 
+// The point Jacobian's non-zero columns, (dof, column) from the point's body
+// to the root: a prismatic joint moves it along its axis, a revolute one
+// about it (axis x (p - joint)).
+template <typename Visit>
+void ForEachJacobianColumn(const RobotModel& model, const RobotData& data, const RobotPoint& point, Visit visit) {
+  const Eigen::Vector3d p = PointPosition(model, data, point);
+  for (int b = model.links()[point.link].body; b > 0; b = model.bodies()[b].parent) {
+    const Body& body = model.bodies()[b];
+    const Transform& pose = data.world_from_body[b];
+    const Eigen::Vector3d axis = pose.rotation * body.axis;
+    visit(b - 1, body.type == JointType::kPrismatic ? axis : Eigen::Vector3d(axis.cross(p - pose.translation)));
+  }
+}
+
 Status CheckConfiguration(const RobotModel& model, const RobotData& data,
                           const Eigen::Ref<const Eigen::VectorXd>& q, const char* what) {
   if (data.nq != model.nq() || data.num_bodies != static_cast<int>(model.bodies().size())) {
@@ -114,17 +128,7 @@ Status PointJacobian(const RobotModel& model, const RobotData& data, const Robot
                         std::to_string(model.nq()));
   }
   jacobian.setZero();
-  const Eigen::Vector3d p = PointPosition(model, data, point);
-  for (int b = model.links()[point.link].body; b > 0; b = model.bodies()[b].parent) {
-    const Body& body = model.bodies()[b];
-    const Transform& pose = data.world_from_body[b];
-    const Eigen::Vector3d axis = pose.rotation * body.axis;
-    if (body.type == JointType::kPrismatic) {
-      jacobian.col(b - 1) = axis;
-    } else {
-      jacobian.col(b - 1) = axis.cross(p - pose.translation);
-    }
-  }
+  ForEachJacobianColumn(model, data, point, [&](int dof, const Eigen::Vector3d& col) { jacobian.col(dof) = col; });
   return Status::Ok();
 }
 
@@ -132,14 +136,8 @@ Eigen::Vector3d PointVelocity(const RobotModel& model, const RobotData& data, co
                               const Eigen::Ref<const Eigen::VectorXd>& qd) {
   assert(ValidatePoint(model, point).ok() && qd.size() == model.nq());
   // The Jacobian's columns, summed as they are made: J qd without J.
-  const Eigen::Vector3d p = PointPosition(model, data, point);
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  for (int b = model.links()[point.link].body; b > 0; b = model.bodies()[b].parent) {
-    const Body& body = model.bodies()[b];
-    const Transform& pose = data.world_from_body[b];
-    const Eigen::Vector3d axis = pose.rotation * body.axis;
-    v += qd[b - 1] * (body.type == JointType::kPrismatic ? axis : axis.cross(p - pose.translation));
-  }
+  ForEachJacobianColumn(model, data, point, [&](int dof, const Eigen::Vector3d& col) { v += qd[dof] * col; });
   return v;
 }
 

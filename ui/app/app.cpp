@@ -173,8 +173,7 @@ void App::ReportExport(const Status& status, const std::string& done) {
 }
 
 PanelContext App::Context() {
-  return PanelContext{state_,    view_,     panel_memory_, widgets_, messages_,
-                      playback_, viewport_, reach_,        q_,       state_.model() ? &ShownPose() : nullptr};
+  return PanelContext{state_, view_, panel_memory_, widgets_, messages_, playback_, viewport_, reach_, q_};
 }
 
 void App::Layout(int width, int height) {

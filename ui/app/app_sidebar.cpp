@@ -5,25 +5,13 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
-#include <cmath>
-#include <filesystem>
 #include <functional>
 
 #include "app/app.hpp"
 #include "core/text.hpp"
-#include "panels/colors.hpp"
 #include "panels/panels.hpp"
-#include "robot/kinematics.hpp"
 
 namespace sketchmimic::ui {
-
-namespace fs = std::filesystem;
-
-namespace {
-
-std::string SourceDir(const char* sub) { return std::string(SKETCHMIMIC_SOURCE_DIR) + "/" + sub; }
-
-}  // namespace
 
 void App::PanelSidebar() {
   // The sidebar's right edge can be dragged (its width is kept while the
@@ -61,7 +49,7 @@ void App::PanelSidebar() {
   if (state_.model()) {
     panel("Mimicked points", [&] { PanelPoints(ctx, *this); });
     panel("Optimizer", [&] { PanelSolver(ctx); });
-    panel("Collisions", [&] { PanelCollision(ctx); });
+    panel("Collisions", [&] { PanelCollision(ctx, ShownPose()); });
     panel("Playback", [&] { PanelPlayback(ctx); });
     panel("Result", [&] { PanelMetrics(ctx); });
     panel("View", [&] { PanelView(ctx); });
@@ -85,7 +73,7 @@ std::string App::Loading() const { return library_.Busy(); }
 
 void App::BrowseScene(bool save) {
   if (save) {
-    browser_.Open("Save scene", "scene", SourceDir("assets/scenes"), {".scene.json"}, true, "sketch.scene.json",
+    browser_.Open("Save scene", "scene", ShippedDir("assets/scenes"), {".scene.json"}, true, "sketch.scene.json",
                   [this](const std::string& p) {
                     const Status s = SaveScene(p);
                     SetMessage(s.ok() ? "saved " + p : s.message(), !s.ok());
@@ -93,7 +81,7 @@ void App::BrowseScene(bool save) {
                   });
     return;
   }
-  browser_.Open("Open scene", "scene", SourceDir("assets/scenes"), {".scene.json"}, false, "",
+  browser_.Open("Open scene", "scene", ShippedDir("assets/scenes"), {".scene.json"}, false, "",
                 [this](const std::string& p) {
                   StartLoad(library_.LoadScene(p));  // loads in the background; its errors come as a message
                   return Status::Ok();

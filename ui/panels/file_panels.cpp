@@ -17,11 +17,7 @@ namespace sketchmimic::ui {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string SourceDir(const char* sub) { return std::string(SKETCHMIMIC_SOURCE_DIR) + "/" + sub; }
-
-}  // namespace
+std::string ShippedDir(const char* sub) { return std::string(SKETCHMIMIC_SOURCE_DIR) + "/" + sub; }
 
 void PanelRobot(const PanelContext& ctx, EditorActions& app) {
   if (!ctx.widgets.PanelHeader("Robot", true)) return;
@@ -34,7 +30,7 @@ void PanelRobot(const PanelContext& ctx, EditorActions& app) {
       if (ImGui::Selectable(name.c_str(), doc.robot_path == path)) app.LoadRobotInBackground(path);
     }
     if (ImGui::Selectable("Open URDF...")) {
-      app.browser().Open("Open URDF", "robot", SourceDir("robots"), {".urdf"}, false, "", [&app](const std::string& p) {
+      app.browser().Open("Open URDF", "robot", ShippedDir("robots"), {".urdf"}, false, "", [&app](const std::string& p) {
         app.LoadRobotInBackground(p);  // loads in the background; its errors come as a message
         return Status::Ok();
       });
@@ -151,7 +147,7 @@ void PanelPoints(const PanelContext& ctx, EditorActions& app) {
   if (edited) ctx.state.CommitEdit();
   PanelStrokeEditing(ctx);
   if (ctx.widgets.FlowButton("Import sketch CSV...", true)) {
-    app.browser().Open("Import sketch", "sketch", SourceDir("assets/sketches"), {".csv"}, false, "",
+    app.browser().Open("Import sketch", "sketch", ShippedDir("assets/sketches"), {".csv"}, false, "",
                        [&app, &state = ctx.state, &messages = ctx.messages](const std::string& path) {
                          if (state.doc().active_point < 0) {
                            // No point yet: attach the sketch to the robot's last link.
@@ -163,7 +159,7 @@ void PanelPoints(const PanelContext& ctx, EditorActions& app) {
                        });
   }
   if (ctx.widgets.FlowButton("Import BVH...", false)) {
-    app.browser().Open("Import motion capture", "bvh", SourceDir("assets/mocap"), {".bvh"}, false, "",
+    app.browser().Open("Import motion capture", "bvh", ShippedDir("assets/mocap"), {".bvh"}, false, "",
                        [&app](const std::string& path) { return app.OpenBvh(path); });
   }
 }

@@ -62,8 +62,7 @@ struct PanelContext {
   Playback& playback;
   Viewport& viewport;
   ReachShells& reach;
-  Eigen::VectorXd& hand_pose;       ///< The joint sliders: the pose shown without a result.
-  const RobotData* pose = nullptr;  ///< The pose on screen (null without a robot).
+  Eigen::VectorXd& hand_pose;  ///< The joint sliders: the pose shown without a result.
 };
 
 }  // namespace sketchmimic::ui

@@ -17,13 +17,16 @@ void PanelRobot(const PanelContext& ctx, EditorActions& app);
 void PanelPoints(const PanelContext& ctx, EditorActions& app);
 /// Exports (trajectory, path), scenes and screenshots.
 void PanelExport(const PanelContext& ctx, EditorActions& app);
+/// A folder of the shipped files ("robots", "assets/scenes"): where a file browser's Examples goes.
+std::string ShippedDir(const char* sub);
 /// The file browser a Files panel's trajectory button opens: `format` csv,
 /// json, ros or ros1, sampled at `rate_hz`, written off the UI thread.
 void BrowseTrajectoryExport(EditorActions& app, const std::string& format, double rate_hz);
 /// The weights, tempo, quality, control points, limit scale and jerk limits; the solve's progress.
 void PanelSolver(const PanelContext& ctx);
-/// Self-collision, the floor, the margin, the obstacles and the allowed contacts.
-void PanelCollision(const PanelContext& ctx);
+/// Self-collision, the floor, the margin, the obstacles (new ones at the
+/// active point in the pose on screen, `pose`) and the allowed contacts.
+void PanelCollision(const PanelContext& ctx, const RobotData& pose);
 /// Play, loop, speed and the time slider (red where a pair comes within the margin).
 void PanelPlayback(const PanelContext& ctx);
 /// The result's figures, its verdict and its warnings.

@@ -144,7 +144,7 @@ bool EditAllowedContacts(const PanelContext& ctx, CollisionSettings& c) {
 
 }  // namespace
 
-void PanelCollision(const PanelContext& ctx) {
+void PanelCollision(const PanelContext& ctx, const RobotData& pose) {
   if (!ctx.widgets.PanelHeader("Collisions", true)) return;
   Document& doc = ctx.state.edit();
   CollisionSettings& c = doc.collision;
@@ -171,8 +171,8 @@ void PanelCollision(const PanelContext& ctx) {
   }
   // New obstacles appear in front of the robot, at the active point when there is one.
   Eigen::Vector3d at(1.0, 0.0, 0.5);
-  if (ctx.pose && doc.active_point >= 0 && doc.active_point < static_cast<int>(doc.points.size())) {
-    at = PointPosition(*ctx.state.model(), *ctx.pose, doc.points[doc.active_point].point);
+  if (doc.active_point >= 0 && doc.active_point < static_cast<int>(doc.points.size())) {
+    at = PointPosition(*ctx.state.model(), pose, doc.points[doc.active_point].point);
   }
   using Kind = CollisionShape::Kind;
   bool first = true;

@@ -203,7 +203,7 @@ void ViewPreset(const PanelContext& ctx, Viewport::Preset preset) {
 void PanelPlots(const PanelContext& ctx, float height) {
   const ResultView* view = ctx.state.view();
   const RobotModel* model = ctx.state.model();
-  if (!ctx.view.show_plots || !view || !model) return;
+  if (!ctx.view.show_plots || !view || !model || view->q.empty()) return;  // no joint samples: nothing to plot
   // Until the user picks one, the joint plots show the joint that moves most
   // in each new result (the G1's golf swing barely moves its first joint).
   if (!ctx.view.joint_plot_chosen && (view != ctx.memory.auto_joint_view || view->revision != ctx.memory.auto_joint_revision) && !view->q.empty()) {
