@@ -56,8 +56,8 @@ std::vector<std::string> NotChecked(const RobotModel& m, const CheckArgs& a, con
     out.push_back("collisions (--no-collision)");
     return out;
   }
-  if (a.collision.no_self_collision) out.push_back("links against each other (--no-self-collision)");
-  if (a.collision.obstacles.empty() && !a.collision.floor) {
+  if (!a.collision.settings.self) out.push_back("links against each other (--no-self-collision)");
+  if (a.collision.obstacles.empty() && !a.collision.settings.floor) {
     out.push_back("obstacles and floor (none given: --obstacles, --floor)");
   }
   if (world) {

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -231,32 +232,29 @@ int WriteExport(const Expected<SampledTrajectory>& samples, const std::string& p
 
 void AddCollisionOptions(CLI::App* command, CollisionArgs& args) {
   command->add_option("--obstacles", args.obstacles, "Obstacles JSON (planes, boxes, spheres, cylinders, meshes)");
-  command->add_flag("--floor", args.floor,
+  command->add_flag("--floor", args.settings.floor,
                     "The floor the editor puts under the robot: perpendicular to gravity, through the lowest point of "
                     "its base (or of its neutral pose); it stands on it");
-  command->add_option("--collision-margin", args.margin, "Distance every checked pair keeps (m)")->capture_default_str();
+  command->add_option("--collision-margin", args.settings.margin, "Distance every checked pair keeps (m)")->capture_default_str();
   command->add_flag("--no-collision", args.no_collision, "Check no collisions at all");
-  command->add_flag("--no-self-collision", args.no_self_collision, "Do not check links against each other");
+  command->add_flag_function(
+      "--no-self-collision", [&args](std::int64_t) { args.settings.self = false; }, "Do not check links against each other");
   command->add_option("--allow-contact", args.allow,
                       "A,B: links or obstacles that may touch (a tool on its work, two hands on one club); repeatable");
 }
 
 Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotModel& model, const CollisionArgs& args,
                                                                   std::vector<std::string>* warnings) {
-  if (!(args.margin >= 0.0 && args.margin <= 1.0)) {
-    return InvalidInput("--collision-margin must be in [0, 1] m, got " + FormatNumber(args.margin));
+  CollisionSettings settings = args.settings;
+  if (!(settings.margin >= 0.0 && settings.margin <= 1.0)) {
+    return InvalidInput("--collision-margin must be in [0, 1] m, got " + FormatNumber(settings.margin));
   }
   if (args.no_collision) return std::shared_ptr<const CollisionWorld>();
-  ObstacleSet obstacles;
   if (!args.obstacles.empty()) {
     auto read = ReadObstaclesFile(args.obstacles);
     if (!read.ok()) return read.status();
-    obstacles = std::move(*read);
+    settings.obstacles = std::move(read->obstacles);
   }
-  CollisionOptions options;
-  options.self = !args.no_self_collision;
-  options.obstacles = true;
-  options.margin = args.margin;
   for (const std::string& pair : args.allow) {
     const size_t comma = pair.find(',');
     if (comma == std::string::npos || comma == 0 || comma + 1 == pair.size() ||
@@ -264,9 +262,9 @@ Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotMod
       return InvalidInput("--allow-contact takes two names separated by a comma (LINK,LINK or LINK,OBSTACLE), got '" +
                           Ellipsize(pair) + "'");
     }
-    options.allowed.push_back({pair.substr(0, comma), pair.substr(comma + 1), "scene"});
+    settings.allowed.push_back({pair.substr(0, comma), pair.substr(comma + 1), "scene"});
   }
-  return LoadCollisionWorld(model, obstacles, options, warnings, args.floor);
+  return LoadCollisionWorld(model, settings, warnings, args.obstacles);
 }
 
 }  // namespace sketchmimic::cli

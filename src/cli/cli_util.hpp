@@ -35,14 +35,16 @@ int ReportError(const Status& status);
 /// Loads the robot and prints its warnings (no inertials, missing meshes...) on stderr.
 Expected<std::shared_ptr<const RobotModel>> LoadRobotFor(const std::string& urdf, const std::string& limits);
 
-/// Collision settings shared by solve and check.
+/// Collision settings shared by solve and check: the core's CollisionSettings,
+/// with the floor opt-in (a scene's is on by default), and what only the
+/// command line has: a file to read the obstacles from, a switch for none at
+/// all, and the allowed contacts as typed.
 struct CollisionArgs {
-  std::string obstacles;          ///< --obstacles FILE.json
-  double margin = 0.01;           ///< --collision-margin (m)
+  CollisionArgs() { settings.floor = false; }
+  CollisionSettings settings;     ///< --floor, --collision-margin, --no-self-collision
+  std::string obstacles;          ///< --obstacles FILE.json (read into settings.obstacles)
   bool no_collision = false;      ///< --no-collision: nothing is checked
-  bool no_self_collision = false; ///< --no-self-collision: links against obstacles only
-  bool floor = false;             ///< --floor: the editor's floor under the robot
-  std::vector<std::string> allow; ///< --allow-contact A,B (repeatable)
+  std::vector<std::string> allow; ///< --allow-contact A,B (repeatable; into settings.allowed)
 };
 /// Adds --obstacles, --floor, --collision-margin, --no-collision, --no-self-collision and --allow-contact.
 void AddCollisionOptions(CLI::App* command, CollisionArgs& args);

@@ -38,46 +38,18 @@ Expected<CollisionPairs> LoadCollisionPairsFor(const RobotModel& model, const st
   return ComputeCollisionPairs(model, shapes, 0, 0, {});
 }
 
-Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotModel& model,
-                                                                   const ObstacleSet& obstacles,
-                                                                   const CollisionOptions& options,
-                                                                   std::vector<std::string>* warnings, bool floor) {
-  const bool any_obstacles = options.obstacles && (!obstacles.obstacles.empty() || floor);
-  if (!options.self && !any_obstacles) return std::shared_ptr<const CollisionWorld>();
-  auto shapes = LoadRobotCollisionShapes(model, warnings);
-  if (!shapes.ok()) return shapes.status();
-  ObstacleSet with_floor;
-  if (floor) {
-    const std::string source = obstacles.source_path.empty() ? std::string("obstacles") : obstacles.source_path;
-    for (const Obstacle& o : obstacles.obstacles) {
-      if (o.name == "floor") return InvalidInput(source + ": has an obstacle named 'floor' and the floor is asked for too");
-    }
-    with_floor = obstacles;
-    with_floor.obstacles.push_back(FloorObstacle(model, *shapes));
-  }
-  const ObstacleSet& all = floor ? with_floor : obstacles;
-  CollisionPairs pairs;
-  if (options.self) {
-    auto loaded = LoadCollisionPairsFor(model, *shapes, warnings);
-    if (!loaded.ok()) return loaded.status();
-    pairs = std::move(*loaded);
-  }
-  auto world = CollisionWorld::Create(model, *shapes, all, pairs, options);
-  if (!world.ok()) return world.status();
-  if (warnings) {
-    for (const std::string& pair : world->always_near()) {
-      warnings->push_back(pair + " are within the margin in every configuration (mounted or built that close): not checked");
-    }
-  }
-  return std::make_shared<const CollisionWorld>(std::move(*world));
-}
+namespace {
 
-Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotModel& model,
-                                                                    const std::vector<LinkShapes>& shapes,
-                                                                    const CollisionPairs& pairs,
-                                                                    const CollisionSettings& c) {
-  if (!c.self && !c.floor && c.obstacles.empty()) return std::shared_ptr<const CollisionWorld>();
-  ObstacleSet obstacles;
+// The one builder of a world from settings, for the command line and for
+// scenes: the floor first (FloorObstacle), then the obstacles; links against
+// each other when c.self. A contact with the floor while the floor is off is
+// dropped when `keep_floor_contacts` (a scene keeps it for when the floor is
+// back) and refused as an unknown name otherwise (a typo on the command line).
+// `source` names the obstacles' file in errors.
+Expected<std::shared_ptr<const CollisionWorld>> BuildWorld(const RobotModel& model,
+                                                           const std::vector<LinkShapes>& shapes,
+                                                           const CollisionPairs& pairs, const CollisionSettings& c,
+                                                           bool keep_floor_contacts, const std::string& source) {
   CollisionOptions options;
   options.self = c.self;
   options.obstacles = true;
@@ -85,16 +57,70 @@ Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotM
   options.allowed = c.allowed;
   const bool floor_obstacle = std::any_of(c.obstacles.begin(), c.obstacles.end(),
                                           [](const Obstacle& o) { return o.name == "floor"; });
-  if (!c.floor && !floor_obstacle) {  // contacts with a floor switched off are kept for when it is back
+  if (keep_floor_contacts && !c.floor && !floor_obstacle) {
     std::erase_if(options.allowed, [](const DisabledPair& p) { return p.link_a == "floor" || p.link_b == "floor"; });
   }
   // The floor supports the robot: links on it in the neutral pose (the base,
   // a humanoid's feet) may touch it.
+  ObstacleSet obstacles;
+  obstacles.source_path = source;
   if (c.floor) obstacles.obstacles.push_back(FloorObstacle(model, shapes));
   obstacles.obstacles.insert(obstacles.obstacles.end(), c.obstacles.begin(), c.obstacles.end());
   auto world = CollisionWorld::Create(model, shapes, obstacles, c.self ? pairs : CollisionPairs{}, options);
   if (!world.ok()) return world.status();
   return std::make_shared<const CollisionWorld>(std::move(*world));
+}
+
+}  // namespace
+
+Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotModel& model,
+                                                                   const ObstacleSet& obstacles,
+                                                                   const CollisionOptions& options,
+                                                                   std::vector<std::string>* warnings, bool floor) {
+  CollisionSettings c;
+  c.self = options.self;
+  c.floor = floor && options.obstacles;
+  c.margin = options.margin;
+  if (options.obstacles) c.obstacles = obstacles.obstacles;
+  c.allowed = options.allowed;
+  return LoadCollisionWorld(model, c, warnings, obstacles.source_path);
+}
+
+Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotModel& model,
+                                                                   const CollisionSettings& c,
+                                                                   std::vector<std::string>* warnings,
+                                                                   const std::string& obstacles_source) {
+  if (!c.self && !c.floor && c.obstacles.empty()) return std::shared_ptr<const CollisionWorld>();
+  auto shapes = LoadRobotCollisionShapes(model, warnings);
+  if (!shapes.ok()) return shapes.status();
+  if (c.floor) {
+    const std::string source = obstacles_source.empty() ? std::string("obstacles") : obstacles_source;
+    for (const Obstacle& o : c.obstacles) {
+      if (o.name == "floor") return InvalidInput(source + ": has an obstacle named 'floor' and the floor is asked for too");
+    }
+  }
+  CollisionPairs pairs;
+  if (c.self) {
+    auto loaded = LoadCollisionPairsFor(model, *shapes, warnings);
+    if (!loaded.ok()) return loaded.status();
+    pairs = std::move(*loaded);
+  }
+  auto world = BuildWorld(model, *shapes, pairs, c, /*keep_floor_contacts=*/false, obstacles_source);
+  if (!world.ok()) return world.status();
+  if (warnings) {
+    for (const std::string& pair : (*world)->always_near()) {
+      warnings->push_back(pair + " are within the margin in every configuration (mounted or built that close): not checked");
+    }
+  }
+  return world;
+}
+
+Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotModel& model,
+                                                                    const std::vector<LinkShapes>& shapes,
+                                                                    const CollisionPairs& pairs,
+                                                                    const CollisionSettings& c) {
+  if (!c.self && !c.floor && c.obstacles.empty()) return std::shared_ptr<const CollisionWorld>();
+  return BuildWorld(model, shapes, pairs, c, /*keep_floor_contacts=*/true, "");
 }
 
 }  // namespace sketchmimic

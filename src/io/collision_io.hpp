@@ -22,7 +22,8 @@ Expected<std::vector<LinkShapes>> LoadRobotCollisionShapes(const RobotModel& mod
 Expected<CollisionPairs> LoadCollisionPairsFor(const RobotModel& model, const std::vector<LinkShapes>& shapes,
                                                std::vector<std::string>* warnings);
 
-/// Everything together; with `floor`, the robot's floor (FloorObstacle: the
+/// Everything together (the settings overload below, from an obstacle set and
+/// the world's options); with `floor`, the robot's floor (FloorObstacle: the
 /// support plane the editor puts under it) is added to the obstacles.
 /// Returns null when options check neither self collisions nor obstacles (or
 /// there are no obstacles and self is off).
@@ -31,6 +32,16 @@ Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotMo
                                                                    const CollisionOptions& options,
                                                                    std::vector<std::string>* warnings,
                                                                    bool floor = false);
+
+/// The world collision settings describe (the command line's), loading the
+/// robot's shapes and skipped pairs from files; `obstacles_source` names the
+/// file the obstacles came from in errors. A contact allowed with a floor that
+/// is off is refused (an unknown name), and the warnings name the pairs
+/// within the margin in every configuration.
+Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotModel& model,
+                                                                   const CollisionSettings& c,
+                                                                   std::vector<std::string>* warnings,
+                                                                   const std::string& obstacles_source = "");
 
 /// The world a scene's collision settings describe, from the robot's shapes
 /// and skipped pairs (loaded once, e.g. by the editor's library thread): the

@@ -1,6 +1,6 @@
 // What a user chooses for a solve, in one type: the CLI's arguments, a scene
-// file and the editor's document each hold a SolveSettings (and the scene and
-// the editor a CollisionSettings), with the defaults written here once, one
+// file and the editor's document each hold a SolveSettings and a
+// CollisionSettings (the CLI's floor is opt-in), with the defaults written here once, one
 // validation and one conversion to what the solver takes. A new knob is a
 // field here, a line in the scene parser (io/scene_io.cpp), a CLI option and
 // a widget.

@@ -501,5 +501,42 @@ TEST(CollisionWorld, ObstaclesNearInEveryPoseAreCheckedAndNamedUpFront) {
   EXPECT_GE(r.min_distance, -0.14 - 1e-9) << r.min_pair;
 }
 
+
+// The command line and a scene build their worlds from one CollisionSettings
+// through one builder: the same pairs in the same order. They differ only in
+// a contact allowed with a floor that is off: a scene keeps it for when the
+// floor is back; the command line refuses it as an unknown name (a typo).
+TEST(CollisionWorld, TheCommandLineAndASceneBuildTheSameWorldFromOneSettings) {
+  auto model = LoadOrDie(SourcePath("robots/planar4.urdf"));
+  std::vector<std::string> warnings;
+  auto shapes = LoadRobotCollisionShapes(*model, &warnings);
+  ASSERT_TRUE(shapes.ok());
+  auto pairs = LoadCollisionPairsFor(*model, *shapes, &warnings);
+  ASSERT_TRUE(pairs.ok());
+  Obstacle crate;
+  crate.name = "crate";
+  crate.shape.kind = CollisionShape::Kind::kBox;
+  crate.shape.box_size = Eigen::Vector3d(0.4, 0.4, 0.4);
+  crate.shape.frame_from_shape.translation = Eigen::Vector3d(2.5, 0.0, 1.0);
+  CollisionSettings c;
+  c.obstacles = {crate};
+  c.allowed = {{"tip", "crate", "scene"}};
+  auto from_files = LoadCollisionWorld(*model, c, &warnings, "crate.obstacles.json");
+  auto from_scene = SceneCollisionWorld(*model, *shapes, *pairs, c);
+  ASSERT_TRUE(from_files.ok()) << from_files.status().message();
+  ASSERT_TRUE(from_scene.ok()) << from_scene.status().message();
+  ASSERT_EQ((*from_files)->pairs().size(), (*from_scene)->pairs().size());
+  for (int p = 0; p < static_cast<int>((*from_scene)->pairs().size()); ++p) {
+    EXPECT_EQ((*from_files)->PairName(p), (*from_scene)->PairName(p));
+  }
+
+  c.floor = false;
+  c.allowed = {{"tip", "floor", "scene"}};
+  EXPECT_TRUE(SceneCollisionWorld(*model, *shapes, *pairs, c).ok());
+  auto typo = LoadCollisionWorld(*model, c, &warnings, "crate.obstacles.json");
+  ASSERT_FALSE(typo.ok());
+  EXPECT_NE(typo.status().message().find("floor"), std::string::npos) << typo.status().message();
+}
+
 }  // namespace
 }  // namespace sketchmimic

@@ -66,8 +66,7 @@ void EditorState::DrawingUpdate(const Sketch& live) {
   request.drawing_id = drawing_id_;
   request.model = robot_.model;  // stage 1 sees only the joint limits, which no setting scales
   request.targets = partial.DrawnTargets();
-  request.options.geometric.alpha = doc_.settings.alpha;
-  request.options.geometric.control_points = doc_.settings.control_points;
+  request.options = ApplySettings(doc_.settings, request.options);  // a fit reads only stage 1's (alpha, control points)
   request.collision_world = CollisionWorldForDocument();
   request.submitted = SteadySeconds();
   drawing_samples_ = live.size();
