@@ -54,6 +54,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 find_package(urdfdom REQUIRED)
 find_package(console_bridge QUIET)
 find_package(assimp REQUIRED)
@@ -91,7 +92,7 @@ if(SKETCHMIMIC_FUZZ)
                               SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
-# Plug-in modules (src/core/plugin.hpp): assimp, FCL and Ipopt are loaded on
+# Plug-in modules (src/core/plugin.hpp): assimp, FCL, Ipopt and libsndfile are loaded on
 # first use, from libsketchmimic_NAME.so beside the programs, so that a
 # command that needs none of them does not load them. A module uses only the
 # core's header-only types: the Release build links it with --no-undefined.
@@ -110,6 +111,7 @@ endfunction()
 sketchmimic_plugin(assimp src/io/assimp_plugin.cpp assimp::assimp)
 sketchmimic_plugin(fcl src/collision/fcl_plugin.cpp fcl)
 sketchmimic_plugin(ipopt src/optim/ipopt_plugin.cpp PkgConfig::IPOPT)
+sketchmimic_plugin(sndfile src/io/sndfile_plugin.cpp PkgConfig::SNDFILE)
 
 # Headless command-line tool.
 file(GLOB SKETCHMIMIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

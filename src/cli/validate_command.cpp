@@ -13,6 +13,7 @@
 #include "io/collision_pairs_io.hpp"
 #include "io/obstacles_io.hpp"
 #include "io/robot_loader.hpp"
+#include "io/audio.hpp"
 #include "io/scene_io.hpp"
 #include "io/trajectory_io.hpp"
 #include "io/bvh_io.hpp"
@@ -39,6 +40,9 @@ std::string GuessKind(const std::string& path) {
   if (EndsWith(name, ".collision.json")) return "collision";
   if (EndsWith(name, ".json")) return "path";
   if (EndsWith(name, ".bvh")) return "bvh";
+  for (const char* ext : {".wav", ".flac", ".ogg", ".opus", ".aiff", ".aif", ".mp3"}) {
+    if (EndsWith(name, ext)) return "audio";
+  }
   for (const char* ext : {".stl", ".dae", ".obj", ".ply", ".off", ".3ds", ".fbx"}) {
     if (EndsWith(name, ext)) return "mesh";
   }
@@ -109,7 +113,17 @@ Status ValidateOne(const std::string& path, const std::string& forced_kind, cons
     // What the editor checks before it replaces the open scene: the robot loads and has every point's link.
     auto s = ReadSceneFile(path);
     if (!s.ok()) return s.status();
+    if (s->audio && !s->audio->file_resolved.empty()) {
+      auto music = ReadAudioFile(s->audio->file_resolved);
+      if (!music.ok()) return Status(music.status().code(), path + ": audio.file: " + music.status().message());
+    }
     std::printf("%s: ok (scene, robot '%s', %zu points)\n", path.c_str(), s->model->name().c_str(), s->points.size());
+    return Status::Ok();
+  }
+  if (kind == "audio") {
+    auto a = ReadAudioFile(path);
+    if (!a.ok()) return a.status();
+    std::printf("%s: ok (audio, %.3f s, %d Hz, %d channels)\n", path.c_str(), a->duration(), a->sample_rate, a->channels);
     return Status::Ok();
   }
   if (kind == "obstacles") {
@@ -168,11 +182,11 @@ void RegisterValidateCommand(CLI::App& app, int& exit_code) {
   static ValidateArgs args;
   CLI::App* v = app.add_subcommand("validate", "Read files with sketchmimic's readers and report what is wrong");
   v->add_option("files", args.files, "Files: .urdf, .limits.json, sketch or trajectory .csv, path .json, "
-                                     ".scene.json, .obstacles.json, .collision.json, .bvh, meshes")
+                                     ".scene.json, .obstacles.json, .collision.json, .bvh, meshes, audio")
       ->required();
   v->add_option("--kind", args.kind, "Force the kind")
       ->check(CLI::IsMember({"urdf", "limits", "sketch", "path", "trajectory", "scene", "bvh", "mesh", "obstacles",
-                             "collision"}));
+                             "collision", "audio"}));
   v->add_option("--robot", args.robot, "Robot to check limits, paths and trajectories against");
   v->add_option("--limits", args.limits, "Limits JSON for --robot");
   v->callback([&exit_code] { exit_code = RunValidate(args); });

@@ -227,6 +227,36 @@ Expected<CollisionSettings> ParseCollision(const json& c, const std::string& sou
   return out;
 }
 
+Expected<SceneAudio> ParseAudio(const json& a, const std::string& source, const std::string& base_dir) {
+  if (!a.is_object()) return Field(source, "audio", "expected an object");
+  for (auto it = a.begin(); it != a.end(); ++it) {
+    const std::string& key = it.key();
+    if (key != "file" && key != "offset" && key != "bpm" && key != "beat_phase") {
+      return Field(source, "audio", "unknown key \"" + key + "\" (expected file, offset, bpm, beat_phase)");
+    }
+  }
+  SceneAudio audio;
+  if (a.contains("file")) {
+    if (!a["file"].is_string()) return Field(source, "audio.file", "expected the path of an audio file");
+    audio.file = a["file"].get<std::string>();
+    if (!audio.file.empty()) audio.file_resolved = Resolve(audio.file, base_dir);
+  }
+  for (auto [key, target] : {std::pair<const char*, double*>{"offset", &audio.offset}, {"bpm", &audio.beats.bpm},
+                             {"beat_phase", &audio.beats.phase}}) {
+    if (!a.contains(key)) continue;
+    auto v = Number(a[key], source, std::string("audio.") + key);
+    if (!v.ok()) return v.status();
+    *target = *v;
+  }
+  if (!(std::abs(audio.offset) <= kMaxAudioSeconds)) {
+    return Field(source, "audio.offset", "must be within " + std::to_string(static_cast<int>(kMaxAudioSeconds)) + " s");
+  }
+  if (!ValidateBeatGrid(audio.beats).ok()) {
+    return Field(source, "audio.bpm", "must be 0 (no beat grid) or in [1, 1000] beats a minute");
+  }
+  return audio;
+}
+
 Expected<SceneCamera> ParseCamera(const json& c, const std::string& source) {
   SceneCamera camera;
   if (!c.is_object()) return Field(source, "camera", "expected an object");
@@ -328,6 +358,11 @@ Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::
     if (!collision.ok()) return collision.status();
     scene.collision = std::move(*collision);
   }
+  if (doc.contains("audio")) {
+    auto audio = ParseAudio(doc["audio"], source, base_dir);
+    if (!audio.ok()) return audio.status();
+    scene.audio = std::move(*audio);
+  }
   if (doc.contains("drawing_plane")) {
     const json& p = doc["drawing_plane"];
     if (!p.is_string() || (p != "camera" && p != "xy" && p != "xz" && p != "yz")) {
@@ -412,6 +447,10 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
       for (const DisabledPair& pair : c.allowed) allow.push_back({pair.link_a, pair.link_b});
       doc["collision"]["allow"] = allow;
     }
+  }
+  if (scene.audio) {
+    const SceneAudio& a = *scene.audio;
+    doc["audio"] = {{"file", a.file}, {"offset", a.offset}, {"bpm", a.beats.bpm}, {"beat_phase", a.beats.phase}};
   }
   if (!scene.joints.empty()) doc["joints"] = scene.joints;
   if (scene.result) {

@@ -14,6 +14,7 @@
 //  "drawing_plane": "camera" | "xy" | "xz" | "yz",
 //  "collision": {"self": true, "floor": true, "margin": 0.01,
 //                "obstacles": [<obstacle>, ...]},   (io/obstacles_io.hpp)
+//  "audio": {"file": "music.wav", "offset": 0, "bpm": 120, "beat_phase": 0},  (io/audio.hpp)
 //  "joints": [q0, ...],
 //  "result": {"path": <path JSON>, "scaling": [x_0, ..., x_K],
 //             "kind": "smooth", "profile": [c_1, ..., c_K]}}
@@ -29,6 +30,7 @@
 
 #include "collision/shapes.hpp"
 #include "core/status.hpp"
+#include "io/audio.hpp"
 #include "robot/robot_model.hpp"
 #include "sketch/align.hpp"
 #include "sketch/target.hpp"
@@ -42,6 +44,17 @@ struct SceneCamera {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   double distance = 5.0, yaw = -1.5707963267948966, pitch = 0.25;
   bool orthographic = false;  ///< Parallel projection ("orthographic": true).
+};
+
+/// The music on the timeline: a file, where it starts, and its beat grid.
+struct SceneAudio {
+  std::string file;           ///< As written in the file ("" for a beat grid without music).
+  std::string file_resolved;  ///< Resolved against the scene file's folder.
+  /// Timeline seconds at which the file's first sample plays (negative: its
+  /// first -offset seconds are skipped).
+  double offset = 0.0;
+  BeatGrid beats;             ///< "bpm" (0: none) and "beat_phase" (a beat's time on the timeline).
+  bool operator==(const SceneAudio& other) const = default;
 };
 
 struct SceneResult {
@@ -70,6 +83,7 @@ struct SceneFile {
   /// The editor's drawing plane ("camera", "xy", "xz" or "yz"); absent in older files.
   std::optional<std::string> drawing_plane;
   std::optional<CollisionSettings> collision;  ///< Absent in older files: nothing is checked.
+  std::optional<SceneAudio> audio;  ///< Music on the timeline; absent: none.
   std::vector<double> joints;     ///< Pose for the joint sliders (may be empty).
   std::optional<SceneResult> result;
 };

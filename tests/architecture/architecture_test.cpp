@@ -42,6 +42,7 @@ const std::vector<Adapter>& Adapters() {
       {std::regex(R"(^(urdf_|tinyxml2|console_bridge))"), {"src/io/urdf_io.cpp"}},
       {std::regex(R"(^assimp/)"), {"src/io/assimp_plugin.cpp"}},
       {std::regex(R"(^fcl/)"), {"src/collision/fcl_plugin.cpp"}},
+      {std::regex(R"(^sndfile)"), {"src/io/sndfile_plugin.cpp"}},
       {std::regex(R"(^libqhull)"), {"src/collision/convex_hull.cpp"}},
       {std::regex(R"(^nlohmann/)"), {"src/io/"}},
       {std::regex(R"(^yaml-cpp/)"), {"src/io/trajectory_read.cpp"}},

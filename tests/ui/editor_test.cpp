@@ -144,6 +144,35 @@ TEST_F(Editor, EveryExampleSceneLoadsAndRenders) {
   EXPECT_GE(scenes, 4) << "the paper's examples: planar4 loops and hammer, G1 golf, TX90L hello";
 }
 
+// Music on the timeline (issue 27, item 8): the headless editor draws the
+// waveform under both clocks; the same scene without its music draws none.
+bool WaveformBlue(const unsigned char* p) { return p[2] > 150 && p[1] > 120 && p[0] < 130 && p[2] > p[0] + 50; }
+
+TEST_F(Editor, TheMusicsWaveformIsDrawnUnderBothClocks) {
+  std::ifstream in(SourcePath("assets/scenes/planar4_loops_music.scene.json"));
+  nlohmann::json scene = nlohmann::json::parse(in);
+  ASSERT_TRUE(scene.contains("audio"));
+  scene["robot"] = SourcePath("robots/planar4.urdf");  // written elsewhere: absolute paths
+  scene["audio"]["file"] = SourcePath("assets/audio/click_120bpm.wav");
+  const std::string with = Path("with.scene.json"), without = Path("without.scene.json");
+  std::ofstream(with) << scene.dump();
+  scene.erase("audio");
+  std::ofstream(without) << scene.dump();
+  const Image music = Shot("--scene " + Quote(with) + " --time 1", "music.png");
+  const Image none = Shot("--scene " + Quote(without) + " --time 1", "none.png");
+  ASSERT_EQ(music.width, 960);
+  ASSERT_EQ(none.width, 960);
+  // The timeline lies between the viewport and the plots, right of the sidebar.
+  int best = 0, rows = 0;
+  for (int y = 300; y < 620; ++y) {
+    const int gained = Count(music, 300, y, 960, y + 1, WaveformBlue) - Count(none, 300, y, 960, y + 1, WaveformBlue);
+    best = std::max(best, gained);
+    rows += gained > 100;
+  }
+  EXPECT_GT(best, 300) << "a row of the timeline filled with the waveform";
+  EXPECT_GE(rows, 4) << "two bars, some rows each";
+}
+
 TEST_F(Editor, ChangingBetaChangesThePicture) {
   std::ifstream in(SourcePath("assets/scenes/planar4_loops.scene.json"));
   std::stringstream ss;

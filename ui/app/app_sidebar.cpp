@@ -51,6 +51,7 @@ void App::PanelSidebar() {
     panel("Optimizer", [&] { PanelSolver(ctx); });
     panel("Collisions", [&] { PanelCollision(ctx, ShownPose()); });
     panel("Playback", [&] { PanelPlayback(ctx); });
+    panel("Music", [&] { PanelMusic(ctx, *this); });
     panel("Result", [&] { PanelMetrics(ctx); });
     panel("View", [&] { PanelView(ctx); });
     panel("Files", [&] { PanelExport(ctx, *this); });

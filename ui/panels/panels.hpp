@@ -22,6 +22,8 @@ std::string ShippedDir(const char* sub);
 /// The file browser a Files panel's trajectory button opens: `format` csv,
 /// json, ros or ros1, sampled at `rate_hz`, written off the UI thread.
 void BrowseTrajectoryExport(EditorActions& app, const std::string& format, double rate_hz);
+/// The music on the timeline (music_panel.cpp): load, remove, where it starts, the beat grid.
+void PanelMusic(const PanelContext& ctx, EditorActions& app);
 /// The weights, tempo, quality, control points, limit scale and jerk limits; the solve's progress.
 void PanelSolver(const PanelContext& ctx);
 /// Self-collision, the floor, the margin, the obstacles (new ones at the

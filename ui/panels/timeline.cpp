@@ -41,6 +41,29 @@ double SketchTimeAt(const ResultView& view, double t) {
   return view.sketch_time[k - 1] + w * (view.sketch_time[k] - view.sketch_time[k - 1]);
 }
 
+// The music under a clock's bar (the timeline's time t plays the file at
+// t - offset): its waveform, a column per pixel, and the beat grid's ticks.
+void DrawMusic(ImDrawList* dl, const EditorState& state, ImVec2 lo, ImVec2 hi, double length) {
+  if (!(length > 0.0)) return;
+  const SceneAudio& audio = state.doc().audio;
+  const float width = hi.x - lo.x, mid = 0.5f * (lo.y + hi.y), half = 0.5f * (hi.y - lo.y);
+  if (const DecodedAudio* a = state.audio().audio()) {
+    const int columns = static_cast<int>(width);
+    for (int c = 0; c < columns; ++c) {
+      const double t0 = length * c / width - audio.offset, t1 = length * (c + 1) / width - audio.offset;
+      const auto [low, high] = a->waveform.Range(t0, t1);
+      if (high - low < 1e-4f) continue;
+      const float x = lo.x + static_cast<float>(c);
+      dl->AddRectFilled(ImVec2(x, mid - high * half), ImVec2(x + 1.0f, mid - low * half + 1.0f),
+                        IM_COL32(120, 170, 210, 200));
+    }
+  }
+  for (const double beat : audio.beats.Beats(0.0, length, static_cast<int>(width / 2.0f))) {
+    const float x = lo.x + static_cast<float>(beat / length) * width;
+    dl->AddRectFilled(ImVec2(x, lo.y), ImVec2(x + 1.0f, lo.y + 4.0f), IM_COL32(230, 230, 230, 200));
+  }
+}
+
 }  // namespace
 
 void PanelTimeline(const PanelContext& ctx, int height) {
@@ -85,6 +108,7 @@ void PanelTimeline(const PanelContext& ctx, int height) {
     const ImVec2 hi(lo.x + width, lo.y + bar_h);
     const auto x_of = [&](double t) { return x0 + static_cast<float>(length > 0 ? t / length : 0.0) * width; };
     dl->AddRectFilled(lo, hi, IM_COL32(60, 60, 66, 255));
+    DrawMusic(dl, ctx.state, lo, hi, length);
     if (robot) {
       if (ctx.playback.HasRange(duration)) {
         dl->AddRectFilled(ImVec2(x_of(in), lo.y), ImVec2(x_of(out), hi.y), IM_COL32(70, 110, 160, 255));

@@ -34,6 +34,9 @@ struct Document {
   /// Collision checks (self, the floor, the margin, the user's obstacles,
   /// allowed contacts). A new document checks self-collision and the floor.
   CollisionSettings collision;
+  /// Music on the timeline: the file (file_resolved, absolute or as opened),
+  /// where it starts, and the beat grid. Not solved: an edit only redraws.
+  SceneAudio audio;
 
   /// Points with a usable stroke (at least 2 samples).
   int DrawnPoints() const;

@@ -73,6 +73,14 @@ void EditorState::DrawingUpdate(const Sketch& live) {
   worker_.Submit(std::move(request));
 }
 
+void EditorState::SetAudio(const std::string& path, std::shared_ptr<const DecodedAudio> decoded) {
+  doc_.audio.file_resolved = path;
+  doc_.audio.file.clear();
+  if (decoded) audio_.Adopt(path, std::move(decoded));
+  audio_.Want(path);
+  CommitEdit();
+}
+
 void EditorState::Undo() {
   if (CanUndo()) Restore(undo_.Undo());
 }
@@ -230,6 +238,8 @@ void EditorState::CancelSolve() {
 
 bool EditorState::Poll() {
   TakeCollisionWorld();
+  audio_.Want(doc_.audio.file_resolved);
+  audio_.Poll();
   bool changed = false;
   while (auto outcome = worker_.Poll()) {
     if (outcome->drawing) continue;  // a fit while drawing: nothing to show
@@ -283,6 +293,8 @@ bool EditorState::Poll() {
 bool EditorState::WaitForSolve() {
   worker_.WaitIdle();
   worlds_.WaitIdle();
+  audio_.Want(doc_.audio.file_resolved);
+  audio_.Wait();
   return Poll();
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "state/audio_track.hpp"
 #include "state/collision_worlds.hpp"
 #include "state/document.hpp"
 #include "state/result_view.hpp"
@@ -90,7 +91,7 @@ class EditorState {
   void RequestSolve(bool preview = false);
   /// Stops the running solve; the last good result stays.
   void CancelSolve();
-  /// Takes finished solves from the worker; true if the shown result changed.
+  /// Takes finished solves from the worker (and the music's decode); true if the shown result changed.
   bool Poll();
   /// Blocks until the worker is idle and takes its outcome (scripts, headless);
   /// true if the shown result changed.
@@ -103,6 +104,12 @@ class EditorState {
   const SolveProgress& progress() const { return worker_.progress(); }
   /// Changes on every edit that changes what is solved.
   uint64_t revision() const { return revision_; }
+
+  /// The document's music, decoded off the UI thread.
+  const AudioTrack& audio() const { return audio_; }
+  /// Puts the music decoded from `path` on the timeline (one undoable edit;
+  /// "" and null take it off).
+  void SetAudio(const std::string& path, std::shared_ptr<const DecodedAudio> decoded);
 
   // [SECTION] The result
   const ResultView* view() const { return view_.get(); }
@@ -143,6 +150,7 @@ class EditorState {
   uint64_t revision_ = 1;          ///< Bumped on every edit that changes the solve.
   uint64_t targets_revision_ = 1;  ///< Bumped when robot, points or strokes change.
   SolveWorker worker_;
+  AudioTrack audio_;
   std::shared_ptr<const ResultView> view_;
   std::shared_ptr<const ResultView> before_preview_;  ///< What view_ was when a preview replaced it.
   /// Recent results and the documents they were solved from (newest last).

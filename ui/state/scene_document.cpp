@@ -16,6 +16,7 @@ Document DocumentFromScene(const SceneFile& scene) {
   // A scene from before collisions were checked keeps its meaning: none.
   doc.collision = scene.collision ? *scene.collision : CollisionSettings{false, false, 0.01, {}, {}};
   if (scene.drawing_plane) doc.plane = DrawingPlaneFromKey(*scene.drawing_plane);
+  if (scene.audio) doc.audio = *scene.audio;
   return doc;
 }
 
@@ -36,6 +37,10 @@ SceneFile SceneFromDocument(const Document& doc, std::shared_ptr<const RobotMode
   scene.settings = doc.settings;
   scene.collision = doc.collision;
   scene.drawing_plane = DrawingPlaneKey(doc.plane);
+  if (!doc.audio.file_resolved.empty() || doc.audio.beats.on()) {
+    scene.audio = doc.audio;
+    scene.audio->file = relative(doc.audio.file_resolved);
+  }
   return scene;
 }
 

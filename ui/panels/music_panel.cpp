@@ -1,0 +1,87 @@
+// The Music panel (issue 27, item 8): load a sound file onto the timeline,
+// where it starts, and the beat grid a typed tempo makes.
+#include <imgui.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <future>
+
+#include "panels/panels.hpp"
+
+namespace sketchmimic::ui {
+
+namespace {
+
+// Decodes off the UI thread; the browser stays open with the error when the
+// file is not audio, and the document changes only once it decoded.
+void BrowseMusic(const PanelContext& ctx, EditorActions& app) {
+  auto decoded = std::make_shared<std::shared_ptr<const DecodedAudio>>();
+  app.browser().OpenAsync(
+      "Load music", "audio", ShippedDir("assets/audio"), {".wav", ".flac", ".ogg", ".opus", ".aiff", ".mp3"}, false,
+      "",
+      [decoded](const std::string& path) {
+        return std::async(std::launch::async, [decoded, path]() -> Status {
+                 auto d = DecodeAudio(path);
+                 if (!d.ok()) return d.status();
+                 *decoded = std::move(*d);
+                 return Status::Ok();
+               }).share();
+      },
+      [decoded, &state = ctx.state, &messages = ctx.messages](const std::string& path, const Status& s) {
+        if (!s.ok()) return;
+        state.SetAudio(path, *decoded);
+        messages.Set("music: " + std::filesystem::path(path).filename().string(), false);
+      });
+}
+
+}  // namespace
+
+void PanelMusic(const PanelContext& ctx, EditorActions& app) {
+  if (!ctx.widgets.PanelHeader("Music", false)) return;
+  EditorState& state = ctx.state;
+  const SceneAudio& audio = state.doc().audio;
+  const AudioTrack& track = state.audio();
+  if (audio.file_resolved.empty()) {
+    ImGui::TextDisabled("no music on the timeline");
+  } else {
+    const std::string name = std::filesystem::path(audio.file_resolved).filename().string();
+    if (const DecodedAudio* a = track.audio()) {
+      ImGui::TextWrapped("%s: %.1f s, %d Hz, %d ch", name.c_str(), a->clip.duration(), a->clip.sample_rate,
+                         a->clip.channels);
+    } else if (!track.error().empty()) {
+      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", track.error().c_str());
+    } else {
+      ImGui::TextDisabled("%s: decoding...", name.c_str());
+    }
+  }
+  if (ctx.widgets.FlowButton(audio.file_resolved.empty() ? "Load music..." : "Other music...", true)) {
+    BrowseMusic(ctx, app);
+  }
+  ctx.widgets.Remember("load music");
+  if (!audio.file_resolved.empty() && ctx.widgets.FlowButton("Remove music", false)) state.SetAudio("", nullptr);
+  // Where it starts, and the beat grid: typed or dragged, one undo step each.
+  Document& doc = state.edit();
+  bool commit = false;
+  float offset = static_cast<float>(doc.audio.offset);
+  ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x * 0.45f));
+  if (ImGui::DragFloat("starts at (s)", &offset, 0.01f, -600.0f, 600.0f, "%.3f")) doc.audio.offset = offset;
+  commit |= ImGui::IsItemDeactivatedAfterEdit();
+  ctx.widgets.Remember("music starts at");
+  float bpm = static_cast<float>(doc.audio.beats.bpm);
+  ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x * 0.45f));
+  if (ImGui::InputFloat("beats/min (0: off)", &bpm, 0.0f, 0.0f, "%.2f")) {
+    doc.audio.beats.bpm = bpm <= 0.0f ? 0.0 : std::clamp(static_cast<double>(bpm), 1.0, 1000.0);
+  }
+  commit |= ImGui::IsItemDeactivatedAfterEdit();
+  ctx.widgets.Remember("beats per minute");
+  if (doc.audio.beats.on()) {
+    float phase = static_cast<float>(doc.audio.beats.phase);
+    ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x * 0.45f));
+    if (ImGui::DragFloat("a beat at (s)", &phase, 0.005f, -600.0f, 600.0f, "%.3f")) doc.audio.beats.phase = phase;
+    commit |= ImGui::IsItemDeactivatedAfterEdit();
+    ctx.widgets.Remember("beat phase");
+  }
+  if (commit) state.CommitEdit();
+}
+
+}  // namespace sketchmimic::ui
