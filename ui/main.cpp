@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
   options.default_sketch = a.robot.empty() && a.scene.empty();
   // One-shot renders and scripts start from a loaded robot; interactive runs load it in the background.
   options.blocking_load = a.headless || script.has_value();
+  options.silent = a.headless;
   // One-shot renders neither autosave nor offer to restore.
   if (!a.no_autosave && (a.screenshot.empty() || script)) options.state_dir = DefaultStateDir();
   App app(options);

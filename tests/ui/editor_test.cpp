@@ -173,6 +173,22 @@ TEST_F(Editor, TheMusicsWaveformIsDrawnUnderBothClocks) {
   EXPECT_GE(rows, 4) << "two bars, some rows each";
 }
 
+// The music's sound sets the clock (issue 27, item 8): headless, through
+// SDL's dummy driver, which pulls samples at the real-time rate in silence,
+// the robot shows the time of the sample being heard, within a frame at
+// 30 fps, counted from what the device pulled; and the robot keeps pace.
+TEST_F(Editor, TheRobotPlaysInStepWithTheMusic) {
+  const std::string script = Path("sync.txt");
+  std::ofstream(script) << "wait_solve\nwait 0.3\nexpect_music_sync\nwait 0.5\nexpect_music_sync\n"
+                           "key space\nwait 0.3\nkey space\nwait 0.3\nexpect_music_sync\nquit\n";
+  const auto r = Headless("--no-autosave --size 1000x650 --scene " +
+                              Quote(SourcePath("assets/scenes/planar4_loops_music.scene.json")),
+                          script);
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("music sync: robot"));
+  EXPECT_THAT(r.out, HasSubstr("device none (silent)"));
+}
+
 TEST_F(Editor, ChangingBetaChangesThePicture) {
   std::ifstream in(SourcePath("assets/scenes/planar4_loops.scene.json"));
   std::stringstream ss;
@@ -470,7 +486,7 @@ TEST_F(Editor, NoPanelIsCutOffAtSmallWindowSizes) {
   const std::string script = Path("layout.txt");
   std::ofstream(script) << "wait 0.3\nwait_solve 120\nview panels open\nwait 0.2\nexpect_no_clipping\nquit\n";
   for (const std::string size : {"1000x650", "1280x800"}) {
-    for (const std::string scene : {"planar4_loops", "tx90l_hello", "g1_golf"}) {
+    for (const std::string scene : {"planar4_loops", "tx90l_hello", "g1_golf", "planar4_loops_music"}) {
       const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size " + size + " --scene " +
                                 Quote(SourcePath("assets/scenes/" + scene + ".scene.json")) + " --script " +
                                 Quote(script));

@@ -11,7 +11,9 @@
 #include "core/text.hpp"
 #include "io/sketch_io.hpp"
 #include "panels/panels.hpp"
+#include "platform/sdl_audio.hpp"
 #include "robot/kinematics.hpp"
+#include "state/clock.hpp"
 #include "state/scene_document.hpp"
 #include "sketch/stroke_edit.hpp"
 
@@ -19,7 +21,8 @@ namespace sketchmimic::ui {
 
 namespace fs = std::filesystem;
 
-App::App(AppOptions options) : options_(std::move(options)), state_(library_) {
+App::App(AppOptions options)
+    : options_(std::move(options)), state_(library_), music_(MakeSoundDevice(options_.silent), SteadySeconds) {
   if (options_.robots_dir.empty()) options_.robots_dir = std::string(SKETCHMIMIC_SOURCE_DIR) + "/robots";
   if (options_.robot_path.empty()) options_.robot_path = options_.robots_dir + "/planar4.urdf";
 }
@@ -173,7 +176,7 @@ void App::ReportExport(const Status& status, const std::string& done) {
 }
 
 PanelContext App::Context() {
-  return PanelContext{state_, view_, panel_memory_, widgets_, messages_, playback_, viewport_, reach_, q_};
+  return PanelContext{state_, view_, panel_memory_, widgets_, messages_, playback_, viewport_, reach_, q_, music_};
 }
 
 void App::Layout(int width, int height) {
@@ -209,6 +212,9 @@ void App::Frame(int width, int height, double now) {
   last_now_ = now;
   messages_.SetTime(now);
   if (view) playback_.Advance(dt, view->result.trajectory.duration());
+  Playback stopped;
+  stopped.playing = false;
+  music_.Follow(view ? playback_ : stopped, state_.doc().audio, state_.audio().shared_audio());
   PanelSidebar();
   SyncRobot();  // an undo in a panel may have switched the robot
   PanelTimeline(Context(), timeline_height_);

@@ -25,6 +25,7 @@
 #include "robot/reach_shell.hpp"
 #include "state/editor_state.hpp"
 #include "panels/file_browser.hpp"
+#include "state/music_player.hpp"
 #include "state/playback.hpp"
 #include "render/renderer.hpp"
 #include "render/robot_view.hpp"
@@ -43,6 +44,8 @@ struct AppOptions {
   /// Init waits for the first robot or scene to load (headless and scripted
   /// runs); interactive runs show the editor at once and load in the background.
   bool blocking_load = false;
+  /// No sound (headless): the music plays through SDL's dummy driver, at the same pace.
+  bool silent = false;
 };
 
 class App : public EditorActions {
@@ -138,6 +141,7 @@ class App : public EditorActions {
   EditorState& state() { return state_; }
   const OrbitCamera& camera() const { return viewport_.camera; }
   const Playback& playback() const { return playback_; }
+  const MusicPlayer& music() const { return music_; }
   /// The joint the plots show.
   int plotted_joint() const { return view_.joint_plot; }
   /// Onion skin on and its number of poses (0 when off).
@@ -223,6 +227,7 @@ class App : public EditorActions {
   uint64_t clean_revision_ = 0;    ///< state_.revision() when last opened or saved to a scene (0: never).
   // Messages, screenshot and layout.
   MessageBoard messages_;
+  MusicPlayer music_;  ///< After state_: it reads the document's music each frame.
   std::string screenshot_path_, screenshot_error_;
   double last_now_ = -1.0;
   int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;

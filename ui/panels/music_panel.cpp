@@ -54,6 +54,19 @@ void PanelMusic(const PanelContext& ctx, EditorActions& app) {
       ImGui::TextDisabled("%s: decoding...", name.c_str());
     }
   }
+  if (!audio.file_resolved.empty()) {
+    if (!ctx.music.error().empty()) {
+      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", ctx.music.error().c_str());
+    } else {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+      if (ctx.music.sounding()) {
+        ImGui::TextWrapped("sound: %s; the music sets the robot's clock", ctx.music.device().c_str());
+      } else {
+        ImGui::TextWrapped("plays with the robot at x1 (silent at other speeds)");
+      }
+      ImGui::PopStyleColor();
+    }
+  }
   if (ctx.widgets.FlowButton(audio.file_resolved.empty() ? "Load music..." : "Other music...", true)) {
     BrowseMusic(ctx, app);
   }

@@ -12,6 +12,7 @@
 #include "sketch/sketch.hpp"
 #include "state/editor_state.hpp"
 #include "state/messages.hpp"
+#include "state/music_player.hpp"
 #include "state/playback.hpp"
 #include "state/reach_shells.hpp"
 #include "state/result_view.hpp"
@@ -63,6 +64,7 @@ struct PanelContext {
   Viewport& viewport;
   ReachShells& reach;
   Eigen::VectorXd& hand_pose;  ///< The joint sliders: the pose shown without a result.
+  const MusicPlayer& music;    ///< The music's sound: its device, or why there is none.
 };
 
 }  // namespace sketchmimic::ui

@@ -156,6 +156,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"expect_time_aware", &ScriptPlayer::CmdExpectTimeAware}, {"wait_status", &ScriptPlayer::CmdWaitStatus},
       {"expect_plot", &ScriptPlayer::CmdExpectPlot},
       {"expect_result", &ScriptPlayer::CmdExpectResult},
+      {"expect_music_sync", &ScriptPlayer::CmdExpectMusicSync},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},
       {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},
       {"expect_previews", &ScriptPlayer::CmdExpectPreviews},

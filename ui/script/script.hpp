@@ -136,6 +136,7 @@ class ScriptPlayer {
   bool CmdExpectPoints(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectNoClipping(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectMusicSync(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   // script_real.cpp: input from outside (xdotool under Xvfb).
   bool CmdRealInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

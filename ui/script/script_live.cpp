@@ -379,6 +379,26 @@ bool ScriptPlayer::CmdExpectView(App& app, ImGuiIO& io, const Command& c, std::i
 // expect_result [retimed|refitted]: a current, feasible result; "retimed":
 // its path was not fitted again (stage 1 ran no iteration for it),
 // "refitted": it was.
+// The music sounds and the robot shows the time of the sample being heard:
+// from what the device pulled since the music last moved (an account apart
+// from the player's clock), within a frame at 30 fps. Prints both.
+bool ScriptPlayer::CmdExpectMusicSync(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  const MusicPlayer& music = app.music();
+  const DecodedAudio* audio = app.state().audio().audio();
+  if (!audio) return Fail(c, "no music decoded"), true;
+  if (!music.sounding()) return Fail(c, "the music is silent: " + music.error()), true;
+  const double rate = audio->clip.sample_rate;
+  const double pulled = static_cast<double>(music.seek_frame() + music.frames_pulled());
+  const double device = app.state().doc().audio.offset + pulled / rate - music.latency();
+  const double robot = app.playback().time;
+  std::printf("music sync: robot %.4f s, audio %.4f s (device %s, %.1f ms buffer)\n", robot, device,
+              music.device().c_str(), 1e3 * music.latency());
+  if (!(std::abs(robot - device) <= 1.0 / 30.0)) {
+    Fail(c, "the robot shows " + std::to_string(robot) + " s while the music plays " + std::to_string(device) + " s");
+  }
+  return true;
+}
+
 bool ScriptPlayer::CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string what;
   in >> what;

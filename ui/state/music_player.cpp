@@ -1,0 +1,105 @@
+#include "state/music_player.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sketchmimic::ui {
+
+namespace {
+constexpr double kJump = 0.1;  ///< s: a larger gap between robot and sound is a seek.
+}  // namespace
+
+MusicPlayer::MusicPlayer(std::unique_ptr<AudioSink> sink, std::function<double()> now)
+    : sink_(std::move(sink)), now_(std::move(now)) {}
+
+MusicPlayer::~MusicPlayer() {
+  if (sink_) sink_->Pause(true);
+  sink_.reset();  // its thread stops before the fields it reads go
+}
+
+long MusicPlayer::seek_frame() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return seek_frame_;
+}
+
+void MusicPlayer::Fill(float* out, int frames) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int channels = std::max(1, open_channels_);
+  std::fill(out, out + static_cast<size_t>(frames) * channels, 0.0f);
+  if (decoded_ && decoded_->clip.channels == channels) {
+    const AudioClip& clip = decoded_->clip;
+    const long first = std::max(0L, next_frame_), last = std::min(clip.frames(), next_frame_ + frames);
+    if (last > first) {
+      std::copy(clip.samples.begin() + first * channels, clip.samples.begin() + last * channels,
+                out + (first - next_frame_) * channels);
+    }
+  }
+  anchor_frame_ = next_frame_;
+  anchor_time_ = now_() + (sink_ ? sink_->latency() : 0.0);
+  next_frame_ += frames;
+  pulled_ += frames;
+}
+
+void MusicPlayer::Seek(double timeline_t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double rate = decoded_ ? decoded_->clip.sample_rate : 0.0;
+  next_frame_ = std::lround((timeline_t - offset_) * rate);
+  seek_frame_ = anchor_frame_ = next_frame_;
+  anchor_time_ = now_() + (sink_ ? sink_->latency() : 0.0);
+  pulled_ = 0;
+}
+
+double MusicPlayer::HeardAt() const {
+  if (!sounding_) return std::numeric_limits<double>::quiet_NaN();
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!decoded_) return std::numeric_limits<double>::quiet_NaN();
+  const double rate = decoded_->clip.sample_rate;
+  // Before the anchor the samples of an earlier fill are still heard: hold.
+  // Nothing past what the device was given can be heard (a stalled device thread).
+  const double heard = std::min(static_cast<double>(next_frame_), anchor_frame_ + std::max(0.0, now_() - anchor_time_) * rate);
+  return offset_ + heard / rate;
+}
+
+void MusicPlayer::Follow(Playback& playback, const SceneAudio& audio, std::shared_ptr<const DecodedAudio> decoded) {
+  const bool want = sink_ && decoded && playback.playing && playback.speed == 1.0f;
+  if (!want) {
+    if (sounding_) sink_->Pause(true);
+    sounding_ = false;
+    return;
+  }
+  const AudioClip& clip = decoded->clip;
+  if (clip.sample_rate != open_rate_ || clip.channels != open_channels_) {
+    sink_->Pause(true);
+    sounding_ = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      open_rate_ = clip.sample_rate;
+      open_channels_ = clip.channels;
+    }
+    const Status s = sink_->Open(clip.sample_rate, clip.channels, [this](float* out, int frames) { Fill(out, frames); });
+    if (!s.ok()) {
+      error_ = s.message();
+      open_rate_ = open_channels_ = 0;
+      return;
+    }
+    error_.clear();
+  }
+  bool moved = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    moved = decoded_ != decoded || offset_ != audio.offset;
+    decoded_ = std::move(decoded);
+    offset_ = audio.offset;
+  }
+  const double heard = HeardAt();
+  if (!sounding_ || moved || !std::isfinite(heard) || std::abs(playback.time - heard) > kJump) {
+    Seek(playback.time);
+    if (!sounding_) sink_->Pause(false);
+    sounding_ = true;
+    return;
+  }
+  playback.time = heard;  // the sound is the clock
+}
+
+}  // namespace sketchmimic::ui
