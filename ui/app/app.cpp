@@ -175,6 +175,19 @@ void App::ReportExport(const Status& status, const std::string& done) {
   SetMessage(status.ok() ? done : status.message(), !status.ok(), MessageTie::kResult);
 }
 
+// The music follows the robot's clock, or, while a stroke is drawn, the
+// sketch's (from the stroke's first sample), so the stroke can be drawn to it.
+void App::FollowMusic(double now) {
+  Playback clock;
+  clock.playing = false;
+  if (viewport_.drawing() && view_.music_while_drawing) {
+    clock.playing = true;
+    clock.time = now - viewport_.stroke_start_time();
+  }
+  Playback& followed = clock.playing || !state_.view() ? clock : playback_;
+  music_.Follow(followed, state_.doc().audio, state_.audio().shared_audio());
+}
+
 PanelContext App::Context() {
   return PanelContext{state_, view_, panel_memory_, widgets_, messages_, playback_, viewport_, reach_, q_, music_};
 }
@@ -212,9 +225,7 @@ void App::Frame(int width, int height, double now) {
   last_now_ = now;
   messages_.SetTime(now);
   if (view) playback_.Advance(dt, view->result.trajectory.duration());
-  Playback stopped;
-  stopped.playing = false;
-  music_.Follow(view ? playback_ : stopped, state_.doc().audio, state_.audio().shared_audio());
+  FollowMusic(now);
   PanelSidebar();
   SyncRobot();  // an undo in a panel may have switched the robot
   PanelTimeline(Context(), timeline_height_);

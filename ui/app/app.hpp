@@ -163,6 +163,7 @@ class App : public EditorActions {
   std::vector<InputQueue::PointerSample> pointer_samples_;
   /// The panels' view of the editor this frame (panels/panels.hpp).
   PanelContext Context();
+  void FollowMusic(double now);
   // [SECTION] Frame parts (app.cpp)
   void Layout(int width, int height);
   void StartLoad(uint64_t id, bool attach_default_sketch = false);

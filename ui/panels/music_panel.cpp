@@ -95,6 +95,13 @@ void PanelMusic(const PanelContext& ctx, EditorActions& app) {
     ctx.widgets.Remember("beat phase");
   }
   if (commit) state.CommitEdit();
+  if (!audio.file_resolved.empty()) {
+    ImGui::Checkbox("play while drawing", &ctx.view.music_while_drawing);
+    ctx.widgets.Remember("play while drawing");
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("while you draw a stroke the music plays from the timeline's start: draw to the beat");
+    }
+  }
 }
 
 }  // namespace sketchmimic::ui

@@ -37,6 +37,8 @@ struct ViewSettings {
   bool show_timings = false;      ///< Frame time and solve latency (F3).
   bool show_message_log = false;  ///< The message log (F4).
   float export_rate_hz = 250.0f;
+  /// The music plays from its start on the sketch's clock while a stroke is drawn.
+  bool music_while_drawing = true;
 };
 
 /// What panels keep between frames that is neither a document value nor a view setting.

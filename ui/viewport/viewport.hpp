@@ -65,6 +65,8 @@ class Viewport {
   /// The sample grabbed (editing), or -1.
   int grabbed_sample() const { return gesture_ == Gesture::kEditing ? grabbed_ : -1; }
   const Sketch& live_stroke() const { return live_stroke_; }
+  /// The frame clock's time of the drawn stroke's first sample (its t = 0).
+  double stroke_start_time() const { return stroke_start_time_; }
   /// The plane the stroke being drawn lies in (valid while drawing).
   const Eigen::Vector3d& plane_point() const { return plane_point_; }
   const Eigen::Vector3d& plane_normal() const { return plane_normal_; }
