@@ -29,4 +29,13 @@ std::vector<double> TimingHandles(const Sketch& sketch, int count);
 /// first handle may move too (the stroke starts later), the last one sets the end.
 Sketch RetimeStroke(const Sketch& sketch, const std::vector<double>& from, const std::vector<double>& to);
 
+/// The stroke's timing smoothed (the editor's "smooth timing", issue 27,
+/// item 12): its speed along its path, sampled at 240 Hz, filtered with a
+/// Gaussian of standard deviation strength * duration / 2 and scaled back to
+/// the stroke's length, gives each sample a new time. The shape is kept
+/// exactly (the same points, in order; repeated points of a pause are
+/// dropped), and so are the first and last times. strength <= 0: unchanged;
+/// 1: close to a constant speed.
+Sketch SmoothStrokeTiming(const Sketch& sketch, double strength);
+
 }  // namespace sketchmimic

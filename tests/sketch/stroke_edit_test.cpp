@@ -70,5 +70,55 @@ TEST(StrokeEdit, ARetimingKeepsTheShapeAndMovesTheHandlesPoints) {
   for (size_t k = 0; k < s.t.size(); ++k) EXPECT_NEAR(same.t[k], s.t[k], 1e-12) << "handles left in place: " << k;
 }
 
+// Issue 27, item 12: a stop-and-go stroke (fast, a 0.4 s pause with the
+// pointer still, fast again) smoothed: the same points in the same order, the
+// same start and end times, the pause's repeats gone, and a speed that varies
+// less the stronger the smoothing; strength 0 changes nothing.
+Sketch StopAndGo() {
+  Sketch s;
+  double t = 0.0;
+  for (int k = 0; k <= 40; ++k, t += 0.01) s.t.push_back(t), s.x.push_back(Eigen::Vector3d(0.02 * k, 0.0, 0.0));
+  for (int k = 0; k < 40; ++k, t += 0.01) s.t.push_back(t), s.x.push_back(Eigen::Vector3d(0.8, 0.0, 0.0));
+  for (int k = 1; k <= 40; ++k, t += 0.01) s.t.push_back(t), s.x.push_back(Eigen::Vector3d(0.8, 0.0, 0.02 * k));
+  return s;
+}
+
+// The spread of the speed over time (its standard deviation over its mean).
+double SpeedSpread(const Sketch& s) {
+  const double mean = s.Length() / s.duration();
+  double var = 0.0;
+  for (size_t k = 1; k < s.size(); ++k) {
+    const double dt = s.t[k] - s.t[k - 1], v = (s.x[k] - s.x[k - 1]).norm() / dt;
+    var += (v - mean) * (v - mean) * dt / s.duration();
+  }
+  return std::sqrt(var) / mean;
+}
+
+TEST(StrokeEdit, SmoothingTheTimingKeepsTheShapeAndEvensTheSpeed) {
+  const Sketch s = StopAndGo();
+  EXPECT_EQ(SmoothStrokeTiming(s, 0.0), s);
+  double spread = SpeedSpread(s);
+  for (const double strength : {0.1, 0.4, 1.0}) {
+    const Sketch out = SmoothStrokeTiming(s, strength);
+    ASSERT_TRUE(ValidateSketch(out).ok()) << strength << ": " << ValidateSketch(out).message();
+    EXPECT_EQ(out.t.front(), s.t.front());
+    EXPECT_EQ(out.t.back(), s.t.back());
+    EXPECT_EQ(out.x.front(), s.x.front());
+    EXPECT_EQ(out.x.back(), s.x.back());
+    EXPECT_NEAR(out.Length(), s.Length(), 1e-12) << "the same polyline";
+    // Every point is one of the stroke's, in order: the shape is the same.
+    size_t from = 0;
+    for (const Eigen::Vector3d& p : out.x) {
+      while (from < s.size() && s.x[from] != p) ++from;
+      EXPECT_LT(from, s.size()) << "a point that was not in the stroke";
+    }
+    EXPECT_EQ(out.size(), s.size() - 40) << "the pause's 40 repeated points go";
+    const double now = SpeedSpread(out);
+    EXPECT_LT(now, spread) << "smoother at " << strength;
+    spread = now;
+  }
+  EXPECT_LT(spread, 0.25) << "close to a constant speed at full strength";
+}
+
 }  // namespace
 }  // namespace sketchmimic

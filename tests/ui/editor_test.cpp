@@ -189,6 +189,18 @@ TEST_F(Editor, TheRobotPlaysInStepWithTheMusic) {
   EXPECT_THAT(r.out, HasSubstr("device none (silent)"));
 }
 
+// Issue 27, item 12: the timing clean-up smooths the active stroke's speed in
+// one undoable edit that is solved like any other.
+TEST_F(Editor, TheStrokesTimingIsSmoothedAndSolvedAndUndone) {
+  const std::string script = Path("smooth.txt");
+  std::ofstream(script) << "wait_solve\nsmooth_timing 0.5\nwait_solve\nexpect_result\nundo\nexpect_stroke_samples 181\nquit\n";
+  const auto r = Headless("--no-autosave --size 1000x650 --scene " +
+                              Quote(SourcePath("assets/scenes/planar4_loops.scene.json")),
+                          script);
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("smoothed timing: 181 samples over 3.000 s -> 181 over 3.000 s"));
+}
+
 TEST_F(Editor, ChangingBetaChangesThePicture) {
   std::ifstream in(SourcePath("assets/scenes/planar4_loops.scene.json"));
   std::stringstream ss;

@@ -48,6 +48,7 @@ struct PanelMemory {
   uint64_t auto_joint_revision = 0;             ///< and its revision.
   char joint_filter[64] = "";                   ///< The joint combo's filter.
   int allow_a = 0, allow_b = 0;  ///< The Collisions panel's new allowed contact (indices into its name list).
+  float smooth_timing = 0.3f;    ///< The stroke timing clean-up's strength.
   /// The stroke timing editor's drag: the stroke and its handles when it began.
   struct Retime {
     int handle = 0;  ///< The handle dragged (1..8), 0: none.

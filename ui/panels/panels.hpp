@@ -35,8 +35,10 @@ void PanelPlayback(const PanelContext& ctx);
 void PanelMetrics(const PanelContext& ctx);
 /// Plots on or off, the view presets, the projection and the onion skin.
 void PanelView(const PanelContext& ctx);
-/// The stroke edit toggle, its falloff and the active stroke's timing graph.
+/// The stroke edit toggle, its falloff, the active stroke's timing graph and its timing clean-up.
 void PanelStrokeEditing(const PanelContext& ctx);
+/// The active stroke's timing smoothed (SmoothStrokeTiming), one undoable edit; false when there is none.
+bool SmoothActiveStrokeTiming(EditorState& state, double strength);
 
 // [SECTION] Beside the viewport (panels_view.cpp, timeline.cpp)
 /// The plots under the viewport, `height` px tall.

@@ -102,6 +102,28 @@ void PanelStrokeEditing(const PanelContext& ctx) {
   float falloff = static_cast<float>(ctx.viewport.falloff);
   if (ImGui::SliderFloat("falloff (m)", &falloff, 0.0f, 1.0f, "%.2f")) ctx.viewport.falloff = falloff;
   StrokeTimingEditor(ctx, doc);
+  // Timing clean-up: the speed along the stroke smoothed, the shape kept (one undo step).
+  ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x * 0.4f));
+  ImGui::SliderFloat("##smooth_timing", &ctx.memory.smooth_timing, 0.0f, 1.0f, "%.2f");
+  ctx.widgets.Remember("smooth timing strength");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("smooth timing")) SmoothActiveStrokeTiming(ctx.state, ctx.memory.smooth_timing);
+  ctx.widgets.Remember("smooth timing");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("evens out the stroke's speed (pauses, jerky drawing) without moving it; Ctrl+Z undoes it");
+  }
+}
+
+bool SmoothActiveStrokeTiming(EditorState& state, double strength) {
+  Document& doc = state.edit();
+  if (doc.active_point < 0 || doc.active_point >= static_cast<int>(doc.points.size()) ||
+      !doc.points[doc.active_point].drawn() || !(strength > 0.0)) {
+    return false;
+  }
+  Sketch& stroke = doc.points[doc.active_point].stroke;
+  stroke = SmoothStrokeTiming(stroke, strength);
+  state.CommitEdit();
+  return true;
 }
 
 }  // namespace sketchmimic::ui

@@ -157,6 +157,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"expect_plot", &ScriptPlayer::CmdExpectPlot},
       {"expect_result", &ScriptPlayer::CmdExpectResult},
       {"expect_music_sync", &ScriptPlayer::CmdExpectMusicSync},
+      {"smooth_timing", &ScriptPlayer::CmdSmoothTiming},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},
       {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},
       {"expect_previews", &ScriptPlayer::CmdExpectPreviews},

@@ -137,6 +137,7 @@ class ScriptPlayer {
   bool CmdExpectNoClipping(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectMusicSync(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdSmoothTiming(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   // script_real.cpp: input from outside (xdotool under Xvfb).
   bool CmdRealInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "app/app.hpp"
+#include "panels/panels.hpp"
 #include "state/clock.hpp"
 #include "script/script.hpp"
 
@@ -396,6 +397,21 @@ bool ScriptPlayer::CmdExpectMusicSync(App& app, ImGuiIO& io, const Command& c, s
   if (!(std::abs(robot - device) <= 1.0 / 30.0)) {
     Fail(c, "the robot shows " + std::to_string(robot) + " s while the music plays " + std::to_string(device) + " s");
   }
+  return true;
+}
+
+// The Mimicked points panel's timing clean-up on the active stroke; prints
+// its samples and duration before and after.
+bool ScriptPlayer::CmdSmoothTiming(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  double strength = 0.0;
+  if (!(in >> strength) || !(strength > 0.0 && strength <= 1.0)) return Fail(c, "smooth_timing needs STRENGTH in (0, 1]"), true;
+  const Document& d = app.document();
+  if (d.active_point < 0 || d.active_point >= static_cast<int>(d.points.size())) return Fail(c, "no active point"), true;
+  const Sketch before = d.points[d.active_point].stroke;
+  if (!SmoothActiveStrokeTiming(app.state(), strength)) return Fail(c, "the active point has no stroke"), true;
+  const Sketch& after = app.document().points[app.document().active_point].stroke;
+  std::printf("smoothed timing: %zu samples over %.3f s -> %zu over %.3f s\n", before.size(), before.duration(),
+              after.size(), after.duration());
   return true;
 }
 
