@@ -363,6 +363,20 @@ Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::
     if (!audio.ok()) return audio.status();
     scene.audio = std::move(*audio);
   }
+  if (doc.contains("timeline")) {
+    const json& tl = doc["timeline"];
+    if (!tl.is_object()) return Field(source, "timeline", "expected an object");
+    for (auto it = tl.begin(); it != tl.end(); ++it) {
+      if (it.key() != "frame_rate") return Field(source, "timeline", "unknown key \"" + it.key() + "\" (expected frame_rate)");
+    }
+    if (tl.contains("frame_rate")) {
+      const json& fr = tl["frame_rate"];
+      if (!fr.is_number_integer() || (fr != 24 && fr != 25 && fr != 30 && fr != 60)) {
+        return Field(source, "timeline.frame_rate", "expected 24, 25, 30 or 60 frames a second, got " + ShownJson(fr));
+      }
+      scene.frame_rate = fr.get<int>();
+    }
+  }
   if (doc.contains("drawing_plane")) {
     const json& p = doc["drawing_plane"];
     if (!p.is_string() || (p != "camera" && p != "xy" && p != "xz" && p != "yz")) {
@@ -452,6 +466,7 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
     const SceneAudio& a = *scene.audio;
     doc["audio"] = {{"file", a.file}, {"offset", a.offset}, {"bpm", a.beats.bpm}, {"beat_phase", a.beats.phase}};
   }
+  if (scene.frame_rate) doc["timeline"] = {{"frame_rate", *scene.frame_rate}};
   if (!scene.joints.empty()) doc["joints"] = scene.joints;
   if (scene.result) {
     const SceneResult& r = *scene.result;

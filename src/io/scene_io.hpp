@@ -15,6 +15,7 @@
 //  "collision": {"self": true, "floor": true, "margin": 0.01,
 //                "obstacles": [<obstacle>, ...]},   (io/obstacles_io.hpp)
 //  "audio": {"file": "music.wav", "offset": 0, "bpm": 120, "beat_phase": 0},  (io/audio.hpp)
+//  "timeline": {"frame_rate": 30},
 //  "joints": [q0, ...],
 //  "result": {"path": <path JSON>, "scaling": [x_0, ..., x_K],
 //             "kind": "smooth", "profile": [c_1, ..., c_K]}}
@@ -84,6 +85,8 @@ struct SceneFile {
   std::optional<std::string> drawing_plane;
   std::optional<CollisionSettings> collision;  ///< Absent in older files: nothing is checked.
   std::optional<SceneAudio> audio;  ///< Music on the timeline; absent: none.
+  /// The timeline's frame rate ("timeline": {"frame_rate": 24, 25, 30 or 60}); absent: 30.
+  std::optional<int> frame_rate;
   std::vector<double> joints;     ///< Pose for the joint sliders (may be empty).
   std::optional<SceneResult> result;
 };

@@ -284,6 +284,25 @@ TEST(Playback, ALoopRangeKeepsPlaybackInsideIt) {
   EXPECT_NEAR(p.time, 0.1, 1e-12);
 }
 
+// Issue 27, item 11: frame steps and frame numbers at the timeline's frame
+// rate; a step from between two frames lands on the frame's time.
+TEST(Playback, FramesStepAtTheTimelinesRate) {
+  Playback p;
+  const double duration = 5.0;
+  p.time = 1.0;
+  EXPECT_EQ(p.Frame(duration, 24), 24);
+  p.Step(1, duration, 24);
+  EXPECT_NEAR(p.time, 25.0 / 24.0, 1e-12);
+  EXPECT_EQ(p.Frame(duration, 24), 25);
+  p.time = 1.01;
+  p.Step(1, duration, 25);
+  EXPECT_NEAR(p.time, 26.0 / 25.0, 1e-12);
+  p.Step(-2, duration, 60);
+  EXPECT_NEAR(p.time, 60.0 / 60.0, 1e-12) << "1.04 s is frame 62 at 60 fps: two back is frame 60";
+  p.time = 9.0;
+  EXPECT_EQ(p.Frame(duration, 30), 150) << "the last frame of a 5 s motion";
+}
+
 // The in-app list and the user's guide say the same: every shortcut of
 // ui/shortcuts.hpp is in docs/editor.md.
 TEST(Shortcuts, EveryShortcutIsInTheGuide) {

@@ -96,6 +96,25 @@ TEST(Audio, ASceneKeepsItsMusicAndItsBeatGrid) {
   EXPECT_FALSE(without->audio.has_value());
 }
 
+// Issue 27, item 11: the timeline's frame rate is kept; other rates are refused.
+TEST(Audio, ASceneKeepsItsTimelinesFrameRate) {
+  auto scene = ReadSceneFile(SourcePath("assets/scenes/planar4_loops_music.scene.json"));
+  ASSERT_TRUE(scene.ok());
+  EXPECT_FALSE(scene->frame_rate.has_value());
+  scene->frame_rate = 24;
+  auto text = FormatSceneJson(*scene);
+  ASSERT_TRUE(text.ok());
+  auto again = ParseSceneJson(*text, "fps.scene.json", SourcePath("assets/scenes"));
+  ASSERT_TRUE(again.ok()) << again.status().message();
+  EXPECT_EQ(again->frame_rate, 24);
+  std::string t = *text;
+  t.replace(t.find("\"frame_rate\": 24"), 17, "\"frame_rate\": 29");
+  auto bad = ParseSceneJson(t, "fps.scene.json", SourcePath("assets/scenes"));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("fps.scene.json: timeline.frame_rate: expected 24, 25, 30 or 60"), std::string::npos)
+      << bad.status().message();
+}
+
 TEST(Audio, ASceneWithBadMusicSettingsIsRefusedNamingTheField) {
   auto base = ReadSceneFile(SourcePath("assets/scenes/planar4_loops_music.scene.json"));
   ASSERT_TRUE(base.ok());

@@ -289,8 +289,8 @@ void App::HandleKeys() {
   // at the playhead (I, O; Alt+I or Alt+O clears it).
   if (const ResultView* view = state_.view()) {
     const double duration = view->result.trajectory.duration();
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) playback_.Step(-1, duration);  // repeats
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) playback_.Step(1, duration);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) playback_.Step(-1, duration, state_.doc().frame_rate);  // repeats
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) playback_.Step(1, duration, state_.doc().frame_rate);
     if ((pressed('I') || pressed('O')) && io.KeyAlt) {
       playback_.ClearRange();
     } else if (pressed('I')) {

@@ -80,11 +80,12 @@ void PanelTimeline(const PanelContext& ctx, int height) {
   const double in = ctx.playback.RangeIn(duration), out = ctx.playback.RangeOut(duration);
   if (ImGui::SmallButton("|<")) ctx.playback.Seek(in, duration, false);
   ImGui::SameLine();
-  if (ImGui::SmallButton("<")) ctx.playback.Step(-1, duration);
+  const int fps = ctx.state.doc().frame_rate;
+  if (ImGui::SmallButton("<")) ctx.playback.Step(-1, duration, fps);
   ImGui::SameLine();
   if (ImGui::SmallButton(ctx.playback.playing ? "||" : ">")) ctx.playback.playing = !ctx.playback.playing;
   ImGui::SameLine();
-  if (ImGui::SmallButton(">##step")) ctx.playback.Step(1, duration);
+  if (ImGui::SmallButton(">##step")) ctx.playback.Step(1, duration, fps);
   ImGui::SameLine();
   if (ImGui::SmallButton(">|")) ctx.playback.Seek(out, duration, false);
   if (ctx.playback.HasRange(duration)) {
@@ -93,8 +94,20 @@ void PanelTimeline(const PanelContext& ctx, int height) {
   }
   ImGui::SameLine();
   const double shown = ctx.playback.Shown(duration), sketch_shown = SketchTimeAt(*view, shown);
-  ImGui::TextDisabled("robot %.2f / %.2f s   sketch %.2f / %.2f s", shown, duration, sketch_shown,
-                      view->sketch_duration);
+  // The frame rate: frame steps, the frame number, a video's rate (one undo step).
+  static const int kRates[] = {24, 25, 30, 60};
+  static const char* kRateNames[] = {"24 fps", "25 fps", "30 fps", "60 fps"};
+  int rate = 2;
+  for (int i = 0; i < 4; ++i) rate = kRates[i] == fps ? i : rate;
+  ImGui::SetNextItemWidth(ImGui::CalcTextSize("60 fps").x + ImGui::GetFrameHeight() + 8.0f);
+  if (ImGui::Combo("##fps", &rate, kRateNames, 4)) {
+    ctx.state.edit().frame_rate = kRates[rate];
+    ctx.state.CommitEdit();
+  }
+  ctx.widgets.Remember("frame rate");
+  ImGui::SameLine();
+  ImGui::TextDisabled("frame %ld   robot %.2f / %.2f s   sketch %.2f / %.2f s", ctx.playback.Frame(duration, fps), shown,
+                      duration, sketch_shown, view->sketch_duration);
   // Two bars: the robot's clock (binding ticks, loop range) and the sketch's.
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float label_w = 48.0f, bar_h = 12.0f;

@@ -20,7 +20,7 @@ inline constexpr Shortcut kShortcuts[] = {
     {"9 (or numpad 9)", "view along the drawing plane's normal (XY, XZ or YZ)"},
     {"5 (or numpad 5)", "orthographic or perspective projection"},
     {"Space", "play / pause the result"},
-    {"Left, Right", "a frame (1/30 s) back or on, paused (held: repeats)"},
+    {"Left, Right", "a frame (at the timeline's frame rate) back or on, paused (held: repeats)"},
     {"I, O", "the loop range's in or out point at the playhead"},
     {"Alt+I, Alt+O", "clear the loop range"},
     {"Press or drag on the timeline", "scrub the robot's clock, or the sketch's (the robot goes where the sketch is then)"},

@@ -37,6 +37,8 @@ struct Document {
   /// Music on the timeline: the file (file_resolved, absolute or as opened),
   /// where it starts, and the beat grid. Not solved: an edit only redraws.
   SceneAudio audio;
+  /// The timeline's frame rate (24, 25, 30 or 60): frame steps, frame numbers, video.
+  int frame_rate = 30;
 
   /// Points with a usable stroke (at least 2 samples).
   int DrawnPoints() const;

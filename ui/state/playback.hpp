@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -24,11 +25,16 @@ struct Playback {
     range_in = 0.0;
     range_out = -1.0;
   }
-  /// One frame (1/30 s) forward or back, paused (the timeline's frame stepping).
-  void Step(int frames, double duration) {
+  /// One frame (1/fps s: the timeline's frame rate) forward or back, paused
+  /// (the timeline's frame stepping), landing on a frame's time.
+  void Step(int frames, double duration, int fps = 30) {
     playing = false;
-    time = std::clamp(Shown(duration) + frames / 30.0, 0.0, std::max(0.0, duration));
+    const double rate = fps > 0 ? fps : 30;
+    const double frame = std::round(Shown(duration) * rate) + frames;
+    time = std::clamp(frame / rate, 0.0, std::max(0.0, duration));
   }
+  /// The frame shown at the frame rate (frame 0 at t = 0).
+  long Frame(double duration, int fps) const { return std::lround(std::floor(Shown(duration) * fps + 1e-6)); }
 
   /// Advances by dt seconds of wall time; after holding the last pose for
   /// 0.75 s it starts over (loop) or stops at the end. Within a loop range it

@@ -17,6 +17,7 @@ Document DocumentFromScene(const SceneFile& scene) {
   doc.collision = scene.collision ? *scene.collision : CollisionSettings{false, false, 0.01, {}, {}};
   if (scene.drawing_plane) doc.plane = DrawingPlaneFromKey(*scene.drawing_plane);
   if (scene.audio) doc.audio = *scene.audio;
+  if (scene.frame_rate) doc.frame_rate = *scene.frame_rate;
   return doc;
 }
 
@@ -37,6 +38,7 @@ SceneFile SceneFromDocument(const Document& doc, std::shared_ptr<const RobotMode
   scene.settings = doc.settings;
   scene.collision = doc.collision;
   scene.drawing_plane = DrawingPlaneKey(doc.plane);
+  if (doc.frame_rate != 30) scene.frame_rate = doc.frame_rate;
   if (!doc.audio.file_resolved.empty() || doc.audio.beats.on()) {
     scene.audio = doc.audio;
     scene.audio->file = relative(doc.audio.file_resolved);
