@@ -201,6 +201,48 @@ TEST_F(Editor, TheStrokesTimingIsSmoothedAndSolvedAndUndone) {
   EXPECT_THAT(r.out, HasSubstr("smoothed timing: 181 samples over 3.000 s -> 181 over 3.000 s"));
 }
 
+// A 16-bit PCM WAV of `seconds` of a tone, `channels` channels at `rate` Hz.
+void WriteToneWav(const std::string& path, int rate, int channels, double seconds) {
+  const uint32_t frames = static_cast<uint32_t>(rate * seconds), bytes = frames * channels * 2;
+  std::ofstream out(path, std::ios::binary);
+  const auto u32 = [&](uint32_t v) { out.write(reinterpret_cast<const char*>(&v), 4); };
+  const auto u16 = [&](uint16_t v) { out.write(reinterpret_cast<const char*>(&v), 2); };
+  out << "RIFF";
+  u32(36 + bytes);
+  out << "WAVEfmt ";
+  u32(16), u16(1), u16(static_cast<uint16_t>(channels)), u32(rate), u32(rate * channels * 2);
+  u16(static_cast<uint16_t>(channels * 2)), u16(16);
+  out << "data";
+  u32(bytes);
+  for (uint32_t f = 0; f < frames; ++f) {
+    for (int ch = 0; ch < channels; ++ch) u16(static_cast<uint16_t>(static_cast<int16_t>(8000 * std::sin(0.06 * f * (ch + 1)))));
+  }
+}
+
+// The music as a user changes it (issue 27, item 8): a file that is not
+// audio is refused in the browser, which stays open; a stereo 48 kHz file
+// replaces the 22.05 kHz mono one and plays in step; the scene saved
+// elsewhere keeps it relative and reopens with it playing.
+TEST_F(Editor, MusicIsRefusedReplacedSavedAndReopened) {
+  std::ofstream(Path("notes.wav")) << "not audio\n";
+  WriteToneWav(Path("stereo.wav"), 48000, 2, 3.0);
+  std::filesystem::create_directories(Path("sub"));
+  const std::string script = Path("music.txt");
+  std::ofstream(script) << "wait_solve\ndialog music\ndialog_choose " << Path("notes.wav") << "\n"
+                        << "expect_dialog open\ndialog_choose " << Path("stereo.wav") << "\nexpect_dialog closed\n"
+                        << "wait 0.5\nexpect_music_sync\nsave_scene " << Path("sub/saved.scene.json") << "\n"
+                        << "undo\nwait 0.2\nopen_scene " << Path("sub/saved.scene.json") << "\nwait_solve\nwait 0.5\n"
+                        << "expect_music_sync\nquit\n";
+  const auto r = Headless("--no-autosave --size 1000x650 --scene " +
+                              Quote(SourcePath("assets/scenes/planar4_loops_music.scene.json")),
+                          script);
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::ifstream saved(Path("sub/saved.scene.json"));
+  const nlohmann::json scene = nlohmann::json::parse(saved);
+  EXPECT_EQ(scene["audio"]["file"], "../stereo.wav");
+  EXPECT_EQ(scene["audio"]["bpm"], 120.0);
+}
+
 TEST_F(Editor, ChangingBetaChangesThePicture) {
   std::ifstream in(SourcePath("assets/scenes/planar4_loops.scene.json"));
   std::stringstream ss;
@@ -505,6 +547,11 @@ TEST_F(Editor, NoPanelIsCutOffAtSmallWindowSizes) {
       EXPECT_EQ(r.exit_code, 0) << size << " " << scene << ": " << r.err << r.out;
     }
   }
+  // A scene whose music is missing (the Music panel says so, wrapped) and
+  // with no stroke (the Result panel's long status line, wrapped).
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size 1000x650 --scene " +
+                            Quote(SourcePath("tests/data/bad/missing_music.scene.json")) + " --script " + Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << "missing music: " << r.err << r.out;
 }
 
 // Regression (issue 24, item 14): messages never closed and outlived what

@@ -10,11 +10,9 @@
 
 namespace sketchmimic::ui {
 
-namespace {
-
 // Decodes off the UI thread; the browser stays open with the error when the
 // file is not audio, and the document changes only once it decoded.
-void BrowseMusic(const PanelContext& ctx, EditorActions& app) {
+void BrowseMusic(EditorActions& app, EditorState& state) {
   auto decoded = std::make_shared<std::shared_ptr<const DecodedAudio>>();
   app.browser().OpenAsync(
       "Load music", "audio", ShippedDir("assets/audio"), {".wav", ".flac", ".ogg", ".opus", ".aiff", ".mp3"}, false,
@@ -27,14 +25,10 @@ void BrowseMusic(const PanelContext& ctx, EditorActions& app) {
                  return Status::Ok();
                }).share();
       },
-      [decoded, &state = ctx.state, &messages = ctx.messages](const std::string& path, const Status& s) {
-        if (!s.ok()) return;
-        state.SetAudio(path, *decoded);
-        messages.Set("music: " + std::filesystem::path(path).filename().string(), false);
+      [decoded, &state](const std::string& path, const Status& s) {
+        if (s.ok()) state.SetAudio(path, *decoded);
       });
 }
-
-}  // namespace
 
 void PanelMusic(const PanelContext& ctx, EditorActions& app) {
   if (!ctx.widgets.PanelHeader("Music", false)) return;
@@ -49,14 +43,18 @@ void PanelMusic(const PanelContext& ctx, EditorActions& app) {
       ImGui::TextWrapped("%s: %.1f s, %d Hz, %d ch", name.c_str(), a->clip.duration(), a->clip.sample_rate,
                          a->clip.channels);
     } else if (!track.error().empty()) {
-      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", track.error().c_str());
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.4f, 1));
+      ImGui::TextWrapped("%s", track.error().c_str());
+      ImGui::PopStyleColor();
     } else {
       ImGui::TextDisabled("%s: decoding...", name.c_str());
     }
   }
   if (!audio.file_resolved.empty()) {
     if (!ctx.music.error().empty()) {
-      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", ctx.music.error().c_str());
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.4f, 1));
+      ImGui::TextWrapped("%s", ctx.music.error().c_str());
+      ImGui::PopStyleColor();
     } else {
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
       if (ctx.music.sounding()) {
@@ -68,7 +66,7 @@ void PanelMusic(const PanelContext& ctx, EditorActions& app) {
     }
   }
   if (ctx.widgets.FlowButton(audio.file_resolved.empty() ? "Load music..." : "Other music...", true)) {
-    BrowseMusic(ctx, app);
+    BrowseMusic(app, state);
   }
   ctx.widgets.Remember("load music");
   if (!audio.file_resolved.empty() && ctx.widgets.FlowButton("Remove music", false)) state.SetAudio("", nullptr);

@@ -170,7 +170,11 @@ void PanelPlayback(const PanelContext& ctx) {
 void PanelMetrics(const PanelContext& ctx) {
   if (!ctx.widgets.PanelHeader("Result", true)) return;
   const std::string status = ctx.state.StatusLine();
-  if (!status.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s", status.c_str());
+  if (!status.empty()) {  // wrapped: "Press on the robot and drag..." is wider than a narrow sidebar
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.3f, 1));
+    ImGui::TextWrapped("%s", status.c_str());
+    ImGui::PopStyleColor();
+  }
   const ResultView* view = ctx.state.view();
   if (!view) return;
   const SolveMetrics& m = view->result.metrics;

@@ -24,6 +24,9 @@ std::string ShippedDir(const char* sub);
 void BrowseTrajectoryExport(EditorActions& app, const std::string& format, double rate_hz);
 /// The music on the timeline (music_panel.cpp): load, remove, where it starts, the beat grid.
 void PanelMusic(const PanelContext& ctx, EditorActions& app);
+/// The file browser for music: decoded off the UI thread, a file that is not
+/// audio refused in the browser, the music put on the timeline once decoded.
+void BrowseMusic(EditorActions& app, EditorState& state);
 /// The weights, tempo, quality, control points, limit scale and jerk limits; the solve's progress.
 void PanelSolver(const PanelContext& ctx);
 /// Self-collision, the floor, the margin, the obstacles (new ones at the

@@ -19,8 +19,12 @@ bool ScriptPlayer::CmdDialog(App& app, ImGuiIO& io, const Command& c, std::istri
     BrowseTrajectoryExport(app, format, 250.0);
     return true;
   }
+  if (which == "music") {
+    BrowseMusic(app, app.state());
+    return true;
+  }
   if (which != "save_scene" && which != "open_scene") {
-    return Fail(c, "dialog needs save_scene, open_scene or export FORMAT"), true;
+    return Fail(c, "dialog needs save_scene, open_scene, music or export FORMAT"), true;
   }
   app.BrowseScene(which == "save_scene");
   return true;
