@@ -77,14 +77,22 @@ TEST(MusicPlayer, TheSoundIsTheClockAndFollowsSeeksAndPauses) {
   ASSERT_TRUE(music.sounding()) << music.error();
   const double elapsed = SteadySeconds() - start;
   EXPECT_NEAR(playback.time, 1.0 + elapsed, 0.05) << "the sound keeps real time";
-  const double pulled = audio.offset + (music.seek_frame() + music.frames_pulled()) / 22050.0 - music.latency();
-  EXPECT_NEAR(playback.time, pulled, 1.0 / 30.0) << "the robot shows what the device plays";
+  EXPECT_EQ(playback.time, music.followed_robot_time());
+  EXPECT_NEAR(music.followed_robot_time(), music.followed_device_time(), 1.0 / 30.0)
+      << "the robot shows what the device plays (by the frames it pulled)";
   EXPECT_NEAR(music.seek_frame(), 0.5 * 22050, 0.03 * 22050) << "timeline 1.0 s (one frame later) is the file's 0.5 s";
 
-  playback.time = 5.0;  // a seek (the timeline, a loop's wrap)
+  playback.Seek(5.0, 100.0, true);  // the timeline, a frame step, a loop's wrap
   PlayFor(music, playback, audio, *decoded, 0.1);
   EXPECT_NEAR(music.seek_frame(), 4.5 * 22050, 0.05 * 22050) << "the sound went where the robot went";
   EXPECT_NEAR(music.HeardAt(), playback.time, 1.0 / 30.0);
+  // A slow frame (a G1 scene at 7 fps) is no seek: the sound plays on and the robot follows it.
+  const long seek = music.seek_frame();
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  playback.Advance(0.15, 100.0);
+  music.Follow(playback, audio, *decoded);
+  EXPECT_EQ(music.seek_frame(), seek);
+  EXPECT_EQ(playback.time, music.followed_robot_time());
 
   playback.playing = false;
   music.Follow(playback, audio, *decoded);

@@ -121,6 +121,7 @@ Status App::ApplyLoad(LoadOutcome outcome) {
   SyncRobot();
   if (static_cast<int>(joints.size()) == robot.model->nq()) q_ = Eigen::Map<const Eigen::VectorXd>(joints.data(), joints.size());
   playback_.time = 0.0;
+  ++playback_.jumps;
   if (camera) {
     // As the user left it: the first result of the scene's strokes does not refit it.
     OrbitCamera saved = viewport_.camera;
@@ -178,13 +179,12 @@ void App::ReportExport(const Status& status, const std::string& done) {
 // The music follows the robot's clock, or, while a stroke is drawn, the
 // sketch's (from the stroke's first sample), so the stroke can be drawn to it.
 void App::FollowMusic(double now) {
-  Playback clock;
-  clock.playing = false;
-  if (viewport_.drawing() && view_.music_while_drawing) {
-    clock.playing = true;
-    clock.time = now - viewport_.stroke_start_time();
-  }
-  Playback& followed = clock.playing || !state_.view() ? clock : playback_;
+  const bool drawing = viewport_.drawing() && view_.music_while_drawing;
+  if (drawing && !sketch_clock_.playing) ++sketch_clock_.jumps;  // a new stroke: the music from its start
+  sketch_clock_.playing = drawing;
+  if (drawing) sketch_clock_.time = now - viewport_.stroke_start_time();
+  silent_clock_.playing = false;
+  Playback& followed = drawing ? sketch_clock_ : state_.view() ? playback_ : silent_clock_;
   music_.Follow(followed, state_.doc().audio, state_.audio().shared_audio());
 }
 
@@ -339,7 +339,10 @@ void App::ShowResults(bool had_result, bool new_result) {
   SyncRobot();
   const ResultView* view = state_.view();
   if (!new_result || !view) return;
-  if (!had_result || playback_.time > view->result.trajectory.duration()) playback_.time = 0.0;
+  if (!had_result || playback_.time > view->result.trajectory.duration()) {
+    playback_.time = 0.0;
+    ++playback_.jumps;
+  }
   // Frame the first result of a robot's strokes, unless the user has moved the camera.
   if (!had_result && !viewport_.camera_moved()) FitView();
 }

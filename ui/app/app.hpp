@@ -229,6 +229,8 @@ class App : public EditorActions {
   // Messages, screenshot and layout.
   MessageBoard messages_;
   MusicPlayer music_;  ///< After state_: it reads the document's music each frame.
+  Playback sketch_clock_;  ///< The music's clock while a stroke is drawn (from its first sample).
+  Playback silent_clock_;  ///< Without a result (never playing).
   std::string screenshot_path_, screenshot_error_;
   double last_now_ = -1.0;
   int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;

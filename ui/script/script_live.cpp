@@ -388,14 +388,15 @@ bool ScriptPlayer::CmdExpectMusicSync(App& app, ImGuiIO& io, const Command& c, s
   const DecodedAudio* audio = app.state().audio().audio();
   if (!audio) return Fail(c, "no music decoded"), true;
   if (!music.sounding()) return Fail(c, "the music is silent: " + music.error()), true;
-  const double rate = audio->clip.sample_rate;
-  const double pulled = static_cast<double>(music.seek_frame() + music.frames_pulled());
-  const double device = app.state().doc().audio.offset + pulled / rate - music.latency();
-  const double robot = app.playback().time;
+  // Both taken when the frame set the robot's time (a check a frame later
+  // would see the device a frame on).
+  const double robot = music.followed_robot_time(), device = music.followed_device_time();
   std::printf("music sync: robot %.4f s, audio %.4f s (device %s, %.1f ms buffer)\n", robot, device,
               music.device().c_str(), 1e3 * music.latency());
   if (!(std::abs(robot - device) <= 1.0 / 30.0)) {
     Fail(c, "the robot shows " + std::to_string(robot) + " s while the music plays " + std::to_string(device) + " s");
+  } else if (app.playback().time != robot) {
+    Fail(c, "the robot's time " + std::to_string(app.playback().time) + " s is not the music's");
   }
   return true;
 }

@@ -6,10 +6,6 @@
 
 namespace sketchmimic::ui {
 
-namespace {
-constexpr double kJump = 0.1;  ///< s: a larger gap between robot and sound is a seek.
-}  // namespace
-
 MusicPlayer::MusicPlayer(std::unique_ptr<AudioSink> sink, std::function<double()> now)
     : sink_(std::move(sink)), now_(std::move(now)) {}
 
@@ -53,11 +49,16 @@ void MusicPlayer::Seek(double timeline_t) {
 double MusicPlayer::HeardAt() const {
   if (!sounding_) return std::numeric_limits<double>::quiet_NaN();
   std::lock_guard<std::mutex> lock(mutex_);
+  return HeardAtLocked();
+}
+
+double MusicPlayer::HeardAtLocked() const {
   if (!decoded_) return std::numeric_limits<double>::quiet_NaN();
   const double rate = decoded_->clip.sample_rate;
   // Before the anchor the samples of an earlier fill are still heard: hold.
   // Nothing past what the device was given can be heard (a stalled device thread).
-  const double heard = std::min(static_cast<double>(next_frame_), anchor_frame_ + std::max(0.0, now_() - anchor_time_) * rate);
+  const double heard =
+      std::min(static_cast<double>(next_frame_), anchor_frame_ + std::max(0.0, now_() - anchor_time_) * rate);
   return offset_ + heard / rate;
 }
 
@@ -92,14 +93,26 @@ void MusicPlayer::Follow(Playback& playback, const SceneAudio& audio, std::share
     decoded_ = std::move(decoded);
     offset_ = audio.offset;
   }
-  const double heard = HeardAt();
-  if (!sounding_ || moved || !std::isfinite(heard) || std::abs(playback.time - heard) > kJump) {
+  double heard = std::numeric_limits<double>::quiet_NaN(), device = heard;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (sounding_) heard = HeardAtLocked();
+    const double rate = decoded_->clip.sample_rate;
+    device = offset_ + static_cast<double>(seek_frame_ + pulled_.load()) / rate - sink_->latency();
+  }
+  const bool jumped = &playback != clock_ || playback.jumps != clock_jumps_;
+  clock_ = &playback;
+  clock_jumps_ = playback.jumps;
+  if (!sounding_ || moved || jumped || !std::isfinite(heard)) {
     Seek(playback.time);
     if (!sounding_) sink_->Pause(false);
     sounding_ = true;
+    followed_robot_ = followed_device_ = std::numeric_limits<double>::quiet_NaN();
     return;
   }
   playback.time = heard;  // the sound is the clock
+  followed_robot_ = heard;
+  followed_device_ = device;
 }
 
 }  // namespace sketchmimic::ui

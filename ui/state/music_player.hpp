@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -54,17 +55,25 @@ class MusicPlayer {
   /// started at: an account of the sound independent of HeardAt (tests).
   long frames_pulled() const { return pulled_.load(); }
   long seek_frame() const;
+  /// At the last Follow that set the robot's time: that time, and the device's
+  /// own account of what it was playing then (timeline seconds: the frames it
+  /// pulled since the seek, less one buffer). NaN before any.
+  double followed_robot_time() const { return followed_robot_; }
+  double followed_device_time() const { return followed_device_; }
   double latency() const { return sink_ ? sink_->latency() : 0.0; }
 
  private:
   void Fill(float* out, int frames);
   void Seek(double timeline_t);
+  double HeardAtLocked() const;
 
   std::unique_ptr<AudioSink> sink_;
   std::function<double()> now_;
   std::string error_;
   bool sounding_ = false;
   int open_rate_ = 0, open_channels_ = 0;
+  const Playback* clock_ = nullptr;  ///< The clock followed last, and its jumps then.
+  unsigned clock_jumps_ = 0;
 
   mutable std::mutex mutex_;  ///< The fields below, shared with the device's thread.
   std::shared_ptr<const DecodedAudio> decoded_;
@@ -74,6 +83,8 @@ class MusicPlayer {
   long anchor_frame_ = 0;     ///< Heard at anchor_time_.
   double anchor_time_ = 0.0;
   std::atomic<long> pulled_{0};
+  double followed_robot_ = std::numeric_limits<double>::quiet_NaN();
+  double followed_device_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace sketchmimic::ui

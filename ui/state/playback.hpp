@@ -12,6 +12,9 @@ struct Playback {
   bool playing = true, loop = true;
   double time = 0.0;    ///< May run up to 0.75 s past the end (the last pose is held there).
   float speed = 1.0f;
+  /// Counts the jumps of `time` that are not playing on (a seek, a frame step,
+  /// a loop's wrap): what the music follows the robot on (music_player.hpp).
+  unsigned jumps = 0;
   /// The loop range (the timeline's in and out points); out < 0: the end.
   double range_in = 0.0, range_out = -1.0;
 
@@ -29,6 +32,7 @@ struct Playback {
   /// (the timeline's frame stepping), landing on a frame's time.
   void Step(int frames, double duration, int fps = 30) {
     playing = false;
+    ++jumps;
     const double rate = fps > 0 ? fps : 30;
     const double frame = std::round(Shown(duration) * rate) + frames;
     time = std::clamp(frame / rate, 0.0, std::max(0.0, duration));
@@ -46,12 +50,14 @@ struct Playback {
       const double in = RangeIn(duration), out = RangeOut(duration);
       if (time < in) time = in;
       if (time > out) {
+        ++jumps;
         time = loop ? in : out;
         if (!loop) playing = false;
       }
       return;
     }
     if (time > duration + 0.75) {
+      ++jumps;
       time = loop ? 0.0 : duration;
       if (!loop) playing = false;
     }
@@ -69,6 +75,7 @@ struct Playback {
   void Seek(double t, double duration, bool play) {
     time = std::clamp(t, 0.0, std::max(0.0, duration));
     playing = play;
+    ++jumps;
   }
 };
 
