@@ -8,7 +8,7 @@
 
 #include <fstream>
 
-#include "io/sketch_io.hpp"
+#include "editor_state/editor_state_support.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic::ui {
@@ -45,19 +45,8 @@ TEST(AudioTrack, DecodesTheWantedFileOnItsOwnThread) {
 TEST(AudioTrack, MusicGoesOnAndOffTheTimelineInUndoableEditsThatSolveNothing) {
   RobotLibrary library;
   EditorState state(library);
-  const uint64_t id = library.LoadRobot(testing::SourcePath("robots/planar4.urdf"), "");
-  library.WaitIdle();
-  std::optional<LoadOutcome> outcome;
-  while (auto o = library.Poll()) {
-    if (o->id == id) outcome = std::move(o);
-  }
-  ASSERT_TRUE(outcome && outcome->status.ok());
-  const LoadedRobot planar4 = *outcome->robot;
-  Document doc;
-  doc.robot_path = planar4.path;
-  const Sketch loops = *ReadSketchCsv(testing::SourcePath("assets/sketches/planar4_loops.csv"));
-  doc.points.push_back(MimicTarget{RobotPoint{*planar4.model->FindLink("tip"), Eigen::Vector3d::Zero()}, loops, 1.0});
-  doc.active_point = 0;
+  const LoadedRobot planar4 = testing_support::Load(library, "robots/planar4.urdf");
+  const Document doc = testing_support::Planar4WithLoops(planar4);
   state.Reset(doc, planar4);
   state.WaitForSolve();
   ASSERT_TRUE(state.has_current_result()) << state.solve_message();

@@ -11,21 +11,13 @@
 #include "state/editor_state.hpp"
 #include "io/collision_io.hpp"
 #include "io/sketch_io.hpp"
+#include "editor_state/editor_state_support.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic::ui {
 namespace {
 
-LoadedRobot LoadTx90l(RobotLibrary& library) {
-  const uint64_t id = library.LoadRobot(testing::SourcePath("robots/staubli_tx90l.urdf"), "");
-  library.WaitIdle();
-  std::optional<LoadOutcome> outcome;
-  while (auto o = library.Poll()) {
-    if (o->id == id) outcome = std::move(o);
-  }
-  EXPECT_TRUE(outcome && outcome->status.ok());
-  return *outcome->robot;
-}
+LoadedRobot LoadTx90l(RobotLibrary& library) { return testing_support::Load(library, "robots/staubli_tx90l.urdf"); }
 
 CollisionSettings WithFloor(double margin) {
   CollisionSettings settings;

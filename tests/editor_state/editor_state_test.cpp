@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "io/sketch_io.hpp"
+#include "editor_state/editor_state_support.hpp"
 #include "support/test_support.hpp"
 
 namespace sketchmimic::ui {
@@ -21,25 +22,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-LoadedRobot Load(RobotLibrary& library, const std::string& urdf) {
-  const uint64_t id = library.LoadRobot(testing::SourcePath(urdf), "");
-  library.WaitIdle();
-  std::optional<LoadOutcome> outcome;
-  while (auto o = library.Poll()) {
-    if (o->id == id) outcome = std::move(o);
-  }
-  EXPECT_TRUE(outcome && outcome->status.ok()) << (outcome ? outcome->status.message() : "no outcome");
-  return *outcome->robot;
-}
-
-Document Planar4WithLoops(const LoadedRobot& robot) {
-  Document doc;
-  doc.robot_path = robot.path;
-  const Sketch loops = *ReadSketchCsv(testing::SourcePath("assets/sketches/planar4_loops.csv"));
-  doc.points.push_back(MimicTarget{RobotPoint{*robot.model->FindLink("tip"), Eigen::Vector3d::Zero()}, loops, 1.0});
-  doc.active_point = 0;
-  return doc;
-}
+using testing_support::Load;
+using testing_support::Planar4WithLoops;
 
 TEST(EditorState, ASolvedStrokeIsCurrentAndSampledForDisplay) {
   RobotLibrary library;

@@ -36,10 +36,8 @@ class AudioTrack {
   std::shared_ptr<const DecodedAudio> shared_audio() const {
     return shown_path_ == wanted_ ? shown_ : nullptr;
   }
-  bool decoding() const { return pending_.valid(); }
   /// Why the wanted file could not be decoded (names the file), else "".
   const std::string& error() const { return error_; }
-  const std::string& path() const { return wanted_; }
 
  private:
   void Start(const std::string& path);
