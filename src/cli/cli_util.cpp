@@ -176,6 +176,11 @@ void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
                 "result takes %.3f x)\n",
                 m.jerk_free_duration, m.duration / m.jerk_free_duration);
   }
+  for (size_t p = 0; p < m.pins.size(); ++p) {
+    const PinOutcome& o = m.pins[p];
+    std::printf("pin %zu: %s sample %d asked %.4f s, passed at %.4f s (%s)\n", p + 1, o.point.c_str(), o.pin.shown_sample(),
+                o.pin.time, o.achieved, o.met() ? "met" : "MISSED");
+  }
   if (m.clearance.checked) {
     std::printf("%s; stage 1: %d penalty rounds, %d collision refinements\n", DescribeClearance(m.clearance).c_str(),
                 m.diagnostics.collision_rounds, m.diagnostics.collision_refinements);

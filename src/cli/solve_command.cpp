@@ -1,6 +1,9 @@
 // `sketchmimic solve`: a sketch to a feasible trajectory, by the decoupled
 // method or one of the paper's baselines.
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "baselines/baselines.hpp"
 #include "baselines/pollard.hpp"
@@ -12,6 +15,7 @@
 #include "io/sketch_io.hpp"
 #include "io/trajectory_io.hpp"
 #include "sketch/align.hpp"
+#include "solve/pins.hpp"
 #include "solve/settings.hpp"
 #include "solve/sketch_solver.hpp"
 
@@ -22,7 +26,7 @@ namespace {
 struct SolveArgs {
   std::string robot, limits, out, path_out, report, format = "csv", method = "decoupled", tempo = "relative",
               align = "hold";
-  std::vector<std::string> points, sketches;
+  std::vector<std::string> points, sketches, pins;
   std::vector<double> weights;
   SolveSettings settings;  ///< --alpha, --beta, --gamma, --control-points, --limit-scale (tempo, align, method: below)
   double rate = 250.0;
@@ -137,7 +141,50 @@ Expected<std::vector<MimicTarget>> ReadTargets(const SolveArgs& a, StrokeAlignme
     std::fprintf(stderr, "sketchmimic: note: the sketches differ in length (--align %s): %s\n", a.align.c_str(),
                  DescribeAlignment(targets, labels, alignment).c_str());
   }
-  return AlignStrokes(std::move(targets), alignment);
+  return targets;  // aligned by the caller, which maps the pins with them
+}
+
+// --pin POINT:INDEX@SECONDS: POINT is a --point as given, its link, or its
+// number (1-based); INDEX a sample of its sketch (0-based, the CSV's data
+// rows); SECONDS from the motion's start.
+Expected<std::vector<PosePin>> ParsePins(const SolveArgs& a, const RobotModel& model) {
+  std::vector<PosePin> pins;
+  for (const std::string& text : a.pins) {
+    const std::string usage = "--pin '" + text + "': expected POINT:INDEX@SECONDS (e.g. tip:40@2.5)";
+    const size_t at = text.rfind('@');
+    const size_t colon = at == std::string::npos ? std::string::npos : text.rfind(':', at);
+    if (at == std::string::npos || colon == std::string::npos || colon == 0) return InvalidInput(usage);
+    const std::string point = text.substr(0, colon), index = text.substr(colon + 1, at - colon - 1),
+                      seconds = text.substr(at + 1);
+    PosePin pin;
+    pin.target = -1;
+    for (size_t k = 0; k < a.points.size() && pin.target < 0; ++k) {
+      if (a.points[k] == point) pin.target = static_cast<int>(k);
+    }
+    for (size_t k = 0; k < a.points.size() && pin.target < 0; ++k) {
+      auto parsed = ParsePoint(model, a.points[k]);
+      if (parsed.ok() && model.links()[parsed->link].name == point) pin.target = static_cast<int>(k);
+    }
+    char* end = nullptr;
+    if (pin.target < 0) {
+      const long number = std::strtol(point.c_str(), &end, 10);
+      if (end && *end == '\0' && number >= 1 && number <= static_cast<long>(a.points.size())) {
+        pin.target = static_cast<int>(number - 1);
+      }
+    }
+    if (pin.target < 0) return InvalidInput("--pin '" + text + "': no --point '" + point + "' (give a --point, its link or its number)");
+    errno = 0;
+    const long sample = std::strtol(index.c_str(), &end, 10);
+    if (index.empty() || !end || *end != '\0' || errno != 0 || sample < 0 || sample > 100000000) {
+      return InvalidInput(usage + "; the sample index must be a whole number >= 0");
+    }
+    pin.sample = static_cast<int>(sample);
+    const double t = std::strtod(seconds.c_str(), &end);
+    if (seconds.empty() || !end || *end != '\0' || !std::isfinite(t)) return InvalidInput(usage + "; SECONDS must be a number");
+    pin.time = t;
+    pins.push_back(pin);
+  }
+  return pins;
 }
 
 int RunSolve(const SolveArgs& a) {
@@ -165,14 +212,22 @@ int RunSolve(const SolveArgs& a) {
   settings.align = StrokeAlignmentFromKey(a.align).value_or(StrokeAlignment::kHold);
   auto model = CheckedPlanningModel(*loaded, settings);
   if (!model.ok()) return ReportError(model.status());
-  auto targets = ReadTargets(a, settings.align, **model);
-  if (!targets.ok()) return ReportError(targets.status());
+  auto drawn = ReadTargets(a, settings.align, **model);
+  if (!drawn.ok()) return ReportError(drawn.status());
+  Expected<std::vector<MimicTarget>> targets = AlignStrokes(*drawn, settings.align);
   if (a.tempo == "sketch" && a.method != "decoupled") {
     if (time_aware) {
       return ReportError(InvalidInput("--tempo sketch works with --method decoupled only: the sketch's own pace has no "
                                       "beta and gamma for decoupled+ to trade the shape against"));
     }
     return ReportError(InvalidInput("--tempo sketch works with --method decoupled only (got --method " + a.method + ")"));
+  }
+  auto parsed_pins = ParsePins(a, **model);
+  if (!parsed_pins.ok()) return ReportError(parsed_pins.status());
+  auto pins = AlignPins(*drawn, *targets, *parsed_pins, settings.align);
+  if (!pins.ok()) return ReportError(pins.status());
+  if (!pins->empty() && a.method != "decoupled" && !time_aware) {
+    return ReportError(InvalidInput("--pin works with --method decoupled or decoupled+ (got --method " + a.method + ")"));
   }
   if (a.method == "pollard") return RunPollard(a, *model, *targets);
   if (a.method == "coupled" || a.method == "iterative") return RunBaseline(a, *model, *targets);
@@ -186,6 +241,7 @@ int RunSolve(const SolveArgs& a) {
   options.timing.segments = a.segments;
   options.timing.torque_limits = !a.no_torque;
   options.timing.max_duration = a.max_duration;
+  options.timing.pins = *pins;
   if (a.outer_steps < 0) return ReportError(InvalidInput("--outer-steps must be >= 0"));
   TimeAwareOptions time_aware_options;
   time_aware_options.max_outer_iterations = a.outer_steps;
@@ -210,6 +266,9 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
   s->add_option("--point", solve.points, "Robot point LINK[@x,y,z] (repeat with --sketch for several)")->required();
   s->add_option("--sketch", solve.sketches, "Sketch CSV (t,x,y,z), one per --point")->required();
   s->add_option("--weight", solve.weights, "Weight of each (point, sketch) pair");
+  s->add_option("--pin", solve.pins,
+                "Pose pin POINT:INDEX@SECONDS: the point passes its sketch's sample INDEX (0-based) at SECONDS "
+                "(repeat for several)");
   s->add_option("--alpha", solve.settings.alpha, "Smoothing weight")->capture_default_str();
   s->add_option("--beta", solve.settings.beta, "Timing weight")->capture_default_str();
   s->add_option("--gamma", solve.settings.gamma, "Total-time weight")->capture_default_str();

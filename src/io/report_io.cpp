@@ -51,6 +51,19 @@ std::string FormatReportJson(const SolveMetrics& m) {
                         {"refinements", m.diagnostics.collision_refinements}};
     if (c.min_pair_margin != c.margin) doc["collision"]["min_pair_margin"] = c.min_pair_margin;  // its obstacle's own
   }
+  if (!m.pins.empty()) {
+    nlohmann::json pins = nlohmann::json::array();
+    for (const PinOutcome& o : m.pins) {
+      pins.push_back({{"point", o.point},
+                      {"point_index", o.pin.target},
+                      {"sample", o.pin.shown_sample()},
+                      {"time", o.pin.time},
+                      {"achieved", o.achieved},
+                      {"earliest", o.earliest},
+                      {"met", o.met()}});
+    }
+    doc["pins"] = pins;
+  }
   doc["solve_ms"] = {{"geometric", m.diagnostics.geometric_ms},
                      {"timing", m.diagnostics.timing_ms},
                      {"total", m.diagnostics.total_ms}};

@@ -132,6 +132,32 @@ Status ParsePoint(const json& p, const std::string& source, const std::string& f
   return Status::Ok();
 }
 
+// A point's "pins": [{"sample": i, "time": seconds}, ...] (solve/pins.hpp).
+Status ParsePins(const json& p, const std::string& source, const std::string& f, int target, size_t samples,
+                 std::vector<PosePin>& pins) {
+  if (!p.is_object() || !p.contains("pins")) return Status::Ok();
+  const json& list = p["pins"];
+  if (!list.is_array()) return Field(source, f + ".pins", "expected [{\"sample\": i, \"time\": seconds}, ...]");
+  for (size_t k = 0; k < list.size(); ++k) {
+    const std::string pf = f + ".pins[" + std::to_string(k) + "]";
+    if (!list[k].is_object() || !list[k].contains("sample") || !list[k].contains("time")) {
+      return Field(source, pf, "expected {\"sample\": i, \"time\": seconds}");
+    }
+    const json& sample = list[k]["sample"];
+    if (!sample.is_number_integer() || sample.get<long long>() < 0 ||
+        sample.get<long long>() >= static_cast<long long>(samples)) {
+      return Field(source, pf + ".sample",
+                   samples == 0 ? std::string("the point has no stroke to pin")
+                                : "must be a sample of the point's stroke, 0.." + std::to_string(samples - 1));
+    }
+    auto time = Number(list[k]["time"], source, pf + ".time", 1e6);
+    if (!time.ok()) return time.status();
+    if (*time < 0.0) return Field(source, pf + ".time", "must be >= 0 s");
+    pins.push_back(PosePin{target, static_cast<int>(sample.get<long long>()), *time});
+  }
+  return Status::Ok();
+}
+
 Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
   if (!s.is_object()) return Field(source, "solver", "expected an object");
   SolveSettings& settings = scene.settings;
@@ -343,8 +369,10 @@ Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::
     for (size_t i = 0; i < doc["points"].size(); ++i) {
       scene.points.emplace_back();
       links.emplace_back();
-      SM_RETURN_IF_ERROR(ParsePoint(doc["points"][i], source, "points[" + std::to_string(i) + "]", scene.points.back(),
-                                    links.back()));
+      const std::string f = "points[" + std::to_string(i) + "]";
+      SM_RETURN_IF_ERROR(ParsePoint(doc["points"][i], source, f, scene.points.back(), links.back()));
+      SM_RETURN_IF_ERROR(
+          ParsePins(doc["points"][i], source, f, static_cast<int>(i), scene.points.back().stroke.size(), scene.pins));
     }
   }
   if (doc.contains("solver")) SM_RETURN_IF_ERROR(ParseSolver(doc["solver"], source, scene));
@@ -434,6 +462,11 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
       samples.push_back({p.stroke.t[k], p.stroke.x[k].x(), p.stroke.x[k].y(), p.stroke.x[k].z()});
     }
     jp["sketch"] = samples;
+    json pins = json::array();
+    for (const PosePin& pin : scene.pins) {
+      if (pin.target == static_cast<int>(points.size())) pins.push_back({{"sample", pin.sample}, {"time", pin.time}});
+    }
+    if (!pins.empty()) jp["pins"] = pins;
     points.push_back(jp);
   }
   doc["points"] = points;

@@ -5,7 +5,8 @@
 // {"format": "sketchmimic-scene", "version": 1,
 //  "robot": "relative/or/absolute.urdf", "limits": "optional.json",
 //  "points": [{"link": "tip", "offset": [x, y, z], "weight": 1,
-//              "sketch": [[t, x, y, z], ...]}],
+//              "sketch": [[t, x, y, z], ...],
+//              "pins": [{"sample": i, "time": seconds}, ...]}],   (solve/pins.hpp)
 //  "solver": {"alpha": 1e-8, "beta": 1, "gamma": 0.01, "control_points": 16 (0: automatic),
 //             "limit_scale": 1, "jerk_limits": true, "tempo": "relative" | "sketch",
 //             "align": "hold" | "stretch" | "trim" (sketch/align.hpp),
@@ -79,6 +80,8 @@ struct SceneFile {
   /// Mimicked points (links resolved against `model`); a stroke may be empty
   /// (a point picked but not yet drawn).
   std::vector<MimicTarget> points;
+  /// Pose pins; a pin's target is its point's index in `points`.
+  std::vector<PosePin> pins;
   SolveSettings settings;  ///< "solver" ("method": "decoupled+" is settings.time_aware).
   std::optional<SceneCamera> camera;
   /// The editor's drawing plane ("camera", "xy", "xz" or "yz"); absent in older files.

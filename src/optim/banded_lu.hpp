@@ -10,6 +10,7 @@
 //                     solved: LAPACK's unblocked dgbtf2/dgbtrs written out
 //                     (banded_lu.cpp), since these 2-5 bands made LAPACK
 //                     spend its time in one BLAS call per column;
+//   LowRankWoodbury   N = N0 + U V^T (a few columns), the same way.
 //   RankTwoWoodbury   N = N0 + p q^T + q p^T solved from N0's factors by the
 //                     Sherman-Morrison-Woodbury formula (U = [p q], V = [q p]).
 //
@@ -48,6 +49,31 @@ class BandedLu {
   std::vector<double> ab_;  ///< Column-major band storage, ldab = 2 kl + ku + 1 (room for the LU's fill).
   std::vector<int> ipiv_;
   mutable std::vector<double> rhs_;  ///< SolveAt's workspace.
+};
+
+/// N = N0 + U V^T for a few columns (U, V: n x r) by the
+/// Sherman-Morrison-Woodbury formula, from N0's factors.
+class LowRankWoodbury {
+ public:
+  /// False if N0^-1 U is not finite or the r x r capacitance matrix I + V^T N0^-1 U is singular.
+  template <typename Solve0>
+  bool Prepare(const Eigen::MatrixXd& u, const Eigen::MatrixXd& v, Solve0&& solve0) {
+    v_ = v;
+    z_.resize(u.rows(), u.cols());
+    for (Eigen::Index j = 0; j < u.cols(); ++j) z_.col(j) = solve0(Eigen::VectorXd(u.col(j)));
+    const Eigen::MatrixXd small = Eigen::MatrixXd::Identity(u.cols(), u.cols()) + v_.transpose() * z_;
+    small_lu_ = small.fullPivLu();
+    return z_.allFinite() && small_lu_.isInvertible();
+  }
+  /// N^-1 r from zr = N0^-1 r.
+  Eigen::VectorXd Solve(const Eigen::VectorXd& zr) const {
+    if (z_.cols() == 0) return zr;
+    return zr - z_ * small_lu_.solve(v_.transpose() * zr);
+  }
+
+ private:
+  Eigen::MatrixXd v_, z_;
+  Eigen::FullPivLU<Eigen::MatrixXd> small_lu_;
 };
 
 class RankTwoWoodbury {

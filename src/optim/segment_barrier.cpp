@@ -22,6 +22,8 @@ struct Evaluation {
   std::vector<WindowVector> grads;  // d delta_m / dv
   std::vector<WindowMatrix> hess;   // d2 delta_m / dv2
   Eigen::VectorXd tau, dF_dtau, suffix, grad;
+  std::vector<WindowVector> pin_partial;  // d (time into the pin's segment) / dv
+  std::vector<double> pin_residual;       // tau_p - time_p + shift_p
   double objective = kInf;
   bool finite = false;
 };
@@ -30,7 +32,8 @@ class Solver {
  public:
   Solver(const SegmentTimeModel& model, const SegmentObjective& obj)
       : model_(model), obj_(obj), k_(model.num_segments()), n_(model.num_variables()),
-        temporal_(obj.beta > 0.0 && static_cast<int>(obj.c.size()) == model.num_segments() + 1) {
+        temporal_(obj.beta > 0.0 && static_cast<int>(obj.c.size()) == model.num_segments() + 1),
+        low_rank_(temporal_ || !obj.pins.empty()) {
     Layout();
   }
 
@@ -67,12 +70,46 @@ class Solver {
     } else {
       e.dF_dtau[k_ - 1] = obj_.gamma;
     }
+    const double rho = obj_.pin_weight;
+    const size_t np = obj_.pins.size();
+    e.pin_partial.resize(np);
+    e.pin_residual.resize(np);
+    for (size_t p = 0; p < np; ++p) {
+      const SegmentPin& pin = obj_.pins[p];
+      double part = 0.0;
+      if (!model_.PartialSegmentTime(v, pin.segment, pin.lambda, part, e.pin_partial[p]) || !std::isfinite(part)) {
+        e.finite = false;
+        e.objective = kInf;
+        return;
+      }
+      const double shift = p < obj_.pin_shift.size() ? obj_.pin_shift[p] : 0.0;
+      const double r = (pin.segment > 0 ? e.tau[pin.segment - 1] : 0.0) + part - pin.time + shift;
+      e.pin_residual[p] = r;
+      f += 0.5 * rho * r * r;
+      if (pin.segment > 0) e.dF_dtau[pin.segment - 1] += rho * r;
+    }
     e.objective = f + obj_.gamma * tk;
     e.suffix.resize(k_);
     double s = 0.0;
     for (int m = k_ - 1; m >= 0; --m) e.suffix[m] = (s += e.dF_dtau[m]);
     e.grad.setZero(n_);
     for (int m = 0; m < k_; ++m) AddScaled(e.grads[m], e.suffix[m], e.grad);
+    for (size_t p = 0; p < np; ++p) AddScaled(e.pin_partial[p], rho * e.pin_residual[p], e.grad);
+  }
+
+  // d tau_p / dv of every pin (dense), scaled by sqrt(rho): the columns of
+  // the pins' Gauss-Newton term.
+  Eigen::MatrixXd PinColumns(const Evaluation& e) const {
+    const int np = static_cast<int>(obj_.pins.size());
+    Eigen::MatrixXd cols = Eigen::MatrixXd::Zero(n_, np);
+    const double root = std::sqrt(obj_.pin_weight);
+    for (int p = 0; p < np; ++p) {
+      Eigen::VectorXd g = Eigen::VectorXd::Zero(n_);
+      for (int m = 0; m < obj_.pins[p].segment; ++m) AddScaled(e.grads[m], 1.0, g);
+      AddScaled(e.pin_partial[p], 1.0, g);
+      cols.col(p) = root * g;
+    }
+    return cols;
   }
 
   static void AddScaled(const WindowVector& g, double scale, Eigen::VectorXd& out) {
@@ -121,14 +158,25 @@ class Solver {
     }
     if (temporal_) AddTemporal(e);
     if (!lu_.Factor()) return false;
-    if (!temporal_) return true;
-    return woodbury_.Prepare(pv_, qv_, [&](const Eigen::VectorXd& r) { return SolveBanded(r); });
+    if (!low_rank_) return true;
+    const Eigen::MatrixXd pins = PinColumns(e);
+    const int extra = temporal_ ? 2 : 0;
+    Eigen::MatrixXd u(n_, extra + pins.cols()), w(n_, extra + pins.cols());
+    if (temporal_) {
+      u.col(0) = pv_;
+      u.col(1) = qv_;
+      w.col(0) = qv_;
+      w.col(1) = pv_;
+    }
+    u.rightCols(pins.cols()) = pins;
+    w.rightCols(pins.cols()) = pins;
+    return woodbury_.Prepare(u, w, [&](const Eigen::VectorXd& r) { return SolveBanded(r); });
   }
 
   // N^-1 rhs with the last factorization.
   Eigen::VectorXd Solve(const Eigen::VectorXd& rhs) const {
     const Eigen::VectorXd zr = SolveBanded(rhs);
-    return temporal_ ? woodbury_.Solve(zr) : zr;
+    return low_rank_ ? woodbury_.Solve(zr) : zr;
   }
 
   Eigen::VectorXd Rhs(const Eigen::VectorXd& c, const std::vector<WindowVector>& term_grads, const Evaluation& e,
@@ -241,12 +289,12 @@ class Solver {
   const SegmentTimeModel& model_;
   const SegmentObjective& obj_;
   int k_, n_;
-  bool temporal_;
+  bool temporal_, low_rank_;
   std::vector<int> pos_x_, pos_w_;
   int size_ = 0, bw_ = 1;
   std::vector<double> bs_;
   BandedLu lu_;               ///< The (augmented) banded system N0.
-  RankTwoWoodbury woodbury_;  ///< N = N0 + p q^T + q p^T (beta > 0).
+  LowRankWoodbury woodbury_;  ///< N = N0 + p q^T + q p^T (beta > 0) + the pins' rho g g^T.
   Eigen::VectorXd d_, pv_, qv_;
   std::vector<std::array<double, 9>> block_;  ///< Factor's per-window sums (lower triangle), by the window's first variable.
   std::vector<int> block_count_;
@@ -343,7 +391,9 @@ NewtonCheck SegmentNewtonDirectionForTesting(const SegmentTimeModel& model, cons
   return out;
 }
 
-BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjective& objective,
+namespace {
+
+BarrierResult SolveFixedObjective(SegmentTimeModel& model, const SegmentObjective& objective,
                                   const Eigen::VectorXd& v0, const BarrierOptions& options,
                                   const ProgressCallback& progress, const StopToken& stop, const Eigen::VectorXd* z0) {
   BarrierResult result;
@@ -450,6 +500,78 @@ BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjectiv
   result.iterations = it;
   result.objective = e.objective;
   result.z = z;
+  return result;
+}
+
+}  // namespace
+
+std::vector<double> SegmentPinTimes(const SegmentTimeModel& model, const SegmentObjective& objective,
+                                    const Eigen::VectorXd& v) {
+  SegmentObjective plain = objective;
+  plain.pin_shift.clear();
+  plain.pin_weight = 0.0;
+  Solver solver(model, plain);
+  Evaluation e;
+  solver.Evaluate(v, e);
+  std::vector<double> times(objective.pins.size(), kInf);
+  if (!e.finite) return times;
+  for (size_t p = 0; p < times.size(); ++p) times[p] = e.pin_residual[p] + objective.pins[p].time;
+  return times;
+}
+
+BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjective& objective,
+                                  const Eigen::VectorXd& v0, const BarrierOptions& options,
+                                  const ProgressCallback& progress, const StopToken& stop, const Eigen::VectorXd* z0) {
+  if (objective.pins.empty()) return SolveFixedObjective(model, objective, v0, options, progress, stop, z0);
+  // The method of multipliers (segment_barrier.hpp): each round solves
+  // from where the last ended, with a re-tune's barrier weight.
+  const size_t np = objective.pins.size();
+  SegmentObjective alm = objective;
+  alm.pin_shift.assign(np, 0.0);
+  std::vector<double> last_error(np, kInf);
+  BarrierOptions round_options = options;
+  BarrierResult result;
+  Eigen::VectorXd y = v0, z;
+  const Eigen::VectorXd* z_start = z0;
+  int iterations = 0, stuck = 0;
+  for (int round = 0; round < std::max(1, alm.pin_rounds); ++round) {
+    BarrierResult r = SolveFixedObjective(model, alm, y, round_options, progress, stop, z_start);
+    iterations += r.iterations;
+    if (!r.started() || r.status == BarrierStatus::kCancelled) {
+      r.iterations = iterations;
+      return r;
+    }
+    result = r;
+    y = r.y;
+    z = r.z;
+    z_start = &z;
+    round_options.mu_initial = std::min(options.mu_initial, 1e-6);
+    const std::vector<double> times = SegmentPinTimes(model, alm, y);
+    bool met = true, slow = false, moving = false;
+    for (size_t p = 0; p < np; ++p) {
+      const double error = times[p] - alm.pins[p].time;
+      if (std::abs(error) > alm.pin_tolerance) {
+        met = false;
+        // A pin the limits keep from its time stays where it is whatever
+        // rho and the shift: stop once no missed pin moves by a tenth.
+        if (!(std::abs(error) >= 0.9 * last_error[p])) moving = true;
+      }
+      if (!(std::abs(error) <= 0.25 * last_error[p])) slow = true;
+      last_error[p] = std::abs(error);
+      alm.pin_shift[p] += error;
+    }
+    if (met) break;
+    stuck = moving ? 0 : stuck + 1;
+    if (stuck >= 3) break;
+    if (slow && alm.pin_weight < 1e12) {  // rho tenfold, lambda = rho shift kept
+      alm.pin_weight *= 10.0;
+      for (double& shift : alm.pin_shift) shift /= 10.0;
+    }
+  }
+  result.iterations = iterations;
+  SegmentObjective plain = objective;
+  plain.pins.clear();
+  result.objective = SegmentObjectiveValue(model, plain, result.y);
   return result;
 }
 

@@ -61,6 +61,13 @@ class SegmentTimeModel {
   /// window. False where it is not finite.
   virtual bool SegmentTime(const Eigen::VectorXd& v, int m, double& delta, WindowVector& gradient,
                            WindowMatrix* hess) const = 0;
+  /// The time from segment m's start to the fraction lambda in [0, 1] of
+  /// it, with its gradient on the segment's window (what a pin needs).
+  /// False where it is not finite or the model has no such time.
+  virtual bool PartialSegmentTime(const Eigen::VectorXd& v, int m, double lambda, double& delta,
+                                  WindowVector& gradient) const {
+    return false;
+  }
   virtual int num_terms() const = 0;
   /// Every term c_k(v); v is feasible where all are >= 0.
   virtual void TermValues(const Eigen::VectorXd& v, Eigen::VectorXd& values) const = 0;
@@ -80,16 +87,43 @@ class SegmentTimeModel {
   }
 };
 
+/// A pin: the time at fraction lambda of segment m (0-based) is `time`.
+struct SegmentPin {
+  int segment = 0;
+  double lambda = 0.0;
+  double time = 0.0;
+};
+
 /// The weights of F: b (> 0 adds the temporal term), g, the node weight h
 /// and the normalized sketch times c at nodes 0..K (needed when b > 0).
+///
+/// Pins are equalities tau(pin) = time, held by the method of multipliers
+/// (an augmented Lagrangian): each solve minimizes
+///   F + (rho / 2) sum_p (tau_p - time_p + shift_p)^2
+/// (shift_p = lambda_p / rho), then shifts the targets by the residuals and
+/// solves again from where it ended, raising rho tenfold where a residual
+/// did not fall fourfold, until every pin is within pin_tolerance or
+/// pin_rounds solves have run. The pins' Gauss-Newton terms rho g_p g_p^T
+/// (g_p = d tau_p / dv, dense) join the Newton matrix through Woodbury.
 struct SegmentObjective {
   double beta = 0.0;
   double gamma = 1.0;
   double h = 0.0;
   std::vector<double> c;
+  std::vector<SegmentPin> pins;
+  std::vector<double> pin_shift;  ///< shift_p (empty: 0); SolveSegmentBarrier sets its own.
+  double pin_weight = 1e3;        ///< rho at the first solve.
+  double pin_tolerance = 1e-4;    ///< In the model's time unit.
+  int pin_rounds = 12;
 };
 
-/// Minimizes from a strictly feasible v0 (every term > 0). z0 (optional):
+/// tau at each pin of `objective` for v (+inf where not finite).
+std::vector<double> SegmentPinTimes(const SegmentTimeModel& model, const SegmentObjective& objective,
+                                    const Eigen::VectorXd& v);
+
+/// Minimizes from a strictly feasible v0 (every term > 0); with pins, the
+/// result is the augmented Lagrangian's last solve (its iterations summed).
+/// z0 (optional):
 /// multipliers of a previous solve over the same terms (a warm start).
 /// The result's y holds v.
 BarrierResult SolveSegmentBarrier(SegmentTimeModel& model, const SegmentObjective& objective,

@@ -2,6 +2,7 @@
 // dense-check ratios and the solve's own figures: what every method reports.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,16 @@ struct SolveDiagnostics {
   int collision_rounds = 0;       ///< Stage 1's penalty rounds (weight raised tenfold each).
 };
 
+/// When a result passes a pose pin (solve/pins.hpp).
+struct PinOutcome {
+  PosePin pin;
+  std::string point;      ///< The pinned point's link.
+  double s = 0.0;         ///< Where it is on the path.
+  double achieved = 0.0;  ///< When the result passes it (s).
+  double earliest = 0.0;  ///< When the fastest timing within the limits does (0: unknown).
+  bool met() const { return std::abs(achieved - pin.time) <= kPinTolerance; }
+};
+
 /// What a result is: the paper's metrics, the 1 kHz check's ratios and
 /// verdict, the binding limits and the clearance; then how the solve went
 /// (diagnostics) and what to tell the user (warnings).
@@ -84,6 +95,7 @@ struct SolveMetrics {
   int outer_iterations = 0;
   double decoupled_objective = 0.0;
 
+  std::vector<PinOutcome> pins;       ///< One per pose pin, in the options' order.
   SolveDiagnostics diagnostics;       ///< How the solve went (not what the result is).
   std::vector<std::string> warnings;  ///< What the user should know of it, e.g. a sketch mostly out of reach.
 

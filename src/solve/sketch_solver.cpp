@@ -10,6 +10,7 @@
 #include "geometric/resolution.hpp"
 #include "solve/certificate.hpp"
 #include "solve/collision_check.hpp"
+#include "solve/pins.hpp"
 
 namespace sketchmimic {
 
@@ -184,7 +185,11 @@ Status SketchSolver::PrepareStageTwo(const SolveOptions& options, double pace) {
   TimingOptions timing = options.timing;
   timing.segments = segments;
   const auto t0 = std::chrono::steady_clock::now();
-  auto solver = TimingSolver::Create(model_, geometric_->path, MakeSketchTiming(param_, segments), timing, pace);
+  SketchTiming sketch_timing = MakeSketchTiming(param_, segments);
+  auto pins = PinsOnPath(*model_, targets_, param_, options.timing.pins);
+  if (!pins.ok()) return pins.status();
+  sketch_timing.pins = std::move(pins).value();
+  auto solver = TimingSolver::Create(model_, geometric_->path, std::move(sketch_timing), timing, pace);
   if (!solver.ok()) return solver.status();
   timing_solver_ = std::move(solver).value();
   profile_.setup += Ms(t0);
@@ -205,6 +210,7 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
                                     "allowed (the max duration setting)",
                                     param_.duration(), options.timing.max_duration));
     }
+    SM_RETURN_IF_ERROR(PinsOnPath(*model_, targets_, param_, options.timing.pins).status());
     RestoreDecoupledPath();
     profile_ = {};
     const bool cached = geometric_ && last_geometric_;
@@ -413,6 +419,12 @@ Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const Ti
   // Strokes of different lengths are never cut silently.
   const std::string spans = TimeSpanWarning(*model_, targets_);
   if (!spans.empty()) m.warnings.push_back(spans);
+  if (!options.timing.pins.empty()) {
+    auto on_path = PinsOnPath(*model_, targets_, param_, options.timing.pins);
+    if (!on_path.ok()) return on_path.status();
+    m.pins = PinOutcomes(*model_, targets_, options.timing.pins, *on_path, timing.scaling, timing.pin_earliest);
+    for (std::string& w : PinWarnings(*model_, targets_, m.pins)) m.warnings.push_back(std::move(w));
+  }
   m = WithObjective(m, options.timing.beta, options.timing.gamma);
   return result;
 }

@@ -86,6 +86,17 @@ Status ValidateTimingOptions(const TimingOptions& options) {
   if (!(options.feasibility_tolerance >= 0.0 && options.feasibility_tolerance < 1.0)) {
     return InvalidInput("the feasibility tolerance must be in [0, 1)");
   }
+  if (options.pins.size() > kMaxPins) {
+    return InvalidInput(StrFormat("at most %zu pins, got %zu", kMaxPins, options.pins.size()));
+  }
+  for (size_t p = 0; p < options.pins.size(); ++p) {
+    const PosePin& pin = options.pins[p];
+    if (!(std::isfinite(pin.time) && pin.time >= 0.0 && pin.time <= options.max_duration)) {
+      return InvalidInput(StrFormat("pin %zu: its time must be a number of seconds in [0, %g] (the max duration), got %g",
+                                    p + 1, options.max_duration, pin.time));
+    }
+    if (pin.target < 0 || pin.sample < 0) return InvalidInput(StrFormat("pin %zu: point and sample must be >= 0", p + 1));
+  }
   return Status::Ok();
 }
 
@@ -245,7 +256,7 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
     auto impl = std::make_unique<Impl>(model, std::move(path), std::move(sketch_timing), options,
                                        std::move(rows).value());
     impl->torque = torque;
-    if ((options.jerk_limits && impl->model->has_jerk_limits()) || options.smooth_profile) {
+    if ((options.jerk_limits && impl->model->has_jerk_limits()) || options.smooth_profile || !impl->timing.pins.empty()) {
       // The smooth profile's end patches leave rest as s ~ t^3 (smooth_profile.hpp)
       // and last 3 h / sd at their inner node; an eased stroke does the same,
       // but its path speed averaged over the first two segments (the cap) is
@@ -343,6 +354,15 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
       result.jerk_free_duration = ScalingFromScaledSpeeds(d.smooth->fastest(), d.rows.t_ref()).duration();
     }
     if (!d.timing.normalized.empty()) result.temporal_error = RelativeTemporalError(result.scaling, d.timing.normalized);
+    if (!d.timing.pins.empty() && d.smooth) {
+      // No timing within the limits passes a pin before the jerk-free
+      // time-optimal one does (up to the grid's 1 %).
+      const TimeScaling fastest = ScalingFromScaledSpeeds(d.smooth->fastest(), d.rows.t_ref());
+      for (const TimePin& pin : d.timing.pins) {
+        result.pin_times.push_back(result.scaling.TimeAt(pin.s));
+        result.pin_earliest.push_back(fastest.TimeAt(pin.s));
+      }
+    }
     result.solve_ms = Ms(t0);
     d.last_result = result;
     d.last_beta = beta;

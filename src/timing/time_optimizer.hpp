@@ -52,6 +52,8 @@ struct TimingResult {
   /// sample the trajectory again; null where `certified` is empty.
   std::shared_ptr<const SampledTrajectory> certified_samples;
   double temporal_error = 0.0;     ///< f_t (s^2) at the nodes.
+  std::vector<double> pin_times;   ///< When the result passes each of the sketch timing's pins (s).
+  std::vector<double> pin_earliest;///< When the jerk-free time-optimal timing passes them (a lower bound, s).
   int iterations = 0;              ///< Solver iterations over all (re-)solves.
   int refinements = 0;             ///< Constraint points added by the dense check.
   double slowdown = 1.0;           ///< Speed factor of a last-resort uniform slowdown (1: none was needed).

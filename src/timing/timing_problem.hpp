@@ -2,18 +2,32 @@
 // the stage's options, and how a solve ended.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "core/status.hpp"
 
 namespace sketchmimic {
 
+/// A pose pin on the path: the motion passes s at `time` (seconds from its start).
+struct TimePin {
+  double s = 0.0;
+  double time = 0.0;
+  bool operator==(const TimePin& other) const = default;
+};
+
+/// The largest |achieved - asked| a pin is met within (s).
+inline constexpr double kPinTolerance = 1e-3;
+
 /// Sketch timing along the path's parameter: normalized times t_x(s_i) / T_f
-/// at the nodes and the sketch's speed there (for the initial guess).
+/// at the nodes and the sketch's speed there (for the initial guess), and
+/// the pins the timing must meet (hard constraints, held by the jerk-limited
+/// scaling's interior point; any pin makes a solve use it).
 struct SketchTiming {
   double duration = 0.0;             ///< T_f of the sketch (s); 0 when there is no sketch.
   std::vector<double> normalized;    ///< t_x(s_i) / T_f at i = 0..K (empty: no temporal term).
   std::vector<double> initial_speed; ///< sd guess 1 / t_x'(s_i) at the nodes (empty: uniform).
+  std::vector<TimePin> pins;         ///< By increasing s and time, 0 < s <= 1.
 };
 
 /// How the last solve of a time scaling ended (failures are error statuses).
@@ -50,6 +64,21 @@ inline constexpr double kMaxPace = 1.05;
 /// Upper bound on K (a 1000 s motion at 20 segments per second).
 inline constexpr int kMaxTimingSegments = 20000;
 
+/// A pose pin as the user gives it: sample `sample` (0-based) of target
+/// `target`'s stroke is passed at `time` (seconds from the motion's start).
+struct PosePin {
+  int target = 0;
+  int sample = 0;
+  double time = 0.0;
+  /// The sample's number as the user gave it, where alignment renumbered it (-1: `sample`).
+  int label = -1;
+  int shown_sample() const { return label >= 0 ? label : sample; }
+  bool operator==(const PosePin& other) const = default;
+};
+
+/// At most this many pins (each adds a dense column to stage 2's Newton system).
+inline constexpr size_t kMaxPins = 64;
+
 struct TimingOptions {
   double beta = 0.0;             ///< Weight of the relative temporal deviation f_t (s^-2).
   double gamma = 1.0;            ///< Weight of the total time t_f (s^-1).
@@ -84,12 +113,16 @@ struct TimingOptions {
   /// from the start guess itself.
   bool coarse_start = true;
   Tempo tempo = Tempo::kRelative;
+  /// Hard temporal constraints (SketchSolver maps them onto the path; any
+  /// pin makes stage 2 use the smooth scaling, which holds them).
+  std::vector<PosePin> pins;
 
   bool operator==(const TimingOptions& other) const = default;
 };
 
 /// Checks the ranges of segments, iteration and refinement counts, check
-/// rate, feasibility tolerance and max duration (not the weights).
+/// rate, feasibility tolerance and max duration (not the weights), and that
+/// every pin's time is finite and >= 0 and its indices >= 0.
 Status ValidateTimingOptions(const TimingOptions& options);
 
 /// Checks weights for a solve: finite, >= 0, not both 0.

@@ -310,7 +310,7 @@ void App::HandleKeys() {
     const std::string name = point.link >= 0 && point.link < static_cast<int>(model.links().size())
                                  ? model.links()[point.link].name
                                  : "point";
-    doc.points.erase(doc.points.begin() + doc.active_point);
+    doc.ErasePoint(doc.active_point);
     doc.active_point = doc.points.empty() ? -1 : 0;
     state_.CommitEdit();
     SetMessage("deleted the point on " + name + " and its stroke (Ctrl+Z brings them back)", false);

@@ -79,7 +79,7 @@ Status App::ImportSketch(const std::string& path) {
   if (!sketch.ok()) return sketch.status();
   if (state_.doc().active_point < 0) return InvalidInput("pick a point on the robot first");
   Document& doc = state_.edit();
-  doc.points[doc.active_point].stroke = *sketch;
+  doc.SetStroke(doc.active_point, *sketch);
   state_.CommitEdit();
   return Status::Ok();
 }

@@ -62,7 +62,7 @@ void MocapDialog::Draw(EditorState& state, const std::function<std::optional<Eig
     auto sketch = BvhJointSketch(*motion_, motion_->joints[joint_].name, placement_, first_frame_);
     if (sketch.ok()) {
       Document& edit = state.edit();
-      edit.points[edit.active_point].stroke = *sketch;
+      edit.SetStroke(edit.active_point, *sketch);
       state.CommitEdit();
     } else {
       report(sketch.status().message());

@@ -101,7 +101,7 @@ void PanelPoints(const PanelContext& ctx, EditorActions& app) {
     }
     ImGui::SameLine();
     if (ImGui::SmallButton("clear")) {
-      p.stroke = Sketch{};
+      doc.SetStroke(i, Sketch{});
       edited = true;
     }
     ImGui::SameLine();
@@ -120,7 +120,7 @@ void PanelPoints(const PanelContext& ctx, EditorActions& app) {
     ImGui::PopID();
   }
   if (remove >= 0) {
-    doc.points.erase(doc.points.begin() + remove);
+    doc.ErasePoint(remove);
     doc.active_point = doc.points.empty() ? -1 : std::min(doc.active_point, static_cast<int>(doc.points.size()) - 1);
     edited = true;
   }

@@ -1,5 +1,9 @@
 #include "state/document.hpp"
 
+#include <algorithm>
+
+#include "solve/pins.hpp"
+
 namespace sketchmimic::ui {
 
 const char* DrawingPlaneName(DrawingPlane plane) {
@@ -64,7 +68,51 @@ bool Document::SameWeights(const Document& o) const {
   const SolveSettings& a = settings;
   const SolveSettings& b = o.settings;
   return a.alpha == b.alpha && a.beta == b.beta && a.gamma == b.gamma && a.control_points == b.control_points &&
-         a.tempo == b.tempo && a.time_aware == b.time_aware;
+         a.tempo == b.tempo && a.time_aware == b.time_aware && DrawnPins() == o.DrawnPins();
+}
+
+std::vector<PosePin> Document::DrawnPins() const {
+  std::vector<int> drawn_index(points.size(), -1);
+  int n = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (points[i].drawn()) drawn_index[i] = n++;
+  }
+  const std::vector<MimicTarget> aligned = AlignedPoints();
+  std::vector<PosePin> out;
+  for (const PosePin& pin : pins) {
+    if (pin.target < 0 || pin.target >= static_cast<int>(points.size()) || drawn_index[pin.target] < 0) continue;
+    // On the aligned strokes the solver takes (a pin trimmed away is left out).
+    auto mapped = AlignPins(points, aligned, {pin}, settings.align);
+    if (!mapped.ok()) continue;
+    PosePin p = mapped->front();
+    p.target = drawn_index[pin.target];
+    out.push_back(p);
+  }
+  return out;
+}
+
+void Document::SetStroke(int i, Sketch stroke) {
+  if (i < 0 || i >= static_cast<int>(points.size())) return;
+  points[i].stroke = std::move(stroke);
+  pins.erase(std::remove_if(pins.begin(), pins.end(), [i](const PosePin& p) { return p.target == i; }), pins.end());
+}
+
+void Document::ErasePoint(int i) {
+  if (i < 0 || i >= static_cast<int>(points.size())) return;
+  points.erase(points.begin() + i);
+  pins.erase(std::remove_if(pins.begin(), pins.end(), [i](const PosePin& p) { return p.target == i; }), pins.end());
+  for (PosePin& p : pins) {
+    if (p.target > i) --p.target;
+  }
+}
+
+void Document::DropStalePins() {
+  pins.erase(std::remove_if(pins.begin(), pins.end(),
+                            [this](const PosePin& p) {
+                              return p.target < 0 || p.target >= static_cast<int>(points.size()) || p.sample < 0 ||
+                                     p.sample >= static_cast<int>(points[p.target].stroke.size());
+                            }),
+             pins.end());
 }
 
 void UndoStack::Reset(const Document& doc) {

@@ -40,8 +40,21 @@ struct Document {
   /// The timeline's frame rate (24, 25, 30 or 60): frame steps, frame numbers, video.
   int frame_rate = 30;
 
+  /// Pose pins (solve/pins.hpp); a pin's target is its point's index in
+  /// `points`. A new stroke for a point drops its pins (SetStroke).
+  std::vector<PosePin> pins;
+
   /// Points with a usable stroke (at least 2 samples).
   int DrawnPoints() const;
+  /// The pins as the solver takes them: on the drawn points (renumbered as
+  /// DrawnTargets), samples within their strokes.
+  std::vector<PosePin> DrawnPins() const;
+  /// A new stroke for point i: its pins go (their samples were of the old one).
+  void SetStroke(int i, Sketch stroke);
+  /// Removes point i with its pins (later points' pins renumbered).
+  void ErasePoint(int i);
+  /// Drops pins whose point or sample no longer exists.
+  void DropStalePins();
   /// The points with their drawn strokes on the shared timeline (`align`).
   std::vector<MimicTarget> AlignedPoints() const;
   /// The drawn points, aligned, as the solver takes them.
@@ -51,7 +64,7 @@ struct Document {
   std::string AlignmentNote(const RobotModel* model) const;
   /// Same robot, limits (and limit settings) and points: a solve of one is a solve of the other.
   bool SameTargets(const Document& other) const;
-  /// Same solver weights and control points.
+  /// Same solver weights, control points and (drawn) pins.
   bool SameWeights(const Document& other) const;
   bool operator==(const Document& other) const = default;
 };

@@ -21,6 +21,7 @@ const char* SolveStateName(SolveState state) {
 EditorState::EditorState(RobotLibrary& library) : library_(library) { undo_.Reset(doc_); }
 
 void EditorState::CommitEdit() {
+  doc_.DropStalePins();
   const Document& before = undo_.current();
   const bool targets_changed = !doc_.SameTargets(before);
   const bool weights_changed = !doc_.SameWeights(before);
@@ -187,6 +188,7 @@ void EditorState::RequestSolve(bool preview) {
   request.limit_scale = doc_.settings.limit_scale;
   request.targets = std::move(targets);
   request.options = ApplySettings(doc_.settings, request.options);
+  request.options.timing.pins = doc_.DrawnPins();
   request.collision_world = CollisionWorldForDocument();
   request.display_points = doc_.AlignedPoints();
   request.active_point = doc_.active_point;

@@ -11,6 +11,7 @@ Document DocumentFromScene(const SceneFile& scene) {
   doc.robot_path = scene.robot_resolved;
   doc.limits_path = scene.limits_resolved;
   doc.points = scene.points;
+  doc.pins = scene.pins;
   doc.active_point = doc.points.empty() ? -1 : 0;
   doc.settings = scene.settings;
   // A scene from before collisions were checked keeps its meaning: none.
@@ -35,6 +36,7 @@ SceneFile SceneFromDocument(const Document& doc, std::shared_ptr<const RobotMode
   scene.limits = relative(doc.limits_path);
   scene.model = std::move(model);
   scene.points = doc.points;
+  scene.pins = doc.pins;
   scene.settings = doc.settings;
   scene.collision = doc.collision;
   scene.drawing_plane = DrawingPlaneKey(doc.plane);

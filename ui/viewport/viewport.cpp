@@ -218,7 +218,7 @@ void Viewport::ContinueGesture(EditorState& state, const Ray& ray, Playback& pla
       if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
         gesture_ = Gesture::kNone;
         Document& doc = state.edit();
-        if (live_stroke_.size() >= 2 && live_stroke_.Length() > 1e-4) doc.points[doc.active_point].stroke = live_stroke_;
+        if (live_stroke_.size() >= 2 && live_stroke_.Length() > 1e-4) doc.SetStroke(doc.active_point, live_stroke_);
         live_stroke_ = Sketch{};
         playback.playing = true;
         state.CommitEdit();

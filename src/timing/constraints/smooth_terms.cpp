@@ -378,6 +378,43 @@ bool SmoothTerms::SegmentTime(const Eigen::VectorXd& v, int m, double& delta, Wi
   return true;
 }
 
+bool SmoothTerms::PartialSegmentTime(const Eigen::VectorXd& v, int m, double lambda, double& delta,
+                                     WindowVector& gradient) const {
+  if (m < 0 || m >= k_) return false;
+  lambda = std::clamp(lambda, 0.0, 1.0);
+  const VarWindow w = segment_windows_[m];
+  gradient.window = w;
+  gradient.g.fill(0.0);
+  if (m == 0 || m == k_ - 1) {
+    // x = x_h mu^(4/3) (mirrored on the last segment): the time to mu is
+    // sqrt(3) h / sqrt(c) mu^(1/3).
+    const double x = v[w.first];
+    if (!(x > 0.0)) return false;
+    const double share = m == 0 ? std::cbrt(lambda) : 1.0 - std::cbrt(1.0 - lambda);
+    const double r = 1.0 / std::sqrt(x);
+    delta = kSqrt3 * h_ * r * share;
+    gradient.g[0] = -0.5 * kSqrt3 * h_ * r / x * share;
+    return true;
+  }
+  delta = 0.0;
+  if (lambda <= 0.0) return true;
+  const auto& nodes = ProfileQuadrature::Nodes();
+  const auto& weights = ProfileQuadrature::Weights();
+  for (int q = 0; q < ProfileQuadrature::kPoints; ++q) {
+    std::array<double, 3> wx, wdx, wddx;
+    InteriorWindowWeights(m + 1, lambda * nodes[q], wx, wdx, wddx);
+    double y = 0.0;
+    for (int j = 0; j < w.count; ++j) y += wx[j] * v[w.first + j];
+    if (!(y > 0.0)) return false;
+    const double r = 1.0 / std::sqrt(y), wr = weights[q] * r;
+    delta += wr;
+    for (int j = 0; j < w.count; ++j) gradient.g[j] += -0.5 * wr / y * wx[j];
+  }
+  delta *= h_ * lambda;
+  for (int j = 0; j < w.count; ++j) gradient.g[j] *= h_ * lambda;
+  return true;
+}
+
 double SmoothTerms::Value(const Term& t, const Eigen::VectorXd& v, double* y_out) const {
   double c = t.offset, y = 0.0;
   for (int j = 0; j < t.window.count; ++j) {

@@ -82,6 +82,8 @@ class SmoothTerms : public PathConstraints, public SegmentTimeModel {
   VarWindow SegmentWindow(int m) const override { return segment_windows_[m]; }
   bool SegmentTime(const Eigen::VectorXd& v, int m, double& delta, WindowVector& gradient,
                    WindowMatrix* hess) const override;
+  bool PartialSegmentTime(const Eigen::VectorXd& v, int m, double lambda, double& delta,
+                          WindowVector& gradient) const override;
   int num_terms() const override { return static_cast<int>(active_.size()); }
   void TermValues(const Eigen::VectorXd& v, Eigen::VectorXd& values) const override;
   void TermGradients(const Eigen::VectorXd& v, std::vector<WindowVector>& gradients) const override;

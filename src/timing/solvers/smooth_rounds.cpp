@@ -336,6 +336,12 @@ Expected<TimingRound> SolveSmoothRound(SmoothTerms& rows, const SketchTiming& ti
   objective.gamma = temporal ? scale * settings.gamma * t_ref : 1.0;
   objective.h = rows.ds();
   if (temporal) objective.c = timing.normalized;
+  const int k = rows.num_segments();
+  for (const TimePin& pin : timing.pins) {
+    const int m = std::clamp(static_cast<int>(std::floor(pin.s * k)), 0, k - 1);
+    objective.pins.push_back(SegmentPin{m, std::clamp(pin.s * k - m, 0.0, 1.0), pin.time / t_ref});
+  }
+  objective.pin_tolerance = 0.2 * kPinTolerance / t_ref;
   const auto solve = [&](const Eigen::VectorXd& v0, const Eigen::VectorXd& z_prev,
                          bool warm_started) -> Expected<InnerSolve> {
     BarrierOptions bo;
@@ -410,6 +416,7 @@ Expected<TimingRound> SmoothRounds::Solve(const RoundSettings& settings, const P
     }
     if (!warm_.valid) cold = SmoothStartFromNodes(terms_, nodes);
   }
+  if (ipopt && !timing_.pins.empty()) return InvalidInput("the Ipopt cross-check of the time scaling takes no pins");
   if (ipopt) return SolveSmoothIpoptRound(terms_, settings, cold, warm_, progress, stop);
   auto round = SolveSmoothRound(terms_, timing_, settings, cold, warm_, progress, stop);
   if (round.ok()) round->iterations += coarse_iterations;
