@@ -125,6 +125,37 @@ TEST(SmoothProfile, TheTabledInverseFindsTheTimesLambda) {
   }
 }
 
+// A crawl (a pose pin can ask for one): x rises 1250-fold across segment 4.
+// The time into it, its table and its inverse are one rule, so the motion
+// is continuous through the table's nodes (the 16-point rule over [0,
+// lambda] the table used was 1e-4 off the inverse's here, and the sampled
+// velocities jumped at every eighth), and it agrees with a far finer
+// quadrature to 1e-5 (3e-6 measured: the first eighth holds the crawl's
+// near-stop, where 1/sqrt(x) falls from 100 to 3), and its speed is the
+// slope of s(t) to 1e-4 through every node of the table (5e-5 measured at
+// the first, the same rule's error; the velocities jumped 14 % there before).
+TEST(SmoothProfile, ACrawlIsTimedContinuouslyThroughTheTablesNodes) {
+  std::vector<double> c(10, 0.5);
+  c[2] = c[3] = 1e-4;
+  c[4] = 0.25;
+  SmoothProfile p(c);
+  for (int i = 1; i <= 64; ++i) {
+    const double lambda = i / 64.0, reference = ReferenceTime(p, 4, lambda);
+    EXPECT_NEAR(p.TimeInSegment(4, lambda), reference, 1e-5 * reference) << lambda;
+  }
+  const TimeScaling scaling(p);
+  const double start = scaling.node_times()[3], end = scaling.node_times()[4];
+  for (int j = 1; j < 8; ++j) {
+    const double t = scaling.TimeAt((3 + j / 8.0) / 10.0);
+    ASSERT_GT(t, start);
+    ASSERT_LT(t, end);
+    const double e = 1e-6 * (end - start);
+    const PathState a = scaling.AtTime(t - e), b = scaling.AtTime(t), d = scaling.AtTime(t + e);
+    EXPECT_NEAR(b.sd, (d.s - a.s) / (2 * e), 1e-4 * b.sd) << "eighth " << j;
+    EXPECT_NEAR(b.sdd, (d.sd - a.sd) / (2 * e), 1e-4 * (std::abs(b.sdd) + b.sd)) << "eighth " << j;
+  }
+}
+
 // sd, sdd and sddd against finite differences of s(t) along the whole motion.
 TEST(SmoothProfile, TimeDerivativesMatchFiniteDifferencesOfTheMotion) {
   const TimeScaling scaling(RandomProfile(12, 7));

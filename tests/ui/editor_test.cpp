@@ -321,6 +321,33 @@ TEST_F(Editor, ScriptedClickAndDragThroughTheRealWindowUnderXvfb) {
                        "expect_drawing_fits 0\n");
 }
 
+// Issue 27, item 9: pose pins in the editor. On the music scene (a beat
+// every 0.5 s) a pin made at the playhead (P) lands on the nearest beat and a
+// typed one at its time; the re-timed motion passes both within 1 ms without
+// refitting the path; undo takes a pin back; the scene keeps them, and a pin
+// that runs against another says which and keeps the last good result.
+TEST_F(Editor, PosePinsAreMetSavedAndUndone) {
+  const std::string scene = Path("pinned.scene.json");
+  std::ofstream(Path("pins.txt")) << "wait_solve 120\nexpect_result\npause_at 1.37\nkey P\nwait_solve 120\n"
+                                     "expect_pin 0 met\npin 120 4.5\nwait_solve 120\nexpect_pin 0 met\n"
+                                     "expect_pin 1 met\nexpect_result retimed\nsave_scene " << scene << "\n"
+                                     "undo\nwait_solve 120\nexpect_pin 0 met\npin 150 1.0\nwait_solve 120\n"
+                                     "expect_status comes before pin 2\nexpect_pin 0 met\nquit\n";
+  const auto r = Headless("--no-autosave --scene " + Quote(SourcePath("assets/scenes/planar4_loops_music.scene.json")),
+                          Path("pins.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto doc = nlohmann::json::parse(testing::Slurp(scene));
+  const auto& pins = doc["points"][0]["pins"];
+  ASSERT_EQ(pins.size(), 2u);
+  EXPECT_DOUBLE_EQ(pins[0]["time"].get<double>(), 1.5) << "snapped to the beat";
+  EXPECT_EQ(pins[1]["sample"], 120);
+  EXPECT_DOUBLE_EQ(pins[1]["time"].get<double>(), 4.5);
+  // Reopened, the pins are there and met.
+  std::ofstream(Path("reopen.txt")) << "wait_solve 120\nexpect_pin 0 met\nexpect_pin 1 met\nexpect_result\nquit\n";
+  const auto reopened = Headless("--no-autosave --scene " + Quote(scene), Path("reopen.txt"));
+  EXPECT_EQ(reopened.exit_code, 0) << reopened.err << reopened.out;
+}
+
 // Regression (issue 24, item 12): at 10 frames a second, pointer moves 20 ms
 // apart were stamped when the frame polled them, 56 of 75 gaps under 1 ms,
 // and the sketch's speed read 250,914 m/s. The real pointer (xdotool under
@@ -365,7 +392,20 @@ TEST_F(Editor, PointerMovesKeepTheirTimesAtTenFramesASecondUnderXvfb) {
       return v[v.size() / 2];
     };
     EXPECT_NEAR(median(gaps), 0.020, 0.002) << "X11 times " << x11_times;
-    EXPECT_GT(*std::min_element(gaps.begin(), gaps.end()), 0.005) << "X11 times " << x11_times << ": moves bunched";
+    // Not bunched. The X server stamps a move when it takes xdotool's event,
+    // and on a loaded machine one now and then arrives late and the next on
+    // time (CI: 37 ms then 2.8 ms), so a short gap is allowed only right
+    // after a late one, the pair keeping the pace (the bug stamped 56 of 75
+    // moves within 1 ms of each other).
+    int short_gaps = 0;
+    for (size_t k = 0; k < gaps.size(); ++k) {
+      if (gaps[k] >= 0.005) continue;
+      ++short_gaps;
+      EXPECT_TRUE(k > 0 && gaps[k - 1] + gaps[k] >= 0.030)
+          << "X11 times " << x11_times << ": moves bunched at sample " << k << " (" << gaps[k] * 1e3 << " ms after "
+          << (k > 0 ? gaps[k - 1] * 1e3 : 0.0) << " ms)";
+    }
+    EXPECT_LE(short_gaps, 4) << "X11 times " << x11_times << ": moves bunched";
     // Every move is 3.2 px: the speed is even (no sample 1000 times faster than the stroke).
     std::string listed;
     for (size_t k = 0; k < gaps.size(); ++k) listed += " " + std::to_string(gaps[k] * 1e3) + "ms/" + std::to_string(speeds[k]);

@@ -114,6 +114,21 @@ void App::RenderScene(int width, int height) {
       renderer_.DrawMesh(marker_mesh_, m, c);
     }
   }
+  // Pose pins: a small white marker on each pinned sample (green or red once
+  // the result says it is met or missed).
+  for (int i = 0; i < static_cast<int>(doc.pins.size()); ++i) {
+    const PosePin& pin = doc.pins[i];
+    if (pin.target < 0 || pin.target >= static_cast<int>(doc.points.size())) continue;
+    const Sketch& s = doc.points[pin.target].stroke;
+    if (pin.sample < 0 || pin.sample >= static_cast<int>(s.size())) continue;
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.topLeftCorner<3, 3>() *= scale * 0.6f;
+    m.topRightCorner<3, 1>() = s.x[pin.sample].cast<float>();
+    const PinOutcome* o = state_.PinResult(i);
+    const Eigen::Vector4f c = !o ? Eigen::Vector4f(0.95f, 0.95f, 0.95f, 1.0f)
+                              : o->met() ? Eigen::Vector4f(0.45f, 0.9f, 0.5f, 1.0f) : Eigen::Vector4f(1.0f, 0.35f, 0.3f, 1.0f);
+    renderer_.DrawMesh(marker_mesh_, m, c);
+  }
   glEnable(GL_DEPTH_TEST);
 }
 

@@ -52,6 +52,7 @@ void App::PanelSidebar() {
     panel("Collisions", [&] { PanelCollision(ctx, ShownPose()); });
     panel("Playback", [&] { PanelPlayback(ctx); });
     panel("Music", [&] { PanelMusic(ctx, *this); });
+    panel("Pins", [&] { PanelPins(ctx); });
     panel("Result", [&] { PanelMetrics(ctx); });
     panel("View", [&] { PanelView(ctx); });
     panel("Files", [&] { PanelExport(ctx, *this); });

@@ -49,6 +49,7 @@ struct PanelMemory {
   char joint_filter[64] = "";                   ///< The joint combo's filter.
   int allow_a = 0, allow_b = 0;  ///< The Collisions panel's new allowed contact (indices into its name list).
   float smooth_timing = 0.3f;    ///< The stroke timing clean-up's strength.
+  bool snap_pins = true;         ///< A pin made at the playhead lands on the nearest beat (with a beat grid).
   /// The stroke timing editor's drag: the stroke and its handles when it began.
   struct Retime {
     int handle = 0;  ///< The handle dragged (1..8), 0: none.

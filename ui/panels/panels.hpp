@@ -24,6 +24,11 @@ std::string ShippedDir(const char* sub);
 void BrowseTrajectoryExport(EditorActions& app, const std::string& format, double rate_hz);
 /// The music on the timeline (music_panel.cpp): load, remove, where it starts, the beat grid.
 void PanelMusic(const PanelContext& ctx, EditorActions& app);
+/// Pose pins of the active point: pin at the playhead (P), each pin's sample,
+/// time and outcome, removal (pins_panel.cpp).
+void PanelPins(const PanelContext& ctx);
+/// Pins the active point at the playhead (P): a message says what it did or why not.
+void PinAtPlayhead(const PanelContext& ctx);
 /// The file browser for music: decoded off the UI thread, a file that is not
 /// audio refused in the browser, the music put on the timeline once decoded.
 void BrowseMusic(EditorActions& app, EditorState& state);

@@ -132,6 +132,17 @@ void PanelTimeline(const PanelContext& ctx, int height) {
         const float x = x_of(b.t);
         dl->AddRectFilled(ImVec2(x, hi.y - 4), ImVec2(x + 1.5f, hi.y), U32(BindingColor(b.kind)));
       }
+      // Pose pins: a diamond at the time asked (green when met, red when
+      // missed, grey before the result has it).
+      const std::vector<PosePin>& pins = ctx.state.doc().pins;
+      for (int i = 0; i < static_cast<int>(pins.size()); ++i) {
+        const PinOutcome* o = ctx.state.PinResult(i);
+        const ImU32 colour = !o ? IM_COL32(170, 170, 170, 255) : o->met() ? IM_COL32(110, 220, 120, 255)
+                                                                          : IM_COL32(255, 90, 80, 255);
+        const float x = x_of(pins[i].time), y = 0.5f * (lo.y + hi.y);
+        dl->AddQuadFilled(ImVec2(x, lo.y - 2), ImVec2(x + 4, y), ImVec2(x, hi.y + 2), ImVec2(x - 4, y), colour);
+        if (o && !o->met()) dl->AddLine(ImVec2(x, y), ImVec2(x_of(o->achieved), y), colour, 1.5f);
+      }
     }
     const float px = x_of(at);
     dl->AddRectFilled(ImVec2(px - 1, lo.y - 1), ImVec2(px + 1, hi.y + 1), IM_COL32(255, 220, 90, 255));

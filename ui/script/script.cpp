@@ -158,6 +158,8 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"expect_result", &ScriptPlayer::CmdExpectResult},
       {"expect_music_sync", &ScriptPlayer::CmdExpectMusicSync},
       {"smooth_timing", &ScriptPlayer::CmdSmoothTiming},
+      {"pin", &ScriptPlayer::CmdPin},
+      {"expect_pin", &ScriptPlayer::CmdExpectPin},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},
       {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},
       {"expect_previews", &ScriptPlayer::CmdExpectPreviews},

@@ -138,6 +138,8 @@ class ScriptPlayer {
   bool CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectMusicSync(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdSmoothTiming(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdPin(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectPin(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   // script_real.cpp: input from outside (xdotool under Xvfb).
   bool CmdRealInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

@@ -416,6 +416,30 @@ bool ScriptPlayer::CmdSmoothTiming(App& app, ImGuiIO& io, const Command& c, std:
   return true;
 }
 
+// pin SAMPLE SECONDS: pins the active point's stroke sample at a time (one undo step).
+bool ScriptPlayer::CmdPin(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  int sample = -1;
+  double seconds = -1.0;
+  if (!(in >> sample >> seconds)) return Fail(c, "pin needs SAMPLE SECONDS"), true;
+  if (app.document().active_point < 0) return Fail(c, "no active point"), true;
+  app.state().AddPin(PosePin{app.document().active_point, sample, seconds});
+  return true;
+}
+
+// expect_pin I met|missed: document pin I (0-based) is in the shown result, met or missed; prints when it is passed.
+bool ScriptPlayer::CmdExpectPin(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  int i = -1;
+  std::string want;
+  if (!(in >> i >> want) || (want != "met" && want != "missed")) return Fail(c, "expect_pin needs I met|missed"), true;
+  const std::vector<PosePin>& pins = app.document().pins;
+  if (i < 0 || i >= static_cast<int>(pins.size())) return Fail(c, "there are " + std::to_string(pins.size()) + " pins"), true;
+  const PinOutcome* o = app.state().PinResult(i);
+  if (!o) return Fail(c, "the shown result has no outcome for pin " + std::to_string(i)), true;
+  std::printf("pin %d: sample %d asked %.4f s, passed at %.4f s\n", i, pins[i].sample, pins[i].time, o->achieved);
+  if (o->met() != (want == "met")) Fail(c, std::string("the pin is ") + (o->met() ? "met" : "missed"));
+  return true;
+}
+
 bool ScriptPlayer::CmdExpectResult(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   std::string what;
   in >> what;

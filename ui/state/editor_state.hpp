@@ -111,6 +111,17 @@ class EditorState {
   /// "" and null take it off).
   void SetAudio(const std::string& path, std::shared_ptr<const DecodedAudio> decoded);
 
+  // [SECTION] Pose pins (editor_state_pins.cpp)
+  /// A pin for the active point at motion time t: the sample of its stroke
+  /// the shown result passes then (the sketch's clock there), at t, or at
+  /// the nearest beat when `snap` and the document has a beat grid.
+  /// InvalidInput saying why without a result or a drawn active point.
+  Expected<PosePin> PinAt(double t, bool snap) const;
+  /// Adds the pin (replacing one on the same sample) as one undoable edit.
+  void AddPin(const PosePin& pin);
+  /// The shown result's outcome of document pin i (null: not in the result).
+  const PinOutcome* PinResult(int i) const;
+
   // [SECTION] The result
   const ResultView* view() const { return view_.get(); }
   /// The same, shared: for work on another thread that must outlive an edit (an export).

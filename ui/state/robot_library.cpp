@@ -1,6 +1,7 @@
 #include "state/robot_library.hpp"
 
 #include "io/robot_loader.hpp"
+#include "solve/pins.hpp"
 #include "state/scene_document.hpp"
 
 namespace sketchmimic::ui {
@@ -33,6 +34,13 @@ std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, const st
   r.metrics = WithObjective(
       OfFullLimits(ComputeMetrics(*planning, targets, *param, r.trajectory, true, 1e-3), doc.settings.limit_scale),
       doc.settings.beta, doc.settings.gamma);
+  // When the restored motion passes the scene's pins (when the limits would
+  // allow them is the solve's to say).
+  const std::vector<PosePin> pins = doc.DrawnPins();
+  if (auto on_path = PinsOnPath(model, targets, *param, pins); on_path.ok()) {
+    r.metrics.pins = PinOutcomes(model, targets, pins, *on_path, r.trajectory.scaling, {});
+    for (std::string& w : PinWarnings(model, targets, r.metrics.pins)) r.metrics.warnings.push_back(std::move(w));
+  }
   return BuildResultView(model, doc.points, doc.active_point, std::move(r), 0);
 }
 

@@ -74,14 +74,35 @@ SmoothProfile::SmoothProfile(std::vector<double> coefficients) : c_(std::move(co
 }
 
 void SmoothProfile::BuildTimeTables() {
-  tables_.assign(segments(), {});
+  std::vector<TimeTable> tables(segments());
   for (int m = 1; m <= segments(); ++m) {
+    TimeTable& table = tables[m - 1];
     for (int j = 0; j < kTableSize; ++j) {
       const double lambda = static_cast<double>(j) / (kTableSize - 1);
-      tables_[m - 1].t[j] = TimeInSegment(m, lambda);
-      tables_[m - 1].sd[j] = At(m, lambda).sd;
+      const bool patch = m == 1 || m == segments();
+      table.t[j] = patch || j == 0 ? TimeInSegment(m, lambda)
+                                   : table.t[j - 1] + TimeInEighth(m, j - 1, lambda);  // what TimeInSegment sums
+      table.sd[j] = At(m, lambda).sd;
     }
   }
+  tables_ = std::move(tables);
+}
+
+double SmoothProfile::TimeInEighth(int m, int j, double lambda) const {
+  constexpr double kStep = 1.0 / (kTableSize - 1);
+  const double from = j * kStep;
+  if (!(lambda > from)) return 0.0;
+  const double a = c_[m - 2], b = c_[m - 1], d = c_[m];
+  const double p0 = 0.5 * (a + b), p1 = b - a, p2 = 0.5 * (a - 2.0 * b + d);
+  const auto x_at = [&](double mu) { return p0 + mu * (p1 + mu * p2); };
+  const double half = 0.5 * (lambda - from), mid = from + half;
+  double sum = 0.0;
+  for (int q = 0; q < 4; ++q) {
+    const double x1 = x_at(mid - half * kXi[q]), x2 = x_at(mid + half * kXi[q]);
+    if (!(x1 > 0.0 && x2 > 0.0)) return kInf;
+    sum += kW[q] * (1.0 / std::sqrt(x1) + 1.0 / std::sqrt(x2));
+  }
+  return ds() * half * sum;
 }
 
 SmoothProfile SmoothProfile::FromFree(const std::vector<double>& free, int k) {
@@ -151,19 +172,21 @@ double SmoothProfile::TimeInSegment(int m, double lambda) const {
     const double scale = 3.0 * h / std::sqrt(xh);
     return m == 1 ? scale * std::cbrt(lambda) : scale * (1.0 - std::cbrt(1.0 - lambda));
   }
-  // x(mu) = p0 + p1 mu + p2 mu^2 on this segment.
-  const double a = c_[m - 2], b = c_[m - 1], d = c_[m];
-  const double p0 = 0.5 * (a + b), p1 = b - a, p2 = 0.5 * (a - 2.0 * b + d);
-  const auto& nodes = ProfileQuadrature::Nodes();
-  const auto& weights = ProfileQuadrature::Weights();
-  double sum = 0.0;
-  for (int q = 0; q < ProfileQuadrature::kPoints; ++q) {
-    const double mu = lambda * nodes[q];
-    const double x = p0 + mu * (p1 + mu * p2);
-    if (!(x > 0.0)) return kInf;
-    sum += weights[q] / std::sqrt(x);
+  // The 8-point rule on each eighth of the segment up to lambda (the eighths
+  // before it from the table when there is one): LambdaAfter inverts
+  // exactly this, so the time is continuous across the table's nodes. (The
+  // 16-point rule over [0, lambda] it replaces disagreed with that by 1e-4
+  // where the path speed rises fifty-fold within a segment, a crawl a pose
+  // pin asks for: the sampled velocities then jumped at every eighth.)
+  constexpr int kEighths = kTableSize - 1;
+  const int j = std::min(static_cast<int>(lambda * kEighths), kEighths - 1);
+  double t = 0.0;
+  if (static_cast<int>(tables_.size()) == k) {
+    t = tables_[m - 1].t[j];
+  } else {
+    for (int e = 0; e < j; ++e) t += TimeInEighth(m, e, static_cast<double>(e + 1) / kEighths);
   }
-  return h * lambda * sum;
+  return t + TimeInEighth(m, j, lambda);
 }
 
 double SmoothProfile::LambdaAfter(int m, double tau) const {
@@ -216,17 +239,10 @@ double SmoothProfile::LambdaAfter(int m, double tau) const {
   }
   const double a = c_[m - 2], b = c_[m - 1], d = c_[m];
   const double p0 = 0.5 * (a + b), p1 = b - a, p2 = 0.5 * (a - 2.0 * b + d);
-  const double from = lo, t_from = table.t[j];
   const auto x_at = [&](double mu) { return p0 + mu * (p1 + mu * p2); };
   for (int it = 0; it < 50; ++it) {
-    const double half = 0.5 * (lambda - from), mid = from + half;
-    double sum = 0.0;
-    for (int q = 0; q < 4; ++q) {
-      const double x1 = x_at(mid - half * kXi[q]), x2 = x_at(mid + half * kXi[q]);
-      if (!(x1 > 0.0 && x2 > 0.0)) return lambda;
-      sum += kW[q] * (1.0 / std::sqrt(x1) + 1.0 / std::sqrt(x2));
-    }
-    const double f = t_from + h * half * sum - tau;
+    const double f = table.t[j] + TimeInEighth(m, j, lambda) - tau;
+    if (!std::isfinite(f)) return lambda;
     if (std::abs(f) <= 1e-13 * total) break;
     (f > 0.0 ? hi : lo) = lambda;
     const double x = x_at(lambda);

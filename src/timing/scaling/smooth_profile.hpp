@@ -80,7 +80,8 @@ class SmoothProfile {
   ProfileValue At(int segment, double lambda) const;
   /// Time to cross a segment (infinite if it is at rest).
   double SegmentTime(int segment) const;
-  /// Time from the start of a segment to lambda in it.
+  /// Time from the start of a segment to lambda in it (the 8-point rule on
+  /// each eighth of it; the end patches in closed form).
   double TimeInSegment(int segment, double lambda) const;
   /// The lambda reached after time tau in a segment (inverse of TimeInSegment).
   double LambdaAfter(int segment, double tau) const;
@@ -101,6 +102,8 @@ class SmoothProfile {
     std::array<double, kTableSize> sd{};  ///< The path speed there.
   };
   std::vector<TimeTable> tables_;
+  /// The 8-point rule on [j/8, lambda] of interior segment m.
+  double TimeInEighth(int m, int j, double lambda) const;
   double Coefficient(int i) const { return c_[i - 1]; }  // 1-based
   std::vector<double> c_;
 };
