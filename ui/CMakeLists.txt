@@ -4,6 +4,7 @@ find_package(X11 REQUIRED)  # the motion events' server times (platform/x11_moti
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)  # the music's sound (platform/sdl_audio.cpp): audio only
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)  # videos (platform/video_writer.cpp)
 
 # Debian ships the ImGui backends as sources; compile them against our GL
 # function-pointer loader (force-included), so GL calls go to whichever
@@ -34,7 +35,7 @@ list(REMOVE_ITEM SKETCHMIMIC_UI_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
 add_library(sketchmimic_ui STATIC ${SKETCHMIMIC_UI_LIB_SOURCES} ${SHADER_HEADER})
 target_include_directories(sketchmimic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sketchmimic_ui PUBLIC sketchmimic_core sketchmimic_editor_state sketchmimic_imgui_backends
-                      PkgConfig::OSMESA PkgConfig::STB glfw X11::X11 PkgConfig::SDL2)
+                      PkgConfig::OSMESA PkgConfig::STB glfw X11::X11 PkgConfig::SDL2 PkgConfig::FFMPEG)
 target_compile_options(sketchmimic_ui PRIVATE -Wall -Wextra -Wno-unused-parameter -Werror=return-type)
 
 add_executable(sketchmimic-editor main.cpp)

@@ -29,7 +29,8 @@ bool ParseSize(const std::string& text, int& width, int& height) {
 
 struct EditorArgs {
   bool headless = false, no_autosave = false;
-  std::string robot, scene, screenshot, script_path, size = "1280x800";
+  std::string robot, scene, screenshot, script_path, video, size = "1280x800";
+  bool video_plots = false;
   double time = -1.0;
   int frames = 3;
   int width = 0, height = 0;
@@ -45,6 +46,8 @@ std::optional<int> ParseArgs(int argc, char** argv, EditorArgs& a) {
   cli.add_option("--time", a.time, "Show the result at this time (s), paused");
   cli.add_option("--screenshot", a.screenshot, "Write a PNG after the first frames, then exit");
   cli.add_option("--script", a.script_path, "Replay input events from a script file, then exit");
+  cli.add_option("--video", a.video, "Record the result's playback at the scene's frame rate to OUT.mp4 or OUT.gif, then exit");
+  cli.add_flag("--video-plots", a.video_plots, "The video shows the timeline and plots below the viewport");
   cli.add_option("--size", a.size, "Window or image size WxH")->capture_default_str();
   cli.add_option("--frames", a.frames, "Frames to render before a screenshot")->capture_default_str();
   try {
@@ -59,27 +62,59 @@ std::optional<int> ParseArgs(int argc, char** argv, EditorArgs& a) {
                  a.size.c_str());
     return 2;
   }
-  if (a.headless && a.screenshot.empty() && a.script_path.empty()) {
-    std::fprintf(stderr, "sketchmimic-editor: --headless needs --screenshot OUT.png or --script FILE\n");
+  if (a.headless && a.screenshot.empty() && a.script_path.empty() && a.video.empty()) {
+    std::fprintf(stderr, "sketchmimic-editor: --headless needs --screenshot OUT.png, --video OUT.mp4 or --script FILE\n");
     return 2;
   }
-  // A screenshot that cannot be written is refused before anything renders.
-  if (!a.screenshot.empty()) {
+  if (!a.video.empty() && (!a.screenshot.empty() || !a.script_path.empty())) {
+    std::fprintf(stderr, "sketchmimic-editor: --video records on its own (not with --screenshot or --script)\n");
+    return 2;
+  }
+  // A screenshot or video that cannot be written is refused before anything renders.
+  for (const auto& [flag, out] : {std::pair<const char*, std::string>{"--screenshot", a.screenshot}, {"--video", a.video}}) {
+    if (out.empty()) continue;
     std::error_code ec;
-    const std::string folder = sketchmimic::DirectoryOf(a.screenshot);
+    const std::string folder = sketchmimic::DirectoryOf(out);
     std::string problem;
     if (!std::filesystem::is_directory(folder, ec)) problem = "folder " + folder + " does not exist";
-    else if (std::filesystem::is_directory(a.screenshot, ec)) problem = "is a directory (give a file name)";
-    else if (!a.scene.empty() && sketchmimic::SameFile(a.screenshot, a.scene)) problem = "is the --scene file: refusing to overwrite it";
-    else if (!a.script_path.empty() && sketchmimic::SameFile(a.screenshot, a.script_path)) problem = "is the --script file: refusing to overwrite it";
-    else if (!a.robot.empty() && sketchmimic::SameFile(a.screenshot, a.robot)) problem = "is the --robot file: refusing to overwrite it";
+    else if (std::filesystem::is_directory(out, ec)) problem = "is a directory (give a file name)";
+    else if (!a.scene.empty() && sketchmimic::SameFile(out, a.scene)) problem = "is the --scene file: refusing to overwrite it";
+    else if (!a.script_path.empty() && sketchmimic::SameFile(out, a.script_path)) problem = "is the --script file: refusing to overwrite it";
+    else if (!a.robot.empty() && sketchmimic::SameFile(out, a.robot)) problem = "is the --robot file: refusing to overwrite it";
     if (!problem.empty()) {
-      std::fprintf(stderr, "sketchmimic-editor: --screenshot %s: %s\n", sketchmimic::Ellipsize(a.screenshot, 200).c_str(),
-                   problem.c_str());
+      std::fprintf(stderr, "sketchmimic-editor: %s %s: %s\n", flag, sketchmimic::Ellipsize(out, 200).c_str(), problem.c_str());
       return 2;
     }
   }
   return std::nullopt;
+}
+
+void InitImGui(sketchmimic::ui::Platform& platform) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // layouts are not persisted between runs
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 4.0f;
+  platform.InitImGui();
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+void Shutdown(sketchmimic::ui::App& app, sketchmimic::ui::Platform& platform) {
+  app.Shutdown();
+  ImGui_ImplOpenGL3_Shutdown();
+  platform.ShutdownImGui();
+  ImGui::DestroyContext();
+}
+
+// --video: once the recording ends, says how and asks the window to close.
+void EndVideo(const sketchmimic::ui::App& app, sketchmimic::ui::Platform& platform, int& exit_code) {
+  if (!app.last_video_error().empty()) {
+    std::fprintf(stderr, "sketchmimic-editor: %s\n", app.last_video_error().c_str());
+    exit_code = 1;
+  } else {
+    std::printf("%s\n", app.message().c_str());
+  }
+  platform.RequestClose();
 }
 
 }  // namespace
@@ -115,14 +150,8 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
+  InitImGui(*platform);
   ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // layouts are not persisted between runs
-  ImGui::StyleColorsDark();
-  ImGui::GetStyle().WindowRounding = 4.0f;
-  platform->InitImGui();
-  ImGui_ImplOpenGL3_Init("#version 330 core");
   InputQueue input;  // key events of the window or the script, fed to ImGui per frame
   platform->SetInputQueue(&input);
   if (script) script->set_input(&input);
@@ -135,7 +164,7 @@ int main(int argc, char** argv) {
   options.blocking_load = a.headless || script.has_value();
   options.silent = a.headless;
   // One-shot renders neither autosave nor offer to restore.
-  if (!a.no_autosave && (a.screenshot.empty() || script)) options.state_dir = DefaultStateDir();
+  if (!a.no_autosave && ((a.screenshot.empty() && a.video.empty()) || script)) options.state_dir = DefaultStateDir();
   App app(options);
   const sketchmimic::Status init = app.Init();
   if (!init.ok()) {
@@ -149,7 +178,19 @@ int main(int argc, char** argv) {
     app.SetPlayback(std::max(0.0, a.time), false);
   }
 
-  int frame = 0, exit_code = 0;
+  // A video: the finished result, recorded from its start, then the editor closes.
+  const bool video = !a.video.empty();
+  int exit_code = 0;
+  if (video) {
+    app.WaitForSolve();
+    const sketchmimic::Status started = app.StartVideo(a.video, a.video_plots);
+    if (!started.ok()) {
+      std::fprintf(stderr, "sketchmimic-editor: --video %s\n", started.message().c_str());
+      Shutdown(app, *platform);
+      return 2;
+    }
+  }
+  int frame = 0;
   const double start = SteadySeconds();
   input.set_time_origin(start);
   while (!platform->ShouldClose() && !sketchmimic::QuitSignal()) {
@@ -176,6 +217,7 @@ int main(int argc, char** argv) {
       exit_code = 1;
     }
     if (still && frame >= a.frames) platform->RequestClose();
+    if (video && !app.recording()) EndVideo(app, *platform, exit_code);
     platform->SwapBuffers();
     if (script) script->AdvanceClock();
   }
@@ -191,9 +233,6 @@ int main(int argc, char** argv) {
     if (kept) std::fprintf(stderr, "  %s; the next editor offers them back)\n", app.autosave_path().c_str());
     exit_code = 128 + signal_number;
   }
-  app.Shutdown();
-  ImGui_ImplOpenGL3_Shutdown();
-  platform->ShutdownImGui();
-  ImGui::DestroyContext();
+  Shutdown(app, *platform);
   return exit_code;
 }

@@ -50,6 +50,7 @@ const std::vector<Adapter>& Adapters() {
       {std::regex(R"(^CLI/)"), {"src/cli/", "ui/main.cpp"}},
       {std::regex(R"(^X11/)"), {"ui/platform/x11_motion_times.cpp"}},
       {std::regex(R"(^SDL2?/)"), {"ui/platform/sdl_audio.cpp"}},
+      {std::regex(R"(^lib(avcodec|avformat|avutil|swscale)/)"), {"ui/platform/video_writer.cpp"}},
       {std::regex(R"(^(imgui|GL/|GLFW/|osmesa|GL\.h))"), {"ui/"}},
   };
   return adapters;

@@ -348,6 +348,54 @@ TEST_F(Editor, PosePinsAreMetSavedAndUndone) {
   EXPECT_EQ(reopened.exit_code, 0) << reopened.err << reopened.out;
 }
 
+// Issue 27, item 14: a video of the result, headless. One frame per frame
+// of the scene's rate from t = 0 to the end, as an MP4 (a fragmented ISO
+// media file) or a GIF, the same frames for both; bad targets are refused
+// before anything renders and write nothing. (The frames' pictures were
+// looked at by hand: the test has no decoder.)
+TEST_F(Editor, AVideoOfThePlaybackIsWrittenHeadless) {
+  const std::string scene = " --scene " + Quote(SourcePath("assets/scenes/planar4_loops.scene.json"));
+  const std::string editor = EditorCommand() + " --headless --no-autosave --size 640x400" + scene;
+  const auto mp4 = RunCommand(editor + " --video " + Quote(Path("loops.mp4")));
+  ASSERT_EQ(mp4.exit_code, 0) << mp4.err;
+  EXPECT_THAT(mp4.out, HasSubstr("frames, "));
+  EXPECT_THAT(mp4.out, HasSubstr("at 30 fps (H.264)"));
+  const std::string bytes = testing::Slurp(Path("loops.mp4"));
+  ASSERT_GT(bytes.size(), 20000u);
+  EXPECT_EQ(bytes.substr(4, 4), "ftyp");
+  EXPECT_NE(bytes.find("moof"), std::string::npos) << "fragmented: written without seeking";
+  // Frames: the scene's duration at 30 fps, from t = 0 to its end.
+  int frames = 0;
+  double seconds = 0.0;
+  ASSERT_EQ(std::sscanf(mp4.out.c_str() + mp4.out.find(": ") + 2, "%d frames, %lf s", &frames, &seconds), 2) << mp4.out;
+  const auto gif = RunCommand(editor + " --video " + Quote(Path("loops.gif")) + " --video-plots");
+  ASSERT_EQ(gif.exit_code, 0) << gif.err;
+  EXPECT_THAT(gif.out, HasSubstr(std::to_string(frames) + " frames"));
+  EXPECT_EQ(testing::Slurp(Path("loops.gif")).substr(0, 6), "GIF89a");
+  EXPECT_GE(frames, 30 * 8);
+  EXPECT_NEAR(seconds, frames / 30.0, 0.005);  // printed to 0.01 s
+  // Refused before anything renders, nothing written.
+  const std::pair<std::string, std::string> refused[] = {
+      {" --video " + Quote(Path("x.avi")), "a video is written as .mp4 or .gif"},
+      {" --video " + Quote(Path("missing/x.mp4")), "does not exist"},
+      {" --video " + Quote(SourcePath("assets/scenes/planar4_loops.scene.json")), "is the --scene file"},
+      {" --video " + Quote(Path("y.mp4")) + " --screenshot " + Quote(Path("y.png")), "--video records on its own"},
+  };
+  for (const auto& [args, message] : refused) {
+    const auto r = RunCommand(editor + args);
+    EXPECT_EQ(r.exit_code, 2) << args << r.err;
+    EXPECT_THAT(r.err, HasSubstr(message)) << args;
+  }
+  EXPECT_FALSE(testing::FileExists(Path("x.avi")));
+  EXPECT_FALSE(testing::FileExists(Path("y.mp4")));
+  // Without a result there is nothing to record.
+  const auto empty = RunCommand(EditorCommand() + " --headless --no-autosave --size 640x400 --robot " +
+                                Quote(SourcePath("robots/planar4.urdf")) + " --video " + Quote(Path("none.mp4")));
+  EXPECT_EQ(empty.exit_code, 2) << empty.err;
+  EXPECT_THAT(empty.err, HasSubstr("no result to record"));
+  EXPECT_FALSE(testing::FileExists(Path("none.mp4")));
+}
+
 // Regression (issue 24, item 12): at 10 frames a second, pointer moves 20 ms
 // apart were stamped when the frame polled them, 56 of 75 gaps under 1 ms,
 // and the sketch's speed read 250,914 m/s. The real pointer (xdotool under

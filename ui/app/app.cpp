@@ -274,7 +274,7 @@ void App::HandleKeys() {
   if (pressed(ImGui::GetKeyIndex(ImGuiKey_Space))) playback_.playing = !playback_.playing;
   if (io.KeyCtrl && pressed('Z')) io.KeyShift ? state_.Redo() : state_.Undo();
   if (io.KeyCtrl && pressed('Y')) state_.Redo();
-  if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) state_.CancelSolve();
+  if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) recording() ? CancelVideo() : state_.CancelSolve();
   if (pressed(kKeyF1)) view_.show_shortcuts = !view_.show_shortcuts;
   // View presets, numpad style (the top-row digits too): 1 front, 3 side,
   // 7 top, 9 along the drawing plane, 5 orthographic on or off.

@@ -28,6 +28,7 @@
 #include "state/music_player.hpp"
 #include "state/playback.hpp"
 #include "render/renderer.hpp"
+#include "platform/video_writer.hpp"
 #include "render/robot_view.hpp"
 #include "robot/robot_data.hpp"
 #include "state/robot_library.hpp"
@@ -87,6 +88,12 @@ class App : public EditorActions {
   /// Reads a BVH file and opens the joint-mapping dialog; on error shows the message.
   Status OpenBvh(const std::string& path) override;
   void RequestScreenshot(const std::string& path) override { screenshot_path_ = path; }
+  Status StartVideo(const std::string& path, bool with_plots) override;
+  /// A video is being recorded (app_video.cpp).
+  bool recording() const { return video_.active; }
+  /// How the last video ended ("" when it was written).
+  const std::string& last_video_error() const { return video_.error; }
+  void CancelVideo();
   /// The file browser as the Files panel's scene buttons open it.
   void BrowseScene(bool save) override;
   FileBrowser& browser() override { return browser_; }
@@ -232,6 +239,14 @@ class App : public EditorActions {
   Playback sketch_clock_;  ///< The music's clock while a stroke is drawn (from its first sample).
   Playback silent_clock_;  ///< Without a result (never playing).
   std::string screenshot_path_, screenshot_error_;
+  struct VideoRecording {
+    bool active = false, with_plots = false;
+    std::string path, error;
+    std::unique_ptr<VideoWriter> writer;
+    int frame = 0, frames = 0, fps = 30;
+    uint64_t revision = 0;  ///< The result recorded (a new one cancels it).
+  } video_;
+  void CaptureVideoFrame(int framebuffer_width, int framebuffer_height);
   double last_now_ = -1.0;
   int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;
   bool sidebar_chosen_ = false;  ///< The user dragged the sidebar's edge.

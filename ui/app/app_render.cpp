@@ -222,6 +222,7 @@ void App::DrawObstacles() {
 }
 
 void App::AfterRender(int width, int height) {
+  CaptureVideoFrame(width, height);
   if (screenshot_path_.empty()) return;
   const Status status = WritePng(screenshot_path_, width, height, ReadPixels(width, height));
   screenshot_error_ = status.ok() ? "" : status.message();

@@ -39,6 +39,11 @@ class EditorActions {
   /// Shows how an export ended (its refusal stays until the result or the document changes).
   virtual void ReportExport(const Status& status, const std::string& done) = 0;
   virtual void RequestScreenshot(const std::string& path) = 0;
+  /// Records the shown result's playback, frame by frame at the timeline's
+  /// frame rate, to an MP4 or GIF (the viewport, and the plots below it with
+  /// `with_plots`); InvalidInput at once without a result. A message says
+  /// when it is written; Escape cancels it.
+  virtual Status StartVideo(const std::string& path, bool with_plots) = 0;
   /// The file browser for opening (or saving) a scene.
   virtual void BrowseScene(bool save) = 0;
 };

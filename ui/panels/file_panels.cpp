@@ -205,6 +205,14 @@ void PanelExport(const PanelContext& ctx, EditorActions& app) {
   if (ctx.widgets.FlowButton("Open scene...", false)) {
     app.BrowseScene(/*save=*/false);
   }
+  ImGui::BeginDisabled(!ctx.state.view());
+  if (ctx.widgets.FlowButton("Video...", false)) {
+    app.browser().Open("Video", "video", dir, {".mp4", ".gif"}, true, "sketchmimic.mp4", [&app, &ctx](const std::string& p) {
+      return app.StartVideo(p, ctx.view.show_plots);
+    });
+  }
+  ctx.widgets.Remember("video");
+  ImGui::EndDisabled();
   if (ctx.widgets.FlowButton("Screenshot...", false)) {
     app.browser().Open("Screenshot", "screenshot", dir, {".png"}, true, "sketchmimic.png", [&app](const std::string& p) {
       app.RequestScreenshot(p);
