@@ -396,6 +396,27 @@ TEST_F(Editor, AVideoOfThePlaybackIsWrittenHeadless) {
   EXPECT_FALSE(testing::FileExists(Path("none.mp4")));
 }
 
+// Issue 27, item 13: an obstacle dragged in the viewport moves in the
+// drawing plane (XZ here: its y stays), with Ctrl along the plane's normal
+// (only its y changes), each release one undo step that re-solves.
+TEST_F(Editor, ObstaclesAreDraggedInTheDrawingPlaneAndAlongItsNormal) {
+  std::ofstream(Path("drag.txt")) << "wait_solve 120\nobstacle sphere 2.6 0 0.5 0.15\nwait_solve 120\n"
+                                     "drag_obstacle 0 80 0 0.5\nwait 0.3\nwait_solve 120\nexpect_result\n"
+                                     "expect_obstacle 0 4.007 0 0.5 0.02\n"
+                                     "drag_obstacle 0 0 -60 0.5 ctrl\nwait 0.5\nwait_solve 120\n"
+                                     "expect_obstacle 0 4.007 1.019 0.5 0.02\n"
+                                     "undo\nwait 0.2\nexpect_obstacle 0 4.007 0 0.5 0.02\n"
+                                     "undo\nwait 0.2\nexpect_obstacle 0 2.6 0 0.5 1e-9\nquit\n";
+  const auto r = Headless("--no-autosave --size 1280x800 --scene " +
+                              Quote(SourcePath("assets/scenes/planar4_loops.scene.json")),
+                          Path("drag.txt"));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  // In the plane, y is held exactly; along the normal, x and z are.
+  const std::string out = r.out;
+  EXPECT_THAT(out, HasSubstr(" 0.0000 0.5000\n"));
+  EXPECT_THAT(out, HasSubstr("obstacle 0 at 4.0070 1.0192 0.5000"));
+}
+
 // Regression (issue 24, item 12): at 10 frames a second, pointer moves 20 ms
 // apart were stamped when the frame polled them, 56 of 75 gaps under 1 ms,
 // and the sketch's speed read 250,914 m/s. The real pointer (xdotool under

@@ -12,6 +12,7 @@ struct Shortcut {
 
 inline constexpr Shortcut kShortcuts[] = {
     {"Drag on the robot", "draw a stroke: the pressed point follows it, at your speed"},
+    {"Drag an obstacle (Ctrl+drag)", "move it in the drawing plane (along its normal); one undo step"},
     {"Drag elsewhere, right drag", "orbit the view"},
     {"Shift+drag, middle drag", "pan the view"},
     {"Mouse wheel", "zoom"},

@@ -159,6 +159,8 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"expect_music_sync", &ScriptPlayer::CmdExpectMusicSync},
       {"smooth_timing", &ScriptPlayer::CmdSmoothTiming},
       {"pin", &ScriptPlayer::CmdPin},
+      {"drag_obstacle", &ScriptPlayer::CmdDragObstacle},
+      {"expect_obstacle", &ScriptPlayer::CmdExpectObstacle},
       {"expect_pin", &ScriptPlayer::CmdExpectPin},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},
       {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},

@@ -139,6 +139,8 @@ class ScriptPlayer {
   bool CmdExpectMusicSync(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdSmoothTiming(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdPin(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdDragObstacle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectObstacle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectPin(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   // script_real.cpp: input from outside (xdotool under Xvfb).

@@ -416,6 +416,43 @@ bool ScriptPlayer::CmdSmoothTiming(App& app, ImGuiIO& io, const Command& c, std:
   return true;
 }
 
+// drag_obstacle I DX DY SECONDS [ctrl]: drag obstacle I (0-based) from its
+// centre on screen by (DX, DY) px, with Ctrl held throughout when asked.
+bool ScriptPlayer::CmdDragObstacle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  int i = -1;
+  double dx = 0.0, dy = 0.0, seconds = 0.0;
+  std::string modifier;
+  if (!(in >> i >> dx >> dy >> seconds)) return Fail(c, "drag_obstacle needs I DX DY SECONDS [ctrl]"), true;
+  in >> modifier;
+  const std::vector<Obstacle>& obstacles = app.document().collision.obstacles;
+  if (i < 0 || i >= static_cast<int>(obstacles.size())) return Fail(c, "no obstacle " + std::to_string(i)), true;
+  const auto at = app.ScreenPosition(obstacles[i].shape.frame_from_shape.translation);
+  if (!at) return Fail(c, "drag_obstacle: the obstacle is off screen"), true;
+  if (modifier == "ctrl") {
+    const std::vector<int> codes = {341};  // GLFW_KEY_LEFT_CONTROL, as KeyCodes' "ctrl+"
+    if (!input_) return Fail(c, "no keyboard"), true;
+    for (int k : codes) input_->Key(k, true);
+    releases_.push_back({now_ + seconds + 0.2, codes});
+  }
+  std::istringstream drag(std::to_string(at->x()) + " " + std::to_string(at->y()) + " " + std::to_string(at->x() + dx) +
+                          " " + std::to_string(at->y() + dy) + " " + std::to_string(seconds));
+  return CmdDrag(app, io, c, drag);
+}
+
+// expect_obstacle I X Y Z TOL: obstacle I's centre (m); prints it.
+bool ScriptPlayer::CmdExpectObstacle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  int i = -1;
+  Eigen::Vector3d want;
+  double tol = 0.0;
+  if (!(in >> i >> want.x() >> want.y() >> want.z() >> tol)) return Fail(c, "expect_obstacle needs I X Y Z TOL"), true;
+  const std::vector<Obstacle>& obstacles = app.document().collision.obstacles;
+  if (i < 0 || i >= static_cast<int>(obstacles.size())) return Fail(c, "no obstacle " + std::to_string(i)), true;
+  const Eigen::Vector3d p = obstacles[i].shape.frame_from_shape.translation;
+  std::printf("obstacle %d at %.4f %.4f %.4f\n", i, p.x(), p.y(), p.z());
+  if ((p - want).norm() > tol) Fail(c, "the obstacle is " + std::to_string((p - want).norm()) + " m from there");
+  return true;
+}
+
 // pin SAMPLE SECONDS: pins the active point's stroke sample at a time (one undo step).
 bool ScriptPlayer::CmdPin(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
   int sample = -1;

@@ -11,9 +11,6 @@
 
 namespace sketchmimic::ui {
 
-namespace {
-
-// The normal of the plane strokes are drawn (and dragged) in.
 Eigen::Vector3d PlaneNormal(DrawingPlane plane, const OrbitCamera& camera) {
   switch (plane) {
     case DrawingPlane::kXY: return Eigen::Vector3d::UnitZ();
@@ -23,6 +20,8 @@ Eigen::Vector3d PlaneNormal(DrawingPlane plane, const OrbitCamera& camera) {
   }
   return -camera.Forward();
 }
+
+namespace {
 
 // Intersection of a ray with a plane; nullopt if parallel or behind.
 std::optional<Eigen::Vector3d> RayPlane(const Ray& ray, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
@@ -58,6 +57,12 @@ void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& 
       plane_point_ = grab_point_;
       plane_normal_ = PlaneNormal(doc.plane, camera);
       gesture_ = Gesture::kEditing;
+      playback.playing = false;
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift &&
+               ObstacleUnderRay(state, ray, on_robot ? hit->distance : std::numeric_limits<double>::infinity()) >= 0 &&
+               (add_point_mode || NearestPointMarker(state, data, mx, my) < 0)) {
+      // An obstacle in front of the robot (and not under a point's marker) is dragged.
+      StartObstacleDrag(state, ObstacleUnderRay(state, ray, std::numeric_limits<double>::infinity()), ray);
       playback.playing = false;
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift) {
       const int near_point = add_point_mode ? -1 : NearestPointMarker(state, data, mx, my);
@@ -226,6 +231,7 @@ void Viewport::ContinueGesture(EditorState& state, const Ray& ray, Playback& pla
       break;
     }
     case Gesture::kEditing: ContinueEdit(state, ray); break;
+    case Gesture::kObstacle: ContinueObstacleDrag(state, ray); break;
     case Gesture::kNone: break;
   }
 }

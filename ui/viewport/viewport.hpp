@@ -62,6 +62,8 @@ class Viewport {
   double falloff = 0.15;
   bool drawing() const { return gesture_ == Gesture::kDrawing; }
   bool editing() const { return gesture_ == Gesture::kEditing; }
+  /// The obstacle being dragged (obstacle_drag.cpp), or -1.
+  int dragged_obstacle() const { return gesture_ == Gesture::kObstacle ? dragged_obstacle_ : -1; }
   /// The sample grabbed (editing), or -1.
   int grabbed_sample() const { return gesture_ == Gesture::kEditing ? grabbed_ : -1; }
   const Sketch& live_stroke() const { return live_stroke_; }
@@ -76,7 +78,14 @@ class Viewport {
   bool camera_moved() const { return camera_moved_; }
 
  private:
-  enum class Gesture { kNone, kOrbit, kPan, kDrawing, kEditing };
+  enum class Gesture { kNone, kOrbit, kPan, kDrawing, kEditing, kObstacle };
+  /// The document obstacle (not a plane) whose bounding sphere the ray meets
+  /// first, nearer than `before`; -1: none.
+  int ObstacleUnderRay(const EditorState& state, const Ray& ray, double before) const;
+  void StartObstacleDrag(EditorState& state, int obstacle, const Ray& ray);
+  /// Where the drag goes on from: in the plane, or with Ctrl along its normal.
+  void AnchorObstacleDrag(const EditorState& state, const Ray& ray);
+  void ContinueObstacleDrag(EditorState& state, const Ray& ray);
   /// The active stroke's sample nearest the pointer on screen, within 10 px; -1 if none.
   int NearestStrokeSample(const EditorState& state, double mx, double my) const;
   /// The point whose marker is within a few pixels of (mx, my), nearest first; -1: none.
@@ -103,6 +112,15 @@ class Viewport {
   int grabbed_ = -1;
   Sketch edit_original_;        ///< The stroke as it was when grabbed.
   Eigen::Vector3d grab_point_ = Eigen::Vector3d::Zero();
+  int dragged_obstacle_ = -1;
+  bool along_normal_ = false;   ///< Ctrl was held at the last anchor.
+  bool normal_by_line_ = false; ///< The normal is followed on screen (else: it points at the eye, up the screen moves it).
+  Eigen::Vector3d obstacle_original_ = Eigen::Vector3d::Zero(), anchor_centre_ = Eigen::Vector3d::Zero(),
+                  anchor_hit_ = Eigen::Vector3d::Zero();
+  double anchor_u_ = 0.0, anchor_y_ = 0.0, metres_per_pixel_ = 0.0;
 };
+
+/// The normal of the plane strokes are drawn (and obstacles dragged) in.
+Eigen::Vector3d PlaneNormal(DrawingPlane plane, const OrbitCamera& camera);
 
 }  // namespace sketchmimic::ui
