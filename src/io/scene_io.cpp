@@ -158,6 +158,28 @@ Status ParsePins(const json& p, const std::string& source, const std::string& f,
   return Status::Ok();
 }
 
+// "timeline": {"markers": [{"time": seconds, "name": "..."}, ...]}.
+Status ParseMarkers(const json& list, const std::string& source, std::vector<TimelineMarker>& markers) {
+  if (!list.is_array()) return Field(source, "timeline.markers", "expected [{\"time\": seconds, \"name\": \"...\"}, ...]");
+  for (size_t k = 0; k < list.size(); ++k) {
+    const std::string f = "timeline.markers[" + std::to_string(k) + "]";
+    if (!list[k].is_object() || !list[k].contains("time")) return Field(source, f, "expected {\"time\": seconds, \"name\": \"...\"}");
+    auto time = Number(list[k]["time"], source, f + ".time", 1e6);
+    if (!time.ok()) return time.status();
+    if (*time < 0.0) return Field(source, f + ".time", "must be >= 0 s");
+    TimelineMarker m{*time, ""};
+    if (list[k].contains("name")) {
+      if (!list[k]["name"].is_string()) return Field(source, f + ".name", "expected a string");
+      m.name = list[k]["name"].get<std::string>();
+      if (m.name.size() > kMaxMarkerName) {
+        return Field(source, f + ".name", "longer than " + std::to_string(kMaxMarkerName) + " characters");
+      }
+    }
+    markers.push_back(std::move(m));
+  }
+  return Status::Ok();
+}
+
 Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
   if (!s.is_object()) return Field(source, "solver", "expected an object");
   SolveSettings& settings = scene.settings;
@@ -395,8 +417,11 @@ Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::
     const json& tl = doc["timeline"];
     if (!tl.is_object()) return Field(source, "timeline", "expected an object");
     for (auto it = tl.begin(); it != tl.end(); ++it) {
-      if (it.key() != "frame_rate") return Field(source, "timeline", "unknown key \"" + it.key() + "\" (expected frame_rate)");
+      if (it.key() != "frame_rate" && it.key() != "markers") {
+        return Field(source, "timeline", "unknown key \"" + it.key() + "\" (expected frame_rate or markers)");
+      }
     }
+    if (tl.contains("markers")) SM_RETURN_IF_ERROR(ParseMarkers(tl["markers"], source, scene.markers));
     if (tl.contains("frame_rate")) {
       const json& fr = tl["frame_rate"];
       if (!fr.is_number_integer() || (fr != 24 && fr != 25 && fr != 30 && fr != 60)) {
@@ -499,7 +524,12 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
     const SceneAudio& a = *scene.audio;
     doc["audio"] = {{"file", a.file}, {"offset", a.offset}, {"bpm", a.beats.bpm}, {"beat_phase", a.beats.phase}};
   }
-  if (scene.frame_rate) doc["timeline"] = {{"frame_rate", *scene.frame_rate}};
+  if (scene.frame_rate) doc["timeline"]["frame_rate"] = *scene.frame_rate;
+  if (!scene.markers.empty()) {
+    json markers = json::array();
+    for (const TimelineMarker& m : scene.markers) markers.push_back({{"time", m.time}, {"name", m.name}});
+    doc["timeline"]["markers"] = markers;
+  }
   if (!scene.joints.empty()) doc["joints"] = scene.joints;
   if (scene.result) {
     const SceneResult& r = *scene.result;

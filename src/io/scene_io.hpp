@@ -16,7 +16,7 @@
 //  "collision": {"self": true, "floor": true, "margin": 0.01,
 //                "obstacles": [<obstacle>, ...]},   (io/obstacles_io.hpp)
 //  "audio": {"file": "music.wav", "offset": 0, "bpm": 120, "beat_phase": 0},  (io/audio.hpp)
-//  "timeline": {"frame_rate": 30},
+//  "timeline": {"frame_rate": 30, "markers": [{"time": 1.5, "name": "hit"}]},
 //  "joints": [q0, ...],
 //  "result": {"path": <path JSON>, "scaling": [x_0, ..., x_K],
 //             "kind": "smooth", "profile": [c_1, ..., c_K]}}
@@ -59,6 +59,16 @@ struct SceneAudio {
   bool operator==(const SceneAudio& other) const = default;
 };
 
+/// A named time on the robot's clock ("timeline": {"markers": [...]}).
+struct TimelineMarker {
+  double time = 0.0;
+  std::string name;
+  bool operator==(const TimelineMarker& other) const = default;
+};
+
+/// The longest marker name kept (characters).
+inline constexpr size_t kMaxMarkerName = 120;
+
 struct SceneResult {
   std::vector<std::string> joints;
   std::vector<double> knots;
@@ -90,6 +100,7 @@ struct SceneFile {
   std::optional<SceneAudio> audio;  ///< Music on the timeline; absent: none.
   /// The timeline's frame rate ("timeline": {"frame_rate": 24, 25, 30 or 60}); absent: 30.
   std::optional<int> frame_rate;
+  std::vector<TimelineMarker> markers;  ///< "timeline": {"markers": [{"time": s, "name": "..."}]}
   std::vector<double> joints;     ///< Pose for the joint sliders (may be empty).
   std::optional<SceneResult> result;
 };

@@ -270,6 +270,27 @@ TEST(Playback, ALoopRangeKeepsPlaybackInsideIt) {
 
 // Issue 27, item 11: frame steps and frame numbers at the timeline's frame
 // rate; a step from between two frames lands on the frame's time.
+// Issue 27, item 11: the timeline zooms about the pointer (the share under
+// it stays put), pans within the clock, and never shows less than 1 %.
+TEST(Playback, TheTimelineZoomsAboutThePointerAndPansWithinTheClock) {
+  Playback p;
+  p.Zoom(0.5, 0.25);  // about a quarter of the way along
+  EXPECT_NEAR(p.zoom_to - p.zoom_from, 0.5, 1e-12);
+  EXPECT_NEAR((0.25 - p.zoom_from) / (p.zoom_to - p.zoom_from), 0.25, 1e-12) << "the pointer's share stays under it";
+  p.Pan(10.0);
+  EXPECT_DOUBLE_EQ(p.zoom_to, 1.0);
+  EXPECT_NEAR(p.zoom_from, 0.5, 1e-12);
+  p.Pan(-10.0);
+  EXPECT_DOUBLE_EQ(p.zoom_from, 0.0);
+  for (int i = 0; i < 100; ++i) p.Zoom(0.5, 0.9);
+  EXPECT_NEAR(p.zoom_to - p.zoom_from, 0.01, 1e-12);
+  EXPECT_GE(p.zoom_from, 0.0);
+  EXPECT_LE(p.zoom_to, 1.0);
+  for (int i = 0; i < 100; ++i) p.Zoom(2.0, 0.1);
+  EXPECT_DOUBLE_EQ(p.zoom_from, 0.0);
+  EXPECT_DOUBLE_EQ(p.zoom_to, 1.0);
+}
+
 TEST(Playback, FramesStepAtTheTimelinesRate) {
   Playback p;
   const double duration = 5.0;

@@ -417,6 +417,33 @@ TEST_F(Editor, ObstaclesAreDraggedInTheDrawingPlaneAndAlongItsNormal) {
   EXPECT_THAT(out, HasSubstr("obstacle 0 at 4.0070 1.0192 0.5000"));
 }
 
+// Issue 27, item 11: M adds a marker at the playhead (one undo step); the
+// scene keeps markers with their names and reopens with them.
+TEST_F(Editor, MarkersAreAddedAtThePlayheadAndKeptInTheScene) {
+  const std::string scene = Path("marked.scene.json");
+  std::ofstream(Path("m.txt")) << "wait_solve 120\npause_at 1.25\nkey M\nwait 0.1\npause_at 3.5\nkey M\nwait 0.1\n"
+                                  "undo\nwait 0.1\npause_at 2\nkey M\nwait 0.1\nsave_scene " << scene << "\nquit\n";
+  const auto r = Headless("--no-autosave --scene " + Quote(SourcePath("assets/scenes/planar4_loops.scene.json")),
+                          Path("m.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto doc = nlohmann::json::parse(testing::Slurp(scene));
+  const auto& markers = doc["timeline"]["markers"];
+  ASSERT_EQ(markers.size(), 2u) << doc["timeline"].dump();
+  EXPECT_NEAR(markers[0]["time"].get<double>(), 1.25, 1e-9);
+  EXPECT_EQ(markers[0]["name"], "marker 1");
+  EXPECT_NEAR(markers[1]["time"].get<double>(), 2.0, 1e-9);
+  EXPECT_EQ(markers[1]["name"], "marker 2");
+  // Renamed in the file, reopened and saved again: the names stay.
+  std::string text = testing::Slurp(scene);
+  text.replace(text.find("\"marker 2\""), 10, "\"the hit\"");
+  std::ofstream(scene) << text;
+  const std::string again = Path("again.scene.json");
+  std::ofstream(Path("m2.txt")) << "wait_solve 120\nsave_scene " << again << "\nquit\n";
+  const auto reopened = Headless("--no-autosave --scene " + Quote(scene), Path("m2.txt"));
+  ASSERT_EQ(reopened.exit_code, 0) << reopened.err;
+  EXPECT_EQ(nlohmann::json::parse(testing::Slurp(again))["timeline"]["markers"][1]["name"], "the hit");
+}
+
 // Regression (issue 24, item 12): at 10 frames a second, pointer moves 20 ms
 // apart were stamped when the frame polled them, 56 of 75 gaps under 1 ms,
 // and the sketch's speed read 250,914 m/s. The real pointer (xdotool under

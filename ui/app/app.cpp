@@ -286,6 +286,7 @@ void App::HandleKeys() {
   if (digit(5)) viewport_.camera.orthographic = !viewport_.camera.orthographic;
   if (pressed('E')) viewport_.edit_stroke = !viewport_.edit_stroke;
   if (pressed('P')) PinAtPlayhead(Context());
+  if (pressed('M')) AddMarkerAtPlayhead(Context());
   // The timeline: a frame back or on (arrows), the loop range's in and out
   // at the playhead (I, O; Alt+I or Alt+O clears it).
   if (const ResultView* view = state_.view()) {

@@ -134,6 +134,57 @@ void PanelSolver(const PanelContext& ctx) {
   SolverProgress(ctx);
 }
 
+namespace {
+
+// The timeline's markers: each one's name (typed), a seek to it, removal;
+// each change one undo step.
+void PlaybackMarkers(const PanelContext& ctx, double duration) {
+  Document& doc = ctx.state.edit();
+  if (doc.markers.empty()) {
+    ImGui::TextDisabled("M adds a marker at the playhead");
+    return;
+  }
+  int remove = -1;
+  bool commit = false;
+  for (int i = 0; i < static_cast<int>(doc.markers.size()); ++i) {
+    TimelineMarker& m = doc.markers[i];
+    ImGui::PushID(i);
+    if (ImGui::SmallButton(StrFormat("%.2f s", m.time).c_str())) ctx.playback.Seek(m.time, duration, false);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("go to the marker");
+    ImGui::SameLine();
+    char name[kMaxMarkerName + 1] = {};
+    std::snprintf(name, sizeof(name), "%s", m.name.c_str());
+    ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - 30.0f));
+    if (ImGui::InputText("##name", name, sizeof(name))) m.name = name;
+    commit |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x")) remove = i;
+    ImGui::PopID();
+  }
+  if (remove >= 0) {
+    doc.markers.erase(doc.markers.begin() + remove);
+    commit = true;
+  }
+  if (commit) ctx.state.CommitEdit();
+}
+
+}  // namespace
+
+void AddMarkerAtPlayhead(const PanelContext& ctx) {
+  const ResultView* view = ctx.state.view();
+  if (!view) return;
+  Document& doc = ctx.state.edit();
+  const double t = ctx.playback.Shown(view->result.trajectory.duration());
+  TimelineMarker m{t, "marker " + std::to_string(doc.markers.size() + 1)};
+  doc.markers.insert(std::upper_bound(doc.markers.begin(), doc.markers.end(), m,
+                                      [](const TimelineMarker& a, const TimelineMarker& b) { return a.time < b.time; }),
+                     m);
+  ctx.state.CommitEdit();
+  ctx.messages.Set(StrFormat("added \"%s\" at %.2f s (name it in the Playback panel; Ctrl+Z takes it back)",
+                             m.name.c_str(), t),
+                   false);
+}
+
 void PanelPlayback(const PanelContext& ctx) {
   const ResultView* view = ctx.state.view();
   if (!ctx.widgets.PanelHeader("Playback", true) || !view) return;
@@ -165,6 +216,7 @@ void PanelPlayback(const PanelContext& ctx) {
     }
     if (any && ImGui::IsItemHovered()) ImGui::SetTooltip("red: some checked pair closer than the margin");
   }
+  PlaybackMarkers(ctx, duration);
 }
 
 void PanelMetrics(const PanelContext& ctx) {

@@ -39,6 +39,8 @@ void PanelSolver(const PanelContext& ctx);
 void PanelCollision(const PanelContext& ctx, const RobotData& pose);
 /// Play, loop, speed and the time slider (red where a pair comes within the margin).
 void PanelPlayback(const PanelContext& ctx);
+/// A marker named "marker N" at the playhead (M), one undo step.
+void AddMarkerAtPlayhead(const PanelContext& ctx);
 /// The result's figures, its verdict and its warnings.
 void PanelMetrics(const PanelContext& ctx);
 /// Plots on or off, the view presets, the projection and the onion skin.

@@ -43,14 +43,16 @@ double SketchTimeAt(const ResultView& view, double t) {
 
 // The music under a clock's bar (the timeline's time t plays the file at
 // t - offset): its waveform, a column per pixel, and the beat grid's ticks.
-void DrawMusic(ImDrawList* dl, const EditorState& state, ImVec2 lo, ImVec2 hi, double length) {
+void DrawMusic(ImDrawList* dl, const EditorState& state, ImVec2 lo, ImVec2 hi, double length, double z0,
+               double zspan) {
   if (!(length > 0.0)) return;
   const SceneAudio& audio = state.doc().audio;
   const float width = hi.x - lo.x, mid = 0.5f * (lo.y + hi.y), half = 0.5f * (hi.y - lo.y);
+  const double shown = length * zspan, start = length * z0;  // seconds across the bar, and at its left
   if (const DecodedAudio* a = state.audio().audio()) {
     const int columns = static_cast<int>(width);
     for (int c = 0; c < columns; ++c) {
-      const double t0 = length * c / width - audio.offset, t1 = length * (c + 1) / width - audio.offset;
+      const double t0 = start + shown * c / width - audio.offset, t1 = start + shown * (c + 1) / width - audio.offset;
       const auto [low, high] = a->waveform.Range(t0, t1);
       if (high - low < 1e-4f) continue;
       const float x = lo.x + static_cast<float>(c);
@@ -58,8 +60,8 @@ void DrawMusic(ImDrawList* dl, const EditorState& state, ImVec2 lo, ImVec2 hi, d
                         IM_COL32(120, 170, 210, 200));
     }
   }
-  for (const double beat : audio.beats.Beats(0.0, length, static_cast<int>(width / 2.0f))) {
-    const float x = lo.x + static_cast<float>(beat / length) * width;
+  for (const double beat : audio.beats.Beats(start, start + shown, static_cast<int>(width / 2.0f))) {
+    const float x = lo.x + static_cast<float>((beat - start) / shown) * width;
     dl->AddRectFilled(ImVec2(x, lo.y), ImVec2(x + 1.0f, lo.y + 4.0f), IM_COL32(230, 230, 230, 200));
   }
 }
@@ -119,9 +121,14 @@ void PanelTimeline(const PanelContext& ctx, int height) {
     const ImVec2 lo = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton(id, ImVec2(width, bar_h));
     const ImVec2 hi(lo.x + width, lo.y + bar_h);
-    const auto x_of = [&](double t) { return x0 + static_cast<float>(length > 0 ? t / length : 0.0) * width; };
+    // The zoomed window [zoom_from, zoom_to] of the length spans the bar.
+    const double z0 = ctx.playback.zoom_from, zspan = std::max(1e-6, ctx.playback.zoom_to - ctx.playback.zoom_from);
+    const auto x_of = [&](double t) {
+      return x0 + static_cast<float>(((length > 0 ? t / length : 0.0) - z0) / zspan) * width;
+    };
     dl->AddRectFilled(lo, hi, IM_COL32(60, 60, 66, 255));
-    DrawMusic(dl, ctx.state, lo, hi, length);
+    dl->PushClipRect(ImVec2(lo.x, lo.y - 2), ImVec2(hi.x, hi.y + 2), true);
+    DrawMusic(dl, ctx.state, lo, hi, length, z0, zspan);
     if (robot) {
       if (ctx.playback.HasRange(duration)) {
         dl->AddRectFilled(ImVec2(x_of(in), lo.y), ImVec2(x_of(out), hi.y), IM_COL32(70, 110, 160, 255));
@@ -143,15 +150,28 @@ void PanelTimeline(const PanelContext& ctx, int height) {
         dl->AddQuadFilled(ImVec2(x, lo.y - 2), ImVec2(x + 4, y), ImVec2(x, hi.y + 2), ImVec2(x - 4, y), colour);
         if (o && !o->met()) dl->AddLine(ImVec2(x, y), ImVec2(x_of(o->achieved), y), colour, 1.5f);
       }
+      // Markers: a line across the bar with its name's first letters.
+      for (const TimelineMarker& m : ctx.state.doc().markers) {
+        const float x = x_of(m.time);
+        dl->AddLine(ImVec2(x, lo.y - 2), ImVec2(x, hi.y + 2), IM_COL32(240, 120, 230, 255), 2.0f);
+        dl->AddText(ImVec2(x + 3, lo.y - 1), IM_COL32(240, 170, 235, 255), m.name.substr(0, 12).c_str());
+      }
     }
     const float px = x_of(at);
     dl->AddRectFilled(ImVec2(px - 1, lo.y - 1), ImVec2(px + 1, hi.y + 1), IM_COL32(255, 220, 90, 255));
-    // Press or drag to scrub (paused); shift-drag on the robot's bar sets the loop range.
+    dl->PopClipRect();
+    // Press or drag to scrub (paused); shift-drag on the robot's bar sets the
+    // loop range; the wheel zooms about the pointer, a right drag pans.
     const ImGuiIO& io = ImGui::GetIO();
-    const double t_mouse = std::clamp((io.MousePos.x - x0) / width, 0.0f, 1.0f) * length;
+    const auto share_at = [&](float mx) { return z0 + std::clamp((mx - x0) / width, 0.0f, 1.0f) * zspan; };
+    const double t_mouse = share_at(io.MousePos.x) * length;
+    if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) ctx.playback.Zoom(std::pow(0.8, io.MouseWheel), share_at(io.MousePos.x));
+    if (ImGui::IsItemHovered() && ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
+      ctx.playback.Pan(-io.MouseDelta.x / width * zspan);
+    }
     if (ImGui::IsItemActive()) {
       if (robot && io.KeyShift) {
-        const double t_press = std::clamp((io.MouseClickedPos[0].x - x0) / width, 0.0f, 1.0f) * length;
+        const double t_press = share_at(io.MouseClickedPos[0].x) * length;
         ctx.playback.range_in = std::min(t_press, t_mouse);
         ctx.playback.range_out = std::max(t_press, t_mouse);
       } else {
@@ -159,9 +179,14 @@ void PanelTimeline(const PanelContext& ctx, int height) {
       }
     }
     if (ImGui::IsItemHovered()) {
-      ImGui::SetTooltip(robot ? "robot %.2f s: press to scrub, shift-drag for a loop range (I, O at the playhead)"
-                              : "sketch %.2f s: press to put the robot where the sketch is then",
-                        t_mouse);
+      std::string marker;
+      for (const TimelineMarker& m : ctx.state.doc().markers) {
+        if (robot && std::abs(x_of(m.time) - io.MousePos.x) < 4.0f) marker = "\nmarker \"" + m.name + "\"";
+      }
+      ImGui::SetTooltip(robot ? "robot %.2f s: press to scrub, shift-drag for a loop range (I, O at the playhead);\n"
+                                "wheel zooms, right drag pans, M adds a marker%s"
+                              : "sketch %.2f s: press to put the robot where the sketch is then%s",
+                        t_mouse, marker.c_str());
     }
   };
   bar("##robot_bar", "robot", duration, shown, true);

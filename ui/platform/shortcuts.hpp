@@ -30,6 +30,8 @@ inline constexpr Shortcut kShortcuts[] = {
     {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
     {"E", "edit the active stroke: drag it to move it (timing kept), re-time it in its graph (sidebar)"},
     {"P", "pin the active point's stroke where the robot is at the playhead, at that time (on the beat with a grid)"},
+    {"M", "add a marker at the playhead (named in the Playback panel)"},
+    {"Mouse wheel, right drag on the timeline", "zoom the timeline about the pointer, pan it"},
     {"Delete", "delete the active point and its stroke (Ctrl+Z brings it back)"},
     {"Escape", "cancel the running solve"},
     {"Double-click or Ctrl+click a document slider (alpha, beta, gamma, a point's weight, limit scale, margin)",

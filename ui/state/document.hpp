@@ -39,6 +39,8 @@ struct Document {
   SceneAudio audio;
   /// The timeline's frame rate (24, 25, 30 or 60): frame steps, frame numbers, video.
   int frame_rate = 30;
+  /// Named times on the robot's clock (M at the playhead), by time.
+  std::vector<TimelineMarker> markers;
 
   /// Pose pins (solve/pins.hpp); a pin's target is its point's index in
   /// `points`. A new stroke for a point drops its pins (SetStroke).

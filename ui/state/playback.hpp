@@ -17,6 +17,21 @@ struct Playback {
   unsigned jumps = 0;
   /// The loop range (the timeline's in and out points); out < 0: the end.
   double range_in = 0.0, range_out = -1.0;
+  /// The timeline's zoom: the share of each clock's length shown, [from, to] within [0, 1].
+  double zoom_from = 0.0, zoom_to = 1.0;
+  /// Zooms by `factor` (< 1: in) about the share `at`, keeping at least 1 % shown.
+  void Zoom(double factor, double at) {
+    const double span = std::clamp((zoom_to - zoom_from) * factor, 0.01, 1.0);
+    const double w = zoom_to > zoom_from ? (at - zoom_from) / (zoom_to - zoom_from) : 0.5;
+    Pan(at - w * span - zoom_from, span);
+  }
+  /// Moves the shown window by `shift` (a share of the length), `span` wide.
+  void Pan(double shift, double span = -1.0) {
+    if (span < 0.0) span = zoom_to - zoom_from;
+    const double from = std::clamp(zoom_from + shift, 0.0, 1.0 - span);
+    zoom_from = from;
+    zoom_to = from + span;
+  }
 
   double RangeIn(double duration) const { return std::clamp(range_in, 0.0, std::max(0.0, duration)); }
   double RangeOut(double duration) const {

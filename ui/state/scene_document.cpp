@@ -19,6 +19,7 @@ Document DocumentFromScene(const SceneFile& scene) {
   if (scene.drawing_plane) doc.plane = DrawingPlaneFromKey(*scene.drawing_plane);
   if (scene.audio) doc.audio = *scene.audio;
   if (scene.frame_rate) doc.frame_rate = *scene.frame_rate;
+  doc.markers = scene.markers;
   return doc;
 }
 
@@ -41,6 +42,7 @@ SceneFile SceneFromDocument(const Document& doc, std::shared_ptr<const RobotMode
   scene.collision = doc.collision;
   scene.drawing_plane = DrawingPlaneKey(doc.plane);
   if (doc.frame_rate != 30) scene.frame_rate = doc.frame_rate;
+  scene.markers = doc.markers;
   if (!doc.audio.file_resolved.empty() || doc.audio.beats.on()) {
     scene.audio = doc.audio;
     scene.audio->file = relative(doc.audio.file_resolved);
