@@ -66,6 +66,34 @@ void DrawMusic(ImDrawList* dl, const EditorState& state, ImVec2 lo, ImVec2 hi, d
   }
 }
 
+// On the robot's clock: where a limit binds (a tick per timing-grid node,
+// coloured by the limit), the pose pins (a diamond at the time asked: green
+// when met, red with a line to when it is passed when missed, grey before
+// the result has it) and the markers (a line with the name's first letters).
+template <typename XOf>
+void DrawRobotMarks(ImDrawList* dl, const EditorState& state, const ResultView& view, ImVec2 lo, ImVec2 hi,
+                    const XOf& x_of) {
+  for (const BindingPoint& b : view.binding) {
+    if (b.kind == LimitKind::kNone) continue;
+    const float x = x_of(b.t);
+    dl->AddRectFilled(ImVec2(x, hi.y - 4), ImVec2(x + 1.5f, hi.y), U32(BindingColor(b.kind)));
+  }
+  const std::vector<PosePin>& pins = state.doc().pins;
+  for (int i = 0; i < static_cast<int>(pins.size()); ++i) {
+    const PinOutcome* o = state.PinResult(i);
+    const ImU32 colour = !o ? IM_COL32(170, 170, 170, 255) : o->met() ? IM_COL32(110, 220, 120, 255)
+                                                                      : IM_COL32(255, 90, 80, 255);
+    const float x = x_of(pins[i].time), y = 0.5f * (lo.y + hi.y);
+    dl->AddQuadFilled(ImVec2(x, lo.y - 2), ImVec2(x + 4, y), ImVec2(x, hi.y + 2), ImVec2(x - 4, y), colour);
+    if (o && !o->met()) dl->AddLine(ImVec2(x, y), ImVec2(x_of(o->achieved), y), colour, 1.5f);
+  }
+  for (const TimelineMarker& m : state.doc().markers) {
+    const float x = x_of(m.time);
+    dl->AddLine(ImVec2(x, lo.y - 2), ImVec2(x, hi.y + 2), IM_COL32(240, 120, 230, 255), 2.0f);
+    dl->AddText(ImVec2(x + 3, lo.y - 1), IM_COL32(240, 170, 235, 255), m.name.substr(0, 12).c_str());
+  }
+}
+
 }  // namespace
 
 void PanelTimeline(const PanelContext& ctx, int height) {
@@ -133,29 +161,7 @@ void PanelTimeline(const PanelContext& ctx, int height) {
       if (ctx.playback.HasRange(duration)) {
         dl->AddRectFilled(ImVec2(x_of(in), lo.y), ImVec2(x_of(out), hi.y), IM_COL32(70, 110, 160, 255));
       }
-      // Where a limit binds: a tick per timing-grid node, coloured by the limit.
-      for (const BindingPoint& b : view->binding) {
-        if (b.kind == LimitKind::kNone) continue;
-        const float x = x_of(b.t);
-        dl->AddRectFilled(ImVec2(x, hi.y - 4), ImVec2(x + 1.5f, hi.y), U32(BindingColor(b.kind)));
-      }
-      // Pose pins: a diamond at the time asked (green when met, red when
-      // missed, grey before the result has it).
-      const std::vector<PosePin>& pins = ctx.state.doc().pins;
-      for (int i = 0; i < static_cast<int>(pins.size()); ++i) {
-        const PinOutcome* o = ctx.state.PinResult(i);
-        const ImU32 colour = !o ? IM_COL32(170, 170, 170, 255) : o->met() ? IM_COL32(110, 220, 120, 255)
-                                                                          : IM_COL32(255, 90, 80, 255);
-        const float x = x_of(pins[i].time), y = 0.5f * (lo.y + hi.y);
-        dl->AddQuadFilled(ImVec2(x, lo.y - 2), ImVec2(x + 4, y), ImVec2(x, hi.y + 2), ImVec2(x - 4, y), colour);
-        if (o && !o->met()) dl->AddLine(ImVec2(x, y), ImVec2(x_of(o->achieved), y), colour, 1.5f);
-      }
-      // Markers: a line across the bar with its name's first letters.
-      for (const TimelineMarker& m : ctx.state.doc().markers) {
-        const float x = x_of(m.time);
-        dl->AddLine(ImVec2(x, lo.y - 2), ImVec2(x, hi.y + 2), IM_COL32(240, 120, 230, 255), 2.0f);
-        dl->AddText(ImVec2(x + 3, lo.y - 1), IM_COL32(240, 170, 235, 255), m.name.substr(0, 12).c_str());
-      }
+      DrawRobotMarks(dl, ctx.state, *view, lo, hi, x_of);
     }
     const float px = x_of(at);
     dl->AddRectFilled(ImVec2(px - 1, lo.y - 1), ImVec2(px + 1, hi.y + 1), IM_COL32(255, 220, 90, 255));
