@@ -350,7 +350,8 @@ Expected<TimingResult> TimingSolver::Solve(double beta, double gamma, const Prog
     result.certificate_ms = Ms(tc);
     result.constraints = d.rounds->num_constraints();
     if (d.smooth) {
-      result.jerk_limited = true;
+      // Smooth also without jerk limits (pins, --no-jerk): it holds them only where the robot has them.
+      result.jerk_limited = d.model->has_jerk_limits();
       result.jerk_free_duration = ScalingFromScaledSpeeds(d.smooth->fastest(), d.rows.t_ref()).duration();
     }
     if (!d.timing.normalized.empty()) result.temporal_error = RelativeTemporalError(result.scaling, d.timing.normalized);

@@ -124,6 +124,7 @@ TEST(PinTiming, APinOnARobotWithoutJerkLimitsUsesTheSmoothScaling) {
   ASSERT_EQ(pinned->pin_times.size(), 1u);
   EXPECT_NEAR(pinned->pin_times[0], pins[0].time, kPinTolerance);
   EXPECT_TRUE(pinned->feasible);
+  EXPECT_FALSE(pinned->jerk_limited) << "smooth, but it holds no jerk limits: it must not say so";
 }
 
 TEST(PinTiming, APinEarlierThanTheRobotCanGetThereIsMissedAndTheResultStaysFeasible) {
