@@ -417,11 +417,14 @@ TEST_F(Editor, ObstaclesAreDraggedInTheDrawingPlaneAndAlongItsNormal) {
   EXPECT_THAT(out, HasSubstr("obstacle 0 at 4.0070 1.0192 0.5000"));
 }
 
-// Issue 27, item 11: M adds a marker at the playhead (one undo step); the
-// scene keeps markers with their names and reopens with them.
+// Issue 27, item 11: M adds a marker at the playhead (one undo step; a
+// second tap on the same frame adds none: under Xvfb three quick taps made
+// three markers on top of each other); the scene keeps markers with their
+// names and reopens with them.
 TEST_F(Editor, MarkersAreAddedAtThePlayheadAndKeptInTheScene) {
   const std::string scene = Path("marked.scene.json");
-  std::ofstream(Path("m.txt")) << "wait_solve 120\npause_at 1.25\nkey M\nwait 0.1\npause_at 3.5\nkey M\nwait 0.1\n"
+  std::ofstream(Path("m.txt")) << "wait_solve 120\npause_at 1.25\nkey M\nwait 0.1\nkey M\nwait 0.1\n"
+                                  "expect_message is at 1.25 s already\npause_at 3.5\nkey M\nwait 0.1\n"
                                   "undo\nwait 0.1\npause_at 2\nkey M\nwait 0.1\nsave_scene " << scene << "\nquit\n";
   const auto r = Headless("--no-autosave --scene " + Quote(SourcePath("assets/scenes/planar4_loops.scene.json")),
                           Path("m.txt"));

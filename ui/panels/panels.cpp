@@ -175,6 +175,13 @@ void AddMarkerAtPlayhead(const PanelContext& ctx) {
   if (!view) return;
   Document& doc = ctx.state.edit();
   const double t = ctx.playback.Shown(view->result.trajectory.duration());
+  // One marker per frame: a quick double tap of M adds one, not two on top of each other.
+  for (const TimelineMarker& other : doc.markers) {
+    if (std::abs(other.time - t) < 0.5 / std::max(1, doc.frame_rate)) {
+      ctx.messages.Set(StrFormat("\"%s\" is at %.2f s already", other.name.c_str(), other.time), false);
+      return;
+    }
+  }
   TimelineMarker m{t, "marker " + std::to_string(doc.markers.size() + 1)};
   doc.markers.insert(std::upper_bound(doc.markers.begin(), doc.markers.end(), m,
                                       [](const TimelineMarker& a, const TimelineMarker& b) { return a.time < b.time; }),
