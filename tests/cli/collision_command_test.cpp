@@ -154,3 +154,24 @@ TEST_F(CliCollision, CollisionPairsWritesTheSkippedPairsAndKeepsUserPairs) {
 
 }  // namespace
 }  // namespace sketchmimic
+
+namespace sketchmimic {
+namespace {
+
+// A ball beside planar4's loops: the path kept clear of it ends in a pose
+// the shoulder can barely hold, so the fastest timing crawls there for
+// years. The refusal says where the time goes (it said only "too tight").
+TEST(CliCollisionCrawl, APathThatCrawlsAtItsEndIsRefusedSayingWhere) {
+  testing::TempDir dir;
+  const std::string ball = dir.path() + "/ball.json";
+  std::ofstream(ball) << R"({"obstacles": [{"name": "ball", "type": "sphere", "xyz": [1.4, 0, 1.6], "radius": 0.12}]})";
+  const auto r = testing::RunCommand(testing::Cli() + Loops() + " --obstacles " + testing::Quote(ball) +
+                                     " --floor --control-points 16 --out " + testing::Quote(dir.path() + "/t.csv"));
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // infeasible, as every "no feasible motion"
+  EXPECT_THAT(r.err, HasSubstr("the limits are too tight for this path"));
+  EXPECT_THAT(r.err, HasSubstr("of it at the path's end"));
+  EXPECT_FALSE(testing::FileExists(dir.path() + "/t.csv"));
+}
+
+}  // namespace
+}  // namespace sketchmimic

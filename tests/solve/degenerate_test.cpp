@@ -19,6 +19,7 @@ namespace {
 using testing::Slurp;
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::shared_ptr<const RobotModel> Planar4() { return testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf")); }
 
@@ -197,6 +198,8 @@ TEST(Degenerate, LimitsTooTightForAnyReasonableMotionAreInfeasible) {
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.status().code(), StatusCode::kInfeasible);
     EXPECT_THAT(r.status().message(), HasSubstr("the limits are too tight for this path"));
+    // Small everywhere: no one place is blamed.
+    EXPECT_THAT(r.status().message(), Not(HasSubstr("where the limits allow almost no motion")));
   }
 }
 

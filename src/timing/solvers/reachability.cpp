@@ -178,7 +178,26 @@ Status CheckMinimumDuration(const Eigen::VectorXd& y, double t_ref, double max_d
                 "the limits are too tight for this path: even the fastest feasible timing takes %.4g s (%.3g h), "
                 "more than the %.4g s allowed (the max duration setting)",
                 fastest, fastest / 3600.0, max_duration);
-  return Status(StatusCode::kInfeasible, buffer);
+  // Where the time goes: one place that takes most of it is a crawl (a
+  // pose the limits barely allow at all), not limits small everywhere.
+  const std::vector<double>& t = scaling.node_times();
+  int slowest = 0;
+  for (int m = 1; m + 1 < static_cast<int>(t.size()); ++m) {
+    if (t[m + 1] - t[m] > t[slowest + 1] - t[slowest]) slowest = m;
+  }
+  const double share = t.size() >= 2 ? (t[slowest + 1] - t[slowest]) / fastest : 0.0;
+  std::string where;
+  if (share > 0.5) {
+    char more[300];
+    const double s = (slowest + 0.5) / static_cast<double>(t.size() - 1);
+    const char* place = s > 0.98 ? "at the path's end" : s < 0.02 ? "at the path's start" : "along the path";
+    std::snprintf(more, sizeof(more),
+                  "; %.0f %% of it %s (s = %.3f), where the limits allow almost no motion (typically a joint whose "
+                  "torque limit barely holds the arm there against gravity)",
+                  100.0 * share, place, s);
+    where = more;
+  }
+  return Status(StatusCode::kInfeasible, buffer + where);
 }
 
 }  // namespace sketchmimic
