@@ -30,17 +30,6 @@ double RobotTimeAtSketchTime(const ResultView& view, double sketch_t) {
   return view.t[k - 1] + w * (view.t[k] - view.t[k - 1]);
 }
 
-// The sketch's clock at robot time t (interpolated between plot samples).
-double SketchTimeAt(const ResultView& view, double t) {
-  if (view.sketch_time.empty() || view.t.empty()) return 0.0;
-  const auto it = std::lower_bound(view.t.begin(), view.t.end(), static_cast<float>(t));
-  if (it == view.t.begin()) return view.sketch_time.front();
-  if (it == view.t.end()) return view.sketch_time.back();
-  const size_t k = static_cast<size_t>(it - view.t.begin());
-  const double a = view.t[k - 1], b = view.t[k], w = b > a ? (t - a) / (b - a) : 0.0;
-  return view.sketch_time[k - 1] + w * (view.sketch_time[k] - view.sketch_time[k - 1]);
-}
-
 // The music under a clock's bar (the timeline's time t plays the file at
 // t - offset): its waveform, a column per pixel, and the beat grid's ticks.
 void DrawMusic(ImDrawList* dl, const EditorState& state, ImVec2 lo, ImVec2 hi, double length, double z0,

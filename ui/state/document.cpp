@@ -68,7 +68,7 @@ bool Document::SameWeights(const Document& o) const {
   const SolveSettings& a = settings;
   const SolveSettings& b = o.settings;
   return a.alpha == b.alpha && a.beta == b.beta && a.gamma == b.gamma && a.control_points == b.control_points &&
-         a.tempo == b.tempo && a.time_aware == b.time_aware && DrawnPins() == o.DrawnPins();
+         a.tempo == b.tempo && a.time_aware == b.time_aware && pins == o.pins;
 }
 
 std::vector<PosePin> Document::DrawnPins() const {

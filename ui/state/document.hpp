@@ -66,7 +66,8 @@ struct Document {
   std::string AlignmentNote(const RobotModel* model) const;
   /// Same robot, limits (and limit settings) and points: a solve of one is a solve of the other.
   bool SameTargets(const Document& other) const;
-  /// Same solver weights, control points and (drawn) pins.
+  /// Same solver weights, control points and pins (a pin that changes only
+  /// through its stroke or point is a change of SameTargets).
   bool SameWeights(const Document& other) const;
   bool operator==(const Document& other) const = default;
 };

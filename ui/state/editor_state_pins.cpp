@@ -11,20 +11,6 @@ namespace sketchmimic::ui {
 
 namespace {
 
-// The sketch's clock (seconds from the strokes' common start) at motion
-// time t: the view's plot samples, interpolated.
-double SketchClockAt(const ResultView& view, double t) {
-  const std::vector<float>& ts = view.t;
-  const std::vector<float>& clock = view.sketch_time;
-  if (ts.empty() || clock.size() != ts.size()) return std::numeric_limits<double>::quiet_NaN();
-  if (t <= ts.front()) return clock.front();
-  if (t >= ts.back()) return clock.back();
-  const size_t k = static_cast<size_t>(std::upper_bound(ts.begin(), ts.end(), static_cast<float>(t)) - ts.begin());
-  const double a = ts[k - 1], b = ts[k];
-  const double w = b > a ? (t - a) / (b - a) : 0.0;
-  return clock[k - 1] + w * (clock[k] - clock[k - 1]);
-}
-
 int NearestSample(const Sketch& stroke, double time) {
   const auto it = std::lower_bound(stroke.t.begin(), stroke.t.end(), time);
   int k = static_cast<int>(it - stroke.t.begin());
@@ -41,8 +27,8 @@ Expected<PosePin> EditorState::PinAt(double t, bool snap) const {
     return InvalidInput("draw a stroke for the point first");
   }
   if (!view_ || view_->result.metrics.preview) return InvalidInput("a pin is made on a solved result: wait for it");
-  const double clock = SketchClockAt(*view_, t);
-  if (!std::isfinite(clock)) return InvalidInput("this result has no sketch clock to pin from");
+  if (view_->sketch_time.empty()) return InvalidInput("this result has no sketch clock to pin from");
+  const double clock = SketchTimeAt(*view_, t);  // seconds from the strokes' common start
   // The aligned strokes share the clock from their earliest start.
   const std::vector<MimicTarget> aligned = doc_.AlignedPoints();
   double start = std::numeric_limits<double>::infinity();

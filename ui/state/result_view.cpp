@@ -209,4 +209,14 @@ std::shared_ptr<const ResultView> BuildResultView(const RobotModel& model, const
   return view;
 }
 
+double SketchTimeAt(const ResultView& view, double t) {
+  if (view.sketch_time.empty() || view.t.empty()) return 0.0;
+  const auto it = std::lower_bound(view.t.begin(), view.t.end(), static_cast<float>(t));
+  if (it == view.t.begin()) return view.sketch_time.front();
+  if (it == view.t.end()) return view.sketch_time.back();
+  const size_t k = static_cast<size_t>(it - view.t.begin());
+  const double a = view.t[k - 1], b = view.t[k], w = b > a ? (t - a) / (b - a) : 0.0;
+  return view.sketch_time[k - 1] + w * (view.sketch_time[k] - view.sketch_time[k - 1]);
+}
+
 }  // namespace sketchmimic::ui

@@ -41,6 +41,11 @@ struct PoseTrack {
 /// `data` (after ForwardKinematics or PoseTrack::At), each once.
 std::vector<int> TouchingLinks(const CollisionWorld& world, const RobotModel& model, const RobotData& data);
 
+struct ResultView;
+/// The sketch's clock (t_x(s(t)), seconds) at robot time t, interpolated
+/// between the view's plot samples (0 without them).
+double SketchTimeAt(const ResultView& view, double t);
+
 struct ResultView {
   SolveResult result;
   uint64_t revision = 0;

@@ -14,15 +14,6 @@ namespace sketchmimic::ui {
 
 namespace {
 
-// Where the ray meets the plane, if ahead of its origin.
-std::optional<Eigen::Vector3d> OnPlane(const Ray& ray, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
-  const double denom = normal.dot(ray.direction);
-  if (std::abs(denom) < 1e-9) return std::nullopt;
-  const double t = normal.dot(point - ray.origin) / denom;
-  if (t <= 0.0) return std::nullopt;
-  return ray.origin + t * ray.direction;
-}
-
 // The parameter u of the point of the line c + u n nearest the ray; none
 // when the line points (nearly) at the eye.
 std::optional<double> AlongLine(const Ray& ray, const Eigen::Vector3d& c, const Eigen::Vector3d& n) {
@@ -80,7 +71,7 @@ void Viewport::AnchorObstacleDrag(const EditorState& state, const Ray& ray) {
     normal_by_line_ = u.has_value();
     anchor_u_ = u.value_or(0.0);
   } else {
-    anchor_hit_ = OnPlane(ray, c, plane_normal_).value_or(c);
+    anchor_hit_ = RayPlane(ray, c, plane_normal_).value_or(c);
   }
 }
 
@@ -102,7 +93,7 @@ void Viewport::ContinueObstacleDrag(EditorState& state, const Ray& ray) {
       const double toward = plane_normal_.dot(-camera.Forward()) >= 0.0 ? 1.0 : -1.0;
       o.shape.frame_from_shape.translation = anchor_centre_ + toward * up * metres_per_pixel_ * plane_normal_;
     }
-  } else if (const auto p = OnPlane(ray, anchor_centre_, plane_normal_)) {
+  } else if (const auto p = RayPlane(ray, anchor_centre_, plane_normal_)) {
     o.shape.frame_from_shape.translation = anchor_centre_ + (*p - anchor_hit_);
   }
   if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) return;

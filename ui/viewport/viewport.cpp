@@ -21,9 +21,6 @@ Eigen::Vector3d PlaneNormal(DrawingPlane plane, const OrbitCamera& camera) {
   return -camera.Forward();
 }
 
-namespace {
-
-// Intersection of a ray with a plane; nullopt if parallel or behind.
 std::optional<Eigen::Vector3d> RayPlane(const Ray& ray, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
   const double denom = normal.dot(ray.direction);
   if (std::abs(denom) < 1e-9) return std::nullopt;
@@ -31,8 +28,6 @@ std::optional<Eigen::Vector3d> RayPlane(const Ray& ray, const Eigen::Vector3d& p
   if (t <= 0.0) return std::nullopt;
   return ray.origin + t * ray.direction;
 }
-
-}  // namespace
 
 void Viewport::HandleMouse(EditorState& state, const RobotData& data, Playback& playback, double now,
                            bool& add_point_mode, const std::vector<InputQueue::PointerSample>& samples) {

@@ -122,5 +122,7 @@ class Viewport {
 
 /// The normal of the plane strokes are drawn (and obstacles dragged) in.
 Eigen::Vector3d PlaneNormal(DrawingPlane plane, const OrbitCamera& camera);
+/// Where a ray meets a plane; nullopt if parallel or behind its origin.
+std::optional<Eigen::Vector3d> RayPlane(const Ray& ray, const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
 
 }  // namespace sketchmimic::ui
