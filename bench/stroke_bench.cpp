@@ -170,7 +170,7 @@ void SimulateDrawing(const std::vector<MimicTarget>& targets, const RobotSetup& 
   // the solve grown from it (which previews its own path too).
   const auto t0 = Clock::now();
   if (fit.Preview(options).ok()) row.drawn_preview_ms = Ms(t0, Clock::now());
-  auto solver = fit.Finish(setup.model, targets);
+  auto solver = fit.Finish(setup.model, targets, options);
   if (!solver.ok()) return;
   const PathReadyCallback path_ready = [&](const SketchSolver& s) { (void)s.Preview(options); };
   auto result = (*solver)->Solve(options, {}, {}, path_ready);

@@ -6,7 +6,7 @@
 // not decide the path: whenever the strokes have grown by half since the last
 // cold fit, which keeps the cold fits to a logarithmic number. At release,
 // Finish gives a solver for the whole strokes whose stage 1 starts from the
-// last fit.
+// last fit, and a cold fit competes there when the fits fell behind.
 #pragma once
 
 #include <memory>
@@ -26,9 +26,14 @@ class DrawingFit {
   Status Update(std::shared_ptr<const RobotModel> model, std::vector<MimicTarget> partial, const SolveOptions& options,
                 const StopToken& stop = {});
   /// A solver for the finished strokes, its first stage 1 grown from the last
-  /// fit (a plain solver when there is none).
+  /// fit (a plain solver when there is none). When the strokes grew by half
+  /// since the last fit (the fits fell behind), both the
+  /// grown and a cold stage 1 are fitted here and the solver with the lower
+  /// objective is returned, its path cached (a Solve with `options` times it).
   Expected<std::unique_ptr<SketchSolver>> Finish(std::shared_ptr<const RobotModel> model,
-                                                 std::vector<MimicTarget> targets) const;
+                                                 std::vector<MimicTarget> targets, const SolveOptions& options,
+                                                 const ProgressCallback& progress = {},
+                                                 const StopToken& stop = {}) const;
   /// A preview (SketchSolver::Preview) of the last fit; InvalidInput when there is none.
   Expected<SolveResult> Preview(const SolveOptions& options, const StopToken& stop = {}) const;
   /// Fits made (grown and cold) and cold fits among them.

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "geometric/grow_path.hpp"
+#include "io/collision_io.hpp"
+#include "io/sketch_io.hpp"
 #include "geometric/path_fit.hpp"
 #include "support/examples.hpp"
 #include "support/test_support.hpp"
@@ -74,7 +76,7 @@ TEST(DrawingFit, TheSolveAtReleaseStartsFromTheFitsAndFitsAsWellAsAColdSolve) {
   }
   EXPECT_EQ(fit.fits() - fit.cold_fits(), 10) << "one grown fit per update after the first";
   EXPECT_GE(fit.cold_fits(), 3) << "cold fits compete as the stroke grows by half";
-  auto solver = fit.Finish(ex.model, {whole});
+  auto solver = fit.Finish(ex.model, {whole}, options);
   ASSERT_TRUE(solver.ok());
   auto drawn = (*solver)->Solve(options);
   ASSERT_TRUE(drawn.ok()) << drawn.status().message();
@@ -107,11 +109,54 @@ TEST(DrawingFit, AStoppedFitKeepsTheOneBefore) {
   EXPECT_EQ(fit.Update(ex.model, {Prefix(whole, 1.5)}, Defaults(), stop.token()).code(), StatusCode::kCancelled);
   EXPECT_EQ(fit.fits(), 1);
   EXPECT_FALSE(fit.empty());
-  auto solver = fit.Finish(ex.model, {whole});
+  // Within half again of the last cold fit: the release grows from it (no competition).
+  auto solver = fit.Finish(ex.model, {Prefix(whole, 1.4)}, Defaults());
   ASSERT_TRUE(solver.ok());
   auto result = (*solver)->Solve(Defaults());
   ASSERT_TRUE(result.ok()) << result.status().message();
   EXPECT_TRUE(result->metrics.diagnostics.geometric_grown);
+}
+
+// Found by the editor test under ASan, where fits lag the stroke: the fits
+// stopped at 0.22 s and 0.87 s of a 1.52 s hook that dips to the floor (the
+// cold fit competing at 0.87 s was stopped by the release), and the solve at
+// release, grown from the last fit by IK along the unfitted 43 %, put link2
+// 1.2 m under the floor with 16 times a cold solve's stage-1 objective. When
+// the strokes grew by half since the last cold fit, the release is a fit
+// like any other: a cold fit competes and the better one is timed.
+TEST(DrawingFit, ASolveAtReleaseFarBeyondTheLastFitIsAsGoodAsAColdOne) {
+  auto model = testing::LoadOrDie(testing::SourcePath("robots/planar4.urdf"));
+  auto stroke = ReadSketchCsv(testing::SourcePath("tests/data/strokes/planar4_editor_hook.csv"));
+  ASSERT_TRUE(stroke.ok()) << stroke.status().message();
+  const MimicTarget whole{RobotPoint{*model->FindLink("tip"), Eigen::Vector3d(-0.015624113196696321, -0.06689036189038688,
+                                                                               0.011400104477812922)},
+                          *stroke, 1.0};
+  CollisionSettings checks;  // the editor's new document: self and the floor
+  auto world = LoadCollisionWorld(*model, checks, nullptr);
+  ASSERT_TRUE(world.ok()) << world.status().message();
+  SolveOptions options = Defaults();
+  options.geometric.collision = *world;
+  auto cold_solver = SketchSolver::Create(model, {whole});
+  ASSERT_TRUE(cold_solver.ok());
+  auto cold = (*cold_solver)->Solve(options);
+  ASSERT_TRUE(cold.ok()) << cold.status().message();
+  ASSERT_TRUE(cold->metrics.collision_free()) << cold->metrics.clearance.min_pair;
+  // One fit of the first 0.22 s (then a 7-fold growth, as when no other fit keeps up),
+  // and the fits of the ASan run.
+  for (const std::vector<double>& fits : {std::vector<double>{0.216667}, std::vector<double>{0.216667, 0.866667}}) {
+    DrawingFit fit;
+    for (double t : fits) ASSERT_TRUE(fit.Update(model, {Prefix(whole, t)}, options).ok()) << t;
+    auto solver = fit.Finish(model, {whole}, options);
+    ASSERT_TRUE(solver.ok()) << solver.status().message();
+    auto drawn = (*solver)->Solve(options);
+    ASSERT_TRUE(drawn.ok()) << drawn.status().message();
+    EXPECT_EQ(drawn->metrics.diagnostics.geometric_iterations, 0) << "Finish fitted stage 1 (the competition)";
+    EXPECT_TRUE(drawn->metrics.collision_free()) << drawn->metrics.clearance.min_pair << " "
+                                                 << drawn->metrics.clearance.min_distance;
+    EXPECT_TRUE(drawn->metrics.feasible);
+    EXPECT_LE((*solver)->path_objective(), 1.05 * (*cold_solver)->path_objective())
+        << "drawn " << (*solver)->path_objective() << ", cold " << (*cold_solver)->path_objective();
+  }
 }
 
 }  // namespace

@@ -78,12 +78,19 @@ void SolveWorker::Run() {
     progress_.stage = static_cast<int>(SolveStage::kInitialization);
     progress_.busy = true;
     SolveOutcome outcome = OutcomeOf(request);
+    const ProgressCallback report = [this](const ProgressReport& r) {
+      progress_.stage = static_cast<int>(r.stage);
+      progress_.iteration = r.iteration;
+      progress_.objective = r.objective;
+      progress_.infeasibility = r.infeasibility;
+      if (r.stage == SolveStage::kTimeAware) progress_.outer_steps = r.iteration + 1;
+    };
     // The stroke just drawn starts from its fits while it was drawn.
     const bool grown = request.drawing_id != 0 && drawing_fit_ && drawing_fit_id_ == request.drawing_id;
     if (!solver_ || solver_targets_revision_ != request.targets_revision || grown) {
       // What was fitted while the stroke was drawn is shown at once, as a preview.
       if (grown && !request.preview) PostPreview(request, drawing_fit_->Preview(request.options, stop));
-      auto created = grown ? drawing_fit_->Finish(request.model, request.targets)
+      auto created = grown ? drawing_fit_->Finish(request.model, request.targets, request.options, report, stop)
                            : SketchSolver::Create(request.model, request.targets);
       drawing_fit_.reset();
       if (created.ok() && !grown && request.warm_from_last && solver_) (*created)->GrowFrom(*solver_);
@@ -98,13 +105,6 @@ void SolveWorker::Run() {
       }
     }
     if (solver_) {
-      const ProgressCallback report = [this](const ProgressReport& r) {
-        progress_.stage = static_cast<int>(r.stage);
-        progress_.iteration = r.iteration;
-        progress_.objective = r.objective;
-        progress_.infeasibility = r.infeasibility;
-        if (r.stage == SolveStage::kTimeAware) progress_.outer_steps = r.iteration + 1;
-      };
       progress_.outer_steps = 0;
       progress_.time_aware = request.time_aware;
       // A new path is previewed while stage 2 and the checks make it certified.
