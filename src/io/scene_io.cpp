@@ -1,4 +1,3 @@
-#include "io/obstacles_json.hpp"
 #include "io/scene_io.hpp"
 
 #include <algorithm>
@@ -9,7 +8,9 @@
 #include "core/guard.hpp"
 #include "core/text.hpp"
 #include "io/json_util.hpp"
+#include "io/obstacles_json.hpp"
 #include "io/robot_loader.hpp"
+#include "io/scene_points.hpp"
 
 namespace sketchmimic {
 
@@ -17,34 +18,10 @@ namespace {
 
 using nlohmann::json;
 
-Status Field(const std::string& source, const std::string& field, const std::string& problem) {
-  return InvalidInput(source + ": " + field + ": " + problem);
-}
-
-// Numbers that reach geometry or timing stay within 10 km (10^4), like sketch positions.
-constexpr double kMaxMagnitude = 1e4;
-
-Expected<double> Number(const json& j, const std::string& source, const std::string& field,
-                        double max_magnitude = kMaxMagnitude) {
-  if (!j.is_number()) return Field(source, field, "expected a number, got " + ShownJson(j));
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) return Field(source, field, "must be finite");
-  if (std::abs(v) > max_magnitude) {
-    return Field(source, field, FormatNumber(v) + " is out of range (|v| <= " + FormatNumber(max_magnitude) + ")");
-  }
-  return v;
-}
-
-Expected<Eigen::Vector3d> Vec3(const json& j, const std::string& source, const std::string& field) {
-  if (!j.is_array() || j.size() != 3) return Field(source, field, "expected [x, y, z]");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    auto x = Number(j[i], source, field);
-    if (!x.ok()) return x.status();
-    v[i] = *x;
-  }
-  return v;
-}
+using scene_json::Field;
+using scene_json::kMaxMagnitude;
+using scene_json::Number;
+using scene_json::Vec3;
 
 std::string Resolve(const std::string& path, const std::string& base_dir) {
   return path.empty() ? path : JoinPath(base_dir, path);
@@ -96,67 +73,6 @@ Status LoadSceneRobot(const std::string& source, const std::vector<std::string>&
 
 namespace {
 
-// One entry of "points": its link name goes to `link`, the rest into `point`.
-Status ParsePoint(const json& p, const std::string& source, const std::string& f, MimicTarget& point,
-                  std::string& link) {
-  if (!p.is_object() || !p.contains("link") || !p["link"].is_string()) return Field(source, f, "needs a \"link\" name");
-  link = p["link"].get<std::string>();
-  if (p.contains("offset")) {
-    auto o = Vec3(p["offset"], source, f + ".offset");
-    if (!o.ok()) return o.status();
-    point.point.offset = *o;
-  }
-  if (p.contains("weight")) {
-    auto w = Number(p["weight"], source, f + ".weight", 1e6);
-    if (!w.ok()) return w.status();
-    if (*w < 0.0) return Field(source, f + ".weight", "must be >= 0");
-    point.weight = *w;
-  }
-  if (!p.contains("sketch")) return Status::Ok();
-  const json& s = p["sketch"];
-  if (!s.is_array()) return Field(source, f + ".sketch", "expected [[t, x, y, z], ...]");
-  point.stroke.source = source + " " + f;
-  for (size_t k = 0; k < s.size(); ++k) {
-    const std::string sf = f + ".sketch[" + std::to_string(k) + "]";
-    if (!s[k].is_array() || s[k].size() != 4) return Field(source, sf, "expected [t, x, y, z]");
-    double v[4];
-    for (int c = 0; c < 4; ++c) {
-      auto x = Number(s[k][c], source, sf, 1e300);  // ValidateSketch bounds times and positions
-      if (!x.ok()) return x.status();
-      v[c] = *x;
-    }
-    point.stroke.t.push_back(v[0]);
-    point.stroke.x.emplace_back(v[1], v[2], v[3]);
-  }
-  if (!point.stroke.t.empty()) SM_RETURN_IF_ERROR(ValidateSketch(point.stroke));
-  return Status::Ok();
-}
-
-// A point's "pins": [{"sample": i, "time": seconds}, ...] (solve/pins.hpp).
-Status ParsePins(const json& p, const std::string& source, const std::string& f, int target, size_t samples,
-                 std::vector<PosePin>& pins) {
-  if (!p.is_object() || !p.contains("pins")) return Status::Ok();
-  const json& list = p["pins"];
-  if (!list.is_array()) return Field(source, f + ".pins", "expected [{\"sample\": i, \"time\": seconds}, ...]");
-  for (size_t k = 0; k < list.size(); ++k) {
-    const std::string pf = f + ".pins[" + std::to_string(k) + "]";
-    if (!list[k].is_object() || !list[k].contains("sample") || !list[k].contains("time")) {
-      return Field(source, pf, "expected {\"sample\": i, \"time\": seconds}");
-    }
-    const json& sample = list[k]["sample"];
-    if (!sample.is_number_integer() || sample.get<long long>() < 0 ||
-        sample.get<long long>() >= static_cast<long long>(samples)) {
-      return Field(source, pf + ".sample",
-                   samples == 0 ? std::string("the point has no stroke to pin")
-                                : "must be a sample of the point's stroke, 0.." + std::to_string(samples - 1));
-    }
-    auto time = Number(list[k]["time"], source, pf + ".time", 1e6);
-    if (!time.ok()) return time.status();
-    if (*time < 0.0) return Field(source, pf + ".time", "must be >= 0 s");
-    pins.push_back(PosePin{target, static_cast<int>(sample.get<long long>()), *time});
-  }
-  return Status::Ok();
-}
 
 // "timeline": {"markers": [{"time": seconds, "name": "..."}, ...]}.
 Status ParseMarkers(const json& list, const std::string& source, std::vector<TimelineMarker>& markers) {
@@ -392,9 +308,7 @@ Expected<SceneFile> ParseSceneJsonUnguarded(const std::string& text, const std::
       scene.points.emplace_back();
       links.emplace_back();
       const std::string f = "points[" + std::to_string(i) + "]";
-      SM_RETURN_IF_ERROR(ParsePoint(doc["points"][i], source, f, scene.points.back(), links.back()));
-      SM_RETURN_IF_ERROR(
-          ParsePins(doc["points"][i], source, f, static_cast<int>(i), scene.points.back().stroke.size(), scene.pins));
+      SM_RETURN_IF_ERROR(ParseScenePoint(doc["points"][i], source, static_cast<int>(i), scene, links.back()));
     }
   }
   if (doc.contains("solver")) SM_RETURN_IF_ERROR(ParseSolver(doc["solver"], source, scene));
@@ -478,21 +392,7 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
     if (p.point.link < 0 || p.point.link >= static_cast<int>(scene.model->links().size())) {
       return InvalidInput("a scene point refers to link " + std::to_string(p.point.link) + ", which the robot lacks");
     }
-    json jp;
-    jp["link"] = scene.model->links()[p.point.link].name;
-    jp["offset"] = {p.point.offset.x(), p.point.offset.y(), p.point.offset.z()};
-    jp["weight"] = p.weight;
-    json samples = json::array();
-    for (size_t k = 0; k < p.stroke.size(); ++k) {
-      samples.push_back({p.stroke.t[k], p.stroke.x[k].x(), p.stroke.x[k].y(), p.stroke.x[k].z()});
-    }
-    jp["sketch"] = samples;
-    json pins = json::array();
-    for (const PosePin& pin : scene.pins) {
-      if (pin.target == static_cast<int>(points.size())) pins.push_back({{"sample", pin.sample}, {"time", pin.time}});
-    }
-    if (!pins.empty()) jp["pins"] = pins;
-    points.push_back(jp);
+    points.push_back(ScenePointToJson(scene, static_cast<int>(points.size())));
   }
   doc["points"] = points;
   const SolveSettings& settings = scene.settings;

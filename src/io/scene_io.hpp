@@ -6,7 +6,9 @@
 //  "robot": "relative/or/absolute.urdf", "limits": "optional.json",
 //  "points": [{"link": "tip", "offset": [x, y, z], "weight": 1,
 //              "sketch": [[t, x, y, z], ...],
-//              "pins": [{"sample": i, "time": seconds}, ...]}],   (solve/pins.hpp)
+//              "pins": [{"sample": i, "time": seconds}, ...],   (solve/pins.hpp)
+//              "takes": [{"name": "take 1", "sketch": [...], "pins": [...]},
+//                        {"name": "take 2", "active": true}, ...]}],   (StrokeTake)
 //  "solver": {"alpha": 1e-8, "beta": 1, "gamma": 0.01, "control_points": 16 (0: automatic),
 //             "limit_scale": 1, "jerk_limits": true, "tempo": "relative" | "sketch",
 //             "align": "hold" | "stretch" | "trim" (sketch/align.hpp),
@@ -66,6 +68,21 @@ struct TimelineMarker {
   bool operator==(const TimelineMarker& other) const = default;
 };
 
+/// One of several strokes kept for a point (the editor's takes). The point's
+/// own stroke and pins are its active take, listed here only by name and
+/// place ("active": true, no stroke, no pins); the others hold theirs.
+struct StrokeTake {
+  int point = 0;              ///< Index of the point in `points`.
+  std::string name;           ///< Unique among the point's takes ("take 2").
+  bool active = false;
+  Sketch stroke;              ///< Empty for the active take.
+  std::vector<PosePin> pins;  ///< Samples of `stroke`; target is `point` (none for the active take).
+  bool operator==(const StrokeTake& other) const = default;
+};
+
+/// The longest take name kept (characters).
+inline constexpr size_t kMaxTakeName = 60;
+
 /// The longest marker name kept (characters).
 inline constexpr size_t kMaxMarkerName = 120;
 
@@ -92,6 +109,8 @@ struct SceneFile {
   std::vector<MimicTarget> points;
   /// Pose pins; a pin's target is its point's index in `points`.
   std::vector<PosePin> pins;
+  /// Takes, by point and in their order; a point with any has one active.
+  std::vector<StrokeTake> takes;
   SolveSettings settings;  ///< "solver" ("method": "decoupled+" is settings.time_aware).
   std::optional<SceneCamera> camera;
   /// The editor's drawing plane ("camera", "xy", "xz" or "yz"); absent in older files.

@@ -104,6 +104,11 @@ void Document::ErasePoint(int i) {
   for (PosePin& p : pins) {
     if (p.target > i) --p.target;
   }
+  takes.erase(std::remove_if(takes.begin(), takes.end(), [i](const StrokeTake& t) { return t.point == i; }), takes.end());
+  for (StrokeTake& t : takes) {
+    if (t.point > i) --t.point;
+    for (PosePin& p : t.pins) p.target = t.point;
+  }
 }
 
 void Document::DropStalePins() {

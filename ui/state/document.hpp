@@ -45,6 +45,9 @@ struct Document {
   /// Pose pins (solve/pins.hpp); a pin's target is its point's index in
   /// `points`. A new stroke for a point drops its pins (SetStroke).
   std::vector<PosePin> pins;
+  /// Takes (document_takes.cpp): other strokes kept for a point, by point and
+  /// in their order; the point's own stroke and pins are its active take.
+  std::vector<StrokeTake> takes;
 
   /// Points with a usable stroke (at least 2 samples).
   int DrawnPoints() const;
@@ -69,8 +72,26 @@ struct Document {
   /// Same solver weights, control points and pins (a pin that changes only
   /// through its stroke or point is a change of SameTargets).
   bool SameWeights(const Document& other) const;
+  // [SECTION] Takes (document_takes.cpp)
+  /// Indices in `takes` of point i's takes, in order (empty: it has one stroke).
+  std::vector<int> TakesOf(int i) const;
+  /// Index in `takes` of point i's active take, or -1 when it has no list.
+  int ActiveTake(int i) const;
+  /// Keeps point i's stroke and pins as a take and starts a new active take
+  /// with a copy of them (a redraw or an edit then changes the new one only).
+  /// False when the point has no drawn stroke or already has kMaxTakes.
+  bool NewTake(int i);
+  /// Makes take k its point's active one: the point's stroke and pins go
+  /// into the take they were, take k's come out. False if k is active or unknown.
+  bool UseTake(int k);
+  /// Removes take k; an active one hands over to the next take of its point
+  /// (else the one before). False if k is unknown.
+  bool DeleteTake(int k);
   bool operator==(const Document& other) const = default;
 };
+
+/// Takes a point keeps at most.
+inline constexpr int kMaxTakes = 32;
 
 
 /// Linear undo history of document snapshots.

@@ -181,17 +181,9 @@ void EditorState::RequestSolve(bool preview) {
     state_ = SolveState::kNothingToSolve;
     return;
   }
-  SolveRequest request;
+  SolveRequest request = RequestFor(doc_, std::move(targets));
   request.revision = revision_;
   request.targets_revision = targets_revision_;
-  request.model = PlanningModel(robot_.model, doc_.settings);
-  request.limit_scale = doc_.settings.limit_scale;
-  request.targets = std::move(targets);
-  request.options = ApplySettings(doc_.settings, request.options);
-  request.options.timing.pins = doc_.DrawnPins();
-  request.collision_world = CollisionWorldForDocument();
-  request.display_points = doc_.AlignedPoints();
-  request.active_point = doc_.active_point;
   request.preview = preview;
   request.drawing_id = drawing_ ? drawing_id_ : 0;
   request.warm_from_last = warm_from_last_;
@@ -206,6 +198,19 @@ void EditorState::RequestSolve(bool preview) {
   preview_latency_ms_ = 0.0;  // until this request's preview (if any) is shown
   state_ = SolveState::kSolving;
   worker_.Submit(std::move(request));
+}
+
+SolveRequest EditorState::RequestFor(const Document& doc, std::vector<MimicTarget> targets) {
+  SolveRequest request;
+  request.model = PlanningModel(robot_.model, doc.settings);
+  request.limit_scale = doc.settings.limit_scale;
+  request.targets = std::move(targets);
+  request.options = ApplySettings(doc.settings, request.options);
+  request.options.timing.pins = doc.DrawnPins();
+  request.collision_world = CollisionWorldForDocument();  // a take changes no collision setting
+  request.display_points = doc.AlignedPoints();
+  request.active_point = doc.active_point;
+  return request;
 }
 
 std::shared_future<BuiltWorld> EditorState::CollisionWorldForDocument() {
@@ -244,6 +249,10 @@ bool EditorState::Poll() {
   audio_.Poll();
   bool changed = false;
   while (auto outcome = worker_.Poll()) {
+    if (outcome->background) {
+      TakeCompareOutcome(*outcome);
+      continue;
+    }
     if (outcome->drawing) continue;  // a fit while drawing: nothing to show
     if (outcome->revision != revision_) {
       // Superseded by a newer edit. A live preview of a value the slider has
@@ -276,9 +285,7 @@ bool EditorState::Poll() {
       state_ = SolveState::kCurrent;
       message_.clear();
       changed = true;
-      constexpr size_t kRemembered = 16;
-      solved_.push_back({doc_, view_});
-      if (solved_.size() > kRemembered) solved_.erase(solved_.begin());
+      RememberSolved(doc_, view_);
     } else {
       // A preview is never left standing for a solve that did not finish.
       if (view_ && view_->result.metrics.preview) {
@@ -289,7 +296,14 @@ bool EditorState::Poll() {
       if (state_ == SolveState::kFailed) message_ = outcome->status.message();
     }
   }
+  PollCompare();
   return changed;
+}
+
+void EditorState::RememberSolved(Document doc, std::shared_ptr<const ResultView> view) {
+  constexpr size_t kRemembered = 16;
+  solved_.push_back({std::move(doc), std::move(view)});
+  if (solved_.size() > kRemembered) solved_.erase(solved_.begin());
 }
 
 bool EditorState::WaitForSolve() {
@@ -297,7 +311,12 @@ bool EditorState::WaitForSolve() {
   worlds_.WaitIdle();
   audio_.Want(doc_.audio.file_resolved);
   audio_.Wait();
-  return Poll();
+  bool changed = Poll();
+  while (compare_solving_) {  // a compared take's solve, started once the shown one was done
+    worker_.WaitIdle();
+    changed |= Poll();
+  }
+  return changed;
 }
 
 std::string EditorState::StatusLine() const {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "state/audio_track.hpp"
@@ -122,6 +123,26 @@ class EditorState {
   /// The shown result's outcome of document pin i (null: not in the result).
   const PinOutcome* PinResult(int i) const;
 
+  // [SECTION] Takes (editor_state_takes.cpp)
+  /// Keeps the active point's stroke as a take and goes on with a copy of it
+  /// (Document::NewTake), as one undoable edit. False when there is nothing to keep.
+  bool NewTake();
+  /// Makes take k (an index in doc().takes) its point's active take, as one
+  /// undoable edit; a result solved for it before is shown at once.
+  bool UseTake(int k);
+  /// Deletes take k as one undoable edit.
+  bool DeleteTake(int k);
+  /// Shows take k's result beside the shown one (-1: none); a view setting,
+  /// not part of the document. The take is followed by point and name.
+  void CompareTake(int k);
+  /// The compared take's index in doc().takes (-1: none, or it is active now).
+  int compare_take() const;
+  /// Its result (null while it is solved, or when its solve failed): one
+  /// solved before (while it was active), else solved on the idle worker.
+  const ResultView* compare_view() const { return compare_view_.get(); }
+  /// Why the compared take has no result ("" while it is being solved).
+  const std::string& compare_message() const { return compare_message_; }
+
   // [SECTION] The result
   const ResultView* view() const { return view_.get(); }
   /// The same, shared: for work on another thread that must outlive an edit (an export).
@@ -144,6 +165,16 @@ class EditorState {
   /// Shows a result solved earlier from a document like the current one (undo, redo).
   bool ShowSolvedBefore();
   void Show(std::shared_ptr<const ResultView> view);
+  /// The request for a document of the current robot (RequestSolve fills in the rest).
+  SolveRequest RequestFor(const Document& doc, std::vector<MimicTarget> targets);
+  /// Records the document's take change and shows a result solved for it before, else solves.
+  void CommitTakeChange();
+  /// Finds or solves the compared take's result (Poll, once the worker is idle).
+  void PollCompare();
+  /// A finished background solve.
+  void TakeCompareOutcome(SolveOutcome& outcome);
+  /// Keeps a result with the document it was solved from (the newest 16).
+  void RememberSolved(Document doc, std::shared_ptr<const ResultView> view);
 
   RobotLibrary& library_;
   Document doc_;
@@ -189,6 +220,14 @@ class EditorState {
   bool drawing_ = false;        ///< A stroke is being drawn (its release solves grown).
   size_t drawing_samples_ = 0;  ///< Samples of the live stroke at its last fit request.
   std::string message_;
+  // The compared take, by point and name, and what is known of its result.
+  int compare_point_ = -1;
+  std::string compare_name_;
+  std::shared_ptr<const ResultView> compare_view_;
+  std::string compare_message_;
+  std::optional<Document> compare_solving_;  ///< The document of the background solve running.
+  uint64_t compare_serial_ = 0;              ///< Its request's revision (outcomes of others are dropped).
+  std::optional<Document> compare_failed_;   ///< The last one that failed (not tried again).
 };
 
 }  // namespace sketchmimic::ui

@@ -12,6 +12,7 @@ Document DocumentFromScene(const SceneFile& scene) {
   doc.limits_path = scene.limits_resolved;
   doc.points = scene.points;
   doc.pins = scene.pins;
+  doc.takes = scene.takes;
   doc.active_point = doc.points.empty() ? -1 : 0;
   doc.settings = scene.settings;
   // A scene from before collisions were checked keeps its meaning: none.
@@ -38,6 +39,7 @@ SceneFile SceneFromDocument(const Document& doc, std::shared_ptr<const RobotMode
   scene.model = std::move(model);
   scene.points = doc.points;
   scene.pins = doc.pins;
+  scene.takes = doc.takes;
   scene.settings = doc.settings;
   scene.collision = doc.collision;
   scene.drawing_plane = DrawingPlaneKey(doc.plane);

@@ -17,15 +17,19 @@ SolveWorker::~SolveWorker() {
   thread_.join();
 }
 
-void SolveWorker::Submit(SolveRequest request) {
+bool SolveWorker::Submit(SolveRequest request) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (request.drawing && ((running_ && !running_drawing_) || (pending_ && !pending_->drawing))) return;
+    if (request.background && (running_ || pending_)) return false;
+    if (request.drawing && ((running_ && !running_drawing_ && !running_background_) || (pending_ && !pending_->drawing))) {
+      return false;
+    }
     const bool keep_running = (request.preview && running_preview_) || (request.drawing && running_drawing_);
     pending_ = std::move(request);
     if (running_ && !keep_running) running_stop_.RequestStop();
   }
   wake_.notify_all();
+  return true;
 }
 
 void SolveWorker::Cancel() {
@@ -47,6 +51,11 @@ void SolveWorker::WaitIdle() {
   idle_.wait(lock, [this] { return !running_ && !pending_; });
 }
 
+bool SolveWorker::Idle() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !running_ && !pending_;
+}
+
 void SolveWorker::Run() {
   for (;;) {
     SolveRequest request;
@@ -62,6 +71,7 @@ void SolveWorker::Run() {
       running_ = true;
       running_preview_ = request.preview;
       running_drawing_ = request.drawing;
+      running_background_ = request.background;
     }
     if (!TakeCollisionWorld(request, stop)) {
       SolveOutcome stopped = OutcomeOf(request);
@@ -71,6 +81,10 @@ void SolveWorker::Run() {
     }
     if (request.drawing) {
       FitWhileDrawing(request, stop);
+      continue;
+    }
+    if (request.background) {
+      SolveInBackground(request, stop);
       continue;
     }
     progress_.revision = request.revision;
@@ -138,6 +152,7 @@ SolveOutcome SolveWorker::OutcomeOf(const SolveRequest& request) {
   outcome.revision = request.revision;
   outcome.preview = request.preview;
   outcome.drawing = request.drawing;
+  outcome.background = request.background;
   outcome.submitted = request.submitted;
   return outcome;
 }
@@ -184,6 +199,28 @@ void SolveWorker::FitWhileDrawing(const SolveRequest& request, const StopToken& 
   // A failed or stopped fit keeps the one before; the solve at release says what is wrong.
   outcome.status = drawing_fit_->Update(request.model, request.targets, request.options, stop);
   progress_.drawing_fits = drawing_fit_->fits();
+  Finish(std::move(outcome));
+}
+
+// A solver of its own: the cached one stays the shown document's.
+void SolveWorker::SolveInBackground(const SolveRequest& request, const StopToken& stop) {
+  SolveOutcome outcome = OutcomeOf(request);
+  auto solver = SketchSolver::Create(request.model, request.targets);
+  if (!solver.ok()) {
+    outcome.status = solver.status();
+    Finish(std::move(outcome));
+    return;
+  }
+  auto result = (*solver)->Solve(request.options, {}, stop);
+  if (result.ok()) {
+    result->metrics = OfFullLimits(std::move(result->metrics), request.limit_scale);
+    const std::vector<MimicTarget>& shown = request.display_points.empty() ? request.targets : request.display_points;
+    outcome.view = BuildResultView(*request.model, shown, request.active_point, *result, request.revision,
+                                   request.options.geometric.collision.get());
+    outcome.result = std::move(result).value();
+  } else {
+    outcome.status = result.status();
+  }
   Finish(std::move(outcome));
 }
 

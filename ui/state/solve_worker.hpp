@@ -47,6 +47,10 @@ struct SolveRequest {
   /// The stroke being drawn (nonzero): a solve with the drawing's id starts
   /// its stage 1 from that drawing's last fit.
   uint64_t drawing_id = 0;
+  /// A compared take's solve (EditorState::CompareTake): it runs only on an
+  /// idle worker, any other request stops it, and it leaves the worker's
+  /// solver (the warm start of the shown document's re-tunes) alone.
+  bool background = false;
   /// A stroke edited in place: stage 1 starts from the last solve's path
   /// (same robot) instead of the IK seeds.
   bool warm_from_last = false;
@@ -67,6 +71,7 @@ struct SolveOutcome {
   uint64_t revision = 0;
   bool preview = false;  ///< Of a live preview (SolveRequest::preview).
   bool drawing = false;  ///< Of a fit while drawing (no result to show).
+  bool background = false;  ///< Of a compared take (SolveRequest::background).
   /// A preview of the solve still running (SketchSolver::Preview: jerk-free
   /// timing, uncertified); its certified outcome follows with the same revision.
   bool provisional = false;
@@ -97,19 +102,23 @@ class SolveWorker {
 
   /// Queues a request, replacing any pending one and stopping the running one
   /// (unless both are previews: the running one then finishes first). A
-  /// drawing fit is dropped when a solve is running or pending.
-  void Submit(SolveRequest request);
+  /// drawing fit is dropped when a solve is running or pending, a background
+  /// solve unless the worker is idle. False when the request was dropped.
+  bool Submit(SolveRequest request);
   /// Stops the running solve and drops any pending request.
   void Cancel();
   /// Next finished outcome, if any (non-blocking).
   std::optional<SolveOutcome> Poll();
   /// Blocks until idle with no pending request (for scripts and headless use).
   void WaitIdle();
+  /// Nothing running and nothing pending.
+  bool Idle();
   const SolveProgress& progress() const { return progress_; }
 
  private:
   void Run();
   void FitWhileDrawing(const SolveRequest& request, const StopToken& stop);
+  void SolveInBackground(const SolveRequest& request, const StopToken& stop);
   /// Waits for the request's collision world and puts it in its options;
   /// false when the request is stopped first.
   static bool TakeCollisionWorld(SolveRequest& request, const StopToken& stop);
@@ -129,6 +138,7 @@ class SolveWorker {
   bool running_ = false;
   bool running_preview_ = false;
   bool running_drawing_ = false;
+  bool running_background_ = false;
   bool quit_ = false;
   SolveProgress progress_;
   // Worker-owned: the solver of the last targets, kept for warm starts.
