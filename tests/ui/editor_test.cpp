@@ -348,6 +348,42 @@ TEST_F(Editor, PosePinsAreMetSavedAndUndone) {
   EXPECT_EQ(reopened.exit_code, 0) << reopened.err << reopened.out;
 }
 
+// Issue 27, item 10: takes. A second take of planar4's stroke, compared with
+// the first (its result solved in the background, its path violet in the
+// viewport, its figures in the panel, nothing cut off at 1000x650), saved,
+// reopened, switched to at once and undone.
+TEST_F(Editor, TakesAreComparedSwitchedSavedAndUndone) {
+  const std::string scene = Path("takes.scene.json"), png = Path("takes.png");
+  std::ofstream(Path("takes.txt")) << "wait_solve 120\nexpect_result\ntake new\nexpect_takes 2 take 2\n"
+                                      "stroke tip 1.5 -40 -60 -120 -80 -200 -40 -240 40\nwait_solve 120\nexpect_result\n"
+                                      "take compare take 1\nwait_solve 120\nexpect_compare\nview panels open\nwait 0.1\n"
+                                      "expect_no_clipping\n"
+                                      "pause_at 1.0\nscreenshot " << png << "\nsave_scene " << scene << "\n"
+                                      "take use take 1\nexpect_result\nexpect_takes 2 take 1\nundo\n"
+                                      "expect_takes 2 take 2\nexpect_result\ntake delete take 1\nexpect_takes 1 take 2\n"
+                                      "undo\nexpect_takes 2 take 2\nquit\n";
+  const auto r = Headless("--no-autosave --size 1000x650 --scene " +
+                              Quote(SourcePath("assets/scenes/planar4_loops.scene.json")),
+                          Path("takes.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("compare: shown"));
+  const Image im = LoadPng(png);
+  const auto violet = [](const unsigned char* p) { return p[2] > 200 && p[0] > 130 && p[0] < 215 && p[1] < 150; };
+  EXPECT_GT(Count(im, 280, 0, 1000, 420, violet), 100) << "the compared take's path is missing";
+  const auto doc = nlohmann::json::parse(testing::Slurp(scene));
+  const auto& takes = doc["points"][0]["takes"];
+  ASSERT_EQ(takes.size(), 2u);
+  EXPECT_EQ(takes[0]["name"], "take 1");
+  EXPECT_GT(takes[0]["sketch"].size(), 100u) << "the loops, kept";
+  EXPECT_EQ(takes[1]["active"], true);
+  EXPECT_FALSE(takes[1].contains("sketch"));
+  // Reopened: take 2 shown, take 1 there to switch to.
+  std::ofstream(Path("reopen.txt")) << "wait_solve 120\nexpect_takes 2 take 2\ntake use take 1\nwait_solve 120\n"
+                                       "expect_result\nexpect_takes 2 take 1\nquit\n";
+  const auto reopened = Headless("--no-autosave --scene " + Quote(scene), Path("reopen.txt"));
+  EXPECT_EQ(reopened.exit_code, 0) << reopened.err << reopened.out;
+}
+
 // Issue 27, item 14: a video of the result, headless. One frame per frame
 // of the scene's rate from t = 0 to the end, as an MP4 (a fragmented ISO
 // media file) or a GIF, the same frames for both; bad targets are refused

@@ -203,6 +203,7 @@ class App : public EditorActions {
   void DrawObstacles();    // app_render.cpp
   void OverlayViewport();  // app_overlay.cpp
   void DrawOnionSkin(const RobotModel& model);
+  void DrawComparedTake(const RobotModel& model);
   void DrawReachShell(const RobotModel& model);
 
   AppOptions options_;

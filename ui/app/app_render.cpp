@@ -57,6 +57,7 @@ void App::RenderScene(int width, int height) {
   robot_view_.Draw(renderer_, *model, data, display_pose_.Touching(state_.collision_world()), 1.0f,
                    viewport_.hover_link());
   DrawOnionSkin(*model);
+  DrawComparedTake(*model);
   DrawObstacles();
   const double vmax = std::max(1e-6, MaxDisplayedSpeed());
   const Document& doc = state_.doc();
@@ -161,6 +162,26 @@ void App::DrawOnionSkin(const RobotModel& model) {
     robot_view_.Draw(renderer_, model, ghost, 0.18f, -1);
   }
   glDepthMask(GL_TRUE);
+}
+
+// A compared take (the Takes panel): its robot ghosted at the playhead's
+// time (held at its last pose once it ends) and its path, drawn violet.
+void App::DrawComparedTake(const RobotModel& model) {
+  const ResultView* other = state_.compare_view();
+  const ResultView* view = state_.view();
+  if (!other || other->poses.empty()) return;
+  const double t = view ? playback_.Shown(view->result.trajectory.duration()) : 0.0;
+  RobotData ghost(model);
+  other->poses.At(std::min(t, other->result.trajectory.duration()), ghost);
+  glDepthMask(GL_FALSE);
+  robot_view_.Draw(renderer_, model, ghost, 0.3f, -1);
+  glDepthMask(GL_TRUE);
+  const Eigen::Vector4f violet(0.7f, 0.45f, 1.0f, 0.8f);
+  for (const auto& path : other->tip_paths) {
+    std::vector<LinePoint> line;
+    for (const Eigen::Vector3f& p : path) line.push_back({p, violet});
+    renderer_.DrawPolyline(line, 1.8f);
+  }
 }
 
 void App::DrawObstacles() {

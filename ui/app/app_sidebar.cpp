@@ -53,6 +53,7 @@ void App::PanelSidebar() {
     panel("Playback", [&] { PanelPlayback(ctx); });
     panel("Music", [&] { PanelMusic(ctx, *this); });
     panel("Pins", [&] { PanelPins(ctx); });
+    panel("Takes", [&] { PanelTakes(ctx); });
     panel("Result", [&] { PanelMetrics(ctx); });
     panel("View", [&] { PanelView(ctx); });
     panel("Files", [&] { PanelExport(ctx, *this); });

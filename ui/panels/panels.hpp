@@ -27,6 +27,8 @@ void PanelMusic(const PanelContext& ctx, EditorActions& app);
 /// Pose pins of the active point: pin at the playhead (P), each pin's sample,
 /// time and outcome, removal (pins_panel.cpp).
 void PanelPins(const PanelContext& ctx);
+/// Takes of the active point: new, switch, compare, delete (takes_panel.cpp).
+void PanelTakes(const PanelContext& ctx);
 /// Pins the active point at the playhead (P): a message says what it did or why not.
 void PinAtPlayhead(const PanelContext& ctx);
 /// The file browser for music: decoded off the UI thread, a file that is not

@@ -84,7 +84,7 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
     }
     if (WaitingPreviews(app) || WaitingFile() || WaitingInput()) break;
     if (waiting_solve_) {
-      if (app.solving()) {
+      if (app.solving() || app.state().comparing()) {
         if (SteadySeconds() > real_deadline_) {
           error_ = source_ + ": the solve did not finish in time";
           finished_ = true;
@@ -162,6 +162,9 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"drag_obstacle", &ScriptPlayer::CmdDragObstacle},
       {"expect_obstacle", &ScriptPlayer::CmdExpectObstacle},
       {"expect_pin", &ScriptPlayer::CmdExpectPin},
+      {"take", &ScriptPlayer::CmdTake},
+      {"expect_takes", &ScriptPlayer::CmdExpectTakes},
+      {"expect_compare", &ScriptPlayer::CmdExpectCompare},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},
       {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},
       {"expect_previews", &ScriptPlayer::CmdExpectPreviews},

@@ -47,6 +47,8 @@
 //   expect_plot TEXT|moving           the plotted joint's name contains TEXT, or it moves most
 //   expect_stroke_samples N           the active point's stroke has at least N samples (drags report
 //                                     the pointer every 8 ms of virtual time, as a mouse does)
+//   take new|use NAME|compare NAME|off|delete NAME   the Takes panel's buttons (the active point's takes)
+//   expect_takes N [ACTIVE]           the active point has N takes, ACTIVE shown   expect_compare
 //
 // Time is virtual (1/60 s per frame unless frame_rate says otherwise; ImGui's
 // frame time follows it), so strokes and key repeats happen the same on any
@@ -143,6 +145,10 @@ class ScriptPlayer {
   bool CmdExpectObstacle(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectPin(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdQuit(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  // script_takes.cpp
+  bool CmdTake(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectTakes(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectCompare(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   // script_real.cpp: input from outside (xdotool under Xvfb).
   bool CmdRealInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdFrameSleep(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

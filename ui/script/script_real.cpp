@@ -3,6 +3,7 @@
 // slows the frames down, says where a link is on screen, waits and saves.
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -70,7 +71,9 @@ bool ScriptPlayer::CmdWriteWidgetPosition(App& app, ImGuiIO& io, const Command& 
   std::string name, file;
   if (!(in >> name >> file)) return Fail(c, "write_widget_position needs NAME FILE"), true;
   Eigen::Vector4d r;
-  if (!app.WidgetRect(name, &r)) return Fail(c, "no widget '" + name + "' on screen"), true;
+  std::string spaced = name;  // "new_take": the widget "new take"
+  std::replace(spaced.begin(), spaced.end(), '_', ' ');
+  if (!app.WidgetRect(name, &r) && !app.WidgetRect(spaced, &r)) return Fail(c, "no widget '" + name + "' on screen"), true;
   const std::string error = WritePosition(file, 0.5 * (r[0] + r[2]), 0.5 * (r[1] + r[3]));
   if (!error.empty()) Fail(c, error);
   return true;

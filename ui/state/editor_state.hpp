@@ -140,6 +140,8 @@ class EditorState {
   /// Its result (null while it is solved, or when its solve failed): one
   /// solved before (while it was active), else solved on the idle worker.
   const ResultView* compare_view() const { return compare_view_.get(); }
+  /// The compared take's result is still to come (its solve runs or waits for the shown one's).
+  bool comparing() const { return compare_take() >= 0 && !compare_view_ && compare_message_.empty(); }
   /// Why the compared take has no result ("" while it is being solved).
   const std::string& compare_message() const { return compare_message_; }
 
