@@ -19,6 +19,7 @@
 #include <optional>
 #include <sstream>
 
+#include "io/trajectory_io.hpp"
 #include "support/cli_fixture.hpp"
 #include "support/run_command.hpp"
 #include "support/test_support.hpp"
@@ -430,6 +431,38 @@ TEST_F(Editor, AVideoOfThePlaybackIsWrittenHeadless) {
   EXPECT_EQ(empty.exit_code, 2) << empty.err;
   EXPECT_THAT(empty.err, HasSubstr("no result to record"));
   EXPECT_FALSE(testing::FileExists(Path("none.mp4")));
+}
+
+// Issue 27, item 11: the loop range only, exported and recorded. planar4's
+// loops between 1 s and 3 s (I and O at the playhead): the trajectory starts
+// at t = 0 with the whole motion's state at 1 s, its header says it is a
+// section that starts moving, and the video has the range's 61 frames.
+TEST_F(Editor, TheLoopRangeAloneIsExportedAndRecorded) {
+  const std::string range = Path("range.csv"), whole = Path("whole.csv");
+  std::ofstream(Path("range.txt")) << "wait_solve 120\npause_at 1.0\nkey I\npause_at 3.0\nkey O\n"
+                                      "set export_range 1\nexport " << range << " csv 250\nvideo " << Path("range.mp4")
+                                   << "\nexpect_message 61 frames\nset export_range 0\nexport " << whole
+                                   << " csv 250\nquit\n";
+  const auto r = Headless("--no-autosave --size 640x400 --scene " +
+                              Quote(SourcePath("assets/scenes/planar4_loops.scene.json")),
+                          Path("range.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const std::string text = testing::Slurp(range);
+  EXPECT_THAT(text, HasSubstr("SECTION: robot time 1 .. 3 s of the"));
+  EXPECT_THAT(text, HasSubstr("it starts moving"));
+  const auto model = testing::LoadOrDie(SourcePath("robots/planar4.urdf"));
+  auto part = ReadTrajectoryCsv(range, *model, model->NeutralConfiguration());
+  auto all = ReadTrajectoryCsv(whole, *model, model->NeutralConfiguration());
+  ASSERT_TRUE(part.ok()) << part.status().message();
+  ASSERT_TRUE(all.ok()) << all.status().message();
+  ASSERT_EQ(part->samples(), 501);
+  EXPECT_DOUBLE_EQ(part->t.front(), 0.0);
+  EXPECT_NEAR(part->t.back(), 2.0, 1e-9);
+  ASSERT_NEAR(all->t[250], 1.0, 1e-9);
+  EXPECT_LT((part->q.row(0) - all->q.row(250)).norm(), 1e-9);
+  EXPECT_LT((part->qd.row(500) - all->qd.row(750)).norm(), 1e-9);
+  EXPECT_GT(part->qd.row(0).norm(), 0.01) << "the section starts moving";
+  EXPECT_THAT(testing::Slurp(whole), ::testing::Not(HasSubstr("SECTION")));
 }
 
 // Issue 27, item 13: an obstacle dragged in the viewport moves in the

@@ -157,6 +157,8 @@ class App : public EditorActions {
     view_.onion_skin = n >= 2;
     if (view_.onion_skin) view_.onion_poses = std::min(n, 24);
   }
+  /// Exports and videos of the loop range only (the Files panel's checkbox).
+  void set_export_range_only(bool on) { view_.export_range_only = on; }
   /// The pointer's moves since the last frame (a stroke records every one).
   void set_pointer_samples(std::vector<InputQueue::PointerSample> samples) { pointer_samples_ = std::move(samples); }
   /// Screen rectangle (pixels) of the widget drawn last frame whose label
@@ -245,8 +247,11 @@ class App : public EditorActions {
     std::string path, error;
     std::unique_ptr<VideoWriter> writer;
     int frame = 0, frames = 0, fps = 30;
+    double start = 0.0;     ///< Robot time of the first frame (the loop range's in point, or 0).
     uint64_t revision = 0;  ///< The result recorded (a new one cancels it).
   } video_;
+  /// The loop range, when set and the Files panel asks for it only: [from, to]; else to = 0.
+  std::pair<double, double> ExportSection() const;
   void CaptureVideoFrame(int framebuffer_width, int framebuffer_height);
   double last_now_ = -1.0;
   int sidebar_width_ = 340, plots_height_ = 210, framebuffer_height_ = 1;

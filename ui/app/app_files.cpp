@@ -2,6 +2,7 @@
 // sketch and motion-capture imports, points added by name.
 #include <filesystem>
 #include <future>
+#include <tuple>
 
 #include "app/app.hpp"
 #include "io/path_io.hpp"
@@ -44,6 +45,7 @@ std::shared_future<Status> App::StartExportTrajectory(const std::string& path, c
   ExportOptions options;
   options.rate_hz = rate_hz;
   options.origin = "sketchmimic trajectory (editor export)";
+  std::tie(options.section_from, options.section_to) = ExportSection();
   // The result shown and its robot, kept alive by the thread: an edit or a
   // new result meanwhile does not change what is written.
   std::shared_ptr<const ResultView> view = state_.shared_view();

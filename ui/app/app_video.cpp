@@ -23,13 +23,24 @@ Status App::StartVideo(const std::string& path, bool with_plots) {
   video_.with_plots = with_plots;
   video_.path = path;
   video_.fps = state_.doc().frame_rate;
-  video_.frames = static_cast<int>(std::floor(view->result.trajectory.duration() * video_.fps + 1e-9)) + 1;
+  const auto [from, to] = ExportSection();
+  const double end = to > 0.0 ? to : view->result.trajectory.duration();
+  video_.start = from;
+  video_.frames = static_cast<int>(std::floor((end - from) * video_.fps + 1e-9)) + 1;
   video_.frame = -1;  // a frame to let the file browser close and lay the window out
   video_.revision = state_.revision();
-  SetPlayback(0.0, false);
+  SetPlayback(from, false);
   // No message meanwhile: it would be in every frame of the video.
   messages_.Dismiss();
   return Status::Ok();
+}
+
+std::pair<double, double> App::ExportSection() const {
+  const ResultView* view = state_.view();
+  if (!view || !view_.export_range_only) return {0.0, 0.0};
+  const double duration = view->result.trajectory.duration();
+  if (!playback_.HasRange(duration)) return {0.0, 0.0};
+  return {playback_.RangeIn(duration), playback_.RangeOut(duration)};
 }
 
 void App::CancelVideo() {
@@ -83,7 +94,7 @@ void App::CaptureVideoFrame(int fb_w, int fb_h) {
   }
   ++video_.frame;
   if (video_.frame < video_.frames) {
-    SetPlayback(video_.frame / static_cast<double>(video_.fps), false);
+    SetPlayback(video_.start + video_.frame / static_cast<double>(video_.fps), false);
     return;
   }
   const Status s = video_.writer->Finish();

@@ -187,6 +187,17 @@ void PanelExport(const PanelContext& ctx, EditorActions& app) {
   ImGui::BeginDisabled(!ctx.state.has_current_result());
   ImGui::InputFloat("sample rate (Hz)", &ctx.view.export_rate_hz, 50.0f, 250.0f, "%.0f");
   ctx.view.export_rate_hz = std::clamp(ctx.view.export_rate_hz, 1.0f, 100000.0f);
+  // The loop range only (trajectories and videos): a section starts and ends
+  // moving, which the file's header states.
+  if (const ResultView* view = ctx.state.view(); view && ctx.playback.HasRange(view->result.trajectory.duration())) {
+    const double d = view->result.trajectory.duration();
+    ImGui::Checkbox(StrFormat("loop range only (%.2f-%.2f s)###range only", ctx.playback.RangeIn(d), ctx.playback.RangeOut(d)).c_str(),
+                    &ctx.view.export_range_only);
+    ctx.widgets.Remember("loop range only");
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("trajectories and videos cover the loop range only; a trajectory that starts moving says so");
+    }
+  }
   bool first = true;
   for (const char* format : {"csv", "json", "ros", "ros1"}) {
     if (ctx.widgets.FlowButton((std::string("Trajectory ") + format).c_str(), first)) {

@@ -37,6 +37,8 @@ struct ViewSettings {
   bool show_timings = false;      ///< Frame time and solve latency (F3).
   bool show_message_log = false;  ///< The message log (F4).
   float export_rate_hz = 250.0f;
+  /// Trajectory exports and videos cover the loop range only (when one is set).
+  bool export_range_only = false;
   /// The music plays from its start on the sketch's clock while a stroke is drawn.
   bool music_while_drawing = true;
 };

@@ -82,7 +82,7 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
       if (now_ < wait_until_) break;
       wait_until_ = -1;
     }
-    if (WaitingPreviews(app) || WaitingFile() || WaitingInput()) break;
+    if (WaitingPreviews(app) || WaitingFile() || WaitingInput() || WaitingVideo(app)) break;
     if (waiting_solve_) {
       if (app.solving() || app.state().comparing()) {
         if (SteadySeconds() > real_deadline_) {
@@ -163,6 +163,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"expect_obstacle", &ScriptPlayer::CmdExpectObstacle},
       {"expect_pin", &ScriptPlayer::CmdExpectPin},
       {"take", &ScriptPlayer::CmdTake},
+      {"video", &ScriptPlayer::CmdVideo},
       {"expect_takes", &ScriptPlayer::CmdExpectTakes},
       {"expect_compare", &ScriptPlayer::CmdExpectCompare},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},

@@ -36,6 +36,8 @@
 //                                     long as the longest or the shortest drawn stroke
 //   expect_view front|side|top|any perspective|orthographic   the camera looks along +y, -x or down
 //   set onion N                       onion skin with N poses (0: off)
+//   set export_range 0|1              exports and videos of the loop range only (Files panel)
+//   video FILE [plots]                Files > Video...: frames go on until it is written
 //   expect_time T|inrange|sketch F [IN OUT|none]   the robot is shown at T s (1e-4), inside the loop
 //                                     range, or where the sketch's clock is at F of its length (1 %);
 //                                     the loop range is [IN, OUT] (none: no range)
@@ -149,6 +151,7 @@ class ScriptPlayer {
   bool CmdTake(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectTakes(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectCompare(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdVideo(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   // script_real.cpp: input from outside (xdotool under Xvfb).
   bool CmdRealInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdFrameSleep(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
@@ -157,6 +160,7 @@ class ScriptPlayer {
   bool CmdWriteStrokePosition(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdWaitFile(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool WaitingFile();  ///< A wait_file still waiting (fails the script at its timeout).
+  bool WaitingVideo(App& app);  ///< A video still recording (fails the script if it was not written).
   bool WaitingInput();  ///< A wait_input still waiting (fails the script at its timeout).
   bool CmdWaitInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   void SleepOutTheFrame();
@@ -195,6 +199,7 @@ class ScriptPlayer {
   std::string source_;
   std::deque<Command> commands_;
   double now_ = 0.0;
+  int video_line_ = 0;  ///< The video command being recorded (0: none).
   bool real_input_ = false;          ///< real_input: the pointer and the clock are the real ones.
   double frame_sleep_ms_ = 0.0;      ///< frame_sleep: the least a frame lasts.
   double frame_started_real_ = 0.0;  ///< Steady clock at BeforeFrame.

@@ -125,4 +125,26 @@ bool ScriptPlayer::CmdRestoreAutosave(App& app, ImGuiIO& io, const Command& c, s
   return true;
 }
 
+// video FILE [plots]: what Files > Video... starts; the script goes on once it is written.
+bool ScriptPlayer::CmdVideo(App& app, ImGuiIO& io, const Command& c, std::istringstream& in) {
+  std::string file, plots;
+  if (!(in >> file)) return Fail(c, "video needs FILE [plots]"), true;
+  in >> plots;
+  const Status s = app.StartVideo(file, plots == "plots");
+  if (!s.ok()) return Fail(c, s.message()), true;
+  video_line_ = c.line;
+  return true;
+}
+
+bool ScriptPlayer::WaitingVideo(App& app) {
+  if (video_line_ == 0) return false;
+  if (app.recording()) return true;
+  if (!app.last_video_error().empty()) {
+    error_ = source_ + ":" + std::to_string(video_line_) + ": " + app.last_video_error();
+    finished_ = true;
+  }
+  video_line_ = 0;
+  return false;
+}
+
 }  // namespace sketchmimic::ui

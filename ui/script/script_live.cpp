@@ -191,6 +191,10 @@ bool ScriptPlayer::SetTimeline(App& app, const std::string& name, double value) 
     app.set_edit_stroke(value != 0.0);
     return true;
   }
+  if (name == "export_range") {
+    app.set_export_range_only(value != 0.0);
+    return true;
+  }
   if (name == "speed") {
     app.set_playback_speed(static_cast<float>(std::clamp(value, 0.0, 16.0)));
     return true;
