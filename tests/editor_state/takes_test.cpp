@@ -65,6 +65,26 @@ TEST(Takes, ANewTakeKeepsTheStrokeAndItsPinsAndASwitchSwapsThem) {
   EXPECT_FALSE(doc.DeleteTake(3));
 }
 
+// A take whose stroke was cleared (the point's clear button) is not kept
+// when another is shown: a scene could not hold it (a take needs a stroke).
+TEST(Takes, AClearedTakeIsDroppedWhenAnotherIsShown) {
+  RobotLibrary library;
+  const LoadedRobot planar4 = Load(library, "robots/planar4.urdf");
+  Document doc = Planar4WithLoops(planar4);
+  const Sketch first = doc.points[0].stroke;
+  ASSERT_TRUE(doc.NewTake(0));
+  doc.SetStroke(0, Sketch{});
+  ASSERT_TRUE(doc.UseTake(0));
+  ASSERT_EQ(doc.takes.size(), 1u);
+  EXPECT_TRUE(doc.takes[0].active);
+  EXPECT_EQ(doc.takes[0].name, "take 1");
+  EXPECT_EQ(doc.points[0].stroke, first);
+  const testing::TempDir dir;
+  const std::string path = dir.path() + "/cleared.scene.json";
+  ASSERT_TRUE(WriteSceneFile(path, SceneFromDocument(doc, planar4.model, path)).ok());
+  EXPECT_TRUE(ReadSceneFile(path).ok());
+}
+
 TEST(Takes, ErasingAPointErasesItsTakesAndRenumbersTheOthers) {
   RobotLibrary library;
   const LoadedRobot planar4 = Load(library, "robots/planar4.urdf");

@@ -82,7 +82,8 @@ struct Document {
   /// False when the point has no drawn stroke or already has kMaxTakes.
   bool NewTake(int i);
   /// Makes take k its point's active one: the point's stroke and pins go
-  /// into the take they were, take k's come out. False if k is active or unknown.
+  /// into the take they were (dropped when the stroke was cleared), take k's
+  /// come out. False if k is active or unknown.
   bool UseTake(int k);
   /// Removes take k; an active one hands over to the next take of its point
   /// (else the one before). False if k is unknown.

@@ -72,18 +72,25 @@ bool Document::UseTake(int k) {
   now.stroke = Sketch{};
   pins.insert(pins.end(), now.pins.begin(), now.pins.end());
   now.pins.clear();
+  // A take whose stroke was cleared is nothing to keep (nor to save).
+  if (was.stroke.size() < 2) takes.erase(takes.begin() + a);
   return true;
 }
 
 bool Document::DeleteTake(int k) {
   if (k < 0 || k >= static_cast<int>(takes.size())) return false;
-  if (takes[k].active) {
-    const std::vector<int> own = TakesOf(takes[k].point);
+  const int i = takes[k].point;
+  const std::vector<int> own = TakesOf(i);
+  if (takes[k].active && own.size() > 1 && i >= 0 && i < static_cast<int>(points.size())) {
+    // The next take (else the one before) becomes the point's stroke and pins.
     const auto at = std::find(own.begin(), own.end(), k) - own.begin();
-    if (own.size() > 1) {
-      const int heir = at + 1 < static_cast<long>(own.size()) ? own[at + 1] : own[at - 1];
-      UseTake(heir);
-    }
+    StrokeTake& heir = takes[at + 1 < static_cast<long>(own.size()) ? own[at + 1] : own[at - 1]];
+    points[i].stroke = std::move(heir.stroke);
+    heir.stroke = Sketch{};
+    pins.erase(std::remove_if(pins.begin(), pins.end(), [i](const PosePin& p) { return p.target == i; }), pins.end());
+    pins.insert(pins.end(), heir.pins.begin(), heir.pins.end());
+    heir.pins.clear();
+    heir.active = true;
   }
   takes.erase(takes.begin() + k);
   return true;

@@ -187,8 +187,6 @@ void EditorState::RequestSolve(bool preview) {
   request.preview = preview;
   request.drawing_id = drawing_ ? drawing_id_ : 0;
   request.warm_from_last = warm_from_last_;
-  // The time-aware path stage takes the relative tempo's weights; the sketch's pace has none.
-  request.time_aware = doc_.settings.time_aware && doc_.settings.tempo == Tempo::kRelative;
   if (stored_.path && !request.time_aware && stored_.targets_revision == targets_revision_ &&
       stored_.alpha == doc_.settings.alpha && stored_.limit_scale == doc_.settings.limit_scale &&
       stored_.control_points == doc_.settings.control_points && stored_.collision == doc_.collision) {
@@ -210,6 +208,8 @@ SolveRequest EditorState::RequestFor(const Document& doc, std::vector<MimicTarge
   request.collision_world = CollisionWorldForDocument();  // a take changes no collision setting
   request.display_points = doc.AlignedPoints();
   request.active_point = doc.active_point;
+  // The time-aware path stage takes the relative tempo's weights; the sketch's pace has none.
+  request.time_aware = doc.settings.time_aware && doc.settings.tempo == Tempo::kRelative;
   return request;
 }
 

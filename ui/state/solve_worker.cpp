@@ -211,7 +211,8 @@ void SolveWorker::SolveInBackground(const SolveRequest& request, const StopToken
     Finish(std::move(outcome));
     return;
   }
-  auto result = (*solver)->Solve(request.options, {}, stop);
+  auto result = request.time_aware ? (*solver)->SolveTimeAware(request.options, {}, {}, stop)
+                                   : (*solver)->Solve(request.options, {}, stop);
   if (result.ok()) {
     result->metrics = OfFullLimits(std::move(result->metrics), request.limit_scale);
     const std::vector<MimicTarget>& shown = request.display_points.empty() ? request.targets : request.display_points;
