@@ -59,8 +59,9 @@ Expected<std::unique_ptr<SketchSolver>> DrawingFit::Finish(std::shared_ptr<const
   if (!cold.ok()) return cold.status();
   auto cold_fitted = (*cold)->FitPathOnly(options, progress, stop);
   if (!cold_fitted.ok()) return cold_fitted.status();
-  if ((*cold)->path_objective() < (*grown)->path_objective()) return cold;
-  return grown;
+  auto& winner = (*cold)->path_objective() < (*grown)->path_objective() ? cold : grown;
+  (*winner)->MarkCompeted();
+  return std::move(winner);
 }
 
 Expected<SolveResult> DrawingFit::Preview(const SolveOptions& options, const StopToken& stop) const {

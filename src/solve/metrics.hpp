@@ -47,6 +47,10 @@ struct SolveDiagnostics {
   bool geometric_warm = false, timing_warm = false;
   /// Stage 1 started from the fit of the stroke's first part (solve while drawing).
   bool geometric_grown = false;
+  /// The stroke's fits fell behind it, so at its release a cold fit competed
+  /// with the grown one (DrawingFit::Finish) and stage 1 ran before this
+  /// solve (its iterations and time are not in these figures).
+  bool geometric_competed = false;
   PathFitStatus geometric_status = PathFitStatus::kConverged;  ///< How stage 1's solver ended.
   TimingStatus timing_status = TimingStatus::kConverged;       ///< How stage 2's last solve ended.
   int collision_refinements = 0;  ///< Stage-1 re-solves with collision points where the check failed.

@@ -90,6 +90,7 @@ Status SketchSolver::UseStoredPath(const JointPath& path, const SolveOptions& op
     geometric_ = std::move(result);
     last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
     grown_ = false;
+    competed_ = false;
     ++path_revision_;
     reach_warning_ =
         ReachWarning(*model_, targets_, param_, path, geometric_mse_, options.geometric.collision.get());
@@ -140,6 +141,7 @@ Expected<int> SketchSolver::RunStageOne(const SolveOptions& options, bool warm, 
   auto fitted = FitPath(*model_, targets_, param_, geometric, fit, progress, stop);
   if (!fitted.ok()) return fitted.status();
   geometric_ = std::make_unique<GeometricResult>(std::move(fitted).value());
+  if (!warm) competed_ = false;
   if (!warm) grown_ = grown != nullptr;  // a warm re-run (alpha, collision points) keeps where the path came from
   ++path_revision_;
   last_geometric_ = std::make_unique<GeometricOptions>(options.geometric);
@@ -266,6 +268,7 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     m.diagnostics.geometric_iterations = geometric_iterations;
     m.diagnostics.geometric_warm = !reuse_path && warm_path;
     m.diagnostics.geometric_grown = grown_;
+    m.diagnostics.geometric_competed = competed_;
     m.diagnostics.timing_warm = reuse_timing;
     return result;
   });

@@ -91,6 +91,9 @@ class SketchSolver {
   /// (GrowControlPoints), instead of the IK seeds. Nothing happens if
   /// `earlier` has no path for this robot.
   void GrowFrom(const SketchSolver& earlier);
+  /// The cached path won a release's competition between a grown and a cold
+  /// fit (DrawingFit::Finish): the metrics say so until stage 1 runs anew.
+  void MarkCompeted() { competed_ = true; }
   /// Takes `path` as stage 1's result for `options.geometric` (a scene's
   /// saved path, solved for exactly these strokes and stage-1 settings): a
   /// Solve with those settings then only times it, as after a solve of its
@@ -168,6 +171,7 @@ class SketchSolver {
   std::unique_ptr<SketchParameterization> grow_param_;
   double grow_reference_ = 0.0;  ///< Its fit's GeometricResult::reference_gradient.
   bool grown_ = false;  ///< The cached path descends from a grown start (metrics).
+  bool competed_ = false;  ///< It won a competition at a release (MarkCompeted).
   double pace_ = 1.0;   ///< The pace the cached stage 2 was built with (tempo "sketch").
 };
 

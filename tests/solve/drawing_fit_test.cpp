@@ -85,6 +85,7 @@ TEST(DrawingFit, TheSolveAtReleaseStartsFromTheFitsAndFitsAsWellAsAColdSolve) {
   auto cold = (*cold_solver)->Solve(options);
   ASSERT_TRUE(cold.ok());
   EXPECT_TRUE(drawn->metrics.diagnostics.geometric_grown);
+  EXPECT_FALSE(drawn->metrics.diagnostics.geometric_competed) << "the fits kept up: no competition";
   EXPECT_FALSE(cold->metrics.diagnostics.geometric_grown);
   EXPECT_LT(drawn->metrics.diagnostics.geometric_iterations, cold->metrics.diagnostics.geometric_iterations);
   // As well as: stage 1's objective (f_g + alpha f_c and any clearance
@@ -151,6 +152,7 @@ TEST(DrawingFit, ASolveAtReleaseFarBeyondTheLastFitIsAsGoodAsAColdOne) {
     auto drawn = (*solver)->Solve(options);
     ASSERT_TRUE(drawn.ok()) << drawn.status().message();
     EXPECT_EQ(drawn->metrics.diagnostics.geometric_iterations, 0) << "Finish fitted stage 1 (the competition)";
+    EXPECT_TRUE(drawn->metrics.diagnostics.geometric_competed);
     EXPECT_TRUE(drawn->metrics.collision_free()) << drawn->metrics.clearance.min_pair << " "
                                                  << drawn->metrics.clearance.min_distance;
     EXPECT_TRUE(drawn->metrics.feasible);

@@ -161,14 +161,18 @@ bool ScriptPlayer::CmdExpectDrawingFits(App& app, ImGuiIO& io, const Command& c,
   const ResultView* view = state.view();
   const int fits = state.drawing_fits();
   const bool grown = view && view->result.metrics.diagnostics.geometric_grown;
+  // Fits that fell behind (a slow machine): a cold fit competed at the release.
+  const bool competed = view && view->result.metrics.diagnostics.geometric_competed;
   std::printf(
       "solve while drawing: %d fits while the stroke was drawn; release to preview %.1f ms, to result %.1f ms "
       "(stage 1 %.1f ms, %d iterations, %s; stage 2 %.1f ms)\n",
       fits, state.preview_latency_ms(), state.latency_ms(), view ? view->result.metrics.diagnostics.geometric_ms : 0.0,
-      view ? view->result.metrics.diagnostics.geometric_iterations : 0, grown ? "grown from them" : "NOT grown",
+      view ? view->result.metrics.diagnostics.geometric_iterations : 0,
+      competed ? (grown ? "grown from them, a cold fit competing" : "a cold fit competed and won")
+               : grown ? "grown from them" : "NOT grown",
       view ? view->result.metrics.diagnostics.timing_ms : 0.0);
   if (fits < at_least) Fail(c, "only " + std::to_string(fits) + " fits while drawing, expected " + std::to_string(at_least));
-  else if (at_least > 0 && !grown) Fail(c, "the result did not start from the fits made while drawing");
+  else if (at_least > 0 && !grown && !competed) Fail(c, "the result did not start from the fits made while drawing");
   return true;
 }
 
