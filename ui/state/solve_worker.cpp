@@ -129,13 +129,9 @@ void SolveWorker::Run() {
       auto result = request.time_aware ? solver_->SolveTimeAware(request.options, {}, report, stop)
                                        : solver_->Solve(request.options, report, stop, path_ready);
       if (result.ok()) {
-        result->metrics = OfFullLimits(std::move(result->metrics), request.limit_scale);
         // The display samples are taken here too: the UI thread only draws.
         progress_.stage = static_cast<int>(SolveStage::kVerification);
-        const std::vector<MimicTarget>& shown = request.display_points.empty() ? request.targets : request.display_points;
-        outcome.view = BuildResultView(*request.model, shown, request.active_point, *result, request.revision,
-                                       request.options.geometric.collision.get());
-        outcome.result = std::move(result).value();
+        Deliver(request, std::move(result).value(), outcome);
       } else {
         outcome.status = result.status();
         // A cancelled or failed solve leaves the cached stages in an unknown state.
@@ -145,6 +141,14 @@ void SolveWorker::Run() {
     progress_.busy = false;
     Finish(std::move(outcome));
   }
+}
+
+void SolveWorker::Deliver(const SolveRequest& request, SolveResult result, SolveOutcome& outcome) {
+  result.metrics = OfFullLimits(std::move(result.metrics), request.limit_scale);
+  const std::vector<MimicTarget>& shown = request.display_points.empty() ? request.targets : request.display_points;
+  outcome.view = BuildResultView(*request.model, shown, request.active_point, result, request.revision,
+                                 request.options.geometric.collision.get());
+  outcome.result = std::move(result);
 }
 
 SolveOutcome SolveWorker::OutcomeOf(const SolveRequest& request) {
@@ -214,11 +218,7 @@ void SolveWorker::SolveInBackground(const SolveRequest& request, const StopToken
   auto result = request.time_aware ? (*solver)->SolveTimeAware(request.options, {}, {}, stop)
                                    : (*solver)->Solve(request.options, {}, stop);
   if (result.ok()) {
-    result->metrics = OfFullLimits(std::move(result->metrics), request.limit_scale);
-    const std::vector<MimicTarget>& shown = request.display_points.empty() ? request.targets : request.display_points;
-    outcome.view = BuildResultView(*request.model, shown, request.active_point, *result, request.revision,
-                                   request.options.geometric.collision.get());
-    outcome.result = std::move(result).value();
+    Deliver(request, std::move(result).value(), outcome);
   } else {
     outcome.status = result.status();
   }

@@ -124,6 +124,8 @@ class SolveWorker {
   static bool TakeCollisionWorld(SolveRequest& request, const StopToken& stop);
   /// An outcome of `request`, to be filled.
   static SolveOutcome OutcomeOf(const SolveRequest& request);
+  /// A finished solve into `outcome`: its ratios to the full limits, its display samples.
+  static void Deliver(const SolveRequest& request, SolveResult result, SolveOutcome& outcome);
   /// Posts the running request's outcome and marks the worker idle.
   void Finish(SolveOutcome outcome);
   // Posts a preview of the running request (nothing when it failed or was stopped).
