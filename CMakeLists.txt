@@ -59,6 +59,7 @@ find_package(urdfdom REQUIRED)
 find_package(console_bridge QUIET)
 find_package(assimp REQUIRED)
 find_package(fcl REQUIRED)
+find_package(mujoco REQUIRED)  # sim/: replay in a physics simulator
 find_package(LAPACK REQUIRED)  # stage 1 and 2's banded solves
 find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -92,7 +93,7 @@ if(SKETCHMIMIC_FUZZ)
                               SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
-# Plug-in modules (src/core/plugin.hpp): assimp, FCL, Ipopt and libsndfile are loaded on
+# Plug-in modules (src/core/plugin.hpp): assimp, FCL, Ipopt, libsndfile and MuJoCo are loaded on
 # first use, from libsketchmimic_NAME.so beside the programs, so that a
 # command that needs none of them does not load them. A module uses only the
 # core's header-only types: the Release build links it with --no-undefined.
@@ -112,6 +113,7 @@ sketchmimic_plugin(assimp src/io/assimp_plugin.cpp assimp::assimp)
 sketchmimic_plugin(fcl src/collision/fcl_plugin.cpp fcl)
 sketchmimic_plugin(ipopt src/optim/ipopt_plugin.cpp PkgConfig::IPOPT)
 sketchmimic_plugin(sndfile src/io/sndfile_plugin.cpp PkgConfig::SNDFILE)
+sketchmimic_plugin(mujoco src/sim/mujoco_plugin.cpp mujoco::mujoco)
 
 # Headless command-line tool.
 file(GLOB SKETCHMIMIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

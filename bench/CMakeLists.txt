@@ -14,7 +14,7 @@ add_custom_target(bench
 # The stroke set nobody tuned for (bench/strokes/, issue 13): median, 95th
 # percentile and worst per robot, with jerk limits, the floor and self-collision.
 # --toppra compares with the independent TOPP-RA (bench/reference/).
-add_executable(sketchmimic_stroke_bench stroke_bench.cpp)
+add_executable(sketchmimic_stroke_bench stroke_bench.cpp stroke_replay.cpp)
 target_link_libraries(sketchmimic_stroke_bench PRIVATE sketchmimic_toppra_reference)
 
 # The work of `sketchmimic retime` done by the independent TOPP-RA, for

@@ -16,6 +16,7 @@
 // It reports the release-to-result latency (the wait for a fit still running
 // at release plus the final solve) and the fit against the cold solve's.
 //
+// --simulate replays each certified cold solve in MuJoCo (stroke_replay.hpp).
 // --toppra times each cold solve's path time-optimally (beta = 0, no jerk
 // limits, torque limits on) and compares the duration with an independent
 // TOPP-RA on a 4000-point grid (bench/reference/toppra_reference.hpp); ours is
@@ -50,6 +51,7 @@
 #include "solve/drawing_fit.hpp"
 #include "solve/sketch_solver.hpp"
 #include "reference/toppra_reference.hpp"
+#include "stroke_replay.hpp"
 
 namespace sketchmimic {
 namespace {
@@ -78,6 +80,7 @@ struct Row {
   bool drawn_feasible = false;
   // --trace: stage 1's objective at each iteration of the first solve (every round).
   std::vector<double> stage1_trace;
+  ReplayFigures replay;  // --simulate
   // --toppra
   double toppra_ratio = NAN;
   bool toppra_certified = false;
@@ -203,7 +206,7 @@ void CompareWithToppra(const RobotSetup& setup, const SketchSolver& solver, cons
 // What every stroke is run with (the command line's).
 struct RunSettings {
   int repetitions = 3, retunes = 5;
-  bool drawing = false, toppra = false;
+  bool drawing = false, toppra = false, simulate = false;
   bool coarse_start = true;  ///< TimingOptions::coarse_start (--no-coarse-start: off, for A/B runs).
 };
 
@@ -272,6 +275,9 @@ Row Run(const nlohmann::json& stroke, const std::string& root, const RobotSetup&
     }
     row.control_points = m.control_points;
     if (run.toppra && r == 0) CompareWithToppra(setup, **solver, result->trajectory.path, row);
+    if (run.simulate && r == 0 && m.feasible && m.collision_free()) {
+      row.replay = ReplayInMujoco(*setup.model, setup.world.get(), targets, result->trajectory);
+    }
     kept = std::move(*solver);
   }
   for (int k = 0; k < run.retunes; ++k) {
@@ -424,6 +430,7 @@ void PrintStroke(const std::string& name, const Row& row, const std::string& che
                   row.toppra_certified ? ", passes at 1 kHz" : ", FAILS the 1 kHz check");
     }
   }
+  if (run.simulate && row.replay.simulated) std::printf("%-34s %s\n", "", ReplayLine(row.replay).c_str());
   if (run.drawing) {
     std::printf("%-34s drawn: %d fits while drawing (%d cold), release-to-preview %.1f ms, release-to-result %.1f ms "
                 "(stage 1 %.1f ms, %d its; stage 2 %.1f ms; cold %.1f ms), RMS %.4f (cold %.4f)%s\n",
@@ -483,6 +490,7 @@ int Main(int argc, char** argv) {
   app.add_flag("--no-collision", no_collision, "Check neither the floor nor self-collision");
   app.add_flag("--drawing", run.drawing, "Also replay each stroke as the editor fits it while it is drawn");
   app.add_flag("--toppra", run.toppra, "Also compare beta = 0 on each path with TOPP-RA on a 4000-point grid");
+  app.add_flag("--simulate", run.simulate, "Also replay each certified result in MuJoCo, and at twice its speed");
   app.add_flag("--no-coarse-start", no_coarse_start,
                "Start stage 2's cold solves from the guess itself, not from coarser grids (A/B runs)");
   app.add_option("--markdown", markdown, "Also write the tables as markdown here");
@@ -559,6 +567,12 @@ int Main(int argc, char** argv) {
              "| verdict and metrics | re-tune | stage-2 iterations |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& urdf : order) summary << ProfileSummary(urdf, by_robot[urdf], true);
   if (run.toppra) summary << ToppraSummary(order, by_robot);
+  if (run.simulate) summary << kReplayTableHeader;
+  for (const auto& urdf : run.simulate ? order : std::vector<std::string>{}) {
+    std::vector<ReplayFigures> figures;
+    for (const Row& r : by_robot[urdf]) figures.push_back(r.replay);
+    summary << ReplaySummary(urdf, figures);
+  }
   if (run.drawing) {
     summary << "\nSolve while drawing (stage 1 on the growing stroke, the final solve grown from it):\n\n"
                "| robot | replayed | release-to-result ms: median / p95 / worst "

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   RegisterCheckCommand(app, exit_code);
   RegisterMocapCommand(app, exit_code);
   RegisterValidateCommand(app, exit_code);
+  RegisterSimulateCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

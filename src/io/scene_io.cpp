@@ -470,4 +470,27 @@ TimeScaling SceneScaling(const SceneResult& result) {
   return TimeScaling(result.scaling);
 }
 
+Expected<Trajectory> SceneTrajectory(const SceneResult& result, const RobotModel& model) {
+  if (static_cast<int>(result.joints.size()) != model.nq()) {
+    return InvalidInput("the scene's result has " + std::to_string(result.joints.size()) + " joints, the robot " +
+                        std::to_string(model.nq()));
+  }
+  auto basis = BSplineBasis::Create(result.knots);
+  if (!basis.ok()) return basis.status();
+  if (static_cast<int>(result.control_points.size()) != basis->num_control_points()) {
+    return InvalidInput("the scene's result has " + std::to_string(result.control_points.size()) +
+                        " control points where its knots make " + std::to_string(basis->num_control_points()));
+  }
+  JointPath path{*basis, Eigen::MatrixXd(basis->num_control_points(), model.nq())};
+  for (int i = 0; i < path.control_points.rows(); ++i) {
+    if (static_cast<int>(result.control_points[i].size()) != model.nq()) {
+      return InvalidInput("the scene's result has a control point with " +
+                          std::to_string(result.control_points[i].size()) + " joints, the robot " +
+                          std::to_string(model.nq()));
+    }
+    for (int j = 0; j < model.nq(); ++j) path.control_points(i, j) = result.control_points[i][j];
+  }
+  return Trajectory{path, SceneScaling(result)};
+}
+
 }  // namespace sketchmimic

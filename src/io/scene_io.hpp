@@ -96,6 +96,9 @@ struct SceneResult {
 
 /// The time scaling a scene result describes (smooth when it has a profile).
 TimeScaling SceneScaling(const SceneResult& result);
+/// The trajectory a scene result describes, for `model` (kInvalidInput when
+/// its joints, knots or control points do not fit the model).
+Expected<Trajectory> SceneTrajectory(const SceneResult& result, const RobotModel& model);
 
 struct SceneFile {
   std::string robot;              ///< As written in the file.

@@ -356,6 +356,14 @@ Status ConvertJoint(const urdf::Joint& ujoint, const std::string& where, Joint& 
   const Eigen::Vector3d axis(ujoint.axis.x, ujoint.axis.y, ujoint.axis.z);
   if (!axis.allFinite() || axis.norm() < 1e-9) return InvalidInput(where + ": axis must be a finite non-zero vector");
   joint.axis = axis.normalized();
+  if (ujoint.dynamics) {
+    const double damping = ujoint.dynamics->damping, friction = ujoint.dynamics->friction;
+    if (!(damping >= 0.0) || !(friction >= 0.0)) {
+      return InvalidInput(where + ": <dynamics> damping and friction must be >= 0");
+    }
+    joint.damping = damping;
+    joint.friction = friction;
+  }
   if (!ujoint.limits) return InvalidInput(where + ": no <limit> with velocity and effort");
   const urdf::JointLimits& l = *ujoint.limits;
   if (joint.type != JointType::kContinuous) {

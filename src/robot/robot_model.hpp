@@ -100,6 +100,10 @@ struct Joint {
   Transform parent_from_joint;               ///< The URDF <origin>: joint frame in the parent link frame.
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< Unit axis in the joint frame.
   int dof = -1;                              ///< Index into q; -1 for fixed joints.
+  /// The URDF's <dynamics>: viscous damping (N m s/rad or N s/m) and Coulomb
+  /// friction (N m or N). The planner's dynamics leave them out (a
+  /// controller compensates them); the simulator (sim/) applies them.
+  double damping = 0.0, friction = 0.0;
 };
 
 /// A moving rigid body (one per degree of freedom) or the fixed root.

@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 // except geometric and timing, which share a rank and do not include each other.
 const std::map<std::string, int> kRank = {{"core", 0},     {"robot", 1}, {"spline", 1}, {"sketch", 2},
                                           {"ik", 3},       {"collision", 3}, {"optim", 4}, {"geometric", 5}, {"timing", 5},
-                                          {"solve", 6},    {"baselines", 7}, {"io", 8}, {"plot", 9},
+                                          {"solve", 6},    {"baselines", 7}, {"sim", 7}, {"io", 8}, {"plot", 9},
                                           {"cli", 10}};
 
 // Third-party headers and the only places that may include them.
@@ -43,6 +43,7 @@ const std::vector<Adapter>& Adapters() {
       {std::regex(R"(^assimp/)"), {"src/io/assimp_plugin.cpp"}},
       {std::regex(R"(^fcl/)"), {"src/collision/fcl_plugin.cpp"}},
       {std::regex(R"(^sndfile)"), {"src/io/sndfile_plugin.cpp"}},
+      {std::regex(R"(^mujoco/)"), {"src/sim/mujoco_plugin.cpp"}},
       {std::regex(R"(^libqhull)"), {"src/collision/convex_hull.cpp"}},
       {std::regex(R"(^nlohmann/)"), {"src/io/"}},
       {std::regex(R"(^yaml-cpp/)"), {"src/io/trajectory_read.cpp"}},

@@ -12,22 +12,15 @@ namespace {
 std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, const std::shared_ptr<const RobotModel>& robot,
                                                 const Document& doc) {
   const RobotModel& model = *robot;
-  if (!scene.result || static_cast<int>(scene.result->joints.size()) != model.nq()) return nullptr;
-  auto basis = BSplineBasis::Create(scene.result->knots);
-  if (!basis.ok() || static_cast<int>(scene.result->control_points.size()) != basis->num_control_points()) {
-    return nullptr;
-  }
-  JointPath path{*basis, Eigen::MatrixXd(basis->num_control_points(), model.nq())};
-  for (int i = 0; i < path.control_points.rows(); ++i) {
-    if (static_cast<int>(scene.result->control_points[i].size()) != model.nq()) return nullptr;
-    for (int j = 0; j < model.nq(); ++j) path.control_points(i, j) = scene.result->control_points[i][j];
-  }
+  if (!scene.result) return nullptr;
+  auto trajectory = SceneTrajectory(*scene.result, model);
+  if (!trajectory.ok()) return nullptr;
   const std::vector<MimicTarget> targets = doc.DrawnTargets();
   if (targets.empty() || !ValidateTargets(model, targets).ok()) return nullptr;
   auto param = ParameterizeTargets(targets);
   if (!param.ok()) return nullptr;
   SolveResult r;
-  r.trajectory = Trajectory{path, SceneScaling(*scene.result)};
+  r.trajectory = std::move(trajectory).value();
   // Checked against the limits the scene planned with; ratios to the full limits.
   const auto planning = PlanningModel(robot, doc.settings);
   // J with the scene's weights, as a solve reports it (restored results said J 0).

@@ -1,0 +1,226 @@
+// `sketchmimic simulate`: a trajectory file replayed in MuJoCo with a tracking
+// controller at 1 kHz (sim/simulate.hpp). Exit 0 when it is tracked within
+// the thresholds, 1 when not (saying what failed first), 2 for bad input.
+#include <cmath>
+#include <cstdio>
+
+#include "cli/cli_util.hpp"
+#include "cli/commands.hpp"
+#include "core/text.hpp"
+#include "io/collision_io.hpp"
+#include "io/scene_io.hpp"
+#include "io/sim_report_io.hpp"
+#include "io/sketch_io.hpp"
+#include "io/trajectory_io.hpp"
+#include "sim/simulate.hpp"
+
+namespace sketchmimic::cli {
+
+namespace {
+
+struct SimulateArgs {
+  std::string robot, limits, traj, scene, hold, out, report, controller = "pd";
+  std::vector<std::string> points, sketches;
+  SimulateOptions options;
+  CollisionArgs collision;
+};
+
+// What is replayed: from --robot and --traj, or a scene's stored result.
+struct Replay {
+  std::shared_ptr<const RobotModel> model;
+  std::shared_ptr<const CollisionWorld> world;
+  SampledTrajectory planned;
+  std::string source;
+  std::vector<std::string> point_names;
+  std::vector<RobotPoint> points;
+  std::vector<Sketch> strokes;  // none, or one per point
+  std::vector<std::string> warnings;
+};
+
+Status LoadFiles(const SimulateArgs& a, Replay& r) {
+  if (a.robot.empty() || a.traj.empty()) return InvalidInput("give --robot and --traj, or --scene");
+  auto loaded = LoadRobotFor(a.robot, a.limits);
+  if (!loaded.ok()) return loaded.status();
+  r.model = *loaded;
+  auto hold = ParseHold(*r.model, a.hold);
+  if (!hold.ok()) return hold.status();
+  auto world = CollisionWorldFor(*r.model, a.collision, &r.warnings);
+  if (!world.ok()) return world.status();
+  r.world = *world;
+  auto planned = ReadTrajectoryFile(a.traj, *r.model, *hold);
+  if (!planned.ok()) return planned.status();
+  r.planned = std::move(planned).value();
+  r.source = a.traj;
+  for (const std::string& s : a.sketches) {
+    auto stroke = ReadSketchCsv(s);
+    if (!stroke.ok()) return stroke.status();
+    r.strokes.push_back(std::move(stroke).value());
+  }
+  for (const std::string& p : a.points) {
+    auto point = ParsePoint(*r.model, p);
+    if (!point.ok()) return point.status();
+    r.point_names.push_back(p);
+    r.points.push_back(*point);
+  }
+  return Status::Ok();
+}
+
+// A scene's result, sampled at 1 kHz, with its points, strokes and collision setup.
+Status LoadScene(const SimulateArgs& a, Replay& r) {
+  if (!a.robot.empty() || !a.traj.empty() || !a.points.empty() || !a.sketches.empty() || !a.hold.empty() ||
+      !a.collision.obstacles.empty()) {
+    return InvalidInput("--scene brings its robot, trajectory, points and collision setup: give it without --robot, "
+                        "--traj, --hold, --point, --sketch or --obstacles");
+  }
+  auto scene = ReadSceneFile(a.scene);
+  if (!scene.ok()) return scene.status();
+  if (!scene->result) return InvalidInput(a.scene + ": the scene has no solved result to replay (solve it first)");
+  r.model = scene->model;
+  auto trajectory = SceneTrajectory(*scene->result, *r.model);
+  if (!trajectory.ok()) return Status(trajectory.status().code(), a.scene + ": " + trajectory.status().message());
+  auto planned = SampleTrajectory(*r.model, *trajectory, 1000.0);
+  if (!planned.ok()) return planned.status();
+  r.planned = std::move(planned).value();
+  r.source = a.scene + " (its result at 1 kHz)";
+  if (scene->collision && !a.collision.no_collision) {
+    auto world = LoadCollisionWorld(*r.model, *scene->collision, &r.warnings, a.scene);
+    if (!world.ok()) return world.status();
+    r.world = *world;
+  }
+  for (const MimicTarget& t : scene->points) {
+    if (!t.drawn()) continue;
+    std::string name = r.model->links()[t.point.link].name;
+    if (!t.point.offset.isZero()) {
+      name += "@" + FormatNumber(t.point.offset.x()) + "," + FormatNumber(t.point.offset.y()) + "," +
+              FormatNumber(t.point.offset.z());
+    }
+    r.point_names.push_back(name);
+    r.points.push_back(t.point);
+    r.strokes.push_back(t.stroke);
+  }
+  return Status::Ok();
+}
+
+void PrintReport(const SimulateReport& r) {
+  std::printf("MuJoCo 2.2.2, %s controller (kp %s /s^2, kd %s /s, times the joints' inertia), %g kHz: %.4f s and a "
+              "%.2f s hold\n",
+              r.controller.c_str(), FormatNumber(r.kp).c_str(), FormatNumber(r.kd).c_str(), 0.001 / r.timestep,
+              r.duration, r.hold);
+  std::printf("%-28s %12s %12s %10s %12s\n", "joint", "max error", "rms error", "saturated", "after hold");
+  for (const JointTracking& j : r.joints) {
+    std::printf("%-28s %12.3g %12.3g %9.1f%% %12.3g\n", j.joint.c_str(), j.max_error, j.rms_error,
+                100.0 * j.saturated_share, j.settle_error);
+  }
+  for (const PointDrift& p : r.points) {
+    std::printf("point %s: drifted up to %.3g mm from its planned path (at %.3f s), rms %.3g mm", p.name.c_str(),
+                1000.0 * p.max_drift, p.max_drift_time, 1000.0 * p.rms_drift);
+    if (p.has_stroke) {
+      std::printf("; farthest from its stroke %.3g mm planned, %.3g mm simulated", 1000.0 * p.stroke_planned,
+                  1000.0 * p.stroke_simulated);
+    }
+    std::printf("\n");
+  }
+  if (r.contacts.empty()) {
+    std::printf("no contact among the %d checked pairs\n", r.checked_pairs);
+  } else {
+    for (const SimContact& c : r.contacts) {
+      std::printf("contact %s: %.3f-%.3f s, %.3g mm deep at most (at %.3f s)\n", c.pair.c_str(), c.first_time,
+                  c.last_time, 1000.0 * c.max_depth, c.max_depth_time);
+    }
+  }
+  if (r.static_pairs > 0) {
+    std::printf("not simulated: %d checked pairs fixed to the world on both sides (check reports them)\n",
+                r.static_pairs);
+  }
+  if (r.tracked) {
+    std::printf("tracked (within %s rad, %s mm, %s rad after the hold, contacts %s mm)\n",
+                FormatNumber(r.thresholds.max_error).c_str(), FormatNumber(1000.0 * r.thresholds.max_drift).c_str(),
+                FormatNumber(r.thresholds.max_settle).c_str(), FormatNumber(1000.0 * r.thresholds.max_depth).c_str());
+  } else {
+    std::printf("NOT tracked: %s\n", r.first_failure.c_str());
+    for (size_t k = 1; k < r.failures.size(); ++k) std::printf("  then: %s\n", r.failures[k].c_str());
+  }
+}
+
+int RunSimulate(SimulateArgs& a) {
+  auto controller = ParseTrackingController(a.controller);
+  if (!controller.ok()) return ReportError(controller.status());
+  a.options.controller = *controller;
+  if (const Status s = ValidateSimulateOptions(a.options); !s.ok()) return ReportError(s);
+  if (!a.sketches.empty() && a.sketches.size() != a.points.size()) {
+    return ReportError(InvalidInput("give one --sketch per --point or none (got " + std::to_string(a.points.size()) +
+                                    " points and " + std::to_string(a.sketches.size()) + " sketches)"));
+  }
+  std::vector<NamedFile> inputs = RobotInputs(a.robot, a.limits);
+  inputs.push_back({"--traj", a.traj});
+  inputs.push_back({"--scene", a.scene});
+  inputs.push_back({"--obstacles", a.collision.obstacles});
+  for (const std::string& s : a.sketches) inputs.push_back({"--sketch", s});
+  if (const Status s = CheckOutputs({{"--out", a.out}, {"--report", a.report}}, inputs); !s.ok()) {
+    return ReportError(s);
+  }
+  Expected<TrajectoryFormat> format = TrajectoryFormat::kCsv;
+  if (!a.out.empty()) {
+    const std::string ext = a.out.substr(a.out.find_last_of('.') == std::string::npos ? a.out.size()
+                                                                                       : a.out.find_last_of('.'));
+    format = ext == ".json" ? TrajectoryFormat::kJson
+             : (ext == ".yaml" || ext == ".yml") ? TrajectoryFormat::kRos
+                                                 : TrajectoryFormat::kCsv;
+  }
+  Replay replay;
+  const Status loaded = a.scene.empty() ? LoadFiles(a, replay) : LoadScene(a, replay);
+  if (!loaded.ok()) return ReportError(loaded);
+  const RobotModel& m = *replay.model;
+  std::vector<SimulatedPoint> points;
+  for (size_t k = 0; k < replay.point_names.size(); ++k) {
+    points.push_back({replay.point_names[k], replay.points[k], replay.strokes.empty() ? nullptr : &replay.strokes[k]});
+  }
+  std::vector<std::string>& warnings = replay.warnings;
+  PrintWarnings(warnings);
+  a.options.keep_samples = !a.out.empty();
+  const CollisionWorld empty;
+  auto report = SimulateTrajectory(m, replay.world ? *replay.world : empty, replay.planned, points, a.options);
+  if (!report.ok()) return ReportError(report.status());
+  std::printf("%s: %d samples over %.4f s\n", replay.source.c_str(), replay.planned.samples(), report->duration);
+  PrintReport(*report);
+  if (!a.report.empty()) {
+    if (const Status s = WriteSimulateReportJson(a.report, *report); !s.ok()) return ReportError(s);
+  }
+  if (!a.out.empty()) {
+    if (const Status s = WriteTrajectory(a.out, report->simulated, *format); !s.ok()) return ReportError(s);
+  }
+  return report->tracked ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+void RegisterSimulateCommand(CLI::App& app, int& exit_code) {
+  static SimulateArgs sim;
+  CLI::App* c = app.add_subcommand(
+      "simulate", "Replay a trajectory in MuJoCo with a tracking controller (exit 0 tracked, 1 not)");
+  c->add_option("--robot", sim.robot, "Robot URDF (or --scene)");
+  c->add_option("--limits", sim.limits, "Limits JSON");
+  c->add_option("--traj", sim.traj, "Trajectory file: CSV, JSON or ROS (1 or 2) YAML (or --scene)");
+  c->add_option("--scene", sim.scene, "A scene (.scene.json) whose stored result is replayed, with its points and collisions");
+  c->add_option("--hold", sim.hold, "Configuration for joints the file leaves out");
+  c->add_option("--controller", sim.controller, "pd (inverse-dynamics feedforward + PD) or computed-torque")
+      ->capture_default_str();
+  c->add_option("--kp", sim.options.kp, "Position gain (1/s^2, times the joints' inertia)")->capture_default_str();
+  c->add_option("--kd", sim.options.kd, "Velocity gain (1/s, times the joints' inertia)")->capture_default_str();
+  c->add_option("--settle-time", sim.options.hold, "Seconds the last pose is held after the motion")
+      ->capture_default_str();
+  c->add_option("--max-error", sim.options.max_error, "Largest joint tracking error (rad or m)")->capture_default_str();
+  c->add_option("--max-drift", sim.options.max_drift, "Largest drift of a --point from its planned path (m)")
+      ->capture_default_str();
+  c->add_option("--max-settle", sim.options.max_settle, "Largest joint error after the hold (rad or m)")
+      ->capture_default_str();
+  c->add_option("--max-depth", sim.options.max_depth, "Deepest contact allowed (m)")->capture_default_str();
+  c->add_option("--point", sim.points, "A mimicked point (LINK or LINK@x,y,z) whose drift is reported (repeatable)");
+  c->add_option("--sketch", sim.sketches, "Its stroke (CSV), one per --point: the drift from the stroke is reported");
+  c->add_option("--out", sim.out, "Write the simulated trajectory (CSV, or JSON/ROS YAML by extension)");
+  c->add_option("--report", sim.report, "Write a JSON report of the replay");
+  AddCollisionOptions(c, sim.collision);
+  c->callback([&exit_code] { exit_code = RunSimulate(sim); });
+}
+
+}  // namespace sketchmimic::cli
