@@ -456,7 +456,8 @@ int Paper::Run() {
                                                                [this] { return FigureSix(); },
                                                                [this] { return FigureSeven(); }, [this] { return Hello(); },
                                                                [this] { return JerkSection(); },
-                                                               [this] { return CollisionSection(); }}) {
+                                                               [this] { return CollisionSection(); },
+                                                               [this] { return TrackingSection(); }}) {
     const Status s = step();
     if (!s.ok()) return ReportError(s);
   }

@@ -33,6 +33,7 @@ struct PaperArgs {
   std::string out_dir, scenes_dir, editor, keep_trajectories;
   double budget = 40.0;
   bool quick = false, no_render = false;
+  bool only_tracking = false;  ///< Rewrite the MuJoCo section of an existing results.md alone.
 };
 
 /// Numbers in tables: 4 significant digits, exponent when small or large.
@@ -52,10 +53,15 @@ std::pair<std::vector<double>, std::vector<double>> PointPath(const RobotModel& 
                                                               const JointPath& path, int ax, int ay);
 std::pair<std::vector<double>, std::vector<double>> SketchPath(const Sketch& s, int ax, int ay);
 
+/// The MuJoCo replay section (markdown, between its markers) of every scene in `scenes_dir` with a result.
+Expected<std::string> TrackingMarkdown(const std::string& scenes_dir);
+
 class Paper {
  public:
   explicit Paper(PaperArgs args) : a_(std::move(args)) {}
   int Run();
+  /// The MuJoCo section alone, from the scenes as they stand (--only-tracking).
+  int RunTrackingOnly();
 
  private:
   struct Example {
@@ -111,6 +117,7 @@ class Paper {
   };
   std::vector<JerkRow> jerk_rows_;
   Status JerkSection();
+  Status TrackingSection();
 
   Status TableOne();
   Status FigureFive();

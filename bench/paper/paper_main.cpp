@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   app.add_option("--keep-trajectories", a.keep_trajectories, "Keep the checked 1 kHz trajectory CSVs in this folder");
   app.add_flag("--quick", a.quick, "Short baseline budgets (2 s) for a smoke run; needs --out-dir");
   app.add_flag("--no-render", a.no_render, "Skip the editor renders of the scenes");
+  app.add_flag("--only-tracking", a.only_tracking,
+               "Only replay the scenes in MuJoCo and rewrite that section of an existing results.md");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,5 +47,5 @@ int main(int argc, char** argv) {
   }
   if (!(a.budget > 0)) return ReportError(InvalidInput("--budget must be positive"));
   if (a.editor.empty()) a.editor = DefaultEditor();
-  return Paper(a).Run();
+  return a.only_tracking ? Paper(a).RunTrackingOnly() : Paper(a).Run();
 }

@@ -7,8 +7,7 @@
 #include "cli/cli_util.hpp"
 #include "cli/commands.hpp"
 #include "core/text.hpp"
-#include "io/collision_io.hpp"
-#include "io/scene_io.hpp"
+#include "io/scene_replay.hpp"
 #include "io/sim_report_io.hpp"
 #include "io/sketch_io.hpp"
 #include "io/trajectory_io.hpp"
@@ -72,32 +71,16 @@ Status LoadScene(const SimulateArgs& a, Replay& r) {
     return InvalidInput("--scene brings its robot, trajectory, points and collision setup: give it without --robot, "
                         "--traj, --hold, --point, --sketch or --obstacles");
   }
-  auto scene = ReadSceneFile(a.scene);
+  auto scene = LoadSceneReplay(a.scene, !a.collision.no_collision);
   if (!scene.ok()) return scene.status();
-  if (!scene->result) return InvalidInput(a.scene + ": the scene has no solved result to replay (solve it first)");
   r.model = scene->model;
-  auto trajectory = SceneTrajectory(*scene->result, *r.model);
-  if (!trajectory.ok()) return Status(trajectory.status().code(), a.scene + ": " + trajectory.status().message());
-  auto planned = SampleTrajectory(*r.model, *trajectory, 1000.0);
-  if (!planned.ok()) return planned.status();
-  r.planned = std::move(planned).value();
+  r.world = scene->world;
+  r.planned = std::move(scene->planned);
   r.source = a.scene + " (its result at 1 kHz)";
-  if (scene->collision && !a.collision.no_collision) {
-    auto world = LoadCollisionWorld(*r.model, *scene->collision, &r.warnings, a.scene);
-    if (!world.ok()) return world.status();
-    r.world = *world;
-  }
-  for (const MimicTarget& t : scene->points) {
-    if (!t.drawn()) continue;
-    std::string name = r.model->links()[t.point.link].name;
-    if (!t.point.offset.isZero()) {
-      name += "@" + FormatNumber(t.point.offset.x()) + "," + FormatNumber(t.point.offset.y()) + "," +
-              FormatNumber(t.point.offset.z());
-    }
-    r.point_names.push_back(name);
-    r.points.push_back(t.point);
-    r.strokes.push_back(t.stroke);
-  }
+  r.point_names = std::move(scene->point_names);
+  r.points = std::move(scene->points);
+  r.strokes = std::move(scene->strokes);
+  r.warnings = std::move(scene->warnings);
   return Status::Ok();
 }
 
@@ -106,10 +89,11 @@ void PrintReport(const SimulateReport& r) {
               "%.2f s hold\n",
               r.controller.c_str(), FormatNumber(r.kp).c_str(), FormatNumber(r.kd).c_str(), 0.001 / r.timestep,
               r.duration, r.hold);
-  std::printf("%-28s %12s %12s %10s %12s\n", "joint", "max error", "rms error", "saturated", "after hold");
+  std::printf("%-28s %12s %12s %10s %11s %12s\n", "joint", "max error", "rms error", "saturated", "speed/limit",
+              "after hold");
   for (const JointTracking& j : r.joints) {
-    std::printf("%-28s %12.3g %12.3g %9.1f%% %12.3g\n", j.joint.c_str(), j.max_error, j.rms_error,
-                100.0 * j.saturated_share, j.settle_error);
+    std::printf("%-28s %12.3g %12.3g %9.1f%% %11.3f %12.3g\n", j.joint.c_str(), j.max_error, j.rms_error,
+                100.0 * j.saturated_share, j.max_speed_ratio, j.settle_error);
   }
   for (const PointDrift& p : r.points) {
     std::printf("point %s: drifted up to %.3g mm from its planned path (at %.3f s), rms %.3g mm", p.name.c_str(),
@@ -133,9 +117,10 @@ void PrintReport(const SimulateReport& r) {
                 r.static_pairs);
   }
   if (r.tracked) {
-    std::printf("tracked (within %s rad, %s mm, %s rad after the hold, contacts %s mm)\n",
+    std::printf("tracked (within %s rad, %s mm, %s rad after the hold, contacts %s mm, speeds %s %% over their limits)\n",
                 FormatNumber(r.thresholds.max_error).c_str(), FormatNumber(1000.0 * r.thresholds.max_drift).c_str(),
-                FormatNumber(r.thresholds.max_settle).c_str(), FormatNumber(1000.0 * r.thresholds.max_depth).c_str());
+                FormatNumber(r.thresholds.max_settle).c_str(), FormatNumber(1000.0 * r.thresholds.max_depth).c_str(),
+                FormatNumber(100.0 * r.thresholds.max_overspeed).c_str());
   } else {
     std::printf("NOT tracked: %s\n", r.first_failure.c_str());
     for (size_t k = 1; k < r.failures.size(); ++k) std::printf("  then: %s\n", r.failures[k].c_str());
@@ -215,6 +200,8 @@ void RegisterSimulateCommand(CLI::App& app, int& exit_code) {
   c->add_option("--max-settle", sim.options.max_settle, "Largest joint error after the hold (rad or m)")
       ->capture_default_str();
   c->add_option("--max-depth", sim.options.max_depth, "Deepest contact allowed (m)")->capture_default_str();
+  c->add_option("--max-overspeed", sim.options.max_overspeed, "Share a joint may run over its velocity limit")
+      ->capture_default_str();
   c->add_option("--point", sim.points, "A mimicked point (LINK or LINK@x,y,z) whose drift is reported (repeatable)");
   c->add_option("--sketch", sim.sketches, "Its stroke (CSV), one per --point: the drift from the stroke is reported");
   c->add_option("--out", sim.out, "Write the simulated trajectory (CSV, or JSON/ROS YAML by extension)");

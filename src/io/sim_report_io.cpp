@@ -27,7 +27,8 @@ std::string FormatSimulateReportJson(const SimulateReport& r) {
   j["thresholds"] = {{"max_error", r.thresholds.max_error},
                      {"max_drift", r.thresholds.max_drift},
                      {"max_settle", r.thresholds.max_settle},
-                     {"max_depth", r.thresholds.max_depth}};
+                     {"max_depth", r.thresholds.max_depth},
+                     {"max_overspeed", r.thresholds.max_overspeed}};
   j["tracked"] = r.tracked;
   j["first_failure"] = r.first_failure;
   j["failures"] = r.failures;
@@ -40,6 +41,8 @@ std::string FormatSimulateReportJson(const SimulateReport& r) {
                            {"max_error_time", t.max_error_time},
                            {"rms_error", Number(t.rms_error)},
                            {"saturated_share", t.saturated_share},
+                           {"max_speed_ratio", t.max_speed_ratio},
+                           {"overspeed_share", t.overspeed_share},
                            {"settle_error", Number(t.settle_error)}});
   }
   j["points"] = nlohmann::json::array();

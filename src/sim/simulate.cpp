@@ -36,8 +36,10 @@ Status ValidateSimulateOptions(const SimulateOptions& o) {
   if (!(std::isfinite(o.hold) && o.hold >= 0.0 && o.hold <= 60.0)) {
     return InvalidInput("--hold must be in [0, 60] s, got " + FormatNumber(o.hold));
   }
-  if (!positive(o.max_error) || !positive(o.max_drift) || !positive(o.max_settle) || !positive(o.max_depth)) {
-    return InvalidInput("the thresholds (--max-error, --max-drift, --max-settle, --max-depth) must be > 0");
+  if (!positive(o.max_error) || !positive(o.max_drift) || !positive(o.max_settle) || !positive(o.max_depth) ||
+      !(std::isfinite(o.max_overspeed) && o.max_overspeed >= 0.0)) {
+    return InvalidInput("the thresholds (--max-error, --max-drift, --max-settle, --max-depth) must be > 0 and "
+                        "--max-overspeed >= 0");
   }
   return Status::Ok();
 }
@@ -97,7 +99,7 @@ struct Recorder {
   const SimulateOptions& o;
   SimulateReport& r;
   std::vector<double> sq_error;
-  std::vector<int> saturated;
+  std::vector<int> saturated, overspeed;
   std::vector<double> sq_drift;
   std::map<std::string, Failure> first;  // by criterion
   std::map<int, int> contact_index;      // world pair -> r.contacts
@@ -106,7 +108,8 @@ struct Recorder {
     if (!first.count(criterion)) first[criterion] = {t, what};
   }
 
-  void Joints(double t, const Eigen::VectorXd& ref, const Eigen::VectorXd& q, const Eigen::VectorXd& command) {
+  void Joints(double t, const Eigen::VectorXd& ref, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+              const Eigen::VectorXd& command) {
     for (int j = 0; j < model.nq(); ++j) {
       JointTracking& jt = r.joints[j];
       const double e = std::abs(ref[j] - q[j]);
@@ -120,6 +123,12 @@ struct Recorder {
                              " at " + Sig(t, 4) + " s");
       }
       if (std::abs(command[j]) > model.limits()[j].effort * (1.0 + 1e-9)) ++saturated[j];
+      const double speed = std::abs(qd[j]) / model.limits()[j].velocity;
+      jt.max_speed_ratio = std::max(jt.max_speed_ratio, speed);
+      if (speed > 1.0) ++overspeed[j];
+      if (speed > 1.0 + o.max_overspeed) {
+        Fail("overspeed", t, jt.joint + " ran at " + Sig(speed, 3) + "x its velocity limit at " + Sig(t, 4) + " s");
+      }
     }
   }
 
@@ -191,6 +200,7 @@ void Finish(Recorder& rec, int steps) {
   for (size_t j = 0; j < r.joints.size(); ++j) {
     r.joints[j].rms_error = std::sqrt(rec.sq_error[j] / std::max(1, steps));
     r.joints[j].saturated_share = static_cast<double>(rec.saturated[j]) / std::max(1, steps);
+    r.joints[j].overspeed_share = static_cast<double>(rec.overspeed[j]) / std::max(1, steps);
     if (r.joints[j].settle_error > rec.o.max_settle) {
       rec.Fail("settle", r.duration + r.hold,
                r.joints[j].joint + " still " + Sig(r.joints[j].settle_error, 3) + " off after the " +
@@ -260,7 +270,8 @@ Expected<SimulateReport> SimulateTrajectory(const RobotModel& model, const Colli
   const int n = model.nq();
   SimulateReport r = StartReport(model, world, points, o, ref.duration(), (*sim)->info().timestep);
   r.static_pairs = mjcf->static_pairs;
-  Recorder rec{model, o, r, std::vector<double>(n), std::vector<int>(n), std::vector<double>(points.size()), {}, {}};
+  Recorder rec{model, o, r, std::vector<double>(n), std::vector<int>(n), std::vector<int>(n),
+               std::vector<double>(points.size()), {}, {}};
 
   const int steps = static_cast<int>(std::ceil((r.duration + r.hold) / r.timestep - 1e-9));
   r.steps = steps;
@@ -295,7 +306,7 @@ Expected<SimulateReport> SimulateTrajectory(const RobotModel& model, const Colli
     Command(model, o, data, q, qd, q_ref, qd_ref, qdd_ref, mass, command);
     if (!command.allFinite()) command.setZero();
     // What it sees at this step.
-    rec.Joints(t, q_ref, q, command);
+    rec.Joints(t, q_ref, q, qd, command);
     rec.Points(t, points, q, q_ref, data, planned_data);
     for (const MujocoContact& c : (k == 0 ? (*sim)->Contacts(qpos) : state.contacts)) {
       if (c.dist >= 0.0) continue;

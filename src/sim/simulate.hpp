@@ -47,6 +47,9 @@ struct SimulateOptions {
   double max_drift = 0.01;   ///< A mimicked point from its planned path (m).
   double max_settle = 0.005; ///< Joint error at the end of the hold (rad or m).
   double max_depth = 0.001;  ///< A contact deeper than this fails (m).
+  /// A joint faster than its velocity limit by more than this share fails:
+  /// a drive faults on overspeed, which MuJoCo's motors do not model.
+  double max_overspeed = 0.05;
   double max_duration = 3600.0;  ///< Refuse longer replays (s).
   bool keep_samples = false;  ///< Fill SimulateReport::simulated.
 };
@@ -63,6 +66,8 @@ struct JointTracking {
   std::string joint;
   double max_error = 0.0, rms_error = 0.0, max_error_time = 0.0;
   double saturated_share = 0.0;  ///< Of the simulated steps (motion and hold).
+  double max_speed_ratio = 0.0;  ///< Largest |qd| / velocity limit of the simulated joint.
+  double overspeed_share = 0.0;  ///< Of the steps, faster than its velocity limit.
   double settle_error = 0.0;     ///< |q - q_end| at the end of the hold.
 };
 

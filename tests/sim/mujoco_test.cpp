@@ -89,7 +89,9 @@ TEST(MujocoCrossCheck, OurInverseDynamicsAgreeWithMujocosUrdfParserOnEveryShippe
     ASSERT_TRUE(mj.ok()) << mj.status().message();
     EXPECT_EQ((*mj)->info().nv, model->nq());
     // Matched gravity: MuJoCo's default is ours (0, 0, -9.81).
-    EXPECT_LE(WorstRelativeError(*model, **mj, 50, 1), 1e-6);
+    const double worst = WorstRelativeError(*model, **mj, 50, 1);
+    std::printf("%s: ours against mj_inverse (MuJoCo's URDF parser): %.2g relative\n", path.c_str(), worst);
+    EXPECT_LE(worst, 1e-6);
   }
 }
 
@@ -102,8 +104,62 @@ TEST(MujocoCrossCheck, TheSimulatorsModelHasOurDynamics) {
     auto mj = MujocoModel::Load(mjcf->xml, "robot.xml", path);
     ASSERT_TRUE(mj.ok()) << mj.status().message();
     EXPECT_EQ((*mj)->info().nu, model->nq());
-    EXPECT_LE(WorstRelativeError(*model, **mj, 50, 2), 1e-6);
+    const double worst = WorstRelativeError(*model, **mj, 50, 2);
+    std::printf("%s: ours against mj_inverse (the simulator's model): %.2g relative\n", path.c_str(), worst);
+    EXPECT_LE(worst, 1e-6);
   }
+}
+
+TEST(MujocoCrossCheck, PrismaticContinuousAndFixedJointsWithTiltedInertialsAgree) {
+  testing::TempDir dir;
+  const std::string urdf = dir.Write("odd.urdf", R"(<robot name="odd">
+  <link name="base"/>
+  <link name="slider"><inertial><origin xyz="0.1 0 0.05" rpy="0.3 0 0"/><mass value="2"/>
+    <inertia ixx="0.02" iyy="0.03" izz="0.04" ixy="0.001" ixz="0" iyz="0.002"/></inertial></link>
+  <link name="bracket"><inertial><origin xyz="0 0.1 0" rpy="0 0.2 0.5"/><mass value="0.5"/>
+    <inertia ixx="0.004" iyy="0.005" izz="0.006" ixy="0" ixz="0.0005" iyz="0"/></inertial></link>
+  <link name="wheel"><inertial><origin xyz="0 0 0.2" rpy="0 0 0"/><mass value="1"/>
+    <inertia ixx="0.01" iyy="0.01" izz="0.015" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="slide" type="prismatic"><parent link="base"/><child link="slider"/>
+    <origin xyz="0 0 0.5" rpy="0 0.4 0"/><axis xyz="1 0 0"/>
+    <limit lower="-0.5" upper="0.5" velocity="1" effort="200"/><dynamics damping="3" friction="1"/></joint>
+  <joint name="fix" type="fixed"><parent link="slider"/><child link="bracket"/><origin xyz="0.2 0 0" rpy="0.1 0.2 0.3"/></joint>
+  <joint name="spin" type="continuous"><parent link="bracket"/><child link="wheel"/>
+    <origin xyz="0 0.3 0" rpy="0 0 0.7"/><axis xyz="0 0.6 0.8"/><limit velocity="5" effort="50"/></joint>
+</robot>)");
+  auto model = LoadOrDie(urdf);
+  EXPECT_EQ(model->joints()[0].damping, 3.0);
+  auto mjcf = BuildMjcf(*model, CollisionWorld(), {});
+  ASSERT_TRUE(mjcf.ok()) << mjcf.status().message();
+  EXPECT_NE(mjcf->xml.find("type=\"slide\""), std::string::npos);
+  EXPECT_NE(mjcf->xml.find("damping=\"3\" frictionloss=\"1\""), std::string::npos);
+  auto ours = MujocoModel::Load(mjcf->xml, "robot.xml", urdf);
+  ASSERT_TRUE(ours.ok()) << ours.status().message();
+  EXPECT_LE(WorstRelativeError(*model, **ours, 50, 4), 1e-6);
+  auto theirs = MujocoModel::Load(DynamicsOnlyUrdf(Slurp(urdf)), "robot.urdf", urdf);
+  ASSERT_TRUE(theirs.ok()) << theirs.status().message();
+  EXPECT_LE(WorstRelativeError(*model, **theirs, 50, 5), 1e-6);
+}
+
+TEST(MujocoCrossCheck, AMasslessLinkBetweenTwoJointsLoadsAndKeepsOurDynamics) {
+  // Legal URDF (the tip's inertia keeps the mass matrix regular); MuJoCo
+  // wants mass in every moving body and gets 1e-9 kg.
+  testing::TempDir dir;
+  const std::string urdf = dir.Write("wrist.urdf", R"(<robot name="wrist">
+  <link name="base"/><link name="mid"/>
+  <link name="tip"><inertial><origin xyz="0 0 0.2"/><mass value="1"/>
+    <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="a" type="revolute"><parent link="base"/><child link="mid"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="50"/></joint>
+  <joint name="b" type="revolute"><parent link="mid"/><child link="tip"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="50"/></joint>
+</robot>)");
+  auto model = LoadOrDie(urdf);
+  auto mjcf = BuildMjcf(*model, CollisionWorld(), {});
+  ASSERT_TRUE(mjcf.ok()) << mjcf.status().message();
+  auto mj = MujocoModel::Load(mjcf->xml, "robot.xml", urdf);
+  ASSERT_TRUE(mj.ok()) << mj.status().message();
+  EXPECT_LE(WorstRelativeError(*model, **mj, 50, 6), 1e-6);
 }
 
 TEST(MujocoCrossCheck, ARobotWithoutInertialsHasNothingToSimulate) {

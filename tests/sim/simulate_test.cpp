@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "io/collision_io.hpp"
-#include "io/scene_io.hpp"
+#include "io/scene_replay.hpp"
 #include "sim/reference.hpp"
 #include "sim/simulate.hpp"
 #include "support/test_support.hpp"
@@ -19,35 +19,23 @@ namespace {
 using testing::SourcePath;
 using ::testing::HasSubstr;
 
-struct SceneReplay {
-  SceneFile scene;
-  std::shared_ptr<const CollisionWorld> world;
-  SampledTrajectory planned;
+// A shipped scene's stored result (nothing when it has none).
+struct Replay {
+  SceneReplay scene;
   std::vector<SimulatedPoint> points;
+  bool solved = false;
 };
 
-// A shipped scene's stored result at 1 kHz, its collision world and points.
-SceneReplay LoadReplay(const std::string& name) {
-  SceneReplay r;
-  auto scene = ReadSceneFile(SourcePath("assets/scenes/" + name + ".scene.json"));
-  EXPECT_TRUE(scene.ok()) << scene.status().message();
-  if (!scene.ok()) return r;
+Replay LoadReplay(const std::string& name) {
+  Replay r;
+  auto scene = LoadSceneReplay(SourcePath("assets/scenes/" + name + ".scene.json"));
+  if (!scene.ok()) {
+    EXPECT_THAT(scene.status().message(), HasSubstr("no solved result")) << name;
+    return r;
+  }
   r.scene = std::move(scene).value();
-  if (!r.scene.result) return r;
-  auto trajectory = SceneTrajectory(*r.scene.result, *r.scene.model);
-  EXPECT_TRUE(trajectory.ok()) << trajectory.status().message();
-  auto planned = SampleTrajectory(*r.scene.model, *trajectory, 1000.0);
-  EXPECT_TRUE(planned.ok());
-  r.planned = std::move(planned).value();
-  if (r.scene.collision) {
-    std::vector<std::string> warnings;
-    auto world = LoadCollisionWorld(*r.scene.model, *r.scene.collision, &warnings);
-    EXPECT_TRUE(world.ok()) << world.status().message();
-    if (world.ok()) r.world = *world;
-  }
-  for (const MimicTarget& t : r.scene.points) {
-    if (t.drawn()) r.points.push_back({r.scene.model->links()[t.point.link].name, t.point, &t.stroke});
-  }
+  r.points = r.scene.SimulatedPoints();
+  r.solved = true;
   return r;
 }
 
@@ -68,12 +56,11 @@ TEST(Simulate, EveryShippedScenesResultIsTrackedWithoutAContact) {
   int replayed = 0;
   for (const std::string& name : ShippedScenes()) {
     SCOPED_TRACE(name);
-    const SceneReplay r = LoadReplay(name);
-    ASSERT_TRUE(r.scene.model);
-    if (!r.scene.result) continue;  // a scene shipped unsolved (planar4_loops_music): nothing certified
+    const Replay r = LoadReplay(name);
+    if (!r.solved) continue;  // a scene shipped unsolved (planar4_loops_music): nothing certified
     ++replayed;
-    ASSERT_TRUE(r.world) << "every shipped scene checks collisions";
-    auto report = SimulateTrajectory(*r.scene.model, *r.world, r.planned, r.points, SimulateOptions{});
+    ASSERT_TRUE(r.scene.world) << "every shipped scene checks collisions";
+    auto report = SimulateTrajectory(*r.scene.model, *r.scene.world, r.scene.planned, r.points, SimulateOptions{});
     ASSERT_TRUE(report.ok()) << report.status().message();
     EXPECT_TRUE(report->tracked) << report->first_failure;
     EXPECT_TRUE(report->contacts.empty()) << report->contacts.front().pair;
@@ -88,15 +75,15 @@ TEST(Simulate, EveryShippedScenesResultIsTrackedWithoutAContact) {
       // The replay stays as close to the stroke as the plan, within the drift.
       EXPECT_LE(p.stroke_simulated, p.stroke_planned + p.max_drift + 1e-9) << p.name;
     }
-    EXPECT_NEAR(report->duration, r.planned.t.back(), 1e-9);
+    EXPECT_NEAR(report->duration, r.scene.planned.t.back(), 1e-9);
   }
   EXPECT_GE(replayed, 4);
 }
 
 TEST(Simulate, AMotionAtTwiceItsSpeedIsNotTrackedAndTheReportSaysWhatFailedFirst) {
-  const SceneReplay r = LoadReplay("planar4_loops");
-  ASSERT_TRUE(r.scene.model && r.world);
-  auto report = SimulateTrajectory(*r.scene.model, *r.world, SpeedUp(r.planned, 2.0), r.points, SimulateOptions{});
+  const Replay r = LoadReplay("planar4_loops");
+  ASSERT_TRUE(r.solved && r.scene.world);
+  auto report = SimulateTrajectory(*r.scene.model, *r.scene.world, SpeedUp(r.scene.planned, 2.0), r.points, SimulateOptions{});
   ASSERT_TRUE(report.ok()) << report.status().message();
   EXPECT_FALSE(report->tracked);
   ASSERT_FALSE(report->failures.empty());
@@ -111,11 +98,11 @@ TEST(Simulate, AMotionAtTwiceItsSpeedIsNotTrackedAndTheReportSaysWhatFailedFirst
 }
 
 TEST(Simulate, ComputedTorqueTracksTheCertifiedResultToo) {
-  const SceneReplay r = LoadReplay("tx90l_hello");
-  ASSERT_TRUE(r.scene.model && r.world);
+  const Replay r = LoadReplay("tx90l_hello");
+  ASSERT_TRUE(r.solved && r.scene.world);
   SimulateOptions o;
   o.controller = TrackingController::kComputedTorque;
-  auto report = SimulateTrajectory(*r.scene.model, *r.world, r.planned, r.points, o);
+  auto report = SimulateTrajectory(*r.scene.model, *r.scene.world, r.scene.planned, r.points, o);
   ASSERT_TRUE(report.ok()) << report.status().message();
   EXPECT_TRUE(report->tracked) << report->first_failure;
   EXPECT_EQ(report->controller, "computed-torque");
@@ -124,8 +111,8 @@ TEST(Simulate, ComputedTorqueTracksTheCertifiedResultToo) {
 TEST(Simulate, WithoutFeedbackGainsADisturbedMotionDrifts) {
   // kp = kd = 0: feedforward alone; joint friction the planner does not
   // model (the URDF's <dynamics>) is then never compensated.
-  const SceneReplay r = LoadReplay("planar4_loops");
-  ASSERT_TRUE(r.scene.model && r.world);
+  const Replay r = LoadReplay("planar4_loops");
+  ASSERT_TRUE(r.solved && r.scene.world);
   RobotDescription d = r.scene.model->description();
   for (Joint& j : d.joints) {
     if (j.dof >= 0) j.friction = 5.0;
@@ -133,10 +120,10 @@ TEST(Simulate, WithoutFeedbackGainsADisturbedMotionDrifts) {
   const RobotModel rough(std::move(d));
   SimulateOptions open_loop;
   open_loop.kp = open_loop.kd = 0.0;
-  auto drifted = SimulateTrajectory(rough, CollisionWorld(), r.planned, r.points, open_loop);
+  auto drifted = SimulateTrajectory(rough, CollisionWorld(), r.scene.planned, r.points, open_loop);
   ASSERT_TRUE(drifted.ok()) << drifted.status().message();
   EXPECT_FALSE(drifted->tracked);
-  auto held = SimulateTrajectory(rough, CollisionWorld(), r.planned, r.points, SimulateOptions{});
+  auto held = SimulateTrajectory(rough, CollisionWorld(), r.scene.planned, r.points, SimulateOptions{});
   ASSERT_TRUE(held.ok());
   double open = 0.0, closed = 0.0;
   for (size_t j = 0; j < held->joints.size(); ++j) {
@@ -148,22 +135,22 @@ TEST(Simulate, WithoutFeedbackGainsADisturbedMotionDrifts) {
 
 TEST(Simulate, AContactOurModelDoesNotAllowIsReportedWithItsPairTimeAndDepth) {
   // A wall the plan never heard of, through the point's first position.
-  const SceneReplay r = LoadReplay("planar4_loops");
-  ASSERT_TRUE(r.scene.model);
+  const Replay r = LoadReplay("planar4_loops");
+  ASSERT_TRUE(r.solved);
   Obstacle wall;
   wall.name = "wall";
   wall.shape.kind = CollisionShape::Kind::kBox;
   wall.shape.box_size = Eigen::Vector3d(0.2, 10.0, 10.0);
   // Through the arm's first pose, so that it collides from the start.
   RobotData data(*r.scene.model);
-  ASSERT_TRUE(ForwardKinematics(*r.scene.model, data, r.planned.q.row(0).transpose()).ok());
+  ASSERT_TRUE(ForwardKinematics(*r.scene.model, data, r.scene.planned.q.row(0).transpose()).ok());
   wall.shape.frame_from_shape.translation = PointPosition(*r.scene.model, data, r.points.front().point);
   std::vector<std::string> warnings;
   CollisionOptions options;
   options.self = false;
   auto world = LoadCollisionWorld(*r.scene.model, ObstacleSet{"", {wall}}, options, &warnings);
   ASSERT_TRUE(world.ok()) << world.status().message();
-  auto report = SimulateTrajectory(*r.scene.model, **world, r.planned, r.points, SimulateOptions{});
+  auto report = SimulateTrajectory(*r.scene.model, **world, r.scene.planned, r.points, SimulateOptions{});
   ASSERT_TRUE(report.ok()) << report.status().message();
   ASSERT_FALSE(report->contacts.empty());
   EXPECT_THAT(report->contacts.front().pair, HasSubstr("wall"));

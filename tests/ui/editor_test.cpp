@@ -96,18 +96,21 @@ class Editor : public ::testing::Test {
   // Ready(); then the shell lines `drive` run (xdotool), and once every event
   // they sent has reached the editor, the script's `checks` lines.
   std::string Ready() const { return Path("ready"); }
+  // `tall`: a 1280x1400 window on a 1280x1440 screen, every sidebar panel open in view.
   testing::CommandResult DriveRealWindow(const std::string& editor_args, const std::string& setup,
-                                         const std::string& drive, const std::string& checks) const {
+                                         const std::string& drive, const std::string& checks, bool tall = false) const {
     const std::string done = Path("driven");
     std::ofstream(Path("real.txt")) << "real_input\nframe_sleep 140\n" << setup << "wait_file " << done
                                     << " 120\nwait_input 60\nwait 0.5\n" << checks << "quit\n";
-    std::ofstream(Path("drive.sh")) << EditorCommand() << " --no-autosave --size 1280x800 " << editor_args
+    std::ofstream(Path("drive.sh")) << EditorCommand() << " --no-autosave --size " << (tall ? "1280x1400 " : "1280x800 ")
+                                    << editor_args
                                     << " --script " << Quote(Path("real.txt")) << " &\n"
                                     << "pid=$!\n"
                                     << "n=0; while [ ! -f " << Quote(Ready()) << " ] && [ $n -lt 1200 ]; do sleep 0.1; "
                                     << "n=$((n+1)); done\n"
                                     << drive << "touch " << Quote(done) << "\nwait $pid\n";
-    return RunCommand("xvfb-run -a -s ' -screen 0 1280x800x24' sh " + Quote(Path("drive.sh")));
+    return RunCommand(std::string("xvfb-run -a -s ' -screen 0 ") + (tall ? "1280x1440x24" : "1280x800x24") + "' sh " +
+                      Quote(Path("drive.sh")));
   }
 };
 
@@ -347,6 +350,37 @@ TEST_F(Editor, PosePinsAreMetSavedAndUndone) {
   std::ofstream(Path("reopen.txt")) << "wait_solve 120\nexpect_pin 0 met\nexpect_pin 1 met\nexpect_result\nquit\n";
   const auto reopened = Headless("--no-autosave --scene " + Quote(scene), Path("reopen.txt"));
   EXPECT_EQ(reopened.exit_code, 0) << reopened.err << reopened.out;
+}
+
+// Issue 28, item 5: the replay in MuJoCo, headless. The toggle replays the
+// scene's certified result on the worker; the tracking error is the fifth
+// plot; off, the replay is gone. The real window's test clicks the toggle.
+TEST_F(Editor, TheReplayInMuJoCoIsShownPlottedAndSwitchedOff) {
+  const std::string png = Path("replay.png");
+  std::ofstream(Path("replay.txt")) << "wait_solve 120\nexpect_result\nexpect_replay none\nset simulate 1\n"
+                                       "wait_solve 120\nexpect_replay tracked\nview panels open\nwait 0.1\n"
+                                       "expect_no_clipping\npause_at 2.0\nscreenshot " << png << "\n"
+                                       "set simulate 0\nexpect_replay none\nquit\n";
+  const auto r = Headless("--no-autosave --size 1280x800 --scene " +
+                              Quote(SourcePath("assets/scenes/tx90l_hello.scene.json")),
+                          Path("replay.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("replay: tracked in MuJoCo: worst"));
+  const Image im = LoadPng(png);
+  EXPECT_EQ(im.width, 1280);
+}
+
+TEST_F(Editor, TheSimulateToggleIsClickedInTheRealWindowUnderXvfb) {
+  ASSERT_EQ(RunCommand("command -v xvfb-run && command -v xdotool").exit_code, 0)
+      << "scripts/setup installs xvfb and xdotool";
+  const std::string drive = "read x y < " + Quote(Ready()) + "; x=${x%.*}; y=${y%.*}\n"
+                            "xdotool mousemove $((x+8)) $y sleep 0.4 click 1 sleep 0.6\n";
+  const auto r = DriveRealWindow("--scene " + Quote(SourcePath("assets/scenes/planar4_loops.scene.json")),
+                                 "wait 1.0\nwait_solve 120\nview panels open\nwait 0.5\nexpect_replay none\n"
+                                 "write_widget_position simulate_in_MuJoCo " + Ready() + "\n",
+                                 drive, "wait_solve 120\nexpect_replay tracked\n", true);
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("replay: tracked in MuJoCo"));
 }
 
 // Issue 27, item 10: takes. A second take of planar4's stroke, compared with

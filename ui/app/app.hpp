@@ -206,6 +206,7 @@ class App : public EditorActions {
   void OverlayViewport();  // app_overlay.cpp
   void DrawOnionSkin(const RobotModel& model);
   void DrawComparedTake(const RobotModel& model);
+  void DrawReplayGhost(const RobotModel& model);
   void DrawReachShell(const RobotModel& model);
 
   AppOptions options_;

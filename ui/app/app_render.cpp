@@ -58,6 +58,7 @@ void App::RenderScene(int width, int height) {
                    viewport_.hover_link());
   DrawOnionSkin(*model);
   DrawComparedTake(*model);
+  DrawReplayGhost(*model);
   DrawObstacles();
   const double vmax = std::max(1e-6, MaxDisplayedSpeed());
   const Document& doc = state_.doc();
@@ -182,6 +183,19 @@ void App::DrawComparedTake(const RobotModel& model) {
     for (const Eigen::Vector3f& p : path) line.push_back({p, violet});
     renderer_.DrawPolyline(line, 1.8f);
   }
+}
+
+// The robot as MuJoCo moved it, at the playhead (held at its pose after the
+// motion through the hold): a ghost beside the planned one.
+void App::DrawReplayGhost(const RobotModel& model) {
+  const ReplayView* replay = state_.replay();
+  const ResultView* view = state_.view();
+  if (!replay || !view || replay->poses.empty()) return;
+  RobotData ghost(model);
+  replay->poses.At(playback_.Shown(view->result.trajectory.duration()), ghost);
+  glDepthMask(GL_FALSE);
+  robot_view_.Draw(renderer_, model, ghost, replay->report.tracked ? 0.25f : 0.45f, -1);
+  glDepthMask(GL_TRUE);
 }
 
 void App::DrawObstacles() {

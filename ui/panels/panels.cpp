@@ -312,6 +312,23 @@ void PanelMetrics(const PanelContext& ctx) {
   ImGui::PushStyleColor(ImGuiCol_Text, verdict_colour);
   ImGui::TextWrapped("%s", Verdict(m).c_str());
   ImGui::PopStyleColor();
+  // The replay in MuJoCo: a ghost, the tracking error plot, saturation on the timeline.
+  bool simulate = ctx.state.simulate();
+  if (ImGui::Checkbox("simulate in MuJoCo", &simulate)) ctx.state.SetSimulate(simulate);
+  ctx.widgets.Remember("simulate in MuJoCo");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("replay each certified result in MuJoCo with a tracking controller at 1 kHz (sketchmimic simulate):\n"
+                      "the simulated robot as a ghost, its tracking error plotted, saturated motors marked on the timeline");
+  }
+  if (const ReplayView* replay = ctx.state.replay()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, replay->report.tracked ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.4f, 0.4f, 1));
+    ImGui::TextWrapped("%s", replay->summary.c_str());
+    ImGui::PopStyleColor();
+  } else if (ctx.state.replaying()) {
+    ImGui::TextDisabled("replaying in MuJoCo...");
+  } else if (!ctx.state.replay_message().empty()) {
+    ImGui::TextDisabled("%s", ctx.state.replay_message().c_str());
+  }
   // Beside the speed colouring: where the robot is slow, and which limit makes it so.
   ImGui::Checkbox("colour by binding limit", &ctx.view.color_by_binding);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("colour the path by the limit that binds there, instead of its speed");

@@ -111,6 +111,30 @@ void PlotJoint(const PanelContext& ctx, const ResultView& view, const RobotModel
   }
   plots.push_back({"tau", with_limits(view.tau[j], IM_COL32(220, 120, 240, 255), l.effort), "torque",
                    model.has_inertials()});
+  // The replay in MuJoCo: planned minus simulated (mrad or mm), the
+  // threshold dashed once the error comes near it (else it would flatten the curve).
+  const ReplayView* replay = ctx.state.replay();
+  if (replay && j < static_cast<int>(replay->error.size())) {
+    std::vector<float> milli = replay->error[j];
+    float worst = 0.0f;
+    for (float& v : milli) {
+      v *= 1e3f;
+      worst = std::max(worst, std::abs(v));
+    }
+    std::vector<PlotSeries> series = {PlotSeries{"", replay->t, std::move(milli), IM_COL32(120, 200, 255, 255)}};
+    const float bound = static_cast<float>(1e3 * replay->report.thresholds.max_error);
+    if (worst > 0.5f * bound) {
+      for (float v : {bound, -bound}) {
+        series.push_back(PlotSeries{"", {replay->t.front(), replay->t.back()}, {v, v}, IM_COL32(255, 90, 90, 200), 1.0f,
+                                    true});
+      }
+    }
+    plots.push_back({"tracking", std::move(series), "tracking error (m" + std::string(model.bodies()[j + 1].type ==
+                                                                                           JointType::kPrismatic
+                                                                                       ? "m)"
+                                                                                       : "rad)"),
+                     true, "tracking (MuJoCo)"});
+  }
   for (const Plot& p : plots) {
     if (!p.show) continue;
     ImGui::SameLine();
@@ -227,7 +251,8 @@ void PanelPlots(const PanelContext& ctx, float height) {
                                           ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar |
                                           ImGuiWindowFlags_NoScrollWithMouse);  // the wheel zooms a plot
   const float plot_h = h - 62;
-  const float col = (ImGui::GetContentRegionAvail().x - 24) / 4.0f;
+  const bool replayed = ctx.state.replay() != nullptr;  // a fifth column: the tracking error
+  const float col = (ImGui::GetContentRegionAvail().x - (replayed ? 30 : 24)) / (replayed ? 5.0f : 4.0f);
   ImGui::BeginGroup();
   const bool clearance = !view->clearance_mm.empty();
   if (clearance && ctx.view.clearance_plot) {

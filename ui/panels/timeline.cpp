@@ -58,7 +58,8 @@ void DrawMusic(ImDrawList* dl, const EditorState& state, ImVec2 lo, ImVec2 hi, d
 // On the robot's clock: where a limit binds (a tick per timing-grid node,
 // coloured by the limit), the pose pins (a diamond at the time asked: green
 // when met, red with a line to when it is passed when missed, grey before
-// the result has it) and the markers (a line with the name's first letters).
+// the result has it), the markers (a line with the name's first letters)
+// and, with a replay in MuJoCo, where a motor saturated (red along the top).
 template <typename XOf>
 void DrawRobotMarks(ImDrawList* dl, const EditorState& state, const ResultView& view, ImVec2 lo, ImVec2 hi,
                     const XOf& x_of) {
@@ -75,6 +76,14 @@ void DrawRobotMarks(ImDrawList* dl, const EditorState& state, const ResultView& 
     const float x = x_of(pins[i].time), y = 0.5f * (lo.y + hi.y);
     dl->AddQuadFilled(ImVec2(x, lo.y - 2), ImVec2(x + 4, y), ImVec2(x, hi.y + 2), ImVec2(x - 4, y), colour);
     if (o && !o->met()) dl->AddLine(ImVec2(x, y), ImVec2(x_of(o->achieved), y), colour, 1.5f);
+  }
+  // The replay in MuJoCo: where a motor was at its effort limit, red along the bar's top.
+  if (const ReplayView* replay = state.replay()) {
+    for (size_t k = 0; k < replay->saturated.size(); ++k) {
+      if (!replay->saturated[k]) continue;
+      const float a = x_of(replay->t[k]), b = x_of(k + 1 < replay->t.size() ? replay->t[k + 1] : replay->t[k]);
+      dl->AddRectFilled(ImVec2(a, lo.y), ImVec2(std::max(b, a + 1.0f), lo.y + 3), IM_COL32(255, 70, 60, 255));
+    }
   }
   for (const TimelineMarker& m : state.doc().markers) {
     const float x = x_of(m.time);

@@ -84,7 +84,7 @@ void ScriptPlayer::BeforeFrame(App& app, ImGuiIO& io) {
     }
     if (WaitingPreviews(app) || WaitingFile() || WaitingInput() || WaitingVideo(app)) break;
     if (waiting_solve_) {
-      if (app.solving() || app.state().comparing()) {
+      if (app.solving() || app.state().comparing() || app.state().replaying()) {
         if (SteadySeconds() > real_deadline_) {
           error_ = source_ + ": the solve did not finish in time";
           finished_ = true;
@@ -165,7 +165,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"take", &ScriptPlayer::CmdTake},
       {"video", &ScriptPlayer::CmdVideo},
       {"expect_takes", &ScriptPlayer::CmdExpectTakes},
-      {"expect_compare", &ScriptPlayer::CmdExpectCompare},
+      {"expect_compare", &ScriptPlayer::CmdExpectCompare}, {"expect_replay", &ScriptPlayer::CmdExpectReplay},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},
       {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},
       {"expect_previews", &ScriptPlayer::CmdExpectPreviews},

@@ -51,6 +51,9 @@
 //                                     the pointer every 8 ms of virtual time, as a mouse does)
 //   take new|use NAME|compare NAME|off|delete NAME   the Takes panel's buttons (the active point's takes)
 //   expect_takes N [ACTIVE]           the active point has N takes, ACTIVE shown   expect_compare
+//   set simulate 0|1                  replay each certified result in MuJoCo (the Result panel's toggle)
+//   expect_replay tracked|rejected|none   the shown result's replay: tracked, not tracked, or none
+//                                     (prints its summary; wait_solve waits for it)
 //
 // Time is virtual (1/60 s per frame unless frame_rate says otherwise; ImGui's
 // frame time follows it), so strokes and key repeats happen the same on any
@@ -151,6 +154,7 @@ class ScriptPlayer {
   bool CmdTake(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectTakes(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectCompare(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectReplay(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdVideo(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   // script_real.cpp: input from outside (xdotool under Xvfb).
   bool CmdRealInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

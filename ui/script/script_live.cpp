@@ -199,6 +199,10 @@ bool ScriptPlayer::SetTimeline(App& app, const std::string& name, double value) 
     app.set_export_range_only(value != 0.0);
     return true;
   }
+  if (name == "simulate") {
+    app.state().SetSimulate(value != 0.0);
+    return true;
+  }
   if (name == "speed") {
     app.set_playback_speed(static_cast<float>(std::clamp(value, 0.0, 16.0)));
     return true;

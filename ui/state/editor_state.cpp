@@ -250,7 +250,8 @@ bool EditorState::Poll() {
   bool changed = false;
   while (auto outcome = worker_.Poll()) {
     if (outcome->background) {
-      TakeCompareOutcome(*outcome);
+      if (outcome->replay_request) TakeReplayOutcome(*outcome);
+      else TakeCompareOutcome(*outcome);
       continue;
     }
     if (outcome->drawing) continue;  // a fit while drawing: nothing to show
@@ -296,6 +297,7 @@ bool EditorState::Poll() {
       if (state_ == SolveState::kFailed) message_ = outcome->status.message();
     }
   }
+  PollReplay();
   PollCompare();
   return changed;
 }
@@ -312,7 +314,7 @@ bool EditorState::WaitForSolve() {
   audio_.Want(doc_.audio.file_resolved);
   audio_.Wait();
   bool changed = Poll();
-  while (compare_solving_) {  // a compared take's solve, started once the shown one was done
+  while (compare_solving_ || replay_solving_) {  // a compared take's solve or the replay, once the shown one is done
     worker_.WaitIdle();
     changed |= Poll();
   }

@@ -12,6 +12,7 @@
 #include "state/audio_track.hpp"
 #include "state/collision_worlds.hpp"
 #include "state/document.hpp"
+#include "state/replay_view.hpp"
 #include "state/result_view.hpp"
 #include "state/robot_library.hpp"
 #include "state/solve_worker.hpp"
@@ -145,6 +146,18 @@ class EditorState {
   /// Why the compared take has no result ("" while it is being solved).
   const std::string& compare_message() const { return compare_message_; }
 
+  // [SECTION] Replay in MuJoCo (editor_state_replay.cpp)
+  /// Replays each certified result in MuJoCo on the idle worker (a view
+  /// setting, not part of the document): replay() then holds it.
+  void SetSimulate(bool on);
+  bool simulate() const { return simulate_; }
+  /// The shown result's replay (null: off, not yet, or none: replay_message()).
+  const ReplayView* replay() const { return replay_target_ == view_ && view_ ? replay_.get() : nullptr; }
+  /// The replay of the shown result is still to come.
+  bool replaying() const;
+  /// Why the shown result has no replay ("" while it runs or when it has one).
+  std::string replay_message() const { return replay_target_ == view_ ? replay_message_ : std::string(); }
+
   // [SECTION] The result
   const ResultView* view() const { return view_.get(); }
   /// The same, shared: for work on another thread that must outlive an edit (an export).
@@ -175,6 +188,9 @@ class EditorState {
   void PollCompare();
   /// A finished background solve.
   void TakeCompareOutcome(SolveOutcome& outcome);
+  /// Submits the shown certified result's replay (Poll, once the worker is idle).
+  void PollReplay();
+  void TakeReplayOutcome(SolveOutcome& outcome);
   /// Keeps a result with the document it was solved from (the newest 16).
   void RememberSolved(Document doc, std::shared_ptr<const ResultView> view);
 
@@ -230,6 +246,14 @@ class EditorState {
   std::optional<Document> compare_solving_;  ///< The document of the background solve running.
   uint64_t compare_serial_ = 0;              ///< Its request's revision (outcomes of others are dropped).
   std::optional<Document> compare_failed_;   ///< The last one that failed (not tried again).
+  // The replay in MuJoCo: of which result (held, so that its address is never reused), and its outcome.
+  bool simulate_ = false;
+  std::shared_ptr<const ResultView> replay_target_;
+  std::shared_ptr<const ReplayView> replay_;
+  std::string replay_message_;
+  std::shared_ptr<const ResultView> replay_submitted_;  ///< The result of the replay running.
+  bool replay_solving_ = false;
+  uint64_t replay_serial_ = 0;
 };
 
 }  // namespace sketchmimic::ui

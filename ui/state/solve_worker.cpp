@@ -83,6 +83,10 @@ void SolveWorker::Run() {
       FitWhileDrawing(request, stop);
       continue;
     }
+    if (request.replay_of) {
+      Replay(request, stop);
+      continue;
+    }
     if (request.background) {
       SolveInBackground(request, stop);
       continue;
@@ -157,6 +161,7 @@ SolveOutcome SolveWorker::OutcomeOf(const SolveRequest& request) {
   outcome.preview = request.preview;
   outcome.drawing = request.drawing;
   outcome.background = request.background;
+  outcome.replay_request = request.replay_of != nullptr;
   outcome.submitted = request.submitted;
   return outcome;
 }
@@ -221,6 +226,33 @@ void SolveWorker::SolveInBackground(const SolveRequest& request, const StopToken
     Deliver(request, std::move(result).value(), outcome);
   } else {
     outcome.status = result.status();
+  }
+  Finish(std::move(outcome));
+}
+
+// The shown result in MuJoCo, with the world it was kept clear of and its drawn points.
+void SolveWorker::Replay(const SolveRequest& request, const StopToken& stop) {
+  SolveOutcome outcome = OutcomeOf(request);
+  const ResultView& view = *request.replay_of;
+  auto planned = SampleTrajectory(*request.model, view.result.trajectory, 1000.0);
+  if (!planned.ok()) {
+    outcome.status = planned.status();
+    Finish(std::move(outcome));
+    return;
+  }
+  std::vector<SimulatedPoint> points;
+  for (const MimicTarget& t : request.targets) {
+    points.push_back({request.model->links()[t.point.link].name, t.point, &t.stroke});
+  }
+  SimulateOptions options;
+  options.keep_samples = true;
+  const CollisionWorld none;
+  const CollisionWorld* world = request.options.geometric.collision.get();
+  auto report = SimulateTrajectory(*request.model, world ? *world : none, *planned, points, options, stop);
+  if (report.ok()) {
+    outcome.replay = BuildReplayView(*request.model, view, std::move(report).value());
+  } else {
+    outcome.status = report.status();
   }
   Finish(std::move(outcome));
 }

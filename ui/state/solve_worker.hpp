@@ -16,6 +16,7 @@
 
 #include "state/collision_worlds.hpp"
 #include "core/progress.hpp"
+#include "state/replay_view.hpp"
 #include "state/result_view.hpp"
 #include "solve/drawing_fit.hpp"
 #include "solve/sketch_solver.hpp"
@@ -51,6 +52,10 @@ struct SolveRequest {
   /// idle worker, any other request stops it, and it leaves the worker's
   /// solver (the warm start of the shown document's re-tunes) alone.
   bool background = false;
+  /// The shown result to replay in MuJoCo (EditorState::SetSimulate): a
+  /// background request (run only on an idle worker, stopped by any other)
+  /// whose outcome carries SolveOutcome::replay, not a result.
+  std::shared_ptr<const ResultView> replay_of;
   /// A stroke edited in place: stage 1 starts from the last solve's path
   /// (same robot) instead of the IK seeds.
   bool warm_from_last = false;
@@ -71,7 +76,8 @@ struct SolveOutcome {
   uint64_t revision = 0;
   bool preview = false;  ///< Of a live preview (SolveRequest::preview).
   bool drawing = false;  ///< Of a fit while drawing (no result to show).
-  bool background = false;  ///< Of a compared take (SolveRequest::background).
+  bool background = false;  ///< Of a compared take (SolveRequest::background), or of a replay:
+  bool replay_request = false;  ///< of SolveRequest::replay_of (its outcome in `replay`).
   /// A preview of the solve still running (SketchSolver::Preview: jerk-free
   /// timing, uncertified); its certified outcome follows with the same revision.
   bool provisional = false;
@@ -79,6 +85,7 @@ struct SolveOutcome {
   Status status;
   std::optional<SolveResult> result;
   std::shared_ptr<const ResultView> view;  ///< The result sampled for display (with `result`).
+  std::shared_ptr<const ReplayView> replay;  ///< Of a replay request (SolveRequest::replay_of).
 };
 
 struct SolveProgress {
@@ -119,6 +126,7 @@ class SolveWorker {
   void Run();
   void FitWhileDrawing(const SolveRequest& request, const StopToken& stop);
   void SolveInBackground(const SolveRequest& request, const StopToken& stop);
+  void Replay(const SolveRequest& request, const StopToken& stop);
   /// Waits for the request's collision world and puts it in its options;
   /// false when the request is stopped first.
   static bool TakeCollisionWorld(SolveRequest& request, const StopToken& stop);
