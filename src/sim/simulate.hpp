@@ -50,7 +50,9 @@ struct SimulateOptions {
   /// A joint faster than its velocity limit by more than this share fails:
   /// a drive faults on overspeed, which MuJoCo's motors do not model.
   double max_overspeed = 0.05;
-  double max_duration = 3600.0;  ///< Refuse longer replays (s).
+  /// Refuse longer replays (s): ten minutes at 1 kHz, whose kept samples
+  /// (keep_samples) take 0.56 GB for the G1's 29 joints.
+  double max_duration = 600.0;
   bool keep_samples = false;  ///< Fill SimulateReport::simulated.
 };
 Status ValidateSimulateOptions(const SimulateOptions& options);

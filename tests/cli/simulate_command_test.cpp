@@ -143,6 +143,10 @@ TEST_F(CliSimulate, BadInputIsRefusedWithExitTwoAndNothingWritten) {
   <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
     <limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
 </robot>)");
+  const std::string hour = dir_.Write("hour.csv", "t,joint1,joint2,joint3,joint4\n0,0,0,0,0\n601,0,0,0,0\n");
+  const auto too_long = RunCommand(Cli() + " simulate" + Planar4() + " --traj " + Quote(hour));
+  EXPECT_EQ(too_long.exit_code, 2);
+  EXPECT_THAT(too_long.err, HasSubstr("at most 600 s are simulated"));
   const std::string still = dir_.Write("still.csv", "t,j\n0,0\n1,0\n");
   const auto no_inertia = RunCommand(Cli() + " simulate --robot " + Quote(bare) + " --traj " + Quote(still));
   EXPECT_EQ(no_inertia.exit_code, 2);
