@@ -33,16 +33,40 @@ inline void ApplyInertia(const Body& body, const Vector3d& w, const Vector3d& v,
   f = m * v - body.mass_com.cross(w);
 }
 
+// The root body's motion in its own coordinates: velocity (w, v) and spatial
+// acceleration (dw, dv). A fixed root has dv = -gravity (gravity included)
+// or zero; a floating one also gets its own inertial force, and its
+// children's forces, in data.n[0] and data.f[0].
+struct RootMotion {
+  Vector3d w = Vector3d::Zero(), v = Vector3d::Zero(), dw = Vector3d::Zero(), dv = Vector3d::Zero();
+  bool floating = false;
+};
+
+RootMotion FixedRoot(const Vector3d& base_acceleration) {
+  RootMotion r;
+  r.dv = base_acceleration;
+  return r;
+}
+
+// f = I a + v x* (I v) of body i at its velocity and acceleration in `data`.
+void BodyForce(const Body& body, RobotData& data, int i) {
+  Vector3d hn, hf;
+  ApplyInertia(body, data.w[i], data.v[i], hn, hf);
+  ApplyInertia(body, data.dw[i], data.dv[i], data.n[i], data.f[i]);
+  data.n[i] += data.w[i].cross(hn) + data.v[i].cross(hf);
+  data.f[i] += data.w[i].cross(hf);
+}
+
 // Recursive Newton-Euler over prepared joint transforms (data.parent_from_body).
-// qd and qdd may be null (zero). base_acceleration is the linear acceleration
-// given to the root: -gravity includes gravity, zero excludes it.
-void Rnea(const RobotModel& model, RobotData& data, const double* qd, const double* qdd,
-          const Vector3d& base_acceleration, Eigen::Ref<Eigen::VectorXd> tau) {
+// qd and qdd may be null (zero).
+void Rnea(const RobotModel& model, RobotData& data, const double* qd, const double* qdd, const RootMotion& root,
+          Eigen::Ref<Eigen::VectorXd> tau) {
   const int nb = data.num_bodies;
-  data.w[0].setZero();
-  data.v[0].setZero();
-  data.dw[0].setZero();
-  data.dv[0] = base_acceleration;
+  data.w[0] = root.w;
+  data.v[0] = root.v;
+  data.dw[0] = root.dw;
+  data.dv[0] = root.dv;
+  if (root.floating) BodyForce(model.bodies()[0], data, 0);
   for (int i = 1; i < nb; ++i) {
     const Body& body = model.bodies()[i];
     const int p = body.parent;
@@ -69,18 +93,13 @@ void Rnea(const RobotModel& model, RobotData& data, const double* qd, const doub
       dw += body.axis * qddi + w.cross(sw);
       dv += v.cross(sw);
     }
-    // f = I a + v x* (I v)
-    Vector3d hn, hf;
-    ApplyInertia(body, w, v, hn, hf);
-    ApplyInertia(body, dw, dv, data.n[i], data.f[i]);
-    data.n[i] += w.cross(hn) + v.cross(hf);
-    data.f[i] += w.cross(hf);
+    BodyForce(body, data, i);
   }
   for (int i = nb - 1; i >= 1; --i) {
     const Body& body = model.bodies()[i];
     tau[i - 1] = body.type == JointType::kPrismatic ? body.axis.dot(data.f[i]) : body.axis.dot(data.n[i]);
     const int p = body.parent;
-    if (p > 0) {
+    if (p > 0 || root.floating) {
       const Transform& x = data.parent_from_body[i];
       const Vector3d fp = x.rotation * data.f[i];
       data.n[p] += x.rotation * data.n[i] + x.translation.cross(fp);
@@ -109,7 +128,7 @@ void JointTorques(const RobotModel& model, RobotData& data, const Eigen::Ref<con
   assert(CheckData(model, data).ok() && q.size() == model.nq() && qd.size() == model.nq() &&
          qdd.size() == model.nq() && tau.size() == model.nq());
   internal::JointTransforms(model, data, q);
-  Rnea(model, data, qd.data(), qdd.data(), -model.gravity(), tau);
+  Rnea(model, data, qd.data(), qdd.data(), FixedRoot(-model.gravity()), tau);
 }
 
 Status CoriolisForces(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -119,7 +138,7 @@ Status CoriolisForces(const RobotModel& model, RobotData& data, const Eigen::Ref
   SM_RETURN_IF_ERROR(CheckSize("qd", qd.size(), model.nq()));
   SM_RETURN_IF_ERROR(CheckSize("coriolis", coriolis.size(), model.nq()));
   internal::JointTransforms(model, data, q);
-  Rnea(model, data, qd.data(), nullptr, Vector3d::Zero(), coriolis);
+  Rnea(model, data, qd.data(), nullptr, FixedRoot(Vector3d::Zero()), coriolis);
   return Status::Ok();
 }
 
@@ -129,22 +148,45 @@ Status GravityForces(const RobotModel& model, RobotData& data, const Eigen::Ref<
   SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
   SM_RETURN_IF_ERROR(CheckSize("gravity", gravity.size(), model.nq()));
   internal::JointTransforms(model, data, q);
-  Rnea(model, data, nullptr, nullptr, -model.gravity(), gravity);
+  Rnea(model, data, nullptr, nullptr, FixedRoot(-model.gravity()), gravity);
   return Status::Ok();
 }
 
-Status MassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                  Eigen::Ref<Eigen::MatrixXd> mass_matrix) {
+Status FloatingInverseDynamics(const RobotModel& model, RobotData& data, const BaseMotion& base,
+                               const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                               const Eigen::Ref<const Eigen::VectorXd>& qdd, BaseWrench& wrench,
+                               Eigen::Ref<Eigen::VectorXd> tau) {
   SM_RETURN_IF_ERROR(CheckData(model, data));
   SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
-  if (mass_matrix.rows() != model.nq() || mass_matrix.cols() != model.nq()) {
-    return InvalidInput("mass matrix is " + std::to_string(mass_matrix.rows()) + "x" +
-                        std::to_string(mass_matrix.cols()) + ", expected nq x nq = " + std::to_string(model.nq()));
-  }
+  SM_RETURN_IF_ERROR(CheckSize("qd", qd.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("qdd", qdd.size(), model.nq()));
+  SM_RETURN_IF_ERROR(CheckSize("tau", tau.size(), model.nq()));
   internal::JointTransforms(model, data, q);
+  // World quantities into the base's coordinates; the spatial acceleration's
+  // linear part is the origin's acceleration less w x v (and less gravity).
+  const Eigen::Matrix3d rt = base.world_from_base.rotation.transpose();
+  RootMotion root;
+  root.floating = true;
+  root.w = rt * base.angular_velocity;
+  root.v = rt * base.linear_velocity;
+  root.dw = rt * base.angular_acceleration;
+  root.dv = rt * (base.linear_acceleration - model.gravity()) - root.w.cross(root.v);
+  Rnea(model, data, qd.data(), qdd.data(), root, tau);
+  wrench.force = base.world_from_base.rotation * data.f[0];
+  wrench.torque = base.world_from_base.rotation * data.n[0];
+  return Status::Ok();
+}
+
+namespace {
+
+// The composite rigid-body algorithm over prepared joint transforms; on a
+// floating base the first six rows and columns are the base's (its spatial
+// velocity in its own coordinates, (w, v)).
+void Crba(const RobotModel& model, RobotData& data, bool floating, Eigen::Ref<Eigen::MatrixXd> mass_matrix) {
   const int nb = data.num_bodies;
+  const int o = floating ? 6 : 0;
   // Spatial inertias in body coordinates, (w, v) ordering.
-  for (int i = 1; i < nb; ++i) {
+  for (int i = floating ? 0 : 1; i < nb; ++i) {
     const Body& body = model.bodies()[i];
     Matrix6d& ic = data.composite_inertia[i];
     Eigen::Matrix3d mc;
@@ -182,17 +224,52 @@ Status MassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<con
   for (int i = nb - 1; i >= 1; --i) {
     const int p = model.bodies()[i].parent;
     const Matrix6d x = motion_transform(i);
-    if (p > 0) data.composite_inertia[p].noalias() += x.transpose() * data.composite_inertia[i] * x;
+    if (p > 0 || floating) data.composite_inertia[p].noalias() += x.transpose() * data.composite_inertia[i] * x;
     Eigen::Matrix<double, 6, 1> force = data.composite_inertia[i] * motion_subspace(i);
-    mass_matrix(i - 1, i - 1) = motion_subspace(i).dot(force);
-    for (int j = i; model.bodies()[j].parent > 0;) {
+    mass_matrix(o + i - 1, o + i - 1) = motion_subspace(i).dot(force);
+    int j = i;
+    for (; model.bodies()[j].parent > 0;) {
       force = motion_transform(j).transpose() * force;
       j = model.bodies()[j].parent;
       const double mij = motion_subspace(j).dot(force);
-      mass_matrix(i - 1, j - 1) = mij;
-      mass_matrix(j - 1, i - 1) = mij;
+      mass_matrix(o + i - 1, o + j - 1) = mij;
+      mass_matrix(o + j - 1, o + i - 1) = mij;
+    }
+    if (floating) {
+      force = motion_transform(j).transpose() * force;  // into the base's coordinates
+      mass_matrix.block<6, 1>(0, o + i - 1) = force;
+      mass_matrix.block<1, 6>(o + i - 1, 0) = force.transpose();
     }
   }
+  if (floating) mass_matrix.topLeftCorner<6, 6>() = data.composite_inertia[0];
+}
+
+}  // namespace
+
+Status MassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                  Eigen::Ref<Eigen::MatrixXd> mass_matrix) {
+  SM_RETURN_IF_ERROR(CheckData(model, data));
+  SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
+  if (mass_matrix.rows() != model.nq() || mass_matrix.cols() != model.nq()) {
+    return InvalidInput("mass matrix is " + std::to_string(mass_matrix.rows()) + "x" +
+                        std::to_string(mass_matrix.cols()) + ", expected nq x nq = " + std::to_string(model.nq()));
+  }
+  internal::JointTransforms(model, data, q);
+  Crba(model, data, false, mass_matrix);
+  return Status::Ok();
+}
+
+Status FloatingMassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                          Eigen::Ref<Eigen::MatrixXd> mass_matrix) {
+  SM_RETURN_IF_ERROR(CheckData(model, data));
+  SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
+  if (mass_matrix.rows() != model.nq() + 6 || mass_matrix.cols() != model.nq() + 6) {
+    return InvalidInput("floating mass matrix is " + std::to_string(mass_matrix.rows()) + "x" +
+                        std::to_string(mass_matrix.cols()) + ", expected (nq + 6) x (nq + 6) = " +
+                        std::to_string(model.nq() + 6));
+  }
+  internal::JointTransforms(model, data, q);
+  Crba(model, data, true, mass_matrix);
   return Status::Ok();
 }
 

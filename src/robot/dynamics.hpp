@@ -23,6 +23,36 @@ void JointTorques(const RobotModel& model, RobotData& data, const Eigen::Ref<con
                   const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd,
                   Eigen::Ref<Eigen::VectorXd> tau);
 
+/// A floating base's motion (issue 29): the root body's pose in the world,
+/// its angular velocity and acceleration, and its origin's linear velocity
+/// and acceleration, all in world coordinates.
+struct BaseMotion {
+  Transform world_from_base;
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero(), linear_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_acceleration = Eigen::Vector3d::Zero(), linear_acceleration = Eigen::Vector3d::Zero();
+};
+
+/// The wrench on the base, in world coordinates, the torque about the base's origin.
+struct BaseWrench {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+};
+
+/// Inverse dynamics on a floating base, with the model's gravity: the joint
+/// torques and the wrench that must act on the base (from its contacts:
+/// zero for a robot in flight) for the base and joints to move as given.
+/// The root body (body 0, its merged links' mass) moves with the base.
+Status FloatingInverseDynamics(const RobotModel& model, RobotData& data, const BaseMotion& base,
+                               const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                               const Eigen::Ref<const Eigen::VectorXd>& qdd, BaseWrench& wrench,
+                               Eigen::Ref<Eigen::VectorXd> tau);
+
+/// The mass matrix of the robot on a floating base, (nq + 6) square: the
+/// first six coordinates are the base's spatial velocity in its own frame
+/// (angular, then its origin's linear velocity), then the joints. It does
+/// not depend on the base's pose.
+Status FloatingMassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                          Eigen::Ref<Eigen::MatrixXd> mass_matrix);
+
 /// The joint-space mass matrix M(q) (symmetric positive definite for a robot
 /// with mass on every moving body), by the composite rigid-body algorithm.
 Status MassMatrix(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -41,6 +41,19 @@ std::string Escape(const std::string& s) {
   return out;
 }
 
+// <inertial> with the principal axes computed here in double precision
+// (MuJoCo's own fullinertia decomposition is iterative: 1.7e-7 relative
+// torque error on the G1, 2e-15 with this).
+std::string Inertial(const MassProperties& mp) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (mp.inertia_com + mp.inertia_com.transpose()));
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0.0) axes.col(2) *= -1.0;
+  const Eigen::Quaterniond q(axes);
+  const Eigen::Vector3d principal = eig.eigenvalues().cwiseMax(0.0);
+  return "<inertial pos=\"" + Vec(mp.com) + "\" quat=\"" + Num(q.w()) + " " + Num(q.x()) + " " + Num(q.y()) + " " +
+         Num(q.z()) + "\" mass=\"" + Num(mp.mass) + "\" diaginertia=\"" + Vec(principal) + "\"/>\n";
+}
+
 // A plane's frame: z along its normal, the origin on it.
 Transform PlaneFrame(const CollisionShape& s) {
   Transform t;
@@ -53,8 +66,8 @@ struct Builder {
   const RobotModel& model;
   const CollisionWorld& world;
   double margin;
-  std::ostringstream assets, contacts;
-  std::vector<std::ostringstream> body_geoms;  // per body: its geoms' XML
+  std::ostringstream assets, contacts, world_geoms;  // world_geoms: the obstacles'
+  std::vector<std::ostringstream> body_geoms;  // per body: its links' geoms' XML
   Mjcf out;
 
   // One geom for shape `k` of object `o`, placed in its body's frame.
@@ -92,7 +105,7 @@ struct Builder {
         break;
     }
     g << Pose(place) << "/>\n";
-    body_geoms[obj.body] << g.str();
+    (obj.link < 0 ? world_geoms : body_geoms[obj.body]) << g.str();
   }
 
   void WriteBody(std::ostringstream& xml, int b, const std::vector<std::vector<int>>& children) {
@@ -102,16 +115,7 @@ struct Builder {
     const DofLimits& l = model.limits()[dof];
     xml << "<body name=\"" << Escape(model.links()[joint.child_link].name) << "\" " << Pose(body.parent_from_joint)
         << ">\n";
-    // The inertia's principal axes in double precision here (MuJoCo's own
-    // fullinertia decomposition is iterative: 1.7e-7 relative torque error on the G1, 4e-9 with this).
-    const MassProperties& mp = body.mass_properties;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (mp.inertia_com + mp.inertia_com.transpose()));
-    Eigen::Matrix3d axes = eig.eigenvectors();
-    if (axes.determinant() < 0.0) axes.col(2) *= -1.0;
-    const Eigen::Quaterniond q(axes);
-    const Eigen::Vector3d principal = eig.eigenvalues().cwiseMax(0.0);
-    xml << "<inertial pos=\"" << Vec(mp.com) << "\" quat=\"" << Num(q.w()) << " " << Num(q.x()) << " " << Num(q.y())
-        << " " << Num(q.z()) << "\" mass=\"" << Num(mp.mass) << "\" diaginertia=\"" << Vec(principal) << "\"/>\n";
+    xml << Inertial(body.mass_properties);
     const bool slide = body.type == JointType::kPrismatic;
     const bool limited = body.type != JointType::kContinuous && std::isfinite(l.lower) && std::isfinite(l.upper);
     xml << "<joint name=\"" << Escape(model.DofName(dof)) << "\" type=\"" << (slide ? "slide" : "hinge")
@@ -128,6 +132,10 @@ struct Builder {
 }  // namespace
 
 Expected<Mjcf> BuildMjcf(const RobotModel& model, const CollisionWorld& world, const MjcfOptions& options) {
+  if (options.floating_base && !(model.bodies()[0].mass_properties.mass > 0.0)) {
+    return InvalidInput(model.name() + ": the root link " + model.links()[model.root_link()].name +
+                        " has no mass: it cannot float");
+  }
   if (!model.has_inertials()) {
     return InvalidInput(model.name() + ": the robot has no <inertial> elements: there are no dynamics to simulate");
   }
@@ -138,7 +146,7 @@ Expected<Mjcf> BuildMjcf(const RobotModel& model, const CollisionWorld& world, c
     return InvalidInput("the simulator's time step must be in (0, 0.1] s, got " + FormatNumber(options.timestep));
   }
   const int nb = static_cast<int>(model.bodies().size());
-  Builder b{model, world, options.contact_margin, {}, {}, std::vector<std::ostringstream>(nb), {}};
+  Builder b{model, world, options.contact_margin, {}, {}, {}, std::vector<std::ostringstream>(nb), {}};
   for (int o = 0; o < static_cast<int>(world.objects().size()); ++o) {
     for (int k = 0; k < static_cast<int>(world.objects()[o].shapes.size()); ++k) b.AddGeom(o, k);
   }
@@ -147,7 +155,7 @@ Expected<Mjcf> BuildMjcf(const RobotModel& model, const CollisionWorld& world, c
   for (int g = 0; g < static_cast<int>(b.out.geoms.size()); ++g) geoms_of[b.out.geoms[g].object].push_back(g);
   for (int p = 0; p < static_cast<int>(world.pairs().size()); ++p) {
     const CollisionWorld::Pair& pair = world.pairs()[p];
-    if (world.objects()[pair.a].body == 0 && world.objects()[pair.b].body == 0) {
+    if (!options.floating_base && world.objects()[pair.a].body == 0 && world.objects()[pair.b].body == 0) {
       ++b.out.static_pairs;
       continue;
     }
@@ -169,8 +177,16 @@ Expected<Mjcf> BuildMjcf(const RobotModel& model, const CollisionWorld& world, c
          // A massless body between two joints (a wrist's middle link) is legal URDF; MuJoCo wants mass in each.
          "boundmass=\"1e-9\" boundinertia=\"1e-12\"/>\n"
       << "<option timestep=\"" << Num(options.timestep) << "\" gravity=\"" << Vec(g) << "\"/>\n"
-      << "<asset>\n" << b.assets.str() << "</asset>\n<worldbody>\n" << b.body_geoms[0].str();
+      << "<asset>\n" << b.assets.str() << "</asset>\n<worldbody>\n" << b.world_geoms.str();
+  if (options.floating_base) {
+    // The root link and what it carries on six free degrees of freedom.
+    const int root_link = model.root_link();
+    xml << "<body name=\"" << Escape(model.links()[root_link].name) << "\">\n<freejoint name=\"" << kFloatingBase
+        << "\"/>\n" << Inertial(model.bodies()[0].mass_properties);
+  }
+  xml << b.body_geoms[0].str();
   for (int c : children[0]) b.WriteBody(xml, c, children);
+  if (options.floating_base) xml << "</body>\n";
   xml << "</worldbody>\n<contact>\n" << b.contacts.str() << "</contact>\n<actuator>\n";
   for (int dof = 0; dof < model.nq(); ++dof) {
     const double e = model.limits()[dof].effort;

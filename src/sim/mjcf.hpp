@@ -22,7 +22,13 @@ struct MjcfOptions {
   /// only when they touch. The simulator keeps 0 (a margin would push pairs
   /// apart early); the distance cross-check sets one to read distances.
   double contact_margin = 0.0;
+  /// The root link on a free joint (kFloatingBase: MuJoCo's qpos position
+  /// and quaternion w x y z, qvel world linear and local angular velocity),
+  /// not fixed to the world (issue 29).
+  bool floating_base = false;
 };
+
+inline constexpr const char* kFloatingBase = "floating_base";
 
 /// What the MJCF's geoms are, for reading MuJoCo's contacts back.
 struct MjcfGeom {

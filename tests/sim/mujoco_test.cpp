@@ -299,5 +299,157 @@ TEST(MujocoCrossCheck, OurCollisionDistancesAgreeWithMujocosOnRandomPoses) {
   }
 }
 
+
+// Issue 29, item 1: the floating base. Our FloatingInverseDynamics against
+// mj_inverse on a free joint, at random base poses, velocities and
+// accelerations of every shipped robot; at rest it gives the fixed-base
+// torques and a base force that carries the robot's weight; in free fall
+// nothing.
+TEST(MujocoCrossCheck, FloatingBaseInverseDynamicsAgreeWithMujocosFreeJoint) {
+  for (const std::string& path : ShippedRobotPaths()) {
+    SCOPED_TRACE(path);
+    auto model = LoadOrDie(path);
+    MjcfOptions options;
+    options.floating_base = true;
+    auto mjcf = BuildMjcf(*model, CollisionWorld(), options);
+    ASSERT_TRUE(mjcf.ok()) << mjcf.status().message();
+    auto mj = MujocoModel::Load(mjcf->xml, "robot.xml", path);
+    ASSERT_TRUE(mj.ok()) << mj.status().message();
+    const MujocoInfo& info = (*mj)->info();
+    ASSERT_EQ(info.nv, model->nq() + 6);
+    ASSERT_EQ(info.joints[0], kFloatingBase);
+    std::vector<int> qpos(model->nq()), dof(model->nq());
+    for (int j = 0; j < model->nq(); ++j) {
+      const auto it = std::find(info.joints.begin(), info.joints.end(), model->DofName(j));
+      ASSERT_NE(it, info.joints.end());
+      qpos[j] = info.joint_qpos[it - info.joints.begin()];
+      dof[j] = info.joint_dof[it - info.joints.begin()];
+    }
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    RobotData data(*model);
+    double worst = 0.0;
+    for (int s = 0; s < 30; ++s) {
+      const Eigen::VectorXd q = RandomConfiguration(*model, rng);
+      const Eigen::VectorXd qd = RandomSymmetric(testing::VelocityLimits(*model), rng);
+      const Eigen::VectorXd qdd = RandomSymmetric(Eigen::VectorXd::Constant(model->nq(), 10.0), rng);
+      BaseMotion base;
+      const Eigen::Quaterniond orientation = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+      base.world_from_base.rotation = orientation.toRotationMatrix();
+      base.world_from_base.translation = Eigen::Vector3d(u(rng), u(rng), u(rng));
+      base.angular_velocity = 2.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      base.linear_velocity = Eigen::Vector3d(u(rng), u(rng), u(rng));
+      base.angular_acceleration = 5.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      base.linear_acceleration = 5.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      BaseWrench wrench;
+      Eigen::VectorXd tau(model->nq());
+      ASSERT_TRUE(FloatingInverseDynamics(*model, data, base, q, qd, qdd, wrench, tau).ok());
+      // MuJoCo's free joint: position, quaternion (w x y z); world linear and local angular velocity.
+      std::vector<double> p(info.nq, 0.0), v(info.nv, 0.0), a(info.nv, 0.0);
+      const Eigen::Matrix3d rt = base.world_from_base.rotation.transpose();
+      const Eigen::Vector3d w_local = rt * base.angular_velocity, dw_local = rt * base.angular_acceleration;
+      for (int k = 0; k < 3; ++k) {
+        p[k] = base.world_from_base.translation[k];
+        v[k] = base.linear_velocity[k];
+        a[k] = base.linear_acceleration[k];
+        v[3 + k] = w_local[k];
+        a[3 + k] = dw_local[k];
+      }
+      p[3] = orientation.w();
+      p[4] = orientation.x();
+      p[5] = orientation.y();
+      p[6] = orientation.z();
+      for (int j = 0; j < model->nq(); ++j) {
+        p[qpos[j]] = q[j];
+        v[dof[j]] = qd[j];
+        a[dof[j]] = qdd[j];
+      }
+      const std::vector<double> theirs = (*mj)->Inverse(p, v, a, true);
+      const Eigen::Vector3d torque_local = rt * wrench.torque;
+      double diff = 0.0, scale = 1.0;
+      for (int k = 0; k < 3; ++k) {
+        diff = std::max({diff, std::abs(wrench.force[k] - theirs[k]), std::abs(torque_local[k] - theirs[3 + k])});
+        scale = std::max({scale, std::abs(wrench.force[k]), std::abs(torque_local[k])});
+      }
+      for (int j = 0; j < model->nq(); ++j) {
+        diff = std::max(diff, std::abs(tau[j] - theirs[dof[j]]));
+        scale = std::max(scale, std::abs(tau[j]));
+      }
+      worst = std::max(worst, diff / scale);
+    }
+    std::printf("%s: floating base against mj_inverse on a free joint: %.2g relative\n", path.c_str(), worst);
+    EXPECT_LE(worst, 1e-6);
+  }
+}
+
+TEST(FloatingBase, AtRestItCarriesTheWeightAndInFreeFallNothing) {
+  for (const std::string& path : ShippedRobotPaths()) {
+    SCOPED_TRACE(path);
+    auto model = LoadOrDie(path);
+    std::mt19937_64 rng(8);
+    const Eigen::VectorXd q = RandomConfiguration(*model, rng);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model->nq());
+    RobotData data(*model);
+    BaseMotion rest;
+    BaseWrench wrench;
+    Eigen::VectorXd tau(model->nq()), fixed(model->nq());
+    ASSERT_TRUE(FloatingInverseDynamics(*model, data, rest, q, zero, zero, wrench, tau).ok());
+    ASSERT_TRUE(InverseDynamics(*model, data, q, zero, zero, fixed).ok());
+    EXPECT_LE((tau - fixed).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, fixed.cwiseAbs().maxCoeff()));
+    double mass = 0.0;
+    for (const Body& b : model->bodies()) mass += b.mass_properties.mass;
+    EXPECT_NEAR((wrench.force + mass * model->gravity()).norm(), 0.0, 1e-9 * mass) << "the base carries the weight";
+    BaseMotion falling;
+    falling.linear_acceleration = model->gravity();
+    ASSERT_TRUE(FloatingInverseDynamics(*model, data, falling, q, zero, zero, wrench, tau).ok());
+    EXPECT_LE(wrench.force.norm() + wrench.torque.norm(), 1e-9 * mass);
+    EXPECT_LE(tau.cwiseAbs().maxCoeff(), 1e-9 * mass) << "nothing holds a robot in free fall";
+  }
+}
+
+
+TEST(FloatingBase, TheMassMatrixMapsAccelerationsToForcesAsTheInverseDynamicsDo) {
+  // At fixed velocities the floating inverse dynamics are affine in the
+  // accelerations: ID(a) - ID(0) = M [R^T dw; R^T dp; qdd], the base's
+  // rows in its own coordinates.
+  for (const std::string& path : ShippedRobotPaths()) {
+    SCOPED_TRACE(path);
+    auto model = LoadOrDie(path);
+    const int n = model->nq();
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    RobotData data(*model);
+    Eigen::MatrixXd m(n + 6, n + 6);
+    for (int s = 0; s < 10; ++s) {
+      const Eigen::VectorXd q = RandomConfiguration(*model, rng);
+      const Eigen::VectorXd qd = RandomSymmetric(testing::VelocityLimits(*model), rng);
+      const Eigen::VectorXd qdd = RandomSymmetric(Eigen::VectorXd::Constant(n, 10.0), rng);
+      BaseMotion base;
+      base.world_from_base.rotation =
+          Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+      base.angular_velocity = Eigen::Vector3d(u(rng), u(rng), u(rng));
+      base.linear_velocity = Eigen::Vector3d(u(rng), u(rng), u(rng));
+      BaseMotion accelerated = base;
+      accelerated.angular_acceleration = 5.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      accelerated.linear_acceleration = 5.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      BaseWrench w0, w1;
+      Eigen::VectorXd t0(n), t1(n);
+      ASSERT_TRUE(FloatingInverseDynamics(*model, data, base, q, qd, Eigen::VectorXd::Zero(n), w0, t0).ok());
+      ASSERT_TRUE(FloatingInverseDynamics(*model, data, accelerated, q, qd, qdd, w1, t1).ok());
+      ASSERT_TRUE(FloatingMassMatrix(*model, data, q, m).ok());
+      const Eigen::Matrix3d rt = base.world_from_base.rotation.transpose();
+      Eigen::VectorXd a(n + 6), f(n + 6);
+      a << rt * accelerated.angular_acceleration, rt * accelerated.linear_acceleration, qdd;
+      f << rt * (w1.torque - w0.torque), rt * (w1.force - w0.force), t1 - t0;
+      EXPECT_LE((m * a - f).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, f.cwiseAbs().maxCoeff()));
+      EXPECT_LE((m - m.transpose()).cwiseAbs().maxCoeff(), 1e-12 * m.cwiseAbs().maxCoeff());
+      // The joint block is the fixed-base mass matrix.
+      Eigen::MatrixXd fixed(n, n);
+      ASSERT_TRUE(MassMatrix(*model, data, q, fixed).ok());
+      EXPECT_LE((m.bottomRightCorner(n, n) - fixed).cwiseAbs().maxCoeff(), 1e-12 * fixed.cwiseAbs().maxCoeff());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sketchmimic
