@@ -24,19 +24,9 @@ struct SimulateArgs {
   CollisionArgs collision;
 };
 
-// What is replayed: from --robot and --traj, or a scene's stored result.
-struct Replay {
-  std::shared_ptr<const RobotModel> model;
-  std::shared_ptr<const CollisionWorld> world;
-  SampledTrajectory planned;
-  std::string source;
-  std::vector<std::string> point_names;
-  std::vector<RobotPoint> points;
-  std::vector<Sketch> strokes;  // none, or one per point
-  std::vector<std::string> warnings;
-};
-
-Status LoadFiles(const SimulateArgs& a, Replay& r) {
+// What is replayed: from --robot and --traj (this), or a scene's stored result
+// (io/scene_replay's LoadSceneReplay).
+Status LoadFiles(const SimulateArgs& a, SceneReplay& r) {
   if (a.robot.empty() || a.traj.empty()) return InvalidInput("give --robot and --traj, or --scene");
   auto loaded = LoadRobotFor(a.robot, a.limits);
   if (!loaded.ok()) return loaded.status();
@@ -49,7 +39,6 @@ Status LoadFiles(const SimulateArgs& a, Replay& r) {
   auto planned = ReadTrajectoryFile(a.traj, *r.model, *hold);
   if (!planned.ok()) return planned.status();
   r.planned = std::move(planned).value();
-  r.source = a.traj;
   for (const std::string& s : a.sketches) {
     auto stroke = ReadSketchCsv(s);
     if (!stroke.ok()) return stroke.status();
@@ -65,7 +54,7 @@ Status LoadFiles(const SimulateArgs& a, Replay& r) {
 }
 
 // A scene's result, sampled at 1 kHz, with its points, strokes and collision setup.
-Status LoadScene(const SimulateArgs& a, Replay& r) {
+Status LoadScene(const SimulateArgs& a, SceneReplay& r) {
   if (!a.robot.empty() || !a.traj.empty() || !a.points.empty() || !a.sketches.empty() || !a.hold.empty() ||
       !a.collision.obstacles.empty()) {
     return InvalidInput("--scene brings its robot, trajectory, points and collision setup: give it without --robot, "
@@ -73,14 +62,7 @@ Status LoadScene(const SimulateArgs& a, Replay& r) {
   }
   auto scene = LoadSceneReplay(a.scene, !a.collision.no_collision);
   if (!scene.ok()) return scene.status();
-  r.model = scene->model;
-  r.world = scene->world;
-  r.planned = std::move(scene->planned);
-  r.source = a.scene + " (its result at 1 kHz)";
-  r.point_names = std::move(scene->point_names);
-  r.points = std::move(scene->points);
-  r.strokes = std::move(scene->strokes);
-  r.warnings = std::move(scene->warnings);
+  r = std::move(scene).value();
   return Status::Ok();
 }
 
@@ -144,35 +126,28 @@ int RunSimulate(SimulateArgs& a) {
   if (const Status s = CheckOutputs({{"--out", a.out}, {"--report", a.report}}, inputs); !s.ok()) {
     return ReportError(s);
   }
-  Expected<TrajectoryFormat> format = TrajectoryFormat::kCsv;
-  if (!a.out.empty()) {
-    const std::string ext = a.out.substr(a.out.find_last_of('.') == std::string::npos ? a.out.size()
-                                                                                       : a.out.find_last_of('.'));
-    format = ext == ".json" ? TrajectoryFormat::kJson
-             : (ext == ".yaml" || ext == ".yml") ? TrajectoryFormat::kRos
-                                                 : TrajectoryFormat::kCsv;
-  }
-  Replay replay;
+  // --out's format by its extension, as ReadTrajectoryFile reads them back.
+  const TrajectoryFormat format = EndsWith(a.out, ".json")                               ? TrajectoryFormat::kJson
+                                  : EndsWith(a.out, ".yaml") || EndsWith(a.out, ".yml") ? TrajectoryFormat::kRos
+                                                                                          : TrajectoryFormat::kCsv;
+  SceneReplay replay;
   const Status loaded = a.scene.empty() ? LoadFiles(a, replay) : LoadScene(a, replay);
   if (!loaded.ok()) return ReportError(loaded);
+  const std::string source = a.scene.empty() ? a.traj : a.scene + " (its result at 1 kHz)";
   const RobotModel& m = *replay.model;
-  std::vector<SimulatedPoint> points;
-  for (size_t k = 0; k < replay.point_names.size(); ++k) {
-    points.push_back({replay.point_names[k], replay.points[k], replay.strokes.empty() ? nullptr : &replay.strokes[k]});
-  }
-  std::vector<std::string>& warnings = replay.warnings;
-  PrintWarnings(warnings);
+  const std::vector<SimulatedPoint> points = replay.SimulatedPoints();
+  PrintWarnings(replay.warnings);
   a.options.keep_samples = !a.out.empty();
   const CollisionWorld empty;
   auto report = SimulateTrajectory(m, replay.world ? *replay.world : empty, replay.planned, points, a.options);
   if (!report.ok()) return ReportError(report.status());
-  std::printf("%s: %d samples over %.4f s\n", replay.source.c_str(), replay.planned.samples(), report->duration);
+  std::printf("%s: %d samples over %.4f s\n", source.c_str(), replay.planned.samples(), report->duration);
   PrintReport(*report);
   if (!a.report.empty()) {
     if (const Status s = WriteSimulateReportJson(a.report, *report); !s.ok()) return ReportError(s);
   }
   if (!a.out.empty()) {
-    if (const Status s = WriteTrajectory(a.out, report->simulated, *format); !s.ok()) return ReportError(s);
+    if (const Status s = WriteTrajectory(a.out, report->simulated, format); !s.ok()) return ReportError(s);
   }
   return report->tracked ? kExitOk : kExitFailure;
 }

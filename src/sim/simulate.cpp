@@ -159,10 +159,11 @@ struct Recorder {
     }
   }
 
-  void Contact(const std::string& name, int pair, double t, double depth) {
+  void Contact(const CollisionWorld& world, int pair, double t, double depth) {
     auto [it, added] = contact_index.try_emplace(pair, static_cast<int>(r.contacts.size()));
-    if (added) r.contacts.push_back(SimContact{name, t, t, 0.0, t, 0});
+    if (added) r.contacts.push_back(SimContact{world.PairName(pair), t, t, 0.0, t, 0});
     SimContact& c = r.contacts[it->second];
+    const std::string& name = c.pair;
     c.last_time = t;
     ++c.steps;
     if (depth > c.max_depth) {
@@ -311,7 +312,7 @@ Expected<SimulateReport> SimulateTrajectory(const RobotModel& model, const Colli
     for (const MujocoContact& c : (k == 0 ? (*sim)->Contacts(qpos) : state.contacts)) {
       if (c.dist >= 0.0) continue;
       const int pair = pairs.Pair(c.geom1, c.geom2);
-      if (pair >= 0) rec.Contact(world.PairName(pair), pair, t, -c.dist);
+      if (pair >= 0) rec.Contact(world, pair, t, -c.dist);
     }
     if (o.keep_samples) {
       r.simulated.t[k] = t;

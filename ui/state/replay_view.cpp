@@ -25,7 +25,7 @@ std::string Summary(const SimulateReport& r) {
 }  // namespace
 
 std::shared_ptr<const ReplayView> BuildReplayView(const RobotModel& model, const ResultView& view,
-                                                  SimulateReport report) {
+                                                  const SampledTrajectory& planned, SimulateReport report) {
   auto out = std::make_shared<ReplayView>();
   out->of = &view;
   const SampledTrajectory& sim = report.simulated;
@@ -35,8 +35,7 @@ std::shared_ptr<const ReplayView> BuildReplayView(const RobotModel& model, const
   out->poses.bodies = data.num_bodies;
   const int pose_every = std::max(1, static_cast<int>(std::lround(0.005 / h)));
   const int plot_every = std::max(1, static_cast<int>(std::lround(0.01 / h)));
-  auto planned = SampleTrajectory(model, view.result.trajectory, 1.0 / h);
-  auto reference = planned.ok() ? TrackingReference::Create(model, *planned) : Expected<TrackingReference>(planned.status());
+  auto reference = TrackingReference::Create(model, planned);  // as the simulation followed it
   out->error.assign(model.nq(), {});
   Eigen::VectorXd q_ref, qd_ref, qdd_ref;
   for (int k = 0; k < n; ++k) {

@@ -25,8 +25,9 @@ struct ReplayView {
   std::string summary;
 };
 
-/// The view of `report` (simulated with keep_samples) of `view`'s result.
+/// The view of `report` (simulated with keep_samples) of `view`'s result,
+/// `planned` the samples it was simulated from.
 std::shared_ptr<const ReplayView> BuildReplayView(const RobotModel& model, const ResultView& view,
-                                                  SimulateReport report);
+                                                  const SampledTrajectory& planned, SimulateReport report);
 
 }  // namespace sketchmimic::ui

@@ -250,7 +250,7 @@ void SolveWorker::Replay(const SolveRequest& request, const StopToken& stop) {
   const CollisionWorld* world = request.options.geometric.collision.get();
   auto report = SimulateTrajectory(*request.model, world ? *world : none, *planned, points, options, stop);
   if (report.ok()) {
-    outcome.replay = BuildReplayView(*request.model, view, std::move(report).value());
+    outcome.replay = BuildReplayView(*request.model, view, *planned, std::move(report).value());
   } else {
     outcome.status = report.status();
   }
