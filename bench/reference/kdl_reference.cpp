@@ -18,13 +18,16 @@ KDL::Frame ToKdl(const urdf::Pose& p) {
                     ToKdl(p.position));
 }
 
-KDL::Joint ToKdl(const urdf::JointSharedPtr& joint) {
+// KDL's joint inertia is the armature (its RNE adds inertia * qdd).
+KDL::Joint ToKdl(const urdf::JointSharedPtr& joint, const std::map<std::string, double>& armature) {
   const KDL::Frame origin = ToKdl(joint->parent_to_joint_origin_transform);
   const KDL::Vector axis = origin.M * ToKdl(joint->axis);
+  const auto it = armature.find(joint->name);
+  const double inertia = it == armature.end() ? 0.0 : it->second;
   switch (joint->type) {
     case urdf::Joint::REVOLUTE:
-    case urdf::Joint::CONTINUOUS: return KDL::Joint(joint->name, origin.p, axis, KDL::Joint::RotAxis);
-    case urdf::Joint::PRISMATIC: return KDL::Joint(joint->name, origin.p, axis, KDL::Joint::TransAxis);
+    case urdf::Joint::CONTINUOUS: return KDL::Joint(joint->name, origin.p, axis, KDL::Joint::RotAxis, 1, 0, inertia);
+    case urdf::Joint::PRISMATIC: return KDL::Joint(joint->name, origin.p, axis, KDL::Joint::TransAxis, 1, 0, inertia);
     default: return KDL::Joint(joint->name, KDL::Joint::Fixed);
   }
 }
@@ -39,22 +42,22 @@ KDL::RigidBodyInertia ToKdl(const urdf::InertialSharedPtr& inertial) {
   return KDL::RigidBodyInertia(inertial->mass, origin.p, rotated.getRotationalInertia());
 }
 
-void AddChildren(const urdf::LinkConstSharedPtr& link, KDL::Tree& tree) {
+void AddChildren(const urdf::LinkConstSharedPtr& link, KDL::Tree& tree, const std::map<std::string, double>& armature) {
   for (const auto& child : link->child_links) {
-    const KDL::Segment segment(child->name, ToKdl(child->parent_joint),
+    const KDL::Segment segment(child->name, ToKdl(child->parent_joint, armature),
                                ToKdl(child->parent_joint->parent_to_joint_origin_transform),
                                ToKdl(child->inertial));
     if (!tree.addSegment(segment, link->name)) {
       std::fprintf(stderr, "KDL: cannot add segment %s\n", child->name.c_str());
       std::abort();
     }
-    AddChildren(child, tree);
+    AddChildren(child, tree, armature);
   }
 }
 
 }  // namespace
 
-KdlReference BuildKdlReference(const std::string& urdf_path) {
+KdlReference BuildKdlReference(const std::string& urdf_path, const std::map<std::string, double>& armature) {
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_path);
   if (!model) {
     std::fprintf(stderr, "KDL reference: urdfdom cannot parse %s\n", urdf_path.c_str());
@@ -63,7 +66,7 @@ KdlReference BuildKdlReference(const std::string& urdf_path) {
   KdlReference ref;
   ref.root = model->getRoot()->name;
   ref.tree = KDL::Tree(ref.root);
-  AddChildren(model->getRoot(), ref.tree);
+  AddChildren(model->getRoot(), ref.tree, armature);
   for (const auto& [name, element] : ref.tree.getSegments()) {
     const KDL::Segment& segment = GetTreeElementSegment(element);
     if (segment.getJoint().getType() != KDL::Joint::None) {

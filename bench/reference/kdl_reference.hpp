@@ -17,6 +17,7 @@ struct KdlReference {
 };
 
 /// Builds the KDL tree of a URDF file; aborts the test binary on failure.
-KdlReference BuildKdlReference(const std::string& urdf_path);
+/// `armature`: by joint name, the rotor inertia KDL adds (its joints' inertia).
+KdlReference BuildKdlReference(const std::string& urdf_path, const std::map<std::string, double>& armature = {});
 
 }  // namespace sketchmimic::testing

@@ -24,6 +24,7 @@ struct CheckArgs {
   double tolerance = 1e-3;
   bool no_torque = false, no_jerk = false, self_collision = false;
   CollisionArgs collision;
+  StanceArgs stance;
 };
 
 // "12 link pairs (adjacent 8, never 4)" for the pairs a world skips by `reasons`.
@@ -77,7 +78,9 @@ int RunCheck(const CheckArgs& a) {
     return ReportError(InvalidInput("--tolerance must be a number in [0, 1] (a share of each limit), got " +
                                     FormatNumber(a.tolerance)));
   }
-  auto loaded = LoadRobotFor(a.robot, a.limits);
+  auto robot = LoadRobotFor(a.robot, a.limits);
+  if (!robot.ok()) return ReportError(robot.status());
+  auto loaded = StanceModelFor(*robot, a.stance);
   if (!loaded.ok()) return ReportError(loaded.status());
   SolveSettings planning;
   planning.jerk_limits = !a.no_jerk;
@@ -139,6 +142,7 @@ void RegisterCheckCommand(CLI::App& app, int& exit_code) {
   c->add_flag("--no-torque", check.no_torque, "Ignore torque limits");
   c->add_flag("--no-jerk", check.no_jerk, "Ignore jerk limits");
   AddCollisionOptions(c, check.collision);
+  AddStanceOptions(c, check.stance, /*balance_flag=*/false);
   c->add_flag("--self-collision", check.self_collision,
               "Check links against each other (the default, as in solve; kept for old scripts)");
   c->callback([&exit_code] { exit_code = RunCheck(check); });

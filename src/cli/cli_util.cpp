@@ -248,6 +248,35 @@ void AddCollisionOptions(CLI::App* command, CollisionArgs& args) {
                       "A,B: links or obstacles that may touch (a tool on its work, two hands on one club); repeatable");
 }
 
+void AddStanceOptions(CLI::App* command, StanceArgs& args, bool balance_flag) {
+  command->add_option("--stance", args.links,
+                      "LINK[,LINK]: the robot stands on these links' soles on the floor, its root link free "
+                      "(a humanoid's feet)")
+      ->delimiter(',');
+  command->add_option("--friction", args.settings.friction, "Friction coefficient of the soles on the floor")
+      ->capture_default_str();
+  command->add_option("--zmp-margin", args.settings.margin,
+                      "The ZMP keeps this far inside the support polygon (m)")
+      ->capture_default_str();
+  if (balance_flag) {
+    command->add_flag_function(
+        "--no-balance", [&args](std::int64_t) { args.settings.balance = false; },
+        "Standing, but without the ZMP and friction rows in the time scaling");
+  }
+}
+
+Expected<std::shared_ptr<const RobotModel>> StanceModelFor(std::shared_ptr<const RobotModel> model,
+                                                           const StanceArgs& args) {
+  StanceSettings s = args.settings;
+  s.links = args.links;
+  if (!s.enabled()) {
+    if (!(s == StanceSettings{})) return InvalidInput("--friction, --zmp-margin and --no-balance need --stance");
+    return model;
+  }
+  SM_RETURN_IF_ERROR(ValidateStanceSettings(s));
+  return StandingModel(std::move(model), s);
+}
+
 Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotModel& model, const CollisionArgs& args,
                                                                   std::vector<std::string>* warnings) {
   CollisionSettings settings = args.settings;

@@ -12,6 +12,7 @@
 #include "core/status.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/robot_model.hpp"
+#include "robot/stance.hpp"
 #include "solve/settings.hpp"
 #include "solve/export.hpp"
 #include "solve/metrics.hpp"
@@ -52,6 +53,17 @@ void AddCollisionOptions(CLI::App* command, CollisionArgs& args);
 /// loading remarks are added to `warnings` (printed with the result's).
 Expected<std::shared_ptr<const CollisionWorld>> CollisionWorldFor(const RobotModel& model, const CollisionArgs& args,
                                                                   std::vector<std::string>* warnings);
+
+/// --stance LINK[,LINK...] (repeatable), --friction, --zmp-margin and, with
+/// `balance_flag`, --no-balance: the robot stands on those links.
+struct StanceArgs {
+  std::vector<std::string> links;
+  StanceSettings settings;
+};
+void AddStanceOptions(CLI::App* command, StanceArgs& args, bool balance_flag);
+/// The model standing on the links named (the model itself when none is).
+Expected<std::shared_ptr<const RobotModel>> StanceModelFor(std::shared_ptr<const RobotModel> model,
+                                                           const StanceArgs& args);
 
 /// The model a command plans with (solve/settings.hpp's PlanningModel: without
 /// jerk limits for --no-jerk or a method that cannot hold them, every limit

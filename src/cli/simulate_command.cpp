@@ -22,6 +22,7 @@ struct SimulateArgs {
   std::vector<std::string> points, sketches;
   SimulateOptions options;
   CollisionArgs collision;
+  StanceArgs stance;
 };
 
 // What is replayed: from --robot and --traj (this), or a scene's stored result
@@ -94,6 +95,18 @@ void PrintReport(const SimulateReport& r) {
                   c.last_time, 1000.0 * c.max_depth, c.max_depth_time);
     }
   }
+  if (r.standing) {
+    const StanceTracking& s = r.stance;
+    std::printf("standing (friction %s): base drifted up to %.3g cm (at %.3f s), tilted up to %.3g deg (at %.3f s)\n",
+                FormatNumber(s.friction).c_str(), 100.0 * s.max_base_drift, s.max_base_drift_time,
+                s.max_tilt * 180.0 / M_PI, s.max_tilt_time);
+    for (const FootTracking& f : s.feet) {
+      std::printf("foot %s: slipped up to %.3g mm (at %.3f s), lifted up to %.3g mm (at %.3f s)\n", f.link.c_str(),
+                  1000.0 * f.max_slip, f.max_slip_time, 1000.0 * f.max_lift, f.max_lift_time);
+    }
+    std::printf("%s %.2f s after the motion (tilted %.3g deg, %.3g cm lower)\n", s.upright ? "upright" : "FALLEN",
+                r.hold, s.final_tilt * 180.0 / M_PI, 100.0 * s.final_drop);
+  }
   if (r.static_pairs > 0) {
     std::printf("not simulated: %d checked pairs fixed to the world on both sides (check reports them)\n",
                 r.static_pairs);
@@ -133,6 +146,11 @@ int RunSimulate(SimulateArgs& a) {
   SceneReplay replay;
   const Status loaded = a.scene.empty() ? LoadFiles(a, replay) : LoadScene(a, replay);
   if (!loaded.ok()) return ReportError(loaded);
+  if (!a.stance.links.empty() || !(a.stance.settings == StanceSettings{})) {
+    auto standing = StanceModelFor(replay.model, a.stance);
+    if (!standing.ok()) return ReportError(standing.status());
+    replay.model = *standing;
+  }
   const std::string source = a.scene.empty() ? a.traj : a.scene + " (its result at 1 kHz)";
   const RobotModel& m = *replay.model;
   const std::vector<SimulatedPoint> points = replay.SimulatedPoints();
@@ -165,6 +183,7 @@ void RegisterSimulateCommand(CLI::App& app, int& exit_code) {
   c->add_option("--hold", sim.hold, "Configuration for joints the file leaves out");
   c->add_option("--controller", sim.controller, "pd (inverse-dynamics feedforward + PD) or computed-torque")
       ->capture_default_str();
+  c->add_option("--timestep", sim.options.timestep, "MuJoCo's time step (s; 0: 1 ms, 0.5 ms standing)")->capture_default_str();
   c->add_option("--kp", sim.options.kp, "Position gain (1/s^2, times the joints' inertia)")->capture_default_str();
   c->add_option("--kd", sim.options.kd, "Velocity gain (1/s, times the joints' inertia)")->capture_default_str();
   c->add_option("--settle-time", sim.options.hold, "Seconds the last pose is held after the motion")
@@ -182,6 +201,13 @@ void RegisterSimulateCommand(CLI::App& app, int& exit_code) {
   c->add_option("--out", sim.out, "Write the simulated trajectory (CSV, or JSON/ROS YAML by extension)");
   c->add_option("--report", sim.report, "Write a JSON report of the replay");
   AddCollisionOptions(c, sim.collision);
+  AddStanceOptions(c, sim.stance, /*balance_flag=*/false);
+  c->add_option("--max-base-drift", sim.options.max_base_drift, "Standing: largest drift of the base (m)")
+      ->capture_default_str();
+  c->add_option("--max-slip", sim.options.max_slip, "Standing: largest slip of a sole along the floor (m)")
+      ->capture_default_str();
+  c->add_option("--max-lift", sim.options.max_lift, "Standing: largest lift of a sole off the floor (m)")
+      ->capture_default_str();
   c->callback([&exit_code] { exit_code = RunSimulate(sim); });
 }
 

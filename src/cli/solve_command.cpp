@@ -34,6 +34,7 @@ struct SolveArgs {
   double max_seconds = 600.0, max_duration = 3600.0;
   bool no_torque = false, no_jerk = false, allow_infeasible = false, quiet = false;
   CollisionArgs collision;
+  StanceArgs stance;
 
   ExportOptions Export() const {
     ExportOptions e;
@@ -198,7 +199,9 @@ int RunSolve(const SolveArgs& a) {
       !s.ok()) {
     return ReportError(s);
   }
-  auto loaded = LoadRobotFor(a.robot, a.limits);
+  auto robot = LoadRobotFor(a.robot, a.limits);
+  if (!robot.ok()) return ReportError(robot.status());
+  auto loaded = StanceModelFor(*robot, a.stance);
   if (!loaded.ok()) return ReportError(loaded.status());
   // The paper's baselines time-scale with constant-acceleration segments: they cannot hold jerk limits.
   const bool time_aware = a.method == "decoupled+";
@@ -306,6 +309,7 @@ void RegisterSolveCommand(CLI::App& app, int& exit_code) {
                  "Plan with this fraction (0..1] of every velocity, acceleration, jerk and torque limit")
       ->capture_default_str();
   AddCollisionOptions(s, solve.collision);
+  AddStanceOptions(s, solve.stance, /*balance_flag=*/true);
   s->add_flag("--no-torque", solve.no_torque, "Ignore torque limits");
   s->add_flag("--no-jerk", solve.no_jerk, "Ignore jerk limits (constant-acceleration segments, as in the paper)");
   s->add_flag("--allow-infeasible", solve.allow_infeasible, "Write the trajectory even if it breaks a limit");

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace sketchmimic {
 
@@ -19,5 +20,8 @@ std::string Ellipsize(const std::string& text, size_t max_bytes = 80);
 
 /// True if `text` ends with `suffix`.
 bool EndsWith(const std::string& text, const std::string& suffix);
+
+/// The parts with `separator` between them.
+std::string Join(const std::vector<std::string>& parts, const std::string& separator);
 
 }  // namespace sketchmimic

@@ -1,4 +1,5 @@
 #include "geometric/path_fit.hpp"
+#include "robot/stance.hpp"
 
 #include <chrono>
 #include <algorithm>
@@ -226,6 +227,10 @@ std::vector<bool> UnusedJoints(const RobotModel& model, const std::vector<MimicT
     if (t.point.link < 0 || t.point.link >= static_cast<int>(model.links().size())) continue;
     for (int b = model.links()[t.point.link].body; b > 0; b = model.bodies()[b].parent) unused[b - 1] = false;
   }
+  // A standing robot's feet stay planted: the joints between the root and a
+  // stance link are held where it stands (its neutral pose).
+  const std::vector<bool> chain = StanceChainJoints(model);
+  for (int j = 0; j < model.nq(); ++j) unused[j] = unused[j] || chain[j];
   return unused;
 }
 
@@ -259,6 +264,13 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
     if (warm_start && warm_start->nq() == model.nq() && warm_start->basis.num_control_points() > 0) {
       result.path.basis = warm_start->basis;
       initial = ClampRowsToLimits(model, warm_start->control_points);
+      if (model.stance()) {  // planted feet: their chains at the standing pose whatever the warm start had
+        const Eigen::VectorXd neutral = model.NeutralConfiguration();
+        const std::vector<bool> chain = StanceChainJoints(model);
+        for (int j = 0; j < model.nq(); ++j) {
+          if (chain[j]) initial.col(j).setConstant(neutral[j]);
+        }
+      }
     } else {
       result.path.basis = PathBasis(targets, sketch, options);
       auto cp = InitialControlPoints(model, targets, sketch, result.path.basis, options.ik_seeds, options.seed,

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "collision/stance_contacts.hpp"
 #include "io/collision_pairs_io.hpp"
 #include "io/mesh_loader.hpp"
 
@@ -121,6 +122,22 @@ Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotM
                                                                     const CollisionSettings& c) {
   if (!c.self && !c.floor && c.obstacles.empty()) return std::shared_ptr<const CollisionWorld>();
   return BuildWorld(model, shapes, pairs, c, /*keep_floor_contacts=*/true, "");
+}
+
+Expected<std::shared_ptr<const RobotModel>> StandingModel(std::shared_ptr<const RobotModel> model,
+                                                          const StanceSettings& settings,
+                                                          const std::vector<LinkShapes>* shapes) {
+  if (!settings.enabled()) return model;
+  std::vector<LinkShapes> loaded;
+  if (!shapes) {
+    auto l = LoadRobotCollisionShapes(*model, nullptr);
+    if (!l.ok()) return l.status();
+    loaded = std::move(*l);
+    shapes = &loaded;
+  }
+  auto stance = BuildStance(*model, *shapes, FloorObstacle(*model, *shapes), settings);
+  if (!stance.ok()) return stance.status();
+  return std::make_shared<const RobotModel>(WithStance(*model, std::make_shared<const Stance>(std::move(*stance))));
 }
 
 }  // namespace sketchmimic

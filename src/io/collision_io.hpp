@@ -3,6 +3,8 @@
 // hulls), its NAME.collision.json beside the URDF, and the obstacles.
 #pragma once
 
+#include "robot/stance.hpp"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,5 +53,12 @@ Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotM
                                                                     const std::vector<LinkShapes>& shapes,
                                                                     const CollisionPairs& pairs,
                                                                     const CollisionSettings& c);
+
+/// The robot standing on its floor (FloorObstacle) on `settings.links`
+/// (collision/stance_contacts.hpp): the model with its stance
+/// (WithStance), or the model itself when no link is named.
+Expected<std::shared_ptr<const RobotModel>> StandingModel(std::shared_ptr<const RobotModel> model,
+                                                          const StanceSettings& settings,
+                                                          const std::vector<LinkShapes>* shapes = nullptr);
 
 }  // namespace sketchmimic

@@ -38,7 +38,7 @@ Expected<RobotModel> ApplyLimitsJsonUnguarded(const RobotModel& model, const std
       const Eigen::Vector3d gravity(g[0].get<double>(), g[1].get<double>(), g[2].get<double>());
       if (!gravity.allFinite()) return InvalidInput(source_name + ": \"gravity\" must be finite");
       updated.gravity = gravity;
-    } else if (key == "acceleration" || key == "velocity" || key == "effort" || key == "jerk") {
+    } else if (key == "acceleration" || key == "velocity" || key == "effort" || key == "jerk" || key == "armature") {
       if (!it.value().is_object()) {
         return InvalidInput(source_name + ": \"" + key + "\" must be an object mapping joint names to numbers");
       }
@@ -52,6 +52,14 @@ Expected<RobotModel> ApplyLimitsJsonUnguarded(const RobotModel& model, const std
                               j.value().dump());
         }
         const double value = j.value().get<double>();
+        if (key == "armature") {
+          if (!std::isfinite(value) || value < 0.0) {
+            return InvalidInput(source_name + ": armature " + FormatNumber(value) + " of joint '" + j.key() +
+                                "' must be a finite number >= 0 (kg m^2)");
+          }
+          updated.limits[dof].armature = value;
+          continue;
+        }
         if (!std::isfinite(value) || value <= 0.0) {
           return InvalidInput(source_name + ": " + key + " limit " + FormatNumber(value) + " of joint '" + j.key() +
                               "' must be a finite number > 0");
@@ -63,7 +71,7 @@ Expected<RobotModel> ApplyLimitsJsonUnguarded(const RobotModel& model, const std
       // Free-form documentation keys.
     } else {
       return InvalidInput(source_name + ": unknown key \"" + key +
-                          "\" (expected gravity, acceleration, velocity, effort, jerk)");
+                          "\" (expected gravity, acceleration, velocity, effort, jerk, armature)");
     }
   }
   for (int i = 0; i < model.nq(); ++i) {

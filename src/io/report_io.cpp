@@ -27,7 +27,8 @@ std::string FormatReportJson(const SolveMetrics& m) {
   doc["max_ratio"] = {{"velocity", ratio(LimitKind::kVelocity, true)},
                       {"acceleration", ratio(LimitKind::kAcceleration, true)},
                       {"torque", ratio(LimitKind::kTorque, m.torque_checked)},
-                      {"jerk", ratio(LimitKind::kJerk, m.jerk_limited)}};
+                      {"jerk", ratio(LimitKind::kJerk, m.jerk_limited)},
+                      {"balance", ratio(LimitKind::kBalance, m.balance_checked)}};
   doc["limit_scale"] = m.limit_scale;  // max_ratio is to the full limits: at most limit_scale when feasible
   doc["jerk_limited"] = m.jerk_limited;
   doc["tempo"] = TempoName(m.tempo);

@@ -97,7 +97,8 @@ void Rnea(const RobotModel& model, RobotData& data, const double* qd, const doub
   }
   for (int i = nb - 1; i >= 1; --i) {
     const Body& body = model.bodies()[i];
-    tau[i - 1] = body.type == JointType::kPrismatic ? body.axis.dot(data.f[i]) : body.axis.dot(data.n[i]);
+    tau[i - 1] = (body.type == JointType::kPrismatic ? body.axis.dot(data.f[i]) : body.axis.dot(data.n[i])) +
+                 (qdd ? model.limits()[i - 1].armature * qdd[i - 1] : 0.0);
     const int p = body.parent;
     if (p > 0 || root.floating) {
       const Transform& x = data.parent_from_body[i];
@@ -226,7 +227,7 @@ void Crba(const RobotModel& model, RobotData& data, bool floating, Eigen::Ref<Ei
     const Matrix6d x = motion_transform(i);
     if (p > 0 || floating) data.composite_inertia[p].noalias() += x.transpose() * data.composite_inertia[i] * x;
     Eigen::Matrix<double, 6, 1> force = data.composite_inertia[i] * motion_subspace(i);
-    mass_matrix(o + i - 1, o + i - 1) = motion_subspace(i).dot(force);
+    mass_matrix(o + i - 1, o + i - 1) = motion_subspace(i).dot(force) + model.limits()[i - 1].armature;
     int j = i;
     for (; model.bodies()[j].parent > 0;) {
       force = motion_transform(j).transpose() * force;
@@ -275,7 +276,8 @@ Status FloatingMassMatrix(const RobotModel& model, RobotData& data, const Eigen:
 
 Status PathDynamics(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const Eigen::Ref<const Eigen::VectorXd>& dq_ds, const Eigen::Ref<const Eigen::VectorXd>& d2q_ds2,
-                    Eigen::Ref<Eigen::VectorXd> a, Eigen::Ref<Eigen::VectorXd> b, Eigen::Ref<Eigen::VectorXd> c) {
+                    Eigen::Ref<Eigen::VectorXd> a, Eigen::Ref<Eigen::VectorXd> b, Eigen::Ref<Eigen::VectorXd> c,
+                    PathWrench* base) {
   SM_RETURN_IF_ERROR(CheckData(model, data));
   SM_RETURN_IF_ERROR(CheckSize("q", q.size(), model.nq()));
   SM_RETURN_IF_ERROR(CheckSize("dq_ds", dq_ds.size(), model.nq()));
@@ -346,14 +348,24 @@ Status PathDynamics(const RobotModel& model, RobotData& data, const Eigen::Ref<c
     data.f3[i] = body.mass_properties.mass * acc;
     gacc[i] = body.mass_com.cross(acc);  // n3 now holds the moment
   }
+  if (base) {  // the root's own weight, then its children's wrenches below
+    const Body& root = model.bodies()[0];
+    data.n[0].setZero();
+    data.f[0].setZero();
+    data.n2[0].setZero();
+    data.f2[0].setZero();
+    data.f3[0] = root.mass_properties.mass * g0;
+    data.n3[0] = root.mass_com.cross(g0);
+  }
   for (int i = nb - 1; i >= 1; --i) {
     const Body& body = model.bodies()[i];
     const bool prismatic = body.type == JointType::kPrismatic;
-    b[i - 1] = prismatic ? body.axis.dot(data.f[i]) : body.axis.dot(data.n[i]);
-    a[i - 1] = prismatic ? body.axis.dot(data.f2[i]) : body.axis.dot(data.n2[i]);
+    const double armature = model.limits()[i - 1].armature;
+    b[i - 1] = (prismatic ? body.axis.dot(data.f[i]) : body.axis.dot(data.n[i])) + armature * d2q_ds2[i - 1];
+    a[i - 1] = (prismatic ? body.axis.dot(data.f2[i]) : body.axis.dot(data.n2[i])) + armature * dq_ds[i - 1];
     c[i - 1] = prismatic ? body.axis.dot(data.f3[i]) : body.axis.dot(data.n3[i]);
     const int p = body.parent;
-    if (p > 0) {
+    if (p > 0 || base) {
       const Transform& x = data.parent_from_body[i];
       const Vector3d fp = x.rotation * data.f[i];
       data.n[p] += x.rotation * data.n[i] + x.translation.cross(fp);
@@ -365,6 +377,11 @@ Status PathDynamics(const RobotModel& model, RobotData& data, const Eigen::Ref<c
       data.n3[p] += x.rotation * data.n3[i] + x.translation.cross(fp3);
       data.f3[p] += fp3;
     }
+  }
+  if (base) {  // body 0's frame is the world's
+    base->b = {data.f[0], data.n[0]};
+    base->a = {data.f2[0], data.n2[0]};
+    base->c = {data.f3[0], data.n3[0]};
   }
   return Status::Ok();
 }

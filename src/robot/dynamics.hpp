@@ -69,8 +69,15 @@ Status GravityForces(const RobotModel& model, RobotData& data, const Eigen::Ref<
 /// The coefficients of the torque along a path q(s) (paper eq. 7):
 ///   tau = a sdd + b sd^2 + c,  with  a = M(q) q',  b = M(q) q'' + C(q, q'),  c = G(q),
 /// where q' = dq/ds and q'' = d2q/ds2 at the path point. One pass computes all three.
+/// With `base`, also the coefficients of the wrench on the fixed root (world
+/// coordinates, torque about its origin): what a floating base standing on
+/// its contacts needs from them, w = a sdd + b sd^2 + c (robot/stance.hpp).
+struct PathWrench {
+  BaseWrench a, b, c;
+};
 Status PathDynamics(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const Eigen::Ref<const Eigen::VectorXd>& dq_ds, const Eigen::Ref<const Eigen::VectorXd>& d2q_ds2,
-                    Eigen::Ref<Eigen::VectorXd> a, Eigen::Ref<Eigen::VectorXd> b, Eigen::Ref<Eigen::VectorXd> c);
+                    Eigen::Ref<Eigen::VectorXd> a, Eigen::Ref<Eigen::VectorXd> b, Eigen::Ref<Eigen::VectorXd> c,
+                    PathWrench* base = nullptr);
 
 }  // namespace sketchmimic

@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
@@ -23,6 +24,8 @@
 #include "core/status.hpp"
 
 namespace sketchmimic {
+
+struct Stance;  // robot/stance.hpp
 
 enum class JointType { kRevolute, kContinuous, kPrismatic, kFixed };
 
@@ -128,6 +131,10 @@ struct DofLimits {
   double acceleration = std::numeric_limits<double>::infinity();
   double jerk = std::numeric_limits<double>::infinity();  ///< rad/s^3 or m/s^3; infinite: not limited.
   double effort = std::numeric_limits<double>::infinity();
+  /// Not a limit but the drive's: the rotor's inertia seen through the
+  /// gearbox (kg m^2, or kg for a prismatic joint), added to the joint's
+  /// diagonal of the mass matrix (tau += armature qdd). From the limits file.
+  double armature = 0.0;
 
   bool operator==(const DofLimits& other) const = default;
 };
@@ -144,6 +151,8 @@ struct RobotDescription {
   std::vector<DofLimits> limits;             ///< One per degree of freedom.
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< In the root frame.
   std::vector<std::string> warnings;         ///< Non-fatal remarks from loading (shown to the user).
+  /// Standing on the floor (robot/stance.hpp; WithStance): null for a robot fixed to the world.
+  std::shared_ptr<const Stance> stance;
 };
 
 /// A finished, immutable robot: constructing it from a description merges the
@@ -165,6 +174,8 @@ class RobotModel {
   const std::vector<DofLimits>& limits() const { return d_.limits; }
   const Eigen::Vector3d& gravity() const { return d_.gravity; }
   const std::vector<std::string>& warnings() const { return d_.warnings; }
+  /// The stance (robot/stance.hpp), null when the robot does not stand on the floor.
+  const Stance* stance() const { return d_.stance.get(); }
   /// All dofs have finite acceleration limits (a trajectory can be planned).
   bool has_acceleration_limits() const { return has_acceleration_limits_; }
   /// Some moving body has mass: torque limits apply.

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/text.hpp"
+#include "robot/stance.hpp"
 
 namespace sketchmimic {
 
@@ -122,12 +123,47 @@ struct Builder {
         << "\" axis=\"" << Vec(body.axis) << "\" limited=\"" << (limited ? "true" : "false") << "\"";
     if (limited) xml << " range=\"" << Num(l.lower) << " " << Num(l.upper) << "\"";
     xml << " damping=\"" << Num(joint.damping) << "\" frictionloss=\"" << Num(joint.friction)
-        << "\" armature=\"0\"/>\n";
+        << "\" armature=\"" << Num(l.armature) << "\"/>\n";
     xml << body_geoms[b].str();
     for (int c : children[b]) WriteBody(xml, c, children);
     xml << "</body>\n";
   }
 };
+
+// A checked pair of a stance link and the floor (a support plane).
+bool IsSolePair(const RobotModel& model, const CollisionWorld& world, const Stance& stance,
+                const CollisionWorld::Pair& pair) {
+  const auto stance_link = [&](int o) {
+    const int link = world.objects()[o].link;
+    return link >= 0 && std::find(stance.links.begin(), stance.links.end(), link) != stance.links.end();
+  };
+  const auto floor = [&](int o) { return world.objects()[o].link < 0 && world.objects()[o].name == "floor"; };
+  return (stance_link(pair.a) && floor(pair.b)) || (stance_link(pair.b) && floor(pair.a));
+}
+
+// The soles: a small sphere on each contact point, touching the stance's
+// floor, colliding with it alone, with the stance's friction.
+void AddSoles(const RobotModel& model, const Stance& stance, std::vector<std::ostringstream>& body_geoms,
+              std::ostringstream& world_geoms, std::ostringstream& contacts) {
+  Transform floor;
+  floor.rotation.col(0) = stance.t1;
+  floor.rotation.col(1) = stance.t2;
+  floor.rotation.col(2) = stance.normal;
+  floor.translation = stance.origin;
+  world_geoms << "<geom name=\"stance_floor\" type=\"plane\" size=\"0 0 1\" contype=\"0\" conaffinity=\"0\" "
+              << Pose(floor) << "/>\n";
+  const double mu = stance.settings.friction;
+  for (size_t k = 0; k < stance.contacts.size(); ++k) {
+    const StanceContact& c = stance.contacts[k];
+    const Link& link = model.links()[c.link];
+    // The sphere's centre above the contact point, along the floor's normal at the standing pose.
+    const Eigen::Vector3d centre = link.body_from_link * (c.offset + kSoleRadius * c.up);
+    body_geoms[link.body] << "<geom name=\"sole" << k << "\" type=\"sphere\" size=\"" << Num(kSoleRadius)
+                          << "\" contype=\"0\" conaffinity=\"0\" pos=\"" << Vec(centre) << "\"/>\n";
+    contacts << "<pair geom1=\"sole" << k << "\" geom2=\"stance_floor\" condim=\"3\" solref=\"0.004 1\" friction=\"" << Num(mu)
+             << " " << Num(mu) << " 0.005 0.0001 0.0001\"/>\n";
+  }
+}
 
 }  // namespace
 
@@ -142,8 +178,16 @@ Expected<Mjcf> BuildMjcf(const RobotModel& model, const CollisionWorld& world, c
   if (!(options.contact_margin >= 0.0 && options.contact_margin <= 1.0)) {
     return InvalidInput("the contact margin must be in [0, 1] m, got " + FormatNumber(options.contact_margin));
   }
+  const bool pd = !options.kp.empty();
+  if (pd && (static_cast<int>(options.kp.size()) != model.nq() || options.kd.size() != options.kp.size())) {
+    return Internal("BuildMjcf: one kp and kd per degree of freedom");
+  }
   if (!(options.timestep > 0.0 && options.timestep <= 0.1)) {
     return InvalidInput("the simulator's time step must be in (0, 0.1] s, got " + FormatNumber(options.timestep));
+  }
+  const Stance* stance = options.stance ? model.stance() : nullptr;
+  if (options.stance && (!stance || !options.floating_base)) {
+    return InvalidInput(model.name() + ": standing needs the robot's stance and a floating base");
   }
   const int nb = static_cast<int>(model.bodies().size());
   Builder b{model, world, options.contact_margin, {}, {}, {}, std::vector<std::ostringstream>(nb), {}};
@@ -159,6 +203,10 @@ Expected<Mjcf> BuildMjcf(const RobotModel& model, const CollisionWorld& world, c
       ++b.out.static_pairs;
       continue;
     }
+    if (stance && IsSolePair(model, world, *stance, pair)) {
+      ++b.out.sole_pairs;
+      continue;
+    }
     for (int ga : geoms_of[pair.a]) {
       for (int gb : geoms_of[pair.b]) {
         b.contacts << "<pair geom1=\"g" << ga << "\" geom2=\"g" << gb << "\" margin=\"" << Num(options.contact_margin)
@@ -168,6 +216,7 @@ Expected<Mjcf> BuildMjcf(const RobotModel& model, const CollisionWorld& world, c
     }
   }
   std::sort(b.out.pairs.begin(), b.out.pairs.end());
+  if (stance) AddSoles(model, *stance, b.body_geoms, b.world_geoms, b.contacts);
   std::vector<std::vector<int>> children(nb);
   for (int i = 1; i < nb; ++i) children[model.bodies()[i].parent].push_back(i);
   std::ostringstream xml;
@@ -176,7 +225,8 @@ Expected<Mjcf> BuildMjcf(const RobotModel& model, const CollisionWorld& world, c
       << "<compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\" "
          // A massless body between two joints (a wrist's middle link) is legal URDF; MuJoCo wants mass in each.
          "boundmass=\"1e-9\" boundinertia=\"1e-12\"/>\n"
-      << "<option timestep=\"" << Num(options.timestep) << "\" gravity=\"" << Vec(g) << "\"/>\n"
+      << "<option timestep=\"" << Num(options.timestep) << "\" gravity=\"" << Vec(g) << "\""
+      << (pd ? " integrator=\"implicit\"" : "") << "/>\n"
       << "<asset>\n" << b.assets.str() << "</asset>\n<worldbody>\n" << b.world_geoms.str();
   if (options.floating_base) {
     // The root link and what it carries on six free degrees of freedom.
@@ -190,6 +240,14 @@ Expected<Mjcf> BuildMjcf(const RobotModel& model, const CollisionWorld& world, c
   xml << "</worldbody>\n<contact>\n" << b.contacts.str() << "</contact>\n<actuator>\n";
   for (int dof = 0; dof < model.nq(); ++dof) {
     const double e = model.limits()[dof].effort;
+    if (pd) {
+      xml << "<general name=\"" << Escape(model.DofName(dof)) << "\" joint=\"" << Escape(model.DofName(dof))
+          << "\" gear=\"1\" gaintype=\"fixed\" gainprm=\"1\" biastype=\"affine\" biasprm=\"0 "
+          << Num(-options.kp[dof]) << " " << Num(-options.kd[dof]) << "\"";
+      if (std::isfinite(e)) xml << " forcelimited=\"true\" forcerange=\"" << Num(-e) << " " << Num(e) << "\"";
+      xml << "/>\n";
+      continue;
+    }
     xml << "<motor name=\"" << Escape(model.DofName(dof)) << "\" joint=\"" << Escape(model.DofName(dof))
         << "\" gear=\"1\"";
     if (std::isfinite(e)) xml << " ctrllimited=\"true\" ctrlrange=\"" << Num(-e) << " " << Num(e) << "\"";

@@ -26,7 +26,20 @@ struct MjcfOptions {
   /// and quaternion w x y z, qvel world linear and local angular velocity),
   /// not fixed to the world (issue 29).
   bool floating_base = false;
+  /// Standing (model.stance(); needs floating_base): a sphere of
+  /// kSoleRadius on each sole contact, resting on the stance's floor (a
+  /// plane "stance_floor"), with the stance's friction; the checked pairs of
+  /// a stance link and the floor are left to them.
+  bool stance = false;
+  /// Per degree of freedom (empty: plain torque motors): each actuator is a
+  /// PD, force = ctrl - kp q - kd qd clipped at the effort limit, and the
+  /// integrator is implicit in velocity, so that a stiff joint that moves
+  /// little (an ankle whose foot lifts) stays stable; ctrl is then the
+  /// feedforward plus kp q_ref + kd qd_ref.
+  std::vector<double> kp, kd;
 };
+
+inline constexpr double kSoleRadius = 0.002;
 
 inline constexpr const char* kFloatingBase = "floating_base";
 
@@ -42,6 +55,7 @@ struct Mjcf {
   /// MuJoCo's geom pair (smaller id first) -> the world's checked pair.
   std::vector<std::pair<std::pair<int, int>, int>> pairs;
   int static_pairs = 0;         ///< Checked pairs that cannot move (a link fixed to the world and an obstacle): left out.
+  int sole_pairs = 0;           ///< Checked pairs of a stance link and the floor, left to the soles.
 };
 
 /// MuJoCo's geom ids to the world's checked pairs.

@@ -1,6 +1,7 @@
 #include "sim/simulate.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -30,16 +31,21 @@ Status ValidateSimulateOptions(const SimulateOptions& o) {
     return InvalidInput("--kp and --kd must be finite numbers >= 0 (1/s^2 and 1/s), got " + FormatNumber(o.kp) +
                         " and " + FormatNumber(o.kd));
   }
-  if (!(positive(o.timestep) && o.timestep <= 0.01)) {
-    return InvalidInput("the simulator's time step must be in (0, 0.01] s, got " + FormatNumber(o.timestep));
+  if (!(o.timestep == 0.0 || (positive(o.timestep) && o.timestep <= 0.01))) {
+    return InvalidInput("the simulator's time step must be in (0, 0.01] s (or 0: automatic), got " +
+                        FormatNumber(o.timestep));
   }
   if (!(std::isfinite(o.hold) && o.hold >= 0.0 && o.hold <= 60.0)) {
     return InvalidInput("--hold must be in [0, 60] s, got " + FormatNumber(o.hold));
   }
   if (!positive(o.max_error) || !positive(o.max_drift) || !positive(o.max_settle) || !positive(o.max_depth) ||
-      !(std::isfinite(o.max_overspeed) && o.max_overspeed >= 0.0)) {
-    return InvalidInput("the thresholds (--max-error, --max-drift, --max-settle, --max-depth) must be > 0 and "
-                        "--max-overspeed >= 0");
+      !(std::isfinite(o.max_overspeed) && o.max_overspeed >= 0.0) || !positive(o.max_base_drift) ||
+      !positive(o.max_slip) || !positive(o.max_lift) || !positive(o.max_tilt)) {
+    return InvalidInput("the thresholds (--max-error, --max-drift, --max-settle, --max-depth, --max-base-drift, "
+                        "--max-slip, --max-lift, --max-tilt) must be > 0 and --max-overspeed >= 0");
+  }
+  if (!(std::isfinite(o.standing_hold) && o.standing_hold >= 0.0 && o.standing_hold <= 60.0)) {
+    return InvalidInput("the standing hold must be in [0, 60] s, got " + FormatNumber(o.standing_hold));
   }
   return Status::Ok();
 }
@@ -134,12 +140,12 @@ struct Recorder {
 
   // Each mimicked point's drift from its planned position, and from its stroke.
   void Points(double t, const std::vector<SimulatedPoint>& points, const Eigen::VectorXd& q,
-              const Eigen::VectorXd& q_ref, RobotData& data, RobotData& planned_data) {
+              const Eigen::VectorXd& q_ref, RobotData& data, RobotData& planned_data, const Transform& base) {
     if (points.empty()) return;
     (void)ForwardKinematics(model, data, q);
     (void)ForwardKinematics(model, planned_data, q_ref);
     for (size_t p = 0; p < points.size(); ++p) {
-      const Eigen::Vector3d at = PointPosition(model, data, points[p].point);
+      const Eigen::Vector3d at = base * PointPosition(model, data, points[p].point);
       const Eigen::Vector3d plan = PointPosition(model, planned_data, points[p].point);
       const double drift = (at - plan).norm();
       PointDrift& d = r.points[p];
@@ -155,6 +161,51 @@ struct Recorder {
       if (points[p].stroke) {
         d.stroke_simulated = std::max(d.stroke_simulated, StrokeDistance(*points[p].stroke, at));
         if (t <= r.duration) d.stroke_planned = std::max(d.stroke_planned, StrokeDistance(*points[p].stroke, plan));
+      }
+    }
+  }
+
+  // The base and the soles of a standing robot (soles0: where they stood).
+  void Standing(double t, const Transform& base, const std::vector<Eigen::Vector3d>& soles,
+                const std::vector<Eigen::Vector3d>& soles0) {
+    const Stance& st = *model.stance();
+    StanceTracking& s = r.stance;
+    const double drift = base.translation.norm();
+    const double tilt = Eigen::AngleAxisd(base.rotation).angle();
+    if (drift > s.max_base_drift) {
+      s.max_base_drift = drift;
+      s.max_base_drift_time = t;
+    }
+    if (tilt > s.max_tilt) {
+      s.max_tilt = tilt;
+      s.max_tilt_time = t;
+    }
+    if (drift > o.max_base_drift) {
+      Fail("base", t, "the base (" + model.links()[model.root_link()].name + ") drifted " + Sig(drift * 100.0, 3) +
+                          " cm from its planned place at " + Sig(t, 4) + " s");
+    }
+    s.final_tilt = tilt;
+    s.final_drop = -st.normal.dot(base.translation);
+    for (size_t c = 0; c < soles.size() && c < soles0.size(); ++c) {
+      const Eigen::Vector3d d = soles[c] - soles0[c];
+      const double lift = std::max(0.0, st.normal.dot(d));
+      const double slip = (d - st.normal.dot(d) * st.normal).norm();
+      const int foot = static_cast<int>(std::find(st.links.begin(), st.links.end(), st.contacts[c].link) -
+                                        st.links.begin());
+      FootTracking& f = s.feet[foot];
+      if (slip > f.max_slip) {
+        f.max_slip = slip;
+        f.max_slip_time = t;
+      }
+      if (lift > f.max_lift) {
+        f.max_lift = lift;
+        f.max_lift_time = t;
+      }
+      if (slip > o.max_slip) {
+        Fail("slip", t, f.link + " slipped " + Sig(slip * 1000.0, 3) + " mm along the floor at " + Sig(t, 4) + " s");
+      }
+      if (lift > o.max_lift) {
+        Fail("lift", t, f.link + " lifted " + Sig(lift * 1000.0, 3) + " mm off the floor at " + Sig(t, 4) + " s");
       }
     }
   }
@@ -209,6 +260,17 @@ void Finish(Recorder& rec, int steps) {
     }
   }
   for (size_t p = 0; p < r.points.size(); ++p) r.points[p].rms_drift = std::sqrt(rec.sq_drift[p] / std::max(1, steps));
+  if (r.standing) {
+    StanceTracking& st = r.stance;
+    st.upright = !r.unstable && st.final_tilt <= rec.o.max_tilt && st.final_drop <= rec.o.max_base_drift;
+    if (!st.upright) {
+      rec.Fail("fall", r.duration + r.hold,
+               "fell: " + std::string(r.unstable ? "the simulation diverged" :
+                                      "the base is tilted " + Sig(st.final_tilt * 180.0 / M_PI, 3) + " deg and " +
+                                          Sig(st.final_drop * 100.0, 3) + " cm lower") +
+                   " " + FormatNumber(r.hold) + " s after the motion");
+    }
+  }
   std::vector<Failure> all;
   for (const auto& [criterion, f] : rec.first) all.push_back(f);
   std::stable_sort(all.begin(), all.end(), [](const Failure& a, const Failure& b) { return a.time < b.time; });
@@ -229,9 +291,24 @@ SimulateReport StartReport(const RobotModel& model, const CollisionWorld& world,
   r.hold = o.hold;
   r.thresholds = o;
   r.checked_pairs = static_cast<int>(world.pairs().size());
+  if (model.stance()) {
+    r.standing = true;
+    r.hold = std::max(o.hold, o.standing_hold);
+    r.stance.friction = model.stance()->settings.friction;
+    for (int link : model.stance()->links) r.stance.feet.push_back({model.links()[link].name});
+  }
   for (int j = 0; j < model.nq(); ++j) r.joints.push_back({model.DofName(j)});
   for (const SimulatedPoint& p : points) r.points.push_back({p.name, 0.0, 0.0, 0.0, p.stroke != nullptr});
   return r;
+}
+
+// Room for `rows` kept samples.
+void StartSamples(const RobotModel& model, int rows, SimulateReport& r) {
+  const int n = model.nq();
+  r.simulated.joint_names = model.DofNames();
+  for (Eigen::MatrixXd* m : {&r.simulated.q, &r.simulated.qd, &r.simulated.qdd, &r.simulated.tau}) m->resize(rows, n);
+  r.simulated.t.resize(rows);
+  if (r.standing) r.base.resize(rows, 7);
 }
 
 // The kept samples up to `t` (fewer than planned when the simulation diverged).
@@ -244,6 +321,30 @@ void FinishSamples(double t, SampledTrajectory& s, const SimulateReport& r) {
   s.qdd.row(last) = s.qdd.row(std::max(0, last - 1));
   s.header_notes.push_back("sketchmimic simulate: MuJoCo replay at " + FormatNumber(1.0 / r.timestep) + " Hz (" +
                            r.controller + "), tau is what the motors applied");
+}
+
+// A standing robot's PD gains, kp and kd times StanceEffectiveInertia at the
+// start, closed by the actuators themselves (implicit in velocity).
+Status StandingGains(const RobotModel& model, const TrackingReference& ref, const SimulateOptions& o,
+                     Eigen::VectorXd& kp, Eigen::VectorXd& kd, MjcfOptions& mo) {
+  if (o.controller != TrackingController::kPd) {
+    return InvalidInput("a standing robot is replayed with the pd controller (its actuators' own PD)");
+  }
+  RobotData data(model);
+  Eigen::VectorXd inertia, q0(model.nq()), qd0(model.nq()), qdd0(model.nq());
+  ref.Evaluate(0.0, q0, qd0, qdd0);
+  SM_RETURN_IF_ERROR(StanceEffectiveInertia(model, data, q0, inertia));
+  kp = o.kp * inertia;
+  kd = o.kd * inertia;
+  mo.kp.assign(kp.data(), kp.data() + kp.size());
+  mo.kd.assign(kd.data(), kd.data() + kd.size());
+  return Status::Ok();
+}
+
+// Where the free joint's 7 coordinates start in qpos (-1: no floating base).
+int BaseQpos(const MujocoInfo& info) {
+  const auto it = std::find(info.joints.begin(), info.joints.end(), std::string(kFloatingBase));
+  return it == info.joints.end() ? -1 : info.joint_qpos[it - info.joints.begin()];
 }
 
 }  // namespace
@@ -260,7 +361,10 @@ Expected<SimulateReport> SimulateTrajectory(const RobotModel& model, const Colli
                         FormatNumber(o.max_duration) + " s are simulated");
   }
   MjcfOptions mo;
-  mo.timestep = o.timestep;
+  mo.timestep = o.timestep > 0.0 ? o.timestep : model.stance() ? 0.0005 : 0.001;
+  mo.floating_base = mo.stance = model.stance() != nullptr;
+  Eigen::VectorXd kp, kd;  // standing: the actuators' own PD gains (MjcfOptions::kp)
+  if (model.stance()) SM_RETURN_IF_ERROR(StandingGains(model, ref, o, kp, kd, mo));
   auto mjcf = BuildMjcf(model, world, mo);
   if (!mjcf.ok()) return mjcf.status();
   auto sim = MujocoModel::Load(mjcf->xml, "sketchmimic.xml", model.name() + " in MuJoCo");
@@ -271,6 +375,8 @@ Expected<SimulateReport> SimulateTrajectory(const RobotModel& model, const Colli
   const int n = model.nq();
   SimulateReport r = StartReport(model, world, points, o, ref.duration(), (*sim)->info().timestep);
   r.static_pairs = mjcf->static_pairs;
+  const int base_qpos = r.standing ? BaseQpos((*sim)->info()) : -1;
+  if (r.standing && base_qpos < 0) return Internal("the MuJoCo model has no floating base");
   Recorder rec{model, o, r, std::vector<double>(n), std::vector<int>(n), std::vector<int>(n),
                std::vector<double>(points.size()), {}, {}};
 
@@ -284,35 +390,47 @@ Expected<SimulateReport> SimulateTrajectory(const RobotModel& model, const Colli
     qpos[layout->qpos[j]] = q_ref[j];
     qvel[layout->dof[j]] = qd_ref[j];
   }
+  if (base_qpos >= 0) qpos[base_qpos + 3] = 1.0;  // the plan's pose: the world's frame
   (*sim)->Reset(qpos, qvel);
+  Transform base;
+  RobotData sole_data(model);
+  const std::vector<Eigen::Vector3d> soles0 = SolePoints(model, sole_data, base, q_ref);
   q = q_ref;
   qd = qd_ref;
   RobotData data(model), planned_data(model);
   Eigen::MatrixXd mass(n, n);
   MujocoState state;
-  if (o.keep_samples) {
-    r.simulated.joint_names = model.DofNames();
-    r.simulated.q.resize(steps + 1, n);
-    r.simulated.qd.resize(steps + 1, n);
-    r.simulated.qdd.resize(steps + 1, n);
-    r.simulated.tau.resize(steps + 1, n);
-    r.simulated.t.resize(steps + 1);
-  }
+  if (o.keep_samples) StartSamples(model, steps + 1, r);
   double t = 0.0;
   for (int k = 0; k <= steps; ++k) {
     if (stop.stop_requested()) return Status(StatusCode::kCancelled, "the simulation was stopped");
     t = k * r.timestep;
     ref.Evaluate(t, q_ref, qd_ref, qdd_ref);
     // The controller at this step's state.
-    Command(model, o, data, q, qd, q_ref, qd_ref, qdd_ref, mass, command);
+    Eigen::VectorXd ff;
+    if (kp.size() > 0) {  // the actuators close the loop; command is what they ask before clipping
+      (void)StanceFeedforward(model, data, q_ref, qd_ref, qdd_ref, ff);
+      command = ff + kp.cwiseProduct(q_ref - q) + kd.cwiseProduct(qd_ref - qd);
+      if (!ff.allFinite()) ff.setZero();
+    } else {
+      Command(model, o, data, q, qd, q_ref, qd_ref, qdd_ref, mass, command);
+    }
     if (!command.allFinite()) command.setZero();
     // What it sees at this step.
     rec.Joints(t, q_ref, q, qd, command);
-    rec.Points(t, points, q, q_ref, data, planned_data);
+    if (base_qpos >= 0) {
+      if (k > 0) base = FreeJointPose(state.qpos.data() + base_qpos);
+      rec.Standing(t, base, SolePoints(model, sole_data, base, q), soles0);
+    }
+    rec.Points(t, points, q, q_ref, data, planned_data, base);
     for (const MujocoContact& c : (k == 0 ? (*sim)->Contacts(qpos) : state.contacts)) {
       if (c.dist >= 0.0) continue;
       const int pair = pairs.Pair(c.geom1, c.geom2);
       if (pair >= 0) rec.Contact(world, pair, t, -c.dist);
+    }
+    if (o.keep_samples && base_qpos >= 0) {
+      const Eigen::Quaterniond bq(base.rotation);
+      r.base.row(k) << base.translation.transpose(), bq.w(), bq.x(), bq.y(), bq.z();
     }
     if (o.keep_samples) {
       r.simulated.t[k] = t;
@@ -320,7 +438,9 @@ Expected<SimulateReport> SimulateTrajectory(const RobotModel& model, const Colli
       r.simulated.qd.row(k) = qd.transpose();
     }
     if (k == steps) break;
-    for (int j = 0; j < n; ++j) ctrl[layout->actuator[j]] = command[j];
+    for (int j = 0; j < n; ++j) {
+      ctrl[layout->actuator[j]] = kp.size() > 0 ? ff[j] + kp[j] * q_ref[j] + kd[j] * qd_ref[j] : command[j];
+    }
     (*sim)->Step(ctrl, state);
     const Eigen::VectorXd qd_before = qd;
     for (int j = 0; j < n; ++j) {
@@ -339,6 +459,7 @@ Expected<SimulateReport> SimulateTrajectory(const RobotModel& model, const Colli
     }
   }
   if (o.keep_samples) FinishSamples(t, r.simulated, r);
+  if (o.keep_samples && r.standing) r.base.conservativeResize(r.simulated.t.size(), 7);
   ref.Evaluate(t, q_ref, qd_ref, qdd_ref);
   for (int j = 0; j < n; ++j) r.joints[j].settle_error = r.unstable ? INFINITY : std::abs(q_ref[j] - q[j]);
   Finish(rec, steps + 1);

@@ -18,6 +18,7 @@
 #include "core/status.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/robot_model.hpp"
+#include "sim/stance_replay.hpp"
 #include "sketch/sketch.hpp"
 #include "timing/sampling.hpp"
 
@@ -40,7 +41,10 @@ struct SimulateOptions {
   TrackingController controller = TrackingController::kPd;
   double kp = kDefaultTrackingBandwidth * kDefaultTrackingBandwidth;  ///< 1/s^2
   double kd = 2.0 * kDefaultTrackingBandwidth;                         ///< 1/s
-  double timestep = 0.001;   ///< MuJoCo's step (s).
+  /// MuJoCo's step (s); 0: 1 ms, and 0.5 ms for a standing robot (at 1 ms
+  /// the soles creep along the floor, 1 mm/s on the G1 standing still; at
+  /// 0.5 ms 0.16 mm/s).
+  double timestep = 0.0;
   double hold = 0.5;         ///< Seconds the last pose is held after the motion.
   // Thresholds of the verdict.
   double max_error = 0.02;   ///< Joint tracking error (rad, or m for a prismatic joint).
@@ -54,6 +58,12 @@ struct SimulateOptions {
   /// (keep_samples) take 0.56 GB for the G1's 29 joints.
   double max_duration = 600.0;
   bool keep_samples = false;  ///< Fill SimulateReport::simulated.
+  // A standing robot's (model.stance(): the base floats, the soles rest on the floor).
+  double max_base_drift = 0.05;  ///< The root link's origin from its planned place (m).
+  double max_slip = 0.01;        ///< A sole point's move along the floor (m).
+  double max_lift = 0.005;       ///< A sole point's rise off the floor (m).
+  double max_tilt = 0.26;        ///< Upright at the end: the base within this rotation of its plan (rad, 15 deg).
+  double standing_hold = 1.0;    ///< A standing robot is held at least this long (s) before "upright" is judged.
 };
 Status ValidateSimulateOptions(const SimulateOptions& options);
 
@@ -102,6 +112,11 @@ struct SimulateReport {
   std::string first_failure;
   std::vector<std::string> failures;  ///< Every threshold that failed, first one first.
   SampledTrajectory simulated;        ///< keep_samples: at the simulator's rate, tau what the motors applied.
+  bool standing = false;              ///< The robot stood on its stance (floating base, soles on the floor).
+  StanceTracking stance;              ///< When standing.
+  /// keep_samples and standing: the base's pose per kept sample (MuJoCo's
+  /// free joint: x y z, quaternion w x y z).
+  Eigen::Matrix<double, Eigen::Dynamic, 7> base;
 };
 
 /// Replays `planned` (its joints named as the model's; missing velocities

@@ -84,6 +84,7 @@ SolveMetrics ComputeMetrics(const RobotModel& model, const std::vector<MimicTarg
   m.duration = trajectory.duration();
   m.sketch_duration = param.duration();
   m.torque_checked = check_torque && model.has_inertials();
+  m.balance_checked = m.torque_checked && model.stance();
   // The certificate every solver's verdict comes from (solve/certificate.hpp).
   CertificateOptions certify;
   certify.tolerance = tolerance;

@@ -85,6 +85,7 @@ struct SolveMetrics {
   /// feasible, never exported. The certified result follows it.
   bool preview = false;
   bool torque_checked = false;
+  bool balance_checked = false;    ///< A standing robot's balance was checked (with the torques).
   int control_points = 0;       ///< Of the path stage 1 fitted (chosen automatically unless set).
   bool jerk_limited = false;        ///< Stage 2 held jerk limits (continuous acceleration).
   Tempo tempo = Tempo::kRelative;   ///< What the sketch's timing asked of stage 2.

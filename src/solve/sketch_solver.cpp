@@ -1,5 +1,7 @@
 #include "solve/sketch_solver.hpp"
 
+#include "robot/stance.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -313,6 +315,7 @@ Expected<SolveResult> SketchSolver::Preview(const SolveOptions& options, const S
     m.duration = timed->scaling.duration();
     m.sketch_duration = param_.duration();
     m.torque_checked = timing.torque_limits && model_->has_inertials();
+    m.balance_checked = m.torque_checked && model_->stance();
     m.diagnostics.timing_iterations = timed->iterations;
     m.control_points = geometric_->path.basis.num_control_points();
     m.diagnostics.geometric_status = geometric_->status;
@@ -392,8 +395,11 @@ Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const Ti
   CertificateOptions certify;
   certify.tolerance = options.timing.feasibility_tolerance;
   certify.torque = options.timing.torque_limits;
+  // The timing stage's check of the same samples is reused, unless it left
+  // out the balance the certificate judges (--no-balance).
+  const bool same_limits = !(model_->stance() && !model_->stance()->settings.balance);
   auto certificate = CertifyTrajectory(*model_, result.trajectory, certify, clearance,
-                                       timing.certified ? &*timing.certified : nullptr);
+                                       timing.certified && same_limits ? &*timing.certified : nullptr);
   if (!certificate.ok()) return certificate.status();
   SolveMetrics& m = result.metrics;
   m.ratios = certificate->limits.ratios;
@@ -405,6 +411,7 @@ Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const Ti
   m.duration = timing.scaling.duration();
   m.sketch_duration = param_.duration();
   m.torque_checked = options.timing.torque_limits && model_->has_inertials();
+  m.balance_checked = m.torque_checked && model_->stance();
   m.diagnostics.timing_iterations = timing.iterations;
   m.diagnostics.timing_refinements = timing.refinements;
   m.control_points = geometric_->path.basis.num_control_points();

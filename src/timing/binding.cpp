@@ -14,11 +14,12 @@ namespace {
 
 // The binding kind and joint of one state's ratios (the largest ratio wins).
 void Classify(const LimitRatios& r, BindingPoint& p) {
-  const std::array<std::pair<double, std::pair<LimitKind, int>>, 4> candidates = {{
+  const std::array<std::pair<double, std::pair<LimitKind, int>>, 5> candidates = {{
       {r[LimitKind::kVelocity].ratio, {LimitKind::kVelocity, r[LimitKind::kVelocity].joint}},
       {r[LimitKind::kAcceleration].ratio, {LimitKind::kAcceleration, r[LimitKind::kAcceleration].joint}},
       {r[LimitKind::kJerk].ratio, {LimitKind::kJerk, r[LimitKind::kJerk].joint}},
       {r[LimitKind::kTorque].ratio, {LimitKind::kTorque, r[LimitKind::kTorque].joint}},
+      {r[LimitKind::kBalance].ratio, {LimitKind::kBalance, -1}},
   }};
   p.ratio = 0.0;
   for (const auto& [ratio, what] : candidates) {
@@ -98,9 +99,10 @@ BindingReport AnalyzeBinding(const RobotModel& model, const Trajectory& trajecto
 std::string DescribeBinding(const RobotModel& model, const BindingSummary& summary) {
   std::string out;
   for (const LimitKind kind : {LimitKind::kVelocity, LimitKind::kAcceleration, LimitKind::kJerk, LimitKind::kTorque,
-                               LimitKind::kNone}) {
+                               LimitKind::kBalance, LimitKind::kNone}) {
     const double share = summary.share[static_cast<int>(kind)];
     if (kind == LimitKind::kJerk && share == 0.0 && !model.has_jerk_limits()) continue;
+    if (kind == LimitKind::kBalance && share == 0.0 && !model.stance()) continue;
     out += StrFormat("%s%s %.0f%%", out.empty() ? "" : ", ", LimitKindName(kind), 100.0 * share);
   }
   if (!summary.top_joints.empty()) {

@@ -9,6 +9,7 @@
 #include "core/parallel.hpp"
 #include "core/text.hpp"
 #include "robot/dynamics.hpp"
+#include "robot/stance.hpp"
 
 namespace sketchmimic {
 
@@ -19,6 +20,7 @@ const char* LimitKindName(LimitKind kind) {
     case LimitKind::kAcceleration: return "acceleration";
     case LimitKind::kJerk: return "jerk";
     case LimitKind::kTorque: return "torque";
+    case LimitKind::kBalance: return "balance";
   }
   return "unknown";
 }
@@ -77,7 +79,18 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
   if (check_torque && model.has_inertials()) {
     thread_local Eigen::VectorXd tau;
     tau.resize(n);
-    if (InverseDynamics(model, data, q, qd, qdd, tau).ok()) {
+    const Stance* stance = model.stance();
+    BaseWrench base;
+    const bool ok = stance ? FloatingInverseDynamics(model, data, BaseMotion{}, q, qd, qdd, base, tau).ok()
+                           : InverseDynamics(model, data, q, qd, qdd, tau).ok();
+    if (ok && stance) {
+      const double b = BalanceRatio(*stance, AboutOrigin(*stance, base, Eigen::Vector3d::Zero()));
+      if (b > r[LimitKind::kBalance].ratio) {
+        r[LimitKind::kBalance].ratio = b;
+        r[LimitKind::kBalance].time = t;
+      }
+    }
+    if (ok) {
       for (int j = 0; j < n; ++j) {
         const double e = std::abs(tau[j]) / model.limits()[j].effort;
         if (e > r[LimitKind::kTorque].ratio) {
@@ -171,6 +184,11 @@ std::string DescribeRatios(const RobotModel& model, const LimitRatios& r, bool t
   out += torque_checked ? ", " + one(LimitKind::kTorque, "at the mean acceleration between samples")
                         : std::string(", torque not checked");
   if (model.has_jerk_limits()) out += ", " + one(LimitKind::kJerk, "from the accelerations or positions");
+  if (torque_checked && model.stance()) {
+    const LimitExtreme& e = r[LimitKind::kBalance];
+    out += StrFormat(", balance %.4f (ZMP and friction at %.3f s%s)", e.ratio, e.time,
+                     e.implied ? ", at the mean acceleration between samples" : "");
+  }
   if (r.position_excess > 1e-9) {
     out += StrFormat(", position limit exceeded by %.3g %s (%s at %.3f s)", r.position_excess,
                      r.position_joint >= 0 && model.bodies()[r.position_joint + 1].type == JointType::kPrismatic ? "m" : "rad",

@@ -13,13 +13,16 @@
 namespace sketchmimic {
 
 /// The kinds of limit a trajectory can bind (kNone: nothing binds).
-enum class LimitKind { kNone, kVelocity, kAcceleration, kJerk, kTorque };
-inline constexpr int kLimitKinds = 5;
-/// "none", "velocity", "acceleration", "jerk", "torque".
+/// kBalance: a standing robot's ZMP in its support polygon and contact force
+/// in its friction cone (robot/stance.hpp's BalanceRatio; joint -1).
+enum class LimitKind { kNone, kVelocity, kAcceleration, kJerk, kTorque, kBalance };
+inline constexpr int kLimitKinds = 6;
+/// "none", "velocity", "acceleration", "jerk", "torque", "balance".
 const char* LimitKindName(LimitKind kind);
-/// The four kinds of a dynamic limit, in the order reports list them.
-inline constexpr std::array<LimitKind, 4> kDynamicLimits = {LimitKind::kVelocity, LimitKind::kAcceleration,
-                                                            LimitKind::kTorque, LimitKind::kJerk};
+/// The kinds of a dynamic limit, in the order reports list them.
+inline constexpr std::array<LimitKind, 5> kDynamicLimits = {LimitKind::kVelocity, LimitKind::kAcceleration,
+                                                            LimitKind::kTorque, LimitKind::kJerk,
+                                                            LimitKind::kBalance};
 
 /// The worst |value| / limit of one kind over joints (1 = at the limit), and where it happened.
 struct LimitExtreme {
@@ -48,7 +51,9 @@ struct LimitRatios {
 };
 
 /// Ratios of one state; torques by inverse dynamics (skipped when
-/// check_torque is false or the robot has no inertials). tau receives them.
+/// check_torque is false or the robot has no inertials), and for a standing
+/// robot (model.stance()) its balance from the same pass (the fixed root's
+/// wrench). tau receives the torques.
 /// Jerks are checked when qddd is given (joints without a jerk limit skipped).
 LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
                            const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, bool check_torque, double t,

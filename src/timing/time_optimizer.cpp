@@ -1,5 +1,7 @@
 #include "timing/time_optimizer.hpp"
 
+#include "robot/stance.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -229,6 +231,11 @@ Expected<std::unique_ptr<TimingSolver>> TimingSolver::Create(std::shared_ptr<con
     // Jerk limits switched off: the dense check must not hold them either.
     if (!options.jerk_limits && model->has_jerk_limits()) {
       model = std::make_shared<const RobotModel>(WithoutJerkLimits(*model));
+    }
+    // Balance switched off (--no-balance): neither rows nor the stage's dense
+    // check hold it; the certificate still judges it (solve/sketch_solver.cpp).
+    if (model->stance() && !model->stance()->settings.balance) {
+      model = std::make_shared<const RobotModel>(WithStance(*model, nullptr));
     }
     if (path.nq() != model->nq()) {
       return InvalidInput("path has " + std::to_string(path.nq()) + " joints, robot has " + std::to_string(model->nq()));

@@ -36,9 +36,16 @@ class DynamicsOnShippedRobot : public ::testing::TestWithParam<std::string> {
   std::shared_ptr<const RobotModel> model_;
 };
 
+// The drives' rotor inertias by joint name, for KDL (its joints' inertia).
+std::map<std::string, double> Armature(const RobotModel& model) {
+  std::map<std::string, double> out;
+  for (int j = 0; j < model.nq(); ++j) out[model.DofName(j)] = model.limits()[j].armature;
+  return out;
+}
+
 TEST_P(DynamicsOnShippedRobot, InverseDynamicsMatchesKdl) {
   const RobotModel& model = *model_;
-  const auto ref = testing::BuildKdlReference(GetParam());
+  const auto ref = testing::BuildKdlReference(GetParam(), Armature(model));
   const KDL::Vector g(model.gravity().x(), model.gravity().y(), model.gravity().z());
   KDL::TreeIdSolver_RNE solver(ref.tree, g);
   RobotData data(model);
@@ -135,7 +142,7 @@ TEST_P(DynamicsOnShippedRobot, PathDynamicsMatchesInverseDynamics) {
 
 TEST_P(DynamicsOnShippedRobot, SerialChainMassMatrixMatchesKdl) {
   const RobotModel& model = *model_;
-  const auto ref = testing::BuildKdlReference(GetParam());
+  const auto ref = testing::BuildKdlReference(GetParam(), Armature(model));
   // Only serial robots: the chain from the root to the deepest link.
   int deepest = 0;
   for (int l = 0; l < static_cast<int>(model.links().size()); ++l) {

@@ -83,7 +83,11 @@ double WorstRelativeError(const RobotModel& model, MujocoModel& mj, int states, 
 TEST(MujocoCrossCheck, OurInverseDynamicsAgreeWithMujocosUrdfParserOnEveryShippedRobot) {
   for (const std::string& path : ShippedRobotPaths()) {
     SCOPED_TRACE(path);
-    auto model = LoadOrDie(path);
+    // MuJoCo's URDF reading knows no armature (the limits file's): the rigid
+    // bodies alone here; KDL and the simulator's model check the armature.
+    RobotDescription rigid = LoadOrDie(path)->description();
+    for (DofLimits& l : rigid.limits) l.armature = 0.0;
+    auto model = std::make_shared<const RobotModel>(std::move(rigid));
     ASSERT_TRUE(model->has_inertials());
     auto mj = MujocoModel::Load(DynamicsOnlyUrdf(Slurp(path)), "robot.urdf", path);
     ASSERT_TRUE(mj.ok()) << mj.status().message();

@@ -53,8 +53,9 @@ void App::OverlayViewport() {
   if (view_.color_by_binding && view) {
     // The executed path's colours: the limit that binds there.
     float by = ly - 40;
-    for (const LimitKind kind : {LimitKind::kTorque, LimitKind::kJerk, LimitKind::kAcceleration, LimitKind::kVelocity,
-                                 LimitKind::kNone}) {
+    for (const LimitKind kind : {LimitKind::kBalance, LimitKind::kTorque, LimitKind::kJerk, LimitKind::kAcceleration,
+                                 LimitKind::kVelocity, LimitKind::kNone}) {
+      if (kind == LimitKind::kBalance && !view->result.metrics.balance_checked) continue;
       dl->AddRectFilled(ImVec2(lx, by), ImVec2(lx + 18, by + 10), ToU32(BindingColor(kind)));
       dl->AddText(ImVec2(lx + 24, by - 3), IM_COL32(220, 220, 220, 255),
                   kind == LimitKind::kNone ? "no limit binds" : LimitKindName(kind));

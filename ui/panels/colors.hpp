@@ -26,6 +26,7 @@ inline Eigen::Vector4f BindingColor(LimitKind kind, float alpha = 1.0f) {
     case LimitKind::kAcceleration: return {0.2f, 0.9f, 0.35f, alpha};
     case LimitKind::kJerk: return {0.95f, 0.35f, 0.95f, alpha};
     case LimitKind::kTorque: return {1.0f, 0.45f, 0.15f, alpha};
+    case LimitKind::kBalance: return {0.15f, 0.85f, 0.85f, alpha};
     case LimitKind::kNone: break;
   }
   return {0.6f, 0.6f, 0.6f, alpha};

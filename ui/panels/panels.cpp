@@ -281,11 +281,14 @@ void PanelMetrics(const PanelContext& ctx) {
     ratio_row("velocity / limit", LimitKind::kVelocity);
     ratio_row("accel. / limit", LimitKind::kAcceleration);
     if (m.torque_checked) ratio_row("torque / limit", LimitKind::kTorque);
+    if (m.balance_checked) ratio_row("balance (ZMP)", LimitKind::kBalance);
     if (m.jerk_limited) {
       ratio_row("jerk / limit", LimitKind::kJerk);
       if (m.jerk_free_duration > 0.0) row("without jerk limits", ">= %.3f %s", m.jerk_free_duration, "s");
     }
-    if (m.binding.share[0] + m.binding.share[1] + m.binding.share[2] + m.binding.share[3] + m.binding.share[4] > 0.0) {
+    double binding_total = 0.0;
+    for (double share : m.binding.share) binding_total += share;
+    if (binding_total > 0.0) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted("binding");

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/text.hpp"
 #include "robot/dynamics.hpp"
+#include "robot/stance.hpp"
 
 namespace sketchmimic {
 
@@ -40,8 +42,40 @@ Status PathConstraints::EvaluatePoint(PathPoint& p, bool third, RobotData* data)
   p.a.setZero(n);
   p.b.setZero(n);
   p.c.setZero(n);
-  if (torque_) SM_RETURN_IF_ERROR(PathDynamics(*model_, *data, p.q, p.dq, p.ddq, p.a, p.b, p.c));
+  if (!torque_) return Status::Ok();
+  if (!balance()) return PathDynamics(*model_, *data, p.q, p.dq, p.ddq, p.a, p.b, p.c);
+  PathWrench w;
+  SM_RETURN_IF_ERROR(PathDynamics(*model_, *data, p.q, p.dq, p.ddq, p.a, p.b, p.c, &w));
+  const Stance& stance = *model_->stance();
+  const int rows = stance.num_rows();
+  p.ba.resize(rows);
+  p.bb.resize(rows);
+  p.bc.resize(rows);
+  const Eigen::Vector3d root = Eigen::Vector3d::Zero();
+  BalanceRows(stance, AboutOrigin(stance, w.a, root), p.ba);
+  BalanceRows(stance, AboutOrigin(stance, w.b, root), p.bb);
+  BalanceRows(stance, AboutOrigin(stance, w.c, root), p.bc);
   return Status::Ok();
+}
+
+bool PathConstraints::balance() const {
+  return torque_ && model_ && model_->stance() && model_->stance()->settings.balance && model_->has_inertials();
+}
+
+Status PathConstraints::CannotStandAtRest(int row, double s) const {
+  const Stance& stance = *model_->stance();
+  const int edges = static_cast<int>(stance.edge_normal.size());
+  char buffer[320];
+  if (row < edges) {
+    std::snprintf(buffer, sizeof(buffer),
+                  "the robot cannot stand on %s at s = %.3f: its centre of mass is outside the support polygon "
+                  "shrunk by %.3g m even at rest",
+                  Join(stance.settings.links, " and ").c_str(), s, stance.settings.margin);
+  } else {
+    std::snprintf(buffer, sizeof(buffer), "the robot cannot stand at s = %.3f: friction %.3g cannot hold it at rest",
+                  s, stance.settings.friction);
+  }
+  return Status(StatusCode::kInfeasible, buffer);
 }
 
 std::pair<int, long> PathConstraints::PointKey(int segment, double lambda) {

@@ -48,12 +48,19 @@ class PathConstraints {
   virtual ~PathConstraints() = default;
 
   /// The path's derivatives at a constraint point, and its torque
-  /// coefficients tau = a sdd + b sd^2 + c (eq. 7; zero without torque limits).
+  /// coefficients tau = a sdd + b sd^2 + c (eq. 7; zero without torque limits);
+  /// for a standing robot with balance on, its balance rows (robot/stance.hpp's
+  /// BalanceRows of the contact wrench) row = ba sdd + bb sd^2 + bc <= 0, the
+  /// same way (empty otherwise).
   struct PathPoint {
     int segment = 1;
     double lambda = 0.0;
     Eigen::VectorXd q, dq, ddq, dddq, a, b, c;
+    Eigen::VectorXd ba, bb, bc;
   };
+  /// Stage 2 holds the stance's balance rows (torques limited, the robot
+  /// standing, balance not turned off).
+  bool balance() const;
 
   /// Sets the grid, the path and the time unit; kInternal if the speed cap
   /// has not one value per node.
@@ -68,6 +75,9 @@ class PathConstraints {
   static std::pair<int, long> PointKey(int segment, double lambda);
   /// kInfeasible: the joint cannot hold the path at s even at rest.
   Status CannotHoldAtRest(int joint, double s, const char* what) const;
+  /// kInfeasible: balance row `row` fails at s even at rest (the centre of
+  /// mass outside the shrunk support polygon, or friction).
+  Status CannotStandAtRest(int row, double s) const;
 
   std::shared_ptr<const RobotModel> model_;
   JointPath path_;

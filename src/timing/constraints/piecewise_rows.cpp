@@ -120,6 +120,12 @@ Status PiecewiseRows::BuildRows(const PathPoint& p) {
       SM_RETURN_IF_ERROR(add(t_prev, t_next, (-e - p.c[j]) / e, (e - p.c[j]) / e, "torque", j));
     }
   }
+  for (int r = 0; r < p.bc.size(); ++r) {  // balance: bb x + ba sdd + bc <= 0
+    if (p.bc[r] > 0.0) return CannotStandAtRest(r, s);
+    const double b_prev = (p.bb[r] * (1.0 - lam) - p.ba[r] / (2.0 * h_)) * inv_t2;
+    const double b_next = (p.bb[r] * lam + p.ba[r] / (2.0 * h_)) * inv_t2;
+    SM_RETURN_IF_ERROR(add(b_prev, b_next, -kInf, -p.bc[r], "balance", 0));
+  }
   if (lam > 0.0 && lam < 1.0) {
     const double bound = SpeedBoundX(p.dq, (p.segment - 1 + lam) * h_);
     if (std::isfinite(bound)) {

@@ -272,6 +272,10 @@ Status SmoothTerms::BuildTerms(const Point& p, bool jerk) {
       push((e + p.c[j]) / e, tq, false);
     }
   }
+  for (int r = 0; r < p.bc.size(); ++r) {  // balance: -bc - (bb x + ba x'/2) >= 0
+    if (p.bc[r] > 0.0) return CannotStandAtRest(r, s);
+    push(-p.bc[r], negate(combine(p.bb[r], 0.5 * p.ba[r], 0.0, 1.0 / t2)), false);
+  }
   return Status::Ok();
 }
 
@@ -314,6 +318,10 @@ Status SmoothTerms::BuildPatchTerms(const Point& p) {
       push((e - p.c[j]) / e, -tq);
       push((e + p.c[j]) / e, tq);
     }
+  }
+  for (int r = 0; r < p.bc.size(); ++r) {
+    if (p.bc[r] > 0.0) return CannotStandAtRest(r, s);
+    push(-p.bc[r], -(p.bb[r] * cy + p.ba[r] * csdd) / t2);
   }
   return Status::Ok();
 }

@@ -1,0 +1,217 @@
+// The free-standing G1 (issue 29): standing still it stays put in MuJoCo
+// with a free base; the golf swing planned with its pelvis bolted to the
+// world falls; planned standing (the legs held, the ZMP and friction rows in
+// stage 2) it is certified balanced, its ZMP agrees with the one a finite
+// difference of the result's momentum gives, and it stays up in the replay;
+// without the balance rows (--no-balance) the certificate says so.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "io/collision_io.hpp"
+#include "io/scene_io.hpp"
+#include "io/scene_replay.hpp"
+#include "io/sketch_io.hpp"
+#include "robot/kinematics.hpp"
+#include "robot/stance.hpp"
+#include "sim/simulate.hpp"
+#include "solve/sketch_solver.hpp"
+#include "support/test_support.hpp"
+#include "timing/sampling.hpp"
+
+namespace sketchmimic {
+namespace {
+
+using ::testing::HasSubstr;
+
+StanceSettings Feet(bool balance = true) {
+  StanceSettings f;
+  f.links = {"left_ankle_roll_link", "right_ankle_roll_link"};
+  f.balance = balance;
+  return f;
+}
+
+std::shared_ptr<const RobotModel> StandingG1(bool balance = true) {
+  auto model = StandingModel(testing::LoadOrDie(testing::SourcePath("robots/unitree_g1_29dof.urdf")), Feet(balance));
+  EXPECT_TRUE(model.ok()) << model.status().message();
+  return model.ok() ? *model : nullptr;
+}
+
+// The robot held at its neutral pose for `seconds`, at 100 Hz.
+SampledTrajectory Still(const RobotModel& model, double seconds) {
+  SampledTrajectory s;
+  s.joint_names = model.DofNames();
+  const int rows = static_cast<int>(seconds * 100) + 1;
+  s.q = model.NeutralConfiguration().transpose().replicate(rows, 1);
+  s.qd = Eigen::MatrixXd::Zero(rows, model.nq());
+  s.qdd = s.qd;
+  for (int k = 0; k < rows; ++k) s.t.push_back(k * 0.01);
+  return s;
+}
+
+TEST(Standing, TheG1StandsStillOnItsFeetInMuJoCo) {
+  const auto model = StandingG1();
+  ASSERT_TRUE(model);
+  auto r = SimulateTrajectory(*model, CollisionWorld(), Still(*model, 3.0), {}, SimulateOptions{});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_TRUE(r->standing);
+  EXPECT_TRUE(r->tracked) << r->first_failure;
+  EXPECT_TRUE(r->stance.upright);
+  EXPECT_DOUBLE_EQ(r->timestep, 0.0005) << "a standing replay steps at 0.5 ms";
+  for (const FootTracking& f : r->stance.feet) {
+    EXPECT_LT(f.max_slip, 0.001) << f.link;
+    EXPECT_LT(f.max_lift, 0.0002) << f.link;
+  }
+  EXPECT_LT(r->stance.max_base_drift, 0.002);
+}
+
+// The shipped swing, planned with the pelvis bolted to the world: on its feet it falls.
+TEST(Standing, TheFixedPelvisGolfSwingFallsOnAFreeBase) {
+  auto scene = LoadSceneReplay(testing::SourcePath("assets/scenes/g1_golf.scene.json"));
+  ASSERT_TRUE(scene.ok()) << scene.status().message();
+  auto standing = StandingModel(scene->model, Feet());
+  ASSERT_TRUE(standing.ok()) << standing.status().message();
+  auto r = SimulateTrajectory(**standing, *scene->world, scene->planned, scene->SimulatedPoints(), SimulateOptions{});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_FALSE(r->tracked);
+  EXPECT_FALSE(r->stance.upright) << "tilt " << r->stance.final_tilt;
+  EXPECT_THAT(::testing::PrintToString(r->failures), HasSubstr("lifted"));
+  EXPECT_THAT(::testing::PrintToString(r->failures), HasSubstr("fell"));
+}
+
+struct GolfSolve {
+  std::shared_ptr<const RobotModel> model;
+  std::shared_ptr<const CollisionWorld> world;
+  std::vector<SimulatedPoint> points;
+  SolveResult result;
+};
+
+// The golf swing's three strokes on the standing G1, as the shipped scene solves them.
+void SolveStandingGolf(bool balance, GolfSolve& out) {
+  out.model = StandingG1(balance);
+  ASSERT_TRUE(out.model);
+  std::vector<MimicTarget> targets;
+  for (const auto& [link, file, offset] :
+       std::vector<std::tuple<const char*, const char*, Eigen::Vector3d>>{
+           {"left_rubber_hand", "golf_left_hand.csv", Eigen::Vector3d::Zero()},
+           {"right_rubber_hand", "golf_right_hand.csv", Eigen::Vector3d::Zero()},
+           {"head_link", "golf_head.csv", Eigen::Vector3d(0.03, 0.0, 0.40)}}) {
+    auto sketch = ReadSketchCsv(testing::SourcePath(std::string("assets/sketches/") + file));
+    ASSERT_TRUE(sketch.ok()) << sketch.status().message();
+    targets.push_back(MimicTarget{RobotPoint{*out.model->FindLink(link), offset}, *sketch, 1.0});
+    out.points.push_back({link, targets.back().point, nullptr});
+  }
+  auto scene = ReadSceneFile(testing::SourcePath("assets/scenes/g1_golf.scene.json"));
+  ASSERT_TRUE(scene.ok()) << scene.status().message();
+  CollisionSettings c = *scene->collision;
+  auto world = LoadCollisionWorld(*out.model, c, nullptr);
+  ASSERT_TRUE(world.ok()) << world.status().message();
+  out.world = *world;
+  SolveOptions o;
+  o.geometric.control_points = 24;
+  o.geometric.alpha = 1e-8;
+  o.timing.beta = 800.0;
+  o.timing.gamma = 0.01;
+  o.geometric.collision = out.world;
+  auto solver = SketchSolver::Create(out.model, targets);
+  ASSERT_TRUE(solver.ok()) << solver.status().message();
+  auto solved = (*solver)->Solve(o);
+  ASSERT_TRUE(solved.ok()) << solved.status().message();
+  out.result = std::move(*solved);
+}
+
+// The robot's momentum about the world origin (angular, linear), the root held.
+Eigen::Matrix<double, 6, 1> Momentum(const RobotModel& m, RobotData& d, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& qd) {
+  Eigen::MatrixXd mass(m.nq() + 6, m.nq() + 6);
+  EXPECT_TRUE(FloatingMassMatrix(m, d, q, mass).ok());
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nq() + 6);
+  v.tail(m.nq()) = qd;
+  return (mass * v).head<6>();
+}
+
+Eigen::Vector3d CentreOfMass(const RobotModel& m, RobotData& d, const Eigen::VectorXd& q) {
+  EXPECT_TRUE(ForwardKinematics(m, d, q).ok());
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int b = 0; b < static_cast<int>(m.bodies().size()); ++b) {
+    c += m.bodies()[b].mass_properties.mass * (d.world_from_body[b] * m.bodies()[b].mass_properties.com);
+  }
+  return c / m.TotalMass();
+}
+
+TEST(Standing, TheStandingGolfSwingIsCertifiedBalancedWithTheFiniteDifferenceZmpInsideAndStaysUp) {
+  GolfSolve g;
+  SolveStandingGolf(true, g);
+  if (HasFatalFailure()) return;
+  const SolveMetrics& m = g.result.metrics;
+  EXPECT_TRUE(m.feasible) << DescribeRatios(*g.model, m.ratios, true);
+  EXPECT_TRUE(m.collision_free());
+  EXPECT_TRUE(m.balance_checked);
+  EXPECT_LE(m.ratios[LimitKind::kBalance].ratio, 1.001);
+  EXPECT_GT(m.ratios[LimitKind::kBalance].ratio, 0.99) << "the balance binds: that is why it takes longer";
+  EXPECT_GT(m.binding.share[static_cast<int>(LimitKind::kBalance)], 0.0);
+
+  // The ZMP from the momentum's finite differences: f = m (c'' - g),
+  // m_O = L' - c x m g about the world origin, then about the stance's O.
+  const Stance& st = *g.model->stance();
+  auto samples = SampleTrajectory(*g.model, g.result.trajectory, 1000.0);
+  ASSERT_TRUE(samples.ok()) << samples.status().message();
+  RobotData d(*g.model);
+  const double h = 1e-3, mass = g.model->TotalMass();
+  const Eigen::Vector3d gravity = g.model->gravity();
+  const std::vector<bool> legs = StanceChainJoints(*g.model);
+  double worst_gap = 0.0, least_margin = INFINITY;
+  for (int k = 1; k + 1 < samples->samples(); k += 7) {
+    const auto q = [&](int i) -> Eigen::VectorXd { return samples->q.row(i).transpose(); };
+    const auto qd = [&](int i) -> Eigen::VectorXd { return samples->qd.row(i).transpose(); };
+    const Eigen::Vector3d c_dd =
+        (CentreOfMass(*g.model, d, q(k + 1)) - 2.0 * CentreOfMass(*g.model, d, q(k)) +
+         CentreOfMass(*g.model, d, q(k - 1))) / (h * h);
+    const Eigen::Vector3d l_d =
+        (Momentum(*g.model, d, q(k + 1), qd(k + 1)) - Momentum(*g.model, d, q(k - 1), qd(k - 1))).head<3>() / (2 * h);
+    ContactWrench fd;
+    fd.force = mass * (c_dd - gravity);
+    const Eigen::Vector3d c = CentreOfMass(*g.model, d, q(k));
+    const Eigen::Vector3d m_world = l_d - c.cross(mass * gravity);
+    fd.moment = m_world - st.origin.cross(fd.force);
+    ContactWrench planned;
+    ASSERT_TRUE(StanceWrench(*g.model, d, q(k), qd(k), samples->qdd.row(k).transpose(), planned).ok());
+    const Eigen::Vector2d zmp_fd = Zmp(st, fd), zmp = Zmp(st, planned);
+    worst_gap = std::max(worst_gap, (zmp_fd - zmp).norm());
+    least_margin = std::min(least_margin, ShrunkMargin(st, zmp_fd));
+    for (int j = 0; j < g.model->nq(); ++j) {
+      if (legs[j]) ASSERT_EQ(samples->q(k, j), g.model->NeutralConfiguration()[j]) << "a leg moved: " << j;
+    }
+  }
+  std::printf("standing golf: %.3f s, ZMP (finite differences) %.2f mm from the planned one at worst, %.2f mm inside "
+              "the shrunk polygon at least\n",
+              g.result.trajectory.duration(), 1000.0 * worst_gap, 1000.0 * least_margin);
+  EXPECT_LT(worst_gap, 0.002);
+  EXPECT_GT(least_margin, -0.001);
+
+  // It stays up in MuJoCo with a free base.
+  auto planned = SampleTrajectory(*g.model, g.result.trajectory, 1000.0);
+  ASSERT_TRUE(planned.ok());
+  auto r = SimulateTrajectory(*g.model, *g.world, *planned, g.points, SimulateOptions{});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_TRUE(r->tracked) << r->first_failure;
+  EXPECT_TRUE(r->stance.upright);
+  EXPECT_LT(r->stance.max_base_drift, 0.05);
+  for (const FootTracking& f : r->stance.feet) {
+    EXPECT_LT(f.max_slip, 0.01) << f.link;
+    EXPECT_LT(f.max_lift, 0.005) << f.link;
+  }
+}
+
+TEST(Standing, WithoutTheBalanceRowsTheCertificateSaysTheSwingDoesNotBalance) {
+  GolfSolve g;
+  SolveStandingGolf(false, g);
+  if (HasFatalFailure()) return;
+  const SolveMetrics& m = g.result.metrics;
+  EXPECT_FALSE(m.feasible);
+  EXPECT_TRUE(m.balance_checked);
+  EXPECT_GT(m.ratios[LimitKind::kBalance].ratio, 1.5);
+  EXPECT_LT(m.ratios[LimitKind::kTorque].ratio, 1.001) << "everything else holds";
+}
+
+}  // namespace
+}  // namespace sketchmimic
