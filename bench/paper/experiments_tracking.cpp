@@ -91,7 +91,10 @@ Expected<std::string> TrackingMarkdown(const std::string& scenes_dir) {
          "effective inertia, the motors clipped at their effort limits; then the last pose held 0.5 s. Thresholds: "
          "0.02 rad per joint, 10 mm per mimicked point, 5 mrad after the hold, no contact deeper than 1 mm. The "
          "last two columns replay the same motion at twice its speed (4× the accelerations), which no certified "
-         "motion near its limits can follow.\n\n" +
+         "motion near its limits can follow. A standing scene (`g1_golf_standing`: the G1 on its feet, its "
+         "balance held by stage 2) is replayed on a free base with its soles on the floor, at 0.5 ms steps and "
+         "with a 1 s hold; how it stands, and how the same swing without the balance rows falls, is in "
+         "[standing.md](standing.md).\n\n" +
          t.Markdown() + "\n" + kEnd;
 }
 

@@ -457,7 +457,8 @@ int Paper::Run() {
                                                                [this] { return FigureSeven(); }, [this] { return Hello(); },
                                                                [this] { return JerkSection(); },
                                                                [this] { return CollisionSection(); },
-                                                               [this] { return TrackingSection(); }}) {
+                                                               [this] { return TrackingSection(); },
+                                                               [this] { return WriteStandingPage(a_.root, a_.out_dir); }}) {
     const Status s = step();
     if (!s.ok()) return ReportError(s);
   }

@@ -34,6 +34,7 @@ struct PaperArgs {
   double budget = 40.0;
   bool quick = false, no_render = false;
   bool only_tracking = false;  ///< Rewrite the MuJoCo section of an existing results.md alone.
+  bool only_standing = false;  ///< Write docs/standing.md (and its figure) alone.
 };
 
 /// Numbers in tables: 4 significant digits, exponent when small or large.
@@ -52,6 +53,10 @@ PlotSeries Line(std::vector<double> x, std::vector<double> y, Rgb color, std::st
 std::pair<std::vector<double>, std::vector<double>> PointPath(const RobotModel& m, const RobotPoint& p,
                                                               const JointPath& path, int ax, int ay);
 std::pair<std::vector<double>, std::vector<double>> SketchPath(const Sketch& s, int ax, int ay);
+
+/// docs/standing.md and results/standing.png under `out_dir`: the standing G1's
+/// golf swing with and without its balance rows, certified and replayed.
+Status WriteStandingPage(const std::string& root, const std::string& out_dir);
 
 /// The MuJoCo replay section (markdown, between its markers) of every scene in `scenes_dir` with a result.
 Expected<std::string> TrackingMarkdown(const std::string& scenes_dir);

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   app.add_option("--keep-trajectories", a.keep_trajectories, "Keep the checked 1 kHz trajectory CSVs in this folder");
   app.add_flag("--quick", a.quick, "Short baseline budgets (2 s) for a smoke run; needs --out-dir");
   app.add_flag("--no-render", a.no_render, "Skip the editor renders of the scenes");
+  app.add_flag("--only-standing", a.only_standing, "Write docs/standing.md and its figure alone (the standing G1)");
   app.add_flag("--only-tracking", a.only_tracking,
                "Only replay the scenes in MuJoCo and rewrite that section of an existing results.md");
   try {
@@ -47,5 +48,9 @@ int main(int argc, char** argv) {
   }
   if (!(a.budget > 0)) return ReportError(InvalidInput("--budget must be positive"));
   if (a.editor.empty()) a.editor = DefaultEditor();
+  if (a.only_standing) {
+    const Status s = WriteStandingPage(a.root, a.out_dir.empty() ? a.root + "/docs" : a.out_dir);
+    return s.ok() ? kExitOk : ReportError(s);
+  }
   return a.only_tracking ? Paper(a).RunTrackingOnly() : Paper(a).Run();
 }

@@ -15,6 +15,7 @@
 #include "collision/shapes.hpp"
 #include "core/status.hpp"
 #include "robot/robot_data.hpp"
+#include "robot/stance.hpp"
 
 namespace sketchmimic {
 
@@ -92,6 +93,11 @@ class CollisionWorld {
                                          const CollisionOptions& options);
 
   bool empty() const { return pairs_.empty(); }
+  /// The robot's stance on the floor when the settings name one (the soles
+  /// are found with the shapes the world is built from); the solver and the
+  /// replay plan with WithStance(model, stance()). Null otherwise.
+  const std::shared_ptr<const Stance>& stance() const { return stance_; }
+  void set_stance(std::shared_ptr<const Stance> stance) { stance_ = std::move(stance); }
   /// Link pairs left out because they are within the margin at every sampled
   /// configuration: "pelvis / right_hip_roll_link".
   const std::vector<std::string>& always_near() const { return always_near_; }
@@ -157,6 +163,7 @@ class CollisionWorld {
                 Eigen::Ref<Eigen::RowVectorXd> gradient) const;
 
  private:
+  std::shared_ptr<const Stance> stance_;
   /// How much more than the world's margin the pair keeps (its obstacle's Object::extra_margin).
   double ExtraMargin(int pair) const { return objects_[pairs_[pair].b].extra_margin; }
   /// LowerBound of the pair's true distance.

@@ -69,6 +69,11 @@ Expected<std::shared_ptr<const CollisionWorld>> BuildWorld(const RobotModel& mod
   obstacles.obstacles.insert(obstacles.obstacles.end(), c.obstacles.begin(), c.obstacles.end());
   auto world = CollisionWorld::Create(model, shapes, obstacles, c.self ? pairs : CollisionPairs{}, options);
   if (!world.ok()) return world.status();
+  if (c.stance.enabled()) {
+    auto stance = BuildStance(model, shapes, FloorObstacle(model, shapes), c.stance);
+    if (!stance.ok()) return stance.status();
+    world->set_stance(std::make_shared<const Stance>(std::move(*stance)));
+  }
   return std::make_shared<const CollisionWorld>(std::move(*world));
 }
 
@@ -91,7 +96,7 @@ Expected<std::shared_ptr<const CollisionWorld>> LoadCollisionWorld(const RobotMo
                                                                    const CollisionSettings& c,
                                                                    std::vector<std::string>* warnings,
                                                                    const std::string& obstacles_source) {
-  if (!c.self && !c.floor && c.obstacles.empty()) return std::shared_ptr<const CollisionWorld>();
+  if (!c.self && !c.floor && c.obstacles.empty() && !c.stance.enabled()) return std::shared_ptr<const CollisionWorld>();
   auto shapes = LoadRobotCollisionShapes(model, warnings);
   if (!shapes.ok()) return shapes.status();
   if (c.floor) {
@@ -120,7 +125,7 @@ Expected<std::shared_ptr<const CollisionWorld>> SceneCollisionWorld(const RobotM
                                                                     const std::vector<LinkShapes>& shapes,
                                                                     const CollisionPairs& pairs,
                                                                     const CollisionSettings& c) {
-  if (!c.self && !c.floor && c.obstacles.empty()) return std::shared_ptr<const CollisionWorld>();
+  if (!c.self && !c.floor && c.obstacles.empty() && !c.stance.enabled()) return std::shared_ptr<const CollisionWorld>();
   return BuildWorld(model, shapes, pairs, c, /*keep_floor_contacts=*/true, "");
 }
 

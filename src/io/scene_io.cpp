@@ -52,6 +52,12 @@ Status LoadSceneRobot(const std::string& source, const std::vector<std::string>&
                           "' has the name of a link of robot '" + scene.model->name() + "': give it another name");
     }
   }
+  for (const std::string& link : c.stance.links) {
+    if (!scene.model->FindLink(link)) {
+      return Field(source, "collision.stance.links",
+                   "robot '" + scene.model->name() + "' has no link '" + Ellipsize(link) + "'");
+    }
+  }
   for (size_t i = 0; i < c.allowed.size(); ++i) {
     const DisabledPair& pair = c.allowed[i];
     const std::string field = "collision.allow[" + std::to_string(i) + "]";
@@ -150,13 +156,48 @@ Status ParseSolver(const json& s, const std::string& source, SceneFile& scene) {
   return Status::Ok();
 }
 
+// "stance": {"links": ["left_foot", ...], "friction": 0.7, "zmp_margin": 0.02, "balance": true}.
+Expected<StanceSettings> ParseStance(const json& s, const std::string& source) {
+  if (!s.is_object()) return Field(source, "collision.stance", "expected an object");
+  StanceSettings out;
+  for (auto it = s.begin(); it != s.end(); ++it) {
+    const std::string& key = it.key();
+    if (key != "links" && key != "friction" && key != "zmp_margin" && key != "balance") {
+      return Field(source, "collision.stance",
+                   "unknown key \"" + key + "\" (expected links, friction, zmp_margin, balance)");
+    }
+  }
+  if (!s.contains("links") || !s["links"].is_array() || s["links"].empty()) {
+    return Field(source, "collision.stance.links", "expected an array of link names");
+  }
+  for (const json& l : s["links"]) {
+    if (!l.is_string() || l.get<std::string>().empty()) {
+      return Field(source, "collision.stance.links", "expected link names, got " + Ellipsize(l.dump()));
+    }
+    out.links.push_back(l.get<std::string>());
+  }
+  for (auto [key, target] : {std::pair<const char*, double*>{"friction", &out.friction}, {"zmp_margin", &out.margin}}) {
+    if (!s.contains(key)) continue;
+    auto v = Number(s[key], source, std::string("collision.stance.") + key);
+    if (!v.ok()) return v.status();
+    *target = *v;
+  }
+  if (s.contains("balance")) {
+    if (!s["balance"].is_boolean()) return Field(source, "collision.stance.balance", "expected true or false");
+    out.balance = s["balance"].get<bool>();
+  }
+  if (Status st = ValidateStanceSettings(out); !st.ok()) return Field(source, "collision.stance", st.message());
+  return out;
+}
+
 Expected<CollisionSettings> ParseCollision(const json& c, const std::string& source, const std::string& base_dir) {
   if (!c.is_object()) return Field(source, "collision", "expected an object");
   CollisionSettings out;
   for (auto it = c.begin(); it != c.end(); ++it) {
     const std::string& key = it.key();
-    if (key != "self" && key != "floor" && key != "margin" && key != "obstacles" && key != "allow") {
-      return Field(source, "collision", "unknown key \"" + key + "\" (expected self, floor, margin, obstacles, allow)");
+    if (key != "self" && key != "floor" && key != "margin" && key != "obstacles" && key != "allow" && key != "stance") {
+      return Field(source, "collision",
+                   "unknown key \"" + key + "\" (expected self, floor, margin, obstacles, allow, stance)");
     }
   }
   for (auto [key, target] : {std::pair<const char*, bool*>{"self", &out.self}, {"floor", &out.floor}}) {
@@ -187,6 +228,11 @@ Expected<CollisionSettings> ParseCollision(const json& c, const std::string& sou
       }
       out.allowed.push_back({pair[0].get<std::string>(), pair[1].get<std::string>(), "scene"});
     }
+  }
+  if (c.contains("stance")) {
+    auto stance = ParseStance(c["stance"], source);
+    if (!stance.ok()) return stance.status();
+    out.stance = std::move(*stance);
   }
   return out;
 }
@@ -418,6 +464,12 @@ Expected<std::string> FormatSceneJson(const SceneFile& scene) {
       json allow = json::array();
       for (const DisabledPair& pair : c.allowed) allow.push_back({pair.link_a, pair.link_b});
       doc["collision"]["allow"] = allow;
+    }
+    if (c.stance.enabled()) {
+      doc["collision"]["stance"] = {{"links", c.stance.links},
+                                    {"friction", c.stance.friction},
+                                    {"zmp_margin", c.stance.margin},
+                                    {"balance", c.stance.balance}};
     }
   }
   if (scene.audio) {

@@ -25,10 +25,19 @@ Expected<SceneReplay> LoadSceneReplay(const std::string& path, bool collisions) 
   auto planned = SampleTrajectory(*r.model, *trajectory, 1000.0);
   if (!planned.ok()) return planned.status();
   r.planned = std::move(planned).value();
-  if (scene->collision && collisions) {
-    auto world = LoadCollisionWorld(*r.model, *scene->collision, &r.warnings, path);
+  if (scene->collision && (collisions || scene->collision->stance.enabled())) {
+    CollisionSettings c = *scene->collision;
+    if (!collisions) {  // --no-collision: only the stance (the floor under the feet) is kept
+      c.self = c.floor = false;
+      c.obstacles.clear();
+      c.allowed.clear();
+    }
+    auto world = LoadCollisionWorld(*r.model, c, &r.warnings, path);
     if (!world.ok()) return world.status();
     r.world = *world;
+    if (r.world && r.world->stance()) {  // it stands on its feet: replayed on a free base
+      r.model = std::make_shared<const RobotModel>(WithStance(*r.model, r.world->stance()));
+    }
   }
   for (const MimicTarget& t : scene->points) {
     if (!t.drawn()) continue;

@@ -11,10 +11,10 @@ namespace sketchmimic {
 
 Status ValidateStanceSettings(const StanceSettings& s) {
   if (!(std::isfinite(s.friction) && s.friction > 0.0 && s.friction <= 10.0)) {
-    return InvalidInput("--friction must be in (0, 10], got " + FormatNumber(s.friction));
+    return InvalidInput("the friction (--friction) must be in (0, 10], got " + FormatNumber(s.friction));
   }
   if (!(std::isfinite(s.margin) && s.margin >= 0.0 && s.margin <= 0.5)) {
-    return InvalidInput("--zmp-margin must be in [0, 0.5] m, got " + FormatNumber(s.margin));
+    return InvalidInput("the ZMP margin (--zmp-margin) must be in [0, 0.5] m, got " + FormatNumber(s.margin));
   }
   std::set<std::string> seen;
   for (const std::string& l : s.links) {

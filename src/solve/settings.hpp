@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "collision/shapes.hpp"
+#include "robot/stance.hpp"
 #include "core/status.hpp"
 #include "robot/robot_model.hpp"
 #include "sketch/align.hpp"
@@ -46,6 +47,9 @@ struct CollisionSettings {
   /// Contacts allowed ("allow": [["a", "b"], ...] in a scene): links or
   /// obstacles by name, e.g. a pen and the board it writes on.
   std::vector<DisabledPair> allowed;
+  /// Standing on the floor (a scene's "stance": {"links": [...], "friction",
+  /// "zmp_margin", "balance"}): the links whose soles carry the robot.
+  StanceSettings stance;
   bool operator==(const CollisionSettings& other) const = default;
 };
 

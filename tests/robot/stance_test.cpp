@@ -190,7 +190,7 @@ TEST(Stance, AStanceThatCannotBeIsRefusedNamingTheLink) {
   EXPECT_THAT(refused(s), HasSubstr("narrower than twice the margin"));
   s = Feet();
   s.friction = 0.0;
-  EXPECT_THAT(refused(s), HasSubstr("--friction"));
+  EXPECT_THAT(refused(s), HasSubstr("friction (--friction)"));
   s = Feet();
   s.links = {"left_ankle_roll_link"};  // one foot: a rectangle, fine
   EXPECT_EQ(refused(s), "");

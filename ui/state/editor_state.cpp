@@ -206,6 +206,7 @@ SolveRequest EditorState::RequestFor(const Document& doc, std::vector<MimicTarge
   request.options = ApplySettings(doc.settings, request.options);
   request.options.timing.pins = doc.DrawnPins();
   request.collision_world = CollisionWorldForDocument();  // a take changes no collision setting
+  request.standing = doc.collision.stance.enabled();
   request.display_points = doc.AlignedPoints();
   request.active_point = doc.active_point;
   // The time-aware path stage takes the relative tempo's weights; the sketch's pace has none.
@@ -215,7 +216,7 @@ SolveRequest EditorState::RequestFor(const Document& doc, std::vector<MimicTarge
 
 std::shared_future<BuiltWorld> EditorState::CollisionWorldForDocument() {
   const CollisionSettings& c = doc_.collision;
-  if (!robot_.model || (!c.self && !c.floor && c.obstacles.empty())) return {};
+  if (!robot_.model || (!c.self && !c.floor && c.obstacles.empty() && !c.stance.enabled())) return {};
   return worlds_.Request(robot_.model, robot_.collision, c);
 }
 

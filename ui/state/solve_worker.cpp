@@ -73,9 +73,9 @@ void SolveWorker::Run() {
       running_drawing_ = request.drawing;
       running_background_ = request.background;
     }
-    if (!TakeCollisionWorld(request, stop)) {
+    if (const Status taken = TakeCollisionWorld(request, stop); !taken.ok()) {
       SolveOutcome stopped = OutcomeOf(request);
-      stopped.status = Status(StatusCode::kCancelled, "solve cancelled");
+      stopped.status = taken;
       Finish(std::move(stopped));
       continue;
     }
@@ -188,14 +188,20 @@ void SolveWorker::PostPreview(const SolveRequest& request, Expected<SolveResult>
   outcomes_.push_back(std::move(outcome));
 }
 
-bool SolveWorker::TakeCollisionWorld(SolveRequest& request, const StopToken& stop) {
-  if (!request.collision_world.valid()) return true;
+Status SolveWorker::TakeCollisionWorld(SolveRequest& request, const StopToken& stop) {
+  if (!request.collision_world.valid()) return Status::Ok();
   while (request.collision_world.wait_for(std::chrono::milliseconds(5)) != std::future_status::ready) {
-    if (stop.stop_requested()) return false;
+    if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
   }
   const BuiltWorld& world = request.collision_world.get();
+  // A standing robot plans on its stance, which comes with the world: without
+  // it the result would claim a balance nobody checked.
+  if (!world.ok() && request.standing) return world.status();
   request.options.geometric.collision = world.ok() ? *world : nullptr;
-  return true;
+  if (world.ok() && *world && (*world)->stance() && request.model) {
+    request.model = std::make_shared<const RobotModel>(WithStance(*request.model, (*world)->stance()));
+  }
+  return Status::Ok();
 }
 
 void SolveWorker::FitWhileDrawing(const SolveRequest& request, const StopToken& stop) {

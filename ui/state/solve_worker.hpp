@@ -27,6 +27,9 @@ struct SolveRequest {
   uint64_t revision = 0;           ///< Document revision the request was made from.
   uint64_t targets_revision = 0;   ///< Changes when the robot, points or strokes change.
   std::shared_ptr<const RobotModel> model;
+  /// The document stands the robot on its feet (CollisionSettings::stance): the
+  /// model gets the stance of the collision world, and fails with it.
+  bool standing = false;
   std::vector<MimicTarget> targets;  ///< The drawn points: what is solved.
   SolveOptions options;
   /// The model's limits are this share of the robot's: the result's ratios
@@ -129,7 +132,7 @@ class SolveWorker {
   void Replay(const SolveRequest& request, const StopToken& stop);
   /// Waits for the request's collision world and puts it in its options;
   /// false when the request is stopped first.
-  static bool TakeCollisionWorld(SolveRequest& request, const StopToken& stop);
+  static Status TakeCollisionWorld(SolveRequest& request, const StopToken& stop);
   /// An outcome of `request`, to be filled.
   static SolveOutcome OutcomeOf(const SolveRequest& request);
   /// A finished solve into `outcome`: its ratios to the full limits, its display samples.
