@@ -101,6 +101,11 @@ Expected<Stance> MakeStance(const RobotModel& model, const StanceSettings& setti
   s.t1 = (any - any.dot(s.normal) * s.normal).normalized();
   s.t2 = s.normal.cross(s.t1);
   s.weight = model.TotalMass() * model.gravity().norm();
+  s.standing_pose = model.NeutralConfiguration();
+  s.chain.assign(model.nq(), false);
+  for (int link : s.links) {
+    for (int b = model.links()[link].body; b > 0; b = model.bodies()[b].parent) s.chain[b - 1] = true;
+  }
   const std::string names = Join(settings.links, ", ");
   if (!(s.weight > 0.0)) {
     return InvalidInput(model.name() + ": a stance needs mass and gravity (the robot weighs nothing)");
@@ -200,12 +205,10 @@ Eigen::Vector3d FloorPoint(const Stance& stance, const Eigen::Vector2d& p) {
 }
 
 std::vector<bool> StanceChainJoints(const RobotModel& model) {
-  std::vector<bool> chain(model.nq(), false);
-  if (!model.stance()) return chain;
-  for (int link : model.stance()->links) {
-    for (int b = model.links()[link].body; b > 0; b = model.bodies()[b].parent) chain[b - 1] = true;
+  if (!model.stance() || static_cast<int>(model.stance()->chain.size()) != model.nq()) {
+    return std::vector<bool>(model.nq(), false);
   }
-  return chain;
+  return model.stance()->chain;
 }
 
 RobotModel WithStance(const RobotModel& model, std::shared_ptr<const Stance> stance) {

@@ -63,6 +63,14 @@ struct Stance {
   std::vector<Eigen::Vector2d> edge_normal;  ///< The shrunk polygon's edges: e_i . p <= d_i.
   std::vector<double> edge_offset;
   double weight = 1.0;  ///< The robot's weight m |g| (N): the rows' unit.
+  /// Where it stands (the neutral pose), and per degree of freedom whether it
+  /// lies between the root and a stance link: those must stay at the
+  /// standing pose, or the feet move and the rows mean nothing.
+  Eigen::VectorXd standing_pose;
+  std::vector<bool> chain;
+  /// The largest move of a chain joint from the standing pose that still
+  /// counts as planted (rad or m).
+  static constexpr double kPlantedTolerance = 1e-6;
 
   int num_rows() const { return static_cast<int>(edge_normal.size()) + kFrictionRows; }
   static constexpr int kFrictionRows = 8;

@@ -84,9 +84,15 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
     const bool ok = stance ? FloatingInverseDynamics(model, data, BaseMotion{}, q, qd, qdd, base, tau).ok()
                            : InverseDynamics(model, data, q, qd, qdd, tau).ok();
     if (ok && stance) {
-      const double b = BalanceRatio(*stance, AboutOrigin(*stance, base, Eigen::Vector3d::Zero()));
+      double b = BalanceRatio(*stance, AboutOrigin(*stance, base, Eigen::Vector3d::Zero()));
+      int moved = -1;  // a leg's joint off the standing pose: the feet are not where the rows assume
+      for (int j = 0; j < n && j < static_cast<int>(stance->chain.size()); ++j) {
+        if (stance->chain[j] && std::abs(q[j] - stance->standing_pose[j]) > Stance::kPlantedTolerance) moved = j;
+      }
+      if (moved >= 0) b = std::numeric_limits<double>::infinity();
       if (b > r[LimitKind::kBalance].ratio) {
         r[LimitKind::kBalance].ratio = b;
+        r[LimitKind::kBalance].joint = moved;
         r[LimitKind::kBalance].time = t;
       }
     }
@@ -186,8 +192,13 @@ std::string DescribeRatios(const RobotModel& model, const LimitRatios& r, bool t
   if (model.has_jerk_limits()) out += ", " + one(LimitKind::kJerk, "from the accelerations or positions");
   if (torque_checked && model.stance()) {
     const LimitExtreme& e = r[LimitKind::kBalance];
-    out += StrFormat(", balance %.4f (ZMP and friction at %.3f s%s)", e.ratio, e.time,
-                     e.implied ? ", at the mean acceleration between samples" : "");
+    if (e.joint >= 0) {
+      out += StrFormat(", balance: the feet move (%s leaves the standing pose at %.3f s)", name(e.joint).c_str(),
+                       e.time);
+    } else {
+      out += StrFormat(", balance %.4f (ZMP and friction at %.3f s%s)", e.ratio, e.time,
+                       e.implied ? ", at the mean acceleration between samples" : "");
+    }
   }
   if (r.position_excess > 1e-9) {
     out += StrFormat(", position limit exceeded by %.3g %s (%s at %.3f s)", r.position_excess,

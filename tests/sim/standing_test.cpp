@@ -14,6 +14,7 @@
 #include "robot/kinematics.hpp"
 #include "robot/stance.hpp"
 #include "sim/simulate.hpp"
+#include "solve/certificate.hpp"
 #include "solve/sketch_solver.hpp"
 #include "support/test_support.hpp"
 #include "timing/sampling.hpp"
@@ -62,6 +63,28 @@ TEST(Standing, TheG1StandsStillOnItsFeetInMuJoCo) {
     EXPECT_LT(f.max_lift, 0.0002) << f.link;
   }
   EXPECT_LT(r->stance.max_base_drift, 0.002);
+}
+
+// A hostile file: the robot "stands" while a leg moves. The rows assume the
+// soles where they stand, so the certificate refuses the motion outright
+// rather than judge a ZMP over feet that are not there.
+TEST(Standing, AMotionThatMovesAFootIsNotCertifiedStanding) {
+  const auto model = StandingG1();
+  ASSERT_TRUE(model);
+  SampledTrajectory s = Still(*model, 1.0);
+  const int knee = *model->FindDof("left_knee_joint");
+  for (int k = 0; k < s.samples(); ++k) {  // a slow, smooth knee bend: within every joint limit
+    const double u = s.t[k];
+    s.q(k, knee) = 0.05 * u * u * (3.0 - 2.0 * u);
+    s.qd(k, knee) = 0.05 * 6.0 * u * (1.0 - u);
+    s.qdd(k, knee) = 0.05 * (6.0 - 12.0 * u);
+  }
+  const Certificate c = CertifySamples(*model, s, CertificateOptions{});
+  EXPECT_FALSE(c.feasible());
+  EXPECT_THAT(DescribeRatios(*model, c.limits.ratios, true), HasSubstr("the feet move (left_knee_joint"));
+  // Bolted to the world, the same motion is fine.
+  auto bolted = testing::LoadOrDie(testing::SourcePath("robots/unitree_g1_29dof.urdf"));
+  EXPECT_TRUE(CertifySamples(*bolted, s, CertificateOptions{}).feasible());
 }
 
 // The shipped swing, planned with the pelvis bolted to the world: on its feet it falls.
