@@ -139,10 +139,10 @@ struct Recorder {
   }
 
   // Each mimicked point's drift from its planned position, and from its stroke.
-  void Points(double t, const std::vector<SimulatedPoint>& points, const Eigen::VectorXd& q,
-              const Eigen::VectorXd& q_ref, RobotData& data, RobotData& planned_data, const Transform& base) {
+  // `data` is posed at the simulated q (the caller's ForwardKinematics).
+  void Points(double t, const std::vector<SimulatedPoint>& points, const Eigen::VectorXd& q_ref,
+              const RobotData& data, RobotData& planned_data, const Transform& base) {
     if (points.empty()) return;
-    (void)ForwardKinematics(model, data, q);
     (void)ForwardKinematics(model, planned_data, q_ref);
     for (size_t p = 0; p < points.size(); ++p) {
       const Eigen::Vector3d at = base * PointPosition(model, data, points[p].point);
@@ -165,6 +165,14 @@ struct Recorder {
     }
   }
 
+  // A running maximum and when it happened.
+  static void Raise(double value, double t, double& max, double& at) {
+    if (value > max) {
+      max = value;
+      at = t;
+    }
+  }
+
   // The base and the soles of a standing robot (soles0: where they stood).
   void Standing(double t, const Transform& base, const std::vector<Eigen::Vector3d>& soles,
                 const std::vector<Eigen::Vector3d>& soles0) {
@@ -172,14 +180,8 @@ struct Recorder {
     StanceTracking& s = r.stance;
     const double drift = base.translation.norm();
     const double tilt = Eigen::AngleAxisd(base.rotation).angle();
-    if (drift > s.max_base_drift) {
-      s.max_base_drift = drift;
-      s.max_base_drift_time = t;
-    }
-    if (tilt > s.max_tilt) {
-      s.max_tilt = tilt;
-      s.max_tilt_time = t;
-    }
+    Raise(drift, t, s.max_base_drift, s.max_base_drift_time);
+    Raise(tilt, t, s.max_tilt, s.max_tilt_time);
     if (drift > o.max_base_drift) {
       Fail("base", t, "the base (" + model.links()[model.root_link()].name + ") drifted " + Sig(drift * 100.0, 3) +
                           " cm from its planned place at " + Sig(t, 4) + " s");
@@ -193,14 +195,8 @@ struct Recorder {
       const int foot = static_cast<int>(std::find(st.links.begin(), st.links.end(), st.contacts[c].link) -
                                         st.links.begin());
       FootTracking& f = s.feet[foot];
-      if (slip > f.max_slip) {
-        f.max_slip = slip;
-        f.max_slip_time = t;
-      }
-      if (lift > f.max_lift) {
-        f.max_lift = lift;
-        f.max_lift_time = t;
-      }
+      Raise(slip, t, f.max_slip, f.max_slip_time);
+      Raise(lift, t, f.max_lift, f.max_lift_time);
       if (slip > o.max_slip) {
         Fail("slip", t, f.link + " slipped " + Sig(slip * 1000.0, 3) + " mm along the floor at " + Sig(t, 4) + " s");
       }
@@ -263,12 +259,10 @@ void Finish(Recorder& rec, int steps) {
   if (r.standing) {
     StanceTracking& st = r.stance;
     st.upright = !r.unstable && st.final_tilt <= rec.o.max_tilt && st.final_drop <= rec.o.max_base_drift;
-    if (!st.upright) {
+    if (!st.upright && !r.unstable) {  // a diverged simulation has failed as such already
       rec.Fail("fall", r.duration + r.hold,
-               "fell: " + std::string(r.unstable ? "the simulation diverged" :
-                                      "the base is tilted " + Sig(st.final_tilt * 180.0 / M_PI, 3) + " deg and " +
-                                          Sig(st.final_drop * 100.0, 3) + " cm lower") +
-                   " " + FormatNumber(r.hold) + " s after the motion");
+               "fell: the base is tilted " + Sig(st.final_tilt * 180.0 / M_PI, 3) + " deg and " +
+                   Sig(st.final_drop * 100.0, 3) + " cm lower " + FormatNumber(r.hold) + " s after the motion");
     }
   }
   std::vector<Failure> all;
@@ -393,11 +387,12 @@ Expected<SimulateReport> SimulateTrajectory(const RobotModel& model, const Colli
   if (base_qpos >= 0) qpos[base_qpos + 3] = 1.0;  // the plan's pose: the world's frame
   (*sim)->Reset(qpos, qvel);
   Transform base;
-  RobotData sole_data(model);
-  const std::vector<Eigen::Vector3d> soles0 = SolePoints(model, sole_data, base, q_ref);
+  RobotData data(model), planned_data(model);
+  const std::vector<Eigen::Vector3d> soles0 =
+      r.standing && ForwardKinematics(model, data, q_ref).ok() ? SolePoints(model, data, base)
+                                                                : std::vector<Eigen::Vector3d>();
   q = q_ref;
   qd = qd_ref;
-  RobotData data(model), planned_data(model);
   Eigen::MatrixXd mass(n, n);
   MujocoState state;
   if (o.keep_samples) StartSamples(model, steps + 1, r);
@@ -418,11 +413,12 @@ Expected<SimulateReport> SimulateTrajectory(const RobotModel& model, const Colli
     if (!command.allFinite()) command.setZero();
     // What it sees at this step.
     rec.Joints(t, q_ref, q, qd, command);
+    if (base_qpos >= 0 || !points.empty()) (void)ForwardKinematics(model, data, q);  // the simulated pose, once
     if (base_qpos >= 0) {
       if (k > 0) base = FreeJointPose(state.qpos.data() + base_qpos);
-      rec.Standing(t, base, SolePoints(model, sole_data, base, q), soles0);
+      rec.Standing(t, base, SolePoints(model, data, base), soles0);
     }
-    rec.Points(t, points, q, q_ref, data, planned_data, base);
+    rec.Points(t, points, q_ref, data, planned_data, base);
     for (const MujocoContact& c : (k == 0 ? (*sim)->Contacts(qpos) : state.contacts)) {
       if (c.dist >= 0.0) continue;
       const int pair = pairs.Pair(c.geom1, c.geom2);

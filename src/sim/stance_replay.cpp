@@ -34,10 +34,10 @@ Status StanceFeedforward(const RobotModel& model, RobotData& data, const Eigen::
   // moments come from the normal forces' spread, not from shear at the soles
   // (whose lever arm to the base is the legs' length, so plain least norm
   // would prefer it and the legs would push the feet apart along the floor).
-  Eigen::MatrixXd w_inv = Eigen::MatrixXd::Zero(3 * nc, 3 * nc);
   const Eigen::Matrix3d nn = stance->normal * stance->normal.transpose();
-  for (int c = 0; c < nc; ++c) w_inv.block<3, 3>(3 * c, 3 * c) = nn + 0.01 * (Eigen::Matrix3d::Identity() - nn);
-  const Eigen::MatrixXd aw = a * w_inv;
+  const Eigen::Matrix3d w_inv = nn + 0.01 * (Eigen::Matrix3d::Identity() - nn);  // per point (block diagonal)
+  Eigen::MatrixXd aw(6, 3 * nc);
+  for (int c = 0; c < nc; ++c) aw.block<6, 3>(0, 3 * c) = a.block<6, 3>(0, 3 * c) * w_inv;
   const Eigen::VectorXd f = aw.transpose() * (aw * a.transpose()).ldlt().solve(target);
   Eigen::Matrix3Xd jac(3, model.nq());
   for (int c = 0; c < nc; ++c) {
@@ -86,10 +86,9 @@ Transform FreeJointPose(const double* qpos) {
   return t;
 }
 
-std::vector<Eigen::Vector3d> SolePoints(const RobotModel& model, RobotData& data, const Transform& base,
-                                        const Eigen::VectorXd& q) {
+std::vector<Eigen::Vector3d> SolePoints(const RobotModel& model, const RobotData& data, const Transform& base) {
   std::vector<Eigen::Vector3d> out;
-  if (!model.stance() || !ForwardKinematics(model, data, q).ok()) return out;
+  if (!model.stance()) return out;
   for (const StanceContact& c : model.stance()->contacts) out.push_back(base * PointPosition(model, data, {c.link, c.offset}));
   return out;
 }

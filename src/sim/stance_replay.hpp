@@ -53,8 +53,7 @@ struct StanceTracking {
 Transform FreeJointPose(const double* qpos);
 
 /// The world positions of the stance's sole points with the base at `base`
-/// and the joints at q (ForwardKinematics into data).
-std::vector<Eigen::Vector3d> SolePoints(const RobotModel& model, RobotData& data, const Transform& base,
-                                        const Eigen::VectorXd& q);
+/// and the joints where `data` was posed (ForwardKinematics first).
+std::vector<Eigen::Vector3d> SolePoints(const RobotModel& model, const RobotData& data, const Transform& base);
 
 }  // namespace sketchmimic

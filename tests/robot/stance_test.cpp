@@ -35,28 +35,6 @@ std::shared_ptr<const RobotModel> StandingG1(const StanceSettings& s = Feet()) {
   return model.ok() ? *model : nullptr;
 }
 
-// The robot's spatial momentum about the world origin (angular, linear), the root held.
-Eigen::Matrix<double, 6, 1> Momentum(const RobotModel& m, RobotData& d, const Eigen::VectorXd& q,
-                                     const Eigen::VectorXd& qd) {
-  Eigen::MatrixXd mass(m.nq() + 6, m.nq() + 6);
-  EXPECT_TRUE(FloatingMassMatrix(m, d, q, mass).ok());
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nq() + 6);
-  v.tail(m.nq()) = qd;
-  return (mass * v).head<6>();
-}
-
-Eigen::Vector3d CentreOfMass(const RobotModel& m, RobotData& d, const Eigen::VectorXd& q) {
-  EXPECT_TRUE(ForwardKinematics(m, d, q).ok());
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  double mass = 0.0;
-  for (int b = 0; b < static_cast<int>(m.bodies().size()); ++b) {
-    const double mb = m.bodies()[b].mass_properties.mass;
-    c += mb * (d.world_from_body[b] * m.bodies()[b].mass_properties.com);
-    mass += mb;
-  }
-  return c / mass;
-}
-
 TEST(Stance, TheG1StandsOnEightSolePointsAndItsCentreOfMassIsOverThem) {
   const auto model = StandingG1();
   ASSERT_TRUE(model);
@@ -71,7 +49,7 @@ TEST(Stance, TheG1StandsOnEightSolePointsAndItsCentreOfMassIsOverThem) {
   ContactWrench w;
   ASSERT_TRUE(StanceWrench(*model, d, q, z, z, w).ok());
   EXPECT_NEAR(w.force.z(), st.weight, 1e-9 * st.weight);
-  const Eigen::Vector3d com = CentreOfMass(*model, d, q);
+  const Eigen::Vector3d com = testing::CentreOfMass(*model, d, q);
   const Eigen::Vector3d zmp = FloorPoint(st, Zmp(st, w));
   EXPECT_NEAR(zmp.x(), com.x(), 1e-12);
   EXPECT_NEAR(zmp.y(), com.y(), 1e-12);
@@ -99,12 +77,13 @@ TEST(Stance, TheContactWrenchIsTheRateOfChangeOfMomentumLessTheWeight) {
     const auto q_at = [&](double t) -> Eigen::VectorXd { return q0 + v * t + 0.5 * a * t * t; };
     const double h = 1e-5;
     const Eigen::Matrix<double, 6, 1> rate =
-        (Momentum(*model, d, q_at(h), v + a * h) - Momentum(*model, d, q_at(-h), v - a * h)) / (2.0 * h);
+        (testing::Momentum(*model, d, q_at(h), v + a * h) - testing::Momentum(*model, d, q_at(-h), v - a * h)) /
+        (2.0 * h);
     BaseWrench base;
     Eigen::VectorXd tau(n);
     ASSERT_TRUE(FloatingInverseDynamics(*model, d, BaseMotion{}, q0, v, a, base, tau).ok());
     const Eigen::Vector3d mg = model->TotalMass() * model->gravity();
-    const Eigen::Vector3d c = CentreOfMass(*model, d, q0);
+    const Eigen::Vector3d c = testing::CentreOfMass(*model, d, q0);
     EXPECT_LT((rate.head<3>() - (base.torque + c.cross(mg))).norm(), 1e-5 * (1.0 + rate.head<3>().norm()))
         << "trial " << trial;
     EXPECT_LT((rate.tail<3>() - (base.force + mg)).norm(), 1e-5 * (1.0 + rate.tail<3>().norm())) << "trial " << trial;
@@ -161,7 +140,8 @@ TEST(Stance, TheRowsHoldExactlyWhenTheZmpIsInsideAndTheForceInItsPyramid) {
     bool friction_in = true;
     for (int k = 0; k < 8; ++k) {
       const double th = k * M_PI / 4.0;
-      friction_in &= w.force.x() * std::cos(th) + w.force.y() * std::sin(th) <= st.settings.friction * std::cos(M_PI / 8) * fn;
+      friction_in &=
+          w.force.x() * std::cos(th) + w.force.y() * std::sin(th) <= st.settings.friction * std::cos(M_PI / 8) * fn;
     }
     EXPECT_EQ(rows.maxCoeff() <= 0.0, zmp_in && friction_in) << "trial " << trial;
     if (zmp_in && friction_in) ++inside;

@@ -10,12 +10,12 @@
 #include "io/collision_io.hpp"
 #include "io/scene_io.hpp"
 #include "io/scene_replay.hpp"
-#include "io/sketch_io.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/stance.hpp"
 #include "sim/simulate.hpp"
 #include "solve/certificate.hpp"
 #include "solve/sketch_solver.hpp"
+#include "support/examples.hpp"
 #include "support/test_support.hpp"
 #include "timing/sampling.hpp"
 
@@ -112,17 +112,8 @@ struct GolfSolve {
 void SolveStandingGolf(bool balance, GolfSolve& out) {
   out.model = StandingG1(balance);
   ASSERT_TRUE(out.model);
-  std::vector<MimicTarget> targets;
-  for (const auto& [link, file, offset] :
-       std::vector<std::tuple<const char*, const char*, Eigen::Vector3d>>{
-           {"left_rubber_hand", "golf_left_hand.csv", Eigen::Vector3d::Zero()},
-           {"right_rubber_hand", "golf_right_hand.csv", Eigen::Vector3d::Zero()},
-           {"head_link", "golf_head.csv", Eigen::Vector3d(0.03, 0.0, 0.40)}}) {
-    auto sketch = ReadSketchCsv(testing::SourcePath(std::string("assets/sketches/") + file));
-    ASSERT_TRUE(sketch.ok()) << sketch.status().message();
-    targets.push_back(MimicTarget{RobotPoint{*out.model->FindLink(link), offset}, *sketch, 1.0});
-    out.points.push_back({link, targets.back().point, nullptr});
-  }
+  const std::vector<MimicTarget> targets = testing::G1GolfTargets(*out.model);
+  for (const MimicTarget& t : targets) out.points.push_back({out.model->links()[t.point.link].name, t.point, nullptr});
   auto scene = ReadSceneFile(testing::SourcePath("assets/scenes/g1_golf.scene.json"));
   ASSERT_TRUE(scene.ok()) << scene.status().message();
   CollisionSettings c = *scene->collision;
@@ -140,25 +131,6 @@ void SolveStandingGolf(bool balance, GolfSolve& out) {
   auto solved = (*solver)->Solve(o);
   ASSERT_TRUE(solved.ok()) << solved.status().message();
   out.result = std::move(*solved);
-}
-
-// The robot's momentum about the world origin (angular, linear), the root held.
-Eigen::Matrix<double, 6, 1> Momentum(const RobotModel& m, RobotData& d, const Eigen::VectorXd& q,
-                                     const Eigen::VectorXd& qd) {
-  Eigen::MatrixXd mass(m.nq() + 6, m.nq() + 6);
-  EXPECT_TRUE(FloatingMassMatrix(m, d, q, mass).ok());
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nq() + 6);
-  v.tail(m.nq()) = qd;
-  return (mass * v).head<6>();
-}
-
-Eigen::Vector3d CentreOfMass(const RobotModel& m, RobotData& d, const Eigen::VectorXd& q) {
-  EXPECT_TRUE(ForwardKinematics(m, d, q).ok());
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (int b = 0; b < static_cast<int>(m.bodies().size()); ++b) {
-    c += m.bodies()[b].mass_properties.mass * (d.world_from_body[b] * m.bodies()[b].mass_properties.com);
-  }
-  return c / m.TotalMass();
 }
 
 TEST(Standing, TheStandingGolfSwingIsCertifiedBalancedWithTheFiniteDifferenceZmpInsideAndStaysUp) {
@@ -187,13 +159,16 @@ TEST(Standing, TheStandingGolfSwingIsCertifiedBalancedWithTheFiniteDifferenceZmp
     const auto q = [&](int i) -> Eigen::VectorXd { return samples->q.row(i).transpose(); };
     const auto qd = [&](int i) -> Eigen::VectorXd { return samples->qd.row(i).transpose(); };
     const Eigen::Vector3d c_dd =
-        (CentreOfMass(*g.model, d, q(k + 1)) - 2.0 * CentreOfMass(*g.model, d, q(k)) +
-         CentreOfMass(*g.model, d, q(k - 1))) / (h * h);
+        (testing::CentreOfMass(*g.model, d, q(k + 1)) - 2.0 * testing::CentreOfMass(*g.model, d, q(k)) +
+         testing::CentreOfMass(*g.model, d, q(k - 1))) /
+        (h * h);
     const Eigen::Vector3d l_d =
-        (Momentum(*g.model, d, q(k + 1), qd(k + 1)) - Momentum(*g.model, d, q(k - 1), qd(k - 1))).head<3>() / (2 * h);
+        (testing::Momentum(*g.model, d, q(k + 1), qd(k + 1)) - testing::Momentum(*g.model, d, q(k - 1), qd(k - 1)))
+            .head<3>() /
+        (2 * h);
     ContactWrench fd;
     fd.force = mass * (c_dd - gravity);
-    const Eigen::Vector3d c = CentreOfMass(*g.model, d, q(k));
+    const Eigen::Vector3d c = testing::CentreOfMass(*g.model, d, q(k));
     const Eigen::Vector3d m_world = l_d - c.cross(mass * gravity);
     fd.moment = m_world - st.origin.cross(fd.force);
     ContactWrench planned;
@@ -205,9 +180,11 @@ TEST(Standing, TheStandingGolfSwingIsCertifiedBalancedWithTheFiniteDifferenceZmp
       if (legs[j]) ASSERT_EQ(samples->q(k, j), g.model->NeutralConfiguration()[j]) << "a leg moved: " << j;
     }
   }
-  std::printf("standing golf: %.3f s, ZMP (finite differences) %.2f mm from the planned one at worst, %.2f mm inside "
-              "the shrunk polygon at least\n",
-              g.result.trajectory.duration(), 1000.0 * worst_gap, 1000.0 * least_margin);
+  std::printf(
+      "standing golf: %.3f s, ZMP (finite differences) %.2f mm from "
+      "the planned one at worst, %.2f mm inside "
+      "the shrunk polygon at least\n",
+      g.result.trajectory.duration(), 1000.0 * worst_gap, 1000.0 * least_margin);
   EXPECT_LT(worst_gap, 0.002);
   EXPECT_GT(least_margin, -0.001);
 

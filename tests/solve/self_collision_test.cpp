@@ -11,6 +11,7 @@
 #include "io/scene_io.hpp"
 #include "io/sketch_io.hpp"
 #include "solve/sketch_solver.hpp"
+#include "support/examples.hpp"
 #include "support/test_support.hpp"
 #include "timing/sampling.hpp"
 
@@ -27,16 +28,7 @@ ClearanceReport Check(const RobotModel& model, const CollisionWorld& world, cons
 
 TEST(SelfCollision, TheG1GolfSwingThroughItsHipsIsFixed) {
   auto model = testing::LoadOrDie(testing::SourcePath("robots/unitree_g1_29dof.urdf"));
-  std::vector<MimicTarget> targets;
-  for (const auto& [link, file, offset] :
-       std::vector<std::tuple<const char*, const char*, Eigen::Vector3d>>{
-           {"left_rubber_hand", "golf_left_hand.csv", Eigen::Vector3d::Zero()},
-           {"right_rubber_hand", "golf_right_hand.csv", Eigen::Vector3d::Zero()},
-           {"head_link", "golf_head.csv", Eigen::Vector3d(0.03, 0.0, 0.40)}}) {
-    auto sketch = ReadSketchCsv(testing::SourcePath(std::string("assets/sketches/") + file));
-    ASSERT_TRUE(sketch.ok()) << sketch.status().message();
-    targets.push_back(MimicTarget{RobotPoint{*model->FindLink(link), offset}, *sketch, 1.0});
-  }
+  const std::vector<MimicTarget> targets = testing::G1GolfTargets(*model);
   // The hands and wrists that hold the club together, as the shipped scene allows them.
   auto scene = ReadSceneFile(testing::SourcePath("assets/scenes/g1_golf.scene.json"));
   ASSERT_TRUE(scene.ok()) << scene.status().message();

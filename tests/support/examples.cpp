@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "robot/kinematics.hpp"
 #include "support/test_support.hpp"
@@ -30,6 +31,23 @@ Example Load(const std::string& robot, const std::string& sketch, const std::str
 
 Example Planar4Loops() { return Load("planar4", "planar4_loops.csv", "tip"); }
 Example Tx90lHello() { return Load("staubli_tx90l", "hello_tx90l.csv", "tool0"); }
+
+std::vector<MimicTarget> G1GolfTargets(const RobotModel& model) {
+  std::vector<MimicTarget> targets;
+  for (const auto& [link, file, offset] :
+       std::vector<std::tuple<const char*, const char*, Eigen::Vector3d>>{
+           {"left_rubber_hand", "golf_left_hand.csv", Eigen::Vector3d::Zero()},
+           {"right_rubber_hand", "golf_right_hand.csv", Eigen::Vector3d::Zero()},
+           {"head_link", "golf_head.csv", Eigen::Vector3d(0.03, 0.0, 0.40)}}) {
+    auto sketch = ReadSketchCsv(SourcePath(std::string("assets/sketches/") + file));
+    if (!sketch.ok()) {
+      ADD_FAILURE() << sketch.status().message();
+      std::abort();
+    }
+    targets.push_back(MimicTarget{RobotPoint{*model.FindLink(link), offset}, *sketch, 1.0});
+  }
+  return targets;
+}
 
 Sketch ReachableStroke(const RobotModel& model, const RobotPoint& point, double duration) {
   RobotData data(model);

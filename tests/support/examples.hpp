@@ -24,6 +24,11 @@ Example Planar4Loops();
 /// The TX90L's tool0 with assets/sketches/hello_tx90l.csv.
 Example Tx90lHello();
 
+/// The CMU golf swing's three strokes on the G1 (`model`, standing or not):
+/// the left and right rubber hands and a point 0.4 m above the head, as the
+/// shipped golf scenes mimic them (assets/sketches/golf_*.csv).
+std::vector<MimicTarget> G1GolfTargets(const RobotModel& model);
+
 /// A stroke the robot can follow exactly: the FK of a smooth joint motion.
 Sketch ReachableStroke(const RobotModel& model, const RobotPoint& point, double duration);
 

@@ -9,6 +9,8 @@
 #include <fstream>
 
 #include "io/robot_loader.hpp"
+#include "robot/dynamics.hpp"
+#include "robot/kinematics.hpp"
 
 namespace sketchmimic::testing {
 
@@ -88,4 +90,23 @@ std::string TempDir::Write(const std::string& name, const std::string& content) 
 
 namespace sketchmimic::testing {
 bool FileExists(const std::string& path) { return std::filesystem::exists(path); }
+
+Eigen::Vector3d CentreOfMass(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
+  EXPECT_TRUE(ForwardKinematics(model, data, q).ok());
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int b = 0; b < static_cast<int>(model.bodies().size()); ++b) {
+    c += model.bodies()[b].mass_properties.mass * (data.world_from_body[b] * model.bodies()[b].mass_properties.com);
+  }
+  return c / model.TotalMass();
+}
+
+Eigen::Matrix<double, 6, 1> Momentum(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& qd) {
+  Eigen::MatrixXd mass(model.nq() + 6, model.nq() + 6);
+  EXPECT_TRUE(FloatingMassMatrix(model, data, q, mass).ok());
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nq() + 6);
+  v.tail(model.nq()) = qd;
+  return (mass * v).head<6>();
+}
+
 }  // namespace sketchmimic::testing

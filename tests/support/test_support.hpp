@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "robot/robot_data.hpp"
 #include "robot/robot_model.hpp"
 
 namespace sketchmimic::testing {
@@ -24,6 +25,14 @@ std::shared_ptr<const RobotModel> LoadOrDie(const std::string& urdf_path);
 
 /// Uniform configuration within the position limits ([-pi, pi] when unbounded).
 Eigen::VectorXd RandomConfiguration(const RobotModel& model, std::mt19937_64& rng);
+
+/// The robot's centre of mass at q, the root fixed (an independent sum over
+/// the bodies, for cross-checks).
+Eigen::Vector3d CentreOfMass(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
+/// Its spatial momentum (angular about the world origin, linear) at (q, qd),
+/// the root fixed: the first six rows of FloatingMassMatrix times (0, qd).
+Eigen::Matrix<double, 6, 1> Momentum(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& qd);
 /// Uniform vector in [-scale_i, scale_i] per dof.
 Eigen::VectorXd RandomSymmetric(const Eigen::VectorXd& scale, std::mt19937_64& rng);
 Eigen::VectorXd VelocityLimits(const RobotModel& model);
