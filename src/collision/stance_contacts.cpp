@@ -41,7 +41,46 @@ std::vector<Eigen::Vector3d> Candidates(const CollisionShape& s, const Eigen::Ve
   return out;
 }
 
+// Each candidate lowest point of a link's shapes: its height above the floor
+// and where it is in the world (posed `data`).
+std::vector<std::pair<double, Eigen::Vector3d>> LowPoints(const Transform& world_from_link, const LinkShapes& link,
+                                                          const Obstacle& floor) {
+  const Eigen::Vector3d n = floor.shape.normal.normalized();
+  std::vector<std::pair<double, Eigen::Vector3d>> candidates;
+  for (const CollisionShape& s : link.shapes) {
+    const Transform world_from_shape = world_from_link * s.frame_from_shape;
+    const Eigen::Vector3d n_shape = world_from_shape.rotation.transpose() * n;
+    for (const Eigen::Vector3d& c : Candidates(s, n_shape)) {
+      const Eigen::Vector3d w = world_from_shape * c;
+      candidates.push_back({n.dot(w) - floor.shape.offset, w});
+    }
+  }
+  return candidates;
+}
+
+double Lowest(const std::vector<std::pair<double, Eigen::Vector3d>>& candidates) {
+  double lowest = INFINITY;
+  for (const auto& c : candidates) lowest = std::min(lowest, c.first);
+  return lowest;
+}
+
 }  // namespace
+
+std::vector<std::string> LinksOnFloor(const RobotModel& model, const std::vector<LinkShapes>& shapes,
+                                      const Obstacle& floor) {
+  std::vector<std::string> names;
+  if (floor.shape.kind != CollisionShape::Kind::kPlane) return names;
+  RobotData data(model);
+  if (!ForwardKinematics(model, data, model.NeutralConfiguration()).ok()) return names;
+  const int root = model.root_link();
+  for (const LinkShapes& l : shapes) {
+    if (l.link == root || l.shapes.empty()) continue;
+    if (std::abs(Lowest(LowPoints(LinkPose(model, data, l.link), l, floor))) <= kSoleTolerance) {
+      names.push_back(model.links()[l.link].name);
+    }
+  }
+  return names;
+}
 
 Expected<Stance> BuildStance(const RobotModel& model, const std::vector<LinkShapes>& shapes, const Obstacle& floor,
                              const StanceSettings& settings) {
@@ -62,17 +101,8 @@ Expected<Stance> BuildStance(const RobotModel& model, const std::vector<LinkShap
       return InvalidInput("--stance: link '" + name + "' has no collision geometry to stand on");
     }
     const Transform world_from_link = LinkPose(model, data, *link);
-    std::vector<std::pair<double, Eigen::Vector3d>> candidates;  // (height above the floor, world point)
-    for (const CollisionShape& s : it->shapes) {
-      const Transform world_from_shape = world_from_link * s.frame_from_shape;
-      const Eigen::Vector3d n_shape = world_from_shape.rotation.transpose() * n;
-      for (const Eigen::Vector3d& c : Candidates(s, n_shape)) {
-        const Eigen::Vector3d w = world_from_shape * c;
-        candidates.push_back({n.dot(w) - floor.shape.offset, w});
-      }
-    }
-    double lowest = INFINITY;
-    for (const auto& c : candidates) lowest = std::min(lowest, c.first);
+    const auto candidates = LowPoints(world_from_link, *it, floor);  // (height above the floor, world point)
+    const double lowest = Lowest(candidates);
     if (!(std::abs(lowest) <= kSoleTolerance)) {
       return InvalidInput("--stance: link '" + name + "' does not rest on the floor in the neutral pose (its lowest "
                           "point is " + FormatNumber(std::round(lowest * 1e4) / 10.0) + " mm from it)");

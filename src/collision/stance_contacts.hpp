@@ -3,6 +3,7 @@
 // puts the floor), and the stance they support (robot/stance.hpp).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "collision/shapes.hpp"
@@ -23,5 +24,10 @@ inline constexpr double kSoleTolerance = 0.002;
 /// floor (and how high its lowest point is).
 Expected<Stance> BuildStance(const RobotModel& model, const std::vector<LinkShapes>& shapes, const Obstacle& floor,
                              const StanceSettings& settings);
+
+/// The links but the root whose collision shapes rest on `floor` in the
+/// neutral pose (a humanoid's feet): what a stance would name.
+std::vector<std::string> LinksOnFloor(const RobotModel& model, const std::vector<LinkShapes>& shapes,
+                                      const Obstacle& floor);
 
 }  // namespace sketchmimic

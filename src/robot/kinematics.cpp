@@ -114,6 +114,17 @@ Transform LinkPose(const RobotModel& model, const RobotData& data, int link) {
   return data.world_from_body[l.body] * l.body_from_link;
 }
 
+Eigen::Vector3d CentreOfMass(const RobotModel& model, const RobotData& data) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+  for (size_t b = 0; b < model.bodies().size(); ++b) {
+    const double m = model.bodies()[b].mass_properties.mass;
+    sum += m * (data.world_from_body[b] * model.bodies()[b].mass_properties.com);
+    mass += m;
+  }
+  return mass > 0.0 ? Eigen::Vector3d(sum / mass) : data.world_from_body.front().translation;
+}
+
 Eigen::Vector3d PointPosition(const RobotModel& model, const RobotData& data, const RobotPoint& point) {
   assert(point.link >= 0 && point.link < static_cast<int>(model.links().size()));
   const Link& l = model.links()[point.link];

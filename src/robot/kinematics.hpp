@@ -33,6 +33,10 @@ Transform LinkPose(const RobotModel& model, const RobotData& data, int link);
 /// Root-frame position of a point on a link. Requires ForwardKinematics first.
 Eigen::Vector3d PointPosition(const RobotModel& model, const RobotData& data, const RobotPoint& point);
 
+/// The robot's centre of mass in the root frame (the root body's origin
+/// when it has no mass). Requires ForwardKinematics (or posed bodies) first.
+Eigen::Vector3d CentreOfMass(const RobotModel& model, const RobotData& data);
+
 /// The 3 x nq Jacobian d(position)/dq of a point on a link, in the root frame.
 /// Columns of dofs that do not move the point are zero. Requires
 /// ForwardKinematics first. `jacobian` must be 3 x nq.

@@ -176,6 +176,7 @@ class RobotModel {
   const std::vector<std::string>& warnings() const { return d_.warnings; }
   /// The stance (robot/stance.hpp), null when the robot does not stand on the floor.
   const Stance* stance() const { return d_.stance.get(); }
+  const std::shared_ptr<const Stance>& shared_stance() const { return d_.stance; }
   /// All dofs have finite acceleration limits (a trajectory can be planned).
   bool has_acceleration_limits() const { return has_acceleration_limits_; }
   /// Some moving body has mass: torque limits apply.

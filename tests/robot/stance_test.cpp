@@ -11,6 +11,8 @@
 
 #include <random>
 
+#include "collision/collision_world.hpp"
+#include "collision/stance_contacts.hpp"
 #include "io/collision_io.hpp"
 #include "robot/kinematics.hpp"
 #include "support/test_support.hpp"
@@ -178,6 +180,49 @@ TEST(Stance, AStanceThatCannotBeIsRefusedNamingTheLink) {
   s.links = {arm->links().back().name};
   auto m = StandingModel(arm, s);
   ASSERT_FALSE(m.ok());
+}
+
+// The Collisions panel's "feet": the links that rest on the floor in the
+// neutral pose, never the root (an arm's base sits on its floor).
+TEST(Stance, TheFeetAreTheLinksOnTheFloorButTheRoot) {
+  const auto feet = [](const std::string& urdf) {
+    const auto model = testing::LoadOrDie(testing::SourcePath(urdf));
+    auto shapes = LoadRobotCollisionShapes(*model, nullptr);
+    EXPECT_TRUE(shapes.ok()) << urdf;
+    return shapes.ok() ? LinksOnFloor(*model, *shapes, FloorObstacle(*model, *shapes)) : std::vector<std::string>{};
+  };
+  EXPECT_THAT(feet("robots/unitree_g1_29dof.urdf"),
+              ::testing::ElementsAre("left_ankle_roll_link", "right_ankle_roll_link"));
+  EXPECT_THAT(feet("robots/staubli_tx90l.urdf"), ::testing::IsEmpty());
+  EXPECT_THAT(feet("robots/planar4.urdf"), ::testing::IsEmpty());
+}
+
+// The centre of mass the editor draws is where the ZMP is when the robot
+// stands still (the dynamics' wrench: an independent path), at random poses
+// of the arms and waist.
+TEST(Stance, TheCentreOfMassIsTheZmpAtRest) {
+  const auto model = StandingG1();
+  ASSERT_TRUE(model);
+  const Stance& st = *model->stance();
+  std::mt19937 rng(7);
+  RobotData d(*model);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(model->nq());
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::VectorXd q = model->NeutralConfiguration();
+    for (int j = 0; j < model->nq(); ++j) {
+      if (st.chain[j]) continue;  // the legs stay where it stands
+      const DofLimits& l = model->limits()[j];
+      q[j] = std::uniform_real_distribution<double>(l.lower, l.upper)(rng);
+    }
+    ContactWrench w;
+    ASSERT_TRUE(StanceWrench(*model, d, q, z, z, w).ok());
+    ASSERT_TRUE(ForwardKinematics(*model, d, q).ok());
+    const Eigen::Vector3d com = CentreOfMass(*model, d);
+    const Eigen::Vector3d zmp = FloorPoint(st, Zmp(st, w));
+    EXPECT_NEAR((com - zmp).dot(st.t1), 0.0, 1e-12);
+    EXPECT_NEAR((com - zmp).dot(st.t2), 0.0, 1e-12);
+    EXPECT_NEAR(com.x(), testing::CentreOfMass(*model, d, q).x(), 1e-15);
+  }
 }
 
 }  // namespace

@@ -1866,5 +1866,63 @@ TEST_F(Editor, CollisionSettingsAndObstacles) {
   EXPECT_EQ(LoadPng(png).width, 1280);
 }
 
+// A standing robot in the editor (issue 29, item 5): the feet named (as the
+// Collisions panel names them) re-solve the bolted golf swing standing; the
+// result shows its support polygon on the floor, the centre of mass and the
+// ZMP, and the balance plot; a stance that cannot be is refused naming the
+// link and undone; with the balance rows off the result breaks its balance
+// and says so. The standing example's saved result is judged on its stance
+// when it is opened.
+TEST_F(Editor, AStandingRobotShowsItsBalance) {
+  const std::string script = Path("standing.txt");
+  std::ofstream(script) << "open_scene " << SourcePath("assets/scenes/g1_golf.scene.json") << "\n"
+                           "wait_solve 600\n"
+                           "expect_result\n"
+                           "stance left_ankle_roll_link,right_ankle_roll_link\n"
+                           "wait 0.1\n"
+                           "wait_solve 600\n"
+                           "expect_result\n"
+                           "expect_balance kept\n"
+                           "view plot balance\n"
+                           "pause_at 4.0\n"
+                           "wait 0.1\n"
+                           "screenshot " << Path("on.png") << "\n"
+                           "wait 0.1\n"
+                           "view balance off\n"
+                           "wait 0.1\n"
+                           "screenshot " << Path("off.png") << "\n"
+                           "wait 0.1\n"
+                           "view balance on\n"
+                           "stance pelvis\n"
+                           "wait 0.1\n"
+                           "wait_solve 600\n"
+                           "expect_status does not rest on the floor\n"
+                           "key ctrl+z\n"
+                           "wait 0.1\n"
+                           "wait_solve 600\n"
+                           "expect_balance kept\n"
+                           "stance left_ankle_roll_link,right_ankle_roll_link no-balance\n"
+                           "wait 0.1\n"
+                           "wait_solve 600\n"
+                           "expect_balance broken\n"
+                           "open_scene " << SourcePath("assets/scenes/g1_golf_standing.scene.json") << "\n"
+                           "wait_solve 600\n"
+                           "expect_result\n"
+                           "expect_balance kept\n"
+                           "quit\n";
+  const auto r = Headless("--no-autosave --size 1280x800", script);
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("balance: "));
+  const Image on = LoadPng(Path("on.png")), off = LoadPng(Path("off.png"));
+  ASSERT_GT(on.width, 0);
+  ASSERT_EQ(on.width, off.width);
+  // The polygon's light green on the floor (the viewport), the ZMP's cyan in the first plot.
+  const auto support = [](const unsigned char* p) { return p[1] > 200 && p[0] > 120 && p[0] < 210 && p[2] < 180 && p[1] > p[0] + 30; };
+  const auto zmp = [](const unsigned char* p) { return p[1] > 170 && p[2] > 170 && p[0] < 90; };
+  EXPECT_GT(Count(on, 360, 0, 1280, 540, support), Count(off, 360, 0, 1280, 540, support) + 80)
+      << "the support polygon is not drawn";
+  EXPECT_GT(Count(on, 360, 620, 600, 760, zmp), 100) << "the balance plot's ZMP is missing";
+}
+
 }  // namespace
 }  // namespace sketchmimic

@@ -378,20 +378,22 @@ Status App::SetView(const std::string& what, const std::string& value) {
   };
   if (what == "color") return pick(view_.color_by_binding, "speed", "binding");
   if (what == "plot") {
-    if (value != "speed" && value != "phase" && value != "clearance") {
-      return InvalidInput("view plot takes speed, phase or clearance");
+    if (value != "speed" && value != "phase" && value != "clearance" && value != "balance") {
+      return InvalidInput("view plot takes speed, phase, clearance or balance");
     }
     view_.phase_plane = value == "phase";
     view_.clearance_plot = value == "clearance";
+    view_.balance_plot = value == "balance";
     return Status::Ok();
   }
+  if (what == "balance") return pick(view_.show_balance, "off", "on");
   if (what == "joints") return pick(view_.joint_derivatives, "position", "acceleration");
   if (what == "panels") {
     if (value != "open") return InvalidInput("view panels takes open");
     widgets_.OpenAllPanels();
     return Status::Ok();
   }
-  return InvalidInput("unknown view '" + what + "' (color, plot, joints or panels)");
+  return InvalidInput("unknown view '" + what + "' (color, plot, balance, joints or panels)");
 }
 
 void App::SetPlayback(double time, bool playing) {

@@ -208,6 +208,9 @@ class App : public EditorActions {
   void DrawComparedTake(const RobotModel& model);
   void DrawReplayGhost(const RobotModel& model);
   void DrawReachShell(const RobotModel& model);
+  // A standing robot's support polygon, centre of mass and ZMP (app_stance.cpp).
+  const Stance* ShownStance() const;
+  void DrawStance(const RobotModel& model, const RobotData& data, double shown);
 
   AppOptions options_;
   RobotLibrary library_;

@@ -116,6 +116,7 @@ void App::RenderScene(int width, int height) {
       renderer_.DrawMesh(marker_mesh_, m, c);
     }
   }
+  DrawStance(*model, data, shown);
   // Pose pins: a small white marker on each pinned sample (green or red once
   // the result says it is met or missed).
   for (int i = 0; i < static_cast<int>(doc.pins.size()); ++i) {

@@ -32,6 +32,13 @@ inline Eigen::Vector4f BindingColor(LimitKind kind, float alpha = 1.0f) {
   return {0.6f, 0.6f, 0.6f, alpha};
 }
 
+/// A standing robot's balance views: the support polygon on the floor (its
+/// shrunk polygon dimmer), the centre of mass and the ZMP (the balance
+/// limit's colour).
+inline Eigen::Vector4f SupportColor(float alpha = 1.0f) { return {0.65f, 0.95f, 0.55f, alpha}; }
+inline Eigen::Vector4f ComColor(float alpha = 1.0f) { return {1.0f, 0.55f, 0.8f, alpha}; }
+inline Eigen::Vector4f ZmpColor(float alpha = 1.0f) { return BindingColor(LimitKind::kBalance, alpha); }
+
 /// Distinct colours for mimicked points (marker and ghost).
 inline Eigen::Vector4f PointColor(int index) {
   const Eigen::Vector4f palette[6] = {{1.0f, 0.85f, 0.2f, 1}, {0.9f, 0.3f, 0.9f, 1}, {0.3f, 0.9f, 0.9f, 1},

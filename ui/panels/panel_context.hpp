@@ -31,6 +31,8 @@ struct ViewSettings {
   bool joint_derivatives = false;     ///< Joint plots: acceleration and jerk instead of position and velocity.
   int joint_plot = 0;                 ///< The joint the plots show,
   bool joint_plot_chosen = false;     ///< picked by the user (else: the one that moves most).
+  bool show_balance = true;           ///< A standing robot's support polygon, centre of mass and ZMP.
+  bool balance_plot = false;          ///< First plot: the ZMP's margin against time (a standing robot).
   bool onion_skin = false;            ///< Ghosted poses at regular times along the motion.
   int onion_poses = 6;
   bool show_shortcuts = false;    ///< The shortcut list (F1).
@@ -50,6 +52,7 @@ struct PanelMemory {
   uint64_t auto_joint_revision = 0;             ///< and its revision.
   char joint_filter[64] = "";                   ///< The joint combo's filter.
   int allow_a = 0, allow_b = 0;  ///< The Collisions panel's new allowed contact (indices into its name list).
+  int stance_link = 0;           ///< Its link to stand on next (an index into the links not stood on).
   float smooth_timing = 0.3f;    ///< The stroke timing clean-up's strength.
   bool snap_pins = true;         ///< A pin made at the playhead lands on the nearest beat (with a beat grid).
   /// The stroke timing editor's drag: the stroke and its handles when it began.

@@ -8,6 +8,8 @@
 
 #include "panels/panels.hpp"
 #include "collision/collision_world.hpp"
+#include "collision/stance_contacts.hpp"
+#include "core/text.hpp"
 #include "solve/collision_check.hpp"
 #include "robot/kinematics.hpp"
 
@@ -142,6 +144,85 @@ bool EditAllowedContacts(const PanelContext& ctx, CollisionSettings& c) {
   return changed;
 }
 
+// What the robot stands on (issue 29): the stance links, added from those
+// with collision geometry ("feet" names the links resting on the floor), the
+// soles' friction, the margin the ZMP keeps inside the support polygon, and
+// whether stage 2 holds the balance rows. The polygon is drawn on the floor
+// once the collision world has found the soles.
+bool EditStance(const PanelContext& ctx, CollisionSettings& c) {
+  const RobotCollision* robot = ctx.state.robot_collision();
+  const RobotModel* model = ctx.state.model();
+  StanceSettings& s = c.stance;
+  char header[96];
+  if (s.enabled()) {
+    std::snprintf(header, sizeof(header), "standing on %zu link%s###stance", s.links.size(), s.links.size() == 1 ? "" : "s");
+  } else {
+    std::snprintf(header, sizeof(header), "standing: no (the root is fixed)###stance");
+  }
+  if (!robot || !model || !ImGui::TreeNode(header)) return false;
+  bool changed = false;
+  int remove = -1;
+  for (size_t i = 0; i < s.links.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::TextUnformatted(s.links[i].c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
+    ImGui::PopID();
+  }
+  if (remove >= 0) {
+    ctx.messages.Set("no longer standing on " + s.links[remove] + " (Ctrl+Z undoes)", false);
+    s.links.erase(s.links.begin() + remove);
+    changed = true;
+  }
+  std::vector<std::string> names;
+  for (const LinkShapes& l : robot->shapes) {
+    const std::string& name = model->links()[l.link].name;
+    if (l.link != model->root_link() && std::find(s.links.begin(), s.links.end(), name) == s.links.end()) {
+      names.push_back(name);
+    }
+  }
+  int& pick = ctx.memory.stance_link;
+  pick = std::clamp(pick, 0, std::max(0, static_cast<int>(names.size()) - 1));
+  ImGui::SetNextItemWidth(150);
+  if (ImGui::BeginCombo("##stance_link", names.empty() ? "" : names[pick].c_str())) {
+    for (int k = 0; k < static_cast<int>(names.size()); ++k) {
+      if (ImGui::Selectable(names[k].c_str(), k == pick)) pick = k;
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  if (ImGui::SmallButton("stand on") && !names.empty()) {
+    s.links.push_back(names[pick]);
+    changed = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::SmallButton("feet")) {
+    const std::vector<std::string> feet = LinksOnFloor(*model, robot->shapes, FloorObstacle(*model, robot->shapes));
+    if (feet.empty()) {
+      ctx.messages.Set("no link but the root rests on the floor in the neutral pose: nothing to stand on", true);
+    } else if (feet != s.links) {
+      s.links = feet;
+      ctx.messages.Set("standing on " + Join(feet, ", ") + " (Ctrl+Z undoes)", false);
+      changed = true;
+    }
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("stand on the links that rest on the floor in the neutral pose");
+  if (s.enabled()) {
+    changed |= ScalarField("friction", s.friction, 0.01);
+    s.friction = std::min(s.friction, 10.0);
+    double mm = s.margin * 1e3;  // edited in place as the other fields are, committed when the field is left
+    changed |= ScalarField("ZMP margin (mm)", mm, 0.0);
+    s.margin = std::min(mm, 500.0) * 1e-3;
+    changed |= ImGui::Checkbox("balance rows", &s.balance);
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("stage 2 keeps the ZMP inside the shrunk polygon and the soles' force in its friction cone;\n"
+                        "off, the result is still judged on them (and is not feasible where they break)");
+    }
+  }
+  ImGui::TreePop();
+  return changed;
+}
+
 }  // namespace
 
 void PanelCollision(const PanelContext& ctx, const RobotData& pose) {
@@ -185,6 +266,7 @@ void PanelCollision(const PanelContext& ctx, const RobotData& pose) {
     first = false;
   }
   changed |= EditAllowedContacts(ctx, c);
+  changed |= EditStance(ctx, c);
   const std::string error = ctx.state.collision_error();
   if (!error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "collisions unavailable: %s", error.c_str());
   if (changed) ctx.state.CommitEdit();

@@ -163,6 +163,36 @@ void PlotClearance(const PanelContext& ctx, const ResultView& view, float width,
            ImVec2(width, height), "t (s)", title, now, &ctx.widgets.clipped());
 }
 
+// A standing robot's balance against time: how far inside the polygon the
+// ZMP keeps (shrunk by the stance's margin: 0 is its edge, dashed red; the
+// support polygon's own edge is dashed below), and the resting centre of
+// mass's distance beside it. The title reads the ZMP's at the playback time.
+void PlotBalance(const PanelContext& ctx, const ResultView& view, float width, float height) {
+  const float now = static_cast<float>(ctx.playback.Shown(view.result.trajectory.duration()));
+  size_t k = 0;
+  while (k + 1 < view.t.size() && view.t[k + 1] <= now) ++k;
+  const float margin = static_cast<float>(1e3 * view.stance->settings.margin);
+  // Where the plan would lift the feet the ZMP is undefined: drawn under the support polygon's edge.
+  float low = -margin;
+  for (const float v : view.zmp_margin_mm) low = std::isfinite(v) ? std::min(low, v) : low;
+  std::vector<float> zmp = view.zmp_margin_mm;
+  for (float& v : zmp) v = std::isfinite(v) ? v : low - 10.0f;
+  char title[160];
+  const float here = k < view.zmp_margin_mm.size() ? view.zmp_margin_mm[k] : 0.0f;
+  if (std::isfinite(here)) {
+    std::snprintf(title, sizeof(title), "ZMP inside the margin (mm): %.0f", here);
+  } else {
+    std::snprintf(title, sizeof(title), "ZMP inside the margin (mm): the feet lift");
+  }
+  const float t0 = view.t.front(), t1 = view.t.back();
+  DrawPlot("balance",
+           {PlotSeries{"limit", {t0, t1}, {0.0f, 0.0f}, IM_COL32(255, 90, 90, 220), 1.0f, true},
+            PlotSeries{"soles' edge", {t0, t1}, {-margin, -margin}, IM_COL32(160, 160, 160, 200), 1.0f, true, "soles"},
+            PlotSeries{"COM", view.t, view.com_margin_mm, IM_COL32(255, 140, 205, 255)},
+            PlotSeries{"ZMP", view.t, std::move(zmp), IM_COL32(40, 215, 215, 255)}},
+           ImVec2(width, height), "t (s)", title, now, &ctx.widgets.clipped(), "ZMP (mm)");
+}
+
 // The phase plane: path speed sd(s) under the velocity-limit curve, with the
 // binding limit under the mouse.
 void PlotPhasePlane(const PanelContext& ctx, const ResultView& view, const RobotModel& model, float width, float height) {
@@ -216,6 +246,12 @@ void PanelView(const PanelContext& ctx) {
     ImGui::SetNextItemWidth(90);
     ImGui::SliderInt("poses", &ctx.view.onion_poses, 2, 24);
   }
+  if (ctx.state.doc().collision.stance.enabled()) {
+    ImGui::Checkbox("balance", &ctx.view.show_balance);
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("the support polygon on the floor (dashed: shrunk by the margin), the centre of mass and the ZMP");
+    }
+  }
 }
 
 void ViewPreset(const PanelContext& ctx, Viewport::Preset preset) {
@@ -255,7 +291,10 @@ void PanelPlots(const PanelContext& ctx, float height) {
   const float col = (ImGui::GetContentRegionAvail().x - (replayed ? 30 : 24)) / (replayed ? 5.0f : 4.0f);
   ImGui::BeginGroup();
   const bool clearance = !view->clearance_mm.empty();
-  if (clearance && ctx.view.clearance_plot) {
+  const bool balance = view->stance && !view->zmp_margin_mm.empty();
+  if (balance && ctx.view.balance_plot) {
+    PlotBalance(ctx, *view, col, plot_h);
+  } else if (clearance && ctx.view.clearance_plot) {
     PlotClearance(ctx, *view, col, plot_h);
   } else if (ctx.view.phase_plane) {
     PlotPhasePlane(ctx, *view, *model, col, plot_h);
@@ -277,14 +316,22 @@ void PanelPlots(const PanelContext& ctx, float height) {
   }
   ImGui::EndGroup();
   PlotJoint(ctx, *view, *model, col, plot_h);
-  if (clearance) {
-    if (ImGui::Checkbox("clearance", &ctx.view.clearance_plot) && ctx.view.clearance_plot) ctx.view.phase_plane = false;
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("distance of the closest checked pair over time; the margin dashed");
-    ImGui::SameLine();
-  }
-  if (ImGui::Checkbox("phase plane", &ctx.view.phase_plane) && ctx.view.phase_plane) ctx.view.clearance_plot = false;
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("path speed ds/dt against the velocity-limit curve; hover it for the binding limit");
-  if (!ctx.view.phase_plane && !(clearance && ctx.view.clearance_plot)) {
+  // One first plot at a time: the speed unless one of these is ticked.
+  bool first = true;
+  const auto choice = [&](const char* label, bool& chosen, const char* tip) {
+    if (!first) ImGui::SameLine();
+    first = false;
+    if (ImGui::Checkbox(label, &chosen) && chosen) {
+      for (bool* other : {&ctx.view.balance_plot, &ctx.view.clearance_plot, &ctx.view.phase_plane}) {
+        if (other != &chosen) *other = false;
+      }
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+  };
+  if (balance) choice("balance", ctx.view.balance_plot, "how far inside the support polygon, shrunk by the margin, the ZMP keeps");
+  if (clearance) choice("clearance", ctx.view.clearance_plot, "distance of the closest checked pair over time; the margin dashed");
+  choice("phase plane", ctx.view.phase_plane, "path speed ds/dt against the velocity-limit curve; hover it for the binding limit");
+  if (!ctx.view.phase_plane && !(clearance && ctx.view.clearance_plot) && !(balance && ctx.view.balance_plot)) {
     ImGui::SameLine();
     ImGui::Checkbox("sketch's tempo", &ctx.view.speed_at_sketch_tempo);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("the robot's speeds scaled to the sketch's duration");

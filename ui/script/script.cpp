@@ -166,6 +166,7 @@ bool ScriptPlayer::Step(App& app, ImGuiIO& io, const Command& c) {
       {"video", &ScriptPlayer::CmdVideo},
       {"expect_takes", &ScriptPlayer::CmdExpectTakes},
       {"expect_compare", &ScriptPlayer::CmdExpectCompare}, {"expect_replay", &ScriptPlayer::CmdExpectReplay},
+      {"stance", &ScriptPlayer::CmdStance}, {"expect_balance", &ScriptPlayer::CmdExpectBalance},
       {"drag_slider", &ScriptPlayer::CmdDragSlider},
       {"expect_stroke_samples", &ScriptPlayer::CmdExpectStrokeSamples},
       {"expect_previews", &ScriptPlayer::CmdExpectPreviews},

@@ -156,6 +156,9 @@ class ScriptPlayer {
   bool CmdExpectCompare(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdExpectReplay(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdVideo(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  // script_stance.cpp
+  bool CmdStance(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
+  bool CmdExpectBalance(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   // script_real.cpp: input from outside (xdotool under Xvfb).
   bool CmdRealInput(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);
   bool CmdFrameSleep(App& app, ImGuiIO& io, const Command& c, std::istringstream& in);

@@ -1,6 +1,7 @@
 #include "state/result_view.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "collision/clearance.hpp"
 #include "robot/kinematics.hpp"
@@ -163,6 +164,37 @@ void SampleClearance(const RobotModel& model, const CollisionWorld& world, Resul
   }
 }
 
+// The balance at every plot sample of a standing robot: the centre of mass,
+// the ZMP of the contact wrench the plan needs (the certificate's, at 100 Hz)
+// and their margins in the shrunk polygon.
+void SampleBalance(const RobotModel& model, const Trajectory& tr, ResultView& view) {
+  if (!model.stance() || view.t.empty()) return;
+  const Stance& stance = *model.stance();
+  view.stance = model.shared_stance();
+  RobotData data(model);
+  ContactWrench wrench;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (const float t : view.t) {
+    const TrajectoryPoint p = tr.At(t);
+    if (!StanceWrench(model, data, p.q, p.qd, p.qdd, wrench).ok()) return;  // sizes fit: a trajectory of this model
+    PoseBodies(model, data, p.q);
+    const Eigen::Vector3d com = CentreOfMass(model, data);
+    const Eigen::Vector3d from_origin = com - stance.origin;
+    const Eigen::Vector2d com_floor(from_origin.dot(stance.t1), from_origin.dot(stance.t2));
+    const Eigen::Vector2d zmp = Zmp(stance, wrench);
+    view.com.push_back(com.cast<float>());
+    view.com_margin_mm.push_back(static_cast<float>(1e3 * ShrunkMargin(stance, com_floor)));
+    if (zmp.allFinite()) {
+      view.zmp.push_back(FloorPoint(stance, zmp).cast<float>());
+      view.zmp_margin_mm.push_back(static_cast<float>(1e3 * ShrunkMargin(stance, zmp)));
+    } else {
+      view.zmp.push_back(Eigen::Vector3f::Constant(nan));
+      view.zmp_margin_mm.push_back(nan);
+    }
+    view.balance_ratio.push_back(static_cast<float>(BalanceRatio(stance, wrench)));
+  }
+}
+
 }  // namespace
 
 void PoseTrack::At(double time, RobotData& data) const {
@@ -205,6 +237,7 @@ std::shared_ptr<const ResultView> BuildResultView(const RobotModel& model, const
   SampleSpeedProfile(model, points, active, result.trajectory, *view);
   SampleSketchTime(points, result.trajectory, *view);
   if (collision) SampleClearance(model, *collision, *view);
+  SampleBalance(model, result.trajectory, *view);
   view->result = std::move(result);
   return view;
 }

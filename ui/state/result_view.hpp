@@ -14,6 +14,7 @@
 #include "collision/collision_world.hpp"
 #include "robot/robot_data.hpp"
 #include "robot/robot_model.hpp"
+#include "robot/stance.hpp"
 #include "sketch/target.hpp"
 #include "solve/sketch_solver.hpp"
 #include "timing/binding.hpp"
@@ -72,6 +73,14 @@ struct ResultView {
   float margin_mm = 0.0f;
   // The links within the margin at each plot sample (empty where none are).
   std::vector<std::vector<int>> touching;
+  // Standing (the model had a stance, robot/stance.hpp): its support polygon,
+  // and at each plot sample the centre of mass, the ZMP on the floor (NaN
+  // where the plan pulls the feet up), the ZMP's and the resting centre of
+  // mass's distance inside the polygon shrunk by the margin (mm; < 0
+  // outside) and the balance ratio (1 at the limit).
+  std::shared_ptr<const Stance> stance;
+  std::vector<Eigen::Vector3f> com, zmp;
+  std::vector<float> zmp_margin_mm, com_margin_mm, balance_ratio;
   PoseTrack poses;
   // Poses of the links over the motion (21 samples), for framing the view.
   std::vector<Eigen::Vector3d> link_positions;

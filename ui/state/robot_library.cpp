@@ -1,5 +1,6 @@
 #include "state/robot_library.hpp"
 
+#include "io/collision_io.hpp"
 #include "io/robot_loader.hpp"
 #include "solve/pins.hpp"
 #include "state/scene_document.hpp"
@@ -8,11 +9,19 @@ namespace sketchmimic::ui {
 
 namespace {
 
-// A scene's saved result, checked against the robot's current limits at 1 kHz.
-std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, const std::shared_ptr<const RobotModel>& robot,
-                                                const Document& doc) {
-  const RobotModel& model = *robot;
+// A scene's saved result, checked against the robot's current limits at 1 kHz
+// (and, for a standing scene, its balance on the scene's stance: a stance
+// that cannot be built restores nothing; the solve says why).
+std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, std::shared_ptr<const RobotModel> robot,
+                                                const Document& doc, const RobotCollision* collision) {
   if (!scene.result) return nullptr;
+  if (doc.collision.stance.enabled()) {
+    auto standing = StandingModel(robot, doc.collision.stance,
+                                  collision && collision->error.empty() ? &collision->shapes : nullptr);
+    if (!standing.ok()) return nullptr;
+    robot = *standing;
+  }
+  const RobotModel& model = *robot;
   auto trajectory = SceneTrajectory(*scene.result, model);
   if (!trajectory.ok()) return nullptr;
   const std::vector<MimicTarget> targets = doc.DrawnTargets();
@@ -124,19 +133,18 @@ LoadOutcome RobotLibrary::Execute(const Job& job) {
   LoadOutcome out;
   out.id = job.id;
   LoadedRobot robot;
+  std::optional<SceneFile> scene;
   if (!job.scene.empty()) {
     // Reading the scene loads its robot and resolves its points' links.
-    auto scene = ReadSceneFile(job.scene);
-    if (!scene.ok()) {
-      out.status = scene.status();
+    auto read = ReadSceneFile(job.scene);
+    if (!read.ok()) {
+      out.status = read.status();
       return out;
     }
+    scene = std::move(read).value();
     robot.path = scene->robot_resolved;
     robot.limits = scene->limits_resolved;
     robot.model = scene->model;
-    out.restored = RestoreResult(*scene, robot.model, DocumentFromScene(*scene));
-    out.scene = std::move(scene).value();
-    out.scene_path = job.scene;
   } else {
     RobotLoadOptions load;
     load.limits_path = job.limits;
@@ -155,6 +163,11 @@ LoadOutcome RobotLibrary::Execute(const Job& job) {
   } else {
     robot.geometry = std::make_shared<const RobotGeometry>(LoadRobotGeometry(*robot.model));
     robot.collision = LoadRobotCollision(*robot.model);
+  }
+  if (scene) {
+    out.restored = RestoreResult(*scene, robot.model, DocumentFromScene(*scene), robot.collision.get());
+    out.scene = std::move(scene).value();
+    out.scene_path = job.scene;
   }
   out.robot = robot;
   return out;
