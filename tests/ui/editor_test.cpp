@@ -780,9 +780,11 @@ TEST_F(Editor, APressPicksThePoseThatWasOnScreenWhilePlaybackRuns) {
 // legend is cut (they wrap, or give way to their short forms).
 TEST_F(Editor, NoPanelIsCutOffAtSmallWindowSizes) {
   const std::string script = Path("layout.txt");
-  std::ofstream(script) << "wait 0.3\nwait_solve 120\nview panels open\nwait 0.2\nexpect_no_clipping\nquit\n";
+  // The balance plot where the robot stands (elsewhere the speed plot stays).
+  std::ofstream(script) << "wait 0.3\nwait_solve 120\nview panels open\nview plot balance\nwait 0.2\n"
+                           "expect_no_clipping\nquit\n";
   for (const std::string size : {"1000x650", "1280x800"}) {
-    for (const std::string scene : {"planar4_loops", "tx90l_hello", "g1_golf", "planar4_loops_music"}) {
+    for (const std::string scene : {"planar4_loops", "tx90l_hello", "g1_golf", "planar4_loops_music", "g1_golf_standing"}) {
       const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --size " + size + " --scene " +
                                 Quote(SourcePath("assets/scenes/" + scene + ".scene.json")) + " --script " +
                                 Quote(script));
@@ -1922,6 +1924,30 @@ TEST_F(Editor, AStandingRobotShowsItsBalance) {
   EXPECT_GT(Count(on, 360, 0, 1280, 540, support), Count(off, 360, 0, 1280, 540, support) + 80)
       << "the support polygon is not drawn";
   EXPECT_GT(Count(on, 360, 620, 600, 760, zmp), 100) << "the balance plot's ZMP is missing";
+}
+
+// The Collisions panel's "feet" clicked with the real mouse under Xvfb (the
+// node opened first): the bolted golf swing stands on the G1's ankle roll
+// links and is solved again, balanced.
+TEST_F(Editor, TheFeetButtonStandsTheG1UnderXvfb) {
+  ASSERT_EQ(RunCommand("command -v xvfb-run && command -v xdotool").exit_code, 0)
+      << "scripts/setup installs xvfb and xdotool";
+  const std::string opened = Path("opened"), feet = Path("feet");
+  const std::string setup = "wait 1.0\nwait_solve 600\nview panels open\nwait 0.5\n"
+                            "write_widget_position standing " + Ready() + "\nwait_file " + opened +
+                            " 120\nwait_input 60\nwait 0.3\nwrite_widget_position feet " + feet + "\n";
+  const std::string drive = "read x y < " + Quote(Ready()) + "; x=${x%.*}; y=${y%.*}\n"
+                            "xdotool mousemove $x $y sleep 0.4 click 1 sleep 0.4\n"
+                            "touch " + Quote(opened) + "\n"
+                            "n=0; while [ ! -f " + Quote(feet) + " ] && [ $n -lt 600 ]; do sleep 0.1; n=$((n+1)); done\n"
+                            "read x y < " + Quote(feet) + "; x=${x%.*}; y=${y%.*}\n"
+                            "xdotool mousemove $x $y sleep 0.4 click 1 sleep 0.6\n";
+  const auto r = DriveRealWindow("--scene " + Quote(SourcePath("assets/scenes/g1_golf.scene.json")), setup, drive,
+                                 "expect_message standing on left_ankle_roll_link, right_ankle_roll_link\n"
+                                 "wait_solve 600\nexpect_result\nexpect_balance kept\n",
+                                 true);
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("balance: "));
 }
 
 }  // namespace

@@ -159,7 +159,10 @@ bool EditStance(const PanelContext& ctx, CollisionSettings& c) {
   } else {
     std::snprintf(header, sizeof(header), "standing: no (the root is fixed)###stance");
   }
-  if (!robot || !model || !ImGui::TreeNode(header)) return false;
+  if (!robot || !model) return false;
+  const bool open = ImGui::TreeNode(header);
+  ctx.widgets.Remember("standing");
+  if (!open) return false;
   bool changed = false;
   int remove = -1;
   for (size_t i = 0; i < s.links.size(); ++i) {
@@ -196,7 +199,9 @@ bool EditStance(const PanelContext& ctx, CollisionSettings& c) {
     changed = true;
   }
   ImGui::SameLine();
-  if (ImGui::SmallButton("feet")) {
+  const bool feet_pressed = ImGui::SmallButton("feet");
+  ctx.widgets.Remember("feet");
+  if (feet_pressed) {
     const std::vector<std::string> feet = LinksOnFloor(*model, robot->shapes, FloorObstacle(*model, robot->shapes));
     if (feet.empty()) {
       ctx.messages.Set("no link but the root rests on the floor in the neutral pose: nothing to stand on", true);
