@@ -19,6 +19,7 @@
 #include "io/limits_io.hpp"
 #include "io/obstacles_io.hpp"
 #include "io/robot_loader.hpp"
+#include "solve/certificate.hpp"
 #include "solve/collision_check.hpp"
 #include "io/trajectory_io.hpp"
 
@@ -165,6 +166,10 @@ void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
                 DescribeRatios(model, m.ratios, m.torque_checked).c_str());
   } else {
     std::printf("worst ratios: %s\n", DescribeRatios(model, m.ratios, m.torque_checked).c_str());
+  }
+  // A motion within every ratio at its samples can still break a limit between them.
+  if (const std::string d = DescribeAgreement(model, m.agreement, CertificateOptions{}.tolerance); !d.empty()) {
+    std::printf("between the samples: %s\n", d.c_str());
   }
   std::printf("binding limits (share of the time): %s\n", DescribeBinding(model, m.binding).c_str());
   if (m.outer_iterations > 0 || m.decoupled_objective > 0.0) {

@@ -75,4 +75,11 @@ std::string DescribeAgreement(const RobotModel& model, const ColumnAgreement& a,
                    a.positions ? "acceleration" : "jerk", a.allowed, unit);
 }
 
+std::string DescribeLimits(const RobotModel& model, const LimitRatios& ratios, const ColumnAgreement& agreement,
+                           bool torque_checked) {
+  std::string out = DescribeRatios(model, ratios, torque_checked);
+  const std::string disagree = DescribeAgreement(model, agreement, CertificateOptions{}.tolerance);
+  return disagree.empty() ? out : out + "; " + disagree;
+}
+
 }  // namespace sketchmimic

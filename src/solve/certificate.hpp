@@ -55,4 +55,10 @@ Expected<Certificate> CertifyTrajectory(const RobotModel& model, const Trajector
 /// within the tolerance.
 std::string DescribeAgreement(const RobotModel& model, const ColumnAgreement& agreement, double tolerance);
 
+/// Why a result is not feasible: its worst ratios (DescribeRatios) and,
+/// where its columns disagree beyond the certificate's default tolerance
+/// (a motion that breaks its limits between the samples), that too.
+std::string DescribeLimits(const RobotModel& model, const LimitRatios& ratios, const ColumnAgreement& agreement,
+                           bool torque_checked);
+
 }  // namespace sketchmimic

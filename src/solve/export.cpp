@@ -7,6 +7,7 @@
 
 #include "core/guard.hpp"
 #include "core/text.hpp"
+#include "solve/certificate.hpp"
 #include "solve/collision_check.hpp"
 #include "timing/sampling.hpp"
 
@@ -22,7 +23,7 @@ Status Gate(const RobotModel& model, const SolveMetrics& metrics, const ExportOp
                   "the trajectory collides (" + DescribeClearance(metrics.clearance) + "); not exported");
   }
   return Status(StatusCode::kInfeasible, "the trajectory breaks a limit when re-sampled at 1 kHz (" +
-                                             DescribeRatios(model, metrics.ratios, metrics.torque_checked) +
+                                             DescribeLimits(model, metrics.ratios, metrics.agreement, metrics.torque_checked) +
                                              "); not exported");
 }
 
@@ -31,7 +32,7 @@ void Annotate(const RobotModel& model, const SolveMetrics& metrics, const Export
   samples.header_notes.push_back(options.origin + " for robot '" + model.name() + "'");
   if (!metrics.feasible) {
     samples.header_notes.push_back("INFEASIBLE: breaks a limit at 1 kHz (" +
-                                   DescribeRatios(model, metrics.ratios, metrics.torque_checked) + ")");
+                                   DescribeLimits(model, metrics.ratios, metrics.agreement, metrics.torque_checked) + ")");
   }
   if (!metrics.collision_free()) {
     samples.header_notes.push_back("COLLIDES: " + DescribeClearance(metrics.clearance));

@@ -169,6 +169,21 @@ Expected<int> SketchSolver::FitPathOnly(const SolveOptions& options, const Progr
   });
 }
 
+// A path whose joints all hold still (every stroke out of reach, the nearest
+// pose at joint limits): there is no motion to time, and a scaling of it
+// squeezes nothing into microseconds with jerks between its samples.
+Status SketchSolver::CheckPathMoves() const {
+  constexpr double kStill = 1e-6;  // rad or m over the whole path
+  const Eigen::MatrixXd& cp = geometric_->path.control_points;
+  if (cp.rows() == 0 || (cp.colwise().maxCoeff() - cp.colwise().minCoeff()).maxCoeff() > kStill) return Status::Ok();
+  std::vector<std::string> points;
+  for (const MimicTarget& t : targets_) points.push_back("'" + model_->links()[t.point.link].name + "'");
+  return InvalidInput(StrFormat("the path does not move: the pose nearest to the stroke%s of %s holds still (the "
+                                "robot stays %.3g m (RMS) from %s); nothing to time: draw within the robot's reach",
+                                targets_.size() == 1 ? "" : "s", Join(points, ", ").c_str(), std::sqrt(geometric_mse_),
+                                targets_.size() == 1 ? "it" : "them"));
+}
+
 int SketchSolver::TimingSegments(const SolveOptions& options) const {
   if (options.timing.segments > 0) return options.timing.segments;
   // The sketch's own pace sets the motion's duration.
@@ -185,6 +200,7 @@ int SketchSolver::TimingSegments(const SolveOptions& options) const {
 }
 
 Status SketchSolver::PrepareStageTwo(const SolveOptions& options, double pace) {
+  SM_RETURN_IF_ERROR(CheckPathMoves());
   const int segments = TimingSegments(options);
   TimingOptions timing = options.timing;
   timing.segments = segments;
@@ -298,6 +314,7 @@ Expected<SolveResult> SketchSolver::Preview(const SolveOptions& options, const S
       if (!solver.ok()) return solver.status();
       return (*solver)->Solve(timing.beta, timing.gamma, {}, stop);
     };
+    SM_RETURN_IF_ERROR(CheckPathMoves());
     auto timed = time_on(std::max(kMinSegments, segments / kCoarsening));
     // A coarse node can land where the limits allow no motion at all (a
     // gravity torque over its limit that the motion itself carries the arm

@@ -120,6 +120,8 @@ class SketchSolver {
   Expected<int> RunStageOne(const SolveOptions& options, bool warm, const ProgressCallback& progress,
                             const StopToken& stop, double& ms, bool refit = false);
   Status PrepareStageTwo(const SolveOptions& options, double pace);
+  // InvalidInput when stage 1's path holds every joint still (nothing to time).
+  Status CheckPathMoves() const;
   /// Stage 2's segments for the current path (SketchTimingSegments unless set; cached per path).
   int TimingSegments(const SolveOptions& options) const;
   mutable int segments_ = 0;

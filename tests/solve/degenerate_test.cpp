@@ -3,11 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "io/robot_loader.hpp"
+#include "solve/certificate.hpp"
 #include "solve/sketch_solver.hpp"
 #include "support/cli_fixture.hpp"
 #include "support/test_support.hpp"
@@ -105,6 +107,38 @@ TEST(Degenerate, StrokeWhollyOutOfReachIsFollowedAsCloselyAsPossibleWithAWarning
   auto ok = Solve(Planar4(), "tip", Loops());
   ASSERT_TRUE(ok.ok());
   EXPECT_TRUE(ok->metrics.warnings.empty());
+}
+
+// A stroke whose nearest path holds every joint still (the G1's head bowed
+// far past its waist's 0.52 rad: each control point's IK ends at the same
+// limits): the timing stage used to squeeze that nothing into 54 us, with a
+// jerk between its samples the certificate then refused while printing only
+// ratios under 1. Now refused before timing, naming the point and how far
+// it stays; the certificate's refusal names a disagreement between columns.
+TEST(Degenerate, AStrokeWhoseNearestPathHoldsStillIsRefusedNamingThePoint) {
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> x;
+  for (int i = 0; i <= 100; ++i) {
+    const double u = 0.5 - 0.5 * std::cos(M_PI * i / 100.0);
+    t.push_back(0.02 * i);
+    x.emplace_back(0.06 + 0.40 * u, 0.0, 0.40 - 0.35 * u);
+  }
+  const auto g1 = testing::LoadOrDie(testing::SourcePath("robots/unitree_g1_29dof.urdf"));
+  auto r = Solve(g1, "head_link", Stroke(t, x));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
+  EXPECT_THAT(r.status().message(), HasSubstr("the path does not move"));
+  EXPECT_THAT(r.status().message(), HasSubstr("'head_link'"));
+  EXPECT_THAT(r.status().message(), HasSubstr("m (RMS) from it"));
+  // Why a result is refused includes its columns' disagreement (the jerk between samples).
+  ColumnAgreement a;
+  a.ratio = 10.8;
+  a.joint = 14;
+  a.step = 5e-5;
+  a.positions = false;
+  const std::string why = DescribeLimits(*g1, LimitRatios{}, a, true);
+  EXPECT_THAT(why, HasSubstr("velocities and accelerations disagree: waist_pitch_joint"));
+  EXPECT_THAT(why, HasSubstr("jerk limit"));
 }
 
 // Strokes of different lengths are mimicked over their common span, and the
