@@ -190,6 +190,11 @@ void PrintSummary(const RobotModel& model, const SolveMetrics& m) {
     std::printf("%s; stage 1: %d penalty rounds, %d collision refinements\n", DescribeClearance(m.clearance).c_str(),
                 m.diagnostics.collision_rounds, m.diagnostics.collision_refinements);
   }
+  if (m.balance_checked) {
+    std::printf("stage 1: the resting centre of mass keeps %.1f mm inside the support polygon shrunk by its margin "
+                "(%d balance rounds)\n",
+                1e3 * m.diagnostics.stage1_com_margin, m.diagnostics.balance_rounds);
+  }
   std::printf("solve %.1f ms (geometric %.1f ms, %d it, %d control points; timing %.1f ms, %d it, %d refinements)\n",
               m.diagnostics.total_ms, m.diagnostics.geometric_ms, m.diagnostics.geometric_iterations, m.control_points,
               m.diagnostics.timing_ms, m.diagnostics.timing_iterations, m.diagnostics.timing_refinements);

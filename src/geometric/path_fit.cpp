@@ -7,6 +7,7 @@
 
 #include "core/guard.hpp"
 #include "optim/bounded_newton.hpp"
+#include "geometric/balance_term.hpp"
 #include "geometric/collision_term.hpp"
 #include "geometric/initial_path.hpp"
 #include "geometric/path_fit_problem.hpp"
@@ -182,23 +183,45 @@ std::unique_ptr<CollisionTerm> MakeCollisionTerm(const RobotModel& model, const 
   return term;
 }
 
-// After a solve with the clearance term: raises its weight tenfold and
-// re-solves (warm) until every checked pair keeps the margin at the collision
-// points, or the weight reaches its cap (the result then says how close it came).
-Expected<Eigen::VectorXd> KeepClear(PathFitProblem& problem, CollisionTerm& term, const GeometricOptions& options,
-                                    Eigen::VectorXd z, GeometricResult& result, const ProgressCallback& progress,
-                                    const StopToken& stop) {
-  constexpr double kTolerance = 1e-4;  // metres below the margin still counted as keeping it
+// After a solve with the clearance or balance term: raises the weight of
+// each term whose bound does not hold yet tenfold and re-solves (warm) until
+// every checked pair keeps the margin and the resting centre of mass stays
+// inside the shrunk polygon at their points, or the weights reach their cap
+// (the result then says how close it came).
+Expected<Eigen::VectorXd> KeepClear(PathFitProblem& problem, CollisionTerm* term, BalanceTerm* balance,
+                                    const GeometricOptions& options, Eigen::VectorXd z, GeometricResult& result,
+                                    const ProgressCallback& progress, const StopToken& stop) {
+  constexpr double kTolerance = 1e-4;  // metres below the margin (outside the polygon) still counted as keeping it
   constexpr double kMaxWeight = 1e10;
-  PathClearance clearance = term.Clearance(problem.ControlPoints(z));
+  PathClearance clearance;
+  PathBalance standing;
+  const auto measure = [&] {
+    const Eigen::MatrixXd cp = problem.ControlPoints(z);
+    if (term) clearance = term->Clearance(cp);
+    if (balance) standing = balance->Balance(cp);
+  };
+  const auto short_of_clear = [&] {
+    return term && clearance.distance < term->margin() - kTolerance && term->weight() * 10.0 <= kMaxWeight;
+  };
+  const auto off_balance = [&] {
+    return balance && standing.margin < -kTolerance && balance->weight() * 10.0 <= kMaxWeight;
+  };
+  measure();
   // Each round starts warm: it converges as far as the first solve did
   // (result.reference_gradient). Each round moves the path by the weight's
-  // tenfold step, to a looser settle rule than the first solve's; the margin
-  // is checked after each.
+  // tenfold step, to a looser settle rule than the first solve's; the bounds
+  // are checked after each.
   GeometricOptions round = options;
   round.settle_tolerance = std::max(options.settle_tolerance, kContinuationSettle);
-  while (clearance.distance < term.margin() - kTolerance && term.weight() * 10.0 <= kMaxWeight) {
-    term.set_weight(term.weight() * 10.0);
+  while (short_of_clear() || off_balance()) {
+    if (short_of_clear()) {
+      term->set_weight(term->weight() * 10.0);
+      ++result.collision_rounds;
+    }
+    if (off_balance()) {
+      balance->set_weight(balance->weight() * 10.0);
+      ++result.balance_rounds;
+    }
     GeometricResult inner;
     problem.SetInitialPoint(z);
     auto solved = SolveOnce(problem, round, result.reference_gradient, inner, progress, stop);
@@ -207,15 +230,22 @@ Expected<Eigen::VectorXd> KeepClear(PathFitProblem& problem, CollisionTerm& term
     result.iterations += inner.iterations;
     result.solve_ms += inner.solve_ms;
     result.status = inner.status;  // how the last round ended
-    ++result.collision_rounds;
-    clearance = term.Clearance(problem.ControlPoints(z));
+    measure();
   }
-  result.collision_checked = true;
-  result.collision_points = static_cast<int>(term.points().size());
-  result.collision_weight = term.weight();
-  result.clearance = clearance.distance;
-  result.clearance_s = clearance.s;
-  result.clearance_pair = options.collision->PairName(clearance.pair);
+  if (term) {
+    result.collision_checked = true;
+    result.collision_points = static_cast<int>(term->points().size());
+    result.collision_weight = term->weight();
+    result.clearance = clearance.distance;
+    result.clearance_s = clearance.s;
+    result.clearance_pair = options.collision->PairName(clearance.pair);
+  }
+  if (balance) {
+    result.balance_checked = true;
+    result.balance_weight = balance->weight();
+    result.com_margin = standing.margin;
+    result.com_margin_s = standing.s;
+  }
   return z;
 }
 
@@ -305,13 +335,21 @@ Expected<GeometricResult> FitPath(const RobotModel& model, const std::vector<Mim
       term = MakeCollisionTerm(model, options, start.collision_points, result.path.basis, collocation, rigid);
       problem.set_collision(term.get());
     }
+    // A standing robot keeps its resting centre of mass over its feet.
+    std::unique_ptr<BalanceTerm> balance;
+    if (model.stance()) {
+      balance = std::make_unique<BalanceTerm>(model, result.path.basis, UniformParameters(collocation));
+      balance->set_weight(options.collision_weight);
+      problem.set_balance(balance.get());
+    }
     auto solved = SolveOnce(problem, options, start.reference_gradient, result, progress, stop);
     if (!solved.ok()) return solved.status();
-    if (term) {
-      auto cleared = KeepClear(problem, *term, options, *solved, result, progress, stop);
+    if (term || balance) {
+      auto cleared = KeepClear(problem, term.get(), balance.get(), options, *solved, result, progress, stop);
       if (!cleared.ok()) return cleared.status();
       solved = std::move(cleared);
       problem.set_collision(nullptr);  // the errors below are f_g and f_c alone
+      problem.set_balance(nullptr);
     }
     // Ipopt keeps iterates strictly inside the bounds up to its bound relaxation; clamp exactly.
     result.path.control_points = ClampRowsToLimits(model, problem.ControlPoints(*solved));

@@ -109,6 +109,14 @@ struct GeometricResult {
   double collision_weight = 0.0;
   int collision_rounds = 0;
   int collision_points = 0;
+  /// Standing (model.stance()): the resting centre of mass's smallest margin
+  /// inside the shrunk support polygon at the collocation points (m; < 0
+  /// outside), where, the balance term's weight and its re-solves.
+  bool balance_checked = false;
+  double com_margin = 0.0;
+  double com_margin_s = 0.0;
+  double balance_weight = 0.0;
+  int balance_rounds = 0;
 };
 
 /// Where a fit starts and what earlier fits of the same strokes left: the

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/parallel.hpp"
+#include "geometric/balance_term.hpp"
 #include "geometric/collision_term.hpp"
 #include "geometric/initial_path.hpp"
 #include "optim/bounded_newton.hpp"
@@ -97,12 +98,14 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
 
   /// The clearance term (null: none); not owned.
   void set_collision(CollisionTerm* collision) { collision_ = collision; }
+  /// The balance term (null: none); not owned.
+  void set_balance(BalanceTerm* balance) { balance_ = balance; }
 
-  /// f_x at z (0 without a clearance term).
+  /// f_x + f_b at z (0 without those terms).
   double ClearanceValue(ConstVec z) {
-    if (!collision_) return 0.0;
+    if (!collision_ && !balance_) return 0.0;
     ToControlPoints(z);
-    return collision_->Value(cp_);
+    return (collision_ ? collision_->Value(cp_) : 0.0) + (balance_ ? balance_->Value(cp_) : 0.0);
   }
 
   bool Objective(ConstVec z, double& f) override {
@@ -152,6 +155,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
       for (int a = 0; a < ncp_; ++a) grad[a * nq_ + j] += 2.0 * alpha_ * hg[a];
     }
     if (collision_ && !collision_->AddDerivatives(cp_, grad, [](int, int, const Eigen::MatrixXd&) {}, free_)) return false;
+    if (balance_ && !balance_->AddDerivatives(cp_, grad, [](int, int, const Eigen::MatrixXd&) {}, free_)) return false;
     grad *= scale_;
     return true;
   }
@@ -243,10 +247,11 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
         if (gram_(a, b) != 0.0) add(a, b, Eigen::MatrixXd((2.0 * alpha_ * gram_(a, b)) * Eigen::MatrixXd::Identity(nf, nf)));
       }
     }
-    if (collision_) {
+    if (collision_ || balance_) {
       Eigen::VectorXd unused;
       if (!gradient) unused.setZero(num_variables());
-      if (!collision_->AddDerivatives(cp_, gradient ? *gradient : unused, add, free_)) return false;
+      if (collision_ && !collision_->AddDerivatives(cp_, gradient ? *gradient : unused, add, free_)) return false;
+      if (balance_ && !balance_->AddDerivatives(cp_, gradient ? *gradient : unused, add, free_)) return false;
     }
     return true;
   }
@@ -405,6 +410,7 @@ class PathFitProblem : public NlpProblem, public BandedObjective {
   std::vector<Eigen::MatrixXd> block_sum_;  ///< Per block (a, a - d), d < 4: at a * 4 + d.
   double scale_ = 1.0;
   CollisionTerm* collision_ = nullptr;
+  BalanceTerm* balance_ = nullptr;
   std::vector<bool> held_;
   std::vector<int> free_;  ///< Joints not held, in order.
   // Recorded by AccumulateHessian for StepCorrection: per collocation point

@@ -52,6 +52,10 @@ std::string FormatReportJson(const SolveMetrics& m) {
                         {"refinements", m.diagnostics.collision_refinements}};
     if (c.min_pair_margin != c.margin) doc["collision"]["min_pair_margin"] = c.min_pair_margin;  // its obstacle's own
   }
+  if (m.balance_checked) {
+    doc["stage1_balance"] = {{"com_margin", m.diagnostics.stage1_com_margin},
+                             {"penalty_rounds", m.diagnostics.balance_rounds}};
+  }
   if (!m.pins.empty()) {
     nlohmann::json pins = nlohmann::json::array();
     for (const PinOutcome& o : m.pins) {

@@ -125,6 +125,25 @@ Eigen::Vector3d CentreOfMass(const RobotModel& model, const RobotData& data) {
   return mass > 0.0 ? Eigen::Vector3d(sum / mass) : data.world_from_body.front().translation;
 }
 
+void CentreOfMassJacobian(const RobotModel& model, const RobotData& data, Eigen::Ref<Eigen::Matrix3Xd> jacobian) {
+  assert(jacobian.cols() == model.nq());
+  jacobian.setZero();
+  const double total = model.TotalMass();
+  if (!(total > 0.0)) return;
+  // Each body's centre of mass moved by the joints between it and the root, weighted by its share of the mass.
+  for (size_t b = 1; b < model.bodies().size(); ++b) {
+    const double share = model.bodies()[b].mass_properties.mass / total;
+    if (share == 0.0) continue;
+    const Eigen::Vector3d c = data.world_from_body[b] * model.bodies()[b].mass_properties.com;
+    for (int k = static_cast<int>(b); k > 0; k = model.bodies()[k].parent) {
+      const Body& body = model.bodies()[k];
+      const Transform& pose = data.world_from_body[k];
+      const Eigen::Vector3d axis = pose.rotation * body.axis;
+      jacobian.col(k - 1) += share * (body.type == JointType::kPrismatic ? axis : Eigen::Vector3d(axis.cross(c - pose.translation)));
+    }
+  }
+}
+
 Eigen::Vector3d PointPosition(const RobotModel& model, const RobotData& data, const RobotPoint& point) {
   assert(point.link >= 0 && point.link < static_cast<int>(model.links().size()));
   const Link& l = model.links()[point.link];

@@ -36,6 +36,9 @@ Eigen::Vector3d PointPosition(const RobotModel& model, const RobotData& data, co
 /// The robot's centre of mass in the root frame (the root body's origin
 /// when it has no mass). Requires ForwardKinematics (or posed bodies) first.
 Eigen::Vector3d CentreOfMass(const RobotModel& model, const RobotData& data);
+/// Its 3 x nq Jacobian d(centre of mass)/dq (zero without mass). Requires
+/// ForwardKinematics first; `jacobian` must be 3 x nq.
+void CentreOfMassJacobian(const RobotModel& model, const RobotData& data, Eigen::Ref<Eigen::Matrix3Xd> jacobian);
 
 /// The 3 x nq Jacobian d(position)/dq of a point on a link, in the root frame.
 /// Columns of dofs that do not move the point are zero. Requires

@@ -56,6 +56,10 @@ struct SolveDiagnostics {
   int collision_refinements = 0;  ///< Stage-1 re-solves with collision points where the check failed.
   double stage1_clearance = 0.0;  ///< Closest pair at stage 1's collision points (m).
   int collision_rounds = 0;       ///< Stage 1's penalty rounds (weight raised tenfold each).
+  /// Standing: the resting centre of mass's smallest margin inside the
+  /// shrunk support polygon at stage 1's points (m), and its penalty rounds.
+  double stage1_com_margin = 0.0;
+  int balance_rounds = 0;
 };
 
 /// When a result passes a pose pin (solve/pins.hpp).

@@ -265,6 +265,10 @@ Expected<SolveResult> SketchSolver::Solve(const SolveOptions& options, const Pro
     if (!finished.ok()) return finished.status();
     SolveResult result = std::move(finished).value();
     profile_.finish += Ms(tf);
+    if (geometric_->balance_checked) {
+      result.metrics.diagnostics.stage1_com_margin = geometric_->com_margin;
+      result.metrics.diagnostics.balance_rounds = geometric_->balance_rounds;
+    }
     if (clearance.checked) {
       result.metrics.diagnostics.collision_refinements = collision_refinements;
       result.metrics.diagnostics.stage1_clearance = geometric_->clearance;

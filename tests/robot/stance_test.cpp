@@ -225,5 +225,36 @@ TEST(Stance, TheCentreOfMassIsTheZmpAtRest) {
   }
 }
 
+// The centre of mass's Jacobian (stage 1's balance term) against central
+// differences of the centre of mass, on every shipped robot's random poses.
+TEST(Stance, TheCentreOfMassJacobianIsItsDerivative) {
+  for (const char* urdf : {"robots/planar4.urdf", "robots/staubli_tx90l.urdf", "robots/unitree_g1_29dof.urdf"}) {
+    const auto model = testing::LoadOrDie(testing::SourcePath(urdf));
+    RobotData d(*model);
+    std::mt19937 rng(3);
+    Eigen::Matrix3Xd jacobian(3, model->nq());
+    for (int trial = 0; trial < 5; ++trial) {
+      Eigen::VectorXd q(model->nq());
+      for (int j = 0; j < model->nq(); ++j) {
+        const DofLimits& l = model->limits()[j];
+        q[j] = std::uniform_real_distribution<double>(std::max(l.lower, -3.0), std::min(l.upper, 3.0))(rng);
+      }
+      ASSERT_TRUE(ForwardKinematics(*model, d, q).ok());
+      CentreOfMassJacobian(*model, d, jacobian);
+      constexpr double h = 1e-6;
+      for (int j = 0; j < model->nq(); ++j) {
+        Eigen::VectorXd a = q, b = q;
+        a[j] += h;
+        b[j] -= h;
+        ASSERT_TRUE(ForwardKinematics(*model, d, a).ok());
+        const Eigen::Vector3d ca = CentreOfMass(*model, d);
+        ASSERT_TRUE(ForwardKinematics(*model, d, b).ok());
+        const Eigen::Vector3d fd = (ca - CentreOfMass(*model, d)) / (2 * h);
+        EXPECT_LT((fd - jacobian.col(j)).norm(), 1e-8) << urdf << " " << model->DofName(j);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sketchmimic

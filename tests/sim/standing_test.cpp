@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "io/collision_io.hpp"
 #include "io/scene_io.hpp"
 #include "io/scene_replay.hpp"
@@ -211,6 +213,65 @@ TEST(Standing, WithoutTheBalanceRowsTheCertificateSaysTheSwingDoesNotBalance) {
   EXPECT_TRUE(m.balance_checked);
   EXPECT_GT(m.ratios[LimitKind::kBalance].ratio, 1.5);
   EXPECT_LT(m.ratios[LimitKind::kTorque].ratio, 1.001) << "everything else holds";
+}
+
+// Stage 1 keeps the resting centre of mass over the feet (issue 29, item 2):
+// both hands swept back and up. Bolted, the G1 follows them by leaning its
+// waist back; standing, that lean put the centre of mass behind the heels
+// and stage 2 refused the path ("cannot stand ... even at rest"). Now the
+// balance term bends the path: the hands still follow (within 0.2 mm RMS),
+// the centre of mass stays inside the shrunk polygon at 2,000 points of the
+// path (not only stage 1's), and the result is certified balanced.
+TEST(Standing, StageOneKeepsTheCentreOfMassOverTheFeetWhereTheBoltedPathLeansOff) {
+  const auto model = StandingG1();
+  ASSERT_TRUE(model);
+  std::vector<MimicTarget> targets;
+  for (const double side : {-1.0, 1.0}) {
+    Sketch s;
+    s.source = "lean back";
+    for (int i = 0; i <= 100; ++i) {
+      const double u = 0.5 - 0.5 * std::cos(M_PI * i / 100.0);
+      s.t.push_back(0.015 * i);
+      s.x.push_back(Eigen::Vector3d(0.24, 0.152 * side, 0.095) +
+                    u * Eigen::Vector3d(-0.44, 0.098 * side, 0.305));
+    }
+    targets.push_back({RobotPoint{*model->FindLink(side < 0 ? "right_rubber_hand" : "left_rubber_hand"),
+                                  Eigen::Vector3d::Zero()},
+                       s, 1.0});
+  }
+  const Stance& st = *model->stance();
+  const auto lowest_margin = [&](const JointPath& path) {
+    RobotData d(*model);
+    Eigen::VectorXd q;
+    double lowest = INFINITY;
+    for (int k = 0; k <= 2000; ++k) {
+      path.Evaluate(k / 2000.0, &q);
+      EXPECT_TRUE(ForwardKinematics(*model, d, q).ok());
+      const Eigen::Vector3d c = CentreOfMass(*model, d) - st.origin;
+      lowest = std::min(lowest, ShrunkMargin(st, Eigen::Vector2d(c.dot(st.t1), c.dot(st.t2))));
+    }
+    return lowest;
+  };
+  // Bolted (the same robot without its stance), the path leans off the feet.
+  const auto bolted = testing::LoadOrDie(testing::SourcePath("robots/unitree_g1_29dof.urdf"));
+  auto b = SketchSolver::Create(bolted, targets);
+  ASSERT_TRUE(b.ok());
+  auto leaned = (*b)->Solve(SolveOptions{});
+  ASSERT_TRUE(leaned.ok()) << leaned.status().message();
+  EXPECT_LT(lowest_margin(leaned->trajectory.path), -0.002) << "the bolted path's centre of mass is behind the heels";
+  auto solver = SketchSolver::Create(model, targets);
+  ASSERT_TRUE(solver.ok());
+  auto r = (*solver)->Solve(SolveOptions{});
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_TRUE(r->metrics.feasible);
+  EXPECT_TRUE(r->metrics.balance_checked);
+  EXPECT_LT(std::sqrt(r->metrics.geometric_mse), 2e-4);
+  EXPECT_GE(r->metrics.diagnostics.stage1_com_margin, 0.0);
+  EXPECT_GT(lowest_margin(r->trajectory.path), -5e-4) << "inside (to 0.5 mm) between stage 1's points too";
+  std::printf("lean back standing: %.3f s, hands %.3f mm RMS off, resting COM >= %.1f mm inside at stage 1's points, "
+              "%.1f mm densely (bolted: %.1f mm)\n",
+              r->metrics.duration, 1e3 * std::sqrt(r->metrics.geometric_mse), 1e3 * r->metrics.diagnostics.stage1_com_margin,
+              1e3 * lowest_margin(r->trajectory.path), 1e3 * lowest_margin(leaned->trajectory.path));
 }
 
 }  // namespace
