@@ -186,7 +186,14 @@ bool EditStance(const PanelContext& ctx, CollisionSettings& c) {
   }
   int& pick = ctx.memory.stance_link;
   pick = std::clamp(pick, 0, std::max(0, static_cast<int>(names.size()) - 1));
-  ImGui::SetNextItemWidth(150);
+  // As wide as its longest name, leaving room for the two buttons beside it.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  float widest = 120.0f;
+  for (const std::string& n : names) {
+    widest = std::max(widest, ImGui::CalcTextSize(n.c_str()).x + ImGui::GetFrameHeight() + 2.0f * style.FramePadding.x);
+  }
+  const float buttons = ImGui::CalcTextSize("stand on feet").x + 4.0f * style.FramePadding.x + 2.0f * style.ItemSpacing.x;
+  ImGui::SetNextItemWidth(std::min(widest, std::max(120.0f, ImGui::GetContentRegionAvail().x - buttons)));
   if (ImGui::BeginCombo("##stance_link", names.empty() ? "" : names[pick].c_str())) {
     for (int k = 0; k < static_cast<int>(names.size()); ++k) {
       if (ImGui::Selectable(names[k].c_str(), k == pick)) pick = k;

@@ -180,9 +180,9 @@ void PlotBalance(const PanelContext& ctx, const ResultView& view, float width, f
   char title[160];
   const float here = k < view.zmp_margin_mm.size() ? view.zmp_margin_mm[k] : 0.0f;
   if (std::isfinite(here)) {
-    std::snprintf(title, sizeof(title), "ZMP inside the margin (mm): %.0f", here);
+    std::snprintf(title, sizeof(title), "ZMP margin %.0f mm", here);
   } else {
-    std::snprintf(title, sizeof(title), "ZMP inside the margin (mm): the feet lift");
+    std::snprintf(title, sizeof(title), "ZMP: the feet lift");
   }
   const float t0 = view.t.front(), t1 = view.t.back();
   DrawPlot("balance",
