@@ -1,6 +1,5 @@
 #include "geometric/balance_term.hpp"
 
-#include <cassert>
 #include <cmath>
 
 #include "robot/kinematics.hpp"

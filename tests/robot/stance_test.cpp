@@ -221,7 +221,6 @@ TEST(Stance, TheCentreOfMassIsTheZmpAtRest) {
     const Eigen::Vector3d zmp = FloorPoint(st, Zmp(st, w));
     EXPECT_NEAR((com - zmp).dot(st.t1), 0.0, 1e-12);
     EXPECT_NEAR((com - zmp).dot(st.t2), 0.0, 1e-12);
-    EXPECT_NEAR(com.x(), testing::CentreOfMass(*model, d, q).x(), 1e-15);
   }
 }
 

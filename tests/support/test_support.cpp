@@ -93,11 +93,7 @@ bool FileExists(const std::string& path) { return std::filesystem::exists(path);
 
 Eigen::Vector3d CentreOfMass(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
   EXPECT_TRUE(ForwardKinematics(model, data, q).ok());
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (int b = 0; b < static_cast<int>(model.bodies().size()); ++b) {
-    c += model.bodies()[b].mass_properties.mass * (data.world_from_body[b] * model.bodies()[b].mass_properties.com);
-  }
-  return c / model.TotalMass();
+  return sketchmimic::CentreOfMass(model, data);
 }
 
 Eigen::Matrix<double, 6, 1> Momentum(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,

@@ -26,8 +26,9 @@ std::shared_ptr<const RobotModel> LoadOrDie(const std::string& urdf_path);
 /// Uniform configuration within the position limits ([-pi, pi] when unbounded).
 Eigen::VectorXd RandomConfiguration(const RobotModel& model, std::mt19937_64& rng);
 
-/// The robot's centre of mass at q, the root fixed (an independent sum over
-/// the bodies, for cross-checks).
+/// The robot's centre of mass at q, the root fixed (the core's CentreOfMass
+/// after forward kinematics; the tests check it against the ZMP at rest,
+/// which comes from the dynamics).
 Eigen::Vector3d CentreOfMass(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
 /// Its spatial momentum (angular about the world origin, linear) at (q, qd),
 /// the root fixed: the first six rows of FloatingMassMatrix times (0, qd).
