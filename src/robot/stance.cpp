@@ -6,6 +6,8 @@
 #include <set>
 
 #include "core/text.hpp"
+#include "robot/contact_split.hpp"
+#include "robot/kinematics.hpp"
 
 namespace sketchmimic {
 
@@ -85,6 +87,34 @@ std::vector<Eigen::Vector2d> Shrink(const std::vector<Eigen::Vector2d>& poly, do
   return Hull(out);
 }
 
+// The soles on the floor and the legs' joint axes at the standing pose
+// (the Stance's fields for robot/contact_split).
+Status PoseTheLegs(const RobotModel& model, Stance& s) {
+  RobotData data(model);
+  SM_RETURN_IF_ERROR(ForwardKinematics(model, data, s.standing_pose));
+  const int n = model.nq();
+  s.dof_axis.assign(n, Eigen::Vector3d::Zero());
+  s.dof_point.assign(n, Eigen::Vector3d::Zero());
+  s.dof_prismatic.assign(n, false);
+  for (int b = 1; b < static_cast<int>(model.bodies().size()); ++b) {
+    if (!s.chain[b - 1]) continue;
+    const Transform& pose = data.world_from_body[b];
+    s.dof_axis[b - 1] = pose.rotation * model.bodies()[b].axis;
+    s.dof_point[b - 1] = pose.translation;
+    s.dof_prismatic[b - 1] = model.bodies()[b].type == JointType::kPrismatic;
+  }
+  s.sole.clear();
+  s.contact_dofs.clear();
+  for (size_t c = 0; c < s.contacts.size(); ++c) {
+    const Eigen::Vector3d d = s.points[c] - s.origin;
+    s.sole.emplace_back(d.dot(s.t1), d.dot(s.t2));
+    std::vector<int> dofs;
+    for (int b = model.links()[s.contacts[c].link].body; b > 0; b = model.bodies()[b].parent) dofs.push_back(b - 1);
+    s.contact_dofs.push_back(std::move(dofs));
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Expected<Stance> MakeStance(const RobotModel& model, const StanceSettings& settings, std::vector<int> links,
@@ -147,6 +177,7 @@ Expected<Stance> MakeStance(const RobotModel& model, const StanceSettings& setti
     s.edge_normal.push_back(n);
     s.edge_offset.push_back(n.dot(s.shrunk[i]));
   }
+  SM_RETURN_IF_ERROR(PoseTheLegs(model, s));
   return s;
 }
 
@@ -181,6 +212,11 @@ Eigen::Vector2d Zmp(const Stance& stance, const ContactWrench& w) {
 }
 
 double BalanceRatio(const Stance& stance, const ContactWrench& w) {
+  thread_local ContactSplit split;
+  return SplitContactWrench(stance, w, split);
+}
+
+double ZmpFrictionRatio(const Stance& stance, const ContactWrench& w) {
   const double fn = w.force.dot(stance.normal);
   if (!(fn > 0.0)) return std::numeric_limits<double>::infinity();
   const Eigen::Vector2d p = Zmp(stance, w);
@@ -228,6 +264,11 @@ Status StanceWrench(const RobotModel& model, RobotData& data, const Eigen::Ref<c
   out.resize(model.nq());
   SM_RETURN_IF_ERROR(FloatingInverseDynamics(model, data, base, q, qd, qdd, w, out));
   wrench = AboutOrigin(*model.stance(), w, Eigen::Vector3d::Zero());
+  if (tau) {
+    thread_local ContactSplit split;
+    SplitContactWrench(*model.stance(), wrench, split);
+    AddSoleForces(*model.stance(), split, *tau);
+  }
   return Status::Ok();
 }
 

@@ -11,8 +11,9 @@
 //   edge i       (e_i . (-m.t2, m.t1)) / d_i - f.n <= 0     (e_i . p <= d_i, d_i > 0 from O)
 //   friction k   (f.t1 cos th_k + f.t2 sin th_k) - mu cos(pi/8) f.n <= 0   (th_k = k pi/4: an
 //                octagonal pyramid inside the cone)
-// The edges imply f.n >= 0 (O is inside). The moment about n (the feet's
-// yaw) is not limited. The base wrench of FloatingInverseDynamics is the
+// The edges imply f.n >= 0 (O is inside). The rows do not limit the moment
+// about n (the feet's yaw): BalanceRatio does, with the sole forces of
+// robot/contact_split, which also give the legs' torques. The base wrench of FloatingInverseDynamics is the
 // contact wrench the plan needs (the root link's pose is the plan's).
 #pragma once
 
@@ -68,6 +69,14 @@ struct Stance {
   /// standing pose, or the feet move and the rows mean nothing.
   Eigen::VectorXd standing_pose;
   std::vector<bool> chain;
+  /// The soles and legs at the standing pose, for robot/contact_split: each
+  /// contact on the floor ((t1, t2) from O); per degree of freedom on the
+  /// chain its joint's axis and a point on it (world; zero elsewhere) and
+  /// whether it slides; per contact the chain's degrees of freedom above it.
+  std::vector<Eigen::Vector2d> sole;
+  std::vector<Eigen::Vector3d> dof_axis, dof_point;
+  std::vector<bool> dof_prismatic;
+  std::vector<std::vector<int>> contact_dofs;
   /// The largest move of a chain joint from the standing pose that still
   /// counts as planted (rad or m).
   static constexpr double kPlantedTolerance = 1e-6;
@@ -100,9 +109,12 @@ Eigen::Vector2d Zmp(const Stance& stance, const ContactWrench& wrench);
 
 /// How much of its room the balance uses (1 at the limit): the largest of
 /// the ZMP's gauge in the shrunk polygon (max_i e_i.p / d_i: 0 at O, 1 on its
-/// edge) and the friction's use |f_t| / (mu f_n) of the cone; infinite when
-/// the force pulls (f.n <= 0).
+/// edge) and the friction's use of the cone at the most loaded sole point,
+/// the yaw included (SplitContactWrench); infinite when the force pulls
+/// (f.n <= 0).
 double BalanceRatio(const Stance& stance, const ContactWrench& wrench);
+/// What the rows hold (the yaw aside): max(the ZMP's gauge, |f_t| / (mu f_n)).
+double ZmpFrictionRatio(const Stance& stance, const ContactWrench& wrench);
 
 /// Signed distance of a floor point (from O) inside the support polygon shrunk by the margin (m; < 0 outside).
 double ShrunkMargin(const Stance& stance, const Eigen::Vector2d& p);
@@ -119,7 +131,8 @@ std::vector<bool> StanceChainJoints(const RobotModel& model);
 RobotModel WithStance(const RobotModel& model, std::shared_ptr<const Stance> stance);
 
 /// The contact wrench the plan needs at (q, qd, qdd), the root link held where
-/// it is (the fixed base): FloatingInverseDynamics' base wrench, moved to O.
+/// it is (the fixed base): FloatingInverseDynamics' base wrench, moved to O;
+/// `tau` the joint torques with the soles carrying it (robot/contact_split).
 Status StanceWrench(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd,
                     ContactWrench& wrench, Eigen::VectorXd* tau = nullptr);

@@ -8,6 +8,7 @@
 
 #include "core/parallel.hpp"
 #include "core/text.hpp"
+#include "robot/contact_split.hpp"
 #include "robot/dynamics.hpp"
 #include "robot/stance.hpp"
 
@@ -84,7 +85,11 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
     const bool ok = stance ? FloatingInverseDynamics(model, data, BaseMotion{}, q, qd, qdd, base, tau).ok()
                            : InverseDynamics(model, data, q, qd, qdd, tau).ok();
     if (ok && stance) {
-      double b = BalanceRatio(*stance, AboutOrigin(*stance, base, Eigen::Vector3d::Zero()));
+      // The soles carry the wrench: its split gives the balance (the yaw
+      // included) and the legs' torques (the root-held ones hang in the air).
+      thread_local ContactSplit split;
+      double b = SplitContactWrench(*stance, AboutOrigin(*stance, base, Eigen::Vector3d::Zero()), split);
+      AddSoleForces(*stance, split, tau);
       int moved = -1;  // a leg's joint off the standing pose: the feet are not where the rows assume
       for (int j = 0; j < n && j < static_cast<int>(stance->chain.size()); ++j) {
         if (stance->chain[j] && std::abs(q[j] - stance->standing_pose[j]) > Stance::kPlantedTolerance) moved = j;
@@ -109,7 +114,9 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
     }
   } else if (tau_out && model.has_inertials()) {
     tau_out->resize(n);
-    (void)InverseDynamics(model, data, q, qd, qdd, *tau_out);
+    ContactWrench wrench;
+    (void)(model.stance() ? StanceWrench(model, data, q, qd, qdd, wrench, tau_out)
+                          : InverseDynamics(model, data, q, qd, qdd, *tau_out));
   }
   return r;
 }
@@ -196,7 +203,7 @@ std::string DescribeRatios(const RobotModel& model, const LimitRatios& r, bool t
       out += StrFormat(", balance: the feet move (%s leaves the standing pose at %.3f s)", name(e.joint).c_str(),
                        e.time);
     } else {
-      out += StrFormat(", balance %.4f (ZMP and friction at %.3f s%s)", e.ratio, e.time,
+      out += StrFormat(", balance %.4f (ZMP, friction and yaw at %.3f s%s)", e.ratio, e.time,
                        e.implied ? ", at the mean acceleration between samples" : "");
     }
   }

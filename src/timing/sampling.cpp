@@ -8,6 +8,7 @@
 #include "core/parallel.hpp"
 #include "core/text.hpp"
 #include "robot/dynamics.hpp"
+#include "robot/stance.hpp"
 
 namespace sketchmimic {
 
@@ -54,7 +55,11 @@ Expected<SampledTrajectory> SampleTrajectoryAt(const RobotModel& model, const Tr
         out.qdd.row(k) = w.p.qdd.transpose();
         if (jerk) out.qddd.row(k) = w.p.qddd.transpose();
         if (tau_rows) {
-          Status st = InverseDynamics(model, w.data, w.p.q, w.p.qd, w.p.qdd, w.tau);
+          // Standing, the soles carry the body (robot/contact_split): the
+          // legs' torques are not the root-held ones of legs in the air.
+          ContactWrench wrench;
+          Status st = model.stance() ? StanceWrench(model, w.data, w.p.q, w.p.qd, w.p.qdd, wrench, &w.tau)
+                                     : InverseDynamics(model, w.data, w.p.q, w.p.qd, w.p.qdd, w.tau);
           if (!st.ok()) {
             failed[static_cast<size_t>(r)] = std::move(st);
             return;

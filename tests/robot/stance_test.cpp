@@ -120,7 +120,8 @@ TEST(Stance, PathDynamicsGivesTheBaseWrenchAlongAPath) {
 }
 
 // Rows <= 0 exactly when the ZMP is inside the shrunk polygon and the force
-// inside the octagonal pyramid; the ratio is 1 on that boundary.
+// inside the octagonal pyramid; ZmpFrictionRatio is 1 on that boundary (the
+// yaw moment, which the rows leave free, is BalanceRatio's: see ContactSplit).
 TEST(Stance, TheRowsHoldExactlyWhenTheZmpIsInsideAndTheForceInItsPyramid) {
   const auto model = StandingG1();
   ASSERT_TRUE(model);
@@ -147,7 +148,7 @@ TEST(Stance, TheRowsHoldExactlyWhenTheZmpIsInsideAndTheForceInItsPyramid) {
     }
     EXPECT_EQ(rows.maxCoeff() <= 0.0, zmp_in && friction_in) << "trial " << trial;
     if (zmp_in && friction_in) ++inside;
-    const double ratio = BalanceRatio(st, w);
+    const double ratio = ZmpFrictionRatio(st, w);  // what the rows hold: the yaw aside
     if (zmp_in && std::hypot(w.force.x(), w.force.y()) <= st.settings.friction * fn) EXPECT_LE(ratio, 1.0);
     if (!zmp_in) EXPECT_GT(ratio, 1.0);
   }

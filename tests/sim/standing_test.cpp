@@ -12,6 +12,7 @@
 #include "io/collision_io.hpp"
 #include "io/scene_io.hpp"
 #include "io/scene_replay.hpp"
+#include "robot/contact_split.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/stance.hpp"
 #include "sim/simulate.hpp"
@@ -157,6 +158,8 @@ TEST(Standing, TheStandingGolfSwingIsCertifiedBalancedWithTheFiniteDifferenceZmp
   const Eigen::Vector3d gravity = g.model->gravity();
   const std::vector<bool> legs = StanceChainJoints(*g.model);
   double worst_gap = 0.0, least_margin = INFINITY;
+  double worst_yaw = 0.0, worst_shear = 0.0, worst_total_shear = 0.0;  // the soles' split (robot/contact_split)
+  ContactSplit split;
   for (int k = 1; k + 1 < samples->samples(); k += 7) {
     const auto q = [&](int i) -> Eigen::VectorXd { return samples->q.row(i).transpose(); };
     const auto qd = [&](int i) -> Eigen::VectorXd { return samples->qd.row(i).transpose(); };
@@ -176,6 +179,12 @@ TEST(Standing, TheStandingGolfSwingIsCertifiedBalancedWithTheFiniteDifferenceZmp
     ContactWrench planned;
     ASSERT_TRUE(StanceWrench(*g.model, d, q(k), qd(k), samples->qdd.row(k).transpose(), planned).ok());
     const Eigen::Vector2d zmp_fd = Zmp(st, fd), zmp = Zmp(st, planned);
+    SplitContactWrench(st, planned, split);
+    worst_yaw = std::max(worst_yaw, std::abs(split.yaw));
+    worst_shear = std::max(worst_shear, split.friction_use);
+    worst_total_shear =
+        std::max(worst_total_shear, std::hypot(planned.force.dot(st.t1), planned.force.dot(st.t2)) /
+                                        (st.settings.friction * planned.force.dot(st.normal)));
     worst_gap = std::max(worst_gap, (zmp_fd - zmp).norm());
     least_margin = std::min(least_margin, ShrunkMargin(st, zmp_fd));
     for (int j = 0; j < g.model->nq(); ++j) {
@@ -187,6 +196,10 @@ TEST(Standing, TheStandingGolfSwingIsCertifiedBalancedWithTheFiniteDifferenceZmp
       "the planned one at worst, %.2f mm inside "
       "the shrunk polygon at least\n",
       g.result.trajectory.duration(), 1000.0 * worst_gap, 1000.0 * least_margin);
+  std::printf("standing golf: yaw moment up to %.1f N m; the soles' shear uses %.3f of their cones at worst (the "
+              "total force's %.3f)\n",
+              worst_yaw, worst_shear, worst_total_shear);
+  EXPECT_LT(worst_shear, 0.9) << "the yaw is held with room to spare";
   EXPECT_LT(worst_gap, 0.002);
   EXPECT_GT(least_margin, -0.001);
 
@@ -212,7 +225,12 @@ TEST(Standing, WithoutTheBalanceRowsTheCertificateSaysTheSwingDoesNotBalance) {
   EXPECT_FALSE(m.feasible);
   EXPECT_TRUE(m.balance_checked);
   EXPECT_GT(m.ratios[LimitKind::kBalance].ratio, 1.5);
-  EXPECT_LT(m.ratios[LimitKind::kTorque].ratio, 1.001) << "everything else holds";
+  // The planner's own limits hold; the legs' torques need not: with the ZMP
+  // past the soles no forces on them can carry the body, and the nearest
+  // ones load an ankle past its effort (left_ankle_pitch_joint, 1.16).
+  for (const LimitKind kind : {LimitKind::kVelocity, LimitKind::kAcceleration, LimitKind::kJerk}) {
+    EXPECT_LT(m.ratios[kind].ratio, 1.001) << LimitKindName(kind) << ": " << DescribeRatios(*g.model, m.ratios, true);
+  }
 }
 
 // Stage 1 keeps the resting centre of mass over the feet (issue 29, item 2):
