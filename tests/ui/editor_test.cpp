@@ -855,6 +855,38 @@ TEST_F(Editor, ARestoredResultHasItsObjectiveAndTheLegendAgreesWithThePlot) {
   }
 }
 
+// Defect: a scene's saved result was restored without a collision check, so
+// a box added over its stroke (the result passes through it) opened as
+// "feasible at 1 kHz (collisions not checked)". It is checked on opening
+// now, as a solve would be: it collides, and the clearance plot shows it.
+TEST_F(Editor, ARestoredResultIsCheckedForCollisionsWithTheScenesObstacles) {
+  std::ifstream in(SourcePath("assets/scenes/tx90l_hello.scene.json"));
+  nlohmann::json scene = nlohmann::json::parse(in);
+  scene["robot"] = SourcePath("robots/staubli_tx90l.urdf");  // written elsewhere: absolute paths
+  const nlohmann::json& first = scene["points"][0]["sketch"][0];  // t, x, y, z
+  scene["collision"]["obstacles"].push_back({{"name", "crate"},
+                                             {"type", "box"},
+                                             {"size", {0.2, 0.2, 0.2}},
+                                             {"xyz", {first[1], first[2], first[3]}},
+                                             {"rpy", {0.0, 0.0, 0.0}}});
+  const std::string path = Path("crate.scene.json"), script = Path("crate.txt");
+  std::ofstream(path) << scene.dump();
+  std::ofstream(script) << "wait 0.2\n"
+                           "expect collision_free 0\n"
+                           "expect plot_clearance -1\n"
+                           "quit\n";
+  const auto r = RunCommand(EditorCommand() + " --headless --no-autosave --scene " + Quote(path) + " --script " +
+                            Quote(script));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  // And the unchanged scene restores collision-free.
+  std::ofstream(script) << "wait 0.2\n"
+                           "expect collision_free 1\n"
+                           "quit\n";
+  const auto clear = RunCommand(EditorCommand() + " --headless --no-autosave --scene " +
+                                Quote(SourcePath("assets/scenes/tx90l_hello.scene.json")) + " --script " + Quote(script));
+  EXPECT_EQ(clear.exit_code, 0) << clear.err << clear.out;
+}
+
 // Regression (issue 25, item 5): after opening a scene, the first re-tune
 // fitted the path again (the G1 golf scene: 22 s). The scene's saved path is
 // stage 1's result for its strokes and settings: a beta change re-times it,

@@ -2,6 +2,7 @@
 
 #include "io/collision_io.hpp"
 #include "io/robot_loader.hpp"
+#include "solve/collision_check.hpp"
 #include "solve/pins.hpp"
 #include "state/scene_document.hpp"
 
@@ -43,7 +44,16 @@ std::shared_ptr<const ResultView> RestoreResult(const SceneFile& scene, std::sha
     r.metrics.pins = PinOutcomes(model, targets, pins, *on_path, r.trajectory.scaling, {});
     for (std::string& w : PinWarnings(model, targets, r.metrics.pins)) r.metrics.warnings.push_back(std::move(w));
   }
-  return BuildResultView(model, doc.points, doc.active_point, std::move(r), 0);
+  // Against the scene's obstacles, floor and self pairs, as a solve's result
+  // is (a saved result restored unchecked said "collisions not checked",
+  // even where an obstacle added since stands in its way).
+  std::shared_ptr<const CollisionWorld> world;
+  if (collision && collision->error.empty()) {
+    auto built = SceneCollisionWorld(model, collision->shapes, collision->pairs, doc.collision);
+    if (built.ok()) world = *built;
+  }
+  if (world) r.metrics.clearance = CheckTrajectoryClearance(model, *world, r.trajectory, nullptr);
+  return BuildResultView(model, doc.points, doc.active_point, std::move(r), 0, world.get());
 }
 
 }  // namespace
