@@ -165,7 +165,9 @@ int RunSimulate(SimulateArgs& a) {
     if (const Status s = WriteSimulateReportJson(a.report, *report); !s.ok()) return ReportError(s);
   }
   if (!a.out.empty()) {
-    if (const Status s = WriteTrajectory(a.out, report->simulated, format); !s.ok()) return ReportError(s);
+    SampledTrajectory& simulated = report->simulated;
+    if (report->standing) simulated.base = report->base;  // where the pelvis went on the free base
+    if (const Status s = WriteTrajectory(a.out, simulated, format); !s.ok()) return ReportError(s);
   }
   return report->tracked ? kExitOk : kExitFailure;
 }

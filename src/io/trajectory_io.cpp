@@ -17,6 +17,9 @@ namespace {
 
 constexpr double kMaxTrajectorySeconds = 86400.0;
 
+// A floating base's pose: position, then unit quaternion (w first).
+constexpr const char* kBaseColumns[7] = {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz"};
+
 // The shortest text that reads back as the same double: the file holds
 // exactly the samples that were certified.
 std::string Num(double v) {
@@ -48,6 +51,10 @@ std::string FormatTrajectoryCsv(const SampledTrajectory& tr) {
   if (tr.qddd.size() > 0) {
     for (const auto& j : tr.joint_names) out += ",qddd_" + j;
   }
+  const bool base = tr.base.rows() == tr.samples() && tr.samples() > 0;
+  if (base) {
+    for (const char* c : kBaseColumns) out += std::string(",") + c;
+  }
   out += "\n";
   const int n = static_cast<int>(tr.joint_names.size());
   for (int k = 0; k < tr.samples(); ++k) {
@@ -55,6 +62,9 @@ std::string FormatTrajectoryCsv(const SampledTrajectory& tr) {
     for (const Eigen::MatrixXd* m : {&tr.q, &tr.qd, &tr.qdd, &tr.tau, &tr.qddd}) {
       if (m->size() == 0) continue;
       for (int j = 0; j < n; ++j) out += "," + Num((*m)(k, j));
+    }
+    if (base) {
+      for (int c = 0; c < 7; ++c) out += "," + Num(tr.base(k, c));
     }
     out += "\n";
   }
@@ -80,6 +90,9 @@ std::string FormatTrajectoryJson(const SampledTrajectory& tr) {
     p["accelerations"] = row(tr.qdd);
     if (tr.tau.size() > 0) p["effort"] = row(tr.tau);
     if (tr.qddd.size() > 0) p["jerks"] = row(tr.qddd);
+    if (tr.base.rows() == tr.samples()) {
+      p["base"] = {tr.base(k, 0), tr.base(k, 1), tr.base(k, 2), tr.base(k, 3), tr.base(k, 4), tr.base(k, 5), tr.base(k, 6)};
+    }
     points.push_back(std::move(p));
   }
   doc["points"] = std::move(points);
@@ -91,6 +104,7 @@ std::string FormatTrajectoryRosYaml(const SampledTrajectory& tr, bool ros1) {
   const std::string sec = ros1 ? "secs" : "sec", nsec = ros1 ? "nsecs" : "nanosec";
   std::string out = ros1 ? "# trajectory_msgs/JointTrajectory (ROS 1)\n" : "# trajectory_msgs/msg/JointTrajectory (ROS 2)\n";
   for (const std::string& note : tr.header_notes) out += "# " + note + "\n";
+  if (tr.base.rows() > 0) out += "# the floating base's pose is not part of a JointTrajectory: write CSV or JSON for it\n";
   out += "header:\n  stamp: {" + sec + ": 0, " + nsec + ": 0}\n  frame_id: ''\njoint_names: [";
   for (size_t j = 0; j < tr.joint_names.size(); ++j) out += (j ? ", " : "") + std::string("'") + tr.joint_names[j] + "'";
   out += "]\npoints:\n";
@@ -140,8 +154,15 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
     const int n = model.nq();
     // Column of each dof for each quantity (-1 if absent).
     std::vector<int> col_q(n, -1), col_qd(n, -1), col_qdd(n, -1), col_tau(n, -1), col_qddd(n, -1);
+    int col_base[7] = {-1, -1, -1, -1, -1, -1, -1};  // a floating base's pose (simulate --stance --out)
     for (int c = 1; c < static_cast<int>(header.size()); ++c) {
       std::string name = header[c];
+      const auto base = std::find_if(std::begin(kBaseColumns), std::end(kBaseColumns),
+                                     [&](const char* b) { return name == b; });
+      if (base != std::end(kBaseColumns) && !model.FindDof(name)) {
+        col_base[base - std::begin(kBaseColumns)] = c;
+        continue;
+      }
       std::vector<int>* target = &col_q;
       for (const auto& [prefix, vec] : {std::pair<const char*, std::vector<int>*>{"qdd_", &col_qdd},
                                         {"qddd_", &col_qddd}, {"qd_", &col_qd}, {"tau_", &col_tau}}) {
@@ -181,6 +202,13 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
         }
       }
     }
+    const bool has_base = std::any_of(std::begin(col_base), std::end(col_base), [](int c) { return c >= 0; });
+    for (int c = 0; c < 7 && has_base; ++c) {
+      if (col_base[c] < 0) {
+        return InvalidInput(where + ": column '" + kBaseColumns[c] + "' is missing (a base's pose needs all of " +
+                            "base_x, base_y, base_z, base_qw, base_qx, base_qy, base_qz)");
+      }
+    }
     if (some_qdd && !some_qd) {
       return InvalidInput(where + ": accelerations without velocities (give qd_ columns too, or positions only)");
     }
@@ -195,6 +223,7 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
     if (some_qdd) tr.qdd.setZero(m, n);
     const bool has_jerk = std::any_of(col_qddd.begin(), col_qddd.end(), [](int c) { return c >= 0; });
     if (has_jerk) tr.qddd.setZero(m, n);
+    if (has_base) tr.base.setZero(m, 7);
     for (int k = 0; k < m; ++k) {
       const CsvRow& row = table->rows[k];
       const double t = row.values[0];
@@ -214,6 +243,7 @@ Expected<SampledTrajectory> ParseTrajectoryCsv(const std::string& text, const st
         if (col_qdd[j] >= 0) tr.qdd(k, j) = row.values[col_qdd[j]];
         if (col_qddd[j] >= 0) tr.qddd(k, j) = row.values[col_qddd[j]];
       }
+      for (int c = 0; c < 7 && has_base; ++c) tr.base(k, c) = row.values[col_base[c]];
     }
     return tr;
   });

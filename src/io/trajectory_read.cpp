@@ -27,6 +27,7 @@ struct PointTable {
   std::vector<std::string> names;
   std::vector<double> t;
   std::vector<std::vector<double>> q, qd, qdd, tau, qddd;  // tau, qddd rows may be empty
+  std::vector<std::vector<double>> base;  // a floating base's pose (x y z qw qx qy qz) per point, or none
 };
 
 Status CheckRow(const std::vector<double>& row, size_t joints, const std::string& where, bool optional) {
@@ -117,6 +118,21 @@ Expected<SampledTrajectory> FromTable(const PointTable& p, const std::string& so
       if (*given_qd) tr.qd(k, dof[c]) = p.qd[k][c];
       if (*given_qdd) tr.qdd(k, dof[c]) = p.qdd[k][c];
       if (has_jerk) tr.qddd(k, dof[c]) = p.qddd[k][c];
+    }
+  }
+  // A floating base's pose (simulate --stance --out): 7 values on every point or on none.
+  if (!p.base.empty()) {
+    auto given = ColumnGiven(p.base, source, "base");
+    if (!given.ok()) return given.status();
+    if (*given) {
+      tr.base.resize(m, 7);
+      for (int k = 0; k < m; ++k) {
+        if (p.base[k].size() != 7) {
+          return InvalidInput(source + ": points[" + std::to_string(k) + "].base: expected 7 values (x y z qw qx qy qz), got " +
+                              std::to_string(p.base[k].size()));
+        }
+        for (int c = 0; c < 7; ++c) tr.base(k, c) = p.base[k][c];
+      }
     }
   }
   // Torques are recomputed by inverse dynamics when checked: a file's own are never trusted.
@@ -296,6 +312,9 @@ Expected<SampledTrajectory> ParseTrajectoryJson(const std::string& text, const s
         if (!row.ok()) return row.status();
         target->push_back(std::move(row).value());
       }
+      auto base = JsonRow(p, "base", where, true);
+      if (!base.ok()) return base.status();
+      table.base.push_back(std::move(base).value());
     }
     return FromTable(table, source, model, hold);
   });

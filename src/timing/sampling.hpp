@@ -20,6 +20,9 @@ struct SampledTrajectory {
   std::vector<double> t;
   Eigen::MatrixXd q, qd, qdd, tau;  ///< samples x joints; tau may be empty (no inertials).
   Eigen::MatrixXd qddd;  ///< samples x joints for a jerk-limited (smooth) trajectory; else empty.
+  /// samples x 7 for a robot on a floating base (a standing replay's pelvis:
+  /// x y z, quaternion w x y z, in the world); else empty.
+  Eigen::Matrix<double, Eigen::Dynamic, 7> base;
   std::vector<std::string> header_notes;  ///< Lines written as comments at the top of CSV/YAML.
   /// Whether qd and qdd came with the samples. A file may give positions only
   /// (or positions and velocities): then its reader leaves the missing

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -81,6 +82,43 @@ TEST_F(CliSimulate, ACertifiedResultIsTrackedAndItsReplayWritten) {
   // The replay at 1 kHz, readable by check.
   EXPECT_THAT(Slurp(Path("sim.csv")), HasSubstr("MuJoCo replay at 1000 Hz"));
   const auto check = RunCommand(Cli() + " check" + Planar4() + " --traj " + Quote(Path("sim.csv")) + " --no-jerk");
+  EXPECT_NE(check.exit_code, 2) << check.err;
+}
+
+// Standing, the replay's file has the pelvis's pose on the free base beside
+// the joints (base_x ... base_qz), and check reads it back.
+TEST_F(CliSimulate, AStandingReplayWritesTheBasesPoseBesideTheJoints) {
+  const std::string g1 = " --robot " + Quote(SourcePath("robots/unitree_g1_29dof.urdf"));
+  const std::string feet = " --stance left_ankle_roll_link,right_ankle_roll_link";
+  const std::string still = dir_.Write("still.csv", "t,waist_yaw_joint\n0,0\n0.5,0\n");
+  const auto r = RunCommand(Cli() + " simulate" + g1 + feet + " --traj " + Quote(still) + " --out " +
+                            Quote(Path("sim.csv")) + " --report " + Quote(Path("sim.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::istringstream in(Slurp(Path("sim.csv")));
+  std::string line, header;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header.empty()) {
+      header = line;
+      continue;
+    }
+    std::vector<double> row;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) row.push_back(std::stod(c));
+    rows.push_back(std::move(row));
+  }
+  EXPECT_THAT(header, HasSubstr(",base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz"));
+  ASSERT_GT(rows.size(), 1000u);  // 1.5 s at 2 kHz with the hold
+  for (const auto& row : {rows.front(), rows.back()}) {
+    const size_t b = row.size() - 7;
+    EXPECT_LT(std::hypot(row[b], row[b + 1], row[b + 2]), 0.005) << "the pelvis stays where it stood";
+    const double norm = std::sqrt(row[b + 3] * row[b + 3] + row[b + 4] * row[b + 4] + row[b + 5] * row[b + 5] +
+                                  row[b + 6] * row[b + 6]);
+    EXPECT_NEAR(norm, 1.0, 1e-9) << "a unit quaternion";
+    EXPECT_GT(row[b + 3], 0.999) << "upright";
+  }
+  const auto check = RunCommand(Cli() + " check" + g1 + feet + " --traj " + Quote(Path("sim.csv")));
   EXPECT_NE(check.exit_code, 2) << check.err;
 }
 

@@ -98,6 +98,48 @@ TEST(TrajectoryFormats, EveryFormatReadsBackToTheSameSamples) {
   }
 }
 
+// A standing replay's base pose (simulate --stance --out) reads back from
+// CSV and JSON; ROS's JointTrajectory has no field for it and says so.
+TEST(TrajectoryFormats, AFloatingBasesPoseReadsBackFromCsvAndJson) {
+  testing::TempDir dir;
+  SampledTrajectory tr = Sample();
+  tr.base.resize(tr.samples(), 7);
+  for (int k = 0; k < tr.samples(); ++k) {
+    const double a = 0.1 * k;
+    tr.base.row(k) << 0.01 * k, -0.02 * k, 0.79, std::cos(a / 2), 0.0, 0.0, std::sin(a / 2);
+  }
+  for (const auto& [format, name] : {std::pair{TrajectoryFormat::kCsv, "t.csv"}, {TrajectoryFormat::kJson, "t.json"}}) {
+    SCOPED_TRACE(name);
+    const std::string path = dir.path() + "/" + name;
+    ASSERT_TRUE(WriteTrajectory(path, tr, format).ok());
+    auto back = ReadTrajectoryFile(path, Planar4(), Planar4().NeutralConfiguration());
+    ASSERT_TRUE(back.ok()) << back.status().message();
+    ASSERT_EQ(back->base.rows(), tr.samples());
+    EXPECT_EQ(back->base, tr.base);
+  }
+  EXPECT_THAT(FormatTrajectoryRosYaml(tr), ::testing::HasSubstr("the floating base's pose is not part of"));
+  // Half a pose is refused, naming the column it lacks.
+  std::string csv = FormatTrajectoryCsv(tr);
+  const size_t at = csv.find(",base_qz");
+  ASSERT_NE(at, std::string::npos);
+  csv.replace(at, 8, ",bogus");
+  auto broken = ParseTrajectoryCsv(csv, "half.csv", Planar4(), Planar4().NeutralConfiguration());
+  ASSERT_FALSE(broken.ok());
+  EXPECT_THAT(broken.status().message(), ::testing::HasSubstr("column 'bogus' names no movable joint"));
+  csv = FormatTrajectoryCsv(tr);
+  std::string header = csv.substr(0, csv.find('\n'));
+  const size_t col = header.find(",base_qz");
+  csv.erase(col, 8);
+  for (size_t line = csv.find('\n'); line != std::string::npos && line + 1 < csv.size(); line = csv.find('\n', line + 1)) {
+    const size_t end = csv.find('\n', line + 1);
+    const size_t last = csv.rfind(',', end);
+    if (last > line) csv.erase(last, end - last);
+  }
+  broken = ParseTrajectoryCsv(csv, "half.csv", Planar4(), Planar4().NeutralConfiguration());
+  ASSERT_FALSE(broken.ok());
+  EXPECT_THAT(broken.status().message(), ::testing::HasSubstr("column 'base_qz' is missing"));
+}
+
 TEST(TrajectoryFormats, ContentDecidesWithoutAnExtension) {
   testing::TempDir dir;
   const std::string path = dir.path() + "/trajectory";
