@@ -161,7 +161,10 @@ Status WriteStandingPage(const std::string& root, const std::string& out_dir) {
       "solves the same scene with those rows off (`solve --stance ... --no-balance`): stage 2 then times the "
       "swing as for the bolted pelvis, and the certificate, which checks balance either way, says it does not "
       "balance. Both are replayed by `sketchmimic simulate` on a free base with the soles on the floor "
-      "(docs/cli.md, *Standing*): 0.5 ms steps, the actuators' own PD, a 1 s hold.\n\n" +
+      "(docs/cli.md, *Standing*): 0.5 ms steps, the actuators' own PD, a 1 s hold. The certificate's balance "
+      "ratio and torque ratio come from the contact wrench split over the sole points (docs/optimizer.md, *The "
+      "soles' forces*): the ratio is the largest use of a loaded point's friction cone (or the ZMP's gauge), the feet's yaw moment "
+      "included, and the torques are the legs' carrying the body, not the root-held ones.\n\n" +
       t.Markdown() +
       "\n![The planned ZMP in the support polygon, its margin over time, and the base's tilt in MuJoCo, with "
       "and without the balance rows](results/standing.png)\n\n"
