@@ -104,6 +104,74 @@ bool LeastNormShares(const Eigen::Matrix<double, 3, Eigen::Dynamic>& rows, const
   return r <= 1e-10;
 }
 
+// The exact question, where the rotation's split falls short: do any forces
+// at the sole points, each inside its cone with friction r mu, sum to the
+// wrench? Each cone is the inscribed pyramid of kEdges edges on it (inside:
+// a yes is a yes), the forces non-negative sums of the edges, found by
+// non-negative least squares on the normalised wrench (zero residual: yes).
+constexpr int kEdges = 16;
+
+struct ConeFit {
+  Eigen::VectorXd weights;  // per point and edge
+  double residual = 0.0;    // of the normalised wrench
+};
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> EdgeWrenches(const Stance& st, double r) {
+  const int nc = static_cast<int>(st.sole.size());
+  const double mu = r * st.settings.friction, length = 0.1;  // moments in units of weight x 0.1 m
+  Eigen::Matrix<double, 6, Eigen::Dynamic> g(6, nc * kEdges);
+  for (int i = 0; i < nc; ++i) {
+    const Eigen::Vector3d arm = FloorPoint(st, st.sole[i]) - st.origin;
+    for (int k = 0; k < kEdges; ++k) {
+      const double th = 2.0 * M_PI * k / kEdges;
+      const Eigen::Vector3d edge = st.normal + mu * (std::cos(th) * st.t1 + std::sin(th) * st.t2);
+      g.block<3, 1>(0, i * kEdges + k) = edge;
+      g.block<3, 1>(3, i * kEdges + k) = arm.cross(edge) / length;
+    }
+  }
+  return g;
+}
+
+ConeFit FitCones(const Stance& st, const ContactWrench& w, double r) {
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> g = EdgeWrenches(st, r);
+  Eigen::Matrix<double, 6, 1> target;
+  target << w.force / st.weight, w.moment / (st.weight * 0.1);
+  thread_local Eigen::MatrixXd gram;
+  thread_local Eigen::VectorXd rhs;
+  gram.noalias() = g.transpose() * g;
+  rhs.noalias() = g.transpose() * target;
+  ConeFit fit;
+  fit.weights.setZero(g.cols());
+  NonNegativeLeastSquares(gram, rhs, fit.weights);
+  fit.residual = (g * fit.weights - target).norm();
+  return fit;
+}
+
+// The least friction (as a multiple r of mu) any sole forces need for `w`,
+// to within 1e-4 of r_high, which is known to be enough; the forces at r = 1
+// when that is enough.
+double LeastFriction(const Stance& st, const ContactWrench& w, double r_high, ContactSplit& split) {
+  constexpr double kFeasible = 1e-9;
+  const auto feasible = [&](double r) { return FitCones(st, w, r).residual <= kFeasible; };
+  double lo = 0.0, hi = r_high;
+  if (!feasible(hi)) return r_high;
+  while (hi - lo > 1e-4 * r_high) {
+    const double mid = 0.5 * (lo + hi);
+    (feasible(mid) ? hi : lo) = mid;
+  }
+  if (hi <= 1.0) {
+    const ConeFit fit = FitCones(st, w, 1.0);
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> g = EdgeWrenches(st, 1.0);
+    for (size_t i = 0; i < split.force.size(); ++i) {
+      Eigen::Vector3d f = Eigen::Vector3d::Zero();
+      for (int k = 0; k < kEdges; ++k) f += fit.weights[i * kEdges + k] * g.block<3, 1>(0, i * kEdges + k);
+      split.force[i] = f * st.weight;
+      split.share[i] = f.dot(st.normal) * st.weight / w.force.dot(st.normal);
+    }
+  }
+  return hi;
+}
+
 Eigen::Vector2d Perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
 double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -159,6 +227,12 @@ double SplitContactWrench(const Stance& stance, const ContactWrench& w, ContactS
     split.force[i] = lambda[i] * fn * (stance.normal + shear.x() * stance.t1 + shear.y() * stance.t2);
   }
   if (yaw_unheld) split.friction_use = inf;
+  // Where the rotation's shear is what binds, ask the exact question: the
+  // least friction any forces need (the forces then those, at mu).
+  if (split.friction_use > split.zmp_gauge && split.zmp_gauge <= 1.0) {
+    const double bound = std::isfinite(split.friction_use) ? split.friction_use / std::cos(M_PI / kEdges) : 10.0;
+    split.friction_use = std::max(split.zmp_gauge, LeastFriction(stance, w, bound, split));
+  }
   return split.ratio = std::max(split.zmp_gauge, split.friction_use);
 }
 

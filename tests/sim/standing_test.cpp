@@ -17,6 +17,7 @@
 #include "robot/stance.hpp"
 #include "sim/simulate.hpp"
 #include "solve/certificate.hpp"
+#include "solve/settings.hpp"
 #include "solve/sketch_solver.hpp"
 #include "support/examples.hpp"
 #include "support/test_support.hpp"
@@ -290,6 +291,88 @@ TEST(Standing, StageOneKeepsTheCentreOfMassOverTheFeetWhereTheBoltedPathLeansOff
               "%.1f mm densely (bolted: %.1f mm)\n",
               r->metrics.duration, 1e3 * std::sqrt(r->metrics.geometric_mse), 1e3 * r->metrics.diagnostics.stage1_com_margin,
               1e3 * lowest_margin(r->trajectory.path), 1e3 * lowest_margin(leaned->trajectory.path));
+}
+
+// The feet's yaw (robot/contact_split): both hands swung round the body in
+// 0.3 s, as fast as the limits allow. Stage 2's rows (the ZMP and the
+// friction pyramid on the total force) leave the yaw moment free: its
+// fastest timing holds every row (the ZMP on the shrunk polygon's edge)
+// while the soles need 3 % more friction than they have to hold the twist
+// as well, which the certificate used to call balanced. It now refuses that
+// timing; the uniform slowdown takes the swing down until the soles hold
+// it, and the certified one stands in MuJoCo.
+TEST(Standing, AFastSpinOfTheArmsIsSlowedUntilTheSolesHoldItsYaw) {
+  const auto model = StandingG1();
+  ASSERT_TRUE(model);
+  const Stance& st = *model->stance();
+  std::vector<MimicTarget> targets;
+  for (const auto& [link, from, to] : {std::tuple{"left_rubber_hand", 80.0, -20.0},
+                                       std::tuple{"right_rubber_hand", 20.0, -80.0}}) {
+    Sketch s;
+    s.source = "spin";
+    for (int i = 0; i <= 40; ++i) {
+      const double u = 0.5 - 0.5 * std::cos(M_PI * i / 40.0), a = (from + (to - from) * u) * M_PI / 180.0;
+      s.t.push_back(0.0075 * i);
+      s.x.push_back(Eigen::Vector3d(0.38 * std::cos(a), 0.38 * std::sin(a), 0.15));
+    }
+    targets.push_back({RobotPoint{*model->FindLink(link), Eigen::Vector3d::Zero()}, s, 1.0});
+  }
+  auto solver = SketchSolver::Create(model, targets);
+  ASSERT_TRUE(solver.ok()) << solver.status().message();
+  SolveSettings settings;  // as the CLI's and the editor's, but as fast as the limits allow
+  settings.beta = 0.0;
+  settings.gamma = 1.0;
+  SolveOptions options = ApplySettings(settings);
+  options.timing.uniform_slowdown = false;
+  auto fast = (*solver)->Solve(options);
+  ASSERT_TRUE(fast.ok()) << fast.status().message();
+  options.timing.uniform_slowdown = true;
+  auto slowed = (*solver)->Solve(options);
+  ASSERT_TRUE(slowed.ok()) << slowed.status().message();
+
+  // The fast timing holds what the rows hold, not the yaw.
+  auto samples = SampleTrajectory(*model, fast->trajectory, 1000.0);
+  ASSERT_TRUE(samples.ok());
+  RobotData d(*model);
+  double rows_ratio = 0.0, yaw = 0.0;
+  for (int k = 0; k < samples->samples(); ++k) {
+    ContactWrench w;
+    ASSERT_TRUE(StanceWrench(*model, d, samples->q.row(k).transpose(), samples->qd.row(k).transpose(),
+                             samples->qdd.row(k).transpose(), w)
+                    .ok());
+    rows_ratio = std::max(rows_ratio, ZmpFrictionRatio(st, w));
+    yaw = std::max(yaw, std::abs(w.moment.dot(st.normal)));
+  }
+  EXPECT_LE(rows_ratio, 1.001) << "every row holds";
+  EXPECT_GT(rows_ratio, 0.99) << "and binds";
+  EXPECT_FALSE(fast->metrics.feasible);
+  EXPECT_GT(fast->metrics.ratios[LimitKind::kBalance].ratio, 1.01) << "the soles cannot hold its yaw too";
+  EXPECT_TRUE(slowed->metrics.feasible) << DescribeRatios(*model, slowed->metrics.ratios, true);
+  EXPECT_LE(slowed->metrics.ratios[LimitKind::kBalance].ratio, 1.001);
+  EXPECT_GT(slowed->metrics.duration, fast->metrics.duration);
+
+  // MuJoCo on a free base agrees.
+  const auto replay = [&](const SolveResult& r) {
+    auto planned = SampleTrajectory(*model, r.trajectory, 1000.0);
+    EXPECT_TRUE(planned.ok());
+    auto sim = SimulateTrajectory(*model, CollisionWorld{}, *planned, {}, SimulateOptions{});
+    EXPECT_TRUE(sim.ok()) << sim.status().message();
+    double slip = 0.0;
+    for (const FootTracking& f : sim->stance.feet) slip = std::max(slip, f.max_slip);
+    return std::pair{slip, sim->tracked};
+  };
+  const auto [fast_slip, fast_tracked] = replay(*fast);
+  const auto [slow_slip, slow_tracked] = replay(*slowed);
+  std::printf("arms spun standing: fastest timing %.3f s (rows %.3f, yaw up to %.1f N m, balance %.3f; a foot slips "
+              "%.1f mm in MuJoCo), slowed %.3f s (balance %.3f, slips %.2f mm)\n",
+              fast->metrics.duration, rows_ratio, yaw, fast->metrics.ratios[LimitKind::kBalance].ratio,
+              1e3 * fast_slip, slowed->metrics.duration, slowed->metrics.ratios[LimitKind::kBalance].ratio,
+              1e3 * slow_slip);
+  // MuJoCo's soft contacts let the fast one slip 3 mm, under the 1 cm a
+  // replay allows: 3 % over the friction needed is not a fall.
+  (void)fast_tracked;
+  EXPECT_LT(slow_slip, 0.01);
+  EXPECT_TRUE(slow_tracked);
 }
 
 }  // namespace
