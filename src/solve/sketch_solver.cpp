@@ -407,6 +407,33 @@ Expected<TimingResult> SketchSolver::KeepClearDensely(const SolveOptions& option
   }
 }
 
+namespace {
+
+// "slowed uniformly to 97 % of stage 2's speed: its timing broke balance
+// 1.0278 (ZMP, friction and yaw at 0.605 s), which its rows do not model".
+std::string SlowdownWarning(const RobotModel& model, const TimingResult& timing) {
+  LimitKind worst = kDynamicLimits[0];
+  for (const LimitKind kind : kDynamicLimits) {
+    if (timing.slowed_from[kind].ratio > timing.slowed_from[worst].ratio) worst = kind;
+  }
+  const LimitExtreme& e = timing.slowed_from[worst];
+  std::string what = StrFormat("%s %.4f", LimitKindName(worst), e.ratio);
+  if (worst == LimitKind::kBalance) {
+    what += StrFormat(" (ZMP, friction and yaw at %.3f s)", e.time);
+  } else {
+    what += StrFormat(" (%s at %.3f s)", e.joint >= 0 ? model.DofName(e.joint).c_str() : "-", e.time);
+  }
+  const std::vector<bool> legs = StanceChainJoints(model);
+  const bool leg = worst == LimitKind::kTorque && e.joint >= 0 && e.joint < static_cast<int>(legs.size()) && legs[e.joint];
+  const char* why = worst == LimitKind::kBalance ? "which stage 2's rows leave free (the feet's yaw)"
+                    : leg                        ? "which stage 2's rows leave free (a leg carrying the body)"
+                                                 : "which refinement did not close";
+  return StrFormat("slowed uniformly to %.0f %% of stage 2's speed: its timing broke %s, %s", 100.0 * timing.slowdown,
+                   what.c_str(), why);
+}
+
+}  // namespace
+
 Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const TimingResult& timing,
                                            const ClearanceReport* clearance) const {
   SolveResult result;
@@ -447,6 +474,8 @@ Expected<SolveResult> SketchSolver::Finish(const SolveOptions& options, const Ti
   // A sketch out of reach is followed as closely as the robot can, and a
   // path with too few control points as closely as it can bend; say which.
   if (!reach_warning_.empty()) m.warnings.push_back(reach_warning_);
+  // A uniform slowdown leaves no limit binding: say what it was for.
+  if (timing.slowdown < 1.0) m.warnings.push_back(SlowdownWarning(*model_, timing));
   // Strokes of different lengths are never cut silently.
   const std::string spans = TimeSpanWarning(*model_, targets_);
   if (!spans.empty()) m.warnings.push_back(spans);

@@ -164,6 +164,7 @@ class TimingSolver::Impl {
   // and the inertial part of the torques with f, jerks with f^(3/2).
   Status UniformSlowdown(TimingResult& result, const StopToken& stop) {
     const double tolerance = options.feasibility_tolerance;
+    if (!result.feasible) result.slowed_from = result.ratios;
     for (int slow = 0; !result.feasible && result.ratios.position_excess <= 1e-9 && slow < 30; ++slow) {
       if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
       const double worst = result.ratios.Max();

@@ -57,6 +57,7 @@ struct TimingResult {
   int iterations = 0;              ///< Solver iterations over all (re-)solves.
   int refinements = 0;             ///< Constraint points added by the dense check.
   double slowdown = 1.0;           ///< Speed factor of a last-resort uniform slowdown (1: none was needed).
+  LimitRatios slowed_from;         ///< When slowed: the ratios of the timing it slowed (what its rows let through).
   int solves = 0;
   double solve_ms = 0.0;           ///< All solves and dense checks.
   double setup_ms = 0.0;           ///< Path dynamics precomputation.

@@ -350,6 +350,9 @@ TEST(Standing, AFastSpinOfTheArmsIsSlowedUntilTheSolesHoldItsYaw) {
   EXPECT_TRUE(slowed->metrics.feasible) << DescribeRatios(*model, slowed->metrics.ratios, true);
   EXPECT_LE(slowed->metrics.ratios[LimitKind::kBalance].ratio, 1.001);
   EXPECT_GT(slowed->metrics.duration, fast->metrics.duration);
+  // And it says why, since no limit binds after a uniform slowdown.
+  EXPECT_THAT(slowed->metrics.warnings,
+              ::testing::Contains(::testing::AllOf(HasSubstr("slowed uniformly to"), HasSubstr("the feet's yaw"))));
 
   // MuJoCo on a free base agrees.
   const auto replay = [&](const SolveResult& r) {
