@@ -153,7 +153,10 @@ ConeFit FitCones(const Stance& st, const ContactWrench& w, double r) {
 double LeastFriction(const Stance& st, const ContactWrench& w, double r_high, ContactSplit& split) {
   constexpr double kFeasible = 1e-9;
   const auto feasible = [&](double r) { return FitCones(st, w, r).residual <= kFeasible; };
-  double lo = 0.0, hi = r_high;
+  // Any forces need at least the total's friction: sum |t_i| >= |f_t|.
+  const double fn = w.force.dot(st.normal);
+  double lo = std::min(r_high, std::hypot(w.force.dot(st.t1), w.force.dot(st.t2)) / (st.settings.friction * fn));
+  double hi = r_high;
   if (!feasible(hi)) return r_high;
   while (hi - lo > 1e-4 * r_high) {
     const double mid = 0.5 * (lo + hi);
@@ -189,10 +192,10 @@ double SplitContactWrench(const Stance& stance, const ContactWrench& w, ContactS
   for (size_t i = 0; i < stance.edge_normal.size(); ++i) {
     split.zmp_gauge = std::max(split.zmp_gauge, stance.edge_normal[i].dot(p) / stance.edge_offset[i]);
   }
-  // The shares: sum 1 and centroid p, least-norm (a small Tikhonov term,
-  // 1e-6 of the rows' scale, picks it among the exact ones). The normal
-  // equations' matrix is the soles'; the least-norm shares without the
-  // bound first (they hold while p is well inside), else the bounded ones.
+  // The shares: sum 1 and centroid p, least-norm. The unbounded least-norm
+  // ones first (they hold while p is well inside), else the bounded ones
+  // (LeastNormShares), else, p outside the soles, the nearest non-negative
+  // ones (least squares with a small Tikhonov term, 1e-6 of the rows' scale).
   constexpr double kRegularization = 1e-6;
   thread_local Eigen::MatrixXd gram;
   thread_local Eigen::VectorXd rhs, lambda;
@@ -227,9 +230,13 @@ double SplitContactWrench(const Stance& stance, const ContactWrench& w, ContactS
     split.force[i] = lambda[i] * fn * (stance.normal + shear.x() * stance.t1 + shear.y() * stance.t2);
   }
   if (yaw_unheld) split.friction_use = inf;
-  // Where the rotation's shear is what binds, ask the exact question: the
-  // least friction any forces need (the forces then those, at mu).
-  if (split.friction_use > split.zmp_gauge && split.zmp_gauge <= 1.0) {
+  // Where the rotation's shear is what binds, and near the cone (below 0.9
+  // its bound is good enough: a verdict is never in doubt there), ask the
+  // exact question: the least friction any forces need (the forces then
+  // those, at mu).
+  constexpr double kNearTheCone = 0.9;
+  // (With the ZMP well outside its margin the verdict is not in doubt either.)
+  if (split.friction_use > std::max(split.zmp_gauge, kNearTheCone) && split.zmp_gauge <= 1.1) {
     const double bound = std::isfinite(split.friction_use) ? split.friction_use / std::cos(M_PI / kEdges) : 10.0;
     split.friction_use = std::max(split.zmp_gauge, LeastFriction(stance, w, bound, split));
   }

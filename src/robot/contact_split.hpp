@@ -16,7 +16,7 @@
 //       tau_res = m.n - p x f_t,   gamma = tau_res / (f_n sum lambda_i |x_i - p|^2)
 //   - point i then holds when |f_t / f_n + gamma perp(x_i - p)| <= mu.
 // These forces are one distribution that works, not the only one. Where
-// their shear is what binds, the exact question is asked instead: the least
+// their shear is what binds (and above 0.9 of the cones), the exact question is asked instead: the least
 // friction r mu for which any forces at the points, each inside the
 // inscribed 16-edge pyramid of its cone, sum to the wrench (non-negative
 // least squares over the edge wrenches, bisected on r); the forces are then

@@ -409,7 +409,7 @@ Expected<TimingResult> SketchSolver::KeepClearDensely(const SolveOptions& option
 
 namespace {
 
-// "slowed uniformly to 97 % of stage 2's speed: its timing broke balance
+// "slowed uniformly to 99.6 % of stage 2's speed: its timing broke balance
 // 1.0278 (ZMP, friction and yaw at 0.605 s), which its rows do not model".
 std::string SlowdownWarning(const RobotModel& model, const TimingResult& timing) {
   LimitKind worst = kDynamicLimits[0];
@@ -428,7 +428,7 @@ std::string SlowdownWarning(const RobotModel& model, const TimingResult& timing)
   const char* why = worst == LimitKind::kBalance ? "which stage 2's rows leave free (the feet's yaw)"
                     : leg                        ? "which stage 2's rows leave free (a leg carrying the body)"
                                                  : "which refinement did not close";
-  return StrFormat("slowed uniformly to %.0f %% of stage 2's speed: its timing broke %s, %s", 100.0 * timing.slowdown,
+  return StrFormat("slowed uniformly to %.1f %% of stage 2's speed: its timing broke %s, %s", 100.0 * timing.slowdown,
                    what.c_str(), why);
 }
 

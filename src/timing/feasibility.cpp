@@ -36,6 +36,7 @@ void LimitRatios::Merge(const LimitRatios& o) {
   for (const LimitKind kind : kDynamicLimits) {
     if (o[kind].ratio > (*this)[kind].ratio) (*this)[kind] = o[kind];
   }
+  refinable = std::max(refinable, o.refinable);
   if (o.position_excess > position_excess) {
     position_excess = o.position_excess;
     position_joint = o.position_joint;
@@ -77,6 +78,8 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
       r[LimitKind::kAcceleration].time = t;
     }
   }
+  // What stage 2's rows see of the torques and the balance (LimitRatios::refinable).
+  double rows_torque = 0.0, rows_balance = 0.0;
   if (check_torque && model.has_inertials()) {
     thread_local Eigen::VectorXd tau;
     tau.resize(n);
@@ -88,13 +91,18 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
       // The soles carry the wrench: its split gives the balance (the yaw
       // included) and the legs' torques (the root-held ones hang in the air).
       thread_local ContactSplit split;
-      double b = SplitContactWrench(*stance, AboutOrigin(*stance, base, Eigen::Vector3d::Zero()), split);
+      const ContactWrench wrench = AboutOrigin(*stance, base, Eigen::Vector3d::Zero());
+      double b = SplitContactWrench(*stance, wrench, split);
+      rows_balance = ZmpFrictionRatio(*stance, wrench);
+      for (int j = 0; j < n && j < static_cast<int>(stance->chain.size()); ++j) {
+        if (stance->chain[j]) rows_torque = std::max(rows_torque, std::abs(tau[j]) / model.limits()[j].effort);
+      }
       AddSoleForces(*stance, split, tau);
       int moved = -1;  // a leg's joint off the standing pose: the feet are not where the rows assume
       for (int j = 0; j < n && j < static_cast<int>(stance->chain.size()); ++j) {
         if (stance->chain[j] && std::abs(q[j] - stance->standing_pose[j]) > Stance::kPlantedTolerance) moved = j;
       }
-      if (moved >= 0) b = std::numeric_limits<double>::infinity();
+      if (moved >= 0) b = rows_balance = std::numeric_limits<double>::infinity();
       if (b > r[LimitKind::kBalance].ratio) {
         r[LimitKind::kBalance].ratio = b;
         r[LimitKind::kBalance].joint = moved;
@@ -104,6 +112,9 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
     if (ok) {
       for (int j = 0; j < n; ++j) {
         const double e = std::abs(tau[j]) / model.limits()[j].effort;
+        if (!(stance && j < static_cast<int>(stance->chain.size()) && stance->chain[j])) {
+          rows_torque = std::max(rows_torque, e);
+        }
         if (e > r[LimitKind::kTorque].ratio) {
           r[LimitKind::kTorque].ratio = e;
           r[LimitKind::kTorque].joint = j;
@@ -112,12 +123,16 @@ LimitRatios EvaluateLimits(const RobotModel& model, RobotData& data, const Eigen
       }
       if (tau_out) *tau_out = tau;
     }
+    r.refinable = std::max({r[LimitKind::kVelocity].ratio, r[LimitKind::kAcceleration].ratio,
+                            r[LimitKind::kJerk].ratio, rows_torque, rows_balance});
+    return r;
   } else if (tau_out && model.has_inertials()) {
     tau_out->resize(n);
     ContactWrench wrench;
     (void)(model.stance() ? StanceWrench(model, data, q, qd, qdd, wrench, tau_out)
                           : InverseDynamics(model, data, q, qd, qdd, *tau_out));
   }
+  r.refinable = r.Max();
   return r;
 }
 
@@ -168,9 +183,10 @@ FeasibilityReport CheckTrajectory(const RobotModel& model, const Trajectory& tra
                                                jerk ? &w.p.qddd : nullptr);
       part.ratios.Merge(ratio);
       ++part.samples;
-      if (ratio.Max() > 1.0 + record_threshold) {
+      // Only where a constraint point can help (LimitRatios::refinable).
+      if (ratio.refinable > 1.0 + record_threshold) {
         part.violations.push_back(state);
-        part.violation_ratios.push_back(ratio.Max());
+        part.violation_ratios.push_back(ratio.refinable);
       }
     }
   });

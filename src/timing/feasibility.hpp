@@ -41,6 +41,12 @@ struct LimitRatios {
   double position_excess = 0.0;  ///< Largest distance beyond a position limit (rad or m); 0 if within.
   int position_joint = -1;
   double position_time = 0.0;
+  /// The largest ratio stage 2's rows can answer for (Max() but for a
+  /// standing robot's balance and legs' torques, which the certificate
+  /// judges with the soles carrying the body: here what the rows see, the
+  /// ZMP, the total friction and the root-held torques). A sample over a
+  /// limit only by what the rows leave free gets no constraint point.
+  double refinable = 0.0;
 
   LimitExtreme& operator[](LimitKind kind) { return kinds[static_cast<int>(kind)]; }
   const LimitExtreme& operator[](LimitKind kind) const { return kinds[static_cast<int>(kind)]; }

@@ -159,22 +159,49 @@ class TimingSolver::Impl {
   }
 
   // Last resort when refinement did not close the gap (rare: a few ppm over a
-  // limit after every round): slows the whole profile down uniformly. The
+  // limit after every round; or, standing, a limit the rows leave free: the
+  // feet's yaw, a leg's torque): slows the whole profile down uniformly. The
   // relative timing is unchanged; velocities fall with sqrt(f), accelerations
   // and the inertial part of the torques with f, jerks with f^(3/2).
   Status UniformSlowdown(TimingResult& result, const StopToken& stop) {
     const double tolerance = options.feasibility_tolerance;
     if (!result.feasible) result.slowed_from = result.ratios;
+    TimingResult before;  // the infeasible timing the last step slowed
+    double last = 1.0;
+    const auto slowed = [&](const TimingResult& from, double f, TimingResult& to) -> Status {
+      to = from;
+      to.scaling = from.scaling.Scaled(f);
+      to.slowdown = from.slowdown * std::sqrt(f);
+      const FeasibilityReport report =
+          CheckTrajectory(*model, Trajectory{path, to.scaling}, options.check_rate_hz, torque);
+      return Verdict(report, to);
+    };
     for (int slow = 0; !result.feasible && result.ratios.position_excess <= 1e-9 && slow < 30; ++slow) {
       if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
       const double worst = result.ratios.Max();
       if (!std::isfinite(worst) || worst <= 0.0) break;
-      const double f = std::clamp(1.0 / (worst * (1.0 + 0.25 * tolerance)), 0.5, 0.9995);
-      result.scaling = result.scaling.Scaled(f);
-      result.slowdown *= std::sqrt(f);
-      const FeasibilityReport report =
-          CheckTrajectory(*model, Trajectory{path, result.scaling}, options.check_rate_hz, torque);
-      SM_RETURN_IF_ERROR(Verdict(report, result));
+      last = std::clamp(1.0 / (worst * (1.0 + 0.25 * tolerance)), 0.5, 0.9995);
+      before = result;
+      SM_RETURN_IF_ERROR(slowed(before, last, result));
+    }
+    // A ratio with a static part (gravity's torque, the resting ZMP) falls
+    // slower than the step assumed, so the last step can overshoot: halve
+    // the gap to the infeasible timing three times, keeping the fastest that
+    // passes (the balance's 1.70 came down to 0.77 in one step).
+    if (result.feasible && last < 0.98) {
+      double lo = last, hi = 1.0;
+      for (int b = 0; b < 3; ++b) {
+        if (stop.stop_requested()) return Status(StatusCode::kCancelled, "solve cancelled");
+        const double mid = 0.5 * (lo + hi);
+        TimingResult trial;
+        SM_RETURN_IF_ERROR(slowed(before, mid, trial));
+        if (trial.feasible) {
+          result = std::move(trial);
+          lo = mid;
+        } else {
+          hi = mid;
+        }
+      }
     }
     return Status::Ok();
   }

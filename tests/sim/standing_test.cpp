@@ -301,28 +301,42 @@ TEST(Standing, StageOneKeepsTheCentreOfMassOverTheFeetWhereTheBoltedPathLeansOff
 // as well, which the certificate used to call balanced. It now refuses that
 // timing; the uniform slowdown takes the swing down until the soles hold
 // it, and the certified one stands in MuJoCo.
-TEST(Standing, AFastSpinOfTheArmsIsSlowedUntilTheSolesHoldItsYaw) {
-  const auto model = StandingG1();
-  ASSERT_TRUE(model);
-  const Stance& st = *model->stance();
+// Both hands swung round the body at shoulder height, 0.3 s a swing, and
+// back again `swings` - 1 times.
+std::vector<MimicTarget> SpunArms(const RobotModel& model, int swings) {
   std::vector<MimicTarget> targets;
   for (const auto& [link, from, to] : {std::tuple{"left_rubber_hand", 80.0, -20.0},
                                        std::tuple{"right_rubber_hand", 20.0, -80.0}}) {
     Sketch s;
     s.source = "spin";
-    for (int i = 0; i <= 40; ++i) {
-      const double u = 0.5 - 0.5 * std::cos(M_PI * i / 40.0), a = (from + (to - from) * u) * M_PI / 180.0;
+    for (int i = 0; i <= 40 * swings; ++i) {
+      const int k = i % 80;
+      const double u = 0.5 - 0.5 * std::cos(M_PI * (k <= 40 ? k : 80 - k) / 40.0);
+      const double a = (from + (to - from) * u) * M_PI / 180.0;
       s.t.push_back(0.0075 * i);
       s.x.push_back(Eigen::Vector3d(0.38 * std::cos(a), 0.38 * std::sin(a), 0.15));
     }
-    targets.push_back({RobotPoint{*model->FindLink(link), Eigen::Vector3d::Zero()}, s, 1.0});
+    targets.push_back({RobotPoint{*model.FindLink(link), Eigen::Vector3d::Zero()}, s, 1.0});
   }
-  auto solver = SketchSolver::Create(model, targets);
-  ASSERT_TRUE(solver.ok()) << solver.status().message();
-  SolveSettings settings;  // as the CLI's and the editor's, but as fast as the limits allow
+  return targets;
+}
+
+// As fast as the limits allow: beta 0, gamma 1, otherwise the CLI's and the editor's settings.
+SolveOptions AsFastAsAllowed() {
+  SolveSettings settings;
   settings.beta = 0.0;
   settings.gamma = 1.0;
-  SolveOptions options = ApplySettings(settings);
+  return ApplySettings(settings);
+}
+
+TEST(Standing, AFastSpinOfTheArmsIsSlowedUntilTheSolesHoldItsYaw) {
+  const auto model = StandingG1();
+  ASSERT_TRUE(model);
+  const Stance& st = *model->stance();
+  const std::vector<MimicTarget> targets = SpunArms(*model, 1);
+  auto solver = SketchSolver::Create(model, targets);
+  ASSERT_TRUE(solver.ok()) << solver.status().message();
+  SolveOptions options = AsFastAsAllowed();
   options.timing.uniform_slowdown = false;
   auto fast = (*solver)->Solve(options);
   ASSERT_TRUE(fast.ok()) << fast.status().message();
@@ -376,6 +390,32 @@ TEST(Standing, AFastSpinOfTheArmsIsSlowedUntilTheSolesHoldItsYaw) {
   (void)fast_tracked;
   EXPECT_LT(slow_slip, 0.01);
   EXPECT_TRUE(slow_tracked);
+}
+
+// Eight swings. The dense check used to add constraint points where only
+// the yaw was over (73 refinements that could not help), and the uniform
+// slowdown's one step (by the worst ratio, the rotation split's balance
+// 1.70) took the balance down to 0.77: 7.31 s, 1.32 x the jerk-free
+// time-optimal lower bound, in a 5.1 s solve. Now those samples get no
+// points, the exact friction (not the rotation's bound) sets the step, and
+// the last step's gap is bisected: 5.64 s (1.016 x), balance 0.994, 2.3 s.
+TEST(Standing, ARepeatedSpinIsSlowedNoMoreThanItsYawNeeds) {
+  const auto model = StandingG1();
+  ASSERT_TRUE(model);
+  auto solver = SketchSolver::Create(model, SpunArms(*model, 8));
+  ASSERT_TRUE(solver.ok()) << solver.status().message();
+  auto r = (*solver)->Solve(AsFastAsAllowed());
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const SolveMetrics& m = r->metrics;
+  EXPECT_TRUE(m.feasible) << DescribeRatios(*model, m.ratios, true);
+  // What binds beyond the rows here is the left ankle carrying the body
+  // (1.011), or the feet's yaw.
+  EXPECT_THAT(m.warnings, ::testing::Contains(HasSubstr("which stage 2's rows leave free")));
+  EXPECT_GT(m.ratios[LimitKind::kBalance].ratio, 0.9) << "slowed no more than the soles need";
+  EXPECT_LT(m.duration, 1.1 * m.jerk_free_duration) << "near the jerk-free time-optimal lower bound";
+  EXPECT_LE(m.ratios[LimitKind::kBalance].ratio, 1.001);
+  std::printf("eight swings standing: %.3f s, balance %.3f, %d refinements, solve %.0f ms\n", m.duration,
+              m.ratios[LimitKind::kBalance].ratio, m.diagnostics.timing_refinements, m.diagnostics.total_ms);
 }
 
 }  // namespace
